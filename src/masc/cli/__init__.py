@@ -1,0 +1,1 @@
+"""The command-line face: parses, shows progress and summaries, never computes."""

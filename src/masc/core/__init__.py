@@ -1,0 +1,1 @@
+"""Value types, geometry, random generators and error types shared by every layer."""

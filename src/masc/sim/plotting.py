@@ -1,0 +1,54 @@
+"""Shared plotting helpers (the only place, with each toolbox's ``plots`` module, that imports matplotlib).
+
+Figures are drawn with the Agg backend (no screen) and saved atomically; animations are GIFs written with
+Pillow, so no external encoder is needed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.animation import FuncAnimation, PillowWriter  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+UAV_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown", "tab:pink",
+               "tab:olive", "tab:cyan", "tab:gray")
+
+
+def colour(i: int) -> str:
+    return UAV_COLOURS[i % len(UAV_COLOURS)]
+
+
+def figure(width_in: float = 8.0, height_in: float = 6.0, **kwargs: Any) -> tuple[Figure, Any]:
+    fig, ax = plt.subplots(figsize=(width_in, height_in), **kwargs)
+    return fig, ax
+
+
+def save_figure(fig: Figure, path: str | Path, dpi: int = 110) -> Path:
+    """Save as PNG (via a temporary name, then rename) and close the figure."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.stem}.tmp{path.suffix}")
+    fig.savefig(tmp, dpi=dpi, bbox_inches="tight")
+    plt.close(fig)
+    tmp.replace(path)
+    return path
+
+
+def save_gif(
+    fig: Figure, update: Callable[[int], Any], n_frames: int, path: str | Path, fps: int = 10, dpi: int = 80
+) -> Path:
+    """Render ``update(frame)`` for each frame into a GIF and close the figure."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.stem}.tmp{path.suffix}")
+    anim = FuncAnimation(fig, update, frames=n_frames, blit=False)
+    anim.save(tmp, writer=PillowWriter(fps=fps), dpi=dpi)
+    plt.close(fig)
+    tmp.replace(path)
+    return path

@@ -1,0 +1,139 @@
+"""What a toolbox is to the rest of the product, and the one way to run one.
+
+A toolbox package ``masc.<name>`` that has a module ``toolbox`` exposing ``TOOLBOX`` is discovered by the
+CLI, the demo and the UI; nothing else needs editing to add one. :func:`execute` is the only code that
+creates a run folder for a toolbox run: resolved scenario, meta, metrics, then an atomic commit.
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.resources
+import importlib.util
+import pkgutil
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from masc.core.errors import ScenarioError
+from masc.scenario.base import ScenarioBase, dump_yaml, load_yaml_mapping, parse_scenario
+from masc.sim.runfolder import RunFolder
+
+ProgressFn = Callable[[float], None]
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    """How to run: a seed that overrides the scenario's, whether to animate, and a progress callback."""
+
+    seed: int | None = None
+    animate: bool = False
+    progress: ProgressFn | None = None
+
+
+RunFn = Callable[[Any, RunFolder, RunOptions], dict[str, Any]]
+"""``(scenario, run_folder, options) -> metrics``: simulate, write artefacts into the folder, return metrics."""
+
+
+@dataclass(frozen=True)
+class Toolbox:
+    """A toolbox as the faces see it.
+
+    Attributes
+    ----------
+    name : CLI group and scenario ``kind`` (``formation``, ``tasking``, ...)
+    title : human title
+    order : position in the demo and the UI
+    scenario_model : pydantic model of its scenario
+    run : the run function
+    default_scenario : file name of the default scenario in ``masc/scenarios``
+    summary_keys : metrics shown in the demo's summary table
+    shorten : returns a short variant of a scenario (tests, ``masc demo --quick``)
+    cli_module : module with ``register(app: typer.Typer)`` adding extra commands, or None
+    standard_run_command : whether ``masc <name> run [SCENARIO]`` is generated
+    """
+
+    name: str
+    title: str
+    order: int
+    scenario_model: type[ScenarioBase]
+    run: RunFn
+    default_scenario: str
+    summary_keys: tuple[str, ...] = ()
+    shorten: Callable[[Any], Any] | None = None
+    cli_module: str | None = None
+    standard_run_command: bool = True
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def load_default(self) -> ScenarioBase:
+        return load_packaged_scenario(self.default_scenario, self.scenario_model)
+
+    def load(self, path: str | Path | None) -> ScenarioBase:
+        """The scenario in ``path`` (checked to be of this toolbox's kind), or the default."""
+        if path is None:
+            return self.load_default()
+        data = load_yaml_mapping(path)
+        kind = data.get("kind", self.name)
+        if kind != self.name:
+            raise ScenarioError.single(str(path), "kind", f"is {kind!r}, but this command runs {self.name!r}")
+        return parse_scenario({"kind": self.name, **data}, self.scenario_model, str(path))
+
+
+def scenario_resource(file_name: str) -> Path:
+    return Path(str(importlib.resources.files("masc") / "scenarios" / file_name))
+
+
+def load_packaged_scenario(file_name: str, model: type[ScenarioBase]) -> ScenarioBase:
+    path = scenario_resource(file_name)
+    return parse_scenario(load_yaml_mapping(path), model, f"masc/scenarios/{file_name}")
+
+
+_CACHE: dict[str, Toolbox] | None = None
+
+
+def discover() -> dict[str, Toolbox]:
+    """Every installed toolbox by name, in ``order``."""
+    global _CACHE
+    if _CACHE is None:
+        import masc
+
+        found: list[Toolbox] = []
+        for info in pkgutil.iter_modules(masc.__path__):
+            if not info.ispkg or importlib.util.find_spec(f"masc.{info.name}.toolbox") is None:
+                continue
+            tb = importlib.import_module(f"masc.{info.name}.toolbox").TOOLBOX
+            found.append(tb)
+        _CACHE = {tb.name: tb for tb in sorted(found, key=lambda t: (t.order, t.name))}
+    return dict(_CACHE)
+
+
+def load_any_scenario(path: str | Path) -> tuple[Toolbox, ScenarioBase]:
+    """Load a scenario file of any toolbox, dispatching on its ``kind`` field."""
+    data = load_yaml_mapping(path)
+    kind = data.get("kind")
+    toolboxes = discover()
+    if kind is None:
+        raise ScenarioError.single(str(path), "kind", f"required field is missing (one of {sorted(toolboxes)})")
+    if kind not in toolboxes:
+        raise ScenarioError.single(str(path), "kind", f"unknown kind {kind!r} (one of {sorted(toolboxes)})")
+    tb = toolboxes[kind]
+    return tb, parse_scenario(data, tb.scenario_model, str(path))
+
+
+def execute(
+    toolbox: Toolbox, scenario: ScenarioBase, out_dir: str | Path, options: RunOptions | None = None
+) -> tuple[Path, dict[str, Any]]:
+    """Run ``scenario`` and publish its run folder at ``out_dir``; returns (folder, metrics)."""
+    options = options or RunOptions()
+    if options.seed is not None:
+        scenario = scenario.model_copy(update={"seed": int(options.seed)})
+    with RunFolder(out_dir) as folder:
+        folder.path("scenario.yaml").write_text(dump_yaml(scenario), encoding="utf-8")
+        folder.write_meta(toolbox.name, scenario.seed)
+        started = time.perf_counter()
+        metrics = dict(toolbox.run(scenario, folder, options))
+        metrics.setdefault("wall_time_s", time.perf_counter() - started)
+        folder.write_json("metrics.json", metrics)
+        return folder.commit(), metrics

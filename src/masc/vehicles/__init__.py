@@ -1,0 +1,1 @@
+"""Pure vehicle models: ``step(state, command, dt, params, rng) -> state`` on arrays of many vehicles."""
