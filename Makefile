@@ -36,7 +36,7 @@ debian-test-deps:
 	fi
 
 lint: $(STAMP_TEST)
-	$(BIN)/ruff check src tests benchmarks examples
+	$(BIN)/ruff check $(wildcard src tests benchmarks examples)
 
 typecheck: $(STAMP_TEST)
 	$(BIN)/mypy
