@@ -56,7 +56,7 @@ def test_algorithms_never_import_faces_sim_or_plotting() -> None:
     bad = []
     for rel, names in _modules():
         pkg = rel[0]
-        if pkg in FOUNDATION | {"sim", "scenario", "cli", "ui", "bridges", "runtime", "__init__", "__main__"}:
+        if pkg in FOUNDATION | {"sim", "scenario", "cli", "ui", "bridges", "runtime", "testing", "__init__", "__main__"}:
             continue
         if len(rel) > 1 and rel[-1] in TOOLBOX_WIRING:
             continue
