@@ -1,0 +1,345 @@
+"""The control program: one controller connection per UAV schedule, flown together (the seed's start.bat).
+
+Each :class:`UavAgent` owns a :class:`~masc.bridges.usarsim.client.UsarClient` (one connection = one robot),
+a :class:`~masc.bridges.usarsim.controller.UavModel` and a
+:class:`~masc.bridges.usarsim.controller.ScheduleFollower`. It INITs its AirRobot at the schedule's start, and on
+every GroundTruth sends one DRIVE. Mission time is simulated time minus a common epoch, taken when every UAV has
+reported its first pose (or after ``ready_timeout_s``). A lost connection is logged and, while
+``reconnect_attempts`` last, re-opened with a new INIT at the last known pose; a UAV that cannot go on is marked
+failed and the others carry on. The mission ends when every UAV is done or failed, or at a horizon past the
+schedule's feasible end.
+
+The view is a callback (``on_snapshot``) given :class:`AgentSnapshot` rows; the library never prints.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import logging
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from masc.bridges.usarsim.client import ClientConfig, ConnectionLost, UsarClient
+from masc.bridges.usarsim.controller import Phase, ScheduleFollower, TaskOutcome, UavModel
+from masc.bridges.usarsim.frames import usar_to_world, world_to_usar
+from masc.bridges.usarsim.kinematics import AirRobotLimits
+from masc.bridges.usarsim.protocol import Init
+from masc.bridges.usarsim.schedule import Schedule
+from masc.bridges.usarsim.server import ServerConfig, SimulatorServer
+from masc.core.errors import DeviceError
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class MissionConfig:
+    """How to fly a mission.
+
+    Attributes
+    ----------
+    host, port : the USARSim server; ``host`` None starts the simulator in-process (on ``port``, 0 = any free)
+    time_scale, tick_hz : of the in-process simulator
+    limits : AirRobot DRIVE limits (of the in-process simulator and of the controllers)
+    arrive_tol_m : distance under which a task counts as arrived
+    tolerance_m : arrival error under which a task counts as reached
+    connect_timeout_s, connect_attempts : per connection attempt / attempts per (re)connect
+    reconnect_attempts : reconnections a UAV may make after a lost connection
+    ready_timeout_s : wall seconds to wait for every UAV's first pose
+    snapshot_interval_s : wall seconds between view snapshots
+    horizon_slack : the mission stops at ``(1 + slack) * feasible end + 30 s``
+    """
+
+    host: str | None = None
+    port: int = 0
+    time_scale: float = 1.0
+    tick_hz: float = 10.0
+    limits: AirRobotLimits = field(default_factory=AirRobotLimits)
+    arrive_tol_m: float = 0.5
+    tolerance_m: float = 1.0
+    connect_timeout_s: float = 5.0
+    connect_attempts: int = 3
+    reconnect_attempts: int = 3
+    ready_timeout_s: float = 10.0
+    snapshot_interval_s: float = 0.5
+    horizon_slack: float = 0.1
+
+
+@dataclass(frozen=True)
+class AgentSnapshot:
+    """One row of the live view."""
+
+    agent_id: int
+    name: str
+    phase: str
+    task_index: int
+    n_tasks: int
+    position_w: tuple[float, float, float] | None
+    distance_m: float | None
+    mission_time_s: float | None
+    max_lateness_s: float
+    disconnects: int
+    note: str = ""
+
+
+@dataclass
+class AgentResult:
+    """What one UAV did: its trajectory (mission time, world frame) and its task outcomes."""
+
+    schedule: Schedule
+    name: str
+    outcomes: list[TaskOutcome]
+    t_s: np.ndarray
+    xyz_w: np.ndarray
+    phase: str
+    failure: str = ""
+    disconnects: int = 0
+    malformed_lines: int = 0
+    drives_sent: int = 0
+
+
+@dataclass
+class MissionResult:
+    agents: list[AgentResult]
+    tolerance_m: float
+    time_scale: float
+    mission_duration_s: float
+    wall_time_s: float
+
+    def metrics(self) -> dict[str, Any]:
+        outs = [o for a in self.agents for o in a.outcomes]
+        late = [o.lateness_s for o in outs if o.lateness_s is not None]
+        errs = [o.arrival_error_m for o in outs if o.arrival_error_m is not None]
+        return {
+            "tasks_total": len(outs),
+            "tasks_reached": sum(o.reached(self.tolerance_m) for o in outs),
+            "max_lateness_s": max(late) if late else 0.0,
+            "mean_lateness_s": float(np.mean(late)) if late else 0.0,
+            "max_arrival_error_m": max(errs) if errs else None,
+            "uavs_total": len(self.agents),
+            "uavs_failed": sum(a.phase == Phase.FAILED for a in self.agents),
+            "disconnects": sum(a.disconnects for a in self.agents),
+            "malformed_lines": sum(a.malformed_lines for a in self.agents),
+            "mission_duration_s": self.mission_duration_s,
+            "time_scale": self.time_scale,
+            "tolerance_m": self.tolerance_m,
+        }
+
+
+def feasible_end_s(s: Schedule, v_max_m_s: float) -> float:
+    """End of the last service when flying at ``min(nom_vel, v_max)`` and starting each task no earlier than planned."""
+    v = min(s.nom_vel_m_s, v_max_m_s)
+    t, pos = s.avail_s, s.start_xyz_m
+    for k in range(s.n_tasks):
+        t = max(t + float(np.linalg.norm(s.task_xyz_m[k] - pos)) / v, float(s.start_times_s[k]))
+        t += float(s.durations_s[k])
+        pos = s.task_xyz_m[k]
+    return t
+
+
+class _Clock:
+    def __init__(self) -> None:
+        self.epoch_s: float | None = None
+        self.ready = asyncio.Event()
+
+
+class UavAgent:
+    """One UAV's controller connection (see module doc)."""
+
+    def __init__(self, schedule: Schedule, cfg: MissionConfig, host: str, port: int, clock: _Clock) -> None:
+        self.schedule = schedule
+        self.cfg = cfg
+        self.clock = clock
+        self.name = f"UAV{schedule.agent_id}"
+        self.client = UsarClient(ClientConfig(host=host, port=port, connect_timeout_s=cfg.connect_timeout_s,
+                                              connect_attempts=cfg.connect_attempts), label=self.name)
+        self.model = UavModel(self.name)
+        outcomes = [TaskOutcome(int(schedule.task_ids[k]), schedule.task_types[k], float(schedule.start_times_s[k]),
+                                float(schedule.durations_s[k]), float(schedule.window_start_s[k]),
+                                float(schedule.window_end_s[k])) for k in range(schedule.n_tasks)]
+        self.follower = ScheduleFollower(world_to_usar(schedule.task_xyz_m).reshape(-1, 3), outcomes,
+                                         cruise_m_s=schedule.nom_vel_m_s, avail_s=schedule.avail_s,
+                                         limits=cfg.limits, arrive_tol_m=cfg.arrive_tol_m)
+        self.phase = Phase.CONNECTING
+        self.failure = ""
+        self.disconnects = 0
+        self.drives = 0
+        self.first_pose = asyncio.Event()
+        self._t: list[float] = []
+        self._xyz: list[tuple[float, float, float]] = []
+
+    # ---------------------------------------------------------------------------------------------- running
+    async def run(self) -> None:
+        """Connect, INIT, and follow the schedule until cancelled; never raises (faults end in FAILED)."""
+        reconnects_left = self.cfg.reconnect_attempts
+        try:
+            while True:
+                try:
+                    await self.client.connect()
+                    await self.client.send(self._init_message())
+                    if self.phase == Phase.CONNECTING:
+                        self.phase = Phase.READY
+                    await self._follow()
+                except ConnectionLost as err:
+                    self.disconnects += 1
+                    if self.phase == Phase.DONE:
+                        log.info("%s: connection closed after the mission: %s", self.name, err)
+                        return
+                    if reconnects_left <= 0:
+                        self._fail(f"connection lost, no reconnection left ({err})")
+                        return
+                    reconnects_left -= 1
+                    log.warning("%s: %s; reconnecting (%d left)", self.name, err, reconnects_left)
+                except DeviceError as err:
+                    self._fail(str(err))
+                    return
+        except asyncio.CancelledError:
+            raise
+        except Exception as err:  # a bug must not bring the other UAVs down; log it with its traceback
+            log.exception("%s: controller stopped by an unexpected error", self.name)
+            self._fail(f"unexpected error: {err!r}")
+        finally:
+            await self.client.close()
+
+    def _fail(self, reason: str) -> None:
+        self.phase = Phase.FAILED
+        self.failure = reason
+        self.first_pose.set()
+        log.error("%s: failed: %s", self.name, reason)
+
+    def _init_message(self) -> Init:
+        if self.model.location is not None:  # a reconnection: the robot comes back where it was
+            return Init("USARBot.AirRobot", self.name, self.model.location, self.model.orientation)
+        loc = world_to_usar(self.schedule.start_xyz_m)
+        return Init("USARBot.AirRobot", self.name, (float(loc[0]), float(loc[1]), float(loc[2])), (0.0, 0.0, 0.0))
+
+    async def _follow(self) -> None:
+        while True:
+            msg = await self.client.recv()
+            if not self.model.on_message(msg):
+                continue
+            self.first_pose.set()
+            assert self.model.location is not None and self.model.time_s is not None
+            epoch = self.clock.epoch_s
+            if epoch is None:
+                continue
+            t = self.model.time_s - epoch
+            self._t.append(t)
+            self._xyz.append(self.model.location)
+            drive = self.follower.command(t, self.model.location, self.model.yaw_rad, self.model.period_s)
+            self.phase = self.follower.phase
+            await self.client.send(drive)
+            self.drives += 1
+
+    # ---------------------------------------------------------------------------------------------- view
+    def snapshot(self) -> AgentSnapshot:
+        pos_w = None
+        dist = None
+        if self.model.location is not None:
+            p = usar_to_world(self.model.location)
+            pos_w = (float(p[0]), float(p[1]), float(p[2]))
+            if not self.follower.done:
+                dist = float(np.linalg.norm(self.follower.targets[self.follower.index] - np.asarray(self.model.location)))
+        late = [o.lateness_s for o in self.follower.outcomes if o.lateness_s is not None]
+        t = None if self.clock.epoch_s is None or self.model.time_s is None else self.model.time_s - self.clock.epoch_s
+        return AgentSnapshot(self.schedule.agent_id, self.name, str(self.phase), self.follower.index,
+                             len(self.follower.outcomes), pos_w, dist, t, max(late) if late else 0.0,
+                             self.disconnects, self.failure)
+
+    def result(self) -> AgentResult:
+        t = np.asarray(self._t, dtype=float)
+        xyz = usar_to_world(np.asarray(self._xyz, dtype=float).reshape(-1, 3))
+        return AgentResult(self.schedule, self.name, self.follower.outcomes, t, xyz, str(self.phase), self.failure,
+                           self.disconnects, self.client.malformed, self.drives)
+
+
+SnapshotFn = Callable[[list[AgentSnapshot]], None]
+
+
+async def run_mission_async(
+    schedules: list[Schedule], cfg: MissionConfig, on_snapshot: SnapshotFn | None = None
+) -> MissionResult:
+    """Fly ``schedules`` (one connection each) against ``cfg.host`` or an in-process simulator.
+
+    Raises
+    ------
+    DeviceError
+        The in-process simulator cannot listen on ``cfg.port``.
+    """
+    started = time.perf_counter()
+    server: SimulatorServer | None = None
+    host, port = cfg.host, cfg.port
+    if host is None:
+        server = await SimulatorServer(ServerConfig(host="127.0.0.1", port=cfg.port, time_scale=cfg.time_scale,
+                                                    tick_hz=cfg.tick_hz, limits=cfg.limits)).start()
+        host, port = "127.0.0.1", server.port
+    clock = _Clock()
+    agents = [UavAgent(s, cfg, host, port, clock) for s in schedules]
+    tasks = [asyncio.create_task(a.run(), name=a.name) for a in agents]
+    horizon = max((feasible_end_s(s, cfg.limits.linear_m_s) for s in schedules), default=0.0)
+    horizon = horizon * (1.0 + cfg.horizon_slack) + 30.0
+    wall_limit = horizon / cfg.time_scale * 2.0 + cfg.ready_timeout_s + 30.0
+    try:
+        with contextlib.suppress(TimeoutError):
+            await asyncio.wait_for(asyncio.gather(*(a.first_pose.wait() for a in agents)), cfg.ready_timeout_s)
+        times = [a.model.time_s for a in agents if a.model.time_s is not None]
+        clock.epoch_s = max(times) if times else 0.0
+        for a in agents:
+            if a.model.time_s is None and a.phase != Phase.FAILED:
+                log.warning("%s: no pose within %g s; it joins when it can", a.name, cfg.ready_timeout_s)
+        loop_start = time.perf_counter()
+        while True:
+            if on_snapshot is not None:
+                on_snapshot([a.snapshot() for a in agents])
+            if all(a.phase in (Phase.DONE, Phase.FAILED) for a in agents):
+                break
+            mission_t = max((a.model.time_s - clock.epoch_s for a in agents if a.model.time_s is not None),
+                            default=0.0)
+            if mission_t > horizon:
+                log.warning("mission horizon of %.0f s reached; stopping", horizon)
+                break
+            if time.perf_counter() - loop_start > wall_limit:
+                log.warning("mission wall-clock limit of %.0f s reached; stopping", wall_limit)
+                break
+            await asyncio.sleep(min(cfg.snapshot_interval_s, 0.1))
+        if on_snapshot is not None:
+            on_snapshot([a.snapshot() for a in agents])
+    finally:
+        for t in tasks:
+            t.cancel()
+        await asyncio.gather(*tasks, return_exceptions=True)
+        if server is not None:
+            await server.stop()
+    results = [a.result() for a in agents]
+    duration = max((float(r.t_s[-1]) for r in results if r.t_s.size), default=0.0)
+    return MissionResult(results, cfg.tolerance_m, cfg.time_scale, duration, time.perf_counter() - started)
+
+
+def run_mission(schedules: list[Schedule], cfg: MissionConfig, on_snapshot: SnapshotFn | None = None) -> MissionResult:
+    """Synchronous wrapper of :func:`run_mission_async` (runs its own event loop)."""
+    return asyncio.run(run_mission_async(schedules, cfg, on_snapshot))
+
+
+def lateness_summary(result: MissionResult) -> list[dict[str, Any]]:
+    """One row per task: UAV, task, planned/actual start, lateness, arrival error, reached."""
+    rows = []
+    for a in result.agents:
+        for o in a.outcomes:
+            rows.append({
+                "agent_id": a.schedule.agent_id, "task_id": o.task_id, "task_type": o.task_type,
+                "planned_start_s": o.planned_start_s, "window_start_s": o.window_start_s,
+                "window_end_s": o.window_end_s, "duration_s": o.duration_s, "arrival_s": o.arrival_s,
+                "service_start_s": o.service_start_s, "service_end_s": o.service_end_s,
+                "lateness_s": o.lateness_s, "arrival_error_m": o.arrival_error_m,
+                "max_hold_error_m": o.max_hold_error_m, "reached": o.reached(result.tolerance_m),
+            })
+    return rows
+
+
+def _finite(x: float | None) -> float:
+    return math.nan if x is None else float(x)
