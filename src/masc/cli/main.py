@@ -111,6 +111,10 @@ def _add_toolbox_groups() -> None:
 
 _add_toolbox_groups()
 
+from masc.cli.usarsim import app as usarsim_app  # noqa: E402  (a bridge, not a scenario toolbox)
+
+app.add_typer(usarsim_app, name="usarsim")
+
 
 def main() -> None:
     try:

@@ -126,7 +126,14 @@ class UsarClient:
             self._writer.write(encode(msg))
             await self._writer.drain()
         except (ConnectionError, OSError) as err:
+            self._drop()
             raise ConnectionLost(f"{self.label}: connection lost while sending: {err}") from None
+
+    def _drop(self) -> None:
+        writer, self._writer, self._reader = self._writer, None, None
+        if writer is not None:
+            with contextlib.suppress(Exception):
+                writer.close()
 
     async def _next_line(self) -> str:
         while True:
@@ -140,8 +147,10 @@ class UsarClient:
             try:
                 data = await self._reader.read(65536)
             except (ConnectionError, OSError) as err:
+                self._drop()
                 raise ConnectionLost(f"{self.label}: connection lost: {err}") from None
             if not data:
+                self._drop()
                 raise ConnectionLost(f"{self.label}: server closed the connection")
             for line in self._buffer.feed(data):
                 if line is None:
