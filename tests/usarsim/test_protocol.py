@@ -61,8 +61,21 @@ def test_issue_lines_round_trip_through_the_generic_model(line: str) -> None:
 
 def test_issue_lines_decode_to_their_typed_messages() -> None:
     kinds = [type(parse(line)) for line in ISSUE_LINES]
-    assert kinds == [Init, Init, GetStartPoses, Drive, GetConf, GetConf, Act, GameInfo, StartPoses, Status,
-                     GroundTruth, Sensor, Conf]
+    assert kinds == [
+        Init,
+        Init,
+        GetStartPoses,
+        Drive,
+        GetConf,
+        GetConf,
+        Act,
+        GameInfo,
+        StartPoses,
+        Status,
+        GroundTruth,
+        Sensor,
+        Conf,
+    ]
     init = parse(ISSUE_LINES[0])
     assert isinstance(init, Init)
     assert init.location == (4.5, 1.9, -1.8) and init.rotation == (0.0, 0.0, 1.5708) and init.name == "UAV1"
@@ -71,8 +84,10 @@ def test_issue_lines_decode_to_their_typed_messages() -> None:
     assert drive == Drive(0.5, 1.2, -0.3, 20.0, False)
     poses = parse(ISSUE_LINES[8])
     assert isinstance(poses, StartPoses)
-    assert poses.poses == (StartPose("PlayerStart_0", (1.0, 2.0, -0.5), (0.0, 0.0, 1.5707)),
-                           StartPose("PlayerStart_1", (3.0, 4.0, -0.5), (0.0, 0.0, 0.0)))
+    assert poses.poses == (
+        StartPose("PlayerStart_0", (1.0, 2.0, -0.5), (0.0, 0.0, 1.5707)),
+        StartPose("PlayerStart_1", (3.0, 4.0, -0.5), (0.0, 0.0, 0.0)),
+    )
     assert parse(ISSUE_LINES[9]) == Status(12.34, 99999.0)
     gt = parse(ISSUE_LINES[10])
     assert isinstance(gt, GroundTruth) and gt.location == (1.0, 2.0, -3.0) and gt.orientation[2] == 1.5708
@@ -137,14 +152,22 @@ def test_unknown_commands_decode_to_the_generic_message() -> None:
     assert m == Message("FOO", (("Bar", "1"),))
 
 
-@pytest.mark.parametrize("line, reason", [
-    ("", "empty"), ("   \r\n", "empty"), ("{Time 1}", "command word"), ("DRIVE {LinearVelocity 1",
-                                                                          "unterminated"),
-    ("STA {Time abc}", "not a number"), ("STA {Time nan}", "finite"), ("SEN {Type GroundTruth} {Location 1,x,3}",
-                                                                       "not a number"),
-    ("DR-IVE {X 1}", "invalid command"), ("STA", "missing"), ("X {}", "empty segment"),
-    ("NFO {StartPoses 2} {PlayerStart_0 1,2,3 0,0,0}", "1 listed"),
-])
+@pytest.mark.parametrize(
+    "line, reason",
+    [
+        ("", "empty"),
+        ("   \r\n", "empty"),
+        ("{Time 1}", "command word"),
+        ("DRIVE {LinearVelocity 1", "unterminated"),
+        ("STA {Time abc}", "not a number"),
+        ("STA {Time nan}", "finite"),
+        ("SEN {Type GroundTruth} {Location 1,x,3}", "not a number"),
+        ("DR-IVE {X 1}", "invalid command"),
+        ("STA", "missing"),
+        ("X {}", "empty segment"),
+        ("NFO {StartPoses 2} {PlayerStart_0 1,2,3 0,0,0}", "1 listed"),
+    ],
+)
 def test_malformed_lines_raise_protocol_error(line: str, reason: str) -> None:
     with pytest.raises(ProtocolError, match=reason):
         parse(line)
@@ -184,8 +207,9 @@ def test_line_buffer_drops_oversized_lines_and_recovers() -> None:
 
 # ------------------------------------------------------------------------------------------------ property tests
 _keys = st.text(st.characters(min_codepoint=33, max_codepoint=126, blacklist_characters="{}"), min_size=1, max_size=12)
-_values = st.text(st.characters(min_codepoint=32, max_codepoint=0x2FF, blacklist_characters="{}\r\n"),
-                  max_size=30).map(lambda s: s.strip(" \t"))
+_values = st.text(st.characters(min_codepoint=32, max_codepoint=0x2FF, blacklist_characters="{}\r\n"), max_size=30).map(
+    lambda s: s.strip(" \t")
+)
 _commands = st.from_regex(r"[A-Za-z_][A-Za-z0-9_]{0,10}", fullmatch=True)
 
 
@@ -205,10 +229,39 @@ def test_fuzz_parser_raises_only_protocol_error(line: str) -> None:
         pass
 
 
-_protocolish = st.lists(st.sampled_from(["{", "}", " ", "DRIVE", "SEN", "NFO", "STA", "INIT", "Time", "Type",
-                                         "GroundTruth", "Location", "StartPoses", "1,2", "-0.5", "nan", "1e309",
-                                         "true", ",", "\t", "Link", "ACT", "Value", "CONF", "GETCONF", "Name"]),
-                        max_size=30).map("".join)
+_protocolish = st.lists(
+    st.sampled_from(
+        [
+            "{",
+            "}",
+            " ",
+            "DRIVE",
+            "SEN",
+            "NFO",
+            "STA",
+            "INIT",
+            "Time",
+            "Type",
+            "GroundTruth",
+            "Location",
+            "StartPoses",
+            "1,2",
+            "-0.5",
+            "nan",
+            "1e309",
+            "true",
+            ",",
+            "\t",
+            "Link",
+            "ACT",
+            "Value",
+            "CONF",
+            "GETCONF",
+            "Name",
+        ]
+    ),
+    max_size=30,
+).map("".join)
 
 
 @settings(max_examples=600, deadline=None)

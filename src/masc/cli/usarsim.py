@@ -69,14 +69,17 @@ def serve(
     _setup_logging(log_level)
     _check_positive("--time-scale", time_scale)
     _check_positive("--tick-hz", tick_hz)
-    cfg = ServerConfig(host=host, port=port, time_scale=time_scale, tick_hz=tick_hz,
-                       limits=_limits(speed_limit, rotation_limit))
+    cfg = ServerConfig(
+        host=host, port=port, time_scale=time_scale, tick_hz=tick_hz, limits=_limits(speed_limit, rotation_limit)
+    )
 
     async def main() -> None:
         server = SimulatorServer(cfg)
         await server.start()
-        console.print(f"USARSim simulator listening on {host}:{server.port} (time scale {time_scale:g}); "
-                      "Ctrl-C stops", highlight=False)
+        console.print(
+            f"USARSim simulator listening on {host}:{server.port} (time scale {time_scale:g}); Ctrl-C stops",
+            highlight=False,
+        )
         sys.stdout.flush()
         try:
             await server.serve_forever()
@@ -92,8 +95,11 @@ def serve(
 
 
 def _table(rows: list[AgentSnapshot], title: str) -> Table:
-    table = Table(title=title, header_style="bold",
-                  caption="x East, y North, z up, to go (m); t mission time, late max lateness (s)")
+    table = Table(
+        title=title,
+        header_style="bold",
+        caption="x East, y North, z up, to go (m); t mission time, late max lateness (s)",
+    )
     for col in ("UAV", "phase", "task", "x", "y", "z", "to go", "t", "late", "drops", "note"):
         table.add_column(col, overflow="fold")
     styles = {"failed": "red", "done": "green", "servicing": "cyan", "waiting": "yellow"}
@@ -101,10 +107,15 @@ def _table(rows: list[AgentSnapshot], title: str) -> Table:
         p = r.position_w
         xyz = [f"{v:.1f}" for v in p] if p else ["-", "-", "-"]
         table.add_row(
-            r.name, f"[{styles.get(r.phase, 'white')}]{r.phase}[/]", f"{min(r.task_index + 1, r.n_tasks)}/{r.n_tasks}",
-            *xyz, "-" if r.distance_m is None else f"{r.distance_m:.1f}",
-            "-" if r.mission_time_s is None else f"{r.mission_time_s:.1f}", f"{r.max_lateness_s:.1f}",
-            str(r.disconnects), r.note[:60],
+            r.name,
+            f"[{styles.get(r.phase, 'white')}]{r.phase}[/]",
+            f"{min(r.task_index + 1, r.n_tasks)}/{r.n_tasks}",
+            *xyz,
+            "-" if r.distance_m is None else f"{r.distance_m:.1f}",
+            "-" if r.mission_time_s is None else f"{r.mission_time_s:.1f}",
+            f"{r.max_lateness_s:.1f}",
+            str(r.disconnects),
+            r.note[:60],
         )
     return table
 
@@ -138,19 +149,33 @@ def mission(
         if s.nom_vel_m_s > limits.linear_m_s + 1e-9:
             logging.getLogger("masc").warning(
                 "UAV%d: the schedule assumes %.2f m/s but the AirRobot limit is %.2f m/s; expect lateness",
-                s.agent_id, s.nom_vel_m_s, limits.linear_m_s)
-    cfg = MissionConfig(host=host, port=port if port is not None else (DEFAULT_PORT if host else 0),
-                        time_scale=time_scale, tick_hz=tick_hz, limits=limits, tolerance_m=tolerance,
-                        reconnect_attempts=max(0, reconnects))
+                s.agent_id,
+                s.nom_vel_m_s,
+                limits.linear_m_s,
+            )
+    cfg = MissionConfig(
+        host=host,
+        port=port if port is not None else (DEFAULT_PORT if host else 0),
+        time_scale=time_scale,
+        tick_hz=tick_hz,
+        limits=limits,
+        tolerance_m=tolerance,
+        reconnect_attempts=max(0, reconnects),
+    )
     end = max((feasible_end_s(s, limits.linear_m_s) for s in schedules), default=0.0)
     where = f"{host}:{cfg.port}" if host else "the in-process simulator"
-    err_console.print(f"{len(schedules)} UAVs, mission of about {end:.0f} s simulated "
-                      f"(~{end / time_scale:.0f} s wall at time scale {time_scale:g}) on {where}", highlight=False)
+    err_console.print(
+        f"{len(schedules)} UAVs, mission of about {end:.0f} s simulated "
+        f"(~{end / time_scale:.0f} s wall at time scale {time_scale:g}) on {where}",
+        highlight=False,
+    )
     title = f"USARSim mission ({len(schedules)} UAVs)"
-    live = Live(_table([], title), console=console, refresh_per_second=4, transient=False,
-                auto_refresh=console.is_terminal)
+    live = Live(
+        _table([], title), console=console, refresh_per_second=4, transient=False, auto_refresh=console.is_terminal
+    )
     try:
         with live if console.is_terminal else contextlib.nullcontext():
+
             def on_snapshot(rows: list[AgentSnapshot]) -> None:
                 if console.is_terminal:
                     live.update(_table(rows, title))
@@ -171,6 +196,19 @@ def mission(
     from masc.bridges.usarsim.report import write_run_folder
 
     folder, metrics = write_run_folder(result, out, animate=animate, server=where, source=str(schedule_dir))
-    console.print(metrics_table(f"USARSim mission: {folder}", metrics,
-                                ("tasks_reached", "tasks_total", "max_lateness_s", "max_arrival_error_m",
-                                 "uavs_failed", "disconnects", "mission_duration_s", "wall_time_s")))
+    console.print(
+        metrics_table(
+            f"USARSim mission: {folder}",
+            metrics,
+            (
+                "tasks_reached",
+                "tasks_total",
+                "max_lateness_s",
+                "max_arrival_error_m",
+                "uavs_failed",
+                "disconnects",
+                "mission_duration_s",
+                "wall_time_s",
+            ),
+        )
+    )

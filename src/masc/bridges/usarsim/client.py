@@ -85,7 +85,8 @@ class UsarClient:
         for attempt in range(1, max(1, cfg.connect_attempts) + 1):
             try:
                 self._reader, self._writer = await asyncio.wait_for(
-                    asyncio.open_connection(cfg.host, cfg.port, limit=cfg.max_line_bytes * 2), cfg.connect_timeout_s)
+                    asyncio.open_connection(cfg.host, cfg.port, limit=cfg.max_line_bytes * 2), cfg.connect_timeout_s
+                )
                 break
             except TimeoutError:
                 last = f"timed out after {cfg.connect_timeout_s:g} s"
@@ -155,8 +156,11 @@ class UsarClient:
             for line in self._buffer.feed(data):
                 if line is None:
                     self.malformed += 1
-                    log.warning("%s: oversized line (> %d bytes) from the server dropped", self.label,
-                                self.config.max_line_bytes)
+                    log.warning(
+                        "%s: oversized line (> %d bytes) from the server dropped",
+                        self.label,
+                        self.config.max_line_bytes,
+                    )
                 else:
                     self._pending.append(line)
 

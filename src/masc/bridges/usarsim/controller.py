@@ -103,8 +103,12 @@ class TaskOutcome:
         return max(0.0, self.service_start_s - self.planned_start_s)
 
     def reached(self, tolerance_m: float) -> bool:
-        return (self.arrival_error_m is not None and self.arrival_error_m <= tolerance_m
-                and self.service_start_s is not None and self.service_start_s <= self.window_end_s + 1e-6)
+        return (
+            self.arrival_error_m is not None
+            and self.arrival_error_m <= tolerance_m
+            and self.service_start_s is not None
+            and self.service_start_s <= self.window_end_s + 1e-6
+        )
 
 
 @dataclass
@@ -216,5 +220,10 @@ class ScheduleFollower:
         lat = (-v_world[0] * s + v_world[1] * c) / sinc
         alt = -v_world[2]
         scale = max(abs(lin) / lim.linear_m_s, abs(lat) / lim.lateral_m_s, abs(alt) / lim.altitude_m_s, 1.0)
-        return Drive(altitude_velocity=alt / scale, linear_velocity=lin / scale, lateral_velocity=lat / scale,
-                     rotational_velocity=float(r_deg), normalized=False)
+        return Drive(
+            altitude_velocity=alt / scale,
+            linear_velocity=lin / scale,
+            lateral_velocity=lat / scale,
+            rotational_velocity=float(r_deg),
+            normalized=False,
+        )

@@ -17,7 +17,6 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import logging
-import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -156,15 +155,32 @@ class UavAgent:
         self.cfg = cfg
         self.clock = clock
         self.name = f"UAV{schedule.agent_id}"
-        self.client = UsarClient(ClientConfig(host=host, port=port, connect_timeout_s=cfg.connect_timeout_s,
-                                              connect_attempts=cfg.connect_attempts), label=self.name)
+        self.client = UsarClient(
+            ClientConfig(
+                host=host, port=port, connect_timeout_s=cfg.connect_timeout_s, connect_attempts=cfg.connect_attempts
+            ),
+            label=self.name,
+        )
         self.model = UavModel(self.name)
-        outcomes = [TaskOutcome(int(schedule.task_ids[k]), schedule.task_types[k], float(schedule.start_times_s[k]),
-                                float(schedule.durations_s[k]), float(schedule.window_start_s[k]),
-                                float(schedule.window_end_s[k])) for k in range(schedule.n_tasks)]
-        self.follower = ScheduleFollower(world_to_usar(schedule.task_xyz_m).reshape(-1, 3), outcomes,
-                                         cruise_m_s=schedule.nom_vel_m_s, avail_s=schedule.avail_s,
-                                         limits=cfg.limits, arrive_tol_m=cfg.arrive_tol_m)
+        outcomes = [
+            TaskOutcome(
+                int(schedule.task_ids[k]),
+                schedule.task_types[k],
+                float(schedule.start_times_s[k]),
+                float(schedule.durations_s[k]),
+                float(schedule.window_start_s[k]),
+                float(schedule.window_end_s[k]),
+            )
+            for k in range(schedule.n_tasks)
+        ]
+        self.follower = ScheduleFollower(
+            world_to_usar(schedule.task_xyz_m).reshape(-1, 3),
+            outcomes,
+            cruise_m_s=schedule.nom_vel_m_s,
+            avail_s=schedule.avail_s,
+            limits=cfg.limits,
+            arrive_tol_m=cfg.arrive_tol_m,
+        )
         self.phase = Phase.CONNECTING
         self.failure = ""
         self.disconnects = 0
@@ -244,18 +260,39 @@ class UavAgent:
             p = usar_to_world(self.model.location)
             pos_w = (float(p[0]), float(p[1]), float(p[2]))
             if not self.follower.done:
-                dist = float(np.linalg.norm(self.follower.targets[self.follower.index] - np.asarray(self.model.location)))
+                target = self.follower.targets[self.follower.index]
+                dist = float(np.linalg.norm(target - np.asarray(self.model.location)))
         late = [o.lateness_s for o in self.follower.outcomes if o.lateness_s is not None]
         t = None if self.clock.epoch_s is None or self.model.time_s is None else self.model.time_s - self.clock.epoch_s
-        return AgentSnapshot(self.schedule.agent_id, self.name, str(self.phase), self.follower.index,
-                             len(self.follower.outcomes), pos_w, dist, t, max(late) if late else 0.0,
-                             self.disconnects, self.failure)
+        return AgentSnapshot(
+            self.schedule.agent_id,
+            self.name,
+            str(self.phase),
+            self.follower.index,
+            len(self.follower.outcomes),
+            pos_w,
+            dist,
+            t,
+            max(late) if late else 0.0,
+            self.disconnects,
+            self.failure,
+        )
 
     def result(self) -> AgentResult:
         t = np.asarray(self._t, dtype=float)
         xyz = usar_to_world(np.asarray(self._xyz, dtype=float).reshape(-1, 3))
-        return AgentResult(self.schedule, self.name, self.follower.outcomes, t, xyz, str(self.phase), self.failure,
-                           self.disconnects, self.client.malformed, self.drives)
+        return AgentResult(
+            self.schedule,
+            self.name,
+            self.follower.outcomes,
+            t,
+            xyz,
+            str(self.phase),
+            self.failure,
+            self.disconnects,
+            self.client.malformed,
+            self.drives,
+        )
 
 
 SnapshotFn = Callable[[list[AgentSnapshot]], None]
@@ -275,8 +312,11 @@ async def run_mission_async(
     server: SimulatorServer | None = None
     host, port = cfg.host, cfg.port
     if host is None:
-        server = await SimulatorServer(ServerConfig(host="127.0.0.1", port=cfg.port, time_scale=cfg.time_scale,
-                                                    tick_hz=cfg.tick_hz, limits=cfg.limits)).start()
+        server = await SimulatorServer(
+            ServerConfig(
+                host="127.0.0.1", port=cfg.port, time_scale=cfg.time_scale, tick_hz=cfg.tick_hz, limits=cfg.limits
+            )
+        ).start()
         host, port = "127.0.0.1", server.port
     clock = _Clock()
     agents = [UavAgent(s, cfg, host, port, clock) for s in schedules]
@@ -298,8 +338,7 @@ async def run_mission_async(
                 on_snapshot([a.snapshot() for a in agents])
             if all(a.phase in (Phase.DONE, Phase.FAILED) for a in agents):
                 break
-            mission_t = max((a.model.time_s - clock.epoch_s for a in agents if a.model.time_s is not None),
-                            default=0.0)
+            mission_t = max((a.model.time_s - clock.epoch_s for a in agents if a.model.time_s is not None), default=0.0)
             if mission_t > horizon:
                 log.warning("mission horizon of %.0f s reached; stopping", horizon)
                 break
@@ -330,16 +369,22 @@ def lateness_summary(result: MissionResult) -> list[dict[str, Any]]:
     rows = []
     for a in result.agents:
         for o in a.outcomes:
-            rows.append({
-                "agent_id": a.schedule.agent_id, "task_id": o.task_id, "task_type": o.task_type,
-                "planned_start_s": o.planned_start_s, "window_start_s": o.window_start_s,
-                "window_end_s": o.window_end_s, "duration_s": o.duration_s, "arrival_s": o.arrival_s,
-                "service_start_s": o.service_start_s, "service_end_s": o.service_end_s,
-                "lateness_s": o.lateness_s, "arrival_error_m": o.arrival_error_m,
-                "max_hold_error_m": o.max_hold_error_m, "reached": o.reached(result.tolerance_m),
-            })
+            rows.append(
+                {
+                    "agent_id": a.schedule.agent_id,
+                    "task_id": o.task_id,
+                    "task_type": o.task_type,
+                    "planned_start_s": o.planned_start_s,
+                    "window_start_s": o.window_start_s,
+                    "window_end_s": o.window_end_s,
+                    "duration_s": o.duration_s,
+                    "arrival_s": o.arrival_s,
+                    "service_start_s": o.service_start_s,
+                    "service_end_s": o.service_end_s,
+                    "lateness_s": o.lateness_s,
+                    "arrival_error_m": o.arrival_error_m,
+                    "max_hold_error_m": o.max_hold_error_m,
+                    "reached": o.reached(result.tolerance_m),
+                }
+            )
     return rows
-
-
-def _finite(x: float | None) -> float:
-    return math.nan if x is None else float(x)

@@ -18,8 +18,7 @@ def plot_paths(result: MissionResult, path: Path) -> Path:
         c = colour(i)
         plan = a.schedule.path_xyz_m
         if a.xyz_w.size:
-            ax.plot(a.xyz_w[:, 0], a.xyz_w[:, 1], "-", color=c, lw=4.0, alpha=0.45,
-                    label=f"{a.name} ({a.phase})")
+            ax.plot(a.xyz_w[:, 0], a.xyz_w[:, 1], "-", color=c, lw=4.0, alpha=0.45, label=f"{a.name} ({a.phase})")
         ax.plot(plan[:, 0], plan[:, 1], "--", color="k", lw=1.0, alpha=0.8, zorder=3)
         ax.plot(plan[0, 0], plan[0, 1], "s", color=c, ms=8, mec="k")
         for o, p in zip(a.outcomes, a.schedule.task_xyz_m, strict=True):
@@ -61,16 +60,18 @@ def plot_lateness(result: MissionResult, path: Path) -> Path:
         for o in a.outcomes:
             late = o.lateness_s
             slack = o.window_end_s - o.planned_start_s
-            rows.append((f"{a.name}\nT{o.task_id}", np.nan if late is None else late, slack, i,
-                         o.reached(result.tolerance_m)))
+            rows.append(
+                (f"{a.name}\nT{o.task_id}", np.nan if late is None else late, slack, i, o.reached(result.tolerance_m))
+            )
     fig, ax = figure(max(6.0, 0.6 * len(rows) + 2), 4.5)
     x = np.arange(len(rows))
     if rows:
         lat = np.array([r[1] for r in rows])
         bars = ax.bar(x, np.nan_to_num(lat, nan=0.0), color=[colour(r[3]) for r in rows], edgecolor="k")
         ax.bar_label(bars, labels=["-" if np.isnan(v) else f"{v:.1f}" for v in lat], fontsize=8)
-        ax.scatter(x, [r[2] for r in rows], marker="_", s=400, color="k", zorder=3,
-                   label="latest start - planned start")
+        ax.scatter(
+            x, [r[2] for r in rows], marker="_", s=400, color="k", zorder=3, label="latest start - planned start"
+        )
         for xi, r in zip(x, rows, strict=True):
             if np.isnan(r[1]) or not r[4]:
                 ax.annotate("missed", (xi, 0), ha="center", va="bottom", color="red", fontsize=8)

@@ -24,6 +24,7 @@ import math
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+from typing import Any
 
 from masc.core.errors import ProtocolError
 
@@ -150,7 +151,7 @@ def parse_line(line: str) -> Message:
             break
         end = text.find("}", start + 1)
         if end < 0:
-            raise ProtocolError(f"{command}: unterminated segment {text[start:start + 40]!r}")
+            raise ProtocolError(f"{command}: unterminated segment {text[start : start + 40]!r}")
         body = text[start + 1 : end].strip(" \t")
         if not body:
             raise ProtocolError(f"{command}: empty segment {{}}")
@@ -376,8 +377,11 @@ class GameInfo:
 
     @classmethod
     def from_message(cls, m: Message) -> GameInfo:
-        return cls(gametype=m.get("Gametype") or "", level=m.get("Level") or "",
-                   time_limit=m.optional_number("TimeLimit") or 0.0)
+        return cls(
+            gametype=m.get("Gametype") or "",
+            level=m.get("Level") or "",
+            time_limit=m.optional_number("TimeLimit") or 0.0,
+        )
 
 
 @dataclass(frozen=True)
@@ -415,8 +419,11 @@ class StartPoses:
         if len(words) < 3 * count:
             raise ProtocolError(f"NFO StartPoses: {count} poses announced, {len(words) // 3} listed")
         poses = tuple(
-            StartPose(words[3 * i], parse_vector(words[3 * i + 1], "StartPoses location"),
-                      parse_vector(words[3 * i + 2], "StartPoses rotation"))
+            StartPose(
+                words[3 * i],
+                parse_vector(words[3 * i + 1], "StartPoses location"),
+                parse_vector(words[3 * i + 2], "StartPoses rotation"),
+            )
             for i in range(count)
         )
         return cls(poses)
@@ -450,13 +457,25 @@ class GroundTruth:
     name: str = "GndTruth"
 
     def to_message(self) -> Message:
-        return Message("SEN", (("Time", fmt_float(self.time)), ("Type", "GroundTruth"), ("Name", self.name),
-                               ("Location", fmt_vector(self.location)), ("Orientation", fmt_vector(self.orientation))))
+        return Message(
+            "SEN",
+            (
+                ("Time", fmt_float(self.time)),
+                ("Type", "GroundTruth"),
+                ("Name", self.name),
+                ("Location", fmt_vector(self.location)),
+                ("Orientation", fmt_vector(self.orientation)),
+            ),
+        )
 
     @classmethod
     def from_message(cls, m: Message) -> GroundTruth:
-        return cls(time=m.optional_number("Time") or 0.0, location=m.vector("Location"),
-                   orientation=m.vector("Orientation"), name=m.get("Name") or "")
+        return cls(
+            time=m.optional_number("Time") or 0.0,
+            location=m.vector("Location"),
+            orientation=m.vector("Orientation"),
+            name=m.get("Name") or "",
+        )
 
 
 @dataclass(frozen=True)
@@ -499,8 +518,13 @@ TypedMessage = (
     Init | Drive | GetStartPoses | GetConf | Act | GameInfo | StartPoses | Status | GroundTruth | Sensor | Conf
 )
 
-_CLIENT_COMMANDS: dict[str, type] = {"INIT": Init, "DRIVE": Drive, "GETSTARTPOSES": GetStartPoses,
-                                     "GETCONF": GetConf, "ACT": Act}
+_CLIENT_COMMANDS: dict[str, Any] = {
+    "INIT": Init,
+    "DRIVE": Drive,
+    "GETSTARTPOSES": GetStartPoses,
+    "GETCONF": GetConf,
+    "ACT": Act,
+}
 
 
 def decode(m: Message) -> TypedMessage | Message:

@@ -29,8 +29,9 @@ def _nan(x: float | None) -> float:
     return float("nan") if x is None else float(x)
 
 
-def write_run_folder(result: MissionResult, out_dir: str | Path, *, animate: bool = False,
-                     server: str = "in-process", source: str = "") -> tuple[Path, dict[str, Any]]:
+def write_run_folder(
+    result: MissionResult, out_dir: str | Path, *, animate: bool = False, server: str = "in-process", source: str = ""
+) -> tuple[Path, dict[str, Any]]:
     """Write ``out_dir`` (replacing an older run there) and return (folder, metrics)."""
     t0 = time.perf_counter()
     metrics = result.metrics()

@@ -37,8 +37,21 @@ from masc.core.errors import InputFileError
 
 FloatArray = NDArray[np.float64]
 
-_FIELDS = ("agent_id", "agent_type", "nom_vel_m_s", "avail_s", "start_xyz_m", "task_ids", "task_types", "task_xyz_m",
-           "start_times_s", "durations_s", "window_start_s", "window_end_s", "path_xyz_m")
+_FIELDS = (
+    "agent_id",
+    "agent_type",
+    "nom_vel_m_s",
+    "avail_s",
+    "start_xyz_m",
+    "task_ids",
+    "task_types",
+    "task_xyz_m",
+    "start_times_s",
+    "durations_s",
+    "window_start_s",
+    "window_end_s",
+    "path_xyz_m",
+)
 
 
 @dataclass(frozen=True)
@@ -73,11 +86,18 @@ class Schedule:
 
     def to_dict(self) -> dict[str, Any]:
         return {
-            "agent_id": self.agent_id, "agent_type": self.agent_type, "nom_vel_m_s": self.nom_vel_m_s,
-            "avail_s": self.avail_s, "start_xyz_m": self.start_xyz_m.tolist(), "task_ids": self.task_ids.tolist(),
-            "task_types": list(self.task_types), "task_xyz_m": self.task_xyz_m.tolist(),
-            "start_times_s": self.start_times_s.tolist(), "durations_s": self.durations_s.tolist(),
-            "window_start_s": self.window_start_s.tolist(), "window_end_s": self.window_end_s.tolist(),
+            "agent_id": self.agent_id,
+            "agent_type": self.agent_type,
+            "nom_vel_m_s": self.nom_vel_m_s,
+            "avail_s": self.avail_s,
+            "start_xyz_m": self.start_xyz_m.tolist(),
+            "task_ids": self.task_ids.tolist(),
+            "task_types": list(self.task_types),
+            "task_xyz_m": self.task_xyz_m.tolist(),
+            "start_times_s": self.start_times_s.tolist(),
+            "durations_s": self.durations_s.tolist(),
+            "window_start_s": self.window_start_s.tolist(),
+            "window_end_s": self.window_end_s.tolist(),
             "path_xyz_m": self.path_xyz_m.tolist(),
         }
 
@@ -275,9 +295,14 @@ def write_schedule(s: Schedule, folder: str | Path, fmt: str = "both") -> list[P
         import scipy.io
 
         p = folder / f"uav_{s.agent_id}.mat"
-        mat = {k: (np.asarray(v, dtype=float).reshape(1, -1) if k in ("task_ids", "start_times_s", "durations_s",
-                                                                   "window_start_s", "window_end_s", "start_xyz_m")
-                   else v) for k, v in d.items()}
+        mat = {
+            k: (
+                np.asarray(v, dtype=float).reshape(1, -1)
+                if k in ("task_ids", "start_times_s", "durations_s", "window_start_s", "window_end_s", "start_xyz_m")
+                else v
+            )
+            for k, v in d.items()
+        }
         mat["task_types"] = np.array(list(s.task_types), dtype=object).reshape(1, -1)
         mat["task_xyz_m"] = np.asarray(s.task_xyz_m, dtype=float).reshape(-1, 3)
         mat["path_xyz_m"] = np.asarray(s.path_xyz_m, dtype=float).reshape(-1, 3)

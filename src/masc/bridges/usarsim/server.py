@@ -169,15 +169,22 @@ class SimulatorServer:
             The address cannot be bound (in use, not permitted).
         """
         try:
-            self._server = await asyncio.start_server(self._handle, self.config.host, self.config.port,
-                                                      limit=self.config.max_line_bytes * 2)
+            self._server = await asyncio.start_server(
+                self._handle, self.config.host, self.config.port, limit=self.config.max_line_bytes * 2
+            )
         except OSError as err:
-            raise DeviceError(f"cannot listen on {self.config.host}:{self.config.port}: {err.strerror or err}") from None
+            where = f"{self.config.host}:{self.config.port}"
+            raise DeviceError(f"cannot listen on {where}: {err.strerror or err}") from None
         sock = self._server.sockets[0]
         self.port = int(sock.getsockname()[1])
         self._tick_task = asyncio.create_task(self._tick_loop(), name="usarsim-ticks")
-        log.info("USARSim simulator listening on %s:%d (time scale %g, %g Hz)", self.config.host, self.port,
-                 self.config.time_scale, self.config.tick_hz)
+        log.info(
+            "USARSim simulator listening on %s:%d (time scale %g, %g Hz)",
+            self.config.host,
+            self.port,
+            self.config.time_scale,
+            self.config.tick_hz,
+        )
         return self
 
     async def stop(self) -> None:
@@ -313,8 +320,9 @@ class SimulatorServer:
             pose = self.config.start_poses[0] if self.config.start_poses else None
             loc, rot = (pose.location, pose.rotation) if pose else ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
         name = msg.name or f"Robot{len(self.connections)}"
-        conn.robot = Robot(name=name, class_name=msg.class_name,
-                           state=kin.RobotState(loc[0], loc[1], loc[2], yaw_rad=rot[2]))
+        conn.robot = Robot(
+            name=name, class_name=msg.class_name, state=kin.RobotState(loc[0], loc[1], loc[2], yaw_rad=rot[2])
+        )
         log.info("%s: %s spawned at %.2f,%.2f,%.2f", conn.peer, name, *loc)
 
     def _getconf(self, conn: _Connection, msg: GetConf) -> None:
@@ -322,11 +330,18 @@ class SimulatorServer:
         lim = self.config.limits
         if t in ("robot", "aerialvehicle"):
             name = conn.robot.name if conn.robot else ""
-            conn.send(Conf("AerialVehicle", name, (
-                ("MaxLinearVelocity", fmt_float(lim.linear_m_s)), ("MaxLateralVelocity", fmt_float(lim.lateral_m_s)),
-                ("MaxAltitudeVelocity", fmt_float(lim.altitude_m_s)),
-                ("MaxRotationalVelocity", fmt_float(lim.rotation_deg_s)),
-            )))
+            conn.send(
+                Conf(
+                    "AerialVehicle",
+                    name,
+                    (
+                        ("MaxLinearVelocity", fmt_float(lim.linear_m_s)),
+                        ("MaxLateralVelocity", fmt_float(lim.lateral_m_s)),
+                        ("MaxAltitudeVelocity", fmt_float(lim.altitude_m_s)),
+                        ("MaxRotationalVelocity", fmt_float(lim.rotation_deg_s)),
+                    ),
+                )
+            )
         elif t == "groundtruth":
             conn.send(Conf("GroundTruth", "GndTruth", (("ScanInterval", fmt_float(self.config.dt_s)),)))
         else:

@@ -1,0 +1,204 @@
+"""End-to-end missions over real TCP (accelerated simulated time): schedules -> controllers -> simulator."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from usarsim_fixtures import make_schedules, write_run_folder
+
+from conftest import SRC, MascCli
+from masc.bridges.usarsim.mission import MissionConfig, MissionResult, feasible_end_s, run_mission_async
+from masc.bridges.usarsim.schedule import Schedule
+from masc.bridges.usarsim.server import ServerConfig, SimulatorServer
+
+FAST = {"time_scale": 50.0, "tick_hz": 20.0}
+
+
+def _fly_against(
+    server_cfg: ServerConfig, schedules: list[Schedule], fault: Any = None, **mission_kw: Any
+) -> MissionResult:
+    async def main() -> MissionResult:
+        async with SimulatorServer(server_cfg) as srv:
+            cfg = MissionConfig(host="127.0.0.1", port=srv.port, time_scale=server_cfg.time_scale, **mission_kw)
+            fault_task = asyncio.create_task(fault(srv)) if fault else None
+            try:
+                return await asyncio.wait_for(run_mission_async(schedules, cfg), 60.0)
+            finally:
+                if fault_task is not None:
+                    fault_task.cancel()
+
+    return asyncio.run(main())
+
+
+def _reached_in_window_from_trajectory(t: np.ndarray, xyz: np.ndarray, s: Schedule, tol: float) -> list[bool]:
+    """Independent check on the flown samples: at the task within ``tol`` at some time of its service window."""
+    out = []
+    for k in range(s.n_tasks):
+        d = np.linalg.norm(xyz - s.task_xyz_m[k], axis=1)
+        inside = (t >= s.window_start_s[k]) & (t <= s.window_end_s[k] + s.durations_s[k])
+        out.append(bool(np.any(d[inside] <= tol)))
+    return out
+
+
+def test_cli_mission_from_mat_schedules_reaches_every_task_in_its_window(masc_cli: MascCli, tmp_path: Path) -> None:
+    scheds = make_schedules(3, 3, seed=2)
+    write_run_folder(tmp_path / "tasking-run", scheds, fmt="mat")
+    out = tmp_path / "mission"
+    r = masc_cli(
+        "usarsim",
+        "mission",
+        str(tmp_path / "tasking-run"),
+        "--time-scale",
+        "50",
+        "--tick-hz",
+        "20",
+        "--out",
+        str(out),
+        timeout=120,
+    )
+    assert r.returncode == 0, r.stderr
+    assert "Traceback" not in r.stderr
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["tasks_total"] == 9 and metrics["tasks_reached"] == 9
+    assert metrics["max_lateness_s"] == pytest.approx(0.0, abs=1e-6)
+    assert metrics["max_arrival_error_m"] < 0.5 and metrics["uavs_failed"] == 0
+    for name in ("paths.png", "altitude.png", "lateness.png", "timeseries.npz", "tasks.json", "meta.json"):
+        assert (out / name).stat().st_size > 0, name
+    ts = np.load(out / "timeseries.npz")
+    for s in scheds:
+        t, xyz = ts[f"uav{s.agent_id}_t_s"], ts[f"uav{s.agent_id}_xyz_m"]
+        assert xyz.shape == (t.size, 3) and t.size > 20
+        assert all(_reached_in_window_from_trajectory(t, xyz, s, tol=1.0))
+        assert np.all(xyz[:, 2] >= -1e-9)  # never below ground in the world frame (z up)
+        step = np.linalg.norm(np.diff(xyz, axis=0), axis=1) / np.maximum(np.diff(t), 1e-9)
+        assert np.max(step) <= 2.0 * np.sqrt(3) + 1e-6  # within the limits (each axis <= 2 m/s)
+    tasks = json.loads((out / "tasks.json").read_text())
+    assert len(tasks) == 9 and all(row["reached"] for row in tasks)
+    assert "UAV1" in r.stdout and "tasks_reached" in r.stdout
+
+
+def test_lateness_is_reported_when_the_plan_assumes_more_than_the_limit() -> None:
+    scheds = make_schedules(1, 2, seed=3, nom_vel_m_s=4.0, slack_s=0.0)
+    res = _fly_against(ServerConfig(host="127.0.0.1", port=0, **FAST), scheds)
+    s = scheds[0]
+    first = res.agents[0].outcomes[0]
+    expect = s.avail_s + float(np.linalg.norm(s.task_xyz_m[0] - s.start_xyz_m)) / 2.0 - s.start_times_s[0]
+    assert first.lateness_s is not None and first.lateness_s > 1.0
+    assert first.lateness_s == pytest.approx(expect, abs=2 * 2.5 + 0.1)  # within two sensor periods
+    assert res.metrics()["max_lateness_s"] >= first.lateness_s
+    assert feasible_end_s(s, 2.0) > s.end_time_s
+
+
+def test_server_dropping_a_connection_mid_mission_reconnects_and_carries_on() -> None:
+    scheds = make_schedules(3, 2, seed=5)
+
+    async def drop(srv: SimulatorServer) -> None:
+        while srv.sim_time_s < 30.0:
+            await asyncio.sleep(0.02)
+        assert srv.drop_robot("UAV2")
+
+    res = _fly_against(ServerConfig(host="127.0.0.1", port=0, **FAST), scheds, fault=drop)
+    m = res.metrics()
+    assert m["disconnects"] == 1 and m["uavs_failed"] == 0
+    assert m["tasks_reached"] == m["tasks_total"] == 6
+    uav2 = next(a for a in res.agents if a.name == "UAV2")
+    assert uav2.disconnects == 1 and uav2.phase == "done"
+    # the robot came back where it was: no jump in the flown track
+    jumps = np.linalg.norm(np.diff(uav2.xyz_w, axis=0), axis=1)
+    assert np.max(jumps) <= 2.0 * 2.5 * np.sqrt(3) + 1e-6
+
+
+def test_a_uav_that_cannot_reconnect_fails_and_the_others_finish() -> None:
+    scheds = make_schedules(3, 2, seed=5)
+
+    async def drop(srv: SimulatorServer) -> None:
+        while srv.sim_time_s < 20.0:
+            await asyncio.sleep(0.02)
+        srv.drop_robot("UAV3")
+
+    res = _fly_against(ServerConfig(host="127.0.0.1", port=0, **FAST), scheds, fault=drop, reconnect_attempts=0)
+    by_name = {a.name: a for a in res.agents}
+    assert by_name["UAV3"].phase == "failed" and "connection lost" in by_name["UAV3"].failure
+    for name in ("UAV1", "UAV2"):
+        assert by_name[name].phase == "done"
+        assert all(o.reached(1.0) for o in by_name[name].outcomes)
+    assert res.metrics()["uavs_failed"] == 1
+
+
+def test_garbage_lines_mid_mission_are_skipped() -> None:
+    scheds = make_schedules(2, 2, seed=6)
+
+    async def garbage(srv: SimulatorServer) -> None:
+        while srv.sim_time_s < 15.0:
+            await asyncio.sleep(0.02)
+        srv.inject_raw("UAV1", b"SEN {Type GroundTruth} {Location x,y}\r\n}}}{{{\r\n" + b"\x00\xff" * 40000 + b"\n")
+
+    res = _fly_against(ServerConfig(host="127.0.0.1", port=0, **FAST), scheds, fault=garbage)
+    m = res.metrics()
+    assert m["malformed_lines"] >= 3 and m["tasks_reached"] == m["tasks_total"]
+
+
+def test_cli_bad_inputs_exit_2_without_traceback(masc_cli: MascCli, tmp_path: Path) -> None:
+    r = masc_cli("usarsim", "mission", str(tmp_path / "nowhere"))
+    assert r.returncode == 2 and "schedule folder not found" in r.stderr and "Traceback" not in r.stderr
+    bad = tmp_path / "bad" / "schedules"
+    bad.mkdir(parents=True)
+    (bad / "uav_1.mat").write_bytes(b"garbage")
+    r = masc_cli("usarsim", "mission", str(tmp_path / "bad"))
+    assert r.returncode == 2 and "uav_1.mat" in r.stderr and "Traceback" not in r.stderr
+    d = make_schedules(1, 2)[0].to_dict()
+    d["window_end_s"] = [1.0]
+    (bad / "uav_1.mat").unlink()
+    (bad / "uav_1.json").write_text(json.dumps(d))
+    r = masc_cli("usarsim", "mission", str(tmp_path / "bad"))
+    assert r.returncode == 2 and "window_end_s" in r.stderr and "Traceback" not in r.stderr
+    good = write_run_folder(tmp_path / "good", make_schedules(1, 1))
+    r = masc_cli("usarsim", "mission", str(good), "--time-scale", "0")
+    assert r.returncode == 2 and "--time-scale" in r.stderr
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    r = masc_cli("usarsim", "mission", str(good), "--host", "127.0.0.1", "--port", str(port), timeout=60)
+    assert r.returncode == 2 and "cannot connect" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_cli_serve_speaks_the_protocol(tmp_path: Path) -> None:
+    import os
+
+    env = {**os.environ, "PYTHONPATH": str(SRC)}
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "masc", "usarsim", "serve", "--port", "0", "--time-scale", "20"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+    )
+    try:
+        assert proc.stdout is not None
+        line = proc.stdout.readline()
+        assert "listening on 127.0.0.1:" in line, line
+        port = int(line.split("127.0.0.1:")[1].split()[0])
+
+        async def talk() -> tuple[bytes, bytes]:
+            reader, writer = await asyncio.open_connection("127.0.0.1", port)
+            nfo = await asyncio.wait_for(reader.readline(), 5)
+            writer.write(b"INIT {ClassName USARBot.AirRobot} {Name UAV1} {Location 0,0,-2}\r\n")
+            await writer.drain()
+            sta = await asyncio.wait_for(reader.readline(), 5)
+            writer.close()
+            return nfo, sta
+
+        nfo, sta = asyncio.run(talk())
+        assert nfo.startswith(b"NFO {Gametype") and sta.startswith(b"STA {Time ")
+    finally:
+        proc.terminate()
+        proc.wait(timeout=10)
