@@ -15,7 +15,9 @@ Semantics (those of USARSim for UDK, see :mod:`masc.bridges.usarsim.protocol`):
 
 Time: ticks come at ``tick_hz`` per wall-clock second (10 Hz); each advances simulated time by
 ``time_scale / tick_hz`` seconds, so with ``time_scale`` 1 the sensors run at 10 Hz of simulated time and with
-``time_scale`` 20 a 3000 s schedule flies in 150 s. ``Time`` fields report simulated time.
+``time_scale`` 20 a 3000 s schedule flies in 150 s. ``Time`` fields report simulated time. A tick that comes late
+(more than half a period, on an overloaded machine) restarts the schedule instead of bursting to catch up, so
+simulated time advances by exactly ``dt`` per tick and may fall behind the wall clock, never jump.
 
 The server is silent: it logs through :mod:`logging` (logger ``masc.bridges.usarsim.server``).
 """
@@ -153,6 +155,7 @@ class SimulatorServer:
         self.config = config or ServerConfig()
         self.sim_time_s = 0.0
         self.ticks = 0
+        self.late_ticks = 0
         self.connections: list[_Connection] = []
         self._server: asyncio.Server | None = None
         self._tick_task: asyncio.Task[None] | None = None
@@ -372,6 +375,7 @@ class SimulatorServer:
             self.tick()
             next_at += period
             behind = time.perf_counter() - next_at
-            if behind > 5 * period:  # overloaded: skip ahead rather than burst
-                log.warning("simulator is %.2f s behind its clock; skipping ticks", behind)
+            if behind > 0.5 * period:  # late (an overloaded machine): restart the schedule rather than burst
+                self.late_ticks += 1
+                log.debug("simulator tick %.3f s late; not catching up", behind)
                 next_at = time.perf_counter() + period
