@@ -202,3 +202,16 @@ def test_cli_serve_speaks_the_protocol(tmp_path: Path) -> None:
     finally:
         proc.terminate()
         proc.wait(timeout=10)
+
+
+def test_example_runs_headless(tmp_path: Path) -> None:
+    import importlib.util
+
+    path = SRC.parent / "examples" / "usarsim_basic.py"
+    spec = importlib.util.spec_from_file_location("usarsim_basic", path)
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    m = mod.run(out=tmp_path / "basic", time_scale=50.0)
+    assert m["tasks_reached"] == m["tasks_total"] == 4
+    assert (tmp_path / "basic" / "paths.png").exists()
