@@ -88,3 +88,21 @@ def test_world_to_usar_is_north_east_down_and_its_own_inverse() -> None:
     assert world_to_usar([0.0, 0.0, 10.0])[2] == -10.0  # climbing means falling z
     assert heading_world_to_usar(0.0) == pytest.approx(math.pi / 2)  # East in ENU is yaw +90 deg in NED
     assert heading_world_to_usar(math.pi / 2) == pytest.approx(0.0)  # North
+
+
+_field = st.one_of(st.none(), st.floats(-300, 300))
+
+
+@given(st.lists(st.tuples(_field, _field, _field, _field), min_size=1, max_size=8))
+def test_a_sequence_of_drives_keeps_the_last_present_value_of_each_field(drives: list[tuple]) -> None:
+    sp = SetPoint()
+    last: list[float | None] = [None, None, None, None]
+    for alt, lin, lat, rot in drives:
+        sp = apply_drive(sp, Drive(alt, lin, lat, rot), LIM)
+        for i, v in enumerate((alt, lin, lat, rot)):
+            if v is not None:
+                last[i] = v
+    clamp = [max(-2.0, min(2.0, v)) if v is not None else 0.0 for v in last[:3]]
+    assert sp.altitude_m_s == clamp[0] and sp.linear_m_s == clamp[1] and sp.lateral_m_s == clamp[2]
+    assert sp.rotation_deg_s == (int(max(-100.0, min(100.0, last[3]))) if last[3] is not None else 0)
+    assert abs(sp.rotation_deg_s) <= 100 and isinstance(sp.rotation_deg_s, int)

@@ -201,7 +201,8 @@ def test_cli_serve_speaks_the_protocol(tmp_path: Path) -> None:
         assert nfo.startswith(b"NFO {Gametype") and sta.startswith(b"STA {Time ")
     finally:
         proc.terminate()
-        proc.wait(timeout=10)
+        out, _ = proc.communicate(timeout=10)
+    assert proc.returncode == 0 and "simulator stopped" in out  # SIGTERM: a clean shutdown
 
 
 def test_example_runs_headless(tmp_path: Path) -> None:

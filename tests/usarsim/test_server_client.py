@@ -258,3 +258,25 @@ def test_bind_failure_is_a_device_error() -> None:
                 await SimulatorServer(ServerConfig(host="127.0.0.1", port=srv.port)).start()
 
     run(body)
+
+
+def test_random_bytes_from_a_client_never_stop_the_server() -> None:
+    import numpy as np
+
+    rng = np.random.default_rng(0)
+    pieces = [b"DRIVE {", b"}", b"{", b"INIT", b"\r\n", b"\n", b"\xff\xfe", b" ", b"GETCONF {Type", b"nan", b"1,2,3"]
+
+    async def body() -> None:
+        async with SimulatorServer(server_cfg(max_line_bytes=512)) as srv:
+            for _ in range(5):
+                _, writer = await asyncio.open_connection("127.0.0.1", srv.port)
+                blob = b"".join(pieces[int(i)] for i in rng.integers(0, len(pieces), 400))
+                writer.write(blob + rng.bytes(3000))
+                await writer.drain()
+                writer.close()
+            async with UsarClient(ClientConfig(port=srv.port)) as c:
+                await c.send(Init("USARBot.AirRobot", "OK", (0.0, 0.0, -1.0)))
+                gt = await next_of(c, GroundTruth)
+                assert isinstance(gt, GroundTruth)
+
+    run(body)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import logging
+import signal
 import sys
 from pathlib import Path
 
@@ -81,10 +82,16 @@ def serve(
             highlight=False,
         )
         sys.stdout.flush()
+        stop = asyncio.Event()
+        loop = asyncio.get_running_loop()
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            with contextlib.suppress(NotImplementedError, RuntimeError):
+                loop.add_signal_handler(sig, stop.set)
         try:
-            await server.serve_forever()
+            await stop.wait()
         finally:
             await server.stop()
+        console.print(f"simulator stopped after {server.sim_time_s:.1f} s of simulated time", highlight=False)
 
     try:
         asyncio.run(main())
