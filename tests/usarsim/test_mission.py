@@ -216,3 +216,27 @@ def test_example_runs_headless(tmp_path: Path) -> None:
     m = mod.run(out=tmp_path / "basic", time_scale=50.0)
     assert m["tasks_reached"] == m["tasks_total"] == 4
     assert (tmp_path / "basic" / "paths.png").exists()
+
+
+def test_tasking_run_folder_end_to_end(masc_cli: MascCli, tmp_path: Path) -> None:
+    """tasking scenario -> per-UAV .mat -> masc usarsim mission (runs where the tasking toolbox is installed)."""
+    pytest.importorskip("masc.tasking.toolbox")
+    r = masc_cli("tasking", "run", "--out", str(tmp_path / "tasking"), timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert list((tmp_path / "tasking" / "schedules").glob("uav_*.mat"))
+    out = tmp_path / "mission"
+    r = masc_cli(
+        "usarsim",
+        "mission",
+        str(tmp_path / "tasking"),
+        "--time-scale",
+        "100",
+        "--tick-hz",
+        "20",
+        "--out",
+        str(out),
+        timeout=300,
+    )
+    assert r.returncode == 0, r.stderr
+    m = json.loads((out / "metrics.json").read_text())
+    assert m["tasks_total"] > 0 and m["tasks_reached"] == m["tasks_total"] and m["uavs_failed"] == 0

@@ -176,6 +176,12 @@ def mission(
         f"(~{end / time_scale:.0f} s wall at time scale {time_scale:g}) on {where}",
         highlight=False,
     )
+    if host is None and time_scale / tick_hz > 2.0:
+        err_console.print(
+            f"note: the sensor period is {time_scale / tick_hz:g} s of simulated time; arrivals and "
+            "lateness are resolved to it (raise --tick-hz for finer control)",
+            highlight=False,
+        )
     title = f"USARSim mission ({len(schedules)} UAVs)"
     live = Live(
         _table([], title), console=console, refresh_per_second=4, transient=False, auto_refresh=console.is_terminal
