@@ -203,14 +203,16 @@ class UavAgent:
                     await self._follow()
                 except ConnectionLost as err:
                     self.disconnects += 1
+                    why = str(err).removeprefix(f"{self.name}: ")
                     if self.phase == Phase.DONE:
-                        log.info("%s: connection closed after the mission: %s", self.name, err)
+                        log.info("%s: connection closed after the mission (%s)", self.name, why)
                         return
                     if reconnects_left <= 0:
-                        self._fail(f"connection lost, no reconnection left ({err})")
+                        self._fail(f"connection lost ({why}), no reconnection left")
                         return
                     reconnects_left -= 1
-                    log.warning("%s: %s; reconnecting (%d left)", self.name, err, reconnects_left)
+                    log.warning("%s: connection lost (%s); reconnecting, %d attempt(s) left", self.name, why,
+                                reconnects_left)
                 except DeviceError as err:
                     self._fail(str(err))
                     return
