@@ -42,8 +42,9 @@ def _proc_cpu_s(pid: int) -> float:
     return (int(fields[11]) + int(fields[12])) / CLK_TCK  # utime + stime
 
 
-async def _probe(i: int, port: int, duration_s: float, latencies: list[float], rtts: list[float],
-                 counts: dict[str, int]) -> None:
+async def _probe(
+    i: int, port: int, duration_s: float, latencies: list[float], rtts: list[float], counts: dict[str, int]
+) -> None:
     c = UsarClient(ClientConfig(port=port), label=f"UAV{i}")
     await c.connect()
     await c.send(Init("USARBot.AirRobot", f"UAV{i}", (0.0, 3.0 * i, -10.0), (0.0, 0.0, 0.0)))
@@ -62,8 +63,9 @@ async def _probe(i: int, port: int, duration_s: float, latencies: list[float], r
                 continue
             counts["states"] += 1
             now = time.perf_counter()
-            if prev is not None and m.time > prev.time and pending is not None:
-                speed = (m.location[0] - prev.location[0]) / (m.time - prev.time)
+            t, t_prev = m.time or 0.0, (prev.time or 0.0) if prev is not None else 0.0
+            if prev is not None and t > t_prev and pending is not None:
+                speed = (m.location[0] - prev.location[0]) / (t - t_prev)
                 if abs(speed - pending[0]) < 0.02:
                     latencies.append(now - pending[1])
                     pending = None
@@ -91,9 +93,25 @@ async def _clients(port: int, n: int, duration_s: float) -> tuple[list[float], l
 
 def _start_server_process(tick_hz: float) -> tuple[subprocess.Popen[str], int]:
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
-    proc = subprocess.Popen([sys.executable, "-m", "masc", "usarsim", "serve", "--port", "0", "--tick-hz",
-                             str(tick_hz), "--log-level", "warning"], stdout=subprocess.PIPE, text=True, env=env,
-                            stdin=subprocess.DEVNULL)
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "masc",
+            "usarsim",
+            "serve",
+            "--port",
+            "0",
+            "--tick-hz",
+            str(tick_hz),
+            "--log-level",
+            "warning",
+        ],
+        stdout=subprocess.PIPE,
+        text=True,
+        env=env,
+        stdin=subprocess.DEVNULL,
+    )
     assert proc.stdout is not None
     line = proc.stdout.readline()
     if "listening on" not in line:
@@ -107,6 +125,7 @@ def measure(uavs: int, tick_hz: float, duration_s: float, in_process: bool) -> d
     load_before = os.getloadavg()[0]
     server_cpu_s: float | None = None
     if in_process:
+
         async def both() -> tuple[list[float], list[float], dict[str, int]]:
             async with SimulatorServer(ServerConfig(port=0, tick_hz=tick_hz)) as srv:
                 return await _clients(srv.port, uavs, duration_s)
@@ -130,8 +149,11 @@ def measure(uavs: int, tick_hz: float, duration_s: float, in_process: bool) -> d
     rtt_ms = np.asarray(rtts) * 1000.0
     period_ms = 1000.0 / tick_hz
     res: dict[str, Any] = {
-        "server": "in-process" if in_process else "subprocess", "uavs": uavs, "tick_hz": tick_hz,
-        "duration_s": wall, "samples": int(lat_ms.size),
+        "server": "in-process" if in_process else "subprocess",
+        "uavs": uavs,
+        "tick_hz": tick_hz,
+        "duration_s": wall,
+        "samples": int(lat_ms.size),
         "latency_median_ms": float(np.median(lat_ms)) if lat_ms.size else None,
         "latency_p99_ms": float(np.percentile(lat_ms, 99)) if lat_ms.size else None,
         "latency_max_ms": float(np.max(lat_ms)) if lat_ms.size else None,
@@ -146,8 +168,11 @@ def measure(uavs: int, tick_hz: float, duration_s: float, in_process: bool) -> d
         "load_average_1min": [load_before, os.getloadavg()[0]],
     }
     res["met"] = bool(lat_ms.size and rtt_ms.size) and bool(
-        res["latency_median_ms"] <= period_ms + 10 and res["latency_p99_ms"] <= 2 * period_ms
-        and res["request_rtt_median_ms"] <= 10 and res["state_rate_hz_per_uav"] >= 0.98 * tick_hz)
+        res["latency_median_ms"] <= period_ms + 10
+        and res["latency_p99_ms"] <= 2 * period_ms
+        and res["request_rtt_median_ms"] <= 10
+        and res["state_rate_hz_per_uav"] >= 0.98 * tick_hz
+    )
     return res
 
 
@@ -156,15 +181,22 @@ def main() -> dict[str, Any]:
     ap.add_argument("--uavs", type=int, default=20)
     ap.add_argument("--tick-hz", type=float, default=10.0)
     ap.add_argument("--duration", type=float, default=15.0, help="wall seconds of measurement per mode")
-    ap.add_argument("--mode", choices=("both", "subprocess", "in-process"), default="both",
-                    help="simulator in a subprocess, in the clients' event loop, or both one after the other")
+    ap.add_argument(
+        "--mode",
+        choices=("both", "subprocess", "in-process"),
+        default="both",
+        help="simulator in a subprocess, in the clients' event loop, or both one after the other",
+    )
     ap.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "usarsim.json")
     args = ap.parse_args()
     modes = ["subprocess", "in-process"] if args.mode == "both" else [args.mode]
     period_ms = 1000.0 / args.tick_hz
-    targets = {"latency_median_ms": f"<= {period_ms + 10:.0f} (one tick period + 10 ms)",
-               "latency_p99_ms": f"<= {2 * period_ms:.0f} (never more than one tick missed)",
-               "request_rtt_median_ms": "<= 10", "state_rate_hz_per_uav": f">= {0.98 * args.tick_hz:.1f}"}
+    targets = {
+        "latency_median_ms": f"<= {period_ms + 10:.0f} (one tick period + 10 ms)",
+        "latency_p99_ms": f"<= {2 * period_ms:.0f} (never more than one tick missed)",
+        "request_rtt_median_ms": "<= 10",
+        "state_rate_hz_per_uav": f">= {0.98 * args.tick_hz:.1f}",
+    }
     runs = [measure(args.uavs, args.tick_hz, args.duration, m == "in-process") for m in modes]
     out = {"runs": runs, "targets": targets, "cpu_count": os.cpu_count(), "met": all(r["met"] for r in runs)}
     atomic_write_json(args.out, out)
@@ -172,21 +204,25 @@ def main() -> dict[str, Any]:
     def f(v: Any, fmt: str = ".1f") -> str:
         return "-" if v is None else format(v, fmt)
 
-    rows = [("UAVs x tick rate", lambda r: f"{r['uavs']} x {r['tick_hz']:g} Hz", ""),
-            ("latency median (ms)", lambda r: f(r["latency_median_ms"]), targets["latency_median_ms"]),
-            ("latency p99 (ms)", lambda r: f(r["latency_p99_ms"]), targets["latency_p99_ms"]),
-            ("latency max (ms)", lambda r: f(r["latency_max_ms"]), ""),
-            ("within one period (%)", lambda r: f(r["latency_within_one_period_percent"]), ""),
-            ("latency samples", lambda r: str(r["samples"]), ""),
-            ("GETCONF round trip median (ms)", lambda r: f(r["request_rtt_median_ms"], ".2f"),
-             targets["request_rtt_median_ms"]),
-            ("GETCONF round trip p99 (ms)", lambda r: f(r["request_rtt_p99_ms"], ".2f"), ""),
-            ("state rate per UAV (Hz)", lambda r: f(r["state_rate_hz_per_uav"], ".2f"),
-             targets["state_rate_hz_per_uav"]),
-            ("client CPU (% of one core)", lambda r: f(r["client_cpu_percent"]), ""),
-            ("server CPU (% of one core)", lambda r: f(r["server_cpu_percent"]), ""),
-            ("load average (1 min) before", lambda r: f(r["load_average_1min"][0], ".2f"), ""),
-            ("targets met", lambda r: str(r["met"]), "")]
+    rows = [
+        ("UAVs x tick rate", lambda r: f"{r['uavs']} x {r['tick_hz']:g} Hz", ""),
+        ("latency median (ms)", lambda r: f(r["latency_median_ms"]), targets["latency_median_ms"]),
+        ("latency p99 (ms)", lambda r: f(r["latency_p99_ms"]), targets["latency_p99_ms"]),
+        ("latency max (ms)", lambda r: f(r["latency_max_ms"]), ""),
+        ("within one period (%)", lambda r: f(r["latency_within_one_period_percent"]), ""),
+        ("latency samples", lambda r: str(r["samples"]), ""),
+        (
+            "GETCONF round trip median (ms)",
+            lambda r: f(r["request_rtt_median_ms"], ".2f"),
+            targets["request_rtt_median_ms"],
+        ),
+        ("GETCONF round trip p99 (ms)", lambda r: f(r["request_rtt_p99_ms"], ".2f"), ""),
+        ("state rate per UAV (Hz)", lambda r: f(r["state_rate_hz_per_uav"], ".2f"), targets["state_rate_hz_per_uav"]),
+        ("client CPU (% of one core)", lambda r: f(r["client_cpu_percent"]), ""),
+        ("server CPU (% of one core)", lambda r: f(r["server_cpu_percent"]), ""),
+        ("load average (1 min) before", lambda r: f(r["load_average_1min"][0], ".2f"), ""),
+        ("targets met", lambda r: str(r["met"]), ""),
+    ]
     print(f"USARSim benchmark: {args.uavs} UAVs at {args.tick_hz:g} Hz on loopback, {args.duration:g} s per mode")
     print(f"  {'':<31} " + " ".join(f"{r['server']:>12}" for r in runs) + "   target")
     for name, get, target in rows:

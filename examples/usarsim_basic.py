@@ -26,10 +26,18 @@ def _schedule(agent_id: int, start: list[float], tasks: list[list[float]], start
     k = len(tasks)
     xyz = np.asarray(tasks, dtype=float)
     return Schedule(
-        agent_id=agent_id, agent_type="quad", nom_vel_m_s=2.0, avail_s=0.0, start_xyz_m=np.asarray(start, float),
-        task_ids=np.arange(agent_id * 10, agent_id * 10 + k), task_types=("track",) * k, task_xyz_m=xyz,
-        start_times_s=np.asarray(starts, float), durations_s=np.full(k, 10.0),
-        window_start_s=np.asarray(starts, float) - 10.0, window_end_s=np.asarray(starts, float) + 30.0,
+        agent_id=agent_id,
+        agent_type="quad",
+        nom_vel_m_s=2.0,
+        avail_s=0.0,
+        start_xyz_m=np.asarray(start, float),
+        task_ids=np.arange(agent_id * 10, agent_id * 10 + k),
+        task_types=("track",) * k,
+        task_xyz_m=xyz,
+        start_times_s=np.asarray(starts, float),
+        durations_s=np.full(k, 10.0),
+        window_start_s=np.asarray(starts, float) - 10.0,
+        window_end_s=np.asarray(starts, float) + 30.0,
         path_xyz_m=np.vstack([start, xyz]),
     )
 

@@ -147,6 +147,17 @@ def test_extra_segments_and_text_between_segments_are_tolerated() -> None:
     assert st_ == Status(3.0, 10.0)
 
 
+def test_ground_truth_without_time_or_orientation() -> None:
+    from masc.bridges.usarsim.controller import UavModel
+
+    gt = parse("SEN {Type GroundTruth} {Name GndTruth} {Location 1,2,3}")
+    assert gt == GroundTruth(None, (1.0, 2.0, 3.0), (0.0, 0.0, 0.0))
+    model = UavModel("U")
+    assert isinstance(gt, GroundTruth) and not model.on_message(gt)  # no clock yet
+    model.on_message(Status(5.0))
+    assert model.on_message(gt) and model.time_s == 5.0 and model.location == (1.0, 2.0, 3.0)
+
+
 def test_unknown_commands_decode_to_the_generic_message() -> None:
     m = parse("FOO {Bar 1}")
     assert m == Message("FOO", (("Bar", "1"),))

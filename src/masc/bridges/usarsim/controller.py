@@ -55,10 +55,13 @@ class UavModel:
             self.battery = msg.battery
             return False
         if isinstance(msg, GroundTruth):
-            if self._last_gt_time is not None and msg.time > self._last_gt_time:
-                self.period_s = msg.time - self._last_gt_time
-            self._last_gt_time = msg.time
-            self.time_s = msg.time
+            t = msg.time if msg.time is not None else self.time_s
+            if t is None:
+                return False  # no clock yet (neither SEN Time nor an STA): wait for one
+            if self._last_gt_time is not None and t > self._last_gt_time:
+                self.period_s = t - self._last_gt_time
+            self._last_gt_time = t
+            self.time_s = t
             self.location = msg.location
             self.orientation = msg.orientation
             self.updates += 1

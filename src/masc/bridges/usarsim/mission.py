@@ -211,8 +211,9 @@ class UavAgent:
                         self._fail(f"connection lost ({why}), no reconnection left")
                         return
                     reconnects_left -= 1
-                    log.warning("%s: connection lost (%s); reconnecting, %d attempt(s) left", self.name, why,
-                                reconnects_left)
+                    log.warning(
+                        "%s: connection lost (%s); reconnecting, %d attempt(s) left", self.name, why, reconnects_left
+                    )
                 except DeviceError as err:
                     self._fail(str(err))
                     return

@@ -449,31 +449,33 @@ class Status:
 
 @dataclass(frozen=True)
 class GroundTruth:
-    """``SEN {Time t} {Type GroundTruth} {Name n} {Location x,y,z} {Orientation r,p,y}`` (m, rad, RightHand)."""
+    """``SEN {Time t} {Type GroundTruth} {Name n} {Location x,y,z} {Orientation r,p,y}`` (m, rad, RightHand).
 
-    time: float
+    ``time`` is None when the line carries no ``Time`` (the model then uses the last STA time); a missing
+    ``Orientation`` reads as zeros; ``Location`` is required.
+    """
+
+    time: float | None
     location: Vec3
-    orientation: Vec3
+    orientation: Vec3 = (0.0, 0.0, 0.0)
     name: str = "GndTruth"
 
     def to_message(self) -> Message:
-        return Message(
-            "SEN",
-            (
-                ("Time", fmt_float(self.time)),
-                ("Type", "GroundTruth"),
-                ("Name", self.name),
-                ("Location", fmt_vector(self.location)),
-                ("Orientation", fmt_vector(self.orientation)),
-            ),
-        )
+        seg = [] if self.time is None else [("Time", fmt_float(self.time))]
+        seg += [
+            ("Type", "GroundTruth"),
+            ("Name", self.name),
+            ("Location", fmt_vector(self.location)),
+            ("Orientation", fmt_vector(self.orientation)),
+        ]
+        return Message("SEN", tuple(seg))
 
     @classmethod
     def from_message(cls, m: Message) -> GroundTruth:
         return cls(
-            time=m.optional_number("Time") or 0.0,
+            time=m.optional_number("Time"),
             location=m.vector("Location"),
-            orientation=m.vector("Orientation"),
+            orientation=m.optional_vector("Orientation") or (0.0, 0.0, 0.0),
             name=m.get("Name") or "",
         )
 
