@@ -8,6 +8,7 @@ from pathlib import Path
 SRC = Path(__file__).resolve().parents[2] / "src" / "masc"
 TOOLBOX_WIRING = {"toolbox", "plots", "cli", "runner"}
 FOUNDATION = {"core", "vehicles", "comms"}
+ABOVE_ALGORITHMS = {"sim", "scenario", "cli", "ui", "bridges", "runtime", "testing", "__init__", "__main__"}
 
 
 def _modules() -> list[tuple[tuple[str, ...], set[str]]]:
@@ -56,7 +57,7 @@ def test_algorithms_never_import_faces_sim_or_plotting() -> None:
     bad = []
     for rel, names in _modules():
         pkg = rel[0]
-        if pkg in FOUNDATION | {"sim", "scenario", "cli", "ui", "bridges", "runtime", "testing", "__init__", "__main__"}:
+        if pkg in FOUNDATION | ABOVE_ALGORITHMS:
             continue
         if len(rel) > 1 and rel[-1] in TOOLBOX_WIRING:
             continue
