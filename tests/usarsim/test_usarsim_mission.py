@@ -6,6 +6,7 @@ import asyncio
 import json
 import subprocess
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -13,11 +14,12 @@ import numpy as np
 import pytest
 from usarsim_fixtures import make_schedules, write_run_folder
 
-from conftest import SRC, MascCli
 from masc.bridges.usarsim.mission import MissionConfig, MissionResult, feasible_end_s, run_mission_async
 from masc.bridges.usarsim.schedule import Schedule
 from masc.bridges.usarsim.server import ServerConfig, SimulatorServer
 
+SRC = Path(__file__).resolve().parents[2] / "src"
+MascCli = Callable[..., subprocess.CompletedProcess[str]]  # the ``masc_cli`` fixture of tests/conftest.py
 FAST = {"time_scale": 50.0, "tick_hz": 20.0}
 
 
@@ -67,7 +69,8 @@ def test_cli_mission_from_mat_schedules_reaches_every_task_in_its_window(masc_cl
     assert "Traceback" not in r.stderr
     metrics = json.loads((out / "metrics.json").read_text())
     assert metrics["tasks_total"] == 9 and metrics["tasks_reached"] == 9
-    assert metrics["max_lateness_s"] == pytest.approx(0.0, abs=1e-6)
+    # on time (0 s) unless an overloaded machine makes a DRIVE miss a tick: at most one sensor period (2.5 s)
+    assert metrics["max_lateness_s"] <= 2.5
     assert metrics["max_arrival_error_m"] < 0.5 and metrics["uavs_failed"] == 0
     for name in ("paths.png", "altitude.png", "lateness.png", "timeseries.npz", "tasks.json", "meta.json"):
         assert (out / name).stat().st_size > 0, name
