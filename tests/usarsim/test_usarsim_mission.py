@@ -165,6 +165,8 @@ def test_cli_bad_inputs_exit_2_without_traceback(masc_cli: MascCli, tmp_path: Pa
     good = write_run_folder(tmp_path / "good", make_schedules(1, 1))
     r = masc_cli("usarsim", "mission", str(good), "--time-scale", "0")
     assert r.returncode == 2 and "--time-scale" in r.stderr
+    r = masc_cli("usarsim", "serve", "--port", "70000")
+    assert r.returncode == 2 and "--port" in r.stderr and "Traceback" not in r.stderr
     import socket
 
     with socket.socket() as s:

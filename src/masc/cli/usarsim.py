@@ -51,6 +51,11 @@ def _limits(speed: float, rotation: float) -> AirRobotLimits:
         raise
 
 
+def _check_port(value: int | None) -> None:
+    if value is not None and not 0 <= value <= 65535:
+        fail(f"--port: must be 0..65535, got {value}")
+
+
 def _check_positive(name: str, value: float) -> None:
     if not value > 0:
         fail(f"{name}: must be > 0, got {value:g}")
@@ -68,6 +73,7 @@ def serve(
 ) -> None:
     """Run the USARSim-compatible simulator (AirRobot kinematics) until interrupted."""
     _setup_logging(log_level)
+    _check_port(port)
     _check_positive("--time-scale", time_scale)
     _check_positive("--tick-hz", tick_hz)
     cfg = ServerConfig(
@@ -144,6 +150,7 @@ def mission(
 ) -> None:
     """Fly the per-UAV schedules over the USARSim protocol and write a run folder (the seed's start.bat)."""
     _setup_logging(log_level)
+    _check_port(port)
     _check_positive("--time-scale", time_scale)
     _check_positive("--tick-hz", tick_hz)
     _check_positive("--tolerance", tolerance)
