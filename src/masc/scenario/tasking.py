@@ -1,0 +1,240 @@
+"""Scenario of the tasking toolbox (CBBA), mirroring the seed's MainTestScript.m and CBBA_Init.m.
+
+The seed's Matlab fields map to these YAML fields (units in the names)::
+
+    WORLD.XMIN .. ZMAX            world.{x,y,z}_{min,max}_m
+    CBBA_Params.AGENT_TYPES       agent_types: {QUAD: {nom_vel_m_s, fuel_per_m}, ...}  (any names)
+    CBBA_Params.TASK_TYPES        task_types:  {TRACK: {value, start_s, end_s, duration_s, lambda_per_s}, ...}
+    CBBA_Params.CM                compatibility: {QUAD: [TRACK], CAR: [RESCUE]}       (by names)
+    CBBA_Params.MAX_DEPTH         max_depth
+    agents(n).{id,type,avail,x,y,z,nom_vel,fuel}   agents[n].{id,type,avail_s,x_m,y_m,z_m,nom_vel_m_s,fuel_per_m}
+    tasks(m).{id,type,value,start,end,duration,lambda,x,y,z}
+                                  tasks[m].{id,type,value,start_s,end_s,duration_s,lambda_per_s,x_m,y_m,z_m}
+
+Fields of an agent or task left out take the value of its type (the seed's ``agent_quad = agent_default``
+pattern). ``end_s`` is the latest *start* time of the task, as in Scoring_CalcScore.m. When ``agents`` and
+``tasks`` are both empty, the instance is drawn from the seed the way MainTestScript.m does
+(:func:`random_instance`).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Literal
+
+from pydantic import Field, model_validator
+
+from masc.core.rng import make_rng
+from masc.scenario.base import ScenarioBase, StrictModel
+
+
+class WorldBounds(StrictModel):
+    """The world box (MainTestScript.m ``WORLD``), m."""
+
+    x_min_m: float = Field(-2.0, description="West edge, m")
+    x_max_m: float = Field(2.5, description="East edge, m")
+    y_min_m: float = Field(-1.5, description="South edge, m")
+    y_max_m: float = Field(5.5, description="North edge, m")
+    z_min_m: float = Field(0.0, description="Lowest altitude, m")
+    z_max_m: float = Field(2.0, description="Highest altitude, m")
+
+    @model_validator(mode="after")
+    def _ordered(self) -> WorldBounds:
+        for ax in "xyz":
+            if getattr(self, f"{ax}_max_m") < getattr(self, f"{ax}_min_m"):
+                raise ValueError(f"{ax}_max_m must be >= {ax}_min_m")
+        return self
+
+    @property
+    def max_distance_m(self) -> float:
+        """WORLD.MAX_DISTANCE: the box diagonal, m."""
+        return math.dist((self.x_min_m, self.y_min_m, self.z_min_m), (self.x_max_m, self.y_max_m, self.z_max_m))
+
+
+class AgentType(StrictModel):
+    """Defaults of one agent type (``agent_quad``, ``agent_car``)."""
+
+    nom_vel_m_s: float = Field(2.0, gt=0, description="Cruise speed, m/s")
+    fuel_per_m: float = Field(1.0, ge=0, description="Fuel penalty per metre")
+    avail_s: float = Field(0.0, ge=0, description="Time the agent becomes available, s")
+
+
+class TaskType(StrictModel):
+    """Defaults of one task type (``task_track``, ``task_rescue``)."""
+
+    value: float = Field(100.0, description="Reward of the task")
+    start_s: float = Field(0.0, description="Earliest start time, s")
+    end_s: float = Field(3000.0, description="Latest start time (expiry), s")
+    duration_s: float = Field(200.0, ge=0, description="Service duration, s")
+    lambda_per_s: float = Field(0.1, ge=0, description="Exponential discount of the reward, 1/s")
+
+
+class AgentSpec(StrictModel):
+    """One agent (UAV or ground vehicle); unset fields come from its type."""
+
+    id: int = Field(description="Agent id (unique)")
+    type: str = Field(description="Name of an entry of agent_types")
+    x_m: float = Field(0.0, description="Start position East, m")
+    y_m: float = Field(0.0, description="Start position North, m")
+    z_m: float = Field(0.0, description="Start altitude, m")
+    avail_s: float | None = Field(None, ge=0, description="Availability time, s (default: the type's)")
+    nom_vel_m_s: float | None = Field(None, gt=0, description="Cruise speed, m/s (default: the type's)")
+    fuel_per_m: float | None = Field(None, ge=0, description="Fuel penalty per metre (default: the type's)")
+
+
+class TaskSpec(StrictModel):
+    """One task; unset fields come from its type."""
+
+    id: int = Field(description="Task id (unique)")
+    type: str = Field(description="Name of an entry of task_types")
+    x_m: float = Field(0.0, description="Position East, m")
+    y_m: float = Field(0.0, description="Position North, m")
+    z_m: float = Field(0.0, description="Altitude, m")
+    value: float | None = Field(None, description="Reward (default: the type's)")
+    start_s: float | None = Field(None, description="Earliest start, s (default: the type's)")
+    end_s: float | None = Field(None, description="Latest start, s (default: the type's)")
+    duration_s: float | None = Field(None, ge=0, description="Duration, s (default: the type's)")
+    lambda_per_s: float | None = Field(None, ge=0, description="Reward discount, 1/s (default: the type's)")
+
+
+class NetworkSpec(StrictModel):
+    """Communication graph of the consensus phase."""
+
+    graph: Literal["full", "range", "ring", "line", "star", "edges"] = Field(
+        "full", description="full (MainTestScript's ~eye(N)), range (from start positions and range_m), "
+        "ring/line/star (in agent order), or edges (the list below)")
+    range_m: float = Field(float("inf"), gt=0, description="Link range for graph=range, m")
+    edges: list[tuple[int, int]] = Field(default_factory=list, description="Undirected links by agent id (graph=edges)")
+    loss_prob: float = Field(0.0, ge=0, lt=1, description="Probability that one delivery is lost")
+
+
+class CbbaSpec(StrictModel):
+    """Algorithm options."""
+
+    mode: Literal["default", "mit"] = Field(
+        "default", description="mit: stop when no bid was added for N rounds (CBBA_Main.m); default: stop after "
+        "diameter + 1 rounds without any change of winners, bids or bundles")
+    score: Literal["mit", "path_fuel"] = Field(
+        "mit", description="mit: Scoring_CalcScore.m (constant fuel per agent-task pair); path_fuel: marginal path "
+        "length times fuel (not diminishing: use with bid_warping)")
+    bid_warping: bool = Field(False, description="Bid min(marginal gain, previous bid in the bundle)")
+    engine: Literal["auto", "nodes", "fast"] = Field(
+        "auto", description="nodes: one agent node per agent over the network model; fast: the vectorised "
+        "synchronous engine (same results); auto: nodes up to 20000 agent-task pairs")
+    max_rounds: int = Field(1000, ge=1, description="Give up (converged = false) after this many rounds")
+    quiet_rounds: int | None = Field(None, ge=1, description="Override the quiet rounds of the stop rule")
+
+
+class TaskingScenario(ScenarioBase):
+    """CBBA distributed tasking: heterogeneous agents, tasks with time windows, reward minus fuel."""
+
+    kind: Literal["tasking"] = "tasking"
+    world: WorldBounds = Field(default_factory=WorldBounds, description="World box")
+    agent_types: dict[str, AgentType] = Field(
+        default_factory=lambda: {"QUAD": AgentType(), "CAR": AgentType()}, description="Agent types by name")
+    task_types: dict[str, TaskType] = Field(
+        default_factory=lambda: {"TRACK": TaskType(), "RESCUE": TaskType(end_s=2000.0, duration_s=600.0)},
+        description="Task types by name")
+    compatibility: dict[str, list[str]] = Field(
+        default_factory=lambda: {"QUAD": ["TRACK"], "CAR": ["RESCUE"]},
+        description="Which task types each agent type can service (CBBA_Params.CM)")
+    max_depth: int = Field(3, ge=1, description="Maximum bundle length (CBBA_Params.MAX_DEPTH)")
+    random_agents: int = Field(5, ge=1, description="N of the random instance drawn when agents/tasks are empty")
+    random_tasks: int = Field(7, ge=1, description="M of the random instance drawn when agents/tasks are empty")
+    agents: list[AgentSpec] = Field(default_factory=list, description="Agents (empty: random instance)")
+    tasks: list[TaskSpec] = Field(default_factory=list, description="Tasks (empty: random instance)")
+    network: NetworkSpec = Field(default_factory=NetworkSpec, description="Communication graph")
+    cbba: CbbaSpec = Field(default_factory=CbbaSpec, description="Algorithm options")
+
+    @model_validator(mode="after")
+    def _check_names(self) -> TaskingScenario:
+        problems: list[str] = []
+        if bool(self.agents) != bool(self.tasks):
+            problems.append("agents/tasks: give both lists, or neither (then a random instance is drawn)")
+        for a_name, t_names in self.compatibility.items():
+            if a_name not in self.agent_types:
+                problems.append(f"compatibility.{a_name}: unknown agent type (known: {sorted(self.agent_types)})")
+            for t in t_names:
+                if t not in self.task_types:
+                    problems.append(f"compatibility.{a_name}: unknown task type {t!r} (known: {sorted(self.task_types)})")
+        for label, items, types in (("agents", self.agents, self.agent_types), ("tasks", self.tasks, self.task_types)):
+            seen: set[int] = set()
+            for i, it in enumerate(items):
+                if it.type not in types:
+                    problems.append(f"{label}[{i}].type: unknown type {it.type!r} (known: {sorted(types)})")
+                if it.id in seen:
+                    problems.append(f"{label}[{i}].id: duplicate id {it.id}")
+                seen.add(it.id)
+        ids = {a.id for a in self.agents}
+        if self.network.graph == "edges":
+            for i, (a, b) in enumerate(self.network.edges):
+                if a not in ids or b not in ids:
+                    problems.append(f"network.edges[{i}]: unknown agent id in ({a}, {b})")
+        for i, t in enumerate(self.tasks):
+            if t.type in self.task_types:
+                r = self.resolved_task(t)
+                if r["end_s"] < r["start_s"]:
+                    problems.append(f"tasks[{i}].end_s: latest start {r['end_s']} is before start_s {r['start_s']}")
+        if problems:
+            raise ValueError("; ".join(problems))
+        return self
+
+    def resolved_agent(self, a: AgentSpec) -> dict[str, Any]:
+        """Agent fields with the type's defaults filled in."""
+        ty = self.agent_types[a.type]
+        return {
+            "id": a.id, "type": a.type, "x_m": a.x_m, "y_m": a.y_m, "z_m": a.z_m,
+            "avail_s": ty.avail_s if a.avail_s is None else a.avail_s,
+            "nom_vel_m_s": ty.nom_vel_m_s if a.nom_vel_m_s is None else a.nom_vel_m_s,
+            "fuel_per_m": ty.fuel_per_m if a.fuel_per_m is None else a.fuel_per_m,
+        }
+
+    def resolved_task(self, t: TaskSpec) -> dict[str, Any]:
+        """Task fields with the type's defaults filled in."""
+        ty = self.task_types[t.type]
+        out: dict[str, Any] = {"id": t.id, "type": t.type, "x_m": t.x_m, "y_m": t.y_m, "z_m": t.z_m}
+        for f in ("value", "start_s", "end_s", "duration_s", "lambda_per_s"):
+            v = getattr(t, f)
+            out[f] = getattr(ty, f) if v is None else v
+        return out
+
+    def instance(self) -> TaskingScenario:
+        """This scenario with explicit agents and tasks (the random instance drawn if both lists are empty)."""
+        if self.agents:
+            return self
+        agents, tasks = random_instance(self.random_agents, self.random_tasks, self.seed, self)
+        return self.model_copy(update={"agents": agents, "tasks": tasks})
+
+
+def random_instance(
+    n_agents: int, n_tasks: int, seed: int, base: TaskingScenario | None = None
+) -> tuple[list[AgentSpec], list[TaskSpec]]:
+    """Draw agents and tasks as MainTestScript.m does.
+
+    Agent ``n`` (1-based) is of the first agent type when ``n / N <= 1/2``, else of the second; its x, y are
+    uniform in the world box and z = 0. Task ``m`` is of the first task type when ``m / M <= 1/2``, else of
+    the second; ``start = U(0, 100)`` s, ``end = start + duration`` (latest start), x, y, z uniform in the box.
+    With one type only, every agent (task) gets it.
+    """
+    base = base or TaskingScenario()
+    w = base.world
+    rng = make_rng(int(seed))
+    a_types = list(base.agent_types)
+    t_types = list(base.task_types)
+    agents: list[AgentSpec] = []
+    for n in range(1, n_agents + 1):
+        ty = a_types[0] if (n / n_agents <= 0.5 or len(a_types) == 1) else a_types[1]
+        x = rng.random() * (w.x_max_m - w.x_min_m) + w.x_min_m
+        y = rng.random() * (w.y_max_m - w.y_min_m) + w.y_min_m
+        agents.append(AgentSpec(id=n, type=ty, x_m=round(x, 6), y_m=round(y, 6), z_m=0.0))
+    tasks: list[TaskSpec] = []
+    for m in range(1, n_tasks + 1):
+        ty = t_types[0] if (m / n_tasks <= 0.5 or len(t_types) == 1) else t_types[1]
+        start = rng.random() * 100.0
+        x = rng.random() * (w.x_max_m - w.x_min_m) + w.x_min_m
+        y = rng.random() * (w.y_max_m - w.y_min_m) + w.y_min_m
+        z = rng.random() * (w.z_max_m - w.z_min_m) + w.z_min_m
+        dur = base.task_types[ty].duration_s
+        tasks.append(TaskSpec(id=m, type=ty, x_m=round(x, 6), y_m=round(y, 6), z_m=round(z, 6),
+                              start_s=round(start, 6), end_s=round(start + dur, 6)))
+    return agents, tasks

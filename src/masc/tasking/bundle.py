@@ -1,0 +1,159 @@
+"""CBBA bundle phase of one agent (MIT CBBA_Bundle.m, CBBA_BundleRemove.m, CBBA_BundleAdd.m, CBBA_ComputeBids.m).
+
+State of agent i: bundle b_i (tasks in the order they were added), path p_i (the same tasks in execution
+order), planned start times tau_i, the score of each path entry, and its views z_i (winners, -1 = none) and
+y_i (winning bids) of every task.
+
+Remove (after consensus): walk the bundle in order; from the first task whose winner is no longer i, release
+that task and every later one (a later one that still names i as winner is reset to none, y = 0) and delete
+them from the path.
+
+Add (greedy, until the bundle holds ``max_depth`` tasks or nothing can be added):
+
+1. for every compatible task j not in the path, try every slot of the path (first to last); keep the slot
+   with the largest feasible score by strict ``>`` (the earliest slot wins ties), starting from 0, so the bid
+   c_ij is 0 when no slot is feasible or positive (``ComputeBids``);
+2. with bid warping, c_ij <- min(c_ij, y of the last task added to the bundle) (Choi et al. 2009, IV-C);
+3. task j is available when ``c_ij - y_ij > eps`` or (``|c_ij - y_ij| <= eps`` and ``i < z_ij``), eps = 1e-5;
+4. take the available task of largest bid if that bid is > 0; among exactly equal bids the earliest
+   ``start`` (then the lowest index) wins; set z_ij = i, y_ij = c_ij, insert j in the path at its slot with
+   start time minStart, append it to the bundle.
+
+Bids of an unchanged path are cached between rounds (they depend only on the agent's own path), so a
+round in which an agent was not outbid costs one comparison against y_i.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from masc.tasking.problem import Problem
+from masc.tasking.scoring import ScoreFunction
+
+EPS = 1e-5
+"""Bid tolerance of the MIT release (``epsilon = 10e-6``)."""
+
+
+@dataclass
+class AgentPlan:
+    """Bundle, path, planned start times and scores of one agent, plus its bid cache."""
+
+    bundle: list[int] = field(default_factory=list)
+    bundle_bids: list[float] = field(default_factory=list)
+    path: list[int] = field(default_factory=list)
+    times: list[float] = field(default_factory=list)
+    scores: list[float] = field(default_factory=list)
+    _bids: np.ndarray | None = field(default=None, repr=False)
+    _slot: np.ndarray | None = field(default=None, repr=False)
+    _time: np.ndarray | None = field(default=None, repr=False)
+
+    def copy(self) -> AgentPlan:
+        return AgentPlan(list(self.bundle), list(self.bundle_bids), list(self.path), list(self.times),
+                         list(self.scores))
+
+    def invalidate(self) -> None:
+        self._bids = None
+
+
+def compute_bids(
+    prob: Problem, score: ScoreFunction, agent: int, plan: AgentPlan
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Best insertion of every task into the current path: ``(bids (M,), slot (M,), start_s (M,))``.
+
+    ``bids`` is 0 for incompatible tasks, tasks in the path and tasks with no feasible positive slot
+    (slot -1 there).
+    """
+    m = prob.n_tasks
+    bids = np.zeros(m)
+    slot = np.full(m, -1, dtype=np.int64)
+    tstart = np.full(m, -1.0)
+    ok = prob.compat[agent].copy()
+    if plan.path:
+        ok[plan.path] = False
+    cand = np.flatnonzero(ok)
+    if cand.size == 0:
+        return bids, slot, tstart
+    best = np.zeros(cand.size)
+    best_slot = np.full(cand.size, -1, dtype=np.int64)
+    best_time = np.full(cand.size, -1.0)
+    n_path = len(plan.path)
+    for s in range(n_path + 1):
+        prev = plan.path[s - 1] if s > 0 else -1
+        t_prev = plan.times[s - 1] if s > 0 else 0.0
+        nxt = plan.path[s] if s < n_path else -1
+        t_next = plan.times[s] if s < n_path else 0.0
+        sc, mn, mx = score.insertion(prob, agent, cand, prev, t_prev, nxt, t_next)
+        better = (mn <= mx) & (sc > best)
+        best = np.where(better, sc, best)
+        best_slot = np.where(better, s, best_slot)
+        best_time = np.where(better, mn, best_time)
+    bids[cand] = best
+    slot[cand] = best_slot
+    tstart[cand] = best_time
+    return bids, slot, tstart
+
+
+def bundle_remove(plan: AgentPlan, agent: int, winners: np.ndarray, winner_bids: np.ndarray) -> bool:
+    """Release the first outbid task and every later one (CBBA_BundleRemove.m); True when anything was released."""
+    for pos, j in enumerate(plan.bundle):
+        if winners[j] != agent:
+            break
+    else:
+        return False
+    for j in plan.bundle[pos:]:
+        if winners[j] == agent:
+            winners[j] = -1
+            winner_bids[j] = 0.0
+        k = plan.path.index(j)
+        del plan.path[k], plan.times[k], plan.scores[k]
+    del plan.bundle[pos:], plan.bundle_bids[pos:]
+    plan.invalidate()
+    return True
+
+
+def bundle_add(
+    prob: Problem, score: ScoreFunction, agent: int, plan: AgentPlan, winners: np.ndarray,
+    winner_bids: np.ndarray, bid_warping: bool = False,
+) -> bool:
+    """Greedily add tasks (CBBA_BundleAdd.m); updates ``winners`` / ``winner_bids`` in place; True on a new bid."""
+    new_bid = False
+    while len(plan.bundle) < prob.max_depth:
+        if plan._bids is None:
+            plan._bids, plan._slot, plan._time = compute_bids(prob, score, agent, plan)
+        bids = plan._bids
+        assert plan._slot is not None and plan._time is not None
+        if bid_warping and plan.bundle_bids:
+            bids = np.minimum(bids, plan.bundle_bids[-1])
+        diff = bids - winner_bids
+        avail = (diff > EPS) | ((np.abs(diff) <= EPS) & (agent < winners))
+        db = np.where(avail, bids, 0.0)
+        best = int(np.argmax(db))
+        value = float(db[best])
+        if not value > 0.0:
+            break
+        ties = np.flatnonzero(db == value)
+        if ties.size > 1:
+            best = int(ties[np.argmin(prob.start[ties])])
+        new_bid = True
+        winners[best] = agent
+        winner_bids[best] = bids[best]
+        s = int(plan._slot[best])
+        plan.path.insert(s, best)
+        plan.times.insert(s, float(plan._time[best]))
+        plan.scores.insert(s, float(plan._bids[best]))
+        plan.bundle.append(best)
+        plan.bundle_bids.append(float(bids[best]))
+        plan.invalidate()
+    return new_bid
+
+
+def bundle_phase(
+    prob: Problem, score: ScoreFunction, agent: int, plan: AgentPlan, winners: np.ndarray,
+    winner_bids: np.ndarray, bid_warping: bool = False,
+) -> tuple[bool, bool]:
+    """Remove outbid tasks then add new ones (CBBA_Bundle.m); returns ``(released, new_bid)``."""
+    released = bundle_remove(plan, agent, winners, winner_bids)
+    new_bid = bundle_add(prob, score, agent, plan, winners, winner_bids, bid_warping)
+    return released, new_bid

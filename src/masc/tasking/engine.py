@@ -1,0 +1,260 @@
+"""Running CBBA to convergence: agent nodes over the network model, or the vectorised synchronous engine.
+
+Both engines run the same rounds (MIT CBBA_Main.m): in round T = 0, 1, ... every agent applies the messages
+its neighbours sent at the end of round T - 1 (:mod:`masc.tasking.consensus`), runs its bundle phase
+(:mod:`masc.tasking.bundle`) and broadcasts (winners, bids, timestamps) through :class:`masc.comms.Network`
+(which decides, from the graph and the loss model, who hears whom). ``engine="nodes"`` runs one
+:class:`~masc.tasking.node.CbbaNode` per agent; ``engine="fast"`` keeps every agent's views as rows of
+(N, M) arrays and applies each sender's message to all its receivers at once (receivers are independent, so
+this is the same computation), with the same network calls; the results are identical.
+
+Stop rules (checked by the harness after each round, as CBBA_Main.m does):
+
+* ``mode="mit"``: stop when no agent added a bid for more than N rounds (``T - lastTime > N``);
+* ``mode="default"``: stop when no agent changed its winners, bids or bundle for ``D + 1`` consecutive
+  rounds, D the diameter of the communication graph (largest over its components). After D rounds the
+  timestamp comparisons of the table are stationary, so a round without change repeats for ever; the extra
+  round covers the start-up. With packet loss set ``quiet_rounds`` larger.
+
+``max_rounds`` bounds both; ``converged`` is true when the stop rule fired and every connected component
+agrees on winners and bids.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import connected_components, shortest_path
+
+from masc.comms.network import Message, Network, NetworkParams
+from masc.tasking.bundle import AgentPlan, bundle_phase
+from masc.tasking.consensus import apply_message
+from masc.tasking.node import CbbaNode
+from masc.tasking.problem import Problem
+from masc.tasking.scoring import MitScore, ScoreFunction
+
+Mode = Literal["default", "mit"]
+Engine = Literal["nodes", "fast"]
+
+
+@dataclass(frozen=True)
+class CbbaOptions:
+    """Algorithm options (see the module docstring)."""
+
+    mode: Mode = "default"
+    bid_warping: bool = False
+    max_rounds: int = 1000
+    quiet_rounds: int | None = None
+    record_history: bool = False
+
+
+@dataclass
+class CbbaResult:
+    """Outcome of a CBBA run. Task and agent numbers are 0-based indices into the :class:`Problem`."""
+
+    winners: np.ndarray
+    winner_bids: np.ndarray
+    plans: list[AgentPlan]
+    rounds: int
+    settle_round: int
+    stopped: bool
+    converged: bool
+    messages: int
+    deliveries: int
+    bytes_sent: int
+    wall_time_s: float
+    components: list[list[int]]
+    diameter: int
+    history: list[list[tuple[int, ...]]] = field(default_factory=list)
+    changes_per_round: list[int] = field(default_factory=list)
+
+    @property
+    def paths(self) -> list[list[int]]:
+        return [list(p.path) for p in self.plans]
+
+    @property
+    def times(self) -> list[list[float]]:
+        return [list(p.times) for p in self.plans]
+
+    @property
+    def total_score(self) -> float:
+        """Sum of the path scores (CBBA_Main.m's Total_Score)."""
+        return float(sum(sum(p.scores) for p in self.plans))
+
+    def assignment(self) -> dict[int, int]:
+        """task index -> agent index from the agents' own paths (first claimant if conflicting)."""
+        out: dict[int, int] = {}
+        for i, p in enumerate(self.plans):
+            for j in p.path:
+                out.setdefault(j, i)
+        return out
+
+    def conflicts(self) -> int:
+        """Number of tasks that are in more than one agent's path."""
+        count = np.zeros(self.winners.shape[1], dtype=int)
+        for p in self.plans:
+            count[p.path] += 1
+        return int((count > 1).sum())
+
+
+def adjacency_for(kind: str, n: int, edges: list[tuple[int, int]] | None = None,
+                  positions: np.ndarray | None = None, range_m: float = float("inf")) -> np.ndarray:
+    """Boolean symmetric (n, n) adjacency: ``full``, ``ring``, ``line``, ``star`` (hub 0), ``range``, ``edges``."""
+    a = np.zeros((n, n), dtype=bool)
+    if kind == "full":
+        a[:] = True
+    elif kind in ("ring", "line"):
+        for i in range(n - 1):
+            a[i, i + 1] = True
+        if kind == "ring" and n > 2:
+            a[n - 1, 0] = True
+    elif kind == "star":
+        a[0, 1:] = True
+    elif kind == "edges":
+        for u, v in edges or []:
+            a[u, v] = True
+    elif kind == "range":
+        if positions is None:
+            raise ValueError("graph=range needs positions")
+        p = np.asarray(positions, float)
+        d = np.sqrt(((p[:, None, :] - p[None, :, :]) ** 2).sum(-1))
+        a = d <= range_m
+    else:
+        raise ValueError(f"unknown graph kind {kind!r}")
+    a = a | a.T
+    np.fill_diagonal(a, False)
+    return a
+
+
+def graph_components(adj: np.ndarray) -> tuple[list[list[int]], int]:
+    """Connected components (lists of agent indices) and the largest component diameter (hops)."""
+    n = adj.shape[0]
+    if n == 0:
+        return [], 0
+    g = csr_matrix(adj.astype(np.int8))
+    n_comp, labels = connected_components(g, directed=False)
+    comps = [sorted(np.flatnonzero(labels == c).tolist()) for c in range(n_comp)]
+    dist = shortest_path(g, directed=False, unweighted=True)
+    finite = dist[np.isfinite(dist)]
+    return comps, int(finite.max()) if finite.size else 0
+
+
+def _message_bytes(prob: Problem) -> int:
+    return 8 * (2 * prob.n_tasks + prob.n_agents) + 8 * 3
+
+
+def run_cbba(
+    prob: Problem,
+    score: ScoreFunction | None = None,
+    adjacency: np.ndarray | None = None,
+    network: Network | None = None,
+    options: CbbaOptions | None = None,
+    engine: Engine = "fast",
+) -> CbbaResult:
+    """Run CBBA on ``prob`` until the stop rule (or ``max_rounds``).
+
+    Parameters
+    ----------
+    prob : the instance
+    score : score function (default :class:`MitScore`)
+    adjacency : (N, N) communication graph (default: full); used for the network when ``network`` is None,
+        and for the diameter and the components in any case
+    network : a network model to deliver the messages (default: lossless links of ``adjacency``)
+    options : algorithm options
+    engine : ``nodes`` (agent nodes) or ``fast`` (vectorised synchronous engine), identical results
+    """
+    score = score or MitScore()
+    opts = options or CbbaOptions()
+    n, m = prob.n_agents, prob.n_tasks
+    adj = adjacency_for("full", n) if adjacency is None else np.asarray(adjacency, bool)
+    if network is None:
+        fixed = adj.copy()
+        network = Network(n, NetworkParams(), link_filter=lambda _pos: fixed)
+    if network.params.delay_steps != 0:
+        raise ValueError("CBBA rounds need delay_steps = 0 (a message sent in round T is used in round T + 1)")
+    comps, diam = graph_components(adj)
+    if opts.quiet_rounds is not None:
+        quiet = int(opts.quiet_rounds)
+    else:
+        quiet = n if opts.mode == "mit" else max(diam, 1) + 1
+    positions = prob.agent_xyz
+    started = time.perf_counter()
+
+    nodes = [CbbaNode(prob, i, score, opts.bid_warping) for i in range(n)] if engine == "nodes" else []
+    Z = np.full((n, m), -1, dtype=np.int64)
+    Y = np.zeros((n, m))
+    S = np.zeros((n, n))
+    plans = [AgentPlan() for _ in range(n)]
+    size = _message_bytes(prob)
+
+    last_event = -1
+    settle = 0
+    history: list[list[tuple[int, ...]]] = []
+    changes: list[int] = []
+    stopped = False
+    T = 0
+    while True:
+        inboxes = network.deliver(T)
+        any_new = False
+        n_changed = 0
+        if engine == "nodes":
+            outboxes: list[list[Message]] = []
+            for i, node in enumerate(nodes):
+                report, out = node.act(float(T), None, None, inboxes[i])
+                any_new |= report.new_bid
+                n_changed += int(report.changed)
+                outboxes.append(out)
+        else:
+            before = (Z.copy(), Y.copy(), [tuple(p.bundle) for p in plans])
+            receivers_of: dict[int, list[int]] = {}
+            for i, box in enumerate(inboxes):
+                for msg in box:
+                    receivers_of.setdefault(msg.sender, []).append(i)
+            if receivers_of:
+                Z0, Y0, S0 = Z.copy(), Y.copy(), S.copy()
+                for k in sorted(receivers_of):
+                    recv = np.asarray(receivers_of[k], dtype=np.int64)
+                    zz, yy, ss = Z[recv], Y[recv], S[recv]
+                    apply_message(zz, yy, ss, recv, k, Z0[k], Y0[k], S0[k], float(T))
+                    Z[recv], Y[recv], S[recv] = zz, yy, ss
+            for i in range(n):
+                _rel, new = bundle_phase(prob, score, i, plans[i], Z[i], Y[i], opts.bid_warping)
+                any_new |= new
+            row_changed = (Z != before[0]).any(axis=1) | (Y != before[1]).any(axis=1)
+            row_changed |= np.array([tuple(p.bundle) != b for p, b in zip(plans, before[2], strict=True)])
+            n_changed = int(row_changed.sum())
+            outboxes = [[Message(sender=i, payload=None, t_sent=float(T), size_bytes=size)] for i in range(n)]
+        network.send(T, outboxes, positions)
+        changes.append(n_changed)
+        if n_changed:
+            settle = T + 1
+        if opts.record_history:
+            src = [nd.plan for nd in nodes] if engine == "nodes" else plans
+            history.append([tuple(p.path) for p in src])
+        if (any_new if opts.mode == "mit" else n_changed > 0):
+            last_event = T
+        if T - last_event > (quiet if opts.mode == "mit" else quiet - 1):
+            stopped = True
+            break
+        if T + 1 >= opts.max_rounds:
+            break
+        T += 1
+
+    if engine == "nodes":
+        Z = np.stack([nd.winners for nd in nodes]) if n else Z
+        Y = np.stack([nd.winner_bids for nd in nodes]) if n else Y
+        plans = [nd.plan for nd in nodes]
+    agree = all(
+        bool((Z[c] == Z[c[0]]).all() and np.allclose(Y[c], Y[c[0]], rtol=0, atol=0)) for c in comps if c
+    )
+    st = network.stats
+    return CbbaResult(
+        winners=Z, winner_bids=Y, plans=plans, rounds=T + 1, settle_round=settle, stopped=stopped,
+        converged=stopped and agree, messages=st.messages_sent, deliveries=st.deliveries,
+        bytes_sent=st.bytes_sent, wall_time_s=time.perf_counter() - started, components=comps, diameter=diam,
+        history=history, changes_per_round=changes,
+    )
