@@ -101,8 +101,10 @@ class NetworkSpec(StrictModel):
     """Communication graph of the consensus phase."""
 
     graph: Literal["full", "range", "ring", "line", "star", "edges"] = Field(
-        "full", description="full (MainTestScript's ~eye(N)), range (from start positions and range_m), "
-        "ring/line/star (in agent order), or edges (the list below)")
+        "full",
+        description="full (MainTestScript's ~eye(N)), range (from start positions and range_m), "
+        "ring/line/star (in agent order), or edges (the list below)",
+    )
     range_m: float = Field(float("inf"), gt=0, description="Link range for graph=range, m")
     edges: list[tuple[int, int]] = Field(default_factory=list, description="Undirected links by agent id (graph=edges)")
     loss_prob: float = Field(0.0, ge=0, lt=1, description="Probability that one delivery is lost")
@@ -112,15 +114,21 @@ class CbbaSpec(StrictModel):
     """Algorithm options."""
 
     mode: Literal["default", "mit"] = Field(
-        "default", description="mit: stop when no bid was added for N rounds (CBBA_Main.m); default: stop after "
-        "diameter + 1 rounds without any change of winners, bids or bundles")
+        "default",
+        description="mit: stop when no bid was added for N rounds (CBBA_Main.m); default: stop after "
+        "diameter + 1 rounds without any change of winners, bids or bundles",
+    )
     score: Literal["mit", "path_fuel"] = Field(
-        "mit", description="mit: Scoring_CalcScore.m (constant fuel per agent-task pair); path_fuel: marginal path "
-        "length times fuel (not diminishing: use with bid_warping)")
+        "mit",
+        description="mit: Scoring_CalcScore.m (constant fuel per agent-task pair); path_fuel: marginal path "
+        "length times fuel (not diminishing: use with bid_warping)",
+    )
     bid_warping: bool = Field(False, description="Bid min(marginal gain, previous bid in the bundle)")
     engine: Literal["auto", "nodes", "fast"] = Field(
-        "auto", description="nodes: one agent node per agent over the network model; fast: the vectorised "
-        "synchronous engine (same results); auto: nodes up to 20000 agent-task pairs")
+        "auto",
+        description="nodes: one agent node per agent over the network model; fast: the vectorised "
+        "synchronous engine (same results); auto: nodes up to 20000 agent-task pairs",
+    )
     max_rounds: int = Field(1000, ge=1, description="Give up (converged = false) after this many rounds")
     quiet_rounds: int | None = Field(None, ge=1, description="Override the quiet rounds of the stop rule")
 
@@ -131,13 +139,16 @@ class TaskingScenario(ScenarioBase):
     kind: Literal["tasking"] = "tasking"
     world: WorldBounds = Field(default_factory=WorldBounds, description="World box")
     agent_types: dict[str, AgentType] = Field(
-        default_factory=lambda: {"QUAD": AgentType(), "CAR": AgentType()}, description="Agent types by name")
+        default_factory=lambda: {"QUAD": AgentType(), "CAR": AgentType()}, description="Agent types by name"
+    )
     task_types: dict[str, TaskType] = Field(
         default_factory=lambda: {"TRACK": TaskType(), "RESCUE": TaskType(end_s=2000.0, duration_s=600.0)},
-        description="Task types by name")
+        description="Task types by name",
+    )
     compatibility: dict[str, list[str]] = Field(
         default_factory=lambda: {"QUAD": ["TRACK"], "CAR": ["RESCUE"]},
-        description="Which task types each agent type can service (CBBA_Params.CM)")
+        description="Which task types each agent type can service (CBBA_Params.CM)",
+    )
     max_depth: int = Field(3, ge=1, description="Maximum bundle length (CBBA_Params.MAX_DEPTH)")
     random_agents: int = Field(5, ge=1, description="N of the random instance drawn when agents/tasks are empty")
     random_tasks: int = Field(7, ge=1, description="M of the random instance drawn when agents/tasks are empty")
@@ -156,23 +167,29 @@ class TaskingScenario(ScenarioBase):
                 problems.append(f"compatibility.{a_name}: unknown agent type (known: {sorted(self.agent_types)})")
             for t in t_names:
                 if t not in self.task_types:
-                    problems.append(f"compatibility.{a_name}: unknown task type {t!r} (known: {sorted(self.task_types)})")
-        for label, items, types in (("agents", self.agents, self.agent_types), ("tasks", self.tasks, self.task_types)):
+                    problems.append(
+                        f"compatibility.{a_name}: unknown task type {t!r} (known: {sorted(self.task_types)})"
+                    )
+        listed: tuple[tuple[str, list[tuple[int, str]], list[str]], ...] = (
+            ("agents", [(a.id, a.type) for a in self.agents], list(self.agent_types)),
+            ("tasks", [(t.id, t.type) for t in self.tasks], list(self.task_types)),
+        )
+        for label, items, types in listed:
             seen: set[int] = set()
-            for i, it in enumerate(items):
-                if it.type not in types:
-                    problems.append(f"{label}[{i}].type: unknown type {it.type!r} (known: {sorted(types)})")
-                if it.id in seen:
-                    problems.append(f"{label}[{i}].id: duplicate id {it.id}")
-                seen.add(it.id)
+            for i, (ident, ty) in enumerate(items):
+                if ty not in types:
+                    problems.append(f"{label}[{i}].type: unknown type {ty!r} (known: {sorted(types)})")
+                if ident in seen:
+                    problems.append(f"{label}[{i}].id: duplicate id {ident}")
+                seen.add(ident)
         ids = {a.id for a in self.agents}
         if self.network.graph == "edges":
             for i, (a, b) in enumerate(self.network.edges):
                 if a not in ids or b not in ids:
                     problems.append(f"network.edges[{i}]: unknown agent id in ({a}, {b})")
-        for i, t in enumerate(self.tasks):
-            if t.type in self.task_types:
-                r = self.resolved_task(t)
+        for i, task in enumerate(self.tasks):
+            if task.type in self.task_types:
+                r = self.resolved_task(task)
                 if r["end_s"] < r["start_s"]:
                     problems.append(f"tasks[{i}].end_s: latest start {r['end_s']} is before start_s {r['start_s']}")
         if problems:
@@ -183,7 +200,11 @@ class TaskingScenario(ScenarioBase):
         """Agent fields with the type's defaults filled in."""
         ty = self.agent_types[a.type]
         return {
-            "id": a.id, "type": a.type, "x_m": a.x_m, "y_m": a.y_m, "z_m": a.z_m,
+            "id": a.id,
+            "type": a.type,
+            "x_m": a.x_m,
+            "y_m": a.y_m,
+            "z_m": a.z_m,
             "avail_s": ty.avail_s if a.avail_s is None else a.avail_s,
             "nom_vel_m_s": ty.nom_vel_m_s if a.nom_vel_m_s is None else a.nom_vel_m_s,
             "fuel_per_m": ty.fuel_per_m if a.fuel_per_m is None else a.fuel_per_m,
@@ -235,6 +256,15 @@ def random_instance(
         y = rng.random() * (w.y_max_m - w.y_min_m) + w.y_min_m
         z = rng.random() * (w.z_max_m - w.z_min_m) + w.z_min_m
         dur = base.task_types[ty].duration_s
-        tasks.append(TaskSpec(id=m, type=ty, x_m=round(x, 6), y_m=round(y, 6), z_m=round(z, 6),
-                              start_s=round(start, 6), end_s=round(start + dur, 6)))
+        tasks.append(
+            TaskSpec(
+                id=m,
+                type=ty,
+                x_m=round(x, 6),
+                y_m=round(y, 6),
+                z_m=round(z, 6),
+                start_s=round(start, 6),
+                end_s=round(start + dur, 6),
+            )
+        )
     return agents, tasks

@@ -5,6 +5,16 @@ from masc.tasking.problem import Problem, make_problem
 from masc.tasking.scoring import MitScore, PathFuelScore, ScoreFunction, get_score, real_score
 
 __all__ = [
-    "CbbaOptions", "CbbaResult", "MitScore", "PathFuelScore", "Problem", "ScoreFunction", "adjacency_for",
-    "get_score", "graph_components", "make_problem", "real_score", "run_cbba",
+    "CbbaOptions",
+    "CbbaResult",
+    "MitScore",
+    "PathFuelScore",
+    "Problem",
+    "ScoreFunction",
+    "adjacency_for",
+    "get_score",
+    "graph_components",
+    "make_problem",
+    "real_score",
+    "run_cbba",
 ]

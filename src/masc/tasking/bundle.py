@@ -50,8 +50,9 @@ class AgentPlan:
     _time: np.ndarray | None = field(default=None, repr=False)
 
     def copy(self) -> AgentPlan:
-        return AgentPlan(list(self.bundle), list(self.bundle_bids), list(self.path), list(self.times),
-                         list(self.scores))
+        return AgentPlan(
+            list(self.bundle), list(self.bundle_bids), list(self.path), list(self.times), list(self.scores)
+        )
 
     def invalidate(self) -> None:
         self._bids = None
@@ -97,10 +98,8 @@ def compute_bids(
 
 def bundle_remove(plan: AgentPlan, agent: int, winners: np.ndarray, winner_bids: np.ndarray) -> bool:
     """Release the first outbid task and every later one (CBBA_BundleRemove.m); True when anything was released."""
-    for pos, j in enumerate(plan.bundle):
-        if winners[j] != agent:
-            break
-    else:
+    pos = next((b for b, j in enumerate(plan.bundle) if winners[j] != agent), -1)
+    if pos < 0:
         return False
     for j in plan.bundle[pos:]:
         if winners[j] == agent:
@@ -114,8 +113,13 @@ def bundle_remove(plan: AgentPlan, agent: int, winners: np.ndarray, winner_bids:
 
 
 def bundle_add(
-    prob: Problem, score: ScoreFunction, agent: int, plan: AgentPlan, winners: np.ndarray,
-    winner_bids: np.ndarray, bid_warping: bool = False,
+    prob: Problem,
+    score: ScoreFunction,
+    agent: int,
+    plan: AgentPlan,
+    winners: np.ndarray,
+    winner_bids: np.ndarray,
+    bid_warping: bool = False,
 ) -> bool:
     """Greedily add tasks (CBBA_BundleAdd.m); updates ``winners`` / ``winner_bids`` in place; True on a new bid."""
     new_bid = False
@@ -150,8 +154,13 @@ def bundle_add(
 
 
 def bundle_phase(
-    prob: Problem, score: ScoreFunction, agent: int, plan: AgentPlan, winners: np.ndarray,
-    winner_bids: np.ndarray, bid_warping: bool = False,
+    prob: Problem,
+    score: ScoreFunction,
+    agent: int,
+    plan: AgentPlan,
+    winners: np.ndarray,
+    winner_bids: np.ndarray,
+    bid_warping: bool = False,
 ) -> tuple[bool, bool]:
     """Remove outbid tasks then add new ones (CBBA_Bundle.m); returns ``(released, new_bid)``."""
     released = bundle_remove(plan, agent, winners, winner_bids)

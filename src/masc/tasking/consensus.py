@@ -51,8 +51,16 @@ NONE = -1
 
 
 def apply_message(
-    z: np.ndarray, y: np.ndarray, s: np.ndarray, receivers: np.ndarray, sender: int,
-    z_k: np.ndarray, y_k: np.ndarray, s_k: np.ndarray, round_t: float, eps: float = EPS,
+    z: np.ndarray,
+    y: np.ndarray,
+    s: np.ndarray,
+    receivers: np.ndarray,
+    sender: int,
+    z_k: np.ndarray,
+    y_k: np.ndarray,
+    s_k: np.ndarray,
+    round_t: float,
+    eps: float = EPS,
 ) -> int:
     """Apply sender ``k``'s message to rows ``receivers`` of ``z``, ``y``, ``s`` in place.
 

@@ -101,8 +101,13 @@ class CbbaResult:
         return int((count > 1).sum())
 
 
-def adjacency_for(kind: str, n: int, edges: list[tuple[int, int]] | None = None,
-                  positions: np.ndarray | None = None, range_m: float = float("inf")) -> np.ndarray:
+def adjacency_for(
+    kind: str,
+    n: int,
+    edges: list[tuple[int, int]] | None = None,
+    positions: np.ndarray | None = None,
+    range_m: float = float("inf"),
+) -> np.ndarray:
     """Boolean symmetric (n, n) adjacency: ``full``, ``ring``, ``line``, ``star`` (hub 0), ``range``, ``edges``."""
     a = np.zeros((n, n), dtype=bool)
     if kind == "full":
@@ -235,7 +240,7 @@ def run_cbba(
         if opts.record_history:
             src = [nd.plan for nd in nodes] if engine == "nodes" else plans
             history.append([tuple(p.path) for p in src])
-        if (any_new if opts.mode == "mit" else n_changed > 0):
+        if any_new if opts.mode == "mit" else n_changed > 0:
             last_event = T
         if T - last_event > (quiet if opts.mode == "mit" else quiet - 1):
             stopped = True
@@ -248,13 +253,22 @@ def run_cbba(
         Z = np.stack([nd.winners for nd in nodes]) if n else Z
         Y = np.stack([nd.winner_bids for nd in nodes]) if n else Y
         plans = [nd.plan for nd in nodes]
-    agree = all(
-        bool((Z[c] == Z[c[0]]).all() and np.allclose(Y[c], Y[c[0]], rtol=0, atol=0)) for c in comps if c
-    )
+    agree = all(bool((Z[c] == Z[c[0]]).all() and np.allclose(Y[c], Y[c[0]], rtol=0, atol=0)) for c in comps if c)
     st = network.stats
     return CbbaResult(
-        winners=Z, winner_bids=Y, plans=plans, rounds=T + 1, settle_round=settle, stopped=stopped,
-        converged=stopped and agree, messages=st.messages_sent, deliveries=st.deliveries,
-        bytes_sent=st.bytes_sent, wall_time_s=time.perf_counter() - started, components=comps, diameter=diam,
-        history=history, changes_per_round=changes,
+        winners=Z,
+        winner_bids=Y,
+        plans=plans,
+        rounds=T + 1,
+        settle_round=settle,
+        stopped=stopped,
+        converged=stopped and agree,
+        messages=st.messages_sent,
+        deliveries=st.deliveries,
+        bytes_sent=st.bytes_sent,
+        wall_time_s=time.perf_counter() - started,
+        components=comps,
+        diameter=diam,
+        history=history,
+        changes_per_round=changes,
     )

@@ -69,21 +69,30 @@ class CbbaNode:
         changed = 0
         for msg in sorted(inbox, key=lambda m: m.sender):
             p = msg.payload
-            changed += apply_message(z, y, s, me, msg.sender, p["winners"], p["bids"], p["timestamps"],
-                                     float(self.round))
+            changed += apply_message(
+                z, y, s, me, msg.sender, p["winners"], p["bids"], p["timestamps"], float(self.round)
+            )
         return changed
 
     def act(self, t: float, own: Any, sensed: Any, inbox: list[Message]) -> tuple[NodeReport, list[Message]]:
         """One CBBA round: consensus on the inbox, bundle phase, broadcast."""
         before = (self.winners.copy(), self.winner_bids.copy(), tuple(self.plan.bundle))
         self.consensus(inbox)
-        _released, new_bid = bundle_phase(self.prob, self.score, self.agent, self.plan, self.winners,
-                                          self.winner_bids, self.bid_warping)
-        changed = (not np.array_equal(before[0], self.winners) or not np.array_equal(before[1], self.winner_bids)
-                   or before[2] != tuple(self.plan.bundle))
-        payload = {"winners": self.winners.copy(), "bids": self.winner_bids.copy(),
-                   "timestamps": self.timestamps.copy()}
-        report = NodeReport(self.agent, new_bid, changed, tuple(self.plan.bundle), tuple(self.plan.path),
-                            tuple(self.plan.times))
+        _released, new_bid = bundle_phase(
+            self.prob, self.score, self.agent, self.plan, self.winners, self.winner_bids, self.bid_warping
+        )
+        changed = (
+            not np.array_equal(before[0], self.winners)
+            or not np.array_equal(before[1], self.winner_bids)
+            or before[2] != tuple(self.plan.bundle)
+        )
+        payload = {
+            "winners": self.winners.copy(),
+            "bids": self.winner_bids.copy(),
+            "timestamps": self.timestamps.copy(),
+        }
+        report = NodeReport(
+            self.agent, new_bid, changed, tuple(self.plan.bundle), tuple(self.plan.path), tuple(self.plan.times)
+        )
         self.round += 1
         return report, [Message(sender=self.agent, payload=payload, t_sent=t)]

@@ -29,11 +29,20 @@ def _draw_map(ax: Any, prob: Problem, paths: list[list[int]], world: dict[str, f
         free = [j for j in sel if j not in assigned]
         mk = TYPE_MARKERS[ti % len(TYPE_MARKERS)]
         if done:
-            ax.scatter(prob.task_xyz[done, 0], prob.task_xyz[done, 1], marker=mk, s=70, c="k", zorder=3,
-                       label=f"task {name}")
+            ax.scatter(
+                prob.task_xyz[done, 0], prob.task_xyz[done, 1], marker=mk, s=70, c="k", zorder=3, label=f"task {name}"
+            )
         if free:
-            ax.scatter(prob.task_xyz[free, 0], prob.task_xyz[free, 1], marker=mk, s=70, facecolors="none",
-                       edgecolors="0.5", zorder=3, label=f"task {name} (unassigned)")
+            ax.scatter(
+                prob.task_xyz[free, 0],
+                prob.task_xyz[free, 1],
+                marker=mk,
+                s=70,
+                facecolors="none",
+                edgecolors="0.5",
+                zorder=3,
+                label=f"task {name} (unassigned)",
+            )
     span = max(world["x_max_m"] - world["x_min_m"], world["y_max_m"] - world["y_min_m"])
     off = span / 80.0
     for i in range(prob.n_agents):
@@ -47,8 +56,13 @@ def _draw_map(ax: Any, prob: Problem, paths: list[list[int]], world: dict[str, f
     n_label = prob.n_tasks <= 60
     if n_label:
         for j in range(prob.n_tasks):
-            ax.text(prob.task_xyz[j, 0] + off, prob.task_xyz[j, 1] - 2 * off, f"T{prob.task_ids[j]}", fontsize=7,
-                    color="0.25")
+            ax.text(
+                prob.task_xyz[j, 0] + off,
+                prob.task_xyz[j, 1] - 2 * off,
+                f"T{prob.task_ids[j]}",
+                fontsize=7,
+                color="0.25",
+            )
     ax.set_xlim(world["x_min_m"] - 2 * off, world["x_max_m"] + 4 * off)
     ax.set_ylim(world["y_min_m"] - 2 * off, world["y_max_m"] + 4 * off)
     ax.set_aspect("equal", adjustable="box")
@@ -104,20 +118,42 @@ def plot_gantt(path: Path, prob: Problem, paths: list[list[int]], times: list[li
     for i in range(n):
         c = colour(i)
         for j, t in zip(paths[i], times[i], strict=True):
-            ax.barh(i, prob.end[j] + prob.duration[j] - prob.start[j], left=prob.start[j], height=0.7, color=c,
-                    alpha=0.18, edgecolor=c, lw=0.6)
+            ax.barh(
+                i,
+                prob.end[j] + prob.duration[j] - prob.start[j],
+                left=prob.start[j],
+                height=0.7,
+                color=c,
+                alpha=0.18,
+                edgecolor=c,
+                lw=0.6,
+            )
             ax.barh(i, prob.duration[j], left=t, height=0.42, color=c, edgecolor="k", lw=0.6)
             if n <= 30 and len(paths[i]) <= 8:
-                ax.text(t + prob.duration[j] / 2, i, f"T{prob.task_ids[j]}", ha="center", va="center", fontsize=7,
-                        color="w", fontweight="bold")
+                ax.text(
+                    t + prob.duration[j] / 2,
+                    i,
+                    f"T{prob.task_ids[j]}",
+                    ha="center",
+                    va="center",
+                    fontsize=7,
+                    color="w",
+                    fontweight="bold",
+                )
     ax.set_yticks(range(n))
     ax.set_yticklabels([f"A{prob.agent_ids[i]} ({prob.agent_types[i]})" for i in range(n)], fontsize=8)
     ax.invert_yaxis()
     ax.set_xlabel("time, s")
     ax.set_title(title)
     ax.grid(axis="x", alpha=0.3)
-    ax.legend(handles=[Patch(color="0.6", alpha=0.3, label="window: earliest start .. latest start + duration"),
-                       Patch(color="0.3", label="planned service")], fontsize=7, loc="lower right")
+    ax.legend(
+        handles=[
+            Patch(color="0.6", alpha=0.3, label="window: earliest start .. latest start + duration"),
+            Patch(color="0.3", label="planned service"),
+        ],
+        fontsize=7,
+        loc="lower right",
+    )
     return save_figure(fig, path)
 
 

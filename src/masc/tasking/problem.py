@@ -54,8 +54,11 @@ class Problem:
 
     def __post_init__(self) -> None:
         n, m = len(self.agent_ids), len(self.task_ids)
-        for name, arr, shape in (("agent_xyz", self.agent_xyz, (n, 3)), ("task_xyz", self.task_xyz, (m, 3)),
-                                 ("compat", self.compat, (n, m))):
+        for name, arr, shape in (
+            ("agent_xyz", self.agent_xyz, (n, 3)),
+            ("task_xyz", self.task_xyz, (m, 3)),
+            ("compat", self.compat, (n, m)),
+        ):
             if np.shape(arr) != shape:
                 raise ValueError(f"{name} must have shape {shape}, got {np.shape(arr)}")
         if self.max_depth < 1:
@@ -66,8 +69,23 @@ class Problem:
         tt = np.asarray(self.task_xyz, float)[:, None, :] - np.asarray(self.task_xyz, float)[None, :, :]
         object.__setattr__(self, "dist_at", np.sqrt(np.einsum("ijk,ijk->ij", at, at)))
         object.__setattr__(self, "dist_tt", np.sqrt(np.einsum("ijk,ijk->ij", tt, tt)))
-        for name in ("agent_xyz", "nom_vel", "avail", "fuel", "task_xyz", "value", "start", "end", "duration",
-                     "lam", "compat", "dist_at", "dist_tt", "agent_ids", "task_ids"):
+        for name in (
+            "agent_xyz",
+            "nom_vel",
+            "avail",
+            "fuel",
+            "task_xyz",
+            "value",
+            "start",
+            "end",
+            "duration",
+            "lam",
+            "compat",
+            "dist_at",
+            "dist_tt",
+            "agent_ids",
+            "task_ids",
+        ):
             arr = np.array(getattr(self, name))
             arr.setflags(write=False)
             object.__setattr__(self, name, arr)
@@ -107,9 +125,20 @@ def make_problem(
         return np.broadcast_to(np.asarray(x, float), (k,)).copy()
 
     return Problem(
-        agent_ids=np.arange(1, n + 1), agent_types=agent_types or tuple("A" for _ in range(n)), agent_xyz=a,
-        nom_vel=vec(nom_vel, n), avail=vec(avail, n), fuel=vec(fuel, n),
-        task_ids=np.arange(1, m + 1), task_types=task_types or tuple("T" for _ in range(m)), task_xyz=t,
-        value=vec(value, m), start=vec(start, m), end=vec(end, m), duration=vec(duration, m), lam=vec(lam, m),
-        compat=np.broadcast_to(np.asarray(compat, bool), (n, m)).copy(), max_depth=int(max_depth),
+        agent_ids=np.arange(1, n + 1),
+        agent_types=agent_types or tuple("A" for _ in range(n)),
+        agent_xyz=a,
+        nom_vel=vec(nom_vel, n),
+        avail=vec(avail, n),
+        fuel=vec(fuel, n),
+        task_ids=np.arange(1, m + 1),
+        task_types=task_types or tuple("T" for _ in range(m)),
+        task_xyz=t,
+        value=vec(value, m),
+        start=vec(start, m),
+        end=vec(end, m),
+        duration=vec(duration, m),
+        lam=vec(lam, m),
+        compat=np.broadcast_to(np.asarray(compat, bool), (n, m)).copy(),
+        max_depth=int(max_depth),
     )

@@ -38,8 +38,21 @@ from masc.core.io import atomic_write_json
 from masc.tasking.engine import CbbaResult
 from masc.tasking.problem import Problem
 
-SCHEDULE_FIELDS = ("agent_id", "agent_type", "nom_vel_m_s", "avail_s", "start_xyz_m", "task_ids", "task_types",
-                   "task_xyz_m", "start_times_s", "durations_s", "window_start_s", "window_end_s", "path_xyz_m")
+SCHEDULE_FIELDS = (
+    "agent_id",
+    "agent_type",
+    "nom_vel_m_s",
+    "avail_s",
+    "start_xyz_m",
+    "task_ids",
+    "task_types",
+    "task_xyz_m",
+    "start_times_s",
+    "durations_s",
+    "window_start_s",
+    "window_end_s",
+    "path_xyz_m",
+)
 
 
 def agent_schedule(prob: Problem, result: CbbaResult, i: int) -> dict[str, Any]:
@@ -78,10 +91,20 @@ def write_schedules(folder: Path, prob: Problem, result: CbbaResult, world: dict
         scipy.io.savemat(folder / f"{stem}.mat", mat, do_compression=False, oned_as="row")
         written.append(folder / f"{stem}.mat")
         written.append(atomic_write_json(folder / f"{stem}.json", sch))
-        entries.append({"agent_id": sch["agent_id"], "agent_type": sch["agent_type"], "mat": f"{stem}.mat",
-                        "json": f"{stem}.json", "n_tasks": len(sch["task_types"])})
-    written.append(atomic_write_json(folder / "index.json", {"schedules": entries, "world": world,
-                                                             "fields": list(SCHEDULE_FIELDS)}))
+        entries.append(
+            {
+                "agent_id": sch["agent_id"],
+                "agent_type": sch["agent_type"],
+                "mat": f"{stem}.mat",
+                "json": f"{stem}.json",
+                "n_tasks": len(sch["task_types"]),
+            }
+        )
+    written.append(
+        atomic_write_json(
+            folder / "index.json", {"schedules": entries, "world": world, "fields": list(SCHEDULE_FIELDS)}
+        )
+    )
     return written
 
 
@@ -111,21 +134,39 @@ def assignment_report(prob: Problem, result: CbbaResult) -> dict[str, Any]:
     tasks = []
     for i, plan in enumerate(result.plans):
         for j, t in zip(plan.path, plan.times, strict=True):
-            tasks.append({"task_id": int(prob.task_ids[j]), "agent_id": int(prob.agent_ids[i]), "start_s": t,
-                          "end_service_s": t + float(prob.duration[j])})
+            tasks.append(
+                {
+                    "task_id": int(prob.task_ids[j]),
+                    "agent_id": int(prob.agent_ids[i]),
+                    "start_s": t,
+                    "end_service_s": t + float(prob.duration[j]),
+                }
+            )
     tasks.sort(key=lambda e: e["task_id"])
-    agents = [{"agent_id": int(prob.agent_ids[i]), "bundle": [int(prob.task_ids[j]) for j in p.bundle],
-               "path": [int(prob.task_ids[j]) for j in p.path], "start_times_s": list(p.times),
-               "scores": list(p.scores)} for i, p in enumerate(result.plans)]
-    comps = []
+    agents = [
+        {
+            "agent_id": int(prob.agent_ids[i]),
+            "bundle": [int(prob.task_ids[j]) for j in p.bundle],
+            "path": [int(prob.task_ids[j]) for j in p.path],
+            "start_times_s": list(p.times),
+            "scores": list(p.scores),
+        }
+        for i, p in enumerate(result.plans)
+    ]
+    comps: list[dict[str, Any]] = []
     for c in result.components:
         taken = sorted({int(prob.task_ids[j]) for i in c for j in result.plans[i].path})
-        comps.append({"agent_ids": [int(prob.agent_ids[i]) for i in c], "tasks": taken,
-                      "score": float(sum(sum(result.plans[i].scores) for i in c)),
-                      "agree": bool((result.winners[c] == result.winners[c[0]]).all())})
+        comps.append(
+            {
+                "agent_ids": [int(prob.agent_ids[i]) for i in c],
+                "tasks": taken,
+                "score": float(sum(sum(result.plans[i].scores) for i in c)),
+                "agree": bool((result.winners[c] == result.winners[c[0]]).all()),
+            }
+        )
     claimed: dict[int, list[int]] = {}
-    for ci, c in enumerate(comps):
-        for tid in c["tasks"]:
+    for ci, comp in enumerate(comps):
+        for tid in comp["tasks"]:
             claimed.setdefault(tid, []).append(ci)
     return {
         "assignment": tasks,

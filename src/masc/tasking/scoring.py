@@ -121,9 +121,15 @@ def get_score(name: str) -> ScoreFunction:
 
 
 def mit_score_scalar(
-    agent_xyz: tuple[float, float, float], avail: float, nom_vel: float, fuel: float,
-    task: dict[str, float], prev: dict[str, float] | None = None, t_prev: float = 0.0,
-    nxt: dict[str, float] | None = None, t_next: float = 0.0,
+    agent_xyz: tuple[float, float, float],
+    avail: float,
+    nom_vel: float,
+    fuel: float,
+    task: dict[str, float],
+    prev: dict[str, float] | None = None,
+    t_prev: float = 0.0,
+    nxt: dict[str, float] | None = None,
+    t_next: float = 0.0,
 ) -> tuple[float, float, float]:
     """Plain-Python Scoring_CalcScore.m for one insertion (documentation and golden tests).
 

@@ -65,8 +65,13 @@ def solve(sc: TaskingScenario, record_history: bool = True) -> tuple[Problem, Cb
     engine = sc.cbba.engine
     if engine == "auto":
         engine = "nodes" if prob.n_agents * prob.n_tasks <= NODE_ENGINE_MAX_PAIRS else "fast"
-    opts = CbbaOptions(mode=sc.cbba.mode, bid_warping=sc.cbba.bid_warping, max_rounds=sc.cbba.max_rounds,
-                       quiet_rounds=sc.cbba.quiet_rounds, record_history=record_history)
+    opts = CbbaOptions(
+        mode=sc.cbba.mode,
+        bid_warping=sc.cbba.bid_warping,
+        max_rounds=sc.cbba.max_rounds,
+        quiet_rounds=sc.cbba.quiet_rounds,
+        record_history=record_history,
+    )
     return prob, run_cbba(prob, get_score(sc.cbba.score), adj, network, opts, engine=engine)
 
 
@@ -85,11 +90,13 @@ def run(scenario: TaskingScenario, folder: RunFolder, options: RunOptions) -> di
     world = sc.world.model_dump()
     write_schedules(folder.path("schedules/index.json").parent, prob, res, world)
     assigned_per_round = np.array([len({j for p in h for j in p}) for h in res.history], dtype=np.int64)
-    folder.save_timeseries({
-        "round": np.arange(1, res.rounds + 1, dtype=np.int64),
-        "agents_changed": np.asarray(res.changes_per_round, dtype=np.int64),
-        "assigned_tasks": assigned_per_round,
-    })
+    folder.save_timeseries(
+        {
+            "round": np.arange(1, res.rounds + 1, dtype=np.int64),
+            "agents_changed": np.asarray(res.changes_per_round, dtype=np.int64),
+            "assigned_tasks": assigned_per_round,
+        }
+    )
     title = f"CBBA: {len(report['assignment'])}/{prob.n_tasks} tasks, score {res.total_score:.1f}"
     plots.plot_map(folder.path("map.png"), prob, res.paths, world, title)
     plots.plot_map_3d(folder.path("map3d.png"), prob, res.paths, res.times, title)

@@ -1,0 +1,121 @@
+"""The CLI as a user runs it: run folder contents, schedules contract, bad input, determinism, random scenarios."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import scipy.io
+import yaml
+
+from conftest import MascCli
+from masc.scenario.base import load_scenario_file
+from masc.scenario.tasking import TaskingScenario
+from masc.sim.registry import RunOptions, execute
+from masc.tasking.schedules import SCHEDULE_FIELDS, read_schedule_json
+from masc.tasking.toolbox import TOOLBOX
+
+METRIC_KEYS = {
+    "total_score",
+    "real_score",
+    "rounds",
+    "converged",
+    "assigned_tasks",
+    "conflicts",
+    "messages",
+    "wall_time_s",
+}
+
+
+def test_cli_run_default_scenario_writes_the_run_folder(masc_cli: MascCli, tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    r = masc_cli("tasking", "run", "--out", str(out), "--animate")
+    assert r.returncode == 0, r.stderr
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert METRIC_KEYS <= set(metrics)
+    assert metrics["converged"] is True and metrics["conflicts"] == 0
+    assert metrics["assigned_tasks"] == 5 and metrics["total_score"] > 400
+    for png in ("map.png", "map3d.png", "gantt.png", "animation.gif"):
+        assert (out / png).stat().st_size > 5000
+    index = json.loads((out / "schedules" / "index.json").read_text())
+    assert len(index["schedules"]) == 5 and index["world"]["x_min_m"] == -2.0
+    assignment = json.loads((out / "assignment.json").read_text())
+    n_sched = 0
+    for entry in index["schedules"]:
+        js = read_schedule_json(out / "schedules" / entry["json"])
+        mat = scipy.io.loadmat(out / "schedules" / entry["mat"])
+        k = len(js["task_types"])
+        n_sched += k
+        assert set(SCHEDULE_FIELDS) <= set(js)
+        assert js["path_xyz_m"].shape == (k + 1, 3) and js["task_xyz_m"].shape == (k, 3)
+        assert np.allclose(js["path_xyz_m"][0], js["start_xyz_m"][0])
+        assert int(mat["agent_id"][0, 0]) == js["agent_id"] == entry["agent_id"]
+        assert str(mat["agent_type"][0]) == js["agent_type"]
+        if k:
+            assert np.allclose(mat["start_times_s"], js["start_times_s"])
+            assert np.allclose(mat["path_xyz_m"], js["path_xyz_m"])
+            assert np.array_equal(mat["task_ids"].ravel(), js["task_ids"].ravel())
+            assert (js["start_times_s"] >= js["window_start_s"] - 1e-9).all()
+            assert (js["start_times_s"] <= js["window_end_s"] + 1e-9).all()
+    assert n_sched == len(assignment["assignment"]) == metrics["assigned_tasks"]
+
+
+def test_shipped_examples_run(tmp_path: Path) -> None:
+    for name, expect in (("tasking-tethered.yaml", 3), ("tasking-example2.yaml", 7)):
+        from masc.sim.registry import scenario_resource
+
+        sc = load_scenario_file(scenario_resource(name), TaskingScenario)
+        _, metrics = execute(TOOLBOX, sc, tmp_path / name)
+        assert metrics["converged"] and metrics["assigned_tasks"] == expect and metrics["conflicts"] == 0
+    report = json.loads((tmp_path / "tasking-tethered.yaml" / "assignment.json").read_text())
+    assert sorted(len(a["path"]) for a in report["agents"]) == [1, 1, 1]  # one UAV per location
+
+
+def test_same_seed_same_metrics(tmp_path: Path) -> None:
+    sc = TaskingScenario(seed=4, random_agents=6, random_tasks=12)
+    _, a = execute(TOOLBOX, sc, tmp_path / "a")
+    _, b = execute(TOOLBOX, sc, tmp_path / "b")
+    _, c = execute(TOOLBOX, sc, tmp_path / "c", RunOptions(seed=5))
+    a.pop("wall_time_s")
+    b.pop("wall_time_s")
+    c.pop("wall_time_s")
+    assert a == b and a != c
+    assert (tmp_path / "a" / "assignment.json").read_text() == (tmp_path / "b" / "assignment.json").read_text()
+
+
+def test_bad_scenario_names_the_field(masc_cli: MascCli, tmp_path: Path) -> None:
+    base = yaml.safe_load((Path(__file__).parents[2] / "src/masc/scenarios/tasking-example2.yaml").read_text())
+    cases = {
+        "agents[1].type": lambda d: d["agents"][1].update(type="BOAT"),
+        "compatibility.TYPE1": lambda d: d["compatibility"].update(TYPE1=["NOPE"]),
+        "max_dept": lambda d: d.update(max_dept=2),
+        "tasks[0].end_s": lambda d: d["tasks"][0].update(end_s=-5.0),
+        "network.loss_prob": lambda d: d["network"].update(loss_prob=1.5),
+    }
+    for field, mutate in cases.items():
+        data = json.loads(json.dumps(base))
+        mutate(data)
+        f = tmp_path / "bad.yaml"
+        f.write_text(yaml.safe_dump(data))
+        r = masc_cli("tasking", "run", str(f), "--out", str(tmp_path / "out"))
+        assert r.returncode == 2, (field, r.stderr)
+        err = r.stderr.replace("\n", " ")
+        assert field in err and "bad.yaml" in err and "Traceback" not in r.stderr, (field, err)
+    assert not (tmp_path / "out").exists()
+
+
+def test_random_command_writes_a_valid_reproducible_scenario(masc_cli: MascCli, tmp_path: Path) -> None:
+    f1, f2 = tmp_path / "a.yaml", tmp_path / "b.yaml"
+    assert masc_cli("tasking", "random", "--agents", "4", "--tasks", "9", "--seed", "3", "-o", str(f1)).returncode == 0
+    assert masc_cli("tasking", "random", "--agents", "4", "--tasks", "9", "--seed", "3", "-o", str(f2)).returncode == 0
+    assert f1.read_text() == f2.read_text()
+    sc = load_scenario_file(f1, TaskingScenario)
+    assert [a.type for a in sc.agents] == ["QUAD", "QUAD", "CAR", "CAR"]
+    assert [t.type for t in sc.tasks].count("TRACK") == 4
+    for t in sc.tasks:
+        assert 0 <= t.start_s <= 100 and t.end_s is not None
+        assert sc.world.x_min_m <= t.x_m <= sc.world.x_max_m
+    r = masc_cli("tasking", "random", "--agents", "0", "--tasks", "3", "-o", str(tmp_path / "c.yaml"))
+    assert r.returncode == 2 and "--agents" in r.stderr and "Traceback" not in r.stderr
+    assert masc_cli("validate", str(f1)).returncode == 0

@@ -1,0 +1,143 @@
+"""Agent nodes over the network model and the vectorised engine give identical results; stop rules; warping."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from helpers import graph, mit_instance
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from masc.comms.network import Network, NetworkParams
+from masc.tasking import CbbaOptions, MitScore, PathFuelScore, run_cbba
+from masc.tasking.exact import optimum
+from masc.tasking.node import CbbaNode
+from masc.tasking.scoring import real_score
+
+
+def _net(adj: np.ndarray, loss: float, seed: int) -> Network:
+    fixed = adj.copy()
+    return Network(adj.shape[0], NetworkParams(loss_prob=loss), np.random.default_rng(seed), lambda _p: fixed)
+
+
+def _same(a, b) -> None:  # type: ignore[no-untyped-def]
+    assert np.array_equal(a.winners, b.winners) and np.array_equal(a.winner_bids, b.winner_bids)
+    assert [p.path for p in a.plans] == [p.path for p in b.plans]
+    assert [p.times for p in a.plans] == [p.times for p in b.plans]
+    assert [p.bundle_bids for p in a.plans] == [p.bundle_bids for p in b.plans]
+    assert (a.rounds, a.settle_round, a.converged) == (b.rounds, b.settle_round, b.converged)
+    assert (a.messages, a.deliveries, a.bytes_sent) == (b.messages, b.deliveries, b.bytes_sent)
+    assert a.changes_per_round == b.changes_per_round
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    n=st.integers(1, 7),
+    m=st.integers(1, 14),
+    seed=st.integers(0, 10_000),
+    kind=st.sampled_from(["full", "ring", "line", "star", "rgg"]),
+    loss=st.sampled_from([0.0, 0.3]),
+    mode=st.sampled_from(["default", "mit"]),
+    warp=st.booleans(),
+)
+def test_node_path_equals_fast_path(n: int, m: int, seed: int, kind: str, loss: float, mode: str, warp: bool) -> None:
+    prob = mit_instance(n, m, seed, 3, 1500.0)
+    adj = graph(kind, n, seed)
+    score = PathFuelScore() if warp else MitScore()
+    opts = CbbaOptions(mode=mode, bid_warping=warp, max_rounds=300)
+    a = run_cbba(prob, score, adj, _net(adj, loss, seed), opts, engine="nodes")
+    b = run_cbba(prob, score, adj, _net(adj, loss, seed), opts, engine="fast")
+    _same(a, b)
+
+
+def test_mit_mode_stops_n_rounds_after_the_last_bid() -> None:
+    prob = mit_instance(6, 12, 5, 3, 1500.0)
+    res = run_cbba(prob, options=CbbaOptions(mode="mit"), engine="nodes")
+    default = run_cbba(prob, options=CbbaOptions(mode="default"), engine="nodes")
+    assert res.converged and default.converged
+    assert [p.path for p in res.plans] == [p.path for p in default.plans]
+    # CBBA_Main.m: T - lastTime > N  ->  rounds = lastTime + N + 2; full graph: default stops after 2 quiet rounds
+    assert res.rounds >= 6 + 2 and default.rounds == default.settle_round + 2
+    assert res.rounds > default.rounds
+
+
+def test_node_messages_carry_only_winners_bids_timestamps() -> None:
+    prob = mit_instance(3, 5, 0)
+    node = CbbaNode(prob, 1, MitScore())
+    report, out = node.act(0.0, None, None, [])
+    assert len(out) == 1 and out[0].sender == 1 and out[0].to is None
+    assert set(out[0].payload) == {"winners", "bids", "timestamps"}
+    assert report.agent == 1 and report.new_bid == bool(report.bundle)
+
+
+def test_bid_warping_keeps_bundles_non_increasing_and_converges_with_path_fuel() -> None:
+    for seed in range(15):
+        prob = mit_instance(4, 10, seed, 3, 2000.0)
+        res = run_cbba(prob, PathFuelScore(), options=CbbaOptions(bid_warping=True))
+        assert res.converged and res.conflicts() == 0
+        for p in res.plans:
+            assert all(a >= b for a, b in zip(p.bundle_bids, p.bundle_bids[1:], strict=False))
+
+
+def test_disconnected_graph_reports_each_component() -> None:
+    prob = mit_instance(4, 6, 2, 3, 100.0)
+    adj = np.zeros((4, 4), bool)
+    adj[0, 1] = adj[1, 0] = adj[2, 3] = adj[3, 2] = True  # {0,1} and {2,3}; types: 0,1 QUAD, 2,3 CAR
+    res = run_cbba(prob, MitScore(), adj)
+    assert res.components == [[0, 1], [2, 3]] and res.converged
+    assert (res.winners[0] == res.winners[1]).all() and (res.winners[2] == res.winners[3]).all()
+
+
+def test_disconnected_same_type_components_can_double_book() -> None:
+    prob = mit_instance(2, 2, 0, 3, 100.0)
+    prob2 = type(prob)(
+        **{
+            **{k: getattr(prob, k) for k in prob.__dataclass_fields__ if k not in ("dist_at", "dist_tt")},
+            "compat": np.ones((2, 2), bool),
+        }
+    )
+    res = run_cbba(prob2, MitScore(), np.zeros((2, 2), bool))
+    assert len(res.components) == 2
+    assert res.conflicts() >= 1  # each isolated agent takes the best task for itself
+
+
+def test_real_score_counts_flown_path() -> None:
+    prob = mit_instance(3, 8, 4, 3, 1500.0)
+    res = run_cbba(prob)
+    total, rewards, lengths = real_score(prob, MitScore(), res.paths, res.times)
+    for i, p in enumerate(res.paths):
+        if p:
+            exp_len = prob.dist_at[i, p[0]] + sum(prob.dist_tt[a, b] for a, b in zip(p, p[1:], strict=False))
+            assert lengths[i] == pytest.approx(exp_len)
+    assert total == pytest.approx(float((rewards - prob.fuel * lengths).sum()))
+    assert total >= res.total_score - 1e-9  # MIT's bid total double-counts fuel from the start position
+
+
+@pytest.mark.parametrize("n,m", [(2, 6), (3, 7)])
+def test_cbba_at_least_half_of_the_exact_optimum(n: int, m: int) -> None:
+    ratios = []
+    for seed in range(12):
+        for spread in (100.0, 1000.0):
+            prob = mit_instance(n, m, seed, 3, spread)
+            res = run_cbba(prob)
+            opt, paths = optimum(prob)
+            assert res.total_score <= opt + 1e-6
+            if opt > 0:
+                ratios.append(res.total_score / opt)
+                assert res.total_score >= 0.5 * opt
+    assert np.mean(ratios) > 0.9
+
+
+def test_exact_optimum_small_brute_force() -> None:
+    # 1 agent, 2 compatible tasks: optimum is the better of {a}, {b}, (a, b), (b, a)
+    prob = mit_instance(1, 2, 1, 3, 100.0)
+    prob = type(prob)(
+        **{
+            **{k: getattr(prob, k) for k in prob.__dataclass_fields__ if k not in ("dist_at", "dist_tt")},
+            "compat": np.ones((1, 2), bool),
+        }
+    )
+    from masc.tasking.exact import sequence_score
+
+    best = max(sequence_score(prob, MitScore(), 0, s)[0] for s in [(), (0,), (1,), (0, 1), (1, 0)] if s)
+    assert optimum(prob)[0] == pytest.approx(max(best, 0.0))
