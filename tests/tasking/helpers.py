@@ -4,19 +4,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from masc.tasking import Problem, adjacency_for, make_problem
+from masc.tasking import Problem, adjacency_for
+from masc.tasking.instances import mit_like
 
 
 def mit_instance(n: int, m: int, seed: int, depth: int = 3, spread_s: float = 100.0) -> Problem:
-    """A MainTestScript-like instance: two agent and two task types by halves, unit world, tight windows."""
-    rng = np.random.default_rng(seed)
-    a = np.c_[rng.uniform(-2, 2.5, n), rng.uniform(-1.5, 5.5, n), np.zeros(n)]
-    t = np.c_[rng.uniform(-2, 2.5, m), rng.uniform(-1.5, 5.5, m), rng.uniform(0, 2, m)]
-    at = np.where(np.arange(1, n + 1) / n <= 0.5, 0, 1)
-    tt = np.where(np.arange(1, m + 1) / m <= 0.5, 0, 1)
-    dur = np.where(tt == 0, 200.0, 600.0)
-    st = rng.uniform(0, spread_s, m)
-    return make_problem(a, t, at[:, None] == tt[None, :], depth, start=st, end=st + dur, duration=dur)
+    """A MainTestScript-like instance: two agent and two task types by halves, unit world."""
+    return mit_like(n, m, seed, depth, spread_s)
 
 
 def graph(kind: str, n: int, seed: int = 0) -> np.ndarray:

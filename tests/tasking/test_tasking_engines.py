@@ -10,7 +10,8 @@ from hypothesis import strategies as st
 
 from masc.comms.network import Network, NetworkParams
 from masc.tasking import CbbaOptions, MitScore, PathFuelScore, run_cbba
-from masc.tasking.exact import optimum
+from masc.tasking.exact import optimum, sequential_greedy
+from masc.tasking.instances import uav_scale
 from masc.tasking.node import CbbaNode
 from masc.tasking.scoring import real_score
 
@@ -110,7 +111,24 @@ def test_real_score_counts_flown_path() -> None:
             exp_len = prob.dist_at[i, p[0]] + sum(prob.dist_tt[a, b] for a, b in zip(p, p[1:], strict=False))
             assert lengths[i] == pytest.approx(exp_len)
     assert total == pytest.approx(float((rewards - prob.fuel * lengths).sum()))
-    assert total >= res.total_score - 1e-9  # MIT's bid total double-counts fuel from the start position
+    bid_fuel = sum(prob.fuel[i] * prob.dist_at[i, p].sum() for i, p in enumerate(res.paths) if p)
+    assert total == pytest.approx(res.total_score + bid_fuel - float((prob.fuel * lengths).sum()))
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    n=st.integers(1, 5),
+    m=st.integers(1, 12),
+    seed=st.integers(0, 10_000),
+    uav=st.booleans(),
+    kind=st.sampled_from(["full", "line", "rgg"]),
+)
+def test_cbba_equals_centralised_sequential_greedy(n: int, m: int, seed: int, uav: bool, kind: str) -> None:
+    prob = uav_scale(n, m, seed) if uav else mit_instance(n, m, seed, 3, 1500.0)
+    res = run_cbba(prob, MitScore(), graph(kind, n, seed))
+    total, paths = sequential_greedy(prob)
+    assert res.total_score == pytest.approx(total, abs=1e-9)
+    assert [sorted(p) for p in res.paths] == [sorted(p) for p in paths]
 
 
 @pytest.mark.parametrize("n,m", [(2, 6), (3, 7)])

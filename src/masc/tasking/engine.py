@@ -219,7 +219,18 @@ def run_cbba(
             for i, box in enumerate(inboxes):
                 for msg in box:
                     receivers_of.setdefault(msg.sender, []).append(i)
-            if receivers_of:
+            if receivers_of and (Z == Z[0]).all() and (Y == Y[0]).all():
+                # every agent holds the same winners and bids: the table changes nothing, only timestamps
+                # move; their sequential update has the closed form max over the senders, then T.
+                S0 = S.copy()
+                for i, box in enumerate(inboxes):
+                    if box:
+                        senders = np.array([msg.sender for msg in box], dtype=np.int64)
+                        own = S[i, i]
+                        np.maximum(S[i], S0[senders].max(axis=0), out=S[i])
+                        S[i, i] = own
+                        S[i, senders] = float(T)
+            elif receivers_of:
                 Z0, Y0, S0 = Z.copy(), Y.copy(), S.copy()
                 for k in sorted(receivers_of):
                     recv = np.asarray(receivers_of[k], dtype=np.int64)

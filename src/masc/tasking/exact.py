@@ -71,3 +71,40 @@ def optimum(prob: Problem, score: ScoreFunction | None = None) -> tuple[float, l
         dp = nxt
     total, seqs = max(dp.values(), key=lambda e: e[0])
     return float(total), [list(s) for s in seqs]
+
+
+def sequential_greedy(prob: Problem, score: ScoreFunction | None = None) -> tuple[float, list[list[int]]]:
+    """Centralised sequential greedy assignment (SGA): repeatedly give the best (agent, task, slot) insertion.
+
+    With diminishing marginal gains and a connected graph, CBBA converges to this assignment (Choi et al.
+    2009, Sec. IV); ties are broken as CBBA does (lower agent, then earliest start, then lower task index).
+    """
+    from masc.tasking.bundle import EPS, AgentPlan, compute_bids
+
+    score = score or MitScore()
+    plans = [AgentPlan() for _ in range(prob.n_agents)]
+    taken = np.zeros(prob.n_tasks, dtype=bool)
+    total = 0.0
+    while True:
+        best: tuple[float, int, int, int, float] | None = None
+        for i in range(prob.n_agents):
+            if len(plans[i].bundle) >= prob.max_depth:
+                continue
+            bids, slot, start = compute_bids(prob, score, i, plans[i])
+            bids = np.where(taken, 0.0, bids)
+            if not bids.max() > 0:
+                continue
+            top = np.flatnonzero(bids == bids.max())
+            j = int(top[np.argmin(prob.start[top])])
+            if best is None or bids[j] - best[0] > EPS:
+                best = (float(bids[j]), i, j, int(slot[j]), float(start[j]))
+        if best is None:
+            return total, [list(p.path) for p in plans]
+        v, i, j, s, t = best
+        taken[j] = True
+        total += v
+        plans[i].path.insert(s, j)
+        plans[i].times.insert(s, t)
+        plans[i].scores.insert(s, v)
+        plans[i].bundle.append(j)
+        plans[i].invalidate()
