@@ -36,7 +36,7 @@ def test_cli_run_default_scenario_writes_the_run_folder(masc_cli: MascCli, tmp_p
     assert METRIC_KEYS <= set(metrics)
     assert metrics["converged"] is True and metrics["conflicts"] == 0
     assert metrics["assigned_tasks"] == 5 and metrics["total_score"] > 400
-    for png in ("map.png", "map3d.png", "gantt.png", "animation.gif"):
+    for png in ("map.png", "map3d.png", "gantt.png", "animation.gif", "consensus_rounds.gif"):
         assert (out / png).stat().st_size > 5000
     index = json.loads((out / "schedules" / "index.json").read_text())
     assert len(index["schedules"]) == 5 and index["world"]["x_min_m"] == -2.0

@@ -159,3 +159,19 @@ def test_exact_optimum_small_brute_force() -> None:
 
     best = max(sequence_score(prob, MitScore(), 0, s)[0] for s in [(), (0,), (1,), (0, 1), (1, 0)] if s)
     assert optimum(prob)[0] == pytest.approx(max(best, 0.0))
+
+
+def test_planned_positions_follow_the_schedule() -> None:
+    from masc.tasking.schedules import planned_positions
+
+    prob = mit_instance(3, 8, 7, 3, 1500.0)
+    res = run_cbba(prob)
+    for i, p in enumerate(res.plans):
+        if not p.path:
+            continue
+        t = np.array([0.0, *p.times, p.times[-1] + prob.duration[p.path[-1]]])
+        pos = planned_positions(prob, res, t)
+        assert np.allclose(pos[0, i], prob.agent_xyz[i])
+        for k, j in enumerate(p.path):
+            assert np.allclose(pos[k + 1, i], prob.task_xyz[j])  # on site at its planned start
+        assert np.allclose(pos[-1, i], prob.task_xyz[p.path[-1]])

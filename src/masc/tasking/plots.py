@@ -143,6 +143,7 @@ def plot_gantt(path: Path, prob: Problem, paths: list[list[int]], times: list[li
     ax.set_yticks(range(n))
     ax.set_yticklabels([f"A{prob.agent_ids[i]} ({prob.agent_types[i]})" for i in range(n)], fontsize=8)
     ax.invert_yaxis()
+    ax.set_xlim(left=min(0.0, float(prob.avail.min()) if n else 0.0))
     ax.set_xlabel("time, s")
     ax.set_title(title)
     ax.grid(axis="x", alpha=0.3)
@@ -168,3 +169,52 @@ def animate_rounds(path: Path, prob: Problem, history: list[list[tuple[int, ...]
         _draw_map(ax, prob, paths, world, f"CBBA round {k + 1} of {frames}")
 
     return save_gif(fig, update, frames, path, fps=2)
+
+
+def animate_schedules(
+    path: Path,
+    prob: Problem,
+    paths: list[list[int]],
+    times: list[list[float]],
+    positions: np.ndarray,
+    t_s: np.ndarray,
+    world: dict[str, float],
+) -> Path:
+    """GIF of the agents flying their schedules: planned paths, current positions, serviced tasks filled."""
+    fig, ax = figure(8.5, 7.0)
+    start_of = {j: t for p, ts in zip(paths, times, strict=True) for j, t in zip(p, ts, strict=True)}
+
+    def update(k: int) -> None:
+        ax.clear()
+        _draw_map(ax, prob, paths, world, f"Agents flying their schedules: t = {t_s[k]:.0f} s")
+        for line in ax.get_lines():
+            line.set_alpha(0.3)
+        done = [j for j, t in start_of.items() if t + prob.duration[j] <= t_s[k]]
+        busy = [j for j, t in start_of.items() if t <= t_s[k] < t + prob.duration[j]]
+        if done:
+            ax.scatter(
+                prob.task_xyz[done, 0], prob.task_xyz[done, 1], s=260, facecolors="none", edgecolors="g", lw=2, zorder=6
+            )
+        if busy:
+            ax.scatter(
+                prob.task_xyz[busy, 0],
+                prob.task_xyz[busy, 1],
+                s=260,
+                facecolors="none",
+                edgecolors="orange",
+                lw=2,
+                zorder=6,
+            )
+        for i in range(prob.n_agents):
+            ax.scatter(
+                [positions[k, i, 0]],
+                [positions[k, i, 1]],
+                marker="o",
+                s=140,
+                color=colour(i),
+                edgecolors="k",
+                lw=1.5,
+                zorder=7,
+            )
+
+    return save_gif(fig, update, len(t_s), path, fps=8)

@@ -175,3 +175,25 @@ def assignment_report(prob: Problem, result: CbbaResult) -> dict[str, Any]:
         "components": comps,
         "tasks_claimed_by_several_components": sorted(t for t, cs in claimed.items() if len(cs) > 1),
     }
+
+
+def planned_positions(prob: Problem, result: CbbaResult, t_s: np.ndarray) -> np.ndarray:
+    """Where each agent is at times ``t_s`` (T,) when it flies its schedule: (T, N, 3), m.
+
+    An agent waits at its start until ``avail_s``; it leaves for its next task when the previous service ends
+    (or at ``avail_s``), flies straight at ``nom_vel`` and waits at the task until the planned start.
+    """
+    t_s = np.asarray(t_s, float)
+    out = np.repeat(np.asarray(prob.agent_xyz, float)[None], t_s.size, axis=0)
+    for i, plan in enumerate(result.plans):
+        pos = np.asarray(prob.agent_xyz[i], float)
+        free = float(prob.avail[i])
+        for j, start in zip(plan.path, plan.times, strict=True):
+            target = np.asarray(prob.task_xyz[j], float)
+            fly = float(np.linalg.norm(target - pos)) / float(prob.nom_vel[i])
+            frac = np.clip((t_s - free) / fly, 0.0, 1.0) if fly > 0 else (t_s >= free).astype(float)
+            moving = t_s >= free
+            out[moving, i] = pos + frac[moving, None] * (target - pos)
+            pos = target
+            free = start + float(prob.duration[j])
+    return out

@@ -13,7 +13,7 @@ from masc.sim.registry import RunOptions, Toolbox
 from masc.sim.runfolder import RunFolder
 from masc.tasking.engine import CbbaOptions, CbbaResult, adjacency_for, run_cbba
 from masc.tasking.problem import Problem
-from masc.tasking.schedules import assignment_report, write_schedules
+from masc.tasking.schedules import assignment_report, planned_positions, write_schedules
 from masc.tasking.scoring import get_score, real_score
 
 NODE_ENGINE_MAX_PAIRS = 20000
@@ -103,7 +103,11 @@ def run(scenario: TaskingScenario, folder: RunFolder, options: RunOptions) -> di
     plots.plot_gantt(folder.path("gantt.png"), prob, res.paths, res.times, "Schedules against time windows")
     progress(0.8)
     if options.animate:
-        plots.animate_rounds(folder.path("animation.gif"), prob, res.history, world)
+        ends = [t + prob.duration[j] for p in res.plans for j, t in zip(p.path, p.times, strict=True)]
+        t_s = np.linspace(0.0, max([1.0, *ends]) * 1.02, 60)
+        pos = planned_positions(prob, res, t_s)
+        plots.animate_schedules(folder.path("animation.gif"), prob, res.paths, res.times, pos, t_s, world)
+        plots.animate_rounds(folder.path("consensus_rounds.gif"), prob, res.history, world)
     progress(1.0)
     bid_total = float(sum(res.winner_bids[i, j] for i, p in enumerate(res.plans) for j in p.bundle))
     return {
