@@ -119,3 +119,17 @@ def test_random_command_writes_a_valid_reproducible_scenario(masc_cli: MascCli, 
     r = masc_cli("tasking", "random", "--agents", "0", "--tasks", "3", "-o", str(tmp_path / "c.yaml"))
     assert r.returncode == 2 and "--agents" in r.stderr and "Traceback" not in r.stderr
     assert masc_cli("validate", str(f1)).returncode == 0
+
+
+def test_example_runs(tmp_path: Path) -> None:
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "tasking_basic", Path(__file__).parents[2] / "examples/tasking_basic.py"
+    )
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    res = mod.run(out=tmp_path, n_agents=4, n_tasks=8)
+    assert res["example2"]["assigned_tasks"] == 7 and res["random_ring"]["converged"]
+    assert res["random_ring"]["diameter"] == 2
