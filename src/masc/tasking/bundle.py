@@ -120,12 +120,19 @@ def bundle_add(
     winners: np.ndarray,
     winner_bids: np.ndarray,
     bid_warping: bool = False,
+    row: int | None = None,
 ) -> bool:
-    """Greedily add tasks (CBBA_BundleAdd.m); updates ``winners`` / ``winner_bids`` in place; True on a new bid."""
+    """Greedily add tasks (CBBA_BundleAdd.m); updates ``winners`` / ``winner_bids`` in place; True on a new bid.
+
+    ``agent`` is the agent's identity (tie-break rank, the value written into ``winners``); ``row`` is its row
+    in ``prob``'s agent arrays (default ``agent``; 0 for a node holding only its own row, see
+    :meth:`Problem.local`).
+    """
     new_bid = False
+    r = agent if row is None else row
     while len(plan.bundle) < prob.max_depth:
         if plan._bids is None:
-            plan._bids, plan._slot, plan._time = compute_bids(prob, score, agent, plan)
+            plan._bids, plan._slot, plan._time = compute_bids(prob, score, r, plan)
         bids = plan._bids
         assert plan._slot is not None and plan._time is not None
         if bid_warping and plan.bundle_bids:
@@ -161,8 +168,9 @@ def bundle_phase(
     winners: np.ndarray,
     winner_bids: np.ndarray,
     bid_warping: bool = False,
+    row: int | None = None,
 ) -> tuple[bool, bool]:
     """Remove outbid tasks then add new ones (CBBA_Bundle.m); returns ``(released, new_bid)``."""
     released = bundle_remove(plan, agent, winners, winner_bids)
-    new_bid = bundle_add(prob, score, agent, plan, winners, winner_bids, bid_warping)
+    new_bid = bundle_add(prob, score, agent, plan, winners, winner_bids, bid_warping, row)
     return released, new_bid

@@ -43,15 +43,15 @@ class CbbaNode:
 
     Parameters
     ----------
-    prob : the mission (tasks, compatibility); the node uses only its own agent row of the agent arrays
+    prob : the mission; the node keeps only ``prob.local(agent)`` (its own agent row and the tasks)
     agent : own index
     score : score function
     bid_warping : bid min(marginal gain, previous bid)
     """
 
     def __init__(self, prob: Problem, agent: int, score: ScoreFunction, bid_warping: bool = False) -> None:
-        self.prob = prob
         self.agent = int(agent)
+        self.prob = prob.local(self.agent)  # own row and the task set: nothing about the other agents
         self.score = score
         self.bid_warping = bid_warping
         self.winners = np.full(prob.n_tasks, -1, dtype=np.int64)
@@ -79,7 +79,7 @@ class CbbaNode:
         before = (self.winners.copy(), self.winner_bids.copy(), tuple(self.plan.bundle))
         self.consensus(inbox)
         _released, new_bid = bundle_phase(
-            self.prob, self.score, self.agent, self.plan, self.winners, self.winner_bids, self.bid_warping
+            self.prob, self.score, self.agent, self.plan, self.winners, self.winner_bids, self.bid_warping, row=0
         )
         changed = (
             not np.array_equal(before[0], self.winners)

@@ -90,6 +90,28 @@ class Problem:
             arr.setflags(write=False)
             object.__setattr__(self, name, arr)
 
+    def local(self, agent: int) -> Problem:
+        """The part of the problem agent ``agent`` knows: its own row of the agent arrays and every task."""
+        sl = slice(agent, agent + 1)
+        return Problem(
+            agent_ids=self.agent_ids[sl],
+            agent_types=self.agent_types[sl],
+            agent_xyz=self.agent_xyz[sl],
+            nom_vel=self.nom_vel[sl],
+            avail=self.avail[sl],
+            fuel=self.fuel[sl],
+            task_ids=self.task_ids,
+            task_types=self.task_types,
+            task_xyz=self.task_xyz,
+            value=self.value,
+            start=self.start,
+            end=self.end,
+            duration=self.duration,
+            lam=self.lam,
+            compat=self.compat[sl],
+            max_depth=self.max_depth,
+        )
+
     @property
     def n_agents(self) -> int:
         return len(self.agent_ids)
