@@ -133,3 +133,27 @@ def test_example_runs(tmp_path: Path) -> None:
     res = mod.run(out=tmp_path, n_agents=4, n_tasks=8)
     assert res["example2"]["assigned_tasks"] == 7 and res["random_ring"]["converged"]
     assert res["random_ring"]["diameter"] == 2
+
+
+def test_disconnected_network_reports_each_component(tmp_path: Path) -> None:
+    from masc.sim.registry import scenario_resource
+
+    sc = load_scenario_file(scenario_resource("tasking-example2.yaml"), TaskingScenario)
+    net = sc.network.model_copy(update={"graph": "edges", "edges": [(1, 3), (2, 4)]})  # {1,3}, {2,4}, {5}
+    _, metrics = execute(TOOLBOX, sc.model_copy(update={"network": net}), tmp_path / "run")
+    report = json.loads((tmp_path / "run" / "assignment.json").read_text())
+    groups = sorted(c["agent_ids"] for c in report["components"])
+    assert groups == [[1, 3], [2, 4], [5]] and metrics["components"] == 3
+    assert all(c["agree"] for c in report["components"]) and metrics["converged"]
+    # type-2 agents 3, 4 and 5 sit in three components and all want type-2 tasks: some are double-booked
+    assert metrics["conflicts"] == len(report["tasks_claimed_by_several_components"]) > 0
+    assert sum(len(c["tasks"]) for c in report["components"]) == len(report["assignment"])
+    assert metrics["assigned_tasks"] == len({e["task_id"] for e in report["assignment"]})
+
+
+def test_shipped_scenarios_validate(masc_cli: MascCli) -> None:
+    root = Path(__file__).parents[2] / "src/masc/scenarios"
+    files = sorted(str(p) for p in root.glob("tasking*.yaml"))
+    assert len(files) == 3
+    r = masc_cli("validate", *files)
+    assert r.returncode == 0 and r.stdout.count("valid tasking scenario") == 3

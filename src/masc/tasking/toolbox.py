@@ -97,7 +97,8 @@ def run(scenario: TaskingScenario, folder: RunFolder, options: RunOptions) -> di
             "assigned_tasks": assigned_per_round,
         }
     )
-    title = f"CBBA: {len(report['assignment'])}/{prob.n_tasks} tasks, score {res.total_score:.1f}"
+    assigned = len({e["task_id"] for e in report["assignment"]})
+    title = f"CBBA: {assigned}/{prob.n_tasks} tasks, score {res.total_score:.1f}"
     plots.plot_map(folder.path("map.png"), prob, res.paths, world, title)
     plots.plot_map_3d(folder.path("map3d.png"), prob, res.paths, res.times, title)
     plots.plot_gantt(folder.path("gantt.png"), prob, res.paths, res.times, "Schedules against time windows")
@@ -117,7 +118,7 @@ def run(scenario: TaskingScenario, folder: RunFolder, options: RunOptions) -> di
         "rounds": res.rounds,
         "settle_round": res.settle_round,
         "converged": res.converged,
-        "assigned_tasks": len(report["assignment"]),
+        "assigned_tasks": assigned,
         "conflicts": res.conflicts(),
         "messages": res.messages,
         "deliveries": res.deliveries,
