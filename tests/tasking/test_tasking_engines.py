@@ -175,3 +175,23 @@ def test_planned_positions_follow_the_schedule() -> None:
         for k, j in enumerate(p.path):
             assert np.allclose(pos[k + 1, i], prob.task_xyz[j])  # on site at its planned start
         assert np.allclose(pos[-1, i], prob.task_xyz[p.path[-1]])
+
+
+def test_agent_node_contract_same_inputs_same_decisions_inputs_untouched() -> None:
+    prob = mit_instance(4, 9, 11, 3, 1500.0)
+    first = [CbbaNode(prob, k, MitScore()).act(0.0, None, None, [])[1][0] for k in range(4)]
+    inbox = [first[0], first[3], first[2]]
+    saved = [{k: v.copy() for k, v in m.payload.items()} for m in inbox]
+    runs = []
+    for _ in range(2):
+        node = CbbaNode(prob, 1, MitScore())
+        r0, o0 = node.act(0.0, None, None, [])
+        r1, o1 = node.act(1.0, None, None, list(inbox))
+        runs.append((r0, r1, o0[0].payload, o1[0].payload))
+        assert all(m.sender == 1 for m in o0 + o1)
+    assert runs[0][0] == runs[1][0] and runs[0][1] == runs[1][1]
+    for key in ("winners", "bids", "timestamps"):
+        assert np.array_equal(runs[0][3][key], runs[1][3][key])
+    for m, s in zip(inbox, saved, strict=True):
+        assert all(np.array_equal(m.payload[k], s[k]) for k in s), "the node mutated a received message"
+    assert runs[0][3]["timestamps"][[0, 2, 3]].tolist() == [1.0, 1.0, 1.0]  # s_ik <- T for each sender
