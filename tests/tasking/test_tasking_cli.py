@@ -157,3 +157,22 @@ def test_shipped_scenarios_validate(masc_cli: MascCli) -> None:
     assert len(files) == 3
     r = masc_cli("validate", *files)
     assert r.returncode == 0 and r.stdout.count("valid tasking scenario") == 3
+
+
+def test_agent_without_tasks_gets_an_empty_schedule_and_instance_is_written(tmp_path: Path) -> None:
+    from masc.sim.registry import scenario_resource
+
+    sc = load_scenario_file(scenario_resource("tasking-example2.yaml"), TaskingScenario)
+    sc = sc.model_copy(update={"compatibility": {"TYPE1": ["TYPE1"], "TYPE2": []}})
+    _, metrics = execute(TOOLBOX, sc, tmp_path / "r")
+    assert metrics["assigned_tasks"] == 3
+    mat = scipy.io.loadmat(tmp_path / "r/schedules/uav_4.mat")
+    assert mat["task_xyz_m"].shape == (0, 3) and mat["path_xyz_m"].shape == (1, 3) and mat["task_ids"].size == 0
+    js = read_schedule_json(tmp_path / "r/schedules/uav_4.json")
+    assert js["task_types"] == [] and js["path_xyz_m"].shape == (1, 3)
+    # a random scenario's drawn instance is written out and reproduces the run
+    _, m1 = execute(TOOLBOX, TaskingScenario(seed=9), tmp_path / "rand")
+    inst = load_scenario_file(tmp_path / "rand/instance.yaml", TaskingScenario)
+    assert len(inst.agents) == 5 and len(inst.tasks) == 7
+    _, m2 = execute(TOOLBOX, inst, tmp_path / "again")
+    assert m1["total_score"] == m2["total_score"] and m1["assigned_tasks"] == m2["assigned_tasks"]

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+import yaml
 
 from masc.comms.network import Network, NetworkParams
 from masc.core.rng import streams
@@ -76,7 +77,8 @@ def solve(sc: TaskingScenario, record_history: bool = True) -> tuple[Problem, Cb
 
 
 def run(scenario: TaskingScenario, folder: RunFolder, options: RunOptions) -> dict[str, Any]:
-    """Solve, then write assignment.json, schedules/, timeseries.npz, map.png, map3d.png, gantt.png (+ GIF)."""
+    """Solve, then write instance.yaml, assignment.json, schedules/, timeseries.npz, map.png, map3d.png, gantt.png
+    (+ animation.gif and consensus_rounds.gif)."""
     from masc.tasking import plots
 
     progress = options.progress or (lambda _f: None)
@@ -85,6 +87,11 @@ def run(scenario: TaskingScenario, folder: RunFolder, options: RunOptions) -> di
     progress(0.4)
     score = get_score(sc.cbba.score)
     real, _rewards, lengths = real_score(prob, score, res.paths, res.times)
+    instance = sc.model_dump(mode="json", exclude_none=True)
+    instance.pop("random_agents", None)
+    instance.pop("random_tasks", None)
+    # the scenario with its agents and tasks listed (plain YAML: keeps .inf ranges)
+    folder.path("instance.yaml").write_text(yaml.safe_dump(instance, sort_keys=False), encoding="utf-8")
     report = assignment_report(prob, res)
     folder.write_json("assignment.json", report)
     world = sc.world.model_dump()
