@@ -9,7 +9,8 @@ Families (``masc.tasking.instances``): ``mit`` is MainTestScript.m's generator i
 ``uav`` a 10 km box with fixed-wing and multirotor UAVs at tens of m/s and windows of minutes. Times are of
 the vectorised engine in the default mode (best of 3 below 10 000 agent-task pairs); the rounds of the MIT
 stop rule (no new bid for N rounds) are given beside. Targets (issue 3): 40x120 <= 0.25 s, 100x1000 <= 10 s,
-mean ratio to the optimum >= 0.98 with the MIT scoring (2x6 and 3x7).
+mean ratio to the optimum >= 0.98 with the MIT scoring (2x6 and 3x7, MIT family). Ratios are also given for
+the path-fuel score with bid warping (optimum under the same score).
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ from typing import Any
 import numpy as np
 
 from masc.core.io import atomic_write_json
-from masc.tasking import CbbaOptions, MitScore, real_score, run_cbba
+from masc.tasking import CbbaOptions, MitScore, PathFuelScore, real_score, run_cbba
 from masc.tasking.exact import optimum
 from masc.tasking.instances import mit_like, uav_scale
 
@@ -75,16 +76,19 @@ def bench_size(family: str, n: int, m: int, seed: int = 0) -> dict[str, Any]:
     return row
 
 
-def bench_ratio(family: str, n: int, m: int, seeds: int) -> dict[str, Any]:
+def bench_ratio(family: str, n: int, m: int, seeds: int, scoring: str = "mit") -> dict[str, Any]:
+    """Mean / min CBBA score over the exact optimum; ``path_fuel`` runs CBBA with bid warping."""
+    score = MitScore() if scoring == "mit" else PathFuelScore()
     ratios = []
     for seed in range(seeds):
         prob = FAMILIES[family](n, m, 1000 + seed)
-        opt, _ = optimum(prob, MitScore())
-        res = run_cbba(prob, MitScore())
+        opt, _ = optimum(prob, score)
+        res = run_cbba(prob, score, options=CbbaOptions(bid_warping=scoring != "mit"))
         ratios.append(res.total_score / opt if opt > 0 else 1.0)
     r = np.asarray(ratios)
     return {
         "family": family,
+        "scoring": scoring,
         "agents": n,
         "tasks": m,
         "instances": seeds,
@@ -102,7 +106,9 @@ def main(argv: list[str] | None = None) -> int:
     sizes = QUICK_SIZES if args.quick else SIZES
     seeds = 20 if args.quick else 100
     rows = [bench_size(f, n, m) for f in FAMILIES for n, m in sizes]
-    ratios = [bench_ratio(f, n, m, seeds) for f in FAMILIES for n, m in [(2, 6), (3, 7)]]
+    ratios = [
+        bench_ratio(f, n, m, seeds, sc) for sc in ("mit", "path_fuel") for f in FAMILIES for n, m in [(2, 6), (3, 7)]
+    ]
 
     print(
         f"{'family':<6} {'N x M':>9} {'time s':>8} {'rounds':>6} {'settle':>6} {'msgs':>6} {'score':>10} "
@@ -117,18 +123,22 @@ def main(argv: list[str] | None = None) -> int:
             f"{r['mit_mode_wall_time_s']:7.3f} {nodes}"
         )
     print()
-    print(f"{'family':<6} {'N x M':>6} {'instances':>9} {'mean ratio':>10} {'min ratio':>9} {'optimal':>8}")
+    print(
+        f"{'family':<6} {'scoring':<18} {'N x M':>6} {'instances':>9} {'mean ratio':>10} {'min ratio':>9} "
+        f"{'optimal':>8}"
+    )
     for r in ratios:
+        label = "mit" if r["scoring"] == "mit" else "path_fuel+warping"
         print(
-            f"{r['family']:<6} {r['agents']:>2}x{r['tasks']:<3} {r['instances']:9d} {r['mean_ratio']:10.4f} "
-            f"{r['min_ratio']:9.4f} {r['optimal_share']:8.2%}"
+            f"{r['family']:<6} {label:<18} {r['agents']:>2}x{r['tasks']:<3} {r['instances']:9d} "
+            f"{r['mean_ratio']:10.4f} {r['min_ratio']:9.4f} {r['optimal_share']:8.2%}"
         )
 
     def time_of(n: int, m: int) -> float | None:
         vals = [r["wall_time_s"] for r in rows if (r["agents"], r["tasks"]) == (n, m)]
         return max(vals) if vals else None
 
-    mit_mean = float(np.mean([r["mean_ratio"] for r in ratios if r["family"] == "mit"]))
+    mit_mean = float(np.mean([r["mean_ratio"] for r in ratios if r["family"] == "mit" and r["scoring"] == "mit"]))
     checks = {
         "40x120 <= 0.25 s": (time_of(40, 120), TARGETS["40x120_s"], "<="),
         "100x1000 <= 10 s": (time_of(100, 1000), TARGETS["100x1000_s"], "<="),
