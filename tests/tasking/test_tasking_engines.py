@@ -195,3 +195,14 @@ def test_agent_node_contract_same_inputs_same_decisions_inputs_untouched() -> No
     for m, s in zip(inbox, saved, strict=True):
         assert all(np.array_equal(m.payload[k], s[k]) for k in s), "the node mutated a received message"
     assert runs[0][3]["timestamps"][[0, 2, 3]].tolist() == [1.0, 1.0, 1.0]  # s_ik <- T for each sender
+
+
+def test_lossy_links_still_agree_with_enough_quiet_rounds() -> None:
+    for seed in range(8):
+        prob = mit_instance(6, 12, seed, 3, 1500.0)
+        adj = graph("ring", 6)
+        res = run_cbba(prob, MitScore(), adj, _net(adj, 0.4, seed), CbbaOptions(quiet_rounds=25), engine="fast")
+        assert res.converged and res.conflicts() == 0
+        assert res.deliveries < res.messages * 2  # some of the two deliveries per broadcast were lost
+        lossless = run_cbba(prob, MitScore(), adj)
+        assert res.total_score == pytest.approx(lossless.total_score)
