@@ -1,0 +1,300 @@
+"""Air-net coverage agent nodes: the seed's per-UAV steps, one node per UAV.
+
+Every control step, agent ``i`` (seed Part V, steps 1-5 and connectivity maintenance):
+
+1. reads its inbox: the broadcasts ``{station s_j, position p_j, velocity, heard ids}`` of the neighbours
+   whose links reached it (the network model decides; a failed UAV sends nothing and simply vanishes);
+2. computes its Voronoi cell ``V_i`` in the area from its own station and the neighbours' stations;
+3. computes the coverage cost ``H_i(x) = max_{q in V_i} ||q - x||`` and its minimiser ``c_i`` (minimax
+   centre); the shortfall ``max(H_i(x) - R_eff, 0)`` with ``R_eff = Rc - r_loiter`` is what a disk of
+   radius ``Rc`` whose centre circles ``x`` at radius ``r_loiter`` leaves uncovered in the worst phase;
+4. adds the travel-time term: ``J(x) = max(H_i(x) - R_eff, 0) / v + w T_i(x)`` over points ``x`` on the
+   segment from ``s_i`` to ``c_i``, with ``T_i(x) = ||x - k_i|| / v + Delta psi / omega`` the time for the
+   UAV's turn centre ``k_i`` to reach ``x`` under the turn-rate limit (``w < 1``: coverage first; when the
+   cell is covered anyway, the nearest covering station wins);
+5. moves its station towards the best ``x`` by at most ``plan_speed * dt``, inside the link-preserving disks
+   of its kept (RNG) links (:mod:`masc.coverage.connectivity`), and
+6. flies: the fixed-wing node joins the phase-synchronised loiter around its station along a Dubins
+   rendezvous path (:mod:`masc.coverage.dubins`); a link guard turns it towards a kept physical neighbour
+   when the predicted range of that link would exceed ``range - guard``. The single-integrator node
+   (``matlab`` mode) moves its position by at most ``VR`` per step: its position is its station.
+
+Symbols -> names: ``s_i`` ``station``; ``c_i`` ``centre``; ``R_eff`` ``effective_radius``; ``w``
+``travel_weight``; ``k_i`` ``turn_centre``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import shapely
+from shapely.geometry.base import BaseGeometry
+
+from masc.comms.network import Message
+from masc.coverage.connectivity import constrained_step, rng_keep
+from masc.coverage.dubins import plan_rendezvous
+from masc.coverage.voronoi import cell_vertices, farthest_distance, minimax_centre, voronoi_cell
+from masc.vehicles.guidance import PSI, V, X, Y
+
+LAMBDAS = np.linspace(0.0, 1.0, 11)
+_ANG = np.linspace(0.0, 2 * np.pi, 72, endpoint=False)
+_RING = np.column_stack([np.cos(_ANG), np.sin(_ANG)])
+
+
+@dataclass(frozen=True)
+class CoverageParams:
+    """Parameters shared by every node (SI units)."""
+
+    area: BaseGeometry
+    coverage_radius: float
+    link_range: float
+    link_margin: float
+    speed: float
+    omega: float  # turn rate, rad/s (0 in matlab mode)
+    loiter_radius: float
+    dt: float
+    plan_speed: float
+    travel_weight: float
+    altitude: float = 150.0
+    psi_ref0: float = 0.0
+    gradient_gain: float = 0.05
+    deploy_factor: float = 1.5
+    loiter_weight: float = 1.0
+    guard_m: float = 15.0
+    guard_horizon_s: float = 6.0
+
+    @property
+    def reach(self) -> float:
+        """Longest planned station link, m."""
+        return self.link_range - self.link_margin
+
+    @property
+    def effective_radius(self) -> float:
+        """Radius covered in every loiter phase, m."""
+        return self.coverage_radius - self.loiter_radius
+
+    @property
+    def gradient_radius(self) -> float:
+        """Disk radius of the covered-area ascent, m (``Rc - loiter_weight * r_loiter``)."""
+        return self.coverage_radius - self.loiter_weight * self.loiter_radius
+
+
+def _payload(inbox: list[Message]) -> dict[int, dict[str, Any]]:
+    out: dict[int, dict[str, Any]] = {}
+    for m in inbox:
+        if isinstance(m.payload, dict) and m.payload.get("type") == "coverage":
+            out[int(m.sender)] = m.payload
+    return out
+
+
+class StationPlanner:
+    """Steps 2-5: the station a UAV plans to hold, from what its neighbours broadcast."""
+
+    def __init__(self, uav_id: int, station: np.ndarray, params: CoverageParams) -> None:
+        self.id = uav_id
+        self.station = np.asarray(station, float).copy()
+        self.p = params
+        self.cell: BaseGeometry | None = None
+        self.cell_radius = float("nan")
+        self.kept: list[int] = []
+        self.started = False
+        self.heard_once = False
+
+    def update(self, neigh: dict[int, dict[str, Any]], turn_centre: np.ndarray, psi: float) -> np.ndarray:
+        """The next station from the neighbours' broadcasts (id -> payload) of the same snapshot."""
+        p = self.p
+        if not self.started:  # step 1 of the seed: initialise (announce the station, learn the neighbours)
+            if neigh or self.heard_once:
+                self._spread(neigh)
+                self.started = True
+            self.heard_once = True
+            return self.station
+        ids = sorted(neigh)
+        others = [np.asarray(neigh[j]["station"], float) for j in ids]
+        ties = [1 if self.id < j else -1 for j in ids]
+        cell = voronoi_cell(p.area, self.station, others, ties)
+        self.cell = cell
+        if cell.is_empty:
+            centre = np.asarray(p.area.centroid.coords[0], float)
+            target = centre
+        else:
+            centre, self.cell_radius = minimax_centre(cell)
+            if self.cell_radius > p.deploy_factor * p.gradient_radius:
+                target = self._best_on_segment(cell, centre, turn_centre, psi)
+            else:
+                target = self._gradient_step(cell)
+        step = target - self.station
+        n = float(np.hypot(*step))
+        max_step = p.plan_speed * p.dt
+        if n > max_step:
+            target = self.station + step * (max_step / n)
+        stations = {j: np.asarray(neigh[j]["station"], float) for j in ids}
+        heard_by = {j: frozenset(int(k) for k in neigh[j]["heard"]) for j in ids}
+        self.kept = rng_keep(self.id, self.station, stations, heard_by, p.reach)
+        partners = np.array([stations[j] for j in self.kept]).reshape(-1, 2)
+        self.station = constrained_step(self.station, target, partners, p.reach)
+        return self.station
+
+    def _spread(self, neigh: dict[int, dict[str, Any]]) -> None:
+        """First plan: slots evenly spaced on a ring around the start cluster, in the order of the bearings.
+
+        A UAV inside the start cluster would otherwise keep an inner Voronoi cell (a hub) that the
+        disk-covering iteration rarely leaves; on the ring every UAV starts in convex position. Each agent
+        ranks the bearings of the cluster it hears from the cluster's centroid and takes the slot of its
+        rank, so the agents of a cluster that hears itself agree without further messages. The chord
+        between slots, ``2 rho sin(pi / n)``, is kept below the link reach.
+        """
+        ids = sorted([*neigh, self.id])
+        pts = {j: np.asarray(neigh[j]["pos"], float) for j in neigh}
+        pts[self.id] = self.station
+        c = np.mean([pts[j] for j in ids], axis=0)
+        bearing = {j: float(np.arctan2(*(pts[j] - c)[::-1])) for j in ids}
+        order = sorted(ids, key=lambda j: (bearing[j], j))
+        n = len(order)
+        offsets = np.array([bearing[j] - 2 * np.pi * k / n for k, j in enumerate(order)])
+        theta0 = float(np.angle(np.exp(1j * offsets).mean())) if n > 1 else bearing[self.id]
+        theta = theta0 + 2 * np.pi * order.index(self.id) / n
+        rho = 0.5 * float(np.sqrt(self.p.area.area / np.pi))
+        if n > 1:
+            rho = min(rho, 0.9 * self.p.reach / (2 * np.sin(np.pi / n)) if n > 2 else 0.45 * self.p.reach)
+        self.station = c + rho * np.array([np.cos(theta), np.sin(theta)])
+
+    def _gradient_step(self, cell: BaseGeometry) -> np.ndarray:
+        """Ascent step on the covered area: ``dA/ds_i = integral of the outward normal over arcs in V_i``."""
+        p = self.p
+        r = p.gradient_radius
+        pts = self.station[None, :] + r * _RING
+        inside = np.asarray(shapely.covers(cell, shapely.points(pts)), dtype=bool)
+        g = _RING[inside].sum(axis=0) * (2 * np.pi * r / len(_RING))
+        n = float(np.hypot(*g))
+        if n < 1e-12:
+            return self.station.copy()
+        return np.asarray(self.station + g / n * min(p.plan_speed * p.dt, p.gradient_gain * n))
+
+    def _best_on_segment(self, cell: BaseGeometry, centre: np.ndarray, turn_centre: np.ndarray, psi: float) -> np.ndarray:
+        p = self.p
+        cand = self.station[None, :] + LAMBDAS[:, None] * (centre - self.station)[None, :]
+        h = farthest_distance(cell_vertices(cell), cand)
+        shortfall = np.maximum(h - p.effective_radius, 0.0) / p.speed
+        d = cand - turn_centre[None, :]
+        dist = np.hypot(d[:, 0], d[:, 1])
+        travel = dist / p.speed
+        if p.omega > 0:
+            bearing = np.arctan2(d[:, 0], d[:, 1])  # yaw convention
+            dpsi = np.abs(np.angle(np.exp(1j * (bearing - psi))))
+            travel = travel + np.where(dist > 1.0, dpsi / p.omega, 0.0)
+        cost = shortfall + p.travel_weight * travel
+        return np.asarray(cand[int(np.argmin(cost))])
+
+
+class FixedWingCoverageAgent:
+    """A fixed-wing air-net UAV: plans its station, joins the synchronised loiter, guards its links.
+
+    ``own`` is its guidance-model state row (x, y, h, v, psi, phi, gamma); the command is
+    (airspeed m/s, altitude m, yaw rad).
+    """
+
+    def __init__(self, uav_id: int, start_station: np.ndarray, params: CoverageParams) -> None:
+        self.id = uav_id
+        self.p = params
+        self.planner = StationPlanner(uav_id, start_station, params)
+        self.mode = "transit"
+        self.guarding = False
+        self.tau_s = float("nan")
+
+    @property
+    def station(self) -> np.ndarray:
+        return self.planner.station
+
+    def act(self, t: float, own: np.ndarray, sensed: Any, inbox: list[Message]) -> tuple[np.ndarray, list[Message]]:
+        p = self.p
+        pos = own[[X, Y]]
+        psi = float(own[PSI])
+        vel = own[V] * np.array([np.sin(psi), np.cos(psi)])
+        turn_centre = pos + p.loiter_radius * np.array([np.cos(psi), -np.sin(psi)])
+        neigh = _payload(inbox)
+        station = self.planner.update(neigh, turn_centre, psi)
+        plan = plan_rendezvous(pos, psi, station, t, p.psi_ref0, p.omega, p.speed, p.loiter_radius, p.dt)
+        self.tau_s = plan.tau_s
+        self.mode = "loiter" if plan.found and plan.tau_s <= 2 * p.dt + 1e-9 else "transit"
+        if plan.first == "S":
+            yaw_c = psi
+        else:
+            amount = min(np.pi - 0.05, plan.first_amount + p.omega * 1.5)
+            yaw_c = psi + amount if plan.first == "R" else psi - amount
+        yaw_c = self._guard(pos, vel, neigh, yaw_c)
+        heard = tuple(sorted(neigh))
+        msg = Message(
+            sender=self.id,
+            payload={"type": "coverage", "station": station.copy(), "pos": pos.copy(), "vel": vel, "heard": heard,
+                     "cell_radius": self.planner.cell_radius},
+            t_sent=t,
+        )
+        return np.array([p.speed, p.altitude, yaw_c]), [msg]
+
+    def _guard(self, pos: np.ndarray, vel: np.ndarray, neigh: dict[int, dict[str, Any]], yaw_c: float) -> float:
+        """Turn towards kept physical neighbours whose link is predicted to stretch past ``range - guard``."""
+        p = self.p
+        positions = {j: np.asarray(neigh[j]["pos"], float) for j in neigh}
+        heard_by = {j: frozenset(int(k) for k in neigh[j]["heard"]) for j in neigh}
+        kept = rng_keep(self.id, pos, positions, heard_by, p.link_range)
+        h = p.guard_horizon_s
+        pulls = []
+        for j in kept:
+            pj = positions[j] + np.asarray(neigh[j]["vel"], float) * h
+            pi = pos + vel * h
+            if float(np.hypot(*(pj - pi))) > p.link_range - p.guard_m:
+                pulls.append(pj - pos)
+        self.guarding = bool(pulls)
+        if not pulls:
+            return yaw_c
+        d = np.sum([u / max(np.hypot(*u), 1e-9) for u in pulls], axis=0)
+        return float(np.arctan2(d[0], d[1]))
+
+
+class IntegratorCoverageAgent:
+    """A single-integrator UAV of the seed's Matlab excerpt: its position is its station.
+
+    ``own`` is (x, y); the command is the velocity (vx, vy) for one step (|v| <= VR / dt).
+    """
+
+    def __init__(self, uav_id: int, start: np.ndarray, params: CoverageParams) -> None:
+        self.id = uav_id
+        self.p = params
+        self.planner = StationPlanner(uav_id, start, params)
+
+    @property
+    def station(self) -> np.ndarray:
+        return self.planner.station
+
+    def act(self, t: float, own: np.ndarray, sensed: Any, inbox: list[Message]) -> tuple[np.ndarray, list[Message]]:
+        p = self.p
+        neigh = _payload(inbox)
+        pos = np.asarray(own[:2], float)
+        station = self.planner.update(neigh, pos, 0.0)
+        goal = station
+        d = goal - pos
+        n = float(np.hypot(*d))
+        if n > p.speed * p.dt:
+            goal = pos + d * (p.speed * p.dt / n)
+        positions = {j: np.asarray(neigh[j]["pos"], float) for j in neigh}
+        heard_by = {j: frozenset(int(k) for k in neigh[j]["heard"]) for j in neigh}
+        kept = rng_keep(self.id, pos, positions, heard_by, p.link_range)
+        partners = np.array([positions[j] for j in kept]).reshape(-1, 2)
+        new = constrained_step(pos, goal, partners, p.link_range) if self.planner.started else pos
+        vel = (new - pos) / p.dt
+        heard = tuple(sorted(neigh))
+        msg = Message(
+            sender=self.id,
+            payload={"type": "coverage", "station": station.copy(), "pos": new.copy(), "vel": vel, "heard": heard,
+                     "cell_radius": self.planner.cell_radius},
+            t_sent=t,
+        )
+        return vel, [msg]
+
+
+def integrator_step(state: np.ndarray, command: np.ndarray, dt: float, rng: np.random.Generator | None = None) -> np.ndarray:
+    """Single integrators: ``x += u dt`` for states (n, 2) and velocities (n, 2)."""
+    return np.asarray(state, float) + np.asarray(command, float) * dt

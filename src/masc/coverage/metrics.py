@@ -1,0 +1,49 @@
+"""Figures of merit of a coverage run, from recorded time series (pure functions).
+
+* ``t_X_s``: the first time the covered share of the area reaches ``X``;
+* ``mean_coverage(a, b)``: the mean covered share over ``a <= t <= b``;
+* ``recovery_time_s``: after a failure at ``t_f``, the first ``t >= t_f`` with coverage ``>= level``, minus
+  ``t_f`` (0 when it never fell below; ``None`` when it never came back).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def first_time_at_least(t: np.ndarray, values: np.ndarray, level: float, after: float = -np.inf) -> float | None:
+    """First ``t >= after`` with ``values >= level``; None if never."""
+    t = np.asarray(t, float)
+    ok = (np.asarray(values, float) >= level - 1e-12) & (t >= after - 1e-9)
+    return float(t[int(np.argmax(ok))]) if ok.any() else None
+
+
+def mean_over(t: np.ndarray, values: np.ndarray, start: float, stop: float) -> float | None:
+    """Mean of ``values`` over ``start <= t <= stop``; None when no sample falls inside."""
+    t = np.asarray(t, float)
+    sel = (t >= start - 1e-9) & (t <= stop + 1e-9)
+    return float(np.asarray(values, float)[sel].mean()) if sel.any() else None
+
+
+def recovery_time(t: np.ndarray, coverage: np.ndarray, t_fail: float, level: float = 0.95) -> float | None:
+    """Seconds from a failure at ``t_fail`` until coverage is back at ``level`` (see module doc)."""
+    t = np.asarray(t, float)
+    cov = np.asarray(coverage, float)
+    after = t > t_fail + 1e-9
+    if not after.any():
+        return None
+    back = first_time_at_least(t[after], cov[after], level)
+    if back is None:
+        return None
+    first_after = float(t[after][0])
+    return 0.0 if back <= first_after else back - t_fail
+
+
+def downsample(t: np.ndarray, values: np.ndarray, every_s: float) -> dict[str, list[float]]:
+    """``{"t_s": [...], "coverage": [...]}`` sampled about every ``every_s`` seconds (last sample kept)."""
+    t = np.asarray(t, float)
+    if len(t) == 0:
+        return {"t_s": [], "coverage": []}
+    keep = np.unique(np.searchsorted(t, np.arange(t[0], t[-1] + 1e-9, every_s)).clip(0, len(t) - 1))
+    keep = np.union1d(keep, [len(t) - 1])
+    return {"t_s": [round(float(x), 6) for x in t[keep]], "coverage": [round(float(x), 6) for x in values[keep]]}

@@ -1,0 +1,220 @@
+"""Simulation of one coverage scenario on the shared run loop; returns time series and metrics.
+
+The order is the loop's (sense -> act -> deliver -> step -> record, :mod:`masc.sim.loop`). World events
+(failures) happen before a step: the network stops carrying the failed UAV's messages (``Network.fail``) and
+it leaves the coverage and connectivity figures. Coverage, connectivity and ``lambda_2`` are measured on the
+alive UAVs after every step.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from shapely.geometry import Polygon
+
+from masc.comms.network import Network, NetworkParams, algebraic_connectivity, is_connected
+from masc.core.geometry import min_separation, yaw_of
+from masc.core.rng import streams
+from masc.core.units import DEG, G0_M_S2
+from masc.coverage.agent import CoverageParams, FixedWingCoverageAgent, IntegratorCoverageAgent, integrator_step
+from masc.coverage.metrics import downsample, first_time_at_least, mean_over, recovery_time
+from masc.coverage.voronoi import coverage_grid, covered_fraction
+from masc.scenario.coverage import CoverageScenario
+from masc.sim.loop import ProgressFn, run_loop
+from masc.vehicles import guidance
+from masc.vehicles.envelope import envelope_violations
+from masc.vehicles.limits import FixedWingLimits
+
+
+@dataclass
+class CoverageResult:
+    """What a run produced: time series (T = steps + 1 samples), snapshots of the plans, and metrics."""
+
+    t: np.ndarray  # (T,)
+    pos: np.ndarray  # (T, n, 2)
+    station: np.ndarray  # (T, n, 2)
+    alive: np.ndarray  # (T, n) bool
+    coverage: np.ndarray  # (T,)
+    connected: np.ndarray  # (T,) bool
+    lambda2: np.ndarray  # (T,)
+    psi: np.ndarray  # (T, n)
+    metrics: dict[str, Any] = field(default_factory=dict)
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        return {
+            "t": self.t, "pos": self.pos, "station": self.station, "alive": self.alive,
+            "coverage": self.coverage, "connected": self.connected, "lambda2": self.lambda2, "psi": self.psi,
+        }
+
+
+def start_positions(sc: CoverageScenario, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """Start positions (n, 2) and yaws (n,) from the start cluster (the Matlab ``rand(n,2)*w - w/2``)."""
+    area = Polygon(sc.area_m)
+    if sc.start.positions_m is not None:
+        pos = np.asarray(sc.start.positions_m, float)
+    else:
+        c = np.asarray(sc.start.centre_m if sc.start.centre_m is not None else area.centroid.coords[0], float)
+        pos = c + rng.random((sc.n_uavs, 2)) * sc.start.width_m - sc.start.width_m / 2
+    if sc.start.heading == "random":
+        psi = rng.uniform(-np.pi, np.pi, sc.n_uavs)
+    elif sc.start.heading == "north":
+        psi = np.zeros(sc.n_uavs)
+    else:
+        away = pos - pos.mean(axis=0)
+        away[np.hypot(away[:, 0], away[:, 1]) < 1e-9] = (0.0, 1.0)
+        psi = np.asarray(yaw_of(away))
+    return pos, psi
+
+
+def fixed_wing_limits(sc: CoverageScenario) -> FixedWingLimits:
+    """Envelope for the scenario: airspeed fixed at ``speed``, the scenario's turn rate, enough bank for it."""
+    bank_needed = float(np.degrees(np.arctan(sc.speed_m_s * sc.turn_rate_max_deg_s * DEG / G0_M_S2)))
+    return FixedWingLimits(
+        v_min_m_s=sc.speed_m_s, v_max_m_s=sc.speed_m_s, a_max_m_s2=3.0,
+        yaw_rate_max_deg_s=sc.turn_rate_max_deg_s, bank_max_deg=max(12.0, 1.5 * bank_needed),
+    )
+
+
+def simulate(sc: CoverageScenario, progress: ProgressFn | None = None) -> CoverageResult:
+    """Run the scenario; metrics include everything except files."""
+    started = time.perf_counter()
+    rngs = streams(sc.seed, ["start", "network", "vehicles"])
+    area = Polygon(sc.area_m)
+    grid = coverage_grid(area, sc.grid_cell_m)
+    pos0, psi0 = start_positions(sc, rngs["start"])
+    n = sc.n_uavs
+    matlab = sc.mode == "matlab"
+    omega = 0.0 if matlab else sc.turn_rate_max_deg_s * DEG
+    params = CoverageParams(
+        area=area, coverage_radius=sc.coverage_radius_m, link_range=sc.link_range_m, link_margin=sc.link_margin_m,
+        speed=sc.speed_m_s, omega=omega, loiter_radius=sc.loiter_radius, dt=sc.dt_s,
+        plan_speed=sc.speed_m_s if matlab else sc.plan_speed_m_s, travel_weight=sc.travel_weight,
+        altitude=sc.altitude_m,
+    )
+    agents: list[Any]
+    if matlab:
+        agents = [IntegratorCoverageAgent(i, pos0[i], params) for i in range(n)]
+        state = pos0.copy()
+
+        def vehicle_step(s: np.ndarray, c: np.ndarray, h: float, rng: np.random.Generator) -> np.ndarray:
+            return integrator_step(s, c, h)
+
+        def positions(s: np.ndarray) -> np.ndarray:
+            return s[:, :2]
+
+        substeps = 1
+        last_cmd = np.zeros((n, 2))
+    else:
+        gp = guidance.GuidanceParams(limits=fixed_wing_limits(sc))
+        state = guidance.initial_state(pos0[:, 0], pos0[:, 1], sc.altitude_m, sc.speed_m_s, psi0)
+        agents = [FixedWingCoverageAgent(i, pos0[i], params) for i in range(n)]
+
+        def vehicle_step(s: np.ndarray, c: np.ndarray, h: float, rng: np.random.Generator) -> np.ndarray:
+            return guidance.step(s, c, h, gp)
+
+        def positions(s: np.ndarray) -> np.ndarray:
+            return s[:, [guidance.X, guidance.Y]]
+
+        substeps = max(1, int(round(sc.dt_s / 0.1)))
+        last_cmd = np.column_stack([np.full(n, sc.speed_m_s), np.full(n, sc.altitude_m), psi0])
+
+    network = Network(n, NetworkParams(range_m=sc.link_range_m, loss_prob=sc.loss_prob), rng=rngs["network"])
+    n_steps = int(round(sc.horizon_s / sc.dt_s))
+    fail_step = {f.uav: int(np.ceil(f.t_s / sc.dt_s - 1e-9)) for f in sc.failures}
+
+    ts: list[float] = []
+    P: list[np.ndarray] = []
+    S: list[np.ndarray] = []
+    A: list[np.ndarray] = []
+    C: list[float] = []
+    K: list[bool] = []
+    L2: list[float] = []
+    PSIs: list[np.ndarray] = []
+    min_sep = [float("inf")]
+
+    def measure(t: float, s: np.ndarray) -> None:
+        xy = positions(s)
+        alive = network.alive.copy()
+        ts.append(t)
+        P.append(xy.copy())
+        S.append(np.array([a.station for a in agents]))
+        A.append(alive)
+        C.append(covered_fraction(grid, xy[alive], sc.coverage_radius_m))
+        adj = network.links(xy)[np.ix_(alive, alive)]
+        K.append(is_connected(adj))
+        L2.append(algebraic_connectivity(adj) if alive.sum() > 1 else 0.0)
+        PSIs.append(np.zeros(n) if matlab else s[:, guidance.PSI].copy())
+        min_sep[0] = min(min_sep[0], min_separation(xy[alive]))
+
+    def before_step(k: int, t: float, s: np.ndarray) -> np.ndarray:
+        for uav, ks in fail_step.items():
+            if ks == k:
+                network.fail(uav)
+        return s
+
+    def stack(cmds: list[Any]) -> np.ndarray:
+        for i, c in enumerate(cmds):
+            if c is not None:
+                last_cmd[i] = c
+            elif matlab:
+                last_cmd[i] = 0.0
+        return last_cmd.copy()
+
+    measure(0.0, state)
+    run_loop(
+        agents, state, vehicle_step, positions, network, sc.dt_s, n_steps, rngs["vehicles"],
+        stack_commands=stack, record=lambda k, t, s, c: measure(t, s), before_step=before_step,
+        substeps=substeps, progress=progress,
+    )
+    res = CoverageResult(
+        t=np.asarray(ts), pos=np.asarray(P), station=np.asarray(S), alive=np.asarray(A), coverage=np.asarray(C),
+        connected=np.asarray(K), lambda2=np.asarray(L2), psi=np.asarray(PSIs),
+    )
+    res.metrics = compute_metrics(sc, res, min_sep[0], time.perf_counter() - started)
+    return res
+
+
+def _violations(sc: CoverageScenario, res: CoverageResult) -> int:
+    if sc.mode == "matlab":
+        step = np.hypot(*np.moveaxis(np.diff(res.pos, axis=0), -1, 0))
+        return int((step > sc.speed_m_s * sc.dt_s * (1 + 1e-6)).sum())
+    total = 0
+    lim = fixed_wing_limits(sc)
+    for i in range(res.pos.shape[1]):
+        alive = res.alive[:, i]
+        v = np.full((int(alive.sum()), 1), sc.speed_m_s)
+        counts = envelope_violations(res.t[alive], v, res.psi[alive, i : i + 1], lim)
+        total += sum(counts.values())
+    return total
+
+
+def compute_metrics(sc: CoverageScenario, res: CoverageResult, min_sep: float, wall: float) -> dict[str, Any]:
+    t, cov = res.t, res.coverage
+    every = max(sc.dt_s, 5.0 if sc.mode == "fixed_wing" else 5 * sc.dt_s)
+    recovery = [
+        {"uav": f.uav, "t_s": f.t_s, "recovery_s": recovery_time(t, cov, f.t_s, 0.95),
+         "coverage_after_s": {str(d): _at(t, cov, f.t_s + d) for d in (30, 60)}}
+        for f in sc.failures
+    ]
+    return {
+        "coverage_vs_time": downsample(t, cov, every),
+        "final_coverage": float(cov[-1]),
+        "t95_s": first_time_at_least(t, cov, 0.95),
+        "t99_s": first_time_at_least(t, cov, 0.99),
+        "mean_coverage_300_600": mean_over(t, cov, 300.0, 600.0),
+        "connected_fraction": float(res.connected.mean()),
+        "min_lambda2": float(res.lambda2.min()),
+        "recovery_time_s": recovery,
+        "min_separation_m": min_sep,
+        "limit_violations": _violations(sc, res),
+        "wall_time_s": wall,
+    }
+
+
+def _at(t: np.ndarray, values: np.ndarray, when: float) -> float | None:
+    if when > t[-1] + 1e-9:
+        return None
+    return float(values[int(np.searchsorted(t, when - 1e-9))])
