@@ -34,7 +34,7 @@ from shapely.geometry.base import BaseGeometry
 
 from masc.comms.network import Message
 from masc.coverage.connectivity import constrained_step, rng_keep
-from masc.coverage.dubins import plan_rendezvous
+from masc.coverage.dubins import loiter_point, plan_rendezvous
 from masc.coverage.voronoi import cell_vertices, farthest_distance, minimax_centre, voronoi_cell
 from masc.vehicles.guidance import PSI, V, X, Y
 
@@ -60,9 +60,17 @@ class CoverageParams:
     altitude: float = 150.0
     psi_ref0: float = 0.0
     gradient_gain: float = 0.05
-    deploy_factor: float = 1.5
+    deploy_factor: float = 10.0
     loiter_weight: float = 1.0
     guard_m: float = 15.0
+    loiter_enter_m: float = 15.0
+    loiter_exit_m: float = 60.0
+    loiter_phase_rad: float = 0.15
+    commit_m: float = 10.0
+    loiter_slack: float = 1.25
+    phase_gain: float = 0.6
+    catch_up_rad: float = 1.0
+    guard: bool = False
     guard_horizon_s: float = 6.0
 
     @property
@@ -200,13 +208,17 @@ class FixedWingCoverageAgent:
         self.id = uav_id
         self.p = params
         self.planner = StationPlanner(uav_id, start_station, params)
-        self.mode = "transit"
+        self.committed = np.asarray(start_station, float).copy()
+        self.psi_ref0 = params.psi_ref0
+        self.mode = "init"
         self.guarding = False
         self.tau_s = float("nan")
+        self.known: frozenset[int] = frozenset()
+        self._last_pos, self._last_psi = np.asarray(start_station, float).copy(), 0.0
 
     @property
     def station(self) -> np.ndarray:
-        return self.planner.station
+        return self.committed
 
     def act(self, t: float, own: np.ndarray, sensed: Any, inbox: list[Message]) -> tuple[np.ndarray, list[Message]]:
         p = self.p
@@ -215,28 +227,88 @@ class FixedWingCoverageAgent:
         vel = own[V] * np.array([np.sin(psi), np.cos(psi)])
         turn_centre = pos + p.loiter_radius * np.array([np.cos(psi), -np.sin(psi)])
         neigh = _payload(inbox)
-        station = self.planner.update(neigh, turn_centre, psi)
-        plan = plan_rendezvous(pos, psi, station, t, p.psi_ref0, p.omega, p.speed, p.loiter_radius, p.dt)
-        self.tau_s = plan.tau_s
-        self.mode = "loiter" if plan.found and plan.tau_s <= 2 * p.dt + 1e-9 else "transit"
-        if plan.first == "S":
+        if self.mode == "init":
             yaw_c = psi
+            if neigh:
+                self._deploy(t, pos, psi, neigh)
         else:
-            amount = min(np.pi - 0.05, plan.first_amount + p.omega * 1.5)
-            yaw_c = psi + amount if plan.first == "R" else psi - amount
-        yaw_c = self._guard(pos, vel, neigh, yaw_c)
+            self._refine(neigh, turn_centre, psi)
+            yaw_c = self._fly(t, pos, psi)
+            yaw_c = self._guard(pos, vel, neigh, yaw_c)
+        self.known = frozenset(neigh)
+        self._last_pos, self._last_psi = pos.copy(), psi
         heard = tuple(sorted(neigh))
         msg = Message(
             sender=self.id,
-            payload={"type": "coverage", "station": station.copy(), "pos": pos.copy(), "vel": vel, "heard": heard,
-                     "cell_radius": self.planner.cell_radius},
+            payload={"type": "coverage", "station": self.planner.station.copy(), "pos": pos.copy(), "vel": vel,
+                     "heard": heard, "cell_radius": self.planner.cell_radius, "loiter": self.mode == "loiter"},
             t_sent=t,
         )
         return np.array([p.speed, p.altitude, yaw_c]), [msg]
 
+    def _deploy(self, t: float, pos: np.ndarray, psi: float, neigh: dict[int, dict[str, Any]]) -> None:
+        """Plan the deployment of the cluster heard now (the same plan on every member)."""
+        from masc.coverage.plan import choose_phase, deployment_plan
+
+        poses = {j: (np.asarray(m["pos"], float), float(np.arctan2(m["vel"][0], m["vel"][1]))) for j, m in neigh.items()}
+        # own pose as the others heard it (the broadcast of the previous step)
+        poses[self.id] = (self._last_pos, self._last_psi)
+        stations = deployment_plan(self.p, poses)
+        self.psi_ref0 = choose_phase(self.p, poses, stations, t - self.p.dt)
+        self.committed = stations[self.id].copy()
+        self.planner.station = self.committed.copy()
+        self.planner.started = True
+        self.mode = "transit"
+
+    def _refine(self, neigh: dict[int, dict[str, Any]], turn_centre: np.ndarray, psi: float) -> None:
+        """On-line distributed iteration once the neighbourhood loiters (or lost a member: a failure)."""
+        lost = bool(self.known - frozenset(neigh))
+        settled = self.mode == "loiter" and all(bool(m.get("loiter", False)) for m in neigh.values())
+        if not (settled or lost):
+            return
+        new = self.planner.update(neigh, turn_centre, psi)
+        if float(np.hypot(*(new - self.committed))) > self.p.commit_m:
+            self.committed = new.copy()
+
+    def _fly(self, t: float, pos: np.ndarray, psi: float) -> float:
+        """Yaw command: a vector field onto the station's loiter circle, its radius steering the phase.
+
+        Clockwise circle of radius ``R_d`` around ``s`` (Lawrence's Lyapunov vector field), with
+        ``rho = p - s``, ``d = ||rho||`` and the clockwise tangent ``t = (rho_y, -rho_x) / d``:
+
+            u = -(d^2 - R_d^2) / (d^2 + R_d^2) rho / d + 2 d R_d / (d^2 + R_d^2) t,   psi_c = yaw(u).
+
+        Phase: the angle ``theta`` of ``rho`` should equal ``theta_ref(t) = theta_0 - (v / R_n) t``, common
+        to all UAVs (a shared clock), so that loitering UAVs keep equal offsets and their links do not
+        breathe. A UAV behind the reference flies a tighter circle, one ahead a wider one:
+        ``R_d = clip(R_n (1 - k_phi e), 1.02 r_min, 2.5 R_n)``.
+        """
+        p = self.p
+        rho = pos - self.committed
+        d = float(np.hypot(*rho))
+        r_n = p.loiter_radius * p.loiter_slack
+        theta_ref = self.psi_ref0 - (p.speed / r_n) * t
+        if d < 1e-6:
+            return psi
+        theta = float(np.arctan2(rho[1], rho[0]))
+        e = float(np.angle(np.exp(1j * (theta - theta_ref))))  # > 0: behind (clockwise motion)
+        if e > p.catch_up_rad:
+            e -= 2 * np.pi  # far behind: fall back a lap instead (a wide circle)
+        near = d < 2.5 * r_n
+        r_d = float(np.clip(r_n * (1 - p.phase_gain * e), 1.02 * p.loiter_radius, 2.5 * r_n)) if near else r_n
+        self.tau_s = abs(e) / (p.speed / r_n)
+        in_phase = abs(e) < p.loiter_phase_rad and abs(d - r_n) < p.loiter_enter_m
+        self.mode = "loiter" if in_phase else "transit"
+        tang = np.array([rho[1], -rho[0]]) / d
+        den = d * d + r_d * r_d
+        u = -(d * d - r_d * r_d) / den * rho / d + 2 * d * r_d / den * tang
+        return float(np.arctan2(u[0], u[1]))
+
     def _guard(self, pos: np.ndarray, vel: np.ndarray, neigh: dict[int, dict[str, Any]], yaw_c: float) -> float:
         """Turn towards kept physical neighbours whose link is predicted to stretch past ``range - guard``."""
         p = self.p
+        if not p.guard:
+            return yaw_c
         positions = {j: np.asarray(neigh[j]["pos"], float) for j in neigh}
         heard_by = {j: frozenset(int(k) for k in neigh[j]["heard"]) for j in neigh}
         kept = rng_keep(self.id, pos, positions, heard_by, p.link_range)

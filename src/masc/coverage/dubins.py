@@ -172,6 +172,7 @@ def plan_rendezvous(
     dt: float,
     horizon_s: float = 180.0,
     tol_m: float = 12.0,
+    turn_margin: float = 1.2,
 ) -> Rendezvous:
     """Earliest on-time Dubins rendezvous with the synchronised loiter point of ``station``.
 
@@ -182,13 +183,16 @@ def plan_rendezvous(
     t : now, s; ``psi_ref0`` reference yaw at t = 0 (rad) and ``omega`` its rate (rad/s)
     v : speed, m/s; ``r`` turn (loiter) radius, m; ``dt`` spacing of candidate arrival times, s
     tol_m : accepted arrival lag, m
+    turn_margin : the paths are planned with turn radius ``turn_margin * r`` so that the autopilot's lags
+        leave it turn authority to stay on them; the loiter itself is flown at the tightest turn
     """
     taus = np.arange(1, int(horizon_s / dt) + 1) * dt
     psi_g = psi_ref0 + omega * (t + taus)
     pts = loiter_point(station, psi_g, r)
     goals = np.column_stack([pts, yaw_to_theta(psi_g)])
     start = np.array([position[0], position[1], float(yaw_to_theta(psi))])
-    paths = shortest_paths(start, goals, r)
+    rt = turn_margin * r
+    paths = shortest_paths(start, goals, rt)
     ok = paths.length <= v * taus + tol_m
     if ok.any():
         k = int(np.argmax(ok))
@@ -199,7 +203,7 @@ def plan_rendezvous(
     types = TYPES[int(paths.kind[k])]
     seg = paths.seg[k]
     j = 0
-    while j < 2 and seg[j] * (r if types[j] != "S" else r) < 1e-6:
+    while j < 2 and seg[j] * rt < 1e-6:
         j += 1
-    amount = float(seg[j] * r) if types[j] == "S" else float(seg[j])
+    amount = float(seg[j] * rt) if types[j] == "S" else float(seg[j])
     return Rendezvous(float(taus[k]), float(paths.length[k]), types[j], amount, found)

@@ -1,0 +1,107 @@
+"""Deployment plan from the start cluster: the distributed iteration run ahead, on board every UAV.
+
+At the start the UAVs fly close together and every one hears the whole cluster (its diameter is below
+the link range). Each UAV then runs, on board, the same distributed station iteration
+(:class:`~masc.coverage.agent.StationPlanner`) for every member of the cluster, with synchronous virtual
+message rounds in which a station hears the stations within link range, for ``iterations`` rounds. The
+inputs (the broadcast positions and headings) and the algorithm are the same on every UAV, so all of them
+obtain the same plan without further messages, and each flies straight to its own station instead of
+chasing a moving plan. The virtual rounds keep the link-preserving constraints, so the planned stations
+form a connected graph with links ``<= range - margin``.
+
+The common loiter phase ``psi_ref0`` is chosen in the same way: among ``n_phases`` candidates, the one
+that minimises the latest (then the mean) on-time Dubins rendezvous of the cluster with its stations.
+
+The plan is a pure function of its inputs; identical inputs are computed once per process (a cache),
+which changes nothing but the run time of a simulation that hosts all UAVs in one process.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import Any
+
+import numpy as np
+
+from masc.coverage.agent import CoverageParams, StationPlanner
+from masc.coverage.dubins import plan_rendezvous
+
+_CACHE: dict[tuple[Any, ...], Any] = {}
+_CACHE_MAX = 256
+
+
+def _key(tag: str, params: CoverageParams, rows: list[tuple[float, ...]], extra: tuple[float, ...] = ()) -> tuple:
+    return (tag, params.area.wkb, repr(replace(params, area=None)), tuple(rows), extra)  # type: ignore[arg-type]
+
+
+def _cached(key: tuple, fn: Any) -> Any:
+    if key not in _CACHE:
+        if len(_CACHE) >= _CACHE_MAX:
+            _CACHE.clear()
+        _CACHE[key] = fn()
+    return _CACHE[key]
+
+
+def deployment_plan(
+    params: CoverageParams,
+    poses: dict[int, tuple[np.ndarray, float]],
+    iterations: int = 150,
+) -> dict[int, np.ndarray]:
+    """Stations (id -> (2,)) for a cluster from its members' positions (2,) and yaws (rad)."""
+    ids = sorted(poses)
+    rows = [(float(i), float(poses[i][0][0]), float(poses[i][0][1]), float(poses[i][1])) for i in ids]
+
+    def compute() -> dict[int, np.ndarray]:
+        step = 0.01 * float(np.sqrt(params.area.area))
+        vparams = replace(params, dt=1.0, plan_speed=step)
+        planners = {i: StationPlanner(i, np.asarray(poses[i][0], float), vparams) for i in ids}
+        centres = {
+            i: np.asarray(poses[i][0], float)
+            + params.loiter_radius * np.array([np.cos(poses[i][1]), -np.sin(poses[i][1])])
+            for i in ids
+        }
+        heard: dict[int, tuple[int, ...]] = {i: tuple(j for j in ids if j != i) for i in ids}
+        for _ in range(iterations + 1):
+            snap = {i: planners[i].station.copy() for i in ids}
+            payload = {
+                i: {"type": "coverage", "station": snap[i], "pos": snap[i], "heard": heard[i],
+                    "cell_radius": planners[i].cell_radius}
+                for i in ids
+            }
+            for i in ids:
+                neigh = {j: payload[j] for j in heard[i]}
+                planners[i].update(neigh, centres[i], poses[i][1])
+            st = np.array([planners[i].station for i in ids])
+            d = np.hypot(st[:, None, 0] - st[None, :, 0], st[:, None, 1] - st[None, :, 1])
+            heard = {i: tuple(ids[b] for b in np.flatnonzero(d[a] <= params.link_range) if b != a)
+                     for a, i in enumerate(ids)}
+        return {i: planners[i].station.copy() for i in ids}
+
+    return dict(_cached(_key("plan", params, rows, (float(iterations),)), compute))
+
+
+def choose_phase(
+    params: CoverageParams,
+    poses: dict[int, tuple[np.ndarray, float]],
+    stations: dict[int, np.ndarray],
+    t: float,
+    n_phases: int = 12,
+) -> float:
+    """Common loiter phase ``psi_ref0`` (rad) minimising the latest, then the mean, rendezvous time."""
+    ids = sorted(poses)
+    rows = [(float(i), *map(float, poses[i][0]), float(poses[i][1]), *map(float, stations[i])) for i in ids]
+
+    def compute() -> float:
+        best, best_cost = 0.0, (np.inf, np.inf)
+        for psi0 in np.linspace(0.0, 2 * np.pi, n_phases, endpoint=False):
+            taus = [
+                plan_rendezvous(poses[i][0], poses[i][1], stations[i], t, float(psi0), params.omega, params.speed,
+                                params.loiter_radius, params.dt).tau_s
+                for i in ids
+            ]
+            cost = (max(taus), float(np.mean(taus)))
+            if cost < best_cost:
+                best, best_cost = float(psi0), cost
+        return best
+
+    return float(_cached(_key("phase", params, rows, (t, float(n_phases))), compute))
