@@ -26,13 +26,19 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
+import shapely
 from shapely.geometry import MultiPolygon, Point, Polygon
 from shapely.geometry.base import BaseGeometry
 
-_BIG = 1e7
 
 
-def half_plane(own: np.ndarray, other: np.ndarray, tie: int = 0) -> Polygon:
+def _size(area: BaseGeometry, own: np.ndarray) -> float:
+    """A half-plane size that covers the area but stays small enough for robust overlays."""
+    xmin, ymin, xmax, ymax = area.bounds
+    return 4.0 * (max(xmax - xmin, ymax - ymin) + float(np.abs(own).max()) + 1.0)
+
+
+def half_plane(own: np.ndarray, other: np.ndarray, tie: int = 0, size: float = 1e5) -> Polygon:
     """The half-plane of points at least as close to ``own`` as to ``other``, as a large polygon.
 
     Coincident stations are split by a line whose direction depends on ``tie`` (so two agents with the
@@ -50,9 +56,9 @@ def half_plane(own: np.ndarray, other: np.ndarray, tie: int = 0) -> Polygon:
         mid = 0.5 * (own + other)
     u = d / n  # normal pointing towards own
     t = np.array([-u[1], u[0]])
-    a = mid + t * _BIG
-    b = mid - t * _BIG
-    return Polygon([tuple(a), tuple(b), tuple(b + u * _BIG), tuple(a + u * _BIG)])
+    a = mid + t * size
+    b = mid - t * size
+    return Polygon([tuple(a), tuple(b), tuple(b + u * size), tuple(a + u * size)])
 
 
 def voronoi_cell(area: BaseGeometry, own: np.ndarray, others: Sequence[np.ndarray], ties: Sequence[int] = ()) -> Polygon:
@@ -64,7 +70,7 @@ def voronoi_cell(area: BaseGeometry, own: np.ndarray, others: Sequence[np.ndarra
     cell: BaseGeometry = area
     for k, o in enumerate(others):
         tie = ties[k] if k < len(ties) else 0
-        cell = cell.intersection(half_plane(own, o, tie))
+        cell = cell.intersection(half_plane(own, o, tie, _size(area, own)))
         if cell.is_empty:
             return Polygon()
     return _main_part(cell, own)
@@ -89,7 +95,7 @@ def all_cells(area: BaseGeometry, stations: np.ndarray) -> list[Polygon]:
         ties = [1 if i < j else -1 for j in range(len(st)) if j != i]
         cell: BaseGeometry = area
         for o, tie in zip(others, ties, strict=True):
-            cell = cell.intersection(half_plane(st[i], o, tie))
+            cell = cell.intersection(half_plane(st[i], o, tie, _size(area, st[i])))
         out.append(cell if isinstance(cell, Polygon) else _as_polygonal(cell))
     return out
 
@@ -181,8 +187,6 @@ def coverage_grid(area: BaseGeometry, cell_m: float) -> np.ndarray:
     ys = ymin + (np.arange(ny) + 0.5) * cell_m
     gx, gy = np.meshgrid(xs, ys)
     pts = np.column_stack([gx.ravel(), gy.ravel()])
-    import shapely
-
     inside = np.asarray(shapely.covers(area, shapely.points(pts)), dtype=bool)
     return pts[inside]
 

@@ -1,0 +1,68 @@
+"""Whole runs: matlab mode coverage and connectivity, failures, fixed-wing limits, determinism."""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from masc.coverage.runner import simulate
+from masc.coverage.toolbox import TOOLBOX
+from masc.scenario.coverage import CoverageScenario
+from masc.sim.registry import load_packaged_scenario
+
+
+def matlab(**kw: object) -> CoverageScenario:
+    sc = load_packaged_scenario("coverage-matlab.yaml", CoverageScenario)
+    assert isinstance(sc, CoverageScenario)
+    return sc.model_copy(update=kw)
+
+
+def test_matlab_mode_reaches_995_percent_and_stays_connected() -> None:
+    m = simulate(matlab(seed=2)).metrics
+    assert m["final_coverage"] >= 0.995
+    assert m["connected_fraction"] == 1.0 and m["min_lambda2"] > 0
+    assert m["limit_violations"] == 0
+
+
+@settings(max_examples=4, deadline=None)
+@given(st.integers(0, 10_000))
+def test_matlab_mode_connected_at_every_step_from_random_starts(seed: int) -> None:
+    m = simulate(matlab(seed=seed, horizon_s=80.0, grid_cell_m=0.05)).metrics
+    assert m["connected_fraction"] == 1.0
+    assert m["final_coverage"] > 0.9
+
+
+def test_after_a_failure_the_others_re_cover() -> None:
+    from masc.scenario.coverage import Failure
+
+    sc = matlab(seed=1, horizon_s=200.0, grid_cell_m=0.04, failures=[Failure(uav=0, t_s=100.0)])
+    res = simulate(sc)
+    k_fail = int(np.searchsorted(res.t, 100.0)) + 1
+    assert res.coverage[k_fail] < res.coverage[k_fail - 2]  # the failed UAV's disk is gone
+    assert res.coverage[-1] > res.coverage[k_fail] + 0.02  # the others moved into the gap
+    assert res.alive[-1].sum() == 5
+    assert res.metrics["recovery_time_s"][0]["uav"] == 0
+
+
+def test_fixed_wing_loiter_respects_the_turn_rate() -> None:
+    sc = TOOLBOX.load_default().model_copy(update={"horizon_s": 150.0, "grid_cell_m": 25.0})
+    res = simulate(sc)
+    assert res.metrics["limit_violations"] == 0
+    yaw_rate = np.abs(np.angle(np.exp(1j * np.diff(res.psi, axis=0)))) / np.diff(res.t)[:, None]
+    assert yaw_rate.max() <= np.radians(6.0) * 1.001
+    # loitering UAVs circle at least at the turn radius v / omega = 95.5 m around their stations
+    d = np.hypot(*(res.pos[-40:] - res.station[-40:]).transpose(2, 0, 1))
+    assert d.min() > 0.9 * 95.5
+    # they fly at the seed's 10 m/s: 10 m per second of track
+    step = np.hypot(*np.diff(res.pos, axis=0).transpose(2, 0, 1)) / np.diff(res.t)[:, None]
+    assert np.allclose(step, 10.0, atol=0.05)
+
+
+def test_same_seed_same_metrics() -> None:
+    sc = TOOLBOX.load_default().model_copy(update={"horizon_s": 40.0, "grid_cell_m": 25.0})
+    a = simulate(sc).metrics
+    b = simulate(sc).metrics
+    a.pop("wall_time_s")
+    b.pop("wall_time_s")
+    assert a == b
