@@ -30,6 +30,7 @@ from typing import Any
 
 import numpy as np
 import shapely
+from shapely.affinity import translate
 from shapely.geometry.base import BaseGeometry
 
 from masc.comms.network import Message
@@ -63,13 +64,20 @@ class CoverageParams:
     deploy_factor: float = 10.0
     loiter_weight: float = 1.0
     guard_m: float = 15.0
-    loiter_enter_m: float = 15.0
+    loiter_enter_m: float = 20.0
     loiter_exit_m: float = 60.0
     loiter_phase_rad: float = 0.15
     commit_m: float = 10.0
-    loiter_slack: float = 1.25
+    loiter_slack: float = 1.3
     phase_gain: float = 0.6
-    catch_up_rad: float = 1.0
+    capture_m: float = 40.0
+    release_m: float = 120.0
+    yaw_lead_s: float = 1.5
+    intercept_lead: float = 1.0
+    repartition_s: float = 60.0
+    refine_when_settled: bool = False
+    turn_margin: float = 1.1
+    loiter_phases: int = 8
     guard: bool = False
     guard_horizon_s: float = 6.0
 
@@ -107,6 +115,13 @@ class StationPlanner:
         self.cell: BaseGeometry | None = None
         self.cell_radius = float("nan")
         self.kept: list[int] = []
+        r_n = params.loiter_radius * params.loiter_slack
+        self._shifted: list[BaseGeometry] = []
+        self._region: BaseGeometry = params.area
+        if r_n > 0 and params.loiter_phases > 1:
+            ang = 2 * np.pi * np.arange(params.loiter_phases) / params.loiter_phases
+            self._shifted = [translate(params.area, -r_n * np.cos(a), -r_n * np.sin(a)) for a in ang]
+            self._region = params.area.buffer(r_n + 1.0)
         self.started = False
         self.heard_once = False
 
@@ -122,9 +137,10 @@ class StationPlanner:
         ids = sorted(neigh)
         others = [np.asarray(neigh[j]["station"], float) for j in ids]
         ties = [1 if self.id < j else -1 for j in ids]
-        cell = voronoi_cell(p.area, self.station, others, ties)
+        wide = voronoi_cell(self._region, self.station, others, ties)
+        cell = wide.intersection(p.area) if self._shifted else wide
         self.cell = cell
-        if cell.is_empty:
+        if cell.is_empty or wide.is_empty:
             centre = np.asarray(p.area.centroid.coords[0], float)
             target = centre
         else:
@@ -132,7 +148,7 @@ class StationPlanner:
             if self.cell_radius > p.deploy_factor * p.gradient_radius:
                 target = self._best_on_segment(cell, centre, turn_centre, psi)
             else:
-                target = self._gradient_step(cell)
+                target = self._gradient_step(wide)
         step = target - self.station
         n = float(np.hypot(*step))
         max_step = p.plan_speed * p.dt
@@ -170,12 +186,27 @@ class StationPlanner:
         self.station = c + rho * np.array([np.cos(theta), np.sin(theta)])
 
     def _gradient_step(self, cell: BaseGeometry) -> np.ndarray:
-        """Ascent step on the covered area: ``dA/ds_i = integral of the outward normal over arcs in V_i``."""
+        """Ascent step on the covered area: ``dA/ds_i = integral of the outward normal over arcs in V_i``.
+
+        With a synchronised loiter every disk is shifted by the same offset ``o = R_n u(psi_ref)``, and
+        the area covered at that phase is the area of ``Q - o`` covered by the station disks. The step
+        follows the mean gradient over ``loiter_phases`` offsets (cells ``V_i ^ (Q - o_k)``).
+        """
         p = self.p
-        r = p.gradient_radius
-        pts = self.station[None, :] + r * _RING
-        inside = np.asarray(shapely.covers(cell, shapely.points(pts)), dtype=bool)
-        g = _RING[inside].sum(axis=0) * (2 * np.pi * r / len(_RING))
+        if self._shifted:
+            r = p.coverage_radius
+            cells = [cell.intersection(q) for q in self._shifted]
+        else:
+            r = p.gradient_radius
+            cells = [cell]
+        pts = shapely.points(self.station[None, :] + r * _RING)
+        g = np.zeros(2)
+        for c in cells:
+            if c.is_empty:
+                continue
+            inside = np.asarray(shapely.covers(c, pts), dtype=bool)
+            g += _RING[inside].sum(axis=0) * (2 * np.pi * r / len(_RING))
+        g /= len(cells)
         n = float(np.hypot(*g))
         if n < 1e-12:
             return self.station.copy()
@@ -214,6 +245,10 @@ class FixedWingCoverageAgent:
         self.guarding = False
         self.tau_s = float("nan")
         self.known: frozenset[int] = frozenset()
+        self._captured = False
+        self._t = 0.0
+        self._repartition_until = -1.0
+        self._last_neigh: dict[int, dict[str, Any]] = {}
         self._last_pos, self._last_psi = np.asarray(start_station, float).copy(), 0.0
 
     @property
@@ -227,6 +262,7 @@ class FixedWingCoverageAgent:
         vel = own[V] * np.array([np.sin(psi), np.cos(psi)])
         turn_centre = pos + p.loiter_radius * np.array([np.cos(psi), -np.sin(psi)])
         neigh = _payload(inbox)
+        self._t = t
         if self.mode == "init":
             yaw_c = psi
             if neigh:
@@ -262,47 +298,71 @@ class FixedWingCoverageAgent:
 
     def _refine(self, neigh: dict[int, dict[str, Any]], turn_centre: np.ndarray, psi: float) -> None:
         """On-line distributed iteration once the neighbourhood loiters (or lost a member: a failure)."""
-        lost = bool(self.known - frozenset(neigh))
+        gone = self.known - frozenset(neigh)
+        # a neighbour that was holding its station and fell silent has failed: re-partition
+        lost = self.mode == "loiter" and any(self._last_neigh.get(j, {}).get("loiter", False) for j in gone)
+        self._last_neigh = neigh
+        if lost:
+            self._repartition_until = self._t + self.p.repartition_s
         settled = self.mode == "loiter" and all(bool(m.get("loiter", False)) for m in neigh.values())
-        if not (settled or lost):
+        if not (self._t < self._repartition_until or (settled and self.p.refine_when_settled)):
             return
         new = self.planner.update(neigh, turn_centre, psi)
         if float(np.hypot(*(new - self.committed))) > self.p.commit_m:
             self.committed = new.copy()
 
     def _fly(self, t: float, pos: np.ndarray, psi: float) -> float:
-        """Yaw command: a vector field onto the station's loiter circle, its radius steering the phase.
+        """Yaw command: Dubins rendezvous with the synchronised loiter point, then a phase-steered loiter.
 
-        Clockwise circle of radius ``R_d`` around ``s`` (Lawrence's Lyapunov vector field), with
-        ``rho = p - s``, ``d = ||rho||`` and the clockwise tangent ``t = (rho_y, -rho_x) / d``:
+        Far from the reference point ``T(t) = s + R_n u(psi_ref(t))`` (loiter radius
+        ``R_n = loiter_slack * v / omega_max``, ``psi_ref = psi_0 + (v / R_n) t``, a shared clock) the UAV
+        flies the earliest on-time Dubins path to it (:func:`~masc.coverage.dubins.plan_rendezvous`).
+        Within ``capture_m`` it follows Lawrence's Lyapunov vector field onto the clockwise circle of
+        radius ``R_d`` around ``s`` (``rho = p - s``, ``d = ||rho||``, tangent ``t = (rho_y, -rho_x) / d``):
 
-            u = -(d^2 - R_d^2) / (d^2 + R_d^2) rho / d + 2 d R_d / (d^2 + R_d^2) t,   psi_c = yaw(u).
+            u = -(d^2 - R_d^2) / (d^2 + R_d^2) rho / d + 2 d R_d / (d^2 + R_d^2) t,   psi_c = yaw(u),
 
-        Phase: the angle ``theta`` of ``rho`` should equal ``theta_ref(t) = theta_0 - (v / R_n) t``, common
-        to all UAVs (a shared clock), so that loitering UAVs keep equal offsets and their links do not
-        breathe. A UAV behind the reference flies a tighter circle, one ahead a wider one:
-        ``R_d = clip(R_n (1 - k_phi e), 1.02 r_min, 2.5 R_n)``.
+        and steers its phase with the radius: behind the reference it flies a tighter circle, ahead a
+        wider one, ``R_d = clip(R_n (1 - k_phi e), 1.02 r_min, 2 R_n)``. Loitering UAVs then keep equal
+        offsets ``R_n u(psi_ref)``, so their links do not breathe.
         """
         p = self.p
-        rho = pos - self.committed
-        d = float(np.hypot(*rho))
         r_n = p.loiter_radius * p.loiter_slack
-        theta_ref = self.psi_ref0 - (p.speed / r_n) * t
-        if d < 1e-6:
-            return psi
+        w_n = p.speed / r_n
+        psi_ref = self.psi_ref0 + w_n * t
+        target = loiter_point(self.committed, psi_ref, r_n)
+        err = float(np.hypot(*(pos - target)))
+        captured = self.mode == "loiter" or self._captured
+        d_station = float(np.hypot(*(pos - self.committed)))
+        if err > (p.release_m if captured else p.capture_m):
+            self._captured = False
+            self.mode = "transit"
+            if d_station < 2.5 * r_n:
+                # near the circle but out of phase: cut across towards where the reference point will be
+                lead = loiter_point(self.committed, psi_ref + w_n * p.intercept_lead * err / p.speed, r_n)
+                self.tau_s = err / p.speed
+                return float(np.arctan2(lead[0] - pos[0], lead[1] - pos[1]))
+            plan = plan_rendezvous(pos, psi, self.committed, t, self.psi_ref0, w_n, p.speed, r_n, p.dt,
+                                   r_turn=p.loiter_radius * p.turn_margin)
+            self.tau_s = plan.tau_s
+            if plan.first == "S":
+                return psi
+            amount = min(np.pi - 0.05, plan.first_amount + p.omega * 1.5)
+            return psi + amount if plan.first == "R" else psi - amount
+        rho = pos - self.committed
+        d = max(float(np.hypot(*rho)), 1e-6)
         theta = float(np.arctan2(rho[1], rho[0]))
+        theta_ref = float(np.arctan2(target[1] - self.committed[1], target[0] - self.committed[0]))
         e = float(np.angle(np.exp(1j * (theta - theta_ref))))  # > 0: behind (clockwise motion)
-        if e > p.catch_up_rad:
-            e -= 2 * np.pi  # far behind: fall back a lap instead (a wide circle)
-        near = d < 2.5 * r_n
-        r_d = float(np.clip(r_n * (1 - p.phase_gain * e), 1.02 * p.loiter_radius, 2.5 * r_n)) if near else r_n
-        self.tau_s = abs(e) / (p.speed / r_n)
-        in_phase = abs(e) < p.loiter_phase_rad and abs(d - r_n) < p.loiter_enter_m
-        self.mode = "loiter" if in_phase else "transit"
+        r_d = float(np.clip(r_n * (1 - p.phase_gain * e), 1.02 * p.loiter_radius, 2.0 * r_n))
+        self.tau_s = 0.0
+        self._captured = True
+        self.mode = "loiter" if err < p.loiter_enter_m else "transit"
         tang = np.array([rho[1], -rho[0]]) / d
         den = d * d + r_d * r_d
         u = -(d * d - r_d * r_d) / den * rho / d + 2 * d * r_d / den * tang
-        return float(np.arctan2(u[0], u[1]))
+        # feed-forward of the circle's turn rate through the autopilot's yaw lag (psi_c leads psi)
+        return float(np.arctan2(u[0], u[1])) + (p.speed / r_d) * p.yaw_lead_s
 
     def _guard(self, pos: np.ndarray, vel: np.ndarray, neigh: dict[int, dict[str, Any]], yaw_c: float) -> float:
         """Turn towards kept physical neighbours whose link is predicted to stretch past ``range - guard``."""

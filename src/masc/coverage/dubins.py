@@ -173,6 +173,7 @@ def plan_rendezvous(
     horizon_s: float = 180.0,
     tol_m: float = 12.0,
     turn_margin: float = 1.2,
+    r_turn: float | None = None,
 ) -> Rendezvous:
     """Earliest on-time Dubins rendezvous with the synchronised loiter point of ``station``.
 
@@ -185,13 +186,15 @@ def plan_rendezvous(
     tol_m : accepted arrival lag, m
     turn_margin : the paths are planned with turn radius ``turn_margin * r`` so that the autopilot's lags
         leave it turn authority to stay on them; the loiter itself is flown at the tightest turn
+    r_turn : turn radius of the paths, m (overrides ``turn_margin``); the loiter circle of radius ``r``
+        is then flown at the angular rate ``omega`` (``v = omega r`` for an on-time reference point)
     """
     taus = np.arange(1, int(horizon_s / dt) + 1) * dt
     psi_g = psi_ref0 + omega * (t + taus)
     pts = loiter_point(station, psi_g, r)
     goals = np.column_stack([pts, yaw_to_theta(psi_g)])
     start = np.array([position[0], position[1], float(yaw_to_theta(psi))])
-    rt = turn_margin * r
+    rt = turn_margin * r if r_turn is None else r_turn
     paths = shortest_paths(start, goals, rt)
     ok = paths.length <= v * taus + tol_m
     if ok.any():

@@ -95,8 +95,10 @@ def choose_phase(
         best, best_cost = 0.0, (np.inf, np.inf)
         for psi0 in np.linspace(0.0, 2 * np.pi, n_phases, endpoint=False):
             taus = [
-                plan_rendezvous(poses[i][0], poses[i][1], stations[i], t, float(psi0), params.omega, params.speed,
-                                params.loiter_radius, params.dt).tau_s
+                plan_rendezvous(poses[i][0], poses[i][1], stations[i], t, float(psi0),
+                                params.speed / (params.loiter_radius * params.loiter_slack), params.speed,
+                                params.loiter_radius * params.loiter_slack, params.dt,
+                                r_turn=params.loiter_radius * params.turn_margin).tau_s
                 for i in ids
             ]
             cost = (max(taus), float(np.mean(taus)))

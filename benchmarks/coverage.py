@@ -1,0 +1,124 @@
+"""Benchmark of the distributed air-net coverage (issue 7).
+
+1000 m x 1000 m, 6 fixed-wing UAVs at 10 m/s and 6 deg/s, disks and links of 380 m, 600 s; starts near the
+centre and near a corner, seeds 0-19; failure runs (centre start) with UAV 0 failing at 200 s and UAV 1 at
+300 s; the Matlab mode over seeds 0-19. Two worker processes. Prints a table against the targets and writes
+benchmarks/results/coverage.json.
+
+    PYTHONPATH=src python benchmarks/coverage.py [--seeds 20]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from masc.core.io import atomic_write_json
+from masc.coverage.runner import simulate
+from masc.scenario.coverage import CoverageScenario, Failure
+from masc.sim.registry import load_packaged_scenario
+
+OUT = Path(__file__).resolve().parent / "results" / "coverage.json"
+
+
+def scenario(case: str, seed: int) -> CoverageScenario:
+    file = {"centre": "coverage.yaml", "corner": "coverage-corner.yaml", "failures": "coverage.yaml",
+            "matlab": "coverage-matlab.yaml"}[case]
+    sc = load_packaged_scenario(file, CoverageScenario)
+    assert isinstance(sc, CoverageScenario)
+    upd: dict[str, Any] = {"seed": seed}
+    if case == "failures":
+        upd["failures"] = [Failure(uav=0, t_s=200.0), Failure(uav=1, t_s=300.0)]
+    return sc.model_copy(update=upd)
+
+
+def one(args: tuple[str, int]) -> dict[str, Any]:
+    case, seed = args
+    m = simulate(scenario(case, seed)).metrics
+    m.pop("coverage_vs_time")
+    return {"case": case, "seed": seed, **m}
+
+
+def _stats(xs: list[float | None]) -> dict[str, Any]:
+    vals = [x for x in xs if x is not None]
+    if not vals:
+        return {"n": 0, "missing": len(xs)}
+    a = np.asarray(vals, float)
+    return {"mean": float(a.mean()), "min": float(a.min()), "max": float(a.max()), "n": len(vals),
+            "missing": len(xs) - len(vals)}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--seeds", type=int, default=20)
+    args = ap.parse_args()
+    jobs = [(c, s) for c in ("centre", "corner", "failures", "matlab") for s in range(args.seeds)]
+    started = time.perf_counter()
+    with ProcessPoolExecutor(max_workers=2) as pool:
+        rows = list(pool.map(one, jobs))
+    wall = time.perf_counter() - started
+    by = {c: [r for r in rows if r["case"] == c] for c in ("centre", "corner", "failures", "matlab")}
+    nominal = by["centre"] + by["corner"]
+    first_fail = [r["recovery_time_s"][0]["recovery_s"] for r in by["failures"]]
+    second_fail = [r["recovery_time_s"][1]["recovery_s"] for r in by["failures"]]
+    summary = {
+        "connected_every_step_nominal": sum(r["connected_fraction"] == 1.0 for r in nominal),
+        "connected_fraction_nominal": _stats([r["connected_fraction"] for r in nominal]),
+        "connected_fraction_failures": _stats([r["connected_fraction"] for r in by["failures"]]),
+        "mean_coverage_300_600_centre": _stats([r["mean_coverage_300_600"] for r in by["centre"]]),
+        "mean_coverage_300_600_corner": _stats([r["mean_coverage_300_600"] for r in by["corner"]]),
+        "mean_coverage_300_600_failures": _stats([r["mean_coverage_300_600"] for r in by["failures"]]),
+        "t95_centre_s": _stats([r["t95_s"] for r in by["centre"]]),
+        "t95_corner_s": _stats([r["t95_s"] for r in by["corner"]]),
+        "t99_centre_s": _stats([r["t99_s"] for r in by["centre"]]),
+        "recovery_first_failure_s": _stats(first_fail),
+        "recovery_within_60s_first_failure": sum(x is not None and x <= 60 for x in first_fail),
+        "recovery_second_failure_s": _stats(second_fail),
+        "matlab_final_coverage": _stats([r["final_coverage"] for r in by["matlab"]]),
+        "matlab_connected_every_step": sum(r["connected_fraction"] == 1.0 for r in by["matlab"]),
+        "limit_violations_total": int(sum(r["limit_violations"] for r in rows)),
+        "min_separation_m": float(min(r["min_separation_m"] for r in nominal)),
+        "runs": len(rows), "seeds": args.seeds, "wall_time_s": wall,
+    }
+    n = args.seeds
+    table = [
+        ("connected at every step (nominal runs)", f"{summary['connected_every_step_nominal']}/{2 * n}",
+         f"{2 * n}/{2 * n}"),
+        ("mean connected fraction (nominal)", f"{summary['connected_fraction_nominal']['mean']:.3f}", "1.000"),
+        ("mean coverage 300-600 s, centre (mean/min)",
+         f"{summary['mean_coverage_300_600_centre']['mean']:.4f}/{summary['mean_coverage_300_600_centre']['min']:.4f}",
+         ">= 0.992"),
+        ("mean coverage 300-600 s, corner (mean/min)",
+         f"{summary['mean_coverage_300_600_corner']['mean']:.4f}/{summary['mean_coverage_300_600_corner']['min']:.4f}",
+         ">= 0.992"),
+        ("t95 from the centre, s (mean/max)", _mm(summary["t95_centre_s"]), "<= 65"),
+        ("t95 from a corner, s (mean/max)", _mm(summary["t95_corner_s"]), "<= 170"),
+        ("back to 95 % within 60 s of one failure", f"{summary['recovery_within_60s_first_failure']}/{n}", f"{n}/{n}"),
+        ("recovery after the first failure, s (mean/max)", _mm(summary["recovery_first_failure_s"]), "<= 60"),
+        ("matlab mode final coverage (mean/min)",
+         f"{summary['matlab_final_coverage']['mean']:.4f}/{summary['matlab_final_coverage']['min']:.4f}", ">= 0.995"),
+        ("matlab mode connected at every step", f"{summary['matlab_connected_every_step']}/{n}", f"{n}/{n}"),
+        ("limit violations (all runs)", str(summary["limit_violations_total"]), "0"),
+    ]
+    print(f"coverage benchmark: {len(rows)} runs in {wall:.0f} s (2 workers)")
+    print(f"{'figure':52s} {'measured':>20s} {'target':>10s}")
+    for name, got, target in table:
+        print(f"{name:52s} {got:>20s} {target:>10s}")
+    atomic_write_json(OUT, {"summary": summary, "table": table, "runs": rows})
+    print(f"written {OUT}")
+
+
+def _mm(s: dict[str, Any]) -> str:
+    if not s.get("n"):
+        return "never"
+    miss = f" ({s['missing']} never)" if s.get("missing") else ""
+    return f"{s['mean']:.1f}/{s['max']:.1f}{miss}"
+
+
+if __name__ == "__main__":
+    main()
