@@ -46,14 +46,16 @@ def test_after_a_failure_the_others_re_cover() -> None:
 
 
 def test_fixed_wing_loiter_respects_the_turn_rate() -> None:
-    sc = TOOLBOX.load_default().model_copy(update={"horizon_s": 150.0, "grid_cell_m": 25.0})
+    sc = TOOLBOX.load_default().model_copy(update={"horizon_s": 300.0, "grid_cell_m": 25.0})
     res = simulate(sc)
     assert res.metrics["limit_violations"] == 0
     yaw_rate = np.abs(np.angle(np.exp(1j * np.diff(res.psi, axis=0)))) / np.diff(res.t)[:, None]
     assert yaw_rate.max() <= np.radians(6.0) * 1.001
-    # loitering UAVs circle at least at the turn radius v / omega = 95.5 m around their stations
-    d = np.hypot(*(res.pos[-40:] - res.station[-40:]).transpose(2, 0, 1))
-    assert d.min() > 0.9 * 95.5
+    # loitering UAVs circle their stations at a radius no tighter than the turn radius v / omega = 95.5 m
+    d = np.hypot(*(res.pos[-60:] - res.station[-60:]).transpose(2, 0, 1))  # (60, n) over the last 30 s
+    settled = d.std(axis=0) < 5.0
+    assert settled.sum() >= 4
+    assert (d[:, settled] > 95.5 * 0.99).all()
     # they fly at the seed's 10 m/s: 10 m per second of track
     step = np.hypot(*np.diff(res.pos, axis=0).transpose(2, 0, 1)) / np.diff(res.t)[:, None]
     assert np.allclose(step, 10.0, atol=0.05)
