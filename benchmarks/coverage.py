@@ -27,8 +27,12 @@ OUT = Path(__file__).resolve().parent / "results" / "coverage.json"
 
 
 def scenario(case: str, seed: int) -> CoverageScenario:
-    file = {"centre": "coverage.yaml", "corner": "coverage-corner.yaml", "failures": "coverage.yaml",
-            "matlab": "coverage-matlab.yaml"}[case]
+    file = {
+        "centre": "coverage.yaml",
+        "corner": "coverage-corner.yaml",
+        "failures": "coverage.yaml",
+        "matlab": "coverage-matlab.yaml",
+    }[case]
     sc = load_packaged_scenario(file, CoverageScenario)
     assert isinstance(sc, CoverageScenario)
     upd: dict[str, Any] = {"seed": seed}
@@ -49,8 +53,13 @@ def _stats(xs: list[float | None]) -> dict[str, Any]:
     if not vals:
         return {"n": 0, "missing": len(xs)}
     a = np.asarray(vals, float)
-    return {"mean": float(a.mean()), "min": float(a.min()), "max": float(a.max()), "n": len(vals),
-            "missing": len(xs) - len(vals)}
+    return {
+        "mean": float(a.mean()),
+        "min": float(a.min()),
+        "max": float(a.max()),
+        "n": len(vals),
+        "missing": len(xs) - len(vals),
+    }
 
 
 def main() -> None:
@@ -83,25 +92,37 @@ def main() -> None:
         "matlab_connected_every_step": sum(r["connected_fraction"] == 1.0 for r in by["matlab"]),
         "limit_violations_total": int(sum(r["limit_violations"] for r in rows)),
         "min_separation_m": float(min(r["min_separation_m"] for r in nominal)),
-        "runs": len(rows), "seeds": args.seeds, "wall_time_s": wall,
+        "runs": len(rows),
+        "seeds": args.seeds,
+        "wall_time_s": wall,
     }
     n = args.seeds
     table = [
-        ("connected at every step (nominal runs)", f"{summary['connected_every_step_nominal']}/{2 * n}",
-         f"{2 * n}/{2 * n}"),
+        (
+            "connected at every step (nominal runs)",
+            f"{summary['connected_every_step_nominal']}/{2 * n}",
+            f"{2 * n}/{2 * n}",
+        ),
         ("mean connected fraction (nominal)", f"{summary['connected_fraction_nominal']['mean']:.3f}", "1.000"),
-        ("mean coverage 300-600 s, centre (mean/min)",
-         f"{summary['mean_coverage_300_600_centre']['mean']:.4f}/{summary['mean_coverage_300_600_centre']['min']:.4f}",
-         ">= 0.992"),
-        ("mean coverage 300-600 s, corner (mean/min)",
-         f"{summary['mean_coverage_300_600_corner']['mean']:.4f}/{summary['mean_coverage_300_600_corner']['min']:.4f}",
-         ">= 0.992"),
+        (
+            "mean coverage 300-600 s, centre (mean/min)",
+            f"{summary['mean_coverage_300_600_centre']['mean']:.4f}/{summary['mean_coverage_300_600_centre']['min']:.4f}",
+            ">= 0.992",
+        ),
+        (
+            "mean coverage 300-600 s, corner (mean/min)",
+            f"{summary['mean_coverage_300_600_corner']['mean']:.4f}/{summary['mean_coverage_300_600_corner']['min']:.4f}",
+            ">= 0.992",
+        ),
         ("t95 from the centre, s (mean/max)", _mm(summary["t95_centre_s"]), "<= 65"),
         ("t95 from a corner, s (mean/max)", _mm(summary["t95_corner_s"]), "<= 170"),
         ("back to 95 % within 60 s of one failure", f"{summary['recovery_within_60s_first_failure']}/{n}", f"{n}/{n}"),
         ("recovery after the first failure, s (mean/max)", _mm(summary["recovery_first_failure_s"]), "<= 60"),
-        ("matlab mode final coverage (mean/min)",
-         f"{summary['matlab_final_coverage']['mean']:.4f}/{summary['matlab_final_coverage']['min']:.4f}", ">= 0.995"),
+        (
+            "matlab mode final coverage (mean/min)",
+            f"{summary['matlab_final_coverage']['mean']:.4f}/{summary['matlab_final_coverage']['min']:.4f}",
+            ">= 0.995",
+        ),
         ("matlab mode connected at every step", f"{summary['matlab_connected_every_step']}/{n}", f"{n}/{n}"),
         ("limit violations (all runs)", str(summary["limit_violations_total"]), "0"),
     ]

@@ -6,8 +6,8 @@ import json
 from pathlib import Path
 
 import yaml
-from conftest import MascCli
 
+from conftest import MascCli
 from masc.coverage.toolbox import TOOLBOX
 
 
@@ -19,8 +19,18 @@ def test_cli_run_on_the_shortened_default(masc_cli: MascCli, tmp_path: Path) -> 
     r = masc_cli("coverage", "run", str(f), "--out", str(out))
     assert r.returncode == 0, r.stderr
     m = json.loads((out / "metrics.json").read_text())
-    for key in ("coverage_vs_time", "t95_s", "t99_s", "mean_coverage_300_600", "connected_fraction", "min_lambda2",
-                "recovery_time_s", "min_separation_m", "limit_violations", "wall_time_s"):
+    for key in (
+        "coverage_vs_time",
+        "t95_s",
+        "t99_s",
+        "mean_coverage_300_600",
+        "connected_fraction",
+        "min_lambda2",
+        "recovery_time_s",
+        "min_separation_m",
+        "limit_violations",
+        "wall_time_s",
+    ):
         assert key in m
     assert 0.5 < m["coverage_vs_time"]["coverage"][-1] <= 1.0
     for png in ("coverage_snapshots.png", "trajectories.png", "coverage_vs_time.png"):

@@ -12,7 +12,7 @@ from masc.comms.network import is_connected
 from masc.core.geometry import pairwise_distances
 from masc.coverage.connectivity import constrained_step, rng_keep
 from masc.coverage.dubins import TYPES, end_pose, shortest_paths
-from masc.coverage.voronoi import all_cells, covered_fraction, coverage_grid, minimax_centre, smallest_enclosing_circle
+from masc.coverage.voronoi import all_cells, coverage_grid, covered_fraction, minimax_centre, smallest_enclosing_circle
 
 SQUARE = Polygon([(0, 0), (1000, 0), (1000, 1000), (0, 1000)])
 L_SHAPE = Polygon([(0, 0), (1000, 0), (1000, 400), (400, 400), (400, 1000), (0, 1000)])
@@ -32,9 +32,9 @@ def test_voronoi_cells_partition_the_area(pts: list[tuple[float, float]], area: 
     rng = np.random.default_rng(0)
     q = rng.uniform(0, 1000, (400, 2))
     q = q[shapely.covers(area, shapely.points(q))]
-    owner = np.argmin(pairwise_distances(np.vstack([q, stations]))[: len(q), len(q):], axis=1)
+    owner = np.argmin(pairwise_distances(np.vstack([q, stations]))[: len(q), len(q) :], axis=1)
     inside = np.array([shapely.covers(c, shapely.points(q)) for c in cells])  # (cells, points)
-    d = np.sort(pairwise_distances(np.vstack([q, stations]))[: len(q), len(q):], axis=1)
+    d = np.sort(pairwise_distances(np.vstack([q, stations]))[: len(q), len(q) :], axis=1)
     clear = d[:, 1] - d[:, 0] > 1e-6  # not on a bisector
     assert (inside.sum(axis=0)[clear] == 1).all()
     assert inside[owner[clear], np.flatnonzero(clear)].all()

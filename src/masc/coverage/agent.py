@@ -212,7 +212,9 @@ class StationPlanner:
             return self.station.copy()
         return np.asarray(self.station + g / n * min(p.plan_speed * p.dt, p.gradient_gain * n))
 
-    def _best_on_segment(self, cell: BaseGeometry, centre: np.ndarray, turn_centre: np.ndarray, psi: float) -> np.ndarray:
+    def _best_on_segment(
+        self, cell: BaseGeometry, centre: np.ndarray, turn_centre: np.ndarray, psi: float
+    ) -> np.ndarray:
         p = self.p
         cand = self.station[None, :] + LAMBDAS[:, None] * (centre - self.station)[None, :]
         h = farthest_distance(cell_vertices(cell), cand)
@@ -276,8 +278,15 @@ class FixedWingCoverageAgent:
         heard = tuple(sorted(neigh))
         msg = Message(
             sender=self.id,
-            payload={"type": "coverage", "station": self.planner.station.copy(), "pos": pos.copy(), "vel": vel,
-                     "heard": heard, "cell_radius": self.planner.cell_radius, "loiter": self.mode == "loiter"},
+            payload={
+                "type": "coverage",
+                "station": self.planner.station.copy(),
+                "pos": pos.copy(),
+                "vel": vel,
+                "heard": heard,
+                "cell_radius": self.planner.cell_radius,
+                "loiter": self.mode == "loiter",
+            },
             t_sent=t,
         )
         return np.array([p.speed, p.altitude, yaw_c]), [msg]
@@ -286,7 +295,9 @@ class FixedWingCoverageAgent:
         """Plan the deployment of the cluster heard now (the same plan on every member)."""
         from masc.coverage.plan import choose_phase, deployment_plan
 
-        poses = {j: (np.asarray(m["pos"], float), float(np.arctan2(m["vel"][0], m["vel"][1]))) for j, m in neigh.items()}
+        poses = {
+            j: (np.asarray(m["pos"], float), float(np.arctan2(m["vel"][0], m["vel"][1]))) for j, m in neigh.items()
+        }
         # own pose as the others heard it (the broadcast of the previous step)
         poses[self.id] = (self._last_pos, self._last_psi)
         stations = deployment_plan(self.p, poses)
@@ -342,8 +353,18 @@ class FixedWingCoverageAgent:
                 lead = loiter_point(self.committed, psi_ref + w_n * p.intercept_lead * err / p.speed, r_n)
                 self.tau_s = err / p.speed
                 return float(np.arctan2(lead[0] - pos[0], lead[1] - pos[1]))
-            plan = plan_rendezvous(pos, psi, self.committed, t, self.psi_ref0, w_n, p.speed, r_n, p.dt,
-                                   r_turn=p.loiter_radius * p.turn_margin)
+            plan = plan_rendezvous(
+                pos,
+                psi,
+                self.committed,
+                t,
+                self.psi_ref0,
+                w_n,
+                p.speed,
+                r_n,
+                p.dt,
+                r_turn=p.loiter_radius * p.turn_margin,
+            )
             self.tau_s = plan.tau_s
             if plan.first == "S":
                 return psi
@@ -420,13 +441,21 @@ class IntegratorCoverageAgent:
         heard = tuple(sorted(neigh))
         msg = Message(
             sender=self.id,
-            payload={"type": "coverage", "station": station.copy(), "pos": new.copy(), "vel": vel, "heard": heard,
-                     "cell_radius": self.planner.cell_radius},
+            payload={
+                "type": "coverage",
+                "station": station.copy(),
+                "pos": new.copy(),
+                "vel": vel,
+                "heard": heard,
+                "cell_radius": self.planner.cell_radius,
+            },
             t_sent=t,
         )
         return vel, [msg]
 
 
-def integrator_step(state: np.ndarray, command: np.ndarray, dt: float, rng: np.random.Generator | None = None) -> np.ndarray:
+def integrator_step(
+    state: np.ndarray, command: np.ndarray, dt: float, rng: np.random.Generator | None = None
+) -> np.ndarray:
     """Single integrators: ``x += u dt`` for states (n, 2) and velocities (n, 2)."""
     return np.asarray(state, float) + np.asarray(command, float) * dt

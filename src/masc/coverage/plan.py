@@ -18,6 +18,7 @@ which changes nothing but the run time of a simulation that hosts all UAVs in on
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import replace
 from typing import Any
 
@@ -30,7 +31,7 @@ _CACHE: dict[tuple[Any, ...], Any] = {}
 _CACHE_MAX = 256
 
 
-def _key(tag: str, params: CoverageParams, rows: list[tuple[float, ...]], extra: tuple[float, ...] = ()) -> tuple:
+def _key(tag: str, params: CoverageParams, rows: Sequence[tuple[float, ...]], extra: tuple[float, ...] = ()) -> tuple:
     return (tag, params.area.wkb, repr(replace(params, area=None)), tuple(rows), extra)  # type: ignore[arg-type]
 
 
@@ -64,8 +65,13 @@ def deployment_plan(
         for _ in range(iterations + 1):
             snap = {i: planners[i].station.copy() for i in ids}
             payload = {
-                i: {"type": "coverage", "station": snap[i], "pos": snap[i], "heard": heard[i],
-                    "cell_radius": planners[i].cell_radius}
+                i: {
+                    "type": "coverage",
+                    "station": snap[i],
+                    "pos": snap[i],
+                    "heard": heard[i],
+                    "cell_radius": planners[i].cell_radius,
+                }
                 for i in ids
             }
             for i in ids:
@@ -73,8 +79,9 @@ def deployment_plan(
                 planners[i].update(neigh, centres[i], poses[i][1])
             st = np.array([planners[i].station for i in ids])
             d = np.hypot(st[:, None, 0] - st[None, :, 0], st[:, None, 1] - st[None, :, 1])
-            heard = {i: tuple(ids[b] for b in np.flatnonzero(d[a] <= params.link_range) if b != a)
-                     for a, i in enumerate(ids)}
+            heard = {
+                i: tuple(ids[b] for b in np.flatnonzero(d[a] <= params.link_range) if b != a) for a, i in enumerate(ids)
+            }
         return {i: planners[i].station.copy() for i in ids}
 
     return dict(_cached(_key("plan", params, rows, (float(iterations),)), compute))
@@ -95,10 +102,18 @@ def choose_phase(
         best, best_cost = 0.0, (np.inf, np.inf)
         for psi0 in np.linspace(0.0, 2 * np.pi, n_phases, endpoint=False):
             taus = [
-                plan_rendezvous(poses[i][0], poses[i][1], stations[i], t, float(psi0),
-                                params.speed / (params.loiter_radius * params.loiter_slack), params.speed,
-                                params.loiter_radius * params.loiter_slack, params.dt,
-                                r_turn=params.loiter_radius * params.turn_margin).tau_s
+                plan_rendezvous(
+                    poses[i][0],
+                    poses[i][1],
+                    stations[i],
+                    t,
+                    float(psi0),
+                    params.speed / (params.loiter_radius * params.loiter_slack),
+                    params.speed,
+                    params.loiter_radius * params.loiter_slack,
+                    params.dt,
+                    r_turn=params.loiter_radius * params.turn_margin,
+                ).tau_s
                 for i in ids
             ]
             cost = (max(taus), float(np.mean(taus)))

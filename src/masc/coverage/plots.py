@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from shapely.geometry import Polygon
@@ -13,12 +14,12 @@ from masc.scenario.coverage import CoverageScenario
 from masc.sim.plotting import colour, figure, plt, save_figure, save_gif
 
 
-def _area(ax: object, sc: CoverageScenario) -> None:
+def _area(ax: Any, sc: CoverageScenario) -> None:
     xy = np.asarray(sc.area_m + [sc.area_m[0]])
-    ax.plot(xy[:, 0], xy[:, 1], "k-", lw=1.5)  # type: ignore[attr-defined]
+    ax.plot(xy[:, 0], xy[:, 1], "k-", lw=1.5)
 
 
-def _frame(ax: object, sc: CoverageScenario, res: CoverageResult, k: int) -> None:
+def _frame(ax: Any, sc: CoverageScenario, res: CoverageResult, k: int) -> None:
     area = Polygon(sc.area_m)
     alive = res.alive[k]
     pos = res.pos[k]
@@ -28,30 +29,37 @@ def _frame(ax: object, sc: CoverageScenario, res: CoverageResult, k: int) -> Non
         for part in getattr(cell, "geoms", [cell]):
             if not part.is_empty:
                 x, y = part.exterior.xy
-                ax.fill(x, y, alpha=0.08, color="tab:blue")  # type: ignore[attr-defined]
-                ax.plot(x, y, color="tab:blue", lw=0.8)  # type: ignore[attr-defined]
+                ax.fill(x, y, alpha=0.08, color="tab:blue")
+                ax.plot(x, y, color="tab:blue", lw=0.8)
     idx = np.flatnonzero(alive)
     for i in idx:
-        ax.plot(pos[i, 0] + sc.coverage_radius_m * np.cos(th), pos[i, 1] + sc.coverage_radius_m * np.sin(th),  # type: ignore[attr-defined]
-                "k-", lw=0.7)
-        ax.plot(*res.station[k][i], "x", color=colour(i), ms=6)  # type: ignore[attr-defined]
+        ax.plot(
+            pos[i, 0] + sc.coverage_radius_m * np.cos(th),
+            pos[i, 1] + sc.coverage_radius_m * np.sin(th),
+            "k-",
+            lw=0.7,
+        )
+        ax.plot(*res.station[k][i], "x", color=colour(int(i)), ms=6)
     for a in idx:
         for b in idx:
             if a < b and np.hypot(*(pos[a] - pos[b])) <= sc.link_range_m:
-                ax.plot([pos[a, 0], pos[b, 0]], [pos[a, 1], pos[b, 1]], ":", color="tab:green", lw=0.8)  # type: ignore[attr-defined]
-    ax.plot(pos[idx, 0], pos[idx, 1], "ko", ms=4)  # type: ignore[attr-defined]
+                ax.plot([pos[a, 0], pos[b, 0]], [pos[a, 1], pos[b, 1]], ":", color="tab:green", lw=0.8)
+    ax.plot(pos[idx, 0], pos[idx, 1], "ko", ms=4)
     dead = np.flatnonzero(~alive)
     if dead.size:
-        ax.plot(pos[dead, 0], pos[dead, 1], "rx", ms=8, mew=2)  # type: ignore[attr-defined]
+        ax.plot(pos[dead, 0], pos[dead, 1], "rx", ms=8, mew=2)
     _area(ax, sc)
     b = Polygon(sc.area_m).bounds
     pad = 0.45 * max(b[2] - b[0], b[3] - b[1])
-    ax.set_xlim(b[0] - pad, b[2] + pad)  # type: ignore[attr-defined]
-    ax.set_ylim(b[1] - pad, b[3] + pad)  # type: ignore[attr-defined]
-    ax.set_aspect("equal")  # type: ignore[attr-defined]
+    ax.set_xlim(b[0] - pad, b[2] + pad)
+    ax.set_ylim(b[1] - pad, b[3] + pad)
+    ax.set_aspect("equal")
     unit = "step" if sc.mode == "matlab" else "s"
-    ax.set_title(f"t = {res.t[k]:.0f} {unit}: coverage {100 * res.coverage[k]:.1f} %"  # type: ignore[attr-defined]
-                 f"{'' if res.connected[k] else ' (disconnected)'}", fontsize=9)
+    ax.set_title(
+        f"t = {res.t[k]:.0f} {unit}: coverage {100 * res.coverage[k]:.1f} %"
+        f"{'' if res.connected[k] else ' (disconnected)'}",
+        fontsize=9,
+    )
 
 
 def snapshot_times(sc: CoverageScenario, res: CoverageResult) -> list[int]:
@@ -71,10 +79,13 @@ def plot_snapshots(sc: CoverageScenario, res: CoverageResult, path: Path) -> Pat
     axes = np.atleast_1d(axes).ravel()
     for ax, k in zip(axes, ks, strict=False):
         _frame(ax, sc, res, k)
-    for ax in axes[len(ks):]:
+    for ax in axes[len(ks) :]:
         ax.axis("off")
-    fig.suptitle("Distributed air-net coverage: communication circles (black), Voronoi cells (blue), "
-                 "UAVs (dots), stations (x), links (green)", fontsize=10)
+    fig.suptitle(
+        "Distributed air-net coverage: communication circles (black), Voronoi cells (blue), "
+        "UAVs (dots), stations (x), links (green)",
+        fontsize=10,
+    )
     return save_figure(fig, path)
 
 
@@ -83,9 +94,9 @@ def plot_trajectories(sc: CoverageScenario, res: CoverageResult, path: Path) -> 
     for i in range(res.pos.shape[1]):
         alive = res.alive[:, i]
         tr = res.pos[alive, i]
-        ax.plot(tr[:, 0], tr[:, 1], "-", color=colour(i), lw=0.8, label=f"UAV {i}")
-        ax.plot(*tr[0], "o", color=colour(i), ms=5)
-        ax.plot(*tr[-1], "s" if alive[-1] else "X", color=colour(i), ms=7)
+        ax.plot(tr[:, 0], tr[:, 1], "-", color=colour(int(i)), lw=0.8, label=f"UAV {i}")
+        ax.plot(*tr[0], "o", color=colour(int(i)), ms=5)
+        ax.plot(*tr[-1], "s" if alive[-1] else "X", color=colour(int(i)), ms=7)
     _area(ax, sc)
     ax.set_aspect("equal")
     ax.set_xlabel("x East [m]" if sc.mode == "fixed_wing" else "x")

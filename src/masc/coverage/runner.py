@@ -45,8 +45,14 @@ class CoverageResult:
 
     def arrays(self) -> dict[str, np.ndarray]:
         return {
-            "t": self.t, "pos": self.pos, "station": self.station, "alive": self.alive,
-            "coverage": self.coverage, "connected": self.connected, "lambda2": self.lambda2, "psi": self.psi,
+            "t": self.t,
+            "pos": self.pos,
+            "station": self.station,
+            "alive": self.alive,
+            "coverage": self.coverage,
+            "connected": self.connected,
+            "lambda2": self.lambda2,
+            "psi": self.psi,
         }
 
 
@@ -73,8 +79,11 @@ def fixed_wing_limits(sc: CoverageScenario) -> FixedWingLimits:
     """Envelope for the scenario: airspeed fixed at ``speed``, the scenario's turn rate, enough bank for it."""
     bank_needed = float(np.degrees(np.arctan(sc.speed_m_s * sc.turn_rate_max_deg_s * DEG / G0_M_S2)))
     return FixedWingLimits(
-        v_min_m_s=sc.speed_m_s, v_max_m_s=sc.speed_m_s, a_max_m_s2=3.0,
-        yaw_rate_max_deg_s=sc.turn_rate_max_deg_s, bank_max_deg=max(12.0, 1.5 * bank_needed),
+        v_min_m_s=sc.speed_m_s,
+        v_max_m_s=sc.speed_m_s,
+        a_max_m_s2=3.0,
+        yaw_rate_max_deg_s=sc.turn_rate_max_deg_s,
+        bank_max_deg=max(12.0, 1.5 * bank_needed),
     )
 
 
@@ -89,9 +98,16 @@ def simulate(sc: CoverageScenario, progress: ProgressFn | None = None) -> Covera
     matlab = sc.mode == "matlab"
     omega = 0.0 if matlab else sc.turn_rate_max_deg_s * DEG
     params = CoverageParams(
-        area=area, coverage_radius=sc.coverage_radius_m, link_range=sc.link_range_m, link_margin=sc.link_margin_m,
-        speed=sc.speed_m_s, omega=omega, loiter_radius=sc.loiter_radius, dt=sc.dt_s,
-        plan_speed=sc.speed_m_s if matlab else sc.plan_speed_m_s, travel_weight=sc.travel_weight,
+        area=area,
+        coverage_radius=sc.coverage_radius_m,
+        link_range=sc.link_range_m,
+        link_margin=sc.link_margin_m,
+        speed=sc.speed_m_s,
+        omega=omega,
+        loiter_radius=sc.loiter_radius,
+        dt=sc.dt_s,
+        plan_speed=sc.speed_m_s if matlab else sc.plan_speed_m_s,
+        travel_weight=sc.travel_weight,
         altitude=sc.altitude_m,
     )
     agents: list[Any]
@@ -165,13 +181,29 @@ def simulate(sc: CoverageScenario, progress: ProgressFn | None = None) -> Covera
 
     measure(0.0, state)
     run_loop(
-        agents, state, vehicle_step, positions, network, sc.dt_s, n_steps, rngs["vehicles"],
-        stack_commands=stack, record=lambda k, t, s, c: measure(t, s), before_step=before_step,
-        substeps=substeps, progress=progress,
+        agents,
+        state,
+        vehicle_step,
+        positions,
+        network,
+        sc.dt_s,
+        n_steps,
+        rngs["vehicles"],
+        stack_commands=stack,
+        record=lambda k, t, s, c: measure(t, s),
+        before_step=before_step,
+        substeps=substeps,
+        progress=progress,
     )
     res = CoverageResult(
-        t=np.asarray(ts), pos=np.asarray(P), station=np.asarray(S), alive=np.asarray(A), coverage=np.asarray(C),
-        connected=np.asarray(K), lambda2=np.asarray(L2), psi=np.asarray(PSIs),
+        t=np.asarray(ts),
+        pos=np.asarray(P),
+        station=np.asarray(S),
+        alive=np.asarray(A),
+        coverage=np.asarray(C),
+        connected=np.asarray(K),
+        lambda2=np.asarray(L2),
+        psi=np.asarray(PSIs),
     )
     res.metrics = compute_metrics(sc, res, min_sep[0], time.perf_counter() - started)
     return res
@@ -195,8 +227,12 @@ def compute_metrics(sc: CoverageScenario, res: CoverageResult, min_sep: float, w
     t, cov = res.t, res.coverage
     every = max(sc.dt_s, 5.0 if sc.mode == "fixed_wing" else 5 * sc.dt_s)
     recovery = [
-        {"uav": f.uav, "t_s": f.t_s, "recovery_s": recovery_time(t, cov, f.t_s, 0.95),
-         "coverage_after_s": {str(d): _at(t, cov, f.t_s + d) for d in (30, 60)}}
+        {
+            "uav": f.uav,
+            "t_s": f.t_s,
+            "recovery_s": recovery_time(t, cov, f.t_s, 0.95),
+            "coverage_after_s": {str(d): _at(t, cov, f.t_s + d) for d in (30, 60)},
+        }
         for f in sc.failures
     ]
     return {

@@ -27,8 +27,9 @@ def shorten(scenario: CoverageScenario) -> CoverageScenario:
     """A few seconds of run time: 60 s (matlab mode: 60 steps), coarser grid, failures kept if early."""
     horizon = 60.0 if scenario.mode == "fixed_wing" else 60.0 * scenario.dt_s
     fails = [f for f in scenario.failures if f.t_s < horizon]
-    return scenario.model_copy(update={"horizon_s": horizon, "failures": fails,
-                                       "grid_cell_m": scenario.grid_cell_m * 2})
+    return scenario.model_copy(
+        update={"horizon_s": horizon, "failures": fails, "grid_cell_m": scenario.grid_cell_m * 2}
+    )
 
 
 TOOLBOX = Toolbox(
@@ -38,7 +39,15 @@ TOOLBOX = Toolbox(
     scenario_model=CoverageScenario,
     run=run,
     default_scenario="coverage.yaml",
-    summary_keys=("t95_s", "t99_s", "mean_coverage_300_600", "final_coverage", "connected_fraction", "min_lambda2",
-                  "recovery_time_s", "limit_violations"),
+    summary_keys=(
+        "t95_s",
+        "t99_s",
+        "mean_coverage_300_600",
+        "final_coverage",
+        "connected_fraction",
+        "min_lambda2",
+        "recovery_time_s",
+        "limit_violations",
+    ),
     shorten=shorten,
 )

@@ -31,7 +31,6 @@ from shapely.geometry import MultiPolygon, Point, Polygon
 from shapely.geometry.base import BaseGeometry
 
 
-
 def _size(area: BaseGeometry, own: np.ndarray) -> float:
     """A half-plane size that covers the area but stays small enough for robust overlays."""
     xmin, ymin, xmax, ymax = area.bounds
@@ -61,7 +60,9 @@ def half_plane(own: np.ndarray, other: np.ndarray, tie: int = 0, size: float = 1
     return Polygon([tuple(a), tuple(b), tuple(b + u * size), tuple(a + u * size)])
 
 
-def voronoi_cell(area: BaseGeometry, own: np.ndarray, others: Sequence[np.ndarray], ties: Sequence[int] = ()) -> Polygon:
+def voronoi_cell(
+    area: BaseGeometry, own: np.ndarray, others: Sequence[np.ndarray], ties: Sequence[int] = ()
+) -> Polygon:
     """The Voronoi cell of ``own`` among ``others``, clipped to ``area``.
 
     For a non-convex area the clipped cell may fall apart; the part that contains (or is nearest to)
