@@ -60,7 +60,7 @@ class CoverageParams:
     travel_weight: float
     altitude: float = 150.0
     psi_ref0: float = 0.0
-    gradient_gain: float = 0.05
+    gradient_gain: float = 0.2
     deploy_factor: float = 10.0
     loiter_weight: float = 1.0
     guard_m: float = 15.0
@@ -68,16 +68,18 @@ class CoverageParams:
     loiter_exit_m: float = 60.0
     loiter_phase_rad: float = 0.15
     commit_m: float = 10.0
-    loiter_slack: float = 1.3
+    loiter_slack: float = 1.15
     phase_gain: float = 0.6
     capture_m: float = 40.0
     release_m: float = 120.0
     yaw_lead_s: float = 1.5
     intercept_lead: float = 1.0
     repartition_s: float = 60.0
+    failure_margin_m: float = 10.0
     refine_when_settled: bool = False
     turn_margin: float = 1.1
     loiter_phases: int = 8
+    ring_at_area_centre: bool = True
     guard: bool = False
     guard_horizon_s: float = 6.0
 
@@ -183,7 +185,11 @@ class StationPlanner:
         rho = 0.5 * float(np.sqrt(self.p.area.area / np.pi))
         if n > 1:
             rho = min(rho, 0.9 * self.p.reach / (2 * np.sin(np.pi / n)) if n > 2 else 0.45 * self.p.reach)
-        self.station = c + rho * np.array([np.cos(theta), np.sin(theta)])
+        hub = self.p.area.centroid
+        if not self.p.area.contains(hub):
+            hub = self.p.area.representative_point()
+        centre = np.array([hub.x, hub.y]) if self.p.ring_at_area_centre else c
+        self.station = centre + rho * np.array([np.cos(theta), np.sin(theta)])
 
     def _gradient_step(self, cell: BaseGeometry) -> np.ndarray:
         """Ascent step on the covered area: ``dA/ds_i = integral of the outward normal over arcs in V_i``.
@@ -249,6 +255,7 @@ class FixedWingCoverageAgent:
         self.known: frozenset[int] = frozenset()
         self._captured = False
         self._t = 0.0
+        self._pos = np.asarray(start_station, float).copy()
         self._repartition_until = -1.0
         self._last_neigh: dict[int, dict[str, Any]] = {}
         self._last_pos, self._last_psi = np.asarray(start_station, float).copy(), 0.0
@@ -265,6 +272,7 @@ class FixedWingCoverageAgent:
         turn_centre = pos + p.loiter_radius * np.array([np.cos(psi), -np.sin(psi)])
         neigh = _payload(inbox)
         self._t = t
+        self._pos = pos
         if self.mode == "init":
             yaw_c = psi
             if neigh:
@@ -310,8 +318,15 @@ class FixedWingCoverageAgent:
     def _refine(self, neigh: dict[int, dict[str, Any]], turn_centre: np.ndarray, psi: float) -> None:
         """On-line distributed iteration once the neighbourhood loiters (or lost a member: a failure)."""
         gone = self.known - frozenset(neigh)
-        # a neighbour that was holding its station and fell silent has failed: re-partition
-        lost = self.mode == "loiter" and any(self._last_neigh.get(j, {}).get("loiter", False) for j in gone)
+        # a neighbour that was holding its station and fell silent although it should still be in range
+        # (its last position advanced by its velocity) has failed: re-partition
+        lost = False
+        for j in gone:
+            m = self._last_neigh.get(j, {})
+            if self.mode == "loiter" and m.get("loiter", False):
+                pred = np.asarray(m["pos"], float) + np.asarray(m["vel"], float) * self.p.dt
+                if float(np.hypot(*(pred - self._pos))) < self.p.link_range - self.p.failure_margin_m:
+                    lost = True
         self._last_neigh = neigh
         if lost:
             self._repartition_until = self._t + self.p.repartition_s

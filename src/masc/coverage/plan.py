@@ -46,7 +46,7 @@ def _cached(key: tuple, fn: Any) -> Any:
 def deployment_plan(
     params: CoverageParams,
     poses: dict[int, tuple[np.ndarray, float]],
-    iterations: int = 150,
+    iterations: int = 300,
 ) -> dict[int, np.ndarray]:
     """Stations (id -> (2,)) for a cluster from its members' positions (2,) and yaws (rad)."""
     ids = sorted(poses)

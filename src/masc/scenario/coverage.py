@@ -66,7 +66,7 @@ class CoverageScenario(ScenarioBase):
         None, description="Loiter circle radius at a station, m; default speed / turn rate (95.5 m)"
     )
     link_margin_m: float = Field(
-        20.0, ge=0, description="Planned station links are kept this much shorter than the link range, m"
+        10.0, ge=0, description="Planned station links are kept this much shorter than the link range, m"
     )
     altitude_m: float = Field(150.0, description="Flight altitude, m")
     failures: list[Failure] = Field(default_factory=list, description="UAV failures (which UAV, when)")
