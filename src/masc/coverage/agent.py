@@ -74,7 +74,7 @@ class CoverageParams:
     release_m: float = 120.0
     yaw_lead_s: float = 1.5
     intercept_lead: float = 1.0
-    repartition_s: float = 60.0
+    repartition_s: float = 20.0
     failure_margin_m: float = 10.0
     refine_when_settled: bool = False
     turn_margin: float = 1.1
@@ -257,6 +257,7 @@ class FixedWingCoverageAgent:
         self._t = 0.0
         self._pos = np.asarray(start_station, float).copy()
         self._repartition_until = -1.0
+        self._pending = False
         self._last_neigh: dict[int, dict[str, Any]] = {}
         self._last_pos, self._last_psi = np.asarray(start_station, float).copy(), 0.0
 
@@ -330,12 +331,21 @@ class FixedWingCoverageAgent:
         self._last_neigh = neigh
         if lost:
             self._repartition_until = self._t + self.p.repartition_s
+        # the news spreads: a neighbour that re-partitions makes this UAV re-partition until the same time
+        for m in neigh.values():
+            self._repartition_until = max(self._repartition_until, float(m.get("repartition_until", -1.0)))
         settled = self.mode == "loiter" and all(bool(m.get("loiter", False)) for m in neigh.values())
-        if not (self._t < self._repartition_until or (settled and self.p.refine_when_settled)):
+        if self._t < self._repartition_until or (settled and self.p.refine_when_settled):
+            # one synchronous round of the distributed iteration per step; the UAV keeps its station
+            self.planner.update(neigh, turn_centre, psi)
+            self._pending = True
             return
-        new = self.planner.update(neigh, turn_centre, psi)
-        if float(np.hypot(*(new - self.committed))) > self.p.commit_m:
-            self.committed = new.copy()
+        if self._pending:  # the re-partition is over: fly once to the new station
+            self._pending = False
+            if float(np.hypot(*(self.planner.station - self.committed))) > self.p.commit_m:
+                self.committed = self.planner.station.copy()
+            else:
+                self.planner.station = self.committed.copy()
 
     def _fly(self, t: float, pos: np.ndarray, psi: float) -> float:
         """Yaw command: Dubins rendezvous with the synchronised loiter point, then a phase-steered loiter.
