@@ -6,18 +6,24 @@ Every control step, agent ``i`` (seed Part V, steps 1-5 and connectivity mainten
    whose links reached it (the network model decides; a failed UAV sends nothing and simply vanishes);
 2. computes its Voronoi cell ``V_i`` in the area from its own station and the neighbours' stations;
 3. computes the coverage cost ``H_i(x) = max_{q in V_i} ||q - x||`` and its minimiser ``c_i`` (minimax
-   centre); the shortfall ``max(H_i(x) - R_eff, 0)`` with ``R_eff = Rc - r_loiter`` is what a disk of
-   radius ``Rc`` whose centre circles ``x`` at radius ``r_loiter`` leaves uncovered in the worst phase;
-4. adds the travel-time term: ``J(x) = max(H_i(x) - R_eff, 0) / v + w T_i(x)`` over points ``x`` on the
-   segment from ``s_i`` to ``c_i``, with ``T_i(x) = ||x - k_i|| / v + Delta psi / omega`` the time for the
-   UAV's turn centre ``k_i`` to reach ``x`` under the turn-rate limit (``w < 1``: coverage first; when the
-   cell is covered anyway, the nearest covering station wins);
-5. moves its station towards the best ``x`` by at most ``plan_speed * dt``, inside the link-preserving disks
-   of its kept (RNG) links (:mod:`masc.coverage.connectivity`), and
-6. flies: the fixed-wing node joins the phase-synchronised loiter around its station along a Dubins
-   rendezvous path (:mod:`masc.coverage.dubins`); a link guard turns it towards a kept physical neighbour
-   when the predicted range of that link would exceed ``range - guard``. The single-integrator node
-   (``matlab`` mode) moves its position by at most ``VR`` per step: its position is its station.
+   centre). While ``H_i(c_i) > deploy_factor * R_eff`` (``R_eff = Rc - r_loiter``, what a disk whose centre
+   circles at ``r_loiter`` covers in every phase) the station heads for ``c_i`` (step 4); otherwise it
+   ascends the covered area, ``dA/ds_i = integral over the arcs of circle(s_i, Rc) inside V_i of the
+   outward normal`` (Cortes, Martinez & Bullo 2005), averaged over ``loiter_phases`` common loiter offsets
+   ``o_k`` (cells ``V_i ^ (Q - o_k)``), because phase-synchronised disks are all shifted by the same ``o``;
+4. travel-time term: ``J(x) = max(H_i(x) - R_eff, 0) / v + w T_i(x)`` over points ``x`` on the segment from
+   ``s_i`` to ``c_i``, with ``T_i(x) = ||x - k_i|| / v + Delta psi / omega`` the time for the UAV's turn
+   centre ``k_i`` to reach ``x`` under the turn-rate limit (``w < 1``: coverage first; when the cell is
+   covered anyway, the nearest covering station wins);
+5. moves its station (next waypoint) by at most ``plan_speed * dt``, inside the link-preserving disks of
+   its kept (RNG) links (:mod:`masc.coverage.connectivity`), and
+6. flies (fixed wing): at the start the whole cluster's plan is computed on board
+   (:mod:`masc.coverage.plan`); each UAV joins the phase-synchronised loiter around its station (Dubins
+   rendezvous, then a phase-steered vector field, :meth:`FixedWingCoverageAgent._fly`); when a neighbour
+   that held its station falls silent it re-partitions with its neighbourhood for ``repartition_s``
+   (synchronous rounds of steps 2-5) and then flies once to its new station. The single-integrator node
+   (``matlab`` mode) moves its position by at most ``VR`` per step towards its station, inside the
+   link-preserving disks of its physical RNG links, so its link graph stays connected at every step.
 
 Symbols -> names: ``s_i`` ``station``; ``c_i`` ``centre``; ``R_eff`` ``effective_radius``; ``w``
 ``travel_weight``; ``k_i`` ``turn_centre``.
