@@ -1,0 +1,165 @@
+"""Waypoints under the fixed-wing limits: lanes, Dubins costs, line following, collision avoidance.
+
+Sweep planner (the default, seed Part IV steps 4-5 replaced by a lane auction):
+
+* The free cells are cut into north-south *lanes* of ``w`` columns, ``w = floor((F - 2 m) / cell) + 1`` so
+  that every cell centre of a lane is within ``F/2 - m`` of the lane's centre line (F footprint side,
+  m = 10 m of tracking margin); the lanes are spread evenly over the columns. A lane is split into
+  *segments* at rows where it has no free cell or where its centre line would cross a no-fly cell. A segment is
+  flown straight, either direction, extended by ``F/2 - cell/2`` past its end cells so they get a full pass.
+* Value of a segment to UAV i: ``u / (T_go + T_seg)`` with u the segment's cells not yet resolved in i's map,
+  ``T_go`` the Dubins time (shortest path with bounded curvature, radius ``R = v / r_max``) from i's pose to
+  the segment's entry pose, ``T_seg`` its length over v. UAV i claims its best segment that no other UAV
+  claims; claims travel in every message (relayed); two claims of one segment are settled by the earlier
+  claim, then the lower UAV id (a greedy sequential auction). Released when flown through or resolved.
+* The straight segment is tracked by the vector field (Nelson et al., IEEE TRO 2007)
+
+      psi_d = psi_l + chi_inf (2/pi) atan(k e),   e = d_E (y - a_y) - d_N (x - a_x)
+
+  (psi_l lane yaw, d its unit vector (East, North), a a point of the line, e the signed cross-track error,
+  positive to the left, chi_inf = 90 deg, k = 1/40 m^-1), fed to the guidance model, which bounds turn rate,
+  bank and airspeed.
+
+Collision avoidance (step 6): if a neighbour's extrapolated track comes within the safety radius R_s in the
+next ``tau`` seconds, the UAV turns right by 60 deg (both UAVs of a head-on pair turn right and separate).
+
+Dubins lengths: the four CSC words LSL, RSR, LSR, RSL (Shkel & Lumelsky, Computational Geometry 2001);
+the CCC words matter only for poses closer than 4R and are left out (the cost is then an upper bound).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from masc.core.geometry import wrap_pi
+from masc.search.grid import SearchGrid
+
+TWO_PI = 2.0 * np.pi
+
+
+@dataclass(frozen=True)
+class Segment:
+    """A straight pass: centre line x = ``x`` from ``y_lo`` to ``y_hi`` (m), and the free cells it covers."""
+
+    index: int
+    lane: int
+    x: float
+    y_lo: float
+    y_hi: float
+    cells: np.ndarray  # flat indices (r * nx + c) of free cells
+
+    @property
+    def length_m(self) -> float:
+        return self.y_hi - self.y_lo
+
+    def entry(self, direction: int) -> tuple[float, float, float]:
+        """Entry pose (x, y, yaw rad) flying north (+1) or south (-1)."""
+        return (self.x, self.y_lo, 0.0) if direction > 0 else (self.x, self.y_hi, np.pi)
+
+
+def lane_width_cells(footprint_m: float, cell_m: float, overlap: float = 0.0, margin_m: float = 10.0) -> int:
+    """Columns per lane such that every cell centre is inside the footprint with ``margin_m`` to spare."""
+    eff = footprint_m * (1.0 - overlap) - 2.0 * margin_m
+    return max(1, int(np.floor(eff / cell_m + 1e-9)) + 1) if eff > 0 else 1
+
+
+def make_segments(grid: SearchGrid, footprint_m: float, overlap: float = 0.0) -> list[Segment]:
+    """Lanes and their segments for a grid (see the module docstring)."""
+    w = lane_width_cells(footprint_m, grid.cell_m, overlap)
+    cols = np.flatnonzero(grid.free.any(axis=0))
+    c_lo, c_hi = int(cols.min()), int(cols.max()) + 1
+    n_lanes = int(np.ceil((c_hi - c_lo) / w))
+    edges = np.round(np.linspace(c_lo, c_hi, n_lanes + 1)).astype(int)
+    ext = footprint_m / 2 - grid.cell_m / 2
+    out: list[Segment] = []
+    for lane in range(n_lanes):
+        a, b = int(edges[lane]), int(edges[lane + 1])
+        x = grid.x0 + (a + b) / 2 * grid.cell_m
+        band = grid.free[:, a:b]
+        cx0 = int(np.floor((x - grid.cell_m - grid.x0) / grid.cell_m))
+        cx1 = int(np.floor((x + grid.cell_m - grid.x0) / grid.cell_m))
+        blocked = grid.no_fly[:, max(cx0, 0): min(cx1, grid.nx - 1) + 1].any(axis=1)
+        ok = band.any(axis=1) & ~blocked
+        rows = np.flatnonzero(ok)
+        if rows.size == 0:
+            continue
+        breaks = np.flatnonzero(np.diff(rows) > 1)
+        starts = np.concatenate([[0], breaks + 1])
+        ends = np.concatenate([breaks, [rows.size - 1]])
+        for s, e in zip(starts, ends, strict=True):
+            r0, r1 = int(rows[s]), int(rows[e])
+            rr, cc = np.nonzero(band[r0: r1 + 1])
+            cells = (rr + r0) * grid.nx + (cc + a)
+            out.append(Segment(len(out), lane, float(x), float(grid.ys[r0] - ext), float(grid.ys[r1] + ext),
+                               cells.astype(np.int64)))
+    return out
+
+
+def _mod2pi(a: float) -> float:
+    return float(a % TWO_PI)
+
+
+def dubins_length(x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1: float, r: float) -> float:
+    """Length (m) of the shortest CSC Dubins path between two poses (yaw clockwise from North, rad)."""
+    th0 = np.pi / 2 - yaw0  # mathematical angle, counter-clockwise from East
+    th1 = np.pi / 2 - yaw1
+    dx, dy = x1 - x0, y1 - y0
+    d = np.hypot(dx, dy) / r
+    phi = np.arctan2(dy, dx)
+    a = _mod2pi(th0 - phi)
+    b = _mod2pi(th1 - phi)
+    sa, sb, ca, cb = np.sin(a), np.sin(b), np.cos(a), np.cos(b)
+    cab = np.cos(a - b)
+    best = np.inf
+    p2 = 2 + d * d - 2 * cab + 2 * d * (sa - sb)  # LSL
+    if p2 >= 0:
+        tmp = np.arctan2(cb - ca, d + sa - sb)
+        best = min(best, _mod2pi(-a + tmp) + np.sqrt(p2) + _mod2pi(b - tmp))
+    p2 = 2 + d * d - 2 * cab + 2 * d * (sb - sa)  # RSR
+    if p2 >= 0:
+        tmp = np.arctan2(ca - cb, d - sa + sb)
+        best = min(best, _mod2pi(a - tmp) + np.sqrt(p2) + _mod2pi(-b + tmp))
+    p2 = -2 + d * d + 2 * cab + 2 * d * (sa + sb)  # LSR
+    if p2 >= 0:
+        p = np.sqrt(p2)
+        tmp = np.arctan2(-ca - cb, d + sa + sb) - np.arctan2(-2.0, p)
+        best = min(best, _mod2pi(-a + tmp) + p + _mod2pi(-_mod2pi(b) + tmp))
+    p2 = d * d - 2 + 2 * cab - 2 * d * (sa + sb)  # RSL
+    if p2 >= 0:
+        p = np.sqrt(p2)
+        tmp = np.arctan2(ca + cb, d - sa - sb) - np.arctan2(2.0, p)
+        best = min(best, _mod2pi(a - tmp) + p + _mod2pi(b - tmp))
+    return float(best * r) if np.isfinite(best) else float(np.hypot(dx, dy) + np.pi * r)
+
+
+def line_follow_yaw(x: float, y: float, ax: float, ay: float, yaw_l: float, k: float = 1 / 40.0,
+                    chi_inf: float = np.pi / 2) -> float:
+    """Vector-field yaw command (rad) to track the line through (ax, ay) with yaw ``yaw_l``."""
+    de, dn = np.sin(yaw_l), np.cos(yaw_l)
+    e = de * (y - ay) - dn * (x - ax)
+    return float(wrap_pi(yaw_l + chi_inf * (2 / np.pi) * np.arctan(k * e)))
+
+
+def along_track(x: float, y: float, seg: Segment, direction: int) -> float:
+    """Distance flown along a segment (m) from its entry, in the flight direction."""
+    return (y - seg.y_lo) if direction > 0 else (seg.y_hi - y)
+
+
+def bearing(x: float, y: float, tx: float, ty: float) -> float:
+    """Yaw (rad, clockwise from North) from (x, y) to (tx, ty)."""
+    return float(np.arctan2(tx - x, ty - y))
+
+
+def avoid(x: float, y: float, vx: float, vy: float, others: list[tuple[float, float, float, float]],
+          radius_m: float, horizon_s: float = 6.0) -> bool:
+    """True when a neighbour (x, y, vx, vy) comes within ``radius_m`` in the next ``horizon_s`` seconds."""
+    for ox, oy, ovx, ovy in others:
+        rx, ry = ox - x, oy - y
+        wx, wy = ovx - vx, ovy - vy
+        ww = wx * wx + wy * wy
+        tc = 0.0 if ww < 1e-9 else float(np.clip(-(rx * wx + ry * wy) / ww, 0.0, horizon_s))
+        if np.hypot(rx + wx * tc, ry + wy * tc) < radius_m:
+            return True
+    return False
