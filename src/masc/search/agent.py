@@ -24,7 +24,16 @@ from masc.comms.network import Message
 from masc.search import belief
 from masc.search.fusion import RecordStore, metropolis_weights
 from masc.search.grid import SearchGrid
-from masc.search.planner import Segment, along_track, avoid, bearing, dubins_length, line_follow_yaw
+from masc.search.planner import (
+    Segment,
+    along_track,
+    avoid,
+    bearing,
+    dubins_length,
+    dubins_points,
+    line_follow_yaw,
+    pursue,
+)
 from masc.search.voronoi import GeodesicGraph, centroid_goal, density, line_clear, max_uncertainty_goal
 from masc.search.world import Look
 
@@ -91,11 +100,14 @@ class SearchAgent:
         self.seg: Segment | None = None
         self.direction = 1
         self.entered = False
+        self.path: np.ndarray | None = None
+        self.path_idx = 0
         self.goal: tuple[int, int] | None = None
         self.waypoint: tuple[float, float] | None = None
         self.next_plan_t = 0.0
         self.next_check_t = 0.0
         self.degree = 0
+        self.avoiding = 0
         self.pos_l, self.neg_l = belief.look_increments(self.p.pd, self.p.pf)
         self.q_declare = float(belief.logit(self.p.p_declare))
         self.q_clear = float(belief.logit(self.p.p_clear))
@@ -183,11 +195,18 @@ class SearchAgent:
         else:
             yaw = self._voronoi_goal(t, x, y, psi)
         v = float(own[3])
-        others = [(s[0] + s[3] * np.sin(s[4]) * (t - tt), s[1] + s[3] * np.cos(s[4]) * (t - tt),
-                   s[3] * np.sin(s[4]), s[3] * np.cos(s[4]))
-                  for j, (tt, s) in self.nbrs.items() if t - tt < 2.0 and j != self.p.me]
-        if others and avoid(x, y, v * np.sin(psi), v * np.cos(psi), others, self.p.safety_radius_m):
-            yaw = psi + np.radians(60.0)
+        # collision avoidance: yield to every neighbour of lower id whose track comes too close
+        lag = self.p.dt_s
+        for j, (tt, sj) in self.nbrs.items():
+            if j >= self.p.me or t - tt > 2.0:
+                continue
+            age = t - tt + lag
+            ox, oy = sj[0] + sj[3] * np.sin(sj[4]) * age, sj[1] + sj[3] * np.cos(sj[4]) * age
+            other = [(float(ox), float(oy), float(sj[3] * np.sin(sj[4])), float(sj[3] * np.cos(sj[4])))]
+            if avoid(x, y, v * np.sin(psi), v * np.cos(psi), other, self.p.safety_radius_m):
+                yaw = bearing(float(ox), float(oy), x, y)
+                self.avoiding += 1
+                break
         command = np.array([self.p.airspeed_m_s, self.p.altitude_m, yaw])
         self.step += 1
         return command, [self._message(t, own)]
@@ -240,10 +259,12 @@ class SearchAgent:
         taken = self._taken(t)
         v = self.p.airspeed_m_s
         best, best_score = None, 0.0
-        for seg in self.segments:
-            u = float(unresolved[seg.index])
-            if u <= 0 or seg.index in taken:
-                continue
+        # the sweep front: the first n open segments in lane order (west to east), so no holes are left behind
+        open_ = [seg for seg in self.segments if unresolved[seg.index] > 0 and seg.index not in taken]
+        fresh = [seg for seg in open_ if unresolved[seg.index] >= 0.5 * seg.cells.size]
+        partial = [seg for seg in open_ if unresolved[seg.index] < 0.5 * seg.cells.size]
+        for seg in fresh[: max(1, self.p.n)] or partial:
+            u = float(unresolved[seg.index]) / seg.cells.size
             for d in (1, -1):
                 ex, ey, eyaw = seg.entry(d)
                 t_go = dubins_length(x, y, psi, ex, ey, eyaw, self.p.turn_radius_m) / v
@@ -255,6 +276,7 @@ class SearchAgent:
             return
         self.seg, self.direction = best
         self.entered = False
+        self.path = None
         self.claims[self.p.me] = Claim(self.seg.index, t, False, t)
 
     def _lost_claim(self, t: float) -> bool:
@@ -285,16 +307,25 @@ class SearchAgent:
         ex, ey, eyaw = seg.entry(d)
         s = along_track(x, y, seg, d)
         e = abs(x - seg.x)
-        if not self.entered and s >= 0 and e < 30.0:
+        if not self.entered and (s >= -5.0 and e < 20.0 or s >= 0 and self.path is None):
             self.entered = True
-        r = self.p.turn_radius_m
-        if not self.entered and s > -r and e > r:
-            # past the entry on the wrong side: go round to a point 2R before it
-            px, py = ex, ey - 2 * r * d
-            if not self._nofly_clear(x, y, px, py):
-                return self._path_yaw(x, y, px, py)
-            return bearing(x, y, px, py)
-        return line_follow_yaw(x, y, seg.x, ey, eyaw)
+        if self.entered:
+            return line_follow_yaw(x, y, seg.x, ey, eyaw)
+        r = self.p.turn_radius_m * 1.15
+        if self.path is not None and self.path_idx < len(self.path) - 2:
+            dev = float(np.hypot(*(self.path[self.path_idx] - (x, y))))
+            if dev > 60.0:
+                self.path = None
+        if self.path is None:
+            # a Dubins approach to a point 80 m before the entry, aligned with the lane
+            self.path = dubins_points(x, y, psi, ex, ey - 80.0 * d, eyaw, r)
+            self.path_idx = 0
+        if self.path_idx >= len(self.path) - 2:
+            return line_follow_yaw(x, y, seg.x, ey, eyaw)
+        if not self._nofly_clear(x, y, float(self.path[-1, 0]), float(self.path[-1, 1])):
+            return self._path_yaw(x, y, float(self.path[-1, 0]), float(self.path[-1, 1]))
+        yaw, self.path_idx = pursue(x, y, self.path, self.path_idx)
+        return yaw
 
     def _nofly_clear(self, x: float, y: float, tx: float, ty: float) -> bool:
         if not self.grid.no_fly.any():

@@ -101,8 +101,9 @@ def _mod2pi(a: float) -> float:
     return float(a % TWO_PI)
 
 
-def dubins_length(x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1: float, r: float) -> float:
-    """Length (m) of the shortest CSC Dubins path between two poses (yaw clockwise from North, rad)."""
+def dubins_word(x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1: float,
+                r: float) -> tuple[str, float, float, float] | None:
+    """Shortest CSC Dubins word and its normalised segment lengths (t, p, q) (arcs in rad, p in units of r)."""
     th0 = np.pi / 2 - yaw0  # mathematical angle, counter-clockwise from East
     th1 = np.pi / 2 - yaw1
     dx, dy = x1 - x0, y1 - y0
@@ -112,26 +113,77 @@ def dubins_length(x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1:
     b = _mod2pi(th1 - phi)
     sa, sb, ca, cb = np.sin(a), np.sin(b), np.cos(a), np.cos(b)
     cab = np.cos(a - b)
-    best = np.inf
+    cands: list[tuple[str, float, float, float]] = []
     p2 = 2 + d * d - 2 * cab + 2 * d * (sa - sb)  # LSL
     if p2 >= 0:
         tmp = np.arctan2(cb - ca, d + sa - sb)
-        best = min(best, _mod2pi(-a + tmp) + np.sqrt(p2) + _mod2pi(b - tmp))
+        cands.append(("LSL", _mod2pi(-a + tmp), float(np.sqrt(p2)), _mod2pi(b - tmp)))
     p2 = 2 + d * d - 2 * cab + 2 * d * (sb - sa)  # RSR
     if p2 >= 0:
         tmp = np.arctan2(ca - cb, d - sa + sb)
-        best = min(best, _mod2pi(a - tmp) + np.sqrt(p2) + _mod2pi(-b + tmp))
+        cands.append(("RSR", _mod2pi(a - tmp), float(np.sqrt(p2)), _mod2pi(-b + tmp)))
     p2 = -2 + d * d + 2 * cab + 2 * d * (sa + sb)  # LSR
     if p2 >= 0:
-        p = np.sqrt(p2)
+        p = float(np.sqrt(p2))
         tmp = np.arctan2(-ca - cb, d + sa + sb) - np.arctan2(-2.0, p)
-        best = min(best, _mod2pi(-a + tmp) + p + _mod2pi(-_mod2pi(b) + tmp))
+        cands.append(("LSR", _mod2pi(-a + tmp), p, _mod2pi(-_mod2pi(b) + tmp)))
     p2 = d * d - 2 + 2 * cab - 2 * d * (sa + sb)  # RSL
     if p2 >= 0:
-        p = np.sqrt(p2)
+        p = float(np.sqrt(p2))
         tmp = np.arctan2(ca + cb, d - sa - sb) - np.arctan2(2.0, p)
-        best = min(best, _mod2pi(a - tmp) + p + _mod2pi(b - tmp))
-    return float(best * r) if np.isfinite(best) else float(np.hypot(dx, dy) + np.pi * r)
+        cands.append(("RSL", _mod2pi(a - tmp), p, _mod2pi(b - tmp)))
+    if not cands:
+        return None
+    return min(cands, key=lambda c: c[1] + c[2] + c[3])
+
+
+def dubins_length(x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1: float, r: float) -> float:
+    """Length (m) of the shortest CSC Dubins path between two poses (yaw clockwise from North, rad)."""
+    w = dubins_word(x0, y0, yaw0, x1, y1, yaw1, r)
+    if w is None:
+        return float(np.hypot(x1 - x0, y1 - y0) + np.pi * r)
+    return float((w[1] + w[2] + w[3]) * r)
+
+
+def dubins_points(x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1: float, r: float,
+                  step_m: float = 15.0) -> np.ndarray:
+    """(k, 2) points every ``step_m`` along the shortest CSC Dubins path (straight line if none)."""
+    w = dubins_word(x0, y0, yaw0, x1, y1, yaw1, r)
+    if w is None:
+        n = max(2, int(np.hypot(x1 - x0, y1 - y0) / step_m) + 1)
+        s = np.linspace(0, 1, n)[:, None]
+        return np.array([x0, y0]) + s * np.array([x1 - x0, y1 - y0])
+    word, *lens = w
+    x, y, th = x0, y0, np.pi / 2 - yaw0
+    pts = [(x, y)]
+    for kind, ln in zip(word, lens, strict=True):
+        length = ln * r
+        n = max(1, int(np.ceil(length / step_m)))
+        for _ in range(n):
+            ds = length / n
+            if kind == "S":
+                x += ds * np.cos(th)
+                y += ds * np.sin(th)
+            else:
+                dth = ds / r * (1.0 if kind == "L" else -1.0)
+                if kind == "L":
+                    x += r * (np.sin(th + dth) - np.sin(th))
+                    y += r * (-np.cos(th + dth) + np.cos(th))
+                else:
+                    x += r * (-np.sin(th + dth) + np.sin(th))
+                    y += r * (np.cos(th + dth) - np.cos(th))
+                th += dth
+            pts.append((x, y))
+    return np.asarray(pts)
+
+
+def pursue(x: float, y: float, path: np.ndarray, idx: int, lookahead: int = 3) -> tuple[float, int]:
+    """Pure pursuit on a sampled path: (yaw command, new progress index)."""
+    hi = min(len(path), idx + 12)
+    d = np.hypot(path[idx:hi, 0] - x, path[idx:hi, 1] - y)
+    idx = idx + int(np.argmin(d))
+    tgt = path[min(len(path) - 1, idx + lookahead)]
+    return bearing(x, y, float(tgt[0]), float(tgt[1])), idx
 
 
 def line_follow_yaw(x: float, y: float, ax: float, ay: float, yaw_l: float, k: float = 1 / 40.0,
