@@ -76,7 +76,7 @@ class Camera(StrictModel):
 
 
 class UAVs(StrictModel):
-    """The team. ``starts`` default: a row 100 m apart, 300 m south of the south-west corner, heading north."""
+    """The team. ``starts`` default: a row 100 m apart, 450 m south of the south-west corner, heading north."""
 
     count: int = Field(3, ge=1, le=30, description="Number of UAVs")
     starts: list[Point2] | None = Field(None, description="Start positions (x, y), m; default: SW-corner row")
@@ -125,7 +125,9 @@ class Sensing(StrictModel):
     look_model: Literal["period", "pass"] = Field(
         "period", description="'period': one independent look per cell per sensor period; 'pass': one per pass"
     )
-    sensor_period_s: float = Field(1.0, gt=0, description="Time between two looks of the camera, s")
+    sensor_period_s: float = Field(
+        0.5, gt=0, description="Time between two looks of the camera, s (the seed looks every 0.1 s step)"
+    )
     prior_p: float | None = Field(
         None, gt=0, lt=1, description="Prior target probability per cell; default: target count / free cells"
     )

@@ -19,7 +19,7 @@ sensing:
   pd: 0.9
   pf: 0.1
   look_model: period
-  sensor_period_s: 1.0
+  sensor_period_s: 0.5
   p_declare: 0.9
   p_clear: 0.1
 planning:

@@ -26,7 +26,6 @@ from masc.search.fusion import RecordStore, metropolis_weights
 from masc.search.grid import SearchGrid
 from masc.search.planner import (
     Segment,
-    along_track,
     avoid,
     bearing,
     dubins_length,
@@ -39,6 +38,9 @@ from masc.search.world import Look
 
 CLAIM_TIMEOUT_S = 30.0
 NEIGHBOUR_TIMEOUT_S = 10.0
+PLAN_RADIUS_FACTOR = 1.08  # Dubins approaches are planned with a turn radius 8 % above the smallest
+LEAD_IN_M = 40.0  # straight flight before a pass starts, m
+PROTECT_S = 10.0  # a claim held this long can no longer be taken over by a lower-id UAV
 
 
 @dataclass(frozen=True)
@@ -64,6 +66,7 @@ class AgentParams:
     spread: float = 0.0
     decay: float = 0.0
     delay_steps: int = 0
+    settle_s: float = 1.0
 
 
 @dataclass
@@ -72,6 +75,24 @@ class Claim:
     t: float
     entered: bool
     asof: float
+
+
+@dataclass(frozen=True)
+class Task:
+    """A straight pass: from (ax, ay) with yaw ``yaw`` for ``length_m``; a lane segment or a spot (a cell)."""
+
+    key: int
+    ax: float
+    ay: float
+    yaw: float
+    length_m: float
+    seg: Segment | None
+
+    def progress(self, x: float, y: float) -> tuple[float, float]:
+        """(distance along the pass from its start, absolute cross-track error), m."""
+        de, dn = np.sin(self.yaw), np.cos(self.yaw)
+        rx, ry = x - self.ax, y - self.ay
+        return float(rx * de + ry * dn), float(abs(de * ry - dn * rx))
 
 
 @dataclass
@@ -91,14 +112,14 @@ class SearchAgent:
         g = self.grid
         self.q = np.full(g.free.shape, self.p.q0)
         self.latched = np.zeros(g.free.shape, dtype=bool)
+        self.last_change = np.zeros(g.free.shape)
         self.store = RecordStore(self.p.n, self.p.me, wait_steps=2 + 2 * self.p.delay_steps,
                                  resend_steps=6 + 2 * self.p.delay_steps)
         self.own_l = np.zeros(g.free.shape)
         self.latest_l: dict[int, np.ndarray] = {}
         self.nbrs: dict[int, tuple[float, np.ndarray]] = {}
         self.claims: dict[int, Claim] = {}
-        self.seg: Segment | None = None
-        self.direction = 1
+        self.task: Task | None = None
         self.entered = False
         self.path: np.ndarray | None = None
         self.path_idx = 0
@@ -165,12 +186,8 @@ class SearchAgent:
     # ------------------------------------------------------------------ act
     def act(self, t: float, own: np.ndarray, sensed: Look | None, inbox: list[Message]) -> tuple[Any, list[Message]]:
         """One control step; ``own`` is the guidance state (x, y, h, v, psi, phi, gamma)."""
+        q_prev = self.q.copy()
         self._read_inbox(t, inbox)
-        if self.p.spread > 0 or self.p.decay > 0:
-            if self.p.fusion == "full_map":
-                self.own_l *= 1.0 - self.p.decay
-            else:
-                self.q = belief.relax(self.q, self.p.q0, self.grid.free, self.p.spread, self.p.decay)
         if sensed is not None:
             self._own_look(sensed)
         if self.p.fusion == "full_map":
@@ -178,7 +195,10 @@ class SearchAgent:
             for m in self.latest_l.values():
                 self.q = self.q + m
         belief.clip_q(self.q)
-        newly = (self.q >= self.q_declare) & ~self.latched & self.grid.free
+        # a cell is declared once its evidence has settled (no look changed it for settle_s): the decision is
+        # taken on a whole pass of looks, not on the first lucky streak of false alarms
+        self.last_change[np.abs(self.q - q_prev) > 0.05] = t
+        newly = (self.q >= self.q_declare) & ~self.latched & self.grid.free & (t - self.last_change >= self.p.settle_s)
         self.new_declarations = []
         if newly.any():
             rr, cc = np.nonzero(newly)
@@ -186,8 +206,13 @@ class SearchAgent:
             for r, c in zip(rr.tolist(), cc.tolist(), strict=True):
                 self.declarations.append((t, r, c))
                 self.new_declarations.append((r, c))
-        if self.p.spread > 0:
+        if self.p.spread > 0 or self.p.decay > 0:
             self.latched &= self.q > self.q_clear  # re-arm cells a moving target has left
+            # the map ages between steps: decay toward the prior and spread to the neighbours
+            if self.p.fusion == "full_map":
+                self.own_l *= 1.0 - self.p.decay
+            else:
+                self.q = belief.relax(self.q, self.p.q0, self.grid.free, self.p.spread, self.p.decay)
 
         x, y, psi = float(own[0]), float(own[1]), float(own[4])
         if self.p.planner == "sweep":
@@ -214,7 +239,7 @@ class SearchAgent:
     # ------------------------------------------------------------------ messages
     def _message(self, t: float, own: np.ndarray) -> Message:
         me = self.p.me
-        seg = self.seg.index if self.seg is not None else -1
+        seg = self.task.key if self.task is not None else -1
         mine = self.claims.get(me)
         if mine is None or mine.seg != seg or mine.entered != self.entered:
             mine = Claim(seg, t, self.entered, t)
@@ -250,78 +275,134 @@ class SearchAgent:
         flat = self.needs().ravel().astype(np.int64)
         return np.add.reduceat(flat[self._seg_cells], self._seg_starts)
 
-    def _taken(self, t: float) -> dict[int, Claim]:
-        return {c.seg: c for u, c in self.claims.items()
-                if u != self.p.me and c.seg >= 0 and t - c.asof <= CLAIM_TIMEOUT_S}
+    def _taken(self, t: float, binding_only: bool = False) -> dict[int, tuple[int, Claim]]:
+        """Tasks claimed by other UAVs: key -> (owner, claim); ``binding_only``: claims this UAV must respect."""
+        out = {}
+        for u, c in self.claims.items():
+            if u == self.p.me or c.seg < 0 or t - c.asof > CLAIM_TIMEOUT_S:
+                continue
+            if binding_only and u > self.p.me and not (c.entered or t - c.t >= PROTECT_S):
+                continue
+            out[c.seg] = (u, c)
+        return out
 
     def _choose(self, t: float, x: float, y: float, psi: float) -> None:
+        """Pick the task of best value rate: expected targets in its unresolved cells / time to fly it."""
         unresolved = self._seg_unresolved()
-        taken = self._taken(t)
+        taken = self._taken(t, binding_only=True)
         v = self.p.airspeed_m_s
-        best, best_score = None, 0.0
-        # the sweep front: the first n open segments in lane order (west to east), so no holes are left behind
-        open_ = [seg for seg in self.segments if unresolved[seg.index] > 0 and seg.index not in taken]
-        fresh = [seg for seg in open_ if unresolved[seg.index] >= 0.5 * seg.cells.size]
-        partial = [seg for seg in open_ if unresolved[seg.index] < 0.5 * seg.cells.size]
-        for seg in fresh[: max(1, self.p.n)] or partial:
-            u = float(unresolved[seg.index]) / seg.cells.size
+        p0 = float(belief.prob(self.p.q0))
+        best: Task | None = None
+        best_score = 0.0
+        # the sweep front: the first fresh segment in lane order (west to east) that no one claims, so no holes
+        fresh = [seg for seg in self.segments if seg.index not in taken
+                 and unresolved[seg.index] >= 0.5 * seg.cells.size]
+        for seg in fresh[:1]:
+            value = min(1.0, float(unresolved[seg.index]) / (0.8 * seg.cells.size)) * seg.cells.size * p0
             for d in (1, -1):
                 ex, ey, eyaw = seg.entry(d)
                 t_go = dubins_length(x, y, psi, ex, ey, eyaw, self.p.turn_radius_m) / v
-                score = u / (t_go + seg.length_m / v)
+                score = value / (t_go + seg.length_m / v)
                 if score > best_score:
-                    best, best_score = (seg, d), score
+                    best, best_score = Task(seg.index, ex, ey, eyaw, seg.length_m, seg), score
         if best is None:
-            self.seg = None
-            return
-        self.seg, self.direction = best
+            # the mop-up: single cells, the most probable (suspicious) first
+            best, _ = self._choose_spot(t, x, y, psi, taken, suspicious_only=False)
+        self.task = best
         self.entered = False
         self.path = None
-        self.claims[self.p.me] = Claim(self.seg.index, t, False, t)
+        if best is not None:
+            self.claims[self.p.me] = Claim(best.key, t, False, t)
+
+    def _choose_spot(self, t: float, x: float, y: float, psi: float, taken: dict[int, tuple[int, Claim]],
+                     suspicious_only: bool) -> tuple[Task | None, float]:
+        """The best short pass over one unresolved cell, and its value rate."""
+        g = self.grid
+        need = self.needs()
+        n_seg = len(self.segments)
+        for key in taken:
+            if key >= n_seg:  # keep 150 m away from the spots others fly to
+                r, c = divmod(key - n_seg, g.nx)
+                rr0, rr1 = max(0, r - 6), min(g.ny, r + 7)
+                cc0, cc1 = max(0, c - 6), min(g.nx, c + 7)
+                need[rr0:rr1, cc0:cc1] = False
+            else:
+                need.ravel()[self.segments[key].cells] = False
+        if suspicious_only:
+            need &= self.q > self.p.q0 + self.pos_l * 0.999
+        rr, cc = np.nonzero(need)
+        if rr.size == 0:
+            return None, 0.0
+        px, py = g.xs[cc], g.ys[rr]
+        pv = np.asarray(belief.prob(self.q[rr, cc]))
+        near = np.argsort(np.hypot(px - x, py - y) / pv, kind="stable")[:16]
+        best: Task | None = None
+        best_score = 0.0
+        r_plan = self.p.turn_radius_m * PLAN_RADIUS_FACTOR
+        v = self.p.airspeed_m_s
+        for k in near.tolist():
+            for yaw in (0.0, np.pi):  # a short north or south pass over the cell
+                ax, ay = float(px[k] - 100 * np.sin(yaw)), float(py[k] - 100 * np.cos(yaw))
+                cost = dubins_length(x, y, psi, ax - LEAD_IN_M * np.sin(yaw), ay - LEAD_IN_M * np.cos(yaw), yaw,
+                                     r_plan)
+                score = float(pv[k]) / ((cost + 200.0) / v)
+                if score > best_score:
+                    best_score = score
+                    best = Task(n_seg + int(rr[k]) * g.nx + int(cc[k]), ax, ay, yaw, 200.0, None)
+        return best, best_score
 
     def _lost_claim(self, t: float) -> bool:
-        if self.seg is None:
+        if self.task is None:
             return False
         mine = self.claims.get(self.p.me)
-        other = self._taken(t).get(self.seg.index)
+        other = self._taken(t).get(self.task.key)
         if other is None or mine is None:
             return False
-        me_key = (not mine.entered, mine.t, self.p.me)
-        owner = next(u for u, c in self.claims.items() if c is other)
-        return (not other.entered, other.t, owner) < me_key
+        owner, oc = other
+        # a claim is protected once its UAV is on the pass or has held it for PROTECT_S; then the lower id wins
+        mine_p = mine.entered or t - mine.t >= PROTECT_S
+        other_p = oc.entered or t - oc.t >= PROTECT_S
+        return (not other_p, owner) < (not mine_p, self.p.me)
+
+    def _task_done(self) -> bool:
+        task = self.task
+        assert task is not None
+        if task.seg is not None:
+            return bool(self._seg_unresolved()[task.seg.index] == 0)
+        r, c = divmod(task.key - len(self.segments), self.grid.nx)
+        return not bool(self.needs()[r, c])
 
     def _sweep(self, t: float, x: float, y: float, psi: float) -> float:
-        if self.seg is not None:
-            s = along_track(x, y, self.seg, self.direction)
-            if s >= self.seg.length_m or self._lost_claim(t):
-                self.seg = None
+        if self.task is not None:
+            s, _ = self.task.progress(x, y)
+            if s >= self.task.length_m or self._lost_claim(t):
+                self.task = None
             elif t >= self.next_check_t:
                 self.next_check_t = t + 4.0
-                if self._seg_unresolved()[self.seg.index] == 0:
-                    self.seg = None
-        if self.seg is None:
+                if self._task_done():
+                    self.task = None
+        if self.task is None:
             self._choose(t, x, y, psi)
-        if self.seg is None:
+        if self.task is None:
             return self._voronoi_goal(t, x, y, psi, only_needed=True)
-        seg, d = self.seg, self.direction
-        ex, ey, eyaw = seg.entry(d)
-        s = along_track(x, y, seg, d)
-        e = abs(x - seg.x)
+        task = self.task
+        s, e = task.progress(x, y)
         if not self.entered and (s >= -5.0 and e < 20.0 or s >= 0 and self.path is None):
             self.entered = True
         if self.entered:
-            return line_follow_yaw(x, y, seg.x, ey, eyaw)
-        r = self.p.turn_radius_m * 1.15
+            return line_follow_yaw(x, y, task.ax, task.ay, task.yaw)
+        r = self.p.turn_radius_m * PLAN_RADIUS_FACTOR
         if self.path is not None and self.path_idx < len(self.path) - 2:
             dev = float(np.hypot(*(self.path[self.path_idx] - (x, y))))
             if dev > 60.0:
                 self.path = None
         if self.path is None:
-            # a Dubins approach to a point 80 m before the entry, aligned with the lane
-            self.path = dubins_points(x, y, psi, ex, ey - 80.0 * d, eyaw, r)
+            # a Dubins approach to a point LEAD_IN_M before the entry, aligned with the task's line
+            sx, sy = task.ax - LEAD_IN_M * np.sin(task.yaw), task.ay - LEAD_IN_M * np.cos(task.yaw)
+            self.path = dubins_points(x, y, psi, sx, sy, task.yaw, r)
             self.path_idx = 0
         if self.path_idx >= len(self.path) - 2:
-            return line_follow_yaw(x, y, seg.x, ey, eyaw)
+            return line_follow_yaw(x, y, task.ax, task.ay, task.yaw)
         if not self._nofly_clear(x, y, float(self.path[-1, 0]), float(self.path[-1, 1])):
             return self._path_yaw(x, y, float(self.path[-1, 0]), float(self.path[-1, 1]))
         yaw, self.path_idx = pursue(x, y, self.path, self.path_idx)

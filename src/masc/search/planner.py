@@ -6,7 +6,7 @@ Sweep planner (the default, seed Part IV steps 4-5 replaced by a lane auction):
   that every cell centre of a lane is within ``F/2 - m`` of the lane's centre line (F footprint side,
   m = 10 m of tracking margin); the lanes are spread evenly over the columns. A lane is split into
   *segments* at rows where it has no free cell or where its centre line would cross a no-fly cell. A segment is
-  flown straight, either direction, extended by ``F/2 - cell/2`` past its end cells so they get a full pass.
+  flown straight, either direction, extended by ``F/2 - cell/2 - 25 m`` past its end cells (about 7 looks of an end cell at 16.4 m/s).
 * Value of a segment to UAV i: ``u / (T_go + T_seg)`` with u the segment's cells not yet resolved in i's map,
   ``T_go`` the Dubins time (shortest path with bounded curvature, radius ``R = v / r_max``) from i's pose to
   the segment's entry pose, ``T_seg`` its length over v. UAV i claims its best segment that no other UAV
@@ -72,7 +72,7 @@ def make_segments(grid: SearchGrid, footprint_m: float, overlap: float = 0.0) ->
     c_lo, c_hi = int(cols.min()), int(cols.max()) + 1
     n_lanes = int(np.ceil((c_hi - c_lo) / w))
     edges = np.round(np.linspace(c_lo, c_hi, n_lanes + 1)).astype(int)
-    ext = footprint_m / 2 - grid.cell_m / 2
+    ext = max(0.0, footprint_m / 2 - grid.cell_m / 2 - 25.0)
     out: list[Segment] = []
     for lane in range(n_lanes):
         a, b = int(edges[lane]), int(edges[lane + 1])

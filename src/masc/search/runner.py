@@ -94,7 +94,7 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
                              yaw_rate_max_deg_s=u.turn_rate_max_deg_s, bank_max_deg=u.bank_max_deg)
     gparams = guidance.GuidanceParams(limits=limits)
     speeds = u.airspeed_m_s if isinstance(u.airspeed_m_s, list) else [u.airspeed_m_s] * n
-    starts = u.starts or [(50.0 + 100.0 * i, -300.0) for i in range(n)]
+    starts = u.starts or [(50.0 + 100.0 * i, -450.0) for i in range(n)]
     st = np.asarray(starts, dtype=float)
     state = guidance.initial_state(st[:, 0], st[:, 1], u.altitude_m, np.asarray(speeds), np.radians(u.start_yaw_deg))
 
@@ -115,7 +115,8 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
                          airspeed_m_s=v, altitude_m=u.altitude_m, turn_radius_m=float(r_turn),
                          safety_radius_m=u.safety_radius_m, planner=sc.planning.planner, fusion=sc.planning.fusion,
                          eta_k=sc.planning.eta_k, replan_period_s=sc.planning.replan_period_s, dt_s=sc.dt_s,
-                         spread=spread, decay=decay, delay_steps=sc.comms.delay_steps)
+                         spread=spread, decay=decay, delay_steps=sc.comms.delay_steps,
+                         settle_s=2.0 * s.sensor_period_s)
         agents.append(SearchAgent(ap, grid, graph, seg_cache[feet[i]]))
         cams.append(Camera(grid, feet[i], s.pd, s.pf, s.sensor_period_s, s.look_model, rng[f"camera{i}"]))
     net = Network(n, NetworkParams(range_m=sc.comms.range_m, loss_prob=sc.comms.loss_prob,
