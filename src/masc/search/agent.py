@@ -291,14 +291,13 @@ class SearchAgent:
         unresolved = self._seg_unresolved()
         taken = self._taken(t, binding_only=True)
         v = self.p.airspeed_m_s
-        p0 = float(belief.prob(self.p.q0))
         best: Task | None = None
         best_score = 0.0
-        # the sweep front: the first fresh segment in lane order (west to east) that no one claims, so no holes
+        # the sweep front: the first n fresh segments in lane order (west to east) that no one claims
         fresh = [seg for seg in self.segments if seg.index not in taken
                  and unresolved[seg.index] >= 0.5 * seg.cells.size]
-        for seg in fresh[:1]:
-            value = min(1.0, float(unresolved[seg.index]) / (0.8 * seg.cells.size)) * seg.cells.size * p0
+        for seg in fresh[: self.p.n]:
+            value = 1.0  # fresh passes are worth the same: the time to fly them decides
             for d in (1, -1):
                 ex, ey, eyaw = seg.entry(d)
                 t_go = dubins_length(x, y, psi, ex, ey, eyaw, self.p.turn_radius_m) / v
