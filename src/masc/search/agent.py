@@ -30,6 +30,7 @@ from masc.search.planner import (
     bearing,
     dubins_length,
     dubins_points,
+    escape_yaw,
     line_follow_yaw,
     pursue,
 )
@@ -220,18 +221,23 @@ class SearchAgent:
         else:
             yaw = self._voronoi_goal(t, x, y, psi)
         v = float(own[3])
-        # collision avoidance: yield to every neighbour of lower id whose track comes too close
+        # collision avoidance: yield to neighbours of lower id whose track comes too close (any neighbour when
+        # closer than half the safety radius)
         lag = self.p.dt_s
+        threats = []
         for j, (tt, sj) in self.nbrs.items():
-            if j >= self.p.me or t - tt > 2.0:
+            if t - tt > 2.0:
                 continue
             age = t - tt + lag
             ox, oy = sj[0] + sj[3] * np.sin(sj[4]) * age, sj[1] + sj[3] * np.cos(sj[4]) * age
-            other = [(float(ox), float(oy), float(sj[3] * np.sin(sj[4])), float(sj[3] * np.cos(sj[4])))]
-            if avoid(x, y, v * np.sin(psi), v * np.cos(psi), other, self.p.safety_radius_m):
-                yaw = bearing(float(ox), float(oy), x, y)
-                self.avoiding += 1
-                break
+            other = (float(ox), float(oy), float(sj[3] * np.sin(sj[4])), float(sj[3] * np.cos(sj[4])))
+            close = np.hypot(ox - x, oy - y) < 0.5 * self.p.safety_radius_m
+            if (j < self.p.me or close) and avoid(x, y, v * np.sin(psi), v * np.cos(psi), [other],
+                                                  self.p.safety_radius_m):
+                threats.append(other)
+        if threats:
+            yaw = escape_yaw(x, y, psi, v, threats, self.p.safety_radius_m)
+            self.avoiding += 1
         command = np.array([self.p.airspeed_m_s, self.p.altitude_m, yaw])
         self.step += 1
         return command, [self._message(t, own)]

@@ -205,7 +205,7 @@ def bearing(x: float, y: float, tx: float, ty: float) -> float:
 
 
 def avoid(x: float, y: float, vx: float, vy: float, others: list[tuple[float, float, float, float]],
-          radius_m: float, horizon_s: float = 6.0) -> bool:
+          radius_m: float, horizon_s: float = 12.0) -> bool:
     """True when a neighbour (x, y, vx, vy) comes within ``radius_m`` in the next ``horizon_s`` seconds."""
     for ox, oy, ovx, ovy in others:
         rx, ry = ox - x, oy - y
@@ -215,3 +215,32 @@ def avoid(x: float, y: float, vx: float, vy: float, others: list[tuple[float, fl
         if np.hypot(rx + wx * tc, ry + wy * tc) < radius_m:
             return True
     return False
+
+
+def closest_approach(x: float, y: float, vx: float, vy: float, ox: float, oy: float, ovx: float, ovy: float,
+                     horizon_s: float) -> float:
+    """Smallest distance (m) between two constant-velocity tracks within ``horizon_s``."""
+    rx, ry = ox - x, oy - y
+    wx, wy = ovx - vx, ovy - vy
+    ww = wx * wx + wy * wy
+    tc = 0.0 if ww < 1e-9 else float(np.clip(-(rx * wx + ry * wy) / ww, 0.0, horizon_s))
+    return float(np.hypot(rx + wx * tc, ry + wy * tc))
+
+
+def escape_yaw(x: float, y: float, psi: float, v: float, others: list[tuple[float, float, float, float]],
+               radius_m: float, horizon_s: float = 12.0) -> float:
+    """Yaw (rad) among offsets of 0..180 deg from ``psi`` that keeps the largest closest approach to ``others``.
+
+    The smallest deviation that clears ``radius_m`` with 50 % margin wins; otherwise the best one.
+    """
+    best_yaw, best_d = psi, -1.0
+    for off in (0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0, 135.0, -135.0, 180.0):
+        yaw = psi + np.radians(off)
+        vx, vy = v * np.sin(yaw), v * np.cos(yaw)
+        d = min(closest_approach(x, y, vx, vy, *o, horizon_s) for o in others)
+        if d >= 1.5 * radius_m:
+            return float(yaw)
+        if d > best_d:
+            best_yaw, best_d = float(yaw), d
+    return best_yaw
+
