@@ -302,8 +302,16 @@ class SearchAgent:
         # the sweep front: the first n fresh segments in lane order (west to east) that no one claims
         fresh = [seg for seg in self.segments if seg.index not in taken
                  and unresolved[seg.index] >= 0.5 * seg.cells.size]
-        for seg in fresh[: self.p.n]:
-            value = 1.0  # fresh passes are worth the same: the time to fly them decides
+        if self.p.spread > 0:
+            # moving targets: the map ages, so take the pass of most probability mass per second anywhere
+            pflat = np.asarray(belief.prob(self.q)).ravel()
+            mass = np.add.reduceat(pflat[self._seg_cells], self._seg_starts)
+            cands = sorted(fresh, key=lambda sg: -mass[sg.index])[: 2 * self.p.n]
+        else:
+            cands = fresh[: self.p.n]
+        for seg in cands:
+            # static targets: fresh passes are worth the same, the time to fly them decides
+            value = float(mass[seg.index]) if self.p.spread > 0 else 1.0
             for d in (1, -1):
                 ex, ey, eyaw = seg.entry(d)
                 t_go = dubins_length(x, y, psi, ex, ey, eyaw, self.p.turn_radius_m) / v
@@ -459,7 +467,11 @@ class SearchAgent:
             if self.p.planner == "centroid" and not only_needed:
                 goal = centroid_goal(own, eta, g.xs, g.ys)
             else:
-                goal = max_uncertainty_goal(own, eta, dist)
+                # ties (all unobserved cells share eta) go to the cheapest to reach for a fixed wing: geodesic
+                # distance plus the turn, R |heading change|
+                brg = np.arctan2(g.xs[None, :] - x, g.ys[:, None] - y)
+                turn = np.abs((brg - psi + np.pi) % (2 * np.pi) - np.pi)
+                goal = max_uncertainty_goal(own, eta, dist + self.p.turn_radius_m * turn)
             if goal is None:
                 self.waypoint = (x + 100 * np.sin(psi), y + 100 * np.cos(psi))
                 return bearing(x, y, *self.waypoint)

@@ -23,7 +23,7 @@ false declarations rare (the chance that an empty cell ever gets m net false ala
 Moving targets: between looks the map relaxes toward the prior and spreads to the 4 neighbours,
 
     P <- (1 - a) P + a mean_4(P),      a = min(0.25, v_t dt / cell)      (diffusion of a random walker)
-    Q <- Q0 + (1 - b) (Q - Q0),        b = a / 10                        (evidence ages),
+    Q <- Q0 + (1 - b) (Q - Q0),        b = a / 40                        (evidence ages),
 
 assumptions: one target at most per cell; looks independent; the map of each UAV starts at the common prior.
 
@@ -87,7 +87,7 @@ def entropy_bits(q: np.ndarray, mask: np.ndarray) -> float:
 def moving_target_rates(speed_m_s: float, dt_s: float, cell_m: float) -> tuple[float, float]:
     """(spread a, decay b) per control step for targets of speed ``speed_m_s``."""
     a = min(0.25, speed_m_s * dt_s / cell_m)
-    return a, a / 10.0
+    return a, a / 40.0
 
 
 def relax(q: np.ndarray, q0: float, free: np.ndarray, spread: float, decay: float) -> np.ndarray:

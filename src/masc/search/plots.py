@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from matplotlib.colors import ListedColormap
+from matplotlib.colors import ListedColormap, LogNorm
 
 from masc.search.runner import SearchResult
 from masc.search.voronoi import GeodesicGraph
@@ -87,8 +87,8 @@ def plot_snapshots(res: SearchResult, path: Path) -> Path:
     im = None
     for ax, j in zip(axes[0], pick, strict=True):
         p = np.ma.masked_where(~res.grid.free, res.snap_p[j])
-        im = ax.imshow(p, origin="lower", extent=_extent(res), cmap="viridis", vmin=0, vmax=1,
-                       interpolation="nearest")
+        im = ax.imshow(np.clip(p, 1e-6, 1), origin="lower", extent=_extent(res), cmap="viridis",
+                       norm=LogNorm(1e-6, 1), interpolation="nearest")
         tt = res.snap_t[j]
         upto = s["t"] <= tt + 1e-9
         for i in range(s["x"].shape[1]):
@@ -101,7 +101,7 @@ def plot_snapshots(res: SearchResult, path: Path) -> Path:
         ax.set_xticks([])
         ax.set_yticks([])
     if im is not None:
-        fig.colorbar(im, ax=list(axes[0]), fraction=0.02, label="P(target) in UAV 0's map")
+        fig.colorbar(im, ax=list(axes[0]), fraction=0.02, label="P(target) in UAV 0's map (log scale)")
     return save_figure(fig, path)
 
 
@@ -139,8 +139,8 @@ def animate(res: SearchResult, path: Path, max_frames: int = 110) -> Path:
     s = res.series
     n = s["x"].shape[1]
     fig, ax = figure(6.0, 6.0)
-    img = ax.imshow(np.ma.masked_where(~res.grid.free, res.snap_p[0]), origin="lower", extent=_extent(res),
-                    cmap="viridis", vmin=0, vmax=1, interpolation="nearest")
+    img = ax.imshow(np.ma.masked_where(~res.grid.free, np.clip(res.snap_p[0], 1e-6, 1)), origin="lower",
+                    extent=_extent(res), cmap="viridis", norm=LogNorm(1e-6, 1), interpolation="nearest")
     _obstacles(ax, res)
     lines = [ax.plot([], [], color=colour(i), lw=1.0)[0] for i in range(n)]
     heads = [ax.plot([], [], "o", color=colour(i), mec="w", ms=6)[0] for i in range(n)]
@@ -152,7 +152,7 @@ def animate(res: SearchResult, path: Path, max_frames: int = 110) -> Path:
 
     def update(f: int) -> Any:
         j = int(frames[f])
-        img.set_data(np.ma.masked_where(~res.grid.free, res.snap_p[j]))
+        img.set_data(np.ma.masked_where(~res.grid.free, np.clip(res.snap_p[j], 1e-6, 1)))
         upto = s["t"] <= res.snap_t[j] + 1e-9
         for i in range(n):
             lines[i].set_data(s["x"][upto, i], s["y"][upto, i])
