@@ -28,12 +28,16 @@ from masc.search.runner import simulate
 
 L_SHAPE = [(0, 0), (2000, 0), (2000, 1000), (1000, 1000), (1000, 2000), (0, 2000)]
 NO_FLY = {
-    "no_fly": [[(500, 600), (800, 600), (800, 900), (500, 900)],
-               [(1300, 1200), (1600, 1250), (1550, 1600), (1250, 1500)]],
-    "buildings": [{"polygon": [(1000, 300), (1075, 300), (1075, 375), (1000, 375)], "height_m": 40},
-                  {"polygon": [(1200, 400), (1250, 400), (1250, 500), (1200, 500)], "height_m": 60},
-                  {"polygon": [(300, 1400), (400, 1400), (400, 1450), (300, 1450)], "height_m": 30},
-                  {"polygon": [(1700, 700), (1750, 700), (1750, 800), (1700, 800)], "height_m": 50}],
+    "no_fly": [
+        [(500, 600), (800, 600), (800, 900), (500, 900)],
+        [(1300, 1200), (1600, 1250), (1550, 1600), (1250, 1500)],
+    ],
+    "buildings": [
+        {"polygon": [(1000, 300), (1075, 300), (1075, 375), (1000, 375)], "height_m": 40},
+        {"polygon": [(1200, 400), (1250, 400), (1250, 500), (1200, 500)], "height_m": 60},
+        {"polygon": [(300, 1400), (400, 1400), (400, 1450), (300, 1450)], "height_m": 30},
+        {"polygon": [(1700, 700), (1750, 700), (1750, 800), (1700, 800)], "height_m": 50},
+    ],
 }
 
 CASES: dict[str, dict[str, Any]] = {
@@ -48,8 +52,10 @@ CASES: dict[str, dict[str, Any]] = {
     "fullmap_6uav": {"uavs": {"count": 6}, "planning": {"fusion": "full_map"}},
     "seed_centroid_consensus_3uav": {"planning": {"planner": "centroid", "fusion": "consensus"}},
     "seed_maxunc_consensus_3uav": {"planning": {"planner": "max_uncertainty", "fusion": "consensus"}},
-    "seed_maxunc_consensus_6uav": {"uavs": {"count": 6}, "planning": {"planner": "max_uncertainty",
-                                                                      "fusion": "consensus"}},
+    "seed_maxunc_consensus_6uav": {
+        "uavs": {"count": 6},
+        "planning": {"planner": "max_uncertainty", "fusion": "consensus"},
+    },
     "maxunc_increments_3uav": {"planning": {"planner": "max_uncertainty"}},
 }
 
@@ -58,8 +64,19 @@ def _one(args: tuple[str, int]) -> dict[str, Any]:
     name, seed = args
     sc = SearchScenario.model_validate({"kind": "search", "seed": seed, **CASES[name]})
     m = simulate(sc).metrics
-    keys = ("t_all_found_s", "found", "targets", "false_declarations", "bytes_per_uav_per_s", "min_separation_m",
-            "limit_violations", "speedup_vs_real_time", "wall_time_s", "t_sim_s", "nofly_time_s")
+    keys = (
+        "t_all_found_s",
+        "found",
+        "targets",
+        "false_declarations",
+        "bytes_per_uav_per_s",
+        "min_separation_m",
+        "limit_violations",
+        "speedup_vs_real_time",
+        "wall_time_s",
+        "t_sim_s",
+        "nofly_time_s",
+    )
     return {"case": name, "seed": seed, **{k: m[k] for k in keys}}
 
 
@@ -110,11 +127,13 @@ def main() -> None:
         return bytes_ratio, rel
 
     if sq3:
-        checks["median_3uav_le_11min"] = sq3["t_all_found_median_min"] is not None and sq3[
-            "t_all_found_median_min"] <= 11.0
+        checks["median_3uav_le_11min"] = (
+            sq3["t_all_found_median_min"] is not None and sq3["t_all_found_median_min"] <= 11.0
+        )
     if sq6:
-        checks["median_6uav_le_7min"] = sq6["t_all_found_median_min"] is not None and sq6[
-            "t_all_found_median_min"] <= 7.0
+        checks["median_6uav_le_7min"] = (
+            sq6["t_all_found_median_min"] is not None and sq6["t_all_found_median_min"] <= 7.0
+        )
         checks["speedup_6uav_gt_20x"] = sq6["speedup_min"] > 20.0
     default_cases = [c for c in summary if not c.startswith(("seed_", "maxunc_"))]
     checks["zero_false_declarations"] = all(summary[c]["false_declarations_total"] == 0 for c in default_cases)
@@ -124,20 +143,34 @@ def main() -> None:
             checks[f"bytes_ratio_vs_full_map_{n}uav"] = br
             checks[f"t_all_found_rel_diff_vs_full_map_{n}uav"] = rel
             checks[f"bytes_10x_and_time_within_5pct_{n}uav"] = br >= 10 and rel is not None and abs(rel) <= 0.05
-    out = {"seeds": args.seeds, "workers": args.workers, "wall_time_s": time.perf_counter() - started,
-           "summary": summary, "checks": checks, "runs": rows}
+    out = {
+        "seeds": args.seeds,
+        "workers": args.workers,
+        "wall_time_s": time.perf_counter() - started,
+        "summary": summary,
+        "checks": checks,
+        "runs": rows,
+    }
     atomic_write_json(args.out, out)
 
-    print(f"{'case':32s} {'med min':>8s} {'p90 min':>8s} {'found':>6s} {'false':>6s} {'B/UAV/s':>9s} "
-          f"{'minsep m':>9s} {'viol':>5s} {'speed x':>8s}")
+    print(
+        f"{'case':32s} {'med min':>8s} {'p90 min':>8s} {'found':>6s} {'false':>6s} {'B/UAV/s':>9s} "
+        f"{'minsep m':>9s} {'viol':>5s} {'speed x':>8s}"
+    )
     for c, s in summary.items():
+
         def f(v: float | None) -> str:
             return f"{v:8.2f}" if v is not None else "     n/a"
-        print(f"{c:32s} {f(s['t_all_found_median_min'])} {f(s['t_all_found_p90_min'])} {s['found_fraction']:6.2f} "
-              f"{s['false_declarations_total']:6d} {s['bytes_per_uav_per_s_median']:9.0f} {s['min_separation_m']:9.1f} "
-              f"{s['limit_violations_total']:5d} {s['speedup_min']:8.0f}")
-    print("targets: median 3 UAVs <= 11 min, 6 UAVs <= 7 min; zero false; bytes >= 10x below full map with time "
-          "within 5 %; > 20x real time (6 UAVs)")
+
+        print(
+            f"{c:32s} {f(s['t_all_found_median_min'])} {f(s['t_all_found_p90_min'])} {s['found_fraction']:6.2f} "
+            f"{s['false_declarations_total']:6d} {s['bytes_per_uav_per_s_median']:9.0f} {s['min_separation_m']:9.1f} "
+            f"{s['limit_violations_total']:5d} {s['speedup_min']:8.0f}"
+        )
+    print(
+        "targets: median 3 UAVs <= 11 min, 6 UAVs <= 7 min; zero false; bytes >= 10x below full map with time "
+        "within 5 %; > 20x real time (6 UAVs)"
+    )
     for k, v in checks.items():
         print(f"  {k}: {v}")
     print(f"wrote {args.out}")

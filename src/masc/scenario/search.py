@@ -72,7 +72,9 @@ class Camera(StrictModel):
     """Down-looking camera. The footprint is given, or derived from altitude and field of view."""
 
     footprint_m: float = Field(150.0, gt=0, le=2000, description="Side of the square ground footprint, m")
-    fov_deg: float | None = Field(None, gt=0, lt=170, description="Full field of view; if set, footprint = 2 h tan(fov/2)")
+    fov_deg: float | None = Field(
+        None, gt=0, lt=170, description="Full field of view; if set, footprint = 2 h tan(fov/2)"
+    )
 
 
 class UAVs(StrictModel):

@@ -114,8 +114,9 @@ class SearchAgent:
         self.q = np.full(g.free.shape, self.p.q0)
         self.latched = np.zeros(g.free.shape, dtype=bool)
         self.last_change = np.zeros(g.free.shape)
-        self.store = RecordStore(self.p.n, self.p.me, wait_steps=2 + 2 * self.p.delay_steps,
-                                 resend_steps=6 + 2 * self.p.delay_steps)
+        self.store = RecordStore(
+            self.p.n, self.p.me, wait_steps=2 + 2 * self.p.delay_steps, resend_steps=6 + 2 * self.p.delay_steps
+        )
         self.own_l = np.zeros(g.free.shape)
         self.latest_l: dict[int, np.ndarray] = {}
         self.nbrs: dict[int, tuple[float, np.ndarray]] = {}
@@ -232,8 +233,9 @@ class SearchAgent:
             ox, oy = sj[0] + sj[3] * np.sin(sj[4]) * age, sj[1] + sj[3] * np.cos(sj[4]) * age
             other = (float(ox), float(oy), float(sj[3] * np.sin(sj[4])), float(sj[3] * np.cos(sj[4])))
             close = np.hypot(ox - x, oy - y) < 0.5 * self.p.safety_radius_m
-            if (j < self.p.me or close) and avoid(x, y, v * np.sin(psi), v * np.cos(psi), [other],
-                                                  self.p.safety_radius_m):
+            if (j < self.p.me or close) and avoid(
+                x, y, v * np.sin(psi), v * np.cos(psi), [other], self.p.safety_radius_m
+            ):
                 threats.append(other)
         if threats:
             yaw = escape_yaw(x, y, psi, v, threats, self.p.safety_radius_m)
@@ -253,8 +255,12 @@ class SearchAgent:
             mine = Claim(mine.seg, mine.t, mine.entered, t)
         self.claims[me] = mine
         active = {u: c for u, c in self.claims.items() if t - c.asof <= CLAIM_TIMEOUT_S}
-        payload: dict[str, Any] = {"id": me, "state": own[[0, 1, 2, 3, 4]].astype(np.float32), "deg": self.degree,
-                                   "claims": active}
+        payload: dict[str, Any] = {
+            "id": me,
+            "state": own[[0, 1, 2, 3, 4]].astype(np.float32),
+            "deg": self.degree,
+            "claims": active,
+        }
         size = 1 + 20 + 1 + 11 * len(active)
         if self.p.fusion == "increments":
             recs = self.store.outgoing(self.step)
@@ -300,8 +306,9 @@ class SearchAgent:
         best: Task | None = None
         best_score = 0.0
         # the sweep front: the first n fresh segments in lane order (west to east) that no one claims
-        fresh = [seg for seg in self.segments if seg.index not in taken
-                 and unresolved[seg.index] >= 0.5 * seg.cells.size]
+        fresh = [
+            seg for seg in self.segments if seg.index not in taken and unresolved[seg.index] >= 0.5 * seg.cells.size
+        ]
         if self.p.spread > 0:
             # moving targets: the map ages, so take the pass of most probability mass per second anywhere
             pflat = np.asarray(belief.prob(self.q)).ravel()
@@ -327,8 +334,9 @@ class SearchAgent:
         if best is not None:
             self.claims[self.p.me] = Claim(best.key, t, False, t)
 
-    def _choose_spot(self, t: float, x: float, y: float, psi: float, taken: dict[int, tuple[int, Claim]],
-                     suspicious_only: bool) -> tuple[Task | None, float]:
+    def _choose_spot(
+        self, t: float, x: float, y: float, psi: float, taken: dict[int, tuple[int, Claim]], suspicious_only: bool
+    ) -> tuple[Task | None, float]:
         """The best short pass over one unresolved cell, and its value rate."""
         g = self.grid
         need = self.needs()
@@ -356,8 +364,7 @@ class SearchAgent:
         for k in near.tolist():
             for yaw in (0.0, np.pi):  # a short north or south pass over the cell
                 ax, ay = float(px[k] - 100 * np.sin(yaw)), float(py[k] - 100 * np.cos(yaw))
-                cost = dubins_length(x, y, psi, ax - LEAD_IN_M * np.sin(yaw), ay - LEAD_IN_M * np.cos(yaw), yaw,
-                                     r_plan)
+                cost = dubins_length(x, y, psi, ax - LEAD_IN_M * np.sin(yaw), ay - LEAD_IN_M * np.cos(yaw), yaw, r_plan)
                 score = float(pv[k]) / ((cost + 200.0) / v)
                 if score > best_score:
                     best_score = score

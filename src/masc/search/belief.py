@@ -33,8 +33,9 @@ Symbols -> names: Q ``q``, P ``p``, pd ``pd``, pf ``pf``, Q0 ``q0``, a ``spread`
 from __future__ import annotations
 
 import numpy as np
+from scipy.special import expit
 
-EPS_Q = 40.0  # |Q| is clipped here: P within 4e-18 of 0 or 1, and never exactly 0 or 1
+EPS_Q = 30.0  # |Q| is clipped here: P stays within [1e-13, 1 - 1e-13], never exactly 0 or 1
 
 
 def logit(p: np.ndarray | float) -> np.ndarray | float:
@@ -46,8 +47,7 @@ def logit(p: np.ndarray | float) -> np.ndarray | float:
 
 def prob(q: np.ndarray | float) -> np.ndarray | float:
     """Probability 1 / (1 + exp(-q)), numerically safe."""
-    q = np.clip(np.asarray(q, dtype=float), -EPS_Q, EPS_Q)
-    out = 0.5 * (1.0 + np.tanh(0.5 * q))
+    out = expit(np.clip(np.asarray(q, dtype=float), -EPS_Q, EPS_Q))
     return out if out.ndim else float(out)
 
 
@@ -109,7 +109,7 @@ def relax(q: np.ndarray, q0: float, free: np.ndarray, spread: float, decay: floa
     cnt[:, :-1] += f[:, 1:]
     mean = np.where(cnt > 0, acc / np.maximum(cnt, 1), p)
     p = (1.0 - spread) * p + spread * mean
-    p = np.clip(p, 1e-15, 1 - 1e-15)
+    p = np.clip(p, 1e-14, 1 - 1e-14)
     out = np.asarray(logit(p))
     out = q0 + (1.0 - decay) * (out - q0)
     return np.where(free, out, q0)

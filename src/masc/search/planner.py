@@ -1,27 +1,33 @@
-"""Waypoints under the fixed-wing limits: lanes, Dubins costs, line following, collision avoidance.
+"""Waypoints under the fixed-wing limits: lanes, the lane auction, Dubins approaches, collision avoidance.
 
-Sweep planner (the default, seed Part IV steps 4-5 replaced by a lane auction):
+Sweep planner (the default; it replaces the seed's steps 4-5, see ``docs/search.md``):
 
-* The free cells are cut into north-south *lanes* of ``w`` columns, ``w = floor((F - 2 m) / cell) + 1`` so
+* The free cells are cut into north-south *lanes* of ``w`` columns, ``w = floor((F - 2 m) / cell) + 1``, so
   that every cell centre of a lane is within ``F/2 - m`` of the lane's centre line (F footprint side,
-  m = 10 m of tracking margin); the lanes are spread evenly over the columns. A lane is split into
-  *segments* at rows where it has no free cell or where its centre line would cross a no-fly cell. A segment is
-  flown straight, either direction, extended by ``F/2 - cell/2 - 25 m`` past its end cells (about 7 looks of an end cell at 16.4 m/s).
-* Value of a segment to UAV i: ``u / (T_go + T_seg)`` with u the segment's cells not yet resolved in i's map,
-  ``T_go`` the Dubins time (shortest path with bounded curvature, radius ``R = v / r_max``) from i's pose to
-  the segment's entry pose, ``T_seg`` its length over v. UAV i claims its best segment that no other UAV
-  claims; claims travel in every message (relayed); two claims of one segment are settled by the earlier
-  claim, then the lower UAV id (a greedy sequential auction). Released when flown through or resolved.
-* The straight segment is tracked by the vector field (Nelson et al., IEEE TRO 2007)
+  m = 10 m of tracking margin); the lanes are spread evenly over the columns. A lane is split into *segments*
+  at rows where it has no free cell or where its centre line would cross a no-fly cell. A segment is flown
+  straight in either direction, extended by ``F/2 - cell/2 - 25 m`` past its end cells (about 7 looks of an
+  end cell at 16.4 m/s), but never into a no-fly zone.
+* Auction (in ``agent``): a UAV that needs a task considers the first n *fresh* segments in lane order (west
+  to east, at least half of the cells unresolved in its own map, not claimed by another UAV) and takes the
+  one of least time ``T_go + T_seg``: ``T_go`` the Dubins time from its pose to the entry pose (shortest path
+  with bounded curvature, radius R = max(v / r_max, v^2 / (g tan phi_max))), ``T_seg`` the pass length over v.
+  Claims travel in every message and are relayed; of two claims of one segment, a protected one (its UAV is
+  on the pass, or has held it for 10 s) wins, then the lower UAV id. With moving targets the n candidates are
+  the segments of most probability mass, scored by mass / time. When no fresh segment is left, the UAV
+  mop-ups single unresolved cells (the most probable per second of flight first) with a short pass.
+* The approach to a pass is a Dubins path (planned with 1.08 R) followed by pure pursuit; the straight pass
+  is tracked by the vector field (Nelson et al., IEEE TRO 2007)
 
       psi_d = psi_l + chi_inf (2/pi) atan(k e),   e = d_E (y - a_y) - d_N (x - a_x)
 
-  (psi_l lane yaw, d its unit vector (East, North), a a point of the line, e the signed cross-track error,
-  positive to the left, chi_inf = 90 deg, k = 1/40 m^-1), fed to the guidance model, which bounds turn rate,
-  bank and airspeed.
+  (psi_l pass yaw, d its unit vector (East, North), a a point of the line, e the signed cross-track error,
+  positive to the left, chi_inf = 90 deg, k = 1/40 m^-1). The guidance model bounds turn rate, bank and
+  airspeed.
 
-Collision avoidance (step 6): if a neighbour's extrapolated track comes within the safety radius R_s in the
-next ``tau`` seconds, the UAV turns right by 60 deg (both UAVs of a head-on pair turn right and separate).
+Collision avoidance (step 6): a UAV yields to every neighbour of lower id (to any neighbour closer than
+R_s / 2) whose extrapolated track comes within the safety radius R_s in the next 12 s: it takes the heading,
+among offsets 0, +-30, +-60, +-90, +-135, 180 deg, with the smallest deviation that keeps 1.5 R_s.
 
 Dubins lengths: the four CSC words LSL, RSR, LSR, RSL (Shkel & Lumelsky, Computational Geometry 2001);
 the CCC words matter only for poses closer than 4R and are left out (the cost is then an upper bound).
@@ -80,7 +86,7 @@ def make_segments(grid: SearchGrid, footprint_m: float, overlap: float = 0.0) ->
         band = grid.free[:, a:b]
         cx0 = int(np.floor((x - grid.cell_m - grid.x0) / grid.cell_m))
         cx1 = int(np.floor((x + grid.cell_m - grid.x0) / grid.cell_m))
-        blocked = grid.no_fly[:, max(cx0, 0): min(cx1, grid.nx - 1) + 1].any(axis=1)
+        blocked = grid.no_fly[:, max(cx0, 0) : min(cx1, grid.nx - 1) + 1].any(axis=1)
         ok = band.any(axis=1) & ~blocked
         rows = np.flatnonzero(ok)
         if rows.size == 0:
@@ -90,10 +96,16 @@ def make_segments(grid: SearchGrid, footprint_m: float, overlap: float = 0.0) ->
         ends = np.concatenate([breaks, [rows.size - 1]])
         for s, e in zip(starts, ends, strict=True):
             r0, r1 = int(rows[s]), int(rows[e])
-            rr, cc = np.nonzero(band[r0: r1 + 1])
+            rr, cc = np.nonzero(band[r0 : r1 + 1])
             cells = (rr + r0) * grid.nx + (cc + a)
-            out.append(Segment(len(out), lane, float(x), float(grid.ys[r0] - ext), float(grid.ys[r1] + ext),
-                               cells.astype(np.int64)))
+            # do not extend a pass into a no-fly zone that ends it
+            lo = 0.0 if r0 > 0 and bool(blocked[r0 - 1]) else ext
+            hi = 0.0 if r1 < grid.ny - 1 and bool(blocked[r1 + 1]) else ext
+            out.append(
+                Segment(
+                    len(out), lane, float(x), float(grid.ys[r0] - lo), float(grid.ys[r1] + hi), cells.astype(np.int64)
+                )
+            )
     return out
 
 
@@ -101,8 +113,9 @@ def _mod2pi(a: float) -> float:
     return float(a % TWO_PI)
 
 
-def dubins_word(x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1: float,
-                r: float) -> tuple[str, float, float, float] | None:
+def dubins_word(
+    x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1: float, r: float
+) -> tuple[str, float, float, float] | None:
     """Shortest CSC Dubins word and its normalised segment lengths (t, p, q) (arcs in rad, p in units of r)."""
     th0 = np.pi / 2 - yaw0  # mathematical angle, counter-clockwise from East
     th1 = np.pi / 2 - yaw1
@@ -145,8 +158,9 @@ def dubins_length(x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1:
     return float((w[1] + w[2] + w[3]) * r)
 
 
-def dubins_points(x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1: float, r: float,
-                  step_m: float = 15.0) -> np.ndarray:
+def dubins_points(
+    x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1: float, r: float, step_m: float = 15.0
+) -> np.ndarray:
     """(k, 2) points every ``step_m`` along the shortest CSC Dubins path (straight line if none)."""
     w = dubins_word(x0, y0, yaw0, x1, y1, yaw1, r)
     if w is None:
@@ -186,8 +200,9 @@ def pursue(x: float, y: float, path: np.ndarray, idx: int, lookahead: int = 3) -
     return bearing(x, y, float(tgt[0]), float(tgt[1])), idx
 
 
-def line_follow_yaw(x: float, y: float, ax: float, ay: float, yaw_l: float, k: float = 1 / 40.0,
-                    chi_inf: float = np.pi / 2) -> float:
+def line_follow_yaw(
+    x: float, y: float, ax: float, ay: float, yaw_l: float, k: float = 1 / 40.0, chi_inf: float = np.pi / 2
+) -> float:
     """Vector-field yaw command (rad) to track the line through (ax, ay) with yaw ``yaw_l``."""
     de, dn = np.sin(yaw_l), np.cos(yaw_l)
     e = de * (y - ay) - dn * (x - ax)
@@ -204,8 +219,15 @@ def bearing(x: float, y: float, tx: float, ty: float) -> float:
     return float(np.arctan2(tx - x, ty - y))
 
 
-def avoid(x: float, y: float, vx: float, vy: float, others: list[tuple[float, float, float, float]],
-          radius_m: float, horizon_s: float = 12.0) -> bool:
+def avoid(
+    x: float,
+    y: float,
+    vx: float,
+    vy: float,
+    others: list[tuple[float, float, float, float]],
+    radius_m: float,
+    horizon_s: float = 12.0,
+) -> bool:
     """True when a neighbour (x, y, vx, vy) comes within ``radius_m`` in the next ``horizon_s`` seconds."""
     for ox, oy, ovx, ovy in others:
         rx, ry = ox - x, oy - y
@@ -217,8 +239,9 @@ def avoid(x: float, y: float, vx: float, vy: float, others: list[tuple[float, fl
     return False
 
 
-def closest_approach(x: float, y: float, vx: float, vy: float, ox: float, oy: float, ovx: float, ovy: float,
-                     horizon_s: float) -> float:
+def closest_approach(
+    x: float, y: float, vx: float, vy: float, ox: float, oy: float, ovx: float, ovy: float, horizon_s: float
+) -> float:
     """Smallest distance (m) between two constant-velocity tracks within ``horizon_s``."""
     rx, ry = ox - x, oy - y
     wx, wy = ovx - vx, ovy - vy
@@ -227,8 +250,15 @@ def closest_approach(x: float, y: float, vx: float, vy: float, ox: float, oy: fl
     return float(np.hypot(rx + wx * tc, ry + wy * tc))
 
 
-def escape_yaw(x: float, y: float, psi: float, v: float, others: list[tuple[float, float, float, float]],
-               radius_m: float, horizon_s: float = 12.0) -> float:
+def escape_yaw(
+    x: float,
+    y: float,
+    psi: float,
+    v: float,
+    others: list[tuple[float, float, float, float]],
+    radius_m: float,
+    horizon_s: float = 12.0,
+) -> float:
     """Yaw (rad) among offsets of 0..180 deg from ``psi`` that keeps the largest closest approach to ``others``.
 
     The smallest deviation that clears ``radius_m`` with 50 % margin wins; otherwise the best one.
@@ -243,4 +273,3 @@ def escape_yaw(x: float, y: float, psi: float, v: float, others: list[tuple[floa
         if d > best_d:
             best_yaw, best_d = float(yaw), d
     return best_yaw
-

@@ -40,10 +40,12 @@ def _obstacles(ax: Any, res: SearchResult) -> None:
 def _targets(ax: Any, res: SearchResult, pos: np.ndarray) -> None:
     found = np.isfinite(res.found_t)
     if pos.size:
-        ax.scatter(pos[found, 0], pos[found, 1], marker="*", s=160, c="gold", edgecolors="k", zorder=5,
-                   label="target (found)")
-        ax.scatter(pos[~found, 0], pos[~found, 1], marker="X", s=90, c="red", edgecolors="k", zorder=5,
-                   label="target (missed)")
+        ax.scatter(
+            pos[found, 0], pos[found, 1], marker="*", s=160, c="gold", edgecolors="k", zorder=5, label="target (found)"
+        )
+        ax.scatter(
+            pos[~found, 0], pos[~found, 1], marker="X", s=90, c="red", edgecolors="k", zorder=5, label="target (missed)"
+        )
 
 
 def plot_map(res: SearchResult, path: Path) -> Path:
@@ -56,8 +58,9 @@ def plot_map(res: SearchResult, path: Path) -> Path:
     fig, ax = figure(8.0, 7.5)
     cmap = ListedColormap([colour(i) for i in range(n)])
     shown = np.ma.masked_less(label, 0)
-    ax.imshow(shown, origin="lower", extent=_extent(res), cmap=cmap, alpha=0.18, vmin=0, vmax=n - 1,
-              interpolation="nearest")
+    ax.imshow(
+        shown, origin="lower", extent=_extent(res), cmap=cmap, alpha=0.18, vmin=0, vmax=n - 1, interpolation="nearest"
+    )
     _obstacles(ax, res)
     for i in range(n):
         ax.plot(s["x"][:, i], s["y"][:, i], color=colour(i), lw=1.0, label=f"UAV {i}")
@@ -68,9 +71,11 @@ def plot_map(res: SearchResult, path: Path) -> Path:
         ax.plot(g.xs[c], g.ys[r], "x", color="m", ms=8)
     m = res.metrics
     t_all = m["t_all_found_s"]
-    ax.set_title(f"{m['planner']} / {m['fusion']}: {m['found']}/{m['targets']} found"
-                 + (f", all by {t_all / 60:.1f} min" if t_all is not None else "")
-                 + f", {m['false_declarations']} false\n(shaded: geodesic Voronoi cells at the end)")
+    ax.set_title(
+        f"{m['planner']} / {m['fusion']}: {m['found']}/{m['targets']} found"
+        + (f", all by {t_all / 60:.1f} min" if t_all is not None else "")
+        + f", {m['false_declarations']} false\n(shaded: geodesic Voronoi cells at the end)"
+    )
     ax.set_xlabel("East (m)")
     ax.set_ylabel("North (m)")
     ax.set_aspect("equal")
@@ -87,8 +92,14 @@ def plot_snapshots(res: SearchResult, path: Path) -> Path:
     im = None
     for ax, j in zip(axes[0], pick, strict=True):
         p = np.ma.masked_where(~res.grid.free, res.snap_p[j])
-        im = ax.imshow(np.clip(p, 1e-6, 1), origin="lower", extent=_extent(res), cmap="viridis",
-                       norm=LogNorm(1e-6, 1), interpolation="nearest")
+        im = ax.imshow(
+            np.clip(p, 1e-6, 1),
+            origin="lower",
+            extent=_extent(res),
+            cmap="viridis",
+            norm=LogNorm(1e-6, 1),
+            interpolation="nearest",
+        )
         tt = res.snap_t[j]
         upto = s["t"] <= tt + 1e-9
         for i in range(s["x"].shape[1]):
@@ -139,8 +150,14 @@ def animate(res: SearchResult, path: Path, max_frames: int = 110) -> Path:
     s = res.series
     n = s["x"].shape[1]
     fig, ax = figure(6.0, 6.0)
-    img = ax.imshow(np.ma.masked_where(~res.grid.free, np.clip(res.snap_p[0], 1e-6, 1)), origin="lower",
-                    extent=_extent(res), cmap="viridis", norm=LogNorm(1e-6, 1), interpolation="nearest")
+    img = ax.imshow(
+        np.ma.masked_where(~res.grid.free, np.clip(res.snap_p[0], 1e-6, 1)),
+        origin="lower",
+        extent=_extent(res),
+        cmap="viridis",
+        norm=LogNorm(1e-6, 1),
+        interpolation="nearest",
+    )
     _obstacles(ax, res)
     lines = [ax.plot([], [], color=colour(i), lw=1.0)[0] for i in range(n)]
     heads = [ax.plot([], [], "o", color=colour(i), mec="w", ms=6)[0] for i in range(n)]

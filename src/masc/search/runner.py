@@ -53,8 +53,9 @@ class SearchResult:
 def build_grid(sc: SearchScenario) -> SearchGrid:
     reg = sc.region
     try:
-        return SearchGrid(reg.outer, reg.holes, reg.no_fly, [(b.polygon, b.height_m) for b in reg.buildings],
-                          reg.cell_m)
+        return SearchGrid(
+            reg.outer, reg.holes, reg.no_fly, [(b.polygon, b.height_m) for b in reg.buildings], reg.cell_m
+        )
     except ValueError as err:
         from masc.core.errors import ScenarioError
 
@@ -90,8 +91,13 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
     tg = Targets(tpos.copy(), sc.targets.speed_m_s if moving else 0.0)
     targets0 = tpos.copy()
 
-    limits = FixedWingLimits(v_min_m_s=u.v_min_m_s, v_max_m_s=u.v_max_m_s, a_max_m_s2=u.a_max_m_s2,
-                             yaw_rate_max_deg_s=u.turn_rate_max_deg_s, bank_max_deg=u.bank_max_deg)
+    limits = FixedWingLimits(
+        v_min_m_s=u.v_min_m_s,
+        v_max_m_s=u.v_max_m_s,
+        a_max_m_s2=u.a_max_m_s2,
+        yaw_rate_max_deg_s=u.turn_rate_max_deg_s,
+        bank_max_deg=u.bank_max_deg,
+    )
     gparams = guidance.GuidanceParams(limits=limits)
     speeds = u.airspeed_m_s if isinstance(u.airspeed_m_s, list) else [u.airspeed_m_s] * n
     starts = u.starts or [(50.0 + 100.0 * i, -450.0) for i in range(n)]
@@ -111,16 +117,35 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
         r_turn = max(v / limits.yaw_rate_max_rad_s, v * v / (G0_M_S2 * np.tan(limits.bank_max_rad)))
         if feet[i] not in seg_cache:
             seg_cache[feet[i]] = make_segments(grid, feet[i], sc.planning.lane_overlap)
-        ap = AgentParams(n=n, me=i, pd=s.pd, pf=s.pf, q0=q0, p_declare=s.p_declare, p_clear=s.p_clear,
-                         airspeed_m_s=v, altitude_m=u.altitude_m, turn_radius_m=float(r_turn),
-                         safety_radius_m=u.safety_radius_m, planner=sc.planning.planner, fusion=sc.planning.fusion,
-                         eta_k=sc.planning.eta_k, replan_period_s=sc.planning.replan_period_s, dt_s=sc.dt_s,
-                         spread=spread, decay=decay, delay_steps=sc.comms.delay_steps,
-                         settle_s=2.0 * s.sensor_period_s)
+        ap = AgentParams(
+            n=n,
+            me=i,
+            pd=s.pd,
+            pf=s.pf,
+            q0=q0,
+            p_declare=s.p_declare,
+            p_clear=s.p_clear,
+            airspeed_m_s=v,
+            altitude_m=u.altitude_m,
+            turn_radius_m=float(r_turn),
+            safety_radius_m=u.safety_radius_m,
+            planner=sc.planning.planner,
+            fusion=sc.planning.fusion,
+            eta_k=sc.planning.eta_k,
+            replan_period_s=sc.planning.replan_period_s,
+            dt_s=sc.dt_s,
+            spread=spread,
+            decay=decay,
+            delay_steps=sc.comms.delay_steps,
+            settle_s=2.0 * s.sensor_period_s,
+        )
         agents.append(SearchAgent(ap, grid, graph, seg_cache[feet[i]]))
         cams.append(Camera(grid, feet[i], s.pd, s.pf, s.sensor_period_s, s.look_model, rng[f"camera{i}"]))
-    net = Network(n, NetworkParams(range_m=sc.comms.range_m, loss_prob=sc.comms.loss_prob,
-                                   delay_steps=sc.comms.delay_steps), rng=rng["network"])
+    net = Network(
+        n,
+        NetworkParams(range_m=sc.comms.range_m, loss_prob=sc.comms.loss_prob, delay_steps=sc.comms.delay_steps),
+        rng=rng["network"],
+    )
 
     dt = sc.dt_s
     n_steps = int(np.ceil(sc.duration_s / dt))
@@ -196,8 +221,9 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
 
     t_arr = np.asarray(rec_t)
     S = np.stack(rec_state)  # (T, n, 7)
-    viol = envelope_violations(t_arr, S[:, :, guidance.V], S[:, :, guidance.PSI], limits, S[:, :, guidance.PHI],
-                               S[:, :, guidance.GAMMA])
+    viol = envelope_violations(
+        t_arr, S[:, :, guidance.V], S[:, :, guidance.PSI], limits, S[:, :, guidance.PHI], S[:, :, guidance.GAMMA]
+    )
     t_sim = k_end * dt
     wall = time.perf_counter() - started
     nofly = grid.in_no_fly(S[:, :, :2].reshape(-1, 2)).reshape(S.shape[0], n) if grid.no_fly.any() else None
@@ -225,11 +251,21 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
         "speedup_vs_real_time": float(t_sim / wall) if wall > 0 else None,
     }
     result.metrics = metrics
-    result.series = {"t": t_arr, "x": S[:, :, guidance.X], "y": S[:, :, guidance.Y], "h": S[:, :, guidance.H],
-                     "v": S[:, :, guidance.V], "psi": S[:, :, guidance.PSI], "phi": S[:, :, guidance.PHI],
-                     "resolved_t": np.asarray(res_t), "resolved_fraction": np.asarray(res_f),
-                     "entropy_bits": np.asarray(ent), "targets_start": targets0, "targets_end": tg.pos.copy(),
-                     "found_t": found_t}
+    result.series = {
+        "t": t_arr,
+        "x": S[:, :, guidance.X],
+        "y": S[:, :, guidance.Y],
+        "h": S[:, :, guidance.H],
+        "v": S[:, :, guidance.V],
+        "psi": S[:, :, guidance.PSI],
+        "phi": S[:, :, guidance.PHI],
+        "resolved_t": np.asarray(res_t),
+        "resolved_fraction": np.asarray(res_f),
+        "entropy_bits": np.asarray(ent),
+        "targets_start": targets0,
+        "targets_end": tg.pos.copy(),
+        "found_t": found_t,
+    }
     result.targets_end = tg.pos.copy()
     result.false_cells = sorted(false_cells)
     return result

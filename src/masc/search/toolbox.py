@@ -26,11 +26,17 @@ def run(scenario: SearchScenario, folder: RunFolder, options: RunOptions) -> dic
 
 def shorten(scenario: SearchScenario) -> SearchScenario:
     """A few seconds of run time: a 600 m square, 2 UAVs, 2 targets, at most 4 simulated minutes."""
-    region = scenario.region.model_copy(update={
-        "outer": [(0.0, 0.0), (600.0, 0.0), (600.0, 600.0), (0.0, 600.0)], "holes": [], "no_fly": [],
-        "buildings": []})
-    uavs = scenario.uavs.model_copy(update={"count": 2, "starts": None, "cameras": None,
-                                            "airspeed_m_s": scenario.uavs.v_max_m_s})
+    region = scenario.region.model_copy(
+        update={
+            "outer": [(0.0, 0.0), (600.0, 0.0), (600.0, 600.0), (0.0, 600.0)],
+            "holes": [],
+            "no_fly": [],
+            "buildings": [],
+        }
+    )
+    uavs = scenario.uavs.model_copy(
+        update={"count": 2, "starts": None, "cameras": None, "airspeed_m_s": scenario.uavs.v_max_m_s}
+    )
     targets = scenario.targets.model_copy(update={"count": 2, "positions": None})
     return scenario.model_copy(update={"region": region, "uavs": uavs, "targets": targets, "duration_s": 240.0})
 
@@ -42,7 +48,15 @@ TOOLBOX = Toolbox(
     scenario_model=SearchScenario,
     run=run,
     default_scenario="search.yaml",
-    summary_keys=("t_all_found_s", "found", "targets", "false_declarations", "min_separation_m", "limit_violations",
-                  "bytes_per_uav_per_s", "wall_time_s"),
+    summary_keys=(
+        "t_all_found_s",
+        "found",
+        "targets",
+        "false_declarations",
+        "min_separation_m",
+        "limit_violations",
+        "bytes_per_uav_per_s",
+        "wall_time_s",
+    ),
     shorten=shorten,
 )

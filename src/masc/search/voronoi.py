@@ -92,8 +92,9 @@ class GeodesicGraph:
         _, first = np.unique(nodes, return_index=True)
         order = np.sort(first)  # keep the first (lowest-index) UAV for a shared start cell
         src_nodes = np.array([nodes[i] for i in order])
-        dist, pred, src = dijkstra(self.matrix, directed=False, indices=src_nodes, min_only=True,
-                                   return_predecessors=True)
+        dist, pred, src = dijkstra(
+            self.matrix, directed=False, indices=src_nodes, min_only=True, return_predecessors=True
+        )
         node_to_uav = -np.ones(self.rc.shape[0] + 1, dtype=np.int64)
         for i in order[::-1]:
             node_to_uav[nodes[i]] = int(i)
@@ -148,8 +149,9 @@ def max_uncertainty_goal(own: np.ndarray, eta: np.ndarray, dist: np.ndarray) -> 
     return int(r), int(c)
 
 
-def line_clear(free: np.ndarray, x0: float, y0: float, r1: int, c1: int, x_origin: float, y_origin: float,
-               cell_m: float) -> bool:
+def line_clear(
+    free: np.ndarray, x0: float, y0: float, r1: int, c1: int, x_origin: float, y_origin: float, cell_m: float
+) -> bool:
     """True when the straight segment from (x0, y0) to the centre of cell (r1, c1) stays over free cells."""
     x1 = x_origin + (c1 + 0.5) * cell_m
     y1 = y_origin + (r1 + 0.5) * cell_m

@@ -38,14 +38,20 @@ class Targets:
         return grid.cells_of(self.pos)
 
 
-def place_targets(grid: SearchGrid, count: int, rng: np.random.Generator, min_spacing_m: float = 0.0,
-                  positions: list[tuple[float, float]] | None = None) -> np.ndarray:
+def place_targets(
+    grid: SearchGrid,
+    count: int,
+    rng: np.random.Generator,
+    min_spacing_m: float = 0.0,
+    positions: list[tuple[float, float]] | None = None,
+) -> np.ndarray:
     """(count, 2) target positions in free cells."""
     if positions is not None:
         pos = np.asarray(positions, dtype=float).reshape(-1, 2)
         r, c = grid.cells_of(pos)
-        if not grid.free[r, c].all():
-            bad = int(np.flatnonzero(~grid.free[r, c])[0])
+        ok = grid.free[r, c] & grid.region.contains(pos)
+        if not ok.all():
+            bad = int(np.flatnonzero(~ok)[0])
             raise ValueError(f"targets.positions[{bad}] is not in a free cell of the search region")
         return pos
     fr, fc = np.nonzero(grid.free)
@@ -100,8 +106,16 @@ class Look:
 class Camera:
     """The camera of one UAV (footprint side ``side_m``), with its own random stream."""
 
-    def __init__(self, grid: SearchGrid, side_m: float, pd: float, pf: float, period_s: float, look_model: str,
-                 rng: np.random.Generator) -> None:
+    def __init__(
+        self,
+        grid: SearchGrid,
+        side_m: float,
+        pd: float,
+        pf: float,
+        period_s: float,
+        look_model: str,
+        rng: np.random.Generator,
+    ) -> None:
         self.grid = grid
         self.side_m = float(side_m)
         self.pd, self.pf = float(pd), float(pf)
