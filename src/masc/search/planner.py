@@ -86,7 +86,7 @@ def make_segments(grid: SearchGrid, footprint_m: float, overlap: float = 0.0) ->
         band = grid.free[:, a:b]
         cx0 = int(np.floor((x - grid.cell_m - grid.x0) / grid.cell_m))
         cx1 = int(np.floor((x + grid.cell_m - grid.x0) / grid.cell_m))
-        blocked = grid.no_fly[:, max(cx0, 0) : min(cx1, grid.nx - 1) + 1].any(axis=1)
+        blocked: np.ndarray = np.asarray(grid.no_fly[:, max(cx0, 0) : min(cx1, grid.nx - 1) + 1].any(axis=1))
         ok = band.any(axis=1) & ~blocked
         rows = np.flatnonzero(ok)
         if rows.size == 0:
