@@ -89,6 +89,11 @@ def plot_snapshots(res: SearchResult, path: Path) -> Path:
     pick = sorted({int(round(x)) for x in np.linspace(0, k - 1, min(4, k))})
     fig, axes = plt.subplots(1, len(pick), figsize=(4.2 * len(pick), 4.4), squeeze=False)
     s = res.series
+    x0, x1, y0, y1 = _extent(res)
+    lims = (
+        (min(x0, float(s["x"].min())) - 20, max(x1, float(s["x"].max())) + 20),
+        (min(y0, float(s["y"].min())) - 20, max(y1, float(s["y"].max())) + 20),
+    )
     im = None
     for ax, j in zip(axes[0], pick, strict=True):
         p = np.ma.masked_where(~res.grid.free, res.snap_p[j])
@@ -108,6 +113,8 @@ def plot_snapshots(res: SearchResult, path: Path) -> Path:
         if tp.size:
             ax.scatter(tp[:, 0], tp[:, 1], marker="o", s=40, facecolors="none", edgecolors="r")
         ax.set_title(f"t = {tt / 60:.1f} min")
+        ax.set_xlim(*lims[0])
+        ax.set_ylim(*lims[1])
         ax.set_aspect("equal")
         ax.set_xticks([])
         ax.set_yticks([])
@@ -163,6 +170,9 @@ def animate(res: SearchResult, path: Path, max_frames: int = 110) -> Path:
     heads = [ax.plot([], [], "o", color=colour(i), mec="w", ms=6)[0] for i in range(n)]
     tg = ax.scatter([], [], marker="o", s=50, facecolors="none", edgecolors="r")
     title = ax.set_title("")
+    x0, x1, y0, y1 = _extent(res)
+    ax.set_xlim(min(x0, float(s["x"].min())) - 20, max(x1, float(s["x"].max())) + 20)
+    ax.set_ylim(min(y0, float(s["y"].min())) - 20, max(y1, float(s["y"].max())) + 20)
     ax.set_aspect("equal")
     ax.set_xlabel("East (m)")
     ax.set_ylabel("North (m)")
