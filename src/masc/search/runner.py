@@ -115,8 +115,8 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
     for i in range(n):
         v = float(speeds[i])
         r_turn = max(v / limits.yaw_rate_max_rad_s, v * v / (G0_M_S2 * np.tan(limits.bank_max_rad)))
-        if feet[i] not in seg_cache:
-            seg_cache[feet[i]] = make_segments(grid, feet[i], sc.planning.lane_overlap)
+        if not seg_cache:  # one lane set for the whole team (claims name its segments): the narrowest camera's
+            seg_cache[0.0] = make_segments(grid, min(feet), sc.planning.lane_overlap)
         ap = AgentParams(
             n=n,
             me=i,
@@ -139,7 +139,7 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
             delay_steps=sc.comms.delay_steps,
             settle_s=2.0 * s.sensor_period_s,
         )
-        agents.append(SearchAgent(ap, grid, graph, seg_cache[feet[i]]))
+        agents.append(SearchAgent(ap, grid, graph, seg_cache[0.0]))
         cams.append(Camera(grid, feet[i], s.pd, s.pf, s.sensor_period_s, s.look_model, rng[f"camera{i}"]))
     net = Network(
         n,
@@ -158,7 +158,7 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
     ent: list[float] = []
     found_curve: list[tuple[float, int]] = []
     snap_every = max(1, int(round(10.0 / dt)))
-    result = SearchResult({}, {}, grid, seg_cache[feet[0]], targets0, tpos, found_t)
+    result = SearchResult({}, {}, grid, seg_cache[0.0], targets0, tpos, found_t)
     neg = belief.look_increments(s.pd, s.pf)[1]
     min_sep = np.inf
     report_every = max(1, n_steps // 100)
