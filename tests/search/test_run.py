@@ -137,3 +137,10 @@ def test_bad_input_exits_2_naming_the_field(masc_cli: MascCli, tmp_path: Path, t
 def test_missing_file_exits_2(masc_cli: MascCli, tmp_path: Path) -> None:
     r = masc_cli("search", "run", str(tmp_path / "nope.yaml"), "--out", str(tmp_path / "o"))
     assert r.returncode == 2 and "nope.yaml" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_heterogeneous_team_shares_one_lane_set_and_finds_all() -> None:
+    sc = _small(uavs={"count": 2, "airspeed_m_s": [16.4, 13.0],
+                      "cameras": [{"footprint_m": 150}, {"fov_deg": 60}]}, seed=5)
+    m = simulate(sc).metrics
+    assert m["found"] == 3 and m["limit_violations"] == 0
