@@ -78,7 +78,7 @@ class Camera(StrictModel):
 
 
 class UAVs(StrictModel):
-    """The team. ``starts`` default: a row 100 m apart, 450 m south of the south-west corner, heading north."""
+    """The team. ``starts`` default: a row 100 m apart, 350 m south of the south-west corner, heading north."""
 
     count: int = Field(3, ge=1, le=30, description="Number of UAVs")
     starts: list[Point2] | None = Field(None, description="Start positions (x, y), m; default: SW-corner row")

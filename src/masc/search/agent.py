@@ -40,7 +40,7 @@ from masc.search.world import Look
 CLAIM_TIMEOUT_S = 30.0
 NEIGHBOUR_TIMEOUT_S = 10.0
 PLAN_RADIUS_FACTOR = 1.08  # Dubins approaches are planned with a turn radius 8 % above the smallest
-LEAD_IN_M = 40.0  # straight flight before a pass starts, m
+LEAD_IN_M = 25.0  # straight flight before a pass starts, m
 PROTECT_S = 10.0  # a claim held this long can no longer be taken over by a lower-id UAV
 
 

@@ -100,7 +100,7 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
     )
     gparams = guidance.GuidanceParams(limits=limits)
     speeds = u.airspeed_m_s if isinstance(u.airspeed_m_s, list) else [u.airspeed_m_s] * n
-    starts = u.starts or [(50.0 + 100.0 * i, -450.0) for i in range(n)]
+    starts = u.starts or [(50.0 + 100.0 * i, -350.0) for i in range(n)]
     st = np.asarray(starts, dtype=float)
     state = guidance.initial_state(st[:, 0], st[:, 1], u.altitude_m, np.asarray(speeds), np.radians(u.start_yaw_deg))
 
