@@ -222,8 +222,8 @@ class SearchAgent:
         else:
             yaw = self._voronoi_goal(t, x, y, psi)
         v = float(own[3])
-        # collision avoidance: yield to neighbours of lower id whose track comes too close (any neighbour when
-        # closer than half the safety radius)
+        # collision avoidance: yield to neighbours of lower id whose track comes within the safety radius, and
+        # to any neighbour whose track comes within half of it (both act: head-on pairs both turn right)
         lag = self.p.dt_s
         threats = []
         for j, (tt, sj) in self.nbrs.items():
@@ -232,9 +232,9 @@ class SearchAgent:
             age = t - tt + lag
             ox, oy = sj[0] + sj[3] * np.sin(sj[4]) * age, sj[1] + sj[3] * np.cos(sj[4]) * age
             other = (float(ox), float(oy), float(sj[3] * np.sin(sj[4])), float(sj[3] * np.cos(sj[4])))
-            close = np.hypot(ox - x, oy - y) < 0.5 * self.p.safety_radius_m
-            if (j < self.p.me or close) and avoid(
-                x, y, v * np.sin(psi), v * np.cos(psi), [other], self.p.safety_radius_m
+            vx, vy = v * np.sin(psi), v * np.cos(psi)
+            if (j < self.p.me and avoid(x, y, vx, vy, [other], self.p.safety_radius_m)) or avoid(
+                x, y, vx, vy, [other], 0.5 * self.p.safety_radius_m
             ):
                 threats.append(other)
         if threats:
