@@ -7,7 +7,7 @@ planner with Metropolis consensus) for comparison.
 
 Targets: median t_all_found_s <= 11 min (3 UAVs) and <= 7 min (6 UAVs); zero false declarations; bytes per UAV
 per second at least 10x below the full-map broadcast with t_all_found_s within 5 % of it; simulation faster than
-20x real time for 6 UAVs.
+20x real time for 6 UAVs. The reference cases (the seed's planners) run on the first ``--ref-seeds`` seeds.
 
     PYTHONPATH=src python benchmarks/search.py [--seeds 20] [--workers 2] [--quick]
 """
@@ -106,10 +106,14 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=20)
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--ref-seeds", type=int, default=10, help="seeds of the reference (seed-method) cases")
     ap.add_argument("--cases", nargs="*", default=list(CASES))
     ap.add_argument("--out", type=Path, default=Path(__file__).with_name("results") / "search.json")
     args = ap.parse_args()
-    jobs = [(c, s) for c in args.cases for s in range(args.seeds)]
+    def n_seeds(case: str) -> int:
+        return min(args.seeds, args.ref_seeds) if case.startswith(("seed_", "maxunc_")) else args.seeds
+
+    jobs = [(c, s) for c in args.cases for s in range(n_seeds(c))]
     started = time.perf_counter()
     with ProcessPoolExecutor(max_workers=args.workers) as ex:
         rows = list(ex.map(_one, jobs))
