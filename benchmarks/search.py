@@ -109,6 +109,7 @@ def main() -> None:
     ap.add_argument("--ref-seeds", type=int, default=10, help="seeds of the reference (seed-method) cases")
     ap.add_argument("--cases", nargs="*", default=list(CASES))
     ap.add_argument("--out", type=Path, default=Path(__file__).with_name("results") / "search.json")
+    ap.add_argument("--merge", action="store_true", help="keep the other cases' runs already in --out")
     args = ap.parse_args()
     def n_seeds(case: str) -> int:
         return min(args.seeds, args.ref_seeds) if case.startswith(("seed_", "maxunc_")) else args.seeds
@@ -117,7 +118,15 @@ def main() -> None:
     started = time.perf_counter()
     with ProcessPoolExecutor(max_workers=args.workers) as ex:
         rows = list(ex.map(_one, jobs))
-    summary = {c: _summary([r for r in rows if r["case"] == c]) for c in args.cases}
+    cases = list(args.cases)
+    if args.merge and args.out.exists():
+        import json
+
+        old = json.loads(args.out.read_text())
+        kept = [r for r in old["runs"] if r["case"] not in cases]
+        rows = kept + rows
+        cases = [c for c in CASES if any(r["case"] == c for r in rows)]
+    summary = {c: _summary([r for r in rows if r["case"] == c]) for c in cases}
     sq3, sq6 = summary.get("square_3uav"), summary.get("square_6uav")
     checks: dict[str, Any] = {}
 

@@ -104,6 +104,7 @@ class SearchAgent:
     grid: SearchGrid
     graph: GeodesicGraph
     segments: list[Segment]
+    fly_graph: GeodesicGraph | None = None  # cells at least 50 m from any no-fly cell (transit around zones)
     q: np.ndarray = field(init=False)
     step: int = 0
     declarations: list[tuple[float, int, int]] = field(default_factory=list)
@@ -364,6 +365,13 @@ class SearchAgent:
         for k in near.tolist():
             for yaw in (0.0, np.pi):  # a short north or south pass over the cell
                 ax, ay = float(px[k] - 100 * np.sin(yaw)), float(py[k] - 100 * np.cos(yaw))
+                if not self._nofly_clear(
+                    ax - LEAD_IN_M * np.sin(yaw),
+                    ay - LEAD_IN_M * np.cos(yaw),
+                    ax + 200 * np.sin(yaw),
+                    ay + 200 * np.cos(yaw),
+                ):
+                    continue
                 cost = dubins_length(x, y, psi, ax - LEAD_IN_M * np.sin(yaw), ay - LEAD_IN_M * np.cos(yaw), yaw, r_plan)
                 score = float(pv[k]) / ((cost + 200.0) / v)
                 if score > best_score:
@@ -423,10 +431,14 @@ class SearchAgent:
             self.path_idx = 0
         if self.path_idx >= len(self.path) - 2:
             return line_follow_yaw(x, y, task.ax, task.ay, task.yaw)
-        if not self._nofly_clear(x, y, float(self.path[-1, 0]), float(self.path[-1, 1])):
+        if self.grid.no_fly.any() and self._path_hits_nofly(self.path[self.path_idx :]):
             return self._path_yaw(x, y, float(self.path[-1, 0]), float(self.path[-1, 1]))
         yaw, self.path_idx = pursue(x, y, self.path, self.path_idx)
         return yaw
+
+    def _path_hits_nofly(self, pts: np.ndarray) -> bool:
+        r, c = self.grid.cells_of(pts)
+        return bool(self.grid.no_fly[r, c].any())
 
     def _nofly_clear(self, x: float, y: float, tx: float, ty: float) -> bool:
         if not self.grid.no_fly.any():
@@ -437,20 +449,25 @@ class SearchAgent:
         return not bool(self.grid.no_fly[r, c].any())
 
     def _path_yaw(self, x: float, y: float, tx: float, ty: float) -> float:
+        """Yaw along the shortest path that keeps clear of no-fly zones (``fly_graph``)."""
+        graph = self.fly_graph if self.fly_graph is not None else self.graph
         r0, c0 = self.grid.cell_of(x, y)
         rt, ct = self.grid.cell_of(tx, ty)
-        _, _, pred = self.graph.voronoi([(r0, c0)])
-        rn, cn = int(self.graph.nearest_free[0, rt, ct]), int(self.graph.nearest_free[1, rt, ct])
-        path = self.graph.path_to(pred, rn, cn)
-        return self._follow_path(x, y, path, tx, ty)
+        _, _, pred = graph.voronoi([(r0, c0)])
+        rn, cn = int(graph.nearest_free[0, rt, ct]), int(graph.nearest_free[1, rt, ct])
+        path = graph.path_to(pred, rn, cn)
+        return self._follow_path(x, y, path, tx, ty, graph.free)
 
-    def _follow_path(self, x: float, y: float, path: list[tuple[int, int]], tx: float, ty: float) -> float:
+    def _follow_path(
+        self, x: float, y: float, path: list[tuple[int, int]], tx: float, ty: float, mask: np.ndarray | None = None
+    ) -> float:
         g = self.grid
+        mask = g.free if mask is None else mask
         if not path:
             return bearing(x, y, tx, ty)
         pick = path[min(len(path) - 1, 1)]
         for k in range(len(path) - 1, 0, -max(1, len(path) // 12)):
-            if line_clear(g.free, x, y, path[k][0], path[k][1], g.x0, g.y0, g.cell_m):
+            if line_clear(mask, x, y, path[k][0], path[k][1], g.x0, g.y0, g.cell_m):
                 pick = path[k]
                 break
         return bearing(x, y, float(g.xs[pick[1]]), float(g.ys[pick[0]]))

@@ -5,7 +5,7 @@ Sweep planner (the default; it replaces the seed's steps 4-5, see ``docs/search.
 * The free cells are cut into north-south *lanes* of ``w`` columns, ``w = floor((F - 2 m) / cell) + 1``, so
   that every cell centre of a lane is within ``F/2 - m`` of the lane's centre line (F footprint side,
   m = 10 m of tracking margin); the lanes are spread evenly over the columns. A lane is split into *segments*
-  at rows where it has no free cell or where its centre line would cross a no-fly cell. A segment is flown
+  at rows where it has no free cell or where its centre line would come within 40 m of a no-fly cell. A segment is flown
   straight in either direction, extended by ``F/2 - cell/2 - 25 m`` past its end cells (about 7 looks of an
   end cell at 16.4 m/s), but never into a no-fly zone.
 * Auction (in ``agent``): a UAV that needs a task considers the first n *fresh* segments in lane order (west
@@ -43,6 +43,7 @@ from masc.core.geometry import wrap_pi
 from masc.search.grid import SearchGrid
 
 TWO_PI = 2.0 * np.pi
+NOFLY_CLEARANCE_M = 40.0
 
 
 @dataclass(frozen=True)
@@ -84,8 +85,9 @@ def make_segments(grid: SearchGrid, footprint_m: float, overlap: float = 0.0) ->
         a, b = int(edges[lane]), int(edges[lane + 1])
         x = grid.x0 + (a + b) / 2 * grid.cell_m
         band = grid.free[:, a:b]
-        cx0 = int(np.floor((x - grid.cell_m - grid.x0) / grid.cell_m))
-        cx1 = int(np.floor((x + grid.cell_m - grid.x0) / grid.cell_m))
+        # the centre line keeps NOFLY_CLEARANCE_M from no-fly cells
+        cx0 = int(np.floor((x - NOFLY_CLEARANCE_M - grid.x0) / grid.cell_m))
+        cx1 = int(np.floor((x + NOFLY_CLEARANCE_M - grid.x0) / grid.cell_m))
         blocked: np.ndarray = np.asarray(grid.no_fly[:, max(cx0, 0) : min(cx1, grid.nx - 1) + 1].any(axis=1))
         ok = band.any(axis=1) & ~blocked
         rows = np.flatnonzero(ok)

@@ -80,6 +80,12 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
     n = u.count
     grid = build_grid(sc)
     graph = GeodesicGraph(grid.free, grid.cell_m)
+    fly_graph = None
+    if grid.no_fly.any():
+        from scipy import ndimage
+
+        near = ndimage.binary_dilation(grid.no_fly, iterations=max(1, int(np.ceil(50.0 / grid.cell_m))))
+        fly_graph = GeodesicGraph(~near, grid.cell_m)
     rng = streams(sc.seed, ["targets", "motion", "network", *[f"camera{i}" for i in range(n)]])
     from masc.core.errors import ScenarioError
 
@@ -139,7 +145,7 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
             delay_steps=sc.comms.delay_steps,
             settle_s=2.0 * s.sensor_period_s,
         )
-        agents.append(SearchAgent(ap, grid, graph, seg_cache[0.0]))
+        agents.append(SearchAgent(ap, grid, graph, seg_cache[0.0], fly_graph))
         cams.append(Camera(grid, feet[i], s.pd, s.pf, s.sensor_period_s, s.look_model, rng[f"camera{i}"]))
     net = Network(
         n,
