@@ -140,7 +140,8 @@ def test_missing_file_exits_2(masc_cli: MascCli, tmp_path: Path) -> None:
 
 
 def test_heterogeneous_team_shares_one_lane_set_and_finds_all() -> None:
-    sc = _small(uavs={"count": 2, "airspeed_m_s": [16.4, 13.0],
-                      "cameras": [{"footprint_m": 150}, {"fov_deg": 60}]}, seed=5)
+    sc = _small(
+        uavs={"count": 2, "airspeed_m_s": [16.4, 13.0], "cameras": [{"footprint_m": 150}, {"fov_deg": 60}]}, seed=5
+    )
     m = simulate(sc).metrics
     assert m["found"] == 3 and m["limit_violations"] == 0
