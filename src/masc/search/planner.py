@@ -1,0 +1,277 @@
+"""Waypoints under the fixed-wing limits: lanes, the lane auction, Dubins approaches, collision avoidance.
+
+Sweep planner (the default; it replaces the seed's steps 4-5, see ``docs/search.md``):
+
+* The free cells are cut into north-south *lanes* of ``w`` columns, ``w = floor((F - 2 m) / cell) + 1``, so
+  that every cell centre of a lane is within ``F/2 - m`` of the lane's centre line (F footprint side,
+  m = 10 m of tracking margin); the lanes are spread evenly over the columns. A lane is split into *segments*
+  at rows where it has no free cell or where its centre line would come within 40 m of a no-fly cell. A segment is flown
+  straight in either direction, extended by ``F/2 - cell/2 - 25 m`` past its end cells (about 7 looks of an
+  end cell at 16.4 m/s), but never into a no-fly zone.
+* Auction (in ``agent``): a UAV that needs a task considers the first n *fresh* segments in lane order (west
+  to east, at least half of the cells unresolved in its own map, not claimed by another UAV) and takes the
+  one of least time ``T_go + T_seg``: ``T_go`` the Dubins time from its pose to the entry pose (shortest path
+  with bounded curvature, radius R = max(v / r_max, v^2 / (g tan phi_max))), ``T_seg`` the pass length over v.
+  Claims travel in every message and are relayed; of two claims of one segment, a protected one (its UAV is
+  on the pass, or has held it for 10 s) wins, then the lower UAV id. With moving targets the n candidates are
+  the segments of most probability mass, scored by mass / time. When no fresh segment is left, the UAV
+  mop-ups single unresolved cells (the most probable per second of flight first) with a short pass.
+* The approach to a pass is a Dubins path (planned with 1.08 R) followed by pure pursuit; the straight pass
+  is tracked by the vector field (Nelson et al., IEEE TRO 2007)
+
+      psi_d = psi_l + chi_inf (2/pi) atan(k e),   e = d_E (y - a_y) - d_N (x - a_x)
+
+  (psi_l pass yaw, d its unit vector (East, North), a a point of the line, e the signed cross-track error,
+  positive to the left, chi_inf = 90 deg, k = 1/40 m^-1). The guidance model bounds turn rate, bank and
+  airspeed.
+
+Collision avoidance (step 6): a UAV yields to every neighbour of lower id (to any neighbour closer than
+R_s / 2) whose extrapolated track comes within the safety radius R_s in the next 12 s: it takes the heading,
+among offsets 0, +-30, +-60, +-90, +-135, 180 deg, with the smallest deviation that keeps 1.5 R_s.
+
+Dubins lengths: the four CSC words LSL, RSR, LSR, RSL (Shkel & Lumelsky, Computational Geometry 2001);
+the CCC words matter only for poses closer than 4R and are left out (the cost is then an upper bound).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from masc.core.geometry import wrap_pi
+from masc.search.grid import SearchGrid
+
+TWO_PI = 2.0 * np.pi
+NOFLY_CLEARANCE_M = 40.0
+
+
+@dataclass(frozen=True)
+class Segment:
+    """A straight pass: centre line x = ``x`` from ``y_lo`` to ``y_hi`` (m), and the free cells it covers."""
+
+    index: int
+    lane: int
+    x: float
+    y_lo: float
+    y_hi: float
+    cells: np.ndarray  # flat indices (r * nx + c) of free cells
+
+    @property
+    def length_m(self) -> float:
+        return self.y_hi - self.y_lo
+
+    def entry(self, direction: int) -> tuple[float, float, float]:
+        """Entry pose (x, y, yaw rad) flying north (+1) or south (-1)."""
+        return (self.x, self.y_lo, 0.0) if direction > 0 else (self.x, self.y_hi, np.pi)
+
+
+def lane_width_cells(footprint_m: float, cell_m: float, overlap: float = 0.0, margin_m: float = 10.0) -> int:
+    """Columns per lane such that every cell centre is inside the footprint with ``margin_m`` to spare."""
+    eff = footprint_m * (1.0 - overlap) - 2.0 * margin_m
+    return max(1, int(np.floor(eff / cell_m + 1e-9)) + 1) if eff > 0 else 1
+
+
+def make_segments(grid: SearchGrid, footprint_m: float, overlap: float = 0.0) -> list[Segment]:
+    """Lanes and their segments for a grid (see the module docstring)."""
+    w = lane_width_cells(footprint_m, grid.cell_m, overlap)
+    cols = np.flatnonzero(grid.free.any(axis=0))
+    c_lo, c_hi = int(cols.min()), int(cols.max()) + 1
+    n_lanes = int(np.ceil((c_hi - c_lo) / w))
+    edges = np.round(np.linspace(c_lo, c_hi, n_lanes + 1)).astype(int)
+    ext = max(0.0, footprint_m / 2 - grid.cell_m / 2 - 25.0)
+    out: list[Segment] = []
+    for lane in range(n_lanes):
+        a, b = int(edges[lane]), int(edges[lane + 1])
+        x = grid.x0 + (a + b) / 2 * grid.cell_m
+        band = grid.free[:, a:b]
+        # the centre line keeps NOFLY_CLEARANCE_M from no-fly cells
+        cx0 = int(np.floor((x - NOFLY_CLEARANCE_M - grid.x0) / grid.cell_m))
+        cx1 = int(np.floor((x + NOFLY_CLEARANCE_M - grid.x0) / grid.cell_m))
+        blocked: np.ndarray = np.asarray(grid.no_fly[:, max(cx0, 0) : min(cx1, grid.nx - 1) + 1].any(axis=1))
+        ok = band.any(axis=1) & ~blocked
+        rows = np.flatnonzero(ok)
+        if rows.size == 0:
+            continue
+        breaks = np.flatnonzero(np.diff(rows) > 1)
+        starts = np.concatenate([[0], breaks + 1])
+        ends = np.concatenate([breaks, [rows.size - 1]])
+        for s, e in zip(starts, ends, strict=True):
+            r0, r1 = int(rows[s]), int(rows[e])
+            rr, cc = np.nonzero(band[r0 : r1 + 1])
+            cells = (rr + r0) * grid.nx + (cc + a)
+            # do not extend a pass into a no-fly zone that ends it
+            lo = 0.0 if r0 > 0 and bool(blocked[r0 - 1]) else ext
+            hi = 0.0 if r1 < grid.ny - 1 and bool(blocked[r1 + 1]) else ext
+            out.append(
+                Segment(
+                    len(out), lane, float(x), float(grid.ys[r0] - lo), float(grid.ys[r1] + hi), cells.astype(np.int64)
+                )
+            )
+    return out
+
+
+def _mod2pi(a: float) -> float:
+    return float(a % TWO_PI)
+
+
+def dubins_word(
+    x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1: float, r: float
+) -> tuple[str, float, float, float] | None:
+    """Shortest CSC Dubins word and its normalised segment lengths (t, p, q) (arcs in rad, p in units of r)."""
+    th0 = np.pi / 2 - yaw0  # mathematical angle, counter-clockwise from East
+    th1 = np.pi / 2 - yaw1
+    dx, dy = x1 - x0, y1 - y0
+    d = np.hypot(dx, dy) / r
+    phi = np.arctan2(dy, dx)
+    a = _mod2pi(th0 - phi)
+    b = _mod2pi(th1 - phi)
+    sa, sb, ca, cb = np.sin(a), np.sin(b), np.cos(a), np.cos(b)
+    cab = np.cos(a - b)
+    cands: list[tuple[str, float, float, float]] = []
+    p2 = 2 + d * d - 2 * cab + 2 * d * (sa - sb)  # LSL
+    if p2 >= 0:
+        tmp = np.arctan2(cb - ca, d + sa - sb)
+        cands.append(("LSL", _mod2pi(-a + tmp), float(np.sqrt(p2)), _mod2pi(b - tmp)))
+    p2 = 2 + d * d - 2 * cab + 2 * d * (sb - sa)  # RSR
+    if p2 >= 0:
+        tmp = np.arctan2(ca - cb, d - sa + sb)
+        cands.append(("RSR", _mod2pi(a - tmp), float(np.sqrt(p2)), _mod2pi(-b + tmp)))
+    p2 = -2 + d * d + 2 * cab + 2 * d * (sa + sb)  # LSR
+    if p2 >= 0:
+        p = float(np.sqrt(p2))
+        tmp = np.arctan2(-ca - cb, d + sa + sb) - np.arctan2(-2.0, p)
+        cands.append(("LSR", _mod2pi(-a + tmp), p, _mod2pi(-_mod2pi(b) + tmp)))
+    p2 = d * d - 2 + 2 * cab - 2 * d * (sa + sb)  # RSL
+    if p2 >= 0:
+        p = float(np.sqrt(p2))
+        tmp = np.arctan2(ca + cb, d - sa - sb) - np.arctan2(2.0, p)
+        cands.append(("RSL", _mod2pi(a - tmp), p, _mod2pi(b - tmp)))
+    if not cands:
+        return None
+    return min(cands, key=lambda c: c[1] + c[2] + c[3])
+
+
+def dubins_length(x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1: float, r: float) -> float:
+    """Length (m) of the shortest CSC Dubins path between two poses (yaw clockwise from North, rad)."""
+    w = dubins_word(x0, y0, yaw0, x1, y1, yaw1, r)
+    if w is None:
+        return float(np.hypot(x1 - x0, y1 - y0) + np.pi * r)
+    return float((w[1] + w[2] + w[3]) * r)
+
+
+def dubins_points(
+    x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1: float, r: float, step_m: float = 15.0
+) -> np.ndarray:
+    """(k, 2) points every ``step_m`` along the shortest CSC Dubins path (straight line if none)."""
+    w = dubins_word(x0, y0, yaw0, x1, y1, yaw1, r)
+    if w is None:
+        n = max(2, int(np.hypot(x1 - x0, y1 - y0) / step_m) + 1)
+        s = np.linspace(0, 1, n)[:, None]
+        return np.array([x0, y0]) + s * np.array([x1 - x0, y1 - y0])
+    word, *lens = w
+    x, y, th = x0, y0, np.pi / 2 - yaw0
+    pts = [(x, y)]
+    for kind, ln in zip(word, lens, strict=True):
+        length = ln * r
+        n = max(1, int(np.ceil(length / step_m)))
+        for _ in range(n):
+            ds = length / n
+            if kind == "S":
+                x += ds * np.cos(th)
+                y += ds * np.sin(th)
+            else:
+                dth = ds / r * (1.0 if kind == "L" else -1.0)
+                if kind == "L":
+                    x += r * (np.sin(th + dth) - np.sin(th))
+                    y += r * (-np.cos(th + dth) + np.cos(th))
+                else:
+                    x += r * (-np.sin(th + dth) + np.sin(th))
+                    y += r * (np.cos(th + dth) - np.cos(th))
+                th += dth
+            pts.append((x, y))
+    return np.asarray(pts)
+
+
+def pursue(x: float, y: float, path: np.ndarray, idx: int, lookahead: int = 3) -> tuple[float, int]:
+    """Pure pursuit on a sampled path: (yaw command, new progress index)."""
+    hi = min(len(path), idx + 12)
+    d = np.hypot(path[idx:hi, 0] - x, path[idx:hi, 1] - y)
+    idx = idx + int(np.argmin(d))
+    tgt = path[min(len(path) - 1, idx + lookahead)]
+    return bearing(x, y, float(tgt[0]), float(tgt[1])), idx
+
+
+def line_follow_yaw(
+    x: float, y: float, ax: float, ay: float, yaw_l: float, k: float = 1 / 40.0, chi_inf: float = np.pi / 2
+) -> float:
+    """Vector-field yaw command (rad) to track the line through (ax, ay) with yaw ``yaw_l``."""
+    de, dn = np.sin(yaw_l), np.cos(yaw_l)
+    e = de * (y - ay) - dn * (x - ax)
+    return float(wrap_pi(yaw_l + chi_inf * (2 / np.pi) * np.arctan(k * e)))
+
+
+def along_track(x: float, y: float, seg: Segment, direction: int) -> float:
+    """Distance flown along a segment (m) from its entry, in the flight direction."""
+    return (y - seg.y_lo) if direction > 0 else (seg.y_hi - y)
+
+
+def bearing(x: float, y: float, tx: float, ty: float) -> float:
+    """Yaw (rad, clockwise from North) from (x, y) to (tx, ty)."""
+    return float(np.arctan2(tx - x, ty - y))
+
+
+def avoid(
+    x: float,
+    y: float,
+    vx: float,
+    vy: float,
+    others: list[tuple[float, float, float, float]],
+    radius_m: float,
+    horizon_s: float = 12.0,
+) -> bool:
+    """True when a neighbour (x, y, vx, vy) comes within ``radius_m`` in the next ``horizon_s`` seconds."""
+    for ox, oy, ovx, ovy in others:
+        rx, ry = ox - x, oy - y
+        wx, wy = ovx - vx, ovy - vy
+        ww = wx * wx + wy * wy
+        tc = 0.0 if ww < 1e-9 else float(np.clip(-(rx * wx + ry * wy) / ww, 0.0, horizon_s))
+        if np.hypot(rx + wx * tc, ry + wy * tc) < radius_m:
+            return True
+    return False
+
+
+def closest_approach(
+    x: float, y: float, vx: float, vy: float, ox: float, oy: float, ovx: float, ovy: float, horizon_s: float
+) -> float:
+    """Smallest distance (m) between two constant-velocity tracks within ``horizon_s``."""
+    rx, ry = ox - x, oy - y
+    wx, wy = ovx - vx, ovy - vy
+    ww = wx * wx + wy * wy
+    tc = 0.0 if ww < 1e-9 else float(np.clip(-(rx * wx + ry * wy) / ww, 0.0, horizon_s))
+    return float(np.hypot(rx + wx * tc, ry + wy * tc))
+
+
+def escape_yaw(
+    x: float,
+    y: float,
+    psi: float,
+    v: float,
+    others: list[tuple[float, float, float, float]],
+    radius_m: float,
+    horizon_s: float = 12.0,
+) -> float:
+    """Yaw (rad) among offsets of 0..180 deg from ``psi`` that keeps the largest closest approach to ``others``.
+
+    The smallest deviation that clears ``radius_m`` with 50 % margin wins; otherwise the best one.
+    """
+    best_yaw, best_d = psi, -1.0
+    for off in (0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0, 135.0, -135.0, 180.0):
+        yaw = psi + np.radians(off)
+        vx, vy = v * np.sin(yaw), v * np.cos(yaw)
+        d = min(closest_approach(x, y, vx, vy, *o, horizon_s) for o in others)
+        if d >= 1.5 * radius_m:
+            return float(yaw)
+        if d > best_d:
+            best_yaw, best_d = float(yaw), d
+    return best_yaw
