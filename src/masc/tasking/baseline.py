@@ -42,15 +42,17 @@ class BaselinePlan:
     wall_time_s: float
 
 
-def _slot_intervals(
-    travel: TravelModel, fleet: Fleet, exp: Expansion, row: int, path: list[int], times: list[float], j: int,
-    a: float, b: float,
+def slot_intervals(
+    travel: TravelModel, fleet: Fleet, duration: np.ndarray, row: int, path: list[int], times: list[float], j: int,
+    a: float, b: float, d: float,
 ) -> list[tuple[float, float, float, int]]:
-    """Feasible ``(lo, hi, detour_m, slot)`` of inserting sub-task ``j`` into one UAV's schedule."""
+    """Feasible ``(lo, hi, detour_m, slot)`` of inserting a visit of duration ``d`` at sub-task ``j``'s place.
+
+    ``duration`` (K,) are the durations of the sub-tasks already in ``path``; ``[a, b]`` the visit window.
+    """
     out = []
     v = float(fleet.vel[row])
     tt = travel.tt(row)
-    d = float(exp.duration[j])
     for s in range(len(path) + 1):
         if s == 0:
             leg_in = float(travel.at[row, j])
@@ -58,7 +60,7 @@ def _slot_intervals(
         else:
             p = path[s - 1]
             leg_in = float(tt[p, j])
-            t_ready = times[s - 1] + float(exp.duration[p]) + leg_in / v
+            t_ready = times[s - 1] + float(duration[p]) + leg_in / v
         lo = max(a, t_ready)
         if s < len(path):
             n_ = path[s]
@@ -74,24 +76,27 @@ def _slot_intervals(
     return out
 
 
-def _plan_request(
-    r: int, travel: TravelModel, fleet: Fleet, exp: Expansion, compat: np.ndarray, paths: list[list[int]],
-    times: list[list[float]], max_depth: int, start: np.ndarray, end: np.ndarray,
+def plan_visits(
+    visits: list[tuple[float, float, int, float]], proxy: int, allowed: np.ndarray, travel: TravelModel, fleet: Fleet,
+    duration: np.ndarray, paths: list[list[int]], times: list[list[float]], max_depth: int,
+    ids: list[list[int]] | None = None,
 ) -> tuple[float, list[tuple[int, int, int, float]]] | None:
-    """Cost and insertions ``[(row, slot, sub-task, start)]`` of request ``r``; None when infeasible."""
+    """Insert visits ``[(a, b, k, d)]`` at sub-task ``proxy``'s place into the schedules; None when infeasible.
+
+    ``allowed`` (N,) are the UAVs that may fly them; ``ids[v][s]`` the sub-task index recorded for slot s of
+    visit v (default ``proxy``). Returns the fuel cost and the insertions ``[(row, slot, sub-task, start)]`` in
+    the order they must be applied.
+    """
     tp = {i: list(p) for i, p in enumerate(paths)}
     tt_ = {i: list(t) for i, t in enumerate(times)}
     plan: list[tuple[int, int, int, float]] = []
     cost = 0.0
-    for vg in exp.visit_groups[r]:
-        k = vg.size
-        j0 = int(vg[0])
-        a, b = float(start[j0]), float(end[j0])
+    for vi, (a, b, k, d) in enumerate(visits):
         cands: list[tuple[float, float, float, int, int]] = []
-        for i in np.flatnonzero(compat[:, j0]):
+        for i in np.flatnonzero(allowed):
             if len(tp[i]) >= max_depth:
                 continue
-            for lo, hi, det, s in _slot_intervals(travel, fleet, exp, int(i), tp[i], tt_[i], j0, a, b):
+            for lo, hi, det, s in slot_intervals(travel, fleet, duration, int(i), tp[i], tt_[i], proxy, a, b, d):
                 cands.append((lo, hi, det * float(fleet.fuel[i]) + 1e-9 * det, int(i), s))
         if len({c[3] for c in cands}) < k:
             return None
@@ -111,11 +116,23 @@ def _plan_request(
             return None
         c_sum, t_v, chosen_slots = best
         cost += c_sum
-        for (i, s), j in zip(chosen_slots, vg, strict=True):
+        for slot_no, (i, s) in enumerate(chosen_slots):
+            j = proxy if ids is None else ids[vi][slot_no]
             tp[i].insert(s, int(j))
             tt_[i].insert(s, t_v)
             plan.append((i, s, int(j), t_v))
     return cost, plan
+
+
+def _plan_request(
+    r: int, travel: TravelModel, fleet: Fleet, exp: Expansion, compat: np.ndarray, paths: list[list[int]],
+    times: list[list[float]], max_depth: int, start: np.ndarray, end: np.ndarray,
+) -> tuple[float, list[tuple[int, int, int, float]]] | None:
+    vgs = exp.visit_groups[r]
+    visits = [(float(start[vg[0]]), float(end[vg[0]]), int(vg.size), float(exp.duration[vg[0]])) for vg in vgs]
+    ids = [[int(j) for j in vg] for vg in vgs]
+    j0 = int(exp.groups[r][0])
+    return plan_visits(visits, j0, compat[:, j0], travel, fleet, exp.duration, paths, times, max_depth, ids)
 
 
 def sequential_greedy(

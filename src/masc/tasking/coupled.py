@@ -164,6 +164,7 @@ def plan_coupled(
     tier_bonus: float = 1.0e4,
     release_fraction: float = 0.5,
     patience: int = 3,
+    fixed: dict[int, tuple[int, float]] | None = None,
 ) -> MissionPlan:
     """Run CBBA in the outer loop of the module docstring until the plan satisfies every coupled constraint.
 
@@ -182,6 +183,10 @@ def plan_coupled(
         the holders of the serviced ones bid ``hold_bonus`` more for what they hold (so they keep it);
         requests partly assigned again are released again
     hold_bonus : that extra bid
+    release_fraction, patience : of the partly assigned requests, the least complete ``release_fraction`` are
+        released per iteration (all of them after ``patience`` iterations)
+    fixed : sub-task -> (holder, start) already done or under way (replanning): not offered to CBBA, counted
+        by the coupled checks
     tier_bonus : extra bid of the released requests offered again, in tiers (see the code)
     """
     t0 = time.perf_counter()
@@ -202,9 +207,13 @@ def plan_coupled(
     base_bonus = np.zeros((fleet.n, exp.n)) if bonus is None else np.asarray(bonus, float)
     score = MissionScore(travel, base_bonus)
     retry_left = retries
+    fixed = dict(fixed or {})
+    fixed_ix = np.array(sorted(fixed), dtype=np.int64)
     stalls = 0
     for it in range(1, max_outer + 1):
         cm = compat.copy()
+        if fixed_ix.size:
+            cm[:, fixed_ix] = False
         for r in np.flatnonzero(~active):
             cm[:, exp.groups[r]] = False
         prob = build_problem(fleet, exp, cm, max_depth, lo, hi)
@@ -218,7 +227,7 @@ def plan_coupled(
         fr, fm = flood_reports(net, fleet.n, fleet.xyz)
         rounds += fr
         messages += fm
-        plan = MissionPlan(paths, times, [], [], lo, hi, 0, 0, 0, True, 0, 0.0)
+        plan = MissionPlan(paths, times, [], [], lo, hi, 0, 0, 0, True, 0, 0.0, fixed=fixed)
         agent_of, start_of = plan.agent_of(exp.n), plan.start_of(exp.n)
         serviced, partial, tight = check_coupling(exp, agent_of, start_of, active, overlap_fraction)
         if partial and release_fraction < 1.0:
@@ -243,6 +252,7 @@ def plan_coupled(
             hold = np.zeros_like(base_bonus)
             for r in serviced:
                 cols = exp.groups[r]
+                cols = cols[(agent_of[cols] >= 0) & (agent_of[cols] < fleet.n)]
                 hold[agent_of[cols], cols] = hold_bonus
             # the released requests are offered in tiers (fewest sub-tasks first): the top tier is planned
             # before the next one can take its UAVs, as a sequential greedy would
@@ -274,4 +284,5 @@ def plan_coupled(
         conflicts=conflicts,
         wall_time_s=time.perf_counter() - t0,
         total_score=total,
+        fixed=fixed,
     )
