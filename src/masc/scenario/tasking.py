@@ -26,6 +26,15 @@ from pydantic import Field, model_validator
 
 from masc.core.rng import make_rng
 from masc.scenario.base import ScenarioBase, StrictModel
+from masc.scenario.tasking_mission import (
+    CsgSpec,
+    LinkSpec,
+    MissionSpec,
+    ObstacleSpec,
+    ReplanEventSpec,
+    RequestSpec,
+    mission_problems,
+)
 
 
 class WorldBounds(StrictModel):
@@ -156,11 +165,18 @@ class TaskingScenario(ScenarioBase):
     tasks: list[TaskSpec] = Field(default_factory=list, description="Tasks (empty: random instance)")
     network: NetworkSpec = Field(default_factory=NetworkSpec, description="Communication graph")
     cbba: CbbaSpec = Field(default_factory=CbbaSpec, description="Algorithm options")
+    # mission sections (masc.scenario.tasking_mission); unused, and plain CBBA unchanged, while requests is empty
+    requests: list[RequestSpec] = Field(default_factory=list, description="Requests for service (a mission)")
+    obstacles: list[ObstacleSpec] = Field(default_factory=list, description="Obstacles blocking line of sight")
+    csg: CsgSpec | None = Field(None, description="Ground station and its link constraint")
+    links: LinkSpec = Field(default_factory=LinkSpec, description="Air-to-air links of a mission")
+    mission: MissionSpec = Field(default_factory=MissionSpec, description="Mission planner options")
+    replan_events: list[ReplanEventSpec] = Field(default_factory=list, description="Changes during the mission")
 
     @model_validator(mode="after")
     def _check_names(self) -> TaskingScenario:
         problems: list[str] = []
-        if bool(self.agents) != bool(self.tasks):
+        if bool(self.agents) != bool(self.tasks) and not self.requests:
             problems.append("agents/tasks: give both lists, or neither (then a random instance is drawn)")
         for a_name, t_names in self.compatibility.items():
             if a_name not in self.agent_types:
@@ -192,6 +208,7 @@ class TaskingScenario(ScenarioBase):
                 r = self.resolved_task(task)
                 if r["end_s"] < r["start_s"]:
                     problems.append(f"tasks[{i}].end_s: latest start {r['end_s']} is before start_s {r['start_s']}")
+        problems += mission_problems(self)
         if problems:
             raise ValueError("; ".join(problems))
         return self

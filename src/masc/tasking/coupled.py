@@ -202,7 +202,6 @@ def plan_coupled(
     paths: list[list[int]] = [[] for _ in range(fleet.n)]
     times: list[list[float]] = [[] for _ in range(fleet.n)]
     serviced: list[int] = []
-    total = 0.0
     it = 0
     base_bonus = np.zeros((fleet.n, exp.n)) if bonus is None else np.asarray(bonus, float)
     score = MissionScore(travel, base_bonus)
@@ -223,7 +222,6 @@ def plan_coupled(
         converged &= res.converged
         conflicts = res.conflicts()
         paths, times = res.paths, res.times
-        total = res.total_score
         fr, fm = flood_reports(net, fleet.n, fleet.xyz)
         rounds += fr
         messages += fm
@@ -265,11 +263,19 @@ def plan_coupled(
                 lo[exp.groups[r]] = (exp.start if start is None else start)[exp.groups[r]]
                 hi[exp.groups[r]] = (exp.end if end is None else end)[exp.groups[r]]
             banned = []
+    total = 0.0  # the MIT-style score of the kept sub-tasks, without stickiness or repair bonuses
+    plain = MissionScore(travel)
+    prob = build_problem(fleet, exp, compat, max_depth, lo, hi)
     keep = np.zeros(exp.n, dtype=bool)
     for r in serviced:
         keep[exp.groups[r]] = True
     final_paths = [[j for j in p if keep[j]] for p in paths]
     final_times = [[t for j, t in zip(p, ts, strict=True) if keep[j]] for p, ts in zip(paths, times, strict=True)]
+    for i, (p, ts) in enumerate(zip(final_paths, final_times, strict=True)):
+        if p:
+            idx = np.asarray(p, dtype=np.int64)
+            rew = plain.reward(prob, idx, np.asarray(ts, float))
+            total += float((rew - fleet.fuel[i] * travel.at[i, idx]).sum())
     return MissionPlan(
         paths=final_paths,
         times=final_times,

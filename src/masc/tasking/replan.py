@@ -1,7 +1,7 @@
 """Replanning during the mission (seed 3.1.8, question 1): tasks or UAVs added or removed, the CSG back in reach.
 
 At the event time ``t_r`` the current plan is split, per UAV, into what is *done* (service ended by
-``t_r``), what is *under way* (the UAV has left for it, ``dep <= t_r``, where ``dep`` is the end of its
+``t_r``), what is *under way* (the UAV has left for it, ``dep < t_r``, where ``dep`` is the end of its
 previous service or its availability, and the service has not ended) and what has not started. Then:
 
 * lost UAVs are removed: their done sub-tasks stay done, everything else they held is released;
@@ -103,7 +103,7 @@ def split_state(
                 done[exp.key(j)] = (uid, t)
                 xyz, psi = exp.xyz[j].copy(), float(exp.psi[j])
                 busy_until = max(t_r, end)
-            elif dep <= t_r:
+            elif dep < t_r:
                 under[exp.key(j)] = (uid, t)
                 xyz, psi = exp.xyz[j].copy(), float(exp.psi[j])
                 busy_until = end

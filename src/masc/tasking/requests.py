@@ -49,6 +49,10 @@ from masc.tasking.dubins import travel_matrices
 from masc.tasking.problem import Problem
 
 
+STATION_TYPE = "CSG"
+"""Agent type of the ground station when it takes part in the consensus as a relay node (it never bids)."""
+
+
 @dataclass(frozen=True)
 class Request:
     """One request for service (seed 3.1.1). Times in s, positions in m, heading in rad clockwise from North."""
@@ -209,7 +213,7 @@ def compatibility(fleet: Fleet, exp: Expansion, type_compat: dict[str, list[str]
     for ri, r in enumerate(exp.requests):
         cols = exp.groups[ri]
         for i, ty in enumerate(fleet.types):
-            ok = r.uav_types is None or ty in r.uav_types
+            ok = ty != STATION_TYPE and (r.uav_types is None or ty in r.uav_types)
             if type_compat is not None and r.kind in type_compat:
                 ok = ok and ty in type_compat[r.kind]
             out[i, cols] = ok

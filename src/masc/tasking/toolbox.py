@@ -79,6 +79,10 @@ def solve(sc: TaskingScenario, record_history: bool = True) -> tuple[Problem, Cb
 def run(scenario: TaskingScenario, folder: RunFolder, options: RunOptions) -> dict[str, Any]:
     """Solve, then write instance.yaml, assignment.json, schedules/, timeseries.npz, map.png, map3d.png, gantt.png
     (+ animation.gif and consensus_rounds.gif)."""
+    if scenario.requests:  # a mission: the seed's full request model (masc.tasking.mission)
+        from masc.tasking.mission_run.toolbox import run_mission
+
+        return run_mission(scenario, folder, options)
     from masc.tasking import plots
 
     progress = options.progress or (lambda _f: None)

@@ -36,7 +36,16 @@ from typing import Any
 import numpy as np
 
 from masc.tasking.baseline import plan_visits
-from masc.tasking.requests import Expansion, ExpansionParams, Fleet, Request, TravelModel, visit_windows
+from masc.tasking.requests import STATION_TYPE, Expansion, ExpansionParams, Fleet, Request, TravelModel, visit_windows
+
+SCENARIO_FIELD = {
+    "latest_s": "latest_first_visit_s",
+    "duration_s": "min_duration_s",
+    "interval_s": "max_interval_s",
+    "k": "uavs_required",
+    "uav_types": "uav_types",
+}
+"""Request field -> the field of ``requests[]`` in the scenario file."""
 
 LATER_S = (60.0, 120.0, 300.0, 600.0, 900.0, 1200.0, 1800.0, 2700.0, 3600.0)
 SHORTER = (0.9, 0.75, 0.6, 0.5, 0.33, 0.25)
@@ -70,16 +79,21 @@ class VariationReport:
     suggested: Variation | None = None
 
     def to_dict(self) -> dict[str, Any]:
+        def one(v: Variation) -> dict[str, Any]:
+            return {**asdict(v), "scenario_field": SCENARIO_FIELD[v.field]}
+
         return {
             "request_id": self.request_id,
             "reason": self.reason,
-            "alternatives": [asdict(v) for v in self.alternatives],
-            "suggested": None if self.suggested is None else asdict(self.suggested),
+            "alternatives": [one(v) for v in self.alternatives],
+            "suggested": None if self.suggested is None else one(self.suggested),
         }
 
 
 def _allowed(fleet: Fleet, r: Request) -> np.ndarray:
-    return np.array([r.uav_types is None or t in r.uav_types for t in fleet.types], dtype=bool)
+    return np.array(
+        [t != STATION_TYPE and (r.uav_types is None or t in r.uav_types) for t in fleet.types], dtype=bool
+    )
 
 
 def fits(
@@ -128,7 +142,7 @@ def candidates(r: Request, types: tuple[str, ...]) -> list[Variation]:
     for k2 in range(r.k - 1, 0, -1):
         out.append(Variation(r.id, "fewer_uavs", "k", r.k, k2, (r.k - k2) / r.k, f"UAVs required {r.k} -> {k2}"))
     if r.uav_types is not None:  # a request open to every type gains nothing from naming one
-        for t in sorted(set(types) - set(r.uav_types)):
+        for t in sorted(set(types) - set(r.uav_types) - {STATION_TYPE}):
             out.append(Variation(r.id, "uav_type", "uav_types", r.uav_types, (t,), 0.5, f"UAV type -> {t}"))
         out.append(Variation(r.id, "uav_type", "uav_types", r.uav_types, None, 0.5, "UAV type -> any"))
     return out

@@ -1,0 +1,1 @@
+"""Run-folder wiring and figures of tasking missions (scenarios with requests)."""

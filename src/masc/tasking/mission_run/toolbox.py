@@ -1,0 +1,102 @@
+"""Wiring of a tasking scenario with requests (a mission) into ``masc tasking run``.
+
+The tasking toolbox's ``run`` hands a scenario with a non-empty ``requests`` list to :func:`run_mission`,
+which runs :func:`masc.tasking.mission.run` and writes the run folder:
+
+* ``mission.json``: per request whether it was serviced, by which UAVs, its visit start times; replanning
+  reports; the baseline figure;
+* ``variations.json``: for each unserviced request the reason and the alternatives (the suggested one first);
+* ``mission_schedules.json``: each UAV's visits (request, position, heading, start, duration);
+* ``timeseries.npz``: ``t_s``, ``uavs_alive``, ``uavs_linked_to_csg``, ``uav_xyz_m`` (T, N, 3);
+* ``map.png``, ``gantt.png`` and, with a CSG window, ``csg_link.png``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict
+from typing import Any
+
+import numpy as np
+
+from masc.scenario.tasking import TaskingScenario
+from masc.sim.registry import RunOptions
+from masc.sim.runfolder import RunFolder
+from masc.tasking import mission as mission_mod
+
+
+def run_mission(scenario: TaskingScenario, folder: RunFolder, options: RunOptions) -> dict[str, Any]:
+    """Plan, replan, check and record a mission; returns the metrics."""
+    from masc.tasking.mission_run import plots
+
+    progress = options.progress or (lambda _f: None)
+    o = mission_mod.run(scenario, progress)
+    met = mission_mod.metrics(o)
+    m = o.final
+    holders: dict[int, list[int]] = {}
+    starts: dict[int, list[float]] = {}
+    agent_of = m.plan.agent_of(m.exp.n)
+    start_of = m.plan.start_of(m.exp.n)
+    for j in range(m.exp.n):
+        r = m.requests[int(m.exp.req[j])]
+        h = int(agent_of[j])
+        if h >= 0:
+            uid = h - mission_mod.LOST_BASE if h >= mission_mod.LOST_BASE else int(m.fleet.ids[h])
+            holders.setdefault(r.id, []).append(uid)
+            starts.setdefault(r.id, []).append(float(start_of[j]))
+    serviced = {m.requests[r].id for r in m.plan.serviced}
+    folder.write_json(
+        "mission.json",
+        {
+            "requests": [
+                {
+                    "id": r.id,
+                    "kind": r.kind,
+                    "k": r.k,
+                    "serviced": r.id in serviced,
+                    "uavs": sorted(set(holders.get(r.id, []))) if r.id in serviced else [],
+                    "visit_starts_s": sorted(starts.get(r.id, [])) if r.id in serviced else [],
+                }
+                for r in m.requests
+            ],
+            "replans": [asdict(rep) for rep in o.replans],
+            "baseline_requests_serviced": o.baseline_serviced,
+            "csg": None if o.csg is None else asdict(o.csg),
+        },
+    )
+    folder.write_json("variations.json", {"variations": [v.to_dict() for v in o.variations]})
+    folder.write_json(
+        "mission_schedules.json",
+        {
+            str(u): [
+                {"label": v.label, "xyz_m": list(v.xyz), "heading_rad": v.psi, "start_s": v.start_s,
+                 "duration_s": v.duration_s}
+                for v in vs
+            ]
+            for u, vs in o.schedules.items()
+        },
+    )
+    linked = np.zeros(o.t_s.size, dtype=np.int64)
+    c = scenario.csg
+    if c is not None:
+        st = np.array([c.x_m, c.y_m, c.z_m])
+        for k in range(o.t_s.size):
+            if o.alive[k].any():
+                linked[k] = int(o.setup.los.linked_to(o.pos[k, o.alive[k]], st, c.range_m).sum())
+    folder.save_timeseries(
+        {
+            "t_s": o.t_s,
+            "uavs_alive": o.alive.sum(axis=1).astype(np.int64),
+            "uavs_linked_to_csg": linked,
+            "uav_xyz_m": o.pos,
+        }
+    )
+    title = (
+        f"Mission: {met['requests_serviced']}/{met['requests_total']} requests serviced "
+        f"(baseline {met['baseline_requests_serviced']}), travel {met['travel']}"
+    )
+    plots.plot_mission_map(folder.path("map.png"), o, title)
+    plots.plot_mission_gantt(folder.path("gantt.png"), o, "Visits per UAV; revisit chains dashed")
+    if c is not None and c.window_s is not None:
+        plots.plot_csg_link(folder.path("csg_link.png"), o)
+    progress(1.0)
+    return met
