@@ -154,9 +154,9 @@ def test_disconnected_network_reports_each_component(tmp_path: Path) -> None:
 def test_shipped_scenarios_validate(masc_cli: MascCli) -> None:
     root = Path(__file__).parents[2] / "src/masc/scenarios"
     files = sorted(str(p) for p in root.glob("tasking*.yaml"))
-    assert len(files) == 3
+    assert len(files) >= 3  # tasking.yaml, -tethered, -example2 (and tasking-mission.yaml of the mission model)
     r = masc_cli("validate", *files)
-    assert r.returncode == 0 and r.stdout.count("valid tasking scenario") == 3
+    assert r.returncode == 0 and r.stdout.count("valid tasking scenario") == len(files)
 
 
 def test_agent_without_tasks_gets_an_empty_schedule_and_instance_is_written(tmp_path: Path) -> None:

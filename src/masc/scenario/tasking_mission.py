@@ -121,16 +121,22 @@ class VehicleSpec(StrictModel):
 class MissionSpec(StrictModel):
     """Options of the mission planner."""
 
-    travel: Literal["straight", "dubins"] = Field("dubins", description="Travel times along straight lines or Dubins paths")
+    travel: Literal["straight", "dubins"] = Field(
+        "dubins", description="Travel times along straight lines or Dubins paths"
+    )
     objective: Literal["requests_first", "score"] = Field(
         "requests_first", description="requests_first: lexicographic (count, then score); score: sum of values"
     )
     max_depth: int = Field(12, ge=1, description="Maximum sub-tasks per UAV (bundle length)")
-    overlap_fraction: float = Field(0.5, ge=0, le=1, description="Required overlap of the k visits, fraction of the duration")
+    overlap_fraction: float = Field(
+        0.5, ge=0, le=1, description="Required overlap of the k visits, fraction of the duration"
+    )
     first_window_fraction: float = Field(
         0.5, gt=0, lt=1, description="First-visit window of a revisit chain, fraction of the interval"
     )
-    headings_deg: dict[int, float] = Field(default_factory=dict, description="Start heading by agent id, deg (default 0)")
+    headings_deg: dict[int, float] = Field(
+        default_factory=dict, description="Start heading by agent id, deg (default 0)"
+    )
     vehicles: dict[str, VehicleSpec] = Field(default_factory=dict, description="Turn performance by agent type")
     variations: bool = Field(True, description="Suggest minimal variations of unserviced requests")
     verify_variations: bool = Field(True, description="Re-plan with each suggested variation to confirm it")

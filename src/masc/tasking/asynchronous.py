@@ -88,10 +88,10 @@ class DelayNetwork(Network):
         if self.max_delay <= 0:
             return
         due = step + 1
-        fresh = self._queue.get(due, [])[before.get(due, 0):]
+        fresh = self._queue.get(due, [])[before.get(due, 0) :]
         if not fresh:
             return
-        del self._queue[due][before.get(due, 0):]
+        del self._queue[due][before.get(due, 0) :]
         extra = self.rng.integers(0, self.max_delay + 1, size=len(fresh))
         for (receiver, msg), e in zip(fresh, extra, strict=True):
             self._queue[due + int(e)].append((receiver, msg))

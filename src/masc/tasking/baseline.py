@@ -43,8 +43,16 @@ class BaselinePlan:
 
 
 def slot_intervals(
-    travel: TravelModel, fleet: Fleet, duration: np.ndarray, row: int, path: list[int], times: list[float], j: int,
-    a: float, b: float, d: float,
+    travel: TravelModel,
+    fleet: Fleet,
+    duration: np.ndarray,
+    row: int,
+    path: list[int],
+    times: list[float],
+    j: int,
+    a: float,
+    b: float,
+    d: float,
 ) -> list[tuple[float, float, float, int]]:
     """Feasible ``(lo, hi, detour_m, slot)`` of inserting a visit of duration ``d`` at sub-task ``j``'s place.
 
@@ -77,8 +85,15 @@ def slot_intervals(
 
 
 def plan_visits(
-    visits: list[tuple[float, float, int, float]], proxy: int, allowed: np.ndarray, travel: TravelModel, fleet: Fleet,
-    duration: np.ndarray, paths: list[list[int]], times: list[list[float]], max_depth: int,
+    visits: list[tuple[float, float, int, float]],
+    proxy: int,
+    allowed: np.ndarray,
+    travel: TravelModel,
+    fleet: Fleet,
+    duration: np.ndarray,
+    paths: list[list[int]],
+    times: list[list[float]],
+    max_depth: int,
     ids: list[list[int]] | None = None,
 ) -> tuple[float, list[tuple[int, int, int, float]]] | None:
     """Insert visits ``[(a, b, k, d)]`` at sub-task ``proxy``'s place into the schedules; None when infeasible.
@@ -93,11 +108,11 @@ def plan_visits(
     cost = 0.0
     for vi, (a, b, k, d) in enumerate(visits):
         cands: list[tuple[float, float, float, int, int]] = []
-        for i in np.flatnonzero(allowed):
+        for i in (int(x) for x in np.flatnonzero(allowed)):
             if len(tp[i]) >= max_depth:
                 continue
             for lo, hi, det, s in slot_intervals(travel, fleet, duration, int(i), tp[i], tt_[i], proxy, a, b, d):
-                cands.append((lo, hi, det * float(fleet.fuel[i]) + 1e-9 * det, int(i), s))
+                cands.append((lo, hi, det * float(fleet.fuel[i]) + 1e-9 * det, i, s))
         if len({c[3] for c in cands}) < k:
             return None
         best: tuple[float, float, list[tuple[int, int]]] | None = None
@@ -125,8 +140,16 @@ def plan_visits(
 
 
 def _plan_request(
-    r: int, travel: TravelModel, fleet: Fleet, exp: Expansion, compat: np.ndarray, paths: list[list[int]],
-    times: list[list[float]], max_depth: int, start: np.ndarray, end: np.ndarray,
+    r: int,
+    travel: TravelModel,
+    fleet: Fleet,
+    exp: Expansion,
+    compat: np.ndarray,
+    paths: list[list[int]],
+    times: list[list[float]],
+    max_depth: int,
+    start: np.ndarray,
+    end: np.ndarray,
 ) -> tuple[float, list[tuple[int, int, int, float]]] | None:
     vgs = exp.visit_groups[r]
     visits = [(float(start[vg[0]]), float(end[vg[0]]), int(vg.size), float(exp.duration[vg[0]])) for vg in vgs]
@@ -136,8 +159,13 @@ def _plan_request(
 
 
 def sequential_greedy(
-    fleet: Fleet, exp: Expansion, compat: np.ndarray, travel: TravelModel, max_depth: int,
-    start: np.ndarray | None = None, end: np.ndarray | None = None,
+    fleet: Fleet,
+    exp: Expansion,
+    compat: np.ndarray,
+    travel: TravelModel,
+    max_depth: int,
+    start: np.ndarray | None = None,
+    end: np.ndarray | None = None,
 ) -> BaselinePlan:
     """The centralised lazy sequential greedy of the module docstring."""
     t0 = time.perf_counter()

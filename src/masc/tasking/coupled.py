@@ -123,7 +123,7 @@ def check_coupling(
     serviced: list[int] = []
     partial: list[int] = []
     tight: list[tuple[np.ndarray, float, float]] = []
-    for r in np.flatnonzero(active):
+    for r in (int(x) for x in np.flatnonzero(active)):
         cols = exp.groups[r]
         held = agent_of[cols] >= 0
         if not held.all():
@@ -202,19 +202,20 @@ def plan_coupled(
     paths: list[list[int]] = [[] for _ in range(fleet.n)]
     times: list[list[float]] = [[] for _ in range(fleet.n)]
     serviced: list[int] = []
-    it = 0
+    n_iter = done_iter = 0
     base_bonus = np.zeros((fleet.n, exp.n)) if bonus is None else np.asarray(bonus, float)
     score = MissionScore(travel, base_bonus)
     retry_left = retries
     fixed = dict(fixed or {})
     fixed_ix = np.array(sorted(fixed), dtype=np.int64)
     stalls = 0
-    for it in range(1, max_outer + 1):
+    for n_iter in range(1, max_outer + 1):
+        done_iter = n_iter
         cm = compat.copy()
         if fixed_ix.size:
             cm[:, fixed_ix] = False
-        for r in np.flatnonzero(~active):
-            cm[:, exp.groups[r]] = False
+        for r_off in np.flatnonzero(~active):
+            cm[:, exp.groups[int(r_off)]] = False
         prob = build_problem(fleet, exp, cm, max_depth, lo, hi)
         res, net = runner(prob, score)
         rounds += res.rounds
@@ -285,7 +286,7 @@ def plan_coupled(
         end=hi,
         rounds=rounds,
         messages=messages,
-        outer_iterations=it,
+        outer_iterations=done_iter,
         converged=converged,
         conflicts=conflicts,
         wall_time_s=time.perf_counter() - t0,

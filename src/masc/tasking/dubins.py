@@ -71,12 +71,16 @@ def dubins_words(
         p2 = 2 + d * d - 2 * cab + 2 * d * (sa - sb)
         ang = np.arctan2(cb - ca, d + sa - sb)
         ok = p2 >= 0
-        out[0] = np.where(ok[..., None], np.stack([_mod(-a + ang), np.sqrt(np.maximum(p2, 0)), _mod(b - ang)], -1), np.nan)
+        out[0] = np.where(
+            ok[..., None], np.stack([_mod(-a + ang), np.sqrt(np.maximum(p2, 0)), _mod(b - ang)], -1), np.nan
+        )
         # RSR
         p2 = 2 + d * d - 2 * cab + 2 * d * (sb - sa)
         ang = np.arctan2(ca - cb, d - sa + sb)
         ok = p2 >= 0
-        out[1] = np.where(ok[..., None], np.stack([_mod(a - ang), np.sqrt(np.maximum(p2, 0)), _mod(-b + ang)], -1), np.nan)
+        out[1] = np.where(
+            ok[..., None], np.stack([_mod(a - ang), np.sqrt(np.maximum(p2, 0)), _mod(-b + ang)], -1), np.nan
+        )
         # LSR
         p2 = -2 + d * d + 2 * cab + 2 * d * (sa + sb)
         p = np.sqrt(np.maximum(p2, 0))
@@ -126,8 +130,13 @@ def dubins_path(
 ) -> tuple[float, str, tuple[float, float, float]]:
     """``(length_m, word, (t, p, q))`` of the shortest path between two poses ``(x_m, y_m, psi_rad)``."""
     w, lengths = dubins_words(
-        np.array(start[0]), np.array(start[1]), np.array(start[2]), np.array(end[0]), np.array(end[1]),
-        np.array(end[2]), radius_m,
+        np.array(start[0]),
+        np.array(start[1]),
+        np.array(start[2]),
+        np.array(end[0]),
+        np.array(end[1]),
+        np.array(end[2]),
+        radius_m,
     )
     k = int(np.nanargmin(lengths))
     t, p, q = (float(v) for v in w[k])

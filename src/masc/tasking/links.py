@@ -58,8 +58,10 @@ class LineOfSight:
         lo = np.minimum(a[:2], b[:2])
         hi = np.maximum(a[:2], b[:2])
         cand = np.flatnonzero(
-            (self._bounds[:, 0] <= hi[0]) & (self._bounds[:, 2] >= lo[0])
-            & (self._bounds[:, 1] <= hi[1]) & (self._bounds[:, 3] >= lo[1])
+            (self._bounds[:, 0] <= hi[0])
+            & (self._bounds[:, 2] >= lo[0])
+            & (self._bounds[:, 1] <= hi[1])
+            & (self._bounds[:, 3] >= lo[1])
         )
         if cand.size == 0:
             return True

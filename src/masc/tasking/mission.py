@@ -90,8 +90,16 @@ class Setup:
         if c is None or c.window_s is None or not c.plan_relay:
             return None
         return Request(
-            id=RELAY_ID, xyz=(c.x_m, c.y_m, c.relay_altitude_m), k=1, earliest_s=t0, latest_s=t0 + c.window_s,
-            duration_s=c.min_link_s, interval_s=c.window_s, horizon_s=self.horizon_s, value=100.0, kind="csg_relay",
+            id=RELAY_ID,
+            xyz=(c.x_m, c.y_m, c.relay_altitude_m),
+            k=1,
+            earliest_s=t0,
+            latest_s=t0 + c.window_s,
+            duration_s=c.min_link_s,
+            interval_s=c.window_s,
+            horizon_s=self.horizon_s,
+            value=100.0,
+            kind="csg_relay",
         )
 
 
@@ -104,17 +112,21 @@ def setup(sc: TaskingScenario) -> Setup:
     """Fleet, requests, links and options of a mission scenario."""
     agents = [sc.resolved_agent(a) for a in sc.agents]
     fleet = fleet_from(
-        [a["id"] for a in agents], [a["type"] for a in agents],
+        [a["id"] for a in agents],
+        [a["type"] for a in agents],
         np.array([[a["x_m"], a["y_m"], a["z_m"]] for a in agents], float).reshape(-1, 3),
         np.array([math.radians(sc.mission.headings_deg.get(a["id"], 0.0)) for a in agents]),
-        np.array([a["nom_vel_m_s"] for a in agents]), np.array([a["fuel_per_m"] for a in agents]),
-        np.array([a["avail_s"] for a in agents]), np.array([_yaw(sc, a["type"]) for a in agents]),
+        np.array([a["nom_vel_m_s"] for a in agents]),
+        np.array([a["fuel_per_m"] for a in agents]),
+        np.array([a["avail_s"] for a in agents]),
+        np.array([_yaw(sc, a["type"]) for a in agents]),
     )
     reqs = [to_request(r) for r in sc.requests]
     w = sc.world
     centre = ((w.x_min_m + w.x_max_m) / 2, (w.y_min_m + w.y_max_m) / 2)
     params = ExpansionParams(
-        overlap_fraction=sc.mission.overlap_fraction, first_window_fraction=sc.mission.first_window_fraction,
+        overlap_fraction=sc.mission.overlap_fraction,
+        first_window_fraction=sc.mission.first_window_fraction,
         objective=sc.mission.objective,
     )
     horizon = sc.mission.horizon_s
@@ -130,22 +142,47 @@ def setup(sc: TaskingScenario) -> Setup:
     station = None
     if sc.csg is not None and sc.links.csg_relays:
         c = sc.csg
-        station = Fleet(np.array([STATION_ID]), (STATION_TYPE,), np.array([[c.x_m, c.y_m, c.z_m]]), np.zeros(1),
-                        np.ones(1), np.zeros(1), np.zeros(1), np.ones(1))
+        station = Fleet(
+            np.array([STATION_ID]),
+            (STATION_TYPE,),
+            np.array([[c.x_m, c.y_m, c.z_m]]),
+            np.zeros(1),
+            np.ones(1),
+            np.zeros(1),
+            np.zeros(1),
+            np.ones(1),
+        )
     from masc.core.rng import streams
 
     return Setup(
-        sc=sc, fleet=fleet, requests=reqs, params=params, los=los, centre=centre, horizon_s=float(horizon),
-        csg_from_s=min(restore) if restore else 0.0, max_depth=sc.mission.max_depth, travel=sc.mission.travel,
-        rng=streams(sc.seed, ["network"])["network"], station=station,
+        sc=sc,
+        fleet=fleet,
+        requests=reqs,
+        params=params,
+        los=los,
+        centre=centre,
+        horizon_s=float(horizon),
+        csg_from_s=min(restore) if restore else 0.0,
+        max_depth=sc.mission.max_depth,
+        travel=sc.mission.travel,
+        rng=streams(sc.seed, ["network"])["network"],
+        station=station,
     )
 
 
 def join(a: Fleet, b: Fleet | None) -> Fleet:
     if b is None or b.n == 0:
         return a
-    return Fleet(np.r_[a.ids, b.ids], a.types + b.types, np.vstack([a.xyz, b.xyz]), np.r_[a.psi, b.psi],
-                 np.r_[a.vel, b.vel], np.r_[a.fuel, b.fuel], np.r_[a.avail, b.avail], np.r_[a.radius_m, b.radius_m])
+    return Fleet(
+        np.r_[a.ids, b.ids],
+        a.types + b.types,
+        np.vstack([a.xyz, b.xyz]),
+        np.r_[a.psi, b.psi],
+        np.r_[a.vel, b.vel],
+        np.r_[a.fuel, b.fuel],
+        np.r_[a.avail, b.avail],
+        np.r_[a.radius_m, b.radius_m],
+    )
 
 
 def adjacency(s: Setup, prob: Problem) -> np.ndarray:
@@ -171,17 +208,18 @@ def make_runner(s: Setup, stats: dict[str, Any]) -> Runner:
     asynchronous = sc.links.delay_max_rounds > 0 or bool(sc.links.partitions)
 
     def runner(prob: Problem, score: ScoreFunction) -> tuple[Any, Any]:
+        net: Network
         adj = adjacency(s, prob)
         _c, diam = graph_components(adj)
         index = {int(a): i for i, a in enumerate(prob.agent_ids)}
         if asynchronous:
             parts = [
-                Partition(p.start_round, p.end_round,
-                          tuple(tuple(index[a] for a in g if a in index) for g in p.groups))
+                Partition(p.start_round, p.end_round, tuple(tuple(index[a] for a in g if a in index) for g in p.groups))
                 for p in sc.links.partitions
             ]
-            res, net = run_async_cbba(prob, score, adj, loss, sc.links.delay_max_rounds, parts, s.rng,
-                                      quiet_rounds=sc.cbba.quiet_rounds)
+            res, net = run_async_cbba(
+                prob, score, adj, loss, sc.links.delay_max_rounds, parts, s.rng, quiet_rounds=sc.cbba.quiet_rounds
+            )
         else:
             fixed = adj.copy()
             net = Network(prob.n_agents, NetworkParams(loss_prob=loss), rng=s.rng, link_filter=lambda _p: fixed)
@@ -230,8 +268,17 @@ def plan_initial(s: Setup, runner: Runner) -> Mission:
         reqs.append(relay)
     exp = expand(reqs, s.params, s.centre)
     travel = TravelModel(fleet, exp, s.travel)
-    plan = plan_coupled(fleet, exp, compatibility(fleet, exp), travel, runner, s.max_depth, s.params.overlap_fraction,
-                        max_outer=s.sc.mission.max_outer, retries=s.sc.mission.retries)
+    plan = plan_coupled(
+        fleet,
+        exp,
+        compatibility(fleet, exp),
+        travel,
+        runner,
+        s.max_depth,
+        s.params.overlap_fraction,
+        max_outer=s.sc.mission.max_outer,
+        retries=s.sc.mission.retries,
+    )
     return Mission(fleet, reqs, exp, plan, travel)
 
 
@@ -239,19 +286,27 @@ def _event(s: Setup, spec: Any) -> ReplanEvent:
     add = None
     if spec.add_uavs:
         add = fleet_from(
-            [u.id for u in spec.add_uavs], [u.type for u in spec.add_uavs],
+            [u.id for u in spec.add_uavs],
+            [u.type for u in spec.add_uavs],
             np.array([[u.x_m, u.y_m, u.z_m] for u in spec.add_uavs]),
             np.array([math.radians(u.heading_deg) for u in spec.add_uavs]),
             np.array([s.sc.agent_types[u.type].nom_vel_m_s for u in spec.add_uavs]),
             np.array([s.sc.agent_types[u.type].fuel_per_m for u in spec.add_uavs]),
-            np.full(len(spec.add_uavs), spec.t_s), np.array([_yaw(s.sc, u.type) for u in spec.add_uavs]),
+            np.full(len(spec.add_uavs), spec.t_s),
+            np.array([_yaw(s.sc, u.type) for u in spec.add_uavs]),
         )
     relay = None
     if spec.csg_restored:
         relay = s.relay(spec.t_s)
         add = join(add, s.station) if add is not None else s.station
-    return ReplanEvent(spec.t_s, tuple(spec.lose_uavs), add, tuple(to_request(r) for r in spec.add_requests),
-                       tuple(spec.remove_requests), relay)
+    return ReplanEvent(
+        spec.t_s,
+        tuple(spec.lose_uavs),
+        add,
+        tuple(to_request(r) for r in spec.add_requests),
+        tuple(spec.remove_requests),
+        relay,
+    )
 
 
 def schedules_of(m: Mission, uav_ids: list[int]) -> dict[int, list[Visit]]:
@@ -288,15 +343,34 @@ def run(sc: TaskingScenario, progress: Any = None) -> Outcome:
     unserviced = [r for r in real_idx if r not in m0.plan.serviced]
     reports: list[VariationReport] = []
     if sc.mission.variations and unserviced:
+
         def verify(var: Any) -> bool:
             req = next(q for q in m0.requests if q.id == var.request_id)
             ev = ReplanEvent(0.0, remove_requests=(req.id,), add_requests=(var.apply(req),))
-            m1, _rep = replan(m0, ev, runner, s.params, s.max_depth, s.travel, s.centre, sc.mission.replan_beta,
-                              compare_from_scratch=False)
+            m1, _rep = replan(
+                m0,
+                ev,
+                runner,
+                s.params,
+                s.max_depth,
+                s.travel,
+                s.centre,
+                sc.mission.replan_beta,
+                compare_from_scratch=False,
+            )
             return any(m1.requests[r].id == req.id for r in m1.plan.serviced)
 
-        reports = suggest_variations(unserviced, m0.exp, m0.fleet, m0.travel, m0.plan.paths, m0.plan.times, s.params,
-                                     s.max_depth, verify if sc.mission.verify_variations else None)
+        reports = suggest_variations(
+            unserviced,
+            m0.exp,
+            m0.fleet,
+            m0.travel,
+            m0.plan.paths,
+            m0.plan.times,
+            s.params,
+            s.max_depth,
+            verify if sc.mission.verify_variations else None,
+        )
     prog(0.5)
     m = m0
     reps: list[ReplanReport] = []
@@ -309,7 +383,9 @@ def run(sc: TaskingScenario, progress: Any = None) -> Outcome:
     for f in [s.fleet] + [e.add_uavs for e in (_event(s, sp) for sp in sc.replan_events) if e.add_uavs is not None]:
         for i, u in enumerate(f.ids):
             if f.types[i] != STATION_TYPE:
-                info.setdefault(int(u), (f.xyz[i], float(f.psi[i]), float(f.avail[i]), float(f.vel[i]), float(f.radius_m[i])))
+                info.setdefault(
+                    int(u), (f.xyz[i], float(f.psi[i]), float(f.avail[i]), float(f.vel[i]), float(f.radius_m[i]))
+                )
     uav_ids = list(info)
     sched = schedules_of(m, uav_ids)
     t_end = max([s.horizon_s] + [v.start_s + v.duration_s for vs in sched.values() for v in vs])
@@ -322,13 +398,29 @@ def run(sc: TaskingScenario, progress: Any = None) -> Outcome:
         pos[:, k], alive[:, k] = positions(t_s, xyz, psi, avail, vel, sched[u], rad, s.travel, m.lost.get(u))
         legs[u] = flown_path(xyz, psi, sched[u], rad, s.travel)
     csg = None
-    if sc.csg is not None and sc.csg.window_s is not None:
-        c = sc.csg
-        csg = csg_windows(t_s, pos, alive, np.array([c.x_m, c.y_m, c.z_m]), c.range_m, c.window_s, s.los,
-                          s.horizon_s, s.csg_from_s)
+    c = sc.csg
+    window = None if c is None else c.window_s
+    if c is not None and window is not None:
+        station = np.array([c.x_m, c.y_m, c.z_m])
+        csg = csg_windows(t_s, pos, alive, station, c.range_m, window, s.los, s.horizon_s, s.csg_from_s)
     prog(0.8)
-    return Outcome(s, m0, m, len([r for r in base.serviced if m0.requests[r].kind != "csg_relay"]), reports, reps, csg,
-                   t_s, pos, alive, uav_ids, sched, legs, stats, time.perf_counter() - t0)
+    return Outcome(
+        s,
+        m0,
+        m,
+        len([r for r in base.serviced if m0.requests[r].kind != "csg_relay"]),
+        reports,
+        reps,
+        csg,
+        t_s,
+        pos,
+        alive,
+        uav_ids,
+        sched,
+        legs,
+        stats,
+        time.perf_counter() - t0,
+    )
 
 
 def metrics(o: Outcome) -> dict[str, Any]:
@@ -340,8 +432,11 @@ def metrics(o: Outcome) -> dict[str, Any]:
     values = sum(m.requests[r].value for r in serviced)
     length = sum(float(np.linalg.norm(np.diff(leg, axis=0), axis=1).sum()) for ls in o.legs.values() for leg in ls)
     fuel = {int(u): float(f) for u, f in zip(o.setup.fleet.ids, o.setup.fleet.fuel, strict=True)}
-    fuel_cost = sum(fuel.get(u, 0.0) * float(np.linalg.norm(np.diff(leg, axis=0), axis=1).sum())
-                    for u, ls in o.legs.items() for leg in ls)
+    fuel_cost = sum(
+        fuel.get(u, 0.0) * float(np.linalg.norm(np.diff(leg, axis=0), axis=1).sum())
+        for u, ls in o.legs.items()
+        for leg in ls
+    )
     init_real = [r for r, q in enumerate(o.initial.requests) if q.kind != "csg_relay"]
     return {
         "total_score": float(o.initial.plan.total_score),

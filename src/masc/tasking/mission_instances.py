@@ -36,8 +36,14 @@ class MissionInstance:
 
 
 def fleet_from(
-    ids: list[int], types: list[str], xyz: np.ndarray, psi: np.ndarray, vel: np.ndarray, fuel: np.ndarray,
-    avail: np.ndarray, yaw_rate_deg_s: np.ndarray | float | None = None,
+    ids: list[int],
+    types: list[str],
+    xyz: np.ndarray,
+    psi: np.ndarray,
+    vel: np.ndarray,
+    fuel: np.ndarray,
+    avail: np.ndarray,
+    yaw_rate_deg_s: np.ndarray | float | None = None,
 ) -> Fleet:
     """A :class:`Fleet` whose turn radii are ``v / yaw_rate_max`` (default the foundation's fixed-wing limit)."""
     lim = FixedWingLimits()
@@ -46,13 +52,23 @@ def fleet_from(
     )
     radius = np.asarray(vel, float) / np.deg2rad(yaw)
     return Fleet(
-        np.asarray(ids, dtype=np.int64), tuple(types), np.asarray(xyz, float).reshape(-1, 3), np.asarray(psi, float),
-        np.asarray(vel, float), np.asarray(fuel, float), np.asarray(avail, float), radius,
+        np.asarray(ids, dtype=np.int64),
+        tuple(types),
+        np.asarray(xyz, float).reshape(-1, 3),
+        np.asarray(psi, float),
+        np.asarray(vel, float),
+        np.asarray(fuel, float),
+        np.asarray(avail, float),
+        radius,
     )
 
 
 def mission_instance(
-    n_uav: int = 20, n_req: int = 60, seed: int = 0, area_m: float = 10_000.0, revisit_fraction: float = 0.3,
+    n_uav: int = 20,
+    n_req: int = 60,
+    seed: int = 0,
+    area_m: float = 10_000.0,
+    revisit_fraction: float = 0.3,
     n_obstacles: int = 6,
 ) -> MissionInstance:
     """Draw an instance as the module docstring describes."""
@@ -77,9 +93,15 @@ def mission_instance(
         x, y = rng.uniform(0, area_m, 2)
         reqs.append(
             Request(
-                id=r + 1, xyz=(float(x), float(y), 200.0), k=k, earliest_s=round(e, 1), latest_s=round(lat, 1),
-                duration_s=round(d, 1), interval_s=None if interval is None else round(interval, 1),
-                horizon_s=None if horizon is None else round(horizon, 1), uav_types=ut,
+                id=r + 1,
+                xyz=(float(x), float(y), 200.0),
+                k=k,
+                earliest_s=round(e, 1),
+                latest_s=round(lat, 1),
+                duration_s=round(d, 1),
+                interval_s=None if interval is None else round(interval, 1),
+                horizon_s=None if horizon is None else round(horizon, 1),
+                uav_types=ut,
             )
         )
     obstacles = []
@@ -88,6 +110,14 @@ def mission_instance(
         w, h = rng.uniform(300, 900, 2)
         height = float(rng.uniform(250, 450))
         obstacles.append(
-            Obstacle(((cx - w / 2, cy - h / 2), (cx + w / 2, cy - h / 2), (cx + w / 2, cy + h / 2), (cx - w / 2, cy + h / 2)), height)
+            Obstacle(
+                (
+                    (cx - w / 2, cy - h / 2),
+                    (cx + w / 2, cy - h / 2),
+                    (cx + w / 2, cy + h / 2),
+                    (cx - w / 2, cy + h / 2),
+                ),
+                height,
+            )
         )
     return MissionInstance(fleet, reqs, obstacles, (area_m / 2, area_m / 2, 10.0), area_m)

@@ -71,7 +71,9 @@ class ReplanReport:
     messages: int
 
 
-def holders_by_key(fleet: Fleet, exp: Expansion, plan: MissionPlan, lost_ids: dict[int, int] | None = None) -> dict[tuple[int, int, int], int]:
+def holders_by_key(
+    fleet: Fleet, exp: Expansion, plan: MissionPlan, lost_ids: dict[int, int] | None = None
+) -> dict[tuple[int, int, int], int]:
     """Sub-task key -> holder UAV id (or ``LOST_BASE + id``) for every held sub-task of the plan."""
     out: dict[tuple[int, int, int], int] = {}
     for i, p in enumerate(plan.paths):
@@ -84,7 +86,11 @@ def holders_by_key(fleet: Fleet, exp: Expansion, plan: MissionPlan, lost_ids: di
 
 def split_state(
     fleet: Fleet, exp: Expansion, plan: MissionPlan, t_r: float
-) -> tuple[dict[tuple[int, int, int], tuple[int, float]], dict[tuple[int, int, int], tuple[int, float]], dict[int, tuple[np.ndarray, float, float]]]:
+) -> tuple[
+    dict[tuple[int, int, int], tuple[int, float]],
+    dict[tuple[int, int, int], tuple[int, float]],
+    dict[int, tuple[np.ndarray, float, float]],
+]:
     """``(done, under_way, state)``: sub-task key -> (holder id, start) and UAV id -> (xyz, psi, avail)."""
     done: dict[tuple[int, int, int], tuple[int, float]] = {}
     under: dict[tuple[int, int, int], tuple[int, float]] = {}
@@ -154,9 +160,14 @@ def replan(
     if event.add_uavs is not None and event.add_uavs.n:
         add = event.add_uavs
         fleet = Fleet(
-            np.r_[fleet.ids, add.ids], fleet.types + add.types, np.vstack([fleet.xyz, add.xyz]),
-            np.r_[fleet.psi, add.psi], np.r_[fleet.vel, add.vel], np.r_[fleet.fuel, add.fuel],
-            np.r_[fleet.avail, np.maximum(add.avail, t_r)], np.r_[fleet.radius_m, add.radius_m],
+            np.r_[fleet.ids, add.ids],
+            fleet.types + add.types,
+            np.vstack([fleet.xyz, add.xyz]),
+            np.r_[fleet.psi, add.psi],
+            np.r_[fleet.vel, add.vel],
+            np.r_[fleet.fuel, add.fuel],
+            np.r_[fleet.avail, np.maximum(add.avail, t_r)],
+            np.r_[fleet.radius_m, add.radius_m],
         )
     removed = set(int(r) for r in event.remove_requests)
     requests = [r for r in old.requests if r.id not in removed] + list(event.add_requests)
@@ -189,7 +200,16 @@ def replan(
                 end[vg] = np.minimum(end[vg], min(fs) + (1 - f) * d)
     bonus = _sticky_bonus(fleet, exp, previous, beta)
     new_plan = plan_coupled(
-        fleet, exp, compat, travel, runner, max_depth, params.overlap_fraction, start=start, end=end, bonus=bonus,
+        fleet,
+        exp,
+        compat,
+        travel,
+        runner,
+        max_depth,
+        params.overlap_fraction,
+        start=start,
+        end=end,
+        bonus=bonus,
         fixed=fixed,
     )
     new_holders = holders_by_key(fleet, exp, new_plan)
@@ -209,8 +229,9 @@ def replan(
         scratch_serviced = len(scratch.serviced)
     kept = sum(1 for key, (h, _t) in under.items() if h not in lost and new_holders.get(key) == h)
     under_total = sum(1 for _key, (h, _t) in under.items() if h not in lost)
-    new_mission = Mission(fleet, requests, exp, new_plan, travel, t_r, {**old.lost, **{u: t_r for u in lost}},
-                          list(old.history))
+    new_mission = Mission(
+        fleet, requests, exp, new_plan, travel, t_r, {**old.lost, **{u: t_r for u in lost}}, list(old.history)
+    )
     rep = ReplanReport(
         t_s=t_r,
         changes=changes,

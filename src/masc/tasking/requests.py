@@ -48,7 +48,6 @@ import numpy as np
 from masc.tasking.dubins import travel_matrices
 from masc.tasking.problem import Problem
 
-
 STATION_TYPE = "CSG"
 """Agent type of the ground station when it takes part in the consensus as a relay node (it never bids)."""
 
@@ -103,8 +102,14 @@ class Fleet:
     def subset(self, rows: np.ndarray | list[int]) -> Fleet:
         r = np.asarray(rows, dtype=np.int64)
         return Fleet(
-            self.ids[r], tuple(self.types[i] for i in r), self.xyz[r], self.psi[r], self.vel[r], self.fuel[r],
-            self.avail[r], self.radius_m[r],
+            self.ids[r],
+            tuple(self.types[i] for i in r),
+            self.xyz[r],
+            self.psi[r],
+            self.vel[r],
+            self.fuel[r],
+            self.avail[r],
+            self.radius_m[r],
         )
 
 
@@ -168,7 +173,9 @@ def default_heading(xyz: tuple[float, float, float], centre: tuple[float, float]
 
 def expand(requests: list[Request], params: ExpansionParams, centre: tuple[float, float] = (0.0, 0.0)) -> Expansion:
     """Sub-tasks (r, v, s) of every request, with the decoupled windows and the objective's values."""
-    cols: dict[str, list[float]] = {k: [] for k in ("req", "visit", "slot", "x", "y", "z", "psi", "a", "b", "d", "c", "lam")}
+    cols: dict[str, list[float]] = {
+        k: [] for k in ("req", "visit", "slot", "x", "y", "z", "psi", "a", "b", "d", "c", "lam")
+    }
     groups: list[np.ndarray] = []
     vgroups: list[list[np.ndarray]] = []
     for ri, r in enumerate(requests):
@@ -182,8 +189,18 @@ def expand(requests: list[Request], params: ExpansionParams, centre: tuple[float
             vfirst = len(cols["req"])
             for s in range(r.k):
                 for key, val in (
-                    ("req", ri), ("visit", v), ("slot", s), ("x", r.xyz[0]), ("y", r.xyz[1]), ("z", r.xyz[2]),
-                    ("psi", psi), ("a", a), ("b", b), ("d", r.duration_s), ("c", value), ("lam", r.lam),
+                    ("req", ri),
+                    ("visit", v),
+                    ("slot", s),
+                    ("x", r.xyz[0]),
+                    ("y", r.xyz[1]),
+                    ("z", r.xyz[2]),
+                    ("psi", psi),
+                    ("a", a),
+                    ("b", b),
+                    ("d", r.duration_s),
+                    ("c", value),
+                    ("lam", r.lam),
                 ):
                     cols[key].append(float(val))
             vg.append(np.arange(vfirst, len(cols["req"])))
@@ -333,8 +350,16 @@ class MissionScore:
 
 
 def schedule_feasible(
-    travel: TravelModel, row: int, avail: float, vel: float, path: list[int], times: list[float], exp: Expansion,
-    start: np.ndarray, end: np.ndarray, tol: float = 1e-6,
+    travel: TravelModel,
+    row: int,
+    avail: float,
+    vel: float,
+    path: list[int],
+    times: list[float],
+    exp: Expansion,
+    start: np.ndarray,
+    end: np.ndarray,
+    tol: float = 1e-6,
 ) -> bool:
     """True when UAV ``row`` can fly ``path`` at ``times``: windows hold and every leg fits between visits."""
     tt = travel.tt(row)

@@ -91,18 +91,25 @@ class VariationReport:
 
 
 def _allowed(fleet: Fleet, r: Request) -> np.ndarray:
-    return np.array(
-        [t != STATION_TYPE and (r.uav_types is None or t in r.uav_types) for t in fleet.types], dtype=bool
-    )
+    return np.array([t != STATION_TYPE and (r.uav_types is None or t in r.uav_types) for t in fleet.types], dtype=bool)
 
 
 def fits(
-    r: Request, proxy: int, fleet: Fleet, travel: TravelModel, exp: Expansion, paths: list[list[int]],
-    times: list[list[float]], params: ExpansionParams, max_depth: int,
+    r: Request,
+    proxy: int,
+    fleet: Fleet,
+    travel: TravelModel,
+    exp: Expansion,
+    paths: list[list[int]],
+    times: list[list[float]],
+    params: ExpansionParams,
+    max_depth: int,
 ) -> bool:
     """True when request ``r`` (at sub-task ``proxy``'s place) can be inserted into the plan as it stands."""
     visits = [(a, b, r.k, r.duration_s) for a, b in visit_windows(r, params)]
-    return plan_visits(visits, proxy, _allowed(fleet, r), travel, fleet, exp.duration, paths, times, max_depth) is not None
+    return (
+        plan_visits(visits, proxy, _allowed(fleet, r), travel, fleet, exp.duration, paths, times, max_depth) is not None
+    )
 
 
 def failure_reason(r: Request, proxy: int, fleet: Fleet, travel: TravelModel, params: ExpansionParams) -> str:
@@ -130,15 +137,42 @@ def candidates(r: Request, types: tuple[str, ...]) -> list[Variation]:
     out: list[Variation] = []
     width = max(r.latest_s - r.earliest_s, r.duration_s)
     for dt in LATER_S:
-        out.append(Variation(r.id, "later_latest", "latest_s", r.latest_s, r.latest_s + dt, dt / width,
-                             f"latest first visit {r.latest_s:.0f} s -> {r.latest_s + dt:.0f} s"))
+        out.append(
+            Variation(
+                r.id,
+                "later_latest",
+                "latest_s",
+                r.latest_s,
+                r.latest_s + dt,
+                dt / width,
+                f"latest first visit {r.latest_s:.0f} s -> {r.latest_s + dt:.0f} s",
+            )
+        )
     for f in SHORTER:
-        out.append(Variation(r.id, "shorter_duration", "duration_s", r.duration_s, round(r.duration_s * f, 3), 1 - f,
-                             f"visit duration {r.duration_s:.0f} s -> {r.duration_s * f:.0f} s"))
+        out.append(
+            Variation(
+                r.id,
+                "shorter_duration",
+                "duration_s",
+                r.duration_s,
+                round(r.duration_s * f, 3),
+                1 - f,
+                f"visit duration {r.duration_s:.0f} s -> {r.duration_s * f:.0f} s",
+            )
+        )
     if r.interval_s is not None:
         for f in LONGER:
-            out.append(Variation(r.id, "longer_interval", "interval_s", r.interval_s, round(r.interval_s * f, 3), f - 1,
-                                 f"max interval {r.interval_s:.0f} s -> {r.interval_s * f:.0f} s"))
+            out.append(
+                Variation(
+                    r.id,
+                    "longer_interval",
+                    "interval_s",
+                    r.interval_s,
+                    round(r.interval_s * f, 3),
+                    f - 1,
+                    f"max interval {r.interval_s:.0f} s -> {r.interval_s * f:.0f} s",
+                )
+            )
     for k2 in range(r.k - 1, 0, -1):
         out.append(Variation(r.id, "fewer_uavs", "k", r.k, k2, (r.k - k2) / r.k, f"UAVs required {r.k} -> {k2}"))
     if r.uav_types is not None:  # a request open to every type gains nothing from naming one

@@ -12,9 +12,22 @@ from matplotlib.patches import Polygon as MplPolygon
 from masc.sim.plotting import colour, figure, save_figure
 from masc.tasking.mission import Outcome, adjacency
 
-
-_PALETTE = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan",
-            "tab:gray", "navy", "darkgoldenrod", "teal", "indigo", "sienna")
+_PALETTE = (
+    "tab:blue",
+    "tab:orange",
+    "tab:green",
+    "tab:purple",
+    "tab:brown",
+    "tab:pink",
+    "tab:olive",
+    "tab:cyan",
+    "tab:gray",
+    "navy",
+    "darkgoldenrod",
+    "teal",
+    "indigo",
+    "sienna",
+)
 
 
 def _request_colour(label: str) -> str:
@@ -36,8 +49,17 @@ def plot_mission_map(path: Path, o: Outcome, title: str) -> Path:
         c = sc.csg
         ax.add_patch(Circle((c.x_m, c.y_m), c.range_m, fill=False, ls="--", color="tab:red", alpha=0.5, zorder=1))
         ax.scatter([c.x_m], [c.y_m], marker="^", s=220, color="tab:red", edgecolors="k", zorder=6)
-        ax.text(c.x_m, c.y_m - 0.03 * (sc.world.y_max_m - sc.world.y_min_m), "CSG", ha="center", va="top",
-                fontsize=9, color="tab:red", fontweight="bold", zorder=6)
+        ax.text(
+            c.x_m,
+            c.y_m - 0.03 * (sc.world.y_max_m - sc.world.y_min_m),
+            "CSG",
+            ha="center",
+            va="top",
+            fontsize=9,
+            color="tab:red",
+            fontweight="bold",
+            zorder=6,
+        )
     # links at the start (the graph of the first consensus)
     m0 = o.initial
     from masc.tasking.requests import build_problem, compatibility
@@ -49,8 +71,15 @@ def plot_mission_map(path: Path, o: Outcome, title: str) -> Path:
         for j in range(i + 1, adj.shape[0]):
             if adj[i, j]:
                 st = "CSG" in (m0.fleet.types[i], m0.fleet.types[j])
-                ax.plot([p[i, 0], p[j, 0]], [p[i, 1], p[j, 1]], ls=":" if st else "-", color="tab:red" if st else "0.6",
-                        lw=0.8, alpha=0.6, zorder=1)
+                ax.plot(
+                    [p[i, 0], p[j, 0]],
+                    [p[i, 1], p[j, 1]],
+                    ls=":" if st else "-",
+                    color="tab:red" if st else "0.6",
+                    lw=0.8,
+                    alpha=0.6,
+                    zorder=1,
+                )
     for k, u in enumerate(o.uav_ids):
         c_ = colour(k)
         for leg in o.legs[u]:
@@ -70,10 +99,25 @@ def plot_mission_map(path: Path, o: Outcome, title: str) -> Path:
             continue
         ok = r.id in serviced
         mk = "s" if r.interval_s is not None else "D"
-        ax.scatter([r.xyz[0]], [r.xyz[1]], marker=mk, s=sizes.get(r.k, 200), zorder=4,
-                   facecolors="gold" if ok else "none", edgecolors="k" if ok else "tab:red", lw=1.2)
-        ax.text(r.xyz[0], r.xyz[1], f"  R{r.id}" + (f" x{r.k}" if r.k > 1 else ""), fontsize=6.5, zorder=4,
-                va="top", color="0.1" if ok else "tab:red")
+        ax.scatter(
+            [r.xyz[0]],
+            [r.xyz[1]],
+            marker=mk,
+            s=sizes.get(r.k, 200),
+            zorder=4,
+            facecolors="gold" if ok else "none",
+            edgecolors="k" if ok else "tab:red",
+            lw=1.2,
+        )
+        ax.text(
+            r.xyz[0],
+            r.xyz[1],
+            f"  R{r.id}" + (f" x{r.k}" if r.k > 1 else ""),
+            fontsize=6.5,
+            zorder=4,
+            va="top",
+            color="0.1" if ok else "tab:red",
+        )
     w = sc.world
     ax.set_xlim(w.x_min_m, w.x_max_m)
     ax.set_ylim(w.y_min_m, w.y_max_m)
@@ -83,9 +127,19 @@ def plot_mission_map(path: Path, o: Outcome, title: str) -> Path:
     ax.set_title(title)
     ax.grid(alpha=0.25)
     handles = [
-        Line2D([], [], marker="D", ls="", markerfacecolor="gold", markeredgecolor="k", label="request serviced (size: k UAVs)"),
+        Line2D(
+            [],
+            [],
+            marker="D",
+            ls="",
+            markerfacecolor="gold",
+            markeredgecolor="k",
+            label="request serviced (size: k UAVs)",
+        ),
         Line2D([], [], marker="s", ls="", markerfacecolor="gold", markeredgecolor="k", label="request with revisits"),
-        Line2D([], [], marker="D", ls="", markerfacecolor="none", markeredgecolor="tab:red", label="request not serviced"),
+        Line2D(
+            [], [], marker="D", ls="", markerfacecolor="none", markeredgecolor="tab:red", label="request not serviced"
+        ),
         Line2D([], [], marker="o", ls="", color="0.5", markeredgecolor="k", label="UAV start"),
         Line2D([], [], marker="X", ls="", color="0.5", markeredgecolor="k", label="UAV lost"),
         Line2D([], [], color="0.6", label="air-to-air link at start"),
@@ -110,15 +164,29 @@ def plot_mission_gantt(path: Path, o: Outcome, title: str) -> Path:
             col = "tab:red" if v.label == "CSG" else _request_colour(v.label)
             ax.barh(k, v.duration_s, left=v.start_s, height=0.55, color=col, edgecolor="k", lw=0.5, alpha=0.9)
             if n <= 30:
-                ax.text(v.start_s + v.duration_s / 2, k, v.label, ha="center", va="center", fontsize=6, color="w",
-                        fontweight="bold")
+                ax.text(
+                    v.start_s + v.duration_s / 2,
+                    k,
+                    v.label,
+                    ha="center",
+                    va="center",
+                    fontsize=6,
+                    color="w",
+                    fontweight="bold",
+                )
             if v.label in chain_ids:
                 chains.setdefault(v.label, []).append((v.start_s, k))
     for label, pts in chains.items():
         pts.sort()
         if len(pts) > 1:
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], "--", lw=0.9, color="tab:red" if label == "CSG" else "0.3",
-                    alpha=0.7)
+            ax.plot(
+                [p[0] for p in pts],
+                [p[1] for p in pts],
+                "--",
+                lw=0.9,
+                color="tab:red" if label == "CSG" else "0.3",
+                alpha=0.7,
+            )
     for u, t in m.lost.items():
         if u in row:
             ax.plot([t], [row[u]], marker="X", ms=12, color="k")
@@ -132,12 +200,17 @@ def plot_mission_gantt(path: Path, o: Outcome, title: str) -> Path:
     ax.set_xlabel("time, s")
     ax.set_title(title)
     ax.grid(axis="x", alpha=0.3)
-    ax.legend(handles=[
-        Patch(color="tab:red", label="relay visit over the CSG"),
-        Line2D([], [], ls="--", color="0.3", label="revisit chain"),
-        Line2D([], [], ls="-.", color="tab:purple", label="replanning event"),
-        Line2D([], [], marker="X", ls="", color="k", label="UAV lost"),
-    ], fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax.legend(
+        handles=[
+            Patch(color="tab:red", label="relay visit over the CSG"),
+            Line2D([], [], ls="--", color="0.3", label="revisit chain"),
+            Line2D([], [], ls="-.", color="tab:purple", label="replanning event"),
+            Line2D([], [], marker="X", ls="", color="k", label="UAV lost"),
+        ],
+        fontsize=7,
+        loc="upper left",
+        bbox_to_anchor=(1.01, 1.0),
+    )
     return save_figure(fig, path)
 
 
@@ -147,10 +220,12 @@ def plot_csg_link(path: Path, o: Outcome) -> Path:
     c = s.sc.csg
     assert c is not None and c.window_s is not None
     station = np.array([c.x_m, c.y_m, c.z_m])
-    count = np.array([
-        int(s.los.linked_to(o.pos[k, o.alive[k]], station, c.range_m).sum()) if o.alive[k].any() else 0
-        for k in range(o.t_s.size)
-    ])
+    count = np.array(
+        [
+            int(s.los.linked_to(o.pos[k, o.alive[k]], station, c.range_m).sum()) if o.alive[k].any() else 0
+            for k in range(o.t_s.size)
+        ]
+    )
     fig, ax = figure(10.0, 3.2)
     ax.step(o.t_s, count, where="post", color="tab:red")
     w = c.window_s

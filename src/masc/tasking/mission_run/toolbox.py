@@ -68,8 +68,13 @@ def run_mission(scenario: TaskingScenario, folder: RunFolder, options: RunOption
         "mission_schedules.json",
         {
             str(u): [
-                {"label": v.label, "xyz_m": list(v.xyz), "heading_rad": v.psi, "start_s": v.start_s,
-                 "duration_s": v.duration_s}
+                {
+                    "label": v.label,
+                    "xyz_m": list(v.xyz),
+                    "heading_rad": v.psi,
+                    "start_s": v.start_s,
+                    "duration_s": v.duration_s,
+                }
                 for v in vs
             ]
             for u, vs in o.schedules.items()
