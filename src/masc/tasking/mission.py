@@ -10,7 +10,8 @@ Pipeline (every planning step is the decentralised coupled CBBA of :mod:`masc.ta
    (:mod:`masc.tasking.links`); loss from ``network.loss_prob``; with delays or partitions the asynchronous
    nodes of :mod:`masc.tasking.asynchronous`, else the synchronous engine of :mod:`masc.tasking.engine`;
 3. the initial plan, the centralised sequential-greedy baseline for comparison, and minimal variations of
-   the requests left unserviced (:mod:`masc.tasking.variations`), each confirmed by re-planning with it;
+   the requests left unserviced (:mod:`masc.tasking.variations`), each confirmed by re-running the planner
+   from scratch with the variation applied;
 4. each replanning event in time order (:mod:`masc.tasking.replan`);
 5. the flown trajectories (:mod:`masc.tasking.trajectories`) and the CSG window check.
 """
@@ -19,7 +20,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -345,20 +346,10 @@ def run(sc: TaskingScenario, progress: Any = None) -> Outcome:
     if sc.mission.variations and unserviced:
 
         def verify(var: Any) -> bool:
-            req = next(q for q in m0.requests if q.id == var.request_id)
-            ev = ReplanEvent(0.0, remove_requests=(req.id,), add_requests=(var.apply(req),))
-            m1, _rep = replan(
-                m0,
-                ev,
-                runner,
-                s.params,
-                s.max_depth,
-                s.travel,
-                s.centre,
-                sc.mission.replan_beta,
-                compare_from_scratch=False,
-            )
-            return any(m1.requests[r].id == req.id for r in m1.plan.serviced)
+            """Re-run the planner from scratch with the variation applied; is the request serviced?"""
+            reqs = [var.apply(q) if q.id == var.request_id else q for q in s.requests]
+            m1 = plan_initial(replace(s, requests=reqs), runner)
+            return any(m1.requests[r].id == var.request_id for r in m1.plan.serviced)
 
         reports = suggest_variations(
             unserviced,
