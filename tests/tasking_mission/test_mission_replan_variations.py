@@ -77,7 +77,7 @@ def test_suggested_variations_are_feasible_when_applied_and_rerun() -> None:
         plan = plan_coupled(fleet, exp, compat, travel, sync_runner(), max_depth=6)
         unserviced = [r for r in range(len(reqs)) if r not in plan.serviced]
 
-        def rerun(var, reqs=reqs):  # type: ignore[no-untyped-def]
+        def rerun(var, reqs=reqs, fleet=fleet):  # type: ignore[no-untyped-def]
             new = [var.apply(r) if r.id == var.request_id else r for r in reqs]
             e2, c2, t2, _p = setup(fleet, new, mode="dubins")
             p2 = plan_coupled(fleet, e2, c2, t2, sync_runner(), max_depth=6)
