@@ -83,7 +83,8 @@ def main() -> None:
             rows.append(r)
             print(
                 f"{loss:5.0%} {seed:4d} {r['serviced']:6d} {r['baseline']:5d} {r['serviced'] / r['baseline']:6.3f} "
-                f"{r['rounds']:6d} {r['messages']:7d} {r['plan_wall_time_s']:7.2f} {r['conflicts']:4d} {r['components']:4d} | "
+                f"{r['rounds']:6d} {r['messages']:7d} {r['plan_wall_time_s']:7.2f} {r['conflicts']:4d} "
+                f"{r['components']:4d} | "
                 f"{r['replan_serviced_after']:5d} {r['replan_changes']:4d} {r['replan_changes_from_scratch']:7d} "
                 f"{r['replan_kept_under_way']:4d}/{r['replan_under_way']:<4d} {str(r['csg_constraint_met'])[:4]:>4}",
                 flush=True,

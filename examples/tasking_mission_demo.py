@@ -14,8 +14,17 @@ from masc.sim.registry import RunOptions, execute, scenario_resource
 from masc.tasking.mission_instances import mission_instance, to_scenario
 from masc.tasking.toolbox import TOOLBOX
 
-KEYS = ("requests_serviced", "requests_total", "baseline_requests_serviced", "variations", "replan_changes",
-        "replan_changes_from_scratch", "csg_constraint_met", "rounds", "messages")
+KEYS = (
+    "requests_serviced",
+    "requests_total",
+    "baseline_requests_serviced",
+    "variations",
+    "replan_changes",
+    "replan_changes_from_scratch",
+    "csg_constraint_met",
+    "rounds",
+    "messages",
+)
 
 
 def run(

@@ -163,26 +163,46 @@ def to_scenario(
         "agent_types": {t: {"nom_vel_m_s": v, "fuel_per_m": fu} for t, (v, fu) in UAV_TYPES.items()},
         "compatibility": {},
         "agents": [
-            {"id": int(f.ids[i]), "type": f.types[i], "x_m": float(f.xyz[i, 0]), "y_m": float(f.xyz[i, 1]),
-             "z_m": float(f.xyz[i, 2])}
+            {
+                "id": int(f.ids[i]),
+                "type": f.types[i],
+                "x_m": float(f.xyz[i, 0]),
+                "y_m": float(f.xyz[i, 1]),
+                "z_m": float(f.xyz[i, 2]),
+            }
             for i in range(f.n)
         ],
         "requests": [
             {
-                "id": r.id, "x_m": r.xyz[0], "y_m": r.xyz[1], "z_m": r.xyz[2], "uavs_required": r.k,
-                "earliest_first_visit_s": r.earliest_s, "latest_first_visit_s": r.latest_s,
-                "min_duration_s": r.duration_s, "max_interval_s": r.interval_s, "revisit_until_s": r.horizon_s,
-                "value": r.value, "uav_types": None if r.uav_types is None else list(r.uav_types),
+                "id": r.id,
+                "x_m": r.xyz[0],
+                "y_m": r.xyz[1],
+                "z_m": r.xyz[2],
+                "uavs_required": r.k,
+                "earliest_first_visit_s": r.earliest_s,
+                "latest_first_visit_s": r.latest_s,
+                "min_duration_s": r.duration_s,
+                "max_interval_s": r.interval_s,
+                "revisit_until_s": r.horizon_s,
+                "value": r.value,
+                "uav_types": None if r.uav_types is None else list(r.uav_types),
             }
             for r in inst.requests
         ],
         "obstacles": [{"polygon_m": [list(v) for v in o.vertices], "height_m": o.height_m} for o in inst.obstacles],
-        "csg": {"x_m": inst.csg_xyz[0], "y_m": inst.csg_xyz[1], "z_m": inst.csg_xyz[2], "range_m": csg_range_m,
-                "window_s": window_s},
+        "csg": {
+            "x_m": inst.csg_xyz[0],
+            "y_m": inst.csg_xyz[1],
+            "z_m": inst.csg_xyz[2],
+            "range_m": csg_range_m,
+            "window_s": window_s,
+        },
         "links": {"range_m": links_range_m},
         "network": {"loss_prob": loss},
         "mission": {
-            "travel": travel, "max_depth": max_depth, "verify_variations": verify_variations,
+            "travel": travel,
+            "max_depth": max_depth,
+            "verify_variations": verify_variations,
             "headings_deg": {int(f.ids[i]): float(np.degrees(f.psi[i])) for i in range(f.n)},
         },
         "replan_events": replan_events or [],
