@@ -8,6 +8,7 @@ import numpy as np
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Patch
 from matplotlib.patches import Polygon as MplPolygon
+from matplotlib.ticker import MaxNLocator
 
 from masc.sim.plotting import colour, figure, save_figure
 from masc.tasking.mission import Outcome, adjacency
@@ -155,6 +156,7 @@ def plot_mission_gantt(path: Path, o: Outcome, title: str) -> Path:
     n = len(o.uav_ids)
     fig, ax = figure(11.0, max(3.0, 0.42 * n + 1.8))
     row = {u: k for k, u in enumerate(o.uav_ids)}
+    span = max(1.0, float(o.t_s[-1]))
     chains: dict[str, list[tuple[float, int]]] = {}
     m = o.final
     chain_ids = {f"R{r.id}" for r in m.requests if r.interval_s is not None and r.kind != "csg_relay"} | {"CSG"}
@@ -163,7 +165,7 @@ def plot_mission_gantt(path: Path, o: Outcome, title: str) -> Path:
         for v in visits:
             col = "tab:red" if v.label == "CSG" else _request_colour(v.label)
             ax.barh(k, v.duration_s, left=v.start_s, height=0.55, color=col, edgecolor="k", lw=0.5, alpha=0.9)
-            if n <= 30:
+            if n <= 30 and v.duration_s >= 0.025 * span:
                 ax.text(
                     v.start_s + v.duration_s / 2,
                     k,
@@ -237,6 +239,7 @@ def plot_csg_link(path: Path, o: Outcome) -> Path:
     ax.set_xlabel("time, s")
     ax.set_ylabel("UAVs linked to CSG")
     ax.set_ylim(bottom=0)
+    ax.yaxis.set_major_locator(MaxNLocator(integer=True))
     met = "met" if o.csg is not None and o.csg.met else "NOT met"
     ax.set_title(f"CSG link: some UAV linked in every {w:.0f} s window: {met}")
     ax.grid(alpha=0.3)
