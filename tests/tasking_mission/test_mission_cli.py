@@ -11,7 +11,7 @@ import yaml
 from conftest import MascCli
 from masc.scenario.base import load_scenario_file
 from masc.scenario.tasking import TaskingScenario
-from masc.scenario.tasking_mission import PartitionSpec
+from masc.scenario.tasking_mission import NewUavSpec, PartitionSpec, ReplanEventSpec
 from masc.sim.registry import RunOptions, execute, scenario_resource
 from masc.tasking.toolbox import TOOLBOX
 
@@ -89,8 +89,34 @@ def test_mission_over_delayed_partitioned_links(tmp_path: Path) -> None:
     sc = TaskingScenario.model_validate(
         {**sc.model_dump(), "links": links.model_dump(), "mission": mission.model_dump(), "replan_events": []}
     )
-    _, m = execute(TOOLBOX, sc, tmp_path / "run", RunOptions())
+    _, m = execute(TOOLBOX, sc, tmp_path / "run", RunOptions(animate=True))
     assert m["converged"] is True and m["conflicts"] == 0 and m["requests_serviced"] >= 8
+    assert (tmp_path / "run" / "animation.gif").stat().st_size > 50_000
+
+
+def test_csg_restored_and_new_uav_events(tmp_path: Path) -> None:
+    sc = _example()
+    events = [
+        ReplanEventSpec(
+            t_s=1000.0,
+            csg_restored=True,
+            add_uavs=[NewUavSpec(id=9, type="SLOW", x_m=3000.0, y_m=2500.0, heading_deg=90.0)],
+        ),
+    ]
+    mission = sc.mission.model_copy(update={"variations": False})
+    sc = TaskingScenario.model_validate(
+        {**sc.model_dump(), "mission": mission.model_dump(), "replan_events": [e.model_dump() for e in events]}
+    )
+    _, m = execute(TOOLBOX, sc, tmp_path / "run", RunOptions())
+    sched = json.loads((tmp_path / "run" / "mission_schedules.json").read_text())
+    relay = [v["start_s"] for vs in sched.values() for v in vs if v["label"] == "CSG"]
+    assert relay and min(relay) >= 1000.0  # the CSG was unreachable before it was restored
+    assert "9" in sched and all(v["start_s"] >= 1000.0 for v in sched["9"])
+    horizon = max(r.latest_first_visit_s + r.min_duration_s for r in sc.requests)
+    horizon = max([horizon] + [(r.revisit_until_s or 0) + r.min_duration_s for r in sc.requests])
+    assert m["csg_windows"] == int(np.ceil((horizon - 1000.0) / 900.0)) and m["csg_constraint_met"] is True
+    mj = json.loads((tmp_path / "run" / "mission.json").read_text())
+    assert len(mj["replans"]) == 1 and mj["replans"][0]["changes"] <= mj["replans"][0]["from_scratch_changes"]
 
 
 def _write(tmp_path: Path, data: dict) -> Path:

@@ -119,3 +119,18 @@ def test_baseline_plans_satisfy_the_same_constraints_and_cbba_is_close() -> None
         got += len(c.serviced)
         base += len(b.serviced)
     assert base > 0 and got >= 0.85 * base
+
+
+def test_objective_requests_first_counts_before_value() -> None:
+    # two UAVs that can each fly one visit: a valuable request needing both, or two cheap single-UAV requests
+    fleet = line_fleet(2, spacing_m=10.0)
+    reqs = [
+        Request(1, (2000.0, 0.0, 200.0), k=2, earliest_s=100.0, latest_s=200.0, duration_s=500.0, value=1000.0),
+        Request(2, (-2000.0, 0.0, 200.0), earliest_s=100.0, latest_s=200.0, duration_s=500.0, value=10.0),
+        Request(3, (0.0, 2000.0, 200.0), earliest_s=100.0, latest_s=200.0, duration_s=500.0, value=10.0),
+    ]
+    for objective, expected in (("requests_first", [1, 2]), ("score", [0])):
+        exp, compat, travel, params = setup(fleet, reqs, params=ExpansionParams(objective=objective))
+        plan = plan_coupled(fleet, exp, compat, travel, sync_runner(), max_depth=3)
+        check_plan(fleet, exp, travel, plan, params)
+        assert plan.serviced == expected, objective

@@ -451,6 +451,7 @@ def metrics(o: Outcome) -> dict[str, Any]:
         "csg_windows_linked": None if o.csg is None else o.csg.windows_linked,
         "outer_iterations": int(o.initial.plan.outer_iterations),
         "cbba_runs": int(o.stats.get("cbba_runs", 0)),
+        "components": int(o.stats.get("components", 0)),
         "path_length_m": float(length),
         "n_agents": len(o.uav_ids),
         "travel": o.setup.travel,

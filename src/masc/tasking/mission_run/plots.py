@@ -10,7 +10,7 @@ from matplotlib.patches import Circle, Patch
 from matplotlib.patches import Polygon as MplPolygon
 from matplotlib.ticker import MaxNLocator
 
-from masc.sim.plotting import colour, figure, save_figure
+from masc.sim.plotting import colour, figure, save_figure, save_gif
 from masc.tasking.mission import Outcome, adjacency
 
 _PALETTE = (
@@ -244,3 +244,54 @@ def plot_csg_link(path: Path, o: Outcome) -> Path:
     ax.set_title(f"CSG link: some UAV linked in every {w:.0f} s window: {met}")
     ax.grid(alpha=0.3)
     return save_figure(fig, path)
+
+
+def animate_mission(path: Path, o: Outcome, frames: int = 60) -> Path:
+    """GIF of the UAVs flying their schedules over the map; links to the CSG drawn while they hold."""
+    s = o.setup
+    sc = s.sc
+    fig, ax = figure(8.0, 7.0)
+    for ob in sc.obstacles:
+        ax.add_patch(MplPolygon(ob.polygon_m, closed=True, facecolor="0.55", edgecolor="0.25", alpha=0.45))
+    c = sc.csg
+    if c is not None:
+        ax.add_patch(Circle((c.x_m, c.y_m), c.range_m, fill=False, ls="--", color="tab:red", alpha=0.5))
+        ax.scatter([c.x_m], [c.y_m], marker="^", s=180, color="tab:red", edgecolors="k", zorder=6)
+    for k, u in enumerate(o.uav_ids):
+        for leg in o.legs[u]:
+            ax.plot(leg[:, 0], leg[:, 1], "-", color=colour(k), lw=0.8, alpha=0.35)
+    for r in o.final.requests:
+        if r.kind != "csg_relay":
+            ax.scatter([r.xyz[0]], [r.xyz[1]], marker="D", s=40, facecolors="none", edgecolors="k", lw=0.8)
+    w = sc.world
+    ax.set_xlim(w.x_min_m, w.x_max_m)
+    ax.set_ylim(w.y_min_m, w.y_max_m)
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel("x (East), m")
+    ax.set_ylabel("y (North), m")
+    dots = ax.scatter(
+        o.pos[0, :, 0], o.pos[0, :, 1], s=70, c=[colour(k) for k in range(len(o.uav_ids))], edgecolors="k", zorder=7
+    )
+    (link_lines,) = ax.plot([], [], ":", color="tab:red", lw=1.0)
+    title = ax.set_title("")
+    idx = np.linspace(0, o.t_s.size - 1, frames).astype(int)
+    station = None if c is None else np.array([c.x_m, c.y_m, c.z_m])
+
+    def update(f: int) -> None:
+        k = int(idx[f])
+        alive = o.alive[k]
+        pts = o.pos[k]
+        dots.set_offsets(pts[:, :2])
+        dots.set_alpha(None)
+        dots.set_sizes(np.where(alive, 70.0, 0.0))
+        if station is not None and c is not None:
+            linked = s.los.linked_to(pts, station, c.range_m) & alive
+            xs: list[float] = []
+            ys: list[float] = []
+            for p in pts[linked]:
+                xs += [float(station[0]), float(p[0]), np.nan]
+                ys += [float(station[1]), float(p[1]), np.nan]
+            link_lines.set_data(xs, ys)
+        title.set_text(f"Mission: t = {o.t_s[k]:.0f} s, {int(alive.sum())} UAVs flying")
+
+    return save_gif(fig, update, frames, path, fps=6)

@@ -8,7 +8,7 @@ which runs :func:`masc.tasking.mission.run` and writes the run folder:
 * ``variations.json``: for each unserviced request the reason and the alternatives (the suggested one first);
 * ``mission_schedules.json``: each UAV's visits (request, position, heading, start, duration);
 * ``timeseries.npz``: ``t_s``, ``uavs_alive``, ``uavs_linked_to_csg``, ``uav_xyz_m`` (T, N, 3);
-* ``map.png``, ``gantt.png`` and, with a CSG window, ``csg_link.png``.
+* ``map.png``, ``gantt.png`` and, with a CSG window, ``csg_link.png``; ``animation.gif`` with ``--animate``.
 """
 
 from __future__ import annotations
@@ -103,5 +103,7 @@ def run_mission(scenario: TaskingScenario, folder: RunFolder, options: RunOption
     plots.plot_mission_gantt(folder.path("gantt.png"), o, "Visits per UAV; revisit chains dashed")
     if c is not None and c.window_s is not None:
         plots.plot_csg_link(folder.path("csg_link.png"), o)
+    if options.animate:
+        plots.animate_mission(folder.path("animation.gif"), o)
     progress(1.0)
     return met
