@@ -156,7 +156,8 @@ TOOLBOX = Toolbox(
     scenario_model=TaskingScenario,
     run=run,
     default_scenario="tasking.yaml",
-    summary_keys=("total_score", "real_score", "assigned_tasks", "rounds", "converged", "conflicts", "messages"),
+    summary_keys=("total_score", "real_score", "assigned_tasks", "rounds", "converged", "conflicts", "messages")
+    + ("requests_serviced", "requests_total", "variations", "replan_changes", "csg_constraint_met"),  # missions
     shorten=shorten,
     cli_module="masc.cli.tasking",
 )
