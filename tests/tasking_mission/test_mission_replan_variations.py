@@ -43,7 +43,7 @@ def test_replanning_after_losing_two_uavs_keeps_started_tasks_and_changes_less(s
     # no new visit starts before the event
     assert all(t >= t_r - 1e-6 for ts in m1.plan.times for t in ts)
     assert rep.changes < rep.from_scratch_changes
-    assert rep.serviced_after >= rep.serviced_from_scratch - 1
+    assert rep.serviced_after >= rep.serviced_from_scratch  # the kept plan is never worse in requests serviced
 
 
 def test_replanning_adds_uavs_and_requests_and_removes_requests() -> None:

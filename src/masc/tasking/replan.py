@@ -11,11 +11,16 @@ previous service or its availability, and the service has not ended) and what ha
 * removed requests leave, added requests join (a restored CSG adds the relay chain from ``t_r``);
 * the rest is planned again with :func:`masc.tasking.coupled.plan_coupled`, fixed sub-tasks counted by the
   coupled checks and with a stickiness bonus ``beta`` on every (UAV, sub-task) pair of the previous plan, so
-  that UAVs keep what they can still do (fewer changes). All windows are clipped to start at ``t_r``.
+  that UAVs keep what they can still do (fewer changes). All windows are clipped to start at ``t_r``;
+* the coupled outer loop is not monotone in ``beta``, so the team plans with ``beta``, ``10 beta`` and
+  without bonus (from scratch) and keeps, by a rule every UAV applies to the same agreed outcomes, the plan
+  that services most requests, then changes fewest assignments (then in that order). Rounds and messages
+  count all three.
 
 Changes are counted over the sub-tasks that exist before and after and are not done: a sub-task whose holder
 (a UAV id, or none) differs. The same residual problem planned without the bonus ("from scratch", fixed
-sub-tasks still kept because they are physically under way) gives the figure to compare with.
+sub-tasks still kept because they are physically under way) gives the figure to compare with; the kept plan
+never changes more than it at an equal number of requests serviced.
 """
 
 from __future__ import annotations
@@ -143,6 +148,7 @@ def replan(
     centre: tuple[float, float],
     beta: float = 500.0,
     compare_from_scratch: bool = True,
+    extra_beta: bool = True,
 ) -> tuple[Mission, ReplanReport]:
     """Apply ``event`` to ``mission`` and re-plan from the current state (see the module docstring)."""
     t_r = float(event.t_s)
@@ -198,35 +204,45 @@ def replan(
                 d = float(exp.duration[vg[0]])
                 start[vg] = np.maximum(start[vg], max(fs) - (1 - f) * d)
                 end[vg] = np.minimum(end[vg], min(fs) + (1 - f) * d)
-    bonus = _sticky_bonus(fleet, exp, previous, beta)
-    new_plan = plan_coupled(
-        fleet,
-        exp,
-        compat,
-        travel,
-        runner,
-        max_depth,
-        params.overlap_fraction,
-        start=start,
-        end=end,
-        bonus=bonus,
-        fixed=fixed,
-    )
-    new_holders = holders_by_key(fleet, exp, new_plan)
     counted = [exp.key(j) for j in range(exp.n) if exp.key(j) not in done]
 
     def n_changes(h_new: dict[tuple[int, int, int], int]) -> int:
         return sum(1 for key in counted if previous.get(key) != h_new.get(key))
 
-    changes = n_changes(new_holders)
+    def plan_with(b: float) -> MissionPlan:
+        bonus = _sticky_bonus(fleet, exp, previous, b) if b > 0 else None
+        return plan_coupled(
+            fleet,
+            exp,
+            compat,
+            travel,
+            runner,
+            max_depth,
+            params.overlap_fraction,
+            start=start,
+            end=end,
+            bonus=bonus,
+            fixed=fixed,
+        )
+
+    # candidate plans, each a decentralised CBBA outcome every UAV knows; the team keeps the best by the agreed
+    # rule (more requests serviced, then fewer changes, then the order below)
+    candidates = [plan_with(beta)] + [plan_with(10.0 * beta) for _ in range(1 if beta > 0 and extra_beta else 0)]
     scratch_changes = -1
     scratch_serviced = -1
+    scratch = None
     if compare_from_scratch:
-        scratch = plan_coupled(
-            fleet, exp, compat, travel, runner, max_depth, params.overlap_fraction, start=start, end=end, fixed=fixed
-        )
+        scratch = plan_with(0.0)
         scratch_changes = n_changes(holders_by_key(fleet, exp, scratch))
         scratch_serviced = len(scratch.serviced)
+        candidates.append(scratch)
+    scored = [(-len(p.serviced), n_changes(holders_by_key(fleet, exp, p)), k) for k, p in enumerate(candidates)]
+    best = min(scored)[2]
+    new_plan = candidates[best]
+    new_holders = holders_by_key(fleet, exp, new_plan)
+    changes = n_changes(new_holders)
+    rounds = sum(p.rounds for p in candidates)
+    messages = sum(p.messages for p in candidates)
     kept = sum(1 for key, (h, _t) in under.items() if h not in lost and new_holders.get(key) == h)
     under_total = sum(1 for _key, (h, _t) in under.items() if h not in lost)
     new_mission = Mission(
@@ -241,8 +257,8 @@ def replan(
         serviced_before=len(old.plan.serviced),
         serviced_after=len(new_plan.serviced),
         serviced_from_scratch=scratch_serviced,
-        rounds=new_plan.rounds,
-        messages=new_plan.messages,
+        rounds=rounds,
+        messages=messages,
     )
     new_mission.history.append(rep.__dict__.copy())
     return new_mission, rep
