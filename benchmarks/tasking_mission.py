@@ -10,7 +10,7 @@ obstacles, links of 5 km with line of sight plus the CSG as a relay node, Dubins
   from scratch of the same residual problem, under-way sub-tasks kept.
 
 Targets: serviced >= 95 % of the baseline at 0 % loss and >= 90 % at 30 % loss (ratio of the totals over
-the seeds). Run: ``PYTHONPATH=src python benchmarks/tasking_mission.py [--seeds 3]``; writes
+the seeds). Run: ``PYTHONPATH=src python benchmarks/tasking_mission.py [--seeds 5]``; writes
 ``benchmarks/results/tasking_mission.json``.
 """
 
@@ -68,7 +68,7 @@ def one(seed: int, loss: float) -> dict[str, Any]:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--seeds", type=int, default=3)
+    ap.add_argument("--seeds", type=int, default=5)
     ap.add_argument("--out", type=Path, default=Path(__file__).parent / "results" / "tasking_mission.json")
     args = ap.parse_args()
     rows = []

@@ -5,7 +5,8 @@ Pipeline (every planning step is the decentralised coupled CBBA of :mod:`masc.ta
 1. the fleet (agents with their start heading and minimum turn radius ``v / yaw_rate_max``), the requests
    and, when the scenario has a CSG with a window W, the relay chain over the CSG (a request with one UAV,
    interval W, visits of ``min_link_s``) so that the "some UAV linked to the CSG in every window" rule is
-   planned for; the CSG itself joins the consensus as a relay node that never bids (``links.csg_relays``);
+   planned for (with a value above every request's, so it is planned first); the CSG itself joins the
+   consensus as a relay node that never bids (``links.csg_relays``);
 2. links for the consensus from the current positions: range and line of sight over the obstacles
    (:mod:`masc.tasking.links`); loss from ``network.loss_prob``; with delays or partitions the asynchronous
    nodes of :mod:`masc.tasking.asynchronous`, else the synchronous engine of :mod:`masc.tasking.engine`;
@@ -49,6 +50,8 @@ from masc.tasking.trajectories import Visit, flown_path, positions
 from masc.tasking.variations import VariationReport, suggest_variations
 
 RELAY_ID = -1
+RELAY_VALUE = 1.0e4
+"""Value of the relay chain over the CSG: a constraint, so it outbids every request (values are ~100)."""
 STATION_ID = -1
 
 
@@ -99,7 +102,7 @@ class Setup:
             duration_s=c.min_link_s,
             interval_s=c.window_s,
             horizon_s=self.horizon_s,
-            value=100.0,
+            value=RELAY_VALUE,
             kind="csg_relay",
         )
 

@@ -10,7 +10,8 @@
   (default 0.3) with a maximum interval ``U(500, 800)`` s until ``earliest + U(1200, 2400)`` s; 15 % limited
   to one UAV type; value 100;
 * ``n_obstacles`` rectangular obstacles of 300-900 m sides and 250-450 m heights (drawn first; UAV starts and
-  request locations are kept 150 m clear of them), and the CSG at the area centre on the ground.
+  request locations are kept 150 m clear of them), and the CSG at the area centre on the ground (obstacles
+  300 m clear of it).
 """
 
 from __future__ import annotations
@@ -77,11 +78,13 @@ def mission_instance(
 ) -> MissionInstance:
     """Draw an instance as the module docstring describes."""
     rng = np.random.default_rng(seed)
-    obstacles = []
-    for _ in range(n_obstacles):
+    obstacles: list[Obstacle] = []
+    while len(obstacles) < n_obstacles:
         cx, cy = rng.uniform(0.1 * area_m, 0.9 * area_m, 2)
         w, h = rng.uniform(300, 900, 2)
         height = float(rng.uniform(250, 450))
+        if abs(cx - area_m / 2) < w / 2 + 300 and abs(cy - area_m / 2) < h / 2 + 300:
+            continue  # keep the CSG (area centre) 300 m clear
         obstacles.append(
             Obstacle(
                 (
