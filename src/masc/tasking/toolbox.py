@@ -79,6 +79,10 @@ def solve(sc: TaskingScenario, record_history: bool = True) -> tuple[Problem, Cb
 def run(scenario: TaskingScenario, folder: RunFolder, options: RunOptions) -> dict[str, Any]:
     """Solve, then write instance.yaml, assignment.json, schedules/, timeseries.npz, map.png, map3d.png, gantt.png
     (+ animation.gif and consensus_rounds.gif)."""
+    if scenario.requests:  # a mission: the seed's full request model (masc.tasking.mission)
+        from masc.tasking.mission_run.toolbox import run_mission
+
+        return run_mission(scenario, folder, options)
     from masc.tasking import plots
 
     progress = options.progress or (lambda _f: None)
@@ -152,7 +156,8 @@ TOOLBOX = Toolbox(
     scenario_model=TaskingScenario,
     run=run,
     default_scenario="tasking.yaml",
-    summary_keys=("total_score", "real_score", "assigned_tasks", "rounds", "converged", "conflicts", "messages"),
+    summary_keys=("total_score", "real_score", "assigned_tasks", "rounds", "converged", "conflicts", "messages")
+    + ("requests_serviced", "requests_total", "variations", "replan_changes", "csg_constraint_met"),  # missions
     shorten=shorten,
     cli_module="masc.cli.tasking",
 )
