@@ -1,0 +1,170 @@
+"""Agent nodes of the formation: the leader flies its path; each follower runs the control law.
+
+Both follow the agent contract ``act(t, own, sensed, inbox) -> (command, outbox)``: ``own`` is the node's own
+vehicle state row, ``sensed`` its own GPS ground velocity (3,), ``inbox`` the messages the network delivered.
+
+Broadcasts (one per control step, to every UAV within Rc):
+
+* leader: ``[t, p (3), v (3), a (3)]``: position, ground velocity, ground acceleration (finite difference of
+  its own ground velocity over the last control step);
+* follower: ``[t, p (3), v (3)]``.
+
+A follower extrapolates the last leader broadcast to its own time (``p + v dt + a dt^2/2``, ``v + a dt``),
+which also covers network delay and lost packets; neighbour broadcasts older than ``stale_s`` are ignored.
+Before ``Ts`` (and while it has never heard the leader) a follower flies its initial command; collision
+avoidance is active from t = 0.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from masc.comms.network import Message
+from masc.formation.control import (
+    AvoidParams,
+    LawParams,
+    avoidance_velocity,
+    desired_velocity,
+    inner_loop,
+    slot_terms,
+    to_commands,
+    track_rate,
+)
+from masc.formation.schedules import ShapeSchedule, YawSchedule
+
+
+@dataclass(frozen=True)
+class StateColumns:
+    """Where a vehicle model keeps position, airspeed, flight-path angle and yaw in its state row."""
+
+    x: int
+    y: int
+    h: int
+    v: int
+    gamma: int
+    psi: int
+
+
+def _air_velocity(own: np.ndarray, c: StateColumns) -> np.ndarray:
+    v, g, psi = own[c.v], own[c.gamma], own[c.psi]
+    return np.array([v * math.cos(g) * math.sin(psi), v * math.cos(g) * math.cos(psi), v * math.sin(g)])
+
+
+class _WindEstimator:
+    """Wind = GPS ground velocity - air velocity; its acceleration by finite difference."""
+
+    def __init__(self, dt: float) -> None:
+        self.dt = dt
+        self.prev: np.ndarray | None = None
+
+    def update(self, ground: np.ndarray, air: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        w = ground[:2] - air[:2]
+        acc = np.zeros(2) if self.prev is None else (w - self.prev) / self.dt
+        self.prev = w
+        return w, acc
+
+
+@dataclass
+class LeaderNode:
+    """Flies the yaw schedule at its commanded airspeed and altitude, air- or ground-referenced."""
+
+    index: int
+    cols: StateColumns
+    yaw: YawSchedule
+    airspeed_m_s: float
+    altitude_m: float
+    dt: float
+    ground_referenced: bool = False
+    _prev_v: np.ndarray | None = None
+    _wind: _WindEstimator | None = None
+
+    def act(self, t: float, own: np.ndarray, sensed: np.ndarray, inbox: list[Message]) -> tuple[np.ndarray, list]:
+        c = self.cols
+        ground = np.asarray(sensed, dtype=float)
+        acc = np.zeros(3) if self._prev_v is None else (ground - self._prev_v) / self.dt
+        self._prev_v = ground
+        chi = self.yaw.yaw(t)
+        if self.ground_referenced:
+            if self._wind is None:
+                self._wind = _WindEstimator(self.dt)
+            w, _ = self._wind.update(ground, _air_velocity(own, c))
+            want = np.array([self.airspeed_m_s * math.sin(chi), self.airspeed_m_s * math.cos(chi)]) - w
+            cmd = np.array([math.hypot(want[0], want[1]), self.altitude_m, math.atan2(want[0], want[1])])
+        else:
+            cmd = np.array([self.airspeed_m_s, self.altitude_m, chi])
+        p = own[[c.x, c.y, c.h]]
+        payload = np.concatenate([[t], p, ground, acc])
+        return cmd, [Message(sender=self.index, payload=payload, t_sent=t)]
+
+
+@dataclass
+class FollowerNode:
+    """Runs the formation law from what reaches it: the leader's and neighbours' broadcasts."""
+
+    index: int
+    cols: StateColumns
+    leader: int
+    shapes: ShapeSchedule
+    law: LawParams
+    avoid: AvoidParams
+    initial_command: np.ndarray
+    formation_start_s: float
+    stale_s: float = 5.0
+    leader_msg: np.ndarray | None = None
+    neighbours: dict[int, np.ndarray] = field(default_factory=dict)
+    flags: list[np.ndarray] = field(default_factory=list)
+    _wind: _WindEstimator | None = None
+
+    def act(self, t: float, own: np.ndarray, sensed: np.ndarray, inbox: list[Message]) -> tuple[np.ndarray, list]:
+        c = self.cols
+        law = self.law
+        for m in inbox:
+            if m.sender == self.leader:
+                self.leader_msg = m.payload
+            self.neighbours[m.sender] = m.payload
+        if self._wind is None:
+            self._wind = _WindEstimator(law.dt)
+        ground = np.asarray(sensed, dtype=float)
+        air = _air_velocity(own, c)
+        _, wind_acc = self._wind.update(ground, air)
+        p_i = own[[c.x, c.y, c.h]]
+
+        ids, ps, vs = [], [], []
+        for j, msg in self.neighbours.items():
+            age = t - msg[0]
+            if age > self.stale_s:
+                continue
+            ids.append(j)
+            ps.append(msg[1:4] + msg[4:7] * age)
+            vs.append(msg[4:7])
+        u_avoid = avoidance_velocity(self.index, p_i, ground, np.asarray(ids, dtype=int),
+                                     np.asarray(ps).reshape(-1, 3), np.asarray(vs).reshape(-1, 3), self.avoid)
+        avoiding = bool(np.any(u_avoid != 0.0))
+
+        if t < self.formation_start_s or self.leader_msg is None:
+            if not avoiding:
+                self.flags.append(np.zeros(4, dtype=bool))
+                return self.initial_command.copy(), self._broadcast(t, p_i, ground)
+            v_d = ground + u_avoid
+            a = law.kv @ (ground - v_d)
+        else:
+            msg = self.leader_msg
+            age = t - msg[0]
+            a_l = msg[7:10]
+            v_l = msg[4:7] + a_l * age
+            p_l = msg[1:4] + msg[4:7] * age + 0.5 * a_l * age * age
+            chi = math.atan2(v_l[0], v_l[1])
+            chi_dot = track_rate(v_l, a_l)
+            offs = self.shapes.offsets_at(t)
+            d, dd, ddd = slot_terms(chi, chi_dot, offs[self.index] - offs[self.leader], law.frame_fixed)
+            v_d = desired_velocity(p_i, p_l, v_l, d, dd, law) + u_avoid
+            a = inner_loop(ground, v_d, a_l + ddd, law)
+        cmd, flags = to_commands(a, own[c.v], own[c.psi], own[c.gamma], own[c.h], ground[2], wind_acc, law)
+        self.flags.append(flags)
+        return cmd, self._broadcast(t, p_i, ground)
+
+    def _broadcast(self, t: float, p: np.ndarray, v: np.ndarray) -> list[Message]:
+        return [Message(sender=self.index, payload=np.concatenate([[t], p, v]), t_sent=t)]

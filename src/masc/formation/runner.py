@@ -1,0 +1,195 @@
+"""Wiring of a formation scenario to the shared run loop (``masc.sim.loop.run_loop``).
+
+Per control step (``control_dt_s``): sense (each UAV's own GPS ground velocity) -> act (leader and follower
+nodes) -> deliver (``masc.comms.Network``, range Rc, loss, delay) -> step (the vehicle model, ``loopnum``
+sub-steps, wind at each sub-step's midpoint) -> record.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from masc.comms.network import Network, NetworkParams
+from masc.core.rng import streams
+from masc.core.units import DEG
+from masc.formation.agents import FollowerNode, LeaderNode, StateColumns
+from masc.formation.control import AvoidParams, LawParams
+from masc.formation.metrics import compute_metrics
+from masc.formation.schedules import ShapeSchedule, WindField, WindSegmentSpec, YawSchedule
+from masc.scenario.formation import FormationScenario
+from masc.sim.loop import run_loop
+from masc.vehicles import guidance, sbiii
+from masc.vehicles.limits import FixedWingLimits
+
+
+@dataclass
+class FormationRun:
+    """Everything a run produced: time series (``arrays``), metrics, schedules for plotting."""
+
+    arrays: dict[str, np.ndarray]
+    metrics: dict[str, Any]
+    shapes: ShapeSchedule
+    limits: FixedWingLimits
+    sim_wall_s: float
+
+
+def limits_of(s: FormationScenario) -> FixedWingLimits:
+    return FixedWingLimits(v_min_m_s=s.v_min_m_s, v_max_m_s=s.v_max_m_s, a_max_m_s2=s.a_max_m_s2,
+                           yaw_rate_max_deg_s=s.yaw_rate_max_deg_s, bank_max_deg=s.bank_max_deg,
+                           climb_angle_max_deg=s.climb_angle_max_deg)
+
+
+def shape_schedule(s: FormationScenario) -> ShapeSchedule:
+    return ShapeSchedule(starts=np.array([x.start_s for x in s.shapes]),
+                         offsets=np.array([x.offsets for x in s.shapes], dtype=float) * s.spacing_m,
+                         names=tuple(x.name for x in s.shapes))
+
+
+def yaw_schedule(s: FormationScenario) -> YawSchedule:
+    return YawSchedule(starts=np.array([y.start_s for y in s.leader_yaw]),
+                       yaw0_rad=np.array([y.yaw_deg * DEG for y in s.leader_yaw]),
+                       rate_rad_s=np.array([y.rate_deg_s * DEG for y in s.leader_yaw]))
+
+
+def wind_field(s: FormationScenario, rng: np.random.Generator) -> WindField:
+    segs = tuple(WindSegmentSpec(w.start_s, w.end_s, w.velocity_m_s, w.acceleration_m_s2, w.ramp_s)
+                 for w in s.wind.segments)
+    return WindField(steady=s.wind.steady_m_s, segments=segs, gust_sigma_m_s=s.wind.gusts.sigma_m_s,
+                     gust_tau_s=s.wind.gusts.tau_s, dt=s.control_dt_s, duration_s=s.duration_s, rng=rng)
+
+
+def _vehicle(s: FormationScenario, limits: FixedWingLimits) -> tuple[Any, Any, StateColumns, np.ndarray, tuple]:
+    """(step function, params, columns, initial state, autopilot lags (tau_v, tau_psi, tau_h))."""
+    st = [u.state for u in s.uavs]
+    x = np.array([u.x_m for u in st])
+    y = np.array([u.y_m for u in st])
+    h = np.array([u.h_m for u in st])
+    v = np.array([u.v_m_s for u in st])
+    psi = np.array([u.psi_deg * DEG for u in st])
+    if s.model == "sbiii":
+        prm = sbiii.SBIIIParams(limits=limits)
+        s0 = sbiii.initial_state(x, y, h, v, psi, prm)
+        s0[:, sbiii.GAMMA] = [u.gamma_deg * DEG for u in st]
+        s0[:, sbiii.PHI] = [u.phi_deg * DEG for u in st]
+        s0[:, sbiii.OMEGA] = [u.omega_deg_s * DEG for u in st]
+        s0[:, sbiii.CL] += [u.cl_delta for u in st]
+        s0[:, sbiii.T] += [u.thrust_delta_n for u in st]
+        cols = StateColumns(sbiii.X, sbiii.Y, sbiii.H, sbiii.V, sbiii.GAMMA, sbiii.PSI)
+        lags = (1.0 / prm.k_v_1_s + prm.tau_thrust_s, 1.0 / prm.k_psi_1_s - 0.2, 1.0 / prm.k_h_1_s)
+        return sbiii.step, prm, cols, s0, lags
+    gp = guidance.GuidanceParams(limits=limits)
+    g0 = guidance.initial_state(x, y, h, v, psi)
+    g0[:, guidance.GAMMA] = [u.gamma_deg * DEG for u in st]
+    g0[:, guidance.PHI] = [u.phi_deg * DEG for u in st]
+    cols = StateColumns(guidance.X, guidance.Y, guidance.H, guidance.V, guidance.GAMMA, guidance.PSI)
+    return guidance.step, gp, cols, g0, (gp.tau_v_s, gp.tau_psi_s + gp.tau_phi_s, gp.tau_h_s)
+
+
+def build_agents(s: FormationScenario, cols: StateColumns, lags: tuple, limits: FixedWingLimits) -> list[Any]:
+    shapes = shape_schedule(s)
+    lead = s.leader_index
+    law = LawParams(kv=np.asarray(s.kv, dtype=float), kf=np.asarray(s.kf, dtype=float), dt=s.control_dt_s,
+                    feedforward=s.feedforward, v_min=limits.v_min_m_s, v_max=limits.v_max_m_s,
+                    a_max=limits.a_max_m_s2, r_max=limits.yaw_rate_max_rad_s, climb_max=limits.climb_angle_max_rad,
+                    tau_v=lags[0], tau_psi=lags[1], tau_h=lags[2],
+                    max_track_offset=s.max_track_offset_deg * DEG, frame_fixed=s.frame == "fixed")
+    a = s.avoidance
+    avoid = AvoidParams(rho=s.rho_a_m, eps=s.eps_a_m2, activation=a.activation_m, horizon=a.horizon_s,
+                        gain=a.gain, max_speed=a.max_speed_m_s, right_bias=a.right_bias,
+                        vertical_bias=a.vertical_bias, enabled=a.enabled)
+    agents: list[Any] = []
+    for i, u in enumerate(s.uavs):
+        c = u.command
+        if i == lead:
+            agents.append(LeaderNode(i, cols, yaw_schedule(s), c.airspeed_m_s, c.altitude_m, s.control_dt_s,
+                                     ground_referenced=s.leader_path == "ground"))
+        else:
+            agents.append(FollowerNode(i, cols, lead, shapes, law, avoid,
+                                       np.array([c.airspeed_m_s, c.altitude_m, c.yaw_deg * DEG]),
+                                       s.formation_start_s))
+    return agents
+
+
+def simulate(s: FormationScenario, progress: Callable[[float], None] | None = None) -> FormationRun:
+    """Run a scenario; no files are written (see :mod:`masc.formation.toolbox` for the run folder)."""
+    started = time.perf_counter()
+    rngs = streams(s.seed, ["wind", "network", "vehicle"])
+    limits = limits_of(s)
+    step_fn, prm, cols, state0, lags = _vehicle(s, limits)
+    wind = wind_field(s, rngs["wind"])
+    agents = build_agents(s, cols, lags, limits)
+    n = s.num_uav
+    dt = s.control_dt_s
+    n_steps = int(round(s.duration_s / dt))
+    network = Network(n, NetworkParams(range_m=s.r_c_m, loss_prob=s.network.loss_prob,
+                                       delay_steps=s.network.delay_steps), rng=rngs["network"])
+    pos_cols = [cols.x, cols.y, cols.h]
+    clock = [0.0]
+    sub_dt = dt / s.loopnum
+    calm = wind.is_calm
+
+    def vehicle_step(state: np.ndarray, cmd: np.ndarray, h: float, rng: np.random.Generator) -> np.ndarray:
+        w = None if calm else wind.at(clock[0] + 0.5 * h)
+        clock[0] += h
+        return np.asarray(step_fn(state, cmd, h, prm, rng, wind=w))
+
+    ground_cache: dict[str, Any] = {"t": None, "v": None}
+
+    def ground_velocity(state: np.ndarray, t: float) -> np.ndarray:
+        v, g, psi = state[:, cols.v], state[:, cols.gamma], state[:, cols.psi]
+        out = np.column_stack([v * np.cos(g) * np.sin(psi), v * np.cos(g) * np.cos(psi), v * np.sin(g)])
+        if not calm:
+            out[:, :2] += wind.at(t)[:2]
+        return out
+
+    def sense(t: float, state: np.ndarray, i: int) -> np.ndarray:
+        if ground_cache["t"] != t:
+            ground_cache["t"] = t
+            ground_cache["v"] = ground_velocity(state, t)
+        return np.asarray(ground_cache["v"][i])
+
+    states = np.empty((n_steps + 1, n, state0.shape[1]))
+    cmds = np.zeros((n_steps + 1, n, 3))
+    states[0] = state0
+
+    def before_step(k: int, t: float, state: np.ndarray) -> np.ndarray:
+        clock[0] = t
+        return state
+
+    def record(k: int, t: float, state: np.ndarray, cmd: np.ndarray) -> None:
+        states[k + 1] = state
+        cmds[k] = cmd
+
+    run_loop(agents, state0, vehicle_step, lambda st: st[:, pos_cols], network, dt, n_steps, rngs["vehicle"],
+             sense=sense, stack_commands=lambda c: np.asarray(c, dtype=float), record=record,
+             before_step=before_step, substeps=s.loopnum, progress=progress)
+    cmds[-1] = cmds[-2] if n_steps else cmds[-1]
+    t = np.arange(n_steps + 1) * dt
+    winds = np.array([wind.at(float(tk)) for tk in t]) if not calm else np.zeros((n_steps + 1, 4))
+    vel = np.stack([ground_velocity(states[k], float(t[k])) for k in range(n_steps + 1)])
+    followers = [a for a in agents if isinstance(a, FollowerNode)]
+    flags = (np.stack([np.stack(f.flags) for f in followers], axis=1) if followers and n_steps
+             else np.zeros((n_steps, 0, 4), dtype=bool))
+    yaw = yaw_schedule(s)
+    turning = np.array([yaw.rate(float(tk)) != 0.0 for tk in t])
+    shapes = shape_schedule(s)
+    phi = states[:, :, sbiii.PHI] if s.model == "sbiii" else states[:, :, guidance.PHI]
+    gamma = states[:, :, cols.gamma]
+    sim_done = time.perf_counter()
+    metrics, series = compute_metrics(t, states[:, :, pos_cols], vel, states[:, :, cols.v], states[:, :, cols.psi],
+                                      phi, gamma, flags, s.leader_index, shapes, s.frame == "fixed", turning,
+                                      s.formation_start_s, s.duration_s, limits, s.r_a_m, s.r_c_m)
+    wall = time.perf_counter() - started
+    metrics["wall_time_s"] = wall
+    metrics["realtime_factor"] = s.duration_s / wall if wall > 0 else math.inf
+    arrays = {"t": t, "state": states, "command": cmds, "position": states[:, :, pos_cols], "ground_velocity": vel,
+              "airspeed": states[:, :, cols.v], "yaw": states[:, :, cols.psi], "bank": phi, "gamma": gamma,
+              "wind": winds, "saturation": flags, "turning": turning, **series}
+    return FormationRun(arrays=arrays, metrics=metrics, shapes=shapes, limits=limits,
+                        sim_wall_s=sim_done - started)
