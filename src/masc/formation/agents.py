@@ -6,7 +6,8 @@ vehicle state row, ``sensed`` its own GPS ground velocity (3,), ``inbox`` the me
 Broadcasts (one per control step, to every UAV within Rc):
 
 * leader: ``[t, p (3), v (3), a (3)]``: position, ground velocity, ground acceleration (finite difference of
-  its own ground velocity over the last control step);
+  its own ground velocity over the last control step: the mean over the step, which a bank-angle estimate
+  sampled at the step instant is not when the commands are held between steps);
 * follower: ``[t, p (3), v (3)]``.
 
 A follower extrapolates the last leader broadcast to its own time (``p + v dt + a dt^2/2``, ``v + a dt``),
@@ -46,6 +47,7 @@ class StateColumns:
     v: int
     gamma: int
     psi: int
+    phi: int
 
 
 def _air_velocity(own: np.ndarray, c: StateColumns) -> np.ndarray:

@@ -80,14 +80,15 @@ def _vehicle(s: FormationScenario, limits: FixedWingLimits) -> tuple[Any, Any, S
         s0[:, sbiii.OMEGA] = [u.omega_deg_s * DEG for u in st]
         s0[:, sbiii.CL] += [u.cl_delta for u in st]
         s0[:, sbiii.T] += [u.thrust_delta_n for u in st]
-        cols = StateColumns(sbiii.X, sbiii.Y, sbiii.H, sbiii.V, sbiii.GAMMA, sbiii.PSI)
+        cols = StateColumns(sbiii.X, sbiii.Y, sbiii.H, sbiii.V, sbiii.GAMMA, sbiii.PSI, sbiii.PHI)
         lags = (1.0 / prm.k_v_1_s + prm.tau_thrust_s, 1.0 / prm.k_psi_1_s - 0.2, 1.0 / prm.k_h_1_s)
         return sbiii.step, prm, cols, s0, lags
     gp = guidance.GuidanceParams(limits=limits)
     g0 = guidance.initial_state(x, y, h, v, psi)
     g0[:, guidance.GAMMA] = [u.gamma_deg * DEG for u in st]
     g0[:, guidance.PHI] = [u.phi_deg * DEG for u in st]
-    cols = StateColumns(guidance.X, guidance.Y, guidance.H, guidance.V, guidance.GAMMA, guidance.PSI)
+    cols = StateColumns(guidance.X, guidance.Y, guidance.H, guidance.V, guidance.GAMMA, guidance.PSI,
+                        guidance.PHI)
     return guidance.step, gp, cols, g0, (gp.tau_v_s, gp.tau_psi_s + gp.tau_phi_s, gp.tau_h_s)
 
 
@@ -179,7 +180,7 @@ def simulate(s: FormationScenario, progress: Callable[[float], None] | None = No
     yaw = yaw_schedule(s)
     turning = np.array([yaw.rate(float(tk)) != 0.0 for tk in t])
     shapes = shape_schedule(s)
-    phi = states[:, :, sbiii.PHI] if s.model == "sbiii" else states[:, :, guidance.PHI]
+    phi = states[:, :, cols.phi]
     gamma = states[:, :, cols.gamma]
     sim_done = time.perf_counter()
     metrics, series = compute_metrics(t, states[:, :, pos_cols], vel, states[:, :, cols.v], states[:, :, cols.psi],

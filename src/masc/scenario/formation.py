@@ -153,7 +153,7 @@ I3: Mat3 = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
 
 
 def _scaled(k: float) -> Mat3:
-    return tuple(tuple(k * x for x in row) for row in I3)  # type: ignore[return-value]
+    return tuple(tuple(k * x if x else 0.0 for x in row) for row in I3)  # type: ignore[return-value]
 
 
 class FormationScenario(ScenarioBase):

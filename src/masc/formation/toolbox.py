@@ -1,0 +1,56 @@
+"""The formation toolbox as the CLI, the demo and the UI see it."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from masc.formation import plots
+from masc.formation.runner import simulate
+from masc.scenario.formation import FormationScenario, ShapeSegment, YawSegment
+from masc.sim.registry import RunOptions, Toolbox
+from masc.sim.runfolder import RunFolder
+
+TIMESERIES_KEYS = ("t", "state", "command", "position", "ground_velocity", "airspeed", "yaw", "bank", "gamma",
+                   "wind", "saturation", "turning", "error_m", "min_separation_m", "pair_distance_m")
+
+
+def run(scenario: FormationScenario, folder: RunFolder, options: RunOptions) -> dict[str, Any]:
+    """Simulate, then write timeseries.npz and the plots (and the GIF with ``options.animate``)."""
+    result = simulate(scenario, progress=options.progress)
+    a = result.arrays
+    folder.save_timeseries({k: a[k] for k in TIMESERIES_KEYS})
+    plots.trajectories(a, scenario, folder.path("trajectories.png"))
+    plots.formation_error(a, scenario, folder.path("formation_error.png"))
+    plots.separation(a, scenario, folder.path("separation.png"))
+    plots.commands(a, scenario, result.limits, folder.path("commands.png"))
+    if options.animate:
+        plots.animation(a, scenario, folder.path("formation.gif"))
+    return result.metrics
+
+
+def shorten(scenario: FormationScenario) -> FormationScenario:
+    """A 360 s variant: start at 20 s, a 60 s turn, tandem from 200 s (a couple of seconds of run time)."""
+    shapes = list(scenario.shapes)
+    second = shapes[1].offsets if len(shapes) > 1 else shapes[0].offsets
+    return scenario.model_copy(update={
+        "duration_s": 360.0,
+        "formation_start_s": 20.0,
+        "shapes": [ShapeSegment(start_s=0.0, name=shapes[0].name, offsets=shapes[0].offsets),
+                   ShapeSegment(start_s=200.0, name=shapes[1].name if len(shapes) > 1 else "", offsets=second)],
+        "leader_yaw": [YawSegment(start_s=0.0), YawSegment(start_s=100.0, rate_deg_s=0.8),
+                       YawSegment(start_s=160.0, yaw_deg=48.0)],
+    })
+
+
+TOOLBOX = Toolbox(
+    name="formation",
+    title="Formation control of fixed-wing UAVs",
+    order=1,
+    scenario_model=FormationScenario,
+    run=run,
+    default_scenario="formation.yaml",
+    summary_keys=("rms_error_m", "convergence_time_s", "min_separation_m", "limit_violations",
+                  "realtime_factor"),
+    shorten=shorten,
+    cli_module="masc.cli.formation",
+)

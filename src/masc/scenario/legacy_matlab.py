@@ -1,0 +1,590 @@
+"""Reader of the seed's Matlab parameter files: ``UAVinit.m``, ``parametersetting.m``, ``flightpath.m``.
+
+Supported constructs (exactly those the seed shows; anything else is a ScenarioError naming file and line):
+
+* ``glob.X = expr;`` for the seed's parameters (NumUAV, T, Ts, loopnum, LeaderID, amax, dpsimax, vmax, vmin,
+  spacing, H0, r2d, yawrate1, tim is reserved);
+* ``Name = expr;`` for Kv, Kf, epsa, rhoa, Ra, Rc, disturbance and auxiliary scalars (Tf1, Tp1, ...);
+* matrices ``[1 0 0; 0 1 0; 0 0 1]`` (rows by ``;`` or new lines), scaled ``-1*[...]``, ``0.012*[...]``;
+* ``state(1,i).field = expr;`` and ``cmd(1,i).field = expr;`` with a literal UAV number ``i``;
+* ``if glob.tim < X`` / ``> X`` ... ``else`` / ``elseif`` ... ``end`` schedules whose branches assign the shape
+  (``h1 = TT*[...]``, ``glob.hh = [h1; h2; ...]``), ``disturbance = [...]`` or the leader's yaw
+  ``cmd(i,glob.LeaderID).yaw = value`` / ``rate*(glob.tim - Tp1)``.
+
+Expressions: numbers, names, ``+ - * /``, parentheses, matrices; ``glob.tim`` only linearly; ``TT`` (the shape
+rotation) only as ``TT*[...]``. ``%`` starts a comment, ``...`` continues a line.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from masc.core.errors import ScenarioError
+from masc.scenario.base import parse_scenario
+from masc.scenario.formation import FormationScenario
+
+GLOB_FIELDS = {"NumUAV": "num_uav", "T": "duration_s", "Ts": "formation_start_s", "loopnum": "loopnum",
+               "LeaderID": "leader_id", "amax": "a_max_m_s2", "dpsimax": "yaw_rate_max_deg_s",
+               "vmax": "v_max_m_s", "vmin": "v_min_m_s", "spacing": "spacing_m"}
+GLOB_AUX = {"H0", "r2d", "yawrate1", "hh"}
+TOP_FIELDS = {"Kv": "kv", "Kf": "kf", "epsa": "eps_a_m2", "rhoa": "rho_a_m", "Ra": "r_a_m", "Rc": "r_c_m"}
+STATE_FIELDS = {"x": ("x_m", 1.0), "y": ("y_m", 1.0), "h": ("h_m", 1.0), "v": ("v_m_s", 1.0),
+                "gamma": ("gamma_deg", 180 / math.pi), "psi": ("psi_deg", 180 / math.pi),
+                "phi": ("phi_deg", 180 / math.pi), "omega": ("omega_deg_s", 180 / math.pi),
+                "Cl": ("cl_delta", 1.0), "T": ("thrust_delta_n", 1.0)}
+CMD_FIELDS = {"airspeed": "airspeed_m_s", "alt": "altitude_m", "yaw": "yaw_deg"}
+
+
+class MatlabError(Exception):
+    def __init__(self, line: int, reason: str) -> None:
+        super().__init__(reason)
+        self.line = line
+        self.reason = reason
+
+
+@dataclass(frozen=True)
+class Lin:
+    """``c0 + c1 * glob.tim``."""
+
+    c0: float
+    c1: float
+
+
+class _TT:
+    """The shape rotation TT: only ``TT * [vector]`` is allowed (offsets are in the formation frame)."""
+
+
+Value = Any
+
+
+# ----------------------------------------------------------------------------------------------- statements
+@dataclass
+class Stmt:
+    line: int
+    kind: str  # "assign" | "if"
+    target: str = ""
+    expr: str = ""
+    branches: list[tuple[str | None, list[Stmt]]] = field(default_factory=list)
+
+
+def _logical_lines(text: str) -> list[tuple[int, str]]:
+    """Comment-free statements with their first line number; brackets and ``...`` join lines."""
+    out: list[tuple[int, str]] = []
+    buf, start, depth = "", 0, 0
+    for no, raw in enumerate(text.splitlines(), start=1):
+        line = raw.split("%", 1)[0].rstrip()
+        cont = line.endswith("...")
+        if cont:
+            line = line[:-3]
+        if not buf:
+            start = no
+        buf += (" ; " if depth > 0 and buf and not buf.rstrip().endswith(("[", ";")) else " ") + line
+        depth += line.count("[") - line.count("]")
+        if depth < 0:
+            raise MatlabError(no, "unbalanced ']'")
+        if depth > 0 or cont:
+            continue
+        for part in _split_statements(buf):
+            if part.strip():
+                out.append((start, part.strip()))
+        buf = ""
+    if buf.strip():
+        raise MatlabError(start, "unterminated '[' (missing ']')")
+    return out
+
+
+def _split_statements(s: str) -> list[str]:
+    parts, cur, depth = [], "", 0
+    for ch in s:
+        if ch in "[(":
+            depth += 1
+        elif ch in "])":
+            depth -= 1
+        if ch in ";," and depth == 0:
+            parts.append(cur)
+            cur = ""
+        else:
+            cur += ch
+    parts.append(cur)
+    return parts
+
+
+def parse_program(text: str) -> list[Stmt]:
+    lines = _logical_lines(text)
+    pos = 0
+
+    def block(stop: tuple[str, ...]) -> tuple[list[Stmt], str, int]:
+        nonlocal pos
+        body: list[Stmt] = []
+        while pos < len(lines):
+            no, s = lines[pos]
+            kw = re.match(r"(if|elseif|else|end|for|while|switch|function)\b", s)
+            word = kw.group(1) if kw else s.split()[0]
+            if word in stop:
+                pos += 1
+                return body, s, no
+            if word in ("else", "elseif", "end") and not stop:
+                raise MatlabError(no, f"'{word}' without a matching 'if'")
+            pos += 1
+            if word == "if":
+                branches: list[tuple[str | None, list[Stmt]]] = []
+                cond: str | None = s[2:].strip()
+                while True:
+                    sub, ender, eno = block(("else", "elseif", "end"))
+                    branches.append((cond, sub))
+                    kw2 = re.match(r"(elseif|else|end)\b", ender)
+                    w = kw2.group(1) if kw2 else ender
+                    if w == "end":
+                        break
+                    if w == "else":
+                        cond = None
+                    else:
+                        cond = ender[6:].strip()
+                body.append(Stmt(no, "if", branches=branches))
+                continue
+            if word in ("for", "while", "switch", "function", "else", "elseif", "end"):
+                raise MatlabError(no, f"'{word}' is not supported here (only if/else schedules on glob.tim)")
+            m = re.fullmatch(r"([A-Za-z_][\w.]*(?:\([^)]*\)(?:\.\w+)?)?)\s*=(?!=)\s*(.+)", s)
+            if not m:
+                raise MatlabError(no, f"cannot read statement {s!r} (expected 'name = value')")
+            body.append(Stmt(no, "assign", target=m.group(1).replace(" ", ""), expr=m.group(2).strip()))
+        if stop:
+            raise MatlabError(lines[-1][0] if lines else 1, "missing 'end'")
+        return body, "", 0
+
+    stmts, _, _ = block(())
+    return stmts
+
+
+# ---------------------------------------------------------------------------------------------- expressions
+_TOKEN = re.compile(r"\s*(?:(\d+\.?\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?)|([A-Za-z_][\w]*(?:\.[A-Za-z_]\w*)*)"
+                    r"|(\S))")
+
+
+class _Expr:
+    def __init__(self, text: str, env: dict[str, Value], line: int, tim: float | None) -> None:
+        self.toks: list[tuple[str, str]] = []
+        for m in _TOKEN.finditer(text):
+            if m.group(1):
+                self.toks.append(("num", m.group(1)))
+            elif m.group(2):
+                self.toks.append(("name", m.group(2)))
+            elif m.group(3):
+                self.toks.append(("op", m.group(3)))
+        self.i = 0
+        self.env, self.line, self.tim, self.text = env, line, tim, text
+
+    def fail(self, why: str) -> MatlabError:
+        return MatlabError(self.line, f"{why} in {self.text!r}")
+
+    def peek(self) -> tuple[str, str] | None:
+        return self.toks[self.i] if self.i < len(self.toks) else None
+
+    def take(self) -> tuple[str, str]:
+        t = self.peek()
+        if t is None:
+            raise self.fail("unexpected end of expression")
+        self.i += 1
+        return t
+
+    def parse(self) -> Value:
+        v = self.sum()
+        if self.peek() is not None:
+            raise self.fail(f"unexpected {self.peek()[1]!r}")  # type: ignore[index]
+        return v
+
+    def sum(self) -> Value:
+        v = self.product()
+        while (t := self.peek()) is not None and t[1] in "+-" and t[0] == "op":
+            self.take()
+            w = self.product()
+            v = _arith(v, w, t[1], self)
+        return v
+
+    def product(self) -> Value:
+        v = self.unary()
+        while (t := self.peek()) is not None and t[0] == "op" and t[1] in "*/":
+            self.take()
+            w = self.unary()
+            v = _arith(v, w, t[1], self)
+        return v
+
+    def unary(self) -> Value:
+        t = self.peek()
+        if t is not None and t == ("op", "-"):
+            self.take()
+            return _arith(-1.0, self.unary(), "*", self)
+        if t is not None and t == ("op", "+"):
+            self.take()
+            return self.unary()
+        return self.atom()
+
+    def atom(self) -> Value:
+        kind, tok = self.take()
+        if kind == "num":
+            return float(tok)
+        if kind == "name":
+            if tok == "glob.tim":
+                if self.tim is None:
+                    raise self.fail("glob.tim may only appear inside an if/else schedule")
+                return Lin(0.0, 1.0)
+            if tok == "TT":
+                return _TT()
+            if tok == "pi":
+                return math.pi
+            if tok not in self.env:
+                raise self.fail(f"'{tok}' is not defined")
+            return self.env[tok]
+        if tok == "(":
+            v = self.sum()
+            if self.take() != ("op", ")"):
+                raise self.fail("missing ')'")
+            return v
+        if tok == "[":
+            return self.matrix()
+        raise self.fail(f"unexpected {tok!r}")
+
+    def matrix(self) -> Value:
+        depth, j = 1, self.i
+        while j < len(self.toks) and depth:
+            if self.toks[j] == ("op", "["):
+                depth += 1
+            elif self.toks[j] == ("op", "]"):
+                depth -= 1
+            j += 1
+        if depth:
+            raise self.fail("missing ']'")
+        inner = self.toks[self.i : j - 1]
+        self.i = j
+        rows: list[list[Value]] = [[]]
+        cur: list[tuple[str, str]] = []
+
+        def flush() -> None:
+            if cur:
+                sub = _Expr("", self.env, self.line, self.tim)
+                sub.toks, sub.text = list(cur), self.text
+                rows[-1].append(sub.parse())
+                cur.clear()
+
+        prev: tuple[str, str] | None = None
+        for t in inner:
+            if t == ("op", ";"):
+                flush()
+                rows.append([])
+            elif t == ("op", ","):
+                flush()
+            else:
+                operand_start = t[0] in ("num", "name") or t in (("op", "("), ("op", "["))
+                prev_end = prev is not None and (prev[0] in ("num", "name") or prev in (("op", ")"), ("op", "]")))
+                if cur and prev_end and operand_start:
+                    flush()
+                cur.append(t)
+            prev = t
+        flush()
+        rows = [r for r in rows if r]
+        try:
+            blocks = [np.hstack([np.atleast_2d(np.asarray(x, dtype=float)) for x in r]) for r in rows]
+            return np.vstack(blocks) if blocks else np.zeros((0, 0))
+        except (TypeError, ValueError):
+            raise self.fail("matrices may hold numbers and matrices of matching sizes only") from None
+
+
+def _arith(a: Value, b: Value, op: str, ex: _Expr) -> Value:
+    if isinstance(a, _TT):
+        if op == "*" and isinstance(b, np.ndarray):
+            return b
+        raise ex.fail("TT may only multiply a vector, as TT*[...]")
+    if isinstance(a, Lin) or isinstance(b, Lin):
+        la = a if isinstance(a, Lin) else (Lin(float(a), 0.0) if isinstance(a, float) else None)
+        lb = b if isinstance(b, Lin) else (Lin(float(b), 0.0) if isinstance(b, float) else None)
+        if la is None or lb is None:
+            raise ex.fail("glob.tim may only be used with scalars")
+        if op == "+":
+            return Lin(la.c0 + lb.c0, la.c1 + lb.c1)
+        if op == "-":
+            return Lin(la.c0 - lb.c0, la.c1 - lb.c1)
+        if op == "*" and (la.c1 == 0 or lb.c1 == 0):
+            return Lin(la.c0 * lb.c0, la.c0 * lb.c1 + la.c1 * lb.c0)
+        if op == "/" and lb.c1 == 0 and lb.c0 != 0:
+            return Lin(la.c0 / lb.c0, la.c1 / lb.c0)
+        raise ex.fail("only linear expressions of glob.tim are supported")
+    if op == "+":
+        return a + b
+    if op == "-":
+        return a - b
+    if op == "*":
+        return a * b if (np.ndim(a) == 0 or np.ndim(b) == 0) else a @ b
+    if np.ndim(b) != 0:
+        raise ex.fail("division by a matrix is not supported")
+    return a / b
+
+
+# ---------------------------------------------------------------------------------------------- interpreter
+_COND = re.compile(r"\(?\s*glob\.tim\s*(<=|>=|<|>)\s*(.+?)\s*\)?$")
+_INDEXED = re.compile(r"(state|cmd)\((\w+|glob\.LeaderID),(\w+|glob\.LeaderID)\)\.(\w+)")
+SCHEDULE_TARGETS = ("shape", "disturbance", "yaw")
+
+
+@dataclass
+class _Collected:
+    glob: dict[str, float] = field(default_factory=dict)
+    top: dict[str, Any] = field(default_factory=dict)
+    state: dict[int, dict[str, float]] = field(default_factory=dict)
+    cmd: dict[int, dict[str, float]] = field(default_factory=dict)
+    disturbance0: np.ndarray | None = None
+
+
+class _Interp:
+    def __init__(self, source: str) -> None:
+        self.source = source
+        self.env: dict[str, Value] = {"glob.r2d": 180.0 / math.pi}
+        self.out = _Collected()
+
+    def eval(self, expr: str, line: int, tim: float | None = None) -> Value:
+        return _Expr(expr, self.env, line, tim).parse()
+
+    def scalar(self, expr: str, line: int) -> float:
+        v = self.eval(expr, line)
+        if isinstance(v, np.ndarray):
+            if v.size != 1:
+                raise MatlabError(line, f"expected a number, got a {v.shape[0]}x{v.shape[1]} matrix")
+            v = float(v.ravel()[0])
+        if not isinstance(v, float):
+            raise MatlabError(line, f"expected a number in {expr!r}")
+        return v
+
+    def run_top(self, stmts: list[Stmt]) -> list[Stmt]:
+        """Execute top-level assignments; return the if-statements (schedules) for later."""
+        schedules = []
+        for st in stmts:
+            if st.kind == "if":
+                schedules.append(st)
+            else:
+                self.assign_top(st)
+        return schedules
+
+    def assign_top(self, st: Stmt) -> None:
+        tgt, line = st.target, st.line
+        m = _INDEXED.fullmatch(tgt)
+        if m:
+            which, row, col, fld = m.groups()
+            if row != "1" or not col.isdigit():
+                raise MatlabError(line, f"{tgt}: expected {which}(1,<UAV number>).{fld}")
+            uav = int(col)
+            table = STATE_FIELDS if which == "state" else CMD_FIELDS
+            if fld not in table:
+                raise MatlabError(line, f"{which}(1,{uav}).{fld}: unknown field (one of {', '.join(table)})")
+            (self.out.state if which == "state" else self.out.cmd).setdefault(uav, {})[fld] = self.scalar(
+                st.expr, line)
+            return
+        if tgt.startswith("glob."):
+            name = tgt[5:]
+            if name == "tim":
+                raise MatlabError(line, "glob.tim is the simulation clock and cannot be assigned")
+            if name not in GLOB_FIELDS and name not in GLOB_AUX:
+                raise MatlabError(line, f"unknown parameter {tgt} (known: glob.{', glob.'.join(GLOB_FIELDS)})")
+            value = self.scalar(st.expr, line)
+            self.env[tgt] = value
+            self.out.glob[name] = value
+            return
+        if not re.fullmatch(r"[A-Za-z_]\w*", tgt):
+            raise MatlabError(line, f"cannot assign to {tgt!r}")
+        value = self.eval(st.expr, line)
+        if isinstance(value, Lin | _TT):
+            raise MatlabError(line, f"{tgt}: glob.tim and TT may only be used inside a schedule")
+        self.env[tgt] = value
+        if tgt in TOP_FIELDS:
+            self.out.top[tgt] = value
+        elif tgt == "disturbance":
+            self.out.disturbance0 = np.asarray(value, dtype=float).ravel()
+
+    # schedules ---------------------------------------------------------------------------------------
+    def thresholds(self, st: Stmt, acc: list[float]) -> None:
+        for cond, body in st.branches:
+            if cond is not None:
+                m = _COND.fullmatch(cond.strip())
+                if not m:
+                    raise MatlabError(st.line, f"unsupported condition {cond!r} (expected glob.tim < X or > X)")
+                acc.append(self.scalar(m.group(2), st.line))
+            for sub in body:
+                if sub.kind == "if":
+                    self.thresholds(sub, acc)
+
+    def run_branch(self, stmts: list[Stmt], tim: float, out: dict[str, Any], local: dict[str, Value]) -> None:
+        for st in stmts:
+            if st.kind == "if":
+                for cond, body in st.branches:
+                    if cond is None or self._holds(cond, st.line, tim):
+                        self.run_branch(body, tim, out, local)
+                        break
+                continue
+            tgt = st.target
+            saved = dict(self.env)
+            self.env.update(local)
+            try:
+                value = self.eval(st.expr, st.line, tim)
+            finally:
+                self.env = saved
+            m = _INDEXED.fullmatch(tgt)
+            if m and m.group(1) == "cmd" and m.group(4) == "yaw":
+                col = m.group(3)
+                lead = self.out.glob.get("LeaderID")
+                if not (col == "glob.LeaderID" or (lead is not None and col.isdigit() and int(col) == lead)):
+                    raise MatlabError(st.line, f"{tgt}: only the leader's yaw may be scheduled")
+                out["yaw"] = value if isinstance(value, Lin) else Lin(_num(value, st.line), 0.0)
+            elif re.fullmatch(r"h\d+", tgt):
+                local[tgt] = np.asarray(value, dtype=float).ravel()
+                out.setdefault("h", {})[int(tgt[1:])] = local[tgt]
+            elif tgt == "glob.hh":
+                out["hh"] = np.asarray(value, dtype=float).ravel()
+            elif tgt == "disturbance":
+                out["disturbance"] = np.asarray(value, dtype=float).ravel()
+            else:
+                raise MatlabError(st.line, f"'{tgt}' cannot be assigned in a schedule (only h1.., glob.hh, "
+                                           "disturbance and cmd(i,glob.LeaderID).yaw)")
+
+    def _holds(self, cond: str, line: int, tim: float) -> bool:
+        m = _COND.fullmatch(cond.strip())
+        if not m:
+            raise MatlabError(line, f"unsupported condition {cond!r}")
+        x = self.scalar(m.group(2), line)
+        return {"<": tim < x, ">": tim > x, "<=": tim <= x, ">=": tim >= x}[m.group(1)]
+
+    def piecewise(self, schedules: list[Stmt]) -> list[tuple[float, float, dict[str, Any]]]:
+        """[(t_start, t_end, assignments)] over the intervals cut by every threshold."""
+        cuts: list[float] = []
+        for st in schedules:
+            self.thresholds(st, cuts)
+        edges = sorted(set(cuts))
+        bounds = [-math.inf, *edges, math.inf]
+        pieces = []
+        for a, b in zip(bounds[:-1], bounds[1:], strict=True):
+            rep = (a + b) / 2 if math.isfinite(a) and math.isfinite(b) else (b - 1.0 if math.isfinite(b) else a + 1.0)
+            if not math.isfinite(a) and not math.isfinite(b):
+                rep = 0.0
+            out: dict[str, Any] = {}
+            self.run_branch(schedules, rep, out, {})
+            pieces.append((a, b, out))
+        return pieces
+
+
+def _num(v: Value, line: int) -> float:
+    if isinstance(v, float):
+        return v
+    arr = np.asarray(v, dtype=float)
+    if arr.size != 1:
+        raise MatlabError(line, "expected a number")
+    return float(arr.ravel()[0])
+
+
+def _read(path: Path) -> str:
+    if not path.is_file():
+        raise ScenarioError.single(str(path), "", "file not found")
+    try:
+        return path.read_text(encoding="utf-8")
+    except UnicodeDecodeError:
+        return path.read_text(encoding="latin-1")
+
+
+def import_matlab(uavinit: str | Path, parametersetting: str | Path, flightpath: str | Path) -> FormationScenario:
+    """Read the seed's three parameter files into a validated :class:`FormationScenario`."""
+    interp = _Interp("")
+    schedules: dict[str, list[Stmt]] = {}
+    for p in (Path(uavinit), Path(parametersetting), Path(flightpath)):
+        try:
+            schedules[str(p)] = interp.run_top(parse_program(_read(p)))
+        except MatlabError as err:
+            raise ScenarioError.single(str(p), f"line {err.line}", err.reason) from None
+    data = _scenario_fields(interp.out)
+    for src, stmts in schedules.items():
+        if not stmts:
+            continue
+        try:
+            pieces = interp.piecewise(stmts)
+        except MatlabError as err:
+            raise ScenarioError.single(src, f"line {err.line}", err.reason) from None
+        _apply_schedules(data, pieces, src, interp, stmts[0].line)
+    return parse_scenario(data, FormationScenario, f"{uavinit}, {parametersetting}, {flightpath}")
+
+
+def _scenario_fields(c: _Collected) -> dict[str, Any]:
+    data: dict[str, Any] = {"kind": "formation"}
+    for k, v in c.glob.items():
+        if k in GLOB_FIELDS:
+            data[GLOB_FIELDS[k]] = int(v) if GLOB_FIELDS[k] in ("num_uav", "loopnum", "leader_id") else v
+    for k, v in c.top.items():
+        arr = np.asarray(v, dtype=float)
+        data[TOP_FIELDS[k]] = arr.tolist() if arr.ndim == 2 and arr.shape != (1, 1) else float(arr.ravel()[0])
+    n = int(c.glob.get("NumUAV", 3))
+    uavs = []
+    for i in range(1, n + 1):
+        st = {STATE_FIELDS[k][0]: v * STATE_FIELDS[k][1] for k, v in c.state.get(i, {}).items()}
+        cm = {CMD_FIELDS[k]: v for k, v in c.cmd.get(i, {}).items()}
+        uavs.append({"state": st, "command": cm})
+    data["uavs"] = uavs
+    if c.disturbance0 is not None:
+        d = c.disturbance0
+        if d.size != 4:
+            raise ScenarioError.single("UAVinit.m", "disturbance", f"expected 4 values [wx wy ax ay], got {d.size}")
+        if d[2] or d[3]:
+            raise ScenarioError.single("UAVinit.m", "disturbance", "a constant wind acceleration is not supported")
+        if d[0] or d[1]:
+            data["wind"] = {"steady_m_s": [float(d[0]), float(d[1])]}
+    return data
+
+
+def _shape_name(offs: list[list[float]]) -> str:
+    a = np.asarray(offs)
+    if np.allclose(a[:, 1:], 0):
+        return "alongside"
+    if np.allclose(a[:, [0, 2]], 0):
+        return "tandem"
+    return "shape"
+
+
+def _apply_schedules(data: dict[str, Any], pieces: list[tuple[float, float, dict[str, Any]]], src: str,
+                     interp: _Interp, line: int) -> None:
+    spacing = float(data.get("spacing_m", 100.0))
+    n = len(data["uavs"])
+    shapes: list[dict[str, Any]] = []
+    yaws: list[dict[str, Any]] = []
+    winds: list[dict[str, Any]] = []
+    for a, b, out in pieces:
+        start = max(0.0, a) if math.isfinite(a) else 0.0
+        hh = out.get("hh")
+        if hh is None and "h" in out:
+            hh = np.concatenate([out["h"][k] for k in sorted(out["h"])])
+        if hh is not None:
+            if hh.size != 3 * n:
+                raise ScenarioError.single(src, f"line {line}", f"the shape has {hh.size // 3} offsets for {n} UAVs")
+            offs = (hh.reshape(n, 3) / spacing).tolist()
+            if not shapes or shapes[-1]["offsets"] != offs:
+                shapes.append({"start_s": start, "name": _shape_name(offs), "offsets": offs})
+        if "yaw" in out:
+            lin: Lin = out["yaw"]
+            seg = {"start_s": start, "yaw_deg": lin.c0 + lin.c1 * start, "rate_deg_s": lin.c1}
+            if not yaws or (yaws[-1]["rate_deg_s"], yaws[-1]["yaw_deg"] + yaws[-1]["rate_deg_s"] * (
+                    start - yaws[-1]["start_s"])) != (seg["rate_deg_s"], seg["yaw_deg"]):
+                yaws.append(seg)
+        if "disturbance" in out:
+            d = out["disturbance"]
+            if d.size != 4:
+                raise ScenarioError.single(src, f"line {line}", f"disturbance needs 4 values, got {d.size}")
+            if np.any(d != 0):
+                end = b if math.isfinite(b) else float(data.get("duration_s", 2800.0))
+                winds.append({"start_s": start, "end_s": end, "velocity_m_s": [float(d[0]), float(d[1])],
+                              "acceleration_m_s2": [float(d[2]), float(d[3])]})
+    if shapes:
+        shapes[0]["start_s"] = 0.0
+        data["shapes"] = shapes
+    if yaws:
+        yaws[0]["start_s"] = 0.0
+        data["leader_yaw"] = yaws
+    if winds:
+        data.setdefault("wind", {})["segments"] = winds

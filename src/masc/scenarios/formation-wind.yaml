@@ -1,0 +1,167 @@
+# The seed's disturbance example (3 m/s eastwards during Td1 < t < Td2), with a 10 s ramp.
+kind: formation
+name: 3 m/s eastward wind 1200-1600 s, ground-referenced leader
+seed: 0
+num_uav: 3
+duration_s: 2800.0
+formation_start_s: 60.0
+loopnum: 3
+control_dt_s: 1.0
+leader_id: 2
+a_max_m_s2: 3.0
+yaw_rate_max_deg_s: 7.1
+v_max_m_s: 16.4
+v_min_m_s: 12.4
+bank_max_deg: 12.0
+climb_angle_max_deg: 13.0
+spacing_m: 100.0
+kv:
+- - -1.0
+  - 0.0
+  - 0.0
+- - 0.0
+  - -1.0
+  - 0.0
+- - 0.0
+  - 0.0
+  - -1.0
+kf:
+- - 0.012
+  - 0.0
+  - 0.0
+- - 0.0
+  - 0.012
+  - 0.0
+- - 0.0
+  - 0.0
+  - 0.012
+eps_a_m2: 0.1
+rho_a_m: 19.9
+r_a_m: 20.0
+r_c_m: 1000.0
+uavs:
+- state:
+    x_m: 100.0
+    y_m: -100.0
+    h_m: 300.0
+    v_m_s: 14.4
+    gamma_deg: 0.0
+    psi_deg: 0.0
+    phi_deg: 0.0
+    omega_deg_s: 0.0
+    cl_delta: 0.0
+    thrust_delta_n: 0.0
+  command:
+    airspeed_m_s: 14.4
+    altitude_m: 300.0
+    yaw_deg: 0.0
+- state:
+    x_m: 0.0
+    y_m: 0.0
+    h_m: 300.0
+    v_m_s: 14.4
+    gamma_deg: 0.0
+    psi_deg: 0.0
+    phi_deg: 0.0
+    omega_deg_s: 0.0
+    cl_delta: 0.0
+    thrust_delta_n: 0.0
+  command:
+    airspeed_m_s: 14.4
+    altitude_m: 300.0
+    yaw_deg: 0.0
+- state:
+    x_m: -100.0
+    y_m: -100.0
+    h_m: 300.0
+    v_m_s: 14.4
+    gamma_deg: 0.0
+    psi_deg: 0.0
+    phi_deg: 0.0
+    omega_deg_s: 0.0
+    cl_delta: 0.0
+    thrust_delta_n: 0.0
+  command:
+    airspeed_m_s: 14.4
+    altitude_m: 300.0
+    yaw_deg: 0.0
+shapes:
+- start_s: 0.0
+  name: alongside
+  offsets:
+  - - 1.0
+    - 0.0
+    - 0.0
+  - - 0.0
+    - 0.0
+    - 0.0
+  - - -1.0
+    - 0.0
+    - 0.0
+- start_s: 1100.0
+  name: tandem
+  offsets:
+  - - 0.0
+    - 0.0
+    - 0.0
+  - - 0.0
+    - 1.0
+    - 0.0
+  - - 0.0
+    - -1.0
+    - 0.0
+- start_s: 1900.0
+  name: alongside
+  offsets:
+  - - 1.0
+    - 0.0
+    - 0.0
+  - - 0.0
+    - 0.0
+    - 0.0
+  - - -1.0
+    - 0.0
+    - 0.0
+frame: leader
+wind:
+  steady_m_s:
+  - 0.0
+  - 0.0
+  segments:
+  - start_s: 1200.0
+    end_s: 1600.0
+    velocity_m_s:
+    - 3.0
+    - 0.0
+    acceleration_m_s2:
+    - 0.0
+    - 0.0
+    ramp_s: 10.0
+  gusts:
+    sigma_m_s: 0.0
+    tau_s: 20.0
+leader_yaw:
+- start_s: 0.0
+  yaw_deg: 0.0
+  rate_deg_s: 0.0
+- start_s: 400.0
+  yaw_deg: 0.0
+  rate_deg_s: 0.8
+- start_s: 850.0
+  yaw_deg: 0.0
+  rate_deg_s: 0.0
+leader_path: ground
+model: sbiii
+feedforward: true
+max_track_offset_deg: 60.0
+avoidance:
+  enabled: true
+  activation_m: 60.0
+  horizon_s: 15.0
+  gain: 3.0
+  max_speed_m_s: 10.0
+  right_bias: 0.5
+  vertical_bias: 0.5
+network:
+  loss_prob: 0.0
+  delay_steps: 0
