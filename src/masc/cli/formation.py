@@ -27,6 +27,7 @@ def register(app: typer.Typer) -> None:
             scenario = import_matlab(uavinit, parametersetting, flightpath)
         except MascError as err:
             fail(err)
-        header = f"# imported by `masc formation import` from {uavinit.name}, {parametersetting.name}, {flightpath.name}\n"
+        names = ", ".join(p.name for p in (uavinit, parametersetting, flightpath))
+        header = f"# imported by `masc formation import` from {names}\n"
         atomic_write_text(out, header + dump_yaml(scenario))
         console.print(f"wrote {out}")

@@ -5,10 +5,15 @@ vehicle state row, ``sensed`` its own GPS ground velocity (3,), ``inbox`` the me
 
 Broadcasts (one per control step, to every UAV within Rc):
 
-* leader: ``[t, p (3), v (3), a (3)]``: position, ground velocity, ground acceleration (finite difference of
-  its own ground velocity over the last control step: the mean over the step, which a bank-angle estimate
-  sampled at the step instant is not when the commands are held between steps);
-* follower: ``[t, p (3), v (3)]``.
+* leader: ``[t, p (3), v (3), a (3), r_plan]``: position, ground velocity, ground acceleration (finite
+  difference of its own ground velocity over the last control step: the mean over the step, which a
+  bank-angle estimate sampled at the step instant is not when commands are held between steps), and the
+  turn rate of its flight plan (rad/s). Followers rotate the formation frame at ``r_plan``: it announces a
+  turn as it is commanded, about one autopilot lag before the leader's track bends, which is the lag with
+  which a follower realises the slot's new velocity; turn-entry and turn-exit errors shrink by about half;
+* follower: ``[t, p (3), v (3)]`` followed by the freshest leader broadcast it knows (11 values, with the
+  leader's time stamp): a relay, so that a follower beyond Rc from the leader still hears it through a
+  neighbour (multi-hop, one control step per hop).
 
 A follower extrapolates the last leader broadcast to its own time (``p + v dt + a dt^2/2``, ``v + a dt``),
 which also covers network delay and lost packets; neighbour broadcasts older than ``stale_s`` are ignored.
@@ -98,7 +103,7 @@ class LeaderNode:
         else:
             cmd = np.array([self.airspeed_m_s, self.altitude_m, chi])
         p = own[[c.x, c.y, c.h]]
-        payload = np.concatenate([[t], p, ground, acc])
+        payload = np.concatenate([[t], p, ground, acc, [self.yaw.rate(t)]])
         return cmd, [Message(sender=self.index, payload=payload, t_sent=t)]
 
 
@@ -115,6 +120,7 @@ class FollowerNode:
     initial_command: np.ndarray
     formation_start_s: float
     stale_s: float = 5.0
+    planned_turn_rate: bool = True
     leader_msg: np.ndarray | None = None
     neighbours: dict[int, np.ndarray] = field(default_factory=dict)
     flags: list[np.ndarray] = field(default_factory=list)
@@ -124,9 +130,11 @@ class FollowerNode:
         c = self.cols
         law = self.law
         for m in inbox:
-            if m.sender == self.leader:
-                self.leader_msg = m.payload
-            self.neighbours[m.sender] = m.payload
+            pay = m.payload
+            lead = pay if m.sender == self.leader else (pay[7:18] if len(pay) >= 18 else None)
+            if lead is not None and (self.leader_msg is None or lead[0] > self.leader_msg[0]):
+                self.leader_msg = lead
+            self.neighbours[m.sender] = pay
         if self._wind is None:
             self._wind = _WindEstimator(law.dt)
         ground = np.asarray(sensed, dtype=float)
@@ -159,7 +167,9 @@ class FollowerNode:
             v_l = msg[4:7] + a_l * age
             p_l = msg[1:4] + msg[4:7] * age + 0.5 * a_l * age * age
             chi = math.atan2(v_l[0], v_l[1])
-            chi_dot = track_rate(v_l, a_l)
+            # The leader's planned turn rate anticipates its turn by about its own autopilot lag, which
+            # matches this follower's lag in realising the slot motion (see the module docstring).
+            chi_dot = msg[10] if self.planned_turn_rate else track_rate(v_l, a_l)
             offs = self.shapes.offsets_at(t)
             d, dd, ddd = slot_terms(chi, chi_dot, offs[self.index] - offs[self.leader], law.frame_fixed)
             v_d = desired_velocity(p_i, p_l, v_l, d, dd, law) + u_avoid
@@ -169,4 +179,5 @@ class FollowerNode:
         return cmd, self._broadcast(t, p_i, ground)
 
     def _broadcast(self, t: float, p: np.ndarray, v: np.ndarray) -> list[Message]:
-        return [Message(sender=self.index, payload=np.concatenate([[t], p, v]), t_sent=t)]
+        parts = [[t], p, v] if self.leader_msg is None else [[t], p, v, self.leader_msg]
+        return [Message(sender=self.index, payload=np.concatenate(parts), t_sent=t)]

@@ -25,7 +25,8 @@ avoidance control for multiagent systems", ASME J. Dyn. Sys. Meas. Control 129(5
     u_ij    = -k_a dV_ij/dd * dir_ij,       |u_avoid| = |sum_j u_ij| <= u_max
 
 ``V_ij`` is zero for ``d >= R`` (R = ``activation``), grows without bound as ``d -> rho`` (``rhoa``; the
-regulariser ``epsa`` keeps it finite at and inside rho), and its gradient is continuous at R. Followers take
+regulariser ``epsa`` keeps it finite at and inside rho, where the push is held at its value at rho, i.e. at
+``u_max``), and its gradient is continuous at R. Followers take
 full responsibility for the leader (the leader flies its path). The direction
 ``dir_ij = normalise(q/|q| + b_r right(w) + b_z s_ij e_up)`` adds a pass-on-the-right component (``right(w)``
 is the horizontal unit vector to the right of the relative velocity, so both of a head-on pair veer right)
@@ -152,9 +153,11 @@ def avoidance_velocity(
     q, d2, w, r = q[act], d2[act], w[act], r[act]
     other = ids[act]
     d = np.sqrt(d2)
-    den = np.maximum(d2 - prm.rho * prm.rho, 0.0) + prm.eps
-    f = (d2 - big) / den
-    grad = 4.0 * np.abs(f) * d * (big - prm.rho * prm.rho) / (den * den)
+    # |dV/dd|, evaluated no closer than rho (inside rho the regularised V is flat; keep its largest push).
+    dg = np.maximum(d, prm.rho)
+    den = np.maximum(dg * dg - prm.rho * prm.rho, 0.0) + prm.eps
+    f = (dg * dg - big) / den
+    grad = 4.0 * np.abs(f) * dg * (big - prm.rho * prm.rho) / (den * den)
     mag = np.minimum(prm.gain * grad, prm.max_speed)
     n = np.where(d[:, None] > 1e-6, q / np.maximum(d, 1e-6)[:, None], 0.0)
     # Right of the relative velocity (fall back to the right of the bearing when moving together).

@@ -70,7 +70,7 @@ def events_of(shapes: ShapeSchedule, start_s: float, duration_s: float) -> list[
 
 def convergence(t: np.ndarray, worst: np.ndarray, ev: Event) -> float | None:
     """Seconds from ``ev`` until the largest error stays <= 5 m up to the segment end; None if it never does."""
-    inside = (t >= ev.t_s) & ((t < ev.end_s) | (t == t[-1]))
+    inside = (t >= ev.t_s) & ((t < ev.end_s) | ((t == t[-1]) & (ev.end_s >= t[-1])))
     tt, ww = t[inside], worst[inside]
     if len(tt) == 0:
         return None

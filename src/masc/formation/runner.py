@@ -132,7 +132,6 @@ def simulate(s: FormationScenario, progress: Callable[[float], None] | None = No
                                        delay_steps=s.network.delay_steps), rng=rngs["network"])
     pos_cols = [cols.x, cols.y, cols.h]
     clock = [0.0]
-    sub_dt = dt / s.loopnum
     calm = wind.is_calm
 
     def vehicle_step(state: np.ndarray, cmd: np.ndarray, h: float, rng: np.random.Generator) -> np.ndarray:

@@ -29,16 +29,21 @@ def run(scenario: FormationScenario, folder: RunFolder, options: RunOptions) -> 
 
 
 def shorten(scenario: FormationScenario) -> FormationScenario:
-    """A 360 s variant: start at 20 s, a 60 s turn, tandem from 200 s (a couple of seconds of run time)."""
+    """A 400 s variant (about a second of run time): followers start 10x closer to their slots' line, the
+    formation starts at 20 s, the leader turns at 0.8 deg/s during 150-210 s, the second shape from 260 s."""
     shapes = list(scenario.shapes)
-    second = shapes[1].offsets if len(shapes) > 1 else shapes[0].offsets
+    second = shapes[1] if len(shapes) > 1 else shapes[0]
+    lead = scenario.uavs[scenario.leader_index].state
+    uavs = [u.model_copy(update={"state": u.state.model_copy(update={
+        "y_m": lead.y_m + 0.1 * (u.state.y_m - lead.y_m)})}) for u in scenario.uavs]
     return scenario.model_copy(update={
-        "duration_s": 360.0,
+        "duration_s": 400.0,
         "formation_start_s": 20.0,
+        "uavs": uavs,
         "shapes": [ShapeSegment(start_s=0.0, name=shapes[0].name, offsets=shapes[0].offsets),
-                   ShapeSegment(start_s=200.0, name=shapes[1].name if len(shapes) > 1 else "", offsets=second)],
-        "leader_yaw": [YawSegment(start_s=0.0), YawSegment(start_s=100.0, rate_deg_s=0.8),
-                       YawSegment(start_s=160.0, yaw_deg=48.0)],
+                   ShapeSegment(start_s=260.0, name=second.name, offsets=second.offsets)],
+        "leader_yaw": [YawSegment(start_s=0.0), YawSegment(start_s=150.0, rate_deg_s=0.8),
+                       YawSegment(start_s=210.0, yaw_deg=48.0)],
     })
 
 

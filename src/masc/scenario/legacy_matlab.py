@@ -230,6 +230,8 @@ class _Expr:
         if kind == "num":
             return float(tok)
         if kind == "name":
+            if self.peek() == ("op", "("):
+                raise self.fail(f"function calls or indexing ('{tok}(...)') are not supported")
             if tok == "glob.tim":
                 if self.tim is None:
                     raise self.fail("glob.tim may only appear inside an if/else schedule")
