@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -74,9 +75,30 @@ class _WindEstimator:
         return w, acc
 
 
+def ground_speed_for(chi: float, speed: float, wind: np.ndarray, airspeed_range: tuple[float, float]) -> float:
+    """Ground speed along track ``chi`` nearest ``speed`` whose airspeed lies in ``airspeed_range`` in ``wind``.
+
+    Along the unit track ``u``, airspeed ``|g u - w| = v`` gives ``g = w.u + sqrt(v^2 - w_c^2)`` (``w_c`` the
+    crosswind); the ground speed is clamped between the values for the two ends of the range.
+    """
+    u = (math.sin(chi), math.cos(chi))
+    w_u = float(wind[0] * u[0] + wind[1] * u[1])
+    w_c2 = max(float(wind[0] ** 2 + wind[1] ** 2) - w_u * w_u, 0.0)
+    lo, hi = airspeed_range
+    g_lo = w_u + math.sqrt(max(lo * lo - w_c2, 0.0))
+    g_hi = w_u + math.sqrt(max(hi * hi - w_c2, 0.0))
+    return min(max(speed, g_lo), g_hi)
+
+
 @dataclass
 class LeaderNode:
-    """Flies the yaw schedule at its commanded airspeed and altitude, air- or ground-referenced."""
+    """Flies the yaw schedule at its commanded airspeed and altitude, air- or ground-referenced.
+
+    Ground-referenced, the yaw schedule is the ground track and the airspeed command the ground speed; the
+    leader estimates the wind (GPS minus air velocity) and flies the air velocity that gives that ground
+    velocity, its ground speed clamped so that its airspeed stays within ``airspeed_range`` (the envelope
+    shrunk by a margin that leaves the followers room to catch up).
+    """
 
     index: int
     cols: StateColumns
@@ -85,6 +107,7 @@ class LeaderNode:
     altitude_m: float
     dt: float
     ground_referenced: bool = False
+    airspeed_range: tuple[float, float] = (12.4, 16.4)
     _prev_v: np.ndarray | None = None
     _wind: _WindEstimator | None = None
 
@@ -98,7 +121,8 @@ class LeaderNode:
             if self._wind is None:
                 self._wind = _WindEstimator(self.dt)
             w, _ = self._wind.update(ground, _air_velocity(own, c))
-            want = np.array([self.airspeed_m_s * math.sin(chi), self.airspeed_m_s * math.cos(chi)]) - w
+            g = ground_speed_for(chi, self.airspeed_m_s, w, self.airspeed_range)
+            want = np.array([g * math.sin(chi), g * math.cos(chi)]) - w
             cmd = np.array([math.hypot(want[0], want[1]), self.altitude_m, math.atan2(want[0], want[1])])
         else:
             cmd = np.array([self.airspeed_m_s, self.altitude_m, chi])
@@ -179,5 +203,5 @@ class FollowerNode:
         return cmd, self._broadcast(t, p_i, ground)
 
     def _broadcast(self, t: float, p: np.ndarray, v: np.ndarray) -> list[Message]:
-        parts = [[t], p, v] if self.leader_msg is None else [[t], p, v, self.leader_msg]
+        parts: list[Any] = [[t], p, v] if self.leader_msg is None else [[t], p, v, self.leader_msg]
         return [Message(sender=self.index, payload=np.concatenate(parts), t_sent=t)]

@@ -139,6 +139,21 @@ def avoidance_velocity(
     """Avoidance velocity u_avoid (3,) of UAV ``own_id`` from neighbours ``ids`` at ``p``, ``v`` (m, 3)."""
     if not prm.enabled or len(ids) == 0:
         return np.zeros(3)
+    big = prm.activation * prm.activation
+    # Cheap screening in plain floats (the common case: nobody is predicted within the activation radius).
+    px, py, pz = float(p_i[0]), float(p_i[1]), float(p_i[2])
+    vx, vy, vz = float(v_i[0]), float(v_i[1]), float(v_i[2])
+    near = False
+    for (qx, qy, qz), (ux, uy, uz) in zip(p.tolist(), v.tolist(), strict=True):
+        rx, ry, rz = px - qx, py - qy, pz - qz
+        wx, wy, wz = vx - ux, vy - uy, vz - uz
+        ww = wx * wx + wy * wy + wz * wz
+        tau = min(max(-(rx * wx + ry * wy + rz * wz) / ww, 0.0), prm.horizon) if ww > 1e-9 else 0.0
+        if (rx + wx * tau) ** 2 + (ry + wy * tau) ** 2 + (rz + wz * tau) ** 2 < big:
+            near = True
+            break
+    if not near:
+        return np.zeros(3)
     r = p_i[None, :] - p
     w = v_i[None, :] - v
     ww = np.einsum("ij,ij->i", w, w)
@@ -146,7 +161,6 @@ def avoidance_velocity(
     tau = np.clip(-rw / np.maximum(ww, 1e-9), 0.0, prm.horizon)
     q = r + w * tau[:, None]
     d2 = np.einsum("ij,ij->i", q, q)
-    big = prm.activation * prm.activation
     act = d2 < big
     if not act.any():
         return np.zeros(3)

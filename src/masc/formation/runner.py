@@ -37,6 +37,7 @@ class FormationRun:
     shapes: ShapeSchedule
     limits: FixedWingLimits
     sim_wall_s: float
+    cpu_s: float = 0.0
 
 
 def limits_of(s: FormationScenario) -> FixedWingLimits:
@@ -109,7 +110,9 @@ def build_agents(s: FormationScenario, cols: StateColumns, lags: tuple, limits: 
         c = u.command
         if i == lead:
             agents.append(LeaderNode(i, cols, yaw_schedule(s), c.airspeed_m_s, c.altitude_m, s.control_dt_s,
-                                     ground_referenced=s.leader_path == "ground"))
+                                     ground_referenced=s.leader_path == "ground",
+                                     airspeed_range=(limits.v_min_m_s + s.leader_speed_margin_m_s,
+                                                     limits.v_max_m_s - s.leader_speed_margin_m_s)))
         else:
             agents.append(FollowerNode(i, cols, lead, shapes, law, avoid,
                                        np.array([c.airspeed_m_s, c.altitude_m, c.yaw_deg * DEG]),
@@ -120,6 +123,7 @@ def build_agents(s: FormationScenario, cols: StateColumns, lags: tuple, limits: 
 def simulate(s: FormationScenario, progress: Callable[[float], None] | None = None) -> FormationRun:
     """Run a scenario; no files are written (see :mod:`masc.formation.toolbox` for the run folder)."""
     started = time.perf_counter()
+    started_cpu = time.process_time()
     rngs = streams(s.seed, ["wind", "network", "vehicle"])
     limits = limits_of(s)
     step_fn, prm, cols, state0, lags = _vehicle(s, limits)
@@ -192,4 +196,4 @@ def simulate(s: FormationScenario, progress: Callable[[float], None] | None = No
               "airspeed": states[:, :, cols.v], "yaw": states[:, :, cols.psi], "bank": phi, "gamma": gamma,
               "wind": winds, "saturation": flags, "turning": turning, **series}
     return FormationRun(arrays=arrays, metrics=metrics, shapes=shapes, limits=limits,
-                        sim_wall_s=sim_done - started)
+                        sim_wall_s=sim_done - started, cpu_s=time.process_time() - started_cpu)

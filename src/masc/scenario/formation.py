@@ -186,6 +186,8 @@ class FormationScenario(ScenarioBase):
     leader_yaw: list[YawSegment] = Field(default_factory=default_yaw, description="Leader yaw schedule")
     leader_path: Literal["air", "ground"] = Field(
         "air", description="Leader yaw/airspeed command air-referenced, or ground track/ground speed")
+    leader_speed_margin_m_s: float = Field(
+        1.5, ge=0, description="Ground-referenced leader: airspeed kept this far inside [vmin, vmax], m/s")
     model: Literal["sbiii", "guidance"] = Field("sbiii", description="Vehicle model (guidance: faster)")
     feedforward: bool = Field(True, description="Feed the slot's (leader's) acceleration forward")
     max_track_offset_deg: float = Field(
@@ -204,6 +206,8 @@ class FormationScenario(ScenarioBase):
             problems.append(f"v_min_m_s: {self.v_min_m_s} must be below v_max_m_s ({self.v_max_m_s})")
         if self.rho_a_m >= self.r_a_m:
             problems.append(f"rho_a_m: {self.rho_a_m} must be below r_a_m ({self.r_a_m})")
+        if 2 * self.leader_speed_margin_m_s >= self.v_max_m_s - self.v_min_m_s:
+            problems.append("leader_speed_margin_m_s: leaves no airspeed range for the leader")
         if self.avoidance.activation_m <= self.r_a_m:
             problems.append(f"avoidance.activation_m: must exceed r_a_m ({self.r_a_m})")
         if not self.shapes:

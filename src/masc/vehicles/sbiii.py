@@ -195,6 +195,10 @@ def step(
     m = p.mass_kg
     qs_half = 0.5 * p.rho_kg_m3 * p.wing_area_m2
 
+    wx: float | np.ndarray
+    wy: float | np.ndarray
+    ax: float | np.ndarray
+    ay: float | np.ndarray
     if wind is None:
         wx = wy = ax = ay = 0.0
         has_acc = False
