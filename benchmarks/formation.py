@@ -56,23 +56,42 @@ def random_start(seed: int, min_start_sep_m: float = 50.0) -> FormationScenario:
         if d.min() >= min_start_sep_m:
             break
     psi = rng.uniform(-45.0, 45.0, n)
-    uavs = [u.model_copy(update={"state": u.state.model_copy(update={
-        "x_m": float(xy[i, 0]), "y_m": float(xy[i, 1]), "psi_deg": float(psi[i])})}) for i, u in enumerate(base.uavs)]
+    uavs = [
+        u.model_copy(
+            update={
+                "state": u.state.model_copy(
+                    update={"x_m": float(xy[i, 0]), "y_m": float(xy[i, 1]), "psi_deg": float(psi[i])}
+                )
+            }
+        )
+        for i, u in enumerate(base.uavs)
+    ]
     return base.model_copy(update={"uavs": uavs, "seed": seed, "name": f"random start {seed}"})
 
 
 def steady_wind(speed: float, from_deg: float) -> FormationScenario:
     """Steady wind of ``speed`` blowing *from* ``from_deg`` (clockwise from North), ground-referenced leader."""
     to = math.radians(from_deg + 180.0)
-    return FormationScenario.model_validate({
-        **nominal().model_dump(), "name": f"wind {speed} m/s from {from_deg:g} deg", "leader_path": "ground",
-        "wind": {"steady_m_s": [speed * math.sin(to), speed * math.cos(to)]}})
+    return FormationScenario.model_validate(
+        {
+            **nominal().model_dump(),
+            "name": f"wind {speed} m/s from {from_deg:g} deg",
+            "leader_path": "ground",
+            "wind": {"steady_m_s": [speed * math.sin(to), speed * math.cos(to)]},
+        }
+    )
 
 
 def gusts(sigma: float, seed: int) -> FormationScenario:
-    return FormationScenario.model_validate({
-        **nominal().model_dump(), "name": f"OU gusts sigma {sigma} m/s seed {seed}", "seed": seed,
-        "leader_path": "ground", "wind": {"gusts": {"sigma_m_s": sigma, "tau_s": 20.0}}})
+    return FormationScenario.model_validate(
+        {
+            **nominal().model_dump(),
+            "name": f"OU gusts sigma {sigma} m/s seed {seed}",
+            "seed": seed,
+            "leader_path": "ground",
+            "wind": {"gusts": {"sigma_m_s": sigma, "tau_s": 20.0}},
+        }
+    )
 
 
 def summarise(s: FormationScenario) -> dict[str, Any]:
@@ -80,8 +99,7 @@ def summarise(s: FormationScenario) -> dict[str, Any]:
     r = simulate(s)
     m = r.metrics
     kf = float(np.asarray(s.kf)[0][0])
-    conv = convergence_bounds(r.arrays["t"], r.arrays["worst_error_m"], r.shapes, s.formation_start_s,
-                              s.duration_s, kf)
+    conv = convergence_bounds(r.arrays["t"], r.arrays["worst_error_m"], r.shapes, s.formation_start_s, s.duration_s, kf)
     switches = [c for c in conv if c["event"] != "start"]
     err = r.arrays["error_m"][:, [i for i in range(s.num_uav) if i != s.leader_index]]
     turning = r.arrays["turning"]
@@ -100,8 +118,9 @@ def summarise(s: FormationScenario) -> dict[str, Any]:
         "saturation_fraction": m["saturation_fraction"],
         "connected_fraction": m["connected_fraction"],
         "convergence": conv,
-        "switches_within_bound": all(c["convergence_s"] is not None and c["convergence_s"] <= c["bound_s"]
-                                     for c in switches),
+        "switches_within_bound": all(
+            c["convergence_s"] is not None and c["convergence_s"] <= c["bound_s"] for c in switches
+        ),
         "sim_wall_s": r.sim_wall_s,
         "wall_time_s": m["wall_time_s"],
     }
@@ -140,8 +159,9 @@ def main(argv: list[str] | None = None) -> int:
     nominal_runs = [summarise(nominal()) for _ in range(5)]
     walls = [r["wall_time_s"] for r in nominal_runs]
     nom = nominal_runs[0]
-    guidance_walls = [simulate(nominal().model_copy(update={"model": "guidance"})).metrics["wall_time_s"]
-                      for _ in range(3)]
+    guidance_walls = [
+        simulate(nominal().model_copy(update={"model": "guidance"})).metrics["wall_time_s"] for _ in range(3)
+    ]
 
     n_random = 10 if args.quick else 100
     rand = _pool_map([random_start(k) for k in range(n_random)], args.workers)
@@ -158,18 +178,36 @@ def main(argv: list[str] | None = None) -> int:
     checks = [
         ("nominal wall time (best of 5), s", min(walls), f"<= {WALL_TARGET_S}", min(walls) <= WALL_TARGET_S),
         ("nominal real-time factor (best)", 2800.0 / min(walls), ">= 2000", 2800.0 / min(walls) >= 2000),
-        ("nominal straight-flight RMS, m", nom["rms_straight_m"], f"<= {RMS_STRAIGHT_TARGET_M}",
-         nom["rms_straight_m"] is not None and nom["rms_straight_m"] <= RMS_STRAIGHT_TARGET_M),
-        ("nominal RMS in the turn, m", nom["rms_turn_m"], f"<= {RMS_TURN_TARGET_M}",
-         nom["rms_turn_m"] is not None and nom["rms_turn_m"] <= RMS_TURN_TARGET_M),
+        (
+            "nominal straight-flight RMS, m",
+            nom["rms_straight_m"],
+            f"<= {RMS_STRAIGHT_TARGET_M}",
+            nom["rms_straight_m"] is not None and nom["rms_straight_m"] <= RMS_STRAIGHT_TARGET_M,
+        ),
+        (
+            "nominal RMS in the turn, m",
+            nom["rms_turn_m"],
+            f"<= {RMS_TURN_TARGET_M}",
+            nom["rms_turn_m"] is not None and nom["rms_turn_m"] <= RMS_TURN_TARGET_M,
+        ),
         ("nominal min separation, m", nom["min_separation_m"], ">= Ra = 20", nom["min_separation_m"] >= 20.0),
         (f"random starts ({n_random}) min separation, m", rand_min_sep, ">= Ra = 20", rand_min_sep >= 20.0),
-        ("limit violations nominal + random", nom["limit_violations"] + rand_viol, "0",
-         nom["limit_violations"] + rand_viol == 0),
+        (
+            "limit violations nominal + random",
+            nom["limit_violations"] + rand_viol,
+            "0",
+            nom["limit_violations"] + rand_viol == 0,
+        ),
     ]
     for c in nom_switches:
-        checks.append((f"convergence after {c['event']} (e0 {c['e0_m']:.0f} m), s", c["convergence_s"],
-                       f"<= {c['bound_s']:.0f}", c["convergence_s"] is not None and c["convergence_s"] <= c["bound_s"]))
+        checks.append(
+            (
+                f"convergence after {c['event']} (e0 {c['e0_m']:.0f} m), s",
+                c["convergence_s"],
+                f"<= {c['bound_s']:.0f}",
+                c["convergence_s"] is not None and c["convergence_s"] <= c["bound_s"],
+            )
+        )
 
     print(f"\nFormation benchmark  ({platform.node()}, {os.cpu_count()} cpus, python {platform.python_version()})")
     print(f"{'figure':<52} {'value':>10}  {'target':<12} met")
@@ -178,18 +216,24 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{name:<52} {_fmt(value):>10}  {target:<12} {'yes' if ok else 'NO'}")
     print("-" * 82)
     cpus = [r["cpu_time_s"] for r in nominal_runs]
-    print(f"nominal wall time median of 5: {statistics.median(walls):.3f} s; CPU time best {min(cpus):.3f} s "
-          f"(real-time factor on CPU time {2800.0 / min(cpus):.0f}); guidance model best wall "
-          f"{min(guidance_walls):.3f} s; load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cpus")
+    print(
+        f"nominal wall time median of 5: {statistics.median(walls):.3f} s; CPU time best {min(cpus):.3f} s "
+        f"(real-time factor on CPU time {2800.0 / min(cpus):.0f}); guidance model best wall "
+        f"{min(guidance_walls):.3f} s; load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cpus"
+    )
     rs = _stats([r["rms_straight_m"] for r in rand])
-    print(f"random starts: min sep {rand_min_sep:.1f} m, violations {rand_viol}, straight RMS median "
-          f"{_fmt(rs['median'])} m (n={rs['n']}), switches within bound in "
-          f"{sum(r['switches_within_bound'] for r in rand)}/{len(rand)}")
+    print(
+        f"random starts: min sep {rand_min_sep:.1f} m, violations {rand_viol}, straight RMS median "
+        f"{_fmt(rs['median'])} m (n={rs['n']}), switches within bound in "
+        f"{sum(r['switches_within_bound'] for r in rand)}/{len(rand)}"
+    )
     for label, res in (("steady wind", wind_res), ("OU gusts", gust_res)):
         for r in res:
-            print(f"  {label:<11} {r['name']:<34} straight {_fmt(r['rms_straight_m']):>6} m  turn (whole) "
-                  f"{_fmt(r['rms_turn_whole_m']):>6} m  min sep {_fmt(r['min_separation_m']):>6} m  violations "
-                  f"{r['limit_violations']}  switches in bound {'yes' if r['switches_within_bound'] else 'no'}")
+            print(
+                f"  {label:<11} {r['name']:<34} straight {_fmt(r['rms_straight_m']):>6} m  turn (whole) "
+                f"{_fmt(r['rms_turn_whole_m']):>6} m  min sep {_fmt(r['min_separation_m']):>6} m  violations "
+                f"{r['limit_violations']}  switches in bound {'yes' if r['switches_within_bound'] else 'no'}"
+            )
     total = time.perf_counter() - started
     print(f"benchmark wall time {total:.0f} s")
 
@@ -197,14 +241,23 @@ def main(argv: list[str] | None = None) -> int:
         "targets_met": all(ok for *_, ok in checks),
         "checks": [{"figure": n, "value": v, "target": t, "met": ok} for n, v, t, ok in checks],
         "nominal": {**nom, "wall_times_s": walls, "guidance_wall_times_s": guidance_walls},
-        "random_starts": {"n": len(rand), "min_separation_m": rand_min_sep, "limit_violations": rand_viol,
-                          "rms_straight_m": rs, "rms_turn_m": _stats([r["rms_turn_m"] for r in rand]),
-                          "switches_within_bound": sum(r["switches_within_bound"] for r in rand),
-                          "runs": rand},
+        "random_starts": {
+            "n": len(rand),
+            "min_separation_m": rand_min_sep,
+            "limit_violations": rand_viol,
+            "rms_straight_m": rs,
+            "rms_turn_m": _stats([r["rms_turn_m"] for r in rand]),
+            "switches_within_bound": sum(r["switches_within_bound"] for r in rand),
+            "runs": rand,
+        },
         "steady_wind": wind_res,
         "gusts": gust_res,
-        "host": {"node": platform.node(), "cpus": os.cpu_count(), "python": platform.python_version(),
-                 "load_avg": os.getloadavg()},
+        "host": {
+            "node": platform.node(),
+            "cpus": os.cpu_count(),
+            "python": platform.python_version(),
+            "load_avg": os.getloadavg(),
+        },
         "benchmark_wall_s": total,
         "quick": args.quick,
     }

@@ -1,6 +1,6 @@
 """Formation control example: run the seed's scenario (optionally shortened) and print the key metrics.
 
-    PYTHONPATH=src python examples/formation_basic.py
+PYTHONPATH=src python examples/formation_basic.py
 """
 
 from __future__ import annotations
@@ -26,5 +26,7 @@ if __name__ == "__main__":
     m = run(short=False)
     print(f"RMS error straight {m['rms_error_m']['straight']:.2f} m, turn {m['rms_error_m']['turn']:.2f} m")
     print(f"convergence times (s): {m['convergence_time_s']}")
-    print(f"min separation {m['min_separation_m']:.1f} m, limit violations {m['limit_violations']}, "
-          f"{m['realtime_factor']:.0f}x real time")
+    print(
+        f"min separation {m['min_separation_m']:.1f} m, limit violations {m['limit_violations']}, "
+        f"{m['realtime_factor']:.0f}x real time"
+    )

@@ -85,12 +85,20 @@ def test_commands_are_clipped_to_the_limits_and_flagged() -> None:
 def _side_swap(avoid: bool) -> FormationScenario:
     """UAV1 and UAV3 swap sides through the leader: their straight paths cross at the leader's position."""
     return FormationScenario(
-        duration_s=700, formation_start_s=10,
-        uavs=[UAVInit(state=UAVState(x_m=100.0, y_m=0.0)), UAVInit(state=UAVState()),
-              UAVInit(state=UAVState(x_m=-100.0, y_m=0.0))],
-        shapes=[ShapeSegment(start_s=0, name="alongside", offsets=[(1, 0, 0), (0, 0, 0), (-1, 0, 0)]),
-                ShapeSegment(start_s=100, name="swapped", offsets=[(-1, 0, 0), (0, 0, 0), (1, 0, 0)])],
-        leader_yaw=[YawSegment()], avoidance=AvoidanceModel(enabled=avoid))
+        duration_s=700,
+        formation_start_s=10,
+        uavs=[
+            UAVInit(state=UAVState(x_m=100.0, y_m=0.0)),
+            UAVInit(state=UAVState()),
+            UAVInit(state=UAVState(x_m=-100.0, y_m=0.0)),
+        ],
+        shapes=[
+            ShapeSegment(start_s=0, name="alongside", offsets=[(1, 0, 0), (0, 0, 0), (-1, 0, 0)]),
+            ShapeSegment(start_s=100, name="swapped", offsets=[(-1, 0, 0), (0, 0, 0), (1, 0, 0)]),
+        ],
+        leader_yaw=[YawSegment()],
+        avoidance=AvoidanceModel(enabled=avoid),
+    )
 
 
 def test_side_swap_keeps_separation_above_the_hard_radius() -> None:

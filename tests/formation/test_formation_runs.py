@@ -15,8 +15,17 @@ from masc.formation.toolbox import TOOLBOX, shorten
 from masc.scenario.base import dump_yaml
 from masc.scenario.formation import FormationScenario
 
-METRIC_KEYS = {"rms_error_m", "convergence_time_s", "min_separation_m", "time_inside_Ra_s", "limit_violations",
-               "saturation_fraction", "connected_fraction", "wall_time_s", "realtime_factor"}
+METRIC_KEYS = {
+    "rms_error_m",
+    "convergence_time_s",
+    "min_separation_m",
+    "time_inside_Ra_s",
+    "limit_violations",
+    "saturation_fraction",
+    "connected_fraction",
+    "wall_time_s",
+    "realtime_factor",
+}
 WALL = {"wall_time_s", "realtime_factor"}
 
 
@@ -38,8 +47,9 @@ def test_short_default_converges_and_meets_the_envelope() -> None:
 
 def test_same_seed_same_metrics_with_gusts_and_packet_loss() -> None:
     s = _short(seed=7)
-    s = FormationScenario.model_validate({**s.model_dump(), "wind": {"gusts": {"sigma_m_s": 1.0}},
-                                          "network": {"loss_prob": 0.2}})
+    s = FormationScenario.model_validate(
+        {**s.model_dump(), "wind": {"gusts": {"sigma_m_s": 1.0}}, "network": {"loss_prob": 0.2}}
+    )
     a, b = simulate(s), simulate(s)
     ma = {k: v for k, v in a.metrics.items() if k not in WALL}
     mb = {k: v for k, v in b.metrics.items() if k not in WALL}
@@ -50,8 +60,14 @@ def test_same_seed_same_metrics_with_gusts_and_packet_loss() -> None:
 
 
 def test_ground_referenced_leader_holds_its_ground_track_in_wind() -> None:
-    s = FormationScenario.model_validate({**_short().model_dump(), "leader_path": "ground",
-                                          "wind": {"steady_m_s": [4.0, 0.0]}, "leader_yaw": [{"start_s": 0}]})
+    s = FormationScenario.model_validate(
+        {
+            **_short().model_dump(),
+            "leader_path": "ground",
+            "wind": {"steady_m_s": [4.0, 0.0]},
+            "leader_yaw": [{"start_s": 0}],
+        }
+    )
     run = simulate(s)
     v = run.arrays["ground_velocity"][50:, 1]
     assert np.allclose(v[:, 0], 0.0, atol=0.05) and np.allclose(v[:, 1], 14.4, atol=0.05)
@@ -67,8 +83,16 @@ def test_cli_run_writes_the_run_folder(masc_cli: MascCli, tmp_path: Path) -> Non
     assert r.returncode == 0, r.stderr
     metrics = json.loads((out / "metrics.json").read_text())
     assert set(metrics) == METRIC_KEYS
-    for name in ("trajectories.png", "formation_error.png", "separation.png", "commands.png", "formation.gif",
-                 "timeseries.npz", "scenario.yaml", "meta.json"):
+    for name in (
+        "trajectories.png",
+        "formation_error.png",
+        "separation.png",
+        "commands.png",
+        "formation.gif",
+        "timeseries.npz",
+        "scenario.yaml",
+        "meta.json",
+    ):
         assert (out / name).stat().st_size > 1000 or name.endswith(".json") or name.endswith(".yaml"), name
     assert yaml.safe_load((out / "scenario.yaml").read_text())["seed"] == 3
     with np.load(out / "timeseries.npz") as z:
@@ -90,8 +114,9 @@ def test_cli_run_writes_the_run_folder(masc_cli: MascCli, tmp_path: Path) -> Non
         ({"uavs": [{"state": {"x_m": 0, "bank": 3}}, {}, {}]}, "uavs[0].state.bank: unknown field"),
     ],
 )
-def test_bad_scenario_fields_exit_2_naming_the_field(masc_cli: MascCli, tmp_path: Path, patch: dict,
-                                                     expected: str) -> None:
+def test_bad_scenario_fields_exit_2_naming_the_field(
+    masc_cli: MascCli, tmp_path: Path, patch: dict, expected: str
+) -> None:
     f = tmp_path / "bad.yaml"
     f.write_text(yaml.safe_dump({"kind": "formation", "duration_s": 10, **patch}), encoding="utf-8")
     r = masc_cli("validate", str(f))

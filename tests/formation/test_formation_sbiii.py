@@ -18,8 +18,14 @@ def _fly(seed: int, dt: float, steps: int, wind_max: float, hold_max: int) -> tu
     rng = np.random.default_rng(seed)
     n = 4
     p = sbiii.SBIIIParams()
-    s = sbiii.initial_state(rng.uniform(-100, 100, n), rng.uniform(-100, 100, n), 300.0,
-                            rng.uniform(12.4, 16.4, n), rng.uniform(-np.pi, np.pi, n), p)
+    s = sbiii.initial_state(
+        rng.uniform(-100, 100, n),
+        rng.uniform(-100, 100, n),
+        300.0,
+        rng.uniform(12.4, 16.4, n),
+        rng.uniform(-np.pi, np.pi, n),
+        p,
+    )
     wind = np.array([*rng.uniform(-wind_max, wind_max, 2), 0.0, 0.0])
     trace = [s]
     cmd = np.zeros((n, 3))
@@ -36,8 +42,9 @@ def _fly(seed: int, dt: float, steps: int, wind_max: float, hold_max: int) -> tu
 def test_random_command_sequences_never_leave_the_envelope(seed: int, dt: float, hold: int) -> None:
     tr, t = _fly(seed, dt, int(120 / dt), wind_max=5.0, hold_max=hold)
     p = sbiii.SBIIIParams()
-    v = envelope_violations(t, tr[:, :, sbiii.V], tr[:, :, sbiii.PSI], p.limits, phi=tr[:, :, sbiii.PHI],
-                            gamma=tr[:, :, sbiii.GAMMA])
+    v = envelope_violations(
+        t, tr[:, :, sbiii.V], tr[:, :, sbiii.PSI], p.limits, phi=tr[:, :, sbiii.PHI], gamma=tr[:, :, sbiii.GAMMA]
+    )
     assert v == NO_VIOLATIONS
     assert np.all(np.isfinite(tr))
     assert np.all((tr[:, :, sbiii.T] >= p.thrust_min_n - 1e-9) & (tr[:, :, sbiii.T] <= p.thrust_max_n + 1e-9))

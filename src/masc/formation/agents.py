@@ -174,8 +174,15 @@ class FollowerNode:
             ids.append(j)
             ps.append(msg[1:4] + msg[4:7] * age)
             vs.append(msg[4:7])
-        u_avoid = avoidance_velocity(self.index, p_i, ground, np.asarray(ids, dtype=int),
-                                     np.asarray(ps).reshape(-1, 3), np.asarray(vs).reshape(-1, 3), self.avoid)
+        u_avoid = avoidance_velocity(
+            self.index,
+            p_i,
+            ground,
+            np.asarray(ids, dtype=int),
+            np.asarray(ps).reshape(-1, 3),
+            np.asarray(vs).reshape(-1, 3),
+            self.avoid,
+        )
         avoiding = bool(np.any(u_avoid != 0.0))
 
         if t < self.formation_start_s or self.leader_msg is None:

@@ -133,7 +133,12 @@ def limit_track(v_d: np.ndarray, chi_ref: float, max_offset: float) -> np.ndarra
 
 
 def avoidance_velocity(
-    own_id: int, p_i: np.ndarray, v_i: np.ndarray, ids: np.ndarray, p: np.ndarray, v: np.ndarray,
+    own_id: int,
+    p_i: np.ndarray,
+    v_i: np.ndarray,
+    ids: np.ndarray,
+    p: np.ndarray,
+    v: np.ndarray,
     prm: AvoidParams,
 ) -> np.ndarray:
     """Avoidance velocity u_avoid (3,) of UAV ``own_id`` from neighbours ``ids`` at ``p``, ``v`` (m, 3)."""
@@ -190,7 +195,12 @@ def avoidance_velocity(
 
 
 def desired_velocity(
-    p_i: np.ndarray, p_l: np.ndarray, v_l: np.ndarray, d: np.ndarray, dd: np.ndarray, law: LawParams,
+    p_i: np.ndarray,
+    p_l: np.ndarray,
+    v_l: np.ndarray,
+    d: np.ndarray,
+    dd: np.ndarray,
+    law: LawParams,
 ) -> np.ndarray:
     """Outer loop without avoidance: ``v_L + dd/dt - Kf e``, its track limited around the leader's."""
     e = p_i - p_l - d
@@ -205,7 +215,13 @@ def inner_loop(v_i: np.ndarray, v_d: np.ndarray, a_ff: np.ndarray, law: LawParam
 
 
 def to_commands(
-    a: np.ndarray, v_air: float, psi: float, gamma: float, h: float, v_z: float, wind_acc: np.ndarray,
+    a: np.ndarray,
+    v_air: float,
+    psi: float,
+    gamma: float,
+    h: float,
+    v_z: float,
+    wind_acc: np.ndarray,
     law: LawParams,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Airspeed (m/s), altitude (m), yaw (rad) command (3,) realising acceleration ``a``; saturation flags (4,)."""

@@ -37,8 +37,9 @@ class Event:
     end_s: float
 
 
-def formation_errors(t: np.ndarray, pos: np.ndarray, vel: np.ndarray, leader: int, shapes: ShapeSchedule,
-                     fixed: bool) -> np.ndarray:
+def formation_errors(
+    t: np.ndarray, pos: np.ndarray, vel: np.ndarray, leader: int, shapes: ShapeSchedule, fixed: bool
+) -> np.ndarray:
     """(T, n) error of every UAV to its slot (the leader's column is 0)."""
     n = pos.shape[1]
     out = np.zeros((len(t), n))
@@ -154,15 +155,17 @@ def compute_metrics(
     return metrics, series
 
 
-def convergence_bounds(t: np.ndarray, worst: np.ndarray, shapes: ShapeSchedule, start_s: float,
-                       duration_s: float, kf: float) -> list[dict[str, Any]]:
+def convergence_bounds(
+    t: np.ndarray, worst: np.ndarray, shapes: ShapeSchedule, start_s: float, duration_s: float, kf: float
+) -> list[dict[str, Any]]:
     """Per event: e0, the convergence time and the bound ``1.2 ln(e0 / 5 m) / Kf`` (for the benchmark)."""
     out = []
     for ev in events_of(shapes, start_s, duration_s):
         e0 = initial_error(t, worst, ev)
         bound = 1.2 * math.log(max(e0, CONVERGED_M) / CONVERGED_M) / kf
-        out.append({"event": ev.name, "t_s": ev.t_s, "e0_m": e0, "convergence_s": convergence(t, worst, ev),
-                    "bound_s": bound})
+        out.append(
+            {"event": ev.name, "t_s": ev.t_s, "e0_m": e0, "convergence_s": convergence(t, worst, ev), "bound_s": bound}
+        )
     return out
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from matplotlib.patches import Circle
@@ -18,17 +19,29 @@ def _label(i: int, leader: int) -> str:
     return f"UAV{i + 1} (leader)" if i == leader else f"UAV{i + 1}"
 
 
-def _events(ax: object, s: FormationScenario, t_end: float) -> None:
-    ax.axvline(s.formation_start_s, color="k", ls=":", lw=1, label="formation start")  # type: ignore[attr-defined]
+def _events(ax: Any, s: FormationScenario, t_end: float) -> None:
+    ax.axvline(s.formation_start_s, color="k", ls=":", lw=1, label="formation start")
     for k, sh in enumerate(s.shapes):
         if 0 < sh.start_s < t_end and sh.start_s > s.formation_start_s:
-            ax.axvline(sh.start_s, color="tab:purple", ls="--", lw=1,  # type: ignore[attr-defined]
-                       label="shape switch" if k == 1 else None)
-            ax.text(sh.start_s, 1.0, f" {sh.name}", transform=ax.get_xaxis_transform(),  # type: ignore[attr-defined]
-                    va="top", fontsize=8, color="tab:purple")
+            ax.axvline(
+                sh.start_s,
+                color="tab:purple",
+                ls="--",
+                lw=1,
+                label="shape switch" if k == 1 else None,
+            )
+            ax.text(
+                sh.start_s,
+                1.0,
+                f" {sh.name}",
+                transform=ax.get_xaxis_transform(),
+                va="top",
+                fontsize=8,
+                color="tab:purple",
+            )
 
 
-def _turn_spans(ax: object, t: np.ndarray, turning: np.ndarray) -> None:
+def _turn_spans(ax: Any, t: np.ndarray, turning: np.ndarray) -> None:
     edges = np.flatnonzero(np.diff(turning.astype(int)))
     starts = [t[e + 1] for e in edges if turning[e + 1]]
     ends = [t[e + 1] for e in edges if not turning[e + 1]]
@@ -37,7 +50,7 @@ def _turn_spans(ax: object, t: np.ndarray, turning: np.ndarray) -> None:
     if turning[-1]:
         ends = [*ends, t[-1]]
     for j, (a, b) in enumerate(zip(starts, ends, strict=False)):
-        ax.axvspan(a, b, color="0.9", zorder=0, label="leader turning" if j == 0 else None)  # type: ignore
+        ax.axvspan(a, b, color="0.9", zorder=0, label="leader turning" if j == 0 else None)
 
 
 def trajectories(a: dict[str, np.ndarray], s: FormationScenario, path: Path) -> Path:
@@ -48,21 +61,37 @@ def trajectories(a: dict[str, np.ndarray], s: FormationScenario, path: Path) -> 
     marks = np.arange(0, len(t), max(1, len(t) // 12))
     for i in range(pos.shape[1]):
         lw = 2.6 if i == lead else 1.2
-        ax.plot(pos[:, i, 0], pos[:, i, 1], color=colour(i), lw=lw, label=_label(i, lead),
-                zorder=3 if i == lead else 2, alpha=0.8 if i == lead else 1.0)
+        ax.plot(
+            pos[:, i, 0],
+            pos[:, i, 1],
+            color=colour(i),
+            lw=lw,
+            label=_label(i, lead),
+            zorder=3 if i == lead else 2,
+            alpha=0.8 if i == lead else 1.0,
+        )
         ax.plot(pos[marks, i, 0], pos[marks, i, 1], "o", ms=4, color=colour(i))
         ax.plot(pos[0, i, 0], pos[0, i, 1], "s", ms=7, color=colour(i), mec="k")
         ax.plot(pos[-1, i, 0], pos[-1, i, 1], "^", ms=9, color=colour(i), mec="k")
     for k in marks[1:]:
         ax.plot(pos[k, :, 0], pos[k, :, 1], color="0.5", lw=0.6, zorder=1)
-        ax.annotate(f"{t[k]:.0f} s", (pos[k, lead, 0], pos[k, lead, 1]), fontsize=7, color="0.3",
-                    xytext=(6, -4), textcoords="offset points")
+        ax.annotate(
+            f"{t[k]:.0f} s",
+            (pos[k, lead, 0], pos[k, lead, 1]),
+            fontsize=7,
+            color="0.3",
+            xytext=(6, -4),
+            textcoords="offset points",
+        )
     ax.set_xlabel("East (m)")
     ax.set_ylabel("North (m)")
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(alpha=0.3)
-    ax.set_title("Trajectories (square: start, triangle: end, dots and grey lines: every "
-                 f"{t[marks[1]] - t[0] if len(marks) > 1 else 0:.0f} s)", fontsize=10)
+    ax.set_title(
+        "Trajectories (square: start, triangle: end, dots and grey lines: every "
+        f"{t[marks[1]] - t[0] if len(marks) > 1 else 0:.0f} s)",
+        fontsize=10,
+    )
     ax.legend(loc="best", fontsize=8)
     return save_figure(fig, path)
 
@@ -94,8 +123,13 @@ def separation(a: dict[str, np.ndarray], s: FormationScenario, path: Path) -> Pa
     for k, (i, j) in enumerate(pairs[:12]):
         ax.plot(t, dist[:, k], lw=1.1, color=colour(k), label=f"UAV{i + 1}-UAV{j + 1}")
     ax.axhline(s.r_a_m, color="tab:red", lw=1.5, label=f"Ra = {s.r_a_m:g} m")
-    ax.axhline(s.avoidance.activation_m, color="tab:orange", ls=":", lw=1,
-               label=f"avoidance acts below {s.avoidance.activation_m:g} m (predicted)")
+    ax.axhline(
+        s.avoidance.activation_m,
+        color="tab:orange",
+        ls=":",
+        lw=1,
+        label=f"avoidance acts below {s.avoidance.activation_m:g} m (predicted)",
+    )
     _events(ax, s, float(t[-1]))
     ax.set_ylim(0, max(3 * s.spacing_m, 1.1 * float(np.percentile(dist, 95)) if dist.size else 1.0))
     ax.set_xlabel("time (s)")
@@ -120,10 +154,12 @@ def commands(a: dict[str, np.ndarray], s: FormationScenario, limits: FixedWingLi
         axes[1].plot(t[1:], yaw_rate_cmd[:, i], color=colour(i), lw=0.5, ls=":", alpha=0.6)
         axes[2].plot(t[1:], accel[:, i], color=colour(i), lw=0.9)
         axes[3].plot(t, a["bank"][:, i] / DEG, color=colour(i), lw=0.9)
-    for ax, lo, hi in ((axes[0], limits.v_min_m_s, limits.v_max_m_s),
-                       (axes[1], -limits.yaw_rate_max_deg_s, limits.yaw_rate_max_deg_s),
-                       (axes[2], -limits.a_max_m_s2, limits.a_max_m_s2),
-                       (axes[3], -limits.bank_max_deg, limits.bank_max_deg)):
+    for ax, lo, hi in (
+        (axes[0], limits.v_min_m_s, limits.v_max_m_s),
+        (axes[1], -limits.yaw_rate_max_deg_s, limits.yaw_rate_max_deg_s),
+        (axes[2], -limits.a_max_m_s2, limits.a_max_m_s2),
+        (axes[3], -limits.bank_max_deg, limits.bank_max_deg),
+    ):
         ax.axhline(lo, color="tab:red", ls="--", lw=1)
         ax.axhline(hi, color="tab:red", ls="--", lw=1)
         ax.grid(alpha=0.3)

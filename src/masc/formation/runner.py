@@ -41,28 +41,45 @@ class FormationRun:
 
 
 def limits_of(s: FormationScenario) -> FixedWingLimits:
-    return FixedWingLimits(v_min_m_s=s.v_min_m_s, v_max_m_s=s.v_max_m_s, a_max_m_s2=s.a_max_m_s2,
-                           yaw_rate_max_deg_s=s.yaw_rate_max_deg_s, bank_max_deg=s.bank_max_deg,
-                           climb_angle_max_deg=s.climb_angle_max_deg)
+    return FixedWingLimits(
+        v_min_m_s=s.v_min_m_s,
+        v_max_m_s=s.v_max_m_s,
+        a_max_m_s2=s.a_max_m_s2,
+        yaw_rate_max_deg_s=s.yaw_rate_max_deg_s,
+        bank_max_deg=s.bank_max_deg,
+        climb_angle_max_deg=s.climb_angle_max_deg,
+    )
 
 
 def shape_schedule(s: FormationScenario) -> ShapeSchedule:
-    return ShapeSchedule(starts=np.array([x.start_s for x in s.shapes]),
-                         offsets=np.array([x.offsets for x in s.shapes], dtype=float) * s.spacing_m,
-                         names=tuple(x.name for x in s.shapes))
+    return ShapeSchedule(
+        starts=np.array([x.start_s for x in s.shapes]),
+        offsets=np.array([x.offsets for x in s.shapes], dtype=float) * s.spacing_m,
+        names=tuple(x.name for x in s.shapes),
+    )
 
 
 def yaw_schedule(s: FormationScenario) -> YawSchedule:
-    return YawSchedule(starts=np.array([y.start_s for y in s.leader_yaw]),
-                       yaw0_rad=np.array([y.yaw_deg * DEG for y in s.leader_yaw]),
-                       rate_rad_s=np.array([y.rate_deg_s * DEG for y in s.leader_yaw]))
+    return YawSchedule(
+        starts=np.array([y.start_s for y in s.leader_yaw]),
+        yaw0_rad=np.array([y.yaw_deg * DEG for y in s.leader_yaw]),
+        rate_rad_s=np.array([y.rate_deg_s * DEG for y in s.leader_yaw]),
+    )
 
 
 def wind_field(s: FormationScenario, rng: np.random.Generator) -> WindField:
-    segs = tuple(WindSegmentSpec(w.start_s, w.end_s, w.velocity_m_s, w.acceleration_m_s2, w.ramp_s)
-                 for w in s.wind.segments)
-    return WindField(steady=s.wind.steady_m_s, segments=segs, gust_sigma_m_s=s.wind.gusts.sigma_m_s,
-                     gust_tau_s=s.wind.gusts.tau_s, dt=s.control_dt_s, duration_s=s.duration_s, rng=rng)
+    segs = tuple(
+        WindSegmentSpec(w.start_s, w.end_s, w.velocity_m_s, w.acceleration_m_s2, w.ramp_s) for w in s.wind.segments
+    )
+    return WindField(
+        steady=s.wind.steady_m_s,
+        segments=segs,
+        gust_sigma_m_s=s.wind.gusts.sigma_m_s,
+        gust_tau_s=s.wind.gusts.tau_s,
+        dt=s.control_dt_s,
+        duration_s=s.duration_s,
+        rng=rng,
+    )
 
 
 def _vehicle(s: FormationScenario, limits: FixedWingLimits) -> tuple[Any, Any, StateColumns, np.ndarray, tuple]:
@@ -88,35 +105,73 @@ def _vehicle(s: FormationScenario, limits: FixedWingLimits) -> tuple[Any, Any, S
     g0 = guidance.initial_state(x, y, h, v, psi)
     g0[:, guidance.GAMMA] = [u.gamma_deg * DEG for u in st]
     g0[:, guidance.PHI] = [u.phi_deg * DEG for u in st]
-    cols = StateColumns(guidance.X, guidance.Y, guidance.H, guidance.V, guidance.GAMMA, guidance.PSI,
-                        guidance.PHI)
+    cols = StateColumns(guidance.X, guidance.Y, guidance.H, guidance.V, guidance.GAMMA, guidance.PSI, guidance.PHI)
     return guidance.step, gp, cols, g0, (gp.tau_v_s, gp.tau_psi_s + gp.tau_phi_s, gp.tau_h_s)
 
 
 def build_agents(s: FormationScenario, cols: StateColumns, lags: tuple, limits: FixedWingLimits) -> list[Any]:
     shapes = shape_schedule(s)
     lead = s.leader_index
-    law = LawParams(kv=np.asarray(s.kv, dtype=float), kf=np.asarray(s.kf, dtype=float), dt=s.control_dt_s,
-                    feedforward=s.feedforward, v_min=limits.v_min_m_s, v_max=limits.v_max_m_s,
-                    a_max=limits.a_max_m_s2, r_max=limits.yaw_rate_max_rad_s, climb_max=limits.climb_angle_max_rad,
-                    tau_v=lags[0], tau_psi=lags[1], tau_h=lags[2],
-                    max_track_offset=s.max_track_offset_deg * DEG, frame_fixed=s.frame == "fixed")
+    law = LawParams(
+        kv=np.asarray(s.kv, dtype=float),
+        kf=np.asarray(s.kf, dtype=float),
+        dt=s.control_dt_s,
+        feedforward=s.feedforward,
+        v_min=limits.v_min_m_s,
+        v_max=limits.v_max_m_s,
+        a_max=limits.a_max_m_s2,
+        r_max=limits.yaw_rate_max_rad_s,
+        climb_max=limits.climb_angle_max_rad,
+        tau_v=lags[0],
+        tau_psi=lags[1],
+        tau_h=lags[2],
+        max_track_offset=s.max_track_offset_deg * DEG,
+        frame_fixed=s.frame == "fixed",
+    )
     a = s.avoidance
-    avoid = AvoidParams(rho=s.rho_a_m, eps=s.eps_a_m2, activation=a.activation_m, horizon=a.horizon_s,
-                        gain=a.gain, max_speed=a.max_speed_m_s, right_bias=a.right_bias,
-                        vertical_bias=a.vertical_bias, enabled=a.enabled)
+    avoid = AvoidParams(
+        rho=s.rho_a_m,
+        eps=s.eps_a_m2,
+        activation=a.activation_m,
+        horizon=a.horizon_s,
+        gain=a.gain,
+        max_speed=a.max_speed_m_s,
+        right_bias=a.right_bias,
+        vertical_bias=a.vertical_bias,
+        enabled=a.enabled,
+    )
     agents: list[Any] = []
     for i, u in enumerate(s.uavs):
         c = u.command
         if i == lead:
-            agents.append(LeaderNode(i, cols, yaw_schedule(s), c.airspeed_m_s, c.altitude_m, s.control_dt_s,
-                                     ground_referenced=s.leader_path == "ground",
-                                     airspeed_range=(limits.v_min_m_s + s.leader_speed_margin_m_s,
-                                                     limits.v_max_m_s - s.leader_speed_margin_m_s)))
+            agents.append(
+                LeaderNode(
+                    i,
+                    cols,
+                    yaw_schedule(s),
+                    c.airspeed_m_s,
+                    c.altitude_m,
+                    s.control_dt_s,
+                    ground_referenced=s.leader_path == "ground",
+                    airspeed_range=(
+                        limits.v_min_m_s + s.leader_speed_margin_m_s,
+                        limits.v_max_m_s - s.leader_speed_margin_m_s,
+                    ),
+                )
+            )
         else:
-            agents.append(FollowerNode(i, cols, lead, shapes, law, avoid,
-                                       np.array([c.airspeed_m_s, c.altitude_m, c.yaw_deg * DEG]),
-                                       s.formation_start_s))
+            agents.append(
+                FollowerNode(
+                    i,
+                    cols,
+                    lead,
+                    shapes,
+                    law,
+                    avoid,
+                    np.array([c.airspeed_m_s, c.altitude_m, c.yaw_deg * DEG]),
+                    s.formation_start_s,
+                )
+            )
     return agents
 
 
@@ -132,8 +187,11 @@ def simulate(s: FormationScenario, progress: Callable[[float], None] | None = No
     n = s.num_uav
     dt = s.control_dt_s
     n_steps = int(round(s.duration_s / dt))
-    network = Network(n, NetworkParams(range_m=s.r_c_m, loss_prob=s.network.loss_prob,
-                                       delay_steps=s.network.delay_steps), rng=rngs["network"])
+    network = Network(
+        n,
+        NetworkParams(range_m=s.r_c_m, loss_prob=s.network.loss_prob, delay_steps=s.network.delay_steps),
+        rng=rngs["network"],
+    )
     pos_cols = [cols.x, cols.y, cols.h]
     clock = [0.0]
     calm = wind.is_calm
@@ -170,30 +228,80 @@ def simulate(s: FormationScenario, progress: Callable[[float], None] | None = No
         states[k + 1] = state
         cmds[k] = cmd
 
-    run_loop(agents, state0, vehicle_step, lambda st: st[:, pos_cols], network, dt, n_steps, rngs["vehicle"],
-             sense=sense, stack_commands=lambda c: np.asarray(c, dtype=float), record=record,
-             before_step=before_step, substeps=s.loopnum, progress=progress)
+    run_loop(
+        agents,
+        state0,
+        vehicle_step,
+        lambda st: st[:, pos_cols],
+        network,
+        dt,
+        n_steps,
+        rngs["vehicle"],
+        sense=sense,
+        stack_commands=lambda c: np.asarray(c, dtype=float),
+        record=record,
+        before_step=before_step,
+        substeps=s.loopnum,
+        progress=progress,
+    )
     cmds[-1] = cmds[-2] if n_steps else cmds[-1]
     t = np.arange(n_steps + 1) * dt
     winds = np.array([wind.at(float(tk)) for tk in t]) if not calm else np.zeros((n_steps + 1, 4))
     vel = np.stack([ground_velocity(states[k], float(t[k])) for k in range(n_steps + 1)])
     followers = [a for a in agents if isinstance(a, FollowerNode)]
-    flags = (np.stack([np.stack(f.flags) for f in followers], axis=1) if followers and n_steps
-             else np.zeros((n_steps, 0, 4), dtype=bool))
+    flags = (
+        np.stack([np.stack(f.flags) for f in followers], axis=1)
+        if followers and n_steps
+        else np.zeros((n_steps, 0, 4), dtype=bool)
+    )
     yaw = yaw_schedule(s)
     turning = np.array([yaw.rate(float(tk)) != 0.0 for tk in t])
     shapes = shape_schedule(s)
     phi = states[:, :, cols.phi]
     gamma = states[:, :, cols.gamma]
     sim_done = time.perf_counter()
-    metrics, series = compute_metrics(t, states[:, :, pos_cols], vel, states[:, :, cols.v], states[:, :, cols.psi],
-                                      phi, gamma, flags, s.leader_index, shapes, s.frame == "fixed", turning,
-                                      s.formation_start_s, s.duration_s, limits, s.r_a_m, s.r_c_m)
+    metrics, series = compute_metrics(
+        t,
+        states[:, :, pos_cols],
+        vel,
+        states[:, :, cols.v],
+        states[:, :, cols.psi],
+        phi,
+        gamma,
+        flags,
+        s.leader_index,
+        shapes,
+        s.frame == "fixed",
+        turning,
+        s.formation_start_s,
+        s.duration_s,
+        limits,
+        s.r_a_m,
+        s.r_c_m,
+    )
     wall = time.perf_counter() - started
     metrics["wall_time_s"] = wall
     metrics["realtime_factor"] = s.duration_s / wall if wall > 0 else math.inf
-    arrays = {"t": t, "state": states, "command": cmds, "position": states[:, :, pos_cols], "ground_velocity": vel,
-              "airspeed": states[:, :, cols.v], "yaw": states[:, :, cols.psi], "bank": phi, "gamma": gamma,
-              "wind": winds, "saturation": flags, "turning": turning, **series}
-    return FormationRun(arrays=arrays, metrics=metrics, shapes=shapes, limits=limits,
-                        sim_wall_s=sim_done - started, cpu_s=time.process_time() - started_cpu)
+    arrays = {
+        "t": t,
+        "state": states,
+        "command": cmds,
+        "position": states[:, :, pos_cols],
+        "ground_velocity": vel,
+        "airspeed": states[:, :, cols.v],
+        "yaw": states[:, :, cols.psi],
+        "bank": phi,
+        "gamma": gamma,
+        "wind": winds,
+        "saturation": flags,
+        "turning": turning,
+        **series,
+    }
+    return FormationRun(
+        arrays=arrays,
+        metrics=metrics,
+        shapes=shapes,
+        limits=limits,
+        sim_wall_s=sim_done - started,
+        cpu_s=time.process_time() - started_cpu,
+    )

@@ -113,7 +113,7 @@ class WindField:
             for j in range(1, k):
                 g[j] = phi * g[j - 1] + scale * xi[j]
             self.gusts = g
-        self.is_calm = (not self.segments and self.gusts is None and not np.any(self.steady))
+        self.is_calm = not self.segments and self.gusts is None and not np.any(self.steady)
 
     def at(self, t: float) -> np.ndarray:
         """``[wx, wy, ax, ay]`` at ``t`` (m/s, m/s^2)."""

@@ -10,8 +10,23 @@ from masc.scenario.formation import FormationScenario, ShapeSegment, YawSegment
 from masc.sim.registry import RunOptions, Toolbox
 from masc.sim.runfolder import RunFolder
 
-TIMESERIES_KEYS = ("t", "state", "command", "position", "ground_velocity", "airspeed", "yaw", "bank", "gamma",
-                   "wind", "saturation", "turning", "error_m", "min_separation_m", "pair_distance_m")
+TIMESERIES_KEYS = (
+    "t",
+    "state",
+    "command",
+    "position",
+    "ground_velocity",
+    "airspeed",
+    "yaw",
+    "bank",
+    "gamma",
+    "wind",
+    "saturation",
+    "turning",
+    "error_m",
+    "min_separation_m",
+    "pair_distance_m",
+)
 
 
 def run(scenario: FormationScenario, folder: RunFolder, options: RunOptions) -> dict[str, Any]:
@@ -34,17 +49,26 @@ def shorten(scenario: FormationScenario) -> FormationScenario:
     shapes = list(scenario.shapes)
     second = shapes[1] if len(shapes) > 1 else shapes[0]
     lead = scenario.uavs[scenario.leader_index].state
-    uavs = [u.model_copy(update={"state": u.state.model_copy(update={
-        "y_m": lead.y_m + 0.1 * (u.state.y_m - lead.y_m)})}) for u in scenario.uavs]
-    return scenario.model_copy(update={
-        "duration_s": 400.0,
-        "formation_start_s": 20.0,
-        "uavs": uavs,
-        "shapes": [ShapeSegment(start_s=0.0, name=shapes[0].name, offsets=shapes[0].offsets),
-                   ShapeSegment(start_s=260.0, name=second.name, offsets=second.offsets)],
-        "leader_yaw": [YawSegment(start_s=0.0), YawSegment(start_s=150.0, rate_deg_s=0.8),
-                       YawSegment(start_s=210.0, yaw_deg=48.0)],
-    })
+    uavs = [
+        u.model_copy(update={"state": u.state.model_copy(update={"y_m": lead.y_m + 0.1 * (u.state.y_m - lead.y_m)})})
+        for u in scenario.uavs
+    ]
+    return scenario.model_copy(
+        update={
+            "duration_s": 400.0,
+            "formation_start_s": 20.0,
+            "uavs": uavs,
+            "shapes": [
+                ShapeSegment(start_s=0.0, name=shapes[0].name, offsets=shapes[0].offsets),
+                ShapeSegment(start_s=260.0, name=second.name, offsets=second.offsets),
+            ],
+            "leader_yaw": [
+                YawSegment(start_s=0.0),
+                YawSegment(start_s=150.0, rate_deg_s=0.8),
+                YawSegment(start_s=210.0, yaw_deg=48.0),
+            ],
+        }
+    )
 
 
 TOOLBOX = Toolbox(
@@ -54,8 +78,7 @@ TOOLBOX = Toolbox(
     scenario_model=FormationScenario,
     run=run,
     default_scenario="formation.yaml",
-    summary_keys=("rms_error_m", "convergence_time_s", "min_separation_m", "limit_violations",
-                  "realtime_factor"),
+    summary_keys=("rms_error_m", "convergence_time_s", "min_separation_m", "limit_violations", "realtime_factor"),
     shorten=shorten,
     cli_module="masc.cli.formation",
 )

@@ -69,7 +69,8 @@ class ShapeSegment(StrictModel):
     start_s: float = Field(0.0, ge=0, description="Time the shape becomes active, s")
     name: str = Field("", description="Label shown in plots")
     offsets: list[Vec3] = Field(
-        description="Offset of each UAV (right, forward, up) in multiples of spacing_m, one per UAV")
+        description="Offset of each UAV (right, forward, up) in multiples of spacing_m, one per UAV"
+    )
 
 
 class WindSegment(StrictModel):
@@ -135,14 +136,19 @@ def _tandem() -> list[Vec3]:
 
 
 def default_shapes() -> list[ShapeSegment]:
-    return [ShapeSegment(start_s=0.0, name="alongside", offsets=_alongside()),
-            ShapeSegment(start_s=1100.0, name="tandem", offsets=_tandem()),
-            ShapeSegment(start_s=1900.0, name="alongside", offsets=_alongside())]
+    return [
+        ShapeSegment(start_s=0.0, name="alongside", offsets=_alongside()),
+        ShapeSegment(start_s=1100.0, name="tandem", offsets=_tandem()),
+        ShapeSegment(start_s=1900.0, name="alongside", offsets=_alongside()),
+    ]
 
 
 def default_uavs() -> list[UAVInit]:
-    return [UAVInit(state=UAVState(x_m=100.0, y_m=-100.0)), UAVInit(state=UAVState(x_m=0.0, y_m=0.0)),
-            UAVInit(state=UAVState(x_m=-100.0, y_m=-100.0))]
+    return [
+        UAVInit(state=UAVState(x_m=100.0, y_m=-100.0)),
+        UAVInit(state=UAVState(x_m=0.0, y_m=0.0)),
+        UAVInit(state=UAVState(x_m=-100.0, y_m=-100.0)),
+    ]
 
 
 def default_yaw() -> list[YawSegment]:
@@ -185,13 +191,16 @@ class FormationScenario(ScenarioBase):
     wind: WindModel = Field(default_factory=WindModel)
     leader_yaw: list[YawSegment] = Field(default_factory=default_yaw, description="Leader yaw schedule")
     leader_path: Literal["air", "ground"] = Field(
-        "air", description="Leader yaw/airspeed command air-referenced, or ground track/ground speed")
+        "air", description="Leader yaw/airspeed command air-referenced, or ground track/ground speed"
+    )
     leader_speed_margin_m_s: float = Field(
-        1.5, ge=0, description="Ground-referenced leader: airspeed kept this far inside [vmin, vmax], m/s")
+        1.5, ge=0, description="Ground-referenced leader: airspeed kept this far inside [vmin, vmax], m/s"
+    )
     model: Literal["sbiii", "guidance"] = Field("sbiii", description="Vehicle model (guidance: faster)")
     feedforward: bool = Field(True, description="Feed the slot's (leader's) acceleration forward")
     max_track_offset_deg: float = Field(
-        60.0, gt=0, le=180, description="Desired ground track within this angle of the leader's, deg")
+        60.0, gt=0, le=180, description="Desired ground track within this angle of the leader's, deg"
+    )
     avoidance: AvoidanceModel = Field(default_factory=AvoidanceModel)
     network: NetworkModel = Field(default_factory=NetworkModel)
 

@@ -29,15 +29,32 @@ from masc.core.errors import ScenarioError
 from masc.scenario.base import parse_scenario
 from masc.scenario.formation import FormationScenario
 
-GLOB_FIELDS = {"NumUAV": "num_uav", "T": "duration_s", "Ts": "formation_start_s", "loopnum": "loopnum",
-               "LeaderID": "leader_id", "amax": "a_max_m_s2", "dpsimax": "yaw_rate_max_deg_s",
-               "vmax": "v_max_m_s", "vmin": "v_min_m_s", "spacing": "spacing_m"}
+GLOB_FIELDS = {
+    "NumUAV": "num_uav",
+    "T": "duration_s",
+    "Ts": "formation_start_s",
+    "loopnum": "loopnum",
+    "LeaderID": "leader_id",
+    "amax": "a_max_m_s2",
+    "dpsimax": "yaw_rate_max_deg_s",
+    "vmax": "v_max_m_s",
+    "vmin": "v_min_m_s",
+    "spacing": "spacing_m",
+}
 GLOB_AUX = {"H0", "r2d", "yawrate1", "hh"}
 TOP_FIELDS = {"Kv": "kv", "Kf": "kf", "epsa": "eps_a_m2", "rhoa": "rho_a_m", "Ra": "r_a_m", "Rc": "r_c_m"}
-STATE_FIELDS = {"x": ("x_m", 1.0), "y": ("y_m", 1.0), "h": ("h_m", 1.0), "v": ("v_m_s", 1.0),
-                "gamma": ("gamma_deg", 180 / math.pi), "psi": ("psi_deg", 180 / math.pi),
-                "phi": ("phi_deg", 180 / math.pi), "omega": ("omega_deg_s", 180 / math.pi),
-                "Cl": ("cl_delta", 1.0), "T": ("thrust_delta_n", 1.0)}
+STATE_FIELDS = {
+    "x": ("x_m", 1.0),
+    "y": ("y_m", 1.0),
+    "h": ("h_m", 1.0),
+    "v": ("v_m_s", 1.0),
+    "gamma": ("gamma_deg", 180 / math.pi),
+    "psi": ("psi_deg", 180 / math.pi),
+    "phi": ("phi_deg", 180 / math.pi),
+    "omega": ("omega_deg_s", 180 / math.pi),
+    "Cl": ("cl_delta", 1.0),
+    "T": ("thrust_delta_n", 1.0),
+}
 CMD_FIELDS = {"airspeed": "airspeed_m_s", "alt": "altitude_m", "yaw": "yaw_deg"}
 
 
@@ -163,8 +180,10 @@ def parse_program(text: str) -> list[Stmt]:
 
 
 # ---------------------------------------------------------------------------------------------- expressions
-_TOKEN = re.compile(r"\s*(?:(\d+\.?\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?)|([A-Za-z_][\w]*(?:\.[A-Za-z_]\w*)*)"
-                    r"|(\S))")
+_TOKEN = re.compile(
+    r"\s*(?:(\d+\.?\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?)|([A-Za-z_][\w]*(?:\.[A-Za-z_]\w*)*)"
+    r"|(\S))"
+)
 
 
 class _Expr:
@@ -382,8 +401,7 @@ class _Interp:
             table = STATE_FIELDS if which == "state" else CMD_FIELDS
             if fld not in table:
                 raise MatlabError(line, f"{which}(1,{uav}).{fld}: unknown field (one of {', '.join(table)})")
-            (self.out.state if which == "state" else self.out.cmd).setdefault(uav, {})[fld] = self.scalar(
-                st.expr, line)
+            (self.out.state if which == "state" else self.out.cmd).setdefault(uav, {})[fld] = self.scalar(st.expr, line)
             return
         if tgt.startswith("glob."):
             name = tgt[5:]
@@ -448,8 +466,11 @@ class _Interp:
             elif tgt == "disturbance":
                 out["disturbance"] = np.asarray(value, dtype=float).ravel()
             else:
-                raise MatlabError(st.line, f"'{tgt}' cannot be assigned in a schedule (only h1.., glob.hh, "
-                                           "disturbance and cmd(i,glob.LeaderID).yaw)")
+                raise MatlabError(
+                    st.line,
+                    f"'{tgt}' cannot be assigned in a schedule (only h1.., glob.hh, "
+                    "disturbance and cmd(i,glob.LeaderID).yaw)",
+                )
 
     def _holds(self, cond: str, line: int, tim: float) -> bool:
         m = _COND.fullmatch(cond.strip())
@@ -550,8 +571,9 @@ def _shape_name(offs: list[list[float]]) -> str:
     return "shape"
 
 
-def _apply_schedules(data: dict[str, Any], pieces: list[tuple[float, float, dict[str, Any]]], src: str,
-                     interp: _Interp, line: int) -> None:
+def _apply_schedules(
+    data: dict[str, Any], pieces: list[tuple[float, float, dict[str, Any]]], src: str, interp: _Interp, line: int
+) -> None:
     spacing = float(data.get("spacing_m", 100.0))
     n = len(data["uavs"])
     shapes: list[dict[str, Any]] = []
@@ -571,8 +593,10 @@ def _apply_schedules(data: dict[str, Any], pieces: list[tuple[float, float, dict
         if "yaw" in out:
             lin: Lin = out["yaw"]
             seg = {"start_s": start, "yaw_deg": lin.c0 + lin.c1 * start, "rate_deg_s": lin.c1}
-            if not yaws or (yaws[-1]["rate_deg_s"], yaws[-1]["yaw_deg"] + yaws[-1]["rate_deg_s"] * (
-                    start - yaws[-1]["start_s"])) != (seg["rate_deg_s"], seg["yaw_deg"]):
+            if not yaws or (
+                yaws[-1]["rate_deg_s"],
+                yaws[-1]["yaw_deg"] + yaws[-1]["rate_deg_s"] * (start - yaws[-1]["start_s"]),
+            ) != (seg["rate_deg_s"], seg["yaw_deg"]):
                 yaws.append(seg)
         if "disturbance" in out:
             d = out["disturbance"]
@@ -580,8 +604,14 @@ def _apply_schedules(data: dict[str, Any], pieces: list[tuple[float, float, dict
                 raise ScenarioError.single(src, f"line {line}", f"disturbance needs 4 values, got {d.size}")
             if np.any(d != 0):
                 end = b if math.isfinite(b) else float(data.get("duration_s", 2800.0))
-                winds.append({"start_s": start, "end_s": end, "velocity_m_s": [float(d[0]), float(d[1])],
-                              "acceleration_m_s2": [float(d[2]), float(d[3])]})
+                winds.append(
+                    {
+                        "start_s": start,
+                        "end_s": end,
+                        "velocity_m_s": [float(d[0]), float(d[1])],
+                        "acceleration_m_s2": [float(d[2]), float(d[3])],
+                    }
+                )
     if shapes:
         shapes[0]["start_s"] = 0.0
         data["shapes"] = shapes

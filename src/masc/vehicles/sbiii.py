@@ -115,8 +115,20 @@ class SBIIIParams:
     turn_protect: float = 0.98
 
     def __post_init__(self) -> None:
-        for name in ("mass_kg", "wing_area_m2", "rho_kg_m3", "tau_thrust_s", "tau_cl_s", "k_phi_1_s",
-                     "tau_omega_s", "k_v_1_s", "k_psi_1_s", "k_h_1_s", "k_gamma_1_s", "gamma_down_deg"):
+        for name in (
+            "mass_kg",
+            "wing_area_m2",
+            "rho_kg_m3",
+            "tau_thrust_s",
+            "tau_cl_s",
+            "k_phi_1_s",
+            "tau_omega_s",
+            "k_v_1_s",
+            "k_psi_1_s",
+            "k_h_1_s",
+            "k_gamma_1_s",
+            "gamma_down_deg",
+        ):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name} must be > 0")
         if not 0 < self.margin <= 1:
@@ -243,8 +255,10 @@ def step(
     # Speed protection: no climb at the low airspeed limit, no descent at the high one.
     up = np.minimum(np.maximum((v - lim.v_min_m_s) / p.speed_protect_m_s, 0.0), 1.0)
     down = np.minimum(np.maximum((lim.v_max_m_s - v) / p.speed_protect_m_s, 0.0), 1.0)
-    hdot_c = np.minimum(np.maximum(hdot_c, -v * math.sin(p.gamma_down_deg * DEG) * down),
-                        v * math.sin(p.margin * lim.climb_angle_max_rad) * up)
+    hdot_c = np.minimum(
+        np.maximum(hdot_c, -v * math.sin(p.gamma_down_deg * DEG) * down),
+        v * math.sin(p.margin * lim.climb_angle_max_rad) * up,
+    )
     gam_c = np.arcsin(hdot_c / v)
     n_z = g * cg + v * p.k_gamma_1_s * (gam_c - gam) + a_up
 
