@@ -54,10 +54,11 @@ def _turn_spans(ax: Any, t: np.ndarray, turning: np.ndarray) -> None:
 
 
 def trajectories(a: dict[str, np.ndarray], s: FormationScenario, path: Path) -> Path:
+    """Ground tracks (left) and positions in the leader's frame (right: right/forward of the leader)."""
     pos = a["position"]
     t = a["t"]
     lead = s.leader_index
-    fig, ax = figure(7.5, 8.0)
+    fig, (ax, bx) = figure(14.0, 7.5, ncols=2, gridspec_kw={"width_ratios": [1.0, 1.1]})
     marks = np.arange(0, len(t), max(1, len(t) // 12))
     for i in range(pos.shape[1]):
         lw = 2.6 if i == lead else 1.2
@@ -74,7 +75,6 @@ def trajectories(a: dict[str, np.ndarray], s: FormationScenario, path: Path) -> 
         ax.plot(pos[0, i, 0], pos[0, i, 1], "s", ms=7, color=colour(i), mec="k")
         ax.plot(pos[-1, i, 0], pos[-1, i, 1], "^", ms=9, color=colour(i), mec="k")
     for k in marks[1:]:
-        ax.plot(pos[k, :, 0], pos[k, :, 1], color="0.5", lw=0.6, zorder=1)
         ax.annotate(
             f"{t[k]:.0f} s",
             (pos[k, lead, 0], pos[k, lead, 1]),
@@ -87,12 +87,40 @@ def trajectories(a: dict[str, np.ndarray], s: FormationScenario, path: Path) -> 
     ax.set_ylabel("North (m)")
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(alpha=0.3)
-    ax.set_title(
-        "Trajectories (square: start, triangle: end, dots and grey lines: every "
-        f"{t[marks[1]] - t[0] if len(marks) > 1 else 0:.0f} s)",
-        fontsize=10,
-    )
+    ax.set_title("Ground tracks (square: start, triangle: end)", fontsize=10)
     ax.legend(loc="best", fontsize=8)
+
+    vel = a["ground_velocity"]
+    chi = np.arctan2(vel[:, lead, 0], vel[:, lead, 1])
+    rel = pos[:, :, :2] - pos[:, lead : lead + 1, :2]
+    c, sn = np.cos(chi)[:, None], np.sin(chi)[:, None]
+    right = rel[:, :, 0] * c - rel[:, :, 1] * sn
+    fwd = rel[:, :, 0] * sn + rel[:, :, 1] * c
+    k0 = int(np.searchsorted(t, s.formation_start_s))
+    for i in range(pos.shape[1]):
+        bx.plot(right[k0:, i], fwd[k0:, i], color=colour(i), lw=1.0, label=_label(i, lead))
+        bx.plot(right[0, i], fwd[0, i], "s", ms=7, color=colour(i), mec="k")
+    markers = ("o", "D", "P", "X", "*")
+    for j, sh in enumerate(s.shapes):
+        offs = np.asarray(sh.offsets) * s.spacing_m
+        rel_off = offs - offs[lead]
+        bx.plot(
+            rel_off[:, 0],
+            rel_off[:, 1],
+            markers[j % len(markers)],
+            ms=13,
+            mfc="none",
+            mec="k",
+            mew=1.2,
+            label=f"slots from {sh.start_s:.0f} s ({sh.name})",
+        )
+    bx.add_patch(Circle((0, 0), s.r_a_m, fill=False, color="tab:red", lw=1))
+    bx.set_xlabel("right of leader (m)")
+    bx.set_ylabel("ahead of leader (m)")
+    bx.set_aspect("equal", adjustable="datalim")
+    bx.grid(alpha=0.3)
+    bx.set_title("Paths in the leader's frame after formation start (red circle: Ra)", fontsize=10)
+    bx.legend(loc="best", fontsize=8)
     return save_figure(fig, path)
 
 
