@@ -25,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from masc.comms.network import is_connected
 from masc.core.io import atomic_write_json
 from masc.formation.metrics import convergence_bounds
 from masc.formation.runner import simulate
@@ -43,8 +44,9 @@ def nominal() -> FormationScenario:
 def random_start(seed: int, min_start_sep_m: float = 50.0) -> FormationScenario:
     """Every UAV moved by U(-500, 500) m East and North from its seed start, yaw U(-45, 45) deg.
 
-    Draws closer than ``min_start_sep_m`` to another UAV are redrawn (a start inside the protected radius is
-    a collision before any controller acts, not a test of the avoidance).
+    Draws are redrawn when two UAVs start closer than ``min_start_sep_m`` (a start inside the protected radius
+    is a collision before any controller acts, not a test of the avoidance) or when the communication graph
+    (links within Rc) is not connected (a UAV that hears nobody cannot join a formation).
     """
     base = nominal()
     rng = np.random.default_rng(1_000_003 + seed)
@@ -53,7 +55,8 @@ def random_start(seed: int, min_start_sep_m: float = 50.0) -> FormationScenario:
     while True:
         xy = home + rng.uniform(-500.0, 500.0, (n, 2))
         d = np.linalg.norm(xy[:, None] - xy[None], axis=2) + np.eye(n) * 1e9
-        if d.min() >= min_start_sep_m:
+        adj = (d <= base.r_c_m) & (d < 1e8)
+        if d.min() >= min_start_sep_m and is_connected(adj):
             break
     psi = rng.uniform(-45.0, 45.0, n)
     uavs = [
