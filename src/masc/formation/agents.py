@@ -90,14 +90,51 @@ def ground_speed_for(chi: float, speed: float, wind: np.ndarray, airspeed_range:
     return min(max(speed, g_lo), g_hi)
 
 
+def feasible_ground_speed(
+    chi: float,
+    chi_rate: float,
+    speed: float,
+    wind: np.ndarray,
+    rel_offsets: np.ndarray,
+    airspeed_range: tuple[float, float],
+    fixed_frame: bool = False,
+) -> float:
+    """Leader ground speed nearest ``speed`` along track ``chi`` for which every slot is flyable.
+
+    Slot i moves at ``V_L + chi' dTT/dchi (h_i - h_L)`` over the ground; its airspeed ``|V_i - w|`` must lie in
+    ``airspeed_range``. Candidates on a 0.1 m/s grid within +-8 m/s of ``speed``; when none is feasible, the one
+    with the smallest excess. ``rel_offsets`` (n, 3) are ``h_i - h_L`` in metres (formation frame).
+    """
+    g = speed + np.arange(-80, 81) * 0.1
+    g = g[g > 0.5]
+    c, s = math.cos(chi), math.sin(chi)
+    if fixed_frame:
+        slot_rel = np.zeros((len(rel_offsets), 2))
+    else:
+        # dTT/dchi applied to the (right, forward) offsets: (-s r + c f, -c r - s f).
+        r, f = rel_offsets[:, 0], rel_offsets[:, 1]
+        slot_rel = chi_rate * np.column_stack([-s * r + c * f, -c * r - s * f])
+    air = g[:, None, None] * np.array([s, c])[None, None, :] + slot_rel[None] - np.asarray(wind)[None, None, :2]
+    sp = np.linalg.norm(air, axis=2)
+    lo, hi = airspeed_range
+    excess = np.maximum(np.maximum(lo - sp, sp - hi), 0.0).max(axis=1)
+    ok = excess <= 0.0
+    if ok.any():
+        cand = g[ok]
+        return float(cand[np.argmin(np.abs(cand - speed))])
+    return float(g[np.argmin(excess)])
+
+
 @dataclass
 class LeaderNode:
     """Flies the yaw schedule at its commanded airspeed and altitude, air- or ground-referenced.
 
     Ground-referenced, the yaw schedule is the ground track and the airspeed command the ground speed; the
     leader estimates the wind (GPS minus air velocity) and flies the air velocity that gives that ground
-    velocity, its ground speed clamped so that its airspeed stays within ``airspeed_range`` (the envelope
-    shrunk by a margin that leaves the followers room to catch up).
+    velocity. Its ground speed is the commanded one when every slot of the current shape can be flown at an
+    airspeed within ``airspeed_range`` (the envelope shrunk by a margin that leaves the followers room to
+    catch up), otherwise the nearest speed for which they can (:func:`feasible_ground_speed`); without
+    ``shapes``, only its own airspeed is kept in range (:func:`ground_speed_for`).
     """
 
     index: int
@@ -108,6 +145,8 @@ class LeaderNode:
     dt: float
     ground_referenced: bool = False
     airspeed_range: tuple[float, float] = (12.4, 16.4)
+    shapes: ShapeSchedule | None = None
+    fixed_frame: bool = False
     _prev_v: np.ndarray | None = None
     _wind: _WindEstimator | None = None
 
@@ -117,17 +156,32 @@ class LeaderNode:
         acc = np.zeros(3) if self._prev_v is None else (ground - self._prev_v) / self.dt
         self._prev_v = ground
         chi = self.yaw.yaw(t)
+        rate = self.yaw.rate(t)
+        if self._wind is None:
+            self._wind = _WindEstimator(self.dt)
+        air = _air_velocity(own, c)
+        w, _ = self._wind.update(ground, air)
+        if not self.ground_referenced:
+            # The plan turns the air heading; the formation frame follows the ground track, which turns at
+            # chi' = r V_a (V_a + w.u) / |V_g|^2 (u the unit air velocity).
+            va = math.hypot(air[0], air[1])
+            vg2 = float(ground[0] ** 2 + ground[1] ** 2)
+            if va > 1e-6 and vg2 > 1e-6:
+                rate = rate * va * (va + (w[0] * air[0] + w[1] * air[1]) / va) / vg2
         if self.ground_referenced:
-            if self._wind is None:
-                self._wind = _WindEstimator(self.dt)
-            w, _ = self._wind.update(ground, _air_velocity(own, c))
-            g = ground_speed_for(chi, self.airspeed_m_s, w, self.airspeed_range)
+            if self.shapes is not None:
+                offs = self.shapes.offsets_at(t)
+                g = feasible_ground_speed(
+                    chi, rate, self.airspeed_m_s, w, offs - offs[self.index], self.airspeed_range, self.fixed_frame
+                )
+            else:
+                g = ground_speed_for(chi, self.airspeed_m_s, w, self.airspeed_range)
             want = np.array([g * math.sin(chi), g * math.cos(chi)]) - w
             cmd = np.array([math.hypot(want[0], want[1]), self.altitude_m, math.atan2(want[0], want[1])])
         else:
             cmd = np.array([self.airspeed_m_s, self.altitude_m, chi])
         p = own[[c.x, c.y, c.h]]
-        payload = np.concatenate([[t], p, ground, acc, [self.yaw.rate(t)]])
+        payload = np.concatenate([[t], p, ground, acc, [rate]])
         return cmd, [Message(sender=self.index, payload=payload, t_sent=t)]
 
 
