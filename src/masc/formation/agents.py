@@ -96,14 +96,17 @@ def feasible_ground_speed(
     speed: float,
     wind: np.ndarray,
     rel_offsets: np.ndarray,
-    airspeed_range: tuple[float, float],
+    leader: int,
+    own_range: tuple[float, float],
+    slot_range: tuple[float, float],
     fixed_frame: bool = False,
 ) -> float:
-    """Leader ground speed nearest ``speed`` along track ``chi`` for which every slot is flyable.
+    """Leader ground speed nearest ``speed`` along track ``chi`` for which the formation is flyable.
 
     Slot i moves at ``V_L + chi' dTT/dchi (h_i - h_L)`` over the ground; its airspeed ``|V_i - w|`` must lie in
-    ``airspeed_range``. Candidates on a 0.1 m/s grid within +-8 m/s of ``speed``; when none is feasible, the one
-    with the smallest excess. ``rel_offsets`` (n, 3) are ``h_i - h_L`` in metres (formation frame).
+    ``slot_range``, and the leader's own airspeed in ``own_range`` (narrower: room for the followers to
+    reconfigure). Candidates on a 0.1 m/s grid within +-8 m/s of ``speed``; when none is feasible, the one with
+    the smallest excess. ``rel_offsets`` (n, 3) are ``h_i - h_L`` in metres (formation frame).
     """
     g = speed + np.arange(-80, 81) * 0.1
     g = g[g > 0.5]
@@ -116,8 +119,10 @@ def feasible_ground_speed(
         slot_rel = chi_rate * np.column_stack([-s * r + c * f, -c * r - s * f])
     air = g[:, None, None] * np.array([s, c])[None, None, :] + slot_rel[None] - np.asarray(wind)[None, None, :2]
     sp = np.linalg.norm(air, axis=2)
-    lo, hi = airspeed_range
-    excess = np.maximum(np.maximum(lo - sp, sp - hi), 0.0).max(axis=1)
+    lo = np.full(len(rel_offsets), slot_range[0])
+    hi = np.full(len(rel_offsets), slot_range[1])
+    lo[leader], hi[leader] = own_range
+    excess = np.maximum(np.maximum(lo[None] - sp, sp - hi[None]), 0.0).max(axis=1)
     ok = excess <= 0.0
     if ok.any():
         cand = g[ok]
@@ -131,10 +136,11 @@ class LeaderNode:
 
     Ground-referenced, the yaw schedule is the ground track and the airspeed command the ground speed; the
     leader estimates the wind (GPS minus air velocity) and flies the air velocity that gives that ground
-    velocity. Its ground speed is the commanded one when every slot of the current shape can be flown at an
-    airspeed within ``airspeed_range`` (the envelope shrunk by a margin that leaves the followers room to
-    catch up), otherwise the nearest speed for which they can (:func:`feasible_ground_speed`); without
-    ``shapes``, only its own airspeed is kept in range (:func:`ground_speed_for`).
+    velocity. Its ground speed is the commanded one when its own airspeed lies in ``airspeed_range`` (the
+    envelope shrunk by a margin that leaves the followers room to reconfigure) and every slot of the current
+    shape can be flown within ``slot_airspeed_range``; otherwise the nearest speed for which they can
+    (:func:`feasible_ground_speed`). Without ``shapes``, only its own airspeed is kept in range
+    (:func:`ground_speed_for`).
     """
 
     index: int
@@ -145,6 +151,7 @@ class LeaderNode:
     dt: float
     ground_referenced: bool = False
     airspeed_range: tuple[float, float] = (12.4, 16.4)
+    slot_airspeed_range: tuple[float, float] = (12.4, 16.4)
     shapes: ShapeSchedule | None = None
     fixed_frame: bool = False
     _prev_v: np.ndarray | None = None
@@ -172,7 +179,15 @@ class LeaderNode:
             if self.shapes is not None:
                 offs = self.shapes.offsets_at(t)
                 g = feasible_ground_speed(
-                    chi, rate, self.airspeed_m_s, w, offs - offs[self.index], self.airspeed_range, self.fixed_frame
+                    chi,
+                    rate,
+                    self.airspeed_m_s,
+                    w,
+                    offs - offs[self.index],
+                    self.index,
+                    self.airspeed_range,
+                    self.slot_airspeed_range,
+                    self.fixed_frame,
                 )
             else:
                 g = ground_speed_for(chi, self.airspeed_m_s, w, self.airspeed_range)

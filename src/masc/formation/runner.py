@@ -157,6 +157,10 @@ def build_agents(s: FormationScenario, cols: StateColumns, lags: tuple, limits: 
                         limits.v_min_m_s + s.leader_speed_margin_m_s,
                         limits.v_max_m_s - s.leader_speed_margin_m_s,
                     ),
+                    slot_airspeed_range=(
+                        limits.v_min_m_s + s.slot_speed_margin_m_s,
+                        limits.v_max_m_s - s.slot_speed_margin_m_s,
+                    ),
                     shapes=shapes,
                     fixed_frame=s.frame == "fixed",
                 )

@@ -194,7 +194,10 @@ class FormationScenario(ScenarioBase):
         "air", description="Leader yaw/airspeed command air-referenced, or ground track/ground speed"
     )
     leader_speed_margin_m_s: float = Field(
-        0.8, ge=0, description="Ground-referenced leader: every slot's airspeed kept this far inside the range"
+        1.5, ge=0, description="Ground-referenced leader: its airspeed kept this far inside [vmin, vmax], m/s"
+    )
+    slot_speed_margin_m_s: float = Field(
+        0.3, ge=0, description="Ground-referenced leader: every slot's airspeed kept this far inside, m/s"
     )
     model: Literal["sbiii", "guidance"] = Field("sbiii", description="Vehicle model (guidance: faster)")
     feedforward: bool = Field(True, description="Feed the slot's (leader's) acceleration forward")
