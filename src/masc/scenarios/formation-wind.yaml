@@ -151,7 +151,8 @@ leader_yaw:
   yaw_deg: 0.0
   rate_deg_s: 0.0
 leader_path: ground
-leader_speed_margin_m_s: 0.8
+leader_speed_margin_m_s: 1.5
+slot_speed_margin_m_s: 0.3
 model: sbiii
 feedforward: true
 max_track_offset_deg: 60.0
