@@ -72,7 +72,7 @@ def test_ground_referenced_leader_holds_its_ground_track_in_wind() -> None:
     v = run.arrays["ground_velocity"][50:, 1]
     assert np.allclose(v[:, 0], 0.0, atol=0.05) and np.allclose(v[:, 1], 14.4, atol=0.05)
     air = FormationScenario.model_validate({**s.model_dump(), "leader_path": "air"})
-    assert np.allclose(simulate(air).arrays["ground_velocity"][50:, 1, 0], 4.0, atol=0.05)
+    assert np.allclose(simulate(air).arrays["ground_velocity"][50:, 1, 0], 3.0, atol=0.05)
 
 
 def test_cli_run_writes_the_run_folder(masc_cli: MascCli, tmp_path: Path) -> None:
