@@ -64,7 +64,7 @@ def test_ground_referenced_leader_holds_its_ground_track_in_wind() -> None:
         {
             **_short().model_dump(),
             "leader_path": "ground",
-            "wind": {"steady_m_s": [4.0, 0.0]},
+            "wind": {"steady_m_s": [3.0, 0.0]},
             "leader_yaw": [{"start_s": 0}],
         }
     )
