@@ -18,6 +18,7 @@ from masc.formation.control import (
     slot_terms,
     to_commands,
 )
+from masc.formation.metrics import _connected
 from masc.formation.runner import simulate
 from masc.scenario.formation import AvoidanceModel, FormationScenario, ShapeSegment, UAVInit, UAVState, YawSegment
 
@@ -110,3 +111,12 @@ def test_side_swap_keeps_separation_above_the_hard_radius() -> None:
     assert m["convergence_time_s"]["switch_100s_swapped"] is not None  # the swap completes
     # Without avoidance the same manoeuvre collides: the test can fail.
     assert simulate(_side_swap(False)).metrics["min_separation_m"] < 5.0
+
+
+def test_connectivity_of_a_stack_of_graphs() -> None:
+    chain = np.zeros((4, 4), dtype=bool)
+    for i in range(3):
+        chain[i, i + 1] = True  # 0-1-2-3, one direction only
+    split = chain.copy()
+    split[1, 2] = False
+    assert _connected(np.stack([chain, split, np.ones((4, 4), dtype=bool)])).tolist() == [True, False, True]

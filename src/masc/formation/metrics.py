@@ -18,8 +18,6 @@ from typing import Any
 
 import numpy as np
 
-from masc.comms.network import is_connected
-from masc.core.geometry import pairwise_distances, rotation_en
 from masc.formation.control import SAT_CHANNELS
 from masc.formation.schedules import ShapeSchedule
 from masc.vehicles.envelope import envelope_violations
@@ -41,17 +39,19 @@ def formation_errors(
     t: np.ndarray, pos: np.ndarray, vel: np.ndarray, leader: int, shapes: ShapeSchedule, fixed: bool
 ) -> np.ndarray:
     """(T, n) error of every UAV to its slot (the leader's column is 0)."""
-    n = pos.shape[1]
-    out = np.zeros((len(t), n))
-    chi = np.arctan2(vel[:, leader, 0], vel[:, leader, 1])
-    idx = np.searchsorted(shapes.starts, t, side="right") - 1
-    idx = np.maximum(idx, 0)
-    for k in range(len(t)):
-        offs = shapes.offsets[idx[k]]
-        rel = offs - offs[leader]
-        rot = np.eye(3) if fixed else rotation_en(float(chi[k]))
-        slots = pos[k, leader] + rel @ rot.T
-        out[k] = np.linalg.norm(pos[k] - slots, axis=1)
+    idx = np.maximum(np.searchsorted(shapes.starts, t, side="right") - 1, 0)
+    offs = shapes.offsets[idx]  # (T, n, 3)
+    rel = offs - offs[:, leader : leader + 1]
+    if fixed:
+        slot_rel = rel
+    else:
+        chi = np.arctan2(vel[:, leader, 0], vel[:, leader, 1])[:, None]
+        c, s = np.cos(chi), np.sin(chi)
+        # TT(chi) (right, forward, up) -> (East, North, up), as masc.core.geometry.rotation_en.
+        slot_rel = np.stack(
+            [c * rel[..., 0] + s * rel[..., 1], -s * rel[..., 0] + c * rel[..., 1], rel[..., 2]], axis=-1
+        )
+    out = np.linalg.norm(pos - pos[:, leader : leader + 1] - slot_rel, axis=2)
     out[:, leader] = 0.0
     return out
 
@@ -135,12 +135,13 @@ def compute_metrics(
     rms["turn"] = _rms(err[settled & turning][:, followers]) if followers and turning.any() else None
 
     pairs = np.triu_indices(n, 1)
-    dist = np.stack([pairwise_distances(p)[pairs] for p in pos]) if n > 1 else np.zeros((len(t), 0))
+    full = np.linalg.norm(pos[:, :, None, :] - pos[:, None, :, :], axis=3)  # (T, n, n)
+    dist = full[:, pairs[0], pairs[1]]
     min_sep = dist.min(axis=1) if n > 1 else np.full(len(t), np.inf)
     dt = np.diff(t)
     inside = (min_sep[1:] < r_a_m) | (min_sep[:-1] < r_a_m)
     viol = envelope_violations(t, v_air, psi, limits, phi=phi, gamma=gamma)
-    connected = np.array([is_connected(_adjacency(p, r_c_m)) for p in pos])
+    connected = _connected(full <= r_c_m)
     sat = {ch: (float(flags[..., j].mean()) if flags.size else 0.0) for j, ch in enumerate(SAT_CHANNELS)}
     metrics: dict[str, Any] = {
         "rms_error_m": rms,
@@ -169,10 +170,17 @@ def convergence_bounds(
     return out
 
 
-def _adjacency(p: np.ndarray, r: float) -> np.ndarray:
-    adj = pairwise_distances(p) <= r
-    np.fill_diagonal(adj, False)
-    return adj
+def _connected(adj: np.ndarray) -> np.ndarray:
+    """(T,) whether each (n, n) adjacency of the stack (T, n, n) is connected (transitive closure by squaring)."""
+    n = adj.shape[1]
+    if n <= 1:
+        return np.ones(adj.shape[0], dtype=bool)
+    reach = (adj | adj.transpose(0, 2, 1) | np.eye(n, dtype=bool)[None]).astype(np.int64)
+    steps = 1
+    while steps < n:
+        reach = (np.matmul(reach, reach) > 0).astype(np.int64)
+        steps *= 2
+    return np.asarray(reach[:, 0, :].all(axis=1))
 
 
 def _rms(x: np.ndarray) -> float | None:

@@ -253,7 +253,10 @@ def simulate(s: FormationScenario, progress: Callable[[float], None] | None = No
     cmds[-1] = cmds[-2] if n_steps else cmds[-1]
     t = np.arange(n_steps + 1) * dt
     winds = np.array([wind.at(float(tk)) for tk in t]) if not calm else np.zeros((n_steps + 1, 4))
-    vel = np.stack([ground_velocity(states[k], float(t[k])) for k in range(n_steps + 1)])
+    v_all, g_all, p_all = states[:, :, cols.v], states[:, :, cols.gamma], states[:, :, cols.psi]
+    horiz = v_all * np.cos(g_all)
+    vel = np.stack([horiz * np.sin(p_all), horiz * np.cos(p_all), v_all * np.sin(g_all)], axis=2)
+    vel[:, :, :2] += winds[:, None, :2]
     followers = [a for a in agents if isinstance(a, FollowerNode)]
     flags = (
         np.stack([np.stack(f.flags) for f in followers], axis=1)
