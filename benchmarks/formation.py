@@ -85,13 +85,13 @@ def steady_wind(speed: float, from_deg: float) -> FormationScenario:
     )
 
 
-def gusts(sigma: float, seed: int) -> FormationScenario:
+def gusts(sigma: float, seed: int, leader_path: str = "air") -> FormationScenario:
     return FormationScenario.model_validate(
         {
             **nominal().model_dump(),
-            "name": f"OU gusts sigma {sigma} m/s seed {seed}",
+            "name": f"OU gusts {sigma} m/s seed {seed} {leader_path}",
             "seed": seed,
-            "leader_path": "ground",
+            "leader_path": leader_path,
             "wind": {"gusts": {"sigma_m_s": sigma, "tau_s": 20.0}},
         }
     )
@@ -173,7 +173,9 @@ def main(argv: list[str] | None = None) -> int:
     winds += [(sp, d) for sp in speeds if sp > 0 for d in range(0, 360, 45)]
     wind_res = _pool_map([steady_wind(sp, d) for sp, d in winds], args.workers)
     gust_seeds = range(2) if args.quick else range(5)
-    gust_res = _pool_map([gusts(sg, k) for sg in (0.5, 1.0) for k in gust_seeds], args.workers)
+    gust_res = _pool_map(
+        [gusts(sg, k, lp) for lp in ("air", "ground") for sg in (0.5, 1.0) for k in gust_seeds], args.workers
+    )
 
     rand_min_sep = min(r["min_separation_m"] for r in rand)
     rand_viol = sum(r["limit_violations"] for r in rand)

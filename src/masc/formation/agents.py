@@ -5,13 +5,16 @@ vehicle state row, ``sensed`` its own GPS ground velocity (3,), ``inbox`` the me
 
 Broadcasts (one per control step, to every UAV within Rc):
 
-* leader: ``[t, p (3), v (3), a (3), r_plan]``: position, ground velocity, ground acceleration (finite
-  difference of its own ground velocity over the last control step: the mean over the step, which a
-  bank-angle estimate sampled at the step instant is not when commands are held between steps), and the
-  turn rate of its flight plan (rad/s). Followers rotate the formation frame at ``r_plan``: it announces a
-  turn as it is commanded, about one autopilot lag before the leader's track bends, which is the lag with
-  which a follower realises the slot's new velocity; turn-entry and turn-exit errors shrink by about half;
-* follower: ``[t, p (3), v (3)]`` followed by the freshest leader broadcast it knows (11 values, with the
+* leader: ``[t, p (3), v (3), a (3), r_plan, w (2)]``: position, ground velocity, acceleration (finite
+  difference over the last control step of the velocity it controls: ground velocity when ground-referenced,
+  air velocity otherwise, so that gusts do not enter it; the mean over the step, which a bank-angle estimate
+  sampled at the step instant is not when commands are held between steps), the turn rate of its flight
+  plan (rad/s) and, when air-referenced, its wind estimate: the follower adds the change from that wind to
+  the wind it measures now (a uniform air mass) to the leader's velocity. Followers rotate the formation
+  frame at ``r_plan`` (for an air-referenced leader converted to its ground-track rate): it announces a turn
+  as it is commanded, about one autopilot lag before the leader's track bends, which is the lag with which a
+  follower realises the slot's new velocity; the turn-entry error peak drops from 4.4 m to 0.8 m;
+* follower: ``[t, p (3), v (3)]`` followed by the freshest leader broadcast it knows (13 values, with the
   leader's time stamp): a relay, so that a follower beyond Rc from the leader still hears it through a
   neighbour (multi-hop, one control step per hop).
 
@@ -160,14 +163,17 @@ class LeaderNode:
     def act(self, t: float, own: np.ndarray, sensed: np.ndarray, inbox: list[Message]) -> tuple[np.ndarray, list]:
         c = self.cols
         ground = np.asarray(sensed, dtype=float)
-        acc = np.zeros(3) if self._prev_v is None else (ground - self._prev_v) / self.dt
-        self._prev_v = ground
         chi = self.yaw.yaw(t)
         rate = self.yaw.rate(t)
         if self._wind is None:
             self._wind = _WindEstimator(self.dt)
         air = _air_velocity(own, c)
         w, _ = self._wind.update(ground, air)
+        # Acceleration of the part of the velocity the leader controls: its ground velocity when
+        # ground-referenced, its air velocity otherwise (gusts then reach followers through their own wind).
+        ref = ground if self.ground_referenced else air
+        acc = np.zeros(3) if self._prev_v is None else (ref - self._prev_v) / self.dt
+        self._prev_v = ref
         if not self.ground_referenced:
             # The plan turns the air heading; the formation frame follows the ground track, which turns at
             # chi' = r V_a (V_a + w.u) / |V_g|^2 (u the unit air velocity).
@@ -196,7 +202,8 @@ class LeaderNode:
         else:
             cmd = np.array([self.airspeed_m_s, self.altitude_m, chi])
         p = own[[c.x, c.y, c.h]]
-        payload = np.concatenate([[t], p, ground, acc, [rate]])
+        w_pass = np.zeros(2) if self.ground_referenced else w
+        payload = np.concatenate([[t], p, ground, acc, [rate], w_pass])
         return cmd, [Message(sender=self.index, payload=payload, t_sent=t)]
 
 
@@ -224,7 +231,7 @@ class FollowerNode:
         law = self.law
         for m in inbox:
             pay = m.payload
-            lead = pay if m.sender == self.leader else (pay[7:18] if len(pay) >= 18 else None)
+            lead = pay if m.sender == self.leader else (pay[7:20] if len(pay) >= 20 else None)
             if lead is not None and (self.leader_msg is None or lead[0] > self.leader_msg[0]):
                 self.leader_msg = lead
             self.neighbours[m.sender] = pay
@@ -232,7 +239,11 @@ class FollowerNode:
             self._wind = _WindEstimator(law.dt)
         ground = np.asarray(sensed, dtype=float)
         air = _air_velocity(own, c)
-        _, wind_acc = self._wind.update(ground, air)
+        # The wind acceleration is not fed forward: its finite-difference estimate is one step old, and gust
+        # increments are uncorrelated from step to step, so compensating it adds noise (benchmark: the RMS
+        # error in 1 m/s OU gusts drops from 6.8 m to 5.8 m without it).
+        wind_now, _ = self._wind.update(ground, air)
+        wind_acc = np.zeros(2)
         p_i = own[[c.x, c.y, c.h]]
 
         ids, ps, vs = [], [], []
@@ -264,8 +275,11 @@ class FollowerNode:
             msg = self.leader_msg
             age = t - msg[0]
             a_l = msg[7:10]
-            v_l = msg[4:7] + a_l * age
-            p_l = msg[1:4] + msg[4:7] * age + 0.5 * a_l * age * age
+            # Wind the leader does not reject (air-referenced leader): the air mass moved on since it sent,
+            # and this follower measures the wind now (uniform wind field).
+            dw = np.array([wind_now[0] - msg[11], wind_now[1] - msg[12], 0.0]) if msg[11] or msg[12] else 0.0
+            v_l = msg[4:7] + a_l * age + dw
+            p_l = msg[1:4] + msg[4:7] * age + 0.5 * a_l * age * age + 0.5 * dw * age
             chi = math.atan2(v_l[0], v_l[1])
             # The leader's planned turn rate anticipates its turn by about its own autopilot lag, which
             # matches this follower's lag in realising the slot motion (see the module docstring).
