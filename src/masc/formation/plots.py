@@ -163,7 +163,7 @@ def separation(a: dict[str, np.ndarray], s: FormationScenario, path: Path) -> Pa
     ax.set_xlabel("time (s)")
     ax.set_ylabel("separation (m)")
     ax.grid(alpha=0.3)
-    ax.legend(loc="upper right", fontsize=8)
+    ax.legend(loc="lower right", fontsize=8, ncol=2, framealpha=0.9)
     ax.set_title(f"Pairwise separation (min {float(a['min_separation_m'].min()):.1f} m)")
     return save_figure(fig, path)
 
