@@ -129,6 +129,14 @@ def summarise(s: FormationScenario) -> dict[str, Any]:
     }
 
 
+def _compact(r: dict[str, Any]) -> dict[str, Any]:
+    """One random-start run in a line: the figures the targets look at."""
+    keys = ("name", "rms_straight_m", "rms_turn_m", "min_separation_m", "limit_violations", "switches_within_bound")
+    out = {k: r[k] for k in keys}
+    out["convergence_s"] = {c["event"]: c["convergence_s"] for c in r["convergence"]}
+    return out
+
+
 def _pool_map(scenarios: list[FormationScenario], workers: int) -> list[dict[str, Any]]:
     with ProcessPoolExecutor(max_workers=workers) as pool:
         return list(pool.map(summarise, scenarios, chunksize=2))
@@ -253,7 +261,7 @@ def main(argv: list[str] | None = None) -> int:
             "rms_straight_m": rs,
             "rms_turn_m": _stats([r["rms_turn_m"] for r in rand]),
             "switches_within_bound": sum(r["switches_within_bound"] for r in rand),
-            "runs": rand,
+            "runs": [_compact(r) for r in rand],
         },
         "steady_wind": wind_res,
         "gusts": gust_res,
