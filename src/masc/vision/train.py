@@ -1,0 +1,344 @@
+"""A numpy Viola-Jones trainer: Gentle AdaBoost stumps on Haar features, a cascade of stages, hard negatives.
+
+Each stage ``s`` is trained on the positives and negatives that pass stages ``0..s-1``. Gentle AdaBoost
+(Friedman, Hastie and Tibshirani, Ann. Stat. 2000) fits, in round ``m``, the weighted least-squares stump
+
+.. math::  f_m(x) = a\\,[h_j(x) < t] + b\\,[h_j(x) \\ge t], \\quad a = \\frac{\\sum_{h<t} w y}{\\sum_{h<t} w},
+           \\; b = \\frac{\\sum_{h \\ge t} w y}{\\sum_{h \\ge t} w}
+
+over every feature ``j`` and split ``t`` (the gain :math:`S_L^2/W_L + S_R^2/W_R` is maximised over the sorted
+feature values), then updates :math:`F \\leftarrow F + f_m`, :math:`w_i \\leftarrow w_i e^{-y_i f_m(x_i)}`.
+Labels ``y`` are +1 (drone) and -1. The stage threshold :math:`\\theta` is set so that a fraction
+``min_hit_rate`` of the positives has :math:`F \\ge \\theta`; rounds stop when the false-alarm rate of the
+negatives at :math:`\\theta` is at most ``max_false_alarm`` (Viola and Jones, CVPR 2001).
+
+Negatives for stage ``s`` are windows that the current cascade accepts, mined from synthetic frames: frames
+without drones, and frames with drones where only windows with IoU < 0.3 to every drone count (so windows
+much larger than a small drone, or half on it, are learnt as negatives). Positives are drones rendered on
+random backgrounds, cropped to their square box with small jitter and brought to 16x16 by the same bilinear
+resize as the detector's image pyramid.
+
+Symbols -> names: :math:`h_j` ``values[j]``, :math:`w` ``w``, :math:`F` ``score``, :math:`\\theta`
+``Stage.threshold``, ``t`` ``Stage.split``, ``a, b`` ``Stage.left, Stage.right``.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field, replace
+from typing import Any
+
+import cv2
+import numpy as np
+
+from masc.core.rng import Generator, make_rng, streams
+from masc.vision import synth
+from masc.vision.haar import (
+    Cascade,
+    HaarFeature,
+    Stage,
+    evaluate_patches,
+    feature_matrix,
+    generate_features,
+    patch_norm,
+    pyramid_scales,
+    scan_image,
+    training_values,
+)
+
+
+@dataclass(frozen=True)
+class Preset:
+    """What and how to train; every classifier is reproducible from its preset (and seed)."""
+
+    name: str
+    n_pos: int
+    n_neg: int
+    backgrounds: tuple[str, ...] = ("outdoor", "treeline", "cloudy", "sky")
+    n_stages: int = 16
+    min_hit_rate: float = 0.995
+    max_false_alarm: float = 0.4
+    max_weak: int = 60
+    n_features: int = 2500
+    pos_size_px: tuple[float, float] = (16.0, 100.0)
+    jitter: float = 0.04
+    hard_fraction: float = 0.6
+    mine_scale_factor: float = 1.15
+    seed: int = 1
+    window: int = 16
+    description: str = ""
+
+
+PRESETS: dict[str, Preset] = {
+    "outdoor": Preset("outdoor", 3000, 11000, seed=11, description=(
+        "Quadrotor detection in outdoor environments (sky, clouds, treelines), 3000 positives and 11000 "
+        "negatives per stage (seed classifier: outdoor_PGR_3000_11000)")),
+    "outdoor-small": Preset("outdoor-small", 1600, 6000, n_stages=14, seed=12, description=(
+        "Quadrotor detection in outdoor environments, 1600 positives and 6000 negatives per stage "
+        "(seed classifier: outdoor_PGR_1600_6000)")),
+    "sky": Preset("sky", 3000, 7000, backgrounds=("sky", "cloudy"), n_stages=12, seed=13, description=(
+        "Quadrotor detection against sky backgrounds, 3000 positives and 7000 negatives per stage "
+        "(seed classifier: sky_PGR_300_7000_12)")),
+    "tiny": Preset("tiny", 300, 600, n_stages=3, max_weak=12, n_features=400, seed=5,
+                   description="A tiny cascade for tests"),
+}
+
+FILE_NAMES = {
+    "outdoor": "masc_quadrotor_outdoor_3000_11000.xml",
+    "outdoor-small": "masc_quadrotor_outdoor_1600_6000.xml",
+    "sky": "masc_quadrotor_sky_3000_7000.xml",
+}
+
+
+@dataclass
+class TrainReport:
+    preset: dict[str, Any]
+    stages: list[dict[str, Any]] = field(default_factory=list)
+    n_weak: int = 0
+    train_time_s: float = 0.0
+    final_false_alarm: float = 1.0
+    final_hit_rate: float = 1.0
+    stopped: str = ""
+
+
+# ----------------------------------------------------------------------------------------------------------
+# samples
+
+
+def to_gray(img: np.ndarray) -> np.ndarray:
+    return img if img.ndim == 2 else cv2.cvtColor(img, cv2.COLOR_BGR2GRAY)
+
+
+def _jpeg(img: np.ndarray, rng: Generator) -> np.ndarray:
+    if rng.random() < 0.5:
+        ok, buf = cv2.imencode(".jpg", img, [cv2.IMWRITE_JPEG_QUALITY, int(rng.integers(70, 96))])
+        if ok:
+            return cv2.imdecode(buf, cv2.IMREAD_UNCHANGED)
+    return img
+
+
+def window_patch(gray: np.ndarray, box: synth.Box, win: int) -> np.ndarray | None:
+    """The ``win x win`` patch the detector would see for a square box: bilinear resize of the image by
+    ``win / side`` (as the pyramid does) and a crop at the scaled corner."""
+    x, y, s, _ = box
+    scale = s / win
+    pad = int(np.ceil(2 * scale)) + 2
+    x0, y0 = int(np.floor(x)) - pad, int(np.floor(y)) - pad
+    x1, y1 = int(np.ceil(x + s)) + pad, int(np.ceil(y + s)) + pad
+    h, w = gray.shape
+    if x0 < 0 or y0 < 0 or x1 > w or y1 > h:
+        return None
+    crop = gray[y0:y1, x0:x1]
+    cw, ch = round(crop.shape[1] / scale), round(crop.shape[0] / scale)
+    small = cv2.resize(crop, (cw, ch), interpolation=cv2.INTER_LINEAR)
+    px, py = int(round((x - x0) / scale)), int(round((y - y0) / scale))
+    patch = small[py : py + win, px : px + win]
+    return patch if patch.shape == (win, win) else None
+
+
+def make_positives(preset: Preset, n: int, rng: Generator) -> np.ndarray:
+    """``n`` positive patches (n, win, win) uint8 of drones on random backgrounds."""
+    win = preset.window
+    bgs = [synth.make_background(rng, 320, 240, str(rng.choice(preset.backgrounds))) for _ in range(24)]
+    out: list[np.ndarray] = []
+    while len(out) < n:
+        bg = bgs[int(rng.integers(len(bgs)))]
+        s = float(np.exp(rng.uniform(np.log(preset.pos_size_px[0]), np.log(preset.pos_size_px[1]))))
+        c = int(np.ceil(s * 1.6)) + 8
+        sy = min(synth.sky_limit(bg) + 10, bg.shape[0])
+        if bg.shape[1] <= c:
+            continue
+        x0 = int(rng.integers(0, bg.shape[1] - c))
+        y0 = int(rng.integers(0, max(sy - c, 1))) if sy > c else int(rng.integers(0, max(bg.shape[0] - c, 1)))
+        tile = bg[y0 : y0 + c, x0 : x0 + c]
+        if tile.shape[:2] != (c, c):
+            continue
+        if rng.random() < 0.5:
+            tile = tile[:, ::-1]
+        pose = synth.random_pose(rng, c / 2, c / 2, s)
+        img = synth.render_frame(np.ascontiguousarray(tile), [pose], rng)
+        img = _jpeg(img, rng)
+        j = preset.jitter * s
+        side = s * float(np.exp(rng.uniform(-preset.jitter, preset.jitter)))
+        box = (c / 2 - side / 2 + rng.uniform(-j, j), c / 2 - side / 2 + rng.uniform(-j, j), side, side)
+        p = window_patch(to_gray(img), box, win)
+        if p is not None:
+            out.append(p)
+    return np.stack(out)
+
+
+def mining_frame(preset: Preset, rng: Generator) -> tuple[np.ndarray, list[synth.Box]]:
+    """A frame to mine negatives from: with drones (hard negatives) or without."""
+    kind = str(rng.choice(preset.backgrounds))
+    n_drones: tuple[int, int] = (1, 3) if rng.random() < preset.hard_fraction else (0, 0)
+    img, boxes = synth.random_frame(rng, 640, 480, n_drones, (12.0, 140.0), kind)
+    return to_gray(_jpeg(img, rng)), boxes
+
+
+def _ious(corners: np.ndarray, side: float, box: synth.Box) -> np.ndarray:
+    x0, y0 = corners[:, 0], corners[:, 1]
+    ix = np.clip(np.minimum(x0 + side, box[0] + box[2]) - np.maximum(x0, box[0]), 0, None)
+    iy = np.clip(np.minimum(y0 + side, box[1] + box[3]) - np.maximum(y0, box[1]), 0, None)
+    inter = ix * iy
+    return np.asarray(inter / (side * side + box[2] * box[3] - inter))
+
+
+def mine_negatives(
+    cascade: Cascade, preset: Preset, n: int, rng: Generator, rate_hint: float = 1.0, max_frames: int = 400,
+    min_frames: int = 30,
+) -> tuple[np.ndarray, float]:
+    """Up to ``n`` windows accepted by ``cascade`` with IoU < 0.3 to every drone; and the acceptance rate.
+
+    ``rate_hint`` (the expected acceptance rate) sets how many random windows per pyramid level are evaluated,
+    so that the negatives come from at least ``min_frames`` frames.
+    """
+    win = preset.window
+    got: list[np.ndarray] = []
+    count, scanned = 0, 0
+    for _ in range(max_frames):
+        gray, boxes = mining_frame(preset, rng)
+        scales = pyramid_scales((gray.shape[1], gray.shape[0]), (win, win), preset.mine_scale_factor, win, 220)
+        cap = int(np.ceil(n / (min_frames * len(scales)) / max(rate_hint, 1e-9)))
+        for scale in scales:
+            step = 2 if scale <= 2 else 1
+            corners, patches, _ = scan_image(cascade, gray, scale, step, max_windows=cap, rng=rng)
+            lh = round(gray.shape[0] / scale) - win + 1
+            lw = round(gray.shape[1] / scale) - win + 1
+            scanned += min(((lh + step - 1) // step) * ((lw + step - 1) // step), cap)
+            if not len(corners):
+                continue
+            keep = np.ones(len(corners), bool)
+            for b in boxes:
+                keep &= _ious(corners * scale, win * scale, b) < 0.3
+            got.append(patches[keep])
+            count += int(keep.sum())
+        if count >= n:
+            break
+    allp = np.concatenate(got) if got else np.zeros((0, win, win), np.uint8)
+    if len(allp) > n:
+        allp = allp[np.sort(rng.choice(len(allp), n, replace=False))]
+    rate = float(count) / max(scanned, 1)
+    return allp, rate
+
+
+# ----------------------------------------------------------------------------------------------------------
+# boosting
+
+
+def _fit_stump(
+    order: np.ndarray, distinct: np.ndarray, values: np.ndarray, w: np.ndarray, y: np.ndarray, chunk: int = 256
+) -> tuple[int, float, float, float]:
+    """Best Gentle AdaBoost stump: (feature row, split, left vote, right vote)."""
+    wy = w * y
+    wt, st = float(w.sum()), float(wy.sum())
+    best = (-np.inf, 0, 0)
+    for c0 in range(0, order.shape[0], chunk):
+        o = order[c0 : c0 + chunk]
+        wl = np.cumsum(w[o], axis=1)[:, :-1]
+        sl = np.cumsum(wy[o], axis=1)[:, :-1]
+        wr = wt - wl
+        sr = st - sl
+        gain = sl * sl / np.maximum(wl, 1e-12) + sr * sr / np.maximum(wr, 1e-12)
+        gain[~distinct[c0 : c0 + chunk]] = -np.inf
+        j = int(np.argmax(gain))
+        r, c = divmod(j, gain.shape[1])
+        if gain[r, c] > best[0]:
+            best = (float(gain[r, c]), c0 + r, c)
+    _, row, col = best
+    v0 = values[row, order[row, col]]
+    v1 = values[row, order[row, col + 1]]
+    split = np.float32((np.float64(v0) + np.float64(v1)) / 2.0)
+    if not (v0 < split <= v1):
+        split = v1
+    left = values[row] < split
+    a = float((wy[left]).sum() / max(w[left].sum(), 1e-12))
+    b = float((wy[~left]).sum() / max(w[~left].sum(), 1e-12))
+    return row, float(split), a, b
+
+
+def train_stage(
+    pos: np.ndarray, neg: np.ndarray, feats: list[HaarFeature], preset: Preset
+) -> tuple[Stage, dict[str, Any]]:
+    """Boost one stage until its false-alarm rate at hit rate ``min_hit_rate`` is at most ``max_false_alarm``."""
+    win = preset.window
+    fmat = feature_matrix(feats, win, win)
+    samples = np.concatenate([pos, neg])
+    values = training_values(samples, fmat)  # (nf, n)
+    y = np.concatenate([np.ones(len(pos)), -np.ones(len(neg))])
+    w = np.where(y > 0, 0.5 / len(pos), 0.5 / len(neg))
+    order = np.argsort(values, axis=1, kind="stable").astype(np.int32)
+    sv = np.take_along_axis(values, order, axis=1)
+    distinct = sv[:, 1:] > sv[:, :-1]
+    del sv
+    score = np.zeros(len(y))
+    rows, splits, lefts, rights = [], [], [], []
+    thr, fa, hr = 0.0, 1.0, 1.0
+    for _m in range(preset.max_weak):
+        row, split, a, b = _fit_stump(order, distinct, values, w, y)
+        f = np.where(values[row] < np.float32(split), np.float32(a), np.float32(b)).astype(np.float64)
+        score += f
+        w *= np.exp(-y * f)
+        w /= w.sum()
+        rows.append(row)
+        splits.append(split)
+        lefts.append(a)
+        rights.append(b)
+        ps = np.sort(score[: len(pos)])
+        k = int(np.floor((1.0 - preset.min_hit_rate) * len(pos)))
+        thr = float(np.nextafter(np.float32(ps[k]), np.float32(-np.inf)))
+        fa = float(np.mean(score[len(pos) :] >= thr))
+        hr = float(np.mean(score[: len(pos)] >= thr))
+        if fa <= preset.max_false_alarm and len(rows) >= 2:
+            break
+    stage = Stage(thr, np.array(rows, int), np.array(splits, np.float32), np.array(lefts, np.float32),
+                  np.array(rights, np.float32))
+    return stage, {"n_weak": len(rows), "hit_rate": hr, "false_alarm": fa}
+
+
+def train(preset: Preset, progress: Callable[[float], None] | None = None) -> tuple[Cascade, TrainReport]:
+    """Train a cascade from ``preset``; deterministic for a given preset (its seed)."""
+    started = time.perf_counter()
+    rs = streams(preset.seed, ["positives", "mining", "features"])
+    win = preset.window
+    pool = generate_features(win, win)
+    cascade = Cascade(win, win, [], [])
+    report = TrainReport(preset=asdict(preset))
+    pos_all = make_positives(preset, int(preset.n_pos * 1.15), rs["positives"])
+    _, valid = patch_norm(pos_all)
+    pos_all = pos_all[valid]  # OpenCV never evaluates windows with sigma <= 10 grey levels
+    rate_hint = 1.0
+    for s in range(preset.n_stages):
+        acc, _, _ = evaluate_patches(cascade, pos_all)
+        pos = pos_all[acc][: preset.n_pos]
+        neg, rate = mine_negatives(cascade, preset, preset.n_neg, rs["mining"], rate_hint)
+        if len(neg) < max(50, preset.n_neg // 20):
+            report.stopped = f"stage {s}: only {len(neg)} negatives left to mine (acceptance rate {rate:.2e})"
+            break
+        pick = rs["features"].choice(len(pool), min(preset.n_features, len(pool)), replace=False)
+        stage_feats = [pool[i] for i in pick]
+        stage, info = train_stage(pos, neg, stage_feats, preset)
+        base = len(cascade.features)
+        cascade.features.extend(stage_feats[int(r)] for r in stage.feature)
+        stage.feature = np.arange(base, base + len(stage.feature))
+        cascade.stages.append(stage)
+        info.update(stage=s, n_pos=int(len(pos)), n_neg=int(len(neg)), acceptance_before=rate)
+        report.stages.append(info)
+        rate_hint = max(rate * info["false_alarm"], 1e-7)
+        if progress is not None:
+            progress((s + 1) / preset.n_stages)
+    else:
+        report.stopped = f"reached {preset.n_stages} stages"
+    acc, _, _ = evaluate_patches(cascade, pos_all)
+    report.final_hit_rate = float(acc.mean())
+    _, rate = mine_negatives(cascade, preset, 10**9, make_rng(preset.seed + 1000), 1e-9, max_frames=3)
+    report.final_false_alarm = rate
+    report.n_weak = cascade.n_weak
+    report.train_time_s = time.perf_counter() - started
+    return cascade, report
+
+
+def preset(name: str, **overrides: Any) -> Preset:
+    if name not in PRESETS:
+        raise KeyError(f"unknown preset {name!r} (one of {sorted(PRESETS)})")
+    return replace(PRESETS[name], **overrides) if overrides else PRESETS[name]
