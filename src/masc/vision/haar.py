@@ -2,7 +2,8 @@
 
 A Haar feature is a weighted sum of up to three rectangle sums over a ``W x H`` window,
 
-.. math::  f(x) = \\frac{\\sum_k w_k \\, S(r_k)}{\\sigma_A}, \\qquad S(r) = I(y_1, x_1) - I(y_0, x_1) - I(y_1, x_0) + I(y_0, x_0)
+.. math::  f(x) = \\frac{\\sum_k w_k \\, S(r_k)}{\\sigma_A}, \\qquad
+           S(r) = I(y_1, x_1) - I(y_0, x_1) - I(y_1, x_0) + I(y_0, x_0)
 
 with :math:`I` the integral image (an extra zero row and column), and :math:`\\sigma_A = A\\,\\sigma`, where
 :math:`A = (W-2)(H-2)` and :math:`\\sigma` the standard deviation over the inner rectangle ``(1, 1, W-2, H-2)``:
@@ -175,8 +176,12 @@ def _eval_flat(
                 for k, (x, y, w, h, wt) in enumerate(cascade.features[int(fi)].rects):
                     if wt == 0.0:
                         continue
-                    s = (ii[b + ((y + h) * stride + x + w)] - ii[b + (y * stride + x + w)]
-                         - ii[b + ((y + h) * stride + x)] + ii[b + (y * stride + x)])
+                    s = (
+                        ii[b + ((y + h) * stride + x + w)]
+                        - ii[b + (y * stride + x + w)]
+                        - ii[b + ((y + h) * stride + x)]
+                        + ii[b + (y * stride + x)]
+                    )
                     term = np.float32(wt) * s.astype(np.float32)
                     val = term if k == 0 else (val + term).astype(np.float32)
                 val = (val * vnf[alive]).astype(np.float32)
@@ -212,7 +217,11 @@ def evaluate_patches(cascade: Cascade, patches: np.ndarray) -> tuple[np.ndarray,
 
 
 def scan_image(
-    cascade: Cascade, gray: np.ndarray, scale: float = 1.0, step: int = 2, max_windows: int | None = None,
+    cascade: Cascade,
+    gray: np.ndarray,
+    scale: float = 1.0,
+    step: int = 2,
+    max_windows: int | None = None,
     rng: np.random.Generator | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """All windows of one pyramid level accepted by the cascade.
@@ -239,8 +248,12 @@ def scan_image(
 
     def inner(a: np.ndarray) -> np.ndarray:
         f = a.reshape(-1)
-        return (f[base + (H - 1) * stride + W - 1] - f[base + stride + W - 1]
-                - f[base + (H - 1) * stride + 1] + f[base + stride + 1])
+        return (
+            f[base + (H - 1) * stride + W - 1]
+            - f[base + stride + W - 1]
+            - f[base + (H - 1) * stride + 1]
+            + f[base + stride + 1]
+        )
 
     vnf, valid = norm_factor(inner(ii), inner(sq), (W - 2) * (H - 2))
     keep = np.nonzero(valid)[0]
@@ -251,8 +264,9 @@ def scan_image(
     return corners, patches, last[passed == len(cascade.stages)]
 
 
-def pyramid_scales(size: tuple[int, int], window: tuple[int, int], scale_factor: float, min_size: int,
-                   max_size: int) -> list[float]:
+def pyramid_scales(
+    size: tuple[int, int], window: tuple[int, int], scale_factor: float, min_size: int, max_size: int
+) -> list[float]:
     """The scales OpenCV's ``detectMultiScale`` visits for an image of ``size`` = (w, h)."""
     out = []
     f = 1.0
@@ -279,21 +293,42 @@ def cascade_to_xml(cascade: Cascade, params: dict[str, float] | None = None) -> 
     p = {"minHitRate": 0.995, "maxFalseAlarm": 0.5, "maxWeakCount": 100, **(params or {})}
     used = sorted({int(f) for s in cascade.stages for f in s.feature})
     remap = {f: i for i, f in enumerate(used)}
-    lines = ['<?xml version="1.0"?>', "<opencv_storage>", '<cascade type_id="opencv-cascade-classifier">',
-             "  <stageType>BOOST</stageType>", "  <featureType>HAAR</featureType>",
-             f"  <height>{cascade.height}</height>", f"  <width>{cascade.width}</width>",
-             "  <stageParams>", "    <boostType>GAB</boostType>",
-             f"    <minHitRate>{p['minHitRate']}</minHitRate>", f"    <maxFalseAlarm>{p['maxFalseAlarm']}</maxFalseAlarm>",
-             "    <weightTrimRate>0.95</weightTrimRate>", "    <maxDepth>1</maxDepth>",
-             f"    <maxWeakCount>{int(p['maxWeakCount'])}</maxWeakCount></stageParams>",
-             "  <featureParams>", "    <maxCatCount>0</maxCatCount>", "    <featSize>1</featSize>",
-             "    <mode>ALL</mode></featureParams>", f"  <stageNum>{len(cascade.stages)}</stageNum>", "  <stages>"]
+    lines = [
+        '<?xml version="1.0"?>',
+        "<opencv_storage>",
+        '<cascade type_id="opencv-cascade-classifier">',
+        "  <stageType>BOOST</stageType>",
+        "  <featureType>HAAR</featureType>",
+        f"  <height>{cascade.height}</height>",
+        f"  <width>{cascade.width}</width>",
+        "  <stageParams>",
+        "    <boostType>GAB</boostType>",
+        f"    <minHitRate>{p['minHitRate']}</minHitRate>",
+        f"    <maxFalseAlarm>{p['maxFalseAlarm']}</maxFalseAlarm>",
+        "    <weightTrimRate>0.95</weightTrimRate>",
+        "    <maxDepth>1</maxDepth>",
+        f"    <maxWeakCount>{int(p['maxWeakCount'])}</maxWeakCount></stageParams>",
+        "  <featureParams>",
+        "    <maxCatCount>0</maxCatCount>",
+        "    <featSize>1</featSize>",
+        "    <mode>ALL</mode></featureParams>",
+        f"  <stageNum>{len(cascade.stages)}</stageNum>",
+        "  <stages>",
+    ]
     for i, st in enumerate(cascade.stages):
-        lines += [f"    <!-- stage {i} -->", "    <_>", f"      <maxWeakCount>{len(st.feature)}</maxWeakCount>",
-                  f"      <stageThreshold>{_g(st.threshold)}</stageThreshold>", "      <weakClassifiers>"]
+        lines += [
+            f"    <!-- stage {i} -->",
+            "    <_>",
+            f"      <maxWeakCount>{len(st.feature)}</maxWeakCount>",
+            f"      <stageThreshold>{_g(st.threshold)}</stageThreshold>",
+            "      <weakClassifiers>",
+        ]
         for fi, t, lv, rv in zip(st.feature, st.split, st.left, st.right, strict=True):
-            lines += ["        <_>", f"          <internalNodes>0 -1 {remap[int(fi)]} {_g(t)}</internalNodes>",
-                      f"          <leafValues>{_g(lv)} {_g(rv)}</leafValues></_>"]
+            lines += [
+                "        <_>",
+                f"          <internalNodes>0 -1 {remap[int(fi)]} {_g(t)}</internalNodes>",
+                f"          <leafValues>{_g(lv)} {_g(rv)}</leafValues></_>",
+            ]
         lines += ["      </weakClassifiers></_>"]
     lines += ["  </stages>", "  <features>"]
     for f in used:
@@ -339,6 +374,13 @@ def read_cascade(path: str | Path) -> Cascade:
             sp.append(float(nodes[3]))
             lv.append(float(leaves[0]))
             rv.append(float(leaves[1]))
-        stages.append(Stage(float(snode.findtext("stageThreshold") or 0.0), np.array(fi, int),
-                            np.array(sp, np.float32), np.array(lv, np.float32), np.array(rv, np.float32)))
+        stages.append(
+            Stage(
+                float(snode.findtext("stageThreshold") or 0.0),
+                np.array(fi, int),
+                np.array(sp, np.float32),
+                np.array(lv, np.float32),
+                np.array(rv, np.float32),
+            )
+        )
     return Cascade(width, height, feats, stages)

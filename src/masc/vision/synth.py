@@ -96,7 +96,7 @@ def _value_noise(rng: Generator, h: int, w: int, octaves: int = 5, base: int = 4
 def _texture(rng: Generator, h: int, w: int, colour: np.ndarray, contrast: float) -> np.ndarray:
     n = _value_noise(rng, h, w, octaves=6, base=8) - 0.5
     fine = rng.normal(0.0, 0.5, (h, w)).astype(np.float32)
-    fine = cv2.GaussianBlur(fine, (0, 0), 1.2)
+    fine = np.asarray(cv2.GaussianBlur(fine, (0, 0), 1.2))
     shade = 1.0 + contrast * (n + 0.6 * fine)
     return np.clip(colour[None, None, :] * shade[:, :, None], 0, 255).astype(np.float32)
 
@@ -119,8 +119,12 @@ def make_background(rng: Generator, width: int = 640, height: int = 480, kind: s
     img = zenith[None, None, :] + (horizon - zenith)[None, None, :] * t[:, None, None]
     img = np.repeat(img, w, axis=1).astype(np.float32)
     # clouds
-    cover = {"outdoor": rng.uniform(0.2, 0.6), "sky": rng.uniform(0.2, 0.7), "treeline": rng.uniform(0.1, 0.5),
-             "cloudy": rng.uniform(0.7, 0.95)}[kind]
+    cover = {
+        "outdoor": rng.uniform(0.2, 0.6),
+        "sky": rng.uniform(0.2, 0.7),
+        "treeline": rng.uniform(0.1, 0.5),
+        "cloudy": rng.uniform(0.7, 0.95),
+    }[kind]
     n = _value_noise(rng, h, w, octaves=6, base=3)
     thr = np.quantile(n, 1.0 - cover)
     alpha = np.clip((n - thr) / rng.uniform(0.05, 0.25), 0.0, 1.0)[:, :, None] * rng.uniform(0.5, 0.95)
@@ -136,11 +140,11 @@ def make_background(rng: Generator, width: int = 640, height: int = 480, kind: s
         for _ in range(n_crowns):
             c, r, a = rng.uniform(0, w), rng.uniform(8, 40), rng.uniform(4, 0.07 * h)
             profile -= a * np.exp(-(((xs - c) / r) ** 2))
-        profile += (cv2.GaussianBlur(rng.normal(0, 1, (1, w)).astype(np.float32), (0, 0), 2.0)[0] * 3.0)
+        profile += cv2.GaussianBlur(rng.normal(0, 1, (1, w)).astype(np.float32), (0, 0), 2.0)[0] * 3.0
         tree_col = np.array([rng.uniform(20, 60), rng.uniform(50, 100), rng.uniform(20, 60)], np.float32)
         trees = _texture(rng, h, w, tree_col, rng.uniform(0.4, 0.9))
-        mask = (np.arange(h, dtype=np.float32)[:, None] >= profile[None, :]).astype(np.float32)
-        mask = cv2.GaussianBlur(mask, (0, 0), 0.7)[:, :, None]
+        step = (np.arange(h, dtype=np.float32)[:, None] >= profile[None, :]).astype(np.float32)
+        mask = np.asarray(cv2.GaussianBlur(step, (0, 0), 0.7))[:, :, None]
         img = img * (1 - mask) + trees * mask
         g0 = y0 + rng.uniform(0.08, 0.2) * h
         if g0 < h:
@@ -240,9 +244,9 @@ def composite(img: np.ndarray, pose: DronePose) -> None:
     alpha, (x0, y0) = render_drone(pose)
     ix, iy = int(np.floor(x0)), int(np.floor(y0))
     fx, fy = x0 - ix, y0 - iy
-    m = np.float32([[1, 0, fx], [0, 1, fy]])
+    m = np.array([[1, 0, fx], [0, 1, fy]], np.float32)
     n = alpha.shape[0]
-    alpha = cv2.warpAffine(alpha, m, (n + 1, n + 1), flags=cv2.INTER_LINEAR)
+    alpha = np.asarray(cv2.warpAffine(alpha, m, (n + 1, n + 1), flags=cv2.INTER_LINEAR))
     h, w = img.shape[:2]
     xa, ya, xb, yb = max(ix, 0), max(iy, 0), min(ix + n + 1, w), min(iy + n + 1, h)
     if xa >= xb or ya >= yb:
@@ -346,8 +350,11 @@ def video_track(spec: VideoSpec, rng: Generator) -> list[DronePose | None]:
     base = random_pose(rng, 0, 0, 1.0)
     s0 = np.exp(rng.uniform(np.log(spec.size_px[0]), np.log(spec.size_px[1])))
     amp_s = rng.uniform(0.0, 0.3)
-    sizes = np.clip(s0 * (1 + amp_s * np.sin(2 * np.pi * t / rng.uniform(6, 14) + rng.uniform(0, 6))),
-                    spec.size_px[0], spec.size_px[1])
+    sizes = np.clip(
+        s0 * (1 + amp_s * np.sin(2 * np.pi * t / rng.uniform(6, 14) + rng.uniform(0, 6))),
+        spec.size_px[0],
+        spec.size_px[1],
+    )
     margin = sizes.max() / 2 + 4
     y_hi = 0.6 * h
     cx = np.empty(n)
@@ -363,16 +370,30 @@ def video_track(spec: VideoSpec, rng: Generator) -> list[DronePose | None]:
             heading = np.pi - heading
         if not (margin < nxt[1] < y_hi - margin):
             heading = -heading
-        pos = np.clip(pos + spec.speed_px_s / spec.fps * np.array([np.cos(heading), 0.5 * np.sin(heading)]),
-                      margin, [w - margin, y_hi - margin])
+        pos = np.clip(
+            pos + spec.speed_px_s / spec.fps * np.array([np.cos(heading), 0.5 * np.sin(heading)]),
+            margin,
+            [w - margin, y_hi - margin],
+        )
     yaw = base.yaw_deg + np.cumsum(rng.normal(0, 2.0, n))
     out: list[DronePose | None] = []
     for i in range(n):
         if spec.absent is not None and spec.absent[0] <= i < spec.absent[1]:
             out.append(None)
             continue
-        out.append(DronePose(float(cx[i]), float(cy[i]), float(sizes[i]), float(yaw[i]), base.roll_deg,
-                             base.pitch_deg, base.elevation_deg, base.design, base.grey))
+        out.append(
+            DronePose(
+                float(cx[i]),
+                float(cy[i]),
+                float(sizes[i]),
+                float(yaw[i]),
+                base.roll_deg,
+                base.pitch_deg,
+                base.elevation_deg,
+                base.design,
+                base.grey,
+            )
+        )
     return out
 
 
@@ -382,7 +403,7 @@ def write_video(path: str | Path, spec: VideoSpec, rng: Generator) -> list[list[
     path.parent.mkdir(parents=True, exist_ok=True)
     bg = make_background(rng, spec.width, spec.height, spec.background)
     track = video_track(spec, rng)
-    writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"MJPG"), spec.fps, (spec.width, spec.height))
+    writer = cv2.VideoWriter(str(path), cv2.VideoWriter.fourcc(*"MJPG"), spec.fps, (spec.width, spec.height))
     if not writer.isOpened():
         raise InputFileError(f"{path}: cannot open a video writer (MJPG)")
     boxes: list[list[Box]] = []
@@ -432,8 +453,14 @@ def iou(a: Box, b: Box) -> float:
 
 
 def write_test_set(
-    out: str | Path, rng: Generator, n_images: int = 20, n_empty: int = 5, video_frames: int = 100,
-    background: str = "outdoor", width: int = 640, height: int = 480,
+    out: str | Path,
+    rng: Generator,
+    n_images: int = 20,
+    n_empty: int = 5,
+    video_frames: int = 100,
+    background: str = "outdoor",
+    width: int = 640,
+    height: int = 480,
 ) -> dict[str, Any]:
     """A folder of images (png, each with a .json sidecar) and one video ``video.avi`` with its sidecar."""
     out = Path(out)
@@ -442,7 +469,8 @@ def write_test_set(
         img, boxes = random_frame(rng, width, height, (1, 2) if i < n_images else 0, background=background)
         p = out / "images" / f"frame_{i:04d}.png"
         cv2.imwrite(str(p), img)
-        write_sidecar(p, {"boxes": [list(b) for b in boxes]})
-    write_video(out / "video.avi", VideoSpec(n_frames=video_frames, width=width, height=height,
-                                             background=background), rng)
+        write_sidecar(p, {"boxes": [list(b) for b in boxes], "independent": True})
+    write_video(
+        out / "video.avi", VideoSpec(n_frames=video_frames, width=width, height=height, background=background), rng
+    )
     return {"images": n_images + n_empty, "video_frames": video_frames, "folder": str(out)}

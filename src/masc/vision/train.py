@@ -24,13 +24,16 @@ Symbols -> names: :math:`h_j` ``values[j]``, :math:`w` ``w``, :math:`F` ``score`
 
 from __future__ import annotations
 
+import tempfile
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
 from typing import Any
 
 import cv2
 import numpy as np
+from scipy import sparse
 
 from masc.core.rng import Generator, make_rng, streams
 from masc.vision import synth
@@ -45,6 +48,7 @@ from masc.vision.haar import (
     pyramid_scales,
     scan_image,
     training_values,
+    write_cascade,
 )
 
 
@@ -56,32 +60,68 @@ class Preset:
     n_pos: int
     n_neg: int
     backgrounds: tuple[str, ...] = ("outdoor", "treeline", "cloudy", "sky")
-    n_stages: int = 16
-    min_hit_rate: float = 0.995
-    max_false_alarm: float = 0.4
-    max_weak: int = 60
-    n_features: int = 2500
+    n_stages: int = 20
+    min_hit_rate: float = 0.997
+    max_false_alarm: float = 0.45
+    max_weak: int = 80
+    early_weak: tuple[int, ...] = (3, 6, 12)
+    n_features: int = 2000
     pos_size_px: tuple[float, float] = (16.0, 100.0)
     jitter: float = 0.04
     hard_fraction: float = 0.6
     mine_scale_factor: float = 1.15
+    mining_backgrounds: int = 60
     seed: int = 1
     window: int = 16
     description: str = ""
 
 
 PRESETS: dict[str, Preset] = {
-    "outdoor": Preset("outdoor", 3000, 11000, seed=11, description=(
-        "Quadrotor detection in outdoor environments (sky, clouds, treelines), 3000 positives and 11000 "
-        "negatives per stage (seed classifier: outdoor_PGR_3000_11000)")),
-    "outdoor-small": Preset("outdoor-small", 1600, 6000, n_stages=14, seed=12, description=(
-        "Quadrotor detection in outdoor environments, 1600 positives and 6000 negatives per stage "
-        "(seed classifier: outdoor_PGR_1600_6000)")),
-    "sky": Preset("sky", 3000, 7000, backgrounds=("sky", "cloudy"), n_stages=12, seed=13, description=(
-        "Quadrotor detection against sky backgrounds, 3000 positives and 7000 negatives per stage "
-        "(seed classifier: sky_PGR_300_7000_12)")),
-    "tiny": Preset("tiny", 300, 600, n_stages=3, max_weak=12, n_features=400, seed=5,
-                   description="A tiny cascade for tests"),
+    "outdoor": Preset(
+        "outdoor",
+        3000,
+        11000,
+        seed=11,
+        description=(
+            "Quadrotor detection in outdoor environments (sky, clouds, treelines), 3000 positives and 11000 "
+            "negatives per stage (seed classifier: outdoor_PGR_3000_11000)"
+        ),
+    ),
+    "outdoor-small": Preset(
+        "outdoor-small",
+        1600,
+        6000,
+        n_stages=18,
+        seed=12,
+        description=(
+            "Quadrotor detection in outdoor environments, 1600 positives and 6000 negatives per stage "
+            "(seed classifier: outdoor_PGR_1600_6000)"
+        ),
+    ),
+    "sky": Preset(
+        "sky",
+        3000,
+        7000,
+        backgrounds=("sky", "cloudy"),
+        n_stages=16,
+        seed=13,
+        description=(
+            "Quadrotor detection against sky backgrounds, 3000 positives and 7000 negatives per stage "
+            "(seed classifier: sky_PGR_300_7000_12)"
+        ),
+    ),
+    "tiny": Preset(
+        "tiny",
+        300,
+        600,
+        n_stages=3,
+        max_weak=12,
+        n_features=400,
+        seed=5,
+        mining_backgrounds=4,
+        early_weak=(),
+        description="A tiny cascade for tests",
+    ),
 }
 
 FILE_NAMES = {
@@ -114,7 +154,7 @@ def _jpeg(img: np.ndarray, rng: Generator) -> np.ndarray:
     if rng.random() < 0.5:
         ok, buf = cv2.imencode(".jpg", img, [cv2.IMWRITE_JPEG_QUALITY, int(rng.integers(70, 96))])
         if ok:
-            return cv2.imdecode(buf, cv2.IMREAD_UNCHANGED)
+            return np.asarray(cv2.imdecode(buf, cv2.IMREAD_UNCHANGED))
     return img
 
 
@@ -168,12 +208,39 @@ def make_positives(preset: Preset, n: int, rng: Generator) -> np.ndarray:
     return np.stack(out)
 
 
-def mining_frame(preset: Preset, rng: Generator) -> tuple[np.ndarray, list[synth.Box]]:
-    """A frame to mine negatives from: with drones (hard negatives) or without."""
-    kind = str(rng.choice(preset.backgrounds))
-    n_drones: tuple[int, int] = (1, 3) if rng.random() < preset.hard_fraction else (0, 0)
-    img, boxes = synth.random_frame(rng, 640, 480, n_drones, (12.0, 140.0), kind)
-    return to_gray(_jpeg(img, rng)), boxes
+class MiningFrames:
+    """Frames to mine negatives from: backgrounds are drawn once and reused (flipped, with new drones, blur and
+    noise), since drawing a background costs more than scanning it."""
+
+    def __init__(self, preset: Preset, rng: Generator, n_backgrounds: int = 60) -> None:
+        self.preset, self.rng = preset, rng
+        self.bgs = [
+            synth.make_background(rng, 640, 480, str(rng.choice(preset.backgrounds))) for _ in range(n_backgrounds)
+        ]
+
+    def next(self) -> tuple[np.ndarray, list[synth.Box]]:
+        rng = self.rng
+        bg = self.bgs[int(rng.integers(len(self.bgs)))]
+        if rng.random() < 0.5:
+            bg = bg[:, ::-1]
+        boxes: list[synth.Box] = []
+        poses = []
+        if rng.random() < self.preset.hard_fraction:
+            y_max = synth.sky_limit(bg) + 10
+            for _ in range(int(rng.integers(1, 4))):
+                s = float(np.exp(rng.uniform(np.log(12.0), np.log(140.0))))
+                cx = rng.uniform(s / 2 + 2, bg.shape[1] - s / 2 - 2)
+                cy = rng.uniform(s / 2 + 2, max(s / 2 + 3, min(y_max, bg.shape[0]) - s / 2 - 2))
+                pose = synth.random_pose(rng, cx, cy, s)
+                poses.append(pose)
+                boxes.append(pose.box())
+        img = synth.render_frame(np.ascontiguousarray(bg), poses, rng)
+        return to_gray(_jpeg(img, rng)), boxes
+
+
+def _level_patch(level: np.ndarray, x: int, y: int, win: int) -> np.ndarray | None:
+    p = level[y : y + win, x : x + win]
+    return p if p.shape == (win, win) else None
 
 
 def _ious(corners: np.ndarray, side: float, box: synth.Box) -> np.ndarray:
@@ -185,39 +252,78 @@ def _ious(corners: np.ndarray, side: float, box: synth.Box) -> np.ndarray:
 
 
 def mine_negatives(
-    cascade: Cascade, preset: Preset, n: int, rng: Generator, rate_hint: float = 1.0, max_frames: int = 400,
+    cascade: Cascade,
+    preset: Preset,
+    n: int,
+    frames: MiningFrames,
+    rate_hint: float = 1.0,
+    max_frames: int = 500,
     min_frames: int = 30,
 ) -> tuple[np.ndarray, float]:
     """Up to ``n`` windows accepted by ``cascade`` with IoU < 0.3 to every drone; and the acceptance rate.
 
-    ``rate_hint`` (the expected acceptance rate) sets how many random windows per pyramid level are evaluated,
-    so that the negatives come from at least ``min_frames`` frames.
+    Early stages evaluate a random subset of windows per pyramid level with our evaluator (``rate_hint``, the
+    expected acceptance rate, sets how many, so that negatives come from at least ``min_frames`` frames);
+    once the cascade is selective, frames are scanned whole by ``cv2.CascadeClassifier`` (raw windows,
+    no grouping) and each window found is re-checked by our evaluator on the same pyramid level.
     """
     win = preset.window
     got: list[np.ndarray] = []
     count, scanned = 0, 0
+    use_cv = rate_hint < 0.02 and cascade.stages
+    cc = None
+    if use_cv:
+        with tempfile.TemporaryDirectory() as tmp:
+            xml = Path(tmp) / "c.xml"
+            write_cascade(cascade, xml)
+            cc = cv2.CascadeClassifier(str(xml))
     for _ in range(max_frames):
-        gray, boxes = mining_frame(preset, rng)
+        gray, boxes = frames.next()
         scales = pyramid_scales((gray.shape[1], gray.shape[0]), (win, win), preset.mine_scale_factor, win, 220)
-        cap = int(np.ceil(n / (min_frames * len(scales)) / max(rate_hint, 1e-9)))
-        for scale in scales:
-            step = 2 if scale <= 2 else 1
-            corners, patches, _ = scan_image(cascade, gray, scale, step, max_windows=cap, rng=rng)
-            lh = round(gray.shape[0] / scale) - win + 1
-            lw = round(gray.shape[1] / scale) - win + 1
-            scanned += min(((lh + step - 1) // step) * ((lw + step - 1) // step), cap)
-            if not len(corners):
-                continue
-            keep = np.ones(len(corners), bool)
-            for b in boxes:
-                keep &= _ious(corners * scale, win * scale, b) < 0.3
-            got.append(patches[keep])
-            count += int(keep.sum())
+        if cc is not None:
+            rects = cc.detectMultiScale(gray, preset.mine_scale_factor, 0, 0, (win, win), (220, 220))
+            widths = {round(win * sc): sc for sc in scales}
+            cand: list[np.ndarray] = []
+            levels: dict[float, np.ndarray] = {}
+            for x, y, w, _h in np.asarray(rects).reshape(-1, 4):
+                sc = widths.get(int(w))
+                if sc is None or any(synth.iou((x, y, w, w), b) >= 0.3 for b in boxes):
+                    continue
+                if sc not in levels:
+                    size = (round(gray.shape[1] / sc), round(gray.shape[0] / sc))
+                    levels[sc] = gray if sc == 1.0 else cv2.resize(gray, size, interpolation=cv2.INTER_LINEAR)
+                p = _level_patch(levels[sc], int(round(x / sc)), int(round(y / sc)), win)
+                if p is not None:
+                    cand.append(p)
+            for sc in scales:
+                lh, lw = round(gray.shape[0] / sc) - win + 1, round(gray.shape[1] / sc) - win + 1
+                step = 2 if sc <= 2 else 1
+                scanned += ((lh + step - 1) // step) * ((lw + step - 1) // step)
+            if cand:
+                arr = np.stack(cand)
+                acc, _, _ = evaluate_patches(cascade, arr)
+                got.append(arr[acc])
+                count += int(acc.sum())
+        else:
+            cap = int(np.ceil(n / (min_frames * len(scales)) / max(rate_hint, 1e-9)))
+            for scale in scales:
+                step = 2 if scale <= 2 else 1
+                corners, patches, _ = scan_image(cascade, gray, scale, step, max_windows=cap, rng=frames.rng)
+                lh = round(gray.shape[0] / scale) - win + 1
+                lw = round(gray.shape[1] / scale) - win + 1
+                scanned += min(((lh + step - 1) // step) * ((lw + step - 1) // step), cap)
+                if not len(corners):
+                    continue
+                keep = np.ones(len(corners), bool)
+                for b in boxes:
+                    keep &= _ious(corners * scale, win * scale, b) < 0.3
+                got.append(patches[keep])
+                count += int(keep.sum())
         if count >= n:
             break
     allp = np.concatenate(got) if got else np.zeros((0, win, win), np.uint8)
     if len(allp) > n:
-        allp = allp[np.sort(rng.choice(len(allp), n, replace=False))]
+        allp = allp[np.sort(frames.rng.choice(len(allp), n, replace=False))]
     rate = float(count) / max(scanned, 1)
     return allp, rate
 
@@ -226,57 +332,67 @@ def mine_negatives(
 # boosting
 
 
-def _fit_stump(
-    order: np.ndarray, distinct: np.ndarray, values: np.ndarray, w: np.ndarray, y: np.ndarray, chunk: int = 256
-) -> tuple[int, float, float, float]:
-    """Best Gentle AdaBoost stump: (feature row, split, left vote, right vote)."""
-    wy = w * y
-    wt, st = float(w.sum()), float(wy.sum())
-    best = (-np.inf, 0, 0)
-    for c0 in range(0, order.shape[0], chunk):
-        o = order[c0 : c0 + chunk]
-        wl = np.cumsum(w[o], axis=1)[:, :-1]
-        sl = np.cumsum(wy[o], axis=1)[:, :-1]
-        wr = wt - wl
-        sr = st - sl
-        gain = sl * sl / np.maximum(wl, 1e-12) + sr * sr / np.maximum(wr, 1e-12)
-        gain[~distinct[c0 : c0 + chunk]] = -np.inf
+class StumpFitter:
+    """Finds Gentle AdaBoost stumps fast: each feature's samples are cut into ``bins`` equal-count groups of its
+    sorted values, and the weighted sums per group come from one sparse matrix-vector product per round."""
+
+    def __init__(self, values: np.ndarray, bins: int = 128) -> None:
+        nf, n = values.shape
+        order = np.argsort(values, axis=1, kind="stable").astype(np.int32)
+        sv = np.take_along_axis(values, order, axis=1)
+        cuts = np.unique(np.linspace(0, n, bins + 1).round().astype(np.int64))
+        inner = cuts[1:-1]
+        self.lo = sv[:, inner - 1]
+        self.hi = sv[:, inner]
+        self.ok = self.hi > self.lo
+        del sv
+        nb = len(cuts) - 1
+        indptr = (np.arange(nf, dtype=np.int64)[:, None] * n + cuts[None, :-1]).ravel()
+        indptr = np.append(indptr, nf * n)
+        self.m = sparse.csr_matrix((np.ones(nf * n, np.float32), order.ravel(), indptr), shape=(nf * nb, n))
+        self.nf, self.nb = nf, nb
+
+    def fit(self, w: np.ndarray, y: np.ndarray) -> tuple[int, float]:
+        """Best (feature row, split threshold) for weights ``w`` and labels ``y``."""
+        x = np.stack([w, w * y], 1).astype(np.float32)
+        hist = (self.m @ x).reshape(self.nf, self.nb, 2).astype(np.float64)
+        cum = np.cumsum(hist, axis=1)[:, :-1, :]
+        wl, sl = cum[..., 0], cum[..., 1]
+        wt, st = float(w.sum()), float((w * y).sum())
+        wr, sr = wt - wl, st - sl
+        gain = sl * sl / np.maximum(wl, 1e-15) + sr * sr / np.maximum(wr, 1e-15)
+        gain[~self.ok] = -np.inf
         j = int(np.argmax(gain))
         r, c = divmod(j, gain.shape[1])
-        if gain[r, c] > best[0]:
-            best = (float(gain[r, c]), c0 + r, c)
-    _, row, col = best
-    v0 = values[row, order[row, col]]
-    v1 = values[row, order[row, col + 1]]
-    split = np.float32((np.float64(v0) + np.float64(v1)) / 2.0)
-    if not (v0 < split <= v1):
-        split = v1
-    left = values[row] < split
-    a = float((wy[left]).sum() / max(w[left].sum(), 1e-12))
-    b = float((wy[~left]).sum() / max(w[~left].sum(), 1e-12))
-    return row, float(split), a, b
+        v0, v1 = self.lo[r, c], self.hi[r, c]
+        split = np.float32((np.float64(v0) + np.float64(v1)) / 2.0)
+        if not (v0 < split <= v1):
+            split = v1
+        return r, float(split)
 
 
 def train_stage(
-    pos: np.ndarray, neg: np.ndarray, feats: list[HaarFeature], preset: Preset
+    pos: np.ndarray, neg: np.ndarray, feats: list[HaarFeature], preset: Preset, max_weak: int | None = None
 ) -> tuple[Stage, dict[str, Any]]:
-    """Boost one stage until its false-alarm rate at hit rate ``min_hit_rate`` is at most ``max_false_alarm``."""
+    """Boost one stage until its false-alarm rate at hit rate ``min_hit_rate`` is at most ``max_false_alarm``
+    (or ``max_weak`` stumps: the first stages are kept short so that most windows are rejected cheaply)."""
     win = preset.window
     fmat = feature_matrix(feats, win, win)
     samples = np.concatenate([pos, neg])
     values = training_values(samples, fmat)  # (nf, n)
     y = np.concatenate([np.ones(len(pos)), -np.ones(len(neg))])
     w = np.where(y > 0, 0.5 / len(pos), 0.5 / len(neg))
-    order = np.argsort(values, axis=1, kind="stable").astype(np.int32)
-    sv = np.take_along_axis(values, order, axis=1)
-    distinct = sv[:, 1:] > sv[:, :-1]
-    del sv
+    fitter = StumpFitter(values)
     score = np.zeros(len(y))
     rows, splits, lefts, rights = [], [], [], []
     thr, fa, hr = 0.0, 1.0, 1.0
-    for _m in range(preset.max_weak):
-        row, split, a, b = _fit_stump(order, distinct, values, w, y)
-        f = np.where(values[row] < np.float32(split), np.float32(a), np.float32(b)).astype(np.float64)
+    for _m in range(max_weak or preset.max_weak):
+        row, split = fitter.fit(w, y)
+        left = values[row] < np.float32(split)
+        wy = w * y
+        a = float(wy[left].sum() / max(w[left].sum(), 1e-15))
+        b = float(wy[~left].sum() / max(w[~left].sum(), 1e-15))
+        f = np.where(left, np.float32(a), np.float32(b)).astype(np.float64)
         score += f
         w *= np.exp(-y * f)
         w /= w.sum()
@@ -289,10 +405,15 @@ def train_stage(
         thr = float(np.nextafter(np.float32(ps[k]), np.float32(-np.inf)))
         fa = float(np.mean(score[len(pos) :] >= thr))
         hr = float(np.mean(score[: len(pos)] >= thr))
-        if fa <= preset.max_false_alarm and len(rows) >= 2:
+        if fa <= preset.max_false_alarm and len(rows) >= min(2, max_weak or 2):
             break
-    stage = Stage(thr, np.array(rows, int), np.array(splits, np.float32), np.array(lefts, np.float32),
-                  np.array(rights, np.float32))
+    stage = Stage(
+        thr,
+        np.array(rows, int),
+        np.array(splits, np.float32),
+        np.array(lefts, np.float32),
+        np.array(rights, np.float32),
+    )
     return stage, {"n_weak": len(rows), "hit_rate": hr, "false_alarm": fa}
 
 
@@ -308,16 +429,18 @@ def train(preset: Preset, progress: Callable[[float], None] | None = None) -> tu
     _, valid = patch_norm(pos_all)
     pos_all = pos_all[valid]  # OpenCV never evaluates windows with sigma <= 10 grey levels
     rate_hint = 1.0
+    frames = MiningFrames(preset, rs["mining"], preset.mining_backgrounds)
     for s in range(preset.n_stages):
         acc, _, _ = evaluate_patches(cascade, pos_all)
         pos = pos_all[acc][: preset.n_pos]
-        neg, rate = mine_negatives(cascade, preset, preset.n_neg, rs["mining"], rate_hint)
+        neg, rate = mine_negatives(cascade, preset, preset.n_neg, frames, rate_hint)
         if len(neg) < max(50, preset.n_neg // 20):
             report.stopped = f"stage {s}: only {len(neg)} negatives left to mine (acceptance rate {rate:.2e})"
             break
         pick = rs["features"].choice(len(pool), min(preset.n_features, len(pool)), replace=False)
         stage_feats = [pool[i] for i in pick]
-        stage, info = train_stage(pos, neg, stage_feats, preset)
+        cap = preset.early_weak[s] if s < len(preset.early_weak) else preset.max_weak
+        stage, info = train_stage(pos, neg, stage_feats, preset, cap)
         base = len(cascade.features)
         cascade.features.extend(stage_feats[int(r)] for r in stage.feature)
         stage.feature = np.arange(base, base + len(stage.feature))
@@ -331,7 +454,8 @@ def train(preset: Preset, progress: Callable[[float], None] | None = None) -> tu
         report.stopped = f"reached {preset.n_stages} stages"
     acc, _, _ = evaluate_patches(cascade, pos_all)
     report.final_hit_rate = float(acc.mean())
-    _, rate = mine_negatives(cascade, preset, 10**9, make_rng(preset.seed + 1000), 1e-9, max_frames=3)
+    check = MiningFrames(preset, make_rng(preset.seed + 1000), n_backgrounds=min(10, preset.mining_backgrounds))
+    _, rate = mine_negatives(cascade, preset, 10**9, check, 1e-9, max_frames=20)
     report.final_false_alarm = rate
     report.n_weak = cascade.n_weak
     report.train_time_s = time.perf_counter() - started

@@ -1,0 +1,215 @@
+"""Two-stage detection and image tracking of one quadrotor (layer 0 of the fusion: the image-plane filter).
+
+Stage 1 (detection) runs the Haar cascade over the whole frame with the S1 parameters (scale factor,
+minimum neighbours, window sizes ``minSizeHaarWindow..maxSizeHaarWindow``) and takes the detection with the
+most neighbours. Stage 2 (tracking) predicts the target with a constant-velocity Kalman filter, searches
+only a region of interest around the prediction with the S2 parameters and window sizes near the last box,
+takes the detection nearest the prediction and corrects the filter; after ``max_misses`` frames without a
+detection the tracker falls back to stage 1.
+
+Kalman filter (per frame, :math:`\\Delta t = 1` frame), state :math:`x = (c_x, c_y, v_x, v_y)` in pixels:
+
+.. math:: x_{k+1} = F x_k + w,\\; F = \\begin{bmatrix} I & I \\\\ 0 & I \\end{bmatrix},\\;
+          Q = q^2 \\begin{bmatrix} I/4 & I/2 \\\\ I/2 & I \\end{bmatrix};\\qquad
+          z_k = H x_k + v,\\; H = [I\\;0],\\; R = \\sigma^2 I
+
+with :math:`\\sigma` = ``M_TrackSigma`` (pixels) and :math:`q` = ``accel_px_frame2``. The region of interest is
+the predicted box enlarged by ``roi_scale`` plus three standard deviations of the predicted position.
+The box reported in a frame is the detection when there is one, else the prediction (marked ``coasting``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from masc.core.errors import InputFileError
+
+BoxArray = np.ndarray
+"""Boxes ``(k, 4)`` float: ``x, y, w, h`` in pixels."""
+
+
+@dataclass(frozen=True)
+class DetectParams:
+    """Parameters of one ``detectMultiScale`` pass."""
+
+    scale_factor: float = 1.05
+    min_neighbors: int = 4
+    min_size_px: int = 16
+    max_size_px: int = 220
+
+
+@dataclass(frozen=True)
+class TrackerParams:
+    s1: DetectParams = DetectParams(1.05, 15)
+    s2: DetectParams = DetectParams(1.05, 4)
+    sigma_px: float = 10.0
+    accel_px_frame2: float = 4.0
+    max_misses: int = 5
+    roi_scale: float = 2.0
+    size_ratio: float = 1.3
+    downscale: int = 1
+
+
+class CascadeDetector:
+    """A ``cv2.CascadeClassifier`` loaded from any OpenCV cascade XML."""
+
+    def __init__(self, xml_path: str) -> None:
+        self.path = str(xml_path)
+        try:
+            self.cc = cv2.CascadeClassifier(self.path)
+        except cv2.error as err:
+            raise InputFileError(f"{xml_path}: cannot load the classifier ({str(err).strip()[:200]})") from None
+        if self.cc.empty():
+            raise InputFileError(f"{xml_path}: not a loadable OpenCV cascade classifier (missing or corrupt)")
+        w, h = self.cc.getOriginalWindowSize()
+        self.window = (int(w), int(h))
+
+    def detect(
+        self, gray: np.ndarray, p: DetectParams, roi: tuple[int, int, int, int] | None = None
+    ) -> tuple[BoxArray, np.ndarray]:
+        """Detections (k, 4) in frame pixels and their neighbour counts (k,), best first."""
+        x0, y0 = 0, 0
+        img = gray
+        if roi is not None:
+            x0, y0, x1, y1 = roi
+            img = gray[y0:y1, x0:x1]
+        lo = max(p.min_size_px, self.window[0])
+        hi = max(p.max_size_px, lo)
+        if img.shape[0] < lo or img.shape[1] < lo:
+            return np.zeros((0, 4)), np.zeros(0)
+        rects, counts = self.cc.detectMultiScale2(img, p.scale_factor, max(p.min_neighbors, 0), 0, (lo, lo), (hi, hi))
+        if len(rects) == 0:
+            return np.zeros((0, 4)), np.zeros(0)
+        boxes = np.asarray(rects, float).reshape(-1, 4)
+        scores = np.asarray(counts, float).reshape(-1)
+        boxes[:, 0] += x0
+        boxes[:, 1] += y0
+        order = np.argsort(-scores, kind="stable")
+        return boxes[order], scores[order]
+
+
+@dataclass
+class KalmanTrack:
+    """Constant-velocity Kalman filter on the box centre, and a smoothed box size."""
+
+    x: np.ndarray
+    P: np.ndarray
+    size: float
+    sigma_px: float
+    accel: float
+
+    @classmethod
+    def start(cls, box: np.ndarray, sigma_px: float, accel: float) -> KalmanTrack:
+        c = np.array([box[0] + box[2] / 2, box[1] + box[3] / 2, 0.0, 0.0])
+        P = np.diag([sigma_px**2, sigma_px**2, 100.0, 100.0])
+        return cls(c, P, float(box[2]), sigma_px, accel)
+
+    def predict(self) -> None:
+        F = np.eye(4)
+        F[0, 2] = F[1, 3] = 1.0
+        G = np.array([[0.5, 0], [0, 0.5], [1, 0], [0, 1]])
+        self.x = F @ self.x
+        self.P = F @ self.P @ F.T + self.accel**2 * (G @ G.T)
+
+    def update(self, box: np.ndarray) -> None:
+        z = np.array([box[0] + box[2] / 2, box[1] + box[3] / 2])
+        H = np.zeros((2, 4))
+        H[0, 0] = H[1, 1] = 1.0
+        S = H @ self.P @ H.T + self.sigma_px**2 * np.eye(2)
+        K = self.P @ H.T @ np.linalg.inv(S)
+        self.x = self.x + K @ (z - H @ self.x)
+        self.P = (np.eye(4) - K @ H) @ self.P
+        self.size = 0.5 * self.size + 0.5 * float(box[2])
+
+    def box(self) -> np.ndarray:
+        return np.array([self.x[0] - self.size / 2, self.x[1] - self.size / 2, self.size, self.size])
+
+    def position_sd(self) -> float:
+        return float(np.sqrt(max(self.P[0, 0], self.P[1, 1])))
+
+
+@dataclass
+class FrameResult:
+    """What the tracker did in one frame (boxes in the input frame's pixels)."""
+
+    stage: int
+    box: np.ndarray | None
+    detected: bool
+    coasting: bool
+    state: str
+    detections: BoxArray = field(default_factory=lambda: np.zeros((0, 4)))
+    scores: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    filtered: np.ndarray | None = None
+
+
+class Tracker:
+    """Stage 1 / stage 2 detector-tracker of one target."""
+
+    def __init__(self, detector: CascadeDetector, params: TrackerParams | None = None) -> None:
+        self.detector = detector
+        self.p = params or TrackerParams()
+        self.track: KalmanTrack | None = None
+        self.misses = 0
+
+    def reset(self) -> None:
+        self.track = None
+        self.misses = 0
+
+    def _stage1(self, gray: np.ndarray) -> FrameResult:
+        boxes, scores = self.detector.detect(gray, self.p.s1)
+        if len(boxes):
+            self.track = KalmanTrack.start(boxes[0], self.p.sigma_px, self.p.accel_px_frame2)
+            self.misses = 0
+            return FrameResult(1, boxes[0].copy(), True, False, "acquired", boxes, scores, self.track.box())
+        return FrameResult(1, None, False, False, "searching", boxes, scores)
+
+    def _stage2(self, gray: np.ndarray) -> FrameResult:
+        tr = self.track
+        assert tr is not None
+        tr.predict()
+        pred = tr.box()
+        h, w = gray.shape
+        half = self.p.roi_scale * tr.size / 2 + 3 * tr.position_sd()
+        cx, cy = tr.x[0], tr.x[1]
+        roi = (int(max(cx - half, 0)), int(max(cy - half, 0)), int(min(cx + half, w)), int(min(cy + half, h)))
+        s2 = DetectParams(
+            self.p.s2.scale_factor,
+            self.p.s2.min_neighbors,
+            max(self.p.s1.min_size_px, int(tr.size / self.p.size_ratio)),
+            min(self.p.s1.max_size_px, int(np.ceil(tr.size * self.p.size_ratio))),
+        )
+        boxes, scores = (
+            self.detector.detect(gray, s2, roi)
+            if roi[2] > roi[0] and roi[3] > roi[1]
+            else (np.zeros((0, 4)), np.zeros(0))
+        )
+        if len(boxes):
+            centres = boxes[:, :2] + boxes[:, 2:] / 2
+            d = np.hypot(centres[:, 0] - cx, centres[:, 1] - cy)
+            best = int(np.argmin(d))
+            tr.update(boxes[best])
+            self.misses = 0
+            return FrameResult(2, boxes[best].copy(), True, False, "tracking", boxes, scores, tr.box())
+        self.misses += 1
+        if self.misses > self.p.max_misses:
+            self.reset()
+            return FrameResult(2, None, False, False, "lost", boxes, scores)
+        return FrameResult(2, pred, False, True, "coasting", boxes, scores, pred)
+
+    def step(self, frame: np.ndarray) -> FrameResult:
+        """Process one frame (BGR or grey)."""
+        gray = frame if frame.ndim == 2 else cv2.cvtColor(frame, cv2.COLOR_BGR2GRAY)
+        k = self.p.downscale
+        if k > 1:
+            gray = cv2.resize(gray, (gray.shape[1] // k, gray.shape[0] // k), interpolation=cv2.INTER_AREA)
+        res = self._stage1(gray) if self.track is None else self._stage2(gray)
+        if k > 1:
+            res.detections = res.detections * k
+            if res.box is not None:
+                res.box = res.box * k
+            if res.filtered is not None:
+                res.filtered = res.filtered * k
+        return res

@@ -1,0 +1,123 @@
+"""Frame sources: an image, a folder of images, an .avi video, or a camera by index; with ground truth.
+
+Ground truth is read from a sidecar JSON of the same name (``a.png`` -> ``a.json`` with ``boxes``,
+``video.avi`` -> ``video.json`` with ``frames``), as written by :mod:`masc.vision.synth`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from masc.core.errors import DeviceError, InputFileError
+from masc.vision.synth import read_sidecar
+
+IMAGE_SUFFIXES = (".jpg", ".jpeg", ".bmp", ".png")
+VIDEO_SUFFIXES = (".avi",)
+
+
+@dataclass
+class Frame:
+    index: int
+    image: np.ndarray
+    name: str
+    truth: list[list[float]] | None
+
+
+@dataclass
+class Source:
+    """An opened source: its kind (``image``, ``folder``, ``video``, ``camera``), frames and frame rate."""
+
+    kind: str
+    label: str
+    fps: float
+    frames: Iterator[Frame]
+    has_truth: bool
+
+
+def _read_image(p: Path) -> np.ndarray:
+    img = cv2.imread(str(p), cv2.IMREAD_COLOR)
+    if img is None:
+        raise InputFileError(f"{p}: cannot decode the image (corrupt or not a {p.suffix} file)")
+    return img
+
+
+def _image_frames(paths: list[Path]) -> Iterator[Frame]:
+    for i, p in enumerate(paths):
+        gt = read_sidecar(p)
+        yield Frame(i, _read_image(p), p.name, [list(b) for b in gt["boxes"]] if gt is not None else None)
+
+
+def _video_frames(cap: cv2.VideoCapture, label: str, truth: list[list[list[float]]] | None) -> Iterator[Frame]:
+    i = 0
+    try:
+        while True:
+            ok, img = cap.read()
+            if not ok:
+                break
+            t = truth[i] if truth is not None and i < len(truth) else ([] if truth is not None else None)
+            yield Frame(i, img, f"{label}#{i}", t)
+            i += 1
+    finally:
+        cap.release()
+
+
+def open_source(source: str | Path, max_frames: int | None = None) -> Source:
+    """Open ``source``: a path (image, folder of images, .avi) or a camera index such as ``"0"``.
+
+    Raises
+    ------
+    InputFileError : the path is missing, of an unsupported type, or corrupt
+    DeviceError : the camera cannot be opened
+    """
+    s = str(source)
+    if s.isdigit():
+        cap = cv2.VideoCapture(int(s))
+        if not cap.isOpened():
+            raise DeviceError(f"camera {s}: no camera with this index could be opened")
+        fps = float(cap.get(cv2.CAP_PROP_FPS) or 0.0) or 30.0
+        return Source("camera", f"camera {s}", fps, _limit(_video_frames(cap, f"camera{s}", None), max_frames), False)
+    p = Path(s)
+    if not p.exists():
+        raise InputFileError(f"{p}: source not found (give an image, a folder of images, an .avi or a camera index)")
+    if p.is_dir():
+        paths = sorted(q for q in p.iterdir() if q.suffix.lower() in IMAGE_SUFFIXES)
+        if not paths:
+            raise InputFileError(f"{p}: folder holds no {'/'.join(IMAGE_SUFFIXES)} images")
+        has = all(read_sidecar(q) is not None for q in paths)
+        return Source("folder", str(p), 0.0, _limit(_image_frames(paths), max_frames), has)
+    suffix = p.suffix.lower()
+    if suffix in IMAGE_SUFFIXES:
+        return Source("image", str(p), 0.0, _image_frames([p]), read_sidecar(p) is not None)
+    if suffix in VIDEO_SUFFIXES:
+        cap = cv2.VideoCapture(str(p))
+        ok = cap.isOpened()
+        n = int(cap.get(cv2.CAP_PROP_FRAME_COUNT)) if ok else 0
+        if not ok or n <= 0:
+            cap.release()
+            raise InputFileError(f"{p}: cannot read the video (corrupt, empty or not an .avi file)")
+        ok, first = cap.read()
+        if not ok or first is None:
+            cap.release()
+            raise InputFileError(f"{p}: cannot decode the first frame of the video (corrupt file)")
+        cap.set(cv2.CAP_PROP_POS_FRAMES, 0)
+        gt = read_sidecar(p)
+        truth = None
+        if gt is not None:
+            if "frames" not in gt:
+                raise InputFileError(f"{p.with_suffix('.json')}: a video's ground truth needs a 'frames' list")
+            truth = [[list(b) for b in fb] for fb in gt["frames"]]
+        fps = float(cap.get(cv2.CAP_PROP_FPS) or 0.0) or float(gt.get("fps", 20.0) if gt else 20.0)
+        return Source("video", str(p), fps, _limit(_video_frames(cap, p.stem, truth), max_frames), truth is not None)
+    raise InputFileError(f"{p}: unsupported source type {p.suffix!r} (jpg, bmp, png, a folder of them, .avi)")
+
+
+def _limit(it: Iterator[Frame], n: int | None) -> Iterator[Frame]:
+    for f in it:
+        if n is not None and f.index >= n:
+            return
+        yield f
