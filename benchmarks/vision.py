@@ -2,7 +2,9 @@
 
 Held out: other seeds than the training presets (11, 12, 13), every background kind. 200 frames at 640x480
 with 1-2 drones of 16-120 px plus 50 empty frames; a 300-frame video; geolocation Monte Carlo at 12 m.
-Timings on one core (``cv2.setNumThreads(1)``).
+Timings on one core (``cv2.setNumThreads(1)``): the figures checked against the targets are CPU time of this
+process (``time.process_time``), which does not grow when other jobs share the machine; wall-clock figures are
+printed beside them.
 
     PYTHONPATH=src python benchmarks/vision.py [--classifier outdoor] [--quick]
 """
@@ -43,7 +45,8 @@ TARGETS = {
 def detection_set(det: CascadeDetector, cfg: DetUAVConfig, n_pos: int, n_empty: int, seed: int) -> dict[str, Any]:
     rng = make_rng(seed)
     frames = []
-    times = []
+    times: list[float] = []
+    cpu: list[float] = []
     p_rank = DetectParams(cfg.scale_factor_s2, 1, cfg.min_size_px, cfg.max_size_px)
     p_s1 = DetectParams(cfg.scale_factor_s1, cfg.min_neighbors_s1, cfg.min_size_px, cfg.max_size_px)
     for i in range(n_pos + n_empty):
@@ -52,9 +55,10 @@ def detection_set(det: CascadeDetector, cfg: DetUAVConfig, n_pos: int, n_empty: 
         gray = cv2.cvtColor(img, cv2.COLOR_BGR2GRAY)
         b, s = det.detect(gray, p_rank)
         frames.append((b, s, [list(x) for x in boxes]))
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         det.detect(gray, p_s1)
         times.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
     s2 = detection_metrics(frames, min_score=cfg.min_neighbors_s2 + 1)
     s1 = detection_metrics(frames, min_score=cfg.min_neighbors_s1 + 1)
     return {

@@ -59,9 +59,11 @@ class RunResult:
     truth: list[list[list[float]]] = field(default_factory=list)
     names: list[str] = field(default_factory=list)
     step_s: list[float] = field(default_factory=list)
+    step_cpu_s: list[float] = field(default_factory=list)
     evaluated: list[tuple[np.ndarray, np.ndarray, list[list[float]]]] = field(default_factory=list)
     thumbs: list[np.ndarray] = field(default_factory=list)
     gif_frames: list[np.ndarray] = field(default_factory=list)
+    thumb_names: list[str] = field(default_factory=list)
     has_truth: bool = False
     kind: str = ""
 
@@ -111,9 +113,10 @@ def run_source(
             independent = bool(gt and gt.get("independent", False))
         if independent:
             tracker.reset()
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         res = tracker.step(fr.image)
         rr.step_s.append(time.perf_counter() - t0)
+        rr.step_cpu_s.append(time.process_time() - c0)
         rr.results.append(res)
         rr.names.append(fr.name)
         truth = fr.truth if fr.truth is not None else []
@@ -150,6 +153,7 @@ def run_source(
     n = len(frames)
     pick = np.unique(np.linspace(0, n - 1, min(n_thumbs, n)).round().astype(int))
     rr.thumbs = [frames[i].image for i in pick]
+    rr.thumb_names = [frames[i].name for i in pick]
     rr.gif_frames = [f.image for f in frames[:: max(1, n // 60)]]
     write_tracks_csv(out_dir / "tracks.csv", rr)
     return rr, summarise(rr, cfg)
@@ -194,12 +198,15 @@ def write_tracks_csv(path: Path, rr: RunResult) -> None:
 
 def summarise(rr: RunResult, cfg: DetUAVConfig) -> dict[str, Any]:
     steps = np.array(rr.step_s)
+    cpu = np.array(rr.step_cpu_s)
     stages = np.array([r.stage for r in rr.results])
     m: dict[str, Any] = {
         "frames": len(rr.results),
         "fps": float(len(steps) / max(steps.sum(), 1e-9)),
         "detection_stage_ms": float(steps[stages == 1].mean() * 1e3) if (stages == 1).any() else None,
         "tracking_stage_fps": float(1.0 / steps[stages == 2].mean()) if (stages == 2).any() else None,
+        "tracking_stage_fps_cpu": float(1.0 / max(cpu[stages == 2].mean(), 1e-6)) if (stages == 2).any() else None,
+        "detection_stage_ms_cpu": float(cpu[stages == 1].mean() * 1e3) if (stages == 1).any() else None,
         "frames_stage1": int((stages == 1).sum()),
         "frames_stage2": int((stages == 2).sum()),
         "frames_detected": int(sum(r.detected for r in rr.results)),

@@ -91,8 +91,7 @@ def run(s: VisionScenario, folder: RunFolder, options: RunOptions) -> dict[str, 
         progress=(lambda f: prog(0.8 * f)) if prog else None,
         expected_frames=expected,
     )
-    names = [rr.names[i] for i in np.linspace(0, len(rr.names) - 1, len(rr.thumbs)).round().astype(int)]
-    plots.contact_sheet(rr.thumbs, names, folder.path("contact_sheet.png"))
+    plots.contact_sheet(rr.thumbs, rr.thumb_names, folder.path("contact_sheet.png"))
     if rr.has_truth:
         stages = [r.stage for r, t in zip(rr.results, rr.truth, strict=True) if t]
         plots.per_frame(m, stages, folder.path("tracking.png"))
