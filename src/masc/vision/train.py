@@ -13,8 +13,10 @@ Labels ``y`` are +1 (drone) and -1. The stage threshold :math:`\\theta` is set s
 negatives at :math:`\\theta` is at most ``max_false_alarm`` (Viola and Jones, CVPR 2001).
 
 Negatives for stage ``s`` are windows that the current cascade accepts, mined from synthetic frames: frames
-without drones, and frames with drones where only windows with IoU < 0.3 to every drone count (so windows
-much larger than a small drone, or half on it, are learnt as negatives). Positives are drones rendered on
+without drones, and frames with drones where only windows with IoU < ``neg_iou`` (0.5) to every drone count
+(so windows much larger than a small drone, or half on it, are learnt as negatives; with 0.3 the windows of
+1.4-1.8 times a drone's size are neither positives nor negatives, the cascade accepts them and the grouped
+boxes come out about 1.4 times too large). Positives are drones rendered on
 random backgrounds, cropped to their square box with small jitter and brought to 16x16 by the same bilinear
 resize as the detector's image pyramid.
 
@@ -64,11 +66,12 @@ class Preset:
     min_hit_rate: float = 0.997
     max_false_alarm: float = 0.45
     max_weak: int = 80
-    early_weak: tuple[int, ...] = (3, 6, 12)
+    early_weak: tuple[int, ...] = ()
     n_features: int = 2000
     pos_size_px: tuple[float, float] = (16.0, 100.0)
     jitter: float = 0.04
     hard_fraction: float = 0.6
+    neg_iou: float = 0.5
     mine_scale_factor: float = 1.15
     mining_backgrounds: int = 60
     seed: int = 1
@@ -260,7 +263,7 @@ def mine_negatives(
     max_frames: int = 500,
     min_frames: int = 30,
 ) -> tuple[np.ndarray, float]:
-    """Up to ``n`` windows accepted by ``cascade`` with IoU < 0.3 to every drone; and the acceptance rate.
+    """Up to ``n`` windows accepted by ``cascade`` with IoU < ``neg_iou`` to every drone; and the acceptance rate.
 
     Early stages evaluate a random subset of windows per pyramid level with our evaluator (``rate_hint``, the
     expected acceptance rate, sets how many, so that negatives come from at least ``min_frames`` frames);
@@ -287,7 +290,7 @@ def mine_negatives(
             levels: dict[float, np.ndarray] = {}
             for x, y, w, _h in np.asarray(rects).reshape(-1, 4):
                 sc = widths.get(int(w))
-                if sc is None or any(synth.iou((x, y, w, w), b) >= 0.3 for b in boxes):
+                if sc is None or any(synth.iou((x, y, w, w), b) >= preset.neg_iou for b in boxes):
                     continue
                 if sc not in levels:
                     size = (round(gray.shape[1] / sc), round(gray.shape[0] / sc))
@@ -316,7 +319,7 @@ def mine_negatives(
                     continue
                 keep = np.ones(len(corners), bool)
                 for b in boxes:
-                    keep &= _ious(corners * scale, win * scale, b) < 0.3
+                    keep &= _ious(corners * scale, win * scale, b) < preset.neg_iou
                 got.append(patches[keep])
                 count += int(keep.sum())
         if count >= n:

@@ -7,21 +7,21 @@
   <width>16</width>
   <stageParams>
     <boostType>GAB</boostType>
-    <minHitRate>0.995</minHitRate>
-    <maxFalseAlarm>0.5</maxFalseAlarm>
+    <minHitRate>0.997</minHitRate>
+    <maxFalseAlarm>0.45</maxFalseAlarm>
     <weightTrimRate>0.95</weightTrimRate>
     <maxDepth>1</maxDepth>
-    <maxWeakCount>100</maxWeakCount></stageParams>
+    <maxWeakCount>80</maxWeakCount></stageParams>
   <featureParams>
     <maxCatCount>0</maxCatCount>
     <featSize>1</featSize>
     <mode>ALL</mode></featureParams>
-  <stageNum>16</stageNum>
+  <stageNum>20</stageNum>
   <stages>
     <!-- stage 0 -->
     <_>
-      <maxWeakCount>11</maxWeakCount>
-      <stageThreshold>-1.77265286</stageThreshold>
+      <maxWeakCount>3</maxWeakCount>
+      <stageThreshold>-1.64227974</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>0 -1 0 -0.274787903</internalNodes>
@@ -32,3186 +32,4518 @@
         <_>
           <internalNodes>0 -1 2 -0.0370387845</internalNodes>
           <leafValues>0.84622854 -0.233098641</leafValues></_>
-        <_>
-          <internalNodes>0 -1 3 -0.00873856153</internalNodes>
-          <leafValues>0.62949115 -0.136846527</leafValues></_>
-        <_>
-          <internalNodes>0 -1 4 0.0075733359</internalNodes>
-          <leafValues>-0.194812253 0.631476521</leafValues></_>
-        <_>
-          <internalNodes>0 -1 5 -0.00214957492</internalNodes>
-          <leafValues>0.394865692 -0.214474782</leafValues></_>
-        <_>
-          <internalNodes>0 -1 6 -0.0542016029</internalNodes>
-          <leafValues>0.563220322 -0.136456102</leafValues></_>
-        <_>
-          <internalNodes>0 -1 7 -0.00448275032</internalNodes>
-          <leafValues>0.573107481 -0.126103848</leafValues></_>
-        <_>
-          <internalNodes>0 -1 8 -0.027760338</internalNodes>
-          <leafValues>0.235809192 -0.278723329</leafValues></_>
-        <_>
-          <internalNodes>0 -1 9 0.0014345505</internalNodes>
-          <leafValues>-0.176353291 0.386430085</leafValues></_>
-        <_>
-          <internalNodes>0 -1 10 0.0157876089</internalNodes>
-          <leafValues>-0.0946670994 0.628221273</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 1 -->
     <_>
-      <maxWeakCount>20</maxWeakCount>
-      <stageThreshold>-1.74975789</stageThreshold>
+      <maxWeakCount>6</maxWeakCount>
+      <stageThreshold>-2.10719085</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 11 -0.189318329</internalNodes>
-          <leafValues>0.902764738 -0.696979463</leafValues></_>
+          <internalNodes>0 -1 3 -0.579930484</internalNodes>
+          <leafValues>0.956795156 -0.777100503</leafValues></_>
         <_>
-          <internalNodes>0 -1 12 -0.280057549</internalNodes>
-          <leafValues>0.822856128 -0.399625063</leafValues></_>
+          <internalNodes>0 -1 4 -0.0810132995</internalNodes>
+          <leafValues>0.857011914 -0.318009347</leafValues></_>
         <_>
-          <internalNodes>0 -1 13 0.00508157536</internalNodes>
-          <leafValues>-0.325126976 0.507820785</leafValues></_>
+          <internalNodes>0 -1 5 -0.00482969219</internalNodes>
+          <leafValues>0.580255687 -0.251160502</leafValues></_>
         <_>
-          <internalNodes>0 -1 14 0.0179358907</internalNodes>
-          <leafValues>-0.177635267 0.636201024</leafValues></_>
+          <internalNodes>0 -1 6 0.00891358219</internalNodes>
+          <leafValues>-0.362886488 0.388939261</leafValues></_>
         <_>
-          <internalNodes>0 -1 15 -0.00209544785</internalNodes>
-          <leafValues>0.534602284 -0.202946857</leafValues></_>
+          <internalNodes>0 -1 7 -0.00467297994</internalNodes>
+          <leafValues>0.478782743 -0.223883599</leafValues></_>
         <_>
-          <internalNodes>0 -1 16 0.00738475844</internalNodes>
-          <leafValues>-0.324108481 0.250467271</leafValues></_>
-        <_>
-          <internalNodes>0 -1 17 0.00525913341</internalNodes>
-          <leafValues>-0.166139886 0.545636833</leafValues></_>
-        <_>
-          <internalNodes>0 -1 18 0.0150215738</internalNodes>
-          <leafValues>-0.120445564 0.606871724</leafValues></_>
-        <_>
-          <internalNodes>0 -1 19 0.00913444161</internalNodes>
-          <leafValues>-0.116064191 0.50128448</leafValues></_>
-        <_>
-          <internalNodes>0 -1 20 0.00307395286</internalNodes>
-          <leafValues>-0.308620542 0.218003303</leafValues></_>
-        <_>
-          <internalNodes>0 -1 21 0.0137521122</internalNodes>
-          <leafValues>-0.13861376 0.489798665</leafValues></_>
-        <_>
-          <internalNodes>0 -1 22 -0.000538612483</internalNodes>
-          <leafValues>0.206549153 -0.244313523</leafValues></_>
-        <_>
-          <internalNodes>0 -1 23 0.00471374393</internalNodes>
-          <leafValues>-0.145869672 0.332286</leafValues></_>
-        <_>
-          <internalNodes>0 -1 24 0.00924884155</internalNodes>
-          <leafValues>-0.0986166298 0.431623399</leafValues></_>
-        <_>
-          <internalNodes>0 -1 25 0.224960387</internalNodes>
-          <leafValues>-0.0764021054 0.571557462</leafValues></_>
-        <_>
-          <internalNodes>0 -1 26 0.00884355046</internalNodes>
-          <leafValues>-0.10030067 0.452075303</leafValues></_>
-        <_>
-          <internalNodes>0 -1 27 0.0166613832</internalNodes>
-          <leafValues>-0.0659595728 0.644415557</leafValues></_>
-        <_>
-          <internalNodes>0 -1 28 -0.111953355</internalNodes>
-          <leafValues>0.535548031 -0.0757533461</leafValues></_>
-        <_>
-          <internalNodes>0 -1 29 0.00224009878</internalNodes>
-          <leafValues>-0.131611288 0.27517575</leafValues></_>
-        <_>
-          <internalNodes>0 -1 30 0.110207349</internalNodes>
-          <leafValues>0.102252394 -0.36112994</leafValues></_>
+          <internalNodes>0 -1 8 0.00716380402</internalNodes>
+          <leafValues>-0.174150124 0.609480321</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 2 -->
     <_>
-      <maxWeakCount>26</maxWeakCount>
-      <stageThreshold>-1.70773351</stageThreshold>
+      <maxWeakCount>12</maxWeakCount>
+      <stageThreshold>-1.98815191</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 31 -0.33093065</internalNodes>
-          <leafValues>0.937231541 -0.728643775</leafValues></_>
+          <internalNodes>0 -1 9 -0.501088917</internalNodes>
+          <leafValues>0.936270416 -0.777321756</leafValues></_>
         <_>
-          <internalNodes>0 -1 32 -0.0974311084</internalNodes>
-          <leafValues>0.814717054 -0.306588113</leafValues></_>
+          <internalNodes>0 -1 10 -0.107161164</internalNodes>
+          <leafValues>0.858884573 -0.352859557</leafValues></_>
         <_>
-          <internalNodes>0 -1 33 -0.077466771</internalNodes>
-          <leafValues>0.503337264 -0.259793729</leafValues></_>
+          <internalNodes>0 -1 11 0.0756948292</internalNodes>
+          <leafValues>-0.403303355 0.507796347</leafValues></_>
         <_>
-          <internalNodes>0 -1 34 0.00482072914</internalNodes>
-          <leafValues>-0.336909264 0.259533882</leafValues></_>
+          <internalNodes>0 -1 12 -0.00365614449</internalNodes>
+          <leafValues>0.578855097 -0.268844366</leafValues></_>
         <_>
-          <internalNodes>0 -1 35 -0.00325957802</internalNodes>
-          <leafValues>0.578837156 -0.162001282</leafValues></_>
+          <internalNodes>0 -1 13 0.00880311616</internalNodes>
+          <leafValues>-0.1321785 0.679450452</leafValues></_>
         <_>
-          <internalNodes>0 -1 36 -0.0164661743</internalNodes>
-          <leafValues>0.40324682 -0.149011344</leafValues></_>
+          <internalNodes>0 -1 14 0.0146819158</internalNodes>
+          <leafValues>-0.126837164 0.682087481</leafValues></_>
         <_>
-          <internalNodes>0 -1 37 0.0101507567</internalNodes>
-          <leafValues>-0.153192788 0.454044163</leafValues></_>
+          <internalNodes>0 -1 15 -0.0137294875</internalNodes>
+          <leafValues>0.517425716 -0.183342814</leafValues></_>
         <_>
-          <internalNodes>0 -1 38 -0.0774533898</internalNodes>
-          <leafValues>-0.63748461 0.0955828428</leafValues></_>
+          <internalNodes>0 -1 16 -0.345202953</internalNodes>
+          <leafValues>0.343034714 -0.24064976</leafValues></_>
         <_>
-          <internalNodes>0 -1 39 -0.00564907305</internalNodes>
-          <leafValues>0.527551234 -0.118482009</leafValues></_>
+          <internalNodes>0 -1 17 0.0116422996</internalNodes>
+          <leafValues>-0.153160408 0.477662593</leafValues></_>
         <_>
-          <internalNodes>0 -1 40 -0.00543259736</internalNodes>
-          <leafValues>0.453397751 -0.111363329</leafValues></_>
+          <internalNodes>0 -1 18 -0.118340388</internalNodes>
+          <leafValues>-0.558364332 0.119239844</leafValues></_>
         <_>
-          <internalNodes>0 -1 41 0.0162015036</internalNodes>
-          <leafValues>-0.199138328 0.272406369</leafValues></_>
+          <internalNodes>0 -1 19 -0.00212201802</internalNodes>
+          <leafValues>0.295536071 -0.183556214</leafValues></_>
         <_>
-          <internalNodes>0 -1 42 -0.0101625826</internalNodes>
-          <leafValues>0.372613221 -0.12442144</leafValues></_>
-        <_>
-          <internalNodes>0 -1 43 -0.00136097404</internalNodes>
-          <leafValues>0.455673605 -0.0872304812</leafValues></_>
-        <_>
-          <internalNodes>0 -1 44 0.000496317632</internalNodes>
-          <leafValues>-0.244589299 0.181113794</leafValues></_>
-        <_>
-          <internalNodes>0 -1 45 -0.00626865728</internalNodes>
-          <leafValues>-0.431650132 0.0925244614</leafValues></_>
-        <_>
-          <internalNodes>0 -1 46 0.00768385362</internalNodes>
-          <leafValues>-0.115900911 0.355423272</leafValues></_>
-        <_>
-          <internalNodes>0 -1 47 -0.0762402937</internalNodes>
-          <leafValues>-0.537129521 0.0719193593</leafValues></_>
-        <_>
-          <internalNodes>0 -1 48 0.0928061008</internalNodes>
-          <leafValues>0.0480901971 -0.76632458</leafValues></_>
-        <_>
-          <internalNodes>0 -1 49 -0.23687622</internalNodes>
-          <leafValues>-0.493046194 0.0816237926</leafValues></_>
-        <_>
-          <internalNodes>0 -1 50 0.0378376469</internalNodes>
-          <leafValues>0.0548794344 -0.636676073</leafValues></_>
-        <_>
-          <internalNodes>0 -1 51 -0.00659372471</internalNodes>
-          <leafValues>0.458843768 -0.0904017165</leafValues></_>
-        <_>
-          <internalNodes>0 -1 52 0.000744703808</internalNodes>
-          <leafValues>-0.192846015 0.230061963</leafValues></_>
-        <_>
-          <internalNodes>0 -1 53 0.180064991</internalNodes>
-          <leafValues>0.0415245518 -0.898144424</leafValues></_>
-        <_>
-          <internalNodes>0 -1 54 0.0220337771</internalNodes>
-          <leafValues>0.0643152595 -0.429022521</leafValues></_>
-        <_>
-          <internalNodes>0 -1 55 0.0233864412</internalNodes>
-          <leafValues>-0.0670467392 0.570275307</leafValues></_>
-        <_>
-          <internalNodes>0 -1 56 -0.173005417</internalNodes>
-          <leafValues>-0.749158859 0.0544328168</leafValues></_>
+          <internalNodes>0 -1 20 -0.0638979673</internalNodes>
+          <leafValues>-0.612995386 0.0838393196</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 3 -->
     <_>
-      <maxWeakCount>32</maxWeakCount>
-      <stageThreshold>-1.66418481</stageThreshold>
+      <maxWeakCount>18</maxWeakCount>
+      <stageThreshold>-1.80289519</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 57 -0.324119598</internalNodes>
-          <leafValues>0.885692 -0.66022265</leafValues></_>
+          <internalNodes>0 -1 21 -0.304498494</internalNodes>
+          <leafValues>0.930356979 -0.76227361</leafValues></_>
         <_>
-          <internalNodes>0 -1 58 0.0109906532</internalNodes>
-          <leafValues>-0.482843459 0.617688715</leafValues></_>
+          <internalNodes>0 -1 22 -0.0580737516</internalNodes>
+          <leafValues>0.823352277 -0.363301784</leafValues></_>
         <_>
-          <internalNodes>0 -1 59 -0.362850487</internalNodes>
-          <leafValues>0.659822524 -0.230886534</leafValues></_>
+          <internalNodes>0 -1 23 0.00744392723</internalNodes>
+          <leafValues>-0.285844356 0.524980962</leafValues></_>
         <_>
-          <internalNodes>0 -1 60 -0.00837480277</internalNodes>
-          <leafValues>0.322565734 -0.22485958</leafValues></_>
+          <internalNodes>0 -1 24 -0.00223923475</internalNodes>
+          <leafValues>0.446807325 -0.249589548</leafValues></_>
         <_>
-          <internalNodes>0 -1 61 -0.0212157872</internalNodes>
-          <leafValues>0.359699696 -0.149728596</leafValues></_>
+          <internalNodes>0 -1 25 -0.00566161238</internalNodes>
+          <leafValues>0.592224956 -0.138905957</leafValues></_>
         <_>
-          <internalNodes>0 -1 62 0.0237601921</internalNodes>
-          <leafValues>-0.10970255 0.584870338</leafValues></_>
+          <internalNodes>0 -1 26 -0.0158365145</internalNodes>
+          <leafValues>0.600508451 -0.142836362</leafValues></_>
         <_>
-          <internalNodes>0 -1 63 -0.00378590333</internalNodes>
-          <leafValues>0.34741351 -0.124213256</leafValues></_>
+          <internalNodes>0 -1 27 -0.0127395857</internalNodes>
+          <leafValues>0.494842798 -0.152964681</leafValues></_>
         <_>
-          <internalNodes>0 -1 64 -0.00625242852</internalNodes>
-          <leafValues>0.377835482 -0.14773877</leafValues></_>
+          <internalNodes>0 -1 28 0.00406224094</internalNodes>
+          <leafValues>-0.170646071 0.49247247</leafValues></_>
         <_>
-          <internalNodes>0 -1 65 -0.00454326812</internalNodes>
-          <leafValues>-0.517832577 0.0887183771</leafValues></_>
+          <internalNodes>0 -1 29 0.00448865443</internalNodes>
+          <leafValues>-0.33199051 0.308431536</leafValues></_>
         <_>
-          <internalNodes>0 -1 66 -0.0196890738</internalNodes>
-          <leafValues>0.452684253 -0.104916342</leafValues></_>
+          <internalNodes>0 -1 30 -0.00746219186</internalNodes>
+          <leafValues>0.486564964 -0.136002228</leafValues></_>
         <_>
-          <internalNodes>0 -1 67 0.436698079</internalNodes>
-          <leafValues>0.0989097804 -0.470945388</leafValues></_>
+          <internalNodes>0 -1 31 0.000935921038</internalNodes>
+          <leafValues>-0.122616373 0.469447434</leafValues></_>
         <_>
-          <internalNodes>0 -1 68 0.000997171854</internalNodes>
-          <leafValues>-0.303740442 0.152700379</leafValues></_>
+          <internalNodes>0 -1 32 -0.0015337267</internalNodes>
+          <leafValues>0.431339681 -0.124085121</leafValues></_>
         <_>
-          <internalNodes>0 -1 69 0.00615383452</internalNodes>
-          <leafValues>-0.127722695 0.365142375</leafValues></_>
+          <internalNodes>0 -1 33 0.160306424</internalNodes>
+          <leafValues>0.079462789 -0.571369648</leafValues></_>
         <_>
-          <internalNodes>0 -1 70 -0.0160875209</internalNodes>
-          <leafValues>-0.352263778 0.142288357</leafValues></_>
+          <internalNodes>0 -1 34 0.00200689188</internalNodes>
+          <leafValues>-0.0918335989 0.496639848</leafValues></_>
         <_>
-          <internalNodes>0 -1 71 0.0244881622</internalNodes>
-          <leafValues>0.0943481997 -0.508145154</leafValues></_>
+          <internalNodes>0 -1 35 0.0144503443</internalNodes>
+          <leafValues>-0.186640397 0.273531586</leafValues></_>
         <_>
-          <internalNodes>0 -1 72 0.00567416148</internalNodes>
-          <leafValues>-0.154475465 0.303722411</leafValues></_>
+          <internalNodes>0 -1 36 -0.0739985406</internalNodes>
+          <leafValues>-0.73471415 0.059095908</leafValues></_>
         <_>
-          <internalNodes>0 -1 73 -0.00337950769</internalNodes>
-          <leafValues>-0.621039927 0.0720309541</leafValues></_>
+          <internalNodes>0 -1 37 0.00153368595</internalNodes>
+          <leafValues>-0.145413518 0.293732584</leafValues></_>
         <_>
-          <internalNodes>0 -1 74 -0.00451553799</internalNodes>
-          <leafValues>0.408832163 -0.112305552</leafValues></_>
-        <_>
-          <internalNodes>0 -1 75 -0.00984011963</internalNodes>
-          <leafValues>-0.53391397 0.0734182298</leafValues></_>
-        <_>
-          <internalNodes>0 -1 76 -0.0745318905</internalNodes>
-          <leafValues>-0.956494212 0.0282651987</leafValues></_>
-        <_>
-          <internalNodes>0 -1 77 0.0107468544</internalNodes>
-          <leafValues>-0.0987501219 0.347379446</leafValues></_>
-        <_>
-          <internalNodes>0 -1 78 -0.184957087</internalNodes>
-          <leafValues>0.766621649 -0.0356576256</leafValues></_>
-        <_>
-          <internalNodes>0 -1 79 0.00102905836</internalNodes>
-          <leafValues>0.0665255859 -0.516720414</leafValues></_>
-        <_>
-          <internalNodes>0 -1 80 -0.00260015996</internalNodes>
-          <leafValues>0.284146637 -0.102691948</leafValues></_>
-        <_>
-          <internalNodes>0 -1 81 -0.0054173572</internalNodes>
-          <leafValues>-0.433680505 0.0668910295</leafValues></_>
-        <_>
-          <internalNodes>0 -1 82 -0.00337330229</internalNodes>
-          <leafValues>0.300417304 -0.0976797268</leafValues></_>
-        <_>
-          <internalNodes>0 -1 83 0.00212740991</internalNodes>
-          <leafValues>-0.116823152 0.226206869</leafValues></_>
-        <_>
-          <internalNodes>0 -1 84 0.0251288898</internalNodes>
-          <leafValues>-0.110517547 0.257178277</leafValues></_>
-        <_>
-          <internalNodes>0 -1 85 0.014523685</internalNodes>
-          <leafValues>-0.058576189 0.462838054</leafValues></_>
-        <_>
-          <internalNodes>0 -1 86 0.0189188179</internalNodes>
-          <leafValues>0.0424210802 -0.696073711</leafValues></_>
-        <_>
-          <internalNodes>0 -1 87 -0.0543262213</internalNodes>
-          <leafValues>0.136909649 -0.175008222</leafValues></_>
-        <_>
-          <internalNodes>0 -1 88 0.0701722428</internalNodes>
-          <leafValues>-0.0484461226 0.506079435</leafValues></_>
+          <internalNodes>0 -1 38 0.004883972</internalNodes>
+          <leafValues>-0.147138536 0.282953143</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 4 -->
     <_>
-      <maxWeakCount>37</maxWeakCount>
-      <stageThreshold>-1.77178109</stageThreshold>
+      <maxWeakCount>28</maxWeakCount>
+      <stageThreshold>-1.8749218</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 89 -0.727756977</internalNodes>
-          <leafValues>0.819531798 -0.645940006</leafValues></_>
+          <internalNodes>0 -1 39 -0.331960678</internalNodes>
+          <leafValues>0.899157941 -0.735224485</leafValues></_>
         <_>
-          <internalNodes>0 -1 90 -0.010779988</internalNodes>
-          <leafValues>0.455994755 -0.497402579</leafValues></_>
+          <internalNodes>0 -1 40 -0.344264388</internalNodes>
+          <leafValues>0.784253478 -0.346343607</leafValues></_>
         <_>
-          <internalNodes>0 -1 91 -0.00624074601</internalNodes>
-          <leafValues>0.281227469 -0.375562042</leafValues></_>
+          <internalNodes>0 -1 41 0.00508925598</internalNodes>
+          <leafValues>-0.278186768 0.451461941</leafValues></_>
         <_>
-          <internalNodes>0 -1 92 -0.0167828687</internalNodes>
-          <leafValues>0.558000803 -0.149742872</leafValues></_>
+          <internalNodes>0 -1 42 0.00398723036</internalNodes>
+          <leafValues>-0.30451417 0.313056201</leafValues></_>
         <_>
-          <internalNodes>0 -1 93 0.0133756492</internalNodes>
-          <leafValues>-0.0788741559 0.727077723</leafValues></_>
+          <internalNodes>0 -1 43 -0.0288516972</internalNodes>
+          <leafValues>0.487597883 -0.155539379</leafValues></_>
         <_>
-          <internalNodes>0 -1 94 0.00125263887</internalNodes>
-          <leafValues>-0.287376046 0.229873732</leafValues></_>
+          <internalNodes>0 -1 44 -0.00367688201</internalNodes>
+          <leafValues>0.57302916 -0.138869911</leafValues></_>
         <_>
-          <internalNodes>0 -1 95 -0.0144481212</internalNodes>
-          <leafValues>0.436154425 -0.132851034</leafValues></_>
+          <internalNodes>0 -1 45 -0.0204887222</internalNodes>
+          <leafValues>0.519856513 -0.131440967</leafValues></_>
         <_>
-          <internalNodes>0 -1 96 0.00109937927</internalNodes>
-          <leafValues>-0.124071971 0.463716</leafValues></_>
+          <internalNodes>0 -1 46 0.00147533475</internalNodes>
+          <leafValues>-0.141191512 0.407541782</leafValues></_>
         <_>
-          <internalNodes>0 -1 97 -0.00972291082</internalNodes>
-          <leafValues>0.390038937 -0.121472888</leafValues></_>
+          <internalNodes>0 -1 47 -0.00448058452</internalNodes>
+          <leafValues>0.358783156 -0.148159146</leafValues></_>
         <_>
-          <internalNodes>0 -1 98 0.00100983877</internalNodes>
-          <leafValues>-0.396657556 0.119108424</leafValues></_>
+          <internalNodes>0 -1 48 -0.0041471594</internalNodes>
+          <leafValues>0.488329291 -0.123639412</leafValues></_>
         <_>
-          <internalNodes>0 -1 99 -0.11875245</internalNodes>
-          <leafValues>-0.608364522 0.0874825716</leafValues></_>
+          <internalNodes>0 -1 49 0.00178997742</internalNodes>
+          <leafValues>-0.118121773 0.365535736</leafValues></_>
         <_>
-          <internalNodes>0 -1 100 -0.0180853754</internalNodes>
-          <leafValues>0.557196498 -0.102215007</leafValues></_>
+          <internalNodes>0 -1 50 0.190527022</internalNodes>
+          <leafValues>-0.0729756206 0.554094434</leafValues></_>
         <_>
-          <internalNodes>0 -1 101 0.0207416043</internalNodes>
-          <leafValues>-0.0896067768 0.508249164</leafValues></_>
+          <internalNodes>0 -1 51 -0.025687743</internalNodes>
+          <leafValues>0.422494918 -0.095324263</leafValues></_>
         <_>
-          <internalNodes>0 -1 102 -0.0209395066</internalNodes>
-          <leafValues>0.38514936 -0.15467158</leafValues></_>
+          <internalNodes>0 -1 52 -0.0441143028</internalNodes>
+          <leafValues>-0.664098322 0.0581922531</leafValues></_>
         <_>
-          <internalNodes>0 -1 103 0.00485065905</internalNodes>
-          <leafValues>-0.129699737 0.329645783</leafValues></_>
+          <internalNodes>0 -1 53 -0.00407340378</internalNodes>
+          <leafValues>0.402242392 -0.123225167</leafValues></_>
         <_>
-          <internalNodes>0 -1 104 -0.0111333346</internalNodes>
-          <leafValues>0.320731044 -0.12521863</leafValues></_>
+          <internalNodes>0 -1 54 -0.00564644439</internalNodes>
+          <leafValues>-0.532506943 0.0759876147</leafValues></_>
         <_>
-          <internalNodes>0 -1 105 0.318491757</internalNodes>
-          <leafValues>-0.0527835116 0.699033797</leafValues></_>
+          <internalNodes>0 -1 55 0.0124274129</internalNodes>
+          <leafValues>-0.11273104 0.337277949</leafValues></_>
         <_>
-          <internalNodes>0 -1 106 0.0027705105</internalNodes>
-          <leafValues>-0.0948271602 0.348314881</leafValues></_>
+          <internalNodes>0 -1 56 -0.0648084581</internalNodes>
+          <leafValues>-0.665066898 0.0553162992</leafValues></_>
         <_>
-          <internalNodes>0 -1 107 0.127624661</internalNodes>
-          <leafValues>0.11327593 -0.289499074</leafValues></_>
+          <internalNodes>0 -1 57 -0.00333012035</internalNodes>
+          <leafValues>0.328839183 -0.104086734</leafValues></_>
         <_>
-          <internalNodes>0 -1 108 0.00716000237</internalNodes>
-          <leafValues>-0.163927332 0.248957574</leafValues></_>
+          <internalNodes>0 -1 58 0.1758174</internalNodes>
+          <leafValues>-0.107219689 0.312912315</leafValues></_>
         <_>
-          <internalNodes>0 -1 109 -0.0105828783</internalNodes>
-          <leafValues>0.33812499 -0.114761554</leafValues></_>
+          <internalNodes>0 -1 59 0.000473534863</internalNodes>
+          <leafValues>-0.128691778 0.210313186</leafValues></_>
         <_>
-          <internalNodes>0 -1 110 -0.225986481</internalNodes>
-          <leafValues>-0.794234276 0.0524509437</leafValues></_>
+          <internalNodes>0 -1 60 -0.0100198071</internalNodes>
+          <leafValues>0.356123179 -0.0750528499</leafValues></_>
         <_>
-          <internalNodes>0 -1 111 0.100678056</internalNodes>
-          <leafValues>0.0787920281 -0.398005307</leafValues></_>
+          <internalNodes>0 -1 61 0.0231155418</internalNodes>
+          <leafValues>0.0781004205 -0.36218372</leafValues></_>
         <_>
-          <internalNodes>0 -1 112 0.00258864951</internalNodes>
-          <leafValues>-0.14548938 0.249962777</leafValues></_>
+          <internalNodes>0 -1 62 0.0115007432</internalNodes>
+          <leafValues>0.0475748666 -0.530682087</leafValues></_>
         <_>
-          <internalNodes>0 -1 113 -0.0841759145</internalNodes>
-          <leafValues>-0.661239445 0.0537239052</leafValues></_>
+          <internalNodes>0 -1 63 -0.0134196747</internalNodes>
+          <leafValues>0.457329363 -0.068751961</leafValues></_>
         <_>
-          <internalNodes>0 -1 114 -0.00162286009</internalNodes>
-          <leafValues>0.242665738 -0.13586463</leafValues></_>
+          <internalNodes>0 -1 64 -0.00365230441</internalNodes>
+          <leafValues>0.225797042 -0.14520444</leafValues></_>
         <_>
-          <internalNodes>0 -1 115 -0.137876555</internalNodes>
-          <leafValues>-0.863301039 0.0373081714</leafValues></_>
+          <internalNodes>0 -1 65 0.0284908675</internalNodes>
+          <leafValues>0.0596597455 -0.476131022</leafValues></_>
         <_>
-          <internalNodes>0 -1 116 -0.0115229748</internalNodes>
-          <leafValues>0.26983881 -0.128434613</leafValues></_>
-        <_>
-          <internalNodes>0 -1 117 -0.0159241483</internalNodes>
-          <leafValues>0.213175923 -0.161042482</leafValues></_>
-        <_>
-          <internalNodes>0 -1 118 -0.0832552463</internalNodes>
-          <leafValues>-0.611639202 0.0607251227</leafValues></_>
-        <_>
-          <internalNodes>0 -1 119 -0.00566211296</internalNodes>
-          <leafValues>0.351058066 -0.0903346613</leafValues></_>
-        <_>
-          <internalNodes>0 -1 120 -0.0103115309</internalNodes>
-          <leafValues>0.249883577 -0.131319761</leafValues></_>
-        <_>
-          <internalNodes>0 -1 121 -0.00659876456</internalNodes>
-          <leafValues>-0.429730415 0.0653044432</leafValues></_>
-        <_>
-          <internalNodes>0 -1 122 -0.0833249092</internalNodes>
-          <leafValues>-0.555410087 0.0456067473</leafValues></_>
-        <_>
-          <internalNodes>0 -1 123 0.00511533208</internalNodes>
-          <leafValues>-0.117920086 0.24890019</leafValues></_>
-        <_>
-          <internalNodes>0 -1 124 -0.0983952284</internalNodes>
-          <leafValues>-0.819552779 0.0473444462</leafValues></_>
-        <_>
-          <internalNodes>0 -1 125 -0.0738426596</internalNodes>
-          <leafValues>-0.902092516 0.0195215158</leafValues></_>
+          <internalNodes>0 -1 66 -0.155006349</internalNodes>
+          <leafValues>-0.421924472 0.0667535737</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 5 -->
     <_>
-      <maxWeakCount>48</maxWeakCount>
-      <stageThreshold>-1.60232055</stageThreshold>
+      <maxWeakCount>32</maxWeakCount>
+      <stageThreshold>-1.74563766</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 126 -0.664814115</internalNodes>
-          <leafValues>0.788325548 -0.586188674</leafValues></_>
+          <internalNodes>0 -1 67 -0.45796904</internalNodes>
+          <leafValues>0.909755051 -0.667191923</leafValues></_>
         <_>
-          <internalNodes>0 -1 127 -0.17634511</internalNodes>
-          <leafValues>0.429662198 -0.371844471</leafValues></_>
+          <internalNodes>0 -1 68 -0.222734824</internalNodes>
+          <leafValues>0.78227818 -0.319882482</leafValues></_>
         <_>
-          <internalNodes>0 -1 128 -0.0025222227</internalNodes>
-          <leafValues>0.373434603 -0.354372621</leafValues></_>
+          <internalNodes>0 -1 69 -0.0101805069</internalNodes>
+          <leafValues>0.399984241 -0.289691627</leafValues></_>
         <_>
-          <internalNodes>0 -1 129 -0.0411729291</internalNodes>
-          <leafValues>0.546507239 -0.138179496</leafValues></_>
+          <internalNodes>0 -1 70 -0.00791068189</internalNodes>
+          <leafValues>0.346982151 -0.25529021</leafValues></_>
         <_>
-          <internalNodes>0 -1 130 -0.00650921604</internalNodes>
-          <leafValues>0.265911043 -0.246287197</leafValues></_>
+          <internalNodes>0 -1 71 0.000999568263</internalNodes>
+          <leafValues>-0.274688214 0.227525264</leafValues></_>
         <_>
-          <internalNodes>0 -1 131 0.00488016428</internalNodes>
-          <leafValues>-0.12453489 0.459838659</leafValues></_>
+          <internalNodes>0 -1 72 -0.00921712443</internalNodes>
+          <leafValues>0.488332927 -0.119476609</leafValues></_>
         <_>
-          <internalNodes>0 -1 132 -0.00288636005</internalNodes>
-          <leafValues>0.16975446 -0.31755197</leafValues></_>
+          <internalNodes>0 -1 73 0.0113089122</internalNodes>
+          <leafValues>-0.120842338 0.50138092</leafValues></_>
         <_>
-          <internalNodes>0 -1 133 0.002656203</internalNodes>
-          <leafValues>-0.295686901 0.175715014</leafValues></_>
+          <internalNodes>0 -1 74 0.00065491331</internalNodes>
+          <leafValues>-0.356094062 0.188086316</leafValues></_>
         <_>
-          <internalNodes>0 -1 134 -0.111433744</internalNodes>
-          <leafValues>-0.445805639 0.109586023</leafValues></_>
+          <internalNodes>0 -1 75 -0.0115021691</internalNodes>
+          <leafValues>0.458189517 -0.114874572</leafValues></_>
         <_>
-          <internalNodes>0 -1 135 0.00102052034</internalNodes>
-          <leafValues>-0.151131287 0.322987646</leafValues></_>
+          <internalNodes>0 -1 76 0.00658820476</internalNodes>
+          <leafValues>-0.115086012 0.412910461</leafValues></_>
         <_>
-          <internalNodes>0 -1 136 0.00349270203</internalNodes>
-          <leafValues>-0.154497296 0.298604846</leafValues></_>
+          <internalNodes>0 -1 77 -0.0112755494</internalNodes>
+          <leafValues>-0.397390097 0.0944648758</leafValues></_>
         <_>
-          <internalNodes>0 -1 137 0.00295945629</internalNodes>
-          <leafValues>-0.186464489 0.21367608</leafValues></_>
+          <internalNodes>0 -1 78 -0.0112157241</internalNodes>
+          <leafValues>0.365022808 -0.122082099</leafValues></_>
         <_>
-          <internalNodes>0 -1 138 0.0433675125</internalNodes>
-          <leafValues>0.0686558411 -0.615598857</leafValues></_>
+          <internalNodes>0 -1 79 0.00249023922</internalNodes>
+          <leafValues>-0.156542331 0.265565336</leafValues></_>
         <_>
-          <internalNodes>0 -1 139 -0.127002791</internalNodes>
-          <leafValues>-0.720227361 0.037550319</leafValues></_>
+          <internalNodes>0 -1 80 -0.0733678341</internalNodes>
+          <leafValues>-0.450991392 0.0870235637</leafValues></_>
         <_>
-          <internalNodes>0 -1 140 0.00838758424</internalNodes>
-          <leafValues>-0.108571194 0.311698735</leafValues></_>
+          <internalNodes>0 -1 81 0.00157209102</internalNodes>
+          <leafValues>-0.0961327776 0.368502557</leafValues></_>
         <_>
-          <internalNodes>0 -1 141 -0.136096328</internalNodes>
-          <leafValues>-0.423078358 0.0745821074</leafValues></_>
+          <internalNodes>0 -1 82 0.00155861606</internalNodes>
+          <leafValues>-0.10734234 0.293772906</leafValues></_>
         <_>
-          <internalNodes>0 -1 142 -0.0940980166</internalNodes>
-          <leafValues>-0.571629167 0.0536778346</leafValues></_>
+          <internalNodes>0 -1 83 0.144475996</internalNodes>
+          <leafValues>0.0884573236 -0.436063945</leafValues></_>
         <_>
-          <internalNodes>0 -1 143 -0.0995451957</internalNodes>
-          <leafValues>-0.475937277 0.0569528528</leafValues></_>
+          <internalNodes>0 -1 84 -0.45796904</internalNodes>
+          <leafValues>-0.387499273 0.0953461155</leafValues></_>
         <_>
-          <internalNodes>0 -1 144 -0.00190312567</internalNodes>
-          <leafValues>0.447035193 -0.0724702477</leafValues></_>
+          <internalNodes>0 -1 85 -1.24194837</internalNodes>
+          <leafValues>0.623215556 -0.0577293336</leafValues></_>
         <_>
-          <internalNodes>0 -1 145 0.000742426259</internalNodes>
-          <leafValues>-0.170616135 0.171747729</leafValues></_>
+          <internalNodes>0 -1 86 -0.0110497531</internalNodes>
+          <leafValues>0.358001798 -0.0850943774</leafValues></_>
         <_>
-          <internalNodes>0 -1 146 0.0200161543</internalNodes>
-          <leafValues>0.0966781229 -0.320915729</leafValues></_>
+          <internalNodes>0 -1 87 0.00355275813</internalNodes>
+          <leafValues>-0.160384893 0.280350536</leafValues></_>
         <_>
-          <internalNodes>0 -1 147 -0.00771500263</internalNodes>
-          <leafValues>-0.566149354 0.0509641096</leafValues></_>
+          <internalNodes>0 -1 88 -0.0491177514</internalNodes>
+          <leafValues>-0.500712574 0.0614284649</leafValues></_>
         <_>
-          <internalNodes>0 -1 148 -0.00119107298</internalNodes>
-          <leafValues>0.209064618 -0.126673996</leafValues></_>
+          <internalNodes>0 -1 89 0.0542021468</internalNodes>
+          <leafValues>0.0357550569 -0.712643743</leafValues></_>
         <_>
-          <internalNodes>0 -1 149 0.0180981681</internalNodes>
-          <leafValues>0.0750503913 -0.371445179</leafValues></_>
+          <internalNodes>0 -1 90 -0.0158419162</internalNodes>
+          <leafValues>0.408543617 -0.0731145665</leafValues></_>
         <_>
-          <internalNodes>0 -1 150 0.00295230071</internalNodes>
-          <leafValues>-0.0842590928 0.340174615</leafValues></_>
+          <internalNodes>0 -1 91 -0.264592469</internalNodes>
+          <leafValues>-0.75552702 0.0379785299</leafValues></_>
         <_>
-          <internalNodes>0 -1 151 0.00161940057</internalNodes>
-          <leafValues>-0.125809759 0.197796866</leafValues></_>
+          <internalNodes>0 -1 92 0.00436110329</internalNodes>
+          <leafValues>-0.0883007795 0.333912462</leafValues></_>
         <_>
-          <internalNodes>0 -1 152 -0.00242485269</internalNodes>
-          <leafValues>0.315168917 -0.0835636482</leafValues></_>
+          <internalNodes>0 -1 93 0.0440934971</internalNodes>
+          <leafValues>0.0568304174 -0.515313566</leafValues></_>
         <_>
-          <internalNodes>0 -1 153 -0.00392644154</internalNodes>
-          <leafValues>0.167619422 -0.154538348</leafValues></_>
+          <internalNodes>0 -1 94 -0.0106790382</internalNodes>
+          <leafValues>0.310340703 -0.0919060558</leafValues></_>
         <_>
-          <internalNodes>0 -1 154 -0.00267786463</internalNodes>
-          <leafValues>0.372722208 -0.0740509704</leafValues></_>
+          <internalNodes>0 -1 95 -0.137815207</internalNodes>
+          <leafValues>-0.845668435 0.0334036127</leafValues></_>
         <_>
-          <internalNodes>0 -1 155 0.00392996939</internalNodes>
-          <leafValues>-0.109662145 0.230733275</leafValues></_>
+          <internalNodes>0 -1 96 0.134005174</internalNodes>
+          <leafValues>-0.0460515022 0.681411624</leafValues></_>
         <_>
-          <internalNodes>0 -1 156 -0.354373634</internalNodes>
-          <leafValues>-0.770460784 0.0345078148</leafValues></_>
+          <internalNodes>0 -1 97 -0.00556239486</internalNodes>
+          <leafValues>-0.391414404 0.0678543523</leafValues></_>
         <_>
-          <internalNodes>0 -1 157 -0.0107923355</internalNodes>
-          <leafValues>0.13172543 -0.197148561</leafValues></_>
-        <_>
-          <internalNodes>0 -1 158 -0.172571614</internalNodes>
-          <leafValues>-0.531587243 0.0475092083</leafValues></_>
-        <_>
-          <internalNodes>0 -1 159 0.00464712735</internalNodes>
-          <leafValues>0.0507513024 -0.432889521</leafValues></_>
-        <_>
-          <internalNodes>0 -1 160 -0.0116878496</internalNodes>
-          <leafValues>-0.563708723 0.0397458151</leafValues></_>
-        <_>
-          <internalNodes>0 -1 161 0.00174708432</internalNodes>
-          <leafValues>-0.125074327 0.227118105</leafValues></_>
-        <_>
-          <internalNodes>0 -1 162 -0.00436651148</internalNodes>
-          <leafValues>0.236640692 -0.121163435</leafValues></_>
-        <_>
-          <internalNodes>0 -1 163 -0.111767963</internalNodes>
-          <leafValues>-0.740022898 0.0426295139</leafValues></_>
-        <_>
-          <internalNodes>0 -1 164 0.0383194536</internalNodes>
-          <leafValues>0.0373906158 -0.6059165</leafValues></_>
-        <_>
-          <internalNodes>0 -1 165 -0.00751122087</internalNodes>
-          <leafValues>-0.392189562 0.0620398745</leafValues></_>
-        <_>
-          <internalNodes>0 -1 166 0.0888306648</internalNodes>
-          <leafValues>0.0528284125 -0.449365467</leafValues></_>
-        <_>
-          <internalNodes>0 -1 167 0.00154945045</internalNodes>
-          <leafValues>-0.168848008 0.152979344</leafValues></_>
-        <_>
-          <internalNodes>0 -1 168 0.116551802</internalNodes>
-          <leafValues>0.0431768782 -0.55750674</leafValues></_>
-        <_>
-          <internalNodes>0 -1 169 0.153780252</internalNodes>
-          <leafValues>-0.0328506194 0.80802387</leafValues></_>
-        <_>
-          <internalNodes>0 -1 170 0.0120590851</internalNodes>
-          <leafValues>-0.217841446 0.130427778</leafValues></_>
-        <_>
-          <internalNodes>0 -1 171 -0.00269564521</internalNodes>
-          <leafValues>-0.641146243 0.0375954583</leafValues></_>
-        <_>
-          <internalNodes>0 -1 172 0.0207455046</internalNodes>
-          <leafValues>-0.0387440398 0.715699196</leafValues></_>
-        <_>
-          <internalNodes>0 -1 173 0.0186444707</internalNodes>
-          <leafValues>0.05368549 -0.46780619</leafValues></_>
+          <internalNodes>0 -1 98 -0.0228436664</internalNodes>
+          <leafValues>0.280194968 -0.101120263</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 6 -->
     <_>
-      <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.61317837</stageThreshold>
+      <maxWeakCount>26</maxWeakCount>
+      <stageThreshold>-1.80790734</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 174 -0.414064348</internalNodes>
-          <leafValues>0.613825798 -0.62729001</leafValues></_>
+          <internalNodes>0 -1 99 -0.387854993</internalNodes>
+          <leafValues>0.864809155 -0.746591032</leafValues></_>
         <_>
-          <internalNodes>0 -1 175 -0.641560316</internalNodes>
-          <leafValues>0.473897278 -0.357024968</leafValues></_>
+          <internalNodes>0 -1 100 0.0229576714</internalNodes>
+          <leafValues>-0.472336024 0.595608115</leafValues></_>
         <_>
-          <internalNodes>0 -1 176 -0.00702947285</internalNodes>
-          <leafValues>0.431019664 -0.22247988</leafValues></_>
+          <internalNodes>0 -1 101 -0.058113534</internalNodes>
+          <leafValues>0.800038099 -0.218031541</leafValues></_>
         <_>
-          <internalNodes>0 -1 177 0.00218398846</internalNodes>
-          <leafValues>-0.350279033 0.235910103</leafValues></_>
+          <internalNodes>0 -1 102 -0.749232054</internalNodes>
+          <leafValues>0.855572343 -0.0473053567</leafValues></_>
         <_>
-          <internalNodes>0 -1 178 -0.0250897277</internalNodes>
-          <leafValues>0.357533246 -0.173709601</leafValues></_>
+          <internalNodes>0 -1 103 0.0162353646</internalNodes>
+          <leafValues>-0.0930015445 0.657726705</leafValues></_>
         <_>
-          <internalNodes>0 -1 179 -0.0152630387</internalNodes>
-          <leafValues>-0.608225524 0.0766071007</leafValues></_>
+          <internalNodes>0 -1 104 -0.0144908978</internalNodes>
+          <leafValues>0.384363592 -0.154414088</leafValues></_>
         <_>
-          <internalNodes>0 -1 180 -0.0041328948</internalNodes>
-          <leafValues>0.361376226 -0.155372053</leafValues></_>
+          <internalNodes>0 -1 105 0.00364978658</internalNodes>
+          <leafValues>-0.140061945 0.427111655</leafValues></_>
         <_>
-          <internalNodes>0 -1 181 -0.00225101085</internalNodes>
-          <leafValues>0.19467169 -0.218163863</leafValues></_>
+          <internalNodes>0 -1 106 0.00812611543</internalNodes>
+          <leafValues>-0.163186818 0.381083071</leafValues></_>
         <_>
-          <internalNodes>0 -1 182 0.0285833701</internalNodes>
-          <leafValues>-0.0869155303 0.483662188</leafValues></_>
+          <internalNodes>0 -1 107 0.165891677</internalNodes>
+          <leafValues>0.0972348154 -0.564919174</leafValues></_>
         <_>
-          <internalNodes>0 -1 183 -0.0045445282</internalNodes>
-          <leafValues>0.28878817 -0.13113147</leafValues></_>
+          <internalNodes>0 -1 108 0.00724559883</internalNodes>
+          <leafValues>-0.207275346 0.256422251</leafValues></_>
         <_>
-          <internalNodes>0 -1 184 -0.0038471627</internalNodes>
-          <leafValues>0.193671182 -0.165042073</leafValues></_>
+          <internalNodes>0 -1 109 -0.000226317556</internalNodes>
+          <leafValues>0.269465119 -0.177500501</leafValues></_>
         <_>
-          <internalNodes>0 -1 185 0.0147303287</internalNodes>
-          <leafValues>-0.0889867768 0.39400667</leafValues></_>
+          <internalNodes>0 -1 110 0.00654055178</internalNodes>
+          <leafValues>-0.124249525 0.460152686</leafValues></_>
         <_>
-          <internalNodes>0 -1 186 -0.00156299351</internalNodes>
-          <leafValues>0.198801607 -0.181036055</leafValues></_>
+          <internalNodes>0 -1 111 -0.207030594</internalNodes>
+          <leafValues>-0.759660721 0.0668680519</leafValues></_>
         <_>
-          <internalNodes>0 -1 187 0.000352205883</internalNodes>
-          <leafValues>-0.145092919 0.242918968</leafValues></_>
+          <internalNodes>0 -1 112 -0.0153161734</internalNodes>
+          <leafValues>0.223545045 -0.196203277</leafValues></_>
         <_>
-          <internalNodes>0 -1 188 -0.0170643311</internalNodes>
-          <leafValues>0.44372648 -0.0756891519</leafValues></_>
+          <internalNodes>0 -1 113 0.0546838492</internalNodes>
+          <leafValues>0.0568923838 -0.601091862</leafValues></_>
         <_>
-          <internalNodes>0 -1 189 0.0036150727</internalNodes>
-          <leafValues>-0.168923005 0.236617669</leafValues></_>
+          <internalNodes>0 -1 114 0.00920418464</internalNodes>
+          <leafValues>-0.110694468 0.334571093</leafValues></_>
         <_>
-          <internalNodes>0 -1 190 0.0370081514</internalNodes>
-          <leafValues>-0.0446128994 0.661921382</leafValues></_>
+          <internalNodes>0 -1 115 -0.254671752</internalNodes>
+          <leafValues>-0.876559258 0.04540243</leafValues></_>
         <_>
-          <internalNodes>0 -1 191 0.122531191</internalNodes>
-          <leafValues>0.0720086098 -0.444211096</leafValues></_>
+          <internalNodes>0 -1 116 -0.000184405857</internalNodes>
+          <leafValues>0.206590578 -0.177998438</leafValues></_>
         <_>
-          <internalNodes>0 -1 192 0.00219807262</internalNodes>
-          <leafValues>-0.12253993 0.228020728</leafValues></_>
+          <internalNodes>0 -1 117 -0.0168636926</internalNodes>
+          <leafValues>-0.663161695 0.0512948968</leafValues></_>
         <_>
-          <internalNodes>0 -1 193 -0.00868937559</internalNodes>
-          <leafValues>0.328041732 -0.112199865</leafValues></_>
+          <internalNodes>0 -1 118 0.051085379</internalNodes>
+          <leafValues>0.0677694529 -0.496791482</leafValues></_>
         <_>
-          <internalNodes>0 -1 194 -0.104084671</internalNodes>
-          <leafValues>-0.566140294 0.0506944545</leafValues></_>
+          <internalNodes>0 -1 119 0.00336363586</internalNodes>
+          <leafValues>0.0777088329 -0.431042194</leafValues></_>
         <_>
-          <internalNodes>0 -1 195 0.00220030267</internalNodes>
-          <leafValues>0.03522994 -0.679337978</leafValues></_>
+          <internalNodes>0 -1 120 0.0116914269</internalNodes>
+          <leafValues>-0.0491064414 0.718012154</leafValues></_>
         <_>
-          <internalNodes>0 -1 196 -0.0230649412</internalNodes>
-          <leafValues>0.135981485 -0.180397794</leafValues></_>
+          <internalNodes>0 -1 121 -0.0224915389</internalNodes>
+          <leafValues>-0.966977417 0.0406899489</leafValues></_>
         <_>
-          <internalNodes>0 -1 197 -0.152734965</internalNodes>
-          <leafValues>-0.628901899 0.0496533364</leafValues></_>
+          <internalNodes>0 -1 122 -0.164654762</internalNodes>
+          <leafValues>0.754821181 -0.052962739</leafValues></_>
         <_>
-          <internalNodes>0 -1 198 -0.00590097997</internalNodes>
-          <leafValues>-0.60343796 0.0374451913</leafValues></_>
+          <internalNodes>0 -1 123 -0.387854993</internalNodes>
+          <leafValues>-0.328829885 0.108534336</leafValues></_>
         <_>
-          <internalNodes>0 -1 199 -0.0176031403</internalNodes>
-          <leafValues>0.223812044 -0.120660894</leafValues></_>
-        <_>
-          <internalNodes>0 -1 200 0.00878927484</internalNodes>
-          <leafValues>-0.119168088 0.224696636</leafValues></_>
-        <_>
-          <internalNodes>0 -1 201 0.00777018676</internalNodes>
-          <leafValues>-0.0661491007 0.41081661</leafValues></_>
-        <_>
-          <internalNodes>0 -1 202 -0.00855674129</internalNodes>
-          <leafValues>0.308058172 -0.0803145245</leafValues></_>
-        <_>
-          <internalNodes>0 -1 203 0.00301877502</internalNodes>
-          <leafValues>-0.125112906 0.289863408</leafValues></_>
-        <_>
-          <internalNodes>0 -1 204 -0.0723718777</internalNodes>
-          <leafValues>-0.437030286 0.0604234189</leafValues></_>
-        <_>
-          <internalNodes>0 -1 205 0.0456984863</internalNodes>
-          <leafValues>-0.0374719873 0.722022116</leafValues></_>
-        <_>
-          <internalNodes>0 -1 206 0.0310294814</internalNodes>
-          <leafValues>0.0572605059 -0.442205936</leafValues></_>
-        <_>
-          <internalNodes>0 -1 207 0.092757687</internalNodes>
-          <leafValues>-0.0444713868 0.578157842</leafValues></_>
-        <_>
-          <internalNodes>0 -1 208 -0.115309522</internalNodes>
-          <leafValues>0.388210237 -0.0565463342</leafValues></_>
-        <_>
-          <internalNodes>0 -1 209 -0.0272702016</internalNodes>
-          <leafValues>-0.466412038 0.0578524582</leafValues></_>
-        <_>
-          <internalNodes>0 -1 210 -0.00201560929</internalNodes>
-          <leafValues>0.170941308 -0.129462585</leafValues></_>
-        <_>
-          <internalNodes>0 -1 211 0.127948672</internalNodes>
-          <leafValues>0.087669909 -0.290058702</leafValues></_>
-        <_>
-          <internalNodes>0 -1 212 0.00665012375</internalNodes>
-          <leafValues>-0.169962406 0.152164176</leafValues></_>
-        <_>
-          <internalNodes>0 -1 213 0.00139399618</internalNodes>
-          <leafValues>0.0506415479 -0.493393928</leafValues></_>
-        <_>
-          <internalNodes>0 -1 214 0.0719162971</internalNodes>
-          <leafValues>0.0584636703 -0.369295269</leafValues></_>
-        <_>
-          <internalNodes>0 -1 215 0.0037662792</internalNodes>
-          <leafValues>0.0494676307 -0.434744805</leafValues></_>
-        <_>
-          <internalNodes>0 -1 216 -0.332392097</internalNodes>
-          <leafValues>-0.63325268 0.032361012</leafValues></_>
-        <_>
-          <internalNodes>0 -1 217 0.451979846</internalNodes>
-          <leafValues>0.0261186715 -0.730076849</leafValues></_>
-        <_>
-          <internalNodes>0 -1 218 0.00231343415</internalNodes>
-          <leafValues>-0.150423586 0.162849516</leafValues></_>
-        <_>
-          <internalNodes>0 -1 219 0.0147063499</internalNodes>
-          <leafValues>0.0605150722 -0.350226611</leafValues></_>
-        <_>
-          <internalNodes>0 -1 220 0.00659783743</internalNodes>
-          <leafValues>-0.118367076 0.197216362</leafValues></_>
-        <_>
-          <internalNodes>0 -1 221 0.00805849209</internalNodes>
-          <leafValues>0.092783384 -0.229881361</leafValues></_>
-        <_>
-          <internalNodes>0 -1 222 -0.00283159991</internalNodes>
-          <leafValues>-0.43809399 0.0515680574</leafValues></_>
-        <_>
-          <internalNodes>0 -1 223 0.000413257512</internalNodes>
-          <leafValues>-0.258879125 0.0731423721</leafValues></_>
-        <_>
-          <internalNodes>0 -1 224 -0.0669528991</internalNodes>
-          <leafValues>-0.848996639 0.0228708349</leafValues></_>
-        <_>
-          <internalNodes>0 -1 225 0.0189219434</internalNodes>
-          <leafValues>-0.0441629365 0.486006677</leafValues></_>
-        <_>
-          <internalNodes>0 -1 226 0.00136264181</internalNodes>
-          <leafValues>0.0632946193 -0.31420058</leafValues></_>
-        <_>
-          <internalNodes>0 -1 227 -0.00330980401</internalNodes>
-          <leafValues>0.165018529 -0.115813009</leafValues></_>
-        <_>
-          <internalNodes>0 -1 228 -0.00409063976</internalNodes>
-          <leafValues>0.195959657 -0.0968054309</leafValues></_>
-        <_>
-          <internalNodes>0 -1 229 -0.023723904</internalNodes>
-          <leafValues>0.457105666 -0.0486792997</leafValues></_>
-        <_>
-          <internalNodes>0 -1 230 -0.220813781</internalNodes>
-          <leafValues>-0.83404392 0.027046103</leafValues></_>
-        <_>
-          <internalNodes>0 -1 231 -0.00700124167</internalNodes>
-          <leafValues>0.195870414 -0.103289209</leafValues></_>
-        <_>
-          <internalNodes>0 -1 232 -0.243098497</internalNodes>
-          <leafValues>0.479974449 -0.0414032191</leafValues></_>
-        <_>
-          <internalNodes>0 -1 233 0.00711520761</internalNodes>
-          <leafValues>0.0460330099 -0.469911009</leafValues></_>
+          <internalNodes>0 -1 124 -0.0017496394</internalNodes>
+          <leafValues>0.238650098 -0.172829166</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 7 -->
     <_>
-      <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.48528564</stageThreshold>
+      <maxWeakCount>50</maxWeakCount>
+      <stageThreshold>-1.80330133</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 234 -0.169170469</internalNodes>
-          <leafValues>0.480664194 -0.585826695</leafValues></_>
+          <internalNodes>0 -1 125 -0.680265188</internalNodes>
+          <leafValues>0.722858071 -0.665231287</leafValues></_>
         <_>
-          <internalNodes>0 -1 235 -0.558613896</internalNodes>
-          <leafValues>0.472323656 -0.341000617</leafValues></_>
+          <internalNodes>0 -1 126 -0.00567170978</internalNodes>
+          <leafValues>0.449912876 -0.469214767</leafValues></_>
         <_>
-          <internalNodes>0 -1 236 -0.11147517</internalNodes>
-          <leafValues>0.463487089 -0.211477593</leafValues></_>
+          <internalNodes>0 -1 127 -0.00201974297</internalNodes>
+          <leafValues>0.319724143 -0.386625886</leafValues></_>
         <_>
-          <internalNodes>0 -1 237 -0.00201952085</internalNodes>
-          <leafValues>0.248227254 -0.340326995</leafValues></_>
+          <internalNodes>0 -1 128 -0.0170371216</internalNodes>
+          <leafValues>0.608702064 -0.123557389</leafValues></_>
         <_>
-          <internalNodes>0 -1 238 -0.0462517068</internalNodes>
-          <leafValues>0.182835609 -0.363943219</leafValues></_>
+          <internalNodes>0 -1 129 0.00767617673</internalNodes>
+          <leafValues>-0.130838379 0.509061694</leafValues></_>
         <_>
-          <internalNodes>0 -1 239 -0.0128932856</internalNodes>
-          <leafValues>0.287559777 -0.15472652</leafValues></_>
+          <internalNodes>0 -1 130 -0.22137332</internalNodes>
+          <leafValues>0.606465101 -0.0965226889</leafValues></_>
         <_>
-          <internalNodes>0 -1 240 0.108018883</internalNodes>
-          <leafValues>0.132622927 -0.416075677</leafValues></_>
+          <internalNodes>0 -1 131 -0.00372573826</internalNodes>
+          <leafValues>0.2089535 -0.22164093</leafValues></_>
         <_>
-          <internalNodes>0 -1 241 0.00480926223</internalNodes>
-          <leafValues>-0.111214705 0.391985565</leafValues></_>
+          <internalNodes>0 -1 132 0.0246761702</internalNodes>
+          <leafValues>-0.0898171961 0.56310761</leafValues></_>
         <_>
-          <internalNodes>0 -1 242 0.0206909385</internalNodes>
-          <leafValues>-0.112738989 0.447459012</leafValues></_>
+          <internalNodes>0 -1 133 -0.0209479611</internalNodes>
+          <leafValues>0.357134253 -0.125677779</leafValues></_>
         <_>
-          <internalNodes>0 -1 243 -0.00162933883</internalNodes>
-          <leafValues>0.373251319 -0.101471059</leafValues></_>
+          <internalNodes>0 -1 134 -0.151975065</internalNodes>
+          <leafValues>-0.71807754 0.068259649</leafValues></_>
         <_>
-          <internalNodes>0 -1 244 0.00229551876</internalNodes>
-          <leafValues>-0.184367701 0.183451951</leafValues></_>
+          <internalNodes>0 -1 135 0.0158426128</internalNodes>
+          <leafValues>-0.170235738 0.281039774</leafValues></_>
         <_>
-          <internalNodes>0 -1 245 0.0255881045</internalNodes>
-          <leafValues>0.0641820803 -0.504502118</leafValues></_>
+          <internalNodes>0 -1 136 0.00650207372</internalNodes>
+          <leafValues>-0.110755526 0.398843199</leafValues></_>
         <_>
-          <internalNodes>0 -1 246 -0.0105688125</internalNodes>
-          <leafValues>-0.622937441 0.0427698269</leafValues></_>
+          <internalNodes>0 -1 137 -0.0202492997</internalNodes>
+          <leafValues>-0.545365095 0.0649230555</leafValues></_>
         <_>
-          <internalNodes>0 -1 247 0.019827459</internalNodes>
-          <leafValues>0.0708741099 -0.362990081</leafValues></_>
+          <internalNodes>0 -1 138 0.00592753012</internalNodes>
+          <leafValues>-0.0755954832 0.413930297</leafValues></_>
         <_>
-          <internalNodes>0 -1 248 -0.036182113</internalNodes>
-          <leafValues>0.492587835 -0.0614629053</leafValues></_>
+          <internalNodes>0 -1 139 -0.152227312</internalNodes>
+          <leafValues>-0.498701334 0.0642037168</leafValues></_>
         <_>
-          <internalNodes>0 -1 249 -0.0938538611</internalNodes>
-          <leafValues>-0.610918045 0.0476561747</leafValues></_>
+          <internalNodes>0 -1 140 -0.339258075</internalNodes>
+          <leafValues>-0.431045175 0.063749291</leafValues></_>
         <_>
-          <internalNodes>0 -1 250 -0.108889401</internalNodes>
-          <leafValues>-0.372718632 0.070707716</leafValues></_>
+          <internalNodes>0 -1 141 -0.143347293</internalNodes>
+          <leafValues>-0.716763258 0.0374063402</leafValues></_>
         <_>
-          <internalNodes>0 -1 251 0.0151496548</internalNodes>
-          <leafValues>-0.0804306194 0.33552295</leafValues></_>
+          <internalNodes>0 -1 142 0.0410161577</internalNodes>
+          <leafValues>0.0383688509 -0.628179908</leafValues></_>
         <_>
-          <internalNodes>0 -1 252 -0.325970173</internalNodes>
-          <leafValues>0.332617581 -0.101900198</leafValues></_>
+          <internalNodes>0 -1 143 -0.00727166189</internalNodes>
+          <leafValues>0.452280611 -0.0647197738</leafValues></_>
         <_>
-          <internalNodes>0 -1 253 -0.0267402604</internalNodes>
-          <leafValues>0.122206919 -0.242267698</leafValues></_>
+          <internalNodes>0 -1 144 0.0225768294</internalNodes>
+          <leafValues>0.0716839656 -0.380371422</leafValues></_>
         <_>
-          <internalNodes>0 -1 254 -0.0175702386</internalNodes>
-          <leafValues>0.322053343 -0.0893896148</leafValues></_>
+          <internalNodes>0 -1 145 -0.00198477437</internalNodes>
+          <leafValues>0.243826777 -0.117185093</leafValues></_>
         <_>
-          <internalNodes>0 -1 255 0.087122038</internalNodes>
-          <leafValues>0.0588833056 -0.491476804</leafValues></_>
+          <internalNodes>0 -1 146 0.101510055</internalNodes>
+          <leafValues>0.0712897331 -0.37758866</leafValues></_>
         <_>
-          <internalNodes>0 -1 256 -0.0371832401</internalNodes>
-          <leafValues>-0.429752588 0.0639096797</leafValues></_>
+          <internalNodes>0 -1 147 0.108676687</internalNodes>
+          <leafValues>0.0906802043 -0.298409432</leafValues></_>
         <_>
-          <internalNodes>0 -1 257 -0.00472794613</internalNodes>
-          <leafValues>-0.622658253 0.0362367295</leafValues></_>
+          <internalNodes>0 -1 148 -0.00432527252</internalNodes>
+          <leafValues>0.117002502 -0.22812821</leafValues></_>
         <_>
-          <internalNodes>0 -1 258 0.042694822</internalNodes>
-          <leafValues>0.0373078212 -0.565539062</leafValues></_>
+          <internalNodes>0 -1 149 0.000568434596</internalNodes>
+          <leafValues>-0.127458617 0.19366768</leafValues></_>
         <_>
-          <internalNodes>0 -1 259 -0.00127069722</internalNodes>
-          <leafValues>0.322311848 -0.0729919448</leafValues></_>
+          <internalNodes>0 -1 150 0.0449860841</internalNodes>
+          <leafValues>-0.0353732184 0.769908667</leafValues></_>
         <_>
-          <internalNodes>0 -1 260 -0.0371857099</internalNodes>
-          <leafValues>0.0828970596 -0.31123817</leafValues></_>
+          <internalNodes>0 -1 151 0.0116624255</internalNodes>
+          <leafValues>-0.0836037695 0.273384333</leafValues></_>
         <_>
-          <internalNodes>0 -1 261 -0.169170469</internalNodes>
-          <leafValues>-0.19906421 0.124125011</leafValues></_>
+          <internalNodes>0 -1 152 -0.0500147454</internalNodes>
+          <leafValues>0.359191298 -0.064142786</leafValues></_>
         <_>
-          <internalNodes>0 -1 262 -0.0166634135</internalNodes>
-          <leafValues>-0.547794163 0.0416164473</leafValues></_>
+          <internalNodes>0 -1 153 -0.00326686306</internalNodes>
+          <leafValues>-0.658517838 0.041268453</leafValues></_>
         <_>
-          <internalNodes>0 -1 263 0.00112096826</internalNodes>
-          <leafValues>-0.159968928 0.144450665</leafValues></_>
+          <internalNodes>0 -1 154 -0.0422908664</internalNodes>
+          <leafValues>-0.303854227 0.0775159001</leafValues></_>
         <_>
-          <internalNodes>0 -1 264 0.162041306</internalNodes>
-          <leafValues>0.0643013865 -0.35783574</leafValues></_>
+          <internalNodes>0 -1 155 0.0013433462</internalNodes>
+          <leafValues>-0.159835368 0.155267224</leafValues></_>
         <_>
-          <internalNodes>0 -1 265 -0.00662505347</internalNodes>
-          <leafValues>-0.717140317 0.0307546388</leafValues></_>
+          <internalNodes>0 -1 156 -0.0306083858</internalNodes>
+          <leafValues>-0.56747973 0.0430787504</leafValues></_>
         <_>
-          <internalNodes>0 -1 266 -0.0160969961</internalNodes>
-          <leafValues>0.278522521 -0.0901123956</leafValues></_>
+          <internalNodes>0 -1 157 0.110646024</internalNodes>
+          <leafValues>0.0596819893 -0.419304401</leafValues></_>
         <_>
-          <internalNodes>0 -1 267 0.00250772154</internalNodes>
-          <leafValues>-0.114464074 0.214090481</leafValues></_>
+          <internalNodes>0 -1 158 -0.250861764</internalNodes>
+          <leafValues>-0.702032804 0.0305375345</leafValues></_>
         <_>
-          <internalNodes>0 -1 268 0.00338097522</internalNodes>
-          <leafValues>0.0619531833 -0.399796009</leafValues></_>
+          <internalNodes>0 -1 159 0.0614860356</internalNodes>
+          <leafValues>0.0784330443 -0.279214501</leafValues></_>
         <_>
-          <internalNodes>0 -1 269 -0.0552586168</internalNodes>
-          <leafValues>-0.620827913 0.0354315266</leafValues></_>
+          <internalNodes>0 -1 160 0.00518285483</internalNodes>
+          <leafValues>-0.0696059167 0.378085017</leafValues></_>
         <_>
-          <internalNodes>0 -1 270 -0.00332007604</internalNodes>
-          <leafValues>0.142151639 -0.163672417</leafValues></_>
+          <internalNodes>0 -1 161 0.117414251</internalNodes>
+          <leafValues>0.032467939 -0.716272175</leafValues></_>
         <_>
-          <internalNodes>0 -1 271 0.0137492083</internalNodes>
-          <leafValues>0.0430043824 -0.465571582</leafValues></_>
+          <internalNodes>0 -1 162 0.0889099389</internalNodes>
+          <leafValues>0.0348387808 -0.534175277</leafValues></_>
         <_>
-          <internalNodes>0 -1 272 -0.013344788</internalNodes>
-          <leafValues>-0.456580848 0.0437481068</leafValues></_>
+          <internalNodes>0 -1 163 0.00747568347</internalNodes>
+          <leafValues>-0.0862780884 0.267047137</leafValues></_>
         <_>
-          <internalNodes>0 -1 273 0.00512442738</internalNodes>
-          <leafValues>-0.0960383862 0.290892631</leafValues></_>
+          <internalNodes>0 -1 164 0.00324638933</internalNodes>
+          <leafValues>-0.144933894 0.155898646</leafValues></_>
         <_>
-          <internalNodes>0 -1 274 -0.0178841688</internalNodes>
-          <leafValues>-0.1941517 0.12754333</leafValues></_>
+          <internalNodes>0 -1 165 0.00741691981</internalNodes>
+          <leafValues>-0.0912251025 0.263395995</leafValues></_>
         <_>
-          <internalNodes>0 -1 275 -0.0584304705</internalNodes>
-          <leafValues>-0.541606784 0.0428235419</leafValues></_>
+          <internalNodes>0 -1 166 -0.00946475752</internalNodes>
+          <leafValues>-0.628598809 0.0368345566</leafValues></_>
         <_>
-          <internalNodes>0 -1 276 0.00159676559</internalNodes>
-          <leafValues>0.041838415 -0.42579636</leafValues></_>
+          <internalNodes>0 -1 167 0.0196068492</internalNodes>
+          <leafValues>-0.043325197 0.546405315</leafValues></_>
         <_>
-          <internalNodes>0 -1 277 -0.00351899536</internalNodes>
-          <leafValues>0.278754562 -0.0760834143</leafValues></_>
+          <internalNodes>0 -1 168 0.00564879831</internalNodes>
+          <leafValues>0.0796068907 -0.331045479</leafValues></_>
         <_>
-          <internalNodes>0 -1 278 0.000706552411</internalNodes>
-          <leafValues>-0.116522253 0.167648181</leafValues></_>
+          <internalNodes>0 -1 169 -0.00493208924</internalNodes>
+          <leafValues>0.271473616 -0.0773719549</leafValues></_>
         <_>
-          <internalNodes>0 -1 279 0.0095779011</internalNodes>
-          <leafValues>0.0558988564 -0.361993283</leafValues></_>
+          <internalNodes>0 -1 170 -0.0445269011</internalNodes>
+          <leafValues>0.698087633 -0.0300598498</leafValues></_>
         <_>
-          <internalNodes>0 -1 280 -0.289898276</internalNodes>
-          <leafValues>0.259330213 -0.0829071626</leafValues></_>
+          <internalNodes>0 -1 171 0.0051015038</internalNodes>
+          <leafValues>-0.0609648786 0.356235892</leafValues></_>
         <_>
-          <internalNodes>0 -1 281 0.00425168592</internalNodes>
-          <leafValues>-0.113744959 0.184703082</leafValues></_>
+          <internalNodes>0 -1 172 -0.0186055508</internalNodes>
+          <leafValues>0.211244985 -0.0966423824</leafValues></_>
         <_>
-          <internalNodes>0 -1 282 0.00136174075</internalNodes>
-          <leafValues>-0.111613534 0.219503969</leafValues></_>
+          <internalNodes>0 -1 173 0.0162927546</internalNodes>
+          <leafValues>0.058426898 -0.394018471</leafValues></_>
         <_>
-          <internalNodes>0 -1 283 -0.0126968101</internalNodes>
-          <leafValues>0.531605303 -0.0360207409</leafValues></_>
-        <_>
-          <internalNodes>0 -1 284 0.00182971009</internalNodes>
-          <leafValues>-0.112644665 0.181899875</leafValues></_>
-        <_>
-          <internalNodes>0 -1 285 0.0553516932</internalNodes>
-          <leafValues>0.0381169431 -0.5585199</leafValues></_>
-        <_>
-          <internalNodes>0 -1 286 0.125721157</internalNodes>
-          <leafValues>0.0593220629 -0.332023591</leafValues></_>
-        <_>
-          <internalNodes>0 -1 287 -0.00330449454</internalNodes>
-          <leafValues>-0.414160669 0.0508477539</leafValues></_>
-        <_>
-          <internalNodes>0 -1 288 0.000288049458</internalNodes>
-          <leafValues>-0.111278713 0.168652803</leafValues></_>
-        <_>
-          <internalNodes>0 -1 289 -0.00986875594</internalNodes>
-          <leafValues>0.089226909 -0.218591243</leafValues></_>
-        <_>
-          <internalNodes>0 -1 290 -0.000883914763</internalNodes>
-          <leafValues>0.168648347 -0.110648163</leafValues></_>
-        <_>
-          <internalNodes>0 -1 291 -0.000752742693</internalNodes>
-          <leafValues>0.189012021 -0.114409529</leafValues></_>
-        <_>
-          <internalNodes>0 -1 292 -0.00240702811</internalNodes>
-          <leafValues>-0.76153338 0.026033327</leafValues></_>
-        <_>
-          <internalNodes>0 -1 293 0.029569421</internalNodes>
-          <leafValues>-0.0483716205 0.420580953</leafValues></_>
+          <internalNodes>0 -1 174 0.112412535</internalNodes>
+          <leafValues>0.0452063829 -0.455490321</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 8 -->
     <_>
-      <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.63582218</stageThreshold>
+      <maxWeakCount>63</maxWeakCount>
+      <stageThreshold>-1.69970095</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 294 -0.507046878</internalNodes>
-          <leafValues>0.459973603 -0.564812303</leafValues></_>
+          <internalNodes>0 -1 175 -0.484614134</internalNodes>
+          <leafValues>0.758945525 -0.634118557</leafValues></_>
         <_>
-          <internalNodes>0 -1 295 -0.177475423</internalNodes>
-          <leafValues>0.374248356 -0.34577629</leafValues></_>
+          <internalNodes>0 -1 176 -0.0309434794</internalNodes>
+          <leafValues>0.441242397 -0.390341818</leafValues></_>
         <_>
-          <internalNodes>0 -1 296 0.00286534615</internalNodes>
-          <leafValues>-0.344592452 0.255940944</leafValues></_>
+          <internalNodes>0 -1 177 -0.0118718231</internalNodes>
+          <leafValues>0.265654653 -0.330662072</leafValues></_>
         <_>
-          <internalNodes>0 -1 297 -0.0127817579</internalNodes>
-          <leafValues>0.453990906 -0.12835364</leafValues></_>
+          <internalNodes>0 -1 178 -0.0284549631</internalNodes>
+          <leafValues>0.514985859 -0.14589265</leafValues></_>
         <_>
-          <internalNodes>0 -1 298 -0.00352397794</internalNodes>
-          <leafValues>0.352673709 -0.171936482</leafValues></_>
+          <internalNodes>0 -1 179 0.0146664735</internalNodes>
+          <leafValues>-0.175424084 0.282356799</leafValues></_>
         <_>
-          <internalNodes>0 -1 299 -0.00768851163</internalNodes>
-          <leafValues>0.155941427 -0.322992742</leafValues></_>
+          <internalNodes>0 -1 180 0.0252934434</internalNodes>
+          <leafValues>-0.0851698369 0.502266407</leafValues></_>
         <_>
-          <internalNodes>0 -1 300 0.00119885127</internalNodes>
-          <leafValues>-0.127920315 0.329562783</leafValues></_>
+          <internalNodes>0 -1 181 -0.00893318467</internalNodes>
+          <leafValues>-0.477795422 0.0969162732</leafValues></_>
         <_>
-          <internalNodes>0 -1 301 -0.0343031101</internalNodes>
-          <leafValues>-0.550941348 0.0718076006</leafValues></_>
+          <internalNodes>0 -1 182 0.0906935483</internalNodes>
+          <leafValues>0.0610171035 -0.523716629</leafValues></_>
         <_>
-          <internalNodes>0 -1 302 -0.00999878347</internalNodes>
-          <leafValues>0.511098087 -0.074424535</leafValues></_>
+          <internalNodes>0 -1 183 -0.00151035725</internalNodes>
+          <leafValues>0.335352302 -0.109075829</leafValues></_>
         <_>
-          <internalNodes>0 -1 303 0.00297865411</internalNodes>
-          <leafValues>-0.101450391 0.302079082</leafValues></_>
+          <internalNodes>0 -1 184 -0.0211830102</internalNodes>
+          <leafValues>0.573760748 -0.0565057434</leafValues></_>
         <_>
-          <internalNodes>0 -1 304 -0.00440396182</internalNodes>
-          <leafValues>0.222659633 -0.125737309</leafValues></_>
+          <internalNodes>0 -1 185 -0.00425123842</internalNodes>
+          <leafValues>0.154347956 -0.235837877</leafValues></_>
         <_>
-          <internalNodes>0 -1 305 -0.0072533451</internalNodes>
-          <leafValues>-0.413001031 0.0592789128</leafValues></_>
+          <internalNodes>0 -1 186 -0.40236485</internalNodes>
+          <leafValues>-0.826186717 0.0386753753</leafValues></_>
         <_>
-          <internalNodes>0 -1 306 0.00631982088</internalNodes>
-          <leafValues>-0.156275213 0.158523113</leafValues></_>
+          <internalNodes>0 -1 187 -0.0183962472</internalNodes>
+          <leafValues>0.140547246 -0.211944833</leafValues></_>
         <_>
-          <internalNodes>0 -1 307 -0.00268504838</internalNodes>
-          <leafValues>0.198857993 -0.138802812</leafValues></_>
+          <internalNodes>0 -1 188 0.00532928482</internalNodes>
+          <leafValues>-0.113228902 0.280132145</leafValues></_>
         <_>
-          <internalNodes>0 -1 308 -0.131221265</internalNodes>
-          <leafValues>-0.609163105 0.0434877351</leafValues></_>
+          <internalNodes>0 -1 189 -0.343985558</internalNodes>
+          <leafValues>-0.332970142 0.0948074758</leafValues></_>
         <_>
-          <internalNodes>0 -1 309 0.0271433797</internalNodes>
-          <leafValues>-0.0628683344 0.439296842</leafValues></_>
+          <internalNodes>0 -1 190 -0.0101938592</internalNodes>
+          <leafValues>0.559188068 -0.0589797087</leafValues></_>
         <_>
-          <internalNodes>0 -1 310 0.00116856548</internalNodes>
-          <leafValues>-0.131567255 0.214699998</leafValues></_>
+          <internalNodes>0 -1 191 0.00763228629</internalNodes>
+          <leafValues>-0.110278614 0.245240793</leafValues></_>
         <_>
-          <internalNodes>0 -1 311 -0.0945881456</internalNodes>
-          <leafValues>-0.639324307 0.0426894724</leafValues></_>
+          <internalNodes>0 -1 192 -0.278843224</internalNodes>
+          <leafValues>-0.813876927 0.0305243321</leafValues></_>
         <_>
-          <internalNodes>0 -1 312 -0.210649282</internalNodes>
-          <leafValues>-0.722504616 0.0322979316</leafValues></_>
+          <internalNodes>0 -1 193 0.00228118803</internalNodes>
+          <leafValues>-0.156750634 0.163643911</leafValues></_>
         <_>
-          <internalNodes>0 -1 313 -0.0749648213</internalNodes>
-          <leafValues>-0.790884554 0.0283739734</leafValues></_>
+          <internalNodes>0 -1 194 -0.00195317576</internalNodes>
+          <leafValues>0.288449138 -0.105949394</leafValues></_>
         <_>
-          <internalNodes>0 -1 314 -0.0154045047</internalNodes>
-          <leafValues>0.372040331 -0.0665886551</leafValues></_>
+          <internalNodes>0 -1 195 -0.00189349067</internalNodes>
+          <leafValues>-0.49773252 0.0510352291</leafValues></_>
         <_>
-          <internalNodes>0 -1 315 -0.00286596362</internalNodes>
-          <leafValues>0.184321538 -0.146042421</leafValues></_>
+          <internalNodes>0 -1 196 0.0261766277</internalNodes>
+          <leafValues>0.136454016 -0.194844738</leafValues></_>
         <_>
-          <internalNodes>0 -1 316 0.0540792122</internalNodes>
-          <leafValues>0.0612518378 -0.369504243</leafValues></_>
+          <internalNodes>0 -1 197 -0.0142269339</internalNodes>
+          <leafValues>0.430399239 -0.0658108741</leafValues></_>
         <_>
-          <internalNodes>0 -1 317 -0.0293544084</internalNodes>
-          <leafValues>0.241210848 -0.124976449</leafValues></_>
+          <internalNodes>0 -1 198 -0.0201707408</internalNodes>
+          <leafValues>0.295729876 -0.0842545703</leafValues></_>
         <_>
-          <internalNodes>0 -1 318 -0.0498370156</internalNodes>
-          <leafValues>-0.882227778 0.0264066495</leafValues></_>
+          <internalNodes>0 -1 199 0.230288893</internalNodes>
+          <leafValues>0.0576106906 -0.573964894</leafValues></_>
         <_>
-          <internalNodes>0 -1 319 0.00797936693</internalNodes>
-          <leafValues>0.0452801138 -0.44004783</leafValues></_>
+          <internalNodes>0 -1 200 0.0045364527</internalNodes>
+          <leafValues>0.0419821478 -0.560396373</leafValues></_>
         <_>
-          <internalNodes>0 -1 320 -0.0462127849</internalNodes>
-          <leafValues>-0.590452313 0.037842121</leafValues></_>
+          <internalNodes>0 -1 201 -0.000956236385</internalNodes>
+          <leafValues>-0.515479863 0.0454893932</leafValues></_>
         <_>
-          <internalNodes>0 -1 321 -0.019072894</internalNodes>
-          <leafValues>-0.441968203 0.0455013216</leafValues></_>
+          <internalNodes>0 -1 202 0.0978478342</internalNodes>
+          <leafValues>0.0482249074 -0.494843721</leafValues></_>
         <_>
-          <internalNodes>0 -1 322 0.00736083463</internalNodes>
-          <leafValues>-0.0764953196 0.320569932</leafValues></_>
+          <internalNodes>0 -1 203 0.0124473274</internalNodes>
+          <leafValues>-0.102222376 0.243541747</leafValues></_>
         <_>
-          <internalNodes>0 -1 323 -0.0674767196</internalNodes>
-          <leafValues>-0.526874661 0.043056082</leafValues></_>
+          <internalNodes>0 -1 204 -0.0145192929</internalNodes>
+          <leafValues>-0.390204608 0.0697507039</leafValues></_>
         <_>
-          <internalNodes>0 -1 324 0.000946382293</internalNodes>
-          <leafValues>-0.0880313739 0.267374814</leafValues></_>
+          <internalNodes>0 -1 205 0.0164968427</internalNodes>
+          <leafValues>-0.0533647574 0.494875401</leafValues></_>
         <_>
-          <internalNodes>0 -1 325 -0.00276332465</internalNodes>
-          <leafValues>0.219938636 -0.112527549</leafValues></_>
+          <internalNodes>0 -1 206 -0.00040022211</internalNodes>
+          <leafValues>-0.156036347 0.149501473</leafValues></_>
         <_>
-          <internalNodes>0 -1 326 -0.1299555</internalNodes>
-          <leafValues>-0.561515987 0.0403620303</leafValues></_>
+          <internalNodes>0 -1 207 -0.0030829655</internalNodes>
+          <leafValues>0.132900566 -0.152384564</leafValues></_>
         <_>
-          <internalNodes>0 -1 327 0.0154614188</internalNodes>
-          <leafValues>-0.0796072483 0.317627519</leafValues></_>
+          <internalNodes>0 -1 208 0.146706015</internalNodes>
+          <leafValues>0.0711067542 -0.36607486</leafValues></_>
         <_>
-          <internalNodes>0 -1 328 -0.0119245946</internalNodes>
-          <leafValues>0.258776188 -0.0912641585</leafValues></_>
+          <internalNodes>0 -1 209 -0.0248617269</internalNodes>
+          <leafValues>-0.225826547 0.0928962007</leafValues></_>
         <_>
-          <internalNodes>0 -1 329 -0.126680732</internalNodes>
-          <leafValues>-0.655744255 0.0353910662</leafValues></_>
+          <internalNodes>0 -1 210 -0.00204392616</internalNodes>
+          <leafValues>0.190699726 -0.128001034</leafValues></_>
         <_>
-          <internalNodes>0 -1 330 0.00175504922</internalNodes>
-          <leafValues>0.0403000452 -0.480234653</leafValues></_>
+          <internalNodes>0 -1 211 -0.00683196168</internalNodes>
+          <leafValues>-0.335608214 0.0614451431</leafValues></_>
         <_>
-          <internalNodes>0 -1 331 -0.203322008</internalNodes>
-          <leafValues>-0.648519158 0.0294462573</leafValues></_>
+          <internalNodes>0 -1 212 -0.0208333954</internalNodes>
+          <leafValues>-0.346118659 0.0567870401</leafValues></_>
         <_>
-          <internalNodes>0 -1 332 0.168892846</internalNodes>
-          <leafValues>0.0206034854 -0.797411442</leafValues></_>
+          <internalNodes>0 -1 213 -0.00289057847</internalNodes>
+          <leafValues>0.194230586 -0.113153487</leafValues></_>
         <_>
-          <internalNodes>0 -1 333 -0.0080355946</internalNodes>
-          <leafValues>0.0978532284 -0.178979933</leafValues></_>
+          <internalNodes>0 -1 214 0.107029177</internalNodes>
+          <leafValues>0.0780560747 -0.305533826</leafValues></_>
         <_>
-          <internalNodes>0 -1 334 0.153462037</internalNodes>
-          <leafValues>0.0471712872 -0.415920734</leafValues></_>
+          <internalNodes>0 -1 215 -0.0492434502</internalNodes>
+          <leafValues>-0.468010396 0.0409081541</leafValues></_>
         <_>
-          <internalNodes>0 -1 335 -0.0325990617</internalNodes>
-          <leafValues>0.223823801 -0.0997082591</leafValues></_>
+          <internalNodes>0 -1 216 0.00172844436</internalNodes>
+          <leafValues>-0.109102473 0.186980337</leafValues></_>
         <_>
-          <internalNodes>0 -1 336 -0.267413855</internalNodes>
-          <leafValues>-0.111766823 0.196363851</leafValues></_>
+          <internalNodes>0 -1 217 -0.00323607679</internalNodes>
+          <leafValues>-0.450439751 0.0448793322</leafValues></_>
         <_>
-          <internalNodes>0 -1 337 -0.0322857425</internalNodes>
-          <leafValues>0.128458798 -0.180606321</leafValues></_>
+          <internalNodes>0 -1 218 -0.0162674468</internalNodes>
+          <leafValues>0.194125414 -0.100584418</leafValues></_>
         <_>
-          <internalNodes>0 -1 338 0.000878851686</internalNodes>
-          <leafValues>-0.105235167 0.213023558</leafValues></_>
+          <internalNodes>0 -1 219 -0.484614134</internalNodes>
+          <leafValues>-0.243530765 0.0906135514</leafValues></_>
         <_>
-          <internalNodes>0 -1 339 0.16002658</internalNodes>
-          <leafValues>0.0553068481 -0.339163393</leafValues></_>
+          <internalNodes>0 -1 220 -0.6777637</internalNodes>
+          <leafValues>0.526180804 -0.0473441742</leafValues></_>
         <_>
-          <internalNodes>0 -1 340 -0.0697340593</internalNodes>
-          <leafValues>-0.123748392 0.226285934</leafValues></_>
+          <internalNodes>0 -1 221 -0.00205582147</internalNodes>
+          <leafValues>0.198091209 -0.0924305767</leafValues></_>
         <_>
-          <internalNodes>0 -1 341 -0.346351683</internalNodes>
-          <leafValues>0.233454019 -0.08357054</leafValues></_>
+          <internalNodes>0 -1 222 -0.0428489856</internalNodes>
+          <leafValues>-0.260760486 0.0796390772</leafValues></_>
         <_>
-          <internalNodes>0 -1 342 0.00515197217</internalNodes>
-          <leafValues>0.0314308964 -0.594988167</leafValues></_>
+          <internalNodes>0 -1 223 -0.167770743</internalNodes>
+          <leafValues>-0.54620105 0.033864975</leafValues></_>
         <_>
-          <internalNodes>0 -1 343 -0.00984996278</internalNodes>
-          <leafValues>-0.422022104 0.036412932</leafValues></_>
+          <internalNodes>0 -1 224 0.0306908153</internalNodes>
+          <leafValues>0.0405894741 -0.416133493</leafValues></_>
         <_>
-          <internalNodes>0 -1 344 -0.00883820467</internalNodes>
-          <leafValues>0.280992508 -0.0659846291</leafValues></_>
+          <internalNodes>0 -1 225 -0.0480489731</internalNodes>
+          <leafValues>-0.549745619 0.0321183838</leafValues></_>
         <_>
-          <internalNodes>0 -1 345 0.0297122039</internalNodes>
-          <leafValues>0.0682651773 -0.325941473</leafValues></_>
+          <internalNodes>0 -1 226 -0.156839833</internalNodes>
+          <leafValues>0.770723522 -0.0275420323</leafValues></_>
         <_>
-          <internalNodes>0 -1 346 -0.00548258238</internalNodes>
-          <leafValues>-0.699707627 0.0237403139</leafValues></_>
+          <internalNodes>0 -1 227 0.146447182</internalNodes>
+          <leafValues>-0.0372201502 0.433919132</leafValues></_>
         <_>
-          <internalNodes>0 -1 347 -0.00162645173</internalNodes>
-          <leafValues>0.169526398 -0.116580635</leafValues></_>
+          <internalNodes>0 -1 228 -0.0156479627</internalNodes>
+          <leafValues>0.168734252 -0.121563137</leafValues></_>
         <_>
-          <internalNodes>0 -1 348 0.0429070666</internalNodes>
-          <leafValues>-0.023323087 0.778229594</leafValues></_>
+          <internalNodes>0 -1 229 0.0764043778</internalNodes>
+          <leafValues>0.0653759912 -0.355497569</leafValues></_>
         <_>
-          <internalNodes>0 -1 349 -0.00468847621</internalNodes>
-          <leafValues>0.193719164 -0.0895731226</leafValues></_>
+          <internalNodes>0 -1 230 0.175386101</internalNodes>
+          <leafValues>0.0259014219 -0.710775614</leafValues></_>
         <_>
-          <internalNodes>0 -1 350 -0.0201220494</internalNodes>
-          <leafValues>-0.648399234 0.0296086911</leafValues></_>
+          <internalNodes>0 -1 231 0.127215147</internalNodes>
+          <leafValues>-0.0262212921 0.808737695</leafValues></_>
         <_>
-          <internalNodes>0 -1 351 0.09206976</internalNodes>
-          <leafValues>-0.0374389179 0.479968131</leafValues></_>
+          <internalNodes>0 -1 232 0.0748258382</internalNodes>
+          <leafValues>0.0544617139 -0.352285296</leafValues></_>
         <_>
-          <internalNodes>0 -1 352 -0.00224389858</internalNodes>
-          <leafValues>-0.773931921 0.0232841745</leafValues></_>
+          <internalNodes>0 -1 233 -0.00428681867</internalNodes>
+          <leafValues>0.174037531 -0.113167182</leafValues></_>
         <_>
-          <internalNodes>0 -1 353 -0.106997505</internalNodes>
-          <leafValues>-0.931466281 0.0132520525</leafValues></_>
+          <internalNodes>0 -1 234 0.0122935213</internalNodes>
+          <leafValues>-0.0465277843 0.419959038</leafValues></_>
+        <_>
+          <internalNodes>0 -1 235 0.0220452007</internalNodes>
+          <leafValues>0.0628832504 -0.351176083</leafValues></_>
+        <_>
+          <internalNodes>0 -1 236 -0.00304864394</internalNodes>
+          <leafValues>-0.7754035 0.0205550119</leafValues></_>
+        <_>
+          <internalNodes>0 -1 237 -0.111070752</internalNodes>
+          <leafValues>-0.715519428 0.0197081584</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 9 -->
     <_>
-      <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.66748095</stageThreshold>
+      <maxWeakCount>67</maxWeakCount>
+      <stageThreshold>-1.56313407</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 354 -0.152440861</internalNodes>
-          <leafValues>0.342475325 -0.638233244</leafValues></_>
+          <internalNodes>0 -1 238 -0.361466289</internalNodes>
+          <leafValues>0.686666667 -0.561818182</leafValues></_>
         <_>
-          <internalNodes>0 -1 355 -0.47863245</internalNodes>
-          <leafValues>0.329391241 -0.347866297</leafValues></_>
+          <internalNodes>0 -1 239 -0.0600939542</internalNodes>
+          <leafValues>0.564623654 -0.30959931</leafValues></_>
         <_>
-          <internalNodes>0 -1 356 -0.00316306506</internalNodes>
-          <leafValues>0.210717455 -0.331846803</leafValues></_>
+          <internalNodes>0 -1 240 -0.00724241044</internalNodes>
+          <leafValues>0.324885249 -0.299478054</leafValues></_>
         <_>
-          <internalNodes>0 -1 357 -0.0175715219</internalNodes>
-          <leafValues>0.226762593 -0.28641066</leafValues></_>
+          <internalNodes>0 -1 241 0.00348707056</internalNodes>
+          <leafValues>-0.268708557 0.238277197</leafValues></_>
         <_>
-          <internalNodes>0 -1 358 -0.000606609974</internalNodes>
-          <leafValues>0.322033584 -0.130564287</leafValues></_>
+          <internalNodes>0 -1 242 -0.186463177</internalNodes>
+          <leafValues>0.257601261 -0.166957512</leafValues></_>
         <_>
-          <internalNodes>0 -1 359 -0.0130457459</internalNodes>
-          <leafValues>0.247140199 -0.159924716</leafValues></_>
+          <internalNodes>0 -1 243 0.0131102931</internalNodes>
+          <leafValues>-0.0967242867 0.422870189</leafValues></_>
         <_>
-          <internalNodes>0 -1 360 0.00149218156</internalNodes>
-          <leafValues>-0.16011323 0.228442609</leafValues></_>
+          <internalNodes>0 -1 244 -0.00242768787</internalNodes>
+          <leafValues>-0.362134725 0.121661484</leafValues></_>
         <_>
-          <internalNodes>0 -1 361 0.010135496</internalNodes>
-          <leafValues>-0.0997373238 0.408633888</leafValues></_>
+          <internalNodes>0 -1 245 0.0158612095</internalNodes>
+          <leafValues>-0.101417325 0.369474232</leafValues></_>
         <_>
-          <internalNodes>0 -1 362 -0.0614259355</internalNodes>
-          <leafValues>-0.806236506 0.043356549</leafValues></_>
+          <internalNodes>0 -1 246 -0.0137499813</internalNodes>
+          <leafValues>-0.468121469 0.0704718754</leafValues></_>
         <_>
-          <internalNodes>0 -1 363 -0.00453064684</internalNodes>
-          <leafValues>0.169005111 -0.188673601</leafValues></_>
+          <internalNodes>0 -1 247 -0.00219339714</internalNodes>
+          <leafValues>0.203091502 -0.160657525</leafValues></_>
         <_>
-          <internalNodes>0 -1 364 -0.00146674365</internalNodes>
-          <leafValues>0.222956553 -0.125413418</leafValues></_>
+          <internalNodes>0 -1 248 0.00444178563</internalNodes>
+          <leafValues>-0.102653898 0.288398355</leafValues></_>
         <_>
-          <internalNodes>0 -1 365 -0.000979109202</internalNodes>
-          <leafValues>0.28670153 -0.102694958</leafValues></_>
+          <internalNodes>0 -1 249 0.0108675314</internalNodes>
+          <leafValues>0.0677133054 -0.474944055</leafValues></_>
         <_>
-          <internalNodes>0 -1 366 -0.0762585998</internalNodes>
-          <leafValues>-0.350106329 0.0872162133</leafValues></_>
+          <internalNodes>0 -1 250 -0.0865567848</internalNodes>
+          <leafValues>-0.305873275 0.0914709568</leafValues></_>
         <_>
-          <internalNodes>0 -1 367 0.0134914694</internalNodes>
-          <leafValues>-0.219979256 0.131833598</leafValues></_>
+          <internalNodes>0 -1 251 -0.0629042238</internalNodes>
+          <leafValues>0.473124743 -0.0649552569</leafValues></_>
         <_>
-          <internalNodes>0 -1 368 0.0189933665</internalNodes>
-          <leafValues>-0.0653038248 0.504468799</leafValues></_>
+          <internalNodes>0 -1 252 -0.000206530764</internalNodes>
+          <leafValues>0.164708316 -0.151391134</leafValues></_>
         <_>
-          <internalNodes>0 -1 369 -0.00839726906</internalNodes>
-          <leafValues>0.312150598 -0.0796219334</leafValues></_>
+          <internalNodes>0 -1 253 -0.0013759071</internalNodes>
+          <leafValues>0.18272385 -0.132660493</leafValues></_>
         <_>
-          <internalNodes>0 -1 370 -0.221919537</internalNodes>
-          <leafValues>-0.805249512 0.0344098099</leafValues></_>
+          <internalNodes>0 -1 254 0.00181939802</internalNodes>
+          <leafValues>-0.0699107945 0.378144413</leafValues></_>
         <_>
-          <internalNodes>0 -1 371 -0.280739814</internalNodes>
-          <leafValues>-0.801359534 0.0248976722</leafValues></_>
+          <internalNodes>0 -1 255 0.00191220292</internalNodes>
+          <leafValues>-0.260320693 0.100970566</leafValues></_>
         <_>
-          <internalNodes>0 -1 372 -0.0278561991</internalNodes>
-          <leafValues>0.201027557 -0.134661004</leafValues></_>
+          <internalNodes>0 -1 256 -0.194735974</internalNodes>
+          <leafValues>-0.686199903 0.0393739194</leafValues></_>
         <_>
-          <internalNodes>0 -1 373 -0.00306794746</internalNodes>
-          <leafValues>0.294617146 -0.085557647</leafValues></_>
+          <internalNodes>0 -1 257 0.0530927405</internalNodes>
+          <leafValues>0.0340640582 -0.592431009</leafValues></_>
         <_>
-          <internalNodes>0 -1 374 -0.0156448148</internalNodes>
-          <leafValues>-0.695382535 0.0351708159</leafValues></_>
+          <internalNodes>0 -1 258 0.00813827198</internalNodes>
+          <leafValues>-0.114366673 0.249744117</leafValues></_>
         <_>
-          <internalNodes>0 -1 375 -0.00108672853</internalNodes>
-          <leafValues>0.269882411 -0.0942605734</leafValues></_>
+          <internalNodes>0 -1 259 -0.0322356969</internalNodes>
+          <leafValues>-0.605009973 0.0390921012</leafValues></_>
         <_>
-          <internalNodes>0 -1 376 -0.263933599</internalNodes>
-          <leafValues>-0.628097296 0.0361296795</leafValues></_>
+          <internalNodes>0 -1 260 0.00134872051</internalNodes>
+          <leafValues>-0.113418773 0.207711831</leafValues></_>
         <_>
-          <internalNodes>0 -1 377 -0.0895074084</internalNodes>
-          <leafValues>0.150946975 -0.155015275</leafValues></_>
+          <internalNodes>0 -1 261 0.00163516053</internalNodes>
+          <leafValues>0.052558735 -0.476997495</leafValues></_>
         <_>
-          <internalNodes>0 -1 378 0.0208957903</internalNodes>
-          <leafValues>0.0634757429 -0.331591517</leafValues></_>
+          <internalNodes>0 -1 262 -0.00919521786</internalNodes>
+          <leafValues>0.451253593 -0.0542412177</leafValues></_>
         <_>
-          <internalNodes>0 -1 379 -0.00482258108</internalNodes>
-          <leafValues>0.143737942 -0.149329245</leafValues></_>
+          <internalNodes>0 -1 263 -0.0140952673</internalNodes>
+          <leafValues>0.246088549 -0.0838746876</leafValues></_>
         <_>
-          <internalNodes>0 -1 380 0.0813368857</internalNodes>
-          <leafValues>0.0707643628 -0.282241613</leafValues></_>
+          <internalNodes>0 -1 264 0.00518301968</internalNodes>
+          <leafValues>-0.104110636 0.207239434</leafValues></_>
         <_>
-          <internalNodes>0 -1 381 -0.00501408428</internalNodes>
-          <leafValues>0.22823377 -0.136047184</leafValues></_>
+          <internalNodes>0 -1 265 0.00135718682</internalNodes>
+          <leafValues>-0.116214484 0.188427985</leafValues></_>
         <_>
-          <internalNodes>0 -1 382 0.00581442378</internalNodes>
-          <leafValues>-0.163085878 0.128314763</leafValues></_>
+          <internalNodes>0 -1 266 0.117439568</internalNodes>
+          <leafValues>0.0376759842 -0.524251699</leafValues></_>
         <_>
-          <internalNodes>0 -1 383 0.00189561769</internalNodes>
-          <leafValues>0.0365707204 -0.574557602</leafValues></_>
+          <internalNodes>0 -1 267 -0.0368472077</internalNodes>
+          <leafValues>-0.679570973 0.0275344849</leafValues></_>
         <_>
-          <internalNodes>0 -1 384 -0.144203722</internalNodes>
-          <leafValues>-0.608361781 0.0276814569</leafValues></_>
+          <internalNodes>0 -1 268 -0.333010077</internalNodes>
+          <leafValues>-0.584521949 0.0298912823</leafValues></_>
         <_>
-          <internalNodes>0 -1 385 0.0385264829</internalNodes>
-          <leafValues>0.0287763085 -0.611929953</leafValues></_>
+          <internalNodes>0 -1 269 -1.31275964</internalNodes>
+          <leafValues>0.401348293 -0.0568504706</leafValues></_>
         <_>
-          <internalNodes>0 -1 386 0.0129269157</internalNodes>
-          <leafValues>-0.0664779395 0.314663708</leafValues></_>
+          <internalNodes>0 -1 270 -0.361466289</internalNodes>
+          <leafValues>-0.275483191 0.102508418</leafValues></_>
         <_>
-          <internalNodes>0 -1 387 0.103641897</internalNodes>
-          <leafValues>0.030662233 -0.652676702</leafValues></_>
+          <internalNodes>0 -1 271 -0.0039619673</internalNodes>
+          <leafValues>0.152452439 -0.153065532</leafValues></_>
         <_>
-          <internalNodes>0 -1 388 -0.00925282761</internalNodes>
-          <leafValues>0.120335855 -0.165902734</leafValues></_>
+          <internalNodes>0 -1 272 0.0126936547</internalNodes>
+          <leafValues>0.0451487154 -0.461016655</leafValues></_>
         <_>
-          <internalNodes>0 -1 389 -0.0118919313</internalNodes>
-          <leafValues>-0.505183041 0.039506644</leafValues></_>
+          <internalNodes>0 -1 273 -0.00461206166</internalNodes>
+          <leafValues>-0.570409 0.0335401744</leafValues></_>
         <_>
-          <internalNodes>0 -1 390 -0.0854632854</internalNodes>
-          <leafValues>-0.386630714 0.0481831729</leafValues></_>
+          <internalNodes>0 -1 274 -0.114284769</internalNodes>
+          <leafValues>-0.648468077 0.0272717196</leafValues></_>
         <_>
-          <internalNodes>0 -1 391 -0.153638005</internalNodes>
-          <leafValues>-0.657137156 0.0307505988</leafValues></_>
+          <internalNodes>0 -1 275 -0.00193116523</internalNodes>
+          <leafValues>0.229240879 -0.083214052</leafValues></_>
         <_>
-          <internalNodes>0 -1 392 -0.00917541236</internalNodes>
-          <leafValues>-0.596337736 0.0300662443</leafValues></_>
+          <internalNodes>0 -1 276 -0.107315958</internalNodes>
+          <leafValues>-0.312798858 0.0620995201</leafValues></_>
         <_>
-          <internalNodes>0 -1 393 -0.0253292844</internalNodes>
-          <leafValues>0.33855167 -0.0543930978</leafValues></_>
+          <internalNodes>0 -1 277 -0.229670823</internalNodes>
+          <leafValues>-0.662257791 0.0256503746</leafValues></_>
         <_>
-          <internalNodes>0 -1 394 0.0395800136</internalNodes>
-          <leafValues>-0.0315936022 0.512914538</leafValues></_>
+          <internalNodes>0 -1 278 -0.000830939389</internalNodes>
+          <leafValues>0.0970010012 -0.190037265</leafValues></_>
         <_>
-          <internalNodes>0 -1 395 -0.0139558781</internalNodes>
-          <leafValues>-0.511206508 0.0343458243</leafValues></_>
+          <internalNodes>0 -1 279 0.00209474098</internalNodes>
+          <leafValues>-0.104390077 0.167200327</leafValues></_>
         <_>
-          <internalNodes>0 -1 396 0.00262844656</internalNodes>
-          <leafValues>-0.099884674 0.172991887</leafValues></_>
+          <internalNodes>0 -1 280 -0.00127417478</internalNodes>
+          <leafValues>-0.50969702 0.0349724665</leafValues></_>
         <_>
-          <internalNodes>0 -1 397 0.124987081</internalNodes>
-          <leafValues>0.0215664897 -0.785607755</leafValues></_>
+          <internalNodes>0 -1 281 0.00136092212</internalNodes>
+          <leafValues>-0.0916825831 0.194701508</leafValues></_>
         <_>
-          <internalNodes>0 -1 398 -0.0715958923</internalNodes>
-          <leafValues>-0.839814484 0.0156651065</leafValues></_>
+          <internalNodes>0 -1 282 -0.0069237086</internalNodes>
+          <leafValues>-0.294177562 0.0590862334</leafValues></_>
         <_>
-          <internalNodes>0 -1 399 0.0456619039</internalNodes>
-          <leafValues>0.026991792 -0.522274852</leafValues></_>
+          <internalNodes>0 -1 283 0.0767962113</internalNodes>
+          <leafValues>0.0394839272 -0.400073171</leafValues></_>
         <_>
-          <internalNodes>0 -1 400 -0.0878680646</internalNodes>
-          <leafValues>0.460735053 -0.0399805196</leafValues></_>
+          <internalNodes>0 -1 284 -0.00693906564</internalNodes>
+          <leafValues>0.16655308 -0.109450407</leafValues></_>
         <_>
-          <internalNodes>0 -1 401 0.00789495278</internalNodes>
-          <leafValues>-0.0652307346 0.305663735</leafValues></_>
+          <internalNodes>0 -1 285 -0.0027478626</internalNodes>
+          <leafValues>-0.487084508 0.0358726531</leafValues></_>
         <_>
-          <internalNodes>0 -1 402 -0.0720270574</internalNodes>
-          <leafValues>-0.582168221 0.0322267935</leafValues></_>
+          <internalNodes>0 -1 286 0.14452067</internalNodes>
+          <leafValues>-0.024760494 0.796897113</leafValues></_>
         <_>
-          <internalNodes>0 -1 403 -0.0116201993</internalNodes>
-          <leafValues>0.183161676 -0.0977808535</leafValues></_>
+          <internalNodes>0 -1 287 0.000966480526</internalNodes>
+          <leafValues>-0.136858851 0.123645246</leafValues></_>
         <_>
-          <internalNodes>0 -1 404 0.000685800565</internalNodes>
-          <leafValues>-0.0995999575 0.200295627</leafValues></_>
+          <internalNodes>0 -1 288 0.0680063516</internalNodes>
+          <leafValues>0.0235870313 -0.711385369</leafValues></_>
         <_>
-          <internalNodes>0 -1 405 -0.184273198</internalNodes>
-          <leafValues>-0.552157342 0.0358343013</leafValues></_>
+          <internalNodes>0 -1 289 -0.0234723631</internalNodes>
+          <leafValues>-0.228897318 0.0746369883</leafValues></_>
         <_>
-          <internalNodes>0 -1 406 -0.0216300152</internalNodes>
-          <leafValues>-0.817415237 0.0194143709</leafValues></_>
+          <internalNodes>0 -1 290 0.0229616202</internalNodes>
+          <leafValues>0.0976468325 -0.20781678</leafValues></_>
         <_>
-          <internalNodes>0 -1 407 -0.00560675981</internalNodes>
-          <leafValues>0.14674668 -0.123426773</leafValues></_>
+          <internalNodes>0 -1 291 0.00268611033</internalNodes>
+          <leafValues>-0.102302715 0.18105498</leafValues></_>
         <_>
-          <internalNodes>0 -1 408 -0.0118454155</internalNodes>
-          <leafValues>-0.261056244 0.0814719871</leafValues></_>
+          <internalNodes>0 -1 292 -0.00132462988</internalNodes>
+          <leafValues>-0.415121734 0.0434802212</leafValues></_>
         <_>
-          <internalNodes>0 -1 409 -0.321036547</internalNodes>
-          <leafValues>0.525773585 -0.0354897976</leafValues></_>
+          <internalNodes>0 -1 293 -0.133918226</internalNodes>
+          <leafValues>-0.510385275 0.0323213153</leafValues></_>
         <_>
-          <internalNodes>0 -1 410 0.00164181157</internalNodes>
-          <leafValues>-0.0816965848 0.221904948</leafValues></_>
+          <internalNodes>0 -1 294 0.00826614164</internalNodes>
+          <leafValues>0.0313825198 -0.477048576</leafValues></_>
         <_>
-          <internalNodes>0 -1 411 0.00251451577</internalNodes>
-          <leafValues>0.0392651483 -0.413005501</leafValues></_>
+          <internalNodes>0 -1 295 0.0045641507</internalNodes>
+          <leafValues>-0.0797798038 0.215400025</leafValues></_>
         <_>
-          <internalNodes>0 -1 412 0.00367207732</internalNodes>
-          <leafValues>0.0292047989 -0.504817784</leafValues></_>
+          <internalNodes>0 -1 296 0.00500175916</internalNodes>
+          <leafValues>-0.143227294 0.133038864</leafValues></_>
         <_>
-          <internalNodes>0 -1 413 0.135353506</internalNodes>
-          <leafValues>-0.0464519337 0.433502823</leafValues></_>
+          <internalNodes>0 -1 297 -0.0198357347</internalNodes>
+          <leafValues>-0.660501719 0.0289485492</leafValues></_>
+        <_>
+          <internalNodes>0 -1 298 0.00802212022</internalNodes>
+          <leafValues>0.0660232231 -0.255695492</leafValues></_>
+        <_>
+          <internalNodes>0 -1 299 -0.2115753</internalNodes>
+          <leafValues>-0.502437115 0.0335292555</leafValues></_>
+        <_>
+          <internalNodes>0 -1 300 -0.0945121422</internalNodes>
+          <leafValues>-0.43584612 0.040829502</leafValues></_>
+        <_>
+          <internalNodes>0 -1 301 0.176315188</internalNodes>
+          <leafValues>0.051909212 -0.321290255</leafValues></_>
+        <_>
+          <internalNodes>0 -1 302 -0.00577179529</internalNodes>
+          <leafValues>0.18218416 -0.11108809</leafValues></_>
+        <_>
+          <internalNodes>0 -1 303 -0.164276928</internalNodes>
+          <leafValues>-0.794050038 0.02245019</leafValues></_>
+        <_>
+          <internalNodes>0 -1 304 0.141569063</internalNodes>
+          <leafValues>0.0478873625 -0.322223455</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 10 -->
     <_>
-      <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.58237219</stageThreshold>
+      <maxWeakCount>76</maxWeakCount>
+      <stageThreshold>-1.56333232</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 414 -0.247140229</internalNodes>
-          <leafValues>0.467374563 -0.496693552</leafValues></_>
+          <internalNodes>0 -1 305 -1.10120547</internalNodes>
+          <leafValues>0.618714511 -0.52538383</leafValues></_>
         <_>
-          <internalNodes>0 -1 415 -0.0197557919</internalNodes>
-          <leafValues>0.22069177 -0.396722227</leafValues></_>
+          <internalNodes>0 -1 306 -0.175801605</internalNodes>
+          <leafValues>0.423072755 -0.282381684</leafValues></_>
         <_>
-          <internalNodes>0 -1 416 -0.484878719</internalNodes>
-          <leafValues>0.299741805 -0.274357349</leafValues></_>
+          <internalNodes>0 -1 307 0.0021374519</internalNodes>
+          <leafValues>-0.389375806 0.262357652</leafValues></_>
         <_>
-          <internalNodes>0 -1 417 0.00101017184</internalNodes>
-          <leafValues>-0.421427161 0.169237122</leafValues></_>
+          <internalNodes>0 -1 308 -0.00273332838</internalNodes>
+          <leafValues>0.203853935 -0.278556794</leafValues></_>
         <_>
-          <internalNodes>0 -1 418 0.0142638013</internalNodes>
-          <leafValues>-0.134913877 0.394295782</leafValues></_>
+          <internalNodes>0 -1 309 0.000958903751</internalNodes>
+          <leafValues>-0.131186143 0.360824436</leafValues></_>
         <_>
-          <internalNodes>0 -1 419 0.0114215072</internalNodes>
-          <leafValues>-0.150226608 0.271285504</leafValues></_>
+          <internalNodes>0 -1 310 0.0578719303</internalNodes>
+          <leafValues>-0.206853837 0.210307837</leafValues></_>
         <_>
-          <internalNodes>0 -1 420 0.00472705252</internalNodes>
-          <leafValues>-0.149821654 0.238330811</leafValues></_>
+          <internalNodes>0 -1 311 0.11819198</internalNodes>
+          <leafValues>0.094402276 -0.428370714</leafValues></_>
         <_>
-          <internalNodes>0 -1 421 0.00650982186</internalNodes>
-          <leafValues>-0.108242437 0.289473087</leafValues></_>
+          <internalNodes>0 -1 312 0.00173877971</internalNodes>
+          <leafValues>-0.146820575 0.222418785</leafValues></_>
         <_>
-          <internalNodes>0 -1 422 0.00505055767</internalNodes>
-          <leafValues>-0.175084054 0.188466311</leafValues></_>
+          <internalNodes>0 -1 313 -0.00249415613</internalNodes>
+          <leafValues>0.353364885 -0.0868999511</leafValues></_>
         <_>
-          <internalNodes>0 -1 423 -0.0169059336</internalNodes>
-          <leafValues>0.151650727 -0.213276669</leafValues></_>
+          <internalNodes>0 -1 314 0.0234413482</internalNodes>
+          <leafValues>0.0689615458 -0.44347167</leafValues></_>
         <_>
-          <internalNodes>0 -1 424 0.00203854265</internalNodes>
-          <leafValues>-0.136716262 0.249817044</leafValues></_>
+          <internalNodes>0 -1 315 -0.0019758339</internalNodes>
+          <leafValues>0.331034601 -0.0929739028</leafValues></_>
         <_>
-          <internalNodes>0 -1 425 0.131830677</internalNodes>
-          <leafValues>0.050120838 -0.703278959</leafValues></_>
+          <internalNodes>0 -1 316 0.00126946357</internalNodes>
+          <leafValues>-0.159079686 0.237522334</leafValues></_>
         <_>
-          <internalNodes>0 -1 426 0.0457046442</internalNodes>
-          <leafValues>-0.0881988704 0.360622555</leafValues></_>
+          <internalNodes>0 -1 317 -0.238268256</internalNodes>
+          <leafValues>-0.700268328 0.0447971486</leafValues></_>
         <_>
-          <internalNodes>0 -1 427 0.00983857643</internalNodes>
-          <leafValues>-0.092206724 0.298936933</leafValues></_>
+          <internalNodes>0 -1 318 -0.00314175733</internalNodes>
+          <leafValues>0.138458222 -0.19871138</leafValues></_>
         <_>
-          <internalNodes>0 -1 428 -0.00985664967</internalNodes>
-          <leafValues>0.242111191 -0.115876712</leafValues></_>
+          <internalNodes>0 -1 319 0.00313195214</internalNodes>
+          <leafValues>-0.109837949 0.272817284</leafValues></_>
         <_>
-          <internalNodes>0 -1 429 -0.0138146374</internalNodes>
-          <leafValues>-0.686787307 0.0366656259</leafValues></_>
+          <internalNodes>0 -1 320 0.030483555</internalNodes>
+          <leafValues>-0.0633175224 0.452419668</leafValues></_>
         <_>
-          <internalNodes>0 -1 430 -0.0118178669</internalNodes>
-          <leafValues>0.310833693 -0.107036076</leafValues></_>
+          <internalNodes>0 -1 321 -0.0398170501</internalNodes>
+          <leafValues>-0.82885021 0.0372682735</leafValues></_>
         <_>
-          <internalNodes>0 -1 431 0.0044523403</internalNodes>
-          <leafValues>-0.0857903734 0.291973025</leafValues></_>
+          <internalNodes>0 -1 322 0.00584950717</internalNodes>
+          <leafValues>0.0458232202 -0.497980237</leafValues></_>
         <_>
-          <internalNodes>0 -1 432 0.000276856415</internalNodes>
-          <leafValues>0.0951927155 -0.262079298</leafValues></_>
+          <internalNodes>0 -1 323 -0.011754632</internalNodes>
+          <leafValues>0.13558571 -0.189858913</leafValues></_>
         <_>
-          <internalNodes>0 -1 433 -0.0598261133</internalNodes>
-          <leafValues>0.698782146 -0.0417811908</leafValues></_>
+          <internalNodes>0 -1 324 0.00817709789</internalNodes>
+          <leafValues>-0.114760138 0.239064872</leafValues></_>
         <_>
-          <internalNodes>0 -1 434 -0.011380285</internalNodes>
-          <leafValues>-0.548759282 0.048637338</leafValues></_>
+          <internalNodes>0 -1 325 -0.0189451445</internalNodes>
+          <leafValues>-0.440791517 0.0526101291</leafValues></_>
         <_>
-          <internalNodes>0 -1 435 0.00168698304</internalNodes>
-          <leafValues>-0.136027142 0.1756991</leafValues></_>
+          <internalNodes>0 -1 326 -0.0654771328</internalNodes>
+          <leafValues>-0.28638345 0.0917425081</leafValues></_>
         <_>
-          <internalNodes>0 -1 436 -0.000669864588</internalNodes>
-          <leafValues>0.371652484 -0.077206865</leafValues></_>
+          <internalNodes>0 -1 327 -0.00278682518</internalNodes>
+          <leafValues>0.212391287 -0.104186356</leafValues></_>
         <_>
-          <internalNodes>0 -1 437 0.0200829636</internalNodes>
-          <leafValues>0.0667662472 -0.356783509</leafValues></_>
+          <internalNodes>0 -1 328 0.00130842277</internalNodes>
+          <leafValues>-0.112746052 0.283858091</leafValues></_>
         <_>
-          <internalNodes>0 -1 438 -0.263123095</internalNodes>
-          <leafValues>-0.600001395 0.0377052613</leafValues></_>
+          <internalNodes>0 -1 329 -0.00778926443</internalNodes>
+          <leafValues>0.125189707 -0.181462511</leafValues></_>
         <_>
-          <internalNodes>0 -1 439 0.00243114145</internalNodes>
-          <leafValues>-0.136895254 0.1719089</leafValues></_>
+          <internalNodes>0 -1 330 -0.000427984924</internalNodes>
+          <leafValues>0.22014983 -0.0993857533</leafValues></_>
         <_>
-          <internalNodes>0 -1 440 0.080345571</internalNodes>
-          <leafValues>0.0799175724 -0.309759676</leafValues></_>
+          <internalNodes>0 -1 331 0.0166979693</internalNodes>
+          <leafValues>0.0362252556 -0.553194523</leafValues></_>
         <_>
-          <internalNodes>0 -1 441 0.00137492316</internalNodes>
-          <leafValues>0.0607067235 -0.392365128</leafValues></_>
+          <internalNodes>0 -1 332 -0.0179585665</internalNodes>
+          <leafValues>-0.576975882 0.0305265728</leafValues></_>
         <_>
-          <internalNodes>0 -1 442 0.0238410421</internalNodes>
-          <leafValues>-0.0512824133 0.456442863</leafValues></_>
+          <internalNodes>0 -1 333 -0.00631258683</internalNodes>
+          <leafValues>0.208171546 -0.095281139</leafValues></_>
         <_>
-          <internalNodes>0 -1 443 0.00585995428</internalNodes>
-          <leafValues>0.0417158566 -0.493184835</leafValues></_>
+          <internalNodes>0 -1 334 0.0299397521</internalNodes>
+          <leafValues>-0.0559681021 0.40012911</leafValues></_>
         <_>
-          <internalNodes>0 -1 444 0.00559298601</internalNodes>
-          <leafValues>-0.30486542 0.0611275695</leafValues></_>
+          <internalNodes>0 -1 335 -0.00232722517</internalNodes>
+          <leafValues>0.169608295 -0.117874816</leafValues></_>
         <_>
-          <internalNodes>0 -1 445 0.0232339762</internalNodes>
-          <leafValues>-0.0592963733 0.379903436</leafValues></_>
+          <internalNodes>0 -1 336 -0.00303658308</internalNodes>
+          <leafValues>0.206632853 -0.092783466</leafValues></_>
         <_>
-          <internalNodes>0 -1 446 -0.00142820948</internalNodes>
-          <leafValues>0.169126824 -0.120549195</leafValues></_>
+          <internalNodes>0 -1 337 -0.0400493033</internalNodes>
+          <leafValues>-0.286255568 0.069446288</leafValues></_>
         <_>
-          <internalNodes>0 -1 447 -0.00192039507</internalNodes>
-          <leafValues>0.0979697928 -0.206511304</leafValues></_>
+          <internalNodes>0 -1 338 0.0175452158</internalNodes>
+          <leafValues>0.0473251007 -0.401205212</leafValues></_>
         <_>
-          <internalNodes>0 -1 448 -0.00900124386</internalNodes>
-          <leafValues>0.334162056 -0.0587304197</leafValues></_>
+          <internalNodes>0 -1 339 -0.0033064303</internalNodes>
+          <leafValues>0.304341972 -0.0720732063</leafValues></_>
         <_>
-          <internalNodes>0 -1 449 -0.0141175035</internalNodes>
-          <leafValues>0.181371644 -0.113764137</leafValues></_>
+          <internalNodes>0 -1 340 -0.0953494981</internalNodes>
+          <leafValues>-0.66567719 0.0334860273</leafValues></_>
         <_>
-          <internalNodes>0 -1 450 0.103303947</internalNodes>
-          <leafValues>0.0829923004 -0.319188148</leafValues></_>
+          <internalNodes>0 -1 341 -0.0503882244</internalNodes>
+          <leafValues>-0.777177036 0.0218948554</leafValues></_>
         <_>
-          <internalNodes>0 -1 451 0.0222905204</internalNodes>
-          <leafValues>0.0530919917 -0.394124269</leafValues></_>
+          <internalNodes>0 -1 342 -0.0613424629</internalNodes>
+          <leafValues>-0.56917274 0.0257733427</leafValues></_>
         <_>
-          <internalNodes>0 -1 452 -0.0297000688</internalNodes>
-          <leafValues>0.0955662429 -0.203743577</leafValues></_>
+          <internalNodes>0 -1 343 0.000560318003</internalNodes>
+          <leafValues>-0.136185214 0.121726193</leafValues></_>
         <_>
-          <internalNodes>0 -1 453 -0.018253915</internalNodes>
-          <leafValues>-0.639827192 0.032982979</leafValues></_>
+          <internalNodes>0 -1 344 -0.21400702</internalNodes>
+          <leafValues>-0.680040479 0.0254043099</leafValues></_>
         <_>
-          <internalNodes>0 -1 454 -0.000503042771</internalNodes>
-          <leafValues>0.18781139 -0.1048043</leafValues></_>
+          <internalNodes>0 -1 345 -0.12138769</internalNodes>
+          <leafValues>-0.666776419 0.0211276654</leafValues></_>
         <_>
-          <internalNodes>0 -1 455 -0.0151325585</internalNodes>
-          <leafValues>-0.388992876 0.0499111973</leafValues></_>
+          <internalNodes>0 -1 346 -0.00154896022</internalNodes>
+          <leafValues>0.083410807 -0.205869764</leafValues></_>
         <_>
-          <internalNodes>0 -1 456 -0.073930271</internalNodes>
-          <leafValues>-0.730869889 0.0236387923</leafValues></_>
+          <internalNodes>0 -1 347 -0.000928997295</internalNodes>
+          <leafValues>0.186740413 -0.103944398</leafValues></_>
         <_>
-          <internalNodes>0 -1 457 -0.00197420968</internalNodes>
-          <leafValues>0.192965746 -0.0961124226</leafValues></_>
+          <internalNodes>0 -1 348 -0.00319484249</internalNodes>
+          <leafValues>-0.78803134 0.024852708</leafValues></_>
         <_>
-          <internalNodes>0 -1 458 -0.0271387789</internalNodes>
-          <leafValues>-0.56837225 0.0346123651</leafValues></_>
+          <internalNodes>0 -1 349 0.31036371</internalNodes>
+          <leafValues>-0.0277354475 0.779332161</leafValues></_>
         <_>
-          <internalNodes>0 -1 459 -0.0090242289</internalNodes>
-          <leafValues>0.34071517 -0.0572739579</leafValues></_>
+          <internalNodes>0 -1 350 0.00156547595</internalNodes>
+          <leafValues>-0.116564557 0.162955895</leafValues></_>
         <_>
-          <internalNodes>0 -1 460 -0.113898903</internalNodes>
-          <leafValues>-0.30306077 0.0585571639</leafValues></_>
+          <internalNodes>0 -1 351 -0.0559963509</internalNodes>
+          <leafValues>0.477670044 -0.042123124</leafValues></_>
         <_>
-          <internalNodes>0 -1 461 -0.00146602897</internalNodes>
-          <leafValues>0.13095513 -0.147770897</leafValues></_>
+          <internalNodes>0 -1 352 0.203683689</internalNodes>
+          <leafValues>0.0334382132 -0.621067405</leafValues></_>
         <_>
-          <internalNodes>0 -1 462 -0.0143071786</internalNodes>
-          <leafValues>0.322179914 -0.0583763979</leafValues></_>
+          <internalNodes>0 -1 353 0.000292435172</internalNodes>
+          <leafValues>0.08231543 -0.207371116</leafValues></_>
         <_>
-          <internalNodes>0 -1 463 0.00382118346</internalNodes>
-          <leafValues>0.0730205923 -0.272235602</leafValues></_>
+          <internalNodes>0 -1 354 -0.00469688978</internalNodes>
+          <leafValues>-0.553689361 0.0311174467</leafValues></_>
         <_>
-          <internalNodes>0 -1 464 0.0120810512</internalNodes>
-          <leafValues>-0.0450735986 0.438949645</leafValues></_>
+          <internalNodes>0 -1 355 0.0038767769</internalNodes>
+          <leafValues>-0.0833978802 0.227784842</leafValues></_>
         <_>
-          <internalNodes>0 -1 465 0.00225050654</internalNodes>
-          <leafValues>-0.173807815 0.120441176</leafValues></_>
+          <internalNodes>0 -1 356 -0.00674825162</internalNodes>
+          <leafValues>-0.246475041 0.0777804255</leafValues></_>
         <_>
-          <internalNodes>0 -1 466 -0.0141788898</internalNodes>
-          <leafValues>-0.70397979 0.0271923356</leafValues></_>
+          <internalNodes>0 -1 357 -0.103951171</internalNodes>
+          <leafValues>-0.793239176 0.0207787864</leafValues></_>
         <_>
-          <internalNodes>0 -1 467 -0.031500794</internalNodes>
-          <leafValues>0.219546333 -0.0845229104</leafValues></_>
+          <internalNodes>0 -1 358 0.00385990553</internalNodes>
+          <leafValues>0.0206133798 -0.672719598</leafValues></_>
         <_>
-          <internalNodes>0 -1 468 0.0201213844</internalNodes>
-          <leafValues>-0.073744446 0.253559798</leafValues></_>
+          <internalNodes>0 -1 359 -0.102239139</internalNodes>
+          <leafValues>-0.488640368 0.0318964869</leafValues></_>
         <_>
-          <internalNodes>0 -1 469 0.0185880251</internalNodes>
-          <leafValues>-0.0557964928 0.326147109</leafValues></_>
+          <internalNodes>0 -1 360 -0.35337621</internalNodes>
+          <leafValues>0.230425537 -0.0706867427</leafValues></_>
         <_>
-          <internalNodes>0 -1 470 -0.0464888066</internalNodes>
-          <leafValues>-0.328503877 0.058643233</leafValues></_>
+          <internalNodes>0 -1 361 0.0179466084</internalNodes>
+          <leafValues>-0.0857710242 0.263418943</leafValues></_>
         <_>
-          <internalNodes>0 -1 471 -0.0982114822</internalNodes>
-          <leafValues>-0.818526268 0.0208195373</leafValues></_>
+          <internalNodes>0 -1 362 -0.0619252548</internalNodes>
+          <leafValues>-0.274597377 0.0699013248</leafValues></_>
         <_>
-          <internalNodes>0 -1 472 -0.0188585594</internalNodes>
-          <leafValues>-0.590221763 0.0246499516</leafValues></_>
+          <internalNodes>0 -1 363 0.0521381721</internalNodes>
+          <leafValues>0.0767913014 -0.241511419</leafValues></_>
         <_>
-          <internalNodes>0 -1 473 0.000497530331</internalNodes>
-          <leafValues>-0.134991124 0.132989079</leafValues></_>
+          <internalNodes>0 -1 364 -0.00529934978</internalNodes>
+          <leafValues>0.0905600637 -0.188595802</leafValues></_>
+        <_>
+          <internalNodes>0 -1 365 0.0415016264</internalNodes>
+          <leafValues>-0.0218199342 0.727768898</leafValues></_>
+        <_>
+          <internalNodes>0 -1 366 -0.0203008819</internalNodes>
+          <leafValues>-0.617233336 0.0336059257</leafValues></_>
+        <_>
+          <internalNodes>0 -1 367 0.143493235</internalNodes>
+          <leafValues>0.0330908708 -0.392302126</leafValues></_>
+        <_>
+          <internalNodes>0 -1 368 -0.0249136277</internalNodes>
+          <leafValues>0.204878956 -0.105005056</leafValues></_>
+        <_>
+          <internalNodes>0 -1 369 0.0215586871</internalNodes>
+          <leafValues>-0.0593491867 0.251498461</leafValues></_>
+        <_>
+          <internalNodes>0 -1 370 0.103304878</internalNodes>
+          <leafValues>0.0524647273 -0.289033175</leafValues></_>
+        <_>
+          <internalNodes>0 -1 371 -0.00302192103</internalNodes>
+          <leafValues>-0.435005397 0.0332599469</leafValues></_>
+        <_>
+          <internalNodes>0 -1 372 -0.00304781343</internalNodes>
+          <leafValues>0.216746643 -0.0709719881</leafValues></_>
+        <_>
+          <internalNodes>0 -1 373 -0.183810696</internalNodes>
+          <leafValues>-0.847113907 0.0192156695</leafValues></_>
+        <_>
+          <internalNodes>0 -1 374 0.00856119953</internalNodes>
+          <leafValues>0.0316072069 -0.431421191</leafValues></_>
+        <_>
+          <internalNodes>0 -1 375 0.122041434</internalNodes>
+          <leafValues>0.0461973287 -0.310674578</leafValues></_>
+        <_>
+          <internalNodes>0 -1 376 0.0141913053</internalNodes>
+          <leafValues>-0.0605697259 0.264695078</leafValues></_>
+        <_>
+          <internalNodes>0 -1 377 -0.00328554888</internalNodes>
+          <leafValues>0.214037791 -0.0645059049</leafValues></_>
+        <_>
+          <internalNodes>0 -1 378 0.116300404</internalNodes>
+          <leafValues>-0.0233539548 0.621245503</leafValues></_>
+        <_>
+          <internalNodes>0 -1 379 -0.00564368768</internalNodes>
+          <leafValues>-0.412918001 0.041160509</leafValues></_>
+        <_>
+          <internalNodes>0 -1 380 -0.017890323</internalNodes>
+          <leafValues>0.228351802 -0.0640439093</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 11 -->
     <_>
-      <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.69523668</stageThreshold>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.66813242</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 474 -0.129750639</internalNodes>
-          <leafValues>0.355497599 -0.490149975</leafValues></_>
+          <internalNodes>0 -1 381 -0.463757753</internalNodes>
+          <leafValues>0.512993276 -0.554630578</leafValues></_>
         <_>
-          <internalNodes>0 -1 475 -0.0689031929</internalNodes>
-          <leafValues>0.383703917 -0.286128938</leafValues></_>
+          <internalNodes>0 -1 382 0.021508811</internalNodes>
+          <leafValues>-0.410487741 0.344310075</leafValues></_>
         <_>
-          <internalNodes>0 -1 476 0.0157603864</internalNodes>
-          <leafValues>-0.401676536 0.248876274</leafValues></_>
+          <internalNodes>0 -1 383 -0.00713863969</internalNodes>
+          <leafValues>0.245899811 -0.264674693</leafValues></_>
         <_>
-          <internalNodes>0 -1 477 -0.0202381331</internalNodes>
-          <leafValues>0.237671182 -0.282268465</leafValues></_>
+          <internalNodes>0 -1 384 -0.0612239912</internalNodes>
+          <leafValues>0.379478693 -0.171897352</leafValues></_>
         <_>
-          <internalNodes>0 -1 478 -0.0063927751</internalNodes>
-          <leafValues>0.183324382 -0.324520379</leafValues></_>
+          <internalNodes>0 -1 385 -0.00875942875</internalNodes>
+          <leafValues>0.166731909 -0.30722636</leafValues></_>
         <_>
-          <internalNodes>0 -1 479 0.00534770638</internalNodes>
-          <leafValues>-0.264061987 0.206618398</leafValues></_>
+          <internalNodes>0 -1 386 -0.103527449</internalNodes>
+          <leafValues>0.293820113 -0.157293558</leafValues></_>
         <_>
-          <internalNodes>0 -1 480 0.0133581869</internalNodes>
-          <leafValues>-0.10591536 0.357831746</leafValues></_>
+          <internalNodes>0 -1 387 -0.000905477558</internalNodes>
+          <leafValues>-0.292832643 0.0991288796</leafValues></_>
         <_>
-          <internalNodes>0 -1 481 -0.00220021652</internalNodes>
-          <leafValues>0.15144895 -0.251902997</leafValues></_>
+          <internalNodes>0 -1 388 0.0159267318</internalNodes>
+          <leafValues>-0.0868688151 0.382859617</leafValues></_>
         <_>
-          <internalNodes>0 -1 482 0.0165636651</internalNodes>
-          <leafValues>-0.0864993706 0.464654088</leafValues></_>
+          <internalNodes>0 -1 389 -0.0145791806</internalNodes>
+          <leafValues>0.31025818 -0.120036133</leafValues></_>
         <_>
-          <internalNodes>0 -1 483 -0.0021282956</internalNodes>
-          <leafValues>0.257522047 -0.145751655</leafValues></_>
+          <internalNodes>0 -1 390 0.00297374092</internalNodes>
+          <leafValues>-0.106340267 0.23329857</leafValues></_>
         <_>
-          <internalNodes>0 -1 484 0.00603530044</internalNodes>
-          <leafValues>-0.131420121 0.253763318</leafValues></_>
+          <internalNodes>0 -1 391 0.118962198</internalNodes>
+          <leafValues>0.0505834185 -0.518408</leafValues></_>
         <_>
-          <internalNodes>0 -1 485 -0.0145183094</internalNodes>
-          <leafValues>0.122580536 -0.241650656</leafValues></_>
+          <internalNodes>0 -1 392 -0.0226147771</internalNodes>
+          <leafValues>-0.839061081 0.024474347</leafValues></_>
         <_>
-          <internalNodes>0 -1 486 -0.0194502957</internalNodes>
-          <leafValues>-0.6726771 0.0487600751</leafValues></_>
+          <internalNodes>0 -1 393 0.00865097158</internalNodes>
+          <leafValues>-0.124059632 0.207906336</leafValues></_>
         <_>
-          <internalNodes>0 -1 487 0.151678875</internalNodes>
-          <leafValues>0.0654456466 -0.484224379</leafValues></_>
+          <internalNodes>0 -1 394 -0.00245353556</internalNodes>
+          <leafValues>0.251331627 -0.114529639</leafValues></_>
         <_>
-          <internalNodes>0 -1 488 0.0758085549</internalNodes>
-          <leafValues>0.0506107137 -0.535495043</leafValues></_>
+          <internalNodes>0 -1 395 -0.00209803926</internalNodes>
+          <leafValues>0.294667482 -0.0731437132</leafValues></_>
         <_>
-          <internalNodes>0 -1 489 0.0359406918</internalNodes>
-          <leafValues>-0.0703774691 0.471780717</leafValues></_>
+          <internalNodes>0 -1 396 -0.0169967897</internalNodes>
+          <leafValues>0.0999206975 -0.216642365</leafValues></_>
         <_>
-          <internalNodes>0 -1 490 -0.00265584327</internalNodes>
-          <leafValues>0.294153988 -0.0837926641</leafValues></_>
+          <internalNodes>0 -1 397 -0.014189465</internalNodes>
+          <leafValues>-0.453118563 0.0537740774</leafValues></_>
         <_>
-          <internalNodes>0 -1 491 -0.00533435773</internalNodes>
-          <leafValues>0.0906764045 -0.286318094</leafValues></_>
+          <internalNodes>0 -1 398 0.0107440948</internalNodes>
+          <leafValues>0.070287697 -0.284278244</leafValues></_>
         <_>
-          <internalNodes>0 -1 492 -0.00125133817</internalNodes>
-          <leafValues>0.214534059 -0.123741962</leafValues></_>
+          <internalNodes>0 -1 399 -0.463757753</internalNodes>
+          <leafValues>-0.184237778 0.129622087</leafValues></_>
         <_>
-          <internalNodes>0 -1 493 0.111165166</internalNodes>
-          <leafValues>0.0292795654 -0.856399357</leafValues></_>
+          <internalNodes>0 -1 400 -0.152267367</internalNodes>
+          <leafValues>0.346569568 -0.0824958682</leafValues></_>
         <_>
-          <internalNodes>0 -1 494 0.00270856172</internalNodes>
-          <leafValues>-0.0598782897 0.477447897</leafValues></_>
+          <internalNodes>0 -1 401 0.142505258</internalNodes>
+          <leafValues>0.0376881696 -0.609314978</leafValues></_>
         <_>
-          <internalNodes>0 -1 495 0.00981657021</internalNodes>
-          <leafValues>0.0657270104 -0.405678421</leafValues></_>
+          <internalNodes>0 -1 402 0.00368394982</internalNodes>
+          <leafValues>-0.0814978257 0.253765702</leafValues></_>
         <_>
-          <internalNodes>0 -1 496 0.0024632907</internalNodes>
-          <leafValues>0.0436999202 -0.502767622</leafValues></_>
+          <internalNodes>0 -1 403 0.0117677264</internalNodes>
+          <leafValues>0.047044985 -0.464650989</leafValues></_>
         <_>
-          <internalNodes>0 -1 497 -0.00601660926</internalNodes>
-          <leafValues>-0.624458313 0.0334486328</leafValues></_>
+          <internalNodes>0 -1 404 0.00146502571</internalNodes>
+          <leafValues>-0.108772852 0.188019559</leafValues></_>
         <_>
-          <internalNodes>0 -1 498 -0.273173034</internalNodes>
-          <leafValues>-0.823129058 0.0214182492</leafValues></_>
+          <internalNodes>0 -1 405 -0.0117418896</internalNodes>
+          <leafValues>-0.495799035 0.042984996</leafValues></_>
         <_>
-          <internalNodes>0 -1 499 0.0154965911</internalNodes>
-          <leafValues>0.0524770766 -0.38360545</leafValues></_>
+          <internalNodes>0 -1 406 -0.00385968271</internalNodes>
+          <leafValues>0.32636863 -0.0636846274</leafValues></_>
         <_>
-          <internalNodes>0 -1 500 0.00157616229</internalNodes>
-          <leafValues>-0.109979227 0.240225881</leafValues></_>
+          <internalNodes>0 -1 407 -0.160060793</internalNodes>
+          <leafValues>-0.456739485 0.0432622097</leafValues></_>
         <_>
-          <internalNodes>0 -1 501 0.00698461756</internalNodes>
-          <leafValues>0.0419853367 -0.526272178</leafValues></_>
+          <internalNodes>0 -1 408 0.00161862664</internalNodes>
+          <leafValues>-0.13359727 0.136319846</leafValues></_>
         <_>
-          <internalNodes>0 -1 502 0.00574942306</internalNodes>
-          <leafValues>-0.0742423162 0.300201267</leafValues></_>
+          <internalNodes>0 -1 409 0.00175788859</internalNodes>
+          <leafValues>-0.104513817 0.18820478</leafValues></_>
         <_>
-          <internalNodes>0 -1 503 -0.00418091472</internalNodes>
-          <leafValues>0.13399367 -0.171102777</leafValues></_>
+          <internalNodes>0 -1 410 0.00256237201</internalNodes>
+          <leafValues>-0.13201423 0.127433047</leafValues></_>
         <_>
-          <internalNodes>0 -1 504 -0.0979186967</internalNodes>
-          <leafValues>-0.288844794 0.0896484181</leafValues></_>
+          <internalNodes>0 -1 411 -0.00674101431</internalNodes>
+          <leafValues>0.425907224 -0.0414080657</leafValues></_>
         <_>
-          <internalNodes>0 -1 505 0.00323399622</internalNodes>
-          <leafValues>-0.14752394 0.155857354</leafValues></_>
+          <internalNodes>0 -1 412 -0.0219195485</internalNodes>
+          <leafValues>-0.670987129 0.0280543342</leafValues></_>
         <_>
-          <internalNodes>0 -1 506 -0.112659469</internalNodes>
-          <leafValues>0.763483405 -0.0268040933</leafValues></_>
+          <internalNodes>0 -1 413 0.00303551904</internalNodes>
+          <leafValues>-0.0980332643 0.176888108</leafValues></_>
         <_>
-          <internalNodes>0 -1 507 0.00144774257</internalNodes>
-          <leafValues>0.0797077119 -0.284629583</leafValues></_>
+          <internalNodes>0 -1 414 -0.0288860723</internalNodes>
+          <leafValues>0.275028288 -0.062153101</leafValues></_>
         <_>
-          <internalNodes>0 -1 508 -0.0119223483</internalNodes>
-          <leafValues>0.265710294 -0.077080287</leafValues></_>
+          <internalNodes>0 -1 415 0.171510279</internalNodes>
+          <leafValues>0.0742828697 -0.235324621</leafValues></_>
         <_>
-          <internalNodes>0 -1 509 0.147575378</internalNodes>
-          <leafValues>0.0653315037 -0.392979681</leafValues></_>
+          <internalNodes>0 -1 416 0.00216952711</internalNodes>
+          <leafValues>0.0830451623 -0.207902357</leafValues></_>
         <_>
-          <internalNodes>0 -1 510 -0.0198474899</internalNodes>
-          <leafValues>0.319368809 -0.0685237721</leafValues></_>
+          <internalNodes>0 -1 417 -0.00438572094</internalNodes>
+          <leafValues>0.11330425 -0.146996841</leafValues></_>
         <_>
-          <internalNodes>0 -1 511 0.0613522455</internalNodes>
-          <leafValues>0.0698827356 -0.28779301</leafValues></_>
+          <internalNodes>0 -1 418 -0.0121291466</internalNodes>
+          <leafValues>-0.488471061 0.0333408564</leafValues></_>
         <_>
-          <internalNodes>0 -1 512 0.00612177607</internalNodes>
-          <leafValues>-0.085084565 0.223080233</leafValues></_>
+          <internalNodes>0 -1 419 -0.00766889006</internalNodes>
+          <leafValues>0.185649857 -0.0880598947</leafValues></_>
         <_>
-          <internalNodes>0 -1 513 -0.0253167301</internalNodes>
-          <leafValues>-0.446420968 0.0414611474</leafValues></_>
+          <internalNodes>0 -1 420 0.11036171</internalNodes>
+          <leafValues>0.0561302193 -0.326291889</leafValues></_>
         <_>
-          <internalNodes>0 -1 514 -0.0456045866</internalNodes>
-          <leafValues>0.484076381 -0.0415103175</leafValues></_>
+          <internalNodes>0 -1 421 -0.0306112058</internalNodes>
+          <leafValues>0.245736599 -0.101400912</leafValues></_>
         <_>
-          <internalNodes>0 -1 515 -0.331640661</internalNodes>
-          <leafValues>-0.533883989 0.0350620486</leafValues></_>
+          <internalNodes>0 -1 422 0.0229767449</internalNodes>
+          <leafValues>-0.0539789759 0.321317822</leafValues></_>
         <_>
-          <internalNodes>0 -1 516 -0.0997938067</internalNodes>
-          <leafValues>-0.767869592 0.020191092</leafValues></_>
+          <internalNodes>0 -1 423 -0.0107386466</internalNodes>
+          <leafValues>-0.517199755 0.035676714</leafValues></_>
         <_>
-          <internalNodes>0 -1 517 -0.0084206406</internalNodes>
-          <leafValues>0.0790409818 -0.238422081</leafValues></_>
+          <internalNodes>0 -1 424 -0.085714899</internalNodes>
+          <leafValues>-0.508534491 0.028773088</leafValues></_>
         <_>
-          <internalNodes>0 -1 518 0.152198419</internalNodes>
-          <leafValues>0.0279729571 -0.597615242</leafValues></_>
+          <internalNodes>0 -1 425 -0.006187425</internalNodes>
+          <leafValues>-0.409387797 0.0342460424</leafValues></_>
         <_>
-          <internalNodes>0 -1 519 -0.00440759817</internalNodes>
-          <leafValues>0.284571648 -0.0672450736</leafValues></_>
+          <internalNodes>0 -1 426 0.00764398556</internalNodes>
+          <leafValues>0.0356639363 -0.435064018</leafValues></_>
         <_>
-          <internalNodes>0 -1 520 0.0213993806</internalNodes>
-          <leafValues>-0.0586897247 0.301118821</leafValues></_>
+          <internalNodes>0 -1 427 0.118052311</internalNodes>
+          <leafValues>0.0395048931 -0.402479023</leafValues></_>
         <_>
-          <internalNodes>0 -1 521 -0.00141125382</internalNodes>
-          <leafValues>0.122190669 -0.167089239</leafValues></_>
+          <internalNodes>0 -1 428 -0.0764376223</internalNodes>
+          <leafValues>-0.699135602 0.0217082333</leafValues></_>
         <_>
-          <internalNodes>0 -1 522 0.0544635132</internalNodes>
-          <leafValues>0.0493704602 -0.362002492</leafValues></_>
+          <internalNodes>0 -1 429 -0.0550659485</internalNodes>
+          <leafValues>-0.765635192 0.0166393388</leafValues></_>
         <_>
-          <internalNodes>0 -1 523 -0.000115838426</internalNodes>
-          <leafValues>0.139371142 -0.144873694</leafValues></_>
+          <internalNodes>0 -1 430 -0.385367811</internalNodes>
+          <leafValues>-0.876374185 0.0137159573</leafValues></_>
         <_>
-          <internalNodes>0 -1 524 -0.143400133</internalNodes>
-          <leafValues>-0.579024732 0.0339957923</leafValues></_>
+          <internalNodes>0 -1 431 -0.0213174559</internalNodes>
+          <leafValues>-0.770450056 0.0152945649</leafValues></_>
         <_>
-          <internalNodes>0 -1 525 -0.00430252217</internalNodes>
-          <leafValues>-0.545650125 0.0306999199</leafValues></_>
+          <internalNodes>0 -1 432 0.00191192282</internalNodes>
+          <leafValues>-0.0597232468 0.269267142</leafValues></_>
         <_>
-          <internalNodes>0 -1 526 0.00324816559</internalNodes>
-          <leafValues>0.0412761606 -0.401970178</leafValues></_>
+          <internalNodes>0 -1 433 0.0221156254</internalNodes>
+          <leafValues>0.0476831719 -0.421625048</leafValues></_>
         <_>
-          <internalNodes>0 -1 527 -0.00259174174</internalNodes>
-          <leafValues>0.183737785 -0.114921682</leafValues></_>
+          <internalNodes>0 -1 434 0.00262392731</internalNodes>
+          <leafValues>-0.0965120643 0.160382941</leafValues></_>
         <_>
-          <internalNodes>0 -1 528 -0.0123232063</internalNodes>
-          <leafValues>0.259347171 -0.063672848</leafValues></_>
+          <internalNodes>0 -1 435 0.124353245</internalNodes>
+          <leafValues>0.0540351793 -0.3163248</leafValues></_>
         <_>
-          <internalNodes>0 -1 529 -0.00608388241</internalNodes>
-          <leafValues>0.247641087 -0.0675156415</leafValues></_>
+          <internalNodes>0 -1 436 -0.0302475579</internalNodes>
+          <leafValues>-0.718414366 0.0217708461</leafValues></_>
         <_>
-          <internalNodes>0 -1 530 -0.0740660429</internalNodes>
-          <leafValues>0.445601195 -0.0410690196</leafValues></_>
+          <internalNodes>0 -1 437 0.00293443212</internalNodes>
+          <leafValues>-0.0908230543 0.179258764</leafValues></_>
         <_>
-          <internalNodes>0 -1 531 -0.166034952</internalNodes>
-          <leafValues>-0.94991082 0.0212902762</leafValues></_>
+          <internalNodes>0 -1 438 0.0336762741</internalNodes>
+          <leafValues>0.0350566246 -0.471133232</leafValues></_>
         <_>
-          <internalNodes>0 -1 532 -0.00478213094</internalNodes>
-          <leafValues>0.118493713 -0.134352446</leafValues></_>
+          <internalNodes>0 -1 439 -0.0078831939</internalNodes>
+          <leafValues>-0.361063033 0.0378271937</leafValues></_>
         <_>
-          <internalNodes>0 -1 533 -0.0878771767</internalNodes>
-          <leafValues>-0.393261552 0.0401302613</leafValues></_>
+          <internalNodes>0 -1 440 -0.00677572843</internalNodes>
+          <leafValues>0.141221553 -0.0977095217</leafValues></_>
+        <_>
+          <internalNodes>0 -1 441 0.00101266394</internalNodes>
+          <leafValues>0.0670286417 -0.227743492</leafValues></_>
+        <_>
+          <internalNodes>0 -1 442 0.0250228923</internalNodes>
+          <leafValues>-0.0532225072 0.279218525</leafValues></_>
+        <_>
+          <internalNodes>0 -1 443 -0.0223957226</internalNodes>
+          <leafValues>-0.306120306 0.0499605611</leafValues></_>
+        <_>
+          <internalNodes>0 -1 444 0.00396057358</internalNodes>
+          <leafValues>-0.0398356356 0.348316401</leafValues></_>
+        <_>
+          <internalNodes>0 -1 445 0.039882496</internalNodes>
+          <leafValues>0.0287428107 -0.504678905</leafValues></_>
+        <_>
+          <internalNodes>0 -1 446 0.00337680709</internalNodes>
+          <leafValues>0.0538587384 -0.23538065</leafValues></_>
+        <_>
+          <internalNodes>0 -1 447 -0.00831495784</internalNodes>
+          <leafValues>0.105280094 -0.144913614</leafValues></_>
+        <_>
+          <internalNodes>0 -1 448 -0.00463443762</internalNodes>
+          <leafValues>0.267385423 -0.0599261522</leafValues></_>
+        <_>
+          <internalNodes>0 -1 449 0.00215654797</internalNodes>
+          <leafValues>-0.093542859 0.157131433</leafValues></_>
+        <_>
+          <internalNodes>0 -1 450 0.00313648721</internalNodes>
+          <leafValues>-0.0547799319 0.249190584</leafValues></_>
+        <_>
+          <internalNodes>0 -1 451 0.00631818827</internalNodes>
+          <leafValues>0.0590888523 -0.226533636</leafValues></_>
+        <_>
+          <internalNodes>0 -1 452 0.0541628748</internalNodes>
+          <leafValues>-0.02178289 0.623768806</leafValues></_>
+        <_>
+          <internalNodes>0 -1 453 -0.00156082388</internalNodes>
+          <leafValues>0.1397506 -0.091526106</leafValues></_>
+        <_>
+          <internalNodes>0 -1 454 0.0172790289</internalNodes>
+          <leafValues>0.0364107005 -0.348691791</leafValues></_>
+        <_>
+          <internalNodes>0 -1 455 -0.129945159</internalNodes>
+          <leafValues>-0.782944262 0.0152220652</leafValues></_>
+        <_>
+          <internalNodes>0 -1 456 -0.0364290029</internalNodes>
+          <leafValues>0.312791824 -0.0471497439</leafValues></_>
+        <_>
+          <internalNodes>0 -1 457 0.137582392</internalNodes>
+          <leafValues>-0.0333437286 0.37525323</leafValues></_>
+        <_>
+          <internalNodes>0 -1 458 -0.00256858999</internalNodes>
+          <leafValues>0.15183939 -0.098836787</leafValues></_>
+        <_>
+          <internalNodes>0 -1 459 -0.110275015</internalNodes>
+          <leafValues>-0.659952283 0.0214599632</leafValues></_>
+        <_>
+          <internalNodes>0 -1 460 -0.00324394903</internalNodes>
+          <leafValues>-0.351217866 0.0324606411</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 12 -->
     <_>
-      <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.67749035</stageThreshold>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.67299962</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 534 -1.04192567</internalNodes>
-          <leafValues>0.339024752 -0.51639235</leafValues></_>
+          <internalNodes>0 -1 461 -0.452331603</internalNodes>
+          <leafValues>0.456982285 -0.534824073</leafValues></_>
         <_>
-          <internalNodes>0 -1 535 -0.00206596358</internalNodes>
-          <leafValues>0.220745534 -0.416071981</leafValues></_>
+          <internalNodes>0 -1 462 0.00302668428</internalNodes>
+          <leafValues>-0.390372902 0.29812476</leafValues></_>
         <_>
-          <internalNodes>0 -1 536 -0.0124043655</internalNodes>
-          <leafValues>0.285894603 -0.198611408</leafValues></_>
+          <internalNodes>0 -1 463 -0.00403622258</internalNodes>
+          <leafValues>0.254907131 -0.245398417</leafValues></_>
         <_>
-          <internalNodes>0 -1 537 0.00333227543</internalNodes>
-          <leafValues>-0.31066668 0.208990663</leafValues></_>
+          <internalNodes>0 -1 464 -0.00324425753</internalNodes>
+          <leafValues>0.20120658 -0.286374867</leafValues></_>
         <_>
-          <internalNodes>0 -1 538 -0.0191668272</internalNodes>
-          <leafValues>0.163676992 -0.292988658</leafValues></_>
+          <internalNodes>0 -1 465 -0.0661929548</internalNodes>
+          <leafValues>0.435489476 -0.134407476</leafValues></_>
         <_>
-          <internalNodes>0 -1 539 -0.0131047238</internalNodes>
-          <leafValues>0.251355052 -0.163343728</leafValues></_>
+          <internalNodes>0 -1 466 0.00119694276</internalNodes>
+          <leafValues>-0.134810314 0.366500318</leafValues></_>
         <_>
-          <internalNodes>0 -1 540 -0.0035872024</internalNodes>
-          <leafValues>0.272041887 -0.125926927</leafValues></_>
+          <internalNodes>0 -1 467 0.00623658765</internalNodes>
+          <leafValues>-0.0868492126 0.429317147</leafValues></_>
         <_>
-          <internalNodes>0 -1 541 -0.0101235602</internalNodes>
-          <leafValues>0.208445668 -0.163062528</leafValues></_>
+          <internalNodes>0 -1 468 -0.146777734</internalNodes>
+          <leafValues>0.242457062 -0.150803864</leafValues></_>
         <_>
-          <internalNodes>0 -1 542 -0.00464522978</internalNodes>
-          <leafValues>0.296256512 -0.106142551</leafValues></_>
+          <internalNodes>0 -1 469 -0.0223530978</internalNodes>
+          <leafValues>0.147746637 -0.212337628</leafValues></_>
         <_>
-          <internalNodes>0 -1 543 -0.00454364112</internalNodes>
-          <leafValues>0.337182313 -0.0865590498</leafValues></_>
+          <internalNodes>0 -1 470 -0.0109351352</internalNodes>
+          <leafValues>-0.63057518 0.0558765903</leafValues></_>
         <_>
-          <internalNodes>0 -1 544 0.00356819318</internalNodes>
-          <leafValues>-0.156175062 0.239408046</leafValues></_>
+          <internalNodes>0 -1 471 -0.00571417529</internalNodes>
+          <leafValues>0.350986719 -0.0807486922</leafValues></_>
         <_>
-          <internalNodes>0 -1 545 -0.00458509568</internalNodes>
-          <leafValues>0.222421348 -0.125164375</leafValues></_>
+          <internalNodes>0 -1 472 -0.0125311464</internalNodes>
+          <leafValues>0.264467955 -0.0963891372</leafValues></_>
         <_>
-          <internalNodes>0 -1 546 0.122578308</internalNodes>
-          <leafValues>0.0563632511 -0.500464499</leafValues></_>
+          <internalNodes>0 -1 473 0.000814715168</internalNodes>
+          <leafValues>-0.0983220264 0.240477204</leafValues></_>
         <_>
-          <internalNodes>0 -1 547 0.181780666</internalNodes>
-          <leafValues>-0.0700472295 0.453634113</leafValues></_>
+          <internalNodes>0 -1 474 -0.0567707978</internalNodes>
+          <leafValues>-0.266188204 0.0997963697</leafValues></_>
         <_>
-          <internalNodes>0 -1 548 -0.0105752032</internalNodes>
-          <leafValues>-0.66592294 0.0455270857</leafValues></_>
+          <internalNodes>0 -1 475 0.116547853</internalNodes>
+          <leafValues>0.0775774419 -0.315647036</leafValues></_>
         <_>
-          <internalNodes>0 -1 549 -0.128959432</internalNodes>
-          <leafValues>-0.508671761 0.0446948074</leafValues></_>
+          <internalNodes>0 -1 476 -0.00104231201</internalNodes>
+          <leafValues>0.232018754 -0.101617426</leafValues></_>
         <_>
-          <internalNodes>0 -1 550 -0.0239119343</internalNodes>
-          <leafValues>0.225358501 -0.135824934</leafValues></_>
+          <internalNodes>0 -1 477 -0.0121143442</internalNodes>
+          <leafValues>0.141263068 -0.155587882</leafValues></_>
         <_>
-          <internalNodes>0 -1 551 -0.0711602867</internalNodes>
-          <leafValues>-0.580033362 0.0456512235</leafValues></_>
+          <internalNodes>0 -1 478 -0.262008548</internalNodes>
+          <leafValues>-0.482152253 0.0523560531</leafValues></_>
         <_>
-          <internalNodes>0 -1 552 -0.0810401738</internalNodes>
-          <leafValues>0.286747009 -0.0922796503</leafValues></_>
+          <internalNodes>0 -1 479 0.00130345137</internalNodes>
+          <leafValues>0.0701470748 -0.298392802</leafValues></_>
         <_>
-          <internalNodes>0 -1 553 0.03831999</internalNodes>
-          <leafValues>-0.0445821919 0.548442781</leafValues></_>
+          <internalNodes>0 -1 480 0.00457929447</internalNodes>
+          <leafValues>-0.111193873 0.185368016</leafValues></_>
         <_>
-          <internalNodes>0 -1 554 -0.00138784735</internalNodes>
-          <leafValues>0.152098507 -0.165055454</leafValues></_>
+          <internalNodes>0 -1 481 -0.26714167</internalNodes>
+          <leafValues>-0.746118069 0.0274968781</leafValues></_>
         <_>
-          <internalNodes>0 -1 555 0.0643454045</internalNodes>
-          <leafValues>-0.0614023246 0.406905681</leafValues></_>
+          <internalNodes>0 -1 482 0.0102247484</internalNodes>
+          <leafValues>-0.0488552675 0.414435625</leafValues></_>
         <_>
-          <internalNodes>0 -1 556 -0.176493287</internalNodes>
-          <leafValues>-0.393137515 0.0627952516</leafValues></_>
+          <internalNodes>0 -1 483 0.0712159574</internalNodes>
+          <leafValues>0.0501625538 -0.409548104</leafValues></_>
         <_>
-          <internalNodes>0 -1 557 -0.253079653</internalNodes>
-          <leafValues>-0.769083321 0.0262643341</leafValues></_>
+          <internalNodes>0 -1 484 0.0402159914</internalNodes>
+          <leafValues>-0.0475212745 0.410291851</leafValues></_>
         <_>
-          <internalNodes>0 -1 558 -0.281706184</internalNodes>
-          <leafValues>0.331391543 -0.0896374509</leafValues></_>
+          <internalNodes>0 -1 485 -0.0128987599</internalNodes>
+          <leafValues>0.476869345 -0.0384029299</leafValues></_>
         <_>
-          <internalNodes>0 -1 559 0.0164248925</internalNodes>
-          <leafValues>-0.0860417187 0.298063248</leafValues></_>
+          <internalNodes>0 -1 486 -0.00114577473</internalNodes>
+          <leafValues>-0.276572406 0.0679912716</leafValues></_>
         <_>
-          <internalNodes>0 -1 560 0.00257664616</internalNodes>
-          <leafValues>-0.0414563939 0.49975273</leafValues></_>
+          <internalNodes>0 -1 487 -0.0191685688</internalNodes>
+          <leafValues>0.265921086 -0.0706355125</leafValues></_>
         <_>
-          <internalNodes>0 -1 561 0.0560499802</internalNodes>
-          <leafValues>0.0443300828 -0.509493768</leafValues></_>
+          <internalNodes>0 -1 488 0.0196011439</internalNodes>
+          <leafValues>-0.15195024 0.125275925</leafValues></_>
         <_>
-          <internalNodes>0 -1 562 0.00216938462</internalNodes>
-          <leafValues>-0.247866437 0.100020379</leafValues></_>
+          <internalNodes>0 -1 489 0.0236454494</internalNodes>
+          <leafValues>0.0556910113 -0.336264044</leafValues></_>
         <_>
-          <internalNodes>0 -1 563 0.0181329679</internalNodes>
-          <leafValues>0.0575425588 -0.399932444</leafValues></_>
+          <internalNodes>0 -1 490 0.000489267521</internalNodes>
+          <leafValues>0.133111387 -0.174222544</leafValues></_>
         <_>
-          <internalNodes>0 -1 564 -0.016903121</internalNodes>
-          <leafValues>-0.488878995 0.0383440964</leafValues></_>
+          <internalNodes>0 -1 491 -0.0213412065</internalNodes>
+          <leafValues>-0.357158035 0.0548860691</leafValues></_>
         <_>
-          <internalNodes>0 -1 565 -0.0367979333</internalNodes>
-          <leafValues>0.194829941 -0.109114878</leafValues></_>
+          <internalNodes>0 -1 492 0.0753892809</internalNodes>
+          <leafValues>0.0376868583 -0.455805928</leafValues></_>
         <_>
-          <internalNodes>0 -1 566 -0.000544075679</internalNodes>
-          <leafValues>0.229172021 -0.0888321772</leafValues></_>
+          <internalNodes>0 -1 493 0.00282316376</internalNodes>
+          <leafValues>-0.112663299 0.154831961</leafValues></_>
         <_>
-          <internalNodes>0 -1 567 -0.0533620827</internalNodes>
-          <leafValues>-0.529187799 0.0396171659</leafValues></_>
+          <internalNodes>0 -1 494 0.0281739905</internalNodes>
+          <leafValues>0.0423012041 -0.40963608</leafValues></_>
         <_>
-          <internalNodes>0 -1 568 -0.133800358</internalNodes>
-          <leafValues>-0.265256375 0.0803118348</leafValues></_>
+          <internalNodes>0 -1 495 0.0670937449</internalNodes>
+          <leafValues>0.0435550921 -0.374967515</leafValues></_>
         <_>
-          <internalNodes>0 -1 569 -0.00159998541</internalNodes>
-          <leafValues>0.222932398 -0.0969785005</leafValues></_>
+          <internalNodes>0 -1 496 -0.00184190762</internalNodes>
+          <leafValues>0.164408401 -0.109283276</leafValues></_>
         <_>
-          <internalNodes>0 -1 570 -0.00658870302</internalNodes>
-          <leafValues>0.183639571 -0.118546553</leafValues></_>
+          <internalNodes>0 -1 497 -0.0129077043</internalNodes>
+          <leafValues>-0.481818467 0.0370906033</leafValues></_>
         <_>
-          <internalNodes>0 -1 571 -0.0289794691</internalNodes>
-          <leafValues>-0.499081612 0.0442814007</leafValues></_>
+          <internalNodes>0 -1 498 -0.0896865055</internalNodes>
+          <leafValues>-0.806314766 0.0174672157</leafValues></_>
         <_>
-          <internalNodes>0 -1 572 0.0154084694</internalNodes>
-          <leafValues>0.0608395077 -0.350571036</leafValues></_>
+          <internalNodes>0 -1 499 -0.271281183</internalNodes>
+          <leafValues>-0.111388549 0.144007146</leafValues></_>
         <_>
-          <internalNodes>0 -1 573 0.0186995547</internalNodes>
-          <leafValues>0.0431573577 -0.480009943</leafValues></_>
+          <internalNodes>0 -1 500 -0.00966653042</internalNodes>
+          <leafValues>0.14925687 -0.112811871</leafValues></_>
         <_>
-          <internalNodes>0 -1 574 0.00147748028</internalNodes>
-          <leafValues>-0.0788659155 0.24032627</leafValues></_>
+          <internalNodes>0 -1 501 0.00372073427</internalNodes>
+          <leafValues>-0.0884562731 0.174556717</leafValues></_>
         <_>
-          <internalNodes>0 -1 575 0.00663111592</internalNodes>
-          <leafValues>0.0604802929 -0.330634803</leafValues></_>
+          <internalNodes>0 -1 502 -0.0449721999</internalNodes>
+          <leafValues>-0.635443211 0.0252323616</leafValues></_>
         <_>
-          <internalNodes>0 -1 576 -0.00694950391</internalNodes>
-          <leafValues>-0.315368652 0.0601889603</leafValues></_>
+          <internalNodes>0 -1 503 -0.214256108</internalNodes>
+          <leafValues>-0.514957845 0.0258326344</leafValues></_>
         <_>
-          <internalNodes>0 -1 577 0.0743265301</internalNodes>
-          <leafValues>-0.186498985 0.105993882</leafValues></_>
+          <internalNodes>0 -1 504 -0.00279855635</internalNodes>
+          <leafValues>-0.42877546 0.0321627595</leafValues></_>
         <_>
-          <internalNodes>0 -1 578 0.127517283</internalNodes>
-          <leafValues>0.0657562017 -0.31213519</leafValues></_>
+          <internalNodes>0 -1 505 -0.237150297</internalNodes>
+          <leafValues>-0.759385526 0.0164253525</leafValues></_>
         <_>
-          <internalNodes>0 -1 579 -0.00726668909</internalNodes>
-          <leafValues>0.267265081 -0.0757732615</leafValues></_>
+          <internalNodes>0 -1 506 -0.00190694747</internalNodes>
+          <leafValues>0.0992562845 -0.141238585</leafValues></_>
         <_>
-          <internalNodes>0 -1 580 0.0017628537</internalNodes>
-          <leafValues>-0.122882932 0.174216852</leafValues></_>
+          <internalNodes>0 -1 507 0.138080522</internalNodes>
+          <leafValues>0.050112851 -0.33084631</leafValues></_>
         <_>
-          <internalNodes>0 -1 581 -0.00259505375</internalNodes>
-          <leafValues>0.185733318 -0.107243031</leafValues></_>
+          <internalNodes>0 -1 508 -0.0247586034</internalNodes>
+          <leafValues>-0.466246516 0.03009752</leafValues></_>
         <_>
-          <internalNodes>0 -1 582 -0.0214693882</internalNodes>
-          <leafValues>0.370453238 -0.0504911132</leafValues></_>
+          <internalNodes>0 -1 509 -0.000841674395</internalNodes>
+          <leafValues>0.135501742 -0.10731744</leafValues></_>
         <_>
-          <internalNodes>0 -1 583 0.00137427542</internalNodes>
-          <leafValues>-0.188030243 0.0995834395</leafValues></_>
+          <internalNodes>0 -1 510 0.00371081708</internalNodes>
+          <leafValues>-0.0480352677 0.301899046</leafValues></_>
         <_>
-          <internalNodes>0 -1 584 -0.119964495</internalNodes>
-          <leafValues>-0.305101097 0.053822346</leafValues></_>
+          <internalNodes>0 -1 511 0.109449267</internalNodes>
+          <leafValues>-0.0233434625 0.551158845</leafValues></_>
         <_>
-          <internalNodes>0 -1 585 -0.00263046008</internalNodes>
-          <leafValues>0.161114037 -0.117043838</leafValues></_>
+          <internalNodes>0 -1 512 -0.0153291486</internalNodes>
+          <leafValues>0.0787766203 -0.18353641</leafValues></_>
         <_>
-          <internalNodes>0 -1 586 -0.010820087</internalNodes>
-          <leafValues>0.268578559 -0.0728515983</leafValues></_>
+          <internalNodes>0 -1 513 -0.213233858</internalNodes>
+          <leafValues>0.525227308 -0.0259981416</leafValues></_>
         <_>
-          <internalNodes>0 -1 587 0.0089346515</internalNodes>
-          <leafValues>0.040293403 -0.434316128</leafValues></_>
+          <internalNodes>0 -1 514 0.00144796679</internalNodes>
+          <leafValues>-0.0730301663 0.189575672</leafValues></_>
         <_>
-          <internalNodes>0 -1 588 -0.0114324735</internalNodes>
-          <leafValues>-0.607082307 0.0256139971</leafValues></_>
+          <internalNodes>0 -1 515 0.00245357957</internalNodes>
+          <leafValues>0.0418732837 -0.395609379</leafValues></_>
         <_>
-          <internalNodes>0 -1 589 0.124492355</internalNodes>
-          <leafValues>0.0543338992 -0.300087482</leafValues></_>
+          <internalNodes>0 -1 516 -0.00157885836</internalNodes>
+          <leafValues>0.185487688 -0.0722289756</leafValues></_>
         <_>
-          <internalNodes>0 -1 590 -0.0147679849</internalNodes>
-          <leafValues>0.209051788 -0.0824648589</leafValues></_>
+          <internalNodes>0 -1 517 0.0509073436</internalNodes>
+          <leafValues>0.0328904763 -0.425128341</leafValues></_>
         <_>
-          <internalNodes>0 -1 591 0.00167216151</internalNodes>
-          <leafValues>-0.0921937376 0.186905712</leafValues></_>
+          <internalNodes>0 -1 518 0.00161612197</internalNodes>
+          <leafValues>-0.0827041641 0.166634515</leafValues></_>
         <_>
-          <internalNodes>0 -1 592 0.000417971809</internalNodes>
-          <leafValues>-0.106282115 0.168245643</leafValues></_>
+          <internalNodes>0 -1 519 0.00480127148</internalNodes>
+          <leafValues>0.0343590975 -0.448147237</leafValues></_>
         <_>
-          <internalNodes>0 -1 593 -0.00106411101</internalNodes>
-          <leafValues>0.120024972 -0.136489525</leafValues></_>
+          <internalNodes>0 -1 520 0.00449466938</internalNodes>
+          <leafValues>-0.079746604 0.195046991</leafValues></_>
+        <_>
+          <internalNodes>0 -1 521 -0.00494343508</internalNodes>
+          <leafValues>0.193236768 -0.0793393478</leafValues></_>
+        <_>
+          <internalNodes>0 -1 522 -0.00498786196</internalNodes>
+          <leafValues>0.18804428 -0.0969362855</leafValues></_>
+        <_>
+          <internalNodes>0 -1 523 -0.00139610213</internalNodes>
+          <leafValues>0.122883819 -0.131835476</leafValues></_>
+        <_>
+          <internalNodes>0 -1 524 -0.0105230175</internalNodes>
+          <leafValues>-0.436395556 0.0353691056</leafValues></_>
+        <_>
+          <internalNodes>0 -1 525 0.00703253038</internalNodes>
+          <leafValues>-0.0797492489 0.183767185</leafValues></_>
+        <_>
+          <internalNodes>0 -1 526 0.00874657556</internalNodes>
+          <leafValues>0.0752454624 -0.190404788</leafValues></_>
+        <_>
+          <internalNodes>0 -1 527 0.00570349116</internalNodes>
+          <leafValues>-0.0479911231 0.317626357</leafValues></_>
+        <_>
+          <internalNodes>0 -1 528 0.125924677</internalNodes>
+          <leafValues>0.0430568047 -0.334226191</leafValues></_>
+        <_>
+          <internalNodes>0 -1 529 0.0548579991</internalNodes>
+          <leafValues>-0.0645546243 0.227334857</leafValues></_>
+        <_>
+          <internalNodes>0 -1 530 -0.070918873</internalNodes>
+          <leafValues>0.197532639 -0.0722178444</leafValues></_>
+        <_>
+          <internalNodes>0 -1 531 0.000213293853</internalNodes>
+          <leafValues>-0.0972509161 0.142203793</leafValues></_>
+        <_>
+          <internalNodes>0 -1 532 0.0038769301</internalNodes>
+          <leafValues>0.0584168322 -0.23699002</leafValues></_>
+        <_>
+          <internalNodes>0 -1 533 0.0308467802</internalNodes>
+          <leafValues>0.0341951326 -0.395114511</leafValues></_>
+        <_>
+          <internalNodes>0 -1 534 0.00103965995</internalNodes>
+          <leafValues>-0.0746990219 0.202994451</leafValues></_>
+        <_>
+          <internalNodes>0 -1 535 -0.0206521675</internalNodes>
+          <leafValues>-0.234194174 0.0561937355</leafValues></_>
+        <_>
+          <internalNodes>0 -1 536 -0.0395442583</internalNodes>
+          <leafValues>-0.438378721 0.0319752097</leafValues></_>
+        <_>
+          <internalNodes>0 -1 537 -0.001260477</internalNodes>
+          <leafValues>-0.26935637 0.0452736542</leafValues></_>
+        <_>
+          <internalNodes>0 -1 538 -0.423278391</internalNodes>
+          <leafValues>0.364050388 -0.036582116</leafValues></_>
+        <_>
+          <internalNodes>0 -1 539 -0.240207523</internalNodes>
+          <leafValues>-0.731235623 0.0209454037</leafValues></_>
+        <_>
+          <internalNodes>0 -1 540 0.153330654</internalNodes>
+          <leafValues>-0.0298087504 0.450685471</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 13 -->
     <_>
-      <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.64485633</stageThreshold>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.69929218</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 594 -0.848528206</internalNodes>
-          <leafValues>0.403943658 -0.479489207</leafValues></_>
+          <internalNodes>0 -1 541 -0.539273858</internalNodes>
+          <leafValues>0.487362683 -0.505137444</leafValues></_>
         <_>
-          <internalNodes>0 -1 595 -0.190758377</internalNodes>
-          <leafValues>0.233340561 -0.3474195</leafValues></_>
+          <internalNodes>0 -1 542 -0.170276433</internalNodes>
+          <leafValues>0.286675334 -0.399064898</leafValues></_>
         <_>
-          <internalNodes>0 -1 596 -0.0294198543</internalNodes>
-          <leafValues>0.191203356 -0.379918754</leafValues></_>
+          <internalNodes>0 -1 543 -0.00320765353</internalNodes>
+          <leafValues>0.225559816 -0.26875326</leafValues></_>
         <_>
-          <internalNodes>0 -1 597 0.00984539464</internalNodes>
-          <leafValues>-0.390584677 0.142744184</leafValues></_>
+          <internalNodes>0 -1 544 -0.0195327271</internalNodes>
+          <leafValues>0.3282713 -0.184328705</leafValues></_>
         <_>
-          <internalNodes>0 -1 598 -0.309829921</internalNodes>
-          <leafValues>0.369938463 -0.126816779</leafValues></_>
+          <internalNodes>0 -1 545 -0.105660617</internalNodes>
+          <leafValues>0.272359788 -0.176326334</leafValues></_>
         <_>
-          <internalNodes>0 -1 599 -0.00110693998</internalNodes>
-          <leafValues>0.291379303 -0.12773405</leafValues></_>
+          <internalNodes>0 -1 546 0.0662639961</internalNodes>
+          <leafValues>0.106653303 -0.378576487</leafValues></_>
         <_>
-          <internalNodes>0 -1 600 0.161406502</internalNodes>
-          <leafValues>0.0756509602 -0.446213156</leafValues></_>
+          <internalNodes>0 -1 547 0.0124385413</internalNodes>
+          <leafValues>0.101627342 -0.327839136</leafValues></_>
         <_>
-          <internalNodes>0 -1 601 -0.107846349</internalNodes>
-          <leafValues>0.223080054 -0.156692147</leafValues></_>
+          <internalNodes>0 -1 548 -0.0795231164</internalNodes>
+          <leafValues>0.461147994 -0.0702570155</leafValues></_>
         <_>
-          <internalNodes>0 -1 602 -0.112842649</internalNodes>
-          <leafValues>-0.36975652 0.10943383</leafValues></_>
+          <internalNodes>0 -1 549 -0.334164321</internalNodes>
+          <leafValues>-0.732869208 0.0466195866</leafValues></_>
         <_>
-          <internalNodes>0 -1 603 0.000967796484</internalNodes>
-          <leafValues>-0.187552139 0.186756492</leafValues></_>
+          <internalNodes>0 -1 550 0.00791772362</internalNodes>
+          <leafValues>-0.0809932724 0.3689349</leafValues></_>
         <_>
-          <internalNodes>0 -1 604 -0.00165492878</internalNodes>
-          <leafValues>0.263589889 -0.125574827</leafValues></_>
+          <internalNodes>0 -1 551 0.0194604527</internalNodes>
+          <leafValues>-0.0880106911 0.340976506</leafValues></_>
         <_>
-          <internalNodes>0 -1 605 0.0286251418</internalNodes>
-          <leafValues>-0.074567914 0.363128871</leafValues></_>
+          <internalNodes>0 -1 552 0.00195900397</internalNodes>
+          <leafValues>-0.145806774 0.229853138</leafValues></_>
         <_>
-          <internalNodes>0 -1 606 0.00408026669</internalNodes>
-          <leafValues>-0.112884641 0.258184701</leafValues></_>
+          <internalNodes>0 -1 553 -0.00201655203</internalNodes>
+          <leafValues>0.311584651 -0.0812962651</leafValues></_>
         <_>
-          <internalNodes>0 -1 607 0.189775631</internalNodes>
-          <leafValues>0.0440202504 -0.756542265</leafValues></_>
+          <internalNodes>0 -1 554 -0.00277000805</internalNodes>
+          <leafValues>0.173807576 -0.135415345</leafValues></_>
         <_>
-          <internalNodes>0 -1 608 -0.0479864404</internalNodes>
-          <leafValues>-0.639760137 0.0384108536</leafValues></_>
+          <internalNodes>0 -1 555 0.112602651</internalNodes>
+          <leafValues>0.0568976402 -0.535018086</leafValues></_>
         <_>
-          <internalNodes>0 -1 609 -0.0479046069</internalNodes>
-          <leafValues>-0.848061383 0.0284090787</leafValues></_>
+          <internalNodes>0 -1 556 -0.247991472</internalNodes>
+          <leafValues>-0.551289678 0.0381481536</leafValues></_>
         <_>
-          <internalNodes>0 -1 610 -0.408835232</internalNodes>
-          <leafValues>0.206390768 -0.144373834</leafValues></_>
+          <internalNodes>0 -1 557 0.0381660536</internalNodes>
+          <leafValues>0.0374203585 -0.485396296</leafValues></_>
         <_>
-          <internalNodes>0 -1 611 0.108954042</internalNodes>
-          <leafValues>-0.0509457961 0.544987559</leafValues></_>
+          <internalNodes>0 -1 558 -0.349717945</internalNodes>
+          <leafValues>-0.721497715 0.0219193082</leafValues></_>
         <_>
-          <internalNodes>0 -1 612 -0.0250202827</internalNodes>
-          <leafValues>0.632544875 -0.0387241505</leafValues></_>
+          <internalNodes>0 -1 559 0.00105006469</internalNodes>
+          <leafValues>-0.0575730093 0.349994034</leafValues></_>
         <_>
-          <internalNodes>0 -1 613 0.0287693813</internalNodes>
-          <leafValues>-0.0522696972 0.47737959</leafValues></_>
+          <internalNodes>0 -1 560 -0.814121842</internalNodes>
+          <leafValues>0.280259162 -0.0741195902</leafValues></_>
         <_>
-          <internalNodes>0 -1 614 0.00220618513</internalNodes>
-          <leafValues>-0.0974037573 0.279185444</leafValues></_>
+          <internalNodes>0 -1 561 -0.323031306</internalNodes>
+          <leafValues>-0.806741178 0.0268692169</leafValues></_>
         <_>
-          <internalNodes>0 -1 615 -0.00888618082</internalNodes>
-          <leafValues>0.349278271 -0.0752967596</leafValues></_>
+          <internalNodes>0 -1 562 0.11018312</internalNodes>
+          <leafValues>0.0358396955 -0.52154994</leafValues></_>
         <_>
-          <internalNodes>0 -1 616 0.00216256105</internalNodes>
-          <leafValues>-0.132668957 0.223901242</leafValues></_>
+          <internalNodes>0 -1 563 -0.010641709</internalNodes>
+          <leafValues>-0.537641883 0.0299459975</leafValues></_>
         <_>
-          <internalNodes>0 -1 617 0.00437328778</internalNodes>
-          <leafValues>-0.134118527 0.202064171</leafValues></_>
+          <internalNodes>0 -1 564 -0.00233014137</internalNodes>
+          <leafValues>0.199340299 -0.0852832198</leafValues></_>
         <_>
-          <internalNodes>0 -1 618 0.00352615351</internalNodes>
-          <leafValues>-0.141688436 0.158741698</leafValues></_>
+          <internalNodes>0 -1 565 0.00227566808</internalNodes>
+          <leafValues>-0.117670067 0.162966356</leafValues></_>
         <_>
-          <internalNodes>0 -1 619 -0.0301918201</internalNodes>
-          <leafValues>-0.623165905 0.0395941176</leafValues></_>
+          <internalNodes>0 -1 566 0.178897291</internalNodes>
+          <leafValues>0.0311068483 -0.55959934</leafValues></_>
         <_>
-          <internalNodes>0 -1 620 -0.257058561</internalNodes>
-          <leafValues>0.255526692 -0.0988811553</leafValues></_>
+          <internalNodes>0 -1 567 0.00832304358</internalNodes>
+          <leafValues>0.0308434255 -0.482137352</leafValues></_>
         <_>
-          <internalNodes>0 -1 621 -0.00798431505</internalNodes>
-          <leafValues>-0.868606448 0.0288502797</leafValues></_>
+          <internalNodes>0 -1 568 0.269166887</internalNodes>
+          <leafValues>0.0455925129 -0.363265961</leafValues></_>
         <_>
-          <internalNodes>0 -1 622 -0.00261716475</internalNodes>
-          <leafValues>0.17619884 -0.142823413</leafValues></_>
+          <internalNodes>0 -1 569 -0.0133091621</internalNodes>
+          <leafValues>0.377444476 -0.0442957021</leafValues></_>
         <_>
-          <internalNodes>0 -1 623 0.114607461</internalNodes>
-          <leafValues>0.0701921657 -0.420284092</leafValues></_>
+          <internalNodes>0 -1 570 -0.180899948</internalNodes>
+          <leafValues>-0.79507792 0.0219681244</leafValues></_>
         <_>
-          <internalNodes>0 -1 624 0.138901517</internalNodes>
-          <leafValues>0.0492579974 -0.52159673</leafValues></_>
+          <internalNodes>0 -1 571 -0.0673579127</internalNodes>
+          <leafValues>-0.419182241 0.0370289609</leafValues></_>
         <_>
-          <internalNodes>0 -1 625 -0.166799754</internalNodes>
-          <leafValues>-0.568662167 0.045447547</leafValues></_>
+          <internalNodes>0 -1 572 -0.0845838413</internalNodes>
+          <leafValues>-0.760273337 0.018792795</leafValues></_>
         <_>
-          <internalNodes>0 -1 626 0.0161122419</internalNodes>
-          <leafValues>-0.166637719 0.141671881</leafValues></_>
+          <internalNodes>0 -1 573 -0.144364506</internalNodes>
+          <leafValues>0.264854401 -0.0756484047</leafValues></_>
         <_>
-          <internalNodes>0 -1 627 0.00171069498</internalNodes>
-          <leafValues>-0.0744633079 0.330284566</leafValues></_>
+          <internalNodes>0 -1 574 -0.00347677316</internalNodes>
+          <leafValues>0.315868914 -0.0508202426</leafValues></_>
         <_>
-          <internalNodes>0 -1 628 0.00615535211</internalNodes>
-          <leafValues>0.0597524233 -0.34136036</leafValues></_>
+          <internalNodes>0 -1 575 -0.2256926</internalNodes>
+          <leafValues>-0.726952791 0.0238744449</leafValues></_>
         <_>
-          <internalNodes>0 -1 629 0.0139164627</internalNodes>
-          <leafValues>-0.0861751288 0.237222999</leafValues></_>
+          <internalNodes>0 -1 576 0.00167054136</internalNodes>
+          <leafValues>-0.183053941 0.0917174071</leafValues></_>
         <_>
-          <internalNodes>0 -1 630 0.0053733401</internalNodes>
-          <leafValues>-0.153484315 0.135892779</leafValues></_>
+          <internalNodes>0 -1 577 -0.0546745546</internalNodes>
+          <leafValues>-0.405960649 0.0363531262</leafValues></_>
         <_>
-          <internalNodes>0 -1 631 -0.205206558</internalNodes>
-          <leafValues>-0.508786559 0.0416464433</leafValues></_>
+          <internalNodes>0 -1 578 -0.250923753</internalNodes>
+          <leafValues>0.642853081 -0.0264386553</leafValues></_>
         <_>
-          <internalNodes>0 -1 632 -0.00386861758</internalNodes>
-          <leafValues>0.10441152 -0.19033502</leafValues></_>
+          <internalNodes>0 -1 579 -0.00572553929</internalNodes>
+          <leafValues>0.256306946 -0.0582749434</leafValues></_>
         <_>
-          <internalNodes>0 -1 633 0.0408772677</internalNodes>
-          <leafValues>0.137145162 -0.151555017</leafValues></_>
+          <internalNodes>0 -1 580 -0.00186590676</internalNodes>
+          <leafValues>-0.487347275 0.0344857797</leafValues></_>
         <_>
-          <internalNodes>0 -1 634 0.00115062646</internalNodes>
-          <leafValues>-0.137879401 0.156773806</leafValues></_>
+          <internalNodes>0 -1 581 -0.0305855013</internalNodes>
+          <leafValues>0.204408124 -0.0745321289</leafValues></_>
         <_>
-          <internalNodes>0 -1 635 0.00822676718</internalNodes>
-          <leafValues>0.0506689064 -0.398579329</leafValues></_>
+          <internalNodes>0 -1 582 -0.00983841624</internalNodes>
+          <leafValues>0.294873804 -0.0508446842</leafValues></_>
         <_>
-          <internalNodes>0 -1 636 0.123588592</internalNodes>
-          <leafValues>0.0621916652 -0.318031698</leafValues></_>
+          <internalNodes>0 -1 583 0.01362844</internalNodes>
+          <leafValues>-0.077382341 0.199837998</leafValues></_>
         <_>
-          <internalNodes>0 -1 637 -0.0110401306</internalNodes>
-          <leafValues>0.218405679 -0.103287116</leafValues></_>
+          <internalNodes>0 -1 584 0.000362004124</internalNodes>
+          <leafValues>-0.213927761 0.066531539</leafValues></_>
         <_>
-          <internalNodes>0 -1 638 -0.000932616764</internalNodes>
-          <leafValues>-0.346496552 0.0578314662</leafValues></_>
+          <internalNodes>0 -1 585 -0.0020123343</internalNodes>
+          <leafValues>0.117300123 -0.126262233</leafValues></_>
         <_>
-          <internalNodes>0 -1 639 -0.0195947178</internalNodes>
-          <leafValues>0.330678463 -0.0633780062</leafValues></_>
+          <internalNodes>0 -1 586 0.00592131354</internalNodes>
+          <leafValues>-0.0779865086 0.182098404</leafValues></_>
         <_>
-          <internalNodes>0 -1 640 0.103923172</internalNodes>
-          <leafValues>0.0331020206 -0.647229552</leafValues></_>
+          <internalNodes>0 -1 587 -0.138513386</internalNodes>
+          <leafValues>-0.682127714 0.0225800872</leafValues></_>
         <_>
-          <internalNodes>0 -1 641 0.0113896383</internalNodes>
-          <leafValues>-0.0994029343 0.186544031</leafValues></_>
+          <internalNodes>0 -1 588 0.0938566178</internalNodes>
+          <leafValues>0.0310757514 -0.416114688</leafValues></_>
         <_>
-          <internalNodes>0 -1 642 -0.00207054545</internalNodes>
-          <leafValues>0.131390199 -0.145501077</leafValues></_>
+          <internalNodes>0 -1 589 -0.0206144266</internalNodes>
+          <leafValues>-0.153536633 0.0900554955</leafValues></_>
         <_>
-          <internalNodes>0 -1 643 -0.000940486323</internalNodes>
-          <leafValues>-0.127088517 0.162969977</leafValues></_>
+          <internalNodes>0 -1 590 0.0525592566</internalNodes>
+          <leafValues>0.056638442 -0.299718499</leafValues></_>
         <_>
-          <internalNodes>0 -1 644 0.0162793212</internalNodes>
-          <leafValues>0.0572143793 -0.323595732</leafValues></_>
+          <internalNodes>0 -1 591 -0.280919194</internalNodes>
+          <leafValues>-0.519670665 0.0254499521</leafValues></_>
         <_>
-          <internalNodes>0 -1 645 -0.00385229941</internalNodes>
-          <leafValues>0.116891399 -0.173132643</leafValues></_>
+          <internalNodes>0 -1 592 0.0944260135</internalNodes>
+          <leafValues>0.0256472491 -0.456204057</leafValues></_>
         <_>
-          <internalNodes>0 -1 646 0.00469967443</internalNodes>
-          <leafValues>-0.0572635569 0.342933476</leafValues></_>
+          <internalNodes>0 -1 593 0.0171393678</internalNodes>
+          <leafValues>0.036388021 -0.353689879</leafValues></_>
         <_>
-          <internalNodes>0 -1 647 -0.0245173927</internalNodes>
-          <leafValues>-0.972164392 0.0211847294</leafValues></_>
+          <internalNodes>0 -1 594 0.00465735979</internalNodes>
+          <leafValues>0.0295106601 -0.426807523</leafValues></_>
         <_>
-          <internalNodes>0 -1 648 -0.00413170084</internalNodes>
-          <leafValues>-0.516933203 0.0287361201</leafValues></_>
+          <internalNodes>0 -1 595 0.102319255</internalNodes>
+          <leafValues>-0.0283086728 0.489059418</leafValues></_>
         <_>
-          <internalNodes>0 -1 649 -0.240476161</internalNodes>
-          <leafValues>-0.52305305 0.0310163107</leafValues></_>
+          <internalNodes>0 -1 596 0.00279810466</internalNodes>
+          <leafValues>-0.0799156204 0.166111991</leafValues></_>
         <_>
-          <internalNodes>0 -1 650 -0.0471720845</internalNodes>
-          <leafValues>-0.350394666 0.0513317995</leafValues></_>
+          <internalNodes>0 -1 597 -0.00609393977</internalNodes>
+          <leafValues>0.205696911 -0.082964085</leafValues></_>
         <_>
-          <internalNodes>0 -1 651 -0.0401783884</internalNodes>
-          <leafValues>-0.612324715 0.0277305525</leafValues></_>
+          <internalNodes>0 -1 598 0.0182093885</internalNodes>
+          <leafValues>0.0162229817 -0.797226191</leafValues></_>
         <_>
-          <internalNodes>0 -1 652 0.0149159208</internalNodes>
-          <leafValues>0.0289621484 -0.554491818</leafValues></_>
+          <internalNodes>0 -1 599 0.103788942</internalNodes>
+          <leafValues>0.0100111868 -0.93093425</leafValues></_>
         <_>
-          <internalNodes>0 -1 653 0.0132122822</internalNodes>
-          <leafValues>0.0359923057 -0.436987072</leafValues></_>
+          <internalNodes>0 -1 600 -0.000832231133</internalNodes>
+          <leafValues>0.139686629 -0.0915651396</leafValues></_>
+        <_>
+          <internalNodes>0 -1 601 0.0148591306</internalNodes>
+          <leafValues>0.0365004838 -0.343675345</leafValues></_>
+        <_>
+          <internalNodes>0 -1 602 0.00298629701</internalNodes>
+          <leafValues>-0.113930315 0.118257575</leafValues></_>
+        <_>
+          <internalNodes>0 -1 603 0.0195940677</internalNodes>
+          <leafValues>0.0877383575 -0.142809525</leafValues></_>
+        <_>
+          <internalNodes>0 -1 604 0.00191601785</internalNodes>
+          <leafValues>-0.0804109573 0.170330122</leafValues></_>
+        <_>
+          <internalNodes>0 -1 605 -0.00490162661</internalNodes>
+          <leafValues>0.0862340778 -0.198167652</leafValues></_>
+        <_>
+          <internalNodes>0 -1 606 -0.058245901</internalNodes>
+          <leafValues>-0.244444117 0.0602302179</leafValues></_>
+        <_>
+          <internalNodes>0 -1 607 -0.0164698921</internalNodes>
+          <leafValues>-0.317352861 0.0456960984</leafValues></_>
+        <_>
+          <internalNodes>0 -1 608 -0.00182027044</internalNodes>
+          <leafValues>0.170549482 -0.0861541107</leafValues></_>
+        <_>
+          <internalNodes>0 -1 609 -0.00842667557</internalNodes>
+          <leafValues>0.178867698 -0.0793727562</leafValues></_>
+        <_>
+          <internalNodes>0 -1 610 0.00548654143</internalNodes>
+          <leafValues>0.0230013598 -0.589093566</leafValues></_>
+        <_>
+          <internalNodes>0 -1 611 0.080514431</internalNodes>
+          <leafValues>0.0672064647 -0.193748847</leafValues></_>
+        <_>
+          <internalNodes>0 -1 612 -0.00332478713</internalNodes>
+          <leafValues>0.199452713 -0.0651503131</leafValues></_>
+        <_>
+          <internalNodes>0 -1 613 0.00107287162</internalNodes>
+          <leafValues>-0.079688929 0.168911859</leafValues></_>
+        <_>
+          <internalNodes>0 -1 614 -0.00110237044</internalNodes>
+          <leafValues>0.0951177627 -0.1378389</leafValues></_>
+        <_>
+          <internalNodes>0 -1 615 -0.262902617</internalNodes>
+          <leafValues>-0.619813323 0.0215229057</leafValues></_>
+        <_>
+          <internalNodes>0 -1 616 0.124339379</internalNodes>
+          <leafValues>0.0389290489 -0.293263584</leafValues></_>
+        <_>
+          <internalNodes>0 -1 617 0.0296806674</internalNodes>
+          <leafValues>0.0280295108 -0.459178537</leafValues></_>
+        <_>
+          <internalNodes>0 -1 618 0.00668011606</internalNodes>
+          <leafValues>0.0380991027 -0.342499465</leafValues></_>
+        <_>
+          <internalNodes>0 -1 619 0.00230174232</internalNodes>
+          <leafValues>-0.0765556246 0.16741845</leafValues></_>
+        <_>
+          <internalNodes>0 -1 620 -0.00398560381</internalNodes>
+          <leafValues>-0.446959555 0.0291328058</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 14 -->
     <_>
-      <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.54477096</stageThreshold>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.80290675</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 654 -1.16417885</internalNodes>
-          <leafValues>0.459550083 -0.406791747</leafValues></_>
+          <internalNodes>0 -1 621 -0.824136496</internalNodes>
+          <leafValues>0.490717173 -0.502678514</leafValues></_>
         <_>
-          <internalNodes>0 -1 655 -0.0539519116</internalNodes>
-          <leafValues>0.327245533 -0.325955003</leafValues></_>
+          <internalNodes>0 -1 622 -0.108469531</internalNodes>
+          <leafValues>0.36067 -0.25723213</leafValues></_>
         <_>
-          <internalNodes>0 -1 656 -0.0169476531</internalNodes>
-          <leafValues>0.293986291 -0.317136616</leafValues></_>
+          <internalNodes>0 -1 623 -0.0829671621</internalNodes>
+          <leafValues>0.253611118 -0.342821926</leafValues></_>
         <_>
-          <internalNodes>0 -1 657 -0.0204256549</internalNodes>
-          <leafValues>0.22484684 -0.314323127</leafValues></_>
+          <internalNodes>0 -1 624 -0.00136083644</internalNodes>
+          <leafValues>0.191191301 -0.355217457</leafValues></_>
         <_>
-          <internalNodes>0 -1 658 -0.0130250584</internalNodes>
-          <leafValues>0.184798211 -0.36681363</leafValues></_>
+          <internalNodes>0 -1 625 0.00216661673</internalNodes>
+          <leafValues>-0.278358102 0.143683925</leafValues></_>
         <_>
-          <internalNodes>0 -1 659 0.0359457359</internalNodes>
-          <leafValues>-0.0586594753 0.770771027</leafValues></_>
+          <internalNodes>0 -1 626 0.00909155328</internalNodes>
+          <leafValues>-0.0902198032 0.343706191</leafValues></_>
         <_>
-          <internalNodes>0 -1 660 0.00759804808</internalNodes>
-          <leafValues>-0.115331993 0.307822526</leafValues></_>
+          <internalNodes>0 -1 627 -0.00901655294</internalNodes>
+          <leafValues>0.254596621 -0.142204553</leafValues></_>
         <_>
-          <internalNodes>0 -1 661 0.00303253205</internalNodes>
-          <leafValues>-0.143604651 0.336711824</leafValues></_>
+          <internalNodes>0 -1 628 -0.00300550787</internalNodes>
+          <leafValues>0.235830948 -0.107616618</leafValues></_>
         <_>
-          <internalNodes>0 -1 662 0.0152629949</internalNodes>
-          <leafValues>0.098992385 -0.425099194</leafValues></_>
+          <internalNodes>0 -1 629 0.00363129424</internalNodes>
+          <leafValues>-0.110187501 0.224145472</leafValues></_>
         <_>
-          <internalNodes>0 -1 663 0.000727303326</internalNodes>
-          <leafValues>-0.134116217 0.226880208</leafValues></_>
+          <internalNodes>0 -1 630 -0.00253643841</internalNodes>
+          <leafValues>0.204159692 -0.127238661</leafValues></_>
         <_>
-          <internalNodes>0 -1 664 -0.00260244752</internalNodes>
-          <leafValues>0.210527897 -0.135555714</leafValues></_>
+          <internalNodes>0 -1 631 0.0306833163</internalNodes>
+          <leafValues>-0.0716377795 0.363275111</leafValues></_>
         <_>
-          <internalNodes>0 -1 665 0.00237722136</internalNodes>
-          <leafValues>0.052072268 -0.586870193</leafValues></_>
+          <internalNodes>0 -1 632 -0.0194459707</internalNodes>
+          <leafValues>0.276229858 -0.11111781</leafValues></_>
         <_>
-          <internalNodes>0 -1 666 -0.00523115415</internalNodes>
-          <leafValues>0.221624851 -0.12531814</leafValues></_>
+          <internalNodes>0 -1 633 0.00376463123</internalNodes>
+          <leafValues>-0.104287073 0.284702986</leafValues></_>
         <_>
-          <internalNodes>0 -1 667 0.0130505888</internalNodes>
-          <leafValues>-0.110598922 0.300086409</leafValues></_>
+          <internalNodes>0 -1 634 -0.216521308</internalNodes>
+          <leafValues>0.59957099 -0.0427218676</leafValues></_>
         <_>
-          <internalNodes>0 -1 668 -0.00309273298</internalNodes>
-          <leafValues>0.310598254 -0.0951378345</leafValues></_>
+          <internalNodes>0 -1 635 0.0271752886</internalNodes>
+          <leafValues>-0.0651381463 0.312613934</leafValues></_>
         <_>
-          <internalNodes>0 -1 669 0.0105870925</internalNodes>
-          <leafValues>-0.15617539 0.20168753</leafValues></_>
+          <internalNodes>0 -1 636 0.00250305003</internalNodes>
+          <leafValues>-0.0871202052 0.273629516</leafValues></_>
         <_>
-          <internalNodes>0 -1 670 0.000815304869</internalNodes>
-          <leafValues>-0.171797857 0.162694618</leafValues></_>
+          <internalNodes>0 -1 637 -0.0199690163</internalNodes>
+          <leafValues>-0.663084686 0.0381692462</leafValues></_>
         <_>
-          <internalNodes>0 -1 671 -0.00740373787</internalNodes>
-          <leafValues>0.407634467 -0.0696340278</leafValues></_>
+          <internalNodes>0 -1 638 -0.00148880633</internalNodes>
+          <leafValues>0.104323387 -0.193828255</leafValues></_>
         <_>
-          <internalNodes>0 -1 672 0.0121939126</internalNodes>
-          <leafValues>0.0665147901 -0.396209329</leafValues></_>
+          <internalNodes>0 -1 639 -0.125531361</internalNodes>
+          <leafValues>-0.277605861 0.0750501528</leafValues></_>
         <_>
-          <internalNodes>0 -1 673 0.1767551</internalNodes>
-          <leafValues>0.0292628892 -0.743948638</leafValues></_>
+          <internalNodes>0 -1 640 -0.479973763</internalNodes>
+          <leafValues>0.367192805 -0.0565193221</leafValues></_>
         <_>
-          <internalNodes>0 -1 674 0.00154435728</internalNodes>
-          <leafValues>-0.147236943 0.149320081</leafValues></_>
+          <internalNodes>0 -1 641 -0.0161524191</internalNodes>
+          <leafValues>0.353799611 -0.0477163158</leafValues></_>
         <_>
-          <internalNodes>0 -1 675 -0.00294058607</internalNodes>
-          <leafValues>0.376691818 -0.119800717</leafValues></_>
+          <internalNodes>0 -1 642 -0.0531492382</internalNodes>
+          <leafValues>-0.428306192 0.0432276614</leafValues></_>
         <_>
-          <internalNodes>0 -1 676 0.00730066281</internalNodes>
-          <leafValues>0.0566657148 -0.425247967</leafValues></_>
+          <internalNodes>0 -1 643 0.000379122474</internalNodes>
+          <leafValues>-0.110589609 0.148248136</leafValues></_>
         <_>
-          <internalNodes>0 -1 677 0.00926533435</internalNodes>
-          <leafValues>-0.0772485882 0.284620166</leafValues></_>
+          <internalNodes>0 -1 644 -0.00378798926</internalNodes>
+          <leafValues>-0.210487917 0.0877403989</leafValues></_>
         <_>
-          <internalNodes>0 -1 678 0.00196156139</internalNodes>
-          <leafValues>0.0515341088 -0.450024545</leafValues></_>
+          <internalNodes>0 -1 645 0.124813676</internalNodes>
+          <leafValues>0.0408491232 -0.460766077</leafValues></_>
         <_>
-          <internalNodes>0 -1 679 0.00245428178</internalNodes>
-          <leafValues>-0.100662179 0.232506856</leafValues></_>
+          <internalNodes>0 -1 646 0.0108991871</internalNodes>
+          <leafValues>0.0500867441 -0.340742648</leafValues></_>
         <_>
-          <internalNodes>0 -1 680 -0.0370537005</internalNodes>
-          <leafValues>-0.288828254 0.0874409527</leafValues></_>
+          <internalNodes>0 -1 647 0.00244950131</internalNodes>
+          <leafValues>0.0352586694 -0.440343827</leafValues></_>
         <_>
-          <internalNodes>0 -1 681 0.024413649</internalNodes>
-          <leafValues>0.0649131909 -0.366791755</leafValues></_>
+          <internalNodes>0 -1 648 -0.00258303899</internalNodes>
+          <leafValues>-0.80436933 0.0175106004</leafValues></_>
         <_>
-          <internalNodes>0 -1 682 -0.000130016444</internalNodes>
-          <leafValues>0.0853706002 -0.265619814</leafValues></_>
+          <internalNodes>0 -1 649 0.157464266</internalNodes>
+          <leafValues>0.0367304534 -0.405100018</leafValues></_>
         <_>
-          <internalNodes>0 -1 683 0.00500000175</internalNodes>
-          <leafValues>-0.108916223 0.194731072</leafValues></_>
+          <internalNodes>0 -1 650 -0.0839726925</internalNodes>
+          <leafValues>-0.743585706 0.0182806645</leafValues></_>
         <_>
-          <internalNodes>0 -1 684 0.0117498105</internalNodes>
-          <leafValues>-0.0596775822 0.382588416</leafValues></_>
+          <internalNodes>0 -1 651 -0.00503894174</internalNodes>
+          <leafValues>0.0835787356 -0.191585407</leafValues></_>
         <_>
-          <internalNodes>0 -1 685 0.00137126003</internalNodes>
-          <leafValues>-0.149726063 0.157280087</leafValues></_>
+          <internalNodes>0 -1 652 -0.156801373</internalNodes>
+          <leafValues>-0.106067277 0.179277644</leafValues></_>
         <_>
-          <internalNodes>0 -1 686 -0.00255599245</internalNodes>
-          <leafValues>0.172699481 -0.130210698</leafValues></_>
+          <internalNodes>0 -1 653 0.0150204599</internalNodes>
+          <leafValues>0.0750527084 -0.258666426</leafValues></_>
         <_>
-          <internalNodes>0 -1 687 -0.0137621313</internalNodes>
-          <leafValues>-0.436986268 0.0504094362</leafValues></_>
+          <internalNodes>0 -1 654 -0.195496172</internalNodes>
+          <leafValues>0.371749282 -0.039501708</leafValues></_>
         <_>
-          <internalNodes>0 -1 688 -0.0159857273</internalNodes>
-          <leafValues>0.129692331 -0.180763856</leafValues></_>
+          <internalNodes>0 -1 655 0.0298726819</internalNodes>
+          <leafValues>0.0394707024 -0.420463055</leafValues></_>
         <_>
-          <internalNodes>0 -1 689 0.0326141044</internalNodes>
-          <leafValues>-0.0463922098 0.469587564</leafValues></_>
+          <internalNodes>0 -1 656 -0.0207235552</internalNodes>
+          <leafValues>0.379670769 -0.0461988635</leafValues></_>
         <_>
-          <internalNodes>0 -1 690 0.00104258291</internalNodes>
-          <leafValues>-0.115859762 0.185241714</leafValues></_>
+          <internalNodes>0 -1 657 -0.00224170089</internalNodes>
+          <leafValues>0.228376269 -0.0645428225</leafValues></_>
         <_>
-          <internalNodes>0 -1 691 0.0941419825</internalNodes>
-          <leafValues>0.0648922548 -0.347293317</leafValues></_>
+          <internalNodes>0 -1 658 0.00253163441</internalNodes>
+          <leafValues>0.0486286022 -0.313270539</leafValues></_>
         <_>
-          <internalNodes>0 -1 692 -0.00489507429</internalNodes>
-          <leafValues>0.245851994 -0.11708118</leafValues></_>
+          <internalNodes>0 -1 659 -0.0428506583</internalNodes>
+          <leafValues>-0.266760409 0.0536766276</leafValues></_>
         <_>
-          <internalNodes>0 -1 693 -0.0624733344</internalNodes>
-          <leafValues>-0.390533179 0.0629633889</leafValues></_>
+          <internalNodes>0 -1 660 -0.0284693651</internalNodes>
+          <leafValues>0.378648728 -0.051943548</leafValues></_>
         <_>
-          <internalNodes>0 -1 694 0.00249305903</internalNodes>
-          <leafValues>-0.166133523 0.124875024</leafValues></_>
+          <internalNodes>0 -1 661 0.0112174852</internalNodes>
+          <leafValues>0.0297535956 -0.559185743</leafValues></_>
         <_>
-          <internalNodes>0 -1 695 0.0266596116</internalNodes>
-          <leafValues>-0.0397350341 0.520944536</leafValues></_>
+          <internalNodes>0 -1 662 0.0767383724</internalNodes>
+          <leafValues>-0.034673579 0.49896571</leafValues></_>
         <_>
-          <internalNodes>0 -1 696 0.204279989</internalNodes>
-          <leafValues>-0.0164445117 1</leafValues></_>
+          <internalNodes>0 -1 663 -0.000429381325</internalNodes>
+          <leafValues>0.16907683 -0.0920116678</leafValues></_>
         <_>
-          <internalNodes>0 -1 697 -0.324358642</internalNodes>
-          <leafValues>-0.416901529 0.0557073243</leafValues></_>
+          <internalNodes>0 -1 664 -0.0104018366</internalNodes>
+          <leafValues>0.187912375 -0.0986149237</leafValues></_>
         <_>
-          <internalNodes>0 -1 698 -0.0582159981</internalNodes>
-          <leafValues>0.23796767 -0.104276307</leafValues></_>
+          <internalNodes>0 -1 665 0.00747249229</internalNodes>
+          <leafValues>-0.108257666 0.156867296</leafValues></_>
         <_>
-          <internalNodes>0 -1 699 0.000832710473</internalNodes>
-          <leafValues>0.217832059 -0.102630764</leafValues></_>
+          <internalNodes>0 -1 666 -0.0257745087</internalNodes>
+          <leafValues>0.311764956 -0.0622043274</leafValues></_>
         <_>
-          <internalNodes>0 -1 700 -0.0148231257</internalNodes>
-          <leafValues>-0.346757501 0.0675583631</leafValues></_>
+          <internalNodes>0 -1 667 -0.00158361986</internalNodes>
+          <leafValues>0.141701847 -0.107213385</leafValues></_>
         <_>
-          <internalNodes>0 -1 701 0.0725205913</internalNodes>
-          <leafValues>0.0505936146 -0.414239943</leafValues></_>
+          <internalNodes>0 -1 668 0.0840494335</internalNodes>
+          <leafValues>0.0343583971 -0.401544124</leafValues></_>
         <_>
-          <internalNodes>0 -1 702 -0.269198537</internalNodes>
-          <leafValues>-0.726397514 0.0281494148</leafValues></_>
+          <internalNodes>0 -1 669 0.0100156069</internalNodes>
+          <leafValues>0.0376830474 -0.353827</leafValues></_>
         <_>
-          <internalNodes>0 -1 703 -0.0194970146</internalNodes>
-          <leafValues>0.334234059 -0.0733320788</leafValues></_>
+          <internalNodes>0 -1 670 0.769943058</internalNodes>
+          <leafValues>0.0315844044 -0.415667981</leafValues></_>
         <_>
-          <internalNodes>0 -1 704 -0.0128641268</internalNodes>
-          <leafValues>-0.621649206 0.0335453711</leafValues></_>
+          <internalNodes>0 -1 671 -0.120971538</internalNodes>
+          <leafValues>-0.263247848 0.0639175847</leafValues></_>
         <_>
-          <internalNodes>0 -1 705 -0.0380585194</internalNodes>
-          <leafValues>-0.701357961 0.0247462336</leafValues></_>
+          <internalNodes>0 -1 672 -0.0913910791</internalNodes>
+          <leafValues>-0.442900538 0.0313552916</leafValues></_>
         <_>
-          <internalNodes>0 -1 706 -0.204032242</internalNodes>
-          <leafValues>0.203860447 -0.107403241</leafValues></_>
+          <internalNodes>0 -1 673 -0.00260675745</internalNodes>
+          <leafValues>0.157668456 -0.0911926851</leafValues></_>
         <_>
-          <internalNodes>0 -1 707 0.133620918</internalNodes>
-          <leafValues>0.0590667315 -0.425614536</leafValues></_>
+          <internalNodes>0 -1 674 -0.631637573</internalNodes>
+          <leafValues>-0.502628267 0.0281735901</leafValues></_>
         <_>
-          <internalNodes>0 -1 708 0.0843367279</internalNodes>
-          <leafValues>-0.0442220308 0.543956101</leafValues></_>
+          <internalNodes>0 -1 675 -0.0024882243</internalNodes>
+          <leafValues>0.128740624 -0.116158888</leafValues></_>
         <_>
-          <internalNodes>0 -1 709 0.00418858184</internalNodes>
-          <leafValues>0.0336915366 -0.609117329</leafValues></_>
+          <internalNodes>0 -1 676 -0.156463027</internalNodes>
+          <leafValues>-0.108454272 0.114012547</leafValues></_>
         <_>
-          <internalNodes>0 -1 710 -0.00464668032</internalNodes>
-          <leafValues>0.0986376256 -0.189180776</leafValues></_>
+          <internalNodes>0 -1 677 0.16163668</internalNodes>
+          <leafValues>0.0257948916 -0.564699054</leafValues></_>
         <_>
-          <internalNodes>0 -1 711 -0.00569383521</internalNodes>
-          <leafValues>-0.464550465 0.0393142477</leafValues></_>
+          <internalNodes>0 -1 678 0.0216582268</internalNodes>
+          <leafValues>0.0277357139 -0.417883575</leafValues></_>
         <_>
-          <internalNodes>0 -1 712 0.0962507278</internalNodes>
-          <leafValues>0.0531009175 -0.320625752</leafValues></_>
+          <internalNodes>0 -1 679 -0.0434072167</internalNodes>
+          <leafValues>-0.886358678 0.0113884425</leafValues></_>
         <_>
-          <internalNodes>0 -1 713 0.121704146</internalNodes>
-          <leafValues>0.0504108928 -0.361159414</leafValues></_>
+          <internalNodes>0 -1 680 -0.0171547756</internalNodes>
+          <leafValues>-0.295952946 0.0355999172</leafValues></_>
+        <_>
+          <internalNodes>0 -1 681 -0.0241252929</internalNodes>
+          <leafValues>0.0991689935 -0.122431293</leafValues></_>
+        <_>
+          <internalNodes>0 -1 682 0.00281697838</internalNodes>
+          <leafValues>0.0525716841 -0.269638181</leafValues></_>
+        <_>
+          <internalNodes>0 -1 683 0.000864401809</internalNodes>
+          <leafValues>-0.0657925382 0.197261825</leafValues></_>
+        <_>
+          <internalNodes>0 -1 684 -0.0570012517</internalNodes>
+          <leafValues>-0.886118591 0.0136824381</leafValues></_>
+        <_>
+          <internalNodes>0 -1 685 -0.0158053506</internalNodes>
+          <leafValues>0.114273697 -0.102533758</leafValues></_>
+        <_>
+          <internalNodes>0 -1 686 -0.0026169538</internalNodes>
+          <leafValues>0.230588034 -0.0531347357</leafValues></_>
+        <_>
+          <internalNodes>0 -1 687 0.0487504154</internalNodes>
+          <leafValues>0.0262215156 -0.457200259</leafValues></_>
+        <_>
+          <internalNodes>0 -1 688 -0.211783931</internalNodes>
+          <leafValues>-0.631456256 0.0177951138</leafValues></_>
+        <_>
+          <internalNodes>0 -1 689 0.107616246</internalNodes>
+          <leafValues>0.0193865821 -0.521156013</leafValues></_>
+        <_>
+          <internalNodes>0 -1 690 -0.00533944648</internalNodes>
+          <leafValues>0.11957711 -0.0983054191</leafValues></_>
+        <_>
+          <internalNodes>0 -1 691 -0.0234446563</internalNodes>
+          <leafValues>0.202415213 -0.0735710412</leafValues></_>
+        <_>
+          <internalNodes>0 -1 692 0.000337538688</internalNodes>
+          <leafValues>-0.0944403037 0.14160414</leafValues></_>
+        <_>
+          <internalNodes>0 -1 693 -0.0104849692</internalNodes>
+          <leafValues>0.16904135 -0.0733159631</leafValues></_>
+        <_>
+          <internalNodes>0 -1 694 0.00200790912</internalNodes>
+          <leafValues>-0.11444883 0.168832496</leafValues></_>
+        <_>
+          <internalNodes>0 -1 695 -0.00517483614</internalNodes>
+          <leafValues>0.132211134 -0.10026291</leafValues></_>
+        <_>
+          <internalNodes>0 -1 696 0.00395097071</internalNodes>
+          <leafValues>0.116793171 -0.107155092</leafValues></_>
+        <_>
+          <internalNodes>0 -1 697 0.00449938374</internalNodes>
+          <leafValues>-0.11558871 0.124549374</leafValues></_>
+        <_>
+          <internalNodes>0 -1 698 0.00475825462</internalNodes>
+          <leafValues>-0.1137871 0.129471466</leafValues></_>
+        <_>
+          <internalNodes>0 -1 699 0.00275116786</internalNodes>
+          <leafValues>-0.0539453365 0.250990927</leafValues></_>
+        <_>
+          <internalNodes>0 -1 700 -0.0826455206</internalNodes>
+          <leafValues>-0.291915387 0.0410273336</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 15 -->
     <_>
-      <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.6516217</stageThreshold>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.68157578</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 714 -0.149823397</internalNodes>
-          <leafValues>0.293708414 -0.499485582</leafValues></_>
+          <internalNodes>0 -1 701 -0.50763309</internalNodes>
+          <leafValues>0.467734337 -0.431936532</leafValues></_>
         <_>
-          <internalNodes>0 -1 715 -0.0232876912</internalNodes>
-          <leafValues>0.300478041 -0.280191183</leafValues></_>
+          <internalNodes>0 -1 702 -0.0386096165</internalNodes>
+          <leafValues>0.27502194 -0.367697686</leafValues></_>
         <_>
-          <internalNodes>0 -1 716 -0.00917154551</internalNodes>
-          <leafValues>0.190640301 -0.488990694</leafValues></_>
+          <internalNodes>0 -1 703 -0.00294474373</internalNodes>
+          <leafValues>0.232832089 -0.292403579</leafValues></_>
         <_>
-          <internalNodes>0 -1 717 0.0101097329</internalNodes>
-          <leafValues>-0.467648804 0.155983567</leafValues></_>
+          <internalNodes>0 -1 704 -0.0253698379</internalNodes>
+          <leafValues>0.340034723 -0.166669011</leafValues></_>
         <_>
-          <internalNodes>0 -1 718 -0.0105959736</internalNodes>
-          <leafValues>0.281475365 -0.210405514</leafValues></_>
+          <internalNodes>0 -1 705 0.00228742254</internalNodes>
+          <leafValues>-0.282009721 0.171089262</leafValues></_>
         <_>
-          <internalNodes>0 -1 719 -0.00102113304</internalNodes>
-          <leafValues>0.381434292 -0.131098658</leafValues></_>
+          <internalNodes>0 -1 706 -0.000928987807</internalNodes>
+          <leafValues>0.212554663 -0.153990448</leafValues></_>
         <_>
-          <internalNodes>0 -1 720 -0.256971598</internalNodes>
-          <leafValues>0.401240736 -0.0963405371</leafValues></_>
+          <internalNodes>0 -1 707 -0.0350680575</internalNodes>
+          <leafValues>0.124833502 -0.239182189</leafValues></_>
         <_>
-          <internalNodes>0 -1 721 -0.0153935561</internalNodes>
-          <leafValues>0.242848143 -0.182647839</leafValues></_>
+          <internalNodes>0 -1 708 -0.00379994093</internalNodes>
+          <leafValues>0.444983542 -0.0808748528</leafValues></_>
         <_>
-          <internalNodes>0 -1 722 0.00579096144</internalNodes>
-          <leafValues>-0.0719835907 0.51872021</leafValues></_>
+          <internalNodes>0 -1 709 -0.0203956757</internalNodes>
+          <leafValues>0.302714556 -0.0928524733</leafValues></_>
         <_>
-          <internalNodes>0 -1 723 0.0748072714</internalNodes>
-          <leafValues>0.111265242 -0.31572485</leafValues></_>
+          <internalNodes>0 -1 710 -0.174242064</internalNodes>
+          <leafValues>-0.594707847 0.0422666892</leafValues></_>
         <_>
-          <internalNodes>0 -1 724 0.00145416101</internalNodes>
-          <leafValues>-0.418473125 0.0836616904</leafValues></_>
+          <internalNodes>0 -1 711 0.0188811831</internalNodes>
+          <leafValues>-0.0551756062 0.441049308</leafValues></_>
         <_>
-          <internalNodes>0 -1 725 -0.339588434</internalNodes>
-          <leafValues>-0.482029915 0.0660998821</leafValues></_>
+          <internalNodes>0 -1 712 0.00512531865</internalNodes>
+          <leafValues>-0.16060546 0.143373594</leafValues></_>
         <_>
-          <internalNodes>0 -1 726 -0.00200893404</internalNodes>
-          <leafValues>0.205636531 -0.158617347</leafValues></_>
+          <internalNodes>0 -1 713 -0.197919965</internalNodes>
+          <leafValues>-0.820159256 0.0258482061</leafValues></_>
         <_>
-          <internalNodes>0 -1 727 0.0017284638</internalNodes>
-          <leafValues>-0.239931077 0.130639255</leafValues></_>
+          <internalNodes>0 -1 714 -0.00219235197</internalNodes>
+          <leafValues>0.233568043 -0.103748992</leafValues></_>
         <_>
-          <internalNodes>0 -1 728 0.00666211545</internalNodes>
-          <leafValues>-0.0843170211 0.356804758</leafValues></_>
+          <internalNodes>0 -1 715 -0.00274637877</internalNodes>
+          <leafValues>0.16691801 -0.134570479</leafValues></_>
         <_>
-          <internalNodes>0 -1 729 0.00194193027</internalNodes>
-          <leafValues>-0.125422299 0.227947995</leafValues></_>
+          <internalNodes>0 -1 716 0.0158732831</internalNodes>
+          <leafValues>-0.0659798235 0.314425617</leafValues></_>
         <_>
-          <internalNodes>0 -1 730 -0.0321764313</internalNodes>
-          <leafValues>-0.752318203 0.037059281</leafValues></_>
+          <internalNodes>0 -1 717 -0.00342307752</internalNodes>
+          <leafValues>0.191500723 -0.103917778</leafValues></_>
         <_>
-          <internalNodes>0 -1 731 -0.0029652419</internalNodes>
-          <leafValues>0.242532313 -0.138144284</leafValues></_>
+          <internalNodes>0 -1 718 -0.269340336</internalNodes>
+          <leafValues>-0.534960747 0.0391078591</leafValues></_>
         <_>
-          <internalNodes>0 -1 732 0.0943977982</internalNodes>
-          <leafValues>-0.121463701 0.231889322</leafValues></_>
+          <internalNodes>0 -1 719 0.00388930645</internalNodes>
+          <leafValues>0.0297312066 -0.621281803</leafValues></_>
         <_>
-          <internalNodes>0 -1 733 -0.0260144062</internalNodes>
-          <leafValues>0.318226188 -0.0818640292</leafValues></_>
+          <internalNodes>0 -1 720 -0.00103528623</internalNodes>
+          <leafValues>0.187402204 -0.100131199</leafValues></_>
         <_>
-          <internalNodes>0 -1 734 0.0208465941</internalNodes>
-          <leafValues>-0.0558111891 0.436627656</leafValues></_>
+          <internalNodes>0 -1 721 -0.00283229281</internalNodes>
+          <leafValues>0.197540104 -0.0992542729</leafValues></_>
         <_>
-          <internalNodes>0 -1 735 -0.00719720591</internalNodes>
-          <leafValues>0.120883472 -0.23288922</leafValues></_>
+          <internalNodes>0 -1 722 0.00559537578</internalNodes>
+          <leafValues>-0.0626733452 0.278300315</leafValues></_>
         <_>
-          <internalNodes>0 -1 736 0.00755376741</internalNodes>
-          <leafValues>-0.104133412 0.254397511</leafValues></_>
+          <internalNodes>0 -1 723 -0.0029010172</internalNodes>
+          <leafValues>0.135379851 -0.137043849</leafValues></_>
         <_>
-          <internalNodes>0 -1 737 -0.0478482768</internalNodes>
-          <leafValues>-0.608334303 0.0484247655</leafValues></_>
+          <internalNodes>0 -1 724 -0.00437424844</internalNodes>
+          <leafValues>-0.291567534 0.0694039837</leafValues></_>
         <_>
-          <internalNodes>0 -1 738 -0.261179566</internalNodes>
-          <leafValues>0.29839766 -0.106398389</leafValues></_>
+          <internalNodes>0 -1 725 0.00248339493</internalNodes>
+          <leafValues>-0.0928334668 0.19612062</leafValues></_>
         <_>
-          <internalNodes>0 -1 739 -0.00143525936</internalNodes>
-          <leafValues>0.128818288 -0.193493888</leafValues></_>
+          <internalNodes>0 -1 726 -0.0075644888</internalNodes>
+          <leafValues>0.166604921 -0.143097386</leafValues></_>
         <_>
-          <internalNodes>0 -1 740 -0.111886717</internalNodes>
-          <leafValues>-0.869730175 0.0269867498</leafValues></_>
+          <internalNodes>0 -1 727 -0.362738848</internalNodes>
+          <leafValues>-0.883761704 0.0203767586</leafValues></_>
         <_>
-          <internalNodes>0 -1 741 0.035199374</internalNodes>
-          <leafValues>-0.0514673628 0.61009568</leafValues></_>
+          <internalNodes>0 -1 728 -0.023802232</internalNodes>
+          <leafValues>0.326278567 -0.0541181415</leafValues></_>
         <_>
-          <internalNodes>0 -1 742 -0.0151733039</internalNodes>
-          <leafValues>-0.481764883 0.0568323582</leafValues></_>
+          <internalNodes>0 -1 729 -0.356337041</internalNodes>
+          <leafValues>-0.441440821 0.0421473794</leafValues></_>
         <_>
-          <internalNodes>0 -1 743 0.000378680648</internalNodes>
-          <leafValues>0.0887450203 -0.281549305</leafValues></_>
+          <internalNodes>0 -1 730 0.00260460842</internalNodes>
+          <leafValues>0.0383874774 -0.444332749</leafValues></_>
         <_>
-          <internalNodes>0 -1 744 -0.0122734765</internalNodes>
-          <leafValues>-0.56224525 0.0426192097</leafValues></_>
+          <internalNodes>0 -1 731 -0.121076077</internalNodes>
+          <leafValues>-0.616100192 0.0269136429</leafValues></_>
         <_>
-          <internalNodes>0 -1 745 0.0172403492</internalNodes>
-          <leafValues>0.0522802807 -0.426597804</leafValues></_>
+          <internalNodes>0 -1 732 0.0016466974</internalNodes>
+          <leafValues>-0.0931603834 0.177510932</leafValues></_>
         <_>
-          <internalNodes>0 -1 746 0.0185647495</internalNodes>
-          <leafValues>-0.0700225607 0.359617591</leafValues></_>
+          <internalNodes>0 -1 733 -0.00573802693</internalNodes>
+          <leafValues>0.250597537 -0.0650283992</leafValues></_>
         <_>
-          <internalNodes>0 -1 747 0.00250104861</internalNodes>
-          <leafValues>-0.0818164572 0.300144702</leafValues></_>
+          <internalNodes>0 -1 734 -0.178891003</internalNodes>
+          <leafValues>0.390633553 -0.0369712785</leafValues></_>
         <_>
-          <internalNodes>0 -1 748 -0.0136267217</internalNodes>
-          <leafValues>0.216828972 -0.116780281</leafValues></_>
+          <internalNodes>0 -1 735 -0.123160005</internalNodes>
+          <leafValues>-0.461040437 0.0390161276</leafValues></_>
         <_>
-          <internalNodes>0 -1 749 -0.247810766</internalNodes>
-          <leafValues>-0.666703939 0.0362211131</leafValues></_>
+          <internalNodes>0 -1 736 -0.0855547711</internalNodes>
+          <leafValues>-0.335948199 0.0446186438</leafValues></_>
         <_>
-          <internalNodes>0 -1 750 -0.0661249459</internalNodes>
-          <leafValues>-0.393586278 0.0536678545</leafValues></_>
+          <internalNodes>0 -1 737 0.0120370816</internalNodes>
+          <leafValues>0.0270120725 -0.553797185</leafValues></_>
         <_>
-          <internalNodes>0 -1 751 -0.00330293505</internalNodes>
-          <leafValues>0.167600572 -0.129151866</leafValues></_>
+          <internalNodes>0 -1 738 -0.000872309436</internalNodes>
+          <leafValues>0.152476475 -0.097037144</leafValues></_>
         <_>
-          <internalNodes>0 -1 752 -0.265960455</internalNodes>
-          <leafValues>-0.610400915 0.0377526842</leafValues></_>
+          <internalNodes>0 -1 739 -0.000961852842</internalNodes>
+          <leafValues>0.13113074 -0.117265634</leafValues></_>
         <_>
-          <internalNodes>0 -1 753 -0.0033823587</internalNodes>
-          <leafValues>0.206295088 -0.11510358</leafValues></_>
+          <internalNodes>0 -1 740 0.00845581852</internalNodes>
+          <leafValues>-0.0530639626 0.302328646</leafValues></_>
         <_>
-          <internalNodes>0 -1 754 -0.0164246336</internalNodes>
-          <leafValues>-0.623438716 0.0404947512</leafValues></_>
+          <internalNodes>0 -1 741 0.0138389096</internalNodes>
+          <leafValues>-0.119569682 0.122478254</leafValues></_>
         <_>
-          <internalNodes>0 -1 755 0.00299352827</internalNodes>
-          <leafValues>0.0550386719 -0.3761774</leafValues></_>
+          <internalNodes>0 -1 742 0.00445816666</internalNodes>
+          <leafValues>0.0425116047 -0.338536829</leafValues></_>
         <_>
-          <internalNodes>0 -1 756 -0.0140441004</internalNodes>
-          <leafValues>-0.885062695 0.0224133246</leafValues></_>
+          <internalNodes>0 -1 743 -0.0286800768</internalNodes>
+          <leafValues>0.396532297 -0.0363940559</leafValues></_>
         <_>
-          <internalNodes>0 -1 757 -0.00230316957</internalNodes>
-          <leafValues>0.297899634 -0.0780752823</leafValues></_>
+          <internalNodes>0 -1 744 -0.079656437</internalNodes>
+          <leafValues>-0.0999704152 0.160735935</leafValues></_>
         <_>
-          <internalNodes>0 -1 758 -0.0103026517</internalNodes>
-          <leafValues>0.288588345 -0.0792353973</leafValues></_>
+          <internalNodes>0 -1 745 -0.00059153873</internalNodes>
+          <leafValues>0.108725488 -0.139865577</leafValues></_>
         <_>
-          <internalNodes>0 -1 759 0.0826251209</internalNodes>
-          <leafValues>0.0651302636 -0.336403668</leafValues></_>
+          <internalNodes>0 -1 746 0.0135467127</internalNodes>
+          <leafValues>-0.0701048002 0.222248122</leafValues></_>
         <_>
-          <internalNodes>0 -1 760 -0.00668277591</internalNodes>
-          <leafValues>0.138128176 -0.175981775</leafValues></_>
+          <internalNodes>0 -1 747 -0.00218161405</internalNodes>
+          <leafValues>0.116276883 -0.136985064</leafValues></_>
         <_>
-          <internalNodes>0 -1 761 -0.0105540827</internalNodes>
-          <leafValues>0.324697405 -0.0791170448</leafValues></_>
+          <internalNodes>0 -1 748 -0.0662591904</internalNodes>
+          <leafValues>-0.986290991 0.0148892859</leafValues></_>
         <_>
-          <internalNodes>0 -1 762 0.0013406754</internalNodes>
-          <leafValues>-0.0998695418 0.224148095</leafValues></_>
+          <internalNodes>0 -1 749 -0.0047751856</internalNodes>
+          <leafValues>0.218837038 -0.0746843517</leafValues></_>
         <_>
-          <internalNodes>0 -1 763 -0.00185405649</internalNodes>
-          <leafValues>0.205991656 -0.102859929</leafValues></_>
+          <internalNodes>0 -1 750 0.119675443</internalNodes>
+          <leafValues>0.029564729 -0.513308644</leafValues></_>
         <_>
-          <internalNodes>0 -1 764 0.00601430703</internalNodes>
-          <leafValues>0.0640011579 -0.338362902</leafValues></_>
+          <internalNodes>0 -1 751 0.016824048</internalNodes>
+          <leafValues>0.0449853651 -0.332571357</leafValues></_>
         <_>
-          <internalNodes>0 -1 765 -0.00134076108</internalNodes>
-          <leafValues>0.207047373 -0.108980007</leafValues></_>
+          <internalNodes>0 -1 752 0.0328187495</internalNodes>
+          <leafValues>0.033025831 -0.458896726</leafValues></_>
         <_>
-          <internalNodes>0 -1 766 -0.00274289539</internalNodes>
-          <leafValues>0.158960417 -0.139387876</leafValues></_>
+          <internalNodes>0 -1 753 -0.0509063751</internalNodes>
+          <leafValues>-0.423948735 0.0326643623</leafValues></_>
         <_>
-          <internalNodes>0 -1 767 0.00154973404</internalNodes>
-          <leafValues>-0.116755359 0.208878189</leafValues></_>
+          <internalNodes>0 -1 754 0.0160916783</internalNodes>
+          <leafValues>-0.048458036 0.280961812</leafValues></_>
         <_>
-          <internalNodes>0 -1 768 -0.0735540316</internalNodes>
-          <leafValues>-0.468398958 0.046293065</leafValues></_>
+          <internalNodes>0 -1 755 -0.00471052527</internalNodes>
+          <leafValues>0.0857446268 -0.187925592</leafValues></_>
         <_>
-          <internalNodes>0 -1 769 -0.00362750888</internalNodes>
-          <leafValues>0.197856829 -0.121304177</leafValues></_>
+          <internalNodes>0 -1 756 -0.00240716478</internalNodes>
+          <leafValues>0.168056712 -0.0839791894</leafValues></_>
         <_>
-          <internalNodes>0 -1 770 -0.0335175954</internalNodes>
-          <leafValues>0.243114695 -0.088462308</leafValues></_>
+          <internalNodes>0 -1 757 -0.111892678</internalNodes>
+          <leafValues>-0.309424251 0.0492638536</leafValues></_>
         <_>
-          <internalNodes>0 -1 771 -0.00605169963</internalNodes>
-          <leafValues>0.15417996 -0.145358175</leafValues></_>
+          <internalNodes>0 -1 758 -0.0821741596</internalNodes>
+          <leafValues>0.2701599 -0.0634978116</leafValues></_>
         <_>
-          <internalNodes>0 -1 772 -0.00720764138</internalNodes>
-          <leafValues>-0.484066695 0.0447473191</leafValues></_>
+          <internalNodes>0 -1 759 -0.00350828562</internalNodes>
+          <leafValues>0.414157838 -0.0300599169</leafValues></_>
         <_>
-          <internalNodes>0 -1 773 0.0679818317</internalNodes>
-          <leafValues>0.0653059706 -0.295876712</leafValues></_>
+          <internalNodes>0 -1 760 0.00308003835</internalNodes>
+          <leafValues>-0.0924870446 0.145162076</leafValues></_>
+        <_>
+          <internalNodes>0 -1 761 0.00953340717</internalNodes>
+          <leafValues>0.0385730006 -0.374733299</leafValues></_>
+        <_>
+          <internalNodes>0 -1 762 0.00533849653</internalNodes>
+          <leafValues>0.0241526309 -0.525687277</leafValues></_>
+        <_>
+          <internalNodes>0 -1 763 -0.00223652227</internalNodes>
+          <leafValues>-0.398808956 0.0313808471</leafValues></_>
+        <_>
+          <internalNodes>0 -1 764 -0.0437506437</internalNodes>
+          <leafValues>-0.457370758 0.0273065753</leafValues></_>
+        <_>
+          <internalNodes>0 -1 765 -0.00377834635</internalNodes>
+          <leafValues>0.168970406 -0.0801629871</leafValues></_>
+        <_>
+          <internalNodes>0 -1 766 -0.0142515339</internalNodes>
+          <leafValues>0.226849779 -0.0575110763</leafValues></_>
+        <_>
+          <internalNodes>0 -1 767 0.00762946671</internalNodes>
+          <leafValues>-0.110174961 0.140751183</leafValues></_>
+        <_>
+          <internalNodes>0 -1 768 0.00120715634</internalNodes>
+          <leafValues>-0.0734057873 0.167841971</leafValues></_>
+        <_>
+          <internalNodes>0 -1 769 0.00446731038</internalNodes>
+          <leafValues>-0.0776641443 0.17902118</leafValues></_>
+        <_>
+          <internalNodes>0 -1 770 -0.0110417837</internalNodes>
+          <leafValues>0.0897695646 -0.1533176</leafValues></_>
+        <_>
+          <internalNodes>0 -1 771 -0.116899088</internalNodes>
+          <leafValues>-0.0871547386 0.155399367</leafValues></_>
+        <_>
+          <internalNodes>0 -1 772 -0.0068798014</internalNodes>
+          <leafValues>0.108000971 -0.135166243</leafValues></_>
+        <_>
+          <internalNodes>0 -1 773 -0.0520160571</internalNodes>
+          <leafValues>-0.708984673 0.0187763795</leafValues></_>
+        <_>
+          <internalNodes>0 -1 774 0.0447247326</internalNodes>
+          <leafValues>-0.0307360236 0.452416927</leafValues></_>
+        <_>
+          <internalNodes>0 -1 775 -0.0618129298</internalNodes>
+          <leafValues>-0.22630617 0.0547068007</leafValues></_>
+        <_>
+          <internalNodes>0 -1 776 -0.110774413</internalNodes>
+          <leafValues>-0.493712276 0.0246826857</leafValues></_>
+        <_>
+          <internalNodes>0 -1 777 -0.0176378898</internalNodes>
+          <leafValues>-0.24319002 0.0474657118</leafValues></_>
+        <_>
+          <internalNodes>0 -1 778 0.316786349</internalNodes>
+          <leafValues>-0.0199334249 0.69607693</leafValues></_>
+        <_>
+          <internalNodes>0 -1 779 0.0319629163</internalNodes>
+          <leafValues>0.0705342591 -0.204064772</leafValues></_>
+        <_>
+          <internalNodes>0 -1 780 -0.034645617</internalNodes>
+          <leafValues>-0.80347991 0.0141511085</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 16 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.63873482</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 781 -0.180404007</internalNodes>
+          <leafValues>0.450849593 -0.415700436</leafValues></_>
+        <_>
+          <internalNodes>0 -1 782 -0.0654014349</internalNodes>
+          <leafValues>0.353951395 -0.279336154</leafValues></_>
+        <_>
+          <internalNodes>0 -1 783 0.00948491599</internalNodes>
+          <leafValues>-0.422146618 0.187803045</leafValues></_>
+        <_>
+          <internalNodes>0 -1 784 -0.026529476</internalNodes>
+          <leafValues>0.225336358 -0.23586902</leafValues></_>
+        <_>
+          <internalNodes>0 -1 785 -0.00191331026</internalNodes>
+          <leafValues>0.154257521 -0.302650213</leafValues></_>
+        <_>
+          <internalNodes>0 -1 786 -0.173752412</internalNodes>
+          <leafValues>0.281373262 -0.170816824</leafValues></_>
+        <_>
+          <internalNodes>0 -1 787 -0.0380750485</internalNodes>
+          <leafValues>0.653854609 -0.0450894125</leafValues></_>
+        <_>
+          <internalNodes>0 -1 788 -0.161814392</internalNodes>
+          <leafValues>-0.41707319 0.0916000158</leafValues></_>
+        <_>
+          <internalNodes>0 -1 789 0.00434281304</internalNodes>
+          <leafValues>-0.106989458 0.254903764</leafValues></_>
+        <_>
+          <internalNodes>0 -1 790 0.00774885807</internalNodes>
+          <leafValues>-0.0806914419 0.261141926</leafValues></_>
+        <_>
+          <internalNodes>0 -1 791 0.00462905224</internalNodes>
+          <leafValues>-0.232693449 0.095863007</leafValues></_>
+        <_>
+          <internalNodes>0 -1 792 -0.0131018758</internalNodes>
+          <leafValues>0.196255878 -0.110082783</leafValues></_>
+        <_>
+          <internalNodes>0 -1 793 -0.256141365</internalNodes>
+          <leafValues>-0.532545269 0.0385333002</leafValues></_>
+        <_>
+          <internalNodes>0 -1 794 -0.00479424698</internalNodes>
+          <leafValues>0.250317752 -0.0767324045</leafValues></_>
+        <_>
+          <internalNodes>0 -1 795 0.00342591712</internalNodes>
+          <leafValues>-0.121184483 0.182897136</leafValues></_>
+        <_>
+          <internalNodes>0 -1 796 -0.219322264</internalNodes>
+          <leafValues>0.174403191 -0.122318916</leafValues></_>
+        <_>
+          <internalNodes>0 -1 797 0.0427801162</internalNodes>
+          <leafValues>0.0389702506 -0.524496913</leafValues></_>
+        <_>
+          <internalNodes>0 -1 798 0.00234710844</internalNodes>
+          <leafValues>-0.0453725159 0.456804425</leafValues></_>
+        <_>
+          <internalNodes>0 -1 799 0.0693992376</internalNodes>
+          <leafValues>0.0405470505 -0.484693199</leafValues></_>
+        <_>
+          <internalNodes>0 -1 800 -0.101349056</internalNodes>
+          <leafValues>-0.24200958 0.0740873218</leafValues></_>
+        <_>
+          <internalNodes>0 -1 801 0.019723909</internalNodes>
+          <leafValues>0.0566421449 -0.312593043</leafValues></_>
+        <_>
+          <internalNodes>0 -1 802 0.0174228586</internalNodes>
+          <leafValues>-0.0707995594 0.261543006</leafValues></_>
+        <_>
+          <internalNodes>0 -1 803 0.00355027104</internalNodes>
+          <leafValues>-0.144789532 0.126330599</leafValues></_>
+        <_>
+          <internalNodes>0 -1 804 -0.016038049</internalNodes>
+          <leafValues>0.256022215 -0.0710114762</leafValues></_>
+        <_>
+          <internalNodes>0 -1 805 0.00757818483</internalNodes>
+          <leafValues>-0.0472583771 0.371515334</leafValues></_>
+        <_>
+          <internalNodes>0 -1 806 -0.00277055334</internalNodes>
+          <leafValues>0.0946858004 -0.184650332</leafValues></_>
+        <_>
+          <internalNodes>0 -1 807 0.0232663564</internalNodes>
+          <leafValues>-0.0296852775 0.563731432</leafValues></_>
+        <_>
+          <internalNodes>0 -1 808 -0.0222712792</internalNodes>
+          <leafValues>-0.394509733 0.047227107</leafValues></_>
+        <_>
+          <internalNodes>0 -1 809 0.0463767163</internalNodes>
+          <leafValues>0.0459172018 -0.348923743</leafValues></_>
+        <_>
+          <internalNodes>0 -1 810 -0.00246383203</internalNodes>
+          <leafValues>0.100953132 -0.146645278</leafValues></_>
+        <_>
+          <internalNodes>0 -1 811 0.110276245</internalNodes>
+          <leafValues>0.05746812 -0.255141407</leafValues></_>
+        <_>
+          <internalNodes>0 -1 812 0.185909241</internalNodes>
+          <leafValues>-0.0395172648 0.373196363</leafValues></_>
+        <_>
+          <internalNodes>0 -1 813 -0.0765303969</internalNodes>
+          <leafValues>-0.632014632 0.0261506252</leafValues></_>
+        <_>
+          <internalNodes>0 -1 814 0.00396226253</internalNodes>
+          <leafValues>-0.118696891 0.151768357</leafValues></_>
+        <_>
+          <internalNodes>0 -1 815 -0.142054617</internalNodes>
+          <leafValues>-0.696536958 0.0215576813</leafValues></_>
+        <_>
+          <internalNodes>0 -1 816 -0.0118091637</internalNodes>
+          <leafValues>-0.589773417 0.0224543381</leafValues></_>
+        <_>
+          <internalNodes>0 -1 817 -0.0098120328</internalNodes>
+          <leafValues>0.299773782 -0.0486827604</leafValues></_>
+        <_>
+          <internalNodes>0 -1 818 0.0279462636</internalNodes>
+          <leafValues>0.0229906607 -0.637040019</leafValues></_>
+        <_>
+          <internalNodes>0 -1 819 -0.000353712647</internalNodes>
+          <leafValues>0.119830675 -0.129872009</leafValues></_>
+        <_>
+          <internalNodes>0 -1 820 0.11109475</internalNodes>
+          <leafValues>-0.04789868 0.329086632</leafValues></_>
+        <_>
+          <internalNodes>0 -1 821 -0.026135724</internalNodes>
+          <leafValues>-0.449254572 0.0336180218</leafValues></_>
+        <_>
+          <internalNodes>0 -1 822 -0.104321688</internalNodes>
+          <leafValues>-0.0864928812 0.172731712</leafValues></_>
+        <_>
+          <internalNodes>0 -1 823 -0.00757983886</internalNodes>
+          <leafValues>0.101737 -0.221929669</leafValues></_>
+        <_>
+          <internalNodes>0 -1 824 0.0800815523</internalNodes>
+          <leafValues>-0.0292290859 0.497404009</leafValues></_>
+        <_>
+          <internalNodes>0 -1 825 -0.0128211444</internalNodes>
+          <leafValues>0.17697826 -0.081686601</leafValues></_>
+        <_>
+          <internalNodes>0 -1 826 0.00520572904</internalNodes>
+          <leafValues>-0.0881993771 0.175631151</leafValues></_>
+        <_>
+          <internalNodes>0 -1 827 0.00627564732</internalNodes>
+          <leafValues>0.0276198238 -0.528151512</leafValues></_>
+        <_>
+          <internalNodes>0 -1 828 0.0151535748</internalNodes>
+          <leafValues>0.0550724976 -0.244321018</leafValues></_>
+        <_>
+          <internalNodes>0 -1 829 0.0171474218</internalNodes>
+          <leafValues>-0.111022443 0.125320256</leafValues></_>
+        <_>
+          <internalNodes>0 -1 830 -0.280698478</internalNodes>
+          <leafValues>-0.401317716 0.0346113853</leafValues></_>
+        <_>
+          <internalNodes>0 -1 831 -0.0715342909</internalNodes>
+          <leafValues>-0.742756605 0.0164744463</leafValues></_>
+        <_>
+          <internalNodes>0 -1 832 -0.324028313</internalNodes>
+          <leafValues>-0.457259327 0.0264402442</leafValues></_>
+        <_>
+          <internalNodes>0 -1 833 -0.0105101187</internalNodes>
+          <leafValues>0.169420645 -0.0891404375</leafValues></_>
+        <_>
+          <internalNodes>0 -1 834 0.0626690611</internalNodes>
+          <leafValues>0.0621498302 -0.276375443</leafValues></_>
+        <_>
+          <internalNodes>0 -1 835 -0.0045286119</internalNodes>
+          <leafValues>0.163544163 -0.133306399</leafValues></_>
+        <_>
+          <internalNodes>0 -1 836 -0.00268330052</internalNodes>
+          <leafValues>0.14593029 -0.0926093757</leafValues></_>
+        <_>
+          <internalNodes>0 -1 837 0.00629483536</internalNodes>
+          <leafValues>0.0413411036 -0.368867666</leafValues></_>
+        <_>
+          <internalNodes>0 -1 838 -0.01462337</internalNodes>
+          <leafValues>0.185252324 -0.0783280954</leafValues></_>
+        <_>
+          <internalNodes>0 -1 839 -0.102310129</internalNodes>
+          <leafValues>-0.799629629 0.0183971729</leafValues></_>
+        <_>
+          <internalNodes>0 -1 840 -0.123786479</internalNodes>
+          <leafValues>-0.510824978 0.022385316</leafValues></_>
+        <_>
+          <internalNodes>0 -1 841 0.00218964461</internalNodes>
+          <leafValues>0.0250357129 -0.490598977</leafValues></_>
+        <_>
+          <internalNodes>0 -1 842 -0.000551760371</internalNodes>
+          <leafValues>0.108051866 -0.120644897</leafValues></_>
+        <_>
+          <internalNodes>0 -1 843 0.0199183878</internalNodes>
+          <leafValues>-0.0538549088 0.264118969</leafValues></_>
+        <_>
+          <internalNodes>0 -1 844 -0.0111685488</internalNodes>
+          <leafValues>-0.449854046 0.0333828069</leafValues></_>
+        <_>
+          <internalNodes>0 -1 845 -0.308696568</internalNodes>
+          <leafValues>-0.8707968 0.0135348812</leafValues></_>
+        <_>
+          <internalNodes>0 -1 846 -0.225868315</internalNodes>
+          <leafValues>-0.459744394 0.0247882307</leafValues></_>
+        <_>
+          <internalNodes>0 -1 847 0.0420717597</internalNodes>
+          <leafValues>0.0127082141 -0.878338099</leafValues></_>
+        <_>
+          <internalNodes>0 -1 848 -0.0220455155</internalNodes>
+          <leafValues>-0.552720487 0.0197965018</leafValues></_>
+        <_>
+          <internalNodes>0 -1 849 -0.0491405651</internalNodes>
+          <leafValues>0.461946398 -0.0304527022</leafValues></_>
+        <_>
+          <internalNodes>0 -1 850 -0.0175510533</internalNodes>
+          <leafValues>-0.834283233 0.0183437467</leafValues></_>
+        <_>
+          <internalNodes>0 -1 851 -0.0336317271</internalNodes>
+          <leafValues>-0.397010744 0.0265379902</leafValues></_>
+        <_>
+          <internalNodes>0 -1 852 -0.00724198949</internalNodes>
+          <leafValues>0.310163468 -0.0446434692</leafValues></_>
+        <_>
+          <internalNodes>0 -1 853 -0.00732678967</internalNodes>
+          <leafValues>-0.482405514 0.0261575114</leafValues></_>
+        <_>
+          <internalNodes>0 -1 854 0.201086074</internalNodes>
+          <leafValues>0.0103113111 -0.967714131</leafValues></_>
+        <_>
+          <internalNodes>0 -1 855 0.00925702043</internalNodes>
+          <leafValues>0.0496467724 -0.218026415</leafValues></_>
+        <_>
+          <internalNodes>0 -1 856 -0.0598852634</internalNodes>
+          <leafValues>-0.200353667 0.0598712675</leafValues></_>
+        <_>
+          <internalNodes>0 -1 857 -0.591692209</internalNodes>
+          <leafValues>0.790337265 -0.0161090046</leafValues></_>
+        <_>
+          <internalNodes>0 -1 858 -0.329642355</internalNodes>
+          <leafValues>0.185697556 -0.0654850379</leafValues></_>
+        <_>
+          <internalNodes>0 -1 859 0.0749119967</internalNodes>
+          <leafValues>0.0476451479 -0.342324346</leafValues></_>
+        <_>
+          <internalNodes>0 -1 860 0.0762661323</internalNodes>
+          <leafValues>-0.0692289323 0.230251461</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 17 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.68382835</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 861 -0.115332946</internalNodes>
+          <leafValues>0.390558451 -0.539039314</leafValues></_>
+        <_>
+          <internalNodes>0 -1 862 -0.12083742</internalNodes>
+          <leafValues>0.331988305 -0.234767914</leafValues></_>
+        <_>
+          <internalNodes>0 -1 863 0.0154117253</internalNodes>
+          <leafValues>-0.337487489 0.193462133</leafValues></_>
+        <_>
+          <internalNodes>0 -1 864 -0.00261325529</internalNodes>
+          <leafValues>0.144847289 -0.351613581</leafValues></_>
+        <_>
+          <internalNodes>0 -1 865 0.00131434062</internalNodes>
+          <leafValues>-0.294011891 0.149903044</leafValues></_>
+        <_>
+          <internalNodes>0 -1 866 -0.00257064961</internalNodes>
+          <leafValues>0.439971447 -0.0965447947</leafValues></_>
+        <_>
+          <internalNodes>0 -1 867 -0.00739937369</internalNodes>
+          <leafValues>0.351444274 -0.10650938</leafValues></_>
+        <_>
+          <internalNodes>0 -1 868 -1.3005724</internalNodes>
+          <leafValues>0.268069029 -0.102687672</leafValues></_>
+        <_>
+          <internalNodes>0 -1 869 -0.012189921</internalNodes>
+          <leafValues>0.295897454 -0.108748578</leafValues></_>
+        <_>
+          <internalNodes>0 -1 870 -0.00224378053</internalNodes>
+          <leafValues>0.239866629 -0.135170117</leafValues></_>
+        <_>
+          <internalNodes>0 -1 871 -0.015609609</internalNodes>
+          <leafValues>0.294770241 -0.0894089043</leafValues></_>
+        <_>
+          <internalNodes>0 -1 872 -0.00915189181</internalNodes>
+          <leafValues>0.42195341 -0.0621798262</leafValues></_>
+        <_>
+          <internalNodes>0 -1 873 -0.00334842131</internalNodes>
+          <leafValues>0.171676502 -0.13382937</leafValues></_>
+        <_>
+          <internalNodes>0 -1 874 -0.000813830702</internalNodes>
+          <leafValues>0.25245592 -0.0885425583</leafValues></_>
+        <_>
+          <internalNodes>0 -1 875 0.16000104</internalNodes>
+          <leafValues>-0.0252380967 0.804371655</leafValues></_>
+        <_>
+          <internalNodes>0 -1 876 0.00203870237</internalNodes>
+          <leafValues>-0.0531976819 0.374384284</leafValues></_>
+        <_>
+          <internalNodes>0 -1 877 0.0144834751</internalNodes>
+          <leafValues>-0.0896259546 0.220436379</leafValues></_>
+        <_>
+          <internalNodes>0 -1 878 -0.0280685686</internalNodes>
+          <leafValues>0.226501107 -0.115474634</leafValues></_>
+        <_>
+          <internalNodes>0 -1 879 0.0383432731</internalNodes>
+          <leafValues>-0.0567763969 0.393349528</leafValues></_>
+        <_>
+          <internalNodes>0 -1 880 0.0846926719</internalNodes>
+          <leafValues>0.0528042912 -0.431927502</leafValues></_>
+        <_>
+          <internalNodes>0 -1 881 0.115107119</internalNodes>
+          <leafValues>0.0647599697 -0.334383011</leafValues></_>
+        <_>
+          <internalNodes>0 -1 882 -0.00145106274</internalNodes>
+          <leafValues>0.152717069 -0.122992799</leafValues></_>
+        <_>
+          <internalNodes>0 -1 883 -0.00155134941</internalNodes>
+          <leafValues>0.1106297 -0.186848447</leafValues></_>
+        <_>
+          <internalNodes>0 -1 884 0.0843333304</internalNodes>
+          <leafValues>-0.0447431505 0.515004456</leafValues></_>
+        <_>
+          <internalNodes>0 -1 885 -0.000987850712</internalNodes>
+          <leafValues>0.119894259 -0.148928165</leafValues></_>
+        <_>
+          <internalNodes>0 -1 886 0.0032825761</internalNodes>
+          <leafValues>-0.127564624 0.128060058</leafValues></_>
+        <_>
+          <internalNodes>0 -1 887 0.0048489715</internalNodes>
+          <leafValues>-0.0872245058 0.186681226</leafValues></_>
+        <_>
+          <internalNodes>0 -1 888 -0.30815798</internalNodes>
+          <leafValues>-0.704556406 0.0239693541</leafValues></_>
+        <_>
+          <internalNodes>0 -1 889 0.00368282618</internalNodes>
+          <leafValues>0.0423520021 -0.363176256</leafValues></_>
+        <_>
+          <internalNodes>0 -1 890 -0.100837722</internalNodes>
+          <leafValues>-0.548402488 0.0304444749</leafValues></_>
+        <_>
+          <internalNodes>0 -1 891 -0.00662067113</internalNodes>
+          <leafValues>0.200610131 -0.0890773013</leafValues></_>
+        <_>
+          <internalNodes>0 -1 892 0.0367136747</internalNodes>
+          <leafValues>-0.0502116978 0.371848941</leafValues></_>
+        <_>
+          <internalNodes>0 -1 893 0.00204028375</internalNodes>
+          <leafValues>0.0352506042 -0.557995796</leafValues></_>
+        <_>
+          <internalNodes>0 -1 894 -0.0204716995</internalNodes>
+          <leafValues>-0.565949559 0.0269938819</leafValues></_>
+        <_>
+          <internalNodes>0 -1 895 0.0395781621</internalNodes>
+          <leafValues>-0.0566743538 0.286345184</leafValues></_>
+        <_>
+          <internalNodes>0 -1 896 -0.0487266108</internalNodes>
+          <leafValues>-0.458677232 0.0363882743</leafValues></_>
+        <_>
+          <internalNodes>0 -1 897 0.00406138785</internalNodes>
+          <leafValues>-0.0667318404 0.219058737</leafValues></_>
+        <_>
+          <internalNodes>0 -1 898 0.0318038091</internalNodes>
+          <leafValues>0.0480517372 -0.329915255</leafValues></_>
+        <_>
+          <internalNodes>0 -1 899 -0.00383916358</internalNodes>
+          <leafValues>0.255347908 -0.0591105968</leafValues></_>
+        <_>
+          <internalNodes>0 -1 900 -0.00953375921</internalNodes>
+          <leafValues>-0.650957346 0.0234850273</leafValues></_>
+        <_>
+          <internalNodes>0 -1 901 0.142143756</internalNodes>
+          <leafValues>0.0550430901 -0.246765405</leafValues></_>
+        <_>
+          <internalNodes>0 -1 902 0.00176295592</internalNodes>
+          <leafValues>-0.0866545662 0.18783167</leafValues></_>
+        <_>
+          <internalNodes>0 -1 903 -0.0240610652</internalNodes>
+          <leafValues>-0.437936544 0.0347119756</leafValues></_>
+        <_>
+          <internalNodes>0 -1 904 0.022520721</internalNodes>
+          <leafValues>-0.0702048242 0.227271125</leafValues></_>
+        <_>
+          <internalNodes>0 -1 905 -0.00124528271</internalNodes>
+          <leafValues>0.107527465 -0.139012054</leafValues></_>
+        <_>
+          <internalNodes>0 -1 906 0.045282796</internalNodes>
+          <leafValues>-0.0281747635 0.523348987</leafValues></_>
+        <_>
+          <internalNodes>0 -1 907 -0.00194015179</internalNodes>
+          <leafValues>0.141326085 -0.107911013</leafValues></_>
+        <_>
+          <internalNodes>0 -1 908 0.0927389413</internalNodes>
+          <leafValues>0.030233603 -0.544808626</leafValues></_>
+        <_>
+          <internalNodes>0 -1 909 -0.102974385</internalNodes>
+          <leafValues>-0.510310411 0.0264793597</leafValues></_>
+        <_>
+          <internalNodes>0 -1 910 0.0182706211</internalNodes>
+          <leafValues>0.0164816398 -0.821345448</leafValues></_>
+        <_>
+          <internalNodes>0 -1 911 0.000807298406</internalNodes>
+          <leafValues>0.0388362966 -0.353539139</leafValues></_>
+        <_>
+          <internalNodes>0 -1 912 0.0277960598</internalNodes>
+          <leafValues>-0.0436480753 0.372289389</leafValues></_>
+        <_>
+          <internalNodes>0 -1 913 -0.00173374941</internalNodes>
+          <leafValues>0.0686882585 -0.247363716</leafValues></_>
+        <_>
+          <internalNodes>0 -1 914 0.00461137714</internalNodes>
+          <leafValues>-0.0858431235 0.190875441</leafValues></_>
+        <_>
+          <internalNodes>0 -1 915 -0.0017704427</internalNodes>
+          <leafValues>0.162763178 -0.102736853</leafValues></_>
+        <_>
+          <internalNodes>0 -1 916 0.0926187411</internalNodes>
+          <leafValues>0.0306154862 -0.544922411</leafValues></_>
+        <_>
+          <internalNodes>0 -1 917 -0.0235351734</internalNodes>
+          <leafValues>0.414136291 -0.0416058376</leafValues></_>
+        <_>
+          <internalNodes>0 -1 918 0.00041723816</internalNodes>
+          <leafValues>-0.107539997 0.144936696</leafValues></_>
+        <_>
+          <internalNodes>0 -1 919 0.00332185556</internalNodes>
+          <leafValues>-0.0842405036 0.172587186</leafValues></_>
+        <_>
+          <internalNodes>0 -1 920 0.00722610857</internalNodes>
+          <leafValues>0.0323986225 -0.46089527</leafValues></_>
+        <_>
+          <internalNodes>0 -1 921 -0.00631285924</internalNodes>
+          <leafValues>-0.919972181 0.0128520187</leafValues></_>
+        <_>
+          <internalNodes>0 -1 922 0.0131658018</internalNodes>
+          <leafValues>0.0312458947 -0.393615067</leafValues></_>
+        <_>
+          <internalNodes>0 -1 923 0.0138699086</internalNodes>
+          <leafValues>0.0329866335 -0.417742401</leafValues></_>
+        <_>
+          <internalNodes>0 -1 924 -0.0603217855</internalNodes>
+          <leafValues>-0.331510812 0.0405686013</leafValues></_>
+        <_>
+          <internalNodes>0 -1 925 -0.00242931442</internalNodes>
+          <leafValues>0.123895898 -0.115172707</leafValues></_>
+        <_>
+          <internalNodes>0 -1 926 -0.000789659098</internalNodes>
+          <leafValues>0.166024998 -0.0861674547</leafValues></_>
+        <_>
+          <internalNodes>0 -1 927 -0.00763805117</internalNodes>
+          <leafValues>0.151465282 -0.0904861465</leafValues></_>
+        <_>
+          <internalNodes>0 -1 928 0.0698112398</internalNodes>
+          <leafValues>-0.0374916643 0.446161866</leafValues></_>
+        <_>
+          <internalNodes>0 -1 929 -0.00751836412</internalNodes>
+          <leafValues>0.204348668 -0.0690931007</leafValues></_>
+        <_>
+          <internalNodes>0 -1 930 -0.0215125307</internalNodes>
+          <leafValues>-0.514852822 0.0287305601</leafValues></_>
+        <_>
+          <internalNodes>0 -1 931 0.000847955467</internalNodes>
+          <leafValues>-0.222888902 0.0708320811</leafValues></_>
+        <_>
+          <internalNodes>0 -1 932 0.00489042047</internalNodes>
+          <leafValues>0.0507438295 -0.288063258</leafValues></_>
+        <_>
+          <internalNodes>0 -1 933 -0.0573318675</internalNodes>
+          <leafValues>-0.265022814 0.0572634712</leafValues></_>
+        <_>
+          <internalNodes>0 -1 934 -0.00185650075</internalNodes>
+          <leafValues>0.116902202 -0.148802057</leafValues></_>
+        <_>
+          <internalNodes>0 -1 935 0.00814999267</internalNodes>
+          <leafValues>0.0193471443 -0.688704252</leafValues></_>
+        <_>
+          <internalNodes>0 -1 936 0.0909475163</internalNodes>
+          <leafValues>0.048239734 -0.26501134</leafValues></_>
+        <_>
+          <internalNodes>0 -1 937 0.0101906452</internalNodes>
+          <leafValues>0.0336043537 -0.394582361</leafValues></_>
+        <_>
+          <internalNodes>0 -1 938 -0.00546571333</internalNodes>
+          <leafValues>-0.379130602 0.0348020196</leafValues></_>
+        <_>
+          <internalNodes>0 -1 939 -0.0213145111</internalNodes>
+          <leafValues>-0.416808367 0.0359579958</leafValues></_>
+        <_>
+          <internalNodes>0 -1 940 -0.00152584957</internalNodes>
+          <leafValues>0.0968854278 -0.155853912</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 18 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.73811591</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 941 -0.657603383</internalNodes>
+          <leafValues>0.329383314 -0.460461318</leafValues></_>
+        <_>
+          <internalNodes>0 -1 942 -0.0230504796</internalNodes>
+          <leafValues>0.24338232 -0.348749548</leafValues></_>
+        <_>
+          <internalNodes>0 -1 943 -0.0103941783</internalNodes>
+          <leafValues>0.165278181 -0.40367651</leafValues></_>
+        <_>
+          <internalNodes>0 -1 944 -0.0382059142</internalNodes>
+          <leafValues>0.402249455 -0.148884237</leafValues></_>
+        <_>
+          <internalNodes>0 -1 945 0.00190721545</internalNodes>
+          <leafValues>-0.29835397 0.141340509</leafValues></_>
+        <_>
+          <internalNodes>0 -1 946 0.0269891657</internalNodes>
+          <leafValues>-0.190289974 0.186723307</leafValues></_>
+        <_>
+          <internalNodes>0 -1 947 0.0117667457</internalNodes>
+          <leafValues>-0.0715681389 0.420552909</leafValues></_>
+        <_>
+          <internalNodes>0 -1 948 0.0236750674</internalNodes>
+          <leafValues>-0.0853744149 0.388513118</leafValues></_>
+        <_>
+          <internalNodes>0 -1 949 0.0104478188</internalNodes>
+          <leafValues>-0.0760084689 0.384667695</leafValues></_>
+        <_>
+          <internalNodes>0 -1 950 0.0154087283</internalNodes>
+          <leafValues>-0.0766048208 0.327753067</leafValues></_>
+        <_>
+          <internalNodes>0 -1 951 -0.311997175</internalNodes>
+          <leafValues>0.635198534 -0.0376362167</leafValues></_>
+        <_>
+          <internalNodes>0 -1 952 0.0807339996</internalNodes>
+          <leafValues>0.0525834225 -0.49716717</leafValues></_>
+        <_>
+          <internalNodes>0 -1 953 -0.0693005472</internalNodes>
+          <leafValues>-0.224454433 0.111479156</leafValues></_>
+        <_>
+          <internalNodes>0 -1 954 -0.000975757022</internalNodes>
+          <leafValues>0.196850657 -0.121130168</leafValues></_>
+        <_>
+          <internalNodes>0 -1 955 0.00389963738</internalNodes>
+          <leafValues>-0.193362415 0.121878408</leafValues></_>
+        <_>
+          <internalNodes>0 -1 956 0.0156731755</internalNodes>
+          <leafValues>-0.0551312342 0.456241757</leafValues></_>
+        <_>
+          <internalNodes>0 -1 957 0.00110738457</internalNodes>
+          <leafValues>-0.0946685597 0.261422247</leafValues></_>
+        <_>
+          <internalNodes>0 -1 958 -0.0106875058</internalNodes>
+          <leafValues>-0.491786808 0.0481559262</leafValues></_>
+        <_>
+          <internalNodes>0 -1 959 -0.0148638543</internalNodes>
+          <leafValues>-0.690656424 0.0272956919</leafValues></_>
+        <_>
+          <internalNodes>0 -1 960 -0.0218285508</internalNodes>
+          <leafValues>0.200159758 -0.118543968</leafValues></_>
+        <_>
+          <internalNodes>0 -1 961 -0.310822785</internalNodes>
+          <leafValues>-0.699799776 0.0335575864</leafValues></_>
+        <_>
+          <internalNodes>0 -1 962 0.00101404055</internalNodes>
+          <leafValues>-0.106344268 0.193212733</leafValues></_>
+        <_>
+          <internalNodes>0 -1 963 -0.0458373614</internalNodes>
+          <leafValues>0.166679963 -0.145648167</leafValues></_>
+        <_>
+          <internalNodes>0 -1 964 0.0137964878</internalNodes>
+          <leafValues>0.0801570788 -0.317162782</leafValues></_>
+        <_>
+          <internalNodes>0 -1 965 0.0474744141</internalNodes>
+          <leafValues>0.035640575 -0.508364975</leafValues></_>
+        <_>
+          <internalNodes>0 -1 966 -0.0420300588</internalNodes>
+          <leafValues>0.490772158 -0.0486509316</leafValues></_>
+        <_>
+          <internalNodes>0 -1 967 -0.000863536261</internalNodes>
+          <leafValues>-0.250966638 0.0833165273</leafValues></_>
+        <_>
+          <internalNodes>0 -1 968 -0.0176687986</internalNodes>
+          <leafValues>0.235010043 -0.0853692293</leafValues></_>
+        <_>
+          <internalNodes>0 -1 969 0.0006919601</internalNodes>
+          <leafValues>-0.134095669 0.213246092</leafValues></_>
+        <_>
+          <internalNodes>0 -1 970 0.00704457704</internalNodes>
+          <leafValues>-0.115556337 0.156629518</leafValues></_>
+        <_>
+          <internalNodes>0 -1 971 0.00132002565</internalNodes>
+          <leafValues>-0.0677849278 0.30593574</leafValues></_>
+        <_>
+          <internalNodes>0 -1 972 -0.0669857711</internalNodes>
+          <leafValues>-0.324451506 0.0563204773</leafValues></_>
+        <_>
+          <internalNodes>0 -1 973 0.179401129</internalNodes>
+          <leafValues>0.037415456 -0.514319658</leafValues></_>
+        <_>
+          <internalNodes>0 -1 974 0.00781907421</internalNodes>
+          <leafValues>-0.12312568 0.153005451</leafValues></_>
+        <_>
+          <internalNodes>0 -1 975 0.00472975336</internalNodes>
+          <leafValues>0.0314348489 -0.516346931</leafValues></_>
+        <_>
+          <internalNodes>0 -1 976 -0.440337539</internalNodes>
+          <leafValues>0.832411349 -0.0230890829</leafValues></_>
+        <_>
+          <internalNodes>0 -1 977 -0.00115972466</internalNodes>
+          <leafValues>0.234052256 -0.0709293336</leafValues></_>
+        <_>
+          <internalNodes>0 -1 978 -0.00385043118</internalNodes>
+          <leafValues>0.123673491 -0.130260453</leafValues></_>
+        <_>
+          <internalNodes>0 -1 979 0.0657943413</internalNodes>
+          <leafValues>0.0680899844 -0.299283624</leafValues></_>
+        <_>
+          <internalNodes>0 -1 980 -0.0153064812</internalNodes>
+          <leafValues>-0.230564609 0.0689354688</leafValues></_>
+        <_>
+          <internalNodes>0 -1 981 0.00134188449</internalNodes>
+          <leafValues>-0.110471524 0.149370462</leafValues></_>
+        <_>
+          <internalNodes>0 -1 982 -0.0021737793</internalNodes>
+          <leafValues>0.354377091 -0.0466348231</leafValues></_>
+        <_>
+          <internalNodes>0 -1 983 -0.367022276</internalNodes>
+          <leafValues>0.231253326 -0.0820721388</leafValues></_>
+        <_>
+          <internalNodes>0 -1 984 -0.00420188578</internalNodes>
+          <leafValues>0.154987067 -0.102804899</leafValues></_>
+        <_>
+          <internalNodes>0 -1 985 -0.00361298583</internalNodes>
+          <leafValues>0.147871673 -0.113879941</leafValues></_>
+        <_>
+          <internalNodes>0 -1 986 -0.0278344527</internalNodes>
+          <leafValues>-0.0921474099 0.191030607</leafValues></_>
+        <_>
+          <internalNodes>0 -1 987 0.00130468956</internalNodes>
+          <leafValues>-0.079065986 0.202588543</leafValues></_>
+        <_>
+          <internalNodes>0 -1 988 0.0264930874</internalNodes>
+          <leafValues>0.052821856 -0.296877116</leafValues></_>
+        <_>
+          <internalNodes>0 -1 989 0.00129478658</internalNodes>
+          <leafValues>-0.0874810517 0.198254257</leafValues></_>
+        <_>
+          <internalNodes>0 -1 990 0.00328671793</internalNodes>
+          <leafValues>-0.09246777 0.182318881</leafValues></_>
+        <_>
+          <internalNodes>0 -1 991 0.00658789976</internalNodes>
+          <leafValues>-0.0917917043 0.246218339</leafValues></_>
+        <_>
+          <internalNodes>0 -1 992 0.183517814</internalNodes>
+          <leafValues>0.0400096551 -0.435710669</leafValues></_>
+        <_>
+          <internalNodes>0 -1 993 -0.00431675278</internalNodes>
+          <leafValues>0.204732195 -0.0872677118</leafValues></_>
+        <_>
+          <internalNodes>0 -1 994 -0.0356980786</internalNodes>
+          <leafValues>-0.266200066 0.0629901886</leafValues></_>
+        <_>
+          <internalNodes>0 -1 995 -0.00229712809</internalNodes>
+          <leafValues>0.165552825 -0.101500325</leafValues></_>
+        <_>
+          <internalNodes>0 -1 996 -0.135757312</internalNodes>
+          <leafValues>-0.739916146 0.0207339488</leafValues></_>
+        <_>
+          <internalNodes>0 -1 997 -0.0026352494</internalNodes>
+          <leafValues>-0.360643417 0.0399802066</leafValues></_>
+        <_>
+          <internalNodes>0 -1 998 -0.00374311232</internalNodes>
+          <leafValues>0.157244012 -0.0993900001</leafValues></_>
+        <_>
+          <internalNodes>0 -1 999 -0.00332895992</internalNodes>
+          <leafValues>0.205650926 -0.0772494227</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1000 -0.0981866866</internalNodes>
+          <leafValues>-0.680638194 0.0248701368</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1001 0.00174317439</internalNodes>
+          <leafValues>0.0409152359 -0.337483704</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1002 0.0249596238</internalNodes>
+          <leafValues>0.0486514606 -0.310554117</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1003 0.0351249911</internalNodes>
+          <leafValues>0.023416616 -0.567035079</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1004 -0.000508165918</internalNodes>
+          <leafValues>0.163358271 -0.0893652737</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1005 0.00469928607</internalNodes>
+          <leafValues>0.0211674832 -0.679732621</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1006 0.0018702395</internalNodes>
+          <leafValues>-0.0925474316 0.150005952</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1007 0.00998433121</internalNodes>
+          <leafValues>-0.0808850303 0.257249266</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1008 -0.00552507211</internalNodes>
+          <leafValues>0.105591774 -0.135782257</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1009 -0.297852933</internalNodes>
+          <leafValues>-0.307511747 0.0575407259</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1010 0.00124929799</internalNodes>
+          <leafValues>-0.126450285 0.11481788</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1011 -0.0341868252</internalNodes>
+          <leafValues>0.204088002 -0.0800977126</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1012 -0.0801729262</internalNodes>
+          <leafValues>-0.165628925 0.112612322</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1013 0.200229421</internalNodes>
+          <leafValues>-0.0181652009 0.82499516</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1014 0.00834072754</internalNodes>
+          <leafValues>0.0532616973 -0.357881308</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1015 -0.10858085</internalNodes>
+          <leafValues>-0.553597033 0.0252156593</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1016 -0.400323808</internalNodes>
+          <leafValues>-0.590995073 0.0206935722</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1017 0.00218848744</internalNodes>
+          <leafValues>0.0295964051 -0.441098511</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1018 0.00128053827</internalNodes>
+          <leafValues>-0.136464 0.10541936</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1019 -0.0489635319</internalNodes>
+          <leafValues>-0.404692471 0.0358352996</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1020 -0.376019955</internalNodes>
+          <leafValues>0.294068545 -0.0577221736</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 19 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.68538988</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 1021 -0.855247736</internalNodes>
+          <leafValues>0.371262401 -0.415683478</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1022 -0.139048606</internalNodes>
+          <leafValues>0.407505214 -0.201094016</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1023 -0.00324261235</internalNodes>
+          <leafValues>0.200510383 -0.318523586</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1024 -0.00753681269</internalNodes>
+          <leafValues>0.126298457 -0.391308188</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1025 -0.173113227</internalNodes>
+          <leafValues>0.238286719 -0.181139097</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1026 -0.00823595561</internalNodes>
+          <leafValues>0.142087087 -0.273949862</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1027 -0.0397124514</internalNodes>
+          <leafValues>0.484881401 -0.0727232546</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1028 -0.113489829</internalNodes>
+          <leafValues>-0.551263154 0.063967146</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1029 0.00707562501</internalNodes>
+          <leafValues>-0.133138776 0.222176239</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1030 0.00356423017</internalNodes>
+          <leafValues>-0.111005291 0.267821431</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1031 0.00224817824</internalNodes>
+          <leafValues>-0.0771164149 0.354885429</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1032 -0.0719283447</internalNodes>
+          <leafValues>-0.316273779 0.0876102373</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1033 0.00252716942</internalNodes>
+          <leafValues>-0.1990612 0.129415408</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1034 -0.00108168204</internalNodes>
+          <leafValues>0.213238209 -0.113970779</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1035 -0.00122418918</internalNodes>
+          <leafValues>0.187141106 -0.124075383</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1036 -0.185180873</internalNodes>
+          <leafValues>0.387884498 -0.0647449121</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1037 -0.0284397919</internalNodes>
+          <leafValues>-0.638232052 0.041079808</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1038 0.0308637209</internalNodes>
+          <leafValues>-0.0674854964 0.360396236</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1039 0.0797041059</internalNodes>
+          <leafValues>0.0573348999 -0.445099086</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1040 0.00664006639</internalNodes>
+          <leafValues>-0.0677896142 0.329986334</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1041 0.0784123689</internalNodes>
+          <leafValues>0.0273004193 -0.808555245</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1042 -0.0305934902</internalNodes>
+          <leafValues>0.230849579 -0.0947391391</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1043 -0.00796497986</internalNodes>
+          <leafValues>-0.490491897 0.0417518876</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1044 0.00363268727</internalNodes>
+          <leafValues>-0.0595836565 0.342653066</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1045 -0.000470069586</internalNodes>
+          <leafValues>0.213531688 -0.0918078944</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1046 0.0224639475</internalNodes>
+          <leafValues>-0.246250197 0.0863734186</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1047 0.10976693</internalNodes>
+          <leafValues>0.0495402887 -0.396741062</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1048 0.127185792</internalNodes>
+          <leafValues>0.059156552 -0.30645141</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1049 -0.0214651544</internalNodes>
+          <leafValues>0.34311837 -0.0672735497</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1050 -0.00945281982</internalNodes>
+          <leafValues>0.180331796 -0.125355333</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1051 -0.0171547495</internalNodes>
+          <leafValues>-0.492217362 0.0408112146</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1052 -0.0732544586</internalNodes>
+          <leafValues>-0.679969966 0.0214032568</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1053 0.0313834883</internalNodes>
+          <leafValues>0.0771573111 -0.225563556</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1054 0.0841846913</internalNodes>
+          <leafValues>0.0330886245 -0.502972305</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1055 0.0444879085</internalNodes>
+          <leafValues>0.0577272028 -0.297293484</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1056 0.0102339089</internalNodes>
+          <leafValues>0.0313170813 -0.545890152</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1057 0.0269429814</internalNodes>
+          <leafValues>-0.0379130095 0.508742154</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1058 -0.00962969847</internalNodes>
+          <leafValues>-0.298631489 0.0605277419</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1059 -0.304174721</internalNodes>
+          <leafValues>-0.798657238 0.0202901307</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1060 -0.0667968541</internalNodes>
+          <leafValues>-0.540019274 0.0279241782</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1061 0.0200114734</internalNodes>
+          <leafValues>0.0301616043 -0.54851985</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1062 -0.00363646075</internalNodes>
+          <leafValues>0.246900126 -0.0878749564</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1063 -0.000966651423</internalNodes>
+          <leafValues>0.166507736 -0.10260725</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1064 0.187383145</internalNodes>
+          <leafValues>0.0310851391 -0.522013903</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1065 -0.0184201524</internalNodes>
+          <leafValues>0.129855707 -0.128776968</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1066 -0.0372130908</internalNodes>
+          <leafValues>0.659245312 -0.0259971395</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1067 0.104002006</internalNodes>
+          <leafValues>0.0377301872 -0.479322433</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1068 -1.18345642</internalNodes>
+          <leafValues>0.512039244 -0.0343670957</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1069 -0.00229830621</internalNodes>
+          <leafValues>0.174977273 -0.100728363</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1070 -0.00129738357</internalNodes>
+          <leafValues>0.169135526 -0.099621594</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1071 -0.439605176</internalNodes>
+          <leafValues>-0.537659645 0.0321251638</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1072 0.0241557788</internalNodes>
+          <leafValues>0.0415579341 -0.366904229</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1073 0.00934639573</internalNodes>
+          <leafValues>-0.0438723341 0.45195809</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1074 -0.00862698536</internalNodes>
+          <leafValues>-0.758165598 0.0229343195</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1075 -0.0300132744</internalNodes>
+          <leafValues>-0.487041295 0.0285292584</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1076 0.00246030465</internalNodes>
+          <leafValues>0.0257684477 -0.599226356</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1077 -0.00131392654</internalNodes>
+          <leafValues>0.179428264 -0.0880577564</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1078 0.000714750204</internalNodes>
+          <leafValues>-0.109601133 0.165918276</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1079 -0.227664232</internalNodes>
+          <leafValues>0.703134 -0.0213746503</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1080 0.100253358</internalNodes>
+          <leafValues>0.0393838622 -0.448593646</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1081 0.00349928369</internalNodes>
+          <leafValues>0.0297961775 -0.466563195</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1082 0.219528794</internalNodes>
+          <leafValues>-0.0193781387 0.850809693</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1083 0.0682586432</internalNodes>
+          <leafValues>0.0248328019 -0.706869602</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1084 -0.0010422559</internalNodes>
+          <leafValues>0.217682436 -0.0661235154</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1085 -0.000641430262</internalNodes>
+          <leafValues>0.0921281129 -0.164999709</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1086 0.00280544348</internalNodes>
+          <leafValues>-0.0566901043 0.340018004</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1087 -0.136902437</internalNodes>
+          <leafValues>-0.581198573 0.0292771533</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1088 -0.129199132</internalNodes>
+          <leafValues>-0.626246929 0.017525468</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1089 0.00401392393</internalNodes>
+          <leafValues>0.0222444963 -0.513656735</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1090 0.0428732783</internalNodes>
+          <leafValues>-0.0402427614 0.385589331</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1091 -0.000925608445</internalNodes>
+          <leafValues>0.174680158 -0.0787139237</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1092 -0.0562191978</internalNodes>
+          <leafValues>-0.602506995 0.0227214936</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1093 -0.113914616</internalNodes>
+          <leafValues>0.307554632 -0.0489385687</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1094 0.00380301848</internalNodes>
+          <leafValues>-0.12075159 0.132965878</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1095 -0.0132234935</internalNodes>
+          <leafValues>0.142885387 -0.114408858</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1096 -0.01707053</internalNodes>
+          <leafValues>-0.456327081 0.0353188701</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1097 -0.0175945014</internalNodes>
+          <leafValues>-0.750741005 0.0178118981</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1098 0.119970217</internalNodes>
+          <leafValues>-0.0227897838 0.751923144</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1099 -0.217992067</internalNodes>
+          <leafValues>-0.674411535 0.0237655211</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1100 -0.159912258</internalNodes>
+          <leafValues>-0.484204888 0.0254931282</leafValues></_>
       </weakClassifiers></_>
   </stages>
   <features>
     <_><rects><_>5 2 6 12 -1.0</_><_>7 6 2 4 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>7 3 1 6 -1.0</_><_>7 3 1 3 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>8 4 1 9 -1.0</_><_>8 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 5 3 -1.0</_><_>1 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 12 12 -1.0</_><_>6 6 4 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 2 12 -1.0</_><_>7 7 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 4 2 -1.0</_><_>8 8 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 0 2 8 -1.0</_><_>11 0 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 4 3 -1.0</_><_>3 7 4 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 6 5 3 -1.0</_><_>0 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 15 9 -1.0</_><_>5 7 5 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 6 6 -1.0</_><_>7 7 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 13 6 -1.0</_><_>3 2 13 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 9 4 2 -1.0</_><_>7 9 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 5 3 -1.0</_><_>4 8 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 9 3 -1.0</_><_>4 7 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 10 3 -1.0</_><_>4 7 10 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 14 15 -1.0</_><_>0 5 14 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 11 3 -1.0</_><_>4 9 11 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 3 3 12 -1.0</_><_>8 3 3 6 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>14 4 2 6 -1.0</_><_>14 4 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 0 4 9 -1.0</_><_>6 3 4 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 3 2 -1.0</_><_>11 7 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 0 4 15 -1.0</_><_>12 5 4 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 1 3 -1.0</_><_>11 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 5 3 -1.0</_><_>3 9 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 1 3 15 -1.0</_><_>8 6 1 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 9 9 -1.0</_><_>6 6 3 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 4 4 -1.0</_><_>0 5 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 5 2 -1.0</_><_>5 6 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 9 2 2 -1.0</_><_>9 9 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 1 2 8 -1.0</_><_>12 1 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 3 3 -1.0</_><_>11 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 8 3 -1.0</_><_>5 7 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 6 3 -1.0</_><_>2 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 2 8 -1.0</_><_>1 0 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 9 3 -1.0</_><_>2 9 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 11 -1.0</_><_>14 2 1 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 5 5 3 -1.0</_><_>8 6 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 10 2 -1.0</_><_>5 8 5 1 2.0</_><_>10 9 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 1 10 6 -1.0</_><_>6 1 10 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 10 4 4 -1.0</_><_>5 10 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 8 2 -1.0</_><_>3 6 4 1 2.0</_><_>7 7 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 4 8 -1.0</_><_>7 8 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 3 2 -1.0</_><_>3 7 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 11 12 -1.0</_><_>1 4 11 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 2 6 12 -1.0</_><_>7 6 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 4 3 9 -1.0</_><_>7 7 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 12 8 -1.0</_><_>6 7 4 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 8 7 -1.0</_><_>4 4 4 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 9 9 -1.0</_><_>6 7 3 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 1 1 15 -1.0</_><_>8 6 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 4 5 -1.0</_><_>0 5 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 4 1 -1.0</_><_>8 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 2 3 -1.0</_><_>11 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 5 8 3 -1.0</_><_>8 6 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 8 3 -1.0</_><_>5 8 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 4 3 -1.0</_><_>5 8 4 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 1 1 8 -1.0</_><_>2 1 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 2 2 -1.0</_><_>11 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 9 3 -1.0</_><_>4 8 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 9 3 -1.0</_><_>1 8 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 2 2 12 -1.0</_><_>13 2 2 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 5 2 -1.0</_><_>9 6 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 8 4 2 -1.0</_><_>11 8 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 2 2 6 -1.0</_><_>11 2 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 5 3 -1.0</_><_>8 9 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 1 2 -1.0</_><_>10 5 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 11 -1.0</_><_>0 0 1 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 5 4 -1.0</_><_>11 0 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 7 3 -1.0</_><_>5 9 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 10 6 -1.0</_><_>2 4 5 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 10 4 -1.0</_><_>3 6 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 4 8 10 -1.0</_><_>8 4 8 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 6 10 -1.0</_><_>12 0 2 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 4 2 -1.0</_><_>1 6 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 1 2 -1.0</_><_>7 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 12 9 -1.0</_><_>4 1 4 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 6 10 -1.0</_><_>2 6 2 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 4 3 -1.0</_><_>2 8 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 6 8 -1.0</_><_>4 4 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 5 15 -1.0</_><_>5 6 5 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 4 3 -1.0</_><_>4 7 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 3 9 9 -1.0</_><_>7 6 3 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 4 4 -1.0</_><_>12 6 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 12 3 -1.0</_><_>1 7 12 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 8 3 -1.0</_><_>4 7 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 2 3 -1.0</_><_>2 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 11 2 -1.0</_><_>3 0 11 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 7 3 -1.0</_><_>1 9 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 15 10 -1.0</_><_>0 3 15 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 2 1 6 -1.0</_><_>12 2 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 3 6 -1.0</_><_>6 9 3 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 9 4 -1.0</_><_>10 6 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 6 12 -1.0</_><_>2 4 2 12 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 3 2 -1.0</_><_>2 6 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 12 3 3 -1.0</_><_>14 12 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 4 4 3 -1.0</_><_>9 5 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 1 2 -1.0</_><_>6 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 1 2 -1.0</_><_>6 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 14 10 -1.0</_><_>2 5 7 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 9 2 2 -1.0</_><_>8 9 1 1 2.0</_><_>9 10 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 2 2 6 -1.0</_><_>12 2 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 9 5 -1.0</_><_>3 5 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 2 3 -1.0</_><_>11 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 8 3 -1.0</_><_>5 6 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 9 9 -1.0</_><_>7 7 3 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 6 15 -1.0</_><_>5 6 6 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 4 2 -1.0</_><_>4 7 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 1 6 -1.0</_><_>3 2 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 15 3 -1.0</_><_>1 7 15 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>1 6 3 2 -1.0</_><_>1 6 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 2 13 -1.0</_><_>2 1 1 13 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 6 10 -1.0</_><_>3 1 2 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 2 2 -1.0</_><_>7 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 14 6 -1.0</_><_>1 3 14 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 1 2 1 -1.0</_><_>11 1 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 9 3 2 -1.0</_><_>8 9 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 12 3 3 -1.0</_><_>9 13 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 9 1 6 -1.0</_><_>8 11 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 2 3 -1.0</_><_>2 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 4 4 -1.0</_><_>1 3 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 8 2 -1.0</_><_>4 9 4 1 2.0</_><_>8 10 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 3 14 -1.0</_><_>2 2 1 14 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 1 5 12 -1.0</_><_>11 5 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 6 6 -1.0</_><_>3 9 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 15 9 -1.0</_><_>6 7 5 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 7 3 -1.0</_><_>4 8 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 7 -1.0</_><_>14 5 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 5 2 -1.0</_><_>7 6 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 9 1 6 -1.0</_><_>7 9 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 1 8 6 -1.0</_><_>7 1 8 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 14 3 -1.0</_><_>1 9 14 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 2 1 12 -1.0</_><_>10 2 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 8 3 2 -1.0</_><_>11 8 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 12 2 -1.0</_><_>2 0 12 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 11 3 -1.0</_><_>1 8 11 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 9 -1.0</_><_>0 2 3 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 2 2 -1.0</_><_>3 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 11 6 -1.0</_><_>1 2 11 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 2 2 -1.0</_><_>3 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 10 2 -1.0</_><_>1 8 5 1 2.0</_><_>6 9 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 9 -1.0</_><_>2 2 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 4 3 9 -1.0</_><_>12 4 1 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 8 2 -1.0</_><_>7 6 4 1 2.0</_><_>11 7 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 3 3 -1.0</_><_>7 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 4 1 8 -1.0</_><_>11 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 4 5 10 -1.0</_><_>9 4 5 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 6 15 -1.0</_><_>7 6 2 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 6 9 -1.0</_><_>6 7 2 3 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>7 7 6 2 -1.0</_><_>7 7 3 2 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>12 5 4 4 -1.0</_><_>12 5 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 1 6 -1.0</_><_>3 6 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 2 3 -1.0</_><_>2 7 2 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 1 2 8 -1.0</_><_>0 1 1 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 8 2 2 -1.0</_><_>11 8 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 4 3 -1.0</_><_>9 9 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 3 10 -1.0</_><_>2 0 3 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 16 4 -1.0</_><_>0 6 8 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 3 3 -1.0</_><_>6 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 3 8 -1.0</_><_>6 8 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 6 3 -1.0</_><_>7 8 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 6 4 -1.0</_><_>8 2 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 5 2 -1.0</_><_>1 7 5 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 6 5 3 -1.0</_><_>0 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 14 6 -1.0</_><_>0 0 14 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 3 8 -1.0</_><_>12 0 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 4 3 -1.0</_><_>9 9 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 4 3 -1.0</_><_>9 9 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 8 -1.0</_><_>0 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 5 3 -1.0</_><_>0 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 9 4 3 -1.0</_><_>8 10 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 12 5 -1.0</_><_>2 6 6 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 9 2 2 -1.0</_><_>7 9 2 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>4 7 1 2 -1.0</_><_>4 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 13 6 -1.0</_><_>1 5 13 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 9 3 -1.0</_><_>4 6 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 5 3 -1.0</_><_>10 6 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 4 8 8 -1.0</_><_>8 4 8 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 11 6 -1.0</_><_>5 10 11 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 2 2 -1.0</_><_>5 8 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 4 6 6 -1.0</_><_>9 4 3 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 12 6 2 -1.0</_><_>5 12 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 2 15 -1.0</_><_>1 6 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 7 3 -1.0</_><_>3 9 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 3 9 -1.0</_><_>1 5 1 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 6 3 8 -1.0</_><_>13 6 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 2 3 -1.0</_><_>12 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 6 3 -1.0</_><_>7 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 14 10 2 -1.0</_><_>6 14 10 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 8 6 -1.0</_><_>4 5 4 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 6 3 -1.0</_><_>7 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 4 5 6 -1.0</_><_>9 4 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 1 1 15 -1.0</_><_>15 6 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 12 9 -1.0</_><_>6 7 4 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 15 9 -1.0</_><_>5 6 5 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 4 2 5 -1.0</_><_>14 4 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 7 3 -1.0</_><_>4 7 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 6 10 -1.0</_><_>2 0 2 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 1 3 -1.0</_><_>10 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 2 4 -1.0</_><_>7 8 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 1 6 -1.0</_><_>2 2 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 14 7 -1.0</_><_>1 8 7 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 1 2 -1.0</_><_>5 8 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 3 3 -1.0</_><_>12 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 3 2 6 -1.0</_><_>9 3 1 3 2.0</_><_>10 6 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 6 10 -1.0</_><_>12 4 2 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 2 15 -1.0</_><_>1 6 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 3 3 -1.0</_><_>3 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 16 10 -1.0</_><_>0 1 8 5 2.0</_><_>8 6 8 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 3 5 8 -1.0</_><_>11 3 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 3 12 -1.0</_><_>0 8 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 2 2 -1.0</_><_>3 9 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 2 2 -1.0</_><_>0 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 13 12 3 -1.0</_><_>0 13 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 0 8 3 -1.0</_><_>7 1 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 3 4 -1.0</_><_>13 0 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 1 12 -1.0</_><_>0 4 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 2 4 -1.0</_><_>4 5 1 2 2.0</_><_>5 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 12 9 4 -1.0</_><_>4 12 9 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 2 4 -1.0</_><_>10 3 1 2 2.0</_><_>11 5 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 6 1 -1.0</_><_>6 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 2 5 -1.0</_><_>5 7 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 4 4 3 -1.0</_><_>11 5 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 2 6 12 -1.0</_><_>10 6 6 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 1 4 10 -1.0</_><_>4 1 2 5 2.0</_><_>6 6 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 10 5 -1.0</_><_>5 6 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 14 8 2 -1.0</_><_>1 14 4 1 2.0</_><_>5 15 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 9 1 4 -1.0</_><_>15 9 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 2 3 -1.0</_><_>12 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 2 3 -1.0</_><_>12 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 2 3 9 -1.0</_><_>13 5 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 2 6 -1.0</_><_>4 6 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 5 2 10 -1.0</_><_>11 5 1 5 2.0</_><_>12 10 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 7 6 -1.0</_><_>6 9 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 2 1 6 -1.0</_><_>4 4 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 5 6 6 -1.0</_><_>9 5 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 3 12 -1.0</_><_>7 6 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 6 4 -1.0</_><_>3 7 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 3 2 2 -1.0</_><_>14 3 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 1 4 -1.0</_><_>5 1 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 13 3 -1.0</_><_>1 1 13 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 9 9 -1.0</_><_>7 7 3 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 15 15 -1.0</_><_>0 5 15 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 2 4 -1.0</_><_>12 6 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 9 -1.0</_><_>0 4 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 9 1 -1.0</_><_>6 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 6 -1.0</_><_>0 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 2 2 -1.0</_><_>3 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 6 2 6 -1.0</_><_>14 6 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 9 3 -1.0</_><_>6 7 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 1 3 -1.0</_><_>9 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 2 10 -1.0</_><_>1 0 1 5 2.0</_><_>2 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 3 8 -1.0</_><_>7 8 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 10 6 6 -1.0</_><_>9 10 3 3 2.0</_><_>12 13 3 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 2 3 -1.0</_><_>11 7 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 9 8 -1.0</_><_>4 5 9 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 6 15 -1.0</_><_>7 6 2 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 15 12 -1.0</_><_>6 7 5 4 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>6 5 3 3 -1.0</_><_>6 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 3 3 -1.0</_><_>6 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 4 3 -1.0</_><_>2 9 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 12 6 -1.0</_><_>3 9 12 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 5 2 3 -1.0</_><_>11 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 3 3 -1.0</_><_>12 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 2 15 -1.0</_><_>14 5 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 14 3 1 -1.0</_><_>5 14 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 3 12 -1.0</_><_>1 5 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 3 12 -1.0</_><_>1 5 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 11 2 2 -1.0</_><_>14 11 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 6 3 -1.0</_><_>4 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 1 9 5 -1.0</_><_>7 1 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 4 2 -1.0</_><_>9 8 2 1 2.0</_><_>11 9 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 2 3 -1.0</_><_>1 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 2 3 -1.0</_><_>1 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 10 6 -1.0</_><_>3 5 5 3 2.0</_><_>8 8 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 5 3 -1.0</_><_>9 9 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 6 12 -1.0</_><_>12 4 2 12 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 6 6 -1.0</_><_>2 9 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 3 8 -1.0</_><_>7 8 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 10 -1.0</_><_>0 6 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 3 3 -1.0</_><_>10 9 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 8 9 -1.0</_><_>5 4 8 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 0 2 9 -1.0</_><_>12 3 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 12 1 2 -1.0</_><_>13 12 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 10 7 -1.0</_><_>4 5 5 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 1 2 3 -1.0</_><_>9 2 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 5 15 -1.0</_><_>1 6 5 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 0 6 16 -1.0</_><_>5 0 6 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 11 6 3 -1.0</_><_>1 11 3 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 13 6 3 -1.0</_><_>0 13 3 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 10 13 6 -1.0</_><_>2 10 13 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 10 -1.0</_><_>0 6 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 2 3 -1.0</_><_>1 2 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 2 10 -1.0</_><_>3 1 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 9 3 -1.0</_><_>3 7 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 3 3 -1.0</_><_>12 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 10 1 3 -1.0</_><_>15 11 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 3 11 -1.0</_><_>3 2 1 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 2 3 -1.0</_><_>1 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 3 3 -1.0</_><_>6 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 5 9 -1.0</_><_>0 5 5 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 2 3 -1.0</_><_>7 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 1 12 6 -1.0</_><_>8 3 4 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 1 8 2 -1.0</_><_>6 1 4 1 2.0</_><_>10 2 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 15 4 -1.0</_><_>5 7 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 14 12 -1.0</_><_>2 6 14 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 9 3 -1.0</_><_>7 7 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 2 5 -1.0</_><_>14 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 6 12 -1.0</_><_>2 5 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 3 3 -1.0</_><_>7 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 11 6 -1.0</_><_>3 10 11 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 1 3 -1.0</_><_>4 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 3 3 -1.0</_><_>4 8 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 2 3 -1.0</_><_>4 6 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 2 2 -1.0</_><_>5 8 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 6 7 -1.0</_><_>12 4 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 1 4 -1.0</_><_>0 8 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 6 8 -1.0</_><_>2 4 2 8 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>7 5 5 3 -1.0</_><_>7 6 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 12 6 -1.0</_><_>4 5 6 3 2.0</_><_>10 8 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 14 5 -1.0</_><_>1 7 7 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 9 5 6 -1.0</_><_>7 9 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 9 6 -1.0</_><_>6 7 3 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 2 3 12 -1.0</_><_>12 6 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 6 7 -1.0</_><_>5 0 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 6 6 -1.0</_><_>6 9 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 2 10 8 -1.0</_><_>4 2 5 4 2.0</_><_>9 6 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 12 4 1 -1.0</_><_>0 12 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 4 6 -1.0</_><_>1 4 2 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 2 2 -1.0</_><_>5 9 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 15 4 -1.0</_><_>5 7 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 15 4 -1.0</_><_>5 7 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 6 -1.0</_><_>0 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 2 2 -1.0</_><_>5 9 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 9 16 7 -1.0</_><_>0 9 8 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 1 2 3 -1.0</_><_>12 2 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 4 3 -1.0</_><_>0 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 4 3 -1.0</_><_>0 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 1 3 3 -1.0</_><_>13 2 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 1 15 -1.0</_><_>0 6 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 1 12 -1.0</_><_>0 5 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 7 1 6 -1.0</_><_>15 9 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 7 1 6 -1.0</_><_>15 9 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 3 2 -1.0</_><_>10 8 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 8 6 -1.0</_><_>6 9 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 10 2 -1.0</_><_>3 8 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 1 3 -1.0</_><_>1 1 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 5 2 4 -1.0</_><_>11 5 1 2 2.0</_><_>12 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 14 13 2 -1.0</_><_>2 14 13 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 13 13 3 -1.0</_><_>1 14 13 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 13 8 -1.0</_><_>0 8 13 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 3 3 -1.0</_><_>2 8 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 1 2 -1.0</_><_>4 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 4 2 -1.0</_><_>12 6 2 1 2.0</_><_>14 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 4 2 -1.0</_><_>11 6 2 1 2.0</_><_>13 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 2 8 -1.0</_><_>4 5 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 13 6 -1.0</_><_>2 11 13 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 4 3 -1.0</_><_>0 1 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 4 1 -1.0</_><_>10 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 13 -1.0</_><_>12 1 2 13 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 12 -1.0</_><_>2 2 2 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 3 11 3 -1.0</_><_>4 4 11 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 6 12 -1.0</_><_>4 1 6 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 10 2 4 -1.0</_><_>7 10 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 8 3 -1.0</_><_>4 6 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 5 3 -1.0</_><_>10 6 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 2 15 -1.0</_><_>1 6 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 4 6 -1.0</_><_>6 2 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 15 2 -1.0</_><_>1 1 15 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 3 -1.0</_><_>2 8 12 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 6 15 -1.0</_><_>7 6 2 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 6 4 -1.0</_><_>3 7 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 3 6 -1.0</_><_>6 7 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 12 9 -1.0</_><_>6 6 4 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 6 3 -1.0</_><_>7 7 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 7 -1.0</_><_>2 2 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 2 3 -1.0</_><_>10 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 8 3 -1.0</_><_>5 6 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 16 7 -1.0</_><_>0 7 8 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 9 10 6 -1.0</_><_>2 11 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 3 2 -1.0</_><_>10 1 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 9 2 -1.0</_><_>7 9 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 4 14 -1.0</_><_>12 0 4 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 3 9 -1.0</_><_>0 5 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 13 10 3 -1.0</_><_>6 13 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 6 3 -1.0</_><_>8 9 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 10 -1.0</_><_>0 4 6 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 1 4 -1.0</_><_>3 0 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 12 4 4 -1.0</_><_>2 12 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 2 1 12 -1.0</_><_>5 2 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 1 -1.0</_><_>0 2 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 4 2 -1.0</_><_>4 6 2 1 2.0</_><_>6 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 12 2 -1.0</_><_>1 0 12 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 2 12 -1.0</_><_>7 7 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 6 15 -1.0</_><_>7 6 2 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 9 3 2 -1.0</_><_>7 9 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 12 12 -1.0</_><_>5 6 4 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 6 1 -1.0</_><_>7 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 3 2 7 -1.0</_><_>14 3 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 3 3 -1.0</_><_>1 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 3 3 -1.0</_><_>1 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 3 3 12 -1.0</_><_>9 7 1 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 3 3 -1.0</_><_>10 7 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 7 3 -1.0</_><_>7 7 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 12 4 -1.0</_><_>3 6 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 4 4 -1.0</_><_>0 6 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 2 8 -1.0</_><_>6 8 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 8 -1.0</_><_>0 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 1 3 -1.0</_><_>11 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 12 10 -1.0</_><_>4 4 6 5 2.0</_><_>10 9 6 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 9 12 -1.0</_><_>3 8 3 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 2 15 -1.0</_><_>14 5 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 6 9 -1.0</_><_>12 7 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 1 3 -1.0</_><_>11 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 10 -1.0</_><_>2 5 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 3 2 -1.0</_><_>6 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 11 6 -1.0</_><_>5 10 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 2 4 10 -1.0</_><_>12 2 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 2 15 -1.0</_><_>14 5 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 14 11 2 -1.0</_><_>4 14 11 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 3 3 -1.0</_><_>4 7 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 6 3 -1.0</_><_>4 6 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 6 3 -1.0</_><_>7 6 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 14 3 2 -1.0</_><_>3 14 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 4 8 -1.0</_><_>7 4 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 9 5 3 -1.0</_><_>7 10 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 1 9 -1.0</_><_>0 8 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 14 5 -1.0</_><_>1 6 7 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 5 12 -1.0</_><_>0 5 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 14 12 -1.0</_><_>2 4 14 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 10 4 2 -1.0</_><_>5 10 2 1 2.0</_><_>7 11 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 12 6 -1.0</_><_>8 4 4 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 12 4 -1.0</_><_>0 7 6 2 2.0</_><_>6 9 6 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 4 3 -1.0</_><_>10 6 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 2 6 -1.0</_><_>11 3 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 3 6 -1.0</_><_>12 7 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 0 10 2 -1.0</_><_>6 0 10 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 1 4 -1.0</_><_>5 1 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 5 2 -1.0</_><_>0 2 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 4 2 -1.0</_><_>2 6 2 1 2.0</_><_>4 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 6 2 -1.0</_><_>6 2 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 4 2 -1.0</_><_>2 6 2 1 2.0</_><_>4 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 11 3 -1.0</_><_>5 8 11 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 1 6 -1.0</_><_>11 5 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 10 10 -1.0</_><_>3 1 5 5 2.0</_><_>8 6 5 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 6 15 -1.0</_><_>7 6 2 5 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>4 7 9 2 -1.0</_><_>7 7 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 4 -1.0</_><_>0 0 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 3 2 5 -1.0</_><_>4 3 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 0 1 2 -1.0</_><_>8 0 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 2 2 4 -1.0</_><_>12 2 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 10 15 -1.0</_><_>1 6 10 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 4 7 -1.0</_><_>12 5 2 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 5 3 -1.0</_><_>4 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 4 4 -1.0</_><_>0 5 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 2 -1.0</_><_>5 7 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 13 14 2 -1.0</_><_>1 13 14 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 4 -1.0</_><_>2 7 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 6 2 -1.0</_><_>5 5 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 12 -1.0</_><_>14 6 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 6 15 -1.0</_><_>0 6 6 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 3 9 -1.0</_><_>1 6 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 3 3 -1.0</_><_>11 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 10 14 -1.0</_><_>0 2 10 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 3 2 -1.0</_><_>7 6 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 2 6 -1.0</_><_>5 7 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 3 5 12 -1.0</_><_>11 7 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 3 2 -1.0</_><_>10 6 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 3 2 -1.0</_><_>10 6 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 1 3 -1.0</_><_>3 1 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 8 4 -1.0</_><_>1 4 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 2 3 -1.0</_><_>3 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 8 3 -1.0</_><_>3 9 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 14 6 -1.0</_><_>0 5 14 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 12 2 3 -1.0</_><_>0 13 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 1 -1.0</_><_>0 2 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 7 6 -1.0</_><_>5 9 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 10 3 -1.0</_><_>4 9 10 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 2 1 10 -1.0</_><_>4 2 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 2 3 -1.0</_><_>3 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 2 3 -1.0</_><_>11 7 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 9 7 2 -1.0</_><_>5 9 7 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 15 6 -1.0</_><_>6 10 5 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 7 6 -1.0</_><_>7 9 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 3 3 -1.0</_><_>10 9 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 14 3 -1.0</_><_>0 2 14 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 9 -1.0</_><_>0 7 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 2 3 -1.0</_><_>3 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 14 10 -1.0</_><_>1 6 7 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 4 2 8 -1.0</_><_>13 4 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 2 3 -1.0</_><_>3 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 13 3 3 -1.0</_><_>1 13 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 7 3 -1.0</_><_>5 8 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 6 15 -1.0</_><_>7 6 2 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 6 15 -1.0</_><_>7 6 2 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 3 2 -1.0</_><_>9 7 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 4 -1.0</_><_>2 7 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 8 -1.0</_><_>0 4 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 7 -1.0</_><_>12 5 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 6 6 -1.0</_><_>2 3 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 14 14 2 -1.0</_><_>2 14 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 10 8 -1.0</_><_>6 8 10 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 6 4 -1.0</_><_>3 9 6 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 9 9 6 -1.0</_><_>7 11 9 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 16 6 -1.0</_><_>0 5 8 3 2.0</_><_>8 8 8 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 3 12 -1.0</_><_>6 6 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 6 6 -1.0</_><_>5 8 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 2 3 -1.0</_><_>5 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 6 2 -1.0</_><_>0 6 3 1 2.0</_><_>3 7 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 6 11 -1.0</_><_>2 0 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 12 2 2 -1.0</_><_>13 12 1 1 2.0</_><_>14 13 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 12 -1.0</_><_>14 6 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 5 15 -1.0</_><_>5 6 5 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 6 3 -1.0</_><_>7 7 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 6 1 8 -1.0</_><_>13 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 11 -1.0</_><_>0 4 1 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 15 8 -1.0</_><_>6 7 5 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 1 4 8 -1.0</_><_>12 1 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 8 3 -1.0</_><_>2 7 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 8 1 6 -1.0</_><_>15 8 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 1 4 -1.0</_><_>2 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 10 4 6 -1.0</_><_>6 10 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 13 6 2 -1.0</_><_>1 13 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 9 16 6 -1.0</_><_>0 9 8 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 3 -1.0</_><_>12 6 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 0 1 4 -1.0</_><_>9 0 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 2 2 -1.0</_><_>9 9 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 2 2 -1.0</_><_>9 9 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 1 10 -1.0</_><_>2 0 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 3 15 -1.0</_><_>1 6 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 10 2 -1.0</_><_>3 8 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 8 2 -1.0</_><_>3 9 4 1 2.0</_><_>7 10 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 9 -1.0</_><_>0 5 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 2 6 -1.0</_><_>3 2 1 3 2.0</_><_>4 5 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 1 3 -1.0</_><_>13 1 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 1 3 -1.0</_><_>6 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 6 3 -1.0</_><_>10 7 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 11 4 2 -1.0</_><_>3 11 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 6 -1.0</_><_>10 5 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 3 1 9 -1.0</_><_>15 6 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 15 6 -1.0</_><_>5 4 5 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 15 12 -1.0</_><_>5 7 5 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 5 15 -1.0</_><_>5 6 5 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 2 4 -1.0</_><_>6 7 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 1 6 -1.0</_><_>0 9 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 12 3 3 -1.0</_><_>14 12 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 4 7 6 -1.0</_><_>9 4 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 11 6 1 -1.0</_><_>3 11 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 9 16 4 -1.0</_><_>0 9 8 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 3 12 7 -1.0</_><_>8 3 4 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 2 10 -1.0</_><_>14 0 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 11 6 3 -1.0</_><_>11 11 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 14 2 1 -1.0</_><_>4 14 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 1 3 -1.0</_><_>13 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 12 16 3 -1.0</_><_>0 13 16 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 8 6 -1.0</_><_>2 2 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 3 3 6 -1.0</_><_>13 5 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 3 -1.0</_><_>0 3 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 3 12 -1.0</_><_>6 6 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 6 1 -1.0</_><_>10 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 3 6 -1.0</_><_>3 6 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 3 -1.0</_><_>3 6 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 10 6 -1.0</_><_>3 7 5 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 9 2 6 -1.0</_><_>5 9 1 3 2.0</_><_>6 12 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 3 2 1 -1.0</_><_>14 3 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 8 4 -1.0</_><_>6 7 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 13 6 3 -1.0</_><_>1 14 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 1 6 -1.0</_><_>2 7 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 4 6 -1.0</_><_>1 4 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 13 2 -1.0</_><_>1 2 13 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 9 -1.0</_><_>0 5 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 3 15 -1.0</_><_>11 6 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 6 -1.0</_><_>10 5 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 12 8 -1.0</_><_>1 5 12 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 3 9 -1.0</_><_>11 10 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 9 13 -1.0</_><_>4 1 3 13 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 9 16 6 -1.0</_><_>0 9 8 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 15 12 -1.0</_><_>6 6 5 4 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>5 5 6 6 -1.0</_><_>7 7 2 2 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 4 2 6 -1.0</_><_>0 4 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 5 2 -1.0</_><_>6 7 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 9 2 4 -1.0</_><_>10 9 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 1 4 9 -1.0</_><_>12 1 2 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 7 -1.0</_><_>14 5 1 7 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>11 7 2 2 -1.0</_><_>11 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 1 12 -1.0</_><_>0 7 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 2 2 -1.0</_><_>12 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 9 3 2 -1.0</_><_>10 9 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 3 7 -1.0</_><_>2 3 1 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 13 10 2 -1.0</_><_>3 13 10 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 2 7 -1.0</_><_>5 7 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 3 7 -1.0</_><_>3 2 1 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 10 8 -1.0</_><_>4 5 5 4 2.0</_><_>9 9 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 4 3 -1.0</_><_>10 8 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 1 2 -1.0</_><_>10 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 6 6 4 -1.0</_><_>8 6 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 2 4 12 -1.0</_><_>12 6 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 10 -1.0</_><_>2 3 2 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 2 3 -1.0</_><_>7 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 1 3 -1.0</_><_>8 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 4 6 -1.0</_><_>7 9 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 12 3 -1.0</_><_>4 7 12 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 12 -1.0</_><_>0 8 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 11 4 4 -1.0</_><_>12 11 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 4 5 -1.0</_><_>11 6 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 8 -1.0</_><_>15 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 1 6 -1.0</_><_>3 7 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 2 6 13 -1.0</_><_>12 2 2 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 2 1 -1.0</_><_>10 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 2 2 -1.0</_><_>1 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 6 6 -1.0</_><_>0 6 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 4 3 -1.0</_><_>2 9 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 5 3 -1.0</_><_>2 9 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 10 3 -1.0</_><_>4 7 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 1 3 -1.0</_><_>13 1 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 4 4 12 -1.0</_><_>11 8 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 10 6 -1.0</_><_>4 8 10 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 3 9 -1.0</_><_>0 6 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 10 6 -1.0</_><_>4 10 10 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 12 3 -1.0</_><_>0 8 12 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 15 12 -1.0</_><_>6 8 5 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 8 8 -1.0</_><_>2 2 4 4 2.0</_><_>6 6 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 1 2 -1.0</_><_>10 8 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 11 8 -1.0</_><_>5 5 11 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 12 10 -1.0</_><_>3 6 12 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 11 10 -1.0</_><_>0 6 11 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 12 3 3 -1.0</_><_>3 12 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 4 -1.0</_><_>0 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 2 2 -1.0</_><_>3 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 12 4 -1.0</_><_>3 8 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 3 2 -1.0</_><_>0 1 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 5 4 -1.0</_><_>1 0 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 2 4 -1.0</_><_>10 0 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 7 2 4 -1.0</_><_>14 7 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 2 3 14 -1.0</_><_>14 2 1 14 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 6 6 3 -1.0</_><_>10 7 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 1 2 -1.0</_><_>10 0 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 3 -1.0</_><_>7 8 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 15 5 -1.0</_><_>5 7 5 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 9 15 -1.0</_><_>1 5 9 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 3 2 8 -1.0</_><_>14 3 1 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 6 2 -1.0</_><_>7 7 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 2 1 -1.0</_><_>3 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 6 7 -1.0</_><_>12 1 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 1 2 -1.0</_><_>11 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 2 3 -1.0</_><_>11 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 2 6 -1.0</_><_>3 8 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 2 10 -1.0</_><_>1 0 1 5 2.0</_><_>2 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 1 2 -1.0</_><_>12 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 2 2 -1.0</_><_>3 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 12 5 -1.0</_><_>2 8 6 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 9 6 -1.0</_><_>4 11 9 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 2 8 -1.0</_><_>7 8 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 1 3 -1.0</_><_>5 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 3 4 12 -1.0</_><_>12 7 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 5 12 -1.0</_><_>0 6 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 13 3 -1.0</_><_>3 8 13 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 2 6 -1.0</_><_>12 4 1 3 2.0</_><_>13 7 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 1 6 -1.0</_><_>0 3 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 4 2 2 -1.0</_><_>5 4 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 1 5 12 -1.0</_><_>11 5 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 1 5 12 -1.0</_><_>11 5 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 13 -1.0</_><_>2 3 2 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 5 2 5 -1.0</_><_>9 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 6 6 -1.0</_><_>6 10 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 2 3 -1.0</_><_>7 9 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 3 6 -1.0</_><_>3 4 1 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 13 1 2 -1.0</_><_>15 13 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 6 6 -1.0</_><_>0 7 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 4 10 -1.0</_><_>10 4 2 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 9 1 -1.0</_><_>7 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 6 7 -1.0</_><_>1 3 3 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 4 4 -1.0</_><_>5 7 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 7 1 4 -1.0</_><_>15 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 12 6 -1.0</_><_>2 6 6 3 2.0</_><_>8 9 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 12 3 -1.0</_><_>8 6 4 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 11 1 4 -1.0</_><_>0 11 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 3 3 -1.0</_><_>9 9 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 3 3 -1.0</_><_>11 9 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 14 12 2 -1.0</_><_>0 14 12 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 11 6 4 -1.0</_><_>4 11 3 2 2.0</_><_>7 13 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 6 6 -1.0</_><_>10 6 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 6 7 -1.0</_><_>12 1 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 8 2 -1.0</_><_>4 8 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 6 3 -1.0</_><_>6 6 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 6 1 -1.0</_><_>6 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 2 9 -1.0</_><_>0 6 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 1 2 -1.0</_><_>12 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 3 4 12 -1.0</_><_>12 7 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 12 2 -1.0</_><_>0 2 12 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 10 5 2 -1.0</_><_>6 10 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 1 6 -1.0</_><_>6 9 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 8 8 -1.0</_><_>4 8 8 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 2 8 -1.0</_><_>2 2 1 4 2.0</_><_>3 6 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 3 1 2 -1.0</_><_>15 3 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 12 2 4 -1.0</_><_>14 12 1 2 2.0</_><_>15 14 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 10 14 6 -1.0</_><_>1 10 14 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 1 3 15 -1.0</_><_>6 6 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 1 15 -1.0</_><_>13 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 15 6 -1.0</_><_>5 7 5 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 2 5 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 3 3 -1.0</_><_>3 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 4 6 -1.0</_><_>12 8 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 3 5 -1.0</_><_>5 4 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 3 3 -1.0</_><_>3 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 4 3 -1.0</_><_>6 6 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 1 4 13 -1.0</_><_>12 1 2 13 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 9 3 3 -1.0</_><_>11 9 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 12 6 -1.0</_><_>1 6 6 3 2.0</_><_>7 9 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 10 14 6 -1.0</_><_>1 10 14 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 3 3 -1.0</_><_>11 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 3 3 -1.0</_><_>11 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 4 -1.0</_><_>0 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 2 3 -1.0</_><_>2 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 6 1 -1.0</_><_>7 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 3 1 -1.0</_><_>8 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 5 3 -1.0</_><_>6 6 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 14 12 2 -1.0</_><_>4 14 12 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 2 1 -1.0</_><_>5 9 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 2 1 -1.0</_><_>5 9 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 6 9 -1.0</_><_>2 4 2 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 4 15 -1.0</_><_>1 6 4 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 11 6 2 -1.0</_><_>2 11 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 12 7 -1.0</_><_>2 5 6 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 2 1 2 -1.0</_><_>4 2 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 3 3 -1.0</_><_>10 9 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 13 4 3 -1.0</_><_>11 14 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 5 10 -1.0</_><_>10 0 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 3 3 -1.0</_><_>9 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 3 2 -1.0</_><_>9 7 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 2 13 -1.0</_><_>14 0 1 13 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 6 1 -1.0</_><_>7 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 4 3 -1.0</_><_>7 8 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 9 6 -1.0</_><_>4 10 9 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 6 3 -1.0</_><_>4 3 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 3 12 -1.0</_><_>2 5 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 11 4 2 -1.0</_><_>12 11 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 1 1 4 -1.0</_><_>8 1 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 2 15 -1.0</_><_>11 0 1 15 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 6 10 -1.0</_><_>2 2 2 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 4 2 -1.0</_><_>0 7 2 1 2.0</_><_>2 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 2 4 -1.0</_><_>0 7 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 6 1 -1.0</_><_>5 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 12 4 -1.0</_><_>3 8 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 3 3 -1.0</_><_>8 8 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 4 4 -1.0</_><_>11 6 2 2 2.0</_><_>13 8 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 3 4 -1.0</_><_>7 6 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 6 3 -1.0</_><_>7 8 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 10 5 6 -1.0</_><_>8 12 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 9 1 4 -1.0</_><_>15 9 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 15 3 -1.0</_><_>1 9 15 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 9 12 6 -1.0</_><_>1 9 12 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 3 3 -1.0</_><_>3 9 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 8 6 -1.0</_><_>4 6 4 3 2.0</_><_>8 9 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 5 6 -1.0</_><_>4 10 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 15 3 -1.0</_><_>0 1 15 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 1 3 -1.0</_><_>4 5 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 4 3 9 -1.0</_><_>8 7 1 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 6 3 -1.0</_><_>7 7 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 4 15 -1.0</_><_>0 1 2 15 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 4 7 -1.0</_><_>12 5 2 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 2 12 -1.0</_><_>0 5 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 2 4 -1.0</_><_>5 7 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 8 3 -1.0</_><_>7 7 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 10 -1.0</_><_>0 0 1 5 2.0</_><_>1 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 2 3 -1.0</_><_>4 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 9 3 5 -1.0</_><_>9 9 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 3 3 -1.0</_><_>11 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 2 3 12 -1.0</_><_>13 6 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 6 1 6 -1.0</_><_>15 6 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 13 6 -1.0</_><_>2 11 13 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 4 6 -1.0</_><_>6 9 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 6 3 -1.0</_><_>2 9 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 3 3 -1.0</_><_>5 8 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 4 4 -1.0</_><_>7 8 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 2 2 6 -1.0</_><_>11 2 1 3 2.0</_><_>12 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 12 3 -1.0</_><_>2 7 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 9 2 2 -1.0</_><_>9 9 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 5 1 6 -1.0</_><_>15 7 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 13 2 2 -1.0</_><_>0 13 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 13 4 2 -1.0</_><_>0 13 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 5 12 -1.0</_><_>0 7 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 9 -1.0</_><_>0 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 3 2 -1.0</_><_>2 8 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 3 3 -1.0</_><_>1 1 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 10 2 6 -1.0</_><_>7 10 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 2 4 -1.0</_><_>9 6 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 10 16 -1.0</_><_>3 0 5 16 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 2 2 8 -1.0</_><_>13 2 1 4 2.0</_><_>14 6 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 8 3 -1.0</_><_>3 6 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 2 -1.0</_><_>7 7 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 4 3 -1.0</_><_>0 8 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 12 6 -1.0</_><_>0 10 12 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 3 3 -1.0</_><_>11 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 10 6 -1.0</_><_>3 7 5 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 8 1 -1.0</_><_>6 5 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 9 -1.0</_><_>0 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 9 3 -1.0</_><_>6 3 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 15 8 -1.0</_><_>6 1 5 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 10 14 4 -1.0</_><_>2 10 7 2 2.0</_><_>9 12 7 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 0 12 12 -1.0</_><_>4 0 6 12 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 16 6 -1.0</_><_>0 2 16 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 1 2 -1.0</_><_>9 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 4 2 -1.0</_><_>6 7 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 8 -1.0</_><_>0 0 1 4 2.0</_><_>1 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 3 12 -1.0</_><_>10 4 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 1 2 2 -1.0</_><_>8 1 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 8 4 -1.0</_><_>6 7 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 1 4 -1.0</_><_>14 0 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 12 2 3 -1.0</_><_>12 13 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 11 6 3 -1.0</_><_>7 11 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 2 3 -1.0</_><_>9 9 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 6 1 -1.0</_><_>5 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 9 6 -1.0</_><_>8 1 3 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 9 11 -1.0</_><_>4 2 3 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 2 3 -1.0</_><_>7 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 2 6 8 -1.0</_><_>9 2 3 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 15 12 -1.0</_><_>6 6 5 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 6 2 4 -1.0</_><_>14 6 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 2 3 -1.0</_><_>7 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 2 5 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 4 5 -1.0</_><_>8 7 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 5 -1.0</_><_>2 3 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 3 4 -1.0</_><_>12 6 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 3 -1.0</_><_>6 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 9 2 2 -1.0</_><_>10 9 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 2 2 -1.0</_><_>2 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 2 2 -1.0</_><_>2 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 3 6 -1.0</_><_>13 4 1 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 8 6 -1.0</_><_>3 9 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 2 9 6 -1.0</_><_>7 4 3 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 10 1 4 -1.0</_><_>0 10 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 3 5 10 -1.0</_><_>11 3 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 1 4 9 -1.0</_><_>12 4 4 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 1 15 -1.0</_><_>13 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 2 8 -1.0</_><_>7 8 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 4 6 -1.0</_><_>6 9 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 1 12 -1.0</_><_>0 4 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 6 3 -1.0</_><_>9 6 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 14 10 -1.0</_><_>2 5 7 5 2.0</_><_>9 10 7 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 12 3 -1.0</_><_>6 7 4 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 15 3 -1.0</_><_>5 7 5 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 11 3 -1.0</_><_>2 7 11 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 9 2 2 -1.0</_><_>10 9 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 10 2 -1.0</_><_>3 8 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 6 1 -1.0</_><_>3 9 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 12 6 3 -1.0</_><_>0 12 3 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 5 1 6 -1.0</_><_>15 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 4 6 -1.0</_><_>12 6 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 2 1 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 3 10 8 -1.0</_><_>6 3 5 4 2.0</_><_>11 7 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 10 6 -1.0</_><_>3 10 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 3 2 -1.0</_><_>5 6 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 3 2 -1.0</_><_>5 5 1 2 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>10 3 6 7 -1.0</_><_>12 3 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 12 8 -1.0</_><_>3 5 6 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 4 1 -1.0</_><_>5 5 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 6 6 -1.0</_><_>5 9 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 1 9 -1.0</_><_>0 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 6 7 -1.0</_><_>12 3 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 1 9 -1.0</_><_>0 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 11 3 4 -1.0</_><_>7 11 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 4 3 5 -1.0</_><_>8 4 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 12 4 4 -1.0</_><_>12 12 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 0 10 12 -1.0</_><_>6 0 5 6 2.0</_><_>11 6 5 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 11 6 -1.0</_><_>1 10 11 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 2 3 -1.0</_><_>1 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 2 3 -1.0</_><_>1 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 6 4 -1.0</_><_>2 0 6 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 2 3 -1.0</_><_>10 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 2 6 4 -1.0</_><_>8 2 6 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 14 4 -1.0</_><_>2 9 7 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 12 8 3 -1.0</_><_>7 12 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 2 3 -1.0</_><_>4 9 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 3 3 -1.0</_><_>3 2 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 9 3 -1.0</_><_>0 2 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 9 12 6 -1.0</_><_>0 11 12 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 5 3 -1.0</_><_>9 9 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 1 3 -1.0</_><_>12 6 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 12 10 4 -1.0</_><_>2 12 10 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 3 2 -1.0</_><_>7 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 15 9 -1.0</_><_>5 7 5 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 6 15 -1.0</_><_>12 5 2 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 6 3 -1.0</_><_>7 7 3 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 4 9 -1.0</_><_>0 2 2 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 9 6 -1.0</_><_>6 6 3 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 2 3 -1.0</_><_>3 6 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 10 10 -1.0</_><_>1 5 5 5 2.0</_><_>6 10 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 9 3 -1.0</_><_>7 8 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 7 4 -1.0</_><_>4 8 7 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 5 1 2 -1.0</_><_>11 5 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 3 1 -1.0</_><_>6 9 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 5 3 -1.0</_><_>1 8 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 2 4 -1.0</_><_>6 9 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 10 4 -1.0</_><_>1 7 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 0 1 15 -1.0</_><_>15 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 2 6 -1.0</_><_>0 5 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 15 10 -1.0</_><_>1 6 15 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 9 13 6 -1.0</_><_>1 9 13 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 2 3 -1.0</_><_>6 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 4 3 -1.0</_><_>2 9 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 1 2 -1.0</_><_>12 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 0 4 6 -1.0</_><_>8 0 2 3 2.0</_><_>10 3 2 3 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>12 6 1 2 -1.0</_><_>12 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 3 3 -1.0</_><_>10 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 1 1 6 -1.0</_><_>12 3 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 2 1 9 -1.0</_><_>15 5 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 15 3 -1.0</_><_>6 8 5 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 3 3 -1.0</_><_>1 1 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 2 1 9 -1.0</_><_>15 5 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 10 6 -1.0</_><_>5 9 10 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 14 6 -1.0</_><_>2 5 7 3 2.0</_><_>9 8 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 3 3 12 -1.0</_><_>11 7 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 6 2 -1.0</_><_>5 6 6 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 2 2 -1.0</_><_>10 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 13 3 -1.0</_><_>2 1 13 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 6 3 -1.0</_><_>9 7 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 16 -1.0</_><_>0 0 1 16 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 12 7 -1.0</_><_>4 4 4 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 2 4 -1.0</_><_>7 7 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 9 6 -1.0</_><_>3 9 3 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 2 4 -1.0</_><_>4 9 1 2 2.0</_><_>5 11 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 13 13 3 -1.0</_><_>3 14 13 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 12 6 -1.0</_><_>2 11 12 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 4 3 -1.0</_><_>9 9 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 2 2 6 -1.0</_><_>4 2 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 6 6 -1.0</_><_>5 1 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 6 10 -1.0</_><_>10 1 3 5 2.0</_><_>13 6 3 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 2 9 -1.0</_><_>12 8 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 10 6 6 -1.0</_><_>7 10 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 2 9 -1.0</_><_>11 6 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 12 4 -1.0</_><_>4 8 12 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 14 -1.0</_><_>14 2 1 14 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 10 3 3 -1.0</_><_>7 10 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 12 -1.0</_><_>0 0 1 6 2.0</_><_>1 6 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 4 2 -1.0</_><_>0 1 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 9 -1.0</_><_>0 6 6 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 10 6 -1.0</_><_>3 9 5 3 2.0</_><_>8 12 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 6 -1.0</_><_>0 4 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 3 3 6 -1.0</_><_>7 3 1 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 6 -1.0</_><_>15 6 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 15 12 -1.0</_><_>6 7 5 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 2 12 -1.0</_><_>2 5 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 3 3 -1.0</_><_>8 7 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 9 1 -1.0</_><_>7 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 4 7 -1.0</_><_>12 4 2 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 3 2 -1.0</_><_>6 5 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 4 3 -1.0</_><_>0 8 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 2 3 -1.0</_><_>2 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 7 -1.0</_><_>2 3 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 2 3 -1.0</_><_>11 6 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 10 6 2 -1.0</_><_>5 10 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 12 1 3 -1.0</_><_>15 13 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 6 1 4 -1.0</_><_>13 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 4 2 -1.0</_><_>8 7 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 4 1 -1.0</_><_>5 5 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 2 6 -1.0</_><_>2 4 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 2 1 -1.0</_><_>5 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 4 4 -1.0</_><_>6 2 2 2 2.0</_><_>8 4 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 6 -1.0</_><_>0 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 14 3 -1.0</_><_>0 8 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 2 2 -1.0</_><_>11 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 2 2 -1.0</_><_>11 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 3 3 -1.0</_><_>7 5 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 2 2 -1.0</_><_>7 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 11 1 3 -1.0</_><_>15 12 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 12 7 4 -1.0</_><_>6 12 7 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 12 11 -1.0</_><_>1 3 6 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 6 12 -1.0</_><_>12 3 2 12 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 12 3 -1.0</_><_>3 7 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 1 9 -1.0</_><_>2 8 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 5 6 1 -1.0</_><_>8 5 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 2 2 -1.0</_><_>11 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 6 3 4 -1.0</_><_>9 6 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 6 -1.0</_><_>0 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 15 -1.0</_><_>0 5 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 3 6 -1.0</_><_>6 9 3 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 1 3 -1.0</_><_>4 6 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 6 6 -1.0</_><_>4 10 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 2 2 -1.0</_><_>4 9 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 1 15 -1.0</_><_>3 6 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 8 2 -1.0</_><_>2 9 4 1 2.0</_><_>6 10 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 3 3 -1.0</_><_>10 9 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 10 4 -1.0</_><_>2 3 10 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 15 6 -1.0</_><_>5 4 5 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 9 8 -1.0</_><_>6 0 3 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 3 4 5 -1.0</_><_>4 3 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 4 10 -1.0</_><_>10 0 2 5 2.0</_><_>12 5 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 14 4 -1.0</_><_>1 8 7 2 2.0</_><_>8 10 7 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 16 10 -1.0</_><_>0 3 8 5 2.0</_><_>8 8 8 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 3 3 -1.0</_><_>10 9 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 1 4 -1.0</_><_>0 8 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 9 4 -1.0</_><_>3 1 9 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 6 6 -1.0</_><_>7 7 2 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 10 6 -1.0</_><_>2 9 10 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 9 5 6 -1.0</_><_>0 9 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 2 1 3 -1.0</_><_>15 3 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 1 12 -1.0</_><_>14 5 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 12 5 3 -1.0</_><_>2 13 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 7 6 -1.0</_><_>7 10 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 5 8 -1.0</_><_>2 4 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 5 8 -1.0</_><_>5 7 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 9 1 -1.0</_><_>6 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 3 4 7 -1.0</_><_>12 3 2 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 4 7 -1.0</_><_>0 5 2 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 9 4 2 -1.0</_><_>9 9 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 2 1 -1.0</_><_>3 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 15 6 -1.0</_><_>0 6 15 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 4 3 -1.0</_><_>6 8 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 2 6 -1.0</_><_>3 4 1 3 2.0</_><_>4 7 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 5 6 -1.0</_><_>6 10 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 2 1 8 -1.0</_><_>4 2 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 9 9 -1.0</_><_>3 8 3 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 3 2 -1.0</_><_>9 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 2 10 -1.0</_><_>0 5 1 5 2.0</_><_>1 10 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 6 1 -1.0</_><_>8 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 3 2 -1.0</_><_>4 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 1 1 9 -1.0</_><_>15 4 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 1 1 9 -1.0</_><_>15 4 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 9 6 -1.0</_><_>5 5 3 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 9 1 -1.0</_><_>6 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 3 8 -1.0</_><_>6 8 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 1 2 -1.0</_><_>12 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 4 15 -1.0</_><_>0 6 4 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 12 -1.0</_><_>0 4 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 4 2 -1.0</_><_>2 8 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 5 2 -1.0</_><_>6 7 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 5 1 9 -1.0</_><_>15 8 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 5 3 -1.0</_><_>1 1 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 3 9 -1.0</_><_>0 6 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 8 6 -1.0</_><_>7 8 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 8 -1.0</_><_>15 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 14 10 -1.0</_><_>0 4 7 5 2.0</_><_>7 9 7 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 9 3 3 -1.0</_><_>6 9 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 10 3 2 -1.0</_><_>6 10 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 4 10 -1.0</_><_>0 0 2 5 2.0</_><_>2 5 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 2 3 -1.0</_><_>2 7 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 3 12 -1.0</_><_>3 2 1 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 3 14 -1.0</_><_>14 1 1 14 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 2 3 -1.0</_><_>7 9 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 5 3 -1.0</_><_>2 9 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 2 3 8 -1.0</_><_>9 2 1 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 0 4 6 -1.0</_><_>9 0 2 3 2.0</_><_>11 3 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 9 7 -1.0</_><_>10 5 3 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 13 6 3 -1.0</_><_>12 14 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 3 2 -1.0</_><_>10 9 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 6 6 4 -1.0</_><_>8 6 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 12 -1.0</_><_>0 8 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 10 -1.0</_><_>2 4 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 1 2 -1.0</_><_>3 5 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 2 4 12 -1.0</_><_>12 6 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 3 9 -1.0</_><_>0 6 3 3 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>14 0 1 15 -1.0</_><_>14 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 3 3 -1.0</_><_>12 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 6 2 6 -1.0</_><_>14 8 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 3 3 12 -1.0</_><_>7 7 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 3 3 -1.0</_><_>8 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 12 1 -1.0</_><_>7 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 3 3 -1.0</_><_>9 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 5 1 6 -1.0</_><_>15 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 3 1 -1.0</_><_>7 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 10 1 6 -1.0</_><_>15 10 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 2 4 -1.0</_><_>12 0 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 1 2 -1.0</_><_>13 1 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 2 6 12 -1.0</_><_>7 6 2 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 2 3 -1.0</_><_>7 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 7 3 -1.0</_><_>4 6 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 9 8 -1.0</_><_>3 5 9 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 3 1 -1.0</_><_>8 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 12 4 1 -1.0</_><_>0 12 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 2 2 -1.0</_><_>3 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 9 1 -1.0</_><_>3 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 4 6 -1.0</_><_>0 8 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 1 3 -1.0</_><_>13 1 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 12 6 -1.0</_><_>2 4 6 3 2.0</_><_>8 7 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 14 8 -1.0</_><_>1 7 14 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 9 9 6 -1.0</_><_>5 9 9 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 12 6 -1.0</_><_>2 8 6 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 10 14 4 -1.0</_><_>0 10 7 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 5 4 -1.0</_><_>5 8 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 2 4 -1.0</_><_>10 0 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 14 2 -1.0</_><_>1 2 7 1 2.0</_><_>8 3 7 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 11 6 -1.0</_><_>2 9 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 9 3 -1.0</_><_>3 7 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 3 6 -1.0</_><_>2 7 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 9 6 -1.0</_><_>3 7 3 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 14 2 2 -1.0</_><_>5 14 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 10 3 3 -1.0</_><_>8 10 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 4 3 12 -1.0</_><_>12 8 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 4 3 -1.0</_><_>1 2 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 9 13 6 -1.0</_><_>0 11 13 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 8 2 -1.0</_><_>8 8 8 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 9 3 2 -1.0</_><_>9 9 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 2 10 -1.0</_><_>12 0 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 5 3 -1.0</_><_>2 2 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 6 3 -1.0</_><_>10 8 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 9 15 -1.0</_><_>1 6 9 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 6 2 -1.0</_><_>3 7 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 6 8 -1.0</_><_>2 1 2 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 6 3 -1.0</_><_>6 7 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 3 4 11 -1.0</_><_>12 3 2 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 9 3 -1.0</_><_>6 8 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 2 1 -1.0</_><_>7 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 3 2 -1.0</_><_>10 6 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 8 6 -1.0</_><_>5 9 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 1 6 -1.0</_><_>0 10 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 4 6 -1.0</_><_>1 8 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 1 3 -1.0</_><_>3 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 4 2 -1.0</_><_>3 9 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 4 12 -1.0</_><_>0 5 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 6 -1.0</_><_>0 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 5 1 8 -1.0</_><_>15 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 9 15 -1.0</_><_>1 6 9 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 3 2 12 -1.0</_><_>8 7 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 10 4 -1.0</_><_>2 7 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 8 1 6 -1.0</_><_>15 10 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 1 3 -1.0</_><_>3 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 6 1 4 -1.0</_><_>15 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 9 2 1 -1.0</_><_>10 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 10 4 -1.0</_><_>5 7 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 9 2 5 -1.0</_><_>5 9 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 12 8 4 -1.0</_><_>6 12 8 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 8 -1.0</_><_>14 1 1 4 2.0</_><_>15 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 3 16 -1.0</_><_>1 0 1 16 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 3 6 3 -1.0</_><_>7 3 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 9 4 -1.0</_><_>6 2 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 12 10 -1.0</_><_>0 0 6 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 4 2 -1.0</_><_>0 3 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 14 10 2 -1.0</_><_>5 14 10 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 3 3 -1.0</_><_>5 9 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 9 6 -1.0</_><_>4 10 9 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 10 3 -1.0</_><_>2 8 10 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 4 3 -1.0</_><_>9 8 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 9 1 4 -1.0</_><_>0 9 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 10 6 -1.0</_><_>3 7 5 3 2.0</_><_>8 10 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 6 3 -1.0</_><_>10 1 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 6 3 -1.0</_><_>10 1 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 7 6 -1.0</_><_>0 5 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 3 2 8 -1.0</_><_>4 3 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 0 5 15 -1.0</_><_>11 5 5 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 8 1 6 -1.0</_><_>15 10 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 2 2 -1.0</_><_>10 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 4 10 -1.0</_><_>10 5 2 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 10 12 -1.0</_><_>5 4 10 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 4 -1.0</_><_>14 5 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 2 2 -1.0</_><_>4 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 6 -1.0</_><_>2 4 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 13 12 2 -1.0</_><_>4 13 6 1 2.0</_><_>10 14 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 3 3 -1.0</_><_>5 7 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 3 2 -1.0</_><_>7 7 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 6 6 -1.0</_><_>2 7 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 9 2 -1.0</_><_>10 7 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 10 3 1 -1.0</_><_>7 10 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 13 3 -1.0</_><_>3 3 13 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 5 3 -1.0</_><_>11 2 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 3 12 -1.0</_><_>13 4 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 4 2 6 -1.0</_><_>12 4 1 3 2.0</_><_>13 7 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 4 2 6 -1.0</_><_>12 4 1 3 2.0</_><_>13 7 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 2 4 -1.0</_><_>4 4 1 2 2.0</_><_>5 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 4 -1.0</_><_>14 1 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 3 4 -1.0</_><_>10 0 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 2 4 -1.0</_><_>4 4 1 2 2.0</_><_>5 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 3 12 -1.0</_><_>4 3 1 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 9 9 -1.0</_><_>3 2 3 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 9 4 -1.0</_><_>4 2 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 9 8 -1.0</_><_>7 8 9 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 10 4 2 -1.0</_><_>3 10 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 12 2 -1.0</_><_>3 9 6 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 0 6 2 -1.0</_><_>9 0 3 1 2.0</_><_>12 1 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 9 9 -1.0</_><_>6 7 3 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 2 4 -1.0</_><_>1 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 2 3 -1.0</_><_>9 8 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 4 2 7 -1.0</_><_>14 4 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 3 6 -1.0</_><_>7 6 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 2 2 -1.0</_><_>11 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 6 1 -1.0</_><_>7 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 15 6 -1.0</_><_>6 8 5 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 3 12 -1.0</_><_>1 5 1 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 1 4 -1.0</_><_>0 8 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 9 6 2 -1.0</_><_>1 9 3 1 2.0</_><_>4 10 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 5 3 -1.0</_><_>11 6 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 1 2 -1.0</_><_>4 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 10 10 -1.0</_><_>3 4 5 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 16 7 -1.0</_><_>0 5 8 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 1 1 2.0</_><_>5 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 3 4 -1.0</_><_>7 7 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 5 12 -1.0</_><_>1 6 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 2 1 -1.0</_><_>7 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 3 2 6 -1.0</_><_>13 5 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 3 5 12 -1.0</_><_>11 7 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 1 3 -1.0</_><_>11 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 4 6 -1.0</_><_>6 9 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 7 3 -1.0</_><_>8 9 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 2 2 -1.0</_><_>10 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 2 1 -1.0</_><_>7 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 4 6 3 -1.0</_><_>7 4 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 10 6 -1.0</_><_>4 11 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 9 -1.0</_><_>2 5 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 6 9 -1.0</_><_>5 5 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 10 -1.0</_><_>0 4 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 4 -1.0</_><_>2 7 6 2 2.0</_><_>8 9 6 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 2 3 -1.0</_><_>7 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 10 3 6 -1.0</_><_>14 12 1 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 9 3 -1.0</_><_>10 7 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 3 3 -1.0</_><_>7 9 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 3 2 7 -1.0</_><_>11 3 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 2 6 10 -1.0</_><_>12 2 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 15 9 -1.0</_><_>5 8 5 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 3 3 -1.0</_><_>6 8 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 7 3 3 -1.0</_><_>12 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 11 4 -1.0</_><_>5 0 11 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 12 9 -1.0</_><_>4 1 4 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 12 4 2 -1.0</_><_>1 12 2 1 2.0</_><_>3 13 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 3 5 9 -1.0</_><_>11 6 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 9 3 2 -1.0</_><_>8 9 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 11 6 -1.0</_><_>1 10 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 9 -1.0</_><_>0 9 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 1 3 -1.0</_><_>11 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 2 2 -1.0</_><_>4 7 1 1 2.0</_><_>5 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 9 7 6 -1.0</_><_>2 9 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 3 15 -1.0</_><_>13 5 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 12 3 -1.0</_><_>4 6 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 8 2 2 -1.0</_><_>11 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 10 1 3 -1.0</_><_>15 11 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 2 2 -1.0</_><_>4 7 1 1 2.0</_><_>5 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 10 4 -1.0</_><_>3 9 5 2 2.0</_><_>8 11 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 12 5 4 -1.0</_><_>6 12 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 13 6 1 -1.0</_><_>7 13 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 3 3 -1.0</_><_>0 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 2 3 -1.0</_><_>10 8 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 3 3 -1.0</_><_>0 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 3 3 -1.0</_><_>8 6 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 1 6 -1.0</_><_>0 3 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 0 9 5 -1.0</_><_>9 0 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 1 6 -1.0</_><_>0 3 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 2 10 -1.0</_><_>1 0 1 5 2.0</_><_>2 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 4 5 10 -1.0</_><_>5 4 5 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 14 8 -1.0</_><_>1 7 14 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 6 -1.0</_><_>0 7 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 1 2 -1.0</_><_>4 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 3 4 -1.0</_><_>7 5 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 2 4 12 -1.0</_><_>10 2 2 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 2 3 -1.0</_><_>10 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 13 12 2 -1.0</_><_>4 13 6 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 1 12 -1.0</_><_>0 5 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 10 1 3 -1.0</_><_>15 11 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 14 8 -1.0</_><_>2 8 14 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 9 -1.0</_><_>0 8 6 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 3 6 6 -1.0</_><_>6 5 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 15 12 -1.0</_><_>0 6 15 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 15 7 -1.0</_><_>5 7 5 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 4 2 5 -1.0</_><_>13 4 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 4 3 -1.0</_><_>6 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 9 3 -1.0</_><_>7 8 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 4 6 -1.0</_><_>6 10 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 9 -1.0</_><_>2 5 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 6 3 -1.0</_><_>7 6 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 15 7 -1.0</_><_>6 2 5 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 1 3 -1.0</_><_>4 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 3 3 -1.0</_><_>4 7 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 1 2 -1.0</_><_>3 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 1 2 -1.0</_><_>3 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 1 3 -1.0</_><_>7 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 7 6 -1.0</_><_>4 9 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 3 15 -1.0</_><_>4 6 1 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 10 -1.0</_><_>12 5 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 12 -1.0</_><_>10 7 6 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 10 2 1 -1.0</_><_>10 10 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 3 9 12 -1.0</_><_>7 7 3 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 15 3 -1.0</_><_>5 7 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 14 6 -1.0</_><_>2 6 7 3 2.0</_><_>9 9 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 2 1 6 -1.0</_><_>15 2 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 3 5 -1.0</_><_>5 9 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 3 3 -1.0</_><_>5 8 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 10 4 -1.0</_><_>1 7 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 13 5 3 -1.0</_><_>11 14 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 14 8 -1.0</_><_>2 4 14 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 5 4 4 -1.0</_><_>9 5 2 2 2.0</_><_>11 7 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 4 9 -1.0</_><_>0 7 4 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 10 6 -1.0</_><_>4 5 5 3 2.0</_><_>9 8 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 3 3 -1.0</_><_>7 8 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 9 3 -1.0</_><_>7 8 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 3 1 -1.0</_><_>10 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 1 4 12 -1.0</_><_>12 5 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 10 -1.0</_><_>0 0 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 4 10 -1.0</_><_>11 5 2 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 12 14 4 -1.0</_><_>2 12 7 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 6 1 -1.0</_><_>5 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 1 3 -1.0</_><_>3 1 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 13 3 -1.0</_><_>1 9 13 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 1 3 -1.0</_><_>10 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 9 4 -1.0</_><_>5 3 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 3 1 6 -1.0</_><_>12 3 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 3 15 -1.0</_><_>6 0 1 15 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 6 6 3 -1.0</_><_>8 7 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 4 3 12 -1.0</_><_>13 8 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 10 6 -1.0</_><_>2 2 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 9 6 -1.0</_><_>1 9 9 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 4 6 -1.0</_><_>6 9 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 12 12 -1.0</_><_>4 4 4 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 5 6 -1.0</_><_>9 10 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 1 9 -1.0</_><_>0 4 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 2 3 -1.0</_><_>0 2 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 7 6 -1.0</_><_>4 9 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 2 3 -1.0</_><_>12 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 2 3 -1.0</_><_>12 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 3 8 -1.0</_><_>1 8 1 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 3 6 10 -1.0</_><_>8 3 3 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 6 2 -1.0</_><_>0 0 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 1 2 13 -1.0</_><_>7 1 1 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 11 3 -1.0</_><_>4 6 11 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 5 3 6 -1.0</_><_>9 5 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 2 9 -1.0</_><_>3 6 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 7 -1.0</_><_>3 6 5 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 1 8 -1.0</_><_>0 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 3 3 -1.0</_><_>3 10 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 3 3 -1.0</_><_>3 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 12 3 3 -1.0</_><_>3 12 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 12 14 -1.0</_><_>2 1 6 14 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 1 2 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 1 2 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 3 5 -1.0</_><_>8 6 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 5 12 -1.0</_><_>1 8 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 9 6 -1.0</_><_>3 10 9 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 1 8 -1.0</_><_>4 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 2 3 5 -1.0</_><_>14 2 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 1 3 -1.0</_><_>10 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 2 3 -1.0</_><_>0 2 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 15 9 -1.0</_><_>6 7 5 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 3 15 -1.0</_><_>2 5 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 3 2 6 -1.0</_><_>14 3 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 10 -1.0</_><_>0 4 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 2 3 -1.0</_><_>11 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 6 3 4 -1.0</_><_>13 6 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 3 3 -1.0</_><_>12 5 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 2 5 -1.0</_><_>4 9 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 3 3 -1.0</_><_>13 6 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 9 6 -1.0</_><_>3 9 9 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 4 3 -1.0</_><_>7 8 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 1 3 -1.0</_><_>11 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 12 3 -1.0</_><_>6 6 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 6 3 -1.0</_><_>0 8 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 1 2 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 6 -1.0</_><_>0 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 1 1 15 -1.0</_><_>15 6 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 9 4 -1.0</_><_>3 8 9 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 4 6 12 -1.0</_><_>7 8 2 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 5 6 2 -1.0</_><_>10 5 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 4 12 -1.0</_><_>10 0 2 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 14 13 2 -1.0</_><_>0 14 13 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 10 6 -1.0</_><_>2 7 5 3 2.0</_><_>7 10 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 12 6 -1.0</_><_>0 6 6 3 2.0</_><_>6 9 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 6 -1.0</_><_>0 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 12 1 3 -1.0</_><_>14 13 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 1 2 -1.0</_><_>14 0 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 9 11 6 -1.0</_><_>2 11 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 3 3 -1.0</_><_>7 7 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 2 4 -1.0</_><_>7 8 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 12 10 -1.0</_><_>3 6 12 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 2 1 8 -1.0</_><_>15 2 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 4 8 -1.0</_><_>6 7 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 6 -1.0</_><_>2 5 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 6 3 -1.0</_><_>4 4 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 3 2 -1.0</_><_>11 6 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 4 3 -1.0</_><_>1 1 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 9 6 -1.0</_><_>10 4 3 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 9 2 -1.0</_><_>9 4 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 3 5 -1.0</_><_>7 2 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 3 4 -1.0</_><_>7 4 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 2 4 -1.0</_><_>3 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 6 3 -1.0</_><_>4 9 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 4 6 -1.0</_><_>1 8 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 4 3 -1.0</_><_>2 8 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 9 6 1 -1.0</_><_>9 9 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 0 6 10 -1.0</_><_>9 0 3 5 2.0</_><_>12 5 3 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 13 14 3 -1.0</_><_>2 14 14 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 12 16 -1.0</_><_>3 0 12 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 12 -1.0</_><_>0 2 6 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 12 4 -1.0</_><_>3 8 6 2 2.0</_><_>9 10 6 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 3 8 -1.0</_><_>12 7 1 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 9 12 -1.0</_><_>10 7 3 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 10 1 4 -1.0</_><_>8 10 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 4 6 12 -1.0</_><_>7 8 2 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 11 6 -1.0</_><_>1 8 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 6 3 -1.0</_><_>2 2 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 4 4 -1.0</_><_>2 6 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 8 -1.0</_><_>15 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 3 12 -1.0</_><_>2 4 1 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 2 3 -1.0</_><_>1 3 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 1 2 -1.0</_><_>2 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 9 2 -1.0</_><_>3 8 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 3 6 -1.0</_><_>1 7 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 3 2 -1.0</_><_>4 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 9 3 6 -1.0</_><_>14 11 1 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 5 9 -1.0</_><_>0 6 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 6 9 -1.0</_><_>1 1 3 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 5 2 -1.0</_><_>5 8 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 8 3 -1.0</_><_>6 9 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 14 8 2 -1.0</_><_>8 14 8 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 3 3 -1.0</_><_>11 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 4 3 -1.0</_><_>10 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 10 12 3 -1.0</_><_>6 11 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 6 3 4 -1.0</_><_>8 6 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 2 10 -1.0</_><_>13 0 1 5 2.0</_><_>14 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 10 3 -1.0</_><_>4 6 10 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 2 2 -1.0</_><_>4 9 1 1 2.0</_><_>5 10 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 12 4 -1.0</_><_>2 8 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 8 15 -1.0</_><_>2 6 8 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 9 2 -1.0</_><_>6 7 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 6 2 4 -1.0</_><_>14 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 4 3 -1.0</_><_>6 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 5 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 3 1 -1.0</_><_>9 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 3 12 -1.0</_><_>11 5 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 4 1 -1.0</_><_>3 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 9 1 -1.0</_><_>6 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 4 12 -1.0</_><_>1 8 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 2 3 -1.0</_><_>4 9 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 2 12 -1.0</_><_>1 3 1 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 12 3 -1.0</_><_>4 7 4 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 9 3 1 -1.0</_><_>6 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 3 4 -1.0</_><_>7 8 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 4 3 -1.0</_><_>0 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 4 3 6 -1.0</_><_>12 4 1 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 4 15 -1.0</_><_>11 6 4 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 1 4 2 -1.0</_><_>12 1 2 1 2.0</_><_>14 2 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 4 2 -1.0</_><_>2 6 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 9 2 2 -1.0</_><_>10 9 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 6 1 -1.0</_><_>6 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 3 4 -1.0</_><_>8 7 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 3 1 -1.0</_><_>8 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 14 6 -1.0</_><_>1 8 14 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 3 3 -1.0</_><_>6 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 6 12 -1.0</_><_>0 5 6 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 6 4 -1.0</_><_>5 3 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 15 6 -1.0</_><_>5 5 5 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 3 -1.0</_><_>0 1 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 5 6 -1.0</_><_>11 6 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 1 3 -1.0</_><_>12 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 1 3 -1.0</_><_>12 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 9 3 -1.0</_><_>5 7 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 12 6 -1.0</_><_>3 6 6 3 2.0</_><_>9 9 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 12 4 -1.0</_><_>2 8 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 2 3 3 -1.0</_><_>13 3 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 12 4 2 -1.0</_><_>7 12 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 3 2 -1.0</_><_>7 9 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 6 4 -1.0</_><_>7 8 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 10 11 6 -1.0</_><_>4 12 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 0 7 3 -1.0</_><_>7 1 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 4 1 6 -1.0</_><_>13 6 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 14 8 -1.0</_><_>0 8 14 4 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 0 1 12 -1.0</_><_>0 4 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 5 3 -1.0</_><_>0 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 9 5 2 -1.0</_><_>10 9 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 5 3 -1.0</_><_>0 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 6 9 -1.0</_><_>0 5 6 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 16 4 -1.0</_><_>0 8 8 2 2.0</_><_>8 10 8 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 3 9 -1.0</_><_>6 6 1 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 12 10 -1.0</_><_>4 3 4 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 3 5 -1.0</_><_>3 4 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 3 8 -1.0</_><_>3 0 1 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 13 5 3 -1.0</_><_>1 14 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 5 3 -1.0</_><_>11 1 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 3 2 -1.0</_><_>4 5 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 0 6 6 -1.0</_><_>7 0 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 6 4 -1.0</_><_>3 6 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 4 2 -1.0</_><_>6 9 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 3 2 -1.0</_><_>7 7 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 5 2 11 -1.0</_><_>11 5 1 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 10 3 4 -1.0</_><_>8 10 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 11 3 3 -1.0</_><_>13 12 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 9 3 6 -1.0</_><_>10 9 1 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 2 12 -1.0</_><_>1 1 1 6 2.0</_><_>2 7 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 3 3 -1.0</_><_>0 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 9 7 -1.0</_><_>3 6 3 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 12 6 4 -1.0</_><_>7 12 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 6 3 -1.0</_><_>4 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 4 2 11 -1.0</_><_>13 4 1 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 14 10 2 -1.0</_><_>2 14 10 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 11 2 -1.0</_><_>1 8 11 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 3 4 -1.0</_><_>8 7 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 6 4 -1.0</_><_>1 5 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 3 4 -1.0</_><_>3 6 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 6 8 6 -1.0</_><_>8 6 8 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 13 8 2 -1.0</_><_>0 13 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 6 -1.0</_><_>12 5 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 10 -1.0</_><_>2 4 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 2 8 -1.0</_><_>7 8 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 2 4 -1.0</_><_>6 8 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 2 6 -1.0</_><_>4 6 1 3 2.0</_><_>5 9 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 7 4 -1.0</_><_>4 9 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 2 8 -1.0</_><_>7 8 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 1 2 -1.0</_><_>2 5 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 2 2 -1.0</_><_>2 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 1 6 -1.0</_><_>0 5 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 11 1 3 -1.0</_><_>13 12 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 13 2 3 -1.0</_><_>1 13 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 6 -1.0</_><_>0 6 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 3 4 -1.0</_><_>2 4 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 3 3 -1.0</_><_>6 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 7 3 -1.0</_><_>5 6 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 6 1 -1.0</_><_>12 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 4 2 9 -1.0</_><_>13 7 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 2 1 12 -1.0</_><_>13 6 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 9 10 -1.0</_><_>2 6 9 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 3 4 -1.0</_><_>4 9 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 2 6 -1.0</_><_>0 9 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 5 3 -1.0</_><_>9 9 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 6 13 -1.0</_><_>8 2 2 13 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 2 12 -1.0</_><_>10 4 2 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 8 5 -1.0</_><_>3 5 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 3 9 9 -1.0</_><_>7 6 3 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 12 11 -1.0</_><_>3 5 6 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 11 3 3 -1.0</_><_>3 12 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 1 2 15 -1.0</_><_>7 6 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 6 3 -1.0</_><_>7 7 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 4 7 -1.0</_><_>0 3 2 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 3 9 -1.0</_><_>0 6 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 3 2 12 -1.0</_><_>14 3 1 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 3 -1.0</_><_>6 8 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 3 3 -1.0</_><_>7 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 10 10 -1.0</_><_>6 5 5 5 2.0</_><_>11 10 5 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 1 3 -1.0</_><_>4 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 6 2 -1.0</_><_>8 5 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 3 2 6 -1.0</_><_>12 3 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 3 3 -1.0</_><_>9 9 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 3 15 -1.0</_><_>11 6 1 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 2 2 -1.0</_><_>2 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 2 2 -1.0</_><_>2 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 15 7 -1.0</_><_>6 6 5 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 4 7 -1.0</_><_>1 2 2 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 10 2 1 -1.0</_><_>9 10 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 10 3 -1.0</_><_>3 8 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 9 6 -1.0</_><_>4 9 3 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 9 -1.0</_><_>12 1 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 9 3 -1.0</_><_>2 7 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 10 4 6 -1.0</_><_>9 12 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 2 6 6 -1.0</_><_>9 2 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 10 2 4 -1.0</_><_>6 10 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 4 6 -1.0</_><_>0 3 2 3 2.0</_><_>2 6 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 2 3 -1.0</_><_>10 9 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 7 2 4 -1.0</_><_>14 7 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 12 6 -1.0</_><_>3 9 6 3 2.0</_><_>9 12 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 1 1 15 -1.0</_><_>15 6 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 5 8 -1.0</_><_>1 3 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 9 6 -1.0</_><_>5 5 3 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 6 2 -1.0</_><_>7 7 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 5 3 4 -1.0</_><_>10 5 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 8 -1.0</_><_>3 6 5 4 2.0</_><_>8 10 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 4 -1.0</_><_>0 4 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 6 1 -1.0</_><_>4 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 4 3 -1.0</_><_>10 6 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 0 2 4 -1.0</_><_>8 0 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 0 3 8 -1.0</_><_>6 0 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 12 1 -1.0</_><_>0 2 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 11 10 -1.0</_><_>5 6 11 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 4 4 -1.0</_><_>6 9 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 4 15 -1.0</_><_>4 6 4 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 4 3 -1.0</_><_>10 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 4 3 -1.0</_><_>10 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 9 1 3 -1.0</_><_>15 10 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 6 8 -1.0</_><_>2 3 2 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 6 2 -1.0</_><_>4 6 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 4 15 -1.0</_><_>2 6 4 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 7 -1.0</_><_>2 2 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 15 4 -1.0</_><_>6 7 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 4 3 -1.0</_><_>6 9 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 4 6 -1.0</_><_>6 10 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 3 2 -1.0</_><_>6 8 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 12 9 3 -1.0</_><_>7 12 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 13 6 2 -1.0</_><_>3 13 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 5 3 -1.0</_><_>4 9 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 4 2 12 -1.0</_><_>14 8 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 8 -1.0</_><_>10 3 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 12 1 2 -1.0</_><_>4 12 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 2 4 -1.0</_><_>0 3 1 2 2.0</_><_>1 5 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 3 3 -1.0</_><_>3 9 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 1 4 -1.0</_><_>0 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 12 10 -1.0</_><_>4 1 4 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 3 15 -1.0</_><_>13 5 1 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 8 2 -1.0</_><_>3 3 8 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 2 3 4 -1.0</_><_>13 2 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 9 2 -1.0</_><_>6 4 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 2 5 -1.0</_><_>2 4 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 3 13 -1.0</_><_>7 2 1 13 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 10 4 4 -1.0</_><_>3 10 2 2 2.0</_><_>5 12 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 10 1 3 -1.0</_><_>11 11 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 5 10 -1.0</_><_>3 4 5 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 6 -1.0</_><_>12 3 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 10 8 -1.0</_><_>3 5 5 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 14 12 -1.0</_><_>2 4 7 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 9 6 -1.0</_><_>6 7 3 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 5 6 -1.0</_><_>4 9 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 13 12 -1.0</_><_>2 8 13 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 4 8 -1.0</_><_>5 7 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 4 9 -1.0</_><_>0 5 2 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 4 1 -1.0</_><_>8 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 8 -1.0</_><_>14 1 1 4 2.0</_><_>15 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 2 2 -1.0</_><_>4 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 2 3 -1.0</_><_>5 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 15 12 -1.0</_><_>6 7 5 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 4 3 -1.0</_><_>12 6 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 2 10 -1.0</_><_>3 4 1 5 2.0</_><_>4 9 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 5 3 -1.0</_><_>11 8 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 6 1 -1.0</_><_>4 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 2 8 -1.0</_><_>13 5 1 4 2.0</_><_>14 9 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 2 2 -1.0</_><_>2 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 3 8 4 -1.0</_><_>4 3 8 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 10 2 2 -1.0</_><_>8 10 1 1 2.0</_><_>9 11 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 5 3 -1.0</_><_>1 8 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 9 3 -1.0</_><_>3 8 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 7 6 3 -1.0</_><_>8 8 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 5 6 -1.0</_><_>5 9 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 9 6 -1.0</_><_>4 11 9 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 7 3 2 -1.0</_><_>9 7 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 2 8 -1.0</_><_>0 1 1 4 2.0</_><_>1 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 7 15 -1.0</_><_>2 6 7 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 3 2 -1.0</_><_>8 7 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 10 6 6 -1.0</_><_>10 12 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 3 4 -1.0</_><_>5 8 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 15 3 -1.0</_><_>6 7 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 8 1 3 -1.0</_><_>15 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 5 6 -1.0</_><_>11 5 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 3 2 -1.0</_><_>11 7 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 3 3 -1.0</_><_>10 7 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 1 3 -1.0</_><_>5 1 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 11 2 4 -1.0</_><_>0 11 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 9 6 -1.0</_><_>6 1 3 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 6 6 -1.0</_><_>2 3 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 3 2 4 -1.0</_><_>5 3 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 6 16 -1.0</_><_>12 0 2 16 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 3 2 -1.0</_><_>10 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 4 3 -1.0</_><_>2 1 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 14 11 -1.0</_><_>1 1 7 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 10 4 1 -1.0</_><_>6 10 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 1 8 -1.0</_><_>1 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 8 3 -1.0</_><_>3 9 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 3 4 -1.0</_><_>7 8 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 2 6 -1.0</_><_>2 0 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 3 3 -1.0</_><_>6 8 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 6 5 -1.0</_><_>1 5 3 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 12 3 -1.0</_><_>2 8 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 2 9 -1.0</_><_>11 6 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 2 -1.0</_><_>0 2 1 1 2.0</_><_>1 3 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 15 8 -1.0</_><_>6 7 5 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 5 4 -1.0</_><_>5 8 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 3 6 -1.0</_><_>1 7 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 4 4 -1.0</_><_>1 0 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 6 3 -1.0</_><_>3 7 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 9 1 -1.0</_><_>8 5 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 14 16 2 -1.0</_><_>0 14 16 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 3 2 -1.0</_><_>10 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 12 3 3 -1.0</_><_>12 13 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 2 -1.0</_><_>14 2 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 11 3 3 -1.0</_><_>3 12 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 3 1 6 -1.0</_><_>15 5 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 3 6 12 -1.0</_><_>8 3 3 6 2.0</_><_>11 9 3 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 1 3 -1.0</_><_>6 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 2 2 -1.0</_><_>11 6 1 1 2.0</_><_>12 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 3 3 -1.0</_><_>10 7 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 4 6 -1.0</_><_>6 6 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 6 5 -1.0</_><_>5 1 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 3 1 6 -1.0</_><_>15 5 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 7 -1.0</_><_>0 5 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 6 3 -1.0</_><_>1 2 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 7 3 6 -1.0</_><_>9 9 1 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 6 3 -1.0</_><_>9 9 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 3 3 -1.0</_><_>0 1 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 14 6 -1.0</_><_>0 6 7 3 2.0</_><_>7 9 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 14 16 2 -1.0</_><_>0 14 8 1 2.0</_><_>8 15 8 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 8 1 3 -1.0</_><_>15 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 1 6 -1.0</_><_>5 5 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 1 4 -1.0</_><_>7 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 15 15 -1.0</_><_>0 6 15 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 7 4 4 -1.0</_><_>8 7 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 4 4 6 -1.0</_><_>12 4 2 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 5 3 -1.0</_><_>5 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 5 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 4 6 -1.0</_><_>4 7 2 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 2 3 -1.0</_><_>5 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 4 3 -1.0</_><_>2 8 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 6 1 -1.0</_><_>9 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 3 3 -1.0</_><_>3 9 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 15 3 -1.0</_><_>5 6 5 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 9 14 2 -1.0</_><_>1 9 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 14 13 -1.0</_><_>1 0 7 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 2 7 -1.0</_><_>3 1 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 2 11 -1.0</_><_>1 2 1 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 12 4 -1.0</_><_>7 8 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 10 3 1 -1.0</_><_>4 10 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 14 12 2 -1.0</_><_>1 14 12 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 8 1 4 -1.0</_><_>15 8 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 5 3 -1.0</_><_>6 8 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 6 12 -1.0</_><_>0 7 6 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 2 2 -1.0</_><_>10 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 3 12 -1.0</_><_>13 5 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 0 1 8 -1.0</_><_>15 0 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 4 7 -1.0</_><_>1 3 2 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 9 2 -1.0</_><_>4 5 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 2 1 -1.0</_><_>7 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 4 3 -1.0</_><_>1 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 1 3 -1.0</_><_>1 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 10 2 6 -1.0</_><_>7 12 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 10 1 4 -1.0</_><_>7 10 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 10 6 -1.0</_><_>3 5 5 3 2.0</_><_>8 8 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 14 8 -1.0</_><_>0 5 7 4 2.0</_><_>7 9 7 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 6 3 -1.0</_><_>6 5 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 13 2 3 -1.0</_><_>13 14 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 10 16 6 -1.0</_><_>0 10 8 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 3 1 -1.0</_><_>4 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 2 2 -1.0</_><_>6 9 2 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>7 8 4 6 -1.0</_><_>7 10 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 1 10 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 9 3 4 -1.0</_><_>11 9 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 10 3 1 -1.0</_><_>4 10 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 15 8 -1.0</_><_>0 6 15 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 3 5 -1.0</_><_>7 8 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 3 3 7 -1.0</_><_>6 3 1 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 2 10 -1.0</_><_>5 6 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 15 10 1 -1.0</_><_>6 15 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 11 -1.0</_><_>12 5 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 8 3 2 -1.0</_><_>12 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 2 3 -1.0</_><_>11 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 3 3 -1.0</_><_>12 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 4 7 10 -1.0</_><_>8 4 7 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 3 4 -1.0</_><_>12 6 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 6 12 -1.0</_><_>12 4 2 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 3 8 -1.0</_><_>3 0 1 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 3 9 -1.0</_><_>13 8 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 3 3 -1.0</_><_>2 1 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 3 15 -1.0</_><_>13 0 1 15 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 3 9 -1.0</_><_>5 6 1 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 8 5 -1.0</_><_>4 5 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 12 2 4 -1.0</_><_>0 12 1 2 2.0</_><_>1 14 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 12 -1.0</_><_>2 4 2 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 6 -1.0</_><_>14 7 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 11 3 3 -1.0</_><_>4 11 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 3 2 -1.0</_><_>11 1 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 4 3 -1.0</_><_>1 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 12 -1.0</_><_>0 4 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 6 12 -1.0</_><_>3 5 2 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 9 4 4 -1.0</_><_>1 9 2 2 2.0</_><_>3 11 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 4 2 6 -1.0</_><_>8 6 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 15 3 -1.0</_><_>5 6 5 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 12 3 -1.0</_><_>8 7 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 3 3 6 -1.0</_><_>7 3 1 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 4 6 -1.0</_><_>11 7 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 6 15 -1.0</_><_>0 6 6 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 13 2 2 -1.0</_><_>13 13 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 10 5 3 -1.0</_><_>4 11 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 10 8 2 -1.0</_><_>3 10 8 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 14 8 -1.0</_><_>1 8 14 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 9 15 -1.0</_><_>6 6 3 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 2 10 -1.0</_><_>1 0 1 5 2.0</_><_>2 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 3 4 7 -1.0</_><_>12 3 2 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 3 -1.0</_><_>6 8 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 15 -1.0</_><_>0 5 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 9 3 -1.0</_><_>3 4 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 16 6 -1.0</_><_>0 7 8 3 2.0</_><_>8 10 8 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 2 6 -1.0</_><_>12 8 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 2 2 -1.0</_><_>11 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 2 2 -1.0</_><_>4 6 1 1 2.0</_><_>5 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 12 7 -1.0</_><_>2 5 6 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 9 -1.0</_><_>0 0 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 0 2 10 -1.0</_><_>11 0 1 5 2.0</_><_>12 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 11 4 3 -1.0</_><_>7 11 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 8 6 -1.0</_><_>1 6 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 2 4 -1.0</_><_>0 6 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 3 3 -1.0</_><_>5 9 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 5 6 -1.0</_><_>5 9 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 10 2 6 -1.0</_><_>7 10 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 10 16 1 -1.0</_><_>0 10 8 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 5 3 -1.0</_><_>5 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 8 3 -1.0</_><_>5 2 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 1 2 -1.0</_><_>3 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 2 1 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 12 6 -1.0</_><_>0 7 6 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 8 3 -1.0</_><_>2 7 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 9 11 6 -1.0</_><_>2 11 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 3 3 -1.0</_><_>9 9 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 7 3 3 -1.0</_><_>8 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 2 -1.0</_><_>0 2 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 11 -1.0</_><_>2 4 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 3 6 -1.0</_><_>9 10 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 4 6 -1.0</_><_>10 5 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 4 12 -1.0</_><_>2 2 2 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 9 3 -1.0</_><_>0 1 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 6 5 -1.0</_><_>6 1 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 12 4 4 -1.0</_><_>3 12 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 2 5 12 -1.0</_><_>11 6 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 3 10 -1.0</_><_>2 1 3 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 1 6 -1.0</_><_>4 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 3 6 -1.0</_><_>3 8 1 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 2 2 -1.0</_><_>4 6 1 1 2.0</_><_>5 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 12 8 -1.0</_><_>3 3 6 4 2.0</_><_>9 7 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 6 2 -1.0</_><_>7 8 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 3 4 -1.0</_><_>6 5 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 6 4 -1.0</_><_>3 6 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 9 15 -1.0</_><_>6 6 3 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 5 4 -1.0</_><_>3 0 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 12 9 1 -1.0</_><_>5 12 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 15 9 -1.0</_><_>5 7 5 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 2 6 8 -1.0</_><_>9 2 3 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 5 4 1 -1.0</_><_>9 5 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 3 2 -1.0</_><_>13 1 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 3 4 -1.0</_><_>8 7 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 12 1 2 -1.0</_><_>15 12 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 3 2 8 -1.0</_><_>11 3 1 4 2.0</_><_>12 7 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 2 6 -1.0</_><_>11 1 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 8 14 -1.0</_><_>5 0 4 14 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 12 11 -1.0</_><_>8 0 4 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 4 2 -1.0</_><_>1 2 2 1 2.0</_><_>3 3 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 10 6 -1.0</_><_>3 4 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 3 6 -1.0</_><_>6 8 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 5 3 1 -1.0</_><_>10 5 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 3 5 -1.0</_><_>8 6 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 9 2 2 -1.0</_><_>8 9 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 3 9 13 -1.0</_><_>9 3 3 13 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 10 3 -1.0</_><_>4 8 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 11 2 4 -1.0</_><_>14 11 1 2 2.0</_><_>15 13 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 7 6 -1.0</_><_>7 8 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 8 3 1 -1.0</_><_>13 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 5 -1.0</_><_>2 4 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 9 3 -1.0</_><_>7 6 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 3 3 -1.0</_><_>6 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 4 3 6 -1.0</_><_>13 6 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 5 1 6 -1.0</_><_>15 5 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 12 2 -1.0</_><_>2 0 12 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 9 4 -1.0</_><_>1 0 9 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 5 9 -1.0</_><_>0 7 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 12 4 -1.0</_><_>8 5 4 4 3.0</_></rects><tilted>0</tilted></_>
   </features>
 </cascade>
 </opencv_storage>
