@@ -10,7 +10,14 @@ import pytest
 from conftest import MascCli
 from masc.sim.registry import RunOptions, discover, execute
 
-WALL_KEYS = {"fps", "detection_stage_ms", "tracking_stage_fps", "wall_time_s"}
+WALL_KEYS = {
+    "fps",
+    "detection_stage_ms",
+    "tracking_stage_fps",
+    "detection_stage_ms_cpu",
+    "tracking_stage_fps_cpu",
+    "wall_time_s",
+}
 
 
 def _short_yaml(tmp_path: Path, frames: int = 30) -> Path:
