@@ -74,3 +74,9 @@ def test_feature_matrix_equals_direct_rect_sums() -> None:
     for j, f in enumerate(feats):
         direct = sum(wt * p[:, y : y + h, x : x + w].astype(float).sum(axis=(1, 2)) for x, y, w, h, wt in f.rects)
         np.testing.assert_allclose(raw[:, j], direct, rtol=1e-6, atol=1e-3)
+
+
+def test_training_is_reproducible_from_the_preset(tiny: tuple[haar.Cascade, Path, train.TrainReport]) -> None:
+    cascade, path, _ = tiny
+    again, _ = train.train(train.preset("tiny"))
+    assert haar.cascade_to_xml(again) == path.read_text(encoding="utf-8")
