@@ -69,7 +69,8 @@ def detection_set(det: CascadeDetector, cfg: DetUAVConfig, n_pos: int, n_empty: 
         "precision_s1": s1["precision"],
         "recall_s1": s1["recall"],
         "fp_per_frame_s1": s1["fp_per_frame"],
-        "full_frame_detection_ms": float(np.median(times) * 1e3),
+        "full_frame_detection_ms": float(np.median(cpu) * 1e3),
+        "full_frame_detection_wall_ms": float(np.median(times) * 1e3),
         "n_truth": s2["n_truth"],
         "n_frames": s2["n_frames"],
     }
@@ -80,18 +81,11 @@ def tracking_video(classifier: Path, cfg: DetUAVConfig, n_frames: int, seed: int
         v = Path(tmp) / "held_out.avi"
         synth.write_video(v, synth.VideoSpec(n_frames=n_frames, size_px=(20.0, 90.0)), make_rng(seed))
         _, m = pipeline.run_source(v, classifier, cfg, Path(tmp), evaluate=False)
-    return {
-        k: m[k]
-        for k in (
-            "success_rate",
-            "mean_iou",
-            "median_centre_error_px",
-            "tracking_stage_fps",
-            "frames_stage1",
-            "frames_stage2",
-            "losses",
-        )
-    }
+    keys = ("success_rate", "mean_iou", "median_centre_error_px", "frames_stage1", "frames_stage2", "losses")
+    out = {k: m[k] for k in keys}
+    out["tracking_stage_fps"] = m["tracking_stage_fps_cpu"]
+    out["tracking_stage_wall_fps"] = m["tracking_stage_fps"]
+    return out
 
 
 def geolocation(n_runs: int, seed: int) -> dict[str, Any]:
@@ -136,6 +130,9 @@ def main() -> None:
         "precision_s1",
         "recall_s1",
         "fp_per_frame_s2",
+        "full_frame_detection_wall_ms",
+        "tracking_stage_wall_fps",
+        "mean_iou",
         "geolocation_rmse_two_uavs_ci_m",
         "geolocation_rmse_two_uavs_triangulation_m",
     ]:
