@@ -60,7 +60,7 @@ class CascadeDetector:
         self.path = str(xml_path)
         try:
             self.cc = cv2.CascadeClassifier(self.path)
-        except cv2.error as err:
+        except (cv2.error, SystemError) as err:  # malformed XML surfaces as SystemError in the bindings
             raise InputFileError(f"{xml_path}: cannot load the classifier ({str(err).strip()[:200]})") from None
         if self.cc.empty():
             raise InputFileError(f"{xml_path}: not a loadable OpenCV cascade classifier (missing or corrupt)")
