@@ -284,11 +284,13 @@ def mine_negatives(
         gray, boxes = frames.next()
         scales = pyramid_scales((gray.shape[1], gray.shape[0]), (win, win), preset.mine_scale_factor, win, 220)
         if cc is not None:
-            rects = cc.detectMultiScale(gray, preset.mine_scale_factor, 0, 0, (win, win), (220, 220))
+            rects = np.asarray(cc.detectMultiScale(gray, preset.mine_scale_factor, 0, 0, (win, win), (220, 220)))
+            rects = rects.reshape(-1, 4)
+            rects = rects[np.lexsort((rects[:, 0], rects[:, 1], rects[:, 2]))]  # OpenCV's order varies with threads
             widths = {round(win * sc): sc for sc in scales}
             cand: list[np.ndarray] = []
             levels: dict[float, np.ndarray] = {}
-            for x, y, w, _h in np.asarray(rects).reshape(-1, 4):
+            for x, y, w, _h in rects:
                 sc = widths.get(int(w))
                 if sc is None or any(synth.iou((x, y, w, w), b) >= preset.neg_iou for b in boxes):
                     continue
