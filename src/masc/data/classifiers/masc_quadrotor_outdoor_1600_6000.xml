@@ -266,2817 +266,2853 @@
       </weakClassifiers></_>
     <!-- stage 4 -->
     <_>
-      <maxWeakCount>27</maxWeakCount>
-      <stageThreshold>-1.61090779</stageThreshold>
+      <maxWeakCount>33</maxWeakCount>
+      <stageThreshold>-1.59981275</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 74 -0.252492249</internalNodes>
-          <leafValues>0.716387987 -0.62815249</leafValues></_>
+          <internalNodes>0 -1 74 -0.249560684</internalNodes>
+          <leafValues>0.719354391 -0.634246707</leafValues></_>
         <_>
-          <internalNodes>0 -1 75 -0.156632498</internalNodes>
-          <leafValues>0.460086286 -0.445201546</leafValues></_>
+          <internalNodes>0 -1 75 -0.121230587</internalNodes>
+          <leafValues>0.413845807 -0.520246863</leafValues></_>
         <_>
-          <internalNodes>0 -1 76 -0.00562369265</internalNodes>
-          <leafValues>0.300322503 -0.386937708</leafValues></_>
+          <internalNodes>0 -1 76 -0.00609022193</internalNodes>
+          <leafValues>0.285681307 -0.38033402</leafValues></_>
         <_>
-          <internalNodes>0 -1 77 -0.528959513</internalNodes>
-          <leafValues>0.589146912 -0.164692089</leafValues></_>
+          <internalNodes>0 -1 77 -0.528833151</internalNodes>
+          <leafValues>0.566676438 -0.165986642</leafValues></_>
         <_>
-          <internalNodes>0 -1 78 -0.0210256092</internalNodes>
-          <leafValues>-0.438434899 0.201559201</leafValues></_>
+          <internalNodes>0 -1 78 -0.0227011237</internalNodes>
+          <leafValues>-0.447609484 0.184029222</leafValues></_>
         <_>
-          <internalNodes>0 -1 79 -0.00152736937</internalNodes>
-          <leafValues>0.217652455 -0.27972427</leafValues></_>
+          <internalNodes>0 -1 79 0.0973700881</internalNodes>
+          <leafValues>0.0936008468 -0.619221628</leafValues></_>
         <_>
-          <internalNodes>0 -1 80 -0.000177272304</internalNodes>
-          <leafValues>0.241630018 -0.238777086</leafValues></_>
+          <internalNodes>0 -1 80 -0.107784331</internalNodes>
+          <leafValues>-0.57489711 0.100007743</leafValues></_>
         <_>
-          <internalNodes>0 -1 81 -0.1065007</internalNodes>
-          <leafValues>-0.55963701 0.10909339</leafValues></_>
+          <internalNodes>0 -1 81 -0.000182369957</internalNodes>
+          <leafValues>0.247154385 -0.260714352</leafValues></_>
         <_>
-          <internalNodes>0 -1 82 0.0962333679</internalNodes>
-          <leafValues>0.100845583 -0.647566915</leafValues></_>
+          <internalNodes>0 -1 82 -0.00161908078</internalNodes>
+          <leafValues>0.224457666 -0.27947399</leafValues></_>
         <_>
-          <internalNodes>0 -1 83 0.00431641424</internalNodes>
-          <leafValues>-0.205485925 0.232469633</leafValues></_>
+          <internalNodes>0 -1 83 -0.00600065291</internalNodes>
+          <leafValues>-0.528054178 0.0821163505</leafValues></_>
         <_>
-          <internalNodes>0 -1 84 0.000491464161</internalNodes>
-          <leafValues>-0.163862333 0.276440978</leafValues></_>
+          <internalNodes>0 -1 84 0.0162499025</internalNodes>
+          <leafValues>0.085873656 -0.474131346</leafValues></_>
         <_>
-          <internalNodes>0 -1 85 -0.00395417307</internalNodes>
-          <leafValues>-0.711065531 0.059771616</leafValues></_>
+          <internalNodes>0 -1 85 -0.000962690334</internalNodes>
+          <leafValues>0.269703567 -0.165970609</leafValues></_>
         <_>
-          <internalNodes>0 -1 86 -0.00100935553</internalNodes>
-          <leafValues>0.274059087 -0.16605334</leafValues></_>
+          <internalNodes>0 -1 86 0.00128389092</internalNodes>
+          <leafValues>-0.298322856 0.156479314</leafValues></_>
         <_>
-          <internalNodes>0 -1 87 0.0018090778</internalNodes>
-          <leafValues>-0.30894348 0.163282782</leafValues></_>
+          <internalNodes>0 -1 87 -0.0465919003</internalNodes>
+          <leafValues>-0.603796482 0.0817960277</leafValues></_>
         <_>
-          <internalNodes>0 -1 88 0.0364630446</internalNodes>
-          <leafValues>-0.0711599886 0.574959815</leafValues></_>
+          <internalNodes>0 -1 88 -0.00383602595</internalNodes>
+          <leafValues>-0.696977198 0.0490492918</leafValues></_>
         <_>
-          <internalNodes>0 -1 89 -0.0155971581</internalNodes>
-          <leafValues>0.338276684 -0.13023439</leafValues></_>
+          <internalNodes>0 -1 89 -0.0156778377</internalNodes>
+          <leafValues>0.295972347 -0.136942834</leafValues></_>
         <_>
-          <internalNodes>0 -1 90 0.00183136889</internalNodes>
-          <leafValues>-0.169529065 0.270206988</leafValues></_>
+          <internalNodes>0 -1 90 0.0156524181</internalNodes>
+          <leafValues>-0.0983529314 0.430593878</leafValues></_>
         <_>
-          <internalNodes>0 -1 91 0.0248484109</internalNodes>
-          <leafValues>-0.0776488259 0.575454175</leafValues></_>
+          <internalNodes>0 -1 91 -0.00287267333</internalNodes>
+          <leafValues>0.333510786 -0.111881591</leafValues></_>
         <_>
-          <internalNodes>0 -1 92 0.0121073117</internalNodes>
-          <leafValues>0.111444905 -0.353143841</leafValues></_>
+          <internalNodes>0 -1 92 0.00527353771</internalNodes>
+          <leafValues>-0.171732441 0.258484304</leafValues></_>
         <_>
-          <internalNodes>0 -1 93 0.00228542765</internalNodes>
-          <leafValues>0.0657393038 -0.511060536</leafValues></_>
+          <internalNodes>0 -1 93 0.0330702737</internalNodes>
+          <leafValues>-0.063719511 0.560591578</leafValues></_>
         <_>
-          <internalNodes>0 -1 94 -0.0554638356</internalNodes>
-          <leafValues>-0.565496743 0.0584085062</leafValues></_>
+          <internalNodes>0 -1 94 -0.00379144726</internalNodes>
+          <leafValues>0.208765194 -0.188371882</leafValues></_>
         <_>
-          <internalNodes>0 -1 95 -0.00269654649</internalNodes>
-          <leafValues>0.331813723 -0.126982629</leafValues></_>
+          <internalNodes>0 -1 95 0.00236329064</internalNodes>
+          <leafValues>-0.197958395 0.189536154</leafValues></_>
         <_>
-          <internalNodes>0 -1 96 0.00195285655</internalNodes>
-          <leafValues>-0.208968267 0.213347733</leafValues></_>
+          <internalNodes>0 -1 96 0.0469672754</internalNodes>
+          <leafValues>0.076451391 -0.424211681</leafValues></_>
         <_>
-          <internalNodes>0 -1 97 0.0083754044</internalNodes>
-          <leafValues>0.0572177246 -0.559515655</leafValues></_>
+          <internalNodes>0 -1 97 -0.00188001746</internalNodes>
+          <leafValues>0.226158872 -0.144738108</leafValues></_>
         <_>
-          <internalNodes>0 -1 98 -0.0048861606</internalNodes>
-          <leafValues>0.161999747 -0.210409269</leafValues></_>
+          <internalNodes>0 -1 98 0.0020443562</internalNodes>
+          <leafValues>0.0537780821 -0.572447002</leafValues></_>
         <_>
-          <internalNodes>0 -1 99 -0.0723941475</internalNodes>
-          <leafValues>-0.352647215 0.0895490274</leafValues></_>
+          <internalNodes>0 -1 99 -0.0001141088</internalNodes>
+          <leafValues>0.193129271 -0.165971041</leafValues></_>
         <_>
-          <internalNodes>0 -1 100 -0.0114570875</internalNodes>
-          <leafValues>0.118786059 -0.264861643</leafValues></_>
+          <internalNodes>0 -1 100 -0.000583818066</internalNodes>
+          <leafValues>0.238581896 -0.116094835</leafValues></_>
+        <_>
+          <internalNodes>0 -1 101 -0.0107523538</internalNodes>
+          <leafValues>0.114257216 -0.253558636</leafValues></_>
+        <_>
+          <internalNodes>0 -1 102 -0.271418661</internalNodes>
+          <leafValues>-0.763989627 0.0412618406</leafValues></_>
+        <_>
+          <internalNodes>0 -1 103 -0.0154282283</internalNodes>
+          <leafValues>-0.294425309 0.10967835</leafValues></_>
+        <_>
+          <internalNodes>0 -1 104 -0.377500832</internalNodes>
+          <leafValues>0.564094484 -0.06491445</leafValues></_>
+        <_>
+          <internalNodes>0 -1 105 -0.0246406496</internalNodes>
+          <leafValues>0.404644728 -0.0667883605</leafValues></_>
+        <_>
+          <internalNodes>0 -1 106 0.000980649376</internalNodes>
+          <leafValues>-0.116564319 0.248752385</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 5 -->
     <_>
-      <maxWeakCount>27</maxWeakCount>
-      <stageThreshold>-1.78777575</stageThreshold>
+      <maxWeakCount>25</maxWeakCount>
+      <stageThreshold>-1.75029957</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 101 -0.206874132</internalNodes>
-          <leafValues>0.843874931 -0.671217501</leafValues></_>
+          <internalNodes>0 -1 107 -0.207017064</internalNodes>
+          <leafValues>0.822710574 -0.666302204</leafValues></_>
         <_>
-          <internalNodes>0 -1 102 -0.053016156</internalNodes>
-          <leafValues>0.733634055 -0.37461853</leafValues></_>
+          <internalNodes>0 -1 108 -0.093581602</internalNodes>
+          <leafValues>0.562905252 -0.497064263</leafValues></_>
         <_>
-          <internalNodes>0 -1 103 -0.0586029962</internalNodes>
-          <leafValues>0.388555527 -0.384890258</leafValues></_>
+          <internalNodes>0 -1 109 -0.0649174005</internalNodes>
+          <leafValues>0.619643688 -0.213351443</leafValues></_>
         <_>
-          <internalNodes>0 -1 104 -0.26534614</internalNodes>
-          <leafValues>0.764857948 -0.118462197</leafValues></_>
+          <internalNodes>0 -1 110 -0.0178221315</internalNodes>
+          <leafValues>0.461517841 -0.130467802</leafValues></_>
         <_>
-          <internalNodes>0 -1 105 0.0117435697</internalNodes>
-          <leafValues>-0.119301446 0.474050909</leafValues></_>
+          <internalNodes>0 -1 111 0.0042279819</internalNodes>
+          <leafValues>-0.157717124 0.350714594</leafValues></_>
         <_>
-          <internalNodes>0 -1 106 0.0137151107</internalNodes>
-          <leafValues>-0.108682707 0.454803348</leafValues></_>
+          <internalNodes>0 -1 112 0.0132831931</internalNodes>
+          <leafValues>-0.115766697 0.435006529</leafValues></_>
         <_>
-          <internalNodes>0 -1 107 -0.013040999</internalNodes>
-          <leafValues>0.524595499 -0.105314113</leafValues></_>
+          <internalNodes>0 -1 113 -0.0110257193</internalNodes>
+          <leafValues>0.324974656 -0.168565094</leafValues></_>
         <_>
-          <internalNodes>0 -1 108 0.00729960203</internalNodes>
-          <leafValues>-0.215484858 0.219804659</leafValues></_>
+          <internalNodes>0 -1 114 0.00351148145</internalNodes>
+          <leafValues>-0.104999073 0.465811849</leafValues></_>
         <_>
-          <internalNodes>0 -1 109 0.00603135489</internalNodes>
-          <leafValues>-0.277404696 0.193190292</leafValues></_>
+          <internalNodes>0 -1 115 0.001544461</internalNodes>
+          <leafValues>0.102704577 -0.577398062</leafValues></_>
         <_>
-          <internalNodes>0 -1 110 -0.00102496729</internalNodes>
-          <leafValues>0.313794613 -0.178381428</leafValues></_>
+          <internalNodes>0 -1 116 0.0120833833</internalNodes>
+          <leafValues>-0.173842058 0.290758222</leafValues></_>
         <_>
-          <internalNodes>0 -1 111 -0.0201157369</internalNodes>
-          <leafValues>0.433316231 -0.122384012</leafValues></_>
+          <internalNodes>0 -1 117 0.000798748631</internalNodes>
+          <leafValues>0.0853585601 -0.536203384</leafValues></_>
         <_>
-          <internalNodes>0 -1 112 -0.00602037087</internalNodes>
-          <leafValues>0.391830176 -0.136080563</leafValues></_>
+          <internalNodes>0 -1 118 -0.00135150878</internalNodes>
+          <leafValues>0.315508813 -0.155097499</leafValues></_>
         <_>
-          <internalNodes>0 -1 113 -0.00211159931</internalNodes>
-          <leafValues>-0.753384352 0.0582369752</leafValues></_>
+          <internalNodes>0 -1 119 -0.00211401051</internalNodes>
+          <leafValues>0.374780416 -0.108000971</leafValues></_>
         <_>
-          <internalNodes>0 -1 114 -0.0121577624</internalNodes>
-          <leafValues>0.510927141 -0.0919813886</leafValues></_>
+          <internalNodes>0 -1 120 0.0528031439</internalNodes>
+          <leafValues>-0.18168284 0.29374364</leafValues></_>
         <_>
-          <internalNodes>0 -1 115 0.00170852733</internalNodes>
-          <leafValues>0.116576925 -0.383093357</leafValues></_>
+          <internalNodes>0 -1 121 0.00506740902</internalNodes>
+          <leafValues>-0.219016716 0.192308351</leafValues></_>
         <_>
-          <internalNodes>0 -1 116 -0.00391052477</internalNodes>
-          <leafValues>0.453800052 -0.100450926</leafValues></_>
+          <internalNodes>0 -1 122 0.00834894646</internalNodes>
+          <leafValues>-0.0869716704 0.431302845</leafValues></_>
         <_>
-          <internalNodes>0 -1 117 -0.0370950811</internalNodes>
-          <leafValues>0.580300927 -0.0721580908</leafValues></_>
+          <internalNodes>0 -1 123 -0.0148405097</internalNodes>
+          <leafValues>0.327773064 -0.105004899</leafValues></_>
         <_>
-          <internalNodes>0 -1 118 -0.271254689</internalNodes>
-          <leafValues>-0.579943359 0.079759568</leafValues></_>
+          <internalNodes>0 -1 124 -0.00653194264</internalNodes>
+          <leafValues>0.294554591 -0.121542931</leafValues></_>
         <_>
-          <internalNodes>0 -1 119 0.00970153511</internalNodes>
-          <leafValues>-0.125937521 0.34011957</leafValues></_>
+          <internalNodes>0 -1 125 0.0142394667</internalNodes>
+          <leafValues>-0.263754815 0.149244159</leafValues></_>
         <_>
-          <internalNodes>0 -1 120 0.1317783</internalNodes>
-          <leafValues>0.0889852047 -0.457686335</leafValues></_>
+          <internalNodes>0 -1 126 0.111846864</internalNodes>
+          <leafValues>0.120270722 -0.403714776</leafValues></_>
         <_>
-          <internalNodes>0 -1 121 1.00222468</internalNodes>
-          <leafValues>0.0515473261 -0.716685414</leafValues></_>
+          <internalNodes>0 -1 127 -0.00143060181</internalNodes>
+          <leafValues>-0.648970246 0.0551014505</leafValues></_>
         <_>
-          <internalNodes>0 -1 122 0.00731983082</internalNodes>
-          <leafValues>0.0814363435 -0.422078937</leafValues></_>
+          <internalNodes>0 -1 128 -0.019758109</internalNodes>
+          <leafValues>0.522790372 -0.0783815384</leafValues></_>
         <_>
-          <internalNodes>0 -1 123 -0.00113176694</internalNodes>
-          <leafValues>-0.515402973 0.0620429963</leafValues></_>
+          <internalNodes>0 -1 129 -0.0564850606</internalNodes>
+          <leafValues>0.481171131 -0.0758482814</leafValues></_>
         <_>
-          <internalNodes>0 -1 124 -0.0235314891</internalNodes>
-          <leafValues>-0.219742268 0.139721125</leafValues></_>
+          <internalNodes>0 -1 130 0.0027259693</internalNodes>
+          <leafValues>0.134871081 -0.261931211</leafValues></_>
         <_>
-          <internalNodes>0 -1 125 -0.7636832</internalNodes>
-          <leafValues>0.605998516 -0.0593593195</leafValues></_>
-        <_>
-          <internalNodes>0 -1 126 -0.206874132</internalNodes>
-          <leafValues>-0.333903074 0.121455252</leafValues></_>
-        <_>
-          <internalNodes>0 -1 127 0.000693543348</internalNodes>
-          <leafValues>-0.21254462 0.161093831</leafValues></_>
+          <internalNodes>0 -1 131 1.04891586</internalNodes>
+          <leafValues>0.0431152359 -0.792619944</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 6 -->
     <_>
-      <maxWeakCount>31</maxWeakCount>
-      <stageThreshold>-1.61243045</stageThreshold>
+      <maxWeakCount>42</maxWeakCount>
+      <stageThreshold>-1.64258969</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 128 -1.03387356</internalNodes>
-          <leafValues>0.791562319 -0.603465974</leafValues></_>
+          <internalNodes>0 -1 132 -1.08364284</internalNodes>
+          <leafValues>0.647924483 -0.53052175</leafValues></_>
         <_>
-          <internalNodes>0 -1 129 -0.00727998558</internalNodes>
-          <leafValues>0.382526875 -0.521072805</leafValues></_>
+          <internalNodes>0 -1 133 -0.151218385</internalNodes>
+          <leafValues>0.522625089 -0.269879282</leafValues></_>
         <_>
-          <internalNodes>0 -1 130 -0.011929974</internalNodes>
-          <leafValues>0.338057339 -0.391452104</leafValues></_>
+          <internalNodes>0 -1 134 0.000832068385</internalNodes>
+          <leafValues>-0.444034785 0.283247888</leafValues></_>
         <_>
-          <internalNodes>0 -1 131 0.0324136391</internalNodes>
-          <leafValues>-0.34223634 0.227411419</leafValues></_>
+          <internalNodes>0 -1 135 -0.28029564</internalNodes>
+          <leafValues>0.677281499 -0.13898693</leafValues></_>
         <_>
-          <internalNodes>0 -1 132 -0.00535471458</internalNodes>
-          <leafValues>0.314330429 -0.236303717</leafValues></_>
+          <internalNodes>0 -1 136 -0.000790855149</internalNodes>
+          <leafValues>0.205068678 -0.345489591</leafValues></_>
         <_>
-          <internalNodes>0 -1 133 0.00238751201</internalNodes>
-          <leafValues>-0.10909953 0.501870453</leafValues></_>
+          <internalNodes>0 -1 137 -0.30245176</internalNodes>
+          <leafValues>-0.701558173 0.0961838141</leafValues></_>
         <_>
-          <internalNodes>0 -1 134 -0.0073245177</internalNodes>
-          <leafValues>0.304058313 -0.170858055</leafValues></_>
+          <internalNodes>0 -1 138 -0.016963236</internalNodes>
+          <leafValues>-0.562555671 0.0889691487</leafValues></_>
         <_>
-          <internalNodes>0 -1 135 0.00719642965</internalNodes>
-          <leafValues>-0.193416506 0.351400822</leafValues></_>
+          <internalNodes>0 -1 139 0.00514469016</internalNodes>
+          <leafValues>-0.184915558 0.282673806</leafValues></_>
         <_>
-          <internalNodes>0 -1 136 0.219932154</internalNodes>
-          <leafValues>0.0723450333 -0.659001172</leafValues></_>
+          <internalNodes>0 -1 140 -0.0193697363</internalNodes>
+          <leafValues>-0.401853591 0.099490948</leafValues></_>
         <_>
-          <internalNodes>0 -1 137 -0.395071685</internalNodes>
-          <leafValues>-0.843851209 0.0382212363</leafValues></_>
+          <internalNodes>0 -1 141 0.0109915808</internalNodes>
+          <leafValues>-0.139932156 0.295151472</leafValues></_>
         <_>
-          <internalNodes>0 -1 138 -0.0130780479</internalNodes>
-          <leafValues>0.315597087 -0.156076714</leafValues></_>
+          <internalNodes>0 -1 142 -0.089078255</internalNodes>
+          <leafValues>-0.741166115 0.0536481254</leafValues></_>
         <_>
-          <internalNodes>0 -1 139 0.155887559</internalNodes>
-          <leafValues>0.0830903649 -0.484902322</leafValues></_>
+          <internalNodes>0 -1 143 -0.0154344738</internalNodes>
+          <leafValues>0.174717963 -0.226929203</leafValues></_>
         <_>
-          <internalNodes>0 -1 140 -0.132663667</internalNodes>
-          <leafValues>-0.984229565 0.0345800444</leafValues></_>
+          <internalNodes>0 -1 144 0.0141695496</internalNodes>
+          <leafValues>-0.100996181 0.408516079</leafValues></_>
         <_>
-          <internalNodes>0 -1 141 -0.333710849</internalNodes>
-          <leafValues>-0.819448471 0.0355649479</leafValues></_>
+          <internalNodes>0 -1 145 -0.129511461</internalNodes>
+          <leafValues>-0.530542195 0.0696233884</leafValues></_>
         <_>
-          <internalNodes>0 -1 142 -0.0121214213</internalNodes>
-          <leafValues>-0.386325866 0.0911250636</leafValues></_>
+          <internalNodes>0 -1 146 -0.00957837328</internalNodes>
+          <leafValues>0.231009975 -0.165611565</leafValues></_>
         <_>
-          <internalNodes>0 -1 143 0.00236320077</internalNodes>
-          <leafValues>-0.199780747 0.177630916</leafValues></_>
+          <internalNodes>0 -1 147 -0.00163219857</internalNodes>
+          <leafValues>0.226770282 -0.152860686</leafValues></_>
         <_>
-          <internalNodes>0 -1 144 -0.00734758144</internalNodes>
-          <leafValues>0.533445776 -0.0653289855</leafValues></_>
+          <internalNodes>0 -1 148 -0.0274177827</internalNodes>
+          <leafValues>-0.403155386 0.0912480578</leafValues></_>
         <_>
-          <internalNodes>0 -1 145 -0.00605655788</internalNodes>
-          <leafValues>0.160382673 -0.265987724</leafValues></_>
+          <internalNodes>0 -1 149 -0.00195912458</internalNodes>
+          <leafValues>0.265278637 -0.143646389</leafValues></_>
         <_>
-          <internalNodes>0 -1 146 0.00369416713</internalNodes>
-          <leafValues>-0.141147137 0.282669693</leafValues></_>
+          <internalNodes>0 -1 150 0.096486941</internalNodes>
+          <leafValues>0.0820399746 -0.442134351</leafValues></_>
         <_>
-          <internalNodes>0 -1 147 0.111796409</internalNodes>
-          <leafValues>0.0556125753 -0.673551619</leafValues></_>
+          <internalNodes>0 -1 151 -0.0636851713</internalNodes>
+          <leafValues>-0.365109056 0.0983771905</leafValues></_>
         <_>
-          <internalNodes>0 -1 148 0.00545792468</internalNodes>
-          <leafValues>-0.135642633 0.27300185</leafValues></_>
+          <internalNodes>0 -1 152 0.000848493073</internalNodes>
+          <leafValues>-0.160556525 0.235818669</leafValues></_>
         <_>
-          <internalNodes>0 -1 149 -0.00451798923</internalNodes>
-          <leafValues>0.392135948 -0.0887706578</leafValues></_>
+          <internalNodes>0 -1 153 -0.0100903213</internalNodes>
+          <leafValues>0.303839535 -0.10601794</leafValues></_>
         <_>
-          <internalNodes>0 -1 150 -0.000624027511</internalNodes>
-          <leafValues>0.146812648 -0.240389392</leafValues></_>
+          <internalNodes>0 -1 154 0.00456328969</internalNodes>
+          <leafValues>-0.131356776 0.207530394</leafValues></_>
         <_>
-          <internalNodes>0 -1 151 0.00106129376</internalNodes>
-          <leafValues>-0.129744723 0.278037488</leafValues></_>
+          <internalNodes>0 -1 155 -0.129468977</internalNodes>
+          <leafValues>0.532784402 -0.0546554849</leafValues></_>
         <_>
-          <internalNodes>0 -1 152 0.00398381799</internalNodes>
-          <leafValues>-0.118315712 0.295371503</leafValues></_>
+          <internalNodes>0 -1 156 -0.000538134598</internalNodes>
+          <leafValues>0.20722203 -0.152221605</leafValues></_>
         <_>
-          <internalNodes>0 -1 153 0.0246350504</internalNodes>
-          <leafValues>-0.0411402881 0.730874956</leafValues></_>
+          <internalNodes>0 -1 157 0.0443592444</internalNodes>
+          <leafValues>0.0895246565 -0.347122222</leafValues></_>
         <_>
-          <internalNodes>0 -1 154 0.00100916927</internalNodes>
-          <leafValues>-0.130507618 0.235676557</leafValues></_>
+          <internalNodes>0 -1 158 -0.121110767</internalNodes>
+          <leafValues>-0.744431496 0.0358834453</leafValues></_>
         <_>
-          <internalNodes>0 -1 155 -0.00146330695</internalNodes>
-          <leafValues>0.291629314 -0.119744249</leafValues></_>
+          <internalNodes>0 -1 159 -0.0118228458</internalNodes>
+          <leafValues>0.245459706 -0.119097628</leafValues></_>
         <_>
-          <internalNodes>0 -1 156 -0.0805587769</internalNodes>
-          <leafValues>-0.788921893 0.0402546078</leafValues></_>
+          <internalNodes>0 -1 160 0.0828151181</internalNodes>
+          <leafValues>0.0716715232 -0.468941063</leafValues></_>
         <_>
-          <internalNodes>0 -1 157 0.00671792123</internalNodes>
-          <leafValues>0.0431144051 -0.562415361</leafValues></_>
+          <internalNodes>0 -1 161 0.014185396</internalNodes>
+          <leafValues>0.0625635087 -0.459026486</leafValues></_>
         <_>
-          <internalNodes>0 -1 158 0.242316738</internalNodes>
-          <leafValues>0.0567356907 -0.451360524</leafValues></_>
+          <internalNodes>0 -1 162 0.091815263</internalNodes>
+          <leafValues>0.0656954944 -0.461758852</leafValues></_>
+        <_>
+          <internalNodes>0 -1 163 -0.033914499</internalNodes>
+          <leafValues>0.262126684 -0.120345481</leafValues></_>
+        <_>
+          <internalNodes>0 -1 164 -0.0214907452</internalNodes>
+          <leafValues>-0.46455434 0.0691431686</leafValues></_>
+        <_>
+          <internalNodes>0 -1 165 -0.0789919123</internalNodes>
+          <leafValues>-0.602676928 0.0480598621</leafValues></_>
+        <_>
+          <internalNodes>0 -1 166 0.000878687366</internalNodes>
+          <leafValues>-0.133253053 0.211188331</leafValues></_>
+        <_>
+          <internalNodes>0 -1 167 -0.0161077529</internalNodes>
+          <leafValues>0.164274514 -0.189877704</leafValues></_>
+        <_>
+          <internalNodes>0 -1 168 -0.00846407097</internalNodes>
+          <leafValues>-0.637579858 0.0458597168</leafValues></_>
+        <_>
+          <internalNodes>0 -1 169 0.052681081</internalNodes>
+          <leafValues>0.0517626256 -0.474506378</leafValues></_>
+        <_>
+          <internalNodes>0 -1 170 0.00393565977</internalNodes>
+          <leafValues>-0.110218614 0.251110762</leafValues></_>
+        <_>
+          <internalNodes>0 -1 171 0.104918152</internalNodes>
+          <leafValues>0.068794407 -0.430992931</leafValues></_>
+        <_>
+          <internalNodes>0 -1 172 0.135287106</internalNodes>
+          <leafValues>0.0774267316 -0.298715055</leafValues></_>
+        <_>
+          <internalNodes>0 -1 173 0.0300383866</internalNodes>
+          <leafValues>0.0632003993 -0.437567979</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 7 -->
     <_>
-      <maxWeakCount>47</maxWeakCount>
-      <stageThreshold>-1.44171309</stageThreshold>
+      <maxWeakCount>50</maxWeakCount>
+      <stageThreshold>-1.4443537</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 159 -0.847899318</internalNodes>
-          <leafValues>0.574336052 -0.482481033</leafValues></_>
+          <internalNodes>0 -1 174 -0.667823672</internalNodes>
+          <leafValues>0.562903047 -0.64261812</leafValues></_>
         <_>
-          <internalNodes>0 -1 160 -0.11917226</internalNodes>
-          <leafValues>0.366130054 -0.348895252</leafValues></_>
+          <internalNodes>0 -1 175 -0.00712431688</internalNodes>
+          <leafValues>0.246961266 -0.452352375</leafValues></_>
         <_>
-          <internalNodes>0 -1 161 0.00303326407</internalNodes>
-          <leafValues>-0.364190727 0.342318356</leafValues></_>
+          <internalNodes>0 -1 176 0.00132666423</internalNodes>
+          <leafValues>-0.400060743 0.209920794</leafValues></_>
         <_>
-          <internalNodes>0 -1 162 -0.00393237593</internalNodes>
-          <leafValues>0.176149398 -0.403240591</leafValues></_>
+          <internalNodes>0 -1 177 -0.0172531586</internalNodes>
+          <leafValues>0.259588748 -0.220368758</leafValues></_>
         <_>
-          <internalNodes>0 -1 163 -0.000469962775</internalNodes>
-          <leafValues>0.317710996 -0.195739731</leafValues></_>
+          <internalNodes>0 -1 178 -0.0106139751</internalNodes>
+          <leafValues>0.329714179 -0.154588342</leafValues></_>
         <_>
-          <internalNodes>0 -1 164 -0.069452405</internalNodes>
-          <leafValues>0.425495893 -0.113300852</leafValues></_>
+          <internalNodes>0 -1 179 -0.0075103878</internalNodes>
+          <leafValues>0.264642477 -0.182194233</leafValues></_>
         <_>
-          <internalNodes>0 -1 165 -0.000513999199</internalNodes>
-          <leafValues>0.311480075 -0.150604844</leafValues></_>
+          <internalNodes>0 -1 180 0.114460595</internalNodes>
+          <leafValues>0.0742278844 -0.491697848</leafValues></_>
         <_>
-          <internalNodes>0 -1 166 -0.0638238192</internalNodes>
-          <leafValues>-0.467898309 0.107316576</leafValues></_>
+          <internalNodes>0 -1 181 0.0129631357</internalNodes>
+          <leafValues>-0.134822845 0.281336337</leafValues></_>
         <_>
-          <internalNodes>0 -1 167 -0.00635412056</internalNodes>
-          <leafValues>-0.77270472 0.0464741588</leafValues></_>
+          <internalNodes>0 -1 182 0.0175991468</internalNodes>
+          <leafValues>0.100778461 -0.408269674</leafValues></_>
         <_>
-          <internalNodes>0 -1 168 0.00715805404</internalNodes>
-          <leafValues>-0.11053431 0.380687237</leafValues></_>
+          <internalNodes>0 -1 183 0.00265393546</internalNodes>
+          <leafValues>-0.12207412 0.323245496</leafValues></_>
         <_>
-          <internalNodes>0 -1 169 -0.0092901513</internalNodes>
-          <leafValues>0.207910553 -0.206623852</leafValues></_>
+          <internalNodes>0 -1 184 0.00645875931</internalNodes>
+          <leafValues>-0.105208173 0.364578336</leafValues></_>
         <_>
-          <internalNodes>0 -1 170 0.0418042839</internalNodes>
-          <leafValues>0.0927088708 -0.445664108</leafValues></_>
+          <internalNodes>0 -1 185 -0.101314321</internalNodes>
+          <leafValues>-0.853714049 0.0465901345</leafValues></_>
         <_>
-          <internalNodes>0 -1 171 -0.0138367284</internalNodes>
-          <leafValues>0.266514868 -0.161418304</leafValues></_>
+          <internalNodes>0 -1 186 0.0172218531</internalNodes>
+          <leafValues>0.0368262865 -0.655248284</leafValues></_>
         <_>
-          <internalNodes>0 -1 172 -0.00875566155</internalNodes>
-          <leafValues>-0.568467379 0.0744123906</leafValues></_>
+          <internalNodes>0 -1 187 -0.00119885383</internalNodes>
+          <leafValues>0.213895693 -0.153812036</leafValues></_>
         <_>
-          <internalNodes>0 -1 173 0.0178672448</internalNodes>
-          <leafValues>0.0979853421 -0.380229503</leafValues></_>
+          <internalNodes>0 -1 188 -0.00314672245</internalNodes>
+          <leafValues>0.288089871 -0.0994898751</leafValues></_>
         <_>
-          <internalNodes>0 -1 174 -0.0030562873</internalNodes>
-          <leafValues>0.234457821 -0.157608181</leafValues></_>
+          <internalNodes>0 -1 189 -1.07523751</internalNodes>
+          <leafValues>0.413280874 -0.0658024475</leafValues></_>
         <_>
-          <internalNodes>0 -1 175 -0.0296297278</internalNodes>
-          <leafValues>-0.669022322 0.0562047213</leafValues></_>
+          <internalNodes>0 -1 190 0.104606867</internalNodes>
+          <leafValues>0.0854369625 -0.383339345</leafValues></_>
         <_>
-          <internalNodes>0 -1 176 -0.154715687</internalNodes>
-          <leafValues>-0.719131351 0.0433180928</leafValues></_>
+          <internalNodes>0 -1 191 0.0790231228</internalNodes>
+          <leafValues>0.085930571 -0.302222788</leafValues></_>
         <_>
-          <internalNodes>0 -1 177 0.00221692445</internalNodes>
-          <leafValues>-0.120019503 0.278738797</leafValues></_>
+          <internalNodes>0 -1 192 -0.0298777856</internalNodes>
+          <leafValues>0.14863117 -0.186773688</leafValues></_>
         <_>
-          <internalNodes>0 -1 178 -0.0038661079</internalNodes>
-          <leafValues>0.209761426 -0.166850135</leafValues></_>
+          <internalNodes>0 -1 193 0.0968628749</internalNodes>
+          <leafValues>-0.0396676399 0.713183463</leafValues></_>
         <_>
-          <internalNodes>0 -1 179 0.0815112144</internalNodes>
-          <leafValues>0.08316347 -0.377440065</leafValues></_>
+          <internalNodes>0 -1 194 0.000760808587</internalNodes>
+          <leafValues>0.0826230496 -0.297605455</leafValues></_>
         <_>
-          <internalNodes>0 -1 180 -0.00127215998</internalNodes>
-          <leafValues>0.229265973 -0.143286616</leafValues></_>
+          <internalNodes>0 -1 195 -0.000232717022</internalNodes>
+          <leafValues>0.143514514 -0.163240075</leafValues></_>
         <_>
-          <internalNodes>0 -1 181 -0.0127919521</internalNodes>
-          <leafValues>-0.948313117 0.0307328682</leafValues></_>
+          <internalNodes>0 -1 196 -0.253108203</internalNodes>
+          <leafValues>-0.814953864 0.0298527516</leafValues></_>
         <_>
-          <internalNodes>0 -1 182 -0.0134195732</internalNodes>
-          <leafValues>-0.576457322 0.0406465754</leafValues></_>
+          <internalNodes>0 -1 197 -0.103779301</internalNodes>
+          <leafValues>-0.831928253 0.0211587977</leafValues></_>
         <_>
-          <internalNodes>0 -1 183 0.0962671191</internalNodes>
-          <leafValues>0.050378304 -0.517590582</leafValues></_>
+          <internalNodes>0 -1 198 -0.00208972674</internalNodes>
+          <leafValues>0.333441377 -0.0946116671</leafValues></_>
         <_>
-          <internalNodes>0 -1 184 -0.0681322291</internalNodes>
-          <leafValues>-0.846426308 0.0253764652</leafValues></_>
+          <internalNodes>0 -1 199 0.00127673009</internalNodes>
+          <leafValues>-0.0808875263 0.28222996</leafValues></_>
         <_>
-          <internalNodes>0 -1 185 -0.110933304</internalNodes>
-          <leafValues>-0.454763144 0.0484166667</leafValues></_>
+          <internalNodes>0 -1 200 -0.00325363898</internalNodes>
+          <leafValues>-0.543113887 0.0468798876</leafValues></_>
         <_>
-          <internalNodes>0 -1 186 0.00386228412</internalNodes>
-          <leafValues>0.0458365083 -0.476978391</leafValues></_>
+          <internalNodes>0 -1 201 -0.0769368857</internalNodes>
+          <leafValues>-0.750614762 0.0258309916</leafValues></_>
         <_>
-          <internalNodes>0 -1 187 0.0137966527</internalNodes>
-          <leafValues>0.0486645252 -0.468714535</leafValues></_>
+          <internalNodes>0 -1 202 -0.00119614974</internalNodes>
+          <leafValues>0.169785708 -0.13635923</leafValues></_>
         <_>
-          <internalNodes>0 -1 188 -0.0126290573</internalNodes>
-          <leafValues>0.375071108 -0.0731610656</leafValues></_>
+          <internalNodes>0 -1 203 -0.00200675172</internalNodes>
+          <leafValues>0.181642652 -0.132662803</leafValues></_>
         <_>
-          <internalNodes>0 -1 189 0.00783203542</internalNodes>
-          <leafValues>0.0815046653 -0.318429679</leafValues></_>
+          <internalNodes>0 -1 204 -0.0019026224</internalNodes>
+          <leafValues>0.187794358 -0.134961173</leafValues></_>
         <_>
-          <internalNodes>0 -1 190 -0.000243099581</internalNodes>
-          <leafValues>0.146967083 -0.168227792</leafValues></_>
+          <internalNodes>0 -1 205 0.127165794</internalNodes>
+          <leafValues>0.0418784805 -0.498199522</leafValues></_>
         <_>
-          <internalNodes>0 -1 191 0.0041190912</internalNodes>
-          <leafValues>-0.125687093 0.200622082</leafValues></_>
+          <internalNodes>0 -1 206 0.00946317054</internalNodes>
+          <leafValues>0.0779627115 -0.285460055</leafValues></_>
         <_>
-          <internalNodes>0 -1 192 -0.000653206953</internalNodes>
-          <leafValues>0.231897876 -0.120081984</leafValues></_>
+          <internalNodes>0 -1 207 -0.0144494902</internalNodes>
+          <leafValues>0.226487428 -0.101713873</leafValues></_>
         <_>
-          <internalNodes>0 -1 193 -0.0520541035</internalNodes>
-          <leafValues>-0.466416597 0.0486263782</leafValues></_>
+          <internalNodes>0 -1 208 -0.000484606891</internalNodes>
+          <leafValues>0.189747736 -0.133779719</leafValues></_>
         <_>
-          <internalNodes>0 -1 194 -0.0212311223</internalNodes>
-          <leafValues>-0.325005203 0.0764388815</leafValues></_>
+          <internalNodes>0 -1 209 -0.00474181771</internalNodes>
+          <leafValues>0.136301696 -0.191202596</leafValues></_>
         <_>
-          <internalNodes>0 -1 195 -0.00592496898</internalNodes>
-          <leafValues>0.101518236 -0.223095</leafValues></_>
+          <internalNodes>0 -1 210 -0.0170065146</internalNodes>
+          <leafValues>0.238840923 -0.107189149</leafValues></_>
         <_>
-          <internalNodes>0 -1 196 0.00203918526</internalNodes>
-          <leafValues>-0.12552844 0.207051411</leafValues></_>
+          <internalNodes>0 -1 211 0.0216950439</internalNodes>
+          <leafValues>0.0681797192 -0.329645514</leafValues></_>
         <_>
-          <internalNodes>0 -1 197 0.000560984365</internalNodes>
-          <leafValues>-0.140603721 0.173016831</leafValues></_>
+          <internalNodes>0 -1 212 -0.00714235846</internalNodes>
+          <leafValues>-0.679222524 0.031719733</leafValues></_>
         <_>
-          <internalNodes>0 -1 198 -0.000525182812</internalNodes>
-          <leafValues>0.27351892 -0.143669575</leafValues></_>
+          <internalNodes>0 -1 213 -0.00316374586</internalNodes>
+          <leafValues>0.402771056 -0.0587806962</leafValues></_>
         <_>
-          <internalNodes>0 -1 199 0.0635673255</internalNodes>
-          <leafValues>-0.144275621 0.159919426</leafValues></_>
+          <internalNodes>0 -1 214 -0.00526548643</internalNodes>
+          <leafValues>-0.316101104 0.072332114</leafValues></_>
         <_>
-          <internalNodes>0 -1 200 -0.0109007973</internalNodes>
-          <leafValues>-0.462702751 0.0530139841</leafValues></_>
+          <internalNodes>0 -1 215 0.64369607</internalNodes>
+          <leafValues>0.0458889082 -0.458457023</leafValues></_>
         <_>
-          <internalNodes>0 -1 201 -0.000518507208</internalNodes>
-          <leafValues>0.159883931 -0.145846114</leafValues></_>
+          <internalNodes>0 -1 216 -0.0240179412</internalNodes>
+          <leafValues>-0.751062751 0.0287941452</leafValues></_>
         <_>
-          <internalNodes>0 -1 202 -0.00104928948</internalNodes>
-          <leafValues>0.171254858 -0.137877196</leafValues></_>
+          <internalNodes>0 -1 217 0.000446917897</internalNodes>
+          <leafValues>-0.157734886 0.159240037</leafValues></_>
         <_>
-          <internalNodes>0 -1 203 -0.0121903308</internalNodes>
-          <leafValues>0.29042697 -0.080501385</leafValues></_>
+          <internalNodes>0 -1 218 -0.254687816</internalNodes>
+          <leafValues>-0.578160346 0.0370677114</leafValues></_>
         <_>
-          <internalNodes>0 -1 204 0.0326993838</internalNodes>
-          <leafValues>0.0396478474 -0.591650486</leafValues></_>
+          <internalNodes>0 -1 219 -0.0124551319</internalNodes>
+          <leafValues>-0.876865864 0.0192811228</leafValues></_>
         <_>
-          <internalNodes>0 -1 205 -0.000927317422</internalNodes>
-          <leafValues>0.130167991 -0.158830747</leafValues></_>
+          <internalNodes>0 -1 220 0.0100782262</internalNodes>
+          <leafValues>0.0382076353 -0.453092188</leafValues></_>
+        <_>
+          <internalNodes>0 -1 221 0.0144077595</internalNodes>
+          <leafValues>-0.0809230432 0.247217715</leafValues></_>
+        <_>
+          <internalNodes>0 -1 222 -0.0195962358</internalNodes>
+          <leafValues>0.226561457 -0.0872002542</leafValues></_>
+        <_>
+          <internalNodes>0 -1 223 -0.0987641215</internalNodes>
+          <leafValues>-0.14118889 0.168262184</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 8 -->
     <_>
-      <maxWeakCount>64</maxWeakCount>
-      <stageThreshold>-1.43377078</stageThreshold>
+      <maxWeakCount>57</maxWeakCount>
+      <stageThreshold>-1.41614234</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 206 -0.44834888</internalNodes>
-          <leafValues>0.499010563 -0.50977087</leafValues></_>
+          <internalNodes>0 -1 224 -0.447047502</internalNodes>
+          <leafValues>0.544894934 -0.525056243</leafValues></_>
         <_>
-          <internalNodes>0 -1 207 0.00282418146</internalNodes>
-          <leafValues>-0.415562212 0.268253624</leafValues></_>
+          <internalNodes>0 -1 225 -0.475550056</internalNodes>
+          <leafValues>0.362683445 -0.251760125</leafValues></_>
         <_>
-          <internalNodes>0 -1 208 -0.111029215</internalNodes>
-          <leafValues>0.188378066 -0.425947785</leafValues></_>
+          <internalNodes>0 -1 226 0.00396099221</internalNodes>
+          <leafValues>-0.319606334 0.226140887</leafValues></_>
         <_>
-          <internalNodes>0 -1 209 -0.028567154</internalNodes>
-          <leafValues>0.200030476 -0.43076244</leafValues></_>
+          <internalNodes>0 -1 227 0.00277356803</internalNodes>
+          <leafValues>-0.369391084 0.138307899</leafValues></_>
         <_>
-          <internalNodes>0 -1 210 0.00928862207</internalNodes>
-          <leafValues>-0.190853611 0.328433484</leafValues></_>
+          <internalNodes>0 -1 228 -0.00644340273</internalNodes>
+          <leafValues>0.24148418 -0.211448342</leafValues></_>
         <_>
-          <internalNodes>0 -1 211 -0.00625421666</internalNodes>
-          <leafValues>0.470617145 -0.100435913</leafValues></_>
+          <internalNodes>0 -1 229 -0.10813421</internalNodes>
+          <leafValues>-0.66018492 0.0700821131</leafValues></_>
         <_>
-          <internalNodes>0 -1 212 -0.00950611569</internalNodes>
-          <leafValues>0.278731495 -0.158899769</leafValues></_>
+          <internalNodes>0 -1 230 -0.00819654297</internalNodes>
+          <leafValues>0.225727588 -0.161099315</leafValues></_>
         <_>
-          <internalNodes>0 -1 213 0.00132489391</internalNodes>
-          <leafValues>-0.262361765 0.164470837</leafValues></_>
+          <internalNodes>0 -1 231 0.00250406377</internalNodes>
+          <leafValues>-0.149853885 0.252736181</leafValues></_>
         <_>
-          <internalNodes>0 -1 214 -0.110720858</internalNodes>
-          <leafValues>-0.650112808 0.0671799928</leafValues></_>
+          <internalNodes>0 -1 232 0.0809109434</internalNodes>
+          <leafValues>0.101923376 -0.369348854</leafValues></_>
         <_>
-          <internalNodes>0 -1 215 0.0255471766</internalNodes>
-          <leafValues>0.0616456755 -0.580322921</leafValues></_>
+          <internalNodes>0 -1 233 -0.012229627</internalNodes>
+          <leafValues>0.387614578 -0.0872565582</leafValues></_>
         <_>
-          <internalNodes>0 -1 216 0.00421333918</internalNodes>
-          <leafValues>-0.126791552 0.260457635</leafValues></_>
+          <internalNodes>0 -1 234 -0.00257315952</internalNodes>
+          <leafValues>0.217771709 -0.162751541</leafValues></_>
         <_>
-          <internalNodes>0 -1 217 0.00300149736</internalNodes>
-          <leafValues>-0.18105258 0.180922359</leafValues></_>
+          <internalNodes>0 -1 235 -0.00228263065</internalNodes>
+          <leafValues>0.161517799 -0.210923612</leafValues></_>
         <_>
-          <internalNodes>0 -1 218 0.0808543563</internalNodes>
-          <leafValues>0.0949311554 -0.358875006</leafValues></_>
+          <internalNodes>0 -1 236 -0.0835070759</internalNodes>
+          <leafValues>-0.556371987 0.057594832</leafValues></_>
         <_>
-          <internalNodes>0 -1 219 -0.00623499509</internalNodes>
-          <leafValues>-0.586040497 0.0476859547</leafValues></_>
+          <internalNodes>0 -1 237 0.00385674322</internalNodes>
+          <leafValues>-0.132205293 0.244435668</leafValues></_>
         <_>
-          <internalNodes>0 -1 220 -0.00580257084</internalNodes>
-          <leafValues>0.261305004 -0.126568362</leafValues></_>
+          <internalNodes>0 -1 238 -0.00328828767</internalNodes>
+          <leafValues>0.267897725 -0.114053257</leafValues></_>
         <_>
-          <internalNodes>0 -1 221 0.00140551722</internalNodes>
-          <leafValues>-0.0911922008 0.350372851</leafValues></_>
+          <internalNodes>0 -1 239 0.00172922062</internalNodes>
+          <leafValues>0.062238384 -0.43755275</leafValues></_>
         <_>
-          <internalNodes>0 -1 222 -0.0122859627</internalNodes>
-          <leafValues>0.357019812 -0.0783448443</leafValues></_>
+          <internalNodes>0 -1 240 -0.0221534502</internalNodes>
+          <leafValues>-0.342724204 0.077176623</leafValues></_>
         <_>
-          <internalNodes>0 -1 223 0.0782281309</internalNodes>
-          <leafValues>-0.0307456031 0.773626804</leafValues></_>
+          <internalNodes>0 -1 241 -0.00123628834</internalNodes>
+          <leafValues>0.238358691 -0.100762539</leafValues></_>
         <_>
-          <internalNodes>0 -1 224 0.0016020406</internalNodes>
-          <leafValues>-0.236002654 0.123229511</leafValues></_>
+          <internalNodes>0 -1 242 0.293572992</internalNodes>
+          <leafValues>0.0267967302 -1</leafValues></_>
         <_>
-          <internalNodes>0 -1 225 -0.109023824</internalNodes>
-          <leafValues>-0.484513104 0.0541681089</leafValues></_>
+          <internalNodes>0 -1 243 -0.0584872961</internalNodes>
+          <leafValues>-0.562769592 0.034326341</leafValues></_>
         <_>
-          <internalNodes>0 -1 226 -0.0760836452</internalNodes>
-          <leafValues>-0.370654821 0.0656144768</leafValues></_>
+          <internalNodes>0 -1 244 -0.00101371249</internalNodes>
+          <leafValues>0.392481565 -0.0738410428</leafValues></_>
         <_>
-          <internalNodes>0 -1 227 -0.0398491807</internalNodes>
-          <leafValues>-0.811486781 0.0287015028</leafValues></_>
+          <internalNodes>0 -1 245 -0.0580804646</internalNodes>
+          <leafValues>-0.565988481 0.0483735949</leafValues></_>
         <_>
-          <internalNodes>0 -1 228 -0.0162655991</internalNodes>
-          <leafValues>-0.278543711 0.0860838816</leafValues></_>
+          <internalNodes>0 -1 246 0.0126122572</internalNodes>
+          <leafValues>0.0396410488 -0.552642703</leafValues></_>
         <_>
-          <internalNodes>0 -1 229 0.107742861</internalNodes>
-          <leafValues>0.0532809496 -0.433768213</leafValues></_>
+          <internalNodes>0 -1 247 0.0917439908</internalNodes>
+          <leafValues>0.0478890538 -0.456807822</leafValues></_>
         <_>
-          <internalNodes>0 -1 230 -0.0271333978</internalNodes>
-          <leafValues>0.392594337 -0.0655955598</leafValues></_>
+          <internalNodes>0 -1 248 -0.0281238891</internalNodes>
+          <leafValues>-0.139921337 0.19334504</leafValues></_>
         <_>
-          <internalNodes>0 -1 231 -0.00457436405</internalNodes>
-          <leafValues>0.217472985 -0.102954142</leafValues></_>
+          <internalNodes>0 -1 249 0.00282672816</internalNodes>
+          <leafValues>-0.123748422 0.194323495</leafValues></_>
         <_>
-          <internalNodes>0 -1 232 0.120746285</internalNodes>
-          <leafValues>0.0724016875 -0.390847057</leafValues></_>
+          <internalNodes>0 -1 250 0.0936610848</internalNodes>
+          <leafValues>0.0383551568 -0.548251033</leafValues></_>
         <_>
-          <internalNodes>0 -1 233 0.0031034688</internalNodes>
-          <leafValues>-0.119028397 0.205271348</leafValues></_>
+          <internalNodes>0 -1 251 -0.0302302279</internalNodes>
+          <leafValues>-0.295941144 0.0706833377</leafValues></_>
         <_>
-          <internalNodes>0 -1 234 -0.0124814855</internalNodes>
-          <leafValues>0.306978762 -0.0833176002</leafValues></_>
+          <internalNodes>0 -1 252 0.00253735529</internalNodes>
+          <leafValues>0.0534401201 -0.385744214</leafValues></_>
         <_>
-          <internalNodes>0 -1 235 -0.00148401223</internalNodes>
-          <leafValues>0.344557881 -0.0678980425</leafValues></_>
+          <internalNodes>0 -1 253 -0.277552485</internalNodes>
+          <leafValues>-0.307112098 0.0687941387</leafValues></_>
         <_>
-          <internalNodes>0 -1 236 -0.0343324989</internalNodes>
-          <leafValues>-0.238791645 0.100390516</leafValues></_>
+          <internalNodes>0 -1 254 0.00424272567</internalNodes>
+          <leafValues>-0.109081015 0.204899639</leafValues></_>
         <_>
-          <internalNodes>0 -1 237 0.00138631556</internalNodes>
-          <leafValues>0.0350294709 -0.583657861</leafValues></_>
+          <internalNodes>0 -1 255 0.0135204718</internalNodes>
+          <leafValues>-0.0625532717 0.327269137</leafValues></_>
         <_>
-          <internalNodes>0 -1 238 0.012086845</internalNodes>
-          <leafValues>-0.0709829703 0.292557567</leafValues></_>
+          <internalNodes>0 -1 256 0.118913963</internalNodes>
+          <leafValues>0.0391865112 -0.512602925</leafValues></_>
         <_>
-          <internalNodes>0 -1 239 -0.00236822385</internalNodes>
-          <leafValues>0.169307157 -0.140779912</leafValues></_>
+          <internalNodes>0 -1 257 0.0172020681</internalNodes>
+          <leafValues>0.0632740185 -0.326408029</leafValues></_>
         <_>
-          <internalNodes>0 -1 240 -0.0721072555</internalNodes>
-          <leafValues>-0.244239092 0.0922636017</leafValues></_>
+          <internalNodes>0 -1 258 -0.000831835496</internalNodes>
+          <leafValues>0.152404249 -0.130097538</leafValues></_>
         <_>
-          <internalNodes>0 -1 241 -0.353834867</internalNodes>
-          <leafValues>-0.684781134 0.0293634851</leafValues></_>
+          <internalNodes>0 -1 259 -0.0210914388</internalNodes>
+          <leafValues>-0.368550181 0.0541929193</leafValues></_>
         <_>
-          <internalNodes>0 -1 242 0.00295871403</internalNodes>
-          <leafValues>-0.12231382 0.175613984</leafValues></_>
+          <internalNodes>0 -1 260 -0.134874403</internalNodes>
+          <leafValues>-0.560830891 0.0350890942</leafValues></_>
         <_>
-          <internalNodes>0 -1 243 -0.0268679522</internalNodes>
-          <leafValues>-0.802443266 0.0258738268</leafValues></_>
+          <internalNodes>0 -1 261 -0.00145084981</internalNodes>
+          <leafValues>0.157567382 -0.127236307</leafValues></_>
         <_>
-          <internalNodes>0 -1 244 0.00330936513</internalNodes>
-          <leafValues>0.0376486816 -0.459907502</leafValues></_>
+          <internalNodes>0 -1 262 -0.0130995698</internalNodes>
+          <leafValues>0.241135478 -0.0881222859</leafValues></_>
         <_>
-          <internalNodes>0 -1 245 -0.0039717108</internalNodes>
-          <leafValues>0.131949514 -0.167280674</leafValues></_>
+          <internalNodes>0 -1 263 -0.00414793938</internalNodes>
+          <leafValues>0.199653327 -0.11133682</leafValues></_>
         <_>
-          <internalNodes>0 -1 246 0.201011822</internalNodes>
-          <leafValues>0.02674721 -0.830012798</leafValues></_>
+          <internalNodes>0 -1 264 -0.0204652082</internalNodes>
+          <leafValues>-0.694172084 0.0318878554</leafValues></_>
         <_>
-          <internalNodes>0 -1 247 0.055018492</internalNodes>
-          <leafValues>0.0186400656 -0.792351127</leafValues></_>
+          <internalNodes>0 -1 265 -0.00539803784</internalNodes>
+          <leafValues>-0.396112055 0.0494182594</leafValues></_>
         <_>
-          <internalNodes>0 -1 248 0.00283247372</internalNodes>
-          <leafValues>-0.0753935575 0.287459195</leafValues></_>
+          <internalNodes>0 -1 266 -0.00411235634</internalNodes>
+          <leafValues>-0.589030862 0.0316422507</leafValues></_>
         <_>
-          <internalNodes>0 -1 249 0.0209170021</internalNodes>
-          <leafValues>0.0294601787 -0.753547966</leafValues></_>
+          <internalNodes>0 -1 267 0.0545862392</internalNodes>
+          <leafValues>0.0403548516 -0.466602296</leafValues></_>
         <_>
-          <internalNodes>0 -1 250 0.00197208859</internalNodes>
-          <leafValues>-0.109612688 0.176151961</leafValues></_>
+          <internalNodes>0 -1 268 0.0126122953</internalNodes>
+          <leafValues>0.0849150941 -0.247006118</leafValues></_>
         <_>
-          <internalNodes>0 -1 251 -0.0998966172</internalNodes>
-          <leafValues>-0.402689874 0.0543548614</leafValues></_>
+          <internalNodes>0 -1 269 0.00630262401</internalNodes>
+          <leafValues>-0.0948385894 0.217116088</leafValues></_>
         <_>
-          <internalNodes>0 -1 252 -0.00298649166</internalNodes>
-          <leafValues>-0.542035699 0.0333710723</leafValues></_>
+          <internalNodes>0 -1 270 0.000814199506</internalNodes>
+          <leafValues>-0.104749255 0.172209546</leafValues></_>
         <_>
-          <internalNodes>0 -1 253 -0.00082450622</internalNodes>
-          <leafValues>0.196434334 -0.130879864</leafValues></_>
+          <internalNodes>0 -1 271 0.00661021424</internalNodes>
+          <leafValues>-0.0899079293 0.209718361</leafValues></_>
         <_>
-          <internalNodes>0 -1 254 0.0173961148</internalNodes>
-          <leafValues>0.025977524 -0.748488963</leafValues></_>
+          <internalNodes>0 -1 272 0.00200717198</internalNodes>
+          <leafValues>0.0260526147 -0.740651906</leafValues></_>
         <_>
-          <internalNodes>0 -1 255 -0.00122928491</internalNodes>
-          <leafValues>0.122142293 -0.152483702</leafValues></_>
+          <internalNodes>0 -1 273 -0.181285232</internalNodes>
+          <leafValues>-0.984284043 0.0145048164</leafValues></_>
         <_>
-          <internalNodes>0 -1 256 -0.0669106022</internalNodes>
-          <leafValues>-0.495786041 0.0403177142</leafValues></_>
+          <internalNodes>0 -1 274 0.0053270408</internalNodes>
+          <leafValues>-0.119582579 0.159201369</leafValues></_>
         <_>
-          <internalNodes>0 -1 257 -0.000478117407</internalNodes>
-          <leafValues>-0.287042856 0.0631978735</leafValues></_>
+          <internalNodes>0 -1 275 0.00202546362</internalNodes>
+          <leafValues>0.0547914207 -0.346990407</leafValues></_>
         <_>
-          <internalNodes>0 -1 258 0.0322625004</internalNodes>
-          <leafValues>0.0568156615 -0.369355023</leafValues></_>
+          <internalNodes>0 -1 276 0.017992273</internalNodes>
+          <leafValues>0.0226549115 -0.761418402</leafValues></_>
         <_>
-          <internalNodes>0 -1 259 -0.00438423268</internalNodes>
-          <leafValues>0.233222067 -0.0835630447</leafValues></_>
+          <internalNodes>0 -1 277 -0.0185843669</internalNodes>
+          <leafValues>-0.812192261 0.0176778734</leafValues></_>
         <_>
-          <internalNodes>0 -1 260 0.00149152393</internalNodes>
-          <leafValues>-0.0984937176 0.217932358</leafValues></_>
+          <internalNodes>0 -1 278 -0.361468673</internalNodes>
+          <leafValues>-1 0.0118508069</leafValues></_>
         <_>
-          <internalNodes>0 -1 261 -0.0266524274</internalNodes>
-          <leafValues>-0.359804392 0.0654823408</leafValues></_>
+          <internalNodes>0 -1 279 0.00694835</internalNodes>
+          <leafValues>-0.0848901868 0.218027309</leafValues></_>
         <_>
-          <internalNodes>0 -1 262 -0.00434811227</internalNodes>
-          <leafValues>-0.679984391 0.0255808253</leafValues></_>
-        <_>
-          <internalNodes>0 -1 263 0.0924804956</internalNodes>
-          <leafValues>0.0247485507 -0.683853865</leafValues></_>
-        <_>
-          <internalNodes>0 -1 264 0.0421027467</internalNodes>
-          <leafValues>0.0849011838 -0.234226063</leafValues></_>
-        <_>
-          <internalNodes>0 -1 265 0.00581833906</internalNodes>
-          <leafValues>0.045735836 -0.390031993</leafValues></_>
-        <_>
-          <internalNodes>0 -1 266 -0.00128582073</internalNodes>
-          <leafValues>0.19780542 -0.0969714746</leafValues></_>
-        <_>
-          <internalNodes>0 -1 267 -0.254319072</internalNodes>
-          <leafValues>-0.816185951 0.0244467109</leafValues></_>
-        <_>
-          <internalNodes>0 -1 268 -0.00166407926</internalNodes>
-          <leafValues>0.230885223 -0.0899733603</leafValues></_>
-        <_>
-          <internalNodes>0 -1 269 0.00782832503</internalNodes>
-          <leafValues>-0.0842876211 0.232509643</leafValues></_>
+          <internalNodes>0 -1 280 -0.00320247724</internalNodes>
+          <leafValues>0.182833642 -0.136092991</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 9 -->
     <_>
-      <maxWeakCount>74</maxWeakCount>
-      <stageThreshold>-1.31434309</stageThreshold>
+      <maxWeakCount>75</maxWeakCount>
+      <stageThreshold>-1.39309263</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 270 -0.721838832</internalNodes>
-          <leafValues>0.551180363 -0.426017582</leafValues></_>
+          <internalNodes>0 -1 281 -0.739784718</internalNodes>
+          <leafValues>0.512120068 -0.391355485</leafValues></_>
         <_>
-          <internalNodes>0 -1 271 -0.119777679</internalNodes>
-          <leafValues>0.264746308 -0.357288986</leafValues></_>
+          <internalNodes>0 -1 282 0.0013666579</internalNodes>
+          <leafValues>-0.432330608 0.228958711</leafValues></_>
         <_>
-          <internalNodes>0 -1 272 -0.0024578888</internalNodes>
-          <leafValues>0.198066965 -0.370523781</leafValues></_>
+          <internalNodes>0 -1 283 -0.0169106554</internalNodes>
+          <leafValues>0.161834702 -0.466606855</leafValues></_>
         <_>
-          <internalNodes>0 -1 273 0.018702168</internalNodes>
-          <leafValues>-0.30460605 0.229469895</leafValues></_>
+          <internalNodes>0 -1 284 -0.151105165</internalNodes>
+          <leafValues>0.20777376 -0.309749365</leafValues></_>
         <_>
-          <internalNodes>0 -1 274 0.00176998181</internalNodes>
-          <leafValues>-0.179186046 0.209006995</leafValues></_>
+          <internalNodes>0 -1 285 -0.00187370973</internalNodes>
+          <leafValues>0.147488803 -0.274193943</leafValues></_>
         <_>
-          <internalNodes>0 -1 275 0.00239412347</internalNodes>
-          <leafValues>-0.142961666 0.241303056</leafValues></_>
+          <internalNodes>0 -1 286 -0.0188708678</internalNodes>
+          <leafValues>0.25603196 -0.144567773</leafValues></_>
         <_>
-          <internalNodes>0 -1 276 0.128853232</internalNodes>
-          <leafValues>0.0751513466 -0.497369885</leafValues></_>
+          <internalNodes>0 -1 287 0.00842402503</internalNodes>
+          <leafValues>-0.13277261 0.213941813</leafValues></_>
         <_>
-          <internalNodes>0 -1 277 -0.255726993</internalNodes>
-          <leafValues>-0.795310497 0.0381465517</leafValues></_>
+          <internalNodes>0 -1 288 0.0192760248</internalNodes>
+          <leafValues>-0.100517869 0.300298035</leafValues></_>
         <_>
-          <internalNodes>0 -1 278 -0.0180271529</internalNodes>
-          <leafValues>-0.328487486 0.0864341557</leafValues></_>
+          <internalNodes>0 -1 289 0.00559872855</internalNodes>
+          <leafValues>-0.104684897 0.339731812</leafValues></_>
         <_>
-          <internalNodes>0 -1 279 0.00416942453</internalNodes>
-          <leafValues>-0.185713738 0.153178021</leafValues></_>
+          <internalNodes>0 -1 290 -0.00726051256</internalNodes>
+          <leafValues>0.0982593149 -0.281603485</leafValues></_>
         <_>
-          <internalNodes>0 -1 280 -0.0102025922</internalNodes>
-          <leafValues>0.244001672 -0.112709686</leafValues></_>
+          <internalNodes>0 -1 291 0.00729319919</internalNodes>
+          <leafValues>-0.13035807 0.219485983</leafValues></_>
         <_>
-          <internalNodes>0 -1 281 0.00387606747</internalNodes>
-          <leafValues>-0.141563684 0.272311032</leafValues></_>
+          <internalNodes>0 -1 292 0.00186646101</internalNodes>
+          <leafValues>-0.125341967 0.21689406</leafValues></_>
         <_>
-          <internalNodes>0 -1 282 0.00587870087</internalNodes>
-          <leafValues>-0.0775878206 0.306631416</leafValues></_>
+          <internalNodes>0 -1 293 0.112615272</internalNodes>
+          <leafValues>0.0695466101 -0.362084597</leafValues></_>
         <_>
-          <internalNodes>0 -1 283 -0.0283430163</internalNodes>
-          <leafValues>-0.595796347 0.0461643413</leafValues></_>
+          <internalNodes>0 -1 294 -0.276098728</internalNodes>
+          <leafValues>-0.572084367 0.0411453396</leafValues></_>
         <_>
-          <internalNodes>0 -1 284 0.000830465113</internalNodes>
-          <leafValues>-0.144763038 0.16693899</leafValues></_>
+          <internalNodes>0 -1 295 0.00407340936</internalNodes>
+          <leafValues>-0.108383134 0.228424475</leafValues></_>
         <_>
-          <internalNodes>0 -1 285 -0.00990386959</internalNodes>
-          <leafValues>0.248738766 -0.0977513418</leafValues></_>
+          <internalNodes>0 -1 296 -0.00235263677</internalNodes>
+          <leafValues>0.124590285 -0.205187768</leafValues></_>
         <_>
-          <internalNodes>0 -1 286 0.101804547</internalNodes>
-          <leafValues>0.0527971797 -0.378959328</leafValues></_>
+          <internalNodes>0 -1 297 0.105139889</internalNodes>
+          <leafValues>0.0418766774 -0.585864365</leafValues></_>
         <_>
-          <internalNodes>0 -1 287 -0.0673542917</internalNodes>
-          <leafValues>-0.702192366 0.0268953126</leafValues></_>
+          <internalNodes>0 -1 298 -0.0827593356</internalNodes>
+          <leafValues>-0.392501354 0.0570732281</leafValues></_>
         <_>
-          <internalNodes>0 -1 288 0.105091617</internalNodes>
-          <leafValues>0.0293751601 -0.554335177</leafValues></_>
+          <internalNodes>0 -1 299 -0.191287816</internalNodes>
+          <leafValues>-0.790675521 0.0267689247</leafValues></_>
         <_>
-          <internalNodes>0 -1 289 -0.0465219431</internalNodes>
-          <leafValues>-0.297272086 0.061384473</leafValues></_>
+          <internalNodes>0 -1 300 0.0160186179</internalNodes>
+          <leafValues>0.0537616313 -0.392718017</leafValues></_>
         <_>
-          <internalNodes>0 -1 290 0.00451072957</internalNodes>
-          <leafValues>-0.136683062 0.143143326</leafValues></_>
+          <internalNodes>0 -1 301 -0.242494926</internalNodes>
+          <leafValues>-0.703459024 0.0324523933</leafValues></_>
         <_>
-          <internalNodes>0 -1 291 -0.00236476306</internalNodes>
-          <leafValues>0.231960341 -0.0848572701</leafValues></_>
+          <internalNodes>0 -1 302 -0.00181769533</internalNodes>
+          <leafValues>0.227326512 -0.0961892903</leafValues></_>
         <_>
-          <internalNodes>0 -1 292 -0.0423443839</internalNodes>
-          <leafValues>-0.782576978 0.0267069694</leafValues></_>
+          <internalNodes>0 -1 303 -0.0912612081</internalNodes>
+          <leafValues>-0.371524036 0.0535931028</leafValues></_>
         <_>
-          <internalNodes>0 -1 293 0.017525034</internalNodes>
-          <leafValues>0.0405819379 -0.475467205</leafValues></_>
+          <internalNodes>0 -1 304 0.0037723314</internalNodes>
+          <leafValues>-0.146111652 0.126507223</leafValues></_>
         <_>
-          <internalNodes>0 -1 294 -0.00602996023</internalNodes>
-          <leafValues>-0.424057126 0.041489169</leafValues></_>
+          <internalNodes>0 -1 305 0.10970208</internalNodes>
+          <leafValues>0.0483237691 -0.51851064</leafValues></_>
         <_>
-          <internalNodes>0 -1 295 0.075364247</internalNodes>
-          <leafValues>0.0561134331 -0.359753311</leafValues></_>
+          <internalNodes>0 -1 306 0.0310298391</internalNodes>
+          <leafValues>0.0232029427 -0.729127407</leafValues></_>
         <_>
-          <internalNodes>0 -1 296 -0.0163062979</internalNodes>
-          <leafValues>0.185176194 -0.111895896</leafValues></_>
+          <internalNodes>0 -1 307 -0.0830992088</internalNodes>
+          <leafValues>0.390988648 -0.0532711111</leafValues></_>
         <_>
-          <internalNodes>0 -1 297 0.0860951543</internalNodes>
-          <leafValues>0.0651232675 -0.337278903</leafValues></_>
+          <internalNodes>0 -1 308 0.00633584149</internalNodes>
+          <leafValues>-0.120416872 0.162081897</leafValues></_>
         <_>
-          <internalNodes>0 -1 298 0.00193268876</internalNodes>
-          <leafValues>-0.0710530654 0.280629903</leafValues></_>
+          <internalNodes>0 -1 309 0.0832719281</internalNodes>
+          <leafValues>0.0575296395 -0.352592349</leafValues></_>
         <_>
-          <internalNodes>0 -1 299 -0.000669204514</internalNodes>
-          <leafValues>0.197982326 -0.0828954875</leafValues></_>
+          <internalNodes>0 -1 310 0.074459061</internalNodes>
+          <leafValues>0.0543936677 -0.413843989</leafValues></_>
         <_>
-          <internalNodes>0 -1 300 -0.0371069312</internalNodes>
-          <leafValues>0.258855999 -0.0663410649</leafValues></_>
+          <internalNodes>0 -1 311 0.0157111771</internalNodes>
+          <leafValues>-0.0514154658 0.426909804</leafValues></_>
         <_>
-          <internalNodes>0 -1 301 -0.0286311358</internalNodes>
-          <leafValues>0.16486764 -0.100366287</leafValues></_>
+          <internalNodes>0 -1 312 0.0357387513</internalNodes>
+          <leafValues>0.0393487401 -0.515128314</leafValues></_>
         <_>
-          <internalNodes>0 -1 302 -0.0395604521</internalNodes>
-          <leafValues>-0.409691691 0.0539175384</leafValues></_>
+          <internalNodes>0 -1 313 0.0191839971</internalNodes>
+          <leafValues>0.0357724875 -0.494124711</leafValues></_>
         <_>
-          <internalNodes>0 -1 303 -0.0269121826</internalNodes>
-          <leafValues>-0.49946633 0.0348227918</leafValues></_>
+          <internalNodes>0 -1 314 0.00353620946</internalNodes>
+          <leafValues>-0.0756098479 0.300823778</leafValues></_>
         <_>
-          <internalNodes>0 -1 304 0.0368350297</internalNodes>
-          <leafValues>0.0254849996 -0.626699686</leafValues></_>
+          <internalNodes>0 -1 315 0.000591322547</internalNodes>
+          <leafValues>-0.144910991 0.157158911</leafValues></_>
         <_>
-          <internalNodes>0 -1 305 -0.0195593126</internalNodes>
-          <leafValues>-0.627173483 0.0238862336</leafValues></_>
+          <internalNodes>0 -1 316 -0.0575561821</internalNodes>
+          <leafValues>0.341122657 -0.0584792122</leafValues></_>
         <_>
-          <internalNodes>0 -1 306 0.000836457824</internalNodes>
-          <leafValues>-0.105722517 0.16244708</leafValues></_>
+          <internalNodes>0 -1 317 0.0017467998</internalNodes>
+          <leafValues>0.0661784932 -0.313680321</leafValues></_>
         <_>
-          <internalNodes>0 -1 307 0.00129411439</internalNodes>
-          <leafValues>-0.0997009277 0.177347645</leafValues></_>
+          <internalNodes>0 -1 318 0.00266255066</internalNodes>
+          <leafValues>-0.110836796 0.173799574</leafValues></_>
         <_>
-          <internalNodes>0 -1 308 0.00275259046</internalNodes>
-          <leafValues>-0.0883228928 0.244592085</leafValues></_>
+          <internalNodes>0 -1 319 -0.0666853338</internalNodes>
+          <leafValues>-0.296540946 0.0574545935</leafValues></_>
         <_>
-          <internalNodes>0 -1 309 0.188926846</internalNodes>
-          <leafValues>0.0178553946 -1</leafValues></_>
+          <internalNodes>0 -1 320 -0.00213611941</internalNodes>
+          <leafValues>0.410726756 -0.0425269715</leafValues></_>
         <_>
-          <internalNodes>0 -1 310 0.0123375934</internalNodes>
-          <leafValues>-0.0482020825 0.37269491</leafValues></_>
+          <internalNodes>0 -1 321 -0.0120685585</internalNodes>
+          <leafValues>-0.530456424 0.0349090025</leafValues></_>
         <_>
-          <internalNodes>0 -1 311 -0.0545424558</internalNodes>
-          <leafValues>-0.423842043 0.0423617139</leafValues></_>
+          <internalNodes>0 -1 322 0.00214902801</internalNodes>
+          <leafValues>-0.174175441 0.100214235</leafValues></_>
         <_>
-          <internalNodes>0 -1 312 -0.0857596323</internalNodes>
-          <leafValues>0.378784537 -0.0470950231</leafValues></_>
+          <internalNodes>0 -1 323 -0.00623989198</internalNodes>
+          <leafValues>0.328052551 -0.061207816</leafValues></_>
         <_>
-          <internalNodes>0 -1 313 0.0885641426</internalNodes>
-          <leafValues>0.0606027693 -0.31245929</leafValues></_>
+          <internalNodes>0 -1 324 0.131268173</internalNodes>
+          <leafValues>0.0271447618 -0.64736551</leafValues></_>
         <_>
-          <internalNodes>0 -1 314 -0.102320701</internalNodes>
-          <leafValues>-0.467014581 0.0370922759</leafValues></_>
+          <internalNodes>0 -1 325 -0.0354956649</internalNodes>
+          <leafValues>-0.593455911 0.0260027535</leafValues></_>
         <_>
-          <internalNodes>0 -1 315 0.0657869279</internalNodes>
-          <leafValues>0.0278441235 -0.519557118</leafValues></_>
+          <internalNodes>0 -1 326 0.000876015227</internalNodes>
+          <leafValues>0.0509010442 -0.313323706</leafValues></_>
         <_>
-          <internalNodes>0 -1 316 0.0120785106</internalNodes>
-          <leafValues>-0.0908418447 0.204126656</leafValues></_>
+          <internalNodes>0 -1 327 0.0855554119</internalNodes>
+          <leafValues>-0.0368055366 0.441269755</leafValues></_>
         <_>
-          <internalNodes>0 -1 317 -0.0220937282</internalNodes>
-          <leafValues>0.204440862 -0.0866386592</leafValues></_>
+          <internalNodes>0 -1 328 0.0894441754</internalNodes>
+          <leafValues>0.0505452752 -0.338319421</leafValues></_>
         <_>
-          <internalNodes>0 -1 318 -0.163699299</internalNodes>
-          <leafValues>-0.513009131 0.031417992</leafValues></_>
+          <internalNodes>0 -1 329 0.000821902067</internalNodes>
+          <leafValues>-0.132966265 0.126837209</leafValues></_>
         <_>
-          <internalNodes>0 -1 319 0.0173306782</internalNodes>
-          <leafValues>-0.100841373 0.162848502</leafValues></_>
+          <internalNodes>0 -1 330 -0.010758888</internalNodes>
+          <leafValues>-0.211568043 0.070948042</leafValues></_>
         <_>
-          <internalNodes>0 -1 320 0.00182616152</internalNodes>
-          <leafValues>0.0431908257 -0.36501345</leafValues></_>
+          <internalNodes>0 -1 331 -0.0294430293</internalNodes>
+          <leafValues>-0.649381399 0.0228173677</leafValues></_>
         <_>
-          <internalNodes>0 -1 321 -0.00497868657</internalNodes>
-          <leafValues>0.200336486 -0.0802617595</leafValues></_>
+          <internalNodes>0 -1 332 -0.0296508949</internalNodes>
+          <leafValues>-0.520708263 0.027307732</leafValues></_>
         <_>
-          <internalNodes>0 -1 322 -0.0274054054</internalNodes>
-          <leafValues>-0.719579816 0.0216126256</leafValues></_>
+          <internalNodes>0 -1 333 0.012290325</internalNodes>
+          <leafValues>-0.0487168282 0.332965136</leafValues></_>
         <_>
-          <internalNodes>0 -1 323 0.00066842261</internalNodes>
-          <leafValues>-0.0788890496 0.197112933</leafValues></_>
+          <internalNodes>0 -1 334 -0.122125536</internalNodes>
+          <leafValues>0.12326926 -0.150313452</leafValues></_>
         <_>
-          <internalNodes>0 -1 324 -0.00380825624</internalNodes>
-          <leafValues>0.0664125159 -0.225134373</leafValues></_>
+          <internalNodes>0 -1 335 -0.20904398</internalNodes>
+          <leafValues>-0.355243444 0.0470248349</leafValues></_>
         <_>
-          <internalNodes>0 -1 325 -0.350432992</internalNodes>
-          <leafValues>-0.69259423 0.0190019868</leafValues></_>
+          <internalNodes>0 -1 336 -0.00696418528</internalNodes>
+          <leafValues>0.261378407 -0.0694309622</leafValues></_>
         <_>
-          <internalNodes>0 -1 326 0.000662698876</internalNodes>
-          <leafValues>-0.174609348 0.088701427</leafValues></_>
+          <internalNodes>0 -1 337 0.00257931091</internalNodes>
+          <leafValues>-0.120580666 0.146550119</leafValues></_>
         <_>
-          <internalNodes>0 -1 327 -0.0355238765</internalNodes>
-          <leafValues>-0.482678801 0.0308690649</leafValues></_>
+          <internalNodes>0 -1 338 0.000743733195</internalNodes>
+          <leafValues>-0.112328343 0.199651852</leafValues></_>
         <_>
-          <internalNodes>0 -1 328 0.0862131044</internalNodes>
-          <leafValues>0.0450767688 -0.290080398</leafValues></_>
+          <internalNodes>0 -1 339 -0.0140610076</internalNodes>
+          <leafValues>0.289651155 -0.058712095</leafValues></_>
         <_>
-          <internalNodes>0 -1 329 0.0206737928</internalNodes>
-          <leafValues>0.0617617704 -0.27670297</leafValues></_>
+          <internalNodes>0 -1 340 0.00284172082</internalNodes>
+          <leafValues>0.0788447112 -0.216952235</leafValues></_>
         <_>
-          <internalNodes>0 -1 330 0.0146941422</internalNodes>
-          <leafValues>0.107213512 -0.139450088</leafValues></_>
+          <internalNodes>0 -1 341 -0.0316372141</internalNodes>
+          <leafValues>-0.485960007 0.0356030799</leafValues></_>
         <_>
-          <internalNodes>0 -1 331 -6.39073696e-05</internalNodes>
-          <leafValues>0.119740695 -0.133546963</leafValues></_>
+          <internalNodes>0 -1 342 0.00617279857</internalNodes>
+          <leafValues>-0.149763599 0.107069403</leafValues></_>
         <_>
-          <internalNodes>0 -1 332 -0.00403934624</internalNodes>
-          <leafValues>-0.513232827 0.0259037465</leafValues></_>
+          <internalNodes>0 -1 343 0.00866540521</internalNodes>
+          <leafValues>-0.0746749863 0.220658556</leafValues></_>
         <_>
-          <internalNodes>0 -1 333 0.10744857</internalNodes>
-          <leafValues>0.0345994718 -0.375562578</leafValues></_>
+          <internalNodes>0 -1 344 0.302889377</internalNodes>
+          <leafValues>0.0444138832 -0.404168844</leafValues></_>
         <_>
-          <internalNodes>0 -1 334 0.0726172999</internalNodes>
-          <leafValues>0.045855809 -0.314270556</leafValues></_>
+          <internalNodes>0 -1 345 -0.0216187052</internalNodes>
+          <leafValues>-0.480447173 0.0306603815</leafValues></_>
         <_>
-          <internalNodes>0 -1 335 -0.0645293444</internalNodes>
-          <leafValues>-0.432304054 0.0305027273</leafValues></_>
+          <internalNodes>0 -1 346 -0.00104947109</internalNodes>
+          <leafValues>0.136963919 -0.111174852</leafValues></_>
         <_>
-          <internalNodes>0 -1 336 0.00202105707</internalNodes>
-          <leafValues>-0.0751632154 0.188120782</leafValues></_>
+          <internalNodes>0 -1 347 -0.0150969913</internalNodes>
+          <leafValues>-0.563630521 0.0261753667</leafValues></_>
         <_>
-          <internalNodes>0 -1 337 0.00427378155</internalNodes>
-          <leafValues>0.0467811748 -0.313321233</leafValues></_>
+          <internalNodes>0 -1 348 -0.331397504</internalNodes>
+          <leafValues>-0.580885053 0.0232082717</leafValues></_>
         <_>
-          <internalNodes>0 -1 338 0.000425556209</internalNodes>
-          <leafValues>0.0593303591 -0.236672342</leafValues></_>
+          <internalNodes>0 -1 349 -0.0236200206</internalNodes>
+          <leafValues>-0.69795078 0.0180000234</leafValues></_>
         <_>
-          <internalNodes>0 -1 339 0.0109781958</internalNodes>
-          <leafValues>0.0592531115 -0.235058308</leafValues></_>
+          <internalNodes>0 -1 350 0.00139858585</internalNodes>
+          <leafValues>0.0261728913 -0.493158042</leafValues></_>
         <_>
-          <internalNodes>0 -1 340 0.00823638216</internalNodes>
-          <leafValues>-0.0972741693 0.155028164</leafValues></_>
+          <internalNodes>0 -1 351 -0.000760257361</internalNodes>
+          <leafValues>0.0842221305 -0.166443855</leafValues></_>
         <_>
-          <internalNodes>0 -1 341 -0.00196441542</internalNodes>
-          <leafValues>0.169864476 -0.102194905</leafValues></_>
+          <internalNodes>0 -1 352 0.00362775242</internalNodes>
+          <leafValues>-0.104998842 0.151109755</leafValues></_>
         <_>
-          <internalNodes>0 -1 342 -0.00770536624</internalNodes>
-          <leafValues>0.0778864846 -0.19600831</leafValues></_>
+          <internalNodes>0 -1 353 -0.00426762225</internalNodes>
+          <leafValues>-0.0937303752 0.16698119</leafValues></_>
         <_>
-          <internalNodes>0 -1 343 -0.000499886868</internalNodes>
-          <leafValues>0.19810839 -0.099193424</leafValues></_>
+          <internalNodes>0 -1 354 -0.0211469531</internalNodes>
+          <leafValues>0.163668156 -0.0942631066</leafValues></_>
+        <_>
+          <internalNodes>0 -1 355 0.069419533</internalNodes>
+          <leafValues>-0.0315817632 0.471973091</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 10 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.43983388</stageThreshold>
+      <stageThreshold>-1.55538344</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 344 -0.8265481</internalNodes>
-          <leafValues>0.406210959 -0.406956375</leafValues></_>
+          <internalNodes>0 -1 356 -0.100454226</internalNodes>
+          <leafValues>0.416214228 -0.344399601</leafValues></_>
         <_>
-          <internalNodes>0 -1 345 -0.115299478</internalNodes>
-          <leafValues>0.382652014 -0.241905093</leafValues></_>
+          <internalNodes>0 -1 357 -0.0409105942</internalNodes>
+          <leafValues>0.367050022 -0.278789431</leafValues></_>
         <_>
-          <internalNodes>0 -1 346 -0.107748061</internalNodes>
-          <leafValues>0.217933372 -0.355681717</leafValues></_>
+          <internalNodes>0 -1 358 -0.00201992085</internalNodes>
+          <leafValues>0.192440212 -0.395651579</leafValues></_>
         <_>
-          <internalNodes>0 -1 347 0.0111197475</internalNodes>
-          <leafValues>0.11708618 -0.390800446</leafValues></_>
+          <internalNodes>0 -1 359 0.0153327007</internalNodes>
+          <leafValues>-0.299857587 0.170320332</leafValues></_>
         <_>
-          <internalNodes>0 -1 348 0.0007592935</internalNodes>
-          <leafValues>-0.262534767 0.128560081</leafValues></_>
+          <internalNodes>0 -1 360 -0.00527745718</internalNodes>
+          <leafValues>0.138676345 -0.239864573</leafValues></_>
         <_>
-          <internalNodes>0 -1 349 -0.00604275055</internalNodes>
-          <leafValues>0.131055817 -0.238314077</leafValues></_>
+          <internalNodes>0 -1 361 0.0471321568</internalNodes>
+          <leafValues>-0.0592470355 0.535756409</leafValues></_>
         <_>
-          <internalNodes>0 -1 350 -0.0223361738</internalNodes>
-          <leafValues>0.193786815 -0.177582264</leafValues></_>
+          <internalNodes>0 -1 362 -0.000947844703</internalNodes>
+          <leafValues>0.246751517 -0.120931745</leafValues></_>
         <_>
-          <internalNodes>0 -1 351 -0.0355611406</internalNodes>
-          <leafValues>-0.506003141 0.0542464852</leafValues></_>
+          <internalNodes>0 -1 363 -0.00586522277</internalNodes>
+          <leafValues>0.125555828 -0.220122933</leafValues></_>
         <_>
-          <internalNodes>0 -1 352 0.00241661957</internalNodes>
-          <leafValues>-0.119855136 0.240393221</leafValues></_>
+          <internalNodes>0 -1 364 -0.268672675</internalNodes>
+          <leafValues>-0.752003074 0.0343802683</leafValues></_>
         <_>
-          <internalNodes>0 -1 353 0.00255121943</internalNodes>
-          <leafValues>-0.119311295 0.21682483</leafValues></_>
+          <internalNodes>0 -1 365 0.00551417191</internalNodes>
+          <leafValues>-0.114159077 0.223522261</leafValues></_>
         <_>
-          <internalNodes>0 -1 354 -0.00135682384</internalNodes>
-          <leafValues>0.273559719 -0.0973536372</leafValues></_>
+          <internalNodes>0 -1 366 -0.0048761433</internalNodes>
+          <leafValues>0.139037669 -0.208639801</leafValues></_>
         <_>
-          <internalNodes>0 -1 355 -0.0639473349</internalNodes>
-          <leafValues>-0.489537776 0.0483241268</leafValues></_>
+          <internalNodes>0 -1 367 -0.0420288555</internalNodes>
+          <leafValues>-0.649611533 0.0502461828</leafValues></_>
         <_>
-          <internalNodes>0 -1 356 0.0762420222</internalNodes>
-          <leafValues>0.0554885492 -0.46305266</leafValues></_>
+          <internalNodes>0 -1 368 0.0140580703</internalNodes>
+          <leafValues>-0.0702221841 0.405148059</leafValues></_>
         <_>
-          <internalNodes>0 -1 357 0.101380751</internalNodes>
-          <leafValues>0.0644100159 -0.379301041</leafValues></_>
+          <internalNodes>0 -1 369 -0.0666405559</internalNodes>
+          <leafValues>-0.541796982 0.0531284064</leafValues></_>
         <_>
-          <internalNodes>0 -1 358 0.00426323898</internalNodes>
-          <leafValues>-0.087175481 0.278914183</leafValues></_>
+          <internalNodes>0 -1 370 -0.0182322673</internalNodes>
+          <leafValues>-0.28928265 0.0823972449</leafValues></_>
         <_>
-          <internalNodes>0 -1 359 -0.00508153671</internalNodes>
-          <leafValues>0.111663938 -0.1932372</leafValues></_>
+          <internalNodes>0 -1 371 0.0880261362</internalNodes>
+          <leafValues>0.06000356 -0.35712567</leafValues></_>
         <_>
-          <internalNodes>0 -1 360 -0.0418528616</internalNodes>
-          <leafValues>-0.696971893 0.031620346</leafValues></_>
+          <internalNodes>0 -1 372 -0.398714811</internalNodes>
+          <leafValues>0.369525284 -0.0695107356</leafValues></_>
         <_>
-          <internalNodes>0 -1 361 0.00265187607</internalNodes>
-          <leafValues>0.0397340171 -0.490483105</leafValues></_>
+          <internalNodes>0 -1 373 0.083351627</internalNodes>
+          <leafValues>0.0494617 -0.466722369</leafValues></_>
         <_>
-          <internalNodes>0 -1 362 -0.0180537812</internalNodes>
-          <leafValues>-0.587179899 0.0324711427</leafValues></_>
+          <internalNodes>0 -1 374 -0.206548631</internalNodes>
+          <leafValues>-0.597809434 0.0342787504</leafValues></_>
         <_>
-          <internalNodes>0 -1 363 -0.00418268051</internalNodes>
-          <leafValues>0.30612573 -0.0979128852</leafValues></_>
+          <internalNodes>0 -1 375 -0.0136891045</internalNodes>
+          <leafValues>-0.375137776 0.0484003425</leafValues></_>
         <_>
-          <internalNodes>0 -1 364 -0.013184513</internalNodes>
-          <leafValues>0.240014747 -0.0926754624</leafValues></_>
+          <internalNodes>0 -1 376 0.00227844855</internalNodes>
+          <leafValues>-0.112802677 0.176062271</leafValues></_>
         <_>
-          <internalNodes>0 -1 365 -0.0013388932</internalNodes>
-          <leafValues>-0.288276166 0.0726712644</leafValues></_>
+          <internalNodes>0 -1 377 0.011528343</internalNodes>
+          <leafValues>0.0716678947 -0.256732285</leafValues></_>
         <_>
-          <internalNodes>0 -1 366 0.0582448989</internalNodes>
-          <leafValues>0.0390361361 -0.461328119</leafValues></_>
+          <internalNodes>0 -1 378 0.00294587808</internalNodes>
+          <leafValues>-0.152287647 0.139483809</leafValues></_>
         <_>
-          <internalNodes>0 -1 367 -0.00939954259</internalNodes>
-          <leafValues>0.383594841 -0.0509566255</leafValues></_>
+          <internalNodes>0 -1 379 -0.00198372244</internalNodes>
+          <leafValues>0.198149323 -0.0881057605</leafValues></_>
         <_>
-          <internalNodes>0 -1 368 0.00465015043</internalNodes>
-          <leafValues>-0.124651104 0.161476105</leafValues></_>
+          <internalNodes>0 -1 380 0.00871895254</internalNodes>
+          <leafValues>0.0393883884 -0.481807709</leafValues></_>
         <_>
-          <internalNodes>0 -1 369 -0.00965734199</internalNodes>
-          <leafValues>-0.408732384 0.0423307046</leafValues></_>
+          <internalNodes>0 -1 381 0.0319764502</internalNodes>
+          <leafValues>0.0262524933 -0.653812647</leafValues></_>
         <_>
-          <internalNodes>0 -1 370 -0.015038114</internalNodes>
-          <leafValues>-0.297560424 0.0628009439</leafValues></_>
+          <internalNodes>0 -1 382 0.0989512056</internalNodes>
+          <leafValues>0.036031533 -0.449075639</leafValues></_>
         <_>
-          <internalNodes>0 -1 371 -0.31786567</internalNodes>
-          <leafValues>-0.432134688 0.0457115918</leafValues></_>
+          <internalNodes>0 -1 383 -0.0275032297</internalNodes>
+          <leafValues>0.310463041 -0.0636283159</leafValues></_>
         <_>
-          <internalNodes>0 -1 372 0.119008131</internalNodes>
-          <leafValues>0.0444197319 -0.448774815</leafValues></_>
+          <internalNodes>0 -1 384 -0.0851875097</internalNodes>
+          <leafValues>-0.378636628 0.0490112156</leafValues></_>
         <_>
-          <internalNodes>0 -1 373 -0.253365248</internalNodes>
-          <leafValues>-0.629882157 0.0266654976</leafValues></_>
+          <internalNodes>0 -1 385 0.0255588926</internalNodes>
+          <leafValues>0.0594296604 -0.298412859</leafValues></_>
         <_>
-          <internalNodes>0 -1 374 -0.0602653176</internalNodes>
-          <leafValues>-0.567418575 0.028391894</leafValues></_>
+          <internalNodes>0 -1 386 -0.0671156347</internalNodes>
+          <leafValues>-0.546882331 0.0285005607</leafValues></_>
         <_>
-          <internalNodes>0 -1 375 0.0236991681</internalNodes>
-          <leafValues>0.0243140403 -0.628514111</leafValues></_>
+          <internalNodes>0 -1 387 0.00297886739</internalNodes>
+          <leafValues>-0.0625056922 0.281674951</leafValues></_>
         <_>
-          <internalNodes>0 -1 376 -0.00906726904</internalNodes>
-          <leafValues>-0.459941536 0.0347002372</leafValues></_>
+          <internalNodes>0 -1 388 -0.00866505876</internalNodes>
+          <leafValues>-0.423704624 0.0383253321</leafValues></_>
         <_>
-          <internalNodes>0 -1 377 -0.000101578349</internalNodes>
-          <leafValues>0.134084255 -0.121375181</leafValues></_>
+          <internalNodes>0 -1 389 0.0301034115</internalNodes>
+          <leafValues>0.0304709263 -0.479880035</leafValues></_>
         <_>
-          <internalNodes>0 -1 378 -0.0010267077</internalNodes>
-          <leafValues>0.0817955211 -0.206629083</leafValues></_>
+          <internalNodes>0 -1 390 -0.00889614411</internalNodes>
+          <leafValues>0.189818487 -0.0941443518</leafValues></_>
         <_>
-          <internalNodes>0 -1 379 0.458250701</internalNodes>
-          <leafValues>0.0260395482 -0.668034375</leafValues></_>
+          <internalNodes>0 -1 391 0.108364224</internalNodes>
+          <leafValues>0.0718923807 -0.234611362</leafValues></_>
         <_>
-          <internalNodes>0 -1 380 -0.00133657281</internalNodes>
-          <leafValues>-0.55193007 0.0282964502</leafValues></_>
+          <internalNodes>0 -1 392 0.00431199418</internalNodes>
+          <leafValues>-0.0801583529 0.225729734</leafValues></_>
         <_>
-          <internalNodes>0 -1 381 -0.010567829</internalNodes>
-          <leafValues>-0.348300666 0.042841509</leafValues></_>
+          <internalNodes>0 -1 393 0.10189981</internalNodes>
+          <leafValues>0.0542777702 -0.333835304</leafValues></_>
         <_>
-          <internalNodes>0 -1 382 0.0496411435</internalNodes>
-          <leafValues>0.0324415043 -0.48284477</leafValues></_>
+          <internalNodes>0 -1 394 0.00105004245</internalNodes>
+          <leafValues>-0.108230546 0.173259631</leafValues></_>
         <_>
-          <internalNodes>0 -1 383 0.138370544</internalNodes>
-          <leafValues>0.0470852368 -0.320888966</leafValues></_>
+          <internalNodes>0 -1 395 -0.00934214517</internalNodes>
+          <leafValues>-0.369680166 0.0439846441</leafValues></_>
         <_>
-          <internalNodes>0 -1 384 -0.0235966481</internalNodes>
-          <leafValues>0.181309357 -0.125156224</leafValues></_>
+          <internalNodes>0 -1 396 0.0568286069</internalNodes>
+          <leafValues>0.0352279246 -0.437872112</leafValues></_>
         <_>
-          <internalNodes>0 -1 385 -0.0126484036</internalNodes>
-          <leafValues>0.210041597 -0.0818199143</leafValues></_>
+          <internalNodes>0 -1 397 0.00247382326</internalNodes>
+          <leafValues>-0.123634599 0.123215884</leafValues></_>
         <_>
-          <internalNodes>0 -1 386 -0.0381833389</internalNodes>
-          <leafValues>-0.595095694 0.0285904985</leafValues></_>
+          <internalNodes>0 -1 398 -0.00212511886</internalNodes>
+          <leafValues>0.216330379 -0.0772640258</leafValues></_>
         <_>
-          <internalNodes>0 -1 387 0.026815135</internalNodes>
-          <leafValues>0.0424387194 -0.338161826</leafValues></_>
+          <internalNodes>0 -1 399 -0.00892855041</internalNodes>
+          <leafValues>-0.379861474 0.039553903</leafValues></_>
         <_>
-          <internalNodes>0 -1 388 0.00112049491</internalNodes>
-          <leafValues>-0.0757873356 0.225466102</leafValues></_>
+          <internalNodes>0 -1 400 -0.0184590723</internalNodes>
+          <leafValues>-0.298786044 0.0494937487</leafValues></_>
         <_>
-          <internalNodes>0 -1 389 -0.00685329083</internalNodes>
-          <leafValues>0.119001634 -0.143664449</leafValues></_>
+          <internalNodes>0 -1 401 0.00861904398</internalNodes>
+          <leafValues>0.0448498875 -0.358485073</leafValues></_>
         <_>
-          <internalNodes>0 -1 390 0.0123710129</internalNodes>
-          <leafValues>-0.0787124783 0.207652554</leafValues></_>
+          <internalNodes>0 -1 402 0.128262103</internalNodes>
+          <leafValues>0.0420626551 -0.375042826</leafValues></_>
         <_>
-          <internalNodes>0 -1 391 0.000753043802</internalNodes>
-          <leafValues>-0.12577872 0.141756669</leafValues></_>
+          <internalNodes>0 -1 403 -0.15853855</internalNodes>
+          <leafValues>0.270231932 -0.0617895313</leafValues></_>
         <_>
-          <internalNodes>0 -1 392 0.0544213131</internalNodes>
-          <leafValues>-0.0354039147 0.476295441</leafValues></_>
+          <internalNodes>0 -1 404 -0.32434541</internalNodes>
+          <leafValues>-0.446427941 0.0405504182</leafValues></_>
         <_>
-          <internalNodes>0 -1 393 -0.00072940602</internalNodes>
-          <leafValues>-0.316007733 0.0519623272</leafValues></_>
+          <internalNodes>0 -1 405 -0.0157681815</internalNodes>
+          <leafValues>0.202856913 -0.0771715939</leafValues></_>
         <_>
-          <internalNodes>0 -1 394 -0.361879051</internalNodes>
-          <leafValues>-0.728302062 0.0207838025</leafValues></_>
+          <internalNodes>0 -1 406 0.00585758407</internalNodes>
+          <leafValues>-0.0888351426 0.169613212</leafValues></_>
         <_>
-          <internalNodes>0 -1 395 -0.00241888128</internalNodes>
-          <leafValues>-0.528438568 0.0236375295</leafValues></_>
+          <internalNodes>0 -1 407 0.00324248895</internalNodes>
+          <leafValues>-0.0920561478 0.179065064</leafValues></_>
         <_>
-          <internalNodes>0 -1 396 0.0179716852</internalNodes>
-          <leafValues>0.0414297655 -0.340889931</leafValues></_>
+          <internalNodes>0 -1 408 0.00190751487</internalNodes>
+          <leafValues>-0.18217203 0.0911500677</leafValues></_>
         <_>
-          <internalNodes>0 -1 397 0.00232651737</internalNodes>
-          <leafValues>-0.080349274 0.187546864</leafValues></_>
+          <internalNodes>0 -1 409 -0.10345462</internalNodes>
+          <leafValues>-0.347983986 0.0450844765</leafValues></_>
         <_>
-          <internalNodes>0 -1 398 0.0224598311</internalNodes>
-          <leafValues>0.0417035893 -0.376457989</leafValues></_>
+          <internalNodes>0 -1 410 -0.0627045184</internalNodes>
+          <leafValues>-0.214831114 0.0692693442</leafValues></_>
         <_>
-          <internalNodes>0 -1 399 0.00314518018</internalNodes>
-          <leafValues>-0.0957639143 0.181012213</leafValues></_>
+          <internalNodes>0 -1 411 -0.443721294</internalNodes>
+          <leafValues>0.545973539 -0.029747881</leafValues></_>
         <_>
-          <internalNodes>0 -1 400 0.00198196433</internalNodes>
-          <leafValues>-0.102637209 0.171952814</leafValues></_>
+          <internalNodes>0 -1 412 -0.0244309548</internalNodes>
+          <leafValues>-0.786487281 0.0223261099</leafValues></_>
         <_>
-          <internalNodes>0 -1 401 0.0110474173</internalNodes>
-          <leafValues>0.0285592191 -0.521746576</leafValues></_>
+          <internalNodes>0 -1 413 -0.00414952729</internalNodes>
+          <leafValues>0.198761851 -0.0770877674</leafValues></_>
         <_>
-          <internalNodes>0 -1 402 0.00024112247</internalNodes>
-          <leafValues>-0.0969082639 0.172819108</leafValues></_>
+          <internalNodes>0 -1 414 0.00188585604</internalNodes>
+          <leafValues>-0.111978061 0.190528184</leafValues></_>
         <_>
-          <internalNodes>0 -1 403 0.00823102333</internalNodes>
-          <leafValues>-0.128764316 0.123453632</leafValues></_>
+          <internalNodes>0 -1 415 0.0015674954</internalNodes>
+          <leafValues>-0.0709332451 0.229246348</leafValues></_>
         <_>
-          <internalNodes>0 -1 404 0.096303001</internalNodes>
-          <leafValues>0.0230146628 -0.714809239</leafValues></_>
+          <internalNodes>0 -1 416 -0.0126489513</internalNodes>
+          <leafValues>-0.410303563 0.0415652916</leafValues></_>
         <_>
-          <internalNodes>0 -1 405 0.00665382203</internalNodes>
-          <leafValues>-0.0453485884 0.471577138</leafValues></_>
+          <internalNodes>0 -1 417 0.203009993</internalNodes>
+          <leafValues>0.0316201411 -0.481998563</leafValues></_>
         <_>
-          <internalNodes>0 -1 406 -0.036833059</internalNodes>
-          <leafValues>-0.480520874 0.0388532393</leafValues></_>
+          <internalNodes>0 -1 418 -0.0261817388</internalNodes>
+          <leafValues>-0.810720265 0.0170497932</leafValues></_>
         <_>
-          <internalNodes>0 -1 407 0.09659715</internalNodes>
-          <leafValues>0.0520547964 -0.321895838</leafValues></_>
+          <internalNodes>0 -1 419 -0.00105776754</internalNodes>
+          <leafValues>0.0862686187 -0.178967431</leafValues></_>
         <_>
-          <internalNodes>0 -1 408 0.0115617821</internalNodes>
-          <leafValues>0.0346577279 -0.389566422</leafValues></_>
+          <internalNodes>0 -1 420 -0.0447014421</internalNodes>
+          <leafValues>-0.47872895 0.0321497321</leafValues></_>
         <_>
-          <internalNodes>0 -1 409 0.00100701209</internalNodes>
-          <leafValues>-0.0781701952 0.189043537</leafValues></_>
+          <internalNodes>0 -1 421 -0.00557116186</internalNodes>
+          <leafValues>0.165276185 -0.104274914</leafValues></_>
         <_>
-          <internalNodes>0 -1 410 -0.0233957916</internalNodes>
-          <leafValues>-0.799050748 0.0190736912</leafValues></_>
+          <internalNodes>0 -1 422 0.0300074145</internalNodes>
+          <leafValues>-0.0567291304 0.287599534</leafValues></_>
         <_>
-          <internalNodes>0 -1 411 0.296091527</internalNodes>
-          <leafValues>0.0106647145 -0.951613843</leafValues></_>
+          <internalNodes>0 -1 423 0.0242306851</internalNodes>
+          <leafValues>-0.0582416654 0.297589123</leafValues></_>
         <_>
-          <internalNodes>0 -1 412 -0.0207669027</internalNodes>
-          <leafValues>-0.618359983 0.017786948</leafValues></_>
+          <internalNodes>0 -1 424 -0.0014140167</internalNodes>
+          <leafValues>0.0799751207 -0.232568935</leafValues></_>
         <_>
-          <internalNodes>0 -1 413 -0.0010660179</internalNodes>
-          <leafValues>0.158329517 -0.090543367</leafValues></_>
+          <internalNodes>0 -1 425 -0.00112453289</internalNodes>
+          <leafValues>0.205454171 -0.0736920163</leafValues></_>
         <_>
-          <internalNodes>0 -1 414 -0.0797691345</internalNodes>
-          <leafValues>-0.681250036 0.0235427804</leafValues></_>
+          <internalNodes>0 -1 426 -0.0414084792</internalNodes>
+          <leafValues>-0.645384431 0.0255159661</leafValues></_>
         <_>
-          <internalNodes>0 -1 415 -0.280209959</internalNodes>
-          <leafValues>-0.575545132 0.0231665671</leafValues></_>
+          <internalNodes>0 -1 427 0.000637644553</internalNodes>
+          <leafValues>-0.10780751 0.133274928</leafValues></_>
         <_>
-          <internalNodes>0 -1 416 -0.153428912</internalNodes>
-          <leafValues>-0.879434705 0.0133278407</leafValues></_>
+          <internalNodes>0 -1 428 -0.0252496805</internalNodes>
+          <leafValues>-0.32945478 0.0442405865</leafValues></_>
         <_>
-          <internalNodes>0 -1 417 0.00334502431</internalNodes>
-          <leafValues>-0.0974716693 0.144599795</leafValues></_>
+          <internalNodes>0 -1 429 0.0170052759</internalNodes>
+          <leafValues>0.0845387727 -0.188013077</leafValues></_>
         <_>
-          <internalNodes>0 -1 418 0.0180202015</internalNodes>
-          <leafValues>0.0913045481 -0.182178468</leafValues></_>
+          <internalNodes>0 -1 430 0.00395906856</internalNodes>
+          <leafValues>0.0425843559 -0.336124927</leafValues></_>
         <_>
-          <internalNodes>0 -1 419 -0.0103710629</internalNodes>
-          <leafValues>0.162308514 -0.0924700201</leafValues></_>
+          <internalNodes>0 -1 431 0.00791135244</internalNodes>
+          <leafValues>0.078900665 -0.197283775</leafValues></_>
         <_>
-          <internalNodes>0 -1 420 -0.00914442074</internalNodes>
-          <leafValues>0.260371327 -0.0645149127</leafValues></_>
+          <internalNodes>0 -1 432 0.00645893067</internalNodes>
+          <leafValues>0.0321977176 -0.465140581</leafValues></_>
         <_>
-          <internalNodes>0 -1 421 0.0514197834</internalNodes>
-          <leafValues>-0.0376089141 0.413398802</leafValues></_>
+          <internalNodes>0 -1 433 -0.00123458379</internalNodes>
+          <leafValues>-0.399685085 0.0380927026</leafValues></_>
         <_>
-          <internalNodes>0 -1 422 0.00861676782</internalNodes>
-          <leafValues>0.0527828932 -0.352377474</leafValues></_>
+          <internalNodes>0 -1 434 -0.169838279</internalNodes>
+          <leafValues>-0.575868309 0.0246460587</leafValues></_>
         <_>
-          <internalNodes>0 -1 423 -0.0027708183</internalNodes>
-          <leafValues>0.132474542 -0.111359164</leafValues></_>
+          <internalNodes>0 -1 435 0.00608350337</internalNodes>
+          <leafValues>0.0413584746 -0.330183566</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 11 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.33719051</stageThreshold>
+      <stageThreshold>-1.40401971</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 424 -0.468865246</internalNodes>
-          <leafValues>0.352674752 -0.367896825</leafValues></_>
+          <internalNodes>0 -1 436 -0.375648737</internalNodes>
+          <leafValues>0.28379032 -0.515759826</leafValues></_>
         <_>
-          <internalNodes>0 -1 425 0.00409353152</internalNodes>
-          <leafValues>-0.330860704 0.192981169</leafValues></_>
+          <internalNodes>0 -1 437 0.00235372549</internalNodes>
+          <leafValues>-0.381502718 0.134354725</leafValues></_>
         <_>
-          <internalNodes>0 -1 426 -0.100203022</internalNodes>
-          <leafValues>0.242468759 -0.211676538</leafValues></_>
+          <internalNodes>0 -1 438 -0.103439279</internalNodes>
+          <leafValues>0.194408074 -0.232266307</leafValues></_>
         <_>
-          <internalNodes>0 -1 427 -0.00145218126</internalNodes>
-          <leafValues>0.15775083 -0.331466973</leafValues></_>
+          <internalNodes>0 -1 439 -0.00495918654</internalNodes>
+          <leafValues>0.138513714 -0.345216453</leafValues></_>
         <_>
-          <internalNodes>0 -1 428 -0.00462840218</internalNodes>
-          <leafValues>0.113067418 -0.317239463</leafValues></_>
+          <internalNodes>0 -1 440 -0.130314082</internalNodes>
+          <leafValues>0.275109202 -0.134838328</leafValues></_>
         <_>
-          <internalNodes>0 -1 429 0.00349709392</internalNodes>
-          <leafValues>-0.202293679 0.146889284</leafValues></_>
+          <internalNodes>0 -1 441 -0.156584024</internalNodes>
+          <leafValues>-0.517537475 0.0686512366</leafValues></_>
         <_>
-          <internalNodes>0 -1 430 0.108434312</internalNodes>
-          <leafValues>0.0850519091 -0.331332207</leafValues></_>
+          <internalNodes>0 -1 442 0.0211604331</internalNodes>
+          <leafValues>0.0782471448 -0.389506698</leafValues></_>
         <_>
-          <internalNodes>0 -1 431 -0.0476474836</internalNodes>
-          <leafValues>0.202157453 -0.157679975</leafValues></_>
+          <internalNodes>0 -1 443 -0.120026074</internalNodes>
+          <leafValues>-0.346591949 0.0726359561</leafValues></_>
         <_>
-          <internalNodes>0 -1 432 -0.177074462</internalNodes>
-          <leafValues>-0.714815557 0.0353537537</leafValues></_>
+          <internalNodes>0 -1 444 -0.427945524</internalNodes>
+          <leafValues>-0.747153997 0.0237761978</leafValues></_>
         <_>
-          <internalNodes>0 -1 433 -0.0382123515</internalNodes>
-          <leafValues>-0.546638191 0.040496774</leafValues></_>
+          <internalNodes>0 -1 445 0.0417403765</internalNodes>
+          <leafValues>-0.151827186 0.148177788</leafValues></_>
         <_>
-          <internalNodes>0 -1 434 0.0537870526</internalNodes>
-          <leafValues>0.0909468681 -0.274313182</leafValues></_>
+          <internalNodes>0 -1 446 0.0723625124</internalNodes>
+          <leafValues>-0.0447012186 0.504797578</leafValues></_>
         <_>
-          <internalNodes>0 -1 435 0.0622128621</internalNodes>
-          <leafValues>0.0895785466 -0.27977249</leafValues></_>
+          <internalNodes>0 -1 447 -0.0162778217</internalNodes>
+          <leafValues>0.123554401 -0.18564865</leafValues></_>
         <_>
-          <internalNodes>0 -1 436 0.0113018379</internalNodes>
-          <leafValues>-0.111576214 0.186600104</leafValues></_>
+          <internalNodes>0 -1 448 0.0714316815</internalNodes>
+          <leafValues>0.0525008999 -0.409754485</leafValues></_>
         <_>
-          <internalNodes>0 -1 437 0.00110886479</internalNodes>
-          <leafValues>-0.139696777 0.160559878</leafValues></_>
+          <internalNodes>0 -1 449 -0.047624696</internalNodes>
+          <leafValues>0.176256806 -0.135133147</leafValues></_>
         <_>
-          <internalNodes>0 -1 438 0.000789495651</internalNodes>
-          <leafValues>-0.10064733 0.178768098</leafValues></_>
+          <internalNodes>0 -1 450 -0.000804556359</internalNodes>
+          <leafValues>0.162498847 -0.120164976</leafValues></_>
         <_>
-          <internalNodes>0 -1 439 -0.00555929262</internalNodes>
-          <leafValues>0.0982321948 -0.193185762</leafValues></_>
+          <internalNodes>0 -1 451 0.0452199504</internalNodes>
+          <leafValues>0.0898798332 -0.225122899</leafValues></_>
         <_>
-          <internalNodes>0 -1 440 -0.0332298428</internalNodes>
-          <leafValues>-0.519859552 0.0418509655</leafValues></_>
+          <internalNodes>0 -1 452 0.130079746</internalNodes>
+          <leafValues>0.0465457551 -0.377700061</leafValues></_>
         <_>
-          <internalNodes>0 -1 441 0.13631615</internalNodes>
-          <leafValues>0.0435525775 -0.447410017</leafValues></_>
+          <internalNodes>0 -1 453 0.0148431072</internalNodes>
+          <leafValues>0.0390847847 -0.412911624</leafValues></_>
         <_>
-          <internalNodes>0 -1 442 -0.00205534184</internalNodes>
-          <leafValues>-0.561660647 0.0314226635</leafValues></_>
+          <internalNodes>0 -1 454 -0.0382274538</internalNodes>
+          <leafValues>-0.658077896 0.0240756106</leafValues></_>
         <_>
-          <internalNodes>0 -1 443 0.00214303867</internalNodes>
-          <leafValues>-0.111329697 0.164541498</leafValues></_>
+          <internalNodes>0 -1 455 0.00230953377</internalNodes>
+          <leafValues>-0.103977896 0.162396207</leafValues></_>
         <_>
-          <internalNodes>0 -1 444 0.00522558391</internalNodes>
-          <leafValues>0.0576341823 -0.31366995</leafValues></_>
+          <internalNodes>0 -1 456 -0.00127671636</internalNodes>
+          <leafValues>0.271954805 -0.100683004</leafValues></_>
         <_>
-          <internalNodes>0 -1 445 0.0014313499</internalNodes>
-          <leafValues>-0.17056857 0.103996485</leafValues></_>
+          <internalNodes>0 -1 457 -0.0124602001</internalNodes>
+          <leafValues>-0.759148419 0.0234864578</leafValues></_>
         <_>
-          <internalNodes>0 -1 446 0.0261995494</internalNodes>
-          <leafValues>-0.0695266426 0.248225048</leafValues></_>
+          <internalNodes>0 -1 458 -0.0176792443</internalNodes>
+          <leafValues>0.283402532 -0.0608962253</leafValues></_>
         <_>
-          <internalNodes>0 -1 447 -0.0108750788</internalNodes>
-          <leafValues>-0.358763993 0.0463628769</leafValues></_>
+          <internalNodes>0 -1 459 -0.00365883019</internalNodes>
+          <leafValues>-0.497066706 0.035505224</leafValues></_>
         <_>
-          <internalNodes>0 -1 448 -0.00143047294</internalNodes>
-          <leafValues>0.217210516 -0.0744288191</leafValues></_>
+          <internalNodes>0 -1 460 -0.0132418917</internalNodes>
+          <leafValues>0.221619025 -0.0770552307</leafValues></_>
         <_>
-          <internalNodes>0 -1 449 0.00224297447</internalNodes>
-          <leafValues>-0.12989001 0.197204724</leafValues></_>
+          <internalNodes>0 -1 461 -0.0362734795</internalNodes>
+          <leafValues>-0.301875621 0.0586268678</leafValues></_>
         <_>
-          <internalNodes>0 -1 450 0.116628006</internalNodes>
-          <leafValues>0.0889711231 -0.186644167</leafValues></_>
+          <internalNodes>0 -1 462 -0.00184502895</internalNodes>
+          <leafValues>-0.341595054 0.046091605</leafValues></_>
         <_>
-          <internalNodes>0 -1 451 -0.000879706931</internalNodes>
-          <leafValues>0.157309055 -0.11657618</leafValues></_>
+          <internalNodes>0 -1 463 -0.00804525428</internalNodes>
+          <leafValues>-0.299193174 0.0520307682</leafValues></_>
         <_>
-          <internalNodes>0 -1 452 -0.293459982</internalNodes>
-          <leafValues>-0.608115911 0.0281601418</leafValues></_>
+          <internalNodes>0 -1 464 -0.00379840564</internalNodes>
+          <leafValues>0.142224535 -0.111914948</leafValues></_>
         <_>
-          <internalNodes>0 -1 453 0.00233276468</internalNodes>
-          <leafValues>0.046244666 -0.366934985</leafValues></_>
+          <internalNodes>0 -1 465 0.0598311275</internalNodes>
+          <leafValues>0.0729402304 -0.252060801</leafValues></_>
         <_>
-          <internalNodes>0 -1 454 -0.334376782</internalNodes>
-          <leafValues>0.373029619 -0.0435250178</leafValues></_>
+          <internalNodes>0 -1 466 0.00628301967</internalNodes>
+          <leafValues>-0.126202911 0.133804679</leafValues></_>
         <_>
-          <internalNodes>0 -1 455 0.00616466952</internalNodes>
-          <leafValues>-0.0522178076 0.298889846</leafValues></_>
+          <internalNodes>0 -1 467 0.366026968</internalNodes>
+          <leafValues>0.0205299705 -0.811335564</leafValues></_>
         <_>
-          <internalNodes>0 -1 456 0.0130491266</internalNodes>
-          <leafValues>0.0492293574 -0.303410858</leafValues></_>
+          <internalNodes>0 -1 468 -0.0152823832</internalNodes>
+          <leafValues>0.179836154 -0.0918600261</leafValues></_>
         <_>
-          <internalNodes>0 -1 457 -0.0177435651</internalNodes>
-          <leafValues>-0.253867924 0.0575629584</leafValues></_>
+          <internalNodes>0 -1 469 0.00546095055</internalNodes>
+          <leafValues>-0.0830967575 0.298767865</leafValues></_>
         <_>
-          <internalNodes>0 -1 458 0.0262929723</internalNodes>
-          <leafValues>0.0551483631 -0.27598986</leafValues></_>
+          <internalNodes>0 -1 470 -0.0298963115</internalNodes>
+          <leafValues>-0.380099446 0.0381141566</leafValues></_>
         <_>
-          <internalNodes>0 -1 459 0.0351975486</internalNodes>
-          <leafValues>0.0205589756 -0.63816756</leafValues></_>
+          <internalNodes>0 -1 471 -0.00155022228</internalNodes>
+          <leafValues>0.1388693 -0.0998095945</leafValues></_>
         <_>
-          <internalNodes>0 -1 460 -0.0109913135</internalNodes>
-          <leafValues>-0.4681876 0.0274221245</leafValues></_>
+          <internalNodes>0 -1 472 -0.000928582391</internalNodes>
+          <leafValues>-0.409102768 0.0375778861</leafValues></_>
         <_>
-          <internalNodes>0 -1 461 -0.00107019558</internalNodes>
-          <leafValues>0.165589198 -0.0887399912</leafValues></_>
+          <internalNodes>0 -1 473 -0.00191411655</internalNodes>
+          <leafValues>0.101920806 -0.14584744</leafValues></_>
         <_>
-          <internalNodes>0 -1 462 -0.0339646861</internalNodes>
-          <leafValues>-0.273038357 0.0550011359</leafValues></_>
+          <internalNodes>0 -1 474 0.00185394159</internalNodes>
+          <leafValues>-0.118023328 0.125288874</leafValues></_>
         <_>
-          <internalNodes>0 -1 463 -0.00427743979</internalNodes>
-          <leafValues>0.118473619 -0.155821607</leafValues></_>
+          <internalNodes>0 -1 475 -0.0299789421</internalNodes>
+          <leafValues>-0.844886541 0.016789075</leafValues></_>
         <_>
-          <internalNodes>0 -1 464 0.142502517</internalNodes>
-          <leafValues>0.0241382625 -0.5845052</leafValues></_>
+          <internalNodes>0 -1 476 0.00233475585</internalNodes>
+          <leafValues>0.0143844038 -0.742302656</leafValues></_>
         <_>
-          <internalNodes>0 -1 465 0.0152673498</internalNodes>
-          <leafValues>0.0331032127 -0.408716857</leafValues></_>
+          <internalNodes>0 -1 477 -0.0332793221</internalNodes>
+          <leafValues>-0.624211133 0.0185840596</leafValues></_>
         <_>
-          <internalNodes>0 -1 466 0.201253116</internalNodes>
-          <leafValues>0.0178007558 -0.708424032</leafValues></_>
+          <internalNodes>0 -1 478 -0.0090164002</internalNodes>
+          <leafValues>0.162082642 -0.100186408</leafValues></_>
         <_>
-          <internalNodes>0 -1 467 -0.0394490659</internalNodes>
-          <leafValues>-0.746759713 0.0144364424</leafValues></_>
+          <internalNodes>0 -1 479 -0.00542439148</internalNodes>
+          <leafValues>0.172875687 -0.0827009007</leafValues></_>
         <_>
-          <internalNodes>0 -1 468 -0.0122895418</internalNodes>
-          <leafValues>-0.63046664 0.0176464468</leafValues></_>
+          <internalNodes>0 -1 480 -0.0423501134</internalNodes>
+          <leafValues>-0.26791656 0.0513956174</leafValues></_>
         <_>
-          <internalNodes>0 -1 469 0.0105534615</internalNodes>
-          <leafValues>-0.0667918101 0.215556175</leafValues></_>
+          <internalNodes>0 -1 481 -0.0119485669</internalNodes>
+          <leafValues>-0.27105543 0.0526730046</leafValues></_>
         <_>
-          <internalNodes>0 -1 470 -0.010057414</internalNodes>
-          <leafValues>0.141388401 -0.100880422</leafValues></_>
+          <internalNodes>0 -1 482 0.0501563698</internalNodes>
+          <leafValues>0.0206503756 -0.638361037</leafValues></_>
         <_>
-          <internalNodes>0 -1 471 -0.00432402734</internalNodes>
-          <leafValues>0.151085243 -0.0894161835</leafValues></_>
+          <internalNodes>0 -1 483 0.163971275</internalNodes>
+          <leafValues>0.0274024047 -0.474062055</leafValues></_>
         <_>
-          <internalNodes>0 -1 472 0.102747858</internalNodes>
-          <leafValues>0.030038977 -0.430285633</leafValues></_>
+          <internalNodes>0 -1 484 0.0894544572</internalNodes>
+          <leafValues>-0.0362711959 0.439078301</leafValues></_>
         <_>
-          <internalNodes>0 -1 473 -0.0157347154</internalNodes>
-          <leafValues>-0.411194772 0.0283585321</leafValues></_>
+          <internalNodes>0 -1 485 -0.00684410706</internalNodes>
+          <leafValues>0.133837506 -0.118666574</leafValues></_>
         <_>
-          <internalNodes>0 -1 474 -0.0339794531</internalNodes>
-          <leafValues>-0.415811181 0.030211566</leafValues></_>
+          <internalNodes>0 -1 486 -0.302618384</internalNodes>
+          <leafValues>-0.943758488 0.0145519776</leafValues></_>
         <_>
-          <internalNodes>0 -1 475 -0.155060947</internalNodes>
-          <leafValues>0.227507979 -0.064037025</leafValues></_>
+          <internalNodes>0 -1 487 -0.0207694713</internalNodes>
+          <leafValues>-0.833938718 0.0114614414</leafValues></_>
         <_>
-          <internalNodes>0 -1 476 -0.311410815</internalNodes>
-          <leafValues>-0.453341097 0.0346587859</leafValues></_>
+          <internalNodes>0 -1 488 -0.0710519031</internalNodes>
+          <leafValues>-0.249680296 0.0516311638</leafValues></_>
         <_>
-          <internalNodes>0 -1 477 0.000989328022</internalNodes>
-          <leafValues>-0.0928896368 0.137949437</leafValues></_>
+          <internalNodes>0 -1 489 0.0617244802</internalNodes>
+          <leafValues>0.0425871648 -0.317240834</leafValues></_>
         <_>
-          <internalNodes>0 -1 478 -0.0117823575</internalNodes>
-          <leafValues>-0.44807598 0.0289050769</leafValues></_>
+          <internalNodes>0 -1 490 -0.0034531951</internalNodes>
+          <leafValues>0.147013694 -0.108522132</leafValues></_>
         <_>
-          <internalNodes>0 -1 479 0.0134332236</internalNodes>
-          <leafValues>-0.0311346799 0.450932562</leafValues></_>
+          <internalNodes>0 -1 491 -0.379049718</internalNodes>
+          <leafValues>-0.636223197 0.0219451301</leafValues></_>
         <_>
-          <internalNodes>0 -1 480 -0.0287802815</internalNodes>
-          <leafValues>0.0495171659 -0.273101598</leafValues></_>
+          <internalNodes>0 -1 492 0.00762948161</internalNodes>
+          <leafValues>0.067110382 -0.200058252</leafValues></_>
         <_>
-          <internalNodes>0 -1 481 -0.0131665999</internalNodes>
-          <leafValues>0.192248389 -0.0642160326</leafValues></_>
+          <internalNodes>0 -1 493 -0.00662143435</internalNodes>
+          <leafValues>-0.4138726 0.0281515252</leafValues></_>
         <_>
-          <internalNodes>0 -1 482 -0.0233460627</internalNodes>
-          <leafValues>0.0959461331 -0.146623448</leafValues></_>
+          <internalNodes>0 -1 494 0.00137102697</internalNodes>
+          <leafValues>-0.103412181 0.119290344</leafValues></_>
         <_>
-          <internalNodes>0 -1 483 0.000906105386</internalNodes>
-          <leafValues>-0.0804480389 0.158535317</leafValues></_>
+          <internalNodes>0 -1 495 -0.00912648719</internalNodes>
+          <leafValues>-0.280067146 0.0446677282</leafValues></_>
         <_>
-          <internalNodes>0 -1 484 -0.0162391774</internalNodes>
-          <leafValues>0.15929535 -0.0923647508</leafValues></_>
+          <internalNodes>0 -1 496 0.455014169</internalNodes>
+          <leafValues>0.0199806131 -0.639289856</leafValues></_>
         <_>
-          <internalNodes>0 -1 485 0.00384167116</internalNodes>
-          <leafValues>0.0605528578 -0.221819118</leafValues></_>
+          <internalNodes>0 -1 497 0.0284868293</internalNodes>
+          <leafValues>0.0230805129 -0.472652912</leafValues></_>
         <_>
-          <internalNodes>0 -1 486 -0.13247034</internalNodes>
-          <leafValues>-0.0954196826 0.138994008</leafValues></_>
+          <internalNodes>0 -1 498 0.12548925</internalNodes>
+          <leafValues>0.0165692326 -0.635339677</leafValues></_>
         <_>
-          <internalNodes>0 -1 487 0.0674287453</internalNodes>
-          <leafValues>0.0154561223 -0.802523017</leafValues></_>
+          <internalNodes>0 -1 499 0.0034290161</internalNodes>
+          <leafValues>-0.0454036295 0.287414938</leafValues></_>
         <_>
-          <internalNodes>0 -1 488 -0.0503255948</internalNodes>
-          <leafValues>-0.969696105 0.00891032908</leafValues></_>
+          <internalNodes>0 -1 500 -0.048491966</internalNodes>
+          <leafValues>0.183583602 -0.0715615824</leafValues></_>
         <_>
-          <internalNodes>0 -1 489 0.236983746</internalNodes>
-          <leafValues>0.0113181295 -0.752710164</leafValues></_>
+          <internalNodes>0 -1 501 0.000897521211</internalNodes>
+          <leafValues>-0.086248979 0.16990009</leafValues></_>
         <_>
-          <internalNodes>0 -1 490 0.0199618619</internalNodes>
-          <leafValues>-0.0615008101 0.199442983</leafValues></_>
+          <internalNodes>0 -1 502 0.0224796124</internalNodes>
+          <leafValues>0.0884517506 -0.162264898</leafValues></_>
         <_>
-          <internalNodes>0 -1 491 -0.014364548</internalNodes>
-          <leafValues>0.156316042 -0.0780531541</leafValues></_>
+          <internalNodes>0 -1 503 -0.0245773513</internalNodes>
+          <leafValues>0.120410442 -0.114493862</leafValues></_>
         <_>
-          <internalNodes>0 -1 492 -0.264534652</internalNodes>
-          <leafValues>0.44459188 -0.0287660807</leafValues></_>
+          <internalNodes>0 -1 504 0.0332313515</internalNodes>
+          <leafValues>0.0787883475 -0.177603319</leafValues></_>
         <_>
-          <internalNodes>0 -1 493 -0.00334761385</internalNodes>
-          <leafValues>0.139472023 -0.0881274939</leafValues></_>
+          <internalNodes>0 -1 505 -0.258719742</internalNodes>
+          <leafValues>0.528260529 -0.0239153393</leafValues></_>
         <_>
-          <internalNodes>0 -1 494 0.00673626689</internalNodes>
-          <leafValues>0.0303078257 -0.411133945</leafValues></_>
+          <internalNodes>0 -1 506 0.0239054188</internalNodes>
+          <leafValues>0.0282147676 -0.508958638</leafValues></_>
         <_>
-          <internalNodes>0 -1 495 -0.0265222304</internalNodes>
-          <leafValues>-0.750430644 0.0135806808</leafValues></_>
+          <internalNodes>0 -1 507 -0.150621653</internalNodes>
+          <leafValues>-0.837792099 0.0123744719</leafValues></_>
         <_>
-          <internalNodes>0 -1 496 -0.160892516</internalNodes>
-          <leafValues>-0.350636184 0.0300815832</leafValues></_>
+          <internalNodes>0 -1 508 0.00155600905</internalNodes>
+          <leafValues>-0.076039955 0.167774662</leafValues></_>
         <_>
-          <internalNodes>0 -1 497 -0.0197706148</internalNodes>
-          <leafValues>0.26257509 -0.0479095541</leafValues></_>
+          <internalNodes>0 -1 509 -0.00161693234</internalNodes>
+          <leafValues>0.141441703 -0.0871694982</leafValues></_>
         <_>
-          <internalNodes>0 -1 498 -0.0192659572</internalNodes>
-          <leafValues>-0.907200456 0.01354721</leafValues></_>
+          <internalNodes>0 -1 510 -0.0031275209</internalNodes>
+          <leafValues>0.187306568 -0.0647226498</leafValues></_>
         <_>
-          <internalNodes>0 -1 499 0.0087513905</internalNodes>
-          <leafValues>0.0811274275 -0.144049734</leafValues></_>
+          <internalNodes>0 -1 511 -0.00255698408</internalNodes>
+          <leafValues>-0.414080143 0.0290445518</leafValues></_>
         <_>
-          <internalNodes>0 -1 500 0.00110645418</internalNodes>
-          <leafValues>0.113159135 -0.102632046</leafValues></_>
+          <internalNodes>0 -1 512 0.0856890976</internalNodes>
+          <leafValues>0.0108563052 -0.892178595</leafValues></_>
         <_>
-          <internalNodes>0 -1 501 -0.276804507</internalNodes>
-          <leafValues>-0.773112953 0.0147778857</leafValues></_>
+          <internalNodes>0 -1 513 -0.0849463195</internalNodes>
+          <leafValues>-0.602529883 0.0144320847</leafValues></_>
         <_>
-          <internalNodes>0 -1 502 0.00421144394</internalNodes>
-          <leafValues>0.0304745547 -0.348105043</leafValues></_>
+          <internalNodes>0 -1 514 -0.00242288387</internalNodes>
+          <leafValues>0.100630037 -0.106988259</leafValues></_>
         <_>
-          <internalNodes>0 -1 503 0.00980304927</internalNodes>
-          <leafValues>0.0198148079 -0.548609436</leafValues></_>
+          <internalNodes>0 -1 515 -0.00764896115</internalNodes>
+          <leafValues>-0.514150321 0.0216276739</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 12 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.46961451</stageThreshold>
+      <stageThreshold>-1.45081306</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 504 -0.408984751</internalNodes>
-          <leafValues>0.325373143 -0.411320746</leafValues></_>
+          <internalNodes>0 -1 516 -0.40629369</internalNodes>
+          <leafValues>0.294510126 -0.397708356</leafValues></_>
         <_>
-          <internalNodes>0 -1 505 0.0163212009</internalNodes>
-          <leafValues>-0.343244433 0.19451125</leafValues></_>
+          <internalNodes>0 -1 517 -0.105915993</internalNodes>
+          <leafValues>0.275884777 -0.222121567</leafValues></_>
         <_>
-          <internalNodes>0 -1 506 -0.00166400848</internalNodes>
-          <leafValues>0.142171234 -0.357422948</leafValues></_>
+          <internalNodes>0 -1 518 0.00288217794</internalNodes>
+          <leafValues>-0.242885306 0.209112957</leafValues></_>
         <_>
-          <internalNodes>0 -1 507 0.0139156748</internalNodes>
-          <leafValues>0.100849554 -0.393942446</leafValues></_>
+          <internalNodes>0 -1 519 0.00121133716</internalNodes>
+          <leafValues>-0.373283088 0.0982648209</leafValues></_>
         <_>
-          <internalNodes>0 -1 508 -0.0031949305</internalNodes>
-          <leafValues>0.192717746 -0.20958744</leafValues></_>
+          <internalNodes>0 -1 520 -0.00176571752</internalNodes>
+          <leafValues>0.154477 -0.233372971</leafValues></_>
         <_>
-          <internalNodes>0 -1 509 -0.00191461435</internalNodes>
-          <leafValues>0.159761876 -0.19661501</leafValues></_>
+          <internalNodes>0 -1 521 0.0161467772</internalNodes>
+          <leafValues>0.0850018635 -0.355937004</leafValues></_>
         <_>
-          <internalNodes>0 -1 510 0.00179579319</internalNodes>
-          <leafValues>-0.217192546 0.113988534</leafValues></_>
+          <internalNodes>0 -1 522 -0.144950897</internalNodes>
+          <leafValues>-0.645159245 0.0358162262</leafValues></_>
         <_>
-          <internalNodes>0 -1 511 -0.00211707409</internalNodes>
-          <leafValues>0.138460904 -0.150417835</leafValues></_>
+          <internalNodes>0 -1 523 -0.00195501</internalNodes>
+          <leafValues>0.126505569 -0.194471568</leafValues></_>
         <_>
-          <internalNodes>0 -1 512 -0.136991695</internalNodes>
-          <leafValues>-0.547835946 0.0399114415</leafValues></_>
+          <internalNodes>0 -1 524 0.105644159</internalNodes>
+          <leafValues>0.0805549324 -0.29450345</leafValues></_>
         <_>
-          <internalNodes>0 -1 513 0.0180302858</internalNodes>
-          <leafValues>-0.0998584703 0.206454843</leafValues></_>
+          <internalNodes>0 -1 525 0.0125610661</internalNodes>
+          <leafValues>-0.0934513062 0.250336468</leafValues></_>
         <_>
-          <internalNodes>0 -1 514 0.00383299496</internalNodes>
-          <leafValues>-0.0982235521 0.20208326</leafValues></_>
+          <internalNodes>0 -1 526 -0.0120820459</internalNodes>
+          <leafValues>0.383855373 -0.0512447171</leafValues></_>
         <_>
-          <internalNodes>0 -1 515 -0.0190793909</internalNodes>
-          <leafValues>0.174057603 -0.102389596</leafValues></_>
+          <internalNodes>0 -1 527 -0.000640154816</internalNodes>
+          <leafValues>0.0956248119 -0.20613645</leafValues></_>
         <_>
-          <internalNodes>0 -1 516 0.00679763453</internalNodes>
-          <leafValues>-0.0743965507 0.252832174</leafValues></_>
+          <internalNodes>0 -1 528 -1.03452063</internalNodes>
+          <leafValues>0.213827178 -0.0965054855</leafValues></_>
         <_>
-          <internalNodes>0 -1 517 -0.0138416374</internalNodes>
-          <leafValues>0.170649752 -0.131889626</leafValues></_>
+          <internalNodes>0 -1 529 0.0222708229</internalNodes>
+          <leafValues>0.052879598 -0.355161399</leafValues></_>
         <_>
-          <internalNodes>0 -1 518 0.0715449303</internalNodes>
-          <leafValues>0.0896097869 -0.28223601</leafValues></_>
+          <internalNodes>0 -1 530 0.0365236364</internalNodes>
+          <leafValues>-0.0564009957 0.329512864</leafValues></_>
         <_>
-          <internalNodes>0 -1 519 -0.0432654768</internalNodes>
-          <leafValues>-0.332543969 0.0579472482</leafValues></_>
+          <internalNodes>0 -1 531 -0.000401375379</internalNodes>
+          <leafValues>0.148124978 -0.113177299</leafValues></_>
         <_>
-          <internalNodes>0 -1 520 -0.0273442194</internalNodes>
-          <leafValues>0.392779529 -0.0493019074</leafValues></_>
+          <internalNodes>0 -1 532 -0.0100982338</internalNodes>
+          <leafValues>0.143689767 -0.13287729</leafValues></_>
         <_>
-          <internalNodes>0 -1 521 0.12393868</internalNodes>
-          <leafValues>0.035078302 -0.482257634</leafValues></_>
+          <internalNodes>0 -1 533 -0.0645828992</internalNodes>
+          <leafValues>-0.524608016 0.0295672733</leafValues></_>
         <_>
-          <internalNodes>0 -1 522 0.00187518098</internalNodes>
-          <leafValues>-0.108680435 0.145893589</leafValues></_>
+          <internalNodes>0 -1 534 -0.0667391345</internalNodes>
+          <leafValues>-0.540689111 0.0250818841</leafValues></_>
         <_>
-          <internalNodes>0 -1 523 0.0947802588</internalNodes>
-          <leafValues>-0.0286366306 0.536040902</leafValues></_>
+          <internalNodes>0 -1 535 -0.0186323263</internalNodes>
+          <leafValues>-0.286349654 0.0479436815</leafValues></_>
         <_>
-          <internalNodes>0 -1 524 -0.018913921</internalNodes>
-          <leafValues>-0.279779047 0.0596545897</leafValues></_>
+          <internalNodes>0 -1 536 -0.00924403407</internalNodes>
+          <leafValues>0.224524811 -0.0773346648</leafValues></_>
         <_>
-          <internalNodes>0 -1 525 -0.00266833883</internalNodes>
-          <leafValues>0.069005914 -0.226104587</leafValues></_>
+          <internalNodes>0 -1 537 0.00149711885</internalNodes>
+          <leafValues>-0.115610979 0.199969962</leafValues></_>
         <_>
-          <internalNodes>0 -1 526 -0.213114664</internalNodes>
-          <leafValues>-0.391214341 0.0433308519</leafValues></_>
+          <internalNodes>0 -1 538 0.087036252</internalNodes>
+          <leafValues>0.0484403297 -0.308238864</leafValues></_>
         <_>
-          <internalNodes>0 -1 527 0.00378199457</internalNodes>
-          <leafValues>0.0595004261 -0.240694508</leafValues></_>
+          <internalNodes>0 -1 539 0.00082924607</internalNodes>
+          <leafValues>-0.077317521 0.202635318</leafValues></_>
         <_>
-          <internalNodes>0 -1 528 0.152515024</internalNodes>
-          <leafValues>0.0181632582 -0.774847746</leafValues></_>
+          <internalNodes>0 -1 540 -0.00112762232</internalNodes>
+          <leafValues>0.108279608 -0.132341132</leafValues></_>
         <_>
-          <internalNodes>0 -1 529 -0.0938076004</internalNodes>
-          <leafValues>-0.568137944 0.0210464858</leafValues></_>
+          <internalNodes>0 -1 541 0.118334018</internalNodes>
+          <leafValues>0.0558473654 -0.271557271</leafValues></_>
         <_>
-          <internalNodes>0 -1 530 -0.0245862007</internalNodes>
-          <leafValues>-0.601078093 0.0205895472</leafValues></_>
+          <internalNodes>0 -1 542 -0.024741238</internalNodes>
+          <leafValues>0.296693802 -0.0472746007</leafValues></_>
         <_>
-          <internalNodes>0 -1 531 -0.0104536526</internalNodes>
-          <leafValues>0.153933182 -0.0926447734</leafValues></_>
+          <internalNodes>0 -1 543 0.00760564581</internalNodes>
+          <leafValues>0.0605569109 -0.235667899</leafValues></_>
         <_>
-          <internalNodes>0 -1 532 -0.0185694173</internalNodes>
-          <leafValues>-0.633903861 0.021553833</leafValues></_>
+          <internalNodes>0 -1 544 0.113967329</internalNodes>
+          <leafValues>0.0273779053 -0.513294041</leafValues></_>
         <_>
-          <internalNodes>0 -1 533 -0.00287506497</internalNodes>
-          <leafValues>0.163097128 -0.0853991807</leafValues></_>
+          <internalNodes>0 -1 545 -0.0162568204</internalNodes>
+          <leafValues>0.136219338 -0.0980818346</leafValues></_>
         <_>
-          <internalNodes>0 -1 534 -0.0385234095</internalNodes>
-          <leafValues>-0.26874727 0.0461182073</leafValues></_>
+          <internalNodes>0 -1 546 0.0659664869</internalNodes>
+          <leafValues>-0.0223104153 0.664431572</leafValues></_>
         <_>
-          <internalNodes>0 -1 535 0.00102432119</internalNodes>
-          <leafValues>-0.0659362152 0.196817398</leafValues></_>
+          <internalNodes>0 -1 547 -0.0189345889</internalNodes>
+          <leafValues>0.148967028 -0.0982853174</leafValues></_>
         <_>
-          <internalNodes>0 -1 536 -0.0515145287</internalNodes>
-          <leafValues>-0.223307893 0.0558824874</leafValues></_>
+          <internalNodes>0 -1 548 0.0960765481</internalNodes>
+          <leafValues>0.0518871769 -0.313398331</leafValues></_>
         <_>
-          <internalNodes>0 -1 537 0.00140917103</internalNodes>
-          <leafValues>-0.122819029 0.110353276</leafValues></_>
+          <internalNodes>0 -1 549 0.0429930612</internalNodes>
+          <leafValues>-0.0315933935 0.447811961</leafValues></_>
         <_>
-          <internalNodes>0 -1 538 0.00429329649</internalNodes>
-          <leafValues>-0.0648625717 0.165616482</leafValues></_>
+          <internalNodes>0 -1 550 0.00133903325</internalNodes>
+          <leafValues>-0.165866435 0.0828591064</leafValues></_>
         <_>
-          <internalNodes>0 -1 539 0.000708379899</internalNodes>
-          <leafValues>0.0535344929 -0.217135847</leafValues></_>
+          <internalNodes>0 -1 551 0.00331111019</internalNodes>
+          <leafValues>-0.0614151843 0.223897696</leafValues></_>
         <_>
-          <internalNodes>0 -1 540 -0.020103585</internalNodes>
-          <leafValues>0.233338371 -0.0507815927</leafValues></_>
+          <internalNodes>0 -1 552 -0.0233230181</internalNodes>
+          <leafValues>-0.548857152 0.0247127451</leafValues></_>
         <_>
-          <internalNodes>0 -1 541 0.00965811685</internalNodes>
-          <leafValues>0.0521664172 -0.21835354</leafValues></_>
+          <internalNodes>0 -1 553 0.00241805706</internalNodes>
+          <leafValues>-0.116557553 0.118976034</leafValues></_>
         <_>
-          <internalNodes>0 -1 542 0.00241435133</internalNodes>
-          <leafValues>-0.0808782727 0.152410209</leafValues></_>
+          <internalNodes>0 -1 554 -0.0193095244</internalNodes>
+          <leafValues>-0.662562549 0.0203315876</leafValues></_>
         <_>
-          <internalNodes>0 -1 543 -0.0080178827</internalNodes>
-          <leafValues>0.239036381 -0.0816820636</leafValues></_>
+          <internalNodes>0 -1 555 0.00203516288</internalNodes>
+          <leafValues>-0.0469445027 0.290093243</leafValues></_>
         <_>
-          <internalNodes>0 -1 544 -0.0137481391</internalNodes>
-          <leafValues>0.210449502 -0.0633502081</leafValues></_>
+          <internalNodes>0 -1 556 0.00208567316</internalNodes>
+          <leafValues>-0.0459398478 0.274982631</leafValues></_>
         <_>
-          <internalNodes>0 -1 545 -0.0190610141</internalNodes>
-          <leafValues>-0.885830343 0.012591593</leafValues></_>
+          <internalNodes>0 -1 557 -0.0835707337</internalNodes>
+          <leafValues>-0.700103223 0.0185178705</leafValues></_>
         <_>
-          <internalNodes>0 -1 546 -0.51918292</internalNodes>
-          <leafValues>-0.730566084 0.0112100989</leafValues></_>
+          <internalNodes>0 -1 558 0.00852784421</internalNodes>
+          <leafValues>0.0477073975 -0.241108939</leafValues></_>
         <_>
-          <internalNodes>0 -1 547 0.00318627572</internalNodes>
-          <leafValues>0.0327924229 -0.299382985</leafValues></_>
+          <internalNodes>0 -1 559 -0.0179673899</internalNodes>
+          <leafValues>-0.81127578 0.0136741968</leafValues></_>
         <_>
-          <internalNodes>0 -1 548 -0.0953276977</internalNodes>
-          <leafValues>-0.673416317 0.0137424869</leafValues></_>
+          <internalNodes>0 -1 560 0.0593135878</internalNodes>
+          <leafValues>0.0131052416 -0.734631121</leafValues></_>
         <_>
-          <internalNodes>0 -1 549 0.0108539723</internalNodes>
-          <leafValues>-0.0757415965 0.14413482</leafValues></_>
+          <internalNodes>0 -1 561 -0.0635245964</internalNodes>
+          <leafValues>-0.220493793 0.054984767</leafValues></_>
         <_>
-          <internalNodes>0 -1 550 -0.022401331</internalNodes>
-          <leafValues>0.251545846 -0.0484843664</leafValues></_>
+          <internalNodes>0 -1 562 -0.0451045036</internalNodes>
+          <leafValues>-0.281682044 0.0457288846</leafValues></_>
         <_>
-          <internalNodes>0 -1 551 0.0116659831</internalNodes>
-          <leafValues>0.0484574661 -0.217911124</leafValues></_>
+          <internalNodes>0 -1 563 0.00328948209</internalNodes>
+          <leafValues>-0.0864169374 0.153209224</leafValues></_>
         <_>
-          <internalNodes>0 -1 552 0.0109206736</internalNodes>
-          <leafValues>-0.0352702327 0.306666821</leafValues></_>
+          <internalNodes>0 -1 564 0.00386583805</internalNodes>
+          <leafValues>-0.0809649304 0.159213394</leafValues></_>
         <_>
-          <internalNodes>0 -1 553 0.145075351</internalNodes>
-          <leafValues>0.0335125439 -0.358402669</leafValues></_>
+          <internalNodes>0 -1 565 0.0811186731</internalNodes>
+          <leafValues>0.0267512053 -0.510368645</leafValues></_>
         <_>
-          <internalNodes>0 -1 554 0.0423513502</internalNodes>
-          <leafValues>-0.0305859298 0.429790258</leafValues></_>
+          <internalNodes>0 -1 566 0.0366571993</internalNodes>
+          <leafValues>0.0735975802 -0.162142158</leafValues></_>
         <_>
-          <internalNodes>0 -1 555 -0.00148694636</internalNodes>
-          <leafValues>0.106609508 -0.110373192</leafValues></_>
+          <internalNodes>0 -1 567 -0.391958416</internalNodes>
+          <leafValues>0.522514403 -0.0247760043</leafValues></_>
         <_>
-          <internalNodes>0 -1 556 0.00340474304</internalNodes>
-          <leafValues>-0.0789537802 0.138781011</leafValues></_>
+          <internalNodes>0 -1 568 -0.00116588315</internalNodes>
+          <leafValues>0.135215715 -0.0888758078</leafValues></_>
         <_>
-          <internalNodes>0 -1 557 -0.0227968991</internalNodes>
-          <leafValues>-0.246225476 0.0445349179</leafValues></_>
+          <internalNodes>0 -1 569 0.0005946405</internalNodes>
+          <leafValues>-0.0759858489 0.150257081</leafValues></_>
         <_>
-          <internalNodes>0 -1 558 0.0459107161</internalNodes>
-          <leafValues>0.0312585719 -0.329224825</leafValues></_>
+          <internalNodes>0 -1 570 -0.000106625259</internalNodes>
+          <leafValues>0.109919652 -0.100417018</leafValues></_>
         <_>
-          <internalNodes>0 -1 559 -0.00667052995</internalNodes>
-          <leafValues>-0.691174388 0.0142240282</leafValues></_>
+          <internalNodes>0 -1 571 -0.00398991117</internalNodes>
+          <leafValues>-0.572861969 0.0201358814</leafValues></_>
         <_>
-          <internalNodes>0 -1 560 0.0354756936</internalNodes>
-          <leafValues>0.0296967402 -0.320526958</leafValues></_>
+          <internalNodes>0 -1 572 -0.216920674</internalNodes>
+          <leafValues>-0.228628293 0.0445272326</leafValues></_>
         <_>
-          <internalNodes>0 -1 561 0.0190232806</internalNodes>
-          <leafValues>0.0174764972 -0.540578604</leafValues></_>
+          <internalNodes>0 -1 573 0.00130903395</internalNodes>
+          <leafValues>-0.0884667933 0.153858975</leafValues></_>
         <_>
-          <internalNodes>0 -1 562 -0.000951625989</internalNodes>
-          <leafValues>0.135547742 -0.0731192902</leafValues></_>
+          <internalNodes>0 -1 574 -0.347304463</internalNodes>
+          <leafValues>0.231761426 -0.0573706068</leafValues></_>
         <_>
-          <internalNodes>0 -1 563 -0.00411763601</internalNodes>
-          <leafValues>-0.36409086 0.0296365991</leafValues></_>
+          <internalNodes>0 -1 575 -0.205278367</internalNodes>
+          <leafValues>-0.559509039 0.0215723552</leafValues></_>
         <_>
-          <internalNodes>0 -1 564 -0.402337015</internalNodes>
-          <leafValues>0.28431654 -0.0357694738</leafValues></_>
+          <internalNodes>0 -1 576 -0.000287822593</internalNodes>
+          <leafValues>-0.212545425 0.0576042943</leafValues></_>
         <_>
-          <internalNodes>0 -1 565 -0.0343041047</internalNodes>
-          <leafValues>-0.205666468 0.0761361942</leafValues></_>
+          <internalNodes>0 -1 577 0.05940561</internalNodes>
+          <leafValues>0.0228382368 -0.511008441</leafValues></_>
         <_>
-          <internalNodes>0 -1 566 0.0131836683</internalNodes>
-          <leafValues>-0.0613019355 0.169390962</leafValues></_>
+          <internalNodes>0 -1 578 0.00437250827</internalNodes>
+          <leafValues>-0.0719736964 0.193639517</leafValues></_>
         <_>
-          <internalNodes>0 -1 567 0.00362886675</internalNodes>
-          <leafValues>-0.0999045372 0.103966922</leafValues></_>
+          <internalNodes>0 -1 579 -0.00562941004</internalNodes>
+          <leafValues>0.164385781 -0.0699409023</leafValues></_>
         <_>
-          <internalNodes>0 -1 568 -0.139612973</internalNodes>
-          <leafValues>-0.191093117 0.0529117621</leafValues></_>
+          <internalNodes>0 -1 580 -0.0681745261</internalNodes>
+          <leafValues>-0.632059813 0.018771844</leafValues></_>
         <_>
-          <internalNodes>0 -1 569 0.00289792567</internalNodes>
-          <leafValues>-0.125438645 0.0915478542</leafValues></_>
+          <internalNodes>0 -1 581 0.0788255036</internalNodes>
+          <leafValues>0.0577052459 -0.192378372</leafValues></_>
         <_>
-          <internalNodes>0 -1 570 -0.0858491212</internalNodes>
-          <leafValues>-0.327452213 0.035438858</leafValues></_>
+          <internalNodes>0 -1 582 -0.0420158543</internalNodes>
+          <leafValues>0.203842521 -0.0624147654</leafValues></_>
         <_>
-          <internalNodes>0 -1 571 0.337496996</internalNodes>
-          <leafValues>0.0141005842 -0.742310286</leafValues></_>
+          <internalNodes>0 -1 583 -0.00538915815</internalNodes>
+          <leafValues>-0.267831683 0.0431616418</leafValues></_>
         <_>
-          <internalNodes>0 -1 572 -0.222643167</internalNodes>
-          <leafValues>-0.70747453 0.0126329176</leafValues></_>
+          <internalNodes>0 -1 584 -0.0822122172</internalNodes>
+          <leafValues>-0.494646013 0.0229630489</leafValues></_>
         <_>
-          <internalNodes>0 -1 573 -0.00398644665</internalNodes>
-          <leafValues>-0.4247168 0.020380564</leafValues></_>
+          <internalNodes>0 -1 585 -0.167601496</internalNodes>
+          <leafValues>-0.0839303583 0.130463466</leafValues></_>
         <_>
-          <internalNodes>0 -1 574 -0.0517356172</internalNodes>
-          <leafValues>-0.0754772946 0.131883323</leafValues></_>
+          <internalNodes>0 -1 586 0.0371055156</internalNodes>
+          <leafValues>0.0300157946 -0.386076719</leafValues></_>
         <_>
-          <internalNodes>0 -1 575 0.0372848213</internalNodes>
-          <leafValues>0.0268886983 -0.374364972</leafValues></_>
+          <internalNodes>0 -1 587 0.390680939</internalNodes>
+          <leafValues>0.0113935154 -0.885860682</leafValues></_>
         <_>
-          <internalNodes>0 -1 576 0.0189909004</internalNodes>
-          <leafValues>0.0482316986 -0.192928419</leafValues></_>
+          <internalNodes>0 -1 588 -0.0687589049</internalNodes>
+          <leafValues>-0.109672859 0.0980838016</leafValues></_>
         <_>
-          <internalNodes>0 -1 577 -0.0143364454</internalNodes>
-          <leafValues>0.129482329 -0.0902539715</leafValues></_>
+          <internalNodes>0 -1 589 -0.39931637</internalNodes>
+          <leafValues>0.340574563 -0.0430635549</leafValues></_>
         <_>
-          <internalNodes>0 -1 578 0.0215820763</internalNodes>
-          <leafValues>-0.0388352163 0.328479737</leafValues></_>
+          <internalNodes>0 -1 590 -0.017893346</internalNodes>
+          <leafValues>-0.450335503 0.0250040609</leafValues></_>
         <_>
-          <internalNodes>0 -1 579 -0.0420890152</internalNodes>
-          <leafValues>-0.0744538009 0.140280962</leafValues></_>
+          <internalNodes>0 -1 591 -0.00428540772</internalNodes>
+          <leafValues>0.12054953 -0.0865856931</leafValues></_>
         <_>
-          <internalNodes>0 -1 580 -0.003064916</internalNodes>
-          <leafValues>-0.216928855 0.0499981679</leafValues></_>
+          <internalNodes>0 -1 592 -0.000617858022</internalNodes>
+          <leafValues>-0.201632172 0.0650734231</leafValues></_>
         <_>
-          <internalNodes>0 -1 581 0.00585724507</internalNodes>
-          <leafValues>0.0189581458 -0.526169598</leafValues></_>
+          <internalNodes>0 -1 593 0.00207965565</internalNodes>
+          <leafValues>0.0200527888 -0.501435816</leafValues></_>
         <_>
-          <internalNodes>0 -1 582 -0.0241677724</internalNodes>
-          <leafValues>-0.949068666 0.0089183813</leafValues></_>
+          <internalNodes>0 -1 594 -0.0186626054</internalNodes>
+          <leafValues>-0.385598838 0.0259222016</leafValues></_>
         <_>
-          <internalNodes>0 -1 583 -0.0154707693</internalNodes>
-          <leafValues>0.0996118709 -0.100080632</leafValues></_>
+          <internalNodes>0 -1 595 0.014680136</internalNodes>
+          <leafValues>-0.0574689321 0.18570371</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 13 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.46150064</stageThreshold>
+      <stageThreshold>-1.50913727</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 584 -0.17444545</internalNodes>
-          <leafValues>0.261294574 -0.411234915</leafValues></_>
+          <internalNodes>0 -1 596 -0.173937708</internalNodes>
+          <leafValues>0.263619363 -0.414656758</leafValues></_>
         <_>
-          <internalNodes>0 -1 585 0.00136245089</internalNodes>
-          <leafValues>-0.448049217 0.179935217</leafValues></_>
+          <internalNodes>0 -1 597 -0.555039287</internalNodes>
+          <leafValues>0.233499601 -0.267270088</leafValues></_>
         <_>
-          <internalNodes>0 -1 586 -0.552455604</internalNodes>
-          <leafValues>0.208476096 -0.237994507</leafValues></_>
+          <internalNodes>0 -1 598 0.00134918839</internalNodes>
+          <leafValues>-0.355400592 0.141133562</leafValues></_>
         <_>
-          <internalNodes>0 -1 587 0.0136004845</internalNodes>
-          <leafValues>0.0757382736 -0.441925257</leafValues></_>
+          <internalNodes>0 -1 599 0.0112447888</internalNodes>
+          <leafValues>0.077687189 -0.386106133</leafValues></_>
         <_>
-          <internalNodes>0 -1 588 -0.237344354</internalNodes>
-          <leafValues>0.256483376 -0.144445941</leafValues></_>
+          <internalNodes>0 -1 600 -0.237299263</internalNodes>
+          <leafValues>0.208229035 -0.122744657</leafValues></_>
         <_>
-          <internalNodes>0 -1 589 0.0160431191</internalNodes>
-          <leafValues>0.0713023543 -0.367484868</leafValues></_>
+          <internalNodes>0 -1 601 -0.00150475709</internalNodes>
+          <leafValues>0.3312172 -0.104837902</leafValues></_>
         <_>
-          <internalNodes>0 -1 590 -0.291799843</internalNodes>
-          <leafValues>0.540874004 -0.0518395565</leafValues></_>
+          <internalNodes>0 -1 602 -0.0150761437</internalNodes>
+          <leafValues>0.0938439667 -0.232779577</leafValues></_>
         <_>
-          <internalNodes>0 -1 591 -0.00134288892</internalNodes>
-          <leafValues>0.257932097 -0.0888592154</leafValues></_>
+          <internalNodes>0 -1 603 -0.00970404223</internalNodes>
+          <leafValues>-0.399306923 0.058147341</leafValues></_>
         <_>
-          <internalNodes>0 -1 592 0.00407306198</internalNodes>
-          <leafValues>-0.080382362 0.299392849</leafValues></_>
+          <internalNodes>0 -1 604 -0.337340415</internalNodes>
+          <leafValues>0.518528283 -0.0407659523</leafValues></_>
         <_>
-          <internalNodes>0 -1 593 -0.0322742313</internalNodes>
-          <leafValues>-0.436034828 0.0555687025</leafValues></_>
+          <internalNodes>0 -1 605 0.00207720534</internalNodes>
+          <leafValues>-0.0800896585 0.235744625</leafValues></_>
         <_>
-          <internalNodes>0 -1 594 -0.00142091583</internalNodes>
-          <leafValues>0.0923236385 -0.248969048</leafValues></_>
+          <internalNodes>0 -1 606 0.0121799456</internalNodes>
+          <leafValues>0.0681509972 -0.30602327</leafValues></_>
         <_>
-          <internalNodes>0 -1 595 0.00564160664</internalNodes>
-          <leafValues>-0.120745562 0.151434436</leafValues></_>
+          <internalNodes>0 -1 607 -0.00137385831</internalNodes>
+          <leafValues>0.0866987333 -0.199850023</leafValues></_>
         <_>
-          <internalNodes>0 -1 596 -0.00922242925</internalNodes>
-          <leafValues>0.206802726 -0.0964465812</leafValues></_>
+          <internalNodes>0 -1 608 -0.0163145307</internalNodes>
+          <leafValues>0.12638472 -0.136532456</leafValues></_>
         <_>
-          <internalNodes>0 -1 597 -0.0284861475</internalNodes>
-          <leafValues>-0.622145772 0.026693536</leafValues></_>
+          <internalNodes>0 -1 609 0.0399732664</internalNodes>
+          <leafValues>-0.0511153527 0.324261963</leafValues></_>
         <_>
-          <internalNodes>0 -1 598 0.00452228682</internalNodes>
-          <leafValues>-0.0934057012 0.20914492</leafValues></_>
+          <internalNodes>0 -1 610 0.0559779331</internalNodes>
+          <leafValues>0.0597944334 -0.284712225</leafValues></_>
         <_>
-          <internalNodes>0 -1 599 0.00944064744</internalNodes>
-          <leafValues>0.0244838707 -0.687903583</leafValues></_>
+          <internalNodes>0 -1 611 0.12129087</internalNodes>
+          <leafValues>0.0552470386 -0.2861211</leafValues></_>
         <_>
-          <internalNodes>0 -1 600 -0.201252267</internalNodes>
-          <leafValues>-0.356017023 0.0432111844</leafValues></_>
+          <internalNodes>0 -1 612 -0.0322520211</internalNodes>
+          <leafValues>-0.379942894 0.0390281118</leafValues></_>
         <_>
-          <internalNodes>0 -1 601 -0.00492907222</internalNodes>
-          <leafValues>0.0536418147 -0.294900239</leafValues></_>
+          <internalNodes>0 -1 613 -0.0115450341</internalNodes>
+          <leafValues>-0.495807141 0.0291270074</leafValues></_>
         <_>
-          <internalNodes>0 -1 602 0.00358926086</internalNodes>
-          <leafValues>-0.054181654 0.350983977</leafValues></_>
+          <internalNodes>0 -1 614 0.00493672816</internalNodes>
+          <leafValues>-0.0806651413 0.23053427</leafValues></_>
         <_>
-          <internalNodes>0 -1 603 0.00643910235</internalNodes>
-          <leafValues>-0.0896263346 0.181852251</leafValues></_>
+          <internalNodes>0 -1 615 0.00397704635</internalNodes>
+          <leafValues>-0.0885736793 0.162786528</leafValues></_>
         <_>
-          <internalNodes>0 -1 604 0.0169785284</internalNodes>
-          <leafValues>-0.0484603904 0.301949233</leafValues></_>
+          <internalNodes>0 -1 616 0.00133063644</internalNodes>
+          <leafValues>-0.0820067674 0.175208732</leafValues></_>
         <_>
-          <internalNodes>0 -1 605 -0.0160094611</internalNodes>
-          <leafValues>0.148230091 -0.103074647</leafValues></_>
+          <internalNodes>0 -1 617 0.00622558687</internalNodes>
+          <leafValues>-0.0790526867 0.192172796</leafValues></_>
         <_>
-          <internalNodes>0 -1 606 0.0626314282</internalNodes>
-          <leafValues>0.055560451 -0.281144619</leafValues></_>
+          <internalNodes>0 -1 618 -0.00631132815</internalNodes>
+          <leafValues>0.252454519 -0.0591240823</leafValues></_>
         <_>
-          <internalNodes>0 -1 607 -0.0555198379</internalNodes>
-          <leafValues>-0.256683081 0.0549296625</leafValues></_>
+          <internalNodes>0 -1 619 0.0169968437</internalNodes>
+          <leafValues>0.019283317 -0.776911974</leafValues></_>
         <_>
-          <internalNodes>0 -1 608 0.000143941579</internalNodes>
-          <leafValues>0.0733653009 -0.177334726</leafValues></_>
+          <internalNodes>0 -1 620 -0.0288982242</internalNodes>
+          <leafValues>-0.506266832 0.0231566224</leafValues></_>
         <_>
-          <internalNodes>0 -1 609 -0.00589895621</internalNodes>
-          <leafValues>-0.551925659 0.0229671374</leafValues></_>
+          <internalNodes>0 -1 621 -0.342508495</internalNodes>
+          <leafValues>-1 0.0116389422</leafValues></_>
         <_>
-          <internalNodes>0 -1 610 0.0393650457</internalNodes>
-          <leafValues>-0.0502011105 0.267033309</leafValues></_>
+          <internalNodes>0 -1 622 -0.529233634</internalNodes>
+          <leafValues>0.18999213 -0.0850130096</leafValues></_>
         <_>
-          <internalNodes>0 -1 611 0.00220250664</internalNodes>
-          <leafValues>0.0400005206 -0.376132816</leafValues></_>
+          <internalNodes>0 -1 623 0.00298205204</internalNodes>
+          <leafValues>-0.121495448 0.129917264</leafValues></_>
         <_>
-          <internalNodes>0 -1 612 -0.000722949742</internalNodes>
-          <leafValues>0.117868081 -0.0984321758</leafValues></_>
+          <internalNodes>0 -1 624 0.135544568</internalNodes>
+          <leafValues>0.0323197059 -0.434303075</leafValues></_>
         <_>
-          <internalNodes>0 -1 613 -0.0120446961</internalNodes>
-          <leafValues>-0.338541329 0.0368188918</leafValues></_>
+          <internalNodes>0 -1 625 -0.0112545546</internalNodes>
+          <leafValues>0.185123429 -0.0784677118</leafValues></_>
         <_>
-          <internalNodes>0 -1 614 0.00267325458</internalNodes>
-          <leafValues>-0.0824535415 0.181280866</leafValues></_>
+          <internalNodes>0 -1 626 -0.009333428</internalNodes>
+          <leafValues>0.186687425 -0.0776341558</leafValues></_>
         <_>
-          <internalNodes>0 -1 615 0.079287976</internalNodes>
-          <leafValues>0.0259429906 -0.49524188</leafValues></_>
+          <internalNodes>0 -1 627 0.00449393876</internalNodes>
+          <leafValues>0.0286866222 -0.448780447</leafValues></_>
         <_>
-          <internalNodes>0 -1 616 -0.0171851106</internalNodes>
-          <leafValues>-0.509803712 0.0201662928</leafValues></_>
+          <internalNodes>0 -1 628 -0.00130614324</internalNodes>
+          <leafValues>0.0703108907 -0.183562681</leafValues></_>
         <_>
-          <internalNodes>0 -1 617 -0.013822047</internalNodes>
-          <leafValues>0.0660356879 -0.177165464</leafValues></_>
+          <internalNodes>0 -1 629 0.0269326568</internalNodes>
+          <leafValues>-0.0618280768 0.225610107</leafValues></_>
         <_>
-          <internalNodes>0 -1 618 -0.311872184</internalNodes>
-          <leafValues>-0.41528663 0.0303407665</leafValues></_>
+          <internalNodes>0 -1 630 0.0493824482</internalNodes>
+          <leafValues>0.026823096 -0.463909566</leafValues></_>
         <_>
-          <internalNodes>0 -1 619 0.00444980711</internalNodes>
-          <leafValues>0.0714308918 -0.164351895</leafValues></_>
+          <internalNodes>0 -1 631 -0.181187272</internalNodes>
+          <leafValues>-0.284702003 0.048180677</leafValues></_>
         <_>
-          <internalNodes>0 -1 620 0.0119928503</internalNodes>
-          <leafValues>0.062245205 -0.191865623</leafValues></_>
+          <internalNodes>0 -1 632 -0.0121204779</internalNodes>
+          <leafValues>-0.373708844 0.0333690569</leafValues></_>
         <_>
-          <internalNodes>0 -1 621 -0.481917083</internalNodes>
-          <leafValues>-0.448829383 0.0284150708</leafValues></_>
+          <internalNodes>0 -1 633 0.00418989407</internalNodes>
+          <leafValues>-0.083528161 0.153027162</leafValues></_>
         <_>
-          <internalNodes>0 -1 622 -0.00433166046</internalNodes>
-          <leafValues>0.0810007676 -0.131686598</leafValues></_>
+          <internalNodes>0 -1 634 -0.0322152674</internalNodes>
+          <leafValues>-0.37973994 0.0359752662</leafValues></_>
         <_>
-          <internalNodes>0 -1 623 -0.0553408787</internalNodes>
-          <leafValues>-0.0845612586 0.140982509</leafValues></_>
+          <internalNodes>0 -1 635 -0.344856918</internalNodes>
+          <leafValues>-0.727069199 0.015389909</leafValues></_>
         <_>
-          <internalNodes>0 -1 624 -0.0302030016</internalNodes>
-          <leafValues>0.208793983 -0.0614636131</leafValues></_>
+          <internalNodes>0 -1 636 0.00189878955</internalNodes>
+          <leafValues>-0.0867509544 0.162601814</leafValues></_>
         <_>
-          <internalNodes>0 -1 625 -0.0381368101</internalNodes>
-          <leafValues>-0.273163944 0.0416400954</leafValues></_>
+          <internalNodes>0 -1 637 0.02887691</internalNodes>
+          <leafValues>0.0233573709 -0.578325093</leafValues></_>
         <_>
-          <internalNodes>0 -1 626 0.0158922412</internalNodes>
-          <leafValues>0.0213195104 -0.492635816</leafValues></_>
+          <internalNodes>0 -1 638 0.0610083938</internalNodes>
+          <leafValues>-0.0227014273 0.597560167</leafValues></_>
         <_>
-          <internalNodes>0 -1 627 0.309454858</internalNodes>
-          <leafValues>-0.0178471655 0.767645359</leafValues></_>
+          <internalNodes>0 -1 639 -0.524978757</internalNodes>
+          <leafValues>0.382692337 -0.0322704501</leafValues></_>
         <_>
-          <internalNodes>0 -1 628 -0.00501047913</internalNodes>
-          <leafValues>-0.483895957 0.0252765659</leafValues></_>
+          <internalNodes>0 -1 640 -0.4680655</internalNodes>
+          <leafValues>-0.469537079 0.0345706902</leafValues></_>
         <_>
-          <internalNodes>0 -1 629 -0.00858042948</internalNodes>
-          <leafValues>-0.824246407 0.0107797123</leafValues></_>
+          <internalNodes>0 -1 641 0.00232367148</internalNodes>
+          <leafValues>0.0286320373 -0.352898002</leafValues></_>
         <_>
-          <internalNodes>0 -1 630 -0.545152783</internalNodes>
-          <leafValues>0.178825095 -0.0616899468</leafValues></_>
+          <internalNodes>0 -1 642 -0.0337725058</internalNodes>
+          <leafValues>0.218885079 -0.0521525517</leafValues></_>
         <_>
-          <internalNodes>0 -1 631 -0.131735474</internalNodes>
-          <leafValues>0.664558172 -0.0162559841</leafValues></_>
+          <internalNodes>0 -1 643 0.0269962028</internalNodes>
+          <leafValues>-0.049349755 0.254420817</leafValues></_>
         <_>
-          <internalNodes>0 -1 632 -0.0547952354</internalNodes>
-          <leafValues>-0.891566277 0.0144710783</leafValues></_>
+          <internalNodes>0 -1 644 -0.0716794655</internalNodes>
+          <leafValues>0.261212975 -0.0454713963</leafValues></_>
         <_>
-          <internalNodes>0 -1 633 -0.308333784</internalNodes>
-          <leafValues>0.212566569 -0.0519756116</leafValues></_>
+          <internalNodes>0 -1 645 -0.038199082</internalNodes>
+          <leafValues>-0.77665633 0.0167755336</leafValues></_>
         <_>
-          <internalNodes>0 -1 634 0.0609441698</internalNodes>
-          <leafValues>0.0448280163 -0.2959916</leafValues></_>
+          <internalNodes>0 -1 646 -0.0102681164</internalNodes>
+          <leafValues>-0.323030978 0.0304642487</leafValues></_>
         <_>
-          <internalNodes>0 -1 635 0.00334553351</internalNodes>
-          <leafValues>-0.0874850079 0.147475421</leafValues></_>
+          <internalNodes>0 -1 647 0.0508826114</internalNodes>
+          <leafValues>0.0428646915 -0.261030972</leafValues></_>
         <_>
-          <internalNodes>0 -1 636 -0.0112057924</internalNodes>
-          <leafValues>0.169408306 -0.0725056455</leafValues></_>
+          <internalNodes>0 -1 648 -0.169869795</internalNodes>
+          <leafValues>-0.635090649 0.0163463615</leafValues></_>
         <_>
-          <internalNodes>0 -1 637 0.107744783</internalNodes>
-          <leafValues>0.0349250361 -0.353128523</leafValues></_>
+          <internalNodes>0 -1 649 -0.0119197182</internalNodes>
+          <leafValues>0.221854329 -0.053726688</leafValues></_>
         <_>
-          <internalNodes>0 -1 638 -0.0401718467</internalNodes>
-          <leafValues>-0.778970897 0.0135341641</leafValues></_>
+          <internalNodes>0 -1 650 -0.000460193842</internalNodes>
+          <leafValues>-0.246207431 0.0520758964</leafValues></_>
         <_>
-          <internalNodes>0 -1 639 0.0375407562</internalNodes>
-          <leafValues>0.04069978 -0.253447264</leafValues></_>
+          <internalNodes>0 -1 651 -0.00416766759</internalNodes>
+          <leafValues>0.134921998 -0.0826459825</leafValues></_>
         <_>
-          <internalNodes>0 -1 640 0.125803292</internalNodes>
-          <leafValues>0.0121092051 -0.889263988</leafValues></_>
+          <internalNodes>0 -1 652 -0.0229158774</internalNodes>
+          <leafValues>-0.799261749 0.0149693824</leafValues></_>
         <_>
-          <internalNodes>0 -1 641 0.000351174589</internalNodes>
-          <leafValues>-0.0927467346 0.115997665</leafValues></_>
+          <internalNodes>0 -1 653 -0.00250969082</internalNodes>
+          <leafValues>0.150634602 -0.0795074776</leafValues></_>
         <_>
-          <internalNodes>0 -1 642 -0.00284184609</internalNodes>
-          <leafValues>0.177577212 -0.0706872419</leafValues></_>
+          <internalNodes>0 -1 654 -0.00122492458</internalNodes>
+          <leafValues>0.275372237 -0.0428485312</leafValues></_>
         <_>
-          <internalNodes>0 -1 643 -0.107871801</internalNodes>
-          <leafValues>0.564995885 -0.0179702006</leafValues></_>
+          <internalNodes>0 -1 655 -0.0545323044</internalNodes>
+          <leafValues>-0.600946009 0.020485403</leafValues></_>
         <_>
-          <internalNodes>0 -1 644 -0.0292157289</internalNodes>
-          <leafValues>-0.467390776 0.0266822465</leafValues></_>
+          <internalNodes>0 -1 656 0.260546088</internalNodes>
+          <leafValues>0.0120108407 -0.781645775</leafValues></_>
         <_>
-          <internalNodes>0 -1 645 0.170481265</internalNodes>
-          <leafValues>-0.0367354639 0.334571838</leafValues></_>
+          <internalNodes>0 -1 657 -0.160374805</internalNodes>
+          <leafValues>-0.655442178 0.0146801854</leafValues></_>
         <_>
-          <internalNodes>0 -1 646 0.0278097428</internalNodes>
-          <leafValues>0.0223886818 -0.495695889</leafValues></_>
+          <internalNodes>0 -1 658 -0.00311868056</internalNodes>
+          <leafValues>0.111300483 -0.0998486578</leafValues></_>
         <_>
-          <internalNodes>0 -1 647 0.0637411475</internalNodes>
-          <leafValues>0.0587636866 -0.177978382</leafValues></_>
+          <internalNodes>0 -1 659 0.0146836694</internalNodes>
+          <leafValues>0.0115169073 -0.878162026</leafValues></_>
         <_>
-          <internalNodes>0 -1 648 -0.00316201057</internalNodes>
-          <leafValues>0.110852808 -0.100889035</leafValues></_>
+          <internalNodes>0 -1 660 0.195958897</internalNodes>
+          <leafValues>0.0148628158 -0.565353215</leafValues></_>
         <_>
-          <internalNodes>0 -1 649 0.326302737</internalNodes>
-          <leafValues>0.0251452271 -0.448604852</leafValues></_>
+          <internalNodes>0 -1 661 -0.00220226729</internalNodes>
+          <leafValues>0.133077472 -0.0844521746</leafValues></_>
         <_>
-          <internalNodes>0 -1 650 0.0173825882</internalNodes>
-          <leafValues>0.0127590783 -0.749668121</leafValues></_>
+          <internalNodes>0 -1 662 0.116813436</internalNodes>
+          <leafValues>0.0419512093 -0.270232052</leafValues></_>
         <_>
-          <internalNodes>0 -1 651 0.124417722</internalNodes>
-          <leafValues>0.0137597183 -0.614673197</leafValues></_>
+          <internalNodes>0 -1 663 -0.00407717051</internalNodes>
+          <leafValues>0.128049001 -0.0959700197</leafValues></_>
         <_>
-          <internalNodes>0 -1 652 0.0213163644</internalNodes>
-          <leafValues>0.00920862146 -0.865740716</leafValues></_>
+          <internalNodes>0 -1 664 0.0108413724</internalNodes>
+          <leafValues>-0.0364540443 0.284594744</leafValues></_>
         <_>
-          <internalNodes>0 -1 653 0.0261580385</internalNodes>
-          <leafValues>-0.0396782905 0.287870705</leafValues></_>
+          <internalNodes>0 -1 665 0.00916709751</internalNodes>
+          <leafValues>0.018294571 -0.600584745</leafValues></_>
         <_>
-          <internalNodes>0 -1 654 -0.0199321508</internalNodes>
-          <leafValues>0.118022092 -0.101446435</leafValues></_>
+          <internalNodes>0 -1 666 -0.0577872321</internalNodes>
+          <leafValues>0.242240891 -0.0456039496</leafValues></_>
         <_>
-          <internalNodes>0 -1 655 -0.0260607377</internalNodes>
-          <leafValues>-0.90133357 0.0109581286</leafValues></_>
+          <internalNodes>0 -1 667 -0.00551034231</internalNodes>
+          <leafValues>0.049807366 -0.216785043</leafValues></_>
         <_>
-          <internalNodes>0 -1 656 -0.000863875146</internalNodes>
-          <leafValues>-0.274230093 0.0319854431</leafValues></_>
+          <internalNodes>0 -1 668 -0.130609855</internalNodes>
+          <leafValues>-0.0671128184 0.201134056</leafValues></_>
         <_>
-          <internalNodes>0 -1 657 0.0488303974</internalNodes>
-          <leafValues>0.00944049656 -0.9369241</leafValues></_>
+          <internalNodes>0 -1 669 -0.0198523328</internalNodes>
+          <leafValues>0.0827097893 -0.169757485</leafValues></_>
         <_>
-          <internalNodes>0 -1 658 -0.0060908515</internalNodes>
-          <leafValues>0.161630079 -0.0596882589</leafValues></_>
+          <internalNodes>0 -1 670 0.0271535888</internalNodes>
+          <leafValues>0.0643202513 -0.168346435</leafValues></_>
         <_>
-          <internalNodes>0 -1 659 -0.0687785596</internalNodes>
-          <leafValues>-0.620288432 0.01714053</leafValues></_>
+          <internalNodes>0 -1 671 -0.0120887039</internalNodes>
+          <leafValues>0.127701804 -0.0848428756</leafValues></_>
         <_>
-          <internalNodes>0 -1 660 0.0278496146</internalNodes>
-          <leafValues>-0.0501083918 0.196791351</leafValues></_>
+          <internalNodes>0 -1 672 -0.00236625155</internalNodes>
+          <leafValues>0.0730655342 -0.142807811</leafValues></_>
         <_>
-          <internalNodes>0 -1 661 0.116990805</internalNodes>
-          <leafValues>0.0150151681 -0.792201877</leafValues></_>
+          <internalNodes>0 -1 673 -0.0806144476</internalNodes>
+          <leafValues>-0.286212951 0.0408551283</leafValues></_>
         <_>
-          <internalNodes>0 -1 662 -0.00278850226</internalNodes>
-          <leafValues>0.299123824 -0.0345907547</leafValues></_>
+          <internalNodes>0 -1 674 -0.016774198</internalNodes>
+          <leafValues>0.292708665 -0.0358019508</leafValues></_>
         <_>
-          <internalNodes>0 -1 663 0.0743924677</internalNodes>
-          <leafValues>0.0191168673 -0.541062057</leafValues></_>
+          <internalNodes>0 -1 675 0.019205723</internalNodes>
+          <leafValues>0.0116881346 -0.934916377</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 14 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.46909916</stageThreshold>
+      <stageThreshold>-1.39399576</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 664 -0.0906149596</internalNodes>
-          <leafValues>0.236905724 -0.413324654</leafValues></_>
+          <internalNodes>0 -1 676 -0.520029545</internalNodes>
+          <leafValues>0.255447596 -0.396784723</leafValues></_>
         <_>
-          <internalNodes>0 -1 665 -0.102912202</internalNodes>
-          <leafValues>0.189167768 -0.330741167</leafValues></_>
+          <internalNodes>0 -1 677 -0.0255050696</internalNodes>
+          <leafValues>0.186527982 -0.221657991</leafValues></_>
         <_>
-          <internalNodes>0 -1 666 0.00741319405</internalNodes>
-          <leafValues>-0.203244641 0.20670931</leafValues></_>
+          <internalNodes>0 -1 678 -0.00201966125</internalNodes>
+          <leafValues>0.130466506 -0.317731529</leafValues></_>
         <_>
-          <internalNodes>0 -1 667 0.00971200131</internalNodes>
-          <leafValues>0.116382152 -0.353061229</leafValues></_>
+          <internalNodes>0 -1 679 0.00382945477</internalNodes>
+          <leafValues>-0.231038913 0.160026267</leafValues></_>
         <_>
-          <internalNodes>0 -1 668 0.00417257752</internalNodes>
-          <leafValues>-0.137519538 0.2933155</leafValues></_>
+          <internalNodes>0 -1 680 -0.0686167479</internalNodes>
+          <leafValues>0.235373363 -0.124882855</leafValues></_>
         <_>
-          <internalNodes>0 -1 669 -0.00205207267</internalNodes>
-          <leafValues>0.142789975 -0.212198734</leafValues></_>
+          <internalNodes>0 -1 681 0.0670507923</internalNodes>
+          <leafValues>0.0857045352 -0.385225475</leafValues></_>
         <_>
-          <internalNodes>0 -1 670 -0.00148877152</internalNodes>
-          <leafValues>0.113602489 -0.205254093</leafValues></_>
+          <internalNodes>0 -1 682 0.00177148078</internalNodes>
+          <leafValues>-0.0989998803 0.23690173</leafValues></_>
         <_>
-          <internalNodes>0 -1 671 -0.00314667914</internalNodes>
-          <leafValues>0.181740195 -0.118399143</leafValues></_>
+          <internalNodes>0 -1 683 -0.230574772</internalNodes>
+          <leafValues>0.549350798 -0.0414726026</leafValues></_>
         <_>
-          <internalNodes>0 -1 672 0.0520225614</internalNodes>
-          <leafValues>-0.142828181 0.144434065</leafValues></_>
+          <internalNodes>0 -1 684 0.0194068868</internalNodes>
+          <leafValues>-0.0787665322 0.279079735</leafValues></_>
         <_>
-          <internalNodes>0 -1 673 -0.0261853617</internalNodes>
-          <leafValues>-0.495721519 0.0463173985</leafValues></_>
+          <internalNodes>0 -1 685 -0.045482561</internalNodes>
+          <leafValues>-0.696537018 0.0275209248</leafValues></_>
         <_>
-          <internalNodes>0 -1 674 0.0605355054</internalNodes>
-          <leafValues>0.0377026685 -0.500627756</leafValues></_>
+          <internalNodes>0 -1 686 -0.168967783</internalNodes>
+          <leafValues>-0.310714096 0.0565785617</leafValues></_>
         <_>
-          <internalNodes>0 -1 675 -0.00204486353</internalNodes>
-          <leafValues>0.0793120414 -0.21157001</leafValues></_>
+          <internalNodes>0 -1 687 -0.0104464199</internalNodes>
+          <leafValues>-0.432497203 0.0438374579</leafValues></_>
         <_>
-          <internalNodes>0 -1 676 0.0145703424</internalNodes>
-          <leafValues>0.0521839075 -0.317418039</leafValues></_>
+          <internalNodes>0 -1 688 0.0017233839</internalNodes>
+          <leafValues>-0.111025259 0.17849423</leafValues></_>
         <_>
-          <internalNodes>0 -1 677 -0.399729073</internalNodes>
-          <leafValues>-0.430441082 0.0396767482</leafValues></_>
+          <internalNodes>0 -1 689 -0.0189614743</internalNodes>
+          <leafValues>0.356709778 -0.0480407923</leafValues></_>
         <_>
-          <internalNodes>0 -1 678 -0.00424066465</internalNodes>
-          <leafValues>0.115743004 -0.146973148</leafValues></_>
+          <internalNodes>0 -1 690 0.0113318674</internalNodes>
+          <leafValues>-0.143933967 0.112154633</leafValues></_>
         <_>
-          <internalNodes>0 -1 679 0.00846625865</internalNodes>
-          <leafValues>-0.0406025052 0.380897135</leafValues></_>
+          <internalNodes>0 -1 691 0.00226542074</internalNodes>
+          <leafValues>0.0559060164 -0.308408141</leafValues></_>
         <_>
-          <internalNodes>0 -1 680 -0.00339302374</internalNodes>
-          <leafValues>0.136024848 -0.111244939</leafValues></_>
+          <internalNodes>0 -1 692 -0.0697578788</internalNodes>
+          <leafValues>-0.307714164 0.0560340844</leafValues></_>
         <_>
-          <internalNodes>0 -1 681 0.0926043838</internalNodes>
-          <leafValues>0.0542764813 -0.283845663</leafValues></_>
+          <internalNodes>0 -1 693 0.00251940778</internalNodes>
+          <leafValues>-0.111324489 0.145794898</leafValues></_>
         <_>
-          <internalNodes>0 -1 682 -0.0692693368</internalNodes>
-          <leafValues>-0.2516765 0.0621287003</leafValues></_>
+          <internalNodes>0 -1 694 0.00168263377</internalNodes>
+          <leafValues>-0.0990848616 0.172209904</leafValues></_>
         <_>
-          <internalNodes>0 -1 683 0.089758724</internalNodes>
-          <leafValues>0.0676117465 -0.219458893</leafValues></_>
+          <internalNodes>0 -1 695 0.0479359999</internalNodes>
+          <leafValues>0.0485131145 -0.296729654</leafValues></_>
         <_>
-          <internalNodes>0 -1 684 -0.00714226253</internalNodes>
-          <leafValues>0.154332936 -0.101457775</leafValues></_>
+          <internalNodes>0 -1 696 0.00192116853</internalNodes>
+          <leafValues>-0.151644856 0.104224205</leafValues></_>
         <_>
-          <internalNodes>0 -1 685 0.00253288681</internalNodes>
-          <leafValues>-0.0964494795 0.194572255</leafValues></_>
+          <internalNodes>0 -1 697 -0.00174608326</internalNodes>
+          <leafValues>0.172254726 -0.0984901488</leafValues></_>
         <_>
-          <internalNodes>0 -1 686 -0.0858557075</internalNodes>
-          <leafValues>-0.75228101 0.0209062863</leafValues></_>
+          <internalNodes>0 -1 698 0.0911392942</internalNodes>
+          <leafValues>0.0565209687 -0.274199516</leafValues></_>
         <_>
-          <internalNodes>0 -1 687 -0.0614544936</internalNodes>
-          <leafValues>-0.13515012 0.115336016</leafValues></_>
+          <internalNodes>0 -1 699 -0.0578806996</internalNodes>
+          <leafValues>0.0998752192 -0.147959754</leafValues></_>
         <_>
-          <internalNodes>0 -1 688 -0.00827600621</internalNodes>
-          <leafValues>0.101538338 -0.156533867</leafValues></_>
+          <internalNodes>0 -1 700 -0.163588852</internalNodes>
+          <leafValues>-0.271367788 0.0621632114</leafValues></_>
         <_>
-          <internalNodes>0 -1 689 -0.0447393842</internalNodes>
-          <leafValues>-0.67842567 0.0218399502</leafValues></_>
+          <internalNodes>0 -1 701 0.0109725818</internalNodes>
+          <leafValues>-0.142335504 0.119466119</leafValues></_>
         <_>
-          <internalNodes>0 -1 690 0.00172312325</internalNodes>
-          <leafValues>-0.0952356532 0.150476009</leafValues></_>
+          <internalNodes>0 -1 702 -0.000615004566</internalNodes>
+          <leafValues>-0.0829306766 0.212359473</leafValues></_>
         <_>
-          <internalNodes>0 -1 691 -0.0178288966</internalNodes>
-          <leafValues>0.120665595 -0.143776327</leafValues></_>
+          <internalNodes>0 -1 703 -0.0187269356</internalNodes>
+          <leafValues>-0.303705484 0.0649645254</leafValues></_>
         <_>
-          <internalNodes>0 -1 692 -0.0387470312</internalNodes>
-          <leafValues>-0.33251065 0.0406808555</leafValues></_>
+          <internalNodes>0 -1 704 0.11259073</internalNodes>
+          <leafValues>0.0179509949 -0.80709213</leafValues></_>
         <_>
-          <internalNodes>0 -1 693 0.0528154895</internalNodes>
-          <leafValues>0.0861941203 -0.153377309</leafValues></_>
+          <internalNodes>0 -1 705 0.0833402276</internalNodes>
+          <leafValues>0.0208886266 -0.574913621</leafValues></_>
         <_>
-          <internalNodes>0 -1 694 0.115357831</internalNodes>
-          <leafValues>0.0199744832 -0.700390697</leafValues></_>
+          <internalNodes>0 -1 706 -0.0472387224</internalNodes>
+          <leafValues>-0.400534183 0.0323280022</leafValues></_>
         <_>
-          <internalNodes>0 -1 695 -0.010673306</internalNodes>
-          <leafValues>-0.359402448 0.035931956</leafValues></_>
+          <internalNodes>0 -1 707 -0.00247732038</internalNodes>
+          <leafValues>0.155124918 -0.11942067</leafValues></_>
         <_>
-          <internalNodes>0 -1 696 0.0157547034</internalNodes>
-          <leafValues>0.014228873 -0.835909724</leafValues></_>
+          <internalNodes>0 -1 708 0.00376251666</internalNodes>
+          <leafValues>0.0393984355 -0.428953737</leafValues></_>
         <_>
-          <internalNodes>0 -1 697 0.000528068747</internalNodes>
-          <leafValues>-0.069905296 0.192066491</leafValues></_>
+          <internalNodes>0 -1 709 -0.0354343168</internalNodes>
+          <leafValues>-0.625165045 0.0211154874</leafValues></_>
         <_>
-          <internalNodes>0 -1 698 -0.0199945793</internalNodes>
-          <leafValues>-0.573904753 0.0232108515</leafValues></_>
+          <internalNodes>0 -1 710 0.00208425825</internalNodes>
+          <leafValues>-0.101642765 0.140092149</leafValues></_>
         <_>
-          <internalNodes>0 -1 699 0.0860812813</internalNodes>
-          <leafValues>0.0348197818 -0.351189256</leafValues></_>
+          <internalNodes>0 -1 711 -0.0131910294</internalNodes>
+          <leafValues>0.252270013 -0.0913739577</leafValues></_>
         <_>
-          <internalNodes>0 -1 700 0.00219719787</internalNodes>
-          <leafValues>-0.0869246721 0.144910216</leafValues></_>
+          <internalNodes>0 -1 712 0.00669236574</internalNodes>
+          <leafValues>-0.0527618527 0.239772439</leafValues></_>
         <_>
-          <internalNodes>0 -1 701 -0.012095863</internalNodes>
-          <leafValues>0.191054568 -0.086886555</leafValues></_>
+          <internalNodes>0 -1 713 0.00254548434</internalNodes>
+          <leafValues>0.0330922902 -0.39918226</leafValues></_>
         <_>
-          <internalNodes>0 -1 702 0.0729221106</internalNodes>
-          <leafValues>0.0530734323 -0.28095454</leafValues></_>
+          <internalNodes>0 -1 714 0.119438961</internalNodes>
+          <leafValues>0.0337342583 -0.378267914</leafValues></_>
         <_>
-          <internalNodes>0 -1 703 -0.0248814356</internalNodes>
-          <leafValues>-0.529458761 0.0228832178</leafValues></_>
+          <internalNodes>0 -1 715 -0.00218440313</internalNodes>
+          <leafValues>0.228898257 -0.0531624593</leafValues></_>
         <_>
-          <internalNodes>0 -1 704 -0.000793903018</internalNodes>
-          <leafValues>0.131891713 -0.0982700884</leafValues></_>
+          <internalNodes>0 -1 716 0.0116897812</internalNodes>
+          <leafValues>0.0251939353 -0.522071719</leafValues></_>
         <_>
-          <internalNodes>0 -1 705 -0.0154864285</internalNodes>
-          <leafValues>-0.489266604 0.0264565609</leafValues></_>
+          <internalNodes>0 -1 717 -0.00326922676</internalNodes>
+          <leafValues>0.137502402 -0.0856950432</leafValues></_>
         <_>
-          <internalNodes>0 -1 706 -0.000391205307</internalNodes>
-          <leafValues>0.0674220771 -0.17871502</leafValues></_>
+          <internalNodes>0 -1 718 -0.000478353584</internalNodes>
+          <leafValues>0.187641039 -0.0617806017</leafValues></_>
         <_>
-          <internalNodes>0 -1 707 -0.0588763654</internalNodes>
-          <leafValues>-0.886217296 0.0132534988</leafValues></_>
+          <internalNodes>0 -1 719 -0.0197911523</internalNodes>
+          <leafValues>-0.551344872 0.0208909921</leafValues></_>
         <_>
-          <internalNodes>0 -1 708 -0.0141994637</internalNodes>
-          <leafValues>-0.555464268 0.0174937099</leafValues></_>
+          <internalNodes>0 -1 720 -0.0150010437</internalNodes>
+          <leafValues>-0.360512882 0.0290003791</leafValues></_>
         <_>
-          <internalNodes>0 -1 709 -0.128557086</internalNodes>
-          <leafValues>-0.313540667 0.0363059863</leafValues></_>
+          <internalNodes>0 -1 721 -0.015093741</internalNodes>
+          <leafValues>-0.957119107 0.0106287273</leafValues></_>
         <_>
-          <internalNodes>0 -1 710 -0.383596182</internalNodes>
-          <leafValues>0.296167791 -0.0456786864</leafValues></_>
+          <internalNodes>0 -1 722 0.00351557299</internalNodes>
+          <leafValues>0.0204120297 -0.459959209</leafValues></_>
         <_>
-          <internalNodes>0 -1 711 0.0165220071</internalNodes>
-          <leafValues>0.032398276 -0.452496856</leafValues></_>
+          <internalNodes>0 -1 723 -0.00256398739</internalNodes>
+          <leafValues>0.106647104 -0.096464999</leafValues></_>
         <_>
-          <internalNodes>0 -1 712 0.00362628885</internalNodes>
-          <leafValues>-0.0964535996 0.145555809</leafValues></_>
+          <internalNodes>0 -1 724 0.0119157098</internalNodes>
+          <leafValues>0.0261015669 -0.416651934</leafValues></_>
         <_>
-          <internalNodes>0 -1 713 -0.0179591198</internalNodes>
-          <leafValues>0.43395707 -0.0297964551</leafValues></_>
+          <internalNodes>0 -1 725 -0.09615089</internalNodes>
+          <leafValues>-0.0710492134 0.157586113</leafValues></_>
         <_>
-          <internalNodes>0 -1 714 -0.000458594644</internalNodes>
-          <leafValues>0.182002813 -0.0667285696</leafValues></_>
+          <internalNodes>0 -1 726 -0.00648161909</internalNodes>
+          <leafValues>0.0620613322 -0.229729682</leafValues></_>
         <_>
-          <internalNodes>0 -1 715 -0.0838362128</internalNodes>
-          <leafValues>-0.339500755 0.0371889323</leafValues></_>
+          <internalNodes>0 -1 727 0.0372168496</internalNodes>
+          <leafValues>-0.0355084166 0.341067374</leafValues></_>
         <_>
-          <internalNodes>0 -1 716 -0.128617316</internalNodes>
-          <leafValues>-0.374439746 0.0342692211</leafValues></_>
+          <internalNodes>0 -1 728 -0.00773227401</internalNodes>
+          <leafValues>0.134877428 -0.0790363327</leafValues></_>
         <_>
-          <internalNodes>0 -1 717 0.100756146</internalNodes>
-          <leafValues>-0.090139024 0.16228494</leafValues></_>
+          <internalNodes>0 -1 729 0.0902673006</internalNodes>
+          <leafValues>0.0626357123 -0.202336222</leafValues></_>
         <_>
-          <internalNodes>0 -1 718 0.05467242</internalNodes>
-          <leafValues>0.070685111 -0.177822918</leafValues></_>
+          <internalNodes>0 -1 730 -0.157511801</internalNodes>
+          <leafValues>-0.224793613 0.0473110266</leafValues></_>
         <_>
-          <internalNodes>0 -1 719 0.0422572941</internalNodes>
-          <leafValues>0.0215840954 -0.629457355</leafValues></_>
+          <internalNodes>0 -1 731 -0.0228806436</internalNodes>
+          <leafValues>-0.32316041 0.0372224711</leafValues></_>
         <_>
-          <internalNodes>0 -1 720 -0.031322524</internalNodes>
-          <leafValues>-0.516672373 0.0218150392</leafValues></_>
+          <internalNodes>0 -1 732 -0.0482402928</internalNodes>
+          <leafValues>-0.428483903 0.0268058088</leafValues></_>
         <_>
-          <internalNodes>0 -1 721 0.000869408075</internalNodes>
-          <leafValues>-0.0419761203 0.302657783</leafValues></_>
+          <internalNodes>0 -1 733 -0.00406072009</internalNodes>
+          <leafValues>0.133509636 -0.0814015567</leafValues></_>
         <_>
-          <internalNodes>0 -1 722 0.00237719249</internalNodes>
-          <leafValues>0.03628828 -0.365433961</leafValues></_>
+          <internalNodes>0 -1 734 -0.0446879268</internalNodes>
+          <leafValues>-0.306226104 0.0350744091</leafValues></_>
         <_>
-          <internalNodes>0 -1 723 -0.00146199309</internalNodes>
-          <leafValues>0.0965575352 -0.136572361</leafValues></_>
+          <internalNodes>0 -1 735 -0.00221595168</internalNodes>
+          <leafValues>0.309015572 -0.0366555266</leafValues></_>
         <_>
-          <internalNodes>0 -1 724 -0.00468762498</internalNodes>
-          <leafValues>-0.400856733 0.0312298983</leafValues></_>
+          <internalNodes>0 -1 736 -0.0199868791</internalNodes>
+          <leafValues>-0.928884864 0.0129141137</leafValues></_>
         <_>
-          <internalNodes>0 -1 725 -0.0153951971</internalNodes>
-          <leafValues>-0.219770163 0.0609283373</leafValues></_>
+          <internalNodes>0 -1 737 -0.27504617</internalNodes>
+          <leafValues>-0.475026995 0.0183525495</leafValues></_>
         <_>
-          <internalNodes>0 -1 726 0.0747122988</internalNodes>
-          <leafValues>0.0251004789 -0.47853139</leafValues></_>
+          <internalNodes>0 -1 738 -0.00248186593</internalNodes>
+          <leafValues>0.112239845 -0.112087078</leafValues></_>
         <_>
-          <internalNodes>0 -1 727 -0.243465424</internalNodes>
-          <leafValues>0.304694623 -0.0449001789</leafValues></_>
+          <internalNodes>0 -1 739 0.0374332368</internalNodes>
+          <leafValues>0.0270779729 -0.382596225</leafValues></_>
         <_>
-          <internalNodes>0 -1 728 -0.00671859086</internalNodes>
-          <leafValues>0.141544834 -0.09079393</leafValues></_>
+          <internalNodes>0 -1 740 -0.117963299</internalNodes>
+          <leafValues>-0.0745274499 0.146068692</leafValues></_>
         <_>
-          <internalNodes>0 -1 729 -0.0550591387</internalNodes>
-          <leafValues>-0.083006151 0.154235572</leafValues></_>
+          <internalNodes>0 -1 741 -0.0485242642</internalNodes>
+          <leafValues>0.24263759 -0.0526485555</leafValues></_>
         <_>
-          <internalNodes>0 -1 730 0.0211555362</internalNodes>
-          <leafValues>-0.0628871694 0.188074335</leafValues></_>
+          <internalNodes>0 -1 742 0.315532684</internalNodes>
+          <leafValues>0.0423636883 -0.280343205</leafValues></_>
         <_>
-          <internalNodes>0 -1 731 -0.033823669</internalNodes>
-          <leafValues>-0.490943581 0.0235478748</leafValues></_>
+          <internalNodes>0 -1 743 0.0188774914</internalNodes>
+          <leafValues>0.0318789594 -0.340635896</leafValues></_>
         <_>
-          <internalNodes>0 -1 732 -0.0408374108</internalNodes>
-          <leafValues>-0.634740531 0.0164362174</leafValues></_>
+          <internalNodes>0 -1 744 -0.0241537727</internalNodes>
+          <leafValues>-0.876663089 0.0102528632</leafValues></_>
         <_>
-          <internalNodes>0 -1 733 -0.00935166515</internalNodes>
-          <leafValues>0.400646657 -0.0342024826</leafValues></_>
+          <internalNodes>0 -1 745 0.000305184221</internalNodes>
+          <leafValues>-0.104955696 0.0987013355</leafValues></_>
         <_>
-          <internalNodes>0 -1 734 0.00706236064</internalNodes>
-          <leafValues>0.0351566784 -0.370564103</leafValues></_>
+          <internalNodes>0 -1 746 -0.00560190622</internalNodes>
+          <leafValues>-0.567670941 0.0180883892</leafValues></_>
         <_>
-          <internalNodes>0 -1 735 0.00207189424</internalNodes>
-          <leafValues>-0.0935319588 0.115599066</leafValues></_>
+          <internalNodes>0 -1 747 0.0439608544</internalNodes>
+          <leafValues>-0.0356898978 0.295614779</leafValues></_>
         <_>
-          <internalNodes>0 -1 736 -0.0943472087</internalNodes>
-          <leafValues>-0.321828395 0.0403051786</leafValues></_>
+          <internalNodes>0 -1 748 0.549799442</internalNodes>
+          <leafValues>0.0152072841 -0.679208696</leafValues></_>
         <_>
-          <internalNodes>0 -1 737 -0.276319385</internalNodes>
-          <leafValues>-0.583320856 0.017564429</leafValues></_>
+          <internalNodes>0 -1 749 -0.082939893</internalNodes>
+          <leafValues>-0.514272571 0.0166493058</leafValues></_>
         <_>
-          <internalNodes>0 -1 738 -0.443730414</internalNodes>
-          <leafValues>0.730782568 -0.0165350027</leafValues></_>
+          <internalNodes>0 -1 750 -0.00257736864</internalNodes>
+          <leafValues>0.153745398 -0.0660520568</leafValues></_>
         <_>
-          <internalNodes>0 -1 739 -0.239650667</internalNodes>
-          <leafValues>0.297181159 -0.0324462354</leafValues></_>
+          <internalNodes>0 -1 751 -0.0236539096</internalNodes>
+          <leafValues>-0.544861138 0.018443482</leafValues></_>
         <_>
-          <internalNodes>0 -1 740 -0.00375870918</internalNodes>
-          <leafValues>0.321433187 -0.0303259902</leafValues></_>
+          <internalNodes>0 -1 752 -0.0468653068</internalNodes>
+          <leafValues>-0.160190567 0.0621771142</leafValues></_>
         <_>
-          <internalNodes>0 -1 741 -0.0010844256</internalNodes>
-          <leafValues>-0.298233241 0.0368398651</leafValues></_>
+          <internalNodes>0 -1 753 -0.281206548</internalNodes>
+          <leafValues>-0.610994756 0.0170808211</leafValues></_>
         <_>
-          <internalNodes>0 -1 742 0.00109209307</internalNodes>
-          <leafValues>-0.0673224628 0.150781587</leafValues></_>
+          <internalNodes>0 -1 754 0.0159038082</internalNodes>
+          <leafValues>0.0251699723 -0.373547733</leafValues></_>
         <_>
-          <internalNodes>0 -1 743 -0.00029661227</internalNodes>
-          <leafValues>0.0990063772 -0.123135291</leafValues></_>
+          <internalNodes>0 -1 755 0.030495923</internalNodes>
+          <leafValues>0.0335053168 -0.293554962</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 15 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.45518315</stageThreshold>
+      <stageThreshold>-1.44036365</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 744 -0.159953237</internalNodes>
-          <leafValues>0.20772469 -0.391056657</leafValues></_>
+          <internalNodes>0 -1 756 -0.160366073</internalNodes>
+          <leafValues>0.242125511 -0.41940859</leafValues></_>
         <_>
-          <internalNodes>0 -1 745 -0.000819571433</internalNodes>
-          <leafValues>0.120965399 -0.445496649</leafValues></_>
+          <internalNodes>0 -1 757 -0.000808234676</internalNodes>
+          <leafValues>0.119647875 -0.426194906</leafValues></_>
         <_>
-          <internalNodes>0 -1 746 -0.00375232473</internalNodes>
-          <leafValues>0.243936241 -0.188956276</leafValues></_>
+          <internalNodes>0 -1 758 -0.0191667024</internalNodes>
+          <leafValues>0.231191278 -0.190798685</leafValues></_>
         <_>
-          <internalNodes>0 -1 747 0.00187599077</internalNodes>
-          <leafValues>-0.325812787 0.125705659</leafValues></_>
+          <internalNodes>0 -1 759 0.00294823758</internalNodes>
+          <leafValues>-0.243859231 0.131880775</leafValues></_>
         <_>
-          <internalNodes>0 -1 748 -0.00409806799</internalNodes>
-          <leafValues>0.189407751 -0.22239247</leafValues></_>
+          <internalNodes>0 -1 760 0.00314533454</internalNodes>
+          <leafValues>-0.138370425 0.184888124</leafValues></_>
         <_>
-          <internalNodes>0 -1 749 -0.0133980764</internalNodes>
-          <leafValues>-0.523962736 0.0496093333</leafValues></_>
+          <internalNodes>0 -1 761 -0.0163337216</internalNodes>
+          <leafValues>0.135855258 -0.187497884</leafValues></_>
         <_>
-          <internalNodes>0 -1 750 -0.00585015956</internalNodes>
-          <leafValues>0.163987055 -0.157831222</leafValues></_>
+          <internalNodes>0 -1 762 0.00122636522</internalNodes>
+          <leafValues>-0.115962669 0.208075359</leafValues></_>
         <_>
-          <internalNodes>0 -1 751 -0.00637024734</internalNodes>
-          <leafValues>0.221851036 -0.104967095</leafValues></_>
+          <internalNodes>0 -1 763 -0.00344027532</internalNodes>
+          <leafValues>0.128744662 -0.173196018</leafValues></_>
         <_>
-          <internalNodes>0 -1 752 0.0394572653</internalNodes>
-          <leafValues>-0.252013624 0.0879636183</leafValues></_>
+          <internalNodes>0 -1 764 -0.136442661</internalNodes>
+          <leafValues>0.180631846 -0.107116267</leafValues></_>
         <_>
-          <internalNodes>0 -1 753 0.00587647595</internalNodes>
-          <leafValues>-0.300784439 0.0747322738</leafValues></_>
+          <internalNodes>0 -1 765 -0.00987654179</internalNodes>
+          <leafValues>-0.456974596 0.04160548</leafValues></_>
         <_>
-          <internalNodes>0 -1 754 -0.0401558951</internalNodes>
-          <leafValues>-0.326256663 0.0549390316</leafValues></_>
+          <internalNodes>0 -1 766 -0.0306819789</internalNodes>
+          <leafValues>-0.29328078 0.0673546717</leafValues></_>
         <_>
-          <internalNodes>0 -1 755 0.140376568</internalNodes>
-          <leafValues>-0.147595242 0.126434311</leafValues></_>
+          <internalNodes>0 -1 767 -0.0060871141</internalNodes>
+          <leafValues>-0.392860442 0.0417904519</leafValues></_>
         <_>
-          <internalNodes>0 -1 756 0.0788939148</internalNodes>
-          <leafValues>0.0765960887 -0.256438255</leafValues></_>
+          <internalNodes>0 -1 768 -0.0157891344</internalNodes>
+          <leafValues>0.142387465 -0.111626588</leafValues></_>
         <_>
-          <internalNodes>0 -1 757 0.00246649329</internalNodes>
-          <leafValues>-0.0877443254 0.207353503</leafValues></_>
+          <internalNodes>0 -1 769 0.0140147489</internalNodes>
+          <leafValues>0.0648508295 -0.292819142</leafValues></_>
         <_>
-          <internalNodes>0 -1 758 -0.172680765</internalNodes>
-          <leafValues>-0.621910453 0.0318208002</leafValues></_>
+          <internalNodes>0 -1 770 -0.339510798</internalNodes>
+          <leafValues>0.356121033 -0.0624867491</leafValues></_>
         <_>
-          <internalNodes>0 -1 759 -0.00155793969</internalNodes>
-          <leafValues>0.149501339 -0.112573378</leafValues></_>
+          <internalNodes>0 -1 771 -0.0161466822</internalNodes>
+          <leafValues>-0.534736037 0.0325343199</leafValues></_>
         <_>
-          <internalNodes>0 -1 760 -0.00238911528</internalNodes>
-          <leafValues>0.163688913 -0.09922079</leafValues></_>
+          <internalNodes>0 -1 772 -0.00913053378</internalNodes>
+          <leafValues>0.280299574 -0.06531398</leafValues></_>
         <_>
-          <internalNodes>0 -1 761 -0.031016659</internalNodes>
-          <leafValues>-0.547554553 0.0278257281</leafValues></_>
+          <internalNodes>0 -1 773 0.187628388</internalNodes>
+          <leafValues>0.0385889225 -0.460728377</leafValues></_>
         <_>
-          <internalNodes>0 -1 762 -0.00361602241</internalNodes>
-          <leafValues>0.157317072 -0.105516285</leafValues></_>
+          <internalNodes>0 -1 774 0.0135093704</internalNodes>
+          <leafValues>0.028901279 -0.554259896</leafValues></_>
         <_>
-          <internalNodes>0 -1 763 0.0498197749</internalNodes>
-          <leafValues>0.0392794199 -0.415838361</leafValues></_>
+          <internalNodes>0 -1 775 -0.000867282739</internalNodes>
+          <leafValues>0.141290665 -0.115067355</leafValues></_>
         <_>
-          <internalNodes>0 -1 764 0.00199501123</internalNodes>
-          <leafValues>-0.0877145305 0.164253533</leafValues></_>
+          <internalNodes>0 -1 776 -0.164867908</internalNodes>
+          <leafValues>-0.493469536 0.0277896412</leafValues></_>
         <_>
-          <internalNodes>0 -1 765 -0.0339713916</internalNodes>
-          <leafValues>-0.200069442 0.0733472705</leafValues></_>
+          <internalNodes>0 -1 777 -0.17001605</internalNodes>
+          <leafValues>-0.533449888 0.0250911359</leafValues></_>
         <_>
-          <internalNodes>0 -1 766 -0.0108325407</internalNodes>
-          <leafValues>0.103112809 -0.185659423</leafValues></_>
+          <internalNodes>0 -1 778 -0.0103574209</internalNodes>
+          <leafValues>0.171567097 -0.0786140263</leafValues></_>
         <_>
-          <internalNodes>0 -1 767 -0.00110114017</internalNodes>
-          <leafValues>0.137663126 -0.108775094</leafValues></_>
+          <internalNodes>0 -1 779 0.00296674576</internalNodes>
+          <leafValues>-0.0861960426 0.212840587</leafValues></_>
         <_>
-          <internalNodes>0 -1 768 0.00101916399</internalNodes>
-          <leafValues>0.0405894034 -0.376764923</leafValues></_>
+          <internalNodes>0 -1 780 0.00326632755</internalNodes>
+          <leafValues>0.0717735738 -0.241059065</leafValues></_>
         <_>
-          <internalNodes>0 -1 769 -0.325221241</internalNodes>
-          <leafValues>-0.675269306 0.01959862</leafValues></_>
+          <internalNodes>0 -1 781 -0.0274814107</internalNodes>
+          <leafValues>-0.384886235 0.0318563953</leafValues></_>
         <_>
-          <internalNodes>0 -1 770 -0.00445287116</internalNodes>
-          <leafValues>0.180123538 -0.0816723257</leafValues></_>
+          <internalNodes>0 -1 782 -0.00320619042</internalNodes>
+          <leafValues>-0.346290529 0.0318243727</leafValues></_>
         <_>
-          <internalNodes>0 -1 771 0.0142000653</internalNodes>
-          <leafValues>0.0587660596 -0.285137892</leafValues></_>
+          <internalNodes>0 -1 783 0.0349933058</internalNodes>
+          <leafValues>0.0141934836 -0.722105086</leafValues></_>
         <_>
-          <internalNodes>0 -1 772 0.00719271833</internalNodes>
-          <leafValues>0.0341233648 -0.41510424</leafValues></_>
+          <internalNodes>0 -1 784 -0.00256838277</internalNodes>
+          <leafValues>0.302251339 -0.0401835106</leafValues></_>
         <_>
-          <internalNodes>0 -1 773 -0.0417675637</internalNodes>
-          <leafValues>-0.971659899 0.0129723335</leafValues></_>
+          <internalNodes>0 -1 785 -0.0423861854</internalNodes>
+          <leafValues>-0.621586561 0.0235431455</leafValues></_>
         <_>
-          <internalNodes>0 -1 774 -0.104398206</internalNodes>
-          <leafValues>-0.338571638 0.0403097495</leafValues></_>
+          <internalNodes>0 -1 786 -0.787410915</internalNodes>
+          <leafValues>0.682641566 -0.0216705091</leafValues></_>
         <_>
-          <internalNodes>0 -1 775 -0.246666402</internalNodes>
-          <leafValues>-0.752355278 0.0172178373</leafValues></_>
+          <internalNodes>0 -1 787 -0.000679372926</internalNodes>
+          <leafValues>0.142218694 -0.0847275779</leafValues></_>
         <_>
-          <internalNodes>0 -1 776 0.00253770128</internalNodes>
-          <leafValues>-0.108826824 0.124651752</leafValues></_>
+          <internalNodes>0 -1 788 -0.00100319949</internalNodes>
+          <leafValues>0.256004512 -0.045617979</leafValues></_>
         <_>
-          <internalNodes>0 -1 777 0.00241241627</internalNodes>
-          <leafValues>-0.1083216 0.17356202</leafValues></_>
+          <internalNodes>0 -1 789 -0.053318806</internalNodes>
+          <leafValues>-0.392656654 0.0346921943</leafValues></_>
         <_>
-          <internalNodes>0 -1 778 0.00391544402</internalNodes>
-          <leafValues>-0.137912557 0.0992664248</leafValues></_>
+          <internalNodes>0 -1 790 0.0131395198</internalNodes>
+          <leafValues>0.0248449575 -0.43555522</leafValues></_>
         <_>
-          <internalNodes>0 -1 779 0.0064777676</internalNodes>
-          <leafValues>-0.0815310925 0.163155124</leafValues></_>
+          <internalNodes>0 -1 791 -0.0013600681</internalNodes>
+          <leafValues>0.188079998 -0.0634191632</leafValues></_>
         <_>
-          <internalNodes>0 -1 780 -0.0770201907</internalNodes>
-          <leafValues>-0.526698709 0.030011775</leafValues></_>
+          <internalNodes>0 -1 792 0.00127464975</internalNodes>
+          <leafValues>-0.104746968 0.110748708</leafValues></_>
         <_>
-          <internalNodes>0 -1 781 0.0193476006</internalNodes>
-          <leafValues>-0.0814409181 0.189552784</leafValues></_>
+          <internalNodes>0 -1 793 0.169371575</internalNodes>
+          <leafValues>0.0269273128 -0.498625398</leafValues></_>
         <_>
-          <internalNodes>0 -1 782 -0.0912510082</internalNodes>
-          <leafValues>-0.713983774 0.0168216862</leafValues></_>
+          <internalNodes>0 -1 794 0.0957437009</internalNodes>
+          <leafValues>0.0442258045 -0.303557843</leafValues></_>
         <_>
-          <internalNodes>0 -1 783 0.00934285484</internalNodes>
-          <leafValues>0.0425758325 -0.258135557</leafValues></_>
+          <internalNodes>0 -1 795 -0.392351031</internalNodes>
+          <leafValues>0.834501147 -0.0170153528</leafValues></_>
         <_>
-          <internalNodes>0 -1 784 -0.296593249</internalNodes>
-          <leafValues>-0.248490542 0.04599813</leafValues></_>
+          <internalNodes>0 -1 796 -0.0275553055</internalNodes>
+          <leafValues>-0.363954514 0.0381810144</leafValues></_>
         <_>
-          <internalNodes>0 -1 785 -0.00568945892</internalNodes>
-          <leafValues>-0.31747973 0.0388687067</leafValues></_>
+          <internalNodes>0 -1 797 0.00777817518</internalNodes>
+          <leafValues>0.0276275203 -0.398114413</leafValues></_>
         <_>
-          <internalNodes>0 -1 786 -0.281125307</internalNodes>
-          <leafValues>0.626893282 -0.0200804304</leafValues></_>
+          <internalNodes>0 -1 798 0.00269872742</internalNodes>
+          <leafValues>0.0304302257 -0.342737377</leafValues></_>
         <_>
-          <internalNodes>0 -1 787 -0.0141502451</internalNodes>
-          <leafValues>-0.541252911 0.0247110501</leafValues></_>
+          <internalNodes>0 -1 799 -0.0506818816</internalNodes>
+          <leafValues>0.25418064 -0.0447444133</leafValues></_>
         <_>
-          <internalNodes>0 -1 788 -0.00405834243</internalNodes>
-          <leafValues>0.0969594568 -0.113652401</leafValues></_>
+          <internalNodes>0 -1 800 -0.0129608847</internalNodes>
+          <leafValues>-0.328445137 0.0357831903</leafValues></_>
         <_>
-          <internalNodes>0 -1 789 -0.00585319987</internalNodes>
-          <leafValues>-0.329185307 0.0339942612</leafValues></_>
+          <internalNodes>0 -1 801 0.00133942673</internalNodes>
+          <leafValues>-0.11388918 0.0979625657</leafValues></_>
         <_>
-          <internalNodes>0 -1 790 -0.0312038809</internalNodes>
-          <leafValues>0.393366098 -0.0307593811</leafValues></_>
+          <internalNodes>0 -1 802 -0.0798058659</internalNodes>
+          <leafValues>-0.904538035 0.0131182019</leafValues></_>
         <_>
-          <internalNodes>0 -1 791 0.0947356969</internalNodes>
-          <leafValues>0.0494599789 -0.282679558</leafValues></_>
+          <internalNodes>0 -1 803 -0.00292006182</internalNodes>
+          <leafValues>-0.478682041 0.0203042775</leafValues></_>
         <_>
-          <internalNodes>0 -1 792 -0.0470128655</internalNodes>
-          <leafValues>0.202024803 -0.089654319</leafValues></_>
+          <internalNodes>0 -1 804 0.268298298</internalNodes>
+          <leafValues>0.0115448134 -0.848595023</leafValues></_>
         <_>
-          <internalNodes>0 -1 793 0.00319544366</internalNodes>
-          <leafValues>-0.0788085982 0.154381245</leafValues></_>
+          <internalNodes>0 -1 805 0.133059084</internalNodes>
+          <leafValues>0.049250409 -0.229224533</leafValues></_>
         <_>
-          <internalNodes>0 -1 794 -0.00386293302</internalNodes>
-          <leafValues>0.124410048 -0.100041524</leafValues></_>
+          <internalNodes>0 -1 806 -0.00355155813</internalNodes>
+          <leafValues>0.0756893605 -0.17941089</leafValues></_>
         <_>
-          <internalNodes>0 -1 795 0.0708512366</internalNodes>
-          <leafValues>-0.0249743052 0.509916425</leafValues></_>
+          <internalNodes>0 -1 807 0.0722465441</internalNodes>
+          <leafValues>-0.0193926971 0.631145656</leafValues></_>
         <_>
-          <internalNodes>0 -1 796 0.00616803952</internalNodes>
-          <leafValues>-0.251863331 0.0554977581</leafValues></_>
+          <internalNodes>0 -1 808 0.0200271346</internalNodes>
+          <leafValues>0.018026391 -0.758524299</leafValues></_>
         <_>
-          <internalNodes>0 -1 797 0.0906813294</internalNodes>
-          <leafValues>0.0469405726 -0.277134538</leafValues></_>
+          <internalNodes>0 -1 809 -0.00195449777</internalNodes>
+          <leafValues>0.148257345 -0.076700449</leafValues></_>
         <_>
-          <internalNodes>0 -1 798 0.104851559</internalNodes>
-          <leafValues>-0.0461935587 0.339244664</leafValues></_>
+          <internalNodes>0 -1 810 0.00115480251</internalNodes>
+          <leafValues>-0.203899294 0.0623251833</leafValues></_>
         <_>
-          <internalNodes>0 -1 799 -0.00653140154</internalNodes>
-          <leafValues>0.225523606 -0.0557732172</leafValues></_>
+          <internalNodes>0 -1 811 -0.0201090276</internalNodes>
+          <leafValues>0.262289971 -0.0407184325</leafValues></_>
         <_>
-          <internalNodes>0 -1 800 -0.0535082817</internalNodes>
-          <leafValues>0.173337653 -0.0753043145</leafValues></_>
+          <internalNodes>0 -1 812 0.0967998877</internalNodes>
+          <leafValues>0.0267375279 -0.457566291</leafValues></_>
         <_>
-          <internalNodes>0 -1 801 -0.0021481337</internalNodes>
-          <leafValues>0.287890583 -0.0471536368</leafValues></_>
+          <internalNodes>0 -1 813 0.00070731563</internalNodes>
+          <leafValues>0.0397233218 -0.262952775</leafValues></_>
         <_>
-          <internalNodes>0 -1 802 0.0128321275</internalNodes>
-          <leafValues>0.0288235322 -0.43933177</leafValues></_>
+          <internalNodes>0 -1 814 -0.0505874492</internalNodes>
+          <leafValues>-0.137193903 0.0786457136</leafValues></_>
         <_>
-          <internalNodes>0 -1 803 -0.000285398099</internalNodes>
-          <leafValues>0.19346194 -0.0666862726</leafValues></_>
+          <internalNodes>0 -1 815 0.106166773</internalNodes>
+          <leafValues>0.0509374477 -0.279740572</leafValues></_>
         <_>
-          <internalNodes>0 -1 804 0.00114130473</internalNodes>
-          <leafValues>-0.199558347 0.0663579553</leafValues></_>
+          <internalNodes>0 -1 816 0.00395061029</internalNodes>
+          <leafValues>-0.0793310702 0.151389644</leafValues></_>
         <_>
-          <internalNodes>0 -1 805 -0.0274084173</internalNodes>
-          <leafValues>-0.414221972 0.0291511919</leafValues></_>
+          <internalNodes>0 -1 817 0.00976080447</internalNodes>
+          <leafValues>-0.0861692205 0.153872058</leafValues></_>
         <_>
-          <internalNodes>0 -1 806 -0.00285983039</internalNodes>
-          <leafValues>0.301387459 -0.0389918312</leafValues></_>
+          <internalNodes>0 -1 818 0.0300251842</internalNodes>
+          <leafValues>0.0573341437 -0.238138393</leafValues></_>
         <_>
-          <internalNodes>0 -1 807 0.0640479028</internalNodes>
-          <leafValues>0.0155861266 -0.780241609</leafValues></_>
+          <internalNodes>0 -1 819 -0.00376017252</internalNodes>
+          <leafValues>0.15335229 -0.073790431</leafValues></_>
         <_>
-          <internalNodes>0 -1 808 0.142422512</internalNodes>
-          <leafValues>-0.0261168145 0.471064866</leafValues></_>
+          <internalNodes>0 -1 820 0.00896398723</internalNodes>
+          <leafValues>0.0330416635 -0.311355561</leafValues></_>
         <_>
-          <internalNodes>0 -1 809 -0.014695256</internalNodes>
-          <leafValues>-0.470183641 0.0290678628</leafValues></_>
+          <internalNodes>0 -1 821 0.000587506336</internalNodes>
+          <leafValues>-0.0699027032 0.145186171</leafValues></_>
         <_>
-          <internalNodes>0 -1 810 -0.0074083237</internalNodes>
-          <leafValues>-0.318341643 0.0341497771</leafValues></_>
+          <internalNodes>0 -1 822 -0.00269045727</internalNodes>
+          <leafValues>0.126918942 -0.095217675</leafValues></_>
         <_>
-          <internalNodes>0 -1 811 0.0111629497</internalNodes>
-          <leafValues>0.174372971 -0.075212352</leafValues></_>
+          <internalNodes>0 -1 823 0.00236801058</internalNodes>
+          <leafValues>0.0550354645 -0.182807043</leafValues></_>
         <_>
-          <internalNodes>0 -1 812 0.0511511266</internalNodes>
-          <leafValues>0.0502301008 -0.247635663</leafValues></_>
+          <internalNodes>0 -1 824 0.233389705</internalNodes>
+          <leafValues>0.0184923597 -0.564465344</leafValues></_>
         <_>
-          <internalNodes>0 -1 813 -0.927614212</internalNodes>
-          <leafValues>0.226258233 -0.0609275997</leafValues></_>
+          <internalNodes>0 -1 825 -0.1273821</internalNodes>
+          <leafValues>-0.0743198544 0.144671381</leafValues></_>
         <_>
-          <internalNodes>0 -1 814 -0.256390512</internalNodes>
-          <leafValues>0.794259429 -0.0137116229</leafValues></_>
+          <internalNodes>0 -1 826 0.175855458</internalNodes>
+          <leafValues>-0.095181264 0.127635419</leafValues></_>
         <_>
-          <internalNodes>0 -1 815 -0.210098714</internalNodes>
-          <leafValues>-0.824589193 0.0170301944</leafValues></_>
+          <internalNodes>0 -1 827 0.00328621664</internalNodes>
+          <leafValues>-0.0740698129 0.159047976</leafValues></_>
         <_>
-          <internalNodes>0 -1 816 0.00268671475</internalNodes>
-          <leafValues>-0.0725615099 0.178618282</leafValues></_>
+          <internalNodes>0 -1 828 0.0983261466</internalNodes>
+          <leafValues>0.118949041 -0.0925598145</leafValues></_>
         <_>
-          <internalNodes>0 -1 817 -0.00547888083</internalNodes>
-          <leafValues>0.130888745 -0.101891361</leafValues></_>
+          <internalNodes>0 -1 829 -0.00186132151</internalNodes>
+          <leafValues>-0.448533952 0.0253147092</leafValues></_>
         <_>
-          <internalNodes>0 -1 818 0.0142979408</internalNodes>
-          <leafValues>-0.028073119 0.440599918</leafValues></_>
+          <internalNodes>0 -1 830 0.0518983826</internalNodes>
+          <leafValues>0.0155414259 -0.663245738</leafValues></_>
         <_>
-          <internalNodes>0 -1 819 -0.577030241</internalNodes>
-          <leafValues>-0.733400643 0.0159128625</leafValues></_>
+          <internalNodes>0 -1 831 0.00061070401</internalNodes>
+          <leafValues>-0.0752650201 0.14063409</leafValues></_>
         <_>
-          <internalNodes>0 -1 820 -0.0165391117</internalNodes>
-          <leafValues>-0.739771783 0.011711847</leafValues></_>
+          <internalNodes>0 -1 832 0.0433524773</internalNodes>
+          <leafValues>-0.0467292033 0.222359821</leafValues></_>
         <_>
-          <internalNodes>0 -1 821 -0.10591092</internalNodes>
-          <leafValues>-0.899695873 0.00852390099</leafValues></_>
+          <internalNodes>0 -1 833 -0.00178847637</internalNodes>
+          <leafValues>0.0901110396 -0.116657495</leafValues></_>
         <_>
-          <internalNodes>0 -1 822 -0.0597800463</internalNodes>
-          <leafValues>-0.396697134 0.0222862512</leafValues></_>
+          <internalNodes>0 -1 834 -0.14452742</internalNodes>
+          <leafValues>-0.591251612 0.0175024848</leafValues></_>
         <_>
-          <internalNodes>0 -1 823 0.0348812565</internalNodes>
-          <leafValues>0.0257159844 -0.36582303</leafValues></_>
+          <internalNodes>0 -1 835 -0.376757026</internalNodes>
+          <leafValues>-0.462007254 0.0215356145</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 16 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.27875102</stageThreshold>
+      <stageThreshold>-1.31484473</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 824 -0.145605788</internalNodes>
-          <leafValues>0.216179878 -0.406204164</leafValues></_>
+          <internalNodes>0 -1 836 -0.631420016</internalNodes>
+          <leafValues>0.318362772 -0.305532068</leafValues></_>
         <_>
-          <internalNodes>0 -1 825 -0.657675982</internalNodes>
-          <leafValues>0.265134007 -0.213130116</leafValues></_>
+          <internalNodes>0 -1 837 -0.151474997</internalNodes>
+          <leafValues>0.204375491 -0.306977272</leafValues></_>
         <_>
-          <internalNodes>0 -1 826 0.00170252286</internalNodes>
-          <leafValues>-0.321134418 0.136603624</leafValues></_>
+          <internalNodes>0 -1 838 0.00205709366</internalNodes>
+          <leafValues>-0.30238533 0.150110856</leafValues></_>
         <_>
-          <internalNodes>0 -1 827 0.00340574607</internalNodes>
-          <leafValues>0.0826047957 -0.384786785</leafValues></_>
+          <internalNodes>0 -1 839 -0.00578665128</internalNodes>
+          <leafValues>0.151553169 -0.182211459</leafValues></_>
         <_>
-          <internalNodes>0 -1 828 0.000951096648</internalNodes>
-          <leafValues>-0.10541676 0.277911335</leafValues></_>
+          <internalNodes>0 -1 840 -0.149267793</internalNodes>
+          <leafValues>-0.336301565 0.0649735183</leafValues></_>
         <_>
-          <internalNodes>0 -1 829 -0.000892840908</internalNodes>
-          <leafValues>0.225647733 -0.117911622</leafValues></_>
+          <internalNodes>0 -1 841 -0.0329037718</internalNodes>
+          <leafValues>-0.344601989 0.0568636768</leafValues></_>
         <_>
-          <internalNodes>0 -1 830 0.0100684166</internalNodes>
-          <leafValues>0.107253142 -0.277912468</leafValues></_>
+          <internalNodes>0 -1 842 0.00519166142</internalNodes>
+          <leafValues>-0.144731268 0.138011992</leafValues></_>
         <_>
-          <internalNodes>0 -1 831 0.00255854032</internalNodes>
-          <leafValues>-0.112761073 0.213744745</leafValues></_>
+          <internalNodes>0 -1 843 -0.0153926238</internalNodes>
+          <leafValues>0.142535344 -0.138480738</leafValues></_>
         <_>
-          <internalNodes>0 -1 832 -0.0365149379</internalNodes>
-          <leafValues>0.083013922 -0.274856567</leafValues></_>
+          <internalNodes>0 -1 844 -0.251151979</internalNodes>
+          <leafValues>-0.385694772 0.0541675799</leafValues></_>
         <_>
-          <internalNodes>0 -1 833 -0.0763809085</internalNodes>
-          <leafValues>-0.347356588 0.0664372742</leafValues></_>
+          <internalNodes>0 -1 845 -0.0822533369</internalNodes>
+          <leafValues>0.746959448 -0.0284264535</leafValues></_>
         <_>
-          <internalNodes>0 -1 834 -0.0300633311</internalNodes>
-          <leafValues>0.421769291 -0.0549463481</leafValues></_>
+          <internalNodes>0 -1 846 0.00374209462</internalNodes>
+          <leafValues>0.0388743505 -0.50226748</leafValues></_>
         <_>
-          <internalNodes>0 -1 835 0.00173213857</internalNodes>
-          <leafValues>-0.0528004542 0.324581474</leafValues></_>
+          <internalNodes>0 -1 847 -0.000266082847</internalNodes>
+          <leafValues>0.160716534 -0.117771454</leafValues></_>
         <_>
-          <internalNodes>0 -1 836 -0.00257369271</internalNodes>
-          <leafValues>0.131923199 -0.131999269</leafValues></_>
+          <internalNodes>0 -1 848 -0.0118826572</internalNodes>
+          <leafValues>-0.490208596 0.032600604</leafValues></_>
         <_>
-          <internalNodes>0 -1 837 -0.0111982981</internalNodes>
-          <leafValues>0.320866257 -0.0583793782</leafValues></_>
+          <internalNodes>0 -1 849 -0.0289246403</internalNodes>
+          <leafValues>0.371985227 -0.0456440523</leafValues></_>
         <_>
-          <internalNodes>0 -1 838 -0.0159827936</internalNodes>
-          <leafValues>0.0416702852 -0.391322166</leafValues></_>
+          <internalNodes>0 -1 850 0.0773185939</internalNodes>
+          <leafValues>0.0673944056 -0.228478312</leafValues></_>
         <_>
-          <internalNodes>0 -1 839 -0.117133945</internalNodes>
-          <leafValues>-0.0738771707 0.232185602</leafValues></_>
+          <internalNodes>0 -1 851 -0.0100512058</internalNodes>
+          <leafValues>-0.291324049 0.0532311574</leafValues></_>
         <_>
-          <internalNodes>0 -1 840 0.012903451</internalNodes>
-          <leafValues>-0.210724249 0.0777743831</leafValues></_>
+          <internalNodes>0 -1 852 0.0019558901</internalNodes>
+          <leafValues>-0.138210833 0.0961655378</leafValues></_>
         <_>
-          <internalNodes>0 -1 841 -0.222498864</internalNodes>
-          <leafValues>-0.415683925 0.03971567</leafValues></_>
+          <internalNodes>0 -1 853 0.0250103697</internalNodes>
+          <leafValues>-0.0656447858 0.215068072</leafValues></_>
         <_>
-          <internalNodes>0 -1 842 0.00144128723</internalNodes>
-          <leafValues>0.0497368425 -0.289256454</leafValues></_>
+          <internalNodes>0 -1 854 -0.00389419612</internalNodes>
+          <leafValues>0.113500267 -0.136568487</leafValues></_>
         <_>
-          <internalNodes>0 -1 843 -0.276964366</internalNodes>
-          <leafValues>-0.46664378 0.0336090736</leafValues></_>
+          <internalNodes>0 -1 855 0.0627354532</internalNodes>
+          <leafValues>0.0287733674 -0.504253328</leafValues></_>
         <_>
-          <internalNodes>0 -1 844 -0.403534234</internalNodes>
-          <leafValues>0.249069586 -0.0631851405</leafValues></_>
+          <internalNodes>0 -1 856 0.0144972028</internalNodes>
+          <leafValues>-0.0819614753 0.173517495</leafValues></_>
         <_>
-          <internalNodes>0 -1 845 -0.0119518666</internalNodes>
-          <leafValues>-0.437039077 0.0332529657</leafValues></_>
+          <internalNodes>0 -1 857 -0.0118764751</internalNodes>
+          <leafValues>0.192719251 -0.088285163</leafValues></_>
         <_>
-          <internalNodes>0 -1 846 -0.000980973011</internalNodes>
-          <leafValues>0.136340424 -0.113404855</leafValues></_>
+          <internalNodes>0 -1 858 0.0079893861</internalNodes>
+          <leafValues>0.0316314846 -0.520330429</leafValues></_>
         <_>
-          <internalNodes>0 -1 847 -0.000172777887</internalNodes>
-          <leafValues>0.0556217507 -0.245729044</leafValues></_>
+          <internalNodes>0 -1 859 0.000677197473</internalNodes>
+          <leafValues>-0.104473338 0.160747319</leafValues></_>
         <_>
-          <internalNodes>0 -1 848 -0.245254666</internalNodes>
-          <leafValues>-0.537651062 0.0255572032</leafValues></_>
+          <internalNodes>0 -1 860 -0.0922641307</internalNodes>
+          <leafValues>-0.569010735 0.029505128</leafValues></_>
         <_>
-          <internalNodes>0 -1 849 -0.0451102071</internalNodes>
-          <leafValues>-0.329990536 0.043523021</leafValues></_>
+          <internalNodes>0 -1 861 -0.0186790526</internalNodes>
+          <leafValues>0.244372934 -0.0641508624</leafValues></_>
         <_>
-          <internalNodes>0 -1 850 0.0154185481</internalNodes>
-          <leafValues>-0.271566987 0.0449538156</leafValues></_>
+          <internalNodes>0 -1 862 0.00467050448</internalNodes>
+          <leafValues>-0.0413209498 0.340436995</leafValues></_>
         <_>
-          <internalNodes>0 -1 851 0.0335294306</internalNodes>
-          <leafValues>-0.0361224748 0.432100743</leafValues></_>
+          <internalNodes>0 -1 863 -0.0307022296</internalNodes>
+          <leafValues>0.139832914 -0.0913071334</leafValues></_>
         <_>
-          <internalNodes>0 -1 852 -0.00568472221</internalNodes>
-          <leafValues>0.165618345 -0.0796861872</leafValues></_>
+          <internalNodes>0 -1 864 0.00356827583</internalNodes>
+          <leafValues>-0.118519649 0.137947574</leafValues></_>
         <_>
-          <internalNodes>0 -1 853 -0.120319627</internalNodes>
-          <leafValues>-0.227826178 0.0533188879</leafValues></_>
+          <internalNodes>0 -1 865 0.00199750462</internalNodes>
+          <leafValues>-0.0761838332 0.192061916</leafValues></_>
         <_>
-          <internalNodes>0 -1 854 -0.00452150125</internalNodes>
-          <leafValues>0.170111701 -0.0881326199</leafValues></_>
+          <internalNodes>0 -1 866 0.00807643961</internalNodes>
+          <leafValues>-0.0670883656 0.214756474</leafValues></_>
         <_>
-          <internalNodes>0 -1 855 -0.00208205194</internalNodes>
-          <leafValues>0.125841543 -0.104425773</leafValues></_>
+          <internalNodes>0 -1 867 0.0293920711</internalNodes>
+          <leafValues>0.0652535409 -0.255464822</leafValues></_>
         <_>
-          <internalNodes>0 -1 856 0.00461607613</internalNodes>
-          <leafValues>-0.0532156825 0.249378189</leafValues></_>
+          <internalNodes>0 -1 868 -0.00944994297</internalNodes>
+          <leafValues>-0.513637662 0.0261166487</leafValues></_>
         <_>
-          <internalNodes>0 -1 857 -0.0205968916</internalNodes>
-          <leafValues>-0.871756852 0.0147249084</leafValues></_>
+          <internalNodes>0 -1 869 -0.0114128739</internalNodes>
+          <leafValues>-0.432153314 0.0301626436</leafValues></_>
         <_>
-          <internalNodes>0 -1 858 -0.00511057163</internalNodes>
-          <leafValues>0.089838028 -0.132874936</leafValues></_>
+          <internalNodes>0 -1 870 -0.00403316133</internalNodes>
+          <leafValues>0.095614776 -0.149935961</leafValues></_>
         <_>
-          <internalNodes>0 -1 859 0.0593600944</internalNodes>
-          <leafValues>0.0505267605 -0.25706163</leafValues></_>
+          <internalNodes>0 -1 871 0.0238691252</internalNodes>
+          <leafValues>-0.0609497726 0.231683388</leafValues></_>
         <_>
-          <internalNodes>0 -1 860 0.0134789851</internalNodes>
-          <leafValues>0.0699477494 -0.182110786</leafValues></_>
+          <internalNodes>0 -1 872 -0.000467354577</internalNodes>
+          <leafValues>0.117359743 -0.120104201</leafValues></_>
         <_>
-          <internalNodes>0 -1 861 -0.00827988703</internalNodes>
-          <leafValues>-0.424697369 0.0285904855</leafValues></_>
+          <internalNodes>0 -1 873 -0.0116029233</internalNodes>
+          <leafValues>-0.371446282 0.0388168283</leafValues></_>
         <_>
-          <internalNodes>0 -1 862 -0.0180941224</internalNodes>
-          <leafValues>0.498532832 -0.027439082</leafValues></_>
+          <internalNodes>0 -1 874 0.0603673644</internalNodes>
+          <leafValues>0.0497199297 -0.255128771</leafValues></_>
         <_>
-          <internalNodes>0 -1 863 -0.00965064112</internalNodes>
-          <leafValues>-0.294399887 0.0432100855</leafValues></_>
+          <internalNodes>0 -1 875 -0.380539715</internalNodes>
+          <leafValues>0.233077556 -0.0674342737</leafValues></_>
         <_>
-          <internalNodes>0 -1 864 0.014477225</internalNodes>
-          <leafValues>0.0331226923 -0.350486904</leafValues></_>
+          <internalNodes>0 -1 876 -0.139268488</internalNodes>
+          <leafValues>-0.447746843 0.030476056</leafValues></_>
         <_>
-          <internalNodes>0 -1 865 0.0251485389</internalNodes>
-          <leafValues>0.0266347472 -0.446158499</leafValues></_>
+          <internalNodes>0 -1 877 -0.00405633636</internalNodes>
+          <leafValues>0.19554545 -0.0645019934</leafValues></_>
         <_>
-          <internalNodes>0 -1 866 0.00203086669</internalNodes>
-          <leafValues>-0.112402707 0.106333219</leafValues></_>
+          <internalNodes>0 -1 878 -0.00132748031</internalNodes>
+          <leafValues>-0.333145738 0.038306728</leafValues></_>
         <_>
-          <internalNodes>0 -1 867 -0.0222391244</internalNodes>
-          <leafValues>0.231879056 -0.0624809265</leafValues></_>
+          <internalNodes>0 -1 879 -0.0666118115</internalNodes>
+          <leafValues>-0.577263951 0.0212704781</leafValues></_>
         <_>
-          <internalNodes>0 -1 868 -0.139306694</internalNodes>
-          <leafValues>-0.424974173 0.0288651101</leafValues></_>
+          <internalNodes>0 -1 880 -0.234456837</internalNodes>
+          <leafValues>-0.863726854 0.0109375082</leafValues></_>
         <_>
-          <internalNodes>0 -1 869 0.00130943442</internalNodes>
-          <leafValues>-0.0723528266 0.176950216</leafValues></_>
+          <internalNodes>0 -1 881 0.00953469984</internalNodes>
+          <leafValues>0.0207730513 -0.493752629</leafValues></_>
         <_>
-          <internalNodes>0 -1 870 -0.024216637</internalNodes>
-          <leafValues>-0.179134399 0.073125951</leafValues></_>
+          <internalNodes>0 -1 882 0.032407403</internalNodes>
+          <leafValues>-0.0534881577 0.228105277</leafValues></_>
         <_>
-          <internalNodes>0 -1 871 -0.0268583447</internalNodes>
-          <leafValues>-0.374532938 0.0352608226</leafValues></_>
+          <internalNodes>0 -1 883 0.0769940913</internalNodes>
+          <leafValues>-0.0371155553 0.329262018</leafValues></_>
         <_>
-          <internalNodes>0 -1 872 -0.0198156424</internalNodes>
-          <leafValues>-0.335437 0.0393200628</leafValues></_>
+          <internalNodes>0 -1 884 -0.0231715348</internalNodes>
+          <leafValues>0.219661772 -0.0540018342</leafValues></_>
         <_>
-          <internalNodes>0 -1 873 0.0286098775</internalNodes>
-          <leafValues>-0.0217386 0.625638545</leafValues></_>
+          <internalNodes>0 -1 885 0.00833732169</internalNodes>
+          <leafValues>-0.0937803462 0.130341798</leafValues></_>
         <_>
-          <internalNodes>0 -1 874 0.000833920785</internalNodes>
-          <leafValues>0.0449058712 -0.312965691</leafValues></_>
+          <internalNodes>0 -1 886 0.123916015</internalNodes>
+          <leafValues>0.0184869841 -0.627714396</leafValues></_>
         <_>
-          <internalNodes>0 -1 875 -0.0525462553</internalNodes>
-          <leafValues>-0.0917982161 0.191214845</leafValues></_>
+          <internalNodes>0 -1 887 -0.11557667</internalNodes>
+          <leafValues>-0.469274759 0.0237499364</leafValues></_>
         <_>
-          <internalNodes>0 -1 876 -0.0068913633</internalNodes>
-          <leafValues>0.133618623 -0.107631594</leafValues></_>
+          <internalNodes>0 -1 888 -0.0779172778</internalNodes>
+          <leafValues>-0.489365309 0.0227575861</leafValues></_>
         <_>
-          <internalNodes>0 -1 877 0.00046922738</internalNodes>
-          <leafValues>-0.0601543263 0.188788876</leafValues></_>
+          <internalNodes>0 -1 889 -0.0640292168</internalNodes>
+          <leafValues>0.0824887529 -0.144366369</leafValues></_>
         <_>
-          <internalNodes>0 -1 878 0.136981577</internalNodes>
-          <leafValues>0.0152336713 -0.837422729</leafValues></_>
+          <internalNodes>0 -1 890 0.0124321273</internalNodes>
+          <leafValues>0.0594905578 -0.230115697</leafValues></_>
         <_>
-          <internalNodes>0 -1 879 -0.00101044413</internalNodes>
-          <leafValues>0.0830738991 -0.146741495</leafValues></_>
+          <internalNodes>0 -1 891 -0.326482654</internalNodes>
+          <leafValues>-0.488161683 0.0276139379</leafValues></_>
         <_>
-          <internalNodes>0 -1 880 -0.00213355431</internalNodes>
-          <leafValues>0.227159023 -0.0511833131</leafValues></_>
+          <internalNodes>0 -1 892 -0.061193835</internalNodes>
+          <leafValues>-0.484406143 0.0240077805</leafValues></_>
         <_>
-          <internalNodes>0 -1 881 0.00625219382</internalNodes>
-          <leafValues>-0.07799045 0.151678085</leafValues></_>
+          <internalNodes>0 -1 893 0.00448123692</internalNodes>
+          <leafValues>0.0182568301 -0.594196618</leafValues></_>
         <_>
-          <internalNodes>0 -1 882 -0.00374106877</internalNodes>
-          <leafValues>-0.637707114 0.0186208915</leafValues></_>
+          <internalNodes>0 -1 894 -0.00515387254</internalNodes>
+          <leafValues>-0.696922898 0.0139408866</leafValues></_>
         <_>
-          <internalNodes>0 -1 883 -0.0115281371</internalNodes>
-          <leafValues>-0.436472774 0.023647869</leafValues></_>
+          <internalNodes>0 -1 895 -0.0116294716</internalNodes>
+          <leafValues>-0.219760284 0.0492151529</leafValues></_>
         <_>
-          <internalNodes>0 -1 884 0.00194781041</internalNodes>
-          <leafValues>-0.0988029093 0.115851536</leafValues></_>
+          <internalNodes>0 -1 896 -0.0166022778</internalNodes>
+          <leafValues>-0.254363149 0.0409799069</leafValues></_>
         <_>
-          <internalNodes>0 -1 885 0.00954057835</internalNodes>
-          <leafValues>-0.0899372846 0.137938231</leafValues></_>
+          <internalNodes>0 -1 897 0.0453855619</internalNodes>
+          <leafValues>0.0302735642 -0.341152608</leafValues></_>
         <_>
-          <internalNodes>0 -1 886 0.00992196798</internalNodes>
-          <leafValues>-0.0330578238 0.347092241</leafValues></_>
+          <internalNodes>0 -1 898 0.116794713</internalNodes>
+          <leafValues>0.0264079515 -0.399689078</leafValues></_>
         <_>
-          <internalNodes>0 -1 887 -0.0632350296</internalNodes>
-          <leafValues>0.0820847526 -0.138636231</leafValues></_>
+          <internalNodes>0 -1 899 0.00239145616</internalNodes>
+          <leafValues>-0.113134153 0.090978615</leafValues></_>
         <_>
-          <internalNodes>0 -1 888 -0.0510212928</internalNodes>
-          <leafValues>0.22116752 -0.0508566648</leafValues></_>
+          <internalNodes>0 -1 900 -0.467939854</internalNodes>
+          <leafValues>-0.517666459 0.0220218338</leafValues></_>
         <_>
-          <internalNodes>0 -1 889 0.00950618926</internalNodes>
-          <leafValues>0.0426809303 -0.300326616</leafValues></_>
+          <internalNodes>0 -1 901 -0.404896349</internalNodes>
+          <leafValues>0.352984726 -0.0311531089</leafValues></_>
         <_>
-          <internalNodes>0 -1 890 -0.33576864</internalNodes>
-          <leafValues>-0.066795662 0.169495225</leafValues></_>
+          <internalNodes>0 -1 902 0.0147732841</internalNodes>
+          <leafValues>0.0188799836 -0.533677518</leafValues></_>
         <_>
-          <internalNodes>0 -1 891 -0.323568761</internalNodes>
-          <leafValues>0.324797541 -0.0389295258</leafValues></_>
+          <internalNodes>0 -1 903 0.139415666</internalNodes>
+          <leafValues>0.0127301104 -0.667364478</leafValues></_>
         <_>
-          <internalNodes>0 -1 892 0.000282314373</internalNodes>
-          <leafValues>-0.199355647 0.0609248914</leafValues></_>
+          <internalNodes>0 -1 904 0.0703261718</internalNodes>
+          <leafValues>-0.02535142 0.464547873</leafValues></_>
         <_>
-          <internalNodes>0 -1 893 0.0150928721</internalNodes>
-          <leafValues>0.105887637 -0.105577767</leafValues></_>
+          <internalNodes>0 -1 905 -0.0356915593</internalNodes>
+          <leafValues>-0.408632427 0.0262530781</leafValues></_>
         <_>
-          <internalNodes>0 -1 894 0.0190001652</internalNodes>
-          <leafValues>-0.0652855113 0.177468821</leafValues></_>
+          <internalNodes>0 -1 906 0.0117403343</internalNodes>
+          <leafValues>-0.0452067256 0.259609103</leafValues></_>
         <_>
-          <internalNodes>0 -1 895 -0.0790032148</internalNodes>
-          <leafValues>-0.510451555 0.0249353163</leafValues></_>
+          <internalNodes>0 -1 907 -0.00563724712</internalNodes>
+          <leafValues>-0.642269492 0.0165022537</leafValues></_>
         <_>
-          <internalNodes>0 -1 896 -0.118045539</internalNodes>
-          <leafValues>-0.344311804 0.0306209959</leafValues></_>
+          <internalNodes>0 -1 908 0.0577284396</internalNodes>
+          <leafValues>0.0134804985 -0.654753447</leafValues></_>
         <_>
-          <internalNodes>0 -1 897 -0.149990141</internalNodes>
-          <leafValues>0.276135117 -0.0440171286</leafValues></_>
+          <internalNodes>0 -1 909 0.00210298179</internalNodes>
+          <leafValues>-0.0804753527 0.143340722</leafValues></_>
         <_>
-          <internalNodes>0 -1 898 -0.0102602076</internalNodes>
-          <leafValues>-0.23369813 0.0690142736</leafValues></_>
+          <internalNodes>0 -1 910 -0.00359003479</internalNodes>
+          <leafValues>0.152951434 -0.0877789259</leafValues></_>
         <_>
-          <internalNodes>0 -1 899 0.0314209908</internalNodes>
-          <leafValues>0.0184261817 -0.620518863</leafValues></_>
+          <internalNodes>0 -1 911 -0.00909072068</internalNodes>
+          <leafValues>0.186401188 -0.0663385764</leafValues></_>
         <_>
-          <internalNodes>0 -1 900 -0.0329855755</internalNodes>
-          <leafValues>-0.759967029 0.0119564934</leafValues></_>
+          <internalNodes>0 -1 912 0.0028209975</internalNodes>
+          <leafValues>0.0988621712 -0.103483096</leafValues></_>
         <_>
-          <internalNodes>0 -1 901 -0.0868730396</internalNodes>
-          <leafValues>-0.082083486 0.139253765</leafValues></_>
+          <internalNodes>0 -1 913 0.00299098436</internalNodes>
+          <leafValues>-0.0755941048 0.139703497</leafValues></_>
         <_>
-          <internalNodes>0 -1 902 0.00901262462</internalNodes>
-          <leafValues>0.0215409826 -0.530368447</leafValues></_>
+          <internalNodes>0 -1 914 -0.000299085281</internalNodes>
+          <leafValues>-0.147721633 0.0688863397</leafValues></_>
         <_>
-          <internalNodes>0 -1 903 0.0105064278</internalNodes>
-          <leafValues>-0.0625565425 0.192959934</leafValues></_>
+          <internalNodes>0 -1 915 0.0669624954</internalNodes>
+          <leafValues>0.0665331706 -0.156949699</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 17 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.11544704</stageThreshold>
+      <stageThreshold>-1.39276397</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 904 -0.420766473</internalNodes>
-          <leafValues>0.254732341 -0.246844366</leafValues></_>
+          <internalNodes>0 -1 916 -0.036587283</internalNodes>
+          <leafValues>0.155403152 -0.475099176</leafValues></_>
         <_>
-          <internalNodes>0 -1 905 0.0266883485</internalNodes>
-          <leafValues>-0.192006186 0.317189187</leafValues></_>
+          <internalNodes>0 -1 917 0.00200041407</internalNodes>
+          <leafValues>-0.348885506 0.167970195</leafValues></_>
         <_>
-          <internalNodes>0 -1 906 0.00199725339</internalNodes>
-          <leafValues>-0.292559892 0.155266687</leafValues></_>
+          <internalNodes>0 -1 918 -0.00384473009</internalNodes>
+          <leafValues>0.216634512 -0.195082083</leafValues></_>
         <_>
-          <internalNodes>0 -1 907 -0.0220400952</internalNodes>
-          <leafValues>0.189449981 -0.203594387</leafValues></_>
+          <internalNodes>0 -1 919 -0.0200711507</internalNodes>
+          <leafValues>0.183107257 -0.216240823</leafValues></_>
         <_>
-          <internalNodes>0 -1 908 0.00405851752</internalNodes>
-          <leafValues>-0.233564675 0.144408584</leafValues></_>
+          <internalNodes>0 -1 920 -0.0381861106</internalNodes>
+          <leafValues>0.200776964 -0.173766032</leafValues></_>
         <_>
-          <internalNodes>0 -1 909 -0.594086647</internalNodes>
-          <leafValues>0.344626993 -0.108010769</leafValues></_>
+          <internalNodes>0 -1 921 0.00255229045</internalNodes>
+          <leafValues>-0.114713527 0.210562035</leafValues></_>
         <_>
-          <internalNodes>0 -1 910 -0.0120004481</internalNodes>
-          <leafValues>0.171385214 -0.159915254</leafValues></_>
+          <internalNodes>0 -1 922 -0.621646047</internalNodes>
+          <leafValues>0.294395179 -0.0780558586</leafValues></_>
         <_>
-          <internalNodes>0 -1 911 0.0645727366</internalNodes>
-          <leafValues>0.120636053 -0.237864465</leafValues></_>
+          <internalNodes>0 -1 923 0.0122215524</internalNodes>
+          <leafValues>0.0898534209 -0.324605107</leafValues></_>
         <_>
-          <internalNodes>0 -1 912 -0.00370301167</internalNodes>
-          <leafValues>0.231890872 -0.119302653</leafValues></_>
+          <internalNodes>0 -1 924 0.00409504306</internalNodes>
+          <leafValues>-0.197046161 0.124421693</leafValues></_>
         <_>
-          <internalNodes>0 -1 913 0.0181795917</internalNodes>
-          <leafValues>0.0789919645 -0.361565322</leafValues></_>
+          <internalNodes>0 -1 925 -0.0182648823</internalNodes>
+          <leafValues>0.206551313 -0.129997104</leafValues></_>
         <_>
-          <internalNodes>0 -1 914 0.00150081655</internalNodes>
-          <leafValues>-0.123675823 0.203505278</leafValues></_>
+          <internalNodes>0 -1 926 0.000659201352</internalNodes>
+          <leafValues>-0.118925154 0.244962305</leafValues></_>
         <_>
-          <internalNodes>0 -1 915 -0.0342688262</internalNodes>
-          <leafValues>0.166132599 -0.158597589</leafValues></_>
+          <internalNodes>0 -1 927 0.012520507</internalNodes>
+          <leafValues>0.0405232944 -0.508001089</leafValues></_>
         <_>
-          <internalNodes>0 -1 916 0.0128414482</internalNodes>
-          <leafValues>0.0481092036 -0.518192768</leafValues></_>
+          <internalNodes>0 -1 928 0.0095869042</internalNodes>
+          <leafValues>-0.104231618 0.168927431</leafValues></_>
         <_>
-          <internalNodes>0 -1 917 0.00571021624</internalNodes>
-          <leafValues>-0.0844837055 0.332705081</leafValues></_>
+          <internalNodes>0 -1 929 -0.0792961568</internalNodes>
+          <leafValues>-0.366522849 0.0476717353</leafValues></_>
         <_>
-          <internalNodes>0 -1 918 -0.110923782</internalNodes>
-          <leafValues>-0.520581186 0.0508614555</leafValues></_>
+          <internalNodes>0 -1 930 0.0475041717</internalNodes>
+          <leafValues>0.0774175227 -0.22940284</leafValues></_>
         <_>
-          <internalNodes>0 -1 919 0.00256824517</internalNodes>
-          <leafValues>-0.106140785 0.185480356</leafValues></_>
+          <internalNodes>0 -1 931 -0.351141512</internalNodes>
+          <leafValues>0.228676483 -0.0968720242</leafValues></_>
         <_>
-          <internalNodes>0 -1 920 -0.0154841105</internalNodes>
-          <leafValues>0.196393415 -0.0825137123</leafValues></_>
+          <internalNodes>0 -1 932 -0.0534098148</internalNodes>
+          <leafValues>-0.211075827 0.0818760023</leafValues></_>
         <_>
-          <internalNodes>0 -1 921 0.0554798245</internalNodes>
-          <leafValues>0.0716517419 -0.204833865</leafValues></_>
+          <internalNodes>0 -1 933 -0.000108486172</internalNodes>
+          <leafValues>0.101951636 -0.175499454</leafValues></_>
         <_>
-          <internalNodes>0 -1 922 -0.0202386789</internalNodes>
-          <leafValues>-0.42139098 0.0358262509</leafValues></_>
+          <internalNodes>0 -1 934 -0.00390143646</internalNodes>
+          <leafValues>0.205874071 -0.0747185051</leafValues></_>
         <_>
-          <internalNodes>0 -1 923 0.0435614213</internalNodes>
-          <leafValues>0.0723225027 -0.234319985</leafValues></_>
+          <internalNodes>0 -1 935 -0.0680807829</internalNodes>
+          <leafValues>-0.551887393 0.030324785</leafValues></_>
         <_>
-          <internalNodes>0 -1 924 -0.00355260773</internalNodes>
-          <leafValues>0.148605809 -0.124356963</leafValues></_>
+          <internalNodes>0 -1 936 0.0716131181</internalNodes>
+          <leafValues>0.0337064005 -0.410408735</leafValues></_>
         <_>
-          <internalNodes>0 -1 925 0.000751412066</internalNodes>
-          <leafValues>-0.103327014 0.186680734</leafValues></_>
+          <internalNodes>0 -1 937 -0.262041032</internalNodes>
+          <leafValues>0.349746704 -0.0421117134</leafValues></_>
         <_>
-          <internalNodes>0 -1 926 -0.0555835888</internalNodes>
-          <leafValues>0.156736612 -0.113352135</leafValues></_>
+          <internalNodes>0 -1 938 0.00958501175</internalNodes>
+          <leafValues>-0.148532495 0.103459798</leafValues></_>
         <_>
-          <internalNodes>0 -1 927 -0.0208111592</internalNodes>
-          <leafValues>-0.249930158 0.0696884394</leafValues></_>
+          <internalNodes>0 -1 939 -0.0177655071</internalNodes>
+          <leafValues>-0.0718126372 0.279767543</leafValues></_>
         <_>
-          <internalNodes>0 -1 928 -0.00071002508</internalNodes>
-          <leafValues>0.121206068 -0.140991241</leafValues></_>
+          <internalNodes>0 -1 940 -0.113676652</internalNodes>
+          <leafValues>-0.506900132 0.0284776334</leafValues></_>
         <_>
-          <internalNodes>0 -1 929 -0.00054359046</internalNodes>
-          <leafValues>0.212062344 -0.077429831</leafValues></_>
+          <internalNodes>0 -1 941 0.0128409555</internalNodes>
+          <leafValues>0.0562757812 -0.234155983</leafValues></_>
         <_>
-          <internalNodes>0 -1 930 -0.00721899979</internalNodes>
-          <leafValues>0.108383425 -0.154456049</leafValues></_>
+          <internalNodes>0 -1 942 0.00368859852</internalNodes>
+          <leafValues>-0.160334691 0.0960257649</leafValues></_>
         <_>
-          <internalNodes>0 -1 931 0.0013671089</internalNodes>
-          <leafValues>-0.0734417439 0.226026058</leafValues></_>
+          <internalNodes>0 -1 943 0.00105733715</internalNodes>
+          <leafValues>-0.082206279 0.167180791</leafValues></_>
         <_>
-          <internalNodes>0 -1 932 0.00310733658</internalNodes>
-          <leafValues>-0.186369434 0.0808283761</leafValues></_>
+          <internalNodes>0 -1 944 0.00236138981</internalNodes>
+          <leafValues>-0.106720529 0.167951062</leafValues></_>
         <_>
-          <internalNodes>0 -1 933 0.021732606</internalNodes>
-          <leafValues>-0.0695794225 0.222626984</leafValues></_>
+          <internalNodes>0 -1 945 -0.0342824571</internalNodes>
+          <leafValues>-0.608069956 0.0241934564</leafValues></_>
         <_>
-          <internalNodes>0 -1 934 -0.00414938945</internalNodes>
-          <leafValues>0.15026775 -0.0947639346</leafValues></_>
+          <internalNodes>0 -1 946 0.00985944271</internalNodes>
+          <leafValues>0.0613793395 -0.228438541</leafValues></_>
         <_>
-          <internalNodes>0 -1 935 0.000750693551</internalNodes>
-          <leafValues>-0.0561374649 0.268378586</leafValues></_>
+          <internalNodes>0 -1 947 -0.0195767749</internalNodes>
+          <leafValues>0.278961092 -0.0520768501</leafValues></_>
         <_>
-          <internalNodes>0 -1 936 -0.00210929033</internalNodes>
-          <leafValues>0.13089478 -0.111819819</leafValues></_>
+          <internalNodes>0 -1 948 -0.0453031436</internalNodes>
+          <leafValues>-0.508767068 0.025411807</leafValues></_>
         <_>
-          <internalNodes>0 -1 937 -0.00928140897</internalNodes>
-          <leafValues>-0.385015547 0.039287094</leafValues></_>
+          <internalNodes>0 -1 949 -0.0107467156</internalNodes>
+          <leafValues>0.182467356 -0.0755819082</leafValues></_>
         <_>
-          <internalNodes>0 -1 938 -0.126973689</internalNodes>
-          <leafValues>-0.158811599 0.089441359</leafValues></_>
+          <internalNodes>0 -1 950 0.01363937</internalNodes>
+          <leafValues>-0.0465865135 0.292322874</leafValues></_>
         <_>
-          <internalNodes>0 -1 939 -0.241138488</internalNodes>
-          <leafValues>-0.627269566 0.0240042619</leafValues></_>
+          <internalNodes>0 -1 951 -0.173991948</internalNodes>
+          <leafValues>-0.581690133 0.0240875613</leafValues></_>
         <_>
-          <internalNodes>0 -1 940 0.00995684601</internalNodes>
-          <leafValues>-0.155612126 0.0951496586</leafValues></_>
+          <internalNodes>0 -1 952 -0.000553609279</internalNodes>
+          <leafValues>0.145990178 -0.0928312838</leafValues></_>
         <_>
-          <internalNodes>0 -1 941 -0.298379481</internalNodes>
-          <leafValues>0.473462969 -0.039708972</leafValues></_>
+          <internalNodes>0 -1 953 -0.029358644</internalNodes>
+          <leafValues>-0.68451798 0.01873805</leafValues></_>
         <_>
-          <internalNodes>0 -1 942 -0.220919847</internalNodes>
-          <leafValues>0.644450009 -0.0204727147</leafValues></_>
+          <internalNodes>0 -1 954 0.534127474</internalNodes>
+          <leafValues>-0.0227824897 0.669110239</leafValues></_>
         <_>
-          <internalNodes>0 -1 943 -0.0519531071</internalNodes>
-          <leafValues>-0.346122175 0.0479467697</leafValues></_>
+          <internalNodes>0 -1 955 -0.435190141</internalNodes>
+          <leafValues>0.630788028 -0.0179744978</leafValues></_>
         <_>
-          <internalNodes>0 -1 944 -0.0104936995</internalNodes>
-          <leafValues>0.171963885 -0.0853370577</leafValues></_>
+          <internalNodes>0 -1 956 -0.0191176962</internalNodes>
+          <leafValues>-0.370334834 0.0409945399</leafValues></_>
         <_>
-          <internalNodes>0 -1 945 -0.0673809797</internalNodes>
-          <leafValues>-0.692345381 0.0217365716</leafValues></_>
+          <internalNodes>0 -1 957 -0.167902559</internalNodes>
+          <leafValues>-0.509775937 0.0224767756</leafValues></_>
         <_>
-          <internalNodes>0 -1 946 0.0935797244</internalNodes>
-          <leafValues>-0.0219517294 0.690046012</leafValues></_>
+          <internalNodes>0 -1 958 -0.00290799513</internalNodes>
+          <leafValues>0.191809118 -0.0698173419</leafValues></_>
         <_>
-          <internalNodes>0 -1 947 -0.026738774</internalNodes>
-          <leafValues>-0.457072318 0.0323661305</leafValues></_>
+          <internalNodes>0 -1 959 -0.0221660268</internalNodes>
+          <leafValues>-0.847444832 0.0153511073</leafValues></_>
         <_>
-          <internalNodes>0 -1 948 0.0269720778</internalNodes>
-          <leafValues>0.0156032098 -0.70739162</leafValues></_>
+          <internalNodes>0 -1 960 -0.000753445667</internalNodes>
+          <leafValues>0.171031579 -0.0750475004</leafValues></_>
         <_>
-          <internalNodes>0 -1 949 -0.0038471669</internalNodes>
-          <leafValues>0.178596899 -0.0718940124</leafValues></_>
+          <internalNodes>0 -1 961 -0.00163668487</internalNodes>
+          <leafValues>0.225230396 -0.0582521223</leafValues></_>
         <_>
-          <internalNodes>0 -1 950 0.129143208</internalNodes>
-          <leafValues>0.0263970736 -0.553492308</leafValues></_>
+          <internalNodes>0 -1 962 -0.0532660522</internalNodes>
+          <leafValues>-0.277402371 0.0487739556</leafValues></_>
         <_>
-          <internalNodes>0 -1 951 0.00115444907</internalNodes>
-          <leafValues>-0.0532727689 0.295731425</leafValues></_>
+          <internalNodes>0 -1 963 -0.00305400323</internalNodes>
+          <leafValues>0.128404483 -0.0892337039</leafValues></_>
         <_>
-          <internalNodes>0 -1 952 0.0138382958</internalNodes>
-          <leafValues>0.039565634 -0.318416506</leafValues></_>
+          <internalNodes>0 -1 964 -0.0376737975</internalNodes>
+          <leafValues>-0.224881858 0.0527933128</leafValues></_>
         <_>
-          <internalNodes>0 -1 953 0.000263360329</internalNodes>
-          <leafValues>-0.082626909 0.168498948</leafValues></_>
+          <internalNodes>0 -1 965 -0.005531325</internalNodes>
+          <leafValues>-0.42130807 0.0286881365</leafValues></_>
         <_>
-          <internalNodes>0 -1 954 -0.00263338513</internalNodes>
-          <leafValues>0.173045009 -0.0896347389</leafValues></_>
+          <internalNodes>0 -1 966 0.0195468701</internalNodes>
+          <leafValues>0.0228454154 -0.496498942</leafValues></_>
         <_>
-          <internalNodes>0 -1 955 -0.00161331077</internalNodes>
-          <leafValues>0.110934496 -0.120051093</leafValues></_>
+          <internalNodes>0 -1 967 -0.000817591907</internalNodes>
+          <leafValues>0.0774590075 -0.156216964</leafValues></_>
         <_>
-          <internalNodes>0 -1 956 -0.145396486</internalNodes>
-          <leafValues>-0.0890431628 0.14542906</leafValues></_>
+          <internalNodes>0 -1 968 0.0560064986</internalNodes>
+          <leafValues>0.0694501922 -0.182138309</leafValues></_>
         <_>
-          <internalNodes>0 -1 957 0.00201660488</internalNodes>
-          <leafValues>-0.184689105 0.0774702132</leafValues></_>
+          <internalNodes>0 -1 969 0.00149281393</internalNodes>
+          <leafValues>-0.071054846 0.162369132</leafValues></_>
         <_>
-          <internalNodes>0 -1 958 -0.312013268</internalNodes>
-          <leafValues>-0.611512363 0.0202919245</leafValues></_>
+          <internalNodes>0 -1 970 0.00321075739</internalNodes>
+          <leafValues>0.0538868159 -0.242979363</leafValues></_>
         <_>
-          <internalNodes>0 -1 959 0.487660915</internalNodes>
-          <leafValues>0.0135394633 -0.812183559</leafValues></_>
+          <internalNodes>0 -1 971 0.0233138725</internalNodes>
+          <leafValues>0.0244993381 -0.490126044</leafValues></_>
         <_>
-          <internalNodes>0 -1 960 0.00121942675</internalNodes>
-          <leafValues>-0.0788455158 0.154174805</leafValues></_>
+          <internalNodes>0 -1 972 0.0114139225</internalNodes>
+          <leafValues>-0.0438935459 0.290284783</leafValues></_>
         <_>
-          <internalNodes>0 -1 961 0.0215323977</internalNodes>
-          <leafValues>0.0146312611 -0.818969131</leafValues></_>
+          <internalNodes>0 -1 973 0.0343006924</internalNodes>
+          <leafValues>0.0209320001 -0.575475335</leafValues></_>
         <_>
-          <internalNodes>0 -1 962 0.015291322</internalNodes>
-          <leafValues>0.0526732057 -0.207448527</leafValues></_>
+          <internalNodes>0 -1 974 0.105632029</internalNodes>
+          <leafValues>0.0165416766 -0.607295632</leafValues></_>
         <_>
-          <internalNodes>0 -1 963 -0.207908958</internalNodes>
-          <leafValues>-0.590192437 0.0186195597</leafValues></_>
+          <internalNodes>0 -1 975 0.0271030553</internalNodes>
+          <leafValues>0.0795571133 -0.143154442</leafValues></_>
         <_>
-          <internalNodes>0 -1 964 -0.0364046097</internalNodes>
-          <leafValues>-0.530028284 0.0198343117</leafValues></_>
+          <internalNodes>0 -1 976 0.00172026153</internalNodes>
+          <leafValues>-0.075474821 0.157271311</leafValues></_>
         <_>
-          <internalNodes>0 -1 965 0.00280705444</internalNodes>
-          <leafValues>-0.0985476896 0.118596658</leafValues></_>
+          <internalNodes>0 -1 977 0.00935558695</internalNodes>
+          <leafValues>0.0578953251 -0.205153361</leafValues></_>
         <_>
-          <internalNodes>0 -1 966 -0.0224991143</internalNodes>
-          <leafValues>-0.825603664 0.013819932</leafValues></_>
+          <internalNodes>0 -1 978 -0.00975145958</internalNodes>
+          <leafValues>0.145733878 -0.0878193974</leafValues></_>
         <_>
-          <internalNodes>0 -1 967 0.00266542472</internalNodes>
-          <leafValues>0.0448401347 -0.246964172</leafValues></_>
+          <internalNodes>0 -1 979 0.00544857094</internalNodes>
+          <leafValues>0.0396269113 -0.312350273</leafValues></_>
         <_>
-          <internalNodes>0 -1 968 -0.000594227109</internalNodes>
-          <leafValues>0.201590687 -0.058727473</leafValues></_>
+          <internalNodes>0 -1 980 0.00240882253</internalNodes>
+          <leafValues>-0.120510213 0.0959650949</leafValues></_>
         <_>
-          <internalNodes>0 -1 969 0.0994497389</internalNodes>
-          <leafValues>0.0606970377 -0.189910337</leafValues></_>
+          <internalNodes>0 -1 981 0.141660839</internalNodes>
+          <leafValues>-0.0168128945 0.763468981</leafValues></_>
         <_>
-          <internalNodes>0 -1 970 0.0168350786</internalNodes>
-          <leafValues>-0.226471543 0.0606425256</leafValues></_>
+          <internalNodes>0 -1 982 -0.200595975</internalNodes>
+          <leafValues>-0.551431 0.0234754104</leafValues></_>
         <_>
-          <internalNodes>0 -1 971 0.0716567487</internalNodes>
-          <leafValues>0.0290997643 -0.383118361</leafValues></_>
+          <internalNodes>0 -1 983 -0.000764986966</internalNodes>
+          <leafValues>0.128259227 -0.0821267441</leafValues></_>
         <_>
-          <internalNodes>0 -1 972 0.364627182</internalNodes>
-          <leafValues>-0.0244562905 0.585423946</leafValues></_>
+          <internalNodes>0 -1 984 0.000537999906</internalNodes>
+          <leafValues>-0.0449761599 0.249806941</leafValues></_>
         <_>
-          <internalNodes>0 -1 973 -0.296755701</internalNodes>
-          <leafValues>-0.738835514 0.0184064433</leafValues></_>
+          <internalNodes>0 -1 985 -0.00796300173</internalNodes>
+          <leafValues>0.0695084482 -0.195915997</leafValues></_>
         <_>
-          <internalNodes>0 -1 974 0.0163262412</internalNodes>
-          <leafValues>-0.071820423 0.202156454</leafValues></_>
+          <internalNodes>0 -1 986 0.00837686751</internalNodes>
+          <leafValues>-0.0594919696 0.191451505</leafValues></_>
         <_>
-          <internalNodes>0 -1 975 0.0263087917</internalNodes>
-          <leafValues>0.0211268999 -0.59806776</leafValues></_>
+          <internalNodes>0 -1 987 0.026017705</internalNodes>
+          <leafValues>0.0517261028 -0.238358706</leafValues></_>
         <_>
-          <internalNodes>0 -1 976 0.0335373878</internalNodes>
-          <leafValues>0.0272956099 -0.366818368</leafValues></_>
+          <internalNodes>0 -1 988 -0.0111539895</internalNodes>
+          <leafValues>-0.221412122 0.0542387888</leafValues></_>
         <_>
-          <internalNodes>0 -1 977 -0.00247001741</internalNodes>
-          <leafValues>-0.423844427 0.0263918806</leafValues></_>
+          <internalNodes>0 -1 989 -0.219943911</internalNodes>
+          <leafValues>-0.688276827 0.016143987</leafValues></_>
         <_>
-          <internalNodes>0 -1 978 -0.216156125</internalNodes>
-          <leafValues>-0.601254761 0.016063273</leafValues></_>
+          <internalNodes>0 -1 990 -0.00899137836</internalNodes>
+          <leafValues>-0.255604744 0.0409091003</leafValues></_>
         <_>
-          <internalNodes>0 -1 979 0.00065517961</internalNodes>
-          <leafValues>-0.157646611 0.0738218576</leafValues></_>
+          <internalNodes>0 -1 991 -0.00770017179</internalNodes>
+          <leafValues>0.406231791 -0.0297999308</leafValues></_>
         <_>
-          <internalNodes>0 -1 980 -0.00841364078</internalNodes>
-          <leafValues>0.455747396 -0.0292846132</leafValues></_>
+          <internalNodes>0 -1 992 -0.0297628175</internalNodes>
+          <leafValues>0.176919788 -0.0708571449</leafValues></_>
         <_>
-          <internalNodes>0 -1 981 0.117101118</internalNodes>
-          <leafValues>0.0437693112 -0.282814711</leafValues></_>
+          <internalNodes>0 -1 993 0.000334777113</internalNodes>
+          <leafValues>-0.0870449096 0.151165664</leafValues></_>
         <_>
-          <internalNodes>0 -1 982 0.0124849007</internalNodes>
-          <leafValues>0.0142881759 -0.75747627</leafValues></_>
+          <internalNodes>0 -1 994 -0.0411751792</internalNodes>
+          <leafValues>0.0978381485 -0.125481904</leafValues></_>
         <_>
-          <internalNodes>0 -1 983 0.0266135521</internalNodes>
-          <leafValues>-0.0377816111 0.32870692</leafValues></_>
+          <internalNodes>0 -1 995 -0.00544528756</internalNodes>
+          <leafValues>0.0520585589 -0.224245906</leafValues></_>
       </weakClassifiers></_>
   </stages>
   <features>
@@ -3159,911 +3195,923 @@
     <_><rects><_>14 1 1 12 -1.0</_><_>14 5 1 4 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>3 3 9 9 -1.0</_><_>6 6 3 3 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 4 1 12 -1.0</_><_>0 4 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 2 8 -1.0</_><_>9 8 1 4 2.0</_><_>10 12 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 1 4 -1.0</_><_>0 0 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 10 10 -1.0</_><_>3 5 5 10 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 8 12 4 -1.0</_><_>2 8 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 2 9 -1.0</_><_>1 2 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 14 7 2 -1.0</_><_>4 14 7 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 10 10 -1.0</_><_>3 5 5 10 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 0 1 4 -1.0</_><_>0 0 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 2 8 -1.0</_><_>9 8 1 4 2.0</_><_>10 12 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 14 11 2 -1.0</_><_>3 14 11 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 6 4 -1.0</_><_>12 6 2 4 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>8 0 2 4 -1.0</_><_>8 0 2 2 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>1 3 3 6 -1.0</_><_>1 3 3 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 5 6 -1.0</_><_>5 8 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 10 2 -1.0</_><_>3 7 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 1 4 -1.0</_><_>0 0 1 2 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>6 6 4 3 -1.0</_><_>6 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 2 2 -1.0</_><_>12 4 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 4 3 -1.0</_><_>6 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 6 8 -1.0</_><_>12 4 2 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 2 3 -1.0</_><_>1 0 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 12 3 -1.0</_><_>1 7 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 6 4 3 -1.0</_><_>8 7 4 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>4 10 4 6 -1.0</_><_>4 10 2 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 9 4 6 -1.0</_><_>1 11 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 8 3 8 -1.0</_><_>14 8 1 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 9 6 2 -1.0</_><_>8 9 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 6 6 -1.0</_><_>4 8 2 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 3 15 -1.0</_><_>0 5 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 1 3 15 -1.0</_><_>7 6 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 3 6 -1.0</_><_>8 7 1 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 12 7 -1.0</_><_>6 7 4 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 7 9 -1.0</_><_>3 6 7 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 10 3 -1.0</_><_>6 7 10 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 5 3 -1.0</_><_>2 8 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 10 2 -1.0</_><_>6 5 5 1 2.0</_><_>11 6 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 7 6 -1.0</_><_>3 11 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 16 16 -1.0</_><_>0 0 16 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 0 2 4 -1.0</_><_>12 0 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 2 6 -1.0</_><_>1 5 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 3 3 -1.0</_><_>1 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 1 3 -1.0</_><_>1 1 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 2 3 -1.0</_><_>7 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 4 1 -1.0</_><_>1 1 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 4 4 -1.0</_><_>2 3 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 2 6 -1.0</_><_>1 6 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 7 12 -1.0</_><_>1 2 7 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 3 3 -1.0</_><_>11 9 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 12 10 -1.0</_><_>2 6 6 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 16 16 -1.0</_><_>0 0 16 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 10 3 -1.0</_><_>1 1 10 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 3 1 -1.0</_><_>14 0 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 1 6 8 -1.0</_><_>9 1 3 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 3 9 12 -1.0</_><_>7 7 3 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 1 3 15 -1.0</_><_>7 6 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 2 2 -1.0</_><_>5 8 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 12 15 -1.0</_><_>6 6 4 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 4 3 -1.0</_><_>8 7 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 4 6 -1.0</_><_>12 5 2 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 8 5 -1.0</_><_>1 7 4 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 6 5 -1.0</_><_>2 4 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 6 1 -1.0</_><_>7 8 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 3 -1.0</_><_>6 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 6 3 -1.0</_><_>1 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 13 12 -1.0</_><_>2 4 13 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 7 12 -1.0</_><_>0 7 7 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 6 3 -1.0</_><_>1 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 14 6 -1.0</_><_>0 9 14 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 6 6 -1.0</_><_>0 4 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 1 5 15 -1.0</_><_>11 6 5 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 11 6 2 -1.0</_><_>8 11 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 2 10 -1.0</_><_>0 5 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 7 2 -1.0</_><_>3 5 7 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 3 9 -1.0</_><_>0 6 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 3 3 -1.0</_><_>1 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 8 6 -1.0</_><_>0 8 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 5 3 -1.0</_><_>0 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 1 2 -1.0</_><_>12 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 7 -1.0</_><_>14 2 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 1 2 -1.0</_><_>12 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 5 6 1 -1.0</_><_>8 5 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 9 2 6 -1.0</_><_>8 9 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 4 1 3 -1.0</_><_>11 5 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 4 2 4 -1.0</_><_>11 4 1 2 2.0</_><_>12 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 6 13 -1.0</_><_>12 1 2 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 13 4 2 -1.0</_><_>0 13 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 12 8 -1.0</_><_>3 4 12 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 12 12 -1.0</_><_>5 6 4 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 12 4 -1.0</_><_>6 7 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 6 -1.0</_><_>0 4 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 4 5 -1.0</_><_>12 6 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 1 4 -1.0</_><_>11 0 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 4 6 -1.0</_><_>2 6 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 4 5 -1.0</_><_>2 3 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 10 5 -1.0</_><_>3 7 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 1 6 2 -1.0</_><_>9 1 6 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 2 3 -1.0</_><_>1 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 4 8 -1.0</_><_>0 2 2 4 2.0</_><_>2 6 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 3 6 -1.0</_><_>4 10 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 4 3 -1.0</_><_>6 8 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 14 14 2 -1.0</_><_>2 14 14 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 6 10 -1.0</_><_>12 5 2 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 3 3 -1.0</_><_>9 8 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 1 1 9 -1.0</_><_>15 4 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 3 12 -1.0</_><_>1 7 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 1 3 -1.0</_><_>2 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 2 3 -1.0</_><_>6 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 9 6 -1.0</_><_>1 9 9 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 3 4 -1.0</_><_>0 0 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 7 2 -1.0</_><_>1 1 7 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 1 6 -1.0</_><_>0 9 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 14 3 -1.0</_><_>1 8 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 4 8 -1.0</_><_>10 4 2 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 14 8 -1.0</_><_>1 7 7 4 2.0</_><_>8 11 7 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 3 3 -1.0</_><_>13 1 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 2 10 -1.0</_><_>3 5 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 6 2 -1.0</_><_>4 4 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 3 13 -1.0</_><_>7 2 1 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 9 1 4 -1.0</_><_>0 9 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 2 6 -1.0</_><_>1 8 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 2 9 -1.0</_><_>1 2 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 5 6 -1.0</_><_>5 8 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 10 2 4 -1.0</_><_>6 10 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 5 2 -1.0</_><_>10 4 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 4 13 -1.0</_><_>1 0 2 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 3 2 -1.0</_><_>6 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 11 3 1 -1.0</_><_>14 11 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 2 2 -1.0</_><_>1 2 2 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>4 9 2 4 -1.0</_><_>4 9 1 2 2.0</_><_>5 11 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 10 4 -1.0</_><_>2 5 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 5 1 10 -1.0</_><_>15 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 3 9 -1.0</_><_>1 6 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 2 3 -1.0</_><_>4 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 1 2 -1.0</_><_>12 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 1 2 -1.0</_><_>12 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 0 8 14 -1.0</_><_>7 0 4 7 2.0</_><_>11 7 4 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 13 10 2 -1.0</_><_>1 13 10 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 5 3 3 -1.0</_><_>14 5 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 3 3 -1.0</_><_>13 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 2 3 -1.0</_><_>4 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 11 10 3 -1.0</_><_>0 12 10 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 8 1 6 -1.0</_><_>15 8 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 9 9 -1.0</_><_>6 7 3 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 2 9 -1.0</_><_>1 1 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 6 15 -1.0</_><_>12 5 2 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 8 4 -1.0</_><_>6 7 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 3 6 -1.0</_><_>12 8 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 4 2 -1.0</_><_>10 6 2 1 2.0</_><_>12 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 2 3 -1.0</_><_>7 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 2 10 -1.0</_><_>0 5 1 5 2.0</_><_>1 10 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 10 6 -1.0</_><_>3 5 5 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 6 6 -1.0</_><_>12 5 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 3 3 -1.0</_><_>10 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 2 2 -1.0</_><_>9 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 7 6 -1.0</_><_>4 10 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 1 6 -1.0</_><_>0 1 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 10 4 -1.0</_><_>3 0 10 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 2 2 -1.0</_><_>4 5 1 1 2.0</_><_>5 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 2 3 -1.0</_><_>7 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 4 8 -1.0</_><_>8 8 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 6 1 -1.0</_><_>4 8 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 10 8 -1.0</_><_>5 5 5 4 2.0</_><_>10 9 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 9 11 -1.0</_><_>9 5 3 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 6 5 -1.0</_><_>2 0 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 3 15 -1.0</_><_>0 5 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 5 12 -1.0</_><_>1 7 5 4 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>15 6 1 10 -1.0</_><_>15 6 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 6 11 -1.0</_><_>1 4 3 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 6 4 -1.0</_><_>5 3 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 1 3 -1.0</_><_>7 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 12 6 -1.0</_><_>8 9 4 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 8 2 3 -1.0</_><_>12 9 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 3 3 -1.0</_><_>12 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 2 1 -1.0</_><_>4 5 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 4 9 7 -1.0</_><_>10 4 3 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 11 2 1 -1.0</_><_>13 11 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 10 7 6 -1.0</_><_>5 10 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 10 1 4 -1.0</_><_>6 10 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 9 16 7 -1.0</_><_>0 9 8 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 4 7 12 -1.0</_><_>9 8 7 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 2 2 -1.0</_><_>3 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 1 6 -1.0</_><_>1 7 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 1 2 3 -1.0</_><_>13 2 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 4 2 10 -1.0</_><_>14 4 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 9 8 -1.0</_><_>5 5 9 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 6 10 -1.0</_><_>8 4 2 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 8 2 2 -1.0</_><_>11 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 2 10 -1.0</_><_>3 5 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 3 3 -1.0</_><_>12 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 3 9 -1.0</_><_>11 8 1 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 1 3 2 -1.0</_><_>8 1 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 1 5 2 -1.0</_><_>9 1 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 2 2 6 -1.0</_><_>7 2 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 8 1 6 -1.0</_><_>15 8 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 15 2 1 -1.0</_><_>9 15 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 2 9 -1.0</_><_>14 4 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 3 2 -1.0</_><_>1 6 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 2 4 -1.0</_><_>3 5 1 2 2.0</_><_>4 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 2 2 10 -1.0</_><_>4 2 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 14 4 2 -1.0</_><_>12 14 2 1 2.0</_><_>14 15 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 9 10 -1.0</_><_>5 4 3 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 9 9 -1.0</_><_>10 5 3 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 4 3 -1.0</_><_>3 2 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 4 1 -1.0</_><_>2 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 4 12 -1.0</_><_>1 6 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 4 2 -1.0</_><_>0 8 2 1 2.0</_><_>2 9 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 10 10 6 -1.0</_><_>1 10 10 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 2 9 12 -1.0</_><_>6 6 3 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 6 12 -1.0</_><_>2 5 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 3 2 8 -1.0</_><_>14 3 1 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 4 5 -1.0</_><_>4 7 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 3 3 -1.0</_><_>11 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 3 2 -1.0</_><_>10 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 0 10 10 -1.0</_><_>4 0 5 5 2.0</_><_>9 5 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 3 5 12 -1.0</_><_>11 7 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 10 -1.0</_><_>15 4 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 2 13 -1.0</_><_>0 2 1 13 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 3 3 -1.0</_><_>11 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 3 3 -1.0</_><_>11 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 3 2 -1.0</_><_>2 8 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 9 -1.0</_><_>0 8 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 1 2 -1.0</_><_>12 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 3 3 -1.0</_><_>12 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 10 7 -1.0</_><_>3 6 5 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 6 10 -1.0</_><_>2 4 2 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 10 6 -1.0</_><_>3 2 10 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 10 4 -1.0</_><_>3 8 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 2 5 -1.0</_><_>1 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 3 2 -1.0</_><_>10 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 2 1 9 -1.0</_><_>15 5 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 2 1 9 -1.0</_><_>15 5 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 14 10 2 -1.0</_><_>0 14 10 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 6 6 -1.0</_><_>5 9 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 3 3 -1.0</_><_>6 8 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 0 8 12 -1.0</_><_>6 4 8 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 2 2 -1.0</_><_>5 9 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 2 4 -1.0</_><_>3 8 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 6 3 -1.0</_><_>2 7 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 15 3 -1.0</_><_>1 8 15 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 2 4 -1.0</_><_>9 8 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 2 4 -1.0</_><_>0 7 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 4 8 -1.0</_><_>10 3 2 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 10 3 -1.0</_><_>2 2 10 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 4 1 -1.0</_><_>10 5 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 6 1 2 -1.0</_><_>13 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 3 2 -1.0</_><_>10 8 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 3 14 -1.0</_><_>6 2 3 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 2 8 -1.0</_><_>8 8 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 14 6 -1.0</_><_>2 11 14 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 6 3 -1.0</_><_>6 6 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 8 4 -1.0</_><_>2 5 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 10 10 -1.0</_><_>3 6 5 5 2.0</_><_>8 11 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 4 6 -1.0</_><_>3 8 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 5 3 -1.0</_><_>2 8 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 7 3 -1.0</_><_>1 8 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 2 15 -1.0</_><_>11 5 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 0 4 8 -1.0</_><_>12 0 2 4 2.0</_><_>14 4 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 0 2 3 -1.0</_><_>9 1 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 0 12 3 -1.0</_><_>8 0 4 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 2 3 13 -1.0</_><_>13 2 1 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 2 5 -1.0</_><_>12 7 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 10 8 -1.0</_><_>5 7 5 4 2.0</_><_>10 11 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 6 12 -1.0</_><_>0 6 6 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 1 4 -1.0</_><_>2 4 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 4 4 -1.0</_><_>10 5 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 14 6 -1.0</_><_>2 9 7 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 1 10 -1.0</_><_>1 3 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 2 9 13 -1.0</_><_>10 2 3 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 2 2 -1.0</_><_>3 1 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 0 2 3 -1.0</_><_>9 1 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 7 6 -1.0</_><_>6 11 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 6 6 -1.0</_><_>5 9 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 10 6 -1.0</_><_>0 3 5 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 10 11 6 -1.0</_><_>2 10 11 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 13 6 1 -1.0</_><_>2 13 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 3 1 -1.0</_><_>12 0 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 9 -1.0</_><_>0 8 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 3 6 -1.0</_><_>1 8 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 2 8 -1.0</_><_>1 4 1 4 2.0</_><_>2 8 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 4 4 -1.0</_><_>7 8 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 4 10 -1.0</_><_>2 6 2 5 2.0</_><_>4 11 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 1 9 15 -1.0</_><_>7 6 3 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 6 12 -1.0</_><_>2 6 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 6 7 -1.0</_><_>12 5 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 2 5 -1.0</_><_>0 3 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 1 12 -1.0</_><_>14 5 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 9 1 -1.0</_><_>6 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 1 12 -1.0</_><_>0 6 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 2 2 -1.0</_><_>3 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 1 3 -1.0</_><_>4 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 1 1 2.0</_><_>5 9 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 10 3 -1.0</_><_>3 6 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 8 8 -1.0</_><_>3 5 4 4 2.0</_><_>7 9 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 14 5 -1.0</_><_>1 8 7 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 11 9 4 -1.0</_><_>4 11 9 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 3 -1.0</_><_>7 8 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 6 1 -1.0</_><_>7 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 3 1 2 -1.0</_><_>15 3 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 6 -1.0</_><_>0 4 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 2 2 -1.0</_><_>1 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 4 3 -1.0</_><_>0 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 2 1 -1.0</_><_>7 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 10 8 -1.0</_><_>2 2 5 4 2.0</_><_>7 6 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 4 2 -1.0</_><_>7 6 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 2 10 -1.0</_><_>14 1 1 5 2.0</_><_>15 6 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 1 6 -1.0</_><_>0 10 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 8 -1.0</_><_>0 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 15 5 -1.0</_><_>5 5 5 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 10 8 -1.0</_><_>3 4 5 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 1 4 15 -1.0</_><_>12 6 4 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 6 11 -1.0</_><_>2 1 2 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 1 10 3 -1.0</_><_>4 2 10 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 13 13 3 -1.0</_><_>3 14 13 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 1 2 -1.0</_><_>5 1 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 2 9 -1.0</_><_>14 1 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 8 14 -1.0</_><_>3 1 8 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 15 2 1 -1.0</_><_>2 15 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 13 15 2 -1.0</_><_>1 13 15 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 10 11 3 -1.0</_><_>1 11 11 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 12 6 -1.0</_><_>4 10 12 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 12 3 -1.0</_><_>2 8 12 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 7 3 -1.0</_><_>9 9 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 3 3 8 -1.0</_><_>7 3 1 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 11 12 3 -1.0</_><_>1 12 12 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 1 2 -1.0</_><_>3 8 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 2 9 -1.0</_><_>0 6 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 3 6 -1.0</_><_>0 7 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 6 3 -1.0</_><_>2 6 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 4 2 4 -1.0</_><_>7 4 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 1 3 -1.0</_><_>0 2 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 6 12 -1.0</_><_>3 8 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 1 3 -1.0</_><_>10 2 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 6 2 -1.0</_><_>2 7 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 5 3 2 -1.0</_><_>10 5 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 2 6 -1.0</_><_>14 7 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 2 3 -1.0</_><_>12 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 9 3 -1.0</_><_>7 7 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 3 2 9 -1.0</_><_>11 3 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 2 4 -1.0</_><_>11 6 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 3 2 -1.0</_><_>7 6 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 3 2 12 -1.0</_><_>5 3 2 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 1 8 -1.0</_><_>8 7 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 8 6 -1.0</_><_>3 6 4 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 9 6 -1.0</_><_>5 9 3 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 12 5 3 -1.0</_><_>9 13 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 5 3 1 -1.0</_><_>9 5 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 3 4 -1.0</_><_>3 0 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 9 10 -1.0</_><_>4 4 9 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 3 11 -1.0</_><_>11 5 1 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 8 2 -1.0</_><_>2 2 8 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 3 -1.0</_><_>7 8 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 16 8 -1.0</_><_>0 3 16 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 2 15 -1.0</_><_>1 6 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 0 10 4 -1.0</_><_>4 0 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 10 3 -1.0</_><_>3 6 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 4 3 -1.0</_><_>10 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 7 2 3 -1.0</_><_>13 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 2 6 -1.0</_><_>10 1 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 15 3 -1.0</_><_>1 1 15 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 3 7 -1.0</_><_>2 3 1 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 2 6 12 -1.0</_><_>7 6 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 2 10 -1.0</_><_>1 4 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 6 2 4 -1.0</_><_>13 6 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 1 15 -1.0</_><_>1 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 2 7 -1.0</_><_>5 8 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 9 6 -1.0</_><_>4 10 9 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 6 3 -1.0</_><_>8 8 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 16 6 -1.0</_><_>0 5 8 3 2.0</_><_>8 8 8 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 1 12 -1.0</_><_>0 6 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 6 6 -1.0</_><_>9 9 2 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 10 9 -1.0</_><_>3 4 5 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 12 3 -1.0</_><_>6 6 4 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 3 2 -1.0</_><_>10 6 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 12 13 4 -1.0</_><_>3 12 13 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 2 15 -1.0</_><_>14 6 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 3 1 9 -1.0</_><_>15 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 10 6 -1.0</_><_>3 11 10 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 11 1 2 -1.0</_><_>15 11 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 8 1 -1.0</_><_>5 5 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 3 5 -1.0</_><_>1 8 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 2 14 -1.0</_><_>0 2 1 7 2.0</_><_>1 9 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 7 2 -1.0</_><_>4 7 7 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 13 9 2 -1.0</_><_>5 13 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 1 2 -1.0</_><_>3 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 1 2 -1.0</_><_>3 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 11 9 -1.0</_><_>2 4 11 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 2 4 -1.0</_><_>14 0 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 15 4 -1.0</_><_>6 5 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 2 3 -1.0</_><_>2 2 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 12 8 -1.0</_><_>2 8 12 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 3 3 -1.0</_><_>8 6 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 14 6 2 -1.0</_><_>4 14 6 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>7 1 3 15 -1.0</_><_>7 6 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 11 5 4 -1.0</_><_>6 11 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 1 1 9 -1.0</_><_>15 4 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 10 7 -1.0</_><_>2 6 5 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 2 6 -1.0</_><_>5 9 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 11 7 3 -1.0</_><_>8 12 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 16 3 -1.0</_><_>0 1 16 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 3 2 -1.0</_><_>10 6 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 9 4 -1.0</_><_>10 6 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 9 -1.0</_><_>14 2 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 6 8 -1.0</_><_>10 5 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 2 10 -1.0</_><_>3 4 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 16 6 -1.0</_><_>0 5 8 3 2.0</_><_>8 8 8 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 11 12 2 -1.0</_><_>3 11 6 1 2.0</_><_>9 12 6 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 4 -1.0</_><_>15 4 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 5 2 6 -1.0</_><_>13 7 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 3 3 -1.0</_><_>8 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 4 3 9 -1.0</_><_>12 4 1 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 10 5 -1.0</_><_>3 5 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 2 8 -1.0</_><_>7 6 1 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 3 3 11 -1.0</_><_>8 3 1 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 15 4 -1.0</_><_>6 6 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 2 3 5 -1.0</_><_>11 2 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 12 4 2 -1.0</_><_>11 12 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 2 6 -1.0</_><_>7 8 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 12 5 -1.0</_><_>6 6 4 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 3 6 4 -1.0</_><_>10 3 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 3 2 9 -1.0</_><_>12 6 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 1 2 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 2 9 -1.0</_><_>1 4 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 3 2 -1.0</_><_>1 3 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 6 10 -1.0</_><_>5 5 6 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 1 2 12 -1.0</_><_>4 5 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 3 1 9 -1.0</_><_>15 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 14 6 -1.0</_><_>2 8 14 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 15 3 -1.0</_><_>5 7 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 3 6 -1.0</_><_>8 7 1 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 9 3 -1.0</_><_>7 6 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 2 3 -1.0</_><_>7 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 5 3 -1.0</_><_>2 8 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 4 -1.0</_><_>2 5 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 6 1 -1.0</_><_>9 7 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 3 2 -1.0</_><_>1 0 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 6 6 -1.0</_><_>0 10 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 2 1 -1.0</_><_>0 1 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 2 4 -1.0</_><_>12 0 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 6 1 -1.0</_><_>1 8 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 9 4 -1.0</_><_>1 3 9 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 7 6 -1.0</_><_>4 11 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 2 8 -1.0</_><_>8 8 2 4 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>10 7 6 3 -1.0</_><_>10 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 6 3 -1.0</_><_>10 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 12 3 -1.0</_><_>6 6 4 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 3 6 -1.0</_><_>13 5 1 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 11 3 5 -1.0</_><_>4 11 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 3 3 9 -1.0</_><_>13 3 1 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 12 10 -1.0</_><_>4 4 6 5 2.0</_><_>10 9 6 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 1 6 5 -1.0</_><_>6 1 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 3 9 2 -1.0</_><_>6 3 9 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 1 12 -1.0</_><_>0 0 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 2 5 -1.0</_><_>3 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 4 12 -1.0</_><_>10 7 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 5 3 -1.0</_><_>10 1 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 11 3 5 -1.0</_><_>3 11 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 10 12 -1.0</_><_>0 6 10 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 4 3 -1.0</_><_>4 7 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 3 2 13 -1.0</_><_>14 3 1 13 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 6 9 -1.0</_><_>2 1 2 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 2 2 -1.0</_><_>9 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 2 6 -1.0</_><_>0 2 1 3 2.0</_><_>1 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 1 2 8 -1.0</_><_>13 1 1 4 2.0</_><_>14 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 9 2 3 -1.0</_><_>9 9 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 12 3 -1.0</_><_>3 7 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 3 6 -1.0</_><_>12 8 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 3 2 -1.0</_><_>11 7 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 4 3 -1.0</_><_>7 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 4 2 -1.0</_><_>3 8 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 4 3 -1.0</_><_>6 8 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 6 6 -1.0</_><_>6 10 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 9 7 -1.0</_><_>10 6 3 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 9 1 -1.0</_><_>10 5 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 12 6 -1.0</_><_>1 6 6 3 2.0</_><_>7 9 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 4 2 3 -1.0</_><_>11 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 12 12 -1.0</_><_>6 7 4 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 10 -1.0</_><_>0 4 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 9 2 4 -1.0</_><_>8 9 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 3 12 9 -1.0</_><_>8 3 4 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 4 3 5 -1.0</_><_>8 4 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 7 6 -1.0</_><_>0 5 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 10 6 -1.0</_><_>3 7 5 3 2.0</_><_>8 10 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 3 1 6 -1.0</_><_>15 5 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 2 9 -1.0</_><_>14 4 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 1 3 9 -1.0</_><_>14 1 1 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 0 4 4 -1.0</_><_>8 0 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 2 12 -1.0</_><_>14 1 2 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 12 2 4 -1.0</_><_>7 12 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 12 5 -1.0</_><_>2 9 6 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 2 8 -1.0</_><_>1 8 1 4 2.0</_><_>2 12 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 6 1 -1.0</_><_>6 5 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 1 1 3 -1.0</_><_>12 2 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 9 3 -1.0</_><_>5 2 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 6 5 -1.0</_><_>12 4 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 2 3 -1.0</_><_>1 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 2 3 -1.0</_><_>1 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 2 2 13 -1.0</_><_>10 2 1 13 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 9 2 2 -1.0</_><_>14 9 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 8 12 -1.0</_><_>0 5 8 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 11 2 3 -1.0</_><_>13 12 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 10 6 -1.0</_><_>5 11 10 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 6 3 -1.0</_><_>10 9 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 6 3 -1.0</_><_>10 9 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 1 9 -1.0</_><_>0 10 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 3 8 -1.0</_><_>7 8 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 9 3 -1.0</_><_>7 5 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 8 4 -1.0</_><_>2 7 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 12 5 -1.0</_><_>1 7 6 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 3 1 -1.0</_><_>14 0 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 12 2 -1.0</_><_>4 5 6 1 2.0</_><_>10 6 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 12 3 -1.0</_><_>2 7 12 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 6 7 -1.0</_><_>12 4 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 16 16 -1.0</_><_>0 0 16 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 12 15 -1.0</_><_>6 6 4 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 3 -1.0</_><_>6 8 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 10 -1.0</_><_>0 5 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 13 6 -1.0</_><_>1 6 13 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 4 -1.0</_><_>14 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 5 15 -1.0</_><_>11 6 5 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 1 8 -1.0</_><_>0 8 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 3 3 -1.0</_><_>7 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 12 8 4 -1.0</_><_>0 12 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 6 3 -1.0</_><_>1 8 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 3 8 -1.0</_><_>4 4 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 1 12 -1.0</_><_>2 5 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 5 3 -1.0</_><_>0 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 6 6 -1.0</_><_>10 6 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 7 -1.0</_><_>12 1 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 3 2 -1.0</_><_>9 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 9 4 -1.0</_><_>3 7 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 2 4 -1.0</_><_>1 5 1 2 2.0</_><_>2 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 14 4 -1.0</_><_>1 8 7 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 14 4 -1.0</_><_>1 8 7 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 12 8 4 -1.0</_><_>2 12 8 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 4 6 3 -1.0</_><_>10 4 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 10 -1.0</_><_>14 1 1 5 2.0</_><_>15 6 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 9 3 -1.0</_><_>7 6 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 11 6 1 -1.0</_><_>5 11 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 2 8 7 -1.0</_><_>4 2 4 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 3 9 -1.0</_><_>0 6 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 5 3 -1.0</_><_>0 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 7 6 -1.0</_><_>4 9 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 13 3 -1.0</_><_>2 2 13 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 14 9 -1.0</_><_>2 5 14 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 15 3 -1.0</_><_>0 8 15 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 8 -1.0</_><_>0 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 1 15 -1.0</_><_>11 6 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 6 6 1 -1.0</_><_>8 6 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 6 5 -1.0</_><_>7 6 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 13 8 2 -1.0</_><_>2 13 4 1 2.0</_><_>6 14 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 4 11 -1.0</_><_>2 4 2 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 2 3 -1.0</_><_>5 8 2 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>1 6 9 6 -1.0</_><_>4 8 3 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 4 4 3 -1.0</_><_>5 5 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 3 2 -1.0</_><_>7 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 2 3 -1.0</_><_>12 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 1 3 13 -1.0</_><_>7 1 1 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 4 10 -1.0</_><_>0 5 2 5 2.0</_><_>2 10 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 2 3 -1.0</_><_>14 2 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 2 6 12 -1.0</_><_>12 2 2 12 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 0 2 14 -1.0</_><_>8 0 1 14 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 12 1 4 -1.0</_><_>5 12 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 11 1 4 -1.0</_><_>0 11 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 14 8 -1.0</_><_>1 8 14 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 8 6 -1.0</_><_>8 9 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 6 7 3 -1.0</_><_>8 7 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 5 3 -1.0</_><_>6 6 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 12 4 -1.0</_><_>4 8 12 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 9 6 4 -1.0</_><_>0 9 3 2 2.0</_><_>3 11 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 9 8 -1.0</_><_>4 6 3 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 12 8 -1.0</_><_>1 4 12 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 4 14 -1.0</_><_>3 0 4 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 11 2 3 -1.0</_><_>13 12 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 9 11 -1.0</_><_>6 4 3 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 6 8 -1.0</_><_>6 4 3 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 1 8 -1.0</_><_>1 0 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 3 9 -1.0</_><_>0 4 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 4 2 -1.0</_><_>0 6 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 3 8 -1.0</_><_>5 6 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 12 6 4 -1.0</_><_>4 12 3 2 2.0</_><_>7 14 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 2 3 -1.0</_><_>14 2 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 2 12 -1.0</_><_>2 2 1 6 2.0</_><_>3 8 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 12 3 -1.0</_><_>0 8 12 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 15 4 -1.0</_><_>6 7 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 11 9 -1.0</_><_>0 4 11 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 8 2 -1.0</_><_>2 4 8 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 12 12 -1.0</_><_>7 6 4 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 4 3 -1.0</_><_>8 8 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 5 -1.0</_><_>0 4 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 4 5 -1.0</_><_>12 6 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 2 3 -1.0</_><_>6 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 3 3 -1.0</_><_>6 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 14 6 -1.0</_><_>0 6 7 3 2.0</_><_>7 9 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 6 3 -1.0</_><_>0 8 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 10 -1.0</_><_>12 5 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 1 3 -1.0</_><_>2 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 2 3 -1.0</_><_>1 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 2 12 -1.0</_><_>0 7 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 2 10 -1.0</_><_>3 5 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 3 4 -1.0</_><_>0 0 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 4 2 -1.0</_><_>3 8 2 1 2.0</_><_>5 9 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 12 12 -1.0</_><_>7 6 4 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 9 6 -1.0</_><_>3 10 9 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 12 6 -1.0</_><_>2 5 6 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 3 3 9 -1.0</_><_>13 6 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 9 8 6 -1.0</_><_>2 9 8 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 1 -1.0</_><_>0 4 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 9 1 4 -1.0</_><_>0 9 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 5 12 -1.0</_><_>0 8 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 4 5 6 -1.0</_><_>11 4 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 1 2 -1.0</_><_>12 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 9 2 2 -1.0</_><_>10 9 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 10 4 2 -1.0</_><_>0 10 2 1 2.0</_><_>2 11 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 13 -1.0</_><_>12 3 2 13 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 2 3 7 -1.0</_><_>14 2 1 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 3 3 -1.0</_><_>6 7 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 7 3 6 -1.0</_><_>13 7 1 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 6 9 -1.0</_><_>9 8 2 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 1 1 9 -1.0</_><_>15 4 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 3 6 5 -1.0</_><_>11 3 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 0 1 4 -1.0</_><_>11 0 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 3 9 -1.0</_><_>1 5 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 12 3 -1.0</_><_>2 9 12 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 8 -1.0</_><_>2 4 2 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 1 6 2 -1.0</_><_>9 1 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 5 2 2 -1.0</_><_>8 5 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 13 12 2 -1.0</_><_>0 13 12 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 11 16 -1.0</_><_>5 0 11 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 8 1 6 -1.0</_><_>15 8 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 1 2 -1.0</_><_>12 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 5 12 -1.0</_><_>0 5 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 7 2 -1.0</_><_>1 1 7 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 7 3 9 -1.0</_><_>14 7 1 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 6 3 -1.0</_><_>9 7 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 6 5 3 -1.0</_><_>8 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 9 8 -1.0</_><_>2 6 9 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 9 9 -1.0</_><_>6 7 3 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 14 12 -1.0</_><_>1 5 14 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 2 12 -1.0</_><_>1 1 1 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 1 4 8 -1.0</_><_>12 1 2 4 2.0</_><_>14 5 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 2 4 -1.0</_><_>9 7 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 4 -1.0</_><_>2 7 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 2 3 -1.0</_><_>7 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 3 3 -1.0</_><_>10 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 7 6 -1.0</_><_>4 10 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 2 3 -1.0</_><_>7 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 1 3 -1.0</_><_>7 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 8 -1.0</_><_>14 1 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 5 6 5 -1.0</_><_>9 5 3 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 2 3 -1.0</_><_>11 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 3 2 -1.0</_><_>7 9 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 2 3 -1.0</_><_>13 1 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 1 12 -1.0</_><_>0 3 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 4 1 -1.0</_><_>2 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 2 5 14 -1.0</_><_>5 2 5 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 6 11 -1.0</_><_>2 3 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 2 1 -1.0</_><_>4 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 9 -1.0</_><_>14 4 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 13 9 1 -1.0</_><_>9 13 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 6 6 -1.0</_><_>6 9 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 15 6 -1.0</_><_>0 8 15 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 2 2 -1.0</_><_>11 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 3 -1.0</_><_>2 7 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 12 7 -1.0</_><_>1 6 6 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 1 3 2 -1.0</_><_>8 1 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 6 12 -1.0</_><_>4 7 2 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 9 1 -1.0</_><_>6 5 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 3 2 -1.0</_><_>1 6 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 4 10 -1.0</_><_>6 4 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 7 -1.0</_><_>12 5 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 3 1 -1.0</_><_>9 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 5 1 8 -1.0</_><_>15 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 10 8 -1.0</_><_>5 5 5 4 2.0</_><_>10 9 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 0 3 4 -1.0</_><_>11 0 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 5 3 -1.0</_><_>0 6 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 2 3 -1.0</_><_>11 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 1 6 -1.0</_><_>0 9 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 14 10 2 -1.0</_><_>0 14 10 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 4 2 -1.0</_><_>0 2 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 9 8 -1.0</_><_>5 5 3 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 9 -1.0</_><_>2 5 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 6 3 -1.0</_><_>3 7 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 1 3 -1.0</_><_>3 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 2 3 -1.0</_><_>4 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 11 2 1 -1.0</_><_>13 11 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 6 6 -1.0</_><_>10 6 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 9 6 -1.0</_><_>8 0 3 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 2 4 -1.0</_><_>13 0 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 2 2 11 -1.0</_><_>11 2 1 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 10 3 3 -1.0</_><_>0 11 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 5 16 -1.0</_><_>3 0 5 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 10 10 6 -1.0</_><_>1 10 10 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 10 1 4 -1.0</_><_>6 10 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 9 12 -1.0</_><_>6 6 3 4 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 5 2 4 -1.0</_><_>0 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 1 15 -1.0</_><_>12 5 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 15 4 -1.0</_><_>5 7 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 2 16 -1.0</_><_>14 0 1 16 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 6 3 3 -1.0</_><_>9 7 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 3 6 -1.0</_><_>1 8 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 2 -1.0</_><_>5 7 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 10 10 6 -1.0</_><_>4 10 10 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 3 12 -1.0</_><_>2 6 1 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 2 6 -1.0</_><_>12 8 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 3 2 -1.0</_><_>11 7 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 9 6 -1.0</_><_>3 10 9 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 12 14 -1.0</_><_>4 1 4 14 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 3 3 -1.0</_><_>11 7 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 2 5 -1.0</_><_>13 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 10 6 -1.0</_><_>4 2 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 9 11 -1.0</_><_>9 5 3 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 3 12 -1.0</_><_>4 8 1 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 1 9 -1.0</_><_>0 8 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 3 5 12 -1.0</_><_>11 7 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 3 2 -1.0</_><_>3 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 10 -1.0</_><_>3 6 5 5 2.0</_><_>8 11 5 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 2 4 -1.0</_><_>5 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 8 4 -1.0</_><_>2 5 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 13 3 -1.0</_><_>1 2 13 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 6 3 -1.0</_><_>6 6 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 7 3 -1.0</_><_>4 6 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 13 9 -1.0</_><_>3 5 13 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 6 -1.0</_><_>5 9 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 2 8 -1.0</_><_>8 8 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 6 11 -1.0</_><_>8 5 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 5 1 6 -1.0</_><_>15 5 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 8 2 2 -1.0</_><_>11 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 1 2 -1.0</_><_>12 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 2 6 -1.0</_><_>7 6 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 3 1 -1.0</_><_>7 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 3 3 -1.0</_><_>11 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 7 -1.0</_><_>3 6 5 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 9 2 1 -1.0</_><_>5 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 1 8 -1.0</_><_>0 0 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 2 5 -1.0</_><_>1 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 4 10 -1.0</_><_>0 3 2 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 5 8 -1.0</_><_>11 5 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 2 1 9 -1.0</_><_>15 5 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 1 3 -1.0</_><_>3 1 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 6 3 -1.0</_><_>10 9 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 10 6 -1.0</_><_>2 8 5 3 2.0</_><_>7 11 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 9 2 1 -1.0</_><_>5 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 6 4 -1.0</_><_>4 7 3 2 2.0</_><_>7 9 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 4 -1.0</_><_>0 5 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 1 9 -1.0</_><_>0 8 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 3 2 -1.0</_><_>2 8 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 6 12 -1.0</_><_>2 5 2 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 3 15 -1.0</_><_>4 6 1 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 6 1 -1.0</_><_>4 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 2 2 -1.0</_><_>4 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 1 3 -1.0</_><_>5 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 3 3 -1.0</_><_>0 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 3 5 -1.0</_><_>8 4 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 3 12 -1.0</_><_>8 3 1 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 10 5 6 -1.0</_><_>7 12 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 8 8 -1.0</_><_>0 6 8 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 16 10 -1.0</_><_>0 4 16 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 10 7 3 -1.0</_><_>6 11 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 0 2 4 -1.0</_><_>11 0 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 13 4 3 -1.0</_><_>0 13 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 15 4 -1.0</_><_>5 7 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 3 10 2 -1.0</_><_>6 3 5 1 2.0</_><_>11 4 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 14 2 2 -1.0</_><_>11 14 1 1 2.0</_><_>12 15 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 2 10 -1.0</_><_>1 1 1 5 2.0</_><_>2 6 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 2 6 -1.0</_><_>12 8 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 4 6 -1.0</_><_>10 6 2 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 7 3 -1.0</_><_>6 8 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 9 5 -1.0</_><_>7 1 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 7 1 8 -1.0</_><_>8 7 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 3 2 8 -1.0</_><_>14 3 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 4 8 -1.0</_><_>0 4 2 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 3 3 -1.0</_><_>7 8 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 3 3 -1.0</_><_>5 8 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 2 4 -1.0</_><_>3 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 1 12 -1.0</_><_>14 5 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 1 4 15 -1.0</_><_>12 6 4 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 4 3 -1.0</_><_>0 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 2 9 -1.0</_><_>0 6 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 12 -1.0</_><_>0 6 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 8 2 -1.0</_><_>0 6 4 1 2.0</_><_>4 7 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 3 -1.0</_><_>3 6 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 3 1 12 -1.0</_><_>15 3 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 6 6 -1.0</_><_>6 11 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 6 9 -1.0</_><_>7 8 2 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 8 8 -1.0</_><_>3 5 4 4 2.0</_><_>7 9 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 4 12 -1.0</_><_>10 8 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 6 -1.0</_><_>0 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 2 2 -1.0</_><_>4 9 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 7 -1.0</_><_>12 5 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 6 2 -1.0</_><_>11 8 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 3 4 -1.0</_><_>3 0 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 3 2 10 -1.0</_><_>12 3 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 1 12 -1.0</_><_>4 4 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 6 7 -1.0</_><_>1 4 3 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 6 6 -1.0</_><_>5 1 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 6 9 -1.0</_><_>10 0 3 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 6 14 -1.0</_><_>2 0 2 14 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 6 14 -1.0</_><_>2 0 2 14 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 1 1 2.0</_><_>5 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 13 13 3 -1.0</_><_>3 14 13 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 6 -1.0</_><_>14 7 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 6 3 -1.0</_><_>9 9 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 9 6 -1.0</_><_>9 10 3 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 11 9 4 -1.0</_><_>4 11 9 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 6 -1.0</_><_>2 7 6 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 8 1 3 -1.0</_><_>13 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 12 4 3 -1.0</_><_>12 12 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 10 8 -1.0</_><_>2 2 5 4 2.0</_><_>7 6 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 3 15 -1.0</_><_>5 0 1 15 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 3 2 -1.0</_><_>5 5 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 1 6 -1.0</_><_>0 10 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 0 3 10 -1.0</_><_>7 0 1 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 15 3 -1.0</_><_>1 1 15 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 9 6 -1.0</_><_>5 9 3 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 15 5 -1.0</_><_>5 5 5 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 6 7 -1.0</_><_>7 0 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 4 3 -1.0</_><_>10 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 7 2 3 -1.0</_><_>12 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 13 -1.0</_><_>0 2 1 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 9 6 -1.0</_><_>10 10 3 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 10 9 -1.0</_><_>3 3 5 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 14 13 -1.0</_><_>2 3 7 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 3 11 -1.0</_><_>11 5 1 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 1 3 -1.0</_><_>4 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 1 3 -1.0</_><_>4 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 2 10 -1.0</_><_>10 6 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 6 -1.0</_><_>0 4 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 13 12 -1.0</_><_>2 4 13 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 1 3 -1.0</_><_>7 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 2 8 -1.0</_><_>1 2 1 4 2.0</_><_>2 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 6 -1.0</_><_>14 7 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 2 3 -1.0</_><_>10 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 4 2 -1.0</_><_>6 5 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 13 6 -1.0</_><_>2 7 13 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 6 1 -1.0</_><_>7 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 2 4 -1.0</_><_>6 2 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 6 1 -1.0</_><_>7 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 9 3 1 -1.0</_><_>11 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 10 3 -1.0</_><_>2 6 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 3 -1.0</_><_>3 6 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 10 1 4 -1.0</_><_>15 10 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 11 -1.0</_><_>12 5 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 10 2 3 -1.0</_><_>0 11 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 1 3 -1.0</_><_>10 2 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 16 6 -1.0</_><_>0 5 8 3 2.0</_><_>8 8 8 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 1 6 3 -1.0</_><_>9 2 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 2 6 12 -1.0</_><_>7 6 2 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 2 10 -1.0</_><_>1 1 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 15 2 -1.0</_><_>6 8 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 1 15 -1.0</_><_>1 5 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 12 10 -1.0</_><_>4 4 6 5 2.0</_><_>10 9 6 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 11 -1.0</_><_>12 5 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 7 4 -1.0</_><_>4 8 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 6 15 -1.0</_><_>0 6 6 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 10 6 -1.0</_><_>3 11 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 13 6 -1.0</_><_>0 8 13 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 1 12 -1.0</_><_>13 5 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 10 4 -1.0</_><_>3 7 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 6 3 -1.0</_><_>8 8 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 2 4 -1.0</_><_>3 0 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 6 6 -1.0</_><_>9 9 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 10 6 -1.0</_><_>3 11 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 2 10 -1.0</_><_>3 4 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 3 1 9 -1.0</_><_>15 6 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 1 2 -1.0</_><_>3 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 1 2 -1.0</_><_>3 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 4 -1.0</_><_>15 4 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 6 5 -1.0</_><_>6 1 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 3 3 -1.0</_><_>4 1 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 3 6 4 -1.0</_><_>10 3 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 9 4 -1.0</_><_>10 6 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 5 -1.0</_><_>0 2 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 13 16 2 -1.0</_><_>0 13 16 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 1 3 -1.0</_><_>7 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 4 6 -1.0</_><_>6 10 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 4 4 4 -1.0</_><_>12 4 2 2 2.0</_><_>14 6 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 14 8 -1.0</_><_>0 4 14 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 6 3 -1.0</_><_>10 8 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 4 2 -1.0</_><_>10 8 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 3 14 -1.0</_><_>7 2 1 14 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 3 4 -1.0</_><_>12 0 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 1 2 -1.0</_><_>5 0 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 12 -1.0</_><_>0 0 1 6 2.0</_><_>1 6 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 3 3 -1.0</_><_>5 6 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 3 11 -1.0</_><_>3 4 1 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 15 2 1 -1.0</_><_>14 15 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 1 1 9 -1.0</_><_>15 4 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 9 -1.0</_><_>14 4 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 4 3 9 -1.0</_><_>12 4 1 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 10 -1.0</_><_>0 4 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 3 2 8 -1.0</_><_>12 3 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 4 6 5 -1.0</_><_>9 4 3 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 12 6 -1.0</_><_>0 7 6 3 2.0</_><_>6 10 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 3 -1.0</_><_>2 8 12 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 7 3 3 -1.0</_><_>8 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 5 12 -1.0</_><_>0 7 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 10 2 3 -1.0</_><_>12 11 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 10 9 -1.0</_><_>3 4 5 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 4 6 -1.0</_><_>7 9 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 1 3 -1.0</_><_>9 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 5 15 -1.0</_><_>10 6 5 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 9 -1.0</_><_>12 3 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 3 3 -1.0</_><_>1 2 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 9 1 -1.0</_><_>7 5 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 6 -1.0</_><_>15 4 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 8 14 -1.0</_><_>4 1 8 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 4 8 -1.0</_><_>7 5 2 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 7 6 -1.0</_><_>4 8 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 1 8 -1.0</_><_>9 8 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 4 6 -1.0</_><_>0 6 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 1 2 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 2 8 -1.0</_><_>0 1 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 3 9 -1.0</_><_>0 5 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 9 12 7 -1.0</_><_>2 9 6 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 10 13 6 -1.0</_><_>0 10 13 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 11 5 3 -1.0</_><_>3 12 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 5 6 -1.0</_><_>1 6 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 1 3 -1.0</_><_>1 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 3 4 -1.0</_><_>5 0 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 3 7 -1.0</_><_>1 0 1 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 3 2 -1.0</_><_>0 1 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 12 -1.0</_><_>0 6 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 10 6 -1.0</_><_>3 11 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 3 5 -1.0</_><_>7 8 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 6 2 -1.0</_><_>6 2 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 10 12 -1.0</_><_>0 6 10 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 9 3 -1.0</_><_>7 7 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 10 -1.0</_><_>14 1 1 5 2.0</_><_>15 6 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 4 1 -1.0</_><_>4 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 2 8 -1.0</_><_>14 0 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 6 9 -1.0</_><_>2 1 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 12 3 -1.0</_><_>3 7 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 2 2 -1.0</_><_>9 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 10 6 -1.0</_><_>5 10 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 6 7 3 -1.0</_><_>8 7 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 4 4 4 -1.0</_><_>9 4 2 2 2.0</_><_>11 6 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 6 -1.0</_><_>0 2 1 3 2.0</_><_>1 5 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 12 12 -1.0</_><_>6 7 4 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 6 7 -1.0</_><_>12 4 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 3 9 -1.0</_><_>2 7 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 0 1 4 -1.0</_><_>8 0 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 9 -1.0</_><_>14 5 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 8 7 -1.0</_><_>3 4 4 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 6 14 -1.0</_><_>12 0 2 14 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 10 -1.0</_><_>0 4 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 2 3 -1.0</_><_>1 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 2 3 -1.0</_><_>1 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 12 6 -1.0</_><_>1 6 6 3 2.0</_><_>7 9 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 12 2 4 -1.0</_><_>7 12 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 2 4 -1.0</_><_>9 9 1 2 2.0</_><_>10 11 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 0 8 10 -1.0</_><_>6 0 4 5 2.0</_><_>10 5 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 9 1 -1.0</_><_>10 5 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 15 3 -1.0</_><_>0 2 15 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 4 -1.0</_><_>2 7 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 4 3 -1.0</_><_>6 8 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 15 4 -1.0</_><_>6 8 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 5 3 -1.0</_><_>6 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 9 6 -1.0</_><_>5 9 3 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 4 4 3 -1.0</_><_>5 5 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 2 8 -1.0</_><_>13 1 1 4 2.0</_><_>14 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 2 4 -1.0</_><_>3 5 1 2 2.0</_><_>4 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 3 1 6 -1.0</_><_>15 5 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 2 3 11 -1.0</_><_>11 2 1 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 2 4 -1.0</_><_>7 7 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 2 3 -1.0</_><_>9 9 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 2 1 -1.0</_><_>5 5 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 4 10 -1.0</_><_>2 1 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 3 3 3 -1.0</_><_>5 4 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 9 2 2 -1.0</_><_>14 9 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 11 12 4 -1.0</_><_>4 11 6 2 2.0</_><_>10 13 6 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 9 16 4 -1.0</_><_>0 9 8 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 9 7 -1.0</_><_>10 6 3 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 7 2 3 -1.0</_><_>12 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 3 2 -1.0</_><_>11 7 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 2 10 -1.0</_><_>10 3 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 9 6 -1.0</_><_>10 6 3 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 14 11 -1.0</_><_>2 2 7 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 3 1 -1.0</_><_>6 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 12 3 4 -1.0</_><_>2 12 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 13 1 2 -1.0</_><_>7 13 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 0 2 3 -1.0</_><_>9 1 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 9 6 -1.0</_><_>4 8 3 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 1 2 -1.0</_><_>5 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 12 8 -1.0</_><_>0 6 12 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 4 12 -1.0</_><_>0 6 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 1 2 2 -1.0</_><_>8 1 1 1 2.0</_><_>9 2 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 1 14 -1.0</_><_>5 1 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 4 2 -1.0</_><_>3 8 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 3 5 -1.0</_><_>2 5 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 6 9 -1.0</_><_>2 1 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 6 6 -1.0</_><_>5 10 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 8 3 -1.0</_><_>1 8 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 12 6 2 -1.0</_><_>1 12 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 10 16 2 -1.0</_><_>0 10 16 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 15 6 -1.0</_><_>6 6 5 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 11 16 3 -1.0</_><_>0 12 16 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 12 10 -1.0</_><_>1 4 12 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 12 6 -1.0</_><_>0 8 12 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 14 8 -1.0</_><_>1 8 14 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 1 6 -1.0</_><_>8 10 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 2 12 -1.0</_><_>1 1 1 6 2.0</_><_>2 7 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 2 5 -1.0</_><_>0 1 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 11 2 2 -1.0</_><_>12 11 1 1 2.0</_><_>13 12 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 2 2 9 -1.0</_><_>12 2 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 4 3 6 -1.0</_><_>14 6 1 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 15 4 -1.0</_><_>6 7 5 4 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>1 2 13 12 -1.0</_><_>1 6 13 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 4 -1.0</_><_>0 5 1 4 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>10 6 6 3 -1.0</_><_>12 6 2 3 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 6 15 3 -1.0</_><_>5 7 5 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 6 5 -1.0</_><_>2 5 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 15 3 -1.0</_><_>5 6 5 1 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 7 4 1 -1.0</_><_>2 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 2 2 -1.0</_><_>3 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 9 3 -1.0</_><_>10 7 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 2 10 -1.0</_><_>14 0 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 3 6 -1.0</_><_>0 8 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 2 4 -1.0</_><_>0 5 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 1 3 -1.0</_><_>4 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 1 3 -1.0</_><_>0 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 12 9 -1.0</_><_>4 4 4 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 5 4 -1.0</_><_>6 8 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 1 10 -1.0</_><_>9 6 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 11 10 3 -1.0</_><_>3 12 10 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 3 3 -1.0</_><_>1 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 4 8 -1.0</_><_>12 5 2 4 2.0</_><_>14 9 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 10 6 -1.0</_><_>2 6 5 3 2.0</_><_>7 9 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 12 6 -1.0</_><_>2 7 6 3 2.0</_><_>8 10 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 2 -1.0</_><_>7 7 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 12 6 2 -1.0</_><_>0 12 3 1 2.0</_><_>3 13 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 4 9 3 -1.0</_><_>8 4 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 3 1 2 -1.0</_><_>15 3 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 0 2 4 -1.0</_><_>6 0 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 2 8 -1.0</_><_>0 1 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 1 6 -1.0</_><_>1 7 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 10 3 -1.0</_><_>3 8 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 9 1 6 -1.0</_><_>0 9 1 3 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>13 0 3 15 -1.0</_><_>14 5 1 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 7 12 -1.0</_><_>0 4 7 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 2 6 13 -1.0</_><_>12 2 2 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 3 10 8 -1.0</_><_>4 3 5 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 6 15 -1.0</_><_>3 6 2 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 6 4 -1.0</_><_>8 9 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 1 9 11 -1.0</_><_>7 1 3 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 4 9 3 -1.0</_><_>8 4 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 1 4 8 -1.0</_><_>11 1 2 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 4 -1.0</_><_>0 5 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 4 14 -1.0</_><_>0 0 4 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 13 4 1 -1.0</_><_>3 13 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 9 1 2 -1.0</_><_>15 9 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 3 6 12 -1.0</_><_>7 7 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 8 3 -1.0</_><_>4 6 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 1 6 -1.0</_><_>8 7 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 15 3 -1.0</_><_>5 7 5 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 4 6 -1.0</_><_>5 9 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 2 3 -1.0</_><_>4 9 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 4 3 -1.0</_><_>3 9 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 7 6 -1.0</_><_>6 11 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 6 1 -1.0</_><_>6 9 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 11 2 -1.0</_><_>2 4 11 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 4 8 -1.0</_><_>2 5 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 1 3 -1.0</_><_>14 6 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 1 3 -1.0</_><_>14 6 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 8 4 -1.0</_><_>1 6 4 2 2.0</_><_>5 8 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 2 4 -1.0</_><_>0 6 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 7 9 -1.0</_><_>2 9 7 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 11 12 2 -1.0</_><_>1 11 6 1 2.0</_><_>7 12 6 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 5 6 -1.0</_><_>5 10 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 1 3 -1.0</_><_>7 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 2 7 10 -1.0</_><_>4 2 7 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 3 2 6 -1.0</_><_>7 3 1 3 2.0</_><_>8 6 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 10 6 -1.0</_><_>2 6 5 3 2.0</_><_>7 9 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 2 2 9 -1.0</_><_>11 2 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 6 14 -1.0</_><_>10 0 3 14 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 9 1 6 -1.0</_><_>15 9 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 15 3 -1.0</_><_>5 6 5 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 2 2 -1.0</_><_>3 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 5 -1.0</_><_>2 5 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 8 6 -1.0</_><_>5 7 4 3 2.0</_><_>9 10 4 3 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>12 4 4 12 -1.0</_><_>12 4 2 6 2.0</_><_>14 10 2 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 14 2 -1.0</_><_>0 0 14 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 2 1 -1.0</_><_>10 3 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 3 3 -1.0</_><_>13 5 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 3 9 -1.0</_><_>2 7 1 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 6 9 -1.0</_><_>2 1 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 4 9 3 -1.0</_><_>8 4 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 6 7 -1.0</_><_>0 1 3 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 10 6 -1.0</_><_>3 10 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 9 3 -1.0</_><_>10 7 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 1 4 -1.0</_><_>0 5 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 6 1 -1.0</_><_>5 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 2 3 -1.0</_><_>4 9 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 1 3 -1.0</_><_>13 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 12 16 4 -1.0</_><_>0 12 16 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 6 1 -1.0</_><_>5 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 2 6 -1.0</_><_>7 3 1 3 2.0</_><_>8 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 2 4 -1.0</_><_>0 6 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 12 -1.0</_><_>0 8 6 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 3 6 12 -1.0</_><_>7 7 2 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 3 6 -1.0</_><_>0 8 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 9 8 6 -1.0</_><_>5 11 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 4 3 -1.0</_><_>3 9 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 2 3 -1.0</_><_>13 2 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 2 10 -1.0</_><_>14 0 1 10 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>1 7 8 3 -1.0</_><_>1 8 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 6 6 -1.0</_><_>5 8 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 2 2 -1.0</_><_>4 9 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 13 12 -1.0</_><_>2 5 13 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 15 2 -1.0</_><_>5 7 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 3 15 -1.0</_><_>12 5 1 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 2 5 -1.0</_><_>5 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 6 7 -1.0</_><_>2 5 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 2 2 -1.0</_><_>4 9 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 1 15 -1.0</_><_>0 6 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 8 -1.0</_><_>0 0 1 4 2.0</_><_>1 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 0 7 4 -1.0</_><_>9 0 7 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 13 6 -1.0</_><_>2 11 13 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 6 1 10 -1.0</_><_>15 6 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 4 12 -1.0</_><_>1 0 2 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 3 4 10 -1.0</_><_>6 3 2 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 12 9 -1.0</_><_>4 4 4 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 9 1 6 -1.0</_><_>0 9 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 6 2 -1.0</_><_>6 5 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 6 8 -1.0</_><_>1 1 3 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 12 -1.0</_><_>10 7 6 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 1 2 -1.0</_><_>10 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 11 12 2 -1.0</_><_>1 11 6 1 2.0</_><_>7 12 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 9 4 6 -1.0</_><_>8 9 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 12 10 -1.0</_><_>2 6 12 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 6 15 -1.0</_><_>3 6 2 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 9 1 2 -1.0</_><_>15 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 9 6 -1.0</_><_>3 0 3 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 9 3 -1.0</_><_>3 4 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 1 12 -1.0</_><_>7 8 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 6 1 -1.0</_><_>6 9 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 13 12 2 -1.0</_><_>3 13 12 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 10 4 -1.0</_><_>2 7 5 2 2.0</_><_>7 9 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 2 7 10 -1.0</_><_>5 2 7 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 9 6 -1.0</_><_>7 2 3 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 2 1 -1.0</_><_>10 3 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 0 8 4 -1.0</_><_>6 0 8 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 14 2 -1.0</_><_>0 0 14 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 1 3 -1.0</_><_>13 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 10 2 1 -1.0</_><_>5 10 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 6 9 -1.0</_><_>4 7 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 8 10 -1.0</_><_>4 4 8 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 3 12 -1.0</_><_>0 5 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 3 13 -1.0</_><_>2 1 1 13 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 2 2 -1.0</_><_>7 7 1 1 2.0</_><_>8 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 12 6 -1.0</_><_>1 8 12 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 5 2 -1.0</_><_>5 7 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 10 6 -1.0</_><_>1 9 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 1 3 -1.0</_><_>7 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 6 1 6 -1.0</_><_>8 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 1 3 -1.0</_><_>0 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 14 9 -1.0</_><_>2 10 14 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 5 4 -1.0</_><_>6 8 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 12 10 -1.0</_><_>2 6 12 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 3 15 -1.0</_><_>1 5 1 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 2 8 -1.0</_><_>0 1 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 4 3 -1.0</_><_>2 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 2 15 -1.0</_><_>13 1 1 15 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 9 9 -1.0</_><_>9 4 3 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 6 2 -1.0</_><_>9 4 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 2 2 8 -1.0</_><_>12 2 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 14 12 -1.0</_><_>0 6 14 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 9 1 -1.0</_><_>7 8 3 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>14 5 2 8 -1.0</_><_>14 5 1 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 3 1 12 -1.0</_><_>15 7 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 6 12 -1.0</_><_>4 7 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 2 8 -1.0</_><_>9 8 1 4 2.0</_><_>10 12 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 4 6 -1.0</_><_>6 9 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 2 6 -1.0</_><_>10 8 1 3 2.0</_><_>11 11 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 10 9 -1.0</_><_>3 3 5 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 10 9 -1.0</_><_>3 3 5 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 8 6 -1.0</_><_>5 10 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 2 3 -1.0</_><_>5 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 2 3 -1.0</_><_>5 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 3 3 -1.0</_><_>7 7 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 15 3 -1.0</_><_>6 6 5 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 3 3 -1.0</_><_>7 7 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 3 1 12 -1.0</_><_>15 7 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 2 2 -1.0</_><_>3 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 2 12 -1.0</_><_>1 4 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 1 15 -1.0</_><_>0 6 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 6 6 -1.0</_><_>1 7 3 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 0 9 6 -1.0</_><_>5 2 9 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 6 1 4 -1.0</_><_>15 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 3 3 -1.0</_><_>8 5 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 4 1 -1.0</_><_>11 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 3 3 13 -1.0</_><_>14 3 1 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 4 8 -1.0</_><_>10 4 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 3 3 -1.0</_><_>12 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 3 3 -1.0</_><_>12 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 2 4 -1.0</_><_>1 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 6 3 -1.0</_><_>6 7 2 1 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>5 7 6 6 -1.0</_><_>5 9 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 2 7 -1.0</_><_>9 8 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 2 4 -1.0</_><_>3 0 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 2 16 -1.0</_><_>1 0 1 8 2.0</_><_>2 8 1 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 4 1 -1.0</_><_>7 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 6 2 -1.0</_><_>7 5 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 2 1 8 -1.0</_><_>4 2 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 8 4 -1.0</_><_>4 9 8 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 14 8 -1.0</_><_>1 8 14 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 11 3 3 -1.0</_><_>11 12 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 2 3 -1.0</_><_>3 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 4 2 -1.0</_><_>4 4 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 2 1 -1.0</_><_>3 8 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 3 10 -1.0</_><_>0 6 3 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 8 8 -1.0</_><_>7 6 4 4 2.0</_><_>11 10 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 6 9 -1.0</_><_>2 10 6 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 5 6 -1.0</_><_>4 10 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 4 6 6 -1.0</_><_>8 4 3 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 10 9 3 -1.0</_><_>0 11 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 10 1 2 -1.0</_><_>7 10 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 11 2 2 -1.0</_><_>14 11 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 4 -1.0</_><_>7 7 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 2 4 -1.0</_><_>3 4 1 2 2.0</_><_>4 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 12 3 -1.0</_><_>5 6 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 1 9 -1.0</_><_>12 9 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 3 1 12 -1.0</_><_>15 7 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 12 10 -1.0</_><_>4 5 6 5 2.0</_><_>10 10 6 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 6 1 4 -1.0</_><_>15 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 3 1 -1.0</_><_>10 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 4 6 2 -1.0</_><_>11 4 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 5 2 -1.0</_><_>7 6 5 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>7 8 2 1 -1.0</_><_>7 8 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 6 1 10 -1.0</_><_>15 6 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 7 6 -1.0</_><_>0 2 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 15 3 -1.0</_><_>6 6 5 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 2 3 -1.0</_><_>5 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 9 9 -1.0</_><_>6 5 3 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 2 6 6 -1.0</_><_>10 2 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 4 10 -1.0</_><_>2 3 2 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 6 5 -1.0</_><_>4 9 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 4 1 -1.0</_><_>2 5 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 8 3 -1.0</_><_>0 1 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 7 -1.0</_><_>3 6 5 7 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 6 1 6 -1.0</_><_>2 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 12 6 -1.0</_><_>3 6 6 3 2.0</_><_>9 9 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 3 15 -1.0</_><_>12 5 1 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 14 16 -1.0</_><_>2 0 7 8 2.0</_><_>9 8 7 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 7 8 -1.0</_><_>7 8 7 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 9 3 1 -1.0</_><_>2 9 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 12 2 2 -1.0</_><_>3 12 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 2 2 -1.0</_><_>3 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 4 12 -1.0</_><_>1 0 2 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 2 5 -1.0</_><_>0 3 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 3 4 -1.0</_><_>0 0 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 10 9 -1.0</_><_>3 3 5 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 1 4 12 -1.0</_><_>12 5 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 12 4 -1.0</_><_>1 8 12 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 5 6 -1.0</_><_>9 11 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 6 1 -1.0</_><_>10 7 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 6 1 10 -1.0</_><_>15 6 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 3 12 -1.0</_><_>4 4 1 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 7 6 -1.0</_><_>0 2 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 10 7 2 -1.0</_><_>4 10 7 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 10 1 4 -1.0</_><_>5 10 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 12 3 4 -1.0</_><_>5 12 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 10 9 3 -1.0</_><_>0 11 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 3 3 -1.0</_><_>12 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 3 3 -1.0</_><_>12 7 3 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>6 12 6 4 -1.0</_><_>6 12 6 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 11 2 2 -1.0</_><_>4 11 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 2 1 2 -1.0</_><_>4 2 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 14 6 -1.0</_><_>0 6 7 3 2.0</_><_>7 9 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 3 1 -1.0</_><_>10 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 3 3 -1.0</_><_>8 5 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 6 3 3 -1.0</_><_>9 6 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 2 1 -1.0</_><_>3 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 2 3 14 -1.0</_><_>14 2 1 14 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 3 3 -1.0</_><_>8 5 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 11 2 2 -1.0</_><_>14 11 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 11 2 2 -1.0</_><_>14 11 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 2 3 8 -1.0</_><_>13 2 1 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 12 3 -1.0</_><_>4 1 12 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 14 6 -1.0</_><_>2 7 14 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 4 4 -1.0</_><_>7 8 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 7 4 3 -1.0</_><_>8 8 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 2 3 -1.0</_><_>5 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 8 6 -1.0</_><_>5 10 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 12 7 -1.0</_><_>8 4 4 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 10 3 -1.0</_><_>2 6 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 1 15 -1.0</_><_>0 6 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 3 9 -1.0</_><_>12 5 1 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 8 -1.0</_><_>12 3 2 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 2 2 -1.0</_><_>4 9 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 2 10 -1.0</_><_>2 4 1 5 2.0</_><_>3 9 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 15 3 -1.0</_><_>5 8 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 2 3 -1.0</_><_>9 9 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 12 4 -1.0</_><_>4 8 6 2 2.0</_><_>10 10 6 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 8 8 -1.0</_><_>4 6 8 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 3 6 -1.0</_><_>12 8 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 2 10 12 -1.0</_><_>5 2 10 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 1 9 -1.0</_><_>0 10 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 3 11 2 -1.0</_><_>5 3 11 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 3 1 3 -1.0</_><_>13 4 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 5 1 2 -1.0</_><_>15 5 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 3 9 3 -1.0</_><_>7 3 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 12 10 -1.0</_><_>1 1 12 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 5 4 -1.0</_><_>0 6 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 1 3 -1.0</_><_>1 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 2 4 -1.0</_><_>9 8 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 10 12 -1.0</_><_>3 3 5 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 0 3 15 -1.0</_><_>12 5 1 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 11 3 3 -1.0</_><_>11 12 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 10 6 3 -1.0</_><_>7 11 6 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>7 1 2 15 -1.0</_><_>7 6 2 5 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>14 5 2 4 -1.0</_><_>14 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 3 3 -1.0</_><_>6 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 2 7 -1.0</_><_>0 5 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 2 3 -1.0</_><_>9 6 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 6 -1.0</_><_>15 4 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 6 -1.0</_><_>0 6 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 3 10 -1.0</_><_>2 1 1 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 12 12 -1.0</_><_>0 1 6 12 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 0 4 10 -1.0</_><_>12 0 2 5 2.0</_><_>14 5 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 2 10 -1.0</_><_>0 3 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 14 9 -1.0</_><_>1 10 14 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 6 6 -1.0</_><_>6 10 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 1 3 -1.0</_><_>2 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 12 4 -1.0</_><_>4 5 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 0 4 4 -1.0</_><_>6 0 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 3 3 -1.0</_><_>3 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 7 2 4 -1.0</_><_>14 7 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 9 2 4 -1.0</_><_>10 9 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 10 13 3 -1.0</_><_>0 11 13 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 9 1 -1.0</_><_>7 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 11 12 4 -1.0</_><_>2 11 12 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 2 15 -1.0</_><_>14 6 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 10 1 6 -1.0</_><_>0 10 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 0 1 3 -1.0</_><_>15 1 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 12 -1.0</_><_>0 7 6 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 1 3 -1.0</_><_>2 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 1 6 -1.0</_><_>5 9 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 1 4 -1.0</_><_>0 8 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 4 7 -1.0</_><_>5 5 2 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 3 2 12 -1.0</_><_>11 7 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 15 2 -1.0</_><_>5 8 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 2 2 -1.0</_><_>11 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 3 3 -1.0</_><_>12 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 3 3 -1.0</_><_>6 7 1 1 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>1 6 2 10 -1.0</_><_>1 6 1 5 2.0</_><_>2 11 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 1 6 -1.0</_><_>12 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 6 6 -1.0</_><_>6 10 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 7 2 -1.0</_><_>6 7 7 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 1 15 -1.0</_><_>3 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 2 4 10 -1.0</_><_>7 2 2 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 15 6 -1.0</_><_>6 4 5 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 10 5 -1.0</_><_>1 5 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 12 9 -1.0</_><_>2 0 6 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 1 6 -1.0</_><_>0 3 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 3 2 -1.0</_><_>5 7 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 3 9 -1.0</_><_>1 6 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 1 3 -1.0</_><_>2 7 1 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>13 0 2 9 -1.0</_><_>13 0 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 14 11 2 -1.0</_><_>3 14 11 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 10 8 6 -1.0</_><_>4 12 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 8 6 -1.0</_><_>4 9 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 10 3 -1.0</_><_>4 7 10 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 2 3 -1.0</_><_>3 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 2 3 -1.0</_><_>3 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 8 -1.0</_><_>14 2 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 10 10 -1.0</_><_>5 1 5 5 2.0</_><_>10 6 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 6 6 -1.0</_><_>5 11 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 9 6 -1.0</_><_>5 6 3 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 10 6 2 -1.0</_><_>10 10 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 2 9 6 -1.0</_><_>6 2 3 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 2 1 -1.0</_><_>4 5 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 1 6 -1.0</_><_>0 3 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 15 2 1 -1.0</_><_>6 15 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 7 -1.0</_><_>0 4 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 9 3 6 -1.0</_><_>8 11 1 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 10 2 2 -1.0</_><_>5 10 1 1 2.0</_><_>6 11 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 11 12 3 -1.0</_><_>0 12 12 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 9 14 -1.0</_><_>3 1 3 14 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 0 3 7 -1.0</_><_>7 0 1 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 12 4 2 -1.0</_><_>10 12 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 0 1 8 -1.0</_><_>8 0 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 6 9 -1.0</_><_>6 5 6 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 15 9 -1.0</_><_>6 8 5 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 11 4 -1.0</_><_>3 7 11 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 7 6 -1.0</_><_>9 7 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 4 1 6 -1.0</_><_>14 6 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 4 1 6 -1.0</_><_>14 6 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 1 2 -1.0</_><_>7 5 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 2 9 9 -1.0</_><_>10 5 3 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 12 8 -1.0</_><_>6 8 4 8 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 8 1 4 -1.0</_><_>0 8 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 12 -1.0</_><_>0 0 2 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 6 15 -1.0</_><_>2 1 2 15 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 6 8 -1.0</_><_>12 6 2 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 15 3 -1.0</_><_>6 7 5 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 16 12 -1.0</_><_>0 6 16 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 5 -1.0</_><_>0 4 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 10 3 -1.0</_><_>4 7 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 2 1 -1.0</_><_>11 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 2 2 -1.0</_><_>3 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 1 8 -1.0</_><_>0 0 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 1 3 -1.0</_><_>5 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 0 3 15 -1.0</_><_>13 5 1 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 9 11 -1.0</_><_>9 5 3 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 9 1 -1.0</_><_>10 5 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 9 1 2 -1.0</_><_>10 9 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 3 6 -1.0</_><_>2 4 1 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 6 1 -1.0</_><_>3 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 15 7 -1.0</_><_>6 3 5 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 10 8 -1.0</_><_>0 7 10 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 9 15 6 -1.0</_><_>0 11 15 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 9 6 -1.0</_><_>4 9 3 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 10 2 4 -1.0</_><_>14 10 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 15 4 -1.0</_><_>5 5 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 3 6 9 -1.0</_><_>6 6 2 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 4 -1.0</_><_>0 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 11 8 2 -1.0</_><_>5 11 4 1 2.0</_><_>9 12 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 7 -1.0</_><_>14 2 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 12 9 -1.0</_><_>4 5 4 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 1 4 9 -1.0</_><_>11 1 2 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 8 3 -1.0</_><_>2 7 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 1 10 -1.0</_><_>0 0 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 11 4 -1.0</_><_>3 0 11 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 7 4 -1.0</_><_>4 8 7 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 1 3 -1.0</_><_>5 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 3 2 -1.0</_><_>6 7 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 5 1 3 -1.0</_><_>13 6 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 2 2 -1.0</_><_>0 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 2 12 -1.0</_><_>14 4 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 5 6 -1.0</_><_>6 9 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 1 10 -1.0</_><_>0 0 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 4 -1.0</_><_>0 4 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 2 3 -1.0</_><_>1 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 4 2 8 -1.0</_><_>14 4 1 4 2.0</_><_>15 8 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 2 5 -1.0</_><_>7 6 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 8 -1.0</_><_>0 6 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 2 6 -1.0</_><_>1 8 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 2 6 -1.0</_><_>1 8 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 14 6 -1.0</_><_>2 6 7 3 2.0</_><_>9 9 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 8 4 2 -1.0</_><_>11 8 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 7 6 -1.0</_><_>9 9 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 6 2 4 -1.0</_><_>14 6 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 8 6 -1.0</_><_>3 8 4 3 2.0</_><_>7 11 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 5 1 9 -1.0</_><_>8 8 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 6 7 -1.0</_><_>7 6 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 9 7 -1.0</_><_>7 4 3 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 2 3 -1.0</_><_>9 7 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 1 2 -1.0</_><_>4 9 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 11 6 -1.0</_><_>0 7 11 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 0 3 13 -1.0</_><_>8 0 1 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 3 1 -1.0</_><_>5 6 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 2 2 -1.0</_><_>2 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 11 1 2 -1.0</_><_>0 11 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 1 4 -1.0</_><_>0 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 3 2 8 -1.0</_><_>14 3 1 4 2.0</_><_>15 7 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 5 3 9 -1.0</_><_>13 8 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 9 8 3 -1.0</_><_>7 9 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 4 15 -1.0</_><_>0 6 4 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 9 6 -1.0</_><_>6 1 3 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 4 7 -1.0</_><_>10 4 2 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 9 15 -1.0</_><_>1 5 9 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 8 8 -1.0</_><_>5 7 8 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 2 8 -1.0</_><_>1 1 1 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 10 6 -1.0</_><_>0 1 5 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 3 9 4 -1.0</_><_>9 3 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 10 6 -1.0</_><_>2 4 5 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 6 4 -1.0</_><_>5 9 6 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 4 2 12 -1.0</_><_>7 8 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 11 4 4 -1.0</_><_>10 11 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 0 1 12 -1.0</_><_>4 4 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 3 5 6 -1.0</_><_>8 3 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 12 4 -1.0</_><_>7 7 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 2 4 -1.0</_><_>6 4 1 2 2.0</_><_>7 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 15 2 -1.0</_><_>1 8 15 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 3 6 12 -1.0</_><_>8 7 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 2 9 -1.0</_><_>2 9 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 2 8 -1.0</_><_>14 1 1 4 2.0</_><_>15 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 6 2 -1.0</_><_>7 7 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 10 -1.0</_><_>0 4 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 15 6 -1.0</_><_>6 6 5 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 4 3 -1.0</_><_>6 8 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 6 9 -1.0</_><_>5 9 2 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 4 2 -1.0</_><_>6 7 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 6 8 -1.0</_><_>12 5 2 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 2 3 -1.0</_><_>1 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 3 9 -1.0</_><_>0 6 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 5 1 6 -1.0</_><_>15 7 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 3 2 -1.0</_><_>10 8 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 14 6 -1.0</_><_>1 6 7 3 2.0</_><_>8 9 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 2 2 -1.0</_><_>10 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 3 4 10 -1.0</_><_>12 3 2 5 2.0</_><_>14 8 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 6 6 -1.0</_><_>9 9 2 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 1 8 -1.0</_><_>0 7 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 10 5 -1.0</_><_>3 5 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 1 6 -1.0</_><_>14 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 1 2 -1.0</_><_>12 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 6 6 -1.0</_><_>10 6 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 1 1 14 -1.0</_><_>15 1 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 11 4 2 -1.0</_><_>10 11 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 11 3 3 -1.0</_><_>8 12 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 4 6 -1.0</_><_>10 4 2 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 14 11 2 -1.0</_><_>3 14 11 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>5 7 3 3 -1.0</_><_>6 8 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 2 1 -1.0</_><_>4 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 2 7 -1.0</_><_>1 4 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 4 3 -1.0</_><_>2 8 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 3 8 -1.0</_><_>13 5 1 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 9 2 2 -1.0</_><_>10 9 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 11 8 3 -1.0</_><_>6 11 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 13 10 2 -1.0</_><_>0 13 10 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 12 13 -1.0</_><_>4 3 4 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 2 3 12 -1.0</_><_>11 6 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 4 2 -1.0</_><_>6 6 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 15 3 -1.0</_><_>6 6 5 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 10 10 6 -1.0</_><_>3 10 10 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 9 6 -1.0</_><_>1 10 9 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 3 3 -1.0</_><_>12 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 4 2 8 -1.0</_><_>5 4 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 6 16 -1.0</_><_>3 0 2 16 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 9 -1.0</_><_>0 8 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 2 8 -1.0</_><_>7 5 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 1 6 -1.0</_><_>5 9 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 16 6 -1.0</_><_>0 6 16 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 6 -1.0</_><_>15 4 1 3 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>12 6 3 2 -1.0</_><_>12 6 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 9 9 -1.0</_><_>9 7 3 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 4 2 -1.0</_><_>9 7 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 4 5 -1.0</_><_>10 4 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 2 7 -1.0</_><_>11 7 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 9 -1.0</_><_>0 8 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 9 2 6 -1.0</_><_>10 9 1 3 2.0</_><_>11 12 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 12 8 -1.0</_><_>1 8 12 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 10 8 6 -1.0</_><_>1 12 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 3 6 12 -1.0</_><_>7 3 6 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 9 12 -1.0</_><_>1 1 9 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 2 4 -1.0</_><_>4 4 1 2 2.0</_><_>5 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 6 -1.0</_><_>15 6 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 9 4 6 -1.0</_><_>1 9 2 3 2.0</_><_>3 12 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 12 8 -1.0</_><_>0 1 6 4 2.0</_><_>6 5 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 12 8 -1.0</_><_>0 6 6 4 2.0</_><_>6 10 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 1 6 -1.0</_><_>0 3 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 2 4 -1.0</_><_>1 0 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 12 4 -1.0</_><_>4 5 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 0 2 15 -1.0</_><_>11 5 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 3 3 -1.0</_><_>12 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 4 1 6 -1.0</_><_>14 6 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 7 2 4 -1.0</_><_>14 7 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 7 2 4 -1.0</_><_>14 7 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 2 4 -1.0</_><_>13 0 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 2 -1.0</_><_>5 7 3 1 2.0</_><_>8 8 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 10 2 2 -1.0</_><_>5 10 1 1 2.0</_><_>6 11 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 2 4 -1.0</_><_>4 9 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 8 15 -1.0</_><_>4 6 8 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 2 3 -1.0</_><_>3 5 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 1 2 -1.0</_><_>2 5 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 2 10 -1.0</_><_>0 3 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 0 3 7 -1.0</_><_>7 0 1 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 2 2 -1.0</_><_>11 5 1 1 2.0</_><_>12 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 1 9 -1.0</_><_>1 8 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 12 4 -1.0</_><_>1 7 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 8 6 -1.0</_><_>4 9 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 8 6 -1.0</_><_>3 7 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 6 7 -1.0</_><_>4 8 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 1 4 -1.0</_><_>0 8 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 3 -1.0</_><_>0 3 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 6 3 -1.0</_><_>12 5 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 3 14 -1.0</_><_>11 0 1 14 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 3 7 -1.0</_><_>10 6 1 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 6 8 -1.0</_><_>12 6 2 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 3 -1.0</_><_>0 3 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 12 10 -1.0</_><_>3 2 6 5 2.0</_><_>9 7 6 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 13 6 -1.0</_><_>0 10 13 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 1 4 -1.0</_><_>9 8 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 10 10 4 -1.0</_><_>1 10 10 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 9 2 3 -1.0</_><_>14 10 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 0 3 4 -1.0</_><_>6 0 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 7 -1.0</_><_>0 4 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 3 6 3 -1.0</_><_>6 3 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 9 6 -1.0</_><_>4 2 9 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 0 1 3 -1.0</_><_>15 1 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 6 13 -1.0</_><_>6 2 3 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 16 4 -1.0</_><_>0 8 8 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 3 2 -1.0</_><_>11 7 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 6 3 6 -1.0</_><_>13 8 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 4 2 12 -1.0</_><_>14 8 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 3 2 -1.0</_><_>5 7 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 4 2 -1.0</_><_>5 6 2 1 2.0</_><_>7 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 12 4 4 -1.0</_><_>6 12 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 12 4 4 -1.0</_><_>7 12 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 12 5 3 -1.0</_><_>10 13 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 7 10 -1.0</_><_>0 4 7 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 9 8 -1.0</_><_>4 6 9 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 14 9 -1.0</_><_>1 10 14 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 11 5 3 -1.0</_><_>8 12 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 0 9 9 -1.0</_><_>6 3 9 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 0 1 3 -1.0</_><_>15 1 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 6 8 -1.0</_><_>7 6 3 4 2.0</_><_>10 10 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 2 2 -1.0</_><_>10 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 4 2 4 -1.0</_><_>8 4 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 3 7 -1.0</_><_>7 7 1 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 4 4 6 -1.0</_><_>11 6 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 15 6 -1.0</_><_>6 4 5 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 16 12 -1.0</_><_>0 6 16 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 15 3 -1.0</_><_>6 7 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 5 -1.0</_><_>0 4 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 2 3 -1.0</_><_>9 7 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 9 4 -1.0</_><_>4 8 9 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 4 5 -1.0</_><_>10 5 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 9 6 3 -1.0</_><_>12 10 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 6 2 -1.0</_><_>6 7 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 15 4 -1.0</_><_>5 5 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 5 3 -1.0</_><_>6 6 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 10 4 2 -1.0</_><_>12 10 2 1 2.0</_><_>14 11 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 2 2 -1.0</_><_>3 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 4 -1.0</_><_>0 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 9 1 -1.0</_><_>10 5 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 10 11 -1.0</_><_>3 4 5 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 2 9 -1.0</_><_>7 5 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 10 6 4 -1.0</_><_>1 10 3 2 2.0</_><_>4 12 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 3 3 -1.0</_><_>4 8 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 7 -1.0</_><_>14 2 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 10 4 -1.0</_><_>3 8 5 2 2.0</_><_>8 10 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 2 -1.0</_><_>5 7 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 3 4 -1.0</_><_>5 6 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 2 4 -1.0</_><_>6 4 1 2 2.0</_><_>7 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 4 1 -1.0</_><_>9 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 2 12 -1.0</_><_>14 4 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 0 6 7 -1.0</_><_>8 0 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 9 3 6 -1.0</_><_>7 9 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 14 3 -1.0</_><_>0 8 14 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 2 6 -1.0</_><_>1 8 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 1 2 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 13 2 -1.0</_><_>2 8 13 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 12 9 -1.0</_><_>0 5 12 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 4 -1.0</_><_>0 4 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 1 4 -1.0</_><_>0 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 2 12 -1.0</_><_>14 4 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 2 9 -1.0</_><_>13 4 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 0 6 2 -1.0</_><_>8 0 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 3 10 -1.0</_><_>14 5 1 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 5 6 -1.0</_><_>6 9 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 3 6 9 -1.0</_><_>6 6 2 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 14 6 -1.0</_><_>2 6 7 3 2.0</_><_>9 9 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 9 2 3 -1.0</_><_>10 10 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 12 2 2 -1.0</_><_>3 12 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 4 11 -1.0</_><_>10 5 2 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 4 5 9 -1.0</_><_>11 7 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 2 2 -1.0</_><_>3 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 3 -1.0</_><_>2 6 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 3 12 -1.0</_><_>3 8 1 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 7 3 -1.0</_><_>9 9 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 6 3 6 -1.0</_><_>14 8 1 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 7 6 -1.0</_><_>1 8 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 10 3 -1.0</_><_>4 7 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 12 -1.0</_><_>0 8 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 4 15 -1.0</_><_>0 6 4 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 1 8 -1.0</_><_>0 0 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 12 -1.0</_><_>10 5 6 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 3 4 -1.0</_><_>9 9 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 12 2 2 -1.0</_><_>3 12 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 2 2 2 -1.0</_><_>13 2 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 3 4 -1.0</_><_>7 5 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 8 -1.0</_><_>0 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 4 6 -1.0</_><_>0 7 2 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 8 3 -1.0</_><_>2 7 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 5 3 -1.0</_><_>6 6 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 6 9 -1.0</_><_>5 7 2 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 4 15 -1.0</_><_>5 5 4 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 12 10 2 -1.0</_><_>5 12 5 1 2.0</_><_>10 13 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 10 7 -1.0</_><_>4 4 5 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 9 3 -1.0</_><_>5 4 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 8 3 -1.0</_><_>3 9 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 12 10 4 -1.0</_><_>6 12 5 2 2.0</_><_>11 14 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 3 2 -1.0</_><_>4 1 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 3 6 11 -1.0</_><_>8 3 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 1 3 -1.0</_><_>5 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 1 3 -1.0</_><_>5 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 6 4 -1.0</_><_>5 2 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 8 5 -1.0</_><_>0 1 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 12 3 -1.0</_><_>2 1 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 2 2 -1.0</_><_>0 3 1 1 2.0</_><_>1 4 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 7 6 -1.0</_><_>3 10 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 8 3 -1.0</_><_>6 7 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 8 -1.0</_><_>14 1 1 4 2.0</_><_>15 5 1 4 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>15 3 1 9 -1.0</_><_>15 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 8 1 6 -1.0</_><_>13 10 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 11 3 3 -1.0</_><_>11 12 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 3 3 -1.0</_><_>3 1 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 11 2 3 -1.0</_><_>6 12 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 9 6 -1.0</_><_>5 10 9 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 10 6 -1.0</_><_>0 7 5 3 2.0</_><_>5 10 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 2 -1.0</_><_>7 7 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 3 9 -1.0</_><_>0 6 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 2 3 -1.0</_><_>1 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 15 6 -1.0</_><_>6 6 5 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 8 -1.0</_><_>12 5 2 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 13 -1.0</_><_>0 2 1 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 4 3 -1.0</_><_>6 8 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 3 2 -1.0</_><_>10 8 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 5 1 6 -1.0</_><_>15 7 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 4 3 -1.0</_><_>2 8 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 14 6 -1.0</_><_>2 10 14 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 4 6 -1.0</_><_>4 10 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 3 5 12 -1.0</_><_>6 7 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 8 6 -1.0</_><_>2 9 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 3 6 -1.0</_><_>2 5 1 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 0 5 4 -1.0</_><_>8 0 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 3 3 -1.0</_><_>8 7 1 1 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>5 0 7 6 -1.0</_><_>5 2 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 0 10 8 -1.0</_><_>4 0 10 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 3 9 -1.0</_><_>8 8 1 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 4 2 -1.0</_><_>6 7 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 11 5 3 -1.0</_><_>1 12 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 6 12 -1.0</_><_>2 2 2 12 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 12 2 4 -1.0</_><_>14 12 1 2 2.0</_><_>15 14 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 3 15 -1.0</_><_>1 6 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 4 6 -1.0</_><_>2 11 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 15 3 -1.0</_><_>6 6 5 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 4 2 -1.0</_><_>6 6 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 9 6 -1.0</_><_>6 7 9 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 12 6 -1.0</_><_>2 6 6 3 2.0</_><_>8 9 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 6 5 -1.0</_><_>2 6 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 9 2 6 -1.0</_><_>5 11 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 7 1 2 -1.0</_><_>12 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 7 3 3 -1.0</_><_>13 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 1 9 -1.0</_><_>0 8 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 1 9 -1.0</_><_>0 8 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 6 6 -1.0</_><_>6 0 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 6 3 -1.0</_><_>2 6 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 3 3 -1.0</_><_>0 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 1 9 -1.0</_><_>2 7 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 1 6 12 -1.0</_><_>6 1 6 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 4 2 -1.0</_><_>2 1 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 6 -1.0</_><_>15 6 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 11 10 -1.0</_><_>4 0 11 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 12 8 -1.0</_><_>1 8 12 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 12 4 4 -1.0</_><_>9 12 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 12 4 -1.0</_><_>5 4 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 3 3 4 -1.0</_><_>5 3 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 6 1 -1.0</_><_>0 7 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 2 3 -1.0</_><_>3 7 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 2 1 -1.0</_><_>4 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 12 4 -1.0</_><_>0 3 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 9 2 6 -1.0</_><_>10 9 1 3 2.0</_><_>11 12 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 4 9 -1.0</_><_>10 4 2 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 8 3 -1.0</_><_>4 1 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 3 1 9 -1.0</_><_>15 6 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 4 2 4 -1.0</_><_>13 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 5 6 -1.0</_><_>7 10 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 7 1 2 -1.0</_><_>12 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 9 2 3 -1.0</_><_>14 10 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 6 4 -1.0</_><_>9 6 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 6 12 -1.0</_><_>10 4 3 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 11 7 3 -1.0</_><_>2 12 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 4 -1.0</_><_>3 6 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 9 12 -1.0</_><_>10 4 3 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 2 3 5 -1.0</_><_>11 2 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 6 -1.0</_><_>0 2 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 6 5 -1.0</_><_>5 8 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 12 4 2 -1.0</_><_>2 12 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 9 4 1 -1.0</_><_>5 9 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 2 14 -1.0</_><_>3 0 2 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 12 8 -1.0</_><_>0 1 6 4 2.0</_><_>6 5 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 14 6 2 -1.0</_><_>8 14 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 10 5 4 -1.0</_><_>5 10 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 9 4 4 -1.0</_><_>8 9 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 2 2 -1.0</_><_>12 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 10 7 3 -1.0</_><_>3 11 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 2 10 -1.0</_><_>12 0 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 4 5 9 -1.0</_><_>11 7 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 12 6 3 -1.0</_><_>1 12 3 3 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>8 11 3 3 -1.0</_><_>8 12 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 0 10 12 -1.0</_><_>4 4 10 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 2 7 -1.0</_><_>9 7 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 6 15 -1.0</_><_>2 5 2 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 7 8 1 -1.0</_><_>8 7 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 14 8 2 -1.0</_><_>5 14 8 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 3 15 -1.0</_><_>13 6 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 4 6 -1.0</_><_>12 5 2 6 2.0</_></rects><tilted>0</tilted></_>
   </features>
 </cascade>
 </opencv_storage>

@@ -341,3684 +341,3693 @@
       </weakClassifiers></_>
     <!-- stage 4 -->
     <_>
-      <maxWeakCount>33</maxWeakCount>
-      <stageThreshold>-1.74425423</stageThreshold>
+      <maxWeakCount>35</maxWeakCount>
+      <stageThreshold>-1.79421341</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 99 -0.356070101</internalNodes>
-          <leafValues>0.829169571 -0.707234919</leafValues></_>
+          <internalNodes>0 -1 99 -0.355029792</internalNodes>
+          <leafValues>0.829411983 -0.707786918</leafValues></_>
         <_>
-          <internalNodes>0 -1 100 0.025239408</internalNodes>
-          <leafValues>-0.446022213 0.540366113</leafValues></_>
+          <internalNodes>0 -1 100 0.0254935175</internalNodes>
+          <leafValues>-0.444689482 0.538615108</leafValues></_>
         <_>
-          <internalNodes>0 -1 101 -0.00991516747</internalNodes>
-          <leafValues>0.325024843 -0.342398733</leafValues></_>
+          <internalNodes>0 -1 101 -0.00982138421</internalNodes>
+          <leafValues>0.327605516 -0.346758664</leafValues></_>
         <_>
-          <internalNodes>0 -1 102 -0.0154564399</internalNodes>
-          <leafValues>0.210244745 -0.339734554</leafValues></_>
+          <internalNodes>0 -1 102 -0.0150254294</internalNodes>
+          <leafValues>0.209481865 -0.338516086</leafValues></_>
         <_>
-          <internalNodes>0 -1 103 -0.00606246293</internalNodes>
-          <leafValues>0.400410742 -0.148447618</leafValues></_>
+          <internalNodes>0 -1 103 -0.00587600935</internalNodes>
+          <leafValues>0.388184488 -0.149148911</leafValues></_>
         <_>
-          <internalNodes>0 -1 104 -0.0128321145</internalNodes>
-          <leafValues>-0.561524749 0.0951508433</leafValues></_>
+          <internalNodes>0 -1 104 -0.0146135082</internalNodes>
+          <leafValues>-0.613988936 0.0901290551</leafValues></_>
         <_>
-          <internalNodes>0 -1 105 -0.00733499322</internalNodes>
-          <leafValues>0.539167821 -0.0965499356</leafValues></_>
+          <internalNodes>0 -1 105 -0.00722671021</internalNodes>
+          <leafValues>0.538871527 -0.101136252</leafValues></_>
         <_>
-          <internalNodes>0 -1 106 0.132616132</internalNodes>
-          <leafValues>0.098681815 -0.481097788</leafValues></_>
+          <internalNodes>0 -1 106 0.127061546</internalNodes>
+          <leafValues>0.104282595 -0.486913651</leafValues></_>
         <_>
-          <internalNodes>0 -1 107 -0.000438523944</internalNodes>
-          <leafValues>0.240802675 -0.200753883</leafValues></_>
+          <internalNodes>0 -1 107 -0.000442435266</internalNodes>
+          <leafValues>0.238506377 -0.198167562</leafValues></_>
         <_>
-          <internalNodes>0 -1 108 -0.000517075183</internalNodes>
-          <leafValues>0.284603029 -0.153722182</leafValues></_>
+          <internalNodes>0 -1 108 -0.00052515103</internalNodes>
+          <leafValues>0.286877096 -0.153377742</leafValues></_>
         <_>
-          <internalNodes>0 -1 109 -0.0746823549</internalNodes>
-          <leafValues>0.505465508 -0.0846830755</leafValues></_>
+          <internalNodes>0 -1 109 -0.0802948922</internalNodes>
+          <leafValues>0.556145906 -0.0778709948</leafValues></_>
         <_>
-          <internalNodes>0 -1 110 -0.00529239699</internalNodes>
-          <leafValues>-0.500291765 0.0912492201</leafValues></_>
+          <internalNodes>0 -1 110 0.283415377</internalNodes>
+          <leafValues>0.0927735493 -0.458698034</leafValues></_>
         <_>
-          <internalNodes>0 -1 111 0.284519225</internalNodes>
-          <leafValues>0.0846952051 -0.484203339</leafValues></_>
+          <internalNodes>0 -1 111 -0.025132006</internalNodes>
+          <leafValues>-0.599312901 0.0653301775</leafValues></_>
         <_>
-          <internalNodes>0 -1 112 -0.0894401222</internalNodes>
-          <leafValues>-0.463583827 0.0859183446</leafValues></_>
+          <internalNodes>0 -1 112 -0.0886822045</internalNodes>
+          <leafValues>-0.457261503 0.0819370449</leafValues></_>
         <_>
-          <internalNodes>0 -1 113 0.0102226222</internalNodes>
-          <leafValues>-0.0900495052 0.50524199</leafValues></_>
+          <internalNodes>0 -1 113 0.014472709</internalNodes>
+          <leafValues>-0.0745781511 0.569294035</leafValues></_>
         <_>
-          <internalNodes>0 -1 114 -0.00558553729</internalNodes>
-          <leafValues>0.208898991 -0.179601178</leafValues></_>
+          <internalNodes>0 -1 114 -0.00288733328</internalNodes>
+          <leafValues>-0.570532322 0.0759709254</leafValues></_>
         <_>
-          <internalNodes>0 -1 115 -0.023598291</internalNodes>
-          <leafValues>-0.535118282 0.0675544515</leafValues></_>
+          <internalNodes>0 -1 115 -0.00553404307</internalNodes>
+          <leafValues>0.200929016 -0.198359042</leafValues></_>
         <_>
-          <internalNodes>0 -1 116 0.0063534705</internalNodes>
-          <leafValues>0.0573681332 -0.526751161</leafValues></_>
+          <internalNodes>0 -1 116 0.00641327444</internalNodes>
+          <leafValues>0.0598428436 -0.5045349</leafValues></_>
         <_>
-          <internalNodes>0 -1 117 -0.00474500656</internalNodes>
-          <leafValues>0.143947154 -0.211152598</leafValues></_>
+          <internalNodes>0 -1 117 -0.00470048282</internalNodes>
+          <leafValues>0.143851385 -0.205812216</leafValues></_>
         <_>
-          <internalNodes>0 -1 118 0.00965776574</internalNodes>
-          <leafValues>-0.10521128 0.337439209</leafValues></_>
+          <internalNodes>0 -1 118 0.00962597504</internalNodes>
+          <leafValues>-0.111845784 0.361978859</leafValues></_>
         <_>
-          <internalNodes>0 -1 119 0.00468569389</internalNodes>
-          <leafValues>0.0711555406 -0.527414739</leafValues></_>
+          <internalNodes>0 -1 119 0.00468196254</internalNodes>
+          <leafValues>0.068182312 -0.510051012</leafValues></_>
         <_>
-          <internalNodes>0 -1 120 -0.000425452687</internalNodes>
-          <leafValues>0.21798712 -0.14867644</leafValues></_>
+          <internalNodes>0 -1 120 -0.000590318814</internalNodes>
+          <leafValues>0.225518227 -0.12540029</leafValues></_>
         <_>
-          <internalNodes>0 -1 121 -0.00310718361</internalNodes>
-          <leafValues>-0.562948823 0.061268311</leafValues></_>
+          <internalNodes>0 -1 121 -0.00493568089</internalNodes>
+          <leafValues>-0.415864289 0.0677002072</leafValues></_>
         <_>
-          <internalNodes>0 -1 122 0.00232974673</internalNodes>
-          <leafValues>-0.156938553 0.195827097</leafValues></_>
+          <internalNodes>0 -1 122 -0.00043100433</internalNodes>
+          <leafValues>0.255003989 -0.163154766</leafValues></_>
         <_>
-          <internalNodes>0 -1 123 -0.0012866559</internalNodes>
-          <leafValues>0.275179833 -0.105785646</leafValues></_>
+          <internalNodes>0 -1 123 0.00815110374</internalNodes>
+          <leafValues>-0.145609885 0.211660549</leafValues></_>
         <_>
-          <internalNodes>0 -1 124 0.000431979628</internalNodes>
-          <leafValues>-0.135924011 0.216808081</leafValues></_>
+          <internalNodes>0 -1 124 -0.000698572374</internalNodes>
+          <leafValues>0.230438143 -0.11149653</leafValues></_>
         <_>
-          <internalNodes>0 -1 125 -0.0206134729</internalNodes>
-          <leafValues>0.397995174 -0.0656993836</leafValues></_>
+          <internalNodes>0 -1 125 -0.000987652806</internalNodes>
+          <leafValues>0.192241848 -0.132206291</leafValues></_>
         <_>
-          <internalNodes>0 -1 126 -0.00200441643</internalNodes>
-          <leafValues>0.234878361 -0.103080355</leafValues></_>
+          <internalNodes>0 -1 126 -0.0117883384</internalNodes>
+          <leafValues>-0.709030867 0.0351375677</leafValues></_>
         <_>
-          <internalNodes>0 -1 127 -0.0141996434</internalNodes>
-          <leafValues>-0.450895816 0.0561288148</leafValues></_>
+          <internalNodes>0 -1 127 0.000511348946</internalNodes>
+          <leafValues>-0.133039102 0.183819503</leafValues></_>
         <_>
-          <internalNodes>0 -1 128 0.138743043</internalNodes>
-          <leafValues>0.0211978387 -1</leafValues></_>
+          <internalNodes>0 -1 128 -0.0206695776</internalNodes>
+          <leafValues>0.37911275 -0.0671883076</leafValues></_>
         <_>
-          <internalNodes>0 -1 129 -0.00545945065</internalNodes>
-          <leafValues>0.116761163 -0.226151824</leafValues></_>
+          <internalNodes>0 -1 129 -0.00495971553</internalNodes>
+          <leafValues>0.124679692 -0.218705446</leafValues></_>
         <_>
-          <internalNodes>0 -1 130 -0.00267965067</internalNodes>
-          <leafValues>-0.274696976 0.0912988409</leafValues></_>
+          <internalNodes>0 -1 130 -0.000992363086</internalNodes>
+          <leafValues>0.213868499 -0.118308283</leafValues></_>
         <_>
-          <internalNodes>0 -1 131 0.00580336526</internalNodes>
-          <leafValues>-0.104473159 0.230757132</leafValues></_>
+          <internalNodes>0 -1 131 -0.00333087938</internalNodes>
+          <leafValues>-0.798305333 0.0301783215</leafValues></_>
+        <_>
+          <internalNodes>0 -1 132 -0.0141691305</internalNodes>
+          <leafValues>-0.432996094 0.047572542</leafValues></_>
+        <_>
+          <internalNodes>0 -1 133 0.138281494</internalNodes>
+          <leafValues>0.0209979527 -1</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 5 -->
     <_>
-      <maxWeakCount>50</maxWeakCount>
-      <stageThreshold>-1.77492225</stageThreshold>
+      <maxWeakCount>49</maxWeakCount>
+      <stageThreshold>-1.7251358</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 132 -0.729933023</internalNodes>
-          <leafValues>0.79548943 -0.635441959</leafValues></_>
+          <internalNodes>0 -1 134 -0.725667834</internalNodes>
+          <leafValues>0.797309697 -0.639088333</leafValues></_>
         <_>
-          <internalNodes>0 -1 133 -0.0603948906</internalNodes>
-          <leafValues>0.363773316 -0.502806485</leafValues></_>
+          <internalNodes>0 -1 135 -0.0603839904</internalNodes>
+          <leafValues>0.363428324 -0.501808882</leafValues></_>
         <_>
-          <internalNodes>0 -1 134 -0.00554062333</internalNodes>
-          <leafValues>0.428757757 -0.229878694</leafValues></_>
+          <internalNodes>0 -1 136 -0.00554259121</internalNodes>
+          <leafValues>0.429745585 -0.230985567</leafValues></_>
         <_>
-          <internalNodes>0 -1 135 -0.00922048744</internalNodes>
-          <leafValues>0.337123007 -0.234550491</leafValues></_>
+          <internalNodes>0 -1 137 -0.0101268403</internalNodes>
+          <leafValues>0.334938556 -0.225627258</leafValues></_>
         <_>
-          <internalNodes>0 -1 136 0.000889364164</internalNodes>
-          <leafValues>-0.322530687 0.189909682</leafValues></_>
+          <internalNodes>0 -1 138 0.00132780825</internalNodes>
+          <leafValues>-0.298330069 0.201975867</leafValues></_>
         <_>
-          <internalNodes>0 -1 137 -0.66731298</internalNodes>
-          <leafValues>0.578813672 -0.0933662355</leafValues></_>
+          <internalNodes>0 -1 139 -0.66705668</internalNodes>
+          <leafValues>0.584222198 -0.0923381746</leafValues></_>
         <_>
-          <internalNodes>0 -1 138 -0.00989511982</internalNodes>
-          <leafValues>0.419465423 -0.0958585441</leafValues></_>
+          <internalNodes>0 -1 140 -0.00852226466</internalNodes>
+          <leafValues>0.394538015 -0.103771314</leafValues></_>
         <_>
-          <internalNodes>0 -1 139 0.00908877887</internalNodes>
-          <leafValues>-0.0914509743 0.507789552</leafValues></_>
+          <internalNodes>0 -1 141 0.0109970495</internalNodes>
+          <leafValues>-0.0758830607 0.519670248</leafValues></_>
         <_>
-          <internalNodes>0 -1 140 -0.000169857463</internalNodes>
-          <leafValues>-0.188027486 0.226912975</leafValues></_>
+          <internalNodes>0 -1 142 -0.0196973328</internalNodes>
+          <leafValues>-0.577469349 0.0804039165</leafValues></_>
         <_>
-          <internalNodes>0 -1 141 -0.00989588164</internalNodes>
-          <leafValues>0.323991627 -0.111936934</leafValues></_>
+          <internalNodes>0 -1 143 0.00113147451</internalNodes>
+          <leafValues>-0.150554046 0.258100718</leafValues></_>
         <_>
-          <internalNodes>0 -1 142 -0.0188075956</internalNodes>
-          <leafValues>-0.550817549 0.0752971098</leafValues></_>
+          <internalNodes>0 -1 144 -0.0488592312</internalNodes>
+          <leafValues>0.609523177 -0.0569668747</leafValues></_>
         <_>
-          <internalNodes>0 -1 143 0.0280948244</internalNodes>
-          <leafValues>0.0665745661 -0.504489183</leafValues></_>
+          <internalNodes>0 -1 145 0.00489643682</internalNodes>
+          <leafValues>-0.124636471 0.259741992</leafValues></_>
         <_>
-          <internalNodes>0 -1 144 0.0127548147</internalNodes>
-          <leafValues>-0.112837233 0.338878691</leafValues></_>
+          <internalNodes>0 -1 146 -0.000244512281</internalNodes>
+          <leafValues>-0.179507449 0.195992246</leafValues></_>
         <_>
-          <internalNodes>0 -1 145 0.000960479956</internalNodes>
-          <leafValues>-0.140798539 0.252293348</leafValues></_>
+          <internalNodes>0 -1 147 -0.00963758491</internalNodes>
+          <leafValues>0.30770129 -0.102805972</leafValues></_>
         <_>
-          <internalNodes>0 -1 146 -0.0471706092</internalNodes>
-          <leafValues>0.593015194 -0.0577228777</leafValues></_>
+          <internalNodes>0 -1 148 0.0282058325</internalNodes>
+          <leafValues>0.072584033 -0.487919331</leafValues></_>
         <_>
-          <internalNodes>0 -1 147 0.063023828</internalNodes>
-          <leafValues>0.043546088 -0.845922291</leafValues></_>
+          <internalNodes>0 -1 149 0.00844787527</internalNodes>
+          <leafValues>-0.119633816 0.286480099</leafValues></_>
         <_>
-          <internalNodes>0 -1 148 0.00512238545</internalNodes>
-          <leafValues>-0.131743804 0.236562982</leafValues></_>
+          <internalNodes>0 -1 150 0.116989896</internalNodes>
+          <leafValues>0.0796503723 -0.432713687</leafValues></_>
         <_>
-          <internalNodes>0 -1 149 0.094159171</internalNodes>
-          <leafValues>0.0561018772 -0.566693604</leafValues></_>
+          <internalNodes>0 -1 151 0.0949799195</internalNodes>
+          <leafValues>0.0452043302 -0.563007593</leafValues></_>
         <_>
-          <internalNodes>0 -1 150 0.0155051202</internalNodes>
-          <leafValues>0.0866163447 -0.329691231</leafValues></_>
+          <internalNodes>0 -1 152 0.0181933064</internalNodes>
+          <leafValues>0.0790475011 -0.357084304</leafValues></_>
         <_>
-          <internalNodes>0 -1 151 0.000942223007</internalNodes>
-          <leafValues>-0.303480566 0.103032634</leafValues></_>
+          <internalNodes>0 -1 153 -0.0286880992</internalNodes>
+          <leafValues>-0.591712475 0.0472584441</leafValues></_>
         <_>
-          <internalNodes>0 -1 152 -0.00183471758</internalNodes>
-          <leafValues>0.354552805 -0.0728153512</leafValues></_>
+          <internalNodes>0 -1 154 -0.0105415341</internalNodes>
+          <leafValues>0.256946951 -0.115675986</leafValues></_>
         <_>
-          <internalNodes>0 -1 153 -0.0922452062</internalNodes>
-          <leafValues>-0.156059399 0.164576873</leafValues></_>
+          <internalNodes>0 -1 155 -0.276864171</internalNodes>
+          <leafValues>-0.861358702 0.0331712291</leafValues></_>
         <_>
-          <internalNodes>0 -1 154 -0.0109594744</internalNodes>
-          <leafValues>0.255209655 -0.112717606</leafValues></_>
+          <internalNodes>0 -1 156 -0.00653554732</internalNodes>
+          <leafValues>0.314155102 -0.0920502916</leafValues></_>
         <_>
-          <internalNodes>0 -1 155 -0.00229868479</internalNodes>
-          <leafValues>0.230756968 -0.106828213</leafValues></_>
+          <internalNodes>0 -1 157 -0.0883255303</internalNodes>
+          <leafValues>-0.602388918 0.0454842858</leafValues></_>
         <_>
-          <internalNodes>0 -1 156 -0.0222086683</internalNodes>
-          <leafValues>0.250267535 -0.118006855</leafValues></_>
+          <internalNodes>0 -1 158 -0.246604621</internalNodes>
+          <leafValues>-0.687000632 0.0322052948</leafValues></_>
         <_>
-          <internalNodes>0 -1 157 -0.104362644</internalNodes>
-          <leafValues>-0.397871166 0.071959883</leafValues></_>
+          <internalNodes>0 -1 159 0.00249933312</internalNodes>
+          <leafValues>-0.14733617 0.185879618</leafValues></_>
         <_>
-          <internalNodes>0 -1 158 0.0741824508</internalNodes>
-          <leafValues>0.0404717326 -0.54133755</leafValues></_>
+          <internalNodes>0 -1 160 0.0115967365</internalNodes>
+          <leafValues>0.0988201275 -0.238617912</leafValues></_>
         <_>
-          <internalNodes>0 -1 159 -0.0710340142</internalNodes>
-          <leafValues>-0.658472538 0.0331946984</leafValues></_>
+          <internalNodes>0 -1 161 0.0253206193</internalNodes>
+          <leafValues>-0.0662394091 0.420161009</leafValues></_>
         <_>
-          <internalNodes>0 -1 160 -0.0109034497</internalNodes>
-          <leafValues>0.245529324 -0.104098037</leafValues></_>
+          <internalNodes>0 -1 162 0.00317711686</internalNodes>
+          <leafValues>0.0587993674 -0.394298404</leafValues></_>
         <_>
-          <internalNodes>0 -1 161 -0.0296479911</internalNodes>
-          <leafValues>-0.601564169 0.0454828776</leafValues></_>
+          <internalNodes>0 -1 163 0.0730746686</internalNodes>
+          <leafValues>0.0440345071 -0.518332243</leafValues></_>
         <_>
-          <internalNodes>0 -1 162 0.0195846278</internalNodes>
-          <leafValues>-0.0763916373 0.349787623</leafValues></_>
+          <internalNodes>0 -1 164 0.00284739817</internalNodes>
+          <leafValues>-0.0793341175 0.273357719</leafValues></_>
         <_>
-          <internalNodes>0 -1 163 0.00299771596</internalNodes>
-          <leafValues>0.0619942434 -0.40855366</leafValues></_>
+          <internalNodes>0 -1 165 -0.00199710834</internalNodes>
+          <leafValues>0.206243202 -0.0981206223</leafValues></_>
         <_>
-          <internalNodes>0 -1 164 -0.0808928385</internalNodes>
-          <leafValues>-0.545824111 0.0380832627</leafValues></_>
+          <internalNodes>0 -1 166 -0.00584373577</internalNodes>
+          <leafValues>-0.525557339 0.0411237068</leafValues></_>
         <_>
-          <internalNodes>0 -1 165 0.156964675</internalNodes>
-          <leafValues>0.0374160856 -0.551846445</leafValues></_>
+          <internalNodes>0 -1 167 0.104087546</internalNodes>
+          <leafValues>-0.0372725651 0.694614828</leafValues></_>
         <_>
-          <internalNodes>0 -1 166 0.00707408041</internalNodes>
-          <leafValues>-0.0906277373 0.246034071</leafValues></_>
+          <internalNodes>0 -1 168 -0.0737516284</internalNodes>
+          <leafValues>-0.649170637 0.0383593813</leafValues></_>
         <_>
-          <internalNodes>0 -1 167 0.00102912181</internalNodes>
-          <leafValues>-0.10918922 0.192793295</leafValues></_>
+          <internalNodes>0 -1 169 0.00200178334</internalNodes>
+          <leafValues>0.0260592941 -0.691092432</leafValues></_>
         <_>
-          <internalNodes>0 -1 168 0.0116228079</internalNodes>
-          <leafValues>0.0385135375 -0.530997813</leafValues></_>
+          <internalNodes>0 -1 170 -0.00770199765</internalNodes>
+          <leafValues>0.274630964 -0.0840028748</leafValues></_>
         <_>
-          <internalNodes>0 -1 169 0.000797336746</internalNodes>
-          <leafValues>-0.177353442 0.117989898</leafValues></_>
+          <internalNodes>0 -1 171 -0.210940406</internalNodes>
+          <leafValues>-0.635766923 0.0348106548</leafValues></_>
         <_>
-          <internalNodes>0 -1 170 -0.212192237</internalNodes>
-          <leafValues>-0.705607235 0.0282123815</leafValues></_>
+          <internalNodes>0 -1 172 0.30723232</internalNodes>
+          <leafValues>0.0242410675 -0.750626504</leafValues></_>
         <_>
-          <internalNodes>0 -1 171 -0.0279268082</internalNodes>
-          <leafValues>0.145521387 -0.15795368</leafValues></_>
+          <internalNodes>0 -1 173 -0.0147660431</internalNodes>
+          <leafValues>-0.377309471 0.057345219</leafValues></_>
         <_>
-          <internalNodes>0 -1 172 0.00148158439</internalNodes>
-          <leafValues>-0.122959472 0.174758926</leafValues></_>
+          <internalNodes>0 -1 174 9.94489747e-05</internalNodes>
+          <leafValues>-0.201753899 0.106594056</leafValues></_>
         <_>
-          <internalNodes>0 -1 173 -0.00785485469</internalNodes>
-          <leafValues>0.301989257 -0.0803286433</leafValues></_>
+          <internalNodes>0 -1 175 0.00199669227</internalNodes>
+          <leafValues>-0.114028059 0.215716481</leafValues></_>
         <_>
-          <internalNodes>0 -1 174 -0.245924726</internalNodes>
-          <leafValues>-0.65664047 0.0333139673</leafValues></_>
+          <internalNodes>0 -1 176 0.00119404099</internalNodes>
+          <leafValues>-0.149785697 0.147870272</leafValues></_>
         <_>
-          <internalNodes>0 -1 175 -0.0882911086</internalNodes>
-          <leafValues>-0.338707298 0.0541890487</leafValues></_>
+          <internalNodes>0 -1 177 -0.0458745398</internalNodes>
+          <leafValues>-0.716179311 0.032982897</leafValues></_>
         <_>
-          <internalNodes>0 -1 176 -0.00238992646</internalNodes>
-          <leafValues>-0.516567051 0.0378125794</leafValues></_>
+          <internalNodes>0 -1 178 -0.0120738633</internalNodes>
+          <leafValues>0.306173176 -0.0752610192</leafValues></_>
         <_>
-          <internalNodes>0 -1 177 -0.00725705922</internalNodes>
-          <leafValues>-0.405001909 0.047659494</leafValues></_>
+          <internalNodes>0 -1 179 0.00107880367</internalNodes>
+          <leafValues>-0.111896388 0.199299783</leafValues></_>
         <_>
-          <internalNodes>0 -1 178 0.063452974</internalNodes>
-          <leafValues>-0.0419207811 0.515940726</leafValues></_>
+          <internalNodes>0 -1 180 -0.00333023397</internalNodes>
+          <leafValues>0.183464885 -0.10304521</leafValues></_>
         <_>
-          <internalNodes>0 -1 179 0.167444274</internalNodes>
-          <leafValues>0.0701934248 -0.3625682</leafValues></_>
+          <internalNodes>0 -1 181 -0.0109766275</internalNodes>
+          <leafValues>-0.380588561 0.0504405536</leafValues></_>
         <_>
-          <internalNodes>0 -1 180 -0.240241736</internalNodes>
-          <leafValues>-0.763769686 0.0242795181</leafValues></_>
-        <_>
-          <internalNodes>0 -1 181 -0.000511164777</internalNodes>
-          <leafValues>0.14266023 -0.129709303</leafValues></_>
+          <internalNodes>0 -1 182 -0.127092421</internalNodes>
+          <leafValues>-0.555384219 0.0326514207</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 6 -->
     <_>
-      <maxWeakCount>72</maxWeakCount>
-      <stageThreshold>-1.70918834</stageThreshold>
+      <maxWeakCount>74</maxWeakCount>
+      <stageThreshold>-1.62239003</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 182 -0.526180327</internalNodes>
-          <leafValues>0.66784358 -0.557285011</leafValues></_>
+          <internalNodes>0 -1 183 -0.485424936</internalNodes>
+          <leafValues>0.617330074 -0.60473907</leafValues></_>
         <_>
-          <internalNodes>0 -1 183 -0.108957097</internalNodes>
-          <leafValues>0.317664266 -0.41863662</leafValues></_>
+          <internalNodes>0 -1 184 0.011572158</internalNodes>
+          <leafValues>-0.407848954 0.321092546</leafValues></_>
         <_>
-          <internalNodes>0 -1 184 0.00216182414</internalNodes>
-          <leafValues>-0.374079764 0.282315463</leafValues></_>
+          <internalNodes>0 -1 185 -0.0558292493</internalNodes>
+          <leafValues>0.392616361 -0.25844121</leafValues></_>
         <_>
-          <internalNodes>0 -1 185 -0.033192344</internalNodes>
-          <leafValues>0.508713543 -0.13787666</leafValues></_>
+          <internalNodes>0 -1 186 -0.0146001596</internalNodes>
+          <leafValues>0.253554165 -0.267064154</leafValues></_>
         <_>
-          <internalNodes>0 -1 186 0.0123875737</internalNodes>
-          <leafValues>-0.113307022 0.488848418</leafValues></_>
+          <internalNodes>0 -1 187 0.00552721042</internalNodes>
+          <leafValues>-0.1377507 0.387521386</leafValues></_>
         <_>
-          <internalNodes>0 -1 187 0.00251648808</internalNodes>
-          <leafValues>-0.15995717 0.287062705</leafValues></_>
+          <internalNodes>0 -1 188 0.00195227773</internalNodes>
+          <leafValues>-0.162558466 0.243552208</leafValues></_>
         <_>
-          <internalNodes>0 -1 188 0.117682427</internalNodes>
-          <leafValues>0.0653548092 -0.678484678</leafValues></_>
+          <internalNodes>0 -1 189 0.0110354237</internalNodes>
+          <leafValues>-0.0973530412 0.374204308</leafValues></_>
         <_>
-          <internalNodes>0 -1 189 -0.0134455357</internalNodes>
-          <leafValues>0.272823274 -0.153739244</leafValues></_>
+          <internalNodes>0 -1 190 -0.00565317599</internalNodes>
+          <leafValues>0.268698007 -0.133768499</leafValues></_>
         <_>
-          <internalNodes>0 -1 190 -0.00229388615</internalNodes>
-          <leafValues>0.181981131 -0.200426608</leafValues></_>
+          <internalNodes>0 -1 191 -0.00156085542</internalNodes>
+          <leafValues>0.164606303 -0.213410169</leafValues></_>
         <_>
-          <internalNodes>0 -1 191 -0.146766916</internalNodes>
-          <leafValues>-0.673135817 0.0452172272</leafValues></_>
+          <internalNodes>0 -1 192 0.0118454974</internalNodes>
+          <leafValues>0.0749151185 -0.460110754</leafValues></_>
         <_>
-          <internalNodes>0 -1 192 -0.0190012567</internalNodes>
-          <leafValues>-0.741228521 0.0338269807</leafValues></_>
+          <internalNodes>0 -1 193 -0.147292674</internalNodes>
+          <leafValues>-0.631599426 0.049747657</leafValues></_>
         <_>
-          <internalNodes>0 -1 193 -0.00626023207</internalNodes>
-          <leafValues>0.320539296 -0.0983815789</leafValues></_>
+          <internalNodes>0 -1 194 0.14056474</internalNodes>
+          <leafValues>0.0617818311 -0.548432708</leafValues></_>
         <_>
-          <internalNodes>0 -1 194 0.0072216047</internalNodes>
-          <leafValues>-0.0603968911 0.450842947</leafValues></_>
+          <internalNodes>0 -1 195 0.121273726</internalNodes>
+          <leafValues>0.055929441 -0.575980961</leafValues></_>
         <_>
-          <internalNodes>0 -1 195 0.00531664118</internalNodes>
-          <leafValues>-0.153900236 0.213021576</leafValues></_>
+          <internalNodes>0 -1 196 -0.00852099434</internalNodes>
+          <leafValues>0.296377182 -0.102560312</leafValues></_>
         <_>
-          <internalNodes>0 -1 196 -0.249778092</internalNodes>
-          <leafValues>-0.785047114 0.0383326896</leafValues></_>
+          <internalNodes>0 -1 197 0.139627919</internalNodes>
+          <leafValues>0.0731070489 -0.429665983</leafValues></_>
         <_>
-          <internalNodes>0 -1 197 -0.000882890541</internalNodes>
-          <leafValues>0.264309078 -0.103182063</leafValues></_>
+          <internalNodes>0 -1 198 -0.0155251697</internalNodes>
+          <leafValues>0.153382346 -0.184215173</leafValues></_>
         <_>
-          <internalNodes>0 -1 198 0.0404098704</internalNodes>
-          <leafValues>-0.0915749669 0.297111928</leafValues></_>
+          <internalNodes>0 -1 199 -0.00631365227</internalNodes>
+          <leafValues>0.201226994 -0.141893104</leafValues></_>
         <_>
-          <internalNodes>0 -1 199 -0.110259578</internalNodes>
-          <leafValues>-0.656290174 0.0411057286</leafValues></_>
+          <internalNodes>0 -1 200 0.0882355869</internalNodes>
+          <leafValues>-0.0664075539 0.477976114</leafValues></_>
         <_>
-          <internalNodes>0 -1 200 0.138254791</internalNodes>
-          <leafValues>0.0508460552 -0.490751445</leafValues></_>
+          <internalNodes>0 -1 201 -0.00279170158</internalNodes>
+          <leafValues>0.303833634 -0.0875794366</leafValues></_>
         <_>
-          <internalNodes>0 -1 201 -0.0810581371</internalNodes>
-          <leafValues>-0.336087584 0.0737597123</leafValues></_>
+          <internalNodes>0 -1 202 0.00680548139</internalNodes>
+          <leafValues>-0.0592318773 0.436756521</leafValues></_>
         <_>
-          <internalNodes>0 -1 202 -0.0129339937</internalNodes>
-          <leafValues>0.176074594 -0.1374259</leafValues></_>
+          <internalNodes>0 -1 203 -0.0564262196</internalNodes>
+          <leafValues>-0.617560685 0.0467821658</leafValues></_>
         <_>
-          <internalNodes>0 -1 203 -0.066234678</internalNodes>
-          <leafValues>-0.599292934 0.0355340764</leafValues></_>
+          <internalNodes>0 -1 204 0.00504947454</internalNodes>
+          <leafValues>-0.143610299 0.173366398</leafValues></_>
         <_>
-          <internalNodes>0 -1 204 0.000131827677</internalNodes>
-          <leafValues>-0.284378171 0.0811070129</leafValues></_>
+          <internalNodes>0 -1 205 -0.165216058</internalNodes>
+          <leafValues>-0.732116342 0.0357894152</leafValues></_>
         <_>
-          <internalNodes>0 -1 205 0.00418195175</internalNodes>
-          <leafValues>-0.099087052 0.254618555</leafValues></_>
+          <internalNodes>0 -1 206 0.00217341958</internalNodes>
+          <leafValues>-0.187857568 0.14122197</leafValues></_>
         <_>
-          <internalNodes>0 -1 206 0.00201595249</internalNodes>
-          <leafValues>-0.110243216 0.247419193</leafValues></_>
+          <internalNodes>0 -1 207 0.0796008855</internalNodes>
+          <leafValues>0.0654164702 -0.368749231</leafValues></_>
         <_>
-          <internalNodes>0 -1 207 0.307064891</internalNodes>
-          <leafValues>0.0587791502 -0.493088037</leafValues></_>
+          <internalNodes>0 -1 208 -0.0679581612</internalNodes>
+          <leafValues>-0.63749963 0.0366517529</leafValues></_>
         <_>
-          <internalNodes>0 -1 208 -0.000653742696</internalNodes>
-          <leafValues>0.190833971 -0.122742258</leafValues></_>
+          <internalNodes>0 -1 209 -0.0589101389</internalNodes>
+          <leafValues>-0.639837265 0.0292026699</leafValues></_>
         <_>
-          <internalNodes>0 -1 209 0.0640798509</internalNodes>
-          <leafValues>0.0648902655 -0.369189233</leafValues></_>
+          <internalNodes>0 -1 210 -0.156153589</internalNodes>
+          <leafValues>-0.594128132 0.0334077328</leafValues></_>
         <_>
-          <internalNodes>0 -1 210 0.132250041</internalNodes>
-          <leafValues>0.057661742 -0.382284671</leafValues></_>
+          <internalNodes>0 -1 211 0.137463033</internalNodes>
+          <leafValues>0.0660079792 -0.382207662</leafValues></_>
         <_>
-          <internalNodes>0 -1 211 -0.00627347175</internalNodes>
-          <leafValues>0.208858341 -0.146341249</leafValues></_>
+          <internalNodes>0 -1 212 -0.00354450429</internalNodes>
+          <leafValues>0.236204863 -0.110770024</leafValues></_>
         <_>
-          <internalNodes>0 -1 212 0.0220129695</internalNodes>
-          <leafValues>-0.0834320635 0.274864733</leafValues></_>
+          <internalNodes>0 -1 213 -0.0286549442</internalNodes>
+          <leafValues>0.367204905 -0.0598445274</leafValues></_>
         <_>
-          <internalNodes>0 -1 213 -0.05428987</internalNodes>
-          <leafValues>-0.575875163 0.0437649228</leafValues></_>
+          <internalNodes>0 -1 214 -0.0407963805</internalNodes>
+          <leafValues>-0.605551064 0.0455520079</leafValues></_>
         <_>
-          <internalNodes>0 -1 214 0.00955726765</internalNodes>
-          <leafValues>-0.166262075 0.131070256</leafValues></_>
+          <internalNodes>0 -1 215 -0.150940627</internalNodes>
+          <leafValues>-0.645228982 0.0277200639</leafValues></_>
         <_>
-          <internalNodes>0 -1 215 0.00433539227</internalNodes>
-          <leafValues>0.0529871844 -0.397614002</leafValues></_>
+          <internalNodes>0 -1 216 0.0284724906</internalNodes>
+          <leafValues>0.0419906341 -0.49067542</leafValues></_>
         <_>
-          <internalNodes>0 -1 216 -0.526180327</internalNodes>
-          <leafValues>-0.237889454 0.0987788737</leafValues></_>
+          <internalNodes>0 -1 217 0.00182013516</internalNodes>
+          <leafValues>0.049608238 -0.403844416</leafValues></_>
         <_>
-          <internalNodes>0 -1 217 0.100741319</internalNodes>
-          <leafValues>-0.0717705488 0.326641828</leafValues></_>
+          <internalNodes>0 -1 218 -0.233866245</internalNodes>
+          <leafValues>-0.862765372 0.0197403058</leafValues></_>
         <_>
-          <internalNodes>0 -1 218 0.737613738</internalNodes>
-          <leafValues>0.0238967352 -0.932100534</leafValues></_>
+          <internalNodes>0 -1 219 -0.0143054388</internalNodes>
+          <leafValues>0.230801448 -0.0921912789</leafValues></_>
         <_>
-          <internalNodes>0 -1 219 0.0976418033</internalNodes>
-          <leafValues>0.0393319353 -0.440711677</leafValues></_>
+          <internalNodes>0 -1 220 0.104272917</internalNodes>
+          <leafValues>0.0253811534 -0.779499292</leafValues></_>
         <_>
-          <internalNodes>0 -1 220 0.0445990078</internalNodes>
-          <leafValues>-0.03646807 0.585493863</leafValues></_>
+          <internalNodes>0 -1 221 0.0048376089</internalNodes>
+          <leafValues>-0.112654597 0.190721899</leafValues></_>
         <_>
-          <internalNodes>0 -1 221 0.102750875</internalNodes>
-          <leafValues>0.0275556277 -0.837354362</leafValues></_>
+          <internalNodes>0 -1 222 -0.0123779122</internalNodes>
+          <leafValues>-0.512935102 0.0384831131</leafValues></_>
         <_>
-          <internalNodes>0 -1 222 -0.542544425</internalNodes>
-          <leafValues>-0.776346743 0.0191233959</leafValues></_>
+          <internalNodes>0 -1 223 -0.00204592617</internalNodes>
+          <leafValues>0.242502078 -0.0797930732</leafValues></_>
         <_>
-          <internalNodes>0 -1 223 -0.00837705657</internalNodes>
-          <leafValues>-0.301835179 0.0610853322</leafValues></_>
+          <internalNodes>0 -1 224 0.123481452</internalNodes>
+          <leafValues>0.0517063066 -0.389467239</leafValues></_>
         <_>
-          <internalNodes>0 -1 224 0.0112890732</internalNodes>
-          <leafValues>0.0385814905 -0.498816043</leafValues></_>
+          <internalNodes>0 -1 225 0.125376731</internalNodes>
+          <leafValues>0.02966558 -0.604696035</leafValues></_>
         <_>
-          <internalNodes>0 -1 225 -0.00524044875</internalNodes>
-          <leafValues>-0.749293625 0.0216432307</leafValues></_>
+          <internalNodes>0 -1 226 -0.00456846924</internalNodes>
+          <leafValues>0.233963147 -0.0830750614</leafValues></_>
         <_>
-          <internalNodes>0 -1 226 -0.0219773352</internalNodes>
-          <leafValues>0.173294961 -0.111353375</leafValues></_>
+          <internalNodes>0 -1 227 0.00731519144</internalNodes>
+          <leafValues>-0.0651353598 0.337646067</leafValues></_>
         <_>
-          <internalNodes>0 -1 227 -0.00663136598</internalNodes>
-          <leafValues>0.234871209 -0.089416869</leafValues></_>
+          <internalNodes>0 -1 228 -0.087174356</internalNodes>
+          <leafValues>-0.368565708 0.0490258709</leafValues></_>
         <_>
-          <internalNodes>0 -1 228 -0.035980247</internalNodes>
-          <leafValues>-0.49903357 0.043520309</leafValues></_>
+          <internalNodes>0 -1 229 -0.0819306821</internalNodes>
+          <leafValues>-0.75067538 0.0213228464</leafValues></_>
         <_>
-          <internalNodes>0 -1 229 -0.00567263737</internalNodes>
-          <leafValues>0.239299849 -0.112566315</leafValues></_>
+          <internalNodes>0 -1 230 -0.106095254</internalNodes>
+          <leafValues>-0.519571364 0.0270020179</leafValues></_>
         <_>
-          <internalNodes>0 -1 230 -0.00503647234</internalNodes>
-          <leafValues>0.12481761 -0.197413921</leafValues></_>
+          <internalNodes>0 -1 231 -0.00770751201</internalNodes>
+          <leafValues>-0.3264893 0.0503013097</leafValues></_>
         <_>
-          <internalNodes>0 -1 231 0.0019307629</internalNodes>
-          <leafValues>0.0816733167 -0.237976</leafValues></_>
+          <internalNodes>0 -1 232 0.306046009</internalNodes>
+          <leafValues>0.0434753932 -0.391239196</leafValues></_>
         <_>
-          <internalNodes>0 -1 232 -0.162092805</internalNodes>
-          <leafValues>-0.750938237 0.0256743692</leafValues></_>
+          <internalNodes>0 -1 233 -0.00543191191</internalNodes>
+          <leafValues>0.262898594 -0.0704882145</leafValues></_>
         <_>
-          <internalNodes>0 -1 233 0.01640274</internalNodes>
-          <leafValues>0.0302529261 -0.522637606</leafValues></_>
+          <internalNodes>0 -1 234 -0.00273418985</internalNodes>
+          <leafValues>0.173109367 -0.0976471528</leafValues></_>
         <_>
-          <internalNodes>0 -1 234 0.00153115974</internalNodes>
-          <leafValues>-0.0872484818 0.213873163</leafValues></_>
+          <internalNodes>0 -1 235 0.00698530441</internalNodes>
+          <leafValues>0.048300378 -0.393351257</leafValues></_>
         <_>
-          <internalNodes>0 -1 235 -0.0137333013</internalNodes>
-          <leafValues>0.571466923 -0.030316852</leafValues></_>
+          <internalNodes>0 -1 236 -0.000585691072</internalNodes>
+          <leafValues>0.138557717 -0.126846641</leafValues></_>
         <_>
-          <internalNodes>0 -1 236 -0.081161201</internalNodes>
-          <leafValues>-0.724424899 0.0278771315</leafValues></_>
+          <internalNodes>0 -1 237 -0.00302971201</internalNodes>
+          <leafValues>0.320392072 -0.0502904505</leafValues></_>
         <_>
-          <internalNodes>0 -1 237 -0.0784053355</internalNodes>
-          <leafValues>-0.70751822 0.0197782498</leafValues></_>
+          <internalNodes>0 -1 238 -0.0619458593</internalNodes>
+          <leafValues>-0.599914014 0.0290241744</leafValues></_>
         <_>
-          <internalNodes>0 -1 238 -0.000604999252</internalNodes>
-          <leafValues>0.108229533 -0.157690972</leafValues></_>
+          <internalNodes>0 -1 239 -0.00375219481</internalNodes>
+          <leafValues>-0.572232842 0.0258929525</leafValues></_>
         <_>
-          <internalNodes>0 -1 239 0.0145112816</internalNodes>
-          <leafValues>-0.0286060236 0.644858956</leafValues></_>
+          <internalNodes>0 -1 240 -0.0367069803</internalNodes>
+          <leafValues>-0.508191764 0.0293932259</leafValues></_>
         <_>
-          <internalNodes>0 -1 240 -0.00930707436</internalNodes>
-          <leafValues>-0.410976499 0.0489314608</leafValues></_>
+          <internalNodes>0 -1 241 -0.0131302923</internalNodes>
+          <leafValues>0.264248073 -0.0593289211</leafValues></_>
         <_>
-          <internalNodes>0 -1 241 0.00164126966</internalNodes>
-          <leafValues>-0.0872867703 0.213052526</leafValues></_>
+          <internalNodes>0 -1 242 0.111853585</internalNodes>
+          <leafValues>0.0653497577 -0.288885832</leafValues></_>
         <_>
-          <internalNodes>0 -1 242 -0.00232856302</internalNodes>
-          <leafValues>0.188463539 -0.0919814557</leafValues></_>
+          <internalNodes>0 -1 243 -7.33875931e-05</internalNodes>
+          <leafValues>0.113478713 -0.135007769</leafValues></_>
         <_>
-          <internalNodes>0 -1 243 -0.0279460177</internalNodes>
-          <leafValues>-0.556593418 0.0313471481</leafValues></_>
+          <internalNodes>0 -1 244 0.033292219</internalNodes>
+          <leafValues>0.0356334336 -0.429812074</leafValues></_>
         <_>
-          <internalNodes>0 -1 244 -0.00218661502</internalNodes>
-          <leafValues>0.0959240422 -0.18080616</leafValues></_>
+          <internalNodes>0 -1 245 -0.232079864</internalNodes>
+          <leafValues>-0.575874686 0.0256633032</leafValues></_>
         <_>
-          <internalNodes>0 -1 245 0.00940416381</internalNodes>
-          <leafValues>-0.0692735165 0.286183327</leafValues></_>
+          <internalNodes>0 -1 246 -0.12253727</internalNodes>
+          <leafValues>-0.40742892 0.0374053493</leafValues></_>
         <_>
-          <internalNodes>0 -1 246 0.141999319</internalNodes>
-          <leafValues>0.0603644289 -0.308603436</leafValues></_>
+          <internalNodes>0 -1 247 -0.0211235173</internalNodes>
+          <leafValues>0.157807007 -0.101793647</leafValues></_>
         <_>
-          <internalNodes>0 -1 247 0.00277103391</internalNodes>
-          <leafValues>-0.107556723 0.1856516</leafValues></_>
+          <internalNodes>0 -1 248 0.0093791429</internalNodes>
+          <leafValues>-0.077480644 0.245651215</leafValues></_>
         <_>
-          <internalNodes>0 -1 248 0.00679682568</internalNodes>
-          <leafValues>0.0333882459 -0.527629256</leafValues></_>
+          <internalNodes>0 -1 249 -0.0277360678</internalNodes>
+          <leafValues>-0.544492841 0.0326941125</leafValues></_>
         <_>
-          <internalNodes>0 -1 249 0.00204597507</internalNodes>
-          <leafValues>-0.108598441 0.164904281</leafValues></_>
+          <internalNodes>0 -1 250 -0.00486918818</internalNodes>
+          <leafValues>0.120736495 -0.125774845</leafValues></_>
         <_>
-          <internalNodes>0 -1 250 -0.00177094666</internalNodes>
-          <leafValues>0.254603565 -0.0648554564</leafValues></_>
+          <internalNodes>0 -1 251 0.116290145</internalNodes>
+          <leafValues>0.0262037516 -0.581214488</leafValues></_>
         <_>
-          <internalNodes>0 -1 251 0.121445566</internalNodes>
-          <leafValues>0.0432505049 -0.385703176</leafValues></_>
+          <internalNodes>0 -1 252 -0.265208244</internalNodes>
+          <leafValues>-0.381268203 0.0385551155</leafValues></_>
         <_>
-          <internalNodes>0 -1 252 -0.138740003</internalNodes>
-          <leafValues>-0.472126514 0.0356756411</leafValues></_>
+          <internalNodes>0 -1 253 0.0041885511</internalNodes>
+          <leafValues>-0.186933413 0.0836823657</leafValues></_>
         <_>
-          <internalNodes>0 -1 253 0.00382350199</internalNodes>
-          <leafValues>0.0333900154 -0.449854016</leafValues></_>
+          <internalNodes>0 -1 254 0.00549004786</internalNodes>
+          <leafValues>0.052752845 -0.271242827</leafValues></_>
+        <_>
+          <internalNodes>0 -1 255 -0.00108125084</internalNodes>
+          <leafValues>0.155484483 -0.0979000479</leafValues></_>
+        <_>
+          <internalNodes>0 -1 256 0.00214347756</internalNodes>
+          <leafValues>-0.0968994871 0.154805288</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 7 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.58627343</stageThreshold>
+      <stageThreshold>-1.69149554</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 254 -0.162744015</internalNodes>
-          <leafValues>0.604493976 -0.552231014</leafValues></_>
+          <internalNodes>0 -1 257 -0.802175999</internalNodes>
+          <leafValues>0.607840598 -0.532314003</leafValues></_>
         <_>
-          <internalNodes>0 -1 255 -0.0109422086</internalNodes>
-          <leafValues>0.257073641 -0.409195781</leafValues></_>
+          <internalNodes>0 -1 258 -0.0386715457</internalNodes>
+          <leafValues>0.386107922 -0.357012242</leafValues></_>
         <_>
-          <internalNodes>0 -1 256 -0.0392466299</internalNodes>
-          <leafValues>0.322826117 -0.299531192</leafValues></_>
+          <internalNodes>0 -1 259 -0.00199552253</internalNodes>
+          <leafValues>0.3084912 -0.372981936</leafValues></_>
         <_>
-          <internalNodes>0 -1 257 -0.00441455469</internalNodes>
-          <leafValues>0.240441278 -0.271621227</leafValues></_>
+          <internalNodes>0 -1 260 -0.00853678305</internalNodes>
+          <leafValues>0.448703825 -0.109323673</leafValues></_>
         <_>
-          <internalNodes>0 -1 258 0.0158069525</internalNodes>
-          <leafValues>-0.206908166 0.251134515</leafValues></_>
+          <internalNodes>0 -1 261 -0.0813635886</internalNodes>
+          <leafValues>0.280726373 -0.147019044</leafValues></_>
         <_>
-          <internalNodes>0 -1 259 -0.049280066</internalNodes>
-          <leafValues>-0.912130594 0.041701071</leafValues></_>
+          <internalNodes>0 -1 262 0.0230954196</internalNodes>
+          <leafValues>0.0989197567 -0.450894326</leafValues></_>
         <_>
-          <internalNodes>0 -1 260 -0.00276497845</internalNodes>
-          <leafValues>0.236327618 -0.141698807</leafValues></_>
+          <internalNodes>0 -1 263 0.00314113032</internalNodes>
+          <leafValues>-0.105909564 0.339007318</leafValues></_>
         <_>
-          <internalNodes>0 -1 261 -0.00525263324</internalNodes>
-          <leafValues>0.126017526 -0.239023417</leafValues></_>
+          <internalNodes>0 -1 264 -0.0246312506</internalNodes>
+          <leafValues>-0.506168723 0.0712688342</leafValues></_>
         <_>
-          <internalNodes>0 -1 262 -0.0246557612</internalNodes>
-          <leafValues>-0.522623599 0.0745597184</leafValues></_>
+          <internalNodes>0 -1 265 -0.0913834125</internalNodes>
+          <leafValues>-0.395951271 0.0811940506</leafValues></_>
         <_>
-          <internalNodes>0 -1 263 0.000982241589</internalNodes>
-          <leafValues>-0.117426485 0.241839394</leafValues></_>
+          <internalNodes>0 -1 266 -0.00560756307</internalNodes>
+          <leafValues>0.174147189 -0.204733148</leafValues></_>
         <_>
-          <internalNodes>0 -1 264 0.0230056681</internalNodes>
-          <leafValues>-0.0846569687 0.349620759</leafValues></_>
+          <internalNodes>0 -1 267 0.00319979852</internalNodes>
+          <leafValues>-0.135191709 0.249574482</leafValues></_>
         <_>
-          <internalNodes>0 -1 265 -0.0363461897</internalNodes>
-          <leafValues>0.347143888 -0.103614263</leafValues></_>
+          <internalNodes>0 -1 268 -0.0074263541</internalNodes>
+          <leafValues>0.24510999 -0.123685651</leafValues></_>
         <_>
-          <internalNodes>0 -1 266 0.148726463</internalNodes>
-          <leafValues>0.0575376302 -0.443568856</leafValues></_>
+          <internalNodes>0 -1 269 -0.0794638991</internalNodes>
+          <leafValues>-0.483776361 0.0574483946</leafValues></_>
         <_>
-          <internalNodes>0 -1 267 -0.0681715906</internalNodes>
-          <leafValues>-0.379503816 0.058049567</leafValues></_>
+          <internalNodes>0 -1 270 0.00114881946</internalNodes>
+          <leafValues>-0.162488684 0.16436556</leafValues></_>
         <_>
-          <internalNodes>0 -1 268 -0.00200869003</internalNodes>
-          <leafValues>0.138065368 -0.161181822</leafValues></_>
+          <internalNodes>0 -1 271 -0.0504976884</internalNodes>
+          <leafValues>-0.864728689 0.0279581212</leafValues></_>
         <_>
-          <internalNodes>0 -1 269 0.00115054345</internalNodes>
-          <leafValues>-0.14110148 0.157032713</leafValues></_>
+          <internalNodes>0 -1 272 0.0415966548</internalNodes>
+          <leafValues>-0.0531755462 0.501654267</leafValues></_>
         <_>
-          <internalNodes>0 -1 270 0.00259445002</internalNodes>
-          <leafValues>-0.0905799791 0.266448706</leafValues></_>
+          <internalNodes>0 -1 273 -0.0372452401</internalNodes>
+          <leafValues>0.292029768 -0.0755994469</leafValues></_>
         <_>
-          <internalNodes>0 -1 271 -0.486714482</internalNodes>
-          <leafValues>-0.55562526 0.038286373</leafValues></_>
+          <internalNodes>0 -1 274 -0.304785877</internalNodes>
+          <leafValues>0.441777289 -0.0547449663</leafValues></_>
         <_>
-          <internalNodes>0 -1 272 0.241150737</internalNodes>
-          <leafValues>-0.0357363969 0.587257862</leafValues></_>
+          <internalNodes>0 -1 275 0.00091991073</internalNodes>
+          <leafValues>-0.118016951 0.257085711</leafValues></_>
         <_>
-          <internalNodes>0 -1 273 -0.00101349759</internalNodes>
-          <leafValues>0.0874702558 -0.220027864</leafValues></_>
+          <internalNodes>0 -1 276 0.0146384537</internalNodes>
+          <leafValues>0.0391714498 -0.58363086</leafValues></_>
         <_>
-          <internalNodes>0 -1 274 -0.164254993</internalNodes>
-          <leafValues>0.567296386 -0.0356611237</leafValues></_>
+          <internalNodes>0 -1 277 0.0348610617</internalNodes>
+          <leafValues>0.0484240614 -0.379532754</leafValues></_>
         <_>
-          <internalNodes>0 -1 275 -0.318430692</internalNodes>
-          <leafValues>-0.602796078 0.038134791</leafValues></_>
+          <internalNodes>0 -1 278 -0.0801560879</internalNodes>
+          <leafValues>-0.432574064 0.0436291769</leafValues></_>
         <_>
-          <internalNodes>0 -1 276 -0.0773575008</internalNodes>
-          <leafValues>0.400917619 -0.0586720444</leafValues></_>
+          <internalNodes>0 -1 279 -0.00098967948</internalNodes>
+          <leafValues>0.158111215 -0.135639206</leafValues></_>
         <_>
-          <internalNodes>0 -1 277 0.0242986474</internalNodes>
-          <leafValues>0.0600968972 -0.326771498</leafValues></_>
+          <internalNodes>0 -1 280 -0.53171277</internalNodes>
+          <leafValues>-0.735295832 0.0267919172</leafValues></_>
         <_>
-          <internalNodes>0 -1 278 0.114772573</internalNodes>
-          <leafValues>0.0492939614 -0.369171292</leafValues></_>
+          <internalNodes>0 -1 281 -0.00370451831</internalNodes>
+          <leafValues>0.0912643075 -0.214051798</leafValues></_>
         <_>
-          <internalNodes>0 -1 279 -0.0755570531</internalNodes>
-          <leafValues>-0.349234641 0.0673474222</leafValues></_>
+          <internalNodes>0 -1 282 -0.163207531</internalNodes>
+          <leafValues>0.556194365 -0.0340080746</leafValues></_>
         <_>
-          <internalNodes>0 -1 280 -0.0150132701</internalNodes>
-          <leafValues>-0.374050796 0.0539292619</leafValues></_>
+          <internalNodes>0 -1 283 0.0857125819</internalNodes>
+          <leafValues>-0.0292092022 0.573421955</leafValues></_>
         <_>
-          <internalNodes>0 -1 281 -0.0645834431</internalNodes>
-          <leafValues>-0.356836677 0.0533535555</leafValues></_>
+          <internalNodes>0 -1 284 -0.00310398219</internalNodes>
+          <leafValues>0.108110562 -0.173597947</leafValues></_>
         <_>
-          <internalNodes>0 -1 282 -0.0152546857</internalNodes>
-          <leafValues>0.2597965 -0.0679787174</leafValues></_>
+          <internalNodes>0 -1 285 0.0613174662</internalNodes>
+          <leafValues>0.0538056195 -0.31328702</leafValues></_>
         <_>
-          <internalNodes>0 -1 283 0.00193712628</internalNodes>
-          <leafValues>-0.106147185 0.204568282</leafValues></_>
+          <internalNodes>0 -1 286 0.0178730283</internalNodes>
+          <leafValues>-0.0554577708 0.319453001</leafValues></_>
         <_>
-          <internalNodes>0 -1 284 0.169614688</internalNodes>
-          <leafValues>0.0520926639 -0.358843297</leafValues></_>
+          <internalNodes>0 -1 287 0.00149507308</internalNodes>
+          <leafValues>-0.179145858 0.0996725336</leafValues></_>
         <_>
-          <internalNodes>0 -1 285 0.16490826</internalNodes>
-          <leafValues>0.0371714681 -0.486886144</leafValues></_>
+          <internalNodes>0 -1 288 -0.176633894</internalNodes>
+          <leafValues>-0.49930793 0.0332733616</leafValues></_>
         <_>
-          <internalNodes>0 -1 286 -0.324881315</internalNodes>
-          <leafValues>-0.741283596 0.0220596362</leafValues></_>
+          <internalNodes>0 -1 289 0.000704223872</internalNodes>
+          <leafValues>-0.103181876 0.158718362</leafValues></_>
         <_>
-          <internalNodes>0 -1 287 -0.00212507322</internalNodes>
-          <leafValues>0.14609389 -0.116535485</leafValues></_>
+          <internalNodes>0 -1 290 0.167628109</internalNodes>
+          <leafValues>0.0490261726 -0.335511804</leafValues></_>
         <_>
-          <internalNodes>0 -1 288 -0.0462910794</internalNodes>
-          <leafValues>-0.38052848 0.0434981845</leafValues></_>
+          <internalNodes>0 -1 291 0.00637657009</internalNodes>
+          <leafValues>-0.110528149 0.14916338</leafValues></_>
         <_>
-          <internalNodes>0 -1 289 -0.00163615542</internalNodes>
-          <leafValues>0.213115171 -0.0731196105</leafValues></_>
+          <internalNodes>0 -1 292 0.00465686433</internalNodes>
+          <leafValues>-0.0678310618 0.256128579</leafValues></_>
         <_>
-          <internalNodes>0 -1 290 0.00816959608</internalNodes>
-          <leafValues>0.0375326313 -0.439855129</leafValues></_>
+          <internalNodes>0 -1 293 0.00833292864</internalNodes>
+          <leafValues>0.0415109061 -0.4828192</leafValues></_>
         <_>
-          <internalNodes>0 -1 291 0.00185584207</internalNodes>
-          <leafValues>-0.129855812 0.11636316</leafValues></_>
+          <internalNodes>0 -1 294 -0.0714319646</internalNodes>
+          <leafValues>-0.672105849 0.021439122</leafValues></_>
         <_>
-          <internalNodes>0 -1 292 0.000508586178</internalNodes>
-          <leafValues>-0.143583462 0.128810182</leafValues></_>
+          <internalNodes>0 -1 295 -0.0106292143</internalNodes>
+          <leafValues>-0.466639072 0.0311057866</leafValues></_>
         <_>
-          <internalNodes>0 -1 293 0.000988840126</internalNodes>
-          <leafValues>-0.0897913501 0.183288544</leafValues></_>
+          <internalNodes>0 -1 296 0.146464229</internalNodes>
+          <leafValues>0.0429076478 -0.379129618</leafValues></_>
         <_>
-          <internalNodes>0 -1 294 0.00808144175</internalNodes>
-          <leafValues>0.0474276692 -0.373482376</leafValues></_>
+          <internalNodes>0 -1 297 0.204415724</internalNodes>
+          <leafValues>0.0410571285 -0.42790255</leafValues></_>
         <_>
-          <internalNodes>0 -1 295 0.0434768051</internalNodes>
-          <leafValues>0.0402782038 -0.374127656</leafValues></_>
+          <internalNodes>0 -1 298 -0.011433864</internalNodes>
+          <leafValues>0.202937722 -0.0734075829</leafValues></_>
         <_>
-          <internalNodes>0 -1 296 0.0103598572</internalNodes>
-          <leafValues>0.0298533365 -0.452896327</leafValues></_>
+          <internalNodes>0 -1 299 -0.00182191562</internalNodes>
+          <leafValues>0.145981669 -0.103538699</leafValues></_>
         <_>
-          <internalNodes>0 -1 297 0.106536388</internalNodes>
-          <leafValues>0.0520857796 -0.27000609</leafValues></_>
+          <internalNodes>0 -1 300 -0.0137483459</internalNodes>
+          <leafValues>0.20391053 -0.0833726674</leafValues></_>
         <_>
-          <internalNodes>0 -1 298 0.0182860196</internalNodes>
-          <leafValues>0.0264463052 -0.557728529</leafValues></_>
+          <internalNodes>0 -1 301 0.0109664397</internalNodes>
+          <leafValues>0.0268947408 -0.558175325</leafValues></_>
         <_>
-          <internalNodes>0 -1 299 0.000113022557</internalNodes>
-          <leafValues>-0.116750084 0.126902536</leafValues></_>
+          <internalNodes>0 -1 302 -0.0230982415</internalNodes>
+          <leafValues>-0.704329789 0.0174149517</leafValues></_>
         <_>
-          <internalNodes>0 -1 300 -0.00680533471</internalNodes>
-          <leafValues>-0.613358736 0.0259501431</leafValues></_>
+          <internalNodes>0 -1 303 -0.0874041393</internalNodes>
+          <leafValues>-0.870690882 0.0127612958</leafValues></_>
         <_>
-          <internalNodes>0 -1 301 0.155767113</internalNodes>
-          <leafValues>0.0355003104 -0.396186292</leafValues></_>
+          <internalNodes>0 -1 304 0.183150768</internalNodes>
+          <leafValues>0.0284437016 -0.420525908</leafValues></_>
         <_>
-          <internalNodes>0 -1 302 -0.00196963735</internalNodes>
-          <leafValues>0.126685441 -0.13554047</leafValues></_>
+          <internalNodes>0 -1 305 -0.00112816528</internalNodes>
+          <leafValues>0.179524153 -0.0953543857</leafValues></_>
         <_>
-          <internalNodes>0 -1 303 0.13329941</internalNodes>
-          <leafValues>-0.017816443 0.801301718</leafValues></_>
+          <internalNodes>0 -1 306 0.000953676761</internalNodes>
+          <leafValues>-0.0849712268 0.190719381</leafValues></_>
         <_>
-          <internalNodes>0 -1 304 -0.00165768992</internalNodes>
-          <leafValues>-0.372997046 0.0448001996</leafValues></_>
+          <internalNodes>0 -1 307 -0.00829845108</internalNodes>
+          <leafValues>0.197956204 -0.0793764442</leafValues></_>
         <_>
-          <internalNodes>0 -1 305 -0.162744015</internalNodes>
-          <leafValues>-0.178970352 0.0798905119</leafValues></_>
+          <internalNodes>0 -1 308 -0.00533973519</internalNodes>
+          <leafValues>0.0886480659 -0.162243858</leafValues></_>
         <_>
-          <internalNodes>0 -1 306 -0.93768245</internalNodes>
-          <leafValues>0.267488241 -0.0699152201</leafValues></_>
+          <internalNodes>0 -1 309 0.00489753252</internalNodes>
+          <leafValues>-0.110289067 0.152692735</leafValues></_>
         <_>
-          <internalNodes>0 -1 307 -0.121162556</internalNodes>
-          <leafValues>-0.518724203 0.0264274646</leafValues></_>
+          <internalNodes>0 -1 310 -0.0723446459</internalNodes>
+          <leafValues>-0.23219271 0.06608475</leafValues></_>
         <_>
-          <internalNodes>0 -1 308 -0.00297915633</internalNodes>
-          <leafValues>0.163891315 -0.0820592791</leafValues></_>
+          <internalNodes>0 -1 311 -0.348358154</internalNodes>
+          <leafValues>-0.854906559 0.0169545971</leafValues></_>
         <_>
-          <internalNodes>0 -1 309 -0.00209761574</internalNodes>
-          <leafValues>-0.456655025 0.030404862</leafValues></_>
+          <internalNodes>0 -1 312 -0.00317897834</internalNodes>
+          <leafValues>0.193680868 -0.0777545497</leafValues></_>
         <_>
-          <internalNodes>0 -1 310 -0.0161767788</internalNodes>
-          <leafValues>0.256987572 -0.0527630672</leafValues></_>
+          <internalNodes>0 -1 313 0.00195288518</internalNodes>
+          <leafValues>-0.124659896 0.148192078</leafValues></_>
         <_>
-          <internalNodes>0 -1 311 -0.00095613359</internalNodes>
-          <leafValues>0.163273945 -0.0859640464</leafValues></_>
+          <internalNodes>0 -1 314 0.026068911</internalNodes>
+          <leafValues>0.0673778355 -0.257522702</leafValues></_>
         <_>
-          <internalNodes>0 -1 312 -0.00914980099</internalNodes>
-          <leafValues>0.153404146 -0.0929977968</leafValues></_>
+          <internalNodes>0 -1 315 0.00141199457</internalNodes>
+          <leafValues>0.0575959831 -0.23599188</leafValues></_>
         <_>
-          <internalNodes>0 -1 313 0.00113441073</internalNodes>
-          <leafValues>-0.0973684043 0.167328387</leafValues></_>
+          <internalNodes>0 -1 316 -0.139690399</internalNodes>
+          <leafValues>-0.332906425 0.040409375</leafValues></_>
         <_>
-          <internalNodes>0 -1 314 -0.00339515554</internalNodes>
-          <leafValues>0.199719429 -0.0751171708</leafValues></_>
+          <internalNodes>0 -1 317 0.00432783645</internalNodes>
+          <leafValues>0.0160544142 -0.762979209</leafValues></_>
         <_>
-          <internalNodes>0 -1 315 -0.0298944954</internalNodes>
-          <leafValues>-0.41653657 0.0399465375</leafValues></_>
+          <internalNodes>0 -1 318 0.172140956</internalNodes>
+          <leafValues>0.0263707861 -0.443931997</leafValues></_>
         <_>
-          <internalNodes>0 -1 316 -0.0303951092</internalNodes>
-          <leafValues>-0.858237863 0.0151726063</leafValues></_>
+          <internalNodes>0 -1 319 0.118334629</internalNodes>
+          <leafValues>0.0257363189 -0.467601985</leafValues></_>
         <_>
-          <internalNodes>0 -1 317 0.321751058</internalNodes>
-          <leafValues>0.0428900458 -0.310771108</leafValues></_>
+          <internalNodes>0 -1 320 0.010417765</internalNodes>
+          <leafValues>0.0291746818 -0.436462522</leafValues></_>
         <_>
-          <internalNodes>0 -1 318 -0.0353103727</internalNodes>
-          <leafValues>-0.69453454 0.0202269461</leafValues></_>
+          <internalNodes>0 -1 321 -0.00225298409</internalNodes>
+          <leafValues>-0.469923049 0.0272031724</leafValues></_>
         <_>
-          <internalNodes>0 -1 319 0.00391762517</internalNodes>
-          <leafValues>-0.218162626 0.0718328953</leafValues></_>
+          <internalNodes>0 -1 322 -0.0387003124</internalNodes>
+          <leafValues>-0.776885927 0.0147082526</leafValues></_>
         <_>
-          <internalNodes>0 -1 320 0.00105670886</internalNodes>
-          <leafValues>-0.0915884003 0.151584446</leafValues></_>
+          <internalNodes>0 -1 323 0.55607456</internalNodes>
+          <leafValues>0.019880116 -0.55036658</leafValues></_>
         <_>
-          <internalNodes>0 -1 321 0.0837171823</internalNodes>
-          <leafValues>0.034959726 -0.459367007</leafValues></_>
+          <internalNodes>0 -1 324 -0.0456764176</internalNodes>
+          <leafValues>-0.677876174 0.0167683549</leafValues></_>
         <_>
-          <internalNodes>0 -1 322 -0.000911131327</internalNodes>
-          <leafValues>0.175336167 -0.0799961016</leafValues></_>
+          <internalNodes>0 -1 325 -0.00752119161</internalNodes>
+          <leafValues>0.194494247 -0.0679872409</leafValues></_>
         <_>
-          <internalNodes>0 -1 323 0.0024106903</internalNodes>
-          <leafValues>0.0390975289 -0.339415997</leafValues></_>
+          <internalNodes>0 -1 326 0.0675163418</internalNodes>
+          <leafValues>0.0530626141 -0.279558897</leafValues></_>
         <_>
-          <internalNodes>0 -1 324 0.0128077148</internalNodes>
-          <leafValues>0.032329198 -0.370038956</leafValues></_>
+          <internalNodes>0 -1 327 -0.00120525202</internalNodes>
+          <leafValues>-0.312461615 0.0454318598</leafValues></_>
         <_>
-          <internalNodes>0 -1 325 0.0166890211</internalNodes>
-          <leafValues>-0.0605477616 0.206565931</leafValues></_>
+          <internalNodes>0 -1 328 -0.00255862344</internalNodes>
+          <leafValues>0.240717605 -0.0546172448</leafValues></_>
         <_>
-          <internalNodes>0 -1 326 0.0128698945</internalNodes>
-          <leafValues>0.0417935513 -0.302310348</leafValues></_>
+          <internalNodes>0 -1 329 0.0140710622</internalNodes>
+          <leafValues>0.0322667472 -0.417793632</leafValues></_>
         <_>
-          <internalNodes>0 -1 327 -0.00131600746</internalNodes>
-          <leafValues>0.121182077 -0.131756783</leafValues></_>
+          <internalNodes>0 -1 330 -0.00202648225</internalNodes>
+          <leafValues>0.156162933 -0.0824976489</leafValues></_>
         <_>
-          <internalNodes>0 -1 328 0.0511606932</internalNodes>
-          <leafValues>0.0843566209 -0.154204607</leafValues></_>
+          <internalNodes>0 -1 331 0.0248918366</internalNodes>
+          <leafValues>0.0348832868 -0.381992638</leafValues></_>
         <_>
-          <internalNodes>0 -1 329 0.00128592167</internalNodes>
-          <leafValues>-0.0925857499 0.181268975</leafValues></_>
+          <internalNodes>0 -1 332 0.0113012595</internalNodes>
+          <leafValues>-0.0697204322 0.187805742</leafValues></_>
         <_>
-          <internalNodes>0 -1 330 -0.0847444236</internalNodes>
-          <leafValues>-0.780878127 0.0171189923</leafValues></_>
+          <internalNodes>0 -1 333 -0.0010076738</internalNodes>
+          <leafValues>0.0904045328 -0.177012146</leafValues></_>
         <_>
-          <internalNodes>0 -1 331 -0.265788496</internalNodes>
-          <leafValues>-0.997282028 0.00939625129</leafValues></_>
+          <internalNodes>0 -1 334 -0.101797797</internalNodes>
+          <leafValues>-0.125145406 0.11552918</leafValues></_>
         <_>
-          <internalNodes>0 -1 332 0.00799715333</internalNodes>
-          <leafValues>-0.0508909859 0.277997226</leafValues></_>
+          <internalNodes>0 -1 335 0.00178204325</internalNodes>
+          <leafValues>0.0370101295 -0.445358843</leafValues></_>
         <_>
-          <internalNodes>0 -1 333 0.00643328298</internalNodes>
-          <leafValues>0.066219613 -0.177272737</leafValues></_>
+          <internalNodes>0 -1 336 0.0845262855</internalNodes>
+          <leafValues>-0.0326900259 0.47394973</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 8 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.66265512</stageThreshold>
+      <stageThreshold>-1.62587035</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 334 -0.361810207</internalNodes>
-          <leafValues>0.551181853 -0.530370176</leafValues></_>
+          <internalNodes>0 -1 337 -0.541738331</internalNodes>
+          <leafValues>0.535876334 -0.503040254</leafValues></_>
         <_>
-          <internalNodes>0 -1 335 -0.0301593225</internalNodes>
-          <leafValues>0.270480633 -0.404252678</leafValues></_>
+          <internalNodes>0 -1 338 0.0147161745</internalNodes>
+          <leafValues>-0.313331157 0.313333958</leafValues></_>
         <_>
-          <internalNodes>0 -1 336 -0.0216969475</internalNodes>
-          <leafValues>0.300032258 -0.233211264</leafValues></_>
+          <internalNodes>0 -1 339 0.00401677378</internalNodes>
+          <leafValues>-0.255791008 0.318499386</leafValues></_>
         <_>
-          <internalNodes>0 -1 337 -0.0116323726</internalNodes>
-          <leafValues>0.267869592 -0.200611815</leafValues></_>
+          <internalNodes>0 -1 340 -0.0143680973</internalNodes>
+          <leafValues>0.2048738 -0.283310086</leafValues></_>
         <_>
-          <internalNodes>0 -1 338 -0.00663634483</internalNodes>
-          <leafValues>0.208608568 -0.185130879</leafValues></_>
+          <internalNodes>0 -1 341 -0.00252048881</internalNodes>
+          <leafValues>0.222715229 -0.215314671</leafValues></_>
         <_>
-          <internalNodes>0 -1 339 -0.0337264314</internalNodes>
-          <leafValues>0.304536134 -0.0996570066</leafValues></_>
+          <internalNodes>0 -1 342 -0.0052674273</internalNodes>
+          <leafValues>0.151077911 -0.248745009</leafValues></_>
         <_>
-          <internalNodes>0 -1 340 0.00357983401</internalNodes>
-          <leafValues>-0.0892573893 0.294689536</leafValues></_>
+          <internalNodes>0 -1 343 -0.00999312755</internalNodes>
+          <leafValues>0.252500564 -0.126776814</leafValues></_>
         <_>
-          <internalNodes>0 -1 341 -0.0875690132</internalNodes>
-          <leafValues>-0.441656172 0.0647459403</leafValues></_>
+          <internalNodes>0 -1 344 0.114689231</internalNodes>
+          <leafValues>0.0390796252 -0.610695839</leafValues></_>
         <_>
-          <internalNodes>0 -1 342 -0.0224257875</internalNodes>
-          <leafValues>-0.325775862 0.0726257563</leafValues></_>
+          <internalNodes>0 -1 345 -0.009006368</internalNodes>
+          <leafValues>-0.373175532 0.0571558923</leafValues></_>
         <_>
-          <internalNodes>0 -1 343 0.115127407</internalNodes>
-          <leafValues>0.0403884165 -0.646262705</leafValues></_>
+          <internalNodes>0 -1 346 -0.307706147</internalNodes>
+          <leafValues>-0.59662503 0.0385933593</leafValues></_>
         <_>
-          <internalNodes>0 -1 344 -0.00167343928</internalNodes>
-          <leafValues>0.2730048 -0.100818962</leafValues></_>
+          <internalNodes>0 -1 347 0.00320862443</internalNodes>
+          <leafValues>-0.113828614 0.199414536</leafValues></_>
         <_>
-          <internalNodes>0 -1 345 -0.0452635586</internalNodes>
-          <leafValues>0.186624274 -0.1506477</leafValues></_>
+          <internalNodes>0 -1 348 0.00286539341</internalNodes>
+          <leafValues>-0.127679974 0.218949273</leafValues></_>
         <_>
-          <internalNodes>0 -1 346 0.0997853801</internalNodes>
-          <leafValues>0.0592007004 -0.501848936</leafValues></_>
+          <internalNodes>0 -1 349 0.0244568698</internalNodes>
+          <leafValues>0.056726411 -0.457582355</leafValues></_>
         <_>
-          <internalNodes>0 -1 347 -0.00185123831</internalNodes>
-          <leafValues>0.1653229 -0.182933763</leafValues></_>
+          <internalNodes>0 -1 350 -0.387549281</internalNodes>
+          <leafValues>-0.646575153 0.0302750934</leafValues></_>
         <_>
-          <internalNodes>0 -1 348 -0.361810207</internalNodes>
-          <leafValues>-0.212324023 0.134540528</leafValues></_>
+          <internalNodes>0 -1 351 -0.0425988846</internalNodes>
+          <leafValues>0.148173332 -0.134256244</leafValues></_>
         <_>
-          <internalNodes>0 -1 349 -0.114186205</internalNodes>
-          <leafValues>0.156117916 -0.156630456</leafValues></_>
+          <internalNodes>0 -1 352 0.0405560769</internalNodes>
+          <leafValues>-0.0393122248 0.586917639</leafValues></_>
         <_>
-          <internalNodes>0 -1 350 -0.0013220259</internalNodes>
-          <leafValues>0.15763548 -0.134166226</leafValues></_>
+          <internalNodes>0 -1 353 0.00146472303</internalNodes>
+          <leafValues>-0.175857857 0.134789124</leafValues></_>
         <_>
-          <internalNodes>0 -1 351 -0.23155354</internalNodes>
-          <leafValues>-0.533515513 0.0367116146</leafValues></_>
+          <internalNodes>0 -1 354 -0.0397714004</internalNodes>
+          <leafValues>0.2510252 -0.076631695</leafValues></_>
         <_>
-          <internalNodes>0 -1 352 -0.00789637305</internalNodes>
-          <leafValues>0.295011818 -0.0668198317</leafValues></_>
+          <internalNodes>0 -1 355 -0.0322051942</internalNodes>
+          <leafValues>0.231813073 -0.0820785314</leafValues></_>
         <_>
-          <internalNodes>0 -1 353 0.00161245989</internalNodes>
-          <leafValues>-0.0621466674 0.277860671</leafValues></_>
+          <internalNodes>0 -1 356 0.0022620419</internalNodes>
+          <leafValues>-0.13844578 0.141689926</leafValues></_>
         <_>
-          <internalNodes>0 -1 354 -0.0027290131</internalNodes>
-          <leafValues>-0.453678906 0.0422195792</leafValues></_>
+          <internalNodes>0 -1 357 -0.273061097</internalNodes>
+          <leafValues>-0.751527429 0.0271965954</leafValues></_>
         <_>
-          <internalNodes>0 -1 355 0.0200825334</internalNodes>
-          <leafValues>-0.0760226995 0.29711172</leafValues></_>
+          <internalNodes>0 -1 358 -0.204543501</internalNodes>
+          <leafValues>-0.602190733 0.022916371</leafValues></_>
         <_>
-          <internalNodes>0 -1 356 -0.00716511067</internalNodes>
-          <leafValues>0.112213597 -0.213792592</leafValues></_>
+          <internalNodes>0 -1 359 -0.0182987601</internalNodes>
+          <leafValues>0.0995152965 -0.175819039</leafValues></_>
         <_>
-          <internalNodes>0 -1 357 -0.0368237495</internalNodes>
-          <leafValues>-0.747501135 0.0212480556</leafValues></_>
+          <internalNodes>0 -1 360 0.000808882818</internalNodes>
+          <leafValues>-0.141386673 0.134794757</leafValues></_>
         <_>
-          <internalNodes>0 -1 358 -0.031756632</internalNodes>
-          <leafValues>0.224214107 -0.0819730759</leafValues></_>
+          <internalNodes>0 -1 361 0.00450456934</internalNodes>
+          <leafValues>-0.0588556565 0.323749781</leafValues></_>
         <_>
-          <internalNodes>0 -1 359 0.0192549042</internalNodes>
-          <leafValues>0.0395803787 -0.44843179</leafValues></_>
+          <internalNodes>0 -1 362 0.00253266515</internalNodes>
+          <leafValues>-0.0689971671 0.241319522</leafValues></_>
         <_>
-          <internalNodes>0 -1 360 -0.00497511728</internalNodes>
-          <leafValues>0.104705408 -0.181200534</leafValues></_>
+          <internalNodes>0 -1 363 -0.133401886</internalNodes>
+          <leafValues>0.447384059 -0.0434534103</leafValues></_>
         <_>
-          <internalNodes>0 -1 361 0.077483803</internalNodes>
-          <leafValues>-0.0350964703 0.466507673</leafValues></_>
+          <internalNodes>0 -1 364 0.0975666642</internalNodes>
+          <leafValues>0.0464044847 -0.383680999</leafValues></_>
         <_>
-          <internalNodes>0 -1 362 0.0919408649</internalNodes>
-          <leafValues>0.054722324 -0.326262712</leafValues></_>
+          <internalNodes>0 -1 365 -0.0162170343</internalNodes>
+          <leafValues>0.271330386 -0.0704574063</leafValues></_>
         <_>
-          <internalNodes>0 -1 363 -0.0144419512</internalNodes>
-          <leafValues>0.175421789 -0.123876557</leafValues></_>
+          <internalNodes>0 -1 366 -0.0346937478</internalNodes>
+          <leafValues>-0.747053802 0.0232785754</leafValues></_>
         <_>
-          <internalNodes>0 -1 364 -0.385621846</internalNodes>
-          <leafValues>-0.643073201 0.0265212506</leafValues></_>
+          <internalNodes>0 -1 367 -0.20648706</internalNodes>
+          <leafValues>-0.638799727 0.0186058935</leafValues></_>
         <_>
-          <internalNodes>0 -1 365 -0.00197299384</internalNodes>
-          <leafValues>-0.48850438 0.0309806541</leafValues></_>
+          <internalNodes>0 -1 368 -0.00187666412</internalNodes>
+          <leafValues>-0.421249181 0.0319013111</leafValues></_>
         <_>
-          <internalNodes>0 -1 366 0.00541029871</internalNodes>
-          <leafValues>-0.0957854539 0.185030773</leafValues></_>
+          <internalNodes>0 -1 369 -0.277856082</internalNodes>
+          <leafValues>0.551754296 -0.0297331959</leafValues></_>
         <_>
-          <internalNodes>0 -1 367 0.0387933403</internalNodes>
-          <leafValues>0.0305588245 -0.504612923</leafValues></_>
+          <internalNodes>0 -1 370 -0.0270901863</internalNodes>
+          <leafValues>-0.35438183 0.0497548021</leafValues></_>
         <_>
-          <internalNodes>0 -1 368 0.13493979</internalNodes>
-          <leafValues>0.0436967388 -0.358066708</leafValues></_>
+          <internalNodes>0 -1 371 0.0163778011</internalNodes>
+          <leafValues>0.0401867926 -0.333333999</leafValues></_>
         <_>
-          <internalNodes>0 -1 369 0.00760620134</internalNodes>
-          <leafValues>-0.0695418641 0.235766023</leafValues></_>
+          <internalNodes>0 -1 372 -0.152280241</internalNodes>
+          <leafValues>-0.710785866 0.0190770924</leafValues></_>
         <_>
-          <internalNodes>0 -1 370 0.0324817821</internalNodes>
-          <leafValues>0.0571165606 -0.262115389</leafValues></_>
+          <internalNodes>0 -1 373 0.0106272027</internalNodes>
+          <leafValues>0.0515654907 -0.253816813</leafValues></_>
         <_>
-          <internalNodes>0 -1 371 -0.0601984933</internalNodes>
-          <leafValues>-0.407505035 0.041108381</leafValues></_>
+          <internalNodes>0 -1 374 -0.00174256298</internalNodes>
+          <leafValues>0.215194777 -0.0677666143</leafValues></_>
         <_>
-          <internalNodes>0 -1 372 0.0033290009</internalNodes>
-          <leafValues>-0.0888271183 0.168425933</leafValues></_>
+          <internalNodes>0 -1 375 0.00166209892</internalNodes>
+          <leafValues>-0.108087182 0.210571438</leafValues></_>
         <_>
-          <internalNodes>0 -1 373 0.0219324268</internalNodes>
-          <leafValues>0.0538576581 -0.287544698</leafValues></_>
+          <internalNodes>0 -1 376 -0.523951828</internalNodes>
+          <leafValues>0.662985384 -0.0213223491</leafValues></_>
         <_>
-          <internalNodes>0 -1 374 0.0089316275</internalNodes>
-          <leafValues>-0.0846033841 0.199092746</leafValues></_>
+          <internalNodes>0 -1 377 -0.0388690159</internalNodes>
+          <leafValues>-0.296093941 0.0566160977</leafValues></_>
         <_>
-          <internalNodes>0 -1 375 0.0003628587</internalNodes>
-          <leafValues>-0.101891793 0.150984034</leafValues></_>
+          <internalNodes>0 -1 378 0.145434991</internalNodes>
+          <leafValues>-0.0381420664 0.422385186</leafValues></_>
         <_>
-          <internalNodes>0 -1 376 0.00243395194</internalNodes>
-          <leafValues>0.0232509989 -0.663681984</leafValues></_>
+          <internalNodes>0 -1 379 0.0234540906</internalNodes>
+          <leafValues>0.0681614876 -0.239412531</leafValues></_>
         <_>
-          <internalNodes>0 -1 377 0.00927634817</internalNodes>
-          <leafValues>0.0581993237 -0.242361486</leafValues></_>
+          <internalNodes>0 -1 380 -0.0102127958</internalNodes>
+          <leafValues>-0.453724831 0.0306363199</leafValues></_>
         <_>
-          <internalNodes>0 -1 378 0.0120338723</internalNodes>
-          <leafValues>-0.0591179654 0.270887285</leafValues></_>
+          <internalNodes>0 -1 381 0.00519012474</internalNodes>
+          <leafValues>0.0528891943 -0.297630459</leafValues></_>
         <_>
-          <internalNodes>0 -1 379 -0.0632354617</internalNodes>
-          <leafValues>-0.953234375 0.0158469919</leafValues></_>
+          <internalNodes>0 -1 382 0.053126201</internalNodes>
+          <leafValues>-0.0288564526 0.681312323</leafValues></_>
         <_>
-          <internalNodes>0 -1 380 -0.000852905912</internalNodes>
-          <leafValues>0.167854518 -0.0838686004</leafValues></_>
+          <internalNodes>0 -1 383 -0.0136526898</internalNodes>
+          <leafValues>0.139367029 -0.0999264419</leafValues></_>
         <_>
-          <internalNodes>0 -1 381 0.00208425592</internalNodes>
-          <leafValues>-0.0934642628 0.150024995</leafValues></_>
+          <internalNodes>0 -1 384 0.00457385276</internalNodes>
+          <leafValues>-0.0935546979 0.175917789</leafValues></_>
         <_>
-          <internalNodes>0 -1 382 0.136040598</internalNodes>
-          <leafValues>0.0200945474 -0.806172967</leafValues></_>
+          <internalNodes>0 -1 385 0.0575874448</internalNodes>
+          <leafValues>0.0755595118 -0.207078472</leafValues></_>
         <_>
-          <internalNodes>0 -1 383 -0.00509219337</internalNodes>
-          <leafValues>-0.741101444 0.0148691526</leafValues></_>
+          <internalNodes>0 -1 386 -0.0249287002</internalNodes>
+          <leafValues>-0.660327792 0.0209046286</leafValues></_>
         <_>
-          <internalNodes>0 -1 384 -0.118865445</internalNodes>
-          <leafValues>-0.592318058 0.0191343445</leafValues></_>
+          <internalNodes>0 -1 387 -0.000352090923</internalNodes>
+          <leafValues>0.126260221 -0.106280863</leafValues></_>
         <_>
-          <internalNodes>0 -1 385 0.0668902695</internalNodes>
-          <leafValues>0.0616242513 -0.223924011</leafValues></_>
+          <internalNodes>0 -1 388 -0.00535668526</internalNodes>
+          <leafValues>0.121824257 -0.13018012</leafValues></_>
         <_>
-          <internalNodes>0 -1 386 -0.0553243309</internalNodes>
-          <leafValues>-0.387989581 0.0368758589</leafValues></_>
+          <internalNodes>0 -1 389 -0.201368302</internalNodes>
+          <leafValues>-0.671918035 0.0248463135</leafValues></_>
         <_>
-          <internalNodes>0 -1 387 -0.0339897797</internalNodes>
-          <leafValues>-0.670769036 0.0193905104</leafValues></_>
+          <internalNodes>0 -1 390 0.0214602109</internalNodes>
+          <leafValues>0.0481783785 -0.277816504</leafValues></_>
         <_>
-          <internalNodes>0 -1 388 -0.0115550896</internalNodes>
-          <leafValues>0.235940233 -0.0614891946</leafValues></_>
+          <internalNodes>0 -1 391 0.0011489134</internalNodes>
+          <leafValues>-0.0990019888 0.138679057</leafValues></_>
         <_>
-          <internalNodes>0 -1 389 0.130736351</internalNodes>
-          <leafValues>0.0735684261 -0.187614843</leafValues></_>
+          <internalNodes>0 -1 392 -0.056895759</internalNodes>
+          <leafValues>-0.779370308 0.0182176679</leafValues></_>
         <_>
-          <internalNodes>0 -1 390 -0.314962834</internalNodes>
-          <leafValues>-0.549953222 0.0257252213</leafValues></_>
+          <internalNodes>0 -1 393 0.0425961576</internalNodes>
+          <leafValues>-0.0474298261 0.313342392</leafValues></_>
         <_>
-          <internalNodes>0 -1 391 -0.0746313781</internalNodes>
-          <leafValues>0.281182498 -0.0578441583</leafValues></_>
+          <internalNodes>0 -1 394 0.0028662174</internalNodes>
+          <leafValues>0.0491178073 -0.330940336</leafValues></_>
         <_>
-          <internalNodes>0 -1 392 0.00212367205</internalNodes>
-          <leafValues>0.0726951882 -0.190736115</leafValues></_>
+          <internalNodes>0 -1 395 -0.0997969881</internalNodes>
+          <leafValues>-0.633494437 0.0202666707</leafValues></_>
         <_>
-          <internalNodes>0 -1 393 -0.146347091</internalNodes>
-          <leafValues>-0.557671428 0.0238318853</leafValues></_>
+          <internalNodes>0 -1 396 -0.00135995867</internalNodes>
+          <leafValues>-0.431250274 0.028005017</leafValues></_>
         <_>
-          <internalNodes>0 -1 394 -0.496048093</internalNodes>
-          <leafValues>0.452124447 -0.0338762701</leafValues></_>
+          <internalNodes>0 -1 397 0.118147358</internalNodes>
+          <leafValues>-0.019920921 0.765235543</leafValues></_>
         <_>
-          <internalNodes>0 -1 395 0.00160401862</internalNodes>
-          <leafValues>-0.0794347972 0.182982937</leafValues></_>
+          <internalNodes>0 -1 398 0.00288568996</internalNodes>
+          <leafValues>-0.302675605 0.042822808</leafValues></_>
         <_>
-          <internalNodes>0 -1 396 -0.00335952686</internalNodes>
-          <leafValues>0.169581875 -0.0903153941</leafValues></_>
+          <internalNodes>0 -1 399 0.0016373645</internalNodes>
+          <leafValues>-0.0749935061 0.166048422</leafValues></_>
         <_>
-          <internalNodes>0 -1 397 -0.0870210528</internalNodes>
-          <leafValues>-0.154886216 0.113066047</leafValues></_>
+          <internalNodes>0 -1 400 -0.00316342898</internalNodes>
+          <leafValues>0.186484754 -0.108076699</leafValues></_>
         <_>
-          <internalNodes>0 -1 398 -0.027520407</internalNodes>
-          <leafValues>-0.353061199 0.0453480594</leafValues></_>
+          <internalNodes>0 -1 401 -0.00856721867</internalNodes>
+          <leafValues>-0.141474456 0.0985563174</leafValues></_>
         <_>
-          <internalNodes>0 -1 399 -0.0912518576</internalNodes>
-          <leafValues>0.822236478 -0.0203170795</leafValues></_>
+          <internalNodes>0 -1 402 -0.175362766</internalNodes>
+          <leafValues>0.208169073 -0.0642543137</leafValues></_>
         <_>
-          <internalNodes>0 -1 400 0.00422660867</internalNodes>
-          <leafValues>-0.0771416873 0.182898924</leafValues></_>
+          <internalNodes>0 -1 403 -0.541738331</internalNodes>
+          <leafValues>-0.171096414 0.0861948356</leafValues></_>
         <_>
-          <internalNodes>0 -1 401 0.102124393</internalNodes>
-          <leafValues>0.0577093437 -0.218861133</leafValues></_>
+          <internalNodes>0 -1 404 -0.00459585711</internalNodes>
+          <leafValues>0.123259589 -0.110797964</leafValues></_>
         <_>
-          <internalNodes>0 -1 402 -0.00514847832</internalNodes>
-          <leafValues>-0.434398085 0.029821923</leafValues></_>
+          <internalNodes>0 -1 405 0.018915996</internalNodes>
+          <leafValues>0.0127653461 -0.977994382</leafValues></_>
         <_>
-          <internalNodes>0 -1 403 -0.0966268182</internalNodes>
-          <leafValues>-0.612662733 0.0179129578</leafValues></_>
+          <internalNodes>0 -1 406 0.00130397268</internalNodes>
+          <leafValues>0.0378064141 -0.295638323</leafValues></_>
         <_>
-          <internalNodes>0 -1 404 -0.395999432</internalNodes>
-          <leafValues>0.398141354 -0.0369774587</leafValues></_>
+          <internalNodes>0 -1 407 -0.0223317556</internalNodes>
+          <leafValues>0.566966295 -0.0230705421</leafValues></_>
         <_>
-          <internalNodes>0 -1 405 0.208297968</internalNodes>
-          <leafValues>0.0344661847 -0.389669567</leafValues></_>
+          <internalNodes>0 -1 408 0.0163307935</internalNodes>
+          <leafValues>0.0402178243 -0.307554007</leafValues></_>
         <_>
-          <internalNodes>0 -1 406 -0.000100269564</internalNodes>
-          <leafValues>0.122723654 -0.105465479</leafValues></_>
+          <internalNodes>0 -1 409 -0.0131170768</internalNodes>
+          <leafValues>-0.41179499 0.027572114</leafValues></_>
         <_>
-          <internalNodes>0 -1 407 0.00313458079</internalNodes>
-          <leafValues>0.0322234482 -0.371311903</leafValues></_>
+          <internalNodes>0 -1 410 -0.0376790911</internalNodes>
+          <leafValues>-0.648279548 0.0155724268</leafValues></_>
         <_>
-          <internalNodes>0 -1 408 -0.0333467349</internalNodes>
-          <leafValues>-0.215567544 0.0565772094</leafValues></_>
+          <internalNodes>0 -1 411 -0.0274202824</internalNodes>
+          <leafValues>-0.212032497 0.0488435514</leafValues></_>
         <_>
-          <internalNodes>0 -1 409 -0.00684955716</internalNodes>
-          <leafValues>0.178950325 -0.0680578798</leafValues></_>
+          <internalNodes>0 -1 412 0.00166508625</internalNodes>
+          <leafValues>-0.112659581 0.0991359502</leafValues></_>
         <_>
-          <internalNodes>0 -1 410 0.0051201391</internalNodes>
-          <leafValues>0.034826681 -0.382147014</leafValues></_>
+          <internalNodes>0 -1 413 0.0076965848</internalNodes>
+          <leafValues>0.0643220395 -0.182802275</leafValues></_>
         <_>
-          <internalNodes>0 -1 411 -0.00467931572</internalNodes>
-          <leafValues>0.104130305 -0.119455934</leafValues></_>
+          <internalNodes>0 -1 414 0.0216172598</internalNodes>
+          <leafValues>0.0155487293 -0.699260414</leafValues></_>
         <_>
-          <internalNodes>0 -1 412 0.00584835466</internalNodes>
-          <leafValues>-0.106205031 0.132880792</leafValues></_>
+          <internalNodes>0 -1 415 0.0796745494</internalNodes>
+          <leafValues>-0.0193882268 0.675238431</leafValues></_>
         <_>
-          <internalNodes>0 -1 413 -0.151831478</internalNodes>
-          <leafValues>0.439609081 -0.0329008996</leafValues></_>
+          <internalNodes>0 -1 416 -0.0197371617</internalNodes>
+          <leafValues>-0.267780393 0.0490836613</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 9 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.71669006</stageThreshold>
+      <stageThreshold>-1.64123535</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 414 -0.99176693</internalNodes>
-          <leafValues>0.506307483 -0.517883956</leafValues></_>
+          <internalNodes>0 -1 417 -0.357434809</internalNodes>
+          <leafValues>0.498391718 -0.525924087</leafValues></_>
         <_>
-          <internalNodes>0 -1 415 -0.0628767535</internalNodes>
-          <leafValues>0.418372303 -0.308087915</leafValues></_>
+          <internalNodes>0 -1 418 -0.0627500266</internalNodes>
+          <leafValues>0.446605653 -0.30802393</leafValues></_>
         <_>
-          <internalNodes>0 -1 416 0.00145634403</internalNodes>
-          <leafValues>-0.300071895 0.25987196</leafValues></_>
+          <internalNodes>0 -1 419 -0.00194925978</internalNodes>
+          <leafValues>0.216907695 -0.363768786</leafValues></_>
         <_>
-          <internalNodes>0 -1 417 -0.00201647496</internalNodes>
-          <leafValues>0.181239471 -0.312705249</leafValues></_>
+          <internalNodes>0 -1 420 -0.00573529676</internalNodes>
+          <leafValues>0.126676366 -0.310573429</leafValues></_>
         <_>
-          <internalNodes>0 -1 418 -0.00696197757</internalNodes>
-          <leafValues>0.16260922 -0.21877405</leafValues></_>
+          <internalNodes>0 -1 421 0.00254870718</internalNodes>
+          <leafValues>-0.253673792 0.153817683</leafValues></_>
         <_>
-          <internalNodes>0 -1 419 -0.00912474282</internalNodes>
-          <leafValues>0.435428262 -0.0729486272</leafValues></_>
+          <internalNodes>0 -1 422 0.000829421333</internalNodes>
+          <leafValues>-0.116081834 0.279967159</leafValues></_>
         <_>
-          <internalNodes>0 -1 420 0.0129712187</internalNodes>
-          <leafValues>0.100752681 -0.295880675</leafValues></_>
+          <internalNodes>0 -1 423 -0.0320579596</internalNodes>
+          <leafValues>-0.664061725 0.0390270241</leafValues></_>
         <_>
-          <internalNodes>0 -1 421 -0.0763511509</internalNodes>
-          <leafValues>-0.371263921 0.07352449</leafValues></_>
+          <internalNodes>0 -1 424 -0.00217311736</internalNodes>
+          <leafValues>0.16023834 -0.167932868</leafValues></_>
         <_>
-          <internalNodes>0 -1 422 -0.0311750155</internalNodes>
-          <leafValues>-0.584623814 0.0464430414</leafValues></_>
+          <internalNodes>0 -1 425 -0.214785069</internalNodes>
+          <leafValues>0.197084367 -0.128083527</leafValues></_>
         <_>
-          <internalNodes>0 -1 423 0.00625261571</internalNodes>
-          <leafValues>-0.173452288 0.166395724</leafValues></_>
+          <internalNodes>0 -1 426 0.0564729869</internalNodes>
+          <leafValues>0.0468469597 -0.628418207</leafValues></_>
         <_>
-          <internalNodes>0 -1 424 0.000513767183</internalNodes>
-          <leafValues>-0.116101407 0.211999163</leafValues></_>
+          <internalNodes>0 -1 427 0.0141240768</internalNodes>
+          <leafValues>-0.0833443254 0.313905925</leafValues></_>
         <_>
-          <internalNodes>0 -1 425 0.00219997158</internalNodes>
-          <leafValues>-0.128739551 0.166940778</leafValues></_>
+          <internalNodes>0 -1 428 0.0113993604</internalNodes>
+          <leafValues>-0.0900219381 0.281753361</leafValues></_>
         <_>
-          <internalNodes>0 -1 426 0.0118620656</internalNodes>
-          <leafValues>-0.0666173548 0.35171172</leafValues></_>
+          <internalNodes>0 -1 429 -0.00339143421</internalNodes>
+          <leafValues>0.153079495 -0.14521575</leafValues></_>
         <_>
-          <internalNodes>0 -1 427 -0.00235924497</internalNodes>
-          <leafValues>0.151722357 -0.141622081</leafValues></_>
+          <internalNodes>0 -1 430 -0.357434809</internalNodes>
+          <leafValues>-0.18923448 0.139630586</leafValues></_>
         <_>
-          <internalNodes>0 -1 428 -0.0691086948</internalNodes>
-          <leafValues>0.360207736 -0.0588180795</leafValues></_>
+          <internalNodes>0 -1 431 0.00131041859</internalNodes>
+          <leafValues>-0.282938838 0.0749595538</leafValues></_>
         <_>
-          <internalNodes>0 -1 429 -1.37945473</internalNodes>
-          <leafValues>0.335325927 -0.0643682778</leafValues></_>
+          <internalNodes>0 -1 432 -0.00131607032</internalNodes>
+          <leafValues>0.19914481 -0.118596524</leafValues></_>
         <_>
-          <internalNodes>0 -1 430 0.0485923737</internalNodes>
-          <leafValues>0.0507105179 -0.440244675</leafValues></_>
+          <internalNodes>0 -1 433 -0.00108335132</internalNodes>
+          <leafValues>0.187839031 -0.10719464</leafValues></_>
         <_>
-          <internalNodes>0 -1 431 0.0683856308</internalNodes>
-          <leafValues>0.0318633877 -0.508341312</leafValues></_>
+          <internalNodes>0 -1 434 -0.00147945061</internalNodes>
+          <leafValues>0.255979359 -0.0811557323</leafValues></_>
         <_>
-          <internalNodes>0 -1 432 0.00295448583</internalNodes>
-          <leafValues>0.0277283862 -0.560928404</leafValues></_>
+          <internalNodes>0 -1 435 -0.036265865</internalNodes>
+          <leafValues>-0.66794765 0.030462401</leafValues></_>
         <_>
-          <internalNodes>0 -1 433 -0.241086215</internalNodes>
-          <leafValues>-0.334460318 0.0529266223</leafValues></_>
+          <internalNodes>0 -1 436 -0.00934493355</internalNodes>
+          <leafValues>0.20510377 -0.0932194516</leafValues></_>
         <_>
-          <internalNodes>0 -1 434 -0.00339817256</internalNodes>
-          <leafValues>0.0818575323 -0.220459223</leafValues></_>
+          <internalNodes>0 -1 437 -0.0755091012</internalNodes>
+          <leafValues>-0.725895286 0.0274613779</leafValues></_>
         <_>
-          <internalNodes>0 -1 435 -0.0188885108</internalNodes>
-          <leafValues>-0.438434035 0.0418177731</leafValues></_>
+          <internalNodes>0 -1 438 -0.0363521241</internalNodes>
+          <leafValues>-0.467456132 0.0354340076</leafValues></_>
         <_>
-          <internalNodes>0 -1 436 0.00124756549</internalNodes>
-          <leafValues>-0.0802921504 0.229501441</leafValues></_>
+          <internalNodes>0 -1 439 -0.00373458257</internalNodes>
+          <leafValues>0.13839072 -0.134251073</leafValues></_>
         <_>
-          <internalNodes>0 -1 437 -0.000826450763</internalNodes>
-          <leafValues>0.175587699 -0.117987677</leafValues></_>
+          <internalNodes>0 -1 440 0.0805011094</internalNodes>
+          <leafValues>-0.0404101685 0.549218953</leafValues></_>
         <_>
-          <internalNodes>0 -1 438 -0.136144906</internalNodes>
-          <leafValues>-0.499995172 0.0355691127</leafValues></_>
+          <internalNodes>0 -1 441 0.152429551</internalNodes>
+          <leafValues>0.0528519042 -0.408763409</leafValues></_>
         <_>
-          <internalNodes>0 -1 439 -0.0010748324</internalNodes>
-          <leafValues>0.162844047 -0.0929732174</leafValues></_>
+          <internalNodes>0 -1 442 -0.0110135246</internalNodes>
+          <leafValues>-0.451552927 0.0306333173</leafValues></_>
         <_>
-          <internalNodes>0 -1 440 0.0515046529</internalNodes>
-          <leafValues>0.0383324809 -0.476635188</leafValues></_>
+          <internalNodes>0 -1 443 -0.0087781176</internalNodes>
+          <leafValues>0.237971202 -0.0780031532</leafValues></_>
         <_>
-          <internalNodes>0 -1 441 -0.00103547215</internalNodes>
-          <leafValues>0.202634737 -0.086116679</leafValues></_>
+          <internalNodes>0 -1 444 0.0474697724</internalNodes>
+          <leafValues>0.027928289 -0.604299247</leafValues></_>
         <_>
-          <internalNodes>0 -1 442 -0.00137724238</internalNodes>
-          <leafValues>0.100215629 -0.156273991</leafValues></_>
+          <internalNodes>0 -1 445 0.0034635081</internalNodes>
+          <leafValues>-0.0881048813 0.19430916</leafValues></_>
         <_>
-          <internalNodes>0 -1 443 -0.0153383613</internalNodes>
-          <leafValues>0.437272221 -0.0501096807</leafValues></_>
+          <internalNodes>0 -1 446 0.0126896333</internalNodes>
+          <leafValues>0.0389177762 -0.466527432</leafValues></_>
         <_>
-          <internalNodes>0 -1 444 0.0147664752</internalNodes>
-          <leafValues>0.0392437018 -0.374866337</leafValues></_>
+          <internalNodes>0 -1 447 0.0243056696</internalNodes>
+          <leafValues>0.0431112982 -0.33267951</leafValues></_>
         <_>
-          <internalNodes>0 -1 445 0.0147241596</internalNodes>
-          <leafValues>-0.0695894063 0.19518277</leafValues></_>
+          <internalNodes>0 -1 448 -0.113107853</internalNodes>
+          <leafValues>-0.472251594 0.0313840769</leafValues></_>
         <_>
-          <internalNodes>0 -1 446 0.0455103628</internalNodes>
-          <leafValues>0.0260652956 -0.500644743</leafValues></_>
+          <internalNodes>0 -1 449 -0.326237172</internalNodes>
+          <leafValues>-0.667319894 0.0203854516</leafValues></_>
         <_>
-          <internalNodes>0 -1 447 0.185403779</internalNodes>
-          <leafValues>0.0576379187 -0.223035038</leafValues></_>
+          <internalNodes>0 -1 450 0.0107022747</internalNodes>
+          <leafValues>0.0364796408 -0.364722192</leafValues></_>
         <_>
-          <internalNodes>0 -1 448 -0.0196789801</internalNodes>
-          <leafValues>0.210375354 -0.064841859</leafValues></_>
+          <internalNodes>0 -1 451 0.00286072865</internalNodes>
+          <leafValues>-0.104436345 0.134794965</leafValues></_>
         <_>
-          <internalNodes>0 -1 449 0.0224628933</internalNodes>
-          <leafValues>0.051276572 -0.260009706</leafValues></_>
+          <internalNodes>0 -1 452 -0.0183824189</internalNodes>
+          <leafValues>-0.355212033 0.0360852703</leafValues></_>
         <_>
-          <internalNodes>0 -1 450 0.00100022065</internalNodes>
-          <leafValues>-0.137216061 0.0917137265</leafValues></_>
+          <internalNodes>0 -1 453 0.00860758033</internalNodes>
+          <leafValues>0.0367874168 -0.327721775</leafValues></_>
         <_>
-          <internalNodes>0 -1 451 -0.144211859</internalNodes>
-          <leafValues>-0.849922121 0.0147680175</leafValues></_>
+          <internalNodes>0 -1 454 -0.135637373</internalNodes>
+          <leafValues>-0.322580695 0.0406104103</leafValues></_>
         <_>
-          <internalNodes>0 -1 452 0.00483935745</internalNodes>
-          <leafValues>-0.0683219209 0.193418175</leafValues></_>
+          <internalNodes>0 -1 455 0.00182331633</internalNodes>
+          <leafValues>0.0391531065 -0.33204487</leafValues></_>
         <_>
-          <internalNodes>0 -1 453 0.00829471927</internalNodes>
-          <leafValues>0.0365171917 -0.398583859</leafValues></_>
+          <internalNodes>0 -1 456 0.113875315</internalNodes>
+          <leafValues>0.0323126055 -0.404640198</leafValues></_>
         <_>
-          <internalNodes>0 -1 454 0.00291522546</internalNodes>
-          <leafValues>-0.0821536258 0.169867009</leafValues></_>
+          <internalNodes>0 -1 457 0.844306588</internalNodes>
+          <leafValues>0.037949767 -0.387473792</leafValues></_>
         <_>
-          <internalNodes>0 -1 455 0.0303789116</internalNodes>
-          <leafValues>0.0290149897 -0.489601433</leafValues></_>
+          <internalNodes>0 -1 458 -0.0773642212</internalNodes>
+          <leafValues>-0.203063473 0.067104958</leafValues></_>
         <_>
-          <internalNodes>0 -1 456 -0.117431678</internalNodes>
-          <leafValues>-0.485740781 0.0254393164</leafValues></_>
+          <internalNodes>0 -1 459 0.085975185</internalNodes>
+          <leafValues>0.0868361816 -0.227761239</leafValues></_>
         <_>
-          <internalNodes>0 -1 457 0.335703254</internalNodes>
-          <leafValues>0.0211927965 -0.561018705</leafValues></_>
+          <internalNodes>0 -1 460 -0.00738641061</internalNodes>
+          <leafValues>-0.239336208 0.0635859072</leafValues></_>
         <_>
-          <internalNodes>0 -1 458 -0.0412040241</internalNodes>
-          <leafValues>-0.535668671 0.0226001907</leafValues></_>
+          <internalNodes>0 -1 461 -0.00477540866</internalNodes>
+          <leafValues>0.104389735 -0.116023384</leafValues></_>
         <_>
-          <internalNodes>0 -1 459 -0.0412878767</internalNodes>
-          <leafValues>-0.743316412 0.0151980966</leafValues></_>
+          <internalNodes>0 -1 462 -0.0111764744</internalNodes>
+          <leafValues>-0.25178951 0.0513460301</leafValues></_>
         <_>
-          <internalNodes>0 -1 460 -0.0369701013</internalNodes>
-          <leafValues>-0.385509819 0.0278971344</leafValues></_>
+          <internalNodes>0 -1 463 -0.19409202</internalNodes>
+          <leafValues>0.258629799 -0.0534591861</leafValues></_>
         <_>
-          <internalNodes>0 -1 461 -0.0127610862</internalNodes>
-          <leafValues>0.11970403 -0.100984506</leafValues></_>
+          <internalNodes>0 -1 464 -0.165004641</internalNodes>
+          <leafValues>-0.633525014 0.0220676586</leafValues></_>
         <_>
-          <internalNodes>0 -1 462 -0.165583134</internalNodes>
-          <leafValues>-0.479017526 0.0247953981</leafValues></_>
+          <internalNodes>0 -1 465 -0.156161577</internalNodes>
+          <leafValues>-0.442378342 0.0241655819</leafValues></_>
         <_>
-          <internalNodes>0 -1 463 0.112762772</internalNodes>
-          <leafValues>0.030908484 -0.377451241</leafValues></_>
+          <internalNodes>0 -1 466 0.134126261</internalNodes>
+          <leafValues>-0.0227883924 0.597813129</leafValues></_>
         <_>
-          <internalNodes>0 -1 464 0.0098870229</internalNodes>
-          <leafValues>-0.106107689 0.135214627</leafValues></_>
+          <internalNodes>0 -1 467 -0.000938551093</internalNodes>
+          <leafValues>-0.223863736 0.0514951982</leafValues></_>
         <_>
-          <internalNodes>0 -1 465 -0.00839491654</internalNodes>
-          <leafValues>0.244643226 -0.0563094579</leafValues></_>
+          <internalNodes>0 -1 468 0.00966010056</internalNodes>
+          <leafValues>0.0391367115 -0.342247933</leafValues></_>
         <_>
-          <internalNodes>0 -1 466 -0.00310259219</internalNodes>
-          <leafValues>-0.429672331 0.0338356383</leafValues></_>
+          <internalNodes>0 -1 469 -0.018964991</internalNodes>
+          <leafValues>-0.433007121 0.0253021121</leafValues></_>
         <_>
-          <internalNodes>0 -1 467 -0.00850005914</internalNodes>
-          <leafValues>-0.257188141 0.0465659127</leafValues></_>
+          <internalNodes>0 -1 470 0.00313334819</internalNodes>
+          <leafValues>0.0209384784 -0.490692526</leafValues></_>
         <_>
-          <internalNodes>0 -1 468 0.0195572041</internalNodes>
-          <leafValues>0.029546937 -0.407402307</leafValues></_>
+          <internalNodes>0 -1 471 -0.00172784959</internalNodes>
+          <leafValues>0.217723057 -0.0713868365</leafValues></_>
         <_>
-          <internalNodes>0 -1 469 -0.000209036909</internalNodes>
-          <leafValues>0.120015077 -0.101147123</leafValues></_>
+          <internalNodes>0 -1 472 -0.0075413892</internalNodes>
+          <leafValues>0.166267276 -0.0763046667</leafValues></_>
         <_>
-          <internalNodes>0 -1 470 0.0147607354</internalNodes>
-          <leafValues>0.0771219581 -0.150445968</leafValues></_>
+          <internalNodes>0 -1 473 -0.000545352756</internalNodes>
+          <leafValues>0.0780903473 -0.154581666</leafValues></_>
         <_>
-          <internalNodes>0 -1 471 -0.000530011195</internalNodes>
-          <leafValues>0.134196371 -0.0881010741</leafValues></_>
+          <internalNodes>0 -1 474 -0.133952677</internalNodes>
+          <leafValues>-0.416157305 0.0312769637</leafValues></_>
         <_>
-          <internalNodes>0 -1 472 -0.00273749651</internalNodes>
-          <leafValues>-0.693092287 0.0178957637</leafValues></_>
+          <internalNodes>0 -1 475 0.00358608551</internalNodes>
+          <leafValues>-0.109787926 0.118035294</leafValues></_>
         <_>
-          <internalNodes>0 -1 473 -0.0758457109</internalNodes>
-          <leafValues>-0.667404473 0.0142034348</leafValues></_>
+          <internalNodes>0 -1 476 -0.248565286</internalNodes>
+          <leafValues>-0.293694794 0.0460838154</leafValues></_>
         <_>
-          <internalNodes>0 -1 474 -0.00167322101</internalNodes>
-          <leafValues>0.101321734 -0.114763252</leafValues></_>
+          <internalNodes>0 -1 477 -0.00220426358</internalNodes>
+          <leafValues>-0.502230406 0.0257559121</leafValues></_>
         <_>
-          <internalNodes>0 -1 475 0.0128036039</internalNodes>
-          <leafValues>-0.0585916527 0.192605525</leafValues></_>
+          <internalNodes>0 -1 478 0.576821208</internalNodes>
+          <leafValues>0.0181292929 -0.600062132</leafValues></_>
         <_>
-          <internalNodes>0 -1 476 -0.150987476</internalNodes>
-          <leafValues>-0.0939485133 0.127364367</leafValues></_>
+          <internalNodes>0 -1 479 -0.0202023219</internalNodes>
+          <leafValues>-0.843605816 0.0114126382</leafValues></_>
         <_>
-          <internalNodes>0 -1 477 -0.0158857517</internalNodes>
-          <leafValues>0.253352374 -0.0624958016</leafValues></_>
+          <internalNodes>0 -1 480 0.00323788403</internalNodes>
+          <leafValues>-0.0848757699 0.130851835</leafValues></_>
         <_>
-          <internalNodes>0 -1 478 0.0114459312</internalNodes>
-          <leafValues>0.0392979346 -0.380425453</leafValues></_>
+          <internalNodes>0 -1 481 -0.0142894778</internalNodes>
+          <leafValues>0.199675202 -0.081167832</leafValues></_>
         <_>
-          <internalNodes>0 -1 479 0.222566038</internalNodes>
-          <leafValues>0.0168669913 -0.673068047</leafValues></_>
+          <internalNodes>0 -1 482 0.00407633651</internalNodes>
+          <leafValues>0.0337702632 -0.339110821</leafValues></_>
         <_>
-          <internalNodes>0 -1 480 -0.022887148</internalNodes>
-          <leafValues>-0.704912424 0.0147332232</leafValues></_>
+          <internalNodes>0 -1 483 -0.00305144512</internalNodes>
+          <leafValues>0.137889192 -0.0786378533</leafValues></_>
         <_>
-          <internalNodes>0 -1 481 0.00274030678</internalNodes>
-          <leafValues>0.0636236146 -0.174534783</leafValues></_>
+          <internalNodes>0 -1 484 0.00388709363</internalNodes>
+          <leafValues>0.023759529 -0.440833002</leafValues></_>
         <_>
-          <internalNodes>0 -1 482 0.153379098</internalNodes>
-          <leafValues>0.0328386351 -0.324343741</leafValues></_>
+          <internalNodes>0 -1 485 0.00195809966</internalNodes>
+          <leafValues>-0.06858062 0.160101682</leafValues></_>
         <_>
-          <internalNodes>0 -1 483 -0.00217868574</internalNodes>
-          <leafValues>0.108799405 -0.135103032</leafValues></_>
+          <internalNodes>0 -1 486 0.00881785434</internalNodes>
+          <leafValues>-0.107921198 0.119599275</leafValues></_>
         <_>
-          <internalNodes>0 -1 484 -0.109322183</internalNodes>
-          <leafValues>-0.495852143 0.0250390824</leafValues></_>
+          <internalNodes>0 -1 487 -0.0147320973</internalNodes>
+          <leafValues>-0.152269125 0.0699848607</leafValues></_>
         <_>
-          <internalNodes>0 -1 485 -0.00374621362</internalNodes>
-          <leafValues>-0.951405168 0.00928625837</leafValues></_>
+          <internalNodes>0 -1 488 0.00772127789</internalNodes>
+          <leafValues>-0.060799025 0.2046372</leafValues></_>
         <_>
-          <internalNodes>0 -1 486 -0.071499452</internalNodes>
-          <leafValues>-0.458078891 0.0193960592</leafValues></_>
+          <internalNodes>0 -1 489 0.0694342628</internalNodes>
+          <leafValues>0.0278377142 -0.415918738</leafValues></_>
         <_>
-          <internalNodes>0 -1 487 0.00295812776</internalNodes>
-          <leafValues>0.016257422 -0.574039876</leafValues></_>
+          <internalNodes>0 -1 490 0.0646002665</internalNodes>
+          <leafValues>0.0137251429 -0.641502619</leafValues></_>
         <_>
-          <internalNodes>0 -1 488 -0.178025648</internalNodes>
-          <leafValues>-0.767363489 0.0113738272</leafValues></_>
+          <internalNodes>0 -1 491 -0.275395513</internalNodes>
+          <leafValues>0.708944857 -0.0156653617</leafValues></_>
         <_>
-          <internalNodes>0 -1 489 -0.00571101159</internalNodes>
-          <leafValues>0.212432206 -0.0563398413</leafValues></_>
+          <internalNodes>0 -1 492 -0.0212406777</internalNodes>
+          <leafValues>-0.537407219 0.0227665566</leafValues></_>
         <_>
-          <internalNodes>0 -1 490 0.00565864798</internalNodes>
-          <leafValues>0.0579703636 -0.191316858</leafValues></_>
+          <internalNodes>0 -1 493 -0.00229115505</internalNodes>
+          <leafValues>-0.530289292 0.0164082348</leafValues></_>
         <_>
-          <internalNodes>0 -1 491 -0.00109000341</internalNodes>
-          <leafValues>0.111091666 -0.106626555</leafValues></_>
+          <internalNodes>0 -1 494 0.145543694</internalNodes>
+          <leafValues>0.0237334669 -0.394018322</leafValues></_>
         <_>
-          <internalNodes>0 -1 492 0.00120311906</internalNodes>
-          <leafValues>-0.0508430526 0.19614163</leafValues></_>
+          <internalNodes>0 -1 495 -0.602099717</internalNodes>
+          <leafValues>0.268448442 -0.0386879109</leafValues></_>
         <_>
-          <internalNodes>0 -1 493 0.00906614214</internalNodes>
-          <leafValues>0.0380479172 -0.267424792</leafValues></_>
+          <internalNodes>0 -1 496 0.0154107921</internalNodes>
+          <leafValues>-0.0632505119 0.184383973</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 10 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.79512966</stageThreshold>
+      <stageThreshold>-1.70594847</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 494 -0.412906229</internalNodes>
-          <leafValues>0.456400752 -0.533622563</leafValues></_>
+          <internalNodes>0 -1 497 -1.08658314</internalNodes>
+          <leafValues>0.419596285 -0.481645405</leafValues></_>
         <_>
-          <internalNodes>0 -1 495 0.00195740187</internalNodes>
-          <leafValues>-0.389954299 0.201868981</leafValues></_>
+          <internalNodes>0 -1 498 0.00162393239</internalNodes>
+          <leafValues>-0.419735432 0.202439249</leafValues></_>
         <_>
-          <internalNodes>0 -1 496 -0.0144180693</internalNodes>
-          <leafValues>0.178728074 -0.315040916</leafValues></_>
+          <internalNodes>0 -1 499 -0.201829329</internalNodes>
+          <leafValues>0.322300285 -0.220483676</leafValues></_>
         <_>
-          <internalNodes>0 -1 497 0.00794938393</internalNodes>
-          <leafValues>-0.206284463 0.244973555</leafValues></_>
+          <internalNodes>0 -1 500 -0.00326625863</internalNodes>
+          <leafValues>0.211030409 -0.273443073</leafValues></_>
         <_>
-          <internalNodes>0 -1 498 -0.0514466166</internalNodes>
-          <leafValues>0.297127157 -0.0956634656</leafValues></_>
+          <internalNodes>0 -1 501 0.12131159</internalNodes>
+          <leafValues>0.0813616142 -0.351769656</leafValues></_>
         <_>
-          <internalNodes>0 -1 499 -0.0137706762</internalNodes>
-          <leafValues>0.22929056 -0.109766312</leafValues></_>
+          <internalNodes>0 -1 502 -0.060261704</internalNodes>
+          <leafValues>0.161458701 -0.170787781</leafValues></_>
         <_>
-          <internalNodes>0 -1 500 0.000523321331</internalNodes>
-          <leafValues>-0.11613071 0.229381531</leafValues></_>
+          <internalNodes>0 -1 503 0.0131733296</internalNodes>
+          <leafValues>0.0844522044 -0.353982121</leafValues></_>
         <_>
-          <internalNodes>0 -1 501 -0.0124366861</internalNodes>
-          <leafValues>0.276339561 -0.100251704</leafValues></_>
+          <internalNodes>0 -1 504 -0.0129727852</internalNodes>
+          <leafValues>0.247468844 -0.0961114094</leafValues></_>
         <_>
-          <internalNodes>0 -1 502 0.0162504464</internalNodes>
-          <leafValues>0.0817151368 -0.314985245</leafValues></_>
+          <internalNodes>0 -1 505 0.00210955972</internalNodes>
+          <leafValues>-0.124185108 0.207683086</leafValues></_>
         <_>
-          <internalNodes>0 -1 503 0.00122271082</internalNodes>
-          <leafValues>-0.129540622 0.17254287</leafValues></_>
+          <internalNodes>0 -1 506 -0.176606283</internalNodes>
+          <leafValues>-0.478329837 0.0478419326</leafValues></_>
         <_>
-          <internalNodes>0 -1 504 0.0348186418</internalNodes>
-          <leafValues>-0.0624849424 0.375050187</leafValues></_>
+          <internalNodes>0 -1 507 0.00179316837</internalNodes>
+          <leafValues>-0.125069186 0.162130207</leafValues></_>
         <_>
-          <internalNodes>0 -1 505 -0.106818214</internalNodes>
-          <leafValues>0.197730333 -0.108480923</leafValues></_>
+          <internalNodes>0 -1 508 0.00105318415</internalNodes>
+          <leafValues>-0.0908658281 0.20692426</leafValues></_>
         <_>
-          <internalNodes>0 -1 506 0.0224974267</internalNodes>
-          <leafValues>0.0568880364 -0.392805398</leafValues></_>
+          <internalNodes>0 -1 509 -0.0774805993</internalNodes>
+          <leafValues>-0.363437235 0.0508432053</leafValues></_>
         <_>
-          <internalNodes>0 -1 507 0.113639422</internalNodes>
-          <leafValues>0.0321964659 -0.552425206</leafValues></_>
+          <internalNodes>0 -1 510 0.0458391011</internalNodes>
+          <leafValues>0.0382195003 -0.492849886</leafValues></_>
         <_>
-          <internalNodes>0 -1 508 0.00783322752</internalNodes>
-          <leafValues>-0.0915674046 0.200046882</leafValues></_>
+          <internalNodes>0 -1 511 0.00158146222</internalNodes>
+          <leafValues>-0.0879498869 0.215845451</leafValues></_>
         <_>
-          <internalNodes>0 -1 509 -0.00149424002</internalNodes>
-          <leafValues>0.290424436 -0.0573797189</leafValues></_>
+          <internalNodes>0 -1 512 -0.0140433181</internalNodes>
+          <leafValues>0.154049665 -0.126924559</leafValues></_>
         <_>
-          <internalNodes>0 -1 510 -0.00350672938</internalNodes>
-          <leafValues>0.0845362395 -0.216352776</leafValues></_>
+          <internalNodes>0 -1 513 -0.0133930873</internalNodes>
+          <leafValues>0.279770404 -0.0786005929</leafValues></_>
         <_>
-          <internalNodes>0 -1 511 -0.000114090777</internalNodes>
-          <leafValues>0.137196198 -0.114077374</leafValues></_>
+          <internalNodes>0 -1 514 -0.0813756436</internalNodes>
+          <leafValues>-0.719171762 0.0269947909</leafValues></_>
         <_>
-          <internalNodes>0 -1 512 -0.000791597588</internalNodes>
-          <leafValues>0.121287048 -0.128210083</leafValues></_>
+          <internalNodes>0 -1 515 -0.012079183</internalNodes>
+          <leafValues>-0.517280519 0.0309319701</leafValues></_>
         <_>
-          <internalNodes>0 -1 513 0.025891684</internalNodes>
-          <leafValues>-0.0619429015 0.249955311</leafValues></_>
+          <internalNodes>0 -1 516 0.00542567065</internalNodes>
+          <leafValues>-0.0684427992 0.246883586</leafValues></_>
         <_>
-          <internalNodes>0 -1 514 0.00187158352</internalNodes>
-          <leafValues>-0.155006066 0.118186042</leafValues></_>
+          <internalNodes>0 -1 517 -0.00418288168</internalNodes>
+          <leafValues>0.198471233 -0.0898251534</leafValues></_>
         <_>
-          <internalNodes>0 -1 515 0.0730075762</internalNodes>
-          <leafValues>0.0631137416 -0.276978552</leafValues></_>
+          <internalNodes>0 -1 518 0.0545606688</internalNodes>
+          <leafValues>0.0567143559 -0.324364901</leafValues></_>
         <_>
-          <internalNodes>0 -1 516 -0.0656725988</internalNodes>
-          <leafValues>-0.28256914 0.0677398741</leafValues></_>
+          <internalNodes>0 -1 519 -0.00290307822</internalNodes>
+          <leafValues>0.144308522 -0.120884657</leafValues></_>
         <_>
-          <internalNodes>0 -1 517 -0.0366944931</internalNodes>
-          <leafValues>-0.266359329 0.055155091</leafValues></_>
+          <internalNodes>0 -1 520 -0.13057968</internalNodes>
+          <leafValues>-0.662087381 0.0246032439</leafValues></_>
         <_>
-          <internalNodes>0 -1 518 -0.00309716025</internalNodes>
-          <leafValues>0.108550034 -0.164814532</leafValues></_>
+          <internalNodes>0 -1 521 0.120751053</internalNodes>
+          <leafValues>0.0931721628 -0.208716691</leafValues></_>
         <_>
-          <internalNodes>0 -1 519 0.00480168033</internalNodes>
-          <leafValues>-0.0782951862 0.213392094</leafValues></_>
+          <internalNodes>0 -1 522 -0.0611045584</internalNodes>
+          <leafValues>-0.266253114 0.0711555481</leafValues></_>
         <_>
-          <internalNodes>0 -1 520 0.113350034</internalNodes>
-          <leafValues>0.0569240227 -0.281297684</leafValues></_>
+          <internalNodes>0 -1 523 -0.211125553</internalNodes>
+          <leafValues>-0.585331142 0.0271749645</leafValues></_>
         <_>
-          <internalNodes>0 -1 521 -0.00297402451</internalNodes>
-          <leafValues>0.160273299 -0.124609716</leafValues></_>
+          <internalNodes>0 -1 524 0.00517996866</internalNodes>
+          <leafValues>-0.141962141 0.117896862</leafValues></_>
         <_>
-          <internalNodes>0 -1 522 -0.00330400374</internalNodes>
-          <leafValues>-0.852036953 0.0171292257</leafValues></_>
+          <internalNodes>0 -1 525 -0.00185302761</internalNodes>
+          <leafValues>0.119643979 -0.12251164</leafValues></_>
         <_>
-          <internalNodes>0 -1 523 0.134107709</internalNodes>
-          <leafValues>0.031638667 -0.403478712</leafValues></_>
+          <internalNodes>0 -1 526 0.00826122239</internalNodes>
+          <leafValues>-0.0655194893 0.236249357</leafValues></_>
         <_>
-          <internalNodes>0 -1 524 0.00991404988</internalNodes>
-          <leafValues>0.0340620242 -0.384498984</leafValues></_>
+          <internalNodes>0 -1 527 0.853018403</internalNodes>
+          <leafValues>0.0294942372 -0.605350971</leafValues></_>
         <_>
-          <internalNodes>0 -1 525 0.00438632816</internalNodes>
-          <leafValues>0.0428775214 -0.305984855</leafValues></_>
+          <internalNodes>0 -1 528 -0.244826466</internalNodes>
+          <leafValues>-0.630082369 0.0189865399</leafValues></_>
         <_>
-          <internalNodes>0 -1 526 0.0630108044</internalNodes>
-          <leafValues>0.0312847681 -0.417569578</leafValues></_>
+          <internalNodes>0 -1 529 -0.00397130521</internalNodes>
+          <leafValues>-0.939590335 0.0123307724</leafValues></_>
         <_>
-          <internalNodes>0 -1 527 -0.0278189853</internalNodes>
-          <leafValues>-0.406236857 0.0315986462</leafValues></_>
+          <internalNodes>0 -1 530 -0.00977963675</internalNodes>
+          <leafValues>0.331234634 -0.0470143706</leafValues></_>
         <_>
-          <internalNodes>0 -1 528 0.0026125228</internalNodes>
-          <leafValues>-0.0974660441 0.172073424</leafValues></_>
+          <internalNodes>0 -1 531 0.00578090968</internalNodes>
+          <leafValues>0.038363561 -0.373682261</leafValues></_>
         <_>
-          <internalNodes>0 -1 529 -0.139596969</internalNodes>
-          <leafValues>0.757753134 -0.015593634</leafValues></_>
+          <internalNodes>0 -1 532 -0.00156632299</internalNodes>
+          <leafValues>-0.126359165 0.0996904671</leafValues></_>
         <_>
-          <internalNodes>0 -1 530 0.0173768885</internalNodes>
-          <leafValues>-0.0619636253 0.19783254</leafValues></_>
+          <internalNodes>0 -1 533 0.00805704854</internalNodes>
+          <leafValues>0.0353736803 -0.378920287</leafValues></_>
         <_>
-          <internalNodes>0 -1 531 0.00534938928</internalNodes>
-          <leafValues>-0.109931581 0.128548577</leafValues></_>
+          <internalNodes>0 -1 534 -0.00833311304</internalNodes>
+          <leafValues>0.107103601 -0.132018372</leafValues></_>
         <_>
-          <internalNodes>0 -1 532 0.127179712</internalNodes>
-          <leafValues>0.045711372 -0.296683609</leafValues></_>
+          <internalNodes>0 -1 535 0.00839254074</internalNodes>
+          <leafValues>-0.086410448 0.169530794</leafValues></_>
         <_>
-          <internalNodes>0 -1 533 -0.150128141</internalNodes>
-          <leafValues>-0.32855466 0.0401072875</leafValues></_>
+          <internalNodes>0 -1 536 0.00177438941</internalNodes>
+          <leafValues>-0.0923766643 0.176621526</leafValues></_>
         <_>
-          <internalNodes>0 -1 534 0.00733600743</internalNodes>
-          <leafValues>0.037444748 -0.377377152</leafValues></_>
+          <internalNodes>0 -1 537 -0.0635911077</internalNodes>
+          <leafValues>-0.517346263 0.0251015909</leafValues></_>
         <_>
-          <internalNodes>0 -1 535 -0.0271127149</internalNodes>
-          <leafValues>0.127553359 -0.116097234</leafValues></_>
+          <internalNodes>0 -1 538 0.0512972958</internalNodes>
+          <leafValues>0.0347044542 -0.357756376</leafValues></_>
         <_>
-          <internalNodes>0 -1 536 0.00407347176</internalNodes>
-          <leafValues>-0.0783840045 0.223015472</leafValues></_>
+          <internalNodes>0 -1 539 -0.000645140186</internalNodes>
+          <leafValues>0.110728942 -0.112719849</leafValues></_>
         <_>
-          <internalNodes>0 -1 537 -0.069468528</internalNodes>
-          <leafValues>-0.597892284 0.0257897824</leafValues></_>
+          <internalNodes>0 -1 540 -0.0139659774</internalNodes>
+          <leafValues>-0.277683228 0.0486114137</leafValues></_>
         <_>
-          <internalNodes>0 -1 538 0.0417401902</internalNodes>
-          <leafValues>-0.0374582335 0.423858672</leafValues></_>
+          <internalNodes>0 -1 541 0.143104136</internalNodes>
+          <leafValues>0.0361838117 -0.368115485</leafValues></_>
         <_>
-          <internalNodes>0 -1 539 -0.0185288358</internalNodes>
-          <leafValues>0.133138299 -0.113808379</leafValues></_>
+          <internalNodes>0 -1 542 0.0891985893</internalNodes>
+          <leafValues>-0.0190140102 0.735606015</leafValues></_>
         <_>
-          <internalNodes>0 -1 540 0.0185564235</internalNodes>
-          <leafValues>0.0187420305 -0.680333555</leafValues></_>
+          <internalNodes>0 -1 543 -0.00356555916</internalNodes>
+          <leafValues>0.0877122283 -0.157074913</leafValues></_>
         <_>
-          <internalNodes>0 -1 541 -0.606033206</internalNodes>
-          <leafValues>-0.829135418 0.0116694756</leafValues></_>
+          <internalNodes>0 -1 544 0.020483138</internalNodes>
+          <leafValues>0.0489119776 -0.26541701</leafValues></_>
         <_>
-          <internalNodes>0 -1 542 -0.0557741746</internalNodes>
-          <leafValues>-0.213932961 0.0563828349</leafValues></_>
+          <internalNodes>0 -1 545 -0.00239434768</internalNodes>
+          <leafValues>0.203894198 -0.0663633645</leafValues></_>
         <_>
-          <internalNodes>0 -1 543 0.0214294214</internalNodes>
-          <leafValues>0.0410715081 -0.276208729</leafValues></_>
+          <internalNodes>0 -1 546 -0.000838169246</internalNodes>
+          <leafValues>0.136509225 -0.0929862186</leafValues></_>
         <_>
-          <internalNodes>0 -1 544 0.024751462</internalNodes>
-          <leafValues>-0.038722571 0.314654261</leafValues></_>
+          <internalNodes>0 -1 547 -0.00446859561</internalNodes>
+          <leafValues>0.103456259 -0.129057586</leafValues></_>
         <_>
-          <internalNodes>0 -1 545 -0.00459849928</internalNodes>
-          <leafValues>0.0869262442 -0.14076224</leafValues></_>
+          <internalNodes>0 -1 548 -0.0479851291</internalNodes>
+          <leafValues>-0.514759541 0.0245246328</leafValues></_>
         <_>
-          <internalNodes>0 -1 546 -0.00434103282</internalNodes>
-          <leafValues>-0.35209471 0.0310345441</leafValues></_>
+          <internalNodes>0 -1 549 0.0264391713</internalNodes>
+          <leafValues>0.0426966362 -0.280248523</leafValues></_>
         <_>
-          <internalNodes>0 -1 547 -0.00359086087</internalNodes>
-          <leafValues>0.223941833 -0.0548438951</leafValues></_>
+          <internalNodes>0 -1 550 0.00275256252</internalNodes>
+          <leafValues>-0.0894998014 0.153982043</leafValues></_>
         <_>
-          <internalNodes>0 -1 548 0.0370344669</internalNodes>
-          <leafValues>0.0393303558 -0.310749084</leafValues></_>
+          <internalNodes>0 -1 551 0.00561238127</internalNodes>
+          <leafValues>-0.103780106 0.125038669</leafValues></_>
         <_>
-          <internalNodes>0 -1 549 -0.123919748</internalNodes>
-          <leafValues>-0.704396844 0.0152107226</leafValues></_>
+          <internalNodes>0 -1 552 -0.0560860634</internalNodes>
+          <leafValues>0.381669462 -0.039239753</leafValues></_>
         <_>
-          <internalNodes>0 -1 550 -0.00094391522</internalNodes>
-          <leafValues>0.116053276 -0.0988323241</leafValues></_>
+          <internalNodes>0 -1 553 0.037465658</internalNodes>
+          <leafValues>0.0309687909 -0.414868444</leafValues></_>
         <_>
-          <internalNodes>0 -1 551 -0.0118928645</internalNodes>
-          <leafValues>-0.436345935 0.028145615</leafValues></_>
+          <internalNodes>0 -1 554 0.0122371893</internalNodes>
+          <leafValues>0.0245784167 -0.447522044</leafValues></_>
         <_>
-          <internalNodes>0 -1 552 -0.00903258473</internalNodes>
-          <leafValues>0.284109116 -0.0430179238</leafValues></_>
+          <internalNodes>0 -1 555 -0.0367073342</internalNodes>
+          <leafValues>-0.225613415 0.0531721041</leafValues></_>
         <_>
-          <internalNodes>0 -1 553 0.000195791974</internalNodes>
-          <leafValues>-0.151402339 0.0714869127</leafValues></_>
+          <internalNodes>0 -1 556 0.114888005</internalNodes>
+          <leafValues>0.0237016305 -0.519932151</leafValues></_>
         <_>
-          <internalNodes>0 -1 554 0.165752649</internalNodes>
-          <leafValues>0.0662637427 -0.155550689</leafValues></_>
+          <internalNodes>0 -1 557 -0.0210931152</internalNodes>
+          <leafValues>-0.224317133 0.0652748346</leafValues></_>
         <_>
-          <internalNodes>0 -1 555 -0.581928909</internalNodes>
-          <leafValues>0.25397408 -0.0427034423</leafValues></_>
+          <internalNodes>0 -1 558 -0.00210675295</internalNodes>
+          <leafValues>0.193737477 -0.0736483857</leafValues></_>
         <_>
-          <internalNodes>0 -1 556 -0.412906229</internalNodes>
-          <leafValues>-0.137806788 0.0896070451</leafValues></_>
+          <internalNodes>0 -1 559 0.0498534963</internalNodes>
+          <leafValues>0.0256320164 -0.474638999</leafValues></_>
         <_>
-          <internalNodes>0 -1 557 0.00795096718</internalNodes>
-          <leafValues>-0.155010775 0.0857130066</leafValues></_>
+          <internalNodes>0 -1 560 0.00559069915</internalNodes>
+          <leafValues>-0.0885286853 0.131930575</leafValues></_>
         <_>
-          <internalNodes>0 -1 558 0.0725005344</internalNodes>
-          <leafValues>-0.0198971871 0.556220353</leafValues></_>
+          <internalNodes>0 -1 561 -0.0179244801</internalNodes>
+          <leafValues>-0.523289204 0.0220024362</leafValues></_>
         <_>
-          <internalNodes>0 -1 559 -0.0212643538</internalNodes>
-          <leafValues>-0.531487226 0.0231859852</leafValues></_>
+          <internalNodes>0 -1 562 -0.00569647131</internalNodes>
+          <leafValues>-0.467627317 0.021416964</leafValues></_>
         <_>
-          <internalNodes>0 -1 560 0.00355958939</internalNodes>
-          <leafValues>-0.0592197366 0.194761321</leafValues></_>
+          <internalNodes>0 -1 563 -0.141168326</internalNodes>
+          <leafValues>-0.530205309 0.0189571567</leafValues></_>
         <_>
-          <internalNodes>0 -1 561 -0.00195125339</internalNodes>
-          <leafValues>0.193200544 -0.0618629158</leafValues></_>
+          <internalNodes>0 -1 564 -0.00982496701</internalNodes>
+          <leafValues>-0.801760197 0.0105958097</leafValues></_>
         <_>
-          <internalNodes>0 -1 562 0.039593868</internalNodes>
-          <leafValues>0.0217487272 -0.52248621</leafValues></_>
+          <internalNodes>0 -1 565 0.000662388222</internalNodes>
+          <leafValues>-0.0873009488 0.114339806</leafValues></_>
         <_>
-          <internalNodes>0 -1 563 0.122844942</internalNodes>
-          <leafValues>-0.0223829467 0.514280617</leafValues></_>
+          <internalNodes>0 -1 566 0.0634689927</internalNodes>
+          <leafValues>0.0714941621 -0.154913992</leafValues></_>
         <_>
-          <internalNodes>0 -1 564 0.0815140903</internalNodes>
-          <leafValues>0.0310750976 -0.377608031</leafValues></_>
+          <internalNodes>0 -1 567 0.00180440885</internalNodes>
+          <leafValues>0.0244929213 -0.451696157</leafValues></_>
         <_>
-          <internalNodes>0 -1 565 0.0176821947</internalNodes>
-          <leafValues>0.0224485472 -0.443541288</leafValues></_>
+          <internalNodes>0 -1 568 0.0868310034</internalNodes>
+          <leafValues>0.0247187056 -0.395905197</leafValues></_>
         <_>
-          <internalNodes>0 -1 566 0.00707840314</internalNodes>
-          <leafValues>-0.030400753 0.37712577</leafValues></_>
+          <internalNodes>0 -1 569 -0.121580958</internalNodes>
+          <leafValues>-0.262260914 0.0357782803</leafValues></_>
         <_>
-          <internalNodes>0 -1 567 0.012722848</internalNodes>
-          <leafValues>0.0509298816 -0.207535744</leafValues></_>
+          <internalNodes>0 -1 570 0.00775918039</internalNodes>
+          <leafValues>0.0255887043 -0.374888539</leafValues></_>
         <_>
-          <internalNodes>0 -1 568 -0.00500360224</internalNodes>
-          <leafValues>0.148659796 -0.0789721459</leafValues></_>
+          <internalNodes>0 -1 571 -0.0376317501</internalNodes>
+          <leafValues>-0.531772435 0.0172312036</leafValues></_>
         <_>
-          <internalNodes>0 -1 569 -0.0938311219</internalNodes>
-          <leafValues>-0.725781024 0.0142915063</leafValues></_>
+          <internalNodes>0 -1 572 0.003894225</internalNodes>
+          <leafValues>0.0238495283 -0.370660424</leafValues></_>
         <_>
-          <internalNodes>0 -1 570 -0.00845496729</internalNodes>
-          <leafValues>0.471107572 -0.023138836</leafValues></_>
+          <internalNodes>0 -1 573 0.0783357471</internalNodes>
+          <leafValues>0.0362631083 -0.262802422</leafValues></_>
         <_>
-          <internalNodes>0 -1 571 0.00129947928</internalNodes>
-          <leafValues>-0.062256068 0.153268397</leafValues></_>
+          <internalNodes>0 -1 574 -0.003590493</internalNodes>
+          <leafValues>0.149787709 -0.0763760731</leafValues></_>
         <_>
-          <internalNodes>0 -1 572 -0.0183543414</internalNodes>
-          <leafValues>0.167558536 -0.0627570301</leafValues></_>
+          <internalNodes>0 -1 575 -0.0435281545</internalNodes>
+          <leafValues>-0.2265632 0.0526690707</leafValues></_>
         <_>
-          <internalNodes>0 -1 573 -0.00241492921</internalNodes>
-          <leafValues>0.100216836 -0.11418324</leafValues></_>
+          <internalNodes>0 -1 576 0.017130848</internalNodes>
+          <leafValues>-0.0840608403 0.149028495</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 11 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.70206451</stageThreshold>
+      <stageThreshold>-1.53622019</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 574 -1.02285171</internalNodes>
-          <leafValues>0.403469503 -0.531766951</leafValues></_>
+          <internalNodes>0 -1 577 -0.470662534</internalNodes>
+          <leafValues>0.378885627 -0.498841703</leafValues></_>
         <_>
-          <internalNodes>0 -1 575 -0.00202254043</internalNodes>
-          <leafValues>0.183143035 -0.408596188</leafValues></_>
+          <internalNodes>0 -1 578 0.0201655142</internalNodes>
+          <leafValues>-0.381387234 0.216737852</leafValues></_>
         <_>
-          <internalNodes>0 -1 576 -0.0517466739</internalNodes>
-          <leafValues>0.306289256 -0.229758427</leafValues></_>
+          <internalNodes>0 -1 579 0.00160799595</internalNodes>
+          <leafValues>-0.333148897 0.190827474</leafValues></_>
         <_>
-          <internalNodes>0 -1 577 0.00381160108</internalNodes>
-          <leafValues>-0.266756177 0.17888549</leafValues></_>
+          <internalNodes>0 -1 580 -0.0117116719</internalNodes>
+          <leafValues>0.2259105 -0.198496044</leafValues></_>
         <_>
-          <internalNodes>0 -1 578 -0.100707024</internalNodes>
-          <leafValues>0.220835134 -0.174564436</leafValues></_>
+          <internalNodes>0 -1 581 -0.0642565042</internalNodes>
+          <leafValues>0.281527758 -0.145579562</leafValues></_>
         <_>
-          <internalNodes>0 -1 579 -0.00107780809</internalNodes>
-          <leafValues>-0.324667007 0.106778227</leafValues></_>
+          <internalNodes>0 -1 582 -0.0018676396</internalNodes>
+          <leafValues>0.126903132 -0.229559138</leafValues></_>
         <_>
-          <internalNodes>0 -1 580 -0.0304442123</internalNodes>
-          <leafValues>-0.479849875 0.0592965037</leafValues></_>
+          <internalNodes>0 -1 583 0.00263428758</internalNodes>
+          <leafValues>-0.0824465007 0.287812024</leafValues></_>
         <_>
-          <internalNodes>0 -1 581 -0.0309398659</internalNodes>
-          <leafValues>0.121654309 -0.216773793</leafValues></_>
+          <internalNodes>0 -1 584 -0.00661216862</internalNodes>
+          <leafValues>0.151990831 -0.154660776</leafValues></_>
         <_>
-          <internalNodes>0 -1 582 0.0110231731</internalNodes>
-          <leafValues>-0.10802871 0.19289805</leafValues></_>
+          <internalNodes>0 -1 585 -0.00117776636</internalNodes>
+          <leafValues>-0.236385763 0.0706365928</leafValues></_>
         <_>
-          <internalNodes>0 -1 583 0.0024788524</internalNodes>
-          <leafValues>-0.0926927924 0.265324444</leafValues></_>
+          <internalNodes>0 -1 586 0.0240773633</internalNodes>
+          <leafValues>-0.0727330819 0.264787197</leafValues></_>
         <_>
-          <internalNodes>0 -1 584 -0.0689173937</internalNodes>
-          <leafValues>-0.620059609 0.0371609442</leafValues></_>
+          <internalNodes>0 -1 587 0.0266637504</internalNodes>
+          <leafValues>-0.0562230684 0.320372283</leafValues></_>
         <_>
-          <internalNodes>0 -1 585 -0.00419606688</internalNodes>
-          <leafValues>0.145016193 -0.155086413</leafValues></_>
+          <internalNodes>0 -1 588 -0.00401185965</internalNodes>
+          <leafValues>0.1115724 -0.147954464</leafValues></_>
         <_>
-          <internalNodes>0 -1 586 -0.00587809924</internalNodes>
-          <leafValues>0.251567781 -0.0833785236</leafValues></_>
+          <internalNodes>0 -1 589 -0.014125105</internalNodes>
+          <leafValues>-0.446832925 0.0549483337</leafValues></_>
         <_>
-          <internalNodes>0 -1 587 -0.176475912</internalNodes>
-          <leafValues>-0.519333363 0.0399136022</leafValues></_>
+          <internalNodes>0 -1 590 -0.0314679891</internalNodes>
+          <leafValues>0.180907309 -0.104694076</leafValues></_>
         <_>
-          <internalNodes>0 -1 588 0.00129989197</internalNodes>
-          <leafValues>0.0611656867 -0.302658677</leafValues></_>
+          <internalNodes>0 -1 591 0.00516465167</internalNodes>
+          <leafValues>-0.106051579 0.160474077</leafValues></_>
         <_>
-          <internalNodes>0 -1 589 -0.0208142214</internalNodes>
-          <leafValues>-0.43229267 0.0440000817</leafValues></_>
+          <internalNodes>0 -1 592 0.0456278212</internalNodes>
+          <leafValues>-0.0332899652 0.504028678</leafValues></_>
         <_>
-          <internalNodes>0 -1 590 0.0171769448</internalNodes>
-          <leafValues>-0.071078524 0.248375401</leafValues></_>
+          <internalNodes>0 -1 593 0.0676567107</internalNodes>
+          <leafValues>0.0666518062 -0.247057095</leafValues></_>
         <_>
-          <internalNodes>0 -1 591 0.0246601962</internalNodes>
-          <leafValues>-0.069302775 0.278400838</leafValues></_>
+          <internalNodes>0 -1 594 0.0818559974</internalNodes>
+          <leafValues>0.0632079616 -0.276176989</leafValues></_>
         <_>
-          <internalNodes>0 -1 592 -0.00507479347</internalNodes>
-          <leafValues>0.0849046186 -0.191506281</leafValues></_>
+          <internalNodes>0 -1 595 -0.0231044516</internalNodes>
+          <leafValues>-0.813267887 0.0197186787</leafValues></_>
         <_>
-          <internalNodes>0 -1 593 0.0181183554</internalNodes>
-          <leafValues>-0.0612414889 0.262932748</leafValues></_>
+          <internalNodes>0 -1 596 -0.0125295017</internalNodes>
+          <leafValues>-0.531779408 0.0227093194</leafValues></_>
         <_>
-          <internalNodes>0 -1 594 -0.0144604892</internalNodes>
-          <leafValues>0.201621145 -0.0936569124</leafValues></_>
+          <internalNodes>0 -1 597 0.00320500368</internalNodes>
+          <leafValues>-0.144560501 0.113501981</leafValues></_>
         <_>
-          <internalNodes>0 -1 595 0.0389343351</internalNodes>
-          <leafValues>-0.0369017534 0.456030607</leafValues></_>
+          <internalNodes>0 -1 598 -0.010049846</internalNodes>
+          <leafValues>-0.311021656 0.0506737493</leafValues></_>
         <_>
-          <internalNodes>0 -1 596 0.0969393775</internalNodes>
-          <leafValues>0.0543442592 -0.341413349</leafValues></_>
+          <internalNodes>0 -1 599 0.00601964816</internalNodes>
+          <leafValues>-0.0796157941 0.206463873</leafValues></_>
         <_>
-          <internalNodes>0 -1 597 0.00742374081</internalNodes>
-          <leafValues>-0.10939949 0.157775715</leafValues></_>
+          <internalNodes>0 -1 600 -0.480668098</internalNodes>
+          <leafValues>-0.52844739 0.0278999116</leafValues></_>
         <_>
-          <internalNodes>0 -1 598 0.00359194493</internalNodes>
-          <leafValues>-0.0746171772 0.205710858</leafValues></_>
+          <internalNodes>0 -1 601 0.166887015</internalNodes>
+          <leafValues>0.0502822995 -0.306484103</leafValues></_>
         <_>
-          <internalNodes>0 -1 599 -0.276840448</internalNodes>
-          <leafValues>-0.697054327 0.0211020391</leafValues></_>
+          <internalNodes>0 -1 602 0.00367517909</internalNodes>
+          <leafValues>-0.0708125159 0.204957709</leafValues></_>
         <_>
-          <internalNodes>0 -1 600 0.0172415413</internalNodes>
-          <leafValues>0.0502219945 -0.258216441</leafValues></_>
+          <internalNodes>0 -1 603 0.0095899161</internalNodes>
+          <leafValues>0.0599542297 -0.23804149</leafValues></_>
         <_>
-          <internalNodes>0 -1 601 -0.0314503163</internalNodes>
-          <leafValues>0.169081137 -0.0907789692</leafValues></_>
+          <internalNodes>0 -1 604 0.00222586491</internalNodes>
+          <leafValues>0.0446451195 -0.307408094</leafValues></_>
         <_>
-          <internalNodes>0 -1 602 -0.226314545</internalNodes>
-          <leafValues>-0.529607356 0.0308435895</leafValues></_>
+          <internalNodes>0 -1 605 -0.000786256802</internalNodes>
+          <leafValues>0.150792807 -0.093971841</leafValues></_>
         <_>
-          <internalNodes>0 -1 603 0.0985575542</internalNodes>
-          <leafValues>0.0485228561 -0.276835829</leafValues></_>
+          <internalNodes>0 -1 606 0.332567304</internalNodes>
+          <leafValues>0.0202570371 -0.751428604</leafValues></_>
         <_>
-          <internalNodes>0 -1 604 0.00375647261</internalNodes>
-          <leafValues>-0.134254232 0.123704664</leafValues></_>
+          <internalNodes>0 -1 607 0.00479405094</internalNodes>
+          <leafValues>-0.0631248876 0.238607734</leafValues></_>
         <_>
-          <internalNodes>0 -1 605 0.0062693879</internalNodes>
-          <leafValues>0.0556646138 -0.25116387</leafValues></_>
+          <internalNodes>0 -1 608 -0.0303247776</internalNodes>
+          <leafValues>-0.702748716 0.0202907939</leafValues></_>
         <_>
-          <internalNodes>0 -1 606 0.00751471054</internalNodes>
-          <leafValues>0.0589189269 -0.239463598</leafValues></_>
+          <internalNodes>0 -1 609 0.108638078</internalNodes>
+          <leafValues>0.0477193221 -0.241920799</leafValues></_>
         <_>
-          <internalNodes>0 -1 607 0.0330283791</internalNodes>
-          <leafValues>0.0522424206 -0.265032947</leafValues></_>
+          <internalNodes>0 -1 610 0.00348869804</internalNodes>
+          <leafValues>-0.125877216 0.125233039</leafValues></_>
         <_>
-          <internalNodes>0 -1 608 -0.0292341318</internalNodes>
-          <leafValues>-0.614987493 0.0207359046</leafValues></_>
+          <internalNodes>0 -1 611 0.0336892009</internalNodes>
+          <leafValues>0.030697329 -0.413538873</leafValues></_>
         <_>
-          <internalNodes>0 -1 609 0.0116113387</internalNodes>
-          <leafValues>0.0309205595 -0.396423399</leafValues></_>
+          <internalNodes>0 -1 612 -0.0100161973</internalNodes>
+          <leafValues>-0.395607382 0.0313301794</leafValues></_>
         <_>
-          <internalNodes>0 -1 610 0.00422744919</internalNodes>
-          <leafValues>-0.0795181319 0.179050222</leafValues></_>
+          <internalNodes>0 -1 613 -0.0854419619</internalNodes>
+          <leafValues>-0.61223346 0.0188645069</leafValues></_>
         <_>
-          <internalNodes>0 -1 611 0.00141136604</internalNodes>
-          <leafValues>-0.101039208 0.13059926</leafValues></_>
+          <internalNodes>0 -1 614 -0.104546145</internalNodes>
+          <leafValues>0.137387559 -0.0924548358</leafValues></_>
         <_>
-          <internalNodes>0 -1 612 -0.00207715901</internalNodes>
-          <leafValues>0.205007434 -0.0622432306</leafValues></_>
+          <internalNodes>0 -1 615 0.118549213</internalNodes>
+          <leafValues>-0.0196854565 0.628393829</leafValues></_>
         <_>
-          <internalNodes>0 -1 613 -0.020560896</internalNodes>
-          <leafValues>-0.402543306 0.0361185893</leafValues></_>
+          <internalNodes>0 -1 616 0.0100751091</internalNodes>
+          <leafValues>-0.0842968076 0.148358241</leafValues></_>
         <_>
-          <internalNodes>0 -1 614 -1.02285171</internalNodes>
-          <leafValues>-0.135845602 0.100959569</leafValues></_>
+          <internalNodes>0 -1 617 -0.071626395</internalNodes>
+          <leafValues>-0.56659472 0.0235338248</leafValues></_>
         <_>
-          <internalNodes>0 -1 615 0.00204524305</internalNodes>
-          <leafValues>-0.0671328157 0.219314367</leafValues></_>
+          <internalNodes>0 -1 618 0.00489572436</internalNodes>
+          <leafValues>0.031927526 -0.359789163</leafValues></_>
         <_>
-          <internalNodes>0 -1 616 0.0304109231</internalNodes>
-          <leafValues>-0.0485888906 0.280708104</leafValues></_>
+          <internalNodes>0 -1 619 -0.0165362209</internalNodes>
+          <leafValues>-0.70002538 0.0160910431</leafValues></_>
         <_>
-          <internalNodes>0 -1 617 -0.0187170766</internalNodes>
-          <leafValues>0.17097652 -0.0864089653</leafValues></_>
+          <internalNodes>0 -1 620 -0.0130134085</internalNodes>
+          <leafValues>0.169013977 -0.0842397809</leafValues></_>
         <_>
-          <internalNodes>0 -1 618 -0.0203931406</internalNodes>
-          <leafValues>-0.683159113 0.0219172873</leafValues></_>
+          <internalNodes>0 -1 621 0.00404123124</internalNodes>
+          <leafValues>-0.0903861597 0.189034924</leafValues></_>
         <_>
-          <internalNodes>0 -1 619 -0.030339662</internalNodes>
-          <leafValues>-0.298020035 0.0451347195</leafValues></_>
+          <internalNodes>0 -1 622 0.147705078</internalNodes>
+          <leafValues>0.0244547687 -0.546883583</leafValues></_>
         <_>
-          <internalNodes>0 -1 620 -0.0128027778</internalNodes>
-          <leafValues>-0.544077933 0.0246542636</leafValues></_>
+          <internalNodes>0 -1 623 0.011110438</internalNodes>
+          <leafValues>0.0413863026 -0.292818606</leafValues></_>
         <_>
-          <internalNodes>0 -1 621 0.0315715298</internalNodes>
-          <leafValues>-0.0534198172 0.258637846</leafValues></_>
+          <internalNodes>0 -1 624 0.0101055801</internalNodes>
+          <leafValues>0.03572331 -0.365735233</leafValues></_>
         <_>
-          <internalNodes>0 -1 622 0.0240712427</internalNodes>
-          <leafValues>0.0194012914 -0.651092112</leafValues></_>
+          <internalNodes>0 -1 625 -0.34259671</internalNodes>
+          <leafValues>0.234915659 -0.0490931794</leafValues></_>
         <_>
-          <internalNodes>0 -1 623 -0.21945706</internalNodes>
-          <leafValues>0.488115579 -0.0261336192</leafValues></_>
+          <internalNodes>0 -1 626 -0.217658743</internalNodes>
+          <leafValues>-0.45364815 0.0328100994</leafValues></_>
         <_>
-          <internalNodes>0 -1 624 0.00284071895</internalNodes>
-          <leafValues>-0.21391128 0.0563567802</leafValues></_>
+          <internalNodes>0 -1 627 0.163555279</internalNodes>
+          <leafValues>-0.0292827953 0.434536099</leafValues></_>
         <_>
-          <internalNodes>0 -1 625 0.0168288834</internalNodes>
-          <leafValues>0.0383076407 -0.321137011</leafValues></_>
+          <internalNodes>0 -1 628 -0.00557912979</internalNodes>
+          <leafValues>0.0706984103 -0.203997418</leafValues></_>
         <_>
-          <internalNodes>0 -1 626 0.112920173</internalNodes>
-          <leafValues>0.0468511507 -0.285138011</leafValues></_>
+          <internalNodes>0 -1 629 0.099972479</internalNodes>
+          <leafValues>0.041108001 -0.301793307</leafValues></_>
         <_>
-          <internalNodes>0 -1 627 -0.0943014547</internalNodes>
-          <leafValues>-0.672484159 0.0156069016</leafValues></_>
+          <internalNodes>0 -1 630 -0.0214110836</internalNodes>
+          <leafValues>0.179849744 -0.0685465857</leafValues></_>
         <_>
-          <internalNodes>0 -1 628 0.0993639678</internalNodes>
-          <leafValues>-0.0177988857 0.645721674</leafValues></_>
+          <internalNodes>0 -1 631 0.0175929442</internalNodes>
+          <leafValues>-0.0419812687 0.311497539</leafValues></_>
         <_>
-          <internalNodes>0 -1 629 0.116479158</internalNodes>
-          <leafValues>-0.0182741545 0.497950852</leafValues></_>
+          <internalNodes>0 -1 632 0.00107691414</internalNodes>
+          <leafValues>-0.0808193311 0.151915669</leafValues></_>
         <_>
-          <internalNodes>0 -1 630 0.00183927896</internalNodes>
-          <leafValues>0.0494706929 -0.247225702</leafValues></_>
+          <internalNodes>0 -1 633 0.00296997046</internalNodes>
+          <leafValues>-0.0805522501 0.142549038</leafValues></_>
         <_>
-          <internalNodes>0 -1 631 -0.171734035</internalNodes>
-          <leafValues>-0.610924661 0.0161808413</leafValues></_>
+          <internalNodes>0 -1 634 -0.0146419713</internalNodes>
+          <leafValues>0.0971535519 -0.132161498</leafValues></_>
         <_>
-          <internalNodes>0 -1 632 0.0102471374</internalNodes>
-          <leafValues>0.051597815 -0.213421211</leafValues></_>
+          <internalNodes>0 -1 635 -0.00264521874</internalNodes>
+          <leafValues>0.180947036 -0.0636020303</leafValues></_>
         <_>
-          <internalNodes>0 -1 633 0.150141597</internalNodes>
-          <leafValues>0.0213998556 -0.523162067</leafValues></_>
+          <internalNodes>0 -1 636 0.00650781766</internalNodes>
+          <leafValues>0.0469519161 -0.243265226</leafValues></_>
         <_>
-          <internalNodes>0 -1 634 -0.0144498814</internalNodes>
-          <leafValues>0.30245176 -0.0385881029</leafValues></_>
+          <internalNodes>0 -1 637 -0.0558968931</internalNodes>
+          <leafValues>-0.281872958 0.0398300849</leafValues></_>
         <_>
-          <internalNodes>0 -1 635 0.00251049316</internalNodes>
-          <leafValues>-0.112999797 0.0970500931</leafValues></_>
+          <internalNodes>0 -1 638 0.0810838491</internalNodes>
+          <leafValues>0.0575848743 -0.200119272</leafValues></_>
         <_>
-          <internalNodes>0 -1 636 0.00327659934</internalNodes>
-          <leafValues>-0.051517155 0.214858755</leafValues></_>
+          <internalNodes>0 -1 639 -0.0202237107</internalNodes>
+          <leafValues>-0.439020395 0.0230659898</leafValues></_>
         <_>
-          <internalNodes>0 -1 637 -0.0157147478</internalNodes>
-          <leafValues>-0.442133099 0.0250750035</leafValues></_>
+          <internalNodes>0 -1 640 -0.00264678942</internalNodes>
+          <leafValues>0.274844974 -0.0408095978</leafValues></_>
         <_>
-          <internalNodes>0 -1 638 -0.0225122906</internalNodes>
-          <leafValues>-0.648198068 0.0140366005</leafValues></_>
+          <internalNodes>0 -1 641 -0.0646549538</internalNodes>
+          <leafValues>-0.276622444 0.0415182114</leafValues></_>
         <_>
-          <internalNodes>0 -1 639 0.0112436246</internalNodes>
-          <leafValues>-0.0342593789 0.363198578</leafValues></_>
+          <internalNodes>0 -1 642 0.0109066665</internalNodes>
+          <leafValues>0.0600375906 -0.185390815</leafValues></_>
         <_>
-          <internalNodes>0 -1 640 -0.00769241434</internalNodes>
-          <leafValues>-0.438951969 0.024828691</leafValues></_>
+          <internalNodes>0 -1 643 -0.00580334011</internalNodes>
+          <leafValues>0.188187644 -0.0621259362</leafValues></_>
         <_>
-          <internalNodes>0 -1 641 -0.00120363315</internalNodes>
-          <leafValues>0.127902165 -0.0833427683</leafValues></_>
+          <internalNodes>0 -1 644 -0.00230370695</internalNodes>
+          <leafValues>0.0978382453 -0.112525932</leafValues></_>
         <_>
-          <internalNodes>0 -1 642 0.0573537573</internalNodes>
-          <leafValues>0.0411716066 -0.261024684</leafValues></_>
+          <internalNodes>0 -1 645 0.0020243125</internalNodes>
+          <leafValues>0.0296005365 -0.346843392</leafValues></_>
         <_>
-          <internalNodes>0 -1 643 0.000490426668</internalNodes>
-          <leafValues>-0.0991092026 0.104830436</leafValues></_>
+          <internalNodes>0 -1 646 -0.0434642509</internalNodes>
+          <leafValues>-0.257153302 0.0381533466</leafValues></_>
         <_>
-          <internalNodes>0 -1 644 0.0957567692</internalNodes>
-          <leafValues>0.0392023437 -0.24521938</leafValues></_>
+          <internalNodes>0 -1 647 0.0128006665</internalNodes>
+          <leafValues>-0.0432600789 0.244218752</leafValues></_>
         <_>
-          <internalNodes>0 -1 645 0.00599297602</internalNodes>
-          <leafValues>0.0320524126 -0.316859871</leafValues></_>
+          <internalNodes>0 -1 648 -0.0686731935</internalNodes>
+          <leafValues>-0.565845728 0.0182086863</leafValues></_>
         <_>
-          <internalNodes>0 -1 646 -0.0025901671</internalNodes>
-          <leafValues>0.292873591 -0.0379699953</leafValues></_>
+          <internalNodes>0 -1 649 0.109558985</internalNodes>
+          <leafValues>0.00866374187 -0.920144022</leafValues></_>
         <_>
-          <internalNodes>0 -1 647 0.105999827</internalNodes>
-          <leafValues>0.0165941715 -0.634701192</leafValues></_>
+          <internalNodes>0 -1 650 0.158234179</internalNodes>
+          <leafValues>0.0114792101 -0.659379959</leafValues></_>
         <_>
-          <internalNodes>0 -1 648 -0.0121168848</internalNodes>
-          <leafValues>-0.368813038 0.0251425598</leafValues></_>
+          <internalNodes>0 -1 651 0.00251702452</internalNodes>
+          <leafValues>-0.0779501423 0.131033674</leafValues></_>
         <_>
-          <internalNodes>0 -1 649 0.00488068443</internalNodes>
-          <leafValues>-0.0294639841 0.367180824</leafValues></_>
+          <internalNodes>0 -1 652 -0.00180173828</internalNodes>
+          <leafValues>0.173645437 -0.0577663668</leafValues></_>
         <_>
-          <internalNodes>0 -1 650 0.0243379213</internalNodes>
-          <leafValues>0.0429233089 -0.248266101</leafValues></_>
+          <internalNodes>0 -1 653 -0.0177161898</internalNodes>
+          <leafValues>-0.555199087 0.0189638902</leafValues></_>
         <_>
-          <internalNodes>0 -1 651 -0.0884600878</internalNodes>
-          <leafValues>-0.838974118 0.011123199</leafValues></_>
+          <internalNodes>0 -1 654 -0.300804645</internalNodes>
+          <leafValues>-0.254330695 0.0368964411</leafValues></_>
         <_>
-          <internalNodes>0 -1 652 0.00294067548</internalNodes>
-          <leafValues>-0.282120168 0.032956861</leafValues></_>
+          <internalNodes>0 -1 655 0.019377809</internalNodes>
+          <leafValues>0.0235386156 -0.435144216</leafValues></_>
         <_>
-          <internalNodes>0 -1 653 -0.0729939342</internalNodes>
-          <leafValues>0.409687787 -0.0299757775</leafValues></_>
+          <internalNodes>0 -1 656 -0.470662534</internalNodes>
+          <leafValues>-0.112465136 0.087736614</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 12 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.59428918</stageThreshold>
+      <stageThreshold>-1.73903823</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 654 -0.451209724</internalNodes>
-          <leafValues>0.410621762 -0.525704801</leafValues></_>
+          <internalNodes>0 -1 657 -0.449495554</internalNodes>
+          <leafValues>0.377019942 -0.515495002</leafValues></_>
         <_>
-          <internalNodes>0 -1 655 0.00242536049</internalNodes>
-          <leafValues>-0.399295241 0.185842648</leafValues></_>
+          <internalNodes>0 -1 658 0.0020158398</internalNodes>
+          <leafValues>-0.432106882 0.18768318</leafValues></_>
         <_>
-          <internalNodes>0 -1 656 -0.628850639</internalNodes>
-          <leafValues>0.332117409 -0.164939106</leafValues></_>
+          <internalNodes>0 -1 659 -0.63200438</internalNodes>
+          <leafValues>0.335869342 -0.166696966</leafValues></_>
         <_>
-          <internalNodes>0 -1 657 -0.00315736118</internalNodes>
-          <leafValues>0.172083989 -0.27558279</leafValues></_>
+          <internalNodes>0 -1 660 -0.00312153483</internalNodes>
+          <leafValues>0.167992949 -0.267467886</leafValues></_>
         <_>
-          <internalNodes>0 -1 658 -0.00484814728</internalNodes>
-          <leafValues>0.141510278 -0.209130093</leafValues></_>
+          <internalNodes>0 -1 661 -0.00390347792</internalNodes>
+          <leafValues>0.190970287 -0.205085322</leafValues></_>
         <_>
-          <internalNodes>0 -1 659 0.0105869276</internalNodes>
-          <leafValues>-0.0900290161 0.28995505</leafValues></_>
+          <internalNodes>0 -1 662 -0.0114318375</internalNodes>
+          <leafValues>0.235659227 -0.112876117</leafValues></_>
         <_>
-          <internalNodes>0 -1 660 -0.00397498813</internalNodes>
-          <leafValues>0.134481862 -0.171757698</leafValues></_>
+          <internalNodes>0 -1 663 -0.00324389059</internalNodes>
+          <leafValues>0.138817474 -0.189590111</leafValues></_>
         <_>
-          <internalNodes>0 -1 661 -0.00116029801</internalNodes>
-          <leafValues>0.290651947 -0.0823926777</leafValues></_>
+          <internalNodes>0 -1 664 -0.0025784513</internalNodes>
+          <leafValues>0.135621905 -0.187814638</leafValues></_>
         <_>
-          <internalNodes>0 -1 662 0.000641388644</internalNodes>
-          <leafValues>-0.108637944 0.236285657</leafValues></_>
+          <internalNodes>0 -1 665 0.1124589</internalNodes>
+          <leafValues>0.0823958367 -0.29323563</leafValues></_>
         <_>
-          <internalNodes>0 -1 663 -0.00249209371</internalNodes>
-          <leafValues>0.130590588 -0.173699513</leafValues></_>
+          <internalNodes>0 -1 666 0.000720543729</internalNodes>
+          <leafValues>-0.113014199 0.195450768</leafValues></_>
         <_>
-          <internalNodes>0 -1 664 0.00247621583</internalNodes>
-          <leafValues>-0.0552146174 0.366525352</leafValues></_>
+          <internalNodes>0 -1 667 -0.0125268903</internalNodes>
+          <leafValues>-0.665811896 0.0319664404</leafValues></_>
         <_>
-          <internalNodes>0 -1 665 -0.00113813684</internalNodes>
-          <leafValues>-0.25983882 0.0733352005</leafValues></_>
+          <internalNodes>0 -1 668 -1.00343871</internalNodes>
+          <leafValues>0.249566644 -0.0862788633</leafValues></_>
         <_>
-          <internalNodes>0 -1 666 0.0170317292</internalNodes>
-          <leafValues>-0.0998391882 0.206362054</leafValues></_>
+          <internalNodes>0 -1 669 0.00631235167</internalNodes>
+          <leafValues>-0.0704439357 0.273057163</leafValues></_>
         <_>
-          <internalNodes>0 -1 667 0.000674962997</internalNodes>
-          <leafValues>-0.103700005 0.185238808</leafValues></_>
+          <internalNodes>0 -1 670 -0.00150257687</internalNodes>
+          <leafValues>0.272702813 -0.0649484918</leafValues></_>
         <_>
-          <internalNodes>0 -1 668 -0.201134339</internalNodes>
-          <leafValues>0.136326611 -0.146268129</leafValues></_>
+          <internalNodes>0 -1 671 0.000502504641</internalNodes>
+          <leafValues>-0.0951132327 0.190994412</leafValues></_>
         <_>
-          <internalNodes>0 -1 669 0.00876304042</internalNodes>
-          <leafValues>0.0577641837 -0.288080126</leafValues></_>
+          <internalNodes>0 -1 672 -0.0102554113</internalNodes>
+          <leafValues>0.127781227 -0.176648363</leafValues></_>
         <_>
-          <internalNodes>0 -1 670 0.0055328384</internalNodes>
-          <leafValues>-0.061117027 0.272983432</leafValues></_>
+          <internalNodes>0 -1 673 0.184392363</internalNodes>
+          <leafValues>-0.0404920503 0.433764935</leafValues></_>
         <_>
-          <internalNodes>0 -1 671 -0.0129160509</internalNodes>
-          <leafValues>0.241911039 -0.0617350973</leafValues></_>
+          <internalNodes>0 -1 674 -0.0188957248</internalNodes>
+          <leafValues>0.088745065 -0.201728851</leafValues></_>
         <_>
-          <internalNodes>0 -1 672 -0.276119769</internalNodes>
-          <leafValues>-0.71790415 0.0223544817</leafValues></_>
+          <internalNodes>0 -1 675 -0.152960807</internalNodes>
+          <leafValues>-0.436398536 0.0491135232</leafValues></_>
         <_>
-          <internalNodes>0 -1 673 -0.0186482631</internalNodes>
-          <leafValues>-0.296767324 0.0478074215</leafValues></_>
+          <internalNodes>0 -1 676 0.129150167</internalNodes>
+          <leafValues>0.0344611257 -0.479191929</leafValues></_>
         <_>
-          <internalNodes>0 -1 674 0.00112219504</internalNodes>
-          <leafValues>0.0673912764 -0.232525796</leafValues></_>
+          <internalNodes>0 -1 677 0.0702115521</internalNodes>
+          <leafValues>0.0205525588 -0.634359479</leafValues></_>
         <_>
-          <internalNodes>0 -1 675 -0.00241624471</internalNodes>
-          <leafValues>0.101124436 -0.157024801</leafValues></_>
+          <internalNodes>0 -1 678 -0.00157714658</internalNodes>
+          <leafValues>0.13090989 -0.11892873</leafValues></_>
         <_>
-          <internalNodes>0 -1 676 -0.405280113</internalNodes>
-          <leafValues>0.356105775 -0.0419706032</leafValues></_>
+          <internalNodes>0 -1 679 0.00470666587</internalNodes>
+          <leafValues>-0.0967965648 0.167236328</leafValues></_>
         <_>
-          <internalNodes>0 -1 677 -0.0196355823</internalNodes>
-          <leafValues>0.345556915 -0.0449503548</leafValues></_>
+          <internalNodes>0 -1 680 0.00380065199</internalNodes>
+          <leafValues>-0.0999380052 0.169425741</leafValues></_>
         <_>
-          <internalNodes>0 -1 678 -0.0271257423</internalNodes>
-          <leafValues>0.163374379 -0.0890637487</leafValues></_>
+          <internalNodes>0 -1 681 -0.0455496982</internalNodes>
+          <leafValues>-0.459335893 0.0367500596</leafValues></_>
         <_>
-          <internalNodes>0 -1 679 0.126304045</internalNodes>
-          <leafValues>0.0399243981 -0.433039904</leafValues></_>
+          <internalNodes>0 -1 682 -0.0753538311</internalNodes>
+          <leafValues>0.522352159 -0.0342921093</leafValues></_>
         <_>
-          <internalNodes>0 -1 680 0.00529783126</internalNodes>
-          <leafValues>-0.0476640016 0.334042579</leafValues></_>
+          <internalNodes>0 -1 683 -0.0767114609</internalNodes>
+          <leafValues>-0.377783865 0.038749665</leafValues></_>
         <_>
-          <internalNodes>0 -1 681 -0.0545049831</internalNodes>
-          <leafValues>-0.601492703 0.02566397</leafValues></_>
+          <internalNodes>0 -1 684 -0.249201462</internalNodes>
+          <leafValues>-0.430501521 0.0306593291</leafValues></_>
         <_>
-          <internalNodes>0 -1 682 -0.016623199</internalNodes>
-          <leafValues>0.134073541 -0.109912381</leafValues></_>
+          <internalNodes>0 -1 685 -0.0142275728</internalNodes>
+          <leafValues>0.13059631 -0.118714646</leafValues></_>
         <_>
-          <internalNodes>0 -1 683 -0.0114052817</internalNodes>
-          <leafValues>0.176563933 -0.0830395594</leafValues></_>
+          <internalNodes>0 -1 686 -0.00578622194</internalNodes>
+          <leafValues>0.229091823 -0.0525701605</leafValues></_>
         <_>
-          <internalNodes>0 -1 684 -0.0124512427</internalNodes>
-          <leafValues>-0.589408457 0.0260307398</leafValues></_>
+          <internalNodes>0 -1 687 -0.00354878674</internalNodes>
+          <leafValues>0.16897352 -0.0790475383</leafValues></_>
         <_>
-          <internalNodes>0 -1 685 0.0733465254</internalNodes>
-          <leafValues>0.0343582965 -0.409174234</leafValues></_>
+          <internalNodes>0 -1 688 -0.0186010115</internalNodes>
+          <leafValues>-0.262700409 0.0499206521</leafValues></_>
         <_>
-          <internalNodes>0 -1 686 0.00150914618</internalNodes>
-          <leafValues>0.0357280932 -0.39644599</leafValues></_>
+          <internalNodes>0 -1 689 -0.163322374</internalNodes>
+          <leafValues>-0.480532289 0.0265248232</leafValues></_>
         <_>
-          <internalNodes>0 -1 687 -0.0964813456</internalNodes>
-          <leafValues>-0.478508532 0.0266863555</leafValues></_>
+          <internalNodes>0 -1 690 -0.0285752341</internalNodes>
+          <leafValues>-0.617844701 0.0176371504</leafValues></_>
         <_>
-          <internalNodes>0 -1 688 -0.0547646284</internalNodes>
-          <leafValues>0.24668476 -0.0562172644</leafValues></_>
+          <internalNodes>0 -1 691 -0.0397906937</internalNodes>
+          <leafValues>0.183679149 -0.0689057559</leafValues></_>
         <_>
-          <internalNodes>0 -1 689 0.0613284148</internalNodes>
-          <leafValues>-0.0361589976 0.360219181</leafValues></_>
+          <internalNodes>0 -1 692 0.0669769794</internalNodes>
+          <leafValues>0.0391978845 -0.323228449</leafValues></_>
         <_>
-          <internalNodes>0 -1 690 0.0145725952</internalNodes>
-          <leafValues>0.0483746491 -0.296201944</leafValues></_>
+          <internalNodes>0 -1 693 0.0421494804</internalNodes>
+          <leafValues>-0.0374472365 0.344760239</leafValues></_>
         <_>
-          <internalNodes>0 -1 691 0.0659659505</internalNodes>
-          <leafValues>0.0232397821 -0.534320235</leafValues></_>
+          <internalNodes>0 -1 694 -0.0164846554</internalNodes>
+          <leafValues>-0.43131125 0.0293528456</leafValues></_>
         <_>
-          <internalNodes>0 -1 692 0.00143946614</internalNodes>
-          <leafValues>0.0431704894 -0.286873013</leafValues></_>
+          <internalNodes>0 -1 695 -0.0149959112</internalNodes>
+          <leafValues>-0.420354843 0.0256748386</leafValues></_>
         <_>
-          <internalNodes>0 -1 693 -0.00165099546</internalNodes>
-          <leafValues>0.15626654 -0.0761486441</leafValues></_>
+          <internalNodes>0 -1 696 0.0241451506</internalNodes>
+          <leafValues>0.0430886261 -0.274671286</leafValues></_>
         <_>
-          <internalNodes>0 -1 694 0.00348730711</internalNodes>
-          <leafValues>-0.074868843 0.158744916</leafValues></_>
+          <internalNodes>0 -1 697 -0.000770054408</internalNodes>
+          <leafValues>-0.190737307 0.0604916438</leafValues></_>
         <_>
-          <internalNodes>0 -1 695 -0.00593347568</internalNodes>
-          <leafValues>-0.381887823 0.0306519885</leafValues></_>
+          <internalNodes>0 -1 698 0.00169929559</internalNodes>
+          <leafValues>-0.070272997 0.181825519</leafValues></_>
         <_>
-          <internalNodes>0 -1 696 -0.00227773399</internalNodes>
-          <leafValues>0.236548141 -0.0588995814</leafValues></_>
+          <internalNodes>0 -1 699 -0.0131315961</internalNodes>
+          <leafValues>0.211132661 -0.0660853386</leafValues></_>
         <_>
-          <internalNodes>0 -1 697 0.00497648725</internalNodes>
-          <leafValues>0.0327683128 -0.388684243</leafValues></_>
+          <internalNodes>0 -1 700 0.0240049995</internalNodes>
+          <leafValues>0.0588732213 -0.193294093</leafValues></_>
         <_>
-          <internalNodes>0 -1 698 -0.0605550185</internalNodes>
-          <leafValues>-0.187897012 0.0587623604</leafValues></_>
+          <internalNodes>0 -1 701 -0.177523553</internalNodes>
+          <leafValues>-0.272920519 0.0411067978</leafValues></_>
         <_>
-          <internalNodes>0 -1 699 0.974272132</internalNodes>
-          <leafValues>0.0301743113 -0.382876813</leafValues></_>
+          <internalNodes>0 -1 702 -0.0167374462</internalNodes>
+          <leafValues>0.0844877958 -0.14348644</leafValues></_>
         <_>
-          <internalNodes>0 -1 700 0.000372131763</internalNodes>
-          <leafValues>-0.10527838 0.128206685</leafValues></_>
+          <internalNodes>0 -1 703 -0.0102574667</internalNodes>
+          <leafValues>0.16045931 -0.0738627687</leafValues></_>
         <_>
-          <internalNodes>0 -1 701 -0.00244696089</internalNodes>
-          <leafValues>-0.502891302 0.0233640075</leafValues></_>
+          <internalNodes>0 -1 704 0.0116399266</internalNodes>
+          <leafValues>0.0245662183 -0.463884801</leafValues></_>
         <_>
-          <internalNodes>0 -1 702 -0.00731507968</internalNodes>
-          <leafValues>0.228706643 -0.0530509688</leafValues></_>
+          <internalNodes>0 -1 705 0.000743298093</internalNodes>
+          <leafValues>-0.0731701106 0.154884756</leafValues></_>
         <_>
-          <internalNodes>0 -1 703 0.0035324723</internalNodes>
-          <leafValues>-0.0840797424 0.136541799</leafValues></_>
+          <internalNodes>0 -1 706 0.0412175283</internalNodes>
+          <leafValues>0.0151182059 -0.846267402</leafValues></_>
         <_>
-          <internalNodes>0 -1 704 -0.0159394033</internalNodes>
-          <leafValues>-0.211781934 0.0544880964</leafValues></_>
+          <internalNodes>0 -1 707 -0.0216212347</internalNodes>
+          <leafValues>-0.269503981 0.037294928</leafValues></_>
         <_>
-          <internalNodes>0 -1 705 -0.0251452997</internalNodes>
-          <leafValues>0.110815026 -0.101767294</leafValues></_>
+          <internalNodes>0 -1 708 -0.00751597201</internalNodes>
+          <leafValues>-0.231948391 0.0469247513</leafValues></_>
         <_>
-          <internalNodes>0 -1 706 0.0349453315</internalNodes>
-          <leafValues>0.0415225402 -0.31611228</leafValues></_>
+          <internalNodes>0 -1 709 -0.0198056735</internalNodes>
+          <leafValues>-0.763937473 0.0135341752</leafValues></_>
         <_>
-          <internalNodes>0 -1 707 -0.00158390473</internalNodes>
-          <leafValues>-0.49882108 0.0213946234</leafValues></_>
+          <internalNodes>0 -1 710 0.000818603206</internalNodes>
+          <leafValues>-0.0750521123 0.141980171</leafValues></_>
         <_>
-          <internalNodes>0 -1 708 -0.00270456006</internalNodes>
-          <leafValues>0.136836618 -0.0807782114</leafValues></_>
+          <internalNodes>0 -1 711 -0.176595926</internalNodes>
+          <leafValues>-0.749366581 0.0139876148</leafValues></_>
         <_>
-          <internalNodes>0 -1 709 0.0292313285</internalNodes>
-          <leafValues>0.0196358748 -0.555738986</leafValues></_>
+          <internalNodes>0 -1 712 -0.0671282038</internalNodes>
+          <leafValues>0.212033063 -0.0579911657</leafValues></_>
         <_>
-          <internalNodes>0 -1 710 -0.0485770106</internalNodes>
-          <leafValues>-0.376523316 0.0287188683</leafValues></_>
+          <internalNodes>0 -1 713 0.00150082295</internalNodes>
+          <leafValues>-0.0664139092 0.162951186</leafValues></_>
         <_>
-          <internalNodes>0 -1 711 -0.0198541693</internalNodes>
-          <leafValues>-0.513018787 0.019963203</leafValues></_>
+          <internalNodes>0 -1 714 -0.0132216075</internalNodes>
+          <leafValues>0.212155625 -0.0525350794</leafValues></_>
         <_>
-          <internalNodes>0 -1 712 -0.168273211</internalNodes>
-          <leafValues>-0.471150875 0.0205670577</leafValues></_>
+          <internalNodes>0 -1 715 0.14867115</internalNodes>
+          <leafValues>0.035610918 -0.29222247</leafValues></_>
         <_>
-          <internalNodes>0 -1 713 0.0245685726</internalNodes>
-          <leafValues>0.0385540575 -0.260590971</leafValues></_>
+          <internalNodes>0 -1 716 -0.0504266247</internalNodes>
+          <leafValues>-0.0690734163 0.166093931</leafValues></_>
         <_>
-          <internalNodes>0 -1 714 -0.0129174925</internalNodes>
-          <leafValues>0.30866763 -0.0387155563</leafValues></_>
+          <internalNodes>0 -1 717 0.00495355716</internalNodes>
+          <leafValues>-0.131422713 0.0941958055</leafValues></_>
         <_>
-          <internalNodes>0 -1 715 0.107561529</internalNodes>
-          <leafValues>0.0464599319 -0.266006202</leafValues></_>
+          <internalNodes>0 -1 718 0.00206900341</internalNodes>
+          <leafValues>-0.103637755 0.0925586671</leafValues></_>
         <_>
-          <internalNodes>0 -1 716 -0.00368197169</internalNodes>
-          <leafValues>0.223217249 -0.058307983</leafValues></_>
+          <internalNodes>0 -1 719 0.00646913331</internalNodes>
+          <leafValues>-0.0357762426 0.292655945</leafValues></_>
         <_>
-          <internalNodes>0 -1 717 -0.00904701557</internalNodes>
-          <leafValues>0.162573755 -0.0626618266</leafValues></_>
+          <internalNodes>0 -1 720 -0.00379571621</internalNodes>
+          <leafValues>-0.432985961 0.0237305779</leafValues></_>
         <_>
-          <internalNodes>0 -1 718 -0.00385100464</internalNodes>
-          <leafValues>0.104718916 -0.0993394479</leafValues></_>
+          <internalNodes>0 -1 721 -0.0025158138</internalNodes>
+          <leafValues>0.0814955309 -0.121166594</leafValues></_>
         <_>
-          <internalNodes>0 -1 719 -0.00110141421</internalNodes>
-          <leafValues>0.133948401 -0.0854049176</leafValues></_>
+          <internalNodes>0 -1 722 -0.000527548953</internalNodes>
+          <leafValues>0.134628639 -0.0727354065</leafValues></_>
         <_>
-          <internalNodes>0 -1 720 0.173650384</internalNodes>
-          <leafValues>0.0380221084 -0.276650995</leafValues></_>
+          <internalNodes>0 -1 723 -0.00843921956</internalNodes>
+          <leafValues>-0.694173038 0.0140140383</leafValues></_>
         <_>
-          <internalNodes>0 -1 721 -0.00128631736</internalNodes>
-          <leafValues>-0.401308358 0.0247206539</leafValues></_>
+          <internalNodes>0 -1 724 -0.00577057758</internalNodes>
+          <leafValues>-0.52347362 0.0158924907</leafValues></_>
         <_>
-          <internalNodes>0 -1 722 -0.0252708867</internalNodes>
-          <leafValues>-0.296244264 0.0310145579</leafValues></_>
+          <internalNodes>0 -1 725 0.00118176523</internalNodes>
+          <leafValues>-0.0530269518 0.180358514</leafValues></_>
         <_>
-          <internalNodes>0 -1 723 -0.0124064572</internalNodes>
-          <leafValues>-0.402986288 0.0232585315</leafValues></_>
+          <internalNodes>0 -1 726 -0.0533799194</internalNodes>
+          <leafValues>-0.505202293 0.0206033289</leafValues></_>
         <_>
-          <internalNodes>0 -1 724 0.00179866201</internalNodes>
-          <leafValues>-0.0937344655 0.103492104</leafValues></_>
+          <internalNodes>0 -1 727 -0.0426857658</internalNodes>
+          <leafValues>-0.674321055 0.0121430513</leafValues></_>
         <_>
-          <internalNodes>0 -1 725 -0.0157362148</internalNodes>
-          <leafValues>-0.608829498 0.0161242913</leafValues></_>
+          <internalNodes>0 -1 728 0.012082763</internalNodes>
+          <leafValues>0.0161583517 -0.502676904</leafValues></_>
         <_>
-          <internalNodes>0 -1 726 0.00503804628</internalNodes>
-          <leafValues>0.0241525378 -0.379976124</leafValues></_>
+          <internalNodes>0 -1 729 0.138331622</internalNodes>
+          <leafValues>0.0281634424 -0.326536685</leafValues></_>
         <_>
-          <internalNodes>0 -1 727 -0.000472595711</internalNodes>
-          <leafValues>0.128611907 -0.0878414512</leafValues></_>
+          <internalNodes>0 -1 730 -0.0499461964</internalNodes>
+          <leafValues>0.220422566 -0.0512347072</leafValues></_>
         <_>
-          <internalNodes>0 -1 728 -0.00103756145</internalNodes>
-          <leafValues>0.152685642 -0.0711878762</leafValues></_>
+          <internalNodes>0 -1 731 0.00836504437</internalNodes>
+          <leafValues>0.0300903749 -0.327073812</leafValues></_>
         <_>
-          <internalNodes>0 -1 729 0.0239977203</internalNodes>
-          <leafValues>0.0423314534 -0.225994065</leafValues></_>
+          <internalNodes>0 -1 732 0.000466792379</internalNodes>
+          <leafValues>-0.101853691 0.0967094153</leafValues></_>
         <_>
-          <internalNodes>0 -1 730 0.00308139669</internalNodes>
-          <leafValues>-0.0661841035 0.16490455</leafValues></_>
+          <internalNodes>0 -1 733 -0.0386070013</internalNodes>
+          <leafValues>-0.644603848 0.0147156687</leafValues></_>
         <_>
-          <internalNodes>0 -1 731 -0.0111715235</internalNodes>
-          <leafValues>-0.399112135 0.0224789456</leafValues></_>
+          <internalNodes>0 -1 734 -0.0256993398</internalNodes>
+          <leafValues>0.0949923545 -0.0971213505</leafValues></_>
         <_>
-          <internalNodes>0 -1 732 0.160537839</internalNodes>
-          <leafValues>0.0309743863 -0.298262775</leafValues></_>
+          <internalNodes>0 -1 735 0.00248723989</internalNodes>
+          <leafValues>-0.101410329 0.0974552333</leafValues></_>
         <_>
-          <internalNodes>0 -1 733 -0.00759066409</internalNodes>
-          <leafValues>0.146096036 -0.0602006875</leafValues></_>
+          <internalNodes>0 -1 736 0.00651903497</internalNodes>
+          <leafValues>-0.0604268759 0.204607502</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 13 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.63471997</stageThreshold>
+      <stageThreshold>-1.72896028</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 734 -0.54949832</internalNodes>
-          <leafValues>0.352296144 -0.436944187</leafValues></_>
+          <internalNodes>0 -1 737 -0.132184833</internalNodes>
+          <leafValues>0.314846188 -0.564990163</leafValues></_>
         <_>
-          <internalNodes>0 -1 735 -0.0821394995</internalNodes>
-          <leafValues>0.262958258 -0.260894865</leafValues></_>
+          <internalNodes>0 -1 738 -0.545052111</internalNodes>
+          <leafValues>0.251379997 -0.322500169</leafValues></_>
         <_>
-          <internalNodes>0 -1 736 0.00321945967</internalNodes>
-          <leafValues>-0.332396597 0.19485189</leafValues></_>
+          <internalNodes>0 -1 739 -0.00349073741</internalNodes>
+          <leafValues>0.174959883 -0.271216154</leafValues></_>
         <_>
-          <internalNodes>0 -1 737 -0.0189421568</internalNodes>
-          <leafValues>0.230853543 -0.17814742</leafValues></_>
+          <internalNodes>0 -1 740 0.0149318017</internalNodes>
+          <leafValues>0.092751123 -0.404594928</leafValues></_>
         <_>
-          <internalNodes>0 -1 738 -0.00108280231</internalNodes>
-          <leafValues>0.122295551 -0.334136546</leafValues></_>
+          <internalNodes>0 -1 741 -0.792247176</internalNodes>
+          <leafValues>0.272449195 -0.120841801</leafValues></_>
         <_>
-          <internalNodes>0 -1 739 -0.00103956659</internalNodes>
-          <leafValues>0.187165394 -0.156124055</leafValues></_>
+          <internalNodes>0 -1 742 -0.00591602735</internalNodes>
+          <leafValues>0.345807374 -0.0803207532</leafValues></_>
         <_>
-          <internalNodes>0 -1 740 -0.00489349198</internalNodes>
-          <leafValues>0.204432353 -0.116925322</leafValues></_>
+          <internalNodes>0 -1 743 -0.0192915462</internalNodes>
+          <leafValues>0.187586606 -0.125491127</leafValues></_>
         <_>
-          <internalNodes>0 -1 741 -0.121223047</internalNodes>
-          <leafValues>0.217397988 -0.119273923</leafValues></_>
+          <internalNodes>0 -1 744 -0.0801618844</internalNodes>
+          <leafValues>0.407289863 -0.0632895678</leafValues></_>
         <_>
-          <internalNodes>0 -1 742 0.114433974</internalNodes>
-          <leafValues>0.0789972171 -0.34987694</leafValues></_>
+          <internalNodes>0 -1 745 0.00923514366</internalNodes>
+          <leafValues>0.107451022 -0.25254795</leafValues></_>
         <_>
-          <internalNodes>0 -1 743 0.0296492558</internalNodes>
-          <leafValues>0.0464742146 -0.402914286</leafValues></_>
+          <internalNodes>0 -1 746 0.00544378394</internalNodes>
+          <leafValues>0.144848034 -0.134050921</leafValues></_>
         <_>
-          <internalNodes>0 -1 744 -0.0018322689</internalNodes>
-          <leafValues>0.191092059 -0.114688024</leafValues></_>
+          <internalNodes>0 -1 747 -0.112542152</internalNodes>
+          <leafValues>0.183535561 -0.111218497</leafValues></_>
         <_>
-          <internalNodes>0 -1 745 0.0281522647</internalNodes>
-          <leafValues>-0.0542685799 0.35619539</leafValues></_>
+          <internalNodes>0 -1 748 0.0659453273</internalNodes>
+          <leafValues>0.0784106255 -0.309992194</leafValues></_>
         <_>
-          <internalNodes>0 -1 746 -0.00184374908</internalNodes>
-          <leafValues>0.104312241 -0.186821431</leafValues></_>
+          <internalNodes>0 -1 749 -0.00118444022</internalNodes>
+          <leafValues>0.162453011 -0.118271202</leafValues></_>
         <_>
-          <internalNodes>0 -1 747 -0.0379207432</internalNodes>
-          <leafValues>-0.36893785 0.0545044206</leafValues></_>
+          <internalNodes>0 -1 750 0.0973279625</internalNodes>
+          <leafValues>-0.0294025727 0.569726348</leafValues></_>
         <_>
-          <internalNodes>0 -1 748 -0.00438655261</internalNodes>
-          <leafValues>0.24920401 -0.0773904398</leafValues></_>
+          <internalNodes>0 -1 751 0.00105310697</internalNodes>
+          <leafValues>-0.237362429 0.0854409859</leafValues></_>
         <_>
-          <internalNodes>0 -1 749 0.0131387115</internalNodes>
-          <leafValues>-0.159617111 0.105034962</leafValues></_>
+          <internalNodes>0 -1 752 -0.00132703804</internalNodes>
+          <leafValues>0.0885549188 -0.179329917</leafValues></_>
         <_>
-          <internalNodes>0 -1 750 -0.113001525</internalNodes>
-          <leafValues>-0.395784795 0.0430072695</leafValues></_>
+          <internalNodes>0 -1 753 0.0277063958</internalNodes>
+          <leafValues>0.108697891 -0.183124974</leafValues></_>
         <_>
-          <internalNodes>0 -1 751 -0.230931371</internalNodes>
-          <leafValues>-0.466254234 0.0343920551</leafValues></_>
+          <internalNodes>0 -1 754 0.00151018403</internalNodes>
+          <leafValues>-0.0752232 0.205352962</leafValues></_>
         <_>
-          <internalNodes>0 -1 752 -0.21895127</internalNodes>
-          <leafValues>-0.381415665 0.0384630747</leafValues></_>
+          <internalNodes>0 -1 755 -0.0519037768</internalNodes>
+          <leafValues>-0.224946186 0.0732995346</leafValues></_>
         <_>
-          <internalNodes>0 -1 753 -0.000577597646</internalNodes>
-          <leafValues>0.168616399 -0.092544049</leafValues></_>
+          <internalNodes>0 -1 756 0.0569786355</internalNodes>
+          <leafValues>0.0623294413 -0.236511037</leafValues></_>
         <_>
-          <internalNodes>0 -1 754 0.00198960374</internalNodes>
-          <leafValues>-0.0762496665 0.198634461</leafValues></_>
+          <internalNodes>0 -1 757 0.00225193379</internalNodes>
+          <leafValues>0.0259502828 -0.556690514</leafValues></_>
         <_>
-          <internalNodes>0 -1 755 0.150975138</internalNodes>
-          <leafValues>0.0362176336 -0.531248391</leafValues></_>
+          <internalNodes>0 -1 758 0.00201330194</internalNodes>
+          <leafValues>-0.101730794 0.140190333</leafValues></_>
         <_>
-          <internalNodes>0 -1 756 0.123478435</internalNodes>
-          <leafValues>0.0788445398 -0.195295841</leafValues></_>
+          <internalNodes>0 -1 759 0.11343091</internalNodes>
+          <leafValues>0.0375571065 -0.414880514</leafValues></_>
         <_>
-          <internalNodes>0 -1 757 -0.0853710324</internalNodes>
-          <leafValues>0.326956302 -0.0486050136</leafValues></_>
+          <internalNodes>0 -1 760 -0.0911830068</internalNodes>
+          <leafValues>0.226212382 -0.080575943</leafValues></_>
         <_>
-          <internalNodes>0 -1 758 0.00207491149</internalNodes>
-          <leafValues>-0.0974882618 0.15322049</leafValues></_>
+          <internalNodes>0 -1 761 -0.00539418496</internalNodes>
+          <leafValues>0.0996090844 -0.17735</leafValues></_>
         <_>
-          <internalNodes>0 -1 759 0.00176801626</internalNodes>
-          <leafValues>-0.0935929641 0.187520787</leafValues></_>
+          <internalNodes>0 -1 762 0.00106134289</internalNodes>
+          <leafValues>-0.0908369869 0.158514246</leafValues></_>
         <_>
-          <internalNodes>0 -1 760 0.132242173</internalNodes>
-          <leafValues>0.053964451 -0.307732463</leafValues></_>
+          <internalNodes>0 -1 763 -0.135650665</internalNodes>
+          <leafValues>-0.397533506 0.0417755879</leafValues></_>
         <_>
-          <internalNodes>0 -1 761 -0.00695196632</internalNodes>
-          <leafValues>0.101482235 -0.161700666</leafValues></_>
+          <internalNodes>0 -1 764 0.0126154525</internalNodes>
+          <leafValues>0.0346457846 -0.375252336</leafValues></_>
         <_>
-          <internalNodes>0 -1 762 0.0664771497</internalNodes>
-          <leafValues>0.0478697047 -0.362285554</leafValues></_>
+          <internalNodes>0 -1 765 -0.0549006611</internalNodes>
+          <leafValues>-0.350040346 0.0395152792</leafValues></_>
         <_>
-          <internalNodes>0 -1 763 -0.0494470447</internalNodes>
-          <leafValues>-0.18551892 0.0693254694</leafValues></_>
+          <internalNodes>0 -1 766 0.0322761312</internalNodes>
+          <leafValues>0.0187167879 -0.604094565</leafValues></_>
         <_>
-          <internalNodes>0 -1 764 -0.00258903997</internalNodes>
-          <leafValues>0.154917538 -0.0882583708</leafValues></_>
+          <internalNodes>0 -1 767 -0.0162422284</internalNodes>
+          <leafValues>-0.292007506 0.0404592939</leafValues></_>
         <_>
-          <internalNodes>0 -1 765 0.010166307</internalNodes>
-          <leafValues>0.0611014403 -0.205127284</leafValues></_>
+          <internalNodes>0 -1 768 -0.186733752</internalNodes>
+          <leafValues>-0.774759471 0.0136458082</leafValues></_>
         <_>
-          <internalNodes>0 -1 766 -0.00151390524</internalNodes>
-          <leafValues>0.191830873 -0.0684580356</leafValues></_>
+          <internalNodes>0 -1 769 0.00140677812</internalNodes>
+          <leafValues>-0.107496671 0.107474215</leafValues></_>
         <_>
-          <internalNodes>0 -1 767 0.0234887749</internalNodes>
-          <leafValues>-0.111223727 0.115801007</leafValues></_>
+          <internalNodes>0 -1 770 -0.217247844</internalNodes>
+          <leafValues>-0.323255271 0.0345245861</leafValues></_>
         <_>
-          <internalNodes>0 -1 768 -0.15761891</internalNodes>
-          <leafValues>-0.83856684 0.0149297295</leafValues></_>
+          <internalNodes>0 -1 771 -0.00264225667</internalNodes>
+          <leafValues>0.135913536 -0.0898381397</leafValues></_>
         <_>
-          <internalNodes>0 -1 769 0.0834531933</internalNodes>
-          <leafValues>-0.0296045654 0.456717163</leafValues></_>
+          <internalNodes>0 -1 772 0.0156176453</internalNodes>
+          <leafValues>-0.0548456199 0.223540992</leafValues></_>
         <_>
-          <internalNodes>0 -1 770 -0.0016664979</internalNodes>
-          <leafValues>-0.510076642 0.0249237288</leafValues></_>
+          <internalNodes>0 -1 773 -0.00741668185</internalNodes>
+          <leafValues>0.137217686 -0.113736816</leafValues></_>
         <_>
-          <internalNodes>0 -1 771 -0.000770049519</internalNodes>
-          <leafValues>0.100238629 -0.116740853</leafValues></_>
+          <internalNodes>0 -1 774 -0.161623508</internalNodes>
+          <leafValues>-0.800987005 0.0158513095</leafValues></_>
         <_>
-          <internalNodes>0 -1 772 -0.280697167</internalNodes>
-          <leafValues>-0.444376856 0.0306820087</leafValues></_>
+          <internalNodes>0 -1 775 -0.00458922517</internalNodes>
+          <leafValues>-0.459302068 0.0225214791</leafValues></_>
         <_>
-          <internalNodes>0 -1 773 -0.064794153</internalNodes>
-          <leafValues>-0.605227113 0.0181795005</leafValues></_>
+          <internalNodes>0 -1 776 -0.00257134717</internalNodes>
+          <leafValues>-0.338765264 0.0318772271</leafValues></_>
         <_>
-          <internalNodes>0 -1 774 -0.0165059138</internalNodes>
-          <leafValues>-0.28726089 0.0398593582</leafValues></_>
+          <internalNodes>0 -1 777 -0.00258352794</internalNodes>
+          <leafValues>0.151231185 -0.0768064335</leafValues></_>
         <_>
-          <internalNodes>0 -1 775 0.0283503942</internalNodes>
-          <leafValues>0.0354661793 -0.338389069</leafValues></_>
+          <internalNodes>0 -1 778 -0.00102397474</internalNodes>
+          <leafValues>0.159516811 -0.0678984448</leafValues></_>
         <_>
-          <internalNodes>0 -1 776 -0.031212531</internalNodes>
-          <leafValues>0.125216365 -0.130666316</leafValues></_>
+          <internalNodes>0 -1 779 0.000656360178</internalNodes>
+          <leafValues>-0.0580347404 0.191464618</leafValues></_>
         <_>
-          <internalNodes>0 -1 777 0.00253056758</internalNodes>
-          <leafValues>-0.0913180038 0.141658604</leafValues></_>
+          <internalNodes>0 -1 780 -0.000720004551</internalNodes>
+          <leafValues>0.0969789699 -0.114201888</leafValues></_>
         <_>
-          <internalNodes>0 -1 778 0.00146684004</internalNodes>
-          <leafValues>-0.0907592997 0.146855548</leafValues></_>
+          <internalNodes>0 -1 781 0.0221004821</internalNodes>
+          <leafValues>-0.0389842764 0.277362913</leafValues></_>
         <_>
-          <internalNodes>0 -1 779 0.00538999401</internalNodes>
-          <leafValues>-0.0999170467 0.137576669</leafValues></_>
+          <internalNodes>0 -1 782 0.14563939</internalNodes>
+          <leafValues>-0.020751046 0.503511786</leafValues></_>
         <_>
-          <internalNodes>0 -1 780 0.00108600105</internalNodes>
-          <leafValues>-0.0905720964 0.139696985</leafValues></_>
+          <internalNodes>0 -1 783 -0.00247232104</internalNodes>
+          <leafValues>0.0558268018 -0.193033561</leafValues></_>
         <_>
-          <internalNodes>0 -1 781 -0.0105332676</internalNodes>
-          <leafValues>-0.444912076 0.0263450835</leafValues></_>
+          <internalNodes>0 -1 784 -0.127822131</internalNodes>
+          <leafValues>-0.0804208964 0.15840663</leafValues></_>
         <_>
-          <internalNodes>0 -1 782 -0.0814442784</internalNodes>
-          <leafValues>-0.639794409 0.0157923456</leafValues></_>
+          <internalNodes>0 -1 785 -0.00584855117</internalNodes>
+          <leafValues>-0.342549205 0.0344459936</leafValues></_>
         <_>
-          <internalNodes>0 -1 783 -0.000104353472</internalNodes>
-          <leafValues>0.118656188 -0.100145437</leafValues></_>
+          <internalNodes>0 -1 786 -0.0530745536</internalNodes>
+          <leafValues>-0.451820731 0.0243372247</leafValues></_>
         <_>
-          <internalNodes>0 -1 784 0.388926178</internalNodes>
-          <leafValues>0.0424416289 -0.255427867</leafValues></_>
+          <internalNodes>0 -1 787 0.00804444123</internalNodes>
+          <leafValues>-0.0847328305 0.131165892</leafValues></_>
         <_>
-          <internalNodes>0 -1 785 -0.0671338439</internalNodes>
-          <leafValues>-0.257251918 0.0447817557</leafValues></_>
+          <internalNodes>0 -1 788 0.106715247</internalNodes>
+          <leafValues>0.0253761355 -0.423625708</leafValues></_>
         <_>
-          <internalNodes>0 -1 786 -0.018997062</internalNodes>
-          <leafValues>-0.476385891 0.0229229052</leafValues></_>
+          <internalNodes>0 -1 789 -0.0177488737</internalNodes>
+          <leafValues>-0.626039147 0.016135484</leafValues></_>
         <_>
-          <internalNodes>0 -1 787 -0.311577857</internalNodes>
-          <leafValues>-0.832894146 0.0113680335</leafValues></_>
+          <internalNodes>0 -1 790 0.0325751156</internalNodes>
+          <leafValues>0.0632783398 -0.175718978</leafValues></_>
         <_>
-          <internalNodes>0 -1 788 0.00477335462</internalNodes>
-          <leafValues>0.0239501819 -0.394961119</leafValues></_>
+          <internalNodes>0 -1 791 0.000700332457</internalNodes>
+          <leafValues>-0.0861159489 0.119381972</leafValues></_>
         <_>
-          <internalNodes>0 -1 789 0.0521488711</internalNodes>
-          <leafValues>0.0617603324 -0.168789566</leafValues></_>
+          <internalNodes>0 -1 792 0.0605091527</internalNodes>
+          <leafValues>0.0555990376 -0.170874789</leafValues></_>
         <_>
-          <internalNodes>0 -1 790 -0.0185923502</internalNodes>
-          <leafValues>-0.174263582 0.0651219487</leafValues></_>
+          <internalNodes>0 -1 793 -0.0280957744</internalNodes>
+          <leafValues>0.130815312 -0.0812330246</leafValues></_>
         <_>
-          <internalNodes>0 -1 791 -0.400743097</internalNodes>
-          <leafValues>0.283297449 -0.0476175994</leafValues></_>
+          <internalNodes>0 -1 794 0.109499373</internalNodes>
+          <leafValues>0.0581689849 -0.185523272</leafValues></_>
         <_>
-          <internalNodes>0 -1 792 0.0155756213</internalNodes>
-          <leafValues>0.0335305333 -0.33882907</leafValues></_>
+          <internalNodes>0 -1 795 -0.262724429</internalNodes>
+          <leafValues>0.211096644 -0.0511702225</leafValues></_>
         <_>
-          <internalNodes>0 -1 793 -0.0616082996</internalNodes>
-          <leafValues>-0.522619128 0.0204747524</leafValues></_>
+          <internalNodes>0 -1 796 -0.0472221971</internalNodes>
+          <leafValues>-0.342126429 0.0293330345</leafValues></_>
         <_>
-          <internalNodes>0 -1 794 0.00783336535</internalNodes>
-          <leafValues>-0.0594988093 0.177674457</leafValues></_>
+          <internalNodes>0 -1 797 -0.0127299577</internalNodes>
+          <leafValues>-0.0899320692 0.12856327</leafValues></_>
         <_>
-          <internalNodes>0 -1 795 0.108048864</internalNodes>
-          <leafValues>0.0244963076 -0.449638575</leafValues></_>
+          <internalNodes>0 -1 798 -0.0310687199</internalNodes>
+          <leafValues>0.184663936 -0.0631507412</leafValues></_>
         <_>
-          <internalNodes>0 -1 796 0.0126188379</internalNodes>
-          <leafValues>0.0446500741 -0.224742159</leafValues></_>
+          <internalNodes>0 -1 799 -0.292899907</internalNodes>
+          <leafValues>0.735616624 -0.0145446081</leafValues></_>
         <_>
-          <internalNodes>0 -1 797 -0.288838923</internalNodes>
-          <leafValues>-0.399750322 0.0262810774</leafValues></_>
+          <internalNodes>0 -1 800 -0.629522085</internalNodes>
+          <leafValues>-0.780514538 0.015779078</leafValues></_>
         <_>
-          <internalNodes>0 -1 798 -0.113051966</internalNodes>
-          <leafValues>-0.26234898 0.0430251062</leafValues></_>
+          <internalNodes>0 -1 801 0.202580437</internalNodes>
+          <leafValues>0.0103351874 -0.769685507</leafValues></_>
         <_>
-          <internalNodes>0 -1 799 -0.0517788306</internalNodes>
-          <leafValues>0.248018622 -0.0423672274</leafValues></_>
+          <internalNodes>0 -1 802 0.00823150761</internalNodes>
+          <leafValues>-0.0663288832 0.1516895</leafValues></_>
         <_>
-          <internalNodes>0 -1 800 -0.00100092054</internalNodes>
-          <leafValues>0.14037019 -0.0871424824</leafValues></_>
+          <internalNodes>0 -1 803 -0.0103450231</internalNodes>
+          <leafValues>0.142667621 -0.0706896335</leafValues></_>
         <_>
-          <internalNodes>0 -1 801 0.000252625701</internalNodes>
-          <leafValues>-0.0750797614 0.130523086</leafValues></_>
+          <internalNodes>0 -1 804 0.00376887526</internalNodes>
+          <leafValues>-0.127510473 0.083944276</leafValues></_>
         <_>
-          <internalNodes>0 -1 802 -0.00170488586</internalNodes>
-          <leafValues>-0.246230677 0.0459282547</leafValues></_>
+          <internalNodes>0 -1 805 0.0559920967</internalNodes>
+          <leafValues>0.0275161956 -0.384832293</leafValues></_>
         <_>
-          <internalNodes>0 -1 803 -0.0202020332</internalNodes>
-          <leafValues>-0.38852036 0.0239219218</leafValues></_>
+          <internalNodes>0 -1 806 -0.0147152282</internalNodes>
+          <leafValues>-0.917719364 0.00964851491</leafValues></_>
         <_>
-          <internalNodes>0 -1 804 0.100709319</internalNodes>
-          <leafValues>-0.0152248088 0.659288824</leafValues></_>
+          <internalNodes>0 -1 807 -0.163919404</internalNodes>
+          <leafValues>-0.269390136 0.0317721702</leafValues></_>
         <_>
-          <internalNodes>0 -1 805 -0.00422728807</internalNodes>
-          <leafValues>0.105484806 -0.0934899747</leafValues></_>
+          <internalNodes>0 -1 808 -0.0100057553</internalNodes>
+          <leafValues>-0.311746299 0.0283295847</leafValues></_>
         <_>
-          <internalNodes>0 -1 806 0.0283558965</internalNodes>
-          <leafValues>0.0366826542 -0.269588798</leafValues></_>
+          <internalNodes>0 -1 809 -0.103439897</internalNodes>
+          <leafValues>-0.776131094 0.0106395893</leafValues></_>
         <_>
-          <internalNodes>0 -1 807 0.230242699</internalNodes>
-          <leafValues>-0.0259326231 0.383103997</leafValues></_>
+          <internalNodes>0 -1 810 -0.00663604122</internalNodes>
+          <leafValues>-0.394686043 0.020141907</leafValues></_>
         <_>
-          <internalNodes>0 -1 808 0.00345148565</internalNodes>
-          <leafValues>-0.033605326 0.27432549</leafValues></_>
+          <internalNodes>0 -1 811 0.00172109192</internalNodes>
+          <leafValues>-0.0652127266 0.129082695</leafValues></_>
         <_>
-          <internalNodes>0 -1 809 0.00387186906</internalNodes>
-          <leafValues>0.0285548102 -0.365106612</leafValues></_>
+          <internalNodes>0 -1 812 -0.00237309979</internalNodes>
+          <leafValues>-0.634339929 0.0135777444</leafValues></_>
         <_>
-          <internalNodes>0 -1 810 -0.00947933085</internalNodes>
-          <leafValues>-0.520387053 0.0166862179</leafValues></_>
+          <internalNodes>0 -1 813 0.001288509</internalNodes>
+          <leafValues>-0.0648968145 0.128273949</leafValues></_>
         <_>
-          <internalNodes>0 -1 811 0.00196494348</internalNodes>
-          <leafValues>-0.0676972792 0.136807948</leafValues></_>
+          <internalNodes>0 -1 814 -0.00212630862</internalNodes>
+          <leafValues>0.173675567 -0.0857450441</leafValues></_>
         <_>
-          <internalNodes>0 -1 812 -0.0122561269</internalNodes>
-          <leafValues>-0.924529016 0.0097787343</leafValues></_>
+          <internalNodes>0 -1 815 0.0189584866</internalNodes>
+          <leafValues>0.0414718799 -0.221196875</leafValues></_>
         <_>
-          <internalNodes>0 -1 813 -0.217284411</internalNodes>
-          <leafValues>-0.435893595 0.0181237403</leafValues></_>
+          <internalNodes>0 -1 816 -0.00040179491</internalNodes>
+          <leafValues>0.181116089 -0.0495388135</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 14 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.67929971</stageThreshold>
+      <stageThreshold>-1.72115457</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 814 -0.849394619</internalNodes>
-          <leafValues>0.355474293 -0.427395552</leafValues></_>
+          <internalNodes>0 -1 817 -0.866446376</internalNodes>
+          <leafValues>0.390854985 -0.426800936</leafValues></_>
         <_>
-          <internalNodes>0 -1 815 -0.00177293853</internalNodes>
-          <leafValues>0.169400901 -0.375494987</leafValues></_>
+          <internalNodes>0 -1 818 -0.0011967835</internalNodes>
+          <leafValues>0.16439788 -0.417968839</leafValues></_>
         <_>
-          <internalNodes>0 -1 816 -0.120155938</internalNodes>
-          <leafValues>0.304357409 -0.213198766</leafValues></_>
+          <internalNodes>0 -1 819 -0.119602993</internalNodes>
+          <leafValues>0.320005417 -0.220690653</leafValues></_>
         <_>
-          <internalNodes>0 -1 817 0.00214134506</internalNodes>
-          <leafValues>-0.347818494 0.151704088</leafValues></_>
+          <internalNodes>0 -1 820 -0.0189516526</internalNodes>
+          <leafValues>0.203910813 -0.269378275</leafValues></_>
         <_>
-          <internalNodes>0 -1 818 -0.0147917867</internalNodes>
-          <leafValues>0.120644256 -0.234301701</leafValues></_>
+          <internalNodes>0 -1 821 0.00368040893</internalNodes>
+          <leafValues>-0.195095226 0.151317418</leafValues></_>
         <_>
-          <internalNodes>0 -1 819 -0.0476601087</internalNodes>
-          <leafValues>0.194500566 -0.168435395</leafValues></_>
+          <internalNodes>0 -1 822 -0.0300257392</internalNodes>
+          <leafValues>0.124587484 -0.212004185</leafValues></_>
         <_>
-          <internalNodes>0 -1 820 0.00450243102</internalNodes>
-          <leafValues>-0.16550152 0.159023479</leafValues></_>
+          <internalNodes>0 -1 823 0.00302904542</internalNodes>
+          <leafValues>0.114790373 -0.242599532</leafValues></_>
         <_>
-          <internalNodes>0 -1 821 0.0178537723</internalNodes>
-          <leafValues>-0.0773120821 0.302712888</leafValues></_>
+          <internalNodes>0 -1 824 -0.23790209</internalNodes>
+          <leafValues>0.604080141 -0.0452523418</leafValues></_>
         <_>
-          <internalNodes>0 -1 822 0.0636357367</internalNodes>
-          <leafValues>0.0760931596 -0.296498626</leafValues></_>
+          <internalNodes>0 -1 825 0.000377786782</internalNodes>
+          <leafValues>-0.0986802727 0.227682754</leafValues></_>
         <_>
-          <internalNodes>0 -1 823 0.0158420578</internalNodes>
-          <leafValues>0.0651068911 -0.29267168</leafValues></_>
+          <internalNodes>0 -1 826 -0.444016993</internalNodes>
+          <leafValues>0.28318274 -0.0679935366</leafValues></_>
         <_>
-          <internalNodes>0 -1 824 0.00240007462</internalNodes>
-          <leafValues>-0.115315005 0.162365109</leafValues></_>
+          <internalNodes>0 -1 827 0.0473347194</internalNodes>
+          <leafValues>-0.0449312031 0.443899214</leafValues></_>
         <_>
-          <internalNodes>0 -1 825 0.049920395</internalNodes>
-          <leafValues>-0.0372976549 0.490784168</leafValues></_>
+          <internalNodes>0 -1 828 -0.00159062841</internalNodes>
+          <leafValues>0.107829951 -0.174564764</leafValues></_>
         <_>
-          <internalNodes>0 -1 826 -0.00138099969</internalNodes>
-          <leafValues>0.122754462 -0.200713158</leafValues></_>
+          <internalNodes>0 -1 829 -0.00251007359</internalNodes>
+          <leafValues>0.0787618458 -0.254932463</leafValues></_>
         <_>
-          <internalNodes>0 -1 827 -0.0289064758</internalNodes>
-          <leafValues>0.102186091 -0.175700948</leafValues></_>
+          <internalNodes>0 -1 830 0.0125773763</internalNodes>
+          <leafValues>0.0396694466 -0.441609323</leafValues></_>
         <_>
-          <internalNodes>0 -1 828 -0.260579884</internalNodes>
-          <leafValues>-0.490156919 0.0303550288</leafValues></_>
+          <internalNodes>0 -1 831 -0.0771860182</internalNodes>
+          <leafValues>-0.666991532 0.0237130113</leafValues></_>
         <_>
-          <internalNodes>0 -1 829 -0.0768806338</internalNodes>
-          <leafValues>-0.63122052 0.0222330224</leafValues></_>
+          <internalNodes>0 -1 832 0.0315719917</internalNodes>
+          <leafValues>-0.0695348755 0.292118728</leafValues></_>
         <_>
-          <internalNodes>0 -1 830 0.0128755411</internalNodes>
-          <leafValues>0.0348722413 -0.41541931</leafValues></_>
+          <internalNodes>0 -1 833 0.00318514602</internalNodes>
+          <leafValues>-0.167065606 0.0894857943</leafValues></_>
         <_>
-          <internalNodes>0 -1 831 0.0151185319</internalNodes>
-          <leafValues>-0.0969049856 0.201068863</leafValues></_>
+          <internalNodes>0 -1 834 0.093573615</internalNodes>
+          <leafValues>-0.0321631543 0.461539418</leafValues></_>
         <_>
-          <internalNodes>0 -1 832 -0.0186320841</internalNodes>
-          <leafValues>0.209785476 -0.0778661594</leafValues></_>
+          <internalNodes>0 -1 835 0.00947441906</internalNodes>
+          <leafValues>0.0445200689 -0.33418709</leafValues></_>
         <_>
-          <internalNodes>0 -1 833 -0.0225727707</internalNodes>
-          <leafValues>-0.648357332 0.025894979</leafValues></_>
+          <internalNodes>0 -1 836 -0.120069727</internalNodes>
+          <leafValues>-0.215234518 0.0705273747</leafValues></_>
         <_>
-          <internalNodes>0 -1 834 -0.00521475216</internalNodes>
-          <leafValues>0.229514837 -0.0600470752</leafValues></_>
+          <internalNodes>0 -1 837 -0.0138429711</internalNodes>
+          <leafValues>0.146745801 -0.0984242335</leafValues></_>
         <_>
-          <internalNodes>0 -1 835 -0.287426233</internalNodes>
-          <leafValues>0.537886739 -0.0248872302</leafValues></_>
+          <internalNodes>0 -1 838 0.00118411123</internalNodes>
+          <leafValues>-0.0820116028 0.171243384</leafValues></_>
         <_>
-          <internalNodes>0 -1 836 -0.0513556898</internalNodes>
-          <leafValues>-0.0879779682 0.168865785</leafValues></_>
+          <internalNodes>0 -1 839 -0.0100978054</internalNodes>
+          <leafValues>0.136508182 -0.112803049</leafValues></_>
         <_>
-          <internalNodes>0 -1 837 -0.0147535158</internalNodes>
-          <leafValues>0.112812445 -0.135245904</leafValues></_>
+          <internalNodes>0 -1 840 0.0166934729</internalNodes>
+          <leafValues>-0.0551887043 0.270438313</leafValues></_>
         <_>
-          <internalNodes>0 -1 838 -0.0476172566</internalNodes>
-          <leafValues>-0.411212891 0.0352348611</leafValues></_>
+          <internalNodes>0 -1 841 0.0291415788</internalNodes>
+          <leafValues>0.0450057872 -0.283270955</leafValues></_>
         <_>
-          <internalNodes>0 -1 839 0.00975694694</internalNodes>
-          <leafValues>0.0367182866 -0.339044094</leafValues></_>
+          <internalNodes>0 -1 842 0.0049750465</internalNodes>
+          <leafValues>-0.0729881376 0.185920522</leafValues></_>
         <_>
-          <internalNodes>0 -1 840 0.104725607</internalNodes>
-          <leafValues>0.0229599923 -0.520610571</leafValues></_>
+          <internalNodes>0 -1 843 -0.27350843</internalNodes>
+          <leafValues>-0.45611167 0.0302227475</leafValues></_>
         <_>
-          <internalNodes>0 -1 841 0.00440999307</internalNodes>
-          <leafValues>-0.0634462684 0.216670796</leafValues></_>
+          <internalNodes>0 -1 844 -0.0213076249</internalNodes>
+          <leafValues>-0.583245099 0.0189124178</leafValues></_>
         <_>
-          <internalNodes>0 -1 842 -0.144277036</internalNodes>
-          <leafValues>-0.370361358 0.0344949067</leafValues></_>
+          <internalNodes>0 -1 845 0.00227992074</internalNodes>
+          <leafValues>-0.0703743994 0.181672931</leafValues></_>
         <_>
-          <internalNodes>0 -1 843 0.0917680115</internalNodes>
-          <leafValues>0.0391346104 -0.279425591</leafValues></_>
+          <internalNodes>0 -1 846 -0.260549843</internalNodes>
+          <leafValues>0.585121632 -0.0208796952</leafValues></_>
         <_>
-          <internalNodes>0 -1 844 0.0560968928</internalNodes>
-          <leafValues>-0.170386523 0.0790133253</leafValues></_>
+          <internalNodes>0 -1 847 -0.414099693</internalNodes>
+          <leafValues>0.243613705 -0.0528316386</leafValues></_>
         <_>
-          <internalNodes>0 -1 845 -0.00156694616</internalNodes>
-          <leafValues>0.14552781 -0.0764106885</leafValues></_>
+          <internalNodes>0 -1 848 0.125177413</internalNodes>
+          <leafValues>0.0501285605 -0.28471297</leafValues></_>
         <_>
-          <internalNodes>0 -1 846 -0.161551863</internalNodes>
-          <leafValues>-0.504000187 0.0227987971</leafValues></_>
+          <internalNodes>0 -1 849 -0.0315176845</internalNodes>
+          <leafValues>0.176666662 -0.072301589</leafValues></_>
         <_>
-          <internalNodes>0 -1 847 -0.0193399098</internalNodes>
-          <leafValues>-0.422797114 0.0254552346</leafValues></_>
+          <internalNodes>0 -1 850 0.0925423354</internalNodes>
+          <leafValues>-0.037458498 0.342547119</leafValues></_>
         <_>
-          <internalNodes>0 -1 848 -0.139985591</internalNodes>
-          <leafValues>-0.499681175 0.0202755034</leafValues></_>
+          <internalNodes>0 -1 851 -0.0275067035</internalNodes>
+          <leafValues>-0.317125857 0.0417125858</leafValues></_>
         <_>
-          <internalNodes>0 -1 849 -0.018531248</internalNodes>
-          <leafValues>0.283253878 -0.0463142283</leafValues></_>
+          <internalNodes>0 -1 852 -0.141532078</internalNodes>
+          <leafValues>-0.388636231 0.0308487527</leafValues></_>
         <_>
-          <internalNodes>0 -1 850 0.0473848581</internalNodes>
-          <leafValues>0.0239405651 -0.484385312</leafValues></_>
+          <internalNodes>0 -1 853 -0.00115274871</internalNodes>
+          <leafValues>0.114259429 -0.108652078</leafValues></_>
         <_>
-          <internalNodes>0 -1 851 -0.0476480536</internalNodes>
-          <leafValues>-0.292219371 0.0364266001</leafValues></_>
+          <internalNodes>0 -1 854 0.00496003125</internalNodes>
+          <leafValues>0.0266806949 -0.429000527</leafValues></_>
         <_>
-          <internalNodes>0 -1 852 -0.00177212514</internalNodes>
-          <leafValues>0.17415753 -0.0677631348</leafValues></_>
+          <internalNodes>0 -1 855 -0.00188882486</internalNodes>
+          <leafValues>0.181703433 -0.0643093362</leafValues></_>
         <_>
-          <internalNodes>0 -1 853 -0.170902014</internalNodes>
-          <leafValues>0.613093793 -0.0183244906</leafValues></_>
+          <internalNodes>0 -1 856 0.00385138113</internalNodes>
+          <leafValues>-0.064499639 0.244074434</leafValues></_>
         <_>
-          <internalNodes>0 -1 854 0.0696568787</internalNodes>
-          <leafValues>0.0255604032 -0.469204366</leafValues></_>
+          <internalNodes>0 -1 857 -0.0363236591</internalNodes>
+          <leafValues>-0.190723345 0.0594756864</leafValues></_>
         <_>
-          <internalNodes>0 -1 855 0.00319581013</internalNodes>
-          <leafValues>-0.133161917 0.0809253454</leafValues></_>
+          <internalNodes>0 -1 858 0.00202549389</internalNodes>
+          <leafValues>-0.122680627 0.089690797</leafValues></_>
         <_>
-          <internalNodes>0 -1 856 0.0876494721</internalNodes>
-          <leafValues>0.0700029954 -0.182878152</leafValues></_>
+          <internalNodes>0 -1 859 0.145561159</internalNodes>
+          <leafValues>-0.0178704839 0.63687861</leafValues></_>
         <_>
-          <internalNodes>0 -1 857 -0.185850337</internalNodes>
-          <leafValues>-0.366866142 0.0288328752</leafValues></_>
+          <internalNodes>0 -1 860 0.00979634933</internalNodes>
+          <leafValues>0.0299487635 -0.39175415</leafValues></_>
         <_>
-          <internalNodes>0 -1 858 -0.0127817569</internalNodes>
-          <leafValues>0.146291852 -0.0713316575</leafValues></_>
+          <internalNodes>0 -1 861 0.0992998034</internalNodes>
+          <leafValues>-0.0262670331 0.448861033</leafValues></_>
         <_>
-          <internalNodes>0 -1 859 -0.0459855869</internalNodes>
-          <leafValues>-0.151070699 0.0648874417</leafValues></_>
+          <internalNodes>0 -1 862 -0.375629604</internalNodes>
+          <leafValues>-0.428567916 0.0264186189</leafValues></_>
         <_>
-          <internalNodes>0 -1 860 0.00308583817</internalNodes>
-          <leafValues>0.0348964706 -0.295266688</leafValues></_>
+          <internalNodes>0 -1 863 -0.00245769182</internalNodes>
+          <leafValues>0.0994586721 -0.125700206</leafValues></_>
         <_>
-          <internalNodes>0 -1 861 -0.00209184922</internalNodes>
-          <leafValues>0.0490677804 -0.20321174</leafValues></_>
+          <internalNodes>0 -1 864 -0.0189825036</internalNodes>
+          <leafValues>-0.353881925 0.0309572071</leafValues></_>
         <_>
-          <internalNodes>0 -1 862 0.0490472391</internalNodes>
-          <leafValues>-0.0315659195 0.41331026</leafValues></_>
+          <internalNodes>0 -1 865 -0.314719439</internalNodes>
+          <leafValues>-0.862873316 0.0114791784</leafValues></_>
         <_>
-          <internalNodes>0 -1 863 -0.0104793441</internalNodes>
-          <leafValues>0.182143927 -0.0524676442</leafValues></_>
+          <internalNodes>0 -1 866 0.200751156</internalNodes>
+          <leafValues>0.0141509566 -0.568035245</leafValues></_>
         <_>
-          <internalNodes>0 -1 864 -0.0855370462</internalNodes>
-          <leafValues>0.116127357 -0.0859953165</leafValues></_>
+          <internalNodes>0 -1 867 -0.170656443</internalNodes>
+          <leafValues>0.228975371 -0.0480872132</leafValues></_>
         <_>
-          <internalNodes>0 -1 865 -0.22372365</internalNodes>
-          <leafValues>-0.639407456 0.0169653352</leafValues></_>
+          <internalNodes>0 -1 868 0.0465962477</internalNodes>
+          <leafValues>0.0237270016 -0.407347977</leafValues></_>
         <_>
-          <internalNodes>0 -1 866 -0.488500863</internalNodes>
-          <leafValues>0.235346556 -0.0399123989</leafValues></_>
+          <internalNodes>0 -1 869 0.00898371451</internalNodes>
+          <leafValues>-0.0214367267 0.467079222</leafValues></_>
         <_>
-          <internalNodes>0 -1 867 -0.0857224166</internalNodes>
-          <leafValues>-0.11132288 0.0832162648</leafValues></_>
+          <internalNodes>0 -1 870 -0.299303532</internalNodes>
+          <leafValues>-0.726716459 0.013850389</leafValues></_>
         <_>
-          <internalNodes>0 -1 868 -0.417292953</internalNodes>
-          <leafValues>0.257224441 -0.0464695394</leafValues></_>
+          <internalNodes>0 -1 871 0.137738258</internalNodes>
+          <leafValues>0.0156536754 -0.523581803</leafValues></_>
         <_>
-          <internalNodes>0 -1 869 0.0143585</internalNodes>
-          <leafValues>-0.0559002347 0.184430674</leafValues></_>
+          <internalNodes>0 -1 872 -0.288999975</internalNodes>
+          <leafValues>-0.278544962 0.0321439207</leafValues></_>
         <_>
-          <internalNodes>0 -1 870 -0.00285366736</internalNodes>
-          <leafValues>0.0724022686 -0.162940994</leafValues></_>
+          <internalNodes>0 -1 873 -0.320466101</internalNodes>
+          <leafValues>0.163853675 -0.0594971552</leafValues></_>
         <_>
-          <internalNodes>0 -1 871 -0.0751386732</internalNodes>
-          <leafValues>-0.0728219822 0.172278568</leafValues></_>
+          <internalNodes>0 -1 874 0.00652207714</internalNodes>
+          <leafValues>-0.0759560242 0.126471996</leafValues></_>
         <_>
-          <internalNodes>0 -1 872 -0.00456454093</internalNodes>
-          <leafValues>0.0988879651 -0.123082258</leafValues></_>
+          <internalNodes>0 -1 875 -0.0135148745</internalNodes>
+          <leafValues>0.0896552727 -0.121111006</leafValues></_>
         <_>
-          <internalNodes>0 -1 873 -0.00245568762</internalNodes>
-          <leafValues>0.173229992 -0.0592598021</leafValues></_>
+          <internalNodes>0 -1 876 0.0231366754</internalNodes>
+          <leafValues>-0.0467704348 0.229147375</leafValues></_>
         <_>
-          <internalNodes>0 -1 874 -0.0105859926</internalNodes>
-          <leafValues>0.240496889 -0.0395069495</leafValues></_>
+          <internalNodes>0 -1 877 -0.0056361719</internalNodes>
+          <leafValues>0.0527519584 -0.19083108</leafValues></_>
         <_>
-          <internalNodes>0 -1 875 -0.00256014615</internalNodes>
-          <leafValues>-0.351959467 0.0301097948</leafValues></_>
+          <internalNodes>0 -1 878 -0.00116867665</internalNodes>
+          <leafValues>0.140671566 -0.0710287541</leafValues></_>
         <_>
-          <internalNodes>0 -1 876 -0.0113798715</internalNodes>
-          <leafValues>0.281473279 -0.035842102</leafValues></_>
+          <internalNodes>0 -1 879 -0.00621088082</internalNodes>
+          <leafValues>-0.420659453 0.0220841449</leafValues></_>
         <_>
-          <internalNodes>0 -1 877 0.00138298818</internalNodes>
-          <leafValues>-0.159297466 0.0682289824</leafValues></_>
+          <internalNodes>0 -1 880 -0.0945210829</internalNodes>
+          <leafValues>-0.0760015324 0.119095206</leafValues></_>
         <_>
-          <internalNodes>0 -1 878 0.00379283354</internalNodes>
-          <leafValues>-0.0741357803 0.137135684</leafValues></_>
+          <internalNodes>0 -1 881 0.00289724767</internalNodes>
+          <leafValues>0.0299351793 -0.331175029</leafValues></_>
         <_>
-          <internalNodes>0 -1 879 -0.0102634616</internalNodes>
-          <leafValues>0.164557368 -0.0854848698</leafValues></_>
+          <internalNodes>0 -1 882 0.00211346941</internalNodes>
+          <leafValues>-0.0562380888 0.166273251</leafValues></_>
         <_>
-          <internalNodes>0 -1 880 -0.0486022346</internalNodes>
-          <leafValues>-0.400999993 0.024749307</leafValues></_>
+          <internalNodes>0 -1 883 0.000644801592</internalNodes>
+          <leafValues>-0.0917225778 0.113760129</leafValues></_>
         <_>
-          <internalNodes>0 -1 881 -0.00039398548</internalNodes>
-          <leafValues>0.135832563 -0.0750423074</leafValues></_>
+          <internalNodes>0 -1 884 0.199949414</internalNodes>
+          <leafValues>0.0195473861 -0.46985653</leafValues></_>
         <_>
-          <internalNodes>0 -1 882 0.0230286513</internalNodes>
-          <leafValues>0.0296361223 -0.329389751</leafValues></_>
+          <internalNodes>0 -1 885 -0.00175261335</internalNodes>
+          <leafValues>0.132871136 -0.0691249445</leafValues></_>
         <_>
-          <internalNodes>0 -1 883 0.101651803</internalNodes>
-          <leafValues>-0.0244468451 0.416832805</leafValues></_>
+          <internalNodes>0 -1 886 0.00545442104</internalNodes>
+          <leafValues>0.0173627604 -0.500711203</leafValues></_>
         <_>
-          <internalNodes>0 -1 884 0.0113777556</internalNodes>
-          <leafValues>0.0252829939 -0.456630886</leafValues></_>
+          <internalNodes>0 -1 887 0.0226381756</internalNodes>
+          <leafValues>-0.0502942018 0.174463928</leafValues></_>
         <_>
-          <internalNodes>0 -1 885 0.386793315</internalNodes>
-          <leafValues>-0.0165201314 0.544153869</leafValues></_>
+          <internalNodes>0 -1 888 0.0143440291</internalNodes>
+          <leafValues>-0.0490564518 0.165293977</leafValues></_>
         <_>
-          <internalNodes>0 -1 886 0.0220806208</internalNodes>
-          <leafValues>0.0517824404 -0.198315084</leafValues></_>
+          <internalNodes>0 -1 889 -0.00497344043</internalNodes>
+          <leafValues>0.0777645335 -0.148721233</leafValues></_>
         <_>
-          <internalNodes>0 -1 887 -0.36248064</internalNodes>
-          <leafValues>-0.371271491 0.0231091566</leafValues></_>
+          <internalNodes>0 -1 890 0.0202516951</internalNodes>
+          <leafValues>-0.013197111 0.688385367</leafValues></_>
         <_>
-          <internalNodes>0 -1 888 -0.00228888984</internalNodes>
-          <leafValues>0.0839764476 -0.126148626</leafValues></_>
+          <internalNodes>0 -1 891 0.00693699066</internalNodes>
+          <leafValues>0.0493649878 -0.18639642</leafValues></_>
         <_>
-          <internalNodes>0 -1 889 -0.0144680012</internalNodes>
-          <leafValues>-0.234775394 0.0353225656</leafValues></_>
+          <internalNodes>0 -1 892 -0.00368375238</internalNodes>
+          <leafValues>0.197502136 -0.0498796999</leafValues></_>
         <_>
-          <internalNodes>0 -1 890 0.00216832943</internalNodes>
-          <leafValues>-0.0779303759 0.114120618</leafValues></_>
+          <internalNodes>0 -1 893 -0.00136098568</internalNodes>
+          <leafValues>-0.368977606 0.0246199984</leafValues></_>
         <_>
-          <internalNodes>0 -1 891 0.00201186305</internalNodes>
-          <leafValues>-0.115972847 0.0841641054</leafValues></_>
+          <internalNodes>0 -1 894 -0.0573269948</internalNodes>
+          <leafValues>0.582457125 -0.0163494702</leafValues></_>
         <_>
-          <internalNodes>0 -1 892 0.0900441706</internalNodes>
-          <leafValues>-0.0245340709 0.398093134</leafValues></_>
+          <internalNodes>0 -1 895 0.00184418389</internalNodes>
+          <leafValues>0.0221854653 -0.379653633</leafValues></_>
         <_>
-          <internalNodes>0 -1 893 0.204165086</internalNodes>
-          <leafValues>0.0152587323 -0.779712677</leafValues></_>
+          <internalNodes>0 -1 896 -0.00237382529</internalNodes>
+          <leafValues>0.111020051 -0.074060753</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 15 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.67211342</stageThreshold>
+      <stageThreshold>-1.72249877</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 894 -1.17032385</internalNodes>
-          <leafValues>0.344288975 -0.383472264</leafValues></_>
+          <internalNodes>0 -1 897 -0.45710057</internalNodes>
+          <leafValues>0.394612491 -0.42889294</leafValues></_>
         <_>
-          <internalNodes>0 -1 895 0.00102388265</internalNodes>
-          <leafValues>-0.485817909 0.142924219</leafValues></_>
+          <internalNodes>0 -1 898 0.00238185422</internalNodes>
+          <leafValues>-0.359321386 0.154163241</leafValues></_>
         <_>
-          <internalNodes>0 -1 896 -0.0128903184</internalNodes>
-          <leafValues>0.14767769 -0.37397787</leafValues></_>
+          <internalNodes>0 -1 899 -0.0163372215</internalNodes>
+          <leafValues>0.171540484 -0.305104792</leafValues></_>
         <_>
-          <internalNodes>0 -1 897 0.0148379402</internalNodes>
-          <leafValues>0.103248924 -0.508822501</leafValues></_>
+          <internalNodes>0 -1 900 -0.0179157499</internalNodes>
+          <leafValues>0.144131735 -0.247455895</leafValues></_>
         <_>
-          <internalNodes>0 -1 898 -0.0145290531</internalNodes>
-          <leafValues>0.188560635 -0.187772349</leafValues></_>
+          <internalNodes>0 -1 901 -0.0254769828</internalNodes>
+          <leafValues>0.243374065 -0.134923115</leafValues></_>
         <_>
-          <internalNodes>0 -1 899 -0.0839366838</internalNodes>
-          <leafValues>0.333967865 -0.105792478</leafValues></_>
+          <internalNodes>0 -1 902 -0.209538087</internalNodes>
+          <leafValues>0.482273102 -0.0720689446</leafValues></_>
         <_>
-          <internalNodes>0 -1 900 -0.00297283265</internalNodes>
-          <leafValues>0.145322114 -0.182076916</leafValues></_>
+          <internalNodes>0 -1 903 0.00357337762</internalNodes>
+          <leafValues>-0.204075292 0.10905835</leafValues></_>
         <_>
-          <internalNodes>0 -1 901 -0.00171496999</internalNodes>
-          <leafValues>0.125247583 -0.156168282</leafValues></_>
+          <internalNodes>0 -1 904 -0.144689038</internalNodes>
+          <leafValues>-0.607314885 0.0360301211</leafValues></_>
         <_>
-          <internalNodes>0 -1 902 -0.258430392</internalNodes>
-          <leafValues>-0.594264686 0.0311422516</leafValues></_>
+          <internalNodes>0 -1 905 -0.000548445736</internalNodes>
+          <leafValues>0.220700368 -0.0973089784</leafValues></_>
         <_>
-          <internalNodes>0 -1 903 -0.000987621024</internalNodes>
-          <leafValues>0.23965627 -0.0796650127</leafValues></_>
+          <internalNodes>0 -1 906 0.00248943642</internalNodes>
+          <leafValues>-0.164372459 0.114570469</leafValues></_>
         <_>
-          <internalNodes>0 -1 904 0.00424097292</internalNodes>
-          <leafValues>-0.174962431 0.103764243</leafValues></_>
+          <internalNodes>0 -1 907 -0.0037506544</internalNodes>
+          <leafValues>-0.111877471 0.193818226</leafValues></_>
         <_>
-          <internalNodes>0 -1 905 -0.147631943</internalNodes>
-          <leafValues>-0.568436027 0.0281141493</leafValues></_>
+          <internalNodes>0 -1 908 -0.046565216</internalNodes>
+          <leafValues>0.101575717 -0.15981397</leafValues></_>
         <_>
-          <internalNodes>0 -1 906 -0.0210112296</internalNodes>
-          <leafValues>-0.505969882 0.0286956299</leafValues></_>
+          <internalNodes>0 -1 909 -0.00457215402</internalNodes>
+          <leafValues>0.238252863 -0.0703388378</leafValues></_>
         <_>
-          <internalNodes>0 -1 907 0.0203045197</internalNodes>
-          <leafValues>-0.0611825287 0.312662393</leafValues></_>
+          <internalNodes>0 -1 910 -0.0122863268</internalNodes>
+          <leafValues>0.15585269 -0.108310267</leafValues></_>
         <_>
-          <internalNodes>0 -1 908 -0.00988305174</internalNodes>
-          <leafValues>0.147247538 -0.115525402</leafValues></_>
+          <internalNodes>0 -1 911 -0.0206460282</internalNodes>
+          <leafValues>0.226119816 -0.0795666352</leafValues></_>
         <_>
-          <internalNodes>0 -1 909 0.178470522</internalNodes>
-          <leafValues>-0.0381518826 0.449278474</leafValues></_>
+          <internalNodes>0 -1 912 0.0105047282</internalNodes>
+          <leafValues>-0.0485905632 0.408071607</leafValues></_>
         <_>
-          <internalNodes>0 -1 910 0.0781098753</internalNodes>
-          <leafValues>0.0285649449 -0.586770535</leafValues></_>
+          <internalNodes>0 -1 913 -0.00697793439</internalNodes>
+          <leafValues>0.108466052 -0.185790315</leafValues></_>
         <_>
-          <internalNodes>0 -1 911 -0.00123935356</internalNodes>
-          <leafValues>0.156385034 -0.0973523185</leafValues></_>
+          <internalNodes>0 -1 914 -0.0571770184</internalNodes>
+          <leafValues>-0.0881432593 0.181914702</leafValues></_>
         <_>
-          <internalNodes>0 -1 912 0.00592571497</internalNodes>
-          <leafValues>-0.0478104278 0.302302718</leafValues></_>
+          <internalNodes>0 -1 915 -0.135545507</internalNodes>
+          <leafValues>0.255585074 -0.0665232167</leafValues></_>
         <_>
-          <internalNodes>0 -1 913 -0.0207011774</internalNodes>
-          <leafValues>0.217493206 -0.0772305727</leafValues></_>
+          <internalNodes>0 -1 916 -0.0022432413</internalNodes>
+          <leafValues>0.126143605 -0.128200084</leafValues></_>
         <_>
-          <internalNodes>0 -1 914 -0.00183747732</internalNodes>
-          <leafValues>0.147041574 -0.106568582</leafValues></_>
+          <internalNodes>0 -1 917 -0.036330618</internalNodes>
+          <leafValues>-0.662276566 0.026661396</leafValues></_>
         <_>
-          <internalNodes>0 -1 915 -0.120498374</internalNodes>
-          <leafValues>-0.408782214 0.033717595</leafValues></_>
+          <internalNodes>0 -1 918 0.001798718</internalNodes>
+          <leafValues>-0.115278997 0.133272693</leafValues></_>
         <_>
-          <internalNodes>0 -1 916 -0.12269485</internalNodes>
-          <leafValues>0.210884184 -0.0699953809</leafValues></_>
+          <internalNodes>0 -1 919 -0.0211660527</internalNodes>
+          <leafValues>-0.485512257 0.0285574198</leafValues></_>
         <_>
-          <internalNodes>0 -1 917 0.105802387</internalNodes>
-          <leafValues>0.0568271056 -0.267454982</leafValues></_>
+          <internalNodes>0 -1 920 0.00298549212</internalNodes>
+          <leafValues>-0.0906344801 0.150378272</leafValues></_>
         <_>
-          <internalNodes>0 -1 918 -0.29656285</internalNodes>
-          <leafValues>-0.674119115 0.019609306</leafValues></_>
+          <internalNodes>0 -1 921 -0.123968542</internalNodes>
+          <leafValues>0.542841315 -0.0246746335</leafValues></_>
         <_>
-          <internalNodes>0 -1 919 0.0138262995</internalNodes>
-          <leafValues>0.0424612574 -0.289075851</leafValues></_>
+          <internalNodes>0 -1 922 -0.00688199466</internalNodes>
+          <leafValues>0.230334342 -0.0651043504</leafValues></_>
         <_>
-          <internalNodes>0 -1 920 0.00846374873</internalNodes>
-          <leafValues>-0.105021037 0.120915301</leafValues></_>
+          <internalNodes>0 -1 923 -0.064434886</internalNodes>
+          <leafValues>-0.232503012 0.0624847561</leafValues></_>
         <_>
-          <internalNodes>0 -1 921 -0.0554324985</internalNodes>
-          <leafValues>-0.245318308 0.0574720502</leafValues></_>
+          <internalNodes>0 -1 924 -0.0822792053</internalNodes>
+          <leafValues>-0.2930426 0.0467317477</leafValues></_>
         <_>
-          <internalNodes>0 -1 922 -0.0322513953</internalNodes>
-          <leafValues>-0.255691975 0.0525512882</leafValues></_>
+          <internalNodes>0 -1 925 -0.0147533361</internalNodes>
+          <leafValues>-0.339092106 0.035417214</leafValues></_>
         <_>
-          <internalNodes>0 -1 923 0.0193355065</internalNodes>
-          <leafValues>0.0288839806 -0.446288943</leafValues></_>
+          <internalNodes>0 -1 926 0.00474903872</internalNodes>
+          <leafValues>-0.148360759 0.0905104578</leafValues></_>
         <_>
-          <internalNodes>0 -1 924 0.0964351445</internalNodes>
-          <leafValues>-0.0192767419 0.734314978</leafValues></_>
+          <internalNodes>0 -1 927 0.0261474326</internalNodes>
+          <leafValues>-0.0336232483 0.379954666</leafValues></_>
         <_>
-          <internalNodes>0 -1 925 -0.0175742414</internalNodes>
-          <leafValues>-0.72353214 0.0207937919</leafValues></_>
+          <internalNodes>0 -1 928 -0.276447713</internalNodes>
+          <leafValues>-0.379449755 0.0339482389</leafValues></_>
         <_>
-          <internalNodes>0 -1 926 -0.0190082956</internalNodes>
-          <leafValues>-0.447062641 0.0248269718</leafValues></_>
+          <internalNodes>0 -1 929 -0.00372202857</internalNodes>
+          <leafValues>0.217137262 -0.0669619069</leafValues></_>
         <_>
-          <internalNodes>0 -1 927 -0.00278190803</internalNodes>
-          <leafValues>0.145179689 -0.098365657</leafValues></_>
+          <internalNodes>0 -1 930 0.00593488058</internalNodes>
+          <leafValues>-0.0524722673 0.225341469</leafValues></_>
         <_>
-          <internalNodes>0 -1 928 -0.00571834715</internalNodes>
-          <leafValues>0.0814014599 -0.149449497</leafValues></_>
+          <internalNodes>0 -1 931 0.130684093</internalNodes>
+          <leafValues>0.0431993194 -0.301382869</leafValues></_>
         <_>
-          <internalNodes>0 -1 929 -0.0453652591</internalNodes>
-          <leafValues>-0.0875933841 0.203467727</leafValues></_>
+          <internalNodes>0 -1 932 0.0134071875</internalNodes>
+          <leafValues>0.0218035132 -0.51180476</leafValues></_>
         <_>
-          <internalNodes>0 -1 930 0.0126212183</internalNodes>
-          <leafValues>-0.0703296363 0.219405979</leafValues></_>
+          <internalNodes>0 -1 933 0.00924242474</internalNodes>
+          <leafValues>-0.0668008626 0.190540835</leafValues></_>
         <_>
-          <internalNodes>0 -1 931 -0.0105176307</internalNodes>
-          <leafValues>0.0738426 -0.193886101</leafValues></_>
+          <internalNodes>0 -1 934 -0.00594461709</internalNodes>
+          <leafValues>0.0802434608 -0.153246015</leafValues></_>
         <_>
-          <internalNodes>0 -1 932 0.0120334933</internalNodes>
-          <leafValues>-0.0584654249 0.208599359</leafValues></_>
+          <internalNodes>0 -1 935 0.015508024</internalNodes>
+          <leafValues>0.036620345 -0.337199152</leafValues></_>
         <_>
-          <internalNodes>0 -1 933 0.10325215</internalNodes>
-          <leafValues>0.0229162648 -0.52928102</leafValues></_>
+          <internalNodes>0 -1 936 0.0134615023</internalNodes>
+          <leafValues>-0.0586200021 0.208723962</leafValues></_>
         <_>
-          <internalNodes>0 -1 934 0.00155429309</internalNodes>
-          <leafValues>-0.099593848 0.125984699</leafValues></_>
+          <internalNodes>0 -1 937 -0.0695626214</internalNodes>
+          <leafValues>-0.527144492 0.0230785254</leafValues></_>
         <_>
-          <internalNodes>0 -1 935 0.0153911598</internalNodes>
-          <leafValues>-0.0745123476 0.1559439</leafValues></_>
+          <internalNodes>0 -1 938 0.0186948813</internalNodes>
+          <leafValues>0.0406301916 -0.265168369</leafValues></_>
         <_>
-          <internalNodes>0 -1 936 -0.138561979</internalNodes>
-          <leafValues>0.60691011 -0.0193956196</leafValues></_>
+          <internalNodes>0 -1 939 -0.00942220725</internalNodes>
+          <leafValues>0.165541679 -0.0705755129</leafValues></_>
         <_>
-          <internalNodes>0 -1 937 -0.0356425792</internalNodes>
-          <leafValues>-0.537896812 0.0235271193</leafValues></_>
+          <internalNodes>0 -1 940 0.0144324489</internalNodes>
+          <leafValues>0.0206771027 -0.540860772</leafValues></_>
         <_>
-          <internalNodes>0 -1 938 -0.100559041</internalNodes>
-          <leafValues>-0.275548846 0.0403722599</leafValues></_>
+          <internalNodes>0 -1 941 0.0339647904</internalNodes>
+          <leafValues>-0.0166560579 0.711944997</leafValues></_>
         <_>
-          <internalNodes>0 -1 939 0.0476792604</internalNodes>
-          <leafValues>0.0748440176 -0.180938482</leafValues></_>
+          <internalNodes>0 -1 942 -0.0019024075</internalNodes>
+          <leafValues>0.120219849 -0.088822417</leafValues></_>
         <_>
-          <internalNodes>0 -1 940 -0.0456300974</internalNodes>
-          <leafValues>0.343210518 -0.0361354239</leafValues></_>
+          <internalNodes>0 -1 943 -0.0239288397</internalNodes>
+          <leafValues>-0.0701851547 0.159592062</leafValues></_>
         <_>
-          <internalNodes>0 -1 941 -0.370817363</internalNodes>
-          <leafValues>-0.555375397 0.0220010113</leafValues></_>
+          <internalNodes>0 -1 944 -0.00546356477</internalNodes>
+          <leafValues>0.074803412 -0.203919724</leafValues></_>
         <_>
-          <internalNodes>0 -1 942 -0.328531504</internalNodes>
-          <leafValues>-0.363543391 0.0278291106</leafValues></_>
+          <internalNodes>0 -1 945 0.00740638189</internalNodes>
+          <leafValues>0.0203357097 -0.473385751</leafValues></_>
         <_>
-          <internalNodes>0 -1 943 -0.256246269</internalNodes>
-          <leafValues>-0.396029145 0.0261562411</leafValues></_>
+          <internalNodes>0 -1 946 -0.00242622942</internalNodes>
+          <leafValues>0.141190678 -0.0788669959</leafValues></_>
         <_>
-          <internalNodes>0 -1 944 0.00894788466</internalNodes>
-          <leafValues>0.0301882867 -0.35259673</leafValues></_>
+          <internalNodes>0 -1 947 -0.00535388198</internalNodes>
+          <leafValues>-0.423373729 0.0239506997</leafValues></_>
         <_>
-          <internalNodes>0 -1 945 0.0283641331</internalNodes>
-          <leafValues>-0.0516359247 0.221100807</leafValues></_>
+          <internalNodes>0 -1 948 0.00168150337</internalNodes>
+          <leafValues>-0.0808457881 0.138436437</leafValues></_>
         <_>
-          <internalNodes>0 -1 946 0.00524167996</internalNodes>
-          <leafValues>0.0192433447 -0.56519419</leafValues></_>
+          <internalNodes>0 -1 949 0.0107805831</internalNodes>
+          <leafValues>-0.0529222414 0.186130479</leafValues></_>
         <_>
-          <internalNodes>0 -1 947 -0.0183264911</internalNodes>
-          <leafValues>0.219417661 -0.0495083816</leafValues></_>
+          <internalNodes>0 -1 950 0.0161656104</internalNodes>
+          <leafValues>0.018815713 -0.531764567</leafValues></_>
         <_>
-          <internalNodes>0 -1 948 0.0019557639</internalNodes>
-          <leafValues>0.0434904248 -0.260667652</leafValues></_>
+          <internalNodes>0 -1 951 -0.043623168</internalNodes>
+          <leafValues>-0.544377565 0.0167710297</leafValues></_>
         <_>
-          <internalNodes>0 -1 949 0.0620674938</internalNodes>
-          <leafValues>-0.026891876 0.407992899</leafValues></_>
+          <internalNodes>0 -1 952 -0.0781167746</internalNodes>
+          <leafValues>-0.600854516 0.0141522866</leafValues></_>
         <_>
-          <internalNodes>0 -1 950 -0.00111432117</internalNodes>
-          <leafValues>0.131808177 -0.0863137096</leafValues></_>
+          <internalNodes>0 -1 953 -0.00304336194</internalNodes>
+          <leafValues>0.0893124864 -0.104274482</leafValues></_>
         <_>
-          <internalNodes>0 -1 951 0.000312721415</internalNodes>
-          <leafValues>0.0511368886 -0.225041747</leafValues></_>
+          <internalNodes>0 -1 954 -0.0172496364</internalNodes>
+          <leafValues>-0.686190605 0.0144408206</leafValues></_>
         <_>
-          <internalNodes>0 -1 952 -0.0687211752</internalNodes>
-          <leafValues>-0.621421516 0.0166702382</leafValues></_>
+          <internalNodes>0 -1 955 -0.00281061605</internalNodes>
+          <leafValues>0.130167857 -0.0767300054</leafValues></_>
         <_>
-          <internalNodes>0 -1 953 0.004726368</internalNodes>
-          <leafValues>0.0164831933 -0.533242762</leafValues></_>
+          <internalNodes>0 -1 956 0.0268115513</internalNodes>
+          <leafValues>-0.0365172327 0.30205521</leafValues></_>
         <_>
-          <internalNodes>0 -1 954 0.000709431304</internalNodes>
-          <leafValues>-0.0560798422 0.190198526</leafValues></_>
+          <internalNodes>0 -1 957 -0.0303268619</internalNodes>
+          <leafValues>-0.303818673 0.0397203304</leafValues></_>
         <_>
-          <internalNodes>0 -1 955 0.0218293592</internalNodes>
-          <leafValues>-0.0495508574 0.214928791</leafValues></_>
+          <internalNodes>0 -1 958 0.154461086</internalNodes>
+          <leafValues>0.0752731189 -0.153695375</leafValues></_>
         <_>
-          <internalNodes>0 -1 956 0.000391601207</internalNodes>
-          <leafValues>-0.0809078366 0.12193092</leafValues></_>
+          <internalNodes>0 -1 959 -0.0158906914</internalNodes>
+          <leafValues>-0.329567224 0.0354056843</leafValues></_>
         <_>
-          <internalNodes>0 -1 957 -0.0015401186</internalNodes>
-          <leafValues>0.116488732 -0.0886777863</leafValues></_>
+          <internalNodes>0 -1 960 0.000531816506</internalNodes>
+          <leafValues>-0.206203893 0.0520046912</leafValues></_>
         <_>
-          <internalNodes>0 -1 958 -0.0208226964</internalNodes>
-          <leafValues>0.232803673 -0.0448852926</leafValues></_>
+          <internalNodes>0 -1 961 -0.000935673597</internalNodes>
+          <leafValues>0.12903735 -0.0944257826</leafValues></_>
         <_>
-          <internalNodes>0 -1 959 0.150908411</internalNodes>
-          <leafValues>0.0355598368 -0.320276439</leafValues></_>
+          <internalNodes>0 -1 962 -0.00565503445</internalNodes>
+          <leafValues>-0.391510457 0.0254594553</leafValues></_>
         <_>
-          <internalNodes>0 -1 960 -0.0182014108</internalNodes>
-          <leafValues>-0.833167315 0.0113130528</leafValues></_>
+          <internalNodes>0 -1 963 -0.0132186757</internalNodes>
+          <leafValues>0.244803205 -0.039366249</leafValues></_>
         <_>
-          <internalNodes>0 -1 961 -0.0927425325</internalNodes>
-          <leafValues>0.384266227 -0.0299209338</leafValues></_>
+          <internalNodes>0 -1 964 -0.00963931251</internalNodes>
+          <leafValues>-0.456335664 0.0239198226</leafValues></_>
         <_>
-          <internalNodes>0 -1 962 -0.00419980194</internalNodes>
-          <leafValues>0.0761334896 -0.156113252</leafValues></_>
+          <internalNodes>0 -1 965 -0.088970229</internalNodes>
+          <leafValues>-0.434919178 0.0199731886</leafValues></_>
         <_>
-          <internalNodes>0 -1 963 0.0714996606</internalNodes>
-          <leafValues>-0.0151552036 0.725511611</leafValues></_>
+          <internalNodes>0 -1 966 -0.0378059559</internalNodes>
+          <leafValues>-0.574339688 0.0152315972</leafValues></_>
         <_>
-          <internalNodes>0 -1 964 -0.0102232033</internalNodes>
-          <leafValues>-0.653887808 0.0175493248</leafValues></_>
+          <internalNodes>0 -1 967 0.0126320925</internalNodes>
+          <leafValues>0.023217462 -0.387411982</leafValues></_>
         <_>
-          <internalNodes>0 -1 965 0.129886359</internalNodes>
-          <leafValues>0.0354309492 -0.259436756</leafValues></_>
+          <internalNodes>0 -1 968 -0.00728020445</internalNodes>
+          <leafValues>-0.125948951 0.0902338848</leafValues></_>
         <_>
-          <internalNodes>0 -1 966 0.00226762611</internalNodes>
-          <leafValues>-0.0710172504 0.142859459</leafValues></_>
+          <internalNodes>0 -1 969 -0.0113957934</internalNodes>
+          <leafValues>0.100983381 -0.0988795161</leafValues></_>
         <_>
-          <internalNodes>0 -1 967 -0.0237913039</internalNodes>
-          <leafValues>0.0846748054 -0.125973821</leafValues></_>
+          <internalNodes>0 -1 970 -0.00269345613</internalNodes>
+          <leafValues>0.114216372 -0.0881905928</leafValues></_>
         <_>
-          <internalNodes>0 -1 968 -0.0133956876</internalNodes>
-          <leafValues>-0.259023011 0.0370222665</leafValues></_>
+          <internalNodes>0 -1 971 -0.357258558</internalNodes>
+          <leafValues>-0.309653223 0.0298918858</leafValues></_>
         <_>
-          <internalNodes>0 -1 969 0.0360507853</internalNodes>
-          <leafValues>-0.0249785502 0.398461699</leafValues></_>
+          <internalNodes>0 -1 972 0.00299345329</internalNodes>
+          <leafValues>-0.0643023029 0.15784274</leafValues></_>
         <_>
-          <internalNodes>0 -1 970 -0.213615075</internalNodes>
-          <leafValues>0.474948615 -0.0194439515</leafValues></_>
+          <internalNodes>0 -1 973 -0.0545555204</internalNodes>
+          <leafValues>0.320145786 -0.0291835535</leafValues></_>
         <_>
-          <internalNodes>0 -1 971 -0.00581204426</internalNodes>
-          <leafValues>0.0650122315 -0.162138849</leafValues></_>
+          <internalNodes>0 -1 974 0.0178647991</internalNodes>
+          <leafValues>0.0446852706 -0.212688312</leafValues></_>
         <_>
-          <internalNodes>0 -1 972 -0.0539364442</internalNodes>
-          <leafValues>-0.104450859 0.108936176</leafValues></_>
+          <internalNodes>0 -1 975 -0.000687936903</internalNodes>
+          <leafValues>0.116671875 -0.0855631232</leafValues></_>
         <_>
-          <internalNodes>0 -1 973 0.0234660916</internalNodes>
-          <leafValues>0.026856726 -0.368081778</leafValues></_>
+          <internalNodes>0 -1 976 0.0012154826</internalNodes>
+          <leafValues>-0.0656230971 0.154270664</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 16 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.56325817</stageThreshold>
+      <stageThreshold>-1.66321826</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 974 -0.172106579</internalNodes>
-          <leafValues>0.307651877 -0.501832068</leafValues></_>
+          <internalNodes>0 -1 977 -0.387774676</internalNodes>
+          <leafValues>0.370488942 -0.414908856</leafValues></_>
         <_>
-          <internalNodes>0 -1 975 -0.165967077</internalNodes>
-          <leafValues>0.218830749 -0.351789534</leafValues></_>
+          <internalNodes>0 -1 978 -0.0564140156</internalNodes>
+          <leafValues>0.228831604 -0.275410533</leafValues></_>
         <_>
-          <internalNodes>0 -1 976 -0.0727798194</internalNodes>
-          <leafValues>0.266658723 -0.197922006</leafValues></_>
+          <internalNodes>0 -1 979 0.00257421564</internalNodes>
+          <leafValues>-0.299424082 0.175895408</leafValues></_>
         <_>
-          <internalNodes>0 -1 977 -0.00349799404</internalNodes>
-          <leafValues>0.142525047 -0.247664601</leafValues></_>
+          <internalNodes>0 -1 980 -0.174402595</internalNodes>
+          <leafValues>0.246188208 -0.192826018</leafValues></_>
         <_>
-          <internalNodes>0 -1 978 0.0149793699</internalNodes>
-          <leafValues>0.0805024579 -0.370738506</leafValues></_>
+          <internalNodes>0 -1 981 -0.00204392988</internalNodes>
+          <leafValues>0.137171149 -0.295421779</leafValues></_>
         <_>
-          <internalNodes>0 -1 979 -0.0079506319</internalNodes>
-          <leafValues>0.129006237 -0.221922055</leafValues></_>
+          <internalNodes>0 -1 982 0.00385076809</internalNodes>
+          <leafValues>-0.179574326 0.141034648</leafValues></_>
         <_>
-          <internalNodes>0 -1 980 0.00319059752</internalNodes>
-          <leafValues>-0.137717664 0.151920915</leafValues></_>
+          <internalNodes>0 -1 983 0.00279829279</internalNodes>
+          <leafValues>-0.125892743 0.175277174</leafValues></_>
         <_>
-          <internalNodes>0 -1 981 -0.0381206125</internalNodes>
-          <leafValues>0.493100643 -0.0399937071</leafValues></_>
+          <internalNodes>0 -1 984 0.0729523748</internalNodes>
+          <leafValues>0.0429547802 -0.522836685</leafValues></_>
         <_>
-          <internalNodes>0 -1 982 0.00225277897</internalNodes>
-          <leafValues>-0.170195639 0.118830167</leafValues></_>
+          <internalNodes>0 -1 985 -0.0588421077</internalNodes>
+          <leafValues>-0.384971529 0.0502252728</leafValues></_>
         <_>
-          <internalNodes>0 -1 983 -0.0132510681</internalNodes>
-          <leafValues>-0.600995719 0.0279280227</leafValues></_>
+          <internalNodes>0 -1 986 0.0195187572</internalNodes>
+          <leafValues>0.046730645 -0.394688964</leafValues></_>
         <_>
-          <internalNodes>0 -1 984 0.0783229396</internalNodes>
-          <leafValues>0.025995478 -0.544874489</leafValues></_>
+          <internalNodes>0 -1 987 -0.0819393173</internalNodes>
+          <leafValues>0.519370735 -0.0402420126</leafValues></_>
         <_>
-          <internalNodes>0 -1 985 0.000498986221</internalNodes>
-          <leafValues>-0.0944330692 0.174449608</leafValues></_>
+          <internalNodes>0 -1 988 0.0910974443</internalNodes>
+          <leafValues>0.0436762683 -0.419883251</leafValues></_>
         <_>
-          <internalNodes>0 -1 986 0.0125042964</internalNodes>
-          <leafValues>-0.200320512 0.0845458657</leafValues></_>
+          <internalNodes>0 -1 989 0.00812477432</internalNodes>
+          <leafValues>-0.0696028024 0.262099236</leafValues></_>
         <_>
-          <internalNodes>0 -1 987 -0.0979326367</internalNodes>
-          <leafValues>-0.639652252 0.0272406526</leafValues></_>
+          <internalNodes>0 -1 990 -0.0102312621</internalNodes>
+          <leafValues>-0.628765583 0.0301083233</leafValues></_>
         <_>
-          <internalNodes>0 -1 988 0.00377979781</internalNodes>
-          <leafValues>-0.157115057 0.100678265</leafValues></_>
+          <internalNodes>0 -1 991 -0.0761031806</internalNodes>
+          <leafValues>-0.354309976 0.0423942506</leafValues></_>
         <_>
-          <internalNodes>0 -1 989 -0.123136058</internalNodes>
-          <leafValues>-0.443081319 0.0310564302</leafValues></_>
+          <internalNodes>0 -1 992 0.00942609645</internalNodes>
+          <leafValues>-0.151249245 0.107089169</leafValues></_>
         <_>
-          <internalNodes>0 -1 990 -0.0202040263</internalNodes>
-          <leafValues>-0.229756877 0.0620152615</leafValues></_>
+          <internalNodes>0 -1 993 0.0522418693</internalNodes>
+          <leafValues>0.0264173672 -0.53512603</leafValues></_>
         <_>
-          <internalNodes>0 -1 991 -0.284697145</internalNodes>
-          <leafValues>0.243317157 -0.0684752837</leafValues></_>
+          <internalNodes>0 -1 994 0.00409333734</internalNodes>
+          <leafValues>0.0338315405 -0.388564587</leafValues></_>
         <_>
-          <internalNodes>0 -1 992 -0.350549608</internalNodes>
-          <leafValues>-0.642288625 0.0230317973</leafValues></_>
+          <internalNodes>0 -1 995 -0.000697321084</internalNodes>
+          <leafValues>0.175021186 -0.0778895393</leafValues></_>
         <_>
-          <internalNodes>0 -1 993 0.00249860086</internalNodes>
-          <leafValues>-0.0877247751 0.153154403</leafValues></_>
+          <internalNodes>0 -1 996 -0.081811741</internalNodes>
+          <leafValues>-0.580703795 0.0197704136</leafValues></_>
         <_>
-          <internalNodes>0 -1 994 -0.0133563513</internalNodes>
-          <leafValues>-0.565772712 0.0275031086</leafValues></_>
+          <internalNodes>0 -1 997 0.0120375771</internalNodes>
+          <leafValues>0.0243387651 -0.432103544</leafValues></_>
         <_>
-          <internalNodes>0 -1 995 0.0387565568</internalNodes>
-          <leafValues>0.0269564111 -0.437846184</leafValues></_>
+          <internalNodes>0 -1 998 -0.00288079865</internalNodes>
+          <leafValues>0.0827987418 -0.135422215</leafValues></_>
         <_>
-          <internalNodes>0 -1 996 0.0527458191</internalNodes>
-          <leafValues>0.06479536 -0.200066268</leafValues></_>
+          <internalNodes>0 -1 999 0.0684852898</internalNodes>
+          <leafValues>0.0507407077 -0.237499014</leafValues></_>
         <_>
-          <internalNodes>0 -1 997 -0.0324487612</internalNodes>
-          <leafValues>0.0707308128 -0.199586004</leafValues></_>
+          <internalNodes>0 -1 1000 -0.00695572933</internalNodes>
+          <leafValues>0.0862345994 -0.159191787</leafValues></_>
         <_>
-          <internalNodes>0 -1 998 0.161598146</internalNodes>
-          <leafValues>-0.0315216705 0.482821316</leafValues></_>
+          <internalNodes>0 -1 1001 -0.00705537759</internalNodes>
+          <leafValues>0.158471525 -0.0935349539</leafValues></_>
         <_>
-          <internalNodes>0 -1 999 0.0441520661</internalNodes>
-          <leafValues>-0.0362524651 0.315579236</leafValues></_>
+          <internalNodes>0 -1 1002 0.0198420174</internalNodes>
+          <leafValues>-0.0559535809 0.27094093</leafValues></_>
         <_>
-          <internalNodes>0 -1 1000 -0.00388480397</internalNodes>
-          <leafValues>0.119972184 -0.111209765</leafValues></_>
+          <internalNodes>0 -1 1003 -0.0597487241</internalNodes>
+          <leafValues>0.0966957882 -0.132128432</leafValues></_>
         <_>
-          <internalNodes>0 -1 1001 -0.00648477999</internalNodes>
-          <leafValues>0.139461339 -0.0934100077</leafValues></_>
+          <internalNodes>0 -1 1004 -0.0202575065</internalNodes>
+          <leafValues>-0.216244206 0.0605389439</leafValues></_>
         <_>
-          <internalNodes>0 -1 1002 0.0818068981</internalNodes>
-          <leafValues>0.0605808794 -0.219875455</leafValues></_>
+          <internalNodes>0 -1 1005 -0.0169444159</internalNodes>
+          <leafValues>-0.437903464 0.0251641981</leafValues></_>
         <_>
-          <internalNodes>0 -1 1003 -0.0314304493</internalNodes>
-          <leafValues>0.151449203 -0.0849481747</leafValues></_>
+          <internalNodes>0 -1 1006 0.0693107769</internalNodes>
+          <leafValues>-0.032845445 0.33847636</leafValues></_>
         <_>
-          <internalNodes>0 -1 1004 0.0287845023</internalNodes>
-          <leafValues>0.030344734 -0.463678658</leafValues></_>
+          <internalNodes>0 -1 1007 -0.134105027</internalNodes>
+          <leafValues>-0.420247674 0.0300912485</leafValues></_>
         <_>
-          <internalNodes>0 -1 1005 0.000998205389</internalNodes>
-          <leafValues>-0.0770748332 0.154468089</leafValues></_>
+          <internalNodes>0 -1 1008 -0.497105628</internalNodes>
+          <leafValues>0.231932491 -0.0550367609</leafValues></_>
         <_>
-          <internalNodes>0 -1 1006 0.00299111521</internalNodes>
-          <leafValues>-0.12695995 0.0899278</leafValues></_>
+          <internalNodes>0 -1 1009 -0.0136728575</internalNodes>
+          <leafValues>-0.578469336 0.023915533</leafValues></_>
         <_>
-          <internalNodes>0 -1 1007 0.00062484201</internalNodes>
-          <leafValues>-0.0757979751 0.154740527</leafValues></_>
+          <internalNodes>0 -1 1010 0.0153322611</internalNodes>
+          <leafValues>0.033536762 -0.306893021</leafValues></_>
         <_>
-          <internalNodes>0 -1 1008 0.00281399977</internalNodes>
-          <leafValues>-0.0950200036 0.129775137</leafValues></_>
+          <internalNodes>0 -1 1011 0.054920353</internalNodes>
+          <leafValues>-0.0642809719 0.174497515</leafValues></_>
         <_>
-          <internalNodes>0 -1 1009 0.0101126423</internalNodes>
-          <leafValues>0.0195938349 -0.629447222</leafValues></_>
+          <internalNodes>0 -1 1012 -0.00544457883</internalNodes>
+          <leafValues>0.0545681715 -0.207073525</leafValues></_>
         <_>
-          <internalNodes>0 -1 1010 0.109955847</internalNodes>
-          <leafValues>-0.0189483482 0.773511052</leafValues></_>
+          <internalNodes>0 -1 1013 -0.387774676</internalNodes>
+          <leafValues>-0.145320699 0.0989699438</leafValues></_>
         <_>
-          <internalNodes>0 -1 1011 -0.0648415238</internalNodes>
-          <leafValues>-0.607526183 0.02411725</leafValues></_>
+          <internalNodes>0 -1 1014 -0.0119191734</internalNodes>
+          <leafValues>-0.454776853 0.023579834</leafValues></_>
         <_>
-          <internalNodes>0 -1 1012 -0.0629407763</internalNodes>
-          <leafValues>-0.217425317 0.0556645542</leafValues></_>
+          <internalNodes>0 -1 1015 0.243904799</internalNodes>
+          <leafValues>-0.0206266772 0.543397069</leafValues></_>
         <_>
-          <internalNodes>0 -1 1013 0.0314974561</internalNodes>
-          <leafValues>0.118995957 -0.102956988</leafValues></_>
+          <internalNodes>0 -1 1016 -0.349583149</internalNodes>
+          <leafValues>0.207853153 -0.0469164178</leafValues></_>
         <_>
-          <internalNodes>0 -1 1014 -0.0100308489</internalNodes>
-          <leafValues>-0.513440788 0.0264522471</leafValues></_>
+          <internalNodes>0 -1 1017 -0.358292878</internalNodes>
+          <leafValues>-0.712476373 0.0169848725</leafValues></_>
         <_>
-          <internalNodes>0 -1 1015 -0.0906161964</internalNodes>
-          <leafValues>0.172762215 -0.0735756308</leafValues></_>
+          <internalNodes>0 -1 1018 -0.30925253</internalNodes>
+          <leafValues>-0.481589496 0.0193032958</leafValues></_>
         <_>
-          <internalNodes>0 -1 1016 -0.0273773484</internalNodes>
-          <leafValues>-0.334759951 0.0350424461</leafValues></_>
+          <internalNodes>0 -1 1019 0.0189625174</internalNodes>
+          <leafValues>-0.0527212881 0.19622542</leafValues></_>
         <_>
-          <internalNodes>0 -1 1017 -0.0999342203</internalNodes>
-          <leafValues>-0.787648976 0.0129054282</leafValues></_>
+          <internalNodes>0 -1 1020 0.00468890555</internalNodes>
+          <leafValues>-0.0529658049 0.187660247</leafValues></_>
         <_>
-          <internalNodes>0 -1 1018 -0.0031673694</internalNodes>
-          <leafValues>0.0852291062 -0.123692356</leafValues></_>
+          <internalNodes>0 -1 1021 -0.00278360024</internalNodes>
+          <leafValues>0.321718782 -0.0309056658</leafValues></_>
         <_>
-          <internalNodes>0 -1 1019 -0.00360219413</internalNodes>
-          <leafValues>0.137357041 -0.076565221</leafValues></_>
+          <internalNodes>0 -1 1022 -0.078340441</internalNodes>
+          <leafValues>-0.670778573 0.0160978399</leafValues></_>
         <_>
-          <internalNodes>0 -1 1020 0.0451470688</internalNodes>
-          <leafValues>-0.0261655059 0.478391737</leafValues></_>
+          <internalNodes>0 -1 1023 0.000946761691</internalNodes>
+          <leafValues>-0.0662747622 0.156676516</leafValues></_>
         <_>
-          <internalNodes>0 -1 1021 -0.00556452107</internalNodes>
-          <leafValues>0.212494776 -0.0521111526</leafValues></_>
+          <internalNodes>0 -1 1024 -0.0143015422</internalNodes>
+          <leafValues>0.101671807 -0.104826488</leafValues></_>
         <_>
-          <internalNodes>0 -1 1022 0.000996272545</internalNodes>
-          <leafValues>-0.0668323189 0.16569598</leafValues></_>
+          <internalNodes>0 -1 1025 0.00100780744</internalNodes>
+          <leafValues>-0.0746096522 0.129338384</leafValues></_>
         <_>
-          <internalNodes>0 -1 1023 0.00114618242</internalNodes>
-          <leafValues>-0.0836447999 0.127251968</leafValues></_>
+          <internalNodes>0 -1 1026 0.0119877197</internalNodes>
+          <leafValues>0.0262205396 -0.400427103</leafValues></_>
         <_>
-          <internalNodes>0 -1 1024 -0.0099682007</internalNodes>
-          <leafValues>-0.551507056 0.0194235146</leafValues></_>
+          <internalNodes>0 -1 1027 -0.0121551622</internalNodes>
+          <leafValues>-0.403905481 0.0209580157</leafValues></_>
         <_>
-          <internalNodes>0 -1 1025 -0.229947478</internalNodes>
-          <leafValues>0.537807047 -0.0221605953</leafValues></_>
+          <internalNodes>0 -1 1028 0.00116439268</internalNodes>
+          <leafValues>-0.0944772139 0.100302413</leafValues></_>
         <_>
-          <internalNodes>0 -1 1026 0.00203299592</internalNodes>
-          <leafValues>-0.0971522778 0.114120334</leafValues></_>
+          <internalNodes>0 -1 1029 0.0216020048</internalNodes>
+          <leafValues>0.0388739966 -0.244617149</leafValues></_>
         <_>
-          <internalNodes>0 -1 1027 -0.00480195181</internalNodes>
-          <leafValues>0.216956973 -0.0587948933</leafValues></_>
+          <internalNodes>0 -1 1030 0.000527809141</internalNodes>
+          <leafValues>-0.0766478777 0.131885231</leafValues></_>
         <_>
-          <internalNodes>0 -1 1028 0.00428345054</internalNodes>
-          <leafValues>0.0467021056 -0.240269929</leafValues></_>
+          <internalNodes>0 -1 1031 -0.0851893649</internalNodes>
+          <leafValues>0.165754065 -0.0653211027</leafValues></_>
         <_>
-          <internalNodes>0 -1 1029 -0.0139750708</internalNodes>
-          <leafValues>-0.511243105 0.0180471819</leafValues></_>
+          <internalNodes>0 -1 1032 -0.00519862957</internalNodes>
+          <leafValues>0.166069061 -0.0600838512</leafValues></_>
         <_>
-          <internalNodes>0 -1 1030 0.00103226444</internalNodes>
-          <leafValues>-0.0804575682 0.118744701</leafValues></_>
+          <internalNodes>0 -1 1033 0.0596625395</internalNodes>
+          <leafValues>0.0409732424 -0.276391923</leafValues></_>
         <_>
-          <internalNodes>0 -1 1031 -0.0533470362</internalNodes>
-          <leafValues>-0.329543948 0.033010833</leafValues></_>
+          <internalNodes>0 -1 1034 0.0620326847</internalNodes>
+          <leafValues>-0.0673800632 0.165782809</leafValues></_>
         <_>
-          <internalNodes>0 -1 1032 -0.113599338</internalNodes>
-          <leafValues>-0.561351001 0.0165322591</leafValues></_>
+          <internalNodes>0 -1 1035 0.0413905233</internalNodes>
+          <leafValues>-0.0270037446 0.395211875</leafValues></_>
         <_>
-          <internalNodes>0 -1 1033 -0.000803838251</internalNodes>
-          <leafValues>0.135950446 -0.0667019486</leafValues></_>
+          <internalNodes>0 -1 1036 0.00601369655</internalNodes>
+          <leafValues>-0.104480788 0.111257128</leafValues></_>
         <_>
-          <internalNodes>0 -1 1034 0.00157999736</internalNodes>
-          <leafValues>-0.0943935141 0.159818843</leafValues></_>
+          <internalNodes>0 -1 1037 -0.00257317349</internalNodes>
+          <leafValues>-0.453539729 0.021016404</leafValues></_>
         <_>
-          <internalNodes>0 -1 1035 -0.0267011598</internalNodes>
-          <leafValues>-0.361847252 0.0279501788</leafValues></_>
+          <internalNodes>0 -1 1038 -0.00368586415</internalNodes>
+          <leafValues>0.168212652 -0.0578720607</leafValues></_>
         <_>
-          <internalNodes>0 -1 1036 0.0118839126</internalNodes>
-          <leafValues>0.0224265736 -0.401878715</leafValues></_>
+          <internalNodes>0 -1 1039 -0.134290904</internalNodes>
+          <leafValues>-0.695654094 0.0150319058</leafValues></_>
         <_>
-          <internalNodes>0 -1 1037 0.21201843</internalNodes>
-          <leafValues>0.0158327892 -0.564614594</leafValues></_>
+          <internalNodes>0 -1 1040 0.224356264</internalNodes>
+          <leafValues>0.0127607873 -0.615319252</leafValues></_>
         <_>
-          <internalNodes>0 -1 1038 0.183940619</internalNodes>
-          <leafValues>0.0377220176 -0.249486879</leafValues></_>
+          <internalNodes>0 -1 1041 0.0556388944</internalNodes>
+          <leafValues>-0.0343091674 0.384556442</leafValues></_>
         <_>
-          <internalNodes>0 -1 1039 -0.0226847082</internalNodes>
-          <leafValues>-0.652525067 0.0142349312</leafValues></_>
+          <internalNodes>0 -1 1042 -0.108345442</internalNodes>
+          <leafValues>-0.395817846 0.0244514439</leafValues></_>
         <_>
-          <internalNodes>0 -1 1040 0.00626143999</internalNodes>
-          <leafValues>-0.0983279645 0.100545913</leafValues></_>
+          <internalNodes>0 -1 1043 0.0104934713</internalNodes>
+          <leafValues>0.0203965604 -0.434466839</leafValues></_>
         <_>
-          <internalNodes>0 -1 1041 -0.19287391</internalNodes>
-          <leafValues>-0.543821454 0.0179134179</leafValues></_>
+          <internalNodes>0 -1 1044 0.00699080294</internalNodes>
+          <leafValues>-0.0581640825 0.160827562</leafValues></_>
         <_>
-          <internalNodes>0 -1 1042 0.126352578</internalNodes>
-          <leafValues>0.0386479646 -0.248355508</leafValues></_>
+          <internalNodes>0 -1 1045 -0.00792236626</internalNodes>
+          <leafValues>0.207164541 -0.0463765375</leafValues></_>
         <_>
-          <internalNodes>0 -1 1043 0.0210464038</internalNodes>
-          <leafValues>-0.0366998762 0.292002946</leafValues></_>
+          <internalNodes>0 -1 1046 -0.159708008</internalNodes>
+          <leafValues>-0.288249403 0.0375408344</leafValues></_>
         <_>
-          <internalNodes>0 -1 1044 -0.0822427198</internalNodes>
-          <leafValues>-0.838087201 0.0115575511</leafValues></_>
+          <internalNodes>0 -1 1047 0.0664514378</internalNodes>
+          <leafValues>0.0664519519 -0.14118956</leafValues></_>
         <_>
-          <internalNodes>0 -1 1045 -0.0292705037</internalNodes>
-          <leafValues>-0.266920328 0.0318628885</leafValues></_>
+          <internalNodes>0 -1 1048 0.23035121</internalNodes>
+          <leafValues>0.0185690969 -0.530089319</leafValues></_>
         <_>
-          <internalNodes>0 -1 1046 0.0157418083</internalNodes>
-          <leafValues>0.0175220016 -0.500177741</leafValues></_>
+          <internalNodes>0 -1 1049 0.00187908602</internalNodes>
+          <leafValues>-0.0927176103 0.113739915</leafValues></_>
         <_>
-          <internalNodes>0 -1 1047 0.0267062224</internalNodes>
-          <leafValues>0.0162735078 -0.505865633</leafValues></_>
+          <internalNodes>0 -1 1050 0.00935897138</internalNodes>
+          <leafValues>0.0344267115 -0.264139712</leafValues></_>
         <_>
-          <internalNodes>0 -1 1048 0.00232200557</internalNodes>
-          <leafValues>0.0152569311 -0.549239516</leafValues></_>
+          <internalNodes>0 -1 1051 -0.000608067261</internalNodes>
+          <leafValues>0.123571187 -0.0740878284</leafValues></_>
         <_>
-          <internalNodes>0 -1 1049 -0.115224659</internalNodes>
-          <leafValues>-0.814600825 0.00935110729</leafValues></_>
+          <internalNodes>0 -1 1052 -0.021449998</internalNodes>
+          <leafValues>0.13705799 -0.0678613409</leafValues></_>
         <_>
-          <internalNodes>0 -1 1050 -0.0754725561</internalNodes>
-          <leafValues>-0.613819897 0.011912927</leafValues></_>
+          <internalNodes>0 -1 1053 0.000412181282</internalNodes>
+          <leafValues>-0.101264589 0.106445178</leafValues></_>
         <_>
-          <internalNodes>0 -1 1051 -0.00188583101</internalNodes>
-          <leafValues>0.119581036 -0.0738407969</leafValues></_>
+          <internalNodes>0 -1 1054 0.0027949647</internalNodes>
+          <leafValues>-0.0728261769 0.126103342</leafValues></_>
         <_>
-          <internalNodes>0 -1 1052 -0.00904637575</internalNodes>
-          <leafValues>-0.524564981 0.0166258588</leafValues></_>
+          <internalNodes>0 -1 1055 0.0047263517</internalNodes>
+          <leafValues>0.0306434035 -0.296243608</leafValues></_>
         <_>
-          <internalNodes>0 -1 1053 0.0039232336</internalNodes>
-          <leafValues>-0.063151218 0.146375999</leafValues></_>
+          <internalNodes>0 -1 1056 0.00116965454</internalNodes>
+          <leafValues>-0.138238996 0.0725228265</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 17 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.60862255</stageThreshold>
+      <stageThreshold>-1.77414274</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 1054 -0.242676929</internalNodes>
-          <leafValues>0.33719483 -0.460574627</leafValues></_>
+          <internalNodes>0 -1 1057 -0.637754679</internalNodes>
+          <leafValues>0.309325457 -0.410485029</leafValues></_>
         <_>
-          <internalNodes>0 -1 1055 -0.00110993232</internalNodes>
-          <leafValues>0.138407692 -0.369612992</leafValues></_>
+          <internalNodes>0 -1 1058 0.00191117218</internalNodes>
+          <leafValues>-0.450228691 0.168146908</leafValues></_>
         <_>
-          <internalNodes>0 -1 1056 -0.138382673</internalNodes>
-          <leafValues>0.322814912 -0.177241296</leafValues></_>
+          <internalNodes>0 -1 1059 -0.136775538</internalNodes>
+          <leafValues>0.319530308 -0.204340786</leafValues></_>
         <_>
-          <internalNodes>0 -1 1057 -0.00207819277</internalNodes>
-          <leafValues>0.163767561 -0.310183704</leafValues></_>
+          <internalNodes>0 -1 1060 -0.000994933303</internalNodes>
+          <leafValues>0.12866354 -0.370381266</leafValues></_>
         <_>
-          <internalNodes>0 -1 1058 0.0180942863</internalNodes>
-          <leafValues>-0.341136783 0.0863189101</leafValues></_>
+          <internalNodes>0 -1 1061 -0.028720757</internalNodes>
+          <leafValues>0.126224592 -0.274508983</leafValues></_>
         <_>
-          <internalNodes>0 -1 1059 -0.0800842568</internalNodes>
-          <leafValues>0.375208616 -0.0707253218</leafValues></_>
+          <internalNodes>0 -1 1062 -0.00141387724</internalNodes>
+          <leafValues>0.18061465 -0.170793876</leafValues></_>
         <_>
-          <internalNodes>0 -1 1060 -0.00172481046</internalNodes>
-          <leafValues>0.264844269 -0.0859099701</leafValues></_>
+          <internalNodes>0 -1 1063 0.0117888516</internalNodes>
+          <leafValues>-0.208767086 0.144176856</leafValues></_>
         <_>
-          <internalNodes>0 -1 1061 -0.000848872354</internalNodes>
-          <leafValues>0.141145661 -0.146682769</leafValues></_>
+          <internalNodes>0 -1 1064 -0.0114466529</internalNodes>
+          <leafValues>-0.309458852 0.0709604174</leafValues></_>
         <_>
-          <internalNodes>0 -1 1062 -0.0206570812</internalNodes>
-          <leafValues>0.112122484 -0.170404777</leafValues></_>
+          <internalNodes>0 -1 1065 0.00322377682</internalNodes>
+          <leafValues>0.105250657 -0.20676282</leafValues></_>
         <_>
-          <internalNodes>0 -1 1063 0.0374680683</internalNodes>
-          <leafValues>-0.0593314059 0.348896146</leafValues></_>
+          <internalNodes>0 -1 1066 -0.0890075564</internalNodes>
+          <leafValues>0.545250475 -0.0385169834</leafValues></_>
         <_>
-          <internalNodes>0 -1 1064 0.00356086157</internalNodes>
-          <leafValues>-0.180799291 0.0939959288</leafValues></_>
+          <internalNodes>0 -1 1067 0.00494929869</internalNodes>
+          <leafValues>-0.0409155712 0.442297518</leafValues></_>
         <_>
-          <internalNodes>0 -1 1065 -0.0100886598</internalNodes>
-          <leafValues>0.330148727 -0.0529675521</leafValues></_>
+          <internalNodes>0 -1 1068 -0.00132564688</internalNodes>
+          <leafValues>0.0835073739 -0.304286242</leafValues></_>
         <_>
-          <internalNodes>0 -1 1066 0.00256142253</internalNodes>
-          <leafValues>-0.106349975 0.191425622</leafValues></_>
+          <internalNodes>0 -1 1069 0.0830258876</internalNodes>
+          <leafValues>0.0431713089 -0.40946883</leafValues></_>
         <_>
-          <internalNodes>0 -1 1067 -0.00131544773</internalNodes>
-          <leafValues>-0.134540603 0.12561512</leafValues></_>
+          <internalNodes>0 -1 1070 -0.00275972392</internalNodes>
+          <leafValues>0.0890132263 -0.196190223</leafValues></_>
         <_>
-          <internalNodes>0 -1 1068 0.00190761732</internalNodes>
-          <leafValues>0.0378159545 -0.389563054</leafValues></_>
+          <internalNodes>0 -1 1071 -0.313479006</internalNodes>
+          <leafValues>-0.696612656 0.0226277485</leafValues></_>
         <_>
-          <internalNodes>0 -1 1069 0.0450835377</internalNodes>
-          <leafValues>-0.0402370058 0.389688283</leafValues></_>
+          <internalNodes>0 -1 1072 -0.172520086</internalNodes>
+          <leafValues>0.207694516 -0.0797783583</leafValues></_>
         <_>
-          <internalNodes>0 -1 1070 -0.0350112654</internalNodes>
-          <leafValues>0.0726202056 -0.230232954</leafValues></_>
+          <internalNodes>0 -1 1073 -0.00463615637</internalNodes>
+          <leafValues>0.547595918 -0.0298114847</leafValues></_>
         <_>
-          <internalNodes>0 -1 1071 0.144983172</internalNodes>
-          <leafValues>0.0368050039 -0.380328625</leafValues></_>
+          <internalNodes>0 -1 1074 0.00456633931</internalNodes>
+          <leafValues>-0.090877071 0.180072665</leafValues></_>
         <_>
-          <internalNodes>0 -1 1072 -0.00291147456</internalNodes>
-          <leafValues>0.0928377956 -0.153639168</leafValues></_>
+          <internalNodes>0 -1 1075 -0.0225203782</internalNodes>
+          <leafValues>-0.599077404 0.0322142988</leafValues></_>
         <_>
-          <internalNodes>0 -1 1073 -0.242676929</internalNodes>
-          <leafValues>-0.134400144 0.134576738</leafValues></_>
+          <internalNodes>0 -1 1076 -0.113590784</internalNodes>
+          <leafValues>-0.552069426 0.0303377006</leafValues></_>
         <_>
-          <internalNodes>0 -1 1074 -1.33304381</internalNodes>
-          <leafValues>0.220325634 -0.0805494115</leafValues></_>
+          <internalNodes>0 -1 1077 0.0211683922</internalNodes>
+          <leafValues>-0.0740686655 0.21154575</leafValues></_>
         <_>
-          <internalNodes>0 -1 1075 -0.291090399</internalNodes>
-          <leafValues>-0.516210914 0.0333524421</leafValues></_>
+          <internalNodes>0 -1 1078 -0.012909526</internalNodes>
+          <leafValues>0.191521794 -0.097788997</leafValues></_>
         <_>
-          <internalNodes>0 -1 1076 -0.000337450649</internalNodes>
-          <leafValues>0.118819952 -0.10864</leafValues></_>
+          <internalNodes>0 -1 1079 -0.0116546648</internalNodes>
+          <leafValues>0.244936213 -0.0575261489</leafValues></_>
         <_>
-          <internalNodes>0 -1 1077 -0.0500889421</internalNodes>
-          <leafValues>-0.183796912 0.0710046515</leafValues></_>
+          <internalNodes>0 -1 1080 -0.0161283053</internalNodes>
+          <leafValues>0.0912247151 -0.159357548</leafValues></_>
         <_>
-          <internalNodes>0 -1 1078 0.0249354672</internalNodes>
-          <leafValues>0.0403121002 -0.314207077</leafValues></_>
+          <internalNodes>0 -1 1081 -0.0189658701</internalNodes>
+          <leafValues>-0.200114459 0.0673662722</leafValues></_>
         <_>
-          <internalNodes>0 -1 1079 0.0783873871</internalNodes>
-          <leafValues>0.0369398259 -0.346584707</leafValues></_>
+          <internalNodes>0 -1 1082 0.00370464707</internalNodes>
+          <leafValues>-0.0621800348 0.22562772</leafValues></_>
         <_>
-          <internalNodes>0 -1 1080 -0.0322973579</internalNodes>
-          <leafValues>-0.525027156 0.0241488982</leafValues></_>
+          <internalNodes>0 -1 1083 0.0159516223</internalNodes>
+          <leafValues>-0.0626486614 0.213280886</leafValues></_>
         <_>
-          <internalNodes>0 -1 1081 -0.0152421407</internalNodes>
-          <leafValues>-0.485336691 0.0243042037</leafValues></_>
+          <internalNodes>0 -1 1084 -0.20114094</internalNodes>
+          <leafValues>-0.550641298 0.0238354951</leafValues></_>
         <_>
-          <internalNodes>0 -1 1082 0.0798697472</internalNodes>
-          <leafValues>-0.0807865486 0.1514768</leafValues></_>
+          <internalNodes>0 -1 1085 0.0752491206</internalNodes>
+          <leafValues>0.0353372581 -0.346470565</leafValues></_>
         <_>
-          <internalNodes>0 -1 1083 0.0150780175</internalNodes>
-          <leafValues>0.0321850665 -0.411360532</leafValues></_>
+          <internalNodes>0 -1 1086 -0.0336075947</internalNodes>
+          <leafValues>-0.486507475 0.0255372152</leafValues></_>
         <_>
-          <internalNodes>0 -1 1084 -0.00883932784</internalNodes>
-          <leafValues>0.296494782 -0.0475017764</leafValues></_>
+          <internalNodes>0 -1 1087 0.0150248073</internalNodes>
+          <leafValues>0.0546191558 -0.215983555</leafValues></_>
         <_>
-          <internalNodes>0 -1 1085 -0.00671169162</internalNodes>
-          <leafValues>-0.844155848 0.0160516351</leafValues></_>
+          <internalNodes>0 -1 1088 0.0806984454</internalNodes>
+          <leafValues>-0.0792849511 0.156480059</leafValues></_>
         <_>
-          <internalNodes>0 -1 1086 0.0444447026</internalNodes>
-          <leafValues>0.0276348758 -0.405632436</leafValues></_>
+          <internalNodes>0 -1 1089 0.00223293109</internalNodes>
+          <leafValues>-0.0701249838 0.183809459</leafValues></_>
         <_>
-          <internalNodes>0 -1 1087 0.166006446</internalNodes>
-          <leafValues>0.013833533 -0.771614194</leafValues></_>
+          <internalNodes>0 -1 1090 -0.00142910425</internalNodes>
+          <leafValues>0.156789884 -0.067644313</leafValues></_>
         <_>
-          <internalNodes>0 -1 1088 0.106676489</internalNodes>
-          <leafValues>-0.0251185056 0.575007498</leafValues></_>
+          <internalNodes>0 -1 1091 0.0232792012</internalNodes>
+          <leafValues>0.0685170889 -0.15182808</leafValues></_>
         <_>
-          <internalNodes>0 -1 1089 0.0195126198</internalNodes>
-          <leafValues>-0.0969679579 0.126631051</leafValues></_>
+          <internalNodes>0 -1 1092 -0.00072647701</internalNodes>
+          <leafValues>0.235668078 -0.0444043688</leafValues></_>
         <_>
-          <internalNodes>0 -1 1090 -0.00755339116</internalNodes>
-          <leafValues>0.319994152 -0.0429530777</leafValues></_>
+          <internalNodes>0 -1 1093 0.00207969733</internalNodes>
+          <leafValues>-0.0837418213 0.129384995</leafValues></_>
         <_>
-          <internalNodes>0 -1 1091 -0.00140237412</internalNodes>
-          <leafValues>0.101896912 -0.122810826</leafValues></_>
+          <internalNodes>0 -1 1094 -0.0121796709</internalNodes>
+          <leafValues>0.188438579 -0.0745153949</leafValues></_>
         <_>
-          <internalNodes>0 -1 1092 0.158297792</internalNodes>
-          <leafValues>0.024424145 -0.481998235</leafValues></_>
+          <internalNodes>0 -1 1095 0.00282107014</internalNodes>
+          <leafValues>-0.0853422135 0.16131711</leafValues></_>
         <_>
-          <internalNodes>0 -1 1093 -0.0307914224</internalNodes>
-          <leafValues>0.148412555 -0.0790989473</leafValues></_>
+          <internalNodes>0 -1 1096 -0.0989299417</internalNodes>
+          <leafValues>-0.242800444 0.0468258336</leafValues></_>
         <_>
-          <internalNodes>0 -1 1094 0.0049432423</internalNodes>
-          <leafValues>-0.0839389041 0.14672567</leafValues></_>
+          <internalNodes>0 -1 1097 -0.00347940903</internalNodes>
+          <leafValues>0.0843302831 -0.129790828</leafValues></_>
         <_>
-          <internalNodes>0 -1 1095 -0.0226838049</internalNodes>
-          <leafValues>-0.43434602 0.0297212452</leafValues></_>
+          <internalNodes>0 -1 1098 0.131788671</internalNodes>
+          <leafValues>0.0397531763 -0.335606456</leafValues></_>
         <_>
-          <internalNodes>0 -1 1096 -0.0189830568</internalNodes>
-          <leafValues>-0.374899179 0.0322752036</leafValues></_>
+          <internalNodes>0 -1 1099 -0.000970743597</internalNodes>
+          <leafValues>0.146337673 -0.0706421807</leafValues></_>
         <_>
-          <internalNodes>0 -1 1097 -0.00388977677</internalNodes>
-          <leafValues>0.0962621048 -0.118158646</leafValues></_>
+          <internalNodes>0 -1 1100 -0.074862957</internalNodes>
+          <leafValues>-0.198355183 0.0724870488</leafValues></_>
         <_>
-          <internalNodes>0 -1 1098 -0.277107775</internalNodes>
-          <leafValues>-0.375049382 0.0348154269</leafValues></_>
+          <internalNodes>0 -1 1101 -0.0701936185</internalNodes>
+          <leafValues>0.0873863474 -0.142340764</leafValues></_>
         <_>
-          <internalNodes>0 -1 1099 -0.0349851139</internalNodes>
-          <leafValues>-0.197133765 0.0608960651</leafValues></_>
+          <internalNodes>0 -1 1102 0.000297176332</internalNodes>
+          <leafValues>-0.0671267286 0.171159968</leafValues></_>
         <_>
-          <internalNodes>0 -1 1100 0.0250528678</internalNodes>
-          <leafValues>0.0306414347 -0.359730542</leafValues></_>
+          <internalNodes>0 -1 1103 0.0383283719</internalNodes>
+          <leafValues>0.0337710716 -0.361910611</leafValues></_>
         <_>
-          <internalNodes>0 -1 1101 0.018641986</internalNodes>
-          <leafValues>0.0371779613 -0.30077371</leafValues></_>
+          <internalNodes>0 -1 1104 0.00347572658</internalNodes>
+          <leafValues>-0.150350079 0.0745830014</leafValues></_>
         <_>
-          <internalNodes>0 -1 1102 -0.0102621093</internalNodes>
-          <leafValues>0.315428197 -0.0384568013</leafValues></_>
+          <internalNodes>0 -1 1105 0.00647354592</internalNodes>
+          <leafValues>0.036178451 -0.288757443</leafValues></_>
         <_>
-          <internalNodes>0 -1 1103 0.00100153475</internalNodes>
-          <leafValues>-0.16488713 0.0710336044</leafValues></_>
+          <internalNodes>0 -1 1106 0.00242998498</internalNodes>
+          <leafValues>-0.0587015525 0.181980595</leafValues></_>
         <_>
-          <internalNodes>0 -1 1104 -0.00332092214</internalNodes>
-          <leafValues>0.0825921372 -0.154874787</leafValues></_>
+          <internalNodes>0 -1 1107 -0.000545979245</internalNodes>
+          <leafValues>0.135309801 -0.0761257038</leafValues></_>
         <_>
-          <internalNodes>0 -1 1105 -0.0082281502</internalNodes>
-          <leafValues>-0.498506755 0.0230357219</leafValues></_>
+          <internalNodes>0 -1 1108 -0.102593929</internalNodes>
+          <leafValues>-0.107894972 0.091109328</leafValues></_>
         <_>
-          <internalNodes>0 -1 1106 0.0793895721</internalNodes>
-          <leafValues>0.0298794098 -0.349118054</leafValues></_>
+          <internalNodes>0 -1 1109 0.00977793522</internalNodes>
+          <leafValues>0.0270766355 -0.408421129</leafValues></_>
         <_>
-          <internalNodes>0 -1 1107 0.164355695</internalNodes>
-          <leafValues>-0.0203323103 0.563380837</leafValues></_>
+          <internalNodes>0 -1 1110 0.0191200506</internalNodes>
+          <leafValues>0.0124642681 -0.77811712</leafValues></_>
         <_>
-          <internalNodes>0 -1 1108 -0.244270638</internalNodes>
-          <leafValues>-0.363865316 0.0332182012</leafValues></_>
+          <internalNodes>0 -1 1111 -0.00298253004</internalNodes>
+          <leafValues>0.102008902 -0.100379996</leafValues></_>
         <_>
-          <internalNodes>0 -1 1109 0.186523005</internalNodes>
-          <leafValues>0.0233883802 -0.417652518</leafValues></_>
+          <internalNodes>0 -1 1112 -0.00328800594</internalNodes>
+          <leafValues>0.11584495 -0.101914518</leafValues></_>
         <_>
-          <internalNodes>0 -1 1110 -0.000280079723</internalNodes>
-          <leafValues>-0.107804894 0.099945806</leafValues></_>
+          <internalNodes>0 -1 1113 -0.00328998943</internalNodes>
+          <leafValues>0.120318957 -0.112532131</leafValues></_>
         <_>
-          <internalNodes>0 -1 1111 0.00518920366</internalNodes>
-          <leafValues>0.0313024782 -0.352024704</leafValues></_>
+          <internalNodes>0 -1 1114 0.0435952768</internalNodes>
+          <leafValues>-0.0297177415 0.365413636</leafValues></_>
         <_>
-          <internalNodes>0 -1 1112 0.00428700354</internalNodes>
-          <leafValues>-0.0712702125 0.141602769</leafValues></_>
+          <internalNodes>0 -1 1115 0.0599230826</internalNodes>
+          <leafValues>0.0174720846 -0.668783128</leafValues></_>
         <_>
-          <internalNodes>0 -1 1113 0.00917964615</internalNodes>
-          <leafValues>-0.0905033872 0.177091509</leafValues></_>
+          <internalNodes>0 -1 1116 -0.334595442</internalNodes>
+          <leafValues>-0.334034473 0.0288836285</leafValues></_>
         <_>
-          <internalNodes>0 -1 1114 -0.000638827565</internalNodes>
-          <leafValues>-0.0692601278 0.157210395</leafValues></_>
+          <internalNodes>0 -1 1117 -0.00827157404</internalNodes>
+          <leafValues>0.130907848 -0.0855827704</leafValues></_>
         <_>
-          <internalNodes>0 -1 1115 0.00388210127</internalNodes>
-          <leafValues>0.0326383449 -0.358159333</leafValues></_>
+          <internalNodes>0 -1 1118 -0.0660036951</internalNodes>
+          <leafValues>-0.311885685 0.0331506506</leafValues></_>
         <_>
-          <internalNodes>0 -1 1116 -0.0100910449</internalNodes>
-          <leafValues>-0.334498405 0.0273449067</leafValues></_>
+          <internalNodes>0 -1 1119 -0.0162948295</internalNodes>
+          <leafValues>0.244493127 -0.046212364</leafValues></_>
         <_>
-          <internalNodes>0 -1 1117 0.00406546611</internalNodes>
-          <leafValues>-0.0541724227 0.169720978</leafValues></_>
+          <internalNodes>0 -1 1120 0.00109413872</internalNodes>
+          <leafValues>-0.0763712972 0.13692838</leafValues></_>
         <_>
-          <internalNodes>0 -1 1118 -0.00823204219</internalNodes>
-          <leafValues>0.162376985 -0.0681696981</leafValues></_>
+          <internalNodes>0 -1 1121 0.0203424823</internalNodes>
+          <leafValues>-0.0426153503 0.250091493</leafValues></_>
         <_>
-          <internalNodes>0 -1 1119 0.00570201781</internalNodes>
-          <leafValues>0.10807243 -0.0941576809</leafValues></_>
+          <internalNodes>0 -1 1122 0.00407363102</internalNodes>
+          <leafValues>0.0317583755 -0.368086457</leafValues></_>
         <_>
-          <internalNodes>0 -1 1120 -0.0895314515</internalNodes>
-          <leafValues>-0.641133308 0.015299255</leafValues></_>
+          <internalNodes>0 -1 1123 0.00280472473</internalNodes>
+          <leafValues>-0.10543903 0.0997024029</leafValues></_>
         <_>
-          <internalNodes>0 -1 1121 0.0023401198</internalNodes>
-          <leafValues>-0.072615996 0.131049201</leafValues></_>
+          <internalNodes>0 -1 1124 0.0967800096</internalNodes>
+          <leafValues>0.0253612548 -0.410057843</leafValues></_>
         <_>
-          <internalNodes>0 -1 1122 0.0113789383</internalNodes>
-          <leafValues>0.0236465372 -0.421421379</leafValues></_>
+          <internalNodes>0 -1 1125 -0.0459022075</internalNodes>
+          <leafValues>-0.821359158 0.0108668413</leafValues></_>
         <_>
-          <internalNodes>0 -1 1123 0.00363332429</internalNodes>
-          <leafValues>-0.0629893839 0.160858557</leafValues></_>
+          <internalNodes>0 -1 1126 0.000803367526</internalNodes>
+          <leafValues>-0.0978498384 0.0997781754</leafValues></_>
         <_>
-          <internalNodes>0 -1 1124 0.00257504592</internalNodes>
-          <leafValues>0.0337771438 -0.285541117</leafValues></_>
+          <internalNodes>0 -1 1127 0.00195266725</internalNodes>
+          <leafValues>-0.130656779 0.0710934699</leafValues></_>
         <_>
-          <internalNodes>0 -1 1125 -0.0845923945</internalNodes>
-          <leafValues>-0.595891535 0.0149753084</leafValues></_>
+          <internalNodes>0 -1 1128 -0.0438870713</internalNodes>
+          <leafValues>-0.276098907 0.0347145088</leafValues></_>
         <_>
-          <internalNodes>0 -1 1126 -0.00356075331</internalNodes>
-          <leafValues>0.0940663368 -0.114840031</leafValues></_>
+          <internalNodes>0 -1 1129 0.0272918567</internalNodes>
+          <leafValues>-0.0204037204 0.46859917</leafValues></_>
         <_>
-          <internalNodes>0 -1 1127 0.0119832624</internalNodes>
-          <leafValues>0.0574814565 -0.167055771</leafValues></_>
+          <internalNodes>0 -1 1130 0.0107668564</internalNodes>
+          <leafValues>0.0148310494 -0.756651402</leafValues></_>
         <_>
-          <internalNodes>0 -1 1128 0.000624557666</internalNodes>
-          <leafValues>-0.101040535 0.0935393944</leafValues></_>
+          <internalNodes>0 -1 1131 -0.0133615211</internalNodes>
+          <leafValues>0.119524434 -0.0848852471</leafValues></_>
         <_>
-          <internalNodes>0 -1 1129 -0.00316743227</internalNodes>
-          <leafValues>0.101060547 -0.0868606418</leafValues></_>
+          <internalNodes>0 -1 1132 -0.0303213969</internalNodes>
+          <leafValues>-0.588888943 0.0168626644</leafValues></_>
         <_>
-          <internalNodes>0 -1 1130 -0.0367681086</internalNodes>
-          <leafValues>-0.477651864 0.0201771874</leafValues></_>
+          <internalNodes>0 -1 1133 0.0189833157</internalNodes>
+          <leafValues>0.0136289261 -0.568992794</leafValues></_>
         <_>
-          <internalNodes>0 -1 1131 -0.000950542628</internalNodes>
-          <leafValues>0.114214607 -0.0807315782</leafValues></_>
+          <internalNodes>0 -1 1134 0.113604382</internalNodes>
+          <leafValues>-0.0150484648 0.682107925</leafValues></_>
         <_>
-          <internalNodes>0 -1 1132 0.00285602594</internalNodes>
-          <leafValues>-0.0870873332 0.128840074</leafValues></_>
+          <internalNodes>0 -1 1135 0.00118295732</internalNodes>
+          <leafValues>0.0487776697 -0.190154657</leafValues></_>
         <_>
-          <internalNodes>0 -1 1133 0.00730708148</internalNodes>
-          <leafValues>0.0174901187 -0.520596027</leafValues></_>
+          <internalNodes>0 -1 1136 -0.00714459084</internalNodes>
+          <leafValues>0.209976301 -0.0449087657</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 18 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.70632803</stageThreshold>
+      <stageThreshold>-1.66531265</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 1134 -0.839006662</internalNodes>
-          <leafValues>0.278702438 -0.39239639</leafValues></_>
+          <internalNodes>0 -1 1137 -0.861442566</internalNodes>
+          <leafValues>0.366156876 -0.406407297</leafValues></_>
         <_>
-          <internalNodes>0 -1 1135 -0.0101740416</internalNodes>
-          <leafValues>0.137240872 -0.422707647</leafValues></_>
+          <internalNodes>0 -1 1138 -0.00237981952</internalNodes>
+          <leafValues>0.190600321 -0.292005807</leafValues></_>
         <_>
-          <internalNodes>0 -1 1136 0.0188984722</internalNodes>
-          <leafValues>-0.28472355 0.167435989</leafValues></_>
+          <internalNodes>0 -1 1139 -0.0243822932</internalNodes>
+          <leafValues>0.201387241 -0.187495127</leafValues></_>
         <_>
-          <internalNodes>0 -1 1137 0.00706239883</internalNodes>
-          <leafValues>-0.212333679 0.175534949</leafValues></_>
+          <internalNodes>0 -1 1140 0.00349729788</internalNodes>
+          <leafValues>-0.22000958 0.155718222</leafValues></_>
         <_>
-          <internalNodes>0 -1 1138 -0.0305448957</internalNodes>
-          <leafValues>0.240961999 -0.136591122</leafValues></_>
+          <internalNodes>0 -1 1141 -0.00487253629</internalNodes>
+          <leafValues>0.163617432 -0.182338938</leafValues></_>
         <_>
-          <internalNodes>0 -1 1139 -0.00200780504</internalNodes>
-          <leafValues>0.115551732 -0.283394754</leafValues></_>
+          <internalNodes>0 -1 1142 -0.00627978891</internalNodes>
+          <leafValues>0.140235022 -0.18090342</leafValues></_>
         <_>
-          <internalNodes>0 -1 1140 0.000938852085</internalNodes>
-          <leafValues>-0.312690347 0.0840312392</leafValues></_>
+          <internalNodes>0 -1 1143 -0.0930231139</internalNodes>
+          <leafValues>-0.319225132 0.0732902735</leafValues></_>
         <_>
-          <internalNodes>0 -1 1141 0.107670039</internalNodes>
-          <leafValues>0.0337792598 -0.60574311</leafValues></_>
+          <internalNodes>0 -1 1144 -0.010653764</internalNodes>
+          <leafValues>0.266252249 -0.0752503797</leafValues></_>
         <_>
-          <internalNodes>0 -1 1142 0.023493968</internalNodes>
-          <leafValues>-0.0864047334 0.247018918</leafValues></_>
+          <internalNodes>0 -1 1145 0.00327224331</internalNodes>
+          <leafValues>-0.099191919 0.221316218</leafValues></_>
         <_>
-          <internalNodes>0 -1 1143 -0.00123296177</internalNodes>
-          <leafValues>0.167712539 -0.106332161</leafValues></_>
+          <internalNodes>0 -1 1146 -0.00777414721</internalNodes>
+          <leafValues>0.196184829 -0.0913959295</leafValues></_>
         <_>
-          <internalNodes>0 -1 1144 -0.0186282992</internalNodes>
-          <leafValues>0.0860648826 -0.199733257</leafValues></_>
+          <internalNodes>0 -1 1147 0.00141998171</internalNodes>
+          <leafValues>-0.0861953124 0.261769444</leafValues></_>
         <_>
-          <internalNodes>0 -1 1145 0.00749454461</internalNodes>
-          <leafValues>-0.0355830602 0.492652476</leafValues></_>
+          <internalNodes>0 -1 1148 0.000968222041</internalNodes>
+          <leafValues>-0.256586283 0.0735430345</leafValues></_>
         <_>
-          <internalNodes>0 -1 1146 0.0108418604</internalNodes>
-          <leafValues>-0.11391075 0.146597028</leafValues></_>
+          <internalNodes>0 -1 1149 0.00572641008</internalNodes>
+          <leafValues>0.0436405763 -0.398477465</leafValues></_>
         <_>
-          <internalNodes>0 -1 1147 -0.0105861891</internalNodes>
-          <leafValues>-0.422878295 0.0401748829</leafValues></_>
+          <internalNodes>0 -1 1150 0.00267136097</internalNodes>
+          <leafValues>-0.113033704 0.161399052</leafValues></_>
         <_>
-          <internalNodes>0 -1 1148 -0.0296845846</internalNodes>
-          <leafValues>0.169614837 -0.109258331</leafValues></_>
+          <internalNodes>0 -1 1151 -0.00117220846</internalNodes>
+          <leafValues>0.207199946 -0.0893019587</leafValues></_>
         <_>
-          <internalNodes>0 -1 1149 0.00059516076</internalNodes>
-          <leafValues>-0.106436521 0.180457801</leafValues></_>
+          <internalNodes>0 -1 1152 -0.379127502</internalNodes>
+          <leafValues>-0.551189303 0.0315391719</leafValues></_>
         <_>
-          <internalNodes>0 -1 1150 -0.130370319</internalNodes>
-          <leafValues>-0.707317173 0.0233955439</leafValues></_>
+          <internalNodes>0 -1 1153 -0.0193405077</internalNodes>
+          <leafValues>0.317358792 -0.0533377267</leafValues></_>
         <_>
-          <internalNodes>0 -1 1151 -0.35767895</internalNodes>
-          <leafValues>0.598622441 -0.0314340964</leafValues></_>
+          <internalNodes>0 -1 1154 -0.00102380174</internalNodes>
+          <leafValues>0.135707006 -0.110653967</leafValues></_>
         <_>
-          <internalNodes>0 -1 1152 -0.0184387751</internalNodes>
-          <leafValues>0.202706844 -0.080392167</leafValues></_>
+          <internalNodes>0 -1 1155 -0.00472779293</internalNodes>
+          <leafValues>0.158225074 -0.112066999</leafValues></_>
         <_>
-          <internalNodes>0 -1 1153 -0.00169639383</internalNodes>
-          <leafValues>0.200918078 -0.0773329511</leafValues></_>
+          <internalNodes>0 -1 1156 -0.257116705</internalNodes>
+          <leafValues>-0.320792556 0.0482627675</leafValues></_>
         <_>
-          <internalNodes>0 -1 1154 0.00464201719</internalNodes>
-          <leafValues>0.184590727 -0.101986349</leafValues></_>
+          <internalNodes>0 -1 1157 -0.279061913</internalNodes>
+          <leafValues>0.568077803 -0.0282801297</leafValues></_>
         <_>
-          <internalNodes>0 -1 1155 -0.00115682906</internalNodes>
-          <leafValues>0.159870073 -0.102024004</leafValues></_>
+          <internalNodes>0 -1 1158 -0.00174997491</internalNodes>
+          <leafValues>0.0769435093 -0.183863118</leafValues></_>
         <_>
-          <internalNodes>0 -1 1156 -0.0196511112</internalNodes>
-          <leafValues>-0.26529339 0.0518564209</leafValues></_>
+          <internalNodes>0 -1 1159 0.00106184673</internalNodes>
+          <leafValues>-0.0890416801 0.161015332</leafValues></_>
         <_>
-          <internalNodes>0 -1 1157 -0.323796898</internalNodes>
-          <leafValues>0.431040227 -0.0405268148</leafValues></_>
+          <internalNodes>0 -1 1160 -0.0191878174</internalNodes>
+          <leafValues>0.189674273 -0.0745940804</leafValues></_>
         <_>
-          <internalNodes>0 -1 1158 -0.299051166</internalNodes>
-          <leafValues>-0.482076973 0.0350812748</leafValues></_>
+          <internalNodes>0 -1 1161 0.0253030304</internalNodes>
+          <leafValues>0.0376252905 -0.362760305</leafValues></_>
         <_>
-          <internalNodes>0 -1 1159 -0.00106348447</internalNodes>
-          <leafValues>0.213404 -0.0821031705</leafValues></_>
+          <internalNodes>0 -1 1162 0.0842256993</internalNodes>
+          <leafValues>0.0613994077 -0.227127627</leafValues></_>
         <_>
-          <internalNodes>0 -1 1160 0.0048008794</internalNodes>
-          <leafValues>0.0766242817 -0.17942901</leafValues></_>
+          <internalNodes>0 -1 1163 -0.0186887141</internalNodes>
+          <leafValues>0.301584661 -0.0456947833</leafValues></_>
         <_>
-          <internalNodes>0 -1 1161 -0.10631457</internalNodes>
-          <leafValues>-0.517570555 0.0283746179</leafValues></_>
+          <internalNodes>0 -1 1164 -0.0374327712</internalNodes>
+          <leafValues>0.105432183 -0.131309256</leafValues></_>
         <_>
-          <internalNodes>0 -1 1162 0.0187857635</internalNodes>
-          <leafValues>0.0526178628 -0.222237408</leafValues></_>
+          <internalNodes>0 -1 1165 0.00633040722</internalNodes>
+          <leafValues>0.0535005592 -0.323090762</leafValues></_>
         <_>
-          <internalNodes>0 -1 1163 -0.00681476155</internalNodes>
-          <leafValues>0.233581915 -0.0697534159</leafValues></_>
+          <internalNodes>0 -1 1166 0.0376192108</internalNodes>
+          <leafValues>-0.0401519462 0.376948357</leafValues></_>
         <_>
-          <internalNodes>0 -1 1164 0.000875443104</internalNodes>
-          <leafValues>-0.0963925272 0.154150113</leafValues></_>
+          <internalNodes>0 -1 1167 -0.00515799271</internalNodes>
+          <leafValues>0.0623944551 -0.246861205</leafValues></_>
         <_>
-          <internalNodes>0 -1 1165 0.00962079875</internalNodes>
-          <leafValues>0.0350149088 -0.347421616</leafValues></_>
+          <internalNodes>0 -1 1168 0.0618160814</internalNodes>
+          <leafValues>0.0577343069 -0.236415967</leafValues></_>
         <_>
-          <internalNodes>0 -1 1166 -0.250078917</internalNodes>
-          <leafValues>-0.393523514 0.0270036329</leafValues></_>
+          <internalNodes>0 -1 1169 0.00275804847</internalNodes>
+          <leafValues>-0.0937021822 0.144728735</leafValues></_>
         <_>
-          <internalNodes>0 -1 1167 0.000674875453</internalNodes>
-          <leafValues>0.0672749132 -0.167745799</leafValues></_>
+          <internalNodes>0 -1 1170 -0.0263886917</internalNodes>
+          <leafValues>-0.242318153 0.0556437783</leafValues></_>
         <_>
-          <internalNodes>0 -1 1168 -0.0157719757</internalNodes>
-          <leafValues>0.186976418 -0.0577714965</leafValues></_>
+          <internalNodes>0 -1 1171 0.00396816898</internalNodes>
+          <leafValues>-0.104580551 0.124323785</leafValues></_>
         <_>
-          <internalNodes>0 -1 1169 0.000891690492</internalNodes>
-          <leafValues>-0.0673716441 0.175915331</leafValues></_>
+          <internalNodes>0 -1 1172 0.0999624953</internalNodes>
+          <leafValues>0.048284132 -0.283120573</leafValues></_>
         <_>
-          <internalNodes>0 -1 1170 -0.0079551246</internalNodes>
-          <leafValues>0.112126805 -0.115917355</leafValues></_>
+          <internalNodes>0 -1 1173 -0.0255171955</internalNodes>
+          <leafValues>0.168049425 -0.0825732052</leafValues></_>
         <_>
-          <internalNodes>0 -1 1171 0.0296415612</internalNodes>
-          <leafValues>0.0667317584 -0.207355827</leafValues></_>
+          <internalNodes>0 -1 1174 -0.419554949</internalNodes>
+          <leafValues>-0.470681012 0.029612137</leafValues></_>
         <_>
-          <internalNodes>0 -1 1172 0.0210372414</internalNodes>
-          <leafValues>0.0447074734 -0.285507083</leafValues></_>
+          <internalNodes>0 -1 1175 -0.0233915523</internalNodes>
+          <leafValues>-0.778301179 0.0131869679</leafValues></_>
         <_>
-          <internalNodes>0 -1 1173 0.0821553543</internalNodes>
-          <leafValues>-0.0169991199 0.735514164</leafValues></_>
+          <internalNodes>0 -1 1176 0.000729976338</internalNodes>
+          <leafValues>-0.074145861 0.165067598</leafValues></_>
         <_>
-          <internalNodes>0 -1 1174 -0.00629714504</internalNodes>
-          <leafValues>-0.615632474 0.0214068685</leafValues></_>
+          <internalNodes>0 -1 1177 -0.0152453315</internalNodes>
+          <leafValues>-0.583485901 0.0199067872</leafValues></_>
         <_>
-          <internalNodes>0 -1 1175 0.0610015094</internalNodes>
-          <leafValues>0.0240024067 -0.412987411</leafValues></_>
+          <internalNodes>0 -1 1178 -0.0155945923</internalNodes>
+          <leafValues>0.0651468635 -0.16437988</leafValues></_>
         <_>
-          <internalNodes>0 -1 1176 -0.0395586044</internalNodes>
-          <leafValues>-0.425668418 0.0237952117</leafValues></_>
+          <internalNodes>0 -1 1179 0.0638143122</internalNodes>
+          <leafValues>-0.0242660958 0.470580965</leafValues></_>
         <_>
-          <internalNodes>0 -1 1177 0.0254232064</internalNodes>
-          <leafValues>0.033100497 -0.341998219</leafValues></_>
+          <internalNodes>0 -1 1180 0.0168286227</internalNodes>
+          <leafValues>-0.0452745073 0.232117563</leafValues></_>
         <_>
-          <internalNodes>0 -1 1178 -0.00136818935</internalNodes>
-          <leafValues>-0.229182258 0.0502209961</leafValues></_>
+          <internalNodes>0 -1 1181 -0.0632172599</internalNodes>
+          <leafValues>-0.559993625 0.0210900586</leafValues></_>
         <_>
-          <internalNodes>0 -1 1179 0.0160532482</internalNodes>
-          <leafValues>0.0170878917 -0.64402312</leafValues></_>
+          <internalNodes>0 -1 1182 0.0239473134</internalNodes>
+          <leafValues>-0.0600056015 0.186856315</leafValues></_>
         <_>
-          <internalNodes>0 -1 1180 0.00761207705</internalNodes>
-          <leafValues>-0.0625829101 0.192199096</leafValues></_>
+          <internalNodes>0 -1 1183 0.0256804489</internalNodes>
+          <leafValues>0.0398736298 -0.278119206</leafValues></_>
         <_>
-          <internalNodes>0 -1 1181 -0.354658961</internalNodes>
-          <leafValues>-0.785721302 0.0136158308</leafValues></_>
+          <internalNodes>0 -1 1184 -0.00665098196</internalNodes>
+          <leafValues>0.183243513 -0.0584017076</leafValues></_>
         <_>
-          <internalNodes>0 -1 1182 0.00315118721</internalNodes>
-          <leafValues>-0.0701845586 0.153259888</leafValues></_>
+          <internalNodes>0 -1 1185 -0.00933682732</internalNodes>
+          <leafValues>0.101778932 -0.112323344</leafValues></_>
         <_>
-          <internalNodes>0 -1 1183 0.00435314793</internalNodes>
-          <leafValues>-0.0977680832 0.127179682</leafValues></_>
+          <internalNodes>0 -1 1186 -0.0337624177</internalNodes>
+          <leafValues>0.255896926 -0.0456836633</leafValues></_>
         <_>
-          <internalNodes>0 -1 1184 0.0227920655</internalNodes>
-          <leafValues>-0.0654097795 0.172563121</leafValues></_>
+          <internalNodes>0 -1 1187 0.128815472</internalNodes>
+          <leafValues>0.0274771024 -0.433471829</leafValues></_>
         <_>
-          <internalNodes>0 -1 1185 0.00319668162</internalNodes>
-          <leafValues>-0.096811071 0.148330867</leafValues></_>
+          <internalNodes>0 -1 1188 -0.0162127018</internalNodes>
+          <leafValues>-0.205846965 0.0522191301</leafValues></_>
         <_>
-          <internalNodes>0 -1 1186 0.0674411654</internalNodes>
-          <leafValues>0.0506493524 -0.24185884</leafValues></_>
+          <internalNodes>0 -1 1189 0.0077160513</internalNodes>
+          <leafValues>0.0257146396 -0.395707488</leafValues></_>
         <_>
-          <internalNodes>0 -1 1187 -0.0253986362</internalNodes>
-          <leafValues>-0.211605549 0.0577627011</leafValues></_>
+          <internalNodes>0 -1 1190 -0.46518302</internalNodes>
+          <leafValues>0.423327059 -0.0244376194</leafValues></_>
         <_>
-          <internalNodes>0 -1 1188 -0.402566284</internalNodes>
-          <leafValues>0.242956802 -0.052216839</leafValues></_>
+          <internalNodes>0 -1 1191 -0.287871599</internalNodes>
+          <leafValues>0.168935463 -0.0589631014</leafValues></_>
         <_>
-          <internalNodes>0 -1 1189 -0.0204365589</internalNodes>
-          <leafValues>-0.237992913 0.0461151898</leafValues></_>
+          <internalNodes>0 -1 1192 -0.861442566</internalNodes>
+          <leafValues>-0.129938856 0.0896252915</leafValues></_>
         <_>
-          <internalNodes>0 -1 1190 0.0137745626</internalNodes>
-          <leafValues>-0.0358550809 0.374169439</leafValues></_>
+          <internalNodes>0 -1 1193 0.0178871062</internalNodes>
+          <leafValues>-0.0500948057 0.220586881</leafValues></_>
         <_>
-          <internalNodes>0 -1 1191 -0.00166554376</internalNodes>
-          <leafValues>-0.094085753 0.108965658</leafValues></_>
+          <internalNodes>0 -1 1194 0.00643598568</internalNodes>
+          <leafValues>-0.332344145 0.034526635</leafValues></_>
         <_>
-          <internalNodes>0 -1 1192 -0.0133269671</internalNodes>
-          <leafValues>-0.322742879 0.0319931693</leafValues></_>
+          <internalNodes>0 -1 1195 0.0746863037</internalNodes>
+          <leafValues>-0.0195545331 0.568736076</leafValues></_>
         <_>
-          <internalNodes>0 -1 1193 -0.00237759948</internalNodes>
-          <leafValues>0.148921296 -0.0691520795</leafValues></_>
+          <internalNodes>0 -1 1196 0.0211420096</internalNodes>
+          <leafValues>0.0322294459 -0.398017913</leafValues></_>
         <_>
-          <internalNodes>0 -1 1194 0.0408747345</internalNodes>
-          <leafValues>0.0282792374 -0.353821248</leafValues></_>
+          <internalNodes>0 -1 1197 -0.0196942426</internalNodes>
+          <leafValues>0.303426683 -0.032178022</leafValues></_>
         <_>
-          <internalNodes>0 -1 1195 0.022361476</internalNodes>
-          <leafValues>0.0119779799 -0.731761932</leafValues></_>
+          <internalNodes>0 -1 1198 0.0081316866</internalNodes>
+          <leafValues>0.0359768346 -0.30014047</leafValues></_>
         <_>
-          <internalNodes>0 -1 1196 -0.0364597179</internalNodes>
-          <leafValues>-0.401294023 0.022274822</leafValues></_>
+          <internalNodes>0 -1 1199 -0.00745153241</internalNodes>
+          <leafValues>0.129173085 -0.0803682506</leafValues></_>
         <_>
-          <internalNodes>0 -1 1197 -0.0334043428</internalNodes>
-          <leafValues>-0.596168339 0.0158203132</leafValues></_>
+          <internalNodes>0 -1 1200 0.330875874</internalNodes>
+          <leafValues>0.0132582216 -0.740974903</leafValues></_>
         <_>
-          <internalNodes>0 -1 1198 0.0815550908</internalNodes>
-          <leafValues>-0.0163535569 0.705278456</leafValues></_>
+          <internalNodes>0 -1 1201 -0.16261071</internalNodes>
+          <leafValues>-0.458426476 0.0195475109</leafValues></_>
         <_>
-          <internalNodes>0 -1 1199 -0.137388378</internalNodes>
-          <leafValues>0.165236503 -0.0599845722</leafValues></_>
+          <internalNodes>0 -1 1202 0.0877693966</internalNodes>
+          <leafValues>0.0119703393 -0.747891665</leafValues></_>
         <_>
-          <internalNodes>0 -1 1200 0.00367501844</internalNodes>
-          <leafValues>-0.0856970102 0.154329926</leafValues></_>
+          <internalNodes>0 -1 1203 0.0235160142</internalNodes>
+          <leafValues>-0.031802386 0.371346146</leafValues></_>
         <_>
-          <internalNodes>0 -1 1201 -0.102924049</internalNodes>
-          <leafValues>-0.208101228 0.0526321791</leafValues></_>
+          <internalNodes>0 -1 1204 0.0228599161</internalNodes>
+          <leafValues>-0.0240423288 0.409680039</leafValues></_>
         <_>
-          <internalNodes>0 -1 1202 -0.0207878109</internalNodes>
-          <leafValues>0.141392604 -0.0880481601</leafValues></_>
+          <internalNodes>0 -1 1205 -0.00578999985</internalNodes>
+          <leafValues>-0.555103123 0.018297771</leafValues></_>
         <_>
-          <internalNodes>0 -1 1203 -0.0394524708</internalNodes>
-          <leafValues>-0.497053981 0.02208196</leafValues></_>
+          <internalNodes>0 -1 1206 0.0155160204</internalNodes>
+          <leafValues>0.0452004708 -0.203250378</leafValues></_>
         <_>
-          <internalNodes>0 -1 1204 -0.00310391001</internalNodes>
-          <leafValues>0.122913115 -0.0832943246</leafValues></_>
+          <internalNodes>0 -1 1207 0.0381754003</internalNodes>
+          <leafValues>0.0172326826 -0.527408242</leafValues></_>
         <_>
-          <internalNodes>0 -1 1205 -0.00208861846</internalNodes>
-          <leafValues>0.151548073 -0.0705284998</leafValues></_>
+          <internalNodes>0 -1 1208 0.0406903401</internalNodes>
+          <leafValues>0.030947851 -0.293077201</leafValues></_>
         <_>
-          <internalNodes>0 -1 1206 -0.0490876287</internalNodes>
-          <leafValues>-0.361758143 0.0271557998</leafValues></_>
+          <internalNodes>0 -1 1209 0.11812336</internalNodes>
+          <leafValues>0.0272801798 -0.335983187</leafValues></_>
         <_>
-          <internalNodes>0 -1 1207 0.0161817707</internalNodes>
-          <leafValues>0.0437681712 -0.211640462</leafValues></_>
+          <internalNodes>0 -1 1210 0.00142821623</internalNodes>
+          <leafValues>-0.0713450834 0.145386457</leafValues></_>
         <_>
-          <internalNodes>0 -1 1208 -0.0162499212</internalNodes>
-          <leafValues>0.275583208 -0.0365869328</leafValues></_>
+          <internalNodes>0 -1 1211 -0.00813278742</internalNodes>
+          <leafValues>-0.417336255 0.0228790827</leafValues></_>
         <_>
-          <internalNodes>0 -1 1209 -0.0742598176</internalNodes>
-          <leafValues>-0.33368367 0.0319256224</leafValues></_>
+          <internalNodes>0 -1 1212 -0.00370513392</internalNodes>
+          <leafValues>0.159997687 -0.0615612864</leafValues></_>
         <_>
-          <internalNodes>0 -1 1210 0.180035219</internalNodes>
-          <leafValues>0.0239803605 -0.424649447</leafValues></_>
+          <internalNodes>0 -1 1213 -0.00268249004</internalNodes>
+          <leafValues>-0.223921344 0.0438880734</leafValues></_>
         <_>
-          <internalNodes>0 -1 1211 -0.0400550142</internalNodes>
-          <leafValues>0.0972452834 -0.109919898</leafValues></_>
+          <internalNodes>0 -1 1214 0.0322399139</internalNodes>
+          <leafValues>-0.0251557622 0.387902796</leafValues></_>
         <_>
-          <internalNodes>0 -1 1212 -0.0106251342</internalNodes>
-          <leafValues>-0.106425159 0.103791311</leafValues></_>
+          <internalNodes>0 -1 1215 -0.00271845376</internalNodes>
+          <leafValues>0.0907293856 -0.108587712</leafValues></_>
         <_>
-          <internalNodes>0 -1 1213 -0.00740315625</internalNodes>
-          <leafValues>0.132585555 -0.08333949</leafValues></_>
+          <internalNodes>0 -1 1216 0.0240655988</internalNodes>
+          <leafValues>0.038266357 -0.254638404</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 19 -->
     <_>
       <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.65965414</stageThreshold>
+      <stageThreshold>-1.66600502</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 1214 -0.173729807</internalNodes>
-          <leafValues>0.262790024 -0.419852793</leafValues></_>
+          <internalNodes>0 -1 1217 -0.770006835</internalNodes>
+          <leafValues>0.233632296 -0.452653259</leafValues></_>
         <_>
-          <internalNodes>0 -1 1215 -0.126999617</internalNodes>
-          <leafValues>0.275129974 -0.207167372</leafValues></_>
+          <internalNodes>0 -1 1218 -0.00319822459</internalNodes>
+          <leafValues>0.165381998 -0.357229948</leafValues></_>
         <_>
-          <internalNodes>0 -1 1216 -0.0020975736</internalNodes>
-          <leafValues>0.164000899 -0.409500599</leafValues></_>
+          <internalNodes>0 -1 1219 -0.137772441</internalNodes>
+          <leafValues>0.328264326 -0.194734797</leafValues></_>
         <_>
-          <internalNodes>0 -1 1217 -0.00234181155</internalNodes>
-          <leafValues>0.125060737 -0.2993204</leafValues></_>
+          <internalNodes>0 -1 1220 0.0108301742</internalNodes>
+          <leafValues>0.101141512 -0.397601128</leafValues></_>
         <_>
-          <internalNodes>0 -1 1218 0.00197044481</internalNodes>
-          <leafValues>-0.342906892 0.0875495151</leafValues></_>
+          <internalNodes>0 -1 1221 -0.17194286</internalNodes>
+          <leafValues>0.188160375 -0.167258501</leafValues></_>
         <_>
-          <internalNodes>0 -1 1219 -0.0427055582</internalNodes>
-          <leafValues>0.127601877 -0.232641578</leafValues></_>
+          <internalNodes>0 -1 1222 -0.00336638675</internalNodes>
+          <leafValues>0.130589724 -0.223173469</leafValues></_>
         <_>
-          <internalNodes>0 -1 1220 -0.0351394638</internalNodes>
-          <leafValues>0.526490867 -0.0485492758</leafValues></_>
+          <internalNodes>0 -1 1223 -0.0240895413</internalNodes>
+          <leafValues>0.169699624 -0.168399766</leafValues></_>
         <_>
-          <internalNodes>0 -1 1221 -0.0169765763</internalNodes>
-          <leafValues>-0.587695837 0.0433964729</leafValues></_>
+          <internalNodes>0 -1 1224 -0.076407969</internalNodes>
+          <leafValues>-0.293033421 0.0686645806</leafValues></_>
         <_>
-          <internalNodes>0 -1 1222 0.00323379016</internalNodes>
-          <leafValues>-0.188324153 0.119096898</leafValues></_>
+          <internalNodes>0 -1 1225 0.0672939941</internalNodes>
+          <leafValues>0.0397444367 -0.511882961</leafValues></_>
         <_>
-          <internalNodes>0 -1 1223 -0.174461141</internalNodes>
-          <leafValues>0.179690078 -0.131932348</leafValues></_>
+          <internalNodes>0 -1 1226 -0.0199834518</internalNodes>
+          <leafValues>0.169310704 -0.122628257</leafValues></_>
         <_>
-          <internalNodes>0 -1 1224 -0.0827286541</internalNodes>
-          <leafValues>-0.682795703 0.0304874796</leafValues></_>
+          <internalNodes>0 -1 1227 0.006698085</internalNodes>
+          <leafValues>-0.0538345985 0.355958909</leafValues></_>
         <_>
-          <internalNodes>0 -1 1225 0.00905192085</internalNodes>
-          <leafValues>-0.0580998249 0.37160331</leafValues></_>
+          <internalNodes>0 -1 1228 -0.00892407261</internalNodes>
+          <leafValues>0.10652177 -0.22248067</leafValues></_>
         <_>
-          <internalNodes>0 -1 1226 -0.00878108479</internalNodes>
-          <leafValues>0.102449127 -0.21280247</leafValues></_>
+          <internalNodes>0 -1 1229 0.0867996365</internalNodes>
+          <leafValues>0.0442611799 -0.419405878</leafValues></_>
         <_>
-          <internalNodes>0 -1 1227 0.0123474579</internalNodes>
-          <leafValues>-0.0935941115 0.22122176</leafValues></_>
+          <internalNodes>0 -1 1230 -0.00664157094</internalNodes>
+          <leafValues>0.251166314 -0.0720328689</leafValues></_>
         <_>
-          <internalNodes>0 -1 1228 0.0143845547</internalNodes>
-          <leafValues>-0.0945506319 0.216992125</leafValues></_>
+          <internalNodes>0 -1 1231 -0.0316786617</internalNodes>
+          <leafValues>0.175529823 -0.107753441</leafValues></_>
         <_>
-          <internalNodes>0 -1 1229 0.0713817924</internalNodes>
-          <leafValues>0.0575326048 -0.28557387</leafValues></_>
+          <internalNodes>0 -1 1232 0.00361924199</internalNodes>
+          <leafValues>-0.208787233 0.0864636898</leafValues></_>
         <_>
-          <internalNodes>0 -1 1230 0.0145571195</internalNodes>
-          <leafValues>-0.109696351 0.193088993</leafValues></_>
+          <internalNodes>0 -1 1233 -0.0408786088</internalNodes>
+          <leafValues>-0.0699165314 0.281098217</leafValues></_>
         <_>
-          <internalNodes>0 -1 1231 -0.0200028904</internalNodes>
-          <leafValues>-0.547878265 0.0320015512</leafValues></_>
+          <internalNodes>0 -1 1234 -0.00478602108</internalNodes>
+          <leafValues>0.135878384 -0.151591852</leafValues></_>
         <_>
-          <internalNodes>0 -1 1232 -0.0115797222</internalNodes>
-          <leafValues>0.247317046 -0.0722793713</leafValues></_>
+          <internalNodes>0 -1 1235 -0.0232435856</internalNodes>
+          <leafValues>0.284952909 -0.0664979145</leafValues></_>
         <_>
-          <internalNodes>0 -1 1233 -0.00411373284</internalNodes>
-          <leafValues>0.284511745 -0.0543078221</leafValues></_>
+          <internalNodes>0 -1 1236 -0.0136631662</internalNodes>
+          <leafValues>-0.347525597 0.046749644</leafValues></_>
         <_>
-          <internalNodes>0 -1 1234 -0.0286848322</internalNodes>
-          <leafValues>-0.595284522 0.0267766342</leafValues></_>
+          <internalNodes>0 -1 1237 -0.163905352</internalNodes>
+          <leafValues>-0.502788126 0.0300128143</leafValues></_>
         <_>
-          <internalNodes>0 -1 1235 -0.0067515634</internalNodes>
-          <leafValues>0.127084419 -0.110493675</leafValues></_>
+          <internalNodes>0 -1 1238 0.00303141889</internalNodes>
+          <leafValues>-0.166270405 0.0895268321</leafValues></_>
         <_>
-          <internalNodes>0 -1 1236 0.000654395204</internalNodes>
-          <leafValues>-0.0897323787 0.17778039</leafValues></_>
+          <internalNodes>0 -1 1239 -0.0614094548</internalNodes>
+          <leafValues>0.515282333 -0.0305267721</leafValues></_>
         <_>
-          <internalNodes>0 -1 1237 0.00450934796</internalNodes>
-          <leafValues>-0.0668889582 0.212169126</leafValues></_>
+          <internalNodes>0 -1 1240 -0.00448235823</internalNodes>
+          <leafValues>0.125198409 -0.118589632</leafValues></_>
         <_>
-          <internalNodes>0 -1 1238 -0.0110571645</internalNodes>
-          <leafValues>0.1475517 -0.0980014727</leafValues></_>
+          <internalNodes>0 -1 1241 -0.0709066391</internalNodes>
+          <leafValues>-0.371455193 0.0425045229</leafValues></_>
         <_>
-          <internalNodes>0 -1 1239 -0.00644588098</internalNodes>
-          <leafValues>0.259463012 -0.0728672594</leafValues></_>
+          <internalNodes>0 -1 1242 0.03797324</internalNodes>
+          <leafValues>-0.0332731754 0.528500497</leafValues></_>
         <_>
-          <internalNodes>0 -1 1240 0.00282026059</internalNodes>
-          <leafValues>-0.0927014649 0.17717427</leafValues></_>
+          <internalNodes>0 -1 1243 0.0146346483</internalNodes>
+          <leafValues>-0.0694125667 0.205869809</leafValues></_>
         <_>
-          <internalNodes>0 -1 1241 0.0803301409</internalNodes>
-          <leafValues>0.0584618561 -0.248251572</leafValues></_>
+          <internalNodes>0 -1 1244 -0.00134886405</internalNodes>
+          <leafValues>0.191605404 -0.079545401</leafValues></_>
         <_>
-          <internalNodes>0 -1 1242 0.0537429824</internalNodes>
-          <leafValues>0.0734109506 -0.250643164</leafValues></_>
+          <internalNodes>0 -1 1245 0.00196040585</internalNodes>
+          <leafValues>-0.0911696106 0.160570502</leafValues></_>
         <_>
-          <internalNodes>0 -1 1243 -0.295062542</internalNodes>
-          <leafValues>-0.694427669 0.0179388449</leafValues></_>
+          <internalNodes>0 -1 1246 0.0267630033</internalNodes>
+          <leafValues>-0.0319383964 0.391153544</leafValues></_>
         <_>
-          <internalNodes>0 -1 1244 0.00288450485</internalNodes>
-          <leafValues>-0.124432467 0.10690672</leafValues></_>
+          <internalNodes>0 -1 1247 -0.0174859166</internalNodes>
+          <leafValues>0.102638267 -0.130080134</leafValues></_>
         <_>
-          <internalNodes>0 -1 1245 -0.0881317258</internalNodes>
-          <leafValues>-0.605006397 0.0208276697</leafValues></_>
+          <internalNodes>0 -1 1248 0.104006812</internalNodes>
+          <leafValues>-0.0276893675 0.553600848</leafValues></_>
         <_>
-          <internalNodes>0 -1 1246 -0.131687701</internalNodes>
-          <leafValues>-0.176582143 0.0748198405</leafValues></_>
+          <internalNodes>0 -1 1249 -0.134734333</internalNodes>
+          <leafValues>0.090691261 -0.158412308</leafValues></_>
         <_>
-          <internalNodes>0 -1 1247 -0.342352509</internalNodes>
-          <leafValues>0.708894849 -0.0192411318</leafValues></_>
+          <internalNodes>0 -1 1250 0.027012324</internalNodes>
+          <leafValues>-0.0530485883 0.256211102</leafValues></_>
         <_>
-          <internalNodes>0 -1 1248 -0.0902414918</internalNodes>
-          <leafValues>-0.466796607 0.0264843926</leafValues></_>
+          <internalNodes>0 -1 1251 0.0218909644</internalNodes>
+          <leafValues>0.0945361927 -0.14839685</leafValues></_>
         <_>
-          <internalNodes>0 -1 1249 0.0248030592</internalNodes>
-          <leafValues>-0.0596768744 0.205967769</leafValues></_>
+          <internalNodes>0 -1 1252 0.00224983599</internalNodes>
+          <leafValues>-0.109512024 0.119870208</leafValues></_>
         <_>
-          <internalNodes>0 -1 1250 0.155074567</internalNodes>
-          <leafValues>0.0219099484 -0.542021751</leafValues></_>
+          <internalNodes>0 -1 1253 0.00395765807</internalNodes>
+          <leafValues>-0.157508314 0.0919388235</leafValues></_>
         <_>
-          <internalNodes>0 -1 1251 -0.0168684535</internalNodes>
-          <leafValues>-0.478992283 0.0215619039</leafValues></_>
+          <internalNodes>0 -1 1254 -0.0135251414</internalNodes>
+          <leafValues>-0.39966628 0.0322185457</leafValues></_>
         <_>
-          <internalNodes>0 -1 1252 0.0266095381</internalNodes>
-          <leafValues>0.0245451555 -0.414416462</leafValues></_>
+          <internalNodes>0 -1 1255 -0.770006835</internalNodes>
+          <leafValues>-0.103113838 0.123570874</leafValues></_>
         <_>
-          <internalNodes>0 -1 1253 -0.235612094</internalNodes>
-          <leafValues>-0.485350013 0.0206453465</leafValues></_>
+          <internalNodes>0 -1 1256 -0.00169430068</internalNodes>
+          <leafValues>0.0869250819 -0.182855964</leafValues></_>
         <_>
-          <internalNodes>0 -1 1254 0.026563853</internalNodes>
-          <leafValues>-0.0324184559 0.35084331</leafValues></_>
+          <internalNodes>0 -1 1257 0.00722517399</internalNodes>
+          <leafValues>0.0297243409 -0.489614159</leafValues></_>
         <_>
-          <internalNodes>0 -1 1255 0.00826997682</internalNodes>
-          <leafValues>0.0337516144 -0.363092542</leafValues></_>
+          <internalNodes>0 -1 1258 -0.00549316872</internalNodes>
+          <leafValues>-0.446579278 0.0307223517</leafValues></_>
         <_>
-          <internalNodes>0 -1 1256 -0.0813003629</internalNodes>
-          <leafValues>-0.279988825 0.0350264907</leafValues></_>
+          <internalNodes>0 -1 1259 -0.0149838263</internalNodes>
+          <leafValues>-0.738384843 0.0161825269</leafValues></_>
         <_>
-          <internalNodes>0 -1 1257 0.0714018866</internalNodes>
-          <leafValues>0.0402972549 -0.276789993</leafValues></_>
+          <internalNodes>0 -1 1260 -0.29844588</internalNodes>
+          <leafValues>-0.69620496 0.0147832409</leafValues></_>
         <_>
-          <internalNodes>0 -1 1258 -0.0162689798</internalNodes>
-          <leafValues>0.088485308 -0.125243634</leafValues></_>
+          <internalNodes>0 -1 1261 -0.054634247</internalNodes>
+          <leafValues>0.390927613 -0.0371961072</leafValues></_>
         <_>
-          <internalNodes>0 -1 1259 0.125912935</internalNodes>
-          <leafValues>0.0246583335 -0.465049922</leafValues></_>
+          <internalNodes>0 -1 1262 -0.00165096903</internalNodes>
+          <leafValues>0.150124237 -0.100514956</leafValues></_>
         <_>
-          <internalNodes>0 -1 1260 0.0101600243</internalNodes>
-          <leafValues>0.0234847032 -0.410615981</leafValues></_>
+          <internalNodes>0 -1 1263 0.00103356224</internalNodes>
+          <leafValues>-0.0922054201 0.155977681</leafValues></_>
         <_>
-          <internalNodes>0 -1 1261 0.00112391519</internalNodes>
-          <leafValues>-0.0624106303 0.18948099</leafValues></_>
+          <internalNodes>0 -1 1264 -0.00813788176</internalNodes>
+          <leafValues>-0.327587932 0.0398877859</leafValues></_>
         <_>
-          <internalNodes>0 -1 1262 -0.0200465862</internalNodes>
-          <leafValues>0.197824493 -0.0560519807</leafValues></_>
+          <internalNodes>0 -1 1265 -0.0856881738</internalNodes>
+          <leafValues>-0.795567155 0.0153600406</leafValues></_>
         <_>
-          <internalNodes>0 -1 1263 0.126679212</internalNodes>
-          <leafValues>0.048505675 -0.29108724</leafValues></_>
+          <internalNodes>0 -1 1266 0.039629478</internalNodes>
+          <leafValues>0.0534947626 -0.221332356</leafValues></_>
         <_>
-          <internalNodes>0 -1 1264 0.0392904282</internalNodes>
-          <leafValues>0.0451959781 -0.244456291</leafValues></_>
+          <internalNodes>0 -1 1267 -0.0194839966</internalNodes>
+          <leafValues>-0.314645529 0.0415489674</leafValues></_>
         <_>
-          <internalNodes>0 -1 1265 0.0017188054</internalNodes>
-          <leafValues>0.0339259505 -0.310065478</leafValues></_>
+          <internalNodes>0 -1 1268 -0.00165075646</internalNodes>
+          <leafValues>0.182301268 -0.0724286512</leafValues></_>
         <_>
-          <internalNodes>0 -1 1266 -0.00218277238</internalNodes>
-          <leafValues>0.144803166 -0.0791701302</leafValues></_>
+          <internalNodes>0 -1 1269 0.00445975643</internalNodes>
+          <leafValues>-0.0750991926 0.206034869</leafValues></_>
         <_>
-          <internalNodes>0 -1 1267 0.0117128883</internalNodes>
-          <leafValues>0.0425440483 -0.276273727</leafValues></_>
+          <internalNodes>0 -1 1270 -0.00373114669</internalNodes>
+          <leafValues>-0.768649459 0.0167458542</leafValues></_>
         <_>
-          <internalNodes>0 -1 1268 -0.00170282787</internalNodes>
-          <leafValues>0.100053541 -0.107352912</leafValues></_>
+          <internalNodes>0 -1 1271 0.0363728851</internalNodes>
+          <leafValues>-0.0293171238 0.444060534</leafValues></_>
         <_>
-          <internalNodes>0 -1 1269 -0.00156981067</internalNodes>
-          <leafValues>0.110515177 -0.0945127681</leafValues></_>
+          <internalNodes>0 -1 1272 0.000649269787</internalNodes>
+          <leafValues>-0.0980380774 0.11869663</leafValues></_>
         <_>
-          <internalNodes>0 -1 1270 0.00110374193</internalNodes>
-          <leafValues>-0.122656889 0.0866978616</leafValues></_>
+          <internalNodes>0 -1 1273 0.0232393406</internalNodes>
+          <leafValues>0.030889893 -0.36788708</leafValues></_>
         <_>
-          <internalNodes>0 -1 1271 -0.00255413307</internalNodes>
-          <leafValues>0.182637602 -0.056023106</leafValues></_>
+          <internalNodes>0 -1 1274 -0.149157152</internalNodes>
+          <leafValues>0.327419937 -0.0371931717</leafValues></_>
         <_>
-          <internalNodes>0 -1 1272 -0.00983339921</internalNodes>
-          <leafValues>-0.235450238 0.0434377603</leafValues></_>
+          <internalNodes>0 -1 1275 -0.152934745</internalNodes>
+          <leafValues>-0.274837315 0.0449156538</leafValues></_>
         <_>
-          <internalNodes>0 -1 1273 0.00109960255</internalNodes>
-          <leafValues>-0.0760864988 0.135877609</leafValues></_>
+          <internalNodes>0 -1 1276 -0.0545890629</internalNodes>
+          <leafValues>-0.405163884 0.0276136268</leafValues></_>
         <_>
-          <internalNodes>0 -1 1274 -0.0031735911</internalNodes>
-          <leafValues>0.161545426 -0.0838331655</leafValues></_>
+          <internalNodes>0 -1 1277 0.0988041833</internalNodes>
+          <leafValues>-0.0203227662 0.566506684</leafValues></_>
         <_>
-          <internalNodes>0 -1 1275 0.0245251227</internalNodes>
-          <leafValues>0.031363491 -0.342543155</leafValues></_>
+          <internalNodes>0 -1 1278 -0.0255071521</internalNodes>
+          <leafValues>0.144020557 -0.0792014301</leafValues></_>
         <_>
-          <internalNodes>0 -1 1276 -0.112599261</internalNodes>
-          <leafValues>-0.385880589 0.0273173787</leafValues></_>
+          <internalNodes>0 -1 1279 0.0228999145</internalNodes>
+          <leafValues>-0.0538076647 0.212000459</leafValues></_>
         <_>
-          <internalNodes>0 -1 1277 -0.0230035782</internalNodes>
-          <leafValues>-0.692492843 0.0140019208</leafValues></_>
+          <internalNodes>0 -1 1280 0.000708040316</internalNodes>
+          <leafValues>-0.0869131237 0.131924361</leafValues></_>
         <_>
-          <internalNodes>0 -1 1278 0.05864802</internalNodes>
-          <leafValues>-0.0247638207 0.438840657</leafValues></_>
+          <internalNodes>0 -1 1281 0.000736286689</internalNodes>
+          <leafValues>-0.0846971422 0.126685351</leafValues></_>
         <_>
-          <internalNodes>0 -1 1279 0.14993009</internalNodes>
-          <leafValues>0.0227858294 -0.463387311</leafValues></_>
+          <internalNodes>0 -1 1282 0.0191924497</internalNodes>
+          <leafValues>0.0300637111 -0.373832375</leafValues></_>
         <_>
-          <internalNodes>0 -1 1280 0.0732636675</internalNodes>
-          <leafValues>-0.0335000567 0.329486221</leafValues></_>
+          <internalNodes>0 -1 1283 -0.0243219044</internalNodes>
+          <leafValues>-0.367807001 0.0288395938</leafValues></_>
         <_>
-          <internalNodes>0 -1 1281 0.00430874433</internalNodes>
-          <leafValues>-0.0540978238 0.182184845</leafValues></_>
+          <internalNodes>0 -1 1284 0.0499463417</internalNodes>
+          <leafValues>-0.0272121336 0.390266418</leafValues></_>
         <_>
-          <internalNodes>0 -1 1282 -0.0881171972</internalNodes>
-          <leafValues>-0.656909466 0.0143606504</leafValues></_>
+          <internalNodes>0 -1 1285 -0.239287466</internalNodes>
+          <leafValues>0.18864204 -0.0550478734</leafValues></_>
         <_>
-          <internalNodes>0 -1 1283 -0.0584576726</internalNodes>
-          <leafValues>-0.243027642 0.0363074802</leafValues></_>
+          <internalNodes>0 -1 1286 -0.0843591839</internalNodes>
+          <leafValues>-0.210324213 0.0594189167</leafValues></_>
         <_>
-          <internalNodes>0 -1 1284 -0.00421028864</internalNodes>
-          <leafValues>0.127794415 -0.0727703273</leafValues></_>
+          <internalNodes>0 -1 1287 -0.0191304088</internalNodes>
+          <leafValues>-0.458650023 0.0231783837</leafValues></_>
         <_>
-          <internalNodes>0 -1 1285 0.016744107</internalNodes>
-          <leafValues>0.0259989481 -0.401764333</leafValues></_>
+          <internalNodes>0 -1 1288 -0.0181135628</internalNodes>
+          <leafValues>0.144566268 -0.0881817415</leafValues></_>
         <_>
-          <internalNodes>0 -1 1286 0.0151962843</internalNodes>
-          <leafValues>-0.0468753912 0.203757912</leafValues></_>
+          <internalNodes>0 -1 1289 0.108275965</internalNodes>
+          <leafValues>0.0441134721 -0.275274903</leafValues></_>
         <_>
-          <internalNodes>0 -1 1287 -0.00198070216</internalNodes>
-          <leafValues>-0.341714919 0.0305180587</leafValues></_>
+          <internalNodes>0 -1 1290 -0.398912549</internalNodes>
+          <leafValues>0.256100088 -0.0442133062</leafValues></_>
         <_>
-          <internalNodes>0 -1 1288 -0.0209761374</internalNodes>
-          <leafValues>-0.714511454 0.0126076229</leafValues></_>
+          <internalNodes>0 -1 1291 -0.000537091051</internalNodes>
+          <leafValues>-0.0877007917 0.125528589</leafValues></_>
         <_>
-          <internalNodes>0 -1 1289 0.00410815515</internalNodes>
-          <leafValues>-0.027037248 0.389307767</leafValues></_>
+          <internalNodes>0 -1 1292 0.101703279</internalNodes>
+          <leafValues>-0.0259245783 0.416680217</leafValues></_>
         <_>
-          <internalNodes>0 -1 1290 -0.0179086924</internalNodes>
-          <leafValues>0.0938379467 -0.136854976</leafValues></_>
+          <internalNodes>0 -1 1293 0.0249117874</internalNodes>
+          <leafValues>-0.0825335011 0.157377526</leafValues></_>
         <_>
-          <internalNodes>0 -1 1291 0.0126973186</internalNodes>
-          <leafValues>0.0282061659 -0.329924524</leafValues></_>
+          <internalNodes>0 -1 1294 -0.0300352834</internalNodes>
+          <leafValues>-0.39473623 0.0255973376</leafValues></_>
         <_>
-          <internalNodes>0 -1 1292 0.000770603307</internalNodes>
-          <leafValues>-0.0711194947 0.147432789</leafValues></_>
+          <internalNodes>0 -1 1295 -0.00752013363</internalNodes>
+          <leafValues>0.126993313 -0.0811225399</leafValues></_>
         <_>
-          <internalNodes>0 -1 1293 0.0164551958</internalNodes>
-          <leafValues>0.0155030349 -0.677754998</leafValues></_>
+          <internalNodes>0 -1 1296 0.00317272707</internalNodes>
+          <leafValues>-0.0562681481 0.180465356</leafValues></_>
       </weakClassifiers></_>
   </stages>
   <features>
@@ -4132,28 +4141,30 @@
     <_><rects><_>8 0 2 4 -1.0</_><_>8 0 2 2 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>11 6 2 2 -1.0</_><_>11 6 1 1 2.0</_><_>12 7 1 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>8 3 1 12 -1.0</_><_>8 7 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 11 2 -1.0</_><_>1 1 11 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>1 4 15 8 -1.0</_><_>1 4 15 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 3 1 10 -1.0</_><_>15 3 1 5 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 8 16 3 -1.0</_><_>0 8 8 3 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>4 10 9 1 -1.0</_><_>7 10 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 0 4 2 -1.0</_><_>11 0 4 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 1 6 8 -1.0</_><_>2 1 2 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 3 1 10 -1.0</_><_>15 3 1 5 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 15 6 1 -1.0</_><_>0 15 3 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>3 8 9 1 -1.0</_><_>6 8 3 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>6 8 3 8 -1.0</_><_>6 8 3 4 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>11 12 5 2 -1.0</_><_>11 12 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 2 2 -1.0</_><_>0 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 11 2 -1.0</_><_>1 1 11 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>8 0 3 2 -1.0</_><_>8 0 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 4 2 -1.0</_><_>11 0 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 10 3 6 -1.0</_><_>9 12 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 2 6 -1.0</_><_>2 4 2 2 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>13 6 2 2 -1.0</_><_>13 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 15 10 1 -1.0</_><_>6 15 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 3 3 -1.0</_><_>7 7 3 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>12 7 3 3 -1.0</_><_>13 7 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 9 3 7 -1.0</_><_>13 9 1 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 14 9 2 -1.0</_><_>2 14 9 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 3 3 -1.0</_><_>7 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 1 15 -1.0</_><_>14 5 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 13 8 3 -1.0</_><_>3 14 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 15 3 1 -1.0</_><_>2 15 1 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 6 1 6 -1.0</_><_>0 6 1 3 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 7 14 3 -1.0</_><_>2 7 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 1 15 -1.0</_><_>14 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 8 1 -1.0</_><_>1 3 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 6 6 -1.0</_><_>5 9 6 3 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>1 4 15 9 -1.0</_><_>6 7 5 3 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 7 12 4 -1.0</_><_>6 7 4 4 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>12 6 2 4 -1.0</_><_>12 6 2 2 2.0</_></rects><tilted>0</tilted></_>
@@ -4162,1160 +4173,1161 @@
     <_><rects><_>5 1 6 15 -1.0</_><_>7 6 2 5 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 6 2 3 -1.0</_><_>2 7 2 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 6 2 3 -1.0</_><_>2 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 14 10 2 -1.0</_><_>3 14 10 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 4 3 -1.0</_><_>9 9 4 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 4 1 8 -1.0</_><_>0 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 6 7 -1.0</_><_>12 7 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 7 3 -1.0</_><_>4 9 7 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>3 2 2 6 -1.0</_><_>3 2 1 3 2.0</_><_>4 5 1 3 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>4 5 8 3 -1.0</_><_>4 6 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 6 12 -1.0</_><_>2 2 2 12 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>6 5 3 3 -1.0</_><_>6 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 14 10 2 -1.0</_><_>3 14 10 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 4 3 -1.0</_><_>9 9 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 6 7 -1.0</_><_>12 7 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 7 3 -1.0</_><_>4 9 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 14 6 -1.0</_><_>0 5 14 2 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 6 12 4 -1.0</_><_>2 6 6 4 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 4 1 8 -1.0</_><_>0 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 0 3 8 -1.0</_><_>12 0 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 5 2 2 -1.0</_><_>11 5 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 9 10 -1.0</_><_>2 5 9 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 7 3 -1.0</_><_>3 9 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 5 2 -1.0</_><_>6 7 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 12 3 -1.0</_><_>2 8 12 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 6 6 -1.0</_><_>4 8 2 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 4 6 -1.0</_><_>7 9 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 6 15 -1.0</_><_>12 1 2 15 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>4 4 1 8 -1.0</_><_>4 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 12 9 -1.0</_><_>4 3 4 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 3 3 -1.0</_><_>10 5 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 4 6 6 -1.0</_><_>9 4 3 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 5 12 -1.0</_><_>0 6 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 9 4 3 -1.0</_><_>8 10 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 12 -1.0</_><_>2 2 2 12 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>3 7 3 3 -1.0</_><_>4 8 1 1 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>1 0 3 3 -1.0</_><_>1 1 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 8 6 -1.0</_><_>4 5 4 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 12 4 -1.0</_><_>1 7 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 0 10 2 -1.0</_><_>4 0 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 12 4 3 -1.0</_><_>10 12 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 2 3 -1.0</_><_>1 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 4 6 -1.0</_><_>7 9 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 1 2 -1.0</_><_>4 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 5 2 -1.0</_><_>6 7 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 12 6 1 -1.0</_><_>0 12 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 9 7 6 -1.0</_><_>1 9 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 15 -1.0</_><_>12 1 2 15 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 12 2 1 -1.0</_><_>13 12 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 7 3 3 -1.0</_><_>12 8 3 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>12 2 4 12 -1.0</_><_>12 6 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 3 3 9 -1.0</_><_>12 6 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 3 3 -1.0</_><_>12 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 3 3 -1.0</_><_>12 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 5 12 -1.0</_><_>0 6 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 0 6 11 -1.0</_><_>9 0 3 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 13 2 3 -1.0</_><_>1 13 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 13 6 3 -1.0</_><_>2 13 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 9 5 6 -1.0</_><_>1 9 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 13 8 -1.0</_><_>1 5 13 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 4 8 8 -1.0</_><_>8 4 8 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 12 6 1 -1.0</_><_>6 12 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 4 16 -1.0</_><_>5 0 4 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 8 -1.0</_><_>0 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 4 6 -1.0</_><_>10 0 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 4 2 3 -1.0</_><_>12 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 1 6 -1.0</_><_>7 5 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 2 6 -1.0</_><_>0 8 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 3 3 -1.0</_><_>6 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 10 2 -1.0</_><_>4 0 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 2 3 -1.0</_><_>9 8 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 13 12 2 -1.0</_><_>3 13 12 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 12 3 -1.0</_><_>3 7 6 3 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>5 1 6 15 -1.0</_><_>7 6 2 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 15 3 -1.0</_><_>6 7 5 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 6 -1.0</_><_>0 4 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 2 6 -1.0</_><_>12 6 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 3 2 -1.0</_><_>10 7 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 8 4 -1.0</_><_>1 5 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 6 3 -1.0</_><_>2 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 2 8 -1.0</_><_>14 5 1 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 4 3 12 -1.0</_><_>11 8 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 3 2 9 -1.0</_><_>11 3 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 4 2 -1.0</_><_>1 6 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 4 2 -1.0</_><_>4 6 2 1 2.0</_><_>6 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 8 3 -1.0</_><_>5 6 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 4 12 -1.0</_><_>2 7 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 2 2 -1.0</_><_>3 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 9 3 -1.0</_><_>7 5 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 3 9 -1.0</_><_>0 5 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 16 4 -1.0</_><_>0 7 8 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 10 8 -1.0</_><_>3 4 5 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 4 8 -1.0</_><_>0 1 2 4 2.0</_><_>2 5 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 9 -1.0</_><_>14 5 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 2 3 6 -1.0</_><_>12 2 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 4 5 -1.0</_><_>0 6 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 3 6 -1.0</_><_>6 7 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 4 4 8 -1.0</_><_>12 4 2 8 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>10 7 2 3 -1.0</_><_>10 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 2 2 -1.0</_><_>12 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 15 8 -1.0</_><_>0 4 15 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 6 2 -1.0</_><_>5 1 6 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 9 12 -1.0</_><_>4 4 3 12 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 11 6 -1.0</_><_>3 10 11 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 3 -1.0</_><_>6 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 11 6 -1.0</_><_>2 8 11 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 6 13 -1.0</_><_>3 3 2 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 10 6 -1.0</_><_>2 11 10 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 13 4 2 -1.0</_><_>3 13 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 6 15 -1.0</_><_>7 6 2 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 0 2 10 -1.0</_><_>8 0 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 10 16 -1.0</_><_>2 0 10 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 7 6 -1.0</_><_>5 9 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 5 3 -1.0</_><_>9 9 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 12 4 -1.0</_><_>8 5 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 1 7 15 -1.0</_><_>9 6 7 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 3 2 9 -1.0</_><_>11 3 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 11 4 3 -1.0</_><_>11 11 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 0 3 2 -1.0</_><_>9 0 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 14 3 -1.0</_><_>0 7 14 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 5 3 -1.0</_><_>1 9 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 2 6 -1.0</_><_>0 7 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 3 2 -1.0</_><_>10 7 1 2 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 3 9 -1.0</_><_>0 5 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 2 2 -1.0</_><_>2 3 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 12 6 -1.0</_><_>3 7 6 3 2.0</_><_>9 10 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 9 -1.0</_><_>14 5 2 3 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>3 1 2 10 -1.0</_><_>3 1 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 8 2 2 -1.0</_><_>11 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 1 3 -1.0</_><_>10 6 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 3 2 10 -1.0</_><_>4 3 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 2 9 -1.0</_><_>14 8 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 4 1 -1.0</_><_>7 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 3 2 2 -1.0</_><_>12 3 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 12 4 4 -1.0</_><_>2 12 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 1 3 -1.0</_><_>2 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 1 3 -1.0</_><_>2 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 2 4 -1.0</_><_>0 7 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 2 4 -1.0</_><_>8 8 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 2 8 -1.0</_><_>7 7 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 12 12 -1.0</_><_>3 4 12 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 3 2 -1.0</_><_>2 7 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 11 2 3 -1.0</_><_>13 12 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 2 2 -1.0</_><_>4 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 12 6 -1.0</_><_>5 8 4 2 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>3 1 2 15 -1.0</_><_>3 6 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 12 2 4 -1.0</_><_>14 12 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 1 2 15 -1.0</_><_>7 6 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 4 6 -1.0</_><_>12 4 2 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 16 4 -1.0</_><_>0 7 8 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 8 6 -1.0</_><_>3 9 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 2 3 -1.0</_><_>10 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 11 6 -1.0</_><_>3 10 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 3 9 -1.0</_><_>0 5 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 3 3 -1.0</_><_>6 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 7 8 -1.0</_><_>1 7 7 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 3 2 -1.0</_><_>3 6 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 4 2 -1.0</_><_>4 6 2 1 2.0</_><_>6 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 6 13 -1.0</_><_>3 3 2 13 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 8 3 -1.0</_><_>5 6 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 4 3 12 -1.0</_><_>11 8 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 6 -1.0</_><_>0 4 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 10 10 -1.0</_><_>3 0 5 5 2.0</_><_>8 5 5 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 9 -1.0</_><_>14 5 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 3 4 8 -1.0</_><_>11 3 2 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 8 -1.0</_><_>0 4 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 12 12 -1.0</_><_>3 4 12 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 8 4 -1.0</_><_>2 0 8 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 7 3 -1.0</_><_>1 9 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 2 6 -1.0</_><_>0 7 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 8 5 -1.0</_><_>7 5 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 8 3 -1.0</_><_>5 6 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 12 2 4 -1.0</_><_>0 12 1 2 2.0</_><_>1 14 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 4 5 9 -1.0</_><_>11 7 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 6 3 -1.0</_><_>8 9 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 12 4 -1.0</_><_>8 5 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 9 2 -1.0</_><_>9 4 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 12 4 4 -1.0</_><_>2 12 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 9 3 1 -1.0</_><_>6 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 9 10 6 -1.0</_><_>2 11 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 8 4 -1.0</_><_>1 5 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 7 2 2 -1.0</_><_>12 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 7 2 2 -1.0</_><_>12 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 12 4 -1.0</_><_>2 8 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 9 -1.0</_><_>14 8 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 3 9 -1.0</_><_>0 5 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 13 12 2 -1.0</_><_>4 13 12 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 15 8 -1.0</_><_>0 4 15 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 4 3 -1.0</_><_>3 10 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 5 3 -1.0</_><_>1 9 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 12 5 3 -1.0</_><_>10 13 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 3 2 -1.0</_><_>12 6 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 2 2 -1.0</_><_>4 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 6 9 -1.0</_><_>2 0 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 0 3 2 -1.0</_><_>9 0 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 6 8 -1.0</_><_>11 7 2 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 11 6 -1.0</_><_>3 10 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 0 2 2 -1.0</_><_>8 0 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 4 6 5 -1.0</_><_>9 4 3 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 8 8 -1.0</_><_>3 4 8 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 12 8 -1.0</_><_>3 8 6 4 2.0</_><_>9 12 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 14 3 -1.0</_><_>0 7 14 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 6 3 -1.0</_><_>7 7 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 2 4 -1.0</_><_>0 7 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 2 4 -1.0</_><_>7 7 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 7 6 -1.0</_><_>4 8 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 4 6 9 -1.0</_><_>10 7 2 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 2 3 6 -1.0</_><_>12 2 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 1 6 3 -1.0</_><_>9 2 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 4 6 -1.0</_><_>4 0 2 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 3 2 -1.0</_><_>2 7 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 12 12 -1.0</_><_>5 6 4 4 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>4 7 9 2 -1.0</_><_>7 7 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 4 4 -1.0</_><_>0 6 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 12 -1.0</_><_>0 8 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 3 2 -1.0</_><_>6 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 2 15 -1.0</_><_>14 5 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 6 2 4 -1.0</_><_>14 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 2 2 -1.0</_><_>2 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 9 15 2 -1.0</_><_>6 9 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 10 -1.0</_><_>2 5 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 2 4 -1.0</_><_>10 4 1 4 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>15 4 1 10 -1.0</_><_>15 4 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 12 4 4 -1.0</_><_>6 12 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 14 5 -1.0</_><_>1 6 7 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 3 3 -1.0</_><_>1 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 3 3 -1.0</_><_>1 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 12 6 -1.0</_><_>3 5 6 3 2.0</_><_>9 8 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 3 3 -1.0</_><_>11 7 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 12 -1.0</_><_>0 8 1 4 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>9 6 3 3 -1.0</_><_>10 7 1 1 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>7 6 8 3 -1.0</_><_>7 7 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 14 8 -1.0</_><_>0 5 7 4 2.0</_><_>7 9 7 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 12 6 -1.0</_><_>3 5 6 3 2.0</_><_>9 8 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 6 2 4 -1.0</_><_>14 6 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 3 3 -1.0</_><_>11 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 2 4 -1.0</_><_>10 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 0 6 15 -1.0</_><_>11 5 2 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 12 15 -1.0</_><_>1 5 12 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 6 1 -1.0</_><_>7 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 9 3 -1.0</_><_>6 6 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 15 4 -1.0</_><_>5 6 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 6 3 -1.0</_><_>5 7 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 6 11 -1.0</_><_>2 5 2 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 14 5 -1.0</_><_>1 6 7 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 10 6 -1.0</_><_>3 8 5 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 8 -1.0</_><_>0 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 9 8 -1.0</_><_>4 8 9 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 12 4 4 -1.0</_><_>6 12 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 11 3 3 -1.0</_><_>14 12 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 6 14 -1.0</_><_>12 0 2 14 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 7 12 6 -1.0</_><_>2 7 6 3 2.0</_><_>8 10 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 3 3 -1.0</_><_>1 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 2 2 -1.0</_><_>2 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 3 2 -1.0</_><_>6 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 0 7 15 -1.0</_><_>9 5 7 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 1 12 -1.0</_><_>2 6 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 9 3 -1.0</_><_>6 6 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 6 6 -1.0</_><_>6 8 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 6 1 -1.0</_><_>7 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 9 5 -1.0</_><_>10 5 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 4 14 -1.0</_><_>12 0 2 14 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 2 8 -1.0</_><_>0 1 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 3 6 10 -1.0</_><_>9 3 6 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 1 3 -1.0</_><_>3 7 1 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>1 5 11 8 -1.0</_><_>1 5 11 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 13 6 -1.0</_><_>3 9 13 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 4 15 -1.0</_><_>2 6 4 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 12 9 3 -1.0</_><_>7 12 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 6 11 -1.0</_><_>12 1 2 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 11 6 1 -1.0</_><_>2 11 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 12 8 2 -1.0</_><_>7 12 4 1 2.0</_><_>11 13 4 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>4 5 6 3 -1.0</_><_>4 6 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 1 2 -1.0</_><_>4 5 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 15 10 1 -1.0</_><_>4 15 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 13 9 3 -1.0</_><_>1 14 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 4 10 -1.0</_><_>1 0 2 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 10 1 6 -1.0</_><_>15 12 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 2 3 10 -1.0</_><_>3 2 3 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 1 3 13 -1.0</_><_>13 1 1 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 10 2 -1.0</_><_>3 0 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 1 4 2 -1.0</_><_>12 1 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 10 3 4 -1.0</_><_>6 10 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 12 8 2 -1.0</_><_>7 12 4 1 2.0</_><_>11 13 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 9 16 1 -1.0</_><_>0 9 8 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 8 3 -1.0</_><_>5 2 8 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 8 12 6 -1.0</_><_>0 10 12 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 9 2 2 -1.0</_><_>7 9 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 4 4 9 -1.0</_><_>5 7 4 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 1 3 -1.0</_><_>0 3 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 1 2 15 -1.0</_><_>7 6 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 12 12 -1.0</_><_>5 6 4 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 8 4 -1.0</_><_>7 5 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 0 6 4 -1.0</_><_>6 0 6 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 13 2 2 -1.0</_><_>0 13 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 6 6 -1.0</_><_>4 0 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 2 4 -1.0</_><_>3 3 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 14 6 -1.0</_><_>0 8 7 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 3 3 -1.0</_><_>8 9 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 12 9 3 -1.0</_><_>7 13 3 1 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>7 7 3 3 -1.0</_><_>7 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 14 12 2 -1.0</_><_>1 14 12 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 14 10 2 -1.0</_><_>1 14 5 1 2.0</_><_>6 15 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 3 3 13 -1.0</_><_>14 3 1 13 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 12 8 -1.0</_><_>0 6 6 4 2.0</_><_>6 10 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 15 10 1 -1.0</_><_>1 15 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 15 10 1 -1.0</_><_>4 15 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 8 2 -1.0</_><_>5 7 8 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 2 15 -1.0</_><_>14 5 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 1 2 8 -1.0</_><_>9 1 1 4 2.0</_><_>10 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 12 6 -1.0</_><_>4 5 12 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 4 15 -1.0</_><_>2 6 4 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 3 2 -1.0</_><_>12 6 3 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>12 6 3 2 -1.0</_><_>12 6 3 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>14 4 2 6 -1.0</_><_>14 4 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 3 14 -1.0</_><_>3 0 1 14 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 0 5 16 -1.0</_><_>6 0 5 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 9 -1.0</_><_>0 8 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 4 10 -1.0</_><_>0 0 4 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 2 2 -1.0</_><_>10 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 9 5 6 -1.0</_><_>8 11 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 10 3 1 -1.0</_><_>9 10 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 3 3 -1.0</_><_>3 0 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 2 3 3 -1.0</_><_>6 3 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 1 6 6 -1.0</_><_>10 1 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 3 2 12 -1.0</_><_>7 3 1 12 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 3 6 -1.0</_><_>8 8 1 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 7 6 -1.0</_><_>7 5 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 2 6 -1.0</_><_>14 5 1 3 2.0</_><_>15 8 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 0 3 15 -1.0</_><_>12 5 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 4 2 -1.0</_><_>9 8 2 1 2.0</_><_>11 9 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 6 3 -1.0</_><_>12 7 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 5 15 -1.0</_><_>5 6 5 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 9 2 -1.0</_><_>7 7 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 2 8 -1.0</_><_>12 5 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 6 -1.0</_><_>2 3 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 6 4 -1.0</_><_>12 6 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 2 6 -1.0</_><_>2 6 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 12 4 -1.0</_><_>2 7 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 12 -1.0</_><_>0 4 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 12 4 -1.0</_><_>2 7 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 6 3 -1.0</_><_>7 8 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 7 6 -1.0</_><_>5 9 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 6 1 3 -1.0</_><_>8 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 5 15 -1.0</_><_>5 6 5 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 15 7 -1.0</_><_>5 8 5 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 3 3 -1.0</_><_>6 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 16 10 -1.0</_><_>0 3 8 5 2.0</_><_>8 8 8 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 6 6 2 -1.0</_><_>8 6 3 1 2.0</_><_>11 7 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 2 1 -1.0</_><_>10 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 12 4 2 -1.0</_><_>1 12 2 1 2.0</_><_>3 13 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 10 8 6 -1.0</_><_>4 10 8 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 1 12 -1.0</_><_>2 6 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 9 -1.0</_><_>0 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 16 3 -1.0</_><_>0 9 16 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 7 1 9 -1.0</_><_>15 10 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 12 -1.0</_><_>14 6 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 7 6 -1.0</_><_>3 9 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 6 6 -1.0</_><_>4 10 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 7 3 -1.0</_><_>5 8 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 6 15 -1.0</_><_>0 6 6 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 1 3 -1.0</_><_>3 1 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 3 3 -1.0</_><_>11 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 6 7 -1.0</_><_>12 5 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 9 8 -1.0</_><_>4 5 9 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 3 2 -1.0</_><_>11 7 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 8 6 -1.0</_><_>4 6 4 3 2.0</_><_>8 9 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 8 6 -1.0</_><_>4 6 4 3 2.0</_><_>8 9 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 3 3 -1.0</_><_>2 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 6 11 -1.0</_><_>2 0 2 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 6 3 -1.0</_><_>0 7 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 12 8 4 -1.0</_><_>3 12 8 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 12 2 2 -1.0</_><_>13 12 1 1 2.0</_><_>14 13 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 9 -1.0</_><_>0 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 2 3 -1.0</_><_>3 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 6 4 -1.0</_><_>1 5 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 5 2 -1.0</_><_>3 1 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 6 1 6 -1.0</_><_>13 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 7 6 -1.0</_><_>6 8 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 2 2 2 -1.0</_><_>5 2 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 5 8 -1.0</_><_>10 3 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 6 6 -1.0</_><_>4 10 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 9 6 -1.0</_><_>10 7 3 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 6 1 9 -1.0</_><_>15 9 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 2 3 -1.0</_><_>3 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 11 9 -1.0</_><_>1 4 11 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 15 6 -1.0</_><_>5 3 5 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 15 1 -1.0</_><_>5 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 3 2 -1.0</_><_>0 3 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 8 4 -1.0</_><_>6 7 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 5 15 -1.0</_><_>5 6 5 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 9 8 -1.0</_><_>4 5 9 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 12 -1.0</_><_>0 8 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 4 10 2 -1.0</_><_>5 4 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 6 6 -1.0</_><_>3 0 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 14 10 -1.0</_><_>1 6 7 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 2 4 1 -1.0</_><_>11 2 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 6 6 -1.0</_><_>4 10 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 13 8 -1.0</_><_>3 8 13 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 11 6 -1.0</_><_>2 5 11 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 0 1 2 -1.0</_><_>7 0 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 11 4 2 -1.0</_><_>11 11 2 1 2.0</_><_>13 12 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 10 6 -1.0</_><_>2 4 5 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 7 2 9 -1.0</_><_>13 10 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 13 3 3 -1.0</_><_>11 14 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 1 12 -1.0</_><_>14 4 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 10 3 -1.0</_><_>5 6 10 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 9 3 -1.0</_><_>7 6 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 15 12 -1.0</_><_>5 7 5 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 6 3 -1.0</_><_>7 7 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 2 3 -1.0</_><_>0 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 2 10 -1.0</_><_>14 0 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 3 4 -1.0</_><_>4 9 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 1 3 -1.0</_><_>6 6 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 6 11 -1.0</_><_>2 5 2 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 10 6 -1.0</_><_>3 7 5 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 3 1 9 -1.0</_><_>15 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 6 3 9 -1.0</_><_>13 9 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 2 2 -1.0</_><_>11 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 2 6 -1.0</_><_>5 9 1 3 2.0</_><_>6 12 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 2 8 -1.0</_><_>6 8 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 1 9 -1.0</_><_>0 5 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 6 3 -1.0</_><_>12 6 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 15 12 -1.0</_><_>5 7 5 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 10 13 3 -1.0</_><_>0 11 13 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 10 3 -1.0</_><_>3 6 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 1 3 -1.0</_><_>13 1 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 6 9 -1.0</_><_>4 7 2 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 3 4 -1.0</_><_>6 8 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 8 -1.0</_><_>15 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 2 2 -1.0</_><_>4 6 1 1 2.0</_><_>5 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 2 2 -1.0</_><_>4 6 1 1 2.0</_><_>5 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 8 4 -1.0</_><_>6 7 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 9 3 1 -1.0</_><_>9 9 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 10 2 -1.0</_><_>3 8 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 9 3 1 -1.0</_><_>10 9 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 2 8 -1.0</_><_>1 1 1 4 2.0</_><_>2 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 4 9 -1.0</_><_>0 5 2 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 13 6 3 -1.0</_><_>5 14 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 5 2 -1.0</_><_>7 7 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 4 5 -1.0</_><_>1 5 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 14 9 -1.0</_><_>1 4 14 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 6 12 -1.0</_><_>2 0 2 12 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 6 1 -1.0</_><_>10 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 7 6 -1.0</_><_>0 4 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 1 6 -1.0</_><_>2 7 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 11 3 3 -1.0</_><_>1 12 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 2 3 -1.0</_><_>2 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 4 10 -1.0</_><_>10 6 2 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 8 4 -1.0</_><_>7 5 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 16 12 -1.0</_><_>0 2 8 6 2.0</_><_>8 8 8 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 2 6 -1.0</_><_>0 6 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 3 1 9 -1.0</_><_>15 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 12 -1.0</_><_>15 8 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 11 3 -1.0</_><_>5 8 11 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 3 12 -1.0</_><_>2 7 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 7 6 -1.0</_><_>4 9 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 10 3 -1.0</_><_>2 5 10 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 4 6 2 -1.0</_><_>9 4 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 2 1 3 -1.0</_><_>11 3 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 2 10 -1.0</_><_>11 0 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 1 9 -1.0</_><_>0 5 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 0 2 2 -1.0</_><_>12 0 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 9 11 -1.0</_><_>4 3 3 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 13 6 2 -1.0</_><_>0 13 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 2 1 2 -1.0</_><_>10 2 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 10 2 -1.0</_><_>3 8 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 3 -1.0</_><_>7 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 10 10 -1.0</_><_>2 6 10 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 1 6 -1.0</_><_>0 9 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 3 5 10 -1.0</_><_>4 3 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 13 3 3 -1.0</_><_>7 14 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 3 11 -1.0</_><_>8 5 1 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 10 6 -1.0</_><_>4 10 10 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 9 3 2 -1.0</_><_>7 9 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 6 10 -1.0</_><_>2 0 3 5 2.0</_><_>5 5 3 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 0 1 2 -1.0</_><_>9 0 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 8 6 -1.0</_><_>4 7 4 3 2.0</_><_>8 10 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 14 3 1 -1.0</_><_>7 14 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 2 11 6 -1.0</_><_>4 4 11 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 2 3 -1.0</_><_>12 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 0 1 6 -1.0</_><_>15 0 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 3 2 6 -1.0</_><_>14 5 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 4 2 -1.0</_><_>9 8 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 3 1 4 -1.0</_><_>15 3 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 2 6 12 -1.0</_><_>7 6 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 2 5 -1.0</_><_>0 6 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 4 7 -1.0</_><_>12 5 2 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 2 7 -1.0</_><_>5 7 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 9 3 -1.0</_><_>3 7 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 9 4 6 -1.0</_><_>9 9 2 3 2.0</_><_>11 12 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 2 2 -1.0</_><_>11 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 5 4 3 -1.0</_><_>11 6 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 10 -1.0</_><_>2 3 2 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 1 2 -1.0</_><_>12 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 4 6 -1.0</_><_>10 7 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 9 3 -1.0</_><_>6 8 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 6 7 -1.0</_><_>12 3 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 10 2 -1.0</_><_>1 8 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 9 6 4 -1.0</_><_>2 9 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 4 1 -1.0</_><_>3 9 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 1 15 -1.0</_><_>14 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 1 1 2 -1.0</_><_>13 1 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 6 3 5 -1.0</_><_>9 6 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 9 13 6 -1.0</_><_>1 9 13 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 4 1 -1.0</_><_>3 9 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 10 9 -1.0</_><_>3 6 5 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 12 6 -1.0</_><_>2 8 6 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 10 -1.0</_><_>0 4 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 12 -1.0</_><_>0 4 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 2 2 -1.0</_><_>3 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 10 6 -1.0</_><_>3 10 10 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 1 3 -1.0</_><_>8 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 2 1 2 -1.0</_><_>15 2 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 4 10 -1.0</_><_>10 3 4 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 13 6 3 -1.0</_><_>3 13 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 4 3 -1.0</_><_>1 2 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 10 4 -1.0</_><_>3 6 5 2 2.0</_><_>8 8 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 5 1 9 -1.0</_><_>15 8 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 6 3 3 -1.0</_><_>13 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 13 12 2 -1.0</_><_>3 13 6 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 6 3 -1.0</_><_>10 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 10 3 -1.0</_><_>5 6 10 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 2 -1.0</_><_>14 2 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 8 6 -1.0</_><_>7 5 4 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 13 3 1 -1.0</_><_>3 13 1 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>3 7 13 6 -1.0</_><_>3 9 13 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 11 4 -1.0</_><_>4 9 11 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 12 4 2 -1.0</_><_>2 12 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 3 9 -1.0</_><_>0 6 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 1 6 -1.0</_><_>3 7 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 10 -1.0</_><_>2 3 2 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 4 6 -1.0</_><_>6 9 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 4 10 -1.0</_><_>0 0 2 5 2.0</_><_>2 5 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 2 2 11 -1.0</_><_>11 2 1 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 0 6 15 -1.0</_><_>11 5 2 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 10 8 -1.0</_><_>3 5 5 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 8 3 -1.0</_><_>5 9 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 12 6 -1.0</_><_>6 8 4 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 3 -1.0</_><_>7 8 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 4 3 -1.0</_><_>1 2 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 4 1 -1.0</_><_>6 5 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 9 2 -1.0</_><_>2 4 9 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 9 9 -1.0</_><_>3 3 3 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 2 2 -1.0</_><_>1 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 4 -1.0</_><_>0 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 6 1 -1.0</_><_>9 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 2 8 -1.0</_><_>14 0 1 4 2.0</_><_>15 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 12 9 -1.0</_><_>0 3 6 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 2 6 12 -1.0</_><_>7 6 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 2 6 12 -1.0</_><_>7 6 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 9 13 6 -1.0</_><_>0 11 13 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 8 3 -1.0</_><_>8 9 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 2 3 14 -1.0</_><_>14 2 1 14 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 3 2 -1.0</_><_>5 5 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 3 2 -1.0</_><_>5 5 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 6 7 -1.0</_><_>2 2 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 3 6 4 -1.0</_><_>4 3 6 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 8 6 -1.0</_><_>3 2 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 1 3 14 -1.0</_><_>14 1 1 14 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 3 2 9 -1.0</_><_>14 3 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 6 7 -1.0</_><_>12 3 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 2 3 -1.0</_><_>7 9 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 10 16 4 -1.0</_><_>0 10 8 2 2.0</_><_>8 12 8 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 4 2 2 -1.0</_><_>9 4 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 10 3 2 -1.0</_><_>6 10 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 4 1 6 -1.0</_><_>8 6 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 9 12 3 -1.0</_><_>4 10 4 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 15 12 -1.0</_><_>6 6 5 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 2 7 -1.0</_><_>14 5 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 6 3 -1.0</_><_>6 7 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 2 9 -1.0</_><_>1 5 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 9 3 -1.0</_><_>6 8 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 2 1 -1.0</_><_>7 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 4 5 -1.0</_><_>10 4 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 2 15 -1.0</_><_>1 5 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 2 9 -1.0</_><_>1 8 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 4 1 -1.0</_><_>9 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 2 4 -1.0</_><_>9 8 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 6 2 -1.0</_><_>9 6 3 1 2.0</_><_>12 7 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 12 6 -1.0</_><_>4 3 4 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 1 -1.0</_><_>7 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 5 1 8 -1.0</_><_>15 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 3 6 -1.0</_><_>6 6 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 7 3 -1.0</_><_>8 8 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 2 15 -1.0</_><_>14 5 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 4 6 -1.0</_><_>6 9 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 8 6 -1.0</_><_>3 9 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 4 6 -1.0</_><_>1 8 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 5 8 -1.0</_><_>5 5 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 10 1 6 -1.0</_><_>15 12 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 2 2 -1.0</_><_>1 0 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 1 9 -1.0</_><_>0 8 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 13 10 -1.0</_><_>3 1 13 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 3 4 -1.0</_><_>13 5 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 3 3 -1.0</_><_>13 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 12 6 -1.0</_><_>2 6 6 3 2.0</_><_>8 9 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 3 -1.0</_><_>0 3 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 3 2 -1.0</_><_>12 5 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 2 3 3 -1.0</_><_>6 3 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 3 3 -1.0</_><_>2 7 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 4 9 -1.0</_><_>10 4 2 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 10 6 -1.0</_><_>4 9 10 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 1 4 -1.0</_><_>7 8 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 5 10 -1.0</_><_>5 5 5 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 12 1 2 -1.0</_><_>3 12 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 6 3 -1.0</_><_>10 9 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 6 15 -1.0</_><_>7 6 2 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 4 4 -1.0</_><_>0 5 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 2 2 -1.0</_><_>5 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 4 7 -1.0</_><_>12 5 2 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 6 1 3 -1.0</_><_>8 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 12 -1.0</_><_>14 6 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 2 5 -1.0</_><_>9 7 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 4 -1.0</_><_>2 7 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 13 14 2 -1.0</_><_>1 13 14 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 15 6 -1.0</_><_>5 3 5 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 6 1 6 -1.0</_><_>13 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 4 3 -1.0</_><_>10 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 6 4 -1.0</_><_>12 6 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 6 15 -1.0</_><_>0 6 6 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 3 -1.0</_><_>7 8 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 10 3 -1.0</_><_>6 7 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 8 -1.0</_><_>0 0 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 9 6 -1.0</_><_>6 1 3 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 16 3 -1.0</_><_>0 9 16 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 3 2 -1.0</_><_>10 6 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 3 5 12 -1.0</_><_>11 7 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 12 8 -1.0</_><_>4 1 4 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 3 9 -1.0</_><_>1 6 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 3 3 -1.0</_><_>11 8 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 10 1 6 -1.0</_><_>7 10 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 6 4 1 -1.0</_><_>8 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 9 3 -1.0</_><_>7 6 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 7 6 -1.0</_><_>5 9 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 2 3 -1.0</_><_>5 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 6 1 9 -1.0</_><_>15 9 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 12 4 -1.0</_><_>7 5 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 1 3 -1.0</_><_>3 1 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 10 13 6 -1.0</_><_>2 10 13 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 12 -1.0</_><_>0 8 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 7 1 9 -1.0</_><_>15 10 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 14 6 -1.0</_><_>1 7 7 3 2.0</_><_>8 10 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 9 -1.0</_><_>0 7 1 3 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 4 12 -1.0</_><_>10 7 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 6 7 -1.0</_><_>2 5 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 12 3 -1.0</_><_>3 8 12 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 5 12 -1.0</_><_>0 7 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 7 6 -1.0</_><_>5 10 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 3 6 -1.0</_><_>3 11 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 12 2 -1.0</_><_>0 1 12 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 3 11 -1.0</_><_>1 1 1 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 10 7 -1.0</_><_>4 6 5 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 2 4 -1.0</_><_>14 5 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 8 1 6 -1.0</_><_>15 10 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 16 12 -1.0</_><_>0 4 8 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 8 3 -1.0</_><_>4 8 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 10 8 -1.0</_><_>6 8 10 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 10 8 -1.0</_><_>4 6 5 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 0 9 3 -1.0</_><_>7 1 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 0 9 3 -1.0</_><_>7 1 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 3 4 -1.0</_><_>10 0 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 7 3 -1.0</_><_>5 8 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 3 3 -1.0</_><_>11 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 6 6 -1.0</_><_>4 10 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 3 14 -1.0</_><_>3 2 1 14 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 1 4 -1.0</_><_>14 0 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 1 12 -1.0</_><_>14 4 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 2 5 9 -1.0</_><_>11 5 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 6 11 -1.0</_><_>2 0 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 3 2 -1.0</_><_>4 6 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 6 4 -1.0</_><_>1 5 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 9 5 -1.0</_><_>6 1 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 2 3 -1.0</_><_>3 2 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 6 6 -1.0</_><_>4 10 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 14 2 2 -1.0</_><_>6 14 1 1 2.0</_><_>7 15 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 3 12 -1.0</_><_>6 6 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 1 1 8 -1.0</_><_>7 1 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 6 1 -1.0</_><_>9 8 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 12 3 -1.0</_><_>7 8 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 6 15 -1.0</_><_>7 6 2 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 2 4 -1.0</_><_>4 9 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 1 2 -1.0</_><_>6 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 1 3 -1.0</_><_>3 1 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 6 1 -1.0</_><_>7 4 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 6 1 9 -1.0</_><_>15 9 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 14 11 2 -1.0</_><_>2 14 11 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 9 -1.0</_><_>0 7 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 9 4 -1.0</_><_>3 7 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 10 6 4 -1.0</_><_>1 10 3 2 2.0</_><_>4 12 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 6 4 -1.0</_><_>12 6 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 2 2 13 -1.0</_><_>11 2 1 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 2 2 12 -1.0</_><_>7 6 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 9 2 -1.0</_><_>10 8 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 5 15 -1.0</_><_>5 6 5 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 6 3 -1.0</_><_>7 7 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 2 10 -1.0</_><_>14 0 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 2 4 -1.0</_><_>8 8 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 11 -1.0</_><_>0 4 1 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 2 2 -1.0</_><_>11 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 9 -1.0</_><_>0 5 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 9 -1.0</_><_>0 5 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 15 8 -1.0</_><_>6 7 5 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 10 2 -1.0</_><_>3 8 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 5 3 -1.0</_><_>5 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 2 8 -1.0</_><_>1 1 1 4 2.0</_><_>2 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 5 15 -1.0</_><_>5 6 5 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 1 4 8 -1.0</_><_>12 1 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 0 3 4 -1.0</_><_>11 0 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 9 3 1 -1.0</_><_>9 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 3 1 -1.0</_><_>10 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 3 1 9 -1.0</_><_>15 6 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 10 2 -1.0</_><_>3 8 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 12 -1.0</_><_>15 8 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 6 1 -1.0</_><_>6 9 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 15 6 -1.0</_><_>5 7 5 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 9 12 -1.0</_><_>3 4 9 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 1 4 -1.0</_><_>0 5 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 2 3 -1.0</_><_>2 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 4 5 -1.0</_><_>1 5 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 2 3 -1.0</_><_>2 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 1 6 -1.0</_><_>0 9 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 6 12 -1.0</_><_>6 1 2 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 8 4 -1.0</_><_>7 5 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 6 12 -1.0</_><_>1 8 6 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 13 6 2 -1.0</_><_>1 13 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 10 2 6 -1.0</_><_>10 12 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 8 -1.0</_><_>15 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 13 11 3 -1.0</_><_>4 14 11 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 9 4 -1.0</_><_>4 9 9 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 2 2 -1.0</_><_>12 0 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 7 6 -1.0</_><_>4 9 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 14 16 -1.0</_><_>2 0 14 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 12 10 -1.0</_><_>2 4 6 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 12 14 -1.0</_><_>2 0 6 14 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 0 2 10 -1.0</_><_>11 0 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 11 15 4 -1.0</_><_>5 11 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 2 12 -1.0</_><_>7 3 1 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 12 3 -1.0</_><_>7 7 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 6 3 -1.0</_><_>8 7 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 0 3 12 -1.0</_><_>9 4 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 3 7 4 -1.0</_><_>6 3 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 1 10 -1.0</_><_>2 0 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 1 4 -1.0</_><_>0 5 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 8 1 6 -1.0</_><_>15 8 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 1 3 -1.0</_><_>13 1 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 3 6 -1.0</_><_>12 2 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 0 8 6 -1.0</_><_>6 0 4 3 2.0</_><_>10 3 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 4 1 -1.0</_><_>7 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 8 4 -1.0</_><_>6 7 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 9 3 -1.0</_><_>1 6 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 6 9 -1.0</_><_>4 7 2 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 3 2 1 -1.0</_><_>14 3 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 8 16 -1.0</_><_>5 0 8 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 10 2 3 -1.0</_><_>13 11 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 2 -1.0</_><_>0 2 3 1 2.0</_><_>3 3 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 2 14 -1.0</_><_>3 2 1 7 2.0</_><_>4 9 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 13 4 2 -1.0</_><_>10 13 2 1 2.0</_><_>12 14 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 10 9 4 -1.0</_><_>4 10 9 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 10 4 6 -1.0</_><_>6 12 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 8 10 -1.0</_><_>2 4 4 5 2.0</_><_>6 9 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 9 1 -1.0</_><_>7 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 3 -1.0</_><_>3 6 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 6 11 -1.0</_><_>8 4 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 12 15 4 -1.0</_><_>1 12 15 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 3 13 -1.0</_><_>4 0 1 13 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 14 1 2 -1.0</_><_>5 14 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 8 5 -1.0</_><_>1 5 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 15 6 -1.0</_><_>6 6 5 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 5 2 -1.0</_><_>7 7 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 15 12 -1.0</_><_>6 6 5 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 2 5 -1.0</_><_>0 6 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 6 6 -1.0</_><_>7 7 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 7 -1.0</_><_>14 5 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 10 6 -1.0</_><_>3 10 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 9 3 -1.0</_><_>6 7 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 7 -1.0</_><_>12 3 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 4 3 -1.0</_><_>11 6 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 1 2 -1.0</_><_>12 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 14 8 -1.0</_><_>0 2 7 4 2.0</_><_>7 6 7 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 3 2 -1.0</_><_>5 6 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 1 2 -1.0</_><_>10 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 8 8 -1.0</_><_>5 5 4 4 2.0</_><_>9 9 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 12 -1.0</_><_>0 4 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 12 4 4 -1.0</_><_>5 12 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 7 3 -1.0</_><_>5 8 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 5 2 -1.0</_><_>6 7 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 3 3 -1.0</_><_>7 8 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 4 -1.0</_><_>0 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 1 3 -1.0</_><_>4 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 2 2 -1.0</_><_>3 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 4 6 -1.0</_><_>7 9 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 7 1 3 -1.0</_><_>8 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 10 3 -1.0</_><_>4 7 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 12 12 -1.0</_><_>1 3 6 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 12 6 -1.0</_><_>2 8 6 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 2 4 12 -1.0</_><_>12 6 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 2 13 -1.0</_><_>1 0 1 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 1 12 -1.0</_><_>0 7 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 10 10 4 -1.0</_><_>2 10 10 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 13 16 -1.0</_><_>1 0 13 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 4 15 -1.0</_><_>0 6 4 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 2 1 2 -1.0</_><_>15 2 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 6 1 -1.0</_><_>9 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 4 3 -1.0</_><_>1 2 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 4 2 6 -1.0</_><_>11 4 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 12 4 2 -1.0</_><_>2 12 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 12 -1.0</_><_>0 4 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 2 6 -1.0</_><_>2 5 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 4 2 -1.0</_><_>2 8 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 10 -1.0</_><_>2 4 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 10 15 3 -1.0</_><_>1 11 15 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 10 2 4 -1.0</_><_>9 10 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 8 -1.0</_><_>15 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 9 8 -1.0</_><_>3 5 9 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 3 9 -1.0</_><_>7 7 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 3 3 -1.0</_><_>7 8 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 6 6 -1.0</_><_>2 6 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 3 2 -1.0</_><_>5 6 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 2 4 -1.0</_><_>12 0 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 1 12 -1.0</_><_>14 4 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 10 15 3 -1.0</_><_>1 11 15 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 3 6 -1.0</_><_>14 2 1 2 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>13 6 3 3 -1.0</_><_>13 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 10 3 -1.0</_><_>5 6 10 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 7 3 -1.0</_><_>4 6 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 4 8 -1.0</_><_>11 1 2 4 2.0</_><_>13 5 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 2 3 6 -1.0</_><_>8 2 1 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 10 -1.0</_><_>0 4 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 10 2 -1.0</_><_>1 8 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 10 9 -1.0</_><_>2 5 5 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 4 1 -1.0</_><_>6 5 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 9 8 3 -1.0</_><_>5 9 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 6 3 -1.0</_><_>10 8 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 3 11 -1.0</_><_>4 4 1 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 2 3 -1.0</_><_>0 2 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 10 6 -1.0</_><_>6 6 5 3 2.0</_><_>11 9 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 8 1 2 -1.0</_><_>15 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 1 2 -1.0</_><_>10 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 1 6 9 -1.0</_><_>8 4 6 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 1 2 -1.0</_><_>14 0 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 8 6 -1.0</_><_>3 2 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 12 4 -1.0</_><_>3 8 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 14 10 2 -1.0</_><_>3 14 5 1 2.0</_><_>8 15 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 5 1 9 -1.0</_><_>15 8 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 2 3 -1.0</_><_>0 2 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 6 6 -1.0</_><_>5 8 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 5 2 -1.0</_><_>6 7 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 5 4 6 -1.0</_><_>8 5 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 4 9 -1.0</_><_>0 8 4 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 9 15 -1.0</_><_>1 6 9 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 6 2 -1.0</_><_>3 7 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 8 -1.0</_><_>14 1 1 4 2.0</_><_>15 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 6 6 -1.0</_><_>2 3 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 6 3 -1.0</_><_>6 7 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 2 5 -1.0</_><_>13 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 2 4 -1.0</_><_>4 4 1 2 2.0</_><_>5 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 2 10 -1.0</_><_>9 6 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 2 1 -1.0</_><_>7 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 3 3 -1.0</_><_>10 7 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 4 3 -1.0</_><_>9 8 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 6 -1.0</_><_>0 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 12 3 -1.0</_><_>3 8 12 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 6 3 6 -1.0</_><_>13 8 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 10 4 -1.0</_><_>6 7 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 9 6 -1.0</_><_>8 9 3 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 12 6 -1.0</_><_>2 6 6 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 1 6 -1.0</_><_>0 10 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 9 1 4 -1.0</_><_>0 9 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 3 6 -1.0</_><_>3 11 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 2 9 -1.0</_><_>11 1 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 3 6 3 -1.0</_><_>7 3 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 15 -1.0</_><_>12 6 2 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 2 12 8 -1.0</_><_>4 2 6 4 2.0</_><_>10 6 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 1 9 -1.0</_><_>0 3 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 3 1 -1.0</_><_>7 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 2 4 -1.0</_><_>1 1 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 10 10 -1.0</_><_>3 4 10 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 4 1 -1.0</_><_>9 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 4 -1.0</_><_>14 5 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 9 6 -1.0</_><_>4 10 9 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 7 3 -1.0</_><_>4 10 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 6 -1.0</_><_>2 4 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 8 1 6 -1.0</_><_>15 10 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 1 15 -1.0</_><_>3 5 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 9 3 -1.0</_><_>6 8 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 3 8 -1.0</_><_>0 0 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 2 9 -1.0</_><_>1 8 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 13 4 2 -1.0</_><_>12 13 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 6 1 4 -1.0</_><_>15 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 6 3 3 -1.0</_><_>13 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 10 4 -1.0</_><_>2 7 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 3 12 -1.0</_><_>1 2 1 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 8 1 6 -1.0</_><_>15 10 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 12 8 -1.0</_><_>2 8 12 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 4 12 -1.0</_><_>3 8 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 9 8 -1.0</_><_>7 8 9 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 4 4 -1.0</_><_>7 8 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 8 6 -1.0</_><_>5 9 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 3 3 -1.0</_><_>5 7 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 4 6 -1.0</_><_>2 4 2 3 2.0</_><_>4 7 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 12 8 4 -1.0</_><_>6 12 8 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 2 2 -1.0</_><_>4 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 1 12 -1.0</_><_>2 5 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 4 2 6 -1.0</_><_>12 4 1 3 2.0</_><_>13 7 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 15 3 -1.0</_><_>1 1 15 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 10 6 -1.0</_><_>3 7 5 3 2.0</_><_>8 10 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 6 6 -1.0</_><_>9 10 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 4 2 12 -1.0</_><_>11 4 1 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 2 1 -1.0</_><_>5 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 9 9 -1.0</_><_>3 2 3 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 8 -1.0</_><_>2 4 2 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 6 1 -1.0</_><_>5 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 3 4 -1.0</_><_>8 7 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 2 -1.0</_><_>14 2 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 11 -1.0</_><_>12 1 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 12 4 -1.0</_><_>7 8 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 6 8 -1.0</_><_>1 1 3 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 12 3 -1.0</_><_>3 8 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 8 6 -1.0</_><_>5 8 8 2 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>12 6 4 2 -1.0</_><_>12 6 2 1 2.0</_><_>14 7 2 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 1 9 -1.0</_><_>0 3 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 15 12 -1.0</_><_>6 6 5 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 2 1 -1.0</_><_>5 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 3 3 -1.0</_><_>5 9 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 9 3 -1.0</_><_>4 9 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 8 1 6 -1.0</_><_>15 10 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 4 8 -1.0</_><_>6 4 2 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 9 1 4 -1.0</_><_>15 9 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 2 9 4 -1.0</_><_>6 2 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 1 6 -1.0</_><_>4 6 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 8 15 -1.0</_><_>5 1 4 15 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 6 2 -1.0</_><_>3 7 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 13 8 2 -1.0</_><_>0 13 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 8 10 -1.0</_><_>2 5 4 5 2.0</_><_>6 10 4 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 0 1 15 -1.0</_><_>4 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 9 3 -1.0</_><_>4 9 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 3 8 -1.0</_><_>0 0 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 2 2 -1.0</_><_>2 2 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 12 2 -1.0</_><_>5 8 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 1 9 -1.0</_><_>0 3 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 10 4 -1.0</_><_>2 7 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 6 1 -1.0</_><_>5 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 9 2 6 -1.0</_><_>10 11 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 2 4 -1.0</_><_>4 4 1 2 2.0</_><_>5 6 1 2 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>3 6 3 8 -1.0</_><_>4 6 1 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 1 6 -1.0</_><_>0 10 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 1 4 -1.0</_><_>2 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 6 3 -1.0</_><_>10 1 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 12 9 1 -1.0</_><_>5 12 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 10 6 -1.0</_><_>3 7 5 3 2.0</_><_>8 10 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 4 2 3 -1.0</_><_>13 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 5 7 6 -1.0</_><_>9 5 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 6 3 -1.0</_><_>10 1 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 2 1 -1.0</_><_>5 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 4 9 11 -1.0</_><_>8 4 3 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 6 1 4 -1.0</_><_>15 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 2 7 -1.0</_><_>14 5 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 6 11 -1.0</_><_>12 1 2 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 6 3 -1.0</_><_>7 9 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 3 2 6 -1.0</_><_>8 3 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 9 5 -1.0</_><_>8 1 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 13 12 -1.0</_><_>3 2 13 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 6 -1.0</_><_>0 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 9 15 -1.0</_><_>1 6 9 5 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>3 4 9 9 -1.0</_><_>6 7 3 3 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 5 2 5 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>4 1 9 12 -1.0</_><_>7 5 3 4 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>14 4 2 7 -1.0</_><_>14 4 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 2 10 -1.0</_><_>5 1 1 5 2.0</_><_>6 6 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 1 6 -1.0</_><_>12 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 2 3 -1.0</_><_>9 8 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 5 3 -1.0</_><_>11 6 5 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>1 0 2 10 -1.0</_><_>1 0 1 5 2.0</_><_>2 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 1 12 -1.0</_><_>0 5 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 11 6 -1.0</_><_>1 10 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 2 3 -1.0</_><_>11 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 1 4 -1.0</_><_>0 8 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 12 12 -1.0</_><_>7 7 4 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 6 1 -1.0</_><_>7 5 2 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>4 7 2 2 -1.0</_><_>4 7 1 2 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>4 8 1 2 -1.0</_><_>4 8 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 1 12 -1.0</_><_>0 5 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 1 2 -1.0</_><_>6 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 3 4 -1.0</_><_>7 7 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 14 8 -1.0</_><_>2 8 14 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 3 15 -1.0</_><_>13 5 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 3 15 -1.0</_><_>13 5 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 10 8 -1.0</_><_>1 5 5 4 2.0</_><_>6 9 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 8 3 -1.0</_><_>4 8 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 9 6 1 -1.0</_><_>9 9 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 3 2 6 -1.0</_><_>13 5 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 7 3 3 -1.0</_><_>12 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 8 4 -1.0</_><_>3 5 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 7 3 -1.0</_><_>6 6 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 6 6 -1.0</_><_>8 7 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 3 15 -1.0</_><_>11 6 1 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 8 3 -1.0</_><_>5 8 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 9 6 2 -1.0</_><_>1 9 3 1 2.0</_><_>4 10 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 1 3 -1.0</_><_>6 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 10 -1.0</_><_>0 4 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 3 12 -1.0</_><_>2 7 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 4 2 -1.0</_><_>10 6 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 7 3 -1.0</_><_>3 7 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 4 6 -1.0</_><_>6 9 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 6 3 -1.0</_><_>2 9 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 3 13 -1.0</_><_>1 2 1 13 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 12 14 2 -1.0</_><_>0 12 7 1 2.0</_><_>7 13 7 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 9 -1.0</_><_>2 5 2 9 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>7 8 2 1 -1.0</_><_>7 8 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 2 9 -1.0</_><_>2 8 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 2 2 -1.0</_><_>11 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 15 13 -1.0</_><_>5 0 5 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 12 8 1 -1.0</_><_>0 12 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 2 1 -1.0</_><_>5 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 6 6 -1.0</_><_>4 1 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 8 3 -1.0</_><_>4 8 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 12 7 -1.0</_><_>4 4 4 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 3 -1.0</_><_>7 7 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 6 2 -1.0</_><_>5 7 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 3 5 -1.0</_><_>7 2 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 2 3 -1.0</_><_>10 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 4 5 -1.0</_><_>10 6 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 10 -1.0</_><_>15 4 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 3 2 7 -1.0</_><_>11 3 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 3 8 -1.0</_><_>3 8 1 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 11 2 3 -1.0</_><_>6 11 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 10 8 -1.0</_><_>5 5 5 4 2.0</_><_>10 9 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 3 6 -1.0</_><_>7 6 3 2 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>11 8 2 2 -1.0</_><_>11 8 2 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>12 7 3 3 -1.0</_><_>12 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 3 5 12 -1.0</_><_>11 7 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 10 -1.0</_><_>0 4 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 2 1 -1.0</_><_>7 8 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 2 9 -1.0</_><_>13 0 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 14 8 -1.0</_><_>2 8 14 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 2 3 -1.0</_><_>7 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 10 3 -1.0</_><_>6 7 10 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 12 6 -1.0</_><_>0 6 6 3 2.0</_><_>6 9 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 9 1 6 -1.0</_><_>8 9 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 9 3 -1.0</_><_>10 7 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 8 3 -1.0</_><_>5 8 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 5 5 3 -1.0</_><_>11 6 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 1 4 -1.0</_><_>0 8 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 4 6 -1.0</_><_>6 9 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 0 1 3 -1.0</_><_>15 1 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 10 4 -1.0</_><_>3 7 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 7 3 -1.0</_><_>3 7 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 1 9 6 -1.0</_><_>7 1 3 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 4 -1.0</_><_>14 2 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 8 3 -1.0</_><_>4 8 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 10 2 2 -1.0</_><_>14 10 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 10 3 5 -1.0</_><_>5 10 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 3 3 -1.0</_><_>0 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 12 4 2 -1.0</_><_>1 12 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 10 6 1 -1.0</_><_>2 10 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 4 3 -1.0</_><_>3 1 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 10 10 -1.0</_><_>3 4 5 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 16 16 -1.0</_><_>0 0 16 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 14 16 2 -1.0</_><_>0 14 16 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 0 1 3 -1.0</_><_>15 1 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 6 1 -1.0</_><_>7 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 1 2 12 -1.0</_><_>13 1 1 6 2.0</_><_>14 7 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 10 -1.0</_><_>15 4 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 3 12 -1.0</_><_>13 4 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 9 2 -1.0</_><_>3 4 9 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 14 2 2 -1.0</_><_>14 14 1 1 2.0</_><_>15 15 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 0 6 4 -1.0</_><_>8 0 6 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 4 5 -1.0</_><_>10 6 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 4 8 -1.0</_><_>10 4 2 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 3 14 -1.0</_><_>1 0 1 14 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 3 12 -1.0</_><_>2 7 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 6 9 -1.0</_><_>2 5 2 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 4 11 -1.0</_><_>0 4 2 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 9 9 -1.0</_><_>4 8 3 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 2 2 -1.0</_><_>10 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 2 6 5 -1.0</_><_>5 2 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 2 3 -1.0</_><_>9 8 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 9 3 6 -1.0</_><_>10 9 1 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 10 12 -1.0</_><_>0 4 5 6 2.0</_><_>5 10 5 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 2 1 -1.0</_><_>5 1 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 1 9 -1.0</_><_>0 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 1 6 -1.0</_><_>0 3 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 2 2 -1.0</_><_>4 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 2 7 -1.0</_><_>6 2 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 13 4 1 -1.0</_><_>2 13 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 13 6 1 -1.0</_><_>7 13 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 1 1 2.0</_><_>5 9 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 6 13 -1.0</_><_>12 0 2 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 6 3 -1.0</_><_>12 3 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 3 7 -1.0</_><_>14 0 1 7 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>9 4 7 8 -1.0</_><_>9 4 7 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 3 3 -1.0</_><_>0 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 15 12 -1.0</_><_>0 6 15 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 9 4 -1.0</_><_>7 7 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 2 10 -1.0</_><_>0 5 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 4 3 -1.0</_><_>6 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 4 2 7 -1.0</_><_>14 4 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 3 1 -1.0</_><_>6 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 3 7 -1.0</_><_>2 3 1 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 9 3 -1.0</_><_>7 8 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 9 6 -1.0</_><_>3 10 9 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 6 10 -1.0</_><_>12 5 2 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 3 2 -1.0</_><_>3 6 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 8 6 -1.0</_><_>5 9 8 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 0 1 15 -1.0</_><_>15 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 0 1 15 -1.0</_><_>15 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 6 1 -1.0</_><_>5 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 9 5 6 -1.0</_><_>7 11 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 12 10 -1.0</_><_>2 1 6 5 2.0</_><_>8 6 6 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 4 15 -1.0</_><_>0 5 4 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 12 10 -1.0</_><_>4 3 4 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 1 4 -1.0</_><_>13 0 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 1 2 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 6 8 -1.0</_><_>0 4 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 12 10 -1.0</_><_>1 4 6 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 6 3 -1.0</_><_>7 6 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 1 2 -1.0</_><_>3 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 9 12 6 -1.0</_><_>1 11 12 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 3 -1.0</_><_>7 8 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 4 6 -1.0</_><_>6 9 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 12 7 -1.0</_><_>2 8 6 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 11 4 4 -1.0</_><_>7 11 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 6 9 -1.0</_><_>2 1 2 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 1 2 -1.0</_><_>3 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 9 2 -1.0</_><_>4 6 9 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 4 3 12 -1.0</_><_>13 8 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 15 7 -1.0</_><_>5 7 5 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 14 1 2 -1.0</_><_>4 14 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 2 1 -1.0</_><_>9 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 10 8 -1.0</_><_>5 6 10 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 10 5 6 -1.0</_><_>6 12 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 1 6 -1.0</_><_>2 4 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 12 -1.0</_><_>0 0 1 6 2.0</_><_>1 6 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 13 4 1 -1.0</_><_>2 13 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 2 9 -1.0</_><_>13 0 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 1 4 -1.0</_><_>13 1 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 3 2 -1.0</_><_>0 2 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 10 1 3 -1.0</_><_>15 11 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 2 4 -1.0</_><_>9 9 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 9 3 -1.0</_><_>10 7 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 1 9 -1.0</_><_>0 6 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 14 4 2 -1.0</_><_>4 14 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 8 5 -1.0</_><_>1 5 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 9 6 -1.0</_><_>7 1 3 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 9 3 -1.0</_><_>3 1 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 2 1 -1.0</_><_>4 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 11 16 2 -1.0</_><_>0 11 8 1 2.0</_><_>8 12 8 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 3 12 -1.0</_><_>13 4 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 7 3 -1.0</_><_>6 6 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 1 9 -1.0</_><_>2 7 1 3 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 7 15 3 -1.0</_><_>5 7 5 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 6 8 -1.0</_><_>2 4 2 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 8 -1.0</_><_>0 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 3 6 -1.0</_><_>14 2 1 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 2 4 9 -1.0</_><_>12 5 4 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 4 3 -1.0</_><_>12 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 2 3 -1.0</_><_>12 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 6 3 -1.0</_><_>10 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 1 2 -1.0</_><_>10 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 2 1 6 -1.0</_><_>15 2 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 3 -1.0</_><_>7 8 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 1 2 -1.0</_><_>1 2 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 12 10 -1.0</_><_>0 2 12 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 12 6 -1.0</_><_>2 4 6 3 2.0</_><_>8 7 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 3 2 12 -1.0</_><_>11 3 1 12 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 3 15 -1.0</_><_>4 6 1 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 13 3 3 -1.0</_><_>4 14 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 6 6 -1.0</_><_>5 9 2 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 2 6 -1.0</_><_>5 9 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 15 8 -1.0</_><_>1 8 15 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 1 9 -1.0</_><_>0 4 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 15 12 -1.0</_><_>0 6 15 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 9 -1.0</_><_>14 1 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 6 -1.0</_><_>2 5 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 3 9 12 -1.0</_><_>7 7 3 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 6 1 -1.0</_><_>5 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 4 3 -1.0</_><_>6 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 6 3 -1.0</_><_>7 6 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 10 -1.0</_><_>12 5 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 4 12 -1.0</_><_>2 4 2 6 2.0</_><_>4 10 2 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 9 3 -1.0</_><_>7 8 3 1 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>6 8 4 6 -1.0</_><_>6 10 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 4 2 -1.0</_><_>8 7 2 1 2.0</_><_>10 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 3 1 -1.0</_><_>6 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 15 7 -1.0</_><_>5 7 5 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 8 -1.0</_><_>0 2 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 0 1 15 -1.0</_><_>15 5 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 2 10 -1.0</_><_>14 0 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 11 5 4 -1.0</_><_>5 11 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 7 -1.0</_><_>3 6 5 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 7 -1.0</_><_>3 6 5 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 1 1 2 -1.0</_><_>6 1 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 1 2 -1.0</_><_>3 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 7 6 -1.0</_><_>4 9 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 5 6 -1.0</_><_>6 6 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 3 3 -1.0</_><_>7 8 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 8 4 -1.0</_><_>3 9 8 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 12 6 4 -1.0</_><_>2 12 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 6 3 -1.0</_><_>9 6 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 1 8 -1.0</_><_>5 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 1 8 -1.0</_><_>0 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 0 2 15 -1.0</_><_>11 5 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 10 6 2 -1.0</_><_>11 10 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 12 10 -1.0</_><_>4 3 4 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 11 6 4 -1.0</_><_>7 11 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 3 3 -1.0</_><_>2 7 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 3 4 -1.0</_><_>0 7 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 4 3 12 -1.0</_><_>13 8 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 3 -1.0</_><_>0 3 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 15 4 1 -1.0</_><_>12 15 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 7 3 3 -1.0</_><_>13 7 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 3 1 -1.0</_><_>10 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 2 4 -1.0</_><_>10 7 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 2 1 -1.0</_><_>9 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 8 2 -1.0</_><_>1 8 8 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 9 10 6 -1.0</_><_>2 9 10 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 3 4 -1.0</_><_>8 8 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 10 8 -1.0</_><_>2 7 10 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 12 7 3 -1.0</_><_>2 13 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 3 10 -1.0</_><_>10 1 3 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 6 3 -1.0</_><_>10 8 6 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 6 10 6 -1.0</_><_>2 6 5 3 2.0</_><_>7 9 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 0 6 10 -1.0</_><_>4 0 3 5 2.0</_><_>7 5 3 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 6 12 -1.0</_><_>10 7 6 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 8 10 -1.0</_><_>7 5 4 5 2.0</_><_>11 10 4 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 9 3 -1.0</_><_>6 4 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 6 1 -1.0</_><_>2 5 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 12 5 4 -1.0</_><_>6 12 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 10 10 -1.0</_><_>0 0 5 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 2 3 6 -1.0</_><_>8 2 1 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 3 9 -1.0</_><_>7 7 1 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 4 2 5 -1.0</_><_>13 4 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 8 4 -1.0</_><_>5 5 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 9 9 -1.0</_><_>5 5 3 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 9 2 3 -1.0</_><_>9 9 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 2 3 -1.0</_><_>0 2 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 9 2 3 -1.0</_><_>14 10 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 9 10 -1.0</_><_>9 2 3 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 3 1 -1.0</_><_>10 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 6 6 -1.0</_><_>5 9 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 11 3 -1.0</_><_>3 8 11 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 13 6 -1.0</_><_>3 10 13 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 8 8 -1.0</_><_>6 6 8 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 0 1 15 -1.0</_><_>15 5 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 6 3 -1.0</_><_>9 6 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 4 3 -1.0</_><_>6 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 11 12 5 -1.0</_><_>3 11 6 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 9 12 -1.0</_><_>0 7 9 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 5 7 8 -1.0</_><_>9 5 7 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 4 3 -1.0</_><_>12 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 4 3 -1.0</_><_>12 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 2 14 -1.0</_><_>1 2 1 14 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 4 10 -1.0</_><_>1 3 2 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 0 6 2 -1.0</_><_>9 0 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 3 12 -1.0</_><_>11 5 1 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 3 4 -1.0</_><_>14 5 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 3 6 -1.0</_><_>3 7 3 3 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>9 12 3 4 -1.0</_><_>10 12 1 4 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>10 3 6 3 -1.0</_><_>12 3 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 10 1 3 -1.0</_><_>1 11 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 3 12 7 -1.0</_><_>8 3 4 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 2 1 2 -1.0</_><_>4 2 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 1 2 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 1 2 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 9 -1.0</_><_>12 1 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 1 2 -1.0</_><_>13 0 1 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>1 4 15 9 -1.0</_><_>6 7 5 3 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>14 3 2 6 -1.0</_><_>14 3 1 6 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 10 -1.0</_><_>0 4 1 10 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 1 1 12 -1.0</_><_>2 5 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 9 2 -1.0</_><_>7 7 3 2 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>13 0 2 10 -1.0</_><_>13 0 1 5 2.0</_><_>14 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 7 3 -1.0</_><_>6 7 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 4 6 -1.0</_><_>7 10 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 9 -1.0</_><_>2 3 2 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 3 2 -1.0</_><_>10 6 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 10 10 4 -1.0</_><_>4 10 10 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 1 1 15 -1.0</_><_>15 6 1 5 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 8 12 1 -1.0</_><_>6 8 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 3 15 -1.0</_><_>11 6 1 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 3 3 -1.0</_><_>7 7 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 6 -1.0</_><_>0 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 6 3 -1.0</_><_>0 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 6 3 -1.0</_><_>0 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 6 -1.0</_><_>0 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 9 6 2 -1.0</_><_>1 9 3 1 2.0</_><_>4 10 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 6 -1.0</_><_>2 5 2 6 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 5 12 3 -1.0</_><_>6 6 4 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 2 9 10 -1.0</_><_>7 2 3 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 4 4 -1.0</_><_>12 6 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 4 4 7 -1.0</_><_>11 4 2 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 13 14 3 -1.0</_><_>2 14 14 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 9 6 -1.0</_><_>3 2 9 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 4 2 -1.0</_><_>2 5 2 1 2.0</_><_>4 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 3 12 -1.0</_><_>1 5 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 10 10 -1.0</_><_>3 1 5 5 2.0</_><_>8 6 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 0 12 12 -1.0</_><_>4 0 6 6 2.0</_><_>10 6 6 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 3 4 -1.0</_><_>3 0 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 12 4 -1.0</_><_>8 5 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 3 3 11 -1.0</_><_>13 3 1 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 9 13 -1.0</_><_>4 2 3 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 6 3 -1.0</_><_>4 4 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 4 6 -1.0</_><_>1 4 2 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 4 2 10 -1.0</_><_>14 4 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 9 2 2 -1.0</_><_>10 9 1 1 2.0</_><_>11 10 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 12 12 3 -1.0</_><_>3 12 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 8 2 -1.0</_><_>3 9 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 10 4 6 -1.0</_><_>5 12 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 9 6 -1.0</_><_>6 11 3 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 10 5 -1.0</_><_>5 6 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 5 3 -1.0</_><_>3 9 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 3 6 -1.0</_><_>10 8 1 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 0 5 3 -1.0</_><_>9 1 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 2 4 -1.0</_><_>7 8 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 15 15 -1.0</_><_>5 5 5 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 0 6 6 -1.0</_><_>7 0 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 5 9 -1.0</_><_>0 6 5 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 5 9 -1.0</_><_>0 6 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 4 2 -1.0</_><_>10 7 2 2 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>5 4 6 12 -1.0</_><_>7 8 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 11 6 -1.0</_><_>1 8 11 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 15 8 -1.0</_><_>1 6 15 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 9 6 -1.0</_><_>6 8 9 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 1 1 15 -1.0</_><_>15 6 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 8 4 -1.0</_><_>5 7 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 6 -1.0</_><_>0 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 3 3 -1.0</_><_>7 7 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 6 3 -1.0</_><_>0 8 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 16 -1.0</_><_>0 0 1 16 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 6 3 -1.0</_><_>4 9 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 13 14 3 -1.0</_><_>2 14 14 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 9 4 -1.0</_><_>3 8 9 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 4 3 -1.0</_><_>7 8 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 14 13 2 -1.0</_><_>0 14 13 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 3 6 -1.0</_><_>13 5 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 3 3 -1.0</_><_>11 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 2 6 14 -1.0</_><_>12 2 2 14 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 1 3 -1.0</_><_>11 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 11 9 -1.0</_><_>3 4 11 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 6 -1.0</_><_>0 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 1 2 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 12 3 -1.0</_><_>4 6 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 10 10 -1.0</_><_>2 6 10 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 9 11 6 -1.0</_><_>2 11 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 16 3 -1.0</_><_>0 9 16 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 10 12 6 -1.0</_><_>3 10 12 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 8 4 -1.0</_><_>3 8 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 12 4 -1.0</_><_>8 5 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 0 3 9 -1.0</_><_>9 0 1 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 0 3 3 -1.0</_><_>11 1 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 2 3 -1.0</_><_>4 4 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 2 3 -1.0</_><_>4 4 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 10 -1.0</_><_>0 5 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 10 -1.0</_><_>14 1 1 5 2.0</_><_>15 6 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 12 5 -1.0</_><_>6 1 4 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 3 3 -1.0</_><_>8 5 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 3 6 12 -1.0</_><_>11 7 2 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 10 5 2 -1.0</_><_>7 10 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 8 -1.0</_><_>15 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 3 9 -1.0</_><_>7 8 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 10 4 -1.0</_><_>0 6 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 9 3 6 -1.0</_><_>14 11 1 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 9 -1.0</_><_>14 2 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 3 15 -1.0</_><_>4 5 1 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 6 8 -1.0</_><_>5 5 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 15 4 -1.0</_><_>6 6 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 12 8 -1.0</_><_>0 6 12 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 3 6 -1.0</_><_>14 7 1 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 12 -1.0</_><_>14 6 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 13 6 -1.0</_><_>1 8 13 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 5 4 -1.0</_><_>5 8 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 10 3 2 -1.0</_><_>6 10 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 11 2 2 -1.0</_><_>14 11 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 10 6 -1.0</_><_>1 7 10 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 11 2 2 -1.0</_><_>4 11 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 2 2 -1.0</_><_>4 9 1 1 2.0</_><_>5 10 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 10 2 4 -1.0</_><_>4 10 1 2 2.0</_><_>5 12 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 12 8 -1.0</_><_>3 3 6 4 2.0</_><_>9 7 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 3 4 -1.0</_><_>3 0 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 13 3 3 -1.0</_><_>7 13 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 4 4 9 -1.0</_><_>12 7 4 3 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>5 7 4 2 -1.0</_><_>5 7 4 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>6 6 3 3 -1.0</_><_>7 7 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 7 8 -1.0</_><_>3 7 7 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 10 10 2 -1.0</_><_>2 10 10 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 12 1 -1.0</_><_>0 0 6 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 6 1 -1.0</_><_>2 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 2 2 -1.0</_><_>2 3 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 4 11 -1.0</_><_>0 3 2 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 2 6 -1.0</_><_>1 4 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 3 3 -1.0</_><_>11 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 3 3 -1.0</_><_>11 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 6 6 -1.0</_><_>2 5 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 2 4 -1.0</_><_>3 6 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 2 1 9 -1.0</_><_>5 5 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 3 3 -1.0</_><_>8 5 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 14 15 -1.0</_><_>2 0 7 15 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 14 7 -1.0</_><_>2 6 7 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 15 8 -1.0</_><_>6 2 5 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 2 8 -1.0</_><_>5 1 1 4 2.0</_><_>6 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 8 -1.0</_><_>15 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 12 1 -1.0</_><_>3 5 6 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 2 10 -1.0</_><_>14 1 1 5 2.0</_><_>15 6 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 3 9 -1.0</_><_>7 8 1 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 11 6 -1.0</_><_>1 8 11 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 15 12 -1.0</_><_>6 6 5 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 1 4 -1.0</_><_>3 0 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 6 3 -1.0</_><_>12 6 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 3 3 4 -1.0</_><_>10 3 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 14 1 2 -1.0</_><_>4 14 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 10 4 6 -1.0</_><_>5 12 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 1 2 -1.0</_><_>14 0 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 3 7 -1.0</_><_>3 1 1 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 2 6 12 -1.0</_><_>7 6 2 4 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 5 2 5 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>8 7 4 3 -1.0</_><_>8 7 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 6 7 -1.0</_><_>12 3 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 3 4 13 -1.0</_><_>12 3 2 13 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>6 6 4 3 -1.0</_><_>6 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 2 8 -1.0</_><_>7 8 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 6 2 4 -1.0</_><_>14 6 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 1 12 -1.0</_><_>0 4 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 5 12 -1.0</_><_>0 6 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 2 1 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 5 8 -1.0</_><_>6 8 5 4 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>1 3 2 11 -1.0</_><_>1 3 1 11 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>4 7 10 4 -1.0</_><_>4 7 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 1 6 -1.0</_><_>0 5 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 4 3 -1.0</_><_>0 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 2 1 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 2 3 -1.0</_><_>5 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 15 1 -1.0</_><_>5 6 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 1 3 12 -1.0</_><_>13 5 1 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 2 2 -1.0</_><_>2 6 2 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>6 7 3 3 -1.0</_><_>6 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 4 9 4 -1.0</_><_>5 4 9 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 6 4 -1.0</_><_>1 5 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 3 1 -1.0</_><_>6 9 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 2 8 -1.0</_><_>7 8 2 4 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>3 6 9 1 -1.0</_><_>6 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 3 2 -1.0</_><_>7 9 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 12 6 -1.0</_><_>3 6 6 3 2.0</_><_>9 9 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 2 8 -1.0</_><_>7 8 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 3 4 -1.0</_><_>4 9 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 3 12 -1.0</_><_>7 4 3 6 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 6 9 3 -1.0</_><_>5 7 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 11 6 -1.0</_><_>4 9 11 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 15 3 -1.0</_><_>5 8 5 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 12 6 3 -1.0</_><_>0 12 3 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 7 3 -1.0</_><_>5 6 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 3 4 -1.0</_><_>8 8 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 8 6 -1.0</_><_>4 8 4 3 2.0</_><_>8 11 4 3 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 3 1 9 -1.0</_><_>0 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 3 9 -1.0</_><_>7 7 1 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 2 4 -1.0</_><_>7 5 1 2 2.0</_><_>8 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 8 1 6 -1.0</_><_>15 8 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 10 2 2 -1.0</_><_>5 10 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 4 -1.0</_><_>6 7 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 4 10 -1.0</_><_>4 5 4 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 6 3 -1.0</_><_>7 7 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 1 15 -1.0</_><_>13 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 2 3 -1.0</_><_>10 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 6 6 -1.0</_><_>4 8 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 2 3 -1.0</_><_>1 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 1 9 -1.0</_><_>3 10 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 10 3 -1.0</_><_>3 6 10 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 3 1 9 -1.0</_><_>0 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 10 9 -1.0</_><_>3 3 5 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 10 9 -1.0</_><_>3 3 5 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 9 3 -1.0</_><_>6 3 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 0 10 14 -1.0</_><_>5 0 10 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 15 5 -1.0</_><_>5 5 5 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 6 12 -1.0</_><_>10 4 6 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 10 1 6 -1.0</_><_>0 12 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 3 3 12 -1.0</_><_>13 7 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 12 3 2 -1.0</_><_>3 12 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 1 6 6 -1.0</_><_>9 1 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 3 1 -1.0</_><_>8 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 1 9 8 -1.0</_><_>7 1 3 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 3 1 -1.0</_><_>9 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 2 1 -1.0</_><_>8 8 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 8 5 -1.0</_><_>3 5 4 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 11 2 3 -1.0</_><_>13 11 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 10 4 1 -1.0</_><_>10 10 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 5 3 -1.0</_><_>9 9 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 14 11 2 -1.0</_><_>1 14 11 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 5 4 -1.0</_><_>1 0 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 6 4 -1.0</_><_>5 3 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 10 14 -1.0</_><_>0 2 5 7 2.0</_><_>5 9 5 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 12 3 4 -1.0</_><_>5 12 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 8 13 -1.0</_><_>0 2 4 13 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 9 2 4 -1.0</_><_>8 9 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 7 4 -1.0</_><_>4 9 7 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 0 7 2 -1.0</_><_>7 0 7 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 11 6 -1.0</_><_>2 11 11 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 6 -1.0</_><_>0 6 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 7 6 -1.0</_><_>0 6 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 11 9 3 -1.0</_><_>10 11 3 3 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 3 1 6 -1.0</_><_>0 5 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 2 4 -1.0</_><_>2 3 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 2 8 13 -1.0</_><_>5 2 4 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 2 3 -1.0</_><_>1 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 12 3 -1.0</_><_>0 6 12 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 2 3 -1.0</_><_>1 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 5 -1.0</_><_>2 7 6 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 10 8 -1.0</_><_>4 5 5 4 2.0</_><_>9 9 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 8 1 6 -1.0</_><_>15 8 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 10 4 6 -1.0</_><_>6 12 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 2 3 -1.0</_><_>10 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 15 5 -1.0</_><_>6 4 5 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 4 2 3 -1.0</_><_>9 4 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 4 1 6 -1.0</_><_>13 6 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 9 11 6 -1.0</_><_>2 11 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 4 3 -1.0</_><_>11 2 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 9 5 -1.0</_><_>6 3 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 3 4 -1.0</_><_>6 7 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 2 10 -1.0</_><_>7 4 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 11 2 -1.0</_><_>1 8 11 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 12 -1.0</_><_>2 2 2 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 7 -1.0</_><_>12 3 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 1 6 6 -1.0</_><_>9 1 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 3 3 -1.0</_><_>3 2 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 1 6 -1.0</_><_>2 0 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 9 2 2 -1.0</_><_>10 9 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 2 8 -1.0</_><_>7 8 2 4 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>6 8 2 4 -1.0</_><_>6 8 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 5 8 -1.0</_><_>6 5 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 12 3 4 -1.0</_><_>10 12 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 13 10 3 -1.0</_><_>1 13 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 14 5 2 -1.0</_><_>0 14 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 13 8 3 -1.0</_><_>3 13 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 2 3 -1.0</_><_>4 9 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 1 6 -1.0</_><_>0 5 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 4 4 -1.0</_><_>11 5 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 3 4 -1.0</_><_>8 7 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 2 4 -1.0</_><_>7 5 1 2 2.0</_><_>8 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 3 2 -1.0</_><_>7 9 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 12 8 -1.0</_><_>7 7 4 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 8 5 -1.0</_><_>3 5 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 14 13 -1.0</_><_>0 0 7 13 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>1 11 14 2 -1.0</_><_>1 11 7 1 2.0</_><_>8 12 7 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 15 4 -1.0</_><_>6 7 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 6 15 -1.0</_><_>0 5 6 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 2 10 -1.0</_><_>1 0 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 3 1 -1.0</_><_>9 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 12 3 4 -1.0</_><_>5 12 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 1 9 -1.0</_><_>3 10 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 10 1 4 -1.0</_><_>0 10 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 9 7 -1.0</_><_>3 5 3 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 10 3 3 -1.0</_><_>11 11 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 2 2 13 -1.0</_><_>11 2 1 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 4 8 -1.0</_><_>10 0 2 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 4 3 -1.0</_><_>6 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 4 3 6 -1.0</_><_>12 4 1 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 15 6 -1.0</_><_>5 5 5 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 10 6 1 -1.0</_><_>2 10 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 9 3 -1.0</_><_>5 4 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 6 9 -1.0</_><_>2 3 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 7 2 -1.0</_><_>1 1 7 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 1 -1.0</_><_>12 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 5 15 -1.0</_><_>5 6 5 5 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>5 6 6 3 -1.0</_><_>7 7 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 4 2 9 -1.0</_><_>14 4 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 8 -1.0</_><_>2 3 2 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 3 3 -1.0</_><_>8 8 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 5 3 4 -1.0</_><_>10 5 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 3 3 -1.0</_><_>7 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 10 3 6 -1.0</_><_>9 12 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 1 4 -1.0</_><_>0 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 10 3 -1.0</_><_>3 8 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 2 2 -1.0</_><_>11 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 4 4 -1.0</_><_>4 6 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 6 4 -1.0</_><_>7 8 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 1 9 -1.0</_><_>2 3 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 4 8 5 -1.0</_><_>7 4 4 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 12 -1.0</_><_>15 4 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 6 10 -1.0</_><_>6 6 6 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 5 12 -1.0</_><_>2 7 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 1 3 -1.0</_><_>3 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 4 -1.0</_><_>0 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 4 5 -1.0</_><_>1 4 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 10 8 -1.0</_><_>3 5 5 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 0 3 15 -1.0</_><_>13 5 1 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 8 8 -1.0</_><_>1 8 8 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 2 9 6 -1.0</_><_>6 2 3 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 3 2 -1.0</_><_>6 8 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 3 3 -1.0</_><_>7 9 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 7 6 -1.0</_><_>2 10 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 12 3 -1.0</_><_>1 8 12 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 8 2 6 -1.0</_><_>14 10 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 2 2 -1.0</_><_>4 7 1 1 2.0</_><_>5 8 1 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 2 2 7 -1.0</_><_>0 2 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 1 2 -1.0</_><_>4 8 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 1 3 7 -1.0</_><_>5 1 1 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 7 1 3 -1.0</_><_>15 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 2 3 12 -1.0</_><_>8 6 1 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 3 -1.0</_><_>6 8 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 3 2 11 -1.0</_><_>14 3 1 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 2 4 -1.0</_><_>1 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 3 2 -1.0</_><_>5 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 10 3 -1.0</_><_>3 8 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 10 3 -1.0</_><_>3 8 5 3 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>10 3 6 6 -1.0</_><_>12 3 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 10 8 -1.0</_><_>3 5 5 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 8 8 -1.0</_><_>3 3 4 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 8 3 -1.0</_><_>3 6 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 6 8 -1.0</_><_>1 2 3 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 1 3 -1.0</_><_>4 8 1 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 4 1 4 -1.0</_><_>0 4 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 5 6 -1.0</_><_>6 6 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 4 3 -1.0</_><_>10 6 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 12 -1.0</_><_>0 8 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 8 -1.0</_><_>3 6 5 4 2.0</_><_>8 10 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 9 6 6 -1.0</_><_>1 11 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 4 10 -1.0</_><_>0 6 2 5 2.0</_><_>2 11 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 9 1 3 -1.0</_><_>15 10 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 2 3 -1.0</_><_>3 7 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 4 -1.0</_><_>10 5 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 4 -1.0</_><_>0 6 1 2 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>8 9 4 1 -1.0</_><_>8 9 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 2 3 -1.0</_><_>10 9 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 4 3 -1.0</_><_>9 9 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 6 1 -1.0</_><_>8 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 12 3 4 -1.0</_><_>5 12 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 6 1 -1.0</_><_>8 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 10 1 3 -1.0</_><_>11 11 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 10 11 6 -1.0</_><_>2 10 11 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 2 2 -1.0</_><_>2 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 2 2 -1.0</_><_>2 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 13 10 3 -1.0</_><_>5 14 10 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 14 11 2 -1.0</_><_>0 14 11 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 11 4 2 -1.0</_><_>5 11 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 8 10 -1.0</_><_>3 5 4 5 2.0</_><_>7 10 4 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 1 3 9 -1.0</_><_>13 4 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 6 1 2 -1.0</_><_>14 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 3 1 6 -1.0</_><_>14 5 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 7 2 4 -1.0</_><_>14 7 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 10 3 -1.0</_><_>1 1 10 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 6 12 -1.0</_><_>4 5 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 2 4 10 -1.0</_><_>5 2 4 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 3 10 -1.0</_><_>4 6 1 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 6 3 -1.0</_><_>4 6 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 6 3 -1.0</_><_>7 7 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 11 6 -1.0</_><_>3 11 11 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 7 2 -1.0</_><_>2 8 7 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 8 -1.0</_><_>2 3 2 8 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>6 8 4 6 -1.0</_><_>6 10 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 3 3 5 -1.0</_><_>8 3 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 4 4 -1.0</_><_>5 7 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 4 3 -1.0</_><_>9 9 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 9 9 6 -1.0</_><_>5 9 9 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 2 4 12 -1.0</_><_>12 6 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 12 -1.0</_><_>15 4 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 4 3 12 -1.0</_><_>14 4 1 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 5 6 -1.0</_><_>6 6 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 7 4 -1.0</_><_>6 9 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 14 10 -1.0</_><_>1 6 14 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 1 4 -1.0</_><_>0 7 1 2 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>7 1 2 13 -1.0</_><_>7 1 1 13 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 12 2 1 -1.0</_><_>11 12 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 6 4 -1.0</_><_>0 8 6 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 12 2 -1.0</_><_>0 5 6 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 12 4 4 -1.0</_><_>0 12 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 2 2 -1.0</_><_>6 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 1 4 6 -1.0</_><_>4 1 2 3 2.0</_><_>6 4 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 1 3 15 -1.0</_><_>6 6 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 2 8 -1.0</_><_>0 1 1 4 2.0</_><_>1 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 7 -1.0</_><_>14 2 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 6 3 -1.0</_><_>3 7 3 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 3 6 -1.0</_><_>13 6 1 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 2 2 -1.0</_><_>4 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 3 2 -1.0</_><_>9 7 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 3 12 -1.0</_><_>1 5 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 4 6 -1.0</_><_>6 6 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 2 11 -1.0</_><_>1 3 1 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 2 2 -1.0</_><_>12 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 1 2 -1.0</_><_>12 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 5 2 5 -1.0</_><_>11 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 9 1 2 -1.0</_><_>15 9 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 10 14 4 -1.0</_><_>2 10 14 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 10 5 -1.0</_><_>5 6 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 10 6 -1.0</_><_>2 9 10 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 1 4 -1.0</_><_>7 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 1 3 15 -1.0</_><_>6 6 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 15 12 -1.0</_><_>6 7 5 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 15 3 -1.0</_><_>6 7 5 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 0 1 4 -1.0</_><_>9 0 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 10 10 -1.0</_><_>3 5 5 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 6 8 -1.0</_><_>12 5 2 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 12 3 -1.0</_><_>2 8 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 3 1 10 -1.0</_><_>14 3 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 2 8 -1.0</_><_>0 1 1 4 2.0</_><_>1 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 6 9 -1.0</_><_>2 9 2 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 2 8 -1.0</_><_>3 4 1 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 6 1 -1.0</_><_>4 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 2 -1.0</_><_>14 2 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 4 7 -1.0</_><_>1 3 2 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 9 6 -1.0</_><_>5 8 9 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 9 3 -1.0</_><_>3 8 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 10 5 6 -1.0</_><_>5 12 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 4 2 -1.0</_><_>7 6 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 3 2 -1.0</_><_>8 7 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 10 6 -1.0</_><_>0 8 5 3 2.0</_><_>5 11 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 9 3 -1.0</_><_>3 8 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 3 6 -1.0</_><_>0 7 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 9 2 4 -1.0</_><_>0 9 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 2 1 10 -1.0</_><_>4 2 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 6 3 -1.0</_><_>9 9 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 2 5 12 -1.0</_><_>10 6 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 14 6 -1.0</_><_>0 6 7 3 2.0</_><_>7 9 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 1 6 -1.0</_><_>5 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 6 -1.0</_><_>2 3 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 4 12 -1.0</_><_>0 2 2 12 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 2 8 -1.0</_><_>14 1 1 4 2.0</_><_>15 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 6 1 -1.0</_><_>6 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 12 4 2 -1.0</_><_>0 12 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 0 8 6 -1.0</_><_>4 2 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 3 8 4 -1.0</_><_>4 3 8 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 15 3 -1.0</_><_>6 6 5 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 9 8 -1.0</_><_>2 5 9 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 10 2 -1.0</_><_>4 4 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 12 3 3 -1.0</_><_>12 13 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 3 2 -1.0</_><_>11 7 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 5 3 -1.0</_><_>11 8 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 10 15 6 -1.0</_><_>1 10 15 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 12 4 2 -1.0</_><_>12 12 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 4 3 5 -1.0</_><_>14 4 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 3 2 4 -1.0</_><_>5 3 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 6 7 -1.0</_><_>4 0 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 4 6 -1.0</_><_>2 3 2 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 6 14 -1.0</_><_>12 0 2 14 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 2 2 -1.0</_><_>4 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 3 5 -1.0</_><_>7 2 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 4 6 4 -1.0</_><_>7 4 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 2 3 -1.0</_><_>1 2 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 4 2 9 -1.0</_><_>14 7 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 4 2 9 -1.0</_><_>14 7 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 1 8 -1.0</_><_>0 1 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 1 6 -1.0</_><_>0 1 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 3 4 -1.0</_><_>7 8 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 4 3 -1.0</_><_>6 8 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 0 2 4 -1.0</_><_>7 0 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 14 4 -1.0</_><_>0 0 14 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 3 3 -1.0</_><_>0 1 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 9 15 -1.0</_><_>6 6 3 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 4 6 -1.0</_><_>12 4 2 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 4 8 -1.0</_><_>0 3 2 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 6 2 -1.0</_><_>4 7 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 5 3 -1.0</_><_>5 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 6 1 -1.0</_><_>8 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 2 5 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 10 5 -1.0</_><_>3 6 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 0 6 8 -1.0</_><_>10 0 2 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 9 3 1 -1.0</_><_>9 9 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 3 15 -1.0</_><_>14 5 1 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 1 6 -1.0</_><_>7 8 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 4 6 -1.0</_><_>3 9 2 3 2.0</_><_>5 12 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 8 1 4 -1.0</_><_>15 8 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 13 3 -1.0</_><_>3 8 13 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 2 2 -1.0</_><_>10 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 10 5 -1.0</_><_>3 6 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 15 3 -1.0</_><_>5 6 5 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 4 3 -1.0</_><_>1 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 4 4 -1.0</_><_>2 6 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 3 4 -1.0</_><_>13 0 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 10 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 6 10 -1.0</_><_>5 6 6 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 15 6 -1.0</_><_>5 3 5 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 2 2 -1.0</_><_>10 5 1 1 2.0</_><_>11 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 12 8 -1.0</_><_>3 8 6 4 2.0</_><_>9 12 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 6 6 -1.0</_><_>12 8 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 4 4 -1.0</_><_>7 8 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 5 15 -1.0</_><_>5 6 5 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 9 3 -1.0</_><_>5 1 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 9 6 -1.0</_><_>5 5 3 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 14 8 -1.0</_><_>2 8 14 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 5 12 -1.0</_><_>2 7 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 12 -1.0</_><_>10 7 6 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 2 4 -1.0</_><_>1 5 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 1 2 -1.0</_><_>2 5 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 1 2 -1.0</_><_>2 5 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 6 11 -1.0</_><_>2 1 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 14 6 2 -1.0</_><_>10 14 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 3 3 -1.0</_><_>8 8 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 4 2 -1.0</_><_>1 8 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 1 4 -1.0</_><_>0 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 4 -1.0</_><_>0 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 2 4 -1.0</_><_>4 9 1 2 2.0</_><_>5 11 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 6 8 -1.0</_><_>2 3 2 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 2 2 -1.0</_><_>11 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 5 6 -1.0</_><_>6 6 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 1 3 -1.0</_><_>4 8 1 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>4 7 4 6 -1.0</_><_>4 9 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 6 11 -1.0</_><_>12 5 2 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 6 1 -1.0</_><_>9 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 11 6 1 -1.0</_><_>12 11 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 1 6 3 -1.0</_><_>8 2 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 3 15 -1.0</_><_>4 6 1 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 2 1 -1.0</_><_>7 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 9 -1.0</_><_>2 8 2 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 1 10 -1.0</_><_>0 0 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 6 3 -1.0</_><_>4 6 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 12 2 2 -1.0</_><_>1 12 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 14 1 -1.0</_><_>0 1 7 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 5 8 -1.0</_><_>1 3 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 6 12 -1.0</_><_>4 5 2 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 6 4 -1.0</_><_>0 7 6 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 12 6 -1.0</_><_>3 9 6 3 2.0</_><_>9 12 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 9 3 -1.0</_><_>5 1 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 4 1 -1.0</_><_>4 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 6 1 -1.0</_><_>4 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 12 5 -1.0</_><_>4 5 4 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 10 9 -1.0</_><_>2 0 5 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 3 6 10 -1.0</_><_>8 3 6 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 11 6 3 -1.0</_><_>3 11 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 1 6 -1.0</_><_>14 2 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 0 1 4 -1.0</_><_>15 0 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 3 9 -1.0</_><_>13 4 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 3 3 -1.0</_><_>10 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 4 3 -1.0</_><_>10 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 12 3 3 -1.0</_><_>11 13 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 10 4 6 -1.0</_><_>9 12 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 9 12 -1.0</_><_>6 7 3 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 7 -1.0</_><_>0 5 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 2 10 -1.0</_><_>14 0 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 2 12 -1.0</_><_>2 5 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 7 3 2 -1.0</_><_>9 7 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 4 12 -1.0</_><_>12 0 2 6 2.0</_><_>14 6 2 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 10 3 -1.0</_><_>2 6 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 6 15 -1.0</_><_>2 0 2 15 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 8 3 -1.0</_><_>4 6 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 9 1 6 -1.0</_><_>8 9 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 4 1 -1.0</_><_>8 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 5 6 -1.0</_><_>5 9 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 6 1 -1.0</_><_>6 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 15 3 -1.0</_><_>6 7 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 3 9 -1.0</_><_>8 6 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 7 -1.0</_><_>0 5 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 9 1 -1.0</_><_>8 5 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 3 1 6 -1.0</_><_>15 5 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 9 9 -1.0</_><_>4 3 3 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 5 3 -1.0</_><_>1 8 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 5 3 -1.0</_><_>1 8 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 6 1 -1.0</_><_>2 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 3 12 -1.0</_><_>14 5 1 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 2 1 14 -1.0</_><_>15 2 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 2 3 -1.0</_><_>4 4 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 4 6 -1.0</_><_>6 6 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 4 12 -1.0</_><_>0 6 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 12 3 -1.0</_><_>2 8 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 4 6 -1.0</_><_>6 8 2 3 2.0</_><_>8 11 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 12 -1.0</_><_>12 3 2 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 6 9 -1.0</_><_>2 9 2 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 3 2 -1.0</_><_>11 5 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 3 2 -1.0</_><_>10 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 2 8 -1.0</_><_>14 0 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 10 2 1 -1.0</_><_>3 10 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 1 2 -1.0</_><_>12 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 4 3 -1.0</_><_>12 6 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 3 2 -1.0</_><_>11 7 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 5 4 -1.0</_><_>5 8 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 1 4 -1.0</_><_>7 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 10 6 -1.0</_><_>2 9 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 15 8 1 -1.0</_><_>2 15 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 12 11 -1.0</_><_>2 4 6 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 4 15 -1.0</_><_>0 5 4 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 10 11 6 -1.0</_><_>3 10 11 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 4 2 6 -1.0</_><_>14 4 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 2 11 -1.0</_><_>1 3 1 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 11 2 4 -1.0</_><_>0 11 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 1 3 -1.0</_><_>14 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 1 4 -1.0</_><_>2 0 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 8 8 -1.0</_><_>4 5 8 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 12 4 2 -1.0</_><_>2 12 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 2 9 -1.0</_><_>11 6 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 3 7 -1.0</_><_>6 6 1 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 3 4 -1.0</_><_>7 8 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 3 8 -1.0</_><_>8 8 1 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 3 3 -1.0</_><_>4 7 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 2 6 -1.0</_><_>4 5 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 15 7 -1.0</_><_>5 3 5 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 2 3 -1.0</_><_>9 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 10 10 -1.0</_><_>2 5 5 5 2.0</_><_>7 10 5 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 6 6 -1.0</_><_>4 0 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 2 3 -1.0</_><_>9 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 8 6 -1.0</_><_>6 9 8 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 12 4 2 -1.0</_><_>12 12 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 3 3 -1.0</_><_>5 5 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 7 6 -1.0</_><_>4 8 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 6 1 -1.0</_><_>8 9 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 9 3 2 -1.0</_><_>11 9 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 12 -1.0</_><_>0 4 1 6 2.0</_><_>1 10 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 7 2 8 -1.0</_><_>14 7 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 8 2 3 -1.0</_><_>11 9 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 8 1 3 -1.0</_><_>15 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 8 3 -1.0</_><_>3 9 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 9 2 4 -1.0</_><_>0 9 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 3 6 -1.0</_><_>7 2 1 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 6 6 -1.0</_><_>3 8 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 2 3 -1.0</_><_>1 2 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 6 1 -1.0</_><_>4 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 9 15 -1.0</_><_>6 6 3 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 6 2 3 -1.0</_><_>14 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 1 6 -1.0</_><_>7 7 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 2 4 -1.0</_><_>1 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 2 5 -1.0</_><_>13 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 5 2 6 -1.0</_><_>9 5 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 12 9 -1.0</_><_>2 5 6 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 2 3 -1.0</_><_>1 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 2 3 -1.0</_><_>1 6 2 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 8 4 3 -1.0</_><_>2 9 4 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>3 9 3 2 -1.0</_><_>3 9 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 1 9 -1.0</_><_>1 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 8 -1.0</_><_>0 0 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 4 1 8 -1.0</_><_>11 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 8 -1.0</_><_>0 0 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 2 3 -1.0</_><_>0 2 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 4 12 -1.0</_><_>1 2 2 12 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 6 2 6 -1.0</_><_>14 6 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 2 6 -1.0</_><_>14 7 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 2 1 -1.0</_><_>7 8 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 2 2 9 -1.0</_><_>11 2 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 6 2 -1.0</_><_>8 4 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 12 -1.0</_><_>0 7 6 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 2 3 -1.0</_><_>1 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 2 2 -1.0</_><_>3 5 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 8 2 -1.0</_><_>4 7 8 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 6 -1.0</_><_>0 4 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 8 1 4 -1.0</_><_>15 8 1 2 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>13 6 1 6 -1.0</_><_>13 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 4 6 -1.0</_><_>7 10 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 12 16 4 -1.0</_><_>0 12 16 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 13 8 -1.0</_><_>2 7 13 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 1 6 -1.0</_><_>9 9 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 8 1 -1.0</_><_>1 6 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 6 15 -1.0</_><_>0 6 6 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 9 1 -1.0</_><_>6 5 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 3 1 -1.0</_><_>7 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 3 5 -1.0</_><_>6 7 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 15 6 -1.0</_><_>5 3 5 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 12 3 -1.0</_><_>6 6 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 6 1 -1.0</_><_>8 8 2 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>10 8 2 2 -1.0</_><_>10 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 4 2 8 -1.0</_><_>11 4 1 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 2 10 -1.0</_><_>0 1 1 5 2.0</_><_>1 6 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 3 5 -1.0</_><_>3 8 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 10 4 -1.0</_><_>4 6 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 3 6 -1.0</_><_>7 2 1 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 9 4 6 -1.0</_><_>7 9 2 3 2.0</_><_>9 12 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 0 1 9 -1.0</_><_>15 3 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 6 4 -1.0</_><_>0 0 6 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 12 3 -1.0</_><_>8 7 4 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 4 2 -1.0</_><_>11 7 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 6 4 -1.0</_><_>4 8 6 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 5 3 -1.0</_><_>6 8 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 1 3 14 -1.0</_><_>9 1 1 14 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 9 4 2 -1.0</_><_>9 9 2 1 2.0</_><_>11 10 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 12 6 3 -1.0</_><_>8 12 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 4 8 -1.0</_><_>10 4 2 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 2 1 8 -1.0</_><_>15 2 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 6 2 -1.0</_><_>8 4 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 12 -1.0</_><_>0 4 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 14 8 -1.0</_><_>0 5 7 4 2.0</_><_>7 9 7 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 4 3 -1.0</_><_>1 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 2 6 -1.0</_><_>0 8 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 12 9 -1.0</_><_>2 5 6 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 0 6 6 -1.0</_><_>10 0 2 6 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>13 1 3 12 -1.0</_><_>13 5 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 1 8 -1.0</_><_>4 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 1 6 -1.0</_><_>2 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 6 8 -1.0</_><_>4 7 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 2 1 4 -1.0</_><_>15 2 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 4 8 -1.0</_><_>6 8 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 5 4 -1.0</_><_>4 8 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 4 6 -1.0</_><_>7 10 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 3 3 -1.0</_><_>12 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 12 14 4 -1.0</_><_>1 12 14 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 2 2 -1.0</_><_>10 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 8 6 -1.0</_><_>4 9 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 5 3 -1.0</_><_>6 8 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 9 9 -1.0</_><_>10 8 3 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 3 9 -1.0</_><_>4 5 1 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 12 4 2 -1.0</_><_>11 12 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 8 1 4 -1.0</_><_>15 8 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 3 15 -1.0</_><_>14 5 1 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 7 3 8 -1.0</_><_>12 7 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 6 2 -1.0</_><_>7 4 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 7 -1.0</_><_>12 1 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 2 6 6 -1.0</_><_>10 2 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 12 -1.0</_><_>2 4 2 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 12 4 -1.0</_><_>3 1 12 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 12 -1.0</_><_>0 4 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 9 2 -1.0</_><_>4 5 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 14 6 -1.0</_><_>0 2 14 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 1 10 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 12 4 2 -1.0</_><_>11 12 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 14 8 -1.0</_><_>1 8 14 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 10 8 -1.0</_><_>5 6 10 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 9 15 -1.0</_><_>6 6 3 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 4 3 -1.0</_><_>1 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 2 1 8 -1.0</_><_>7 2 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 8 -1.0</_><_>0 0 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 4 -1.0</_><_>0 2 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 6 2 -1.0</_><_>8 4 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 3 6 -1.0</_><_>7 2 1 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 0 6 7 -1.0</_><_>11 0 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 0 10 16 -1.0</_><_>6 0 5 8 2.0</_><_>11 8 5 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 8 10 -1.0</_><_>1 0 4 5 2.0</_><_>5 5 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 10 4 -1.0</_><_>4 6 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 9 2 -1.0</_><_>5 7 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 2 10 -1.0</_><_>4 1 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 2 3 2 -1.0</_><_>8 2 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 2 1 8 -1.0</_><_>15 2 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 6 -1.0</_><_>14 7 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 4 7 -1.0</_><_>1 3 2 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 7 6 -1.0</_><_>0 5 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 1 3 -1.0</_><_>1 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 2 4 3 -1.0</_><_>7 3 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 11 6 3 -1.0</_><_>7 12 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 11 5 3 -1.0</_><_>1 12 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 2 12 -1.0</_><_>2 6 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 4 4 -1.0</_><_>0 5 2 2 2.0</_><_>2 7 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 11 -1.0</_><_>12 5 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 9 15 -1.0</_><_>6 6 3 5 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>14 4 2 7 -1.0</_><_>14 4 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 2 10 -1.0</_><_>1 0 1 5 2.0</_><_>2 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 4 1 -1.0</_><_>4 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 1 3 12 -1.0</_><_>13 5 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 3 3 -1.0</_><_>6 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 5 1 6 -1.0</_><_>15 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 9 -1.0</_><_>0 0 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 6 7 -1.0</_><_>2 3 2 7 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 7 12 3 -1.0</_><_>6 8 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 6 5 -1.0</_><_>12 4 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 4 6 -1.0</_><_>0 6 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 12 7 -1.0</_><_>2 5 6 7 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>3 7 10 3 -1.0</_><_>3 7 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 6 2 -1.0</_><_>8 7 2 2 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>7 10 2 6 -1.0</_><_>7 10 2 3 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 0 2 15 -1.0</_><_>0 5 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 2 6 -1.0</_><_>2 5 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 2 6 -1.0</_><_>12 8 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 6 6 -1.0</_><_>6 9 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 2 9 -1.0</_><_>2 8 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 8 1 6 -1.0</_><_>15 8 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 8 3 3 -1.0</_><_>11 9 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 2 4 -1.0</_><_>10 5 1 2 2.0</_><_>11 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 2 4 -1.0</_><_>0 6 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 11 12 3 -1.0</_><_>6 11 4 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 4 2 11 -1.0</_><_>11 4 1 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 1 2 -1.0</_><_>2 5 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 3 3 -1.0</_><_>8 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 5 6 -1.0</_><_>5 9 5 2 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>8 7 2 2 -1.0</_><_>8 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 2 2 -1.0</_><_>4 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 12 7 -1.0</_><_>2 5 6 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 10 10 -1.0</_><_>3 1 5 5 2.0</_><_>8 6 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 2 5 12 -1.0</_><_>11 6 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 2 9 -1.0</_><_>0 7 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 7 3 9 -1.0</_><_>13 10 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 12 11 -1.0</_><_>3 3 6 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 12 11 -1.0</_><_>3 3 6 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 6 6 -1.0</_><_>0 4 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 4 6 -1.0</_><_>0 7 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 7 8 -1.0</_><_>4 5 7 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 9 1 6 -1.0</_><_>0 9 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 6 5 -1.0</_><_>12 4 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 5 12 -1.0</_><_>11 4 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 12 3 -1.0</_><_>3 8 12 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 4 1 -1.0</_><_>4 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 9 8 -1.0</_><_>0 7 9 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 2 10 -1.0</_><_>1 0 1 5 2.0</_><_>2 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 4 1 6 -1.0</_><_>13 6 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 5 1 6 -1.0</_><_>15 5 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 16 6 -1.0</_><_>0 5 8 3 2.0</_><_>8 8 8 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 9 6 6 -1.0</_><_>10 11 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 5 3 -1.0</_><_>4 6 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 11 12 3 -1.0</_><_>6 11 4 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 10 8 -1.0</_><_>3 1 5 4 2.0</_><_>8 5 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 3 4 -1.0</_><_>1 7 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 1 9 5 -1.0</_><_>9 1 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 2 4 -1.0</_><_>3 0 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>4 5 9 1 -1.0</_><_>7 5 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 5 3 -1.0</_><_>2 2 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 12 6 -1.0</_><_>2 6 6 3 2.0</_><_>8 9 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 12 6 -1.0</_><_>2 6 6 3 2.0</_><_>8 9 6 3 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>5 8 6 2 -1.0</_><_>7 8 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 8 3 -1.0</_><_>2 7 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 12 2 -1.0</_><_>3 1 6 1 2.0</_><_>9 2 6 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 9 2 -1.0</_><_>1 0 9 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 3 3 -1.0</_><_>5 9 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 11 6 -1.0</_><_>2 11 11 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 4 8 -1.0</_><_>2 5 2 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 2 1 3 -1.0</_><_>15 3 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 5 3 -1.0</_><_>2 10 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 3 6 -1.0</_><_>4 8 1 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 3 7 -1.0</_><_>6 6 1 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 2 4 -1.0</_><_>10 8 1 2 2.0</_><_>11 10 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 10 6 3 -1.0</_><_>12 11 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 2 3 -1.0</_><_>4 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 12 4 4 -1.0</_><_>3 12 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 3 12 -1.0</_><_>7 8 1 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 15 -1.0</_><_>12 6 2 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 4 3 9 -1.0</_><_>13 7 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 10 2 -1.0</_><_>0 5 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 2 2 -1.0</_><_>5 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 2 13 -1.0</_><_>0 3 1 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 3 3 3 -1.0</_><_>14 4 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 9 15 -1.0</_><_>6 6 3 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 6 4 -1.0</_><_>9 9 3 2 2.0</_><_>12 11 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 12 3 3 -1.0</_><_>0 13 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 12 5 3 -1.0</_><_>1 13 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 2 6 -1.0</_><_>2 2 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 2 5 12 -1.0</_><_>11 6 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 2 6 -1.0</_><_>12 8 2 2 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>13 6 1 3 -1.0</_><_>13 7 1 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>13 6 1 3 -1.0</_><_>13 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 10 2 -1.0</_><_>4 7 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 8 4 -1.0</_><_>7 5 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 3 10 -1.0</_><_>4 4 1 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 8 2 -1.0</_><_>1 5 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 10 6 -1.0</_><_>4 8 10 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 4 3 4 -1.0</_><_>5 4 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 4 6 2 -1.0</_><_>11 4 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 6 3 -1.0</_><_>7 5 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 12 5 -1.0</_><_>0 2 6 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 3 10 -1.0</_><_>3 0 1 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 2 9 -1.0</_><_>2 2 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 9 1 -1.0</_><_>7 5 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 2 1 3 -1.0</_><_>15 3 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 3 8 -1.0</_><_>11 8 1 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 4 2 7 -1.0</_><_>14 4 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 1 4 14 -1.0</_><_>12 1 2 14 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>15 5 1 4 -1.0</_><_>15 5 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 2 7 -1.0</_><_>11 7 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 2 9 -1.0</_><_>11 6 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 2 8 -1.0</_><_>3 5 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 3 6 -1.0</_><_>9 10 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 2 6 -1.0</_><_>8 10 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 2 3 -1.0</_><_>4 5 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 2 3 -1.0</_><_>4 5 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 1 2 -1.0</_><_>14 1 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 3 3 -1.0</_><_>9 9 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 7 2 3 -1.0</_><_>14 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 6 5 -1.0</_><_>12 4 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 9 12 -1.0</_><_>8 1 3 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 8 12 -1.0</_><_>2 0 4 6 2.0</_><_>6 6 4 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 3 4 7 -1.0</_><_>12 3 2 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 8 3 -1.0</_><_>3 8 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 10 3 -1.0</_><_>6 8 10 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 4 6 -1.0</_><_>11 7 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 6 2 2 -1.0</_><_>13 6 1 1 2.0</_><_>14 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 3 4 -1.0</_><_>7 2 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 2 12 -1.0</_><_>7 3 1 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 2 4 -1.0</_><_>0 6 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 3 3 -1.0</_><_>5 9 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 8 8 -1.0</_><_>7 6 8 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 5 4 -1.0</_><_>4 8 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 8 1 6 -1.0</_><_>15 8 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 8 3 -1.0</_><_>4 9 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 7 6 -1.0</_><_>4 11 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 12 8 -1.0</_><_>3 7 12 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 2 9 -1.0</_><_>11 7 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 8 6 -1.0</_><_>1 6 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 3 12 -1.0</_><_>2 8 1 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 3 3 -1.0</_><_>1 9 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 10 6 2 -1.0</_><_>7 10 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 10 6 2 -1.0</_><_>7 10 2 2 3.0</_></rects><tilted>0</tilted></_>
   </features>
 </cascade>
 </opencv_storage>
