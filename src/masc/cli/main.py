@@ -110,6 +110,7 @@ def _add_toolbox_groups() -> None:
 
 
 _add_toolbox_groups()
+importlib.import_module("masc.cli.ui").register(app)
 
 
 def main() -> None:

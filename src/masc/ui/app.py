@@ -1,0 +1,225 @@
+"""The MASC web UI: one NiceGUI app with a page per discovered toolbox, a Runs page and guarded file routes.
+
+``register(config)`` adds the routes and pages to NiceGUI's app (tests call it inside a simulated app);
+``serve(config, host, port)`` registers them and runs the server (``masc ui``), bound to 127.0.0.1 unless told
+otherwise. Files are served from the runs root and the shipped package data only; any other path is a 404.
+"""
+
+from __future__ import annotations
+
+import logging
+import urllib.parse
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from fastapi import HTTPException
+from fastapi.responses import FileResponse, Response
+from nicegui import app, ui
+
+from masc.sim.registry import Toolbox
+from masc.ui import components as c
+from masc.ui.context import UiConfig
+from masc.ui.files import list_runs, resolve_inside, resolve_package_data, resolve_run_dir, zip_run
+
+log = logging.getLogger(__name__)
+
+PageBuilder = Callable[[UiConfig, Toolbox, str | None], None]
+
+
+def special_pages() -> dict[str, PageBuilder]:
+    """Toolbox pages richer than the generic one, by toolbox name (only those whose toolbox is installed)."""
+    from masc.ui.pages import SPECIAL
+
+    return dict(SPECIAL)
+
+
+def register(config: UiConfig) -> None:
+    """Add the file routes and every page to NiceGUI's app."""
+
+    @app.get("/files/runs/{path:path}")
+    def _run_file(path: str) -> FileResponse:
+        target = resolve_inside(config.runs_root, path)
+        if target is None:
+            raise HTTPException(status_code=404, detail="not found")
+        return FileResponse(target)
+
+    @app.get("/files/data/{path:path}")
+    def _data_file(path: str) -> FileResponse:
+        target = resolve_package_data(path)
+        if target is None:
+            raise HTTPException(status_code=404, detail="not found")
+        return FileResponse(target)
+
+    @app.get("/download/runs/{path:path}")
+    def _run_zip(path: str) -> Response:
+        run_dir = resolve_run_dir(config.runs_root, path)
+        if run_dir is None:
+            raise HTTPException(status_code=404, detail="not found")
+        name = urllib.parse.quote(f"{run_dir.name}.zip")
+        return Response(
+            zip_run(run_dir),
+            media_type="application/zip",
+            headers={"Content-Disposition": f"attachment; filename*=UTF-8''{name}"},
+        )
+
+    @ui.page("/")
+    def _home() -> None:
+        home_page(config)
+
+    @ui.page("/runs")
+    def _runs() -> None:
+        runs_page(config)
+
+    @ui.page("/toolbox/{name}")
+    def _toolbox(name: str, run: str | None = None) -> None:
+        tb = config.toolboxes.get(name)
+        if tb is None:
+            c.header(config)
+            ui.label(f"no toolbox named {name!r} (installed: {', '.join(config.toolboxes) or 'none'})").classes(
+                "text-negative"
+            )
+            return
+        builder = special_pages().get(name, generic_page)
+        builder(config, tb, run)
+
+
+def serve(config: UiConfig, host: str = "127.0.0.1", port: int = 8080, show: bool = False) -> None:
+    """Run the server until interrupted."""
+    register(config)
+    ui.run(
+        host=host,
+        port=port,
+        title="MASC",
+        reload=False,
+        show=show,
+        show_welcome_message=False,
+        favicon="\u2708",
+        uvicorn_logging_level="warning",
+    )
+
+
+# ----------------------------------------------------------------------------------------------------- pages
+
+
+def home_page(config: UiConfig) -> None:
+    c.header(config)
+    c.page_title(
+        "MASC: cooperative teams of UAVs",
+        "Choose a toolbox: load or edit its scenario, run it, and look at the results.",
+    )
+    if not config.toolboxes:
+        ui.label("No toolboxes are installed.").classes("text-grey-7")
+    with ui.grid(columns=3).classes("w-full gap-4"):
+        for name, tb in config.toolboxes.items():
+            with (
+                ui.card()
+                .classes("cursor-pointer hover:shadow-lg")
+                .on("click", lambda n=name: ui.navigate.to(f"/toolbox/{n}"))
+                .mark(f"card:{name}")
+            ):
+                ui.label(tb.title).classes("text-lg font-bold text-primary")
+                ui.label(f"masc {name} run  |  default scenario {tb.default_scenario}").classes("text-xs font-mono")
+                doc = (tb.scenario_model.__doc__ or "").strip().splitlines()
+                if doc:
+                    ui.label(doc[0]).classes("text-sm text-grey-8")
+    runs = list_runs(config.runs_root)
+    ui.label(f"{len(runs)} run folders under {config.runs_root}").classes("text-sm text-grey-7 mt-4")
+
+
+def runs_page(config: UiConfig) -> None:
+    c.header(config, "runs")
+    c.page_title("Runs", f"Run folders under {config.runs_root}, newest first; open one in its toolbox's page.")
+    runs = list_runs(config.runs_root)
+    if not runs:
+        ui.label("No run folders yet: run a scenario from a toolbox page (or `masc <toolbox> run --out ...`).").classes(
+            "text-grey-7"
+        ).mark("no-runs")
+        return
+    rows = []
+    for r in runs:
+        tb = config.toolboxes.get(r.toolbox)
+        keys = tb.summary_keys if tb and tb.summary_keys else tuple(r.metrics)[:4]
+        rows.append(
+            {
+                "run": r.relative,
+                "toolbox": tb.title if tb else r.toolbox,
+                "created": r.created_utc.replace("T", " ").replace("+00:00", " UTC"),
+                "seed": r.seed,
+                "metrics": "; ".join(f"{k} = {c.format_value(r.metrics[k])}" for k in keys if k in r.metrics),
+                "open": f"/toolbox/{r.toolbox}?run={urllib.parse.quote(r.relative)}" if tb else "",
+            }
+        )
+    columns: list[dict[str, Any]] = [
+        {"name": "run", "label": "run folder", "field": "run", "align": "left", "sortable": True},
+        {"name": "toolbox", "label": "toolbox", "field": "toolbox", "align": "left", "sortable": True},
+        {"name": "created", "label": "created", "field": "created", "align": "left", "sortable": True},
+        {"name": "seed", "label": "seed", "field": "seed", "align": "right"},
+        {
+            "name": "metrics",
+            "label": "key metrics",
+            "field": "metrics",
+            "align": "left",
+            "style": "white-space: normal",
+            "classes": "text-xs",
+        },
+        {"name": "open", "label": "", "field": "open", "align": "center"},
+    ]
+    table = (
+        ui.table(columns=columns, rows=rows, row_key="run", pagination=25)
+        .classes("w-full")
+        .props("dense bordered")
+        .mark("runs-table")
+    )
+    table.add_slot(
+        "body-cell-open",
+        """
+        <q-td :props="props">
+          <q-btn v-if="props.value" :href="props.value" label="Open" dense flat no-caps color="primary"
+                 icon="open_in_new" />
+        </q-td>""",
+    )
+
+
+def generic_page(config: UiConfig, tb: Toolbox, run: str | None) -> None:
+    """Any toolbox: scenario (default, shipped, upload) + schema form, Run with progress, results from the folder."""
+    c.header(config, tb.name)
+    c.page_title(
+        tb.title,
+        f"Load or upload a {tb.name} scenario, edit its parameters, run it; the results are read from the run folder.",
+    )
+    editor = c.ScenarioEditor(config, tb)
+    results = c.ResultsView(config, tb, tb.summary_keys or None)
+
+    def done(job: c.RunJob) -> None:
+        if job.state == "done" and job.folder is not None:
+            results.show(job.folder)
+        else:
+            results.show_error(job.error or "the run failed")
+
+    with ui.row().classes("w-full no-wrap items-start gap-4"):
+        with ui.column().classes("w-5/12 min-w-[26rem] gap-3"):
+            editor.build()
+            c.RunPanel(config, tb, editor.scenario, done).build()
+        with ui.column().classes("flex-1 gap-3"):
+            results.build()
+    open_initial(config, editor, results, run)
+
+
+def open_initial(config: UiConfig, editor: c.ScenarioEditor, results: c.ResultsView, run: str | None) -> None:
+    """Load the run's scenario and results when ``run`` names a run folder, else the default scenario."""
+    if run:
+        run_dir = resolve_run_dir(config.runs_root, run)
+        if run_dir is None:
+            editor.load_shipped(None)
+            results.show_error(f"no run folder {run!r} under the runs root {config.runs_root}")
+            return
+        if not editor.load_file(run_dir / "scenario.yaml", f"{run}/scenario.yaml"):
+            editor.load_shipped(None)
+        results.show(run_dir)
+        return
+    editor.load_shipped(None)
+
+
+def default_config(runs_root: str | Path = "runs") -> UiConfig:
+    return UiConfig(runs_root=Path(runs_root))

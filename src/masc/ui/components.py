@@ -1,0 +1,484 @@
+"""Building blocks every toolbox page uses: the header, the scenario editor, the Run panel, the results view.
+
+The scenario editor renders the form of :mod:`masc.ui.forms`; the Run panel starts a :class:`~masc.ui.jobs.RunJob`
+(``masc.sim.registry.execute`` in a worker thread); the results view reads the published run folder (metrics,
+PNG plots, the GIF animation) and offers it as a zip. The UI computes nothing itself.
+"""
+
+from __future__ import annotations
+
+import re
+import tempfile
+import urllib.parse
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from nicegui import events, ui
+
+from masc.core.errors import MascError, Problem, ScenarioError
+from masc.scenario.base import ScenarioBase, dump_yaml
+from masc.sim.registry import Toolbox, scenario_resource
+from masc.ui import forms
+from masc.ui.context import UiConfig
+from masc.ui.files import package_root, read_run, resolve_run_dir
+from masc.ui.jobs import RunJob, new_run_dir
+
+# ---------------------------------------------------------------------------------------------------- layout
+
+
+def header(config: UiConfig, active: str = "") -> None:
+    """The top bar: product name and one link per toolbox page, plus Runs."""
+    ui.colors(primary="#1f4e79", secondary="#2e7d32", accent="#c77700")
+    ui.query("body").classes("bg-grey-1")
+    with ui.header(elevated=True).classes("items-center gap-1 py-1 px-4 bg-primary"):
+        ui.link("MASC", "/").classes("text-xl font-bold text-white no-underline mr-4")
+        for name, tb in config.toolboxes.items():
+            btn = ui.button(tb.title, on_click=lambda n=name: ui.navigate.to(f"/toolbox/{n}")).props("flat no-caps")
+            btn.classes("text-white" + (" bg-blue-9" if name == active else ""))
+        ui.space()
+        runs = ui.button("Runs", icon="folder_open", on_click=lambda: ui.navigate.to("/runs")).props("flat no-caps")
+        runs.classes("text-white" + (" bg-blue-9" if active == "runs" else ""))
+
+
+def page_title(title: str, subtitle: str = "") -> None:
+    ui.page_title(f"MASC: {title}")
+    with ui.column().classes("gap-0 mb-2"):
+        ui.label(title).classes("text-2xl font-bold text-primary")
+        if subtitle:
+            ui.label(subtitle).classes("text-sm text-grey-8")
+
+
+def format_value(v: Any) -> str:
+    """A metric as text: floats to 4 significant digits, lists summarised."""
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, float):
+        return f"{v:.4g}"
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, dict):
+        return ", ".join(f"{k}={format_value(x)}" for k, x in list(v.items())[:6])
+    if isinstance(v, list):
+        return f"[{len(v)} values]" if len(v) > 6 else ", ".join(format_value(x) for x in v)
+    return str(v)
+
+
+def error_box(container: ui.column, messages: list[str], title: str = "Please fix") -> None:
+    """Show ``messages`` (one per problem) in a red box inside ``container`` (cleared first)."""
+    container.clear()
+    if not messages:
+        return
+    with container, ui.card().classes("w-full bg-red-1 border border-red-4 p-2").mark("error-box"):
+        ui.label(title).classes("font-bold text-negative")
+        for m in messages:
+            ui.label(m).classes("text-sm text-negative whitespace-pre-wrap font-mono")
+
+
+def run_url(relative: str, name: str = "") -> str:
+    rel = urllib.parse.quote(f"{relative}/{name}" if name else relative)
+    return f"/files/runs/{rel}"
+
+
+# ------------------------------------------------------------------------------------------- scenario editor
+
+
+def example_scenarios(toolbox: Toolbox) -> list[str]:
+    """Shipped scenario files of a toolbox: its default and ``<name>-*.yaml`` beside it."""
+    folder = scenario_resource(toolbox.default_scenario).parent
+    names = {toolbox.default_scenario, *(p.name for p in folder.glob(f"{toolbox.name}-*.yaml"))}
+    return sorted(n for n in names if (folder / n).is_file())
+
+
+def safe_file_name(name: str) -> str:
+    base = Path(name or "upload").name
+    return re.sub(r"[^A-Za-z0-9._-]+", "_", base)[:120] or "upload"
+
+
+async def save_upload(config: UiConfig, file: Any, limit: int) -> Path:
+    """Store an uploaded file under the uploads folder; raise ScenarioError when it is over ``limit`` bytes."""
+    name = safe_file_name(file.name)
+    size = int(file.size())
+    if size > limit:
+        raise ScenarioError.single(name, "", f"file is {size} bytes, larger than the upload limit of {limit} bytes")
+    config.uploads_dir.mkdir(parents=True, exist_ok=True)
+    folder = Path(tempfile.mkdtemp(dir=config.uploads_dir))
+    path = folder / name
+    await file.save(path)
+    return path
+
+
+def problems_text(err: MascError, replace: dict[str, str] | None = None) -> list[str]:
+    lines = [str(p) for p in err.problems] if isinstance(err, ScenarioError) else [str(err)]
+    for old, new in (replace or {}).items():
+        lines = [line.replace(old, new) for line in lines]
+    return lines
+
+
+def upload_button(
+    label: str,
+    accept: str,
+    limit: int,
+    on_upload: Callable[..., Any],
+    on_rejected: Callable[[], None],
+    marker: str,
+    multiple: bool = False,
+) -> ui.upload:
+    """A compact upload: a button opening the file chooser of a hidden uploader (size-limited in the browser
+    by ``max_file_size``; the handler checks the size again on the server)."""
+    up = (
+        ui.upload(
+            auto_upload=True, max_file_size=limit, multiple=multiple, on_upload=on_upload, on_rejected=on_rejected
+        )
+        .props(f'accept="{accept}"')
+        .classes("hidden")
+        .mark(marker)
+    )
+    ui.button(label, icon="upload_file", on_click=lambda: up.run_method("pickFiles")).props(
+        "outline dense no-caps"
+    ).mark(f"{marker}-button")
+    return up
+
+
+class ScenarioEditor:
+    """Load (default, shipped example, upload) and edit a toolbox's scenario; validate it with its model."""
+
+    def __init__(self, config: UiConfig, toolbox: Toolbox, on_loaded: Callable[[ScenarioBase], None] | None = None):
+        self.config = config
+        self.toolbox = toolbox
+        self.on_loaded = on_loaded
+        self.values: dict[str, Any] = {}
+        self.fields: list[forms.FieldSpec] = []
+        self.inputs: dict[str, Any] = {}
+        self.source = ""
+        self.source_label: ui.label | None = None
+        self.errors: ui.column | None = None
+        self.form_box: ui.column | None = None
+
+    # -- building
+    def build(self, with_form: bool = True) -> None:
+        with ui.card().classes("w-full"):
+            with ui.row().classes("w-full items-center"):
+                ui.label("Scenario").classes("text-lg font-bold")
+                ui.space()
+                self.source_label = ui.label("").classes("text-xs text-grey-7 font-mono").mark("scenario-source")
+            with ui.row().classes("w-full items-center gap-2"):
+                examples = example_scenarios(self.toolbox)
+                sel = (
+                    ui.select(
+                        examples, value=self.toolbox.default_scenario if examples else None, label="Shipped scenario"
+                    )
+                    .props("dense outlined")
+                    .classes("min-w-[14rem]")
+                )
+                ui.button("Load", icon="file_open", on_click=lambda: self.load_shipped(sel.value)).props(
+                    "outline dense no-caps"
+                ).mark("load-shipped")
+                upload_button(
+                    "Upload YAML",
+                    ".yaml,.yml",
+                    self.config.max_upload_bytes,
+                    self._on_upload,
+                    self._on_rejected,
+                    "upload-yaml",
+                )
+            self.errors = ui.column().classes("w-full")
+        if with_form:
+            with ui.card().classes("w-full"):
+                ui.label("Parameters").classes("text-lg font-bold")
+                ui.label("Every field of the scenario; hover a field for its description and unit.").classes(
+                    "text-xs text-grey-7"
+                )
+                self.form_box = ui.column().classes("w-full gap-1")
+
+    # -- loading
+    def load_shipped(self, file_name: str | None) -> None:
+        name = file_name or self.toolbox.default_scenario
+        try:
+            if name == self.toolbox.default_scenario:
+                scenario = self.toolbox.load_default()
+            else:
+                scenario = self.toolbox.load(scenario_resource(name))
+        except MascError as err:
+            self.show_errors(problems_text(err, {str(package_root()): "masc"}))
+            return
+        self.set_scenario(scenario, f"masc/scenarios/{name}")
+
+    def load_file(self, path: Path, display_name: str) -> bool:
+        try:
+            scenario = self.toolbox.load(path)
+        except MascError as err:
+            self.show_errors(problems_text(err, {str(path): display_name}))
+            return False
+        self.set_scenario(scenario, display_name)
+        return True
+
+    async def _on_upload(self, e: events.UploadEventArguments) -> None:
+        try:
+            path = await save_upload(self.config, e.file, self.config.max_upload_bytes)
+        except MascError as err:
+            self.show_errors(problems_text(err))
+            return
+        self.load_file(path, safe_file_name(e.file.name))
+
+    def _on_rejected(self) -> None:
+        self.show_errors([f"the file is larger than the upload limit of {self.config.max_upload_bytes} bytes"])
+
+    def set_scenario(self, scenario: ScenarioBase, source: str) -> None:
+        self.values = scenario.model_dump(mode="json")
+        self.fields = forms.form_fields(self.toolbox.scenario_model, self.values)
+        self.source = source
+        if self.source_label is not None:
+            self.source_label.set_text(source)
+        self.show_errors([])
+        self.render_form()
+        if self.on_loaded is not None:
+            self.on_loaded(scenario)
+
+    def show_errors(self, messages: list[str]) -> None:
+        if self.errors is not None:
+            error_box(self.errors, messages)
+
+    # -- the form
+    def render_form(self) -> None:
+        if self.form_box is None:
+            return
+        self.form_box.clear()
+        self.inputs = {}
+        groups: dict[str, list[forms.FieldSpec]] = {}
+        for spec in self.fields:
+            groups.setdefault(spec.group, []).append(spec)
+        with self.form_box:
+            for group, specs in groups.items():
+                if group:
+                    with (
+                        ui.expansion(group, value=len(specs) <= 12)
+                        .classes("w-full border rounded")
+                        .props("dense header-class=text-primary")
+                    ):
+                        self._grid(specs)
+                else:
+                    self._grid(specs)
+
+    def _grid(self, specs: list[forms.FieldSpec]) -> None:
+        with ui.grid(columns=2).classes("w-full gap-x-3 gap-y-1"):
+            for spec in specs:
+                self.inputs[spec.key] = self._input(spec)
+
+    def _input(self, spec: forms.FieldSpec) -> Any:
+        value = forms.display_value(spec, forms.get_path(self.values, spec.path))
+        tip = spec.description or spec.key
+        el: Any
+        if spec.kind in {"number", "integer"}:
+            el = ui.number(
+                spec.title,
+                value=value,
+                min=spec.minimum,
+                max=spec.maximum,
+                precision=0 if spec.kind == "integer" else None,
+            )
+        elif spec.kind == "boolean":
+            el = ui.switch(spec.title, value=bool(value))
+        elif spec.kind == "enum":
+            el = ui.select(spec.options, value=value, label=spec.title)
+        elif spec.kind == "yaml" and len(str(value)) > 40:
+            el = ui.textarea(spec.title, value=value).props("autogrow").classes("col-span-2 font-mono")
+        else:
+            el = ui.input(spec.title, value="" if value is None else str(value))
+            if spec.kind == "yaml":
+                el.classes("font-mono")
+        if spec.kind != "boolean":
+            el.props("dense outlined stack-label")
+        el.mark(f"field:{spec.key}")
+        el.tooltip(tip)
+        return el
+
+    def raw_inputs(self) -> dict[str, Any]:
+        return {key: el.value for key, el in self.inputs.items()}
+
+    def scenario(self) -> ScenarioBase | None:
+        """The edited scenario validated by the toolbox's model, or None with the problems shown."""
+        if not self.values:
+            self.show_errors(["no scenario is loaded"])
+            return None
+        scenario, problems = forms.validate_form(
+            self.toolbox.scenario_model, self.values, self.fields, self.raw_inputs(), source=self.source or "form"
+        )
+        by_field = forms.problems_by_field(self.fields, problems)
+        for key, el in self.inputs.items():
+            if key in by_field and hasattr(el, "props") and not isinstance(el, ui.switch):
+                el.props(f'error error-message="{"; ".join(by_field[key])}"')
+            else:
+                el.props(remove="error error-message")
+        self.show_errors([str(p) for p in problems] if problems else [])
+        return scenario
+
+    def problems(self) -> list[Problem]:
+        _, problems = forms.validate_form(self.toolbox.scenario_model, self.values, self.fields, self.raw_inputs())
+        return problems
+
+
+# ------------------------------------------------------------------------------------------------- running
+
+
+class RunPanel:
+    """The Run button, a progress bar and a status line; polls the job and calls ``on_done`` once."""
+
+    def __init__(
+        self,
+        config: UiConfig,
+        toolbox: Toolbox,
+        get_scenario: Callable[[], ScenarioBase | None],
+        on_done: Callable[[RunJob], None],
+        animate_default: bool = True,
+        on_tick: Callable[[RunJob], None] | None = None,
+    ):
+        self.config = config
+        self.toolbox = toolbox
+        self.get_scenario = get_scenario
+        self.on_done = on_done
+        self.on_tick = on_tick
+        self.animate_default = animate_default
+        self.job: RunJob | None = None
+
+    def build(self) -> None:
+        with ui.card().classes("w-full"):
+            with ui.row().classes("w-full items-center gap-3"):
+                self.button = (
+                    ui.button("Run", icon="play_arrow", on_click=self.start)
+                    .props("unelevated no-caps")
+                    .classes("px-6")
+                    .mark("run")
+                )
+                self.animate = ui.switch("animation (GIF)", value=self.animate_default).mark("animate")
+                ui.space()
+                self.status = ui.label("ready").classes("text-sm text-grey-8").mark("run-status")
+            self.bar = ui.linear_progress(value=0.0, show_value=False, size="10px").classes("w-full").mark("progress")
+            self.timer = ui.timer(0.25, self._poll, active=False)
+
+    def start(self) -> None:
+        if self.job is not None and self.job.active:
+            ui.notify("a run is already in progress", type="warning")
+            return
+        scenario = self.get_scenario()
+        if scenario is None:
+            self.status.set_text("the scenario has errors: see the messages above")
+            return
+        out = new_run_dir(self.config.runs_root, self.toolbox.name)
+        self.job = RunJob(self.toolbox, scenario, out, animate=bool(self.animate.value)).start()
+        self.button.disable()
+        self.bar.set_value(0.0)
+        self.status.set_text("queued behind another run...")
+        self.timer.activate()
+
+    def _poll(self) -> None:
+        job = self.job
+        if job is None:
+            return
+        self.bar.set_value(job.fraction)
+        if job.state == "running":
+            self.status.set_text(f"running: {100 * job.fraction:.0f}% ({job.elapsed_s:.1f} s)")
+        if self.on_tick is not None:
+            self.on_tick(job)
+        if job.active:
+            return
+        self.timer.deactivate()
+        self.button.enable()
+        if job.state == "done":
+            self.status.set_text(f"done in {job.elapsed_s:.1f} s: {job.folder}")
+        else:
+            self.status.set_text("failed: see the message")
+            ui.notify(job.error or "the run failed", type="negative", multi_line=True)
+        self.on_done(job)
+
+
+# ------------------------------------------------------------------------------------------------- results
+
+
+class ResultsView:
+    """Metrics, plots and animation of a run folder, read from disk; a zip download of the folder."""
+
+    def __init__(self, config: UiConfig, toolbox: Toolbox, keys: tuple[str, ...] | None = None):
+        self.config = config
+        self.toolbox = toolbox
+        self.keys = keys
+        self.run_dir: Path | None = None
+
+    def build(self) -> None:
+        with ui.card().classes("w-full"):
+            with ui.row().classes("w-full items-center"):
+                ui.label("Results").classes("text-lg font-bold")
+                ui.space()
+                self.download = (
+                    ui.button("Download run folder (.zip)", icon="download")
+                    .props("outline dense no-caps tag=a")
+                    .mark("download")
+                )
+                self.download.visible = False
+            self.error = ui.column().classes("w-full")
+            self.box = ui.column().classes("w-full gap-2")
+            with self.box:
+                ui.label("Run the scenario (or open a run from the Runs page) to see its results here.").classes(
+                    "text-grey-7"
+                )
+
+    def show_error(self, message: str) -> None:
+        error_box(self.error, [message], title="The run failed")
+
+    def show(self, run_dir: Path) -> None:
+        """Show the published run folder ``run_dir`` (inside the runs root)."""
+        self.run_dir = run_dir
+        error_box(self.error, [])
+        info = read_run(self.config.runs_root, run_dir)
+        stamp = int(max((p.stat().st_mtime for p in run_dir.iterdir()), default=0))
+        self.download.props(f'href="/download/runs/{urllib.parse.quote(info.relative)}"')
+        self.download.visible = True
+        self.box.clear()
+        with self.box:
+            ui.label(f"run folder: {info.relative}   (seed {info.seed}, {info.created_utc})").classes(
+                "text-xs font-mono text-grey-7"
+            ).mark("run-folder")
+            self.metrics_table(info.metrics)
+            pngs, gifs = info.pngs, info.gifs
+            if pngs:
+                ui.label("Plots").classes("font-bold mt-2")
+                with ui.grid(columns=2 if len(pngs) > 1 else 1).classes("w-full gap-2"):
+                    for name in pngs:
+                        with ui.column().classes("gap-0 items-center"):
+                            ui.image(f"{run_url(info.relative, name)}?v={stamp}").classes(
+                                "w-full max-h-[30rem] border"
+                            ).props("fit=contain").mark(f"plot:{name}")
+                            ui.label(name).classes("text-xs text-grey-7")
+            for name in gifs:
+                ui.label("Animation").classes("font-bold mt-2")
+                ui.image(f"{run_url(info.relative, name)}?v={stamp}").classes(
+                    "w-full max-w-2xl max-h-[30rem] border"
+                ).props("fit=contain").mark(f"animation:{name}")
+
+    def metrics_table(self, metrics: dict[str, Any]) -> None:
+        keys = [k for k in (self.keys or tuple(metrics)) if k in metrics]
+        keys += [k for k in metrics if k not in keys]
+        rows = [{"metric": k, "value": format_value(metrics[k])} for k in keys]
+        ui.label("Metrics").classes("font-bold")
+        ui.table(
+            columns=[
+                {"name": "metric", "label": "metric", "field": "metric", "align": "left"},
+                {"name": "value", "label": "value", "field": "value", "align": "left"},
+            ],
+            rows=rows,
+            row_key="metric",
+        ).props("dense flat bordered hide-bottom :rows-per-page-options=[0]").classes("w-full").mark("metrics")
+
+
+def open_run(config: UiConfig, relative: str | None) -> tuple[Path | None, ScenarioBase | None, str | None]:
+    """A run folder of the runs root by relative path, its scenario, or an error message."""
+    if not relative:
+        return None, None, None
+    run_dir = resolve_run_dir(config.runs_root, relative)
+    if run_dir is None:
+        return None, None, f"no run folder {relative!r} under the runs root"
+    return run_dir, None, None
+
+
+def scenario_yaml(scenario: ScenarioBase) -> str:
+    return dump_yaml(scenario)
