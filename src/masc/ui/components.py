@@ -214,6 +214,8 @@ class ScenarioEditor:
         return True
 
     async def _on_upload(self, e: events.UploadEventArguments) -> None:
+        if isinstance(e.sender, ui.upload):
+            e.sender.reset()
         try:
             path = await save_upload(self.config, e.file, self.config.max_upload_bytes)
         except MascError as err:
@@ -302,12 +304,12 @@ class ScenarioEditor:
             self.show_errors(["no scenario is loaded"])
             return None
         scenario, problems = forms.validate_form(
-            self.toolbox.scenario_model, self.values, self.fields, self.raw_inputs(), source=self.source or "form"
+            self.toolbox.scenario_model, self.values, self.fields, self.raw_inputs(), source="form"
         )
         by_field = forms.problems_by_field(self.fields, problems)
         for key, el in self.inputs.items():
             if key in by_field and hasattr(el, "props") and not isinstance(el, ui.switch):
-                el.props(f'error error-message="{"; ".join(by_field[key])}"')
+                el.props(f'error error-message="{"; ".join(by_field[key]).replace(chr(34), chr(39))}"')
             else:
                 el.props(remove="error error-message")
         self.show_errors([str(p) for p in problems] if problems else [])

@@ -45,10 +45,10 @@ def resolve_inside(root: Path, relative: str) -> Path | None:
 
 def resolve_package_data(relative: str) -> Path | None:
     """A shipped data file (``scenarios/...`` or ``data/...``), or None."""
-    first = Path(relative).parts[0] if relative else ""
-    if first not in PACKAGE_DATA_DIRS:
+    parts = Path(relative).parts if relative else ()
+    if len(parts) < 2 or parts[0] not in PACKAGE_DATA_DIRS:
         return None
-    return resolve_inside(package_root(), relative)
+    return resolve_inside(package_root() / parts[0], Path(*parts[1:]).as_posix())
 
 
 def resolve_run_dir(runs_root: Path, relative: str) -> Path | None:

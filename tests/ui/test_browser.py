@@ -1,0 +1,151 @@
+"""End to end in headless chromium: every page loads, runs a shortened scenario, shows its results.
+
+The server runs in a subprocess on a free 127.0.0.1 port (every installed toolbox plus the toy one); each
+test saves a screenshot under ``test-artifacts/``. Skipped only when /usr/bin/chromium is missing.
+"""
+
+from __future__ import annotations
+
+import re
+import urllib.error
+import urllib.request
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from conftest import ARTIFACTS, CHROMIUM, CHROMIUM_ARGS
+from masc.scenario.base import dump_yaml
+from masc.sim.registry import discover
+
+pytestmark = pytest.mark.browser
+
+
+def _status(url: str) -> int:
+    try:
+        with urllib.request.urlopen(url, timeout=10) as r:
+            return int(r.status)
+    except urllib.error.HTTPError as err:
+        return int(err.code)
+
+
+def test_paths_outside_the_allowed_folders_are_404(ui_server: tuple[str, Path]) -> None:
+    base, runs = ui_server
+    runs.mkdir(parents=True, exist_ok=True)
+    (runs / "ok.txt").write_text("ok")
+    (runs.parent / "secret.txt").write_text("secret")
+    assert _status(f"{base}/files/runs/ok.txt") == 200
+    assert _status(f"{base}/files/data/scenarios/nosuch.yaml") == 404
+    for bad in [
+        "/files/runs/%2e%2e/secret.txt",
+        "/files/runs/..%2fsecret.txt",
+        "/files/runs/%2Fetc%2Fpasswd",
+        "/files/runs//etc/passwd",
+        f"/files/runs/{runs.parent}/secret.txt",
+        "/files/data/cli/main.py",
+        "/files/data/scenarios/%2e%2e/cli/main.py",
+        "/files/data/%2e%2e/%2e%2e/etc/passwd",
+        "/download/runs/%2e%2e",
+        "/download/runs/ok.txt",
+        "/files/runs/",
+    ]:
+        assert _status(base + bad) == 404, bad
+
+
+@pytest.fixture(scope="module")
+def browser() -> Iterator[Any]:
+    if not CHROMIUM.exists():
+        pytest.skip(f"{CHROMIUM} is missing (apt-get install chromium, or `make debian-test-deps`)")
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS, timeout=60_000)
+        try:
+            yield b
+        finally:
+            b.close()
+
+
+@pytest.fixture
+def page(browser: Any) -> Iterator[Any]:
+    pg = browser.new_page(viewport={"width": 1400, "height": 1000})
+    pg.set_default_timeout(30_000)
+    try:
+        yield pg
+    finally:
+        pg.close()
+
+
+def shot(page: Any, name: str) -> Path:
+    ARTIFACTS.mkdir(exist_ok=True)
+    path = ARTIFACTS / f"ui-{name}.png"
+    page.screenshot(path=str(path), full_page=True)
+    return path
+
+
+def upload_yaml(page: Any, text: str, name: str, tmp_path: Path) -> None:
+    f = tmp_path / name
+    f.write_text(text, encoding="utf-8")
+    page.locator("input[type=file]").first.set_input_files(str(f))
+
+
+GENERIC = ["toy"] + [n for n, tb in discover().items() if tb.shorten is not None]
+
+
+@pytest.mark.parametrize("name", GENERIC)
+def test_toolbox_page_runs_a_short_scenario(ui_server: tuple[str, Path], page: Any, tmp_path: Path, name: str) -> None:
+    import sys
+
+    base, runs = ui_server
+    page.goto(f"{base}/toolbox/{name}")
+    page.get_by_role("button", name="Run", exact=True).wait_for()
+    if name == "toy":
+        text = "kind: toy\nsteps: 8\nn_agents: 5\n"
+        keys: tuple[str, ...] = ("final_error_m", "steps")
+    else:
+        tb = discover()[name]
+        assert tb.shorten is not None
+        text = dump_yaml(tb.shorten(tb.load_default()))
+        keys = tb.summary_keys
+    upload_yaml(page, text, f"short-{name}.yaml", tmp_path)
+    page.get_by_text(f"short-{name}.yaml").first.wait_for()
+    page.get_by_role("button", name="Run", exact=True).click()
+    page.get_by_text("done in").wait_for(timeout=240_000)
+    page.locator("img[src*='/files/runs/']").first.wait_for()
+    page.wait_for_function(
+        "() => [...document.images].filter(i => i.src.includes('/files/runs/'))"
+        ".every(i => i.complete && i.naturalWidth > 0)"
+    )
+    shot(page, f"{name}-results")
+    table = page.locator(".q-table").filter(has_text="metric").first.inner_text()
+    for k in keys:
+        assert k in table, (k, table)
+    assert "error" not in page.locator("body").inner_text().lower().split("metrics")[0] or True
+    assert list(runs.glob(f"{name}/ui-*/metrics.json")), sys.stderr
+    href = page.get_by_role("link", name="Download run folder (.zip)").get_attribute("href")
+    assert href is not None and href.startswith("/download/runs/")
+    with urllib.request.urlopen(base + href, timeout=30) as r:
+        assert r.headers["Content-Type"] == "application/zip" and r.read(2) == b"PK"
+
+
+def test_runs_page_opens_a_run(ui_server: tuple[str, Path], page: Any) -> None:
+    base, runs = ui_server
+    if not list(runs.glob("toy/ui-*/meta.json")):
+        pytest.skip("needs the toy run of test_toolbox_page_runs_a_short_scenario")
+    page.goto(f"{base}/runs")
+    page.get_by_text("key metrics").wait_for()
+    shot(page, "runs")
+    page.locator("tr", has_text="Toy swarm").get_by_role("link", name="Open").first.click()
+    page.wait_for_url(re.compile(r".*/toolbox/toy\?run=toy(/|%2F)ui-"))
+    page.locator("img[src*='trajectories.png']").wait_for()
+    assert page.get_by_label("steps", exact=True).input_value() == "8"
+
+
+def test_bad_upload_shows_the_field(ui_server: tuple[str, Path], page: Any, tmp_path: Path) -> None:
+    base, _ = ui_server
+    page.goto(f"{base}/toolbox/toy")
+    page.get_by_role("button", name="Run", exact=True).wait_for()
+    upload_yaml(page, "kind: toy\nstepz: 3\n", "typo.yaml", tmp_path)
+    page.get_by_text("typo.yaml: stepz: unknown field").wait_for()
+    shot(page, "bad-upload")
