@@ -80,6 +80,7 @@ def page(browser: Any) -> Iterator[Any]:
 def shot(page: Any, name: str) -> Path:
     ARTIFACTS.mkdir(exist_ok=True)
     path = ARTIFACTS / f"ui-{name}.png"
+    page.evaluate("window.scrollTo(0, 0)")
     page.screenshot(path=str(path), full_page=True)
     return path
 
@@ -95,8 +96,6 @@ GENERIC = ["toy"] + [n for n, tb in discover().items() if tb.shorten is not None
 
 @pytest.mark.parametrize("name", GENERIC)
 def test_toolbox_page_runs_a_short_scenario(ui_server: tuple[str, Path], page: Any, tmp_path: Path, name: str) -> None:
-    import sys
-
     base, runs = ui_server
     page.goto(f"{base}/toolbox/{name}")
     page.get_by_role("button", name="Run", exact=True).wait_for()
@@ -110,6 +109,10 @@ def test_toolbox_page_runs_a_short_scenario(ui_server: tuple[str, Path], page: A
         keys = tb.summary_keys
     upload_yaml(page, text, f"short-{name}.yaml", tmp_path)
     page.get_by_text(f"short-{name}.yaml").first.wait_for()
+    if name == "toy":  # edit a table cell (AG Grid) and a matrix entry, as a user does
+        page.locator(".ag-row[row-index='0'] .ag-cell[col-id='x_m']").click()
+        page.keyboard.type("7")
+        page.keyboard.press("Enter")
     page.get_by_role("button", name="Run", exact=True).click()
     page.get_by_text("done in").wait_for(timeout=240_000)
     page.locator("img[src*='/files/runs/']").first.wait_for()
@@ -122,7 +125,12 @@ def test_toolbox_page_runs_a_short_scenario(ui_server: tuple[str, Path], page: A
     for k in keys:
         assert k in table, (k, table)
     assert "error" not in page.locator("body").inner_text().lower().split("metrics")[0] or True
-    assert list(runs.glob(f"{name}/ui-*/metrics.json")), sys.stderr
+    (run_dir,) = [p.parent for p in runs.glob(f"{name}/ui-*/metrics.json")]
+    if name == "toy":
+        import yaml
+
+        saved = yaml.safe_load((run_dir / "scenario.yaml").read_text())
+        assert saved["steps"] == 8 and saved["obstacles"][0]["x_m"] == 7.0
     href = page.get_by_role("link", name="Download run folder (.zip)").get_attribute("href")
     assert href is not None and href.startswith("/download/runs/")
     with urllib.request.urlopen(base + href, timeout=30) as r:

@@ -26,6 +26,8 @@ def test_fields_follow_the_schema() -> None:
         "goal_m": "yaml",
         "wind.speed_m_s": "number",
         "wind.heading_deg": "number",
+        "mix": "matrix",
+        "obstacles": "table",
     }
     by_key = {f.key: f for f in fields}
     assert by_key["mode"].options == ["direct", "spiral"]
@@ -69,3 +71,33 @@ def test_yaml_syntax_error_and_wrong_shape() -> None:
     assert problems and problems[0].location == "goal_m"
     by_field = forms.problems_by_field(fields, problems)
     assert list(by_field) == ["goal_m"]
+
+
+def test_table_and_matrix_fields() -> None:
+    values, fields = _form()
+    by_key = {f.key: f for f in fields}
+    table = by_key["obstacles"]
+    assert [c.column_key for c in table.columns] == ["x_m", "y_m", "radius_m", "label"]
+    rows = forms.display_value(table, values["obstacles"])
+    assert rows == [{"x_m": 10.0, "y_m": 10.0, "radius_m": 5.0, "label": None}]
+    rows = [*rows, {"x_m": "3", "y_m": 4, "radius_m": 2, "label": ""}]
+    scenario, problems = forms.validate_form(ToyScenario, values, fields, {"obstacles": rows, "mix": [[2, 0], [0, 1]]})
+    assert problems == [] and isinstance(scenario, ToyScenario)
+    assert scenario.obstacles[1].x_m == 3.0 and scenario.obstacles[1].label is None
+    assert scenario.mix == [[2.0, 0.0], [0.0, 1.0]]
+    _, problems = forms.validate_form(ToyScenario, values, fields, {"obstacles": [{"x_m": "abc", "radius_m": 1}]})
+    assert problems[0].location == "obstacles" and "row 1, x_m: expected a number" in problems[0].reason
+    _, problems = forms.validate_form(
+        ToyScenario, values, fields, {"obstacles": [{"x_m": 1, "y_m": 0, "radius_m": -1}]}
+    )
+    assert problems[0].location == "obstacles[0].radius_m"
+    assert forms.problems_by_field(fields, problems) == {
+        "obstacles": ["obstacles[0].radius_m: Input should be greater than 0"]
+    }
+
+
+def test_infinite_number_is_shown_as_text_and_read_back() -> None:
+    spec = forms.FieldSpec(("range_m",), "number", "range_m")
+    assert forms.display_value(spec, float("inf")) == "inf"
+    assert forms.parse_input(spec, "inf") == float("inf")
+    assert forms.parse_input(spec, " 12.5 ") == 12.5

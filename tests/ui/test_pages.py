@@ -56,6 +56,8 @@ async def test_form_run_results_and_runs_page(tmp_path: Path) -> None:
         user.find(marker="field:wind.speed_m_s").elements.pop().value = 2
         user.find(marker="field:n_agents").elements.pop().value = 6
         user.find(marker="field:steps").elements.pop().value = 12
+        user.find(marker="add-row:obstacles").click()
+        user.find(marker="cell:mix[0][0]").elements.pop().value = 2.5
         user.find(marker="run").click()
         await _wait_for(user, "metrics")
         await user.should_see(marker="plot:trajectories.png")
@@ -63,6 +65,7 @@ async def test_form_run_results_and_runs_page(tmp_path: Path) -> None:
         (run_dir,) = [p.parent for p in runs.rglob("meta.json")]
         metrics = json.loads((run_dir / "metrics.json").read_text())
         assert metrics["n_agents"] == 6 and metrics["steps"] == 12
+        assert metrics["obstacles"] == 2 and metrics["mix_trace"] == 3.5
         table = user.find(marker="metrics").elements.pop()
         assert {"metric": "n_agents", "value": "6"} in table.rows
         # the Runs page lists it and links to the toolbox page, which shows that run's scenario and results

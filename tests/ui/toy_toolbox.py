@@ -17,6 +17,13 @@ class Wind(StrictModel):
     heading_deg: float = Field(90.0, description="Wind heading")
 
 
+class Obstacle(StrictModel):
+    x_m: float = Field(0.0, description="East, m")
+    y_m: float = Field(0.0, description="North, m")
+    radius_m: float = Field(5.0, gt=0, description="Radius, m")
+    label: str | None = Field(None, description="Optional label")
+
+
 class ToyScenario(ScenarioBase):
     """A toy swarm converging on a goal (UI tests only)."""
 
@@ -27,6 +34,8 @@ class ToyScenario(ScenarioBase):
     mode: Literal["direct", "spiral"] = Field("direct", description="Path shape")
     goal_m: list[float] = Field([100.0, 50.0], min_length=2, max_length=2, description="Goal (x, y) in m")
     wind: Wind = Field(default_factory=Wind)
+    mix: list[list[float]] = Field([[1.0, 0.0], [0.0, 1.0]], description="2x2 mixing matrix of the step")
+    obstacles: list[Obstacle] = Field(default_factory=lambda: [Obstacle(x_m=10, y_m=10)], description="Obstacles")
 
 
 def _run(scenario: ToyScenario, folder: RunFolder, options: RunOptions) -> dict[str, Any]:
@@ -44,7 +53,7 @@ def _run(scenario: ToyScenario, folder: RunFolder, options: RunOptions) -> dict[
         d = goal - pos
         if scenario.mode == "spiral":
             d = d + 0.3 * np.stack([-d[:, 1], d[:, 0]], axis=1)
-        pos = pos + scenario.gain * d
+        pos = pos + scenario.gain * d @ np.array(scenario.mix).T
         track.append(pos.copy())
         if options.progress is not None:
             options.progress((k + 1) / scenario.steps)
@@ -67,7 +76,13 @@ def _run(scenario: ToyScenario, folder: RunFolder, options: RunOptions) -> dict[
             frames.append(Image.fromarray(img))
         frames[0].save(folder.path("animation.gif"), save_all=True, append_images=frames[1:], duration=100, loop=0)
     err = np.linalg.norm(arr[-1] - goal, axis=1)
-    return {"final_error_m": float(err.max()), "steps": scenario.steps, "n_agents": scenario.n_agents}
+    return {
+        "final_error_m": float(err.max()),
+        "steps": scenario.steps,
+        "n_agents": scenario.n_agents,
+        "obstacles": len(scenario.obstacles),
+        "mix_trace": float(np.trace(np.array(scenario.mix))),
+    }
 
 
 class ToyToolbox(Toolbox):

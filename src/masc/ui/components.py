@@ -140,6 +140,154 @@ def upload_button(
     return up
 
 
+def field_input(spec: forms.FieldSpec, value: Any, label: str | None = None) -> Any:
+    """The input element of one form field, showing ``value`` (as :func:`forms.display_value` gives it)."""
+    title = label or spec.title
+    tip = spec.description or spec.key
+    el: Any
+    if spec.kind == "table":
+        return TableInput(spec, value, title)
+    if spec.kind == "matrix":
+        return MatrixInput(spec, value, title)
+    if spec.kind in {"number", "integer"} and not isinstance(value, str):
+        el = ui.number(
+            title, value=value, min=spec.minimum, max=spec.maximum, precision=0 if spec.kind == "integer" else None
+        )
+    elif spec.kind == "boolean":
+        el = ui.switch(title, value=bool(value))
+    elif spec.kind == "enum":
+        el = ui.select(spec.options, value=value, label=title)
+    elif spec.kind == "yaml" and len(str(value)) > 40:
+        el = ui.textarea(title, value=value).props("autogrow").classes("col-span-2 font-mono")
+    else:
+        el = ui.input(title, value="" if value is None else str(value))
+        if spec.kind == "yaml":
+            el.classes("font-mono")
+    if spec.kind != "boolean":
+        el.props("dense outlined stack-label")
+    el.mark(f"field:{spec.key}")
+    el.tooltip(tip)
+    return el
+
+
+class TableInput:
+    """A list of objects as an editable AG Grid (one row per item); rows can be added and removed."""
+
+    def __init__(self, spec: forms.FieldSpec, rows: list[dict[str, Any]], title: str):
+        self.spec = spec
+        self.rows = [dict(r) for r in rows]
+        with ui.column().classes("w-full gap-1 col-span-2"):
+            with ui.row().classes("w-full items-center gap-2"):
+                ui.label(title).classes("font-bold text-sm")
+                if spec.description:
+                    ui.label(spec.description).classes("text-xs text-grey-7")
+                ui.space()
+                ui.button(icon="add", on_click=self.add_row).props("flat dense round size=sm").tooltip(
+                    "add a row (a copy of the last one)"
+                ).mark(f"add-row:{spec.key}")
+                ui.button(icon="remove", on_click=self.remove_row).props("flat dense round size=sm").tooltip(
+                    "remove the last row"
+                ).mark(f"remove-row:{spec.key}")
+            cols = []
+            for c in spec.columns:
+                col: dict[str, Any] = {
+                    "field": c.column_key,
+                    "headerName": c.key,
+                    "editable": True,
+                    "headerTooltip": c.description or c.key,
+                    "minWidth": 70,
+                    "flex": 1,
+                }
+                if c.kind in {"number", "integer"}:
+                    col["cellDataType"] = "number"
+                elif c.kind == "boolean":
+                    col["cellDataType"] = "boolean"
+                elif c.kind == "enum":
+                    col["cellEditor"] = "agSelectCellEditor"
+                    col["cellEditorParams"] = {"values": c.options}
+                cols.append(col)
+            self.grid = (
+                ui.aggrid(
+                    {
+                        "columnDefs": cols,
+                        "rowData": self.rows,
+                        "singleClickEdit": True,
+                        "stopEditingWhenCellsLoseFocus": True,
+                        "domLayout": "autoHeight" if len(self.rows) <= 10 else "normal",
+                        "defaultColDef": {
+                            "resizable": True,
+                            "sortable": False,
+                            "wrapHeaderText": True,
+                            "autoHeaderHeight": True,
+                        },
+                    }
+                )
+                .classes("w-full" + ("" if len(self.rows) <= 10 else " h-80"))
+                .style("height: auto" if len(self.rows) <= 10 else "")
+                .mark(f"field:{spec.key}")
+            )
+            self.grid.on("cellValueChanged", self._changed)
+
+    @property
+    def value(self) -> list[dict[str, Any]]:
+        return self.rows
+
+    def set_rows(self, rows: list[dict[str, Any]]) -> None:
+        self.rows = [dict(r) for r in rows]
+        self.grid.options["rowData"] = self.rows
+        self.grid.update()
+
+    def add_row(self) -> None:
+        template = (
+            dict(self.rows[-1])
+            if self.rows
+            else {c.column_key: forms._cell_display(c, self.spec.item_default) for c in self.spec.columns}
+        )
+        if "id" in template and all(isinstance(r.get("id"), int) for r in self.rows):
+            template["id"] = max((int(r["id"]) for r in self.rows), default=0) + 1
+        self.set_rows([*self.rows, template])
+
+    def remove_row(self) -> None:
+        if self.rows:
+            self.set_rows(self.rows[:-1])
+
+    def _changed(self, e: events.GenericEventArguments) -> None:
+        args = e.args if isinstance(e.args, dict) else {}
+        index, data = args.get("rowIndex"), args.get("data")
+        if isinstance(index, int) and 0 <= index < len(self.rows) and isinstance(data, dict):
+            self.rows[index] = {c.column_key: data.get(c.column_key) for c in self.spec.columns}
+
+
+class MatrixInput:
+    """A small matrix (``Kf``, ``Kv``) as a grid of number inputs."""
+
+    def __init__(self, spec: forms.FieldSpec, rows: list[list[float]], title: str):
+        self.spec = spec
+        self.cells: list[list[ui.number]] = []
+        with ui.column().classes("gap-1").mark(f"field:{spec.key}"):
+            ui.label(title).classes("font-bold text-sm").tooltip(spec.description or spec.key)
+            with ui.grid(columns=len(rows[0]) if rows else 1).classes("gap-1"):
+                for i, r in enumerate(rows):
+                    self.cells.append(
+                        [
+                            ui.number(value=x)
+                            .props("dense outlined")
+                            .classes("w-24")
+                            .mark(f"cell:{spec.key}[{i}][{j}]")
+                            for j, x in enumerate(r)
+                        ]
+                    )
+
+    @property
+    def value(self) -> list[list[Any]]:
+        return [[c.value for c in r] for r in self.cells]
+
+    def set_value(self, rows: list[list[float]]) -> None:
+        for r, vals in zip(self.cells, rows, strict=False):
+            for c, v in zip(r, vals, strict=False):
+                c.set_value(v)
+
+
 class ScenarioEditor:
     """Load (default, shipped example, upload) and edit a toolbox's scenario; validate it with its model."""
 
@@ -265,35 +413,14 @@ class ScenarioEditor:
     def _grid(self, specs: list[forms.FieldSpec]) -> None:
         with ui.grid(columns=2).classes("w-full gap-x-3 gap-y-1"):
             for spec in specs:
+                if spec.kind not in {"table", "matrix"}:
+                    self.inputs[spec.key] = self._input(spec)
+        for spec in specs:
+            if spec.kind in {"table", "matrix"}:
                 self.inputs[spec.key] = self._input(spec)
 
     def _input(self, spec: forms.FieldSpec) -> Any:
-        value = forms.display_value(spec, forms.get_path(self.values, spec.path))
-        tip = spec.description or spec.key
-        el: Any
-        if spec.kind in {"number", "integer"}:
-            el = ui.number(
-                spec.title,
-                value=value,
-                min=spec.minimum,
-                max=spec.maximum,
-                precision=0 if spec.kind == "integer" else None,
-            )
-        elif spec.kind == "boolean":
-            el = ui.switch(spec.title, value=bool(value))
-        elif spec.kind == "enum":
-            el = ui.select(spec.options, value=value, label=spec.title)
-        elif spec.kind == "yaml" and len(str(value)) > 40:
-            el = ui.textarea(spec.title, value=value).props("autogrow").classes("col-span-2 font-mono")
-        else:
-            el = ui.input(spec.title, value="" if value is None else str(value))
-            if spec.kind == "yaml":
-                el.classes("font-mono")
-        if spec.kind != "boolean":
-            el.props("dense outlined stack-label")
-        el.mark(f"field:{spec.key}")
-        el.tooltip(tip)
-        return el
+        return field_input(spec, forms.display_value(spec, forms.get_path(self.values, spec.path)))
 
     def raw_inputs(self) -> dict[str, Any]:
         return {key: el.value for key, el in self.inputs.items()}
@@ -308,7 +435,9 @@ class ScenarioEditor:
         )
         by_field = forms.problems_by_field(self.fields, problems)
         for key, el in self.inputs.items():
-            if key in by_field and hasattr(el, "props") and not isinstance(el, ui.switch):
+            if not isinstance(el, ui.element) or isinstance(el, ui.switch):
+                continue
+            if key in by_field:
                 el.props(f'error error-message="{"; ".join(by_field[key]).replace(chr(34), chr(39))}"')
             else:
                 el.props(remove="error error-message")
@@ -355,7 +484,12 @@ class RunPanel:
                 self.animate = ui.switch("animation (GIF)", value=self.animate_default).mark("animate")
                 ui.space()
                 self.status = ui.label("ready").classes("text-sm text-grey-8").mark("run-status")
-            self.bar = ui.linear_progress(value=0.0, show_value=False, size="10px").classes("w-full").mark("progress")
+            self.bar = (
+                ui.linear_progress(value=0.0, show_value=False, size="10px")
+                .props("instant-feedback")
+                .classes("w-full")
+                .mark("progress")
+            )
             self.timer = ui.timer(0.25, self._poll, active=False)
 
     def start(self) -> None:

@@ -1,18 +1,24 @@
 """A scenario's parameter form, generated from its pydantic JSON schema.
 
 :func:`form_fields` walks the JSON schema of a scenario model together with the current values and yields one
-:class:`FieldSpec` per editable leaf: numbers, integers, booleans, choices (``enum``/``Literal``) and strings get
-their own input; lists, matrices, mappings and unions are edited as one line of YAML. :func:`apply_form`
-writes the edited values back into the nested mapping and :func:`validate_form` validates the result with the
-*same* pydantic model the CLI uses, so the form can never accept what ``masc validate`` would refuse. Problems
-come back as :class:`~masc.core.errors.Problem` objects whose ``location`` is the dotted field path.
+:class:`FieldSpec` per editable leaf:
 
-Nothing here imports NiceGUI: the page only renders the specs.
+* numbers, integers, booleans, choices (``enum``/``Literal``) and strings get their own input;
+* a list of objects whose fields are scalars (one level of nested objects is flattened, ``state.x_m``) is a
+  ``table`` (one row per item, one column per field; rows can be added and removed);
+* a list of lists of numbers (``Kf``, ``Kv``) is a ``matrix`` of number inputs;
+* anything else (mappings, unions, lists of scalars) is edited as one line of YAML.
+
+:func:`apply_form` writes the edited values back into the nested mapping and :func:`validate_form` validates the
+result with the *same* pydantic model the CLI uses, so the form can never accept what ``masc validate`` would
+refuse. Problems come back as :class:`~masc.core.errors.Problem` objects whose ``location`` is the dotted field
+path. Nothing here imports NiceGUI: the page only renders the specs.
 """
 
 from __future__ import annotations
 
 import copy
+import math
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -22,15 +28,18 @@ from pydantic import BaseModel
 from masc.core.errors import Problem, ScenarioError
 from masc.scenario.base import ScenarioBase, parse_scenario
 
-FieldKind = Literal["number", "integer", "boolean", "enum", "string", "yaml"]
+FieldKind = Literal["number", "integer", "boolean", "enum", "string", "yaml", "table", "matrix"]
 Path_ = tuple[str | int, ...]
 
 HIDDEN_FIELDS = {"kind"}
+SCALAR_KINDS = {"number", "integer", "boolean", "enum", "string"}
+COLUMN_SEP = "__"
+"""Separator of flattened column keys (``state__x_m``); AG Grid reads dots in field names as nesting."""
 
 
 @dataclass
 class FieldSpec:
-    """One input of the form."""
+    """One input of the form (or one column of a table: then ``path`` is relative to the row)."""
 
     path: Path_
     kind: FieldKind
@@ -40,11 +49,18 @@ class FieldSpec:
     minimum: float | None = None
     maximum: float | None = None
     nullable: bool = False
+    columns: list[FieldSpec] = field(default_factory=list)
+    item_default: dict[str, Any] = field(default_factory=dict)
 
     @property
     def key(self) -> str:
         """Dotted path as pydantic reports it (``leader.gain``, ``agents[0].x``)."""
         return location_of(self.path)
+
+    @property
+    def column_key(self) -> str:
+        """Key of a table column (``state__x_m``)."""
+        return COLUMN_SEP.join(str(p) for p in self.path)
 
     @property
     def group(self) -> str:
@@ -67,15 +83,15 @@ def get_path(data: Any, path: Path_) -> Any:
 
 def set_path(data: Any, path: Path_, value: Any) -> None:
     for part in path[:-1]:
+        if isinstance(data, dict) and part not in data:
+            data[part] = {}
         data = data[part]
     data[path[-1]] = value
 
 
 def _resolve(schema: dict[str, Any], defs: dict[str, Any]) -> dict[str, Any]:
     """Follow ``$ref`` and single-element ``allOf`` (pydantic's way of attaching a description to a ref)."""
-    seen = 0
-    while seen < 20:
-        seen += 1
+    for _ in range(20):
         if "$ref" in schema:
             ref = schema["$ref"].split("/")[-1]
             extra = {k: v for k, v in schema.items() if k != "$ref"}
@@ -88,36 +104,79 @@ def _resolve(schema: dict[str, Any], defs: dict[str, Any]) -> dict[str, Any]:
     return schema
 
 
+def _unwrap_optional(schema: dict[str, Any], defs: dict[str, Any]) -> tuple[dict[str, Any], bool, bool]:
+    """(schema without ``| None``, nullable, is a union of several non-null types)."""
+    schema = _resolve(schema, defs)
+    if "anyOf" not in schema:
+        return schema, False, False
+    options = [_resolve(s, defs) for s in schema["anyOf"]]
+    non_null = [s for s in options if s.get("type") != "null"]
+    nullable = len(non_null) < len(options)
+    if len(non_null) != 1:
+        return schema, nullable, True
+    inner = {**non_null[0], **{k: v for k, v in schema.items() if k not in {"anyOf", "default"}}}
+    return _resolve(inner, defs), nullable, False
+
+
 def _leaf_kind(schema: dict[str, Any]) -> FieldKind | None:
     if "enum" in schema or "const" in schema:
         return "enum"
     t = schema.get("type")
-    if t == "number":
-        return "number"
-    if t == "integer":
-        return "integer"
-    if t == "boolean":
-        return "boolean"
-    if t == "string":
-        return "string"
+    if t in {"number", "integer", "boolean", "string"}:
+        return t  # type: ignore[no-any-return]
     return None
 
 
+def _leaf(schema: dict[str, Any], path: Path_, nullable: bool) -> FieldSpec | None:
+    kind = _leaf_kind(schema)
+    if kind is None:
+        return None
+    options = list(schema.get("enum", [schema["const"]] if "const" in schema else []))
+    low = schema.get("minimum", schema.get("exclusiveMinimum"))
+    high = schema.get("maximum", schema.get("exclusiveMaximum"))
+    return FieldSpec(path, kind, str(path[-1]), str(schema.get("description", "")), options, low, high, nullable)
+
+
+def _columns(item: dict[str, Any], defs: dict[str, Any], prefix: Path_ = (), depth: int = 0) -> list[FieldSpec] | None:
+    """Columns of a table whose rows follow ``item`` (an object schema), or None when it is not flat enough."""
+    if item.get("type") != "object" or "properties" not in item:
+        return None
+    cols: list[FieldSpec] = []
+    for name, sub in item["properties"].items():
+        s, nullable, union = _unwrap_optional(sub, defs)
+        if union:
+            return None
+        if s.get("type") == "object" and "properties" in s and depth == 0:
+            nested = _columns(s, defs, (*prefix, name), depth + 1)
+            if nested is None:
+                return None
+            cols += nested
+            continue
+        leaf = _leaf(s, (*prefix, name), nullable)
+        if leaf is None:
+            return None
+        cols.append(leaf)
+    return cols
+
+
+def _is_matrix(schema: dict[str, Any], value: Any, defs: dict[str, Any]) -> bool:
+    if schema.get("type") != "array" or not isinstance(value, list) or not value:
+        return False
+    if not all(isinstance(r, list) and r and all(isinstance(x, int | float) for x in r) for r in value):
+        return False
+    rows = _resolve(schema.get("items") or (schema.get("prefixItems") or [{}])[0], defs)
+    return rows.get("type") == "array"
+
+
 def _walk(schema: dict[str, Any], value: Any, path: Path_, defs: dict[str, Any], out: list[FieldSpec]) -> None:
-    schema = _resolve(schema, defs)
     title = str(path[-1]) if path else ""
-    desc = str(schema.get("description", ""))
-    nullable = False
-    if "anyOf" in schema:
-        options = [_resolve(s, defs) for s in schema["anyOf"]]
-        non_null = [s for s in options if s.get("type") != "null"]
-        nullable = len(non_null) < len(options)
-        if len(non_null) == 1:
-            inner = {**non_null[0], **{k: v for k, v in schema.items() if k not in {"anyOf", "default"}}}
-            schema = _resolve(inner, defs)
-        else:
-            out.append(FieldSpec(path, "yaml", title, desc, nullable=nullable))
-            return
+    raw = _resolve(schema, defs)
+    desc = str(raw.get("description", ""))
+    schema, nullable, union = _unwrap_optional(schema, defs)
+    desc = desc or str(schema.get("description", ""))
+    if union:
+        out.append(FieldSpec(path, "yaml", title, desc, nullable=nullable))
+        return
     if schema.get("type") == "object" and "properties" in schema and isinstance(value, dict):
         for name, sub in schema["properties"].items():
             if not path and name in HIDDEN_FIELDS:
@@ -125,14 +184,31 @@ def _walk(schema: dict[str, Any], value: Any, path: Path_, defs: dict[str, Any],
             if name in value:
                 _walk(sub, value[name], (*path, name), defs, out)
         return
-    kind = _leaf_kind(schema)
-    if kind is None or (value is None and not nullable and kind != "string"):
+    if schema.get("type") == "array" and isinstance(value, list):
+        if _is_matrix(schema, value, defs):
+            out.append(FieldSpec(path, "matrix", title, desc, nullable=nullable))
+            return
+        item = _resolve(schema.get("items", {}), defs)
+        cols = _columns(item, defs)
+        if cols is not None and all(isinstance(v, dict) for v in value):
+            out.append(
+                FieldSpec(
+                    path,
+                    "table",
+                    title,
+                    desc,
+                    nullable=nullable,
+                    columns=cols,
+                    item_default=copy.deepcopy(value[-1]) if value else {},
+                )
+            )
+            return
+    leaf = _leaf(schema, path, nullable)
+    if leaf is None or (value is None and not nullable and leaf.kind != "string"):
         out.append(FieldSpec(path, "yaml", title, desc, nullable=nullable))
         return
-    options = list(schema.get("enum", [schema["const"]] if "const" in schema else []))
-    low = schema.get("minimum", schema.get("exclusiveMinimum"))
-    high = schema.get("maximum", schema.get("exclusiveMaximum"))
-    out.append(FieldSpec(path, kind, title, desc, options, low, high, nullable))
+    leaf.description = desc
+    out.append(leaf)
 
 
 def form_fields(model: type[BaseModel], values: dict[str, Any]) -> list[FieldSpec]:
@@ -143,15 +219,69 @@ def form_fields(model: type[BaseModel], values: dict[str, Any]) -> list[FieldSpe
     return out
 
 
+def _cell_display(col: FieldSpec, row: dict[str, Any]) -> Any:
+    try:
+        v = get_path(row, col.path)
+    except (KeyError, TypeError, IndexError):
+        return None
+    if isinstance(v, float) and not math.isfinite(v):
+        return str(v)
+    return v
+
+
 def display_value(spec: FieldSpec, value: Any) -> Any:
-    """The value as its input shows it (YAML text for structured values)."""
+    """The value as its input shows it: YAML text, table rows (flat dicts), matrix (list of lists) or scalar."""
     if spec.kind == "yaml":
         return yaml.safe_dump(value, default_flow_style=True, sort_keys=False, width=10_000).strip()
+    if spec.kind == "table":
+        return [{c.column_key: _cell_display(c, row) for c in spec.columns} for row in value or []]
+    if spec.kind == "matrix":
+        return [list(r) for r in value]
+    if spec.kind in {"number", "integer"} and isinstance(value, float) and not math.isfinite(value):
+        return str(value)  # shown as text: 'inf'
     return value
 
 
+def _number(raw: Any, integer: bool) -> float | int:
+    if isinstance(raw, bool):
+        raise ValueError(f"expected a number, got {raw!r}")
+    if isinstance(raw, str):
+        text = raw.strip()
+        try:
+            value: float = float(text)
+        except ValueError:
+            raise ValueError(f"expected a number, got {raw!r}") from None
+    else:
+        value = float(raw)
+    if integer:
+        if not value.is_integer():
+            raise ValueError(f"expected a whole number, got {raw!r}")
+        return int(value)
+    return value
+
+
+def parse_scalar(spec: FieldSpec, raw: Any) -> Any:
+    """One input's raw value back to data; raises ValueError with a reason."""
+    if spec.kind == "string":
+        if (raw is None or raw == "") and spec.nullable:
+            return None
+        return "" if raw is None else str(raw)
+    if raw is None or (isinstance(raw, str) and not raw.strip()):
+        return None
+    if spec.kind in {"number", "integer"}:
+        return _number(raw, spec.kind == "integer")
+    if spec.kind == "boolean" and isinstance(raw, str):
+        low = raw.strip().lower()
+        if low in {"true", "yes", "1"}:
+            return True
+        if low in {"false", "no", "0"}:
+            return False
+        raise ValueError(f"expected true or false, got {raw!r}")
+    return raw
+
+
 def parse_input(spec: FieldSpec, raw: Any) -> Any:
-    """An input's raw value back to data; raises ValueError with a reason."""
+    """An input's raw value back to data; raises ValueError with a reason (cells named ``[row].column``)."""
     if spec.kind == "yaml":
         text = "" if raw is None else str(raw)
         if not text.strip():
@@ -160,13 +290,23 @@ def parse_input(spec: FieldSpec, raw: Any) -> Any:
             return yaml.safe_load(text)
         except yaml.YAMLError as err:
             raise ValueError(f"YAML syntax error: {getattr(err, 'problem', None) or err}") from None
-    if spec.kind == "string":
-        return None if (raw is None or raw == "") and spec.nullable else ("" if raw is None else str(raw))
-    if raw is None or raw == "":
-        return None
-    if spec.kind == "integer" and isinstance(raw, float) and raw.is_integer():
-        return int(raw)
-    return raw
+    if spec.kind == "table":
+        rows: list[dict[str, Any]] = []
+        for i, flat in enumerate(raw or []):
+            row: dict[str, Any] = {}
+            for col in spec.columns:
+                try:
+                    set_path(row, col.path, parse_scalar(col, flat.get(col.column_key)))
+                except ValueError as err:
+                    raise ValueError(f"row {i + 1}, {col.key}: {err}") from None
+            rows.append(row)
+        return rows
+    if spec.kind == "matrix":
+        try:
+            return [[_number(x, False) for x in r] for r in raw]
+        except (TypeError, ValueError) as err:
+            raise ValueError(f"matrix entry: {err}") from None
+    return parse_scalar(spec, raw)
 
 
 def apply_form(
