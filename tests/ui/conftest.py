@@ -34,8 +34,14 @@ async def simulated_user(runs_root: Path) -> AsyncIterator[object]:
     from nicegui.testing.user_simulation import user_simulation
 
     os.environ["MASC_UI_TEST_RUNS"] = str(runs_root)
+    failure: BaseException | None = None
     async with user_simulation(main_file=HERE / "ui_main.py") as user:
-        yield user
+        try:
+            yield user
+        except BaseException as err:  # leave the app normally (its shutdown stops the timers), then fail
+            failure = err
+    if failure is not None:
+        raise failure
 
 
 def free_port() -> int:

@@ -120,6 +120,9 @@ def test_toolbox_page_runs_a_short_scenario(ui_server: tuple[str, Path], page: A
         "() => [...document.images].filter(i => i.src.includes('/files/runs/'))"
         ".every(i => i.complete && i.naturalWidth > 0)"
     )
+    if page.get_by_text("Animation: step through the recorded frames").count():
+        page.get_by_text(re.compile(r"^frame 1/\d+")).wait_for(timeout=60_000)
+        page.wait_for_function("() => [...document.images].some(i => i.src.includes('/.cache/') && i.naturalWidth > 0)")
     shot(page, f"{name}-results")
     table = page.locator(".q-table").filter(has_text="metric").first.inner_text()
     for k in keys:

@@ -26,6 +26,11 @@ async def _wait_for(user: Any, marker: str, timeout_s: float = 60.0) -> None:
     await user.should_see(marker=marker)
 
 
+def _text(user: Any, marker: str) -> str:
+    (el,) = user.find(marker=marker).elements
+    return str(el.text)
+
+
 def _value(user: Any, marker: str) -> Any:
     (el,) = user.find(marker=marker).elements
     return el.value
@@ -62,6 +67,15 @@ async def test_form_run_results_and_runs_page(tmp_path: Path) -> None:
         await _wait_for(user, "metrics")
         await user.should_see(marker="plot:trajectories.png")
         await user.should_see(marker="animation:animation.gif")
+        for _ in range(50):  # frames are extracted from the GIF in a worker thread
+            if _text(user, "playback-time").startswith("frame 1/"):
+                break
+            await asyncio.sleep(0.1)
+        assert _text(user, "playback-time") == "frame 1/13  t = 0.0 s"
+        user.find(marker="playback-slider").elements.pop().value = 12
+        assert _text(user, "playback-time") == "frame 13/13  t = 6.0 s"
+        src = user.find(marker="playback-frame").elements.pop().source
+        assert src.startswith("/files/runs/.cache/toy/") and src.endswith("frame-00012.png")
         (run_dir,) = [p.parent for p in runs.rglob("meta.json")]
         metrics = json.loads((run_dir / "metrics.json").read_text())
         assert metrics["n_agents"] == 6 and metrics["steps"] == 12

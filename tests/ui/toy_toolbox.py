@@ -58,7 +58,7 @@ def _run(scenario: ToyScenario, folder: RunFolder, options: RunOptions) -> dict[
         if options.progress is not None:
             options.progress((k + 1) / scenario.steps)
     arr = np.array(track)
-    folder.save_timeseries({"pos_m": arr})
+    folder.save_timeseries({"pos_m": arr, "t_s": np.arange(len(arr)) * 0.5})
     fig, ax = plt.subplots(figsize=(5, 4))
     for i in range(scenario.n_agents):
         ax.plot(arr[:, i, 0], arr[:, i, 1])

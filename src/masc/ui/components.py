@@ -17,11 +17,11 @@ from typing import Any
 from nicegui import events, ui
 
 from masc.core.errors import MascError, Problem, ScenarioError
-from masc.scenario.base import ScenarioBase, dump_yaml
+from masc.scenario.base import ScenarioBase
 from masc.sim.registry import Toolbox, scenario_resource
 from masc.ui import forms
 from masc.ui.context import UiConfig
-from masc.ui.files import package_root, read_run, resolve_run_dir
+from masc.ui.files import animation_frames, frame_times, package_root, read_run
 from masc.ui.jobs import RunJob, new_run_dir
 
 # ---------------------------------------------------------------------------------------------------- layout
@@ -586,10 +586,8 @@ class ResultsView:
                             ).props("fit=contain").mark(f"plot:{name}")
                             ui.label(name).classes("text-xs text-grey-7")
             for name in gifs:
-                ui.label("Animation").classes("font-bold mt-2")
-                ui.image(f"{run_url(info.relative, name)}?v={stamp}").classes(
-                    "w-full max-w-2xl max-h-[30rem] border"
-                ).props("fit=contain").mark(f"animation:{name}")
+                ui.label("Animation: step through the recorded frames").classes("font-bold mt-2")
+                Playback(self.config, run_dir, name).build()
 
     def metrics_table(self, metrics: dict[str, Any]) -> None:
         keys = [k for k in (self.keys or tuple(metrics)) if k in metrics]
@@ -606,15 +604,81 @@ class ResultsView:
         ).props("dense flat bordered hide-bottom :rows-per-page-options=[0]").classes("w-full").mark("metrics")
 
 
-def open_run(config: UiConfig, relative: str | None) -> tuple[Path | None, ScenarioBase | None, str | None]:
-    """A run folder of the runs root by relative path, its scenario, or an error message."""
-    if not relative:
-        return None, None, None
-    run_dir = resolve_run_dir(config.runs_root, relative)
-    if run_dir is None:
-        return None, None, f"no run folder {relative!r} under the runs root"
-    return run_dir, None, None
+class Playback:
+    """The frames of a run's animation with a time slider and play/pause (frames read from the GIF)."""
 
+    def __init__(self, config: UiConfig, run_dir: Path, gif_name: str, fps: float = 8.0):
+        self.config = config
+        self.run_dir = run_dir
+        self.gif_name = gif_name
+        self.fps = fps
+        self.urls: list[str] = []
+        self.times: list[float] | None = None
 
-def scenario_yaml(scenario: ScenarioBase) -> str:
-    return dump_yaml(scenario)
+    def build(self) -> None:
+        with ui.column().classes("w-full gap-1").mark(f"animation:{self.gif_name}"):
+            self.image = (
+                ui.image("")
+                .classes("w-full max-w-3xl border")
+                .props("fit=contain no-transition")
+                .mark("playback-frame")
+            )
+            with ui.row().classes("w-full max-w-3xl items-center gap-2 no-wrap"):
+                self.play = (
+                    ui.button(icon="play_arrow", on_click=self.toggle).props("flat dense round").mark("playback-play")
+                )
+                self.slider = (
+                    ui.slider(min=0, max=1, value=0, on_change=self._show).classes("flex-1").mark("playback-slider")
+                )
+                self.label = (
+                    ui.label("loading frames...").classes("text-xs font-mono w-40 text-right").mark("playback-time")
+                )
+            rel = self.run_dir.resolve().relative_to(self.config.runs_root).as_posix()
+            ui.link(f"download {self.gif_name}", run_url(rel, self.gif_name)).classes("text-xs")
+        self.timer = ui.timer(1.0 / self.fps, self._tick, active=False)
+        ui.timer(0.05, self._load, once=True)
+
+    async def _load(self) -> None:
+        from nicegui import run
+
+        frames = await run.io_bound(animation_frames, self.config.runs_root, self.run_dir, self.gif_name)
+        if not frames:
+            self.label.set_text("no frames")
+            return
+        root = self.config.runs_root
+        self.urls = [run_url(p.relative_to(root).as_posix()) for p in frames]
+        self.times = frame_times(self.run_dir, len(frames))
+        self.slider.props(f"max={len(frames) - 1}")
+        self.slider.update()
+        self.slider.set_value(0)
+        self._show()
+
+    def _show(self) -> None:
+        if not self.urls:
+            return
+        k = int(self.slider.value or 0)
+        k = max(0, min(k, len(self.urls) - 1))
+        self.image.set_source(self.urls[k])
+        text = f"frame {k + 1}/{len(self.urls)}"
+        if self.times is not None:
+            text += f"  t = {self.times[k]:.1f} s"
+        self.label.set_text(text)
+
+    def toggle(self) -> None:
+        if self.timer.active:
+            self.timer.deactivate()
+            self.play.props("icon=play_arrow")
+        else:
+            if int(self.slider.value or 0) >= len(self.urls) - 1:
+                self.slider.set_value(0)
+            self.timer.activate()
+            self.play.props("icon=pause")
+
+    def _tick(self) -> None:
+        if not self.urls:
+            return
+        k = int(self.slider.value or 0) + 1
+        if k >= len(self.urls):
+            self.toggle()
+            return
+        self.slider.set_value(k)

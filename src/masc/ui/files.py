@@ -133,3 +133,56 @@ def zip_run(run_dir: Path) -> bytes:
             if p.is_file() and not p.is_symlink():
                 zf.write(p, arcname=(Path(run_dir.name) / p.relative_to(run_dir)).as_posix())
     return buf.getvalue()
+
+
+CACHE_DIR = ".cache"
+"""Hidden folder of the runs root holding frames extracted from run animations (safe to delete)."""
+
+TIME_KEYS = ("t_s", "time_s", "t", "time")
+
+
+def animation_frames(runs_root: Path, run_dir: Path, gif_name: str) -> list[Path]:
+    """The frames of a run's GIF as PNG files (extracted once into ``<runs_root>/.cache``), in order."""
+    from PIL import Image, ImageSequence
+
+    gif = run_dir / gif_name
+    rel = run_dir.resolve().relative_to(runs_root.resolve())
+    stamp = int(gif.stat().st_mtime)
+    cache = runs_root.resolve() / CACHE_DIR / rel / f"{Path(gif_name).stem}-{stamp}"
+    done = cache / "complete"
+    if done.is_file():
+        return sorted(cache.glob("frame-*.png"))
+    cache.mkdir(parents=True, exist_ok=True)
+    out = []
+    with Image.open(gif) as im:
+        for k, frame in enumerate(ImageSequence.Iterator(im)):
+            p = cache / f"frame-{k:05d}.png"
+            frame.convert("RGB").save(p, compress_level=1)
+            out.append(p)
+    done.write_text(str(len(out)))
+    return out
+
+
+def frame_times(run_dir: Path, n_frames: int) -> list[float] | None:
+    """Simulated time of each animation frame, from the run's ``timeseries.npz`` when it records a time axis.
+
+    The frames are assumed evenly spread over the recorded time axis (first frame at its start, last at its
+    end), which is how the toolboxes subsample their recordings for the animation.
+    """
+    import numpy as np
+
+    path = run_dir / "timeseries.npz"
+    if n_frames < 1 or not path.is_file():
+        return None
+    try:
+        with np.load(path) as data:
+            key = next((k for k in TIME_KEYS if k in data.files), None)
+            if key is None:
+                return None
+            t = np.asarray(data[key], dtype=float).ravel()
+    except (OSError, ValueError):
+        return None
+    if t.size == 0:
+        return None
+    idx = np.round(np.linspace(0, t.size - 1, n_frames)).astype(int)
+    return [float(t[i]) for i in idx]
