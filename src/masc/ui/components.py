@@ -31,6 +31,8 @@ def header(config: UiConfig, active: str = "") -> None:
     """The top bar: product name and one link per toolbox page, plus Runs."""
     ui.colors(primary="#1f4e79", secondary="#2e7d32", accent="#c77700")
     ui.query("body").classes("bg-grey-1")
+    ui.add_css(".ag-layout-auto-height .ag-center-cols-viewport, .ag-layout-auto-height .ag-center-cols-container "
+               "{ min-height: 0 !important; }")
     with ui.header(elevated=True).classes("items-center gap-1 py-1 px-4 bg-primary"):
         ui.link("MASC", "/").classes("text-xl font-bold text-white no-underline mr-4")
         for name, tb in config.toolboxes.items():
