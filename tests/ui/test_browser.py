@@ -113,6 +113,11 @@ def test_toolbox_page_runs_a_short_scenario(ui_server: tuple[str, Path], page: A
         page.locator(".ag-row[row-index='0'] .ag-cell[col-id='x_m']").click()
         page.keyboard.type("7")
         page.keyboard.press("Enter")
+    if name != "toy":  # the toy run checks the playback; the real toolboxes skip their GIF (CPU budget)
+        page.get_by_role("switch", name="animation (GIF)").click()
+        from playwright.sync_api import expect
+
+        expect(page.get_by_role("switch", name="animation (GIF)")).to_have_attribute("aria-checked", "false")
     page.get_by_role("button", name="Run", exact=True).click()
     page.get_by_text("done in").wait_for(timeout=240_000)
     page.locator("img[src*='/files/runs/']").first.wait_for()
@@ -124,6 +129,9 @@ def test_toolbox_page_runs_a_short_scenario(ui_server: tuple[str, Path], page: A
         page.get_by_text(re.compile(r"^frame 1/\d+")).wait_for(timeout=60_000)
         page.wait_for_function("() => [...document.images].some(i => i.src.includes('/.cache/') && i.naturalWidth > 0)")
     shot(page, f"{name}-results")
+    if name == "tasking":
+        page.get_by_text("Gantt chart: schedules against").wait_for()
+        assert page.locator("a[href$='uav_1.mat']").count() == 1
     table = page.locator(".q-table").filter(has_text="metric").first.inner_text()
     for k in keys:
         assert k in table, (k, table)

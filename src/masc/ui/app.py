@@ -27,11 +27,11 @@ log = logging.getLogger(__name__)
 PageBuilder = Callable[[UiConfig, Toolbox, str | None], None]
 
 
-def special_pages() -> dict[str, PageBuilder]:
-    """Toolbox pages richer than the generic one, by toolbox name (only those whose toolbox is installed)."""
-    from masc.ui.pages import SPECIAL
+def page_builder(name: str) -> PageBuilder:
+    """The page of toolbox ``name``: its specialised page when there is one, else the generic page."""
+    from masc.ui.pages import special_builder
 
-    return dict(SPECIAL)
+    return special_builder(name) or generic_page
 
 
 def register(config: UiConfig) -> None:
@@ -80,8 +80,7 @@ def register(config: UiConfig) -> None:
                 "text-negative"
             )
             return
-        builder = special_pages().get(name, generic_page)
-        builder(config, tb, run)
+        page_builder(name)(config, tb, run)
 
 
 def serve(config: UiConfig, host: str = "127.0.0.1", port: int = 8080, show: bool = False) -> None:
@@ -183,42 +182,9 @@ def runs_page(config: UiConfig) -> None:
 
 def generic_page(config: UiConfig, tb: Toolbox, run: str | None) -> None:
     """Any toolbox: scenario (default, shipped, upload) + schema form, Run with progress, results from the folder."""
-    c.header(config, tb.name)
-    c.page_title(
-        tb.title,
-        f"Load or upload a {tb.name} scenario, edit its parameters, run it; the results are read from the run folder.",
-    )
-    editor = c.ScenarioEditor(config, tb)
-    results = c.ResultsView(config, tb, tb.summary_keys or None)
+    from masc.ui.pages.standard import standard_page
 
-    def done(job: c.RunJob) -> None:
-        if job.state == "done" and job.folder is not None:
-            results.show(job.folder)
-        else:
-            results.show_error(job.error or "the run failed")
-
-    with ui.row().classes("w-full no-wrap items-start gap-4"):
-        with ui.column().classes("w-5/12 min-w-[26rem] gap-3"):
-            editor.build()
-            c.RunPanel(config, tb, editor.scenario, done).build()
-        with ui.column().classes("flex-1 gap-3"):
-            results.build()
-    open_initial(config, editor, results, run)
-
-
-def open_initial(config: UiConfig, editor: c.ScenarioEditor, results: c.ResultsView, run: str | None) -> None:
-    """Load the run's scenario and results when ``run`` names a run folder, else the default scenario."""
-    if run:
-        run_dir = resolve_run_dir(config.runs_root, run)
-        if run_dir is None:
-            editor.load_shipped(None)
-            results.show_error(f"no run folder {run!r} under the runs root {config.runs_root}")
-            return
-        if not editor.load_file(run_dir / "scenario.yaml", f"{run}/scenario.yaml"):
-            editor.load_shipped(None)
-        results.show(run_dir)
-        return
-    editor.load_shipped(None)
+    standard_page(config, tb, run)
 
 
 def default_config(runs_root: str | Path = "runs") -> UiConfig:

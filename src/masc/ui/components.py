@@ -31,8 +31,10 @@ def header(config: UiConfig, active: str = "") -> None:
     """The top bar: product name and one link per toolbox page, plus Runs."""
     ui.colors(primary="#1f4e79", secondary="#2e7d32", accent="#c77700")
     ui.query("body").classes("bg-grey-1")
-    ui.add_css(".ag-layout-auto-height .ag-center-cols-viewport, .ag-layout-auto-height .ag-center-cols-container "
-               "{ min-height: 0 !important; }")
+    ui.add_css(
+        ".ag-layout-auto-height .ag-center-cols-viewport, .ag-layout-auto-height .ag-center-cols-container "
+        "{ min-height: 0 !important; }"
+    )
     with ui.header(elevated=True).classes("items-center gap-1 py-1 px-4 bg-primary"):
         ui.link("MASC", "/").classes("text-xl font-bold text-white no-underline mr-4")
         for name, tb in config.toolboxes.items():
@@ -536,10 +538,21 @@ class RunPanel:
 class ResultsView:
     """Metrics, plots and animation of a run folder, read from disk; a zip download of the folder."""
 
-    def __init__(self, config: UiConfig, toolbox: Toolbox, keys: tuple[str, ...] | None = None):
+    def __init__(
+        self,
+        config: UiConfig,
+        toolbox: Toolbox,
+        keys: tuple[str, ...] | None = None,
+        plot_titles: dict[str, str] | None = None,
+        extra: Callable[[Path], None] | None = None,
+        gif_titles: dict[str, str] | None = None,
+    ):
         self.config = config
         self.toolbox = toolbox
         self.keys = keys
+        self.plot_titles = plot_titles or {}
+        self.gif_titles = gif_titles or {}
+        self.extra = extra
         self.run_dir: Path | None = None
 
     def build(self) -> None:
@@ -578,6 +591,10 @@ class ResultsView:
             ).mark("run-folder")
             self.metrics_table(info.metrics)
             pngs, gifs = info.pngs, info.gifs
+            first = [n for n in self.plot_titles if n in pngs]
+            pngs = first + [n for n in pngs if n not in first]
+            if self.extra is not None:
+                self.extra(run_dir)
             if pngs:
                 ui.label("Plots").classes("font-bold mt-2")
                 with ui.grid(columns=2 if len(pngs) > 1 else 1).classes("w-full gap-2"):
@@ -586,9 +603,10 @@ class ResultsView:
                             ui.image(f"{run_url(info.relative, name)}?v={stamp}").classes(
                                 "w-full max-h-[30rem] border"
                             ).props("fit=contain").mark(f"plot:{name}")
-                            ui.label(name).classes("text-xs text-grey-7")
+                            ui.label(self.plot_titles.get(name, name)).classes("text-xs text-grey-7")
             for name in gifs:
-                ui.label("Animation: step through the recorded frames").classes("font-bold mt-2")
+                title = self.gif_titles.get(name, f"Animation {name}")
+                ui.label(f"{title}: step through the recorded frames").classes("font-bold mt-2")
                 Playback(self.config, run_dir, name).build()
 
     def metrics_table(self, metrics: dict[str, Any]) -> None:
