@@ -88,7 +88,7 @@ def shot(page: Any, name: str) -> Path:
 def upload_yaml(page: Any, text: str, name: str, tmp_path: Path) -> None:
     f = tmp_path / name
     f.write_text(text, encoding="utf-8")
-    page.locator("input[type=file]").first.set_input_files(str(f))
+    page.locator("input[type=file][accept*='.yaml']").set_input_files(str(f))
 
 
 GENERIC = ["toy"] + [n for n, tb in discover().items() if tb.shorten is not None]
@@ -168,3 +168,45 @@ def test_bad_upload_shows_the_field(ui_server: tuple[str, Path], page: Any, tmp_
     upload_yaml(page, "kind: toy\nstepz: 3\n", "typo.yaml", tmp_path)
     page.get_by_text("typo.yaml: stepz: unknown field").wait_for()
     shot(page, "bad-upload")
+
+
+FORMATION_FIXTURES = Path(__file__).resolve().parents[1] / "formation" / "fixtures"
+
+
+def test_formation_lf_gui2_workflow(ui_server: tuple[str, Path], page: Any) -> None:
+    """The seed's workflow: select the three files, tables filled, edit a value, Load values, Run, results."""
+    if "formation" not in discover() or not (FORMATION_FIXTURES / "UAVinit.m").is_file():
+        pytest.skip("the formation toolbox (and its copies of the seed's example files) is not installed")
+    from playwright.sync_api import expect
+
+    base, runs = ui_server
+    page.goto(f"{base}/toolbox/formation")
+    page.get_by_text("Parameter table (the seed").wait_for()
+    inputs = page.locator("input[type=file]")
+    for i, name in enumerate(("flightpath.m", "parametersetting.m", "UAVinit.m")):
+        inputs.nth(i).set_input_files(str(FORMATION_FIXTURES / name))
+        page.locator(".font-mono", has_text=name).first.wait_for()
+    page.get_by_text("flightpath.m + parametersetting.m + UAVinit.m").wait_for()
+    table = page.locator(".ag-root", has_text="NumUAV").first
+    expect(table.locator(".ag-row[row-index='0'] .ag-cell[col-id='value']")).to_have_text("3")
+    expect(table.locator(".ag-row")).to_have_count(21)
+    assert page.locator("input[type=number]").first.input_value() == "0.012"
+    shot(page, "formation-tables")
+    table.locator(".ag-row[row-index='1'] .ag-cell[col-id='value']").click()
+    page.keyboard.press("Control+A")
+    page.keyboard.type("150")
+    page.keyboard.press("Enter")
+    page.get_by_role("button", name="Load values").click()
+    page.get_by_text("values loaded and checked").wait_for()
+    page.get_by_role("switch", name="animation (GIF)").click()
+    page.get_by_role("button", name="Run", exact=True).click()
+    page.get_by_text("done in").wait_for(timeout=120_000)
+    page.locator("img[src*='trajectories.png']").wait_for()
+    page.wait_for_function(
+        "() => [...document.images].filter(i => i.src.includes('/files/runs/'))"
+        ".every(i => i.complete && i.naturalWidth > 0)"
+    )
+    shot(page, "formation-results")
+    assert "min_separation_m" in page.locator(".q-table").first.inner_text()
+    saved = sorted(runs.glob("formation/ui-*/scenario.yaml"))[-1].read_text()
+    assert "duration_s: 150.0" in saved

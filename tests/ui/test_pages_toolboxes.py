@@ -53,3 +53,46 @@ async def test_tasking_random_instance_run_map_gantt_and_mat_files(tmp_path: Pat
         table = _one(user, "metrics")
         assert {"metric": "n_agents", "value": "3"} in table.rows
         assert {"metric": "n_tasks", "value": "4"} in table.rows
+
+
+FORMATION_FIXTURES = Path(__file__).resolve().parents[1] / "formation" / "fixtures"
+
+
+async def test_formation_matlab_files_fill_the_tables_load_values_and_run(tmp_path: Path) -> None:
+    _needs("formation")
+    if not (FORMATION_FIXTURES / "UAVinit.m").is_file():
+        pytest.skip(f"the seed's example files are not in {FORMATION_FIXTURES}")
+    from nicegui import ui
+    from nicegui.elements.upload_files import SmallFileUpload
+
+    runs = tmp_path / "runs"
+    async with simulated_user(runs) as user:
+        await user.open("/toolbox/formation")
+        await user.should_see("Parameter files")
+        await user.should_see(marker="param-table")
+        for name in ("flightpath.m", "parametersetting.m", "UAVinit.m"):
+            up = user.find(kind=ui.upload, marker=f"upload-{name}").elements.pop()
+            await up.handle_uploads([SmallFileUpload(name, "text/plain", (FORMATION_FIXTURES / name).read_bytes())])
+            await user.should_see(content=name, marker=f"chosen-{name}")
+        await user.should_not_see(marker="error-box")
+        await user.should_see(content="flightpath.m + parametersetting.m + UAVinit.m", marker="scenario-source")
+        grid = _one(user, "param-table")
+        rows = grid.options["rowData"]
+        assert len(rows) == 21
+        by_seed = {r["seed"]: r for r in rows}
+        assert by_seed["NumUAV"]["value"] == 3 and by_seed["T"]["value"] == 2800
+        assert by_seed["dpsimax"]["value"] == 7.1 and by_seed["Rc"]["value"] == 1000
+        assert "0.8 deg/s from 400 s" in by_seed["flight path"]["value"]
+        assert _one(user, "cell:kf[1][1]").value == 0.012 and _one(user, "cell:kv[2][2]").value == -1
+        # edit in the table as a user does (the grid's cellValueChanged event), then Load values and Run
+        row = dict(by_seed["T"], value="150")
+        user.find(marker="param-table").trigger("cellValueChanged", {"data": row, "rowIndex": 1})
+        assert by_seed["T"]["value"] == "150"
+        user.find(marker="load-values").click()
+        await user.should_see(content="values loaded and checked", marker="load-status")
+        _one(user, "animate").value = False
+        user.find(marker="run").click()
+        await _wait_for(user, "metrics", 120)
+        await user.should_see(marker="plot:trajectories.png")
+        (run_dir,) = [p.parent for p in runs.rglob("meta.json")]
+        assert "duration_s: 150.0" in (run_dir / "scenario.yaml").read_text()

@@ -55,6 +55,8 @@ def page_title(title: str, subtitle: str = "") -> None:
 
 def format_value(v: Any) -> str:
     """A metric as text: floats to 4 significant digits, lists summarised."""
+    if v is None:
+        return "n/a"
     if isinstance(v, bool):
         return "yes" if v else "no"
     if isinstance(v, float):
@@ -230,6 +232,7 @@ class TableInput:
                 .style("height: auto" if len(self.rows) <= 10 else "")
                 .mark(f"field:{spec.key}")
             )
+            self.rows = self.grid.options["rowData"]  # the grid's own list (the element may copy its options)
             self.grid.on("cellValueChanged", self._changed)
 
     @property
@@ -600,9 +603,12 @@ class ResultsView:
                 with ui.grid(columns=2 if len(pngs) > 1 else 1).classes("w-full gap-2"):
                     for name in pngs:
                         with ui.column().classes("gap-0 items-center"):
-                            ui.image(f"{run_url(info.relative, name)}?v={stamp}").classes(
-                                "w-full max-h-[30rem] border"
-                            ).props("fit=contain").mark(f"plot:{name}")
+                            url = f"{run_url(info.relative, name)}?v={stamp}"
+                            ui.image(url).classes("w-full max-h-[30rem] border cursor-zoom-in").props(
+                                "fit=contain"
+                            ).mark(f"plot:{name}").tooltip("click: open full size").on(
+                                "click", lambda u=url: ui.navigate.to(u, new_tab=True)
+                            )
                             ui.label(self.plot_titles.get(name, name)).classes("text-xs text-grey-7")
             for name in gifs:
                 title = self.gif_titles.get(name, f"Animation {name}")

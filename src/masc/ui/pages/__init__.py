@@ -7,6 +7,7 @@ from collections.abc import Callable
 from typing import Any
 
 SPECIAL: dict[str, str] = {
+    "formation": "masc.ui.pages.formation:page",
     "tasking": "masc.ui.pages.tasking:page",
 }
 

@@ -42,6 +42,7 @@ def standard_page(
     plot_titles: dict[str, str] | None = None,
     gif_titles: dict[str, str] | None = None,
     animate_default: bool = True,
+    left_width: str = "w-5/12",
 ) -> PageParts:
     c.header(config, tb.name)
     c.page_title(
@@ -62,7 +63,7 @@ def standard_page(
             parts.results.show_error(job.error or "the run failed")
 
     with ui.row().classes("w-full no-wrap items-start gap-4"):
-        with ui.column().classes("w-5/12 min-w-[28rem] gap-3"):
+        with ui.column().classes(f"{left_width} min-w-[28rem] gap-3"):
             if left_top is not None:
                 left_top(parts)
             parts.editor.build()
