@@ -114,10 +114,12 @@ def test_toolbox_page_runs_a_short_scenario(ui_server: tuple[str, Path], page: A
         page.keyboard.type("7")
         page.keyboard.press("Enter")
     if name != "toy":  # the toy run checks the playback; the real toolboxes skip their GIF (CPU budget)
-        page.get_by_role("switch", name="animation (GIF)").click()
         from playwright.sync_api import expect
 
-        expect(page.get_by_role("switch", name="animation (GIF)")).to_have_attribute("aria-checked", "false")
+        switch = page.get_by_role("switch", name="animation (GIF)")
+        if switch.get_attribute("aria-checked") == "true":
+            switch.click()
+        expect(switch).to_have_attribute("aria-checked", "false")
     page.get_by_role("button", name="Run", exact=True).click()
     page.get_by_text("done in").wait_for(timeout=240_000)
     page.locator("img[src*='/files/runs/']").first.wait_for()
@@ -198,7 +200,7 @@ def test_formation_lf_gui2_workflow(ui_server: tuple[str, Path], page: Any) -> N
     page.keyboard.press("Enter")
     page.get_by_role("button", name="Load values").click()
     page.get_by_text("values loaded and checked").wait_for()
-    page.get_by_role("switch", name="animation (GIF)").click()
+    page.get_by_role("switch", name="animation (GIF)").click()  # on by default here: off (CPU budget)
     page.get_by_role("button", name="Run", exact=True).click()
     page.get_by_text("done in").wait_for(timeout=120_000)
     page.locator("img[src*='trajectories.png']").wait_for()
@@ -210,3 +212,37 @@ def test_formation_lf_gui2_workflow(ui_server: tuple[str, Path], page: Any) -> N
     assert "min_separation_m" in page.locator(".q-table").first.inner_text()
     saved = sorted(runs.glob("formation/ui-*/scenario.yaml"))[-1].read_text()
     assert "duration_s: 150.0" in saved
+
+
+def test_visdet_live_boxes_on_a_synthetic_video(ui_server: tuple[str, Path], page: Any, tmp_path: Path) -> None:
+    """Run live on a short synthetic video: streamed frames show the red track box; counters and status fill."""
+    if "vision" not in discover():
+        pytest.skip("the vision toolbox is not installed")
+    import io
+
+    from PIL import Image
+    from playwright.sync_api import expect
+
+    base, _ = ui_server
+    page.goto(f"{base}/toolbox/vision")
+    page.get_by_text("Step 1: source").wait_for()
+    upload_yaml(
+        page,
+        "kind: vision\nvideo: {n_frames: 12, absent_from_frame: null, absent_to_frame: null}\n"
+        "geolocation: {n_runs: 2}\n",
+        "short-vision.yaml",
+        tmp_path,
+    )
+    page.get_by_text("short-vision.yaml").first.wait_for()
+    page.get_by_role("button", name="Run live").click()
+    expect(page.get_by_text("end: 12 frames")).to_be_visible(timeout=120_000)
+    img = page.locator("img[src^='data:image/jpeg']").first
+    img.wait_for()
+    png = img.screenshot()
+    rgb = Image.open(io.BytesIO(png)).convert("RGB")
+    red = sum(1 for r, g, b in rgb.getdata() if r > 180 and g < 80 and b < 80)
+    assert red > 40, f"no red track box in the live frame ({red} red pixels)"
+    recall = page.locator(".font-mono.font-bold").nth(4).inner_text()
+    assert recall != "n/a" and float(recall) > 0.5
+    page.evaluate("window.scrollTo(0, 0)")
+    shot(page, "vision-live")

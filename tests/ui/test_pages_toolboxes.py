@@ -96,3 +96,34 @@ async def test_formation_matlab_files_fill_the_tables_load_values_and_run(tmp_pa
         await user.should_see(marker="plot:trajectories.png")
         (run_dir,) = [p.parent for p in runs.rglob("meta.json")]
         assert "duration_s: 150.0" in (run_dir / "scenario.yaml").read_text()
+
+
+async def test_visdet_live_frames_counters_and_run(tmp_path: Path) -> None:
+    _needs("vision")
+    import asyncio
+
+    runs = tmp_path / "runs"
+    async with simulated_user(runs) as user:
+        await user.open("/toolbox/vision")
+        await user.should_see("Step 1: source")
+        await user.should_see(marker="detuav-table")
+        assert _one(user, "field:config.min_neighbors_s1").value == 15
+        assert _one(user, "field:config.track_sigma_px").value == 10
+        _one(user, "field:video.n_frames").value = 8
+        _one(user, "field:geolocation.n_runs").value = 2
+        user.find(marker="run-live").click()
+        for _ in range(300):
+            if _one(user, "live-frames").text == "8" and _one(user, "run-live").enabled:
+                break
+            await asyncio.sleep(0.1)
+        assert _one(user, "live-frames").text == "8"
+        assert _one(user, "live-frame").source.startswith("data:image/jpeg;base64,")
+        assert _one(user, "live-precision").text != "n/a" and _one(user, "live-recall").text != "n/a"
+        assert float(_one(user, "live-recall").text) > 0.5
+        log_lines = [c.text for c in _one(user, "status-window").default_slot.children]
+        assert any("stage S" in line for line in log_lines) and any("with ground truth" in line for line in log_lines)
+        user.find(marker="run").click()
+        await _wait_for(user, "metrics", 180)
+        table = _one(user, "metrics")
+        names = {r["metric"] for r in table.rows}
+        assert {"precision", "recall", "fps"} <= names

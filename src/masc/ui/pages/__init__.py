@@ -9,6 +9,7 @@ from typing import Any
 SPECIAL: dict[str, str] = {
     "formation": "masc.ui.pages.formation:page",
     "tasking": "masc.ui.pages.tasking:page",
+    "vision": "masc.ui.pages.vision:page",
 }
 
 

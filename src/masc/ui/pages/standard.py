@@ -38,6 +38,7 @@ def standard_page(
     editor: c.ScenarioEditor | None = None,
     left_top: Callable[[PageParts], None] | None = None,
     left_bottom: Callable[[PageParts], None] | None = None,
+    right_top: Callable[[PageParts], None] | None = None,
     results_extra: Callable[[Path], None] | None = None,
     plot_titles: dict[str, str] | None = None,
     gif_titles: dict[str, str] | None = None,
@@ -72,6 +73,8 @@ def standard_page(
             parts.run_panel = c.RunPanel(config, tb, parts.editor.scenario, done, animate_default=animate_default)
             parts.run_panel.build()
         with ui.column().classes("flex-1 gap-3 min-w-0"):
+            if right_top is not None:
+                right_top(parts)
             parts.results.build()
     open_initial(config, parts.editor, parts.results, run)
     return parts
