@@ -127,3 +127,44 @@ async def test_visdet_live_frames_counters_and_run(tmp_path: Path) -> None:
         table = _one(user, "metrics")
         names = {r["metric"] for r in table.rows}
         assert {"precision", "recall", "fps"} <= names
+
+
+@pytest.mark.parametrize("name", ["search", "coverage"])
+async def test_search_and_coverage_main_parameters_run_and_playback(tmp_path: Path, name: str) -> None:
+    _needs(name)
+    import asyncio
+
+    from nicegui import ui
+    from nicegui.elements.upload_files import SmallFileUpload
+
+    from masc.scenario.base import dump_yaml
+
+    tb = discover()[name]
+    assert tb.shorten is not None
+    short = dump_yaml(tb.shorten(tb.load_default())).encode()
+    runs = tmp_path / "runs"
+    async with simulated_user(runs) as user:
+        await user.open(f"/toolbox/{name}")
+        await user.should_see("Main parameters")
+        upload = user.find(kind=ui.upload, marker="upload-yaml").elements.pop()
+        await upload.handle_uploads([SmallFileUpload(f"short-{name}.yaml", "text/yaml", short)])
+        await user.should_see(content=f"short-{name}.yaml", marker="scenario-source")
+        assert _one(user, "animate").value is True
+        user.find(marker="run").click()
+        await _wait_for(user, "metrics", 240)
+        (run_dir,) = [p.parent for p in runs.rglob("meta.json")]
+        gifs = sorted(p.name for p in run_dir.glob("*.gif"))
+        assert gifs, "the run wrote no animation"
+        await user.should_see(marker=f"animation:{gifs[0]}")
+        for _ in range(200):
+            if _one(user, "playback-time").text.startswith("frame 1/"):
+                break
+            await asyncio.sleep(0.1)
+        label = _one(user, "playback-time").text
+        n = int(label.split("/")[1].split()[0])
+        assert n > 1
+        _one(user, "playback-slider").value = n - 1
+        assert _one(user, "playback-time").text.startswith(f"frame {n}/{n}")
+        table = _one(user, "metrics")
+        for k in tb.summary_keys:
+            assert k in {r["metric"] for r in table.rows}

@@ -708,3 +708,36 @@ class Playback:
             self.toggle()
             return
         self.slider.set_value(k)
+
+
+class MainParamsEditor(ScenarioEditor):
+    """A scenario editor showing a toolbox's main parameters first and every other field in an expansion."""
+
+    def __init__(self, config: UiConfig, toolbox: Toolbox, main_keys: tuple[str, ...]):
+        super().__init__(config, toolbox)
+        self.main_keys = main_keys
+
+    def render_form(self) -> None:
+        if self.form_box is None:
+            return
+        self.form_box.clear()
+        self.inputs = {}
+        by_key = {f.key: f for f in self.fields}
+        main = [by_key[k] for k in self.main_keys if k in by_key]
+        with self.form_box:
+            ui.label("Main parameters").classes("font-bold text-sm")
+            self._grid(main)
+            rest = [f for f in self.fields if f.key not in self.inputs]
+            with (
+                ui.expansion("All other parameters", icon="tune", value=False)
+                .classes("w-full border rounded mt-2")
+                .props("dense header-class=text-primary")
+                .mark("more-parameters")
+            ):
+                groups: dict[str, list[forms.FieldSpec]] = {}
+                for spec in rest:
+                    groups.setdefault(spec.group, []).append(spec)
+                for group, specs in groups.items():
+                    if group:
+                        ui.label(group).classes("font-bold text-sm text-primary mt-2")
+                    self._grid(specs)

@@ -7,7 +7,9 @@ from collections.abc import Callable
 from typing import Any
 
 SPECIAL: dict[str, str] = {
+    "coverage": "masc.ui.pages.playback:coverage_page",
     "formation": "masc.ui.pages.formation:page",
+    "search": "masc.ui.pages.playback:search_page",
     "tasking": "masc.ui.pages.tasking:page",
     "vision": "masc.ui.pages.vision:page",
 }
