@@ -239,8 +239,10 @@ def test_visdet_live_boxes_on_a_synthetic_video(ui_server: tuple[str, Path], pag
     img = page.locator("img[src^='data:image/jpeg']").first
     img.wait_for()
     png = img.screenshot()
-    rgb = Image.open(io.BytesIO(png)).convert("RGB")
-    red = sum(1 for r, g, b in rgb.getdata() if r > 180 and g < 80 and b < 80)
+    import numpy as np
+
+    rgb = np.asarray(Image.open(io.BytesIO(png)).convert("RGB")).astype(int)
+    red = int(((rgb[..., 0] > 180) & (rgb[..., 1] < 80) & (rgb[..., 2] < 80)).sum())
     assert red > 40, f"no red track box in the live frame ({red} red pixels)"
     recall = page.locator(".font-mono.font-bold").nth(4).inner_text()
     assert recall != "n/a" and float(recall) > 0.5

@@ -27,6 +27,9 @@ from masc.ui.jobs import RunJob, new_run_dir
 # ---------------------------------------------------------------------------------------------------- layout
 
 
+NAV_LABELS = {"vision": "VisDet", "tasking": "Tasking (CBBA)"}
+
+
 def header(config: UiConfig, active: str = "") -> None:
     """The top bar: product name and one link per toolbox page, plus Runs."""
     ui.colors(primary="#1f4e79", secondary="#2e7d32", accent="#c77700")
@@ -38,8 +41,9 @@ def header(config: UiConfig, active: str = "") -> None:
     with ui.header(elevated=True).classes("items-center gap-1 py-1 px-4 bg-primary"):
         ui.link("MASC", "/").classes("text-xl font-bold text-white no-underline mr-4")
         for name, tb in config.toolboxes.items():
-            btn = ui.button(tb.title, on_click=lambda n=name: ui.navigate.to(f"/toolbox/{n}")).props("flat no-caps")
-            btn.classes("text-white" + (" bg-blue-9" if name == active else ""))
+            label = NAV_LABELS.get(name, name.replace("_", " ").capitalize())
+            btn = ui.button(label, on_click=lambda n=name: ui.navigate.to(f"/toolbox/{n}")).props("flat no-caps")
+            btn.classes("text-white" + (" bg-blue-9" if name == active else "")).tooltip(tb.title)
         ui.space()
         runs = ui.button("Runs", icon="folder_open", on_click=lambda: ui.navigate.to("/runs")).props("flat no-caps")
         runs.classes("text-white" + (" bg-blue-9" if active == "runs" else ""))
@@ -216,6 +220,7 @@ class TableInput:
                 ui.aggrid(
                     {
                         "columnDefs": cols,
+                        "overlayNoRowsTemplate": "<span style='font-size: 12px'>no rows: + adds one</span>",
                         "rowData": self.rows,
                         "singleClickEdit": True,
                         "stopEditingWhenCellsLoseFocus": True,
