@@ -731,7 +731,14 @@ class MainParamsEditor(ScenarioEditor):
         main = [by_key[k] for k in self.main_keys if k in by_key]
         with self.form_box:
             ui.label("Main parameters").classes("font-bold text-sm")
-            self._grid(main)
+            with ui.grid(columns=2).classes("w-full gap-x-3 gap-y-1").mark("main-parameters"):
+                for spec in main:  # labelled by their full path: uavs.count, targets.count
+                    if spec.kind not in {"table", "matrix"}:
+                        value = forms.display_value(spec, forms.get_path(self.values, spec.path))
+                        self.inputs[spec.key] = field_input(spec, value, label=spec.key)
+            for spec in main:
+                if spec.kind in {"table", "matrix"}:
+                    self.inputs[spec.key] = self._input(spec)
             rest = [f for f in self.fields if f.key not in self.inputs]
             with (
                 ui.expansion("All other parameters", icon="tune", value=False)
