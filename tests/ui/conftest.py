@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import asyncio
 import contextlib
 import os
 import socket
@@ -12,6 +13,7 @@ import urllib.error
 import urllib.request
 from collections.abc import AsyncIterator, Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -42,6 +44,16 @@ async def simulated_user(runs_root: Path) -> AsyncIterator[object]:
             failure = err
     if failure is not None:
         raise failure
+
+
+async def wait_for_marker(user: Any, marker: str, timeout_s: float = 60.0) -> None:
+    for _ in range(int(timeout_s / 0.2)):
+        try:
+            await user.should_see(marker=marker, retries=1)
+            return
+        except AssertionError:
+            await asyncio.sleep(0.2)
+    await user.should_see(marker=marker)
 
 
 def free_port() -> int:

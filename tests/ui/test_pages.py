@@ -11,19 +11,9 @@ import pytest
 from nicegui import ui
 from nicegui.elements.upload_files import SmallFileUpload
 
-from conftest import simulated_user
+from conftest import simulated_user, wait_for_marker
 
 pytestmark = pytest.mark.anyio
-
-
-async def _wait_for(user: Any, marker: str, timeout_s: float = 60.0) -> None:
-    for _ in range(int(timeout_s / 0.2)):
-        try:
-            await user.should_see(marker=marker, retries=1)
-            return
-        except AssertionError:
-            await asyncio.sleep(0.2)
-    await user.should_see(marker=marker)
 
 
 def _text(user: Any, marker: str) -> str:
@@ -64,7 +54,7 @@ async def test_form_run_results_and_runs_page(tmp_path: Path) -> None:
         user.find(marker="add-row:obstacles").click()
         user.find(marker="cell:mix[0][0]").elements.pop().value = 2.5
         user.find(marker="run").click()
-        await _wait_for(user, "metrics")
+        await wait_for_marker(user, "metrics")
         await user.should_see(marker="plot:trajectories.png")
         await user.should_see(marker="animation:animation.gif")
         for _ in range(50):  # frames are extracted from the GIF in a worker thread

@@ -6,9 +6,8 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from test_pages import _wait_for
 
-from conftest import simulated_user
+from conftest import simulated_user, wait_for_marker
 from masc.sim.registry import discover
 
 pytestmark = pytest.mark.anyio
@@ -41,7 +40,7 @@ async def test_tasking_random_instance_run_map_gantt_and_mat_files(tmp_path: Pat
         assert {r["type"] for r in agents.options["rowData"]} <= {"QUAD", "CAR"}
         _one(user, "animate").value = False
         user.find(marker="run").click()
-        await _wait_for(user, "assignment", 120)
+        await wait_for_marker(user, "assignment", 120)
         await user.should_see(marker="plot:map.png")
         await user.should_see(marker="plot:gantt.png")
         await user.should_see(content="Gantt chart")
@@ -92,7 +91,7 @@ async def test_formation_matlab_files_fill_the_tables_load_values_and_run(tmp_pa
         await user.should_see(content="values loaded and checked", marker="load-status")
         _one(user, "animate").value = False
         user.find(marker="run").click()
-        await _wait_for(user, "metrics", 120)
+        await wait_for_marker(user, "metrics", 120)
         await user.should_see(marker="plot:trajectories.png")
         (run_dir,) = [p.parent for p in runs.rglob("meta.json")]
         assert "duration_s: 150.0" in (run_dir / "scenario.yaml").read_text()
@@ -123,7 +122,7 @@ async def test_visdet_live_frames_counters_and_run(tmp_path: Path) -> None:
         log_lines = [c.text for c in _one(user, "status-window").default_slot.children]
         assert any("stage S" in line for line in log_lines) and any("with ground truth" in line for line in log_lines)
         user.find(marker="run").click()
-        await _wait_for(user, "metrics", 180)
+        await wait_for_marker(user, "metrics", 180)
         table = _one(user, "metrics")
         names = {r["metric"] for r in table.rows}
         assert {"precision", "recall", "fps"} <= names
@@ -151,7 +150,7 @@ async def test_search_and_coverage_main_parameters_run_and_playback(tmp_path: Pa
         await user.should_see(content=f"short-{name}.yaml", marker="scenario-source")
         assert _one(user, "animate").value is True
         user.find(marker="run").click()
-        await _wait_for(user, "metrics", 240)
+        await wait_for_marker(user, "metrics", 240)
         (run_dir,) = [p.parent for p in runs.rglob("meta.json")]
         gifs = sorted(p.name for p in run_dir.glob("*.gif"))
         assert gifs, "the run wrote no animation"
