@@ -37,11 +37,15 @@ async def simulated_user(runs_root: Path) -> AsyncIterator[object]:
 
     os.environ["MASC_UI_TEST_RUNS"] = str(runs_root)
     failure: BaseException | None = None
+    # NiceGUI's reset drops the modules of the page functions (and their parents: ``masc``) from sys.modules;
+    # put them back afterwards so later tests in this process keep one copy of every masc module
+    saved = {k: m for k, m in sys.modules.items() if k == "masc" or k.startswith("masc.")}
     async with user_simulation(main_file=HERE / "ui_main.py") as user:
         try:
             yield user
         except BaseException as err:  # leave the app normally (its shutdown stops the timers), then fail
             failure = err
+    sys.modules.update(saved)
     if failure is not None:
         raise failure
 
