@@ -14,12 +14,18 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from ui_helpers import ARTIFACTS, CHROMIUM, CHROMIUM_ARGS, run_ui_server
 
-from conftest import ARTIFACTS, CHROMIUM, CHROMIUM_ARGS
 from masc.scenario.base import dump_yaml
 from masc.sim.registry import discover
 
 pytestmark = pytest.mark.browser
+
+
+@pytest.fixture(scope="module")
+def ui_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[str, Path]]:
+    """The UI (every installed toolbox plus the toy one) on a free port; (base URL, runs root)."""
+    yield from run_ui_server(tmp_path_factory)
 
 
 def _status(url: str) -> int:

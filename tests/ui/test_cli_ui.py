@@ -6,7 +6,7 @@ import urllib.error
 import urllib.request
 from pathlib import Path
 
-from conftest import free_port, server_process
+from ui_helpers import free_port, server_process
 
 
 def _get(url: str) -> tuple[int, str]:

@@ -10,10 +10,15 @@ from typing import Any
 import pytest
 from nicegui import ui
 from nicegui.elements.upload_files import SmallFileUpload
-
-from conftest import simulated_user, wait_for_marker
+from ui_helpers import simulated_user, wait_for_marker
 
 pytestmark = pytest.mark.anyio
+
+
+@pytest.fixture
+def anyio_backend() -> str:
+    """NiceGUI runs on asyncio."""
+    return "asyncio"
 
 
 def _text(user: Any, marker: str) -> str:

@@ -6,11 +6,17 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from ui_helpers import simulated_user, wait_for_marker
 
-from conftest import simulated_user, wait_for_marker
 from masc.sim.registry import discover
 
 pytestmark = pytest.mark.anyio
+
+
+@pytest.fixture
+def anyio_backend() -> str:
+    """NiceGUI runs on asyncio."""
+    return "asyncio"
 
 
 def _needs(name: str) -> None:

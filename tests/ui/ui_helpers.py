@@ -1,4 +1,5 @@
-"""Fixtures of the UI tests: a simulated NiceGUI user (no browser) and a real server for the browser tests."""
+"""Helpers and fixtures of the UI tests (imported by the test modules; not a conftest, so that the root
+conftest module keeps its name): a simulated NiceGUI user and a real server for the browser tests."""
 
 from __future__ import annotations
 
@@ -23,11 +24,6 @@ sys.path.insert(0, str(HERE))
 ARTIFACTS = HERE.parents[1] / "test-artifacts"
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking"]
-
-
-@pytest.fixture
-def anyio_backend() -> str:
-    return "asyncio"
 
 
 @contextlib.asynccontextmanager
@@ -104,8 +100,7 @@ def server_process(args: list[str], port: int, cwd: Path, log: Path) -> Iterator
                 proc.wait(timeout=15)
 
 
-@pytest.fixture(scope="module")
-def ui_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[str, Path]]:
+def run_ui_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[str, Path]]:
     """The UI (every installed toolbox plus the toy one) on a free port; yields (base URL, runs root)."""
     root = tmp_path_factory.mktemp("ui-server")
     runs = root / "runs"
