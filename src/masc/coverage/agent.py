@@ -1,0 +1,492 @@
+"""Air-net coverage agent nodes: the seed's per-UAV steps, one node per UAV.
+
+Every control step, agent ``i`` (seed Part V, steps 1-5 and connectivity maintenance):
+
+1. reads its inbox: the broadcasts ``{station s_j, position p_j, velocity, heard ids}`` of the neighbours
+   whose links reached it (the network model decides; a failed UAV sends nothing and simply vanishes);
+2. computes its Voronoi cell ``V_i`` in the area from its own station and the neighbours' stations;
+3. computes the coverage cost ``H_i(x) = max_{q in V_i} ||q - x||`` and its minimiser ``c_i`` (minimax
+   centre). While ``H_i(c_i) > deploy_factor * R_eff`` (``R_eff = Rc - r_loiter``, what a disk whose centre
+   circles at ``r_loiter`` covers in every phase) the station heads for ``c_i`` (step 4); otherwise it
+   ascends the covered area, ``dA/ds_i = integral over the arcs of circle(s_i, Rc) inside V_i of the
+   outward normal`` (Cortes, Martinez & Bullo 2005), averaged over ``loiter_phases`` common loiter offsets
+   ``o_k`` (cells ``V_i ^ (Q - o_k)``), because phase-synchronised disks are all shifted by the same ``o``;
+4. travel-time term: ``J(x) = max(H_i(x) - R_eff, 0) / v + w T_i(x)`` over points ``x`` on the segment from
+   ``s_i`` to ``c_i``, with ``T_i(x) = ||x - k_i|| / v + Delta psi / omega`` the time for the UAV's turn
+   centre ``k_i`` to reach ``x`` under the turn-rate limit (``w < 1``: coverage first; when the cell is
+   covered anyway, the nearest covering station wins);
+5. moves its station (next waypoint) by at most ``plan_speed * dt``, inside the link-preserving disks of
+   its kept (RNG) links (:mod:`masc.coverage.connectivity`), and
+6. flies (fixed wing): at the start the whole cluster's plan is computed on board
+   (:mod:`masc.coverage.plan`); each UAV joins the phase-synchronised loiter around its station (Dubins
+   rendezvous, then a phase-steered vector field, :meth:`FixedWingCoverageAgent._fly`); when a neighbour
+   that held its station falls silent it re-partitions with its neighbourhood for ``repartition_s``
+   (synchronous rounds of steps 2-5) and then flies once to its new station. The single-integrator node
+   (``matlab`` mode) moves its position by at most ``VR`` per step towards its station, inside the
+   link-preserving disks of its physical RNG links, so its link graph stays connected at every step.
+
+Symbols -> names: ``s_i`` ``station``; ``c_i`` ``centre``; ``R_eff`` ``effective_radius``; ``w``
+``travel_weight``; ``k_i`` ``turn_centre``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import shapely
+from shapely.affinity import translate
+from shapely.geometry.base import BaseGeometry
+
+from masc.comms.network import Message
+from masc.coverage.connectivity import constrained_step, rng_keep
+from masc.coverage.dubins import loiter_point, plan_rendezvous
+from masc.coverage.voronoi import cell_vertices, farthest_distance, minimax_centre, voronoi_cell
+from masc.vehicles.guidance import PSI, V, X, Y
+
+LAMBDAS = np.linspace(0.0, 1.0, 11)
+_ANG = np.linspace(0.0, 2 * np.pi, 72, endpoint=False)
+_RING = np.column_stack([np.cos(_ANG), np.sin(_ANG)])
+
+
+@dataclass(frozen=True)
+class CoverageParams:
+    """Parameters shared by every node (SI units)."""
+
+    area: BaseGeometry
+    coverage_radius: float
+    link_range: float
+    link_margin: float
+    speed: float
+    omega: float  # turn rate, rad/s (0 in matlab mode)
+    loiter_radius: float
+    dt: float
+    plan_speed: float
+    travel_weight: float
+    altitude: float = 150.0
+    psi_ref0: float = 0.0
+    gradient_gain: float = 0.2
+    deploy_factor: float = 10.0
+    loiter_weight: float = 1.0
+    guard_m: float = 15.0
+    loiter_enter_m: float = 20.0
+    loiter_exit_m: float = 60.0
+    loiter_phase_rad: float = 0.15
+    commit_m: float = 10.0
+    loiter_slack: float = 1.15
+    phase_gain: float = 0.6
+    capture_m: float = 40.0
+    release_m: float = 120.0
+    yaw_lead_s: float = 1.5
+    intercept_lead: float = 1.0
+    repartition_s: float = 20.0
+    failure_margin_m: float = 10.0
+    refine_when_settled: bool = False
+    turn_margin: float = 1.1
+    loiter_phases: int = 8
+    ring_at_area_centre: bool = True
+    guard: bool = False
+    guard_horizon_s: float = 6.0
+
+    @property
+    def reach(self) -> float:
+        """Longest planned station link, m."""
+        return self.link_range - self.link_margin
+
+    @property
+    def effective_radius(self) -> float:
+        """Radius covered in every loiter phase, m."""
+        return self.coverage_radius - self.loiter_radius
+
+    @property
+    def gradient_radius(self) -> float:
+        """Disk radius of the covered-area ascent, m (``Rc - loiter_weight * r_loiter``)."""
+        return self.coverage_radius - self.loiter_weight * self.loiter_radius
+
+
+def _payload(inbox: list[Message]) -> dict[int, dict[str, Any]]:
+    out: dict[int, dict[str, Any]] = {}
+    for m in inbox:
+        if isinstance(m.payload, dict) and m.payload.get("type") == "coverage":
+            out[int(m.sender)] = m.payload
+    return out
+
+
+class StationPlanner:
+    """Steps 2-5: the station a UAV plans to hold, from what its neighbours broadcast."""
+
+    def __init__(self, uav_id: int, station: np.ndarray, params: CoverageParams) -> None:
+        self.id = uav_id
+        self.station = np.asarray(station, float).copy()
+        self.p = params
+        self.cell: BaseGeometry | None = None
+        self.cell_radius = float("nan")
+        self.kept: list[int] = []
+        r_n = params.loiter_radius * params.loiter_slack
+        self._shifted: list[BaseGeometry] = []
+        self._region: BaseGeometry = params.area
+        if r_n > 0 and params.loiter_phases > 1:
+            ang = 2 * np.pi * np.arange(params.loiter_phases) / params.loiter_phases
+            self._shifted = [translate(params.area, -r_n * np.cos(a), -r_n * np.sin(a)) for a in ang]
+            self._region = params.area.buffer(r_n + 1.0)
+        self.started = False
+        self.heard_once = False
+
+    def update(self, neigh: dict[int, dict[str, Any]], turn_centre: np.ndarray, psi: float) -> np.ndarray:
+        """The next station from the neighbours' broadcasts (id -> payload) of the same snapshot."""
+        p = self.p
+        if not self.started:  # step 1 of the seed: initialise (announce the station, learn the neighbours)
+            if neigh or self.heard_once:
+                self._spread(neigh)
+                self.started = True
+            self.heard_once = True
+            return self.station
+        ids = sorted(neigh)
+        others = [np.asarray(neigh[j]["station"], float) for j in ids]
+        ties = [1 if self.id < j else -1 for j in ids]
+        wide = voronoi_cell(self._region, self.station, others, ties)
+        cell = wide.intersection(p.area) if self._shifted else wide
+        self.cell = cell
+        if cell.is_empty or wide.is_empty:
+            centre = np.asarray(p.area.centroid.coords[0], float)
+            target = centre
+        else:
+            centre, self.cell_radius = minimax_centre(cell)
+            if self.cell_radius > p.deploy_factor * p.gradient_radius:
+                target = self._best_on_segment(cell, centre, turn_centre, psi)
+            else:
+                target = self._gradient_step(wide)
+        step = target - self.station
+        n = float(np.hypot(*step))
+        max_step = p.plan_speed * p.dt
+        if n > max_step:
+            target = self.station + step * (max_step / n)
+        stations = {j: np.asarray(neigh[j]["station"], float) for j in ids}
+        heard_by = {j: frozenset(int(k) for k in neigh[j]["heard"]) for j in ids}
+        self.kept = rng_keep(self.id, self.station, stations, heard_by, p.reach)
+        partners = np.array([stations[j] for j in self.kept]).reshape(-1, 2)
+        self.station = constrained_step(self.station, target, partners, p.reach)
+        return self.station
+
+    def _spread(self, neigh: dict[int, dict[str, Any]]) -> None:
+        """First plan: slots evenly spaced on a ring around the start cluster, in the order of the bearings.
+
+        A UAV inside the start cluster would otherwise keep an inner Voronoi cell (a hub) that the
+        disk-covering iteration rarely leaves; on the ring every UAV starts in convex position. Each agent
+        ranks the bearings of the cluster it hears from the cluster's centroid and takes the slot of its
+        rank, so the agents of a cluster that hears itself agree without further messages. The chord
+        between slots, ``2 rho sin(pi / n)``, is kept below the link reach.
+        """
+        ids = sorted([*neigh, self.id])
+        pts = {j: np.asarray(neigh[j]["pos"], float) for j in neigh}
+        pts[self.id] = self.station
+        c = np.mean([pts[j] for j in ids], axis=0)
+        bearing = {j: float(np.arctan2(*(pts[j] - c)[::-1])) for j in ids}
+        order = sorted(ids, key=lambda j: (bearing[j], j))
+        n = len(order)
+        offsets = np.array([bearing[j] - 2 * np.pi * k / n for k, j in enumerate(order)])
+        theta0 = float(np.angle(np.exp(1j * offsets).mean())) if n > 1 else bearing[self.id]
+        theta = theta0 + 2 * np.pi * order.index(self.id) / n
+        rho = 0.5 * float(np.sqrt(self.p.area.area / np.pi))
+        if n > 1:
+            rho = min(rho, 0.9 * self.p.reach / (2 * np.sin(np.pi / n)) if n > 2 else 0.45 * self.p.reach)
+        hub = self.p.area.centroid
+        if not self.p.area.contains(hub):
+            hub = self.p.area.representative_point()
+        centre = np.array([hub.x, hub.y]) if self.p.ring_at_area_centre else c
+        self.station = centre + rho * np.array([np.cos(theta), np.sin(theta)])
+
+    def _gradient_step(self, cell: BaseGeometry) -> np.ndarray:
+        """Ascent step on the covered area: ``dA/ds_i = integral of the outward normal over arcs in V_i``.
+
+        With a synchronised loiter every disk is shifted by the same offset ``o = R_n u(psi_ref)``, and
+        the area covered at that phase is the area of ``Q - o`` covered by the station disks. The step
+        follows the mean gradient over ``loiter_phases`` offsets (cells ``V_i ^ (Q - o_k)``).
+        """
+        p = self.p
+        if self._shifted:
+            r = p.coverage_radius
+            cells = [cell.intersection(q) for q in self._shifted]
+        else:
+            r = p.gradient_radius
+            cells = [cell]
+        pts = shapely.points(self.station[None, :] + r * _RING)
+        g = np.zeros(2)
+        for c in cells:
+            if c.is_empty:
+                continue
+            inside = np.asarray(shapely.covers(c, pts), dtype=bool)
+            g += _RING[inside].sum(axis=0) * (2 * np.pi * r / len(_RING))
+        g /= len(cells)
+        n = float(np.hypot(*g))
+        if n < 1e-12:
+            return self.station.copy()
+        return np.asarray(self.station + g / n * min(p.plan_speed * p.dt, p.gradient_gain * n))
+
+    def _best_on_segment(
+        self, cell: BaseGeometry, centre: np.ndarray, turn_centre: np.ndarray, psi: float
+    ) -> np.ndarray:
+        p = self.p
+        cand = self.station[None, :] + LAMBDAS[:, None] * (centre - self.station)[None, :]
+        h = farthest_distance(cell_vertices(cell), cand)
+        shortfall = np.maximum(h - p.effective_radius, 0.0) / p.speed
+        d = cand - turn_centre[None, :]
+        dist = np.hypot(d[:, 0], d[:, 1])
+        travel = dist / p.speed
+        if p.omega > 0:
+            bearing = np.arctan2(d[:, 0], d[:, 1])  # yaw convention
+            dpsi = np.abs(np.angle(np.exp(1j * (bearing - psi))))
+            travel = travel + np.where(dist > 1.0, dpsi / p.omega, 0.0)
+        cost = shortfall + p.travel_weight * travel
+        return np.asarray(cand[int(np.argmin(cost))])
+
+
+class FixedWingCoverageAgent:
+    """A fixed-wing air-net UAV: plans its station, joins the synchronised loiter, guards its links.
+
+    ``own`` is its guidance-model state row (x, y, h, v, psi, phi, gamma); the command is
+    (airspeed m/s, altitude m, yaw rad).
+    """
+
+    def __init__(self, uav_id: int, start_station: np.ndarray, params: CoverageParams) -> None:
+        self.id = uav_id
+        self.p = params
+        self.planner = StationPlanner(uav_id, start_station, params)
+        self.committed = np.asarray(start_station, float).copy()
+        self.psi_ref0 = params.psi_ref0
+        self.mode = "init"
+        self.guarding = False
+        self.tau_s = float("nan")
+        self.known: frozenset[int] = frozenset()
+        self._captured = False
+        self._t = 0.0
+        self._pos = np.asarray(start_station, float).copy()
+        self._repartition_until = -1.0
+        self._pending = False
+        self._last_neigh: dict[int, dict[str, Any]] = {}
+        self._last_pos, self._last_psi = np.asarray(start_station, float).copy(), 0.0
+
+    @property
+    def station(self) -> np.ndarray:
+        return self.committed
+
+    def act(self, t: float, own: np.ndarray, sensed: Any, inbox: list[Message]) -> tuple[np.ndarray, list[Message]]:
+        p = self.p
+        pos = own[[X, Y]]
+        psi = float(own[PSI])
+        vel = own[V] * np.array([np.sin(psi), np.cos(psi)])
+        turn_centre = pos + p.loiter_radius * np.array([np.cos(psi), -np.sin(psi)])
+        neigh = _payload(inbox)
+        self._t = t
+        self._pos = pos
+        if self.mode == "init":
+            yaw_c = psi
+            if neigh:
+                self._deploy(t, pos, psi, neigh)
+        else:
+            self._refine(neigh, turn_centre, psi)
+            yaw_c = self._fly(t, pos, psi)
+            yaw_c = self._guard(pos, vel, neigh, yaw_c)
+        self.known = frozenset(neigh)
+        self._last_pos, self._last_psi = pos.copy(), psi
+        heard = tuple(sorted(neigh))
+        msg = Message(
+            sender=self.id,
+            payload={
+                "type": "coverage",
+                "station": self.planner.station.copy(),
+                "pos": pos.copy(),
+                "vel": vel,
+                "heard": heard,
+                "cell_radius": self.planner.cell_radius,
+                "loiter": self.mode == "loiter",
+            },
+            t_sent=t,
+        )
+        return np.array([p.speed, p.altitude, yaw_c]), [msg]
+
+    def _deploy(self, t: float, pos: np.ndarray, psi: float, neigh: dict[int, dict[str, Any]]) -> None:
+        """Plan the deployment of the cluster heard now (the same plan on every member)."""
+        from masc.coverage.plan import choose_phase, deployment_plan
+
+        poses = {
+            j: (np.asarray(m["pos"], float), float(np.arctan2(m["vel"][0], m["vel"][1]))) for j, m in neigh.items()
+        }
+        # own pose as the others heard it (the broadcast of the previous step)
+        poses[self.id] = (self._last_pos, self._last_psi)
+        stations = deployment_plan(self.p, poses)
+        self.psi_ref0 = choose_phase(self.p, poses, stations, t - self.p.dt)
+        self.committed = stations[self.id].copy()
+        self.planner.station = self.committed.copy()
+        self.planner.started = True
+        self.mode = "transit"
+
+    def _refine(self, neigh: dict[int, dict[str, Any]], turn_centre: np.ndarray, psi: float) -> None:
+        """On-line distributed iteration once the neighbourhood loiters (or lost a member: a failure)."""
+        gone = self.known - frozenset(neigh)
+        # a neighbour that was holding its station and fell silent although it should still be in range
+        # (its last position advanced by its velocity) has failed: re-partition
+        lost = False
+        for j in gone:
+            m = self._last_neigh.get(j, {})
+            if self.mode == "loiter" and m.get("loiter", False):
+                pred = np.asarray(m["pos"], float) + np.asarray(m["vel"], float) * self.p.dt
+                if float(np.hypot(*(pred - self._pos))) < self.p.link_range - self.p.failure_margin_m:
+                    lost = True
+        self._last_neigh = neigh
+        if lost:
+            self._repartition_until = self._t + self.p.repartition_s
+        # the news spreads: a neighbour that re-partitions makes this UAV re-partition until the same time
+        for m in neigh.values():
+            self._repartition_until = max(self._repartition_until, float(m.get("repartition_until", -1.0)))
+        settled = self.mode == "loiter" and all(bool(m.get("loiter", False)) for m in neigh.values())
+        if self._t < self._repartition_until or (settled and self.p.refine_when_settled):
+            # one synchronous round of the distributed iteration per step; the UAV keeps its station
+            self.planner.update(neigh, turn_centre, psi)
+            self._pending = True
+            return
+        if self._pending:  # the re-partition is over: fly once to the new station
+            self._pending = False
+            if float(np.hypot(*(self.planner.station - self.committed))) > self.p.commit_m:
+                self.committed = self.planner.station.copy()
+            else:
+                self.planner.station = self.committed.copy()
+
+    def _fly(self, t: float, pos: np.ndarray, psi: float) -> float:
+        """Yaw command: Dubins rendezvous with the synchronised loiter point, then a phase-steered loiter.
+
+        Far from the reference point ``T(t) = s + R_n u(psi_ref(t))`` (loiter radius
+        ``R_n = loiter_slack * v / omega_max``, ``psi_ref = psi_0 + (v / R_n) t``, a shared clock) the UAV
+        flies the earliest on-time Dubins path to it (:func:`~masc.coverage.dubins.plan_rendezvous`).
+        Within ``capture_m`` it follows Lawrence's Lyapunov vector field onto the clockwise circle of
+        radius ``R_d`` around ``s`` (``rho = p - s``, ``d = ||rho||``, tangent ``t = (rho_y, -rho_x) / d``):
+
+            u = -(d^2 - R_d^2) / (d^2 + R_d^2) rho / d + 2 d R_d / (d^2 + R_d^2) t,   psi_c = yaw(u),
+
+        and steers its phase with the radius: behind the reference it flies a tighter circle, ahead a
+        wider one, ``R_d = clip(R_n (1 - k_phi e), 1.02 r_min, 2 R_n)``. Loitering UAVs then keep equal
+        offsets ``R_n u(psi_ref)``, so their links do not breathe.
+        """
+        p = self.p
+        r_n = p.loiter_radius * p.loiter_slack
+        w_n = p.speed / r_n
+        psi_ref = self.psi_ref0 + w_n * t
+        target = loiter_point(self.committed, psi_ref, r_n)
+        err = float(np.hypot(*(pos - target)))
+        captured = self.mode == "loiter" or self._captured
+        d_station = float(np.hypot(*(pos - self.committed)))
+        if err > (p.release_m if captured else p.capture_m):
+            self._captured = False
+            self.mode = "transit"
+            if d_station < 2.5 * r_n:
+                # near the circle but out of phase: cut across towards where the reference point will be
+                lead = loiter_point(self.committed, psi_ref + w_n * p.intercept_lead * err / p.speed, r_n)
+                self.tau_s = err / p.speed
+                return float(np.arctan2(lead[0] - pos[0], lead[1] - pos[1]))
+            plan = plan_rendezvous(
+                pos,
+                psi,
+                self.committed,
+                t,
+                self.psi_ref0,
+                w_n,
+                p.speed,
+                r_n,
+                p.dt,
+                r_turn=p.loiter_radius * p.turn_margin,
+            )
+            self.tau_s = plan.tau_s
+            if plan.first == "S":
+                return psi
+            amount = min(np.pi - 0.05, plan.first_amount + p.omega * 1.5)
+            return psi + amount if plan.first == "R" else psi - amount
+        rho = pos - self.committed
+        d = max(float(np.hypot(*rho)), 1e-6)
+        theta = float(np.arctan2(rho[1], rho[0]))
+        theta_ref = float(np.arctan2(target[1] - self.committed[1], target[0] - self.committed[0]))
+        e = float(np.angle(np.exp(1j * (theta - theta_ref))))  # > 0: behind (clockwise motion)
+        r_d = float(np.clip(r_n * (1 - p.phase_gain * e), 1.02 * p.loiter_radius, 2.0 * r_n))
+        self.tau_s = 0.0
+        self._captured = True
+        self.mode = "loiter" if err < p.loiter_enter_m else "transit"
+        tang = np.array([rho[1], -rho[0]]) / d
+        den = d * d + r_d * r_d
+        u = -(d * d - r_d * r_d) / den * rho / d + 2 * d * r_d / den * tang
+        # feed-forward of the circle's turn rate through the autopilot's yaw lag (psi_c leads psi)
+        return float(np.arctan2(u[0], u[1])) + (p.speed / r_d) * p.yaw_lead_s
+
+    def _guard(self, pos: np.ndarray, vel: np.ndarray, neigh: dict[int, dict[str, Any]], yaw_c: float) -> float:
+        """Turn towards kept physical neighbours whose link is predicted to stretch past ``range - guard``."""
+        p = self.p
+        if not p.guard:
+            return yaw_c
+        positions = {j: np.asarray(neigh[j]["pos"], float) for j in neigh}
+        heard_by = {j: frozenset(int(k) for k in neigh[j]["heard"]) for j in neigh}
+        kept = rng_keep(self.id, pos, positions, heard_by, p.link_range)
+        h = p.guard_horizon_s
+        pulls = []
+        for j in kept:
+            pj = positions[j] + np.asarray(neigh[j]["vel"], float) * h
+            pi = pos + vel * h
+            if float(np.hypot(*(pj - pi))) > p.link_range - p.guard_m:
+                pulls.append(pj - pos)
+        self.guarding = bool(pulls)
+        if not pulls:
+            return yaw_c
+        d = np.sum([u / max(np.hypot(*u), 1e-9) for u in pulls], axis=0)
+        return float(np.arctan2(d[0], d[1]))
+
+
+class IntegratorCoverageAgent:
+    """A single-integrator UAV of the seed's Matlab excerpt: its position is its station.
+
+    ``own`` is (x, y); the command is the velocity (vx, vy) for one step (|v| <= VR / dt).
+    """
+
+    def __init__(self, uav_id: int, start: np.ndarray, params: CoverageParams) -> None:
+        self.id = uav_id
+        self.p = params
+        self.planner = StationPlanner(uav_id, start, params)
+
+    @property
+    def station(self) -> np.ndarray:
+        return self.planner.station
+
+    def act(self, t: float, own: np.ndarray, sensed: Any, inbox: list[Message]) -> tuple[np.ndarray, list[Message]]:
+        p = self.p
+        neigh = _payload(inbox)
+        pos = np.asarray(own[:2], float)
+        station = self.planner.update(neigh, pos, 0.0)
+        goal = station
+        d = goal - pos
+        n = float(np.hypot(*d))
+        if n > p.speed * p.dt:
+            goal = pos + d * (p.speed * p.dt / n)
+        positions = {j: np.asarray(neigh[j]["pos"], float) for j in neigh}
+        heard_by = {j: frozenset(int(k) for k in neigh[j]["heard"]) for j in neigh}
+        kept = rng_keep(self.id, pos, positions, heard_by, p.link_range)
+        partners = np.array([positions[j] for j in kept]).reshape(-1, 2)
+        new = constrained_step(pos, goal, partners, p.link_range) if self.planner.started else pos
+        vel = (new - pos) / p.dt
+        heard = tuple(sorted(neigh))
+        msg = Message(
+            sender=self.id,
+            payload={
+                "type": "coverage",
+                "station": station.copy(),
+                "pos": new.copy(),
+                "vel": vel,
+                "heard": heard,
+                "cell_radius": self.planner.cell_radius,
+            },
+            t_sent=t,
+        )
+        return vel, [msg]
+
+
+def integrator_step(
+    state: np.ndarray, command: np.ndarray, dt: float, rng: np.random.Generator | None = None
+) -> np.ndarray:
+    """Single integrators: ``x += u dt`` for states (n, 2) and velocities (n, 2)."""
+    return np.asarray(state, float) + np.asarray(command, float) * dt
