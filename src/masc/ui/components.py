@@ -67,6 +67,8 @@ def format_value(v: Any) -> str:
         return f"{v:.4g}"
     if isinstance(v, int):
         return str(v)
+    if isinstance(v, dict | list) and not v:
+        return "none"
     if isinstance(v, dict):
         return ", ".join(f"{k}={format_value(x)}" for k, x in list(v.items())[:6])
     if isinstance(v, list):
