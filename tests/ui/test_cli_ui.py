@@ -39,3 +39,16 @@ def test_masc_ui_serves_pages_and_refuses_outside_paths(tmp_path: Path) -> None:
         assert _get(base + "/files/runs/a/%2e%2e/%2e%2e/outside.txt")[0] == 404
         assert _get(base + "/files/data/%2e%2e/cli/main.py")[0] == 404
     assert "MASC UI on http://127.0.0.1:" in (tmp_path / "ui.log").read_text()
+
+
+def test_masc_ui_on_a_busy_port_exits_2_with_one_line(masc_cli, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        s.listen(1)
+        port = s.getsockname()[1]
+        r = masc_cli("ui", "--port", str(port), "--runs", str(tmp_path / "runs"), timeout=60)
+    assert r.returncode == 2
+    assert f"cannot listen on 127.0.0.1:{port}: the port is already in use" in r.stderr
+    assert "Traceback" not in r.stderr
