@@ -160,6 +160,9 @@ def test_runs_page_opens_a_run(ui_server: tuple[str, Path], page: Any) -> None:
     base, runs = ui_server
     if not list(runs.glob("toy/ui-*/meta.json")):
         pytest.skip("needs the toy run of test_toolbox_page_runs_a_short_scenario")
+    page.goto(f"{base}/")
+    page.get_by_text("Toy swarm").first.wait_for()
+    shot(page, "home")
     page.goto(f"{base}/runs")
     page.get_by_text("key metrics").wait_for()
     shot(page, "runs")

@@ -123,7 +123,19 @@ def home_page(config: UiConfig) -> None:
                 if doc:
                     ui.label(doc[0]).classes("text-sm text-grey-8")
     runs = list_runs(config.runs_root)
-    ui.label(f"{len(runs)} run folders under {config.runs_root}").classes("text-sm text-grey-7 mt-4")
+    with ui.row().classes("items-center mt-6 gap-3"):
+        ui.label("Recent runs").classes("text-lg font-bold text-primary")
+        ui.link(f"all {len(runs)} run folders under {config.runs_root}", "/runs").classes("text-sm")
+    with ui.column().classes("gap-1").mark("recent-runs"):
+        for r in runs[:8]:
+            tb = config.toolboxes.get(r.toolbox)
+            text = f"{r.relative}  ({tb.title if tb else r.toolbox}, {r.created_utc.replace('T', ' ')})"
+            if tb is not None:
+                ui.link(text, f"/toolbox/{r.toolbox}?run={urllib.parse.quote(r.relative)}").classes("text-sm")
+            else:
+                ui.label(text).classes("text-sm text-grey-7")
+        if not runs:
+            ui.label("none yet").classes("text-sm text-grey-7")
 
 
 def runs_page(config: UiConfig) -> None:
