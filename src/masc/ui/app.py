@@ -128,9 +128,9 @@ def home_page(config: UiConfig) -> None:
         ui.link(f"all {len(runs)} run folders under {config.runs_root}", "/runs").classes("text-sm")
     with ui.column().classes("gap-1").mark("recent-runs"):
         for r in runs[:8]:
-            tb = config.toolboxes.get(r.toolbox)
-            text = f"{r.relative}  ({tb.title if tb else r.toolbox}, {r.created_utc.replace('T', ' ')})"
-            if tb is not None:
+            run_tb = config.toolboxes.get(r.toolbox)
+            text = f"{r.relative}  ({run_tb.title if run_tb else r.toolbox}, {r.created_utc.replace('T', ' ')})"
+            if run_tb is not None:
                 ui.link(text, f"/toolbox/{r.toolbox}?run={urllib.parse.quote(r.relative)}").classes("text-sm")
             else:
                 ui.label(text).classes("text-sm text-grey-7")
