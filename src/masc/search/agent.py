@@ -1,0 +1,512 @@
+"""The search agent: one UAV's node, ``act(t, own, sensed, inbox) -> (command, outbox)``.
+
+Every control step, in the seed's order (Part IV, "Algorithm Procedure"):
+
+1. read the inbox: neighbours' states, claims, and their map information (records / maps);
+2. fuse it into the own map (``fusion``), age the map for moving targets (``belief.relax``);
+3. add the own camera look (``belief.observation_delta``) and latch new declarations (P >= p_declare);
+4. plan: the sweep lane auction, or the seed's Voronoi centroid / max-uncertainty goal (``planner``,
+   ``voronoi``);
+5. command (airspeed, altitude, yaw) to the guidance model, which enforces turn-rate, bank and airspeed limits;
+6. collision avoidance inside the safety radius; broadcast state, claims and map information.
+
+The agent holds its map, its record store and what it heard; it never sees the world.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from masc.comms.network import Message
+from masc.search import belief
+from masc.search.fusion import RecordStore, metropolis_weights
+from masc.search.grid import SearchGrid
+from masc.search.planner import (
+    Segment,
+    avoid,
+    bearing,
+    dubins_length,
+    dubins_points,
+    escape_yaw,
+    line_follow_yaw,
+    pursue,
+)
+from masc.search.voronoi import GeodesicGraph, centroid_goal, density, line_clear, max_uncertainty_goal
+from masc.search.world import Look
+
+CLAIM_TIMEOUT_S = 30.0
+NEIGHBOUR_TIMEOUT_S = 10.0
+PLAN_RADIUS_FACTOR = 1.08  # Dubins approaches are planned with a turn radius 8 % above the smallest
+LEAD_IN_M = 25.0  # straight flight before a pass starts, m
+PROTECT_S = 10.0  # a claim held this long can no longer be taken over by a lower-id UAV
+
+
+@dataclass(frozen=True)
+class AgentParams:
+    """Parameters of one search agent (SI units)."""
+
+    n: int
+    me: int
+    pd: float
+    pf: float
+    q0: float
+    p_declare: float
+    p_clear: float
+    airspeed_m_s: float
+    altitude_m: float
+    turn_radius_m: float
+    safety_radius_m: float
+    planner: str
+    fusion: str
+    eta_k: float
+    replan_period_s: float
+    dt_s: float
+    spread: float = 0.0
+    decay: float = 0.0
+    delay_steps: int = 0
+    settle_s: float = 1.0
+
+
+@dataclass
+class Claim:
+    seg: int
+    t: float
+    entered: bool
+    asof: float
+
+
+@dataclass(frozen=True)
+class Task:
+    """A straight pass: from (ax, ay) with yaw ``yaw`` for ``length_m``; a lane segment or a spot (a cell)."""
+
+    key: int
+    ax: float
+    ay: float
+    yaw: float
+    length_m: float
+    seg: Segment | None
+
+    def progress(self, x: float, y: float) -> tuple[float, float]:
+        """(distance along the pass from its start, absolute cross-track error), m."""
+        de, dn = np.sin(self.yaw), np.cos(self.yaw)
+        rx, ry = x - self.ax, y - self.ay
+        return float(rx * de + ry * dn), float(abs(de * ry - dn * rx))
+
+
+@dataclass
+class SearchAgent:
+    """One UAV's search node. ``grid``, ``graph`` and ``segments`` are the shared a-priori map of the area."""
+
+    p: AgentParams
+    grid: SearchGrid
+    graph: GeodesicGraph
+    segments: list[Segment]
+    fly_graph: GeodesicGraph | None = None  # cells at least 50 m from any no-fly cell (transit around zones)
+    q: np.ndarray = field(init=False)
+    step: int = 0
+    declarations: list[tuple[float, int, int]] = field(default_factory=list)
+    new_declarations: list[tuple[int, int]] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        g = self.grid
+        self.q = np.full(g.free.shape, self.p.q0)
+        self.latched = np.zeros(g.free.shape, dtype=bool)
+        self.last_change = np.zeros(g.free.shape)
+        self.store = RecordStore(
+            self.p.n, self.p.me, wait_steps=2 + 2 * self.p.delay_steps, resend_steps=6 + 2 * self.p.delay_steps
+        )
+        self.own_l = np.zeros(g.free.shape)
+        self.latest_l: dict[int, np.ndarray] = {}
+        self.nbrs: dict[int, tuple[float, np.ndarray]] = {}
+        self.claims: dict[int, Claim] = {}
+        self.task: Task | None = None
+        self.entered = False
+        self.path: np.ndarray | None = None
+        self.path_idx = 0
+        self.goal: tuple[int, int] | None = None
+        self.waypoint: tuple[float, float] | None = None
+        self.next_plan_t = 0.0
+        self.next_check_t = 0.0
+        self.degree = 0
+        self.avoiding = 0
+        self.pos_l, self.neg_l = belief.look_increments(self.p.pd, self.p.pf)
+        self.q_declare = float(belief.logit(self.p.p_declare))
+        self.q_clear = float(belief.logit(self.p.p_clear))
+        cat = [s.cells for s in self.segments]
+        self._seg_cells = np.concatenate(cat) if cat else np.zeros(0, dtype=np.int64)
+        self._seg_starts = np.cumsum([0] + [c.size for c in cat[:-1]]).astype(np.int64)
+
+    # ------------------------------------------------------------------ fusion
+    def _apply(self, win: Any, seen: np.ndarray, detected: np.ndarray, target: np.ndarray) -> None:
+        if seen.size == 0:
+            return
+        rs, cs = win.slices
+        target[rs, cs] += belief.observation_delta(seen, detected, self.p.pd, self.p.pf)
+
+    def _read_inbox(self, t: float, inbox: list[Message]) -> None:
+        maps: list[tuple[np.ndarray, int]] = []
+        for msg in inbox:
+            pl = msg.payload
+            j = int(pl["id"])
+            self.nbrs[j] = (t, np.asarray(pl["state"], dtype=float))
+            for u, c in pl["claims"].items():
+                if u == self.p.me:
+                    continue
+                old = self.claims.get(u)
+                if old is None or c.asof > old.asof:
+                    self.claims[u] = c
+            if self.p.fusion == "increments":
+                self.store.heard(j, pl["have"], self.step)
+                for rec in pl["records"]:
+                    if self.store.add(rec, self.step):
+                        self._apply(rec.window, rec.seen, rec.detected, self.q)
+            elif self.p.fusion == "full_map":
+                self.latest_l[j] = pl["map"]
+            else:
+                maps.append((pl["map"], int(pl["deg"])))
+        self.degree = len({int(m.payload["id"]) for m in inbox})
+        if self.p.fusion == "consensus" and maps:
+            w_ii, w = metropolis_weights(self.degree, [d for _, d in maps])
+            fused = w_ii * self.q
+            for (m, _), wij in zip(maps, w, strict=True):
+                fused = fused + wij * m
+            self.q = fused
+
+    def _own_look(self, look: Look) -> Any:
+        if self.p.fusion == "increments":
+            rec = self.store.new_own(look.t, look.window, look.seen, look.detected, self.step)
+            self._apply(look.window, look.seen, look.detected, self.q)
+            return rec
+        if self.p.fusion == "full_map":
+            self._apply(look.window, look.seen, look.detected, self.own_l)
+        else:
+            self._apply(look.window, look.seen, look.detected, self.q)
+        return None
+
+    # ------------------------------------------------------------------ act
+    def act(self, t: float, own: np.ndarray, sensed: Look | None, inbox: list[Message]) -> tuple[Any, list[Message]]:
+        """One control step; ``own`` is the guidance state (x, y, h, v, psi, phi, gamma)."""
+        q_prev = self.q.copy()
+        self._read_inbox(t, inbox)
+        if sensed is not None:
+            self._own_look(sensed)
+        if self.p.fusion == "full_map":
+            self.q = self.p.q0 + self.own_l
+            for m in self.latest_l.values():
+                self.q = self.q + m
+        belief.clip_q(self.q)
+        # a cell is declared once its evidence has settled (no look changed it for settle_s): the decision is
+        # taken on a whole pass of looks, not on the first lucky streak of false alarms
+        self.last_change[np.abs(self.q - q_prev) > 0.05] = t
+        newly = (self.q >= self.q_declare) & ~self.latched & self.grid.free & (t - self.last_change >= self.p.settle_s)
+        self.new_declarations = []
+        if newly.any():
+            rr, cc = np.nonzero(newly)
+            self.latched |= newly
+            for r, c in zip(rr.tolist(), cc.tolist(), strict=True):
+                self.declarations.append((t, r, c))
+                self.new_declarations.append((r, c))
+        if self.p.spread > 0 or self.p.decay > 0:
+            self.latched &= self.q > self.q_clear  # re-arm cells a moving target has left
+            # the map ages between steps: decay toward the prior and spread to the neighbours
+            if self.p.fusion == "full_map":
+                self.own_l *= 1.0 - self.p.decay
+            else:
+                self.q = belief.relax(self.q, self.p.q0, self.grid.free, self.p.spread, self.p.decay)
+
+        x, y, psi = float(own[0]), float(own[1]), float(own[4])
+        if self.p.planner == "sweep":
+            yaw = self._sweep(t, x, y, psi)
+        else:
+            yaw = self._voronoi_goal(t, x, y, psi)
+        v = float(own[3])
+        # collision avoidance: yield to neighbours of lower id whose track comes within the safety radius, and
+        # to any neighbour whose track comes within half of it (both act: head-on pairs both turn right)
+        lag = self.p.dt_s
+        threats = []
+        for j, (tt, sj) in self.nbrs.items():
+            if t - tt > 2.0:
+                continue
+            age = t - tt + lag
+            ox, oy = sj[0] + sj[3] * np.sin(sj[4]) * age, sj[1] + sj[3] * np.cos(sj[4]) * age
+            other = (float(ox), float(oy), float(sj[3] * np.sin(sj[4])), float(sj[3] * np.cos(sj[4])))
+            vx, vy = v * np.sin(psi), v * np.cos(psi)
+            if (j < self.p.me and avoid(x, y, vx, vy, [other], self.p.safety_radius_m)) or avoid(
+                x, y, vx, vy, [other], 0.5 * self.p.safety_radius_m
+            ):
+                threats.append(other)
+        if threats:
+            yaw = escape_yaw(x, y, psi, v, threats, self.p.safety_radius_m)
+            self.avoiding += 1
+        command = np.array([self.p.airspeed_m_s, self.p.altitude_m, yaw])
+        self.step += 1
+        return command, [self._message(t, own)]
+
+    # ------------------------------------------------------------------ messages
+    def _message(self, t: float, own: np.ndarray) -> Message:
+        me = self.p.me
+        seg = self.task.key if self.task is not None else -1
+        mine = self.claims.get(me)
+        if mine is None or mine.seg != seg or mine.entered != self.entered:
+            mine = Claim(seg, t, self.entered, t)
+        else:
+            mine = Claim(mine.seg, mine.t, mine.entered, t)
+        self.claims[me] = mine
+        active = {u: c for u, c in self.claims.items() if t - c.asof <= CLAIM_TIMEOUT_S}
+        payload: dict[str, Any] = {
+            "id": me,
+            "state": own[[0, 1, 2, 3, 4]].astype(np.float32),
+            "deg": self.degree,
+            "claims": active,
+        }
+        size = 1 + 20 + 1 + 11 * len(active)
+        if self.p.fusion == "increments":
+            recs = self.store.outgoing(self.step)
+            payload["have"] = self.store.prefix.copy()
+            payload["records"] = recs
+            size += 4 * self.p.n + sum(r.size_bytes() for r in recs)
+        elif self.p.fusion == "full_map":
+            payload["map"] = self.own_l.astype(np.float32)
+            size += int(payload["map"].nbytes)
+        else:
+            payload["map"] = self.q.astype(np.float32)
+            size += int(payload["map"].nbytes)
+        return Message(sender=me, payload=payload, t_sent=t, size_bytes=size)
+
+    # ------------------------------------------------------------------ planning
+    def needs(self) -> np.ndarray:
+        """(ny, nx) bool: free cells neither declared nor cleared in the own map."""
+        declared, cleared = belief.resolved(self.q, self.p.q0, self.p.p_declare, self.p.p_clear, self.neg_l)
+        return self.grid.free & ~declared & ~cleared
+
+    def _seg_unresolved(self) -> np.ndarray:
+        if not self.segments:
+            return np.zeros(0)
+        flat = self.needs().ravel().astype(np.int64)
+        return np.add.reduceat(flat[self._seg_cells], self._seg_starts)
+
+    def _taken(self, t: float, binding_only: bool = False) -> dict[int, tuple[int, Claim]]:
+        """Tasks claimed by other UAVs: key -> (owner, claim); ``binding_only``: claims this UAV must respect."""
+        out = {}
+        for u, c in self.claims.items():
+            if u == self.p.me or c.seg < 0 or t - c.asof > CLAIM_TIMEOUT_S:
+                continue
+            if binding_only and u > self.p.me and not (c.entered or t - c.t >= PROTECT_S):
+                continue
+            out[c.seg] = (u, c)
+        return out
+
+    def _choose(self, t: float, x: float, y: float, psi: float) -> None:
+        """Pick the task of best value rate: expected targets in its unresolved cells / time to fly it."""
+        unresolved = self._seg_unresolved()
+        taken = self._taken(t, binding_only=True)
+        v = self.p.airspeed_m_s
+        best: Task | None = None
+        best_score = 0.0
+        # the sweep front: the first n fresh segments in lane order (west to east) that no one claims
+        fresh = [
+            seg for seg in self.segments if seg.index not in taken and unresolved[seg.index] >= 0.5 * seg.cells.size
+        ]
+        if self.p.spread > 0:
+            # moving targets: the map ages, so take the pass of most probability mass per second anywhere
+            pflat = np.asarray(belief.prob(self.q)).ravel()
+            mass = np.add.reduceat(pflat[self._seg_cells], self._seg_starts)
+            cands = sorted(fresh, key=lambda sg: -mass[sg.index])[: 2 * self.p.n]
+        else:
+            cands = fresh[: self.p.n]
+        for seg in cands:
+            # static targets: fresh passes are worth the same, the time to fly them decides
+            value = float(mass[seg.index]) if self.p.spread > 0 else 1.0
+            for d in (1, -1):
+                ex, ey, eyaw = seg.entry(d)
+                t_go = dubins_length(x, y, psi, ex, ey, eyaw, self.p.turn_radius_m) / v
+                score = value / (t_go + seg.length_m / v)
+                if score > best_score:
+                    best, best_score = Task(seg.index, ex, ey, eyaw, seg.length_m, seg), score
+        if best is None:
+            # the mop-up: single cells, the most probable (suspicious) first
+            best, _ = self._choose_spot(t, x, y, psi, taken, suspicious_only=False)
+        self.task = best
+        self.entered = False
+        self.path = None
+        if best is not None:
+            self.claims[self.p.me] = Claim(best.key, t, False, t)
+
+    def _choose_spot(
+        self, t: float, x: float, y: float, psi: float, taken: dict[int, tuple[int, Claim]], suspicious_only: bool
+    ) -> tuple[Task | None, float]:
+        """The best short pass over one unresolved cell, and its value rate."""
+        g = self.grid
+        need = self.needs()
+        n_seg = len(self.segments)
+        for key in taken:
+            if key >= n_seg:  # keep 150 m away from the spots others fly to
+                r, c = divmod(key - n_seg, g.nx)
+                rr0, rr1 = max(0, r - 6), min(g.ny, r + 7)
+                cc0, cc1 = max(0, c - 6), min(g.nx, c + 7)
+                need[rr0:rr1, cc0:cc1] = False
+            else:
+                need.ravel()[self.segments[key].cells] = False
+        if suspicious_only:
+            need &= self.q > self.p.q0 + self.pos_l * 0.999
+        rr, cc = np.nonzero(need)
+        if rr.size == 0:
+            return None, 0.0
+        px, py = g.xs[cc], g.ys[rr]
+        pv = np.asarray(belief.prob(self.q[rr, cc]))
+        near = np.argsort(np.hypot(px - x, py - y) / pv, kind="stable")[:16]
+        best: Task | None = None
+        best_score = 0.0
+        r_plan = self.p.turn_radius_m * PLAN_RADIUS_FACTOR
+        v = self.p.airspeed_m_s
+        for k in near.tolist():
+            for yaw in (0.0, np.pi):  # a short north or south pass over the cell
+                ax, ay = float(px[k] - 100 * np.sin(yaw)), float(py[k] - 100 * np.cos(yaw))
+                if not self._nofly_clear(
+                    ax - LEAD_IN_M * np.sin(yaw),
+                    ay - LEAD_IN_M * np.cos(yaw),
+                    ax + 200 * np.sin(yaw),
+                    ay + 200 * np.cos(yaw),
+                ):
+                    continue
+                cost = dubins_length(x, y, psi, ax - LEAD_IN_M * np.sin(yaw), ay - LEAD_IN_M * np.cos(yaw), yaw, r_plan)
+                score = float(pv[k]) / ((cost + 200.0) / v)
+                if score > best_score:
+                    best_score = score
+                    best = Task(n_seg + int(rr[k]) * g.nx + int(cc[k]), ax, ay, yaw, 200.0, None)
+        return best, best_score
+
+    def _lost_claim(self, t: float) -> bool:
+        if self.task is None:
+            return False
+        mine = self.claims.get(self.p.me)
+        other = self._taken(t).get(self.task.key)
+        if other is None or mine is None:
+            return False
+        owner, oc = other
+        # a claim is protected once its UAV is on the pass or has held it for PROTECT_S; then the lower id wins
+        mine_p = mine.entered or t - mine.t >= PROTECT_S
+        other_p = oc.entered or t - oc.t >= PROTECT_S
+        return (not other_p, owner) < (not mine_p, self.p.me)
+
+    def _task_done(self) -> bool:
+        task = self.task
+        assert task is not None
+        if task.seg is not None:
+            return bool(self._seg_unresolved()[task.seg.index] == 0)
+        r, c = divmod(task.key - len(self.segments), self.grid.nx)
+        return not bool(self.needs()[r, c])
+
+    def _sweep(self, t: float, x: float, y: float, psi: float) -> float:
+        if self.task is not None:
+            s, _ = self.task.progress(x, y)
+            if s >= self.task.length_m or self._lost_claim(t):
+                self.task = None
+            elif t >= self.next_check_t:
+                self.next_check_t = t + 4.0
+                if self._task_done():
+                    self.task = None
+        if self.task is None:
+            self._choose(t, x, y, psi)
+        if self.task is None:
+            return self._voronoi_goal(t, x, y, psi, only_needed=True)
+        task = self.task
+        s, e = task.progress(x, y)
+        if not self.entered and (s >= -5.0 and e < 20.0 or s >= 0 and self.path is None):
+            self.entered = True
+        if self.entered:
+            return line_follow_yaw(x, y, task.ax, task.ay, task.yaw)
+        r = self.p.turn_radius_m * PLAN_RADIUS_FACTOR
+        if self.path is not None and self.path_idx < len(self.path) - 2:
+            dev = float(np.hypot(*(self.path[self.path_idx] - (x, y))))
+            if dev > 60.0:
+                self.path = None
+        if self.path is None:
+            # a Dubins approach to a point LEAD_IN_M before the entry, aligned with the task's line
+            sx, sy = task.ax - LEAD_IN_M * np.sin(task.yaw), task.ay - LEAD_IN_M * np.cos(task.yaw)
+            self.path = dubins_points(x, y, psi, sx, sy, task.yaw, r)
+            self.path_idx = 0
+        if self.path_idx >= len(self.path) - 2:
+            return line_follow_yaw(x, y, task.ax, task.ay, task.yaw)
+        if self.grid.no_fly.any() and self._path_hits_nofly(self.path[self.path_idx :]):
+            return self._path_yaw(x, y, float(self.path[-1, 0]), float(self.path[-1, 1]))
+        yaw, self.path_idx = pursue(x, y, self.path, self.path_idx)
+        return yaw
+
+    def _path_hits_nofly(self, pts: np.ndarray) -> bool:
+        r, c = self.grid.cells_of(pts)
+        return bool(self.grid.no_fly[r, c].any())
+
+    def _nofly_clear(self, x: float, y: float, tx: float, ty: float) -> bool:
+        if not self.grid.no_fly.any():
+            return True
+        n = max(2, int(np.hypot(tx - x, ty - y) / (self.grid.cell_m / 2)) + 1)
+        s = np.linspace(0.0, 1.0, n)
+        r, c = self.grid.cells_of(np.column_stack([x + (tx - x) * s, y + (ty - y) * s]))
+        return not bool(self.grid.no_fly[r, c].any())
+
+    def _path_yaw(self, x: float, y: float, tx: float, ty: float) -> float:
+        """Yaw along the shortest path that keeps clear of no-fly zones (``fly_graph``)."""
+        graph = self.fly_graph if self.fly_graph is not None else self.graph
+        r0, c0 = self.grid.cell_of(x, y)
+        rt, ct = self.grid.cell_of(tx, ty)
+        _, _, pred = graph.voronoi([(r0, c0)])
+        rn, cn = int(graph.nearest_free[0, rt, ct]), int(graph.nearest_free[1, rt, ct])
+        path = graph.path_to(pred, rn, cn)
+        return self._follow_path(x, y, path, tx, ty, graph.free)
+
+    def _follow_path(
+        self, x: float, y: float, path: list[tuple[int, int]], tx: float, ty: float, mask: np.ndarray | None = None
+    ) -> float:
+        g = self.grid
+        mask = g.free if mask is None else mask
+        if not path:
+            return bearing(x, y, tx, ty)
+        pick = path[min(len(path) - 1, 1)]
+        for k in range(len(path) - 1, 0, -max(1, len(path) // 12)):
+            if line_clear(mask, x, y, path[k][0], path[k][1], g.x0, g.y0, g.cell_m):
+                pick = path[k]
+                break
+        return bearing(x, y, float(g.xs[pick[1]]), float(g.ys[pick[0]]))
+
+    def _voronoi_goal(self, t: float, x: float, y: float, psi: float, only_needed: bool = False) -> float:
+        g = self.grid
+        if t >= self.next_plan_t or self.waypoint is None:
+            self.next_plan_t = t + self.p.replan_period_s
+            me = self.p.me
+            ids = [me] + [j for j, (tt, _) in sorted(self.nbrs.items()) if t - tt < NEIGHBOUR_TIMEOUT_S and j != me]
+            pts = [(x, y)] + [(float(self.nbrs[j][1][0]), float(self.nbrs[j][1][1])) for j in ids[1:]]
+            sources = [g.cell_of(px, py) for px, py in pts]
+            label, dist, pred = self.graph.voronoi(sources)
+            own = label == 0
+            eta = density(self.q, self.p.eta_k)
+            if only_needed:
+                need = self.needs()
+                own = own & need if (own & need).any() else need
+                if not own.any():
+                    own = label == 0
+            if self.p.planner == "centroid" and not only_needed:
+                goal = centroid_goal(own, eta, g.xs, g.ys)
+            else:
+                # ties (all unobserved cells share eta) go to the cheapest to reach for a fixed wing: geodesic
+                # distance plus the turn, R |heading change|
+                brg = np.arctan2(g.xs[None, :] - x, g.ys[:, None] - y)
+                turn = np.abs((brg - psi + np.pi) % (2 * np.pi) - np.pi)
+                goal = max_uncertainty_goal(own, eta, dist + self.p.turn_radius_m * turn)
+            if goal is None:
+                self.waypoint = (x + 100 * np.sin(psi), y + 100 * np.cos(psi))
+                return bearing(x, y, *self.waypoint)
+            self.goal = goal
+            path = self.graph.path_to(pred, *goal) if label[goal] == 0 else []
+            tx, ty = float(g.xs[goal[1]]), float(g.ys[goal[0]])
+            if path:
+                yaw = self._follow_path(x, y, path, tx, ty)
+                self.waypoint = (x + 200 * np.sin(yaw), y + 200 * np.cos(yaw))
+                if line_clear(g.free, x, y, goal[0], goal[1], g.x0, g.y0, g.cell_m):
+                    self.waypoint = (tx, ty)
+            else:
+                self.waypoint = (tx, ty)
+        return bearing(x, y, *self.waypoint)
