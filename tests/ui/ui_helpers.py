@@ -105,5 +105,5 @@ def run_ui_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[st
     root = tmp_path_factory.mktemp("ui-server")
     runs = root / "runs"
     port = free_port()
-    with server_process([str(HERE / "serve_app.py"), str(port), str(runs)], port, root, root / "server.log") as url:
+    with server_process([str(HERE / "ui_serve_app.py"), str(port), str(runs)], port, root, root / "server.log") as url:
         yield url, runs

@@ -9,9 +9,9 @@ from pathlib import Path
 from nicegui import ui
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-sys.modules.pop("toy_toolbox", None)  # the simulation drops masc from sys.modules after each test: re-import
+sys.modules.pop("ui_toy_toolbox", None)  # the simulation drops masc from sys.modules after each test: re-import
 
-import toy_toolbox  # noqa: E402
+import ui_toy_toolbox  # noqa: E402
 
 from masc.sim.registry import discover  # noqa: E402
 from masc.ui.app import register  # noqa: E402
@@ -20,7 +20,7 @@ from masc.ui.context import UiConfig  # noqa: E402
 register(
     UiConfig(
         runs_root=Path(os.environ["MASC_UI_TEST_RUNS"]),
-        toolboxes={**discover(), "toy": toy_toolbox.TOOLBOX},
+        toolboxes={**discover(), "toy": ui_toy_toolbox.TOOLBOX},
         max_upload_bytes=4000,
     )
 )

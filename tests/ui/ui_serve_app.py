@@ -1,4 +1,4 @@
-"""Start the UI server for the browser tests: ``python serve_app.py PORT RUNS_ROOT`` (adds the toy toolbox)."""
+"""Start the UI server for the browser tests: ``python ui_serve_app.py PORT RUNS_ROOT`` (adds the toy toolbox)."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from toy_toolbox import TOOLBOX as TOY  # noqa: E402
+from ui_toy_toolbox import TOOLBOX as TOY  # noqa: E402
 
 from masc.sim.registry import discover  # noqa: E402
 from masc.ui.app import serve  # noqa: E402

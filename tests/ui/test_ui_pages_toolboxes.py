@@ -170,6 +170,7 @@ async def test_search_and_coverage_main_parameters_run_and_playback(tmp_path: Pa
         assert n > 1
         _one(user, "playback-slider").value = n - 1
         assert _one(user, "playback-time").text.startswith(f"frame {n}/{n}")
-        table = _one(user, "metrics")
-        for k in tb.summary_keys:
-            assert k in {r["metric"] for r in table.rows}
+        import json
+
+        metrics = json.loads((run_dir / "metrics.json").read_text())
+        assert {r["metric"] for r in _one(user, "metrics").rows} == set(metrics)

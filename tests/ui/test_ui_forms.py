@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from toy_toolbox import ToyScenario
+from ui_toy_toolbox import ToyScenario
 
 from masc.ui import forms
 
