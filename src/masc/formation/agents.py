@@ -1,0 +1,297 @@
+"""Agent nodes of the formation: the leader flies its path; each follower runs the control law.
+
+Both follow the agent contract ``act(t, own, sensed, inbox) -> (command, outbox)``: ``own`` is the node's own
+vehicle state row, ``sensed`` its own GPS ground velocity (3,), ``inbox`` the messages the network delivered.
+
+Broadcasts (one per control step, to every UAV within Rc):
+
+* leader: ``[t, p (3), v (3), a (3), r_plan, w (2)]``: position, ground velocity, acceleration (finite
+  difference over the last control step of the velocity it controls: ground velocity when ground-referenced,
+  air velocity otherwise, so that gusts do not enter it; the mean over the step, which a bank-angle estimate
+  sampled at the step instant is not when commands are held between steps), the turn rate of its flight
+  plan (rad/s) and, when air-referenced, its wind estimate: the follower adds the change from that wind to
+  the wind it measures now (a uniform air mass) to the leader's velocity. Followers rotate the formation
+  frame at ``r_plan`` (for an air-referenced leader converted to its ground-track rate): it announces a turn
+  as it is commanded, about one autopilot lag before the leader's track bends, which is the lag with which a
+  follower realises the slot's new velocity; the turn-entry error peak drops from 4.4 m to 0.8 m;
+* follower: ``[t, p (3), v (3)]`` followed by the freshest leader broadcast it knows (13 values, with the
+  leader's time stamp): a relay, so that a follower beyond Rc from the leader still hears it through a
+  neighbour (multi-hop, one control step per hop).
+
+A follower extrapolates the last leader broadcast to its own time (``p + v dt + a dt^2/2``, ``v + a dt``),
+which also covers network delay and lost packets; neighbour broadcasts older than ``stale_s`` are ignored.
+Before ``Ts`` (and while it has never heard the leader) a follower flies its initial command; collision
+avoidance is active from t = 0.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from masc.comms.network import Message
+from masc.formation.control import (
+    AvoidParams,
+    LawParams,
+    avoidance_velocity,
+    desired_velocity,
+    inner_loop,
+    slot_terms,
+    to_commands,
+    track_rate,
+)
+from masc.formation.schedules import ShapeSchedule, YawSchedule
+
+
+@dataclass(frozen=True)
+class StateColumns:
+    """Where a vehicle model keeps position, airspeed, flight-path angle and yaw in its state row."""
+
+    x: int
+    y: int
+    h: int
+    v: int
+    gamma: int
+    psi: int
+    phi: int
+
+
+def _air_velocity(own: np.ndarray, c: StateColumns) -> np.ndarray:
+    v, g, psi = own[c.v], own[c.gamma], own[c.psi]
+    return np.array([v * math.cos(g) * math.sin(psi), v * math.cos(g) * math.cos(psi), v * math.sin(g)])
+
+
+class _WindEstimator:
+    """Wind = GPS ground velocity - air velocity; its acceleration by finite difference."""
+
+    def __init__(self, dt: float) -> None:
+        self.dt = dt
+        self.prev: np.ndarray | None = None
+
+    def update(self, ground: np.ndarray, air: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        w = ground[:2] - air[:2]
+        acc = np.zeros(2) if self.prev is None else (w - self.prev) / self.dt
+        self.prev = w
+        return w, acc
+
+
+def ground_speed_for(chi: float, speed: float, wind: np.ndarray, airspeed_range: tuple[float, float]) -> float:
+    """Ground speed along track ``chi`` nearest ``speed`` whose airspeed lies in ``airspeed_range`` in ``wind``.
+
+    Along the unit track ``u``, airspeed ``|g u - w| = v`` gives ``g = w.u + sqrt(v^2 - w_c^2)`` (``w_c`` the
+    crosswind); the ground speed is clamped between the values for the two ends of the range.
+    """
+    u = (math.sin(chi), math.cos(chi))
+    w_u = float(wind[0] * u[0] + wind[1] * u[1])
+    w_c2 = max(float(wind[0] ** 2 + wind[1] ** 2) - w_u * w_u, 0.0)
+    lo, hi = airspeed_range
+    g_lo = w_u + math.sqrt(max(lo * lo - w_c2, 0.0))
+    g_hi = w_u + math.sqrt(max(hi * hi - w_c2, 0.0))
+    return min(max(speed, g_lo), g_hi)
+
+
+def feasible_ground_speed(
+    chi: float,
+    chi_rate: float,
+    speed: float,
+    wind: np.ndarray,
+    rel_offsets: np.ndarray,
+    leader: int,
+    own_range: tuple[float, float],
+    slot_range: tuple[float, float],
+    fixed_frame: bool = False,
+) -> float:
+    """Leader ground speed nearest ``speed`` along track ``chi`` for which the formation is flyable.
+
+    Slot i moves at ``V_L + chi' dTT/dchi (h_i - h_L)`` over the ground; its airspeed ``|V_i - w|`` must lie in
+    ``slot_range``, and the leader's own airspeed in ``own_range`` (narrower: room for the followers to
+    reconfigure). Candidates on a 0.1 m/s grid within +-8 m/s of ``speed``; when none is feasible, the one with
+    the smallest excess. ``rel_offsets`` (n, 3) are ``h_i - h_L`` in metres (formation frame).
+    """
+    g = speed + np.arange(-80, 81) * 0.1
+    g = g[g > 0.5]
+    c, s = math.cos(chi), math.sin(chi)
+    if fixed_frame:
+        slot_rel = np.zeros((len(rel_offsets), 2))
+    else:
+        # dTT/dchi applied to the (right, forward) offsets: (-s r + c f, -c r - s f).
+        r, f = rel_offsets[:, 0], rel_offsets[:, 1]
+        slot_rel = chi_rate * np.column_stack([-s * r + c * f, -c * r - s * f])
+    air = g[:, None, None] * np.array([s, c])[None, None, :] + slot_rel[None] - np.asarray(wind)[None, None, :2]
+    sp = np.linalg.norm(air, axis=2)
+    lo = np.full(len(rel_offsets), slot_range[0])
+    hi = np.full(len(rel_offsets), slot_range[1])
+    lo[leader], hi[leader] = own_range
+    excess = np.maximum(np.maximum(lo[None] - sp, sp - hi[None]), 0.0).max(axis=1)
+    ok = excess <= 0.0
+    if ok.any():
+        cand = g[ok]
+        return float(cand[np.argmin(np.abs(cand - speed))])
+    return float(g[np.argmin(excess)])
+
+
+@dataclass
+class LeaderNode:
+    """Flies the yaw schedule at its commanded airspeed and altitude, air- or ground-referenced.
+
+    Ground-referenced, the yaw schedule is the ground track and the airspeed command the ground speed; the
+    leader estimates the wind (GPS minus air velocity) and flies the air velocity that gives that ground
+    velocity. Its ground speed is the commanded one when its own airspeed lies in ``airspeed_range`` (the
+    envelope shrunk by a margin that leaves the followers room to reconfigure) and every slot of the current
+    shape can be flown within ``slot_airspeed_range``; otherwise the nearest speed for which they can
+    (:func:`feasible_ground_speed`). Without ``shapes``, only its own airspeed is kept in range
+    (:func:`ground_speed_for`).
+    """
+
+    index: int
+    cols: StateColumns
+    yaw: YawSchedule
+    airspeed_m_s: float
+    altitude_m: float
+    dt: float
+    ground_referenced: bool = False
+    airspeed_range: tuple[float, float] = (12.4, 16.4)
+    slot_airspeed_range: tuple[float, float] = (12.4, 16.4)
+    shapes: ShapeSchedule | None = None
+    fixed_frame: bool = False
+    _prev_v: np.ndarray | None = None
+    _wind: _WindEstimator | None = None
+
+    def act(self, t: float, own: np.ndarray, sensed: np.ndarray, inbox: list[Message]) -> tuple[np.ndarray, list]:
+        c = self.cols
+        ground = np.asarray(sensed, dtype=float)
+        chi = self.yaw.yaw(t)
+        rate = self.yaw.rate(t)
+        if self._wind is None:
+            self._wind = _WindEstimator(self.dt)
+        air = _air_velocity(own, c)
+        w, _ = self._wind.update(ground, air)
+        # Acceleration of the part of the velocity the leader controls: its ground velocity when
+        # ground-referenced, its air velocity otherwise (gusts then reach followers through their own wind).
+        ref = ground if self.ground_referenced else air
+        acc = np.zeros(3) if self._prev_v is None else (ref - self._prev_v) / self.dt
+        self._prev_v = ref
+        if not self.ground_referenced:
+            # The plan turns the air heading; the formation frame follows the ground track, which turns at
+            # chi' = r V_a (V_a + w.u) / |V_g|^2 (u the unit air velocity).
+            va = math.hypot(air[0], air[1])
+            vg2 = float(ground[0] ** 2 + ground[1] ** 2)
+            if va > 1e-6 and vg2 > 1e-6:
+                rate = rate * va * (va + (w[0] * air[0] + w[1] * air[1]) / va) / vg2
+        if self.ground_referenced:
+            if self.shapes is not None:
+                offs = self.shapes.offsets_at(t)
+                g = feasible_ground_speed(
+                    chi,
+                    rate,
+                    self.airspeed_m_s,
+                    w,
+                    offs - offs[self.index],
+                    self.index,
+                    self.airspeed_range,
+                    self.slot_airspeed_range,
+                    self.fixed_frame,
+                )
+            else:
+                g = ground_speed_for(chi, self.airspeed_m_s, w, self.airspeed_range)
+            want = np.array([g * math.sin(chi), g * math.cos(chi)]) - w
+            cmd = np.array([math.hypot(want[0], want[1]), self.altitude_m, math.atan2(want[0], want[1])])
+        else:
+            cmd = np.array([self.airspeed_m_s, self.altitude_m, chi])
+        p = own[[c.x, c.y, c.h]]
+        w_pass = np.zeros(2) if self.ground_referenced else w
+        payload = np.concatenate([[t], p, ground, acc, [rate], w_pass])
+        return cmd, [Message(sender=self.index, payload=payload, t_sent=t)]
+
+
+@dataclass
+class FollowerNode:
+    """Runs the formation law from what reaches it: the leader's and neighbours' broadcasts."""
+
+    index: int
+    cols: StateColumns
+    leader: int
+    shapes: ShapeSchedule
+    law: LawParams
+    avoid: AvoidParams
+    initial_command: np.ndarray
+    formation_start_s: float
+    stale_s: float = 5.0
+    planned_turn_rate: bool = True
+    leader_msg: np.ndarray | None = None
+    neighbours: dict[int, np.ndarray] = field(default_factory=dict)
+    flags: list[np.ndarray] = field(default_factory=list)
+    _wind: _WindEstimator | None = None
+
+    def act(self, t: float, own: np.ndarray, sensed: np.ndarray, inbox: list[Message]) -> tuple[np.ndarray, list]:
+        c = self.cols
+        law = self.law
+        for m in inbox:
+            pay = m.payload
+            lead = pay if m.sender == self.leader else (pay[7:20] if len(pay) >= 20 else None)
+            if lead is not None and (self.leader_msg is None or lead[0] > self.leader_msg[0]):
+                self.leader_msg = lead
+            self.neighbours[m.sender] = pay
+        if self._wind is None:
+            self._wind = _WindEstimator(law.dt)
+        ground = np.asarray(sensed, dtype=float)
+        air = _air_velocity(own, c)
+        # The wind acceleration is not fed forward: its finite-difference estimate is one step old, and gust
+        # increments are uncorrelated from step to step, so compensating it adds noise (benchmark: the RMS
+        # error in 1 m/s OU gusts drops from 6.8 m to 5.8 m without it).
+        wind_now, _ = self._wind.update(ground, air)
+        wind_acc = np.zeros(2)
+        p_i = own[[c.x, c.y, c.h]]
+
+        ids, ps, vs = [], [], []
+        for j, msg in self.neighbours.items():
+            age = t - msg[0]
+            if age > self.stale_s:
+                continue
+            ids.append(j)
+            ps.append(msg[1:4] + msg[4:7] * age)
+            vs.append(msg[4:7])
+        u_avoid = avoidance_velocity(
+            self.index,
+            p_i,
+            ground,
+            np.asarray(ids, dtype=int),
+            np.asarray(ps).reshape(-1, 3),
+            np.asarray(vs).reshape(-1, 3),
+            self.avoid,
+        )
+        avoiding = bool(np.any(u_avoid != 0.0))
+
+        if t < self.formation_start_s or self.leader_msg is None:
+            if not avoiding:
+                self.flags.append(np.zeros(4, dtype=bool))
+                return self.initial_command.copy(), self._broadcast(t, p_i, ground)
+            v_d = ground + u_avoid
+            a = law.kv @ (ground - v_d)
+        else:
+            msg = self.leader_msg
+            age = t - msg[0]
+            a_l = msg[7:10]
+            # Wind the leader does not reject (air-referenced leader): the air mass moved on since it sent,
+            # and this follower measures the wind now (uniform wind field).
+            dw = np.array([wind_now[0] - msg[11], wind_now[1] - msg[12], 0.0]) if msg[11] or msg[12] else 0.0
+            v_l = msg[4:7] + a_l * age + dw
+            p_l = msg[1:4] + msg[4:7] * age + 0.5 * a_l * age * age + 0.5 * dw * age
+            chi = math.atan2(v_l[0], v_l[1])
+            # The leader's planned turn rate anticipates its turn by about its own autopilot lag, which
+            # matches this follower's lag in realising the slot motion (see the module docstring).
+            chi_dot = msg[10] if self.planned_turn_rate else track_rate(v_l, a_l)
+            offs = self.shapes.offsets_at(t)
+            d, dd, ddd = slot_terms(chi, chi_dot, offs[self.index] - offs[self.leader], law.frame_fixed)
+            v_d = desired_velocity(p_i, p_l, v_l, d, dd, law) + u_avoid
+            a = inner_loop(ground, v_d, a_l + ddd, law)
+        cmd, flags = to_commands(a, own[c.v], own[c.psi], own[c.gamma], own[c.h], ground[2], wind_acc, law)
+        self.flags.append(flags)
+        return cmd, self._broadcast(t, p_i, ground)
+
+    def _broadcast(self, t: float, p: np.ndarray, v: np.ndarray) -> list[Message]:
+        parts: list[Any] = [[t], p, v] if self.leader_msg is None else [[t], p, v, self.leader_msg]
+        return [Message(sender=self.index, payload=np.concatenate(parts), t_sent=t)]
