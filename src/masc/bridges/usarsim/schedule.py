@@ -34,24 +34,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from masc.core.errors import InputFileError
+from masc.tasking.schedules import SCHEDULE_FIELDS
 
 FloatArray = NDArray[np.float64]
 
-_FIELDS = (
-    "agent_id",
-    "agent_type",
-    "nom_vel_m_s",
-    "avail_s",
-    "start_xyz_m",
-    "task_ids",
-    "task_types",
-    "task_xyz_m",
-    "start_times_s",
-    "durations_s",
-    "window_start_s",
-    "window_end_s",
-    "path_xyz_m",
-)
+# The schedule file contract is defined once, by the tasking toolbox that writes the files.
+_FIELDS = SCHEDULE_FIELDS
 
 
 @dataclass(frozen=True)
