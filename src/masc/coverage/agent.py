@@ -88,6 +88,11 @@ class CoverageParams:
     ring_at_area_centre: bool = True
     guard: bool = False
     guard_horizon_s: float = 6.0
+    widen: bool = True
+    optimise_plan: bool = True
+    tighten_rad: float = 0.3
+    widen_gain: float = 0.5
+    ring_capture_m: float = 25.0
 
     @property
     def reach(self) -> float:
@@ -376,7 +381,17 @@ class FixedWingCoverageAgent:
         err = float(np.hypot(*(pos - target)))
         captured = self.mode == "loiter" or self._captured
         d_station = float(np.hypot(*(pos - self.committed)))
-        if err > (p.release_m if captured else p.capture_m):
+        if p.widen:
+            # on (or near) the circle in the loiter direction: stay on it whatever the phase error, and let
+            # the radius law absorb the error (captured UAVs are released only far from the circle)
+            tang = np.array([pos[1] - self.committed[1], -(pos[0] - self.committed[0])])
+            head = np.array([np.sin(psi), np.cos(psi)])
+            on_ring = abs(d_station - r_n) < p.ring_capture_m and float(head @ tang) > 0.8 * max(d_station, 1e-6)
+            captured = (captured and d_station < 2.6 * r_n) or on_ring
+            release = not captured and err > p.capture_m
+        else:
+            release = err > (p.release_m if captured else p.capture_m)
+        if release:
             self._captured = False
             self.mode = "transit"
             if d_station < 2.5 * r_n:
@@ -406,7 +421,14 @@ class FixedWingCoverageAgent:
         theta = float(np.arctan2(rho[1], rho[0]))
         theta_ref = float(np.arctan2(target[1] - self.committed[1], target[0] - self.committed[0]))
         e = float(np.angle(np.exp(1j * (theta - theta_ref))))  # > 0: behind (clockwise motion)
-        r_d = float(np.clip(r_n * (1 - p.phase_gain * e), 1.02 * p.loiter_radius, 2.0 * r_n))
+        if p.widen and not (0.0 <= e < p.tighten_rad):
+            # ahead by a = mod(-e, 2 pi): a wider circle lets the reference catch up (a UAV behind waits for
+            # the reference to lap it); the loiter rate v / R_n is close to the turn-rate limit, so the
+            # tighter circle has little authority and serves only for small lags
+            a = float(np.mod(-e, 2 * np.pi))
+            r_d = float(np.clip(r_n * (1 + p.widen_gain * a), r_n, 2.0 * r_n))
+        else:
+            r_d = float(np.clip(r_n * (1 - p.phase_gain * e), 1.02 * p.loiter_radius, 2.0 * r_n))
         self.tau_s = 0.0
         self._captured = True
         self.mode = "loiter" if err < p.loiter_enter_m else "transit"

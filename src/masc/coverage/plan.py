@@ -26,6 +26,7 @@ import numpy as np
 
 from masc.coverage.agent import CoverageParams, StationPlanner
 from masc.coverage.dubins import plan_rendezvous
+from masc.coverage.stations import assign, optimise_stations
 
 _CACHE: dict[tuple[Any, ...], Any] = {}
 _CACHE_MAX = 256
@@ -82,7 +83,24 @@ def deployment_plan(
             heard = {
                 i: tuple(ids[b] for b in np.flatnonzero(d[a] <= params.link_range) if b != a) for a, i in enumerate(ids)
             }
-        return {i: planners[i].station.copy() for i in ids}
+        out = {i: planners[i].station.copy() for i in ids}
+        if not params.optimise_plan or len(ids) < 4:
+            return out
+        # the whole-cluster optimisation (the same on every UAV); it depends on the area and the
+        # parameters only, the assignment to the UAVs on their positions
+        r_n = params.loiter_radius * params.loiter_slack
+        opt = _cached(
+            _key("stations", params, [(float(len(ids)),)]),
+            lambda: optimise_stations(
+                params.area,
+                np.array([out[i] for i in ids]),
+                params.coverage_radius,
+                params.reach,
+                r_n,
+            ),
+        )
+        perm = assign(np.array([poses[i][0] for i in ids]), opt)
+        return {i: np.asarray(opt[perm[k]], float).copy() for k, i in enumerate(ids)}
 
     return dict(_cached(_key("plan", params, rows, (float(iterations),)), compute))
 

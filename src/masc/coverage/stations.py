@@ -1,0 +1,135 @@
+"""Station set of the whole cluster: the phase-averaged covered area, maximised on board.
+
+The distributed iteration (:mod:`masc.coverage.agent`) only ascends to a local optimum; from the common
+start broadcast each UAV can also run, on board, a deterministic optimisation of the whole station set
+(same inputs, same algorithm, same result on every UAV: no extra messages). With the phase-synchronised
+loiter every disk centre is its station shifted by the common offset ``o(psi) = R_n u(psi)``, so the
+figure of merit is the covered share of the area averaged over the loiter phase,
+
+    A(s_1..s_n) = (1 / K) sum_k  |{q in Q : min_i ||q - s_i - o_k|| <= Rc}| / |Q|,
+
+evaluated on a grid of cell ``h`` with ``K`` phases and smoothed by a logistic step of width ``w`` (so a
+derivative-free local search sees a slope), subject to connectivity of the planned station graph: the
+longest edge of the Euclidean minimum spanning tree must not exceed the link reach ``R``. The constraint
+enters as a quadratic penalty ``mu max(0, L_mst - R)^2``; the result is then pulled back to the reach
+exactly (contracted about its centroid until ``L_mst <= R``). Powell's method is started from the
+iteration's result and from rings of ``n - 1`` stations around one at the area's centre; the best
+feasible set wins. Stations are then assigned to UAVs minimising the longest, then the total, distance
+(exhaustive for ``n <= 7``, greedy otherwise).
+
+Symbols -> names: ``s_i`` ``stations``; ``R_n`` ``r_loiter``; ``Rc`` ``radius``; ``R`` ``reach``;
+``h`` ``cell``; ``w`` ``soft``; ``mu`` ``penalty``.
+Reference: the disk-covering problem, e.g. J. Cortes, F. Bullo, SIAM J. Control Optim. 44(5), 2005;
+M. J. D. Powell, Computer J. 7(2), 1964.
+"""
+
+from __future__ import annotations
+
+from itertools import permutations
+
+import numpy as np
+from scipy.optimize import minimize
+from scipy.sparse.csgraph import minimum_spanning_tree
+from shapely.geometry.base import BaseGeometry
+
+from masc.coverage.voronoi import coverage_grid
+
+
+def mst_longest(stations: np.ndarray) -> float:
+    """Longest edge (m) of the Euclidean minimum spanning tree of stations (n, 2)."""
+    s = np.asarray(stations, float).reshape(-1, 2)
+    if len(s) < 2:
+        return 0.0
+    d = np.hypot(s[:, None, 0] - s[None, :, 0], s[:, None, 1] - s[None, :, 1])
+    d = np.where(d > 0, d, 1e-9) - np.eye(len(s)) * 1e-9
+    return float(minimum_spanning_tree(d).toarray().max())
+
+
+def phase_coverage(
+    stations: np.ndarray, grid: np.ndarray, radius: float, offsets: np.ndarray, soft: float | None = None
+) -> float:
+    """Covered share of the grid points (m, 2) averaged over common offsets (K, 2); logistic if ``soft``."""
+    s = np.asarray(stations, float).reshape(-1, 2)
+    total = 0.0
+    for o in offsets:
+        c = s + o
+        d2 = ((grid[:, None, :] - c[None, :, :]) ** 2).sum(axis=2).min(axis=1)
+        d = np.sqrt(d2)
+        total += float((d <= radius).mean()) if soft is None else float((1 / (1 + np.exp((d - radius) / soft))).mean())
+    return total / len(offsets)
+
+
+def _contract(stations: np.ndarray, reach: float) -> np.ndarray:
+    s = np.asarray(stations, float).reshape(-1, 2)
+    c = s.mean(axis=0)
+    for _ in range(60):
+        if mst_longest(s) <= reach:
+            break
+        s = c + (s - c) * 0.995
+    return s
+
+
+def optimise_stations(
+    area: BaseGeometry,
+    first: np.ndarray,
+    radius: float,
+    reach: float,
+    r_loiter: float,
+    cell: float = 25.0,
+    phases: int = 6,
+    soft: float = 8.0,
+    penalty: float = 0.01,
+    max_iter: int = 2500,
+) -> np.ndarray:
+    """Best station set (n, 2) found from ``first`` (n, 2) and ring starts (see the module docstring)."""
+    first = np.asarray(first, float).reshape(-1, 2)
+    n = len(first)
+    grid = coverage_grid(area, cell)
+    ang = 2 * np.pi * np.arange(phases) / phases
+    offsets = r_loiter * np.column_stack([-np.cos(ang), np.sin(ang)]) if r_loiter > 0 else np.zeros((1, 2))
+    hub = area.centroid if area.contains(area.centroid) else area.representative_point()
+    centre = np.array([hub.x, hub.y])
+    starts = [] if n >= 4 else [first]
+    if n >= 4:
+        for rho in (0.85 * reach, 0.95 * reach):
+            a = np.pi / 2 + 2 * np.pi * np.arange(n - 1) / (n - 1)
+            ring = centre + rho * np.column_stack([np.cos(a), np.sin(a)])
+            starts.append(np.vstack([ring, centre]))
+
+    def cost(x: np.ndarray) -> float:
+        excess = max(0.0, mst_longest(x) - reach)
+        return -phase_coverage(x, grid, radius, offsets, soft) + penalty * excess * excess
+
+    best = _contract(first, reach)
+    best_val = phase_coverage(best, grid, radius, offsets)
+    for x0 in starts:
+        r = minimize(cost, x0.ravel(), method="Powell", options={"maxiter": max_iter, "xtol": 1.0, "ftol": 1e-6})
+        cand = _contract(r.x, reach)
+        val = phase_coverage(cand, grid, radius, offsets)
+        if val > best_val + 1e-9:
+            best, best_val = cand, val
+    return best
+
+
+def assign(starts: np.ndarray, stations: np.ndarray) -> np.ndarray:
+    """Permutation ``perm`` (UAV k gets ``stations[perm[k]]``) minimising the longest, then total, distance."""
+    a = np.asarray(starts, float).reshape(-1, 2)
+    b = np.asarray(stations, float).reshape(-1, 2)
+    d = np.hypot(a[:, None, 0] - b[None, :, 0], a[:, None, 1] - b[None, :, 1])
+    n = len(a)
+    if n <= 7:
+        best: tuple[int, ...] = tuple(range(n))
+        best_cost = (np.inf, np.inf)
+        for cand in permutations(range(n)):
+            vals = d[np.arange(n), cand]
+            c = (round(float(vals.max()), 6), float(vals.sum()))
+            if c < best_cost:
+                best, best_cost = cand, c
+        return np.asarray(best)
+    perm = -np.ones(n, int)
+    free = set(range(n))
+    for k in np.argsort(-d.min(axis=1)):
+        j = min(free, key=lambda j: d[k, j])
+        perm[k] = j
+        free.remove(j)
+    return perm
