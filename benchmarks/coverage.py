@@ -78,6 +78,7 @@ def main() -> None:
     summary = {
         "connected_every_step_nominal": sum(r["connected_fraction"] == 1.0 for r in nominal),
         "connected_fraction_nominal": _stats([r["connected_fraction"] for r in nominal]),
+        "max_bottleneck_link_nominal_m": _stats([r["max_bottleneck_link_m"] for r in nominal]),
         "connected_fraction_failures": _stats([r["connected_fraction"] for r in by["failures"]]),
         "mean_coverage_300_600_centre": _stats([r["mean_coverage_300_600"] for r in by["centre"]]),
         "mean_coverage_300_600_corner": _stats([r["mean_coverage_300_600"] for r in by["corner"]]),
@@ -104,6 +105,11 @@ def main() -> None:
             f"{2 * n}/{2 * n}",
         ),
         ("mean connected fraction (nominal)", f"{summary['connected_fraction_nominal']['mean']:.3f}", "1.000"),
+        (
+            "longest needed link over a run, m (mean/max)",
+            _mm(summary["max_bottleneck_link_nominal_m"]),
+            "<= 380",
+        ),
         (
             "mean coverage 300-600 s, centre (mean/min)",
             f"{summary['mean_coverage_300_600_centre']['mean']:.4f}/{summary['mean_coverage_300_600_centre']['min']:.4f}",

@@ -21,6 +21,7 @@ from masc.core.rng import streams
 from masc.core.units import DEG, G0_M_S2
 from masc.coverage.agent import CoverageParams, FixedWingCoverageAgent, IntegratorCoverageAgent, integrator_step
 from masc.coverage.metrics import downsample, first_time_at_least, mean_over, recovery_time
+from masc.coverage.stations import mst_longest
 from masc.coverage.voronoi import coverage_grid, covered_fraction
 from masc.scenario.coverage import CoverageScenario
 from masc.sim.loop import ProgressFn, run_loop
@@ -150,6 +151,7 @@ def simulate(sc: CoverageScenario, progress: ProgressFn | None = None) -> Covera
     L2: list[float] = []
     PSIs: list[np.ndarray] = []
     min_sep = [float("inf")]
+    bottleneck = [0.0]
 
     def measure(t: float, s: np.ndarray) -> None:
         xy = positions(s)
@@ -164,6 +166,7 @@ def simulate(sc: CoverageScenario, progress: ProgressFn | None = None) -> Covera
         L2.append(algebraic_connectivity(adj) if alive.sum() > 1 else 0.0)
         PSIs.append(np.zeros(n) if matlab else s[:, guidance.PSI].copy())
         min_sep[0] = min(min_sep[0], min_separation(xy[alive]))
+        bottleneck[0] = max(bottleneck[0], mst_longest(xy[alive]))
 
     def before_step(k: int, t: float, s: np.ndarray) -> np.ndarray:
         for uav, ks in fail_step.items():
@@ -206,6 +209,8 @@ def simulate(sc: CoverageScenario, progress: ProgressFn | None = None) -> Covera
         psi=np.asarray(PSIs),
     )
     res.metrics = compute_metrics(sc, res, min_sep[0], time.perf_counter() - started)
+    # the shortest link range that would have kept the alive UAVs connected at every step
+    res.metrics["max_bottleneck_link_m"] = bottleneck[0]
     return res
 
 
