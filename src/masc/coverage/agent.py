@@ -90,6 +90,9 @@ class CoverageParams:
     guard_horizon_s: float = 6.0
     widen: bool = True
     optimise_plan: bool = True
+    replan_whole: bool = False
+    confirm_s: float = 1.5
+    confirm_margin_m: float = 4.0
     tighten_rad: float = 0.3
     widen_gain: float = 0.5
     ring_capture_m: float = 25.0
@@ -268,6 +271,9 @@ class FixedWingCoverageAgent:
         self._t = 0.0
         self._pos = np.asarray(start_station, float).copy()
         self._repartition_until = -1.0
+        self.plan_all: dict[int, np.ndarray] = {}
+        self.failed: frozenset[int] = frozenset()
+        self._heard_at: dict[int, tuple[float, dict[str, Any]]] = {}
         self._pending = False
         self._last_neigh: dict[int, dict[str, Any]] = {}
         self._last_pos, self._last_psi = np.asarray(start_station, float).copy(), 0.0
@@ -306,6 +312,7 @@ class FixedWingCoverageAgent:
                 "heard": heard,
                 "cell_radius": self.planner.cell_radius,
                 "loiter": self.mode == "loiter",
+                "failed": tuple(sorted(self.failed)),
             },
             t_sent=t,
         )
@@ -324,6 +331,7 @@ class FixedWingCoverageAgent:
         self.psi_ref0 = choose_phase(self.p, poses, stations, t - self.p.dt)
         self.committed = stations[self.id].copy()
         self.planner.station = self.committed.copy()
+        self.plan_all = {j: np.asarray(st, float).copy() for j, st in stations.items()}
         self.planner.started = True
         self.mode = "transit"
 
@@ -340,6 +348,9 @@ class FixedWingCoverageAgent:
                 if float(np.hypot(*(pred - self._pos))) < self.p.link_range - self.p.failure_margin_m:
                     lost = True
         self._last_neigh = neigh
+        if self.p.replan_whole and self.plan_all:
+            self._replan_whole(neigh, self._silent(neigh))
+            return
         if lost:
             self._repartition_until = self._t + self.p.repartition_s
         # the news spreads: a neighbour that re-partitions makes this UAV re-partition until the same time
@@ -357,6 +368,47 @@ class FixedWingCoverageAgent:
                 self.committed = self.planner.station.copy()
             else:
                 self.planner.station = self.committed.copy()
+
+    def _silent(self, neigh: dict[int, dict[str, Any]]) -> set[int]:
+        """Neighbours silent for ``confirm_s`` although their dead-reckoned position is inside the range."""
+        p = self.p
+        for j, m in neigh.items():
+            self._heard_at[j] = (self._t, m)
+        out = set()
+        for j, (tj, m) in self._heard_at.items():
+            age = self._t - tj
+            if j in neigh or j in self.failed or not (p.confirm_s <= age < p.confirm_s + p.dt):
+                continue
+            pred = np.asarray(m["pos"], float) + np.asarray(m["vel"], float) * age
+            if float(np.hypot(*(pred - self._pos))) < p.link_range - p.confirm_margin_m:
+                out.add(j)
+        return out
+
+    def _replan_whole(self, neigh: dict[int, dict[str, Any]], lost: set[int]) -> None:
+        """Failure handling with the whole-cluster plan: the survivors' station set, the same on every UAV.
+
+        The failed ids spread with the broadcasts (union of the ``failed`` sets heard). Every UAV knows the
+        plan of the whole cluster (:attr:`plan_all`), so for a given failed set each survivor computes the
+        same optimised station set for the survivors (:func:`~masc.coverage.stations.optimise_stations`,
+        started from their current stations) and the same assignment (least longest move), and flies
+        once to its new station. The survivors' set is planned connected (MST link ``<= reach``), so the
+        group stays one network after two failures as well.
+        """
+        from masc.coverage.plan import replan_survivors
+
+        failed = set(self.failed) | lost
+        for m in neigh.values():
+            failed |= {int(k) for k in m.get("failed", ())}
+        failed.discard(self.id)
+        if frozenset(failed) == self.failed:
+            return
+        self.failed = frozenset(failed)
+        survivors = {i: s for i, s in self.plan_all.items() if i not in self.failed}
+        if len(survivors) < 2:
+            return
+        self.plan_all = replan_survivors(self.p, survivors)
+        self.committed = self.plan_all[self.id].copy()
+        self.planner.station = self.committed.copy()
 
     def _fly(self, t: float, pos: np.ndarray, psi: float) -> float:
         """Yaw command: Dubins rendezvous with the synchronised loiter point, then a phase-steered loiter.

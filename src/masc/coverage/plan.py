@@ -140,3 +140,23 @@ def choose_phase(
         return best
 
     return float(_cached(_key("phase", params, rows, (t, float(n_phases))), compute))
+
+
+def replan_survivors(params: CoverageParams, current: dict[int, np.ndarray]) -> dict[int, np.ndarray]:
+    """New stations (id -> (2,)) for the survivors of a failure from their current stations (id -> (2,)).
+
+    The whole set is re-optimised for ``len(current)`` UAVs (started from the current stations as a
+    candidate) and assigned to the survivors minimising the longest, then the total, move; the result
+    depends only on the inputs, so every survivor obtains the same plan.
+    """
+    ids = sorted(current)
+    first = np.array([current[i] for i in ids], float)
+    rows = [(float(i), float(current[i][0]), float(current[i][1])) for i in ids]
+    r_n = params.loiter_radius * params.loiter_slack
+
+    def compute() -> dict[int, np.ndarray]:
+        opt = optimise_stations(params.area, first, params.coverage_radius, params.reach, r_n, local=True)
+        perm = assign(first, opt)
+        return {i: np.asarray(opt[perm[k]], float).copy() for k, i in enumerate(ids)}
+
+    return {i: s.copy() for i, s in _cached(_key("survivors", params, rows), compute).items()}

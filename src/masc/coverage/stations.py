@@ -80,8 +80,9 @@ def optimise_stations(
     soft: float = 8.0,
     penalty: float = 0.01,
     max_iter: int = 2500,
+    local: bool = False,
 ) -> np.ndarray:
-    """Best station set (n, 2) found from ``first`` (n, 2) and ring starts (see the module docstring)."""
+    """Best station set (n, 2) found from ring starts, or from ``first`` (n, 2) only when ``local``."""
     first = np.asarray(first, float).reshape(-1, 2)
     n = len(first)
     grid = coverage_grid(area, cell)
@@ -89,8 +90,8 @@ def optimise_stations(
     offsets = r_loiter * np.column_stack([-np.cos(ang), np.sin(ang)]) if r_loiter > 0 else np.zeros((1, 2))
     hub = area.centroid if area.contains(area.centroid) else area.representative_point()
     centre = np.array([hub.x, hub.y])
-    starts = [] if n >= 4 else [first]
-    if n >= 4:
+    starts = [] if n >= 4 and not local else [first]
+    if n >= 4 and not local:
         for rho in (0.85 * reach, 0.95 * reach):
             a = np.pi / 2 + 2 * np.pi * np.arange(n - 1) / (n - 1)
             ring = centre + rho * np.column_stack([np.cos(a), np.sin(a)])
