@@ -522,16 +522,42 @@ class IntegratorCoverageAgent:
         self.id = uav_id
         self.p = params
         self.planner = StationPlanner(uav_id, start, params)
+        self._fixed = False
+        self._prev: dict[int, np.ndarray] = {}
+        self._pos = np.asarray(start, float).copy()
 
     @property
     def station(self) -> np.ndarray:
         return self.planner.station
 
+    def _lost_neighbour(self, neigh: dict[int, dict[str, Any]]) -> bool:
+        """A neighbour heard last step, well inside the range, fell silent (it failed)."""
+        for j, q in self._prev.items():
+            if j not in neigh and float(np.hypot(*(q - self._pos))) < 0.9 * self.p.link_range:
+                return True
+        return False
+
     def act(self, t: float, own: np.ndarray, sensed: Any, inbox: list[Message]) -> tuple[np.ndarray, list[Message]]:
         p = self.p
         neigh = _payload(inbox)
         pos = np.asarray(own[:2], float)
-        station = self.planner.update(neigh, pos, 0.0)
+        if self._fixed and self._lost_neighbour(neigh):
+            self._fixed = False  # a failure: back to the distributed iteration, which re-partitions
+        if self._fixed:
+            station = self.planner.station
+        elif p.optimise_plan and neigh and not self.planner.started and len(neigh) >= 3:
+            # the whole cluster hears itself at the start: the on-board whole-set plan
+            from masc.coverage.plan import deployment_plan
+
+            poses = {j: (np.asarray(m["pos"], float), 0.0) for j, m in neigh.items()}
+            poses[self.id] = (pos.copy(), 0.0)
+            station = deployment_plan(p, poses)[self.id].copy()
+            self.planner.station = station
+            self.planner.started = True
+            self._fixed = True
+        else:
+            station = self.planner.update(neigh, pos, 0.0)
+        self._prev = {j: np.asarray(m["pos"], float) for j, m in neigh.items()}
         goal = station
         d = goal - pos
         n = float(np.hypot(*d))
@@ -543,6 +569,7 @@ class IntegratorCoverageAgent:
         partners = np.array([positions[j] for j in kept]).reshape(-1, 2)
         new = constrained_step(pos, goal, partners, p.link_range) if self.planner.started else pos
         vel = (new - pos) / p.dt
+        self._pos = new.copy()
         heard = tuple(sorted(neigh))
         msg = Message(
             sender=self.id,

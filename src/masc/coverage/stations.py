@@ -75,7 +75,7 @@ def optimise_stations(
     radius: float,
     reach: float,
     r_loiter: float,
-    cell: float = 25.0,
+    cell: float = 25.0,  # for a 1 km square; cell, soft and penalty scale with sqrt(|Q|)
     phases: int = 6,
     soft: float = 8.0,
     penalty: float = 0.01,
@@ -85,6 +85,8 @@ def optimise_stations(
     """Best station set (n, 2) found from ring starts, or from ``first`` (n, 2) only when ``local``."""
     first = np.asarray(first, float).reshape(-1, 2)
     n = len(first)
+    scale = float(np.sqrt(area.area)) / 1000.0  # the constants are for a 1 km square; scale them
+    cell, soft, penalty = cell * scale, soft * scale, penalty / scale**2
     grid = coverage_grid(area, cell)
     ang = 2 * np.pi * np.arange(phases) / phases
     offsets = r_loiter * np.column_stack([-np.cos(ang), np.sin(ang)]) if r_loiter > 0 else np.zeros((1, 2))
@@ -104,7 +106,7 @@ def optimise_stations(
     best = _contract(first, reach)
     best_val = phase_coverage(best, grid, radius, offsets)
     for x0 in starts:
-        r = minimize(cost, x0.ravel(), method="Powell", options={"maxiter": max_iter, "xtol": 1.0, "ftol": 1e-6})
+        r = minimize(cost, x0.ravel(), method="Powell", options={"maxiter": max_iter, "xtol": scale, "ftol": 1e-6})
         cand = _contract(r.x, reach)
         val = phase_coverage(cand, grid, radius, offsets)
         if val > best_val + 1e-9:
