@@ -8,6 +8,10 @@ inputs (the broadcast positions and headings) and the algorithm are the same on 
 obtain the same plan without further messages, and each flies straight to its own station instead of
 chasing a moving plan. The virtual rounds keep the link-preserving constraints, so the planned stations
 form a connected graph with links ``<= range - margin``.
+The iteration only reaches a local optimum, so the whole station set is then optimised on board as well
+(:func:`~masc.coverage.stations.optimise_stations`, phase-averaged coverage under the MST reach) and
+assigned to the UAVs (least longest move); :func:`replan_survivors` does the same for the survivors of
+a failure (``CoverageParams.replan_whole``).
 
 The common loiter phase ``psi_ref0`` is chosen in the same way: among ``n_phases`` candidates, the one
 that minimises the latest (then the mean) on-time Dubins rendezvous of the cluster with its stations.
