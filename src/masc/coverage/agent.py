@@ -88,6 +88,14 @@ class CoverageParams:
     ring_at_area_centre: bool = True
     guard: bool = False
     guard_horizon_s: float = 6.0
+    widen: bool = True
+    optimise_plan: bool = True
+    replan_whole: bool = False
+    confirm_s: float = 1.5
+    confirm_margin_m: float = 4.0
+    tighten_rad: float = 0.3
+    widen_gain: float = 0.5
+    ring_capture_m: float = 25.0
 
     @property
     def reach(self) -> float:
@@ -263,6 +271,9 @@ class FixedWingCoverageAgent:
         self._t = 0.0
         self._pos = np.asarray(start_station, float).copy()
         self._repartition_until = -1.0
+        self.plan_all: dict[int, np.ndarray] = {}
+        self.failed: frozenset[int] = frozenset()
+        self._heard_at: dict[int, tuple[float, dict[str, Any]]] = {}
         self._pending = False
         self._last_neigh: dict[int, dict[str, Any]] = {}
         self._last_pos, self._last_psi = np.asarray(start_station, float).copy(), 0.0
@@ -301,6 +312,7 @@ class FixedWingCoverageAgent:
                 "heard": heard,
                 "cell_radius": self.planner.cell_radius,
                 "loiter": self.mode == "loiter",
+                "failed": tuple(sorted(self.failed)),
             },
             t_sent=t,
         )
@@ -319,6 +331,7 @@ class FixedWingCoverageAgent:
         self.psi_ref0 = choose_phase(self.p, poses, stations, t - self.p.dt)
         self.committed = stations[self.id].copy()
         self.planner.station = self.committed.copy()
+        self.plan_all = {j: np.asarray(st, float).copy() for j, st in stations.items()}
         self.planner.started = True
         self.mode = "transit"
 
@@ -335,6 +348,9 @@ class FixedWingCoverageAgent:
                 if float(np.hypot(*(pred - self._pos))) < self.p.link_range - self.p.failure_margin_m:
                     lost = True
         self._last_neigh = neigh
+        if self.p.replan_whole and self.plan_all:
+            self._replan_whole(neigh, self._silent(neigh))
+            return
         if lost:
             self._repartition_until = self._t + self.p.repartition_s
         # the news spreads: a neighbour that re-partitions makes this UAV re-partition until the same time
@@ -352,6 +368,47 @@ class FixedWingCoverageAgent:
                 self.committed = self.planner.station.copy()
             else:
                 self.planner.station = self.committed.copy()
+
+    def _silent(self, neigh: dict[int, dict[str, Any]]) -> set[int]:
+        """Neighbours silent for ``confirm_s`` although their dead-reckoned position is inside the range."""
+        p = self.p
+        for j, m in neigh.items():
+            self._heard_at[j] = (self._t, m)
+        out = set()
+        for j, (tj, m) in self._heard_at.items():
+            age = self._t - tj
+            if j in neigh or j in self.failed or not (p.confirm_s <= age < p.confirm_s + p.dt):
+                continue
+            pred = np.asarray(m["pos"], float) + np.asarray(m["vel"], float) * age
+            if float(np.hypot(*(pred - self._pos))) < p.link_range - p.confirm_margin_m:
+                out.add(j)
+        return out
+
+    def _replan_whole(self, neigh: dict[int, dict[str, Any]], lost: set[int]) -> None:
+        """Failure handling with the whole-cluster plan: the survivors' station set, the same on every UAV.
+
+        The failed ids spread with the broadcasts (union of the ``failed`` sets heard). Every UAV knows the
+        plan of the whole cluster (:attr:`plan_all`), so for a given failed set each survivor computes the
+        same optimised station set for the survivors (:func:`~masc.coverage.stations.optimise_stations`,
+        started from their current stations) and the same assignment (least longest move), and flies
+        once to its new station. The survivors' set is planned connected (MST link ``<= reach``), so the
+        group stays one network after two failures as well.
+        """
+        from masc.coverage.plan import replan_survivors
+
+        failed = set(self.failed) | lost
+        for m in neigh.values():
+            failed |= {int(k) for k in m.get("failed", ())}
+        failed.discard(self.id)
+        if frozenset(failed) == self.failed:
+            return
+        self.failed = frozenset(failed)
+        survivors = {i: s for i, s in self.plan_all.items() if i not in self.failed}
+        if len(survivors) < 2:
+            return
+        self.plan_all = replan_survivors(self.p, survivors)
+        self.committed = self.plan_all[self.id].copy()
+        self.planner.station = self.committed.copy()
 
     def _fly(self, t: float, pos: np.ndarray, psi: float) -> float:
         """Yaw command: Dubins rendezvous with the synchronised loiter point, then a phase-steered loiter.
@@ -376,7 +433,17 @@ class FixedWingCoverageAgent:
         err = float(np.hypot(*(pos - target)))
         captured = self.mode == "loiter" or self._captured
         d_station = float(np.hypot(*(pos - self.committed)))
-        if err > (p.release_m if captured else p.capture_m):
+        if p.widen:
+            # on (or near) the circle in the loiter direction: stay on it whatever the phase error, and let
+            # the radius law absorb the error (captured UAVs are released only far from the circle)
+            tang = np.array([pos[1] - self.committed[1], -(pos[0] - self.committed[0])])
+            head = np.array([np.sin(psi), np.cos(psi)])
+            on_ring = abs(d_station - r_n) < p.ring_capture_m and float(head @ tang) > 0.8 * max(d_station, 1e-6)
+            captured = (captured and d_station < 2.6 * r_n) or on_ring
+            release = not captured and err > p.capture_m
+        else:
+            release = err > (p.release_m if captured else p.capture_m)
+        if release:
             self._captured = False
             self.mode = "transit"
             if d_station < 2.5 * r_n:
@@ -406,7 +473,14 @@ class FixedWingCoverageAgent:
         theta = float(np.arctan2(rho[1], rho[0]))
         theta_ref = float(np.arctan2(target[1] - self.committed[1], target[0] - self.committed[0]))
         e = float(np.angle(np.exp(1j * (theta - theta_ref))))  # > 0: behind (clockwise motion)
-        r_d = float(np.clip(r_n * (1 - p.phase_gain * e), 1.02 * p.loiter_radius, 2.0 * r_n))
+        if p.widen and not (0.0 <= e < p.tighten_rad):
+            # ahead by a = mod(-e, 2 pi): a wider circle lets the reference catch up (a UAV behind waits for
+            # the reference to lap it); the loiter rate v / R_n is close to the turn-rate limit, so the
+            # tighter circle has little authority and serves only for small lags
+            a = float(np.mod(-e, 2 * np.pi))
+            r_d = float(np.clip(r_n * (1 + p.widen_gain * a), r_n, 2.0 * r_n))
+        else:
+            r_d = float(np.clip(r_n * (1 - p.phase_gain * e), 1.02 * p.loiter_radius, 2.0 * r_n))
         self.tau_s = 0.0
         self._captured = True
         self.mode = "loiter" if err < p.loiter_enter_m else "transit"
@@ -448,16 +522,42 @@ class IntegratorCoverageAgent:
         self.id = uav_id
         self.p = params
         self.planner = StationPlanner(uav_id, start, params)
+        self._fixed = False
+        self._prev: dict[int, np.ndarray] = {}
+        self._pos = np.asarray(start, float).copy()
 
     @property
     def station(self) -> np.ndarray:
         return self.planner.station
 
+    def _lost_neighbour(self, neigh: dict[int, dict[str, Any]]) -> bool:
+        """A neighbour heard last step, well inside the range, fell silent (it failed)."""
+        for j, q in self._prev.items():
+            if j not in neigh and float(np.hypot(*(q - self._pos))) < 0.9 * self.p.link_range:
+                return True
+        return False
+
     def act(self, t: float, own: np.ndarray, sensed: Any, inbox: list[Message]) -> tuple[np.ndarray, list[Message]]:
         p = self.p
         neigh = _payload(inbox)
         pos = np.asarray(own[:2], float)
-        station = self.planner.update(neigh, pos, 0.0)
+        if self._fixed and self._lost_neighbour(neigh):
+            self._fixed = False  # a failure: back to the distributed iteration, which re-partitions
+        if self._fixed:
+            station = self.planner.station
+        elif p.optimise_plan and neigh and not self.planner.started and len(neigh) >= 3:
+            # the whole cluster hears itself at the start: the on-board whole-set plan
+            from masc.coverage.plan import deployment_plan
+
+            poses = {j: (np.asarray(m["pos"], float), 0.0) for j, m in neigh.items()}
+            poses[self.id] = (pos.copy(), 0.0)
+            station = deployment_plan(p, poses)[self.id].copy()
+            self.planner.station = station
+            self.planner.started = True
+            self._fixed = True
+        else:
+            station = self.planner.update(neigh, pos, 0.0)
+        self._prev = {j: np.asarray(m["pos"], float) for j, m in neigh.items()}
         goal = station
         d = goal - pos
         n = float(np.hypot(*d))
@@ -469,6 +569,7 @@ class IntegratorCoverageAgent:
         partners = np.array([positions[j] for j in kept]).reshape(-1, 2)
         new = constrained_step(pos, goal, partners, p.link_range) if self.planner.started else pos
         vel = (new - pos) / p.dt
+        self._pos = new.copy()
         heard = tuple(sorted(neigh))
         msg = Message(
             sender=self.id,

@@ -8,6 +8,10 @@ inputs (the broadcast positions and headings) and the algorithm are the same on 
 obtain the same plan without further messages, and each flies straight to its own station instead of
 chasing a moving plan. The virtual rounds keep the link-preserving constraints, so the planned stations
 form a connected graph with links ``<= range - margin``.
+The iteration only reaches a local optimum, so the whole station set is then optimised on board as well
+(:func:`~masc.coverage.stations.optimise_stations`, phase-averaged coverage under the MST reach) and
+assigned to the UAVs (least longest move); :func:`replan_survivors` does the same for the survivors of
+a failure (``CoverageParams.replan_whole``).
 
 The common loiter phase ``psi_ref0`` is chosen in the same way: among ``n_phases`` candidates, the one
 that minimises the latest (then the mean) on-time Dubins rendezvous of the cluster with its stations.
@@ -26,6 +30,7 @@ import numpy as np
 
 from masc.coverage.agent import CoverageParams, StationPlanner
 from masc.coverage.dubins import plan_rendezvous
+from masc.coverage.stations import assign, optimise_stations
 
 _CACHE: dict[tuple[Any, ...], Any] = {}
 _CACHE_MAX = 256
@@ -82,7 +87,24 @@ def deployment_plan(
             heard = {
                 i: tuple(ids[b] for b in np.flatnonzero(d[a] <= params.link_range) if b != a) for a, i in enumerate(ids)
             }
-        return {i: planners[i].station.copy() for i in ids}
+        out = {i: planners[i].station.copy() for i in ids}
+        if not params.optimise_plan or len(ids) < 4:
+            return out
+        # the whole-cluster optimisation (the same on every UAV); it depends on the area and the
+        # parameters only, the assignment to the UAVs on their positions
+        r_n = params.loiter_radius * params.loiter_slack
+        opt = _cached(
+            _key("stations", params, [(float(len(ids)),)]),
+            lambda: optimise_stations(
+                params.area,
+                np.array([out[i] for i in ids]),
+                params.coverage_radius,
+                params.reach,
+                r_n,
+            ),
+        )
+        perm = assign(np.array([poses[i][0] for i in ids]), opt)
+        return {i: np.asarray(opt[perm[k]], float).copy() for k, i in enumerate(ids)}
 
     return dict(_cached(_key("plan", params, rows, (float(iterations),)), compute))
 
@@ -122,3 +144,23 @@ def choose_phase(
         return best
 
     return float(_cached(_key("phase", params, rows, (t, float(n_phases))), compute))
+
+
+def replan_survivors(params: CoverageParams, current: dict[int, np.ndarray]) -> dict[int, np.ndarray]:
+    """New stations (id -> (2,)) for the survivors of a failure from their current stations (id -> (2,)).
+
+    The whole set is re-optimised for ``len(current)`` UAVs (started from the current stations as a
+    candidate) and assigned to the survivors minimising the longest, then the total, move; the result
+    depends only on the inputs, so every survivor obtains the same plan.
+    """
+    ids = sorted(current)
+    first = np.array([current[i] for i in ids], float)
+    rows = [(float(i), float(current[i][0]), float(current[i][1])) for i in ids]
+    r_n = params.loiter_radius * params.loiter_slack
+
+    def compute() -> dict[int, np.ndarray]:
+        opt = optimise_stations(params.area, first, params.coverage_radius, params.reach, r_n, local=True)
+        perm = assign(first, opt)
+        return {i: np.asarray(opt[perm[k]], float).copy() for k, i in enumerate(ids)}
+
+    return {i: s.copy() for i, s in _cached(_key("survivors", params, rows), compute).items()}
