@@ -433,6 +433,22 @@ class ScenarioEditor:
             if spec.kind in {"table", "matrix"}:
                 self.inputs[spec.key] = self._input(spec)
 
+    def _grouped_expansion(self, title: str, specs: list[forms.FieldSpec]) -> None:
+        """A folded section with the remaining fields, grouped under their group labels."""
+        with (
+            ui.expansion(title, icon="tune", value=False)
+            .classes("w-full border rounded mt-2")
+            .props("dense header-class=text-primary")
+            .mark("more-parameters")
+        ):
+            groups: dict[str, list[forms.FieldSpec]] = {}
+            for spec in specs:
+                groups.setdefault(spec.group, []).append(spec)
+            for group, members in groups.items():
+                if group:
+                    ui.label(group).classes("font-bold text-sm text-primary mt-2")
+                self._grid(members)
+
     def _input(self, spec: forms.FieldSpec) -> Any:
         return field_input(spec, forms.display_value(spec, forms.get_path(self.values, spec.path)))
 
@@ -742,16 +758,4 @@ class MainParamsEditor(ScenarioEditor):
                 if spec.kind in {"table", "matrix"}:
                     self.inputs[spec.key] = self._input(spec)
             rest = [f for f in self.fields if f.key not in self.inputs]
-            with (
-                ui.expansion("All other parameters", icon="tune", value=False)
-                .classes("w-full border rounded mt-2")
-                .props("dense header-class=text-primary")
-                .mark("more-parameters")
-            ):
-                groups: dict[str, list[forms.FieldSpec]] = {}
-                for spec in rest:
-                    groups.setdefault(spec.group, []).append(spec)
-                for group, specs in groups.items():
-                    if group:
-                        ui.label(group).classes("font-bold text-sm text-primary mt-2")
-                    self._grid(specs)
+            self._grouped_expansion("All other parameters", rest)

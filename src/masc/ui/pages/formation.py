@@ -228,21 +228,7 @@ class FormationEditor(c.ScenarioEditor):
             for key in self.param_table.values:
                 self.inputs[key] = ParamCell(self.param_table, key)
             rest = [f for f in self.fields if f.key not in self.inputs]
-            with (
-                ui.expansion(
-                    "Initial states and commands, shapes, wind, flight path and model options", icon="tune", value=False
-                )
-                .classes("w-full border rounded mt-2")
-                .props("dense header-class=text-primary")
-                .mark("more-parameters")
-            ):
-                groups: dict[str, list[forms.FieldSpec]] = {}
-                for spec in rest:
-                    groups.setdefault(spec.group, []).append(spec)
-                for group, specs in groups.items():
-                    if group:
-                        ui.label(group).classes("font-bold text-sm text-primary mt-2")
-                    self._grid(specs)
+            self._grouped_expansion("Initial states and commands, shapes, wind, flight path and model options", rest)
 
 
 def _importer() -> Callable[..., Any] | None:

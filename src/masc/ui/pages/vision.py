@@ -72,18 +72,7 @@ class VisionEditor(c.ScenarioEditor):
                             label=f"{seed} ({spec.title})",
                         )
             rest = [f for f in self.fields if f.key not in self.inputs and f.key not in {"source", "classifier"}]
-            with (
-                ui.expansion("Camera, synthetic video, fusion and run options", icon="tune", value=False)
-                .classes("w-full border rounded mt-2")
-                .props("dense header-class=text-primary")
-            ):
-                groups: dict[str, list[forms.FieldSpec]] = {}
-                for spec in rest:
-                    groups.setdefault(spec.group, []).append(spec)
-                for group, specs in groups.items():
-                    if group:
-                        ui.label(group).classes("font-bold text-sm text-primary mt-2")
-                    self._grid(specs)
+            self._grouped_expansion("Camera, synthetic video, fusion and run options", rest)
 
     def set_field(self, key: str, value: Any) -> None:
         """Set a scenario value outside the form (source, classifier, config) by dotted key."""
