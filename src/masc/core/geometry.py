@@ -7,6 +7,7 @@ flight path does (a clockwise turn increases the yaw), so the ground-velocity di
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -19,6 +20,8 @@ ArrayF = np.ndarray
 
 def wrap_pi(angle: ArrayF | float) -> ArrayF | float:
     """Wrap angles (rad) into [-pi, pi); a scalar in gives a float out."""
+    if isinstance(angle, float | int):  # fast path: controllers call this per UAV per step
+        return (float(angle) + math.pi) % (2.0 * math.pi) - math.pi
     wrapped = (np.asarray(angle, dtype=float) + np.pi) % (2.0 * np.pi) - np.pi
     return wrapped if wrapped.ndim else float(wrapped)
 

@@ -56,7 +56,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from masc.core.geometry import rotation_en
+from masc.core.geometry import rotation_en, wrap_pi
 
 SAT_AIRSPEED, SAT_YAW_RATE, SAT_ACCEL, SAT_CLIMB = range(4)
 SAT_CHANNELS = ("airspeed", "yaw_rate", "acceleration", "climb")
@@ -125,7 +125,7 @@ def limit_track(v_d: np.ndarray, chi_ref: float, max_offset: float) -> np.ndarra
     if sp < 1e-9:
         return v_d
     chi = math.atan2(v_d[0], v_d[1])
-    off = (chi - chi_ref + math.pi) % (2 * math.pi) - math.pi
+    off = float(wrap_pi(chi - chi_ref))
     if abs(off) <= max_offset:
         return v_d
     chi2 = chi_ref + math.copysign(max_offset, off)
@@ -252,5 +252,5 @@ def to_commands(
         flags[SAT_CLIMB] = True
         vz_next = math.copysign(vz_lim, vz_next)
     h_cmd = h + law.tau_h * vz_next
-    psi_cmd = (psi_cmd + math.pi) % (2 * math.pi) - math.pi
+    psi_cmd = float(wrap_pi(psi_cmd))
     return np.array([v_cmd, h_cmd, psi_cmd]), flags

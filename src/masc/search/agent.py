@@ -21,6 +21,7 @@ from typing import Any
 import numpy as np
 
 from masc.comms.network import Message
+from masc.core.geometry import wrap_pi
 from masc.search import belief
 from masc.search.fusion import RecordStore, metropolis_weights
 from masc.search.grid import SearchGrid
@@ -494,7 +495,7 @@ class SearchAgent:
                 # ties (all unobserved cells share eta) go to the cheapest to reach for a fixed wing: geodesic
                 # distance plus the turn, R |heading change|
                 brg = np.arctan2(g.xs[None, :] - x, g.ys[:, None] - y)
-                turn = np.abs((brg - psi + np.pi) % (2 * np.pi) - np.pi)
+                turn = np.abs(wrap_pi(brg - psi))
                 goal = max_uncertainty_goal(own, eta, dist + self.p.turn_radius_m * turn)
             if goal is None:
                 self.waypoint = (x + 100 * np.sin(psi), y + 100 * np.cos(psi))

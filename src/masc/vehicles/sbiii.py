@@ -76,6 +76,7 @@ from functools import lru_cache
 import numpy as np
 import scipy.linalg
 
+from masc.core.geometry import wrap_pi
 from masc.core.units import DEG, G0_M_S2
 from masc.vehicles.limits import FixedWingLimits
 
@@ -263,7 +264,7 @@ def step(
     n_z = g * cg + v * p.k_gamma_1_s * (gam_c - gam) + a_up
 
     # Yaw loop -> turn-rate command -> bank command (coordinated turn).
-    err = (c[:, YAW] - psi + math.pi) % (2.0 * math.pi) - math.pi
+    err = np.asarray(wrap_pi(c[:, YAW] - psi))
     r_lim = p.margin * lim.yaw_rate_max_rad_s
     r_c = np.minimum(np.maximum(p.k_psi_1_s * err, -r_lim), r_lim)
     n_y = v * cg * r_c + a_r
@@ -296,7 +297,7 @@ def step(
     out = np.empty_like(s)
     v_new = v + vdot * dt
     gam_new = gam + gdot * dt
-    psi_new = (psi + pdot * dt + math.pi) % (2.0 * math.pi) - math.pi
+    psi_new = np.asarray(wrap_pi(psi + pdot * dt))
     horiz = v_new * np.cos(gam_new)
     out[:, X] = s[:, X] + (horiz * np.sin(psi_new) + wx) * dt
     out[:, Y] = s[:, Y] + (horiz * np.cos(psi_new) + wy) * dt
