@@ -5,7 +5,7 @@ centre and near a corner, seeds 0-19; failure runs (centre start) with UAV 0 fai
 300 s; the Matlab mode over seeds 0-19. Two worker processes. Prints a table against the targets and writes
 benchmarks/results/coverage.json.
 
-    PYTHONPATH=src python benchmarks/coverage.py [--seeds 20]
+    PYTHONPATH=src python benchmarks/coverage.py [--seeds 20] [--deployment planned|direct]
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ from masc.sim.registry import load_packaged_scenario
 OUT = Path(__file__).resolve().parent / "results" / "coverage.json"
 
 
-def scenario(case: str, seed: int) -> CoverageScenario:
+def scenario(case: str, seed: int, deployment: str = "planned") -> CoverageScenario:
     file = {
         "centre": "coverage.yaml",
         "corner": "coverage-corner.yaml",
@@ -35,15 +35,15 @@ def scenario(case: str, seed: int) -> CoverageScenario:
     }[case]
     sc = load_packaged_scenario(file, CoverageScenario)
     assert isinstance(sc, CoverageScenario)
-    upd: dict[str, Any] = {"seed": seed}
+    upd: dict[str, Any] = {"seed": seed, "deployment": deployment}
     if case == "failures":
         upd["failures"] = [Failure(uav=0, t_s=200.0), Failure(uav=1, t_s=300.0)]
     return sc.model_copy(update=upd)
 
 
-def one(args: tuple[str, int]) -> dict[str, Any]:
-    case, seed = args
-    m = simulate(scenario(case, seed)).metrics
+def one(args: tuple[str, int, str]) -> dict[str, Any]:
+    case, seed, deployment = args
+    m = simulate(scenario(case, seed, deployment)).metrics
     m.pop("coverage_vs_time")
     return {"case": case, "seed": seed, **m}
 
@@ -65,8 +65,10 @@ def _stats(xs: list[float | None]) -> dict[str, Any]:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", type=int, default=20)
+    ap.add_argument("--deployment", choices=("planned", "direct"), default="planned", help="how the cluster flies out")
     args = ap.parse_args()
-    jobs = [(c, s) for c in ("centre", "corner", "failures", "matlab") for s in range(args.seeds)]
+    out = OUT if args.deployment == "planned" else OUT.with_name("coverage-direct.json")
+    jobs = [(c, s, args.deployment) for c in ("centre", "corner", "failures", "matlab") for s in range(args.seeds)]
     started = time.perf_counter()
     with ProcessPoolExecutor(max_workers=2) as pool:
         rows = list(pool.map(one, jobs))
@@ -95,6 +97,7 @@ def main() -> None:
         "min_separation_m": float(min(r["min_separation_m"] for r in nominal)),
         "runs": len(rows),
         "seeds": args.seeds,
+        "deployment": args.deployment,
         "wall_time_s": wall,
     }
     n = args.seeds
@@ -132,12 +135,12 @@ def main() -> None:
         ("matlab mode connected at every step", f"{summary['matlab_connected_every_step']}/{n}", f"{n}/{n}"),
         ("limit violations (all runs)", str(summary["limit_violations_total"]), "0"),
     ]
-    print(f"coverage benchmark: {len(rows)} runs in {wall:.0f} s (2 workers)")
+    print(f"coverage benchmark, {args.deployment} deployment: {len(rows)} runs in {wall:.0f} s (2 workers)")
     print(f"{'figure':52s} {'measured':>20s} {'target':>10s}")
     for name, got, target in table:
         print(f"{name:52s} {got:>20s} {target:>10s}")
-    atomic_write_json(OUT, {"summary": summary, "table": table, "runs": rows})
-    print(f"written {OUT}")
+    atomic_write_json(out, {"summary": summary, "table": table, "runs": rows})
+    print(f"written {out}")
 
 
 def _mm(s: dict[str, Any]) -> str:

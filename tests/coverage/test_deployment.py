@@ -38,8 +38,8 @@ def test_nominal_run_covers_992_percent_once_in_phase(nominal: CoverageResult) -
     assert m["limit_violations"] == 0
 
 
-@pytest.mark.xfail(strict=True, reason="deployment transit still stretches links past 380 m (docs/coverage.md)")
 def test_nominal_run_is_connected_at_every_step(nominal: CoverageResult) -> None:
+    # the planned deployment keeps the cluster connected during the transit as well
     assert nominal.metrics["connected_fraction"] == 1.0
     assert nominal.metrics["max_bottleneck_link_m"] <= 380.0
 

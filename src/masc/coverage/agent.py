@@ -41,6 +41,7 @@ from shapely.geometry.base import BaseGeometry
 
 from masc.comms.network import Message
 from masc.coverage.connectivity import constrained_step, rng_keep
+from masc.coverage.deploy import Track, track_yaw
 from masc.coverage.dubins import loiter_point, plan_rendezvous
 from masc.coverage.voronoi import cell_vertices, farthest_distance, minimax_centre, voronoi_cell
 from masc.vehicles.guidance import PSI, V, X, Y
@@ -96,6 +97,10 @@ class CoverageParams:
     tighten_rad: float = 0.3
     widen_gain: float = 0.5
     ring_capture_m: float = 25.0
+    planned_deployment: bool = True
+    track_margin_m: float = 6.0
+    track_lead_s: float = 2.0
+    track_lateral_m: float = 25.0
 
     @property
     def reach(self) -> float:
@@ -272,6 +277,7 @@ class FixedWingCoverageAgent:
         self._pos = np.asarray(start_station, float).copy()
         self._repartition_until = -1.0
         self.plan_all: dict[int, np.ndarray] = {}
+        self.track: Track | None = None
         self.failed: frozenset[int] = frozenset()
         self._heard_at: dict[int, tuple[float, dict[str, Any]]] = {}
         self._pending = False
@@ -320,7 +326,7 @@ class FixedWingCoverageAgent:
 
     def _deploy(self, t: float, pos: np.ndarray, psi: float, neigh: dict[int, dict[str, Any]]) -> None:
         """Plan the deployment of the cluster heard now (the same plan on every member)."""
-        from masc.coverage.plan import choose_phase, deployment_plan
+        from masc.coverage.plan import choose_phase, deployment_plan, flight_plan
 
         poses = {
             j: (np.asarray(m["pos"], float), float(np.arctan2(m["vel"][0], m["vel"][1]))) for j, m in neigh.items()
@@ -328,7 +334,13 @@ class FixedWingCoverageAgent:
         # own pose as the others heard it (the broadcast of the previous step)
         poses[self.id] = (self._last_pos, self._last_psi)
         stations = deployment_plan(self.p, poses)
-        self.psi_ref0 = choose_phase(self.p, poses, stations, t - self.p.dt)
+        if self.p.planned_deployment:
+            plan = flight_plan(self.p, poses, stations, t - self.p.dt)
+            self.track = plan.tracks[self.id]
+            self.psi_ref0 = plan.clock.psi0
+            stations = {j: tr.station for j, tr in plan.tracks.items()}  # the plan may swap stations
+        else:
+            self.psi_ref0 = choose_phase(self.p, poses, stations, t - self.p.dt)
         self.committed = stations[self.id].copy()
         self.planner.station = self.committed.copy()
         self.plan_all = {j: np.asarray(st, float).copy() for j, st in stations.items()}
@@ -426,6 +438,12 @@ class FixedWingCoverageAgent:
         offsets ``R_n u(psi_ref)``, so their links do not breathe.
         """
         p = self.p
+        if self.track is not None:
+            if t < self.track.t_end:
+                self.mode = "transit"
+                return track_yaw(self.track, t, pos, p.track_lead_s, p.track_lateral_m)
+            self.track = None  # the planned flight is over: the loiter controller takes the UAV on
+            self._captured = True
         r_n = p.loiter_radius * p.loiter_slack
         w_n = p.speed / r_n
         psi_ref = self.psi_ref0 + w_n * t

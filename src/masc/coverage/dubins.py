@@ -111,8 +111,12 @@ class DubinsPaths:
     seg: np.ndarray
 
 
-def shortest_paths(start: np.ndarray, goals: np.ndarray, r: float, tol: float = 1e-3) -> DubinsPaths:
-    """Shortest Dubins paths from one pose (3,) to goal poses (n, 3), math frame, turn radius ``r``."""
+def type_paths(start: np.ndarray, goals: np.ndarray, r: float, tol: float = 1e-3) -> tuple[np.ndarray, np.ndarray]:
+    """Every Dubins word from one pose (3,) to goal poses (n, 3), math frame, turn radius ``r``.
+
+    Returns lengths (6, n) (``inf`` where a word does not exist or misses the goal) and normalised
+    segments (6, n, 3), in the order of :data:`TYPES`.
+    """
     g = np.atleast_2d(np.asarray(goals, float))
     s = np.asarray(start, float)
     dx, dy = g[:, 0] - s[0], g[:, 1] - s[1]
@@ -133,9 +137,15 @@ def shortest_paths(start: np.ndarray, goals: np.ndarray, r: float, tol: float = 
         err = np.hypot(e[:, 0] - g[:, 0], e[:, 1] - g[:, 1]) + r * np.abs(np.angle(np.exp(1j * (e[:, 2] - g[:, 2]))))
         ok &= err <= tol * max(1.0, r)
         lengths[k] = np.where(ok, r * seg.sum(axis=1), np.inf)
+    return lengths, np.nan_to_num(cand)
+
+
+def shortest_paths(start: np.ndarray, goals: np.ndarray, r: float, tol: float = 1e-3) -> DubinsPaths:
+    """Shortest Dubins paths from one pose (3,) to goal poses (n, 3), math frame, turn radius ``r``."""
+    lengths, cand = type_paths(start, goals, r, tol)
     best = np.argmin(lengths, axis=0)
-    idx = np.arange(n)
-    return DubinsPaths(length=lengths[best, idx], kind=best, seg=np.nan_to_num(cand[best, idx]))
+    idx = np.arange(lengths.shape[1])
+    return DubinsPaths(length=lengths[best, idx], kind=best, seg=cand[best, idx])
 
 
 def yaw_to_theta(psi: np.ndarray | float) -> np.ndarray:

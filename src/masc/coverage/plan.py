@@ -29,8 +29,10 @@ from typing import Any
 import numpy as np
 
 from masc.coverage.agent import CoverageParams, StationPlanner
+from masc.coverage.deploy import DeploymentPlan, DeployParams, plan_deployment
 from masc.coverage.dubins import plan_rendezvous
 from masc.coverage.stations import assign, optimise_stations
+from masc.coverage.voronoi import coverage_grid
 
 _CACHE: dict[tuple[Any, ...], Any] = {}
 _CACHE_MAX = 256
@@ -164,3 +166,25 @@ def replan_survivors(params: CoverageParams, current: dict[int, np.ndarray]) -> 
         return {i: np.asarray(opt[perm[k]], float).copy() for k, i in enumerate(ids)}
 
     return {i: s.copy() for i, s in _cached(_key("survivors", params, rows), compute).items()}
+
+
+def flight_plan(
+    params: CoverageParams,
+    poses: dict[int, tuple[np.ndarray, float]],
+    stations: dict[int, np.ndarray],
+    t: float,
+) -> DeploymentPlan:
+    """The connectivity-verified flight of the cluster to its stations (:mod:`masc.coverage.deploy`)."""
+    ids = sorted(poses)
+    rows = [(float(i), *map(float, poses[i][0]), float(poses[i][1]), *map(float, stations[i])) for i in ids]
+    prm = DeployParams(
+        v=params.speed,
+        r_turn=params.loiter_radius * params.turn_margin,
+        loiter_radius=params.loiter_radius * params.loiter_slack,
+        check_range=params.link_range - params.track_margin_m,
+        dt=params.dt,
+        grid=coverage_grid(params.area, 0.025 * float(np.sqrt(params.area.area))),
+        coverage_radius=params.coverage_radius,
+    )
+    plan: DeploymentPlan = _cached(_key("flight", params, rows, (t,)), lambda: plan_deployment(poses, stations, t, prm))
+    return plan

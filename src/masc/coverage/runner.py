@@ -110,6 +110,7 @@ def simulate(sc: CoverageScenario, progress: ProgressFn | None = None) -> Covera
         plan_speed=sc.speed_m_s if matlab else sc.plan_speed_m_s,
         travel_weight=sc.travel_weight,
         altitude=sc.altitude_m,
+        planned_deployment=sc.deployment == "planned",
     )
     agents: list[Any]
     if matlab:

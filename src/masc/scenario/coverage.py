@@ -78,6 +78,11 @@ class CoverageScenario(ScenarioBase):
         0.25, ge=0, lt=1, description="Weight of the travel-time term against the coverage cost (s per s, < 1)"
     )
     loss_prob: float = Field(0.0, ge=0, lt=1, description="Packet loss probability of the links")
+    deployment: Literal["planned", "direct"] = Field(
+        "planned",
+        description="planned: the cluster flies a connectivity-verified joint plan to its stations; "
+        "direct: every UAV flies its own earliest Dubins rendezvous (faster coverage, links may break)",
+    )
 
     @field_validator("area_m")
     @classmethod
