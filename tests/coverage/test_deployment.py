@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from shapely.geometry import Polygon
 
 from masc.coverage.runner import CoverageResult, simulate
-from masc.coverage.stations import assign, mst_longest, phase_coverage
+from masc.coverage.stations import assign, contract_to_reach, mst_longest, phase_coverage
 from masc.coverage.toolbox import TOOLBOX
 from masc.coverage.voronoi import coverage_grid
 
@@ -68,5 +68,8 @@ def test_survivors_replan_is_connected_after_two_failures(nominal: CoverageResul
     grid = coverage_grid(area, 25.0)
     ang = np.linspace(0, 2 * np.pi, 8, endpoint=False)
     offsets = 110.0 * np.column_stack([np.cos(ang), np.sin(ang)])
-    old = phase_coverage(np.array(list(current.values())), grid, 380.0, offsets)
-    assert phase_coverage(np.array(list(new.values())), grid, 380.0, offsets) > old + 0.01
+    # the survivors' current stations lost their relays; pulled together until connected they cover less
+    old = contract_to_reach(np.array(list(current.values())), 370.0)
+    assert phase_coverage(np.array(list(new.values())), grid, 380.0, offsets) > (
+        phase_coverage(old, grid, 380.0, offsets) + 0.01
+    )

@@ -68,3 +68,20 @@ def test_same_seed_same_metrics() -> None:
     a.pop("wall_time_s")
     b.pop("wall_time_s")
     assert a == b
+
+
+def test_fixed_wing_survivors_replan_and_stay_connected_after_a_failure() -> None:
+    from masc.scenario.coverage import Failure
+
+    sc = TOOLBOX.load_default().model_copy(
+        update={"seed": 1, "horizon_s": 330.0, "grid_cell_m": 20.0, "failures": [Failure(uav=0, t_s=200.0)]}
+    )
+    res = simulate(sc)
+    after = res.t >= 200.0
+    assert res.connected[after].all()  # the recovery flight is planned connected, like the deployment
+    k = int(np.searchsorted(res.t, 201.0))
+    assert res.coverage[-40:].mean() > res.coverage[k] + 0.03  # the survivors moved into the gap
+    stations = res.station[-1][res.alive[-1]]
+    assert len(stations) == 5
+    assert np.hypot(*(res.station[-1][0] - res.station[k][0])) < 1e-9  # the failed UAV's plan is frozen
+    assert res.metrics["limit_violations"] == 0

@@ -41,7 +41,7 @@ from shapely.geometry.base import BaseGeometry
 
 from masc.comms.network import Message
 from masc.coverage.connectivity import constrained_step, rng_keep
-from masc.coverage.deploy import Track, track_yaw
+from masc.coverage.deploy import DeploymentPlan, Track, track_yaw
 from masc.coverage.dubins import loiter_point, plan_rendezvous
 from masc.coverage.voronoi import cell_vertices, farthest_distance, minimax_centre, voronoi_cell
 from masc.vehicles.guidance import PSI, V, X, Y
@@ -101,6 +101,7 @@ class CoverageParams:
     track_margin_m: float = 6.0
     track_lead_s: float = 2.0
     track_lateral_m: float = 25.0
+    recovery_lead_s: float = 2.0
 
     @property
     def reach(self) -> float:
@@ -278,6 +279,9 @@ class FixedWingCoverageAgent:
         self._repartition_until = -1.0
         self.plan_all: dict[int, np.ndarray] = {}
         self.track: Track | None = None
+        self.flight: DeploymentPlan | None = None
+        self._next_flight: DeploymentPlan | None = None
+        self.failed_at: dict[int, float] = {}
         self.failed: frozenset[int] = frozenset()
         self._heard_at: dict[int, tuple[float, dict[str, Any]]] = {}
         self._pending = False
@@ -319,6 +323,7 @@ class FixedWingCoverageAgent:
                 "cell_radius": self.planner.cell_radius,
                 "loiter": self.mode == "loiter",
                 "failed": tuple(sorted(self.failed)),
+                "failed_at": tuple(sorted(self.failed_at.items())),
             },
             t_sent=t,
         )
@@ -336,6 +341,7 @@ class FixedWingCoverageAgent:
         stations = deployment_plan(self.p, poses)
         if self.p.planned_deployment:
             plan = flight_plan(self.p, poses, stations, t - self.p.dt)
+            self.flight = plan
             self.track = plan.tracks[self.id]
             self.psi_ref0 = plan.clock.psi0
             stations = {j: tr.station for j, tr in plan.tracks.items()}  # the plan may swap stations
@@ -360,7 +366,7 @@ class FixedWingCoverageAgent:
                 if float(np.hypot(*(pred - self._pos))) < self.p.link_range - self.p.failure_margin_m:
                     lost = True
         self._last_neigh = neigh
-        if self.p.replan_whole and self.plan_all:
+        if (self.p.replan_whole or self.flight is not None) and self.plan_all:
             self._replan_whole(neigh, self._silent(neigh))
             return
         if lost:
@@ -409,8 +415,12 @@ class FixedWingCoverageAgent:
         from masc.coverage.plan import replan_survivors
 
         failed = set(self.failed) | lost
+        for j in lost:  # when it was last heard: the same step for every neighbour that heard it
+            self.failed_at[j] = min(self.failed_at.get(j, np.inf), self._heard_at[j][0])
         for m in neigh.values():
             failed |= {int(k) for k in m.get("failed", ())}
+            for j, tj in m.get("failed_at", ()):
+                self.failed_at[int(j)] = min(self.failed_at.get(int(j), np.inf), float(tj))
         failed.discard(self.id)
         if frozenset(failed) == self.failed:
             return
@@ -418,9 +428,48 @@ class FixedWingCoverageAgent:
         survivors = {i: s for i, s in self.plan_all.items() if i not in self.failed}
         if len(survivors) < 2:
             return
+        if self.flight is not None:
+            self._plan_recovery(survivors)
+            return
         self.plan_all = replan_survivors(self.p, survivors)
         self.committed = self.plan_all[self.id].copy()
         self.planner.station = self.committed.copy()
+
+    def _plan_recovery(self, survivors: dict[int, np.ndarray]) -> None:
+        """The survivors' new stations and their connectivity-verified flight there, the same on every UAV.
+
+        Every survivor knows the current plan of all, hence where each survivor will be at the common
+        start ``t_s`` = (last time the newest failed UAV was heard) + ``confirm_s`` + ``recovery_lead_s`` (on the
+        control grid), late enough for the news to spread; the plan (:func:`~masc.coverage.plan.flight_plan`)
+        starts from those poses and is flown from ``t_s`` on.
+        """
+        from masc.coverage.plan import recovery_plan
+
+        p = self.p
+        base = self._next_flight or self.flight
+        assert base is not None
+        known = [self.failed_at[j] for j in self.failed if j in self.failed_at]
+        t_last = max(known) if known else self._t  # the newest failure
+        t_s = float(np.ceil((t_last + p.confirm_s + p.recovery_lead_s) / p.dt - 1e-9) * p.dt)
+        poses = {}
+        for j in sorted(survivors):
+            xy, yaw = base.tracks[j].pose(np.array([t_s]))
+            poses[j] = (xy[0], float(yaw[0]))
+        self._next_flight = recovery_plan(p, poses, survivors, t_s, base.clock.psi0)
+
+    def _switch_flight(self, t: float) -> None:
+        """Start flying the recovery plan once its start time has come."""
+        plan = self._next_flight
+        if plan is None or t < min(tr.legs[0].t_start for tr in plan.tracks.values()) - 1e-9:
+            return
+        self._next_flight = None
+        self.flight = plan
+        self.track = plan.tracks[self.id]
+        self.psi_ref0 = plan.clock.psi0
+        self.committed = self.track.station.copy()
+        self.planner.station = self.committed.copy()
+        self.plan_all = {j: tr.station.copy() for j, tr in plan.tracks.items()}
+        self._captured = False
 
     def _fly(self, t: float, pos: np.ndarray, psi: float) -> float:
         """Yaw command: Dubins rendezvous with the synchronised loiter point, then a phase-steered loiter.
@@ -438,6 +487,7 @@ class FixedWingCoverageAgent:
         offsets ``R_n u(psi_ref)``, so their links do not breathe.
         """
         p = self.p
+        self._switch_flight(t)
         if self.track is not None:
             if t < self.track.t_end:
                 self.mode = "transit"

@@ -161,6 +161,11 @@ def rendezvous_leg(
     tol_m: float = 1.5,
 ) -> Leg:
     """The earliest on-time Dubins leg from pose (``xy`` (2,), ``yaw``) at ``t_start`` to ``station``'s point."""
+    here = clock.point(station, t_start)
+    heading_error = abs(float(wrap_pi(yaw - float(clock.yaw(t_start)))))
+    if np.hypot(*(np.asarray(xy, float) - here)) <= tol_m and heading_error < 0.02:
+        # already on the synchronised point (a survivor that keeps its station and the clock): no leg
+        return Leg(t_start, t_start, np.asarray(station, float).copy(), here[None, :], np.array([yaw]), dt)
     taus = np.arange(1, int(horizon_s / TAU_STEP_S) + 1) * TAU_STEP_S
     psi_g = clock.yaw(t_start + taus)
     goals = np.column_stack([clock.point(station, t_start + taus), yaw_to_theta(psi_g)])
@@ -274,7 +279,8 @@ class DeployParams:
     own_fractions: tuple[float, ...] = (0.6, 0.3, 0.0)
     depart_step_s: float = 5.0
     depart_max_s: float = 160.0
-    clocks: int = 16
+    clocks: int = 24
+    extra_clocks: tuple[float, ...] = ()  # clock phases psi_0 tried first (e.g. the current one), rad
     grid: np.ndarray | None = None  # (G, 2) coverage grid points for the planned t95, m
     coverage_radius: float = 0.0
     t95_candidates: int = 12
@@ -416,7 +422,7 @@ def _joint_direct(
     sts = np.array([stations[i] for i in ids])
     perms = np.array(list(permutations(range(n)))) if n <= 6 else np.arange(n)[None, :]
     best: tuple[tuple[int, float, float], DeploymentPlan] | None = None
-    for psi0 in np.linspace(0.0, 2 * np.pi, prm.clocks, endpoint=False):
+    for psi0 in [*prm.extra_clocks, *np.linspace(0.0, 2 * np.pi, prm.clocks, endpoint=False)]:
         clock = LoiterClock(float(psi0), prm.v / prm.loiter_radius, prm.loiter_radius)
         legs = [
             [rendezvous_leg(poses[i][0], poses[i][1], t0, sts[j], clock, prm.v, prm.r_turn, prm.dt) for j in range(n)]

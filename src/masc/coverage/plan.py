@@ -29,9 +29,9 @@ from typing import Any
 import numpy as np
 
 from masc.coverage.agent import CoverageParams, StationPlanner
-from masc.coverage.deploy import DeploymentPlan, DeployParams, plan_deployment
+from masc.coverage.deploy import DeploymentPlan, DeployParams, plan_deployment, plan_score
 from masc.coverage.dubins import plan_rendezvous
-from masc.coverage.stations import assign, optimise_stations
+from masc.coverage.stations import assign, contract_to_reach, optimise_stations, phase_coverage
 from masc.coverage.voronoi import coverage_grid
 
 _CACHE: dict[tuple[Any, ...], Any] = {}
@@ -92,23 +92,36 @@ def deployment_plan(
         out = {i: planners[i].station.copy() for i in ids}
         if not params.optimise_plan or len(ids) < 4:
             return out
-        # the whole-cluster optimisation (the same on every UAV); it depends on the area and the
-        # parameters only, the assignment to the UAVs on their positions
-        r_n = params.loiter_radius * params.loiter_slack
-        opt = _cached(
-            _key("stations", params, [(float(len(ids)),)]),
-            lambda: optimise_stations(
-                params.area,
-                np.array([out[i] for i in ids]),
-                params.coverage_radius,
-                params.reach,
-                r_n,
-            ),
-        )
+        # the whole-cluster optimisation (the same on every UAV)
+        opt = _best_set(params, np.array([out[i] for i in ids]))
         perm = assign(np.array([poses[i][0] for i in ids]), opt)
         return {i: np.asarray(opt[perm[k]], float).copy() for k, i in enumerate(ids)}
 
     return dict(_cached(_key("plan", params, rows, (float(iterations),)), compute))
+
+
+def _best_set(params: CoverageParams, candidate: np.ndarray) -> np.ndarray:
+    """The better (phase-averaged coverage) of ``candidate`` (n, 2) and the ring-started optimum for n UAVs.
+
+    The ring-started optimum depends on the area, the parameters and ``n`` only, so it is computed once
+    per process and never depends on which run asked first.
+    """
+    n = len(candidate)
+    if n < 4:
+        return np.asarray(candidate, float)
+    r_n = params.loiter_radius * params.loiter_slack
+    centre = np.tile(np.asarray(params.area.representative_point().coords[0], float), (n, 1))
+    rings = _cached(
+        _key("stations", params, [(float(n),)]),
+        lambda: optimise_stations(params.area, centre, params.coverage_radius, params.reach, r_n),
+    )
+    scale = float(np.sqrt(params.area.area))
+    grid = coverage_grid(params.area, 0.02 * scale)
+    ang = 2 * np.pi * np.arange(12) / 12
+    offsets = r_n * np.column_stack([-np.cos(ang), np.sin(ang)])
+    cand = contract_to_reach(candidate, params.reach)
+    covered = [phase_coverage(s, grid, params.coverage_radius, offsets) for s in (rings, cand)]
+    return np.asarray(rings if covered[0] >= covered[1] - 1e-9 else cand, float)
 
 
 def choose_phase(
@@ -148,36 +161,39 @@ def choose_phase(
     return float(_cached(_key("phase", params, rows, (t, float(n_phases))), compute))
 
 
-def replan_survivors(params: CoverageParams, current: dict[int, np.ndarray]) -> dict[int, np.ndarray]:
-    """New stations (id -> (2,)) for the survivors of a failure from their current stations (id -> (2,)).
+def survivor_station_sets(params: CoverageParams, current: dict[int, np.ndarray]) -> list[dict[int, np.ndarray]]:
+    """Candidate stations (id -> (2,)) for the survivors of a failure, from their current stations.
 
-    The whole set is re-optimised for ``len(current)`` UAVs (started from the current stations as a
-    candidate) and assigned to the survivors minimising the longest, then the total, move; the result
-    depends only on the inputs, so every survivor obtains the same plan.
+    Two sets for ``len(current)`` UAVs: the current stations optimised locally, and the better of that
+    and the ring-started optimum (:func:`_best_set`); each is assigned to the survivors minimising the
+    longest, then the total, move. The result depends only on the inputs, so every survivor obtains the
+    same candidates.
     """
     ids = sorted(current)
     first = np.array([current[i] for i in ids], float)
     rows = [(float(i), float(current[i][0]), float(current[i][1])) for i in ids]
     r_n = params.loiter_radius * params.loiter_slack
 
-    def compute() -> dict[int, np.ndarray]:
-        opt = optimise_stations(params.area, first, params.coverage_radius, params.reach, r_n, local=True)
-        perm = assign(first, opt)
-        return {i: np.asarray(opt[perm[k]], float).copy() for k, i in enumerate(ids)}
+    def compute() -> list[dict[int, np.ndarray]]:
+        local = optimise_stations(params.area, first, params.coverage_radius, params.reach, r_n, local=True)
+        out: list[dict[int, np.ndarray]] = []
+        for opt in (_best_set(params, local), local):
+            perm = assign(first, opt)
+            cand = {i: np.asarray(opt[perm[k]], float).copy() for k, i in enumerate(ids)}
+            if not any(all(np.allclose(cand[i], o[i]) for i in ids) for o in out):
+                out.append(cand)
+        return out
 
-    return {i: s.copy() for i, s in _cached(_key("survivors", params, rows), compute).items()}
+    return [{i: s.copy() for i, s in c.items()} for c in _cached(_key("survivors", params, rows), compute)]
 
 
-def flight_plan(
-    params: CoverageParams,
-    poses: dict[int, tuple[np.ndarray, float]],
-    stations: dict[int, np.ndarray],
-    t: float,
-) -> DeploymentPlan:
-    """The connectivity-verified flight of the cluster to its stations (:mod:`masc.coverage.deploy`)."""
-    ids = sorted(poses)
-    rows = [(float(i), *map(float, poses[i][0]), float(poses[i][1]), *map(float, stations[i])) for i in ids]
-    prm = DeployParams(
+def replan_survivors(params: CoverageParams, current: dict[int, np.ndarray]) -> dict[int, np.ndarray]:
+    """The survivors' stations with the best phase-averaged coverage (the first of the candidates)."""
+    return survivor_station_sets(params, current)[0]
+
+
+def _deploy_params(params: CoverageParams, clocks: tuple[float, ...]) -> DeployParams:
+    return DeployParams(
         v=params.speed,
         r_turn=params.loiter_radius * params.turn_margin,
         loiter_radius=params.loiter_radius * params.loiter_slack,
@@ -185,6 +201,43 @@ def flight_plan(
         dt=params.dt,
         grid=coverage_grid(params.area, 0.025 * float(np.sqrt(params.area.area))),
         coverage_radius=params.coverage_radius,
+        extra_clocks=clocks,
     )
-    plan: DeploymentPlan = _cached(_key("flight", params, rows, (t,)), lambda: plan_deployment(poses, stations, t, prm))
+
+
+def flight_plan(
+    params: CoverageParams,
+    poses: dict[int, tuple[np.ndarray, float]],
+    stations: dict[int, np.ndarray],
+    t: float,
+    clocks: tuple[float, ...] = (),
+) -> DeploymentPlan:
+    """The connectivity-verified flight of the cluster to its stations (:mod:`masc.coverage.deploy`).
+
+    ``clocks``: loiter clock phases (rad) tried besides the uniform ones (a recovery keeps the current one
+    if it is best).
+    """
+    ids = sorted(poses)
+    rows = [(float(i), *map(float, poses[i][0]), float(poses[i][1]), *map(float, stations[i])) for i in ids]
+    prm = _deploy_params(params, clocks)
+    key = _key("flight", params, rows, (t, *clocks))
+    plan: DeploymentPlan = _cached(key, lambda: plan_deployment(poses, stations, t, prm))
     return plan
+
+
+def recovery_plan(
+    params: CoverageParams,
+    poses: dict[int, tuple[np.ndarray, float]],
+    current: dict[int, np.ndarray],
+    t: float,
+    clock: float,
+) -> DeploymentPlan:
+    """The survivors' flight to the best of their candidate station sets (:func:`survivor_station_sets`).
+
+    Each candidate is flown by :func:`flight_plan` from ``poses`` at ``t`` (keeping the current ``clock``
+    phase among the clocks tried); the plan with the fewest disconnected times, then the earliest planned
+    return to 95 % coverage, then the earliest last arrival wins.
+    """
+    prm = _deploy_params(params, (clock,))
+    plans = [flight_plan(params, poses, st, t, (clock,)) for st in survivor_station_sets(params, current)]
+    return min(plans, key=lambda pl: plan_score(pl, t, prm))

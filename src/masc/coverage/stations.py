@@ -13,7 +13,8 @@ derivative-free local search sees a slope), subject to connectivity of the plann
 longest edge of the Euclidean minimum spanning tree must not exceed the link reach ``R``. The constraint
 enters as a quadratic penalty ``mu max(0, L_mst - R)^2``; the result is then pulled back to the reach
 exactly (contracted about its centroid until ``L_mst <= R``). Powell's method is started from the
-iteration's result and from rings of ``n - 1`` stations around one at the area's centre; the best
+iteration's result and from rings of ``n - 1`` stations around one at the area's centre (radius ``0.95 R``, two
+rotations); the best
 feasible set wins. Stations are then assigned to UAVs minimising the longest, then the total, distance
 (exhaustive for ``n <= 7``, greedy otherwise).
 
@@ -59,7 +60,8 @@ def phase_coverage(
     return total / len(offsets)
 
 
-def _contract(stations: np.ndarray, reach: float) -> np.ndarray:
+def contract_to_reach(stations: np.ndarray, reach: float) -> np.ndarray:
+    """Stations (n, 2) contracted about their centroid until the MST link is ``<= reach``."""
     s = np.asarray(stations, float).reshape(-1, 2)
     c = s.mean(axis=0)
     for _ in range(60):
@@ -75,7 +77,7 @@ def optimise_stations(
     radius: float,
     reach: float,
     r_loiter: float,
-    cell: float = 25.0,  # for a 1 km square; cell, soft and penalty scale with sqrt(|Q|)
+    cell: float = 40.0,  # for a 1 km square; cell, soft and penalty scale with sqrt(|Q|)
     phases: int = 6,
     soft: float = 8.0,
     penalty: float = 0.01,
@@ -94,20 +96,21 @@ def optimise_stations(
     centre = np.array([hub.x, hub.y])
     starts = [] if n >= 4 and not local else [first]
     if n >= 4 and not local:
-        for rho in (0.85 * reach, 0.95 * reach):
-            a = np.pi / 2 + 2 * np.pi * np.arange(n - 1) / (n - 1)
-            ring = centre + rho * np.column_stack([np.cos(a), np.sin(a)])
-            starts.append(np.vstack([ring, centre]))
+        for turn in (0.0, np.pi / (n - 1)):  # the ring and the ring turned by half a slot
+            for rho in (0.95 * reach,):
+                a = np.pi / 2 + turn + 2 * np.pi * np.arange(n - 1) / (n - 1)
+                ring = centre + rho * np.column_stack([np.cos(a), np.sin(a)])
+                starts.append(np.vstack([ring, centre]))
 
     def cost(x: np.ndarray) -> float:
         excess = max(0.0, mst_longest(x) - reach)
         return -phase_coverage(x, grid, radius, offsets, soft) + penalty * excess * excess
 
-    best = _contract(first, reach)
+    best = contract_to_reach(first, reach)
     best_val = phase_coverage(best, grid, radius, offsets)
     for x0 in starts:
         r = minimize(cost, x0.ravel(), method="Powell", options={"maxiter": max_iter, "xtol": scale, "ftol": 1e-6})
-        cand = _contract(r.x, reach)
+        cand = contract_to_reach(r.x, reach)
         val = phase_coverage(cand, grid, radius, offsets)
         if val > best_val + 1e-9:
             best, best_val = cand, val
