@@ -17,13 +17,16 @@ Every control step, agent ``i`` (seed Part V, steps 1-5 and connectivity mainten
    covered anyway, the nearest covering station wins);
 5. moves its station (next waypoint) by at most ``plan_speed * dt``, inside the link-preserving disks of
    its kept (RNG) links (:mod:`masc.coverage.connectivity`), and
-6. flies (fixed wing): at the start the whole cluster's plan is computed on board
-   (:mod:`masc.coverage.plan`); each UAV joins the phase-synchronised loiter around its station (Dubins
-   rendezvous, then a phase-steered vector field, :meth:`FixedWingCoverageAgent._fly`); when a neighbour
-   that held its station falls silent it re-partitions with its neighbourhood for ``repartition_s``
-   (synchronous rounds of steps 2-5) and then flies once to its new station. The single-integrator node
-   (``matlab`` mode) moves its position by at most ``VR`` per step towards its station, inside the
-   link-preserving disks of its physical RNG links, so its link graph stays connected at every step.
+6. flies (fixed wing): at the start the whole cluster's stations and its connectivity-verified flight to
+   them are computed on board (:mod:`masc.coverage.plan`, :mod:`masc.coverage.deploy`); each UAV flies its
+   planned track into the phase-synchronised loiter around its station and then holds it with a
+   phase-steered vector field (:meth:`FixedWingCoverageAgent._fly`). When a neighbour falls silent while
+   it should still be in range (a failure), the failed ids and the time each was last heard spread with
+   the broadcasts, and every survivor computes the same new station set and the same verified flight
+   there, flown from a common start time (:meth:`FixedWingCoverageAgent._plan_recovery`). With
+   ``deployment: direct`` each UAV instead flies its own earliest Dubins rendezvous and a failure makes the
+   neighbourhood re-partition for ``repartition_s`` (synchronous rounds of steps 2-5) and fly once to its
+   new station. The single-integrator node of ``matlab`` mode is :mod:`masc.coverage.integrator`.
 
 Symbols -> names: ``s_i`` ``station``; ``c_i`` ``centre``; ``R_eff`` ``effective_radius``; ``w``
 ``travel_weight``; ``k_i`` ``turn_centre``.
@@ -119,7 +122,7 @@ class CoverageParams:
         return self.coverage_radius - self.loiter_weight * self.loiter_radius
 
 
-def _payload(inbox: list[Message]) -> dict[int, dict[str, Any]]:
+def payload_of(inbox: list[Message]) -> dict[int, dict[str, Any]]:
     out: dict[int, dict[str, Any]] = {}
     for m in inbox:
         if isinstance(m.payload, dict) and m.payload.get("type") == "coverage":
@@ -298,7 +301,7 @@ class FixedWingCoverageAgent:
         psi = float(own[PSI])
         vel = own[V] * np.array([np.sin(psi), np.cos(psi)])
         turn_centre = pos + p.loiter_radius * np.array([np.cos(psi), -np.sin(psi)])
-        neigh = _payload(inbox)
+        neigh = payload_of(inbox)
         self._t = t
         self._pos = pos
         if self.mode == "init":
@@ -578,84 +581,3 @@ class FixedWingCoverageAgent:
             return yaw_c
         d = np.sum([u / max(np.hypot(*u), 1e-9) for u in pulls], axis=0)
         return float(np.arctan2(d[0], d[1]))
-
-
-class IntegratorCoverageAgent:
-    """A single-integrator UAV of the seed's Matlab excerpt: its position is its station.
-
-    ``own`` is (x, y); the command is the velocity (vx, vy) for one step (|v| <= VR / dt).
-    """
-
-    def __init__(self, uav_id: int, start: np.ndarray, params: CoverageParams) -> None:
-        self.id = uav_id
-        self.p = params
-        self.planner = StationPlanner(uav_id, start, params)
-        self._fixed = False
-        self._prev: dict[int, np.ndarray] = {}
-        self._pos = np.asarray(start, float).copy()
-
-    @property
-    def station(self) -> np.ndarray:
-        return self.planner.station
-
-    def _lost_neighbour(self, neigh: dict[int, dict[str, Any]]) -> bool:
-        """A neighbour heard last step, well inside the range, fell silent (it failed)."""
-        for j, q in self._prev.items():
-            if j not in neigh and float(np.hypot(*(q - self._pos))) < 0.9 * self.p.link_range:
-                return True
-        return False
-
-    def act(self, t: float, own: np.ndarray, sensed: Any, inbox: list[Message]) -> tuple[np.ndarray, list[Message]]:
-        p = self.p
-        neigh = _payload(inbox)
-        pos = np.asarray(own[:2], float)
-        if self._fixed and self._lost_neighbour(neigh):
-            self._fixed = False  # a failure: back to the distributed iteration, which re-partitions
-        if self._fixed:
-            station = self.planner.station
-        elif p.optimise_plan and neigh and not self.planner.started and len(neigh) >= 3:
-            # the whole cluster hears itself at the start: the on-board whole-set plan
-            from masc.coverage.plan import deployment_plan
-
-            poses = {j: (np.asarray(m["pos"], float), 0.0) for j, m in neigh.items()}
-            poses[self.id] = (pos.copy(), 0.0)
-            station = deployment_plan(p, poses)[self.id].copy()
-            self.planner.station = station
-            self.planner.started = True
-            self._fixed = True
-        else:
-            station = self.planner.update(neigh, pos, 0.0)
-        self._prev = {j: np.asarray(m["pos"], float) for j, m in neigh.items()}
-        goal = station
-        d = goal - pos
-        n = float(np.hypot(*d))
-        if n > p.speed * p.dt:
-            goal = pos + d * (p.speed * p.dt / n)
-        positions = {j: np.asarray(neigh[j]["pos"], float) for j in neigh}
-        heard_by = {j: frozenset(int(k) for k in neigh[j]["heard"]) for j in neigh}
-        kept = rng_keep(self.id, pos, positions, heard_by, p.link_range)
-        partners = np.array([positions[j] for j in kept]).reshape(-1, 2)
-        new = constrained_step(pos, goal, partners, p.link_range) if self.planner.started else pos
-        vel = (new - pos) / p.dt
-        self._pos = new.copy()
-        heard = tuple(sorted(neigh))
-        msg = Message(
-            sender=self.id,
-            payload={
-                "type": "coverage",
-                "station": station.copy(),
-                "pos": new.copy(),
-                "vel": vel,
-                "heard": heard,
-                "cell_radius": self.planner.cell_radius,
-            },
-            t_sent=t,
-        )
-        return vel, [msg]
-
-
-def integrator_step(
-    state: np.ndarray, command: np.ndarray, dt: float, rng: np.random.Generator | None = None
-) -> np.ndarray:
-    """Single integrators: ``x += u dt`` for states (n, 2) and velocities (n, 2)."""
-    return np.asarray(state, float) + np.asarray(command, float) * dt

@@ -9,12 +9,16 @@ obtain the same plan without further messages, and each flies straight to its ow
 chasing a moving plan. The virtual rounds keep the link-preserving constraints, so the planned stations
 form a connected graph with links ``<= range - margin``.
 The iteration only reaches a local optimum, so the whole station set is then optimised on board as well
-(:func:`~masc.coverage.stations.optimise_stations`, phase-averaged coverage under the MST reach) and
-assigned to the UAVs (least longest move); :func:`replan_survivors` does the same for the survivors of
-a failure (``CoverageParams.replan_whole``).
+(:func:`~masc.coverage.stations.optimise_stations`, phase-averaged coverage under the MST reach, from ring
+starts; the better of it and the iteration's result is kept, :func:`_best_set`) and assigned to the UAVs
+(least longest move). :func:`survivor_station_sets` gives the candidate sets for the survivors of a
+failure.
 
-The common loiter phase ``psi_ref0`` is chosen in the same way: among ``n_phases`` candidates, the one
-that minimises the latest (then the mean) on-time Dubins rendezvous of the cluster with its stations.
+How the cluster flies there is planned on board too (:func:`flight_plan`, :mod:`masc.coverage.deploy`):
+the loiter clock ``psi_ref0``, the (possibly swapped) assignment and every UAV's track, verified connected
+at every control step; :func:`recovery_plan` does the same from the survivors' planned poses after a
+failure. With ``deployment: direct`` the clock is instead :func:`choose_phase`: among ``n_phases``
+candidates, the one that minimises the latest (then the mean) on-time Dubins rendezvous.
 
 The plan is a pure function of its inputs; identical inputs are computed once per process (a cache),
 which changes nothing but the run time of a simulation that hosts all UAVs in one process.

@@ -19,7 +19,8 @@ from masc.comms.network import Network, NetworkParams, algebraic_connectivity, i
 from masc.core.geometry import min_separation, yaw_of
 from masc.core.rng import streams
 from masc.core.units import DEG, G0_M_S2
-from masc.coverage.agent import CoverageParams, FixedWingCoverageAgent, IntegratorCoverageAgent, integrator_step
+from masc.coverage.agent import CoverageParams, FixedWingCoverageAgent
+from masc.coverage.integrator import IntegratorCoverageAgent, integrator_step
 from masc.coverage.metrics import downsample, first_time_at_least, mean_over, recovery_time
 from masc.coverage.stations import mst_longest
 from masc.coverage.voronoi import coverage_grid, covered_fraction
