@@ -12,13 +12,23 @@ Labels ``y`` are +1 (drone) and -1. The stage threshold :math:`\\theta` is set s
 ``min_hit_rate`` of the positives has :math:`F \\ge \\theta`; rounds stop when the false-alarm rate of the
 negatives at :math:`\\theta` is at most ``max_false_alarm`` (Viola and Jones, CVPR 2001).
 
-Negatives for stage ``s`` are windows that the current cascade accepts, mined from synthetic frames: frames
-without drones, and frames with drones where only windows with IoU < ``neg_iou`` (0.5) to every drone count
-(so windows much larger than a small drone, or half on it, are learnt as negatives; with 0.3 the windows of
-1.4-1.8 times a drone's size are neither positives nor negatives, the cascade accepts them and the grouped
-boxes come out about 1.4 times too large). Positives are drones rendered on
-random backgrounds, cropped to their square box with small jitter and brought to 16x16 by the same bilinear
-resize as the detector's image pyramid.
+Cascade shape. A window that reaches stage ``k`` costs OpenCV every stump of that stage, so a window costs
+:math:`\\sum_k n_k \\prod_{j<k} f_j` stumps (``n_k`` stumps and false-alarm rate ``f_k`` of stage ``k``;
+:func:`expected_stumps`). The shipped presets start with one-stump *rejector* stages
+(:func:`rejector_stage`): the one feature and one-sided threshold that reject the most negatives while keeping
+``stage_hit_rate`` of the positives; boosting cannot build a stage this small (a stump's two votes leave no
+threshold with a high hit rate that rejects anything), and a window rejected by one costs one feature. After
+them come boosted stages whose size limits grow (``stage_max_weak``). Per-stage limits (``stage_max_weak``,
+``stage_false_alarm``, ``stage_hit_rate``, ``stage_features``) fall back to ``max_weak``, ``max_false_alarm``,
+``min_hit_rate`` and ``n_features`` beyond their length (:meth:`Preset.limits`).
+
+Negatives for stage ``s`` are windows that the current cascade accepts (bootstrapping), mined from synthetic
+frames: frames without drones, and frames with drones where only windows with IoU < ``neg_iou`` (0.5) to every
+drone count (so windows much larger than a small drone, or half on it, are learnt as negatives; with 0.3 the
+windows of 1.4-1.8 times a drone's size are neither positives nor negatives, the cascade accepts them and the
+grouped boxes come out about 1.4 times too large). Positives are drones rendered on random backgrounds,
+cropped to their square box with small jitter and brought to 16x16 by the same bilinear resize as the
+detector's image pyramid.
 
 Symbols -> names: :math:`h_j` ``values[j]``, :math:`w` ``w``, :math:`F` ``score``, :math:`\\theta`
 ``Stage.threshold``, ``t`` ``Stage.split``, ``a, b`` ``Stage.left, Stage.right``.
@@ -66,7 +76,10 @@ class Preset:
     min_hit_rate: float = 0.997
     max_false_alarm: float = 0.45
     max_weak: int = 80
-    early_weak: tuple[int, ...] = ()
+    stage_max_weak: tuple[int, ...] = ()
+    stage_false_alarm: tuple[float, ...] = ()
+    stage_hit_rate: tuple[float, ...] = ()
+    stage_features: tuple[int, ...] = ()
     n_features: int = 2000
     pos_size_px: tuple[float, float] = (16.0, 100.0)
     jitter: float = 0.04
@@ -78,13 +91,39 @@ class Preset:
     window: int = 16
     description: str = ""
 
+    def limits(self, s: int) -> tuple[int, float, float, int]:
+        """Stage ``s``'s (max stumps, false-alarm target, hit-rate target, candidate features): the per-stage
+        tuples where they reach stage ``s``, else ``max_weak``, ``max_false_alarm``, ``min_hit_rate``,
+        ``n_features``."""
+
+        def pick(seq: tuple[Any, ...], default: Any) -> Any:
+            return seq[s] if s < len(seq) else default
+
+        return (
+            int(pick(self.stage_max_weak, self.max_weak)),
+            float(pick(self.stage_false_alarm, self.max_false_alarm)),
+            float(pick(self.stage_hit_rate, self.min_hit_rate)),
+            int(pick(self.stage_features, self.n_features)),
+        )
+
+
+REJECTORS = 12
+"""One-stump stages at the head of the shipped cascades (hit rate 0.9975 each), then boosted stages that grow."""
+SHAPE: dict[str, Any] = {
+    "stage_max_weak": (1,) * REJECTORS + (10, 16, 24, 32, 40, 48, 64),
+    "stage_hit_rate": (0.9975,) * REJECTORS,
+    "stage_features": (8000,) * REJECTORS,
+    "mining_backgrounds": 120,
+}
 
 PRESETS: dict[str, Preset] = {
     "outdoor": Preset(
         "outdoor",
         3000,
         11000,
+        n_stages=REJECTORS + 22,
         seed=11,
+        **SHAPE,
         description=(
             "Quadrotor detection in outdoor environments (sky, clouds, treelines), 3000 positives and 11000 "
             "negatives per stage (seed classifier: outdoor_PGR_3000_11000)"
@@ -94,8 +133,9 @@ PRESETS: dict[str, Preset] = {
         "outdoor-small",
         1600,
         6000,
-        n_stages=18,
+        n_stages=REJECTORS + 18,
         seed=12,
+        **SHAPE,
         description=(
             "Quadrotor detection in outdoor environments, 1600 positives and 6000 negatives per stage "
             "(seed classifier: outdoor_PGR_1600_6000)"
@@ -106,8 +146,9 @@ PRESETS: dict[str, Preset] = {
         3000,
         7000,
         backgrounds=("sky", "cloudy"),
-        n_stages=16,
+        n_stages=REJECTORS + 16,
         seed=13,
+        **SHAPE,
         description=(
             "Quadrotor detection against sky backgrounds, 3000 positives and 7000 negatives per stage "
             "(seed classifier: sky_PGR_300_7000_12)"
@@ -122,7 +163,6 @@ PRESETS: dict[str, Preset] = {
         n_features=400,
         seed=5,
         mining_backgrounds=4,
-        early_weak=(),
         description="A tiny cascade for tests",
     ),
 }
@@ -142,6 +182,7 @@ class TrainReport:
     train_time_s: float = 0.0
     final_false_alarm: float = 1.0
     final_hit_rate: float = 1.0
+    expected_stumps: float = 0.0
     stopped: str = ""
 
 
@@ -376,22 +417,64 @@ class StumpFitter:
         return r, float(split)
 
 
+def rejector_stage(values: np.ndarray, n_pos: int, min_hit_rate: float) -> tuple[Stage, dict[str, Any]]:
+    """A one-stump stage: the feature and one-sided threshold that reject the most negatives while keeping
+    a fraction ``min_hit_rate`` of the positives (``values`` (n_features, n), positives first).
+
+    With ``k = floor((1 - min_hit_rate) n_pos)``, the threshold is the ``k``-th smallest positive value
+    (reject :math:`h_j < t`) or just above the ``k``-th largest (reject :math:`h_j \\ge t`); the stump votes
+    -1 on the rejected side and +1 on the other, and the stage threshold is 0. Boosting cannot make a stage
+    this small (a stump's two votes leave no threshold with a high hit rate that rejects anything), and a
+    one-stump stage is the cheapest rejection there is: a window it rejects costs one feature.
+    """
+    vp, vn = values[:, :n_pos], values[:, n_pos:]
+    k = int(np.floor((1.0 - min_hit_rate) * n_pos))
+    lo = np.partition(vp, k, axis=1)[:, k]
+    hi = np.nextafter(-np.partition(-vp, k, axis=1)[:, k], np.float32(np.inf)).astype(np.float32)
+    rej_lo = (vn < lo[:, None]).sum(1)
+    rej_hi = (vn >= hi[:, None]).sum(1)
+    j_lo, j_hi = int(np.argmax(rej_lo)), int(np.argmax(rej_hi))
+    if rej_lo[j_lo] >= rej_hi[j_hi]:
+        row, t, votes = j_lo, float(lo[j_lo]), (-1.0, 1.0)
+        passed_p, passed_n = vp[row] >= lo[row], vn[row] >= lo[row]
+    else:
+        row, t, votes = j_hi, float(hi[j_hi]), (1.0, -1.0)
+        passed_p, passed_n = vp[row] < hi[row], vn[row] < hi[row]
+    stage = Stage(
+        0.0,
+        np.array([row], int),
+        np.array([t], np.float32),
+        np.array([votes[0]], np.float32),
+        np.array([votes[1]], np.float32),
+    )
+    return stage, {"n_weak": 1, "hit_rate": float(passed_p.mean()), "false_alarm": float(passed_n.mean())}
+
+
 def train_stage(
-    pos: np.ndarray, neg: np.ndarray, feats: list[HaarFeature], preset: Preset, max_weak: int | None = None
+    pos: np.ndarray,
+    neg: np.ndarray,
+    feats: list[HaarFeature],
+    window: int,
+    max_weak: int,
+    max_false_alarm: float,
+    min_hit_rate: float,
 ) -> tuple[Stage, dict[str, Any]]:
     """Boost one stage until its false-alarm rate at hit rate ``min_hit_rate`` is at most ``max_false_alarm``
-    (or ``max_weak`` stumps: the first stages are kept short so that most windows are rejected cheaply)."""
-    win = preset.window
+    or it has ``max_weak`` stumps (the first stages are kept short so that most windows are rejected after a
+    few features)."""
+    win = window
     fmat = feature_matrix(feats, win, win)
     samples = np.concatenate([pos, neg])
     values = training_values(samples, fmat)  # (nf, n)
+    if max_weak == 1:
+        return rejector_stage(values, len(pos), min_hit_rate)
     y = np.concatenate([np.ones(len(pos)), -np.ones(len(neg))])
     w = np.where(y > 0, 0.5 / len(pos), 0.5 / len(neg))
     fitter = StumpFitter(values)
     score = np.zeros(len(y))
     rows, splits, lefts, rights = [], [], [], []
     thr, fa, hr = 0.0, 1.0, 1.0
-    for _m in range(max_weak or preset.max_weak):
+    for _m in range(max_weak):
         row, split = fitter.fit(w, y)
         left = values[row] < np.float32(split)
         wy = w * y
@@ -406,11 +489,11 @@ def train_stage(
         lefts.append(a)
         rights.append(b)
         ps = np.sort(score[: len(pos)])
-        k = int(np.floor((1.0 - preset.min_hit_rate) * len(pos)))
+        k = int(np.floor((1.0 - min_hit_rate) * len(pos)))
         thr = float(np.nextafter(np.float32(ps[k]), np.float32(-np.inf)))
         fa = float(np.mean(score[len(pos) :] >= thr))
         hr = float(np.mean(score[: len(pos)] >= thr))
-        if fa <= preset.max_false_alarm and len(rows) >= min(2, max_weak or 2):
+        if fa <= max_false_alarm and len(rows) >= min(2, max_weak):
             break
     stage = Stage(
         thr,
@@ -420,6 +503,17 @@ def train_stage(
         np.array(rights, np.float32),
     )
     return stage, {"n_weak": len(rows), "hit_rate": hr, "false_alarm": fa}
+
+
+def expected_stumps(stages: list[dict[str, Any]]) -> float:
+    """Stumps evaluated per window that reaches stage 0, :math:`\\sum_k n_k \\prod_{j<k} f_j`, from the
+    training report's stage sizes ``n_k`` and false-alarm rates ``f_j`` (OpenCV evaluates every stump of a
+    stage, and stops at the first stage that rejects)."""
+    total, alive = 0.0, 1.0
+    for st in stages:
+        total += alive * st["n_weak"]
+        alive *= st["false_alarm"]
+    return total
 
 
 def train(preset: Preset, progress: Callable[[float], None] | None = None) -> tuple[Cascade, TrainReport]:
@@ -442,15 +536,26 @@ def train(preset: Preset, progress: Callable[[float], None] | None = None) -> tu
         if len(neg) < max(50, preset.n_neg // 20):
             report.stopped = f"stage {s}: only {len(neg)} negatives left to mine (acceptance rate {rate:.2e})"
             break
-        pick = rs["features"].choice(len(pool), min(preset.n_features, len(pool)), replace=False)
+        cap, fa_target, hr_target, n_feat = preset.limits(s)
+        pick = rs["features"].choice(len(pool), min(n_feat, len(pool)), replace=False)
         stage_feats = [pool[i] for i in pick]
-        cap = preset.early_weak[s] if s < len(preset.early_weak) else preset.max_weak
-        stage, info = train_stage(pos, neg, stage_feats, preset, cap)
+        t_stage = time.perf_counter()
+        stage, info = train_stage(pos, neg, stage_feats, win, cap, fa_target, hr_target)
         base = len(cascade.features)
         cascade.features.extend(stage_feats[int(r)] for r in stage.feature)
         stage.feature = np.arange(base, base + len(stage.feature))
         cascade.stages.append(stage)
-        info.update(stage=s, n_pos=int(len(pos)), n_neg=int(len(neg)), acceptance_before=rate)
+        info.update(
+            stage=s,
+            n_pos=int(len(pos)),
+            n_neg=int(len(neg)),
+            acceptance_before=rate,
+            max_weak=cap,
+            false_alarm_target=fa_target,
+            hit_rate_target=hr_target,
+            boost_time_s=time.perf_counter() - t_stage,
+            time_s=time.perf_counter() - started,
+        )
         report.stages.append(info)
         rate_hint = max(rate * info["false_alarm"], 1e-7)
         if progress is not None:
@@ -463,6 +568,7 @@ def train(preset: Preset, progress: Callable[[float], None] | None = None) -> tu
     _, rate = mine_negatives(cascade, preset, 10**9, check, 1e-9, max_frames=20)
     report.final_false_alarm = rate
     report.n_weak = cascade.n_weak
+    report.expected_stumps = expected_stumps(report.stages)
     report.train_time_s = time.perf_counter() - started
     return cascade, report
 
