@@ -7,6 +7,12 @@ only a region of interest around the prediction with the S2 parameters and windo
 takes the detection nearest the prediction and corrects the filter; after ``max_misses`` frames without a
 detection the tracker falls back to stage 1.
 
+OpenCV groups the raw windows of each pass into clusters (``groupRectangles``: rectangles within 20 % of each
+other, a cluster kept when it has more than ``minNeighbors`` members; its count is the detection's score). Two
+clusters can still describe one target (a tight box and a larger one around it); :func:`suppress_overlaps`
+keeps, best score first, only detections whose centre is outside every kept box and whose box contains no kept
+centre. It only removes detections below a better one, so it commutes with a later threshold on the score.
+
 Kalman filter (per frame, :math:`\\Delta t = 1` frame), state :math:`x = (c_x, c_y, v_x, v_y)` in pixels:
 
 .. math:: x_{k+1} = F x_k + w,\\; F = \\begin{bmatrix} I & I \\\\ 0 & I \\end{bmatrix},\\;
@@ -53,6 +59,34 @@ class TrackerParams:
     downscale: int = 1
 
 
+def suppress_overlaps(boxes: BoxArray, scores: np.ndarray) -> np.ndarray:
+    """Indices of the detections kept, best score first (stable for ties): a detection is dropped when its
+    centre lies inside a kept box or a kept centre lies inside it. ``boxes`` (k, 4), ``scores`` (k,)."""
+    order = np.argsort(-np.asarray(scores, float), kind="stable")
+    b = np.asarray(boxes, float).reshape(-1, 4)
+    c = b[:, :2] + b[:, 2:] / 2
+    kept: list[int] = []
+    for i in order:
+        if kept:
+            k = np.array(kept)
+            inside = (
+                (b[k, 0] <= c[i, 0])
+                & (c[i, 0] <= b[k, 0] + b[k, 2])
+                & (b[k, 1] <= c[i, 1])
+                & (c[i, 1] <= b[k, 1] + b[k, 3])
+            )
+            contains = (
+                (b[i, 0] <= c[k, 0])
+                & (c[k, 0] <= b[i, 0] + b[i, 2])
+                & (b[i, 1] <= c[k, 1])
+                & (c[k, 1] <= b[i, 1] + b[i, 3])
+            )
+            if (inside | contains).any():
+                continue
+        kept.append(int(i))
+    return np.array(kept, int)
+
+
 class CascadeDetector:
     """A ``cv2.CascadeClassifier`` loaded from any OpenCV cascade XML."""
 
@@ -70,7 +104,8 @@ class CascadeDetector:
     def detect(
         self, gray: np.ndarray, p: DetectParams, roi: tuple[int, int, int, int] | None = None
     ) -> tuple[BoxArray, np.ndarray]:
-        """Detections (k, 4) in frame pixels and their neighbour counts (k,), best first."""
+        """Detections (k, 4) in frame pixels and their neighbour counts (k,), best first, overlapping clusters
+        of one target merged into the best (:func:`suppress_overlaps`)."""
         x0, y0 = 0, 0
         img = gray
         if roi is not None:
@@ -87,8 +122,8 @@ class CascadeDetector:
         scores = np.asarray(counts, float).reshape(-1)
         boxes[:, 0] += x0
         boxes[:, 1] += y0
-        order = np.argsort(-scores, kind="stable")
-        return boxes[order], scores[order]
+        keep = suppress_overlaps(boxes, scores)
+        return boxes[keep], scores[keep]
 
 
 @dataclass
