@@ -16,5318 +16,5974 @@
     <maxCatCount>0</maxCatCount>
     <featSize>1</featSize>
     <mode>ALL</mode></featureParams>
-  <stageNum>20</stageNum>
+  <stageNum>34</stageNum>
   <stages>
     <!-- stage 0 -->
     <_>
-      <maxWeakCount>16</maxWeakCount>
-      <stageThreshold>-2.06055093</stageThreshold>
+      <maxWeakCount>1</maxWeakCount>
+      <stageThreshold>0</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 0 -0.277643204</internalNodes>
-          <leafValues>0.95572108 -0.774328053</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1 0.00494028302</internalNodes>
-          <leafValues>-0.633522809 0.594362378</leafValues></_>
-        <_>
-          <internalNodes>0 -1 2 -0.243933171</internalNodes>
-          <leafValues>0.796724498 -0.233123198</leafValues></_>
-        <_>
-          <internalNodes>0 -1 3 -0.00452701654</internalNodes>
-          <leafValues>0.667609453 -0.119518943</leafValues></_>
-        <_>
-          <internalNodes>0 -1 4 0.00718502048</internalNodes>
-          <leafValues>-0.196851388 0.405957371</leafValues></_>
-        <_>
-          <internalNodes>0 -1 5 -0.030809259</internalNodes>
-          <leafValues>0.2566728 -0.291431814</leafValues></_>
-        <_>
-          <internalNodes>0 -1 6 0.00143711222</internalNodes>
-          <leafValues>-0.197436914 0.417382747</leafValues></_>
-        <_>
-          <internalNodes>0 -1 7 0.00985386781</internalNodes>
-          <leafValues>-0.131178245 0.468912303</leafValues></_>
-        <_>
-          <internalNodes>0 -1 8 -0.0014400658</internalNodes>
-          <leafValues>0.427803129 -0.151472867</leafValues></_>
-        <_>
-          <internalNodes>0 -1 9 0.00670968555</internalNodes>
-          <leafValues>-0.163764492 0.373743653</leafValues></_>
-        <_>
-          <internalNodes>0 -1 10 0.00769435056</internalNodes>
-          <leafValues>-0.127430066 0.422656387</leafValues></_>
-        <_>
-          <internalNodes>0 -1 11 -0.00642528944</internalNodes>
-          <leafValues>0.407248586 -0.154799998</leafValues></_>
-        <_>
-          <internalNodes>0 -1 12 -0.00219962234</internalNodes>
-          <leafValues>-0.4546794 0.135420725</leafValues></_>
-        <_>
-          <internalNodes>0 -1 13 -0.00137270777</internalNodes>
-          <leafValues>0.23586835 -0.227439806</leafValues></_>
-        <_>
-          <internalNodes>0 -1 14 -0.0955079421</internalNodes>
-          <leafValues>-0.805628121 0.0593021065</leafValues></_>
-        <_>
-          <internalNodes>0 -1 15 0.118236363</internalNodes>
-          <leafValues>0.0594303906 -0.733576477</leafValues></_>
+          <internalNodes>0 -1 0 0.261021644</internalNodes>
+          <leafValues>1 -1</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 1 -->
     <_>
-      <maxWeakCount>20</maxWeakCount>
-      <stageThreshold>-1.80640721</stageThreshold>
+      <maxWeakCount>1</maxWeakCount>
+      <stageThreshold>0</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 16 -0.617386699</internalNodes>
-          <leafValues>0.952047348 -0.764946997</leafValues></_>
-        <_>
-          <internalNodes>0 -1 17 -0.0973469168</internalNodes>
-          <leafValues>0.871113062 -0.281185925</leafValues></_>
-        <_>
-          <internalNodes>0 -1 18 -0.00467705121</internalNodes>
-          <leafValues>0.506228507 -0.261904955</leafValues></_>
-        <_>
-          <internalNodes>0 -1 19 0.0111771263</internalNodes>
-          <leafValues>-0.347317904 0.34625417</leafValues></_>
-        <_>
-          <internalNodes>0 -1 20 -0.0154120419</internalNodes>
-          <leafValues>0.589326322 -0.140236959</leafValues></_>
-        <_>
-          <internalNodes>0 -1 21 0.0116192792</internalNodes>
-          <leafValues>-0.132120311 0.613753378</leafValues></_>
-        <_>
-          <internalNodes>0 -1 22 0.00482262298</internalNodes>
-          <leafValues>-0.112507604 0.465708345</leafValues></_>
-        <_>
-          <internalNodes>0 -1 23 0.00130258012</internalNodes>
-          <leafValues>-0.213624641 0.277035683</leafValues></_>
-        <_>
-          <internalNodes>0 -1 24 -0.0998592228</internalNodes>
-          <leafValues>-0.693963945 0.0696508735</leafValues></_>
-        <_>
-          <internalNodes>0 -1 25 0.051923871</internalNodes>
-          <leafValues>0.0479304828 -0.756980062</leafValues></_>
-        <_>
-          <internalNodes>0 -1 26 -0.227660418</internalNodes>
-          <leafValues>-0.729028165 0.0544637293</leafValues></_>
-        <_>
-          <internalNodes>0 -1 27 0.0130942706</internalNodes>
-          <leafValues>-0.125598013 0.478022605</leafValues></_>
-        <_>
-          <internalNodes>0 -1 28 -0.0187799875</internalNodes>
-          <leafValues>0.427631855 -0.133478522</leafValues></_>
-        <_>
-          <internalNodes>0 -1 29 0.279928863</internalNodes>
-          <leafValues>-0.0682702512 0.554913282</leafValues></_>
-        <_>
-          <internalNodes>0 -1 30 0.00234026252</internalNodes>
-          <leafValues>-0.13276957 0.369626492</leafValues></_>
-        <_>
-          <internalNodes>0 -1 31 -0.00425241049</internalNodes>
-          <leafValues>0.276234597 -0.162563443</leafValues></_>
-        <_>
-          <internalNodes>0 -1 32 0.0293988511</internalNodes>
-          <leafValues>0.0946961865 -0.472097158</leafValues></_>
-        <_>
-          <internalNodes>0 -1 33 0.00433365582</internalNodes>
-          <leafValues>-0.150701568 0.299479604</leafValues></_>
-        <_>
-          <internalNodes>0 -1 34 0.0044226665</internalNodes>
-          <leafValues>-0.179259166 0.224970728</leafValues></_>
-        <_>
-          <internalNodes>0 -1 35 -0.00635987613</internalNodes>
-          <leafValues>0.366006404 -0.103196576</leafValues></_>
+          <internalNodes>0 -1 1 -0.127329424</internalNodes>
+          <leafValues>-1 1</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 2 -->
     <_>
-      <maxWeakCount>28</maxWeakCount>
-      <stageThreshold>-1.80592072</stageThreshold>
+      <maxWeakCount>1</maxWeakCount>
+      <stageThreshold>0</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 36 -0.572320938</internalNodes>
-          <leafValues>0.882902563 -0.743886113</leafValues></_>
-        <_>
-          <internalNodes>0 -1 37 -0.117893502</internalNodes>
-          <leafValues>0.697004259 -0.335738629</leafValues></_>
-        <_>
-          <internalNodes>0 -1 38 -0.272273004</internalNodes>
-          <leafValues>0.466160178 -0.300249398</leafValues></_>
-        <_>
-          <internalNodes>0 -1 39 0.00733039016</internalNodes>
-          <leafValues>-0.203883588 0.372387469</leafValues></_>
-        <_>
-          <internalNodes>0 -1 40 0.0175619125</internalNodes>
-          <leafValues>-0.12475577 0.571826339</leafValues></_>
-        <_>
-          <internalNodes>0 -1 41 -0.00638861023</internalNodes>
-          <leafValues>0.516033947 -0.144222811</leafValues></_>
-        <_>
-          <internalNodes>0 -1 42 0.203780457</internalNodes>
-          <leafValues>-0.278372884 0.218343303</leafValues></_>
-        <_>
-          <internalNodes>0 -1 43 0.00780451903</internalNodes>
-          <leafValues>-0.131408721 0.40790382</leafValues></_>
-        <_>
-          <internalNodes>0 -1 44 -0.00977069419</internalNodes>
-          <leafValues>0.352731287 -0.164921924</leafValues></_>
-        <_>
-          <internalNodes>0 -1 45 0.0257397443</internalNodes>
-          <leafValues>-0.102932759 0.453072071</leafValues></_>
-        <_>
-          <internalNodes>0 -1 46 -0.0020375622</internalNodes>
-          <leafValues>0.249668866 -0.191991672</leafValues></_>
-        <_>
-          <internalNodes>0 -1 47 -0.0119543392</internalNodes>
-          <leafValues>0.403264225 -0.101010211</leafValues></_>
-        <_>
-          <internalNodes>0 -1 48 0.00472902879</internalNodes>
-          <leafValues>-0.13300553 0.283259183</leafValues></_>
-        <_>
-          <internalNodes>0 -1 49 0.0531532578</internalNodes>
-          <leafValues>0.0458149724 -0.833098888</leafValues></_>
-        <_>
-          <internalNodes>0 -1 50 -0.00191018754</internalNodes>
-          <leafValues>0.317167222 -0.109247416</leafValues></_>
-        <_>
-          <internalNodes>0 -1 51 -0.163987055</internalNodes>
-          <leafValues>-0.507892489 0.0709724575</leafValues></_>
-        <_>
-          <internalNodes>0 -1 52 -0.00433054985</internalNodes>
-          <leafValues>0.375971466 -0.121998839</leafValues></_>
-        <_>
-          <internalNodes>0 -1 53 0.000603520835</internalNodes>
-          <leafValues>-0.144304439 0.251883209</leafValues></_>
-        <_>
-          <internalNodes>0 -1 54 -0.00454660784</internalNodes>
-          <leafValues>-0.526244044 0.0689743608</leafValues></_>
-        <_>
-          <internalNodes>0 -1 55 0.0164088719</internalNodes>
-          <leafValues>0.0456136279 -0.664886415</leafValues></_>
-        <_>
-          <internalNodes>0 -1 56 -0.0148001201</internalNodes>
-          <leafValues>-0.556476891 0.0487423651</leafValues></_>
-        <_>
-          <internalNodes>0 -1 57 -0.0665737763</internalNodes>
-          <leafValues>-0.686638176 0.0377751328</leafValues></_>
-        <_>
-          <internalNodes>0 -1 58 -0.028548561</internalNodes>
-          <leafValues>0.497143358 -0.0620191842</leafValues></_>
-        <_>
-          <internalNodes>0 -1 59 -0.0514537469</internalNodes>
-          <leafValues>-0.530480027 0.0559127517</leafValues></_>
-        <_>
-          <internalNodes>0 -1 60 0.00397912972</internalNodes>
-          <leafValues>-0.13051632 0.231471643</leafValues></_>
-        <_>
-          <internalNodes>0 -1 61 -0.00552100781</internalNodes>
-          <leafValues>0.407737792 -0.0770003423</leafValues></_>
-        <_>
-          <internalNodes>0 -1 62 -0.54718715</internalNodes>
-          <leafValues>-0.899221718 0.0403121449</leafValues></_>
-        <_>
-          <internalNodes>0 -1 63 0.140764087</internalNodes>
-          <leafValues>0.0267866645 -0.707796216</leafValues></_>
+          <internalNodes>0 -1 2 0.145459741</internalNodes>
+          <leafValues>1 -1</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 3 -->
     <_>
-      <maxWeakCount>35</maxWeakCount>
-      <stageThreshold>-1.76440072</stageThreshold>
+      <maxWeakCount>1</maxWeakCount>
+      <stageThreshold>0</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 64 -0.150449976</internalNodes>
-          <leafValues>0.846851945 -0.704460323</leafValues></_>
-        <_>
-          <internalNodes>0 -1 65 -0.0799925625</internalNodes>
-          <leafValues>0.822267592 -0.307563096</leafValues></_>
-        <_>
-          <internalNodes>0 -1 66 0.00649068225</internalNodes>
-          <leafValues>-0.254299134 0.434136987</leafValues></_>
-        <_>
-          <internalNodes>0 -1 67 0.00123533758</internalNodes>
-          <leafValues>-0.270383269 0.3300789</leafValues></_>
-        <_>
-          <internalNodes>0 -1 68 -0.010884732</internalNodes>
-          <leafValues>0.446953863 -0.161155835</leafValues></_>
-        <_>
-          <internalNodes>0 -1 69 0.0113327894</internalNodes>
-          <leafValues>-0.115085982 0.468697637</leafValues></_>
-        <_>
-          <internalNodes>0 -1 70 -0.00406040624</internalNodes>
-          <leafValues>0.370768905 -0.161757335</leafValues></_>
-        <_>
-          <internalNodes>0 -1 71 0.00166864845</internalNodes>
-          <leafValues>-0.338483036 0.198825866</leafValues></_>
-        <_>
-          <internalNodes>0 -1 72 0.00178558426</internalNodes>
-          <leafValues>-0.124845736 0.456241518</leafValues></_>
-        <_>
-          <internalNodes>0 -1 73 0.000895506237</internalNodes>
-          <leafValues>-0.131965101 0.316195637</leafValues></_>
-        <_>
-          <internalNodes>0 -1 74 -0.0277403183</internalNodes>
-          <leafValues>0.449998021 -0.0892394558</leafValues></_>
-        <_>
-          <internalNodes>0 -1 75 -0.00388982031</internalNodes>
-          <leafValues>0.246829063 -0.139016554</leafValues></_>
-        <_>
-          <internalNodes>0 -1 76 -0.0041729128</internalNodes>
-          <leafValues>0.274003863 -0.117215723</leafValues></_>
-        <_>
-          <internalNodes>0 -1 77 -0.150449976</internalNodes>
-          <leafValues>-0.325373888 0.129812092</leafValues></_>
-        <_>
-          <internalNodes>0 -1 78 0.00733130425</internalNodes>
-          <leafValues>-0.141109884 0.297074199</leafValues></_>
-        <_>
-          <internalNodes>0 -1 79 0.101656348</internalNodes>
-          <leafValues>-0.0877166912 0.436517864</leafValues></_>
-        <_>
-          <internalNodes>0 -1 80 0.0120263482</internalNodes>
-          <leafValues>-0.0744915307 0.476625562</leafValues></_>
-        <_>
-          <internalNodes>0 -1 81 -0.0669770092</internalNodes>
-          <leafValues>-0.685718238 0.0614128448</leafValues></_>
-        <_>
-          <internalNodes>0 -1 82 0.0703832805</internalNodes>
-          <leafValues>0.0513072982 -0.536591589</leafValues></_>
-        <_>
-          <internalNodes>0 -1 83 0.00215829257</internalNodes>
-          <leafValues>-0.129878595 0.240985557</leafValues></_>
-        <_>
-          <internalNodes>0 -1 84 -0.00144907355</internalNodes>
-          <leafValues>0.224887356 -0.145855635</leafValues></_>
-        <_>
-          <internalNodes>0 -1 85 -0.0102772526</internalNodes>
-          <leafValues>-0.71761024 0.0422532596</leafValues></_>
-        <_>
-          <internalNodes>0 -1 86 -0.0192157663</internalNodes>
-          <leafValues>-0.932132542 0.0231515169</leafValues></_>
-        <_>
-          <internalNodes>0 -1 87 0.00237740437</internalNodes>
-          <leafValues>-0.144929618 0.187082514</leafValues></_>
-        <_>
-          <internalNodes>0 -1 88 0.02121903</internalNodes>
-          <leafValues>0.0875129402 -0.325538963</leafValues></_>
-        <_>
-          <internalNodes>0 -1 89 -0.0766658857</internalNodes>
-          <leafValues>-0.633991539 0.044253502</leafValues></_>
-        <_>
-          <internalNodes>0 -1 90 0.00204363372</internalNodes>
-          <leafValues>-0.105202787 0.256469131</leafValues></_>
-        <_>
-          <internalNodes>0 -1 91 0.000350833201</internalNodes>
-          <leafValues>-0.13313134 0.222257257</leafValues></_>
-        <_>
-          <internalNodes>0 -1 92 0.014564449</internalNodes>
-          <leafValues>-0.0942103565 0.319650531</leafValues></_>
-        <_>
-          <internalNodes>0 -1 93 -0.0253804047</internalNodes>
-          <leafValues>-0.300559193 0.0913159475</leafValues></_>
-        <_>
-          <internalNodes>0 -1 94 -0.00251240609</internalNodes>
-          <leafValues>0.133096695 -0.21594727</leafValues></_>
-        <_>
-          <internalNodes>0 -1 95 -0.00281299837</internalNodes>
-          <leafValues>0.390872777 -0.062413536</leafValues></_>
-        <_>
-          <internalNodes>0 -1 96 -0.176109016</internalNodes>
-          <leafValues>-0.622693658 0.0390943252</leafValues></_>
-        <_>
-          <internalNodes>0 -1 97 -0.285712898</internalNodes>
-          <leafValues>0.599788606 -0.0403371416</leafValues></_>
-        <_>
-          <internalNodes>0 -1 98 -0.00395942898</internalNodes>
-          <leafValues>0.166181087 -0.146001399</leafValues></_>
+          <internalNodes>0 -1 3 0.0509336442</internalNodes>
+          <leafValues>1 -1</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 4 -->
     <_>
-      <maxWeakCount>35</maxWeakCount>
-      <stageThreshold>-1.79421341</stageThreshold>
+      <maxWeakCount>1</maxWeakCount>
+      <stageThreshold>0</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 99 -0.355029792</internalNodes>
-          <leafValues>0.829411983 -0.707786918</leafValues></_>
-        <_>
-          <internalNodes>0 -1 100 0.0254935175</internalNodes>
-          <leafValues>-0.444689482 0.538615108</leafValues></_>
-        <_>
-          <internalNodes>0 -1 101 -0.00982138421</internalNodes>
-          <leafValues>0.327605516 -0.346758664</leafValues></_>
-        <_>
-          <internalNodes>0 -1 102 -0.0150254294</internalNodes>
-          <leafValues>0.209481865 -0.338516086</leafValues></_>
-        <_>
-          <internalNodes>0 -1 103 -0.00587600935</internalNodes>
-          <leafValues>0.388184488 -0.149148911</leafValues></_>
-        <_>
-          <internalNodes>0 -1 104 -0.0146135082</internalNodes>
-          <leafValues>-0.613988936 0.0901290551</leafValues></_>
-        <_>
-          <internalNodes>0 -1 105 -0.00722671021</internalNodes>
-          <leafValues>0.538871527 -0.101136252</leafValues></_>
-        <_>
-          <internalNodes>0 -1 106 0.127061546</internalNodes>
-          <leafValues>0.104282595 -0.486913651</leafValues></_>
-        <_>
-          <internalNodes>0 -1 107 -0.000442435266</internalNodes>
-          <leafValues>0.238506377 -0.198167562</leafValues></_>
-        <_>
-          <internalNodes>0 -1 108 -0.00052515103</internalNodes>
-          <leafValues>0.286877096 -0.153377742</leafValues></_>
-        <_>
-          <internalNodes>0 -1 109 -0.0802948922</internalNodes>
-          <leafValues>0.556145906 -0.0778709948</leafValues></_>
-        <_>
-          <internalNodes>0 -1 110 0.283415377</internalNodes>
-          <leafValues>0.0927735493 -0.458698034</leafValues></_>
-        <_>
-          <internalNodes>0 -1 111 -0.025132006</internalNodes>
-          <leafValues>-0.599312901 0.0653301775</leafValues></_>
-        <_>
-          <internalNodes>0 -1 112 -0.0886822045</internalNodes>
-          <leafValues>-0.457261503 0.0819370449</leafValues></_>
-        <_>
-          <internalNodes>0 -1 113 0.014472709</internalNodes>
-          <leafValues>-0.0745781511 0.569294035</leafValues></_>
-        <_>
-          <internalNodes>0 -1 114 -0.00288733328</internalNodes>
-          <leafValues>-0.570532322 0.0759709254</leafValues></_>
-        <_>
-          <internalNodes>0 -1 115 -0.00553404307</internalNodes>
-          <leafValues>0.200929016 -0.198359042</leafValues></_>
-        <_>
-          <internalNodes>0 -1 116 0.00641327444</internalNodes>
-          <leafValues>0.0598428436 -0.5045349</leafValues></_>
-        <_>
-          <internalNodes>0 -1 117 -0.00470048282</internalNodes>
-          <leafValues>0.143851385 -0.205812216</leafValues></_>
-        <_>
-          <internalNodes>0 -1 118 0.00962597504</internalNodes>
-          <leafValues>-0.111845784 0.361978859</leafValues></_>
-        <_>
-          <internalNodes>0 -1 119 0.00468196254</internalNodes>
-          <leafValues>0.068182312 -0.510051012</leafValues></_>
-        <_>
-          <internalNodes>0 -1 120 -0.000590318814</internalNodes>
-          <leafValues>0.225518227 -0.12540029</leafValues></_>
-        <_>
-          <internalNodes>0 -1 121 -0.00493568089</internalNodes>
-          <leafValues>-0.415864289 0.0677002072</leafValues></_>
-        <_>
-          <internalNodes>0 -1 122 -0.00043100433</internalNodes>
-          <leafValues>0.255003989 -0.163154766</leafValues></_>
-        <_>
-          <internalNodes>0 -1 123 0.00815110374</internalNodes>
-          <leafValues>-0.145609885 0.211660549</leafValues></_>
-        <_>
-          <internalNodes>0 -1 124 -0.000698572374</internalNodes>
-          <leafValues>0.230438143 -0.11149653</leafValues></_>
-        <_>
-          <internalNodes>0 -1 125 -0.000987652806</internalNodes>
-          <leafValues>0.192241848 -0.132206291</leafValues></_>
-        <_>
-          <internalNodes>0 -1 126 -0.0117883384</internalNodes>
-          <leafValues>-0.709030867 0.0351375677</leafValues></_>
-        <_>
-          <internalNodes>0 -1 127 0.000511348946</internalNodes>
-          <leafValues>-0.133039102 0.183819503</leafValues></_>
-        <_>
-          <internalNodes>0 -1 128 -0.0206695776</internalNodes>
-          <leafValues>0.37911275 -0.0671883076</leafValues></_>
-        <_>
-          <internalNodes>0 -1 129 -0.00495971553</internalNodes>
-          <leafValues>0.124679692 -0.218705446</leafValues></_>
-        <_>
-          <internalNodes>0 -1 130 -0.000992363086</internalNodes>
-          <leafValues>0.213868499 -0.118308283</leafValues></_>
-        <_>
-          <internalNodes>0 -1 131 -0.00333087938</internalNodes>
-          <leafValues>-0.798305333 0.0301783215</leafValues></_>
-        <_>
-          <internalNodes>0 -1 132 -0.0141691305</internalNodes>
-          <leafValues>-0.432996094 0.047572542</leafValues></_>
-        <_>
-          <internalNodes>0 -1 133 0.138281494</internalNodes>
-          <leafValues>0.0209979527 -1</leafValues></_>
+          <internalNodes>0 -1 4 -0.145359889</internalNodes>
+          <leafValues>-1 1</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 5 -->
     <_>
-      <maxWeakCount>49</maxWeakCount>
-      <stageThreshold>-1.7251358</stageThreshold>
+      <maxWeakCount>1</maxWeakCount>
+      <stageThreshold>0</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 134 -0.725667834</internalNodes>
-          <leafValues>0.797309697 -0.639088333</leafValues></_>
-        <_>
-          <internalNodes>0 -1 135 -0.0603839904</internalNodes>
-          <leafValues>0.363428324 -0.501808882</leafValues></_>
-        <_>
-          <internalNodes>0 -1 136 -0.00554259121</internalNodes>
-          <leafValues>0.429745585 -0.230985567</leafValues></_>
-        <_>
-          <internalNodes>0 -1 137 -0.0101268403</internalNodes>
-          <leafValues>0.334938556 -0.225627258</leafValues></_>
-        <_>
-          <internalNodes>0 -1 138 0.00132780825</internalNodes>
-          <leafValues>-0.298330069 0.201975867</leafValues></_>
-        <_>
-          <internalNodes>0 -1 139 -0.66705668</internalNodes>
-          <leafValues>0.584222198 -0.0923381746</leafValues></_>
-        <_>
-          <internalNodes>0 -1 140 -0.00852226466</internalNodes>
-          <leafValues>0.394538015 -0.103771314</leafValues></_>
-        <_>
-          <internalNodes>0 -1 141 0.0109970495</internalNodes>
-          <leafValues>-0.0758830607 0.519670248</leafValues></_>
-        <_>
-          <internalNodes>0 -1 142 -0.0196973328</internalNodes>
-          <leafValues>-0.577469349 0.0804039165</leafValues></_>
-        <_>
-          <internalNodes>0 -1 143 0.00113147451</internalNodes>
-          <leafValues>-0.150554046 0.258100718</leafValues></_>
-        <_>
-          <internalNodes>0 -1 144 -0.0488592312</internalNodes>
-          <leafValues>0.609523177 -0.0569668747</leafValues></_>
-        <_>
-          <internalNodes>0 -1 145 0.00489643682</internalNodes>
-          <leafValues>-0.124636471 0.259741992</leafValues></_>
-        <_>
-          <internalNodes>0 -1 146 -0.000244512281</internalNodes>
-          <leafValues>-0.179507449 0.195992246</leafValues></_>
-        <_>
-          <internalNodes>0 -1 147 -0.00963758491</internalNodes>
-          <leafValues>0.30770129 -0.102805972</leafValues></_>
-        <_>
-          <internalNodes>0 -1 148 0.0282058325</internalNodes>
-          <leafValues>0.072584033 -0.487919331</leafValues></_>
-        <_>
-          <internalNodes>0 -1 149 0.00844787527</internalNodes>
-          <leafValues>-0.119633816 0.286480099</leafValues></_>
-        <_>
-          <internalNodes>0 -1 150 0.116989896</internalNodes>
-          <leafValues>0.0796503723 -0.432713687</leafValues></_>
-        <_>
-          <internalNodes>0 -1 151 0.0949799195</internalNodes>
-          <leafValues>0.0452043302 -0.563007593</leafValues></_>
-        <_>
-          <internalNodes>0 -1 152 0.0181933064</internalNodes>
-          <leafValues>0.0790475011 -0.357084304</leafValues></_>
-        <_>
-          <internalNodes>0 -1 153 -0.0286880992</internalNodes>
-          <leafValues>-0.591712475 0.0472584441</leafValues></_>
-        <_>
-          <internalNodes>0 -1 154 -0.0105415341</internalNodes>
-          <leafValues>0.256946951 -0.115675986</leafValues></_>
-        <_>
-          <internalNodes>0 -1 155 -0.276864171</internalNodes>
-          <leafValues>-0.861358702 0.0331712291</leafValues></_>
-        <_>
-          <internalNodes>0 -1 156 -0.00653554732</internalNodes>
-          <leafValues>0.314155102 -0.0920502916</leafValues></_>
-        <_>
-          <internalNodes>0 -1 157 -0.0883255303</internalNodes>
-          <leafValues>-0.602388918 0.0454842858</leafValues></_>
-        <_>
-          <internalNodes>0 -1 158 -0.246604621</internalNodes>
-          <leafValues>-0.687000632 0.0322052948</leafValues></_>
-        <_>
-          <internalNodes>0 -1 159 0.00249933312</internalNodes>
-          <leafValues>-0.14733617 0.185879618</leafValues></_>
-        <_>
-          <internalNodes>0 -1 160 0.0115967365</internalNodes>
-          <leafValues>0.0988201275 -0.238617912</leafValues></_>
-        <_>
-          <internalNodes>0 -1 161 0.0253206193</internalNodes>
-          <leafValues>-0.0662394091 0.420161009</leafValues></_>
-        <_>
-          <internalNodes>0 -1 162 0.00317711686</internalNodes>
-          <leafValues>0.0587993674 -0.394298404</leafValues></_>
-        <_>
-          <internalNodes>0 -1 163 0.0730746686</internalNodes>
-          <leafValues>0.0440345071 -0.518332243</leafValues></_>
-        <_>
-          <internalNodes>0 -1 164 0.00284739817</internalNodes>
-          <leafValues>-0.0793341175 0.273357719</leafValues></_>
-        <_>
-          <internalNodes>0 -1 165 -0.00199710834</internalNodes>
-          <leafValues>0.206243202 -0.0981206223</leafValues></_>
-        <_>
-          <internalNodes>0 -1 166 -0.00584373577</internalNodes>
-          <leafValues>-0.525557339 0.0411237068</leafValues></_>
-        <_>
-          <internalNodes>0 -1 167 0.104087546</internalNodes>
-          <leafValues>-0.0372725651 0.694614828</leafValues></_>
-        <_>
-          <internalNodes>0 -1 168 -0.0737516284</internalNodes>
-          <leafValues>-0.649170637 0.0383593813</leafValues></_>
-        <_>
-          <internalNodes>0 -1 169 0.00200178334</internalNodes>
-          <leafValues>0.0260592941 -0.691092432</leafValues></_>
-        <_>
-          <internalNodes>0 -1 170 -0.00770199765</internalNodes>
-          <leafValues>0.274630964 -0.0840028748</leafValues></_>
-        <_>
-          <internalNodes>0 -1 171 -0.210940406</internalNodes>
-          <leafValues>-0.635766923 0.0348106548</leafValues></_>
-        <_>
-          <internalNodes>0 -1 172 0.30723232</internalNodes>
-          <leafValues>0.0242410675 -0.750626504</leafValues></_>
-        <_>
-          <internalNodes>0 -1 173 -0.0147660431</internalNodes>
-          <leafValues>-0.377309471 0.057345219</leafValues></_>
-        <_>
-          <internalNodes>0 -1 174 9.94489747e-05</internalNodes>
-          <leafValues>-0.201753899 0.106594056</leafValues></_>
-        <_>
-          <internalNodes>0 -1 175 0.00199669227</internalNodes>
-          <leafValues>-0.114028059 0.215716481</leafValues></_>
-        <_>
-          <internalNodes>0 -1 176 0.00119404099</internalNodes>
-          <leafValues>-0.149785697 0.147870272</leafValues></_>
-        <_>
-          <internalNodes>0 -1 177 -0.0458745398</internalNodes>
-          <leafValues>-0.716179311 0.032982897</leafValues></_>
-        <_>
-          <internalNodes>0 -1 178 -0.0120738633</internalNodes>
-          <leafValues>0.306173176 -0.0752610192</leafValues></_>
-        <_>
-          <internalNodes>0 -1 179 0.00107880367</internalNodes>
-          <leafValues>-0.111896388 0.199299783</leafValues></_>
-        <_>
-          <internalNodes>0 -1 180 -0.00333023397</internalNodes>
-          <leafValues>0.183464885 -0.10304521</leafValues></_>
-        <_>
-          <internalNodes>0 -1 181 -0.0109766275</internalNodes>
-          <leafValues>-0.380588561 0.0504405536</leafValues></_>
-        <_>
-          <internalNodes>0 -1 182 -0.127092421</internalNodes>
-          <leafValues>-0.555384219 0.0326514207</leafValues></_>
+          <internalNodes>0 -1 5 -0.1604819</internalNodes>
+          <leafValues>-1 1</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 6 -->
     <_>
-      <maxWeakCount>74</maxWeakCount>
-      <stageThreshold>-1.62239003</stageThreshold>
+      <maxWeakCount>1</maxWeakCount>
+      <stageThreshold>0</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 183 -0.485424936</internalNodes>
-          <leafValues>0.617330074 -0.60473907</leafValues></_>
-        <_>
-          <internalNodes>0 -1 184 0.011572158</internalNodes>
-          <leafValues>-0.407848954 0.321092546</leafValues></_>
-        <_>
-          <internalNodes>0 -1 185 -0.0558292493</internalNodes>
-          <leafValues>0.392616361 -0.25844121</leafValues></_>
-        <_>
-          <internalNodes>0 -1 186 -0.0146001596</internalNodes>
-          <leafValues>0.253554165 -0.267064154</leafValues></_>
-        <_>
-          <internalNodes>0 -1 187 0.00552721042</internalNodes>
-          <leafValues>-0.1377507 0.387521386</leafValues></_>
-        <_>
-          <internalNodes>0 -1 188 0.00195227773</internalNodes>
-          <leafValues>-0.162558466 0.243552208</leafValues></_>
-        <_>
-          <internalNodes>0 -1 189 0.0110354237</internalNodes>
-          <leafValues>-0.0973530412 0.374204308</leafValues></_>
-        <_>
-          <internalNodes>0 -1 190 -0.00565317599</internalNodes>
-          <leafValues>0.268698007 -0.133768499</leafValues></_>
-        <_>
-          <internalNodes>0 -1 191 -0.00156085542</internalNodes>
-          <leafValues>0.164606303 -0.213410169</leafValues></_>
-        <_>
-          <internalNodes>0 -1 192 0.0118454974</internalNodes>
-          <leafValues>0.0749151185 -0.460110754</leafValues></_>
-        <_>
-          <internalNodes>0 -1 193 -0.147292674</internalNodes>
-          <leafValues>-0.631599426 0.049747657</leafValues></_>
-        <_>
-          <internalNodes>0 -1 194 0.14056474</internalNodes>
-          <leafValues>0.0617818311 -0.548432708</leafValues></_>
-        <_>
-          <internalNodes>0 -1 195 0.121273726</internalNodes>
-          <leafValues>0.055929441 -0.575980961</leafValues></_>
-        <_>
-          <internalNodes>0 -1 196 -0.00852099434</internalNodes>
-          <leafValues>0.296377182 -0.102560312</leafValues></_>
-        <_>
-          <internalNodes>0 -1 197 0.139627919</internalNodes>
-          <leafValues>0.0731070489 -0.429665983</leafValues></_>
-        <_>
-          <internalNodes>0 -1 198 -0.0155251697</internalNodes>
-          <leafValues>0.153382346 -0.184215173</leafValues></_>
-        <_>
-          <internalNodes>0 -1 199 -0.00631365227</internalNodes>
-          <leafValues>0.201226994 -0.141893104</leafValues></_>
-        <_>
-          <internalNodes>0 -1 200 0.0882355869</internalNodes>
-          <leafValues>-0.0664075539 0.477976114</leafValues></_>
-        <_>
-          <internalNodes>0 -1 201 -0.00279170158</internalNodes>
-          <leafValues>0.303833634 -0.0875794366</leafValues></_>
-        <_>
-          <internalNodes>0 -1 202 0.00680548139</internalNodes>
-          <leafValues>-0.0592318773 0.436756521</leafValues></_>
-        <_>
-          <internalNodes>0 -1 203 -0.0564262196</internalNodes>
-          <leafValues>-0.617560685 0.0467821658</leafValues></_>
-        <_>
-          <internalNodes>0 -1 204 0.00504947454</internalNodes>
-          <leafValues>-0.143610299 0.173366398</leafValues></_>
-        <_>
-          <internalNodes>0 -1 205 -0.165216058</internalNodes>
-          <leafValues>-0.732116342 0.0357894152</leafValues></_>
-        <_>
-          <internalNodes>0 -1 206 0.00217341958</internalNodes>
-          <leafValues>-0.187857568 0.14122197</leafValues></_>
-        <_>
-          <internalNodes>0 -1 207 0.0796008855</internalNodes>
-          <leafValues>0.0654164702 -0.368749231</leafValues></_>
-        <_>
-          <internalNodes>0 -1 208 -0.0679581612</internalNodes>
-          <leafValues>-0.63749963 0.0366517529</leafValues></_>
-        <_>
-          <internalNodes>0 -1 209 -0.0589101389</internalNodes>
-          <leafValues>-0.639837265 0.0292026699</leafValues></_>
-        <_>
-          <internalNodes>0 -1 210 -0.156153589</internalNodes>
-          <leafValues>-0.594128132 0.0334077328</leafValues></_>
-        <_>
-          <internalNodes>0 -1 211 0.137463033</internalNodes>
-          <leafValues>0.0660079792 -0.382207662</leafValues></_>
-        <_>
-          <internalNodes>0 -1 212 -0.00354450429</internalNodes>
-          <leafValues>0.236204863 -0.110770024</leafValues></_>
-        <_>
-          <internalNodes>0 -1 213 -0.0286549442</internalNodes>
-          <leafValues>0.367204905 -0.0598445274</leafValues></_>
-        <_>
-          <internalNodes>0 -1 214 -0.0407963805</internalNodes>
-          <leafValues>-0.605551064 0.0455520079</leafValues></_>
-        <_>
-          <internalNodes>0 -1 215 -0.150940627</internalNodes>
-          <leafValues>-0.645228982 0.0277200639</leafValues></_>
-        <_>
-          <internalNodes>0 -1 216 0.0284724906</internalNodes>
-          <leafValues>0.0419906341 -0.49067542</leafValues></_>
-        <_>
-          <internalNodes>0 -1 217 0.00182013516</internalNodes>
-          <leafValues>0.049608238 -0.403844416</leafValues></_>
-        <_>
-          <internalNodes>0 -1 218 -0.233866245</internalNodes>
-          <leafValues>-0.862765372 0.0197403058</leafValues></_>
-        <_>
-          <internalNodes>0 -1 219 -0.0143054388</internalNodes>
-          <leafValues>0.230801448 -0.0921912789</leafValues></_>
-        <_>
-          <internalNodes>0 -1 220 0.104272917</internalNodes>
-          <leafValues>0.0253811534 -0.779499292</leafValues></_>
-        <_>
-          <internalNodes>0 -1 221 0.0048376089</internalNodes>
-          <leafValues>-0.112654597 0.190721899</leafValues></_>
-        <_>
-          <internalNodes>0 -1 222 -0.0123779122</internalNodes>
-          <leafValues>-0.512935102 0.0384831131</leafValues></_>
-        <_>
-          <internalNodes>0 -1 223 -0.00204592617</internalNodes>
-          <leafValues>0.242502078 -0.0797930732</leafValues></_>
-        <_>
-          <internalNodes>0 -1 224 0.123481452</internalNodes>
-          <leafValues>0.0517063066 -0.389467239</leafValues></_>
-        <_>
-          <internalNodes>0 -1 225 0.125376731</internalNodes>
-          <leafValues>0.02966558 -0.604696035</leafValues></_>
-        <_>
-          <internalNodes>0 -1 226 -0.00456846924</internalNodes>
-          <leafValues>0.233963147 -0.0830750614</leafValues></_>
-        <_>
-          <internalNodes>0 -1 227 0.00731519144</internalNodes>
-          <leafValues>-0.0651353598 0.337646067</leafValues></_>
-        <_>
-          <internalNodes>0 -1 228 -0.087174356</internalNodes>
-          <leafValues>-0.368565708 0.0490258709</leafValues></_>
-        <_>
-          <internalNodes>0 -1 229 -0.0819306821</internalNodes>
-          <leafValues>-0.75067538 0.0213228464</leafValues></_>
-        <_>
-          <internalNodes>0 -1 230 -0.106095254</internalNodes>
-          <leafValues>-0.519571364 0.0270020179</leafValues></_>
-        <_>
-          <internalNodes>0 -1 231 -0.00770751201</internalNodes>
-          <leafValues>-0.3264893 0.0503013097</leafValues></_>
-        <_>
-          <internalNodes>0 -1 232 0.306046009</internalNodes>
-          <leafValues>0.0434753932 -0.391239196</leafValues></_>
-        <_>
-          <internalNodes>0 -1 233 -0.00543191191</internalNodes>
-          <leafValues>0.262898594 -0.0704882145</leafValues></_>
-        <_>
-          <internalNodes>0 -1 234 -0.00273418985</internalNodes>
-          <leafValues>0.173109367 -0.0976471528</leafValues></_>
-        <_>
-          <internalNodes>0 -1 235 0.00698530441</internalNodes>
-          <leafValues>0.048300378 -0.393351257</leafValues></_>
-        <_>
-          <internalNodes>0 -1 236 -0.000585691072</internalNodes>
-          <leafValues>0.138557717 -0.126846641</leafValues></_>
-        <_>
-          <internalNodes>0 -1 237 -0.00302971201</internalNodes>
-          <leafValues>0.320392072 -0.0502904505</leafValues></_>
-        <_>
-          <internalNodes>0 -1 238 -0.0619458593</internalNodes>
-          <leafValues>-0.599914014 0.0290241744</leafValues></_>
-        <_>
-          <internalNodes>0 -1 239 -0.00375219481</internalNodes>
-          <leafValues>-0.572232842 0.0258929525</leafValues></_>
-        <_>
-          <internalNodes>0 -1 240 -0.0367069803</internalNodes>
-          <leafValues>-0.508191764 0.0293932259</leafValues></_>
-        <_>
-          <internalNodes>0 -1 241 -0.0131302923</internalNodes>
-          <leafValues>0.264248073 -0.0593289211</leafValues></_>
-        <_>
-          <internalNodes>0 -1 242 0.111853585</internalNodes>
-          <leafValues>0.0653497577 -0.288885832</leafValues></_>
-        <_>
-          <internalNodes>0 -1 243 -7.33875931e-05</internalNodes>
-          <leafValues>0.113478713 -0.135007769</leafValues></_>
-        <_>
-          <internalNodes>0 -1 244 0.033292219</internalNodes>
-          <leafValues>0.0356334336 -0.429812074</leafValues></_>
-        <_>
-          <internalNodes>0 -1 245 -0.232079864</internalNodes>
-          <leafValues>-0.575874686 0.0256633032</leafValues></_>
-        <_>
-          <internalNodes>0 -1 246 -0.12253727</internalNodes>
-          <leafValues>-0.40742892 0.0374053493</leafValues></_>
-        <_>
-          <internalNodes>0 -1 247 -0.0211235173</internalNodes>
-          <leafValues>0.157807007 -0.101793647</leafValues></_>
-        <_>
-          <internalNodes>0 -1 248 0.0093791429</internalNodes>
-          <leafValues>-0.077480644 0.245651215</leafValues></_>
-        <_>
-          <internalNodes>0 -1 249 -0.0277360678</internalNodes>
-          <leafValues>-0.544492841 0.0326941125</leafValues></_>
-        <_>
-          <internalNodes>0 -1 250 -0.00486918818</internalNodes>
-          <leafValues>0.120736495 -0.125774845</leafValues></_>
-        <_>
-          <internalNodes>0 -1 251 0.116290145</internalNodes>
-          <leafValues>0.0262037516 -0.581214488</leafValues></_>
-        <_>
-          <internalNodes>0 -1 252 -0.265208244</internalNodes>
-          <leafValues>-0.381268203 0.0385551155</leafValues></_>
-        <_>
-          <internalNodes>0 -1 253 0.0041885511</internalNodes>
-          <leafValues>-0.186933413 0.0836823657</leafValues></_>
-        <_>
-          <internalNodes>0 -1 254 0.00549004786</internalNodes>
-          <leafValues>0.052752845 -0.271242827</leafValues></_>
-        <_>
-          <internalNodes>0 -1 255 -0.00108125084</internalNodes>
-          <leafValues>0.155484483 -0.0979000479</leafValues></_>
-        <_>
-          <internalNodes>0 -1 256 0.00214347756</internalNodes>
-          <leafValues>-0.0968994871 0.154805288</leafValues></_>
+          <internalNodes>0 -1 6 0.356455505</internalNodes>
+          <leafValues>1 -1</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 7 -->
     <_>
-      <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.69149554</stageThreshold>
+      <maxWeakCount>1</maxWeakCount>
+      <stageThreshold>0</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 257 -0.802175999</internalNodes>
-          <leafValues>0.607840598 -0.532314003</leafValues></_>
-        <_>
-          <internalNodes>0 -1 258 -0.0386715457</internalNodes>
-          <leafValues>0.386107922 -0.357012242</leafValues></_>
-        <_>
-          <internalNodes>0 -1 259 -0.00199552253</internalNodes>
-          <leafValues>0.3084912 -0.372981936</leafValues></_>
-        <_>
-          <internalNodes>0 -1 260 -0.00853678305</internalNodes>
-          <leafValues>0.448703825 -0.109323673</leafValues></_>
-        <_>
-          <internalNodes>0 -1 261 -0.0813635886</internalNodes>
-          <leafValues>0.280726373 -0.147019044</leafValues></_>
-        <_>
-          <internalNodes>0 -1 262 0.0230954196</internalNodes>
-          <leafValues>0.0989197567 -0.450894326</leafValues></_>
-        <_>
-          <internalNodes>0 -1 263 0.00314113032</internalNodes>
-          <leafValues>-0.105909564 0.339007318</leafValues></_>
-        <_>
-          <internalNodes>0 -1 264 -0.0246312506</internalNodes>
-          <leafValues>-0.506168723 0.0712688342</leafValues></_>
-        <_>
-          <internalNodes>0 -1 265 -0.0913834125</internalNodes>
-          <leafValues>-0.395951271 0.0811940506</leafValues></_>
-        <_>
-          <internalNodes>0 -1 266 -0.00560756307</internalNodes>
-          <leafValues>0.174147189 -0.204733148</leafValues></_>
-        <_>
-          <internalNodes>0 -1 267 0.00319979852</internalNodes>
-          <leafValues>-0.135191709 0.249574482</leafValues></_>
-        <_>
-          <internalNodes>0 -1 268 -0.0074263541</internalNodes>
-          <leafValues>0.24510999 -0.123685651</leafValues></_>
-        <_>
-          <internalNodes>0 -1 269 -0.0794638991</internalNodes>
-          <leafValues>-0.483776361 0.0574483946</leafValues></_>
-        <_>
-          <internalNodes>0 -1 270 0.00114881946</internalNodes>
-          <leafValues>-0.162488684 0.16436556</leafValues></_>
-        <_>
-          <internalNodes>0 -1 271 -0.0504976884</internalNodes>
-          <leafValues>-0.864728689 0.0279581212</leafValues></_>
-        <_>
-          <internalNodes>0 -1 272 0.0415966548</internalNodes>
-          <leafValues>-0.0531755462 0.501654267</leafValues></_>
-        <_>
-          <internalNodes>0 -1 273 -0.0372452401</internalNodes>
-          <leafValues>0.292029768 -0.0755994469</leafValues></_>
-        <_>
-          <internalNodes>0 -1 274 -0.304785877</internalNodes>
-          <leafValues>0.441777289 -0.0547449663</leafValues></_>
-        <_>
-          <internalNodes>0 -1 275 0.00091991073</internalNodes>
-          <leafValues>-0.118016951 0.257085711</leafValues></_>
-        <_>
-          <internalNodes>0 -1 276 0.0146384537</internalNodes>
-          <leafValues>0.0391714498 -0.58363086</leafValues></_>
-        <_>
-          <internalNodes>0 -1 277 0.0348610617</internalNodes>
-          <leafValues>0.0484240614 -0.379532754</leafValues></_>
-        <_>
-          <internalNodes>0 -1 278 -0.0801560879</internalNodes>
-          <leafValues>-0.432574064 0.0436291769</leafValues></_>
-        <_>
-          <internalNodes>0 -1 279 -0.00098967948</internalNodes>
-          <leafValues>0.158111215 -0.135639206</leafValues></_>
-        <_>
-          <internalNodes>0 -1 280 -0.53171277</internalNodes>
-          <leafValues>-0.735295832 0.0267919172</leafValues></_>
-        <_>
-          <internalNodes>0 -1 281 -0.00370451831</internalNodes>
-          <leafValues>0.0912643075 -0.214051798</leafValues></_>
-        <_>
-          <internalNodes>0 -1 282 -0.163207531</internalNodes>
-          <leafValues>0.556194365 -0.0340080746</leafValues></_>
-        <_>
-          <internalNodes>0 -1 283 0.0857125819</internalNodes>
-          <leafValues>-0.0292092022 0.573421955</leafValues></_>
-        <_>
-          <internalNodes>0 -1 284 -0.00310398219</internalNodes>
-          <leafValues>0.108110562 -0.173597947</leafValues></_>
-        <_>
-          <internalNodes>0 -1 285 0.0613174662</internalNodes>
-          <leafValues>0.0538056195 -0.31328702</leafValues></_>
-        <_>
-          <internalNodes>0 -1 286 0.0178730283</internalNodes>
-          <leafValues>-0.0554577708 0.319453001</leafValues></_>
-        <_>
-          <internalNodes>0 -1 287 0.00149507308</internalNodes>
-          <leafValues>-0.179145858 0.0996725336</leafValues></_>
-        <_>
-          <internalNodes>0 -1 288 -0.176633894</internalNodes>
-          <leafValues>-0.49930793 0.0332733616</leafValues></_>
-        <_>
-          <internalNodes>0 -1 289 0.000704223872</internalNodes>
-          <leafValues>-0.103181876 0.158718362</leafValues></_>
-        <_>
-          <internalNodes>0 -1 290 0.167628109</internalNodes>
-          <leafValues>0.0490261726 -0.335511804</leafValues></_>
-        <_>
-          <internalNodes>0 -1 291 0.00637657009</internalNodes>
-          <leafValues>-0.110528149 0.14916338</leafValues></_>
-        <_>
-          <internalNodes>0 -1 292 0.00465686433</internalNodes>
-          <leafValues>-0.0678310618 0.256128579</leafValues></_>
-        <_>
-          <internalNodes>0 -1 293 0.00833292864</internalNodes>
-          <leafValues>0.0415109061 -0.4828192</leafValues></_>
-        <_>
-          <internalNodes>0 -1 294 -0.0714319646</internalNodes>
-          <leafValues>-0.672105849 0.021439122</leafValues></_>
-        <_>
-          <internalNodes>0 -1 295 -0.0106292143</internalNodes>
-          <leafValues>-0.466639072 0.0311057866</leafValues></_>
-        <_>
-          <internalNodes>0 -1 296 0.146464229</internalNodes>
-          <leafValues>0.0429076478 -0.379129618</leafValues></_>
-        <_>
-          <internalNodes>0 -1 297 0.204415724</internalNodes>
-          <leafValues>0.0410571285 -0.42790255</leafValues></_>
-        <_>
-          <internalNodes>0 -1 298 -0.011433864</internalNodes>
-          <leafValues>0.202937722 -0.0734075829</leafValues></_>
-        <_>
-          <internalNodes>0 -1 299 -0.00182191562</internalNodes>
-          <leafValues>0.145981669 -0.103538699</leafValues></_>
-        <_>
-          <internalNodes>0 -1 300 -0.0137483459</internalNodes>
-          <leafValues>0.20391053 -0.0833726674</leafValues></_>
-        <_>
-          <internalNodes>0 -1 301 0.0109664397</internalNodes>
-          <leafValues>0.0268947408 -0.558175325</leafValues></_>
-        <_>
-          <internalNodes>0 -1 302 -0.0230982415</internalNodes>
-          <leafValues>-0.704329789 0.0174149517</leafValues></_>
-        <_>
-          <internalNodes>0 -1 303 -0.0874041393</internalNodes>
-          <leafValues>-0.870690882 0.0127612958</leafValues></_>
-        <_>
-          <internalNodes>0 -1 304 0.183150768</internalNodes>
-          <leafValues>0.0284437016 -0.420525908</leafValues></_>
-        <_>
-          <internalNodes>0 -1 305 -0.00112816528</internalNodes>
-          <leafValues>0.179524153 -0.0953543857</leafValues></_>
-        <_>
-          <internalNodes>0 -1 306 0.000953676761</internalNodes>
-          <leafValues>-0.0849712268 0.190719381</leafValues></_>
-        <_>
-          <internalNodes>0 -1 307 -0.00829845108</internalNodes>
-          <leafValues>0.197956204 -0.0793764442</leafValues></_>
-        <_>
-          <internalNodes>0 -1 308 -0.00533973519</internalNodes>
-          <leafValues>0.0886480659 -0.162243858</leafValues></_>
-        <_>
-          <internalNodes>0 -1 309 0.00489753252</internalNodes>
-          <leafValues>-0.110289067 0.152692735</leafValues></_>
-        <_>
-          <internalNodes>0 -1 310 -0.0723446459</internalNodes>
-          <leafValues>-0.23219271 0.06608475</leafValues></_>
-        <_>
-          <internalNodes>0 -1 311 -0.348358154</internalNodes>
-          <leafValues>-0.854906559 0.0169545971</leafValues></_>
-        <_>
-          <internalNodes>0 -1 312 -0.00317897834</internalNodes>
-          <leafValues>0.193680868 -0.0777545497</leafValues></_>
-        <_>
-          <internalNodes>0 -1 313 0.00195288518</internalNodes>
-          <leafValues>-0.124659896 0.148192078</leafValues></_>
-        <_>
-          <internalNodes>0 -1 314 0.026068911</internalNodes>
-          <leafValues>0.0673778355 -0.257522702</leafValues></_>
-        <_>
-          <internalNodes>0 -1 315 0.00141199457</internalNodes>
-          <leafValues>0.0575959831 -0.23599188</leafValues></_>
-        <_>
-          <internalNodes>0 -1 316 -0.139690399</internalNodes>
-          <leafValues>-0.332906425 0.040409375</leafValues></_>
-        <_>
-          <internalNodes>0 -1 317 0.00432783645</internalNodes>
-          <leafValues>0.0160544142 -0.762979209</leafValues></_>
-        <_>
-          <internalNodes>0 -1 318 0.172140956</internalNodes>
-          <leafValues>0.0263707861 -0.443931997</leafValues></_>
-        <_>
-          <internalNodes>0 -1 319 0.118334629</internalNodes>
-          <leafValues>0.0257363189 -0.467601985</leafValues></_>
-        <_>
-          <internalNodes>0 -1 320 0.010417765</internalNodes>
-          <leafValues>0.0291746818 -0.436462522</leafValues></_>
-        <_>
-          <internalNodes>0 -1 321 -0.00225298409</internalNodes>
-          <leafValues>-0.469923049 0.0272031724</leafValues></_>
-        <_>
-          <internalNodes>0 -1 322 -0.0387003124</internalNodes>
-          <leafValues>-0.776885927 0.0147082526</leafValues></_>
-        <_>
-          <internalNodes>0 -1 323 0.55607456</internalNodes>
-          <leafValues>0.019880116 -0.55036658</leafValues></_>
-        <_>
-          <internalNodes>0 -1 324 -0.0456764176</internalNodes>
-          <leafValues>-0.677876174 0.0167683549</leafValues></_>
-        <_>
-          <internalNodes>0 -1 325 -0.00752119161</internalNodes>
-          <leafValues>0.194494247 -0.0679872409</leafValues></_>
-        <_>
-          <internalNodes>0 -1 326 0.0675163418</internalNodes>
-          <leafValues>0.0530626141 -0.279558897</leafValues></_>
-        <_>
-          <internalNodes>0 -1 327 -0.00120525202</internalNodes>
-          <leafValues>-0.312461615 0.0454318598</leafValues></_>
-        <_>
-          <internalNodes>0 -1 328 -0.00255862344</internalNodes>
-          <leafValues>0.240717605 -0.0546172448</leafValues></_>
-        <_>
-          <internalNodes>0 -1 329 0.0140710622</internalNodes>
-          <leafValues>0.0322667472 -0.417793632</leafValues></_>
-        <_>
-          <internalNodes>0 -1 330 -0.00202648225</internalNodes>
-          <leafValues>0.156162933 -0.0824976489</leafValues></_>
-        <_>
-          <internalNodes>0 -1 331 0.0248918366</internalNodes>
-          <leafValues>0.0348832868 -0.381992638</leafValues></_>
-        <_>
-          <internalNodes>0 -1 332 0.0113012595</internalNodes>
-          <leafValues>-0.0697204322 0.187805742</leafValues></_>
-        <_>
-          <internalNodes>0 -1 333 -0.0010076738</internalNodes>
-          <leafValues>0.0904045328 -0.177012146</leafValues></_>
-        <_>
-          <internalNodes>0 -1 334 -0.101797797</internalNodes>
-          <leafValues>-0.125145406 0.11552918</leafValues></_>
-        <_>
-          <internalNodes>0 -1 335 0.00178204325</internalNodes>
-          <leafValues>0.0370101295 -0.445358843</leafValues></_>
-        <_>
-          <internalNodes>0 -1 336 0.0845262855</internalNodes>
-          <leafValues>-0.0326900259 0.47394973</leafValues></_>
+          <internalNodes>0 -1 7 0.21327281</internalNodes>
+          <leafValues>1 -1</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 8 -->
     <_>
-      <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.62587035</stageThreshold>
+      <maxWeakCount>1</maxWeakCount>
+      <stageThreshold>0</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 337 -0.541738331</internalNodes>
-          <leafValues>0.535876334 -0.503040254</leafValues></_>
-        <_>
-          <internalNodes>0 -1 338 0.0147161745</internalNodes>
-          <leafValues>-0.313331157 0.313333958</leafValues></_>
-        <_>
-          <internalNodes>0 -1 339 0.00401677378</internalNodes>
-          <leafValues>-0.255791008 0.318499386</leafValues></_>
-        <_>
-          <internalNodes>0 -1 340 -0.0143680973</internalNodes>
-          <leafValues>0.2048738 -0.283310086</leafValues></_>
-        <_>
-          <internalNodes>0 -1 341 -0.00252048881</internalNodes>
-          <leafValues>0.222715229 -0.215314671</leafValues></_>
-        <_>
-          <internalNodes>0 -1 342 -0.0052674273</internalNodes>
-          <leafValues>0.151077911 -0.248745009</leafValues></_>
-        <_>
-          <internalNodes>0 -1 343 -0.00999312755</internalNodes>
-          <leafValues>0.252500564 -0.126776814</leafValues></_>
-        <_>
-          <internalNodes>0 -1 344 0.114689231</internalNodes>
-          <leafValues>0.0390796252 -0.610695839</leafValues></_>
-        <_>
-          <internalNodes>0 -1 345 -0.009006368</internalNodes>
-          <leafValues>-0.373175532 0.0571558923</leafValues></_>
-        <_>
-          <internalNodes>0 -1 346 -0.307706147</internalNodes>
-          <leafValues>-0.59662503 0.0385933593</leafValues></_>
-        <_>
-          <internalNodes>0 -1 347 0.00320862443</internalNodes>
-          <leafValues>-0.113828614 0.199414536</leafValues></_>
-        <_>
-          <internalNodes>0 -1 348 0.00286539341</internalNodes>
-          <leafValues>-0.127679974 0.218949273</leafValues></_>
-        <_>
-          <internalNodes>0 -1 349 0.0244568698</internalNodes>
-          <leafValues>0.056726411 -0.457582355</leafValues></_>
-        <_>
-          <internalNodes>0 -1 350 -0.387549281</internalNodes>
-          <leafValues>-0.646575153 0.0302750934</leafValues></_>
-        <_>
-          <internalNodes>0 -1 351 -0.0425988846</internalNodes>
-          <leafValues>0.148173332 -0.134256244</leafValues></_>
-        <_>
-          <internalNodes>0 -1 352 0.0405560769</internalNodes>
-          <leafValues>-0.0393122248 0.586917639</leafValues></_>
-        <_>
-          <internalNodes>0 -1 353 0.00146472303</internalNodes>
-          <leafValues>-0.175857857 0.134789124</leafValues></_>
-        <_>
-          <internalNodes>0 -1 354 -0.0397714004</internalNodes>
-          <leafValues>0.2510252 -0.076631695</leafValues></_>
-        <_>
-          <internalNodes>0 -1 355 -0.0322051942</internalNodes>
-          <leafValues>0.231813073 -0.0820785314</leafValues></_>
-        <_>
-          <internalNodes>0 -1 356 0.0022620419</internalNodes>
-          <leafValues>-0.13844578 0.141689926</leafValues></_>
-        <_>
-          <internalNodes>0 -1 357 -0.273061097</internalNodes>
-          <leafValues>-0.751527429 0.0271965954</leafValues></_>
-        <_>
-          <internalNodes>0 -1 358 -0.204543501</internalNodes>
-          <leafValues>-0.602190733 0.022916371</leafValues></_>
-        <_>
-          <internalNodes>0 -1 359 -0.0182987601</internalNodes>
-          <leafValues>0.0995152965 -0.175819039</leafValues></_>
-        <_>
-          <internalNodes>0 -1 360 0.000808882818</internalNodes>
-          <leafValues>-0.141386673 0.134794757</leafValues></_>
-        <_>
-          <internalNodes>0 -1 361 0.00450456934</internalNodes>
-          <leafValues>-0.0588556565 0.323749781</leafValues></_>
-        <_>
-          <internalNodes>0 -1 362 0.00253266515</internalNodes>
-          <leafValues>-0.0689971671 0.241319522</leafValues></_>
-        <_>
-          <internalNodes>0 -1 363 -0.133401886</internalNodes>
-          <leafValues>0.447384059 -0.0434534103</leafValues></_>
-        <_>
-          <internalNodes>0 -1 364 0.0975666642</internalNodes>
-          <leafValues>0.0464044847 -0.383680999</leafValues></_>
-        <_>
-          <internalNodes>0 -1 365 -0.0162170343</internalNodes>
-          <leafValues>0.271330386 -0.0704574063</leafValues></_>
-        <_>
-          <internalNodes>0 -1 366 -0.0346937478</internalNodes>
-          <leafValues>-0.747053802 0.0232785754</leafValues></_>
-        <_>
-          <internalNodes>0 -1 367 -0.20648706</internalNodes>
-          <leafValues>-0.638799727 0.0186058935</leafValues></_>
-        <_>
-          <internalNodes>0 -1 368 -0.00187666412</internalNodes>
-          <leafValues>-0.421249181 0.0319013111</leafValues></_>
-        <_>
-          <internalNodes>0 -1 369 -0.277856082</internalNodes>
-          <leafValues>0.551754296 -0.0297331959</leafValues></_>
-        <_>
-          <internalNodes>0 -1 370 -0.0270901863</internalNodes>
-          <leafValues>-0.35438183 0.0497548021</leafValues></_>
-        <_>
-          <internalNodes>0 -1 371 0.0163778011</internalNodes>
-          <leafValues>0.0401867926 -0.333333999</leafValues></_>
-        <_>
-          <internalNodes>0 -1 372 -0.152280241</internalNodes>
-          <leafValues>-0.710785866 0.0190770924</leafValues></_>
-        <_>
-          <internalNodes>0 -1 373 0.0106272027</internalNodes>
-          <leafValues>0.0515654907 -0.253816813</leafValues></_>
-        <_>
-          <internalNodes>0 -1 374 -0.00174256298</internalNodes>
-          <leafValues>0.215194777 -0.0677666143</leafValues></_>
-        <_>
-          <internalNodes>0 -1 375 0.00166209892</internalNodes>
-          <leafValues>-0.108087182 0.210571438</leafValues></_>
-        <_>
-          <internalNodes>0 -1 376 -0.523951828</internalNodes>
-          <leafValues>0.662985384 -0.0213223491</leafValues></_>
-        <_>
-          <internalNodes>0 -1 377 -0.0388690159</internalNodes>
-          <leafValues>-0.296093941 0.0566160977</leafValues></_>
-        <_>
-          <internalNodes>0 -1 378 0.145434991</internalNodes>
-          <leafValues>-0.0381420664 0.422385186</leafValues></_>
-        <_>
-          <internalNodes>0 -1 379 0.0234540906</internalNodes>
-          <leafValues>0.0681614876 -0.239412531</leafValues></_>
-        <_>
-          <internalNodes>0 -1 380 -0.0102127958</internalNodes>
-          <leafValues>-0.453724831 0.0306363199</leafValues></_>
-        <_>
-          <internalNodes>0 -1 381 0.00519012474</internalNodes>
-          <leafValues>0.0528891943 -0.297630459</leafValues></_>
-        <_>
-          <internalNodes>0 -1 382 0.053126201</internalNodes>
-          <leafValues>-0.0288564526 0.681312323</leafValues></_>
-        <_>
-          <internalNodes>0 -1 383 -0.0136526898</internalNodes>
-          <leafValues>0.139367029 -0.0999264419</leafValues></_>
-        <_>
-          <internalNodes>0 -1 384 0.00457385276</internalNodes>
-          <leafValues>-0.0935546979 0.175917789</leafValues></_>
-        <_>
-          <internalNodes>0 -1 385 0.0575874448</internalNodes>
-          <leafValues>0.0755595118 -0.207078472</leafValues></_>
-        <_>
-          <internalNodes>0 -1 386 -0.0249287002</internalNodes>
-          <leafValues>-0.660327792 0.0209046286</leafValues></_>
-        <_>
-          <internalNodes>0 -1 387 -0.000352090923</internalNodes>
-          <leafValues>0.126260221 -0.106280863</leafValues></_>
-        <_>
-          <internalNodes>0 -1 388 -0.00535668526</internalNodes>
-          <leafValues>0.121824257 -0.13018012</leafValues></_>
-        <_>
-          <internalNodes>0 -1 389 -0.201368302</internalNodes>
-          <leafValues>-0.671918035 0.0248463135</leafValues></_>
-        <_>
-          <internalNodes>0 -1 390 0.0214602109</internalNodes>
-          <leafValues>0.0481783785 -0.277816504</leafValues></_>
-        <_>
-          <internalNodes>0 -1 391 0.0011489134</internalNodes>
-          <leafValues>-0.0990019888 0.138679057</leafValues></_>
-        <_>
-          <internalNodes>0 -1 392 -0.056895759</internalNodes>
-          <leafValues>-0.779370308 0.0182176679</leafValues></_>
-        <_>
-          <internalNodes>0 -1 393 0.0425961576</internalNodes>
-          <leafValues>-0.0474298261 0.313342392</leafValues></_>
-        <_>
-          <internalNodes>0 -1 394 0.0028662174</internalNodes>
-          <leafValues>0.0491178073 -0.330940336</leafValues></_>
-        <_>
-          <internalNodes>0 -1 395 -0.0997969881</internalNodes>
-          <leafValues>-0.633494437 0.0202666707</leafValues></_>
-        <_>
-          <internalNodes>0 -1 396 -0.00135995867</internalNodes>
-          <leafValues>-0.431250274 0.028005017</leafValues></_>
-        <_>
-          <internalNodes>0 -1 397 0.118147358</internalNodes>
-          <leafValues>-0.019920921 0.765235543</leafValues></_>
-        <_>
-          <internalNodes>0 -1 398 0.00288568996</internalNodes>
-          <leafValues>-0.302675605 0.042822808</leafValues></_>
-        <_>
-          <internalNodes>0 -1 399 0.0016373645</internalNodes>
-          <leafValues>-0.0749935061 0.166048422</leafValues></_>
-        <_>
-          <internalNodes>0 -1 400 -0.00316342898</internalNodes>
-          <leafValues>0.186484754 -0.108076699</leafValues></_>
-        <_>
-          <internalNodes>0 -1 401 -0.00856721867</internalNodes>
-          <leafValues>-0.141474456 0.0985563174</leafValues></_>
-        <_>
-          <internalNodes>0 -1 402 -0.175362766</internalNodes>
-          <leafValues>0.208169073 -0.0642543137</leafValues></_>
-        <_>
-          <internalNodes>0 -1 403 -0.541738331</internalNodes>
-          <leafValues>-0.171096414 0.0861948356</leafValues></_>
-        <_>
-          <internalNodes>0 -1 404 -0.00459585711</internalNodes>
-          <leafValues>0.123259589 -0.110797964</leafValues></_>
-        <_>
-          <internalNodes>0 -1 405 0.018915996</internalNodes>
-          <leafValues>0.0127653461 -0.977994382</leafValues></_>
-        <_>
-          <internalNodes>0 -1 406 0.00130397268</internalNodes>
-          <leafValues>0.0378064141 -0.295638323</leafValues></_>
-        <_>
-          <internalNodes>0 -1 407 -0.0223317556</internalNodes>
-          <leafValues>0.566966295 -0.0230705421</leafValues></_>
-        <_>
-          <internalNodes>0 -1 408 0.0163307935</internalNodes>
-          <leafValues>0.0402178243 -0.307554007</leafValues></_>
-        <_>
-          <internalNodes>0 -1 409 -0.0131170768</internalNodes>
-          <leafValues>-0.41179499 0.027572114</leafValues></_>
-        <_>
-          <internalNodes>0 -1 410 -0.0376790911</internalNodes>
-          <leafValues>-0.648279548 0.0155724268</leafValues></_>
-        <_>
-          <internalNodes>0 -1 411 -0.0274202824</internalNodes>
-          <leafValues>-0.212032497 0.0488435514</leafValues></_>
-        <_>
-          <internalNodes>0 -1 412 0.00166508625</internalNodes>
-          <leafValues>-0.112659581 0.0991359502</leafValues></_>
-        <_>
-          <internalNodes>0 -1 413 0.0076965848</internalNodes>
-          <leafValues>0.0643220395 -0.182802275</leafValues></_>
-        <_>
-          <internalNodes>0 -1 414 0.0216172598</internalNodes>
-          <leafValues>0.0155487293 -0.699260414</leafValues></_>
-        <_>
-          <internalNodes>0 -1 415 0.0796745494</internalNodes>
-          <leafValues>-0.0193882268 0.675238431</leafValues></_>
-        <_>
-          <internalNodes>0 -1 416 -0.0197371617</internalNodes>
-          <leafValues>-0.267780393 0.0490836613</leafValues></_>
+          <internalNodes>0 -1 8 -0.211395323</internalNodes>
+          <leafValues>-1 1</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 9 -->
     <_>
-      <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.64123535</stageThreshold>
+      <maxWeakCount>1</maxWeakCount>
+      <stageThreshold>0</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 417 -0.357434809</internalNodes>
-          <leafValues>0.498391718 -0.525924087</leafValues></_>
-        <_>
-          <internalNodes>0 -1 418 -0.0627500266</internalNodes>
-          <leafValues>0.446605653 -0.30802393</leafValues></_>
-        <_>
-          <internalNodes>0 -1 419 -0.00194925978</internalNodes>
-          <leafValues>0.216907695 -0.363768786</leafValues></_>
-        <_>
-          <internalNodes>0 -1 420 -0.00573529676</internalNodes>
-          <leafValues>0.126676366 -0.310573429</leafValues></_>
-        <_>
-          <internalNodes>0 -1 421 0.00254870718</internalNodes>
-          <leafValues>-0.253673792 0.153817683</leafValues></_>
-        <_>
-          <internalNodes>0 -1 422 0.000829421333</internalNodes>
-          <leafValues>-0.116081834 0.279967159</leafValues></_>
-        <_>
-          <internalNodes>0 -1 423 -0.0320579596</internalNodes>
-          <leafValues>-0.664061725 0.0390270241</leafValues></_>
-        <_>
-          <internalNodes>0 -1 424 -0.00217311736</internalNodes>
-          <leafValues>0.16023834 -0.167932868</leafValues></_>
-        <_>
-          <internalNodes>0 -1 425 -0.214785069</internalNodes>
-          <leafValues>0.197084367 -0.128083527</leafValues></_>
-        <_>
-          <internalNodes>0 -1 426 0.0564729869</internalNodes>
-          <leafValues>0.0468469597 -0.628418207</leafValues></_>
-        <_>
-          <internalNodes>0 -1 427 0.0141240768</internalNodes>
-          <leafValues>-0.0833443254 0.313905925</leafValues></_>
-        <_>
-          <internalNodes>0 -1 428 0.0113993604</internalNodes>
-          <leafValues>-0.0900219381 0.281753361</leafValues></_>
-        <_>
-          <internalNodes>0 -1 429 -0.00339143421</internalNodes>
-          <leafValues>0.153079495 -0.14521575</leafValues></_>
-        <_>
-          <internalNodes>0 -1 430 -0.357434809</internalNodes>
-          <leafValues>-0.18923448 0.139630586</leafValues></_>
-        <_>
-          <internalNodes>0 -1 431 0.00131041859</internalNodes>
-          <leafValues>-0.282938838 0.0749595538</leafValues></_>
-        <_>
-          <internalNodes>0 -1 432 -0.00131607032</internalNodes>
-          <leafValues>0.19914481 -0.118596524</leafValues></_>
-        <_>
-          <internalNodes>0 -1 433 -0.00108335132</internalNodes>
-          <leafValues>0.187839031 -0.10719464</leafValues></_>
-        <_>
-          <internalNodes>0 -1 434 -0.00147945061</internalNodes>
-          <leafValues>0.255979359 -0.0811557323</leafValues></_>
-        <_>
-          <internalNodes>0 -1 435 -0.036265865</internalNodes>
-          <leafValues>-0.66794765 0.030462401</leafValues></_>
-        <_>
-          <internalNodes>0 -1 436 -0.00934493355</internalNodes>
-          <leafValues>0.20510377 -0.0932194516</leafValues></_>
-        <_>
-          <internalNodes>0 -1 437 -0.0755091012</internalNodes>
-          <leafValues>-0.725895286 0.0274613779</leafValues></_>
-        <_>
-          <internalNodes>0 -1 438 -0.0363521241</internalNodes>
-          <leafValues>-0.467456132 0.0354340076</leafValues></_>
-        <_>
-          <internalNodes>0 -1 439 -0.00373458257</internalNodes>
-          <leafValues>0.13839072 -0.134251073</leafValues></_>
-        <_>
-          <internalNodes>0 -1 440 0.0805011094</internalNodes>
-          <leafValues>-0.0404101685 0.549218953</leafValues></_>
-        <_>
-          <internalNodes>0 -1 441 0.152429551</internalNodes>
-          <leafValues>0.0528519042 -0.408763409</leafValues></_>
-        <_>
-          <internalNodes>0 -1 442 -0.0110135246</internalNodes>
-          <leafValues>-0.451552927 0.0306333173</leafValues></_>
-        <_>
-          <internalNodes>0 -1 443 -0.0087781176</internalNodes>
-          <leafValues>0.237971202 -0.0780031532</leafValues></_>
-        <_>
-          <internalNodes>0 -1 444 0.0474697724</internalNodes>
-          <leafValues>0.027928289 -0.604299247</leafValues></_>
-        <_>
-          <internalNodes>0 -1 445 0.0034635081</internalNodes>
-          <leafValues>-0.0881048813 0.19430916</leafValues></_>
-        <_>
-          <internalNodes>0 -1 446 0.0126896333</internalNodes>
-          <leafValues>0.0389177762 -0.466527432</leafValues></_>
-        <_>
-          <internalNodes>0 -1 447 0.0243056696</internalNodes>
-          <leafValues>0.0431112982 -0.33267951</leafValues></_>
-        <_>
-          <internalNodes>0 -1 448 -0.113107853</internalNodes>
-          <leafValues>-0.472251594 0.0313840769</leafValues></_>
-        <_>
-          <internalNodes>0 -1 449 -0.326237172</internalNodes>
-          <leafValues>-0.667319894 0.0203854516</leafValues></_>
-        <_>
-          <internalNodes>0 -1 450 0.0107022747</internalNodes>
-          <leafValues>0.0364796408 -0.364722192</leafValues></_>
-        <_>
-          <internalNodes>0 -1 451 0.00286072865</internalNodes>
-          <leafValues>-0.104436345 0.134794965</leafValues></_>
-        <_>
-          <internalNodes>0 -1 452 -0.0183824189</internalNodes>
-          <leafValues>-0.355212033 0.0360852703</leafValues></_>
-        <_>
-          <internalNodes>0 -1 453 0.00860758033</internalNodes>
-          <leafValues>0.0367874168 -0.327721775</leafValues></_>
-        <_>
-          <internalNodes>0 -1 454 -0.135637373</internalNodes>
-          <leafValues>-0.322580695 0.0406104103</leafValues></_>
-        <_>
-          <internalNodes>0 -1 455 0.00182331633</internalNodes>
-          <leafValues>0.0391531065 -0.33204487</leafValues></_>
-        <_>
-          <internalNodes>0 -1 456 0.113875315</internalNodes>
-          <leafValues>0.0323126055 -0.404640198</leafValues></_>
-        <_>
-          <internalNodes>0 -1 457 0.844306588</internalNodes>
-          <leafValues>0.037949767 -0.387473792</leafValues></_>
-        <_>
-          <internalNodes>0 -1 458 -0.0773642212</internalNodes>
-          <leafValues>-0.203063473 0.067104958</leafValues></_>
-        <_>
-          <internalNodes>0 -1 459 0.085975185</internalNodes>
-          <leafValues>0.0868361816 -0.227761239</leafValues></_>
-        <_>
-          <internalNodes>0 -1 460 -0.00738641061</internalNodes>
-          <leafValues>-0.239336208 0.0635859072</leafValues></_>
-        <_>
-          <internalNodes>0 -1 461 -0.00477540866</internalNodes>
-          <leafValues>0.104389735 -0.116023384</leafValues></_>
-        <_>
-          <internalNodes>0 -1 462 -0.0111764744</internalNodes>
-          <leafValues>-0.25178951 0.0513460301</leafValues></_>
-        <_>
-          <internalNodes>0 -1 463 -0.19409202</internalNodes>
-          <leafValues>0.258629799 -0.0534591861</leafValues></_>
-        <_>
-          <internalNodes>0 -1 464 -0.165004641</internalNodes>
-          <leafValues>-0.633525014 0.0220676586</leafValues></_>
-        <_>
-          <internalNodes>0 -1 465 -0.156161577</internalNodes>
-          <leafValues>-0.442378342 0.0241655819</leafValues></_>
-        <_>
-          <internalNodes>0 -1 466 0.134126261</internalNodes>
-          <leafValues>-0.0227883924 0.597813129</leafValues></_>
-        <_>
-          <internalNodes>0 -1 467 -0.000938551093</internalNodes>
-          <leafValues>-0.223863736 0.0514951982</leafValues></_>
-        <_>
-          <internalNodes>0 -1 468 0.00966010056</internalNodes>
-          <leafValues>0.0391367115 -0.342247933</leafValues></_>
-        <_>
-          <internalNodes>0 -1 469 -0.018964991</internalNodes>
-          <leafValues>-0.433007121 0.0253021121</leafValues></_>
-        <_>
-          <internalNodes>0 -1 470 0.00313334819</internalNodes>
-          <leafValues>0.0209384784 -0.490692526</leafValues></_>
-        <_>
-          <internalNodes>0 -1 471 -0.00172784959</internalNodes>
-          <leafValues>0.217723057 -0.0713868365</leafValues></_>
-        <_>
-          <internalNodes>0 -1 472 -0.0075413892</internalNodes>
-          <leafValues>0.166267276 -0.0763046667</leafValues></_>
-        <_>
-          <internalNodes>0 -1 473 -0.000545352756</internalNodes>
-          <leafValues>0.0780903473 -0.154581666</leafValues></_>
-        <_>
-          <internalNodes>0 -1 474 -0.133952677</internalNodes>
-          <leafValues>-0.416157305 0.0312769637</leafValues></_>
-        <_>
-          <internalNodes>0 -1 475 0.00358608551</internalNodes>
-          <leafValues>-0.109787926 0.118035294</leafValues></_>
-        <_>
-          <internalNodes>0 -1 476 -0.248565286</internalNodes>
-          <leafValues>-0.293694794 0.0460838154</leafValues></_>
-        <_>
-          <internalNodes>0 -1 477 -0.00220426358</internalNodes>
-          <leafValues>-0.502230406 0.0257559121</leafValues></_>
-        <_>
-          <internalNodes>0 -1 478 0.576821208</internalNodes>
-          <leafValues>0.0181292929 -0.600062132</leafValues></_>
-        <_>
-          <internalNodes>0 -1 479 -0.0202023219</internalNodes>
-          <leafValues>-0.843605816 0.0114126382</leafValues></_>
-        <_>
-          <internalNodes>0 -1 480 0.00323788403</internalNodes>
-          <leafValues>-0.0848757699 0.130851835</leafValues></_>
-        <_>
-          <internalNodes>0 -1 481 -0.0142894778</internalNodes>
-          <leafValues>0.199675202 -0.081167832</leafValues></_>
-        <_>
-          <internalNodes>0 -1 482 0.00407633651</internalNodes>
-          <leafValues>0.0337702632 -0.339110821</leafValues></_>
-        <_>
-          <internalNodes>0 -1 483 -0.00305144512</internalNodes>
-          <leafValues>0.137889192 -0.0786378533</leafValues></_>
-        <_>
-          <internalNodes>0 -1 484 0.00388709363</internalNodes>
-          <leafValues>0.023759529 -0.440833002</leafValues></_>
-        <_>
-          <internalNodes>0 -1 485 0.00195809966</internalNodes>
-          <leafValues>-0.06858062 0.160101682</leafValues></_>
-        <_>
-          <internalNodes>0 -1 486 0.00881785434</internalNodes>
-          <leafValues>-0.107921198 0.119599275</leafValues></_>
-        <_>
-          <internalNodes>0 -1 487 -0.0147320973</internalNodes>
-          <leafValues>-0.152269125 0.0699848607</leafValues></_>
-        <_>
-          <internalNodes>0 -1 488 0.00772127789</internalNodes>
-          <leafValues>-0.060799025 0.2046372</leafValues></_>
-        <_>
-          <internalNodes>0 -1 489 0.0694342628</internalNodes>
-          <leafValues>0.0278377142 -0.415918738</leafValues></_>
-        <_>
-          <internalNodes>0 -1 490 0.0646002665</internalNodes>
-          <leafValues>0.0137251429 -0.641502619</leafValues></_>
-        <_>
-          <internalNodes>0 -1 491 -0.275395513</internalNodes>
-          <leafValues>0.708944857 -0.0156653617</leafValues></_>
-        <_>
-          <internalNodes>0 -1 492 -0.0212406777</internalNodes>
-          <leafValues>-0.537407219 0.0227665566</leafValues></_>
-        <_>
-          <internalNodes>0 -1 493 -0.00229115505</internalNodes>
-          <leafValues>-0.530289292 0.0164082348</leafValues></_>
-        <_>
-          <internalNodes>0 -1 494 0.145543694</internalNodes>
-          <leafValues>0.0237334669 -0.394018322</leafValues></_>
-        <_>
-          <internalNodes>0 -1 495 -0.602099717</internalNodes>
-          <leafValues>0.268448442 -0.0386879109</leafValues></_>
-        <_>
-          <internalNodes>0 -1 496 0.0154107921</internalNodes>
-          <leafValues>-0.0632505119 0.184383973</leafValues></_>
+          <internalNodes>0 -1 9 0.153923869</internalNodes>
+          <leafValues>1 -1</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 10 -->
     <_>
-      <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.70594847</stageThreshold>
+      <maxWeakCount>1</maxWeakCount>
+      <stageThreshold>0</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 497 -1.08658314</internalNodes>
-          <leafValues>0.419596285 -0.481645405</leafValues></_>
-        <_>
-          <internalNodes>0 -1 498 0.00162393239</internalNodes>
-          <leafValues>-0.419735432 0.202439249</leafValues></_>
-        <_>
-          <internalNodes>0 -1 499 -0.201829329</internalNodes>
-          <leafValues>0.322300285 -0.220483676</leafValues></_>
-        <_>
-          <internalNodes>0 -1 500 -0.00326625863</internalNodes>
-          <leafValues>0.211030409 -0.273443073</leafValues></_>
-        <_>
-          <internalNodes>0 -1 501 0.12131159</internalNodes>
-          <leafValues>0.0813616142 -0.351769656</leafValues></_>
-        <_>
-          <internalNodes>0 -1 502 -0.060261704</internalNodes>
-          <leafValues>0.161458701 -0.170787781</leafValues></_>
-        <_>
-          <internalNodes>0 -1 503 0.0131733296</internalNodes>
-          <leafValues>0.0844522044 -0.353982121</leafValues></_>
-        <_>
-          <internalNodes>0 -1 504 -0.0129727852</internalNodes>
-          <leafValues>0.247468844 -0.0961114094</leafValues></_>
-        <_>
-          <internalNodes>0 -1 505 0.00210955972</internalNodes>
-          <leafValues>-0.124185108 0.207683086</leafValues></_>
-        <_>
-          <internalNodes>0 -1 506 -0.176606283</internalNodes>
-          <leafValues>-0.478329837 0.0478419326</leafValues></_>
-        <_>
-          <internalNodes>0 -1 507 0.00179316837</internalNodes>
-          <leafValues>-0.125069186 0.162130207</leafValues></_>
-        <_>
-          <internalNodes>0 -1 508 0.00105318415</internalNodes>
-          <leafValues>-0.0908658281 0.20692426</leafValues></_>
-        <_>
-          <internalNodes>0 -1 509 -0.0774805993</internalNodes>
-          <leafValues>-0.363437235 0.0508432053</leafValues></_>
-        <_>
-          <internalNodes>0 -1 510 0.0458391011</internalNodes>
-          <leafValues>0.0382195003 -0.492849886</leafValues></_>
-        <_>
-          <internalNodes>0 -1 511 0.00158146222</internalNodes>
-          <leafValues>-0.0879498869 0.215845451</leafValues></_>
-        <_>
-          <internalNodes>0 -1 512 -0.0140433181</internalNodes>
-          <leafValues>0.154049665 -0.126924559</leafValues></_>
-        <_>
-          <internalNodes>0 -1 513 -0.0133930873</internalNodes>
-          <leafValues>0.279770404 -0.0786005929</leafValues></_>
-        <_>
-          <internalNodes>0 -1 514 -0.0813756436</internalNodes>
-          <leafValues>-0.719171762 0.0269947909</leafValues></_>
-        <_>
-          <internalNodes>0 -1 515 -0.012079183</internalNodes>
-          <leafValues>-0.517280519 0.0309319701</leafValues></_>
-        <_>
-          <internalNodes>0 -1 516 0.00542567065</internalNodes>
-          <leafValues>-0.0684427992 0.246883586</leafValues></_>
-        <_>
-          <internalNodes>0 -1 517 -0.00418288168</internalNodes>
-          <leafValues>0.198471233 -0.0898251534</leafValues></_>
-        <_>
-          <internalNodes>0 -1 518 0.0545606688</internalNodes>
-          <leafValues>0.0567143559 -0.324364901</leafValues></_>
-        <_>
-          <internalNodes>0 -1 519 -0.00290307822</internalNodes>
-          <leafValues>0.144308522 -0.120884657</leafValues></_>
-        <_>
-          <internalNodes>0 -1 520 -0.13057968</internalNodes>
-          <leafValues>-0.662087381 0.0246032439</leafValues></_>
-        <_>
-          <internalNodes>0 -1 521 0.120751053</internalNodes>
-          <leafValues>0.0931721628 -0.208716691</leafValues></_>
-        <_>
-          <internalNodes>0 -1 522 -0.0611045584</internalNodes>
-          <leafValues>-0.266253114 0.0711555481</leafValues></_>
-        <_>
-          <internalNodes>0 -1 523 -0.211125553</internalNodes>
-          <leafValues>-0.585331142 0.0271749645</leafValues></_>
-        <_>
-          <internalNodes>0 -1 524 0.00517996866</internalNodes>
-          <leafValues>-0.141962141 0.117896862</leafValues></_>
-        <_>
-          <internalNodes>0 -1 525 -0.00185302761</internalNodes>
-          <leafValues>0.119643979 -0.12251164</leafValues></_>
-        <_>
-          <internalNodes>0 -1 526 0.00826122239</internalNodes>
-          <leafValues>-0.0655194893 0.236249357</leafValues></_>
-        <_>
-          <internalNodes>0 -1 527 0.853018403</internalNodes>
-          <leafValues>0.0294942372 -0.605350971</leafValues></_>
-        <_>
-          <internalNodes>0 -1 528 -0.244826466</internalNodes>
-          <leafValues>-0.630082369 0.0189865399</leafValues></_>
-        <_>
-          <internalNodes>0 -1 529 -0.00397130521</internalNodes>
-          <leafValues>-0.939590335 0.0123307724</leafValues></_>
-        <_>
-          <internalNodes>0 -1 530 -0.00977963675</internalNodes>
-          <leafValues>0.331234634 -0.0470143706</leafValues></_>
-        <_>
-          <internalNodes>0 -1 531 0.00578090968</internalNodes>
-          <leafValues>0.038363561 -0.373682261</leafValues></_>
-        <_>
-          <internalNodes>0 -1 532 -0.00156632299</internalNodes>
-          <leafValues>-0.126359165 0.0996904671</leafValues></_>
-        <_>
-          <internalNodes>0 -1 533 0.00805704854</internalNodes>
-          <leafValues>0.0353736803 -0.378920287</leafValues></_>
-        <_>
-          <internalNodes>0 -1 534 -0.00833311304</internalNodes>
-          <leafValues>0.107103601 -0.132018372</leafValues></_>
-        <_>
-          <internalNodes>0 -1 535 0.00839254074</internalNodes>
-          <leafValues>-0.086410448 0.169530794</leafValues></_>
-        <_>
-          <internalNodes>0 -1 536 0.00177438941</internalNodes>
-          <leafValues>-0.0923766643 0.176621526</leafValues></_>
-        <_>
-          <internalNodes>0 -1 537 -0.0635911077</internalNodes>
-          <leafValues>-0.517346263 0.0251015909</leafValues></_>
-        <_>
-          <internalNodes>0 -1 538 0.0512972958</internalNodes>
-          <leafValues>0.0347044542 -0.357756376</leafValues></_>
-        <_>
-          <internalNodes>0 -1 539 -0.000645140186</internalNodes>
-          <leafValues>0.110728942 -0.112719849</leafValues></_>
-        <_>
-          <internalNodes>0 -1 540 -0.0139659774</internalNodes>
-          <leafValues>-0.277683228 0.0486114137</leafValues></_>
-        <_>
-          <internalNodes>0 -1 541 0.143104136</internalNodes>
-          <leafValues>0.0361838117 -0.368115485</leafValues></_>
-        <_>
-          <internalNodes>0 -1 542 0.0891985893</internalNodes>
-          <leafValues>-0.0190140102 0.735606015</leafValues></_>
-        <_>
-          <internalNodes>0 -1 543 -0.00356555916</internalNodes>
-          <leafValues>0.0877122283 -0.157074913</leafValues></_>
-        <_>
-          <internalNodes>0 -1 544 0.020483138</internalNodes>
-          <leafValues>0.0489119776 -0.26541701</leafValues></_>
-        <_>
-          <internalNodes>0 -1 545 -0.00239434768</internalNodes>
-          <leafValues>0.203894198 -0.0663633645</leafValues></_>
-        <_>
-          <internalNodes>0 -1 546 -0.000838169246</internalNodes>
-          <leafValues>0.136509225 -0.0929862186</leafValues></_>
-        <_>
-          <internalNodes>0 -1 547 -0.00446859561</internalNodes>
-          <leafValues>0.103456259 -0.129057586</leafValues></_>
-        <_>
-          <internalNodes>0 -1 548 -0.0479851291</internalNodes>
-          <leafValues>-0.514759541 0.0245246328</leafValues></_>
-        <_>
-          <internalNodes>0 -1 549 0.0264391713</internalNodes>
-          <leafValues>0.0426966362 -0.280248523</leafValues></_>
-        <_>
-          <internalNodes>0 -1 550 0.00275256252</internalNodes>
-          <leafValues>-0.0894998014 0.153982043</leafValues></_>
-        <_>
-          <internalNodes>0 -1 551 0.00561238127</internalNodes>
-          <leafValues>-0.103780106 0.125038669</leafValues></_>
-        <_>
-          <internalNodes>0 -1 552 -0.0560860634</internalNodes>
-          <leafValues>0.381669462 -0.039239753</leafValues></_>
-        <_>
-          <internalNodes>0 -1 553 0.037465658</internalNodes>
-          <leafValues>0.0309687909 -0.414868444</leafValues></_>
-        <_>
-          <internalNodes>0 -1 554 0.0122371893</internalNodes>
-          <leafValues>0.0245784167 -0.447522044</leafValues></_>
-        <_>
-          <internalNodes>0 -1 555 -0.0367073342</internalNodes>
-          <leafValues>-0.225613415 0.0531721041</leafValues></_>
-        <_>
-          <internalNodes>0 -1 556 0.114888005</internalNodes>
-          <leafValues>0.0237016305 -0.519932151</leafValues></_>
-        <_>
-          <internalNodes>0 -1 557 -0.0210931152</internalNodes>
-          <leafValues>-0.224317133 0.0652748346</leafValues></_>
-        <_>
-          <internalNodes>0 -1 558 -0.00210675295</internalNodes>
-          <leafValues>0.193737477 -0.0736483857</leafValues></_>
-        <_>
-          <internalNodes>0 -1 559 0.0498534963</internalNodes>
-          <leafValues>0.0256320164 -0.474638999</leafValues></_>
-        <_>
-          <internalNodes>0 -1 560 0.00559069915</internalNodes>
-          <leafValues>-0.0885286853 0.131930575</leafValues></_>
-        <_>
-          <internalNodes>0 -1 561 -0.0179244801</internalNodes>
-          <leafValues>-0.523289204 0.0220024362</leafValues></_>
-        <_>
-          <internalNodes>0 -1 562 -0.00569647131</internalNodes>
-          <leafValues>-0.467627317 0.021416964</leafValues></_>
-        <_>
-          <internalNodes>0 -1 563 -0.141168326</internalNodes>
-          <leafValues>-0.530205309 0.0189571567</leafValues></_>
-        <_>
-          <internalNodes>0 -1 564 -0.00982496701</internalNodes>
-          <leafValues>-0.801760197 0.0105958097</leafValues></_>
-        <_>
-          <internalNodes>0 -1 565 0.000662388222</internalNodes>
-          <leafValues>-0.0873009488 0.114339806</leafValues></_>
-        <_>
-          <internalNodes>0 -1 566 0.0634689927</internalNodes>
-          <leafValues>0.0714941621 -0.154913992</leafValues></_>
-        <_>
-          <internalNodes>0 -1 567 0.00180440885</internalNodes>
-          <leafValues>0.0244929213 -0.451696157</leafValues></_>
-        <_>
-          <internalNodes>0 -1 568 0.0868310034</internalNodes>
-          <leafValues>0.0247187056 -0.395905197</leafValues></_>
-        <_>
-          <internalNodes>0 -1 569 -0.121580958</internalNodes>
-          <leafValues>-0.262260914 0.0357782803</leafValues></_>
-        <_>
-          <internalNodes>0 -1 570 0.00775918039</internalNodes>
-          <leafValues>0.0255887043 -0.374888539</leafValues></_>
-        <_>
-          <internalNodes>0 -1 571 -0.0376317501</internalNodes>
-          <leafValues>-0.531772435 0.0172312036</leafValues></_>
-        <_>
-          <internalNodes>0 -1 572 0.003894225</internalNodes>
-          <leafValues>0.0238495283 -0.370660424</leafValues></_>
-        <_>
-          <internalNodes>0 -1 573 0.0783357471</internalNodes>
-          <leafValues>0.0362631083 -0.262802422</leafValues></_>
-        <_>
-          <internalNodes>0 -1 574 -0.003590493</internalNodes>
-          <leafValues>0.149787709 -0.0763760731</leafValues></_>
-        <_>
-          <internalNodes>0 -1 575 -0.0435281545</internalNodes>
-          <leafValues>-0.2265632 0.0526690707</leafValues></_>
-        <_>
-          <internalNodes>0 -1 576 0.017130848</internalNodes>
-          <leafValues>-0.0840608403 0.149028495</leafValues></_>
+          <internalNodes>0 -1 10 -0.169780284</internalNodes>
+          <leafValues>-1 1</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 11 -->
     <_>
-      <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.53622019</stageThreshold>
+      <maxWeakCount>1</maxWeakCount>
+      <stageThreshold>0</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 577 -0.470662534</internalNodes>
-          <leafValues>0.378885627 -0.498841703</leafValues></_>
-        <_>
-          <internalNodes>0 -1 578 0.0201655142</internalNodes>
-          <leafValues>-0.381387234 0.216737852</leafValues></_>
-        <_>
-          <internalNodes>0 -1 579 0.00160799595</internalNodes>
-          <leafValues>-0.333148897 0.190827474</leafValues></_>
-        <_>
-          <internalNodes>0 -1 580 -0.0117116719</internalNodes>
-          <leafValues>0.2259105 -0.198496044</leafValues></_>
-        <_>
-          <internalNodes>0 -1 581 -0.0642565042</internalNodes>
-          <leafValues>0.281527758 -0.145579562</leafValues></_>
-        <_>
-          <internalNodes>0 -1 582 -0.0018676396</internalNodes>
-          <leafValues>0.126903132 -0.229559138</leafValues></_>
-        <_>
-          <internalNodes>0 -1 583 0.00263428758</internalNodes>
-          <leafValues>-0.0824465007 0.287812024</leafValues></_>
-        <_>
-          <internalNodes>0 -1 584 -0.00661216862</internalNodes>
-          <leafValues>0.151990831 -0.154660776</leafValues></_>
-        <_>
-          <internalNodes>0 -1 585 -0.00117776636</internalNodes>
-          <leafValues>-0.236385763 0.0706365928</leafValues></_>
-        <_>
-          <internalNodes>0 -1 586 0.0240773633</internalNodes>
-          <leafValues>-0.0727330819 0.264787197</leafValues></_>
-        <_>
-          <internalNodes>0 -1 587 0.0266637504</internalNodes>
-          <leafValues>-0.0562230684 0.320372283</leafValues></_>
-        <_>
-          <internalNodes>0 -1 588 -0.00401185965</internalNodes>
-          <leafValues>0.1115724 -0.147954464</leafValues></_>
-        <_>
-          <internalNodes>0 -1 589 -0.014125105</internalNodes>
-          <leafValues>-0.446832925 0.0549483337</leafValues></_>
-        <_>
-          <internalNodes>0 -1 590 -0.0314679891</internalNodes>
-          <leafValues>0.180907309 -0.104694076</leafValues></_>
-        <_>
-          <internalNodes>0 -1 591 0.00516465167</internalNodes>
-          <leafValues>-0.106051579 0.160474077</leafValues></_>
-        <_>
-          <internalNodes>0 -1 592 0.0456278212</internalNodes>
-          <leafValues>-0.0332899652 0.504028678</leafValues></_>
-        <_>
-          <internalNodes>0 -1 593 0.0676567107</internalNodes>
-          <leafValues>0.0666518062 -0.247057095</leafValues></_>
-        <_>
-          <internalNodes>0 -1 594 0.0818559974</internalNodes>
-          <leafValues>0.0632079616 -0.276176989</leafValues></_>
-        <_>
-          <internalNodes>0 -1 595 -0.0231044516</internalNodes>
-          <leafValues>-0.813267887 0.0197186787</leafValues></_>
-        <_>
-          <internalNodes>0 -1 596 -0.0125295017</internalNodes>
-          <leafValues>-0.531779408 0.0227093194</leafValues></_>
-        <_>
-          <internalNodes>0 -1 597 0.00320500368</internalNodes>
-          <leafValues>-0.144560501 0.113501981</leafValues></_>
-        <_>
-          <internalNodes>0 -1 598 -0.010049846</internalNodes>
-          <leafValues>-0.311021656 0.0506737493</leafValues></_>
-        <_>
-          <internalNodes>0 -1 599 0.00601964816</internalNodes>
-          <leafValues>-0.0796157941 0.206463873</leafValues></_>
-        <_>
-          <internalNodes>0 -1 600 -0.480668098</internalNodes>
-          <leafValues>-0.52844739 0.0278999116</leafValues></_>
-        <_>
-          <internalNodes>0 -1 601 0.166887015</internalNodes>
-          <leafValues>0.0502822995 -0.306484103</leafValues></_>
-        <_>
-          <internalNodes>0 -1 602 0.00367517909</internalNodes>
-          <leafValues>-0.0708125159 0.204957709</leafValues></_>
-        <_>
-          <internalNodes>0 -1 603 0.0095899161</internalNodes>
-          <leafValues>0.0599542297 -0.23804149</leafValues></_>
-        <_>
-          <internalNodes>0 -1 604 0.00222586491</internalNodes>
-          <leafValues>0.0446451195 -0.307408094</leafValues></_>
-        <_>
-          <internalNodes>0 -1 605 -0.000786256802</internalNodes>
-          <leafValues>0.150792807 -0.093971841</leafValues></_>
-        <_>
-          <internalNodes>0 -1 606 0.332567304</internalNodes>
-          <leafValues>0.0202570371 -0.751428604</leafValues></_>
-        <_>
-          <internalNodes>0 -1 607 0.00479405094</internalNodes>
-          <leafValues>-0.0631248876 0.238607734</leafValues></_>
-        <_>
-          <internalNodes>0 -1 608 -0.0303247776</internalNodes>
-          <leafValues>-0.702748716 0.0202907939</leafValues></_>
-        <_>
-          <internalNodes>0 -1 609 0.108638078</internalNodes>
-          <leafValues>0.0477193221 -0.241920799</leafValues></_>
-        <_>
-          <internalNodes>0 -1 610 0.00348869804</internalNodes>
-          <leafValues>-0.125877216 0.125233039</leafValues></_>
-        <_>
-          <internalNodes>0 -1 611 0.0336892009</internalNodes>
-          <leafValues>0.030697329 -0.413538873</leafValues></_>
-        <_>
-          <internalNodes>0 -1 612 -0.0100161973</internalNodes>
-          <leafValues>-0.395607382 0.0313301794</leafValues></_>
-        <_>
-          <internalNodes>0 -1 613 -0.0854419619</internalNodes>
-          <leafValues>-0.61223346 0.0188645069</leafValues></_>
-        <_>
-          <internalNodes>0 -1 614 -0.104546145</internalNodes>
-          <leafValues>0.137387559 -0.0924548358</leafValues></_>
-        <_>
-          <internalNodes>0 -1 615 0.118549213</internalNodes>
-          <leafValues>-0.0196854565 0.628393829</leafValues></_>
-        <_>
-          <internalNodes>0 -1 616 0.0100751091</internalNodes>
-          <leafValues>-0.0842968076 0.148358241</leafValues></_>
-        <_>
-          <internalNodes>0 -1 617 -0.071626395</internalNodes>
-          <leafValues>-0.56659472 0.0235338248</leafValues></_>
-        <_>
-          <internalNodes>0 -1 618 0.00489572436</internalNodes>
-          <leafValues>0.031927526 -0.359789163</leafValues></_>
-        <_>
-          <internalNodes>0 -1 619 -0.0165362209</internalNodes>
-          <leafValues>-0.70002538 0.0160910431</leafValues></_>
-        <_>
-          <internalNodes>0 -1 620 -0.0130134085</internalNodes>
-          <leafValues>0.169013977 -0.0842397809</leafValues></_>
-        <_>
-          <internalNodes>0 -1 621 0.00404123124</internalNodes>
-          <leafValues>-0.0903861597 0.189034924</leafValues></_>
-        <_>
-          <internalNodes>0 -1 622 0.147705078</internalNodes>
-          <leafValues>0.0244547687 -0.546883583</leafValues></_>
-        <_>
-          <internalNodes>0 -1 623 0.011110438</internalNodes>
-          <leafValues>0.0413863026 -0.292818606</leafValues></_>
-        <_>
-          <internalNodes>0 -1 624 0.0101055801</internalNodes>
-          <leafValues>0.03572331 -0.365735233</leafValues></_>
-        <_>
-          <internalNodes>0 -1 625 -0.34259671</internalNodes>
-          <leafValues>0.234915659 -0.0490931794</leafValues></_>
-        <_>
-          <internalNodes>0 -1 626 -0.217658743</internalNodes>
-          <leafValues>-0.45364815 0.0328100994</leafValues></_>
-        <_>
-          <internalNodes>0 -1 627 0.163555279</internalNodes>
-          <leafValues>-0.0292827953 0.434536099</leafValues></_>
-        <_>
-          <internalNodes>0 -1 628 -0.00557912979</internalNodes>
-          <leafValues>0.0706984103 -0.203997418</leafValues></_>
-        <_>
-          <internalNodes>0 -1 629 0.099972479</internalNodes>
-          <leafValues>0.041108001 -0.301793307</leafValues></_>
-        <_>
-          <internalNodes>0 -1 630 -0.0214110836</internalNodes>
-          <leafValues>0.179849744 -0.0685465857</leafValues></_>
-        <_>
-          <internalNodes>0 -1 631 0.0175929442</internalNodes>
-          <leafValues>-0.0419812687 0.311497539</leafValues></_>
-        <_>
-          <internalNodes>0 -1 632 0.00107691414</internalNodes>
-          <leafValues>-0.0808193311 0.151915669</leafValues></_>
-        <_>
-          <internalNodes>0 -1 633 0.00296997046</internalNodes>
-          <leafValues>-0.0805522501 0.142549038</leafValues></_>
-        <_>
-          <internalNodes>0 -1 634 -0.0146419713</internalNodes>
-          <leafValues>0.0971535519 -0.132161498</leafValues></_>
-        <_>
-          <internalNodes>0 -1 635 -0.00264521874</internalNodes>
-          <leafValues>0.180947036 -0.0636020303</leafValues></_>
-        <_>
-          <internalNodes>0 -1 636 0.00650781766</internalNodes>
-          <leafValues>0.0469519161 -0.243265226</leafValues></_>
-        <_>
-          <internalNodes>0 -1 637 -0.0558968931</internalNodes>
-          <leafValues>-0.281872958 0.0398300849</leafValues></_>
-        <_>
-          <internalNodes>0 -1 638 0.0810838491</internalNodes>
-          <leafValues>0.0575848743 -0.200119272</leafValues></_>
-        <_>
-          <internalNodes>0 -1 639 -0.0202237107</internalNodes>
-          <leafValues>-0.439020395 0.0230659898</leafValues></_>
-        <_>
-          <internalNodes>0 -1 640 -0.00264678942</internalNodes>
-          <leafValues>0.274844974 -0.0408095978</leafValues></_>
-        <_>
-          <internalNodes>0 -1 641 -0.0646549538</internalNodes>
-          <leafValues>-0.276622444 0.0415182114</leafValues></_>
-        <_>
-          <internalNodes>0 -1 642 0.0109066665</internalNodes>
-          <leafValues>0.0600375906 -0.185390815</leafValues></_>
-        <_>
-          <internalNodes>0 -1 643 -0.00580334011</internalNodes>
-          <leafValues>0.188187644 -0.0621259362</leafValues></_>
-        <_>
-          <internalNodes>0 -1 644 -0.00230370695</internalNodes>
-          <leafValues>0.0978382453 -0.112525932</leafValues></_>
-        <_>
-          <internalNodes>0 -1 645 0.0020243125</internalNodes>
-          <leafValues>0.0296005365 -0.346843392</leafValues></_>
-        <_>
-          <internalNodes>0 -1 646 -0.0434642509</internalNodes>
-          <leafValues>-0.257153302 0.0381533466</leafValues></_>
-        <_>
-          <internalNodes>0 -1 647 0.0128006665</internalNodes>
-          <leafValues>-0.0432600789 0.244218752</leafValues></_>
-        <_>
-          <internalNodes>0 -1 648 -0.0686731935</internalNodes>
-          <leafValues>-0.565845728 0.0182086863</leafValues></_>
-        <_>
-          <internalNodes>0 -1 649 0.109558985</internalNodes>
-          <leafValues>0.00866374187 -0.920144022</leafValues></_>
-        <_>
-          <internalNodes>0 -1 650 0.158234179</internalNodes>
-          <leafValues>0.0114792101 -0.659379959</leafValues></_>
-        <_>
-          <internalNodes>0 -1 651 0.00251702452</internalNodes>
-          <leafValues>-0.0779501423 0.131033674</leafValues></_>
-        <_>
-          <internalNodes>0 -1 652 -0.00180173828</internalNodes>
-          <leafValues>0.173645437 -0.0577663668</leafValues></_>
-        <_>
-          <internalNodes>0 -1 653 -0.0177161898</internalNodes>
-          <leafValues>-0.555199087 0.0189638902</leafValues></_>
-        <_>
-          <internalNodes>0 -1 654 -0.300804645</internalNodes>
-          <leafValues>-0.254330695 0.0368964411</leafValues></_>
-        <_>
-          <internalNodes>0 -1 655 0.019377809</internalNodes>
-          <leafValues>0.0235386156 -0.435144216</leafValues></_>
-        <_>
-          <internalNodes>0 -1 656 -0.470662534</internalNodes>
-          <leafValues>-0.112465136 0.087736614</leafValues></_>
+          <internalNodes>0 -1 11 -0.295486063</internalNodes>
+          <leafValues>-1 1</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 12 -->
     <_>
-      <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.73903823</stageThreshold>
+      <maxWeakCount>10</maxWeakCount>
+      <stageThreshold>-2.15314698</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 657 -0.449495554</internalNodes>
-          <leafValues>0.377019942 -0.515495002</leafValues></_>
+          <internalNodes>0 -1 12 -0.621085107</internalNodes>
+          <leafValues>0.919739723 -0.786641955</leafValues></_>
         <_>
-          <internalNodes>0 -1 658 0.0020158398</internalNodes>
-          <leafValues>-0.432106882 0.18768318</leafValues></_>
+          <internalNodes>0 -1 13 -0.192524686</internalNodes>
+          <leafValues>0.832555056 -0.349685162</leafValues></_>
         <_>
-          <internalNodes>0 -1 659 -0.63200438</internalNodes>
-          <leafValues>0.335869342 -0.166696966</leafValues></_>
+          <internalNodes>0 -1 14 -0.0134118609</internalNodes>
+          <leafValues>0.673869133 -0.188078389</leafValues></_>
         <_>
-          <internalNodes>0 -1 660 -0.00312153483</internalNodes>
-          <leafValues>0.167992949 -0.267467886</leafValues></_>
+          <internalNodes>0 -1 15 -0.0114434073</internalNodes>
+          <leafValues>0.631142497 -0.218511626</leafValues></_>
         <_>
-          <internalNodes>0 -1 661 -0.00390347792</internalNodes>
-          <leafValues>0.190970287 -0.205085322</leafValues></_>
+          <internalNodes>0 -1 16 0.00150611938</internalNodes>
+          <leafValues>-0.305814117 0.377283394</leafValues></_>
         <_>
-          <internalNodes>0 -1 662 -0.0114318375</internalNodes>
-          <leafValues>0.235659227 -0.112876117</leafValues></_>
+          <internalNodes>0 -1 17 0.00463091023</internalNodes>
+          <leafValues>-0.329784721 0.264124602</leafValues></_>
         <_>
-          <internalNodes>0 -1 663 -0.00324389059</internalNodes>
-          <leafValues>0.138817474 -0.189590111</leafValues></_>
+          <internalNodes>0 -1 18 -0.00309001072</internalNodes>
+          <leafValues>0.400500387 -0.230036333</leafValues></_>
         <_>
-          <internalNodes>0 -1 664 -0.0025784513</internalNodes>
-          <leafValues>0.135621905 -0.187814638</leafValues></_>
+          <internalNodes>0 -1 19 -0.0074574491</internalNodes>
+          <leafValues>0.807444751 -0.103800423</leafValues></_>
         <_>
-          <internalNodes>0 -1 665 0.1124589</internalNodes>
-          <leafValues>0.0823958367 -0.29323563</leafValues></_>
+          <internalNodes>0 -1 20 -0.00739090517</internalNodes>
+          <leafValues>0.458696336 -0.139517143</leafValues></_>
         <_>
-          <internalNodes>0 -1 666 0.000720543729</internalNodes>
-          <leafValues>-0.113014199 0.195450768</leafValues></_>
-        <_>
-          <internalNodes>0 -1 667 -0.0125268903</internalNodes>
-          <leafValues>-0.665811896 0.0319664404</leafValues></_>
-        <_>
-          <internalNodes>0 -1 668 -1.00343871</internalNodes>
-          <leafValues>0.249566644 -0.0862788633</leafValues></_>
-        <_>
-          <internalNodes>0 -1 669 0.00631235167</internalNodes>
-          <leafValues>-0.0704439357 0.273057163</leafValues></_>
-        <_>
-          <internalNodes>0 -1 670 -0.00150257687</internalNodes>
-          <leafValues>0.272702813 -0.0649484918</leafValues></_>
-        <_>
-          <internalNodes>0 -1 671 0.000502504641</internalNodes>
-          <leafValues>-0.0951132327 0.190994412</leafValues></_>
-        <_>
-          <internalNodes>0 -1 672 -0.0102554113</internalNodes>
-          <leafValues>0.127781227 -0.176648363</leafValues></_>
-        <_>
-          <internalNodes>0 -1 673 0.184392363</internalNodes>
-          <leafValues>-0.0404920503 0.433764935</leafValues></_>
-        <_>
-          <internalNodes>0 -1 674 -0.0188957248</internalNodes>
-          <leafValues>0.088745065 -0.201728851</leafValues></_>
-        <_>
-          <internalNodes>0 -1 675 -0.152960807</internalNodes>
-          <leafValues>-0.436398536 0.0491135232</leafValues></_>
-        <_>
-          <internalNodes>0 -1 676 0.129150167</internalNodes>
-          <leafValues>0.0344611257 -0.479191929</leafValues></_>
-        <_>
-          <internalNodes>0 -1 677 0.0702115521</internalNodes>
-          <leafValues>0.0205525588 -0.634359479</leafValues></_>
-        <_>
-          <internalNodes>0 -1 678 -0.00157714658</internalNodes>
-          <leafValues>0.13090989 -0.11892873</leafValues></_>
-        <_>
-          <internalNodes>0 -1 679 0.00470666587</internalNodes>
-          <leafValues>-0.0967965648 0.167236328</leafValues></_>
-        <_>
-          <internalNodes>0 -1 680 0.00380065199</internalNodes>
-          <leafValues>-0.0999380052 0.169425741</leafValues></_>
-        <_>
-          <internalNodes>0 -1 681 -0.0455496982</internalNodes>
-          <leafValues>-0.459335893 0.0367500596</leafValues></_>
-        <_>
-          <internalNodes>0 -1 682 -0.0753538311</internalNodes>
-          <leafValues>0.522352159 -0.0342921093</leafValues></_>
-        <_>
-          <internalNodes>0 -1 683 -0.0767114609</internalNodes>
-          <leafValues>-0.377783865 0.038749665</leafValues></_>
-        <_>
-          <internalNodes>0 -1 684 -0.249201462</internalNodes>
-          <leafValues>-0.430501521 0.0306593291</leafValues></_>
-        <_>
-          <internalNodes>0 -1 685 -0.0142275728</internalNodes>
-          <leafValues>0.13059631 -0.118714646</leafValues></_>
-        <_>
-          <internalNodes>0 -1 686 -0.00578622194</internalNodes>
-          <leafValues>0.229091823 -0.0525701605</leafValues></_>
-        <_>
-          <internalNodes>0 -1 687 -0.00354878674</internalNodes>
-          <leafValues>0.16897352 -0.0790475383</leafValues></_>
-        <_>
-          <internalNodes>0 -1 688 -0.0186010115</internalNodes>
-          <leafValues>-0.262700409 0.0499206521</leafValues></_>
-        <_>
-          <internalNodes>0 -1 689 -0.163322374</internalNodes>
-          <leafValues>-0.480532289 0.0265248232</leafValues></_>
-        <_>
-          <internalNodes>0 -1 690 -0.0285752341</internalNodes>
-          <leafValues>-0.617844701 0.0176371504</leafValues></_>
-        <_>
-          <internalNodes>0 -1 691 -0.0397906937</internalNodes>
-          <leafValues>0.183679149 -0.0689057559</leafValues></_>
-        <_>
-          <internalNodes>0 -1 692 0.0669769794</internalNodes>
-          <leafValues>0.0391978845 -0.323228449</leafValues></_>
-        <_>
-          <internalNodes>0 -1 693 0.0421494804</internalNodes>
-          <leafValues>-0.0374472365 0.344760239</leafValues></_>
-        <_>
-          <internalNodes>0 -1 694 -0.0164846554</internalNodes>
-          <leafValues>-0.43131125 0.0293528456</leafValues></_>
-        <_>
-          <internalNodes>0 -1 695 -0.0149959112</internalNodes>
-          <leafValues>-0.420354843 0.0256748386</leafValues></_>
-        <_>
-          <internalNodes>0 -1 696 0.0241451506</internalNodes>
-          <leafValues>0.0430886261 -0.274671286</leafValues></_>
-        <_>
-          <internalNodes>0 -1 697 -0.000770054408</internalNodes>
-          <leafValues>-0.190737307 0.0604916438</leafValues></_>
-        <_>
-          <internalNodes>0 -1 698 0.00169929559</internalNodes>
-          <leafValues>-0.070272997 0.181825519</leafValues></_>
-        <_>
-          <internalNodes>0 -1 699 -0.0131315961</internalNodes>
-          <leafValues>0.211132661 -0.0660853386</leafValues></_>
-        <_>
-          <internalNodes>0 -1 700 0.0240049995</internalNodes>
-          <leafValues>0.0588732213 -0.193294093</leafValues></_>
-        <_>
-          <internalNodes>0 -1 701 -0.177523553</internalNodes>
-          <leafValues>-0.272920519 0.0411067978</leafValues></_>
-        <_>
-          <internalNodes>0 -1 702 -0.0167374462</internalNodes>
-          <leafValues>0.0844877958 -0.14348644</leafValues></_>
-        <_>
-          <internalNodes>0 -1 703 -0.0102574667</internalNodes>
-          <leafValues>0.16045931 -0.0738627687</leafValues></_>
-        <_>
-          <internalNodes>0 -1 704 0.0116399266</internalNodes>
-          <leafValues>0.0245662183 -0.463884801</leafValues></_>
-        <_>
-          <internalNodes>0 -1 705 0.000743298093</internalNodes>
-          <leafValues>-0.0731701106 0.154884756</leafValues></_>
-        <_>
-          <internalNodes>0 -1 706 0.0412175283</internalNodes>
-          <leafValues>0.0151182059 -0.846267402</leafValues></_>
-        <_>
-          <internalNodes>0 -1 707 -0.0216212347</internalNodes>
-          <leafValues>-0.269503981 0.037294928</leafValues></_>
-        <_>
-          <internalNodes>0 -1 708 -0.00751597201</internalNodes>
-          <leafValues>-0.231948391 0.0469247513</leafValues></_>
-        <_>
-          <internalNodes>0 -1 709 -0.0198056735</internalNodes>
-          <leafValues>-0.763937473 0.0135341752</leafValues></_>
-        <_>
-          <internalNodes>0 -1 710 0.000818603206</internalNodes>
-          <leafValues>-0.0750521123 0.141980171</leafValues></_>
-        <_>
-          <internalNodes>0 -1 711 -0.176595926</internalNodes>
-          <leafValues>-0.749366581 0.0139876148</leafValues></_>
-        <_>
-          <internalNodes>0 -1 712 -0.0671282038</internalNodes>
-          <leafValues>0.212033063 -0.0579911657</leafValues></_>
-        <_>
-          <internalNodes>0 -1 713 0.00150082295</internalNodes>
-          <leafValues>-0.0664139092 0.162951186</leafValues></_>
-        <_>
-          <internalNodes>0 -1 714 -0.0132216075</internalNodes>
-          <leafValues>0.212155625 -0.0525350794</leafValues></_>
-        <_>
-          <internalNodes>0 -1 715 0.14867115</internalNodes>
-          <leafValues>0.035610918 -0.29222247</leafValues></_>
-        <_>
-          <internalNodes>0 -1 716 -0.0504266247</internalNodes>
-          <leafValues>-0.0690734163 0.166093931</leafValues></_>
-        <_>
-          <internalNodes>0 -1 717 0.00495355716</internalNodes>
-          <leafValues>-0.131422713 0.0941958055</leafValues></_>
-        <_>
-          <internalNodes>0 -1 718 0.00206900341</internalNodes>
-          <leafValues>-0.103637755 0.0925586671</leafValues></_>
-        <_>
-          <internalNodes>0 -1 719 0.00646913331</internalNodes>
-          <leafValues>-0.0357762426 0.292655945</leafValues></_>
-        <_>
-          <internalNodes>0 -1 720 -0.00379571621</internalNodes>
-          <leafValues>-0.432985961 0.0237305779</leafValues></_>
-        <_>
-          <internalNodes>0 -1 721 -0.0025158138</internalNodes>
-          <leafValues>0.0814955309 -0.121166594</leafValues></_>
-        <_>
-          <internalNodes>0 -1 722 -0.000527548953</internalNodes>
-          <leafValues>0.134628639 -0.0727354065</leafValues></_>
-        <_>
-          <internalNodes>0 -1 723 -0.00843921956</internalNodes>
-          <leafValues>-0.694173038 0.0140140383</leafValues></_>
-        <_>
-          <internalNodes>0 -1 724 -0.00577057758</internalNodes>
-          <leafValues>-0.52347362 0.0158924907</leafValues></_>
-        <_>
-          <internalNodes>0 -1 725 0.00118176523</internalNodes>
-          <leafValues>-0.0530269518 0.180358514</leafValues></_>
-        <_>
-          <internalNodes>0 -1 726 -0.0533799194</internalNodes>
-          <leafValues>-0.505202293 0.0206033289</leafValues></_>
-        <_>
-          <internalNodes>0 -1 727 -0.0426857658</internalNodes>
-          <leafValues>-0.674321055 0.0121430513</leafValues></_>
-        <_>
-          <internalNodes>0 -1 728 0.012082763</internalNodes>
-          <leafValues>0.0161583517 -0.502676904</leafValues></_>
-        <_>
-          <internalNodes>0 -1 729 0.138331622</internalNodes>
-          <leafValues>0.0281634424 -0.326536685</leafValues></_>
-        <_>
-          <internalNodes>0 -1 730 -0.0499461964</internalNodes>
-          <leafValues>0.220422566 -0.0512347072</leafValues></_>
-        <_>
-          <internalNodes>0 -1 731 0.00836504437</internalNodes>
-          <leafValues>0.0300903749 -0.327073812</leafValues></_>
-        <_>
-          <internalNodes>0 -1 732 0.000466792379</internalNodes>
-          <leafValues>-0.101853691 0.0967094153</leafValues></_>
-        <_>
-          <internalNodes>0 -1 733 -0.0386070013</internalNodes>
-          <leafValues>-0.644603848 0.0147156687</leafValues></_>
-        <_>
-          <internalNodes>0 -1 734 -0.0256993398</internalNodes>
-          <leafValues>0.0949923545 -0.0971213505</leafValues></_>
-        <_>
-          <internalNodes>0 -1 735 0.00248723989</internalNodes>
-          <leafValues>-0.101410329 0.0974552333</leafValues></_>
-        <_>
-          <internalNodes>0 -1 736 0.00651903497</internalNodes>
-          <leafValues>-0.0604268759 0.204607502</leafValues></_>
+          <internalNodes>0 -1 21 0.00583736133</internalNodes>
+          <leafValues>-0.131813481 0.509741902</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 13 -->
     <_>
-      <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.72896028</stageThreshold>
+      <maxWeakCount>16</maxWeakCount>
+      <stageThreshold>-1.88982987</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 737 -0.132184833</internalNodes>
-          <leafValues>0.314846188 -0.564990163</leafValues></_>
+          <internalNodes>0 -1 22 -0.150429994</internalNodes>
+          <leafValues>0.91667521 -0.728926957</leafValues></_>
         <_>
-          <internalNodes>0 -1 738 -0.545052111</internalNodes>
-          <leafValues>0.251379997 -0.322500169</leafValues></_>
+          <internalNodes>0 -1 23 -0.213131055</internalNodes>
+          <leafValues>0.842092037 -0.376948237</leafValues></_>
         <_>
-          <internalNodes>0 -1 739 -0.00349073741</internalNodes>
-          <leafValues>0.174959883 -0.271216154</leafValues></_>
+          <internalNodes>0 -1 24 0.00377622247</internalNodes>
+          <leafValues>-0.319118023 0.444672585</leafValues></_>
         <_>
-          <internalNodes>0 -1 740 0.0149318017</internalNodes>
-          <leafValues>0.092751123 -0.404594928</leafValues></_>
+          <internalNodes>0 -1 25 0.160750613</internalNodes>
+          <leafValues>-0.438492298 0.334814429</leafValues></_>
         <_>
-          <internalNodes>0 -1 741 -0.792247176</internalNodes>
-          <leafValues>0.272449195 -0.120841801</leafValues></_>
+          <internalNodes>0 -1 26 -0.0054412731</internalNodes>
+          <leafValues>0.615688205 -0.185657501</leafValues></_>
         <_>
-          <internalNodes>0 -1 742 -0.00591602735</internalNodes>
-          <leafValues>0.345807374 -0.0803207532</leafValues></_>
+          <internalNodes>0 -1 27 0.00111158029</internalNodes>
+          <leafValues>-0.233566791 0.342089444</leafValues></_>
         <_>
-          <internalNodes>0 -1 743 -0.0192915462</internalNodes>
-          <leafValues>0.187586606 -0.125491127</leafValues></_>
+          <internalNodes>0 -1 28 0.00434660818</internalNodes>
+          <leafValues>-0.114594981 0.630619407</leafValues></_>
         <_>
-          <internalNodes>0 -1 744 -0.0801618844</internalNodes>
-          <leafValues>0.407289863 -0.0632895678</leafValues></_>
+          <internalNodes>0 -1 29 -0.0266804211</internalNodes>
+          <leafValues>0.462751538 -0.135254696</leafValues></_>
         <_>
-          <internalNodes>0 -1 745 0.00923514366</internalNodes>
-          <leafValues>0.107451022 -0.25254795</leafValues></_>
+          <internalNodes>0 -1 30 0.00459300727</internalNodes>
+          <leafValues>-0.137008339 0.414752245</leafValues></_>
         <_>
-          <internalNodes>0 -1 746 0.00544378394</internalNodes>
-          <leafValues>0.144848034 -0.134050921</leafValues></_>
+          <internalNodes>0 -1 31 -0.00203320268</internalNodes>
+          <leafValues>0.262616277 -0.217040852</leafValues></_>
         <_>
-          <internalNodes>0 -1 747 -0.112542152</internalNodes>
-          <leafValues>0.183535561 -0.111218497</leafValues></_>
+          <internalNodes>0 -1 32 -0.0750371292</internalNodes>
+          <leafValues>0.610716879 -0.0820728838</leafValues></_>
         <_>
-          <internalNodes>0 -1 748 0.0659453273</internalNodes>
-          <leafValues>0.0784106255 -0.309992194</leafValues></_>
+          <internalNodes>0 -1 33 -0.0336674415</internalNodes>
+          <leafValues>0.373414546 -0.11885912</leafValues></_>
         <_>
-          <internalNodes>0 -1 749 -0.00118444022</internalNodes>
-          <leafValues>0.162453011 -0.118271202</leafValues></_>
+          <internalNodes>0 -1 34 0.00139890448</internalNodes>
+          <leafValues>-0.148893133 0.308059365</leafValues></_>
         <_>
-          <internalNodes>0 -1 750 0.0973279625</internalNodes>
-          <leafValues>-0.0294025727 0.569726348</leafValues></_>
+          <internalNodes>0 -1 35 -0.00116387394</internalNodes>
+          <leafValues>0.493579 -0.138438925</leafValues></_>
         <_>
-          <internalNodes>0 -1 751 0.00105310697</internalNodes>
-          <leafValues>-0.237362429 0.0854409859</leafValues></_>
+          <internalNodes>0 -1 36 0.0241806358</internalNodes>
+          <leafValues>0.104708135 -0.500410736</leafValues></_>
         <_>
-          <internalNodes>0 -1 752 -0.00132703804</internalNodes>
-          <leafValues>0.0885549188 -0.179329917</leafValues></_>
-        <_>
-          <internalNodes>0 -1 753 0.0277063958</internalNodes>
-          <leafValues>0.108697891 -0.183124974</leafValues></_>
-        <_>
-          <internalNodes>0 -1 754 0.00151018403</internalNodes>
-          <leafValues>-0.0752232 0.205352962</leafValues></_>
-        <_>
-          <internalNodes>0 -1 755 -0.0519037768</internalNodes>
-          <leafValues>-0.224946186 0.0732995346</leafValues></_>
-        <_>
-          <internalNodes>0 -1 756 0.0569786355</internalNodes>
-          <leafValues>0.0623294413 -0.236511037</leafValues></_>
-        <_>
-          <internalNodes>0 -1 757 0.00225193379</internalNodes>
-          <leafValues>0.0259502828 -0.556690514</leafValues></_>
-        <_>
-          <internalNodes>0 -1 758 0.00201330194</internalNodes>
-          <leafValues>-0.101730794 0.140190333</leafValues></_>
-        <_>
-          <internalNodes>0 -1 759 0.11343091</internalNodes>
-          <leafValues>0.0375571065 -0.414880514</leafValues></_>
-        <_>
-          <internalNodes>0 -1 760 -0.0911830068</internalNodes>
-          <leafValues>0.226212382 -0.080575943</leafValues></_>
-        <_>
-          <internalNodes>0 -1 761 -0.00539418496</internalNodes>
-          <leafValues>0.0996090844 -0.17735</leafValues></_>
-        <_>
-          <internalNodes>0 -1 762 0.00106134289</internalNodes>
-          <leafValues>-0.0908369869 0.158514246</leafValues></_>
-        <_>
-          <internalNodes>0 -1 763 -0.135650665</internalNodes>
-          <leafValues>-0.397533506 0.0417755879</leafValues></_>
-        <_>
-          <internalNodes>0 -1 764 0.0126154525</internalNodes>
-          <leafValues>0.0346457846 -0.375252336</leafValues></_>
-        <_>
-          <internalNodes>0 -1 765 -0.0549006611</internalNodes>
-          <leafValues>-0.350040346 0.0395152792</leafValues></_>
-        <_>
-          <internalNodes>0 -1 766 0.0322761312</internalNodes>
-          <leafValues>0.0187167879 -0.604094565</leafValues></_>
-        <_>
-          <internalNodes>0 -1 767 -0.0162422284</internalNodes>
-          <leafValues>-0.292007506 0.0404592939</leafValues></_>
-        <_>
-          <internalNodes>0 -1 768 -0.186733752</internalNodes>
-          <leafValues>-0.774759471 0.0136458082</leafValues></_>
-        <_>
-          <internalNodes>0 -1 769 0.00140677812</internalNodes>
-          <leafValues>-0.107496671 0.107474215</leafValues></_>
-        <_>
-          <internalNodes>0 -1 770 -0.217247844</internalNodes>
-          <leafValues>-0.323255271 0.0345245861</leafValues></_>
-        <_>
-          <internalNodes>0 -1 771 -0.00264225667</internalNodes>
-          <leafValues>0.135913536 -0.0898381397</leafValues></_>
-        <_>
-          <internalNodes>0 -1 772 0.0156176453</internalNodes>
-          <leafValues>-0.0548456199 0.223540992</leafValues></_>
-        <_>
-          <internalNodes>0 -1 773 -0.00741668185</internalNodes>
-          <leafValues>0.137217686 -0.113736816</leafValues></_>
-        <_>
-          <internalNodes>0 -1 774 -0.161623508</internalNodes>
-          <leafValues>-0.800987005 0.0158513095</leafValues></_>
-        <_>
-          <internalNodes>0 -1 775 -0.00458922517</internalNodes>
-          <leafValues>-0.459302068 0.0225214791</leafValues></_>
-        <_>
-          <internalNodes>0 -1 776 -0.00257134717</internalNodes>
-          <leafValues>-0.338765264 0.0318772271</leafValues></_>
-        <_>
-          <internalNodes>0 -1 777 -0.00258352794</internalNodes>
-          <leafValues>0.151231185 -0.0768064335</leafValues></_>
-        <_>
-          <internalNodes>0 -1 778 -0.00102397474</internalNodes>
-          <leafValues>0.159516811 -0.0678984448</leafValues></_>
-        <_>
-          <internalNodes>0 -1 779 0.000656360178</internalNodes>
-          <leafValues>-0.0580347404 0.191464618</leafValues></_>
-        <_>
-          <internalNodes>0 -1 780 -0.000720004551</internalNodes>
-          <leafValues>0.0969789699 -0.114201888</leafValues></_>
-        <_>
-          <internalNodes>0 -1 781 0.0221004821</internalNodes>
-          <leafValues>-0.0389842764 0.277362913</leafValues></_>
-        <_>
-          <internalNodes>0 -1 782 0.14563939</internalNodes>
-          <leafValues>-0.020751046 0.503511786</leafValues></_>
-        <_>
-          <internalNodes>0 -1 783 -0.00247232104</internalNodes>
-          <leafValues>0.0558268018 -0.193033561</leafValues></_>
-        <_>
-          <internalNodes>0 -1 784 -0.127822131</internalNodes>
-          <leafValues>-0.0804208964 0.15840663</leafValues></_>
-        <_>
-          <internalNodes>0 -1 785 -0.00584855117</internalNodes>
-          <leafValues>-0.342549205 0.0344459936</leafValues></_>
-        <_>
-          <internalNodes>0 -1 786 -0.0530745536</internalNodes>
-          <leafValues>-0.451820731 0.0243372247</leafValues></_>
-        <_>
-          <internalNodes>0 -1 787 0.00804444123</internalNodes>
-          <leafValues>-0.0847328305 0.131165892</leafValues></_>
-        <_>
-          <internalNodes>0 -1 788 0.106715247</internalNodes>
-          <leafValues>0.0253761355 -0.423625708</leafValues></_>
-        <_>
-          <internalNodes>0 -1 789 -0.0177488737</internalNodes>
-          <leafValues>-0.626039147 0.016135484</leafValues></_>
-        <_>
-          <internalNodes>0 -1 790 0.0325751156</internalNodes>
-          <leafValues>0.0632783398 -0.175718978</leafValues></_>
-        <_>
-          <internalNodes>0 -1 791 0.000700332457</internalNodes>
-          <leafValues>-0.0861159489 0.119381972</leafValues></_>
-        <_>
-          <internalNodes>0 -1 792 0.0605091527</internalNodes>
-          <leafValues>0.0555990376 -0.170874789</leafValues></_>
-        <_>
-          <internalNodes>0 -1 793 -0.0280957744</internalNodes>
-          <leafValues>0.130815312 -0.0812330246</leafValues></_>
-        <_>
-          <internalNodes>0 -1 794 0.109499373</internalNodes>
-          <leafValues>0.0581689849 -0.185523272</leafValues></_>
-        <_>
-          <internalNodes>0 -1 795 -0.262724429</internalNodes>
-          <leafValues>0.211096644 -0.0511702225</leafValues></_>
-        <_>
-          <internalNodes>0 -1 796 -0.0472221971</internalNodes>
-          <leafValues>-0.342126429 0.0293330345</leafValues></_>
-        <_>
-          <internalNodes>0 -1 797 -0.0127299577</internalNodes>
-          <leafValues>-0.0899320692 0.12856327</leafValues></_>
-        <_>
-          <internalNodes>0 -1 798 -0.0310687199</internalNodes>
-          <leafValues>0.184663936 -0.0631507412</leafValues></_>
-        <_>
-          <internalNodes>0 -1 799 -0.292899907</internalNodes>
-          <leafValues>0.735616624 -0.0145446081</leafValues></_>
-        <_>
-          <internalNodes>0 -1 800 -0.629522085</internalNodes>
-          <leafValues>-0.780514538 0.015779078</leafValues></_>
-        <_>
-          <internalNodes>0 -1 801 0.202580437</internalNodes>
-          <leafValues>0.0103351874 -0.769685507</leafValues></_>
-        <_>
-          <internalNodes>0 -1 802 0.00823150761</internalNodes>
-          <leafValues>-0.0663288832 0.1516895</leafValues></_>
-        <_>
-          <internalNodes>0 -1 803 -0.0103450231</internalNodes>
-          <leafValues>0.142667621 -0.0706896335</leafValues></_>
-        <_>
-          <internalNodes>0 -1 804 0.00376887526</internalNodes>
-          <leafValues>-0.127510473 0.083944276</leafValues></_>
-        <_>
-          <internalNodes>0 -1 805 0.0559920967</internalNodes>
-          <leafValues>0.0275161956 -0.384832293</leafValues></_>
-        <_>
-          <internalNodes>0 -1 806 -0.0147152282</internalNodes>
-          <leafValues>-0.917719364 0.00964851491</leafValues></_>
-        <_>
-          <internalNodes>0 -1 807 -0.163919404</internalNodes>
-          <leafValues>-0.269390136 0.0317721702</leafValues></_>
-        <_>
-          <internalNodes>0 -1 808 -0.0100057553</internalNodes>
-          <leafValues>-0.311746299 0.0283295847</leafValues></_>
-        <_>
-          <internalNodes>0 -1 809 -0.103439897</internalNodes>
-          <leafValues>-0.776131094 0.0106395893</leafValues></_>
-        <_>
-          <internalNodes>0 -1 810 -0.00663604122</internalNodes>
-          <leafValues>-0.394686043 0.020141907</leafValues></_>
-        <_>
-          <internalNodes>0 -1 811 0.00172109192</internalNodes>
-          <leafValues>-0.0652127266 0.129082695</leafValues></_>
-        <_>
-          <internalNodes>0 -1 812 -0.00237309979</internalNodes>
-          <leafValues>-0.634339929 0.0135777444</leafValues></_>
-        <_>
-          <internalNodes>0 -1 813 0.001288509</internalNodes>
-          <leafValues>-0.0648968145 0.128273949</leafValues></_>
-        <_>
-          <internalNodes>0 -1 814 -0.00212630862</internalNodes>
-          <leafValues>0.173675567 -0.0857450441</leafValues></_>
-        <_>
-          <internalNodes>0 -1 815 0.0189584866</internalNodes>
-          <leafValues>0.0414718799 -0.221196875</leafValues></_>
-        <_>
-          <internalNodes>0 -1 816 -0.00040179491</internalNodes>
-          <leafValues>0.181116089 -0.0495388135</leafValues></_>
+          <internalNodes>0 -1 37 -0.00100619695</internalNodes>
+          <leafValues>0.304041624 -0.156762525</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 14 -->
     <_>
-      <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.72115457</stageThreshold>
+      <maxWeakCount>24</maxWeakCount>
+      <stageThreshold>-2.03876019</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 817 -0.866446376</internalNodes>
-          <leafValues>0.390854985 -0.426800936</leafValues></_>
+          <internalNodes>0 -1 38 -0.842772603</internalNodes>
+          <leafValues>0.889517307 -0.760143876</leafValues></_>
         <_>
-          <internalNodes>0 -1 818 -0.0011967835</internalNodes>
-          <leafValues>0.16439788 -0.417968839</leafValues></_>
+          <internalNodes>0 -1 39 -0.1003213</internalNodes>
+          <leafValues>0.762357235 -0.368022144</leafValues></_>
         <_>
-          <internalNodes>0 -1 819 -0.119602993</internalNodes>
-          <leafValues>0.320005417 -0.220690653</leafValues></_>
+          <internalNodes>0 -1 40 -0.0215211101</internalNodes>
+          <leafValues>0.62455976 -0.15442501</leafValues></_>
         <_>
-          <internalNodes>0 -1 820 -0.0189516526</internalNodes>
-          <leafValues>0.203910813 -0.269378275</leafValues></_>
+          <internalNodes>0 -1 41 0.012436186</internalNodes>
+          <leafValues>-0.122893803 0.70146513</leafValues></_>
         <_>
-          <internalNodes>0 -1 821 0.00368040893</internalNodes>
-          <leafValues>-0.195095226 0.151317418</leafValues></_>
+          <internalNodes>0 -1 42 0.0111132842</internalNodes>
+          <leafValues>-0.438902497 0.222636297</leafValues></_>
         <_>
-          <internalNodes>0 -1 822 -0.0300257392</internalNodes>
-          <leafValues>0.124587484 -0.212004185</leafValues></_>
+          <internalNodes>0 -1 43 -0.00632276852</internalNodes>
+          <leafValues>0.38538146 -0.194625273</leafValues></_>
         <_>
-          <internalNodes>0 -1 823 0.00302904542</internalNodes>
-          <leafValues>0.114790373 -0.242599532</leafValues></_>
+          <internalNodes>0 -1 44 -0.00487461174</internalNodes>
+          <leafValues>0.323174804 -0.197362065</leafValues></_>
         <_>
-          <internalNodes>0 -1 824 -0.23790209</internalNodes>
-          <leafValues>0.604080141 -0.0452523418</leafValues></_>
+          <internalNodes>0 -1 45 -0.00163084536</internalNodes>
+          <leafValues>0.245491013 -0.294878453</leafValues></_>
         <_>
-          <internalNodes>0 -1 825 0.000377786782</internalNodes>
-          <leafValues>-0.0986802727 0.227682754</leafValues></_>
+          <internalNodes>0 -1 46 -0.00762524595</internalNodes>
+          <leafValues>0.566708267 -0.103258073</leafValues></_>
         <_>
-          <internalNodes>0 -1 826 -0.444016993</internalNodes>
-          <leafValues>0.28318274 -0.0679935366</leafValues></_>
+          <internalNodes>0 -1 47 0.0106656868</internalNodes>
+          <leafValues>0.144687817 -0.36145556</leafValues></_>
         <_>
-          <internalNodes>0 -1 827 0.0473347194</internalNodes>
-          <leafValues>-0.0449312031 0.443899214</leafValues></_>
+          <internalNodes>0 -1 48 0.0102319084</internalNodes>
+          <leafValues>-0.0699965581 0.626582742</leafValues></_>
         <_>
-          <internalNodes>0 -1 828 -0.00159062841</internalNodes>
-          <leafValues>0.107829951 -0.174564764</leafValues></_>
+          <internalNodes>0 -1 49 -0.00176394847</internalNodes>
+          <leafValues>0.436130077 -0.0732070431</leafValues></_>
         <_>
-          <internalNodes>0 -1 829 -0.00251007359</internalNodes>
-          <leafValues>0.0787618458 -0.254932463</leafValues></_>
+          <internalNodes>0 -1 50 0.00128565473</internalNodes>
+          <leafValues>-0.150703266 0.298115164</leafValues></_>
         <_>
-          <internalNodes>0 -1 830 0.0125773763</internalNodes>
-          <leafValues>0.0396694466 -0.441609323</leafValues></_>
+          <internalNodes>0 -1 51 -0.00428664871</internalNodes>
+          <leafValues>-0.689097762 0.0514963455</leafValues></_>
         <_>
-          <internalNodes>0 -1 831 -0.0771860182</internalNodes>
-          <leafValues>-0.666991532 0.0237130113</leafValues></_>
+          <internalNodes>0 -1 52 -0.000697894604</internalNodes>
+          <leafValues>0.171617985 -0.194235235</leafValues></_>
         <_>
-          <internalNodes>0 -1 832 0.0315719917</internalNodes>
-          <leafValues>-0.0695348755 0.292118728</leafValues></_>
+          <internalNodes>0 -1 53 -0.00613206998</internalNodes>
+          <leafValues>0.582312167 -0.0537651964</leafValues></_>
         <_>
-          <internalNodes>0 -1 833 0.00318514602</internalNodes>
-          <leafValues>-0.167065606 0.0894857943</leafValues></_>
+          <internalNodes>0 -1 54 -0.0128443278</internalNodes>
+          <leafValues>0.272295564 -0.122855872</leafValues></_>
         <_>
-          <internalNodes>0 -1 834 0.093573615</internalNodes>
-          <leafValues>-0.0321631543 0.461539418</leafValues></_>
+          <internalNodes>0 -1 55 -0.0852362067</internalNodes>
+          <leafValues>-0.448955178 0.0826444477</leafValues></_>
         <_>
-          <internalNodes>0 -1 835 0.00947441906</internalNodes>
-          <leafValues>0.0445200689 -0.33418709</leafValues></_>
+          <internalNodes>0 -1 56 -0.00509209093</internalNodes>
+          <leafValues>0.374976695 -0.0884236544</leafValues></_>
         <_>
-          <internalNodes>0 -1 836 -0.120069727</internalNodes>
-          <leafValues>-0.215234518 0.0705273747</leafValues></_>
+          <internalNodes>0 -1 57 -0.00449754111</internalNodes>
+          <leafValues>-0.45429197 0.0676864013</leafValues></_>
         <_>
-          <internalNodes>0 -1 837 -0.0138429711</internalNodes>
-          <leafValues>0.146745801 -0.0984242335</leafValues></_>
+          <internalNodes>0 -1 58 -0.0255205762</internalNodes>
+          <leafValues>0.207725972 -0.148720458</leafValues></_>
         <_>
-          <internalNodes>0 -1 838 0.00118411123</internalNodes>
-          <leafValues>-0.0820116028 0.171243384</leafValues></_>
+          <internalNodes>0 -1 59 0.0034403177</internalNodes>
+          <leafValues>0.0787724927 -0.387676805</leafValues></_>
         <_>
-          <internalNodes>0 -1 839 -0.0100978054</internalNodes>
-          <leafValues>0.136508182 -0.112803049</leafValues></_>
+          <internalNodes>0 -1 60 -0.0643119365</internalNodes>
+          <leafValues>0.500722528 -0.0660615563</leafValues></_>
         <_>
-          <internalNodes>0 -1 840 0.0166934729</internalNodes>
-          <leafValues>-0.0551887043 0.270438313</leafValues></_>
-        <_>
-          <internalNodes>0 -1 841 0.0291415788</internalNodes>
-          <leafValues>0.0450057872 -0.283270955</leafValues></_>
-        <_>
-          <internalNodes>0 -1 842 0.0049750465</internalNodes>
-          <leafValues>-0.0729881376 0.185920522</leafValues></_>
-        <_>
-          <internalNodes>0 -1 843 -0.27350843</internalNodes>
-          <leafValues>-0.45611167 0.0302227475</leafValues></_>
-        <_>
-          <internalNodes>0 -1 844 -0.0213076249</internalNodes>
-          <leafValues>-0.583245099 0.0189124178</leafValues></_>
-        <_>
-          <internalNodes>0 -1 845 0.00227992074</internalNodes>
-          <leafValues>-0.0703743994 0.181672931</leafValues></_>
-        <_>
-          <internalNodes>0 -1 846 -0.260549843</internalNodes>
-          <leafValues>0.585121632 -0.0208796952</leafValues></_>
-        <_>
-          <internalNodes>0 -1 847 -0.414099693</internalNodes>
-          <leafValues>0.243613705 -0.0528316386</leafValues></_>
-        <_>
-          <internalNodes>0 -1 848 0.125177413</internalNodes>
-          <leafValues>0.0501285605 -0.28471297</leafValues></_>
-        <_>
-          <internalNodes>0 -1 849 -0.0315176845</internalNodes>
-          <leafValues>0.176666662 -0.072301589</leafValues></_>
-        <_>
-          <internalNodes>0 -1 850 0.0925423354</internalNodes>
-          <leafValues>-0.037458498 0.342547119</leafValues></_>
-        <_>
-          <internalNodes>0 -1 851 -0.0275067035</internalNodes>
-          <leafValues>-0.317125857 0.0417125858</leafValues></_>
-        <_>
-          <internalNodes>0 -1 852 -0.141532078</internalNodes>
-          <leafValues>-0.388636231 0.0308487527</leafValues></_>
-        <_>
-          <internalNodes>0 -1 853 -0.00115274871</internalNodes>
-          <leafValues>0.114259429 -0.108652078</leafValues></_>
-        <_>
-          <internalNodes>0 -1 854 0.00496003125</internalNodes>
-          <leafValues>0.0266806949 -0.429000527</leafValues></_>
-        <_>
-          <internalNodes>0 -1 855 -0.00188882486</internalNodes>
-          <leafValues>0.181703433 -0.0643093362</leafValues></_>
-        <_>
-          <internalNodes>0 -1 856 0.00385138113</internalNodes>
-          <leafValues>-0.064499639 0.244074434</leafValues></_>
-        <_>
-          <internalNodes>0 -1 857 -0.0363236591</internalNodes>
-          <leafValues>-0.190723345 0.0594756864</leafValues></_>
-        <_>
-          <internalNodes>0 -1 858 0.00202549389</internalNodes>
-          <leafValues>-0.122680627 0.089690797</leafValues></_>
-        <_>
-          <internalNodes>0 -1 859 0.145561159</internalNodes>
-          <leafValues>-0.0178704839 0.63687861</leafValues></_>
-        <_>
-          <internalNodes>0 -1 860 0.00979634933</internalNodes>
-          <leafValues>0.0299487635 -0.39175415</leafValues></_>
-        <_>
-          <internalNodes>0 -1 861 0.0992998034</internalNodes>
-          <leafValues>-0.0262670331 0.448861033</leafValues></_>
-        <_>
-          <internalNodes>0 -1 862 -0.375629604</internalNodes>
-          <leafValues>-0.428567916 0.0264186189</leafValues></_>
-        <_>
-          <internalNodes>0 -1 863 -0.00245769182</internalNodes>
-          <leafValues>0.0994586721 -0.125700206</leafValues></_>
-        <_>
-          <internalNodes>0 -1 864 -0.0189825036</internalNodes>
-          <leafValues>-0.353881925 0.0309572071</leafValues></_>
-        <_>
-          <internalNodes>0 -1 865 -0.314719439</internalNodes>
-          <leafValues>-0.862873316 0.0114791784</leafValues></_>
-        <_>
-          <internalNodes>0 -1 866 0.200751156</internalNodes>
-          <leafValues>0.0141509566 -0.568035245</leafValues></_>
-        <_>
-          <internalNodes>0 -1 867 -0.170656443</internalNodes>
-          <leafValues>0.228975371 -0.0480872132</leafValues></_>
-        <_>
-          <internalNodes>0 -1 868 0.0465962477</internalNodes>
-          <leafValues>0.0237270016 -0.407347977</leafValues></_>
-        <_>
-          <internalNodes>0 -1 869 0.00898371451</internalNodes>
-          <leafValues>-0.0214367267 0.467079222</leafValues></_>
-        <_>
-          <internalNodes>0 -1 870 -0.299303532</internalNodes>
-          <leafValues>-0.726716459 0.013850389</leafValues></_>
-        <_>
-          <internalNodes>0 -1 871 0.137738258</internalNodes>
-          <leafValues>0.0156536754 -0.523581803</leafValues></_>
-        <_>
-          <internalNodes>0 -1 872 -0.288999975</internalNodes>
-          <leafValues>-0.278544962 0.0321439207</leafValues></_>
-        <_>
-          <internalNodes>0 -1 873 -0.320466101</internalNodes>
-          <leafValues>0.163853675 -0.0594971552</leafValues></_>
-        <_>
-          <internalNodes>0 -1 874 0.00652207714</internalNodes>
-          <leafValues>-0.0759560242 0.126471996</leafValues></_>
-        <_>
-          <internalNodes>0 -1 875 -0.0135148745</internalNodes>
-          <leafValues>0.0896552727 -0.121111006</leafValues></_>
-        <_>
-          <internalNodes>0 -1 876 0.0231366754</internalNodes>
-          <leafValues>-0.0467704348 0.229147375</leafValues></_>
-        <_>
-          <internalNodes>0 -1 877 -0.0056361719</internalNodes>
-          <leafValues>0.0527519584 -0.19083108</leafValues></_>
-        <_>
-          <internalNodes>0 -1 878 -0.00116867665</internalNodes>
-          <leafValues>0.140671566 -0.0710287541</leafValues></_>
-        <_>
-          <internalNodes>0 -1 879 -0.00621088082</internalNodes>
-          <leafValues>-0.420659453 0.0220841449</leafValues></_>
-        <_>
-          <internalNodes>0 -1 880 -0.0945210829</internalNodes>
-          <leafValues>-0.0760015324 0.119095206</leafValues></_>
-        <_>
-          <internalNodes>0 -1 881 0.00289724767</internalNodes>
-          <leafValues>0.0299351793 -0.331175029</leafValues></_>
-        <_>
-          <internalNodes>0 -1 882 0.00211346941</internalNodes>
-          <leafValues>-0.0562380888 0.166273251</leafValues></_>
-        <_>
-          <internalNodes>0 -1 883 0.000644801592</internalNodes>
-          <leafValues>-0.0917225778 0.113760129</leafValues></_>
-        <_>
-          <internalNodes>0 -1 884 0.199949414</internalNodes>
-          <leafValues>0.0195473861 -0.46985653</leafValues></_>
-        <_>
-          <internalNodes>0 -1 885 -0.00175261335</internalNodes>
-          <leafValues>0.132871136 -0.0691249445</leafValues></_>
-        <_>
-          <internalNodes>0 -1 886 0.00545442104</internalNodes>
-          <leafValues>0.0173627604 -0.500711203</leafValues></_>
-        <_>
-          <internalNodes>0 -1 887 0.0226381756</internalNodes>
-          <leafValues>-0.0502942018 0.174463928</leafValues></_>
-        <_>
-          <internalNodes>0 -1 888 0.0143440291</internalNodes>
-          <leafValues>-0.0490564518 0.165293977</leafValues></_>
-        <_>
-          <internalNodes>0 -1 889 -0.00497344043</internalNodes>
-          <leafValues>0.0777645335 -0.148721233</leafValues></_>
-        <_>
-          <internalNodes>0 -1 890 0.0202516951</internalNodes>
-          <leafValues>-0.013197111 0.688385367</leafValues></_>
-        <_>
-          <internalNodes>0 -1 891 0.00693699066</internalNodes>
-          <leafValues>0.0493649878 -0.18639642</leafValues></_>
-        <_>
-          <internalNodes>0 -1 892 -0.00368375238</internalNodes>
-          <leafValues>0.197502136 -0.0498796999</leafValues></_>
-        <_>
-          <internalNodes>0 -1 893 -0.00136098568</internalNodes>
-          <leafValues>-0.368977606 0.0246199984</leafValues></_>
-        <_>
-          <internalNodes>0 -1 894 -0.0573269948</internalNodes>
-          <leafValues>0.582457125 -0.0163494702</leafValues></_>
-        <_>
-          <internalNodes>0 -1 895 0.00184418389</internalNodes>
-          <leafValues>0.0221854653 -0.379653633</leafValues></_>
-        <_>
-          <internalNodes>0 -1 896 -0.00237382529</internalNodes>
-          <leafValues>0.111020051 -0.074060753</leafValues></_>
+          <internalNodes>0 -1 61 -0.0131080672</internalNodes>
+          <leafValues>0.439430654 -0.0634757876</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 15 -->
     <_>
-      <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.72249877</stageThreshold>
+      <maxWeakCount>29</maxWeakCount>
+      <stageThreshold>-1.86564136</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 897 -0.45710057</internalNodes>
-          <leafValues>0.394612491 -0.42889294</leafValues></_>
+          <internalNodes>0 -1 62 -0.489748955</internalNodes>
+          <leafValues>0.871702492 -0.763622403</leafValues></_>
         <_>
-          <internalNodes>0 -1 898 0.00238185422</internalNodes>
-          <leafValues>-0.359321386 0.154163241</leafValues></_>
+          <internalNodes>0 -1 63 -0.0680006519</internalNodes>
+          <leafValues>0.519322038 -0.474046588</leafValues></_>
         <_>
-          <internalNodes>0 -1 899 -0.0163372215</internalNodes>
-          <leafValues>0.171540484 -0.305104792</leafValues></_>
+          <internalNodes>0 -1 64 -0.181825429</internalNodes>
+          <leafValues>0.621053815 -0.160365522</leafValues></_>
         <_>
-          <internalNodes>0 -1 900 -0.0179157499</internalNodes>
-          <leafValues>0.144131735 -0.247455895</leafValues></_>
+          <internalNodes>0 -1 65 -0.0117592737</internalNodes>
+          <leafValues>0.358974159 -0.205661491</leafValues></_>
         <_>
-          <internalNodes>0 -1 901 -0.0254769828</internalNodes>
-          <leafValues>0.243374065 -0.134923115</leafValues></_>
+          <internalNodes>0 -1 66 -0.0157802068</internalNodes>
+          <leafValues>0.567183077 -0.123223521</leafValues></_>
         <_>
-          <internalNodes>0 -1 902 -0.209538087</internalNodes>
-          <leafValues>0.482273102 -0.0720689446</leafValues></_>
+          <internalNodes>0 -1 67 0.0125272442</internalNodes>
+          <leafValues>0.139918327 -0.46365574</leafValues></_>
         <_>
-          <internalNodes>0 -1 903 0.00357337762</internalNodes>
-          <leafValues>-0.204075292 0.10905835</leafValues></_>
+          <internalNodes>0 -1 68 0.00576402154</internalNodes>
+          <leafValues>-0.180626839 0.295180589</leafValues></_>
         <_>
-          <internalNodes>0 -1 904 -0.144689038</internalNodes>
-          <leafValues>-0.607314885 0.0360301211</leafValues></_>
+          <internalNodes>0 -1 69 0.012637916</internalNodes>
+          <leafValues>-0.119383715 0.466463894</leafValues></_>
         <_>
-          <internalNodes>0 -1 905 -0.000548445736</internalNodes>
-          <leafValues>0.220700368 -0.0973089784</leafValues></_>
+          <internalNodes>0 -1 70 0.00392341986</internalNodes>
+          <leafValues>-0.145515248 0.30912748</leafValues></_>
         <_>
-          <internalNodes>0 -1 906 0.00248943642</internalNodes>
-          <leafValues>-0.164372459 0.114570469</leafValues></_>
+          <internalNodes>0 -1 71 -0.0341110453</internalNodes>
+          <leafValues>-0.801272094 0.0556940697</leafValues></_>
         <_>
-          <internalNodes>0 -1 907 -0.0037506544</internalNodes>
-          <leafValues>-0.111877471 0.193818226</leafValues></_>
+          <internalNodes>0 -1 72 0.0139244888</internalNodes>
+          <leafValues>-0.130072966 0.395425439</leafValues></_>
         <_>
-          <internalNodes>0 -1 908 -0.046565216</internalNodes>
-          <leafValues>0.101575717 -0.15981397</leafValues></_>
+          <internalNodes>0 -1 73 0.033987388</internalNodes>
+          <leafValues>0.0725236759 -0.634812713</leafValues></_>
         <_>
-          <internalNodes>0 -1 909 -0.00457215402</internalNodes>
-          <leafValues>0.238252863 -0.0703388378</leafValues></_>
+          <internalNodes>0 -1 74 0.722543836</internalNodes>
+          <leafValues>0.0419598892 -0.739129305</leafValues></_>
         <_>
-          <internalNodes>0 -1 910 -0.0122863268</internalNodes>
-          <leafValues>0.15585269 -0.108310267</leafValues></_>
+          <internalNodes>0 -1 75 -0.0911247581</internalNodes>
+          <leafValues>-0.583993554 0.0527867153</leafValues></_>
         <_>
-          <internalNodes>0 -1 911 -0.0206460282</internalNodes>
-          <leafValues>0.226119816 -0.0795666352</leafValues></_>
+          <internalNodes>0 -1 76 0.0511985868</internalNodes>
+          <leafValues>0.0659405217 -0.509107888</leafValues></_>
         <_>
-          <internalNodes>0 -1 912 0.0105047282</internalNodes>
-          <leafValues>-0.0485905632 0.408071607</leafValues></_>
+          <internalNodes>0 -1 77 0.00587454159</internalNodes>
+          <leafValues>-0.197678566 0.179862291</leafValues></_>
         <_>
-          <internalNodes>0 -1 913 -0.00697793439</internalNodes>
-          <leafValues>0.108466052 -0.185790315</leafValues></_>
+          <internalNodes>0 -1 78 -0.0878106803</internalNodes>
+          <leafValues>-0.695880175 0.058379326</leafValues></_>
         <_>
-          <internalNodes>0 -1 914 -0.0571770184</internalNodes>
-          <leafValues>-0.0881432593 0.181914702</leafValues></_>
+          <internalNodes>0 -1 79 0.00557742734</internalNodes>
+          <leafValues>-0.135124102 0.281371653</leafValues></_>
         <_>
-          <internalNodes>0 -1 915 -0.135545507</internalNodes>
-          <leafValues>0.255585074 -0.0665232167</leafValues></_>
+          <internalNodes>0 -1 80 0.0233811215</internalNodes>
+          <leafValues>0.0853386 -0.421243697</leafValues></_>
         <_>
-          <internalNodes>0 -1 916 -0.0022432413</internalNodes>
-          <leafValues>0.126143605 -0.128200084</leafValues></_>
+          <internalNodes>0 -1 81 -0.0686979145</internalNodes>
+          <leafValues>-0.625242352 0.0486862771</leafValues></_>
         <_>
-          <internalNodes>0 -1 917 -0.036330618</internalNodes>
-          <leafValues>-0.662276566 0.026661396</leafValues></_>
+          <internalNodes>0 -1 82 0.00142599444</internalNodes>
+          <leafValues>0.0648849308 -0.475478709</leafValues></_>
         <_>
-          <internalNodes>0 -1 918 0.001798718</internalNodes>
-          <leafValues>-0.115278997 0.133272693</leafValues></_>
+          <internalNodes>0 -1 83 0.00182605302</internalNodes>
+          <leafValues>0.0457336642 -0.556526065</leafValues></_>
         <_>
-          <internalNodes>0 -1 919 -0.0211660527</internalNodes>
-          <leafValues>-0.485512257 0.0285574198</leafValues></_>
+          <internalNodes>0 -1 84 0.00488579087</internalNodes>
+          <leafValues>-0.123711355 0.24155353</leafValues></_>
         <_>
-          <internalNodes>0 -1 920 0.00298549212</internalNodes>
-          <leafValues>-0.0906344801 0.150378272</leafValues></_>
+          <internalNodes>0 -1 85 0.00111569208</internalNodes>
+          <leafValues>0.126474351 -0.259677827</leafValues></_>
         <_>
-          <internalNodes>0 -1 921 -0.123968542</internalNodes>
-          <leafValues>0.542841315 -0.0246746335</leafValues></_>
+          <internalNodes>0 -1 86 -0.0468340814</internalNodes>
+          <leafValues>-0.292776227 0.0959419161</leafValues></_>
         <_>
-          <internalNodes>0 -1 922 -0.00688199466</internalNodes>
-          <leafValues>0.230334342 -0.0651043504</leafValues></_>
+          <internalNodes>0 -1 87 -0.00128354272</internalNodes>
+          <leafValues>0.163683638 -0.223428249</leafValues></_>
         <_>
-          <internalNodes>0 -1 923 -0.064434886</internalNodes>
-          <leafValues>-0.232503012 0.0624847561</leafValues></_>
+          <internalNodes>0 -1 88 0.0136057474</internalNodes>
+          <leafValues>-0.096909523 0.382906467</leafValues></_>
         <_>
-          <internalNodes>0 -1 924 -0.0822792053</internalNodes>
-          <leafValues>-0.2930426 0.0467317477</leafValues></_>
+          <internalNodes>0 -1 89 0.112443894</internalNodes>
+          <leafValues>0.0462578051 -0.651367545</leafValues></_>
         <_>
-          <internalNodes>0 -1 925 -0.0147533361</internalNodes>
-          <leafValues>-0.339092106 0.035417214</leafValues></_>
-        <_>
-          <internalNodes>0 -1 926 0.00474903872</internalNodes>
-          <leafValues>-0.148360759 0.0905104578</leafValues></_>
-        <_>
-          <internalNodes>0 -1 927 0.0261474326</internalNodes>
-          <leafValues>-0.0336232483 0.379954666</leafValues></_>
-        <_>
-          <internalNodes>0 -1 928 -0.276447713</internalNodes>
-          <leafValues>-0.379449755 0.0339482389</leafValues></_>
-        <_>
-          <internalNodes>0 -1 929 -0.00372202857</internalNodes>
-          <leafValues>0.217137262 -0.0669619069</leafValues></_>
-        <_>
-          <internalNodes>0 -1 930 0.00593488058</internalNodes>
-          <leafValues>-0.0524722673 0.225341469</leafValues></_>
-        <_>
-          <internalNodes>0 -1 931 0.130684093</internalNodes>
-          <leafValues>0.0431993194 -0.301382869</leafValues></_>
-        <_>
-          <internalNodes>0 -1 932 0.0134071875</internalNodes>
-          <leafValues>0.0218035132 -0.51180476</leafValues></_>
-        <_>
-          <internalNodes>0 -1 933 0.00924242474</internalNodes>
-          <leafValues>-0.0668008626 0.190540835</leafValues></_>
-        <_>
-          <internalNodes>0 -1 934 -0.00594461709</internalNodes>
-          <leafValues>0.0802434608 -0.153246015</leafValues></_>
-        <_>
-          <internalNodes>0 -1 935 0.015508024</internalNodes>
-          <leafValues>0.036620345 -0.337199152</leafValues></_>
-        <_>
-          <internalNodes>0 -1 936 0.0134615023</internalNodes>
-          <leafValues>-0.0586200021 0.208723962</leafValues></_>
-        <_>
-          <internalNodes>0 -1 937 -0.0695626214</internalNodes>
-          <leafValues>-0.527144492 0.0230785254</leafValues></_>
-        <_>
-          <internalNodes>0 -1 938 0.0186948813</internalNodes>
-          <leafValues>0.0406301916 -0.265168369</leafValues></_>
-        <_>
-          <internalNodes>0 -1 939 -0.00942220725</internalNodes>
-          <leafValues>0.165541679 -0.0705755129</leafValues></_>
-        <_>
-          <internalNodes>0 -1 940 0.0144324489</internalNodes>
-          <leafValues>0.0206771027 -0.540860772</leafValues></_>
-        <_>
-          <internalNodes>0 -1 941 0.0339647904</internalNodes>
-          <leafValues>-0.0166560579 0.711944997</leafValues></_>
-        <_>
-          <internalNodes>0 -1 942 -0.0019024075</internalNodes>
-          <leafValues>0.120219849 -0.088822417</leafValues></_>
-        <_>
-          <internalNodes>0 -1 943 -0.0239288397</internalNodes>
-          <leafValues>-0.0701851547 0.159592062</leafValues></_>
-        <_>
-          <internalNodes>0 -1 944 -0.00546356477</internalNodes>
-          <leafValues>0.074803412 -0.203919724</leafValues></_>
-        <_>
-          <internalNodes>0 -1 945 0.00740638189</internalNodes>
-          <leafValues>0.0203357097 -0.473385751</leafValues></_>
-        <_>
-          <internalNodes>0 -1 946 -0.00242622942</internalNodes>
-          <leafValues>0.141190678 -0.0788669959</leafValues></_>
-        <_>
-          <internalNodes>0 -1 947 -0.00535388198</internalNodes>
-          <leafValues>-0.423373729 0.0239506997</leafValues></_>
-        <_>
-          <internalNodes>0 -1 948 0.00168150337</internalNodes>
-          <leafValues>-0.0808457881 0.138436437</leafValues></_>
-        <_>
-          <internalNodes>0 -1 949 0.0107805831</internalNodes>
-          <leafValues>-0.0529222414 0.186130479</leafValues></_>
-        <_>
-          <internalNodes>0 -1 950 0.0161656104</internalNodes>
-          <leafValues>0.018815713 -0.531764567</leafValues></_>
-        <_>
-          <internalNodes>0 -1 951 -0.043623168</internalNodes>
-          <leafValues>-0.544377565 0.0167710297</leafValues></_>
-        <_>
-          <internalNodes>0 -1 952 -0.0781167746</internalNodes>
-          <leafValues>-0.600854516 0.0141522866</leafValues></_>
-        <_>
-          <internalNodes>0 -1 953 -0.00304336194</internalNodes>
-          <leafValues>0.0893124864 -0.104274482</leafValues></_>
-        <_>
-          <internalNodes>0 -1 954 -0.0172496364</internalNodes>
-          <leafValues>-0.686190605 0.0144408206</leafValues></_>
-        <_>
-          <internalNodes>0 -1 955 -0.00281061605</internalNodes>
-          <leafValues>0.130167857 -0.0767300054</leafValues></_>
-        <_>
-          <internalNodes>0 -1 956 0.0268115513</internalNodes>
-          <leafValues>-0.0365172327 0.30205521</leafValues></_>
-        <_>
-          <internalNodes>0 -1 957 -0.0303268619</internalNodes>
-          <leafValues>-0.303818673 0.0397203304</leafValues></_>
-        <_>
-          <internalNodes>0 -1 958 0.154461086</internalNodes>
-          <leafValues>0.0752731189 -0.153695375</leafValues></_>
-        <_>
-          <internalNodes>0 -1 959 -0.0158906914</internalNodes>
-          <leafValues>-0.329567224 0.0354056843</leafValues></_>
-        <_>
-          <internalNodes>0 -1 960 0.000531816506</internalNodes>
-          <leafValues>-0.206203893 0.0520046912</leafValues></_>
-        <_>
-          <internalNodes>0 -1 961 -0.000935673597</internalNodes>
-          <leafValues>0.12903735 -0.0944257826</leafValues></_>
-        <_>
-          <internalNodes>0 -1 962 -0.00565503445</internalNodes>
-          <leafValues>-0.391510457 0.0254594553</leafValues></_>
-        <_>
-          <internalNodes>0 -1 963 -0.0132186757</internalNodes>
-          <leafValues>0.244803205 -0.039366249</leafValues></_>
-        <_>
-          <internalNodes>0 -1 964 -0.00963931251</internalNodes>
-          <leafValues>-0.456335664 0.0239198226</leafValues></_>
-        <_>
-          <internalNodes>0 -1 965 -0.088970229</internalNodes>
-          <leafValues>-0.434919178 0.0199731886</leafValues></_>
-        <_>
-          <internalNodes>0 -1 966 -0.0378059559</internalNodes>
-          <leafValues>-0.574339688 0.0152315972</leafValues></_>
-        <_>
-          <internalNodes>0 -1 967 0.0126320925</internalNodes>
-          <leafValues>0.023217462 -0.387411982</leafValues></_>
-        <_>
-          <internalNodes>0 -1 968 -0.00728020445</internalNodes>
-          <leafValues>-0.125948951 0.0902338848</leafValues></_>
-        <_>
-          <internalNodes>0 -1 969 -0.0113957934</internalNodes>
-          <leafValues>0.100983381 -0.0988795161</leafValues></_>
-        <_>
-          <internalNodes>0 -1 970 -0.00269345613</internalNodes>
-          <leafValues>0.114216372 -0.0881905928</leafValues></_>
-        <_>
-          <internalNodes>0 -1 971 -0.357258558</internalNodes>
-          <leafValues>-0.309653223 0.0298918858</leafValues></_>
-        <_>
-          <internalNodes>0 -1 972 0.00299345329</internalNodes>
-          <leafValues>-0.0643023029 0.15784274</leafValues></_>
-        <_>
-          <internalNodes>0 -1 973 -0.0545555204</internalNodes>
-          <leafValues>0.320145786 -0.0291835535</leafValues></_>
-        <_>
-          <internalNodes>0 -1 974 0.0178647991</internalNodes>
-          <leafValues>0.0446852706 -0.212688312</leafValues></_>
-        <_>
-          <internalNodes>0 -1 975 -0.000687936903</internalNodes>
-          <leafValues>0.116671875 -0.0855631232</leafValues></_>
-        <_>
-          <internalNodes>0 -1 976 0.0012154826</internalNodes>
-          <leafValues>-0.0656230971 0.154270664</leafValues></_>
+          <internalNodes>0 -1 90 0.0173290297</internalNodes>
+          <leafValues>-0.088690035 0.381713063</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 16 -->
     <_>
-      <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.66321826</stageThreshold>
+      <maxWeakCount>40</maxWeakCount>
+      <stageThreshold>-1.8572911</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 977 -0.387774676</internalNodes>
-          <leafValues>0.370488942 -0.414908856</leafValues></_>
+          <internalNodes>0 -1 91 -0.955257177</internalNodes>
+          <leafValues>0.68251431 -0.61477983</leafValues></_>
         <_>
-          <internalNodes>0 -1 978 -0.0564140156</internalNodes>
-          <leafValues>0.228831604 -0.275410533</leafValues></_>
+          <internalNodes>0 -1 92 -0.0587171242</internalNodes>
+          <leafValues>0.534526348 -0.4031789</leafValues></_>
         <_>
-          <internalNodes>0 -1 979 0.00257421564</internalNodes>
-          <leafValues>-0.299424082 0.175895408</leafValues></_>
+          <internalNodes>0 -1 93 -0.00759216212</internalNodes>
+          <leafValues>0.277730823 -0.342157066</leafValues></_>
         <_>
-          <internalNodes>0 -1 980 -0.174402595</internalNodes>
-          <leafValues>0.246188208 -0.192826018</leafValues></_>
+          <internalNodes>0 -1 94 0.00402217545</internalNodes>
+          <leafValues>-0.20751144 0.440617234</leafValues></_>
         <_>
-          <internalNodes>0 -1 981 -0.00204392988</internalNodes>
-          <leafValues>0.137171149 -0.295421779</leafValues></_>
+          <internalNodes>0 -1 95 0.00234146346</internalNodes>
+          <leafValues>-0.304683387 0.237561062</leafValues></_>
         <_>
-          <internalNodes>0 -1 982 0.00385076809</internalNodes>
-          <leafValues>-0.179574326 0.141034648</leafValues></_>
+          <internalNodes>0 -1 96 -0.172522396</internalNodes>
+          <leafValues>-0.797336996 0.0844903365</leafValues></_>
         <_>
-          <internalNodes>0 -1 983 0.00279829279</internalNodes>
-          <leafValues>-0.125892743 0.175277174</leafValues></_>
+          <internalNodes>0 -1 97 -0.0155835953</internalNodes>
+          <leafValues>0.245644927 -0.239178926</leafValues></_>
         <_>
-          <internalNodes>0 -1 984 0.0729523748</internalNodes>
-          <leafValues>0.0429547802 -0.522836685</leafValues></_>
+          <internalNodes>0 -1 98 0.00183730037</internalNodes>
+          <leafValues>-0.202817723 0.263650388</leafValues></_>
         <_>
-          <internalNodes>0 -1 985 -0.0588421077</internalNodes>
-          <leafValues>-0.384971529 0.0502252728</leafValues></_>
+          <internalNodes>0 -1 99 0.00196276652</internalNodes>
+          <leafValues>-0.132820666 0.355126619</leafValues></_>
         <_>
-          <internalNodes>0 -1 986 0.0195187572</internalNodes>
-          <leafValues>0.046730645 -0.394688964</leafValues></_>
+          <internalNodes>0 -1 100 -0.126111224</internalNodes>
+          <leafValues>-0.456521362 0.100089036</leafValues></_>
         <_>
-          <internalNodes>0 -1 987 -0.0819393173</internalNodes>
-          <leafValues>0.519370735 -0.0402420126</leafValues></_>
+          <internalNodes>0 -1 101 0.00628950028</internalNodes>
+          <leafValues>-0.168436944 0.253257394</leafValues></_>
         <_>
-          <internalNodes>0 -1 988 0.0910974443</internalNodes>
-          <leafValues>0.0436762683 -0.419883251</leafValues></_>
+          <internalNodes>0 -1 102 0.015545141</internalNodes>
+          <leafValues>-0.0895061493 0.453076452</leafValues></_>
         <_>
-          <internalNodes>0 -1 989 0.00812477432</internalNodes>
-          <leafValues>-0.0696028024 0.262099236</leafValues></_>
+          <internalNodes>0 -1 103 -0.00513907243</internalNodes>
+          <leafValues>0.305476308 -0.114122696</leafValues></_>
         <_>
-          <internalNodes>0 -1 990 -0.0102312621</internalNodes>
-          <leafValues>-0.628765583 0.0301083233</leafValues></_>
+          <internalNodes>0 -1 104 0.0111493757</internalNodes>
+          <leafValues>-0.0817008466 0.439017326</leafValues></_>
         <_>
-          <internalNodes>0 -1 991 -0.0761031806</internalNodes>
-          <leafValues>-0.354309976 0.0423942506</leafValues></_>
+          <internalNodes>0 -1 105 0.0588011891</internalNodes>
+          <leafValues>0.105746716 -0.362397343</leafValues></_>
         <_>
-          <internalNodes>0 -1 992 0.00942609645</internalNodes>
-          <leafValues>-0.151249245 0.107089169</leafValues></_>
+          <internalNodes>0 -1 106 -0.000422685291</internalNodes>
+          <leafValues>-0.206440061 0.162766278</leafValues></_>
         <_>
-          <internalNodes>0 -1 993 0.0522418693</internalNodes>
-          <leafValues>0.0264173672 -0.53512603</leafValues></_>
+          <internalNodes>0 -1 107 0.00421630125</internalNodes>
+          <leafValues>-0.210139409 0.147380099</leafValues></_>
         <_>
-          <internalNodes>0 -1 994 0.00409333734</internalNodes>
-          <leafValues>0.0338315405 -0.388564587</leafValues></_>
+          <internalNodes>0 -1 108 -0.417786092</internalNodes>
+          <leafValues>-0.75060004 0.0462947562</leafValues></_>
         <_>
-          <internalNodes>0 -1 995 -0.000697321084</internalNodes>
-          <leafValues>0.175021186 -0.0778895393</leafValues></_>
+          <internalNodes>0 -1 109 0.0215248056</internalNodes>
+          <leafValues>0.0709939525 -0.446610808</leafValues></_>
         <_>
-          <internalNodes>0 -1 996 -0.081811741</internalNodes>
-          <leafValues>-0.580703795 0.0197704136</leafValues></_>
+          <internalNodes>0 -1 110 0.00219067326</internalNodes>
+          <leafValues>-0.107170172 0.358961612</leafValues></_>
         <_>
-          <internalNodes>0 -1 997 0.0120375771</internalNodes>
-          <leafValues>0.0243387651 -0.432103544</leafValues></_>
+          <internalNodes>0 -1 111 -0.00889784284</internalNodes>
+          <leafValues>0.284880698 -0.116807751</leafValues></_>
         <_>
-          <internalNodes>0 -1 998 -0.00288079865</internalNodes>
-          <leafValues>0.0827987418 -0.135422215</leafValues></_>
+          <internalNodes>0 -1 112 -0.1045551</internalNodes>
+          <leafValues>-0.706279099 0.0469886661</leafValues></_>
         <_>
-          <internalNodes>0 -1 999 0.0684852898</internalNodes>
-          <leafValues>0.0507407077 -0.237499014</leafValues></_>
+          <internalNodes>0 -1 113 -0.00523007195</internalNodes>
+          <leafValues>0.384072453 -0.0983704478</leafValues></_>
         <_>
-          <internalNodes>0 -1 1000 -0.00695572933</internalNodes>
-          <leafValues>0.0862345994 -0.159191787</leafValues></_>
+          <internalNodes>0 -1 114 -0.148875087</internalNodes>
+          <leafValues>-0.927017272 0.0327070579</leafValues></_>
         <_>
-          <internalNodes>0 -1 1001 -0.00705537759</internalNodes>
-          <leafValues>0.158471525 -0.0935349539</leafValues></_>
+          <internalNodes>0 -1 115 -0.0153936343</internalNodes>
+          <leafValues>0.204247475 -0.158353746</leafValues></_>
         <_>
-          <internalNodes>0 -1 1002 0.0198420174</internalNodes>
-          <leafValues>-0.0559535809 0.27094093</leafValues></_>
+          <internalNodes>0 -1 116 -0.0245219767</internalNodes>
+          <leafValues>0.166813597 -0.195402414</leafValues></_>
         <_>
-          <internalNodes>0 -1 1003 -0.0597487241</internalNodes>
-          <leafValues>0.0966957882 -0.132128432</leafValues></_>
+          <internalNodes>0 -1 117 -0.0215516314</internalNodes>
+          <leafValues>-0.369897962 0.0791613013</leafValues></_>
         <_>
-          <internalNodes>0 -1 1004 -0.0202575065</internalNodes>
-          <leafValues>-0.216244206 0.0605389439</leafValues></_>
+          <internalNodes>0 -1 118 0.0176371895</internalNodes>
+          <leafValues>0.069030948 -0.367655456</leafValues></_>
         <_>
-          <internalNodes>0 -1 1005 -0.0169444159</internalNodes>
-          <leafValues>-0.437903464 0.0251641981</leafValues></_>
+          <internalNodes>0 -1 119 -0.000714240945</internalNodes>
+          <leafValues>0.181734398 -0.155713856</leafValues></_>
         <_>
-          <internalNodes>0 -1 1006 0.0693107769</internalNodes>
-          <leafValues>-0.032845445 0.33847636</leafValues></_>
+          <internalNodes>0 -1 120 8.46295516e-05</internalNodes>
+          <leafValues>-0.147717625 0.189286128</leafValues></_>
         <_>
-          <internalNodes>0 -1 1007 -0.134105027</internalNodes>
-          <leafValues>-0.420247674 0.0300912485</leafValues></_>
+          <internalNodes>0 -1 121 0.00620136131</internalNodes>
+          <leafValues>-0.112885498 0.247974202</leafValues></_>
         <_>
-          <internalNodes>0 -1 1008 -0.497105628</internalNodes>
-          <leafValues>0.231932491 -0.0550367609</leafValues></_>
+          <internalNodes>0 -1 122 -0.0365987122</internalNodes>
+          <leafValues>0.126569659 -0.231602922</leafValues></_>
         <_>
-          <internalNodes>0 -1 1009 -0.0136728575</internalNodes>
-          <leafValues>-0.578469336 0.023915533</leafValues></_>
+          <internalNodes>0 -1 123 -0.329194844</internalNodes>
+          <leafValues>-0.71759665 0.0357435085</leafValues></_>
         <_>
-          <internalNodes>0 -1 1010 0.0153322611</internalNodes>
-          <leafValues>0.033536762 -0.306893021</leafValues></_>
+          <internalNodes>0 -1 124 0.00692114001</internalNodes>
+          <leafValues>-0.170870826 0.143710688</leafValues></_>
         <_>
-          <internalNodes>0 -1 1011 0.054920353</internalNodes>
-          <leafValues>-0.0642809719 0.174497515</leafValues></_>
+          <internalNodes>0 -1 125 0.0527585037</internalNodes>
+          <leafValues>0.0427910648 -0.689921439</leafValues></_>
         <_>
-          <internalNodes>0 -1 1012 -0.00544457883</internalNodes>
-          <leafValues>0.0545681715 -0.207073525</leafValues></_>
+          <internalNodes>0 -1 126 0.0011001972</internalNodes>
+          <leafValues>-0.114453532 0.252656341</leafValues></_>
         <_>
-          <internalNodes>0 -1 1013 -0.387774676</internalNodes>
-          <leafValues>-0.145320699 0.0989699438</leafValues></_>
+          <internalNodes>0 -1 127 -0.183559626</internalNodes>
+          <leafValues>-0.662642777 0.0411048494</leafValues></_>
         <_>
-          <internalNodes>0 -1 1014 -0.0119191734</internalNodes>
-          <leafValues>-0.454776853 0.023579834</leafValues></_>
+          <internalNodes>0 -1 128 0.00217123237</internalNodes>
+          <leafValues>0.0552815571 -0.439136088</leafValues></_>
         <_>
-          <internalNodes>0 -1 1015 0.243904799</internalNodes>
-          <leafValues>-0.0206266772 0.543397069</leafValues></_>
+          <internalNodes>0 -1 129 0.0724955946</internalNodes>
+          <leafValues>0.0481822863 -0.422459841</leafValues></_>
         <_>
-          <internalNodes>0 -1 1016 -0.349583149</internalNodes>
-          <leafValues>0.207853153 -0.0469164178</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1017 -0.358292878</internalNodes>
-          <leafValues>-0.712476373 0.0169848725</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1018 -0.30925253</internalNodes>
-          <leafValues>-0.481589496 0.0193032958</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1019 0.0189625174</internalNodes>
-          <leafValues>-0.0527212881 0.19622542</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1020 0.00468890555</internalNodes>
-          <leafValues>-0.0529658049 0.187660247</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1021 -0.00278360024</internalNodes>
-          <leafValues>0.321718782 -0.0309056658</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1022 -0.078340441</internalNodes>
-          <leafValues>-0.670778573 0.0160978399</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1023 0.000946761691</internalNodes>
-          <leafValues>-0.0662747622 0.156676516</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1024 -0.0143015422</internalNodes>
-          <leafValues>0.101671807 -0.104826488</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1025 0.00100780744</internalNodes>
-          <leafValues>-0.0746096522 0.129338384</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1026 0.0119877197</internalNodes>
-          <leafValues>0.0262205396 -0.400427103</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1027 -0.0121551622</internalNodes>
-          <leafValues>-0.403905481 0.0209580157</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1028 0.00116439268</internalNodes>
-          <leafValues>-0.0944772139 0.100302413</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1029 0.0216020048</internalNodes>
-          <leafValues>0.0388739966 -0.244617149</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1030 0.000527809141</internalNodes>
-          <leafValues>-0.0766478777 0.131885231</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1031 -0.0851893649</internalNodes>
-          <leafValues>0.165754065 -0.0653211027</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1032 -0.00519862957</internalNodes>
-          <leafValues>0.166069061 -0.0600838512</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1033 0.0596625395</internalNodes>
-          <leafValues>0.0409732424 -0.276391923</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1034 0.0620326847</internalNodes>
-          <leafValues>-0.0673800632 0.165782809</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1035 0.0413905233</internalNodes>
-          <leafValues>-0.0270037446 0.395211875</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1036 0.00601369655</internalNodes>
-          <leafValues>-0.104480788 0.111257128</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1037 -0.00257317349</internalNodes>
-          <leafValues>-0.453539729 0.021016404</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1038 -0.00368586415</internalNodes>
-          <leafValues>0.168212652 -0.0578720607</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1039 -0.134290904</internalNodes>
-          <leafValues>-0.695654094 0.0150319058</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1040 0.224356264</internalNodes>
-          <leafValues>0.0127607873 -0.615319252</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1041 0.0556388944</internalNodes>
-          <leafValues>-0.0343091674 0.384556442</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1042 -0.108345442</internalNodes>
-          <leafValues>-0.395817846 0.0244514439</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1043 0.0104934713</internalNodes>
-          <leafValues>0.0203965604 -0.434466839</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1044 0.00699080294</internalNodes>
-          <leafValues>-0.0581640825 0.160827562</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1045 -0.00792236626</internalNodes>
-          <leafValues>0.207164541 -0.0463765375</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1046 -0.159708008</internalNodes>
-          <leafValues>-0.288249403 0.0375408344</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1047 0.0664514378</internalNodes>
-          <leafValues>0.0664519519 -0.14118956</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1048 0.23035121</internalNodes>
-          <leafValues>0.0185690969 -0.530089319</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1049 0.00187908602</internalNodes>
-          <leafValues>-0.0927176103 0.113739915</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1050 0.00935897138</internalNodes>
-          <leafValues>0.0344267115 -0.264139712</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1051 -0.000608067261</internalNodes>
-          <leafValues>0.123571187 -0.0740878284</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1052 -0.021449998</internalNodes>
-          <leafValues>0.13705799 -0.0678613409</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1053 0.000412181282</internalNodes>
-          <leafValues>-0.101264589 0.106445178</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1054 0.0027949647</internalNodes>
-          <leafValues>-0.0728261769 0.126103342</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1055 0.0047263517</internalNodes>
-          <leafValues>0.0306434035 -0.296243608</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1056 0.00116965454</internalNodes>
-          <leafValues>-0.138238996 0.0725228265</leafValues></_>
+          <internalNodes>0 -1 130 -0.0782905892</internalNodes>
+          <leafValues>-0.696055472 0.0302586947</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 17 -->
     <_>
-      <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.77414274</stageThreshold>
+      <maxWeakCount>48</maxWeakCount>
+      <stageThreshold>-1.81889403</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 1057 -0.637754679</internalNodes>
-          <leafValues>0.309325457 -0.410485029</leafValues></_>
+          <internalNodes>0 -1 131 -0.100926757</internalNodes>
+          <leafValues>0.765506148 -0.68485719</leafValues></_>
         <_>
-          <internalNodes>0 -1 1058 0.00191117218</internalNodes>
-          <leafValues>-0.450228691 0.168146908</leafValues></_>
+          <internalNodes>0 -1 132 -0.727279544</internalNodes>
+          <leafValues>0.627072275 -0.352552623</leafValues></_>
         <_>
-          <internalNodes>0 -1 1059 -0.136775538</internalNodes>
-          <leafValues>0.319530308 -0.204340786</leafValues></_>
+          <internalNodes>0 -1 133 -0.00197808724</internalNodes>
+          <leafValues>0.296829373 -0.343797147</leafValues></_>
         <_>
-          <internalNodes>0 -1 1060 -0.000994933303</internalNodes>
-          <leafValues>0.12866354 -0.370381266</leafValues></_>
+          <internalNodes>0 -1 134 -0.140251368</internalNodes>
+          <leafValues>0.502322197 -0.201304123</leafValues></_>
         <_>
-          <internalNodes>0 -1 1061 -0.028720757</internalNodes>
-          <leafValues>0.126224592 -0.274508983</leafValues></_>
+          <internalNodes>0 -1 135 -0.879266024</internalNodes>
+          <leafValues>0.582171857 -0.0886952505</leafValues></_>
         <_>
-          <internalNodes>0 -1 1062 -0.00141387724</internalNodes>
-          <leafValues>0.18061465 -0.170793876</leafValues></_>
+          <internalNodes>0 -1 136 0.00737873837</internalNodes>
+          <leafValues>-0.118927687 0.438107938</leafValues></_>
         <_>
-          <internalNodes>0 -1 1063 0.0117888516</internalNodes>
-          <leafValues>-0.208767086 0.144176856</leafValues></_>
+          <internalNodes>0 -1 137 0.00177206204</internalNodes>
+          <leafValues>-0.12349724 0.306623727</leafValues></_>
         <_>
-          <internalNodes>0 -1 1064 -0.0114466529</internalNodes>
-          <leafValues>-0.309458852 0.0709604174</leafValues></_>
+          <internalNodes>0 -1 138 0.0387145057</internalNodes>
+          <leafValues>0.0571581386 -0.748849392</leafValues></_>
         <_>
-          <internalNodes>0 -1 1065 0.00322377682</internalNodes>
-          <leafValues>0.105250657 -0.20676282</leafValues></_>
+          <internalNodes>0 -1 139 0.0129574277</internalNodes>
+          <leafValues>-0.113419481 0.412590861</leafValues></_>
         <_>
-          <internalNodes>0 -1 1066 -0.0890075564</internalNodes>
-          <leafValues>0.545250475 -0.0385169834</leafValues></_>
+          <internalNodes>0 -1 140 -0.00121397525</internalNodes>
+          <leafValues>0.175289571 -0.201868638</leafValues></_>
         <_>
-          <internalNodes>0 -1 1067 0.00494929869</internalNodes>
-          <leafValues>-0.0409155712 0.442297518</leafValues></_>
+          <internalNodes>0 -1 141 0.00619478337</internalNodes>
+          <leafValues>-0.126031816 0.28268519</leafValues></_>
         <_>
-          <internalNodes>0 -1 1068 -0.00132564688</internalNodes>
-          <leafValues>0.0835073739 -0.304286242</leafValues></_>
+          <internalNodes>0 -1 142 0.0419713855</internalNodes>
+          <leafValues>-0.182806253 0.185721472</leafValues></_>
         <_>
-          <internalNodes>0 -1 1069 0.0830258876</internalNodes>
-          <leafValues>0.0431713089 -0.40946883</leafValues></_>
+          <internalNodes>0 -1 143 -0.00872336049</internalNodes>
+          <leafValues>0.132572949 -0.276620626</leafValues></_>
         <_>
-          <internalNodes>0 -1 1070 -0.00275972392</internalNodes>
-          <leafValues>0.0890132263 -0.196190223</leafValues></_>
+          <internalNodes>0 -1 144 0.0117201526</internalNodes>
+          <leafValues>-0.0853853971 0.441528171</leafValues></_>
         <_>
-          <internalNodes>0 -1 1071 -0.313479006</internalNodes>
-          <leafValues>-0.696612656 0.0226277485</leafValues></_>
+          <internalNodes>0 -1 145 -0.00430970453</internalNodes>
+          <leafValues>0.298751414 -0.119189098</leafValues></_>
         <_>
-          <internalNodes>0 -1 1072 -0.172520086</internalNodes>
-          <leafValues>0.207694516 -0.0797783583</leafValues></_>
+          <internalNodes>0 -1 146 -0.100926757</internalNodes>
+          <leafValues>-0.263079852 0.140398949</leafValues></_>
         <_>
-          <internalNodes>0 -1 1073 -0.00463615637</internalNodes>
-          <leafValues>0.547595918 -0.0298114847</leafValues></_>
+          <internalNodes>0 -1 147 -0.0401765443</internalNodes>
+          <leafValues>0.231211275 -0.144943133</leafValues></_>
         <_>
-          <internalNodes>0 -1 1074 0.00456633931</internalNodes>
-          <leafValues>-0.090877071 0.180072665</leafValues></_>
+          <internalNodes>0 -1 148 0.0213607028</internalNodes>
+          <leafValues>0.0673670173 -0.419813424</leafValues></_>
         <_>
-          <internalNodes>0 -1 1075 -0.0225203782</internalNodes>
-          <leafValues>-0.599077404 0.0322142988</leafValues></_>
+          <internalNodes>0 -1 149 -0.00495778304</internalNodes>
+          <leafValues>-0.596223354 0.0402655639</leafValues></_>
         <_>
-          <internalNodes>0 -1 1076 -0.113590784</internalNodes>
-          <leafValues>-0.552069426 0.0303377006</leafValues></_>
+          <internalNodes>0 -1 150 0.180370703</internalNodes>
+          <leafValues>0.0454675071 -0.519917428</leafValues></_>
         <_>
-          <internalNodes>0 -1 1077 0.0211683922</internalNodes>
-          <leafValues>-0.0740686655 0.21154575</leafValues></_>
+          <internalNodes>0 -1 151 -0.0758889839</internalNodes>
+          <leafValues>-0.433399975 0.0530768111</leafValues></_>
         <_>
-          <internalNodes>0 -1 1078 -0.012909526</internalNodes>
-          <leafValues>0.191521794 -0.097788997</leafValues></_>
+          <internalNodes>0 -1 152 -0.0861811936</internalNodes>
+          <leafValues>-0.438845813 0.0583508983</leafValues></_>
         <_>
-          <internalNodes>0 -1 1079 -0.0116546648</internalNodes>
-          <leafValues>0.244936213 -0.0575261489</leafValues></_>
+          <internalNodes>0 -1 153 0.0126900133</internalNodes>
+          <leafValues>-0.12854296 0.198644742</leafValues></_>
         <_>
-          <internalNodes>0 -1 1080 -0.0161283053</internalNodes>
-          <leafValues>0.0912247151 -0.159357548</leafValues></_>
+          <internalNodes>0 -1 154 0.106653184</internalNodes>
+          <leafValues>0.0482212715 -0.591353655</leafValues></_>
         <_>
-          <internalNodes>0 -1 1081 -0.0189658701</internalNodes>
-          <leafValues>-0.200114459 0.0673662722</leafValues></_>
+          <internalNodes>0 -1 155 0.00750908535</internalNodes>
+          <leafValues>-0.0846806765 0.28454271</leafValues></_>
         <_>
-          <internalNodes>0 -1 1082 0.00370464707</internalNodes>
-          <leafValues>-0.0621800348 0.22562772</leafValues></_>
+          <internalNodes>0 -1 156 0.163766354</internalNodes>
+          <leafValues>0.0662621409 -0.382620007</leafValues></_>
         <_>
-          <internalNodes>0 -1 1083 0.0159516223</internalNodes>
-          <leafValues>-0.0626486614 0.213280886</leafValues></_>
+          <internalNodes>0 -1 157 0.00778563973</internalNodes>
+          <leafValues>-0.088280417 0.302688688</leafValues></_>
         <_>
-          <internalNodes>0 -1 1084 -0.20114094</internalNodes>
-          <leafValues>-0.550641298 0.0238354951</leafValues></_>
+          <internalNodes>0 -1 158 0.00686798338</internalNodes>
+          <leafValues>-0.168239877 0.146464229</leafValues></_>
         <_>
-          <internalNodes>0 -1 1085 0.0752491206</internalNodes>
-          <leafValues>0.0353372581 -0.346470565</leafValues></_>
+          <internalNodes>0 -1 159 -0.192148969</internalNodes>
+          <leafValues>0.739664257 -0.0329129808</leafValues></_>
         <_>
-          <internalNodes>0 -1 1086 -0.0336075947</internalNodes>
-          <leafValues>-0.486507475 0.0255372152</leafValues></_>
+          <internalNodes>0 -1 160 -0.0082985647</internalNodes>
+          <leafValues>0.148817748 -0.167856365</leafValues></_>
         <_>
-          <internalNodes>0 -1 1087 0.0150248073</internalNodes>
-          <leafValues>0.0546191558 -0.215983555</leafValues></_>
+          <internalNodes>0 -1 161 0.00572892185</internalNodes>
+          <leafValues>-0.0930755883 0.282019526</leafValues></_>
         <_>
-          <internalNodes>0 -1 1088 0.0806984454</internalNodes>
-          <leafValues>-0.0792849511 0.156480059</leafValues></_>
+          <internalNodes>0 -1 162 0.0943590701</internalNodes>
+          <leafValues>-0.0463435575 0.528388441</leafValues></_>
         <_>
-          <internalNodes>0 -1 1089 0.00223293109</internalNodes>
-          <leafValues>-0.0701249838 0.183809459</leafValues></_>
+          <internalNodes>0 -1 163 0.00158041739</internalNodes>
+          <leafValues>0.0496062078 -0.50763756</leafValues></_>
         <_>
-          <internalNodes>0 -1 1090 -0.00142910425</internalNodes>
-          <leafValues>0.156789884 -0.067644313</leafValues></_>
+          <internalNodes>0 -1 164 0.126025736</internalNodes>
+          <leafValues>-0.0434254296 0.625664175</leafValues></_>
         <_>
-          <internalNodes>0 -1 1091 0.0232792012</internalNodes>
-          <leafValues>0.0685170889 -0.15182808</leafValues></_>
+          <internalNodes>0 -1 165 0.0029759584</internalNodes>
+          <leafValues>0.0483689345 -0.514448941</leafValues></_>
         <_>
-          <internalNodes>0 -1 1092 -0.00072647701</internalNodes>
-          <leafValues>0.235668078 -0.0444043688</leafValues></_>
+          <internalNodes>0 -1 166 0.000722449739</internalNodes>
+          <leafValues>-0.0844698697 0.260813177</leafValues></_>
         <_>
-          <internalNodes>0 -1 1093 0.00207969733</internalNodes>
-          <leafValues>-0.0837418213 0.129384995</leafValues></_>
+          <internalNodes>0 -1 167 -0.001209824</internalNodes>
+          <leafValues>0.13414593 -0.212084591</leafValues></_>
         <_>
-          <internalNodes>0 -1 1094 -0.0121796709</internalNodes>
-          <leafValues>0.188438579 -0.0745153949</leafValues></_>
+          <internalNodes>0 -1 168 0.00105981959</internalNodes>
+          <leafValues>-0.0962166861 0.244847909</leafValues></_>
         <_>
-          <internalNodes>0 -1 1095 0.00282107014</internalNodes>
-          <leafValues>-0.0853422135 0.16131711</leafValues></_>
+          <internalNodes>0 -1 169 0.0439684018</internalNodes>
+          <leafValues>0.0762479529 -0.315229386</leafValues></_>
         <_>
-          <internalNodes>0 -1 1096 -0.0989299417</internalNodes>
-          <leafValues>-0.242800444 0.0468258336</leafValues></_>
+          <internalNodes>0 -1 170 -0.0414028764</internalNodes>
+          <leafValues>-0.779519737 0.0245974436</leafValues></_>
         <_>
-          <internalNodes>0 -1 1097 -0.00347940903</internalNodes>
-          <leafValues>0.0843302831 -0.129790828</leafValues></_>
+          <internalNodes>0 -1 171 -0.0649923831</internalNodes>
+          <leafValues>-0.282430917 0.0714890584</leafValues></_>
         <_>
-          <internalNodes>0 -1 1098 0.131788671</internalNodes>
-          <leafValues>0.0397531763 -0.335606456</leafValues></_>
+          <internalNodes>0 -1 172 -0.00178941968</internalNodes>
+          <leafValues>-0.264610887 0.0850219429</leafValues></_>
         <_>
-          <internalNodes>0 -1 1099 -0.000970743597</internalNodes>
-          <leafValues>0.146337673 -0.0706421807</leafValues></_>
+          <internalNodes>0 -1 173 0.000578252017</internalNodes>
+          <leafValues>-0.112666972 0.21455881</leafValues></_>
         <_>
-          <internalNodes>0 -1 1100 -0.074862957</internalNodes>
-          <leafValues>-0.198355183 0.0724870488</leafValues></_>
+          <internalNodes>0 -1 174 -0.0283508375</internalNodes>
+          <leafValues>0.133180499 -0.163898006</leafValues></_>
         <_>
-          <internalNodes>0 -1 1101 -0.0701936185</internalNodes>
-          <leafValues>0.0873863474 -0.142340764</leafValues></_>
+          <internalNodes>0 -1 175 -0.00359207112</internalNodes>
+          <leafValues>0.274961025 -0.0837820321</leafValues></_>
         <_>
-          <internalNodes>0 -1 1102 0.000297176332</internalNodes>
-          <leafValues>-0.0671267286 0.171159968</leafValues></_>
+          <internalNodes>0 -1 176 -0.0517905578</internalNodes>
+          <leafValues>-0.824146628 0.0280077383</leafValues></_>
         <_>
-          <internalNodes>0 -1 1103 0.0383283719</internalNodes>
-          <leafValues>0.0337710716 -0.361910611</leafValues></_>
+          <internalNodes>0 -1 177 0.00188813731</internalNodes>
+          <leafValues>0.0418016538 -0.428714067</leafValues></_>
         <_>
-          <internalNodes>0 -1 1104 0.00347572658</internalNodes>
-          <leafValues>-0.150350079 0.0745830014</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1105 0.00647354592</internalNodes>
-          <leafValues>0.036178451 -0.288757443</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1106 0.00242998498</internalNodes>
-          <leafValues>-0.0587015525 0.181980595</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1107 -0.000545979245</internalNodes>
-          <leafValues>0.135309801 -0.0761257038</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1108 -0.102593929</internalNodes>
-          <leafValues>-0.107894972 0.091109328</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1109 0.00977793522</internalNodes>
-          <leafValues>0.0270766355 -0.408421129</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1110 0.0191200506</internalNodes>
-          <leafValues>0.0124642681 -0.77811712</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1111 -0.00298253004</internalNodes>
-          <leafValues>0.102008902 -0.100379996</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1112 -0.00328800594</internalNodes>
-          <leafValues>0.11584495 -0.101914518</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1113 -0.00328998943</internalNodes>
-          <leafValues>0.120318957 -0.112532131</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1114 0.0435952768</internalNodes>
-          <leafValues>-0.0297177415 0.365413636</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1115 0.0599230826</internalNodes>
-          <leafValues>0.0174720846 -0.668783128</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1116 -0.334595442</internalNodes>
-          <leafValues>-0.334034473 0.0288836285</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1117 -0.00827157404</internalNodes>
-          <leafValues>0.130907848 -0.0855827704</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1118 -0.0660036951</internalNodes>
-          <leafValues>-0.311885685 0.0331506506</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1119 -0.0162948295</internalNodes>
-          <leafValues>0.244493127 -0.046212364</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1120 0.00109413872</internalNodes>
-          <leafValues>-0.0763712972 0.13692838</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1121 0.0203424823</internalNodes>
-          <leafValues>-0.0426153503 0.250091493</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1122 0.00407363102</internalNodes>
-          <leafValues>0.0317583755 -0.368086457</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1123 0.00280472473</internalNodes>
-          <leafValues>-0.10543903 0.0997024029</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1124 0.0967800096</internalNodes>
-          <leafValues>0.0253612548 -0.410057843</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1125 -0.0459022075</internalNodes>
-          <leafValues>-0.821359158 0.0108668413</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1126 0.000803367526</internalNodes>
-          <leafValues>-0.0978498384 0.0997781754</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1127 0.00195266725</internalNodes>
-          <leafValues>-0.130656779 0.0710934699</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1128 -0.0438870713</internalNodes>
-          <leafValues>-0.276098907 0.0347145088</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1129 0.0272918567</internalNodes>
-          <leafValues>-0.0204037204 0.46859917</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1130 0.0107668564</internalNodes>
-          <leafValues>0.0148310494 -0.756651402</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1131 -0.0133615211</internalNodes>
-          <leafValues>0.119524434 -0.0848852471</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1132 -0.0303213969</internalNodes>
-          <leafValues>-0.588888943 0.0168626644</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1133 0.0189833157</internalNodes>
-          <leafValues>0.0136289261 -0.568992794</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1134 0.113604382</internalNodes>
-          <leafValues>-0.0150484648 0.682107925</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1135 0.00118295732</internalNodes>
-          <leafValues>0.0487776697 -0.190154657</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1136 -0.00714459084</internalNodes>
-          <leafValues>0.209976301 -0.0449087657</leafValues></_>
+          <internalNodes>0 -1 178 -0.000642876839</internalNodes>
+          <leafValues>0.231893867 -0.0865334123</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 18 -->
     <_>
-      <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.66531265</stageThreshold>
+      <maxWeakCount>64</maxWeakCount>
+      <stageThreshold>-1.82633257</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 1137 -0.861442566</internalNodes>
-          <leafValues>0.366156876 -0.406407297</leafValues></_>
+          <internalNodes>0 -1 179 -0.875403285</internalNodes>
+          <leafValues>0.531096995 -0.619444609</leafValues></_>
         <_>
-          <internalNodes>0 -1 1138 -0.00237981952</internalNodes>
-          <leafValues>0.190600321 -0.292005807</leafValues></_>
+          <internalNodes>0 -1 180 -0.164345115</internalNodes>
+          <leafValues>0.440543264 -0.388424397</leafValues></_>
         <_>
-          <internalNodes>0 -1 1139 -0.0243822932</internalNodes>
-          <leafValues>0.201387241 -0.187495127</leafValues></_>
+          <internalNodes>0 -1 181 0.00197407324</internalNodes>
+          <leafValues>-0.423296064 0.254507631</leafValues></_>
         <_>
-          <internalNodes>0 -1 1140 0.00349729788</internalNodes>
-          <leafValues>-0.22000958 0.155718222</leafValues></_>
+          <internalNodes>0 -1 182 -0.0151745016</internalNodes>
+          <leafValues>0.358457059 -0.197992504</leafValues></_>
         <_>
-          <internalNodes>0 -1 1141 -0.00487253629</internalNodes>
-          <leafValues>0.163617432 -0.182338938</leafValues></_>
+          <internalNodes>0 -1 183 0.0195607506</internalNodes>
+          <leafValues>0.118298694 -0.489870131</leafValues></_>
         <_>
-          <internalNodes>0 -1 1142 -0.00627978891</internalNodes>
-          <leafValues>0.140235022 -0.18090342</leafValues></_>
+          <internalNodes>0 -1 184 0.00521044806</internalNodes>
+          <leafValues>-0.237231195 0.239091262</leafValues></_>
         <_>
-          <internalNodes>0 -1 1143 -0.0930231139</internalNodes>
-          <leafValues>-0.319225132 0.0732902735</leafValues></_>
+          <internalNodes>0 -1 185 -0.0660190582</internalNodes>
+          <leafValues>-0.689321876 0.0720745996</leafValues></_>
         <_>
-          <internalNodes>0 -1 1144 -0.010653764</internalNodes>
-          <leafValues>0.266252249 -0.0752503797</leafValues></_>
+          <internalNodes>0 -1 186 0.00931100082</internalNodes>
+          <leafValues>-0.137000158 0.322064102</leafValues></_>
         <_>
-          <internalNodes>0 -1 1145 0.00327224331</internalNodes>
-          <leafValues>-0.099191919 0.221316218</leafValues></_>
+          <internalNodes>0 -1 187 -0.00350134587</internalNodes>
+          <leafValues>0.19009462 -0.202227056</leafValues></_>
         <_>
-          <internalNodes>0 -1 1146 -0.00777414721</internalNodes>
-          <leafValues>0.196184829 -0.0913959295</leafValues></_>
+          <internalNodes>0 -1 188 0.00398868043</internalNodes>
+          <leafValues>-0.0904341862 0.408306539</leafValues></_>
         <_>
-          <internalNodes>0 -1 1147 0.00141998171</internalNodes>
-          <leafValues>-0.0861953124 0.261769444</leafValues></_>
+          <internalNodes>0 -1 189 0.0114163086</internalNodes>
+          <leafValues>-0.0768409595 0.414556324</leafValues></_>
         <_>
-          <internalNodes>0 -1 1148 0.000968222041</internalNodes>
-          <leafValues>-0.256586283 0.0735430345</leafValues></_>
+          <internalNodes>0 -1 190 -0.00100720394</internalNodes>
+          <leafValues>0.28202489 -0.11952173</leafValues></_>
         <_>
-          <internalNodes>0 -1 1149 0.00572641008</internalNodes>
-          <leafValues>0.0436405763 -0.398477465</leafValues></_>
+          <internalNodes>0 -1 191 0.00456483429</internalNodes>
+          <leafValues>-0.145120144 0.229605049</leafValues></_>
         <_>
-          <internalNodes>0 -1 1150 0.00267136097</internalNodes>
-          <leafValues>-0.113033704 0.161399052</leafValues></_>
+          <internalNodes>0 -1 192 0.144075394</internalNodes>
+          <leafValues>0.0461549461 -0.6971699</leafValues></_>
         <_>
-          <internalNodes>0 -1 1151 -0.00117220846</internalNodes>
-          <leafValues>0.207199946 -0.0893019587</leafValues></_>
+          <internalNodes>0 -1 193 -0.0178349428</internalNodes>
+          <leafValues>-0.731048107 0.0330716074</leafValues></_>
         <_>
-          <internalNodes>0 -1 1152 -0.379127502</internalNodes>
-          <leafValues>-0.551189303 0.0315391719</leafValues></_>
+          <internalNodes>0 -1 194 0.0174228661</internalNodes>
+          <leafValues>0.0773361251 -0.343339711</leafValues></_>
         <_>
-          <internalNodes>0 -1 1153 -0.0193405077</internalNodes>
-          <leafValues>0.317358792 -0.0533377267</leafValues></_>
+          <internalNodes>0 -1 195 -0.322711796</internalNodes>
+          <leafValues>-0.792232692 0.0298731718</leafValues></_>
         <_>
-          <internalNodes>0 -1 1154 -0.00102380174</internalNodes>
-          <leafValues>0.135707006 -0.110653967</leafValues></_>
+          <internalNodes>0 -1 196 0.00245724362</internalNodes>
+          <leafValues>-0.119001023 0.272909939</leafValues></_>
         <_>
-          <internalNodes>0 -1 1155 -0.00472779293</internalNodes>
-          <leafValues>0.158225074 -0.112066999</leafValues></_>
+          <internalNodes>0 -1 197 -0.00134463096</internalNodes>
+          <leafValues>0.236165836 -0.139066696</leafValues></_>
         <_>
-          <internalNodes>0 -1 1156 -0.257116705</internalNodes>
-          <leafValues>-0.320792556 0.0482627675</leafValues></_>
+          <internalNodes>0 -1 198 -0.00061764702</internalNodes>
+          <leafValues>0.188324764 -0.136352822</leafValues></_>
         <_>
-          <internalNodes>0 -1 1157 -0.279061913</internalNodes>
-          <leafValues>0.568077803 -0.0282801297</leafValues></_>
+          <internalNodes>0 -1 199 -0.00387153681</internalNodes>
+          <leafValues>0.164536729 -0.167568415</leafValues></_>
         <_>
-          <internalNodes>0 -1 1158 -0.00174997491</internalNodes>
-          <leafValues>0.0769435093 -0.183863118</leafValues></_>
+          <internalNodes>0 -1 200 -0.0131390393</internalNodes>
+          <leafValues>-0.553030968 0.0439222381</leafValues></_>
         <_>
-          <internalNodes>0 -1 1159 0.00106184673</internalNodes>
-          <leafValues>-0.0890416801 0.161015332</leafValues></_>
+          <internalNodes>0 -1 201 -0.11546015</internalNodes>
+          <leafValues>-0.535925567 0.0436393954</leafValues></_>
         <_>
-          <internalNodes>0 -1 1160 -0.0191878174</internalNodes>
-          <leafValues>0.189674273 -0.0745940804</leafValues></_>
+          <internalNodes>0 -1 202 -0.201631069</internalNodes>
+          <leafValues>-0.616912007 0.0368899517</leafValues></_>
         <_>
-          <internalNodes>0 -1 1161 0.0253030304</internalNodes>
-          <leafValues>0.0376252905 -0.362760305</leafValues></_>
+          <internalNodes>0 -1 203 0.00166361383</internalNodes>
+          <leafValues>-0.109509118 0.234744087</leafValues></_>
         <_>
-          <internalNodes>0 -1 1162 0.0842256993</internalNodes>
-          <leafValues>0.0613994077 -0.227127627</leafValues></_>
+          <internalNodes>0 -1 204 0.00180559885</internalNodes>
+          <leafValues>-0.143331856 0.253629506</leafValues></_>
         <_>
-          <internalNodes>0 -1 1163 -0.0186887141</internalNodes>
-          <leafValues>0.301584661 -0.0456947833</leafValues></_>
+          <internalNodes>0 -1 205 -0.00227202522</internalNodes>
+          <leafValues>0.232386693 -0.099591352</leafValues></_>
         <_>
-          <internalNodes>0 -1 1164 -0.0374327712</internalNodes>
-          <leafValues>0.105432183 -0.131309256</leafValues></_>
+          <internalNodes>0 -1 206 0.0013224401</internalNodes>
+          <leafValues>-0.113042101 0.211097211</leafValues></_>
         <_>
-          <internalNodes>0 -1 1165 0.00633040722</internalNodes>
-          <leafValues>0.0535005592 -0.323090762</leafValues></_>
+          <internalNodes>0 -1 207 -0.00542132929</internalNodes>
+          <leafValues>0.317937165 -0.0722488165</leafValues></_>
         <_>
-          <internalNodes>0 -1 1166 0.0376192108</internalNodes>
-          <leafValues>-0.0401519462 0.376948357</leafValues></_>
+          <internalNodes>0 -1 208 0.00164744677</internalNodes>
+          <leafValues>-0.0944484696 0.254693866</leafValues></_>
         <_>
-          <internalNodes>0 -1 1167 -0.00515799271</internalNodes>
-          <leafValues>0.0623944551 -0.246861205</leafValues></_>
+          <internalNodes>0 -1 209 0.00469049346</internalNodes>
+          <leafValues>0.058723826 -0.403862357</leafValues></_>
         <_>
-          <internalNodes>0 -1 1168 0.0618160814</internalNodes>
-          <leafValues>0.0577343069 -0.236415967</leafValues></_>
+          <internalNodes>0 -1 210 -0.0518447943</internalNodes>
+          <leafValues>-0.60781014 0.0329898931</leafValues></_>
         <_>
-          <internalNodes>0 -1 1169 0.00275804847</internalNodes>
-          <leafValues>-0.0937021822 0.144728735</leafValues></_>
+          <internalNodes>0 -1 211 0.0889998674</internalNodes>
+          <leafValues>-0.0434697196 0.537187338</leafValues></_>
         <_>
-          <internalNodes>0 -1 1170 -0.0263886917</internalNodes>
-          <leafValues>-0.242318153 0.0556437783</leafValues></_>
+          <internalNodes>0 -1 212 -0.00453129876</internalNodes>
+          <leafValues>-0.569098413 0.0414151885</leafValues></_>
         <_>
-          <internalNodes>0 -1 1171 0.00396816898</internalNodes>
-          <leafValues>-0.104580551 0.124323785</leafValues></_>
+          <internalNodes>0 -1 213 -0.00194331794</internalNodes>
+          <leafValues>0.256635845 -0.0797746778</leafValues></_>
         <_>
-          <internalNodes>0 -1 1172 0.0999624953</internalNodes>
-          <leafValues>0.048284132 -0.283120573</leafValues></_>
+          <internalNodes>0 -1 214 -0.119063705</internalNodes>
+          <leafValues>-0.338413447 0.0615260899</leafValues></_>
         <_>
-          <internalNodes>0 -1 1173 -0.0255171955</internalNodes>
-          <leafValues>0.168049425 -0.0825732052</leafValues></_>
+          <internalNodes>0 -1 215 -0.157677278</internalNodes>
+          <leafValues>-0.695021451 0.0270930268</leafValues></_>
         <_>
-          <internalNodes>0 -1 1174 -0.419554949</internalNodes>
-          <leafValues>-0.470681012 0.029612137</leafValues></_>
+          <internalNodes>0 -1 216 -0.00442578923</internalNodes>
+          <leafValues>0.0829895511 -0.228641376</leafValues></_>
         <_>
-          <internalNodes>0 -1 1175 -0.0233915523</internalNodes>
-          <leafValues>-0.778301179 0.0131869679</leafValues></_>
+          <internalNodes>0 -1 217 -0.0123000219</internalNodes>
+          <leafValues>-0.469712257 0.0437394902</leafValues></_>
         <_>
-          <internalNodes>0 -1 1176 0.000729976338</internalNodes>
-          <leafValues>-0.074145861 0.165067598</leafValues></_>
+          <internalNodes>0 -1 218 0.299203277</internalNodes>
+          <leafValues>0.0240327921 -0.769957542</leafValues></_>
         <_>
-          <internalNodes>0 -1 1177 -0.0152453315</internalNodes>
-          <leafValues>-0.583485901 0.0199067872</leafValues></_>
+          <internalNodes>0 -1 219 -0.0336874425</internalNodes>
+          <leafValues>-0.725562096 0.0222851317</leafValues></_>
         <_>
-          <internalNodes>0 -1 1178 -0.0155945923</internalNodes>
-          <leafValues>0.0651468635 -0.16437988</leafValues></_>
+          <internalNodes>0 -1 220 -0.114525661</internalNodes>
+          <leafValues>-0.324434131 0.0602937117</leafValues></_>
         <_>
-          <internalNodes>0 -1 1179 0.0638143122</internalNodes>
-          <leafValues>-0.0242660958 0.470580965</leafValues></_>
+          <internalNodes>0 -1 221 0.00629526284</internalNodes>
+          <leafValues>0.0407771431 -0.432611555</leafValues></_>
         <_>
-          <internalNodes>0 -1 1180 0.0168286227</internalNodes>
-          <leafValues>-0.0452745073 0.232117563</leafValues></_>
+          <internalNodes>0 -1 222 0.0647412017</internalNodes>
+          <leafValues>0.0439185835 -0.425239384</leafValues></_>
         <_>
-          <internalNodes>0 -1 1181 -0.0632172599</internalNodes>
-          <leafValues>-0.559993625 0.0210900586</leafValues></_>
+          <internalNodes>0 -1 223 -0.000252040627</internalNodes>
+          <leafValues>0.165836453 -0.128815353</leafValues></_>
         <_>
-          <internalNodes>0 -1 1182 0.0239473134</internalNodes>
-          <leafValues>-0.0600056015 0.186856315</leafValues></_>
+          <internalNodes>0 -1 224 -0.114307031</internalNodes>
+          <leafValues>-0.754085898 0.0257352553</leafValues></_>
         <_>
-          <internalNodes>0 -1 1183 0.0256804489</internalNodes>
-          <leafValues>0.0398736298 -0.278119206</leafValues></_>
+          <internalNodes>0 -1 225 0.00150418258</internalNodes>
+          <leafValues>-0.106357478 0.197727948</leafValues></_>
         <_>
-          <internalNodes>0 -1 1184 -0.00665098196</internalNodes>
-          <leafValues>0.183243513 -0.0584017076</leafValues></_>
+          <internalNodes>0 -1 226 0.00626489054</internalNodes>
+          <leafValues>-0.0764024034 0.247175217</leafValues></_>
         <_>
-          <internalNodes>0 -1 1185 -0.00933682732</internalNodes>
-          <leafValues>0.101778932 -0.112323344</leafValues></_>
+          <internalNodes>0 -1 227 0.0079865139</internalNodes>
+          <leafValues>-0.0632188097 0.32409662</leafValues></_>
         <_>
-          <internalNodes>0 -1 1186 -0.0337624177</internalNodes>
-          <leafValues>0.255896926 -0.0456836633</leafValues></_>
+          <internalNodes>0 -1 228 0.205941945</internalNodes>
+          <leafValues>0.0372576043 -0.52229625</leafValues></_>
         <_>
-          <internalNodes>0 -1 1187 0.128815472</internalNodes>
-          <leafValues>0.0274771024 -0.433471829</leafValues></_>
+          <internalNodes>0 -1 229 0.00167295674</internalNodes>
+          <leafValues>0.0463418216 -0.388413191</leafValues></_>
         <_>
-          <internalNodes>0 -1 1188 -0.0162127018</internalNodes>
-          <leafValues>-0.205846965 0.0522191301</leafValues></_>
+          <internalNodes>0 -1 230 -0.0100696981</internalNodes>
+          <leafValues>0.147344917 -0.117874503</leafValues></_>
         <_>
-          <internalNodes>0 -1 1189 0.0077160513</internalNodes>
-          <leafValues>0.0257146396 -0.395707488</leafValues></_>
+          <internalNodes>0 -1 231 -0.00244143978</internalNodes>
+          <leafValues>0.128795326 -0.140310735</leafValues></_>
         <_>
-          <internalNodes>0 -1 1190 -0.46518302</internalNodes>
-          <leafValues>0.423327059 -0.0244376194</leafValues></_>
+          <internalNodes>0 -1 232 -0.124089308</internalNodes>
+          <leafValues>-0.364516824 0.0494564958</leafValues></_>
         <_>
-          <internalNodes>0 -1 1191 -0.287871599</internalNodes>
-          <leafValues>0.168935463 -0.0589631014</leafValues></_>
+          <internalNodes>0 -1 233 0.0422941595</internalNodes>
+          <leafValues>0.0471085124 -0.425074041</leafValues></_>
         <_>
-          <internalNodes>0 -1 1192 -0.861442566</internalNodes>
-          <leafValues>-0.129938856 0.0896252915</leafValues></_>
+          <internalNodes>0 -1 234 -0.00202899706</internalNodes>
+          <leafValues>0.214790657 -0.0938129351</leafValues></_>
         <_>
-          <internalNodes>0 -1 1193 0.0178871062</internalNodes>
-          <leafValues>-0.0500948057 0.220586881</leafValues></_>
+          <internalNodes>0 -1 235 -0.00478276424</internalNodes>
+          <leafValues>-0.570308983 0.0341817178</leafValues></_>
         <_>
-          <internalNodes>0 -1 1194 0.00643598568</internalNodes>
-          <leafValues>-0.332344145 0.034526635</leafValues></_>
+          <internalNodes>0 -1 236 -0.00237781182</internalNodes>
+          <leafValues>-0.763193965 0.0185186639</leafValues></_>
         <_>
-          <internalNodes>0 -1 1195 0.0746863037</internalNodes>
-          <leafValues>-0.0195545331 0.568736076</leafValues></_>
+          <internalNodes>0 -1 237 -0.00341670867</internalNodes>
+          <leafValues>0.166753605 -0.100284807</leafValues></_>
         <_>
-          <internalNodes>0 -1 1196 0.0211420096</internalNodes>
-          <leafValues>0.0322294459 -0.398017913</leafValues></_>
+          <internalNodes>0 -1 238 -0.12569201</internalNodes>
+          <leafValues>-0.566864908 0.02773441</leafValues></_>
         <_>
-          <internalNodes>0 -1 1197 -0.0196942426</internalNodes>
-          <leafValues>0.303426683 -0.032178022</leafValues></_>
+          <internalNodes>0 -1 239 -0.0250449181</internalNodes>
+          <leafValues>0.16212973 -0.0967048332</leafValues></_>
         <_>
-          <internalNodes>0 -1 1198 0.0081316866</internalNodes>
-          <leafValues>0.0359768346 -0.30014047</leafValues></_>
+          <internalNodes>0 -1 240 -0.0207615942</internalNodes>
+          <leafValues>-0.291012406 0.0596416704</leafValues></_>
         <_>
-          <internalNodes>0 -1 1199 -0.00745153241</internalNodes>
-          <leafValues>0.129173085 -0.0803682506</leafValues></_>
+          <internalNodes>0 -1 241 -0.00711876387</internalNodes>
+          <leafValues>0.0916934758 -0.21045284</leafValues></_>
         <_>
-          <internalNodes>0 -1 1200 0.330875874</internalNodes>
-          <leafValues>0.0132582216 -0.740974903</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1201 -0.16261071</internalNodes>
-          <leafValues>-0.458426476 0.0195475109</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1202 0.0877693966</internalNodes>
-          <leafValues>0.0119703393 -0.747891665</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1203 0.0235160142</internalNodes>
-          <leafValues>-0.031802386 0.371346146</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1204 0.0228599161</internalNodes>
-          <leafValues>-0.0240423288 0.409680039</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1205 -0.00578999985</internalNodes>
-          <leafValues>-0.555103123 0.018297771</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1206 0.0155160204</internalNodes>
-          <leafValues>0.0452004708 -0.203250378</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1207 0.0381754003</internalNodes>
-          <leafValues>0.0172326826 -0.527408242</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1208 0.0406903401</internalNodes>
-          <leafValues>0.030947851 -0.293077201</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1209 0.11812336</internalNodes>
-          <leafValues>0.0272801798 -0.335983187</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1210 0.00142821623</internalNodes>
-          <leafValues>-0.0713450834 0.145386457</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1211 -0.00813278742</internalNodes>
-          <leafValues>-0.417336255 0.0228790827</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1212 -0.00370513392</internalNodes>
-          <leafValues>0.159997687 -0.0615612864</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1213 -0.00268249004</internalNodes>
-          <leafValues>-0.223921344 0.0438880734</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1214 0.0322399139</internalNodes>
-          <leafValues>-0.0251557622 0.387902796</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1215 -0.00271845376</internalNodes>
-          <leafValues>0.0907293856 -0.108587712</leafValues></_>
-        <_>
-          <internalNodes>0 -1 1216 0.0240655988</internalNodes>
-          <leafValues>0.038266357 -0.254638404</leafValues></_>
+          <internalNodes>0 -1 242 -0.010893615</internalNodes>
+          <leafValues>-0.403237343 0.0459046401</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 19 -->
     <_>
-      <maxWeakCount>80</maxWeakCount>
-      <stageThreshold>-1.66600502</stageThreshold>
+      <maxWeakCount>77</maxWeakCount>
+      <stageThreshold>-1.66722512</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 1217 -0.770006835</internalNodes>
-          <leafValues>0.233632296 -0.452653259</leafValues></_>
+          <internalNodes>0 -1 243 -0.246098787</internalNodes>
+          <leafValues>0.578594029 -0.530854166</leafValues></_>
         <_>
-          <internalNodes>0 -1 1218 -0.00319822459</internalNodes>
-          <leafValues>0.165381998 -0.357229948</leafValues></_>
+          <internalNodes>0 -1 244 -0.0856083184</internalNodes>
+          <leafValues>0.253344297 -0.50236398</leafValues></_>
         <_>
-          <internalNodes>0 -1 1219 -0.137772441</internalNodes>
-          <leafValues>0.328264326 -0.194734797</leafValues></_>
+          <internalNodes>0 -1 245 -0.00744080357</internalNodes>
+          <leafValues>0.25720486 -0.389865786</leafValues></_>
         <_>
-          <internalNodes>0 -1 1220 0.0108301742</internalNodes>
-          <leafValues>0.101141512 -0.397601128</leafValues></_>
+          <internalNodes>0 -1 246 0.000410441018</internalNodes>
+          <leafValues>0.215920776 -0.38152194</leafValues></_>
         <_>
-          <internalNodes>0 -1 1221 -0.17194286</internalNodes>
-          <leafValues>0.188160375 -0.167258501</leafValues></_>
+          <internalNodes>0 -1 247 -0.0215760283</internalNodes>
+          <leafValues>0.506489992 -0.112458237</leafValues></_>
         <_>
-          <internalNodes>0 -1 1222 -0.00336638675</internalNodes>
-          <leafValues>0.130589724 -0.223173469</leafValues></_>
+          <internalNodes>0 -1 248 0.00272563426</internalNodes>
+          <leafValues>-0.138753131 0.289230943</leafValues></_>
         <_>
-          <internalNodes>0 -1 1223 -0.0240895413</internalNodes>
-          <leafValues>0.169699624 -0.168399766</leafValues></_>
+          <internalNodes>0 -1 249 -0.00972036831</internalNodes>
+          <leafValues>0.327012002 -0.127362534</leafValues></_>
         <_>
-          <internalNodes>0 -1 1224 -0.076407969</internalNodes>
-          <leafValues>-0.293033421 0.0686645806</leafValues></_>
+          <internalNodes>0 -1 250 0.00184868427</internalNodes>
+          <leafValues>-0.259000242 0.145265028</leafValues></_>
         <_>
-          <internalNodes>0 -1 1225 0.0672939941</internalNodes>
-          <leafValues>0.0397444367 -0.511882961</leafValues></_>
+          <internalNodes>0 -1 251 0.00173630123</internalNodes>
+          <leafValues>-0.143619776 0.221883297</leafValues></_>
         <_>
-          <internalNodes>0 -1 1226 -0.0199834518</internalNodes>
-          <leafValues>0.169310704 -0.122628257</leafValues></_>
+          <internalNodes>0 -1 252 0.00115624047</internalNodes>
+          <leafValues>-0.100204825 0.327441365</leafValues></_>
         <_>
-          <internalNodes>0 -1 1227 0.006698085</internalNodes>
-          <leafValues>-0.0538345985 0.355958909</leafValues></_>
+          <internalNodes>0 -1 253 -0.00735459384</internalNodes>
+          <leafValues>0.210329041 -0.15205656</leafValues></_>
         <_>
-          <internalNodes>0 -1 1228 -0.00892407261</internalNodes>
-          <leafValues>0.10652177 -0.22248067</leafValues></_>
+          <internalNodes>0 -1 254 0.165506005</internalNodes>
+          <leafValues>0.0784355551 -0.395727903</leafValues></_>
         <_>
-          <internalNodes>0 -1 1229 0.0867996365</internalNodes>
-          <leafValues>0.0442611799 -0.419405878</leafValues></_>
+          <internalNodes>0 -1 255 0.000646487344</internalNodes>
+          <leafValues>-0.129343987 0.206089348</leafValues></_>
         <_>
-          <internalNodes>0 -1 1230 -0.00664157094</internalNodes>
-          <leafValues>0.251166314 -0.0720328689</leafValues></_>
+          <internalNodes>0 -1 256 0.0823575854</internalNodes>
+          <leafValues>0.0479501262 -0.556347728</leafValues></_>
         <_>
-          <internalNodes>0 -1 1231 -0.0316786617</internalNodes>
-          <leafValues>0.175529823 -0.107753441</leafValues></_>
+          <internalNodes>0 -1 257 -0.00406381581</internalNodes>
+          <leafValues>0.286966562 -0.114532515</leafValues></_>
         <_>
-          <internalNodes>0 -1 1232 0.00361924199</internalNodes>
-          <leafValues>-0.208787233 0.0864636898</leafValues></_>
+          <internalNodes>0 -1 258 -0.260007262</internalNodes>
+          <leafValues>-0.707075715 0.0407781154</leafValues></_>
         <_>
-          <internalNodes>0 -1 1233 -0.0408786088</internalNodes>
-          <leafValues>-0.0699165314 0.281098217</leafValues></_>
+          <internalNodes>0 -1 259 -0.00583498832</internalNodes>
+          <leafValues>0.114101306 -0.204522252</leafValues></_>
         <_>
-          <internalNodes>0 -1 1234 -0.00478602108</internalNodes>
-          <leafValues>0.135878384 -0.151591852</leafValues></_>
+          <internalNodes>0 -1 260 0.00374530442</internalNodes>
+          <leafValues>-0.0821386874 0.301170677</leafValues></_>
         <_>
-          <internalNodes>0 -1 1235 -0.0232435856</internalNodes>
-          <leafValues>0.284952909 -0.0664979145</leafValues></_>
+          <internalNodes>0 -1 261 -0.0263562147</internalNodes>
+          <leafValues>-0.329713404 0.0729083791</leafValues></_>
         <_>
-          <internalNodes>0 -1 1236 -0.0136631662</internalNodes>
-          <leafValues>-0.347525597 0.046749644</leafValues></_>
+          <internalNodes>0 -1 262 -0.00135115092</internalNodes>
+          <leafValues>0.393797129 -0.0644590855</leafValues></_>
         <_>
-          <internalNodes>0 -1 1237 -0.163905352</internalNodes>
-          <leafValues>-0.502788126 0.0300128143</leafValues></_>
+          <internalNodes>0 -1 263 -0.00865889341</internalNodes>
+          <leafValues>-0.542020679 0.048891969</leafValues></_>
         <_>
-          <internalNodes>0 -1 1238 0.00303141889</internalNodes>
-          <leafValues>-0.166270405 0.0895268321</leafValues></_>
+          <internalNodes>0 -1 264 -0.00147883059</internalNodes>
+          <leafValues>0.214670613 -0.117743567</leafValues></_>
         <_>
-          <internalNodes>0 -1 1239 -0.0614094548</internalNodes>
-          <leafValues>0.515282333 -0.0305267721</leafValues></_>
+          <internalNodes>0 -1 265 -0.0115413871</internalNodes>
+          <leafValues>-0.564711213 0.0418576263</leafValues></_>
         <_>
-          <internalNodes>0 -1 1240 -0.00448235823</internalNodes>
-          <leafValues>0.125198409 -0.118589632</leafValues></_>
+          <internalNodes>0 -1 266 0.00557083357</internalNodes>
+          <leafValues>-0.145270437 0.150426283</leafValues></_>
         <_>
-          <internalNodes>0 -1 1241 -0.0709066391</internalNodes>
-          <leafValues>-0.371455193 0.0425045229</leafValues></_>
+          <internalNodes>0 -1 267 -0.000979972421</internalNodes>
+          <leafValues>-0.33312884 0.0604756102</leafValues></_>
         <_>
-          <internalNodes>0 -1 1242 0.03797324</internalNodes>
-          <leafValues>-0.0332731754 0.528500497</leafValues></_>
+          <internalNodes>0 -1 268 -0.00017086888</internalNodes>
+          <leafValues>0.220605388 -0.0971077159</leafValues></_>
         <_>
-          <internalNodes>0 -1 1243 0.0146346483</internalNodes>
-          <leafValues>-0.0694125667 0.205869809</leafValues></_>
+          <internalNodes>0 -1 269 0.00222458364</internalNodes>
+          <leafValues>-0.0990797505 0.209004149</leafValues></_>
         <_>
-          <internalNodes>0 -1 1244 -0.00134886405</internalNodes>
-          <leafValues>0.191605404 -0.079545401</leafValues></_>
+          <internalNodes>0 -1 270 -0.00436285511</internalNodes>
+          <leafValues>0.176092789 -0.11024335</leafValues></_>
         <_>
-          <internalNodes>0 -1 1245 0.00196040585</internalNodes>
-          <leafValues>-0.0911696106 0.160570502</leafValues></_>
+          <internalNodes>0 -1 271 0.00931493659</internalNodes>
+          <leafValues>0.05727892 -0.356843412</leafValues></_>
         <_>
-          <internalNodes>0 -1 1246 0.0267630033</internalNodes>
-          <leafValues>-0.0319383964 0.391153544</leafValues></_>
+          <internalNodes>0 -1 272 -0.0814566761</internalNodes>
+          <leafValues>-0.444512129 0.0403317846</leafValues></_>
         <_>
-          <internalNodes>0 -1 1247 -0.0174859166</internalNodes>
-          <leafValues>0.102638267 -0.130080134</leafValues></_>
+          <internalNodes>0 -1 273 0.105183706</internalNodes>
+          <leafValues>0.0272633936 -0.62050575</leafValues></_>
         <_>
-          <internalNodes>0 -1 1248 0.104006812</internalNodes>
-          <leafValues>-0.0276893675 0.553600848</leafValues></_>
+          <internalNodes>0 -1 274 0.115123391</internalNodes>
+          <leafValues>0.0339277498 -0.489989161</leafValues></_>
         <_>
-          <internalNodes>0 -1 1249 -0.134734333</internalNodes>
-          <leafValues>0.090691261 -0.158412308</leafValues></_>
+          <internalNodes>0 -1 275 0.00518936198</internalNodes>
+          <leafValues>-0.103276514 0.207410619</leafValues></_>
         <_>
-          <internalNodes>0 -1 1250 0.027012324</internalNodes>
-          <leafValues>-0.0530485883 0.256211102</leafValues></_>
+          <internalNodes>0 -1 276 -0.246098787</internalNodes>
+          <leafValues>-0.199598357 0.108476438</leafValues></_>
         <_>
-          <internalNodes>0 -1 1251 0.0218909644</internalNodes>
-          <leafValues>0.0945361927 -0.14839685</leafValues></_>
+          <internalNodes>0 -1 277 0.0515490621</internalNodes>
+          <leafValues>-0.0612119325 0.305698425</leafValues></_>
         <_>
-          <internalNodes>0 -1 1252 0.00224983599</internalNodes>
-          <leafValues>-0.109512024 0.119870208</leafValues></_>
+          <internalNodes>0 -1 278 -0.00865277834</internalNodes>
+          <leafValues>0.195098519 -0.0971245542</leafValues></_>
         <_>
-          <internalNodes>0 -1 1253 0.00395765807</internalNodes>
-          <leafValues>-0.157508314 0.0919388235</leafValues></_>
+          <internalNodes>0 -1 279 -0.00109385862</internalNodes>
+          <leafValues>-0.253059238 0.0698165447</leafValues></_>
         <_>
-          <internalNodes>0 -1 1254 -0.0135251414</internalNodes>
-          <leafValues>-0.39966628 0.0322185457</leafValues></_>
+          <internalNodes>0 -1 280 -0.0081666261</internalNodes>
+          <leafValues>-0.808878541 0.0185449235</leafValues></_>
         <_>
-          <internalNodes>0 -1 1255 -0.770006835</internalNodes>
-          <leafValues>-0.103113838 0.123570874</leafValues></_>
+          <internalNodes>0 -1 281 -0.266569793</internalNodes>
+          <leafValues>-0.619152725 0.0206903592</leafValues></_>
         <_>
-          <internalNodes>0 -1 1256 -0.00169430068</internalNodes>
-          <leafValues>0.0869250819 -0.182855964</leafValues></_>
+          <internalNodes>0 -1 282 -0.308071375</internalNodes>
+          <leafValues>0.265199989 -0.0668570772</leafValues></_>
         <_>
-          <internalNodes>0 -1 1257 0.00722517399</internalNodes>
-          <leafValues>0.0297243409 -0.489614159</leafValues></_>
+          <internalNodes>0 -1 283 -0.122901827</internalNodes>
+          <leafValues>-0.708963275 0.0276238769</leafValues></_>
         <_>
-          <internalNodes>0 -1 1258 -0.00549316872</internalNodes>
-          <leafValues>-0.446579278 0.0307223517</leafValues></_>
+          <internalNodes>0 -1 284 0.00132999988</internalNodes>
+          <leafValues>0.0549792014 -0.277484447</leafValues></_>
         <_>
-          <internalNodes>0 -1 1259 -0.0149838263</internalNodes>
-          <leafValues>-0.738384843 0.0161825269</leafValues></_>
+          <internalNodes>0 -1 285 -0.0266309399</internalNodes>
+          <leafValues>0.226242721 -0.0796667486</leafValues></_>
         <_>
-          <internalNodes>0 -1 1260 -0.29844588</internalNodes>
-          <leafValues>-0.69620496 0.0147832409</leafValues></_>
+          <internalNodes>0 -1 286 -0.0591291487</internalNodes>
+          <leafValues>-0.221930861 0.078504622</leafValues></_>
         <_>
-          <internalNodes>0 -1 1261 -0.054634247</internalNodes>
-          <leafValues>0.390927613 -0.0371961072</leafValues></_>
+          <internalNodes>0 -1 287 -0.0159897581</internalNodes>
+          <leafValues>0.185646147 -0.0819129795</leafValues></_>
         <_>
-          <internalNodes>0 -1 1262 -0.00165096903</internalNodes>
-          <leafValues>0.150124237 -0.100514956</leafValues></_>
+          <internalNodes>0 -1 288 0.0087828273</internalNodes>
+          <leafValues>-0.0965994522 0.183525681</leafValues></_>
         <_>
-          <internalNodes>0 -1 1263 0.00103356224</internalNodes>
-          <leafValues>-0.0922054201 0.155977681</leafValues></_>
+          <internalNodes>0 -1 289 0.0620841607</internalNodes>
+          <leafValues>0.0722617283 -0.251533866</leafValues></_>
         <_>
-          <internalNodes>0 -1 1264 -0.00813788176</internalNodes>
-          <leafValues>-0.327587932 0.0398877859</leafValues></_>
+          <internalNodes>0 -1 290 -0.00108762085</internalNodes>
+          <leafValues>0.272238582 -0.0593753941</leafValues></_>
         <_>
-          <internalNodes>0 -1 1265 -0.0856881738</internalNodes>
-          <leafValues>-0.795567155 0.0153600406</leafValues></_>
+          <internalNodes>0 -1 291 0.00561080407</internalNodes>
+          <leafValues>-0.25321424 0.0766331777</leafValues></_>
         <_>
-          <internalNodes>0 -1 1266 0.039629478</internalNodes>
-          <leafValues>0.0534947626 -0.221332356</leafValues></_>
+          <internalNodes>0 -1 292 0.122545898</internalNodes>
+          <leafValues>-0.0312714688 0.601404488</leafValues></_>
         <_>
-          <internalNodes>0 -1 1267 -0.0194839966</internalNodes>
-          <leafValues>-0.314645529 0.0415489674</leafValues></_>
+          <internalNodes>0 -1 293 -0.0323116556</internalNodes>
+          <leafValues>-0.630917728 0.0383153521</leafValues></_>
         <_>
-          <internalNodes>0 -1 1268 -0.00165075646</internalNodes>
-          <leafValues>0.182301268 -0.0724286512</leafValues></_>
+          <internalNodes>0 -1 294 0.0129957451</internalNodes>
+          <leafValues>-0.140450805 0.113065869</leafValues></_>
         <_>
-          <internalNodes>0 -1 1269 0.00445975643</internalNodes>
-          <leafValues>-0.0750991926 0.206034869</leafValues></_>
+          <internalNodes>0 -1 295 -0.195986077</internalNodes>
+          <leafValues>-0.484934062 0.0355366431</leafValues></_>
         <_>
-          <internalNodes>0 -1 1270 -0.00373114669</internalNodes>
-          <leafValues>-0.768649459 0.0167458542</leafValues></_>
+          <internalNodes>0 -1 296 0.00497710612</internalNodes>
+          <leafValues>-0.15893127 0.0936187506</leafValues></_>
         <_>
-          <internalNodes>0 -1 1271 0.0363728851</internalNodes>
-          <leafValues>-0.0293171238 0.444060534</leafValues></_>
+          <internalNodes>0 -1 297 0.00211039931</internalNodes>
+          <leafValues>-0.0612344928 0.306296915</leafValues></_>
         <_>
-          <internalNodes>0 -1 1272 0.000649269787</internalNodes>
-          <leafValues>-0.0980380774 0.11869663</leafValues></_>
+          <internalNodes>0 -1 298 0.00361523731</internalNodes>
+          <leafValues>0.0203242581 -0.780346811</leafValues></_>
         <_>
-          <internalNodes>0 -1 1273 0.0232393406</internalNodes>
-          <leafValues>0.030889893 -0.36788708</leafValues></_>
+          <internalNodes>0 -1 299 0.00184411509</internalNodes>
+          <leafValues>-0.0603108406 0.255764276</leafValues></_>
         <_>
-          <internalNodes>0 -1 1274 -0.149157152</internalNodes>
-          <leafValues>0.327419937 -0.0371931717</leafValues></_>
+          <internalNodes>0 -1 300 -0.00916789193</internalNodes>
+          <leafValues>0.135084242 -0.121260494</leafValues></_>
         <_>
-          <internalNodes>0 -1 1275 -0.152934745</internalNodes>
-          <leafValues>-0.274837315 0.0449156538</leafValues></_>
+          <internalNodes>0 -1 301 -0.0177591648</internalNodes>
+          <leafValues>0.259247899 -0.0648654774</leafValues></_>
         <_>
-          <internalNodes>0 -1 1276 -0.0545890629</internalNodes>
-          <leafValues>-0.405163884 0.0276136268</leafValues></_>
+          <internalNodes>0 -1 302 -0.087950334</internalNodes>
+          <leafValues>-0.935646594 0.0170955826</leafValues></_>
         <_>
-          <internalNodes>0 -1 1277 0.0988041833</internalNodes>
-          <leafValues>-0.0203227662 0.566506684</leafValues></_>
+          <internalNodes>0 -1 303 0.00180888816</internalNodes>
+          <leafValues>-0.0923302323 0.160356745</leafValues></_>
         <_>
-          <internalNodes>0 -1 1278 -0.0255071521</internalNodes>
-          <leafValues>0.144020557 -0.0792014301</leafValues></_>
+          <internalNodes>0 -1 304 0.0805945992</internalNodes>
+          <leafValues>0.0378239267 -0.407286644</leafValues></_>
         <_>
-          <internalNodes>0 -1 1279 0.0228999145</internalNodes>
-          <leafValues>-0.0538076647 0.212000459</leafValues></_>
+          <internalNodes>0 -1 305 -0.35633719</internalNodes>
+          <leafValues>0.336043715 -0.0442633815</leafValues></_>
         <_>
-          <internalNodes>0 -1 1280 0.000708040316</internalNodes>
-          <leafValues>-0.0869131237 0.131924361</leafValues></_>
+          <internalNodes>0 -1 306 -0.0632220432</internalNodes>
+          <leafValues>-0.77657795 0.0186453536</leafValues></_>
         <_>
-          <internalNodes>0 -1 1281 0.000736286689</internalNodes>
-          <leafValues>-0.0846971422 0.126685351</leafValues></_>
+          <internalNodes>0 -1 307 0.0285285953</internalNodes>
+          <leafValues>0.0427961648 -0.306109697</leafValues></_>
         <_>
-          <internalNodes>0 -1 1282 0.0191924497</internalNodes>
-          <leafValues>0.0300637111 -0.373832375</leafValues></_>
+          <internalNodes>0 -1 308 0.157520682</internalNodes>
+          <leafValues>0.0116818184 -1</leafValues></_>
         <_>
-          <internalNodes>0 -1 1283 -0.0243219044</internalNodes>
-          <leafValues>-0.367807001 0.0288395938</leafValues></_>
+          <internalNodes>0 -1 309 -0.0035771816</internalNodes>
+          <leafValues>-0.454368144 0.0244972352</leafValues></_>
         <_>
-          <internalNodes>0 -1 1284 0.0499463417</internalNodes>
-          <leafValues>-0.0272121336 0.390266418</leafValues></_>
+          <internalNodes>0 -1 310 -0.064725548</internalNodes>
+          <leafValues>-0.588706553 0.020948451</leafValues></_>
         <_>
-          <internalNodes>0 -1 1285 -0.239287466</internalNodes>
-          <leafValues>0.18864204 -0.0550478734</leafValues></_>
+          <internalNodes>0 -1 311 0.000765705016</internalNodes>
+          <leafValues>-0.0926589966 0.141938373</leafValues></_>
         <_>
-          <internalNodes>0 -1 1286 -0.0843591839</internalNodes>
-          <leafValues>-0.210324213 0.0594189167</leafValues></_>
+          <internalNodes>0 -1 312 0.0462458357</internalNodes>
+          <leafValues>0.0165679511 -0.832735777</leafValues></_>
         <_>
-          <internalNodes>0 -1 1287 -0.0191304088</internalNodes>
-          <leafValues>-0.458650023 0.0231783837</leafValues></_>
+          <internalNodes>0 -1 313 0.0046402989</internalNodes>
+          <leafValues>-0.061436601 0.208705023</leafValues></_>
         <_>
-          <internalNodes>0 -1 1288 -0.0181135628</internalNodes>
-          <leafValues>0.144566268 -0.0881817415</leafValues></_>
+          <internalNodes>0 -1 314 0.00333162677</internalNodes>
+          <leafValues>-0.0838261768 0.19201833</leafValues></_>
         <_>
-          <internalNodes>0 -1 1289 0.108275965</internalNodes>
-          <leafValues>0.0441134721 -0.275274903</leafValues></_>
+          <internalNodes>0 -1 315 0.0089927623</internalNodes>
+          <leafValues>0.0399028063 -0.332703054</leafValues></_>
         <_>
-          <internalNodes>0 -1 1290 -0.398912549</internalNodes>
-          <leafValues>0.256100088 -0.0442133062</leafValues></_>
+          <internalNodes>0 -1 316 -0.00433165859</internalNodes>
+          <leafValues>0.0696758851 -0.190857008</leafValues></_>
         <_>
-          <internalNodes>0 -1 1291 -0.000537091051</internalNodes>
-          <leafValues>-0.0877007917 0.125528589</leafValues></_>
+          <internalNodes>0 -1 317 0.0268492661</internalNodes>
+          <leafValues>-0.0280822627 0.545908868</leafValues></_>
         <_>
-          <internalNodes>0 -1 1292 0.101703279</internalNodes>
-          <leafValues>-0.0259245783 0.416680217</leafValues></_>
+          <internalNodes>0 -1 318 0.00106203812</internalNodes>
+          <leafValues>0.0652239323 -0.239996463</leafValues></_>
         <_>
-          <internalNodes>0 -1 1293 0.0249117874</internalNodes>
-          <leafValues>-0.0825335011 0.157377526</leafValues></_>
+          <internalNodes>0 -1 319 -0.0648510158</internalNodes>
+          <leafValues>-0.861358881 0.0162509494</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 20 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.65290594</stageThreshold>
+      <weakClassifiers>
         <_>
-          <internalNodes>0 -1 1294 -0.0300352834</internalNodes>
-          <leafValues>-0.39473623 0.0255973376</leafValues></_>
+          <internalNodes>0 -1 320 -0.141173154</internalNodes>
+          <leafValues>0.409477144 -0.568502545</leafValues></_>
         <_>
-          <internalNodes>0 -1 1295 -0.00752013363</internalNodes>
-          <leafValues>0.126993313 -0.0811225399</leafValues></_>
+          <internalNodes>0 -1 321 -0.549507022</internalNodes>
+          <leafValues>0.369254857 -0.372940928</leafValues></_>
         <_>
-          <internalNodes>0 -1 1296 0.00317272707</internalNodes>
-          <leafValues>-0.0562681481 0.180465356</leafValues></_>
+          <internalNodes>0 -1 322 -0.000783584546</internalNodes>
+          <leafValues>0.206405237 -0.44763419</leafValues></_>
+        <_>
+          <internalNodes>0 -1 323 0.00215187785</internalNodes>
+          <leafValues>-0.303350061 0.198762268</leafValues></_>
+        <_>
+          <internalNodes>0 -1 324 -0.0113074239</internalNodes>
+          <leafValues>0.332797945 -0.175328881</leafValues></_>
+        <_>
+          <internalNodes>0 -1 325 0.0167507753</internalNodes>
+          <leafValues>0.109033272 -0.473206937</leafValues></_>
+        <_>
+          <internalNodes>0 -1 326 -0.00691344496</internalNodes>
+          <leafValues>-0.298041075 0.154056385</leafValues></_>
+        <_>
+          <internalNodes>0 -1 327 -0.0219222978</internalNodes>
+          <leafValues>-0.453602552 0.0803130642</leafValues></_>
+        <_>
+          <internalNodes>0 -1 328 0.0197599232</internalNodes>
+          <leafValues>-0.073189415 0.377723396</leafValues></_>
+        <_>
+          <internalNodes>0 -1 329 0.0253235847</internalNodes>
+          <leafValues>-0.0587412938 0.449447215</leafValues></_>
+        <_>
+          <internalNodes>0 -1 330 0.0781481415</internalNodes>
+          <leafValues>0.0820322931 -0.33145982</leafValues></_>
+        <_>
+          <internalNodes>0 -1 331 0.00351027679</internalNodes>
+          <leafValues>-0.198692262 0.120723352</leafValues></_>
+        <_>
+          <internalNodes>0 -1 332 0.0116329901</internalNodes>
+          <leafValues>0.0509414412 -0.455483943</leafValues></_>
+        <_>
+          <internalNodes>0 -1 333 0.00123198098</internalNodes>
+          <leafValues>-0.0994302854 0.224936083</leafValues></_>
+        <_>
+          <internalNodes>0 -1 334 -0.00356141548</internalNodes>
+          <leafValues>0.274253666 -0.0997110084</leafValues></_>
+        <_>
+          <internalNodes>0 -1 335 -0.00360742165</internalNodes>
+          <leafValues>0.324029952 -0.0676876083</leafValues></_>
+        <_>
+          <internalNodes>0 -1 336 0.00100979512</internalNodes>
+          <leafValues>-0.102611057 0.190478951</leafValues></_>
+        <_>
+          <internalNodes>0 -1 337 0.140904129</internalNodes>
+          <leafValues>0.0791170821 -0.297771186</leafValues></_>
+        <_>
+          <internalNodes>0 -1 338 0.0136104831</internalNodes>
+          <leafValues>-0.149216086 0.139946863</leafValues></_>
+        <_>
+          <internalNodes>0 -1 339 0.00308271777</internalNodes>
+          <leafValues>0.0455023609 -0.398688525</leafValues></_>
+        <_>
+          <internalNodes>0 -1 340 -0.142628282</internalNodes>
+          <leafValues>-0.516408026 0.0338293016</leafValues></_>
+        <_>
+          <internalNodes>0 -1 341 0.00875891373</internalNodes>
+          <leafValues>-0.0573905893 0.339288384</leafValues></_>
+        <_>
+          <internalNodes>0 -1 342 -0.0150576392</internalNodes>
+          <leafValues>-0.508740425 0.0350202098</leafValues></_>
+        <_>
+          <internalNodes>0 -1 343 -0.236955747</internalNodes>
+          <leafValues>-0.441650212 0.0347051509</leafValues></_>
+        <_>
+          <internalNodes>0 -1 344 -0.00272380421</internalNodes>
+          <leafValues>0.0921100751 -0.176741779</leafValues></_>
+        <_>
+          <internalNodes>0 -1 345 0.00336132012</internalNodes>
+          <leafValues>-0.09914013 0.188419253</leafValues></_>
+        <_>
+          <internalNodes>0 -1 346 -0.000840144348</internalNodes>
+          <leafValues>0.155894548 -0.106401972</leafValues></_>
+        <_>
+          <internalNodes>0 -1 347 0.00214895885</internalNodes>
+          <leafValues>-0.0871419087 0.189260051</leafValues></_>
+        <_>
+          <internalNodes>0 -1 348 0.199723184</internalNodes>
+          <leafValues>0.0536926985 -0.33689779</leafValues></_>
+        <_>
+          <internalNodes>0 -1 349 0.111674979</internalNodes>
+          <leafValues>0.0527850688 -0.388056993</leafValues></_>
+        <_>
+          <internalNodes>0 -1 350 0.117305666</internalNodes>
+          <leafValues>-0.0287790764 0.5732252</leafValues></_>
+        <_>
+          <internalNodes>0 -1 351 0.00829974189</internalNodes>
+          <leafValues>0.0475409217 -0.365784585</leafValues></_>
+        <_>
+          <internalNodes>0 -1 352 -0.00283542974</internalNodes>
+          <leafValues>0.277853549 -0.0586413592</leafValues></_>
+        <_>
+          <internalNodes>0 -1 353 -0.000972857408</internalNodes>
+          <leafValues>0.105594903 -0.154132932</leafValues></_>
+        <_>
+          <internalNodes>0 -1 354 -0.0106862839</internalNodes>
+          <leafValues>-0.390211433 0.0375336409</leafValues></_>
+        <_>
+          <internalNodes>0 -1 355 0.149736911</internalNodes>
+          <leafValues>0.0331323296 -0.44626534</leafValues></_>
+        <_>
+          <internalNodes>0 -1 356 -0.0551989228</internalNodes>
+          <leafValues>-0.237591371 0.0765354186</leafValues></_>
+        <_>
+          <internalNodes>0 -1 357 -0.0191412643</internalNodes>
+          <leafValues>-0.588038445 0.0248470642</leafValues></_>
+        <_>
+          <internalNodes>0 -1 358 0.0163526423</internalNodes>
+          <leafValues>-0.100782566 0.140342996</leafValues></_>
+        <_>
+          <internalNodes>0 -1 359 -0.0749728382</internalNodes>
+          <leafValues>-0.520284712 0.0294758528</leafValues></_>
+        <_>
+          <internalNodes>0 -1 360 -0.189228028</internalNodes>
+          <leafValues>0.811104774 -0.0214111116</leafValues></_>
+        <_>
+          <internalNodes>0 -1 361 0.00331354607</internalNodes>
+          <leafValues>0.0316349119 -0.527411461</leafValues></_>
+        <_>
+          <internalNodes>0 -1 362 0.00658327108</internalNodes>
+          <leafValues>-0.0962522253 0.15305309</leafValues></_>
+        <_>
+          <internalNodes>0 -1 363 -0.00994526409</internalNodes>
+          <leafValues>0.22153075 -0.0652458221</leafValues></_>
+        <_>
+          <internalNodes>0 -1 364 -0.0938864797</internalNodes>
+          <leafValues>0.453871012 -0.029762866</leafValues></_>
+        <_>
+          <internalNodes>0 -1 365 0.00396610331</internalNodes>
+          <leafValues>0.0461307056 -0.310937196</leafValues></_>
+        <_>
+          <internalNodes>0 -1 366 0.302450359</internalNodes>
+          <leafValues>-0.0245716553 0.55011189</leafValues></_>
+        <_>
+          <internalNodes>0 -1 367 0.00390719995</internalNodes>
+          <leafValues>-0.0620867424 0.222035691</leafValues></_>
+        <_>
+          <internalNodes>0 -1 368 -0.0163567513</internalNodes>
+          <leafValues>-0.764855981 0.0205824301</leafValues></_>
+        <_>
+          <internalNodes>0 -1 369 -0.0163072459</internalNodes>
+          <leafValues>-0.521091819 0.02352966</leafValues></_>
+        <_>
+          <internalNodes>0 -1 370 -0.00431490038</internalNodes>
+          <leafValues>-0.421605825 0.0276941229</leafValues></_>
+        <_>
+          <internalNodes>0 -1 371 0.066352345</internalNodes>
+          <leafValues>-0.0246765781 0.557362974</leafValues></_>
+        <_>
+          <internalNodes>0 -1 372 -0.00560828391</internalNodes>
+          <leafValues>0.135547325 -0.0953455865</leafValues></_>
+        <_>
+          <internalNodes>0 -1 373 0.0164887253</internalNodes>
+          <leafValues>0.0454468764 -0.296860665</leafValues></_>
+        <_>
+          <internalNodes>0 -1 374 -0.00472661061</internalNodes>
+          <leafValues>0.203725353 -0.0677535012</leafValues></_>
+        <_>
+          <internalNodes>0 -1 375 -0.00381288771</internalNodes>
+          <leafValues>0.124738045 -0.111514695</leafValues></_>
+        <_>
+          <internalNodes>0 -1 376 0.0574684143</internalNodes>
+          <leafValues>0.0709834397 -0.207683817</leafValues></_>
+        <_>
+          <internalNodes>0 -1 377 0.0293934233</internalNodes>
+          <leafValues>0.0321067385 -0.379446</leafValues></_>
+        <_>
+          <internalNodes>0 -1 378 -0.000887052156</internalNodes>
+          <leafValues>0.196708441 -0.0627363771</leafValues></_>
+        <_>
+          <internalNodes>0 -1 379 0.00141111086</internalNodes>
+          <leafValues>-0.0844523162 0.142010346</leafValues></_>
+        <_>
+          <internalNodes>0 -1 380 0.00979417283</internalNodes>
+          <leafValues>0.0849732608 -0.139459923</leafValues></_>
+        <_>
+          <internalNodes>0 -1 381 0.00124104263</internalNodes>
+          <leafValues>-0.100829579 0.119462743</leafValues></_>
+        <_>
+          <internalNodes>0 -1 382 0.0349682644</internalNodes>
+          <leafValues>-0.0762044936 0.154635802</leafValues></_>
+        <_>
+          <internalNodes>0 -1 383 -0.249547482</internalNodes>
+          <leafValues>-0.431973904 0.0322533809</leafValues></_>
+        <_>
+          <internalNodes>0 -1 384 0.0102593182</internalNodes>
+          <leafValues>-0.0404539332 0.300311208</leafValues></_>
+        <_>
+          <internalNodes>0 -1 385 -0.0673127323</internalNodes>
+          <leafValues>-0.416613132 0.0316048414</leafValues></_>
+        <_>
+          <internalNodes>0 -1 386 0.020952547</internalNodes>
+          <leafValues>0.0143266562 -0.716717243</leafValues></_>
+        <_>
+          <internalNodes>0 -1 387 -0.183196098</internalNodes>
+          <leafValues>-0.427121907 0.022367822</leafValues></_>
+        <_>
+          <internalNodes>0 -1 388 0.00822649151</internalNodes>
+          <leafValues>-0.21772331 0.0522978157</leafValues></_>
+        <_>
+          <internalNodes>0 -1 389 0.176281869</internalNodes>
+          <leafValues>0.0484846979 -0.261206985</leafValues></_>
+        <_>
+          <internalNodes>0 -1 390 -0.000435125083</internalNodes>
+          <leafValues>-0.0822976902 0.163461193</leafValues></_>
+        <_>
+          <internalNodes>0 -1 391 0.0165114105</internalNodes>
+          <leafValues>0.0931811109 -0.125944868</leafValues></_>
+        <_>
+          <internalNodes>0 -1 392 0.0601809099</internalNodes>
+          <leafValues>0.0179327969 -0.660228729</leafValues></_>
+        <_>
+          <internalNodes>0 -1 393 0.0011160404</internalNodes>
+          <leafValues>0.0343644395 -0.3243559</leafValues></_>
+        <_>
+          <internalNodes>0 -1 394 -0.00151481561</internalNodes>
+          <leafValues>0.11902149 -0.0996330008</leafValues></_>
+        <_>
+          <internalNodes>0 -1 395 0.00268383883</internalNodes>
+          <leafValues>-0.0608864836 0.201885656</leafValues></_>
+        <_>
+          <internalNodes>0 -1 396 -0.00616296334</internalNodes>
+          <leafValues>-0.305384308 0.0382299349</leafValues></_>
+        <_>
+          <internalNodes>0 -1 397 -0.00405459758</internalNodes>
+          <leafValues>0.166130871 -0.0761709139</leafValues></_>
+        <_>
+          <internalNodes>0 -1 398 0.0106042391</internalNodes>
+          <leafValues>0.035640914 -0.327274352</leafValues></_>
+        <_>
+          <internalNodes>0 -1 399 0.0101437103</internalNodes>
+          <leafValues>-0.060991995 0.187489688</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 21 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.68717682</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 400 -0.852989733</internalNodes>
+          <leafValues>0.479799956 -0.491306067</leafValues></_>
+        <_>
+          <internalNodes>0 -1 401 -0.108940423</internalNodes>
+          <leafValues>0.355598241 -0.253719151</leafValues></_>
+        <_>
+          <internalNodes>0 -1 402 -0.00307617639</internalNodes>
+          <leafValues>0.26871115 -0.32617408</leafValues></_>
+        <_>
+          <internalNodes>0 -1 403 -0.00226661609</internalNodes>
+          <leafValues>0.194919497 -0.326544762</leafValues></_>
+        <_>
+          <internalNodes>0 -1 404 -0.115831167</internalNodes>
+          <leafValues>0.248936474 -0.148881018</leafValues></_>
+        <_>
+          <internalNodes>0 -1 405 -0.0202138573</internalNodes>
+          <leafValues>0.175702423 -0.23766911</leafValues></_>
+        <_>
+          <internalNodes>0 -1 406 0.109438643</internalNodes>
+          <leafValues>0.0973978713 -0.347492814</leafValues></_>
+        <_>
+          <internalNodes>0 -1 407 0.00382450502</internalNodes>
+          <leafValues>-0.209605291 0.148119941</leafValues></_>
+        <_>
+          <internalNodes>0 -1 408 -0.085528329</internalNodes>
+          <leafValues>-0.624788225 0.0485733971</leafValues></_>
+        <_>
+          <internalNodes>0 -1 409 -0.036761649</internalNodes>
+          <leafValues>0.647102356 -0.0534310415</leafValues></_>
+        <_>
+          <internalNodes>0 -1 410 -0.00589335989</internalNodes>
+          <leafValues>0.19413501 -0.145862162</leafValues></_>
+        <_>
+          <internalNodes>0 -1 411 -0.0268908441</internalNodes>
+          <leafValues>-0.357818425 0.0765174255</leafValues></_>
+        <_>
+          <internalNodes>0 -1 412 0.00287103839</internalNodes>
+          <leafValues>-0.183768362 0.140642017</leafValues></_>
+        <_>
+          <internalNodes>0 -1 413 0.106617048</internalNodes>
+          <leafValues>0.0524725728 -0.489379406</leafValues></_>
+        <_>
+          <internalNodes>0 -1 414 0.0386618301</internalNodes>
+          <leafValues>-0.061517708 0.359521657</leafValues></_>
+        <_>
+          <internalNodes>0 -1 415 -0.0201913267</internalNodes>
+          <leafValues>0.304169506 -0.0734108984</leafValues></_>
+        <_>
+          <internalNodes>0 -1 416 -0.199052483</internalNodes>
+          <leafValues>-0.668354571 0.0318149403</leafValues></_>
+        <_>
+          <internalNodes>0 -1 417 0.0209917985</internalNodes>
+          <leafValues>-0.0770483837 0.264964521</leafValues></_>
+        <_>
+          <internalNodes>0 -1 418 -0.000542948022</internalNodes>
+          <leafValues>0.126812935 -0.158981085</leafValues></_>
+        <_>
+          <internalNodes>0 -1 419 0.0153985247</internalNodes>
+          <leafValues>-0.259509295 0.0790263563</leafValues></_>
+        <_>
+          <internalNodes>0 -1 420 0.0427230895</internalNodes>
+          <leafValues>0.0343032479 -0.6091609</leafValues></_>
+        <_>
+          <internalNodes>0 -1 421 0.128587544</internalNodes>
+          <leafValues>-0.0378482454 0.595305502</leafValues></_>
+        <_>
+          <internalNodes>0 -1 422 0.0031798142</internalNodes>
+          <leafValues>0.0793195963 -0.229268432</leafValues></_>
+        <_>
+          <internalNodes>0 -1 423 -0.0192754343</internalNodes>
+          <leafValues>-0.36324507 0.0508070737</leafValues></_>
+        <_>
+          <internalNodes>0 -1 424 -0.00194675126</internalNodes>
+          <leafValues>0.136497483 -0.137482584</leafValues></_>
+        <_>
+          <internalNodes>0 -1 425 -0.036408402</internalNodes>
+          <leafValues>-0.674699545 0.0258167274</leafValues></_>
+        <_>
+          <internalNodes>0 -1 426 0.000847539108</internalNodes>
+          <leafValues>-0.0625500381 0.271613151</leafValues></_>
+        <_>
+          <internalNodes>0 -1 427 0.00397675857</internalNodes>
+          <leafValues>-0.0941285789 0.167494938</leafValues></_>
+        <_>
+          <internalNodes>0 -1 428 0.002545672</internalNodes>
+          <leafValues>-0.0972490385 0.184456021</leafValues></_>
+        <_>
+          <internalNodes>0 -1 429 0.02375089</internalNodes>
+          <leafValues>0.0542775877 -0.296252936</leafValues></_>
+        <_>
+          <internalNodes>0 -1 430 -0.056939438</internalNodes>
+          <leafValues>-0.509003818 0.0274942778</leafValues></_>
+        <_>
+          <internalNodes>0 -1 431 0.0174856819</internalNodes>
+          <leafValues>-0.146654189 0.097514376</leafValues></_>
+        <_>
+          <internalNodes>0 -1 432 0.125858977</internalNodes>
+          <leafValues>0.055316776 -0.306945622</leafValues></_>
+        <_>
+          <internalNodes>0 -1 433 -0.0116519546</internalNodes>
+          <leafValues>-0.434707552 0.0346661583</leafValues></_>
+        <_>
+          <internalNodes>0 -1 434 -0.121093638</internalNodes>
+          <leafValues>-0.430349767 0.0344517455</leafValues></_>
+        <_>
+          <internalNodes>0 -1 435 -0.0105433296</internalNodes>
+          <leafValues>0.223316267 -0.0732403547</leafValues></_>
+        <_>
+          <internalNodes>0 -1 436 -0.00415912969</internalNodes>
+          <leafValues>-0.541646004 0.0292855501</leafValues></_>
+        <_>
+          <internalNodes>0 -1 437 -0.0065914616</internalNodes>
+          <leafValues>0.125659257 -0.118018955</leafValues></_>
+        <_>
+          <internalNodes>0 -1 438 0.0860413313</internalNodes>
+          <leafValues>0.0320957303 -0.458685845</leafValues></_>
+        <_>
+          <internalNodes>0 -1 439 0.00796725415</internalNodes>
+          <leafValues>-0.107284836 0.133293942</leafValues></_>
+        <_>
+          <internalNodes>0 -1 440 -0.0133815166</internalNodes>
+          <leafValues>-0.509975314 0.028410105</leafValues></_>
+        <_>
+          <internalNodes>0 -1 441 -0.00158453849</internalNodes>
+          <leafValues>0.147734359 -0.0924562737</leafValues></_>
+        <_>
+          <internalNodes>0 -1 442 0.00862415694</internalNodes>
+          <leafValues>0.043455217 -0.342762321</leafValues></_>
+        <_>
+          <internalNodes>0 -1 443 0.00708601903</internalNodes>
+          <leafValues>0.0369274803 -0.346735775</leafValues></_>
+        <_>
+          <internalNodes>0 -1 444 -0.196312115</internalNodes>
+          <leafValues>0.382654339 -0.0392000861</leafValues></_>
+        <_>
+          <internalNodes>0 -1 445 0.000384459505</internalNodes>
+          <leafValues>-0.083048366 0.166602969</leafValues></_>
+        <_>
+          <internalNodes>0 -1 446 -0.0202230457</internalNodes>
+          <leafValues>0.217520475 -0.0732655525</leafValues></_>
+        <_>
+          <internalNodes>0 -1 447 -0.0066534658</internalNodes>
+          <leafValues>-0.405769616 0.0351533331</leafValues></_>
+        <_>
+          <internalNodes>0 -1 448 0.0180314835</internalNodes>
+          <leafValues>0.0212862026 -0.591196895</leafValues></_>
+        <_>
+          <internalNodes>0 -1 449 -0.637360096</internalNodes>
+          <leafValues>-0.508253992 0.0222940836</leafValues></_>
+        <_>
+          <internalNodes>0 -1 450 -0.0579986945</internalNodes>
+          <leafValues>-0.209777549 0.0584389381</leafValues></_>
+        <_>
+          <internalNodes>0 -1 451 0.655225515</internalNodes>
+          <leafValues>0.0324535109 -0.439747185</leafValues></_>
+        <_>
+          <internalNodes>0 -1 452 0.00132840849</internalNodes>
+          <leafValues>-0.082471624 0.157426476</leafValues></_>
+        <_>
+          <internalNodes>0 -1 453 -0.00360354199</internalNodes>
+          <leafValues>-0.462719798 0.0289756507</leafValues></_>
+        <_>
+          <internalNodes>0 -1 454 -0.0148369335</internalNodes>
+          <leafValues>-0.4552885 0.0286184456</leafValues></_>
+        <_>
+          <internalNodes>0 -1 455 -0.00793177076</internalNodes>
+          <leafValues>0.15932253 -0.0912638456</leafValues></_>
+        <_>
+          <internalNodes>0 -1 456 0.0100413039</internalNodes>
+          <leafValues>-0.064272739 0.212311849</leafValues></_>
+        <_>
+          <internalNodes>0 -1 457 0.14759478</internalNodes>
+          <leafValues>0.0225223955 -0.600203931</leafValues></_>
+        <_>
+          <internalNodes>0 -1 458 -0.00300060026</internalNodes>
+          <leafValues>-0.575249851 0.019469073</leafValues></_>
+        <_>
+          <internalNodes>0 -1 459 -0.00110807957</internalNodes>
+          <leafValues>0.176043585 -0.0755730197</leafValues></_>
+        <_>
+          <internalNodes>0 -1 460 0.017872192</internalNodes>
+          <leafValues>-0.0704318434 0.206796914</leafValues></_>
+        <_>
+          <internalNodes>0 -1 461 -0.017306447</internalNodes>
+          <leafValues>-0.390468061 0.0335284062</leafValues></_>
+        <_>
+          <internalNodes>0 -1 462 0.0062432941</internalNodes>
+          <leafValues>-0.0984623581 0.130421162</leafValues></_>
+        <_>
+          <internalNodes>0 -1 463 0.0235549547</internalNodes>
+          <leafValues>0.0251144432 -0.512850046</leafValues></_>
+        <_>
+          <internalNodes>0 -1 464 -0.000562957139</internalNodes>
+          <leafValues>0.146377325 -0.0878817216</leafValues></_>
+        <_>
+          <internalNodes>0 -1 465 -0.00412834715</internalNodes>
+          <leafValues>0.0825346112 -0.142028719</leafValues></_>
+        <_>
+          <internalNodes>0 -1 466 0.133112699</internalNodes>
+          <leafValues>0.029719647 -0.400699377</leafValues></_>
+        <_>
+          <internalNodes>0 -1 467 -0.0396156013</internalNodes>
+          <leafValues>0.121981561 -0.0953133106</leafValues></_>
+        <_>
+          <internalNodes>0 -1 468 0.016672302</internalNodes>
+          <leafValues>0.0378429405 -0.301399857</leafValues></_>
+        <_>
+          <internalNodes>0 -1 469 -0.329810113</internalNodes>
+          <leafValues>-0.737549365 0.014676882</leafValues></_>
+        <_>
+          <internalNodes>0 -1 470 -0.135584056</internalNodes>
+          <leafValues>-0.670192003 0.0133082606</leafValues></_>
+        <_>
+          <internalNodes>0 -1 471 0.00544997631</internalNodes>
+          <leafValues>-0.0990126953 0.114261456</leafValues></_>
+        <_>
+          <internalNodes>0 -1 472 0.0857758969</internalNodes>
+          <leafValues>0.0414010733 -0.27011466</leafValues></_>
+        <_>
+          <internalNodes>0 -1 473 0.0134993168</internalNodes>
+          <leafValues>-0.0279112495 0.431578219</leafValues></_>
+        <_>
+          <internalNodes>0 -1 474 0.000469028368</internalNodes>
+          <leafValues>0.058188241 -0.195058778</leafValues></_>
+        <_>
+          <internalNodes>0 -1 475 -0.000463813194</internalNodes>
+          <leafValues>0.169239268 -0.0869913027</leafValues></_>
+        <_>
+          <internalNodes>0 -1 476 0.0071522342</internalNodes>
+          <leafValues>0.0434854217 -0.275439918</leafValues></_>
+        <_>
+          <internalNodes>0 -1 477 -0.0244827792</internalNodes>
+          <leafValues>0.332141906 -0.0335196331</leafValues></_>
+        <_>
+          <internalNodes>0 -1 478 0.0920311064</internalNodes>
+          <leafValues>0.035497129 -0.333323509</leafValues></_>
+        <_>
+          <internalNodes>0 -1 479 -0.0539774597</internalNodes>
+          <leafValues>-0.502636135 0.0214543305</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 22 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.71109152</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 480 -0.713820815</internalNodes>
+          <leafValues>0.481012672 -0.433460087</leafValues></_>
+        <_>
+          <internalNodes>0 -1 481 -0.145330995</internalNodes>
+          <leafValues>0.287059098 -0.303857207</leafValues></_>
+        <_>
+          <internalNodes>0 -1 482 -0.00253929943</internalNodes>
+          <leafValues>0.187895983 -0.357636899</leafValues></_>
+        <_>
+          <internalNodes>0 -1 483 -0.0121922949</internalNodes>
+          <leafValues>0.288082093 -0.179206699</leafValues></_>
+        <_>
+          <internalNodes>0 -1 484 0.00189851923</internalNodes>
+          <leafValues>-0.356586128 0.150120884</leafValues></_>
+        <_>
+          <internalNodes>0 -1 485 -0.00403683912</internalNodes>
+          <leafValues>0.149754331 -0.226331905</leafValues></_>
+        <_>
+          <internalNodes>0 -1 486 -0.0136696119</internalNodes>
+          <leafValues>0.296406388 -0.0972880125</leafValues></_>
+        <_>
+          <internalNodes>0 -1 487 -0.00131304795</internalNodes>
+          <leafValues>0.258231759 -0.105890341</leafValues></_>
+        <_>
+          <internalNodes>0 -1 488 0.00642287778</internalNodes>
+          <leafValues>-0.303891957 0.0755019411</leafValues></_>
+        <_>
+          <internalNodes>0 -1 489 -0.0124426261</internalNodes>
+          <leafValues>0.139091179 -0.15609017</leafValues></_>
+        <_>
+          <internalNodes>0 -1 490 0.118788481</internalNodes>
+          <leafValues>0.0466810577 -0.551015079</leafValues></_>
+        <_>
+          <internalNodes>0 -1 491 -0.00253904099</internalNodes>
+          <leafValues>0.1573558 -0.140893266</leafValues></_>
+        <_>
+          <internalNodes>0 -1 492 -0.0506380796</internalNodes>
+          <leafValues>-0.861657381 0.0238098819</leafValues></_>
+        <_>
+          <internalNodes>0 -1 493 0.0016423011</internalNodes>
+          <leafValues>-0.0955320746 0.21017082</leafValues></_>
+        <_>
+          <internalNodes>0 -1 494 0.00853634346</internalNodes>
+          <leafValues>-0.217142478 0.100001618</leafValues></_>
+        <_>
+          <internalNodes>0 -1 495 -0.114379369</internalNodes>
+          <leafValues>-0.315245509 0.0792059898</leafValues></_>
+        <_>
+          <internalNodes>0 -1 496 -0.0133642368</internalNodes>
+          <leafValues>-0.369209975 0.048387181</leafValues></_>
+        <_>
+          <internalNodes>0 -1 497 -0.200838804</internalNodes>
+          <leafValues>0.178323686 -0.101645485</leafValues></_>
+        <_>
+          <internalNodes>0 -1 498 0.0193440542</internalNodes>
+          <leafValues>0.0572113581 -0.371840537</leafValues></_>
+        <_>
+          <internalNodes>0 -1 499 0.0674899071</internalNodes>
+          <leafValues>0.0400982909 -0.361306816</leafValues></_>
+        <_>
+          <internalNodes>0 -1 500 -0.00573305227</internalNodes>
+          <leafValues>0.200395525 -0.0848919079</leafValues></_>
+        <_>
+          <internalNodes>0 -1 501 0.0168026946</internalNodes>
+          <leafValues>-0.0704952627 0.216965586</leafValues></_>
+        <_>
+          <internalNodes>0 -1 502 -0.0763713047</internalNodes>
+          <leafValues>-0.753230631 0.0218611062</leafValues></_>
+        <_>
+          <internalNodes>0 -1 503 0.0381487682</internalNodes>
+          <leafValues>-0.0446654744 0.357315272</leafValues></_>
+        <_>
+          <internalNodes>0 -1 504 -0.00199793186</internalNodes>
+          <leafValues>0.107248023 -0.174740002</leafValues></_>
+        <_>
+          <internalNodes>0 -1 505 0.00913870148</internalNodes>
+          <leafValues>0.0714667514 -0.250413984</leafValues></_>
+        <_>
+          <internalNodes>0 -1 506 -0.0162021425</internalNodes>
+          <leafValues>0.306242198 -0.0513731614</leafValues></_>
+        <_>
+          <internalNodes>0 -1 507 -0.0514880344</internalNodes>
+          <leafValues>-0.330128223 0.0561656766</leafValues></_>
+        <_>
+          <internalNodes>0 -1 508 0.0056002452</internalNodes>
+          <leafValues>-0.13224031 0.111863054</leafValues></_>
+        <_>
+          <internalNodes>0 -1 509 0.14950189</internalNodes>
+          <leafValues>-0.0334778503 0.505058348</leafValues></_>
+        <_>
+          <internalNodes>0 -1 510 -0.00356908143</internalNodes>
+          <leafValues>0.247383818 -0.0604842342</leafValues></_>
+        <_>
+          <internalNodes>0 -1 511 0.00135916134</internalNodes>
+          <leafValues>-0.0717274919 0.22464624</leafValues></_>
+        <_>
+          <internalNodes>0 -1 512 0.0256896578</internalNodes>
+          <leafValues>0.0315768607 -0.468051165</leafValues></_>
+        <_>
+          <internalNodes>0 -1 513 0.00142854906</internalNodes>
+          <leafValues>-0.0958367065 0.153812915</leafValues></_>
+        <_>
+          <internalNodes>0 -1 514 -0.00273888884</internalNodes>
+          <leafValues>0.156706721 -0.0931471884</leafValues></_>
+        <_>
+          <internalNodes>0 -1 515 -0.0182686839</internalNodes>
+          <leafValues>0.0892382413 -0.168057784</leafValues></_>
+        <_>
+          <internalNodes>0 -1 516 -0.0769961923</internalNodes>
+          <leafValues>-0.34809199 0.0413710475</leafValues></_>
+        <_>
+          <internalNodes>0 -1 517 -0.264059424</internalNodes>
+          <leafValues>-0.547174633 0.0227899384</leafValues></_>
+        <_>
+          <internalNodes>0 -1 518 -0.0335450023</internalNodes>
+          <leafValues>-0.358914882 0.033040259</leafValues></_>
+        <_>
+          <internalNodes>0 -1 519 0.00307815219</internalNodes>
+          <leafValues>-0.0726821199 0.189964265</leafValues></_>
+        <_>
+          <internalNodes>0 -1 520 -0.0169921704</internalNodes>
+          <leafValues>0.192686662 -0.0788284838</leafValues></_>
+        <_>
+          <internalNodes>0 -1 521 0.00807207916</internalNodes>
+          <leafValues>0.0732317865 -0.178650603</leafValues></_>
+        <_>
+          <internalNodes>0 -1 522 0.0446713194</internalNodes>
+          <leafValues>0.0310275778 -0.449819207</leafValues></_>
+        <_>
+          <internalNodes>0 -1 523 0.00215190277</internalNodes>
+          <leafValues>-0.0929132551 0.143434152</leafValues></_>
+        <_>
+          <internalNodes>0 -1 524 0.0696051419</internalNodes>
+          <leafValues>0.0723209679 -0.186186627</leafValues></_>
+        <_>
+          <internalNodes>0 -1 525 -0.0149088055</internalNodes>
+          <leafValues>-0.651988089 0.0205259919</leafValues></_>
+        <_>
+          <internalNodes>0 -1 526 0.796162188</internalNodes>
+          <leafValues>0.0207086075 -0.51990515</leafValues></_>
+        <_>
+          <internalNodes>0 -1 527 0.00501114409</internalNodes>
+          <leafValues>-0.0818855911 0.175251454</leafValues></_>
+        <_>
+          <internalNodes>0 -1 528 -0.266670555</internalNodes>
+          <leafValues>0.329838783 -0.0411861204</leafValues></_>
+        <_>
+          <internalNodes>0 -1 529 -0.0492515936</internalNodes>
+          <leafValues>-0.422310472 0.0386959799</leafValues></_>
+        <_>
+          <internalNodes>0 -1 530 -0.00193525106</internalNodes>
+          <leafValues>-0.460064083 0.0246656407</leafValues></_>
+        <_>
+          <internalNodes>0 -1 531 0.0171887055</internalNodes>
+          <leafValues>0.0251092892 -0.406397521</leafValues></_>
+        <_>
+          <internalNodes>0 -1 532 -0.000841313915</internalNodes>
+          <leafValues>0.1204395 -0.0938065276</leafValues></_>
+        <_>
+          <internalNodes>0 -1 533 0.000326520065</internalNodes>
+          <leafValues>-0.153836742 0.0690987036</leafValues></_>
+        <_>
+          <internalNodes>0 -1 534 0.00334415445</internalNodes>
+          <leafValues>-0.0425907001 0.311140984</leafValues></_>
+        <_>
+          <internalNodes>0 -1 535 -0.00968994945</internalNodes>
+          <leafValues>0.0782782137 -0.144214332</leafValues></_>
+        <_>
+          <internalNodes>0 -1 536 0.00209718128</internalNodes>
+          <leafValues>-0.0364299342 0.337522149</leafValues></_>
+        <_>
+          <internalNodes>0 -1 537 -0.291675508</internalNodes>
+          <leafValues>0.418639332 -0.0282344949</leafValues></_>
+        <_>
+          <internalNodes>0 -1 538 0.127257496</internalNodes>
+          <leafValues>-0.0160952322 0.735774696</leafValues></_>
+        <_>
+          <internalNodes>0 -1 539 0.00449825451</internalNodes>
+          <leafValues>0.0318514667 -0.386743516</leafValues></_>
+        <_>
+          <internalNodes>0 -1 540 -0.0484343208</internalNodes>
+          <leafValues>-0.432418883 0.0250880774</leafValues></_>
+        <_>
+          <internalNodes>0 -1 541 0.0488199145</internalNodes>
+          <leafValues>-0.0357964821 0.312485725</leafValues></_>
+        <_>
+          <internalNodes>0 -1 542 -0.0127036525</internalNodes>
+          <leafValues>0.0795263499 -0.161733612</leafValues></_>
+        <_>
+          <internalNodes>0 -1 543 -0.713820815</internalNodes>
+          <leafValues>-0.160469845 0.0816417709</leafValues></_>
+        <_>
+          <internalNodes>0 -1 544 -0.235308275</internalNodes>
+          <leafValues>0.161446959 -0.0748194382</leafValues></_>
+        <_>
+          <internalNodes>0 -1 545 -0.00227013812</internalNodes>
+          <leafValues>-0.129728153 0.0927248225</leafValues></_>
+        <_>
+          <internalNodes>0 -1 546 -0.002648097</internalNodes>
+          <leafValues>-0.683346331 0.0154784443</leafValues></_>
+        <_>
+          <internalNodes>0 -1 547 -0.0201612301</internalNodes>
+          <leafValues>0.25189063 -0.0464585163</leafValues></_>
+        <_>
+          <internalNodes>0 -1 548 0.00642237626</internalNodes>
+          <leafValues>0.0256202593 -0.480470717</leafValues></_>
+        <_>
+          <internalNodes>0 -1 549 -0.0296300407</internalNodes>
+          <leafValues>-0.793563604 0.0111662457</leafValues></_>
+        <_>
+          <internalNodes>0 -1 550 0.00875098724</internalNodes>
+          <leafValues>-0.0713018849 0.1444965</leafValues></_>
+        <_>
+          <internalNodes>0 -1 551 0.127562225</internalNodes>
+          <leafValues>0.0193812139 -0.550349712</leafValues></_>
+        <_>
+          <internalNodes>0 -1 552 -0.000709580141</internalNodes>
+          <leafValues>0.0615581498 -0.16522646</leafValues></_>
+        <_>
+          <internalNodes>0 -1 553 0.00214823685</internalNodes>
+          <leafValues>0.019727705 -0.509289145</leafValues></_>
+        <_>
+          <internalNodes>0 -1 554 -0.00861082226</internalNodes>
+          <leafValues>-0.726964712 0.0118988901</leafValues></_>
+        <_>
+          <internalNodes>0 -1 555 0.126840472</internalNodes>
+          <leafValues>0.0197531972 -0.437189877</leafValues></_>
+        <_>
+          <internalNodes>0 -1 556 -0.0258924328</internalNodes>
+          <leafValues>0.136920124 -0.073218964</leafValues></_>
+        <_>
+          <internalNodes>0 -1 557 -0.00442590099</internalNodes>
+          <leafValues>-0.286736429 0.0368617624</leafValues></_>
+        <_>
+          <internalNodes>0 -1 558 -0.00283663534</internalNodes>
+          <leafValues>0.127545282 -0.0796171129</leafValues></_>
+        <_>
+          <internalNodes>0 -1 559 0.00940087996</internalNodes>
+          <leafValues>0.0275247842 -0.355830222</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 23 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.67581558</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 560 -0.843266368</internalNodes>
+          <leafValues>0.399689227 -0.444508463</leafValues></_>
+        <_>
+          <internalNodes>0 -1 561 -0.185522348</internalNodes>
+          <leafValues>0.277941078 -0.288516462</leafValues></_>
+        <_>
+          <internalNodes>0 -1 562 0.00278386404</internalNodes>
+          <leafValues>-0.346273929 0.234529004</leafValues></_>
+        <_>
+          <internalNodes>0 -1 563 -0.0018602591</internalNodes>
+          <leafValues>0.149440184 -0.342627198</leafValues></_>
+        <_>
+          <internalNodes>0 -1 564 0.00511213858</internalNodes>
+          <leafValues>-0.236831143 0.156562388</leafValues></_>
+        <_>
+          <internalNodes>0 -1 565 0.0702418536</internalNodes>
+          <leafValues>0.063232556 -0.499118537</leafValues></_>
+        <_>
+          <internalNodes>0 -1 566 -0.0470325053</internalNodes>
+          <leafValues>0.137311131 -0.238628924</leafValues></_>
+        <_>
+          <internalNodes>0 -1 567 -0.0200962387</internalNodes>
+          <leafValues>-0.521675289 0.0565222874</leafValues></_>
+        <_>
+          <internalNodes>0 -1 568 0.0147900255</internalNodes>
+          <leafValues>-0.127388895 0.244529605</leafValues></_>
+        <_>
+          <internalNodes>0 -1 569 0.00304620992</internalNodes>
+          <leafValues>-0.207743526 0.113975212</leafValues></_>
+        <_>
+          <internalNodes>0 -1 570 -0.00479920208</internalNodes>
+          <leafValues>0.225074261 -0.0951436907</leafValues></_>
+        <_>
+          <internalNodes>0 -1 571 -0.00167316443</internalNodes>
+          <leafValues>-0.190824851 0.108737908</leafValues></_>
+        <_>
+          <internalNodes>0 -1 572 -0.0139856618</internalNodes>
+          <leafValues>0.228521064 -0.0804407075</leafValues></_>
+        <_>
+          <internalNodes>0 -1 573 -0.146302819</internalNodes>
+          <leafValues>0.477836251 -0.04121029</leafValues></_>
+        <_>
+          <internalNodes>0 -1 574 -0.0221634582</internalNodes>
+          <leafValues>-0.662333906 0.0303189512</leafValues></_>
+        <_>
+          <internalNodes>0 -1 575 -0.00263073714</internalNodes>
+          <leafValues>0.136407793 -0.131815642</leafValues></_>
+        <_>
+          <internalNodes>0 -1 576 0.0259965621</internalNodes>
+          <leafValues>0.0521317609 -0.328208625</leafValues></_>
+        <_>
+          <internalNodes>0 -1 577 -0.000512698316</internalNodes>
+          <leafValues>0.127814963 -0.127068073</leafValues></_>
+        <_>
+          <internalNodes>0 -1 578 -0.0157344565</internalNodes>
+          <leafValues>0.113703407 -0.139958888</leafValues></_>
+        <_>
+          <internalNodes>0 -1 579 -0.00355272531</internalNodes>
+          <leafValues>0.182112977 -0.10378702</leafValues></_>
+        <_>
+          <internalNodes>0 -1 580 0.0955415368</internalNodes>
+          <leafValues>0.0682164282 -0.271063924</leafValues></_>
+        <_>
+          <internalNodes>0 -1 581 -0.0329184346</internalNodes>
+          <leafValues>0.187790096 -0.106047168</leafValues></_>
+        <_>
+          <internalNodes>0 -1 582 0.00891655311</internalNodes>
+          <leafValues>-0.0541256666 0.384370863</leafValues></_>
+        <_>
+          <internalNodes>0 -1 583 -0.17625773</internalNodes>
+          <leafValues>-0.42507112 0.0418493114</leafValues></_>
+        <_>
+          <internalNodes>0 -1 584 0.00170285429</internalNodes>
+          <leafValues>-0.113613941 0.142213047</leafValues></_>
+        <_>
+          <internalNodes>0 -1 585 -0.000985119026</internalNodes>
+          <leafValues>0.247321174 -0.0902845934</leafValues></_>
+        <_>
+          <internalNodes>0 -1 586 0.00989313982</internalNodes>
+          <leafValues>0.0851031467 -0.202154219</leafValues></_>
+        <_>
+          <internalNodes>0 -1 587 -0.0400803089</internalNodes>
+          <leafValues>-0.673593163 0.0231050178</leafValues></_>
+        <_>
+          <internalNodes>0 -1 588 -0.0783251375</internalNodes>
+          <leafValues>-0.326547652 0.0413238294</leafValues></_>
+        <_>
+          <internalNodes>0 -1 589 0.00468272157</internalNodes>
+          <leafValues>-0.0763213933 0.187605679</leafValues></_>
+        <_>
+          <internalNodes>0 -1 590 -0.220014796</internalNodes>
+          <leafValues>-0.728389323 0.0187243856</leafValues></_>
+        <_>
+          <internalNodes>0 -1 591 -0.00816325098</internalNodes>
+          <leafValues>0.0952955261 -0.145376921</leafValues></_>
+        <_>
+          <internalNodes>0 -1 592 0.0601370409</internalNodes>
+          <leafValues>0.0490128659 -0.301198095</leafValues></_>
+        <_>
+          <internalNodes>0 -1 593 0.019583473</internalNodes>
+          <leafValues>0.0640015155 -0.236288071</leafValues></_>
+        <_>
+          <internalNodes>0 -1 594 0.0512223616</internalNodes>
+          <leafValues>0.0231321175 -0.558806837</leafValues></_>
+        <_>
+          <internalNodes>0 -1 595 0.0144547038</internalNodes>
+          <leafValues>0.0415927991 -0.301743209</leafValues></_>
+        <_>
+          <internalNodes>0 -1 596 0.00566928694</internalNodes>
+          <leafValues>-0.210239887 0.0661324039</leafValues></_>
+        <_>
+          <internalNodes>0 -1 597 0.000781942275</internalNodes>
+          <leafValues>-0.0958919525 0.14655</leafValues></_>
+        <_>
+          <internalNodes>0 -1 598 -0.00322317565</internalNodes>
+          <leafValues>0.145439237 -0.102975801</leafValues></_>
+        <_>
+          <internalNodes>0 -1 599 0.101501442</internalNodes>
+          <leafValues>0.0540951341 -0.251793027</leafValues></_>
+        <_>
+          <internalNodes>0 -1 600 0.0251774192</internalNodes>
+          <leafValues>0.0318449177 -0.417496115</leafValues></_>
+        <_>
+          <internalNodes>0 -1 601 -0.00354752364</internalNodes>
+          <leafValues>0.0652837306 -0.218731344</leafValues></_>
+        <_>
+          <internalNodes>0 -1 602 -0.843266368</internalNodes>
+          <leafValues>-0.156772092 0.100272827</leafValues></_>
+        <_>
+          <internalNodes>0 -1 603 -0.0271252096</internalNodes>
+          <leafValues>0.0735143945 -0.197356805</leafValues></_>
+        <_>
+          <internalNodes>0 -1 604 -0.0453698635</internalNodes>
+          <leafValues>0.457179219 -0.029545838</leafValues></_>
+        <_>
+          <internalNodes>0 -1 605 -0.00344555639</internalNodes>
+          <leafValues>0.164533705 -0.0785027891</leafValues></_>
+        <_>
+          <internalNodes>0 -1 606 -0.0730444193</internalNodes>
+          <leafValues>-0.583827019 0.0221230313</leafValues></_>
+        <_>
+          <internalNodes>0 -1 607 -0.00652617496</internalNodes>
+          <leafValues>-0.495580524 0.024029877</leafValues></_>
+        <_>
+          <internalNodes>0 -1 608 0.0131117664</internalNodes>
+          <leafValues>0.0589984991 -0.219734997</leafValues></_>
+        <_>
+          <internalNodes>0 -1 609 0.0467955396</internalNodes>
+          <leafValues>-0.0392355397 0.297793478</leafValues></_>
+        <_>
+          <internalNodes>0 -1 610 0.0122417025</internalNodes>
+          <leafValues>0.0290777814 -0.402939558</leafValues></_>
+        <_>
+          <internalNodes>0 -1 611 -0.0209328085</internalNodes>
+          <leafValues>-0.350027055 0.030772645</leafValues></_>
+        <_>
+          <internalNodes>0 -1 612 0.032073088</internalNodes>
+          <leafValues>-0.0691587701 0.184759587</leafValues></_>
+        <_>
+          <internalNodes>0 -1 613 0.0125691239</internalNodes>
+          <leafValues>0.0229974315 -0.466097027</leafValues></_>
+        <_>
+          <internalNodes>0 -1 614 0.036522314</internalNodes>
+          <leafValues>0.0192703921 -0.501555443</leafValues></_>
+        <_>
+          <internalNodes>0 -1 615 -0.0014044625</internalNodes>
+          <leafValues>0.169567719 -0.0702296123</leafValues></_>
+        <_>
+          <internalNodes>0 -1 616 -0.00475954451</internalNodes>
+          <leafValues>0.11705678 -0.100703053</leafValues></_>
+        <_>
+          <internalNodes>0 -1 617 0.205247849</internalNodes>
+          <leafValues>0.0402189717 -0.305632621</leafValues></_>
+        <_>
+          <internalNodes>0 -1 618 -0.00153921219</internalNodes>
+          <leafValues>0.162940636 -0.0695976466</leafValues></_>
+        <_>
+          <internalNodes>0 -1 619 -0.0223338604</internalNodes>
+          <leafValues>-0.726918995 0.0149359433</leafValues></_>
+        <_>
+          <internalNodes>0 -1 620 0.00195665983</internalNodes>
+          <leafValues>0.0135340746 -0.651164293</leafValues></_>
+        <_>
+          <internalNodes>0 -1 621 0.505957365</internalNodes>
+          <leafValues>0.0105743883 -0.804206073</leafValues></_>
+        <_>
+          <internalNodes>0 -1 622 -0.0770041496</internalNodes>
+          <leafValues>-0.212714314 0.0466232486</leafValues></_>
+        <_>
+          <internalNodes>0 -1 623 -0.0174982343</internalNodes>
+          <leafValues>-0.634054363 0.017559927</leafValues></_>
+        <_>
+          <internalNodes>0 -1 624 -0.00785374548</internalNodes>
+          <leafValues>-0.372585893 0.0251266807</leafValues></_>
+        <_>
+          <internalNodes>0 -1 625 0.0789846778</internalNodes>
+          <leafValues>0.0394824669 -0.254836679</leafValues></_>
+        <_>
+          <internalNodes>0 -1 626 0.104014978</internalNodes>
+          <leafValues>-0.0174498279 0.593784153</leafValues></_>
+        <_>
+          <internalNodes>0 -1 627 0.00205453183</internalNodes>
+          <leafValues>-0.0920926258 0.111322902</leafValues></_>
+        <_>
+          <internalNodes>0 -1 628 -0.446905792</internalNodes>
+          <leafValues>0.214397505 -0.0482682176</leafValues></_>
+        <_>
+          <internalNodes>0 -1 629 0.0201043524</internalNodes>
+          <leafValues>-0.0622024238 0.188052163</leafValues></_>
+        <_>
+          <internalNodes>0 -1 630 0.00199934701</internalNodes>
+          <leafValues>-0.0722965747 0.142564341</leafValues></_>
+        <_>
+          <internalNodes>0 -1 631 -0.347399265</internalNodes>
+          <leafValues>-0.36013329 0.029920131</leafValues></_>
+        <_>
+          <internalNodes>0 -1 632 0.0113608744</internalNodes>
+          <leafValues>0.0242072158 -0.408761203</leafValues></_>
+        <_>
+          <internalNodes>0 -1 633 -0.000851860386</internalNodes>
+          <leafValues>0.126267508 -0.0852877498</leafValues></_>
+        <_>
+          <internalNodes>0 -1 634 -0.0741527826</internalNodes>
+          <leafValues>-0.752761483 0.013927334</leafValues></_>
+        <_>
+          <internalNodes>0 -1 635 -0.35646379</internalNodes>
+          <leafValues>-0.509327888 0.0181443691</leafValues></_>
+        <_>
+          <internalNodes>0 -1 636 -0.00899192318</internalNodes>
+          <leafValues>0.270373195 -0.0430561267</leafValues></_>
+        <_>
+          <internalNodes>0 -1 637 -0.00275767548</internalNodes>
+          <leafValues>-0.757296801 0.0148689663</leafValues></_>
+        <_>
+          <internalNodes>0 -1 638 -0.00424307678</internalNodes>
+          <leafValues>0.169790819 -0.0618165284</leafValues></_>
+        <_>
+          <internalNodes>0 -1 639 0.00625923742</internalNodes>
+          <leafValues>0.0515222736 -0.243183643</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 24 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.5431236</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 640 -1.1541357</internalNodes>
+          <leafValues>0.400596738 -0.385298848</leafValues></_>
+        <_>
+          <internalNodes>0 -1 641 -0.627031326</internalNodes>
+          <leafValues>0.31225881 -0.295004725</leafValues></_>
+        <_>
+          <internalNodes>0 -1 642 0.00202122657</internalNodes>
+          <leafValues>-0.413352758 0.179745868</leafValues></_>
+        <_>
+          <internalNodes>0 -1 643 -0.010531202</internalNodes>
+          <leafValues>0.228502303 -0.182108387</leafValues></_>
+        <_>
+          <internalNodes>0 -1 644 0.0124959331</internalNodes>
+          <leafValues>0.101869002 -0.325909227</leafValues></_>
+        <_>
+          <internalNodes>0 -1 645 0.00690301089</internalNodes>
+          <leafValues>-0.179372907 0.198343113</leafValues></_>
+        <_>
+          <internalNodes>0 -1 646 0.00497822743</internalNodes>
+          <leafValues>-0.192552701 0.147288099</leafValues></_>
+        <_>
+          <internalNodes>0 -1 647 0.00106387853</internalNodes>
+          <leafValues>-0.0905590504 0.299310416</leafValues></_>
+        <_>
+          <internalNodes>0 -1 648 -0.0260533206</internalNodes>
+          <leafValues>0.0858204737 -0.298066467</leafValues></_>
+        <_>
+          <internalNodes>0 -1 649 0.108653285</internalNodes>
+          <leafValues>0.0768010542 -0.317250848</leafValues></_>
+        <_>
+          <internalNodes>0 -1 650 -0.00175672839</internalNodes>
+          <leafValues>0.285642147 -0.0892958194</leafValues></_>
+        <_>
+          <internalNodes>0 -1 651 -0.0118911033</internalNodes>
+          <leafValues>0.239680201 -0.0910258368</leafValues></_>
+        <_>
+          <internalNodes>0 -1 652 0.00461810734</internalNodes>
+          <leafValues>-0.0953075737 0.205563724</leafValues></_>
+        <_>
+          <internalNodes>0 -1 653 0.00488504348</internalNodes>
+          <leafValues>-0.100660622 0.194977343</leafValues></_>
+        <_>
+          <internalNodes>0 -1 654 0.0595456138</internalNodes>
+          <leafValues>0.0425943434 -0.405060649</leafValues></_>
+        <_>
+          <internalNodes>0 -1 655 -0.0620014444</internalNodes>
+          <leafValues>0.122220866 -0.144664615</leafValues></_>
+        <_>
+          <internalNodes>0 -1 656 0.00720968097</internalNodes>
+          <leafValues>-0.0562330335 0.344374001</leafValues></_>
+        <_>
+          <internalNodes>0 -1 657 -0.0254981294</internalNodes>
+          <leafValues>0.0764439851 -0.269224048</leafValues></_>
+        <_>
+          <internalNodes>0 -1 658 0.060224697</internalNodes>
+          <leafValues>0.0762858614 -0.245009914</leafValues></_>
+        <_>
+          <internalNodes>0 -1 659 -0.0443318263</internalNodes>
+          <leafValues>-0.623417318 0.0319951028</leafValues></_>
+        <_>
+          <internalNodes>0 -1 660 -0.306088418</internalNodes>
+          <leafValues>-0.741424918 0.0198540557</leafValues></_>
+        <_>
+          <internalNodes>0 -1 661 0.0143183833</internalNodes>
+          <leafValues>0.060291376 -0.262706906</leafValues></_>
+        <_>
+          <internalNodes>0 -1 662 0.00230606366</internalNodes>
+          <leafValues>-0.0917176679 0.177099854</leafValues></_>
+        <_>
+          <internalNodes>0 -1 663 0.00150795514</internalNodes>
+          <leafValues>0.0398337804 -0.372912347</leafValues></_>
+        <_>
+          <internalNodes>0 -1 664 -0.000338208687</internalNodes>
+          <leafValues>0.138537794 -0.119742796</leafValues></_>
+        <_>
+          <internalNodes>0 -1 665 0.00314927427</internalNodes>
+          <leafValues>-0.0871095657 0.171720907</leafValues></_>
+        <_>
+          <internalNodes>0 -1 666 -0.196196824</internalNodes>
+          <leafValues>-0.751379788 0.0199600402</leafValues></_>
+        <_>
+          <internalNodes>0 -1 667 0.0131233148</internalNodes>
+          <leafValues>0.0300666485 -0.43459487</leafValues></_>
+        <_>
+          <internalNodes>0 -1 668 -0.00817317795</internalNodes>
+          <leafValues>-0.779254615 0.0173262171</leafValues></_>
+        <_>
+          <internalNodes>0 -1 669 -0.00608240813</internalNodes>
+          <leafValues>0.0862059146 -0.169674814</leafValues></_>
+        <_>
+          <internalNodes>0 -1 670 -0.0141700339</internalNodes>
+          <leafValues>-0.375256628 0.04388538</leafValues></_>
+        <_>
+          <internalNodes>0 -1 671 -0.0436434597</internalNodes>
+          <leafValues>-0.347791582 0.042396754</leafValues></_>
+        <_>
+          <internalNodes>0 -1 672 -0.166276664</internalNodes>
+          <leafValues>-0.566245556 0.024133781</leafValues></_>
+        <_>
+          <internalNodes>0 -1 673 0.0102898413</internalNodes>
+          <leafValues>-0.120184936 0.111051723</leafValues></_>
+        <_>
+          <internalNodes>0 -1 674 0.00220038625</internalNodes>
+          <leafValues>-0.0540603809 0.276057571</leafValues></_>
+        <_>
+          <internalNodes>0 -1 675 -0.00196353719</internalNodes>
+          <leafValues>0.0780079365 -0.170591787</leafValues></_>
+        <_>
+          <internalNodes>0 -1 676 -0.0183068402</internalNodes>
+          <leafValues>-0.371490806 0.0362820923</leafValues></_>
+        <_>
+          <internalNodes>0 -1 677 -0.282284558</internalNodes>
+          <leafValues>-0.513621032 0.022798866</leafValues></_>
+        <_>
+          <internalNodes>0 -1 678 -0.0249861032</internalNodes>
+          <leafValues>0.195027009 -0.069724299</leafValues></_>
+        <_>
+          <internalNodes>0 -1 679 0.00240597688</internalNodes>
+          <leafValues>0.0517143384 -0.25426954</leafValues></_>
+        <_>
+          <internalNodes>0 -1 680 -0.0037827827</internalNodes>
+          <leafValues>0.204680368 -0.0734679624</leafValues></_>
+        <_>
+          <internalNodes>0 -1 681 -0.0220117867</internalNodes>
+          <leafValues>-0.563491464 0.0246629231</leafValues></_>
+        <_>
+          <internalNodes>0 -1 682 0.00216888497</internalNodes>
+          <leafValues>-0.127869025 0.0995913222</leafValues></_>
+        <_>
+          <internalNodes>0 -1 683 0.12534602</internalNodes>
+          <leafValues>0.0326457061 -0.395098448</leafValues></_>
+        <_>
+          <internalNodes>0 -1 684 -0.00366278482</internalNodes>
+          <leafValues>-0.455808759 0.0258446839</leafValues></_>
+        <_>
+          <internalNodes>0 -1 685 0.0595456474</internalNodes>
+          <leafValues>-0.0302027836 0.445167691</leafValues></_>
+        <_>
+          <internalNodes>0 -1 686 0.00228179991</internalNodes>
+          <leafValues>-0.0836264715 0.144098967</leafValues></_>
+        <_>
+          <internalNodes>0 -1 687 0.0976876244</internalNodes>
+          <leafValues>-0.0372104645 0.32250312</leafValues></_>
+        <_>
+          <internalNodes>0 -1 688 -0.00122295308</internalNodes>
+          <leafValues>0.0943588987 -0.125812083</leafValues></_>
+        <_>
+          <internalNodes>0 -1 689 0.0757417455</internalNodes>
+          <leafValues>0.0547488295 -0.22448875</leafValues></_>
+        <_>
+          <internalNodes>0 -1 690 0.0779741406</internalNodes>
+          <leafValues>0.0290937666 -0.452257782</leafValues></_>
+        <_>
+          <internalNodes>0 -1 691 0.0154686924</internalNodes>
+          <leafValues>-0.0747749805 0.151241452</leafValues></_>
+        <_>
+          <internalNodes>0 -1 692 0.0220179148</internalNodes>
+          <leafValues>0.0627720878 -0.215706423</leafValues></_>
+        <_>
+          <internalNodes>0 -1 693 -0.000779449474</internalNodes>
+          <leafValues>0.195155367 -0.0667884573</leafValues></_>
+        <_>
+          <internalNodes>0 -1 694 0.196474895</internalNodes>
+          <leafValues>0.0356576182 -0.333969295</leafValues></_>
+        <_>
+          <internalNodes>0 -1 695 -0.0005800894</internalNodes>
+          <leafValues>0.140739992 -0.0827817172</leafValues></_>
+        <_>
+          <internalNodes>0 -1 696 -0.0244434737</internalNodes>
+          <leafValues>-0.412938893 0.0257181469</leafValues></_>
+        <_>
+          <internalNodes>0 -1 697 0.00572507177</internalNodes>
+          <leafValues>-0.0701678693 0.15076074</leafValues></_>
+        <_>
+          <internalNodes>0 -1 698 0.276347786</internalNodes>
+          <leafValues>0.0278683323 -0.439243793</leafValues></_>
+        <_>
+          <internalNodes>0 -1 699 -0.00924133416</internalNodes>
+          <leafValues>-0.258994818 0.0423384234</leafValues></_>
+        <_>
+          <internalNodes>0 -1 700 -0.00323570659</internalNodes>
+          <leafValues>0.192779019 -0.0580227785</leafValues></_>
+        <_>
+          <internalNodes>0 -1 701 -0.0526642278</internalNodes>
+          <leafValues>-0.4043051 0.0280095637</leafValues></_>
+        <_>
+          <internalNodes>0 -1 702 0.0126643758</internalNodes>
+          <leafValues>0.0573117211 -0.189924896</leafValues></_>
+        <_>
+          <internalNodes>0 -1 703 0.00396024203</internalNodes>
+          <leafValues>-0.0697313026 0.165789932</leafValues></_>
+        <_>
+          <internalNodes>0 -1 704 -0.00155092624</internalNodes>
+          <leafValues>0.0666862279 -0.157608688</leafValues></_>
+        <_>
+          <internalNodes>0 -1 705 0.00674383203</internalNodes>
+          <leafValues>0.040918123 -0.26475805</leafValues></_>
+        <_>
+          <internalNodes>0 -1 706 0.00536755286</internalNodes>
+          <leafValues>-0.0993646905 0.111141026</leafValues></_>
+        <_>
+          <internalNodes>0 -1 707 0.127395064</internalNodes>
+          <leafValues>0.0758717731 -0.176313564</leafValues></_>
+        <_>
+          <internalNodes>0 -1 708 -0.0703334063</internalNodes>
+          <leafValues>-0.214953646 0.0511581972</leafValues></_>
+        <_>
+          <internalNodes>0 -1 709 -0.00629681582</internalNodes>
+          <leafValues>0.152681306 -0.0905621499</leafValues></_>
+        <_>
+          <internalNodes>0 -1 710 0.000498954556</internalNodes>
+          <leafValues>-0.1072018 0.109012455</leafValues></_>
+        <_>
+          <internalNodes>0 -1 711 0.181633681</internalNodes>
+          <leafValues>0.0739289299 -0.154945329</leafValues></_>
+        <_>
+          <internalNodes>0 -1 712 0.00107015995</internalNodes>
+          <leafValues>-0.10379944 0.100463204</leafValues></_>
+        <_>
+          <internalNodes>0 -1 713 0.00500494847</internalNodes>
+          <leafValues>-0.11079175 0.0958170518</leafValues></_>
+        <_>
+          <internalNodes>0 -1 714 -0.00725135673</internalNodes>
+          <leafValues>0.173064277 -0.0613317192</leafValues></_>
+        <_>
+          <internalNodes>0 -1 715 -0.0408702493</internalNodes>
+          <leafValues>-0.722769558 0.0148792127</leafValues></_>
+        <_>
+          <internalNodes>0 -1 716 0.0195754021</internalNodes>
+          <leafValues>-0.0530601479 0.204531699</leafValues></_>
+        <_>
+          <internalNodes>0 -1 717 -0.13048695</internalNodes>
+          <leafValues>-0.207584739 0.0524991639</leafValues></_>
+        <_>
+          <internalNodes>0 -1 718 -0.00797322951</internalNodes>
+          <leafValues>-0.466728538 0.0243420172</leafValues></_>
+        <_>
+          <internalNodes>0 -1 719 0.00429451931</internalNodes>
+          <leafValues>0.0258216597 -0.393402994</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 25 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.79669297</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 720 -1.05926943</internalNodes>
+          <leafValues>0.292762876 -0.48690325</leafValues></_>
+        <_>
+          <internalNodes>0 -1 721 -0.00255596964</internalNodes>
+          <leafValues>0.194556341 -0.352053195</leafValues></_>
+        <_>
+          <internalNodes>0 -1 722 -0.0175997801</internalNodes>
+          <leafValues>0.247601569 -0.21414572</leafValues></_>
+        <_>
+          <internalNodes>0 -1 723 0.00751452427</internalNodes>
+          <leafValues>0.122461922 -0.373303831</leafValues></_>
+        <_>
+          <internalNodes>0 -1 724 -0.10903047</internalNodes>
+          <leafValues>0.249742225 -0.207617655</leafValues></_>
+        <_>
+          <internalNodes>0 -1 725 0.0815197974</internalNodes>
+          <leafValues>0.079687342 -0.462077349</leafValues></_>
+        <_>
+          <internalNodes>0 -1 726 -0.0237140916</internalNodes>
+          <leafValues>0.132378876 -0.200184569</leafValues></_>
+        <_>
+          <internalNodes>0 -1 727 0.00839411467</internalNodes>
+          <leafValues>-0.104985185 0.234465212</leafValues></_>
+        <_>
+          <internalNodes>0 -1 728 -0.0179040004</internalNodes>
+          <leafValues>-0.293114662 0.0786454529</leafValues></_>
+        <_>
+          <internalNodes>0 -1 729 0.00228338409</internalNodes>
+          <leafValues>-0.192716196 0.0941825211</leafValues></_>
+        <_>
+          <internalNodes>0 -1 730 0.0163238365</internalNodes>
+          <leafValues>-0.0632453635 0.304564983</leafValues></_>
+        <_>
+          <internalNodes>0 -1 731 -0.027623184</internalNodes>
+          <leafValues>-0.356060058 0.0517937988</leafValues></_>
+        <_>
+          <internalNodes>0 -1 732 -0.00199389225</internalNodes>
+          <leafValues>0.205707043 -0.0874056667</leafValues></_>
+        <_>
+          <internalNodes>0 -1 733 0.0110979946</internalNodes>
+          <leafValues>-0.0716166496 0.243955329</leafValues></_>
+        <_>
+          <internalNodes>0 -1 734 0.016258873</internalNodes>
+          <leafValues>-0.0620996132 0.318105012</leafValues></_>
+        <_>
+          <internalNodes>0 -1 735 -0.00978514832</internalNodes>
+          <leafValues>0.108691432 -0.170633495</leafValues></_>
+        <_>
+          <internalNodes>0 -1 736 0.00185981218</internalNodes>
+          <leafValues>-0.148693532 0.129429981</leafValues></_>
+        <_>
+          <internalNodes>0 -1 737 0.0276066083</internalNodes>
+          <leafValues>-0.0407126471 0.360843241</leafValues></_>
+        <_>
+          <internalNodes>0 -1 738 0.0247696191</internalNodes>
+          <leafValues>-0.191650778 0.0895308182</leafValues></_>
+        <_>
+          <internalNodes>0 -1 739 -0.00296287239</internalNodes>
+          <leafValues>0.150103897 -0.104673013</leafValues></_>
+        <_>
+          <internalNodes>0 -1 740 -0.183918029</internalNodes>
+          <leafValues>0.359188944 -0.0368439369</leafValues></_>
+        <_>
+          <internalNodes>0 -1 741 -0.314112186</internalNodes>
+          <leafValues>-0.335394353 0.0448007323</leafValues></_>
+        <_>
+          <internalNodes>0 -1 742 -0.267649353</internalNodes>
+          <leafValues>0.226637766 -0.0803070292</leafValues></_>
+        <_>
+          <internalNodes>0 -1 743 -0.0188833103</internalNodes>
+          <leafValues>0.142758474 -0.118077263</leafValues></_>
+        <_>
+          <internalNodes>0 -1 744 0.130016193</internalNodes>
+          <leafValues>0.0656241477 -0.288959175</leafValues></_>
+        <_>
+          <internalNodes>0 -1 745 -0.00363490731</internalNodes>
+          <leafValues>0.163940281 -0.0956822485</leafValues></_>
+        <_>
+          <internalNodes>0 -1 746 0.00192669197</internalNodes>
+          <leafValues>-0.0751942918 0.175963774</leafValues></_>
+        <_>
+          <internalNodes>0 -1 747 -1.15710187</internalNodes>
+          <leafValues>0.353442878 -0.0414747782</leafValues></_>
+        <_>
+          <internalNodes>0 -1 748 -0.196756482</internalNodes>
+          <leafValues>-0.317417115 0.042692963</leafValues></_>
+        <_>
+          <internalNodes>0 -1 749 0.117328405</internalNodes>
+          <leafValues>0.0296421796 -0.435385585</leafValues></_>
+        <_>
+          <internalNodes>0 -1 750 0.00106314418</internalNodes>
+          <leafValues>-0.0817935541 0.156691402</leafValues></_>
+        <_>
+          <internalNodes>0 -1 751 -0.0404424407</internalNodes>
+          <leafValues>0.0803183019 -0.186610565</leafValues></_>
+        <_>
+          <internalNodes>0 -1 752 0.00966644473</internalNodes>
+          <leafValues>-0.0707185715 0.167854652</leafValues></_>
+        <_>
+          <internalNodes>0 -1 753 -1.05926943</internalNodes>
+          <leafValues>-0.105814271 0.113729581</leafValues></_>
+        <_>
+          <internalNodes>0 -1 754 -0.00841651671</internalNodes>
+          <leafValues>0.0629351065 -0.237185687</leafValues></_>
+        <_>
+          <internalNodes>0 -1 755 -0.0831110254</internalNodes>
+          <leafValues>-0.314093173 0.0415562466</leafValues></_>
+        <_>
+          <internalNodes>0 -1 756 0.0360517167</internalNodes>
+          <leafValues>0.0271350499 -0.412858874</leafValues></_>
+        <_>
+          <internalNodes>0 -1 757 -0.012609683</internalNodes>
+          <leafValues>-0.662736535 0.0166388527</leafValues></_>
+        <_>
+          <internalNodes>0 -1 758 -0.00205548992</internalNodes>
+          <leafValues>0.10349068 -0.101595052</leafValues></_>
+        <_>
+          <internalNodes>0 -1 759 0.0215173326</internalNodes>
+          <leafValues>0.0268546939 -0.43755886</leafValues></_>
+        <_>
+          <internalNodes>0 -1 760 -0.000251872698</internalNodes>
+          <leafValues>0.135836601 -0.0905812532</leafValues></_>
+        <_>
+          <internalNodes>0 -1 761 -0.00867428817</internalNodes>
+          <leafValues>-0.387381554 0.029427411</leafValues></_>
+        <_>
+          <internalNodes>0 -1 762 -0.00301359408</internalNodes>
+          <leafValues>0.178473219 -0.0678775087</leafValues></_>
+        <_>
+          <internalNodes>0 -1 763 0.00596424565</internalNodes>
+          <leafValues>-0.0806835219 0.137369305</leafValues></_>
+        <_>
+          <internalNodes>0 -1 764 -0.345750302</internalNodes>
+          <leafValues>-0.639920354 0.0175013151</leafValues></_>
+        <_>
+          <internalNodes>0 -1 765 0.0345430933</internalNodes>
+          <leafValues>0.0132573601 -0.6927948</leafValues></_>
+        <_>
+          <internalNodes>0 -1 766 -0.0466742516</internalNodes>
+          <leafValues>-0.436541647 0.0229137782</leafValues></_>
+        <_>
+          <internalNodes>0 -1 767 -0.00288633513</internalNodes>
+          <leafValues>0.166527942 -0.0673042908</leafValues></_>
+        <_>
+          <internalNodes>0 -1 768 -0.00254830997</internalNodes>
+          <leafValues>0.0860833973 -0.138429865</leafValues></_>
+        <_>
+          <internalNodes>0 -1 769 0.000651863113</internalNodes>
+          <leafValues>0.0520345308 -0.197829843</leafValues></_>
+        <_>
+          <internalNodes>0 -1 770 -0.020530073</internalNodes>
+          <leafValues>-0.183091342 0.0609088987</leafValues></_>
+        <_>
+          <internalNodes>0 -1 771 0.0101627931</internalNodes>
+          <leafValues>-0.0623877943 0.170921355</leafValues></_>
+        <_>
+          <internalNodes>0 -1 772 -0.00701930933</internalNodes>
+          <leafValues>0.184875712 -0.0596427731</leafValues></_>
+        <_>
+          <internalNodes>0 -1 773 -0.0130246133</internalNodes>
+          <leafValues>0.14377968 -0.0790457502</leafValues></_>
+        <_>
+          <internalNodes>0 -1 774 0.0325532258</internalNodes>
+          <leafValues>0.0409323573 -0.286211044</leafValues></_>
+        <_>
+          <internalNodes>0 -1 775 0.0158696137</internalNodes>
+          <leafValues>0.0180906132 -0.571293116</leafValues></_>
+        <_>
+          <internalNodes>0 -1 776 0.006457482</internalNodes>
+          <leafValues>-0.054493513 0.199329391</leafValues></_>
+        <_>
+          <internalNodes>0 -1 777 -0.0179557614</internalNodes>
+          <leafValues>0.250174046 -0.0498536788</leafValues></_>
+        <_>
+          <internalNodes>0 -1 778 -0.0461386293</internalNodes>
+          <leafValues>-0.279522747 0.0374234691</leafValues></_>
+        <_>
+          <internalNodes>0 -1 779 0.000468274287</internalNodes>
+          <leafValues>-0.0724831372 0.140812397</leafValues></_>
+        <_>
+          <internalNodes>0 -1 780 0.00507750502</internalNodes>
+          <leafValues>-0.109447651 0.091986008</leafValues></_>
+        <_>
+          <internalNodes>0 -1 781 -0.0401013084</internalNodes>
+          <leafValues>-0.243731365 0.0485769175</leafValues></_>
+        <_>
+          <internalNodes>0 -1 782 0.0416516289</internalNodes>
+          <leafValues>-0.0401854664 0.327711612</leafValues></_>
+        <_>
+          <internalNodes>0 -1 783 0.00285781128</internalNodes>
+          <leafValues>0.030414125 -0.429208785</leafValues></_>
+        <_>
+          <internalNodes>0 -1 784 0.0275159664</internalNodes>
+          <leafValues>0.0379506648 -0.266384929</leafValues></_>
+        <_>
+          <internalNodes>0 -1 785 0.104598664</internalNodes>
+          <leafValues>-0.0182185024 0.551198006</leafValues></_>
+        <_>
+          <internalNodes>0 -1 786 0.129434049</internalNodes>
+          <leafValues>0.0169295538 -0.69235456</leafValues></_>
+        <_>
+          <internalNodes>0 -1 787 -0.00248937123</internalNodes>
+          <leafValues>-0.179633707 0.0499314144</leafValues></_>
+        <_>
+          <internalNodes>0 -1 788 0.00279983738</internalNodes>
+          <leafValues>-0.0630207136 0.189431548</leafValues></_>
+        <_>
+          <internalNodes>0 -1 789 -0.0165061764</internalNodes>
+          <leafValues>0.0464194529 -0.202846989</leafValues></_>
+        <_>
+          <internalNodes>0 -1 790 -0.275760233</internalNodes>
+          <leafValues>-0.217951134 0.0447800346</leafValues></_>
+        <_>
+          <internalNodes>0 -1 791 -0.00937804207</internalNodes>
+          <leafValues>-0.382315159 0.0265949145</leafValues></_>
+        <_>
+          <internalNodes>0 -1 792 -0.114093706</internalNodes>
+          <leafValues>-0.257678241 0.035848029</leafValues></_>
+        <_>
+          <internalNodes>0 -1 793 -0.000112903253</internalNodes>
+          <leafValues>0.0919150487 -0.102088943</leafValues></_>
+        <_>
+          <internalNodes>0 -1 794 0.00548177771</internalNodes>
+          <leafValues>0.0457095355 -0.214096844</leafValues></_>
+        <_>
+          <internalNodes>0 -1 795 -0.000953162904</internalNodes>
+          <leafValues>0.139870673 -0.070324257</leafValues></_>
+        <_>
+          <internalNodes>0 -1 796 0.00110663404</internalNodes>
+          <leafValues>-0.0536980927 0.175574243</leafValues></_>
+        <_>
+          <internalNodes>0 -1 797 0.161209568</internalNodes>
+          <leafValues>0.0283821542 -0.410861194</leafValues></_>
+        <_>
+          <internalNodes>0 -1 798 0.010034943</internalNodes>
+          <leafValues>0.032643009 -0.295271397</leafValues></_>
+        <_>
+          <internalNodes>0 -1 799 -0.00201299344</internalNodes>
+          <leafValues>-0.442223817 0.0203404799</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 26 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.71753359</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 800 -0.622619987</internalNodes>
+          <leafValues>0.392303079 -0.361807734</leafValues></_>
+        <_>
+          <internalNodes>0 -1 801 0.0273156799</internalNodes>
+          <leafValues>-0.484647751 0.153112471</leafValues></_>
+        <_>
+          <internalNodes>0 -1 802 -0.00327036856</internalNodes>
+          <leafValues>0.161420226 -0.329593867</leafValues></_>
+        <_>
+          <internalNodes>0 -1 803 -0.00777501334</internalNodes>
+          <leafValues>0.227623105 -0.216991365</leafValues></_>
+        <_>
+          <internalNodes>0 -1 804 0.00202001585</internalNodes>
+          <leafValues>-0.309595048 0.121328287</leafValues></_>
+        <_>
+          <internalNodes>0 -1 805 0.0141335828</internalNodes>
+          <leafValues>-0.144503087 0.214169696</leafValues></_>
+        <_>
+          <internalNodes>0 -1 806 -0.0421121083</internalNodes>
+          <leafValues>-0.465111881 0.0539960861</leafValues></_>
+        <_>
+          <internalNodes>0 -1 807 -0.00190428959</internalNodes>
+          <leafValues>0.115951031 -0.216112107</leafValues></_>
+        <_>
+          <internalNodes>0 -1 808 0.0606845915</internalNodes>
+          <leafValues>0.0956707746 -0.258566022</leafValues></_>
+        <_>
+          <internalNodes>0 -1 809 0.0116293747</internalNodes>
+          <leafValues>-0.0891849995 0.256681144</leafValues></_>
+        <_>
+          <internalNodes>0 -1 810 0.00715386868</internalNodes>
+          <leafValues>-0.152060971 0.140582025</leafValues></_>
+        <_>
+          <internalNodes>0 -1 811 0.00483343983</internalNodes>
+          <leafValues>-0.0874217674 0.259795785</leafValues></_>
+        <_>
+          <internalNodes>0 -1 812 -0.00192196132</internalNodes>
+          <leafValues>0.167347595 -0.133288801</leafValues></_>
+        <_>
+          <internalNodes>0 -1 813 0.0237234458</internalNodes>
+          <leafValues>0.0601568259 -0.353619635</leafValues></_>
+        <_>
+          <internalNodes>0 -1 814 0.000332700205</internalNodes>
+          <leafValues>-0.107841201 0.199112371</leafValues></_>
+        <_>
+          <internalNodes>0 -1 815 -0.00581914745</internalNodes>
+          <leafValues>0.0716122761 -0.317559034</leafValues></_>
+        <_>
+          <internalNodes>0 -1 816 -0.0122604556</internalNodes>
+          <leafValues>-0.629475892 0.0298107173</leafValues></_>
+        <_>
+          <internalNodes>0 -1 817 0.0175230615</internalNodes>
+          <leafValues>-0.0511118025 0.390784055</leafValues></_>
+        <_>
+          <internalNodes>0 -1 818 0.00235757185</internalNodes>
+          <leafValues>-0.141317382 0.128550068</leafValues></_>
+        <_>
+          <internalNodes>0 -1 819 -0.07851547</internalNodes>
+          <leafValues>0.152774453 -0.11103376</leafValues></_>
+        <_>
+          <internalNodes>0 -1 820 -0.81488657</internalNodes>
+          <leafValues>-0.653310955 0.0273006596</leafValues></_>
+        <_>
+          <internalNodes>0 -1 821 -0.0148545932</internalNodes>
+          <leafValues>-0.307396412 0.0516729876</leafValues></_>
+        <_>
+          <internalNodes>0 -1 822 -0.0136394976</internalNodes>
+          <leafValues>0.235485852 -0.0713251308</leafValues></_>
+        <_>
+          <internalNodes>0 -1 823 0.0783484727</internalNodes>
+          <leafValues>0.0429804996 -0.418164194</leafValues></_>
+        <_>
+          <internalNodes>0 -1 824 -0.0868653506</internalNodes>
+          <leafValues>-0.375406891 0.0387939475</leafValues></_>
+        <_>
+          <internalNodes>0 -1 825 0.0200646184</internalNodes>
+          <leafValues>-0.0511260144 0.301477313</leafValues></_>
+        <_>
+          <internalNodes>0 -1 826 -0.0785308182</internalNodes>
+          <leafValues>-0.538661122 0.0277797468</leafValues></_>
+        <_>
+          <internalNodes>0 -1 827 0.0378522053</internalNodes>
+          <leafValues>0.0322526023 -0.410067886</leafValues></_>
+        <_>
+          <internalNodes>0 -1 828 0.0162981991</internalNodes>
+          <leafValues>-0.0637374669 0.241426304</leafValues></_>
+        <_>
+          <internalNodes>0 -1 829 -0.0140000265</internalNodes>
+          <leafValues>0.124889292 -0.117620625</leafValues></_>
+        <_>
+          <internalNodes>0 -1 830 0.0193595439</internalNodes>
+          <leafValues>-0.0736788735 0.216834813</leafValues></_>
+        <_>
+          <internalNodes>0 -1 831 0.0252619982</internalNodes>
+          <leafValues>0.0345221981 -0.450216204</leafValues></_>
+        <_>
+          <internalNodes>0 -1 832 0.00967338961</internalNodes>
+          <leafValues>0.0261627156 -0.502022386</leafValues></_>
+        <_>
+          <internalNodes>0 -1 833 -0.0159287583</internalNodes>
+          <leafValues>-0.497341633 0.0263508279</leafValues></_>
+        <_>
+          <internalNodes>0 -1 834 -0.0118765915</internalNodes>
+          <leafValues>0.256619185 -0.0538103022</leafValues></_>
+        <_>
+          <internalNodes>0 -1 835 -0.0462225713</internalNodes>
+          <leafValues>0.512001753 -0.0280158762</leafValues></_>
+        <_>
+          <internalNodes>0 -1 836 0.0768093169</internalNodes>
+          <leafValues>0.0582381599 -0.241023734</leafValues></_>
+        <_>
+          <internalNodes>0 -1 837 0.0021942514</internalNodes>
+          <leafValues>-0.117014296 0.120565914</leafValues></_>
+        <_>
+          <internalNodes>0 -1 838 0.00300850766</internalNodes>
+          <leafValues>-0.0926258415 0.150266334</leafValues></_>
+        <_>
+          <internalNodes>0 -1 839 0.0375867113</internalNodes>
+          <leafValues>-0.388698786 0.0392861441</leafValues></_>
+        <_>
+          <internalNodes>0 -1 840 0.0114338603</internalNodes>
+          <leafValues>0.0522663668 -0.253640443</leafValues></_>
+        <_>
+          <internalNodes>0 -1 841 -0.00198929524</internalNodes>
+          <leafValues>0.116033785 -0.10926348</leafValues></_>
+        <_>
+          <internalNodes>0 -1 842 -0.00572976237</internalNodes>
+          <leafValues>-0.29252097 0.0453551337</leafValues></_>
+        <_>
+          <internalNodes>0 -1 843 -0.00294993632</internalNodes>
+          <leafValues>0.100496083 -0.135835931</leafValues></_>
+        <_>
+          <internalNodes>0 -1 844 -0.622619987</internalNodes>
+          <leafValues>-0.161410019 0.0919484347</leafValues></_>
+        <_>
+          <internalNodes>0 -1 845 -0.271801561</internalNodes>
+          <leafValues>0.244038388 -0.0553293377</leafValues></_>
+        <_>
+          <internalNodes>0 -1 846 -0.00769205065</internalNodes>
+          <leafValues>0.210689321 -0.0578771122</leafValues></_>
+        <_>
+          <internalNodes>0 -1 847 0.00247576786</internalNodes>
+          <leafValues>-0.0867331699 0.17842412</leafValues></_>
+        <_>
+          <internalNodes>0 -1 848 0.0165474378</internalNodes>
+          <leafValues>0.0296572484 -0.461358935</leafValues></_>
+        <_>
+          <internalNodes>0 -1 849 0.00615482545</internalNodes>
+          <leafValues>0.0302270297 -0.377830744</leafValues></_>
+        <_>
+          <internalNodes>0 -1 850 0.01662351</internalNodes>
+          <leafValues>0.0180046316 -0.601607442</leafValues></_>
+        <_>
+          <internalNodes>0 -1 851 0.0250112973</internalNodes>
+          <leafValues>-0.0272565316 0.478800863</leafValues></_>
+        <_>
+          <internalNodes>0 -1 852 -0.000864988251</internalNodes>
+          <leafValues>0.129353136 -0.0890143365</leafValues></_>
+        <_>
+          <internalNodes>0 -1 853 0.107501894</internalNodes>
+          <leafValues>0.0214315709 -0.556768298</leafValues></_>
+        <_>
+          <internalNodes>0 -1 854 0.00577612361</internalNodes>
+          <leafValues>-0.0765613616 0.149725571</leafValues></_>
+        <_>
+          <internalNodes>0 -1 855 -0.0138867889</internalNodes>
+          <leafValues>0.121279873 -0.134148791</leafValues></_>
+        <_>
+          <internalNodes>0 -1 856 0.0414475873</internalNodes>
+          <leafValues>0.0475175083 -0.246834978</leafValues></_>
+        <_>
+          <internalNodes>0 -1 857 -0.0403676741</internalNodes>
+          <leafValues>-0.586940467 0.0200086255</leafValues></_>
+        <_>
+          <internalNodes>0 -1 858 -0.028222084</internalNodes>
+          <leafValues>-0.766090572 0.0117930323</leafValues></_>
+        <_>
+          <internalNodes>0 -1 859 0.0014828362</internalNodes>
+          <leafValues>-0.0377846174 0.300888062</leafValues></_>
+        <_>
+          <internalNodes>0 -1 860 0.00547461864</internalNodes>
+          <leafValues>0.0260480233 -0.42296803</leafValues></_>
+        <_>
+          <internalNodes>0 -1 861 0.11772956</internalNodes>
+          <leafValues>0.04318396 -0.256769508</leafValues></_>
+        <_>
+          <internalNodes>0 -1 862 -0.0026710052</internalNodes>
+          <leafValues>0.0760150403 -0.147318944</leafValues></_>
+        <_>
+          <internalNodes>0 -1 863 0.00153973652</internalNodes>
+          <leafValues>-0.0659479275 0.186719939</leafValues></_>
+        <_>
+          <internalNodes>0 -1 864 -0.228947878</internalNodes>
+          <leafValues>0.178804725 -0.0891589224</leafValues></_>
+        <_>
+          <internalNodes>0 -1 865 0.0873568505</internalNodes>
+          <leafValues>0.0647846758 -0.197980016</leafValues></_>
+        <_>
+          <internalNodes>0 -1 866 -0.0533770174</internalNodes>
+          <leafValues>0.0857240036 -0.129534677</leafValues></_>
+        <_>
+          <internalNodes>0 -1 867 -0.14146021</internalNodes>
+          <leafValues>-0.492787391 0.0268873218</leafValues></_>
+        <_>
+          <internalNodes>0 -1 868 0.0125221293</internalNodes>
+          <leafValues>-0.067319952 0.188582793</leafValues></_>
+        <_>
+          <internalNodes>0 -1 869 -0.011022998</internalNodes>
+          <leafValues>0.354346365 -0.0316151455</leafValues></_>
+        <_>
+          <internalNodes>0 -1 870 0.00153112574</internalNodes>
+          <leafValues>-0.083717905 0.145704731</leafValues></_>
+        <_>
+          <internalNodes>0 -1 871 0.0129323304</internalNodes>
+          <leafValues>0.0437910408 -0.297053814</leafValues></_>
+        <_>
+          <internalNodes>0 -1 872 -0.0238370672</internalNodes>
+          <leafValues>-0.796185791 0.0129306028</leafValues></_>
+        <_>
+          <internalNodes>0 -1 873 0.000566381728</internalNodes>
+          <leafValues>-0.0968213007 0.121411145</leafValues></_>
+        <_>
+          <internalNodes>0 -1 874 0.0371191502</internalNodes>
+          <leafValues>0.0213924348 -0.520120621</leafValues></_>
+        <_>
+          <internalNodes>0 -1 875 0.000764849188</internalNodes>
+          <leafValues>-0.133574188 0.0770713761</leafValues></_>
+        <_>
+          <internalNodes>0 -1 876 -0.0059903115</internalNodes>
+          <leafValues>0.30796504 -0.0330015905</leafValues></_>
+        <_>
+          <internalNodes>0 -1 877 0.0535959527</internalNodes>
+          <leafValues>0.0233954024 -0.488829881</leafValues></_>
+        <_>
+          <internalNodes>0 -1 878 -0.0633898079</internalNodes>
+          <leafValues>0.072416991 -0.137486577</leafValues></_>
+        <_>
+          <internalNodes>0 -1 879 -0.12383467</internalNodes>
+          <leafValues>-0.234506622 0.0450344905</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 27 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.72700775</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 880 -0.235399783</internalNodes>
+          <leafValues>0.305219948 -0.370892882</leafValues></_>
+        <_>
+          <internalNodes>0 -1 881 -0.126698047</internalNodes>
+          <leafValues>0.178748459 -0.335841507</leafValues></_>
+        <_>
+          <internalNodes>0 -1 882 0.00274687912</internalNodes>
+          <leafValues>-0.332606941 0.185199231</leafValues></_>
+        <_>
+          <internalNodes>0 -1 883 -0.0110378377</internalNodes>
+          <leafValues>0.191422924 -0.212769017</leafValues></_>
+        <_>
+          <internalNodes>0 -1 884 0.0132793486</internalNodes>
+          <leafValues>-0.307286203 0.1271559</leafValues></_>
+        <_>
+          <internalNodes>0 -1 885 -0.000507756602</internalNodes>
+          <leafValues>0.24178116 -0.147752136</leafValues></_>
+        <_>
+          <internalNodes>0 -1 886 -0.00538400747</internalNodes>
+          <leafValues>0.170869321 -0.194665685</leafValues></_>
+        <_>
+          <internalNodes>0 -1 887 -0.00805959571</internalNodes>
+          <leafValues>0.180290088 -0.141046226</leafValues></_>
+        <_>
+          <internalNodes>0 -1 888 0.00413763616</internalNodes>
+          <leafValues>-0.0805091932 0.334796131</leafValues></_>
+        <_>
+          <internalNodes>0 -1 889 -0.0457009226</internalNodes>
+          <leafValues>0.147913232 -0.169678017</leafValues></_>
+        <_>
+          <internalNodes>0 -1 890 -0.0057216296</internalNodes>
+          <leafValues>0.115743689 -0.225235641</leafValues></_>
+        <_>
+          <internalNodes>0 -1 891 -0.0594452396</internalNodes>
+          <leafValues>0.647677541 -0.0333702117</leafValues></_>
+        <_>
+          <internalNodes>0 -1 892 -0.0185033977</internalNodes>
+          <leafValues>-0.324952573 0.0613499619</leafValues></_>
+        <_>
+          <internalNodes>0 -1 893 -0.00383851118</internalNodes>
+          <leafValues>0.169000596 -0.102469258</leafValues></_>
+        <_>
+          <internalNodes>0 -1 894 0.0145179322</internalNodes>
+          <leafValues>-0.161217421 0.103144974</leafValues></_>
+        <_>
+          <internalNodes>0 -1 895 -0.1190148</internalNodes>
+          <leafValues>-0.294946253 0.0686128587</leafValues></_>
+        <_>
+          <internalNodes>0 -1 896 -0.00331284618</internalNodes>
+          <leafValues>0.198598564 -0.0967077091</leafValues></_>
+        <_>
+          <internalNodes>0 -1 897 0.00503193866</internalNodes>
+          <leafValues>-0.0889325365 0.205054983</leafValues></_>
+        <_>
+          <internalNodes>0 -1 898 -0.00856748782</internalNodes>
+          <leafValues>0.204320341 -0.0974279717</leafValues></_>
+        <_>
+          <internalNodes>0 -1 899 -0.133614212</internalNodes>
+          <leafValues>-0.688707173 0.0218981411</leafValues></_>
+        <_>
+          <internalNodes>0 -1 900 -0.00474451669</internalNodes>
+          <leafValues>0.106532961 -0.126843452</leafValues></_>
+        <_>
+          <internalNodes>0 -1 901 0.0069284793</internalNodes>
+          <leafValues>-0.106114849 0.155219853</leafValues></_>
+        <_>
+          <internalNodes>0 -1 902 0.0379559845</internalNodes>
+          <leafValues>0.0420825332 -0.365976006</leafValues></_>
+        <_>
+          <internalNodes>0 -1 903 -0.135412186</internalNodes>
+          <leafValues>-0.47965458 0.0289009325</leafValues></_>
+        <_>
+          <internalNodes>0 -1 904 -0.0304450933</internalNodes>
+          <leafValues>-0.560974479 0.021571761</leafValues></_>
+        <_>
+          <internalNodes>0 -1 905 0.0138781257</internalNodes>
+          <leafValues>-0.0712867454 0.201738551</leafValues></_>
+        <_>
+          <internalNodes>0 -1 906 -0.00416145939</internalNodes>
+          <leafValues>0.0739888623 -0.185834184</leafValues></_>
+        <_>
+          <internalNodes>0 -1 907 0.00208216882</internalNodes>
+          <leafValues>-0.0452669859 0.338338792</leafValues></_>
+        <_>
+          <internalNodes>0 -1 908 -0.00110927958</internalNodes>
+          <leafValues>0.0651618913 -0.25826776</leafValues></_>
+        <_>
+          <internalNodes>0 -1 909 0.00111885357</internalNodes>
+          <leafValues>-0.0782786608 0.196701109</leafValues></_>
+        <_>
+          <internalNodes>0 -1 910 -0.00171653647</internalNodes>
+          <leafValues>0.144016877 -0.0936509818</leafValues></_>
+        <_>
+          <internalNodes>0 -1 911 -0.121060468</internalNodes>
+          <leafValues>-0.374088377 0.0356043689</leafValues></_>
+        <_>
+          <internalNodes>0 -1 912 0.000933309377</internalNodes>
+          <leafValues>-0.223911792 0.0580546781</leafValues></_>
+        <_>
+          <internalNodes>0 -1 913 -0.00512487674</internalNodes>
+          <leafValues>0.193041429 -0.0711981654</leafValues></_>
+        <_>
+          <internalNodes>0 -1 914 0.109881818</internalNodes>
+          <leafValues>0.0489265546 -0.286566645</leafValues></_>
+        <_>
+          <internalNodes>0 -1 915 -0.805832624</internalNodes>
+          <leafValues>0.180083647 -0.0758594722</leafValues></_>
+        <_>
+          <internalNodes>0 -1 916 0.00245361077</internalNodes>
+          <leafValues>-0.0783298463 0.200929567</leafValues></_>
+        <_>
+          <internalNodes>0 -1 917 -0.0612244047</internalNodes>
+          <leafValues>-0.800058484 0.0170104951</leafValues></_>
+        <_>
+          <internalNodes>0 -1 918 0.0786478221</internalNodes>
+          <leafValues>0.0683270097 -0.18506667</leafValues></_>
+        <_>
+          <internalNodes>0 -1 919 0.0104806162</internalNodes>
+          <leafValues>0.0310034435 -0.426736325</leafValues></_>
+        <_>
+          <internalNodes>0 -1 920 -0.0191546977</internalNodes>
+          <leafValues>-0.631658316 0.0189501792</leafValues></_>
+        <_>
+          <internalNodes>0 -1 921 -0.0979079679</internalNodes>
+          <leafValues>-0.720892966 0.0134967212</leafValues></_>
+        <_>
+          <internalNodes>0 -1 922 0.00120435748</internalNodes>
+          <leafValues>-0.0936444774 0.130557865</leafValues></_>
+        <_>
+          <internalNodes>0 -1 923 -0.0024668742</internalNodes>
+          <leafValues>0.204473048 -0.0574560165</leafValues></_>
+        <_>
+          <internalNodes>0 -1 924 0.0256142393</internalNodes>
+          <leafValues>-0.0530534945 0.229775637</leafValues></_>
+        <_>
+          <internalNodes>0 -1 925 -0.134672567</internalNodes>
+          <leafValues>0.242126614 -0.0655583143</leafValues></_>
+        <_>
+          <internalNodes>0 -1 926 0.0216852184</internalNodes>
+          <leafValues>0.0497526489 -0.260422796</leafValues></_>
+        <_>
+          <internalNodes>0 -1 927 0.00110690179</internalNodes>
+          <leafValues>-0.084016107 0.143443078</leafValues></_>
+        <_>
+          <internalNodes>0 -1 928 0.00137769838</internalNodes>
+          <leafValues>-0.0669082925 0.168383569</leafValues></_>
+        <_>
+          <internalNodes>0 -1 929 0.00701461453</internalNodes>
+          <leafValues>0.0431741104 -0.274884224</leafValues></_>
+        <_>
+          <internalNodes>0 -1 930 -0.268323898</internalNodes>
+          <leafValues>-0.382405788 0.0305876788</leafValues></_>
+        <_>
+          <internalNodes>0 -1 931 0.0201637056</internalNodes>
+          <leafValues>-0.0591904297 0.1917492</leafValues></_>
+        <_>
+          <internalNodes>0 -1 932 0.0189519189</internalNodes>
+          <leafValues>0.0496636033 -0.310574949</leafValues></_>
+        <_>
+          <internalNodes>0 -1 933 -0.00162998564</internalNodes>
+          <leafValues>0.140326679 -0.0767179802</leafValues></_>
+        <_>
+          <internalNodes>0 -1 934 0.000302045257</internalNodes>
+          <leafValues>-0.163442761 0.0644271076</leafValues></_>
+        <_>
+          <internalNodes>0 -1 935 0.000975404284</internalNodes>
+          <leafValues>-0.0757595003 0.14417021</leafValues></_>
+        <_>
+          <internalNodes>0 -1 936 0.181069642</internalNodes>
+          <leafValues>-0.0149448495 0.70276016</leafValues></_>
+        <_>
+          <internalNodes>0 -1 937 0.0171032436</internalNodes>
+          <leafValues>0.0192014221 -0.577984154</leafValues></_>
+        <_>
+          <internalNodes>0 -1 938 0.0776845813</internalNodes>
+          <leafValues>-0.025899129 0.455960393</leafValues></_>
+        <_>
+          <internalNodes>0 -1 939 -0.0866354778</internalNodes>
+          <leafValues>-0.224228308 0.0493978187</leafValues></_>
+        <_>
+          <internalNodes>0 -1 940 -0.00959711429</internalNodes>
+          <leafValues>-0.551679194 0.0187751763</leafValues></_>
+        <_>
+          <internalNodes>0 -1 941 0.00461613806</internalNodes>
+          <leafValues>-0.0741416961 0.139834493</leafValues></_>
+        <_>
+          <internalNodes>0 -1 942 0.00618087407</internalNodes>
+          <leafValues>-0.0905139744 0.122336559</leafValues></_>
+        <_>
+          <internalNodes>0 -1 943 0.165557683</internalNodes>
+          <leafValues>0.0232990347 -0.463530064</leafValues></_>
+        <_>
+          <internalNodes>0 -1 944 -0.00871699397</internalNodes>
+          <leafValues>0.163544655 -0.0626948029</leafValues></_>
+        <_>
+          <internalNodes>0 -1 945 -0.00141955586</internalNodes>
+          <leafValues>0.0912761912 -0.117566258</leafValues></_>
+        <_>
+          <internalNodes>0 -1 946 -0.00172029738</internalNodes>
+          <leafValues>0.12123397 -0.0852086842</leafValues></_>
+        <_>
+          <internalNodes>0 -1 947 -0.419148445</internalNodes>
+          <leafValues>-0.477494687 0.0205274299</leafValues></_>
+        <_>
+          <internalNodes>0 -1 948 0.00036993355</internalNodes>
+          <leafValues>0.0457885489 -0.218779266</leafValues></_>
+        <_>
+          <internalNodes>0 -1 949 0.00335508329</internalNodes>
+          <leafValues>-0.190946713 0.0522404052</leafValues></_>
+        <_>
+          <internalNodes>0 -1 950 0.00317896949</internalNodes>
+          <leafValues>-0.074714385 0.134275198</leafValues></_>
+        <_>
+          <internalNodes>0 -1 951 0.089097932</internalNodes>
+          <leafValues>-0.0268809758 0.364487022</leafValues></_>
+        <_>
+          <internalNodes>0 -1 952 -0.057030417</internalNodes>
+          <leafValues>-0.435727239 0.0244483128</leafValues></_>
+        <_>
+          <internalNodes>0 -1 953 -0.0081813354</internalNodes>
+          <leafValues>-0.523881316 0.0165008903</leafValues></_>
+        <_>
+          <internalNodes>0 -1 954 -0.0286943875</internalNodes>
+          <leafValues>-0.600117147 0.0134841865</leafValues></_>
+        <_>
+          <internalNodes>0 -1 955 -0.000643179519</internalNodes>
+          <leafValues>0.0996554568 -0.0912960172</leafValues></_>
+        <_>
+          <internalNodes>0 -1 956 -0.0308173113</internalNodes>
+          <leafValues>-0.270107448 0.0343765542</leafValues></_>
+        <_>
+          <internalNodes>0 -1 957 -0.0713084191</internalNodes>
+          <leafValues>-0.704086542 0.0124610644</leafValues></_>
+        <_>
+          <internalNodes>0 -1 958 0.0506281145</internalNodes>
+          <leafValues>0.0290582664 -0.290504903</leafValues></_>
+        <_>
+          <internalNodes>0 -1 959 0.14095521</internalNodes>
+          <leafValues>-0.0235535577 0.400663584</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 28 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.71434104</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 960 -0.776063025</internalNodes>
+          <leafValues>0.253750175 -0.485392183</leafValues></_>
+        <_>
+          <internalNodes>0 -1 961 -0.0136354808</internalNodes>
+          <leafValues>0.136553392 -0.377344221</leafValues></_>
+        <_>
+          <internalNodes>0 -1 962 0.00385670317</internalNodes>
+          <leafValues>-0.364411563 0.138723016</leafValues></_>
+        <_>
+          <internalNodes>0 -1 963 0.00214665779</internalNodes>
+          <leafValues>-0.317764997 0.14856419</leafValues></_>
+        <_>
+          <internalNodes>0 -1 964 -0.00476240274</internalNodes>
+          <leafValues>0.196486562 -0.218804732</leafValues></_>
+        <_>
+          <internalNodes>0 -1 965 -0.0122643141</internalNodes>
+          <leafValues>0.15410541 -0.235706434</leafValues></_>
+        <_>
+          <internalNodes>0 -1 966 -0.0185135268</internalNodes>
+          <leafValues>-0.290122241 0.0912925228</leafValues></_>
+        <_>
+          <internalNodes>0 -1 967 -0.00511548668</internalNodes>
+          <leafValues>0.192827538 -0.119364582</leafValues></_>
+        <_>
+          <internalNodes>0 -1 968 -0.223706022</internalNodes>
+          <leafValues>0.329067439 -0.0636130199</leafValues></_>
+        <_>
+          <internalNodes>0 -1 969 0.107095197</internalNodes>
+          <leafValues>0.0883935243 -0.260925621</leafValues></_>
+        <_>
+          <internalNodes>0 -1 970 -0.0472625941</internalNodes>
+          <leafValues>-0.444975555 0.0385526232</leafValues></_>
+        <_>
+          <internalNodes>0 -1 971 0.00697543751</internalNodes>
+          <leafValues>-0.0698415115 0.247067049</leafValues></_>
+        <_>
+          <internalNodes>0 -1 972 -0.022069728</internalNodes>
+          <leafValues>-0.47121495 0.038894318</leafValues></_>
+        <_>
+          <internalNodes>0 -1 973 0.00206127623</internalNodes>
+          <leafValues>-0.164807037 0.112350143</leafValues></_>
+        <_>
+          <internalNodes>0 -1 974 0.0207137764</internalNodes>
+          <leafValues>-0.0616347827 0.279005945</leafValues></_>
+        <_>
+          <internalNodes>0 -1 975 -0.0823420435</internalNodes>
+          <leafValues>-0.294213593 0.0563368425</leafValues></_>
+        <_>
+          <internalNodes>0 -1 976 -0.019673273</internalNodes>
+          <leafValues>-0.299513787 0.0598706752</leafValues></_>
+        <_>
+          <internalNodes>0 -1 977 -0.00106960069</internalNodes>
+          <leafValues>0.13122648 -0.137694776</leafValues></_>
+        <_>
+          <internalNodes>0 -1 978 0.0269238073</internalNodes>
+          <leafValues>-0.0416975729 0.456476986</leafValues></_>
+        <_>
+          <internalNodes>0 -1 979 -0.00402614009</internalNodes>
+          <leafValues>0.131148666 -0.132199392</leafValues></_>
+        <_>
+          <internalNodes>0 -1 980 0.0120462589</internalNodes>
+          <leafValues>0.0689483285 -0.246951401</leafValues></_>
+        <_>
+          <internalNodes>0 -1 981 -0.0344579741</internalNodes>
+          <leafValues>0.351876706 -0.0522584915</leafValues></_>
+        <_>
+          <internalNodes>0 -1 982 0.0107832644</internalNodes>
+          <leafValues>-0.098224543 0.16522184</leafValues></_>
+        <_>
+          <internalNodes>0 -1 983 0.171314627</internalNodes>
+          <leafValues>0.0329592265 -0.511155665</leafValues></_>
+        <_>
+          <internalNodes>0 -1 984 -0.000600561383</internalNodes>
+          <leafValues>0.110640593 -0.145947292</leafValues></_>
+        <_>
+          <internalNodes>0 -1 985 0.0348763391</internalNodes>
+          <leafValues>-0.0410162546 0.33684057</leafValues></_>
+        <_>
+          <internalNodes>0 -1 986 0.096294567</internalNodes>
+          <leafValues>0.0457821339 -0.365872592</leafValues></_>
+        <_>
+          <internalNodes>0 -1 987 0.0112344082</internalNodes>
+          <leafValues>0.0558065921 -0.229475588</leafValues></_>
+        <_>
+          <internalNodes>0 -1 988 -0.00952284876</internalNodes>
+          <leafValues>0.114394672 -0.13636069</leafValues></_>
+        <_>
+          <internalNodes>0 -1 989 -0.276205957</internalNodes>
+          <leafValues>-0.346781522 0.0448608659</leafValues></_>
+        <_>
+          <internalNodes>0 -1 990 0.135700628</internalNodes>
+          <leafValues>0.0652046949 -0.224408269</leafValues></_>
+        <_>
+          <internalNodes>0 -1 991 0.00247535994</internalNodes>
+          <leafValues>-0.0652819648 0.206428006</leafValues></_>
+        <_>
+          <internalNodes>0 -1 992 -0.0305501632</internalNodes>
+          <leafValues>0.176870257 -0.0828377083</leafValues></_>
+        <_>
+          <internalNodes>0 -1 993 0.00293939165</internalNodes>
+          <leafValues>-0.08461532 0.191231787</leafValues></_>
+        <_>
+          <internalNodes>0 -1 994 0.00559014035</internalNodes>
+          <leafValues>-0.065792352 0.23689203</leafValues></_>
+        <_>
+          <internalNodes>0 -1 995 -0.0439483412</internalNodes>
+          <leafValues>-0.451749057 0.0361250937</leafValues></_>
+        <_>
+          <internalNodes>0 -1 996 0.00149016362</internalNodes>
+          <leafValues>-0.116448127 0.126521707</leafValues></_>
+        <_>
+          <internalNodes>0 -1 997 -0.0100605637</internalNodes>
+          <leafValues>-0.897583067 0.0157585368</leafValues></_>
+        <_>
+          <internalNodes>0 -1 998 0.0222762823</internalNodes>
+          <leafValues>-0.0305583738 0.459862471</leafValues></_>
+        <_>
+          <internalNodes>0 -1 999 -0.00452812668</internalNodes>
+          <leafValues>0.196713105 -0.0651301593</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1000 -0.0282847453</internalNodes>
+          <leafValues>0.118210405 -0.105410807</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1001 -0.0620884858</internalNodes>
+          <leafValues>0.288293749 -0.0431359448</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1002 -0.119662814</internalNodes>
+          <leafValues>-0.38050428 0.0369750448</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1003 -0.328184307</internalNodes>
+          <leafValues>0.160951287 -0.0763724595</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1004 -0.793637037</internalNodes>
+          <leafValues>-0.635757923 0.0187004972</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1005 0.0251650419</internalNodes>
+          <leafValues>-0.0511544608 0.230452344</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1006 -0.250060916</internalNodes>
+          <leafValues>-0.227824196 0.050856486</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1007 -0.00590072665</internalNodes>
+          <leafValues>-0.475667715 0.0251300167</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1008 -0.00239961594</internalNodes>
+          <leafValues>-0.382075697 0.0269367788</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1009 -0.316026896</internalNodes>
+          <leafValues>-0.62697953 0.0154774543</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1010 -0.0280304346</internalNodes>
+          <leafValues>-0.72298485 0.0118380152</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1011 -0.00232702657</internalNodes>
+          <leafValues>0.0928972811 -0.11272575</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1012 0.00555682555</internalNodes>
+          <leafValues>-0.0576313883 0.223263681</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1013 -0.00103995134</internalNodes>
+          <leafValues>0.114688911 -0.0918044075</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1014 0.0197675787</internalNodes>
+          <leafValues>0.0421878025 -0.280631006</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1015 0.0097639747</internalNodes>
+          <leafValues>-0.0555620454 0.252686232</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1016 -0.00965566002</internalNodes>
+          <leafValues>-0.271917254 0.0432215519</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1017 0.192497715</internalNodes>
+          <leafValues>-0.0556476116 0.224312216</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1018 0.000843864982</internalNodes>
+          <leafValues>0.048458878 -0.226175934</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1019 -0.0363291726</internalNodes>
+          <leafValues>0.383826166 -0.0278811418</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1020 -0.0120752919</internalNodes>
+          <leafValues>-0.674796402 0.0207522623</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1021 0.0285933856</internalNodes>
+          <leafValues>0.00814813934 -0.973924816</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1022 -0.00193609949</internalNodes>
+          <leafValues>0.122977719 -0.0878213793</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1023 0.151911825</internalNodes>
+          <leafValues>0.0206979811 -0.486261845</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1024 -0.0364342332</internalNodes>
+          <leafValues>0.224704683 -0.049590081</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1025 0.0360777676</internalNodes>
+          <leafValues>0.0756674856 -0.14472492</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1026 -0.0114551624</internalNodes>
+          <leafValues>-0.492747992 0.0200963132</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1027 -0.00799319707</internalNodes>
+          <leafValues>0.18570666 -0.0603244938</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1028 -0.00134465226</internalNodes>
+          <leafValues>0.147557944 -0.0716564432</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1029 0.00109269191</internalNodes>
+          <leafValues>-0.0897059217 0.13203828</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1030 -0.0145524805</internalNodes>
+          <leafValues>-0.0908243805 0.11979457</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1031 0.00312129525</internalNodes>
+          <leafValues>0.0488268808 -0.205366105</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1032 -0.0527708605</internalNodes>
+          <leafValues>0.234653935 -0.0507939048</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1033 0.0015906815</internalNodes>
+          <leafValues>-0.106655739 0.0963297859</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1034 0.00457887724</internalNodes>
+          <leafValues>-0.0884737894 0.125963181</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1035 0.0799686313</internalNodes>
+          <leafValues>0.13078171 -0.0831989199</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1036 0.0118821729</internalNodes>
+          <leafValues>0.0304885656 -0.328522563</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1037 0.158065259</internalNodes>
+          <leafValues>0.0607201122 -0.175334349</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1038 -0.0130622275</internalNodes>
+          <leafValues>-0.32681796 0.0327004045</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1039 -0.0016867246</internalNodes>
+          <leafValues>0.110045597 -0.101229966</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 29 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.74309659</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 1040 -0.545798898</internalNodes>
+          <leafValues>0.315671384 -0.351682663</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1041 -0.138472348</internalNodes>
+          <leafValues>0.139875188 -0.401263118</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1042 -0.013750175</internalNodes>
+          <leafValues>0.11250861 -0.407040447</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1043 0.00104893523</internalNodes>
+          <leafValues>-0.445148915 0.109818608</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1044 -0.124353394</internalNodes>
+          <leafValues>0.300285995 -0.110525213</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1045 0.00242487853</internalNodes>
+          <leafValues>-0.211297378 0.133127242</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1046 -0.000390687259</internalNodes>
+          <leafValues>0.222486883 -0.118313029</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1047 0.10727255</internalNodes>
+          <leafValues>-0.209019884 0.119799159</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1048 -0.00208235835</internalNodes>
+          <leafValues>0.106680542 -0.21870923</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1049 -0.0152792465</internalNodes>
+          <leafValues>-0.269604176 0.0841477662</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1050 -0.0231591519</internalNodes>
+          <leafValues>0.155250549 -0.159802288</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1051 0.0010672519</internalNodes>
+          <leafValues>-0.101009279 0.239837125</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1052 0.0859140903</internalNodes>
+          <leafValues>0.0724672079 -0.307821423</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1053 -0.00137409801</internalNodes>
+          <leafValues>-0.319915742 0.0736887604</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1054 0.0264686514</internalNodes>
+          <leafValues>-0.0699717253 0.311519921</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1055 0.00170554826</internalNodes>
+          <leafValues>-0.137072802 0.144864276</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1056 0.0040704296</internalNodes>
+          <leafValues>-0.157503635 0.122498751</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1057 -0.0140795056</internalNodes>
+          <leafValues>0.246601596 -0.0699848086</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1058 -0.0964840055</internalNodes>
+          <leafValues>-0.52607286 0.0327634327</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1059 0.0086071007</internalNodes>
+          <leafValues>-0.070921205 0.236818776</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1060 -0.00153508794</internalNodes>
+          <leafValues>0.194152951 -0.0804329887</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1061 -0.00154158159</internalNodes>
+          <leafValues>0.301619768 -0.0490367264</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1062 0.00449699908</internalNodes>
+          <leafValues>-0.154022291 0.090957351</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1063 0.0138993394</internalNodes>
+          <leafValues>-0.089131631 0.155970991</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1064 0.0838172585</internalNodes>
+          <leafValues>0.0484934971 -0.325482309</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1065 0.00198413618</internalNodes>
+          <leafValues>-0.0996482819 0.190407574</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1066 0.00626788568</internalNodes>
+          <leafValues>-0.125096202 0.13124989</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1067 0.00235322444</internalNodes>
+          <leafValues>-0.119405858 0.122892469</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1068 -0.0779146105</internalNodes>
+          <leafValues>0.529626608 -0.0262476131</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1069 0.154653132</internalNodes>
+          <leafValues>0.0219311379 -0.764336705</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1070 0.0227311328</internalNodes>
+          <leafValues>-0.0440835431 0.337364167</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1071 -0.0645624697</internalNodes>
+          <leafValues>0.168723196 -0.0844146386</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1072 -0.0685015023</internalNodes>
+          <leafValues>-0.499247938 0.0291129407</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1073 -0.204806</internalNodes>
+          <leafValues>-0.731767356 0.0138884215</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1074 0.0328915492</internalNodes>
+          <leafValues>0.0267781224 -0.405101687</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1075 -0.01578857</internalNodes>
+          <leafValues>0.319276512 -0.037047483</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1076 -0.124504402</internalNodes>
+          <leafValues>-0.576886594 0.0238788612</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1077 -0.0275354013</internalNodes>
+          <leafValues>-0.488007545 0.0203294847</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1078 -0.0964790285</internalNodes>
+          <leafValues>-0.254223555 0.0447435528</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1079 -0.124234125</internalNodes>
+          <leafValues>-0.213309303 0.0583268665</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1080 -0.0127685964</internalNodes>
+          <leafValues>0.116814919 -0.122356899</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1081 -0.0194630064</internalNodes>
+          <leafValues>-0.131698579 0.0946301967</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1082 0.00598313287</internalNodes>
+          <leafValues>-0.0571957678 0.235566631</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1083 -0.000634900643</internalNodes>
+          <leafValues>0.16032207 -0.083495982</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1084 -0.0588004515</internalNodes>
+          <leafValues>-0.578145564 0.0223461278</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1085 -0.00385720725</internalNodes>
+          <leafValues>0.199458614 -0.0689027533</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1086 0.00119833474</internalNodes>
+          <leafValues>-0.237817064 0.0498774797</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1087 0.0224572271</internalNodes>
+          <leafValues>-0.0656572729 0.199314669</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1088 0.023647733</internalNodes>
+          <leafValues>0.0425002165 -0.278219134</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1089 -0.0279157702</internalNodes>
+          <leafValues>0.155910328 -0.0788964182</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1090 0.10425555</internalNodes>
+          <leafValues>0.0315440446 -0.383341074</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1091 -0.0144729475</internalNodes>
+          <leafValues>-0.423437983 0.0259848293</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1092 0.00215967069</internalNodes>
+          <leafValues>-0.106773786 0.121652953</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1093 0.00198229402</internalNodes>
+          <leafValues>-0.0742729232 0.166844875</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1094 0.00475141034</internalNodes>
+          <leafValues>0.0434381589 -0.275228977</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1095 0.0249102451</internalNodes>
+          <leafValues>0.0307067167 -0.399943143</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1096 0.0063853329</internalNodes>
+          <leafValues>0.0472736359 -0.240223244</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1097 -0.00587796327</internalNodes>
+          <leafValues>0.583130658 -0.0196320359</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1098 -0.267414778</internalNodes>
+          <leafValues>0.246515363 -0.0423561707</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1099 -0.0135038849</internalNodes>
+          <leafValues>0.114354782 -0.112575211</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1100 0.465676844</internalNodes>
+          <leafValues>-0.0148715852 0.819983065</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1101 -0.0132510681</internalNodes>
+          <leafValues>-0.517573714 0.0245770048</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1102 0.0412646458</internalNodes>
+          <leafValues>0.0125151202 -0.74943459</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1103 -0.229445398</internalNodes>
+          <leafValues>-0.743023574 0.0105554257</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1104 -0.00194455555</internalNodes>
+          <leafValues>0.187306285 -0.059140332</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1105 0.0102094291</internalNodes>
+          <leafValues>-0.11084561 0.108270749</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1106 0.00993820466</internalNodes>
+          <leafValues>-0.0621497333 0.205927849</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1107 -0.00765107572</internalNodes>
+          <leafValues>-0.455407113 0.0267280526</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1108 -0.0200837385</internalNodes>
+          <leafValues>-0.502651393 0.0187934283</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1109 -0.00190919114</internalNodes>
+          <leafValues>0.0857415721 -0.122357383</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1110 0.000125141567</internalNodes>
+          <leafValues>-0.116105162 0.087564528</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1111 -0.016803408</internalNodes>
+          <leafValues>0.306972116 -0.0365305953</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1112 0.0499987528</internalNodes>
+          <leafValues>-0.032297153 0.327490449</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1113 0.0116584962</internalNodes>
+          <leafValues>-0.016209092 0.560134649</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1114 -0.0120616723</internalNodes>
+          <leafValues>-0.596239805 0.0177010205</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1115 -0.00216740929</internalNodes>
+          <leafValues>-0.292972237 0.0315882824</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1116 -0.0599552989</internalNodes>
+          <leafValues>0.70537132 -0.0181542635</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1117 -0.000467511592</internalNodes>
+          <leafValues>0.11065308 -0.0839582756</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1118 -0.00895070098</internalNodes>
+          <leafValues>0.175052643 -0.0528259426</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1119 0.00564759457</internalNodes>
+          <leafValues>0.0432228111 -0.237855837</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 30 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.61559057</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 1120 -0.70781678</internalNodes>
+          <leafValues>0.276904851 -0.410677582</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1121 -0.0020677615</internalNodes>
+          <leafValues>0.158975393 -0.443295896</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1122 0.0154112848</internalNodes>
+          <leafValues>-0.339101493 0.173806831</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1123 -0.267276198</internalNodes>
+          <leafValues>0.282867551 -0.141162097</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1124 -0.00941349845</internalNodes>
+          <leafValues>0.204811558 -0.173916787</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1125 0.00115581905</internalNodes>
+          <leafValues>-0.11266569 0.289822817</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1126 -0.00116743823</internalNodes>
+          <leafValues>0.163918361 -0.174078345</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1127 0.0169107672</internalNodes>
+          <leafValues>0.0681781247 -0.391336173</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1128 0.0461053327</internalNodes>
+          <leafValues>0.0564815253 -0.408406436</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1129 0.0651387125</internalNodes>
+          <leafValues>-0.239750311 0.0966823474</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1130 0.0772025734</internalNodes>
+          <leafValues>0.0604650527 -0.344530284</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1131 0.00685276929</internalNodes>
+          <leafValues>0.0587730967 -0.413531691</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1132 -0.0152447214</internalNodes>
+          <leafValues>0.171823844 -0.125102162</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1133 -0.0187354386</internalNodes>
+          <leafValues>-0.440084815 0.0407918431</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1134 -0.00348287961</internalNodes>
+          <leafValues>0.15521194 -0.13806951</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1135 0.0046408996</internalNodes>
+          <leafValues>-0.0994678363 0.231489763</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1136 0.00105525285</internalNodes>
+          <leafValues>-0.0799155459 0.206307024</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1137 0.00370269432</internalNodes>
+          <leafValues>-0.170482397 0.0973275676</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1138 -0.000417992123</internalNodes>
+          <leafValues>0.224413201 -0.0780068785</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1139 -0.0018596428</internalNodes>
+          <leafValues>0.0687181354 -0.255386055</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1140 0.0672338605</internalNodes>
+          <leafValues>0.0663079098 -0.243364885</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1141 0.000347775611</internalNodes>
+          <leafValues>-0.282120049 0.0547115281</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1142 0.00140930736</internalNodes>
+          <leafValues>-0.046500463 0.353370935</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1143 -0.084258534</internalNodes>
+          <leafValues>-0.379275292 0.0419861525</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1144 0.0518029854</internalNodes>
+          <leafValues>-0.086968489 0.181225345</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1145 -0.0300235413</internalNodes>
+          <leafValues>-0.476832151 0.0343092866</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1146 -0.00934202876</internalNodes>
+          <leafValues>0.108862385 -0.158882126</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1147 -0.00956143811</internalNodes>
+          <leafValues>-0.836548924 0.0174937975</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1148 -0.0149936881</internalNodes>
+          <leafValues>0.137634665 -0.10990379</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1149 0.0451469123</internalNodes>
+          <leafValues>0.057876341 -0.309657276</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1150 0.0276406426</internalNodes>
+          <leafValues>-0.0344596505 0.408409923</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1151 0.0286872387</internalNodes>
+          <leafValues>-0.0604952499 0.224653393</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1152 -0.0195695013</internalNodes>
+          <leafValues>0.229725569 -0.0647451058</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1153 -0.0603039414</internalNodes>
+          <leafValues>-0.827755332 0.0183460489</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1154 -0.00130692427</internalNodes>
+          <leafValues>-0.544778883 0.0190907363</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1155 -0.0578006841</internalNodes>
+          <leafValues>-0.550083935 0.021232646</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1156 -0.454961568</internalNodes>
+          <leafValues>-0.584985435 0.0199076198</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1157 -0.36980176</internalNodes>
+          <leafValues>0.449024349 -0.0308291521</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1158 -0.120038167</internalNodes>
+          <leafValues>-0.36087811 0.044875171</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1159 0.00170991686</internalNodes>
+          <leafValues>0.0288127661 -0.416936338</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1160 0.0025979483</internalNodes>
+          <leafValues>0.0470458195 -0.274175823</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1161 0.0652778372</internalNodes>
+          <leafValues>-0.0330919847 0.499011934</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1162 0.0850860327</internalNodes>
+          <leafValues>0.0463313796 -0.316377014</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1163 0.00157888688</internalNodes>
+          <leafValues>-0.0478772521 0.290358156</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1164 0.0112083908</internalNodes>
+          <leafValues>-0.100886427 0.130932614</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1165 -0.652658522</internalNodes>
+          <leafValues>0.250147462 -0.0507840849</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1166 -0.0154840909</internalNodes>
+          <leafValues>-0.359762371 0.0416559987</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1167 -0.00157563679</internalNodes>
+          <leafValues>0.0990073532 -0.150110051</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1168 0.00189717975</internalNodes>
+          <leafValues>-0.0659182966 0.190941483</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1169 -0.154478118</internalNodes>
+          <leafValues>-0.550970137 0.0250706617</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1170 -0.00409412105</internalNodes>
+          <leafValues>0.08654847 -0.147860155</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1171 -0.0557865091</internalNodes>
+          <leafValues>-0.484536409 0.0304105803</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1172 -0.00957756862</internalNodes>
+          <leafValues>0.217959061 -0.0600407533</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1173 0.0183815807</internalNodes>
+          <leafValues>0.056829419 -0.280784398</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1174 -0.0017133475</internalNodes>
+          <leafValues>0.153279662 -0.0803999901</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1175 -0.0595808923</internalNodes>
+          <leafValues>0.18202135 -0.0736316666</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1176 -0.0504193231</internalNodes>
+          <leafValues>-0.161428437 0.0997624621</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1177 -0.0559815839</internalNodes>
+          <leafValues>-0.533634007 0.0222488623</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1178 -0.015370585</internalNodes>
+          <leafValues>-0.51041019 0.0219840035</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1179 0.00332328165</internalNodes>
+          <leafValues>-0.122664846 0.0978182703</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1180 0.330223829</internalNodes>
+          <leafValues>0.0128954155 -0.891963005</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1181 0.290545702</internalNodes>
+          <leafValues>0.01826372 -0.541514993</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1182 -0.0268934295</internalNodes>
+          <leafValues>-0.329933524 0.0374628082</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1183 0.0118854158</internalNodes>
+          <leafValues>0.0496997423 -0.253803521</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1184 -0.0107111176</internalNodes>
+          <leafValues>0.207886457 -0.0558592454</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1185 0.00807299651</internalNodes>
+          <leafValues>0.0214445051 -0.554831266</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1186 0.118766472</internalNodes>
+          <leafValues>0.0250146929 -0.411156356</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1187 0.0429160148</internalNodes>
+          <leafValues>-0.0421633199 0.297795027</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1188 0.114522651</internalNodes>
+          <leafValues>0.018629536 -0.705363572</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1189 -0.0294598341</internalNodes>
+          <leafValues>0.0979667678 -0.139502063</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1190 -0.0821129531</internalNodes>
+          <leafValues>-0.737951815 0.0154095693</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1191 -0.223419428</internalNodes>
+          <leafValues>-0.663052797 0.0145105524</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1192 0.0425075218</internalNodes>
+          <leafValues>0.0335689187 -0.333903253</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1193 -0.284978479</internalNodes>
+          <leafValues>-0.362050027 0.0336487368</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1194 -0.0204634238</internalNodes>
+          <leafValues>-0.24397096 0.0442235768</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1195 -0.037913885</internalNodes>
+          <leafValues>-0.558413565 0.0187298078</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1196 0.00371003617</internalNodes>
+          <leafValues>-0.0730948001 0.153644815</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1197 -0.00542721152</internalNodes>
+          <leafValues>0.167420849 -0.0811419338</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1198 0.0024876222</internalNodes>
+          <leafValues>-0.0708475262 0.162733465</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1199 0.027046239</internalNodes>
+          <leafValues>-0.102326922 0.108619712</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 31 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.65787399</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 1200 -0.515617609</internalNodes>
+          <leafValues>0.301530153 -0.410036713</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1201 -0.0133410376</internalNodes>
+          <leafValues>0.147432253 -0.328001857</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1202 -0.0190058276</internalNodes>
+          <leafValues>0.187728465 -0.233498856</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1203 0.0041024955</internalNodes>
+          <leafValues>-0.187701494 0.202297658</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1204 -0.00200490351</internalNodes>
+          <leafValues>0.113695681 -0.289566278</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1205 -0.00579749793</internalNodes>
+          <leafValues>0.148041978 -0.227755353</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1206 -0.0345909074</internalNodes>
+          <leafValues>-0.412093401 0.065678522</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1207 0.0009129151</internalNodes>
+          <leafValues>-0.108696118 0.262838304</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1208 0.00282158051</internalNodes>
+          <leafValues>-0.115423754 0.248624206</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1209 0.00251277303</internalNodes>
+          <leafValues>-0.0877321661 0.224370867</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1210 -0.00688582193</internalNodes>
+          <leafValues>0.134148538 -0.188963771</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1211 -0.177529573</internalNodes>
+          <leafValues>0.175362229 -0.137234852</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1212 -0.00778781809</internalNodes>
+          <leafValues>0.144290075 -0.153881177</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1213 0.00399905257</internalNodes>
+          <leafValues>-0.210524142 0.115746021</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1214 0.00375747122</internalNodes>
+          <leafValues>-0.0810546204 0.259901047</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1215 0.00103047513</internalNodes>
+          <leafValues>-0.203161165 0.0889598951</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1216 -0.0439985059</internalNodes>
+          <leafValues>-0.383772641 0.0506690741</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1217 -0.0297973901</internalNodes>
+          <leafValues>-0.266059369 0.0677049458</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1218 -0.0113407345</internalNodes>
+          <leafValues>0.0972403139 -0.162338212</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1219 0.00869565643</internalNodes>
+          <leafValues>-0.0331478678 0.598591745</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1220 -0.103774443</internalNodes>
+          <leafValues>0.428409666 -0.0353484303</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1221 0.0211877897</internalNodes>
+          <leafValues>-0.146555394 0.118579648</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1222 0.00256514782</internalNodes>
+          <leafValues>-0.0784092993 0.200286925</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1223 -0.00406031869</internalNodes>
+          <leafValues>0.167498499 -0.10035897</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1224 0.00196507992</internalNodes>
+          <leafValues>-0.179781795 0.0852758586</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1225 -0.424262077</internalNodes>
+          <leafValues>-0.425675094 0.0420629382</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1226 0.0259920992</internalNodes>
+          <leafValues>-0.0594893992 0.287916243</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1227 -0.0426019281</internalNodes>
+          <leafValues>0.271875679 -0.0665308908</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1228 -0.00564651005</internalNodes>
+          <leafValues>0.186414674 -0.0882568657</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1229 -0.0636138245</internalNodes>
+          <leafValues>-0.477690071 0.0369564891</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1230 -0.00414546393</internalNodes>
+          <leafValues>0.432178468 -0.0368058681</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1231 0.133978561</internalNodes>
+          <leafValues>0.0520071611 -0.302868694</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1232 -0.0132359918</internalNodes>
+          <leafValues>-0.593658626 0.0254781675</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1233 -0.0184874497</internalNodes>
+          <leafValues>0.158756986 -0.0944541022</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1234 0.001103002</internalNodes>
+          <leafValues>-0.0938290209 0.179746121</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1235 -0.0120836962</internalNodes>
+          <leafValues>0.0687810183 -0.249727324</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1236 -0.0256977119</internalNodes>
+          <leafValues>-0.614678204 0.0218982603</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1237 -0.102422051</internalNodes>
+          <leafValues>-0.418531895 0.0279028118</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1238 0.0154026644</internalNodes>
+          <leafValues>0.0512044579 -0.255136937</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1239 -0.000536899082</internalNodes>
+          <leafValues>0.0832507089 -0.148361683</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1240 -0.000522877497</internalNodes>
+          <leafValues>0.169752091 -0.080222927</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1241 -0.202737093</internalNodes>
+          <leafValues>-0.920732439 0.0147607336</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1242 -0.0436342731</internalNodes>
+          <leafValues>-0.621443748 0.0147631103</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1243 0.0121945329</internalNodes>
+          <leafValues>0.0335948803 -0.337357432</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1244 0.0226278901</internalNodes>
+          <leafValues>0.0639488474 -0.198636919</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1245 -0.000991746085</internalNodes>
+          <leafValues>0.166471452 -0.0745144561</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1246 -0.0801316723</internalNodes>
+          <leafValues>-0.149544716 0.0806133896</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1247 -0.0203035623</internalNodes>
+          <leafValues>-0.409042358 0.0293845944</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1248 0.00121483579</internalNodes>
+          <leafValues>-0.102807671 0.140481874</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1249 -0.0222118385</internalNodes>
+          <leafValues>0.102360204 -0.140453354</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1250 0.00098908646</internalNodes>
+          <leafValues>-0.068582207 0.185836062</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1251 0.00164860126</internalNodes>
+          <leafValues>-0.0920566916 0.140329957</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1252 -0.00233803317</internalNodes>
+          <leafValues>0.235287786 -0.0684670657</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1253 0.0022369877</internalNodes>
+          <leafValues>-0.576658547 0.0211151056</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1254 0.0986959934</internalNodes>
+          <leafValues>0.0477418117 -0.240022689</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1255 -0.00851241034</internalNodes>
+          <leafValues>0.085571073 -0.161492676</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1256 0.0334572606</internalNodes>
+          <leafValues>-0.0411483906 0.312575817</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1257 -0.0457310453</internalNodes>
+          <leafValues>-0.309545755 0.0431618132</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1258 0.0675067604</internalNodes>
+          <leafValues>0.0188590512 -0.592874765</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1259 -0.0287983827</internalNodes>
+          <leafValues>0.246530458 -0.0570500828</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1260 0.10557574</internalNodes>
+          <leafValues>0.0441736169 -0.280950218</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1261 0.00285504665</internalNodes>
+          <leafValues>-0.0839218572 0.165925398</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1262 0.038675908</internalNodes>
+          <leafValues>0.0244646091 -0.505340576</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1263 -0.00586156361</internalNodes>
+          <leafValues>-0.403921604 0.0297565199</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1264 0.118538454</internalNodes>
+          <leafValues>0.0150812007 -0.699982882</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1265 -0.0153518664</internalNodes>
+          <leafValues>-0.362571299 0.0296594966</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1266 -0.00170326047</internalNodes>
+          <leafValues>0.275031507 -0.0475034602</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1267 0.100033268</internalNodes>
+          <leafValues>0.0472097062 -0.249219403</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1268 -0.269728422</internalNodes>
+          <leafValues>-0.289160818 0.0444375165</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1269 0.00177964731</internalNodes>
+          <leafValues>-0.122026846 0.102641076</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1270 0.149471909</internalNodes>
+          <leafValues>-0.0235358644 0.535883069</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1271 0.222535223</internalNodes>
+          <leafValues>0.015576656 -0.911044419</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1272 -0.0953080803</internalNodes>
+          <leafValues>-0.696394026 0.0132901985</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1273 0.0669913217</internalNodes>
+          <leafValues>-0.0355138779 0.361730635</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1274 -0.0395871885</internalNodes>
+          <leafValues>-0.878489435 0.0148461713</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1275 0.0349014215</internalNodes>
+          <leafValues>-0.0347074531 0.359864384</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1276 0.0491139367</internalNodes>
+          <leafValues>0.0400089771 -0.316958159</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1277 0.0200334881</internalNodes>
+          <leafValues>-0.094357796 0.125834644</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1278 0.000344645523</internalNodes>
+          <leafValues>-0.0847635046 0.132378802</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1279 -0.0398817807</internalNodes>
+          <leafValues>-0.221560508 0.0484646633</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 32 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.65505719</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 1280 -0.0629287511</internalNodes>
+          <leafValues>0.302262306 -0.326602668</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1281 -0.661063015</internalNodes>
+          <leafValues>0.186564371 -0.359806687</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1282 -0.0474310964</internalNodes>
+          <leafValues>0.0993936285 -0.453271717</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1283 0.00274001947</internalNodes>
+          <leafValues>-0.317598999 0.118282884</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1284 -0.00438397191</internalNodes>
+          <leafValues>0.124210283 -0.288101822</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1285 -0.0176945254</internalNodes>
+          <leafValues>0.128592655 -0.242953688</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1286 -0.135988355</internalNodes>
+          <leafValues>0.204312742 -0.120728225</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1287 -0.0108921304</internalNodes>
+          <leafValues>0.418271065 -0.0664694235</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1288 -0.148305878</internalNodes>
+          <leafValues>-0.544964671 0.0534267277</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1289 -0.0146783367</internalNodes>
+          <leafValues>0.110545434 -0.217834607</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1290 0.000328830152</internalNodes>
+          <leafValues>-0.0975437984 0.222038448</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1291 0.0232722312</internalNodes>
+          <leafValues>-0.0647813007 0.29778713</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1292 -0.00210492662</internalNodes>
+          <leafValues>0.106656857 -0.182723954</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1293 0.0112705305</internalNodes>
+          <leafValues>0.0478144214 -0.394326717</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1294 -0.00185503927</internalNodes>
+          <leafValues>0.124184355 -0.147767335</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1295 -0.0367206074</internalNodes>
+          <leafValues>-0.573994815 0.0379527695</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1296 -0.0487346426</internalNodes>
+          <leafValues>0.53892535 -0.0386497267</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1297 -0.000505917473</internalNodes>
+          <leafValues>0.130782992 -0.13371031</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1298 -0.0864531547</internalNodes>
+          <leafValues>0.524306834 -0.0329737216</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1299 0.0637498349</internalNodes>
+          <leafValues>0.0548083037 -0.346470296</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1300 -0.0158797279</internalNodes>
+          <leafValues>0.323122263 -0.0508291312</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1301 -0.000814043451</internalNodes>
+          <leafValues>0.108302549 -0.162782609</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1302 -0.0645241067</internalNodes>
+          <leafValues>0.297984987 -0.0592395961</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1303 -0.113784216</internalNodes>
+          <leafValues>-0.337523788 0.0538667776</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1304 0.00925274752</internalNodes>
+          <leafValues>-0.0674267113 0.283703029</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1305 0.137244731</internalNodes>
+          <leafValues>0.078848213 -0.197031513</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1306 0.427771926</internalNodes>
+          <leafValues>-0.0234026872 0.735850275</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1307 -0.108510971</internalNodes>
+          <leafValues>0.141372338 -0.121529303</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1308 0.0332738161</internalNodes>
+          <leafValues>0.0479331054 -0.329060912</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1309 -0.0132335313</internalNodes>
+          <leafValues>0.246812284 -0.0738112703</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1310 -0.114588812</internalNodes>
+          <leafValues>-0.932898879 0.0164645165</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1311 -0.179007739</internalNodes>
+          <leafValues>-0.337780744 0.0390101932</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1312 0.00892254151</internalNodes>
+          <leafValues>-0.123461783 0.136785492</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1313 0.0115772719</internalNodes>
+          <leafValues>0.0437738039 -0.426484764</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1314 0.00594695704</internalNodes>
+          <leafValues>-0.0442277752 0.407276928</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1315 -0.000996856252</internalNodes>
+          <leafValues>0.120288581 -0.123392239</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1316 0.109558694</internalNodes>
+          <leafValues>0.0691374317 -0.214301646</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1317 0.0186629202</internalNodes>
+          <leafValues>0.0268849265 -0.536756277</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1318 -0.000357439276</internalNodes>
+          <leafValues>-0.0967308879 0.15791142</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1319 -0.26015684</internalNodes>
+          <leafValues>0.180345818 -0.0928725004</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1320 0.032369934</internalNodes>
+          <leafValues>-0.0433386564 0.318039149</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1321 0.182185024</internalNodes>
+          <leafValues>-0.0401899479 0.362456441</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1322 0.0192832425</internalNodes>
+          <leafValues>0.0636961535 -0.214766368</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1323 0.0364085585</internalNodes>
+          <leafValues>0.018218914 -0.662982821</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1324 0.117083877</internalNodes>
+          <leafValues>0.041216474 -0.293528259</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1325 0.104235411</internalNodes>
+          <leafValues>0.0572653972 -0.237147212</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1326 0.00343964808</internalNodes>
+          <leafValues>-0.0928355902 0.146571815</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1327 0.103989676</internalNodes>
+          <leafValues>0.0422865003 -0.360496402</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1328 -0.189545706</internalNodes>
+          <leafValues>0.577886641 -0.0228095856</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1329 -0.00111978792</internalNodes>
+          <leafValues>-0.128536388 0.109276213</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1330 -0.000936307188</internalNodes>
+          <leafValues>0.129611358 -0.10063605</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1331 -0.00214835908</internalNodes>
+          <leafValues>0.0725261644 -0.18304576</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1332 -0.0189848132</internalNodes>
+          <leafValues>0.165995777 -0.0788062885</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1333 -0.0266073309</internalNodes>
+          <leafValues>0.338819772 -0.0388996229</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1334 -0.0350262485</internalNodes>
+          <leafValues>-0.248018906 0.0561026521</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1335 -0.204206884</internalNodes>
+          <leafValues>-0.711238384 0.0172936041</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1336 -0.00170808937</internalNodes>
+          <leafValues>-0.514792621 0.0206731167</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1337 -0.0415170603</internalNodes>
+          <leafValues>-0.443924725 0.024996154</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1338 -0.0462918356</internalNodes>
+          <leafValues>-0.236003771 0.0525542609</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1339 -0.201727092</internalNodes>
+          <leafValues>-0.695095599 0.0172477271</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1340 -0.00201698067</internalNodes>
+          <leafValues>0.23080565 -0.0536155812</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1341 0.00302058691</internalNodes>
+          <leafValues>0.0738691464 -0.154224947</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1342 0.0014290954</internalNodes>
+          <leafValues>-0.111004345 0.103058837</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1343 0.0179674644</internalNodes>
+          <leafValues>-0.0410165973 0.314138979</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1344 0.256984949</internalNodes>
+          <leafValues>-0.0169160254 0.719184756</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1345 0.0170921199</internalNodes>
+          <leafValues>0.0256244224 -0.515432239</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1346 -0.0594106987</internalNodes>
+          <leafValues>0.678572953 -0.017860651</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1347 0.0344011448</internalNodes>
+          <leafValues>-0.200048879 0.0627242103</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1348 0.0505948737</internalNodes>
+          <leafValues>-0.0228301864 0.489479065</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1349 -0.0195654389</internalNodes>
+          <leafValues>-0.434445858 0.0303048473</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1350 0.00453508785</internalNodes>
+          <leafValues>0.0206965357 -0.541591108</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1351 0.0123141259</internalNodes>
+          <leafValues>0.162741289 -0.0761045963</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1352 -0.00344541436</internalNodes>
+          <leafValues>0.165264875 -0.0735056996</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1353 0.00167427165</internalNodes>
+          <leafValues>-0.0952497497 0.133623376</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1354 0.0509604886</internalNodes>
+          <leafValues>0.0196428392 -0.624162853</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1355 0.091338627</internalNodes>
+          <leafValues>-0.0302511845 0.381063968</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1356 0.000543052854</internalNodes>
+          <leafValues>-0.0787051544 0.14081414</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1357 0.000140736898</internalNodes>
+          <leafValues>-0.0900756195 0.115834303</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1358 -0.560714126</internalNodes>
+          <leafValues>0.880875587 -0.011671463</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1359 0.027890753</internalNodes>
+          <leafValues>0.0514332056 -0.214824259</leafValues></_>
+      </weakClassifiers></_>
+    <!-- stage 33 -->
+    <_>
+      <maxWeakCount>80</maxWeakCount>
+      <stageThreshold>-1.58587825</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 1360 -0.761648118</internalNodes>
+          <leafValues>0.352843106 -0.32438755</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1361 0.00109705771</internalNodes>
+          <leafValues>-0.513735712 0.128375947</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1362 -0.0777269974</internalNodes>
+          <leafValues>0.127044097 -0.419505626</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1363 0.0151058417</internalNodes>
+          <leafValues>0.083032161 -0.513558447</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1364 0.00875693373</internalNodes>
+          <leafValues>-0.181921795 0.149644718</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1365 -0.00244355481</internalNodes>
+          <leafValues>0.112970434 -0.23452805</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1366 -0.00324741472</internalNodes>
+          <leafValues>0.111649141 -0.225135207</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1367 -0.0134159233</internalNodes>
+          <leafValues>0.144794539 -0.170597568</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1368 -0.00561303552</internalNodes>
+          <leafValues>0.123503856 -0.174152419</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1369 0.00704717636</internalNodes>
+          <leafValues>-0.100411326 0.226781607</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1370 -0.27727887</internalNodes>
+          <leafValues>0.678518474 -0.0338797979</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1371 0.00870799832</internalNodes>
+          <leafValues>-0.16454418 0.16622594</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1372 0.00502158515</internalNodes>
+          <leafValues>-0.207850695 0.105337352</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1373 0.00113122724</internalNodes>
+          <leafValues>-0.0876169354 0.227030635</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1374 0.0120230392</internalNodes>
+          <leafValues>-0.0761623532 0.262633055</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1375 -0.326422036</internalNodes>
+          <leafValues>0.445984453 -0.0457967035</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1376 0.0391990729</internalNodes>
+          <leafValues>0.0342978761 -0.604015708</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1377 -0.0740700364</internalNodes>
+          <leafValues>-0.60792315 0.0262520723</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1378 -0.000613913173</internalNodes>
+          <leafValues>0.183552191 -0.100825325</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1379 0.00362889981</internalNodes>
+          <leafValues>-0.295021236 0.0624396168</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1380 0.00117635156</internalNodes>
+          <leafValues>-0.0832320973 0.208407894</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1381 -0.319275647</internalNodes>
+          <leafValues>-0.336883515 0.0494388416</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1382 0.00272177532</internalNodes>
+          <leafValues>-0.0944191813 0.18953757</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1383 0.0011326957</internalNodes>
+          <leafValues>-0.0644964874 0.227320716</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1384 0.00185865257</internalNodes>
+          <leafValues>0.0300695449 -0.554575145</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1385 0.0541718304</internalNodes>
+          <leafValues>-0.0329226404 0.556185722</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1386 -0.401603222</internalNodes>
+          <leafValues>0.208503649 -0.0745977685</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1387 0.0918694288</internalNodes>
+          <leafValues>0.0299804807 -0.549736857</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1388 -0.0812255293</internalNodes>
+          <leafValues>-0.261099458 0.0611390658</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1389 -0.00375913735</internalNodes>
+          <leafValues>0.145917624 -0.121618301</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1390 -0.011884382</internalNodes>
+          <leafValues>0.346414208 -0.0448497981</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1391 -0.000360196747</internalNodes>
+          <leafValues>0.137905657 -0.101873256</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1392 -0.00464827847</internalNodes>
+          <leafValues>-0.199411094 0.0698147938</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1393 0.00318336487</internalNodes>
+          <leafValues>-0.0470761061 0.288505465</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1394 0.00166917965</internalNodes>
+          <leafValues>-0.0607324205 0.219468296</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1395 0.0251574405</internalNodes>
+          <leafValues>0.0426348709 -0.324663192</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1396 -0.00330816675</internalNodes>
+          <leafValues>0.11358124 -0.112900086</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1397 -0.124231882</internalNodes>
+          <leafValues>-0.549730003 0.0268827099</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1398 -0.907432675</internalNodes>
+          <leafValues>-0.602561116 0.0193412695</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1399 -0.0235402621</internalNodes>
+          <leafValues>0.217364043 -0.0683132261</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1400 -0.0486278459</internalNodes>
+          <leafValues>0.25034526 -0.0701934695</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1401 0.0578196794</internalNodes>
+          <leafValues>-0.0248893462 0.5477314</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1402 -0.0410085768</internalNodes>
+          <leafValues>0.0784965828 -0.187668636</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1403 -0.0766427517</internalNodes>
+          <leafValues>-0.273206264 0.0491920337</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1404 0.138738692</internalNodes>
+          <leafValues>0.0297581982 -0.461030841</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1405 0.211462498</internalNodes>
+          <leafValues>0.0244890563 -0.494749039</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1406 -0.00178418751</internalNodes>
+          <leafValues>0.156076789 -0.0852512568</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1407 0.0111888107</internalNodes>
+          <leafValues>0.0363072343 -0.35644725</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1408 -0.139860541</internalNodes>
+          <leafValues>-0.362897038 0.0333270133</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1409 -0.0162248872</internalNodes>
+          <leafValues>-0.210318848 0.0696307719</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1410 -0.0510730371</internalNodes>
+          <leafValues>0.250074178 -0.0484325923</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1411 -0.0420852527</internalNodes>
+          <leafValues>-0.13911739 0.126139432</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1412 -0.0222004242</internalNodes>
+          <leafValues>0.154457822 -0.0917112455</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1413 -0.500877798</internalNodes>
+          <leafValues>0.871195674 -0.0144158788</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1414 0.00186676462</internalNodes>
+          <leafValues>0.0420074612 -0.304439813</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1415 -0.138383538</internalNodes>
+          <leafValues>-0.51794821 0.022567831</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1416 0.0178589001</internalNodes>
+          <leafValues>0.0159937572 -0.677326858</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1417 -0.0310690198</internalNodes>
+          <leafValues>-0.434010327 0.0252927095</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1418 -0.00308648404</internalNodes>
+          <leafValues>0.132672235 -0.0903741941</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1419 -0.00479768729</internalNodes>
+          <leafValues>0.0740896985 -0.17090635</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1420 -0.0329599492</internalNodes>
+          <leafValues>-0.248773098 0.0569943301</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1421 -0.0550174154</internalNodes>
+          <leafValues>-0.508081317 0.0243563335</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1422 -0.0160794221</internalNodes>
+          <leafValues>0.356247783 -0.0365853161</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1423 0.0147580318</internalNodes>
+          <leafValues>-0.103171304 0.139733002</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1424 0.0287882425</internalNodes>
+          <leafValues>0.0263091326 -0.502503693</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1425 -0.0162177198</internalNodes>
+          <leafValues>-0.33956933 0.0338639021</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1426 -0.00426390301</internalNodes>
+          <leafValues>0.101620942 -0.118953921</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1427 0.00458175875</internalNodes>
+          <leafValues>-0.0756911784 0.170626372</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1428 0.0180871636</internalNodes>
+          <leafValues>-0.0700015277 0.202702269</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1429 0.269737542</internalNodes>
+          <leafValues>0.014519874 -0.888938546</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1430 -0.0146091916</internalNodes>
+          <leafValues>0.251166373 -0.0526295602</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1431 0.53939569</internalNodes>
+          <leafValues>-0.016910078 0.746847212</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1432 -0.0349873453</internalNodes>
+          <leafValues>0.155209467 -0.0842032731</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1433 0.00200341409</internalNodes>
+          <leafValues>-0.0580987372 0.247144237</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1434 -0.0069413241</internalNodes>
+          <leafValues>-0.577092946 0.0250026211</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1435 0.110013045</internalNodes>
+          <leafValues>0.0863004774 -0.14724876</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1436 0.0110420594</internalNodes>
+          <leafValues>0.032471858 -0.41121304</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1437 -0.00071806577</internalNodes>
+          <leafValues>0.0959503204 -0.132491976</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1438 0.00359042385</internalNodes>
+          <leafValues>-0.0574982949 0.215729699</leafValues></_>
+        <_>
+          <internalNodes>0 -1 1439 -0.013767668</internalNodes>
+          <leafValues>-0.482989162 0.0260269437</leafValues></_>
       </weakClassifiers></_>
   </stages>
   <features>
-    <_><rects><_>5 2 6 12 -1.0</_><_>7 6 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 3 1 6 -1.0</_><_>7 3 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 4 6 9 -1.0</_><_>7 7 2 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 3 2 -1.0</_><_>11 7 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 4 4 -1.0</_><_>0 6 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 0 4 15 -1.0</_><_>12 5 4 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 1 3 -1.0</_><_>11 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 10 3 -1.0</_><_>3 8 10 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 7 2 2 -1.0</_><_>14 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 8 4 -1.0</_><_>1 4 4 2 2.0</_><_>5 6 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 5 3 -1.0</_><_>0 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 5 3 -1.0</_><_>1 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 7 2 -1.0</_><_>1 0 7 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 2 9 -1.0</_><_>13 0 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 10 4 -1.0</_><_>3 5 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 10 6 -1.0</_><_>3 4 5 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 15 9 -1.0</_><_>5 7 5 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 0 3 12 -1.0</_><_>9 0 3 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 14 4 -1.0</_><_>2 6 7 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 4 1 12 -1.0</_><_>8 4 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 10 6 -1.0</_><_>2 3 5 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 9 11 -1.0</_><_>4 0 3 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 11 15 -1.0</_><_>5 6 11 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 12 12 -1.0</_><_>4 0 4 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 4 14 -1.0</_><_>4 0 4 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 8 12 -1.0</_><_>2 1 4 6 2.0</_><_>6 7 4 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 4 8 -1.0</_><_>0 8 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 10 7 -1.0</_><_>5 0 5 7 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 2 12 12 -1.0</_><_>6 6 4 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 3 2 12 -1.0</_><_>7 7 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 4 2 -1.0</_><_>8 8 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 2 8 -1.0</_><_>11 0 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 5 3 -1.0</_><_>0 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 5 3 -1.0</_><_>0 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 9 3 3 -1.0</_><_>8 10 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 2 7 -1.0</_><_>0 1 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 9 9 -1.0</_><_>3 1 3 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 6 13 -1.0</_><_>2 2 2 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 3 7 10 -1.0</_><_>8 3 7 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 7 3 -1.0</_><_>4 8 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 11 3 -1.0</_><_>4 8 11 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 15 6 -1.0</_><_>1 1 15 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 10 5 2 -1.0</_><_>3 10 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 4 3 -1.0</_><_>3 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 2 6 14 -1.0</_><_>12 2 2 14 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 10 9 3 -1.0</_><_>0 11 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 1 4 6 -1.0</_><_>11 3 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 3 3 -1.0</_><_>1 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 15 9 -1.0</_><_>5 7 5 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 6 6 -1.0</_><_>7 7 2 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 0 8 15 -1.0</_><_>7 5 8 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 4 3 -1.0</_><_>0 5 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 9 3 -1.0</_><_>4 7 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 4 2 -1.0</_><_>10 7 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 13 10 -1.0</_><_>2 0 13 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 6 3 -1.0</_><_>2 9 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 8 3 -1.0</_><_>2 9 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 5 6 -1.0</_><_>5 9 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 4 2 6 -1.0</_><_>14 4 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 5 3 -1.0</_><_>0 6 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 3 2 6 -1.0</_><_>13 5 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 2 6 9 -1.0</_><_>12 2 2 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 2 2 -1.0</_><_>12 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 6 12 -1.0</_><_>2 1 6 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 3 2 -1.0</_><_>3 7 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 1 2 -1.0</_><_>4 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 0 9 2 -1.0</_><_>5 0 9 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 2 11 -1.0</_><_>3 1 1 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 3 16 -1.0</_><_>11 0 1 16 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 10 3 -1.0</_><_>2 7 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 2 6 -1.0</_><_>1 4 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 2 6 9 -1.0</_><_>12 2 2 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 6 3 -1.0</_><_>7 6 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 4 2 -1.0</_><_>6 6 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 14 10 -1.0</_><_>1 2 14 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 5 8 -1.0</_><_>3 5 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 3 12 -1.0</_><_>7 6 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 1 1 15 -1.0</_><_>8 6 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 4 2 -1.0</_><_>4 8 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 2 3 -1.0</_><_>0 6 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 3 3 -1.0</_><_>7 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 5 3 -1.0</_><_>9 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 2 3 -1.0</_><_>11 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 1 8 -1.0</_><_>2 0 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 9 1 4 -1.0</_><_>7 9 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 1 2 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 3 2 6 -1.0</_><_>12 5 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 3 3 -1.0</_><_>2 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 2 3 -1.0</_><_>9 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 3 12 -1.0</_><_>7 6 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 10 3 6 -1.0</_><_>7 12 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 0 3 8 -1.0</_><_>6 0 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 2 3 -1.0</_><_>9 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 2 10 -1.0</_><_>10 3 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 10 6 -1.0</_><_>4 6 5 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 3 3 -1.0</_><_>2 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 2 3 -1.0</_><_>14 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 3 6 -1.0</_><_>1 8 1 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 2 11 -1.0</_><_>2 0 1 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 6 3 -1.0</_><_>5 10 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 6 15 -1.0</_><_>2 0 2 15 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 6 15 -1.0</_><_>2 0 2 15 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 3 2 -1.0</_><_>5 9 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 1 2 -1.0</_><_>5 8 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 13 3 -1.0</_><_>2 9 13 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 3 2 10 -1.0</_><_>14 3 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 1 15 -1.0</_><_>0 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 1 2 -1.0</_><_>1 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 3 15 -1.0</_><_>0 6 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 12 6 -1.0</_><_>5 3 4 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 5 3 -1.0</_><_>3 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 9 9 -1.0</_><_>7 7 3 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 6 4 -1.0</_><_>2 7 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 6 4 5 -1.0</_><_>8 6 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 4 12 -1.0</_><_>0 5 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 6 1 -1.0</_><_>12 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 1 6 -1.0</_><_>0 8 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 1 3 -1.0</_><_>7 6 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 12 10 -1.0</_><_>2 5 6 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 0 2 4 -1.0</_><_>8 0 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 2 2 -1.0</_><_>11 6 1 1 2.0</_><_>12 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 3 1 12 -1.0</_><_>8 7 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 15 8 -1.0</_><_>1 4 15 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 3 1 10 -1.0</_><_>15 3 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 16 3 -1.0</_><_>0 8 8 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 10 9 1 -1.0</_><_>7 10 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 4 2 -1.0</_><_>11 0 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 6 8 -1.0</_><_>2 1 2 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 15 6 1 -1.0</_><_>0 15 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 9 1 -1.0</_><_>6 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 3 8 -1.0</_><_>6 8 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 12 5 2 -1.0</_><_>11 12 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 2 2 -1.0</_><_>0 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 11 2 -1.0</_><_>1 1 11 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 0 3 2 -1.0</_><_>8 0 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 2 6 -1.0</_><_>2 4 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 6 2 2 -1.0</_><_>13 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 3 3 -1.0</_><_>13 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 9 3 7 -1.0</_><_>13 9 1 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 14 9 2 -1.0</_><_>2 14 9 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 3 3 -1.0</_><_>7 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 1 15 -1.0</_><_>14 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 13 8 3 -1.0</_><_>3 14 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 15 3 1 -1.0</_><_>2 15 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 6 -1.0</_><_>0 6 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 14 3 -1.0</_><_>2 7 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 15 9 -1.0</_><_>6 7 5 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 12 4 -1.0</_><_>6 7 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 2 4 -1.0</_><_>12 6 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 2 6 8 -1.0</_><_>12 2 2 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 2 8 -1.0</_><_>0 1 1 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 6 15 -1.0</_><_>7 6 2 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 2 3 -1.0</_><_>2 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 2 3 -1.0</_><_>2 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 8 -1.0</_><_>0 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 2 2 6 -1.0</_><_>3 2 1 3 2.0</_><_>4 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 8 3 -1.0</_><_>4 6 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 3 3 -1.0</_><_>6 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 14 10 2 -1.0</_><_>3 14 10 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 4 3 -1.0</_><_>9 9 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 6 7 -1.0</_><_>12 7 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 7 3 -1.0</_><_>4 9 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 14 6 -1.0</_><_>0 5 14 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 12 4 -1.0</_><_>2 6 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 8 -1.0</_><_>0 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 1 8 -1.0</_><_>4 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 12 9 -1.0</_><_>4 3 4 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 3 3 -1.0</_><_>10 5 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 4 6 6 -1.0</_><_>9 4 3 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 5 12 -1.0</_><_>0 6 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 9 4 3 -1.0</_><_>8 10 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 6 12 -1.0</_><_>2 2 2 12 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 3 3 -1.0</_><_>4 8 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 3 3 -1.0</_><_>1 1 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 4 6 -1.0</_><_>7 9 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 1 2 -1.0</_><_>4 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 5 2 -1.0</_><_>6 7 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 12 6 1 -1.0</_><_>0 12 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 9 7 6 -1.0</_><_>1 9 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 6 15 -1.0</_><_>12 1 2 15 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 12 2 1 -1.0</_><_>13 12 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 3 3 -1.0</_><_>12 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 2 4 12 -1.0</_><_>12 6 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 0 4 16 -1.0</_><_>5 0 4 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 8 -1.0</_><_>0 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 4 6 -1.0</_><_>10 0 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 2 3 -1.0</_><_>12 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 3 1 6 -1.0</_><_>7 5 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 2 6 -1.0</_><_>0 8 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 3 3 -1.0</_><_>6 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 0 10 2 -1.0</_><_>4 0 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 2 3 -1.0</_><_>9 8 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 13 12 2 -1.0</_><_>3 13 12 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 12 3 -1.0</_><_>3 7 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 6 15 -1.0</_><_>7 6 2 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 4 5 -1.0</_><_>0 6 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 3 6 -1.0</_><_>6 7 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 4 8 -1.0</_><_>12 4 2 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 2 3 -1.0</_><_>10 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 3 2 -1.0</_><_>10 7 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 9 -1.0</_><_>14 5 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 2 10 -1.0</_><_>3 1 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 2 15 -1.0</_><_>3 6 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 16 4 -1.0</_><_>0 7 8 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 8 6 -1.0</_><_>3 9 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 2 3 -1.0</_><_>10 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 11 6 -1.0</_><_>3 10 11 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 3 9 -1.0</_><_>0 5 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 3 -1.0</_><_>6 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 7 8 -1.0</_><_>1 7 7 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 3 2 -1.0</_><_>3 6 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 4 2 -1.0</_><_>4 6 2 1 2.0</_><_>6 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 6 13 -1.0</_><_>3 3 2 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 8 3 -1.0</_><_>5 6 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 4 3 12 -1.0</_><_>11 8 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 6 -1.0</_><_>0 4 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 10 10 -1.0</_><_>3 0 5 5 2.0</_><_>8 5 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 9 -1.0</_><_>14 5 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 3 4 8 -1.0</_><_>11 3 2 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 6 8 -1.0</_><_>0 4 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 12 12 -1.0</_><_>3 4 12 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 8 4 -1.0</_><_>2 0 8 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 7 3 -1.0</_><_>1 9 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 2 6 -1.0</_><_>0 7 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 8 5 -1.0</_><_>7 5 4 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 8 3 -1.0</_><_>5 6 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 12 2 4 -1.0</_><_>0 12 1 2 2.0</_><_>1 14 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 4 5 9 -1.0</_><_>11 7 5 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 6 3 -1.0</_><_>8 9 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 12 4 -1.0</_><_>8 5 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 9 2 -1.0</_><_>9 4 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 12 4 4 -1.0</_><_>2 12 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 3 1 -1.0</_><_>6 9 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 10 6 -1.0</_><_>2 11 10 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 8 4 -1.0</_><_>1 5 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 2 2 -1.0</_><_>12 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 2 2 -1.0</_><_>12 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 12 4 -1.0</_><_>2 8 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 2 9 -1.0</_><_>14 8 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 3 9 -1.0</_><_>0 5 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 13 12 2 -1.0</_><_>4 13 12 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 15 8 -1.0</_><_>0 4 15 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 4 3 -1.0</_><_>3 10 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 5 3 -1.0</_><_>1 9 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 12 5 3 -1.0</_><_>10 13 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 3 2 -1.0</_><_>12 6 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 2 2 -1.0</_><_>4 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 6 9 -1.0</_><_>2 0 2 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 0 3 2 -1.0</_><_>9 0 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 6 8 -1.0</_><_>11 7 2 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 11 6 -1.0</_><_>3 10 11 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 0 2 2 -1.0</_><_>8 0 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 4 6 5 -1.0</_><_>9 4 3 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 8 8 -1.0</_><_>3 4 8 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 12 8 -1.0</_><_>3 8 6 4 2.0</_><_>9 12 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 14 3 -1.0</_><_>0 7 14 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 6 3 -1.0</_><_>7 7 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 2 4 -1.0</_><_>0 7 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 2 4 -1.0</_><_>7 7 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 7 6 -1.0</_><_>4 8 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 4 6 9 -1.0</_><_>10 7 2 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 2 3 6 -1.0</_><_>12 2 3 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 1 6 3 -1.0</_><_>9 2 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 0 4 6 -1.0</_><_>4 0 2 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 3 2 -1.0</_><_>2 7 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 12 12 -1.0</_><_>5 6 4 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 9 2 -1.0</_><_>7 7 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 6 2 4 -1.0</_><_>14 6 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 2 2 -1.0</_><_>2 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 9 15 2 -1.0</_><_>6 9 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 6 10 -1.0</_><_>2 5 2 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 2 4 -1.0</_><_>10 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 10 -1.0</_><_>15 4 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 14 5 -1.0</_><_>1 6 7 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 3 3 -1.0</_><_>1 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 3 3 -1.0</_><_>1 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 12 6 -1.0</_><_>3 5 6 3 2.0</_><_>9 8 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 3 3 -1.0</_><_>11 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 12 -1.0</_><_>0 8 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 3 3 -1.0</_><_>10 7 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 8 3 -1.0</_><_>7 7 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 9 8 -1.0</_><_>4 8 9 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 12 4 4 -1.0</_><_>6 12 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 11 3 3 -1.0</_><_>14 12 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 6 14 -1.0</_><_>12 0 2 14 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 12 6 -1.0</_><_>2 7 6 3 2.0</_><_>8 10 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 3 2 -1.0</_><_>6 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 0 7 15 -1.0</_><_>9 5 7 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 1 12 -1.0</_><_>2 6 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 9 3 -1.0</_><_>6 6 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 6 6 -1.0</_><_>6 8 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 6 1 -1.0</_><_>7 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 9 5 -1.0</_><_>10 5 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 0 4 14 -1.0</_><_>12 0 2 14 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 2 8 -1.0</_><_>0 1 1 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 3 6 10 -1.0</_><_>9 3 6 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 1 3 -1.0</_><_>3 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 11 8 -1.0</_><_>1 5 11 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 6 3 -1.0</_><_>4 6 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 10 3 4 -1.0</_><_>6 10 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 12 8 2 -1.0</_><_>7 12 4 1 2.0</_><_>11 13 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 9 16 1 -1.0</_><_>0 9 8 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 8 3 -1.0</_><_>5 2 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 12 6 -1.0</_><_>0 10 12 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 14 6 -1.0</_><_>0 8 7 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 3 3 -1.0</_><_>8 9 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 12 9 3 -1.0</_><_>7 13 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 3 3 -1.0</_><_>7 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 14 10 2 -1.0</_><_>1 14 5 1 2.0</_><_>6 15 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 3 3 13 -1.0</_><_>14 3 1 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 12 8 -1.0</_><_>0 6 6 4 2.0</_><_>6 10 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 15 10 1 -1.0</_><_>1 15 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 15 10 1 -1.0</_><_>4 15 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 8 2 -1.0</_><_>5 7 8 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 2 15 -1.0</_><_>14 5 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 1 2 8 -1.0</_><_>9 1 1 4 2.0</_><_>10 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 12 6 -1.0</_><_>4 5 12 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 4 15 -1.0</_><_>2 6 4 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 3 2 -1.0</_><_>12 6 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 3 2 -1.0</_><_>12 6 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 4 2 6 -1.0</_><_>14 4 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 2 -1.0</_><_>14 2 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 8 6 -1.0</_><_>7 5 4 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 13 3 1 -1.0</_><_>3 13 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 13 6 -1.0</_><_>3 9 13 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 5 8 -1.0</_><_>5 5 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 10 1 6 -1.0</_><_>15 12 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 2 2 -1.0</_><_>1 0 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 9 -1.0</_><_>0 8 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 13 10 -1.0</_><_>3 1 13 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 5 3 4 -1.0</_><_>13 5 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 5 3 3 -1.0</_><_>13 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 12 6 -1.0</_><_>2 6 6 3 2.0</_><_>8 9 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 1 3 -1.0</_><_>0 3 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 3 2 -1.0</_><_>12 5 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 2 3 3 -1.0</_><_>6 3 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 3 3 -1.0</_><_>2 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 4 9 -1.0</_><_>10 4 2 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 10 6 -1.0</_><_>4 9 10 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 1 4 -1.0</_><_>7 8 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 5 10 -1.0</_><_>5 5 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 12 1 2 -1.0</_><_>3 12 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 6 3 -1.0</_><_>10 9 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 6 15 -1.0</_><_>7 6 2 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 4 4 -1.0</_><_>0 5 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 2 2 -1.0</_><_>5 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 4 7 -1.0</_><_>12 5 2 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 6 1 3 -1.0</_><_>8 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 12 -1.0</_><_>14 6 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 2 5 -1.0</_><_>9 7 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 12 4 -1.0</_><_>2 7 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 13 14 2 -1.0</_><_>1 13 14 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 15 6 -1.0</_><_>5 3 5 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 6 1 6 -1.0</_><_>13 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 4 3 -1.0</_><_>10 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 6 4 -1.0</_><_>12 6 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 6 15 -1.0</_><_>0 6 6 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 6 3 -1.0</_><_>7 8 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 10 3 -1.0</_><_>6 7 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 8 -1.0</_><_>0 0 1 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 9 6 -1.0</_><_>6 1 3 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 16 3 -1.0</_><_>0 9 16 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 3 2 -1.0</_><_>10 6 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 3 5 12 -1.0</_><_>11 7 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 12 8 -1.0</_><_>4 1 4 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 3 9 -1.0</_><_>1 6 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 3 3 -1.0</_><_>11 8 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 10 1 6 -1.0</_><_>7 10 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 6 4 1 -1.0</_><_>8 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 9 3 -1.0</_><_>7 6 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 7 6 -1.0</_><_>5 9 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 2 3 -1.0</_><_>5 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 6 1 9 -1.0</_><_>15 9 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 12 4 -1.0</_><_>7 5 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 1 3 -1.0</_><_>3 1 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 10 13 6 -1.0</_><_>2 10 13 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 12 -1.0</_><_>0 8 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 7 1 9 -1.0</_><_>15 10 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 14 6 -1.0</_><_>1 7 7 3 2.0</_><_>8 10 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 9 -1.0</_><_>0 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 16 12 -1.0</_><_>0 4 8 12 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 8 3 -1.0</_><_>4 8 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 10 8 -1.0</_><_>6 8 10 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 10 8 -1.0</_><_>4 6 5 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 0 9 3 -1.0</_><_>7 1 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 0 9 3 -1.0</_><_>7 1 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 3 4 -1.0</_><_>10 0 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 7 3 -1.0</_><_>5 8 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 3 3 -1.0</_><_>11 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 6 6 -1.0</_><_>4 10 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 3 14 -1.0</_><_>3 2 1 14 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 1 4 -1.0</_><_>14 0 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 1 12 -1.0</_><_>14 4 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 2 5 9 -1.0</_><_>11 5 5 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 6 11 -1.0</_><_>2 0 2 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 3 2 -1.0</_><_>4 6 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 6 4 -1.0</_><_>1 5 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 9 5 -1.0</_><_>6 1 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 2 3 -1.0</_><_>3 2 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 6 6 -1.0</_><_>4 10 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 14 2 2 -1.0</_><_>6 14 1 1 2.0</_><_>7 15 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 3 12 -1.0</_><_>6 6 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 1 1 8 -1.0</_><_>7 1 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 6 1 -1.0</_><_>9 8 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 12 3 -1.0</_><_>7 8 4 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 6 15 -1.0</_><_>7 6 2 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 2 4 -1.0</_><_>4 9 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 1 2 -1.0</_><_>6 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 1 3 -1.0</_><_>3 1 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 4 6 1 -1.0</_><_>7 4 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 6 1 9 -1.0</_><_>15 9 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 14 11 2 -1.0</_><_>2 14 11 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 9 -1.0</_><_>0 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 9 4 -1.0</_><_>3 7 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 10 6 4 -1.0</_><_>1 10 3 2 2.0</_><_>4 12 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 6 4 -1.0</_><_>12 6 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 2 2 13 -1.0</_><_>11 2 1 13 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 2 2 12 -1.0</_><_>7 6 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 9 2 -1.0</_><_>10 8 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 5 15 -1.0</_><_>5 6 5 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 6 3 -1.0</_><_>7 7 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 2 10 -1.0</_><_>14 0 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 2 4 -1.0</_><_>8 8 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 11 -1.0</_><_>0 4 1 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 2 2 -1.0</_><_>11 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 1 9 -1.0</_><_>0 5 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 1 9 -1.0</_><_>0 5 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 15 8 -1.0</_><_>6 7 5 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 10 2 -1.0</_><_>3 8 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 5 3 -1.0</_><_>5 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 2 8 -1.0</_><_>1 1 1 4 2.0</_><_>2 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 5 15 -1.0</_><_>5 6 5 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 1 4 8 -1.0</_><_>12 1 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 3 4 -1.0</_><_>11 0 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 9 3 1 -1.0</_><_>9 9 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 9 3 1 -1.0</_><_>10 9 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 3 1 9 -1.0</_><_>15 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 3 3 -1.0</_><_>2 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 10 2 -1.0</_><_>3 8 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 12 -1.0</_><_>15 8 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 6 1 -1.0</_><_>6 9 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 15 6 -1.0</_><_>5 7 5 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 9 12 -1.0</_><_>3 4 9 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 4 -1.0</_><_>0 5 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 2 3 -1.0</_><_>2 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 4 5 -1.0</_><_>1 5 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 2 3 -1.0</_><_>2 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 1 6 -1.0</_><_>0 9 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 1 6 12 -1.0</_><_>6 1 2 12 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 8 4 -1.0</_><_>7 5 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 6 12 -1.0</_><_>1 8 6 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 13 6 2 -1.0</_><_>1 13 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 10 2 6 -1.0</_><_>10 12 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 8 -1.0</_><_>15 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 13 11 3 -1.0</_><_>4 14 11 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 9 4 -1.0</_><_>4 9 9 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 0 2 2 -1.0</_><_>12 0 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 7 6 -1.0</_><_>4 9 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 14 16 -1.0</_><_>2 0 14 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 12 10 -1.0</_><_>2 4 6 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 12 14 -1.0</_><_>2 0 6 14 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 2 10 -1.0</_><_>11 0 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 11 15 4 -1.0</_><_>5 11 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 3 2 12 -1.0</_><_>7 3 1 12 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 12 3 -1.0</_><_>7 7 4 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 6 3 -1.0</_><_>8 7 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 0 3 12 -1.0</_><_>9 4 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 3 7 4 -1.0</_><_>6 3 7 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 1 10 -1.0</_><_>2 0 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 4 -1.0</_><_>0 5 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 8 1 6 -1.0</_><_>15 8 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 1 3 -1.0</_><_>13 1 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 0 3 6 -1.0</_><_>12 2 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 0 8 6 -1.0</_><_>6 0 4 3 2.0</_><_>10 3 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 4 1 -1.0</_><_>7 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 8 4 -1.0</_><_>6 7 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 9 3 -1.0</_><_>1 6 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 6 9 -1.0</_><_>4 7 2 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 3 2 1 -1.0</_><_>14 3 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 0 8 16 -1.0</_><_>5 0 8 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 10 2 3 -1.0</_><_>13 11 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 6 2 -1.0</_><_>0 2 3 1 2.0</_><_>3 3 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 2 2 14 -1.0</_><_>3 2 1 7 2.0</_><_>4 9 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 13 4 2 -1.0</_><_>10 13 2 1 2.0</_><_>12 14 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 10 9 4 -1.0</_><_>4 10 9 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 10 4 6 -1.0</_><_>6 12 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 8 10 -1.0</_><_>2 4 4 5 2.0</_><_>6 9 4 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 9 1 -1.0</_><_>7 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 10 3 -1.0</_><_>3 6 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 6 11 -1.0</_><_>8 4 2 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 12 15 4 -1.0</_><_>1 12 15 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 3 13 -1.0</_><_>4 0 1 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 14 1 2 -1.0</_><_>5 14 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 8 5 -1.0</_><_>1 5 4 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 15 6 -1.0</_><_>6 6 5 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 5 2 -1.0</_><_>7 7 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 15 12 -1.0</_><_>6 6 5 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 2 5 -1.0</_><_>0 6 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 6 6 -1.0</_><_>7 7 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 1 3 15 -1.0</_><_>6 6 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 6 3 -1.0</_><_>5 7 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 5 3 -1.0</_><_>5 8 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 9 -1.0</_><_>0 0 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 1 8 -1.0</_><_>12 0 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 2 4 -1.0</_><_>9 8 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 5 2 -1.0</_><_>4 6 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 4 3 -1.0</_><_>1 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 4 3 -1.0</_><_>1 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 2 3 12 -1.0</_><_>8 6 1 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 6 9 -1.0</_><_>6 7 2 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 6 1 -1.0</_><_>3 8 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 14 8 -1.0</_><_>1 1 14 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 4 2 -1.0</_><_>11 7 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 2 3 -1.0</_><_>1 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 1 6 -1.0</_><_>8 8 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 13 3 -1.0</_><_>3 8 13 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 6 3 -1.0</_><_>4 8 6 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>14 5 2 7 -1.0</_><_>14 5 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 10 6 -1.0</_><_>3 10 10 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 9 3 -1.0</_><_>6 7 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 6 7 -1.0</_><_>12 3 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 5 4 3 -1.0</_><_>11 6 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 1 2 -1.0</_><_>12 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 14 8 -1.0</_><_>0 2 7 4 2.0</_><_>7 6 7 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 3 2 -1.0</_><_>5 6 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 1 2 -1.0</_><_>10 8 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 8 8 -1.0</_><_>5 5 4 4 2.0</_><_>9 9 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 12 -1.0</_><_>0 4 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 12 4 4 -1.0</_><_>5 12 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 7 3 -1.0</_><_>5 8 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 5 2 -1.0</_><_>6 7 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 3 -1.0</_><_>7 8 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 4 -1.0</_><_>0 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 1 3 -1.0</_><_>4 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 2 2 -1.0</_><_>3 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 4 6 -1.0</_><_>7 9 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 1 3 -1.0</_><_>8 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 10 3 -1.0</_><_>4 7 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 12 12 -1.0</_><_>1 3 6 12 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 12 6 -1.0</_><_>2 8 6 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 2 4 12 -1.0</_><_>12 6 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 2 13 -1.0</_><_>1 0 1 13 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 1 12 -1.0</_><_>0 7 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 10 10 4 -1.0</_><_>2 10 10 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 13 16 -1.0</_><_>1 0 13 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 4 15 -1.0</_><_>0 6 4 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 2 1 2 -1.0</_><_>15 2 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 6 1 -1.0</_><_>9 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 4 3 -1.0</_><_>1 2 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 4 2 6 -1.0</_><_>11 4 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 12 4 2 -1.0</_><_>2 12 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 12 -1.0</_><_>0 4 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 2 6 -1.0</_><_>2 5 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 4 2 -1.0</_><_>2 8 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 6 10 -1.0</_><_>2 4 2 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 10 15 3 -1.0</_><_>1 11 15 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 10 2 4 -1.0</_><_>9 10 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 8 -1.0</_><_>15 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 9 8 -1.0</_><_>3 5 9 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 4 3 9 -1.0</_><_>7 7 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 3 -1.0</_><_>7 8 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 6 6 -1.0</_><_>2 6 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 3 2 -1.0</_><_>5 6 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 0 2 4 -1.0</_><_>12 0 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 1 12 -1.0</_><_>14 4 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 10 15 3 -1.0</_><_>1 11 15 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 3 6 -1.0</_><_>14 2 1 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 6 3 3 -1.0</_><_>13 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 10 3 -1.0</_><_>5 6 10 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 7 3 -1.0</_><_>4 6 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 1 4 8 -1.0</_><_>11 1 2 4 2.0</_><_>13 5 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 2 3 6 -1.0</_><_>8 2 1 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 10 -1.0</_><_>0 4 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 10 2 -1.0</_><_>1 8 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 10 9 -1.0</_><_>2 5 5 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 4 1 -1.0</_><_>6 5 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 8 3 -1.0</_><_>5 9 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 6 3 -1.0</_><_>10 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 3 11 -1.0</_><_>4 4 1 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 2 3 -1.0</_><_>0 2 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 10 6 -1.0</_><_>6 6 5 3 2.0</_><_>11 9 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 8 1 2 -1.0</_><_>15 8 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 1 2 -1.0</_><_>10 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 1 6 9 -1.0</_><_>8 4 6 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 1 2 -1.0</_><_>14 0 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 8 6 -1.0</_><_>3 2 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 12 4 -1.0</_><_>3 8 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 14 10 2 -1.0</_><_>3 14 5 1 2.0</_><_>8 15 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 5 1 9 -1.0</_><_>15 8 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 2 3 -1.0</_><_>0 2 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 6 6 -1.0</_><_>5 8 2 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 5 2 -1.0</_><_>6 7 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 5 4 6 -1.0</_><_>8 5 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 4 9 -1.0</_><_>0 8 4 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 9 15 -1.0</_><_>1 6 9 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 6 2 -1.0</_><_>3 7 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 2 8 -1.0</_><_>14 1 1 4 2.0</_><_>15 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 6 -1.0</_><_>2 3 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 6 3 -1.0</_><_>6 7 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 5 2 5 -1.0</_><_>13 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 2 4 -1.0</_><_>4 4 1 2 2.0</_><_>5 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 2 10 -1.0</_><_>9 6 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 2 1 -1.0</_><_>7 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 3 3 -1.0</_><_>10 7 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 4 3 -1.0</_><_>9 8 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 6 -1.0</_><_>0 6 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 12 3 -1.0</_><_>3 8 12 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 6 3 6 -1.0</_><_>13 8 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 10 4 -1.0</_><_>6 7 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 9 6 -1.0</_><_>8 9 3 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 12 6 -1.0</_><_>2 6 6 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 1 6 -1.0</_><_>0 10 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 9 1 4 -1.0</_><_>0 9 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 3 6 -1.0</_><_>3 11 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 1 2 9 -1.0</_><_>11 1 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 3 6 3 -1.0</_><_>7 3 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 6 15 -1.0</_><_>12 6 2 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 2 12 8 -1.0</_><_>4 2 6 4 2.0</_><_>10 6 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 1 9 -1.0</_><_>0 3 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 1 -1.0</_><_>7 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 2 4 -1.0</_><_>1 1 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 10 10 -1.0</_><_>3 4 10 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 4 1 -1.0</_><_>9 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 2 4 -1.0</_><_>14 5 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 9 6 -1.0</_><_>4 10 9 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 7 3 -1.0</_><_>4 10 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 6 6 -1.0</_><_>2 4 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 8 1 6 -1.0</_><_>15 10 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 1 15 -1.0</_><_>3 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 9 3 -1.0</_><_>6 8 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 3 8 -1.0</_><_>0 0 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 2 9 -1.0</_><_>1 8 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 13 4 2 -1.0</_><_>12 13 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 6 1 4 -1.0</_><_>15 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 6 3 3 -1.0</_><_>13 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 10 4 -1.0</_><_>2 7 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 3 12 -1.0</_><_>1 2 1 12 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 8 1 6 -1.0</_><_>15 10 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 12 8 -1.0</_><_>2 8 12 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 4 12 -1.0</_><_>3 8 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 9 8 -1.0</_><_>7 8 9 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 4 4 -1.0</_><_>7 8 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 8 6 -1.0</_><_>5 9 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 3 3 -1.0</_><_>5 7 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 4 6 -1.0</_><_>2 4 2 3 2.0</_><_>4 7 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 12 8 4 -1.0</_><_>6 12 8 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 2 2 -1.0</_><_>4 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 1 12 -1.0</_><_>2 5 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 2 6 -1.0</_><_>12 4 1 3 2.0</_><_>13 7 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 15 3 -1.0</_><_>1 1 15 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 10 6 -1.0</_><_>3 7 5 3 2.0</_><_>8 10 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 6 6 -1.0</_><_>9 10 2 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 4 2 12 -1.0</_><_>11 4 1 12 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 2 1 -1.0</_><_>5 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 9 9 -1.0</_><_>3 2 3 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 6 8 -1.0</_><_>2 4 2 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 6 1 -1.0</_><_>5 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 3 4 -1.0</_><_>8 7 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 2 -1.0</_><_>14 2 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 6 11 -1.0</_><_>12 1 2 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 12 4 -1.0</_><_>7 8 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 6 8 -1.0</_><_>1 1 3 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 12 3 -1.0</_><_>3 8 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 8 6 -1.0</_><_>5 8 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 4 2 -1.0</_><_>12 6 2 1 2.0</_><_>14 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 3 8 -1.0</_><_>4 6 1 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 2 13 12 -1.0</_><_>3 2 13 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 6 -1.0</_><_>0 6 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 9 15 -1.0</_><_>1 6 9 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 4 9 9 -1.0</_><_>6 7 3 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 2 5 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 1 9 12 -1.0</_><_>7 5 3 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 4 2 7 -1.0</_><_>14 4 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 2 3 -1.0</_><_>9 8 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 5 5 3 -1.0</_><_>11 6 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 2 10 -1.0</_><_>1 0 1 5 2.0</_><_>2 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 1 12 -1.0</_><_>0 5 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 11 6 -1.0</_><_>1 10 11 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 2 3 -1.0</_><_>11 6 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 1 4 -1.0</_><_>0 8 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 12 12 -1.0</_><_>7 7 4 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 6 1 -1.0</_><_>7 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 2 2 -1.0</_><_>4 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 1 2 -1.0</_><_>4 8 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 3 4 -1.0</_><_>7 7 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 14 8 -1.0</_><_>2 8 14 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 3 15 -1.0</_><_>13 5 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 3 15 -1.0</_><_>13 5 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 10 8 -1.0</_><_>1 5 5 4 2.0</_><_>6 9 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 8 3 -1.0</_><_>4 8 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 9 6 1 -1.0</_><_>9 9 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 3 2 6 -1.0</_><_>13 5 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 3 3 -1.0</_><_>12 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 8 4 -1.0</_><_>3 5 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 7 3 -1.0</_><_>6 6 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 6 6 -1.0</_><_>8 7 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 3 15 -1.0</_><_>11 6 1 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 8 3 -1.0</_><_>5 8 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 9 6 2 -1.0</_><_>1 9 3 1 2.0</_><_>4 10 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 1 3 -1.0</_><_>6 9 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 10 -1.0</_><_>0 4 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 3 12 -1.0</_><_>2 7 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 4 2 -1.0</_><_>10 6 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 7 3 -1.0</_><_>3 7 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 4 6 -1.0</_><_>6 9 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 6 3 -1.0</_><_>2 9 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 3 13 -1.0</_><_>1 2 1 13 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 12 14 2 -1.0</_><_>0 12 7 1 2.0</_><_>7 13 7 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 6 9 -1.0</_><_>2 5 2 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 2 1 -1.0</_><_>7 8 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 2 1 -1.0</_><_>5 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 6 6 -1.0</_><_>4 1 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 8 3 -1.0</_><_>4 8 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 12 7 -1.0</_><_>4 4 4 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 6 3 -1.0</_><_>7 7 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 6 2 -1.0</_><_>5 7 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 3 5 -1.0</_><_>7 2 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 2 3 -1.0</_><_>10 6 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 4 5 -1.0</_><_>10 6 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 10 -1.0</_><_>15 4 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 3 2 7 -1.0</_><_>11 3 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 3 8 -1.0</_><_>3 8 1 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 11 2 3 -1.0</_><_>6 11 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 10 8 -1.0</_><_>5 5 5 4 2.0</_><_>10 9 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 4 3 6 -1.0</_><_>7 6 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 8 2 2 -1.0</_><_>11 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 3 3 -1.0</_><_>12 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 4 7 8 -1.0</_><_>9 4 7 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 10 8 -1.0</_><_>5 6 10 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 10 5 6 -1.0</_><_>6 12 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 1 6 -1.0</_><_>2 4 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 12 -1.0</_><_>0 0 1 6 2.0</_><_>1 6 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 13 4 1 -1.0</_><_>2 13 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 2 9 -1.0</_><_>13 0 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 1 1 4 -1.0</_><_>13 1 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 3 2 -1.0</_><_>0 2 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 10 1 3 -1.0</_><_>15 11 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 9 2 4 -1.0</_><_>9 9 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 9 3 -1.0</_><_>10 7 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 1 9 -1.0</_><_>0 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 14 4 2 -1.0</_><_>4 14 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 8 5 -1.0</_><_>1 5 4 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 1 9 6 -1.0</_><_>7 1 3 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 9 3 -1.0</_><_>3 1 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 2 1 -1.0</_><_>4 9 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 11 16 2 -1.0</_><_>0 11 8 1 2.0</_><_>8 12 8 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 3 12 -1.0</_><_>13 4 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 7 3 -1.0</_><_>6 6 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 1 9 -1.0</_><_>2 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 15 3 -1.0</_><_>5 7 5 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 15 12 -1.0</_><_>0 6 15 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 2 9 -1.0</_><_>14 1 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 6 6 -1.0</_><_>2 5 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 3 9 12 -1.0</_><_>7 7 3 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 6 1 -1.0</_><_>5 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 4 3 -1.0</_><_>6 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 6 3 -1.0</_><_>7 6 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 6 10 -1.0</_><_>12 5 2 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 4 12 -1.0</_><_>2 4 2 6 2.0</_><_>4 10 2 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 9 3 -1.0</_><_>7 8 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 4 6 -1.0</_><_>6 10 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 3 1 -1.0</_><_>6 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 15 7 -1.0</_><_>5 7 5 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 2 8 -1.0</_><_>0 2 1 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 0 1 15 -1.0</_><_>15 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 2 10 -1.0</_><_>14 0 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 11 5 4 -1.0</_><_>5 11 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 10 7 -1.0</_><_>3 6 5 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 10 7 -1.0</_><_>3 6 5 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 1 1 2 -1.0</_><_>6 1 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 1 2 -1.0</_><_>3 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 7 6 -1.0</_><_>4 9 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 5 6 -1.0</_><_>6 6 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 3 -1.0</_><_>7 8 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 8 4 -1.0</_><_>3 9 8 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 12 6 4 -1.0</_><_>2 12 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 6 3 -1.0</_><_>9 6 3 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 1 8 -1.0</_><_>5 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 8 -1.0</_><_>0 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 2 15 -1.0</_><_>11 5 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 10 6 2 -1.0</_><_>11 10 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 12 10 -1.0</_><_>4 3 4 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 11 6 4 -1.0</_><_>7 11 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 3 3 -1.0</_><_>2 7 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 3 4 -1.0</_><_>0 7 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 4 3 12 -1.0</_><_>13 8 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 2 3 -1.0</_><_>0 3 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 15 4 1 -1.0</_><_>12 15 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 3 3 -1.0</_><_>13 7 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 9 3 1 -1.0</_><_>10 9 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 2 4 -1.0</_><_>10 7 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 7 2 1 -1.0</_><_>9 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 8 2 -1.0</_><_>1 8 8 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 10 6 -1.0</_><_>2 9 10 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 3 4 -1.0</_><_>8 8 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 10 8 -1.0</_><_>2 7 10 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 12 7 3 -1.0</_><_>2 13 7 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 3 10 -1.0</_><_>10 1 3 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 6 3 -1.0</_><_>10 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 10 6 -1.0</_><_>2 6 5 3 2.0</_><_>7 9 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 9 2 3 -1.0</_><_>14 10 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 9 10 -1.0</_><_>9 2 3 10 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 9 3 1 -1.0</_><_>10 9 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 6 6 -1.0</_><_>5 9 2 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 11 3 -1.0</_><_>3 8 11 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 13 6 -1.0</_><_>3 10 13 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 8 8 -1.0</_><_>6 6 8 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 0 1 15 -1.0</_><_>15 5 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 6 3 -1.0</_><_>9 6 3 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 4 3 -1.0</_><_>6 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 11 12 5 -1.0</_><_>3 11 6 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 9 12 -1.0</_><_>0 7 9 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 5 7 8 -1.0</_><_>9 5 7 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 4 3 -1.0</_><_>12 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 4 3 -1.0</_><_>12 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 2 14 -1.0</_><_>1 2 1 14 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 4 10 -1.0</_><_>1 3 2 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 0 6 2 -1.0</_><_>9 0 6 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 3 12 -1.0</_><_>11 5 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 5 3 4 -1.0</_><_>14 5 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 3 6 -1.0</_><_>3 7 3 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 12 3 4 -1.0</_><_>10 12 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 6 3 -1.0</_><_>12 3 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 2 1 2 -1.0</_><_>4 2 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 1 2 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 1 2 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 6 9 -1.0</_><_>12 1 2 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 1 2 -1.0</_><_>13 0 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 15 9 -1.0</_><_>6 7 5 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 3 2 6 -1.0</_><_>14 3 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 1 12 -1.0</_><_>2 5 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 2 10 -1.0</_><_>13 0 1 5 2.0</_><_>14 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 12 1 -1.0</_><_>6 8 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 6 6 -1.0</_><_>2 5 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 12 3 -1.0</_><_>6 6 4 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 4 2 -1.0</_><_>10 7 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 4 6 12 -1.0</_><_>7 8 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 9 6 -1.0</_><_>6 8 9 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 1 1 15 -1.0</_><_>15 6 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 8 4 -1.0</_><_>5 7 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 6 -1.0</_><_>0 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 3 3 -1.0</_><_>7 7 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 6 3 -1.0</_><_>0 8 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 16 -1.0</_><_>0 0 1 16 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 6 3 -1.0</_><_>4 9 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 13 14 3 -1.0</_><_>2 14 14 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 9 4 -1.0</_><_>3 8 9 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 4 3 -1.0</_><_>7 8 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 14 13 2 -1.0</_><_>0 14 13 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 5 3 6 -1.0</_><_>13 5 3 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 3 3 -1.0</_><_>11 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 2 6 14 -1.0</_><_>12 2 2 14 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 1 3 -1.0</_><_>11 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 11 9 -1.0</_><_>3 4 11 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 6 -1.0</_><_>0 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 1 2 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 12 3 -1.0</_><_>4 6 4 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 10 10 -1.0</_><_>2 6 10 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 11 6 -1.0</_><_>2 11 11 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 8 16 3 -1.0</_><_>0 9 16 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 10 12 6 -1.0</_><_>3 10 12 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 8 4 -1.0</_><_>3 8 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 12 4 -1.0</_><_>8 5 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 0 3 9 -1.0</_><_>9 0 1 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 0 3 3 -1.0</_><_>11 1 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 2 3 -1.0</_><_>4 4 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 2 3 -1.0</_><_>4 4 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 2 10 -1.0</_><_>0 5 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 2 10 -1.0</_><_>14 1 1 5 2.0</_><_>15 6 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 12 5 -1.0</_><_>6 1 4 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 3 3 -1.0</_><_>8 5 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 3 6 12 -1.0</_><_>11 7 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 10 5 2 -1.0</_><_>7 10 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 8 -1.0</_><_>15 4 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 5 3 9 -1.0</_><_>7 8 1 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 10 4 -1.0</_><_>0 6 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 9 3 6 -1.0</_><_>14 11 1 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 9 -1.0</_><_>14 2 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 3 15 -1.0</_><_>4 5 1 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 6 8 -1.0</_><_>5 5 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 15 4 -1.0</_><_>6 6 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 12 8 -1.0</_><_>0 6 12 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 5 3 6 -1.0</_><_>14 7 1 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 2 2 12 -1.0</_><_>14 6 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 13 6 -1.0</_><_>1 8 13 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 5 4 -1.0</_><_>5 8 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 10 3 2 -1.0</_><_>6 10 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 11 2 2 -1.0</_><_>14 11 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 10 6 -1.0</_><_>1 7 10 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 11 2 2 -1.0</_><_>4 11 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 2 2 -1.0</_><_>4 9 1 1 2.0</_><_>5 10 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 10 2 4 -1.0</_><_>4 10 1 2 2.0</_><_>5 12 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 12 8 -1.0</_><_>3 3 6 4 2.0</_><_>9 7 6 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 3 4 -1.0</_><_>3 0 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 13 3 3 -1.0</_><_>7 13 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 4 9 -1.0</_><_>12 7 4 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 4 2 -1.0</_><_>5 7 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 3 3 -1.0</_><_>7 7 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 1 4 -1.0</_><_>3 0 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 6 3 -1.0</_><_>12 6 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 3 3 4 -1.0</_><_>10 3 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 14 1 2 -1.0</_><_>4 14 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 10 4 6 -1.0</_><_>5 12 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 1 2 -1.0</_><_>14 0 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 3 7 -1.0</_><_>3 1 1 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 2 6 12 -1.0</_><_>7 6 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 2 5 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 4 3 -1.0</_><_>8 7 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 3 4 13 -1.0</_><_>12 3 2 13 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 4 3 -1.0</_><_>6 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 5 8 -1.0</_><_>6 8 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 2 11 -1.0</_><_>1 3 1 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 10 4 -1.0</_><_>4 7 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 2 1 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 2 3 -1.0</_><_>5 6 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 15 1 -1.0</_><_>5 6 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 1 3 12 -1.0</_><_>13 5 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 2 2 -1.0</_><_>2 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 3 -1.0</_><_>6 8 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 9 1 -1.0</_><_>6 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 2 8 -1.0</_><_>7 8 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 3 4 -1.0</_><_>4 9 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 4 3 12 -1.0</_><_>7 4 3 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 9 3 -1.0</_><_>5 7 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 1 9 -1.0</_><_>0 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 1 9 -1.0</_><_>0 6 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 11 9 3 -1.0</_><_>10 11 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 1 6 -1.0</_><_>0 5 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 2 3 -1.0</_><_>1 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 12 3 -1.0</_><_>0 6 12 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 2 3 -1.0</_><_>1 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 12 5 -1.0</_><_>2 7 6 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 10 8 -1.0</_><_>4 5 5 4 2.0</_><_>9 9 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 8 1 6 -1.0</_><_>15 8 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 10 4 6 -1.0</_><_>6 12 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 7 2 3 -1.0</_><_>10 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 15 5 -1.0</_><_>6 4 5 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 4 2 3 -1.0</_><_>9 4 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 4 1 6 -1.0</_><_>13 6 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 9 11 6 -1.0</_><_>2 11 11 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 1 4 3 -1.0</_><_>11 2 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 9 5 -1.0</_><_>6 3 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 3 4 -1.0</_><_>6 7 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 4 2 10 -1.0</_><_>7 4 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 11 2 -1.0</_><_>1 8 11 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 6 12 -1.0</_><_>2 2 2 12 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 6 7 -1.0</_><_>12 3 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 1 6 6 -1.0</_><_>9 1 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 3 3 -1.0</_><_>3 2 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 1 6 -1.0</_><_>2 0 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 9 2 2 -1.0</_><_>10 9 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 2 8 -1.0</_><_>7 8 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 2 4 -1.0</_><_>6 8 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 12 3 4 -1.0</_><_>10 12 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 13 10 3 -1.0</_><_>1 13 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 14 5 2 -1.0</_><_>0 14 5 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 13 8 3 -1.0</_><_>3 13 4 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 2 3 -1.0</_><_>4 9 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 1 6 -1.0</_><_>0 5 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 5 4 4 -1.0</_><_>11 5 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 3 4 -1.0</_><_>8 7 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 2 4 -1.0</_><_>7 5 1 2 2.0</_><_>8 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 3 2 -1.0</_><_>7 9 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 12 8 -1.0</_><_>7 7 4 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 8 5 -1.0</_><_>3 5 4 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 14 13 -1.0</_><_>0 0 7 13 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 11 14 2 -1.0</_><_>1 11 7 1 2.0</_><_>8 12 7 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 2 10 -1.0</_><_>1 0 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 3 1 -1.0</_><_>9 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 12 3 4 -1.0</_><_>5 12 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 1 9 -1.0</_><_>3 10 1 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 10 1 4 -1.0</_><_>0 10 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 9 7 -1.0</_><_>3 5 3 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 10 3 3 -1.0</_><_>11 11 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 2 2 13 -1.0</_><_>11 2 1 13 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 0 4 8 -1.0</_><_>10 0 2 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 6 4 3 -1.0</_><_>6 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 4 3 6 -1.0</_><_>12 4 1 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 15 6 -1.0</_><_>5 5 5 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 10 6 1 -1.0</_><_>2 10 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 9 3 -1.0</_><_>5 4 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 9 -1.0</_><_>2 3 2 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 7 2 -1.0</_><_>1 1 7 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 6 1 -1.0</_><_>12 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 5 15 -1.0</_><_>5 6 5 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 6 3 -1.0</_><_>7 7 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 2 7 -1.0</_><_>0 2 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 12 3 -1.0</_><_>6 8 4 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 3 2 11 -1.0</_><_>14 3 1 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 2 4 -1.0</_><_>1 6 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 3 2 -1.0</_><_>5 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 10 3 -1.0</_><_>3 8 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 10 3 -1.0</_><_>3 8 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 6 6 -1.0</_><_>12 3 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 8 3 -1.0</_><_>3 6 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 2 6 8 -1.0</_><_>1 2 3 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 1 3 -1.0</_><_>4 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 1 4 -1.0</_><_>0 4 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 10 8 -1.0</_><_>3 6 5 4 2.0</_><_>8 10 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 9 6 6 -1.0</_><_>1 11 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 4 10 -1.0</_><_>0 6 2 5 2.0</_><_>2 11 2 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 9 1 3 -1.0</_><_>15 10 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 2 3 -1.0</_><_>3 7 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 6 4 -1.0</_><_>10 5 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 4 -1.0</_><_>0 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 9 4 1 -1.0</_><_>8 9 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 4 6 -1.0</_><_>6 10 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 4 4 -1.0</_><_>5 7 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 4 3 -1.0</_><_>9 9 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 9 9 6 -1.0</_><_>5 9 9 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 2 4 12 -1.0</_><_>12 6 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 4 1 12 -1.0</_><_>15 4 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 4 3 12 -1.0</_><_>14 4 1 12 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 5 6 -1.0</_><_>6 6 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 7 4 -1.0</_><_>6 9 7 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 14 10 -1.0</_><_>1 6 14 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 1 4 -1.0</_><_>0 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 1 2 13 -1.0</_><_>7 1 1 13 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 6 6 -1.0</_><_>12 8 2 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 4 4 -1.0</_><_>7 8 4 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 5 15 -1.0</_><_>5 6 5 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 0 9 3 -1.0</_><_>5 1 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 9 6 -1.0</_><_>5 5 3 2 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 14 8 -1.0</_><_>2 8 14 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 3 5 12 -1.0</_><_>2 7 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 6 12 -1.0</_><_>10 7 6 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 2 4 -1.0</_><_>1 5 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 1 2 -1.0</_><_>2 5 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 1 2 -1.0</_><_>2 5 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 6 11 -1.0</_><_>2 1 2 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 14 6 2 -1.0</_><_>10 14 6 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 3 3 -1.0</_><_>8 8 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 4 2 -1.0</_><_>1 8 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 1 4 -1.0</_><_>0 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 1 4 -1.0</_><_>0 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 2 4 -1.0</_><_>4 9 1 2 2.0</_><_>5 11 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 8 -1.0</_><_>2 3 2 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 2 2 -1.0</_><_>11 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 5 6 -1.0</_><_>6 6 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 1 3 -1.0</_><_>4 8 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 4 6 -1.0</_><_>4 9 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 6 9 -1.0</_><_>2 8 2 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 1 10 -1.0</_><_>0 0 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 6 3 -1.0</_><_>4 6 6 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 12 2 2 -1.0</_><_>1 12 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 14 1 -1.0</_><_>0 1 7 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 5 8 -1.0</_><_>1 3 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 6 12 -1.0</_><_>4 5 2 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 6 4 -1.0</_><_>0 7 6 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 12 6 -1.0</_><_>3 9 6 3 2.0</_><_>9 12 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 0 9 3 -1.0</_><_>5 1 9 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 4 1 -1.0</_><_>4 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 6 1 -1.0</_><_>4 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 12 5 -1.0</_><_>4 5 4 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 10 9 -1.0</_><_>2 0 5 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 3 6 10 -1.0</_><_>8 3 6 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 11 6 3 -1.0</_><_>3 11 3 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 1 6 -1.0</_><_>14 2 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 0 1 4 -1.0</_><_>15 0 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 1 3 9 -1.0</_><_>13 4 3 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 3 3 -1.0</_><_>10 6 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 4 3 -1.0</_><_>10 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 12 3 3 -1.0</_><_>11 13 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 10 4 6 -1.0</_><_>9 12 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 3 9 12 -1.0</_><_>6 7 3 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 2 7 -1.0</_><_>0 5 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 2 10 -1.0</_><_>14 0 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 1 2 12 -1.0</_><_>2 5 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 3 2 -1.0</_><_>9 7 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 0 4 12 -1.0</_><_>12 0 2 6 2.0</_><_>14 6 2 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 10 3 -1.0</_><_>2 6 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 6 15 -1.0</_><_>2 0 2 15 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 8 3 -1.0</_><_>4 6 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 9 1 6 -1.0</_><_>8 9 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 10 4 6 -1.0</_><_>6 10 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 3 6 6 -1.0</_><_>8 5 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 1 2 -1.0</_><_>4 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 1 2 -1.0</_><_>4 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 6 10 -1.0</_><_>2 6 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 1 3 -1.0</_><_>6 10 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 15 12 -1.0</_><_>5 6 5 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 3 9 -1.0</_><_>6 7 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 8 3 -1.0</_><_>6 7 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 4 3 -1.0</_><_>9 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 3 8 -1.0</_><_>11 1 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 4 3 -1.0</_><_>0 7 4 1 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>8 8 4 1 -1.0</_><_>8 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 5 6 -1.0</_><_>5 9 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 6 1 -1.0</_><_>6 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 15 3 -1.0</_><_>6 7 5 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 3 3 9 -1.0</_><_>8 6 1 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 2 7 -1.0</_><_>0 5 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 5 9 1 -1.0</_><_>8 5 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 3 1 6 -1.0</_><_>15 5 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 9 9 -1.0</_><_>4 3 3 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 5 3 -1.0</_><_>1 8 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 5 3 -1.0</_><_>1 8 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 6 1 -1.0</_><_>2 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 1 3 12 -1.0</_><_>14 5 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 2 1 14 -1.0</_><_>15 2 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 2 3 -1.0</_><_>4 4 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 4 6 -1.0</_><_>6 6 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 4 12 -1.0</_><_>0 6 4 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 12 3 -1.0</_><_>2 8 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 4 6 -1.0</_><_>6 8 2 3 2.0</_><_>8 11 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 3 6 12 -1.0</_><_>12 3 2 12 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 6 9 -1.0</_><_>2 9 2 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 3 2 -1.0</_><_>11 5 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 3 2 -1.0</_><_>10 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 0 2 8 -1.0</_><_>14 0 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 10 2 1 -1.0</_><_>3 10 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 1 2 -1.0</_><_>12 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 5 4 3 -1.0</_><_>12 6 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 3 2 -1.0</_><_>11 7 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 5 4 -1.0</_><_>5 8 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 7 1 4 -1.0</_><_>7 7 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 10 6 -1.0</_><_>2 9 10 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 15 8 1 -1.0</_><_>2 15 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 4 12 11 -1.0</_><_>2 4 6 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 4 15 -1.0</_><_>0 5 4 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 10 11 6 -1.0</_><_>3 10 11 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 4 2 6 -1.0</_><_>14 4 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 2 11 -1.0</_><_>1 3 1 11 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 11 2 4 -1.0</_><_>0 11 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 1 3 -1.0</_><_>14 6 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 1 4 -1.0</_><_>2 0 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 8 8 -1.0</_><_>4 5 8 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 12 4 2 -1.0</_><_>2 12 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 6 2 9 -1.0</_><_>11 6 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 3 7 -1.0</_><_>6 6 1 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 3 4 -1.0</_><_>7 8 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 3 8 -1.0</_><_>8 8 1 8 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 3 3 -1.0</_><_>4 7 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 2 6 -1.0</_><_>4 5 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 15 7 -1.0</_><_>5 3 5 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 2 3 -1.0</_><_>9 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 10 10 -1.0</_><_>2 5 5 5 2.0</_><_>7 10 5 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 0 6 6 -1.0</_><_>4 0 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 6 2 3 -1.0</_><_>9 7 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 8 6 -1.0</_><_>6 9 8 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 12 4 2 -1.0</_><_>12 12 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 4 3 3 -1.0</_><_>5 5 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 7 6 -1.0</_><_>4 8 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 6 1 -1.0</_><_>8 9 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 9 3 2 -1.0</_><_>11 9 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 12 -1.0</_><_>0 4 1 6 2.0</_><_>1 10 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 7 2 8 -1.0</_><_>14 7 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 8 2 3 -1.0</_><_>11 9 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 8 1 3 -1.0</_><_>15 9 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 8 3 -1.0</_><_>3 9 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 9 2 4 -1.0</_><_>0 9 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 3 6 -1.0</_><_>7 2 1 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 8 6 6 -1.0</_><_>3 8 6 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 1 2 3 -1.0</_><_>1 2 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 6 1 -1.0</_><_>4 5 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 9 15 -1.0</_><_>6 6 3 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 6 2 3 -1.0</_><_>14 6 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 1 6 -1.0</_><_>7 7 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 2 4 -1.0</_><_>1 5 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 5 2 5 -1.0</_><_>13 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 5 2 6 -1.0</_><_>9 5 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 12 9 -1.0</_><_>2 5 6 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 2 3 -1.0</_><_>1 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 2 3 -1.0</_><_>1 6 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 8 4 3 -1.0</_><_>2 9 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 9 3 2 -1.0</_><_>3 9 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 2 6 -1.0</_><_>0 4 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 8 1 4 -1.0</_><_>15 8 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 6 1 6 -1.0</_><_>13 8 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 8 1 -1.0</_><_>1 6 4 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 1 6 15 -1.0</_><_>0 6 6 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 9 1 -1.0</_><_>6 5 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 9 3 1 -1.0</_><_>7 9 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 3 5 -1.0</_><_>6 7 1 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 15 6 -1.0</_><_>5 3 5 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 12 3 -1.0</_><_>6 6 4 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 6 1 -1.0</_><_>8 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 8 2 2 -1.0</_><_>10 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 4 3 -1.0</_><_>1 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 2 6 -1.0</_><_>0 8 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 12 9 -1.0</_><_>2 5 6 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 0 6 6 -1.0</_><_>10 0 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 1 3 12 -1.0</_><_>13 5 3 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 2 1 4 -1.0</_><_>15 2 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 8 4 8 -1.0</_><_>6 8 4 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 5 4 -1.0</_><_>4 8 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 8 4 6 -1.0</_><_>7 10 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 3 3 -1.0</_><_>12 7 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 12 14 4 -1.0</_><_>1 12 14 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 6 2 2 -1.0</_><_>10 6 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 7 8 6 -1.0</_><_>4 9 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 5 3 -1.0</_><_>6 8 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 5 9 9 -1.0</_><_>10 8 3 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 3 9 -1.0</_><_>4 5 1 9 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 12 4 2 -1.0</_><_>11 12 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 8 1 4 -1.0</_><_>15 8 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 0 3 15 -1.0</_><_>14 5 1 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 7 3 8 -1.0</_><_>12 7 3 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 4 6 2 -1.0</_><_>7 4 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 6 7 -1.0</_><_>12 1 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 2 6 6 -1.0</_><_>10 2 2 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 6 12 -1.0</_><_>2 4 2 12 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 12 4 -1.0</_><_>3 1 12 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 12 -1.0</_><_>0 4 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 5 9 2 -1.0</_><_>4 5 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 14 6 -1.0</_><_>0 2 14 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 1 10 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 12 4 2 -1.0</_><_>11 12 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 8 14 8 -1.0</_><_>1 8 14 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 10 8 -1.0</_><_>5 6 10 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 9 15 -1.0</_><_>6 6 3 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 4 3 -1.0</_><_>1 7 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 2 1 8 -1.0</_><_>7 2 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 8 -1.0</_><_>0 0 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 2 2 4 -1.0</_><_>0 2 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 6 2 -1.0</_><_>8 4 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 3 6 -1.0</_><_>7 2 1 6 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 0 6 7 -1.0</_><_>11 0 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 0 10 16 -1.0</_><_>6 0 5 8 2.0</_><_>11 8 5 8 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 8 10 -1.0</_><_>1 0 4 5 2.0</_><_>5 5 4 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 6 10 4 -1.0</_><_>4 6 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 9 2 -1.0</_><_>5 7 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 1 2 10 -1.0</_><_>4 1 1 10 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 2 3 2 -1.0</_><_>8 2 3 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 2 1 8 -1.0</_><_>15 2 1 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 5 2 6 -1.0</_><_>14 7 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 3 4 7 -1.0</_><_>1 3 2 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 7 6 -1.0</_><_>0 5 7 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 6 1 3 -1.0</_><_>1 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 2 4 3 -1.0</_><_>7 3 4 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 11 6 3 -1.0</_><_>7 12 2 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 11 5 3 -1.0</_><_>1 12 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 2 12 -1.0</_><_>2 6 2 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 4 4 -1.0</_><_>0 5 2 2 2.0</_><_>2 7 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 5 6 11 -1.0</_><_>12 5 2 11 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 9 15 -1.0</_><_>6 6 3 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 4 2 7 -1.0</_><_>14 4 1 7 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 6 9 3 -1.0</_><_>6 7 3 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 6 7 -1.0</_><_>2 3 2 7 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 7 12 3 -1.0</_><_>6 8 4 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 6 5 -1.0</_><_>12 4 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 4 4 6 -1.0</_><_>0 6 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 5 12 7 -1.0</_><_>2 5 6 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 6 -1.0</_><_>12 3 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 5 2 -1.0</_><_>0 6 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 6 9 -1.0</_><_>2 1 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 10 6 2 -1.0</_><_>2 10 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 1 2 -1.0</_><_>11 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 1 2 -1.0</_><_>11 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 5 2 -1.0</_><_>10 0 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 10 2 6 -1.0</_><_>9 10 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 5 2 -1.0</_><_>5 5 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 1 9 -1.0</_><_>2 5 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 3 12 -1.0</_><_>1 2 3 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 2 3 -1.0</_><_>4 10 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 14 6 1 -1.0</_><_>0 14 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 6 6 -1.0</_><_>10 6 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 1 -1.0</_><_>0 2 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 8 6 -1.0</_><_>2 3 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 7 3 3 -1.0</_><_>12 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 9 12 -1.0</_><_>6 6 3 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 3 -1.0</_><_>6 7 4 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 1 2 15 -1.0</_><_>7 6 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 6 6 -1.0</_><_>2 3 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 4 1 6 -1.0</_><_>12 6 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 5 -1.0</_><_>12 5 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 9 3 -1.0</_><_>3 6 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 9 3 -1.0</_><_>2 7 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 6 3 -1.0</_><_>1 8 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 9 -1.0</_><_>0 5 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 7 3 -1.0</_><_>3 9 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 13 12 3 -1.0</_><_>6 13 4 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 10 16 -1.0</_><_>1 0 10 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 10 6 -1.0</_><_>3 4 5 6 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>3 7 10 3 -1.0</_><_>3 7 5 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 6 2 -1.0</_><_>8 7 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 10 2 6 -1.0</_><_>7 10 2 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 0 2 15 -1.0</_><_>0 5 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 7 5 6 -1.0</_><_>5 9 5 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 7 2 2 -1.0</_><_>8 7 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 12 3 -1.0</_><_>3 8 12 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 4 1 -1.0</_><_>4 8 2 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 7 9 8 -1.0</_><_>0 7 9 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 0 2 10 -1.0</_><_>1 0 1 5 2.0</_><_>2 5 1 5 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 4 1 6 -1.0</_><_>13 6 1 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 5 1 6 -1.0</_><_>15 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 16 6 -1.0</_><_>0 5 8 3 2.0</_><_>8 8 8 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 9 6 6 -1.0</_><_>10 11 6 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 5 3 -1.0</_><_>4 6 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 11 12 3 -1.0</_><_>6 11 4 3 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 10 8 -1.0</_><_>3 1 5 4 2.0</_><_>8 5 5 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 7 3 4 -1.0</_><_>1 7 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 1 9 5 -1.0</_><_>9 1 3 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 0 2 4 -1.0</_><_>3 0 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 9 1 -1.0</_><_>7 5 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 8 6 2 -1.0</_><_>7 8 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 4 3 12 -1.0</_><_>7 8 1 4 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 1 6 15 -1.0</_><_>12 6 2 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 4 3 9 -1.0</_><_>13 7 1 3 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 5 10 2 -1.0</_><_>0 5 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 6 2 2 -1.0</_><_>5 6 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 3 2 13 -1.0</_><_>0 3 1 13 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 3 3 3 -1.0</_><_>14 4 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 1 9 15 -1.0</_><_>6 6 3 5 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 9 6 4 -1.0</_><_>9 9 3 2 2.0</_><_>12 11 3 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 12 3 3 -1.0</_><_>0 13 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 12 5 3 -1.0</_><_>1 13 5 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>2 2 2 6 -1.0</_><_>2 2 1 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 2 5 12 -1.0</_><_>11 6 5 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 6 2 6 -1.0</_><_>12 8 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 6 1 3 -1.0</_><_>13 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 6 1 3 -1.0</_><_>13 7 1 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 5 1 4 -1.0</_><_>15 5 1 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 5 2 8 -1.0</_><_>3 5 2 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 3 6 -1.0</_><_>9 10 3 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>8 8 2 6 -1.0</_><_>8 10 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 2 3 -1.0</_><_>4 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 5 2 3 -1.0</_><_>4 5 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 1 1 2 -1.0</_><_>14 1 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>9 8 3 3 -1.0</_><_>9 9 3 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>14 7 2 3 -1.0</_><_>14 8 2 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>10 4 6 5 -1.0</_><_>12 4 2 5 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 1 9 12 -1.0</_><_>8 1 3 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 12 6 -1.0</_><_>3 10 12 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 5 8 -1.0</_><_>0 3 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 7 3 -1.0</_><_>9 8 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 10 -1.0</_><_>2 4 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 4 10 -1.0</_><_>12 0 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 1 2 -1.0</_><_>4 1 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 11 2 2 -1.0</_><_>14 11 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 6 4 -1.0</_><_>8 2 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 2 6 1 -1.0</_><_>7 2 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 16 3 -1.0</_><_>0 7 8 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 2 8 -1.0</_><_>9 8 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 6 3 -1.0</_><_>9 7 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 5 6 -1.0</_><_>10 5 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 5 8 3 -1.0</_><_>8 6 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 12 15 -1.0</_><_>5 6 4 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 3 6 -1.0</_><_>8 7 1 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 4 4 -1.0</_><_>12 5 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 3 3 -1.0</_><_>5 7 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 2 10 -1.0</_><_>0 1 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 3 15 -1.0</_><_>0 6 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 4 6 -1.0</_><_>0 6 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 3 3 -1.0</_><_>10 6 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 12 6 4 -1.0</_><_>6 12 6 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 16 6 -1.0</_><_>0 6 8 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 2 14 -1.0</_><_>10 0 1 7 2.0</_><_>11 7 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 3 3 -1.0</_><_>2 7 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 3 7 -1.0</_><_>2 3 1 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 5 2 -1.0</_><_>9 8 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 14 9 -1.0</_><_>2 6 7 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 2 2 -1.0</_><_>11 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 9 8 1 -1.0</_><_>2 9 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 15 -1.0</_><_>10 6 6 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 12 6 4 -1.0</_><_>0 12 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 3 6 -1.0</_><_>6 9 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 4 3 -1.0</_><_>0 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 3 9 -1.0</_><_>0 5 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 3 2 -1.0</_><_>1 6 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 4 8 -1.0</_><_>11 5 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 11 3 -1.0</_><_>4 8 11 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 2 4 9 -1.0</_><_>12 5 4 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 10 -1.0</_><_>15 4 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 6 -1.0</_><_>2 5 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 3 4 -1.0</_><_>1 0 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 14 14 2 -1.0</_><_>1 14 14 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 5 3 -1.0</_><_>1 8 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 3 15 -1.0</_><_>1 5 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 12 -1.0</_><_>0 6 6 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 10 10 6 -1.0</_><_>0 10 5 3 2.0</_><_>5 13 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 4 6 -1.0</_><_>1 5 2 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 8 2 4 -1.0</_><_>11 8 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 16 8 -1.0</_><_>0 4 8 4 2.0</_><_>8 8 8 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 2 1 2 -1.0</_><_>13 2 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 6 6 -1.0</_><_>3 6 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 6 15 -1.0</_><_>12 0 2 15 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 3 9 -1.0</_><_>6 7 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 9 15 -1.0</_><_>6 5 3 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 5 -1.0</_><_>14 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 12 3 -1.0</_><_>6 7 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 15 9 -1.0</_><_>6 8 5 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 1 6 -1.0</_><_>3 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 1 3 -1.0</_><_>3 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 7 -1.0</_><_>12 3 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 5 3 -1.0</_><_>1 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 8 -1.0</_><_>0 0 1 4 2.0</_><_>1 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 7 8 3 -1.0</_><_>8 8 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 1 2 14 -1.0</_><_>7 1 2 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 2 12 -1.0</_><_>13 5 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 3 3 -1.0</_><_>9 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 1 3 -1.0</_><_>9 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 3 9 -1.0</_><_>6 7 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 3 -1.0</_><_>7 8 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 7 -1.0</_><_>2 5 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 6 2 -1.0</_><_>0 1 3 1 2.0</_><_>3 2 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 14 6 -1.0</_><_>1 10 14 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 9 9 -1.0</_><_>10 4 3 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 12 5 -1.0</_><_>2 5 6 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 12 6 -1.0</_><_>3 9 12 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 7 6 -1.0</_><_>5 9 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 5 2 3 -1.0</_><_>9 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 11 8 -1.0</_><_>2 5 11 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 5 3 -1.0</_><_>5 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 6 2 -1.0</_><_>3 6 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 13 14 3 -1.0</_><_>2 13 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 3 9 -1.0</_><_>1 5 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 5 2 -1.0</_><_>4 8 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 4 5 4 -1.0</_><_>5 4 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 12 2 1 -1.0</_><_>0 12 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 9 10 6 -1.0</_><_>1 9 10 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 12 4 2 -1.0</_><_>12 12 2 1 2.0</_><_>14 13 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 5 -1.0</_><_>14 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 4 2 7 -1.0</_><_>13 4 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 4 1 -1.0</_><_>11 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 14 6 -1.0</_><_>2 7 7 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 9 -1.0</_><_>0 7 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 13 6 -1.0</_><_>3 5 13 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 8 9 -1.0</_><_>0 1 4 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 4 1 -1.0</_><_>10 8 2 1 2.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>2 0 8 12 -1.0</_><_>2 0 4 6 2.0</_><_>6 6 4 6 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>12 3 4 7 -1.0</_><_>12 3 2 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 1 3 -1.0</_><_>3 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 4 1 12 -1.0</_><_>14 8 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 12 2 2 -1.0</_><_>14 12 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 2 1 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 12 15 -1.0</_><_>7 6 4 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 6 6 -1.0</_><_>7 7 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 7 -1.0</_><_>0 5 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 5 4 -1.0</_><_>0 6 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 8 -1.0</_><_>12 3 2 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 2 5 -1.0</_><_>5 7 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 9 -1.0</_><_>14 5 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 4 3 -1.0</_><_>11 8 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 4 2 10 -1.0</_><_>14 4 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 10 2 6 -1.0</_><_>6 10 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 2 3 -1.0</_><_>3 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 2 3 -1.0</_><_>3 5 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 2 4 -1.0</_><_>1 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 12 8 -1.0</_><_>1 4 6 4 2.0</_><_>7 8 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 6 -1.0</_><_>15 4 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 10 5 -1.0</_><_>4 7 5 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 6 12 -1.0</_><_>0 7 6 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 1 3 -1.0</_><_>3 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 1 3 -1.0</_><_>5 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 6 2 -1.0</_><_>0 0 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 1 12 -1.0</_><_>0 5 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 7 1 4 -1.0</_><_>15 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 8 5 -1.0</_><_>7 4 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 4 5 12 -1.0</_><_>11 8 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 1 3 -1.0</_><_>11 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 1 2 -1.0</_><_>11 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 2 2 -1.0</_><_>4 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 1 2 -1.0</_><_>4 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 0 3 7 -1.0</_><_>10 0 1 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 3 1 -1.0</_><_>10 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 13 6 1 -1.0</_><_>0 13 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 6 -1.0</_><_>2 4 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 10 10 6 -1.0</_><_>5 10 10 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 12 3 4 -1.0</_><_>1 12 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 10 3 2 -1.0</_><_>5 10 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 14 6 -1.0</_><_>1 8 7 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 6 6 -1.0</_><_>10 7 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 1 15 -1.0</_><_>14 5 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 3 4 2 -1.0</_><_>12 3 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 7 10 -1.0</_><_>3 3 7 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 9 -1.0</_><_>0 5 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 16 10 -1.0</_><_>0 0 8 5 2.0</_><_>8 5 8 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 13 5 3 -1.0</_><_>11 14 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 4 6 -1.0</_><_>6 9 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 3 2 -1.0</_><_>2 2 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 7 6 -1.0</_><_>3 10 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 1 3 -1.0</_><_>5 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 2 3 -1.0</_><_>2 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 3 6 -1.0</_><_>7 8 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 9 12 -1.0</_><_>3 7 3 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 2 1 2 -1.0</_><_>15 2 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 7 -1.0</_><_>12 1 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 2 4 -1.0</_><_>9 8 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 7 4 -1.0</_><_>4 8 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 5 6 10 -1.0</_><_>9 5 3 5 2.0</_><_>12 10 3 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 3 5 -1.0</_><_>10 9 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 5 2 -1.0</_><_>0 0 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 12 2 1 -1.0</_><_>0 12 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 3 3 -1.0</_><_>10 9 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 9 10 -1.0</_><_>9 5 3 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 15 3 -1.0</_><_>1 8 15 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 9 -1.0</_><_>0 7 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 2 6 9 -1.0</_><_>10 5 6 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 6 -1.0</_><_>15 4 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 1 3 15 -1.0</_><_>6 6 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 4 -1.0</_><_>6 7 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 4 3 -1.0</_><_>12 6 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 6 3 -1.0</_><_>2 6 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 4 1 6 -1.0</_><_>12 6 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 3 3 -1.0</_><_>12 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 3 3 -1.0</_><_>12 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 2 9 -1.0</_><_>0 1 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 2 3 -1.0</_><_>1 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 4 1 -1.0</_><_>10 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 3 3 -1.0</_><_>5 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 12 6 -1.0</_><_>4 5 12 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 2 3 -1.0</_><_>11 5 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 3 -1.0</_><_>2 7 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 3 2 -1.0</_><_>9 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 4 15 -1.0</_><_>0 5 4 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 2 12 -1.0</_><_>0 5 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 1 3 -1.0</_><_>2 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 9 3 -1.0</_><_>3 7 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 1 2 -1.0</_><_>10 5 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 14 10 2 -1.0</_><_>4 14 10 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 3 5 -1.0</_><_>10 9 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 6 1 4 -1.0</_><_>15 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 2 8 -1.0</_><_>1 5 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 2 10 -1.0</_><_>12 0 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 2 2 -1.0</_><_>7 4 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 2 3 -1.0</_><_>5 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 11 6 3 -1.0</_><_>7 11 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 13 15 3 -1.0</_><_>1 14 15 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 4 6 6 -1.0</_><_>9 4 3 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 4 8 -1.0</_><_>4 5 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 7 6 -1.0</_><_>4 9 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 1 2 -1.0</_><_>7 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 1 3 15 -1.0</_><_>6 6 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 8 4 -1.0</_><_>7 4 4 2 2.0</_><_>11 6 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 7 2 3 -1.0</_><_>8 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 2 1 -1.0</_><_>7 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 4 2 -1.0</_><_>4 0 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 3 5 12 -1.0</_><_>11 7 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 11 8 -1.0</_><_>3 8 11 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 5 6 -1.0</_><_>0 8 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 2 1 -1.0</_><_>7 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 10 3 -1.0</_><_>2 9 10 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 6 6 -1.0</_><_>5 9 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 6 3 -1.0</_><_>1 8 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 2 6 -1.0</_><_>2 8 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 6 6 -1.0</_><_>5 9 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 4 1 -1.0</_><_>3 9 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 8 3 -1.0</_><_>2 6 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 3 8 -1.0</_><_>0 0 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 9 -1.0</_><_>0 5 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 6 6 -1.0</_><_>2 3 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 12 7 -1.0</_><_>4 3 4 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 9 9 6 -1.0</_><_>7 11 9 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 1 6 -1.0</_><_>9 8 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 11 2 2 -1.0</_><_>13 11 1 1 2.0</_><_>14 12 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 3 1 -1.0</_><_>5 5 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 3 3 -1.0</_><_>6 8 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 6 7 -1.0</_><_>5 0 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 9 -1.0</_><_>12 1 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 6 1 6 -1.0</_><_>14 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 6 10 -1.0</_><_>10 0 3 5 2.0</_><_>13 5 3 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 11 8 -1.0</_><_>3 8 11 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 6 10 -1.0</_><_>3 2 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 6 11 -1.0</_><_>2 3 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 9 16 2 -1.0</_><_>0 9 8 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 1 2 3 -1.0</_><_>7 2 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 4 6 -1.0</_><_>6 10 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 14 10 2 -1.0</_><_>1 14 10 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 4 8 -1.0</_><_>10 6 2 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 1 3 -1.0</_><_>4 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 4 2 -1.0</_><_>3 8 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 12 12 2 -1.0</_><_>2 12 6 1 2.0</_><_>8 13 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 7 4 -1.0</_><_>6 8 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 0 1 6 -1.0</_><_>15 0 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 3 1 2 -1.0</_><_>14 3 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 1 12 -1.0</_><_>3 8 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 15 3 -1.0</_><_>6 7 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 15 12 -1.0</_><_>0 6 15 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 4 2 5 -1.0</_><_>14 4 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 4 -1.0</_><_>0 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 2 3 -1.0</_><_>7 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 6 -1.0</_><_>12 5 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 9 4 -1.0</_><_>10 6 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 10 -1.0</_><_>0 4 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 4 3 -1.0</_><_>7 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 3 3 -1.0</_><_>10 8 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 5 6 -1.0</_><_>5 10 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 2 11 -1.0</_><_>1 2 1 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 2 9 -1.0</_><_>3 1 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 1 2 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 1 2 -1.0</_><_>3 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 2 4 -1.0</_><_>10 4 1 2 2.0</_><_>11 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 5 6 1 -1.0</_><_>8 5 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 16 9 -1.0</_><_>0 5 8 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 4 3 -1.0</_><_>4 6 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 3 3 -1.0</_><_>10 1 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 10 3 -1.0</_><_>5 7 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 1 3 -1.0</_><_>5 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 1 8 -1.0</_><_>0 1 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 4 15 -1.0</_><_>12 5 4 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 1 12 -1.0</_><_>14 5 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 3 3 -1.0</_><_>11 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 2 4 -1.0</_><_>3 0 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 6 1 2 -1.0</_><_>13 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 16 6 -1.0</_><_>0 5 16 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 10 6 -1.0</_><_>5 9 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 10 6 -1.0</_><_>5 8 10 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 1 4 -1.0</_><_>0 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 10 6 1 -1.0</_><_>2 10 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 3 5 -1.0</_><_>8 7 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 12 4 3 -1.0</_><_>11 12 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 10 5 -1.0</_><_>2 6 5 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 10 8 -1.0</_><_>3 4 5 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 3 15 -1.0</_><_>14 0 1 15 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 2 4 8 -1.0</_><_>12 2 2 4 2.0</_><_>14 6 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 9 6 -1.0</_><_>10 6 3 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 12 12 3 -1.0</_><_>3 12 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 13 2 2 -1.0</_><_>14 13 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 9 5 -1.0</_><_>5 2 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 6 5 -1.0</_><_>5 1 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 3 -1.0</_><_>2 6 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 1 3 3 -1.0</_><_>8 2 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 13 6 -1.0</_><_>0 0 13 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 1 4 -1.0</_><_>0 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 14 14 2 -1.0</_><_>1 14 14 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 1 3 3 -1.0</_><_>8 2 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 9 3 -1.0</_><_>6 3 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 1 2 8 -1.0</_><_>9 1 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 4 -1.0</_><_>2 5 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 1 3 -1.0</_><_>5 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 4 2 -1.0</_><_>4 8 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 5 6 -1.0</_><_>5 10 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 6 12 -1.0</_><_>6 4 2 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 10 3 1 -1.0</_><_>11 10 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 9 3 2 -1.0</_><_>11 9 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 5 6 7 -1.0</_><_>11 5 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 3 3 -1.0</_><_>11 6 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 3 9 -1.0</_><_>12 9 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 6 12 -1.0</_><_>10 4 6 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 2 2 -1.0</_><_>9 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 10 4 -1.0</_><_>3 7 5 2 2.0</_><_>8 9 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 3 10 -1.0</_><_>1 1 1 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 3 4 12 -1.0</_><_>12 7 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 5 8 -1.0</_><_>1 2 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 10 -1.0</_><_>0 2 6 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 4 9 -1.0</_><_>10 6 2 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 9 11 -1.0</_><_>10 5 3 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 2 8 -1.0</_><_>12 5 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 12 2 1 -1.0</_><_>3 12 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 2 4 -1.0</_><_>4 6 1 2 2.0</_><_>5 8 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 2 4 -1.0</_><_>4 6 1 2 2.0</_><_>5 8 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 12 4 3 -1.0</_><_>2 12 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 13 10 2 -1.0</_><_>2 13 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 2 3 7 -1.0</_><_>8 2 1 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 3 6 -1.0</_><_>11 7 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 15 9 -1.0</_><_>5 7 5 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 9 3 -1.0</_><_>7 7 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 4 2 5 -1.0</_><_>14 4 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 10 -1.0</_><_>0 0 1 5 2.0</_><_>1 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 9 3 -1.0</_><_>7 8 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 4 12 -1.0</_><_>0 4 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 10 6 -1.0</_><_>3 10 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 2 6 -1.0</_><_>1 4 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 4 -1.0</_><_>3 6 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 3 3 -1.0</_><_>7 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 2 3 -1.0</_><_>7 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 4 4 -1.0</_><_>10 6 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 2 3 -1.0</_><_>5 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 7 6 -1.0</_><_>5 9 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 7 3 -1.0</_><_>6 8 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 5 3 -1.0</_><_>0 8 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 3 15 -1.0</_><_>1 6 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 9 8 -1.0</_><_>7 0 3 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 2 1 -1.0</_><_>9 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 2 4 8 -1.0</_><_>10 2 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 10 2 -1.0</_><_>4 9 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 7 8 -1.0</_><_>3 8 7 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 6 1 8 -1.0</_><_>15 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 6 1 8 -1.0</_><_>15 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 1 9 -1.0</_><_>0 6 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 1 9 -1.0</_><_>0 6 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 2 1 -1.0</_><_>10 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 2 3 -1.0</_><_>2 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 2 2 -1.0</_><_>3 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 6 13 -1.0</_><_>2 3 2 13 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 1 12 -1.0</_><_>4 8 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 9 11 6 -1.0</_><_>2 11 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 9 11 6 -1.0</_><_>2 11 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 4 -1.0</_><_>0 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 8 6 -1.0</_><_>7 3 4 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 6 6 -1.0</_><_>7 0 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 2 3 -1.0</_><_>5 2 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 2 14 -1.0</_><_>13 1 1 14 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 4 -1.0</_><_>3 6 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 6 3 -1.0</_><_>4 5 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 2 11 -1.0</_><_>3 3 1 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 13 10 2 -1.0</_><_>0 13 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 4 -1.0</_><_>0 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 13 7 3 -1.0</_><_>0 14 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 10 12 6 -1.0</_><_>2 10 12 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 11 6 4 -1.0</_><_>6 11 6 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 7 3 -1.0</_><_>1 9 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 13 7 3 -1.0</_><_>0 14 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 4 2 -1.0</_><_>6 7 2 1 2.0</_><_>8 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 9 12 -1.0</_><_>10 7 3 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 7 -1.0</_><_>3 6 5 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 13 14 -1.0</_><_>3 1 13 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 8 4 2 -1.0</_><_>11 8 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 10 1 2 -1.0</_><_>15 10 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 6 -1.0</_><_>15 4 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 3 3 -1.0</_><_>11 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 3 3 -1.0</_><_>11 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 9 6 -1.0</_><_>3 8 9 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 1 3 -1.0</_><_>0 1 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 4 1 -1.0</_><_>2 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 8 6 -1.0</_><_>7 8 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 3 2 13 -1.0</_><_>11 3 1 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 10 3 6 -1.0</_><_>4 12 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 14 9 2 -1.0</_><_>6 14 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 1 4 -1.0</_><_>13 0 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 1 12 -1.0</_><_>14 5 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 15 6 -1.0</_><_>1 2 15 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 5 6 -1.0</_><_>1 6 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 7 1 9 -1.0</_><_>15 10 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 6 12 -1.0</_><_>10 8 6 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 10 3 -1.0</_><_>4 8 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 8 3 -1.0</_><_>4 6 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 7 6 -1.0</_><_>5 9 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 2 4 -1.0</_><_>4 7 1 2 2.0</_><_>5 9 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 1 3 -1.0</_><_>0 1 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 2 -1.0</_><_>0 0 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 3 3 5 -1.0</_><_>7 3 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 9 1 -1.0</_><_>3 5 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 6 8 -1.0</_><_>1 3 3 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 6 -1.0</_><_>2 5 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 9 12 -1.0</_><_>6 6 3 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 15 4 -1.0</_><_>6 8 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 10 -1.0</_><_>14 2 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 6 2 3 -1.0</_><_>8 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 8 -1.0</_><_>0 4 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 2 4 -1.0</_><_>9 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 4 3 -1.0</_><_>12 6 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 2 3 -1.0</_><_>4 5 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 1 3 8 -1.0</_><_>12 1 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 6 2 -1.0</_><_>6 7 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 8 3 -1.0</_><_>2 7 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 1 3 -1.0</_><_>9 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 1 12 -1.0</_><_>0 7 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 2 8 -1.0</_><_>3 2 1 4 2.0</_><_>4 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 8 6 -1.0</_><_>6 11 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 7 4 -1.0</_><_>5 8 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 6 -1.0</_><_>0 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 6 6 -1.0</_><_>7 7 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 7 -1.0</_><_>12 3 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 4 6 -1.0</_><_>6 9 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 2 4 -1.0</_><_>7 6 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 5 2 -1.0</_><_>4 7 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 10 2 -1.0</_><_>3 8 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 5 8 -1.0</_><_>5 8 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 1 15 -1.0</_><_>0 5 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 1 6 -1.0</_><_>0 1 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 5 6 2 -1.0</_><_>10 5 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 9 7 -1.0</_><_>10 5 3 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 2 12 -1.0</_><_>1 2 1 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 15 14 -1.0</_><_>5 0 5 14 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 2 2 -1.0</_><_>4 6 1 1 2.0</_><_>5 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 2 2 -1.0</_><_>4 6 1 1 2.0</_><_>5 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 1 8 -1.0</_><_>5 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 5 2 -1.0</_><_>1 8 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 7 4 -1.0</_><_>4 0 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 3 12 -1.0</_><_>0 5 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 8 -1.0</_><_>3 6 5 4 2.0</_><_>8 10 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 2 5 12 -1.0</_><_>11 6 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 1 12 -1.0</_><_>0 7 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 2 2 -1.0</_><_>2 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 4 3 -1.0</_><_>1 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 9 -1.0</_><_>12 5 2 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 10 4 -1.0</_><_>4 7 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 4 3 -1.0</_><_>12 6 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 9 6 -1.0</_><_>9 9 3 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 10 1 4 -1.0</_><_>14 10 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 15 14 -1.0</_><_>1 1 15 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 10 15 6 -1.0</_><_>0 10 15 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 7 8 -1.0</_><_>5 8 7 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 5 6 -1.0</_><_>6 10 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 3 2 1 -1.0</_><_>13 3 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 2 11 -1.0</_><_>3 2 1 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 2 2 -1.0</_><_>4 6 1 1 2.0</_><_>5 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 6 -1.0</_><_>14 2 1 3 2.0</_><_>15 5 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 10 -1.0</_><_>14 2 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 6 8 -1.0</_><_>7 8 2 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 10 2 1 -1.0</_><_>9 10 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 15 3 -1.0</_><_>6 6 5 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 7 4 -1.0</_><_>5 0 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 13 3 3 -1.0</_><_>12 14 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 4 6 -1.0</_><_>3 4 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 3 6 -1.0</_><_>3 7 1 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 2 9 -1.0</_><_>2 6 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 9 12 -1.0</_><_>6 6 3 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 15 3 -1.0</_><_>6 8 5 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 2 5 -1.0</_><_>11 6 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 2 1 2 -1.0</_><_>9 2 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 6 3 -1.0</_><_>5 4 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 3 1 -1.0</_><_>7 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 11 3 3 -1.0</_><_>2 12 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 7 6 3 -1.0</_><_>8 8 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 8 6 -1.0</_><_>6 8 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 2 10 -1.0</_><_>13 1 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 3 1 -1.0</_><_>11 1 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 9 1 2 -1.0</_><_>0 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 8 4 -1.0</_><_>1 5 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 9 1 -1.0</_><_>6 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 3 1 -1.0</_><_>7 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 3 6 -1.0</_><_>3 6 1 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 0 1 6 -1.0</_><_>15 2 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 9 15 -1.0</_><_>7 6 3 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 6 6 -1.0</_><_>7 7 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 2 6 -1.0</_><_>0 3 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 6 -1.0</_><_>14 5 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 2 5 -1.0</_><_>5 7 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 10 4 -1.0</_><_>3 7 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 1 4 12 -1.0</_><_>12 5 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 5 1 8 -1.0</_><_>15 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 6 3 -1.0</_><_>0 8 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 2 15 -1.0</_><_>1 0 1 15 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 3 4 -1.0</_><_>12 5 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 9 2 -1.0</_><_>10 7 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 5 3 -1.0</_><_>0 8 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 9 3 -1.0</_><_>5 6 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 1 3 -1.0</_><_>7 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 1 3 -1.0</_><_>7 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 6 12 -1.0</_><_>12 4 2 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 0 2 4 -1.0</_><_>8 0 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 3 9 -1.0</_><_>0 5 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 2 2 -1.0</_><_>10 8 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 11 6 -1.0</_><_>0 9 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 8 3 -1.0</_><_>5 7 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 10 2 6 -1.0</_><_>7 10 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 10 4 -1.0</_><_>6 6 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 1 2 -1.0</_><_>3 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 1 2 -1.0</_><_>3 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 1 8 -1.0</_><_>0 0 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 2 6 -1.0</_><_>0 10 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 10 6 -1.0</_><_>4 6 5 3 2.0</_><_>9 9 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 5 2 -1.0</_><_>9 8 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 5 9 -1.0</_><_>0 7 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 3 3 -1.0</_><_>8 8 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 9 12 4 -1.0</_><_>1 9 6 2 2.0</_><_>7 11 6 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 2 6 -1.0</_><_>9 9 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 4 6 -1.0</_><_>1 5 2 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 5 1 6 -1.0</_><_>15 5 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 3 10 -1.0</_><_>1 1 3 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 1 3 -1.0</_><_>12 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 6 2 6 -1.0</_><_>13 6 1 3 2.0</_><_>14 9 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 8 6 -1.0</_><_>6 10 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 12 6 3 -1.0</_><_>6 13 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 2 4 -1.0</_><_>8 8 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 9 15 -1.0</_><_>7 6 3 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 8 12 -1.0</_><_>2 0 4 6 2.0</_><_>6 6 4 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 10 5 -1.0</_><_>0 7 5 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 3 6 -1.0</_><_>3 7 1 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 12 4 -1.0</_><_>1 6 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 3 1 4 -1.0</_><_>15 3 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 0 1 8 -1.0</_><_>15 0 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 9 4 -1.0</_><_>6 3 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 12 12 2 -1.0</_><_>4 12 6 1 2.0</_><_>10 13 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 10 -1.0</_><_>0 2 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 2 9 -1.0</_><_>2 9 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 3 4 -1.0</_><_>8 4 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 6 7 -1.0</_><_>6 5 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 10 4 3 -1.0</_><_>3 10 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 5 2 4 -1.0</_><_>9 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 12 12 -1.0</_><_>0 4 6 6 2.0</_><_>6 10 6 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 2 3 4 -1.0</_><_>10 2 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 3 9 -1.0</_><_>4 6 1 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 2 -1.0</_><_>0 0 1 1 2.0</_><_>1 1 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 13 10 -1.0</_><_>0 3 13 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 12 7 -1.0</_><_>2 5 6 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 9 2 3 -1.0</_><_>14 10 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 12 8 3 -1.0</_><_>8 13 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 6 6 -1.0</_><_>6 9 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 9 7 6 -1.0</_><_>7 9 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 11 9 3 -1.0</_><_>10 11 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 12 6 -1.0</_><_>6 6 4 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 2 -1.0</_><_>5 7 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 6 1 -1.0</_><_>9 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 15 7 -1.0</_><_>5 3 5 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 9 2 3 -1.0</_><_>14 10 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 7 6 2 -1.0</_><_>8 7 3 1 2.0</_><_>11 8 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 8 -1.0</_><_>2 4 2 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 0 6 12 -1.0</_><_>10 4 2 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 6 1 -1.0</_><_>9 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 1 2 -1.0</_><_>10 0 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 3 -1.0</_><_>14 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 3 1 4 -1.0</_><_>15 3 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 15 12 -1.0</_><_>6 7 5 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 12 9 -1.0</_><_>6 6 4 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 5 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 3 6 -1.0</_><_>13 5 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 6 14 -1.0</_><_>12 0 2 14 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 2 3 -1.0</_><_>5 7 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 2 7 -1.0</_><_>1 4 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 8 2 2 -1.0</_><_>11 8 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 8 4 -1.0</_><_>6 7 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 9 6 -1.0</_><_>4 10 9 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 2 2 -1.0</_><_>4 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 4 3 -1.0</_><_>12 6 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 3 1 6 -1.0</_><_>13 5 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 4 6 3 -1.0</_><_>8 4 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 10 3 -1.0</_><_>3 6 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 3 6 -1.0</_><_>8 7 1 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 3 6 -1.0</_><_>6 9 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 2 15 -1.0</_><_>12 5 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 6 6 -1.0</_><_>9 9 2 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 2 1 12 -1.0</_><_>15 6 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 5 12 -1.0</_><_>1 7 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 10 6 -1.0</_><_>4 8 5 3 2.0</_><_>9 11 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 1 3 -1.0</_><_>5 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 2 -1.0</_><_>0 2 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 2 8 -1.0</_><_>3 0 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 2 3 -1.0</_><_>2 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 4 4 12 -1.0</_><_>12 8 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 7 1 6 -1.0</_><_>15 9 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 2 3 -1.0</_><_>0 2 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 2 12 -1.0</_><_>0 5 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 6 -1.0</_><_>0 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 10 6 -1.0</_><_>2 4 5 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 12 4 -1.0</_><_>8 5 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 3 9 -1.0</_><_>12 9 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 2 4 -1.0</_><_>10 7 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 7 -1.0</_><_>14 5 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 8 -1.0</_><_>15 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 9 6 -1.0</_><_>4 9 3 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 7 3 -1.0</_><_>7 9 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 3 2 -1.0</_><_>7 7 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 3 8 -1.0</_><_>5 0 1 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 7 1 6 -1.0</_><_>15 9 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 6 2 -1.0</_><_>11 8 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 8 6 -1.0</_><_>0 3 4 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 12 4 1 -1.0</_><_>1 12 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 15 6 -1.0</_><_>6 8 5 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 2 2 -1.0</_><_>10 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 2 3 6 -1.0</_><_>7 2 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 3 8 -1.0</_><_>8 8 1 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 6 8 -1.0</_><_>3 7 3 4 2.0</_><_>6 11 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 7 6 -1.0</_><_>3 2 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 2 9 -1.0</_><_>2 8 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 3 9 -1.0</_><_>5 8 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 2 3 -1.0</_><_>3 8 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 3 7 10 -1.0</_><_>9 3 7 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 1 4 -1.0</_><_>13 0 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 2 4 -1.0</_><_>0 8 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 4 2 -1.0</_><_>1 7 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 8 10 -1.0</_><_>0 3 8 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 2 2 8 -1.0</_><_>11 2 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 2 4 -1.0</_><_>11 5 1 2 2.0</_><_>12 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 2 6 7 -1.0</_><_>12 2 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 11 -1.0</_><_>2 4 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 2 3 -1.0</_><_>4 5 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 2 2 8 -1.0</_><_>13 2 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 13 11 3 -1.0</_><_>2 14 11 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 6 3 -1.0</_><_>6 6 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 9 9 -1.0</_><_>4 4 9 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 12 6 -1.0</_><_>2 6 6 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 6 2 -1.0</_><_>5 9 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 2 1 -1.0</_><_>6 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 12 13 -1.0</_><_>0 2 6 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 3 8 -1.0</_><_>5 0 1 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 10 3 -1.0</_><_>1 5 10 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 6 5 -1.0</_><_>5 1 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 2 6 -1.0</_><_>4 4 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 10 3 -1.0</_><_>1 7 10 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 9 4 -1.0</_><_>3 8 9 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 3 3 -1.0</_><_>6 2 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 13 6 2 -1.0</_><_>10 13 3 1 2.0</_><_>13 14 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 15 12 -1.0</_><_>5 6 5 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 6 2 4 -1.0</_><_>14 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 4 3 -1.0</_><_>6 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 6 4 -1.0</_><_>2 6 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 9 3 -1.0</_><_>6 8 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 6 -1.0</_><_>5 9 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 3 12 -1.0</_><_>2 4 1 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 1 9 -1.0</_><_>13 8 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 10 10 -1.0</_><_>2 4 5 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 2 7 -1.0</_><_>0 6 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 2 3 -1.0</_><_>4 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 1 12 -1.0</_><_>0 4 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 5 4 2 -1.0</_><_>9 5 2 1 2.0</_><_>11 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 6 3 -1.0</_><_>6 7 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 9 1 -1.0</_><_>7 5 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 2 12 -1.0</_><_>0 5 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 5 3 4 -1.0</_><_>10 5 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 5 6 -1.0</_><_>4 9 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 6 8 -1.0</_><_>3 7 3 4 2.0</_><_>6 11 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 3 5 -1.0</_><_>13 6 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 12 3 -1.0</_><_>4 6 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 15 5 -1.0</_><_>6 5 5 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 15 3 -1.0</_><_>6 7 5 1 9.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>3 7 8 3 -1.0</_><_>3 8 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 7 10 3 -1.0</_><_>6 8 10 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 5 4 6 -1.0</_><_>11 7 4 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>13 6 2 2 -1.0</_><_>13 6 1 1 2.0</_><_>14 7 1 1 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>6 2 3 4 -1.0</_><_>7 2 1 4 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 3 2 12 -1.0</_><_>7 3 1 12 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>0 6 2 4 -1.0</_><_>0 6 2 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 3 3 -1.0</_><_>5 9 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>7 6 8 8 -1.0</_><_>7 6 8 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 5 4 -1.0</_><_>4 8 5 2 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>15 8 1 6 -1.0</_><_>15 8 1 3 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 8 8 3 -1.0</_><_>4 9 8 1 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>4 9 7 6 -1.0</_><_>4 11 7 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>3 7 12 8 -1.0</_><_>3 7 12 4 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>11 7 2 9 -1.0</_><_>11 7 1 9 2.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 8 6 -1.0</_><_>1 6 8 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>1 4 3 12 -1.0</_><_>2 8 1 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 12 6 -1.0</_><_>1 10 12 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 3 3 -1.0</_><_>3 9 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 12 8 4 -1.0</_><_>2 12 8 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 9 15 -1.0</_><_>7 6 3 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 12 12 -1.0</_><_>4 4 6 6 2.0</_><_>10 10 6 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 8 8 -1.0</_><_>3 7 4 4 2.0</_><_>7 11 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 2 2 -1.0</_><_>10 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 5 9 -1.0</_><_>10 6 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 3 3 -1.0</_><_>3 9 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 15 12 -1.0</_><_>5 6 5 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 7 4 -1.0</_><_>4 8 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 10 10 -1.0</_><_>3 1 5 5 2.0</_><_>8 6 5 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 1 8 -1.0</_><_>3 1 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 4 -1.0</_><_>15 4 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 3 5 -1.0</_><_>12 5 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 4 6 -1.0</_><_>10 6 2 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 2 3 -1.0</_><_>3 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 2 2 -1.0</_><_>7 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 3 2 -1.0</_><_>1 6 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 3 2 -1.0</_><_>1 6 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 12 -1.0</_><_>10 7 6 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 1 8 -1.0</_><_>5 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 4 5 -1.0</_><_>11 5 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 1 6 4 -1.0</_><_>6 1 6 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 2 8 -1.0</_><_>13 1 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 3 1 -1.0</_><_>7 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 1 10 -1.0</_><_>1 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 4 6 -1.0</_><_>12 7 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 7 2 3 -1.0</_><_>13 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 5 3 -1.0</_><_>11 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 6 2 9 -1.0</_><_>14 9 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 3 3 5 -1.0</_><_>7 3 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 0 6 5 -1.0</_><_>10 0 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 6 4 -1.0</_><_>9 3 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 15 -1.0</_><_>12 1 2 15 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 2 7 -1.0</_><_>11 7 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 9 4 6 -1.0</_><_>2 11 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 10 6 -1.0</_><_>3 8 5 3 2.0</_><_>8 11 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 9 8 6 -1.0</_><_>7 9 8 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 12 4 2 -1.0</_><_>12 12 2 1 2.0</_><_>14 13 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 13 -1.0</_><_>2 2 2 13 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 8 3 -1.0</_><_>3 8 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 7 6 -1.0</_><_>3 8 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 1 1 8 -1.0</_><_>15 1 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 4 1 9 -1.0</_><_>13 7 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 8 5 -1.0</_><_>6 7 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 15 5 -1.0</_><_>6 5 5 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 12 11 3 -1.0</_><_>5 13 11 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 14 6 -1.0</_><_>1 8 7 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 2 2 -1.0</_><_>12 0 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 8 3 -1.0</_><_>1 2 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 3 3 3 -1.0</_><_>6 3 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 1 4 -1.0</_><_>3 8 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 10 8 -1.0</_><_>5 5 10 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 1 6 -1.0</_><_>14 2 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 11 2 2 -1.0</_><_>2 11 1 1 2.0</_><_>3 12 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 16 12 -1.0</_><_>0 6 16 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 6 4 -1.0</_><_>3 7 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 11 -1.0</_><_>14 2 1 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 2 4 -1.0</_><_>9 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 6 -1.0</_><_>0 4 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 6 3 -1.0</_><_>5 6 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 0 1 15 -1.0</_><_>15 5 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 0 1 15 -1.0</_><_>15 5 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 10 14 -1.0</_><_>3 0 5 14 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 3 6 -1.0</_><_>12 7 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 2 6 -1.0</_><_>2 4 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 1 6 -1.0</_><_>2 7 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 9 2 2 -1.0</_><_>10 9 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 10 -1.0</_><_>2 5 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 2 6 -1.0</_><_>11 7 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 3 4 -1.0</_><_>7 8 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 5 1 4 -1.0</_><_>15 5 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 4 6 -1.0</_><_>2 4 2 3 2.0</_><_>4 7 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 3 2 6 -1.0</_><_>13 3 1 3 2.0</_><_>14 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 9 3 -1.0</_><_>5 7 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 9 12 -1.0</_><_>4 7 3 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 1 8 -1.0</_><_>0 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 3 3 -1.0</_><_>0 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 4 6 -1.0</_><_>5 9 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 10 10 -1.0</_><_>3 0 5 5 2.0</_><_>8 5 5 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 9 1 -1.0</_><_>7 5 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 12 -1.0</_><_>0 8 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 4 8 -1.0</_><_>1 6 2 4 2.0</_><_>3 10 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 3 3 -1.0</_><_>2 7 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 3 -1.0</_><_>5 8 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 5 3 -1.0</_><_>10 8 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 6 -1.0</_><_>12 3 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 12 4 3 -1.0</_><_>11 13 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 2 1 6 -1.0</_><_>15 4 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 6 3 -1.0</_><_>9 3 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 10 6 -1.0</_><_>0 6 5 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 12 10 -1.0</_><_>2 1 6 5 2.0</_><_>8 6 6 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 2 2 -1.0</_><_>5 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 2 3 -1.0</_><_>1 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 13 6 -1.0</_><_>0 3 13 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 7 -1.0</_><_>2 2 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 11 9 2 -1.0</_><_>6 11 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 13 9 2 -1.0</_><_>4 13 9 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 10 6 2 -1.0</_><_>3 10 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 16 12 -1.0</_><_>0 6 16 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 15 6 -1.0</_><_>0 6 15 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 2 3 -1.0</_><_>1 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 3 2 -1.0</_><_>3 8 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 2 10 -1.0</_><_>0 6 1 5 2.0</_><_>1 11 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 3 3 -1.0</_><_>2 2 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 3 5 -1.0</_><_>8 3 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 4 6 -1.0</_><_>4 0 2 3 2.0</_><_>6 3 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 8 2 -1.0</_><_>0 1 8 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 6 6 -1.0</_><_>0 6 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 4 3 -1.0</_><_>10 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 2 3 9 -1.0</_><_>14 5 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 14 2 -1.0</_><_>2 4 14 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 8 3 -1.0</_><_>3 6 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 10 3 3 -1.0</_><_>12 11 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 9 2 1 -1.0</_><_>10 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 2 3 -1.0</_><_>11 2 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 9 10 6 -1.0</_><_>5 11 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 2 2 8 -1.0</_><_>13 2 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 12 10 2 -1.0</_><_>4 12 10 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 7 8 -1.0</_><_>3 7 7 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 10 6 -1.0</_><_>6 10 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 4 12 -1.0</_><_>0 5 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 3 12 -1.0</_><_>0 6 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 6 3 -1.0</_><_>7 7 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 10 8 1 -1.0</_><_>1 10 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 5 2 4 -1.0</_><_>14 5 1 2 2.0</_><_>15 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 6 4 -1.0</_><_>6 8 3 2 2.0</_><_>9 10 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 9 2 3 -1.0</_><_>0 10 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 2 6 -1.0</_><_>11 1 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 6 10 -1.0</_><_>6 6 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 1 6 -1.0</_><_>3 4 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 2 2 -1.0</_><_>1 5 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 3 6 -1.0</_><_>1 6 1 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 1 8 12 -1.0</_><_>8 1 4 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 2 8 8 -1.0</_><_>8 2 4 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 7 10 -1.0</_><_>2 6 7 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 4 -1.0</_><_>6 7 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 2 10 -1.0</_><_>14 0 1 5 2.0</_><_>15 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 6 3 3 -1.0</_><_>7 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 4 10 -1.0</_><_>0 1 2 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 2 3 -1.0</_><_>3 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 2 6 -1.0</_><_>13 5 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 7 2 3 -1.0</_><_>8 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 10 7 6 -1.0</_><_>4 10 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 9 2 -1.0</_><_>6 7 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 1 15 -1.0</_><_>14 6 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 4 3 -1.0</_><_>6 6 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 10 -1.0</_><_>0 4 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 3 4 -1.0</_><_>2 6 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 9 8 6 -1.0</_><_>0 11 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 7 4 -1.0</_><_>4 8 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 1 3 -1.0</_><_>10 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 3 3 -1.0</_><_>12 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 3 3 -1.0</_><_>12 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 9 14 2 -1.0</_><_>2 9 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 2 3 -1.0</_><_>6 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 2 6 -1.0</_><_>1 8 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 8 2 -1.0</_><_>4 9 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 10 4 -1.0</_><_>4 6 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 1 1 9 -1.0</_><_>15 4 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 6 3 -1.0</_><_>9 4 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 1 15 -1.0</_><_>1 5 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 9 1 6 -1.0</_><_>7 9 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 6 6 -1.0</_><_>7 7 3 3 2.0</_><_>10 10 3 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 1 2 -1.0</_><_>4 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 1 2 -1.0</_><_>4 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 12 10 -1.0</_><_>2 5 6 5 2.0</_><_>8 10 6 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 8 -1.0</_><_>0 5 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 1 3 -1.0</_><_>6 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 8 6 -1.0</_><_>3 11 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 3 9 12 -1.0</_><_>7 7 3 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 12 7 4 -1.0</_><_>6 12 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 9 6 5 -1.0</_><_>10 9 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 9 6 -1.0</_><_>6 10 9 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 10 1 6 -1.0</_><_>15 12 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 2 12 -1.0</_><_>2 2 1 6 2.0</_><_>3 8 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 8 6 -1.0</_><_>4 11 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 6 1 2 -1.0</_><_>13 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 6 1 2 -1.0</_><_>13 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 5 2 -1.0</_><_>5 7 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 9 3 -1.0</_><_>5 7 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 12 -1.0</_><_>12 3 2 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 4 2 -1.0</_><_>7 4 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 2 5 -1.0</_><_>5 1 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 16 3 -1.0</_><_>0 1 16 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 15 4 -1.0</_><_>6 5 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 3 6 -1.0</_><_>2 7 1 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 6 -1.0</_><_>0 7 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 14 12 1 -1.0</_><_>1 14 6 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 2 5 -1.0</_><_>1 3 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 3 1 -1.0</_><_>11 6 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 15 4 -1.0</_><_>6 1 5 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 2 10 -1.0</_><_>11 6 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 6 6 -1.0</_><_>9 9 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 7 -1.0</_><_>2 7 6 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 12 5 3 -1.0</_><_>3 13 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 4 3 -1.0</_><_>2 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 3 2 -1.0</_><_>2 6 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 7 9 -1.0</_><_>0 4 7 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 6 6 -1.0</_><_>1 0 3 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 9 1 2 -1.0</_><_>7 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 11 6 3 -1.0</_><_>7 11 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 15 -1.0</_><_>10 6 6 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 8 -1.0</_><_>14 1 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 2 6 -1.0</_><_>2 3 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 6 -1.0</_><_>0 7 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 6 3 -1.0</_><_>5 9 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 6 3 -1.0</_><_>8 9 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 3 3 -1.0</_><_>11 2 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 3 13 -1.0</_><_>2 0 1 13 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 3 1 -1.0</_><_>6 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 4 6 -1.0</_><_>10 3 2 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 7 2 9 -1.0</_><_>14 10 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 4 11 -1.0</_><_>2 5 2 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 6 10 -1.0</_><_>3 3 3 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 15 9 -1.0</_><_>5 7 5 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 4 4 7 -1.0</_><_>12 4 2 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 4 1 -1.0</_><_>4 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 2 4 -1.0</_><_>0 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 5 2 4 -1.0</_><_>9 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 12 -1.0</_><_>14 5 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 1 12 -1.0</_><_>0 4 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 3 7 -1.0</_><_>2 3 1 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 4 10 -1.0</_><_>6 6 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 12 6 -1.0</_><_>4 10 12 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 9 4 -1.0</_><_>10 7 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 6 1 -1.0</_><_>8 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 9 -1.0</_><_>0 9 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 8 -1.0</_><_>14 2 1 4 2.0</_><_>15 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 5 3 -1.0</_><_>0 7 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 12 6 -1.0</_><_>2 5 6 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 5 1 10 -1.0</_><_>15 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 1 6 -1.0</_><_>0 8 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 3 8 -1.0</_><_>6 8 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 6 1 3 -1.0</_><_>8 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 7 -1.0</_><_>2 5 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 9 1 -1.0</_><_>6 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 4 4 -1.0</_><_>3 9 2 2 2.0</_><_>5 11 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 8 6 -1.0</_><_>1 5 4 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 3 1 -1.0</_><_>8 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 4 3 -1.0</_><_>3 9 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 6 -1.0</_><_>5 9 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 9 -1.0</_><_>0 9 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 3 6 -1.0</_><_>0 6 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 4 15 -1.0</_><_>2 6 4 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 12 7 -1.0</_><_>1 5 6 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 2 2 -1.0</_><_>4 5 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 3 -1.0</_><_>5 8 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 4 2 -1.0</_><_>2 8 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 6 1 -1.0</_><_>6 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 2 6 -1.0</_><_>0 5 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 2 3 -1.0</_><_>4 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 3 -1.0</_><_>14 2 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 15 3 -1.0</_><_>6 8 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 6 3 2 -1.0</_><_>13 6 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 6 7 -1.0</_><_>7 8 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 1 9 6 -1.0</_><_>7 1 3 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 8 6 -1.0</_><_>7 3 4 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 12 8 -1.0</_><_>1 6 12 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 3 6 12 -1.0</_><_>7 7 2 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 10 6 4 -1.0</_><_>2 10 3 2 2.0</_><_>5 12 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 6 12 -1.0</_><_>0 6 6 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 12 4 1 -1.0</_><_>2 12 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 14 4 2 -1.0</_><_>9 14 2 1 2.0</_><_>11 15 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 6 12 -1.0</_><_>10 4 6 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 6 1 -1.0</_><_>8 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 1 3 -1.0</_><_>6 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 9 1 -1.0</_><_>5 7 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 9 2 1 -1.0</_><_>10 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 6 10 -1.0</_><_>12 0 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 1 6 5 -1.0</_><_>11 1 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 2 2 8 -1.0</_><_>7 2 1 4 2.0</_><_>8 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 12 9 -1.0</_><_>2 9 12 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 3 1 -1.0</_><_>8 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 2 2 6 -1.0</_><_>12 4 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 4 -1.0</_><_>15 4 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 3 12 -1.0</_><_>14 1 1 12 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 1 3 -1.0</_><_>6 9 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 8 5 -1.0</_><_>0 5 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 9 5 -1.0</_><_>4 2 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 3 8 -1.0</_><_>13 0 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 9 3 -1.0</_><_>5 1 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 15 2 -1.0</_><_>5 1 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 1 2 -1.0</_><_>10 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 1 2 -1.0</_><_>10 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 8 9 -1.0</_><_>5 0 4 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 2 2 -1.0</_><_>7 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 15 1 -1.0</_><_>6 6 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 2 3 -1.0</_><_>7 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 2 2 -1.0</_><_>11 5 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 0 7 9 -1.0</_><_>7 3 7 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 6 -1.0</_><_>0 4 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 12 7 -1.0</_><_>0 3 6 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 1 6 -1.0</_><_>0 8 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 10 6 2 -1.0</_><_>9 10 3 1 2.0</_><_>12 11 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 9 9 -1.0</_><_>6 7 3 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 0 6 15 -1.0</_><_>12 5 2 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 6 2 -1.0</_><_>7 7 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 5 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 4 6 6 -1.0</_><_>7 6 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 10 3 6 -1.0</_><_>9 12 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 6 2 4 -1.0</_><_>3 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 10 6 -1.0</_><_>0 6 5 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 2 9 -1.0</_><_>14 0 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 1 10 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 3 9 -1.0</_><_>0 5 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 2 4 -1.0</_><_>11 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 12 7 -1.0</_><_>2 3 6 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 2 1 -1.0</_><_>7 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 4 3 9 -1.0</_><_>13 7 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 3 2 -1.0</_><_>5 7 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 2 10 -1.0</_><_>13 0 1 5 2.0</_><_>14 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 2 3 -1.0</_><_>9 9 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 6 10 -1.0</_><_>10 6 3 5 2.0</_><_>13 11 3 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 6 2 -1.0</_><_>7 5 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 6 2 1 -1.0</_><_>9 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 2 12 -1.0</_><_>1 1 1 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 7 2 6 -1.0</_><_>12 9 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 14 6 -1.0</_><_>1 6 7 3 2.0</_><_>8 9 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 4 2 -1.0</_><_>2 8 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 7 3 -1.0</_><_>3 6 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 9 6 1 -1.0</_><_>3 9 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 7 3 -1.0</_><_>3 6 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 8 6 -1.0</_><_>5 8 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 4 8 -1.0</_><_>6 8 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 6 3 -1.0</_><_>8 8 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 2 -1.0</_><_>7 7 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 7 6 -1.0</_><_>9 8 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 4 14 -1.0</_><_>0 0 2 7 2.0</_><_>2 7 2 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 6 2 -1.0</_><_>5 4 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 9 11 -1.0</_><_>4 3 3 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 4 -1.0</_><_>0 5 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 12 12 -1.0</_><_>2 0 6 6 2.0</_><_>8 6 6 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 8 4 -1.0</_><_>4 8 8 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 10 15 2 -1.0</_><_>1 10 15 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 11 6 -1.0</_><_>1 9 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 4 1 6 -1.0</_><_>13 6 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 2 2 -1.0</_><_>10 5 1 1 2.0</_><_>11 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 6 -1.0</_><_>0 6 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 4 2 -1.0</_><_>10 6 2 1 2.0</_><_>12 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 3 2 6 -1.0</_><_>11 3 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 5 3 -1.0</_><_>1 8 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 10 -1.0</_><_>2 4 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 6 3 -1.0</_><_>3 8 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 5 6 -1.0</_><_>5 9 5 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 12 14 2 -1.0</_><_>0 12 7 1 2.0</_><_>7 13 7 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 5 3 -1.0</_><_>11 8 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 12 8 4 -1.0</_><_>7 12 8 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 9 3 7 -1.0</_><_>14 9 1 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 5 -1.0</_><_>12 5 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 12 11 -1.0</_><_>4 3 4 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 5 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 8 8 -1.0</_><_>6 8 8 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 4 3 -1.0</_><_>6 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 14 11 -1.0</_><_>0 5 7 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 1 4 -1.0</_><_>0 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 11 7 3 -1.0</_><_>9 12 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 4 12 -1.0</_><_>1 8 4 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 10 8 2 -1.0</_><_>1 10 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 3 9 -1.0</_><_>0 9 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 4 3 -1.0</_><_>4 7 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 2 3 -1.0</_><_>6 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 3 3 13 -1.0</_><_>14 3 1 13 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 6 -1.0</_><_>14 2 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 1 3 -1.0</_><_>4 5 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 6 2 -1.0</_><_>3 4 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 5 6 8 -1.0</_><_>3 5 2 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 2 11 -1.0</_><_>13 1 1 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 13 8 2 -1.0</_><_>5 13 4 1 2.0</_><_>9 14 4 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 4 4 6 -1.0</_><_>5 4 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 7 2 -1.0</_><_>2 6 7 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 5 2 -1.0</_><_>11 1 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 2 6 4 -1.0</_><_>10 2 2 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 3 6 -1.0</_><_>8 3 1 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 12 9 -1.0</_><_>6 7 4 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 4 2 6 -1.0</_><_>14 4 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 4 10 -1.0</_><_>0 0 2 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 15 3 -1.0</_><_>6 7 5 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 1 9 -1.0</_><_>1 5 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 2 3 -1.0</_><_>11 7 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 2 1 -1.0</_><_>9 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 5 -1.0</_><_>2 5 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 3 4 9 -1.0</_><_>1 3 2 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 8 7 -1.0</_><_>1 6 4 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 10 7 -1.0</_><_>3 5 5 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 4 -1.0</_><_>0 2 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 2 6 6 -1.0</_><_>12 2 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 4 1 8 -1.0</_><_>15 4 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 2 1 9 -1.0</_><_>15 5 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 2 3 -1.0</_><_>12 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 1 -1.0</_><_>12 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 2 13 -1.0</_><_>0 3 1 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 2 2 -1.0</_><_>2 7 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 4 1 -1.0</_><_>8 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 16 6 -1.0</_><_>0 4 8 3 2.0</_><_>8 7 8 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 1 8 -1.0</_><_>2 1 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 2 1 -1.0</_><_>9 9 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 3 6 7 -1.0</_><_>9 3 3 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 9 -1.0</_><_>12 8 2 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 2 1 9 -1.0</_><_>15 5 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 2 4 -1.0</_><_>9 9 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 1 2 -1.0</_><_>0 7 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 4 3 -1.0</_><_>7 8 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 8 3 6 -1.0</_><_>9 10 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 10 7 4 -1.0</_><_>6 10 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 6 3 -1.0</_><_>1 8 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 4 3 -1.0</_><_>1 8 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 8 5 -1.0</_><_>3 5 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 0 2 2 -1.0</_><_>11 0 1 1 2.0</_><_>12 1 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 10 16 3 -1.0</_><_>0 11 16 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 15 9 -1.0</_><_>5 7 5 9 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 10 8 -1.0</_><_>3 8 10 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 9 7 4 -1.0</_><_>6 9 7 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 0 1 3 -1.0</_><_>12 1 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 3 2 -1.0</_><_>7 7 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 5 3 9 -1.0</_><_>7 8 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 6 -1.0</_><_>5 9 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 2 2 -1.0</_><_>10 8 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 5 9 3 -1.0</_><_>4 6 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 15 6 -1.0</_><_>5 6 5 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 3 2 -1.0</_><_>7 7 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 1 3 -1.0</_><_>7 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 1 2 -1.0</_><_>5 8 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 3 9 -1.0</_><_>4 8 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 4 2 10 -1.0</_><_>13 4 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 4 6 -1.0</_><_>12 5 2 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 3 6 3 -1.0</_><_>10 3 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 2 2 4 -1.0</_><_>10 2 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 3 3 -1.0</_><_>3 10 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 9 8 -1.0</_><_>6 0 3 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 6 9 -1.0</_><_>6 2 3 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 4 6 10 -1.0</_><_>10 4 2 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 8 -1.0</_><_>0 2 1 4 2.0</_><_>1 6 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 9 3 6 -1.0</_><_>12 11 1 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 8 8 -1.0</_><_>7 3 8 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 4 16 -1.0</_><_>3 0 4 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 3 1 12 -1.0</_><_>15 3 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 2 11 -1.0</_><_>3 2 1 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 6 2 -1.0</_><_>4 5 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 3 3 -1.0</_><_>1 1 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 10 6 -1.0</_><_>2 7 5 3 2.0</_><_>7 10 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 3 9 -1.0</_><_>2 7 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 6 6 -1.0</_><_>5 8 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 3 12 -1.0</_><_>0 6 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 9 -1.0</_><_>14 4 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 4 5 9 -1.0</_><_>11 7 5 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 4 12 -1.0</_><_>0 3 2 6 2.0</_><_>2 9 2 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 1 4 15 -1.0</_><_>2 6 4 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 16 3 -1.0</_><_>0 5 16 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 6 1 -1.0</_><_>6 9 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 3 3 -1.0</_><_>0 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 3 3 -1.0</_><_>0 6 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 4 -1.0</_><_>10 1 3 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 4 12 -1.0</_><_>0 2 2 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 9 15 -1.0</_><_>1 6 9 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 4 9 -1.0</_><_>12 6 2 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 2 6 -1.0</_><_>2 6 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 3 4 -1.0</_><_>5 6 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 0 2 10 -1.0</_><_>14 0 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 2 4 -1.0</_><_>9 7 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 1 15 -1.0</_><_>0 5 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 2 1 -1.0</_><_>11 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 2 3 -1.0</_><_>13 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 2 2 -1.0</_><_>10 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 3 2 9 -1.0</_><_>14 6 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 3 -1.0</_><_>6 8 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 2 3 -1.0</_><_>6 7 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 2 13 -1.0</_><_>1 1 1 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 2 3 -1.0</_><_>4 4 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 2 8 -1.0</_><_>13 1 1 4 2.0</_><_>14 5 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 4 7 -1.0</_><_>11 6 2 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 2 4 -1.0</_><_>4 7 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 2 15 -1.0</_><_>0 5 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 8 1 6 -1.0</_><_>7 8 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 6 3 -1.0</_><_>7 6 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 7 2 -1.0</_><_>4 6 7 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 13 10 2 -1.0</_><_>6 13 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 12 8 4 -1.0</_><_>6 12 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 2 10 -1.0</_><_>0 6 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 15 -1.0</_><_>12 6 2 5 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 5 2 -1.0</_><_>5 7 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 3 6 -1.0</_><_>2 5 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 5 2 3 -1.0</_><_>13 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 2 2 9 -1.0</_><_>14 5 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 5 1 2 -1.0</_><_>12 5 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 0 8 10 -1.0</_><_>7 0 4 5 2.0</_><_>11 5 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 1 4 -1.0</_><_>0 5 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 6 3 -1.0</_><_>0 7 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 1 3 -1.0</_><_>1 7 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 3 -1.0</_><_>7 7 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 1 8 -1.0</_><_>0 8 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 5 8 8 -1.0</_><_>7 5 4 4 2.0</_><_>11 9 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 6 4 -1.0</_><_>7 7 3 2 2.0</_><_>10 9 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 10 3 2 -1.0</_><_>4 10 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 2 6 -1.0</_><_>3 7 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 2 14 6 -1.0</_><_>2 4 14 2 3.0</_></rects><tilted>0</tilted></_>
     <_><rects><_>0 8 3 3 -1.0</_><_>1 9 1 1 9.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 10 6 2 -1.0</_><_>7 10 2 2 3.0</_></rects><tilted>0</tilted></_>
-    <_><rects><_>5 10 6 2 -1.0</_><_>7 10 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 1 6 -1.0</_><_>0 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 12 13 -1.0</_><_>3 0 6 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 15 9 1 -1.0</_><_>8 15 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 3 8 11 -1.0</_><_>5 3 4 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 5 1 6 -1.0</_><_>15 7 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 3 1 6 -1.0</_><_>13 5 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 2 3 9 -1.0</_><_>12 5 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 8 2 4 -1.0</_><_>11 8 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 1 2 -1.0</_><_>2 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 1 1 8 -1.0</_><_>8 1 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 7 6 -1.0</_><_>6 10 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 7 3 3 -1.0</_><_>8 8 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 9 3 3 -1.0</_><_>9 10 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 6 11 -1.0</_><_>12 4 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 4 11 -1.0</_><_>1 2 2 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 0 9 6 -1.0</_><_>6 0 3 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 9 6 -1.0</_><_>4 8 3 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 1 3 -1.0</_><_>2 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 12 3 -1.0</_><_>3 3 12 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 13 5 2 -1.0</_><_>4 13 5 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 14 8 -1.0</_><_>0 2 7 4 2.0</_><_>7 6 7 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 3 14 -1.0</_><_>14 0 1 14 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 7 6 -1.0</_><_>4 11 7 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 15 7 -1.0</_><_>5 2 5 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 2 2 -1.0</_><_>4 8 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 1 8 6 -1.0</_><_>5 3 8 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 8 8 -1.0</_><_>3 5 8 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 3 3 -1.0</_><_>7 8 1 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 6 6 -1.0</_><_>2 6 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 1 9 -1.0</_><_>0 10 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 3 3 -1.0</_><_>5 9 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 3 6 -1.0</_><_>9 9 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 6 2 9 -1.0</_><_>12 9 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 8 2 2 -1.0</_><_>10 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 10 6 -1.0</_><_>3 8 5 3 2.0</_><_>8 11 5 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 6 6 3 -1.0</_><_>7 7 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 15 15 -1.0</_><_>1 6 15 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 12 4 -1.0</_><_>4 7 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 6 -1.0</_><_>0 4 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 0 2 12 -1.0</_><_>5 0 1 6 2.0</_><_>6 6 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 4 4 11 -1.0</_><_>12 4 2 11 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 9 3 -1.0</_><_>7 8 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 1 -1.0</_><_>12 5 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 4 8 6 -1.0</_><_>8 4 4 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 4 10 -1.0</_><_>0 0 2 5 2.0</_><_>2 5 2 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 12 5 4 -1.0</_><_>6 12 5 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 4 3 -1.0</_><_>9 8 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 6 2 8 -1.0</_><_>14 6 1 4 2.0</_><_>15 10 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 1 6 -1.0</_><_>0 0 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 0 1 12 -1.0</_><_>15 4 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 0 1 12 -1.0</_><_>15 4 1 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 4 9 2 -1.0</_><_>8 4 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 8 3 1 -1.0</_><_>6 8 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 9 3 -1.0</_><_>5 6 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 4 6 -1.0</_><_>6 9 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 6 6 -1.0</_><_>4 0 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 3 2 -1.0</_><_>7 8 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 7 3 -1.0</_><_>2 7 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 10 4 -1.0</_><_>4 6 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 1 6 -1.0</_><_>2 7 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 1 12 10 -1.0</_><_>1 1 6 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 16 13 -1.0</_><_>0 2 8 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 9 3 -1.0</_><_>7 8 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 4 14 -1.0</_><_>1 2 2 7 2.0</_><_>3 9 2 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 0 15 3 -1.0</_><_>5 1 5 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 9 6 6 -1.0</_><_>7 9 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 16 12 -1.0</_><_>0 1 8 6 2.0</_><_>8 7 8 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 1 9 -1.0</_><_>2 9 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 1 6 -1.0</_><_>0 9 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 8 1 8 -1.0</_><_>8 8 1 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 9 3 2 -1.0</_><_>8 9 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 11 6 -1.0</_><_>3 10 11 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 2 6 -1.0</_><_>0 4 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 5 2 10 -1.0</_><_>11 5 1 10 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 14 6 -1.0</_><_>1 7 14 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 2 3 9 -1.0</_><_>2 5 1 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 10 4 -1.0</_><_>4 4 10 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 2 6 -1.0</_><_>9 9 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 8 3 -1.0</_><_>5 7 4 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 8 7 -1.0</_><_>0 2 4 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 9 10 6 -1.0</_><_>1 11 10 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 3 2 -1.0</_><_>3 7 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 7 6 -1.0</_><_>0 5 7 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 3 9 -1.0</_><_>6 5 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 9 3 -1.0</_><_>5 6 9 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 10 2 5 -1.0</_><_>8 10 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 1 2 13 -1.0</_><_>14 1 1 13 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 4 1 6 -1.0</_><_>8 6 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 2 3 -1.0</_><_>10 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 2 4 -1.0</_><_>5 7 2 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 12 8 -1.0</_><_>0 1 6 4 2.0</_><_>6 5 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 1 3 1 -1.0</_><_>12 1 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 7 2 6 -1.0</_><_>14 7 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 7 8 5 -1.0</_><_>4 7 4 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 4 6 6 -1.0</_><_>10 6 6 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 2 1 -1.0</_><_>10 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 6 7 -1.0</_><_>2 5 2 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 6 3 -1.0</_><_>2 5 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 3 6 3 -1.0</_><_>4 3 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 3 9 6 -1.0</_><_>7 5 3 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 3 7 -1.0</_><_>4 9 1 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 7 10 4 -1.0</_><_>0 7 5 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 8 8 -1.0</_><_>1 7 4 4 2.0</_><_>5 11 4 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 4 9 2 -1.0</_><_>6 4 3 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 1 6 3 -1.0</_><_>12 2 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 1 1 3 -1.0</_><_>13 2 1 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 2 1 6 -1.0</_><_>8 2 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 7 2 2 -1.0</_><_>9 7 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 11 6 1 -1.0</_><_>3 11 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 9 4 6 -1.0</_><_>4 9 2 3 2.0</_><_>6 12 2 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 8 6 3 -1.0</_><_>4 9 2 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 14 13 2 -1.0</_><_>1 14 13 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 7 4 2 -1.0</_><_>12 7 2 1 2.0</_><_>14 8 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 0 14 15 -1.0</_><_>2 0 7 15 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 12 8 -1.0</_><_>3 8 6 4 2.0</_><_>9 12 6 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 2 9 12 -1.0</_><_>7 6 3 4 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 2 5 -1.0</_><_>0 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 10 5 -1.0</_><_>6 7 5 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 5 -1.0</_><_>12 5 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 2 9 -1.0</_><_>5 7 1 9 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 4 2 5 -1.0</_><_>14 4 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 2 10 -1.0</_><_>1 0 1 5 2.0</_><_>2 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 7 6 2 -1.0</_><_>8 7 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 9 3 -1.0</_><_>8 5 3 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 12 3 -1.0</_><_>6 6 4 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 6 2 2 -1.0</_><_>6 6 2 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 4 6 -1.0</_><_>9 11 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 15 9 1 -1.0</_><_>9 15 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 7 2 3 -1.0</_><_>10 8 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 9 8 -1.0</_><_>3 8 9 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 6 11 -1.0</_><_>6 4 2 11 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 2 9 -1.0</_><_>0 5 2 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 5 2 5 -1.0</_><_>3 5 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 8 6 1 -1.0</_><_>3 8 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 6 2 1 -1.0</_><_>4 6 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 4 15 6 -1.0</_><_>5 4 5 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 0 3 7 -1.0</_><_>5 0 1 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 12 10 2 -1.0</_><_>1 12 10 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 12 2 1 -1.0</_><_>11 12 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 4 9 4 -1.0</_><_>7 4 3 4 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 4 12 6 -1.0</_><_>6 6 4 2 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 7 12 3 -1.0</_><_>2 7 6 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 10 12 -1.0</_><_>3 2 5 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 9 2 7 -1.0</_><_>9 9 1 7 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 5 6 2 -1.0</_><_>9 5 3 1 2.0</_><_>12 6 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 0 1 4 -1.0</_><_>9 0 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 11 4 4 -1.0</_><_>11 11 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 10 2 2 -1.0</_><_>4 10 1 1 2.0</_><_>5 11 1 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 3 3 -1.0</_><_>11 3 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 3 6 3 -1.0</_><_>6 4 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 8 3 8 -1.0</_><_>7 8 1 8 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 7 6 6 -1.0</_><_>7 7 2 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 12 9 -1.0</_><_>4 8 4 3 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 6 3 -1.0</_><_>1 9 6 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 7 7 3 -1.0</_><_>3 8 7 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 8 15 7 -1.0</_><_>6 8 5 7 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 3 12 10 -1.0</_><_>4 3 4 10 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 4 4 -1.0</_><_>4 8 4 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 4 10 10 -1.0</_><_>1 4 5 5 2.0</_><_>6 9 5 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 3 6 10 -1.0</_><_>10 3 6 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 1 9 3 -1.0</_><_>9 2 3 1 9.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 2 6 -1.0</_><_>7 3 1 3 2.0</_><_>8 6 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>8 4 8 12 -1.0</_><_>8 4 4 6 2.0</_><_>12 10 4 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 3 1 12 -1.0</_><_>15 3 1 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 2 9 5 -1.0</_><_>6 2 3 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>6 2 6 12 -1.0</_><_>6 2 3 12 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>4 8 6 2 -1.0</_><_>6 8 2 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 3 10 12 -1.0</_><_>3 3 10 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>13 0 2 3 -1.0</_><_>13 1 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 15 1 -1.0</_><_>5 8 5 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 2 1 6 -1.0</_><_>0 4 1 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 1 1 9 -1.0</_><_>0 4 1 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 6 3 6 -1.0</_><_>12 6 1 6 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 1 15 -1.0</_><_>1 5 1 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 6 2 8 -1.0</_><_>0 6 2 4 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 5 6 5 -1.0</_><_>12 5 2 5 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>10 6 3 2 -1.0</_><_>10 6 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 5 8 3 -1.0</_><_>5 6 8 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>11 7 3 2 -1.0</_><_>11 7 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>7 3 2 8 -1.0</_><_>7 3 1 8 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>14 6 2 5 -1.0</_><_>14 6 1 5 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 5 2 3 -1.0</_><_>2 6 2 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 5 4 6 -1.0</_><_>0 7 4 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 6 15 6 -1.0</_><_>1 8 15 2 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>2 6 1 4 -1.0</_><_>2 6 1 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 0 10 12 -1.0</_><_>1 0 10 6 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>1 7 11 3 -1.0</_><_>1 8 11 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>9 11 3 4 -1.0</_><_>9 11 3 2 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>12 12 4 3 -1.0</_><_>12 13 4 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 1 8 9 -1.0</_><_>3 4 8 3 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>5 2 3 3 -1.0</_><_>5 3 3 1 3.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>0 8 1 6 -1.0</_><_>0 8 1 3 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>3 9 3 2 -1.0</_><_>3 9 3 1 2.0</_></rects><tilted>0</tilted></_>
+    <_><rects><_>15 7 1 4 -1.0</_><_>15 7 1 2 2.0</_></rects><tilted>0</tilted></_>
   </features>
 </cascade>
 </opencv_storage>
