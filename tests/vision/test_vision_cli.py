@@ -21,9 +21,11 @@ WALL_KEYS = {
 
 
 def _short_yaml(tmp_path: Path, frames: int = 30) -> Path:
+    # seed 7, the default scenario's: in the video of seed 3 the shipped outdoor cascade finds the drone with
+    # the S1 setting (16 neighbours) only from frame 20 on, which leaves too few frames to check the tracking
     p = tmp_path / "short.yaml"
     p.write_text(
-        f"kind: vision\nseed: 3\nvideo:\n  n_frames: {frames}\n  absent_from_frame: 12\n  absent_to_frame: 18\n"
+        f"kind: vision\nseed: 7\nvideo:\n  n_frames: {frames}\n  absent_from_frame: 12\n  absent_to_frame: 18\n"
         "geolocation:\n  n_runs: 2\n  n_frames: 30\n",
         encoding="utf-8",
     )
@@ -69,7 +71,8 @@ def test_same_scenario_and_seed_give_the_same_metrics(tmp_path: Path) -> None:
     s = tb.load(_short_yaml(tmp_path, frames=12))
     _, m1 = execute(tb, s, tmp_path / "a", RunOptions())
     _, m2 = execute(tb, s, tmp_path / "b", RunOptions())
-    strip = lambda m: {k: v for k, v in m.items() if k not in WALL_KEYS}  # noqa: E731
+    # JSON text, so that a metric that is NaN in both runs (no centre error without a box) compares equal
+    strip = lambda m: json.dumps({k: v for k, v in m.items() if k not in WALL_KEYS}, sort_keys=True)  # noqa: E731
     assert strip(m1) == strip(m2)
     _, m3 = execute(tb, s, tmp_path / "c", RunOptions(seed=4))
     assert strip(m3) != strip(m1)
