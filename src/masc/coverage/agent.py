@@ -95,8 +95,8 @@ class CoverageParams:
     widen: bool = True
     optimise_plan: bool = True
     replan_whole: bool = False
-    confirm_s: float = 1.5
-    confirm_margin_m: float = 4.0
+    fail_after_s: float = 4.0
+    fail_margin_m: float = 8.0
     tighten_rad: float = 0.3
     widen_gain: float = 0.5
     ring_capture_m: float = 25.0
@@ -104,7 +104,7 @@ class CoverageParams:
     track_margin_m: float = 6.0
     track_lead_s: float = 2.0
     track_lateral_m: float = 25.0
-    recovery_lead_s: float = 2.0
+    recovery_lead_s: float = 1.0
 
     @property
     def reach(self) -> float:
@@ -286,7 +286,7 @@ class FixedWingCoverageAgent:
         self._next_flight: DeploymentPlan | None = None
         self.failed_at: dict[int, float] = {}
         self.failed: frozenset[int] = frozenset()
-        self._heard_at: dict[int, tuple[float, dict[str, Any]]] = {}
+        self.last_heard: dict[int, float] = {}
         self._pending = False
         self._last_neigh: dict[int, dict[str, Any]] = {}
         self._last_pos, self._last_psi = np.asarray(start_station, float).copy(), 0.0
@@ -327,6 +327,7 @@ class FixedWingCoverageAgent:
                 "loiter": self.mode == "loiter",
                 "failed": tuple(sorted(self.failed)),
                 "failed_at": tuple(sorted(self.failed_at.items())),
+                "last_heard": tuple(sorted(self.last_heard.items())),
             },
             t_sent=t,
         )
@@ -391,19 +392,31 @@ class FixedWingCoverageAgent:
                 self.planner.station = self.committed.copy()
 
     def _silent(self, neigh: dict[int, dict[str, Any]]) -> set[int]:
-        """Neighbours silent for ``confirm_s`` although their dead-reckoned position is inside the range."""
+        """UAVs nobody has heard for ``fail_after_s``: they have failed.
+
+        The freshest time each UAV was heard spreads with the broadcasts (gossip: every UAV sends its table
+        and keeps the latest entry per id), so a UAV that only left this one's range is still heard of
+        through the others. In a connected group the table converges within a few hops, so every survivor
+        declares a failure at the same step and with the same last-heard time.
+        """
+        for m in neigh.values():
+            for j, tj in m.get("last_heard", ()):
+                self.last_heard[int(j)] = max(self.last_heard.get(int(j), -np.inf), float(tj))
+        for j in neigh:
+            self.last_heard[j] = self._t
+        self.last_heard[self.id] = self._t
         p = self.p
-        for j, m in neigh.items():
-            self._heard_at[j] = (self._t, m)
-        out = set()
-        for j, (tj, m) in self._heard_at.items():
-            age = self._t - tj
-            if j in neigh or j in self.failed or not (p.confirm_s <= age < p.confirm_s + p.dt):
-                continue
-            pred = np.asarray(m["pos"], float) + np.asarray(m["vel"], float) * age
-            if float(np.hypot(*(pred - self._pos))) < p.link_range - p.confirm_margin_m:
-                out.add(j)
-        return out
+        silent = {j for j, tj in self.last_heard.items() if j not in self.failed and self._t - tj > p.fail_after_s}
+        plan = self._next_flight or self.flight
+        if not silent or plan is None:
+            return silent
+        # a failure can cut the group in two: the UAVs beyond the cut are silent too, but only the UAVs the
+        # plan puts within range of the UAVs still heard have failed (the others are merely out of reach)
+        fresh = 0.5 * p.fail_after_s  # heard of lately: the gossip is a few hops old at most
+        heard = [j for j, tj in self.last_heard.items() if self._t - tj <= fresh and j not in self.failed]
+        where = {j: plan.tracks[j].pose(np.array([self._t]))[0][0] for j in plan.tracks}
+        reach = p.link_range - p.fail_margin_m
+        return {j for j in silent if j in where and any(np.hypot(*(where[j] - where[k])) <= reach for k in heard)}
 
     def _replan_whole(self, neigh: dict[int, dict[str, Any]], lost: set[int]) -> None:
         """Failure handling with the whole-cluster plan: the survivors' station set, the same on every UAV.
@@ -418,12 +431,12 @@ class FixedWingCoverageAgent:
         from masc.coverage.plan import replan_survivors
 
         failed = set(self.failed) | lost
-        for j in lost:  # when it was last heard: the same step for every neighbour that heard it
-            self.failed_at[j] = min(self.failed_at.get(j, np.inf), self._heard_at[j][0])
+        for j in lost:  # when anybody last heard it
+            self.failed_at[j] = max(self.failed_at.get(j, -np.inf), self.last_heard[j])
         for m in neigh.values():
             failed |= {int(k) for k in m.get("failed", ())}
             for j, tj in m.get("failed_at", ()):
-                self.failed_at[int(j)] = min(self.failed_at.get(int(j), np.inf), float(tj))
+                self.failed_at[int(j)] = max(self.failed_at.get(int(j), -np.inf), float(tj))
         failed.discard(self.id)
         if frozenset(failed) == self.failed:
             return
@@ -442,7 +455,7 @@ class FixedWingCoverageAgent:
         """The survivors' new stations and their connectivity-verified flight there, the same on every UAV.
 
         Every survivor knows the current plan of all, hence where each survivor will be at the common
-        start ``t_s`` = (last time the newest failed UAV was heard) + ``confirm_s`` + ``recovery_lead_s`` (on the
+        start ``t_s`` = (last time the newest failed UAV was heard) + ``fail_after_s`` + ``recovery_lead_s`` (on the
         control grid), late enough for the news to spread; the plan (:func:`~masc.coverage.plan.flight_plan`)
         starts from those poses and is flown from ``t_s`` on.
         """
@@ -453,7 +466,7 @@ class FixedWingCoverageAgent:
         assert base is not None
         known = [self.failed_at[j] for j in self.failed if j in self.failed_at]
         t_last = max(known) if known else self._t  # the newest failure
-        t_s = float(np.ceil((t_last + p.confirm_s + p.recovery_lead_s) / p.dt - 1e-9) * p.dt)
+        t_s = float(np.ceil((t_last + p.fail_after_s + p.recovery_lead_s) / p.dt - 1e-9) * p.dt)
         poses = {}
         for j in sorted(survivors):
             xy, yaw = base.tracks[j].pose(np.array([t_s]))

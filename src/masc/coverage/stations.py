@@ -11,11 +11,11 @@ figure of merit is the covered share of the area averaged over the loiter phase,
 evaluated on a grid of cell ``h`` with ``K`` phases and smoothed by a logistic step of width ``w`` (so a
 derivative-free local search sees a slope), subject to connectivity of the planned station graph: the
 longest edge of the Euclidean minimum spanning tree must not exceed the link reach ``R``. The constraint
-enters as a quadratic penalty ``mu max(0, L_mst - R)^2``; the result is then pulled back to the reach
-exactly (contracted about its centroid until ``L_mst <= R``). Powell's method is started from the
-iteration's result and from rings of ``n - 1`` stations around one at the area's centre (radius ``0.95 R``, two
-rotations); the best
-feasible set wins. Stations are then assigned to UAVs minimising the longest, then the total, distance
+enters as a quadratic penalty ``mu max(0, L_mst - R)^2``. Powell's method is started from rings of ``n - 1``
+stations at ``0.95 R`` around one at the area's centre (the ring and the ring turned by half a slot);
+the best start is polished on a finer grid (cell ``polish_cell``), and each result is pulled back to the
+reach exactly (contracted about its centroid until ``L_mst <= R``); the best feasible set, ``first``
+included, wins. Stations are then assigned to UAVs minimising the longest, then the total, distance
 (exhaustive for ``n <= 7``, greedy otherwise).
 
 Symbols -> names: ``s_i`` ``stations``; ``R_n`` ``r_loiter``; ``Rc`` ``radius``; ``R`` ``reach``;
@@ -83,6 +83,7 @@ def optimise_stations(
     penalty: float = 0.01,
     max_iter: int = 2500,
     local: bool = False,
+    polish_cell: float = 20.0,
 ) -> np.ndarray:
     """Best station set (n, 2) found from ring starts, or from ``first`` (n, 2) only when ``local``."""
     first = np.asarray(first, float).reshape(-1, 2)
@@ -114,6 +115,19 @@ def optimise_stations(
         val = phase_coverage(cand, grid, radius, offsets)
         if val > best_val + 1e-9:
             best, best_val = cand, val
+    if local or polish_cell <= 0:
+        return best
+    # polish the winner on a finer grid: the coarse grid finds the basin fast, the fine one its floor
+    fine = coverage_grid(area, polish_cell * scale)
+
+    def fine_cost(x: np.ndarray) -> float:
+        excess = max(0.0, mst_longest(x) - reach)
+        return -phase_coverage(x, fine, radius, offsets, soft) + penalty * excess * excess
+
+    r = minimize(fine_cost, best.ravel(), method="Powell", options={"maxiter": 600, "xtol": scale, "ftol": 1e-7})
+    cand = contract_to_reach(r.x, reach)
+    if phase_coverage(cand, fine, radius, offsets) > phase_coverage(best, fine, radius, offsets) + 1e-9:
+        best = cand
     return best
 
 
