@@ -9,8 +9,14 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
 
 os.environ.setdefault("MPLBACKEND", "Agg")
+
+# no timing in unit tests: a shared 2-core machine can make any example slow (speed is benchmarked in
+# benchmarks/), so hypothesis gets no per-example deadline
+settings.register_profile("masc", deadline=None)
+settings.load_profile("masc")
 
 SRC = Path(__file__).resolve().parents[1] / "src"
 
