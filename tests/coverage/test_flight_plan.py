@@ -66,9 +66,8 @@ def test_centre_start_plan_is_connected_and_covers_early() -> None:
     poses = {i: (pos[i], float(yaws[i])) for i in range(6)}
     prm = DeployParams(v=V, r_turn=R_TURN, loiter_radius=R_LOITER, check_range=374.0, dt=0.5, clocks=8)
     plan = plan_deployment(poses, stations, 0.0, prm)
-    bad, close, _, last = plan_score(plan, 0.0, prm)
+    bad, _, last = plan_score(plan, 0.0, prm)
     assert bad == 0
-    assert close == 0  # no two planned UAVs within 30 m
     assert last < 200.0
     # every station is still held by exactly one UAV
     got = sorted(tuple(np.round(tr.station, 6)) for tr in plan.tracks.values())

@@ -284,7 +284,6 @@ class DeployParams:
     grid: np.ndarray | None = None  # (G, 2) coverage grid points for the planned t95, m
     coverage_radius: float = 0.0
     t95_candidates: int = 12
-    separation_m: float = 30.0  # planned UAVs closer than this count as a conflict (ranked after connectivity)
 
 
 def _excess(xy: np.ndarray, planned: list[np.ndarray], reach: float) -> float:
@@ -381,12 +380,11 @@ def _plan_from_root(
     return DeploymentPlan(clock, tracks, root, worst)
 
 
-def disconnected_steps(xy: np.ndarray, reach: float, separation: float = 0.0) -> np.ndarray:
+def disconnected_steps(xy: np.ndarray, reach: float) -> np.ndarray:
     """Number of sample times at which each candidate set is disconnected at ``reach``.
 
     ``xy`` is (P, n, K, 2): P candidate sets of n tracks sampled at K times. Reachability from node 0 is
-    grown ``n - 1`` times along the links ``<= reach``. With ``separation`` > 0 the result is (2, P):
-    also the number of sample times at which two UAVs are closer than ``separation``.
+    grown ``n - 1`` times along the links ``<= reach``.
     """
     p, n, k, _ = xy.shape
     d = np.hypot(xy[:, :, None, :, 0] - xy[:, None, :, :, 0], xy[:, :, None, :, 1] - xy[:, None, :, :, 1])
@@ -395,12 +393,7 @@ def disconnected_steps(xy: np.ndarray, reach: float, separation: float = 0.0) ->
     reach_set[:, 0] = True
     for _ in range(n - 1):
         reach_set = reach_set | np.any(reach_set[:, :, None, :] & adj, axis=1)
-    bad = np.asarray((~reach_set.all(axis=1)).sum(axis=1))
-    if separation <= 0:
-        return bad
-    iu = np.triu_indices(n, 1)
-    close = (d[:, iu[0], iu[1], :] < separation).any(axis=1).sum(axis=1)
-    return np.stack([bad, close])
+    return np.asarray((~reach_set.all(axis=1)).sum(axis=1))
 
 
 def planned_t95(xy: np.ndarray, times: np.ndarray, prm: DeployParams, share: float = 0.95) -> float:
@@ -416,20 +409,19 @@ def planned_t95(xy: np.ndarray, times: np.ndarray, prm: DeployParams, share: flo
 
 def _joint_direct(
     poses: dict[int, tuple[np.ndarray, float]], stations: dict[int, np.ndarray], t0: float, prm: DeployParams
-) -> tuple[tuple[int, int, float, float], DeploymentPlan]:
+) -> tuple[tuple[int, float, float], DeploymentPlan]:
     """Direct legs only, searched over the loiter clock and the station assignment.
 
     For each of ``prm.clocks`` clock phases every UAV's direct leg to every station is planned; every
     assignment is then scored by the number of sample times its cluster is disconnected, then (for the
-    ``t95_candidates`` best) by the sample times two UAVs are closer than ``separation_m``, by the planned
-    time to 95 % coverage of ``grid``, then by the last arrival.
+    ``t95_candidates`` best) by the planned time to 95 % coverage of ``grid``, then by the last arrival.
     Returns the score and the best plan.
     """
     ids = sorted(poses)
     n = len(ids)
     sts = np.array([stations[i] for i in ids])
     perms = np.array(list(permutations(range(n)))) if n <= 6 else np.arange(n)[None, :]
-    best: tuple[tuple[int, int, float, float], DeploymentPlan] | None = None
+    best: tuple[tuple[int, float, float], DeploymentPlan] | None = None
     for psi0 in [*prm.extra_clocks, *np.linspace(0.0, 2 * np.pi, prm.clocks, endpoint=False)]:
         clock = LoiterClock(float(psi0), prm.v / prm.loiter_radius, prm.loiter_radius)
         legs = [
@@ -441,16 +433,15 @@ def _joint_direct(
         times = t0 + prm.dt * np.arange(int(((finite.max() if len(finite) else t0) - t0) / prm.dt) + 2)
         xy = np.stack([np.stack([Track((leg,), clock).pose(times)[0] for leg in row]) for row in legs])
         cand = xy[np.arange(n)[None, :], perms]  # (P, n, K, 2)
-        bad, close = disconnected_steps(cand, prm.check_range, prm.separation_m)
+        bad = disconnected_steps(cand, prm.check_range)
         last = arrive[np.arange(n)[None, :], perms].max(axis=1)
         bad = np.where(np.isfinite(last), bad, len(times) + 1)
-        # the fewest disconnected times, then the fewest too close; then the earliest planned t95, then
-        # the last arrival
-        order = np.lexsort((last, close, bad))[: prm.t95_candidates]
-        order = order[(bad[order] == bad[order[0]]) & (close[order] == close[order[0]])]
+        # the fewest disconnected times; among those, the earliest planned t95, then the last arrival
+        order = np.lexsort((last, bad))[: prm.t95_candidates]
+        order = order[bad[order] == bad[order[0]]]
         for k in order:
             t95 = planned_t95(cand[k], times, prm) if prm.grid is not None else 0.0
-            score = (int(bad[k]), int(close[k]), t95, float(last[k]))
+            score = (int(bad[k]), t95, float(last[k]))
             if best is None or score < best[0]:
                 tracks = {i: Track((legs[a][int(perms[k][a])],), clock) for a, i in enumerate(ids)}
                 best = (score, DeploymentPlan(clock, tracks, ids[0], float(score[0])))
@@ -458,17 +449,15 @@ def _joint_direct(
     return best
 
 
-def plan_score(plan: DeploymentPlan, t0: float, prm: DeployParams) -> tuple[int, int, float, float]:
-    """(disconnected sample times at ``check_range``, sample times closer than ``separation_m``, planned t95,
-    last arrival) of a complete plan."""
+def plan_score(plan: DeploymentPlan, t0: float, prm: DeployParams) -> tuple[int, float, float]:
+    """(disconnected sample times at ``check_range``, planned t95, last arrival) of a complete plan."""
     ids = sorted(plan.tracks)
     last = max(tr.t_end for tr in plan.tracks.values())
     times = t0 + prm.dt * np.arange(int((last - t0) / prm.dt) + 2)
     xy = np.stack([plan.tracks[i].pose(times)[0] for i in ids])[None]
     late = sum(not tr.on_time for tr in plan.tracks.values()) * (len(times) + 1)
     t95 = planned_t95(xy[0], times, prm) if prm.grid is not None else 0.0
-    bad, close = disconnected_steps(xy, prm.check_range, max(prm.separation_m, 1e-9))[:, 0]
-    return int(bad) + late, int(close), t95, float(last)
+    return int(disconnected_steps(xy, prm.check_range)[0]) + late, t95, float(last)
 
 
 def plan_deployment(
