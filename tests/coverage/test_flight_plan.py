@@ -72,3 +72,30 @@ def test_centre_start_plan_is_connected_and_covers_early() -> None:
     # every station is still held by exactly one UAV
     got = sorted(tuple(np.round(tr.station, 6)) for tr in plan.tracks.values())
     assert got == sorted(tuple(np.round(s, 6)) for s in stations.values())
+
+
+def test_fallback_planner_adds_each_uav_within_range_of_the_planned_ones() -> None:
+    from masc.coverage.deploy import _plan_from_root
+
+    rng = np.random.default_rng(5)
+    pos = 500.0 + rng.uniform(-125, 125, (4, 2))
+    yaws = rng.uniform(-np.pi, np.pi, 4)
+    stations = {
+        0: np.array([500.0, 500.0]),
+        1: np.array([800.0, 500.0]),
+        2: np.array([500.0, 800.0]),
+        3: np.array([800.0, 800.0]),
+    }
+    poses = {i: (pos[i], float(yaws[i])) for i in range(4)}
+    prm = DeployParams(v=V, r_turn=R_TURN, loiter_radius=R_LOITER, check_range=374.0, dt=0.5, depart_max_s=60.0)
+    plan = _plan_from_root(0, poses, stations, 0.0, prm)
+    assert set(plan.tracks) == {0, 1, 2, 3} and all(tr.on_time for tr in plan.tracks.values())
+    assert {tuple(tr.station) for tr in plan.tracks.values()} == {tuple(s) for s in stations.values()}
+    # the induction: every UAV, in the order it was added, stays within R' of one added before it
+    times = np.arange(0.0, 400.0, 0.5)
+    order = list(plan.tracks)
+    xy = {i: plan.tracks[i].pose(times)[0] for i in order}
+    for k, i in enumerate(order[1:], 1):
+        d = np.min([np.hypot(*(xy[i] - xy[j]).T) for j in order[:k]], axis=0)
+        assert d.max() <= 374.0 + 1e-6
+    assert plan_score(plan, 0.0, prm)[0] == 0

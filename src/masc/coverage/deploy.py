@@ -17,13 +17,19 @@ Legs. A leg is the earliest on-time Dubins rendezvous with the synchronised poin
 period. A UAV's track is one direct leg to its station, or a leg to a hold point ``g`` (loiter there in
 phase, i.e. stay put relative to the synchronised cluster), then, from ``t_d``, a leg to its station.
 
-Induction on connectivity. UAVs are added to the plan one at a time. If the planned UAVs are connected at
+Joint search (:func:`_joint_direct`, tried first). For each of ``clocks`` phases ``psi_0`` every UAV's
+direct leg to every station is planned; every assignment is ranked by the number of control steps at which
+the planned positions are disconnected at ``R'``, then by the planned time to 95 % coverage, then by the
+last arrival (:func:`plan_score` ranks a finished plan the same way).
+
+Induction on connectivity (the fallback when no assignment stays connected). UAVs are added to the plan
+one at a time. If the planned UAVs are connected at
 every sample time and the new UAV is within ``R'`` of at least one planned UAV at every sample time, the
 enlarged set is connected at every sample time. For the next UAV the planner tries its direct leg, then
 hold points ``g = s_k + lambda (s_i - s_k)`` on the way from the nearest planned station ``s_k`` and
 departure times ``t_d`` in steps of ``depart_step_s``, and keeps the earliest final arrival that satisfies
-the condition; among the UAVs that can be added it adds the earliest. Every UAV is tried as the root and
-the plan with the least violation, then the earliest last arrival, wins. ``R' = range - track_margin``
+the condition; among the UAVs that can be added it adds the earliest. Every UAV is tried as the root (it
+fixes ``psi_0``) and the best plan by :func:`plan_score` wins. ``R' = range - track_margin``
 leaves room for the autopilot's tracking error. A UAV flies its track with a lag-compensated tracker
 (:func:`track_yaw`) and joins the loiter controller when its last leg ends.
 
@@ -119,12 +125,10 @@ class Track:
 
 @dataclass(frozen=True)
 class DeploymentPlan:
-    """The cluster's plan: the loiter clock, each UAV's track, and the worst connectivity excess (m)."""
+    """The cluster's plan: the loiter clock and each UAV's track (its quality: :func:`plan_score`)."""
 
     clock: LoiterClock
     tracks: dict[int, Track]
-    root: int
-    violation_m: float
 
 
 def sample_path(start: np.ndarray, kind: int, seg: np.ndarray, r: float, s: np.ndarray) -> np.ndarray:
@@ -354,7 +358,6 @@ def _plan_from_root(
     root_leg = rendezvous_leg(rp[0], rp[1], t0, stations[root], clock, prm.v, prm.r_turn, prm.dt)
     tracks[root] = Track((root_leg,), clock)
     planned.append(tracks[root].pose(times)[0])
-    worst = 0.0
     remaining = [i for i in sorted(poses) if i != root]
     while remaining:
         best: tuple[float, float, int] | None = None
@@ -373,11 +376,10 @@ def _plan_from_root(
             if best is not None and best[0] == 0.0:
                 break
         assert best is not None and best_track is not None
-        worst = max(worst, best[0])
         tracks[best[2]] = best_track
         planned.append(best_track.pose(times)[0])
         remaining.remove(best[2])
-    return DeploymentPlan(clock, tracks, root, worst)
+    return DeploymentPlan(clock, tracks)
 
 
 def disconnected_steps(xy: np.ndarray, reach: float) -> np.ndarray:
@@ -444,7 +446,7 @@ def _joint_direct(
             score = (int(bad[k]), t95, float(last[k]))
             if best is None or score < best[0]:
                 tracks = {i: Track((legs[a][int(perms[k][a])],), clock) for a, i in enumerate(ids)}
-                best = (score, DeploymentPlan(clock, tracks, ids[0], float(score[0])))
+                best = (score, DeploymentPlan(clock, tracks))
     assert best is not None
     return best
 
