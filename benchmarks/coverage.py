@@ -3,7 +3,8 @@
 1000 m x 1000 m, 6 fixed-wing UAVs at 10 m/s and 6 deg/s, disks and links of 380 m, 600 s; starts near the
 centre and near a corner, seeds 0-19; failure runs (centre start) with UAV 0 failing at 200 s and UAV 1 at
 300 s; the Matlab mode over seeds 0-19. Two worker processes. Prints a table against the targets and writes
-benchmarks/results/coverage.json.
+benchmarks/results/coverage.json. A recovery is a settling time: from the failure until coverage is back at
+95 % and held until the next failure (``masc.coverage.metrics.recovery_time``).
 
     PYTHONPATH=src python benchmarks/coverage.py [--seeds 20] [--deployment planned|direct]
 """
@@ -91,6 +92,8 @@ def main() -> None:
         "recovery_first_failure_s": _stats(first_fail),
         "recovery_within_60s_first_failure": sum(x is not None and x <= 60 for x in first_fail),
         "recovery_second_failure_s": _stats(second_fail),
+        "lowest_coverage_first_failure": _stats([r["recovery_time_s"][0]["lowest_coverage"] for r in by["failures"]]),
+        "false_failures_total": int(sum(r.get("false_failures", 0) for r in rows)),
         "matlab_final_coverage": _stats([r["final_coverage"] for r in by["matlab"]]),
         "matlab_connected_every_step": sum(r["connected_fraction"] == 1.0 for r in by["matlab"]),
         "limit_violations_total": int(sum(r["limit_violations"] for r in rows)),
@@ -127,6 +130,9 @@ def main() -> None:
         ("t95 from a corner, s (mean/max)", _mm(summary["t95_corner_s"]), "<= 170"),
         ("back to 95 % within 60 s of one failure", f"{summary['recovery_within_60s_first_failure']}/{n}", f"{n}/{n}"),
         ("recovery after the first failure, s (mean/max)", _mm(summary["recovery_first_failure_s"]), "<= 60"),
+        ("lowest coverage before the second failure (mean/min)", _frac(summary["lowest_coverage_first_failure"]), ""),
+        ("connected fraction, failure runs (mean/min)", _frac(summary["connected_fraction_failures"]), ""),
+        ("failures declared of UAVs that had not failed", str(summary["false_failures_total"]), "0"),
         (
             "matlab mode final coverage (mean/min)",
             f"{summary['matlab_final_coverage']['mean']:.4f}/{summary['matlab_final_coverage']['min']:.4f}",
@@ -141,6 +147,10 @@ def main() -> None:
         print(f"{name:52s} {got:>20s} {target:>10s}")
     atomic_write_json(out, {"summary": summary, "table": table, "runs": rows})
     print(f"written {out}")
+
+
+def _frac(s: dict[str, Any]) -> str:
+    return f"{s['mean']:.3f}/{s['min']:.3f}" if s.get("n") else "none"
 
 
 def _mm(s: dict[str, Any]) -> str:

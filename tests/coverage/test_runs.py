@@ -85,3 +85,20 @@ def test_fixed_wing_survivors_replan_and_stay_connected_after_a_failure() -> Non
     assert len(stations) == 5
     assert np.hypot(*(res.station[-1][0] - res.station[k][0])) < 1e-9  # the failed UAV's plan is frozen
     assert res.metrics["limit_violations"] == 0
+
+
+def test_a_hub_failure_cuts_the_group_without_false_failures() -> None:
+    """Seed 0's UAV 0 is a cut vertex: the halves go silent for each other, yet only UAV 0 is declared failed,
+    the recovery joins the group again and coverage settles back above 95 %."""
+    from masc.scenario.coverage import Failure
+
+    sc = TOOLBOX.load_default().model_copy(
+        update={"seed": 0, "horizon_s": 300.0, "grid_cell_m": 20.0, "failures": [Failure(uav=0, t_s=200.0)]}
+    )
+    res = simulate(sc)
+    assert res.metrics["false_failures"] == 0
+    assert not res.connected[(res.t > 200.0) & (res.t < 210.0)].all()  # the failure did cut the group
+    assert res.connected[res.t >= 240.0].all()
+    rec = res.metrics["recovery_time_s"][0]
+    assert rec["recovery_s"] is not None  # back above 95 % by the end, and held
+    assert rec["lowest_coverage"] > 0.7  # the survivors keep covering while they re-station (0.77)

@@ -20,9 +20,9 @@ Every control step, agent ``i`` (seed Part V, steps 1-5 and connectivity mainten
 6. flies (fixed wing): at the start the whole cluster's stations and its connectivity-verified flight to
    them are computed on board (:mod:`masc.coverage.plan`, :mod:`masc.coverage.deploy`); each UAV flies its
    planned track into the phase-synchronised loiter around its station and then holds it with a
-   phase-steered vector field (:meth:`FixedWingCoverageAgent._fly`). When a neighbour falls silent while
-   it should still be in range (a failure), the failed ids and the time each was last heard spread with
-   the broadcasts, and every survivor computes the same new station set and the same verified flight
+   phase-steered vector field (:meth:`FixedWingCoverageAgent._fly`). When a UAV stays silent while the
+   plan says it should be heard (a failure, :mod:`masc.coverage.liveness`), the failed ids and the time
+   each went silent spread with the broadcasts, and every survivor computes the same new station set and the same verified flight
    there, flown from a common start time (:meth:`FixedWingCoverageAgent._plan_recovery`). With
    ``deployment: direct`` each UAV instead flies its own earliest Dubins rendezvous and a failure makes the
    neighbourhood re-partition for ``repartition_s`` (synchronous rounds of steps 2-5) and fly once to its
@@ -46,6 +46,7 @@ from masc.comms.network import Message
 from masc.coverage.connectivity import constrained_step, rng_keep
 from masc.coverage.deploy import DeploymentPlan, Track, track_yaw
 from masc.coverage.dubins import loiter_point, plan_rendezvous
+from masc.coverage.liveness import SilenceDetector
 from masc.coverage.voronoi import cell_vertices, farthest_distance, minimax_centre, voronoi_cell
 from masc.vehicles.guidance import PSI, V, X, Y
 
@@ -286,7 +287,8 @@ class FixedWingCoverageAgent:
         self._next_flight: DeploymentPlan | None = None
         self.failed_at: dict[int, float] = {}
         self.failed: frozenset[int] = frozenset()
-        self.last_heard: dict[int, float] = {}
+        reach = params.link_range - params.fail_margin_m
+        self.liveness = SilenceDetector(uav_id, params.fail_after_s, params.dt, reach)
         self._pending = False
         self._last_neigh: dict[int, dict[str, Any]] = {}
         self._last_pos, self._last_psi = np.asarray(start_station, float).copy(), 0.0
@@ -327,7 +329,7 @@ class FixedWingCoverageAgent:
                 "loiter": self.mode == "loiter",
                 "failed": tuple(sorted(self.failed)),
                 "failed_at": tuple(sorted(self.failed_at.items())),
-                "last_heard": tuple(sorted(self.last_heard.items())),
+                "last_heard": self.liveness.table(),
             },
             t_sent=t,
         )
@@ -392,31 +394,11 @@ class FixedWingCoverageAgent:
                 self.planner.station = self.committed.copy()
 
     def _silent(self, neigh: dict[int, dict[str, Any]]) -> set[int]:
-        """UAVs nobody has heard for ``fail_after_s``: they have failed.
-
-        The freshest time each UAV was heard spreads with the broadcasts (gossip: every UAV sends its table
-        and keeps the latest entry per id), so a UAV that only left this one's range is still heard of
-        through the others. In a connected group the table converges within a few hops, so every survivor
-        declares a failure at the same step and with the same last-heard time.
-        """
-        for m in neigh.values():
-            for j, tj in m.get("last_heard", ()):
-                self.last_heard[int(j)] = max(self.last_heard.get(int(j), -np.inf), float(tj))
-        for j in neigh:
-            self.last_heard[j] = self._t
-        self.last_heard[self.id] = self._t
-        p = self.p
-        silent = {j for j, tj in self.last_heard.items() if j not in self.failed and self._t - tj > p.fail_after_s}
+        """UAVs that should have been heard but were not for ``fail_after_s`` (:mod:`masc.coverage.liveness`)."""
+        self.liveness.hear(self._t, neigh)
         plan = self._next_flight or self.flight
-        if not silent or plan is None:
-            return silent
-        # a failure can cut the group in two: the UAVs beyond the cut are silent too, but only the UAVs the
-        # plan puts within range of the UAVs still heard have failed (the others are merely out of reach)
-        fresh = 0.5 * p.fail_after_s  # heard of lately: the gossip is a few hops old at most
-        heard = [j for j, tj in self.last_heard.items() if self._t - tj <= fresh and j not in self.failed]
-        where = {j: plan.tracks[j].pose(np.array([self._t]))[0][0] for j in plan.tracks}
-        reach = p.link_range - p.fail_margin_m
-        return {j for j in silent if j in where and any(np.hypot(*(where[j] - where[k])) <= reach for k in heard)}
+        where = None if plan is None else {j: tr.pose(np.array([self._t]))[0][0] for j, tr in plan.tracks.items()}
+        return self.liveness.silent(self._t, self.failed, where)
 
     def _replan_whole(self, neigh: dict[int, dict[str, Any]], lost: set[int]) -> None:
         """Failure handling with the whole-cluster plan: the survivors' station set, the same on every UAV.
@@ -432,7 +414,7 @@ class FixedWingCoverageAgent:
 
         failed = set(self.failed) | lost
         for j in lost:  # when anybody last heard it
-            self.failed_at[j] = max(self.failed_at.get(j, -np.inf), self.last_heard[j])
+            self.failed_at[j] = max(self.failed_at.get(j, -np.inf), self.liveness.silent_since(j))
         for m in neigh.values():
             failed |= {int(k) for k in m.get("failed", ())}
             for j, tj in m.get("failed_at", ()):
@@ -455,7 +437,7 @@ class FixedWingCoverageAgent:
         """The survivors' new stations and their connectivity-verified flight there, the same on every UAV.
 
         Every survivor knows the current plan of all, hence where each survivor will be at the common
-        start ``t_s`` = (last time the newest failed UAV was heard) + ``fail_after_s`` + ``recovery_lead_s`` (on the
+        start ``t_s`` = (newest failure's ``silent_since``) + ``fail_after_s`` + ``recovery_lead_s`` (on the
         control grid), late enough for the news to spread; the plan (:func:`~masc.coverage.plan.flight_plan`)
         starts from those poses and is flown from ``t_s`` on.
         """
@@ -471,7 +453,8 @@ class FixedWingCoverageAgent:
         for j in sorted(survivors):
             xy, yaw = base.tracks[j].pose(np.array([t_s]))
             poses[j] = (xy[0], float(yaw[0]))
-        self._next_flight = recovery_plan(p, poses, survivors, t_s, base.clock.psi0)
+        vacated = [base.tracks[j].station for j in sorted(self.failed) if j in base.tracks]
+        self._next_flight = recovery_plan(p, poses, survivors, t_s, base.clock.psi0, vacated)
 
     def _switch_flight(self, t: float) -> None:
         """Start flying the recovery plan once its start time has come."""

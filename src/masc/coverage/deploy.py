@@ -288,6 +288,7 @@ class DeployParams:
     grid: np.ndarray | None = None  # (G, 2) coverage grid points for the planned t95, m
     coverage_radius: float = 0.0
     t95_candidates: int = 12
+    objective: str = "t95"  # coverage term of the score: "t95" (first reach) or "settle" (stays reached)
 
 
 def _excess(xy: np.ndarray, planned: list[np.ndarray], reach: float) -> float:
@@ -382,12 +383,10 @@ def _plan_from_root(
     return DeploymentPlan(clock, tracks)
 
 
-def disconnected_steps(xy: np.ndarray, reach: float) -> np.ndarray:
-    """Number of sample times at which each candidate set is disconnected at ``reach``.
-
-    ``xy`` is (P, n, K, 2): P candidate sets of n tracks sampled at K times. Reachability from node 0 is
-    grown ``n - 1`` times along the links ``<= reach``.
-    """
+def disconnected_mask(xy: np.ndarray, reach: float) -> np.ndarray:
+    """(P, K) bool: whether each of P candidate sets of n tracks, sampled at K times (``xy`` (P, n, K, 2)),
+    is disconnected at ``reach`` at each sample. Reachability from node 0 is grown ``n - 1`` times along
+    the links ``<= reach``."""
     p, n, k, _ = xy.shape
     d = np.hypot(xy[:, :, None, :, 0] - xy[:, None, :, :, 0], xy[:, :, None, :, 1] - xy[:, None, :, :, 1])
     adj = d <= reach  # (P, n, n, K)
@@ -395,18 +394,88 @@ def disconnected_steps(xy: np.ndarray, reach: float) -> np.ndarray:
     reach_set[:, 0] = True
     for _ in range(n - 1):
         reach_set = reach_set | np.any(reach_set[:, :, None, :] & adj, axis=1)
-    return np.asarray((~reach_set.all(axis=1)).sum(axis=1))
+    return np.asarray(~reach_set.all(axis=1))
+
+
+def disconnected_steps(xy: np.ndarray, reach: float) -> np.ndarray:
+    """Number of sample times at which each candidate set is disconnected at ``reach`` (see
+    :func:`disconnected_mask`; ``xy`` (P, n, K, 2))."""
+    return np.asarray(disconnected_mask(xy, reach).sum(axis=1))
+
+
+def planned_coverage(xy: np.ndarray, times: np.ndarray, prm: DeployParams) -> tuple[np.ndarray, np.ndarray]:
+    """Planned covered share of the grid, about once a second: times (K',) and shares (K',).
+
+    ``xy`` (n, K, 2) planned positions at ``times`` (K,).
+    """
+    assert prm.grid is not None
+    stride = max(1, int(round(1.0 / prm.dt)))
+    pts = xy[:, ::stride]  # (n, K', 2)
+    d2 = ((pts[:, :, None, :] - prm.grid[None, None, :, :]) ** 2).sum(axis=3).min(axis=0)  # (K', G)
+    return times[::stride], (d2 <= prm.coverage_radius**2).mean(axis=1)
 
 
 def planned_t95(xy: np.ndarray, times: np.ndarray, prm: DeployParams, share: float = 0.95) -> float:
     """First time (s) at which planned positions ``xy`` (n, K, 2) at ``times`` (K,) cover ``share`` of the grid."""
-    assert prm.grid is not None
-    stride = max(1, int(round(1.0 / prm.dt)))
-    pts = xy[:, ::stride]  # (n, K', 2), about one sample a second
-    d2 = ((pts[:, :, None, :] - prm.grid[None, None, :, :]) ** 2).sum(axis=3).min(axis=0)  # (K', G)
-    cov = (d2 <= prm.coverage_radius**2).mean(axis=1)
+    tt, cov = planned_coverage(xy, times, prm)
     hit = np.flatnonzero(cov >= share)
-    return float(times[::stride][hit[0]]) if len(hit) else float(times[-1]) + 1e3
+    return float(tt[hit[0]]) if len(hit) else float(times[-1]) + 1e3
+
+
+def planned_settle(
+    xy: np.ndarray, times: np.ndarray, prm: DeployParams, share: float = 0.95, periodic_from: float | None = None
+) -> tuple[float | None, float]:
+    """Settling time (s) from which the planned coverage stays ``>= share`` to the end of ``times``, and the
+    mean shortfall below ``share`` (ranks the plans that never settle).
+
+    From ``periodic_from`` on (the last arrival) every UAV loiters in phase, so the coverage repeats with
+    the loiter period; ``times`` must reach one period beyond it. A dip below ``share`` in that last
+    stretch recurs in every period: the plan never settles (None), although it may be above ``share`` at
+    the very end."""
+    tt, cov = planned_coverage(xy, times, prm)
+    below = np.flatnonzero(cov < share)
+    shortfall = float(np.clip(share - cov, 0.0, None).mean())
+    if len(below) == 0:
+        return float(tt[0]), shortfall
+    if below[-1] == len(tt) - 1 or (periodic_from is not None and tt[below[-1]] >= periodic_from - 1e-9):
+        return None, shortfall
+    return float(tt[below[-1] + 1]), shortfall
+
+
+NEVER_SETTLES_S = 1e3
+"""Score (s) of a recovery whose planned coverage is still below 95 % at the end, plus 1000 x its shortfall."""
+ENDS_DISCONNECTED_S = 1e4
+"""Score (s) added to a recovery whose planned group is still disconnected at the end (it never joins)."""
+
+
+def _quality(xy: np.ndarray, times: np.ndarray, prm: DeployParams, last: float) -> float:
+    """The coverage term of a plan's score: the planned t95 (deployment, s) or the settling time counted
+    from ``times[0]`` (recovery, s; :data:`NEVER_SETTLES_S` plus the shortfall when it never settles; the
+    UAVs loiter in phase after the ``last`` arrival)."""
+    if prm.grid is None:
+        return 0.0
+    if prm.objective == "settle":
+        settle, shortfall = planned_settle(xy, times, prm, periodic_from=last)
+        return NEVER_SETTLES_S + 1e3 * shortfall if settle is None else settle - float(times[0])
+    return planned_t95(xy, times, prm)
+
+
+def _rank(bad: int, ends_cut: bool, quality: float, last: float, prm: DeployParams) -> tuple[int, float, float]:
+    """A plan's score, smaller is better. ``t95``: (disconnected sample times, planned t95, last arrival) in
+    that order (the deployment must stay connected). ``settle``: (0, disconnected seconds + settling
+    seconds, last arrival): after a failure of a cut vertex no plan is connected at first, and a plan that
+    joins the group a few seconds later but keeps covering is the better recovery; a plan still cut at its
+    end never joins (:data:`ENDS_DISCONNECTED_S`)."""
+    if prm.objective == "settle":
+        return 0, bad * prm.dt + quality + (ENDS_DISCONNECTED_S if ends_cut else 0.0), last
+    return bad, quality, last
+
+
+def _score_times(t0: float, last: float, prm: DeployParams) -> np.ndarray:
+    """Sample times of a plan's score: to the last arrival, plus one loiter period for ``settle`` (the
+    synchronised loiter's coverage varies with the phase)."""
+    end = last + (2 * np.pi * prm.loiter_radius / prm.v if prm.objective == "settle" else 0.0)
+    return t0 + prm.dt * np.arange(int((end - t0) / prm.dt) + 2)
 
 
 def _joint_direct(
@@ -432,18 +501,20 @@ def _joint_direct(
         ]
         arrive = np.array([[leg.t_arrive if leg.on_time else np.inf for leg in row] for row in legs])
         finite = arrive[np.isfinite(arrive)]
-        times = t0 + prm.dt * np.arange(int(((finite.max() if len(finite) else t0) - t0) / prm.dt) + 2)
+        times = _score_times(t0, finite.max() if len(finite) else t0, prm)
         xy = np.stack([np.stack([Track((leg,), clock).pose(times)[0] for leg in row]) for row in legs])
         cand = xy[np.arange(n)[None, :], perms]  # (P, n, K, 2)
-        bad = disconnected_steps(cand, prm.check_range)
+        cut = disconnected_mask(cand, prm.check_range)
+        bad = cut.sum(axis=1)
         last = arrive[np.arange(n)[None, :], perms].max(axis=1)
         bad = np.where(np.isfinite(last), bad, len(times) + 1)
         # the fewest disconnected times; among those, the earliest planned t95, then the last arrival
         order = np.lexsort((last, bad))[: prm.t95_candidates]
-        order = order[bad[order] == bad[order[0]]]
+        if prm.objective == "t95":
+            order = order[bad[order] == bad[order[0]]]
         for k in order:
-            t95 = planned_t95(cand[k], times, prm) if prm.grid is not None else 0.0
-            score = (int(bad[k]), t95, float(last[k]))
+            end = float(last[k])
+            score = _rank(int(bad[k]), bool(cut[k, -1]), _quality(cand[k], times, prm, end), end, prm)
             if best is None or score < best[0]:
                 tracks = {i: Track((legs[a][int(perms[k][a])],), clock) for a, i in enumerate(ids)}
                 best = (score, DeploymentPlan(clock, tracks))
@@ -452,14 +523,14 @@ def _joint_direct(
 
 
 def plan_score(plan: DeploymentPlan, t0: float, prm: DeployParams) -> tuple[int, float, float]:
-    """(disconnected sample times at ``check_range``, planned t95, last arrival) of a complete plan."""
+    """(disconnected sample times at ``check_range``, coverage term (:func:`_quality`), last arrival)."""
     ids = sorted(plan.tracks)
     last = max(tr.t_end for tr in plan.tracks.values())
-    times = t0 + prm.dt * np.arange(int((last - t0) / prm.dt) + 2)
+    times = _score_times(t0, last, prm)
     xy = np.stack([plan.tracks[i].pose(times)[0] for i in ids])[None]
     late = sum(not tr.on_time for tr in plan.tracks.values()) * (len(times) + 1)
-    t95 = planned_t95(xy[0], times, prm) if prm.grid is not None else 0.0
-    return int(disconnected_steps(xy, prm.check_range)[0]) + late, t95, float(last)
+    cut = disconnected_mask(xy, prm.check_range)[0]
+    return _rank(int(cut.sum()) + late, bool(cut[-1]), _quality(xy[0], times, prm, float(last)), float(last), prm)
 
 
 def plan_deployment(

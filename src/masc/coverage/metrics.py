@@ -2,8 +2,10 @@
 
 * ``t_X_s``: the first time the covered share of the area reaches ``X``;
 * ``mean_coverage(a, b)``: the mean covered share over ``a <= t <= b``;
-* ``recovery_time_s``: after a failure at ``t_f``, the first ``t >= t_f`` with coverage ``>= level``, minus
-  ``t_f`` (0 when it never fell below; ``None`` when it never came back).
+* ``recovery_time``: after a failure at ``t_f``, the settling time: the earliest ``t_r >= t_f`` from which
+  coverage stays ``>= level`` until the next failure (or the end of the run), minus ``t_f``; 0 when it never
+  fell below, ``None`` when it was still below at the next failure (or at the end). A first return above the
+  level followed by a new dip (the survivors leave their stations to re-station) is not a recovery.
 """
 
 from __future__ import annotations
@@ -25,18 +27,31 @@ def mean_over(t: np.ndarray, values: np.ndarray, start: float, stop: float) -> f
     return float(np.asarray(values, float)[sel].mean()) if sel.any() else None
 
 
-def recovery_time(t: np.ndarray, coverage: np.ndarray, t_fail: float, level: float = 0.95) -> float | None:
-    """Seconds from a failure at ``t_fail`` until coverage is back at ``level`` (see module doc)."""
+def recovery_time(
+    t: np.ndarray, coverage: np.ndarray, t_fail: float, level: float = 0.95, until: float | None = None
+) -> float | None:
+    """Settling time (s) after a failure at ``t_fail``: coverage ``>= level`` on ``(t_r, until]`` (module doc)."""
     t = np.asarray(t, float)
     cov = np.asarray(coverage, float)
-    after = t > t_fail + 1e-9
-    if not after.any():
+    stop = np.inf if until is None else until
+    window = (t > t_fail + 1e-9) & (t <= stop + 1e-9)
+    if not window.any():
         return None
-    back = first_time_at_least(t[after], cov[after], level)
-    if back is None:
+    tw, cw = t[window], cov[window]
+    below = np.flatnonzero(cw < level - 1e-12)
+    if len(below) == 0:
+        return 0.0
+    if below[-1] == len(tw) - 1:
         return None
-    first_after = float(t[after][0])
-    return 0.0 if back <= first_after else back - t_fail
+    return float(tw[below[-1] + 1] - t_fail)
+
+
+def lowest_after(t: np.ndarray, coverage: np.ndarray, t_fail: float, until: float | None = None) -> float | None:
+    """The lowest coverage on ``(t_fail, until]``; None when no sample falls inside."""
+    t = np.asarray(t, float)
+    stop = np.inf if until is None else until
+    window = (t > t_fail + 1e-9) & (t <= stop + 1e-9)
+    return float(np.asarray(coverage, float)[window].min()) if window.any() else None
 
 
 def downsample(t: np.ndarray, values: np.ndarray, every_s: float) -> dict[str, list[float]]:

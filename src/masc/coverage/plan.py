@@ -35,7 +35,7 @@ import numpy as np
 from masc.coverage.agent import CoverageParams, StationPlanner
 from masc.coverage.deploy import DeploymentPlan, DeployParams, plan_deployment, plan_score
 from masc.coverage.dubins import plan_rendezvous
-from masc.coverage.stations import assign, contract_to_reach, optimise_stations, phase_coverage
+from masc.coverage.stations import assign, contract_to_reach, mst_longest, optimise_stations, phase_coverage
 from masc.coverage.voronoi import coverage_grid
 
 _CACHE: dict[tuple[Any, ...], Any] = {}
@@ -196,7 +196,9 @@ def replan_survivors(params: CoverageParams, current: dict[int, np.ndarray]) -> 
     return survivor_station_sets(params, current)[0]
 
 
-def _deploy_params(params: CoverageParams, clocks: tuple[float, ...]) -> DeployParams:
+def _deploy_params(
+    params: CoverageParams, clocks: tuple[float, ...], objective: str = "t95", uniform_clocks: int = 24
+) -> DeployParams:
     return DeployParams(
         v=params.speed,
         r_turn=params.loiter_radius * params.turn_margin,
@@ -206,6 +208,8 @@ def _deploy_params(params: CoverageParams, clocks: tuple[float, ...]) -> DeployP
         grid=coverage_grid(params.area, 0.025 * float(np.sqrt(params.area.area))),
         coverage_radius=params.coverage_radius,
         extra_clocks=clocks,
+        objective=objective,
+        clocks=uniform_clocks,
     )
 
 
@@ -215,18 +219,58 @@ def flight_plan(
     stations: dict[int, np.ndarray],
     t: float,
     clocks: tuple[float, ...] = (),
+    objective: str = "t95",
+    uniform_clocks: int = 24,
 ) -> DeploymentPlan:
     """The connectivity-verified flight of the cluster to its stations (:mod:`masc.coverage.deploy`).
 
     ``clocks``: loiter clock phases (rad) tried besides the uniform ones (a recovery keeps the current one
-    if it is best).
+    if it is best). ``objective``: the coverage term that ranks the candidates, ``t95`` (the deployment:
+    first reach of 95 %) or ``settle`` (a recovery: from when 95 % is held). ``uniform_clocks``: how many
+    evenly spaced clock phases are tried besides ``clocks`` (0: only ``clocks``).
     """
     ids = sorted(poses)
     rows = [(float(i), *map(float, poses[i][0]), float(poses[i][1]), *map(float, stations[i])) for i in ids]
-    prm = _deploy_params(params, clocks)
-    key = _key("flight", params, rows, (t, *clocks))
+    prm = _deploy_params(params, clocks, objective, uniform_clocks)
+    key = _key(f"flight-{objective}-{uniform_clocks}", params, rows, (t, *clocks))
     plan: DeploymentPlan = _cached(key, lambda: plan_deployment(poses, stations, t, prm))
     return plan
+
+
+def repair_sets(
+    params: CoverageParams, current: dict[int, np.ndarray], vacated: Sequence[np.ndarray], keep: int = 8
+) -> list[dict[int, np.ndarray]]:
+    """Station sets that move one survivor only, connected (MST link ``<= reach``), best worst-phase first.
+
+    The mover goes a share ``lambda`` in {1/4, 1/2, 3/4} of the way towards another survivor's station, or
+    {1/4, ..., 1} of the way to a station the failed UAVs ``vacated``. When the failed UAV was a cut vertex
+    the rest often still covers the area: one survivor closing the gap joins the group again while the
+    others keep covering, which no re-optimised set does (it moves everybody). Ranked by the covered share
+    in the worst of 12 loiter phases, then by the length of the move; the ``keep`` best are returned.
+    """
+    ids = sorted(current)
+    base = np.array([current[i] for i in ids], float)
+    scale = float(np.sqrt(params.area.area))
+    grid = coverage_grid(params.area, 0.03 * scale)
+    r_n = params.loiter_radius * params.loiter_slack
+    ang = 2 * np.pi * np.arange(12) / 12
+    offsets = r_n * np.column_stack([-np.cos(ang), np.sin(ang)])
+    targets = [(b, (0.25, 0.5, 0.75)) for b in base] + [(np.asarray(v, float), (0.25, 0.5, 0.75, 1.0)) for v in vacated]
+    scored: list[tuple[float, float, int, np.ndarray]] = []
+    for a in range(len(ids)):
+        for goal, shares in targets:
+            step = goal - base[a]
+            if np.hypot(*step) < 1.0:
+                continue
+            for lam in shares:
+                s = base.copy()
+                s[a] = base[a] + lam * step
+                if mst_longest(s) > params.reach:
+                    continue
+                worst = min(phase_coverage(s, grid, params.coverage_radius, o[None, :]) for o in offsets)
+                scored.append((-worst, lam * float(np.hypot(*step)), len(scored), s))
+    scored.sort(key=lambda c: c[:3])
+    return [{i: c[3][k].copy() for k, i in enumerate(ids)} for c in scored[:keep]]
 
 
 def recovery_plan(
@@ -235,13 +279,26 @@ def recovery_plan(
     current: dict[int, np.ndarray],
     t: float,
     clock: float,
+    vacated: Sequence[np.ndarray] = (),
 ) -> DeploymentPlan:
-    """The survivors' flight to the best of their candidate station sets (:func:`survivor_station_sets`).
+    """The survivors' flight to the best of their candidate station sets.
 
-    Each candidate is flown by :func:`flight_plan` from ``poses`` at ``t`` (keeping the current ``clock``
-    phase among the clocks tried); the plan with the fewest disconnected times, then the earliest planned
-    return to 95 % coverage, then the earliest last arrival wins.
+    Candidates: the re-optimised sets (:func:`survivor_station_sets`, 8 more clock phases tried); staying on
+    the current stations; moving one survivor onto a station the failed UAVs ``vacated``; and the one-mover
+    repairs (:func:`repair_sets`). The last three keep the current clock, so the survivors that keep their
+    station need no leg. Each candidate is flown by :func:`flight_plan` from ``poses`` at ``t``; the plan with
+    the least disconnected time plus time until the planned coverage settles at 95 % (held from then on,
+    through one loiter period after the last arrival), then the earliest last arrival, wins.
     """
-    prm = _deploy_params(params, (clock,))
-    plans = [flight_plan(params, poses, st, t, (clock,)) for st in survivor_station_sets(params, current)]
+    prm = _deploy_params(params, (clock,), "settle")
+    stay = {i: np.asarray(s, float).copy() for i, s in current.items()}
+    moved = [stay, *repair_sets(params, current, vacated)]
+    for v in vacated:
+        for k in sorted(current):
+            moved.append({**stay, k: np.asarray(v, float).copy()})
+    plans = [
+        flight_plan(params, poses, st, t, (clock,), "settle", uniform_clocks=8)
+        for st in survivor_station_sets(params, current)
+    ]
+    plans += [flight_plan(params, poses, st, t, (clock,), "settle", uniform_clocks=0) for st in moved]
     return min(plans, key=lambda pl: plan_score(pl, t, prm))

@@ -21,7 +21,7 @@ from masc.core.rng import streams
 from masc.core.units import DEG, G0_M_S2
 from masc.coverage.agent import CoverageParams, FixedWingCoverageAgent
 from masc.coverage.integrator import IntegratorCoverageAgent, integrator_step
-from masc.coverage.metrics import downsample, first_time_at_least, mean_over, recovery_time
+from masc.coverage.metrics import downsample, first_time_at_least, lowest_after, mean_over, recovery_time
 from masc.coverage.stations import mst_longest
 from masc.coverage.voronoi import coverage_grid, covered_fraction
 from masc.scenario.coverage import CoverageScenario
@@ -213,6 +213,11 @@ def simulate(sc: CoverageScenario, progress: ProgressFn | None = None) -> Covera
     res.metrics = compute_metrics(sc, res, min_sep[0], time.perf_counter() - started)
     # the shortest link range that would have kept the alive UAVs connected at every step
     res.metrics["max_bottleneck_link_m"] = bottleneck[0]
+    # failures a surviving UAV declared of a UAV that had not failed (the detector's false alarms)
+    really = {f.uav for f in sc.failures}
+    res.metrics["false_failures"] = sum(
+        len(set(getattr(a, "failed", ())) - really) for i, a in enumerate(agents) if network.alive[i]
+    )
     return res
 
 
@@ -233,11 +238,18 @@ def _violations(sc: CoverageScenario, res: CoverageResult) -> int:
 def compute_metrics(sc: CoverageScenario, res: CoverageResult, min_sep: float, wall: float) -> dict[str, Any]:
     t, cov = res.t, res.coverage
     every = max(sc.dt_s, 5.0 if sc.mode == "fixed_wing" else 5 * sc.dt_s)
+    times = sorted(f.t_s for f in sc.failures)
+
+    def next_failure(tf: float) -> float | None:
+        later = [x for x in times if x > tf + 1e-9]
+        return later[0] if later else None
+
     recovery = [
         {
             "uav": f.uav,
             "t_s": f.t_s,
-            "recovery_s": recovery_time(t, cov, f.t_s, 0.95),
+            "recovery_s": recovery_time(t, cov, f.t_s, 0.95, next_failure(f.t_s)),
+            "lowest_coverage": lowest_after(t, cov, f.t_s, next_failure(f.t_s)),
             "coverage_after_s": {str(d): _at(t, cov, f.t_s + d) for d in (30, 60)},
         }
         for f in sc.failures
