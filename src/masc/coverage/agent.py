@@ -22,8 +22,8 @@ Every control step, agent ``i`` (seed Part V, steps 1-5 and connectivity mainten
    planned track into the phase-synchronised loiter around its station and then holds it with a
    phase-steered vector field (:meth:`FixedWingCoverageAgent._fly`). When a UAV stays silent while the
    plan says it should be heard (a failure, :mod:`masc.coverage.liveness`), the failed ids and the time
-   each went silent spread with the broadcasts, and every survivor computes the same new station set and the same verified flight
-   there, flown from a common start time (:meth:`FixedWingCoverageAgent._plan_recovery`). With
+   each went silent spread with the broadcasts, and every survivor computes the same new station set and
+   the same verified flight there, flown from a common start time (:meth:`FixedWingCoverageAgent._plan_recovery`). With
    ``deployment: direct`` each UAV instead flies its own earliest Dubins rendezvous and a failure makes the
    neighbourhood re-partition for ``repartition_s`` (synchronous rounds of steps 2-5) and fly once to its
    new station. The single-integrator node of ``matlab`` mode is :mod:`masc.coverage.integrator`.
