@@ -7,7 +7,7 @@ from shapely.geometry import box
 
 from masc.coverage.agent import CoverageParams
 from masc.coverage.deploy import DeployParams, planned_settle
-from masc.coverage.plan import repair_sets
+from masc.coverage.plan import loiter_offsets, repair_sets
 from masc.coverage.stations import mst_longest, phase_coverage
 from masc.coverage.voronoi import coverage_grid
 
@@ -17,11 +17,8 @@ PARAMS = CoverageParams(AREA, 380.0, 380.0, 10.0, 10.0, np.radians(6.0), 95.5, 0
 
 def worst_phase(stations: np.ndarray) -> float:
     grid = coverage_grid(AREA, 30.0)
-    r_n = PARAMS.loiter_radius * PARAMS.loiter_slack
-    ang = 2 * np.pi * np.arange(12) / 12
-    return min(
-        phase_coverage(stations, grid, PARAMS.coverage_radius, r_n * np.array([[-np.cos(a), np.sin(a)]])) for a in ang
-    )
+    offsets = loiter_offsets(PARAMS.loiter_radius * PARAMS.loiter_slack)
+    return min(phase_coverage(stations, grid, PARAMS.coverage_radius, o[None, :]) for o in offsets)
 
 
 def test_repairs_of_a_cut_move_one_survivor_and_join_the_group() -> None:

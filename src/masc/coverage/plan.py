@@ -104,6 +104,13 @@ def deployment_plan(
     return dict(_cached(_key("plan", params, rows, (float(iterations),)), compute))
 
 
+def loiter_offsets(radius: float, phases: int = 12) -> np.ndarray:
+    """Common offsets (phases, 2) of phase-synchronised loiters of ``radius`` (m) at evenly spaced phases:
+    ``R_n u(psi)``, ``u(psi) = (-cos psi, sin psi)`` as in :class:`~masc.coverage.deploy.LoiterClock`."""
+    ang = 2 * np.pi * np.arange(phases) / phases
+    return radius * np.column_stack([-np.cos(ang), np.sin(ang)])
+
+
 def _best_set(params: CoverageParams, candidate: np.ndarray) -> np.ndarray:
     """The better (phase-averaged coverage) of ``candidate`` (n, 2) and the ring-started optimum for n UAVs.
 
@@ -121,8 +128,7 @@ def _best_set(params: CoverageParams, candidate: np.ndarray) -> np.ndarray:
     )
     scale = float(np.sqrt(params.area.area))
     grid = coverage_grid(params.area, 0.02 * scale)
-    ang = 2 * np.pi * np.arange(12) / 12
-    offsets = r_n * np.column_stack([-np.cos(ang), np.sin(ang)])
+    offsets = loiter_offsets(r_n)
     cand = contract_to_reach(candidate, params.reach)
     covered = [phase_coverage(s, grid, params.coverage_radius, offsets) for s in (rings, cand)]
     return np.asarray(rings if covered[0] >= covered[1] - 1e-9 else cand, float)
@@ -252,9 +258,7 @@ def repair_sets(
     base = np.array([current[i] for i in ids], float)
     scale = float(np.sqrt(params.area.area))
     grid = coverage_grid(params.area, 0.03 * scale)
-    r_n = params.loiter_radius * params.loiter_slack
-    ang = 2 * np.pi * np.arange(12) / 12
-    offsets = r_n * np.column_stack([-np.cos(ang), np.sin(ang)])
+    offsets = loiter_offsets(params.loiter_radius * params.loiter_slack)
     targets = [(b, (0.25, 0.5, 0.75)) for b in base] + [(np.asarray(v, float), (0.25, 0.5, 0.75, 1.0)) for v in vacated]
     scored: list[tuple[float, float, int, np.ndarray]] = []
     for a in range(len(ids)):
