@@ -255,26 +255,34 @@ def repair_sets(
     in the worst of 12 loiter phases, then by the length of the move; the ``keep`` best are returned.
     """
     ids = sorted(current)
-    base = np.array([current[i] for i in ids], float)
-    scale = float(np.sqrt(params.area.area))
-    grid = coverage_grid(params.area, 0.03 * scale)
-    offsets = loiter_offsets(params.loiter_radius * params.loiter_slack)
-    targets = [(b, (0.25, 0.5, 0.75)) for b in base] + [(np.asarray(v, float), (0.25, 0.5, 0.75, 1.0)) for v in vacated]
-    scored: list[tuple[float, float, int, np.ndarray]] = []
-    for a in range(len(ids)):
-        for goal, shares in targets:
-            step = goal - base[a]
-            if np.hypot(*step) < 1.0:
-                continue
-            for lam in shares:
-                s = base.copy()
-                s[a] = base[a] + lam * step
-                if mst_longest(s) > params.reach:
+    rows = [(float(i), float(current[i][0]), float(current[i][1])) for i in ids]
+    rows += [(-1.0, float(v[0]), float(v[1])) for v in vacated]
+
+    def compute() -> list[np.ndarray]:
+        base = np.array([current[i] for i in ids], float)
+        grid = coverage_grid(params.area, 0.03 * float(np.sqrt(params.area.area)))
+        offsets = loiter_offsets(params.loiter_radius * params.loiter_slack)
+        targets: list[tuple[np.ndarray, tuple[float, ...]]] = [(b, (0.25, 0.5, 0.75)) for b in base]
+        targets += [(np.asarray(v, float), (0.25, 0.5, 0.75, 1.0)) for v in vacated]
+        scored: list[tuple[float, float, int, np.ndarray]] = []
+        for a in range(len(ids)):
+            for goal, shares in targets:
+                step = goal - base[a]
+                if np.hypot(*step) < 1.0:
                     continue
-                worst = min(phase_coverage(s, grid, params.coverage_radius, o[None, :]) for o in offsets)
-                scored.append((-worst, lam * float(np.hypot(*step)), len(scored), s))
-    scored.sort(key=lambda c: c[:3])
-    return [{i: c[3][k].copy() for k, i in enumerate(ids)} for c in scored[:keep]]
+                for lam in shares:
+                    s = base.copy()
+                    s[a] = base[a] + lam * step
+                    if mst_longest(s) > params.reach:
+                        continue
+                    worst = min(phase_coverage(s, grid, params.coverage_radius, o[None, :]) for o in offsets)
+                    scored.append((-worst, lam * float(np.hypot(*step)), len(scored), s))
+        scored.sort(key=lambda c: c[:3])
+        return [c[3] for c in scored[:keep]]
+
+    # every survivor asks for the same repairs: computed once per process
+    sets = _cached(_key("repairs", params, rows, (float(keep),)), compute)
+    return [{i: st[k].copy() for k, i in enumerate(ids)} for st in sets]
 
 
 def recovery_plan(
