@@ -70,15 +70,21 @@ def test_same_seed_same_metrics() -> None:
     assert a == b
 
 
-def test_fixed_wing_survivors_replan_and_stay_connected_after_a_failure() -> None:
+def test_fixed_wing_survivors_re_cover_within_a_minute_after_a_failure() -> None:
+    """Seed 1's UAV 0 holds a corner station (a leaf of the station tree). The survivors take their own
+    loiter clocks where the links allow it and are back at 95 % well within 60 s; the group is cut for a
+    few seconds while they re-station (the recovery trades that for the deadline) and joins up again."""
     from masc.scenario.coverage import Failure
 
     sc = TOOLBOX.load_default().model_copy(
         update={"seed": 1, "horizon_s": 330.0, "grid_cell_m": 20.0, "failures": [Failure(uav=0, t_s=200.0)]}
     )
     res = simulate(sc)
+    rec = res.metrics["recovery_time_s"][0]
+    assert rec["recovery_s"] is not None and rec["recovery_s"] <= 55.0  # 48.5 s
     after = res.t >= 200.0
-    assert res.connected[after].all()  # the recovery flight is planned connected, like the deployment
+    assert (~res.connected[after]).sum() * sc.dt_s <= 20.0  # 14.5 s
+    assert res.connected[res.t >= 260.0].all()
     k = int(np.searchsorted(res.t, 201.0))
     assert res.coverage[-40:].mean() > res.coverage[k] + 0.03  # the survivors moved into the gap
     stations = res.station[-1][res.alive[-1]]
@@ -89,7 +95,8 @@ def test_fixed_wing_survivors_replan_and_stay_connected_after_a_failure() -> Non
 
 def test_a_hub_failure_cuts_the_group_without_false_failures() -> None:
     """Seed 0's UAV 0 is a cut vertex: the halves go silent for each other, yet only UAV 0 is declared failed,
-    the recovery joins the group again and coverage settles back above 95 %."""
+    the recovery joins the group again. The five that are left still cover the square, and the recovery
+    keeps them covering (never below 95 %) while it reconnects them."""
     from masc.scenario.coverage import Failure
 
     sc = TOOLBOX.load_default().model_copy(
@@ -98,7 +105,7 @@ def test_a_hub_failure_cuts_the_group_without_false_failures() -> None:
     res = simulate(sc)
     assert res.metrics["false_failures"] == 0
     assert not res.connected[(res.t > 200.0) & (res.t < 210.0)].all()  # the failure did cut the group
-    assert res.connected[res.t >= 240.0].all()
+    assert res.connected[res.t >= 270.0].all()  # joined again at 266.5 s
     rec = res.metrics["recovery_time_s"][0]
-    assert rec["recovery_s"] is not None  # back above 95 % by the end, and held
-    assert rec["lowest_coverage"] > 0.7  # the survivors keep covering while they re-station (0.77)
+    assert rec["recovery_s"] is not None and rec["recovery_s"] <= 10.0  # 0 s: never below 95 %
+    assert rec["lowest_coverage"] > 0.9  # 0.955

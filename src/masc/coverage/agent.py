@@ -106,6 +106,7 @@ class CoverageParams:
     track_lead_s: float = 2.0
     track_lateral_m: float = 25.0
     recovery_lead_s: float = 1.0
+    recovery_deadline_s: float = 50.0  # a recovery plan's coverage should settle this long after its start
 
     @property
     def reach(self) -> float:
@@ -349,7 +350,7 @@ class FixedWingCoverageAgent:
             plan = flight_plan(self.p, poses, stations, t - self.p.dt)
             self.flight = plan
             self.track = plan.tracks[self.id]
-            self.psi_ref0 = plan.clock.psi0
+            self.psi_ref0 = self.track.clock.psi0
             stations = {j: tr.station for j, tr in plan.tracks.items()}  # the plan may swap stations
         else:
             self.psi_ref0 = choose_phase(self.p, poses, stations, t - self.p.dt)
@@ -454,7 +455,8 @@ class FixedWingCoverageAgent:
             xy, yaw = base.tracks[j].pose(np.array([t_s]))
             poses[j] = (xy[0], float(yaw[0]))
         vacated = [base.tracks[j].station for j in sorted(self.failed) if j in base.tracks]
-        self._next_flight = recovery_plan(p, poses, survivors, t_s, base.clock.psi0, vacated)
+        own = {j: base.tracks[j].clock.psi0 for j in sorted(survivors)}
+        self._next_flight = recovery_plan(p, poses, survivors, t_s, base.clock.psi0, vacated, own)
 
     def _switch_flight(self, t: float) -> None:
         """Start flying the recovery plan once its start time has come."""
@@ -464,7 +466,7 @@ class FixedWingCoverageAgent:
         self._next_flight = None
         self.flight = plan
         self.track = plan.tracks[self.id]
-        self.psi_ref0 = plan.clock.psi0
+        self.psi_ref0 = self.track.clock.psi0  # a recovery may give each UAV its own clock
         self.committed = self.track.station.copy()
         self.planner.station = self.committed.copy()
         self.plan_all = {j: tr.station.copy() for j, tr in plan.tracks.items()}

@@ -289,6 +289,7 @@ class DeployParams:
     coverage_radius: float = 0.0
     t95_candidates: int = 12
     objective: str = "t95"  # coverage term of the score: "t95" (first reach) or "settle" (stays reached)
+    deadline: float | None = None  # settle: time (s) by which the planned coverage should have settled
 
 
 def _excess(xy: np.ndarray, planned: list[np.ndarray], reach: float) -> float:
@@ -442,6 +443,8 @@ def planned_settle(
     return float(tt[below[-1] + 1]), shortfall
 
 
+LATE_WEIGHT = 10.0
+"""Score (s) of each second by which a recovery settles after its deadline (``DeployParams.deadline``)."""
 NEVER_SETTLES_S = 1e3
 """Score (s) of a recovery whose planned coverage is still below 95 % at the end, plus 1000 x its shortfall."""
 ENDS_DISCONNECTED_S = 1e4
@@ -451,12 +454,16 @@ ENDS_DISCONNECTED_S = 1e4
 def _quality(xy: np.ndarray, times: np.ndarray, prm: DeployParams, last: float) -> float:
     """The coverage term of a plan's score: the planned t95 (deployment, s) or the settling time counted
     from ``times[0]`` (recovery, s; :data:`NEVER_SETTLES_S` plus the shortfall when it never settles; the
-    UAVs loiter in phase after the ``last`` arrival)."""
+    UAVs loiter with a common rate after the ``last`` arrival), plus :data:`LATE_WEIGHT` times the seconds by
+    which it settles after ``prm.deadline``."""
     if prm.grid is None:
         return 0.0
     if prm.objective == "settle":
         settle, shortfall = planned_settle(xy, times, prm, periodic_from=last)
-        return NEVER_SETTLES_S + 1e3 * shortfall if settle is None else settle - float(times[0])
+        if settle is None:
+            return NEVER_SETTLES_S + 1e3 * shortfall
+        late = 0.0 if prm.deadline is None else max(0.0, settle - prm.deadline)
+        return settle - float(times[0]) + LATE_WEIGHT * late
     return planned_t95(xy, times, prm)
 
 

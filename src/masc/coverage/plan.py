@@ -35,6 +35,7 @@ import numpy as np
 from masc.coverage.agent import CoverageParams, StationPlanner
 from masc.coverage.deploy import DeploymentPlan, DeployParams, plan_deployment, plan_score
 from masc.coverage.dubins import plan_rendezvous
+from masc.coverage.phasing import desynchronised_plans
 from masc.coverage.stations import assign, contract_to_reach, mst_longest, optimise_stations, phase_coverage
 from masc.coverage.voronoi import coverage_grid
 
@@ -203,7 +204,11 @@ def replan_survivors(params: CoverageParams, current: dict[int, np.ndarray]) -> 
 
 
 def _deploy_params(
-    params: CoverageParams, clocks: tuple[float, ...], objective: str = "t95", uniform_clocks: int = 24
+    params: CoverageParams,
+    clocks: tuple[float, ...],
+    objective: str = "t95",
+    uniform_clocks: int = 24,
+    deadline: float | None = None,
 ) -> DeployParams:
     return DeployParams(
         v=params.speed,
@@ -216,6 +221,7 @@ def _deploy_params(
         extra_clocks=clocks,
         objective=objective,
         clocks=uniform_clocks,
+        deadline=deadline,
     )
 
 
@@ -237,7 +243,8 @@ def flight_plan(
     """
     ids = sorted(poses)
     rows = [(float(i), *map(float, poses[i][0]), float(poses[i][1]), *map(float, stations[i])) for i in ids]
-    prm = _deploy_params(params, clocks, objective, uniform_clocks)
+    deadline = t + params.recovery_deadline_s if objective == "settle" else None
+    prm = _deploy_params(params, clocks, objective, uniform_clocks, deadline)
     key = _key(f"flight-{objective}-{uniform_clocks}", params, rows, (t, *clocks))
     plan: DeploymentPlan = _cached(key, lambda: plan_deployment(poses, stations, t, prm))
     return plan
@@ -292,17 +299,22 @@ def recovery_plan(
     t: float,
     clock: float,
     vacated: Sequence[np.ndarray] = (),
+    own_clocks: dict[int, float] | None = None,
 ) -> DeploymentPlan:
     """The survivors' flight to the best of their candidate station sets.
 
-    Candidates: the re-optimised sets (:func:`survivor_station_sets`, 8 more clock phases tried); staying on
-    the current stations; moving one survivor onto a station the failed UAVs ``vacated``; and the one-mover
-    repairs (:func:`repair_sets`). The last three keep the current clock, so the survivors that keep their
-    station need no leg. Each candidate is flown by :func:`flight_plan` from ``poses`` at ``t``; the plan with
-    the least disconnected time plus time until the planned coverage settles at 95 % (held from then on,
-    through one loiter period after the last arrival), then the earliest last arrival, wins.
+    Synchronised candidates (one clock for all): the re-optimised sets (:func:`survivor_station_sets`,
+    8 more clock phases tried); staying on the current stations; moving one survivor onto a station the
+    failed UAVs ``vacated``; and the one-mover repairs (:func:`repair_sets`). The last three keep the
+    current ``clock``, so the survivors that keep their station need no leg. Desynchronised candidates
+    (:func:`desynchronised_recoveries`): every UAV on its own clock within the slack of its links.
+    Each candidate is flown from ``poses`` at ``t``; the plan with the least disconnected time plus time
+    until the planned coverage settles at 95 % (held from then on, through one loiter period after the
+    last arrival), plus ten times any lateness past ``params.recovery_deadline_s``, then the earliest last
+    arrival, wins: meeting the deadline may cost some seconds of a cut group. ``own_clocks``: each
+    survivor's current clock phase (default ``clock`` for all).
     """
-    prm = _deploy_params(params, (clock,), "settle")
+    prm = _deploy_params(params, (clock,), "settle", deadline=t + params.recovery_deadline_s)
     stay = {i: np.asarray(s, float).copy() for i, s in current.items()}
     moved = [stay, *repair_sets(params, current, vacated)]
     for v in vacated:
@@ -313,4 +325,41 @@ def recovery_plan(
         for st in survivor_station_sets(params, current)
     ]
     plans += [flight_plan(params, poses, st, t, (clock,), "settle", uniform_clocks=0) for st in moved]
+    own = own_clocks if own_clocks is not None else {i: clock for i in current}
+    plans += desynchronised_recoveries(params, poses, current, own, t)
     return min(plans, key=lambda pl: plan_score(pl, t, prm))
+
+
+CONTRACTIONS = (0.92, 0.86)
+"""Shares of the link reach to which the best re-optimised set is also contracted: the slack its links then
+have lets the survivors take their own clocks (:mod:`masc.coverage.phasing`)."""
+
+
+def desynchronised_recoveries(
+    params: CoverageParams,
+    poses: dict[int, tuple[np.ndarray, float]],
+    current: dict[int, np.ndarray],
+    own_clocks: dict[int, float],
+    t: float,
+) -> list[DeploymentPlan]:
+    """Recovery flights with a clock per survivor (:func:`~masc.coverage.phasing.desynchronised_plans`).
+
+    Station sets: the re-optimised ones, the best of them contracted to :data:`CONTRACTIONS` of the reach
+    (links with slack), and the current stations (each UAV keeps its own clock: staying flies no leg).
+    Computed once per process for the same inputs, as every survivor asks for the same plans.
+    """
+    ids = sorted(current)
+    rows = [
+        (float(i), *map(float, poses[i][0]), float(poses[i][1]), float(own_clocks[i]), *map(float, current[i]))
+        for i in ids
+    ]
+
+    def compute() -> list[DeploymentPlan]:
+        sets = [np.array([s[i] for i in ids]) for s in survivor_station_sets(params, current)]
+        sets += [contract_to_reach(sets[0], params.reach * f) for f in CONTRACTIONS]
+        sets.append(np.array([current[i] for i in ids], float))
+        prm = _deploy_params(params, (), "settle")
+        return desynchronised_plans(poses, own_clocks, sets, t, prm, keep=8)
+
+    plans: list[DeploymentPlan] = _cached(_key("desync", params, rows, (t,)), compute)
+    return plans
