@@ -37,6 +37,7 @@ debian-test-deps:
 
 lint: $(STAMP_TEST)
 	$(BIN)/ruff check $(wildcard src tests benchmarks examples)
+	$(BIN)/ruff format --check $(wildcard src tests benchmarks examples)
 
 typecheck: $(STAMP_TEST)
 	$(BIN)/mypy

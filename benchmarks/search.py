@@ -111,6 +111,7 @@ def main() -> None:
     ap.add_argument("--out", type=Path, default=Path(__file__).with_name("results") / "search.json")
     ap.add_argument("--merge", action="store_true", help="keep the other cases' runs already in --out")
     args = ap.parse_args()
+
     def n_seeds(case: str) -> int:
         return min(args.seeds, args.ref_seeds) if case.startswith(("seed_", "maxunc_")) else args.seeds
 

@@ -1,6 +1,6 @@
 """VisDet in a few lines: render a synthetic video, detect and track the quadrotor, print the metrics.
 
-    PYTHONPATH=src python examples/vision_basic.py
+PYTHONPATH=src python examples/vision_basic.py
 """
 
 from __future__ import annotations

@@ -17,8 +17,9 @@ def test_random_commands_stay_in_envelope(seed: int, dt: float) -> None:
     rng = np.random.default_rng(seed)
     n, steps = 4, 300
     params = guidance.GuidanceParams()
-    s = guidance.initial_state(rng.uniform(-100, 100, n), rng.uniform(-100, 100, n), 300.0, 14.4,
-                               rng.uniform(-np.pi, np.pi, n))
+    s = guidance.initial_state(
+        rng.uniform(-100, 100, n), rng.uniform(-100, 100, n), 300.0, 14.4, rng.uniform(-np.pi, np.pi, n)
+    )
     trace = [s]
     for k in range(steps):
         if k % 20 == 0:
@@ -28,8 +29,14 @@ def test_random_commands_stay_in_envelope(seed: int, dt: float) -> None:
         trace.append(s)
     tr = np.stack(trace)
     t = np.arange(steps + 1) * dt
-    v = envelope_violations(t, tr[:, :, guidance.V], tr[:, :, guidance.PSI], params.limits,
-                            phi=tr[:, :, guidance.PHI], gamma=tr[:, :, guidance.GAMMA])
+    v = envelope_violations(
+        t,
+        tr[:, :, guidance.V],
+        tr[:, :, guidance.PSI],
+        params.limits,
+        phi=tr[:, :, guidance.PHI],
+        gamma=tr[:, :, guidance.GAMMA],
+    )
     assert v == {"airspeed": 0, "acceleration": 0, "yaw_rate": 0, "bank": 0, "climb": 0}
 
 

@@ -93,6 +93,11 @@ def test_lower_layers_never_import_faces() -> None:
 
 
 def test_scenario_layer_does_not_import_sim() -> None:
-    bad = [f"{'/'.join(r)} imports {n}" for r, ns in _modules() if r[0] == "scenario" for n in ns
-           if _masc_layer(n) in {"sim", "cli", "ui"}]
+    bad = [
+        f"{'/'.join(r)} imports {n}"
+        for r, ns in _modules()
+        if r[0] == "scenario"
+        for n in ns
+        if _masc_layer(n) in {"sim", "cli", "ui"}
+    ]
     assert not bad, bad

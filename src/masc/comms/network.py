@@ -137,8 +137,10 @@ class Network:
                 self.stats.messages_sent += 1
                 self.stats.bytes_sent += size
                 self.stats.bytes_sent_by[sender] += size
-                receivers = np.flatnonzero(adj[sender]) if msg.to is None else (
-                    np.array([msg.to]) if adj[sender, msg.to] else np.array([], dtype=int)
+                receivers = (
+                    np.flatnonzero(adj[sender])
+                    if msg.to is None
+                    else (np.array([msg.to]) if adj[sender, msg.to] else np.array([], dtype=int))
                 )
                 if loss > 0.0 and receivers.size:
                     kept = self.rng.random(receivers.size) >= loss
