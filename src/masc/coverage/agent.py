@@ -107,6 +107,7 @@ class CoverageParams:
     track_lateral_m: float = 25.0
     recovery_lead_s: float = 1.0
     recovery_deadline_s: float = 50.0  # a recovery plan's coverage should settle this long after its start
+    recovery_share: float = 0.96  # ... at this share: 95 % plus a margin for tracking and the planning grid
 
     @property
     def reach(self) -> float:

@@ -290,6 +290,7 @@ class DeployParams:
     t95_candidates: int = 12
     objective: str = "t95"  # coverage term of the score: "t95" (first reach) or "settle" (stays reached)
     deadline: float | None = None  # settle: time (s) by which the planned coverage should have settled
+    settle_share: float = 0.95  # settle: the covered share the planned coverage must reach and hold
 
 
 def _excess(xy: np.ndarray, planned: list[np.ndarray], reach: float) -> float:
@@ -459,7 +460,7 @@ def _quality(xy: np.ndarray, times: np.ndarray, prm: DeployParams, last: float) 
     if prm.grid is None:
         return 0.0
     if prm.objective == "settle":
-        settle, shortfall = planned_settle(xy, times, prm, periodic_from=last)
+        settle, shortfall = planned_settle(xy, times, prm, prm.settle_share, periodic_from=last)
         if settle is None:
             return NEVER_SETTLES_S + 1e3 * shortfall
         late = 0.0 if prm.deadline is None else max(0.0, settle - prm.deadline)

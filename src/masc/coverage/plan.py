@@ -222,6 +222,7 @@ def _deploy_params(
         objective=objective,
         clocks=uniform_clocks,
         deadline=deadline,
+        settle_share=params.recovery_share,
     )
 
 
