@@ -310,25 +310,37 @@ def recovery_plan(
     current ``clock``, so the survivors that keep their station need no leg. Desynchronised candidates
     (:func:`desynchronised_recoveries`): every UAV on its own clock within the slack of its links.
     Each candidate is flown from ``poses`` at ``t``; the plan with the least disconnected time plus time
-    until the planned coverage settles at 95 % (held from then on, through one loiter period after the
-    last arrival), plus ten times any lateness past ``params.recovery_deadline_s``, then the earliest last
-    arrival, wins: meeting the deadline may cost some seconds of a cut group. ``own_clocks``: each
-    survivor's current clock phase (default ``clock`` for all).
+    until the planned coverage settles at ``params.recovery_share`` (held from then on, through one loiter
+    period after the last arrival), plus ten times any lateness past ``params.recovery_deadline_s``, then the
+    earliest last arrival, wins: meeting the deadline may cost some seconds of a cut group. ``own_clocks``:
+    each survivor's current clock phase (default ``clock`` for all). Identical inputs are ranked once per
+    process (every survivor asks for the same recovery).
     """
-    prm = _deploy_params(params, (clock,), "settle", deadline=t + params.recovery_deadline_s)
-    stay = {i: np.asarray(s, float).copy() for i, s in current.items()}
-    moved = [stay, *repair_sets(params, current, vacated)]
-    for v in vacated:
-        for k in sorted(current):
-            moved.append({**stay, k: np.asarray(v, float).copy()})
-    plans = [
-        flight_plan(params, poses, st, t, (clock,), "settle", uniform_clocks=8)
-        for st in survivor_station_sets(params, current)
-    ]
-    plans += [flight_plan(params, poses, st, t, (clock,), "settle", uniform_clocks=0) for st in moved]
     own = own_clocks if own_clocks is not None else {i: clock for i in current}
-    plans += desynchronised_recoveries(params, poses, current, own, t)
-    return min(plans, key=lambda pl: plan_score(pl, t, prm))
+    ids = sorted(current)
+    rows = [
+        (float(i), *map(float, poses[i][0]), float(poses[i][1]), float(own[i]), *map(float, current[i])) for i in ids
+    ]
+    rows += [(-1.0, float(v[0]), float(v[1])) for v in vacated]
+
+    def compute() -> DeploymentPlan:
+        prm = _deploy_params(params, (clock,), "settle", deadline=t + params.recovery_deadline_s)
+        stay = {i: np.asarray(s, float).copy() for i, s in current.items()}
+        moved = [stay, *repair_sets(params, current, vacated)]
+        for v in vacated:
+            for k in sorted(current):
+                moved.append({**stay, k: np.asarray(v, float).copy()})
+        plans = [
+            flight_plan(params, poses, st, t, (clock,), "settle", uniform_clocks=8)
+            for st in survivor_station_sets(params, current)
+        ]
+        plans += [flight_plan(params, poses, st, t, (clock,), "settle", uniform_clocks=0) for st in moved]
+        plans += desynchronised_recoveries(params, poses, current, own, t)
+        return min(plans, key=lambda pl: plan_score(pl, t, prm))
+
+    # every survivor asks for the same recovery: ranked once per process
+    plan: DeploymentPlan = _cached(_key("recovery", params, rows, (t, clock)), compute)
+    return plan
 
 
 CONTRACTIONS = (0.92, 0.86)
