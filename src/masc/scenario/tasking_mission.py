@@ -23,15 +23,12 @@ links come from ranges and lines of sight).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Literal
+from typing import Literal
 
 from pydantic import Field, model_validator
 
 from masc.scenario.base import StrictModel
 from masc.vehicles.limits import FixedWingLimits
-
-if TYPE_CHECKING:
-    from masc.scenario.tasking import TaskingScenario
 
 _LIM = FixedWingLimits()
 
@@ -166,58 +163,3 @@ class ReplanEventSpec(StrictModel):
     add_requests: list[RequestSpec] = Field(default_factory=list, description="New requests")
     remove_requests: list[int] = Field(default_factory=list, description="Request ids withdrawn")
     csg_restored: bool = Field(False, description="The CSG becomes reachable again (relay visits from t_s)")
-
-
-def mission_problems(sc: TaskingScenario) -> list[str]:
-    """Cross-field problems of the mission sections (names of types and ids)."""
-    out: list[str] = []
-    if not sc.requests:
-        if sc.replan_events:
-            out.append("replan_events: only used with requests")
-        return out
-    if not sc.agents:
-        out.append("agents: a mission with requests needs explicit agents")
-    types = set(sc.agent_types)
-    ids = {a.id for a in sc.agents}
-    seen: set[int] = set()
-
-    def check_req(label: str, r: RequestSpec) -> None:
-        for t in r.uav_types or []:
-            if t not in types:
-                out.append(f"{label}.uav_types: unknown agent type {t!r} (known: {sorted(types)})")
-        if r.id in seen:
-            out.append(f"{label}.id: duplicate request id {r.id}")
-        seen.add(r.id)
-
-    for i, r in enumerate(sc.requests):
-        check_req(f"requests[{i}]", r)
-    for name in sc.mission.vehicles:
-        if name not in types:
-            out.append(f"mission.vehicles.{name}: unknown agent type (known: {sorted(types)})")
-    for aid in sc.mission.headings_deg:
-        if aid not in ids:
-            out.append(f"mission.headings_deg.{aid}: unknown agent id")
-    for p_i, part in enumerate(sc.links.partitions):
-        for g in part.groups:
-            for aid in g:
-                if aid not in ids:
-                    out.append(f"links.partitions[{p_i}].groups: unknown agent id {aid}")
-    last = 0.0
-    for e_i, ev in enumerate(sc.replan_events):
-        if ev.t_s < last:
-            out.append(f"replan_events[{e_i}].t_s: events must be in time order")
-        last = ev.t_s
-        for aid in ev.lose_uavs:
-            if aid not in ids:
-                out.append(f"replan_events[{e_i}].lose_uavs: unknown agent id {aid}")
-        for u in ev.add_uavs:
-            if u.type not in types:
-                out.append(f"replan_events[{e_i}].add_uavs: unknown agent type {u.type!r}")
-            if u.id in ids:
-                out.append(f"replan_events[{e_i}].add_uavs: duplicate agent id {u.id}")
-            ids.add(u.id)
-        for j, r in enumerate(ev.add_requests):
-            check_req(f"replan_events[{e_i}].add_requests[{j}]", r)
-        if ev.csg_restored and sc.csg is None:
-            out.append(f"replan_events[{e_i}].csg_restored: the scenario has no csg")
-    return out
