@@ -1,4 +1,4 @@
-"""Voronoi partition, minimax centre, Dubins paths and the link-preserving step."""
+"""Voronoi partition, minimax centre and the link-preserving step."""
 
 from __future__ import annotations
 
@@ -11,7 +11,6 @@ from shapely.geometry import Polygon
 from masc.comms.network import is_connected
 from masc.core.geometry import pairwise_distances
 from masc.coverage.connectivity import constrained_step, rng_keep
-from masc.coverage.dubins import TYPES, end_pose, shortest_paths
 from masc.coverage.voronoi import all_cells, coverage_grid, covered_fraction, minimax_centre, smallest_enclosing_circle
 
 SQUARE = Polygon([(0, 0), (1000, 0), (1000, 1000), (0, 1000)])
@@ -61,17 +60,6 @@ def test_coverage_grid_counts_disks() -> None:
     assert covered_fraction(grid, np.array([[500.0, 500.0]]), 2000.0) == 1.0
     frac = covered_fraction(grid, np.array([[500.0, 500.0]]), 300.0)
     assert abs(frac - np.pi * 300**2 / 1e6) < 0.01
-
-
-def test_dubins_paths_end_at_the_goal_and_are_not_shorter_than_the_chord() -> None:
-    rng = np.random.default_rng(3)
-    starts = np.column_stack([rng.uniform(-400, 400, (200, 2)), rng.uniform(-np.pi, np.pi, 200)])
-    goals = np.column_stack([rng.uniform(-400, 400, (200, 2)), rng.uniform(-np.pi, np.pi, 200)])
-    for s, g in zip(starts, goals, strict=True):
-        p = shortest_paths(s, g[None], 95.5)
-        e = end_pose(s[None], TYPES[int(p.kind[0])], p.seg, 95.5)[0]
-        assert np.hypot(*(e[:2] - g[:2])) < 1e-3
-        assert p.length[0] >= np.hypot(*(g[:2] - s[:2])) - 1e-6
 
 
 @settings(max_examples=30, deadline=None)

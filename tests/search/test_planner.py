@@ -1,11 +1,11 @@
-"""Lanes, Dubins lengths, line following."""
+"""Lanes and line following."""
 
 from __future__ import annotations
 
 import numpy as np
 
 from masc.search.grid import SearchGrid
-from masc.search.planner import dubins_length, dubins_points, lane_width_cells, line_follow_yaw, make_segments
+from masc.search.planner import lane_width_cells, line_follow_yaw, make_segments
 
 
 def test_lanes_cover_every_free_cell_once_within_the_footprint() -> None:
@@ -28,15 +28,6 @@ def test_segments_split_at_no_fly_zones() -> None:
     for s in segs:
         ys = np.linspace(s.y_lo, s.y_hi, 200)
         assert not g.in_no_fly(np.column_stack([np.full_like(ys, s.x), ys])).any()
-
-
-def test_dubins_known_lengths() -> None:
-    assert np.isclose(dubins_length(0, 0, 0, 0, 500, 0, 100), 500)
-    assert np.isclose(dubins_length(0, 0, 0, 200, 0, np.pi, 100), np.pi * 100)
-    assert np.isclose(dubins_length(0, 0, 0, 400, 0, np.pi, 100), np.pi * 100 + 200)
-    pts = dubins_points(0, 0, 0, 400, 0, np.pi, 100, step_m=5)
-    assert np.allclose(pts[-1], (400, 0), atol=1e-6)
-    assert np.isclose(np.hypot(*np.diff(pts, axis=0).T).sum(), np.pi * 100 + 200, rtol=2e-3)
 
 
 def test_line_follow_turns_toward_the_line() -> None:

@@ -8,9 +8,10 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from masc.tasking.dubins import dubins_length, dubins_path, sample_dubins, travel_matrices
 from masc.tasking.links import LineOfSight, Obstacle, csg_windows
 from masc.tasking.mission_instances import fleet_from
+from masc.tasking.travel import travel_matrices
+from masc.vehicles.dubins import dubins_length, dubins_path, sample_path
 from masc.vehicles.limits import FixedWingLimits
 
 R = 100.0
@@ -40,8 +41,9 @@ pose = st.tuples(st.floats(-2000, 2000), st.floats(-2000, 2000), st.floats(-math
 def test_dubins_never_shorter_than_the_line_and_the_path_reaches_the_pose(a: tuple, b: tuple, r: float) -> None:
     length = float(dubins_length(*a, *b, r))
     assert length >= math.dist(a[:2], b[:2]) - 1e-7
-    pts = sample_dubins(a, b, r, step_m=2.0)
-    assert np.hypot(*(pts[-1, :2] - np.array(b[:2]))) < 1e-6
+    pts = sample_path(a, b, r, step_m=2.0)
+    # the end-pose check of masc.vehicles.dubins: within 1e-6 max(1, r) of the goal
+    assert np.hypot(*(pts[-1, :2] - np.array(b[:2]))) <= 1e-6 * max(1.0, r)
     assert abs((pts[-1, 2] - b[2] + math.pi) % (2 * math.pi) - math.pi) < 1e-6
     # the sampled curve is as long as the formula says and never turns tighter than r
     seg = np.linalg.norm(np.diff(pts[:, :2], axis=0), axis=1)

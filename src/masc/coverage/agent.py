@@ -38,228 +38,26 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-import shapely
-from shapely.affinity import translate
-from shapely.geometry.base import BaseGeometry
 
 from masc.comms.network import Message
-from masc.coverage.connectivity import constrained_step, rng_keep
+from masc.coverage.connectivity import rng_keep
 from masc.coverage.deploy import DeploymentPlan, Track, track_yaw
-from masc.coverage.dubins import loiter_point, plan_rendezvous
 from masc.coverage.liveness import SilenceDetector
-from masc.coverage.voronoi import cell_vertices, farthest_distance, minimax_centre, voronoi_cell
+from masc.coverage.params import CoverageParams, payload_of
+from masc.coverage.plan import choose_phase, deployment_plan, flight_plan, recovery_plan, replan_survivors
+from masc.coverage.rendezvous import loiter_point, plan_rendezvous
+from masc.coverage.station_planner import StationPlanner
 from masc.vehicles.guidance import PSI, V, X, Y
 
-LAMBDAS = np.linspace(0.0, 1.0, 11)
-_ANG = np.linspace(0.0, 2 * np.pi, 72, endpoint=False)
-_RING = np.column_stack([np.cos(_ANG), np.sin(_ANG)])
+__all__ = ["CoverageParams", "CoverageReport", "FixedWingCoverageAgent", "StationPlanner", "payload_of"]
 
 
 @dataclass(frozen=True)
-class CoverageParams:
-    """Parameters shared by every node (SI units)."""
+class CoverageReport:
+    """A coverage UAV's telemetry: its committed station (2,) m, and the UAVs it has declared failed."""
 
-    area: BaseGeometry
-    coverage_radius: float
-    link_range: float
-    link_margin: float
-    speed: float
-    omega: float  # turn rate, rad/s (0 in matlab mode)
-    loiter_radius: float
-    dt: float
-    plan_speed: float
-    travel_weight: float
-    altitude: float = 150.0
-    psi_ref0: float = 0.0
-    gradient_gain: float = 0.2
-    deploy_factor: float = 10.0
-    loiter_weight: float = 1.0
-    guard_m: float = 15.0
-    loiter_enter_m: float = 20.0
-    loiter_exit_m: float = 60.0
-    loiter_phase_rad: float = 0.15
-    commit_m: float = 10.0
-    loiter_slack: float = 1.15
-    phase_gain: float = 0.6
-    capture_m: float = 40.0
-    release_m: float = 120.0
-    yaw_lead_s: float = 1.5
-    intercept_lead: float = 1.0
-    repartition_s: float = 20.0
-    failure_margin_m: float = 10.0
-    refine_when_settled: bool = False
-    turn_margin: float = 1.1
-    loiter_phases: int = 8
-    ring_at_area_centre: bool = True
-    guard: bool = False
-    guard_horizon_s: float = 6.0
-    widen: bool = True
-    optimise_plan: bool = True
-    replan_whole: bool = False
-    fail_after_s: float = 4.0
-    fail_margin_m: float = 8.0
-    tighten_rad: float = 0.3
-    widen_gain: float = 0.5
-    ring_capture_m: float = 25.0
-    planned_deployment: bool = True
-    track_margin_m: float = 6.0
-    track_lead_s: float = 2.0
-    track_lateral_m: float = 25.0
-    recovery_lead_s: float = 1.0
-    recovery_deadline_s: float = 50.0  # a recovery plan's coverage should settle this long after its start
-    recovery_share: float = 0.96  # ... at this share: 95 % plus a margin for tracking and the planning grid
-
-    @property
-    def reach(self) -> float:
-        """Longest planned station link, m."""
-        return self.link_range - self.link_margin
-
-    @property
-    def effective_radius(self) -> float:
-        """Radius covered in every loiter phase, m."""
-        return self.coverage_radius - self.loiter_radius
-
-    @property
-    def gradient_radius(self) -> float:
-        """Disk radius of the covered-area ascent, m (``Rc - loiter_weight * r_loiter``)."""
-        return self.coverage_radius - self.loiter_weight * self.loiter_radius
-
-
-def payload_of(inbox: list[Message]) -> dict[int, dict[str, Any]]:
-    out: dict[int, dict[str, Any]] = {}
-    for m in inbox:
-        if isinstance(m.payload, dict) and m.payload.get("type") == "coverage":
-            out[int(m.sender)] = m.payload
-    return out
-
-
-class StationPlanner:
-    """Steps 2-5: the station a UAV plans to hold, from what its neighbours broadcast."""
-
-    def __init__(self, uav_id: int, station: np.ndarray, params: CoverageParams) -> None:
-        self.id = uav_id
-        self.station = np.asarray(station, float).copy()
-        self.p = params
-        self.cell: BaseGeometry | None = None
-        self.cell_radius = float("nan")
-        self.kept: list[int] = []
-        r_n = params.loiter_radius * params.loiter_slack
-        self._shifted: list[BaseGeometry] = []
-        self._region: BaseGeometry = params.area
-        if r_n > 0 and params.loiter_phases > 1:
-            ang = 2 * np.pi * np.arange(params.loiter_phases) / params.loiter_phases
-            self._shifted = [translate(params.area, -r_n * np.cos(a), -r_n * np.sin(a)) for a in ang]
-            self._region = params.area.buffer(r_n + 1.0)
-        self.started = False
-        self.heard_once = False
-
-    def update(self, neigh: dict[int, dict[str, Any]], turn_centre: np.ndarray, psi: float) -> np.ndarray:
-        """The next station from the neighbours' broadcasts (id -> payload) of the same snapshot."""
-        p = self.p
-        if not self.started:  # step 1 of the seed: initialise (announce the station, learn the neighbours)
-            if neigh or self.heard_once:
-                self._spread(neigh)
-                self.started = True
-            self.heard_once = True
-            return self.station
-        ids = sorted(neigh)
-        others = [np.asarray(neigh[j]["station"], float) for j in ids]
-        ties = [1 if self.id < j else -1 for j in ids]
-        wide = voronoi_cell(self._region, self.station, others, ties)
-        cell = wide.intersection(p.area) if self._shifted else wide
-        self.cell = cell
-        if cell.is_empty or wide.is_empty:
-            centre = np.asarray(p.area.centroid.coords[0], float)
-            target = centre
-        else:
-            centre, self.cell_radius = minimax_centre(cell)
-            if self.cell_radius > p.deploy_factor * p.gradient_radius:
-                target = self._best_on_segment(cell, centre, turn_centre, psi)
-            else:
-                target = self._gradient_step(wide)
-        step = target - self.station
-        n = float(np.hypot(*step))
-        max_step = p.plan_speed * p.dt
-        if n > max_step:
-            target = self.station + step * (max_step / n)
-        stations = {j: np.asarray(neigh[j]["station"], float) for j in ids}
-        heard_by = {j: frozenset(int(k) for k in neigh[j]["heard"]) for j in ids}
-        self.kept = rng_keep(self.id, self.station, stations, heard_by, p.reach)
-        partners = np.array([stations[j] for j in self.kept]).reshape(-1, 2)
-        self.station = constrained_step(self.station, target, partners, p.reach)
-        return self.station
-
-    def _spread(self, neigh: dict[int, dict[str, Any]]) -> None:
-        """First plan: slots evenly spaced on a ring around the start cluster, in the order of the bearings.
-
-        A UAV inside the start cluster would otherwise keep an inner Voronoi cell (a hub) that the
-        disk-covering iteration rarely leaves; on the ring every UAV starts in convex position. Each agent
-        ranks the bearings of the cluster it hears from the cluster's centroid and takes the slot of its
-        rank, so the agents of a cluster that hears itself agree without further messages. The chord
-        between slots, ``2 rho sin(pi / n)``, is kept below the link reach.
-        """
-        ids = sorted([*neigh, self.id])
-        pts = {j: np.asarray(neigh[j]["pos"], float) for j in neigh}
-        pts[self.id] = self.station
-        c = np.mean([pts[j] for j in ids], axis=0)
-        bearing = {j: float(np.arctan2(*(pts[j] - c)[::-1])) for j in ids}
-        order = sorted(ids, key=lambda j: (bearing[j], j))
-        n = len(order)
-        offsets = np.array([bearing[j] - 2 * np.pi * k / n for k, j in enumerate(order)])
-        theta0 = float(np.angle(np.exp(1j * offsets).mean())) if n > 1 else bearing[self.id]
-        theta = theta0 + 2 * np.pi * order.index(self.id) / n
-        rho = 0.5 * float(np.sqrt(self.p.area.area / np.pi))
-        if n > 1:
-            rho = min(rho, 0.9 * self.p.reach / (2 * np.sin(np.pi / n)) if n > 2 else 0.45 * self.p.reach)
-        hub = self.p.area.centroid
-        if not self.p.area.contains(hub):
-            hub = self.p.area.representative_point()
-        centre = np.array([hub.x, hub.y]) if self.p.ring_at_area_centre else c
-        self.station = centre + rho * np.array([np.cos(theta), np.sin(theta)])
-
-    def _gradient_step(self, cell: BaseGeometry) -> np.ndarray:
-        """Ascent step on the covered area: ``dA/ds_i = integral of the outward normal over arcs in V_i``.
-
-        With a synchronised loiter every disk is shifted by the same offset ``o = R_n u(psi_ref)``, and
-        the area covered at that phase is the area of ``Q - o`` covered by the station disks. The step
-        follows the mean gradient over ``loiter_phases`` offsets (cells ``V_i ^ (Q - o_k)``).
-        """
-        p = self.p
-        if self._shifted:
-            r = p.coverage_radius
-            cells = [cell.intersection(q) for q in self._shifted]
-        else:
-            r = p.gradient_radius
-            cells = [cell]
-        pts = shapely.points(self.station[None, :] + r * _RING)
-        g = np.zeros(2)
-        for c in cells:
-            if c.is_empty:
-                continue
-            inside = np.asarray(shapely.covers(c, pts), dtype=bool)
-            g += _RING[inside].sum(axis=0) * (2 * np.pi * r / len(_RING))
-        g /= len(cells)
-        n = float(np.hypot(*g))
-        if n < 1e-12:
-            return self.station.copy()
-        return np.asarray(self.station + g / n * min(p.plan_speed * p.dt, p.gradient_gain * n))
-
-    def _best_on_segment(
-        self, cell: BaseGeometry, centre: np.ndarray, turn_centre: np.ndarray, psi: float
-    ) -> np.ndarray:
-        p = self.p
-        cand = self.station[None, :] + LAMBDAS[:, None] * (centre - self.station)[None, :]
-        h = farthest_distance(cell_vertices(cell), cand)
-        shortfall = np.maximum(h - p.effective_radius, 0.0) / p.speed
-        d = cand - turn_centre[None, :]
-        dist = np.hypot(d[:, 0], d[:, 1])
-        travel = dist / p.speed
-        if p.omega > 0:
-            bearing = np.arctan2(d[:, 0], d[:, 1])  # yaw convention
-            dpsi = np.abs(np.angle(np.exp(1j * (bearing - psi))))
-            travel = travel + np.where(dist > 1.0, dpsi / p.omega, 0.0)
-        cost = shortfall + p.travel_weight * travel
-        return np.asarray(cand[int(np.argmin(cost))])
+    station: np.ndarray
+    declared_failed: frozenset[int] = frozenset()
 
 
 class FixedWingCoverageAgent:
@@ -298,6 +96,9 @@ class FixedWingCoverageAgent:
     @property
     def station(self) -> np.ndarray:
         return self.committed
+
+    def report(self) -> CoverageReport:
+        return CoverageReport(self.committed.copy(), self.failed)
 
     def act(self, t: float, own: np.ndarray, sensed: Any, inbox: list[Message]) -> tuple[np.ndarray, list[Message]]:
         p = self.p
@@ -339,8 +140,6 @@ class FixedWingCoverageAgent:
 
     def _deploy(self, t: float, pos: np.ndarray, psi: float, neigh: dict[int, dict[str, Any]]) -> None:
         """Plan the deployment of the cluster heard now (the same plan on every member)."""
-        from masc.coverage.plan import choose_phase, deployment_plan, flight_plan
-
         poses = {
             j: (np.asarray(m["pos"], float), float(np.arctan2(m["vel"][0], m["vel"][1]))) for j, m in neigh.items()
         }
@@ -412,8 +211,6 @@ class FixedWingCoverageAgent:
         once to its new station. The survivors' set is planned connected (MST link ``<= reach``), so the
         group stays one network after two failures as well.
         """
-        from masc.coverage.plan import replan_survivors
-
         failed = set(self.failed) | lost
         for j in lost:  # when anybody last heard it
             self.failed_at[j] = max(self.failed_at.get(j, -np.inf), self.liveness.silent_since(j))
@@ -443,8 +240,6 @@ class FixedWingCoverageAgent:
         control grid), late enough for the news to spread; the plan (:func:`~masc.coverage.plan.flight_plan`)
         starts from those poses and is flown from ``t_s`` on.
         """
-        from masc.coverage.plan import recovery_plan
-
         p = self.p
         base = self._next_flight or self.flight
         assert base is not None
@@ -478,7 +273,7 @@ class FixedWingCoverageAgent:
 
         Far from the reference point ``T(t) = s + R_n u(psi_ref(t))`` (loiter radius
         ``R_n = loiter_slack * v / omega_max``, ``psi_ref = psi_0 + (v / R_n) t``, a shared clock) the UAV
-        flies the earliest on-time Dubins path to it (:func:`~masc.coverage.dubins.plan_rendezvous`).
+        flies the earliest on-time Dubins path to it (:func:`~masc.coverage.rendezvous.plan_rendezvous`).
         Within ``capture_m`` it follows Lawrence's Lyapunov vector field onto the clockwise circle of
         radius ``R_d`` around ``s`` (``rho = p - s``, ``d = ||rho||``, tangent ``t = (rho_y, -rho_x) / d``):
 

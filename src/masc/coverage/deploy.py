@@ -49,7 +49,8 @@ from itertools import permutations
 import numpy as np
 
 from masc.core.geometry import wrap_pi
-from masc.coverage.dubins import TYPES, DubinsPaths, _advance, loiter_point, shortest_paths, type_paths, yaw_to_theta
+from masc.coverage.rendezvous import loiter_point
+from masc.vehicles.dubins import WORDS, DubinsPaths, advance, poses_along, shortest, word_table, yaw_to_theta
 
 TAU_STEP_S = 0.5
 RADIUS_SCALES = (1.0, 1.25, 1.6)
@@ -131,27 +132,6 @@ class DeploymentPlan:
     tracks: dict[int, Track]
 
 
-def sample_path(start: np.ndarray, kind: int, seg: np.ndarray, r: float, s: np.ndarray) -> np.ndarray:
-    """Poses (m, 3) ``(x, y, theta)`` at arc lengths ``s`` (m,) along a Dubins path (math frame)."""
-    s = np.asarray(s, float)
-    out = np.empty((len(s), 3))
-    x, y, th = float(start[0]), float(start[1]), float(start[2])
-    cum = 0.0
-    done = np.zeros(len(s), bool)
-    for k, typ in enumerate(TYPES[kind]):
-        ell = float(seg[k]) * r
-        sel = ~done & (s <= cum + ell + 1e-9)
-        if sel.any():
-            a = (s[sel] - cum) / r
-            px, py, pt = _advance(np.full(a.shape, x), np.full(a.shape, y), np.full(a.shape, th), typ, a, r)
-            out[sel] = np.column_stack([px, py, pt])
-            done |= sel
-        x, y, th = (float(v) for v in _advance(np.array(x), np.array(y), np.array(th), typ, np.array(seg[k]), r))
-        cum += ell
-    out[~done] = (x, y, th)
-    return out
-
-
 def rendezvous_leg(
     xy: np.ndarray,
     yaw: float,
@@ -183,7 +163,7 @@ def rendezvous_leg(
     crossings: list[tuple[float, int, float, int, int, float]] = []
     for scale in RADIUS_SCALES:
         radius = r_turn * scale
-        lengths = type_paths(start, goals, radius)[0]  # (6, T)
+        lengths = word_table(start, goals, radius)[0]  # (6, T)
         for loops in LOOPS:
             extra = loops * 2 * np.pi * r_turn
             gap = lengths + extra - v * taus[None, :]
@@ -197,12 +177,12 @@ def rendezvous_leg(
             break
     on_time = best is not None
     if best is None:  # no on-time path within the horizon: the closest one (flagged)
-        sp = shortest_paths(start, goals, r_turn)
+        sp = shortest(start, goals, r_turn)
         k = int(np.argmin(np.abs(sp.length - v * taus)))
-        best = (float(taus[k]), r_turn, 0, int(sp.kind[k]))
+        best = (float(taus[k]), r_turn, 0, int(sp.word[k]))
     tau, radius, loops, word = best
     goal = np.array([*clock.point(station, t_start + tau), float(yaw_to_theta(clock.yaw(t_start + tau)))])
-    lengths, segs = type_paths(start, goal[None, :], radius)
+    lengths, segs = word_table(start, goal[None, :], radius)
     if not np.isfinite(lengths[word, 0]):  # the off-time fallback: its shortest word
         word = int(np.argmin(lengths[:, 0]))
     paths = DubinsPaths(lengths[word], np.array([word]), segs[word])
@@ -210,11 +190,11 @@ def rendezvous_leg(
     length = float(paths.length[k])
     m = max(1, int(np.ceil(tau / dt - 1e-9)))
     s = v * dt * np.arange(m)
-    kind = int(paths.kind[k])
+    kind = int(paths.word[k])
     if loops:
         loop = 2 * np.pi * r_turn * loops
-        first = TYPES[kind][0] if TYPES[kind][0] != "S" else "R"
-        x, y, th = _advance(
+        first = WORDS[kind][0] if WORDS[kind][0] != "S" else "R"
+        x, y, th = advance(
             np.full(m, start[0]),
             np.full(m, start[1]),
             np.full(m, start[2]),
@@ -224,9 +204,9 @@ def rendezvous_leg(
         )
         poses = np.column_stack([x, y, th])
         rest = s >= loop
-        poses[rest] = sample_path(start, kind, paths.seg[k], radius, np.minimum(s[rest] - loop, length))
+        poses[rest] = poses_along(start, kind, paths.seg[k], radius, np.minimum(s[rest] - loop, length))
     else:
-        poses = sample_path(start, kind, paths.seg[k], radius, np.minimum(s, length))
+        poses = poses_along(start, kind, paths.seg[k], radius, np.minimum(s, length))
     return Leg(
         t_start, t_start + tau, np.asarray(station, float).copy(), poses[:, :2], np.pi / 2 - poses[:, 2], dt, on_time
     )
@@ -249,7 +229,7 @@ def _crossing(
 
     fine = np.linspace(lo, hi, 33)
     goals = np.column_stack([clock.point(station, t_start + fine), yaw_to_theta(clock.yaw(t_start + fine))])
-    gap = type_paths(start, goals, radius)[0][word] + extra - v * fine
+    gap = word_table(start, goals, radius)[0][word] + extra - v * fine
     k = int(np.argmax(~(gap > 0)))  # the first sample at or below zero
     if k == 0 or not np.isfinite(gap[k]) or abs(gap[k]) > tol_m or abs(gap[k - 1]) > tol_m + 1.0:
         return None  # the gap jumps across zero: no on-time path of this word here
@@ -262,7 +242,7 @@ def root_clock(
     """The clock in which the root's shortest Dubins path to its loiter circle arrives in phase."""
     phases = np.linspace(0.0, 2 * np.pi, 144, endpoint=False)
     goals = np.column_stack([loiter_point(station, phases, radius), yaw_to_theta(phases)])
-    paths = shortest_paths(np.array([xy[0], xy[1], float(yaw_to_theta(yaw))]), goals, r_turn)
+    paths = shortest(np.array([xy[0], xy[1], float(yaw_to_theta(yaw))]), goals, r_turn)
     k = int(np.argmin(paths.length))
     omega = v / radius
     t_arrive = t0 + float(paths.length[k]) / v

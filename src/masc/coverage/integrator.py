@@ -14,8 +14,11 @@ from typing import Any
 import numpy as np
 
 from masc.comms.network import Message
-from masc.coverage.agent import CoverageParams, StationPlanner, payload_of
+from masc.coverage.agent import CoverageReport
 from masc.coverage.connectivity import constrained_step, rng_keep
+from masc.coverage.params import CoverageParams, payload_of
+from masc.coverage.plan import deployment_plan
+from masc.coverage.station_planner import StationPlanner
 
 
 class IntegratorCoverageAgent:
@@ -36,6 +39,9 @@ class IntegratorCoverageAgent:
     def station(self) -> np.ndarray:
         return self.planner.station
 
+    def report(self) -> CoverageReport:
+        return CoverageReport(np.asarray(self.planner.station, float).copy())
+
     def _lost_neighbour(self, neigh: dict[int, dict[str, Any]]) -> bool:
         """A neighbour heard last step, well inside the range, fell silent (it failed)."""
         for j, q in self._prev.items():
@@ -53,8 +59,6 @@ class IntegratorCoverageAgent:
             station = self.planner.station
         elif p.optimise_plan and neigh and not self.planner.started and len(neigh) >= 3:
             # the whole cluster hears itself at the start: the on-board whole-set plan
-            from masc.coverage.plan import deployment_plan
-
             poses = {j: (np.asarray(m["pos"], float), 0.0) for j, m in neigh.items()}
             poses[self.id] = (pos.copy(), 0.0)
             station = deployment_plan(p, poses)[self.id].copy()

@@ -32,27 +32,22 @@ from typing import Any
 
 import numpy as np
 
-from masc.coverage.agent import CoverageParams, StationPlanner
 from masc.coverage.deploy import DeploymentPlan, DeployParams, plan_deployment, plan_score
-from masc.coverage.dubins import plan_rendezvous
+from masc.coverage.params import CoverageParams
 from masc.coverage.phasing import desynchronised_plans
+from masc.coverage.rendezvous import plan_rendezvous
+from masc.coverage.station_planner import StationPlanner
 from masc.coverage.stations import assign, contract_to_reach, mst_longest, optimise_stations, phase_coverage
 from masc.coverage.voronoi import coverage_grid
-
-_CACHE: dict[tuple[Any, ...], Any] = {}
-_CACHE_MAX = 256
 
 
 def _key(tag: str, params: CoverageParams, rows: Sequence[tuple[float, ...]], extra: tuple[float, ...] = ()) -> tuple:
     return (tag, params.area.wkb, repr(replace(params, area=None)), tuple(rows), extra)  # type: ignore[arg-type]
 
 
-def _cached(key: tuple, fn: Any) -> Any:
-    if key not in _CACHE:
-        if len(_CACHE) >= _CACHE_MAX:
-            _CACHE.clear()
-        _CACHE[key] = fn()
-    return _CACHE[key]
+def _cached(params: CoverageParams, key: tuple, fn: Any) -> Any:
+    """``fn()``, or its result for the same key from this run's :class:`~masc.coverage.params.PlanMemo`."""
+    return params.memo.get(key, fn)
 
 
 def deployment_plan(
@@ -102,7 +97,7 @@ def deployment_plan(
         perm = assign(np.array([poses[i][0] for i in ids]), opt)
         return {i: np.asarray(opt[perm[k]], float).copy() for k, i in enumerate(ids)}
 
-    return dict(_cached(_key("plan", params, rows, (float(iterations),)), compute))
+    return dict(_cached(params, _key("plan", params, rows, (float(iterations),)), compute))
 
 
 def loiter_offsets(radius: float, phases: int = 12) -> np.ndarray:
@@ -124,6 +119,7 @@ def _best_set(params: CoverageParams, candidate: np.ndarray) -> np.ndarray:
     r_n = params.loiter_radius * params.loiter_slack
     centre = np.tile(np.asarray(params.area.representative_point().coords[0], float), (n, 1))
     rings = _cached(
+        params,
         _key("stations", params, [(float(n),)]),
         lambda: optimise_stations(params.area, centre, params.coverage_radius, params.reach, r_n),
     )
@@ -169,7 +165,7 @@ def choose_phase(
                 best, best_cost = float(psi0), cost
         return best
 
-    return float(_cached(_key("phase", params, rows, (t, float(n_phases))), compute))
+    return float(_cached(params, _key("phase", params, rows, (t, float(n_phases))), compute))
 
 
 def survivor_station_sets(params: CoverageParams, current: dict[int, np.ndarray]) -> list[dict[int, np.ndarray]]:
@@ -195,7 +191,7 @@ def survivor_station_sets(params: CoverageParams, current: dict[int, np.ndarray]
                 out.append(cand)
         return out
 
-    return [{i: s.copy() for i, s in c.items()} for c in _cached(_key("survivors", params, rows), compute)]
+    return [{i: s.copy() for i, s in c.items()} for c in _cached(params, _key("survivors", params, rows), compute)]
 
 
 def replan_survivors(params: CoverageParams, current: dict[int, np.ndarray]) -> dict[int, np.ndarray]:
@@ -247,7 +243,7 @@ def flight_plan(
     deadline = t + params.recovery_deadline_s if objective == "settle" else None
     prm = _deploy_params(params, clocks, objective, uniform_clocks, deadline)
     key = _key(f"flight-{objective}-{uniform_clocks}", params, rows, (t, *clocks))
-    plan: DeploymentPlan = _cached(key, lambda: plan_deployment(poses, stations, t, prm))
+    plan: DeploymentPlan = _cached(params, key, lambda: plan_deployment(poses, stations, t, prm))
     return plan
 
 
@@ -289,7 +285,7 @@ def repair_sets(
         return [c[3] for c in scored[:keep]]
 
     # every survivor asks for the same repairs: computed once per process
-    sets = _cached(_key("repairs", params, rows, (float(keep),)), compute)
+    sets = _cached(params, _key("repairs", params, rows, (float(keep),)), compute)
     return [{i: st[k].copy() for k, i in enumerate(ids)} for st in sets]
 
 
@@ -339,7 +335,7 @@ def recovery_plan(
         return min(plans, key=lambda pl: plan_score(pl, t, prm))
 
     # every survivor asks for the same recovery: ranked once per process
-    plan: DeploymentPlan = _cached(_key("recovery", params, rows, (t, clock)), compute)
+    plan: DeploymentPlan = _cached(params, _key("recovery", params, rows, (t, clock)), compute)
     return plan
 
 
@@ -374,5 +370,5 @@ def desynchronised_recoveries(
         prm = _deploy_params(params, (), "settle")
         return desynchronised_plans(poses, own_clocks, sets, t, prm, keep=8)
 
-    plans: list[DeploymentPlan] = _cached(_key("desync", params, rows, (t,)), compute)
+    plans: list[DeploymentPlan] = _cached(params, _key("desync", params, rows, (t,)), compute)
     return plans

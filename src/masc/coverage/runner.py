@@ -1,9 +1,9 @@
-"""Simulation of one coverage scenario on the shared run loop; returns time series and metrics.
+"""Simulation of one coverage scenario on the one run loop; returns time series and metrics.
 
-The order is the loop's (sense -> act -> deliver -> step -> record, :mod:`masc.sim.loop`). World events
-(failures) happen before a step: the network stops carrying the failed UAV's messages (``Network.fail``) and
-it leaves the coverage and connectivity figures. Coverage, connectivity and ``lambda_2`` are measured on the
-alive UAVs after every step.
+The order is the loop's (events -> deliver -> sense -> act -> send -> step -> record,
+:mod:`masc.runtime.loop`). World events (failures) happen before a step: the network stops carrying the failed
+UAV's messages (``Network.fail``) and it leaves the coverage and connectivity figures. Coverage, connectivity
+and ``lambda_2`` are measured on the alive UAVs after every step; the stations come from the UAVs' reports.
 """
 
 from __future__ import annotations
@@ -19,13 +19,13 @@ from masc.comms.network import Network, NetworkParams, algebraic_connectivity, i
 from masc.core.geometry import min_separation, yaw_of
 from masc.core.rng import streams
 from masc.core.units import DEG, G0_M_S2
-from masc.coverage.agent import CoverageParams, FixedWingCoverageAgent
+from masc.coverage.agent import CoverageParams, CoverageReport, FixedWingCoverageAgent
 from masc.coverage.integrator import IntegratorCoverageAgent, integrator_step
 from masc.coverage.metrics import downsample, first_time_at_least, lowest_after, mean_over, recovery_time
 from masc.coverage.stations import mst_longest
 from masc.coverage.voronoi import coverage_grid, covered_fraction
+from masc.runtime import ArrayWorld, Hooks, ProgressFn, run_loop
 from masc.scenario.coverage import CoverageScenario
-from masc.sim.loop import ProgressFn, run_loop
 from masc.vehicles import guidance
 from masc.vehicles.envelope import envelope_violations
 from masc.vehicles.limits import FixedWingLimits
@@ -155,12 +155,20 @@ def simulate(sc: CoverageScenario, progress: ProgressFn | None = None) -> Covera
     min_sep = [float("inf")]
     bottleneck = [0.0]
 
+    # what the runner knows of each agent: its latest typed report (a dead UAV's last one stays)
+    latest: list[CoverageReport] = [agent.report() for agent in agents]
+
+    def keep_reports(k: int, t: float, reps: list[Any]) -> None:
+        for i, rep in enumerate(reps):
+            if rep is not None:
+                latest[i] = rep
+
     def measure(t: float, s: np.ndarray) -> None:
         xy = positions(s)
         alive = network.alive.copy()
         ts.append(t)
         P.append(xy.copy())
-        S.append(np.array([a.station for a in agents]))
+        S.append(np.array([rep.station for rep in latest]))
         A.append(alive)
         C.append(covered_fraction(grid, xy[alive], sc.coverage_radius_m))
         adj = network.links(xy)[np.ix_(alive, alive)]
@@ -184,22 +192,12 @@ def simulate(sc: CoverageScenario, progress: ProgressFn | None = None) -> Covera
                 last_cmd[i] = 0.0
         return last_cmd.copy()
 
-    measure(0.0, state)
-    run_loop(
-        agents,
-        state,
-        vehicle_step,
-        positions,
-        network,
-        sc.dt_s,
-        n_steps,
-        rngs["vehicles"],
-        stack_commands=stack,
-        record=lambda k, t, s, c: measure(t, s),
-        before_step=before_step,
-        substeps=substeps,
-        progress=progress,
+    world = ArrayWorld(
+        state, vehicle_step, positions, rngs["vehicles"], stack_commands=stack, events=before_step, substeps=substeps
     )
+    measure(0.0, world.state)
+    hooks = Hooks(reports=keep_reports, record=lambda k, t, c: measure(t, world.state), progress=progress)
+    run_loop(world, agents, network, sc.dt_s, n_steps, hooks)
     res = CoverageResult(
         t=np.asarray(ts),
         pos=np.asarray(P),
@@ -216,7 +214,7 @@ def simulate(sc: CoverageScenario, progress: ProgressFn | None = None) -> Covera
     # failures a surviving UAV declared of a UAV that had not failed (the detector's false alarms)
     really = {f.uav for f in sc.failures}
     res.metrics["false_failures"] = sum(
-        len(set(getattr(a, "failed", ())) - really) for i, a in enumerate(agents) if network.alive[i]
+        len(set(rep.declared_failed) - really) for i, rep in enumerate(latest) if network.alive[i]
     )
     return res
 

@@ -207,6 +207,13 @@ class LeaderNode:
         return cmd, [Message(sender=self.index, payload=payload, t_sent=t)]
 
 
+@dataclass(frozen=True)
+class FollowerReport:
+    """A follower's telemetry after a decision: which command channels saturated (``SAT_CHANNELS`` order)."""
+
+    saturation: np.ndarray  # (4,) bool
+
+
 @dataclass
 class FollowerNode:
     """Runs the formation law from what reaches it: the leader's and neighbours' broadcasts."""
@@ -223,7 +230,7 @@ class FollowerNode:
     planned_turn_rate: bool = True
     leader_msg: np.ndarray | None = None
     neighbours: dict[int, np.ndarray] = field(default_factory=dict)
-    flags: list[np.ndarray] = field(default_factory=list)
+    last_flags: np.ndarray = field(default_factory=lambda: np.zeros(4, dtype=bool))
     _wind: _WindEstimator | None = None
 
     def act(self, t: float, own: np.ndarray, sensed: np.ndarray, inbox: list[Message]) -> tuple[np.ndarray, list]:
@@ -267,7 +274,7 @@ class FollowerNode:
 
         if t < self.formation_start_s or self.leader_msg is None:
             if not avoiding:
-                self.flags.append(np.zeros(4, dtype=bool))
+                self.last_flags = np.zeros(4, dtype=bool)
                 return self.initial_command.copy(), self._broadcast(t, p_i, ground)
             v_d = ground + u_avoid
             a = law.kv @ (ground - v_d)
@@ -289,8 +296,11 @@ class FollowerNode:
             v_d = desired_velocity(p_i, p_l, v_l, d, dd, law) + u_avoid
             a = inner_loop(ground, v_d, a_l + ddd, law)
         cmd, flags = to_commands(a, own[c.v], own[c.psi], own[c.gamma], own[c.h], ground[2], wind_acc, law)
-        self.flags.append(flags)
+        self.last_flags = flags
         return cmd, self._broadcast(t, p_i, ground)
+
+    def report(self) -> FollowerReport:
+        return FollowerReport(saturation=self.last_flags.copy())
 
     def _broadcast(self, t: float, p: np.ndarray, v: np.ndarray) -> list[Message]:
         parts: list[Any] = [[t], p, v] if self.leader_msg is None else [[t], p, v, self.leader_msg]

@@ -1,4 +1,4 @@
-"""Wiring of a formation scenario to the shared run loop (``masc.sim.loop.run_loop``).
+"""Wiring of a formation scenario to the one run loop (:func:`masc.runtime.loop.run_loop`).
 
 Per control step (``control_dt_s``): sense (each UAV's own GPS ground velocity) -> act (leader and follower
 nodes) -> deliver (``masc.comms.Network``, range Rc, loss, delay) -> step (the vehicle model, ``loopnum``
@@ -18,12 +18,12 @@ import numpy as np
 from masc.comms.network import Network, NetworkParams
 from masc.core.rng import streams
 from masc.core.units import DEG
-from masc.formation.agents import FollowerNode, LeaderNode, StateColumns
+from masc.formation.agents import FollowerNode, FollowerReport, LeaderNode, StateColumns
 from masc.formation.control import AvoidParams, LawParams
 from masc.formation.metrics import compute_metrics
 from masc.formation.schedules import ShapeSchedule, WindField, WindSegmentSpec, YawSchedule
+from masc.runtime import ArrayWorld, Hooks, run_loop
 from masc.scenario.formation import FormationScenario
-from masc.sim.loop import run_loop
 from masc.vehicles import guidance, sbiii
 from masc.vehicles.limits import FixedWingLimits
 
@@ -230,26 +230,30 @@ def simulate(s: FormationScenario, progress: Callable[[float], None] | None = No
         clock[0] = t
         return state
 
-    def record(k: int, t: float, state: np.ndarray, cmd: np.ndarray) -> None:
-        states[k + 1] = state
-        cmds[k] = cmd
-
-    run_loop(
-        agents,
+    world = ArrayWorld(
         state0,
         vehicle_step,
         lambda st: st[:, pos_cols],
-        network,
-        dt,
-        n_steps,
         rngs["vehicle"],
         sense=sense,
         stack_commands=lambda c: np.asarray(c, dtype=float),
-        record=record,
-        before_step=before_step,
+        events=before_step,
         substeps=s.loopnum,
-        progress=progress,
     )
+    follower_rows = [i for i, a in enumerate(agents) if isinstance(a, FollowerNode)]
+    flags = np.zeros((n_steps, len(follower_rows), 4), dtype=bool)
+
+    def reports(k: int, t: float, reps: list[Any]) -> None:
+        for j, i in enumerate(follower_rows):
+            rep = reps[i]
+            if isinstance(rep, FollowerReport):
+                flags[k, j] = rep.saturation
+
+    def record(k: int, t: float, commands: list[Any]) -> None:
+        states[k + 1] = world.state
+        cmds[k] = world.last_commands
+
+    run_loop(world, agents, network, dt, n_steps, Hooks(reports=reports, record=record, progress=progress))
     cmds[-1] = cmds[-2] if n_steps else cmds[-1]
     t = np.arange(n_steps + 1) * dt
     winds = np.array([wind.at(float(tk)) for tk in t]) if not calm else np.zeros((n_steps + 1, 4))
@@ -257,12 +261,6 @@ def simulate(s: FormationScenario, progress: Callable[[float], None] | None = No
     horiz = v_all * np.cos(g_all)
     vel = np.stack([horiz * np.sin(p_all), horiz * np.cos(p_all), v_all * np.sin(g_all)], axis=2)
     vel[:, :, :2] += winds[:, None, :2]
-    followers = [a for a in agents if isinstance(a, FollowerNode)]
-    flags = (
-        np.stack([np.stack(f.flags) for f in followers], axis=1)
-        if followers and n_steps
-        else np.zeros((n_steps, 0, 4), dtype=bool)
-    )
     yaw = yaw_schedule(s)
     turning = np.array([yaw.rate(float(tk)) != 0.0 for tk in t])
     shapes = shape_schedule(s)

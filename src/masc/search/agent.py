@@ -29,14 +29,13 @@ from masc.search.planner import (
     Segment,
     avoid,
     bearing,
-    dubins_length,
-    dubins_points,
     escape_yaw,
     line_follow_yaw,
     pursue,
 )
 from masc.search.voronoi import GeodesicGraph, centroid_goal, density, line_clear, max_uncertainty_goal
 from masc.search.world import Look
+from masc.vehicles.dubins import dubins_length, sample_path
 
 CLAIM_TIMEOUT_S = 30.0
 NEIGHBOUR_TIMEOUT_S = 10.0
@@ -95,6 +94,18 @@ class Task:
         de, dn = np.sin(self.yaw), np.cos(self.yaw)
         rx, ry = x - self.ax, y - self.ay
         return float(rx * de + ry * dn), float(abs(de * ry - dn * rx))
+
+
+@dataclass(frozen=True)
+class SearchReport:
+    """A search UAV's telemetry after a decision.
+
+    ``declared`` : cells (row, col) it declared as targets in this step
+    ``log_odds`` : its fused map ``q`` (grid shape), read-only, valid until its next ``act``
+    """
+
+    declared: tuple[tuple[int, int], ...]
+    log_odds: np.ndarray
 
 
 @dataclass
@@ -186,6 +197,11 @@ class SearchAgent:
         else:
             self._apply(look.window, look.seen, look.detected, self.q)
         return None
+
+    def report(self) -> SearchReport:
+        view = self.q.view()
+        view.flags.writeable = False
+        return SearchReport(tuple(self.new_declarations), view)
 
     # ------------------------------------------------------------------ act
     def act(self, t: float, own: np.ndarray, sensed: Look | None, inbox: list[Message]) -> tuple[Any, list[Message]]:
@@ -318,13 +334,14 @@ class SearchAgent:
             cands = sorted(fresh, key=lambda sg: -mass[sg.index])[: 2 * self.p.n]
         else:
             cands = fresh[: self.p.n]
-        for seg in cands:
+        entries = np.array([seg.entry(d) for seg in cands for d in (1, -1)]).reshape(-1, 3)
+        t_go_all = dubins_length(x, y, psi, entries[:, 0], entries[:, 1], entries[:, 2], self.p.turn_radius_m) / v
+        for j, seg in enumerate(cands):
             # static targets: fresh passes are worth the same, the time to fly them decides
             value = float(mass[seg.index]) if self.p.spread > 0 else 1.0
-            for d in (1, -1):
-                ex, ey, eyaw = seg.entry(d)
-                t_go = dubins_length(x, y, psi, ex, ey, eyaw, self.p.turn_radius_m) / v
-                score = value / (t_go + seg.length_m / v)
+            for h in range(2):
+                ex, ey, eyaw = (float(c) for c in entries[2 * j + h])
+                score = value / (float(t_go_all[2 * j + h]) + seg.length_m / v)
                 if score > best_score:
                     best, best_score = Task(seg.index, ex, ey, eyaw, seg.length_m, seg), score
         if best is None:
@@ -363,21 +380,26 @@ class SearchAgent:
         best_score = 0.0
         r_plan = self.p.turn_radius_m * PLAN_RADIUS_FACTOR
         v = self.p.airspeed_m_s
+        passes: list[tuple[int, float, float, float]] = []
         for k in near.tolist():
             for yaw in (0.0, np.pi):  # a short north or south pass over the cell
                 ax, ay = float(px[k] - 100 * np.sin(yaw)), float(py[k] - 100 * np.cos(yaw))
-                if not self._nofly_clear(
+                if self._nofly_clear(
                     ax - LEAD_IN_M * np.sin(yaw),
                     ay - LEAD_IN_M * np.cos(yaw),
                     ax + 200 * np.sin(yaw),
                     ay + 200 * np.cos(yaw),
                 ):
-                    continue
-                cost = dubins_length(x, y, psi, ax - LEAD_IN_M * np.sin(yaw), ay - LEAD_IN_M * np.cos(yaw), yaw, r_plan)
-                score = float(pv[k]) / ((cost + 200.0) / v)
-                if score > best_score:
-                    best_score = score
-                    best = Task(n_seg + int(rr[k]) * g.nx + int(cc[k]), ax, ay, yaw, 200.0, None)
+                    passes.append((k, ax, ay, yaw))
+        if not passes:
+            return None, 0.0
+        _, axs, ays, yaws = (np.array(col) for col in zip(*passes, strict=True))
+        costs = dubins_length(x, y, psi, axs - LEAD_IN_M * np.sin(yaws), ays - LEAD_IN_M * np.cos(yaws), yaws, r_plan)
+        for (k, ax, ay, yaw), cost in zip(passes, costs.tolist(), strict=True):
+            score = float(pv[k]) / ((cost + 200.0) / v)
+            if score > best_score:
+                best_score = score
+                best = Task(n_seg + int(rr[k]) * g.nx + int(cc[k]), ax, ay, yaw, 200.0, None)
         return best, best_score
 
     def _lost_claim(self, t: float) -> bool:
@@ -428,7 +450,7 @@ class SearchAgent:
         if self.path is None:
             # a Dubins approach to a point LEAD_IN_M before the entry, aligned with the task's line
             sx, sy = task.ax - LEAD_IN_M * np.sin(task.yaw), task.ay - LEAD_IN_M * np.cos(task.yaw)
-            self.path = dubins_points(x, y, psi, sx, sy, task.yaw, r)
+            self.path = sample_path((x, y, psi), (sx, sy, task.yaw), r, step_m=15.0)[:, :2]
             self.path_idx = 0
         if self.path_idx >= len(self.path) - 2:
             return line_follow_yaw(x, y, task.ax, task.ay, task.yaw)

@@ -29,8 +29,7 @@ Collision avoidance (step 6): a UAV yields to every neighbour of lower id (to an
 R_s / 2) whose extrapolated track comes within the safety radius R_s in the next 12 s: it takes the heading,
 among offsets 0, +-30, +-60, +-90, +-135, 180 deg, with the smallest deviation that keeps 1.5 R_s.
 
-Dubins lengths: the four CSC words LSL, RSR, LSR, RSL (Shkel & Lumelsky, Computational Geometry 2001);
-the CCC words matter only for poses closer than 4R and are left out (the cost is then an upper bound).
+Dubins lengths and approach paths come from :mod:`masc.vehicles.dubins` (all six words, end poses checked).
 """
 
 from __future__ import annotations
@@ -109,88 +108,6 @@ def make_segments(grid: SearchGrid, footprint_m: float, overlap: float = 0.0) ->
                 )
             )
     return out
-
-
-def _mod2pi(a: float) -> float:
-    return float(a % TWO_PI)
-
-
-def dubins_word(
-    x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1: float, r: float
-) -> tuple[str, float, float, float] | None:
-    """Shortest CSC Dubins word and its normalised segment lengths (t, p, q) (arcs in rad, p in units of r)."""
-    th0 = np.pi / 2 - yaw0  # mathematical angle, counter-clockwise from East
-    th1 = np.pi / 2 - yaw1
-    dx, dy = x1 - x0, y1 - y0
-    d = np.hypot(dx, dy) / r
-    phi = np.arctan2(dy, dx)
-    a = _mod2pi(th0 - phi)
-    b = _mod2pi(th1 - phi)
-    sa, sb, ca, cb = np.sin(a), np.sin(b), np.cos(a), np.cos(b)
-    cab = np.cos(a - b)
-    cands: list[tuple[str, float, float, float]] = []
-    p2 = 2 + d * d - 2 * cab + 2 * d * (sa - sb)  # LSL
-    if p2 >= 0:
-        tmp = np.arctan2(cb - ca, d + sa - sb)
-        cands.append(("LSL", _mod2pi(-a + tmp), float(np.sqrt(p2)), _mod2pi(b - tmp)))
-    p2 = 2 + d * d - 2 * cab + 2 * d * (sb - sa)  # RSR
-    if p2 >= 0:
-        tmp = np.arctan2(ca - cb, d - sa + sb)
-        cands.append(("RSR", _mod2pi(a - tmp), float(np.sqrt(p2)), _mod2pi(-b + tmp)))
-    p2 = -2 + d * d + 2 * cab + 2 * d * (sa + sb)  # LSR
-    if p2 >= 0:
-        p = float(np.sqrt(p2))
-        tmp = np.arctan2(-ca - cb, d + sa + sb) - np.arctan2(-2.0, p)
-        cands.append(("LSR", _mod2pi(-a + tmp), p, _mod2pi(-_mod2pi(b) + tmp)))
-    p2 = d * d - 2 + 2 * cab - 2 * d * (sa + sb)  # RSL
-    if p2 >= 0:
-        p = float(np.sqrt(p2))
-        tmp = np.arctan2(ca + cb, d - sa - sb) - np.arctan2(2.0, p)
-        cands.append(("RSL", _mod2pi(a - tmp), p, _mod2pi(b - tmp)))
-    if not cands:
-        return None
-    return min(cands, key=lambda c: c[1] + c[2] + c[3])
-
-
-def dubins_length(x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1: float, r: float) -> float:
-    """Length (m) of the shortest CSC Dubins path between two poses (yaw clockwise from North, rad)."""
-    w = dubins_word(x0, y0, yaw0, x1, y1, yaw1, r)
-    if w is None:
-        return float(np.hypot(x1 - x0, y1 - y0) + np.pi * r)
-    return float((w[1] + w[2] + w[3]) * r)
-
-
-def dubins_points(
-    x0: float, y0: float, yaw0: float, x1: float, y1: float, yaw1: float, r: float, step_m: float = 15.0
-) -> np.ndarray:
-    """(k, 2) points every ``step_m`` along the shortest CSC Dubins path (straight line if none)."""
-    w = dubins_word(x0, y0, yaw0, x1, y1, yaw1, r)
-    if w is None:
-        n = max(2, int(np.hypot(x1 - x0, y1 - y0) / step_m) + 1)
-        s = np.linspace(0, 1, n)[:, None]
-        return np.array([x0, y0]) + s * np.array([x1 - x0, y1 - y0])
-    word, *lens = w
-    x, y, th = x0, y0, np.pi / 2 - yaw0
-    pts = [(x, y)]
-    for kind, ln in zip(word, lens, strict=True):
-        length = ln * r
-        n = max(1, int(np.ceil(length / step_m)))
-        for _ in range(n):
-            ds = length / n
-            if kind == "S":
-                x += ds * np.cos(th)
-                y += ds * np.sin(th)
-            else:
-                dth = ds / r * (1.0 if kind == "L" else -1.0)
-                if kind == "L":
-                    x += r * (np.sin(th + dth) - np.sin(th))
-                    y += r * (-np.cos(th + dth) + np.cos(th))
-                else:
-                    x += r * (-np.sin(th + dth) + np.sin(th))
-                    y += r * (np.cos(th + dth) - np.cos(th))
-                th += dth
-            pts.append((x, y))
-    return np.asarray(pts)
 
 
 def pursue(x: float, y: float, path: np.ndarray, idx: int, lookahead: int = 3) -> tuple[float, int]:

@@ -1,10 +1,10 @@
-"""Running a search scenario: build the world and the agents, loop, measure.
+"""Running a search scenario: build the world and the agents, run the one loop, measure.
 
-The loop follows the order of :func:`masc.sim.loop.run_loop` (sense -> act -> deliver -> step -> record) with
-two additions that ``run_loop`` has no hook for: the run ends as soon as every true target has been declared
-(``stop_when_all_found``), and the ground truth of the declarations is checked after each act. Per control
-step k (t = k dt): move targets; deliver inboxes; for each UAV, camera look (sense) and ``act``; the network
-queues the outboxes; the guidance model advances every UAV by ``substeps`` vehicle steps; record.
+On :func:`masc.runtime.loop.run_loop`, per control step k (t = k dt): the targets move (world event); the
+network delivers the inboxes; each UAV's camera looks (sense) and the UAV acts; the runner checks the cells
+the UAVs report as declared against the ground truth; the network queues the outboxes; the guidance model
+advances every UAV by ``substeps`` vehicle steps; record. The run ends as soon as every true target has been
+declared (``stop_when_all_found``, the loop's stop hook).
 """
 
 from __future__ import annotations
@@ -19,14 +19,14 @@ from masc.comms.network import Network, NetworkParams
 from masc.core.geometry import pairwise_distances
 from masc.core.rng import streams
 from masc.core.units import G0_M_S2
+from masc.runtime import ArrayWorld, Hooks, ProgressFn, run_loop
 from masc.scenario.search import SearchScenario
 from masc.search import belief
-from masc.search.agent import AgentParams, SearchAgent
+from masc.search.agent import AgentParams, SearchAgent, SearchReport
 from masc.search.grid import SearchGrid
 from masc.search.planner import Segment, make_segments
 from masc.search.voronoi import GeodesicGraph
 from masc.search.world import Camera, Targets, move_targets, place_targets
-from masc.sim.registry import ProgressFn
 from masc.vehicles import guidance
 from masc.vehicles.envelope import envelope_violations
 from masc.vehicles.limits import FixedWingLimits
@@ -155,7 +155,6 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
 
     dt = sc.dt_s
     n_steps = int(np.ceil(sc.duration_s / dt))
-    h = dt / sc.vehicle_substeps
     found_t = np.full(len(tpos), np.nan)
     false_cells: set[tuple[int, int]] = set()
     rec_t, rec_state = [0.0], [state.copy()]
@@ -166,61 +165,76 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
     snap_every = max(1, int(round(10.0 / dt)))
     result = SearchResult({}, {}, grid, seg_cache[0.0], targets0, tpos, found_t)
     neg = belief.look_increments(s.pd, s.pf)[1]
-    min_sep = np.inf
-    report_every = max(1, n_steps // 100)
-    k_end = n_steps
-    for k in range(n_steps):
-        t = k * dt
+    min_sep = [np.inf]
+    truth = [np.zeros(grid.free.shape, dtype=bool)]  # the cells that hold a target now
+    target_cells: list[np.ndarray] = []
+    maps: list[np.ndarray] = [ag.report().log_odds for ag in agents]
+
+    def move(k: int, t: float, st: np.ndarray) -> np.ndarray:
         move_targets(tg, grid, dt, rng["motion"])
         tr, tc = grid.cells_of(tg.pos)
-        truth = np.zeros(grid.free.shape, dtype=bool)
-        truth[tr, tc] = True
-        inboxes = net.deliver(k)
-        commands = np.empty((n, 3))
-        outboxes = []
-        for i, ag in enumerate(agents):
-            look = cams[i].look(t, state[i, 0], state[i, 1], state[i, 2], state[i, 4], truth)
-            cmd, out = ag.act(t, state[i].copy(), look, inboxes[i])
-            commands[i] = cmd
-            outboxes.append(out)
-            for r, c in ag.new_declarations:
-                near = (np.abs(tr - r) <= (1 if moving else 0)) & (np.abs(tc - c) <= (1 if moving else 0))
+        here = np.zeros(grid.free.shape, dtype=bool)
+        here[tr, tc] = True
+        truth[0] = here
+        target_cells[:] = [tr, tc]
+        return st
+
+    def look(t: float, st: np.ndarray, i: int) -> Any:
+        return cams[i].look(t, st[i, 0], st[i, 1], st[i, 2], st[i, 4], truth[0])
+
+    def check_declarations(k: int, t: float, reports: list[Any]) -> None:
+        tr, tc = target_cells
+        reach = 1 if moving else 0
+        for i, rep in enumerate(reports):
+            if not isinstance(rep, SearchReport):
+                continue
+            maps[i] = rep.log_odds
+            for r, c in rep.declared:
+                near = (np.abs(tr - r) <= reach) & (np.abs(tc - c) <= reach)
                 if near.any():
-                    hit = near & np.isnan(found_t)
-                    found_t[hit] = t
+                    found_t[near & np.isnan(found_t)] = t
                 else:
                     false_cells.add((r, c))
-        net.send(k, outboxes, guidance.positions(state))
-        for _ in range(sc.vehicle_substeps):
-            state = guidance.step(state, commands, h, gparams)
-        rec_t.append(t + dt)
-        rec_state.append(state.copy())
+
+    def record(k: int, t_after: float, commands: list[Any]) -> None:
+        st = world.state
+        rec_t.append(t_after)
+        rec_state.append(st.copy())
         if n > 1:
-            d = pairwise_distances(state[:, :2])
-            min_sep = min(min_sep, float(d[np.triu_indices(n, 1)].min()))
+            d = pairwise_distances(st[:, :2])
+            min_sep[0] = min(min_sep[0], float(d[np.triu_indices(n, 1)].min()))
         if k % snap_every == 0 or k == n_steps - 1:
             fr, en = [], []
-            for ag in agents:
-                dec, clr = belief.resolved(ag.q, q0, s.p_declare, s.p_clear, neg)
+            for q in maps:
+                dec, clr = belief.resolved(q, q0, s.p_declare, s.p_clear, neg)
                 fr.append(float(((dec | clr) & grid.free).sum() / grid.n_free))
-                en.append(belief.entropy_bits(ag.q, grid.free))
-            res_t.append(t + dt)
+                en.append(belief.entropy_bits(q, grid.free))
+            res_t.append(t_after)
             res_f.append(float(np.mean(fr)))
             ent.append(float(np.mean(en)))
-            found_curve.append((t + dt, int(np.isfinite(found_t).sum())))
+            found_curve.append((t_after, int(np.isfinite(found_t).sum())))
             if keep_frames or k % (snap_every * 6) == 0:
-                result.snap_t.append(t + dt)
-                result.snap_p.append(np.asarray(belief.prob(agents[0].q)).astype(np.float32))
-                result.snap_pos.append(state[:, :2].copy())
+                result.snap_t.append(t_after)
+                result.snap_p.append(np.asarray(belief.prob(maps[0])).astype(np.float32))
+                result.snap_pos.append(st[:, :2].copy())
                 result.snap_targets.append(tg.pos.copy())
-        if progress is not None and (k % report_every == 0):
-            progress(min(1.0, (k + 1) / n_steps))
-        if sc.stop_when_all_found and len(tpos) and np.isfinite(found_t).all():
-            k_end = k + 1
-            break
+
+    def every_target_found(k: int, t_after: float) -> bool:
+        return bool(sc.stop_when_all_found and len(tpos) and np.isfinite(found_t).all())
+
+    def vehicle_step(st: np.ndarray, cmd: np.ndarray, h: float, _rng: Any) -> np.ndarray:
+        return guidance.step(st, cmd, h, gparams)  # deterministic: no generator
+
+    world = ArrayWorld(
+        state, vehicle_step, guidance.positions, None, sense=look, events=move, substeps=sc.vehicle_substeps
+    )
+    hooks = Hooks(reports=check_declarations, record=record, stop=every_target_found, progress=progress)
+    k_end = run_loop(world, agents, net, dt, n_steps, hooks).steps
+    state = world.state
+    min_sep_m = min_sep[0]
     # final snapshot
     result.snap_t.append(k_end * dt)
-    result.snap_p.append(np.asarray(belief.prob(agents[0].q)).astype(np.float32))
+    result.snap_p.append(np.asarray(belief.prob(maps[0])).astype(np.float32))
     result.snap_pos.append(state[:, :2].copy())
     result.snap_targets.append(tg.pos.copy())
     found_curve.append((k_end * dt, int(np.isfinite(found_t).sum())))
@@ -242,7 +256,7 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
         "resolved_fraction_vs_time": [[round(a, 2), round(b, 5)] for a, b in zip(res_t, res_f, strict=True)],
         "entropy_vs_time": [[round(a, 2), round(b, 6)] for a, b in zip(res_t, ent, strict=True)],
         "found_vs_time": [[round(a, 2), b] for a, b in found_curve],
-        "min_separation_m": float(min_sep) if np.isfinite(min_sep) else None,
+        "min_separation_m": float(min_sep_m) if np.isfinite(min_sep_m) else None,
         "limit_violations": int(sum(viol.values())),
         "limit_violations_by_channel": viol,
         "nofly_time_s": float(nofly.sum() * dt) if nofly is not None else 0.0,

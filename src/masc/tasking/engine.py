@@ -16,7 +16,7 @@ Stop rules (checked by the harness after each round, as CBBA_Main.m does):
   timestamp comparisons of the table are stationary, so a round without change repeats for ever; the extra
   round covers the start-up. With packet loss set ``quiet_rounds`` larger.
 
-The rounds follow the order of :func:`masc.sim.loop.run_loop` (deliver -> act -> send) without its vehicle
+The rounds follow the order of :func:`masc.runtime.loop.run_loop` (deliver -> act -> send) without its vehicle
 step: CBBA plans before anyone moves, so positions are static during consensus and the loop would only add a
 no-op vehicle model (and an upward import from an algorithm module into ``masc.sim``).
 

@@ -25,7 +25,7 @@ rather than ``V_r`` keeps the later visits of a revisit chain (often flown by th
 near the place) attractive enough to complete the chain (a choice measured on the benchmark family).
 
 :class:`MissionScore` is the CBBA score function (the pluggable hook of :mod:`masc.tasking.scoring`) with
-travel lengths from a :class:`TravelModel` (straight lines or Dubins paths, :mod:`masc.tasking.dubins`), the
+travel lengths from a :class:`TravelModel` (straight lines or Dubins paths, :mod:`masc.vehicles.dubins`), the
 MIT rule otherwise (reward discounted from the earliest start, fuel from the start position), plus an
 optional stickiness bonus ``beta`` for the sub-tasks an agent held in a previous plan (used when replanning
 to minimise changes). Every term is constant per agent-task pair or decreasing in the start time, so
@@ -45,8 +45,8 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from masc.tasking.dubins import travel_matrices
 from masc.tasking.problem import Problem
+from masc.tasking.travel import travel_matrices
 
 STATION_TYPE = "CSG"
 """Agent type of the ground station when it takes part in the consensus as a relay node (it never bids)."""

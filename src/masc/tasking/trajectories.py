@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from masc.tasking.dubins import sample_dubins
+from masc.vehicles.dubins import sample_path
 
 
 @dataclass(frozen=True)
@@ -32,7 +32,7 @@ def leg_points(
 ) -> np.ndarray:
     """Points (K, 3) of the leg from ``p0`` to ``p1`` (x, y, z in m), altitude interpolated."""
     if mode == "dubins":
-        pts = sample_dubins((float(p0[0]), float(p0[1]), psi0), (float(p1[0]), float(p1[1]), psi1), radius_m, step_m)
+        pts = sample_path((float(p0[0]), float(p0[1]), psi0), (float(p1[0]), float(p1[1]), psi1), radius_m, step_m)
         xy = pts[:, :2]
     else:
         n = max(2, int(np.ceil(np.linalg.norm(p1[:2] - p0[:2]) / step_m)) + 1)

@@ -1,0 +1,114 @@
+"""The parameters every coverage node shares, and the broadcast they read (SI units)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Hashable
+from dataclasses import dataclass, field
+from typing import Any
+
+from shapely.geometry.base import BaseGeometry
+
+from masc.comms.network import Message
+
+
+class PlanMemo:
+    """Results of the on-board planners, keyed by everything they depend on, kept for one run's nodes.
+
+    Every node of a run computes the same plans from the same broadcasts (the whole-set deployment, the
+    recovery after a failure). In one process the nodes of a run share one memo, so a plan is computed once
+    instead of once per node; a node in its own process has its own memo and computes it itself, with the same
+    result. At most ``max_entries`` plans are kept (the oldest run's are dropped first).
+    """
+
+    def __init__(self, max_entries: int = 256) -> None:
+        self.max_entries = max_entries
+        self._plans: dict[Hashable, Any] = {}
+
+    def __deepcopy__(self, memo: dict[int, Any]) -> PlanMemo:
+        return self  # a copy of a node shares its run's plans: they are pure results of their keys
+
+    def get(self, key: Hashable, compute: Callable[[], Any]) -> Any:
+        if key not in self._plans:
+            if len(self._plans) >= self.max_entries:
+                self._plans.pop(next(iter(self._plans)))
+            self._plans[key] = compute()
+        return self._plans[key]
+
+
+@dataclass(frozen=True)
+class CoverageParams:
+    """Parameters shared by every node (SI units); ``memo`` holds the run's planner results (not a parameter)."""
+
+    area: BaseGeometry
+    coverage_radius: float
+    link_range: float
+    link_margin: float
+    speed: float
+    omega: float  # turn rate, rad/s (0 in matlab mode)
+    loiter_radius: float
+    dt: float
+    plan_speed: float
+    travel_weight: float
+    altitude: float = 150.0
+    psi_ref0: float = 0.0
+    gradient_gain: float = 0.2
+    deploy_factor: float = 10.0
+    loiter_weight: float = 1.0
+    guard_m: float = 15.0
+    loiter_enter_m: float = 20.0
+    loiter_exit_m: float = 60.0
+    loiter_phase_rad: float = 0.15
+    commit_m: float = 10.0
+    loiter_slack: float = 1.15
+    phase_gain: float = 0.6
+    capture_m: float = 40.0
+    release_m: float = 120.0
+    yaw_lead_s: float = 1.5
+    intercept_lead: float = 1.0
+    repartition_s: float = 20.0
+    failure_margin_m: float = 10.0
+    refine_when_settled: bool = False
+    turn_margin: float = 1.1
+    loiter_phases: int = 8
+    ring_at_area_centre: bool = True
+    guard: bool = False
+    guard_horizon_s: float = 6.0
+    widen: bool = True
+    optimise_plan: bool = True
+    replan_whole: bool = False
+    fail_after_s: float = 4.0
+    fail_margin_m: float = 8.0
+    tighten_rad: float = 0.3
+    widen_gain: float = 0.5
+    ring_capture_m: float = 25.0
+    planned_deployment: bool = True
+    track_margin_m: float = 6.0
+    track_lead_s: float = 2.0
+    track_lateral_m: float = 25.0
+    recovery_lead_s: float = 1.0
+    recovery_deadline_s: float = 50.0  # a recovery plan's coverage should settle this long after its start
+    recovery_share: float = 0.96  # ... at this share: 95 % plus a margin for tracking and the planning grid
+    memo: PlanMemo = field(default_factory=PlanMemo, compare=False, repr=False)
+
+    @property
+    def reach(self) -> float:
+        """Longest planned station link, m."""
+        return self.link_range - self.link_margin
+
+    @property
+    def effective_radius(self) -> float:
+        """Radius covered in every loiter phase, m."""
+        return self.coverage_radius - self.loiter_radius
+
+    @property
+    def gradient_radius(self) -> float:
+        """Disk radius of the covered-area ascent, m (``Rc - loiter_weight * r_loiter``)."""
+        return self.coverage_radius - self.loiter_weight * self.loiter_radius
+
+
+def payload_of(inbox: list[Message]) -> dict[int, dict[str, Any]]:
+    out: dict[int, dict[str, Any]] = {}
+    for m in inbox:
+        if isinstance(m.payload, dict) and m.payload.get("type") == "coverage":
+            out[int(m.sender)] = m.payload
+    return out

@@ -1,0 +1,101 @@
+"""The one run loop shared by every multi-agent toolbox.
+
+Each control step k (time ``t = k dt``) does, in this order::
+
+    events   world.begin_step(k, t)                       failures, wind, target motion
+    deliver  inbox_i = network.deliver(k)                 what the network lets through to step k
+    sense    sensed_i = world.sense(t, i)                 what agent i's own sensors measure
+    act      command_i, outbox_i = agent_i.act(t, own_i, sensed_i, inbox_i)     (live agents only)
+    report   hooks.reports(k, t, [agent_i.report()])      typed telemetry, for runners and plots
+    send     network.send(k, outboxes, world.positions()) inbox_j for step k+1 (+ delay) decided now
+    step     world.apply(commands, dt)                    vehicles move
+    record   hooks.record(k, t + dt, commands)
+    stop     hooks.stop(k, t + dt)                        the run may end early (all targets found, ...)
+
+An agent node sees only ``own`` (its own vehicle state), ``sensed`` (its sensors) and ``inbox`` (messages that
+the network delivered to it). It never receives the world or another agent's object: decentralisation by
+construction. The network model is the only other code that sees every position.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from masc.comms.network import Message, Network
+from masc.runtime.contract import AgentNode, report_methods
+from masc.runtime.world import World
+
+ProgressFn = Callable[[float], None]
+
+
+@dataclass(frozen=True)
+class Hooks:
+    """Optional calls into the loop, each at its place in the step (see the module docstring).
+
+    reports : ``(k, t, reports)`` after every agent has acted; ``reports[i]`` is agent i's typed report
+        (``None`` for a dead agent or one without reports)
+    record : ``(k, t_after, commands)`` after the vehicles moved
+    stop : ``(k, t_after) -> bool``; True ends the run after step k
+    progress : the completed fraction, at most about 100 times a run
+    """
+
+    reports: Callable[[int, float, list[Any]], None] | None = None
+    record: Callable[[int, float, list[Any]], None] | None = None
+    stop: Callable[[int, float], bool] | None = None
+    progress: ProgressFn | None = None
+
+
+@dataclass(frozen=True)
+class LoopResult:
+    """How the loop ended: ``steps`` control steps were run; ``stopped`` is True when ``hooks.stop`` ended it."""
+
+    steps: int
+    stopped: bool
+
+
+def run_loop(
+    world: World,
+    agents: Sequence[AgentNode],
+    network: Network,
+    dt: float,
+    n_steps: int,
+    hooks: Hooks | None = None,
+) -> LoopResult:
+    """Run at most ``n_steps`` control steps of period ``dt`` (s); agent i drives vehicle i of ``world``."""
+    if n_steps < 0 or not dt > 0:
+        raise ValueError(f"need n_steps >= 0 and dt > 0, got n_steps={n_steps}, dt={dt}")
+    n = len(agents)
+    if world.n != n or network.n != n:
+        raise ValueError(f"agents ({n}), world vehicles ({world.n}) and network size ({network.n}) must agree")
+    hooks = hooks or Hooks()
+    report_every = max(1, n_steps // 100)
+    reporters = report_methods(agents) if hooks.reports is not None else []
+    for k in range(n_steps):
+        t = k * dt
+        world.begin_step(k, t)
+        inboxes = network.deliver(k)
+        commands: list[Any] = []
+        outboxes: list[list[Message]] = []
+        for i, agent in enumerate(agents):
+            if not network.alive[i]:
+                commands.append(None)
+                outboxes.append([])
+                continue
+            sensed = world.sense(t, i)
+            cmd, out = agent.act(t, world.own(i), sensed, inboxes[i])
+            commands.append(cmd)
+            outboxes.append(out)
+        if hooks.reports is not None:
+            alive = network.alive
+            hooks.reports(k, t, [rep() if rep is not None and alive[i] else None for i, rep in enumerate(reporters)])
+        network.send(k, outboxes, world.positions())
+        world.apply(commands, dt)
+        if hooks.record is not None:
+            hooks.record(k, t + dt, commands)
+        if hooks.progress is not None and (k % report_every == 0 or k == n_steps - 1):
+            hooks.progress((k + 1) / n_steps)
+        if hooks.stop is not None and hooks.stop(k, t + dt):
+            return LoopResult(steps=k + 1, stopped=True)
+    return LoopResult(steps=n_steps, stopped=False)
