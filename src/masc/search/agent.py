@@ -97,6 +97,36 @@ class Task:
 
 
 @dataclass(frozen=True)
+class SearchBeacon:
+    """What a search UAV broadcasts every control step.
+
+    ``uav_id``; ``state`` (5,) float32 its (x m, y m, h m, v m/s, psi rad); ``degree`` how many UAVs it heard
+    last step (Metropolis weights); ``claims`` the pass claims it knows (uav id -> Claim, timed out ones left
+    out); then by fusion mode: ``have`` (n,) the record prefix it holds and ``records`` the look records it
+    sends (``increments``), or ``map`` (grid shape, float32) its own evidence (``full_map``) or its fused map
+    (``consensus``). ``wire_bytes``: id 1 + state 20 + degree 1 + 11 per claim + 4 per UAV of ``have`` + the
+    records' own sizes + 4 per map cell.
+    """
+
+    uav_id: int
+    state: np.ndarray
+    degree: int
+    claims: dict[int, Claim]
+    have: np.ndarray | None = None
+    records: tuple[Any, ...] = ()
+    map: np.ndarray | None = None
+
+    @property
+    def wire_bytes(self) -> int:
+        size = 1 + 20 + 1 + 11 * len(self.claims)
+        if self.have is not None:
+            size += 4 * int(self.have.size) + sum(r.size_bytes() for r in self.records)
+        if self.map is not None:
+            size += int(self.map.nbytes)
+        return size
+
+
+@dataclass(frozen=True)
 class SearchReport:
     """A search UAV's telemetry after a decision.
 
@@ -160,26 +190,29 @@ class SearchAgent:
 
     def _read_inbox(self, t: float, inbox: list[Message]) -> None:
         maps: list[tuple[np.ndarray, int]] = []
-        for msg in inbox:
-            pl = msg.payload
-            j = int(pl["id"])
-            self.nbrs[j] = (t, np.asarray(pl["state"], dtype=float))
-            for u, c in pl["claims"].items():
+        beacons = [m.payload for m in inbox if isinstance(m.payload, SearchBeacon)]
+        for pl in beacons:
+            j = pl.uav_id
+            self.nbrs[j] = (t, np.asarray(pl.state, dtype=float))
+            for u, c in pl.claims.items():
                 if u == self.p.me:
                     continue
                 old = self.claims.get(u)
                 if old is None or c.asof > old.asof:
                     self.claims[u] = c
             if self.p.fusion == "increments":
-                self.store.heard(j, pl["have"], self.step)
-                for rec in pl["records"]:
+                assert pl.have is not None
+                self.store.heard(j, pl.have, self.step)
+                for rec in pl.records:
                     if self.store.add(rec, self.step):
                         self._apply(rec.window, rec.seen, rec.detected, self.q)
             elif self.p.fusion == "full_map":
-                self.latest_l[j] = pl["map"]
+                assert pl.map is not None
+                self.latest_l[j] = pl.map
             else:
-                maps.append((pl["map"], int(pl["deg"])))
-        self.degree = len({int(m.payload["id"]) for m in inbox})
+                assert pl.map is not None
+                maps.append((pl.map, pl.degree))
+        self.degree = len({pl.uav_id for pl in beacons})
         if self.p.fusion == "consensus" and maps:
             w_ii, w = metropolis_weights(self.degree, [d for _, d in maps])
             fused = w_ii * self.q
@@ -273,25 +306,15 @@ class SearchAgent:
             mine = Claim(mine.seg, mine.t, mine.entered, t)
         self.claims[me] = mine
         active = {u: c for u, c in self.claims.items() if t - c.asof <= CLAIM_TIMEOUT_S}
-        payload: dict[str, Any] = {
-            "id": me,
-            "state": own[[0, 1, 2, 3, 4]].astype(np.float32),
-            "deg": self.degree,
-            "claims": active,
-        }
-        size = 1 + 20 + 1 + 11 * len(active)
+        state = own[[0, 1, 2, 3, 4]].astype(np.float32)
         if self.p.fusion == "increments":
             recs = self.store.outgoing(self.step)
-            payload["have"] = self.store.prefix.copy()
-            payload["records"] = recs
-            size += 4 * self.p.n + sum(r.size_bytes() for r in recs)
+            beacon = SearchBeacon(me, state, self.degree, active, have=self.store.prefix.copy(), records=tuple(recs))
         elif self.p.fusion == "full_map":
-            payload["map"] = self.own_l.astype(np.float32)
-            size += int(payload["map"].nbytes)
+            beacon = SearchBeacon(me, state, self.degree, active, map=self.own_l.astype(np.float32))
         else:
-            payload["map"] = self.q.astype(np.float32)
-            size += int(payload["map"].nbytes)
-        return Message(sender=me, payload=payload, t_sent=t, size_bytes=size)
+            beacon = SearchBeacon(me, state, self.degree, active, map=self.q.astype(np.float32))
+        return Message(sender=me, payload=beacon, t_sent=t, size_bytes=beacon.wire_bytes)
 
     # ------------------------------------------------------------------ planning
     def needs(self) -> np.ndarray:
