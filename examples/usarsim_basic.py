@@ -52,7 +52,8 @@ def run(out: str | Path = "runs/usarsim-basic", time_scale: float = 25.0, animat
         for s in schedules:
             write_schedule(s, Path(tmp) / "schedules", fmt="mat")
         loaded = load_schedules(tmp)
-    result = run_mission(loaded, MissionConfig(time_scale=time_scale, tick_hz=10.0))
+    # a sensor reading at least every 2 s of simulated time keeps the stock-sensor pose filter accurate
+    result = run_mission(loaded, MissionConfig(time_scale=time_scale, tick_hz=max(10.0, time_scale / 2.0)))
     _, metrics = write_run_folder(result, out, animate=animate, server="in-process")
     return metrics
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 from usarsim_fixtures import make_schedules
@@ -59,7 +61,7 @@ def test_feasible_schedule_is_flown_on_time_and_held(dt: float) -> None:
         abs(p.linear_m_s) <= 2.0
         and abs(p.lateral_m_s) <= 2.0
         and abs(p.altitude_m_s) <= 2.0
-        and abs(p.rotation_deg_s) <= 100
+        and abs(math.degrees(p.rotation_rad_s)) <= 100 + 1e-9
         for p in sps
     )
 
@@ -87,7 +89,7 @@ def test_lower_limits_are_respected_and_make_the_uav_late() -> None:
     s = make_schedules(1, 2, seed=14, nom_vel_m_s=1.5, slack_s=1.0)[0]
     lim = AirRobotLimits(0.5, 0.5, 0.5, 30.0)
     f, track, sps = _fly(s, 0.5, lim, t_end=s.end_time_s * 4 + 200)
-    assert all(abs(p.linear_m_s) <= 0.5 and abs(p.rotation_deg_s) <= 30 for p in sps)
+    assert all(abs(p.linear_m_s) <= 0.5 and abs(math.degrees(p.rotation_rad_s)) <= 30 + 1e-9 for p in sps)
     assert max(o.lateness_s or 0.0 for o in f.outcomes) > 10.0
     speeds = np.linalg.norm(np.diff(track[:, 1:], axis=0), axis=1) / 0.5
     assert np.max(speeds) <= 0.5 * np.sqrt(3) + 1e-6

@@ -126,7 +126,9 @@ def test_commands_and_keys_are_case_insensitive_and_first_key_wins() -> None:
     assert m.command == "DRIVE"
     d = decode(m)
     assert isinstance(d, Drive) and d.linear_velocity == 1.0
-    assert d.normalized is True  # compared in lower case
+    assert d.normalized is False  # UDK's AerialVehicle compares with "true" case-sensitively
+    d2 = decode(parse_line("DRIVE {Normalized true}"))
+    assert isinstance(d2, Drive) and d2.normalized is True
 
 
 def test_values_hold_spaces_and_run_to_the_first_closing_brace() -> None:

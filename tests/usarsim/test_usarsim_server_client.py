@@ -10,7 +10,7 @@ from typing import Any
 
 import pytest
 
-from masc.bridges.usarsim.client import ClientConfig, ConnectionLost, UsarClient
+from masc.bridges.usarsim.client import ClientConfig, ConnectionLost, ServerRefused, UsarClient
 from masc.bridges.usarsim.kinematics import AirRobotLimits
 from masc.bridges.usarsim.protocol import (
     Conf,
@@ -25,6 +25,7 @@ from masc.bridges.usarsim.protocol import (
     TypedMessage,
 )
 from masc.bridges.usarsim.server import ServerConfig, SimulatorServer
+from masc.bridges.usarsim.world import SensorSpec
 from masc.core.errors import DeviceError
 
 
@@ -36,6 +37,8 @@ def run(coro_fn: Callable[[], Awaitable[Any]], timeout_s: float = 20.0) -> Any:
 
 
 def server_cfg(**kw: Any) -> ServerConfig:
+    """A server whose robots carry a GroundTruth sensor (these tests read poses from it)."""
+    kw.setdefault("sensors", SensorSpec(ground_truth=True))
     return ServerConfig(host="127.0.0.1", port=0, **kw)
 
 
@@ -56,10 +59,11 @@ def test_nfo_on_connect_start_poses_and_conf() -> None:
                 assert isinstance(c.game_info, GameInfo) and c.game_info.level == "MASC-Sim"
                 poses = await c.start_poses()
                 assert [p.name for p in poses.poses] == ["PlayerStart_0", "PlayerStart_1"]
-                gt_conf = await c.conf("GroundTruth")
-                assert gt_conf.name == "GndTruth" and gt_conf.number("ScanInterval") == pytest.approx(0.2)
+                with pytest.raises(DeviceError, match="no Conf"):  # UDK ignores GETCONF before INIT
+                    await c.conf("Robot", timeout_s=0.4)
+                await c.send(Init("USARBot.AirRobot", "UAV1", (0.0, 0.0, -1.0)))
                 robot_conf = await c.conf("Robot")
-                assert robot_conf.type == "AerialVehicle" and robot_conf.number("MaxLinearVelocity") == 2.0
+                assert robot_conf.type == "" and robot_conf.name == "AirRobot" and robot_conf.fields == ()
 
     run(body)
 
@@ -95,12 +99,16 @@ def test_init_at_a_start_pose_and_unknown_class_or_start_ignored() -> None:
         async with SimulatorServer(server_cfg()) as srv:
             async with UsarClient(ClientConfig(port=srv.port)) as c:
                 await c.send(Init("USARBot.P3AT", "Car"))
-                await c.send(Init("USARBot.AirRobot", "A", start="NoSuchStart"))
                 await asyncio.sleep(0.25)
                 assert srv.robots == {}
-                await c.send(Init("USARBot.AirRobot", "A", start="playerstart_1"))
+                # Start wins over Location; the tag is matched exactly
+                await c.send(Init("USARBot.AirRobot", "A", (9.0, 9.0, -9.0), start="PlayerStart_1"))
                 gt = await next_of(c, GroundTruth)
                 assert isinstance(gt, GroundTruth) and gt.location == pytest.approx((2.0, 0.0, -1.0))
+            async with UsarClient(ClientConfig(port=srv.port)) as c:  # an unknown start spawns at the origin
+                await c.send(Init("USARBot.AirRobot", "B", (9.0, 9.0, -9.0), start="playerstart_1"))
+                gt = await next_of(c, GroundTruth)
+                assert isinstance(gt, GroundTruth) and gt.location == pytest.approx((0.0, 0.0, 0.0))
 
     run(body)
 
@@ -111,18 +119,18 @@ def test_drive_over_the_wire_moves_the_robot_in_its_yaw_frame() -> None:
             async with UsarClient(ClientConfig(port=srv.port)) as c:
                 await c.send(Init("USARBot.AirRobot", "UAV1", (0.0, 0.0, -10.0), (0.0, 0.0, math.pi / 2)))
                 await next_of(c, GroundTruth)
-                # 5 m/s asked: clamped to 2; AltitudeVelocity positive up
+                # 5 m/s asked: applied unclamped, as on UDK (and warned about); AltitudeVelocity positive up
                 await c.send(Drive(altitude_velocity=1.0, linear_velocity=5.0, normalized=False))
                 await asyncio.sleep(0.3)
                 robot = srv.robots["UAV1"]
-                assert robot.setpoint.linear_m_s == 2.0 and robot.setpoint.altitude_m_s == 1.0
+                assert robot.setpoint.linear_m_s == 5.0 and robot.setpoint.altitude_m_s == 1.0
                 before = await next_of(c, GroundTruth)
                 after = await next_of(c, GroundTruth)
                 assert isinstance(before, GroundTruth) and isinstance(after, GroundTruth)
                 dt = after.time - before.time
                 assert dt == pytest.approx(0.5)
                 assert after.location[0] - before.location[0] == pytest.approx(0.0, abs=1e-3)  # not North
-                assert after.location[1] - before.location[1] == pytest.approx(2.0 * dt, abs=1e-3)  # East
+                assert after.location[1] - before.location[1] == pytest.approx(5.0 * dt, abs=1e-3)  # East
                 assert after.location[2] - before.location[2] == pytest.approx(-1.0 * dt, abs=1e-3)  # up
                 # only the present field changes: stop forward motion, keep climbing
                 await c.send(Drive(linear_velocity=0.0))
@@ -130,7 +138,7 @@ def test_drive_over_the_wire_moves_the_robot_in_its_yaw_frame() -> None:
                 assert robot.setpoint.linear_m_s == 0.0 and robot.setpoint.altitude_m_s == 1.0
                 await c.send(Drive(rotational_velocity=-45.7))
                 await asyncio.sleep(0.3)
-                assert robot.setpoint.rotation_deg_s == -45
+                assert math.degrees(robot.setpoint.rotation_rad_s) == pytest.approx(-45.0, abs=0.006)
 
     run(body)
 
@@ -159,7 +167,7 @@ def test_connection_limit() -> None:
         async with SimulatorServer(server_cfg(max_connections=1)) as srv:
             async with UsarClient(ClientConfig(port=srv.port)):
                 c2 = UsarClient(ClientConfig(port=srv.port, greeting_timeout_s=1.0))
-                with pytest.raises(ConnectionLost):
+                with pytest.raises(ServerRefused, match="limit of 1 connections"):  # told why, then closed
                     await c2.connect()
                 await c2.close()
 
@@ -226,10 +234,15 @@ def test_getconf_before_init_and_unknown_type() -> None:
         async with SimulatorServer(server_cfg()) as srv:
             async with UsarClient(ClientConfig(port=srv.port)) as c:
                 with pytest.raises(DeviceError, match="no Conf"):
+                    await c.request(GetConf("Robot"), Conf, timeout_s=0.4)
+                await c.send(Init("USARBot.AirRobot", "U", (0.0, 0.0, -1.0)))
+                with pytest.raises(DeviceError, match="no Conf"):
                     await c.request(GetConf("Sonar"), Conf, timeout_s=0.4)
+                with pytest.raises(DeviceError, match="no Conf"):  # the type is case-sensitive on UDK
+                    await c.request(GetConf("robot"), Conf, timeout_s=0.4)
                 await c.send(Message("GETCONF", (("Type", "Robot"),)))
                 conf = await next_of(c, Conf)
-                assert isinstance(conf, Conf) and conf.type == "AerialVehicle"
+                assert isinstance(conf, Conf) and conf.name == "AirRobot"
                 poses = await c.start_poses()
                 assert isinstance(poses, StartPoses)
 
@@ -246,7 +259,7 @@ def test_limits_are_configurable() -> None:
                 await c.send(Drive(linear_velocity=100.0, rotational_velocity=100.0, normalized=True))
                 await asyncio.sleep(0.3)
                 sp = srv.robots["U"].setpoint
-                assert sp.linear_m_s == 5.0 and sp.rotation_deg_s == 90
+                assert sp.linear_m_s == 5.0 and math.degrees(sp.rotation_rad_s) == pytest.approx(90.0, abs=0.006)
 
     run(body)
 

@@ -39,6 +39,10 @@ class ConnectionLost(DeviceError):
     """The server closed the connection (or the socket failed) while it was in use."""
 
 
+class ServerRefused(ConnectionLost):
+    """The server refused the connection and said why (``ERR {Reason ...}``, e.g. its connection limit)."""
+
+
 @dataclass(frozen=True)
 class ClientConfig:
     """Connection settings (seconds)."""
@@ -182,6 +186,9 @@ class UsarClient:
                 self.malformed += 1
                 log.warning("%s: malformed line from the server ignored: %s", self.label, err)
                 continue
+            if isinstance(msg, Message) and msg.command == "ERR":
+                self._drop()
+                raise ServerRefused(f"{self.label}: server says: {msg.get('Reason') or 'refused'}")
             if isinstance(msg, Message):
                 log.debug("%s: unknown command %s ignored", self.label, msg.command)
                 continue

@@ -1,7 +1,8 @@
 """Model and controller of the control program (the seed's model-view-controller shape; the view is in the CLI).
 
-*Model* (:class:`UavModel`): the UAV's state as its sensor messages tell it (STA time and battery, SEN
-GroundTruth location and orientation, RightHand frame).
+*Model* (:class:`UavModel`): the UAV's state as its sensor messages tell it: the GroundTruth pose when the
+robot carries one and the mission allows it, else a Kalman filter over the stock AirRobot sensors
+(:mod:`masc.bridges.usarsim.estimator`); RightHand frame.
 
 *Controller* (:class:`ScheduleFollower`): flies the schedule's timed waypoints. For task ``k`` at ``p_k`` with
 planned start ``s_k`` and duration ``d_k``, at mission time ``t`` and position ``p`` (distance ``D = |p_k - p|``)::
@@ -15,6 +16,9 @@ one sensor period. Arrived (``D <= arrive_tol_m``) before ``s_k`` it holds posit
 starts at ``max(arrival, s_k)`` and lasts ``d_k`` while the position is held; lateness is
 ``service_start - s_k`` and the task counts as reached when the arrival error is within tolerance and the service
 starts no later than the window's latest start.
+
+The limits are the control program's own (``limits``, the AirRobot's spec by default): a UDK server does not
+clamp raw SI values, so the controller never sends more than it means to fly.
 
 DRIVE fields follow the USARSim conventions: linear/lateral in the yaw frame, altitude positive up, rotation in
 integer deg/s. While turning at yaw rate ``r`` for ``dt``, the displacement of a body-frame velocity is the
@@ -30,14 +34,23 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from masc.bridges.usarsim.estimator import FilterParams, PoseFilter
 from masc.bridges.usarsim.frames import wrap_angle
 from masc.bridges.usarsim.kinematics import AirRobotLimits
-from masc.bridges.usarsim.protocol import Drive, GroundTruth, Status, TypedMessage, Vec3
+from masc.bridges.usarsim.protocol import Drive, GroundTruth, Message, Sensor, Status, TypedMessage, Vec3, parse_float
 
 
 @dataclass
 class UavModel:
-    """A UAV's state from its sensor messages (RightHand frame, simulated seconds)."""
+    """A UAV's pose from its sensor messages (RightHand frame, simulated seconds).
+
+    With a GroundTruth sensor that the mission allows (``use_ground_truth``) the pose is that sensor's. Otherwise
+    it is the estimate of a :class:`~masc.bridges.usarsim.estimator.PoseFilter` over the stock sensors (GPS, IMU,
+    compass, altitude), started at the spawn pose. The clock is the ``Time`` of the time-stamped SEN lines
+    (UDK's STA carries no time; ours does and is used only before any SEN time). A new pose is announced on
+    each GroundTruth (when used), else on each IMU line (the last sensor of a simulator tick), else on each
+    AltitudeSensor or compass line.
+    """
 
     name: str
     time_s: float | None = None
@@ -46,27 +59,102 @@ class UavModel:
     battery: float | None = None
     updates: int = 0
     period_s: float = 0.1
-    _last_gt_time: float | None = None
+    use_ground_truth: bool = True
+    filter: PoseFilter | None = None
+    source: str = ""
+    _last_pose_time: float | None = None
+    _sen_clock: bool = False
+    _pending_gps: Message | None = None
+    _seen: set[str] = field(default_factory=set)
+
+    def start_filter(self, spawn_xyz: Vec3, spawn_yaw_rad: float, params: FilterParams | None = None) -> None:
+        """(Re)start the stock-sensor filter at a known spawn pose (the INIT location)."""
+        self.filter = PoseFilter(spawn_xyz, spawn_yaw_rad, params)
+        self._pending_gps = None
 
     def on_message(self, msg: TypedMessage) -> bool:
-        """Update from one message; True when it was a GroundTruth (a new pose)."""
+        """Update from one message; True when it gave a new pose."""
         if isinstance(msg, Status):
-            self.time_s = msg.time
+            if not self._sen_clock:
+                self.time_s = msg.time
             self.battery = msg.battery
             return False
         if isinstance(msg, GroundTruth):
-            t = msg.time if msg.time is not None else self.time_s
+            self._seen.add("groundtruth")
+            if not self.use_ground_truth:
+                return False
+            t = self._clock(msg.time)
             if t is None:
                 return False  # no clock yet (neither SEN Time nor an STA): wait for one
-            if self._last_gt_time is not None and t > self._last_gt_time:
-                self.period_s = t - self._last_gt_time
-            self._last_gt_time = t
-            self.time_s = t
             self.location = msg.location
             self.orientation = msg.orientation
-            self.updates += 1
-            return True
+            self.source = "ground truth"
+            return self._announce(t)
+        if isinstance(msg, Sensor):
+            return self._on_stock(msg)
         return False
+
+    def _clock(self, t: float | None) -> float | None:
+        if t is not None:
+            self._sen_clock = True
+            self.time_s = t
+        return self.time_s
+
+    def _announce(self, t: float) -> bool:
+        if self._last_pose_time is not None and t > self._last_pose_time:
+            self.period_s = t - self._last_pose_time
+        self._last_pose_time = t
+        self.updates += 1
+        return True
+
+    def _on_stock(self, msg: Sensor) -> bool:
+        kind = msg.type.lower()
+        self._seen.add(kind)
+        if self.filter is None or (self.use_ground_truth and "groundtruth" in self._seen):
+            return False
+        f = self.filter
+        if kind == "gps":
+            self._pending_gps = msg.message  # no time stamp: fused at the next time-stamped line
+            return False
+        raw_t = msg.message.get("Time")
+        t = self._clock(parse_float(raw_t, "SEN Time") if raw_t is not None else None)
+        if t is None:
+            return False
+        f.predict(t)
+        if self._pending_gps is not None:
+            f.on_gps(self._pending_gps)
+            self._pending_gps = None
+        if kind == "imu":
+            f.on_imu(msg.message, t)
+        elif kind == "altitudesensor":
+            f.on_altitude(msg.message)
+        elif kind == "magneticcompass":
+            f.on_compass(msg.message)
+        else:
+            return False
+        trigger = "imu" if "imu" in self._seen else ("altitudesensor" if "altitudesensor" in self._seen else kind)
+        if kind != trigger:
+            return False
+        self.location = f.location
+        self.orientation = f.rpy
+        self.source = "filter"
+        return self._announce(t)
+
+    def commanded(self, drive: Drive) -> None:
+        """Tell the filter the velocity just commanded (a pseudo-measurement, see the estimator).
+
+        While turning at ``r`` over the period ``dt`` the mean world velocity of a body velocity is the body
+        velocity rotated by ``psi + r dt / 2`` and scaled by ``sinc(r dt / 2)`` (the exact integration of the
+        kinematics), which is what is fused.
+        """
+        if self.filter is None or self.source != "filter":
+            return
+        half = math.radians(drive.rotational_velocity or 0.0) * self.period_s / 2.0
+        sinc = math.sin(half) / half if abs(half) > 1e-9 else 1.0
+        psi = self.orientation[2] + half
+        lin, lat = drive.linear_velocity or 0.0, drive.lateral_velocity or 0.0
+        c, s = math.cos(psi), math.sin(psi)
+        self.filter.update_command(sinc * (lin * c - lat * s), sinc * (lin * s + lat * c))
 
     @property
     def yaw_rad(self) -> float:
@@ -98,6 +186,7 @@ class TaskOutcome:
     service_end_s: float | None = None
     arrival_error_m: float | None = None
     max_hold_error_m: float = 0.0
+    true_arrival_error_m: float | None = None
 
     @property
     def lateness_s(self) -> float | None:

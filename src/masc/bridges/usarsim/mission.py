@@ -17,6 +17,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import logging
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -26,11 +27,13 @@ import numpy as np
 
 from masc.bridges.usarsim.client import ClientConfig, ConnectionLost, UsarClient
 from masc.bridges.usarsim.controller import Phase, ScheduleFollower, TaskOutcome, UavModel
+from masc.bridges.usarsim.estimator import FilterParams
 from masc.bridges.usarsim.frames import usar_to_world, world_to_usar
 from masc.bridges.usarsim.kinematics import AirRobotLimits
 from masc.bridges.usarsim.protocol import Init
 from masc.bridges.usarsim.schedule import Schedule
 from masc.bridges.usarsim.server import ServerConfig, SimulatorServer
+from masc.bridges.usarsim.world import MapSpec
 from masc.core.errors import DeviceError
 
 log = logging.getLogger(__name__)
@@ -52,6 +55,10 @@ class MissionConfig:
     ready_timeout_s : wall seconds to wait for every UAV's first pose
     snapshot_interval_s : wall seconds between view snapshots
     horizon_slack : the mission stops at ``(1 + slack) * feasible end + 30 s``
+    map_spec : the in-process simulator's map (terrain, starts, sensors); None: flat, stock AirRobot sensors
+    use_ground_truth : whether the controllers may use a GroundTruth sensor when the robot carries one
+    filter_params : noise of the stock-sensor pose filter
+    seed : seeds the in-process simulator's sensor noise
     """
 
     host: str | None = None
@@ -67,6 +74,10 @@ class MissionConfig:
     ready_timeout_s: float = 10.0
     snapshot_interval_s: float = 0.5
     horizon_slack: float = 0.1
+    map_spec: MapSpec | None = None
+    use_ground_truth: bool = True
+    filter_params: FilterParams = field(default_factory=FilterParams)
+    seed: int = 0
 
 
 @dataclass(frozen=True)
@@ -100,6 +111,15 @@ class AgentResult:
     disconnects: int = 0
     malformed_lines: int = 0
     drives_sent: int = 0
+    truth_xyz_w: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    pose_source: str = ""
+
+    @property
+    def pose_errors_m(self) -> np.ndarray:
+        """Distance between the controller's pose and the simulator's truth at each sample (empty without truth)."""
+        if self.truth_xyz_w.shape[0] != self.xyz_w.shape[0] or not self.truth_xyz_w.size:
+            return np.zeros(0)
+        return np.asarray(np.linalg.norm(self.xyz_w - self.truth_xyz_w, axis=1))
 
 
 @dataclass
@@ -114,6 +134,21 @@ class MissionResult:
         outs = [o for a in self.agents for o in a.outcomes]
         late = [o.lateness_s for o in outs if o.lateness_s is not None]
         errs = [o.arrival_error_m for o in outs if o.arrival_error_m is not None]
+        pose_err = np.concatenate([a.pose_errors_m for a in self.agents]) if self.agents else np.zeros(0)
+        true_errs = [o.true_arrival_error_m for o in outs if o.true_arrival_error_m is not None]
+        truth: dict[str, Any] = {}
+        if pose_err.size:
+            truth = {
+                "pose_error_median_m": float(np.median(pose_err)),
+                "pose_error_p95_m": float(np.percentile(pose_err, 95)),
+                "max_true_arrival_error_m": max(true_errs) if true_errs else None,
+                "tasks_reached_true": sum(
+                    o.true_arrival_error_m is not None
+                    and o.true_arrival_error_m <= self.tolerance_m
+                    and o.reached(math.inf)
+                    for o in outs
+                ),
+            }
         return {
             "tasks_total": len(outs),
             "tasks_reached": sum(o.reached(self.tolerance_m) for o in outs),
@@ -127,6 +162,8 @@ class MissionResult:
             "mission_duration_s": self.mission_duration_s,
             "time_scale": self.time_scale,
             "tolerance_m": self.tolerance_m,
+            "pose_sources": sorted({a.pose_source for a in self.agents if a.pose_source}),
+            **truth,
         }
 
 
@@ -147,10 +184,17 @@ class _Clock:
         self.ready = asyncio.Event()
 
 
+TruthFn = Callable[[str], "tuple[float, float, float] | None"]
+
+
 class UavAgent:
     """One UAV's controller connection (see module doc)."""
 
-    def __init__(self, schedule: Schedule, cfg: MissionConfig, host: str, port: int, clock: _Clock) -> None:
+    def __init__(
+        self, schedule: Schedule, cfg: MissionConfig, host: str, port: int, clock: _Clock, truth: TruthFn | None = None
+    ) -> None:
+        self.truth = truth
+        self._truth: list[tuple[float, float, float]] = []
         self.schedule = schedule
         self.cfg = cfg
         self.clock = clock
@@ -161,7 +205,7 @@ class UavAgent:
             ),
             label=self.name,
         )
-        self.model = UavModel(self.name)
+        self.model = UavModel(self.name, use_ground_truth=cfg.use_ground_truth)
         outcomes = [
             TaskOutcome(
                 int(schedule.task_ids[k]),
@@ -197,7 +241,10 @@ class UavAgent:
             while True:
                 try:
                     await self.client.connect()
-                    await self.client.send(self._init_message())
+                    init = self._init_message()
+                    assert init.location is not None and init.rotation is not None
+                    self.model.start_filter(init.location, init.rotation[2], self.cfg.filter_params)
+                    await self.client.send(init)
                     if self.phase == Phase.CONNECTING:
                         self.phase = Phase.READY
                     await self._follow()
@@ -247,12 +294,18 @@ class UavAgent:
             epoch = self.clock.epoch_s
             if epoch is None:
                 continue
+            if self.model.source == "filter" and self.model.updates < 2:
+                continue  # the sensor period is known from the second pose on; a DRIVE needs it
             t = self.model.time_s - epoch
             self._t.append(t)
             self._xyz.append(self.model.location)
+            if self.truth is not None:
+                true = self.truth(self.name)
+                self._truth.append(true if true is not None else self.model.location)
             drive = self.follower.command(t, self.model.location, self.model.yaw_rad, self.model.period_s)
             self.phase = self.follower.phase
             await self.client.send(drive)
+            self.model.commanded(drive)
             self.drives += 1
 
     # ---------------------------------------------------------------------------------------------- view
@@ -284,6 +337,13 @@ class UavAgent:
     def result(self) -> AgentResult:
         t = np.asarray(self._t, dtype=float)
         xyz = usar_to_world(np.asarray(self._xyz, dtype=float).reshape(-1, 3))
+        truth_u = np.asarray(self._truth, dtype=float).reshape(-1, 3)
+        truth = usar_to_world(truth_u) if truth_u.shape[0] == t.size and t.size else np.zeros((0, 3))
+        if truth.size:
+            for k, o in enumerate(self.follower.outcomes):
+                if o.service_start_s is not None:
+                    i = min(int(np.searchsorted(t, o.service_start_s - 1e-9)), t.size - 1)
+                    o.true_arrival_error_m = float(np.linalg.norm(truth_u[i] - self.follower.targets[k]))
         return AgentResult(
             self.schedule,
             self.name,
@@ -295,6 +355,8 @@ class UavAgent:
             self.disconnects,
             self.client.malformed,
             self.drives,
+            truth,
+            self.model.source,
         )
 
 
@@ -314,15 +376,27 @@ async def run_mission_async(
     started = time.perf_counter()
     server: SimulatorServer | None = None
     host, port = cfg.host, cfg.port
+    truth: TruthFn | None = None
     if host is None:
         server = await SimulatorServer(
-            ServerConfig(
-                host="127.0.0.1", port=cfg.port, time_scale=cfg.time_scale, tick_hz=cfg.tick_hz, limits=cfg.limits
+            ServerConfig.from_map(
+                cfg.map_spec or MapSpec(),
+                host="127.0.0.1",
+                port=cfg.port,
+                time_scale=cfg.time_scale,
+                tick_hz=cfg.tick_hz,
+                seed=cfg.seed,
             )
         ).start()
         host, port = "127.0.0.1", server.port
+        sim = server
+
+        def truth(name: str) -> tuple[float, float, float] | None:
+            robot = sim.robots.get(name)
+            return None if robot is None else robot.state.location
+
     clock = _Clock()
-    agents = [UavAgent(s, cfg, host, port, clock) for s in schedules]
+    agents = [UavAgent(s, cfg, host, port, clock, truth) for s in schedules]
     tasks = [asyncio.create_task(a.run(), name=a.name) for a in agents]
     horizon = max((feasible_end_s(s, cfg.limits.linear_m_s) for s in schedules), default=0.0)
     horizon = horizon * (1.0 + cfg.horizon_slack) + 30.0

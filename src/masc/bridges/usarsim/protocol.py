@@ -283,7 +283,8 @@ class Drive:
     """``DRIVE`` for aerial vehicles; a field left ``None`` is not sent and keeps its last value at the robot.
 
     Units: m/s for the velocities (linear and lateral in the robot's yaw frame, altitude positive up),
-    deg/s for ``rotational_velocity``; with ``normalized`` true they are percent of the maximum.
+    deg/s for ``rotational_velocity``, deg for ``pitch_angle``/``roll_angle``; with ``normalized`` true they are
+    percent of the maximum. ``spin1``/``spin2`` set the propeller speeds.
     """
 
     altitude_velocity: float | None = None
@@ -291,6 +292,10 @@ class Drive:
     lateral_velocity: float | None = None
     rotational_velocity: float | None = None
     normalized: bool | None = None
+    pitch_angle: float | None = None
+    roll_angle: float | None = None
+    spin1: float | None = None
+    spin2: float | None = None
 
     def to_message(self) -> Message:
         seg: list[tuple[str, str]] = []
@@ -299,6 +304,10 @@ class Drive:
             ("LinearVelocity", self.linear_velocity),
             ("LateralVelocity", self.lateral_velocity),
             ("RotationalVelocity", self.rotational_velocity),
+            ("PitchAngle", self.pitch_angle),
+            ("RollAngle", self.roll_angle),
+            ("Spin1", self.spin1),
+            ("Spin2", self.spin2),
         ):
             if val is not None:
                 seg.append((key, fmt_float(val)))
@@ -313,7 +322,11 @@ class Drive:
             linear_velocity=m.optional_number("LinearVelocity"),
             lateral_velocity=m.optional_number("LateralVelocity"),
             rotational_velocity=m.optional_number("RotationalVelocity"),
-            normalized=m.flag("Normalized"),
+            normalized=None if m.get("Normalized") is None else m.get("Normalized") == "true",
+            pitch_angle=m.optional_number("PitchAngle"),
+            roll_angle=m.optional_number("RollAngle"),
+            spin1=m.optional_number("Spin1"),
+            spin2=m.optional_number("Spin2"),
         )
 
 

@@ -1,23 +1,28 @@
-"""A simulator server speaking the USARSim protocol, with AirRobot kinematics (for tests, demos, benchmarks).
+"""A simulator server speaking the USARSim protocol as the UDK server does, with AirRobot kinematics and sensors.
 
-Semantics (those of USARSim for UDK, see :mod:`masc.bridges.usarsim.protocol`):
+Semantics follow the UDK server's UnrealScript sources point by point (``docs/usarsim.md`` has the table):
 
-* TCP (default port 3000), at most ``max_connections`` (64); on accept the server sends
-  ``NFO {Gametype ..} {Level ..} {TimeLimit ..}``.
-* One connection is one robot: ``INIT`` binds a robot (``USARBot.AirRobot``) at ``Location``/``Rotation`` or at a
-  ``Start`` pose; a second INIT on the same connection is ignored; closing the connection destroys the robot.
-* ``GETSTARTPOSES`` -> ``NFO {StartPoses n} {...}``; ``GETCONF {Type Robot}`` -> ``CONF {Type AerialVehicle} ...``
-  (this simulator's limits), ``GETCONF {Type GroundTruth}`` -> ``CONF {Type GroundTruth} {Name GndTruth}
-  {ScanInterval dt}``; ``DRIVE`` per :func:`masc.bridges.usarsim.kinematics.apply_drive`; ``ACT`` tilts the camera.
-* Every tick the robots move and each sends ``STA {Time t} {Battery b}`` and
-  ``SEN {Time t} {Type GroundTruth} {Name GndTruth} {Location ..} {Orientation ..}``.
-* Unknown commands are ignored without reply; malformed and oversized lines are logged and dropped.
+* TCP (default port 3000), at most ``max_connections`` (64, ``DefaultUSAR.ini``); a connection over the cap is
+  told why (``ERR {Reason ...}``) and closed. On accept: ``NFO {Gametype ..} {Level ..} {TimeLimit ..}``.
+* Lines are read with :mod:`masc.bridges.usarsim.udk` (the UDK parser and number rules; it never fails).
+  ``INIT`` and ``GETSTARTPOSES`` work at any time; ``DRIVE``, ``GETCONF``, ``GETGEO`` and ``MISPKG`` only once the
+  connection has a robot (before INIT UDK ignores them). Unknown commands are ignored.
+* ``INIT``: ``{Start name}`` (exact tag) wins over ``{Location}``/``{Rotation}``; an unknown start spawns at the
+  origin. Only ``USARBot.AirRobot`` is simulated; a second INIT on one connection is ignored with a warning.
+* ``GETCONF {Type Robot}`` -> ``CONF {Name AirRobot}``; ``GETGEO {Type Robot}`` -> ``GEO {Name AirRobot}``;
+  ``{Type MisPkg}`` -> ``CONF {Type MisPkg}`` / ``GEO {Type MisPkg}``; ``{Type Sensor}`` or ``{Type Gripper}``
+  -> an empty line (UDK matches no item of type "Sensor"); the type is case-sensitive; others get no reply.
+* ``DRIVE`` per :func:`masc.bridges.usarsim.kinematics.apply_drive` (raw SI values are not clamped; values
+  beyond the AirRobot's maxima are applied and logged as a warning).
+* Every tick each robot moves and sends ``STA {Time t} {Battery b}`` and the SEN lines of its sensors that are
+  due (:mod:`masc.bridges.usarsim.sensors`).
 
-Time: ticks come at ``tick_hz`` per wall-clock second (10 Hz); each advances simulated time by
-``time_scale / tick_hz`` seconds, so with ``time_scale`` 1 the sensors run at 10 Hz of simulated time and with
-``time_scale`` 20 a 3000 s schedule flies in 150 s. ``Time`` fields report simulated time. A tick that comes late
-(more than half a period, on an overloaded machine) restarts the schedule instead of bursting to catch up, so
-simulated time advances by exactly ``dt`` per tick and may fall behind the wall clock, never jump.
+Fairness: each connection may have at most ``max_lines_per_tick`` lines handled per tick; past that its reader
+waits for the next tick (TCP holds the rest), so one client flooding the server cannot delay the others.
+Warnings about one connection's bad lines are rate-limited (``log_burst`` per ``log_window_s``, then a count).
+
+Time: ticks come at ``tick_hz`` per wall second; each advances simulated time by ``time_scale / tick_hz``
+seconds. A late tick restarts the schedule instead of bursting, so simulated time never jumps.
 
 The server is silent: it logs through :mod:`logging` (logger ``masc.bridges.usarsim.server``).
 """
@@ -31,17 +36,12 @@ import math
 import time
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from masc.bridges.usarsim import kinematics as kin
 from masc.bridges.usarsim.protocol import (
     MAX_LINE_BYTES,
-    Act,
-    Conf,
-    Drive,
     GameInfo,
-    GetConf,
-    GetStartPoses,
-    GroundTruth,
-    Init,
     LineBuffer,
     Message,
     StartPose,
@@ -49,10 +49,11 @@ from masc.bridges.usarsim.protocol import (
     Status,
     TypedMessage,
     encode,
-    fmt_float,
-    parse,
 )
-from masc.core.errors import DeviceError, ProtocolError
+from masc.bridges.usarsim.sensors import SensorSuite
+from masc.bridges.usarsim.udk import parse_udk, udk_command, udk_float, udk_vector
+from masc.bridges.usarsim.world import HeightField, MapSpec, SensorSpec, TerrainSpec, start_poses
+from masc.core.errors import DeviceError
 
 log = logging.getLogger(__name__)
 
@@ -67,14 +68,17 @@ class ServerConfig:
     ----------
     host, port : listen address (port 0 picks a free one)
     time_scale : simulated seconds per wall-clock second (> 0)
-    tick_hz : ticks per wall-clock second (STA and SEN GroundTruth of every robot each tick)
-    limits : AirRobot set-point limits
+    tick_hz : ticks per wall-clock second
+    limits : the AirRobot's maxima (scale normalized DRIVE values; raw values beyond them are warned about)
     start_poses : the map's player starts (RightHand frame)
-    max_connections : further connections are closed at once
+    sensors : the sensors of each robot (stock AirRobot by default: no GroundTruth)
+    terrain : ground height field (world frame); None: flat ground at ``floor_z_m``
+    max_connections : further connections are told why and closed
     max_line_bytes : longer lines are dropped
-    floor_z_m : ground level (z down): robots never go below it; None disables
-    battery : value reported in STA
-    max_write_buffer_bytes : a client that does not read is sent nothing more until its buffer drains
+    floor_z_m : flat ground level (z down) without a terrain; None disables the ground
+    max_lines_per_tick : lines of one connection handled per tick (fairness)
+    log_burst, log_window_s : at most ``log_burst`` warnings per connection per window, then a count
+    seed : seeds each robot's sensor noise (with its spawn order)
     """
 
     host: str = "127.0.0.1"
@@ -86,18 +90,31 @@ class ServerConfig:
         StartPose("PlayerStart_0", (0.0, 0.0, -1.0), (0.0, 0.0, 0.0)),
         StartPose("PlayerStart_1", (2.0, 0.0, -1.0), (0.0, 0.0, 0.0)),
     )
+    sensors: SensorSpec = field(default_factory=SensorSpec)
+    terrain: TerrainSpec | None = None
     max_connections: int = 64
     max_line_bytes: int = MAX_LINE_BYTES
     floor_z_m: float | None = 0.0
     battery: float = 99999.0
     level: str = "MASC-Sim"
     max_write_buffer_bytes: int = 1 << 20
+    max_lines_per_tick: int = 200
+    log_burst: int = 5
+    log_window_s: float = 10.0
+    seed: int = 0
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.time_scale) and self.time_scale > 0):
             raise ValueError(f"time_scale must be > 0, got {self.time_scale!r}")
         if not (math.isfinite(self.tick_hz) and self.tick_hz > 0):
             raise ValueError(f"tick_hz must be > 0, got {self.tick_hz!r}")
+        if self.max_lines_per_tick < 1:
+            raise ValueError(f"max_lines_per_tick must be >= 1, got {self.max_lines_per_tick!r}")
+
+    @classmethod
+    def from_map(cls, spec: MapSpec, **kw: object) -> ServerConfig:
+        """Settings with the level, starts, terrain and sensors of a map file."""
+        return cls(level=spec.level, start_poses=start_poses(spec), terrain=spec.terrain, sensors=spec.sensors, **kw)  # type: ignore[arg-type]
 
     @property
     def dt_s(self) -> float:
@@ -112,9 +129,34 @@ class Robot:
     name: str
     class_name: str
     state: kin.RobotState
+    sensors: SensorSuite
     setpoint: kin.SetPoint = field(default_factory=kin.SetPoint)
     camera_tilt_rad: float = 0.0
     drives: int = 0
+
+
+class _RateLimitedLog:
+    """At most ``burst`` warnings per ``window_s``; the rest are counted and reported once the window ends."""
+
+    def __init__(self, burst: int, window_s: float) -> None:
+        self.burst, self.window_s = burst, window_s
+        self.start = time.monotonic()
+        self.count = 0
+        self.suppressed = 0
+
+    def warning(self, fmt: str, *args: object) -> None:
+        now = time.monotonic()
+        if now - self.start > self.window_s:
+            if self.suppressed:
+                log.warning(
+                    "%s: %d more warnings suppressed in %.0f s", args[0] if args else "", self.suppressed, self.window_s
+                )
+            self.start, self.count, self.suppressed = now, 0, 0
+        if self.count < self.burst:
+            self.count += 1
+            log.warning(fmt, *args)
+        else:
+            self.suppressed += 1
 
 
 class _Connection:
@@ -127,12 +169,19 @@ class _Connection:
         self.peer = f"{peer[0]}:{peer[1]}" if isinstance(peer, tuple) else str(peer)
         self.buffer = LineBuffer(server.config.max_line_bytes)
         self.throttled = False
+        self.budget = server.config.max_lines_per_tick
+        self.lines = 0
+        self.warnings = _RateLimitedLog(server.config.log_burst, server.config.log_window_s)
+        self.act_warned = False
 
     @property
     def label(self) -> str:
         return f"{self.peer} ({self.robot.name})" if self.robot else self.peer
 
     def send(self, msg: TypedMessage | Message) -> None:
+        self.send_raw(encode(msg))
+
+    def send_raw(self, data: bytes) -> None:
         if self.writer.is_closing():
             return
         if self.writer.transport.get_write_buffer_size() > self.server.config.max_write_buffer_bytes:
@@ -141,7 +190,7 @@ class _Connection:
             self.throttled = True
             return
         self.throttled = False
-        self.writer.write(encode(msg))
+        self.writer.write(data)
 
     def close(self) -> None:
         if not self.writer.is_closing():
@@ -156,10 +205,15 @@ class SimulatorServer:
         self.sim_time_s = 0.0
         self.ticks = 0
         self.late_ticks = 0
+        self.internal_errors = 0
+        self.refused = 0
+        self.spawned = 0
         self.connections: list[_Connection] = []
+        self.height = HeightField(self.config.terrain) if self.config.terrain is not None else None
         self._server: asyncio.Server | None = None
         self._tick_task: asyncio.Task[None] | None = None
         self._handlers: set[asyncio.Task[None]] = set()
+        self._tick_event = asyncio.Event()
         self.port: int = self.config.port
 
     # ---------------------------------------------------------------------------------------------- lifecycle
@@ -252,7 +306,20 @@ class SimulatorServer:
         conn = _Connection(self, reader, writer)
         try:
             if len(self.connections) >= self.config.max_connections:
-                log.warning("refusing %s: %d connections already", conn.peer, len(self.connections))
+                self.refused += 1
+                if self.refused <= self.config.log_burst or self.refused % 100 == 0:
+                    log.warning(
+                        "refusing %s: %d connections already (%d refused)",
+                        conn.peer,
+                        len(self.connections),
+                        self.refused,
+                    )
+                reason = (
+                    f"connection refused: the server's limit of {self.config.max_connections} connections is reached"
+                )
+                conn.send(Message("ERR", (("Reason", reason),)))
+                with contextlib.suppress(Exception):
+                    await asyncio.wait_for(writer.drain(), 1.0)
                 conn.close()
                 return
             self.connections.append(conn)
@@ -263,8 +330,16 @@ class SimulatorServer:
                 if not data:
                     break
                 for line in conn.buffer.feed(data):
+                    if conn.budget <= 0:  # this connection's share of the tick is used: wait for the next one
+                        await self._tick_event.wait()
+                    conn.budget -= 1
+                    conn.lines += 1
+                    if conn.lines % 32 == 0:
+                        await asyncio.sleep(0)  # let the other connections' lines interleave
                     if line is None:
-                        log.warning("%s: oversized line (> %d bytes) dropped", conn.label, self.config.max_line_bytes)
+                        conn.warnings.warning(
+                            "%s: oversized line (> %d bytes) dropped", conn.label, self.config.max_line_bytes
+                        )
                         continue
                     self._dispatch(conn, line)
         except (ConnectionError, OSError) as err:
@@ -282,88 +357,182 @@ class SimulatorServer:
 
     def _dispatch(self, conn: _Connection, line: str) -> None:
         try:
-            msg = parse(line)
-        except ProtocolError as err:
-            log.warning("%s: malformed line ignored: %s", conn.label, err)
-            return
-        if isinstance(msg, Init):
-            self._init(conn, msg)
-        elif isinstance(msg, GetStartPoses):
-            conn.send(StartPoses(self.config.start_poses))
-        elif isinstance(msg, Drive):
-            if conn.robot is None:
-                log.debug("%s: DRIVE before INIT ignored", conn.label)
-                return
-            conn.robot.setpoint = kin.apply_drive(conn.robot.setpoint, msg, self.config.limits)
-            conn.robot.drives += 1
-        elif isinstance(msg, GetConf):
-            self._getconf(conn, msg)
-        elif isinstance(msg, Act):
-            if conn.robot is not None:
-                conn.robot.camera_tilt_rad = max(-math.pi / 2, min(0.0, msg.value))
-        else:
-            log.debug("%s: %s ignored", conn.label, msg.command if isinstance(msg, Message) else type(msg).__name__)
+            self._process(conn, line)
+        except Exception as err:  # a bug must never take the server or another client down
+            self.internal_errors += 1
+            log.error("%s: internal error on a line (ignored): %r", conn.label, err)
+            log.debug("internal error detail", exc_info=True)
 
-    def _init(self, conn: _Connection, msg: Init) -> None:
+    def _process(self, conn: _Connection, line: str) -> None:
+        msg, warnings = parse_udk(line)
+        cmd = udk_command(msg)
+        for w in warnings:
+            conn.warnings.warning("%s: %s: %s", conn.label, cmd[:20] or "line", w)
+        if cmd == "INIT":
+            self._init(conn, msg)
+        elif cmd == "GETSTARTPOSES":
+            conn.send(StartPoses(self.config.start_poses))
+        elif conn.robot is None:
+            if cmd in ("DRIVE", "GETCONF", "GETGEO", "MISPKG"):
+                log.debug("%s: %s before INIT ignored (as UDK does)", conn.label, cmd)
+        elif cmd == "DRIVE":
+            self._drive(conn, conn.robot, msg)
+        elif cmd in ("GETCONF", "GETGEO"):
+            self._get_conf_geo(conn, cmd, msg)
+        elif cmd == "MISPKG":
+            self._mispkg(conn, conn.robot, msg)
+        elif cmd == "ACT":
+            if not conn.act_warned:
+                conn.act_warned = True
+                conn.warnings.warning(
+                    "%s: ACT is not a UDK command (UDK ignores it); applied here; UDK moves the "
+                    "camera with MISPKG {Name cam} {Link 1} {Value v} {Order 0}",
+                    conn.label,
+                )
+            value = self._number(conn, msg, "Value") or 0.0
+            conn.robot.camera_tilt_rad = max(-math.pi / 2, min(0.0, value))
+
+    def _number(self, conn: _Connection, msg: Message, key: str) -> float | None:
+        raw = msg.get(key)
+        if raw is None or raw == "":
+            return None
+        x, w = udk_float(raw)
+        if w:
+            conn.warnings.warning("%s: %s {%s}: %s", conn.label, udk_command(msg), key, w)
+        return x
+
+    def _vector(self, conn: _Connection, msg: Message, key: str) -> tuple[float, float, float]:
+        v, ws = udk_vector(msg.get(key) or "")
+        for w in ws:
+            conn.warnings.warning("%s: INIT {%s}: %s", conn.label, key, w)
+        return v
+
+    def _init(self, conn: _Connection, msg: Message) -> None:
         if conn.robot is not None:
-            log.warning("%s: second INIT on one connection ignored", conn.label)
+            conn.warnings.warning("%s: second INIT on one connection ignored", conn.label)
             return
-        if "airrobot" not in msg.class_name.lower():
-            log.warning("%s: INIT of unsupported class %r ignored (only USARBot.AirRobot)", conn.label, msg.class_name)
+        class_name = msg.get("ClassName") or ""
+        if "airrobot" not in class_name.lower():
+            conn.warnings.warning(
+                "%s: INIT of class %r ignored (this simulator has only USARBot.AirRobot)", conn.label, class_name
+            )
             return
-        if msg.location is not None:
-            loc, rot = msg.location, msg.rotation or (0.0, 0.0, 0.0)
-        elif msg.start is not None:
-            pose = next((p for p in self.config.start_poses if p.name.lower() == msg.start.lower()), None)
+        start = msg.get("Start") or ""
+        if start:
+            pose = next((p for p in self.config.start_poses if p.name == start), None)
             if pose is None:
-                log.warning("%s: INIT at unknown start %r ignored", conn.label, msg.start)
-                return
-            loc, rot = pose.location, pose.rotation
+                conn.warnings.warning(
+                    "%s: INIT at unknown start %r: spawned at the origin, as UDK does", conn.label, start
+                )
+                loc, rot = (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
+            else:
+                loc, rot = pose.location, pose.rotation
         else:
-            pose = self.config.start_poses[0] if self.config.start_poses else None
-            loc, rot = (pose.location, pose.rotation) if pose else ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
-        name = msg.name or f"Robot{len(self.connections)}"
+            loc, rot = self._vector(conn, msg, "Location"), self._vector(conn, msg, "Rotation")
+        if self.height is not None:
+            loc = (loc[0], loc[1], min(loc[2], self.height.floor_z_usar(loc[0], loc[1])))
+        name = msg.get("Name") or f"Robot{self.spawned}"
+        rng = np.random.default_rng([self.config.seed, self.spawned])
+        self.spawned += 1
         conn.robot = Robot(
-            name=name, class_name=msg.class_name, state=kin.RobotState(loc[0], loc[1], loc[2], yaw_rad=rot[2])
+            name=name,
+            class_name=class_name,
+            state=kin.RobotState(loc[0], loc[1], loc[2], yaw_rad=rot[2]),
+            sensors=SensorSuite(self.config.sensors, loc, rng, t0_s=self.sim_time_s),
         )
         log.info("%s: %s spawned at %.2f,%.2f,%.2f", conn.peer, name, *loc)
 
-    def _getconf(self, conn: _Connection, msg: GetConf) -> None:
-        t = msg.type.lower()
-        lim = self.config.limits
-        if t in ("robot", "aerialvehicle"):
-            name = conn.robot.name if conn.robot else ""
-            conn.send(
-                Conf(
-                    "AerialVehicle",
-                    name,
-                    (
-                        ("MaxLinearVelocity", fmt_float(lim.linear_m_s)),
-                        ("MaxLateralVelocity", fmt_float(lim.lateral_m_s)),
-                        ("MaxAltitudeVelocity", fmt_float(lim.altitude_m_s)),
-                        ("MaxRotationalVelocity", fmt_float(lim.rotation_deg_s)),
-                    ),
-                )
+    def _drive(self, conn: _Connection, robot: Robot, msg: Message) -> None:
+        def num(key: str) -> float | None:
+            return self._number(conn, msg, key)
+
+        cmd = kin.DriveCommand(
+            altitude_velocity=num("AltitudeVelocity"),
+            linear_velocity=num("LinearVelocity"),
+            lateral_velocity=num("LateralVelocity"),
+            rotational_velocity=num("RotationalVelocity"),
+            pitch_angle=num("PitchAngle"),
+            roll_angle=num("RollAngle"),
+            spin1=num("Spin1"),
+            spin2=num("Spin2"),
+            normalized=(msg.get("Normalized") or "") == "true",
+        )
+        if (msg.get("Normalized") or "").lower() == "true" and not cmd.normalized:
+            conn.warnings.warning(
+                "%s: DRIVE {Normalized %s} is not 'true' (case-sensitive): values taken as SI",
+                conn.label,
+                msg.get("Normalized"),
             )
-        elif t == "groundtruth":
-            conn.send(Conf("GroundTruth", "GndTruth", (("ScanInterval", fmt_float(self.config.dt_s)),)))
+        robot.setpoint = kin.apply_drive(robot.setpoint, cmd, self.config.limits)
+        robot.drives += 1
+        if not cmd.normalized:
+            self._warn_beyond_limits(conn, robot.setpoint)
+
+    def _warn_beyond_limits(self, conn: _Connection, sp: kin.SetPoint) -> None:
+        lim = self.config.limits
+        over = [
+            f"{name} {abs(v):g} > {m:g}"
+            for name, v, m in (
+                ("linear", sp.linear_m_s, lim.linear_m_s),
+                ("lateral", sp.lateral_m_s, lim.lateral_m_s),
+                ("altitude", sp.altitude_m_s, lim.altitude_m_s),
+                ("rotation deg/s", math.degrees(sp.rotation_rad_s), lim.rotation_deg_s + 1e-6),
+            )
+            if abs(v) > m + 1e-9
+        ]
+        if over:
+            conn.warnings.warning(
+                "%s: DRIVE beyond the AirRobot's maxima (%s): applied unclamped, as UDK does",
+                conn.label,
+                ", ".join(over),
+            )
+
+    def _get_conf_geo(self, conn: _Connection, cmd: str, msg: Message) -> None:
+        head = "CONF" if cmd == "GETCONF" else "GEO"
+        kind = msg.get("Type") or ""
+        if kind == "Robot":
+            conn.send(Message(head, (("Name", "AirRobot"),)))
+        elif kind == "MisPkg":
+            conn.send(Message(head, (("Type", "MisPkg"),)))
+        elif kind in ("Sensor", "Gripper"):
+            conn.send_raw(b"\r\n")  # UDK finds no item of that type and sends an empty line
         else:
-            log.debug("%s: GETCONF of unknown type %r ignored", conn.label, msg.type)
+            log.debug("%s: %s of type %r: no reply (as UDK)", conn.label, cmd, kind)
+
+    def _mispkg(self, conn: _Connection, robot: Robot, msg: Message) -> None:
+        if (msg.get("Name") or "").lower() != "cam":
+            log.debug("%s: MISPKG for an unknown package ignored", conn.label)
+            return
+        segs = [(k.upper(), v) for k, v in msg.segments]
+        for i in range(len(segs) - 2):
+            if segs[i][0] == "LINK" and segs[i + 1][0] == "VALUE" and segs[i + 2][0] == "ORDER":
+                value, w = udk_float(segs[i + 1][1])
+                if w:
+                    conn.warnings.warning("%s: MISPKG {Value}: %s", conn.label, w)
+                robot.camera_tilt_rad = max(-math.pi / 2, min(0.0, value))
 
     # ---------------------------------------------------------------------------------------------- time
     def tick(self) -> None:
-        """One tick: advance simulated time, move every robot, send its STA and SEN GroundTruth."""
+        """One tick: advance simulated time, move every robot, send its STA and due SEN lines."""
         dt = self.config.dt_s
         self.sim_time_s += dt
         self.ticks += 1
         t = self.sim_time_s
+        floor: kin.FloorFn | float | None = (
+            self.height.floor_z_usar if self.height is not None else self.config.floor_z_m
+        )
         for conn in list(self.connections):
+            conn.budget = self.config.max_lines_per_tick
             robot = conn.robot
             if robot is None:
                 continue
-            robot.state = kin.step(robot.state, robot.setpoint, dt, self.config.floor_z_m)
+            robot.state = kin.step(robot.state, robot.setpoint, dt, floor)
             conn.send(Status(t, self.config.battery))
-            conn.send(GroundTruth(t, robot.state.location, robot.state.orientation))
+            vel = np.asarray(kin.world_velocity(robot.state, robot.setpoint))
+            for m in robot.sensors.readings(t, robot.state.location, robot.state.orientation, vel):
+                conn.send(m)
+        event, self._tick_event = self._tick_event, asyncio.Event()
+        event.set()
 
     async def _tick_loop(self) -> None:
         period = 1.0 / self.config.tick_hz
