@@ -23,6 +23,7 @@ from masc.bridges.usarsim.kinematics import AirRobotLimits
 from masc.bridges.usarsim.mission import AgentSnapshot, MissionConfig, feasible_end_s, run_mission_async
 from masc.bridges.usarsim.schedule import load_schedules
 from masc.bridges.usarsim.server import DEFAULT_PORT, ServerConfig, SimulatorServer
+from masc.bridges.usarsim.world import MapSpec, load_map
 from masc.cli.common import console, err_console, fail, metrics_table
 from masc.core.errors import MascError
 
@@ -51,6 +52,16 @@ def _limits(speed: float, rotation: float) -> AirRobotLimits:
         raise
 
 
+def _map(path: Path | None) -> MapSpec:
+    if path is None:
+        return MapSpec()
+    try:
+        return load_map(path)
+    except MascError as err:
+        fail(err)
+        raise
+
+
 def _check_port(value: int | None) -> None:
     if value is not None and not 0 <= value <= 65535:
         fail(f"--port: must be 0..65535, got {value}")
@@ -67,17 +78,27 @@ def serve(
     host: str = typer.Option("127.0.0.1", "--host", help="Address to listen on"),
     time_scale: float = typer.Option(1.0, "--time-scale", help="Simulated seconds per wall-clock second"),
     tick_hz: float = typer.Option(10.0, "--tick-hz", help="STA/SEN messages per wall-clock second"),
-    speed_limit: float = typer.Option(2.0, "--speed-limit", help="AirRobot linear/lateral/vertical limit (m/s)"),
-    rotation_limit: float = typer.Option(100.0, "--rotation-limit", help="AirRobot yaw-rate limit (deg/s)"),
+    speed_limit: float = typer.Option(
+        2.0, "--speed-limit", help="AirRobot maximum speed: scales Normalized DRIVEs (m/s)"
+    ),
+    rotation_limit: float = typer.Option(
+        100.0, "--rotation-limit", help="AirRobot maximum yaw rate: scales Normalized DRIVEs (deg/s)"
+    ),
     log_level: str = typer.Option("info", "--log-level", help="debug, info, warning or error"),
+    map_file: Path | None = typer.Option(None, "--map", help="Map YAML: terrain, player starts, sensors"),
 ) -> None:
     """Run the USARSim-compatible simulator (AirRobot kinematics) until interrupted."""
     _setup_logging(log_level)
     _check_port(port)
     _check_positive("--time-scale", time_scale)
     _check_positive("--tick-hz", tick_hz)
-    cfg = ServerConfig(
-        host=host, port=port, time_scale=time_scale, tick_hz=tick_hz, limits=_limits(speed_limit, rotation_limit)
+    cfg = ServerConfig.from_map(
+        _map(map_file),
+        host=host,
+        port=port,
+        time_scale=time_scale,
+        tick_hz=tick_hz,
+        limits=_limits(speed_limit, rotation_limit),
     )
 
     async def main() -> None:
@@ -141,12 +162,15 @@ def mission(
     out: Path = typer.Option(Path("runs/usarsim"), "--out", "-o", help="Run folder to write"),
     time_scale: float = typer.Option(1.0, "--time-scale", help="Simulated s per wall s of the in-process simulator"),
     tick_hz: float = typer.Option(10.0, "--tick-hz", help="Sensor rate of the in-process simulator (wall Hz)"),
-    speed_limit: float = typer.Option(2.0, "--speed-limit", help="AirRobot linear/lateral/vertical limit (m/s)"),
-    rotation_limit: float = typer.Option(100.0, "--rotation-limit", help="AirRobot yaw-rate limit (deg/s)"),
+    speed_limit: float = typer.Option(
+        2.0, "--speed-limit", help="Controller's own command limit, linear/lateral/vertical (m/s)"
+    ),
+    rotation_limit: float = typer.Option(100.0, "--rotation-limit", help="Controller's own yaw-rate limit (deg/s)"),
     tolerance: float = typer.Option(1.0, "--tolerance", help="Arrival error under which a task is reached (m)"),
     reconnects: int = typer.Option(3, "--reconnects", help="Reconnections a UAV may make after a lost connection"),
     animate: bool = typer.Option(False, "--animate", help="Also write mission.gif"),
     log_level: str = typer.Option("warning", "--log-level", help="debug, info, warning or error"),
+    map_file: Path | None = typer.Option(None, "--map", help="Map YAML of the in-process simulator"),
 ) -> None:
     """Fly the per-UAV schedules over the USARSim protocol and write a run folder (the seed's start.bat)."""
     _setup_logging(log_level)
@@ -175,6 +199,7 @@ def mission(
         limits=limits,
         tolerance_m=tolerance,
         reconnect_attempts=max(0, reconnects),
+        map_spec=_map(map_file),
     )
     end = max((feasible_end_s(s, limits.linear_m_s) for s in schedules), default=0.0)
     where = f"{host}:{cfg.port}" if host else "the in-process simulator"
