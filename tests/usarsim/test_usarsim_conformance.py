@@ -417,15 +417,16 @@ def test_a_flooding_client_gets_a_bounded_share_and_the_others_are_served(caplog
             await flood.reply()
             good = await Raw.open(srv.port)
             await good.reply()
+            await good.send("GETSTARTPOSES\r\n")
+            await good.reply()
             await flood.send("DRIVE {x\r\n" * 2000 + "}}}{ junk\r\n" * 2000)
-            loop = asyncio.get_running_loop()
-            rtts = []
+            await settle(srv, 1)
+            flooder = max(srv.connections, key=lambda c: c.lines)
             for _ in range(5):
-                t0 = loop.time()
                 await good.send("GETSTARTPOSES\r\n")
-                assert (await good.reply(2.0)).startswith("NFO {StartPoses")
-                rtts.append(loop.time() - t0)
-            assert max(rtts) < 1.0  # served while the flood is worked off at 50 lines per tick
+                assert (await good.reply(5.0)).startswith("NFO {StartPoses")
+            # served while the flood was still being worked off at 50 lines per tick
+            assert flooder.lines < 4000
             flood.close()
             good.close()
 
