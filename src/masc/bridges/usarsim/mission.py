@@ -461,6 +461,7 @@ def lateness_summary(result: MissionResult) -> list[dict[str, Any]]:
                     "lateness_s": o.lateness_s,
                     "arrival_error_m": o.arrival_error_m,
                     "max_hold_error_m": o.max_hold_error_m,
+                    "true_arrival_error_m": o.true_arrival_error_m,
                     "reached": o.reached(result.tolerance_m),
                 }
             )

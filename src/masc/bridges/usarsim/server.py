@@ -430,7 +430,16 @@ class SimulatorServer:
         else:
             loc, rot = self._vector(conn, msg, "Location"), self._vector(conn, msg, "Rotation")
         if self.height is not None:
-            loc = (loc[0], loc[1], min(loc[2], self.height.floor_z_usar(loc[0], loc[1])))
+            ground = self.height.floor_z_usar(loc[0], loc[1])
+            if loc[2] > ground + 1e-9:
+                conn.warnings.warning(
+                    "%s: INIT below the terrain (z %.2f, ground %.2f): spawned on the ground; its AltitudeSensor "
+                    "counts from there",
+                    conn.label,
+                    loc[2],
+                    ground,
+                )
+                loc = (loc[0], loc[1], ground)
         name = msg.get("Name") or f"Robot{self.spawned}"
         rng = np.random.default_rng([self.config.seed, self.spawned])
         self.spawned += 1
