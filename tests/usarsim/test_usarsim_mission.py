@@ -167,6 +167,12 @@ def test_cli_bad_inputs_exit_2_without_traceback(masc_cli: MascCli, tmp_path: Pa
     assert r.returncode == 2 and "--time-scale" in r.stderr
     r = masc_cli("usarsim", "serve", "--port", "70000")
     assert r.returncode == 2 and "--port" in r.stderr and "Traceback" not in r.stderr
+    bad_map = tmp_path / "map.yaml"
+    bad_map.write_text("terrain: {cell_m: 10, heights_m: [[0, 1], [2]]}\nsensors: {gps_satellites: 40}\n")
+    for cmd in (("serve", "--port", "0"), ("mission", str(good))):
+        r = masc_cli("usarsim", *cmd, "--map", str(bad_map))
+        assert r.returncode == 2 and "Traceback" not in r.stderr
+        assert "map.yaml" in r.stderr and "heights_m" in r.stderr and "gps_satellites" in r.stderr
     import socket
 
     with socket.socket() as s:
@@ -208,6 +214,28 @@ def test_cli_serve_speaks_the_protocol(tmp_path: Path) -> None:
         proc.terminate()
         out, _ = proc.communicate(timeout=10)
     assert proc.returncode == 0 and "simulator stopped" in out  # SIGTERM: a clean shutdown
+
+
+def test_mission_over_the_shipped_hilly_map_with_stock_sensors(tmp_path: Path) -> None:
+    """The stock AirRobot (no GroundTruth) over terrain: the filter flies every task; its pose is scored by truth."""
+    from masc.bridges.usarsim.world import load_map, shipped_map_path
+
+    spec = load_map(shipped_map_path())
+    assert not spec.sensors.ground_truth and spec.terrain.heights_m != [[0.0]]
+    scheds = make_schedules(2, 2, seed=5)
+    res = _fly_against(ServerConfig.from_map(spec, host="127.0.0.1", port=0, time_scale=10.0, tick_hz=20.0), scheds)
+    m = res.metrics()
+    assert m["pose_sources"] == ["filter"]
+    assert m["tasks_reached"] == m["tasks_total"] == 4
+
+
+def test_ground_truth_is_used_only_when_present_and_allowed() -> None:
+    from masc.bridges.usarsim.world import SensorSpec
+
+    scheds = make_schedules(1, 1, seed=6)
+    cfg = ServerConfig(host="127.0.0.1", port=0, sensors=SensorSpec(ground_truth=True), **FAST)
+    assert _fly_against(cfg, scheds).metrics()["pose_sources"] == ["ground truth"]
+    assert _fly_against(cfg, scheds, use_ground_truth=False).metrics()["pose_sources"] == ["filter"]
 
 
 def test_example_runs_headless(tmp_path: Path) -> None:
