@@ -26,8 +26,10 @@ Joseph form::
 
     S = H P H^T + R      K = P H^T S^-1      x <- x + K (z - H x)      P <- (I - K H) P (I - K H)^T + K R K^T
 
-A GPS fix whose innovation has ``d^2 = nu^T S^-1 nu > gate`` (chi-square, 2 dof) is rejected as an outlier,
-unless ``max_rejects`` in a row were (then the filter has lost track and takes it).
+A GPS fix whose innovation has ``d^2 = nu^T S^-1 nu > gate`` (100: ten standard deviations) is rejected as an
+outlier, unless ``max_rejects`` (3) in a row were (then the filter has lost track and takes it). The gate is wide
+on purpose: a DRIVE that reaches the robot a tick late makes the prediction wrong by up to ``dv dt`` (1 m at
+2 m/s and 0.5 s), and a tight gate would then throw away the very fixes that correct it.
 Reference: Welch & Bishop, *An Introduction to the Kalman Filter*, UNC TR 95-041 (2006), eqs. 1.9-1.13.
 
 Symbols -> names: x ``x``, P ``P``, sigma_gps ``gps_sigma_m``, sigma_a ``accel_sigma_m_s2``,
@@ -54,8 +56,8 @@ class FilterParams:
     accel_sigma_no_imu_m_s2: float = 3.0
     command_sigma_m_s: float = 0.05
     initial_sigma_m: float = 0.05
-    gate_d2: float = 1e9
-    max_rejects: int = 5
+    gate_d2: float = 100.0
+    max_rejects: int = 3
 
 
 class PoseFilter:

@@ -184,7 +184,8 @@ class _Clock:
         self.ready = asyncio.Event()
 
 
-TruthFn = Callable[[str], "tuple[float, float, float] | None"]
+TruthFn = Callable[[str, float], "tuple[float, float, float] | None"]
+"""The simulator's true location of a robot at a simulated time (in-process simulator only; for scoring)."""
 
 
 class UavAgent:
@@ -300,7 +301,7 @@ class UavAgent:
             self._t.append(t)
             self._xyz.append(self.model.location)
             if self.truth is not None:
-                true = self.truth(self.name)
+                true = self.truth(self.name, self.model.time_s)
                 self._truth.append(true if true is not None else self.model.location)
             drive = self.follower.command(t, self.model.location, self.model.yaw_rad, self.model.period_s)
             self.phase = self.follower.phase
@@ -391,9 +392,9 @@ async def run_mission_async(
         host, port = "127.0.0.1", server.port
         sim = server
 
-        def truth(name: str) -> tuple[float, float, float] | None:
+        def truth(name: str, t_s: float) -> tuple[float, float, float] | None:
             robot = sim.robots.get(name)
-            return None if robot is None else robot.state.location
+            return None if robot is None else robot.location_at(t_s)
 
     clock = _Clock()
     agents = [UavAgent(s, cfg, host, port, clock, truth) for s in schedules]

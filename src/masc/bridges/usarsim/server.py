@@ -34,6 +34,7 @@ import contextlib
 import logging
 import math
 import time
+from collections import deque
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -133,6 +134,13 @@ class Robot:
     setpoint: kin.SetPoint = field(default_factory=kin.SetPoint)
     camera_tilt_rad: float = 0.0
     drives: int = 0
+    history: deque[tuple[float, tuple[float, float, float]]] = field(default_factory=lambda: deque(maxlen=256))
+
+    def location_at(self, t_s: float) -> tuple[float, float, float]:
+        """The true location at the tick of simulated time ``t_s`` (the nearest kept; for scoring a controller)."""
+        if not self.history:
+            return self.state.location
+        return min(self.history, key=lambda h: abs(h[0] - t_s))[1]
 
 
 class _RateLimitedLog:
@@ -536,6 +544,7 @@ class SimulatorServer:
             if robot is None:
                 continue
             robot.state = kin.step(robot.state, robot.setpoint, dt, floor)
+            robot.history.append((t, robot.state.location))
             conn.send(Status(t, self.config.battery))
             vel = np.asarray(kin.world_velocity(robot.state, robot.setpoint))
             for m in robot.sensors.readings(t, robot.state.location, robot.state.orientation, vel):
