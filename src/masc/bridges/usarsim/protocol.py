@@ -208,18 +208,18 @@ class LineBuffer:
     _discarding: bool = False
 
     def feed(self, data: bytes) -> list[str | None]:
-        """Add received bytes; return the completed lines (decoded, ``None`` for each oversized one)."""
+        """Add received bytes; return the completed lines (decoded, ``None`` for each oversized one).
+
+        One pass over the buffer (a regex finds the terminators) and one deletion at the end, so a chunk of
+        many short lines costs time linear in its size.
+        """
         out: list[str | None] = []
-        self._buf.extend(data)
-        while True:
-            cut = _first_terminator(self._buf)
-            if cut < 0:
-                break
-            raw = bytes(self._buf[:cut])
-            j = cut
-            while j < len(self._buf) and self._buf[j] in (10, 13):
-                j += 1
-            del self._buf[:j]
+        buf = self._buf
+        buf.extend(data)
+        pos = 0
+        for m in _TERMINATORS.finditer(buf):
+            raw = bytes(buf[pos : m.start()])
+            pos = m.end()
             if self._discarding:
                 self._discarding = False
                 continue
@@ -228,22 +228,17 @@ class LineBuffer:
                 out.append(None)
             elif raw.strip():
                 out.append(raw.decode("utf-8", errors="replace"))
-        if len(self._buf) > self.max_line_bytes:
+        del buf[:pos]
+        if len(buf) > self.max_line_bytes:
             if not self._discarding:
                 self.oversized += 1
                 out.append(None)
             self._discarding = True
-            self._buf.clear()
+            buf.clear()
         return out
 
 
-def _first_terminator(buf: bytearray) -> int:
-    a, b = buf.find(b"\n"), buf.find(b"\r")
-    if a < 0:
-        return b
-    if b < 0:
-        return a
-    return min(a, b)
+_TERMINATORS = re.compile(rb"[\r\n]+")
 
 
 # ------------------------------------------------------------------------------------------------ typed model
