@@ -208,18 +208,18 @@ class LineBuffer:
     _discarding: bool = False
 
     def feed(self, data: bytes) -> list[str | None]:
-        """Add received bytes; return the completed lines (decoded, ``None`` for each oversized one)."""
+        """Add received bytes; return the completed lines (decoded, ``None`` for each oversized one).
+
+        One pass over the buffer (a regex finds the terminators) and one deletion at the end, so a chunk of
+        many short lines costs time linear in its size.
+        """
         out: list[str | None] = []
-        self._buf.extend(data)
-        while True:
-            cut = _first_terminator(self._buf)
-            if cut < 0:
-                break
-            raw = bytes(self._buf[:cut])
-            j = cut
-            while j < len(self._buf) and self._buf[j] in (10, 13):
-                j += 1
-            del self._buf[:j]
+        buf = self._buf
+        buf.extend(data)
+        pos = 0
+        for m in _TERMINATORS.finditer(buf):
+            raw = bytes(buf[pos : m.start()])
+            pos = m.end()
             if self._discarding:
                 self._discarding = False
                 continue
@@ -228,22 +228,17 @@ class LineBuffer:
                 out.append(None)
             elif raw.strip():
                 out.append(raw.decode("utf-8", errors="replace"))
-        if len(self._buf) > self.max_line_bytes:
+        del buf[:pos]
+        if len(buf) > self.max_line_bytes:
             if not self._discarding:
                 self.oversized += 1
                 out.append(None)
             self._discarding = True
-            self._buf.clear()
+            buf.clear()
         return out
 
 
-def _first_terminator(buf: bytearray) -> int:
-    a, b = buf.find(b"\n"), buf.find(b"\r")
-    if a < 0:
-        return b
-    if b < 0:
-        return a
-    return min(a, b)
+_TERMINATORS = re.compile(rb"[\r\n]+")
 
 
 # ------------------------------------------------------------------------------------------------ typed model
@@ -283,7 +278,8 @@ class Drive:
     """``DRIVE`` for aerial vehicles; a field left ``None`` is not sent and keeps its last value at the robot.
 
     Units: m/s for the velocities (linear and lateral in the robot's yaw frame, altitude positive up),
-    deg/s for ``rotational_velocity``; with ``normalized`` true they are percent of the maximum.
+    deg/s for ``rotational_velocity``, deg for ``pitch_angle``/``roll_angle``; with ``normalized`` true they are
+    percent of the maximum. ``spin1``/``spin2`` set the propeller speeds.
     """
 
     altitude_velocity: float | None = None
@@ -291,6 +287,10 @@ class Drive:
     lateral_velocity: float | None = None
     rotational_velocity: float | None = None
     normalized: bool | None = None
+    pitch_angle: float | None = None
+    roll_angle: float | None = None
+    spin1: float | None = None
+    spin2: float | None = None
 
     def to_message(self) -> Message:
         seg: list[tuple[str, str]] = []
@@ -299,6 +299,10 @@ class Drive:
             ("LinearVelocity", self.linear_velocity),
             ("LateralVelocity", self.lateral_velocity),
             ("RotationalVelocity", self.rotational_velocity),
+            ("PitchAngle", self.pitch_angle),
+            ("RollAngle", self.roll_angle),
+            ("Spin1", self.spin1),
+            ("Spin2", self.spin2),
         ):
             if val is not None:
                 seg.append((key, fmt_float(val)))
@@ -313,7 +317,11 @@ class Drive:
             linear_velocity=m.optional_number("LinearVelocity"),
             lateral_velocity=m.optional_number("LateralVelocity"),
             rotational_velocity=m.optional_number("RotationalVelocity"),
-            normalized=m.flag("Normalized"),
+            normalized=None if m.get("Normalized") is None else m.get("Normalized") == "true",
+            pitch_angle=m.optional_number("PitchAngle"),
+            roll_angle=m.optional_number("RollAngle"),
+            spin1=m.optional_number("Spin1"),
+            spin2=m.optional_number("Spin2"),
         )
 
 
