@@ -43,7 +43,7 @@ from masc.comms.network import Message
 from masc.coverage.connectivity import rng_keep
 from masc.coverage.deploy import DeploymentPlan, Track, track_yaw
 from masc.coverage.liveness import SilenceDetector
-from masc.coverage.params import CoverageParams, payload_of
+from masc.coverage.params import CoverageBeacon, CoverageParams, payload_of
 from masc.coverage.plan import choose_phase, deployment_plan, flight_plan, recovery_plan, replan_survivors
 from masc.coverage.rendezvous import loiter_point, plan_rendezvous
 from masc.coverage.station_planner import StationPlanner
@@ -90,7 +90,7 @@ class FixedWingCoverageAgent:
         reach = params.link_range - params.fail_margin_m
         self.liveness = SilenceDetector(uav_id, params.fail_after_s, params.dt, reach)
         self._pending = False
-        self._last_neigh: dict[int, dict[str, Any]] = {}
+        self._last_neigh: dict[int, CoverageBeacon] = {}
         self._last_pos, self._last_psi = np.asarray(start_station, float).copy(), 0.0
 
     @property
@@ -119,29 +119,23 @@ class FixedWingCoverageAgent:
             yaw_c = self._guard(pos, vel, neigh, yaw_c)
         self.known = frozenset(neigh)
         self._last_pos, self._last_psi = pos.copy(), psi
-        heard = tuple(sorted(neigh))
-        msg = Message(
-            sender=self.id,
-            payload={
-                "type": "coverage",
-                "station": self.planner.station.copy(),
-                "pos": pos.copy(),
-                "vel": vel,
-                "heard": heard,
-                "cell_radius": self.planner.cell_radius,
-                "loiter": self.mode == "loiter",
-                "failed": tuple(sorted(self.failed)),
-                "failed_at": tuple(sorted(self.failed_at.items())),
-                "last_heard": self.liveness.table(),
-            },
-            t_sent=t,
+        beacon = CoverageBeacon(
+            station_m=self.planner.station.copy(),
+            pos_m=pos.copy(),
+            vel_m_s=vel,
+            heard=tuple(sorted(neigh)),
+            cell_radius_m=self.planner.cell_radius,
+            loitering=self.mode == "loiter",
+            failed=tuple(sorted(self.failed)),
+            failed_at_s=tuple(sorted(self.failed_at.items())),
+            last_heard_s=self.liveness.table(),
         )
-        return np.array([p.speed, p.altitude, yaw_c]), [msg]
+        return np.array([p.speed, p.altitude, yaw_c]), [beacon.message(self.id, t)]
 
-    def _deploy(self, t: float, pos: np.ndarray, psi: float, neigh: dict[int, dict[str, Any]]) -> None:
+    def _deploy(self, t: float, pos: np.ndarray, psi: float, neigh: dict[int, CoverageBeacon]) -> None:
         """Plan the deployment of the cluster heard now (the same plan on every member)."""
         poses = {
-            j: (np.asarray(m["pos"], float), float(np.arctan2(m["vel"][0], m["vel"][1]))) for j, m in neigh.items()
+            j: (np.asarray(m.pos_m, float), float(np.arctan2(m.vel_m_s[0], m.vel_m_s[1]))) for j, m in neigh.items()
         }
         # own pose as the others heard it (the broadcast of the previous step)
         poses[self.id] = (self._last_pos, self._last_psi)
@@ -160,16 +154,16 @@ class FixedWingCoverageAgent:
         self.planner.started = True
         self.mode = "transit"
 
-    def _refine(self, neigh: dict[int, dict[str, Any]], turn_centre: np.ndarray, psi: float) -> None:
+    def _refine(self, neigh: dict[int, CoverageBeacon], turn_centre: np.ndarray, psi: float) -> None:
         """On-line distributed iteration once the neighbourhood loiters (or lost a member: a failure)."""
         gone = self.known - frozenset(neigh)
         # a neighbour that was holding its station and fell silent although it should still be in range
         # (its last position advanced by its velocity) has failed: re-partition
         lost = False
         for j in gone:
-            m = self._last_neigh.get(j, {})
-            if self.mode == "loiter" and m.get("loiter", False):
-                pred = np.asarray(m["pos"], float) + np.asarray(m["vel"], float) * self.p.dt
+            m = self._last_neigh.get(j)
+            if m is not None and self.mode == "loiter" and m.loitering:
+                pred = np.asarray(m.pos_m, float) + np.asarray(m.vel_m_s, float) * self.p.dt
                 if float(np.hypot(*(pred - self._pos))) < self.p.link_range - self.p.failure_margin_m:
                     lost = True
         self._last_neigh = neigh
@@ -178,10 +172,7 @@ class FixedWingCoverageAgent:
             return
         if lost:
             self._repartition_until = self._t + self.p.repartition_s
-        # the news spreads: a neighbour that re-partitions makes this UAV re-partition until the same time
-        for m in neigh.values():
-            self._repartition_until = max(self._repartition_until, float(m.get("repartition_until", -1.0)))
-        settled = self.mode == "loiter" and all(bool(m.get("loiter", False)) for m in neigh.values())
+        settled = self.mode == "loiter" and all(m.loitering for m in neigh.values())
         if self._t < self._repartition_until or (settled and self.p.refine_when_settled):
             # one synchronous round of the distributed iteration per step; the UAV keeps its station
             self.planner.update(neigh, turn_centre, psi)
@@ -194,14 +185,14 @@ class FixedWingCoverageAgent:
             else:
                 self.planner.station = self.committed.copy()
 
-    def _silent(self, neigh: dict[int, dict[str, Any]]) -> set[int]:
+    def _silent(self, neigh: dict[int, CoverageBeacon]) -> set[int]:
         """UAVs that should have been heard but were not for ``fail_after_s`` (:mod:`masc.coverage.liveness`)."""
         self.liveness.hear(self._t, neigh)
         plan = self._next_flight or self.flight
         where = None if plan is None else {j: tr.pose(np.array([self._t]))[0][0] for j, tr in plan.tracks.items()}
         return self.liveness.silent(self._t, self.failed, where)
 
-    def _replan_whole(self, neigh: dict[int, dict[str, Any]], lost: set[int]) -> None:
+    def _replan_whole(self, neigh: dict[int, CoverageBeacon], lost: set[int]) -> None:
         """Failure handling with the whole-cluster plan: the survivors' station set, the same on every UAV.
 
         The failed ids spread with the broadcasts (union of the ``failed`` sets heard). Every UAV knows the
@@ -215,8 +206,8 @@ class FixedWingCoverageAgent:
         for j in lost:  # when anybody last heard it
             self.failed_at[j] = max(self.failed_at.get(j, -np.inf), self.liveness.silent_since(j))
         for m in neigh.values():
-            failed |= {int(k) for k in m.get("failed", ())}
-            for j, tj in m.get("failed_at", ()):
+            failed |= {int(k) for k in m.failed}
+            for j, tj in m.failed_at_s:
                 self.failed_at[int(j)] = max(self.failed_at.get(int(j), -np.inf), float(tj))
         failed.discard(self.id)
         if frozenset(failed) == self.failed:
@@ -355,18 +346,18 @@ class FixedWingCoverageAgent:
         # feed-forward of the circle's turn rate through the autopilot's yaw lag (psi_c leads psi)
         return float(np.arctan2(u[0], u[1])) + (p.speed / r_d) * p.yaw_lead_s
 
-    def _guard(self, pos: np.ndarray, vel: np.ndarray, neigh: dict[int, dict[str, Any]], yaw_c: float) -> float:
+    def _guard(self, pos: np.ndarray, vel: np.ndarray, neigh: dict[int, CoverageBeacon], yaw_c: float) -> float:
         """Turn towards kept physical neighbours whose link is predicted to stretch past ``range - guard``."""
         p = self.p
         if not p.guard:
             return yaw_c
-        positions = {j: np.asarray(neigh[j]["pos"], float) for j in neigh}
-        heard_by = {j: frozenset(int(k) for k in neigh[j]["heard"]) for j in neigh}
+        positions = {j: np.asarray(neigh[j].pos_m, float) for j in neigh}
+        heard_by = {j: frozenset(int(k) for k in neigh[j].heard) for j in neigh}
         kept = rng_keep(self.id, pos, positions, heard_by, p.link_range)
         h = p.guard_horizon_s
         pulls = []
         for j in kept:
-            pj = positions[j] + np.asarray(neigh[j]["vel"], float) * h
+            pj = positions[j] + np.asarray(neigh[j].vel_m_s, float) * h
             pi = pos + vel * h
             if float(np.hypot(*(pj - pi))) > p.link_range - p.guard_m:
                 pulls.append(pj - pos)

@@ -16,7 +16,7 @@ import numpy as np
 from masc.comms.network import Message
 from masc.coverage.agent import CoverageReport
 from masc.coverage.connectivity import constrained_step, rng_keep
-from masc.coverage.params import CoverageParams, payload_of
+from masc.coverage.params import CoverageBeacon, CoverageParams, payload_of
 from masc.coverage.plan import deployment_plan
 from masc.coverage.station_planner import StationPlanner
 
@@ -42,7 +42,7 @@ class IntegratorCoverageAgent:
     def report(self) -> CoverageReport:
         return CoverageReport(np.asarray(self.planner.station, float).copy())
 
-    def _lost_neighbour(self, neigh: dict[int, dict[str, Any]]) -> bool:
+    def _lost_neighbour(self, neigh: dict[int, CoverageBeacon]) -> bool:
         """A neighbour heard last step, well inside the range, fell silent (it failed)."""
         for j, q in self._prev.items():
             if j not in neigh and float(np.hypot(*(q - self._pos))) < 0.9 * self.p.link_range:
@@ -59,7 +59,7 @@ class IntegratorCoverageAgent:
             station = self.planner.station
         elif p.optimise_plan and neigh and not self.planner.started and len(neigh) >= 3:
             # the whole cluster hears itself at the start: the on-board whole-set plan
-            poses = {j: (np.asarray(m["pos"], float), 0.0) for j, m in neigh.items()}
+            poses = {j: (np.asarray(m.pos_m, float), 0.0) for j, m in neigh.items()}
             poses[self.id] = (pos.copy(), 0.0)
             station = deployment_plan(p, poses)[self.id].copy()
             self.planner.station = station
@@ -67,33 +67,27 @@ class IntegratorCoverageAgent:
             self._fixed = True
         else:
             station = self.planner.update(neigh, pos, 0.0)
-        self._prev = {j: np.asarray(m["pos"], float) for j, m in neigh.items()}
+        self._prev = {j: np.asarray(m.pos_m, float) for j, m in neigh.items()}
         goal = station
         d = goal - pos
         n = float(np.hypot(*d))
         if n > p.speed * p.dt:
             goal = pos + d * (p.speed * p.dt / n)
-        positions = {j: np.asarray(neigh[j]["pos"], float) for j in neigh}
-        heard_by = {j: frozenset(int(k) for k in neigh[j]["heard"]) for j in neigh}
+        positions = {j: np.asarray(neigh[j].pos_m, float) for j in neigh}
+        heard_by = {j: frozenset(int(k) for k in neigh[j].heard) for j in neigh}
         kept = rng_keep(self.id, pos, positions, heard_by, p.link_range)
         partners = np.array([positions[j] for j in kept]).reshape(-1, 2)
         new = constrained_step(pos, goal, partners, p.link_range) if self.planner.started else pos
         vel = (new - pos) / p.dt
         self._pos = new.copy()
-        heard = tuple(sorted(neigh))
-        msg = Message(
-            sender=self.id,
-            payload={
-                "type": "coverage",
-                "station": station.copy(),
-                "pos": new.copy(),
-                "vel": vel,
-                "heard": heard,
-                "cell_radius": self.planner.cell_radius,
-            },
-            t_sent=t,
+        beacon = CoverageBeacon(
+            station_m=station.copy(),
+            pos_m=new.copy(),
+            vel_m_s=vel,
+            heard=tuple(sorted(neigh)),
+            cell_radius_m=self.planner.cell_radius,
         )
-        return vel, [msg]
+        return vel, [beacon.message(self.id, t)]
 
 
 def integrator_step(

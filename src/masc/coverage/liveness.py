@@ -24,9 +24,10 @@ M. Hayden, "A gossip-style failure detection service", Middleware 1998.
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
-from typing import Any
 
 import numpy as np
+
+from masc.coverage.params import CoverageBeacon
 
 
 class SilenceDetector:
@@ -40,10 +41,10 @@ class SilenceDetector:
         self.last_heard: dict[int, float] = {}
         self.expected_since: dict[int, float] = {}
 
-    def hear(self, t: float, neigh: Mapping[int, Mapping[str, Any]]) -> None:
+    def hear(self, t: float, neigh: Mapping[int, CoverageBeacon]) -> None:
         """Merge the neighbours' tables (their ``last_heard`` entries) and mark the neighbours heard at ``t``."""
         for m in neigh.values():
-            for j, tj in m.get("last_heard", ()):
+            for j, tj in m.last_heard_s:
                 self.last_heard[int(j)] = max(self.last_heard.get(int(j), -np.inf), float(tj))
         for j in neigh:
             self.last_heard[int(j)] = t

@@ -6,6 +6,7 @@ from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
 from shapely.geometry.base import BaseGeometry
 
 from masc.comms.network import Message
@@ -106,9 +107,40 @@ class CoverageParams:
         return self.coverage_radius - self.loiter_weight * self.loiter_radius
 
 
-def payload_of(inbox: list[Message]) -> dict[int, dict[str, Any]]:
-    out: dict[int, dict[str, Any]] = {}
+@dataclass(frozen=True)
+class CoverageBeacon:
+    """What a coverage UAV broadcasts every control step.
+
+    station_m : (2,) its planned station, m; pos_m : (2,) its position, m; vel_m_s : (2,) its velocity (East,
+    North), m/s; heard : the ids it heard this step; cell_radius_m : its Voronoi cell's covering radius, m;
+    loitering : it holds its station; failed : the ids it has declared failed, with ``failed_at_s`` when each
+    went silent; last_heard_s : its table of when each UAV was last heard of (gossip, :mod:`~masc.coverage.liveness`).
+    """
+
+    station_m: np.ndarray
+    pos_m: np.ndarray
+    vel_m_s: np.ndarray
+    heard: tuple[int, ...]
+    cell_radius_m: float
+    loitering: bool = False
+    failed: tuple[int, ...] = ()
+    failed_at_s: tuple[tuple[int, float], ...] = ()
+    last_heard_s: tuple[tuple[int, float], ...] = ()
+
+    @property
+    def wire_bytes(self) -> int:
+        """Size on a wire: three float64 2-vectors, the radius, a flag, 2-byte ids, (id, float64 time) pairs."""
+        pairs = len(self.failed_at_s) + len(self.last_heard_s)
+        return 3 * 16 + 8 + 1 + 2 * (len(self.heard) + len(self.failed)) + 10 * pairs
+
+    def message(self, sender: int, t: float) -> Message:
+        return Message(sender=sender, payload=self, t_sent=t, size_bytes=self.wire_bytes)
+
+
+def payload_of(inbox: list[Message]) -> dict[int, CoverageBeacon]:
+    """The coverage beacons of an inbox, by sender (the newest one of each sender)."""
+    out: dict[int, CoverageBeacon] = {}
     for m in inbox:
-        if isinstance(m.payload, dict) and m.payload.get("type") == "coverage":
+        if isinstance(m.payload, CoverageBeacon):
             out[int(m.sender)] = m.payload
     return out

@@ -33,7 +33,7 @@ from typing import Any
 import numpy as np
 
 from masc.coverage.deploy import DeploymentPlan, DeployParams, plan_deployment, plan_score
-from masc.coverage.params import CoverageParams
+from masc.coverage.params import CoverageBeacon, CoverageParams
 from masc.coverage.phasing import desynchronised_plans
 from masc.coverage.rendezvous import plan_rendezvous
 from masc.coverage.station_planner import StationPlanner
@@ -71,16 +71,7 @@ def deployment_plan(
         heard: dict[int, tuple[int, ...]] = {i: tuple(j for j in ids if j != i) for i in ids}
         for _ in range(iterations + 1):
             snap = {i: planners[i].station.copy() for i in ids}
-            payload = {
-                i: {
-                    "type": "coverage",
-                    "station": snap[i],
-                    "pos": snap[i],
-                    "heard": heard[i],
-                    "cell_radius": planners[i].cell_radius,
-                }
-                for i in ids
-            }
+            payload = {i: CoverageBeacon(snap[i], snap[i], np.zeros(2), heard[i], planners[i].cell_radius) for i in ids}
             for i in ids:
                 neigh = {j: payload[j] for j in heard[i]}
                 planners[i].update(neigh, centres[i], poses[i][1])

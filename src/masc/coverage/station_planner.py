@@ -6,15 +6,13 @@ over the common loiter offsets, travel-time term, link-preserving step).
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 import shapely
 from shapely.affinity import translate
 from shapely.geometry.base import BaseGeometry
 
 from masc.coverage.connectivity import constrained_step, rng_keep
-from masc.coverage.params import CoverageParams
+from masc.coverage.params import CoverageBeacon, CoverageParams
 from masc.coverage.voronoi import cell_vertices, farthest_distance, minimax_centre, voronoi_cell
 
 LAMBDAS = np.linspace(0.0, 1.0, 11)
@@ -42,7 +40,7 @@ class StationPlanner:
         self.started = False
         self.heard_once = False
 
-    def update(self, neigh: dict[int, dict[str, Any]], turn_centre: np.ndarray, psi: float) -> np.ndarray:
+    def update(self, neigh: dict[int, CoverageBeacon], turn_centre: np.ndarray, psi: float) -> np.ndarray:
         """The next station from the neighbours' broadcasts (id -> payload) of the same snapshot."""
         p = self.p
         if not self.started:  # step 1 of the seed: initialise (announce the station, learn the neighbours)
@@ -52,7 +50,7 @@ class StationPlanner:
             self.heard_once = True
             return self.station
         ids = sorted(neigh)
-        others = [np.asarray(neigh[j]["station"], float) for j in ids]
+        others = [np.asarray(neigh[j].station_m, float) for j in ids]
         ties = [1 if self.id < j else -1 for j in ids]
         wide = voronoi_cell(self._region, self.station, others, ties)
         cell = wide.intersection(p.area) if self._shifted else wide
@@ -71,14 +69,14 @@ class StationPlanner:
         max_step = p.plan_speed * p.dt
         if n > max_step:
             target = self.station + step * (max_step / n)
-        stations = {j: np.asarray(neigh[j]["station"], float) for j in ids}
-        heard_by = {j: frozenset(int(k) for k in neigh[j]["heard"]) for j in ids}
+        stations = {j: np.asarray(neigh[j].station_m, float) for j in ids}
+        heard_by = {j: frozenset(int(k) for k in neigh[j].heard) for j in ids}
         self.kept = rng_keep(self.id, self.station, stations, heard_by, p.reach)
         partners = np.array([stations[j] for j in self.kept]).reshape(-1, 2)
         self.station = constrained_step(self.station, target, partners, p.reach)
         return self.station
 
-    def _spread(self, neigh: dict[int, dict[str, Any]]) -> None:
+    def _spread(self, neigh: dict[int, CoverageBeacon]) -> None:
         """First plan: slots evenly spaced on a ring around the start cluster, in the order of the bearings.
 
         A UAV inside the start cluster would otherwise keep an inner Voronoi cell (a hub) that the
@@ -88,7 +86,7 @@ class StationPlanner:
         between slots, ``2 rho sin(pi / n)``, is kept below the link reach.
         """
         ids = sorted([*neigh, self.id])
-        pts = {j: np.asarray(neigh[j]["pos"], float) for j in neigh}
+        pts = {j: np.asarray(neigh[j].pos_m, float) for j in neigh}
         pts[self.id] = self.station
         c = np.mean([pts[j] for j in ids], axis=0)
         bearing = {j: float(np.arctan2(*(pts[j] - c)[::-1])) for j in ids}
