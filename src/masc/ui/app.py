@@ -20,7 +20,8 @@ from nicegui import app, ui
 from masc.sim.registry import Toolbox
 from masc.ui import components as c
 from masc.ui.context import UiConfig
-from masc.ui.files import list_runs, resolve_inside, resolve_package_data, resolve_run_dir, zip_run
+from masc.ui.files import MAX_PATH_CHARS, list_runs, resolve_inside, resolve_package_data, resolve_run_dir, zip_run
+from masc.ui.upload_limit import UploadLimitMiddleware, nicegui_limit_of
 
 log = logging.getLogger(__name__)
 
@@ -35,10 +36,17 @@ def page_builder(name: str) -> PageBuilder:
 
 
 def register(config: UiConfig) -> None:
-    """Add the file routes and every page to NiceGUI's app."""
+    """Add the upload limit, the file routes and every page to NiceGUI's app."""
+    if not any(m.cls is UploadLimitMiddleware for m in app.user_middleware):
+        app.add_middleware(
+            UploadLimitMiddleware,  # type: ignore[arg-type]
+            limit_of=nicegui_limit_of,
+            default_limit=config.max_upload_bytes,
+        )
 
     @app.get("/files/runs/{path:path}")
     def _run_file(path: str) -> FileResponse:
+        _refuse_long(path)
         target = resolve_inside(config.runs_root, path)
         if target is None:
             raise HTTPException(status_code=404, detail="not found")
@@ -46,6 +54,7 @@ def register(config: UiConfig) -> None:
 
     @app.get("/files/data/{path:path}")
     def _data_file(path: str) -> FileResponse:
+        _refuse_long(path)
         target = resolve_package_data(path)
         if target is None:
             raise HTTPException(status_code=404, detail="not found")
@@ -53,6 +62,7 @@ def register(config: UiConfig) -> None:
 
     @app.get("/download/runs/{path:path}")
     def _run_zip(path: str) -> Response:
+        _refuse_long(path)
         run_dir = resolve_run_dir(config.runs_root, path)
         if run_dir is None:
             raise HTTPException(status_code=404, detail="not found")
@@ -81,6 +91,12 @@ def register(config: UiConfig) -> None:
             )
             return
         page_builder(name)(config, tb, run)
+
+
+def _refuse_long(path: str) -> None:
+    """414 for a path longer than any file the server could hold (the file system would refuse it too)."""
+    if len(path) > MAX_PATH_CHARS:
+        raise HTTPException(status_code=414, detail=f"path longer than {MAX_PATH_CHARS} characters")
 
 
 def serve(config: UiConfig, host: str = "127.0.0.1", port: int = 8080, show: bool = False) -> None:

@@ -20,6 +20,9 @@ from typing import Any
 PACKAGE_DATA_DIRS = ("scenarios", "data")
 """Sub-folders of the ``masc`` package the UI may serve (read-only)."""
 
+MAX_PATH_CHARS = 4096
+"""Longest relative path the file routes look up (Linux's PATH_MAX); longer ones are refused (HTTP 414)."""
+
 
 def package_root() -> Path:
     """Folder of the installed ``masc`` package."""
@@ -28,17 +31,17 @@ def package_root() -> Path:
 
 def resolve_inside(root: Path, relative: str) -> Path | None:
     """``root / relative`` if it is a file inside ``root`` (after resolving links and ``..``), else None."""
-    if not relative or "\x00" in relative:
+    if not relative or "\x00" in relative or len(relative) > MAX_PATH_CHARS:
         return None
     rel = Path(relative)
     if rel.is_absolute() or rel.drive:
         return None
     base = root.resolve()
-    try:
+    try:  # a component longer than the file system allows (ENAMETOOLONG) is an OSError: not found
         target = (base / rel).resolve()
-    except (OSError, RuntimeError):
-        return None
-    if not target.is_relative_to(base) or not target.is_file():
+        if not target.is_relative_to(base) or not target.is_file():
+            return None
+    except (OSError, RuntimeError, ValueError):
         return None
     return target
 

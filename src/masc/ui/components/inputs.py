@@ -49,16 +49,25 @@ def upload_button(
     marker: str,
     multiple: bool = False,
 ) -> ui.upload:
-    """A compact upload: a button opening the file chooser of a hidden uploader (size-limited in the browser
-    by ``max_file_size``; the handler checks the size again on the server)."""
+    """A compact upload: a button opening the file chooser of a hidden uploader.
+
+    The size is limited in the browser by ``max_file_size``, on the server while the body arrives
+    (:mod:`masc.ui.upload_limit` reads ``max-total-size``: 413 past it) and again by the handler;
+    a refusal by the server (HTTP 413) reaches ``on_rejected`` as well."""
     up = (
         ui.upload(
-            auto_upload=True, max_file_size=limit, multiple=multiple, on_upload=on_upload, on_rejected=on_rejected
+            auto_upload=True,
+            max_file_size=limit,
+            max_total_size=limit,
+            multiple=multiple,
+            on_upload=on_upload,
+            on_rejected=on_rejected,
         )
         .props(f'accept="{accept}"')
         .classes("hidden")
         .mark(marker)
     )
+    up.on("failed", lambda _e: on_rejected(), args=[])
     ui.button(label, icon="upload_file", on_click=lambda: up.run_method("pickFiles")).props(
         "outline dense no-caps"
     ).mark(f"{marker}-button")
