@@ -3,9 +3,15 @@
 A :class:`LiveSession` runs in a worker thread and calls the same library functions as ``masc vision run``
 (``masc.vision.sources.open_source``, ``masc.vision.detector.Tracker.step``, ``masc.vision.pipeline.annotate``
 and ``masc.vision.evaluate.match_frame``); it keeps only what the page shows: the latest annotated frame as
-JPEG, the status lines (stage, state, box per frame) and the counters (frames, fps, frames with a detection,
-true/false positives and misses of the tracker's box against the ground truth, precision, recall). It writes
-nothing: the run folder comes from the page's Run (``execute``).
+JPEG, the status lines (stage, state, box per frame) and the counters. It writes nothing: the run folder
+comes from the page's Run (``execute``).
+
+The counters score the source as ``masc vision eval`` does (:func:`masc.vision.pipeline.run_source` and
+:func:`~masc.vision.pipeline.summarise`): precision and recall are the detector's, at the stage-2 settings
+(``scaleFactor_S2``, scores above ``MIN_NEIGHBORS_S2``), matched to the ground truth at IoU 0.5; the track
+success is the share of frames with ground truth whose tracker box matches one. A folder of unrelated
+images (sidecars marked ``independent``) resets the tracker before every image, as the pipeline does, so
+the tracker never coasts from one image into the next.
 """
 
 from __future__ import annotations
@@ -14,6 +20,7 @@ import collections
 import threading
 import time
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from masc.core.errors import MascError
@@ -27,7 +34,9 @@ class LiveCounters:
     detections: int = 0
     tp: int = 0
     fp: int = 0
-    fn: int = 0
+    n_truth: int = 0
+    track_hits: int = 0
+    truth_frames: int = 0
     has_truth: bool = False
 
     @property
@@ -37,11 +46,20 @@ class LiveCounters:
 
     @property
     def precision(self) -> float | None:
-        return self.tp / (self.tp + self.fp) if self.has_truth and self.tp + self.fp else None
+        """Detector precision TP/(TP+FP) at the stage-2 settings (1.0 with no detection, as the evaluation)."""
+        if not self.has_truth or not self.frames:
+            return None
+        return self.tp / (self.tp + self.fp) if self.tp + self.fp else 1.0
 
     @property
     def recall(self) -> float | None:
-        return self.tp / (self.tp + self.fn) if self.has_truth and self.tp + self.fn else None
+        """Detector recall TP/N_truth at the stage-2 settings."""
+        return self.tp / self.n_truth if self.has_truth and self.n_truth else None
+
+    @property
+    def track_success(self) -> float | None:
+        """Share of the frames with ground truth whose tracker box has IoU >= 0.5 with a truth box."""
+        return self.track_hits / self.truth_frames if self.has_truth and self.truth_frames else None
 
 
 class LiveSession:
@@ -116,21 +134,37 @@ class LiveSession:
         import cv2
         import numpy as np
 
-        from masc.vision.detector import CascadeDetector, Tracker
+        from masc.scenario.detuav_config import DetUAVConfig
+        from masc.vision.detector import CascadeDetector, DetectParams, Tracker
         from masc.vision.evaluate import match_frame
         from masc.vision.pipeline import annotate, classifier_path, tracker_params
         from masc.vision.sources import open_source
+        from masc.vision.synth import read_sidecar
 
-        tracker = Tracker(CascadeDetector(str(classifier_path(self.classifier))), tracker_params(self.config))
+        cfg = self.config if self.config is not None else DetUAVConfig()
+        detector = CascadeDetector(str(classifier_path(self.classifier)))
+        tracker = Tracker(detector, tracker_params(cfg))
         src = open_source(self.source, self.max_frames)
         c = self.counters
         c.has_truth = src.has_truth
         self._say(f"source: {src.kind} {src.label}" + (" (with ground truth)" if src.has_truth else ""))
+        # the evaluation's detector settings (masc.vision.pipeline.run_source / summarise)
+        k_down = 2 if cfg.frame_320_240 else 1
+        eval_params = DetectParams(cfg.scale_factor_s2, 1, cfg.min_size_px, cfg.max_size_px)
+        min_score = cfg.min_neighbors_s2 + 1
+        independent = False
         started = time.perf_counter()
         for fr in src.frames:
             if self._stop.is_set():
                 self._say("stopped")
                 break
+            if src.kind == "folder" and fr.index == 0:  # unrelated images: no track across them
+                gt = read_sidecar(Path(src.label) / fr.name)
+                independent = bool(gt and gt.get("independent", False))
+                if independent:
+                    self._say("independent images: the tracker starts afresh on every image")
+            if independent:
+                tracker.reset()
             t0 = time.perf_counter()
             res = tracker.step(fr.image)
             c.processing_s += time.perf_counter() - t0
@@ -139,12 +173,21 @@ class LiveSession:
             c.frames += 1
             if res.box is not None and res.detected:
                 c.detections += 1
-            if fr.truth is not None:
-                dets = np.array([res.box], float) if res.box is not None and res.detected else np.zeros((0, 4))
-                tp = int(match_frame(dets, np.ones(len(dets)), fr.truth).sum())
-                c.tp += tp
-                c.fp += len(dets) - tp
-                c.fn += len(fr.truth) - tp
+            if src.has_truth:
+                truth = fr.truth or []
+                gray = cv2.cvtColor(fr.image, cv2.COLOR_BGR2GRAY)
+                if k_down > 1:
+                    gray = cv2.resize(gray, (gray.shape[1] // 2, gray.shape[0] // 2), interpolation=cv2.INTER_AREA)
+                boxes, scores = detector.detect(gray, eval_params)
+                keep = np.asarray(scores) >= min_score
+                tpk = match_frame(np.asarray(boxes)[keep] * k_down, np.asarray(scores)[keep], truth)
+                c.tp += int(tpk.sum())
+                c.fp += int((~tpk).sum())
+                c.n_truth += len(truth)
+                if truth:
+                    c.truth_frames += 1
+                    track_box = np.array([res.box], float) if res.box is not None else np.zeros((0, 4))
+                    c.track_hits += int(match_frame(track_box, np.ones(len(track_box)), truth).any())
             c.fps = c.frames / max(time.perf_counter() - started, 1e-9)
             box = "none" if res.box is None else "(" + ", ".join(f"{v:.0f}" for v in res.box) + ")"
             self._say(f"frame {fr.index:4d} {fr.name}: stage S{res.stage}, {res.state}, box {box}")

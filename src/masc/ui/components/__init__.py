@@ -17,6 +17,7 @@ from masc.ui.components.inputs import (
     problems_text,
     safe_file_name,
     save_upload,
+    save_uploads,
     upload_button,
 )
 from masc.ui.components.layout import NAV_LABELS, error_box, format_value, header, page_title, run_url
@@ -42,5 +43,6 @@ __all__ = [
     "run_url",
     "safe_file_name",
     "save_upload",
+    "save_uploads",
     "upload_button",
 ]

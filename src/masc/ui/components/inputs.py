@@ -33,6 +33,29 @@ async def save_upload(config: UiConfig, file: Any, limit: int) -> Path:
     return path
 
 
+async def save_uploads(config: UiConfig, files: list[Any], limit: int) -> Path:
+    """Store one selection of uploaded files together in a new folder under the uploads folder.
+
+    Every file is checked first (no file over ``limit`` bytes, ``limit`` in total, no two files with the same
+    name), so a refused selection stores nothing; the folder is returned."""
+    names = [safe_file_name(f.name) for f in files]
+    sizes = [int(f.size()) for f in files]
+    if not files:
+        raise ScenarioError.single("upload", "", "no files were received")
+    if sum(sizes) > limit:
+        raise ScenarioError.single(
+            names[0], "", f"the {len(files)} files are {sum(sizes):,} bytes, over the upload limit of {limit:,} bytes"
+        )
+    dupes = sorted({n for n in names if names.count(n) > 1})
+    if dupes:
+        raise ScenarioError.single(dupes[0], "", "two files of the selection have this name")
+    config.uploads_dir.mkdir(parents=True, exist_ok=True)
+    folder = Path(tempfile.mkdtemp(dir=config.uploads_dir))
+    for f, name in zip(files, names, strict=True):
+        await f.save(folder / name)
+    return folder
+
+
 def problems_text(err: MascError, replace: dict[str, str] | None = None) -> list[str]:
     lines = [str(p) for p in err.problems] if isinstance(err, ScenarioError) else [str(err)]
     for old, new in (replace or {}).items():
@@ -44,10 +67,11 @@ def upload_button(
     label: str,
     accept: str,
     limit: int,
-    on_upload: Callable[..., Any],
+    on_upload: Callable[..., Any] | None,
     on_rejected: Callable[[], None],
     marker: str,
     multiple: bool = False,
+    on_multi_upload: Callable[..., Any] | None = None,
 ) -> ui.upload:
     """A compact upload: a button opening the file chooser of a hidden uploader.
 
@@ -61,6 +85,7 @@ def upload_button(
             max_total_size=limit,
             multiple=multiple,
             on_upload=on_upload,
+            on_multi_upload=on_multi_upload,  # with ``multiple``: one request, one call for the whole selection
             on_rejected=on_rejected,
         )
         .props(f'accept="{accept}"')

@@ -99,10 +99,16 @@ def page(config: UiConfig, tb: Toolbox, run: str | None) -> None:
                     "Upload images / .avi / ground-truth .json",
                     ".jpg,.jpeg,.bmp,.png,.avi,.json",
                     config.max_media_upload_bytes,
-                    on_media,
-                    lambda: editor.show_errors([f"a file is larger than {config.max_media_upload_bytes} bytes"]),
+                    None,
+                    lambda: editor.show_errors(
+                        [f"the files are larger than the upload limit of {config.max_media_upload_bytes:,} bytes"]
+                    ),
                     "upload-media",
                     multiple=True,
+                    on_multi_upload=on_media,
+                )
+                ui.label("Choose the frames and their .json sidecars together: one selection is one source.").classes(
+                    "text-xs text-grey-7"
                 )
             camera = (
                 ui.number("camera index", value=0, min=0, max=63, precision=0)
@@ -136,7 +142,7 @@ def page(config: UiConfig, tb: Toolbox, run: str | None) -> None:
                 else:
                     src = (path.value or "").strip() or None
                 editor.set_field("source", src)
-                chosen.set_text(f"source: {src}" if src else "source: the scenario's synthetic video")
+                chosen.set_text(_source_text(src, state.get("upload_dir") if k == "upload" else None))
 
             state["apply_source"] = apply_source
             kind.on_value_change(lambda e: show(e.value))
@@ -172,20 +178,15 @@ def page(config: UiConfig, tb: Toolbox, run: str | None) -> None:
             state["classifier_select"] = sel
             sel.on_value_change(lambda e: editor.set_field("classifier", e.value) if e.value else None)
 
-    async def on_media(e: events.UploadEventArguments) -> None:
+    async def on_media(e: events.MultiUploadEventArguments) -> None:
+        """One selection (frames with their sidecars, or a video and its sidecar) into one new folder."""
         try:
-            if state.get("upload_dir") is None:
-                first = await c.save_upload(config, e.file, config.max_media_upload_bytes)
-                state["upload_dir"] = first.parent
-            else:
-                folder: Path = state["upload_dir"]
-                size = int(e.file.size())
-                if size > config.max_media_upload_bytes:
-                    raise MascError(f"{e.file.name}: larger than {config.max_media_upload_bytes} bytes")
-                await e.file.save(folder / c.safe_file_name(e.file.name))
+            folder = await c.save_uploads(config, e.files, config.max_media_upload_bytes)
         except MascError as err:
             editor.show_errors(c.problems_text(err))
             return
+        editor.show_errors([])
+        state["upload_dir"] = folder
         state["apply_source"]()
 
     async def on_xml(e: events.UploadEventArguments) -> None:
@@ -279,6 +280,7 @@ def page(config: UiConfig, tb: Toolbox, run: str | None) -> None:
         counters["detections"].set_text(str(k.detections))
         counters["precision"].set_text("n/a" if k.precision is None else f"{k.precision:.3f}")
         counters["recall"].set_text("n/a" if k.recall is None else f"{k.recall:.3f}")
+        counters["track"].set_text("n/a" if k.track_success is None else f"{k.track_success:.3f}")
         if not s.active:
             live_timer.deactivate()
             state["start"].enable()
@@ -299,8 +301,9 @@ def page(config: UiConfig, tb: Toolbox, run: str | None) -> None:
                         ("frames", "frames"),
                         ("fps", "fps (tracker)"),
                         ("detections", "detections"),
-                        ("precision", "precision"),
-                        ("recall", "recall"),
+                        ("precision", "precision (detector)"),
+                        ("recall", "recall (detector)"),
+                        ("track", "track success"),
                     ):
                         with ui.row().classes("w-full justify-between no-wrap"):
                             ui.label(label).classes("text-sm text-grey-8")
@@ -331,6 +334,16 @@ def page(config: UiConfig, tb: Toolbox, run: str | None) -> None:
     current = editor.get_field("classifier")
     if isinstance(current, str) and current in CLASSIFIERS:
         state["classifier_select"].set_value(current)
+
+
+def _source_text(src: str | None, folder: Path | None) -> str:
+    if not src:
+        return "source: the scenario's synthetic video" if folder is None else "source: nothing uploaded yet"
+    if folder is None:
+        return f"source: {src}"
+    files = [p for p in folder.iterdir() if p.is_file()]
+    sidecars = sum(p.suffix.lower() == ".json" for p in files)
+    return f"source: {src} ({len(files) - sidecars} media files, {sidecars} ground-truth sidecars)"
 
 
 def _upload_source(folder: Path | None) -> str | None:
