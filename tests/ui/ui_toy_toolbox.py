@@ -55,10 +55,10 @@ def _run(scenario: ToyScenario, folder: RunFolder, options: RunOptions) -> dict[
             d = d + 0.3 * np.stack([-d[:, 1], d[:, 0]], axis=1)
         pos = pos + scenario.gain * d @ np.array(scenario.mix).T
         track.append(pos.copy())
-        if options.progress is not None:
-            options.progress((k + 1) / scenario.steps)
+        options.report("simulate", (k + 1) / scenario.steps)
     arr = np.array(track)
     folder.save_timeseries({"pos_m": arr, "t_s": np.arange(len(arr)) * 0.5})
+    options.report("plots", 0.0)
     fig, ax = plt.subplots(figsize=(5, 4))
     for i in range(scenario.n_agents):
         ax.plot(arr[:, i, 0], arr[:, i, 1])
@@ -67,6 +67,7 @@ def _run(scenario: ToyScenario, folder: RunFolder, options: RunOptions) -> dict[
     fig.savefig(folder.path("trajectories.png"), dpi=80)
     plt.close(fig)
     if options.animate:
+        options.report("animation", None)
         frames = []
         for k in range(0, len(arr), max(1, len(arr) // 10)):
             img = np.full((80, 80, 3), 255, np.uint8)

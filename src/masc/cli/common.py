@@ -10,7 +10,7 @@ from typing import Any
 
 import typer
 from rich.console import Console
-from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+from rich.progress import BarColumn, Progress, TaskID, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 from rich.table import Table
 
 from masc.core.errors import MascError
@@ -28,12 +28,51 @@ def fail(err: MascError | str) -> None:
     raise typer.Exit(EXIT_BAD_INPUT)
 
 
+class StageBars:
+    """One rich progress row per stage of a run, in the order the stages are reported.
+
+    Called as ``bars(stage, fraction)`` (the library's :data:`~masc.sim.registry.StageProgressFn`; a None
+    fraction shows the stage busy with its elapsed time) or as ``bars(fraction)`` for work of one stage
+    (a trainer's progress). A stage is completed when the next one begins, and all at the end."""
+
+    def __init__(self, prog: Progress, label: str) -> None:
+        self.prog = prog
+        self.label = label
+        self.tasks: dict[str, TaskID] = {}
+        self.current: str | None = None
+
+    def __call__(self, stage_or_fraction: str | float, fraction: float | None = None) -> None:
+        if isinstance(stage_or_fraction, str):
+            stage = stage_or_fraction
+        else:
+            stage, fraction = "", float(stage_or_fraction)
+        if stage != self.current:
+            self._finish_current()
+            self.current = stage
+            if stage not in self.tasks:
+                name = f"{self.label}: {stage}" if stage else self.label
+                self.tasks[stage] = self.prog.add_task(name, total=None if fraction is None else 1.0)
+        task = self.tasks[stage]
+        if fraction is None:
+            self.prog.update(task, total=None)
+        else:
+            self.prog.update(task, total=1.0, completed=min(1.0, max(0.0, float(fraction))))
+
+    def _finish_current(self) -> None:
+        if self.current is not None:
+            self.prog.update(self.tasks[self.current], total=1.0, completed=1.0)
+
+    def finish(self) -> None:
+        self._finish_current()
+        self.current = None
+
+
 @contextlib.contextmanager
-def progress_bar(label: str) -> Iterator[Any]:
-    """A rich progress bar; yields a callback taking the completed fraction (0..1)."""
+def progress_bar(label: str) -> Iterator[StageBars]:
+    """Rich progress rows for a run (one per stage) or a single piece of work; yields the callback."""
     quiet = not sys.stderr.isatty() and not sys.stdout.isatty()
     with Progress(
-        TextColumn("[bold]{task.description}"),
+        TextColumn("[bold]{task.description:<28}"),
         BarColumn(),
         TextColumn("{task.percentage:>5.1f}%"),
         TimeElapsedColumn(),
@@ -42,9 +81,9 @@ def progress_bar(label: str) -> Iterator[Any]:
         disable=quiet,
         transient=False,
     ) as prog:
-        task = prog.add_task(label, total=1.0)
-        yield lambda frac: prog.update(task, completed=float(frac))
-        prog.update(task, completed=1.0)
+        bars = StageBars(prog, label)
+        yield bars
+        bars.finish()
 
 
 def format_value(v: Any) -> str:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -127,7 +128,13 @@ def plot_coverage(sc: CoverageScenario, res: CoverageResult, path: Path) -> Path
     return save_figure(fig, path)
 
 
-def animate(sc: CoverageScenario, res: CoverageResult, path: Path, max_frames: int = 100) -> Path:
+def animate(
+    sc: CoverageScenario,
+    res: CoverageResult,
+    path: Path,
+    max_frames: int = 100,
+    progress: Callable[[float], None] | None = None,
+) -> Path:
     ks = np.unique(np.linspace(0, len(res.t) - 1, min(max_frames, len(res.t))).astype(int))
     fig, ax = figure(6, 6)
 
@@ -135,4 +142,4 @@ def animate(sc: CoverageScenario, res: CoverageResult, path: Path, max_frames: i
         ax.clear()
         _frame(ax, sc, res, int(ks[f]))
 
-    return save_gif(fig, update, len(ks), path, fps=8)
+    return save_gif(fig, update, len(ks), path, fps=8, progress=progress)

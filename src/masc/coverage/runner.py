@@ -25,7 +25,8 @@ from masc.coverage.metrics import downsample, first_time_at_least, lowest_after,
 from masc.coverage.stations import mst_longest
 from masc.coverage.voronoi import coverage_grid, covered_fraction
 from masc.scenario.coverage import CoverageScenario
-from masc.sim.loop import ProgressFn, run_loop
+from masc.sim.loop import run_loop
+from masc.sim.registry import StageProgressFn
 from masc.vehicles import guidance
 from masc.vehicles.envelope import envelope_violations
 from masc.vehicles.limits import FixedWingLimits
@@ -89,8 +90,11 @@ def fixed_wing_limits(sc: CoverageScenario) -> FixedWingLimits:
     )
 
 
-def simulate(sc: CoverageScenario, progress: ProgressFn | None = None) -> CoverageResult:
-    """Run the scenario; metrics include everything except files."""
+def simulate(sc: CoverageScenario, progress: StageProgressFn | None = None) -> CoverageResult:
+    """Run the scenario; metrics include everything except files.
+
+    ``progress(stage, fraction)`` hears ``planning`` (the on-board deployment plan, made during the first
+    control step: its share is unknown), ``simulate`` (the loop) and ``metrics``."""
     started = time.perf_counter()
     rngs = streams(sc.seed, ["start", "network", "vehicles"])
     area = Polygon(sc.area_m)
@@ -184,6 +188,21 @@ def simulate(sc: CoverageScenario, progress: ProgressFn | None = None) -> Covera
                 last_cmd[i] = 0.0
         return last_cmd.copy()
 
+    planning = [not matlab]  # fixed-wing agents plan the deployment on board once they hear the cluster
+
+    def loop_progress(fraction: float) -> None:
+        if progress is None:
+            return
+        if planning[0]:  # only read for the progress display: the plan is done when an agent left "init"
+            if all(getattr(a, "mode", "init") == "init" for a in agents) and fraction < 1.0:
+                progress("planning", None)
+                return
+            progress("planning", 1.0)
+            planning[0] = False
+        progress("simulate", fraction)
+
+    if progress is not None:
+        progress("planning" if planning[0] else "simulate", None if planning[0] else 0.0)
     measure(0.0, state)
     run_loop(
         agents,
@@ -198,8 +217,10 @@ def simulate(sc: CoverageScenario, progress: ProgressFn | None = None) -> Covera
         record=lambda k, t, s, c: measure(t, s),
         before_step=before_step,
         substeps=substeps,
-        progress=progress,
+        progress=loop_progress,
     )
+    if progress is not None:
+        progress("metrics", None)
     res = CoverageResult(
         t=np.asarray(ts),
         pos=np.asarray(P),

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -202,7 +203,13 @@ def commands(a: dict[str, np.ndarray], s: FormationScenario, limits: FixedWingLi
     return save_figure(fig, path)
 
 
-def animation(a: dict[str, np.ndarray], s: FormationScenario, path: Path, frames: int = 90) -> Path:
+def animation(
+    a: dict[str, np.ndarray],
+    s: FormationScenario,
+    path: Path,
+    frames: int = 90,
+    progress: Callable[[float], None] | None = None,
+) -> Path:
     """GIF of the formation seen from the leader (East/North relative to the leader), with trails."""
     pos = a["position"]
     t = a["t"]
@@ -233,4 +240,4 @@ def animation(a: dict[str, np.ndarray], s: FormationScenario, path: Path, frames
             circles[i].center = (rel[k, i, 0], rel[k, i, 1])
         title.set_text(f"t = {t[k]:.0f} s")
 
-    return save_gif(fig, update, frames, path, fps=10)
+    return save_gif(fig, update, frames, path, fps=10, progress=progress)

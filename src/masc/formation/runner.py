@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -24,6 +23,7 @@ from masc.formation.metrics import compute_metrics
 from masc.formation.schedules import ShapeSchedule, WindField, WindSegmentSpec, YawSchedule
 from masc.scenario.formation import FormationScenario
 from masc.sim.loop import run_loop
+from masc.sim.registry import StageProgressFn
 from masc.vehicles import guidance, sbiii
 from masc.vehicles.limits import FixedWingLimits
 
@@ -181,8 +181,10 @@ def build_agents(s: FormationScenario, cols: StateColumns, lags: tuple, limits: 
     return agents
 
 
-def simulate(s: FormationScenario, progress: Callable[[float], None] | None = None) -> FormationRun:
-    """Run a scenario; no files are written (see :mod:`masc.formation.toolbox` for the run folder)."""
+def simulate(s: FormationScenario, progress: StageProgressFn | None = None) -> FormationRun:
+    """Run a scenario; no files are written (see :mod:`masc.formation.toolbox` for the run folder).
+
+    ``progress(stage, fraction)`` hears ``simulate`` (the loop) and ``metrics``."""
     started = time.perf_counter()
     started_cpu = time.process_time()
     rngs = streams(s.seed, ["wind", "network", "vehicle"])
@@ -248,7 +250,7 @@ def simulate(s: FormationScenario, progress: Callable[[float], None] | None = No
         record=record,
         before_step=before_step,
         substeps=s.loopnum,
-        progress=progress,
+        progress=None if progress is None else (lambda f: progress("simulate", f)),
     )
     cmds[-1] = cmds[-2] if n_steps else cmds[-1]
     t = np.arange(n_steps + 1) * dt
@@ -269,6 +271,8 @@ def simulate(s: FormationScenario, progress: Callable[[float], None] | None = No
     phi = states[:, :, cols.phi]
     gamma = states[:, :, cols.gamma]
     sim_done = time.perf_counter()
+    if progress is not None:
+        progress("metrics", None)
     metrics, series = compute_metrics(
         t,
         states[:, :, pos_cols],

@@ -34,12 +34,19 @@ def run(scenario: FormationScenario, folder: RunFolder, options: RunOptions) -> 
     result = simulate(scenario, progress=options.progress)
     a = result.arrays
     folder.save_timeseries({k: a[k] for k in TIMESERIES_KEYS})
+    done = options.steps("plots", 4)
+    done(0)
     plots.trajectories(a, scenario, folder.path("trajectories.png"))
+    done(1)
     plots.formation_error(a, scenario, folder.path("formation_error.png"))
+    done(2)
     plots.separation(a, scenario, folder.path("separation.png"))
+    done(3)
     plots.commands(a, scenario, result.limits, folder.path("commands.png"))
+    done(4)
     if options.animate:
-        plots.animation(a, scenario, folder.path("formation.gif"))
+        options.report("animation", 0.0)
+        plots.animation(a, scenario, folder.path("formation.gif"), progress=options.stage("animation"))
     return result.metrics
 
 

@@ -3,6 +3,7 @@ found and resolved fraction versus time; the animation."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -150,7 +151,9 @@ def plot_found(res: SearchResult, path: Path) -> Path:
     return save_figure(fig, path)
 
 
-def animate(res: SearchResult, path: Path, max_frames: int = 110) -> Path:
+def animate(
+    res: SearchResult, path: Path, max_frames: int = 110, progress: Callable[[float], None] | None = None
+) -> Path:
     """GIF of UAV 0's probability map and every UAV's track."""
     k = len(res.snap_t)
     frames = np.unique(np.linspace(0, k - 1, min(max_frames, k)).round().astype(int))
@@ -189,4 +192,4 @@ def animate(res: SearchResult, path: Path, max_frames: int = 110) -> Path:
         title.set_text(f"t = {res.snap_t[j] / 60:.1f} min  (P in UAV 0's map)")
         return [img, *lines, *heads, tg, title]
 
-    return save_gif(fig, update, len(frames), path, fps=8)
+    return save_gif(fig, update, len(frames), path, fps=8, progress=progress)

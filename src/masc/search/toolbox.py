@@ -14,13 +14,20 @@ def run(scenario: SearchScenario, folder: RunFolder, options: RunOptions) -> dic
     from masc.search import plots
     from masc.search.runner import simulate
 
-    res = simulate(scenario, progress=options.progress, keep_frames=options.animate)
+    options.report("simulate", 0.0)
+    res = simulate(scenario, progress=options.stage("simulate"), keep_frames=options.animate)
     folder.save_timeseries(res.series)
+    done = options.steps("plots", 3)
+    done(0)
     plots.plot_map(res, folder.path("search_map.png"))
+    done(1)
     plots.plot_snapshots(res, folder.path("probability_snapshots.png"))
+    done(2)
     plots.plot_found(res, folder.path("found_vs_time.png"))
+    done(3)
     if options.animate:
-        plots.animate(res, folder.path("search.gif"))
+        options.report("animation", 0.0)
+        plots.animate(res, folder.path("search.gif"), progress=options.stage("animation"))
     return res.metrics
 
 

@@ -52,13 +52,21 @@ def save_figure(fig: Figure, path: str | Path, dpi: int = 110) -> Path:
 
 
 def save_gif(
-    fig: Figure, update: Callable[[int], Any], n_frames: int, path: str | Path, fps: int = 10, dpi: int = 80
+    fig: Figure,
+    update: Callable[[int], Any],
+    n_frames: int,
+    path: str | Path,
+    fps: int = 10,
+    dpi: int = 80,
+    progress: Callable[[float], None] | None = None,
 ) -> Path:
-    """Render ``update(frame)`` for each frame into a GIF and close the figure."""
+    """Render ``update(frame)`` for each frame into a GIF and close the figure; ``progress(fraction)`` is
+    called after each frame is drawn."""
     path = Path(path)
     tmp = path.with_name(f".{path.stem}.tmp{path.suffix}")
     anim = FuncAnimation(fig, update, frames=n_frames, blit=False)
-    anim.save(tmp, writer=PillowWriter(fps=fps), dpi=dpi)
+    done = None if progress is None else (lambda i, n: progress((i + 1) / max(1, n)))
+    anim.save(tmp, writer=PillowWriter(fps=fps), dpi=dpi, progress_callback=done)
     plt.close(fig)
     tmp.replace(path)
     return path

@@ -22,15 +22,44 @@ from masc.scenario.base import ScenarioBase, dump_yaml, load_yaml_mapping, parse
 from masc.sim.runfolder import RunFolder
 
 ProgressFn = Callable[[float], None]
+"""``progress(fraction)``: the completed share (0..1) of one piece of work (a loop, a video, a GIF)."""
+
+StageProgressFn = Callable[[str, float | None], None]
+"""``progress(stage, fraction)``: how a run reports its work to the face that started it.
+
+``stage`` names the work being done now; the common names are :data:`STAGES` (``simulate``, ``metrics``,
+``plots``, ``animation``), a toolbox adds its own where they say more (``planning``, ``detect and track``,
+``geolocation``). ``fraction`` is the completed share of that stage (0..1), or None when the stage cannot
+tell how far it is (it is running; the face shows it busy, with its elapsed time). Stages are reported in the
+order they run; a stage ends when the next one is reported (or with fraction 1.0). The library only calls
+the function it is given: the faces (``cli/``, ``ui/``) draw it.
+"""
+
+STAGES = ("simulate", "metrics", "plots", "animation")
 
 
 @dataclass(frozen=True)
 class RunOptions:
-    """How to run: a seed that overrides the scenario's, whether to animate, and a progress callback."""
+    """How to run: a seed that overrides the scenario's, whether to animate, and a stage progress callback."""
 
     seed: int | None = None
     animate: bool = False
-    progress: ProgressFn | None = None
+    progress: StageProgressFn | None = None
+
+    def report(self, stage: str, fraction: float | None = 0.0) -> None:
+        """Report ``stage`` at ``fraction`` (None: running, share unknown); nothing without a callback."""
+        if self.progress is not None:
+            self.progress(stage, None if fraction is None else min(1.0, max(0.0, float(fraction))))
+
+    def stage(self, stage: str) -> ProgressFn | None:
+        """A fraction callback for the work of one stage (a loop's or a GIF's ``progress``), or None."""
+        if self.progress is None:
+            return None
+        return lambda fraction: self.report(stage, fraction)
+
+    def steps(self, stage: str, n: int) -> Callable[[int], None]:
+        """``done(k)`` reports ``stage`` at ``k / n`` (``done(0)`` at its start): for a stage of ``n`` pieces."""
+        return lambda k: self.report(stage, k / max(1, n))
 
 
 RunFn = Callable[[Any, RunFolder, RunOptions], dict[str, Any]]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -158,7 +159,13 @@ def plot_gantt(path: Path, prob: Problem, paths: list[list[int]], times: list[li
     return save_figure(fig, path)
 
 
-def animate_rounds(path: Path, prob: Problem, history: list[list[tuple[int, ...]]], world: dict[str, float]) -> Path:
+def animate_rounds(
+    path: Path,
+    prob: Problem,
+    history: list[list[tuple[int, ...]]],
+    world: dict[str, float],
+    progress: Callable[[float], None] | None = None,
+) -> Path:
     """GIF of every agent's path as it evolves over the consensus rounds."""
     fig, ax = figure(8.5, 7.0)
     frames = max(1, len(history))
@@ -168,7 +175,7 @@ def animate_rounds(path: Path, prob: Problem, history: list[list[tuple[int, ...]
         paths = [list(p) for p in history[min(k, len(history) - 1)]] if history else [[] for _ in range(prob.n_agents)]
         _draw_map(ax, prob, paths, world, f"CBBA round {k + 1} of {frames}")
 
-    return save_gif(fig, update, frames, path, fps=2)
+    return save_gif(fig, update, frames, path, fps=2, progress=progress)
 
 
 def animate_schedules(
@@ -179,6 +186,7 @@ def animate_schedules(
     positions: np.ndarray,
     t_s: np.ndarray,
     world: dict[str, float],
+    progress: Callable[[float], None] | None = None,
 ) -> Path:
     """GIF of the agents flying their schedules: planned paths, current positions, serviced tasks filled."""
     fig, ax = figure(8.5, 7.0)
@@ -217,4 +225,4 @@ def animate_schedules(
                 zorder=7,
             )
 
-    return save_gif(fig, update, len(t_s), path, fps=8)
+    return save_gif(fig, update, len(t_s), path, fps=8, progress=progress)

@@ -85,10 +85,10 @@ def run(scenario: TaskingScenario, folder: RunFolder, options: RunOptions) -> di
         return run_mission(scenario, folder, options)
     from masc.tasking import plots
 
-    progress = options.progress or (lambda _f: None)
     sc = scenario.instance()
+    options.report("simulate", None)  # CBBA rounds until consensus (their number is not known ahead)
     prob, res = solve(sc)
-    progress(0.4)
+    options.report("metrics", None)
     score = get_score(sc.cbba.score)
     real, _rewards, lengths = real_score(prob, score, res.paths, res.times)
     instance = sc.model_dump(mode="json", exclude_none=True)
@@ -110,17 +110,37 @@ def run(scenario: TaskingScenario, folder: RunFolder, options: RunOptions) -> di
     )
     assigned = len({e["task_id"] for e in report["assignment"]})
     title = f"CBBA: {assigned}/{prob.n_tasks} tasks, score {res.total_score:.1f}"
+    done = options.steps("plots", 3)
+    done(0)
     plots.plot_map(folder.path("map.png"), prob, res.paths, world, title)
+    done(1)
     plots.plot_map_3d(folder.path("map3d.png"), prob, res.paths, res.times, title)
+    done(2)
     plots.plot_gantt(folder.path("gantt.png"), prob, res.paths, res.times, "Schedules against time windows")
-    progress(0.8)
+    done(3)
     if options.animate:
         ends = [t + prob.duration[j] for p in res.plans for j, t in zip(p.path, p.times, strict=True)]
         t_s = np.linspace(0.0, max([1.0, *ends]) * 1.02, 60)
         pos = planned_positions(prob, res, t_s)
-        plots.animate_schedules(folder.path("animation.gif"), prob, res.paths, res.times, pos, t_s, world)
-        plots.animate_rounds(folder.path("consensus_rounds.gif"), prob, res.history, world)
-    progress(1.0)
+        options.report("animation", 0.0)
+        half = options.stage("animation")
+        plots.animate_schedules(
+            folder.path("animation.gif"),
+            prob,
+            res.paths,
+            res.times,
+            pos,
+            t_s,
+            world,
+            progress=None if half is None else (lambda f: half(0.5 * f)),
+        )
+        plots.animate_rounds(
+            folder.path("consensus_rounds.gif"),
+            prob,
+            res.history,
+            world,
+            progress=None if half is None else (lambda f: half(0.5 + 0.5 * f)),
+        )
     bid_total = float(sum(res.winner_bids[i, j] for i, p in enumerate(res.plans) for j in p.bundle))
     return {
         "total_score": res.total_score,

@@ -1,9 +1,10 @@
 """Runs started from the UI: :func:`masc.sim.registry.execute` in a worker thread, exactly as the CLI calls it.
 
-A :class:`RunJob` holds what the page polls (fraction done, state, error, the published run folder and its
-metrics). One run executes at a time in the server (the plotting back-end and the two-core machines this
-runs on are not helped by parallel runs); a second one waits, shown as "queued". The UI computes nothing:
-everything it later shows is read back from the run folder.
+A :class:`RunJob` holds what the page polls: its stages with their progress (as the run reports them through
+:data:`~masc.sim.registry.StageProgressFn`), state, error, the published run folder and its metrics. One run
+executes at a time in the server (the plotting back-end and the two-core machines this runs on are not helped
+by parallel runs); a second one waits, shown as "queued". The UI computes nothing: everything it later shows
+is read back from the run folder.
 """
 
 from __future__ import annotations
@@ -36,6 +37,24 @@ def new_run_dir(runs_root: Path, toolbox: str, label: str = "ui") -> Path:
 
 
 @dataclass
+class StageState:
+    """One stage of a run as the page shows it: its share done (None: busy, share unknown) and its times."""
+
+    name: str
+    fraction: float | None = 0.0
+    started: float = 0.0
+    finished: float = 0.0
+
+    @property
+    def done(self) -> bool:
+        return self.finished > 0.0
+
+    @property
+    def elapsed_s(self) -> float:
+        return (self.finished or time.perf_counter()) - self.started
+
+
+@dataclass
 class RunJob:
     """One toolbox run in a worker thread."""
 
@@ -51,6 +70,7 @@ class RunJob:
     metrics: dict[str, Any] = field(default_factory=dict)
     started: float = 0.0
     finished: float = 0.0
+    stages: list[StageState] = field(default_factory=list)
     _thread: threading.Thread | None = None
 
     def start(self) -> RunJob:
@@ -75,8 +95,24 @@ class RunJob:
             self._thread.join(timeout)
         return not self.active
 
-    def _progress(self, fraction: float) -> None:
-        self.fraction = min(1.0, max(self.fraction, float(fraction)))
+    @property
+    def stage(self) -> StageState | None:
+        """The stage running now (the last reported), or None before the first report."""
+        return self.stages[-1] if self.stages else None
+
+    def _progress(self, stage: str, fraction: float | None) -> None:
+        """The run's :data:`~masc.sim.registry.StageProgressFn` (called from the worker thread)."""
+        now = time.perf_counter()
+        current = self.stage
+        if current is None or current.name != stage:
+            if current is not None and not current.done:
+                current.fraction, current.finished = 1.0, now
+            self.stages = [*self.stages, StageState(stage, fraction, started=now)]
+            current = self.stages[-1]
+        current.fraction = None if fraction is None else min(1.0, max(0.0, float(fraction)))
+        if current.fraction is not None and current.fraction >= 1.0 and not current.done:
+            current.finished = now
+        self.fraction = current.fraction if current.fraction is not None else self.fraction
 
     def _work(self) -> None:
         with _RUN_LOCK:
@@ -86,6 +122,8 @@ class RunJob:
                 options = RunOptions(seed=self.seed, animate=self.animate, progress=self._progress)
                 self.folder, self.metrics = execute(self.toolbox, self.scenario, self.out_dir, options)
                 self.fraction = 1.0
+                if self.stage is not None and not self.stage.done:
+                    self.stage.fraction, self.stage.finished = 1.0, time.perf_counter()
                 self.state = "done"
             except MascError as err:
                 self.error = str(err)

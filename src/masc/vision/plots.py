@@ -3,6 +3,7 @@ geolocation errors, and the animation."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -78,7 +79,9 @@ def geolocation(errors: dict[str, np.ndarray], dt: float, path: Path) -> Path:
     return save_figure(fig, path)
 
 
-def animation(frames: list[np.ndarray], path: Path, fps: int = 10) -> Path:
+def animation(
+    frames: list[np.ndarray], path: Path, fps: int = 10, progress: Callable[[float], None] | None = None
+) -> Path:
     fig, ax = plt.subplots(figsize=(frames[0].shape[1] / 80, frames[0].shape[0] / 80))
     ax.axis("off")
     im = ax.imshow(frames[0][:, :, ::-1])
@@ -88,4 +91,4 @@ def animation(frames: list[np.ndarray], path: Path, fps: int = 10) -> Path:
         im.set_data(frames[i][:, :, ::-1])
         return (im,)
 
-    return save_gif(fig, update, len(frames), path, fps=fps)
+    return save_gif(fig, update, len(frames), path, fps=fps, progress=progress)

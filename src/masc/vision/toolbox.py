@@ -8,6 +8,7 @@ annotated video, tracks.csv, timeseries.npz, plots and (with --animate) a GIF.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -32,14 +33,18 @@ def camera_of(s: VisionScenario) -> fusion.Camera:
     )
 
 
-def geolocation_runs(s: VisionScenario, rng: Any) -> dict[str, np.ndarray]:
+def geolocation_runs(
+    s: VisionScenario, rng: Any, progress: Callable[[float], None] | None = None
+) -> dict[str, np.ndarray]:
     g = s.geolocation
     cam = camera_of(s)
     out: dict[str, np.ndarray] = {}
-    for label, n, method in (
-        ("one UAV (EKF, range from size)", 1, "ekf"),
-        ("two UAVs (shared EKF)", 2, "ekf"),
-        ("two UAVs (covariance intersection)", 2, "ci"),
+    for k, (label, n, method) in enumerate(
+        (
+            ("one UAV (EKF, range from size)", 1, "ekf"),
+            ("two UAVs (shared EKF)", 2, "ekf"),
+            ("two UAVs (covariance intersection)", 2, "ci"),
+        )
     ):
         errs = [
             fusion.simulate_geolocation(
@@ -57,12 +62,13 @@ def geolocation_runs(s: VisionScenario, rng: Any) -> dict[str, np.ndarray]:
             for _ in range(g.n_runs)
         ]
         out[label] = np.array(errs)
+        if progress is not None:
+            progress((k + 1) / 3)
     return out
 
 
 def run(s: VisionScenario, folder: RunFolder, options: RunOptions) -> dict[str, Any]:
     rs = streams(s.seed, ["video", "geolocation"])
-    prog = options.progress
     source = s.source
     expected = s.max_frames or s.video.n_frames
     if source is None:
@@ -81,22 +87,29 @@ def run(s: VisionScenario, folder: RunFolder, options: RunOptions) -> dict[str, 
             v.speed_px_s,
         )
         source = str(folder.path("input/video.avi"))
+        options.report("synthetic video", None)
         synth.write_video(source, spec, rs["video"])
+    options.report("detect and track", 0.0)
     rr, m = pipeline.run_source(
         source,
         pipeline.classifier_path(s.classifier),
         s.config,
         folder.staging,
         s.max_frames,
-        progress=(lambda f: prog(0.8 * f)) if prog else None,
+        progress=options.stage("detect and track"),
         expected_frames=expected,
     )
+    done = options.steps("plots", 3)
+    done(0)
     plots.contact_sheet(rr.thumbs, rr.thumb_names, folder.path("contact_sheet.png"))
+    done(1)
     if rr.has_truth:
         stages = [r.stage for r, t in zip(rr.results, rr.truth, strict=True) if t]
         plots.per_frame(m, stages, folder.path("tracking.png"))
         plots.pr_curve(m, folder.path("pr_curve.png"))
-    geo = geolocation_runs(s, rs["geolocation"])
+    done(2)
+    options.report("geolocation", 0.0)
+    geo = geolocation_runs(s, rs["geolocation"], options.stage("geolocation"))
     plots.geolocation(geo, s.geolocation.dt_s, folder.path("geolocation.png"))
     skip = s.geolocation.n_frames // 5
     rmse = {k: float(np.sqrt(np.mean(e[:, skip:] ** 2))) for k, e in geo.items()}
@@ -116,9 +129,8 @@ def run(s: VisionScenario, folder: RunFolder, options: RunOptions) -> dict[str, 
         }
     )
     if options.animate and rr.gif_frames:
-        plots.animation(rr.gif_frames, folder.path("tracking.gif"))
-    if prog:
-        prog(1.0)
+        options.report("animation", 0.0)
+        plots.animation(rr.gif_frames, folder.path("tracking.gif"), progress=options.stage("animation"))
     for k in ("pr_recall", "pr_precision", "iou_per_frame", "centre_error_per_frame"):
         m.pop(k, None)
     return m

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -246,7 +247,7 @@ def plot_csg_link(path: Path, o: Outcome) -> Path:
     return save_figure(fig, path)
 
 
-def animate_mission(path: Path, o: Outcome, frames: int = 60) -> Path:
+def animate_mission(path: Path, o: Outcome, frames: int = 60, progress: Callable[[float], None] | None = None) -> Path:
     """GIF of the UAVs flying their schedules over the map; links to the CSG drawn while they hold."""
     s = o.setup
     sc = s.sc
@@ -294,4 +295,4 @@ def animate_mission(path: Path, o: Outcome, frames: int = 60) -> Path:
             link_lines.set_data(xs, ys)
         title.set_text(f"Mission: t = {o.t_s[k]:.0f} s, {int(alive.sum())} UAVs flying")
 
-    return save_gif(fig, update, frames, path, fps=6)
+    return save_gif(fig, update, frames, path, fps=6, progress=progress)

@@ -28,8 +28,9 @@ def run_mission(scenario: TaskingScenario, folder: RunFolder, options: RunOption
     """Plan, replan, check and record a mission; returns the metrics."""
     from masc.tasking.mission_run import plots
 
-    progress = options.progress or (lambda _f: None)
-    o = mission_mod.run(scenario, progress)
+    options.report("simulate", 0.0)
+    o = mission_mod.run(scenario, options.stage("simulate"))
+    options.report("metrics", None)
     met = mission_mod.metrics(o)
     m = o.final
     holders: dict[int, list[int]] = {}
@@ -99,11 +100,16 @@ def run_mission(scenario: TaskingScenario, folder: RunFolder, options: RunOption
         f"Mission: {met['requests_serviced']}/{met['requests_total']} requests serviced "
         f"(baseline {met['baseline_requests_serviced']}), travel {met['travel']}"
     )
+    done = options.steps("plots", 3)
+    done(0)
     plots.plot_mission_map(folder.path("map.png"), o, title)
+    done(1)
     plots.plot_mission_gantt(folder.path("gantt.png"), o, "Visits per UAV; revisit chains dashed")
+    done(2)
     if c is not None and c.window_s is not None:
         plots.plot_csg_link(folder.path("csg_link.png"), o)
+    done(3)
     if options.animate:
-        plots.animate_mission(folder.path("animation.gif"), o)
-    progress(1.0)
+        options.report("animation", 0.0)
+        plots.animate_mission(folder.path("animation.gif"), o, progress=options.stage("animation"))
     return met

@@ -1,4 +1,9 @@
-"""The Run panel: starts a :class:`~masc.ui.jobs.RunJob` and follows it."""
+"""The Run panel: starts a :class:`~masc.ui.jobs.RunJob` and follows it, one progress row per stage.
+
+The run reports its stages (``simulate``, ``metrics``, ``plots``, ``animation``, or a toolbox's own such as
+``planning``) through :data:`~masc.sim.registry.StageProgressFn`; the panel shows each with its own bar,
+share and time, a stage whose share is unknown as a moving bar with its elapsed time.
+"""
 
 from __future__ import annotations
 
@@ -9,11 +14,11 @@ from nicegui import ui
 from masc.scenario.base import ScenarioBase
 from masc.sim.registry import Toolbox
 from masc.ui.context import UiConfig
-from masc.ui.jobs import RunJob, new_run_dir
+from masc.ui.jobs import RunJob, StageState, new_run_dir
 
 
 class RunPanel:
-    """The Run button, a progress bar and a status line; polls the job and calls ``on_done`` once."""
+    """The Run button, the status line and one progress row per stage; polls the job, calls ``on_done`` once."""
 
     def __init__(
         self,
@@ -50,6 +55,8 @@ class RunPanel:
                 .classes("w-full")
                 .mark("progress")
             )
+            self.stage_box = ui.column().classes("w-full gap-0").mark("stages")
+            self.stage_rows: dict[str, tuple[ui.linear_progress, ui.label]] = {}
             self.timer = ui.timer(0.25, self._poll, active=False)
 
     def start(self) -> None:
@@ -64,6 +71,9 @@ class RunPanel:
         self.job = RunJob(self.toolbox, scenario, out, animate=bool(self.animate.value)).start()
         self.button.disable()
         self.bar.set_value(0.0)
+        self.bar.props(remove="indeterminate")
+        self.stage_box.clear()
+        self.stage_rows = {}
         self.status.set_text("queued behind another run...")
         self.timer.activate()
 
@@ -71,9 +81,18 @@ class RunPanel:
         job = self.job
         if job is None:
             return
-        self.bar.set_value(job.fraction)
+        stages = list(job.stages)
+        for st in stages:
+            self._show_stage(st)
+        current = stages[-1] if stages else None
+        if current is not None and current.fraction is None and job.active:
+            self.bar.props("indeterminate")
+        else:
+            self.bar.props(remove="indeterminate")
+            self.bar.set_value(1.0 if not job.active else (current.fraction or 0.0) if current else 0.0)
         if job.state == "running":
-            self.status.set_text(f"running: {100 * job.fraction:.0f}% ({job.elapsed_s:.1f} s)")
+            doing = "starting" if current is None else f"{current.name} {_share(current)}"
+            self.status.set_text(f"running: {doing} ({job.elapsed_s:.1f} s)")
         if self.on_tick is not None:
             self.on_tick(job)
         if job.active:
@@ -86,3 +105,25 @@ class RunPanel:
             self.status.set_text("failed: see the message")
             ui.notify(job.error or "the run failed", type="negative", multi_line=True)
         self.on_done(job)
+
+    def _show_stage(self, st: StageState) -> None:
+        row = self.stage_rows.get(st.name)
+        if row is None:
+            with self.stage_box, ui.row().classes("w-full items-center gap-2 no-wrap").mark(f"stage:{st.name}"):
+                ui.label(st.name).classes("text-xs w-32 text-grey-8")
+                bar = ui.linear_progress(value=0.0, show_value=False, size="6px").props("instant-feedback")
+                bar.classes("flex-1")
+                text = ui.label("").classes("text-xs font-mono w-36 text-right").mark(f"stage-text:{st.name}")
+            row = self.stage_rows[st.name] = (bar, text)
+        bar, text = row
+        if st.fraction is None and not st.done:
+            bar.props("indeterminate")
+        else:
+            bar.props(remove="indeterminate")
+            bar.set_value(1.0 if st.done else st.fraction or 0.0)
+        state = "done" if st.done else _share(st)
+        text.set_text(f"{state}  {st.elapsed_s:.1f} s")
+
+
+def _share(st: StageState) -> str:
+    return "busy" if st.fraction is None else f"{100 * st.fraction:.0f}%"
