@@ -89,3 +89,29 @@ async def test_frames_with_sidecars_chosen_together_score_as_the_evaluation(tmp_
         log_lines = [c.text for c in _one(user, "status-window").default_slot.children]
         assert any("with ground truth" in line for line in log_lines)
         assert any("starts afresh on every image" in line for line in log_lines)
+
+
+async def test_a_failed_camera_clears_the_frame_and_says_why(tmp_path: Path) -> None:
+    if "vision" not in discover():
+        pytest.skip("the vision toolbox is not installed")
+
+    async def run_live(user: Any) -> None:
+        user.find(marker="run-live").click()
+        for _ in range(600):
+            await asyncio.sleep(0.1)
+            if _one(user, "run-live").enabled:
+                return
+        raise AssertionError("the live run did not end")
+
+    async with simulated_user(tmp_path / "runs") as user:
+        await user.open("/toolbox/vision")
+        await user.should_see("Step 1: source")
+        _one(user, "field:video.n_frames").value = 4
+        await run_live(user)
+        assert _one(user, "live-frame").source.startswith("data:image/jpeg;base64,")
+        await user.should_not_see(marker="live-frame-note")  # hidden while frames are shown
+        _one(user, "source-kind").value = "camera"
+        _one(user, "camera-index").value = 63  # no such camera here
+        await run_live(user)
+        assert _one(user, "live-frame").source == ""  # the synthetic video's last frame is gone
+        assert _one(user, "live-frame-note").text.startswith("no frame: camera 63")

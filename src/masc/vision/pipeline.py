@@ -79,7 +79,11 @@ def annotate(img: np.ndarray, res: FrameResult, truth: list[list[float]] | None)
         col = (0, 0, 255) if res.detected else (0, 140, 255)
         cv2.rectangle(out, (x, y), (x + w, y + h), col, 2)
     label = f"S{res.stage} {res.state}"
-    cv2.putText(out, label, (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (0, 0, 0), 3, cv2.LINE_AA)
+    (tw, th), base = cv2.getTextSize(label, cv2.FONT_HERSHEY_SIMPLEX, 0.6, 1)
+    # a dark plate behind the label: white text alone is unreadable over clouds and bright sky
+    x0, y0, x1, y1 = 4, 22 - th - 4, 12 + tw, 22 + base + 2
+    plate = out[max(0, y0) : y1, x0:x1]
+    plate[:] = (0.35 * plate).astype(out.dtype)
     cv2.putText(out, label, (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (255, 255, 255), 1, cv2.LINE_AA)
     return out
 

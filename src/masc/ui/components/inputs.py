@@ -179,6 +179,9 @@ class TableInput:
                             "sortable": False,
                             "wrapHeaderText": True,
                             "autoHeaderHeight": True,
+                            "wrapText": True,  # long cells wrap (the row grows) instead of being cut off
+                            "autoHeight": True,
+                            "cellStyle": {"lineHeight": "1.4", "paddingTop": "4px", "paddingBottom": "4px"},
                         },
                     }
                 )

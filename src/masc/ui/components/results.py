@@ -15,6 +15,13 @@ from masc.ui.context import UiConfig
 from masc.ui.files import animation_frames, frame_times, read_run
 
 
+def plot_caption(file_name: str) -> str:
+    """A caption for a plot without a title of its page: ``coverage_vs_time.png`` -> ``Coverage vs time``."""
+    words = Path(file_name).stem.replace("_", " ").replace("-", " ").split()
+    text = " ".join(words) or file_name
+    return text[0].upper() + text[1:]
+
+
 class ResultsView:
     """Metrics, plots and animation of a run folder, read from disk; a zip download of the folder."""
 
@@ -86,7 +93,9 @@ class ResultsView:
                             ).mark(f"plot:{name}").tooltip("click: open full size").on(
                                 "click", lambda u=url: ui.navigate.to(u, new_tab=True)
                             )
-                            ui.label(self.plot_titles.get(name, name)).classes("text-xs text-grey-7")
+                            ui.label(self.plot_titles.get(name) or plot_caption(name)).classes(
+                                "text-xs text-grey-8 text-center"
+                            ).mark(f"caption:{name}")
             for name in gifs:
                 title = self.gif_titles.get(name, f"Animation {name}")
                 ui.label(f"{title}: step through the recorded frames").classes("font-bold mt-2")
@@ -97,10 +106,11 @@ class ResultsView:
         keys += [k for k in metrics if k not in keys]
         rows = [{"metric": k, "value": format_value(metrics[k])} for k in keys]
         ui.label("Metrics").classes("font-bold")
+        wrap = "white-space: normal; overflow-wrap: anywhere"  # long values wrap instead of being cut off
         ui.table(
             columns=[
-                {"name": "metric", "label": "metric", "field": "metric", "align": "left"},
-                {"name": "value", "label": "value", "field": "value", "align": "left"},
+                {"name": "metric", "label": "metric", "field": "metric", "align": "left", "style": wrap},
+                {"name": "value", "label": "value", "field": "value", "align": "left", "style": wrap},
             ],
             rows=rows,
             row_key="metric",

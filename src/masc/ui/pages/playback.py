@@ -23,6 +23,16 @@ SEARCH_MAIN = (
     "stop_when_all_found",
     "seed",
 )
+SEARCH_PLOTS = {
+    "search_map.png": "Map: every UAV's track over the geodesic Voronoi cells at the end, targets found",
+    "probability_snapshots.png": "Target probability map of UAV 0 at moments of the search",
+    "found_vs_time.png": "Targets found, free cells resolved and map entropy against time",
+}
+COVERAGE_PLOTS = {
+    "coverage_snapshots.png": "Air-net at moments of the run: communication circles, Voronoi cells, links",
+    "coverage_vs_time.png": "Area covered and algebraic connectivity (lambda_2) against time",
+    "trajectories.png": "Trajectories of the UAVs (o start, square end, X failed)",
+}
 COVERAGE_MAIN = (
     "mode",
     "n_uavs",
@@ -43,6 +53,7 @@ def search_page(config: UiConfig, tb: Toolbox, run: str | None) -> None:
         tb,
         run,
         editor=c.MainParamsEditor(config, tb, SEARCH_MAIN),
+        plot_titles=SEARCH_PLOTS,
         gif_titles={"search.gif": "Search: probability map, UAVs, Voronoi cells and tracks"},
         subtitle="Set the main parameters, Run, then step through the recorded maps with the time "
         "slider; the metrics and plots are read from the run folder.",
@@ -55,6 +66,7 @@ def coverage_page(config: UiConfig, tb: Toolbox, run: str | None) -> None:
         tb,
         run,
         editor=c.MainParamsEditor(config, tb, COVERAGE_MAIN),
+        plot_titles=COVERAGE_PLOTS,
         gif_titles={"coverage.gif": "Coverage: UAVs, communication circles, Voronoi cells and links"},
         subtitle="Set the main parameters, Run, then step through the recorded air-net with the time "
         "slider; the metrics and plots are read from the run folder.",

@@ -117,7 +117,7 @@ def schedules(config: UiConfig, run_dir: Path) -> None:
             for a in assignment
         ]
         cols = [
-            {"name": k, "label": label, "field": k, "align": "left"}
+            {"name": k, "label": label, "field": k, "align": "left", "style": "white-space: normal"}
             for k, label in [
                 ("task", "task"),
                 ("agent", "agent (UAV)"),

@@ -255,6 +255,10 @@ def page(config: UiConfig, tb: Toolbox, run: str | None) -> None:
             getattr(scenario, "max_frames", None),
         ).start()
         state["session"] = session
+        state["frame"].set_source("")  # never leave the frame of an earlier source on screen
+        state["frame_note"].set_text(f"waiting for the first frame of {source}")
+        state["frame_note"].classes(remove="text-negative")
+        state["frame_note"].visible = True
         state["log"].clear()
         state["start"].disable()
         state["stop"].enable()
@@ -272,6 +276,7 @@ def page(config: UiConfig, tb: Toolbox, run: str | None) -> None:
         if s.jpeg is not None and state.get("shown") != (id(s), s.frame_no):
             state["shown"] = (id(s), s.frame_no)
             state["frame"].set_source("data:image/jpeg;base64," + base64.b64encode(s.jpeg).decode("ascii"))
+            state["frame_note"].visible = False
         for line in s.take_status():
             state["log"].push(line)
         k = s.counters
@@ -288,14 +293,24 @@ def page(config: UiConfig, tb: Toolbox, run: str | None) -> None:
             if s.error:
                 state["log"].push(f"error: {s.error}")
                 editor.show_errors([s.error])
+                state["frame"].set_source("")  # the last frame shown is not what the source shows now
+                state["frame_note"].set_text(f"no frame: {s.error}")
+                state["frame_note"].classes(add="text-negative")
+                state["frame_note"].visible = True
 
     def live_view(parts: PageParts) -> None:
         with ui.card().classes("w-full"):
             ui.label("Live detection and tracking").classes("text-lg font-bold")
             with ui.row().classes("w-full no-wrap gap-3 items-start"):
-                state["frame"] = (
-                    ui.interactive_image("").classes("w-2/3 border bg-black min-h-[12rem]").mark("live-frame")
-                )
+                with ui.column().classes("w-2/3 gap-1"):
+                    state["frame_note"] = (
+                        ui.label("Run live shows the annotated frames here.")
+                        .classes("text-sm text-grey-8")
+                        .mark("live-frame-note")
+                    )
+                    state["frame"] = (
+                        ui.interactive_image("").classes("w-full border bg-black min-h-[12rem]").mark("live-frame")
+                    )
                 with ui.column().classes("flex-1 gap-1"):
                     for key, label in (
                         ("frames", "frames"),
