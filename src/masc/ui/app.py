@@ -81,6 +81,12 @@ def register(config: UiConfig) -> None:
     def _runs() -> None:
         runs_page(config)
 
+    @ui.page("/usarsim")
+    def _usarsim(run: str | None = None) -> None:
+        from masc.ui.pages.usarsim import page as usarsim_page
+
+        usarsim_page(config, run)
+
     @ui.page("/toolbox/{name}")
     def _toolbox(name: str, run: str | None = None) -> None:
         tb = config.toolboxes.get(name)
@@ -174,7 +180,7 @@ def runs_page(config: UiConfig) -> None:
                 "created": r.created_utc.replace("T", " ").replace("+00:00", " UTC"),
                 "seed": r.seed,
                 "metrics": "; ".join(f"{k} = {c.format_value(r.metrics[k])}" for k in keys if k in r.metrics),
-                "open": f"/toolbox/{r.toolbox}?run={urllib.parse.quote(r.relative)}" if tb else "",
+                "open": _open_url(r.toolbox, r.relative, tb is not None),
             }
         )
     columns: list[dict[str, Any]] = [
@@ -206,6 +212,13 @@ def runs_page(config: UiConfig) -> None:
                  icon="open_in_new" />
         </q-td>""",
     )
+
+
+def _open_url(toolbox: str, relative: str, installed: bool) -> str:
+    """Where the Runs page opens a run folder: its toolbox's page, the USARSim page, or nowhere."""
+    if toolbox == "usarsim":
+        return f"/usarsim?run={urllib.parse.quote(relative)}"
+    return f"/toolbox/{toolbox}?run={urllib.parse.quote(relative)}" if installed else ""
 
 
 def generic_page(config: UiConfig, tb: Toolbox, run: str | None) -> None:

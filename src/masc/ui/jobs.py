@@ -25,6 +25,12 @@ log = logging.getLogger(__name__)
 _RUN_LOCK = threading.Lock()
 
 
+def exclusive() -> threading.Lock:
+    """The lock a run holds while it computes and plots (one at a time in the server); other faces of the
+    server that plot (the USARSim page's run folder) take it too."""
+    return _RUN_LOCK
+
+
 def new_run_dir(runs_root: Path, toolbox: str, label: str = "ui") -> Path:
     """A fresh run folder path ``<runs_root>/<toolbox>/<label>-<UTC timestamp>`` (suffixed when taken)."""
     stamp = dt.datetime.now(dt.UTC).strftime("%Y%m%d-%H%M%S")

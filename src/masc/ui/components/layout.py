@@ -26,6 +26,10 @@ def header(config: UiConfig, active: str = "") -> None:
             label = NAV_LABELS.get(name, name.replace("_", " ").capitalize())
             btn = ui.button(label, on_click=lambda n=name: ui.navigate.to(f"/toolbox/{n}")).props("flat no-caps")
             btn.classes("text-white" + (" bg-blue-9" if name == active else "")).tooltip(tb.title)
+        usarsim = ui.button("USARSim", on_click=lambda: ui.navigate.to("/usarsim")).props("flat no-caps")
+        usarsim.classes("text-white" + (" bg-blue-9" if active == "usarsim" else "")).tooltip(
+            "USARSim simulator: fly the tasking schedules"
+        )
         ui.space()
         runs = ui.button("Runs", icon="folder_open", on_click=lambda: ui.navigate.to("/runs")).props("flat no-caps")
         runs.classes("text-white" + (" bg-blue-9" if active == "runs" else ""))

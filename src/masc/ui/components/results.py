@@ -28,7 +28,7 @@ class ResultsView:
     def __init__(
         self,
         config: UiConfig,
-        toolbox: Toolbox,
+        toolbox: Toolbox | None,
         keys: tuple[str, ...] | None = None,
         plot_titles: dict[str, str] | None = None,
         extra: Callable[[Path], None] | None = None,
@@ -73,7 +73,8 @@ class ResultsView:
         self.download.visible = True
         self.box.clear()
         with self.box:
-            ui.label(f"run folder: {info.relative}   (seed {info.seed}, {info.created_utc})").classes(
+            seed = "" if info.seed is None else f"seed {info.seed}, "
+            ui.label(f"run folder: {info.relative}   ({seed}{info.created_utc})").classes(
                 "text-xs font-mono text-grey-7"
             ).mark("run-folder")
             self.metrics_table(info.metrics)
@@ -109,7 +110,7 @@ class ResultsView:
         wrap = "white-space: normal; overflow-wrap: anywhere"  # long values wrap instead of being cut off
         ui.table(
             columns=[
-                {"name": "metric", "label": "metric", "field": "metric", "align": "left", "style": wrap},
+                {"name": "metric", "label": "metric", "field": "metric", "align": "left"},
                 {"name": "value", "label": "value", "field": "value", "align": "left", "style": wrap},
             ],
             rows=rows,
