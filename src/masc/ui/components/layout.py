@@ -18,7 +18,7 @@ def header(config: UiConfig, active: str = "") -> None:
     ui.query("body").classes("bg-grey-1")
     ui.add_css(
         ".ag-layout-auto-height .ag-center-cols-viewport, .ag-layout-auto-height .ag-center-cols-container "
-        "{ min-height: 0 !important; }"
+        "{ min-height: 2.5rem !important; }"
     )
     with ui.header(elevated=True).classes("items-center gap-1 py-1 px-4 bg-primary"):
         ui.link("MASC", "/").classes("text-xl font-bold text-white no-underline mr-4")
