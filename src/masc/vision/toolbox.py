@@ -99,7 +99,7 @@ def run(s: VisionScenario, folder: RunFolder, options: RunOptions) -> dict[str, 
         progress=options.stage("detect and track"),
         expected_frames=expected,
     )
-    done = options.steps("plots", 3)
+    done = options.steps("plots", 2)
     done(0)
     plots.contact_sheet(rr.thumbs, rr.thumb_names, folder.path("contact_sheet.png"))
     done(1)
@@ -108,7 +108,7 @@ def run(s: VisionScenario, folder: RunFolder, options: RunOptions) -> dict[str, 
         plots.per_frame(m, stages, folder.path("tracking.png"))
         plots.pr_curve(m, folder.path("pr_curve.png"))
     done(2)
-    options.report("geolocation", 0.0)
+    options.report("geolocation", 0.0)  # the Monte Carlo runs, then their plot
     geo = geolocation_runs(s, rs["geolocation"], options.stage("geolocation"))
     plots.geolocation(geo, s.geolocation.dt_s, folder.path("geolocation.png"))
     skip = s.geolocation.n_frames // 5
