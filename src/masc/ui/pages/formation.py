@@ -178,7 +178,7 @@ class ParamTable:
                     "domLayout": "autoHeight",
                     "singleClickEdit": True,
                     "stopEditingWhenCellsLoseFocus": True,
-                    "defaultColDef": {"resizable": True, "wrapText": True, "autoHeight": True},  # wrap, not cut
+                    "defaultColDef": {"resizable": True},
                 }
             )
             .classes("w-full")
