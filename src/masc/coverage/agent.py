@@ -54,10 +54,12 @@ __all__ = ["CoverageParams", "CoverageReport", "FixedWingCoverageAgent", "Statio
 
 @dataclass(frozen=True)
 class CoverageReport:
-    """A coverage UAV's telemetry: its committed station (2,) m, and the UAVs it has declared failed."""
+    """A coverage UAV's telemetry: its committed station (2,) m, the UAVs it has declared failed, and whether it
+    has left its initial phase (a fixed-wing UAV has planned its deployment)."""
 
     station: np.ndarray
     declared_failed: frozenset[int] = frozenset()
+    deployed: bool = True
 
 
 class FixedWingCoverageAgent:
@@ -98,7 +100,7 @@ class FixedWingCoverageAgent:
         return self.committed
 
     def report(self) -> CoverageReport:
-        return CoverageReport(self.committed.copy(), self.failed)
+        return CoverageReport(self.committed.copy(), self.failed, self.mode != "init")
 
     def act(self, t: float, own: np.ndarray, sensed: Any, inbox: list[Message]) -> tuple[np.ndarray, list[Message]]:
         p = self.p

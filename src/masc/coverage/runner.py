@@ -24,8 +24,9 @@ from masc.coverage.integrator import IntegratorCoverageAgent, integrator_step
 from masc.coverage.metrics import downsample, first_time_at_least, lowest_after, mean_over, recovery_time
 from masc.coverage.stations import mst_longest
 from masc.coverage.voronoi import coverage_grid, covered_fraction
-from masc.runtime import ArrayWorld, Hooks, ProgressFn, run_loop
+from masc.runtime import ArrayWorld, Hooks, run_loop
 from masc.scenario.coverage import CoverageScenario
+from masc.sim.registry import StageProgressFn
 from masc.vehicles import guidance
 from masc.vehicles.envelope import envelope_violations
 from masc.vehicles.limits import FixedWingLimits
@@ -89,8 +90,11 @@ def fixed_wing_limits(sc: CoverageScenario) -> FixedWingLimits:
     )
 
 
-def simulate(sc: CoverageScenario, progress: ProgressFn | None = None) -> CoverageResult:
-    """Run the scenario; metrics include everything except files."""
+def simulate(sc: CoverageScenario, progress: StageProgressFn | None = None) -> CoverageResult:
+    """Run the scenario; metrics include everything except files.
+
+    ``progress(stage, fraction)`` hears ``planning`` (the on-board deployment plan, made during the first
+    control step: its share is unknown), ``simulate`` (the loop) and ``metrics``."""
     started = time.perf_counter()
     rngs = streams(sc.seed, ["start", "network", "vehicles"])
     area = Polygon(sc.area_m)
@@ -195,9 +199,26 @@ def simulate(sc: CoverageScenario, progress: ProgressFn | None = None) -> Covera
     world = ArrayWorld(
         state, vehicle_step, positions, rngs["vehicles"], stack_commands=stack, events=before_step, substeps=substeps
     )
+    planning = [not matlab]  # fixed-wing agents plan the deployment on board once they hear the cluster
+
+    def loop_progress(fraction: float) -> None:
+        if progress is None:
+            return
+        if planning[0]:  # the on-board plan is done once an agent reports that it has deployed
+            if not any(rep.deployed for rep in latest) and fraction < 1.0:
+                progress("planning", None)
+                return
+            progress("planning", 1.0)
+            planning[0] = False
+        progress("simulate", fraction)
+
+    if progress is not None:
+        progress("planning" if planning[0] else "simulate", None if planning[0] else 0.0)
     measure(0.0, world.state)
-    hooks = Hooks(reports=keep_reports, record=lambda k, t, c: measure(t, world.state), progress=progress)
+    hooks = Hooks(reports=keep_reports, record=lambda k, t, c: measure(t, world.state), progress=loop_progress)
     run_loop(world, agents, network, sc.dt_s, n_steps, hooks)
+    if progress is not None:
+        progress("metrics", None)
     res = CoverageResult(
         t=np.asarray(ts),
         pos=np.asarray(P),
