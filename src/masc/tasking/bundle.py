@@ -21,6 +21,16 @@ Add (greedy, until the bundle holds ``max_depth`` tasks or nothing can be added)
 
 Bids of an unchanged path are cached between rounds (they depend only on the agent's own path), so a
 round in which an agent was not outbid costs one comparison against y_i.
+
+Incremental bids (:class:`_BidCache`): the score of inserting task j into slot s depends only on the tasks
+around the slot and their start times, and an insertion never moves the other tasks. So the cache keeps,
+for every slot of the path, the insertion score of every compatible task (``-inf`` where infeasible) and
+its minStart, plus the best slot of every task. Inserting task x into slot s replaces that slot by the two
+slots (prev, x) and (x, next) and re-scores only those; the best slot of a task changes to a new slot when
+that one is better (ties go to the earlier slot, as the sequential ``>`` scan of step 1 does), and only the
+tasks whose best slot was s are re-reduced over all slots. Removing tasks keeps the slots whose neighbours
+and times are unchanged. The bids are those of :func:`compute_bids` bit for bit (same expressions on the
+same numbers; ``tests/tasking`` checks it on random insert / remove sequences).
 """
 
 from __future__ import annotations
@@ -30,7 +40,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from masc.tasking.problem import Problem
-from masc.tasking.scoring import ScoreFunction
+from masc.tasking.scoring import ScoreFunction, SlotKernel
 
 EPS = 1e-5
 """Bid tolerance of the MIT release (``epsilon = 10e-6``)."""
@@ -48,6 +58,7 @@ class AgentPlan:
     _bids: np.ndarray | None = field(default=None, repr=False)
     _slot: np.ndarray | None = field(default=None, repr=False)
     _time: np.ndarray | None = field(default=None, repr=False)
+    _cache: _BidCache | None = field(default=None, repr=False)
 
     def copy(self) -> AgentPlan:
         return AgentPlan(
@@ -55,7 +66,136 @@ class AgentPlan:
         )
 
     def invalidate(self) -> None:
+        """Forget every cached bid (call after editing the path by hand)."""
         self._bids = None
+        self._cache = None
+
+
+def _kernel(prob: Problem, score: ScoreFunction, agent: int, cand: np.ndarray) -> SlotKernel:
+    make = getattr(score, "slot_kernel", None)
+    if make is not None:
+        kernel: SlotKernel = make(prob, agent, cand)
+        return kernel
+
+    def generic(prev: int, t_prev: float, nxt: int, t_next: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        return score.insertion(prob, agent, cand, prev, t_prev, nxt, t_next)
+
+    return generic
+
+
+_SlotKey = tuple[int, float, int, float]
+
+
+class _BidCache:
+    """Per-slot insertion scores of one agent's path and the best slot of every compatible task.
+
+    Arrays are over ``cand`` (the agent's compatible tasks, K of them): ``value[s]`` the score of slot s
+    (``-inf`` where minStart > maxStart), ``start[s]`` its minStart; ``best`` / ``best_slot`` /
+    ``best_time`` the first slot of largest positive score (0 / -1 / -1 when none).
+    """
+
+    def __init__(self, prob: Problem, score: ScoreFunction, row: int, plan: AgentPlan) -> None:
+        self.prob, self.score, self.row = prob, score, row
+        self.cand = np.flatnonzero(prob.compat[row])
+        self.kernel = _kernel(prob, score, row, self.cand)
+        self.keys: list[_SlotKey] = []
+        self.value: list[np.ndarray] = []
+        self.start: list[np.ndarray] = []
+        self.rebuild(plan)
+
+    def fits(self, prob: Problem, score: ScoreFunction, row: int) -> bool:
+        return self.prob is prob and self.score is score and self.row == row
+
+    @staticmethod
+    def slot_keys(plan: AgentPlan) -> list[_SlotKey]:
+        path, times = plan.path, plan.times
+        n = len(path)
+        return [
+            (
+                path[s - 1] if s > 0 else -1,
+                times[s - 1] if s > 0 else 0.0,
+                path[s] if s < n else -1,
+                times[s] if s < n else 0.0,
+            )
+            for s in range(n + 1)
+        ]
+
+    def _eval(self, key: _SlotKey) -> tuple[np.ndarray, np.ndarray]:
+        sc, mn, mx = self.kernel(*key)
+        return np.where(mn <= mx, sc, -np.inf), mn
+
+    def _reduce(self, cols: np.ndarray | None) -> None:
+        """Best slot over all slots for the columns ``cols`` (all when None): the first argmax if > 0."""
+        vals = np.stack(self.value) if cols is None else np.stack([v[cols] for v in self.value])
+        mins = np.stack(self.start) if cols is None else np.stack([t[cols] for t in self.start])
+        idx = np.argmax(vals, axis=0)
+        k = np.arange(vals.shape[1])
+        v = vals[idx, k]
+        ok = v > 0.0
+        best = np.where(ok, v, 0.0)
+        slot = np.where(ok, idx, -1)
+        time = np.where(ok, mins[idx, k], -1.0)
+        if cols is None:
+            self.best, self.best_slot, self.best_time = best, slot, time
+        else:
+            self.best[cols], self.best_slot[cols], self.best_time[cols] = best, slot, time
+
+    def rebuild(self, plan: AgentPlan) -> None:
+        """Slots of the current path, re-using the scores of slots whose neighbours and times are unchanged."""
+        old = dict(zip(self.keys, zip(self.value, self.start, strict=True), strict=True))
+        self.keys = self.slot_keys(plan)
+        pairs = [old[k] if k in old else self._eval(k) for k in self.keys]
+        self.value = [p[0] for p in pairs]
+        self.start = [p[1] for p in pairs]
+        self._reduce(None)
+
+    def inserted(self, s: int, plan: AgentPlan) -> None:
+        """The path got a task in slot ``s``: split that slot in two and update the best slots."""
+        prev, t_prev, nxt, t_next = self.keys[s]
+        x, t_x = plan.path[s], plan.times[s]
+        key_a, key_b = (prev, t_prev, x, t_x), (x, t_x, nxt, t_next)
+        va, ta = self._eval(key_a)
+        vb, tb = self._eval(key_b)
+        self.keys[s : s + 1] = [key_a, key_b]
+        self.value[s : s + 1] = [va, vb]
+        self.start[s : s + 1] = [ta, tb]
+        take_b = vb > va  # the earlier slot wins ties
+        v_new = np.where(take_b, vb, va)
+        old_slot = self.best_slot
+        redo = np.flatnonzero(old_slot == s)
+        later = old_slot > s
+        # a new slot comes before every old slot > s (wins ties there) and after every old slot < s
+        win = np.where(later, v_new >= self.best, v_new > self.best)
+        self.best_slot = np.where(win, s + take_b, np.where(later, old_slot + 1, old_slot))
+        self.best = np.where(win, v_new, self.best)
+        self.best_time = np.where(win, np.where(take_b, tb, ta), self.best_time)
+        if redo.size:
+            self._reduce(redo)
+
+    def bids(self, plan: AgentPlan) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(bids, slot, start_s)`` over all M tasks, as :func:`compute_bids` returns them."""
+        m = self.prob.n_tasks
+        bids = np.zeros(m)
+        slot = np.full(m, -1, dtype=np.int64)
+        tstart = np.full(m, -1.0)
+        bids[self.cand] = self.best
+        slot[self.cand] = self.best_slot
+        tstart[self.cand] = self.best_time
+        if plan.path:
+            bids[plan.path] = 0.0
+            slot[plan.path] = -1
+            tstart[plan.path] = -1.0
+        return bids, slot, tstart
+
+
+def cached_bids(
+    prob: Problem, score: ScoreFunction, row: int, plan: AgentPlan
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`compute_bids` through the plan's incremental cache (built on first use)."""
+    cache = plan._cache
+    if cache is None or not cache.fits(prob, score, row):
+        cache = plan._cache = _BidCache(prob, score, row, plan)
+    return cache.bids(plan)
 
 
 def compute_bids(
@@ -108,7 +248,9 @@ def bundle_remove(plan: AgentPlan, agent: int, winners: np.ndarray, winner_bids:
         k = plan.path.index(j)
         del plan.path[k], plan.times[k], plan.scores[k]
     del plan.bundle[pos:], plan.bundle_bids[pos:]
-    plan.invalidate()
+    plan._bids = None
+    if plan._cache is not None:
+        plan._cache.rebuild(plan)
     return True
 
 
@@ -132,7 +274,7 @@ def bundle_add(
     r = agent if row is None else row
     while len(plan.bundle) < prob.max_depth:
         if plan._bids is None:
-            plan._bids, plan._slot, plan._time = compute_bids(prob, score, r, plan)
+            plan._bids, plan._slot, plan._time = cached_bids(prob, score, r, plan)
         bids = plan._bids
         assert plan._slot is not None and plan._time is not None
         if bid_warping and plan.bundle_bids:
@@ -156,7 +298,9 @@ def bundle_add(
         plan.scores.insert(s, float(plan._bids[best]))
         plan.bundle.append(best)
         plan.bundle_bids.append(float(bids[best]))
-        plan.invalidate()
+        plan._bids = None
+        if plan._cache is not None:
+            plan._cache.inserted(s, plan)
     return new_bid
 
 

@@ -29,6 +29,21 @@ from dataclasses import dataclass, field
 import numpy as np
 
 
+def _distances(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(len(a), len(b)) Euclidean distances, ``sqrt((dx^2 + dy^2) + dz^2)`` summed left to right.
+
+    The fixed order makes every distance the one a scalar ``math.sqrt(dx**2 + dy**2 + dz**2)`` gives (so
+    a plain-Python CBBA finds bitwise-equal times), and ``dist_tt`` symmetric bit for bit.
+    """
+    p = np.asarray(a, float)
+    q = np.asarray(b, float)
+    out = np.zeros((p.shape[0], q.shape[0]))
+    for k in range(p.shape[1]):
+        d = p[:, None, k] - q[None, :, k]
+        out += d * d
+    return np.sqrt(out)
+
+
 @dataclass(frozen=True)
 class Problem:
     """A CBBA instance. Arrays are read-only after construction."""
@@ -65,10 +80,8 @@ class Problem:
             raise ValueError("max_depth must be >= 1")
         if np.any(np.asarray(self.nom_vel) <= 0):
             raise ValueError("nom_vel must be > 0")
-        at = np.asarray(self.agent_xyz, float)[:, None, :] - np.asarray(self.task_xyz, float)[None, :, :]
-        tt = np.asarray(self.task_xyz, float)[:, None, :] - np.asarray(self.task_xyz, float)[None, :, :]
-        object.__setattr__(self, "dist_at", np.sqrt(np.einsum("ijk,ijk->ij", at, at)))
-        object.__setattr__(self, "dist_tt", np.sqrt(np.einsum("ijk,ijk->ij", tt, tt)))
+        object.__setattr__(self, "dist_at", _distances(self.agent_xyz, self.task_xyz))
+        object.__setattr__(self, "dist_tt", _distances(self.task_xyz, self.task_xyz))
         for name in (
             "agent_xyz",
             "nom_vel",

@@ -21,7 +21,11 @@ slot, no ``next`` term in the last); its marginal gains are not diminishing, so 
 (Choi et al. 2009, Sec. IV-C).
 
 A score function is any object with ``name``, ``diminishing`` and the two methods of :class:`ScoreFunction`,
-vectorised over candidate tasks; the same object is used by the agent nodes and by the fast engine.
+vectorised over candidate tasks; the same object is used by the agent nodes and by the fast engine. It may
+also offer ``slot_kernel(prob, agent, cand)``: a function ``(prev, t_prev, nxt, t_next) -> (score, min_start,
+max_start)`` for a fixed agent and candidate set that gathers the per-task arrays once and then evaluates
+exactly the same expressions as ``insertion`` (same operations in the same order, so the same bits); the
+bundle phase calls it once per slot of the path (see :mod:`masc.tasking.bundle`).
 
 Reference: H.-L. Choi, L. Brunet, J. P. How, "Consensus-Based Decentralized Auctions for Robust Task
 Allocation", IEEE Trans. Robotics 25(4), 2009; the MIT Aerospace Controls Lab CBBA Matlab release.
@@ -29,6 +33,7 @@ Allocation", IEEE Trans. Robotics 25(4), 2009; the MIT Aerospace Controls Lab CB
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Protocol
 
 import numpy as np
@@ -73,11 +78,70 @@ def _window(
     return min_start, max_start
 
 
+SlotKernel = Callable[[int, float, int, float], tuple[np.ndarray, np.ndarray, np.ndarray]]
+"""``(prev, t_prev, nxt, t_next) -> (score, min_start_s, max_start_s)`` over a fixed candidate set."""
+
+
+class _Gathered:
+    """Per-(agent, candidate set) arrays of the score, gathered once.
+
+    ``dist_tt`` is symmetric bit for bit (see :class:`~masc.tasking.problem.Problem`), so the column
+    ``dist_tt[cand, nxt]`` is read as the contiguous row ``dist_tt[nxt, cand]``.
+    """
+
+    def __init__(self, prob: Problem, agent: int, cand: np.ndarray) -> None:
+        self.all = cand.size == prob.n_tasks
+        self.cand = cand
+        self.v = prob.nom_vel[agent]
+        self.dist_at = prob.dist_at[agent, cand]
+        self.arrival0 = prob.avail[agent] + self.dist_at / self.v
+        self.start = prob.start[cand]
+        self.end = prob.end[cand].astype(float)
+        self.duration = prob.duration[cand]
+        self.value = prob.value[cand]
+        self.neg_lam = -prob.lam[cand]
+        self.fuel_dist = prob.fuel[agent] * self.dist_at
+        self.fuel = prob.fuel[agent]
+        self.prob = prob
+        self.agent = agent
+
+    def row(self, task: int) -> np.ndarray:
+        d = self.prob.dist_tt[task]
+        return d if self.all else d[self.cand]
+
+    def window(self, prev: int, t_prev: float, nxt: int, t_next: float) -> tuple[np.ndarray, np.ndarray]:
+        """:func:`_window` on the gathered arrays (same expressions)."""
+        prob = self.prob
+        if prev < 0:
+            arrival = self.arrival0
+        else:
+            arrival = t_prev + prob.duration[prev] + self.row(prev) / self.v
+        min_start = np.maximum(self.start, arrival)
+        if nxt < 0:
+            max_start = self.end
+        else:
+            max_start = np.minimum(self.end, t_next - self.duration - self.row(nxt) / self.v)
+        return min_start, max_start
+
+    def reward(self, min_start: np.ndarray) -> np.ndarray:
+        return np.asarray(self.value * np.exp(self.neg_lam * (min_start - self.start)))
+
+
 class MitScore:
     """Scoring_CalcScore.m: reward discounted from the earliest start, minus fuel * distance from the start."""
 
     name = "mit"
     diminishing = True
+
+    def slot_kernel(self, prob: Problem, agent: int, cand: np.ndarray) -> SlotKernel:
+        """:meth:`insertion` for a fixed agent and candidate set (see the module docstring)."""
+        g = _Gathered(prob, agent, cand)
+
+        def kernel(prev: int, t_prev: float, nxt: int, t_next: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            min_start, max_start = g.window(prev, t_prev, nxt, t_next)
+            return g.reward(min_start) - g.fuel_dist, min_start, max_start
+
+        return kernel
 
     def insertion(
         self, prob: Problem, agent: int, cand: np.ndarray, prev: int, t_prev: float, nxt: int, t_next: float
@@ -95,6 +159,22 @@ class PathFuelScore(MitScore):
 
     name = "path_fuel"
     diminishing = False
+
+    def slot_kernel(self, prob: Problem, agent: int, cand: np.ndarray) -> SlotKernel:
+        """:meth:`insertion` for a fixed agent and candidate set (see the module docstring)."""
+        g = _Gathered(prob, agent, cand)
+
+        def kernel(prev: int, t_prev: float, nxt: int, t_next: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            min_start, max_start = g.window(prev, t_prev, nxt, t_next)
+            d_in = g.dist_at if prev < 0 else g.row(prev)
+            if nxt < 0:
+                detour = d_in
+            else:
+                d_pn = prob.dist_at[agent, nxt] if prev < 0 else prob.dist_tt[prev, nxt]
+                detour = d_in + g.row(nxt) - d_pn
+            return g.reward(min_start) - g.fuel * detour, min_start, max_start
+
+        return kernel
 
     def insertion(
         self, prob: Problem, agent: int, cand: np.ndarray, prev: int, t_prev: float, nxt: int, t_next: float
