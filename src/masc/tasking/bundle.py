@@ -272,7 +272,7 @@ def bundle_add(
     """
     new_bid = False
     r = agent if row is None else row
-    while len(plan.bundle) < prob.max_depth:
+    while prob.n_tasks and len(plan.bundle) < prob.max_depth:
         if plan._bids is None:
             plan._bids, plan._slot, plan._time = cached_bids(prob, score, r, plan)
         bids = plan._bids

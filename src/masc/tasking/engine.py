@@ -156,6 +156,92 @@ def _message_bytes(prob: Problem) -> int:
     return 8 * (2 * prob.n_tasks + prob.n_agents) + 8 * 3
 
 
+class _FixedLinks:
+    """The lossless fixed graph ``run_cbba`` builds when no network is given, without message objects.
+
+    Every agent broadcasts once a round and every out-neighbour hears it the next round, which is what
+    :class:`~masc.comms.network.Network` does on this graph; the counts are the ones it would keep.
+    """
+
+    def __init__(self, adj: np.ndarray, size: int) -> None:
+        a = np.array(adj, dtype=bool)
+        np.fill_diagonal(a, False)
+        self.receivers_of = {k: np.flatnonzero(a[k]) for k in range(a.shape[0]) if a[k].any()}
+        self.n = a.shape[0]
+        self.links = int(a.sum())
+        self.size = size
+        self.messages_sent = 0
+        self.deliveries = 0
+        self.bytes_sent = 0
+
+    def round(self) -> None:
+        self.messages_sent += self.n
+        self.deliveries += self.links
+        self.bytes_sent += self.n * self.size
+
+
+def _components_agree(Z: np.ndarray, Y: np.ndarray, comps: list[list[int]]) -> bool:
+    """True when, in every component, all agents hold the same winners and bids.
+
+    Then every message repeats what its receiver holds: the table changes nothing (an entry equal on both
+    sides is left by every rule), bundles are unchanged (nothing outbid, the same bids and views as when the
+    bundle phase last stopped), and only timestamps move, which no later decision reads while this holds.
+    """
+    for c in comps:
+        if len(c) > 1:
+            zc, yc = Z[c], Y[c]
+            if not ((zc == zc[0]).all() and (yc == yc[0]).all()):
+                return False
+    return True
+
+
+def _consensus(Z: np.ndarray, Y: np.ndarray, S: np.ndarray, receivers_of: dict, round_t: float) -> None:  # type: ignore[type-arg]
+    """Apply every sender's message (as sent at the end of the previous round) to its receivers, in place."""
+    if not receivers_of:
+        return
+    if (Z == Z[0]).all() and (Y == Y[0]).all():
+        # every agent holds the same winners and bids: the table changes nothing, only timestamps move;
+        # their sequential update has the closed form max over the senders, then T
+        S0 = S.copy()
+        senders_of: dict[int, list[int]] = {}
+        for k, recv in receivers_of.items():
+            for i in recv:
+                senders_of.setdefault(int(i), []).append(k)
+        for i, senders in senders_of.items():
+            own = S[i, i]
+            np.maximum(S[i], S0[senders].max(axis=0), out=S[i])
+            S[i, i] = own
+            S[i, senders] = round_t
+        return
+    Z0, Y0, S0 = Z.copy(), Y.copy(), S.copy()
+    for k in sorted(receivers_of):
+        recv = np.asarray(receivers_of[k], dtype=np.int64)
+        zz, yy, ss = Z[recv], Y[recv], S[recv]
+        apply_message(zz, yy, ss, recv, k, Z0[k], Y0[k], S0[k], round_t)
+        Z[recv], Y[recv], S[recv] = zz, yy, ss
+
+
+def check_problem(prob: Problem) -> None:
+    """Refuse, with a ``ValueError`` naming the field, numbers that cannot give a schedule.
+
+    NaN or infinite numbers (``end``, the latest start, may be inf), negative durations or discounts.
+    """
+    finite = ("agent_xyz", "nom_vel", "avail", "fuel", "task_xyz", "value", "start", "duration", "lam")
+    for name in finite:
+        arr = np.asarray(getattr(prob, name), dtype=float)
+        if arr.size and not np.isfinite(arr).all():
+            raise ValueError(f"{name} must be finite (got {arr[~np.isfinite(arr)][0]})")
+    end = np.asarray(prob.end, dtype=float)
+    if end.size and np.isnan(end).any():
+        raise ValueError("end must not be NaN (use inf for no latest start)")
+    # a negative service time or discount has no meaning and gives schedules that overlap or rewards
+    # that grow with delay
+    for name in ("duration", "lam"):
+        arr = np.asarray(getattr(prob, name), dtype=float)
+        if arr.size and (arr < 0).any():
+            raise ValueError(f"{name} must be >= 0 (got {arr[arr < 0][0]} for task {int(np.argmax(arr < 0))})")
+
+
 def run_cbba(
     prob: Problem,
     score: ScoreFunction | None = None,
@@ -178,8 +264,14 @@ def run_cbba(
     """
     score = score or MitScore()
     opts = options or CbbaOptions()
+    if engine not in ("nodes", "fast"):
+        raise ValueError(f"engine must be 'nodes' or 'fast', got {engine!r}")
+    check_problem(prob)
     n, m = prob.n_agents, prob.n_tasks
     adj = adjacency_for("full", n) if adjacency is None else np.asarray(adjacency, bool)
+    if adj.shape != (n, n):
+        raise ValueError(f"adjacency must have shape {(n, n)}, got {adj.shape}")
+    own_links = network is None and engine == "fast"
     if network is None:
         fixed = adj.copy()
         network = Network(n, NetworkParams(), link_filter=lambda _pos: fixed)
@@ -199,56 +291,54 @@ def run_cbba(
     S = np.zeros((n, n))
     plans = [AgentPlan() for _ in range(n)]
     size = _message_bytes(prob)
+    links = _FixedLinks(adj, size) if own_links else None
 
     last_event = -1
     settle = 0
     history: list[list[tuple[int, ...]]] = []
     changes: list[int] = []
     stopped = False
+    steady = False  # every component agrees after the bundle phase: each later round repeats (own links)
     T = 0
     while True:
-        inboxes = network.deliver(T)
         any_new = False
         n_changed = 0
-        if engine == "nodes":
+        if steady:
+            assert links is not None
+            links.round()
+        elif engine == "nodes":
+            inboxes = network.deliver(T)
             outboxes: list[list[Message]] = []
             for i, node in enumerate(nodes):
                 report, out = node.act(float(T), None, None, inboxes[i])
                 any_new |= report.new_bid
                 n_changed += int(report.changed)
                 outboxes.append(out)
+            network.send(T, outboxes, positions)
         else:
-            before = (Z.copy(), Y.copy(), [tuple(p.bundle) for p in plans])
-            receivers_of: dict[int, list[int]] = {}
-            for i, box in enumerate(inboxes):
-                for msg in box:
-                    receivers_of.setdefault(msg.sender, []).append(i)
-            if receivers_of and (Z == Z[0]).all() and (Y == Y[0]).all():
-                # every agent holds the same winners and bids: the table changes nothing, only timestamps
-                # move; their sequential update has the closed form max over the senders, then T.
-                S0 = S.copy()
+            before_z, before_y = Z.copy(), Y.copy()
+            before_b = [tuple(p.bundle) for p in plans]
+            if links is not None:
+                receivers_of = links.receivers_of if T > 0 else {}
+            else:
+                inboxes = network.deliver(T)
+                receivers_of = {}
                 for i, box in enumerate(inboxes):
-                    if box:
-                        senders = np.array([msg.sender for msg in box], dtype=np.int64)
-                        own = S[i, i]
-                        np.maximum(S[i], S0[senders].max(axis=0), out=S[i])
-                        S[i, i] = own
-                        S[i, senders] = float(T)
-            elif receivers_of:
-                Z0, Y0, S0 = Z.copy(), Y.copy(), S.copy()
-                for k in sorted(receivers_of):
-                    recv = np.asarray(receivers_of[k], dtype=np.int64)
-                    zz, yy, ss = Z[recv], Y[recv], S[recv]
-                    apply_message(zz, yy, ss, recv, k, Z0[k], Y0[k], S0[k], float(T))
-                    Z[recv], Y[recv], S[recv] = zz, yy, ss
+                    for msg in box:
+                        receivers_of.setdefault(msg.sender, []).append(i)
+            _consensus(Z, Y, S, receivers_of, float(T))
             for i in range(n):
                 _rel, new = bundle_phase(prob, score, i, plans[i], Z[i], Y[i], opts.bid_warping)
                 any_new |= new
-            row_changed = (Z != before[0]).any(axis=1) | (Y != before[1]).any(axis=1)
-            row_changed |= np.array([tuple(p.bundle) != b for p, b in zip(plans, before[2], strict=True)])
+            row_changed = (Z != before_z).any(axis=1) | (Y != before_y).any(axis=1)
+            row_changed |= np.array([tuple(p.bundle) != b for p, b in zip(plans, before_b, strict=True)], dtype=bool)
             n_changed = int(row_changed.sum())
-            outboxes = [[Message(sender=i, payload=None, t_sent=float(T), size_bytes=size)] for i in range(n)]
-        network.send(T, outboxes, positions)
+            if links is not None:
+                links.round()
+                steady = _components_agree(Z, Y, comps)
+            else:
+                outboxes = [[Message(sender=i, payload=None, t_sent=float(T), size_bytes=size)] for i in range(n)]
+                network.send(T, outboxes, positions)
         changes.append(n_changed)
         if n_changed:
             settle = T + 1
@@ -269,7 +359,7 @@ def run_cbba(
         Y = np.stack([nd.winner_bids for nd in nodes]) if n else Y
         plans = [nd.plan for nd in nodes]
     agree = all(bool((Z[c] == Z[c[0]]).all() and np.allclose(Y[c], Y[c[0]], rtol=0, atol=0)) for c in comps if c)
-    st = network.stats
+    st = network.stats if links is None else links
     return CbbaResult(
         winners=Z,
         winner_bids=Y,
