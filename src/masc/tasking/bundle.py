@@ -162,10 +162,13 @@ class _BidCache:
         take_b = vb > va  # the earlier slot wins ties
         v_new = np.where(take_b, vb, va)
         old_slot = self.best_slot
-        redo = np.flatnonzero(old_slot == s)
         later = old_slot > s
-        # a new slot comes before every old slot > s (wins ties there) and after every old slot < s
-        win = np.where(later, v_new >= self.best, v_new > self.best)
+        # a new slot comes before every old slot > s (wins ties there) and after every old slot < s; where
+        # the best was the split slot s itself, every other slot scores below it (earlier ones) or at most
+        # as much (later ones), so a new slot scoring at least as much is the best, and only the tasks whose
+        # two new slots both score less need a scan of all slots
+        win = np.where(old_slot >= s, v_new >= self.best, v_new > self.best)
+        redo = np.flatnonzero((old_slot == s) & ~win)
         self.best_slot = np.where(win, s + take_b, np.where(later, old_slot + 1, old_slot))
         self.best = np.where(win, v_new, self.best)
         self.best_time = np.where(win, np.where(take_b, tb, ta), self.best_time)

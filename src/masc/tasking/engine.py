@@ -27,6 +27,7 @@ agrees on winners and bids.
 from __future__ import annotations
 
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -35,11 +36,15 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import connected_components, shortest_path
 
 from masc.comms.network import Message, Network, NetworkParams
-from masc.tasking.bundle import AgentPlan, bundle_phase
+from masc.tasking import consensus_kernel
+from masc.tasking.bundle import EPS, AgentPlan, bundle_phase
 from masc.tasking.consensus import apply_message
 from masc.tasking.node import CbbaNode
 from masc.tasking.problem import Problem
 from masc.tasking.scoring import MitScore, ScoreFunction
+
+COMPILED_MIN_WORK = 2_000_000
+"""N (N - 1) M from which the compiled consensus pays for importing numba (about 0.5 s once a process)."""
 
 Mode = Literal["default", "mit"]
 Engine = Literal["nodes", "fast"]
@@ -54,6 +59,10 @@ class CbbaOptions:
     max_rounds: int = 1000
     quiet_rounds: int | None = None
     record_history: bool = False
+    compiled: bool | None = None
+    """Fast engine only: run consensus rounds with the numba kernel (:mod:`masc.tasking.consensus_kernel`).
+    None: when numba is installed and a round is large (N^2 M >= ``COMPILED_MIN_WORK``); the result is the
+    same either way."""
 
 
 @dataclass
@@ -195,9 +204,19 @@ def _components_agree(Z: np.ndarray, Y: np.ndarray, comps: list[list[int]]) -> b
     return True
 
 
-def _consensus(Z: np.ndarray, Y: np.ndarray, S: np.ndarray, receivers_of: dict, round_t: float) -> None:  # type: ignore[type-arg]
+def _consensus(
+    Z: np.ndarray,
+    Y: np.ndarray,
+    S: np.ndarray,
+    receivers_of: Mapping[int, np.ndarray],
+    round_t: float,
+    compiled: bool = False,
+) -> None:
     """Apply every sender's message (as sent at the end of the previous round) to its receivers, in place."""
     if not receivers_of:
+        return
+    if compiled:
+        consensus_kernel.consensus_round(Z, Y, S, receivers_of, round_t, EPS)
         return
     if (Z == Z[0]).all() and (Y == Y[0]).all():
         # every agent holds the same winners and bids: the table changes nothing, only timestamps move;
@@ -215,7 +234,7 @@ def _consensus(Z: np.ndarray, Y: np.ndarray, S: np.ndarray, receivers_of: dict, 
         return
     Z0, Y0, S0 = Z.copy(), Y.copy(), S.copy()
     for k in sorted(receivers_of):
-        recv = np.asarray(receivers_of[k], dtype=np.int64)
+        recv = receivers_of[k]
         zz, yy, ss = Z[recv], Y[recv], S[recv]
         apply_message(zz, yy, ss, recv, k, Z0[k], Y0[k], S0[k], round_t)
         Z[recv], Y[recv], S[recv] = zz, yy, ss
@@ -292,6 +311,10 @@ def run_cbba(
     plans = [AgentPlan() for _ in range(n)]
     size = _message_bytes(prob)
     links = _FixedLinks(adj, size) if own_links else None
+    compiled = opts.compiled
+    if compiled is None:
+        compiled = n * (n - 1) * m >= COMPILED_MIN_WORK
+    compiled = bool(compiled) and engine == "fast" and consensus_kernel.available()
 
     last_event = -1
     settle = 0
@@ -318,15 +341,16 @@ def run_cbba(
         else:
             before_z, before_y = Z.copy(), Y.copy()
             before_b = [tuple(p.bundle) for p in plans]
+            receivers_of: dict[int, np.ndarray]
             if links is not None:
-                receivers_of = links.receivers_of if T > 0 else {}
+                receivers_of = dict(links.receivers_of) if T > 0 else {}
             else:
-                inboxes = network.deliver(T)
-                receivers_of = {}
-                for i, box in enumerate(inboxes):
+                heard: dict[int, list[int]] = {}
+                for i, box in enumerate(network.deliver(T)):
                     for msg in box:
-                        receivers_of.setdefault(msg.sender, []).append(i)
-            _consensus(Z, Y, S, receivers_of, float(T))
+                        heard.setdefault(msg.sender, []).append(i)
+                receivers_of = {k: np.asarray(v, dtype=np.int64) for k, v in heard.items()}
+            _consensus(Z, Y, S, receivers_of, float(T), compiled)
             for i in range(n):
                 _rel, new = bundle_phase(prob, score, i, plans[i], Z[i], Y[i], opts.bid_warping)
                 any_new |= new

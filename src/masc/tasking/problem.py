@@ -38,10 +38,11 @@ def _distances(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     p = np.asarray(a, float)
     q = np.asarray(b, float)
     out = np.zeros((p.shape[0], q.shape[0]))
-    for k in range(p.shape[1]):
-        d = p[:, None, k] - q[None, :, k]
-        out += d * d
-    return np.sqrt(out)
+    with np.errstate(invalid="ignore", over="ignore"):  # non-finite input is refused where it is used
+        for k in range(p.shape[1]):
+            d = p[:, None, k] - q[None, :, k]
+            out += d * d
+        return np.sqrt(out)
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,131 @@
+"""One round of CBBA consensus compiled with numba: the decision table of :mod:`masc.tasking.consensus`, scalar.
+
+The vectorised :func:`~masc.tasking.consensus.apply_message` handles one sender at a time over all its
+receivers, so a round on a dense graph costs N^2 M element operations times the ~60 array passes of the
+table; here the same rules run as one loop over (sender, receiver, task) with no temporaries. The order is
+the same (senders in increasing index, each against the receiver's current entries, timestamps after
+each sender), the comparisons are the same IEEE operations, so the result is identical bit for bit
+(``tests/tasking`` runs both on random rounds).
+
+numba is optional (the ``fast`` extra). :func:`available` says whether it imports; the first call compiles
+the kernel (about 2 s) and caches the machine code next to this module (``__pycache__``), so later
+processes load it in milliseconds.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from typing import Any
+
+import numpy as np
+
+_KERNEL: Callable[..., None] | None = None
+_TRIED = False
+
+
+def available() -> bool:
+    """True when numba imports (the kernel is compiled on first use)."""
+    global _TRIED, _KERNEL
+    if not _TRIED:
+        _TRIED = True
+        try:
+            _KERNEL = _build()
+        except Exception:  # noqa: BLE001 -- not installed, or an import that fails: the numpy path is the same
+            _KERNEL = None
+    return _KERNEL is not None
+
+
+def _build() -> Callable[..., None]:
+    import numba
+
+    @numba.njit(cache=True, nogil=True)  # type: ignore[misc]
+    def consensus_round(  # noqa: PLR0912, PLR0915 -- one branch per table row, as the paper's table
+        Z: Any, Y: Any, S: Any, Z0: Any, Y0: Any, S0: Any, senders: Any, ptr: Any, recv: Any, round_t: float, eps: float
+    ) -> None:
+        m = Z.shape[1]
+        n = S.shape[1]
+        for a in range(senders.shape[0]):
+            k = senders[a]
+            for b in range(ptr[a], ptr[a + 1]):
+                i = recv[b]
+                for j in range(m):
+                    zk = Z0[k, j]
+                    yk = Y0[k, j]
+                    zi = Z[i, j]
+                    yi = Y[i, j]
+                    if zi == zk and yi == yk:
+                        continue
+                    d = yk - yi
+                    beats = d > eps or (abs(d) <= eps and zi > zk)
+                    upd = False
+                    rst = False
+                    if zk == k:  # rules 1-4: the sender thinks it wins
+                        if zi == i:
+                            upd = beats
+                        elif zi == k or zi == -1:
+                            upd = True
+                        else:
+                            upd = S0[k, zi] > S[i, zi] or beats
+                    elif zk == i:  # rules 5-8: the sender thinks the receiver wins
+                        if zi == k:
+                            rst = True
+                        elif zi != i and zi != -1:
+                            rst = S0[k, zi] > S[i, zi]
+                    elif zk == -1:  # rules 14-17: the sender thinks nobody wins
+                        if zi == k:
+                            upd = True
+                        elif zi != i and zi != -1:
+                            upd = S0[k, zi] > S[i, zi]
+                    else:  # rules 9-13: the sender thinks a third agent m = zk wins
+                        newer_zk = S0[k, zk] > S[i, zk]
+                        if zi == i:
+                            upd = newer_zk and beats
+                        elif zi == k:
+                            upd = newer_zk
+                            rst = not newer_zk
+                        elif zi == zk or zi == -1:
+                            upd = newer_zk
+                        elif S0[k, zi] > S[i, zi]:  # rule 12, third agent n = zi
+                            if S0[k, zk] >= S[i, zk]:
+                                upd = True
+                            else:
+                                rst = True
+                        else:
+                            upd = newer_zk and beats
+                    if upd:
+                        Z[i, j] = zk
+                        Y[i, j] = yk
+                    elif rst:
+                        Z[i, j] = -1
+                        Y[i, j] = 0.0
+                for q in range(n):
+                    if q != i and S0[k, q] > S[i, q]:
+                        S[i, q] = S0[k, q]
+                S[i, k] = round_t
+
+    return consensus_round  # type: ignore[no-any-return]
+
+
+def consensus_round(
+    Z: np.ndarray,
+    Y: np.ndarray,
+    S: np.ndarray,
+    receivers_of: Mapping[int, np.ndarray],
+    round_t: float,
+    eps: float,
+) -> None:
+    """Apply every sender's message (``Z``, ``Y``, ``S`` as they are now, i.e. as sent) in place.
+
+    Call :func:`available` first; ``receivers_of`` maps a sender to its receivers.
+    """
+    assert _KERNEL is not None
+    senders = np.array(sorted(receivers_of), dtype=np.int64)
+    counts = np.array([len(receivers_of[int(k)]) for k in senders], dtype=np.int64)
+    ptr = np.zeros(senders.size + 1, dtype=np.int64)
+    np.cumsum(counts, out=ptr[1:])
+    recv = (
+        np.concatenate([np.asarray(receivers_of[int(k)], dtype=np.int64) for k in senders])
+        if senders.size
+        else np.zeros(0, dtype=np.int64)
+    )
+    _KERNEL(Z, Y, S, Z.copy(), Y.copy(), S.copy(), senders, ptr, recv, float(round_t), float(eps))
