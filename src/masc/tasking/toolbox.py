@@ -17,8 +17,6 @@ from masc.tasking.problem import Problem
 from masc.tasking.schedules import assignment_report, planned_positions, write_schedules
 from masc.tasking.scoring import get_score, real_score
 
-NODE_ENGINE_MAX_PAIRS = 20000
-
 
 def to_problem(sc: TaskingScenario) -> Problem:
     """Arrays of the scenario's agents and tasks (types' defaults resolved, compatibility by names)."""
@@ -65,7 +63,12 @@ def solve(sc: TaskingScenario, record_history: bool = True) -> tuple[Problem, Cb
     adj, network = build_network(sc, prob)
     engine = sc.cbba.engine
     if engine == "auto":
-        engine = "nodes" if prob.n_agents * prob.n_tasks <= NODE_ENGINE_MAX_PAIRS else "fast"
+        # both engines give the same result (tests/tasking); the vectorised one is the faster at every size
+        # measured (3 x 5: 7 ms against 10 ms; 40 x 120: 0.17 s against 1.6 s)
+        engine = "fast"
+    # a lossless fixed graph is what run_cbba builds itself when given no network, and then it needs no
+    # message objects (same deliveries, same counts)
+    use_network = network if sc.network.loss_prob > 0 or engine == "nodes" else None
     opts = CbbaOptions(
         mode=sc.cbba.mode,
         bid_warping=sc.cbba.bid_warping,
@@ -73,7 +76,7 @@ def solve(sc: TaskingScenario, record_history: bool = True) -> tuple[Problem, Cb
         quiet_rounds=sc.cbba.quiet_rounds,
         record_history=record_history,
     )
-    return prob, run_cbba(prob, get_score(sc.cbba.score), adj, network, opts, engine=engine)
+    return prob, run_cbba(prob, get_score(sc.cbba.score), adj, use_network, opts, engine=engine)
 
 
 def run(scenario: TaskingScenario, folder: RunFolder, options: RunOptions) -> dict[str, Any]:
