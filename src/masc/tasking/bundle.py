@@ -89,9 +89,10 @@ _SlotKey = tuple[int, float, int, float]
 class _BidCache:
     """Per-slot insertion scores of one agent's path and the best slot of every compatible task.
 
-    Arrays are over ``cand`` (the agent's compatible tasks, K of them): ``value[s]`` the score of slot s
-    (``-inf`` where minStart > maxStart), ``start[s]`` its minStart; ``best`` / ``best_slot`` /
-    ``best_time`` the first slot of largest positive score (0 / -1 / -1 when none).
+    Arrays are over ``cand`` (the agent's compatible tasks, K of them): row s of ``value`` is the score of
+    slot s (``-inf`` where minStart > maxStart), row s of ``start`` its minStart (the first ``len(keys)``
+    rows of buffers that grow by doubling); ``best`` / ``best_slot`` / ``best_time`` the first slot of
+    largest positive score (0 / -1 / -1 when none).
     """
 
     def __init__(self, prob: Problem, score: ScoreFunction, row: int, plan: AgentPlan) -> None:
@@ -99,8 +100,8 @@ class _BidCache:
         self.cand = np.flatnonzero(prob.compat[row])
         self.kernel = _kernel(prob, score, row, self.cand)
         self.keys: list[_SlotKey] = []
-        self.value: list[np.ndarray] = []
-        self.start: list[np.ndarray] = []
+        self.value = np.empty((4, self.cand.size))
+        self.start = np.empty((4, self.cand.size))
         self.rebuild(plan)
 
     def fits(self, prob: Problem, score: ScoreFunction, row: int) -> bool:
@@ -126,27 +127,43 @@ class _BidCache:
 
     def _reduce(self, cols: np.ndarray | None) -> None:
         """Best slot over all slots for the columns ``cols`` (all when None): the first argmax if > 0."""
-        vals = np.stack(self.value) if cols is None else np.stack([v[cols] for v in self.value])
-        mins = np.stack(self.start) if cols is None else np.stack([t[cols] for t in self.start])
+        n = len(self.keys)
+        vals = self.value[:n] if cols is None else self.value[:n, cols]
         idx = np.argmax(vals, axis=0)
         k = np.arange(vals.shape[1])
         v = vals[idx, k]
         ok = v > 0.0
         best = np.where(ok, v, 0.0)
         slot = np.where(ok, idx, -1)
-        time = np.where(ok, mins[idx, k], -1.0)
+        mins = self.start[idx, cols if cols is not None else k]
+        time = np.where(ok, mins, -1.0)
         if cols is None:
             self.best, self.best_slot, self.best_time = best, slot, time
         else:
             self.best[cols], self.best_slot[cols], self.best_time[cols] = best, slot, time
 
+    def _room(self, rows: int) -> None:
+        if rows > self.value.shape[0]:
+            cap = max(rows, 2 * self.value.shape[0])
+            for name in ("value", "start"):
+                old = getattr(self, name)
+                buf = np.empty((cap, old.shape[1]))
+                buf[: old.shape[0]] = old
+                setattr(self, name, buf)
+
     def rebuild(self, plan: AgentPlan) -> None:
         """Slots of the current path, re-using the scores of slots whose neighbours and times are unchanged."""
-        old = dict(zip(self.keys, zip(self.value, self.start, strict=True), strict=True))
-        self.keys = self.slot_keys(plan)
-        pairs = [old[k] if k in old else self._eval(k) for k in self.keys]
-        self.value = [p[0] for p in pairs]
-        self.start = [p[1] for p in pairs]
+        old = {k: r for r, k in enumerate(self.keys)}
+        keys = self.slot_keys(plan)
+        value = np.empty((max(4, len(keys)), self.cand.size))
+        start = np.empty_like(value)
+        for r, k in enumerate(keys):
+            o = old.get(k)
+            if o is None:
+                value[r], start[r] = self._eval(k)
+            else:
+                value[r], start[r] = self.value[o], self.start[o]
+        self.keys, self.value, self.start = keys, value, start
         self._reduce(None)
 
     def inserted(self, s: int, plan: AgentPlan) -> None:
@@ -156,9 +173,13 @@ class _BidCache:
         key_a, key_b = (prev, t_prev, x, t_x), (x, t_x, nxt, t_next)
         va, ta = self._eval(key_a)
         vb, tb = self._eval(key_b)
+        n = len(self.keys)
+        self._room(n + 1)
+        self.value[s + 2 : n + 1] = self.value[s + 1 : n]  # numpy copies overlapping slices safely
+        self.start[s + 2 : n + 1] = self.start[s + 1 : n]
+        self.value[s], self.value[s + 1] = va, vb
+        self.start[s], self.start[s + 1] = ta, tb
         self.keys[s : s + 1] = [key_a, key_b]
-        self.value[s : s + 1] = [va, vb]
-        self.start[s : s + 1] = [ta, tb]
         take_b = vb > va  # the earlier slot wins ties
         v_new = np.where(take_b, vb, va)
         old_slot = self.best_slot

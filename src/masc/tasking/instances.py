@@ -38,8 +38,11 @@ def mit_like(n: int, m: int, seed: int, depth: int = 3, spread_s: float = 100.0)
     )
 
 
-def uav_scale(n: int, m: int, seed: int, depth: int = 3) -> Problem:
-    """UAV-scale family: 10 km box, tens of m/s, windows of minutes (see the module docstring)."""
+def uav_scale(n: int, m: int, seed: int, depth: int = 3, fuel: bool = True) -> Problem:
+    """UAV-scale family: 10 km box, tens of m/s, windows of minutes (see the module docstring).
+
+    ``fuel=False`` sets the fuel penalties to 0 (the same draws otherwise).
+    """
     rng = np.random.default_rng(seed)
     a = np.c_[rng.uniform(0, 10_000, n), rng.uniform(0, 10_000, n), rng.uniform(100, 400, n)]
     t = np.c_[rng.uniform(0, 10_000, m), rng.uniform(0, 10_000, m), rng.uniform(100, 400, m)]
@@ -55,7 +58,7 @@ def uav_scale(n: int, m: int, seed: int, depth: int = 3) -> Problem:
         compat,
         depth,
         nom_vel=np.where(at == 0, 25.0, 12.0),
-        fuel=np.where(at == 0, 0.004, 0.002),
+        fuel=np.where(at == 0, 0.004, 0.002) if fuel else 0.0,
         value=np.where(tt == 0, 100.0, 80.0),
         start=st,
         end=st + window,
