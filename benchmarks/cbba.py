@@ -98,7 +98,7 @@ def bench_anchor(anchor: dict[str, Any], family: str, n: int, m: int, seeds: ran
 _ONE_RUN = """
 import json, sys, time
 t0 = time.process_time()
-sys.path.insert(0, {bench!r})
+sys.path.append({bench!r})
 from cbba import anchor_instance
 from masc.tasking import CbbaOptions, MitScore, run_cbba
 from masc.tasking import consensus_kernel

@@ -3,9 +3,6 @@ consensus; and the library API refuses impossible numbers and handles empty prob
 
 from __future__ import annotations
 
-import importlib.util
-import sys
-
 import numpy as np
 import pytest
 from helpers import graph, mit_instance
@@ -96,15 +93,6 @@ def test_fixed_graph_engine_respects_max_rounds() -> None:
         opts = CbbaOptions(mode="mit", max_rounds=rounds)
         _same_result(run_cbba(prob, options=opts, engine="nodes"), run_cbba(prob, options=opts, engine="fast"))
 
-
-def _shadowed_coverage() -> bool:
-    """``tests/coverage`` is a namespace package named like coverage.py, which numba probes for on import."""
-    spec = importlib.util.find_spec("coverage")
-    return spec is not None and spec.origin is None
-
-
-if _shadowed_coverage():
-    sys.modules["coverage"] = None  # type: ignore[assignment]  # import coverage -> ImportError, as when absent
 
 needs_numba = pytest.mark.skipif(not consensus_kernel.available(), reason="numba is not installed")
 

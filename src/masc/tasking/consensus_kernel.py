@@ -35,8 +35,33 @@ def available() -> bool:
     return _KERNEL is not None
 
 
+def _import_numba() -> Any:
+    """Import numba; a module that merely shadows coverage.py (a ``coverage`` folder or script on the path,
+    which numba probes for on import) is hidden during the import instead of breaking it."""
+    import importlib.util
+    import sys
+    from pathlib import Path
+
+    hide = False
+    if "coverage" not in sys.modules:
+        spec = importlib.util.find_spec("coverage")
+        hide = spec is not None and not (
+            spec.origin is not None and (Path(spec.origin).parent / "control.py").is_file()
+        )
+    if not hide:
+        import numba
+
+        return numba
+    sys.modules["coverage"] = None  # type: ignore[assignment]  # import coverage -> ImportError, as when absent
+    try:
+        import numba
+    finally:
+        del sys.modules["coverage"]
+    return numba
+
+
 def _build() -> Callable[..., None]:
-    import numba
+    numba = _import_numba()
 
     @numba.njit(cache=True, nogil=True)  # type: ignore[misc]
     def consensus_round(  # noqa: PLR0912, PLR0915 -- one branch per table row, as the paper's table
