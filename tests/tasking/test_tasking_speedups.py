@@ -10,8 +10,16 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from masc.comms.network import Network, NetworkParams
-from masc.tasking import CbbaOptions, MitScore, PathFuelScore, consensus_kernel, make_problem, run_cbba
-from masc.tasking.bundle import AgentPlan, bundle_remove, cached_bids, compute_bids
+from masc.tasking import (
+    CbbaOptions,
+    MitScore,
+    PathFuelScore,
+    bundle_kernel,
+    consensus_kernel,
+    make_problem,
+    run_cbba,
+)
+from masc.tasking.bundle import AgentPlan, bundle_add, bundle_remove, cached_bids, compute_bids
 from masc.tasking.consensus import apply_message
 from masc.tasking.engine import _consensus
 from masc.tasking.instances import uav_scale
@@ -199,3 +207,61 @@ def test_no_latest_start_is_allowed() -> None:
     p = mit_instance(3, 5, 0)
     open_ended = make_problem(p.agent_xyz, p.task_xyz, p.compat, start=p.start, end=np.inf, duration=p.duration)
     assert run_cbba(open_ended).converged
+
+
+bundle_numba = pytest.mark.skipif(not bundle_kernel.available(), reason="numba is not installed")
+
+
+@bundle_numba
+@settings(max_examples=30, deadline=None)
+@given(
+    n=st.integers(1, 6),
+    m=st.integers(1, 16),
+    seed=st.integers(0, 10_000),
+    family=st.sampled_from(["mit", "uav", "uav_nofuel"]),
+    warp=st.booleans(),
+    depth=st.sampled_from([1, 3, 16]),
+    mode=st.sampled_from(["default", "mit"]),
+)
+def test_compiled_bundle_phase_equals_the_vectorised_one(
+    n: int, m: int, seed: int, family: str, warp: bool, depth: int, mode: str
+) -> None:
+    if family == "mit":
+        prob = mit_instance(n, m, seed, depth, 1500.0)
+    else:
+        prob = uav_scale(n, m, seed, depth=depth, fuel=family == "uav")
+    score = PathFuelScore() if warp else MitScore()
+    opts = dict(mode=mode, bid_warping=warp, max_rounds=300)
+    numpy_run = run_cbba(prob, score, options=CbbaOptions(**opts, compiled=False))  # type: ignore[arg-type]
+    compiled_run = run_cbba(prob, score, options=CbbaOptions(**opts, compiled=True))  # type: ignore[arg-type]
+    nodes_run = run_cbba(prob, score, options=CbbaOptions(**opts), engine="nodes")  # type: ignore[arg-type]
+    _same_result(numpy_run, compiled_run)
+    _same_result(nodes_run, compiled_run)
+
+
+@bundle_numba
+def test_compiled_bundle_add_continues_a_partial_bundle_as_the_vectorised_one() -> None:
+    prob = uav_scale(3, 40, 7, depth=40, fuel=False)
+    for agent in range(3):
+        a, b = AgentPlan(), AgentPlan()
+        za, ya = np.full(40, -1, dtype=np.int64), np.zeros(40)
+        zb, yb = za.copy(), ya.copy()
+        # other agents hold some tasks with bids to beat
+        za[::5] = zb[::5] = (agent + 1) % 3
+        ya[::5] = yb[::5] = 50.0
+        for _ in range(2):  # a second call continues the bundle the first one built
+            ra = bundle_add(prob, MitScore(), agent, a, za, ya, compiled=False)
+            rb = bundle_add(prob, MitScore(), agent, b, zb, yb, compiled=True)
+            assert ra == rb and (a.path, a.times, a.scores, a.bundle, a.bundle_bids) == (
+                b.path,
+                b.times,
+                b.scores,
+                b.bundle,
+                b.bundle_bids,
+            )
+            assert np.array_equal(za, zb) and np.array_equal(ya, yb)
+            # outbid on the first task: the remove releases the bundle from there on
+            if a.bundle:
+                za[a.bundle[0]] = zb[b.bundle[0]] = (agent + 2) % 3
+                bundle_remove(a, agent, za, ya)
+                bundle_remove(b, agent, zb, yb)

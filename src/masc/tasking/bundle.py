@@ -39,8 +39,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from masc.tasking import bundle_kernel
 from masc.tasking.problem import Problem
-from masc.tasking.scoring import ScoreFunction, SlotKernel
+from masc.tasking.scoring import MitScore, PathFuelScore, ScoreFunction, SlotKernel
 
 EPS = 1e-5
 """Bid tolerance of the MIT release (``epsilon = 10e-6``)."""
@@ -287,15 +288,21 @@ def bundle_add(
     winner_bids: np.ndarray,
     bid_warping: bool = False,
     row: int | None = None,
+    compiled: bool = False,
 ) -> bool:
     """Greedily add tasks (CBBA_BundleAdd.m); updates ``winners`` / ``winner_bids`` in place; True on a new bid.
 
     ``agent`` is the agent's identity (tie-break rank, the value written into ``winners``); ``row`` is its row
     in ``prob``'s agent arrays (default ``agent``; 0 for a node holding only its own row, see
-    :meth:`Problem.local`).
+    :meth:`Problem.local`). ``compiled`` runs the same loop compiled (:mod:`masc.tasking.bundle_kernel`)
+    when the score is a built-in one and numba is installed; the result is the same.
     """
     new_bid = False
     r = agent if row is None else row
+    if compiled and type(score) in (MitScore, PathFuelScore) and bundle_kernel.available():
+        return bundle_kernel.bundle_add(
+            prob, type(score) is PathFuelScore, agent, r, plan, winners, winner_bids, bid_warping, EPS
+        )
     while prob.n_tasks and len(plan.bundle) < prob.max_depth:
         if plan._bids is None:
             plan._bids, plan._slot, plan._time = cached_bids(prob, score, r, plan)
@@ -337,8 +344,9 @@ def bundle_phase(
     winner_bids: np.ndarray,
     bid_warping: bool = False,
     row: int | None = None,
+    compiled: bool = False,
 ) -> tuple[bool, bool]:
     """Remove outbid tasks then add new ones (CBBA_Bundle.m); returns ``(released, new_bid)``."""
     released = bundle_remove(plan, agent, winners, winner_bids)
-    new_bid = bundle_add(prob, score, agent, plan, winners, winner_bids, bid_warping, row)
+    new_bid = bundle_add(prob, score, agent, plan, winners, winner_bids, bid_warping, row, compiled)
     return released, new_bid

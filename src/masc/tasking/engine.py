@@ -45,6 +45,8 @@ from masc.tasking.scoring import MitScore, ScoreFunction
 
 COMPILED_MIN_WORK = 2_000_000
 """N (N - 1) M from which the compiled consensus pays for importing numba (about 0.5 s once a process)."""
+COMPILED_BUNDLE_MIN_WORK = 100_000
+"""N M min(L, M) (L the bundle depth) from which the compiled bundle phase pays for importing numba."""
 
 Mode = Literal["default", "mit"]
 Engine = Literal["nodes", "fast"]
@@ -60,8 +62,9 @@ class CbbaOptions:
     quiet_rounds: int | None = None
     record_history: bool = False
     compiled: bool | None = None
-    """Fast engine only: run consensus rounds with the numba kernel (:mod:`masc.tasking.consensus_kernel`).
-    None: when numba is installed and a round is large (N^2 M >= ``COMPILED_MIN_WORK``); the result is the
+    """Fast engine only: run consensus rounds and bundle phases with the numba kernels
+    (:mod:`masc.tasking.consensus_kernel`, :mod:`masc.tasking.bundle_kernel`). None: each when numba is
+    installed and its work is large (``COMPILED_MIN_WORK``, ``COMPILED_BUNDLE_MIN_WORK``); the result is the
     same either way."""
 
 
@@ -312,9 +315,12 @@ def run_cbba(
     size = _message_bytes(prob)
     links = _FixedLinks(adj, size) if own_links else None
     compiled = opts.compiled
+    compiled_bundle = opts.compiled
     if compiled is None:
         compiled = n * (n - 1) * m >= COMPILED_MIN_WORK
+        compiled_bundle = n * m * min(prob.max_depth, m) >= COMPILED_BUNDLE_MIN_WORK
     compiled = bool(compiled) and engine == "fast" and consensus_kernel.available()
+    compiled_bundle = bool(compiled_bundle) and engine == "fast"
 
     last_event = -1
     settle = 0
@@ -352,7 +358,7 @@ def run_cbba(
                 receivers_of = {k: np.asarray(v, dtype=np.int64) for k, v in heard.items()}
             _consensus(Z, Y, S, receivers_of, float(T), compiled)
             for i in range(n):
-                _rel, new = bundle_phase(prob, score, i, plans[i], Z[i], Y[i], opts.bid_warping)
+                _rel, new = bundle_phase(prob, score, i, plans[i], Z[i], Y[i], opts.bid_warping, None, compiled_bundle)
                 any_new |= new
             row_changed = (Z != before_z).any(axis=1) | (Y != before_y).any(axis=1)
             row_changed |= np.array([tuple(p.bundle) != b for p, b in zip(plans, before_b, strict=True)], dtype=bool)
