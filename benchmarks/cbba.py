@@ -18,8 +18,10 @@ the first-ever compile is timed separately); 1,000 agents converge.
 Families (``masc.tasking.instances``): ``mit`` is MainTestScript.m's generator in the seed's unit world,
 ``uav`` a 10 km box with fixed-wing and multirotor UAVs at tens of m/s and windows of minutes. Times are of
 the vectorised engine in the default mode (best of 3 below 10 000 agent-task pairs); the rounds of the MIT
-stop rule (no new bid for N rounds) are given beside. Targets (issue 3): 40x120 <= 0.25 s, 100x1000 <= 10 s,
-mean ratio to the optimum >= 0.98 with the MIT scoring (2x6 and 3x7, MIT family). Ratios are also given for
+stop rule (no new bid for N rounds) are given beside. Times are CPU times (``time.process_time``; the machine
+is shared, and its load inflates wall times several-fold); the ``wall_time_s`` keys keep their old names.
+Targets (issue 3): 40x120 <= 0.25 s, 100x1000 <= 10 s, mean ratio to the optimum >= 0.98 with the MIT
+scoring (2x6 and 3x7, MIT family). Ratios are also given for
 the path-fuel score with bid warping (optimum under the same score).
 """
 
@@ -101,14 +103,14 @@ t0 = time.process_time()
 sys.path.append({bench!r})
 from cbba import anchor_instance
 from masc.tasking import CbbaOptions, MitScore, run_cbba
-from masc.tasking import consensus_kernel
+from masc.tasking import bundle_kernel, consensus_kernel
 prob = anchor_instance({family!r}, {n}, {m}, {seed}, {depth})
 t1 = time.process_time()
 res = run_cbba(prob, MitScore(), options=CbbaOptions(mode={mode!r}))
 t2 = time.process_time()
 print(json.dumps({{"cpu_s": t2 - t1, "import_and_instance_cpu_s": t1 - t0, "rounds": res.rounds,
     "converged": res.converged, "total_score": res.total_score, "assigned": len(res.assignment()),
-    "compiled": consensus_kernel._KERNEL is not None and {n} * ({n} - 1) * {m} >= 2_000_000}}))
+    "compiled": consensus_kernel._KERNEL is not None or bundle_kernel._KERNEL is not None}}))
 """
 
 
@@ -130,13 +132,13 @@ def bench_size(family: str, n: int, m: int, seed: int = 0) -> dict[str, Any]:
     best = float("inf")
     res = None
     for _ in range(reps):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         res = run_cbba(prob, score, options=CbbaOptions(mode="default"), engine="fast")
-        best = min(best, time.perf_counter() - t0)
+        best = min(best, time.process_time() - t0)
     assert res is not None
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     mit = run_cbba(prob, score, options=CbbaOptions(mode="mit"), engine="fast")
-    mit_time = time.perf_counter() - t0
+    mit_time = time.process_time() - t0
     same = [p.path for p in mit.plans] == [p.path for p in res.plans]
     row: dict[str, Any] = {
         "family": family,
@@ -157,9 +159,9 @@ def bench_size(family: str, n: int, m: int, seed: int = 0) -> dict[str, Any]:
         "mit_mode_same_assignment": same,
     }
     if n * m <= 5000:
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         nodes = run_cbba(prob, score, options=CbbaOptions(mode="default"), engine="nodes")
-        row["nodes_wall_time_s"] = time.perf_counter() - t0
+        row["nodes_wall_time_s"] = time.process_time() - t0
         row["nodes_identical"] = [p.path for p in nodes.plans] == [p.path for p in res.plans]
     return row
 
@@ -198,6 +200,9 @@ def main(argv: list[str] | None = None) -> int:
     n_anchor = args.anchor_seeds if args.anchor_seeds is not None else (2 if args.quick else 5)
     anchor_seeds = range(REPORT_SEED0, REPORT_SEED0 + n_anchor)
 
+    # numba's import and the loading of its cached kernels are a one-off cost of a process (0.5-1 s): paid
+    # here, before any timing; the large-instance rows below run each in a fresh process and count it
+    run_cbba(anchor_instance("uav", 4, 8, 0), MitScore(), options=CbbaOptions(compiled=True))
     anchor = load_anchor()
     side: list[dict[str, Any]] = []
     if anchor is None:

@@ -60,6 +60,7 @@ class AgentPlan:
     _slot: np.ndarray | None = field(default=None, repr=False)
     _time: np.ndarray | None = field(default=None, repr=False)
     _cache: _BidCache | None = field(default=None, repr=False)
+    _kernel_bids: tuple[np.ndarray, np.ndarray, np.ndarray] | None = field(default=None, repr=False)
 
     def copy(self) -> AgentPlan:
         return AgentPlan(
@@ -70,6 +71,7 @@ class AgentPlan:
         """Forget every cached bid (call after editing the path by hand)."""
         self._bids = None
         self._cache = None
+        self._kernel_bids = None
 
 
 def _kernel(prob: Problem, score: ScoreFunction, agent: int, cand: np.ndarray) -> SlotKernel:
@@ -274,6 +276,7 @@ def bundle_remove(plan: AgentPlan, agent: int, winners: np.ndarray, winner_bids:
         del plan.path[k], plan.times[k], plan.scores[k]
     del plan.bundle[pos:], plan.bundle_bids[pos:]
     plan._bids = None
+    plan._kernel_bids = None
     if plan._cache is not None:
         plan._cache.rebuild(plan)
     return True

@@ -7,8 +7,10 @@ of :class:`~masc.tasking.scoring.MitScore` and :class:`~masc.tasking.scoring.Pat
 order (``arrival = (t_prev + d_prev) + |q_prev - q_j| / v``, ``maxStart = min(e_j, (t_next - d_j) -
 |q_j - q_next| / v)``, ``reward = c_j exp(-lambda_j (minStart - s_j))``), the same strict ``>`` scans and
 tie-breaks, so the bundle, path, times, scores and bids are the same bits (``tests/tasking`` compares it
-with the vectorised loop on random instances). It recomputes the bids of every slot after each insertion
-instead of updating them; compiled, that costs less than the bookkeeping.
+with the vectorised loop on random instances). After an insertion it re-scores only the two slots the
+insertion created, and scans every slot only for a task whose best slot was the split one and got worse
+(the argument of :mod:`masc.tasking.bundle`); the score (and its ``exp``) is computed only where the
+window is feasible.
 
 Other score functions always use the vectorised loop. numba is optional (see
 :mod:`masc.tasking.consensus_kernel`).
@@ -43,6 +45,50 @@ def available() -> bool:
 def _build() -> Callable[..., Any]:
     numba = _import_numba()
 
+    @numba.njit(cache=True, nogil=True, inline="always")  # type: ignore[misc]
+    def slot_score(  # noqa: PLR0913
+        j: int,
+        s: int,
+        n_path: int,
+        path: Any,
+        times: Any,
+        start: Any,
+        end: Any,
+        duration: Any,
+        value: Any,
+        lam: Any,
+        dist_at: Any,
+        dist_tt: Any,
+        v: float,
+        avail: float,
+        fuel: float,
+        path_fuel: bool,
+    ) -> tuple[float, float]:
+        """(score, minStart) of task j in slot s; score -inf where minStart > maxStart."""
+        prev = path[s - 1] if s > 0 else -1
+        nxt = path[s] if s < n_path else -1
+        if prev < 0:
+            arrival = avail + dist_at[j] / v
+        else:
+            arrival = times[s - 1] + duration[prev] + dist_tt[prev, j] / v
+        min_start = max(start[j], arrival)
+        if nxt < 0:
+            max_start = end[j]
+        else:
+            max_start = min(end[j], times[s] - duration[j] - dist_tt[nxt, j] / v)
+        if not min_start <= max_start:
+            return -np.inf, min_start
+        reward = value[j] * np.exp(-lam[j] * (min_start - start[j]))
+        if path_fuel:
+            d_in = dist_at[j] if prev < 0 else dist_tt[prev, j]
+            if nxt < 0:
+                detour = d_in
+            else:
+                d_pn = dist_at[nxt] if prev < 0 else dist_tt[prev, nxt]
+                detour = d_in + dist_tt[nxt, j] - d_pn
+            return reward - fuel * detour, min_start
+        return reward - fuel * dist_at[j], min_start
+
     @numba.njit(cache=True, nogil=True)  # type: ignore[misc]
     def bundle_add(  # noqa: PLR0912, PLR0913, PLR0915 -- the loop of CBBA_BundleAdd.m in one piece
         agent: int,
@@ -69,53 +115,38 @@ def _build() -> Callable[..., Any]:
         path_fuel: bool,
         bid_warping: bool,
         eps: float,
+        bids: Any,
+        slot: Any,
+        tstart: Any,
+        bids_valid: bool,
     ) -> tuple[int, bool]:
         m = start.shape[0]
-        bids = np.zeros(m)
-        slot = np.full(m, -1, dtype=np.int64)
-        tstart = np.full(m, -1.0)
         in_path = np.zeros(m, dtype=np.bool_)
         for q in range(n_path):
             in_path[path[q]] = True
         new_bid = False
         n_bundle = n_path
-        while m > 0 and n_bundle < max_depth:
-            # step 1: best slot of every candidate (strict > from 0: the earliest of equal scores)
+        if m == 0 or n_bundle >= max_depth:
+            return n_path, new_bid
+        if not bids_valid:
+            bids[:] = 0.0
+            slot[:] = -1
+            tstart[:] = -1.0
+        # step 1: best slot of every candidate (strict > from 0: the earliest of equal scores); slots in the
+        # outer loop so that the distance rows are read in order (dist_tt is symmetric bit for bit)
+        for s in range(0 if bids_valid else n_path + 1):  # bids of an unchanged path are passed in
             for j in range(m):
-                bids[j] = 0.0
-                slot[j] = -1
-                tstart[j] = -1.0
                 if not compat[j] or in_path[j]:
                     continue
-                best = 0.0
-                for s in range(n_path + 1):
-                    prev = path[s - 1] if s > 0 else -1
-                    nxt = path[s] if s < n_path else -1
-                    if prev < 0:
-                        arrival = avail + dist_at[j] / v
-                    else:
-                        arrival = times[s - 1] + duration[prev] + dist_tt[prev, j] / v
-                    min_start = max(start[j], arrival)
-                    if nxt < 0:
-                        max_start = end[j]
-                    else:
-                        max_start = min(end[j], times[s] - duration[j] - dist_tt[j, nxt] / v)
-                    reward = value[j] * np.exp(-lam[j] * (min_start - start[j]))
-                    if path_fuel:
-                        d_in = dist_at[j] if prev < 0 else dist_tt[prev, j]
-                        if nxt < 0:
-                            detour = d_in
-                        else:
-                            d_pn = dist_at[nxt] if prev < 0 else dist_tt[prev, nxt]
-                            detour = d_in + dist_tt[j, nxt] - d_pn
-                        sc = reward - fuel * detour
-                    else:
-                        sc = reward - fuel * dist_at[j]
-                    if min_start <= max_start and sc > best:
-                        best = sc
-                        slot[j] = s
-                        tstart[j] = min_start
-                bids[j] = best
+                sc, mn = slot_score(
+                    j, s, n_path, path, times, start, end, duration, value, lam, dist_at, dist_tt, v, avail, fuel,
+                    path_fuel,
+                )  # fmt: skip
+                if sc > bids[j]:
+                    bids[j] = sc
+                    slot[j] = s
+                    tstart[j] = mn
+        while n_bundle < max_depth:
             # steps 2-4: warping, availability, largest bid, ties to the earliest start then the lowest index
             cap = bundle_bids[n_bundle - 1] if bid_warping and n_bundle > 0 else np.inf
             top = -1
@@ -142,10 +173,50 @@ def _build() -> Callable[..., Any]:
             times[s] = tstart[top]
             scores[s] = bids[top]
             in_path[top] = True
+            bids[top] = 0.0
+            slot[top] = -1
+            tstart[top] = -1.0
             n_path += 1
             bundle[n_bundle] = top
             bundle_bids[n_bundle] = top_value
             n_bundle += 1
+            if n_bundle >= max_depth:
+                return n_path, new_bid  # full: the bids are not updated (the caller drops them)
+            # incremental step 1 (as masc.tasking.bundle._BidCache.inserted): slot s became slots s and s + 1
+            for j in range(m):
+                if not compat[j] or in_path[j]:
+                    continue
+                va, ta = slot_score(
+                    j, s, n_path, path, times, start, end, duration, value, lam, dist_at, dist_tt, v, avail, fuel,
+                    path_fuel,
+                )  # fmt: skip
+                vb, tb = slot_score(
+                    j, s + 1, n_path, path, times, start, end, duration, value, lam, dist_at, dist_tt, v, avail,
+                    fuel, path_fuel,
+                )  # fmt: skip
+                take_b = vb > va
+                v_new = vb if take_b else va
+                old = slot[j]
+                win = v_new >= bids[j] if old >= s else v_new > bids[j]
+                if win:
+                    bids[j] = v_new
+                    slot[j] = s + 1 if take_b else s
+                    tstart[j] = tb if take_b else ta
+                elif old == s:  # both halves of its best slot got worse: scan every slot
+                    bids[j] = 0.0
+                    slot[j] = -1
+                    tstart[j] = -1.0
+                    for q in range(n_path + 1):
+                        sc, mn = slot_score(
+                            j, q, n_path, path, times, start, end, duration, value, lam, dist_at, dist_tt, v,
+                            avail, fuel, path_fuel,
+                        )  # fmt: skip
+                        if sc > bids[j]:
+                            bids[j] = sc
+                            slot[j] = q
+                            tstart[j] = mn
+                elif old > s:
+                    slot[j] = old + 1
         return n_path, new_bid
 
     return bundle_add  # type: ignore[no-any-return]
@@ -176,6 +247,12 @@ def bundle_add(
     scores[:n_path] = plan.scores
     bundle[:n_path] = plan.bundle
     bundle_bids[:n_path] = plan.bundle_bids
+    # best slots of the plan's current path from the previous call, kept while the path is unchanged (a
+    # release or any edit drops them, see AgentPlan)
+    kept = plan._kernel_bids
+    valid = kept is not None and kept[0].shape[0] == prob.n_tasks
+    if kept is None or not valid:
+        kept = (np.zeros(prob.n_tasks), np.full(prob.n_tasks, -1, dtype=np.int64), np.full(prob.n_tasks, -1.0))
     n_new, new_bid = _KERNEL(
         int(agent),
         int(prob.max_depth),
@@ -201,6 +278,10 @@ def bundle_add(
         bool(path_fuel),
         bool(bid_warping),
         float(eps),
+        kept[0],
+        kept[1],
+        kept[2],
+        bool(valid),
     )
     if n_new != n_path:
         plan.path = path[:n_new].tolist()
@@ -209,4 +290,5 @@ def bundle_add(
         plan.bundle = bundle[:n_new].tolist()
         plan.bundle_bids = bundle_bids[:n_new].tolist()
         plan.invalidate()
+    plan._kernel_bids = kept if n_new < min(prob.max_depth, prob.n_tasks) else None
     return bool(new_bid)
