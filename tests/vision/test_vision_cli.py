@@ -128,3 +128,28 @@ def test_synth_then_eval(masc_cli: MascCli, tmp_path: Path) -> None:
     assert r.returncode == 0, r.stderr
     m = json.loads((tmp_path / "m.json").read_text())
     assert m["frames"] == 5 and 0.0 <= m["precision"] <= 1.0
+
+
+def test_a_truncated_or_damaged_video_fails_naming_the_frames_read(masc_cli: MascCli, tmp_path: Path) -> None:
+    from masc.core.errors import InputFileError
+    from masc.core.rng import make_rng
+    from masc.scenario.detuav_config import DetUAVConfig
+    from masc.vision import pipeline, sources, synth
+
+    v = tmp_path / "full.avi"
+    synth.write_video(v, synth.VideoSpec(n_frames=30, width=320, height=240), make_rng(4))
+    data = v.read_bytes()
+    cut = tmp_path / "cut.avi"
+    cut.write_bytes(data[: len(data) // 2])
+    (tmp_path / "cut.json").write_text((tmp_path / "full.json").read_text())
+    with pytest.raises(InputFileError, match=r"read 1\d of the 30 frames expected"):
+        pipeline.run_source(cut, pipeline.classifier_path("outdoor"), DetUAVConfig(), tmp_path)
+    # the CLI says so and exits 2
+    r = masc_cli("vision", "eval", "--source", str(cut))
+    assert r.returncode == 2 and "truncated or damaged" in r.stderr.replace("\n", "") and "Traceback" not in r.stderr
+    # max_frames below the damage is fine: only the frames asked for are expected
+    assert len(list(sources.open_source(cut, max_frames=5).frames)) == 5
+    # a sidecar that lists another number of frames than the video holds is refused up front
+    (tmp_path / "full.json").write_text('{"frames": [[]]}')
+    with pytest.raises(InputFileError, match="holds 30 frames but its ground truth"):
+        sources.open_source(v)

@@ -48,7 +48,7 @@ def test_320x240_shrinks_small_drones_below_the_minimum_window(tmp_path: Path) -
     for size in (24.0, 48.0):
         rng = make_rng(5)
         bg = synth.make_background(rng, 640, 480, "sky")
-        pose = synth.random_pose(rng, 300.0, 200.0, size)
+        pose = synth.DronePose(300.0, 200.0, size, yaw_deg=30.0, elevation_deg=15.0, design="quad_x", grey=30.0)
         img = synth.render_frame(bg, [pose], rng, blur_px=0.3, noise=1.5)
         for small in (False, True):
             tr = Tracker(det, TrackerParams(s1=DetectParams(1.05, 3), downscale=2 if small else 1))

@@ -63,16 +63,45 @@ def register(app: typer.Typer) -> None:
         images: int = typer.Option(20, "--images", help="Images with 1-2 drones"),
         empty: int = typer.Option(5, "--empty", help="Images without drones"),
         video_frames: int = typer.Option(100, "--video-frames", help="Frames of video.avi"),
-        background: str = typer.Option("outdoor", "--background", help="outdoor, sky, treeline or cloudy"),
+        background: str = typer.Option("outdoor", "--background", help="Background family (outdoor, sky, ...)"),
+        families: str | None = typer.Option(
+            None,
+            "--families",
+            help="train, held-out or all: the families of the outdoor split (overrides --background)",
+        ),
+        conditions: str = typer.Option(
+            "clear", "--conditions", help="clear, blur-noise, defocus, jpeg, ... or training"
+        ),
     ) -> None:
         """Write a synthetic test set: images/*.png and video.avi, each with a .json ground-truth sidecar."""
         from masc.core.rng import make_rng
-        from masc.vision import synth
+        from masc.vision import families as fam
+        from masc.vision import imaging, synth
+        from masc.vision.train import training_conditions
 
         if background not in synth.BACKGROUNDS:
             fail(f"--background: must be one of {', '.join(synth.BACKGROUNDS)}, got {background!r}")
+        if families is not None and families not in fam.FAMILY_CHOICES:
+            fail(f"--families: must be one of {', '.join(fam.FAMILY_CHOICES)}, got {families!r}")
+        if conditions != "training" and conditions not in imaging.CONDITION_SETS:
+            fail(f"--conditions: must be training or one of {', '.join(imaging.CONDITION_SETS)}, got {conditions!r}")
+        kinds: str | tuple[str, ...] = background
+        airframes = None
+        if families is not None:
+            kinds, airframes = fam.OUTDOOR.families(families)
         try:
-            info = synth.write_test_set(out, make_rng(seed), images, empty, video_frames, background)
+            info = synth.write_test_set(
+                out,
+                make_rng(seed),
+                images,
+                empty,
+                video_frames,
+                kinds,
+                640,
+                480,
+                airframes,
+                training_conditions(conditions),
+            )
         except MascError as err:
             fail(err)
         console.print(f"wrote {info['images']} images and a {info['video_frames']}-frame video to {out}")

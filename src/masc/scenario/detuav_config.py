@@ -17,7 +17,9 @@ Extra keys for data fusion: the camera intrinsics ``camera_fx camera_fy camera_c
 distortion ``camera_k1 camera_k2 camera_p1 camera_p2 camera_k3``, the camera mount on the UAV
 ``mount_roll_deg mount_pitch_deg mount_yaw_deg mount_x_m mount_y_m mount_z_m`` and the target's span
 ``target_span_m`` (rotor tip to rotor tip, metres). Unknown keys and bad values raise a
-:class:`~masc.core.errors.ScenarioError` naming the file and line.
+:class:`~masc.core.errors.ScenarioError` naming the file and line. Every number is finite and inside a stated
+range (``M_TrackSigma`` 0.01-1000 px, neighbours 0-1000, windows 1-4096 px, scale factors 1.001-2, focal
+lengths 1-1e5 px, distortion -10..10, mount angles -360..360 deg and offsets -100..100 m, span 0.01-100 m).
 """
 
 from __future__ import annotations
@@ -35,29 +37,53 @@ class DetUAVConfig(StrictModel):
     """The detector/tracker parameters (defaults = the seed's) and the camera model for fusion."""
 
     frame_320_240: bool = Field(False, description="bFrame_320_240: process frames at 320x240 instead of 640x480")
-    min_neighbors_s1: int = Field(15, ge=0, description="MIN_NEIGHBORS_S1: minimum neighbours, detection stage")
-    min_neighbors_s2: int = Field(4, ge=0, description="MIN_NEIGHBORS_S2: minimum neighbours, tracking stage")
-    scale_factor_s1: float = Field(1.05, gt=1.0, le=2.0, description="scaleFactor_S1, detection stage")
-    scale_factor_s2: float = Field(1.05, gt=1.0, le=2.0, description="scaleFactor_S2, tracking stage")
-    min_size_px: int = Field(16, ge=1, description="minSizeHaarWindow (first line): minimum window, pixels")
-    max_size_px: int = Field(220, ge=1, description="minSizeHaarWindow (second line): maximum window, pixels")
-    track_sigma_px: float = Field(10.0, gt=0, description="M_TrackSigma: Kalman measurement noise, pixels")
-    camera_fx: float = Field(554.0, gt=0, description="Focal length x, pixels (640x480 frame)")
-    camera_fy: float = Field(554.0, gt=0, description="Focal length y, pixels")
-    camera_cx: float = Field(320.0, description="Principal point x, pixels")
-    camera_cy: float = Field(240.0, description="Principal point y, pixels")
-    camera_k1: float = Field(0.0, description="Radial distortion k1")
-    camera_k2: float = Field(0.0, description="Radial distortion k2")
-    camera_p1: float = Field(0.0, description="Tangential distortion p1")
-    camera_p2: float = Field(0.0, description="Tangential distortion p2")
-    camera_k3: float = Field(0.0, description="Radial distortion k3")
-    mount_roll_deg: float = Field(0.0, description="Camera mount roll relative to the body, degrees")
-    mount_pitch_deg: float = Field(0.0, description="Camera mount pitch relative to the body, degrees")
-    mount_yaw_deg: float = Field(0.0, description="Camera mount yaw relative to the body, degrees")
-    mount_x_m: float = Field(0.0, description="Camera offset forward of the body origin, metres")
-    mount_y_m: float = Field(0.0, description="Camera offset right of the body origin, metres")
-    mount_z_m: float = Field(0.0, description="Camera offset below the body origin, metres")
-    target_span_m: float = Field(0.5, gt=0, description="Target quadrotor span, rotor tip to rotor tip, metres")
+    min_neighbors_s1: int = Field(
+        15, ge=0, le=1000, description="MIN_NEIGHBORS_S1: minimum neighbours, detection stage"
+    )
+    min_neighbors_s2: int = Field(4, ge=0, le=1000, description="MIN_NEIGHBORS_S2: minimum neighbours, tracking stage")
+    scale_factor_s1: float = Field(
+        1.05, ge=1.001, le=2.0, allow_inf_nan=False, description="scaleFactor_S1, detection stage"
+    )
+    scale_factor_s2: float = Field(
+        1.05, ge=1.001, le=2.0, allow_inf_nan=False, description="scaleFactor_S2, tracking stage"
+    )
+    min_size_px: int = Field(16, ge=1, le=4096, description="minSizeHaarWindow (first line): minimum window, pixels")
+    max_size_px: int = Field(220, ge=1, le=4096, description="minSizeHaarWindow (second line): maximum window, pixels")
+    track_sigma_px: float = Field(
+        10.0, ge=0.01, le=1000, allow_inf_nan=False, description="M_TrackSigma: Kalman measurement noise, pixels"
+    )
+    camera_fx: float = Field(
+        554.0, ge=1, le=1e5, allow_inf_nan=False, description="Focal length x, pixels (640x480 frame)"
+    )
+    camera_fy: float = Field(554.0, ge=1, le=1e5, allow_inf_nan=False, description="Focal length y, pixels")
+    camera_cx: float = Field(320.0, ge=-1e5, le=1e5, allow_inf_nan=False, description="Principal point x, pixels")
+    camera_cy: float = Field(240.0, ge=-1e5, le=1e5, allow_inf_nan=False, description="Principal point y, pixels")
+    camera_k1: float = Field(0.0, ge=-10, le=10, allow_inf_nan=False, description="Radial distortion k1")
+    camera_k2: float = Field(0.0, ge=-10, le=10, allow_inf_nan=False, description="Radial distortion k2")
+    camera_p1: float = Field(0.0, ge=-10, le=10, allow_inf_nan=False, description="Tangential distortion p1")
+    camera_p2: float = Field(0.0, ge=-10, le=10, allow_inf_nan=False, description="Tangential distortion p2")
+    camera_k3: float = Field(0.0, ge=-10, le=10, allow_inf_nan=False, description="Radial distortion k3")
+    mount_roll_deg: float = Field(
+        0.0, ge=-360, le=360, allow_inf_nan=False, description="Camera mount roll relative to the body, degrees"
+    )
+    mount_pitch_deg: float = Field(
+        0.0, ge=-360, le=360, allow_inf_nan=False, description="Camera mount pitch relative to the body, degrees"
+    )
+    mount_yaw_deg: float = Field(
+        0.0, ge=-360, le=360, allow_inf_nan=False, description="Camera mount yaw relative to the body, degrees"
+    )
+    mount_x_m: float = Field(
+        0.0, ge=-100, le=100, allow_inf_nan=False, description="Camera offset forward of the body origin, metres"
+    )
+    mount_y_m: float = Field(
+        0.0, ge=-100, le=100, allow_inf_nan=False, description="Camera offset right of the body origin, metres"
+    )
+    mount_z_m: float = Field(
+        0.0, ge=-100, le=100, allow_inf_nan=False, description="Camera offset below the body origin, metres"
+    )
+    target_span_m: float = Field(
+        0.5, ge=0.01, le=100, allow_inf_nan=False, description="Target quadrotor span, rotor tip to rotor tip, metres"
+    )
 
 
 LEGACY_KEYS: dict[str, str] = {

@@ -52,18 +52,33 @@ def _image_frames(paths: list[Path]) -> Iterator[Frame]:
         yield Frame(i, _read_image(p), p.name, [list(b) for b in gt["boxes"]] if gt is not None else None)
 
 
-def _video_frames(cap: cv2.VideoCapture, label: str, truth: list[list[list[float]]] | None) -> Iterator[Frame]:
+def _video_frames(
+    cap: cv2.VideoCapture,
+    label: str,
+    truth: list[list[list[float]]] | None,
+    expected: int | None = None,
+    max_frames: int | None = None,
+) -> Iterator[Frame]:
+    """Frames of an opened video. With ``expected`` (the count in the file's header), a video that ends
+    early (truncated, or a frame that does not decode) is an :class:`InputFileError` naming the frames read
+    and expected, so a damaged file is never scored silently against its full ground truth."""
     i = 0
     try:
-        while True:
+        while max_frames is None or i < max_frames:
             ok, img = cap.read()
             if not ok:
                 break
             t = truth[i] if truth is not None and i < len(truth) else ([] if truth is not None else None)
-            yield Frame(i, img, f"{label}#{i}", t)
+            yield Frame(i, img, f"{Path(label).stem}#{i}", t)
             i += 1
     finally:
         cap.release()
+    want = expected if max_frames is None or expected is None else min(expected, max_frames)
+    if want is not None and i < want:
+        raise InputFileError(
+            f"{label}: read {i} of the {want} frames expected (its header lists {expected}); "
+            "the video is truncated or damaged"
+        )
 
 
 def open_source(source: str | Path, max_frames: int | None = None) -> Source:
@@ -80,7 +95,7 @@ def open_source(source: str | Path, max_frames: int | None = None) -> Source:
         if not cap.isOpened():
             raise DeviceError(f"camera {s}: no camera with this index could be opened")
         fps = float(cap.get(cv2.CAP_PROP_FPS) or 0.0) or 30.0
-        return Source("camera", f"camera {s}", fps, _limit(_video_frames(cap, f"camera{s}", None), max_frames), False)
+        return Source("camera", f"camera {s}", fps, _video_frames(cap, f"camera{s}", None, None, max_frames), False)
     p = Path(s)
     if not p.exists():
         raise InputFileError(f"{p}: source not found (give an image, a folder of images, an .avi or a camera index)")
@@ -111,8 +126,14 @@ def open_source(source: str | Path, max_frames: int | None = None) -> Source:
             if "frames" not in gt:
                 raise InputFileError(f"{p.with_suffix('.json')}: a video's ground truth needs a 'frames' list")
             truth = [[list(b) for b in fb] for fb in gt["frames"]]
+            if len(truth) != n:
+                raise InputFileError(
+                    f"{p}: the video holds {n} frames but its ground truth {p.with_suffix('.json').name} "
+                    f"lists {len(truth)}; they must match"
+                )
         fps = float(cap.get(cv2.CAP_PROP_FPS) or 0.0) or float(gt.get("fps", 20.0) if gt else 20.0)
-        return Source("video", str(p), fps, _limit(_video_frames(cap, p.stem, truth), max_frames), truth is not None)
+        frames = _video_frames(cap, str(p), truth, n, max_frames)
+        return Source("video", str(p), fps, frames, truth is not None)
     raise InputFileError(f"{p}: unsupported source type {p.suffix!r} (jpg, bmp, png, a folder of them, .avi)")
 
 

@@ -1,26 +1,21 @@
-"""Seeded synthetic scenes of quadrotors: backgrounds, drone silhouettes, frames with boxes, videos.
+"""Seeded synthetic scenes of quadrotors: drone silhouettes, frames with boxes, videos, with domain randomisation.
 
-No public data set ships quadrotor images, so detection is trained and evaluated on rendered scenes.
-
-Backgrounds
-    A vertical sky gradient between a zenith colour :math:`c_z` and a horizon colour :math:`c_h`,
-    :math:`c(y) = c_z + (c_h - c_z)\\,(y/y_h)^{\\gamma}`; clouds as a soft threshold of fractal value noise
-    :math:`n = \\sum_k 2^{-k} U_k(x, y)` (upsampled uniform noise, octaves ``k``), blended towards a cloud grey;
-    a treeline as a horizon profile of random crowns (a sum of bumps) with textured dark green below, and a
-    textured ground band.
+No public data set ships quadrotor images, so detection is trained and evaluated on rendered scenes. The
+backgrounds are :mod:`masc.vision.scenes`; the imaging conditions (lighting, glare, blur, noise, JPEG, roll,
+occlusion) are :mod:`masc.vision.imaging`; which families train and which are held out is
+:mod:`masc.vision.families`.
 
 Drones
-    A quadrotor (or hexarotor) is a 3-D wire model in body axes (x forward, y right, z down): arms of length
-    :math:`L` at angles :math:`\\psi_k`, rotor discs of radius :math:`r` above the arm tips, a body box and
-    optional skids. It is rotated by yaw :math:`\\psi`, roll/pitch tilt and the viewing elevation :math:`\\epsilon`
-    (``R = R_y(\\epsilon) R_z(\\psi) R_x(\\phi) R_y(\\theta)``) and projected orthographically
-    (image x = body y, image y = body z), drawn 4x supersampled and composited with an alpha mask. The
-    ground-truth box is the square of side ``size_px`` (the larger projected extent) centred on the
-    silhouette's extent; detections of a square Haar window are compared with it.
-
-Imaging
-    Gaussian blur of standard deviation ``blur_px``, optional motion blur, a global gain and gamma
-    (lighting), then additive Gaussian noise of standard deviation ``noise`` grey levels.
+    A multirotor is a 3-D wire model in body axes (x forward, y right, z down): arms of length :math:`L` at
+    angles :math:`\\psi_k`, rotor discs of radius :math:`r` above the arm tips, a body box, optional skids,
+    optional prop guards (a ring of radius :math:`1.15 r` around each rotor) and an optional payload (a box
+    with a camera ball under the body). Airframes (:data:`DESIGNS`): quad X, quad plus, quad H, hexa, octo.
+    It is rotated by yaw :math:`\\psi`, roll/pitch tilt and the viewing elevation :math:`\\epsilon`
+    (``R = R_y(\\epsilon) R_z(\\psi) R_x(\\phi) R_y(\\theta)``), projected orthographically (image x = body y,
+    image y = body z), turned in the image plane by the camera roll, drawn 4x supersampled and composited
+    with an alpha mask in a tint colour. The ground-truth box is the square of side ``size_px`` (the larger
+    projected extent) centred on the silhouette's extent; detections of a square Haar window are compared
+    with it.
 
 Ground truth of an image ``a.png`` or a video ``a.avi`` is written to the sidecar ``a.json``
 (:func:`write_sidecar`): boxes ``[x, y, w, h]`` in pixels per image or per frame.
@@ -29,7 +24,7 @@ Ground truth of an image ``a.png`` or a video ``a.avi`` is written to the sideca
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -39,25 +34,33 @@ import numpy as np
 from masc.core.errors import InputFileError
 from masc.core.io import atomic_write_json
 from masc.core.rng import Generator
+from masc.vision import imaging
+from masc.vision.imaging import Conditions
+from masc.vision.scenes import BACKGROUNDS, make_background, sky_limit
+
+__all__ = ["BACKGROUNDS", "Conditions", "make_background", "sky_limit"]
 
 Box = tuple[float, float, float, float]
 """An axis-aligned box ``(x, y, w, h)`` in pixels (top-left corner, width, height)."""
 
-BACKGROUNDS = ("outdoor", "sky", "treeline", "cloudy")
-
-# Drone designs: number of arms, arm angle offset (deg), rotor radius / arm length, body half-size
+# Airframes: number of arms, arm angle offset (deg), rotor radius / arm length, body half-size
 # (x, y, z) / arm length, skids.
 DESIGNS: dict[str, dict[str, Any]] = {
     "quad_x": {"arms": 4, "offset": 45.0, "rotor": 0.45, "body": (0.28, 0.28, 0.12), "skids": True},
     "quad_plus": {"arms": 4, "offset": 0.0, "rotor": 0.40, "body": (0.22, 0.22, 0.14), "skids": False},
     "hexa": {"arms": 6, "offset": 30.0, "rotor": 0.32, "body": (0.25, 0.25, 0.12), "skids": True},
     "quad_h": {"arms": 4, "offset": 35.0, "rotor": 0.42, "body": (0.40, 0.18, 0.10), "skids": True},
+    "octo": {"arms": 8, "offset": 22.5, "rotor": 0.24, "body": (0.24, 0.24, 0.12), "skids": True},
 }
+
+# Body colours (BGR) of coloured airframes; the rest are dark grey or light grey.
+PALETTE = ((40, 40, 200), (40, 200, 220), (235, 235, 235), (180, 90, 30), (30, 120, 240), (60, 160, 60))
 
 
 @dataclass(frozen=True)
 class DronePose:
-    """Appearance of one drone in one frame: centre (px), size (px), yaw/tilt/elevation (deg), design, grey."""
+    """Appearance of one drone in one frame: centre (px), size (px), yaw/tilt/elevation (deg), airframe, grey
+    level (or a BGR ``tint``), prop guards, payload and the camera roll it is seen under (deg)."""
 
     cx: float
     cy: float
@@ -68,99 +71,14 @@ class DronePose:
     elevation_deg: float = 10.0
     design: str = "quad_x"
     grey: float = 40.0
+    tint: tuple[float, float, float] | None = None
+    guards: bool = False
+    payload: bool = False
+    image_roll_deg: float = 0.0
 
     def box(self) -> Box:
         h = self.size_px / 2.0
         return (self.cx - h, self.cy - h, self.size_px, self.size_px)
-
-
-# ----------------------------------------------------------------------------------------------------------
-# backgrounds
-
-
-def _value_noise(rng: Generator, h: int, w: int, octaves: int = 5, base: int = 4) -> np.ndarray:
-    """Fractal value noise in [0, 1], shape (h, w)."""
-    out = np.zeros((h, w), np.float32)
-    amp, total = 1.0, 0.0
-    for k in range(octaves):
-        gh, gw = base * 2**k + 1, int(base * 2**k * w / max(h, 1)) + 1
-        grid = rng.random((gh, gw)).astype(np.float32)
-        out += amp * cv2.resize(grid, (w, h), interpolation=cv2.INTER_CUBIC)
-        total += amp
-        amp *= 0.5
-    out /= total
-    lo, hi = float(out.min()), float(out.max())
-    return (out - lo) / max(hi - lo, 1e-6)
-
-
-def _texture(rng: Generator, h: int, w: int, colour: np.ndarray, contrast: float) -> np.ndarray:
-    n = _value_noise(rng, h, w, octaves=6, base=8) - 0.5
-    fine = rng.normal(0.0, 0.5, (h, w)).astype(np.float32)
-    fine = np.asarray(cv2.GaussianBlur(fine, (0, 0), 1.2))
-    shade = 1.0 + contrast * (n + 0.6 * fine)
-    return np.clip(colour[None, None, :] * shade[:, :, None], 0, 255).astype(np.float32)
-
-
-def make_background(rng: Generator, width: int = 640, height: int = 480, kind: str = "outdoor") -> np.ndarray:
-    """A background scene, float32 BGR, shape (height, width, 3), values 0..255.
-
-    ``kind``: ``outdoor`` (sky, clouds, treeline, ground), ``sky`` (sky and clouds only), ``treeline``
-    (a high treeline), ``cloudy`` (overcast sky with a low treeline).
-    """
-    if kind not in BACKGROUNDS:
-        raise ValueError(f"background kind must be one of {BACKGROUNDS}, got {kind!r}")
-    h, w = height, width
-    zenith = np.array([rng.uniform(150, 215), rng.uniform(100, 160), rng.uniform(40, 110)], np.float32)
-    horizon = np.array([rng.uniform(200, 245), rng.uniform(190, 235), rng.uniform(170, 225)], np.float32)
-    if kind == "cloudy":
-        zenith = np.full(3, rng.uniform(150, 200), np.float32) + rng.uniform(-8, 8, 3).astype(np.float32)
-        horizon = np.full(3, rng.uniform(190, 230), np.float32)
-    t = (np.arange(h, dtype=np.float32) / h) ** rng.uniform(0.6, 1.4)
-    img = zenith[None, None, :] + (horizon - zenith)[None, None, :] * t[:, None, None]
-    img = np.repeat(img, w, axis=1).astype(np.float32)
-    # clouds
-    cover = {
-        "outdoor": rng.uniform(0.2, 0.6),
-        "sky": rng.uniform(0.2, 0.7),
-        "treeline": rng.uniform(0.1, 0.5),
-        "cloudy": rng.uniform(0.7, 0.95),
-    }[kind]
-    n = _value_noise(rng, h, w, octaves=6, base=3)
-    thr = np.quantile(n, 1.0 - cover)
-    alpha = np.clip((n - thr) / rng.uniform(0.05, 0.25), 0.0, 1.0)[:, :, None] * rng.uniform(0.5, 0.95)
-    cloud_grey = rng.uniform(200, 250)
-    shade = 1.0 - 0.25 * (_value_noise(rng, h, w, octaves=4, base=6) - 0.5)[:, :, None]
-    img = img * (1 - alpha) + alpha * cloud_grey * shade
-    if kind != "sky":
-        lo, hi = {"outdoor": (0.62, 0.85), "treeline": (0.45, 0.65), "cloudy": (0.75, 0.92)}[kind]
-        y0 = rng.uniform(lo, hi) * h
-        xs = np.arange(w, dtype=np.float32)
-        profile = np.full(w, y0, np.float32)
-        n_crowns = int(rng.integers(w // 25, w // 8))
-        for _ in range(n_crowns):
-            c, r, a = rng.uniform(0, w), rng.uniform(8, 40), rng.uniform(4, 0.07 * h)
-            profile -= a * np.exp(-(((xs - c) / r) ** 2))
-        profile += cv2.GaussianBlur(rng.normal(0, 1, (1, w)).astype(np.float32), (0, 0), 2.0)[0] * 3.0
-        tree_col = np.array([rng.uniform(20, 60), rng.uniform(50, 100), rng.uniform(20, 60)], np.float32)
-        trees = _texture(rng, h, w, tree_col, rng.uniform(0.4, 0.9))
-        step = (np.arange(h, dtype=np.float32)[:, None] >= profile[None, :]).astype(np.float32)
-        mask = np.asarray(cv2.GaussianBlur(step, (0, 0), 0.7))[:, :, None]
-        img = img * (1 - mask) + trees * mask
-        g0 = y0 + rng.uniform(0.08, 0.2) * h
-        if g0 < h:
-            ground_col = np.array([rng.uniform(40, 90), rng.uniform(90, 140), rng.uniform(90, 150)], np.float32)
-            ground = _texture(rng, h, w, ground_col, rng.uniform(0.3, 0.6))
-            gy = np.arange(h, dtype=np.float32)[:, None] + 0.0 * xs[None, :]
-            gmask = np.clip((gy - g0) / 4.0, 0, 1)[:, :, None]
-            img = img * (1 - gmask) + ground * gmask
-    return np.clip(img, 0, 255).astype(np.float32)
-
-
-def sky_limit(background: np.ndarray) -> int:
-    """Row below which the scene is mostly not sky (crude: where the mean brightness drops), pixels."""
-    grey = background.mean(axis=2).mean(axis=1)
-    dark = np.nonzero(grey < 0.75 * float(np.median(grey[: max(len(grey) // 4, 1)])))[0]
-    return int(dark[0]) if dark.size else background.shape[0]
 
 
 # ----------------------------------------------------------------------------------------------------------
@@ -177,21 +95,30 @@ def _rot(axis: str, deg: float) -> np.ndarray:
     return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
 
 
-def _drone_parts(design: str) -> list[tuple[str, np.ndarray, float]]:
+def _drone_parts(design: str, guards: bool = False, payload: bool = False) -> list[tuple[str, np.ndarray, float]]:
     """Parts of a unit-arm drone in body axes: (kind, points (n, 3), thickness or alpha)."""
     d = DESIGNS[design]
     parts: list[tuple[str, np.ndarray, float]] = []
     angles = np.radians(d["offset"] + 360.0 / d["arms"] * np.arange(d["arms"]))
     phi = np.linspace(0, 2 * np.pi, 24, endpoint=False)
+    ring = np.stack([np.cos(phi), np.sin(phi), 0 * phi], 1)
     for a in angles:
         tip = np.array([np.cos(a), np.sin(a), 0.0])
         parts.append(("line", np.stack([np.zeros(3), tip]), 0.07))
         parts.append(("line", np.stack([tip, tip + [0, 0, -0.12]]), 0.06))
-        disc = tip[None, :] + np.stack([d["rotor"] * np.cos(phi), d["rotor"] * np.sin(phi), -0.12 + 0 * phi], 1)
+        disc = tip[None, :] + d["rotor"] * ring + [0, 0, -0.12]
         parts.append(("disc", disc, 0.55))
+        if guards:
+            parts.append(("ring", tip[None, :] + 1.15 * d["rotor"] * ring + [0, 0, -0.1], 0.035))
     bx, by, bz = d["body"]
     corners = np.array([[sx * bx, sy * by, sz * bz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
     parts.append(("hull", corners, 1.0))
+    if payload:
+        px, py, pz = 0.6 * bx, 0.5 * by, 0.12
+        box = np.array([[sx * px, sy * py, bz + pz + sz * pz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+        parts.append(("hull", box, 1.0))
+        ball = np.array([px, 0.0, bz + 2 * pz]) + 0.1 * np.stack([np.cos(phi), 0 * phi, np.sin(phi)], 1)
+        parts.append(("hull", ball, 1.0))
     if d["skids"]:
         for sy in (-1, 1):
             y = sy * 0.3
@@ -209,9 +136,11 @@ def render_drone(pose: DronePose, supersample: int = 4) -> tuple[np.ndarray, tup
     origin : (x0, y0) of the canvas's top-left corner in frame pixels
     """
     r = _rot("y", pose.elevation_deg) @ _rot("z", pose.yaw_deg) @ _rot("x", pose.roll_deg) @ _rot("y", pose.pitch_deg)
-    parts = [(k, pts @ r.T, t) for k, pts, t in _drone_parts(pose.design)]
+    c, s = np.cos(np.radians(pose.image_roll_deg)), np.sin(np.radians(pose.image_roll_deg))
+    turn = np.array([[c, -s], [s, c]])  # the camera roll turns the image (x right, y down)
+    parts = [(k, (pts @ r.T)[:, 1:] @ turn.T, t) for k, pts, t in _drone_parts(pose.design, pose.guards, pose.payload)]
     allp = np.concatenate([p for _, p, _ in parts])
-    lo, hi = allp[:, 1:].min(axis=0), allp[:, 1:].max(axis=0)  # image x = body y, image y = body z
+    lo, hi = allp.min(axis=0), allp.max(axis=0)
     extent = float(max(hi - lo))
     scale = pose.size_px / extent
     mid = (lo + hi) / 2.0
@@ -221,13 +150,16 @@ def render_drone(pose: DronePose, supersample: int = 4) -> tuple[np.ndarray, tup
     c0 = n * ss / 2.0
 
     def to_px(p: np.ndarray) -> np.ndarray:
-        return np.round(((p[:, 1:] - mid) * scale * ss + c0) * 16).astype(np.int32)
+        return np.round(((p - mid) * scale * ss + c0) * 16).astype(np.int32)
 
     for kind, pts, val in parts:
         q = to_px(pts)
-        if kind == "line":
+        if kind in ("line", "ring"):
             th = max(1, int(round(val * scale * ss)))
-            cv2.line(canvas, tuple(q[0]), tuple(q[1]), 255, th, cv2.LINE_AA, shift=4)
+            if kind == "line":
+                cv2.line(canvas, tuple(q[0]), tuple(q[1]), 255, th, cv2.LINE_AA, shift=4)
+            else:
+                cv2.polylines(canvas, [q], True, 255, th, cv2.LINE_AA, shift=4)
         elif kind == "disc":
             layer = np.zeros_like(canvas)
             cv2.fillPoly(layer, [q], 255, cv2.LINE_AA, shift=4)
@@ -252,14 +184,26 @@ def composite(img: np.ndarray, pose: DronePose) -> None:
     if xa >= xb or ya >= yb:
         return
     a = alpha[ya - iy : yb - iy, xa - ix : xb - ix, None]
-    tint = np.array([1.0, 1.0, 1.0], np.float32) * pose.grey
+    tint = np.array(pose.tint, np.float32) if pose.tint is not None else np.full(3, pose.grey, np.float32)
     img[ya:yb, xa:xb] = img[ya:yb, xa:xb] * (1 - a) + tint * a
 
 
-def random_pose(rng: Generator, cx: float, cy: float, size_px: float) -> DronePose:
-    """A drone of random design, attitude and tone at a given place and size."""
+def random_pose(
+    rng: Generator,
+    cx: float,
+    cy: float,
+    size_px: float,
+    airframes: tuple[str, ...] | None = None,
+    conditions: Conditions | None = None,
+    image_roll_deg: float = 0.0,
+) -> DronePose:
+    """A drone of random airframe (among ``airframes``, default all), attitude, tone and accessories."""
+    c = conditions or Conditions()
     dark = rng.random() < 0.8
-    return DronePose(
+    design = str(rng.choice(list(airframes or DESIGNS)))
+    if design not in DESIGNS:
+        raise ValueError(f"airframe must be one of {tuple(DESIGNS)}, got {design!r}")
+    pose = DronePose(
         cx=cx,
         cy=cy,
         size_px=size_px,
@@ -267,28 +211,50 @@ def random_pose(rng: Generator, cx: float, cy: float, size_px: float) -> DronePo
         roll_deg=float(rng.normal(0, 8)),
         pitch_deg=float(rng.normal(0, 8)),
         elevation_deg=float(rng.uniform(-5, 30)),
-        design=str(rng.choice(list(DESIGNS))),
+        design=design,
         grey=float(rng.uniform(5, 80) if dark else rng.uniform(90, 130)),
+        image_roll_deg=image_roll_deg,
     )
+    guards, payload, coloured = rng.random(3) < (c.guard_prob, c.payload_prob, c.colour_prob)
+    tint: tuple[float, float, float] | None = None
+    if coloured:
+        b, g, r = np.array(PALETTE[int(rng.integers(len(PALETTE)))], float) * rng.uniform(0.5, 1.0)
+        tint = (float(b), float(g), float(r))
+    return replace(pose, guards=bool(guards), payload=bool(payload), tint=tint)
 
 
 def finish(img: np.ndarray, rng: Generator, blur_px: float | None = None, noise: float | None = None) -> np.ndarray:
-    """Imaging: blur, lighting (gain, gamma), noise; returns uint8 BGR."""
-    blur = float(rng.uniform(0.0, 0.9)) if blur_px is None else blur_px
-    if blur > 0.05:
-        img = cv2.GaussianBlur(img, (0, 0), blur)
-    gain, gamma = rng.uniform(0.85, 1.1), rng.uniform(0.85, 1.15)
-    img = 255.0 * np.clip(img * gain / 255.0, 0, 1) ** gamma
-    sd = float(rng.uniform(1.0, 4.0)) if noise is None else noise
-    img = img + rng.normal(0.0, sd, img.shape).astype(np.float32)
-    return np.clip(np.round(img), 0, 255).astype(np.uint8)
+    """Imaging with the mild default conditions: blur, lighting (gain, gamma), noise; returns uint8 BGR."""
+    im = imaging.sample(Conditions(), rng, img.shape[1], img.shape[0])
+    changes: dict[str, float] = {}
+    if blur_px is not None:
+        changes["defocus_px"] = blur_px
+    if noise is not None:
+        changes["noise_sd"] = noise
+    return imaging.apply(img, imaging.Imaging(**{**im.__dict__, **changes}), rng)
 
 
-def render_frame(background: np.ndarray, poses: list[DronePose], rng: Generator, **imaging: float) -> np.ndarray:
+def render_frame(
+    background: np.ndarray,
+    poses: list[DronePose],
+    rng: Generator,
+    conditions: Conditions | None = None,
+    drawn: imaging.Imaging | None = None,
+    **imaging_overrides: float,
+) -> np.ndarray:
+    """Composite ``poses`` over ``background`` (already rolled), occlude some, and image the frame under
+    ``conditions`` (or the already drawn ``drawn`` conditions; ``blur_px`` / ``noise`` override the defaults)."""
     img = background.copy()
     for p in poses:
         composite(img, p)
-    return finish(img, rng, **imaging)
+    c = conditions or Conditions()
+    for p in poses:
+        if c.occlusion_prob > 0 and rng.random() < c.occlusion_prob:
+            imaging.occlude(img, p.box(), float(rng.uniform(*c.occlusion_fraction)), rng)
+    if drawn is None and conditions is None:
+        return finish(img, rng, **imaging_overrides)
+    im = drawn or imaging.sample(c, rng, img.shape[1], img.shape[0])
+    return imaging.apply(img, im, rng)
 
 
 def _place(rng: Generator, w: int, h: int, size: float, y_max: int, taken: list[Box]) -> tuple[float, float]:
@@ -308,21 +274,30 @@ def random_frame(
     n_drones: int | tuple[int, int] = (1, 2),
     size_px: tuple[float, float] = (16.0, 120.0),
     background: str = "outdoor",
+    airframes: tuple[str, ...] | None = None,
+    conditions: Conditions | None = None,
 ) -> tuple[np.ndarray, list[Box]]:
-    """One frame (uint8 BGR) with 0..n drones and their boxes; drones are placed above the treeline."""
+    """One frame (uint8 BGR) with 0..n drones and their boxes; drones are placed above the treeline.
+
+    With ``conditions`` the frame is randomised (camera roll, occlusion, glare, blur, noise, JPEG); without,
+    it is imaged under the mild defaults."""
+    im = imaging.sample(conditions, rng, width, height) if conditions is not None else None
     bg = make_background(rng, width, height, background)
+    y_max = sky_limit(bg) + 10
+    if im is not None:
+        bg = imaging.roll_scene(bg, im.roll_deg)
+        y_max = height if abs(im.roll_deg) > 5 else y_max
     lo_n, hi_n = (n_drones, n_drones) if isinstance(n_drones, int) else n_drones
     count = int(rng.integers(lo_n, hi_n + 1))
-    y_max = sky_limit(bg) + 10
     boxes: list[Box] = []
     poses = []
     for _ in range(count):
         s = float(np.exp(rng.uniform(np.log(size_px[0]), np.log(size_px[1]))))
         cx, cy = _place(rng, width, height, s, y_max, boxes)
-        pose = random_pose(rng, cx, cy, s)
+        pose = random_pose(rng, cx, cy, s, airframes, conditions, im.roll_deg if im else 0.0)
         poses.append(pose)
         boxes.append(pose.box())
-    return render_frame(bg, poses, rng), boxes
+    return render_frame(bg, poses, rng, conditions, im), boxes
 
 
 # ----------------------------------------------------------------------------------------------------------
@@ -331,7 +306,9 @@ def random_frame(
 
 @dataclass(frozen=True)
 class VideoSpec:
-    """A synthetic video: size, length, drone motion and an optional absence interval (frames)."""
+    """A synthetic video: size, length, drone motion, an optional absence interval (frames), the airframes to
+    draw from (default all) and the randomised conditions (default: the mild ones); the conditions are drawn
+    once per video (one camera, one light), the noise and occlusions per frame."""
 
     n_frames: int = 120
     width: int = 640
@@ -341,13 +318,15 @@ class VideoSpec:
     background: str = "outdoor"
     absent: tuple[int, int] | None = None
     speed_px_s: float = 60.0
+    airframes: tuple[str, ...] | None = None
+    conditions: Conditions | None = None
 
 
-def video_track(spec: VideoSpec, rng: Generator) -> list[DronePose | None]:
+def video_track(spec: VideoSpec, rng: Generator, roll_deg: float = 0.0) -> list[DronePose | None]:
     """Smooth random motion of one drone: centre, size, yaw per frame (None while absent)."""
     n, w, h = spec.n_frames, spec.width, spec.height
     t = np.arange(n) / spec.fps
-    base = random_pose(rng, 0, 0, 1.0)
+    base = random_pose(rng, 0, 0, 1.0, spec.airframes, spec.conditions, roll_deg)
     s0 = np.exp(rng.uniform(np.log(spec.size_px[0]), np.log(spec.size_px[1])))
     amp_s = rng.uniform(0.0, 0.3)
     sizes = np.clip(
@@ -381,19 +360,7 @@ def video_track(spec: VideoSpec, rng: Generator) -> list[DronePose | None]:
         if spec.absent is not None and spec.absent[0] <= i < spec.absent[1]:
             out.append(None)
             continue
-        out.append(
-            DronePose(
-                float(cx[i]),
-                float(cy[i]),
-                float(sizes[i]),
-                float(yaw[i]),
-                base.roll_deg,
-                base.pitch_deg,
-                base.elevation_deg,
-                base.design,
-                base.grey,
-            )
-        )
+        out.append(replace(base, cx=float(cx[i]), cy=float(cy[i]), size_px=float(sizes[i]), yaw_deg=float(yaw[i])))
     return out
 
 
@@ -402,14 +369,21 @@ def write_video(path: str | Path, spec: VideoSpec, rng: Generator) -> list[list[
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     bg = make_background(rng, spec.width, spec.height, spec.background)
-    track = video_track(spec, rng)
+    im = imaging.sample(spec.conditions, rng, spec.width, spec.height) if spec.conditions is not None else None
+    if im is not None:
+        bg = imaging.roll_scene(bg, im.roll_deg)
+    track = video_track(spec, rng, im.roll_deg if im else 0.0)
     writer = cv2.VideoWriter(str(path), cv2.VideoWriter.fourcc(*"MJPG"), spec.fps, (spec.width, spec.height))
     if not writer.isOpened():
         raise InputFileError(f"{path}: cannot open a video writer (MJPG)")
     boxes: list[list[Box]] = []
     noise = float(rng.uniform(1.0, 3.0))
     for pose in track:
-        frame = render_frame(bg, [pose] if pose else [], rng, blur_px=0.5, noise=noise)
+        poses = [pose] if pose else []
+        if im is None:
+            frame = render_frame(bg, poses, rng, blur_px=0.5, noise=noise)
+        else:
+            frame = render_frame(bg, poses, rng, spec.conditions, im)
         writer.write(frame)
         boxes.append([pose.box()] if pose else [])
     writer.release()
@@ -458,19 +432,33 @@ def write_test_set(
     n_images: int = 20,
     n_empty: int = 5,
     video_frames: int = 100,
-    background: str = "outdoor",
+    background: str | tuple[str, ...] = "outdoor",
     width: int = 640,
     height: int = 480,
+    airframes: tuple[str, ...] | None = None,
+    conditions: Conditions | None = None,
 ) -> dict[str, Any]:
-    """A folder of images (png, each with a .json sidecar) and one video ``video.avi`` with its sidecar."""
+    """A folder of images (png, each with a .json sidecar) and one video ``video.avi`` with its sidecar.
+
+    ``background`` is one family or several (the images cycle through them, the video takes the first);
+    ``airframes`` and ``conditions`` randomise the drones and the imaging (:func:`random_frame`)."""
     out = Path(out)
+    kinds = (background,) if isinstance(background, str) else tuple(background)
     (out / "images").mkdir(parents=True, exist_ok=True)
     for i in range(n_images + n_empty):
-        img, boxes = random_frame(rng, width, height, (1, 2) if i < n_images else 0, background=background)
+        kind = kinds[i % len(kinds)]
+        n = (1, 2) if i < n_images else 0
+        img, boxes = random_frame(rng, width, height, n, background=kind, airframes=airframes, conditions=conditions)
         p = out / "images" / f"frame_{i:04d}.png"
         cv2.imwrite(str(p), img)
-        write_sidecar(p, {"boxes": [list(b) for b in boxes], "independent": True})
-    write_video(
-        out / "video.avi", VideoSpec(n_frames=video_frames, width=width, height=height, background=background), rng
+        write_sidecar(p, {"boxes": [list(b) for b in boxes], "independent": True, "background": kind})
+    spec = VideoSpec(
+        n_frames=video_frames,
+        width=width,
+        height=height,
+        background=kinds[0],
+        airframes=airframes,
+        conditions=conditions,
     )
+    write_video(out / "video.avi", spec, rng)
     return {"images": n_images + n_empty, "video_frames": video_frames, "folder": str(out)}

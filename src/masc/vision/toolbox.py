@@ -13,10 +13,16 @@ from typing import Any
 import numpy as np
 
 from masc.core.rng import streams
-from masc.scenario.vision import VisionScenario
+from masc.scenario.vision import RandomisationSettings, VisionScenario
 from masc.sim.registry import RunOptions, Toolbox
 from masc.sim.runfolder import RunFolder
 from masc.vision import fusion, pipeline, plots, synth
+from masc.vision.imaging import Conditions
+
+
+def conditions_of(r: RandomisationSettings | None) -> Conditions | None:
+    """The scenario's randomisation block as the vision library's :class:`Conditions` (None: the defaults)."""
+    return Conditions(**r.model_dump()) if r is not None else None
 
 
 def camera_of(s: VisionScenario) -> fusion.Camera:
@@ -79,6 +85,8 @@ def run(s: VisionScenario, folder: RunFolder, options: RunOptions) -> dict[str, 
             v.background,
             absent,
             v.speed_px_s,
+            tuple(v.airframes) if v.airframes else None,
+            conditions_of(v.randomisation),
         )
         source = str(folder.path("input/video.avi"))
         synth.write_video(source, spec, rs["video"])

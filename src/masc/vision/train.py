@@ -48,7 +48,8 @@ import numpy as np
 from scipy import sparse
 
 from masc.core.rng import Generator, make_rng, streams
-from masc.vision import synth
+from masc.vision import imaging, synth
+from masc.vision.families import OUTDOOR, SKY
 from masc.vision.haar import (
     Cascade,
     HaarFeature,
@@ -71,7 +72,9 @@ class Preset:
     name: str
     n_pos: int
     n_neg: int
-    backgrounds: tuple[str, ...] = ("outdoor", "treeline", "cloudy", "sky")
+    backgrounds: tuple[str, ...] = OUTDOOR.train_backgrounds
+    airframes: tuple[str, ...] = OUTDOOR.train_airframes
+    conditions: str = "training"
     n_stages: int = 20
     min_hit_rate: float = 0.997
     max_false_alarm: float = 0.45
@@ -105,6 +108,16 @@ class Preset:
             float(pick(self.stage_hit_rate, self.min_hit_rate)),
             int(pick(self.stage_features, self.n_features)),
         )
+
+
+def training_conditions(name: str) -> imaging.Conditions:
+    """The randomised conditions a preset trains under: ``training`` (:data:`masc.vision.imaging.TRAINING`)
+    or one of :data:`masc.vision.imaging.CONDITION_SETS`."""
+    if name == "training":
+        return imaging.TRAINING
+    if name not in imaging.CONDITION_SETS:
+        raise KeyError(f"unknown conditions {name!r} (training or one of {sorted(imaging.CONDITION_SETS)})")
+    return imaging.CONDITION_SETS[name]
 
 
 REJECTORS = 12
@@ -145,7 +158,8 @@ PRESETS: dict[str, Preset] = {
         "sky",
         3000,
         7000,
-        backgrounds=("sky", "cloudy"),
+        backgrounds=SKY.train_backgrounds,
+        airframes=SKY.train_airframes,
         n_stages=REJECTORS + 16,
         seed=13,
         **SHAPE,
@@ -194,14 +208,6 @@ def to_gray(img: np.ndarray) -> np.ndarray:
     return img if img.ndim == 2 else cv2.cvtColor(img, cv2.COLOR_BGR2GRAY)
 
 
-def _jpeg(img: np.ndarray, rng: Generator) -> np.ndarray:
-    if rng.random() < 0.5:
-        ok, buf = cv2.imencode(".jpg", img, [cv2.IMWRITE_JPEG_QUALITY, int(rng.integers(70, 96))])
-        if ok:
-            return np.asarray(cv2.imdecode(buf, cv2.IMREAD_UNCHANGED))
-    return img
-
-
 def window_patch(gray: np.ndarray, box: synth.Box, win: int) -> np.ndarray | None:
     """The ``win x win`` patch the detector would see for a square box: bilinear resize of the image by
     ``win / side`` (as the pyramid does) and a crop at the scaled corner."""
@@ -222,8 +228,10 @@ def window_patch(gray: np.ndarray, box: synth.Box, win: int) -> np.ndarray | Non
 
 
 def make_positives(preset: Preset, n: int, rng: Generator) -> np.ndarray:
-    """``n`` positive patches (n, win, win) uint8 of drones on random backgrounds."""
+    """``n`` positive patches (n, win, win) uint8 of drones of the preset's airframes on random backgrounds of
+    its families, imaged under its randomised conditions (camera roll, glare, blur, noise, JPEG, occlusion)."""
     win = preset.window
+    cond = training_conditions(preset.conditions)
     bgs = [synth.make_background(rng, 320, 240, str(rng.choice(preset.backgrounds))) for _ in range(24)]
     out: list[np.ndarray] = []
     while len(out) < n:
@@ -240,9 +248,10 @@ def make_positives(preset: Preset, n: int, rng: Generator) -> np.ndarray:
             continue
         if rng.random() < 0.5:
             tile = tile[:, ::-1]
-        pose = synth.random_pose(rng, c / 2, c / 2, s)
-        img = synth.render_frame(np.ascontiguousarray(tile), [pose], rng)
-        img = _jpeg(img, rng)
+        im = imaging.sample(cond, rng, c, c)
+        tile = imaging.roll_scene(np.ascontiguousarray(tile), im.roll_deg)
+        pose = synth.random_pose(rng, c / 2, c / 2, s, preset.airframes, cond, im.roll_deg)
+        img = synth.render_frame(tile, [pose], rng, cond, im)
         j = preset.jitter * s
         side = s * float(np.exp(rng.uniform(-preset.jitter, preset.jitter)))
         box = (c / 2 - side / 2 + rng.uniform(-j, j), c / 2 - side / 2 + rng.uniform(-j, j), side, side)
@@ -258,6 +267,7 @@ class MiningFrames:
 
     def __init__(self, preset: Preset, rng: Generator, n_backgrounds: int = 60) -> None:
         self.preset, self.rng = preset, rng
+        self.conditions = training_conditions(preset.conditions)
         self.bgs = [
             synth.make_background(rng, 640, 480, str(rng.choice(preset.backgrounds))) for _ in range(n_backgrounds)
         ]
@@ -267,19 +277,22 @@ class MiningFrames:
         bg = self.bgs[int(rng.integers(len(self.bgs)))]
         if rng.random() < 0.5:
             bg = bg[:, ::-1]
+        h, w = bg.shape[:2]
+        im = imaging.sample(self.conditions, rng, w, h)
+        bg = imaging.roll_scene(np.ascontiguousarray(bg), im.roll_deg)
         boxes: list[synth.Box] = []
         poses = []
         if rng.random() < self.preset.hard_fraction:
-            y_max = synth.sky_limit(bg) + 10
+            y_max = synth.sky_limit(bg) + 10 if abs(im.roll_deg) <= 5 else h
             for _ in range(int(rng.integers(1, 4))):
                 s = float(np.exp(rng.uniform(np.log(12.0), np.log(140.0))))
-                cx = rng.uniform(s / 2 + 2, bg.shape[1] - s / 2 - 2)
-                cy = rng.uniform(s / 2 + 2, max(s / 2 + 3, min(y_max, bg.shape[0]) - s / 2 - 2))
-                pose = synth.random_pose(rng, cx, cy, s)
+                cx = rng.uniform(s / 2 + 2, w - s / 2 - 2)
+                cy = rng.uniform(s / 2 + 2, max(s / 2 + 3, min(y_max, h) - s / 2 - 2))
+                pose = synth.random_pose(rng, cx, cy, s, self.preset.airframes, self.conditions, im.roll_deg)
                 poses.append(pose)
                 boxes.append(pose.box())
-        img = synth.render_frame(np.ascontiguousarray(bg), poses, rng)
-        return to_gray(_jpeg(img, rng)), boxes
+        img = synth.render_frame(bg, poses, rng, self.conditions, im)
+        return to_gray(img), boxes
 
 
 def _level_patch(level: np.ndarray, x: int, y: int, win: int) -> np.ndarray | None:
