@@ -40,3 +40,31 @@ def test_suppression_commutes_with_a_score_threshold(dets: list[tuple[float, flo
                     and boxes[j, 1] <= c[i, 1] <= boxes[j, 1] + boxes[j, 3]
                 )
                 assert not inside
+
+
+def test_a_part_inside_a_larger_detection_is_merged_into_it() -> None:
+    from masc.vision.detector import merge_parts
+
+    drone = [100.0, 100.0, 120.0, 120.0]
+    rotor = [110.0, 112.0, 31.0, 31.0]  # 0.26 x the drone, inside it, and stronger
+    near = [95.0, 98.0, 80.0, 80.0]  # inside too but 0.67 x: a tight box, not a part (left to suppress_overlaps)
+    other = [400.0, 100.0, 30.0, 30.0]
+    boxes = np.array([rotor, drone, near, other])
+    scores = np.array([30.0, 9.0, 7.0, 12.0])
+    kept, ks = merge_parts(boxes, scores)
+    assert kept.tolist() == [drone, near, other]
+    assert ks.tolist() == [30.0, 7.0, 12.0]  # the target takes the part's count
+    # a box that sticks out of the larger one is not its part
+    out, _ = merge_parts(np.array([drone, [200.0, 200.0, 40.0, 40.0]]), np.array([5.0, 9.0]))
+    assert len(out) == 2
+
+
+def test_neighbour_threshold_scales_below_the_small_window() -> None:
+    from masc.vision.detector import DetectParams, neighbour_threshold
+
+    flat = DetectParams(1.05, 15)
+    assert neighbour_threshold(flat, np.array([16.0, 200.0])).tolist() == [15.0, 15.0]
+    p = DetectParams(1.05, 15, small_window_px=40, min_neighbors_floor=4)
+    assert neighbour_threshold(p, np.array([16.0, 20.0, 40.0, 100.0])).tolist() == [6.0, 8.0, 15.0, 15.0]
+    p2 = DetectParams(1.05, 15, small_window_px=200, min_neighbors_floor=4)
+    assert neighbour_threshold(p2, np.array([16.0])).tolist() == [4.0]  # never below the floor

@@ -80,3 +80,61 @@ def test_training_is_reproducible_from_the_preset(tiny: tuple[haar.Cascade, Path
     cascade, path, _ = tiny
     again, _ = train.train(train.preset("tiny"))
     assert haar.cascade_to_xml(again) == path.read_text(encoding="utf-8")
+
+
+def _mutations(text: str) -> dict[str, tuple[str, str]]:
+    """Named damaged copies of a cascade XML and the words the error must contain."""
+    first_node = text.index("<internalNodes>") + len("<internalNodes>")
+    return {
+        "truncated": (text[: len(text) // 2], "not a valid XML file"),
+        "stage count": (text.replace("<stageNum>", "<stageNum>9", 1), "stageNum says"),
+        "weak count": (text.replace("<maxWeakCount>1</maxWeakCount>", "<maxWeakCount>3</maxWeakCount>", 1), "stage 0: maxWeakCount says 3"),
+        "not a number": (text[:first_node] + "0 -1 x" + text[first_node + 6 :], "is not a number"),
+        "feature index": (text[:first_node] + "0 -1 999999 " + text[first_node:].split(" ", 3)[3], "feature index 999999"),
+        "no features": (text[: text.index("<features>")] + "<features></features></cascade></opencv_storage>", "no features"),
+        "rect outside": (text.replace("<rects><_>", "<rects><_>30 30 ", 1).replace("30 30 0 ", "30 30 ", 1), "feature 0"),
+        "wrong stage type": (text.replace("<stageType>BOOST", "<stageType>TREE"), "stageType must be BOOST"),
+        "entity": ('<?xml version="1.0"?><!DOCTYPE x [<!ENTITY a "aaaa">]>' + text.split("?>", 1)[1], "entities"),
+        "wrong root": (text.replace("opencv_storage", "storage"), "root element is <storage>"),
+        "nan threshold": (text.replace("<stageThreshold>", "<stageThreshold>nan", 1).replace("nan0", "nan", 1), "finite"),
+    }
+
+
+def test_malformed_cascade_xml_says_what_is_wrong(tmp_path: Path) -> None:
+    from masc.core.errors import InputFileError
+    from masc.vision.detector import CascadeDetector
+    from masc.vision.pipeline import classifier_path
+
+    good = classifier_path("sky").read_text(encoding="utf-8")
+    haar.check_cascade_xml(classifier_path("sky"))  # the shipped ones pass
+    for name, (text, words) in _mutations(good).items():
+        p = tmp_path / f"{name.replace(' ', '_')}.xml"
+        p.write_text(text, encoding="utf-8")
+        with pytest.raises(InputFileError) as err:
+            CascadeDetector(str(p))
+        msg = str(err.value)
+        assert words in msg and p.name in msg and "exception set" not in msg, (name, msg)
+
+
+def test_randomly_damaged_cascades_load_or_fail_clearly(tmp_path: Path) -> None:
+    from masc.core.errors import InputFileError
+    from masc.vision.detector import CascadeDetector
+    from masc.vision.pipeline import classifier_path
+
+    good = classifier_path("sky").read_text(encoding="utf-8")
+    rng = np.random.default_rng(17)
+    loaded = failed = 0
+    for k in range(40):
+        chars = list(good)
+        for _ in range(int(rng.integers(1, 4))):
+            i = int(rng.integers(len(chars)))
+            chars[i] = str(rng.choice(list("0123456789<>/_ -.xe")))
+        p = tmp_path / f"m{k}.xml"
+        p.write_text("".join(chars), encoding="utf-8")
+        try:
+            CascadeDetector(str(p))
+            loaded += 1
+        except InputFileError as err:
+            assert "exception set" not in str(err) and p.name in str(err)
+            failed += 1
+    assert loaded + failed == 40 and failed > 0

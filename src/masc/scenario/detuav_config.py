@@ -49,6 +49,15 @@ class DetUAVConfig(StrictModel):
     )
     min_size_px: int = Field(16, ge=1, le=4096, description="minSizeHaarWindow (first line): minimum window, pixels")
     max_size_px: int = Field(220, ge=1, le=4096, description="minSizeHaarWindow (second line): maximum window, pixels")
+    small_window_s1_px: int = Field(
+        0,
+        ge=0,
+        le=4096,
+        description=(
+            "Stage 1: the neighbour threshold scales down for detections smaller than this (pixels; 0: one "
+            "threshold for every size)"
+        ),
+    )
     track_sigma_px: float = Field(
         10.0, ge=0.01, le=1000, allow_inf_nan=False, description="M_TrackSigma: Kalman measurement noise, pixels"
     )

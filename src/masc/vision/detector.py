@@ -32,6 +32,7 @@ import cv2
 import numpy as np
 
 from masc.core.errors import InputFileError
+from masc.vision.haar import check_cascade_xml
 
 BoxArray = np.ndarray
 """Boxes ``(k, 4)`` float: ``x, y, w, h`` in pixels."""
@@ -39,12 +40,15 @@ BoxArray = np.ndarray
 
 @dataclass(frozen=True)
 class DetectParams:
-    """Parameters of one ``detectMultiScale`` pass."""
+    """Parameters of one ``detectMultiScale`` pass. ``small_window_px`` > 0 scales the neighbour threshold
+    down for windows smaller than it (:func:`neighbour_threshold`); 0 keeps one threshold for every size."""
 
     scale_factor: float = 1.05
     min_neighbors: int = 4
     min_size_px: int = 16
     max_size_px: int = 220
+    small_window_px: int = 0
+    min_neighbors_floor: int = 4
 
 
 @dataclass(frozen=True)
@@ -57,6 +61,59 @@ class TrackerParams:
     roi_scale: float = 2.0
     size_ratio: float = 1.3
     downscale: int = 1
+
+
+PART_RATIO = 2.0
+"""A detection at most ``1 / PART_RATIO`` the side of a larger one that holds it is a part of that target."""
+
+
+def neighbour_threshold(p: DetectParams, side_px: np.ndarray) -> np.ndarray:
+    """Neighbours a detection of side ``side_px`` needs (kept when its count is above it).
+
+    A drone of side :math:`s` is hit by fewer windows than a large one: the windows within OpenCV's grouping
+    tolerance (about :math:`0.2 s`) at a pyramid step of 2 level pixels number about :math:`(0.2 s / 2)^2`
+    per level below scale 2, so small drones reach fewer neighbours for the same evidence. With
+    ``small_window_px`` :math:`s_0 > 0` the threshold is
+    :math:`n(s) = \\max(n_{floor}, \\lceil n_{S} \\min(1, s / s_0) \\rceil)` (``n_S`` = ``min_neighbors``,
+    ``n_floor`` = ``min_neighbors_floor``), else :math:`n_S` for every size.
+    """
+    side = np.asarray(side_px, float)
+    if p.small_window_px <= 0:
+        return np.full(side.shape, float(p.min_neighbors))
+    scaled = np.ceil(p.min_neighbors * np.minimum(1.0, side / p.small_window_px))
+    return np.maximum(scaled, float(min(p.min_neighbors_floor, p.min_neighbors)))
+
+
+def merge_parts(boxes: BoxArray, scores: np.ndarray, ratio: float = PART_RATIO) -> tuple[BoxArray, np.ndarray]:
+    """Merge part-detections into the target they belong to.
+
+    A detection whose box lies inside a larger detection's box (within 10 % of the larger side) and whose side
+    is at most ``1 / ratio`` of it is a part of that target (a rotor, an arm, the body found as a small drone):
+    it is dropped, and the larger detection takes the higher of the two neighbour counts, so that a strong
+    part no longer reports the target at a quarter of its size. Largest boxes are considered first, so a
+    chain of parts merges into the outermost. Returns the kept boxes and their scores (the larger box's
+    order).
+    """
+    b = np.asarray(boxes, float).reshape(-1, 4)
+    sc = np.asarray(scores, float).reshape(-1).copy()
+    alive = np.ones(len(b), bool)
+    for j in np.argsort(-b[:, 2], kind="stable"):
+        if not alive[j]:
+            continue
+        tol = 0.1 * b[j, 2]
+        inside = (
+            alive
+            & (b[:, 2] * ratio <= b[j, 2])
+            & (b[:, 0] >= b[j, 0] - tol)
+            & (b[:, 1] >= b[j, 1] - tol)
+            & (b[:, 0] + b[:, 2] <= b[j, 0] + b[j, 2] + tol)
+            & (b[:, 1] + b[:, 3] <= b[j, 1] + b[j, 3] + tol)
+        )
+        inside[j] = False
+        if inside.any():
+            sc[j] = max(sc[j], float(sc[inside].max()))
+            alive &= ~inside
+    return b[alive], sc[alive]
 
 
 def suppress_overlaps(boxes: BoxArray, scores: np.ndarray) -> np.ndarray:
@@ -92,6 +149,7 @@ class CascadeDetector:
 
     def __init__(self, xml_path: str) -> None:
         self.path = str(xml_path)
+        check_cascade_xml(self.path)  # says what is wrong; OpenCV only says "returned a result with an exception set"
         try:
             self.cc = cv2.CascadeClassifier(self.path)
         except (cv2.error, SystemError) as err:  # malformed XML surfaces as SystemError in the bindings
@@ -104,8 +162,13 @@ class CascadeDetector:
     def detect(
         self, gray: np.ndarray, p: DetectParams, roi: tuple[int, int, int, int] | None = None
     ) -> tuple[BoxArray, np.ndarray]:
-        """Detections (k, 4) in frame pixels and their neighbour counts (k,), best first, overlapping clusters
-        of one target merged into the best (:func:`suppress_overlaps`)."""
+        """Detections (k, 4) in frame pixels and their neighbour counts (k,), best first.
+
+        OpenCV groups the raw windows at ``minNeighbors 1``; parts are merged into their target
+        (:func:`merge_parts`), overlapping clusters of one target into the best (:func:`suppress_overlaps`), and
+        only then is the neighbour threshold applied (:func:`neighbour_threshold`, per detection size). Since
+        every threshold comes last, one pass at ``min_neighbors 1`` thresholded afterwards gives the same
+        detections as a pass at the higher threshold."""
         x0, y0 = 0, 0
         img = gray
         if roi is not None:
@@ -115,15 +178,20 @@ class CascadeDetector:
         hi = max(p.max_size_px, lo)
         if img.shape[0] < lo or img.shape[1] < lo:
             return np.zeros((0, 4)), np.zeros(0)
-        rects, counts = self.cc.detectMultiScale2(img, p.scale_factor, max(p.min_neighbors, 0), 0, (lo, lo), (hi, hi))
+        rects, counts = self.cc.detectMultiScale2(
+            img, p.scale_factor, 1 if p.min_neighbors > 0 else 0, 0, (lo, lo), (hi, hi)
+        )
         if len(rects) == 0:
             return np.zeros((0, 4)), np.zeros(0)
         boxes = np.asarray(rects, float).reshape(-1, 4)
         scores = np.asarray(counts, float).reshape(-1)
         boxes[:, 0] += x0
         boxes[:, 1] += y0
+        boxes, scores = merge_parts(boxes, scores)
         keep = suppress_overlaps(boxes, scores)
-        return boxes[keep], scores[keep]
+        boxes, scores = boxes[keep], scores[keep]
+        passed = scores > neighbour_threshold(p, boxes[:, 2])
+        return boxes[passed], scores[passed]
 
 
 @dataclass

@@ -13,7 +13,7 @@ a true positive when its IoU with a still unmatched truth box is at least 0.5 (P
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -58,9 +58,13 @@ def average_precision(scores: np.ndarray, tp: np.ndarray, n_truth: int) -> tuple
 
 
 def detection_metrics(
-    frames: list[tuple[np.ndarray, np.ndarray, list[list[float]]]], min_score: float = -np.inf
+    frames: list[tuple[np.ndarray, np.ndarray, list[list[float]]]],
+    min_score: float | Callable[[np.ndarray], np.ndarray] = -np.inf,
 ) -> dict[str, Any]:
-    """Precision, recall, FP per frame, AP50 over frames of (detections, scores, truth)."""
+    """Precision, recall, FP per frame, AP50 over frames of (detections, scores, truth).
+
+    Precision, recall and FP count the detections whose score is at least ``min_score`` (a number, or a
+    function of the boxes (k, 4) giving each detection's own minimum); AP50 ranks them all."""
     all_s, all_tp = [], []
     n_truth = 0
     fp = tp_count = 0
@@ -69,7 +73,7 @@ def detection_metrics(
         all_s.append(scores)
         all_tp.append(tp)
         n_truth += len(truth)
-        keep = scores >= min_score
+        keep = scores >= (min_score(dets) if callable(min_score) else min_score)
         tpk = match_frame(dets[keep], scores[keep], truth)
         tp_count += int(tpk.sum())
         fp += int((~tpk).sum())

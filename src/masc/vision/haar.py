@@ -384,3 +384,112 @@ def read_cascade(path: str | Path) -> Cascade:
             )
         )
     return Cascade(width, height, feats, stages)
+
+
+MAX_CASCADE_BYTES = 64 * 1024 * 1024
+"""Largest cascade XML we read (OpenCV's shipped cascades are under 2 MB)."""
+
+
+def _numbers(text: str | None, where: str, count: int | None = None, ints: int = 0) -> list[float]:
+    """The whitespace-separated numbers of a node (the first ``ints`` of them integers), or a ValueError."""
+    parts = (text or "").split()
+    if count is not None and len(parts) != count:
+        raise ValueError(f"{where}: expected {count} numbers, got {len(parts)} ({' '.join(parts[:6])!r})")
+    out: list[float] = []
+    for k, v in enumerate(parts):
+        try:
+            x = float(int(v)) if k < ints else float(v)
+        except ValueError:
+            raise ValueError(f"{where}: {v!r} is not {'an integer' if k < ints else 'a number'}") from None
+        if not np.isfinite(x):
+            raise ValueError(f"{where}: {v!r} is not a finite number")
+        out.append(x)
+    return out
+
+
+def _check_new_format(node: ET.Element) -> None:
+    stage_type = (node.findtext("stageType") or "").strip()
+    feature_type = (node.findtext("featureType") or "").strip()
+    if stage_type != "BOOST":
+        raise ValueError(f"cascade/stageType must be BOOST, got {stage_type!r}")
+    if feature_type not in ("HAAR", "LBP", "HOG"):
+        raise ValueError(f"cascade/featureType must be HAAR, LBP or HOG, got {feature_type!r}")
+    width = int(_numbers(node.findtext("width"), "cascade/width", 1, 1)[0])
+    height = int(_numbers(node.findtext("height"), "cascade/height", 1, 1)[0])
+    if not (1 <= width <= 1024 and 1 <= height <= 1024):
+        raise ValueError(f"cascade: window {width}x{height} must be 1-1024 pixels a side")
+    stages = node.findall("stages/_")
+    n_stages = int(_numbers(node.findtext("stageNum"), "cascade/stageNum", 1, 1)[0])
+    if n_stages != len(stages) or not stages:
+        raise ValueError(f"cascade/stageNum says {n_stages} stages, the file holds {len(stages)}")
+    features = node.findall("features/_")
+    if not features:
+        raise ValueError("cascade/features: no features")
+    for s, snode in enumerate(stages):
+        where = f"stage {s}"
+        weak = snode.findall("weakClassifiers/_")
+        n_weak = int(_numbers(snode.findtext("maxWeakCount"), f"{where}/maxWeakCount", 1, 1)[0])
+        if n_weak != len(weak) or not weak:
+            raise ValueError(f"{where}: maxWeakCount says {n_weak} weak classifiers, the file holds {len(weak)}")
+        _numbers(snode.findtext("stageThreshold"), f"{where}/stageThreshold", 1)
+        for k, wnode in enumerate(weak):
+            w = f"{where}, weak classifier {k}"
+            nodes = _numbers(wnode.findtext("internalNodes"), f"{w}/internalNodes")
+            if not nodes or (feature_type == "HAAR" and len(nodes) % 4):
+                raise ValueError(f"{w}/internalNodes: expected 4 numbers per node, got {len(nodes)}")
+            step = 4 if feature_type == "HAAR" else len(nodes)
+            for j in range(2, len(nodes), step):
+                if not (nodes[j].is_integer() and 0 <= nodes[j] < len(features)):
+                    raise ValueError(f"{w}: feature index {nodes[j]:g} is outside 0..{len(features) - 1}")
+            leaves = _numbers(wnode.findtext("leafValues"), f"{w}/leafValues")
+            if feature_type == "HAAR" and len(leaves) != len(nodes) // 4 + 1:
+                raise ValueError(f"{w}/leafValues: expected {len(nodes) // 4 + 1} values, got {len(leaves)}")
+    if feature_type != "HAAR":
+        return
+    for f, fnode in enumerate(features):
+        rects = fnode.findall("rects/_")
+        if not 1 <= len(rects) <= 3:
+            raise ValueError(f"feature {f}: a Haar feature has 1-3 rectangles, got {len(rects)}")
+        for r in rects:
+            rx, ry, rw, rh, _wt = _numbers(r.text, f"feature {f}/rects", 5, 4)
+            if rx < 0 or ry < 0 or rw <= 0 or rh <= 0 or rx + rw > width or ry + rh > height:
+                raise ValueError(f"feature {f}: rectangle {r.text!r} is not inside the {width}x{height} window")
+
+
+def check_cascade_xml(path: str | Path) -> None:
+    """Raise :class:`InputFileError` saying what is wrong with a cascade XML (size, syntax, structure), before
+    OpenCV reads it: OpenCV's own message for a malformed file is only "returned a result with an exception
+    set". Both formats are recognised: the new one (``<cascade>``, checked node by node) and the old one
+    (``type_id="opencv-haar-classifier"``, checked for its size and stages)."""
+    p = Path(path)
+    if not p.is_file():
+        raise InputFileError(f"{p}: classifier file not found")
+    size = p.stat().st_size
+    if size > MAX_CASCADE_BYTES:
+        raise InputFileError(f"{p}: {size} bytes, larger than the {MAX_CASCADE_BYTES} bytes a cascade may have")
+    head = p.read_bytes()
+    if b"<!ENTITY" in head or b"<!DOCTYPE" in head:
+        raise InputFileError(f"{p}: cascade XML may not declare a DOCTYPE or entities")
+    try:
+        root = ET.fromstring(head)
+    except ET.ParseError as err:
+        raise InputFileError(f"{p}: not a valid XML file ({err})") from None
+    if root.tag != "opencv_storage":
+        raise InputFileError(f"{p}: the root element is <{root.tag}>, an OpenCV cascade has <opencv_storage>")
+    node = root.find("cascade")
+    try:
+        for el in root.iter():
+            stray = [t.strip() for t in [el.text if len(el) else None, *(c.tail for c in el)] if t and t.strip()]
+            if stray:
+                raise ValueError(f"stray text {stray[0][:40]!r} inside <{el.tag}> (between its child elements)")
+        if node is not None:
+            _check_new_format(node)
+            return
+        old = next((c for c in root if c.get("type_id") == "opencv-haar-classifier"), None)
+        if old is None:
+            raise ValueError('holds neither a <cascade> nor an old-format "opencv-haar-classifier" node')
+        _numbers(old.findtext("size"), f"{old.tag}/size", 2, 2)
+        if not old.findall("stages/_"):
+            raise ValueError(f"{old.tag}/stages: no stages")
+    except ValueError as err:
+        raise InputFileError(f"{p}: malformed cascade: {err}") from None

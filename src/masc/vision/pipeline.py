@@ -21,7 +21,14 @@ import numpy as np
 
 from masc.core.errors import InputFileError
 from masc.scenario.detuav_config import DetUAVConfig
-from masc.vision.detector import CascadeDetector, DetectParams, FrameResult, Tracker, TrackerParams
+from masc.vision.detector import (
+    CascadeDetector,
+    DetectParams,
+    FrameResult,
+    Tracker,
+    TrackerParams,
+    neighbour_threshold,
+)
 from masc.vision.evaluate import detection_metrics, tracking_metrics
 from masc.vision.sources import Frame, open_source
 from masc.vision.synth import iou
@@ -46,11 +53,26 @@ def classifier_path(name: str) -> Path:
 def tracker_params(cfg: DetUAVConfig) -> TrackerParams:
     k = 2 if cfg.frame_320_240 else 1
     return TrackerParams(
-        s1=DetectParams(cfg.scale_factor_s1, cfg.min_neighbors_s1, cfg.min_size_px, cfg.max_size_px),
+        s1=DetectParams(
+            cfg.scale_factor_s1,
+            cfg.min_neighbors_s1,
+            cfg.min_size_px,
+            cfg.max_size_px,
+            cfg.small_window_s1_px // k,
+            cfg.min_neighbors_s2,
+        ),
         s2=DetectParams(cfg.scale_factor_s2, cfg.min_neighbors_s2, cfg.min_size_px, cfg.max_size_px),
         sigma_px=cfg.track_sigma_px,
         downscale=k,
     )
+
+
+def s1_threshold(cfg: DetUAVConfig) -> Callable[[np.ndarray], np.ndarray]:
+    """The score a detection (k, 4) needs at stage 1: one more than its neighbour threshold (OpenCV keeps a
+    cluster of ``n`` windows when ``n > minNeighbors``), scaled for small windows as the tracker does."""
+    p = tracker_params(cfg).s1
+    k = 2 if cfg.frame_320_240 else 1
+    return lambda boxes: neighbour_threshold(p, np.asarray(boxes, float).reshape(-1, 4)[:, 2] / k) + 1
 
 
 @dataclass
@@ -215,7 +237,7 @@ def summarise(rr: RunResult, cfg: DetUAVConfig) -> dict[str, Any]:
     }
     if rr.has_truth and rr.evaluated:
         s2 = detection_metrics(rr.evaluated, min_score=cfg.min_neighbors_s2 + 1)
-        s1 = detection_metrics(rr.evaluated, min_score=cfg.min_neighbors_s1 + 1)
+        s1 = detection_metrics(rr.evaluated, min_score=s1_threshold(cfg))
         m.update(
             precision=s2["precision"],
             recall=s2["recall"],
