@@ -88,15 +88,30 @@ def _mutations(text: str) -> dict[str, tuple[str, str]]:
     return {
         "truncated": (text[: len(text) // 2], "not a valid XML file"),
         "stage count": (text.replace("<stageNum>", "<stageNum>9", 1), "stageNum says"),
-        "weak count": (text.replace("<maxWeakCount>1</maxWeakCount>", "<maxWeakCount>3</maxWeakCount>", 1), "stage 0: maxWeakCount says 3"),
+        "weak count": (
+            text.replace("<maxWeakCount>1</maxWeakCount>", "<maxWeakCount>3</maxWeakCount>", 1),
+            "stage 0: maxWeakCount says 3",
+        ),
         "not a number": (text[:first_node] + "0 -1 x" + text[first_node + 6 :], "is not a number"),
-        "feature index": (text[:first_node] + "0 -1 999999 " + text[first_node:].split(" ", 3)[3], "feature index 999999"),
-        "no features": (text[: text.index("<features>")] + "<features></features></cascade></opencv_storage>", "no features"),
-        "rect outside": (text.replace("<rects><_>", "<rects><_>30 30 ", 1).replace("30 30 0 ", "30 30 ", 1), "feature 0"),
+        "feature index": (
+            text[:first_node] + "0 -1 999999 " + text[first_node:].split(" ", 3)[3],
+            "feature index 999999",
+        ),
+        "no features": (
+            text[: text.index("<features>")] + "<features></features></cascade></opencv_storage>",
+            "no features",
+        ),
+        "rect outside": (
+            text.replace("<rects><_>", "<rects><_>30 30 ", 1).replace("30 30 0 ", "30 30 ", 1),
+            "feature 0",
+        ),
         "wrong stage type": (text.replace("<stageType>BOOST", "<stageType>TREE"), "stageType must be BOOST"),
         "entity": ('<?xml version="1.0"?><!DOCTYPE x [<!ENTITY a "aaaa">]>' + text.split("?>", 1)[1], "entities"),
         "wrong root": (text.replace("opencv_storage", "storage"), "root element is <storage>"),
-        "nan threshold": (text.replace("<stageThreshold>", "<stageThreshold>nan", 1).replace("nan0", "nan", 1), "finite"),
+        "nan threshold": (
+            text.replace("<stageThreshold>", "<stageThreshold>nan", 1).replace("nan0", "nan", 1),
+            "finite",
+        ),
     }
 
 
