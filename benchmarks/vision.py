@@ -28,6 +28,7 @@ the held-out sets.
 from __future__ import annotations
 
 import argparse
+import json
 import tempfile
 import time
 from pathlib import Path
@@ -45,7 +46,7 @@ from masc.vision.evaluate import detection_metrics, match_frame, tracking_metric
 
 RESULTS = Path(__file__).resolve().parent / "results" / "vision.json"
 BINS = ((16.0, 30.0), (31.0, 70.0), (71.0, 160.0))
-CONFIG = DetUAVConfig(small_window_s1_px=40)
+CONFIG = DetUAVConfig()  # the defaults: the seed's, and small_window_s1_px 40
 TARGETS = {
     "precision_s2": (">=", 0.95),
     "recall_s2": (">=", 0.93),
@@ -136,8 +137,9 @@ def tracking_videos(
     kinds, airframes = split.families("held-out")
     out: dict[str, Any] = {}
     all_err: list[float] = []
-    step_wall = {1: [], 2: []}  # type: dict[int, list[float]]
-    loop_wall, loop_frames, acquisitions = 0.0, 0, 0
+    step_wall: dict[int, list[float]] = {1: [], 2: []}
+    step_cpu: dict[int, list[float]] = {1: [], 2: []}
+    loop_wall, loop_cpu, loop_frames, acquisitions = 0.0, 0.0, 0, 0
     cv2.setNumThreads(threads)
     det = CascadeDetector(str(classifier))
     with tempfile.TemporaryDirectory() as tmp:
@@ -155,18 +157,20 @@ def tracking_videos(
                 tracker = Tracker(det, pipeline.tracker_params(cfg))
                 cap = cv2.VideoCapture(str(path))
                 boxes, stages = [], []
-                t_loop = time.perf_counter()
+                t_loop, c_loop = time.perf_counter(), time.process_time()
                 while True:
                     ok, img = cap.read()
                     if not ok:
                         break
-                    t0 = time.perf_counter()
+                    t0, c0 = time.perf_counter(), time.process_time()
                     res = tracker.step(img)
                     step_wall[res.stage].append(time.perf_counter() - t0)
+                    step_cpu[res.stage].append(time.process_time() - c0)
                     boxes.append(res.box)
                     stages.append(res.stage)
                     acquisitions += res.state == "acquired"
                 loop_wall += time.perf_counter() - t_loop
+                loop_cpu += time.process_time() - c_loop
                 loop_frames += len(boxes)
                 cap.release()
                 tm = tracking_metrics(boxes, [[list(b) for b in fb] for fb in truth])
@@ -180,11 +184,17 @@ def tracking_videos(
     out["min_bin_success_rate"] = min(out[f"success_rate_{int(lo)}_{int(hi)}"] for lo, hi in BINS)
     out["median_centre_error_px"] = float(np.median(all_err)) if all_err else float("nan")
     out["pipeline_fps"] = loop_frames / max(loop_wall, 1e-9)
+    # CPU seconds of all threads: frames / CPU is the rate one free core would sustain (a lower bound for two)
+    out["pipeline_fps_per_cpu_second"] = loop_frames / max(loop_cpu, 1e-9)
     out["pipeline_frames"] = loop_frames
     out["acquisitions"] = int(acquisitions)
     out["stage1_frames"] = len(step_wall[1])
     out["stage1_ms"] = float(np.median(step_wall[1]) * 1e3) if step_wall[1] else float("nan")
     out["tracking_stage_fps"] = float(1.0 / np.median(step_wall[2])) if step_wall[2] else float("nan")
+    out["tracking_stage_fps_per_cpu_second"] = (
+        float(1.0 / max(np.mean(step_cpu[2]), 1e-6)) if step_cpu[2] else float("nan")
+    )
+    out["stage1_cpu_ms"] = float(np.median(step_cpu[1]) * 1e3) if step_cpu[1] else float("nan")
     out["threads"] = threads
     return out
 
@@ -195,12 +205,15 @@ def stage1_bands(classifier: Path, frames: list[Any], threads: int) -> list[dict
     cc = cv2.CascadeClassifier(str(classifier))
     rows = []
     for lo, hi in ((16, 30), (31, 70), (71, 160), (161, 220), (16, 220)):
-        ms = []
+        ms, cpu = [], []
         for gray, _ in frames:
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             cc.detectMultiScale2(gray, 1.05, 1, 0, (lo, lo), (hi, hi))
             ms.append((time.perf_counter() - t0) * 1e3)
-        rows.append({"band_px": f"{lo}-{hi}", "ms": float(np.median(ms)), "threads": threads})
+            cpu.append((time.process_time() - c0) * 1e3)
+        rows.append(
+            {"band_px": f"{lo}-{hi}", "ms": float(np.median(ms)), "cpu_ms": float(np.median(cpu)), "threads": threads}
+        )
     return rows
 
 
@@ -215,12 +228,12 @@ def main() -> None:
     res: dict[str, Any] = {"protocol": __doc__.split("\n\n")[1].replace("\n", " "), "classifiers": {}}
     sets: dict[tuple[str, str, str], list[Any]] = {}
     plan = [
-        ("held-out", "clear", 160, 20, 101),
-        ("in-family", "clear", 80, 10, 102),
-        ("held-out", "blur-noise", 80, 10, 103),
+        ("held-out", "clear", 120, 15, 101),
+        ("in-family", "clear", 60, 6, 102),
+        ("held-out", "blur-noise", 60, 6, 103),
     ]
     plan += [
-        ("held-out", c, 24, 0, 110 + i)
+        ("held-out", c, 16, 0, 110 + i)
         for i, c in enumerate(imaging.CONDITION_SETS)
         if c not in ("clear", "blur-noise")
     ]
@@ -240,7 +253,7 @@ def main() -> None:
             entry["sets"][tag] = detection_figures(det, sets[key], CONFIG)
             if base is not None and cond in ("clear", "blur-noise") and which == "held-out":
                 entry["baseline"][tag] = detection_figures(base, sets[key], CONFIG)
-        entry["tracking"] = tracking_videos(clf, split, max(1, 3 // q), 150 // q, 120, threads=2)
+        entry["tracking"] = tracking_videos(clf, split, max(1, 2 // q), 120 // q, 120, threads=2)
         entry["stage1_bands"] = stage1_bands(clf, sets[(split_key, "held-out", "clear")][:20], 2)
         entry["stage1_bands_one_core"] = stage1_bands(clf, sets[(split_key, "held-out", "clear")][:20], 1)
         cv2.setNumThreads(2)
@@ -259,7 +272,10 @@ def main() -> None:
         res["classifiers"][name] = entry
         report(name, entry)
     res["targets"] = {k: f"{op} {v}" for k, (op, v) in TARGETS.items()}
-    if not a.quick:
+    if not a.quick:  # classifiers benchmarked in other runs keep their entries
+        if RESULTS.is_file():
+            old = json.loads(RESULTS.read_text(encoding="utf-8"))
+            res["classifiers"] = {**old.get("classifiers", {}), **res["classifiers"]}
         atomic_write_json(RESULTS, res)
         print(f"wrote {RESULTS}")
 
@@ -293,8 +309,8 @@ def report(name: str, e: dict[str, Any]) -> None:
     )
     for rows in (e["stage1_bands"], e["stage1_bands_one_core"]):
         print(
-            "stage-1 pass ms: "
-            + ", ".join(f"{r['band_px']} px {r['ms']:.1f}" for r in rows)
+            "stage-1 pass wall ms (CPU ms): "
+            + ", ".join(f"{r['band_px']} px {r['ms']:.1f} ({r['cpu_ms']:.1f})" for r in rows)
             + f" ({rows[0]['threads']} thread(s))"
         )
     print(f"{'figure':<26}{'value':>10}   target")

@@ -109,3 +109,28 @@ def test_family_splits_are_disjoint_and_cover_known_families() -> None:
         families.Split(("sky",), ("hexa",), ("sky",), ("octo",))
     with pytest.raises(ValueError, match="families must be"):
         families.OUTDOOR.families("test")
+
+
+def test_scenario_randomisation_ranges_are_validated_and_reach_the_video() -> None:
+    from pydantic import ValidationError
+
+    from masc.scenario.vision import RandomisationSettings, VideoSettings
+    from masc.vision.toolbox import conditions_of
+
+    r = RandomisationSettings(motion_blur_px=(7.0, 11.0), motion_blur_prob=1.0, camera_roll_deg=(-20.0, 20.0))
+    c = conditions_of(r)
+    assert c is not None and c.motion_blur_px == (7.0, 11.0) and c.camera_roll_deg == (-20.0, 20.0)
+    assert conditions_of(None) is None
+    for bad, field in (
+        ({"noise_sd": (8.0, 2.0)}, "noise_sd"),
+        ({"noise_sd": (1.0, float("inf"))}, "noise_sd"),
+        ({"camera_roll_deg": (float("nan"), 1.0)}, "camera_roll_deg"),
+        ({"jpeg_quality": (0.0, 50.0)}, "jpeg_quality"),
+        ({"glare_prob": 2.0}, "glare_prob"),
+    ):
+        with pytest.raises(ValidationError, match=field):
+            RandomisationSettings(**bad)  # type: ignore[arg-type]
+    v = VideoSettings(background="urban", airframes=["hexa"], randomisation=r)
+    assert v.airframes == ["hexa"]
+    with pytest.raises(ValidationError):
+        VideoSettings(airframes=["tricopter"])  # type: ignore[list-item]

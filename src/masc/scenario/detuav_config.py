@@ -50,7 +50,7 @@ class DetUAVConfig(StrictModel):
     min_size_px: int = Field(16, ge=1, le=4096, description="minSizeHaarWindow (first line): minimum window, pixels")
     max_size_px: int = Field(220, ge=1, le=4096, description="minSizeHaarWindow (second line): maximum window, pixels")
     small_window_s1_px: int = Field(
-        0,
+        40,
         ge=0,
         le=4096,
         description=(
