@@ -40,7 +40,7 @@ import numpy as np
 from masc.core.io import atomic_write_json
 from masc.core.rng import make_rng
 from masc.scenario.detuav_config import DetUAVConfig
-from masc.vision import families, imaging, pipeline, synth
+from masc.vision import families, fusion, imaging, pipeline, synth
 from masc.vision.detector import CascadeDetector, DetectParams, Tracker
 from masc.vision.evaluate import detection_metrics, match_frame, tracking_metrics
 
@@ -67,8 +67,21 @@ def _bin(side: float) -> int:
     return 0 if side < 30.5 else (1 if side < 70.5 else 2)
 
 
-def render_set(split: families.Split, which: str, cond: str, n_pos: int, n_empty: int, seed: int) -> list[Any]:
-    """Grey frames with their truth: the backgrounds cycle through the set's families."""
+def render_set(
+    split: families.Split, which: str, cond: str, n_pos: int, n_empty: int, seed: int, cache: Path | None = None
+) -> list[Any]:
+    """Grey frames with their truth: the backgrounds cycle through the set's families (kept in ``cache``, a
+    folder, when given: rendering costs more than detecting, and every classifier sees the same frames)."""
+    if cache is not None:
+        f = cache / f"{'-'.join(split.families(which)[0])}_{which}_{cond}_{n_pos}_{n_empty}_{seed}.npz"
+        if f.is_file():
+            z = np.load(f, allow_pickle=False)
+            truth = json.loads(str(z["truth"]))
+            return [(g, t) for g, t in zip(z["grey"], truth, strict=True)]
+        out = render_set(split, which, cond, n_pos, n_empty, seed)
+        cache.mkdir(parents=True, exist_ok=True)
+        np.savez_compressed(f, grey=np.stack([g for g, _ in out]), truth=json.dumps([t for _, t in out]))
+        return out
     rng = make_rng(seed)
     kinds, airframes = split.families(which)
     out = []
@@ -130,7 +143,13 @@ def detection_figures(det: CascadeDetector, frames: list[Any], cfg: DetUAVConfig
 
 
 def tracking_videos(
-    classifier: Path, split: families.Split, n_videos: int, n_frames: int, seed: int, threads: int
+    classifier: Path,
+    split: families.Split,
+    n_videos: int,
+    n_frames: int,
+    seed: int,
+    threads: int,
+    cache: Path | None = None,
 ) -> dict[str, Any]:
     """Per size bin: success rate, centre error, frames never out of stage 1, and the pipeline's speed."""
     cfg = CONFIG
@@ -142,18 +161,20 @@ def tracking_videos(
     loop_wall, loop_cpu, loop_frames, acquisitions = 0.0, 0.0, 0, 0
     cv2.setNumThreads(threads)
     det = CascadeDetector(str(classifier))
-    with tempfile.TemporaryDirectory() as tmp:
+    with tempfile.TemporaryDirectory() as tmp_dir:
+        tmp = str(cache) if cache is not None else tmp_dir
         for k, (lo, hi) in enumerate(BINS):
             succ, stuck = [], 0
             for v in range(n_videos):
                 rng = make_rng(seed + 10 * k + v)
-                path = Path(tmp) / f"v{k}_{v}.avi"
+                path = Path(tmp) / f"v{'-'.join(kinds)}_{n_frames}_{seed}_{k}_{v}.avi"
                 absent = (n_frames // 2, n_frames // 2 + 10)
                 spec = synth.VideoSpec(
                     n_frames, 640, 480, 20.0, (lo, hi), kinds[v % len(kinds)], absent, 60.0, airframes,
                     imaging.CONDITION_SETS["clear"],
                 )  # fmt: skip
-                truth = synth.write_video(path, spec, rng)
+                gt = synth.read_sidecar(path) if path.is_file() else None
+                truth = gt["frames"] if gt is not None else synth.write_video(path, spec, rng)
                 tracker = Tracker(det, pipeline.tracker_params(cfg))
                 cap = cv2.VideoCapture(str(path))
                 boxes, stages = [], []
@@ -192,7 +213,7 @@ def tracking_videos(
     out["stage1_ms"] = float(np.median(step_wall[1]) * 1e3) if step_wall[1] else float("nan")
     out["tracking_stage_fps"] = float(1.0 / np.median(step_wall[2])) if step_wall[2] else float("nan")
     out["tracking_stage_fps_per_cpu_second"] = (
-        float(1.0 / max(np.mean(step_cpu[2]), 1e-6)) if step_cpu[2] else float("nan")
+        1.0 / max(float(np.mean(step_cpu[2])), 1e-6) if step_cpu[2] else float("nan")
     )
     out["stage1_cpu_ms"] = float(np.median(step_cpu[1]) * 1e3) if step_cpu[1] else float("nan")
     out["threads"] = threads
@@ -217,13 +238,36 @@ def stage1_bands(classifier: Path, frames: list[Any], threads: int) -> list[dict
     return rows
 
 
+def geolocation(n_runs: int, seed: int) -> dict[str, float]:
+    """Monte Carlo geolocation RMSE at 12 m (2.5 px centre noise, 10 % size error), after 20 frames of 100."""
+    rng = make_rng(seed)
+    cam = fusion.Camera()
+    out = {}
+    for key, n, method in (
+        ("geolocation_rmse_one_uav_m", 1, "ekf"),
+        ("geolocation_rmse_two_uavs_m", 2, "ekf"),
+        ("geolocation_rmse_two_uavs_ci_m", 2, "ci"),
+        ("geolocation_rmse_two_uavs_triangulation_m", 2, "triangulate"),
+    ):
+        e = np.array(
+            [
+                fusion.simulate_geolocation(rng, cam, n, 12.0, 100, 0.05, 0.5, 2.5, 0.1, method)["error"][20:]
+                for _ in range(n_runs)
+            ]
+        )
+        out[key] = float(np.sqrt(np.mean(e**2)))
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--classifiers", default="outdoor,outdoor-small,sky")
     ap.add_argument("--baseline", type=Path, default=None)
+    ap.add_argument("--scale", type=float, default=1.0, help="share of the frames (0.5: half of every set)")
+    ap.add_argument("--cache", type=Path, default=None, help="folder to keep the rendered frames in")
     ap.add_argument("--quick", action="store_true", help="a fifth of the frames (smoke test, not written)")
     a = ap.parse_args()
-    q = 5 if a.quick else 1
+    q = 5.0 if a.quick else 1.0 / a.scale
     names = a.classifiers.split(",")
     res: dict[str, Any] = {"protocol": __doc__.split("\n\n")[1].replace("\n", " "), "classifiers": {}}
     sets: dict[tuple[str, str, str], list[Any]] = {}
@@ -248,12 +292,14 @@ def main() -> None:
         for which, cond, n_pos, n_empty, seed in plan:
             key = (split_key, which, cond)
             if key not in sets:
-                sets[key] = render_set(split, which.replace("in-family", "train"), cond, n_pos // q, n_empty // q, seed)
+                sets[key] = render_set(
+                    split, which.replace("in-family", "train"), cond, int(n_pos / q), int(n_empty / q), seed, a.cache
+                )
             tag = f"{which}/{cond}"
             entry["sets"][tag] = detection_figures(det, sets[key], CONFIG)
             if base is not None and cond in ("clear", "blur-noise") and which == "held-out":
                 entry["baseline"][tag] = detection_figures(base, sets[key], CONFIG)
-        entry["tracking"] = tracking_videos(clf, split, max(1, 2 // q), 120 // q, 120, threads=2)
+        entry["tracking"] = tracking_videos(clf, split, max(1, int(2 / q)), int(120 / min(q, 1.2)), 120, 2, a.cache)
         entry["stage1_bands"] = stage1_bands(clf, sets[(split_key, "held-out", "clear")][:20], 2)
         entry["stage1_bands_one_core"] = stage1_bands(clf, sets[(split_key, "held-out", "clear")][:20], 1)
         cv2.setNumThreads(2)
@@ -271,6 +317,8 @@ def main() -> None:
         entry["met"] = {k: bool(fig[k] >= v if op == ">=" else fig[k] <= v) for k, (op, v) in TARGETS.items()}
         res["classifiers"][name] = entry
         report(name, entry)
+    res["geolocation"] = geolocation(max(2, int(50 / q)), seed=9003)
+    print("geolocation (12 m): " + ", ".join(f"{k} {v:.3f}" for k, v in res["geolocation"].items()))
     res["targets"] = {k: f"{op} {v}" for k, (op, v) in TARGETS.items()}
     if not a.quick:  # classifiers benchmarked in other runs keep their entries
         if RESULTS.is_file():
