@@ -1,4 +1,4 @@
-"""VisDet benchmark (issue 21): detection and tracking on families held out from training, and the real-time
+"""VisDet benchmark: detection and tracking on families held out from training, and the real-time
 pipeline.
 
 Evaluation protocol. Every shipped classifier is trained on some background families and airframes

@@ -81,7 +81,7 @@ CONDITION_SETS: dict[str, Conditions] = {
     "occlusion": Conditions(occlusion_prob=1.0, occlusion_fraction=(0.1, 0.3)),
     "dim": Conditions(gain=(0.45, 0.65), gamma=(1.0, 1.3)),
 }
-"""Named evaluation conditions: ``blur-noise`` is the issue's motion blur of 7-11 px with noise sd 6."""
+"""Named evaluation conditions: ``blur-noise`` is motion blur of 7-11 px with sensor noise of sd 6."""
 
 TRAINING = Conditions(
     defocus_px=(0.0, 1.6),
