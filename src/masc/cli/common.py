@@ -3,9 +3,14 @@
 from __future__ import annotations
 
 import contextlib
+import math
+import os
+import signal
 import sys
+import threading
 from collections.abc import Iterator
 from pathlib import Path
+from types import FrameType
 from typing import Any
 
 import typer
@@ -15,17 +20,109 @@ from rich.table import Table
 
 from masc.core.errors import MascError
 from masc.sim.registry import RunOptions, Toolbox, execute
+from masc.sim.runfolder import RunFolder
 
 console = Console()
 err_console = Console(stderr=True)
 
 EXIT_BAD_INPUT = 2
+SEED_MAX = 2**63 - 1
+INTERRUPT_GRACE_S = 1.0
+"""After SIGINT/SIGTERM the run has this long to unwind; then the staging is removed and the process exits."""
 
 
 def fail(err: MascError | str) -> None:
     """Print one clear error and exit with code 2."""
     err_console.print(f"[bold red]error:[/] {err}", highlight=False, markup=True, soft_wrap=True)
     raise typer.Exit(EXIT_BAD_INPUT)
+
+
+def check_range(
+    name: str, value: float | None, lo: float | None = None, hi: float | None = None, *, lo_open: bool = False
+) -> None:
+    """Exit 2 with one line unless ``value`` is a finite number in ``[lo, hi]`` (``(lo, hi]`` when ``lo_open``)."""
+    if value is None:
+        return
+    low_ok = lo is None or (value > lo if lo_open else value >= lo)
+    if math.isfinite(value) and low_ok and (hi is None or value <= hi):
+        return
+    left = "(" if lo_open else "["
+    bounds = f"{left}{'-inf' if lo is None else f'{lo:g}'}, {'inf' if hi is None else f'{hi:g}'}]"
+    fail(f"{name}: must be a finite number in {bounds}, got {value:g}")
+
+
+def check_seed(seed: int | None) -> None:
+    if seed is not None and not 0 <= seed <= SEED_MAX:
+        fail(f"--seed: must be an integer in [0, 2^63 - 1], got {seed}")
+
+
+class Interrupted(BaseException):
+    """SIGINT or SIGTERM arrived during a run (a BaseException, so that no ``except Exception`` swallows it)."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signal.Signals(signum).name)
+        self.exit_code = 128 + signum
+
+
+def _interrupt_line(out: Path) -> str:
+    return f"interrupted: nothing written to {out}"
+
+
+@contextlib.contextmanager
+def interruptible(out: Path) -> Iterator[None]:
+    """Stop a run on SIGINT/SIGTERM: one line, staging removed, exit 130 (SIGINT) or 143 (SIGTERM).
+
+    The signal handler raises :class:`Interrupted` in the main thread, so the run unwinds and its staging
+    folder is discarded. A run stuck in one long native call (numpy, shapely) only sees the signal when the
+    call returns: a watchdog thread, woken through ``signal.set_wakeup_fd``, then removes the staging itself
+    and exits after :data:`INTERRUPT_GRACE_S`.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    read_fd, write_fd = os.pipe()
+    os.set_blocking(write_fd, False)
+    unwound = threading.Event()
+
+    def handler(signum: int, frame: FrameType | None) -> None:
+        raise Interrupted(signum)
+
+    def watchdog() -> None:
+        while True:
+            try:
+                data = os.read(read_fd, 1)
+            except OSError:
+                return
+            if not data or unwound.is_set():
+                return
+            if data[0] in (signal.SIGINT, signal.SIGTERM):
+                break
+        if unwound.wait(INTERRUPT_GRACE_S):
+            return
+        for folder in list(RunFolder.active):
+            folder.discard()
+        err_console.print(_interrupt_line(out), highlight=False, soft_wrap=True)
+        sys.stderr.flush()
+        os._exit(128 + data[0])
+
+    previous = {sig: signal.signal(sig, handler) for sig in (signal.SIGINT, signal.SIGTERM)}
+    previous_fd = signal.set_wakeup_fd(write_fd, warn_on_full_buffer=False)
+    thread = threading.Thread(target=watchdog, name="masc-interrupt-watchdog", daemon=True)
+    thread.start()
+    try:
+        yield
+    except Interrupted as stop:
+        unwound.set()
+        err_console.print(_interrupt_line(out), highlight=False, soft_wrap=True)
+        raise typer.Exit(stop.exit_code) from None
+    finally:
+        unwound.set()
+        signal.set_wakeup_fd(previous_fd)
+        for sig, old in previous.items():
+            signal.signal(sig, old)
+        os.close(write_fd)
+        thread.join(1.0)
+        os.close(read_fd)
 
 
 @contextlib.contextmanager
@@ -70,17 +167,44 @@ def metrics_table(title: str, metrics: dict[str, Any], keys: tuple[str, ...] | N
 
 
 def run_and_report(
-    toolbox: Toolbox, scenario_path: Path | None, out: Path, seed: int | None, animate: bool
+    toolbox: Toolbox, scenario_path: Path | None, out: Path, seed: int | None, animate: bool, force: bool = False
 ) -> dict[str, Any]:
     """Load, run with a progress bar, publish the run folder and print the summary."""
+    check_seed(seed)
     try:
         scenario = toolbox.load(scenario_path)
-        with progress_bar(f"{toolbox.name} run") as progress:
-            folder, metrics = execute(toolbox, scenario, out, RunOptions(seed=seed, animate=animate, progress=progress))
+        with interruptible(out), progress_bar(f"{toolbox.name} run") as progress:
+            options = RunOptions(seed=seed, animate=animate, progress=progress, force=force)
+            folder, metrics = execute(toolbox, scenario, out, options)
     except MascError as err:
         fail(err)
+    if folder != out.absolute().resolve():
+        err_console.print(f"{out} is not a run folder of ours: the run was written to {folder}", highlight=False)
     console.print(metrics_table(f"{toolbox.title}: {folder}", metrics, toolbox.summary_keys or None))
     return metrics
+
+
+def check_file_output(path: Path, force: bool, header: str) -> None:
+    """Exit 2 unless ``path`` may be written: absent, a file this command wrote (it starts with ``header``),
+    or any file with ``--force`` (the user's explicit choice to replace it). A folder is always refused."""
+    if path.is_dir():
+        fail(f"{path}: is a folder; --out names the file to write")
+    if not path.exists() or force:
+        return
+    try:
+        with path.open("rb") as fh:
+            ours = fh.read(len(header.encode("utf-8"))) == header.encode("utf-8")
+    except OSError as err:
+        fail(f"{path}: cannot be read ({err.strerror})")
+        return
+    if not ours:
+        fail(f"{path}: exists and was not written by this command; choose another --out, or add --force to replace it")
+
+
+FORCE_HELP = (
+    "If --out is not empty and not a run folder of ours, write the run to a new timestamped folder beside it "
+    "(nothing there is replaced); without --force that is refused"
+)
 
 
 def add_standard_run(app: typer.Typer, toolbox: Toolbox) -> None:
@@ -91,8 +215,9 @@ def add_standard_run(app: typer.Typer, toolbox: Toolbox) -> None:
         out: Path = typer.Option(Path(f"runs/{toolbox.name}"), "--out", "-o", help="Run folder to write"),
         seed: int | None = typer.Option(None, "--seed", help="Override the scenario's seed"),
         animate: bool = typer.Option(False, "--animate", help="Also write an animation"),
+        force: bool = typer.Option(False, "--force", help=FORCE_HELP),
     ) -> None:
-        run_and_report(toolbox, scenario, out, seed, animate)
+        run_and_report(toolbox, scenario, out, seed, animate, force)
 
     run.__doc__ = f"Run a {toolbox.title} scenario and write its run folder."
     app.command("run")(run)

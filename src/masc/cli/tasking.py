@@ -7,9 +7,11 @@ from pathlib import Path
 import typer
 import yaml
 
-from masc.cli.common import console, fail
+from masc.cli.common import check_file_output, check_range, check_seed, console, fail
 from masc.core.errors import MascError
 from masc.core.io import atomic_write_text
+
+RANDOM_HEADER = "# written by `masc tasking random`"
 
 
 def register(app: typer.Typer) -> None:
@@ -20,16 +22,17 @@ def register(app: typer.Typer) -> None:
         seed: int = typer.Option(0, "--seed", "-s", help="Seed of the instance"),
         max_depth: int = typer.Option(3, "--max-depth", help="Maximum bundle length (MAX_DEPTH)"),
         out: Path = typer.Option(..., "--out", "-o", help="Scenario YAML to write"),
+        force: bool = typer.Option(False, "--force", help="Replace --out even if this command did not write it"),
     ) -> None:
         """Write a random scenario (agents and tasks uniform in the seed's world box, as MainTestScript.m)."""
+        from masc.scenario.limits import MAX_TASKING_AGENTS, MAX_TASKING_TASKS
         from masc.scenario.tasking import TaskingScenario, random_instance
 
-        if agents < 1 or tasks < 1:
-            fail(f"--agents and --tasks must be >= 1 (got {agents}, {tasks})")
-        if seed < 0:
-            fail(f"--seed must be >= 0 (got {seed})")
-        if max_depth < 1:
-            fail(f"--max-depth must be >= 1 (got {max_depth})")
+        check_range("--agents", agents, 1, MAX_TASKING_AGENTS)
+        check_range("--tasks", tasks, 1, MAX_TASKING_TASKS)
+        check_seed(seed)
+        check_range("--max-depth", max_depth, 1, MAX_TASKING_TASKS)
+        check_file_output(out, force, RANDOM_HEADER)
         try:
             base = TaskingScenario(seed=seed, max_depth=max_depth)
             a, t = random_instance(agents, tasks, seed, base)
@@ -41,7 +44,11 @@ def register(app: typer.Typer) -> None:
         data.pop("random_agents", None)
         data.pop("random_tasks", None)
         try:
-            atomic_write_text(out, yaml.safe_dump(data, sort_keys=False))
+            atomic_write_text(
+                out,
+                f"{RANDOM_HEADER} --agents {agents} --tasks {tasks} --seed {seed}\n"
+                + yaml.safe_dump(data, sort_keys=False),
+            )
         except OSError as err:
             fail(f"{out}: cannot write ({err.strerror})")
         console.print(f"wrote {out}: {agents} agents, {tasks} tasks, seed {seed}")

@@ -50,3 +50,7 @@ class DeviceError(MascError):
 
 class ProtocolError(MascError):
     """A message on a wire protocol does not follow its grammar."""
+
+
+class OutputError(MascError):
+    """An output path cannot be written without replacing something the user owns."""

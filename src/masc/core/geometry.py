@@ -14,6 +14,7 @@ import numpy as np
 import shapely
 from shapely.geometry import MultiPolygon, Point, Polygon
 from shapely.prepared import prep
+from shapely.validation import explain_validity
 
 ArrayF = np.ndarray
 
@@ -85,7 +86,7 @@ class Region:
     ) -> None:
         poly: Polygon | MultiPolygon = Polygon(outer, holes=[list(h) for h in holes])
         if not poly.is_valid:
-            raise ValueError(f"region polygon is not valid: {shapely.validation.explain_validity(poly)}")
+            raise ValueError(f"region polygon is not valid: {explain_validity(poly)}")
         for ex in exclusions:
             poly = poly.difference(Polygon(ex))
         if poly.is_empty:

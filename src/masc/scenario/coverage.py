@@ -13,9 +13,9 @@ from __future__ import annotations
 from typing import Literal
 
 from pydantic import Field, field_validator, model_validator
-from shapely.geometry import Polygon
 
-from masc.scenario.base import ScenarioBase, StrictModel
+from masc.scenario import limits
+from masc.scenario.base import ScenarioBase, StrictModel, bbox_cells, polygon_problem
 
 SQUARE_1000 = [(0.0, 0.0), (1000.0, 0.0), (1000.0, 1000.0), (0.0, 1000.0)]
 
@@ -87,15 +87,28 @@ class CoverageScenario(ScenarioBase):
     @field_validator("area_m")
     @classmethod
     def _polygon(cls, v: list[tuple[float, float]]) -> list[tuple[float, float]]:
-        if len(v) < 3:
-            raise ValueError("needs at least 3 vertices")
-        poly = Polygon(v)
-        if not poly.is_valid or poly.area <= 0:
-            raise ValueError("is not a simple polygon with positive area")
+        why = polygon_problem(v)
+        if why:
+            raise ValueError(why)
         return v
 
     @model_validator(mode="after")
     def _consistent(self) -> CoverageScenario:
+        cells = bbox_cells(self.area_m, self.grid_cell_m)
+        if cells > limits.MAX_GRID_CELLS:
+            raise ValueError(limits.over("grid cells", cells, limits.MAX_GRID_CELLS, "area_m, grid_cell_m"))
+        n_steps = limits.steps(self.horizon_s, self.dt_s)
+        if n_steps > limits.MAX_COVERAGE_STEPS:
+            raise ValueError(limits.over("control steps", n_steps, limits.MAX_COVERAGE_STEPS, "horizon_s, dt_s"))
+        if cells * n_steps > limits.MAX_COVERAGE_WORK:
+            raise ValueError(
+                limits.over(
+                    "cell updates (cells x steps)",
+                    cells * n_steps,
+                    limits.MAX_COVERAGE_WORK,
+                    "area_m, grid_cell_m, horizon_s, dt_s",
+                )
+            )
         for f in self.failures:
             if f.uav >= self.n_uavs:
                 raise ValueError(f"failures: uav {f.uav} does not exist (n_uavs = {self.n_uavs})")

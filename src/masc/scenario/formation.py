@@ -29,6 +29,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field, model_validator
 
+from masc.scenario import limits
 from masc.scenario.base import ScenarioBase, StrictModel
 
 Vec3 = tuple[float, float, float]
@@ -210,6 +211,17 @@ class FormationScenario(ScenarioBase):
     @model_validator(mode="after")
     def _consistent(self) -> FormationScenario:
         problems = []
+        n_steps = limits.steps(self.duration_s, self.control_dt_s) * self.loopnum
+        if n_steps > limits.MAX_FORMATION_STEPS:
+            problems.append(
+                limits.over("vehicle steps", n_steps, limits.MAX_FORMATION_STEPS, "duration_s, control_dt_s, loopnum")
+            )
+        elif n_steps * self.num_uav > limits.MAX_FORMATION_UAV_STEPS:
+            problems.append(
+                limits.over(
+                    "UAV steps (steps x UAVs)", n_steps * self.num_uav, limits.MAX_FORMATION_UAV_STEPS, "num_uav"
+                )
+            )
         if len(self.uavs) != self.num_uav:
             problems.append(f"uavs: has {len(self.uavs)} entries but num_uav is {self.num_uav}")
         if self.leader_id > self.num_uav:

@@ -11,7 +11,8 @@ from typing import Literal
 
 from pydantic import Field, field_validator, model_validator
 
-from masc.scenario.base import ScenarioBase, StrictModel
+from masc.scenario import limits
+from masc.scenario.base import ScenarioBase, StrictModel, bbox_cells, polygon_problem
 
 Point2 = tuple[float, float]
 Ring = list[Point2]
@@ -30,8 +31,9 @@ class Building(StrictModel):
     @field_validator("polygon")
     @classmethod
     def _three(cls, v: Ring) -> Ring:
-        if len(v) < 3:
-            raise ValueError("a polygon needs at least 3 vertices")
+        why = polygon_problem(v)
+        if why:
+            raise ValueError(why)
         return v
 
 
@@ -47,9 +49,33 @@ class SearchRegion(StrictModel):
     @field_validator("outer")
     @classmethod
     def _outer_three(cls, v: Ring) -> Ring:
-        if len(v) < 3:
-            raise ValueError("a polygon needs at least 3 vertices")
+        why = polygon_problem(v)
+        if why:
+            raise ValueError(why)
         return v
+
+    @field_validator("holes", "no_fly")
+    @classmethod
+    def _rings(cls, v: list[Ring]) -> list[Ring]:
+        for i, ring in enumerate(v):
+            why = polygon_problem(ring)
+            if why:
+                raise ValueError(f"[{i}] {why}")
+        return v
+
+    @model_validator(mode="after")
+    def _area(self) -> SearchRegion:
+        why = polygon_problem(self.outer, self.holes)
+        if why:
+            raise ValueError(f"outer with holes {why}")
+        cells = bbox_cells(self.outer, self.cell_m)
+        if cells > limits.MAX_GRID_CELLS:
+            raise ValueError(limits.over("grid cells", cells, limits.MAX_GRID_CELLS, "outer, cell_m"))
+        return self
+
+    def n_cells(self) -> float:
+        """Cells of the probability map's bounding grid."""
+        return bbox_cells(self.outer, self.cell_m)
 
 
 class Targets(StrictModel):
@@ -175,3 +201,25 @@ class SearchScenario(ScenarioBase):
     vehicle_substeps: int = Field(5, ge=1, le=50, description="Vehicle-model steps per control step")
     duration_s: float = Field(1800.0, gt=0, le=14400, description="Longest simulated time, s")
     stop_when_all_found: bool = Field(True, description="End the run when every true target is declared")
+
+    @model_validator(mode="after")
+    def _size(self) -> SearchScenario:
+        problems = []
+        cell_uavs = self.region.n_cells() * self.uavs.count
+        if cell_uavs > limits.MAX_SEARCH_CELL_UAVS:
+            problems.append(
+                limits.over("cell maps (cells x UAVs)", cell_uavs, limits.MAX_SEARCH_CELL_UAVS, "region, uavs.count")
+            )
+        n_steps = limits.steps(self.duration_s, self.dt_s) * self.vehicle_substeps
+        if n_steps > limits.MAX_SEARCH_STEPS:
+            problems.append(
+                limits.over("vehicle steps", n_steps, limits.MAX_SEARCH_STEPS, "duration_s, dt_s, vehicle_substeps")
+            )
+        ticks = limits.steps(self.duration_s, self.sensing.sensor_period_s)
+        if ticks > limits.MAX_CAMERA_TICKS:
+            problems.append(
+                limits.over("camera ticks", ticks, limits.MAX_CAMERA_TICKS, "duration_s, sensing.sensor_period_s")
+            )
+        if problems:
+            raise ValueError("; ".join(problems))
+        return self

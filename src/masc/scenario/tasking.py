@@ -25,6 +25,7 @@ from typing import Any, Literal
 from pydantic import Field, model_validator
 
 from masc.core.rng import make_rng
+from masc.scenario import limits
 from masc.scenario.base import ScenarioBase, StrictModel
 from masc.scenario.tasking_mission import (
     CsgSpec,
@@ -114,7 +115,12 @@ class NetworkSpec(StrictModel):
         description="full (MainTestScript's ~eye(N)), range (from start positions and range_m), "
         "ring/line/star (in agent order), or edges (the list below)",
     )
-    range_m: float = Field(float("inf"), gt=0, description="Link range for graph=range, m")
+    range_m: float = Field(
+        float("inf"),
+        gt=0,
+        json_schema_extra={"allow_inf": True},
+        description="Link range for graph=range, m (.inf: any)",
+    )
     edges: list[tuple[int, int]] = Field(default_factory=list, description="Undirected links by agent id (graph=edges)")
     loss_prob: float = Field(0.0, ge=0, lt=1, description="Probability that one delivery is lost")
 
@@ -138,7 +144,7 @@ class CbbaSpec(StrictModel):
         description="nodes: one agent node per agent over the network model; fast: the vectorised "
         "synchronous engine (same results); auto: nodes up to 20000 agent-task pairs",
     )
-    max_rounds: int = Field(1000, ge=1, description="Give up (converged = false) after this many rounds")
+    max_rounds: int = Field(1000, ge=1, le=100_000, description="Give up (converged = false) after this many rounds")
     quiet_rounds: int | None = Field(None, ge=1, description="Override the quiet rounds of the stop rule")
 
 
@@ -158,15 +164,25 @@ class TaskingScenario(ScenarioBase):
         default_factory=lambda: {"QUAD": ["TRACK"], "CAR": ["RESCUE"]},
         description="Which task types each agent type can service (CBBA_Params.CM)",
     )
-    max_depth: int = Field(3, ge=1, description="Maximum bundle length (CBBA_Params.MAX_DEPTH)")
-    random_agents: int = Field(5, ge=1, description="N of the random instance drawn when agents/tasks are empty")
-    random_tasks: int = Field(7, ge=1, description="M of the random instance drawn when agents/tasks are empty")
-    agents: list[AgentSpec] = Field(default_factory=list, description="Agents (empty: random instance)")
-    tasks: list[TaskSpec] = Field(default_factory=list, description="Tasks (empty: random instance)")
+    max_depth: int = Field(3, ge=1, le=limits.MAX_TASKING_TASKS, description="Maximum bundle length (MAX_DEPTH)")
+    random_agents: int = Field(
+        5, ge=1, le=limits.MAX_TASKING_AGENTS, description="N of the random instance drawn when agents/tasks are empty"
+    )
+    random_tasks: int = Field(
+        7, ge=1, le=limits.MAX_TASKING_TASKS, description="M of the random instance drawn when agents/tasks are empty"
+    )
+    agents: list[AgentSpec] = Field(
+        default_factory=list, max_length=limits.MAX_TASKING_AGENTS, description="Agents (empty: random instance)"
+    )
+    tasks: list[TaskSpec] = Field(
+        default_factory=list, max_length=limits.MAX_TASKING_TASKS, description="Tasks (empty: random instance)"
+    )
     network: NetworkSpec = Field(default_factory=NetworkSpec, description="Communication graph")
     cbba: CbbaSpec = Field(default_factory=CbbaSpec, description="Algorithm options")
     # mission sections (masc.scenario.tasking_mission); unused, and plain CBBA unchanged, while requests is empty
-    requests: list[RequestSpec] = Field(default_factory=list, description="Requests for service (a mission)")
+    requests: list[RequestSpec] = Field(
+        default_factory=list, max_length=limits.MAX_TASKING_TASKS, description="Requests for service (a mission)"
+    )
     obstacles: list[ObstacleSpec] = Field(default_factory=list, description="Obstacles blocking line of sight")
     csg: CsgSpec | None = Field(None, description="Ground station and its link constraint")
     links: LinkSpec = Field(default_factory=LinkSpec, description="Air-to-air links of a mission")
@@ -208,6 +224,12 @@ class TaskingScenario(ScenarioBase):
                 r = self.resolved_task(task)
                 if r["end_s"] < r["start_s"]:
                     problems.append(f"tasks[{i}].end_s: latest start {r['end_s']} is before start_s {r['start_s']}")
+        n_agents = len(self.agents) or self.random_agents
+        n_tasks = len(self.tasks) or (0 if self.requests else self.random_tasks)
+        if n_agents * n_tasks > limits.MAX_TASKING_PAIRS:
+            problems.append(
+                limits.over("agent-task pairs", n_agents * n_tasks, limits.MAX_TASKING_PAIRS, "agents, tasks")
+            )
         problems += mission_problems(self)
         if problems:
             raise ValueError("; ".join(problems))

@@ -27,6 +27,7 @@ from typing import TYPE_CHECKING, Literal
 
 from pydantic import Field, model_validator
 
+from masc.scenario import limits
 from masc.scenario.base import StrictModel
 from masc.vehicles.limits import FixedWingLimits
 
@@ -103,7 +104,9 @@ class PartitionSpec(StrictModel):
 class LinkSpec(StrictModel):
     """Air-to-air links for the consensus."""
 
-    range_m: float = Field(float("inf"), gt=0, description="UAV-UAV link range, m")
+    range_m: float = Field(
+        float("inf"), gt=0, json_schema_extra={"allow_inf": True}, description="UAV-UAV link range, m (.inf: any)"
+    )
     line_of_sight: bool = Field(True, description="Links need line of sight over the obstacles")
     csg_relays: bool = Field(True, description="The CSG takes part in the consensus as a relay node")
     delay_max_rounds: int = Field(0, ge=0, description="Each delivery is delayed by 0..this many extra rounds")
@@ -143,7 +146,9 @@ class MissionSpec(StrictModel):
     replan_beta: float = Field(500.0, ge=0, description="Bonus for keeping a previous assignment when replanning")
     max_outer: int = Field(12, ge=1, description="CBBA runs of the coupled outer loop at most")
     retries: int = Field(2, ge=0, description="Repair phases offering released requests again")
-    horizon_s: float | None = Field(None, gt=0, description="End of the mission, s (default: last window end)")
+    horizon_s: float | None = Field(
+        None, gt=0, le=limits.MAX_MISSION_HORIZON_S, description="End of the mission, s (default: last window end)"
+    )
 
 
 class NewUavSpec(StrictModel):
@@ -202,6 +207,7 @@ def mission_problems(sc: TaskingScenario) -> list[str]:
             for aid in g:
                 if aid not in ids:
                     out.append(f"links.partitions[{p_i}].groups: unknown agent id {aid}")
+    out += _mission_size_problems(sc)
     last = 0.0
     for e_i, ev in enumerate(sc.replan_events):
         if ev.t_s < last:
@@ -220,4 +226,43 @@ def mission_problems(sc: TaskingScenario) -> list[str]:
             check_req(f"replan_events[{e_i}].add_requests[{j}]", r)
         if ev.csg_restored and sc.csg is None:
             out.append(f"replan_events[{e_i}].csg_restored: the scenario has no csg")
+    return out
+
+
+def _visits(r: RequestSpec) -> float:
+    """Visits a request expands to: one, or a chain every ``max_interval_s`` until ``revisit_until_s``."""
+    if r.max_interval_s is None or r.revisit_until_s is None:
+        return 1.0
+    return 1.0 + max(0.0, r.revisit_until_s - r.earliest_first_visit_s) / r.max_interval_s
+
+
+def _mission_size_problems(sc: TaskingScenario) -> list[str]:
+    """The sizes a mission asks for: visits (sub-tasks), CSG relay visits, the horizon, and agents."""
+    out: list[str] = []
+    reqs = list(sc.requests) + [r for ev in sc.replan_events for r in ev.add_requests]
+    ends = [max(r.latest_first_visit_s, r.revisit_until_s or 0.0) + r.min_duration_s for r in reqs]
+    horizon = sc.mission.horizon_s if sc.mission.horizon_s is not None else max(ends, default=0.0)
+    if horizon > limits.MAX_MISSION_HORIZON_S:
+        out.append(
+            limits.over(
+                "seconds of mission", horizon, limits.MAX_MISSION_HORIZON_S, "requests (latest visits and durations)"
+            )
+        )
+    visits = sum(_visits(r) * r.uavs_required for r in reqs)
+    if sc.csg is not None and sc.csg.window_s is not None and sc.csg.plan_relay:
+        visits += horizon / sc.csg.window_s
+    if visits > limits.MAX_TASKING_TASKS:
+        out.append(
+            limits.over(
+                "visits (revisit chains, k-UAV visits and CSG relays)",
+                visits,
+                limits.MAX_TASKING_TASKS,
+                "requests.max_interval_s, requests.revisit_until_s, csg.window_s",
+            )
+        )
+    n_agents = len(sc.agents) + sum(len(ev.add_uavs) for ev in sc.replan_events)
+    if n_agents > limits.MAX_TASKING_AGENTS:
+        out.append(limits.over("agents", n_agents, limits.MAX_TASKING_AGENTS, "agents, replan_events.add_uavs"))
+    elif n_agents * visits > limits.MAX_TASKING_PAIRS:
+        out.append(limits.over("agent-visit pairs", n_agents * visits, limits.MAX_TASKING_PAIRS, "agents, requests"))
     return out

@@ -26,11 +26,14 @@ ProgressFn = Callable[[float], None]
 
 @dataclass(frozen=True)
 class RunOptions:
-    """How to run: a seed that overrides the scenario's, whether to animate, and a progress callback."""
+    """How to run: a seed that overrides the scenario's, whether to animate, a progress callback, and ``force``:
+    when the output folder is not ours to replace, write the run to a fresh timestamped sibling instead
+    (see :func:`masc.sim.runfolder.resolve_output`)."""
 
     seed: int | None = None
     animate: bool = False
     progress: ProgressFn | None = None
+    force: bool = False
 
 
 RunFn = Callable[[Any, RunFolder, RunOptions], dict[str, Any]]
@@ -76,6 +79,8 @@ class Toolbox:
             return self.load_default()
         data = load_yaml_mapping(path)
         kind = data.get("kind", self.name)
+        if not isinstance(kind, str):
+            raise ScenarioError.single(str(path), "kind", f"must be a toolbox name, got a {type(kind).__name__}")
         if kind != self.name:
             raise ScenarioError.single(str(path), "kind", f"is {kind!r}, but this command runs {self.name!r}")
         return parse_scenario({"kind": self.name, **data}, self.scenario_model, str(path))
@@ -116,20 +121,36 @@ def load_any_scenario(path: str | Path) -> tuple[Toolbox, ScenarioBase]:
     toolboxes = discover()
     if kind is None:
         raise ScenarioError.single(str(path), "kind", f"required field is missing (one of {sorted(toolboxes)})")
+    if not isinstance(kind, str):
+        raise ScenarioError.single(
+            str(path), "kind", f"must be a toolbox name (one of {sorted(toolboxes)}), got a {type(kind).__name__}"
+        )
     if kind not in toolboxes:
         raise ScenarioError.single(str(path), "kind", f"unknown kind {kind!r} (one of {sorted(toolboxes)})")
     tb = toolboxes[kind]
     return tb, parse_scenario(data, tb.scenario_model, str(path))
 
 
+def revalidate(scenario: ScenarioBase, seed: int | None = None, source: str = "<scenario>") -> ScenarioBase:
+    """``scenario`` validated anew (optionally with another seed); a :class:`ScenarioError` names the fields."""
+    data = scenario.model_dump()
+    if seed is not None:
+        data["seed"] = seed
+    return parse_scenario(data, type(scenario), source if seed is None else f"{source} (seed {seed})")
+
+
 def execute(
     toolbox: Toolbox, scenario: ScenarioBase, out_dir: str | Path, options: RunOptions | None = None
 ) -> tuple[Path, dict[str, Any]]:
-    """Run ``scenario`` and publish its run folder at ``out_dir``; returns (folder, metrics)."""
+    """Run ``scenario`` and publish its run folder at ``out_dir``; returns (folder, metrics).
+
+    The scenario is validated again (with the seed override) whatever way it was built: a library caller's
+    ``model_copy(update=...)`` or ``model_construct`` skips pydantic, and a bad value must not reach a run.
+    Raises :class:`~masc.core.errors.ScenarioError` or :class:`~masc.core.errors.OutputError` before any work.
+    """
     options = options or RunOptions()
-    if options.seed is not None:
-        scenario = scenario.model_copy(update={"seed": int(options.seed)})
-    with RunFolder(out_dir) as folder:
+    scenario = revalidate(scenario, seed=options.seed)
+    with RunFolder(out_dir, force=options.force) as folder:
         folder.path("scenario.yaml").write_text(dump_yaml(scenario), encoding="utf-8")
         folder.write_meta(toolbox.name, scenario.seed)
         started = time.perf_counter()

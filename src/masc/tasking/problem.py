@@ -63,8 +63,7 @@ class Problem:
                 raise ValueError(f"{name} must have shape {shape}, got {np.shape(arr)}")
         if self.max_depth < 1:
             raise ValueError("max_depth must be >= 1")
-        if np.any(np.asarray(self.nom_vel) <= 0):
-            raise ValueError("nom_vel must be > 0")
+        _check_inputs(self)
         at = np.asarray(self.agent_xyz, float)[:, None, :] - np.asarray(self.task_xyz, float)[None, :, :]
         tt = np.asarray(self.task_xyz, float)[:, None, :] - np.asarray(self.task_xyz, float)[None, :, :]
         object.__setattr__(self, "dist_at", np.sqrt(np.einsum("ijk,ijk->ij", at, at)))
@@ -119,6 +118,34 @@ class Problem:
     @property
     def n_tasks(self) -> int:
         return len(self.task_ids)
+
+
+_LOWER_BOUNDS = {"nom_vel": (0.0, True), "avail": (0.0, False), "fuel": (0.0, False), "duration": (0.0, False)}
+_LOWER_BOUNDS["lam"] = (0.0, False)
+
+
+def _check_inputs(p: Problem) -> None:
+    """Refuse what would give an impossible schedule: non-finite numbers, negative durations, speeds <= 0.
+
+    A NaN compares false with everything, so a NaN start time or position silently drops a task; an infinite
+    discount or speed makes scores NaN. Every number must be finite (``end`` may be ``+inf``: no expiry).
+    """
+    for name in ("agent_xyz", "nom_vel", "avail", "fuel", "task_xyz", "value", "start", "end", "duration", "lam"):
+        arr = np.asarray(getattr(p, name), dtype=float)
+        finite = np.isfinite(arr) | ((arr == np.inf) if name == "end" else False)
+        if not np.all(finite):
+            idx = tuple(int(i) for i in np.argwhere(~finite)[0])
+            raise ValueError(f"{name}{list(idx)} must be a finite number, got {arr[idx]}")
+        if name in _LOWER_BOUNDS:
+            low, strict = _LOWER_BOUNDS[name]
+            bad = arr <= low if strict else arr < low
+            if np.any(bad):
+                idx = tuple(int(i) for i in np.argwhere(bad)[0])
+                raise ValueError(f"{name}{list(idx)} must be {'>' if strict else '>='} {low:g}, got {arr[idx]}")
+    start, end = np.asarray(p.start, dtype=float), np.asarray(p.end, dtype=float)
+    if np.any(end < start):
+        k = int(np.argwhere(end < start)[0][0])
+        raise ValueError(f"end[{k}] (latest start {end[k]}) is before start[{k}] ({start[k]})")
 
 
 def make_problem(
