@@ -27,7 +27,7 @@ err_console = Console(stderr=True)
 
 EXIT_BAD_INPUT = 2
 SEED_MAX = 2**63 - 1
-INTERRUPT_GRACE_S = 1.0
+INTERRUPT_GRACE_S = 0.6
 """After SIGINT/SIGTERM the run has this long to unwind; then the staging is removed and the process exits."""
 
 
@@ -64,6 +64,11 @@ class Interrupted(BaseException):
         self.exit_code = 128 + signum
 
 
+def raise_interrupted(signum: int, frame: FrameType | None) -> None:
+    """Signal handler: raise :class:`Interrupted` in the main thread."""
+    raise Interrupted(signum)
+
+
 def _interrupt_line(out: Path) -> str:
     return f"interrupted: nothing written to {out}"
 
@@ -84,9 +89,6 @@ def interruptible(out: Path) -> Iterator[None]:
     os.set_blocking(write_fd, False)
     unwound = threading.Event()
 
-    def handler(signum: int, frame: FrameType | None) -> None:
-        raise Interrupted(signum)
-
     def watchdog() -> None:
         while True:
             try:
@@ -105,7 +107,7 @@ def interruptible(out: Path) -> Iterator[None]:
         sys.stderr.flush()
         os._exit(128 + data[0])
 
-    previous = {sig: signal.signal(sig, handler) for sig in (signal.SIGINT, signal.SIGTERM)}
+    previous = {sig: signal.signal(sig, raise_interrupted) for sig in (signal.SIGINT, signal.SIGTERM)}
     previous_fd = signal.set_wakeup_fd(write_fd, warn_on_full_buffer=False)
     thread = threading.Thread(target=watchdog, name="masc-interrupt-watchdog", daemon=True)
     thread.start()

@@ -9,12 +9,22 @@ from __future__ import annotations
 import datetime as dt
 import importlib
 import json
+import signal
 from pathlib import Path
 
 import typer
 
 from masc import __version__
-from masc.cli.common import add_standard_run, console, fail, progress_bar
+from masc.cli.common import (
+    Interrupted,
+    add_standard_run,
+    console,
+    err_console,
+    fail,
+    interruptible,
+    progress_bar,
+    raise_interrupted,
+)
 from masc.core.errors import MascError
 from masc.sim.registry import RunOptions, discover, execute, load_any_scenario
 
@@ -56,7 +66,7 @@ def demo(
             scenario = tb.load_default()
             if quick and tb.shorten is not None:
                 scenario = tb.shorten(scenario)
-            with progress_bar(f"{name:<10}") as progress:
+            with interruptible(root / name), progress_bar(f"{name:<10}") as progress:
                 folder, metrics = execute(tb, scenario, root / name, RunOptions(animate=animate, progress=progress))
         except MascError as err:
             fail(err)
@@ -118,8 +128,13 @@ app.add_typer(usarsim_app, name="usarsim")
 
 
 def main() -> None:
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, raise_interrupted)
     try:
         app()
+    except Interrupted as stop:  # outside a run (a run says which folder it did not write)
+        err_console.print("interrupted: nothing written", highlight=False)
+        raise SystemExit(stop.exit_code) from None
     except MascError as err:  # raised outside a command's own handling
         try:
             fail(err)

@@ -23,7 +23,7 @@ from masc.bridges.usarsim.kinematics import AirRobotLimits
 from masc.bridges.usarsim.mission import AgentSnapshot, MissionConfig, feasible_end_s, run_mission_async
 from masc.bridges.usarsim.schedule import load_schedules
 from masc.bridges.usarsim.server import DEFAULT_PORT, ServerConfig, SimulatorServer
-from masc.cli.common import console, err_console, fail, metrics_table
+from masc.cli.common import FORCE_HELP, check_range, console, err_console, fail, interruptible, metrics_table
 from masc.core.errors import MascError
 
 app = typer.Typer(help="USARSim bridge: simulator server and UAV control program.", no_args_is_help=True)
@@ -56,9 +56,16 @@ def _check_port(value: int | None) -> None:
         fail(f"--port: must be 0..65535, got {value}")
 
 
-def _check_positive(name: str, value: float) -> None:
-    if not value > 0:
-        fail(f"{name}: must be > 0, got {value:g}")
+MAX_TIME_SCALE = 1000.0
+"""Simulated seconds per wall-clock second at most (the sensor period and control resolution follow it)."""
+TICK_HZ_RANGE = (0.1, 1000.0)
+"""STA/SEN messages per wall-clock second: below 0.1 Hz a UAV waits minutes for its state; above 1 kHz the
+server spends its time serialising."""
+
+
+def _check_rates(time_scale: float, tick_hz: float) -> None:
+    check_range("--time-scale", time_scale, 0.0, MAX_TIME_SCALE, lo_open=True)
+    check_range("--tick-hz", tick_hz, *TICK_HZ_RANGE)
 
 
 @app.command()
@@ -74,8 +81,9 @@ def serve(
     """Run the USARSim-compatible simulator (AirRobot kinematics) until interrupted."""
     _setup_logging(log_level)
     _check_port(port)
-    _check_positive("--time-scale", time_scale)
-    _check_positive("--tick-hz", tick_hz)
+    _check_rates(time_scale, tick_hz)
+    check_range("--speed-limit", speed_limit, 0.0, 100.0, lo_open=True)
+    check_range("--rotation-limit", rotation_limit, 0.0, 3600.0, lo_open=True)
     cfg = ServerConfig(
         host=host, port=port, time_scale=time_scale, tick_hz=tick_hz, limits=_limits(speed_limit, rotation_limit)
     )
@@ -147,14 +155,23 @@ def mission(
     reconnects: int = typer.Option(3, "--reconnects", help="Reconnections a UAV may make after a lost connection"),
     animate: bool = typer.Option(False, "--animate", help="Also write mission.gif"),
     log_level: str = typer.Option("warning", "--log-level", help="debug, info, warning or error"),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Fly the per-UAV schedules over the USARSim protocol and write a run folder (the seed's start.bat)."""
     _setup_logging(log_level)
     _check_port(port)
-    _check_positive("--time-scale", time_scale)
-    _check_positive("--tick-hz", tick_hz)
-    _check_positive("--tolerance", tolerance)
+    _check_rates(time_scale, tick_hz)
+    check_range("--tolerance", tolerance, 0.0, 1000.0, lo_open=True)
+    check_range("--reconnects", reconnects, 0, 100)
+    check_range("--speed-limit", speed_limit, 0.0, 100.0, lo_open=True)
+    check_range("--rotation-limit", rotation_limit, 0.0, 3600.0, lo_open=True)
     limits = _limits(speed_limit, rotation_limit)
+    from masc.sim.runfolder import resolve_output
+
+    try:
+        out_final = resolve_output(out, force)  # refuse before flying, not after
+    except MascError as err:
+        fail(err)
     try:
         schedules = load_schedules(schedule_dir)
     except MascError as err:
@@ -194,7 +211,7 @@ def mission(
         _table([], title), console=console, refresh_per_second=4, transient=False, auto_refresh=console.is_terminal
     )
     try:
-        with live if console.is_terminal else contextlib.nullcontext():
+        with interruptible(out), live if console.is_terminal else contextlib.nullcontext():
 
             def on_snapshot(rows: list[AgentSnapshot]) -> None:
                 if console.is_terminal:
@@ -205,9 +222,6 @@ def mission(
             result = asyncio.run(run_mission_async(schedules, cfg, on_snapshot))
         if not console.is_terminal:
             console.print(_table(snapshot_rows, title))
-    except KeyboardInterrupt:
-        fail("mission interrupted; no run folder written")
-        return
     except MascError as err:
         fail(err)
         return
@@ -215,7 +229,14 @@ def mission(
         fail(f"no UAV could fly on {where}: {result.agents[0].failure}")
     from masc.bridges.usarsim.report import write_run_folder
 
-    folder, metrics = write_run_folder(result, out, animate=animate, server=where, source=str(schedule_dir))
+    try:
+        with interruptible(out):
+            folder, metrics = write_run_folder(
+                result, out_final, animate=animate, server=where, source=str(schedule_dir)
+            )
+    except MascError as err:
+        fail(err)
+        return
     console.print(
         metrics_table(
             f"USARSim mission: {folder}",

@@ -8,7 +8,7 @@ from typing import Any
 
 import typer
 
-from masc.cli.common import console, fail, metrics_table, progress_bar
+from masc.cli.common import FORCE_HELP, check_seed, console, fail, interruptible, metrics_table, progress_bar
 from masc.core.errors import MascError
 from masc.core.io import atomic_write_json
 from masc.sim.registry import RunOptions, execute
@@ -44,14 +44,17 @@ def register(app: typer.Typer) -> None:
         seed: int | None = typer.Option(None, "--seed", help="Override the scenario's seed"),
         animate: bool = typer.Option(False, "--animate", help="Also write tracking.gif"),
         max_frames: int | None = typer.Option(None, "--max-frames", help="Stop after this many frames"),
+        force: bool = typer.Option(False, "--force", help=FORCE_HELP),
     ) -> None:
         """Detect and track a quadrotor; write annotated frames, tracks.csv, metrics.json and plots."""
         from masc.vision.toolbox import TOOLBOX
 
+        check_seed(seed)
         try:
             s = _scenario(scenario, source, classifier, config, max_frames)
-            with progress_bar("vision run") as progress:
-                folder, metrics = execute(TOOLBOX, s, out, RunOptions(seed=seed, animate=animate, progress=progress))
+            with interruptible(out), progress_bar("vision run") as progress:
+                options = RunOptions(seed=seed, animate=animate, progress=progress, force=force)
+                folder, metrics = execute(TOOLBOX, s, out, options)
         except MascError as err:
             fail(err)
         console.print(metrics_table(f"{TOOLBOX.title}: {folder}", metrics, TOOLBOX.summary_keys))

@@ -13,6 +13,12 @@ Supported constructs (exactly those the seed shows; anything else is a ScenarioE
 
 Expressions: numbers, names, ``+ - * /``, parentheses, matrices; ``glob.tim`` only linearly; ``TT`` (the shape
 rotation) only as ``TT*[...]``. ``%`` starts a comment, ``...`` continues a line.
+
+Limits: a file of at most :data:`MAX_FILE_BYTES`; brackets and parentheses nested at most
+:data:`MAX_NESTING` deep, ``if`` blocks at most :data:`MAX_IF_NESTING`; every number and every result finite;
+``NumUAV``, ``loopnum`` and ``LeaderID`` whole numbers; ``state(1,i)`` / ``cmd(1,i)`` only for UAVs
+``1..NumUAV``. A file with no statement, and a flightpath.m that never sets the leader's yaw, are refused (the
+defaults would silently stand in for what the file was meant to say).
 """
 
 from __future__ import annotations
@@ -56,6 +62,11 @@ STATE_FIELDS = {
     "T": ("thrust_delta_n", 1.0),
 }
 CMD_FIELDS = {"airspeed": "airspeed_m_s", "alt": "altitude_m", "yaw": "yaw_deg"}
+INTEGER_GLOBS = {"NumUAV": 50, "loopnum": 100, "LeaderID": 50}
+"""Parameters that must be whole numbers, with their largest values (those of FormationScenario)."""
+MAX_FILE_BYTES = 1_000_000
+MAX_NESTING = 50
+MAX_IF_NESTING = 20
 
 
 class MatlabError(Exception):
@@ -136,8 +147,10 @@ def parse_program(text: str) -> list[Stmt]:
     lines = _logical_lines(text)
     pos = 0
 
-    def block(stop: tuple[str, ...]) -> tuple[list[Stmt], str, int]:
+    def block(stop: tuple[str, ...], depth: int = 0) -> tuple[list[Stmt], str, int]:
         nonlocal pos
+        if depth > MAX_IF_NESTING:
+            raise MatlabError(lines[pos - 1][0], f"'if' blocks nested more than {MAX_IF_NESTING} deep")
         body: list[Stmt] = []
         while pos < len(lines):
             no, s = lines[pos]
@@ -153,7 +166,7 @@ def parse_program(text: str) -> list[Stmt]:
                 branches: list[tuple[str | None, list[Stmt]]] = []
                 cond: str | None = s[2:].strip()
                 while True:
-                    sub, ender, eno = block(("else", "elseif", "end"))
+                    sub, ender, eno = block(("else", "elseif", "end"), depth + 1)
                     branches.append((cond, sub))
                     kw2 = re.match(r"(elseif|else|end)\b", ender)
                     w = kw2.group(1) if kw2 else ender
@@ -197,10 +210,12 @@ class _Expr:
             elif m.group(3):
                 self.toks.append(("op", m.group(3)))
         self.i = 0
+        self.depth = 0
         self.env, self.line, self.tim, self.text = env, line, tim, text
 
     def fail(self, why: str) -> MatlabError:
-        return MatlabError(self.line, f"{why} in {self.text!r}")
+        shown = self.text if len(self.text) <= 80 else f"{self.text[:60]}...{self.text[-12:]}"
+        return MatlabError(self.line, f"{why} in {shown!r}")
 
     def peek(self) -> tuple[str, str] | None:
         return self.toks[self.i] if self.i < len(self.toks) else None
@@ -235,19 +250,25 @@ class _Expr:
         return v
 
     def unary(self) -> Value:
-        t = self.peek()
-        if t is not None and t == ("op", "-"):
+        sign = 1.0
+        while (t := self.peek()) is not None and t in (("op", "-"), ("op", "+")):  # a loop: '- - - 1' is flat
             self.take()
-            return _arith(-1.0, self.unary(), "*", self)
-        if t is not None and t == ("op", "+"):
-            self.take()
-            return self.unary()
-        return self.atom()
+            sign = -sign if t[1] == "-" else sign
+        v = self.atom()
+        return v if sign > 0 else _arith(-1.0, v, "*", self)
+
+    def enter(self) -> None:
+        self.depth += 1
+        if self.depth > MAX_NESTING:
+            raise self.fail(f"brackets nested more than {MAX_NESTING} deep")
 
     def atom(self) -> Value:
         kind, tok = self.take()
         if kind == "num":
-            return float(tok)
+            x = float(tok)
+            if not math.isfinite(x):
+                raise self.fail(f"the number {tok} is too large")
+            return x
         if kind == "name":
             if self.peek() == ("op", "("):
                 raise self.fail(f"function calls or indexing ('{tok}(...)') are not supported")
@@ -263,12 +284,17 @@ class _Expr:
                 raise self.fail(f"'{tok}' is not defined")
             return self.env[tok]
         if tok == "(":
+            self.enter()
             v = self.sum()
             if self.take() != ("op", ")"):
                 raise self.fail("missing ')'")
+            self.depth -= 1
             return v
         if tok == "[":
-            return self.matrix()
+            self.enter()
+            v = self.matrix()
+            self.depth -= 1
+            return v
         raise self.fail(f"unexpected {tok!r}")
 
     def matrix(self) -> Value:
@@ -289,7 +315,7 @@ class _Expr:
         def flush() -> None:
             if cur:
                 sub = _Expr("", self.env, self.line, self.tim)
-                sub.toks, sub.text = list(cur), self.text
+                sub.toks, sub.text, sub.depth = list(cur), self.text, self.depth
                 rows[-1].append(sub.parse())
                 cur.clear()
 
@@ -317,6 +343,15 @@ class _Expr:
 
 
 def _arith(a: Value, b: Value, op: str, ex: _Expr) -> Value:
+    """``a op b``, refusing a division by zero and any result that is not finite."""
+    out = _arith_raw(a, b, op, ex)
+    parts = [out.c0, out.c1] if isinstance(out, Lin) else ([] if isinstance(out, _TT) else np.ravel(out))
+    if not np.all(np.isfinite(np.asarray(parts, dtype=float))):
+        raise ex.fail("the result is not a finite number")
+    return out
+
+
+def _arith_raw(a: Value, b: Value, op: str, ex: _Expr) -> Value:
     if isinstance(a, _TT):
         if op == "*" and isinstance(b, np.ndarray):
             return b
@@ -343,6 +378,8 @@ def _arith(a: Value, b: Value, op: str, ex: _Expr) -> Value:
         return a * b if (np.ndim(a) == 0 or np.ndim(b) == 0) else a @ b
     if np.ndim(b) != 0:
         raise ex.fail("division by a matrix is not supported")
+    if float(b) == 0.0:
+        raise ex.fail("division by zero")
     return a / b
 
 
@@ -355,6 +392,7 @@ SCHEDULE_TARGETS = ("shape", "disturbance", "yaw")
 @dataclass
 class _Collected:
     glob: dict[str, float] = field(default_factory=dict)
+    uav_refs: list[tuple[str, int, str, int]] = field(default_factory=list)  # (file, line, target, UAV number)
     top: dict[str, Any] = field(default_factory=dict)
     state: dict[int, dict[str, float]] = field(default_factory=dict)
     cmd: dict[int, dict[str, float]] = field(default_factory=dict)
@@ -402,6 +440,7 @@ class _Interp:
             if fld not in table:
                 raise MatlabError(line, f"{which}(1,{uav}).{fld}: unknown field (one of {', '.join(table)})")
             (self.out.state if which == "state" else self.out.cmd).setdefault(uav, {})[fld] = self.scalar(st.expr, line)
+            self.out.uav_refs.append((self.source, line, tgt, uav))
             return
         if tgt.startswith("glob."):
             name = tgt[5:]
@@ -410,6 +449,8 @@ class _Interp:
             if name not in GLOB_FIELDS and name not in GLOB_AUX:
                 raise MatlabError(line, f"unknown parameter {tgt} (known: glob.{', glob.'.join(GLOB_FIELDS)})")
             value = self.scalar(st.expr, line)
+            if name in INTEGER_GLOBS and (not value.is_integer() or not 1 <= value <= INTEGER_GLOBS[name]):
+                raise MatlabError(line, f"{tgt} must be a whole number in 1..{INTEGER_GLOBS[name]}, got {value:g}")
             self.env[tgt] = value
             self.out.glob[name] = value
             return
@@ -510,20 +551,53 @@ def _read(path: Path) -> str:
     if not path.is_file():
         raise ScenarioError.single(str(path), "", "file not found")
     try:
-        return path.read_text(encoding="utf-8")
+        if path.stat().st_size > MAX_FILE_BYTES:
+            raise ScenarioError.single(str(path), "", f"is larger than {MAX_FILE_BYTES:,} bytes")
+        raw = path.read_bytes()
+    except OSError as err:
+        raise ScenarioError.single(str(path), "", f"cannot be read ({err.strerror})") from None
+    if b"\x00" in raw:
+        raise ScenarioError.single(str(path), "", "is a binary file, not a Matlab script")
+    try:
+        return raw.decode("utf-8")
     except UnicodeDecodeError:
-        return path.read_text(encoding="latin-1")
+        return raw.decode("latin-1")
+
+
+def _yaw_assigned(stmts: list[Stmt]) -> bool:
+    for st in stmts:
+        if st.kind == "if" and any(_yaw_assigned(body) for _, body in st.branches):
+            return True
+        m = _INDEXED.fullmatch(st.target) if st.kind == "assign" else None
+        if m and m.group(1) == "cmd" and m.group(4) == "yaw":
+            return True
+    return False
 
 
 def import_matlab(uavinit: str | Path, parametersetting: str | Path, flightpath: str | Path) -> FormationScenario:
     """Read the seed's three parameter files into a validated :class:`FormationScenario`."""
     interp = _Interp("")
     schedules: dict[str, list[Stmt]] = {}
-    for p in (Path(uavinit), Path(parametersetting), Path(flightpath)):
+    paths = (Path(uavinit), Path(parametersetting), Path(flightpath))
+    for p in paths:
+        interp.source = str(p)
         try:
-            schedules[str(p)] = interp.run_top(parse_program(_read(p)))
+            program = parse_program(_read(p))
+            if not program:
+                raise ScenarioError.single(
+                    str(p), "", "holds no statement (an empty file would silently give defaults)"
+                )
+            if p == paths[2] and not _yaw_assigned(program):
+                raise ScenarioError.single(str(p), "", "never sets the leader's yaw (cmd(i,glob.LeaderID).yaw = ...)")
+            schedules[str(p)] = interp.run_top(program)
         except MatlabError as err:
             raise ScenarioError.single(str(p), f"line {err.line}", err.reason) from None
+        except RecursionError:
+            raise ScenarioError.single(str(p), "", "is nested too deeply to read") from None
+    n_uav = int(interp.out.glob.get("NumUAV", 3))
+    for src, line, target, uav in interp.out.uav_refs:
+        if not 1 <= uav <= n_uav:
+            raise ScenarioError.single(src, f"line {line}", f"{target}: there is no UAV {uav} (NumUAV is {n_uav})")
     data = _scenario_fields(interp.out)
     for src, stmts in schedules.items():
         if not stmts:
@@ -532,6 +606,8 @@ def import_matlab(uavinit: str | Path, parametersetting: str | Path, flightpath:
             pieces = interp.piecewise(stmts)
         except MatlabError as err:
             raise ScenarioError.single(src, f"line {err.line}", err.reason) from None
+        except RecursionError:
+            raise ScenarioError.single(src, "", "is nested too deeply to read") from None
         _apply_schedules(data, pieces, src, interp, stmts[0].line)
     return parse_scenario(data, FormationScenario, f"{uavinit}, {parametersetting}, {flightpath}")
 
