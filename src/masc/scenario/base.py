@@ -122,7 +122,10 @@ def parse_scenario(data: Any, model: type[M], source: str = "<scenario>") -> M:
         raise ScenarioError(validation_problems(err, source)) from None
 
 
-class _StrictLoader(yaml.SafeLoader):
+_FastSafeLoader: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml when present
+
+
+class _StrictLoader(_FastSafeLoader):  # type: ignore[valid-type, misc]
     """The safe loader, refusing a key given twice in one mapping (YAML says keys are unique; PyYAML keeps the
     last one silently)."""
 

@@ -174,8 +174,17 @@ def schedule_from_mapping(data: dict[str, Any], source: str) -> Schedule:
         if v.size != k:
             raise _err(source, f, f"must hold {k} values (one per task), got {v.size}")
         vectors[f] = v
-    if np.any(vectors["durations_s"] < 0):
-        raise _err(source, "durations_s", "must be >= 0")
+    for f in ("durations_s", "start_times_s", "window_start_s"):
+        if np.any(vectors[f] < 0):
+            raise _err(source, f, "must be >= 0 (seconds from the mission start)")
+    if np.any(vectors["window_end_s"] < vectors["window_start_s"]):
+        raise _err(source, "window_end_s", "must not be before window_start_s")
+    avail = _as_scalar(data["avail_s"], source, "avail_s")
+    if avail < 0:
+        raise _err(source, "avail_s", "must be >= 0")
+    agent_type = _as_string(data["agent_type"], source, "agent_type")
+    if not agent_type.strip():
+        raise _err(source, "agent_type", "must not be empty")
     nom = _as_scalar(data["nom_vel_m_s"], source, "nom_vel_m_s")
     if nom <= 0:
         raise _err(source, "nom_vel_m_s", "must be > 0")
@@ -186,9 +195,9 @@ def schedule_from_mapping(data: dict[str, Any], source: str) -> Schedule:
     path = _as_matrix3(data["path_xyz_m"], source, "path_xyz_m", k + 1)
     return Schedule(
         agent_id=int(agent_id_f),
-        agent_type=_as_string(data["agent_type"], source, "agent_type"),
+        agent_type=agent_type,
         nom_vel_m_s=nom,
-        avail_s=_as_scalar(data["avail_s"], source, "avail_s"),
+        avail_s=avail,
         start_xyz_m=start,
         task_ids=ids.astype(np.int64),
         task_types=_as_strings(data["task_types"], source, "task_types", k) if k else (),
@@ -220,15 +229,63 @@ def load_schedule(path: str | Path) -> Schedule:
             raise InputFileError(f"{source}: must hold a JSON object of schedule fields")
         return schedule_from_mapping(data, source)
     if p.suffix.lower() == ".mat":
-        import scipy.io
-
-        try:
-            mat = scipy.io.loadmat(str(p))
-        except Exception as err:  # scipy raises many types (ValueError, MatReadError, OSError, ...)
-            raise InputFileError(f"{source}: not a readable .mat file ({err})") from None
+        mat = _loadmat_isolated(p)
         data = {k: v for k, v in mat.items() if not k.startswith("__")}
         return schedule_from_mapping(data, source)
     raise InputFileError(f"{source}: unsupported schedule format (expected .mat or .json)")
+
+
+MAX_MAT_BYTES = 64 * 1024 * 1024
+MAT_READ_TIMEOUT_S = 30.0
+
+
+def _loadmat_child(path: str, conn: Any) -> None:
+    import scipy.io
+
+    try:
+        conn.send(("ok", scipy.io.loadmat(path)))
+    except Exception as err:  # scipy raises many types (ValueError, MatReadError, OSError, ...)
+        conn.send(("error", f"{type(err).__name__}: {err}"))
+    finally:
+        conn.close()
+
+
+def _loadmat_isolated(p: Path) -> dict[str, Any]:
+    """``scipy.io.loadmat`` in a forked child process.
+
+    scipy's MAT-5 reader is compiled code that can crash the whole process (a segmentation fault) on a
+    damaged file, and a huge length field can make it allocate without bound; in a child, a crash or a hang
+    is one clear :class:`InputFileError` instead.
+    """
+    import multiprocessing
+
+    source = str(p)
+    try:
+        size = p.stat().st_size
+    except OSError as err:
+        raise InputFileError(f"{source}: cannot be read ({err.strerror})") from None
+    if size > MAX_MAT_BYTES:
+        raise InputFileError(f"{source}: is {size:,} bytes, over the limit of {MAX_MAT_BYTES:,} for a schedule")
+    ctx = multiprocessing.get_context("fork")
+    parent, child = ctx.Pipe(duplex=False)
+    proc = ctx.Process(target=_loadmat_child, args=(source, child), daemon=True)
+    proc.start()
+    child.close()
+    try:
+        if not parent.poll(MAT_READ_TIMEOUT_S):
+            raise InputFileError(f"{source}: reading the .mat file did not finish in {MAT_READ_TIMEOUT_S:g} s")
+        status, payload = parent.recv()
+    except EOFError:
+        proc.join()
+        raise InputFileError(f"{source}: not a readable .mat file (the reader crashed on it)") from None
+    finally:
+        if proc.is_alive():
+            proc.kill()
+        proc.join()
+        parent.close()
+    if status != "ok":
+        raise InputFileError(f"{source}: not a readable .mat file ({payload})")
+    return dict(payload)
 
 
 def find_schedule_files(folder: str | Path) -> list[Path]:
