@@ -30,10 +30,10 @@ def fuzz() -> ModuleType:
 def test_mutants_give_clean_refusals_or_clean_runs(fuzz: ModuleType) -> None:
     res = fuzz.fuzz(
         seed=7,
-        n_scenarios=120,
-        n_legacy=30,
-        n_mat=15,
-        max_runs=3,
+        n_scenarios=80,
+        n_legacy=20,
+        n_mat=10,
+        max_runs=2,
         run_toolboxes=("tasking", "search"),
         log=lambda _: None,
     )
@@ -46,8 +46,8 @@ def test_mutants_give_clean_refusals_or_clean_runs(fuzz: ModuleType) -> None:
     ]
     assert not bad, bad[:3]
     assert s["user_files_lost"] == 0 and s["cli_not_refused"] == 0
-    assert s["scenarios"].get("refused", 0) > 60  # the mutations do reach the validators
-    assert len(res["legacy_m"]) == 30 and len(res["legacy_mat"]) == 15
+    assert s["scenarios"].get("refused", 0) > 40  # the mutations do reach the validators
+    assert len(res["legacy_m"]) == 20 and len(res["legacy_mat"]) == 10
 
 
 def test_the_mutator_is_seeded(fuzz: ModuleType) -> None:

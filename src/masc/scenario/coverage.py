@@ -59,7 +59,7 @@ class CoverageScenario(ScenarioBase):
     n_uavs: int = Field(6, ge=1, le=40, description="Number of air-net UAVs")
     start: StartCluster = Field(default_factory=StartCluster, description="Start cluster")
     speed_m_s: float = Field(10.0, gt=0, description="Airspeed (fixed wing) or VR / step (matlab), m/s")
-    turn_rate_max_deg_s: float = Field(6.0, gt=0, description="Maximum turn rate, deg/s")
+    turn_rate_max_deg_s: float = Field(6.0, ge=0.1, le=360, description="Maximum turn rate, deg/s")
     coverage_radius_m: float = Field(380.0, gt=0, description="Radius Rc of a UAV's communication disk, m")
     link_range_m: float = Field(380.0, gt=0, description="Range of the UAV-to-UAV links, m")
     loiter_radius_m: float | None = Field(

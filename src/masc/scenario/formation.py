@@ -174,7 +174,7 @@ class FormationScenario(ScenarioBase):
     control_dt_s: float = Field(1.0, gt=0, le=2.0, description="Control (and broadcast) period, s")
     leader_id: int = Field(2, ge=1, description="LeaderID: 1-based id of the leader")
     a_max_m_s2: float = Field(3.0, gt=0, description="amax: maximum forward acceleration, m/s^2")
-    yaw_rate_max_deg_s: float = Field(7.1, gt=0, description="dpsimax: maximum yaw rate, deg/s")
+    yaw_rate_max_deg_s: float = Field(7.1, ge=0.1, le=360, description="dpsimax: maximum yaw rate, deg/s")
     v_max_m_s: float = Field(16.4, gt=0, description="vmax: maximum airspeed, m/s")
     v_min_m_s: float = Field(12.4, gt=0, description="vmin: minimum airspeed, m/s")
     bank_max_deg: float = Field(12.0, gt=0, description="Bank limit, deg (SB-III envelope)")

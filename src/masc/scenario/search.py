@@ -115,7 +115,7 @@ class UAVs(StrictModel):
     cameras: list[Camera] | None = Field(None, description="Per-UAV cameras (heterogeneous teams)")
     v_min_m_s: float = Field(12.4, gt=0, description="Smallest airspeed, m/s")
     v_max_m_s: float = Field(16.4, gt=0, description="Largest airspeed, m/s")
-    turn_rate_max_deg_s: float = Field(7.1, gt=0, description="Largest turn rate, deg/s")
+    turn_rate_max_deg_s: float = Field(7.1, ge=0.1, le=360, description="Largest turn rate, deg/s")
     bank_max_deg: float = Field(12.0, gt=0, le=60, description="Largest bank angle, deg")
     a_max_m_s2: float = Field(3.0, gt=0, description="Largest forward acceleration, m/s^2")
     safety_radius_m: float = Field(60.0, ge=0, description="Collision-avoidance radius, m")

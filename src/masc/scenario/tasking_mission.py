@@ -117,7 +117,7 @@ class VehicleSpec(StrictModel):
     """Turn performance of an agent type (for Dubins travel)."""
 
     yaw_rate_max_deg_s: float = Field(
-        _LIM.yaw_rate_max_deg_s, gt=0, description="Maximum turn rate, deg/s (minimum turn radius = v / rate)"
+        _LIM.yaw_rate_max_deg_s, ge=0.1, le=360, description="Maximum turn rate, deg/s (minimum turn radius = v / rate)"
     )
 
 

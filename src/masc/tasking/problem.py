@@ -129,6 +129,7 @@ def _check_inputs(p: Problem) -> None:
 
     A NaN compares false with everything, so a NaN start time or position silently drops a task; an infinite
     discount or speed makes scores NaN. Every number must be finite (``end`` may be ``+inf``: no expiry).
+    ``end < start`` stays allowed: such a task is infeasible, and scored so (replanning produces them).
     """
     for name in ("agent_xyz", "nom_vel", "avail", "fuel", "task_xyz", "value", "start", "end", "duration", "lam"):
         arr = np.asarray(getattr(p, name), dtype=float)
@@ -142,10 +143,6 @@ def _check_inputs(p: Problem) -> None:
             if np.any(bad):
                 idx = tuple(int(i) for i in np.argwhere(bad)[0])
                 raise ValueError(f"{name}{list(idx)} must be {'>' if strict else '>='} {low:g}, got {arr[idx]}")
-    start, end = np.asarray(p.start, dtype=float), np.asarray(p.end, dtype=float)
-    if np.any(end < start):
-        k = int(np.argwhere(end < start)[0][0])
-        raise ValueError(f"end[{k}] (latest start {end[k]}) is before start[{k}] ({start[k]})")
 
 
 def make_problem(
