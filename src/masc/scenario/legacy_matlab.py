@@ -13,6 +13,12 @@ Supported constructs (exactly those the seed shows; anything else is a ScenarioE
 
 Expressions: numbers, names, ``+ - * /``, parentheses, matrices; ``glob.tim`` only linearly; ``TT`` (the shape
 rotation) only as ``TT*[...]``. ``%`` starts a comment, ``...`` continues a line.
+
+Limits: a file of at most :data:`MAX_FILE_BYTES`; brackets and parentheses nested at most
+:data:`MAX_NESTING` deep, ``if`` blocks at most :data:`MAX_IF_NESTING`; every number and every result finite;
+``NumUAV``, ``loopnum`` and ``LeaderID`` whole numbers; ``state(1,i)`` / ``cmd(1,i)`` only for UAVs
+``1..NumUAV``. A file with no statement, and a flightpath.m that never sets the leader's yaw, are refused (the
+defaults would silently stand in for what the file was meant to say).
 """
 
 from __future__ import annotations
@@ -28,6 +34,7 @@ import numpy as np
 from masc.core.errors import ScenarioError
 from masc.scenario.base import parse_scenario
 from masc.scenario.formation import FormationScenario
+from masc.scenario.matlab_syntax import Expr, Lin, MatlabError, Stmt, TimeRotation, Value, parse_program
 
 GLOB_FIELDS = {
     "NumUAV": "num_uav",
@@ -56,296 +63,9 @@ STATE_FIELDS = {
     "T": ("thrust_delta_n", 1.0),
 }
 CMD_FIELDS = {"airspeed": "airspeed_m_s", "alt": "altitude_m", "yaw": "yaw_deg"}
-
-
-class MatlabError(Exception):
-    def __init__(self, line: int, reason: str) -> None:
-        super().__init__(reason)
-        self.line = line
-        self.reason = reason
-
-
-@dataclass(frozen=True)
-class Lin:
-    """``c0 + c1 * glob.tim``."""
-
-    c0: float
-    c1: float
-
-
-class _TT:
-    """The shape rotation TT: only ``TT * [vector]`` is allowed (offsets are in the formation frame)."""
-
-
-Value = Any
-
-
-# ----------------------------------------------------------------------------------------------- statements
-@dataclass
-class Stmt:
-    line: int
-    kind: str  # "assign" | "if"
-    target: str = ""
-    expr: str = ""
-    branches: list[tuple[str | None, list[Stmt]]] = field(default_factory=list)
-
-
-def _logical_lines(text: str) -> list[tuple[int, str]]:
-    """Comment-free statements with their first line number; brackets and ``...`` join lines."""
-    out: list[tuple[int, str]] = []
-    buf, start, depth = "", 0, 0
-    for no, raw in enumerate(text.splitlines(), start=1):
-        line = raw.split("%", 1)[0].rstrip()
-        cont = line.endswith("...")
-        if cont:
-            line = line[:-3]
-        if not buf:
-            start = no
-        buf += (" ; " if depth > 0 and buf and not buf.rstrip().endswith(("[", ";")) else " ") + line
-        depth += line.count("[") - line.count("]")
-        if depth < 0:
-            raise MatlabError(no, "unbalanced ']'")
-        if depth > 0 or cont:
-            continue
-        for part in _split_statements(buf):
-            if part.strip():
-                out.append((start, part.strip()))
-        buf = ""
-    if buf.strip():
-        raise MatlabError(start, "unterminated '[' (missing ']')")
-    return out
-
-
-def _split_statements(s: str) -> list[str]:
-    parts, cur, depth = [], "", 0
-    for ch in s:
-        if ch in "[(":
-            depth += 1
-        elif ch in "])":
-            depth -= 1
-        if ch in ";," and depth == 0:
-            parts.append(cur)
-            cur = ""
-        else:
-            cur += ch
-    parts.append(cur)
-    return parts
-
-
-def parse_program(text: str) -> list[Stmt]:
-    lines = _logical_lines(text)
-    pos = 0
-
-    def block(stop: tuple[str, ...]) -> tuple[list[Stmt], str, int]:
-        nonlocal pos
-        body: list[Stmt] = []
-        while pos < len(lines):
-            no, s = lines[pos]
-            kw = re.match(r"(if|elseif|else|end|for|while|switch|function)\b", s)
-            word = kw.group(1) if kw else s.split()[0]
-            if word in stop:
-                pos += 1
-                return body, s, no
-            if word in ("else", "elseif", "end") and not stop:
-                raise MatlabError(no, f"'{word}' without a matching 'if'")
-            pos += 1
-            if word == "if":
-                branches: list[tuple[str | None, list[Stmt]]] = []
-                cond: str | None = s[2:].strip()
-                while True:
-                    sub, ender, eno = block(("else", "elseif", "end"))
-                    branches.append((cond, sub))
-                    kw2 = re.match(r"(elseif|else|end)\b", ender)
-                    w = kw2.group(1) if kw2 else ender
-                    if w == "end":
-                        break
-                    if w == "else":
-                        cond = None
-                    else:
-                        cond = ender[6:].strip()
-                body.append(Stmt(no, "if", branches=branches))
-                continue
-            if word in ("for", "while", "switch", "function", "else", "elseif", "end"):
-                raise MatlabError(no, f"'{word}' is not supported here (only if/else schedules on glob.tim)")
-            m = re.fullmatch(r"([A-Za-z_][\w.]*(?:\([^)]*\)(?:\.\w+)?)?)\s*=(?!=)\s*(.+)", s)
-            if not m:
-                raise MatlabError(no, f"cannot read statement {s!r} (expected 'name = value')")
-            body.append(Stmt(no, "assign", target=m.group(1).replace(" ", ""), expr=m.group(2).strip()))
-        if stop:
-            raise MatlabError(lines[-1][0] if lines else 1, "missing 'end'")
-        return body, "", 0
-
-    stmts, _, _ = block(())
-    return stmts
-
-
-# ---------------------------------------------------------------------------------------------- expressions
-_TOKEN = re.compile(
-    r"\s*(?:(\d+\.?\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?)|([A-Za-z_][\w]*(?:\.[A-Za-z_]\w*)*)"
-    r"|(\S))"
-)
-
-
-class _Expr:
-    def __init__(self, text: str, env: dict[str, Value], line: int, tim: float | None) -> None:
-        self.toks: list[tuple[str, str]] = []
-        for m in _TOKEN.finditer(text):
-            if m.group(1):
-                self.toks.append(("num", m.group(1)))
-            elif m.group(2):
-                self.toks.append(("name", m.group(2)))
-            elif m.group(3):
-                self.toks.append(("op", m.group(3)))
-        self.i = 0
-        self.env, self.line, self.tim, self.text = env, line, tim, text
-
-    def fail(self, why: str) -> MatlabError:
-        return MatlabError(self.line, f"{why} in {self.text!r}")
-
-    def peek(self) -> tuple[str, str] | None:
-        return self.toks[self.i] if self.i < len(self.toks) else None
-
-    def take(self) -> tuple[str, str]:
-        t = self.peek()
-        if t is None:
-            raise self.fail("unexpected end of expression")
-        self.i += 1
-        return t
-
-    def parse(self) -> Value:
-        v = self.sum()
-        if self.peek() is not None:
-            raise self.fail(f"unexpected {self.peek()[1]!r}")  # type: ignore[index]
-        return v
-
-    def sum(self) -> Value:
-        v = self.product()
-        while (t := self.peek()) is not None and t[1] in "+-" and t[0] == "op":
-            self.take()
-            w = self.product()
-            v = _arith(v, w, t[1], self)
-        return v
-
-    def product(self) -> Value:
-        v = self.unary()
-        while (t := self.peek()) is not None and t[0] == "op" and t[1] in "*/":
-            self.take()
-            w = self.unary()
-            v = _arith(v, w, t[1], self)
-        return v
-
-    def unary(self) -> Value:
-        t = self.peek()
-        if t is not None and t == ("op", "-"):
-            self.take()
-            return _arith(-1.0, self.unary(), "*", self)
-        if t is not None and t == ("op", "+"):
-            self.take()
-            return self.unary()
-        return self.atom()
-
-    def atom(self) -> Value:
-        kind, tok = self.take()
-        if kind == "num":
-            return float(tok)
-        if kind == "name":
-            if self.peek() == ("op", "("):
-                raise self.fail(f"function calls or indexing ('{tok}(...)') are not supported")
-            if tok == "glob.tim":
-                if self.tim is None:
-                    raise self.fail("glob.tim may only appear inside an if/else schedule")
-                return Lin(0.0, 1.0)
-            if tok == "TT":
-                return _TT()
-            if tok == "pi":
-                return math.pi
-            if tok not in self.env:
-                raise self.fail(f"'{tok}' is not defined")
-            return self.env[tok]
-        if tok == "(":
-            v = self.sum()
-            if self.take() != ("op", ")"):
-                raise self.fail("missing ')'")
-            return v
-        if tok == "[":
-            return self.matrix()
-        raise self.fail(f"unexpected {tok!r}")
-
-    def matrix(self) -> Value:
-        depth, j = 1, self.i
-        while j < len(self.toks) and depth:
-            if self.toks[j] == ("op", "["):
-                depth += 1
-            elif self.toks[j] == ("op", "]"):
-                depth -= 1
-            j += 1
-        if depth:
-            raise self.fail("missing ']'")
-        inner = self.toks[self.i : j - 1]
-        self.i = j
-        rows: list[list[Value]] = [[]]
-        cur: list[tuple[str, str]] = []
-
-        def flush() -> None:
-            if cur:
-                sub = _Expr("", self.env, self.line, self.tim)
-                sub.toks, sub.text = list(cur), self.text
-                rows[-1].append(sub.parse())
-                cur.clear()
-
-        prev: tuple[str, str] | None = None
-        for t in inner:
-            if t == ("op", ";"):
-                flush()
-                rows.append([])
-            elif t == ("op", ","):
-                flush()
-            else:
-                operand_start = t[0] in ("num", "name") or t in (("op", "("), ("op", "["))
-                prev_end = prev is not None and (prev[0] in ("num", "name") or prev in (("op", ")"), ("op", "]")))
-                if cur and prev_end and operand_start:
-                    flush()
-                cur.append(t)
-            prev = t
-        flush()
-        rows = [r for r in rows if r]
-        try:
-            blocks = [np.hstack([np.atleast_2d(np.asarray(x, dtype=float)) for x in r]) for r in rows]
-            return np.vstack(blocks) if blocks else np.zeros((0, 0))
-        except (TypeError, ValueError):
-            raise self.fail("matrices may hold numbers and matrices of matching sizes only") from None
-
-
-def _arith(a: Value, b: Value, op: str, ex: _Expr) -> Value:
-    if isinstance(a, _TT):
-        if op == "*" and isinstance(b, np.ndarray):
-            return b
-        raise ex.fail("TT may only multiply a vector, as TT*[...]")
-    if isinstance(a, Lin) or isinstance(b, Lin):
-        la = a if isinstance(a, Lin) else (Lin(float(a), 0.0) if isinstance(a, float) else None)
-        lb = b if isinstance(b, Lin) else (Lin(float(b), 0.0) if isinstance(b, float) else None)
-        if la is None or lb is None:
-            raise ex.fail("glob.tim may only be used with scalars")
-        if op == "+":
-            return Lin(la.c0 + lb.c0, la.c1 + lb.c1)
-        if op == "-":
-            return Lin(la.c0 - lb.c0, la.c1 - lb.c1)
-        if op == "*" and (la.c1 == 0 or lb.c1 == 0):
-            return Lin(la.c0 * lb.c0, la.c0 * lb.c1 + la.c1 * lb.c0)
-        if op == "/" and lb.c1 == 0 and lb.c0 != 0:
-            return Lin(la.c0 / lb.c0, la.c1 / lb.c0)
-        raise ex.fail("only linear expressions of glob.tim are supported")
-    if op == "+":
-        return a + b
-    if op == "-":
-        return a - b
-    if op == "*":
-        return a * b if (np.ndim(a) == 0 or np.ndim(b) == 0) else a @ b
-    if np.ndim(b) != 0:
-        raise ex.fail("division by a matrix is not supported")
-    return a / b
-
-
+INTEGER_GLOBS = {"NumUAV": 50, "loopnum": 100, "LeaderID": 50}
+"""Parameters that must be whole numbers, with their largest values (those of FormationScenario)."""
+MAX_FILE_BYTES = 1_000_000
 # ---------------------------------------------------------------------------------------------- interpreter
 _COND = re.compile(r"\(?\s*glob\.tim\s*(<=|>=|<|>)\s*(.+?)\s*\)?$")
 _INDEXED = re.compile(r"(state|cmd)\((\w+|glob\.LeaderID),(\w+|glob\.LeaderID)\)\.(\w+)")
@@ -355,6 +75,7 @@ SCHEDULE_TARGETS = ("shape", "disturbance", "yaw")
 @dataclass
 class _Collected:
     glob: dict[str, float] = field(default_factory=dict)
+    uav_refs: list[tuple[str, int, str, int]] = field(default_factory=list)  # (file, line, target, UAV number)
     top: dict[str, Any] = field(default_factory=dict)
     state: dict[int, dict[str, float]] = field(default_factory=dict)
     cmd: dict[int, dict[str, float]] = field(default_factory=dict)
@@ -368,7 +89,7 @@ class _Interp:
         self.out = _Collected()
 
     def eval(self, expr: str, line: int, tim: float | None = None) -> Value:
-        return _Expr(expr, self.env, line, tim).parse()
+        return Expr(expr, self.env, line, tim).parse()
 
     def scalar(self, expr: str, line: int) -> float:
         v = self.eval(expr, line)
@@ -402,6 +123,7 @@ class _Interp:
             if fld not in table:
                 raise MatlabError(line, f"{which}(1,{uav}).{fld}: unknown field (one of {', '.join(table)})")
             (self.out.state if which == "state" else self.out.cmd).setdefault(uav, {})[fld] = self.scalar(st.expr, line)
+            self.out.uav_refs.append((self.source, line, tgt, uav))
             return
         if tgt.startswith("glob."):
             name = tgt[5:]
@@ -410,13 +132,15 @@ class _Interp:
             if name not in GLOB_FIELDS and name not in GLOB_AUX:
                 raise MatlabError(line, f"unknown parameter {tgt} (known: glob.{', glob.'.join(GLOB_FIELDS)})")
             value = self.scalar(st.expr, line)
+            if name in INTEGER_GLOBS and (not value.is_integer() or not 1 <= value <= INTEGER_GLOBS[name]):
+                raise MatlabError(line, f"{tgt} must be a whole number in 1..{INTEGER_GLOBS[name]}, got {value:g}")
             self.env[tgt] = value
             self.out.glob[name] = value
             return
         if not re.fullmatch(r"[A-Za-z_]\w*", tgt):
             raise MatlabError(line, f"cannot assign to {tgt!r}")
         value = self.eval(st.expr, line)
-        if isinstance(value, Lin | _TT):
+        if isinstance(value, Lin | TimeRotation):
             raise MatlabError(line, f"{tgt}: glob.tim and TT may only be used inside a schedule")
         self.env[tgt] = value
         if tgt in TOP_FIELDS:
@@ -510,20 +234,53 @@ def _read(path: Path) -> str:
     if not path.is_file():
         raise ScenarioError.single(str(path), "", "file not found")
     try:
-        return path.read_text(encoding="utf-8")
+        if path.stat().st_size > MAX_FILE_BYTES:
+            raise ScenarioError.single(str(path), "", f"is larger than {MAX_FILE_BYTES:,} bytes")
+        raw = path.read_bytes()
+    except OSError as err:
+        raise ScenarioError.single(str(path), "", f"cannot be read ({err.strerror})") from None
+    if b"\x00" in raw:
+        raise ScenarioError.single(str(path), "", "is a binary file, not a Matlab script")
+    try:
+        return raw.decode("utf-8")
     except UnicodeDecodeError:
-        return path.read_text(encoding="latin-1")
+        return raw.decode("latin-1")
+
+
+def _yaw_assigned(stmts: list[Stmt]) -> bool:
+    for st in stmts:
+        if st.kind == "if" and any(_yaw_assigned(body) for _, body in st.branches):
+            return True
+        m = _INDEXED.fullmatch(st.target) if st.kind == "assign" else None
+        if m and m.group(1) == "cmd" and m.group(4) == "yaw":
+            return True
+    return False
 
 
 def import_matlab(uavinit: str | Path, parametersetting: str | Path, flightpath: str | Path) -> FormationScenario:
     """Read the seed's three parameter files into a validated :class:`FormationScenario`."""
     interp = _Interp("")
     schedules: dict[str, list[Stmt]] = {}
-    for p in (Path(uavinit), Path(parametersetting), Path(flightpath)):
+    paths = (Path(uavinit), Path(parametersetting), Path(flightpath))
+    for p in paths:
+        interp.source = str(p)
         try:
-            schedules[str(p)] = interp.run_top(parse_program(_read(p)))
+            program = parse_program(_read(p))
+            if not program:
+                raise ScenarioError.single(
+                    str(p), "", "holds no statement (an empty file would silently give defaults)"
+                )
+            if p == paths[2] and not _yaw_assigned(program):
+                raise ScenarioError.single(str(p), "", "never sets the leader's yaw (cmd(i,glob.LeaderID).yaw = ...)")
+            schedules[str(p)] = interp.run_top(program)
         except MatlabError as err:
             raise ScenarioError.single(str(p), f"line {err.line}", err.reason) from None
+        except RecursionError:
+            raise ScenarioError.single(str(p), "", "is nested too deeply to read") from None
+    n_uav = int(interp.out.glob.get("NumUAV", 3))
+    for src, line, target, uav in interp.out.uav_refs:
+        if not 1 <= uav <= n_uav:
+            raise ScenarioError.single(src, f"line {line}", f"{target}: there is no UAV {uav} (NumUAV is {n_uav})")
     data = _scenario_fields(interp.out)
     for src, stmts in schedules.items():
         if not stmts:
@@ -532,6 +289,8 @@ def import_matlab(uavinit: str | Path, parametersetting: str | Path, flightpath:
             pieces = interp.piecewise(stmts)
         except MatlabError as err:
             raise ScenarioError.single(src, f"line {err.line}", err.reason) from None
+        except RecursionError:
+            raise ScenarioError.single(src, "", "is nested too deeply to read") from None
         _apply_schedules(data, pieces, src, interp, stmts[0].line)
     return parse_scenario(data, FormationScenario, f"{uavinit}, {parametersetting}, {flightpath}")
 

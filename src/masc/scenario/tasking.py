@@ -25,6 +25,7 @@ from typing import Any, Literal
 from pydantic import Field, model_validator
 
 from masc.core.rng import make_rng
+from masc.scenario import limits
 from masc.scenario.base import ScenarioBase, StrictModel
 from masc.scenario.tasking_mission import (
     CsgSpec,
@@ -113,7 +114,12 @@ class NetworkSpec(StrictModel):
         description="full (MainTestScript's ~eye(N)), range (from start positions and range_m), "
         "ring/line/star (in agent order), or edges (the list below)",
     )
-    range_m: float = Field(float("inf"), gt=0, description="Link range for graph=range, m")
+    range_m: float = Field(
+        float("inf"),
+        gt=0,
+        json_schema_extra={"allow_inf": True},
+        description="Link range for graph=range, m (.inf: any)",
+    )
     edges: list[tuple[int, int]] = Field(default_factory=list, description="Undirected links by agent id (graph=edges)")
     loss_prob: float = Field(0.0, ge=0, lt=1, description="Probability that one delivery is lost")
 
@@ -137,7 +143,7 @@ class CbbaSpec(StrictModel):
         description="nodes: one agent node per agent over the network model; fast: the vectorised "
         "synchronous engine (same results); auto: nodes up to 20000 agent-task pairs",
     )
-    max_rounds: int = Field(1000, ge=1, description="Give up (converged = false) after this many rounds")
+    max_rounds: int = Field(1000, ge=1, le=100_000, description="Give up (converged = false) after this many rounds")
     quiet_rounds: int | None = Field(None, ge=1, description="Override the quiet rounds of the stop rule")
 
 
@@ -157,15 +163,25 @@ class TaskingScenario(ScenarioBase):
         default_factory=lambda: {"QUAD": ["TRACK"], "CAR": ["RESCUE"]},
         description="Which task types each agent type can service (CBBA_Params.CM)",
     )
-    max_depth: int = Field(3, ge=1, description="Maximum bundle length (CBBA_Params.MAX_DEPTH)")
-    random_agents: int = Field(5, ge=1, description="N of the random instance drawn when agents/tasks are empty")
-    random_tasks: int = Field(7, ge=1, description="M of the random instance drawn when agents/tasks are empty")
-    agents: list[AgentSpec] = Field(default_factory=list, description="Agents (empty: random instance)")
-    tasks: list[TaskSpec] = Field(default_factory=list, description="Tasks (empty: random instance)")
+    max_depth: int = Field(3, ge=1, le=limits.MAX_TASKING_TASKS, description="Maximum bundle length (MAX_DEPTH)")
+    random_agents: int = Field(
+        5, ge=1, le=limits.MAX_TASKING_AGENTS, description="N of the random instance drawn when agents/tasks are empty"
+    )
+    random_tasks: int = Field(
+        7, ge=1, le=limits.MAX_TASKING_TASKS, description="M of the random instance drawn when agents/tasks are empty"
+    )
+    agents: list[AgentSpec] = Field(
+        default_factory=list, max_length=limits.MAX_TASKING_AGENTS, description="Agents (empty: random instance)"
+    )
+    tasks: list[TaskSpec] = Field(
+        default_factory=list, max_length=limits.MAX_TASKING_TASKS, description="Tasks (empty: random instance)"
+    )
     network: NetworkSpec = Field(default_factory=NetworkSpec, description="Communication graph")
     cbba: CbbaSpec = Field(default_factory=CbbaSpec, description="Algorithm options")
     # mission sections (masc.scenario.tasking_mission); unused, and plain CBBA unchanged, while requests is empty
-    requests: list[RequestSpec] = Field(default_factory=list, description="Requests for service (a mission)")
+    requests: list[RequestSpec] = Field(
+        default_factory=list, max_length=limits.MAX_TASKING_TASKS, description="Requests for service (a mission)"
+    )
     obstacles: list[ObstacleSpec] = Field(default_factory=list, description="Obstacles blocking line of sight")
     csg: CsgSpec | None = Field(None, description="Ground station and its link constraint")
     links: LinkSpec = Field(default_factory=LinkSpec, description="Air-to-air links of a mission")
@@ -207,6 +223,12 @@ class TaskingScenario(ScenarioBase):
                 r = self.resolved_task(task)
                 if r["end_s"] < r["start_s"]:
                     problems.append(f"tasks[{i}].end_s: latest start {r['end_s']} is before start_s {r['start_s']}")
+        n_agents = len(self.agents) or self.random_agents
+        n_tasks = len(self.tasks) or (0 if self.requests else self.random_tasks)
+        if n_agents * n_tasks > limits.MAX_TASKING_PAIRS:
+            problems.append(
+                limits.over("agent-task pairs", n_agents * n_tasks, limits.MAX_TASKING_PAIRS, "agents, tasks")
+            )
         problems += mission_problems(self)
         if problems:
             raise ValueError("; ".join(problems))
@@ -320,6 +342,7 @@ def mission_problems(sc: TaskingScenario) -> list[str]:
             for aid in g:
                 if aid not in ids:
                     out.append(f"links.partitions[{p_i}].groups: unknown agent id {aid}")
+    out += _mission_size_problems(sc)
     last = 0.0
     for e_i, ev in enumerate(sc.replan_events):
         if ev.t_s < last:
@@ -338,4 +361,43 @@ def mission_problems(sc: TaskingScenario) -> list[str]:
             check_req(f"replan_events[{e_i}].add_requests[{j}]", r)
         if ev.csg_restored and sc.csg is None:
             out.append(f"replan_events[{e_i}].csg_restored: the scenario has no csg")
+    return out
+
+
+def _visits(r: RequestSpec) -> float:
+    """Visits a request expands to: one, or a chain every ``max_interval_s`` until ``revisit_until_s``."""
+    if r.max_interval_s is None or r.revisit_until_s is None:
+        return 1.0
+    return 1.0 + max(0.0, r.revisit_until_s - r.earliest_first_visit_s) / r.max_interval_s
+
+
+def _mission_size_problems(sc: TaskingScenario) -> list[str]:
+    """The sizes a mission asks for: visits (sub-tasks), CSG relay visits, the horizon, and agents."""
+    out: list[str] = []
+    reqs = list(sc.requests) + [r for ev in sc.replan_events for r in ev.add_requests]
+    ends = [max(r.latest_first_visit_s, r.revisit_until_s or 0.0) + r.min_duration_s for r in reqs]
+    horizon = sc.mission.horizon_s if sc.mission.horizon_s is not None else max(ends, default=0.0)
+    if horizon > limits.MAX_MISSION_HORIZON_S:
+        out.append(
+            limits.over(
+                "seconds of mission", horizon, limits.MAX_MISSION_HORIZON_S, "requests (latest visits and durations)"
+            )
+        )
+    visits = sum(_visits(r) * r.uavs_required for r in reqs)
+    if sc.csg is not None and sc.csg.window_s is not None and sc.csg.plan_relay:
+        visits += horizon / sc.csg.window_s
+    if visits > limits.MAX_TASKING_TASKS:
+        out.append(
+            limits.over(
+                "visits (revisit chains, k-UAV visits and CSG relays)",
+                visits,
+                limits.MAX_TASKING_TASKS,
+                "requests.max_interval_s, requests.revisit_until_s, csg.window_s",
+            )
+        )
+    n_agents = len(sc.agents) + sum(len(ev.add_uavs) for ev in sc.replan_events)
+    if n_agents > limits.MAX_TASKING_AGENTS:
+        out.append(limits.over("agents", n_agents, limits.MAX_TASKING_AGENTS, "agents, replan_events.add_uavs"))
+    elif n_agents * visits > limits.MAX_TASKING_PAIRS:
+        out.append(limits.over("agent-visit pairs", n_agents * visits, limits.MAX_TASKING_PAIRS, "agents, requests"))
     return out

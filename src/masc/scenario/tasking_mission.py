@@ -27,6 +27,7 @@ from typing import Literal
 
 from pydantic import Field, model_validator
 
+from masc.scenario import limits
 from masc.scenario.base import StrictModel
 from masc.vehicles.limits import FixedWingLimits
 
@@ -100,7 +101,9 @@ class PartitionSpec(StrictModel):
 class LinkSpec(StrictModel):
     """Air-to-air links for the consensus."""
 
-    range_m: float = Field(float("inf"), gt=0, description="UAV-UAV link range, m")
+    range_m: float = Field(
+        float("inf"), gt=0, json_schema_extra={"allow_inf": True}, description="UAV-UAV link range, m (.inf: any)"
+    )
     line_of_sight: bool = Field(True, description="Links need line of sight over the obstacles")
     csg_relays: bool = Field(True, description="The CSG takes part in the consensus as a relay node")
     delay_max_rounds: int = Field(0, ge=0, description="Each delivery is delayed by 0..this many extra rounds")
@@ -111,7 +114,7 @@ class VehicleSpec(StrictModel):
     """Turn performance of an agent type (for Dubins travel)."""
 
     yaw_rate_max_deg_s: float = Field(
-        _LIM.yaw_rate_max_deg_s, gt=0, description="Maximum turn rate, deg/s (minimum turn radius = v / rate)"
+        _LIM.yaw_rate_max_deg_s, ge=0.1, le=360, description="Maximum turn rate, deg/s (minimum turn radius = v / rate)"
     )
 
 
@@ -140,7 +143,9 @@ class MissionSpec(StrictModel):
     replan_beta: float = Field(500.0, ge=0, description="Bonus for keeping a previous assignment when replanning")
     max_outer: int = Field(12, ge=1, description="CBBA runs of the coupled outer loop at most")
     retries: int = Field(2, ge=0, description="Repair phases offering released requests again")
-    horizon_s: float | None = Field(None, gt=0, description="End of the mission, s (default: last window end)")
+    horizon_s: float | None = Field(
+        None, gt=0, le=limits.MAX_MISSION_HORIZON_S, description="End of the mission, s (default: last window end)"
+    )
 
 
 class NewUavSpec(StrictModel):
