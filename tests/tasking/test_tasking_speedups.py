@@ -174,33 +174,32 @@ def test_empty_problems_give_an_empty_valid_result(engine: str, mode: str) -> No
 @pytest.mark.parametrize(
     "field,value,message",
     [
-        ("agent_xyz", np.nan, "agent_xyz must be finite"),
-        ("task_xyz", np.inf, "task_xyz must be finite"),
-        ("start", np.nan, "start must be finite"),
-        ("duration", -5.0, "duration must be >= 0"),
-        ("duration", np.inf, "duration must be finite"),
-        ("lam", np.inf, "lam must be finite"),
-        ("lam", -0.1, "lam must be >= 0"),
-        ("end", np.nan, "end must not be NaN"),
+        ("agent_xyz", np.nan, r"agent_xyz\[1, 0\] must be a finite number"),
+        ("task_xyz", np.inf, r"task_xyz\[1, 0\] must be a finite number"),
+        ("start", np.nan, r"start\[1\] must be a finite number"),
+        ("duration", -5.0, r"duration\[1\] must be >= 0"),
+        ("duration", np.inf, r"duration\[1\] must be a finite number"),
+        ("lam", np.inf, r"lam\[1\] must be a finite number"),
+        ("lam", -0.1, r"lam\[1\] must be >= 0"),
+        ("end", np.nan, r"end\[1\] must be a finite number"),
     ],
 )
 def test_impossible_numbers_are_refused_naming_the_field(field: str, value: float, message: str) -> None:
+    """The problem refuses them when it is built, so no engine ever sees them."""
     p = mit_instance(3, 5, 0)
     kw = {"agent_xyz": p.agent_xyz.copy(), "task_xyz": p.task_xyz.copy(), "start": p.start.copy()}
     kw |= {"duration": p.duration.copy(), "lam": p.lam.copy(), "end": p.end.copy()}
     kw[field][1] = value
-    bad = make_problem(
-        kw["agent_xyz"],
-        kw["task_xyz"],
-        p.compat,
-        start=kw["start"],
-        end=kw["end"],
-        duration=kw["duration"],
-        lam=kw["lam"],
-    )
-    for engine in ("fast", "nodes"):
-        with pytest.raises(ValueError, match=message):
-            run_cbba(bad, engine=engine)  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match=message):
+        make_problem(
+            kw["agent_xyz"],
+            kw["task_xyz"],
+            p.compat,
+            start=kw["start"],
+            end=kw["end"],
+            duration=kw["duration"],
+            lam=kw["lam"],
+        )
 
 
 def test_no_latest_start_is_allowed() -> None:

@@ -243,27 +243,6 @@ def _consensus(
         Z[recv], Y[recv], S[recv] = zz, yy, ss
 
 
-def check_problem(prob: Problem) -> None:
-    """Refuse, with a ``ValueError`` naming the field, numbers that cannot give a schedule.
-
-    NaN or infinite numbers (``end``, the latest start, may be inf), negative durations or discounts.
-    """
-    finite = ("agent_xyz", "nom_vel", "avail", "fuel", "task_xyz", "value", "start", "duration", "lam")
-    for name in finite:
-        arr = np.asarray(getattr(prob, name), dtype=float)
-        if arr.size and not np.isfinite(arr).all():
-            raise ValueError(f"{name} must be finite (got {arr[~np.isfinite(arr)][0]})")
-    end = np.asarray(prob.end, dtype=float)
-    if end.size and np.isnan(end).any():
-        raise ValueError("end must not be NaN (use inf for no latest start)")
-    # a negative service time or discount has no meaning and gives schedules that overlap or rewards
-    # that grow with delay
-    for name in ("duration", "lam"):
-        arr = np.asarray(getattr(prob, name), dtype=float)
-        if arr.size and (arr < 0).any():
-            raise ValueError(f"{name} must be >= 0 (got {arr[arr < 0][0]} for task {int(np.argmax(arr < 0))})")
-
-
 def run_cbba(
     prob: Problem,
     score: ScoreFunction | None = None,
@@ -288,7 +267,6 @@ def run_cbba(
     opts = options or CbbaOptions()
     if engine not in ("nodes", "fast"):
         raise ValueError(f"engine must be 'nodes' or 'fast', got {engine!r}")
-    check_problem(prob)
     n, m = prob.n_agents, prob.n_tasks
     adj = adjacency_for("full", n) if adjacency is None else np.asarray(adjacency, bool)
     if adj.shape != (n, n):
