@@ -34,6 +34,7 @@ def test_mutants_give_clean_refusals_or_clean_runs(fuzz: ModuleType) -> None:
         n_legacy=20,
         n_mat=10,
         max_runs=2,
+        timeout=120.0,  # a hang bound on a shared machine, not a speed target (benchmarks/fuzz.py uses 30 s)
         run_toolboxes=("tasking", "search"),
         log=lambda _: None,
     )
