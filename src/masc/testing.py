@@ -16,6 +16,7 @@ Each raises :class:`AssertionError` with a message saying which rule failed.
 from __future__ import annotations
 
 import copy
+import dataclasses
 import tempfile
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -25,10 +26,16 @@ import numpy as np
 
 from masc.comms.network import Message
 
-TIMING_KEYS = ("wall_time_s", "realtime_factor", "fps", "time_s")
+TIMING_KEYS = frozenset({"wall_time_s", "cpu_time_s", "realtime_factor", "speedup_vs_real_time", "fps"})
+"""Metrics that measure the machine rather than the run (with every key ending in one of TIMING_SUFFIXES)."""
+TIMING_SUFFIXES = ("_ms", "_ms_cpu", "_fps", "_fps_cpu")
 
 
 def _equal(a: Any, b: Any) -> bool:
+    if dataclasses.is_dataclass(a) and dataclasses.is_dataclass(b) and not isinstance(a, type):
+        if type(a) is not type(b):
+            return False
+        return all(_equal(getattr(a, f.name), getattr(b, f.name)) for f in dataclasses.fields(a))
     if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
         return bool(np.array_equal(np.asarray(a), np.asarray(b), equal_nan=True))
     if isinstance(a, dict) and isinstance(b, dict):
@@ -96,7 +103,7 @@ def check_agent_node(
 
 def strip_timing(metrics: dict[str, Any]) -> dict[str, Any]:
     """Metrics without the keys that measure the machine rather than the run."""
-    return {k: v for k, v in metrics.items() if not any(k.startswith(t) or k.endswith(t) for t in TIMING_KEYS)}
+    return {k: v for k, v in metrics.items() if k not in TIMING_KEYS and not k.endswith(TIMING_SUFFIXES)}
 
 
 def check_toolbox_determinism(toolbox: Any, scenario: Any, seed: int = 1) -> dict[str, Any]:
@@ -108,5 +115,8 @@ def check_toolbox_determinism(toolbox: Any, scenario: Any, seed: int = 1) -> dic
         for i in range(2):
             _, metrics = execute(toolbox, scenario, Path(tmp) / f"run{i}", RunOptions(seed=seed))
             results.append(strip_timing(metrics))
-    assert _equal(results[0], results[1]), "two runs with the same seed gave different metrics"
+    differ = sorted(
+        k for k in results[0].keys() | results[1].keys() if not _equal(results[0].get(k), results[1].get(k))
+    )
+    assert not differ, f"two runs with the same seed gave different metrics: {differ}"
     return results[0]
