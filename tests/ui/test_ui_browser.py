@@ -239,7 +239,9 @@ def test_visdet_live_boxes_on_a_synthetic_video(ui_server: tuple[str, Path], pag
     page.get_by_text("Step 1: source").wait_for()
     upload_yaml(
         page,
-        "kind: vision\nvideo: {n_frames: 12, absent_from_frame: null, absent_to_frame: null}\n"
+        # one airframe the shipped classifiers were trained on: this test is about the live view, not about
+        # generalisation to unseen airframes (benchmarks/vision.py measures that)
+        "kind: vision\nvideo: {n_frames: 12, absent_from_frame: null, absent_to_frame: null, airframes: [quad_x]}\n"
         "geolocation: {n_runs: 2}\n",
         "short-vision.yaml",
         tmp_path,

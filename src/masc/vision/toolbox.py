@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from masc.core.rng import streams
-from masc.scenario.vision import RandomisationSettings, VisionScenario
+from masc.scenario.vision import RandomisationSettings, VideoSettings, VisionScenario
 from masc.sim.registry import RunOptions, Toolbox
 from masc.sim.runfolder import RunFolder
 from masc.vision import fusion, pipeline, plots, synth
@@ -73,27 +73,31 @@ def geolocation_runs(
     return out
 
 
+def video_spec(v: VideoSettings) -> synth.VideoSpec:
+    """The synthetic video a scenario's ``video`` block asks for (the run and the UI's live view both use it)."""
+    absent = None
+    if v.absent_from_frame is not None and v.absent_to_frame is not None:
+        absent = (v.absent_from_frame, v.absent_to_frame)
+    return synth.VideoSpec(
+        v.n_frames,
+        v.width_px,
+        v.height_px,
+        v.fps,
+        (v.size_min_px, v.size_max_px),
+        v.background,
+        absent,
+        v.speed_px_s,
+        tuple(v.airframes) if v.airframes else None,
+        conditions_of(v.randomisation),
+    )
+
+
 def run(s: VisionScenario, folder: RunFolder, options: RunOptions) -> dict[str, Any]:
     rs = streams(s.seed, ["video", "geolocation"])
     source = s.source
     expected = s.max_frames or s.video.n_frames
     if source is None:
-        v = s.video
-        absent = None
-        if v.absent_from_frame is not None and v.absent_to_frame is not None:
-            absent = (v.absent_from_frame, v.absent_to_frame)
-        spec = synth.VideoSpec(
-            v.n_frames,
-            v.width_px,
-            v.height_px,
-            v.fps,
-            (v.size_min_px, v.size_max_px),
-            v.background,
-            absent,
-            v.speed_px_s,
-            tuple(v.airframes) if v.airframes else None,
-            conditions_of(v.randomisation),
-        )
+        spec = video_spec(s.video)
         source = str(folder.path("input/video.avi"))
         options.report("synthetic video", None)
         synth.write_video(source, spec, rs["video"])

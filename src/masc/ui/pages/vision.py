@@ -382,13 +382,6 @@ def _synthetic_video(config: UiConfig, scenario: Any) -> Path:
     path = config.uploads_dir / "synthetic" / f"video-{key}.avi"
     if path.is_file() and synth.sidecar_path(path).is_file():
         return path
-    absent = (
-        (v.absent_from_frame, v.absent_to_frame)
-        if v.absent_from_frame is not None and v.absent_to_frame is not None
-        else None
-    )
-    spec = synth.VideoSpec(
-        v.n_frames, v.width_px, v.height_px, v.fps, (v.size_min_px, v.size_max_px), v.background, absent, v.speed_px_s
-    )
+    spec = importlib.import_module("masc.vision.toolbox").video_spec(v)
     synth.write_video(path, spec, rng_mod.streams(scenario.seed, ["video", "geolocation"])["video"])
     return path
