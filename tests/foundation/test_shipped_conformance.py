@@ -76,7 +76,8 @@ def test_shipped_agent_nodes_keep_the_contract(case: str, monkeypatch: pytest.Mo
     assert kinds
 
 
-@pytest.mark.parametrize("name", sorted(discover()))
+# coverage's own suite runs the same check on its default (tests/coverage/test_runs.py::test_same_seed_same_metrics)
+@pytest.mark.parametrize("name", sorted(set(discover()) - {"coverage"}))
 def test_shipped_toolboxes_are_deterministic(name: str) -> None:
     tb = discover()[name]
     sc = tb.load_default()
