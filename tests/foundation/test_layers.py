@@ -119,9 +119,6 @@ def test_heavy_libraries_stay_in_their_place() -> None:
 def test_no_import_circles() -> None:
     mods = _modules()
     graph = {m: {n for n in names if n in mods and n != m} for m, (_, names) in mods.items()}
-    # a package's __init__ that re-exports its own modules is not a circle of the design
-    for m in graph:
-        graph[m] = {n for n in graph[m] if not (n.startswith(m + ".") and m.count(".") < n.count("."))}
     cycles: list[list[str]] = []
     state: dict[str, int] = {}
     stack: list[str] = []

@@ -39,7 +39,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from masc.tasking import bundle_kernel
+import masc.tasking.bundle_kernel as bundle_kernel
 from masc.tasking.problem import Problem
 from masc.tasking.scoring import MitScore, PathFuelScore, ScoreFunction, SlotKernel
 

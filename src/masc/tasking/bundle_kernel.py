@@ -44,7 +44,7 @@ def available() -> bool:
 
 def _build() -> Callable[..., Any]:
     _import_numba()
-    from masc.tasking import _bundle_jit
+    import masc.tasking._bundle_jit as _bundle_jit
 
     return _bundle_jit.bundle_add  # type: ignore[no-any-return]
 

@@ -35,8 +35,8 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import connected_components, shortest_path
 
+import masc.tasking.consensus_kernel as consensus_kernel
 from masc.comms.network import Message, Network, NetworkParams
-from masc.tasking import consensus_kernel
 from masc.tasking.bundle import EPS, AgentPlan, bundle_phase
 from masc.tasking.consensus import apply_message
 from masc.tasking.node import CbbaNode

@@ -86,7 +86,7 @@ def run(scenario: TaskingScenario, folder: RunFolder, options: RunOptions) -> di
         from masc.tasking.mission_run.toolbox import run_mission
 
         return run_mission(scenario, folder, options)
-    from masc.tasking import plots
+    import masc.tasking.plots as plots
 
     sc = scenario.instance()
     options.report("simulate", None)  # CBBA rounds until consensus (their number is not known ahead)

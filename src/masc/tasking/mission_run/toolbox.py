@@ -18,10 +18,10 @@ from typing import Any
 
 import numpy as np
 
+import masc.tasking.mission as mission_mod
 from masc.scenario.tasking import TaskingScenario
 from masc.sim.registry import RunOptions
 from masc.sim.runfolder import RunFolder
-from masc.tasking import mission as mission_mod
 
 
 def run_mission(scenario: TaskingScenario, folder: RunFolder, options: RunOptions) -> dict[str, Any]:
