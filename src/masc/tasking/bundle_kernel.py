@@ -23,23 +23,8 @@ from typing import Any
 
 import numpy as np
 
-from masc.tasking.consensus_kernel import _import_numba
+from masc.tasking.consensus_kernel import LazyKernel, _import_numba
 from masc.tasking.problem import Problem
-
-_KERNEL: Callable[..., Any] | None = None
-_TRIED = False
-
-
-def available() -> bool:
-    """True when numba imports (the kernel is compiled on first use and cached)."""
-    global _TRIED, _KERNEL
-    if not _TRIED:
-        _TRIED = True
-        try:
-            _KERNEL = _build()
-        except Exception:  # noqa: BLE001 -- not installed, or an import that fails: the numpy path is the same
-            _KERNEL = None
-    return _KERNEL is not None
 
 
 def _build() -> Callable[..., Any]:
@@ -61,7 +46,8 @@ def bundle_add(
     eps: float,
 ) -> bool:
     """:func:`masc.tasking.bundle.bundle_add` for the built-in scores; call :func:`available` first."""
-    assert _KERNEL is not None
+    kernel = _LAZY.kernel
+    assert kernel is not None
     cap = min(prob.max_depth, prob.n_tasks) + 1
     n_path = len(plan.path)
     path = np.zeros(cap, dtype=np.int64)
@@ -80,7 +66,7 @@ def bundle_add(
     valid = kept is not None and kept[0].shape[0] == prob.n_tasks
     if kept is None or not valid:
         kept = (np.zeros(prob.n_tasks), np.full(prob.n_tasks, -1, dtype=np.int64), np.full(prob.n_tasks, -1.0))
-    n_new, new_bid = _KERNEL(
+    n_new, new_bid = kernel(
         int(agent),
         int(prob.max_depth),
         path,
@@ -119,3 +105,11 @@ def bundle_add(
         plan.invalidate()
     plan._kernel_bids = kept if n_new < min(prob.max_depth, prob.n_tasks) else None
     return bool(new_bid)
+
+
+_LAZY = LazyKernel(_build)
+
+
+def available() -> bool:
+    """True when numba imports (the kernel is compiled on first use and cached)."""
+    return _LAZY.available()

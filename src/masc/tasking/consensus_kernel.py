@@ -19,20 +19,24 @@ from typing import Any
 
 import numpy as np
 
-_KERNEL: Callable[..., None] | None = None
-_TRIED = False
 
+class LazyKernel:
+    """A compiled kernel built on first use; ``available()`` is False when numba does not import (the numpy
+    path gives the same results), and the build is tried once per process."""
 
-def available() -> bool:
-    """True when numba imports (the kernel is compiled on first use)."""
-    global _TRIED, _KERNEL
-    if not _TRIED:
-        _TRIED = True
-        try:
-            _KERNEL = _build()
-        except Exception:  # noqa: BLE001 -- not installed, or an import that fails: the numpy path is the same
-            _KERNEL = None
-    return _KERNEL is not None
+    def __init__(self, build: Callable[[], Callable[..., Any]]) -> None:
+        self._build = build
+        self._tried = False
+        self.kernel: Callable[..., Any] | None = None
+
+    def available(self) -> bool:
+        if not self._tried:
+            self._tried = True
+            try:
+                self.kernel = self._build()
+            except Exception:  # noqa: BLE001 -- not installed, or an import that fails: the numpy path is the same
+                self.kernel = None
+        return self.kernel is not None
 
 
 def _import_numba() -> Any:
@@ -143,7 +147,8 @@ def consensus_round(
 
     Call :func:`available` first; ``receivers_of`` maps a sender to its receivers.
     """
-    assert _KERNEL is not None
+    kernel = _LAZY.kernel
+    assert kernel is not None
     senders = np.array(sorted(receivers_of), dtype=np.int64)
     counts = np.array([len(receivers_of[int(k)]) for k in senders], dtype=np.int64)
     ptr = np.zeros(senders.size + 1, dtype=np.int64)
@@ -153,4 +158,12 @@ def consensus_round(
         if senders.size
         else np.zeros(0, dtype=np.int64)
     )
-    _KERNEL(Z, Y, S, Z.copy(), Y.copy(), S.copy(), senders, ptr, recv, float(round_t), float(eps))
+    kernel(Z, Y, S, Z.copy(), Y.copy(), S.copy(), senders, ptr, recv, float(round_t), float(eps))
+
+
+_LAZY = LazyKernel(_build)
+
+
+def available() -> bool:
+    """True when numba imports (the kernel is compiled on first use)."""
+    return _LAZY.available()
