@@ -20,7 +20,7 @@ from rich.logging import RichHandler
 from rich.table import Table
 
 from masc.bridges.usarsim.kinematics import AirRobotLimits
-from masc.bridges.usarsim.mission import AgentSnapshot, MissionConfig, feasible_end_s, run_mission_async
+from masc.bridges.usarsim.mission import SUMMARY_KEYS, AgentSnapshot, MissionConfig, feasible_end_s, run_mission_async
 from masc.bridges.usarsim.schedule import load_schedules
 from masc.bridges.usarsim.server import DEFAULT_PORT, ServerConfig, SimulatorServer
 from masc.bridges.usarsim.world import MapSpec, load_map
@@ -266,15 +266,6 @@ def mission(
         metrics_table(
             f"USARSim mission: {folder}",
             metrics,
-            (
-                "tasks_reached",
-                "tasks_total",
-                "max_lateness_s",
-                "max_arrival_error_m",
-                "uavs_failed",
-                "disconnects",
-                "mission_duration_s",
-                "wall_time_s",
-            ),
+            SUMMARY_KEYS,
         )
     )

@@ -39,6 +39,19 @@ from masc.core.errors import DeviceError
 log = logging.getLogger(__name__)
 
 
+SUMMARY_KEYS = (
+    "tasks_reached",
+    "tasks_total",
+    "max_lateness_s",
+    "max_arrival_error_m",
+    "uavs_failed",
+    "disconnects",
+    "mission_duration_s",
+    "wall_time_s",
+)
+"""The metrics a mission's summary shows first (the CLI table and the UI page)."""
+
+
 @dataclass(frozen=True)
 class MissionConfig:
     """How to fly a mission.

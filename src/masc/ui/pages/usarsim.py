@@ -24,6 +24,7 @@ from nicegui import background_tasks, events, run, ui
 
 from masc.bridges.usarsim.kinematics import AirRobotLimits
 from masc.bridges.usarsim.mission import (
+    SUMMARY_KEYS,
     AgentSnapshot,
     MissionConfig,
     MissionResult,
@@ -44,16 +45,7 @@ PLOTS = {
     "altitude.png": "Altitude flown and the planned service intervals",
     "lateness.png": "Service start lateness per task",
 }
-KEYS = (
-    "tasks_reached",
-    "tasks_total",
-    "max_lateness_s",
-    "max_arrival_error_m",
-    "uavs_failed",
-    "disconnects",
-    "mission_duration_s",
-    "wall_time_s",
-)
+KEYS = SUMMARY_KEYS
 UAV_COLOURS = (
     "#1f77b4",
     "#ff7f0e",
