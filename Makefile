@@ -10,18 +10,18 @@ STAMP_RUN  := $(VENV)/.stamp-run
 STAMP_TEST := $(VENV)/.stamp-test
 DEBIAN_TEST_PACKAGES := chromium
 
-.PHONY: demo test lint typecheck pytest bench clean debian-test-deps
+.PHONY: demo test lint typecheck pytest bench clean debian-test-deps lock
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
 
-$(STAMP_RUN): pyproject.toml | $(BIN)/python
-	$(BIN)/python -m pip install -q -e ".[ui]"
+$(STAMP_RUN): pyproject.toml constraints.txt | $(BIN)/python
+	$(BIN)/python -m pip install -q -c constraints.txt -e ".[ui]"
 	touch $@
 
-$(STAMP_TEST): pyproject.toml | $(BIN)/python
-	$(BIN)/python -m pip install -q -e ".[ui,test]"
+$(STAMP_TEST): pyproject.toml constraints.txt | $(BIN)/python
+	$(BIN)/python -m pip install -q -c constraints.txt -e ".[ui,test]"
 	touch $@ $(STAMP_RUN)
 
 demo: $(STAMP_RUN)
@@ -49,6 +49,9 @@ test: lint typecheck pytest
 
 bench: $(STAMP_TEST)
 	for b in benchmarks/*.py; do $(BIN)/python $$b || exit 1; done
+
+lock: $(STAMP_TEST)  # re-pin constraints.txt to what is installed now
+	{ sed -n '1,3p' constraints.txt; $(BIN)/python -m pip freeze --exclude-editable; } > constraints.tmp && mv constraints.tmp constraints.txt
 
 clean:
 	rm -rf $(VENV) runs .pytest_cache .mypy_cache .ruff_cache

@@ -49,7 +49,7 @@ def upload_path(ui_server: tuple[str, Path]) -> Iterator[tuple[str, Any]]:
             page.goto(f"{base}/toolbox/toy")
             page.get_by_role("button", name="Run", exact=True).wait_for()
             client_id, element = page.evaluate(
-                "() => [window.clientId, document.querySelector('.q-uploader').id.replace(/^c/, '')]"
+                "() => [window.clientId, document.querySelector('.q-uploader').id.replace(/^\\D+/, '')]"
             )
             yield f"/_nicegui/client/{client_id}/upload/{element}", page
         finally:

@@ -73,7 +73,11 @@ def test_random_lines_from_several_clients_at_once(caplog: pytest.LogCaptureFixt
             done = asyncio.Event()
             probe = asyncio.create_task(_probe(srv.port, done))
             await asyncio.gather(*(_fuzzer(srv.port, lines, rng) for lines in per_client))
-            await asyncio.sleep(0.5)
+            # The server still reads what the closed connections sent; on a loaded machine that takes a
+            # while, so wait (bounded) for their robots to go rather than for a fixed pause.
+            deadline = asyncio.get_running_loop().time() + 20.0
+            while list(srv.robots) != ["Probe"] and asyncio.get_running_loop().time() < deadline:
+                await asyncio.sleep(0.1)
             robots = list(srv.robots)
             done.set()
             rtts = await asyncio.wait_for(probe, 30.0)
