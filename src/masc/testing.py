@@ -35,7 +35,8 @@ def _equal(a: Any, b: Any) -> bool:
     if dataclasses.is_dataclass(a) and dataclasses.is_dataclass(b) and not isinstance(a, type):
         if type(a) is not type(b):
             return False
-        return all(_equal(getattr(a, f.name), getattr(b, f.name)) for f in dataclasses.fields(a))
+        # fields with compare=False are caches derived from the others (a beacon's predicted track)
+        return all(_equal(getattr(a, f.name), getattr(b, f.name)) for f in dataclasses.fields(a) if f.compare)
     if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
         return bool(np.array_equal(np.asarray(a), np.asarray(b), equal_nan=True))
     if isinstance(a, dict) and isinstance(b, dict):

@@ -17,15 +17,31 @@ from masc.testing import check_agent_node, check_toolbox_determinism
 STEPS = 40
 
 
+def _uncopyable(obj: Any, shared: dict[int, Any], depth: int = 0) -> None:
+    """Collect into ``shared`` the parts of ``obj`` that refuse to be deep-copied, looking inside the objects
+    that hold them (a guarded agent holds its planner, which holds the shared map) so that only those parts
+    are shared and the rest of every node is copied."""
+    for value in vars(obj).values():
+        try:
+            copy.deepcopy(value, dict(shared))
+            continue
+        except Exception:  # noqa: BLE001 - any object that refuses to be copied is shared
+            pass
+        if depth < 3 and hasattr(value, "__dict__"):
+            _uncopyable(value, shared, depth + 1)
+            try:
+                copy.deepcopy(value, dict(shared))
+                continue
+            except Exception:  # noqa: BLE001
+                pass
+        shared[id(value)] = value
+
+
 def _pristine(agent: Any) -> Any:
     """A deep copy of a node before it has acted; what cannot be copied (a shared a-priori map with prepared
     geometries) is shared, as every node of a run shares it."""
     shared: dict[int, Any] = {}
-    for value in vars(agent).values():
-        try:
-            copy.deepcopy(value)
-        except Exception:  # noqa: BLE001 - any object that refuses to be copied is shared
-            shared[id(value)] = value
+    _uncopyable(agent, shared)
     return copy.deepcopy(agent, shared)
 
 

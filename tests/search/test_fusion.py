@@ -91,7 +91,6 @@ def test_exact_fusion_team_maps_equal_the_sum_of_distinct_looks() -> None:
             airspeed_m_s=16.4,
             altitude_m=100,
             turn_radius_m=132,
-            safety_radius_m=0,
             planner="sweep",
             fusion="increments",
             eta_k=0.3,

@@ -18,10 +18,10 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any, ClassVar, TypeVar
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator, model_validator
 
 from masc.core.errors import Problem, ScenarioError
 from masc.scenario.limits import MAX_ABS
@@ -66,6 +66,17 @@ class StrictModel(BaseModel):
     """A model that rejects unknown fields, validates defaults and assignments, and bounds every number."""
 
     model_config = ConfigDict(extra="forbid", validate_default=True, validate_assignment=True)
+    moved_fields: ClassVar[dict[str, str]] = {}
+    """Fields that have a new home: old name -> where it is spelled now (the error names both)."""
+
+    @model_validator(mode="before")
+    @classmethod
+    def _no_moved_fields(cls, data: Any) -> Any:
+        if isinstance(data, dict):
+            for old, new in cls.moved_fields.items():
+                if old in data:
+                    raise ValueError(f"{old!r} has moved: set {new} instead")
+        return data
 
     @field_validator("*", mode="after")
     @classmethod

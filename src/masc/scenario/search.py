@@ -12,7 +12,8 @@ from typing import Literal
 from pydantic import Field, field_validator, model_validator
 
 from masc.scenario import limits
-from masc.scenario.base import ScenarioBase, StrictModel, bbox_cells, polygon_problem
+from masc.scenario.base import StrictModel, bbox_cells, polygon_problem
+from masc.scenario.safety import FlyingScenario
 
 Point2 = tuple[float, float]
 Ring = list[Point2]
@@ -118,7 +119,7 @@ class UAVs(StrictModel):
     turn_rate_max_deg_s: float = Field(7.1, ge=0.1, le=360, description="Largest turn rate, deg/s")
     bank_max_deg: float = Field(12.0, gt=0, le=60, description="Largest bank angle, deg")
     a_max_m_s2: float = Field(3.0, gt=0, description="Largest forward acceleration, m/s^2")
-    safety_radius_m: float = Field(60.0, ge=0, description="Collision-avoidance radius, m")
+    moved_fields = {"safety_radius_m": "safety.radius_m (the shared safety layer)"}
 
     @model_validator(mode="after")
     def _lists_match(self) -> UAVs:
@@ -187,7 +188,7 @@ class Planning(StrictModel):
     lane_overlap: float = Field(0.0, ge=0, lt=0.9, description="Fraction of a footprint that adjacent lanes share")
 
 
-class SearchScenario(ScenarioBase):
+class SearchScenario(FlyingScenario):
     """Distributed target search by fixed-wing UAVs."""
 
     kind: Literal["search"] = "search"

@@ -8,7 +8,8 @@ Every control step, in the seed's order (Part IV, "Algorithm Procedure"):
 4. plan: the sweep lane auction, or the seed's Voronoi centroid / max-uncertainty goal (``planner``,
    ``voronoi``);
 5. command (airspeed, altitude, yaw) to the guidance model, which enforces turn-rate, bank and airspeed limits;
-6. collision avoidance inside the safety radius; broadcast state, claims and map information.
+6. broadcast state, claims and map information. Separation from the other UAVs and the geofence are the
+   safety layer's (``masc.runtime.safety``), which has the last word on the command.
 
 The agent holds its map, its record store and what it heard; it never sees the world.
 """
@@ -27,9 +28,7 @@ from masc.search.fusion import RecordStore, metropolis_weights
 from masc.search.grid import SearchGrid
 from masc.search.planner import (
     Segment,
-    avoid,
     bearing,
-    escape_yaw,
     line_follow_yaw,
     pursue,
 )
@@ -58,7 +57,6 @@ class AgentParams:
     airspeed_m_s: float
     altitude_m: float
     turn_radius_m: float
-    safety_radius_m: float
     planner: str
     fusion: str
     eta_k: float
@@ -173,7 +171,6 @@ class SearchAgent:
         self.next_plan_t = 0.0
         self.next_check_t = 0.0
         self.degree = 0
-        self.avoiding = 0
         self.pos_l, self.neg_l = belief.look_increments(self.p.pd, self.p.pf)
         self.q_declare = float(belief.logit(self.p.p_declare))
         self.q_clear = float(belief.logit(self.p.p_clear))
@@ -272,25 +269,6 @@ class SearchAgent:
             yaw = self._sweep(t, x, y, psi)
         else:
             yaw = self._voronoi_goal(t, x, y, psi)
-        v = float(own[3])
-        # collision avoidance: yield to neighbours of lower id whose track comes within the safety radius, and
-        # to any neighbour whose track comes within half of it (both act: head-on pairs both turn right)
-        lag = self.p.dt_s
-        threats = []
-        for j, (tt, sj) in self.nbrs.items():
-            if t - tt > 2.0:
-                continue
-            age = t - tt + lag
-            ox, oy = sj[0] + sj[3] * np.sin(sj[4]) * age, sj[1] + sj[3] * np.cos(sj[4]) * age
-            other = (float(ox), float(oy), float(sj[3] * np.sin(sj[4])), float(sj[3] * np.cos(sj[4])))
-            vx, vy = v * np.sin(psi), v * np.cos(psi)
-            if (j < self.p.me and avoid(x, y, vx, vy, [other], self.p.safety_radius_m)) or avoid(
-                x, y, vx, vy, [other], 0.5 * self.p.safety_radius_m
-            ):
-                threats.append(other)
-        if threats:
-            yaw = escape_yaw(x, y, psi, v, threats, self.p.safety_radius_m)
-            self.avoiding += 1
         command = np.array([self.p.airspeed_m_s, self.p.altitude_m, yaw])
         self.step += 1
         return command, [self._message(t, own)]

@@ -1,4 +1,4 @@
-"""Waypoints under the fixed-wing limits: lanes, the lane auction, Dubins approaches, collision avoidance.
+"""Waypoints under the fixed-wing limits: lanes, the lane auction, Dubins approaches.
 
 Sweep planner (the default; it replaces the seed's steps 4-5, see ``docs/search.md``):
 
@@ -25,9 +25,8 @@ Sweep planner (the default; it replaces the seed's steps 4-5, see ``docs/search.
   positive to the left, chi_inf = 90 deg, k = 1/40 m^-1). The guidance model bounds turn rate, bank and
   airspeed.
 
-Collision avoidance (step 6): a UAV yields to every neighbour of lower id (to any neighbour closer than
-R_s / 2) whose extrapolated track comes within the safety radius R_s in the next 12 s: it takes the heading,
-among offsets 0, +-30, +-60, +-90, +-135, 180 deg, with the smallest deviation that keeps 1.5 R_s.
+Separation from the other UAVs and the geofence are not the planner's: the safety layer
+(``masc.runtime.safety``) has the last word on every command.
 
 Dubins lengths and approach paths come from :mod:`masc.vehicles.dubins` (all six words, end poses checked).
 """
@@ -136,59 +135,3 @@ def along_track(x: float, y: float, seg: Segment, direction: int) -> float:
 def bearing(x: float, y: float, tx: float, ty: float) -> float:
     """Yaw (rad, clockwise from North) from (x, y) to (tx, ty)."""
     return float(np.arctan2(tx - x, ty - y))
-
-
-def avoid(
-    x: float,
-    y: float,
-    vx: float,
-    vy: float,
-    others: list[tuple[float, float, float, float]],
-    radius_m: float,
-    horizon_s: float = 12.0,
-) -> bool:
-    """True when a neighbour (x, y, vx, vy) comes within ``radius_m`` in the next ``horizon_s`` seconds."""
-    for ox, oy, ovx, ovy in others:
-        rx, ry = ox - x, oy - y
-        wx, wy = ovx - vx, ovy - vy
-        ww = wx * wx + wy * wy
-        tc = 0.0 if ww < 1e-9 else float(np.clip(-(rx * wx + ry * wy) / ww, 0.0, horizon_s))
-        if np.hypot(rx + wx * tc, ry + wy * tc) < radius_m:
-            return True
-    return False
-
-
-def closest_approach(
-    x: float, y: float, vx: float, vy: float, ox: float, oy: float, ovx: float, ovy: float, horizon_s: float
-) -> float:
-    """Smallest distance (m) between two constant-velocity tracks within ``horizon_s``."""
-    rx, ry = ox - x, oy - y
-    wx, wy = ovx - vx, ovy - vy
-    ww = wx * wx + wy * wy
-    tc = 0.0 if ww < 1e-9 else float(np.clip(-(rx * wx + ry * wy) / ww, 0.0, horizon_s))
-    return float(np.hypot(rx + wx * tc, ry + wy * tc))
-
-
-def escape_yaw(
-    x: float,
-    y: float,
-    psi: float,
-    v: float,
-    others: list[tuple[float, float, float, float]],
-    radius_m: float,
-    horizon_s: float = 12.0,
-) -> float:
-    """Yaw (rad) among offsets of 0..180 deg from ``psi`` that keeps the largest closest approach to ``others``.
-
-    The smallest deviation that clears ``radius_m`` with 50 % margin wins; otherwise the best one.
-    """
-    best_yaw, best_d = psi, -1.0
-    for off in (0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0, 135.0, -135.0, 180.0):
-        yaw = psi + np.radians(off)
-        vx, vy = v * np.sin(yaw), v * np.cos(yaw)
-        d = min(closest_approach(x, y, vx, vy, *o, horizon_s) for o in others)
-        if d >= 1.5 * radius_m:
-            return float(yaw)
-        if d > best_d:
-            best_yaw, best_d = float(yaw), d
-    return best_yaw

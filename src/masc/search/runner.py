@@ -16,10 +16,13 @@ from typing import Any
 import numpy as np
 
 from masc.comms.network import Network, NetworkParams
-from masc.core.geometry import pairwise_distances
 from masc.core.rng import streams
 from masc.core.units import G0_M_S2
 from masc.runtime import ArrayWorld, Hooks, ProgressFn, run_loop
+from masc.runtime.geofence import Geofence
+from masc.runtime.monitor import SafetyMonitor, add_to_metrics
+from masc.runtime.predict import Envelope
+from masc.runtime.safety import guard_agents
 from masc.scenario.search import SearchScenario
 from masc.search import belief
 from masc.search.agent import AgentParams, SearchAgent, SearchReport
@@ -60,6 +63,12 @@ def build_grid(sc: SearchScenario) -> SearchGrid:
         from masc.core.errors import ScenarioError
 
         raise ScenarioError.single(sc.name or "<scenario>", "region", str(err)) from None
+
+
+def search_geofence(sc: SearchScenario) -> Geofence:
+    """The operations area: the region's outer ring grown by ``safety.fence_buffer_m``, minus the no-fly zones."""
+    reg = sc.region
+    return Geofence.from_polygons(reg.outer, sc.safety.fence_buffer_m, reg.no_fly)
 
 
 def _footprints(sc: SearchScenario) -> list[float]:
@@ -134,7 +143,6 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
             airspeed_m_s=v,
             altitude_m=u.altitude_m,
             turn_radius_m=float(r_turn),
-            safety_radius_m=u.safety_radius_m,
             planner=sc.planning.planner,
             fusion=sc.planning.fusion,
             eta_k=sc.planning.eta_k,
@@ -147,6 +155,10 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
         )
         agents.append(SearchAgent(ap, grid, graph, seg_cache[0.0], fly_graph))
         cams.append(Camera(grid, feet[i], s.pd, s.pf, s.sensor_period_s, s.look_model, rng[f"camera{i}"]))
+    fence = search_geofence(sc)
+    flying = guard_agents(agents, Envelope(limits, tau_h_s=gparams.tau_h_s), sc.safety.params(), u.altitude_m, fence)
+    monitor = SafetyMonitor(sc.safety.radius_m, fence)
+    monitor.record(0.0, guidance.positions(state))
     net = Network(
         n,
         NetworkParams(range_m=sc.comms.range_m, loss_prob=sc.comms.loss_prob, delay_steps=sc.comms.delay_steps),
@@ -165,7 +177,6 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
     snap_every = max(1, int(round(10.0 / dt)))
     result = SearchResult({}, {}, grid, seg_cache[0.0], targets0, tpos, found_t)
     neg = belief.look_increments(s.pd, s.pf)[1]
-    min_sep = [np.inf]
     truth = [np.zeros(grid.free.shape, dtype=bool)]  # the cells that hold a target now
     target_cells: list[np.ndarray] = []
     maps: list[np.ndarray] = [ag.report().log_odds for ag in agents]
@@ -200,9 +211,7 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
         st = world.state
         rec_t.append(t_after)
         rec_state.append(st.copy())
-        if n > 1:
-            d = pairwise_distances(st[:, :2])
-            min_sep[0] = min(min_sep[0], float(d[np.triu_indices(n, 1)].min()))
+        monitor.record(t_after, guidance.positions(st))
         if k % snap_every == 0 or k == n_steps - 1:
             fr, en = [], []
             for q in maps:
@@ -229,9 +238,8 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
         state, vehicle_step, guidance.positions, None, sense=look, events=move, substeps=sc.vehicle_substeps
     )
     hooks = Hooks(reports=check_declarations, record=record, stop=every_target_found, progress=progress)
-    k_end = run_loop(world, agents, net, dt, n_steps, hooks).steps
+    k_end = run_loop(world, flying, net, dt, n_steps, hooks).steps
     state = world.state
-    min_sep_m = min_sep[0]
     # final snapshot
     result.snap_t.append(k_end * dt)
     result.snap_p.append(np.asarray(belief.prob(maps[0])).astype(np.float32))
@@ -246,7 +254,6 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
     )
     t_sim = k_end * dt
     wall = time.perf_counter() - started
-    nofly = grid.in_no_fly(S[:, :, :2].reshape(-1, 2)).reshape(S.shape[0], n) if grid.no_fly.any() else None
     all_found = len(tpos) > 0 and bool(np.isfinite(found_t).all())
     metrics: dict[str, Any] = {
         "t_all_found_s": float(np.nanmax(found_t)) if all_found else None,
@@ -256,10 +263,8 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
         "resolved_fraction_vs_time": [[round(a, 2), round(b, 5)] for a, b in zip(res_t, res_f, strict=True)],
         "entropy_vs_time": [[round(a, 2), round(b, 6)] for a, b in zip(res_t, ent, strict=True)],
         "found_vs_time": [[round(a, 2), b] for a, b in found_curve],
-        "min_separation_m": float(min_sep_m) if np.isfinite(min_sep_m) else None,
         "limit_violations": int(sum(viol.values())),
         "limit_violations_by_channel": viol,
-        "nofly_time_s": float(nofly.sum() * dt) if nofly is not None else 0.0,
         "bytes_per_uav_per_s": float(net.stats.bytes_sent / n / max(t_sim, dt)),
         "messages_sent": int(net.stats.messages_sent),
         "t_sim_s": float(t_sim),
@@ -270,6 +275,7 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
         "wall_time_s": wall,
         "speedup_vs_real_time": float(t_sim / wall) if wall > 0 else None,
     }
+    add_to_metrics(metrics, monitor, flying)
     result.metrics = metrics
     result.series = {
         "t": t_arr,
@@ -285,6 +291,7 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
         "targets_start": targets0,
         "targets_end": tg.pos.copy(),
         "found_t": found_t,
+        "separation_losses": np.asarray(monitor.events, dtype=float).reshape(-1, 3),  # (t, x, y) rows
     }
     result.targets_end = tg.pos.copy()
     result.false_cells = sorted(false_cells)

@@ -1,0 +1,79 @@
+"""Hard geofences: the operations area a UAV must stay in and the no-fly zones it must stay out of.
+
+The safety layer asks for the clearance of thousands of predicted points a step, so the fence is also kept
+as a signed-distance raster: ``clearance(p) = +dist(p, boundary)`` inside the allowed set (the area minus
+the no-fly zones), negative outside, from an exact Euclidean distance transform of the rasterised set. A
+raster lookup can be off by half a cell diagonal; :meth:`Geofence.clearance` subtracts that, so it never
+overstates the room left. Counting violations in a recorded run uses the exact polygons.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import shapely
+from scipy import ndimage
+from shapely.geometry import Polygon
+from shapely.geometry.base import BaseGeometry
+
+MAX_CELLS = 4_000_000
+OUTSIDE_M = -1.0e4  # clearance beyond the raster: far outside
+
+
+class Geofence:
+    """The allowed set ``area - no_fly``.
+
+    Parameters
+    ----------
+    area : the operations area (already buffered as the scenario asks)
+    no_fly : zones the UAVs must never enter
+    cell_m : the raster's cell; coarsened when the area would need more than ``MAX_CELLS`` cells
+    """
+
+    def __init__(self, area: BaseGeometry, no_fly: Sequence[BaseGeometry] = (), cell_m: float = 5.0) -> None:
+        allowed = area.difference(shapely.union_all(list(no_fly))) if no_fly else area
+        if allowed.is_empty:
+            raise ValueError("the geofence leaves no room to fly (the no-fly zones cover the whole area)")
+        self.allowed = allowed
+        shapely.prepare(self.allowed)
+        x0, y0, x1, y1 = allowed.bounds
+        pad = 50.0
+        x0, y0, x1, y1 = x0 - pad, y0 - pad, x1 + pad, y1 + pad
+        cell = max(cell_m, float(np.sqrt((x1 - x0) * (y1 - y0) / MAX_CELLS)))
+        nx, ny = int(np.ceil((x1 - x0) / cell)) + 1, int(np.ceil((y1 - y0) / cell)) + 1
+        xs, ys = x0 + cell * np.arange(nx), y0 + cell * np.arange(ny)
+        gx, gy = np.meshgrid(xs, ys)
+        inside = shapely.contains_xy(allowed, gx.ravel(), gy.ravel()).reshape(ny, nx)
+        dist_in = ndimage.distance_transform_edt(inside)
+        dist_out = ndimage.distance_transform_edt(~inside)
+        self._field = (np.asarray(dist_in) - np.asarray(dist_out)) * cell
+        self._origin = (x0, y0)
+        self._cell = cell
+        self._slack = 0.71 * cell  # half a cell diagonal: the most a nearest-cell lookup can be off
+
+    @classmethod
+    def from_polygons(
+        cls,
+        area: Sequence[tuple[float, float]],
+        buffer_m: float,
+        no_fly: Sequence[Sequence[tuple[float, float]]] = (),
+    ) -> Geofence:
+        """The area polygon grown by ``buffer_m`` (round corners), minus the no-fly polygons."""
+        grown = Polygon(area).buffer(buffer_m) if buffer_m > 0 else Polygon(area)
+        return cls(grown, [Polygon(z) for z in no_fly])
+
+    def clearance(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """Room left (m) at points ``(x, y)``: > 0 inside the allowed set, never more than the true distance."""
+        x0, y0 = self._origin
+        ny, nx = self._field.shape
+        col = np.rint((np.asarray(x) - x0) / self._cell)
+        row = np.rint((np.asarray(y) - y0) / self._cell)
+        ok = (col >= 0) & (col < nx) & (row >= 0) & (row < ny)
+        out = np.full(np.shape(col), OUTSIDE_M)
+        out[ok] = self._field[row[ok].astype(np.intp), col[ok].astype(np.intp)] - self._slack
+        return out
+
+    def outside(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """Exact test: True where a point is outside the allowed set (out of the area or in a no-fly zone)."""
+        return ~shapely.contains_xy(self.allowed, np.asarray(x, float), np.asarray(y, float))
