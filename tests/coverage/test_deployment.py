@@ -35,7 +35,7 @@ def test_nominal_run_covers_992_percent_once_in_phase(nominal: CoverageResult) -
     assert m["t95_s"] is not None and m["t95_s"] <= 65.0
     late = nominal.t >= 300.0
     assert nominal.connected[late].all()  # the phase-synchronised loiter keeps the station links
-    assert m["limit_violations"] == 0
+    assert m["envelope_violations"] == 0
 
 
 def test_nominal_run_is_connected_at_every_step(nominal: CoverageResult) -> None:

@@ -22,7 +22,7 @@ def test_matlab_mode_reaches_995_percent_and_stays_connected() -> None:
     m = simulate(matlab(seed=2)).metrics
     assert m["final_coverage"] >= 0.995
     assert m["connected_fraction"] == 1.0 and m["min_lambda2"] > 0
-    assert m["limit_violations"] == 0
+    assert m["envelope_violations"] == 0
 
 
 @settings(max_examples=4, deadline=None)
@@ -48,7 +48,7 @@ def test_after_a_failure_the_others_re_cover() -> None:
 def test_fixed_wing_loiter_respects_the_turn_rate() -> None:
     sc = TOOLBOX.load_default().model_copy(update={"horizon_s": 300.0, "grid_cell_m": 25.0})
     res = simulate(sc)
-    assert res.metrics["limit_violations"] == 0
+    assert res.metrics["envelope_violations"] == 0
     yaw_rate = np.abs(np.angle(np.exp(1j * np.diff(res.psi, axis=0)))) / np.diff(res.t)[:, None]
     assert yaw_rate.max() <= np.radians(6.0) * 1.001
     # loitering UAVs circle their stations at a radius no tighter than the turn radius v / omega = 95.5 m
@@ -90,7 +90,7 @@ def test_fixed_wing_survivors_re_cover_within_a_minute_after_a_failure() -> None
     stations = res.station[-1][res.alive[-1]]
     assert len(stations) == 5
     assert np.hypot(*(res.station[-1][0] - res.station[k][0])) < 1e-9  # the failed UAV's plan is frozen
-    assert res.metrics["limit_violations"] == 0
+    assert res.metrics["envelope_violations"] == 0
 
 
 def test_a_hub_failure_cuts_the_group_without_false_failures() -> None:

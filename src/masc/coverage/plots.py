@@ -12,7 +12,7 @@ from shapely.geometry import Polygon
 from masc.coverage.runner import CoverageResult
 from masc.coverage.voronoi import all_cells
 from masc.scenario.coverage import CoverageScenario
-from masc.sim.plotting import colour, figure, plt, save_figure, save_gif
+from masc.sim.plotting import colour, figure, mark_separation_losses, plt, save_figure, save_gif
 
 
 def _area(ax: Any, sc: CoverageScenario) -> None:
@@ -99,6 +99,7 @@ def plot_trajectories(sc: CoverageScenario, res: CoverageResult, path: Path) -> 
         ax.plot(*tr[0], "o", color=colour(int(i)), ms=5)
         ax.plot(*tr[-1], "s" if alive[-1] else "X", color=colour(int(i)), ms=7)
     _area(ax, sc)
+    mark_separation_losses(ax, res.separation_losses, sc.safety.radius_m)
     ax.set_aspect("equal")
     ax.set_xlabel("x East [m]" if sc.mode == "fixed_wing" else "x")
     ax.set_ylabel("y North [m]" if sc.mode == "fixed_wing" else "y")

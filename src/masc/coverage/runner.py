@@ -16,7 +16,7 @@ import numpy as np
 from shapely.geometry import Polygon
 
 from masc.comms.network import Network, NetworkParams, algebraic_connectivity, is_connected
-from masc.core.geometry import min_separation, yaw_of
+from masc.core.geometry import yaw_of
 from masc.core.rng import streams
 from masc.core.units import DEG, G0_M_S2
 from masc.coverage.agent import CoverageParams, CoverageReport, FixedWingCoverageAgent
@@ -25,6 +25,10 @@ from masc.coverage.metrics import downsample, first_time_at_least, lowest_after,
 from masc.coverage.stations import mst_longest
 from masc.coverage.voronoi import coverage_grid, covered_fraction
 from masc.runtime import ArrayWorld, Hooks, run_loop
+from masc.runtime.geofence import Geofence
+from masc.runtime.monitor import SafetyMonitor, add_to_metrics
+from masc.runtime.predict import Envelope
+from masc.runtime.safety import guard_agents
 from masc.scenario.coverage import CoverageScenario
 from masc.sim.registry import StageProgressFn
 from masc.vehicles import guidance
@@ -45,6 +49,7 @@ class CoverageResult:
     lambda2: np.ndarray  # (T,)
     psi: np.ndarray  # (T, n)
     metrics: dict[str, Any] = field(default_factory=dict)
+    separation_losses: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))  # (t, x, y) rows
 
     def arrays(self) -> dict[str, np.ndarray]:
         return {
@@ -144,6 +149,12 @@ def simulate(sc: CoverageScenario, progress: StageProgressFn | None = None) -> C
         substeps = max(1, int(round(sc.dt_s / 0.1)))
         last_cmd = np.column_stack([np.full(n, sc.speed_m_s), np.full(n, sc.altitude_m), psi0])
 
+    fence = Geofence.from_polygons(sc.area_m, sc.safety.fence_buffer_m)
+    monitor = SafetyMonitor(sc.safety.radius_m, fence)
+    flying = agents
+    if not matlab:  # the seed's single integrators are not fixed-wing vehicles: the monitor counts, no guard
+        env = Envelope(fixed_wing_limits(sc), tau_h_s=gp.tau_h_s)
+        flying = guard_agents(agents, env, sc.safety.params(), sc.altitude_m, fence)
     network = Network(n, NetworkParams(range_m=sc.link_range_m, loss_prob=sc.loss_prob), rng=rngs["network"])
     n_steps = int(round(sc.horizon_s / sc.dt_s))
     fail_step = {f.uav: int(np.ceil(f.t_s / sc.dt_s - 1e-9)) for f in sc.failures}
@@ -156,7 +167,6 @@ def simulate(sc: CoverageScenario, progress: StageProgressFn | None = None) -> C
     K: list[bool] = []
     L2: list[float] = []
     PSIs: list[np.ndarray] = []
-    min_sep = [float("inf")]
     bottleneck = [0.0]
 
     # what the runner knows of each agent: its latest typed report (a dead UAV's last one stays)
@@ -179,7 +189,7 @@ def simulate(sc: CoverageScenario, progress: StageProgressFn | None = None) -> C
         K.append(is_connected(adj))
         L2.append(algebraic_connectivity(adj) if alive.sum() > 1 else 0.0)
         PSIs.append(np.zeros(n) if matlab else s[:, guidance.PSI].copy())
-        min_sep[0] = min(min_sep[0], min_separation(xy[alive]))
+        monitor.record(t, xy if matlab else guidance.positions(s), alive)
         bottleneck[0] = max(bottleneck[0], mst_longest(xy[alive]))
 
     def before_step(k: int, t: float, s: np.ndarray) -> np.ndarray:
@@ -216,7 +226,7 @@ def simulate(sc: CoverageScenario, progress: StageProgressFn | None = None) -> C
         progress("planning" if planning[0] else "simulate", None if planning[0] else 0.0)
     measure(0.0, world.state)
     hooks = Hooks(reports=keep_reports, record=lambda k, t, c: measure(t, world.state), progress=loop_progress)
-    run_loop(world, agents, network, sc.dt_s, n_steps, hooks)
+    run_loop(world, flying, network, sc.dt_s, n_steps, hooks)
     if progress is not None:
         progress("metrics", None)
     res = CoverageResult(
@@ -229,7 +239,9 @@ def simulate(sc: CoverageScenario, progress: StageProgressFn | None = None) -> C
         lambda2=np.asarray(L2),
         psi=np.asarray(PSIs),
     )
-    res.metrics = compute_metrics(sc, res, min_sep[0], time.perf_counter() - started)
+    res.metrics = compute_metrics(sc, res, time.perf_counter() - started)
+    add_to_metrics(res.metrics, monitor, flying)
+    res.separation_losses = np.asarray(monitor.events, dtype=float).reshape(-1, 3)
     # the shortest link range that would have kept the alive UAVs connected at every step
     res.metrics["max_bottleneck_link_m"] = bottleneck[0]
     # failures a surviving UAV declared of a UAV that had not failed (the detector's false alarms)
@@ -254,7 +266,7 @@ def _violations(sc: CoverageScenario, res: CoverageResult) -> int:
     return total
 
 
-def compute_metrics(sc: CoverageScenario, res: CoverageResult, min_sep: float, wall: float) -> dict[str, Any]:
+def compute_metrics(sc: CoverageScenario, res: CoverageResult, wall: float) -> dict[str, Any]:
     t, cov = res.t, res.coverage
     every = max(sc.dt_s, 5.0 if sc.mode == "fixed_wing" else 5 * sc.dt_s)
     times = sorted(f.t_s for f in sc.failures)
@@ -282,7 +294,6 @@ def compute_metrics(sc: CoverageScenario, res: CoverageResult, min_sep: float, w
         "connected_fraction": float(res.connected.mean()),
         "min_lambda2": float(res.lambda2.min()),
         "recovery_time_s": recovery,
-        "min_separation_m": min_sep,
         "limit_violations": _violations(sc, res),
         "wall_time_s": wall,
     }

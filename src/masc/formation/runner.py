@@ -22,6 +22,7 @@ from masc.formation.control import AvoidParams, LawParams
 from masc.formation.metrics import compute_metrics
 from masc.formation.schedules import ShapeSchedule, WindField, WindSegmentSpec, YawSchedule
 from masc.runtime import ArrayWorld, Hooks, run_loop
+from masc.runtime.monitor import SafetyMonitor, add_to_metrics
 from masc.scenario.formation import FormationScenario
 from masc.sim.registry import StageProgressFn
 from masc.vehicles import guidance, sbiii
@@ -251,9 +252,15 @@ def simulate(s: FormationScenario, progress: StageProgressFn | None = None) -> F
             if isinstance(rep, FollowerReport):
                 flags[k, j] = rep.saturation
 
+    # the same safety figures as every toolbox; formation's own avoidance is the seed's potential term inside
+    # the control law (rho_a, eps_a), so it needs no separate guard, and it flies no geofence
+    monitor = SafetyMonitor(s.r_a_m)
+    monitor.record(0.0, state0[:, pos_cols])
+
     def record(k: int, t: float, commands: list[Any]) -> None:
         states[k + 1] = world.state
         cmds[k] = world.last_commands
+        monitor.record(t, world.state[:, pos_cols])
 
     on_step = None if progress is None else (lambda f: progress("simulate", f))
     run_loop(world, agents, network, dt, n_steps, Hooks(reports=reports, record=record, progress=on_step))
@@ -291,6 +298,7 @@ def simulate(s: FormationScenario, progress: StageProgressFn | None = None) -> F
         s.r_a_m,
         s.r_c_m,
     )
+    add_to_metrics(metrics, monitor)
     wall = time.perf_counter() - started
     metrics["wall_time_s"] = wall
     metrics["realtime_factor"] = s.duration_s / wall if wall > 0 else math.inf

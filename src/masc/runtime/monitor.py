@@ -10,7 +10,8 @@ what any agent believed. Its figures go into every toolbox's metrics with the sa
 * ``safety_interventions``: the fraction of agent-steps in which the safety layer changed the planner's
   command, and ``safety_band_fraction`` the fraction flown on the altitude-band fallback.
 
-Both violation counts are part of ``limit_violations`` (:func:`add_to_metrics`).
+Both violation counts are part of ``limit_violations``, with the vehicle-envelope count, which stays on its own
+as ``envelope_violations`` (:func:`add_to_metrics`).
 """
 
 from __future__ import annotations
@@ -79,5 +80,6 @@ class SafetyMonitor:
 def add_to_metrics(metrics: dict[str, Any], monitor: SafetyMonitor, agents: Sequence[Any] = ()) -> None:
     """Put the safety figures into a run's metrics; both violation counts join ``limit_violations``."""
     metrics.update(monitor.metrics(agents))
-    extra = monitor.separation_violations + monitor.geofence_violations
-    metrics["limit_violations"] = int(metrics.get("limit_violations", 0)) + extra
+    envelope = int(metrics.get("limit_violations", 0))
+    metrics["envelope_violations"] = envelope
+    metrics["limit_violations"] = envelope + monitor.separation_violations + monitor.geofence_violations

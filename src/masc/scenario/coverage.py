@@ -15,7 +15,8 @@ from typing import Literal
 from pydantic import Field, field_validator, model_validator
 
 from masc.scenario import limits
-from masc.scenario.base import ScenarioBase, StrictModel, bbox_cells, polygon_problem
+from masc.scenario.base import StrictModel, bbox_cells, polygon_problem
+from masc.scenario.safety import FlyingScenario, Safety
 
 SQUARE_1000 = [(0.0, 0.0), (1000.0, 0.0), (1000.0, 1000.0), (0.0, 1000.0)]
 
@@ -43,10 +44,17 @@ class Failure(StrictModel):
     t_s: float = Field(..., ge=0, description="Failure time, s")
 
 
-class CoverageScenario(ScenarioBase):
+class CoverageScenario(FlyingScenario):
     """Distributed air-net coverage with connectivity maintenance."""
 
     kind: Literal["coverage"] = "coverage"
+    # The guard is off by default here: the deployment and recovery flight plans are verified for
+    # connectivity as planned, and the failure detector expects each UAV where the plan puts it, so a
+    # guard's detour reads as a failure and sets off a re-plan. The monitor counts separation either way;
+    # separation-aware deployment and recovery plans are what will let the guard fly by default.
+    safety: Safety = Field(
+        default_factory=lambda: Safety(enabled=False), description="Separation assurance and geofences"
+    )
     mode: Literal["fixed_wing", "matlab"] = Field(
         "fixed_wing",
         description="fixed_wing: guidance-model UAVs that loiter at their stations; "

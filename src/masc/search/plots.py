@@ -12,7 +12,7 @@ from matplotlib.colors import ListedColormap, LogNorm
 
 from masc.search.runner import SearchResult
 from masc.search.voronoi import GeodesicGraph
-from masc.sim.plotting import colour, figure, plt, save_figure, save_gif
+from masc.sim.plotting import colour, figure, mark_separation_losses, plt, save_figure, save_gif
 
 
 def _extent(res: SearchResult) -> tuple[float, float, float, float]:
@@ -70,6 +70,7 @@ def plot_map(res: SearchResult, path: Path) -> Path:
     _targets(ax, res, res.targets_end)
     for r, c in res.false_cells:
         ax.plot(g.xs[c], g.ys[r], "x", color="m", ms=8)
+    mark_separation_losses(ax, s["separation_losses"], res.safety_radius_m)
     m = res.metrics
     t_all = m["t_all_found_s"]
     ax.set_title(

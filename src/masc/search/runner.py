@@ -51,6 +51,7 @@ class SearchResult:
     snap_pos: list[np.ndarray] = field(default_factory=list)
     snap_targets: list[np.ndarray] = field(default_factory=list)
     false_cells: list[tuple[int, int]] = field(default_factory=list)
+    safety_radius_m: float = 20.0
 
 
 def build_grid(sc: SearchScenario) -> SearchGrid:
@@ -175,7 +176,7 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
     ent: list[float] = []
     found_curve: list[tuple[float, int]] = []
     snap_every = max(1, int(round(10.0 / dt)))
-    result = SearchResult({}, {}, grid, seg_cache[0.0], targets0, tpos, found_t)
+    result = SearchResult({}, {}, grid, seg_cache[0.0], targets0, tpos, found_t, safety_radius_m=sc.safety.radius_m)
     neg = belief.look_increments(s.pd, s.pf)[1]
     truth = [np.zeros(grid.free.shape, dtype=bool)]  # the cells that hold a target now
     target_cells: list[np.ndarray] = []

@@ -36,6 +36,19 @@ def colour(i: int) -> str:
     return UAV_COLOURS[i % len(UAV_COLOURS)]
 
 
+def mark_separation_losses(ax: Any, losses: Any, radius_m: float | None = None) -> None:
+    """Red rings where two UAVs came closer than the safety radius; ``losses`` rows are (t, x, y). The
+    legend says how many pair-steps there were (or that there were none), so a clean run says so too."""
+    import numpy as np
+
+    rows = np.asarray(losses, dtype=float).reshape(-1, 3)
+    what = f"loss of separation (< {radius_m:g} m)" if radius_m is not None else "loss of separation"
+    if len(rows):
+        ax.plot(rows[:, 1], rows[:, 2], "o", mfc="none", mec="red", ms=11, mew=1.8, label=f"{what}: {len(rows)}")
+    else:
+        ax.plot([], [], "o", mfc="none", mec="red", ms=11, mew=1.8, label=f"{what}: none")
+
+
 def figure(width_in: float = 8.0, height_in: float = 6.0, **kwargs: Any) -> tuple[Figure, Any]:
     fig, ax = plt.subplots(figsize=(width_in, height_in), **kwargs)
     return fig, ax
