@@ -126,6 +126,10 @@ from masc.cli.usarsim import app as usarsim_app  # noqa: E402  (a bridge, not a 
 
 app.add_typer(usarsim_app, name="usarsim")
 
+from masc.cli.mavlink import app as mavlink_app  # noqa: E402  (a bridge, not a scenario toolbox)
+
+app.add_typer(mavlink_app, name="mavlink")
+
 
 def main() -> None:
     for sig in (signal.SIGINT, signal.SIGTERM):

@@ -1,0 +1,1 @@
+"""MAVLink bridge: fly MASC's plans on ArduPilot-dialect vehicles, and simulated vehicles to fly them on."""

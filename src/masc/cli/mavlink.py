@@ -1,0 +1,141 @@
+"""``masc mavlink``: simulated MAVLink vehicles, and flying a scenario's plan on MAVLink vehicles.
+
+``masc mavlink vehicle --port P [--count N] [--model sbiii|quad]`` runs N simulated vehicles (ArduPilot
+dialect) on ports P..P+N-1, UDP and TCP; ``masc mavlink fly SCENARIO --connect udp:127.0.0.1:P ...`` flies the
+scenario's plan over one connection per UAV.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import logging
+import math
+import signal
+import sys
+
+import typer
+from rich.logging import RichHandler
+
+from masc.bridges.mavlink.autopilot import AutopilotConfig
+from masc.bridges.mavlink.dialect import MODEL_KINDS
+from masc.bridges.mavlink.frames import parse_home
+from masc.bridges.mavlink.server import ServerConfig, VehicleServer, VehicleSpec
+from masc.cli.common import check_range, console, err_console, fail
+from masc.core.errors import MascError
+
+app = typer.Typer(
+    help="MAVLink bridge: simulated ArduPilot vehicles and flying plans over MAVLink.", no_args_is_help=True
+)
+
+_LEVELS = {"debug": logging.DEBUG, "info": logging.INFO, "warning": logging.WARNING, "error": logging.ERROR}
+
+
+def setup_logging(level: str) -> None:
+    if level.lower() not in _LEVELS:
+        fail(f"--log-level: {level!r} is not one of {sorted(_LEVELS)}")
+    root = logging.getLogger("masc")
+    root.handlers.clear()
+    handler = RichHandler(console=err_console, show_path=False, rich_tracebacks=False, markup=False)
+    handler.setFormatter(logging.Formatter("%(message)s"))
+    root.addHandler(handler)
+    root.setLevel(_LEVELS[level.lower()])
+    root.propagate = False
+
+
+def _triple(name: str, text: str) -> tuple[float, float, float]:
+    parts = text.split(",")
+    try:
+        values = tuple(float(p) for p in parts)
+    except ValueError:
+        values = ()
+    if len(values) != 3 or not all(math.isfinite(v) and abs(v) <= 1e6 for v in values):
+        fail(f"{name}: must be three numbers X,Y,Z (m, |v| <= 1e6), got {text!r}")
+    return values  # type: ignore[return-value]
+
+
+@app.command()
+def vehicle(
+    port: int = typer.Option(..., "--port", help="UDP and TCP port of the first vehicle (0: any free port)"),
+    count: int = typer.Option(1, "--count", help="Vehicles, on ports PORT..PORT+COUNT-1"),
+    model: str = typer.Option("quad", "--model", help="quad (flies as ArduCopter) or sbiii (fixed wing, ArduPlane)"),
+    sysid: int = typer.Option(1, "--sysid", help="System id of the first vehicle (then +1 each)"),
+    home: str = typer.Option("47.397742,8.545594,488", "--home", help="Home LAT,LON,ALT (deg, deg, m MSL)"),
+    start: str = typer.Option("0,0,0", "--start", help="First vehicle's start X,Y,Z (m East, North, up of home)"),
+    spacing: float = typer.Option(10.0, "--spacing", help="East spacing of the vehicles' starts (m)"),
+    heading: float = typer.Option(0.0, "--heading", help="Start heading (deg clockwise from North)"),
+    airborne: bool = typer.Option(False, "--airborne", help="Start flying (armed, GUIDED) instead of on the ground"),
+    speedup: float = typer.Option(1.0, "--speedup", help="Simulated seconds per wall-clock second"),
+    tick_hz: float = typer.Option(50.0, "--tick-hz", help="Simulation steps per wall-clock second"),
+    host: str = typer.Option("127.0.0.1", "--host", help="Address to listen on"),
+    log_level: str = typer.Option("info", "--log-level", help="debug, info, warning or error"),
+) -> None:
+    """Run simulated MAVLink vehicles (ArduPilot dialect) until interrupted."""
+    setup_logging(log_level)
+    if model not in MODEL_KINDS:
+        fail(f"--model: must be one of {', '.join(MODEL_KINDS)}, got {model!r}")
+    check_range("--count", count, 1, 254)
+    check_range("--sysid", sysid, 1, 254)
+    if sysid + count - 1 > 254:
+        fail(f"--sysid/--count: system ids {sysid}..{sysid + count - 1} go past 254")
+    check_range("--port", port, 0, 65535)
+    if port and port + count - 1 > 65535:
+        fail(f"--port/--count: ports {port}..{port + count - 1} go past 65535")
+    check_range("--speedup", speedup, 0.0, 1000.0, lo_open=True)
+    check_range("--tick-hz", tick_hz, 1.0, 1000.0)
+    check_range("--spacing", spacing, -1e5, 1e5)
+    check_range("--heading", heading, -360.0, 360.0)
+    try:
+        home_point = parse_home(home)
+    except ValueError as err:
+        fail(f"--home: {err}")
+        raise
+    x0, y0, z0 = _triple("--start", start)
+    specs = [
+        VehicleSpec(
+            sysid + k,
+            port + k if port else 0,
+            AutopilotConfig(
+                model=model,
+                start_xyz_m=(x0 + spacing * k, y0, z0 if not airborne else max(z0, 10.0)),
+                start_yaw_rad=math.radians(heading),
+                airborne=airborne,
+            ),
+        )
+        for k in range(count)
+    ]
+    cfg = ServerConfig(host=host, home=home_point, tick_hz=tick_hz, speedup=speedup)
+
+    async def main() -> None:
+        server = VehicleServer(specs, cfg)
+        await server.start()
+        ports = server.ports
+        where = f"{host}:{ports[0]}" if count == 1 else f"{host}:{ports[0]}..{ports[-1]}"
+        console.print(
+            f"{count} {model} vehicle(s), system id(s) {sysid}..{sysid + count - 1}, on {where} (UDP and TCP); "
+            "Ctrl-C stops",
+            highlight=False,
+        )
+        sys.stdout.flush()
+        stop = asyncio.Event()
+        loop = asyncio.get_running_loop()
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            with contextlib.suppress(NotImplementedError, RuntimeError):
+                loop.add_signal_handler(sig, stop.set)
+        try:
+            await stop.wait()
+        finally:
+            await server.stop()
+        st = server.stats()
+        console.print(
+            f"stopped: {st['datagrams']} datagrams in, {st['bad_datagrams']} undecodable, "
+            f"faults {st['faults'] or 'none'}",
+            highlight=False,
+        )
+
+    try:
+        asyncio.run(main())
+    except KeyboardInterrupt:
+        console.print("vehicles stopped")
+    except MascError as err:
+        fail(err)
