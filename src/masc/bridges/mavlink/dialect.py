@@ -11,6 +11,7 @@ from pymavlink.dialects.v20 import ardupilotmega as mavlink
 from pymavlink.dialects.v20.ardupilotmega import MAVLink
 from pymavlink.dialects.v20.ardupilotmega import MAVLink_bad_data as BadData
 from pymavlink.dialects.v20.ardupilotmega import MAVLink_message as MAVLinkMessage
+from pymavlink.dialects.v20.ardupilotmega import MAVLink_unknown as UnknownMessage
 
 GCS_SYSTEM_ID = 255
 GCS_COMPONENT_ID = mavlink.MAV_COMP_ID_MISSIONPLANNER
@@ -123,7 +124,7 @@ def decode(data: bytes, parser: MAVLink | None = None) -> tuple[list[MAVLinkMess
         out = mav.parse_buffer(data)
         while out:
             for m in out:
-                if isinstance(m, BadData):
+                if isinstance(m, BadData | UnknownMessage):  # an unknown id cannot have its CRC checked
                     bad += 1
                 else:
                     good.append(m)
