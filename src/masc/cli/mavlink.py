@@ -13,6 +13,7 @@ import logging
 import math
 import signal
 import sys
+from pathlib import Path
 
 import typer
 from rich.logging import RichHandler
@@ -20,8 +21,9 @@ from rich.logging import RichHandler
 from masc.bridges.mavlink.autopilot import AutopilotConfig
 from masc.bridges.mavlink.dialect import MODEL_KINDS
 from masc.bridges.mavlink.frames import parse_home
+from masc.bridges.mavlink.link import parse_endpoint
 from masc.bridges.mavlink.server import ServerConfig, VehicleServer, VehicleSpec
-from masc.cli.common import check_range, console, err_console, fail
+from masc.cli.common import FORCE_HELP, check_range, console, err_console, fail, interruptible, metrics_table
 from masc.core.errors import MascError
 
 app = typer.Typer(
@@ -139,3 +141,98 @@ def vehicle(
         console.print("vehicles stopped")
     except MascError as err:
         fail(err)
+
+
+SUMMARY_KEYS = (
+    "tasks_reached",
+    "tasks_total",
+    "max_lateness_s",
+    "path_length_m",
+    "uavs_lost",
+    "max_difference",
+    "mission_duration_s",
+    "wall_time_s",
+)
+
+
+@app.command()
+def fly(
+    scenario: Path = typer.Argument(..., help="A tasking scenario with requests (e.g. tasking-mission.yaml)"),
+    connect: list[str] = typer.Option(
+        [], "--connect", help="udp:HOST:PORT, udpin:HOST:PORT or tcp:HOST:PORT, one per UAV in the scenario's order"
+    ),
+    sysid: list[int] = typer.Option([], "--sysid", help="System id of each connection (default: the UAV ids)"),
+    out: Path = typer.Option(Path("runs/mavlink"), "--out", "-o", help="Run folder to write"),
+    home: str = typer.Option("47.397742,8.545594,488", "--home", help="Home LAT,LON,ALT of the scenario's origin"),
+    speedup: float = typer.Option(50.0, "--speedup", help="Speed-up of the in-process simulated vehicles"),
+    dt: float = typer.Option(1.0, "--dt", help="Control period (s of vehicle time)"),
+    telemetry_hz: float = typer.Option(
+        2.0, "--telemetry-hz", help="Rate asked for each telemetry stream (vehicle time)"
+    ),
+    link_timeout: float = typer.Option(
+        3.0, "--link-timeout", help="Seconds without a heartbeat that count as link loss"
+    ),
+    reference: bool = typer.Option(True, "--reference/--no-reference", help="Also fly in-process and compare"),
+    log_level: str = typer.Option("warning", "--log-level", help="debug, info, warning or error"),
+    force: bool = typer.Option(False, "--force", help=FORCE_HELP),
+) -> None:
+    """Fly a tasking mission's per-UAV schedules over MAVLink (simulated vehicles here without --connect)."""
+    setup_logging(log_level)
+    check_range("--speedup", speedup, 0.0, 1000.0, lo_open=True)
+    check_range("--dt", dt, 0.05, 10.0)
+    check_range("--telemetry-hz", telemetry_hz, 0.1, 100.0)
+    check_range("--link-timeout", link_timeout, 0.2, 600.0)
+    try:
+        home_point = parse_home(home)
+        endpoints = [parse_endpoint(c) for c in connect]
+    except ValueError as err:
+        fail(f"--home/--connect: {err}")
+        raise
+    from masc.scenario.base import load_scenario_file
+    from masc.scenario.tasking import TaskingScenario
+    from masc.sim.runfolder import resolve_output
+
+    try:
+        out_final = resolve_output(out, force)
+        sc = load_scenario_file(scenario, TaskingScenario)
+    except MascError as err:
+        fail(err)
+        raise
+    if not sc.requests:
+        fail(f"{scenario}: has no requests: a tasking mission scenario (with requests) is needed")
+    from masc.bridges.mavlink.fly import MavlinkFlightConfig, flight_plan, fly_in_process, fly_mavlink
+    from masc.bridges.mavlink.report import write_run_folder
+    from masc.bridges.mavlink.world import BridgeOptions
+    from masc.tasking import mission
+
+    err_console.print(f"planning {scenario} ...", highlight=False)
+    plan = flight_plan(mission.run(sc))
+    n = len(plan.uavs)
+    if endpoints and len(endpoints) != n:
+        fail(f"--connect: the scenario has {n} UAVs, got {len(endpoints)} connections")
+    if sysid and len(sysid) != n:
+        fail(f"--sysid: the scenario has {n} UAVs, got {len(sysid)} system ids")
+    ids = list(sysid) if sysid else [u.uav_id for u in plan.uavs]
+    bad_ids = [s for s in ids if not 1 <= s <= 254]
+    if bad_ids or len(set(ids)) != len(ids):
+        fail(f"--sysid: system ids must be distinct and within 1..254, got {ids}")
+    where = ", ".join(str(e) for e in endpoints) if endpoints else f"{n} simulated vehicles (speed-up {speedup:g})"
+    err_console.print(
+        f"{n} UAVs, {sum(len(u.tasks) for u in plan.uavs)} tasks, {plan.horizon_s:.0f} s, on {where}", highlight=False
+    )
+    cfg = MavlinkFlightConfig(
+        dt_s=dt, speedup=speedup, options=BridgeOptions(telemetry_hz=telemetry_hz, link_timeout_s=link_timeout)
+    )
+    try:
+        with interruptible(out):
+            ref = fly_in_process(plan, home_point, dt) if reference else None
+            flown = fly_mavlink(plan, home_point, cfg, endpoints or None, ids)
+            folder, metrics = write_run_folder(
+                out_final, plan, flown, ref, dt, [str(e) for e in endpoints] or ["in-process"], str(scenario)
+            )
+    except MascError as err:
+        fail(err)
+        return
+    console.print(metrics_table(f"MAVLink mission: {folder}", metrics, SUMMARY_KEYS))
+    if metrics["faults"]:
+        err_console.print(f"link faults: {metrics['faults']}", highlight=False)
