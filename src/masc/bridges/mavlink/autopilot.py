@@ -203,6 +203,8 @@ class Autopilot:
         return d.ACCEPTED
 
     def takeoff(self, alt_m: float) -> int:
+        if not math.isfinite(alt_m) or not -1.0 <= alt_m <= 10000.0:
+            return d.DENIED
         if not self.armed:
             return d.TEMPORARILY_REJECTED
         if not self.landed:
@@ -377,6 +379,7 @@ class Autopilot:
                 leg = (self.target - self.leg_start)[:2]
                 arrived = arrived or float(np.dot(leg, (self.target - self.position)[:2])) < 0.0  # past the point
             hold = float(item.param1) if item.command in (mav.MAV_CMD_NAV_WAYPOINT, mav.MAV_CMD_NAV_LOITER_TIME) else 0
+            hold = hold if math.isfinite(hold) else 0.0
             if self.is_plane and item.command == mav.MAV_CMD_NAV_WAYPOINT:
                 hold = 0.0  # a plane passes its waypoints
             if arrived and self.hold_until_s is None:

@@ -165,22 +165,23 @@ class SimulatedVehicle:
         if command == mav.MAV_CMD_COMPONENT_ARM_DISARM:
             return ap.arm(p[0] >= 0.5, abs(p[1] - FORCE_MAGIC) < 0.5)
         if command == mav.MAV_CMD_DO_SET_MODE:
-            if not int(p[0]) & mav.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED:
+            if not _i(p[0]) & mav.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED:
                 return d.UNSUPPORTED
-            return ap.set_mode(int(p[1]))
+            return ap.set_mode(_i(p[1]))
         if command == mav.MAV_CMD_NAV_TAKEOFF:
             if ap.mode_name not in ("GUIDED", "TAKEOFF", "AUTO"):
                 return d.TEMPORARILY_REJECTED
             return ap.takeoff(float(p[6]))
         if command == mav.MAV_CMD_SET_MESSAGE_INTERVAL:
-            return self._set_interval(int(p[0]), p[1])
+            return self._set_interval(_i(p[0]), p[1])
         if command == mav.MAV_CMD_GET_MESSAGE_INTERVAL:
-            iv = self.intervals_s.get(int(p[0]))
-            us = -1 if iv is None else round(iv * 1e6)
-            reply(self._pack(self.enc.message_interval_encode(int(p[0]), us if int(p[0]) in STREAMED else 0)))
+            if _i(p[0]) not in STREAMED:
+                return d.DENIED
+            iv = self.intervals_s[_i(p[0])]
+            reply(self._pack(self.enc.message_interval_encode(_i(p[0]), -1 if iv is None else round(iv * 1e6))))
             return d.ACCEPTED
         if command in (mav.MAV_CMD_REQUEST_MESSAGE, mav.MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES):
-            msg_id = int(p[0]) if command == mav.MAV_CMD_REQUEST_MESSAGE else mav.MAVLINK_MSG_ID_AUTOPILOT_VERSION
+            msg_id = _i(p[0]) if command == mav.MAV_CMD_REQUEST_MESSAGE else mav.MAVLINK_MSG_ID_AUTOPILOT_VERSION
             out = self.message(msg_id)
             if out is None:
                 return d.DENIED
@@ -193,20 +194,20 @@ class SimulatedVehicle:
                 return d.DENIED
             if p[0] > 0:
                 ap.change_speed(float(p[0]))
-            return ap.guided_target(xyz, change_mode=bool(int(p[1]) & mav.MAV_DO_REPOSITION_FLAGS_CHANGE_MODE))
+            return ap.guided_target(xyz, change_mode=bool(_i(p[1]) & mav.MAV_DO_REPOSITION_FLAGS_CHANGE_MODE))
         if command == mav.MAV_CMD_DO_CHANGE_SPEED:
             return ap.change_speed(float(p[1]))
         if command == mav.MAV_CMD_MISSION_START:
             if len(ap.mission) <= 1:
                 return d.FAILED
-            ap.set_current(max(int(p[0]), 1))
+            ap.set_current(max(_i(p[0]), 1))
             return ap.set_mode(ap.modes["AUTO"])
         if command == mav.MAV_CMD_NAV_RETURN_TO_LAUNCH:
             return ap.set_mode(ap.modes["RTL"])
         if command == mav.MAV_CMD_NAV_LAND and not ap.is_plane:
             return ap.set_mode(ap.modes["LAND"])
         if command == mav.MAV_CMD_DO_SET_MISSION_CURRENT:
-            return d.ACCEPTED if ap.set_current(int(p[0])) else d.DENIED
+            return d.ACCEPTED if ap.set_current(_i(p[0])) else d.DENIED
         self.fault("unsupported command", str(command))
         return d.UNSUPPORTED
 
@@ -458,6 +459,11 @@ class SimulatedVehicle:
         else:
             return None
         return self._pack(m)
+
+
+def _i(value: float) -> int:
+    """A float parameter that carries an integer (an id, a mode, a flag set); -1 when it is not one."""
+    return int(value) if math.isfinite(value) and abs(value) < 2**31 else -1
 
 
 def _item_position(msg: Any) -> tuple[int, int, float]:
