@@ -41,8 +41,8 @@ def small_plan() -> FlightPlan:
 
 def test_flight_over_mavlink_matches_the_in_process_flight() -> None:
     plan = small_plan()
-    ref = fly_in_process(plan, HOME)
     flown = fly_mavlink(plan, HOME, MavlinkFlightConfig(speedup=50.0))
+    ref = fly_in_process(plan, HOME, initial=flown.initial)
     a, b = ref.metrics(1.0), flown.metrics(1.0)
     assert a["tasks_reached"] == a["tasks_total"] == 3
     assert b["tasks_reached"] == 3 and b["uavs_lost"] == 0

@@ -150,6 +150,7 @@ SUMMARY_KEYS = (
     "path_length_m",
     "uavs_lost",
     "max_difference",
+    "lateness_difference_s",
     "mission_duration_s",
     "wall_time_s",
 )
@@ -225,8 +226,8 @@ def fly(
     )
     try:
         with interruptible(out):
-            ref = fly_in_process(plan, home_point, dt) if reference else None
             flown = fly_mavlink(plan, home_point, cfg, endpoints or None, ids)
+            ref = fly_in_process(plan, home_point, dt, flown.initial) if reference else None
             folder, metrics = write_run_folder(
                 out_final, plan, flown, ref, dt, [str(e) for e in endpoints] or ["in-process"], str(scenario)
             )

@@ -85,6 +85,7 @@ class AutopilotConfig:
     start_yaw_rad: float = 0.0
     airborne: bool = False
     cruise_m_s: float | None = None
+    start_airspeed_m_s: float | None = None
     guidance_params: GuidanceParams = field(default_factory=GuidanceParams)
     quad_params: QuadParams = field(default_factory=QuadParams)
 
@@ -105,7 +106,7 @@ class Autopilot:
         if self.is_plane:
             lim = cfg.guidance_params.limits
             self.cruise_m_s = cfg.cruise_m_s or 0.5 * (lim.v_min_m_s + lim.v_max_m_s)
-            v0 = self.cruise_m_s if cfg.airborne else 0.0
+            v0 = (cfg.start_airspeed_m_s or self.cruise_m_s) if cfg.airborne else 0.0
             self.state = guidance.initial_state(np.array([x]), np.array([y]), z, v0, cfg.start_yaw_rad)
         else:
             self.cruise_m_s = cfg.cruise_m_s or 5.0

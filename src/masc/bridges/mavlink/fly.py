@@ -37,6 +37,8 @@ from masc.vehicles.guidance import GuidanceParams
 from masc.vehicles.limits import FixedWingLimits
 
 ARRIVE_MARGIN_M = 20.0
+SIM_TICK_S = 0.2
+"""Simulated seconds per tick of in-process simulated vehicles: a fifth of the default control period."""
 
 
 @dataclass(frozen=True)
@@ -113,19 +115,26 @@ def agents_of(plan: FlightPlan) -> list[ScheduleAgent]:
     ]
 
 
-def autopilot_configs(plan: FlightPlan, home: Home) -> list[AutopilotConfig]:
-    return [
-        AutopilotConfig(
-            model="sbiii",
-            home=home,
-            start_xyz_m=u.start_xyz_m,
-            start_yaw_rad=u.start_yaw_rad,
-            airborne=True,
-            cruise_m_s=u.cruise_m_s,
-            guidance_params=u.params,
+def autopilot_configs(
+    plan: FlightPlan, home: Home, initial: Sequence[VehicleState | None] | None = None
+) -> list[AutopilotConfig]:
+    """The UAVs' flight controllers at the plan's starts, or at the states ``initial`` (a flight's first step)."""
+    out = []
+    for k, u in enumerate(plan.uavs):
+        s = initial[k] if initial is not None else None
+        out.append(
+            AutopilotConfig(
+                model="sbiii",
+                home=home,
+                start_xyz_m=u.start_xyz_m if s is None else s.xyz_m,
+                start_yaw_rad=u.start_yaw_rad if s is None else s.yaw_rad,
+                airborne=True,
+                cruise_m_s=u.cruise_m_s,
+                start_airspeed_m_s=None if s is None else s.airspeed_m_s,
+                guidance_params=u.params,
+            )
         )
-        for u in plan.uavs
-    ]
+    return out
 
 
 class AutopilotWorld:
@@ -169,6 +178,7 @@ class FlightResult:
     links: list[LinkReport] = field(default_factory=list)
     faults: dict[str, dict[str, int]] = field(default_factory=dict)
     steps: int = 0
+    initial: list[VehicleState] = field(default_factory=list)
 
     def metrics(self, late_tolerance_s: float) -> dict[str, Any]:
         outs = [o for r in self.reports for o in r.outcomes]
@@ -231,8 +241,15 @@ def _fly(
     )
 
 
-def fly_in_process(plan: FlightPlan, home: Home, dt: float = 1.0) -> FlightResult:
-    return _fly(AutopilotWorld(autopilot_configs(plan, home)), agents_of(plan), dt, plan.horizon_s)
+def fly_in_process(
+    plan: FlightPlan, home: Home, dt: float = 1.0, initial: Sequence[VehicleState | None] | None = None
+) -> FlightResult:
+    """The reference flight; from ``initial`` (e.g. a MAVLink flight's :attr:`FlightResult.initial`) if given.
+
+    Real vehicles are wherever they are when the bridge has them ready (circling their start while the links
+    came up), so the flight that a MAVLink flight is compared with starts from the same states.
+    """
+    return _fly(AutopilotWorld(autopilot_configs(plan, home, initial)), agents_of(plan), dt, plan.horizon_s)
 
 
 @dataclass(frozen=True)
@@ -259,7 +276,8 @@ def fly_mavlink(
     vehicles: BackgroundVehicles | None = None
     if endpoints is None:
         specs = [VehicleSpec(s, 0, c) for s, c in zip(ids, autopilot_configs(plan, home), strict=True)]
-        vehicles = BackgroundVehicles(specs, ServerConfig(home=home, speedup=cfg.speedup, tick_hz=50.0)).start()
+        tick_hz = min(max(cfg.speedup / SIM_TICK_S, 50.0), 500.0)  # a simulator step of at most SIM_TICK_S
+        vehicles = BackgroundVehicles(specs, ServerConfig(home=home, speedup=cfg.speedup, tick_hz=tick_hz)).start()
         endpoints = [Endpoint("udp", "127.0.0.1", p) for p in vehicles.ports]
     rng = np.random.default_rng(cfg.seed)
     links: list[VehicleLink] = []
@@ -272,7 +290,10 @@ def fly_mavlink(
         world.prepare(
             [world.mission_items(i, [(*t.xyz_m, t.duration_s) for t in u.tasks]) for i, u in enumerate(plan.uavs)]
         )
+        world.begin_step(0, 0.0)
+        initial = [world.own(i) for i in range(world.n)]
         result = _fly(world, agents_of(plan), cfg.dt_s, plan.horizon_s, on_step)
+        result.initial = initial
         result.links = world.reports
         result.faults = world.faults()
         return result
@@ -286,7 +307,21 @@ def fly_mavlink(
             vehicles.stop()
 
 
+RELATIVE_KEYS = ("tasks_reached", "tasks_started", "mean_service_start_s", "path_length_m", "mission_duration_s")
+
+
 def compare(reference: dict[str, Any], flown: dict[str, Any]) -> dict[str, float]:
-    """Relative differences ``|b - a| / max(|a|, 1)`` of the flights' comparable metrics."""
-    keys = ("tasks_reached", "tasks_started", "mean_lateness_s", "mean_service_start_s", "path_length_m")
-    return {k: abs(float(flown[k]) - float(reference[k])) / max(abs(float(reference[k])), 1.0) for k in keys}
+    """Relative differences ``|b - a| / |a|`` of the flights' comparable metrics (0 when both are 0).
+
+    Lateness is compared apart (``lateness_difference_s``, absolute): both flights resolve arrivals to the
+    control period, so sub-second lateness has no meaningful ratio.
+    """
+    out = {}
+    for k in RELATIVE_KEYS:
+        a, b = float(reference[k]), float(flown[k])
+        out[k] = 0.0 if a == b else abs(b - a) / max(abs(a), 1e-9)
+    return out
+
+
+def lateness_difference_s(reference: dict[str, Any], flown: dict[str, Any]) -> float:
+    return abs(float(flown["mean_lateness_s"]) - float(reference["mean_lateness_s"]))

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from masc.bridges.mavlink.fly import FlightPlan, FlightResult, compare
+from masc.bridges.mavlink.fly import FlightPlan, FlightResult, compare, lateness_difference_s
 from masc.sim.runfolder import RunFolder
 
 
@@ -58,6 +58,7 @@ def write_run_folder(
         metrics["reference"] = ref
         metrics["difference"] = compare(ref, metrics)
         metrics["max_difference"] = max(metrics["difference"].values())
+        metrics["lateness_difference_s"] = lateness_difference_s(ref, metrics)
     metrics["links"] = [asdict(r) for r in flown.links]
     metrics["faults"] = flown.faults
     with RunFolder(out_dir) as folder:
@@ -67,4 +68,4 @@ def write_run_folder(
             {"t_s": flown.t_s, "xyz_m": flown.xyz_m, "uav_ids": np.array([u.uav_id for u in plan.uavs], dtype=np.int64)}
         )
         folder.write_json("metrics.json", metrics)
-    return folder.target, metrics
+        return folder.commit(), metrics
