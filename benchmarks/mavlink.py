@@ -14,8 +14,14 @@ measured apart from theirs. Three parts:
 * **upload**: 100-item missions uploaded to each of the 20 vehicles with 10 % of the datagrams dropped each
   way (seeded loss on the bridge's side), one upload at a time; time from MISSION_COUNT to MISSION_ACK.
   Target <= 1 s. Seeds 100-119 (the retransmission timeout was developed on seeds 0-99).
+* **mission**: the 20-UAV tasking mission (:func:`masc.tasking.mission_instances.mission_instance`, 20
+  fixed-wing UAVs, 60 requests, 6 obstacles, as ``benchmarks/tasking_mission.py``; seed 100) planned, then its
+  schedules flown over MAVLink on 20 simulated vehicles (in-process, ``--speedup``) and in-process from the
+  same starting states. Targets: every task reached within its window; metrics within 1 % of the in-process
+  flight's.
 
-    python benchmarks/mavlink.py [--part all|cpu|latency|upload] [--vehicles 20] [--duration 15]
+    python benchmarks/mavlink.py [--part all|cpu|latency|upload|mission] [--vehicles 20] [--duration 15]
+                                 [--mission-seed 100] [--speedup 20]
 
 Prints the figures and writes ``benchmarks/results/mavlink.json``.
 """
@@ -23,6 +29,7 @@ Prints the figures and writes ``benchmarks/results/mavlink.json``.
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import socket
 import subprocess
@@ -246,38 +253,98 @@ def part_upload(v: Vehicles, n_items: int = 100, loss_p: float = 0.1, first_seed
     }
 
 
+def part_mission(seed: int, speedup: float, n_uav: int = 20) -> dict[str, Any]:
+    from masc.bridges.mavlink.fly import (
+        MavlinkFlightConfig,
+        compare,
+        flight_plan,
+        fly_in_process,
+        fly_mavlink,
+        lateness_difference_s,
+    )
+    from masc.tasking import mission as mission_mod
+    from masc.tasking.mission_instances import mission_instance, to_scenario
+
+    inst = mission_instance(n_uav=n_uav, n_req=60, seed=seed, area_m=10_000.0, revisit_fraction=0.3, n_obstacles=6)
+    t0 = time.perf_counter()
+    plan = flight_plan(mission_mod.run(to_scenario(inst, seed=seed)))
+    plan_s = time.perf_counter() - t0
+    c0 = time.process_time()
+    flown = fly_mavlink(plan, HOME, MavlinkFlightConfig(speedup=speedup))
+    cpu = time.process_time() - c0
+    ref = fly_in_process(plan, HOME, initial=flown.initial)
+    a, b = ref.metrics(1.0), flown.metrics(1.0)
+    diff = compare(a, b)
+    return {
+        "seed": seed,
+        "uavs": len(plan.uavs),
+        "tasks_total": b["tasks_total"],
+        "tasks_reached": b["tasks_reached"],
+        "reference_tasks_reached": a["tasks_reached"],
+        "max_lateness_s": b["max_lateness_s"],
+        "difference": diff,
+        "max_difference": max(diff.values()),
+        "lateness_difference_s": lateness_difference_s(a, b),
+        "mission_duration_s": b["mission_duration_s"],
+        "plan_wall_s": plan_s,
+        "mavlink_flight_wall_s": b["wall_time_s"],
+        "mavlink_flight_cpu_s_with_vehicles": cpu,
+        "reference_wall_s": a["wall_time_s"],
+        "speedup": speedup,
+        "faults": flown.faults,
+        "unacked": [r.unacked for r in flown.links if r.unacked],
+    }
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--part", default="all", choices=["all", "cpu", "latency", "upload"])
+    ap.add_argument("--part", default="all", choices=["all", "cpu", "latency", "upload", "mission"])
     ap.add_argument("--vehicles", type=int, default=20)
     ap.add_argument("--duration", type=float, default=15.0)
+    ap.add_argument("--mission-seed", type=int, default=100)
+    ap.add_argument("--speedup", type=float, default=20.0)
     args = ap.parse_args()
     out: dict[str, Any] = {"benchmark": "mavlink", "cpu_count": os.cpu_count()}
-    v = Vehicles(args.vehicles)
+    if RESULTS.exists():  # a part run alone keeps the other parts' last figures
+        out = {**json.loads(RESULTS.read_text()), **out}
+    v = Vehicles(args.vehicles) if args.part != "mission" else None
     try:
-        if args.part in ("all", "cpu"):
+        assert v is not None or args.part == "mission"
+        if args.part in ("all", "cpu") and v is not None:
             out["cpu"] = r = part_cpu(v, args.duration)
             print(
                 f"cpu: {r['vehicles']} vehicles, {r['control_hz']:.0f} Hz control, 4 streams at 10 Hz: bridge "
                 f"{r['bridge_cpu_pct_of_core']:.1f} % of a core (target <= 20 %), vehicles "
                 f"{r['vehicles_cpu_pct_of_core']:.1f} %, {r['positions_per_s']:.0f} positions/s"
             )
-        if args.part in ("all", "latency"):
+        if args.part in ("all", "latency") and v is not None:
             out["latency"] = r = part_latency(v)
             print(
                 f"latency: command to telemetry median {r['command_to_telemetry_median_ms']:.1f} ms, p95 "
                 f"{r['command_to_telemetry_p95_ms']:.1f} ms (target <= 100 ms), COMMAND_ACK median "
                 f"{r['command_ack_median_ms']:.2f} ms, {r['samples']} samples, {r['missed']} missed"
             )
-        if args.part in ("all", "upload"):
+        if args.part in ("all", "upload") and v is not None:
             out["upload"] = r = part_upload(v)
             print(
                 f"upload: {r['items']} items at {r['loss_prob']:.0%} loss: median {r['upload_median_s']:.3f} s, "
                 f"max {r['upload_max_s']:.3f} s (target <= 1 s), {r['accepted']}/{r['uploads']} accepted, "
                 f"{r['retransmissions_mean']:.1f} retransmissions per upload"
             )
+        if args.part in ("all", "mission"):
+            if v is not None:
+                v.stop()
+                v = None
+            out["mission"] = r = part_mission(args.mission_seed, args.speedup)
+            print(
+                f"mission: {r['uavs']} UAVs, {r['tasks_reached']}/{r['tasks_total']} tasks reached in their windows "
+                f"(in-process {r['reference_tasks_reached']}), max difference {100 * r['max_difference']:.2f} % "
+                f"(target <= 1 %), lateness difference {r['lateness_difference_s']:.2f} s, "
+                f"{r['mavlink_flight_wall_s']:.0f} s wall for {r['mission_duration_s']:.0f} s"
+            )
     finally:
-        v.stop()
+        if v is not None:
+            v.stop()
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     atomic_write_json(RESULTS, out)
     print(f"wrote {RESULTS}")

@@ -34,7 +34,7 @@ from masc.vehicles.quad import QuadParams
 mav = d.mavlink
 FORCE_MAGIC = 21196.0
 COPTER_WP_RADIUS_M = 2.0
-MAX_STEP_S = 0.1
+MAX_STEP_S = 0.2
 NAV_COMMANDS = {
     mav.MAV_CMD_NAV_WAYPOINT,
     mav.MAV_CMD_NAV_LOITER_TIME,
