@@ -126,6 +126,7 @@ class Autopilot:
         self.reached: list[int] = []
         self._prev = self.state.copy()
         self._last_dt = MAX_STEP_S
+        self._kin: Kinematics | None = None
 
     # --------------------------------------------------------------------------------------------- views
     @property
@@ -142,6 +143,12 @@ class Autopilot:
         return np.array([s[0], s[1], s[2]])
 
     def kinematics(self) -> Kinematics:
+        """Telemetry's view of the state (computed once per step: several messages read it)."""
+        if self._kin is None:
+            self._kin = self._kinematics()
+        return self._kin
+
+    def _kinematics(self) -> Kinematics:
         s = self.state[0]
         if self.is_plane:
             v, psi, gamma = float(s[guidance.V]), float(s[guidance.PSI]), float(s[guidance.GAMMA])
@@ -212,6 +219,7 @@ class Autopilot:
             return d.ACCEPTED if self.takeoff_alt_m is not None else d.FAILED
         alt = alt_m if alt_m > 0 else 10.0
         self.takeoff_alt_m = alt
+        self._kin = None
         self.landed = False
         p = self.position
         self.target = np.array([p[0], p[1], alt])
@@ -266,19 +274,21 @@ class Autopilot:
     # --------------------------------------------------------------------------------------------- stepping
     def step(self, dt: float) -> list[int]:
         """Advance ``dt`` s of simulated time; the mission items reached meanwhile."""
-        n = max(1, math.ceil(dt / MAX_STEP_S - 1e-9))
-        h = dt / n
-        for _ in range(n):
-            self._substep(h)
+        step_together([self], dt)
+        return self.take_reached()
+
+    def take_reached(self) -> list[int]:
         out, self.reached = self.reached, []
         return out
 
-    def _substep(self, h: float) -> None:
+    def begin_substep(self, h: float) -> tuple[float, ...] | None:
+        """Mode logic for a substep of ``h`` s; the model command for it, or None on the ground."""
+        self._kin = None
         self.time_s += h
         self._prev = self.state.copy()
         self._last_dt = h
         if self.landed:
-            return
+            return None
         name = self.mode_name
         if name == "AUTO":
             self._run_mission()
@@ -292,24 +302,25 @@ class Autopilot:
             self.target = np.array([p[0], p[1], -1.0])
         if self.takeoff_alt_m is not None and self.position[2] >= self.takeoff_alt_m - 0.5:
             self.takeoff_alt_m = None
-            if self.is_plane and self.mode_name in ("TAKEOFF", "GUIDED"):
-                self.target = np.array([self.target[0], self.target[1], self.target[2]])
-        self._fly(h)
-
-    def _fly(self, h: float) -> None:
         if self.is_plane:
             radius = 0.0 if self.passing else self.loiter_radius_m()
-            cmd = plane_command(self.state[0], self.target, self.speed_m_s, radius)
-            self.state = guidance.step(self.state, np.array([cmd]), h, self.cfg.guidance_params)
-        else:
-            cmdq = quad_command(self.state[0], self.target, self.speed_m_s, self.cfg.quad_params)
-            self.state = quad.step(self.state, np.array([cmdq]), h, self.cfg.quad_params)
+            return plane_command(self.state[0], self.target, self.speed_m_s, radius)
+        return quad_command(self.state[0], self.target, self.speed_m_s, self.cfg.quad_params)
+
+    def end_substep(self, state_row: np.ndarray) -> None:
+        """Take the model's new state; the ground stops a descent (a copter that lands there disarms)."""
+        self.state = state_row.reshape(1, -1).copy()
         if self.state[0, 2] <= 0.0:
             self.state[0, 2] = 0.0
             if not self.is_plane and (self.mode_name == "LAND" or self.target[2] <= 0.0):
                 self.state[0, quad.VX : quad.VZ + 1] = 0.0
                 self.landed = True
                 self.armed = False
+
+    @property
+    def model_key(self) -> tuple[str, object]:
+        """Vehicles with equal keys step together in one vectorised model call."""
+        return (self.model, self.cfg.guidance_params if self.is_plane else self.cfg.quad_params)
 
     def _horizontal_distance(self, xyz: np.ndarray) -> float:
         p = self.position
@@ -399,6 +410,34 @@ class Autopilot:
             return False
         self.current_seq += 1
         return True
+
+
+def step_together(aps: list[Autopilot], dt: float) -> None:
+    """Advance every autopilot by ``dt`` s: per substep, each one's mode logic, then one vectorised model step per
+    kind of vehicle (the model's rows are the vehicles, as :class:`masc.runtime.world.ArrayWorld` steps them)."""
+    n = max(1, math.ceil(dt / MAX_STEP_S - 1e-9))
+    h = dt / n
+    groups: dict[tuple[str, object], list[Autopilot]] = {}
+    for ap in aps:
+        groups.setdefault(ap.model_key, []).append(ap)
+    for _ in range(n):
+        for (model, params), members in groups.items():
+            flying: list[Autopilot] = []
+            cmds: list[tuple[float, ...]] = []
+            for ap in members:
+                cmd = ap.begin_substep(h)
+                if cmd is not None:
+                    flying.append(ap)
+                    cmds.append(cmd)
+            if not flying:
+                continue
+            states = np.vstack([ap.state for ap in flying])
+            if model == "quad":
+                new = quad.step(states, np.array(cmds), h, params)  # type: ignore[arg-type]
+            else:
+                new = guidance.step(states, np.array(cmds), h, params)  # type: ignore[arg-type]
+            for ap, row in zip(flying, new, strict=True):
+                ap.end_substep(row)
 
 
 def _wrap(a: float) -> float:

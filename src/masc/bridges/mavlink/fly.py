@@ -24,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from masc.bridges.mavlink.autopilot import Autopilot, AutopilotConfig
+from masc.bridges.mavlink.autopilot import Autopilot, AutopilotConfig, step_together
 from masc.bridges.mavlink.frames import Home
 from masc.bridges.mavlink.guided import loiter_radius_m
 from masc.bridges.mavlink.link import Endpoint, LossModel, VehicleLink
@@ -164,7 +164,7 @@ class AutopilotWorld:
             if isinstance(cmd, GuidedTarget):
                 ap.change_speed(cmd.speed_m_s)
                 ap.guided_target(np.array(cmd.xyz_m))
-            ap.step(dt)
+        step_together(self.aps, dt)
 
 
 @dataclass

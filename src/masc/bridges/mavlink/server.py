@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from masc.bridges.mavlink import dialect as d
-from masc.bridges.mavlink.autopilot import Autopilot, AutopilotConfig
+from masc.bridges.mavlink.autopilot import Autopilot, AutopilotConfig, step_together
 from masc.bridges.mavlink.frames import Home
 from masc.bridges.mavlink.vehicle import SimulatedVehicle
 from masc.core.errors import DeviceError
@@ -206,12 +206,13 @@ class VehicleServer:
         dt_sim = self.cfg.speedup * period
         next_t = time.monotonic()
         while True:
+            step_together([v.ap for v in self.vehicles], dt_sim)
             for v in self.vehicles:
-                v.step(dt_sim)
+                v.after_step()
                 v.check_upload()
             self._update_positions()
             for v, ep in zip(self.vehicles, self.endpoints, strict=True):
-                ep.broadcast(v.due_telemetry())
+                ep.broadcast(v.due_telemetry(0.5 * dt_sim))
             self.ticks += 1
             next_t += period
             delay = next_t - time.monotonic()

@@ -366,17 +366,26 @@ class SimulatedVehicle:
 
     # ------------------------------------------------------------------------------------------ telemetry
     def step(self, dt: float) -> None:
-        for seq in self.ap.step(dt):
+        self.ap.step(dt)
+        self.after_step()
+
+    def after_step(self) -> None:
+        """Queue MISSION_ITEM_REACHED and MISSION_CURRENT for the items the last step completed."""
+        for seq in self.ap.take_reached():
             self.pending.append(self._pack(self.enc.mission_item_reached_encode(seq)))
             self.pending.append(self._mission_current())
 
-    def due_telemetry(self) -> list[bytes]:
-        """The streamed messages due now (simulated time) and the one-off messages queued since the last call."""
+    def due_telemetry(self, slack_s: float = 1e-9) -> list[bytes]:
+        """The streamed messages due now (simulated time) and the one-off messages queued since the last call.
+
+        ``slack_s`` (half the caller's tick) sends a message due before the next tick now: ticks of 20 ms
+        summed in floating point would otherwise fall just short of a 100 ms interval and send at 120 ms.
+        """
         out, self.pending = self.pending, []
         t = self.ap.time_s
         for msg_id in STREAMED:
             iv = self.intervals_s[msg_id]
-            if iv is None or t + 1e-9 < self.next_due_s[msg_id]:
+            if iv is None or t + slack_s < self.next_due_s[msg_id]:
                 continue
             self.next_due_s[msg_id] = max(self.next_due_s[msg_id] + iv, t)
             packed = self.message(msg_id)

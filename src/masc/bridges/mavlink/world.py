@@ -269,7 +269,7 @@ class MavlinkWorld:
         for i in range(self.n):
             t = links[i].tel.time_boot_s
             self._t0[i] = t if t is not None else 0.0
-        return [i for i in ready if links[i].tel.time_boot_s is not None]
+        return sorted(i for i in ready if links[i].tel.time_boot_s is not None)
 
     def upload(
         self, missions: Sequence[list[Any] | None], which: Sequence[int], timeout_s: float = 30.0
@@ -368,10 +368,11 @@ class MavlinkWorld:
     def apply(self, commands: list[Any], dt: float) -> None:
         links = self.links.links
         now = time.monotonic()
-        for i, cmd in enumerate(commands):
-            if cmd is None or self.lost[i] or links[i].tel.time_boot_s is None:
-                continue
-            self._command(i, cmd, now)
+        due = [i for i, cmd in enumerate(commands) if self._due(i, cmd, now)]
+        if due:  # every target to WGS84 in one vectorised call
+            wire = self.home.to_wire(np.array([commands[i].xyz_m for i in due], dtype=float).reshape(-1, 3))
+            for i, w in zip(due, wire, strict=True):
+                self._command(i, commands[i], (int(w[0]), int(w[1])), now)
         target = self._t0 + (self._k + 1) * dt
         live = [i for i in range(self.n) if not self.lost[i] and links[i].tel.time_boot_s is not None]
 
@@ -381,13 +382,15 @@ class MavlinkWorld:
         self.links.until(caught_up, self.opts.step_timeout_s, slice_s=0.002)
         self.steps += 1
 
-    def _command(self, i: int, cmd: GuidedTarget, now: float) -> None:
-        link = self.links.links[i]
+    def _due(self, i: int, cmd: Any, now: float) -> bool:
+        """Whether agent i's command goes out now: a live link, and a new target (else a refresh once a second)."""
+        if not isinstance(cmd, GuidedTarget) or self.lost[i] or self.links.links[i].tel.time_boot_s is None:
+            return False
         last = self._sent[i]
-        moved = last is None or math.dist(last[0].xyz_m, cmd.xyz_m) > 0.5
-        if not moved and last is not None and now - last[1] < 1.0:
-            return  # unchanged: refreshed once a second, not every step
-        wire = self.home.to_wire(np.array(cmd.xyz_m))
+        return last is None or math.dist(last[0].xyz_m, cmd.xyz_m) > 0.5 or now - last[1] >= 1.0
+
+    def _command(self, i: int, cmd: GuidedTarget, wire: tuple[int, int], now: float) -> None:
+        link = self.links.links[i]
         plane = link.tel.mav_type != mav.MAV_TYPE_QUADROTOR
         if self._speed[i] is None or abs(cmd.speed_m_s - (self._speed[i] or 0.0)) > 0.2:
             link.command_long(mav.MAV_CMD_DO_CHANGE_SPEED, (0.0 if plane else 1.0, cmd.speed_m_s, -1.0))
