@@ -8,8 +8,9 @@ measured apart from theirs. Three parts:
   10 Hz each, every agent sending a new guided target each step; the bridge process's CPU time over the wall
   time is its share of one core. Target <= 20 %.
 * **latency**: command-to-telemetry latency: a mode change (``MAV_CMD_DO_SET_MODE``, GUIDED <-> LOITER) sent
-  to each vehicle in turn, timed from the send to the first ``HEARTBEAT`` (streamed at 10 Hz here) that shows
-  the new mode; the ``COMMAND_ACK`` round trip is reported beside it. Target: median <= one control period
+  to each vehicle in turn at a random phase of its streams (seed 100), timed from the send to the first
+  ``HEARTBEAT`` (streamed at 10 Hz here) that shows the new mode; the ``COMMAND_ACK`` round trip (the
+  transport and dispatch part) is reported beside it. Target: median <= one control period
   (100 ms).
 * **upload**: 100-item missions uploaded to each of the 20 vehicles with 10 % of the datagrams dropped each
   way (seeded loss on the bridge's side), one upload at a time; time from MISSION_COUNT to MISSION_ACK.
@@ -172,8 +173,9 @@ def part_cpu(v: Vehicles, duration_s: float, dt: float = 0.1) -> dict[str, Any]:
         world.close()
 
 
-def part_latency(v: Vehicles, rounds: int = 10) -> dict[str, Any]:
+def part_latency(v: Vehicles, rounds: int = 10, seed: int = 100) -> dict[str, Any]:
     world = MavlinkWorld(v.links(), HOME, BridgeOptions(telemetry_hz=10.0))
+    rng = np.random.default_rng(seed)
     lat: list[float] = []
     ack: list[float] = []
     missed = 0
@@ -187,6 +189,9 @@ def part_latency(v: Vehicles, rounds: int = 10) -> dict[str, Any]:
         for r in range(rounds):
             want = modes[r % 2]
             for lk in links:
+                # at a random phase of the 10 Hz streams (a command sent right after a heartbeat would always
+                # wait a whole period for the next one; one sent right before, almost none)
+                world.links.until(lambda: False, float(rng.uniform(0.0, 0.1)))
                 t0 = time.monotonic()
                 lk.acks.pop(mav.MAV_CMD_DO_SET_MODE, None)
                 lk.command_long(mav.MAV_CMD_DO_SET_MODE, (mav.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, want))
