@@ -191,3 +191,35 @@ def test_wrong_system_ids_and_out_of_order_mission_requests() -> None:
         links.close()
         fake.sock.close()
         impostor.sock.close()
+
+
+def test_tcp_and_udpin_links() -> None:
+    with BackgroundVehicles(
+        [VehicleSpec(4, 0, AutopilotConfig(model="sbiii", airborne=True, start_xyz_m=(0, 0, 80)))]
+    ) as bg:
+        world = MavlinkWorld([VehicleLink(Endpoint("tcp", "127.0.0.1", bg.ports[0]), 4)], HOME, BridgeOptions())
+        try:
+            assert world.prepare() == [0]
+            world.begin_step(0, 0.0)
+            own = world.own(0)
+            assert own.mode == "GUIDED" and own.airspeed_m_s > 10 and own.xyz_m[2] == pytest.approx(80.0, abs=3.0)
+        finally:
+            world.close()
+    # udpin: we listen, the vehicle sends first (SITL's --out); replies go to where it sent from
+    probe = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    probe.bind(("127.0.0.1", 0))
+    port = probe.getsockname()[1]
+    probe.close()
+    link = VehicleLink(Endpoint("udpin", "127.0.0.1", port), 1)
+    links = Links([link])
+    fake = FakeVehicle()
+    try:
+        fake.peer = ("127.0.0.1", port)
+        fake.heartbeat()
+        assert links.until(lambda: link.tel.heartbeat_wall_s is not None, 2.0)
+        links.pump(0.0)
+        link.heartbeat()
+        assert any(m.get_type() == "HEARTBEAT" for m in fake.poll(0.3))
+    finally:
+        links.close()
+        fake.sock.close()
