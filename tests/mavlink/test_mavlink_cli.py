@@ -35,6 +35,21 @@ MascCli = Callable[..., subprocess.CompletedProcess[str]]  # the ``masc_cli`` fi
         (["fly", str(TINY), "--connect", "udp:127.0.0.1:14550"], "2 UAVs"),
         (["fly", str(TINY), "--sysid", "0", "--sysid", "1"], "--sysid"),
         (["fly", "no-such-file.yaml"], "no-such-file.yaml"),
+        (
+            [
+                "fly",
+                str(TINY),
+                "--connect",
+                "udp:127.0.0.1:9",
+                "--connect",
+                "udp:127.0.0.1:9",
+                "--sysid",
+                "1",
+                "--sysid",
+                "2",
+            ],
+            "no vehicle is ready",
+        ),
     ],
 )
 def test_bad_input_is_one_error(masc_cli: MascCli, tmp_path: Path, args: list[str], needle: str) -> None:

@@ -32,6 +32,7 @@ from masc.bridges.mavlink.schedule import ScheduleAgent, ScheduleReport, Task
 from masc.bridges.mavlink.server import BackgroundVehicles, ServerConfig, VehicleSpec
 from masc.bridges.mavlink.world import BridgeOptions, GuidedTarget, LinkReport, MavlinkWorld, VehicleState
 from masc.comms.network import Network, NetworkParams
+from masc.core.errors import DeviceError
 from masc.runtime.loop import Hooks, run_loop
 from masc.vehicles.guidance import GuidanceParams
 from masc.vehicles.limits import FixedWingLimits
@@ -287,9 +288,12 @@ def fly_mavlink(
             loss = LossModel(cfg.loss_prob, rng) if cfg.loss_prob > 0 else None
             links.append(VehicleLink(ep, s, f"UAV{u.uav_id}", loss))
         world = MavlinkWorld(links, home, cfg.options)
-        world.prepare(
+        ready = world.prepare(
             [world.mission_items(i, [(*t.xyz_m, t.duration_s) for t in u.tasks]) for i, u in enumerate(plan.uavs)]
         )
+        if not ready:
+            why = "; ".join(f"{r.label}: {', '.join(r.unacked + r.refused) or 'no telemetry'}" for r in world.reports)
+            raise DeviceError(f"no vehicle is ready to fly on {', '.join(str(e) for e in endpoints)} ({why})")
         world.begin_step(0, 0.0)
         initial = [world.own(i) for i in range(world.n)]
         result = _fly(world, agents_of(plan), cfg.dt_s, plan.horizon_s, on_step)
