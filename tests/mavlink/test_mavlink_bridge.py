@@ -5,6 +5,7 @@ from __future__ import annotations
 import socket
 import threading
 import time
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -223,3 +224,29 @@ def test_tcp_and_udpin_links() -> None:
     finally:
         links.close()
         fake.sock.close()
+
+
+def test_a_lost_link_is_a_uav_failure_and_the_uav_rejoins() -> None:
+    plan = small_plan()
+    failed_agents: list[bool] = []
+
+    def cut(k: int, t: float, world: MavlinkWorld) -> None:
+        link = world.links.links[1]
+        assert link.loss is not None
+        if k == 30:
+            link.loss.p = 0.999999  # UAV 2's radio goes quiet for a while
+            world.opts = replace(world.opts, link_timeout_s=0.3)
+        if k == 120:
+            link.loss.p = 0.0
+        failed_agents.append(bool(world.lost[1]))
+
+    flown = fly_mavlink(plan, HOME, MavlinkFlightConfig(speedup=50.0), on_step=cut)
+    rep = flown.links[1]
+    assert len(rep.lost_at_s) == 1 and len(rep.rejoined_at_s) == 1 and rep.lost_at_s[0] < rep.rejoined_at_s[0]
+    assert any(failed_agents) and not failed_agents[-1]
+    assert flown.links[0].lost_at_s == []  # the other UAV flew on
+    m = flown.metrics(1.0)
+    assert m["uavs_lost"] == 1
+    # UAV 1 reached both its tasks; UAV 2 went on with its schedule once back
+    assert all(o.reached(1.0) for o in flown.reports[0].outcomes)
+    assert flown.reports[1].outcomes[0].service_start_s is not None

@@ -207,7 +207,7 @@ def _fly(
     agents: list[ScheduleAgent],
     dt: float,
     horizon_s: float,
-    on_step: Callable[[int, float], None] | None = None,
+    on_step: Callable[[int, float, Any], None] | None = None,
 ) -> FlightResult:
     n = len(agents)
     net = Network(n, NetworkParams(), rng=np.random.default_rng(0))
@@ -226,7 +226,7 @@ def _fly(
                 net.alive[int(i)] = True  # heard again: it rejoins
             lost_before[:] = lost
         if on_step is not None:
-            on_step(k, t)
+            on_step(k, t, world)
 
     def stop(_k: int, _t: float) -> bool:
         return all(a.index >= len(a.tasks) for a in agents)
@@ -270,9 +270,12 @@ def fly_mavlink(
     cfg: MavlinkFlightConfig,
     endpoints: Sequence[Endpoint] | None = None,
     sysids: Sequence[int] | None = None,
-    on_step: Callable[[int, float], None] | None = None,
+    on_step: Callable[[int, float, Any], None] | None = None,
 ) -> FlightResult:
-    """Fly ``plan`` over one MAVLink connection per UAV (simulated vehicles in-process when ``endpoints`` is None)."""
+    """Fly ``plan`` over one MAVLink connection per UAV (simulated vehicles in-process when ``endpoints`` is None).
+
+    ``on_step(k, t, world)`` is called after each control step (a view, or a test that cuts a link).
+    """
     ids = list(sysids) if sysids is not None else [u.uav_id for u in plan.uavs]
     vehicles: BackgroundVehicles | None = None
     if endpoints is None:
@@ -285,8 +288,7 @@ def fly_mavlink(
     world: MavlinkWorld | None = None
     try:
         for ep, s, u in zip(endpoints, ids, plan.uavs, strict=True):
-            loss = LossModel(cfg.loss_prob, rng) if cfg.loss_prob > 0 else None
-            links.append(VehicleLink(ep, s, f"UAV{u.uav_id}", loss))
+            links.append(VehicleLink(ep, s, f"UAV{u.uav_id}", LossModel(cfg.loss_prob, rng)))
         world = MavlinkWorld(links, home, cfg.options)
         ready = world.prepare(
             [world.mission_items(i, [(*t.xyz_m, t.duration_s) for t in u.tasks]) for i, u in enumerate(plan.uavs)]

@@ -177,6 +177,7 @@ class VehicleServer:
         self._servers: list[asyncio.Server] = []
         self._tick: asyncio.Task[None] | None = None
         self.ticks = 0
+        self.tick_errors = 0
 
     async def start(self) -> VehicleServer:
         loop = asyncio.get_running_loop()
@@ -206,19 +207,27 @@ class VehicleServer:
         dt_sim = self.cfg.speedup * period
         next_t = time.monotonic()
         while True:
-            step_together([v.ap for v in self.vehicles], dt_sim)
-            for v in self.vehicles:
-                v.after_step()
-                v.check_upload()
-            self._update_positions()
-            for v, ep in zip(self.vehicles, self.endpoints, strict=True):
-                ep.broadcast(v.due_telemetry(0.5 * dt_sim))
+            try:
+                self._tick_once(dt_sim)
+            except Exception:  # a bug in one tick must not stop the vehicles' clock for every client
+                self.tick_errors += 1
+                if self.tick_errors == 1:
+                    log.exception("vehicle simulator: error in a tick; further ones are counted, not logged")
             self.ticks += 1
             next_t += period
             delay = next_t - time.monotonic()
             if delay < -1.0:  # far behind (a loaded machine): skip ahead rather than burst
                 next_t = time.monotonic()
             await asyncio.sleep(max(delay, 0.0))
+
+    def _tick_once(self, dt_sim: float) -> None:
+        step_together([v.ap for v in self.vehicles], dt_sim)
+        for v in self.vehicles:
+            v.after_step()
+            v.check_upload()
+        self._update_positions()
+        for v, ep in zip(self.vehicles, self.endpoints, strict=True):
+            ep.broadcast(v.due_telemetry(0.5 * dt_sim))
 
     async def stop(self) -> None:
         if self._tick is not None:
@@ -244,6 +253,7 @@ class VehicleServer:
             "bad_datagrams": sum(e.bad_datagrams for e in self.endpoints),
             "faults": {f"{v.sysid}": dict(v.faults) for v in self.vehicles if v.faults},
             "ticks": self.ticks,
+            "tick_errors": self.tick_errors,
         }
 
 

@@ -112,7 +112,9 @@ class Links:
             link.poll_upload(now)
 
     def until(self, done: Callable[[], bool], timeout_s: float, slice_s: float = 0.005) -> bool:
+        """Serve the links until ``done()`` or ``timeout_s``; always reads what is waiting at least once."""
         end = time.monotonic() + timeout_s
+        self.pump(0.0)
         while not done():
             left = end - time.monotonic()
             if left <= 0:
@@ -318,6 +320,7 @@ class MavlinkWorld:
     # ------------------------------------------------------------------------------------------ the loop's calls
     def begin_step(self, k: int, t: float) -> None:
         self._k = k
+        self.links.pump(0.0)  # read the heartbeats that are waiting before judging any link lost
         now = time.monotonic()
         for i, link in enumerate(self.links.links):
             hb = link.tel.heartbeat_wall_s
@@ -376,8 +379,15 @@ class MavlinkWorld:
         target = self._t0 + (self._k + 1) * dt
         live = [i for i in range(self.n) if not self.lost[i] and links[i].tel.time_boot_s is not None]
 
+        timeout = self.opts.link_timeout_s
+
         def caught_up() -> bool:
-            return all((links[i].tel.time_boot_s or 0.0) >= target[i] - 1e-6 for i in live)
+            now = time.monotonic()
+            return all(
+                (links[i].tel.time_boot_s or 0.0) >= target[i] - 1e-6
+                or now - (links[i].tel.heartbeat_wall_s or 0.0) > timeout  # going silent: not waited for
+                for i in live
+            )
 
         self.links.until(caught_up, self.opts.step_timeout_s, slice_s=0.002)
         self.steps += 1
