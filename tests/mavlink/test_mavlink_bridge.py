@@ -250,3 +250,28 @@ def test_a_lost_link_is_a_uav_failure_and_the_uav_rejoins() -> None:
     # UAV 1 reached both its tasks; UAV 2 went on with its schedule once back
     assert all(o.reached(1.0) for o in flown.reports[0].outcomes)
     assert flown.reports[1].outcomes[0].service_start_s is not None
+
+
+def test_a_vehicle_that_refuses_to_arm_is_not_flown() -> None:
+    fake = FakeVehicle()
+    stop = threading.Event()
+
+    def run() -> None:
+        while not stop.is_set():
+            for m in fake.poll(0.02):
+                if m.get_type() == "COMMAND_LONG":
+                    result = d.DENIED if m.command == mav.MAV_CMD_COMPONENT_ARM_DISARM else d.ACCEPTED
+                    fake.send(fake.enc.command_ack_encode(m.command, result, 0, 0, 255, 190))
+            fake.heartbeat()
+
+    th = threading.Thread(target=run, daemon=True)
+    th.start()
+    world = MavlinkWorld([VehicleLink(Endpoint("udp", "127.0.0.1", fake.port), 1)], HOME, BridgeOptions())
+    try:
+        assert world.prepare() == []
+        assert world.reports[0].refused == ["arm: denied"] and world.reports[0].unacked == []
+    finally:
+        stop.set()
+        th.join(2.0)
+        world.close()
+        fake.sock.close()

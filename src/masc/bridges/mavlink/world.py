@@ -189,7 +189,6 @@ class MavlinkWorld:
         self._k = 0
         self._sent: list[tuple[GuidedTarget, float] | None] = [None] * self.n
         self._speed: list[float | None] = [None] * self.n
-        self.command_latency_s: list[float] = []
         self.steps = 0
 
     # ------------------------------------------------------------------------------------------ set-up
@@ -265,8 +264,9 @@ class MavlinkWorld:
             ),
             "takeoff",
         )
+        ready = [i for i in ready if i in armed or i not in unarmed]  # in GUIDED and armed
         if missions is not None:
-            self.upload(missions, [i for i in ready])
+            self.upload(missions, ready)
         self.links.until(lambda: all(links[i].tel.time_boot_s is not None for i in ready), o.ready_timeout_s)
         for i in range(self.n):
             t = links[i].tel.time_boot_s
