@@ -255,6 +255,8 @@ def part_upload(v: Vehicles, n_items: int = 100, loss_p: float = 0.1, first_seed
         "upload_median_s": float(np.median(t)),
         "upload_max_s": float(t.max()),
         "retransmissions_mean": float(np.mean(resends)),
+        "upload_times_s": [round(float(x), 3) for x in t],
+        "retransmissions": resends,
     }
 
 
@@ -307,6 +309,7 @@ def main() -> None:
     ap.add_argument("--vehicles", type=int, default=20)
     ap.add_argument("--duration", type=float, default=15.0)
     ap.add_argument("--mission-seed", type=int, default=100)
+    ap.add_argument("--upload-seed", type=int, default=100, help="first of the uploads' loss seeds (develop on 0-99)")
     ap.add_argument("--speedup", type=float, default=20.0)
     args = ap.parse_args()
     out: dict[str, Any] = {"benchmark": "mavlink", "cpu_count": os.cpu_count()}
@@ -330,7 +333,7 @@ def main() -> None:
                 f"{r['command_ack_median_ms']:.2f} ms, {r['samples']} samples, {r['missed']} missed"
             )
         if args.part in ("all", "upload") and v is not None:
-            out["upload"] = r = part_upload(v)
+            out["upload"] = r = part_upload(v, first_seed=args.upload_seed)
             print(
                 f"upload: {r['items']} items at {r['loss_prob']:.0%} loss: median {r['upload_median_s']:.3f} s, "
                 f"max {r['upload_max_s']:.3f} s (target <= 1 s), {r['accepted']}/{r['uploads']} accepted, "

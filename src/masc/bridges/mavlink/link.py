@@ -102,11 +102,20 @@ class MissionUpload:
     The vehicle drives the transfer; we answer each ``MISSION_REQUEST_INT`` with the item it names (in whatever
     order it asks). When nothing comes back within the retransmission timeout, the last thing sent is sent again
     (the count, or the last item). The timeout adapts to the link as TCP's does (RFC 6298): ``rto = srtt + 4
-    rttvar``, within ``[min_rto_s, 1 s]``; a lossy link then costs a few round trips per lost packet, not a
-    fixed second.
+    rttvar``, within ``[min_rto_s, max_rto_s]`` (5 ms .. 0.25 s: one delayed answer must not make every later
+    loss cost seconds); a lossy link then costs a few round trips per lost packet, not a fixed second. The
+    vehicle re-requests on its own timer too, so a timeout shorter than a slow link's round trip costs a
+    duplicate, not the upload.
     """
 
-    def __init__(self, items: list[Any], min_rto_s: float = 0.01, max_tries: int = 30) -> None:
+    def __init__(
+        self,
+        items: list[Any],
+        min_rto_s: float = 0.005,
+        max_rto_s: float = 0.25,
+        max_tries: int = 30,
+        initial_rto_s: float | None = None,
+    ) -> None:
         self.items = items
         self.result: int | None = None
         self.sent_at = 0.0
@@ -114,6 +123,8 @@ class MissionUpload:
         self.tries = 0
         self.max_tries = max_tries
         self.min_rto_s = min_rto_s
+        self.max_rto_s = max_rto_s
+        self.initial_rto_s = max_rto_s if initial_rto_s is None else min(max(initial_rto_s, min_rto_s), max_rto_s)
         self.srtt: float | None = None
         self.rttvar = 0.0
         self.requests = 0
@@ -124,8 +135,8 @@ class MissionUpload:
     @property
     def rto_s(self) -> float:
         if self.srtt is None:
-            return 0.25
-        return min(max(self.srtt + 4.0 * self.rttvar, self.min_rto_s), 1.0)
+            return self.initial_rto_s
+        return min(max(self.srtt + 4.0 * self.rttvar, self.min_rto_s), self.max_rto_s)
 
     def sample(self, now: float) -> None:
         rtt = now - self.sent_at
@@ -156,6 +167,7 @@ class VehicleLink:
         self.tel = Telemetry()
         self.acks: dict[int, tuple[int, float]] = {}
         self.upload: MissionUpload | None = None
+        self.rtt_s: float | None = None  # the last command round trip without a retransmission
         self.faults: Counter[str] = Counter()
         self.received = 0
         self.sent = 0
@@ -303,7 +315,9 @@ class VehicleLink:
     # ------------------------------------------------------------------------------------------ missions
     def start_upload(self, items: list[Any]) -> MissionUpload:
         """Begin uploading ``items`` (MISSION_ITEM_INT messages, seq 0..n-1); progress through :meth:`poll_upload`."""
-        up = MissionUpload(items)
+        # before the first sample, three times a command's round trip on this link (RFC 6298's 1 s is for paths
+        # nothing is known of)
+        up = MissionUpload(items, initial_rto_s=None if self.rtt_s is None else 3.0 * self.rtt_s)
         self.upload = up
         self._send_upload(self.enc.mission_count_encode(self.sysid, 1, len(items)), time.monotonic())
         return up

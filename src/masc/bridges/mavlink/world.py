@@ -157,6 +157,8 @@ def command_all(
             ack = link.acks.get(command)
             if ack is not None and ack[1] >= t0 - 1e-9:
                 result[i] = ack[0]
+                if tries == 0:
+                    link.rtt_s = ack[1] - t0
             elif now - t0 > timeout_s:
                 if tries >= retries:
                     result[i] = None
