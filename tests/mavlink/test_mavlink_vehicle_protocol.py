@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+import socket
+import time
+
 import numpy as np
 import pytest
 
 from masc.bridges.mavlink import dialect as d
 from masc.bridges.mavlink.autopilot import Autopilot, AutopilotConfig
+from masc.bridges.mavlink.server import MAX_PEERS, BackgroundVehicles, VehicleSpec
 from masc.bridges.mavlink.vehicle import SimulatedVehicle
 
 mav = d.mavlink
@@ -142,3 +146,34 @@ def test_decode_never_raises_on_bad_bytes() -> None:
     assert msgs == [] and bad >= 1
     msgs, bad = d.decode(b"\xfd" + bytes(range(40)) + good)
     assert len(msgs) == 1 and bad >= 1  # garbage before a good packet: the packet still comes through
+
+
+def test_the_simulator_serves_its_clients_fairly() -> None:
+    with BackgroundVehicles([VehicleSpec(1, 0, AutopilotConfig())]) as bg:
+        socks = []
+        enc = d.MAVLink(None, 255, 190)
+        hb = bytes(enc.heartbeat_encode(6, 8, 0, 0, 4).pack(enc))
+        for _ in range(MAX_PEERS + 1):  # one more client than the limit, each saying hello in turn
+            s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            s.settimeout(0.05)
+            s.sendto(hb, ("127.0.0.1", bg.ports[0]))
+            socks.append(s)
+            time.sleep(0.01)
+        time.sleep(0.2)
+        for s in socks:  # drop what was sent before the last client arrived
+            s.settimeout(0.0)
+            while True:
+                try:
+                    s.recv(4096)
+                except BlockingIOError:
+                    break
+        time.sleep(1.2)
+        heard = []
+        for s in socks:
+            try:
+                heard.append(len(s.recv(4096)) > 0)
+            except BlockingIOError:
+                heard.append(False)
+            s.close()
+        # the longest-silent client made room for the newest; every other one is served
+        assert heard == [False] + [True] * MAX_PEERS
