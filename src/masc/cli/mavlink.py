@@ -226,7 +226,15 @@ def fly(
     )
     try:
         with interruptible(out):
-            flown = fly_mavlink(plan, home_point, cfg, endpoints or None, ids)
+            with err_console.status("flying over MAVLink ...") as status:
+
+                def on_step(k: int, t: float, _world: object) -> None:
+                    if k % 20 == 0:
+                        status.update(f"flying over MAVLink: t = {t:.0f} of {plan.horizon_s:.0f} s")
+
+                flown = fly_mavlink(plan, home_point, cfg, endpoints or None, ids, on_step)
+            if reference:
+                err_console.print("flying the in-process reference ...", highlight=False)
             ref = fly_in_process(plan, home_point, dt, flown.initial) if reference else None
             folder, metrics = write_run_folder(
                 out_final, plan, flown, ref, dt, [str(e) for e in endpoints] or ["in-process"], str(scenario)
