@@ -25,10 +25,7 @@ from typing import Any
 import numpy as np
 
 from masc.comms.network import Message
-
-TIMING_KEYS = frozenset({"wall_time_s", "cpu_time_s", "realtime_factor", "speedup_vs_real_time", "fps"})
-"""Metrics that measure the machine rather than the run (with every key ending in one of TIMING_SUFFIXES)."""
-TIMING_SUFFIXES = ("_ms", "_ms_cpu", "_fps", "_fps_cpu")
+from masc.sim.registry import is_timing_metric
 
 
 def _equal(a: Any, b: Any) -> bool:
@@ -103,7 +100,7 @@ def check_agent_node(
 
 def strip_timing(metrics: dict[str, Any]) -> dict[str, Any]:
     """Metrics without the keys that measure the machine rather than the run."""
-    return {k: v for k, v in metrics.items() if k not in TIMING_KEYS and not k.endswith(TIMING_SUFFIXES)}
+    return {k: v for k, v in metrics.items() if not is_timing_metric(k)}
 
 
 def check_toolbox_determinism(toolbox: Any, scenario: Any, seed: int = 1) -> dict[str, Any]:

@@ -15,14 +15,15 @@ def run(scenario: CoverageScenario, folder: RunFolder, options: RunOptions) -> d
     """Simulate, write ``timeseries.npz``, the figures (and the GIF with ``--animate``); return metrics."""
     res = simulate(scenario, progress=options.progress)
     folder.save_timeseries(res.arrays())
-    done = options.steps("plots", 3)
-    done(0)
-    plots.plot_snapshots(scenario, res, folder.path("coverage_snapshots.png"))
-    done(1)
-    plots.plot_trajectories(scenario, res, folder.path("trajectories.png"))
-    done(2)
-    plots.plot_coverage(scenario, res, folder.path("coverage_vs_time.png"))
-    done(3)
+    if options.plots:
+        done = options.steps("plots", 3)
+        done(0)
+        plots.plot_snapshots(scenario, res, folder.path("coverage_snapshots.png"))
+        done(1)
+        plots.plot_trajectories(scenario, res, folder.path("trajectories.png"))
+        done(2)
+        plots.plot_coverage(scenario, res, folder.path("coverage_vs_time.png"))
+        done(3)
     if options.animate:
         options.report("animation", 0.0)
         plots.animate(scenario, res, folder.path("coverage.gif"), progress=options.stage("animation"))

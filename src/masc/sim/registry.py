@@ -37,17 +37,28 @@ the function it is given: the faces (``cli/``, ``ui/``) draw it.
 
 STAGES = ("simulate", "metrics", "plots", "animation")
 
+TIMING_KEYS = frozenset({"wall_time_s", "cpu_time_s", "realtime_factor", "speedup_vs_real_time", "fps"})
+"""Metrics that measure the machine rather than the run (with every key ending in one of TIMING_SUFFIXES)."""
+TIMING_SUFFIXES = ("_ms", "_ms_cpu", "_fps", "_fps_cpu")
+
+
+def is_timing_metric(name: str) -> bool:
+    """Whether metric ``name`` measures the machine (differs between two runs of one seed) rather than the run."""
+    return name in TIMING_KEYS or name.endswith(TIMING_SUFFIXES)
+
 
 @dataclass(frozen=True)
 class RunOptions:
-    """How to run: a seed that overrides the scenario's, whether to animate, a stage progress callback, and
+    """How to run: a seed that overrides the scenario's, whether to animate, a stage progress callback,
     ``force``: when the output folder is not ours to replace, write the run to a fresh timestamped sibling
-    instead (see :func:`masc.sim.runfolder.resolve_output`)."""
+    instead (see :func:`masc.sim.runfolder.resolve_output`), and ``plots``: whether to draw the run's figures
+    (a sweep of many runs wants the metrics and time series only; drawing is most of a short run's time)."""
 
     seed: int | None = None
     animate: bool = False
     progress: StageProgressFn | None = None
     force: bool = False
+    plots: bool = True
 
     def report(self, stage: str, fraction: float | None = 0.0) -> None:
         """Report ``stage`` at ``fraction`` (None: running, share unknown); nothing without a callback."""

@@ -113,14 +113,15 @@ def run(scenario: TaskingScenario, folder: RunFolder, options: RunOptions) -> di
     )
     assigned = len({e["task_id"] for e in report["assignment"]})
     title = f"CBBA: {assigned}/{prob.n_tasks} tasks, score {res.total_score:.1f}"
-    done = options.steps("plots", 3)
-    done(0)
-    plots.plot_map(folder.path("map.png"), prob, res.paths, world, title)
-    done(1)
-    plots.plot_map_3d(folder.path("map3d.png"), prob, res.paths, res.times, title)
-    done(2)
-    plots.plot_gantt(folder.path("gantt.png"), prob, res.paths, res.times, "Schedules against time windows")
-    done(3)
+    if options.plots:
+        done = options.steps("plots", 3)
+        done(0)
+        plots.plot_map(folder.path("map.png"), prob, res.paths, world, title)
+        done(1)
+        plots.plot_map_3d(folder.path("map3d.png"), prob, res.paths, res.times, title)
+        done(2)
+        plots.plot_gantt(folder.path("gantt.png"), prob, res.paths, res.times, "Schedules against time windows")
+        done(3)
     if options.animate:
         ends = [t + prob.duration[j] for p in res.plans for j, t in zip(p.path, p.times, strict=True)]
         t_s = np.linspace(0.0, max([1.0, *ends]) * 1.02, 60)

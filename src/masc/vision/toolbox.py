@@ -111,18 +111,20 @@ def run(s: VisionScenario, folder: RunFolder, options: RunOptions) -> dict[str, 
         progress=options.stage("detect and track"),
         expected_frames=expected,
     )
-    done = options.steps("plots", 2)
-    done(0)
-    plots.contact_sheet(rr.thumbs, rr.thumb_names, folder.path("contact_sheet.png"))
-    done(1)
-    if rr.has_truth:
-        stages = [r.stage for r, t in zip(rr.results, rr.truth, strict=True) if t]
-        plots.per_frame(m, stages, folder.path("tracking.png"))
-        plots.pr_curve(m, folder.path("pr_curve.png"))
-    done(2)
+    if options.plots:
+        done = options.steps("plots", 2)
+        done(0)
+        plots.contact_sheet(rr.thumbs, rr.thumb_names, folder.path("contact_sheet.png"))
+        done(1)
+        if rr.has_truth:
+            stages = [r.stage for r, t in zip(rr.results, rr.truth, strict=True) if t]
+            plots.per_frame(m, stages, folder.path("tracking.png"))
+            plots.pr_curve(m, folder.path("pr_curve.png"))
+        done(2)
     options.report("geolocation", 0.0)  # the Monte Carlo runs, then their plot
     geo = geolocation_runs(s, rs["geolocation"], options.stage("geolocation"))
-    plots.geolocation(geo, s.geolocation.dt_s, folder.path("geolocation.png"))
+    if options.plots:
+        plots.geolocation(geo, s.geolocation.dt_s, folder.path("geolocation.png"))
     skip = s.geolocation.n_frames // 5
     rmse = {k: float(np.sqrt(np.mean(e[:, skip:] ** 2))) for k, e in geo.items()}
     m["geolocation_rmse_one_uav_m"] = rmse["one UAV (EKF, range from size)"]

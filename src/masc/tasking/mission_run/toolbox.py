@@ -100,15 +100,16 @@ def run_mission(scenario: TaskingScenario, folder: RunFolder, options: RunOption
         f"Mission: {met['requests_serviced']}/{met['requests_total']} requests serviced "
         f"(baseline {met['baseline_requests_serviced']}), travel {met['travel']}"
     )
-    done = options.steps("plots", 3)
-    done(0)
-    plots.plot_mission_map(folder.path("map.png"), o, title)
-    done(1)
-    plots.plot_mission_gantt(folder.path("gantt.png"), o, "Visits per UAV; revisit chains dashed")
-    done(2)
-    if c is not None and c.window_s is not None:
-        plots.plot_csg_link(folder.path("csg_link.png"), o)
-    done(3)
+    if options.plots:
+        done = options.steps("plots", 3)
+        done(0)
+        plots.plot_mission_map(folder.path("map.png"), o, title)
+        done(1)
+        plots.plot_mission_gantt(folder.path("gantt.png"), o, "Visits per UAV; revisit chains dashed")
+        done(2)
+        if c is not None and c.window_s is not None:
+            plots.plot_csg_link(folder.path("csg_link.png"), o)
+        done(3)
     if options.animate:
         options.report("animation", 0.0)
         plots.animate_mission(folder.path("animation.gif"), o, progress=options.stage("animation"))
