@@ -1,0 +1,204 @@
+"""Where a sweep's runs execute: a local process pool (the default) or a Dask cluster.
+
+Both take the runs in the sweep's order and yield each worker's row as it completes. At most ``window`` runs
+are in flight at once, so a sweep of a million runs does not queue a million futures, and an interrupted
+sweep has few runs to cancel. A worker that dies (killed, out of memory) turns the runs it held into failed
+rows and the sweep goes on; closing the executor (also on an interrupt) ends every process it started.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from typing import Any, Protocol
+
+from masc.core.errors import MascError
+from masc.sweeps.spec import RunTask
+from masc.sweeps.worker import run_one
+
+RunFn = Callable[[RunTask], dict[str, Any]]
+
+CONNECT_TIMEOUT_S = 20.0
+"""How long to wait for a Dask scheduler to answer, and then for it to have a worker."""
+
+
+class SweepError(MascError):
+    """A sweep cannot start: no scheduler at the address, no workers, dask not installed."""
+
+
+class Executor(Protocol):
+    name: str
+    workers: int
+
+    def run(self, tasks: Sequence[RunTask]) -> Iterator[dict[str, Any]]: ...
+
+    def close(self) -> None: ...
+
+
+def failed_row(task: RunTask, error: str) -> dict[str, Any]:
+    """The row of a run that no worker finished (its worker died)."""
+    return {
+        "run": task.key,
+        "seed": task.seed,
+        "status": "failed",
+        "error": error,
+        "run_s": None,
+        "worker": None,
+        "parameters": dict(task.parameters),
+        "metrics": {},
+    }
+
+
+def _warm() -> int:
+    """A no-op a new worker runs first: it imports the toolboxes once, before the clock of any run starts."""
+    from masc.sim.registry import discover
+
+    return len(discover())
+
+
+class LocalPool:
+    """``workers`` processes on this machine (started from a fork server: no threads of ours are copied)."""
+
+    name = "local"
+
+    def __init__(self, workers: int | None = None, fn: RunFn = run_one, window: int | None = None) -> None:
+        self.workers = max(1, int(workers or os.cpu_count() or 1))
+        self.fn = fn
+        self.window = window or 4 * self.workers
+        self._pool: ProcessPoolExecutor | None = None
+
+    def _new_pool(self) -> ProcessPoolExecutor:
+        context = multiprocessing.get_context("forkserver")
+        return ProcessPoolExecutor(max_workers=self.workers, mp_context=context)
+
+    def warm_up(self) -> None:
+        """Start every worker and import the toolboxes in each (a sweep's first runs then measure runs only)."""
+        if self._pool is None:
+            self._pool = self._new_pool()
+        for f in [self._pool.submit(_warm) for _ in range(self.workers)]:
+            f.result()
+
+    def run(self, tasks: Sequence[RunTask]) -> Iterator[dict[str, Any]]:
+        pending: dict[Future[dict[str, Any]], RunTask] = {}
+        queue = iter(tasks)
+        exhausted = False
+        while True:
+            while not exhausted and len(pending) < self.window:
+                task = next(queue, None)
+                if task is None:
+                    exhausted = True
+                    break
+                if self._pool is None:
+                    self._pool = self._new_pool()
+                pending[self._pool.submit(self.fn, task)] = task
+            if not pending:
+                return
+            done, _ = wait(pending, return_when=FIRST_COMPLETED)
+            broken = False
+            for fut in done:
+                task = pending.pop(fut)
+                try:
+                    yield fut.result()
+                except BrokenProcessPool:
+                    broken = True
+                    yield failed_row(task, "the worker process died during this run (killed or out of memory)")
+            if broken:  # every other run in the broken pool is lost too: record them, go on with a new pool
+                for fut, task in list(pending.items()):
+                    try:
+                        yield fut.result()
+                    except BrokenProcessPool:
+                        yield failed_row(task, "the worker process died while this run was queued on it")
+                pending.clear()
+                self._terminate()
+
+    def _terminate(self) -> None:
+        pool, self._pool = self._pool, None
+        if pool is None:
+            return
+        # ProcessPoolExecutor (before Python 3.14) cannot stop a running task: terminate its processes, or a
+        # long run would hold an interrupted sweep open until it finished
+        for proc in list(getattr(pool, "_processes", {}).values()):
+            if proc.is_alive():
+                proc.terminate()
+        pool.shutdown(wait=True, cancel_futures=True)
+
+    def close(self) -> None:
+        self._terminate()
+
+
+class DaskCluster:
+    """The workers of a running Dask scheduler at ``address`` (``tcp://HOST:8786``).
+
+    Each worker must be able to import this version of masc (the same installation as here).
+    """
+
+    name = "dask"
+
+    def __init__(
+        self, address: str, fn: RunFn = run_one, window: int | None = None, timeout_s: float = CONNECT_TIMEOUT_S
+    ) -> None:
+        try:
+            from distributed import Client
+        except ImportError:
+            raise SweepError(
+                "--scheduler: needs dask.distributed; install the sweeps extra (pip install 'masc[sweeps]')"
+            ) from None
+        self.address = address
+        try:
+            self.client = Client(address, timeout=timeout_s, set_as_default=False)
+        except (OSError, TimeoutError) as err:
+            raise SweepError(f"--scheduler {address}: no Dask scheduler answered ({err})") from None
+        try:
+            self.client.wait_for_workers(1, timeout=timeout_s)
+        except (OSError, TimeoutError):
+            self.client.close()
+            raise SweepError(
+                f"--scheduler {address}: the scheduler has no workers (waited {timeout_s:.0f} s)"
+            ) from None
+        self.workers = max(1, len(self.client.scheduler_info(n_workers=-1).get("workers", {})))
+        self.fn = fn
+        self.window = window or 16 * self.workers
+        self._live: dict[Any, Any] = {}
+
+    def warm_up(self) -> None:
+        self.client.run(_warm)
+
+    def run(self, tasks: Sequence[RunTask]) -> Iterator[dict[str, Any]]:
+        from distributed import as_completed
+
+        queue = iter(tasks)
+        by_key: dict[Any, RunTask] = {}
+
+        def submit(task: RunTask) -> Any:
+            # pure=False: two runs with equal inputs are still two runs; the key says which run a task is
+            fut = self.client.submit(self.fn, task, pure=False, key=f"masc-run-{task.key}-{os.urandom(4).hex()}")
+            by_key[fut.key] = task
+            self._live[fut.key] = fut
+            return fut
+
+        first = [submit(t) for t in (next(queue, None) for _ in range(self.window)) if t is not None]
+        if not first:
+            return
+        completed = as_completed(first)
+        for fut in completed:
+            task = by_key.pop(fut.key)
+            self._live.pop(fut.key, None)
+            try:
+                yield fut.result()
+            except Exception as err:  # run_one never raises: this is the worker dying (KilledWorker) or a lost task
+                yield failed_row(task, f"the Dask worker could not finish this run ({type(err).__name__}: {err})")
+            fut.release()
+            nxt = next(queue, None)
+            if nxt is not None:
+                completed.add(submit(nxt))
+
+    def close(self) -> None:
+        try:
+            if self._live:
+                self.client.cancel(list(self._live.values()))
+                self._live.clear()
+        finally:
+            self.client.close()
