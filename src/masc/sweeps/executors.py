@@ -182,7 +182,7 @@ class DaskCluster:
         first = [submit(t) for t in (next(queue, None) for _ in range(self.window)) if t is not None]
         if not first:
             return
-        completed = as_completed(first)
+        completed = as_completed(first, loop=self.client.loop)
         for fut in completed:
             task = by_key.pop(fut.key)
             self._live.pop(fut.key, None)
