@@ -99,3 +99,15 @@ def test_no_scheduler_or_no_workers_is_one_clear_error() -> None:
     with distributed.LocalCluster(n_workers=0, host="127.0.0.1", dashboard_address=None) as empty:
         with pytest.raises(SweepError, match="the scheduler has no workers"):
             DaskCluster(empty.scheduler_address, timeout_s=2.0)
+
+
+def test_the_command_line_on_a_cluster(tmp_path: Path, cluster: Any) -> None:
+    from conftest import run_masc
+
+    spec = tmp_path / "s.yaml"
+    spec.write_text(SPEC.replace("count: 3", "count: 1"), encoding="utf-8")
+    r = run_masc("sweep", str(spec), "--out", str(tmp_path / "out"), "--scheduler", cluster.scheduler_address)
+    assert r.returncode == 0, r.stderr
+    assert "6 run now, 0 already in the table" in r.stdout and "Traceback" not in r.stderr
+    rows = _rows(tmp_path / "out" / "results.csv")
+    assert [r["status"] for r in rows].count("ok") == 4

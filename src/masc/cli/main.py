@@ -121,6 +121,7 @@ def _add_toolbox_groups() -> None:
 
 _add_toolbox_groups()
 importlib.import_module("masc.cli.ui").register(app)
+importlib.import_module("masc.cli.sweep").register(app)
 
 from masc.cli.usarsim import app as usarsim_app  # noqa: E402  (a bridge, not a scenario toolbox)
 

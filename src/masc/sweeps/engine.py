@@ -144,7 +144,10 @@ def run_sweep(
             outcome.done += 1
             if result["status"] != "ok":
                 outcome.failed += 1
-                outcome.errors.append(f"run {result['run']} (seed {result['seed']}): {result['error']}")
+                values = ", ".join(f"{k}={v!r}" for k, v in result["parameters"].items())
+                outcome.errors.append(
+                    f"run {result['run']} (seed {result['seed']}; {values or 'the base'}): {result['error']}"
+                )
             if progress is not None:
                 progress(outcome.done, outcome.total, result)
             if time.monotonic() - last >= FLUSH_S:

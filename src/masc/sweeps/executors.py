@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import signal
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -52,6 +53,12 @@ def failed_row(task: RunTask, error: str) -> dict[str, Any]:
     }
 
 
+def _ignore_interrupts() -> None:
+    """A pool worker leaves Ctrl-C to the sweep (which records what finished, then ends the workers): the
+    terminal sends SIGINT to the whole process group, and a worker's own KeyboardInterrupt would only print."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def _warm() -> int:
     """A no-op a new worker runs first: it imports the toolboxes once, before the clock of any run starts."""
     from masc.sim.registry import discover
@@ -72,7 +79,7 @@ class LocalPool:
 
     def _new_pool(self) -> ProcessPoolExecutor:
         context = multiprocessing.get_context("forkserver")
-        return ProcessPoolExecutor(max_workers=self.workers, mp_context=context)
+        return ProcessPoolExecutor(max_workers=self.workers, mp_context=context, initializer=_ignore_interrupts)
 
     def warm_up(self) -> None:
         """Start every worker and import the toolboxes in each (a sweep's first runs then measure runs only)."""
