@@ -83,3 +83,16 @@ def test_bad_fields_name_file_field_and_reason(tmp_path: Path, text: str, field:
 def test_missing_file(tmp_path: Path) -> None:
     with pytest.raises(ScenarioError, match="file not found"):
         load_scenario_file(tmp_path / "nope.yaml", Demo)
+
+
+def test_the_fast_yaml_dump_writes_what_pyyaml_writes() -> None:
+    import yaml
+
+    from masc.scenario.base import dump_yaml
+    from masc.sim.registry import load_any_scenario
+
+    shipped = sorted((Path(__file__).resolve().parents[2] / "src" / "masc" / "scenarios").glob("*.yaml"))
+    assert len(shipped) > 10
+    for path in shipped:
+        _, scenario = load_any_scenario(path)
+        assert dump_yaml(scenario) == yaml.safe_dump(scenario.model_dump(mode="json"), sort_keys=False), path.name
