@@ -119,6 +119,20 @@ def test_nothing_the_user_owns_is_touched(tmp_path: Path, pool: Any) -> None:
     with pytest.raises(OutputError, match="not a sweep table"):
         run_sweep(sweep, out, pool, summary=False)
     assert (out / "results.csv").read_text(encoding="utf-8") == "not,a,table\n1,2,3\n"
+    huge = "run,seed,status\n" + '"' + "x" * 200_000 + '",1,ok\n'
+    (out / "results.csv").write_text(huge, encoding="utf-8")
+    with pytest.raises(OutputError, match="not a sweep table"):
+        run_sweep(sweep, out, pool, summary=False)
+
+
+def test_a_file_in_the_way_of_the_summary_is_one_error_and_kept(tmp_path: Path, pool: Any) -> None:
+    sweep = _sweep(tmp_path, "grid: {avoidance.gain: [2.0, 3.0]}\nseeds: [1]\n")
+    out = tmp_path / "out"
+    run_sweep(sweep, out, pool, summary=False)
+    (out / "plots").write_text("my notes", encoding="utf-8")
+    with pytest.raises(OutputError, match="the summary cannot be written"):
+        run_sweep(sweep, out, pool)
+    assert (out / "plots").read_text(encoding="utf-8") == "my notes" and len(_rows(out / "results.csv")) == 2
 
 
 def _dies_on_seed_2(task: RunTask) -> dict[str, Any]:

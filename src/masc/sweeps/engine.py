@@ -168,9 +168,12 @@ def run_sweep(
 def write_summary(table: Table, parameters: list[str], out: Path) -> list[Path]:
     """Write ``summary.csv`` and one figure per swept field under ``plots/``; returns the files written."""
     found = curves(table, parameters)
-    files = [atomic_write_text(out / "summary.csv", summary_csv(found))]
-    if found:
-        from masc.sweeps import plots  # matplotlib: imported only when there is something to draw
+    try:
+        files = [atomic_write_text(out / "summary.csv", summary_csv(found))]
+        if found:
+            from masc.sweeps import plots  # matplotlib: imported only when there is something to draw
 
-        files.extend(plots.summary_figures(found, out / "plots"))
+            files.extend(plots.summary_figures(found, out / "plots"))
+    except OSError as err:  # a file of the user's named plots, a full disk: the table is written already
+        raise OutputError(f"{err.filename or out}: the summary cannot be written ({err.strerror or err})") from None
     return files

@@ -8,6 +8,7 @@ rows and the sweep goes on; closing the executor (also on an interrupt) ends eve
 
 from __future__ import annotations
 
+import itertools
 import multiprocessing
 import os
 import signal
@@ -179,28 +180,35 @@ class DaskCluster:
         queue = iter(tasks)
         by_key: dict[Any, RunTask] = {}
 
-        def submit(task: RunTask) -> Any:
-            # pure=False: two runs with equal inputs are still two runs; the key says which run a task is
-            fut = self.client.submit(self.fn, task, pure=False, key=f"masc-run-{task.key}-{os.urandom(4).hex()}")
-            by_key[fut.key] = task
-            self._live[fut.key] = fut
-            return fut
+        def submit(batch: list[RunTask]) -> list[Any]:
+            """Send a batch in one message (a submit per run costs a round trip each); pure=False: two runs
+            with equal inputs are still two runs, and each key says which run it is."""
+            if not batch:
+                return []
+            keys = [f"masc-run-{t.key}-{os.urandom(4).hex()}" for t in batch]
+            futures = self.client.map(self.fn, batch, key=keys, pure=False)
+            for fut, task in zip(futures, batch, strict=True):
+                by_key[fut.key] = task
+                self._live[fut.key] = fut
+            return list(futures)
 
-        first = [submit(t) for t in (next(queue, None) for _ in range(self.window)) if t is not None]
+        first = submit(list(itertools.islice(queue, self.window)))
         if not first:
             return
-        completed = as_completed(first, loop=self.client.loop)
-        for fut in completed:
-            task = by_key.pop(fut.key)
-            self._live.pop(fut.key, None)
-            try:
-                yield fut.result()
-            except Exception as err:  # run_one never raises: this is the worker dying (KilledWorker) or a lost task
-                yield failed_row(task, f"the Dask worker could not finish this run ({type(err).__name__}: {err})")
-            fut.release()
-            nxt = next(queue, None)
-            if nxt is not None:
-                completed.add(submit(nxt))
+        # results are fetched by the client's own thread as runs finish; the batches are what finished since
+        # the last one was taken, and as many new runs are sent in their place
+        completed = as_completed(first, loop=self.client.loop, with_results=True, raise_errors=False)
+        for batch in completed.batches():
+            for fut, result in batch:
+                task = by_key.pop(fut.key)
+                self._live.pop(fut.key, None)
+                if fut.status == "finished" and isinstance(result, dict):
+                    yield result
+                else:  # run_one never raises: this is a worker that died (KilledWorker) or a cancelled task
+                    err = result[1] if isinstance(result, tuple) and len(result) == 3 else result
+                    yield failed_row(task, f"the Dask worker could not finish this run ({type(err).__name__}: {err})")
+                fut.release()
+            completed.update(submit(list(itertools.islice(queue, len(batch)))))
 
     def close(self) -> None:
         try:

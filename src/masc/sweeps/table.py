@@ -120,6 +120,13 @@ class Table:
             text = path.read_text(encoding="utf-8")
         except (OSError, UnicodeDecodeError) as err:
             raise OutputError(f"{path}: cannot be read as a sweep table ({err}); it was left untouched") from None
+        try:
+            return cls._parse(path, text)
+        except csv.Error as err:
+            raise OutputError(f"{path}: is not a sweep table ({err}); it was left untouched") from None
+
+    @classmethod
+    def _parse(cls, path: Path, text: str) -> Table:
         reader = csv.DictReader(io.StringIO(text))
         fields = reader.fieldnames or []
         missing = [c for c in ("run", "seed", "status") if c not in fields]
