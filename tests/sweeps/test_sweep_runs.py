@@ -153,6 +153,26 @@ def test_a_worker_that_dies_is_failed_rows_and_the_sweep_goes_on(tmp_path: Path)
     assert outcome.failed >= 1 and rows["6"]["status"] == "ok", "the runs after the death ran on a new pool"
 
 
+def test_a_pool_that_broke_before_a_run_was_sent_is_replaced(tmp_path: Path) -> None:
+    import signal
+    import time
+
+    pool = LocalPool(1)
+    try:
+        pool.warm_up()
+        inner: Any = pool._pool  # the stdlib pool under ours: kill its worker while no run is on it
+        [proc] = inner._processes.values()
+        os.kill(proc.pid, signal.SIGKILL)
+        deadline = time.monotonic() + 20
+        while not inner._broken and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert inner._broken
+        outcome = run_sweep(_sweep(tmp_path, "seeds: [1, 2]\n"), tmp_path / "out", pool, summary=False)
+    finally:
+        pool.close()
+    assert (outcome.done, outcome.failed) == (2, 0), outcome.errors
+
+
 def test_an_exception_in_a_run_is_its_row(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
     formation = discover()["formation"]
 

@@ -92,33 +92,38 @@ class LocalPool:
     def run(self, tasks: Sequence[RunTask]) -> Iterator[dict[str, Any]]:
         pending: dict[Future[dict[str, Any]], RunTask] = {}
         queue = iter(tasks)
-        exhausted = False
+        carry: RunTask | None = None  # a run the pool refused because it broke meanwhile: the next pool's first
         while True:
-            while not exhausted and len(pending) < self.window:
-                task = next(queue, None)
+            broken = False
+            while len(pending) < self.window:
+                task = carry if carry is not None else next(queue, None)
+                carry = None
                 if task is None:
-                    exhausted = True
                     break
                 if self._pool is None:
                     self._pool = self._new_pool()
-                pending[self._pool.submit(self.fn, task)] = task
-            if not pending:
-                return
-            done, _ = wait(pending, return_when=FIRST_COMPLETED)
-            broken = False
-            for fut in done:
-                task = pending.pop(fut)
                 try:
-                    yield fut.result()
-                except BrokenProcessPool:
-                    broken = True
-                    yield failed_row(task, "the worker process died during this run (killed or out of memory)")
+                    pending[self._pool.submit(self.fn, task)] = task
+                except BrokenProcessPool:  # a worker died since the last wait: this run did not start
+                    carry, broken = task, True
+                    break
+            if not pending and carry is None:
+                return
+            if not broken:
+                done, _ = wait(pending, return_when=FIRST_COMPLETED)
+                for fut in done:
+                    task = pending.pop(fut)
+                    try:
+                        yield fut.result()
+                    except BrokenProcessPool:
+                        broken = True
+                        yield failed_row(task, "the worker process died during this run (killed or out of memory)")
             if broken:  # every other run in the broken pool is lost too: record them, go on with a new pool
                 for fut, task in list(pending.items()):
                     try:
                         yield fut.result()
                     except BrokenProcessPool:
-                        yield failed_row(task, "the worker process died while this run was queued on it")
+                        yield failed_row(task, "the worker process died during this run or while it was queued")
                 pending.clear()
                 self._terminate()
 
@@ -168,7 +173,7 @@ class DaskCluster:
             ) from None
         self.workers = max(1, len(self.client.scheduler_info(n_workers=-1).get("workers", {})))
         self.fn = fn
-        self.window = window or 16 * self.workers
+        self.window = window or 32 * self.workers
         self._live: dict[Any, Any] = {}
 
     def warm_up(self) -> None:
@@ -195,20 +200,28 @@ class DaskCluster:
         first = submit(list(itertools.islice(queue, self.window)))
         if not first:
             return
-        # results are fetched by the client's own thread as runs finish; the batches are what finished since
-        # the last one was taken, and as many new runs are sent in their place
-        completed = as_completed(first, loop=self.client.loop, with_results=True, raise_errors=False)
+        # each batch is what finished since the last one was taken: its results come in one gather. New runs are
+        # sent when half the window is free, half a window at a time: the scheduler's cost is per graph it is
+        # sent, so a run at a time would cost a graph each
+        completed = as_completed(first, loop=self.client.loop)
         for batch in completed.batches():
-            for fut, result in batch:
+            finished = [f for f in batch if f.status == "finished"]
+            gathered = self.client.gather(finished, errors="skip")
+            if len(gathered) == len(finished):
+                results = {f.key: r for f, r in zip(finished, gathered, strict=True)}
+            else:  # a result was lost on the way (its worker died after the run): fetch one by one to tell which
+                results = {f.key: r for f in finished for r in self.client.gather([f], errors="skip")}
+            for fut in batch:
                 task = by_key.pop(fut.key)
                 self._live.pop(fut.key, None)
-                if fut.status == "finished" and isinstance(result, dict):
-                    yield result
+                if isinstance(results.get(fut.key), dict):
+                    yield results[fut.key]
                 else:  # run_one never raises: this is a worker that died (KilledWorker) or a cancelled task
-                    err = result[1] if isinstance(result, tuple) and len(result) == 3 else result
-                    yield failed_row(task, f"the Dask worker could not finish this run ({type(err).__name__}: {err})")
+                    err = fut.exception() if fut.status == "error" else fut.status
+                    yield failed_row(task, f"the Dask worker could not finish this run ({err!r})")
                 fut.release()
-            completed.update(submit(list(itertools.islice(queue, len(batch)))))
+            if len(self._live) <= self.window // 2:
+                completed.update(submit(list(itertools.islice(queue, self.window - len(self._live)))))
 
     def close(self) -> None:
         try:
