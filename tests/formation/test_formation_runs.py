@@ -12,20 +12,19 @@ import yaml
 from conftest import MascCli
 from masc.formation.runner import simulate
 from masc.formation.toolbox import TOOLBOX, shorten
+from masc.runtime.monitor import SAFETY_METRIC_KEYS
 from masc.scenario.base import dump_yaml
 from masc.scenario.formation import FormationScenario
 
 METRIC_KEYS = {
     "rms_error_m",
     "convergence_time_s",
-    "min_separation_m",
     "time_inside_Ra_s",
-    "limit_violations",
     "saturation_fraction",
     "connected_fraction",
     "wall_time_s",
     "realtime_factor",
-}
+} | SAFETY_METRIC_KEYS
 WALL = {"wall_time_s", "realtime_factor"}
 
 
@@ -37,7 +36,7 @@ def _short(**update: object) -> FormationScenario:
 def test_short_default_converges_and_meets_the_envelope() -> None:
     m = simulate(_short()).metrics
     assert set(m) == METRIC_KEYS
-    assert m["limit_violations"] == 0
+    assert m["limit_violations"] == 0 and m["separation_violations"] == 0
     assert m["min_separation_m"] > 20.0
     assert m["convergence_time_s"]["start"] is not None and m["convergence_time_s"]["start"] < 130
     assert m["rms_error_m"]["turn"] is not None and m["rms_error_m"]["turn"] < 3.0

@@ -102,6 +102,7 @@ class Network:
         self.rng = rng if rng is not None else np.random.default_rng(0)
         self.link_filter = link_filter
         self.alive = np.ones(self.n, dtype=bool)
+        self.silent = np.zeros(self.n, dtype=bool)
         self.stats = NetworkStats()
         self._queue: dict[int, list[tuple[int, Message]]] = defaultdict(list)
 
@@ -117,8 +118,13 @@ class Network:
         if self.link_filter is not None:
             adj &= np.asarray(self.link_filter(pos), dtype=bool)
         np.fill_diagonal(adj, False)
-        adj &= self.alive[:, None] & self.alive[None, :]
+        radio = self.alive & ~self.silent
+        adj &= radio[:, None] & radio[None, :]
         return adj
+
+    def silence(self, agent: int) -> None:
+        """Agent's radio goes silent: it neither sends nor receives, but its UAV still flies and acts."""
+        self.silent[agent] = True
 
     def fail(self, agent: int) -> None:
         """Agent stops sending and receiving (a lost UAV)."""

@@ -26,6 +26,18 @@ from masc.runtime.geofence import Geofence
 from masc.runtime.safety import GuardedAgent
 
 MAX_EVENTS = 2000  # losses of separation kept for the plots
+SAFETY_METRIC_KEYS = frozenset(
+    {
+        "min_separation_m",
+        "separation_violations",
+        "geofence_violation_s",
+        "safety_interventions",
+        "safety_band_fraction",
+        "envelope_violations",
+        "limit_violations",
+    }
+)
+"""The keys :func:`add_to_metrics` puts into every run's metrics."""
 
 
 @dataclass

@@ -144,6 +144,9 @@ class Comms(StrictModel):
     range_m: float = Field(3000.0, gt=0, description="Largest link distance, m")
     loss_prob: float = Field(0.0, ge=0, lt=1, description="Probability that one delivery is lost")
     delay_steps: int = Field(0, ge=0, le=100, description="Extra delay of every message, control steps")
+    silent_uavs: list[int] = Field(
+        default_factory=list, max_length=30, description="UAVs whose radio is silent all run (they still fly)"
+    )
 
 
 class Sensing(StrictModel):
@@ -206,6 +209,9 @@ class SearchScenario(FlyingScenario):
     @model_validator(mode="after")
     def _size(self) -> SearchScenario:
         problems = []
+        bad = [i for i in self.comms.silent_uavs if not 0 <= i < self.uavs.count]
+        if bad:
+            problems.append(f"comms.silent_uavs: no UAV {bad[0]} (uavs.count = {self.uavs.count})")
         cell_uavs = self.region.n_cells() * self.uavs.count
         if cell_uavs > limits.MAX_SEARCH_CELL_UAVS:
             problems.append(

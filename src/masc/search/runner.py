@@ -165,6 +165,8 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
         NetworkParams(range_m=sc.comms.range_m, loss_prob=sc.comms.loss_prob, delay_steps=sc.comms.delay_steps),
         rng=rng["network"],
     )
+    for i in sc.comms.silent_uavs:
+        net.silence(i)
 
     dt = sc.dt_s
     n_steps = int(np.ceil(sc.duration_s / dt))
