@@ -3,8 +3,9 @@
 The safety layer asks for the clearance of thousands of predicted points a step, so the fence is also kept
 as a signed-distance raster: ``clearance(p) = +dist(p, boundary)`` inside the allowed set (the area minus
 the no-fly zones), negative outside, from an exact Euclidean distance transform of the rasterised set. A
-raster lookup can be off by half a cell diagonal; :meth:`Geofence.clearance` subtracts that, so it never
-overstates the room left. Counting violations in a recorded run uses the exact polygons.
+raster lookup can be off by a cell diagonal; :meth:`Geofence.clearance` subtracts that, so it never
+overstates the room left (for zones wider than a cell; the raster is 5 m unless the area is huge).
+Counting violations in a recorded run uses the exact polygons.
 """
 
 from __future__ import annotations
@@ -50,7 +51,9 @@ class Geofence:
         self._field = (np.asarray(dist_in) - np.asarray(dist_out)) * cell
         self._origin = (x0, y0)
         self._cell = cell
-        self._slack = 0.71 * cell  # half a cell diagonal: the most a nearest-cell lookup can be off
+        # a cell's distance to the nearest cell across the boundary exceeds its true distance by up to half a
+        # diagonal, and the query point is up to half a diagonal from its cell: one diagonal in all
+        self._slack = 1.42 * cell
 
     @classmethod
     def from_polygons(
