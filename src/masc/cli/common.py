@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import logging
 import math
 import os
 import signal
@@ -15,6 +16,7 @@ from typing import Any
 
 import typer
 from rich.console import Console
+from rich.logging import RichHandler
 from rich.progress import BarColumn, Progress, TaskID, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 from rich.table import Table
 
@@ -262,3 +264,19 @@ def add_standard_run(app: typer.Typer, toolbox: Toolbox) -> None:
 
     run.__doc__ = f"Run a {toolbox.title} scenario and write its run folder."
     app.command("run")(run)
+
+
+LOG_LEVELS = {"debug": logging.DEBUG, "info": logging.INFO, "warning": logging.WARNING, "error": logging.ERROR}
+
+
+def setup_logging(level: str) -> None:
+    """Send the ``masc`` loggers (the bridges' servers and links) to stderr through rich, at ``--log-level``."""
+    if level.lower() not in LOG_LEVELS:
+        fail(f"--log-level: {level!r} is not one of {sorted(LOG_LEVELS)}")
+    root = logging.getLogger("masc")
+    root.handlers.clear()
+    handler = RichHandler(console=err_console, show_path=False, rich_tracebacks=False, markup=False)
+    handler.setFormatter(logging.Formatter("%(message)s"))
+    root.addHandler(handler)
+    root.setLevel(LOG_LEVELS[level.lower()])
+    root.propagate = False

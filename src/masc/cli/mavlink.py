@@ -9,40 +9,33 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
-import logging
 import math
 import signal
 import sys
 from pathlib import Path
 
 import typer
-from rich.logging import RichHandler
 
 from masc.bridges.mavlink.autopilot import AutopilotConfig
 from masc.bridges.mavlink.dialect import MODEL_KINDS
 from masc.bridges.mavlink.frames import parse_home
 from masc.bridges.mavlink.link import parse_endpoint
 from masc.bridges.mavlink.server import ServerConfig, VehicleServer, VehicleSpec
-from masc.cli.common import FORCE_HELP, check_range, console, err_console, fail, interruptible, metrics_table
+from masc.cli.common import (
+    FORCE_HELP,
+    check_range,
+    console,
+    err_console,
+    fail,
+    interruptible,
+    metrics_table,
+    setup_logging,
+)
 from masc.core.errors import MascError
 
 app = typer.Typer(
     help="MAVLink bridge: simulated ArduPilot vehicles and flying plans over MAVLink.", no_args_is_help=True
 )
-
-_LEVELS = {"debug": logging.DEBUG, "info": logging.INFO, "warning": logging.WARNING, "error": logging.ERROR}
-
-
-def setup_logging(level: str) -> None:
-    if level.lower() not in _LEVELS:
-        fail(f"--log-level: {level!r} is not one of {sorted(_LEVELS)}")
-    root = logging.getLogger("masc")
-    root.handlers.clear()
-    handler = RichHandler(console=err_console, show_path=False, rich_tracebacks=False, markup=False)
-    handler.setFormatter(logging.Formatter("%(message)s"))
-    root.addHandler(handler)
-    root.setLevel(_LEVELS[level.lower()])
-    root.propagate = False
 
 
 def _triple(name: str, text: str) -> tuple[float, float, float]:

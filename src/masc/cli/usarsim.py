@@ -16,7 +16,6 @@ from pathlib import Path
 
 import typer
 from rich.live import Live
-from rich.logging import RichHandler
 from rich.table import Table
 
 from masc.bridges.usarsim.kinematics import AirRobotLimits
@@ -24,24 +23,19 @@ from masc.bridges.usarsim.mission import SUMMARY_KEYS, AgentSnapshot, MissionCon
 from masc.bridges.usarsim.schedule import load_schedules
 from masc.bridges.usarsim.server import DEFAULT_PORT, ServerConfig, SimulatorServer
 from masc.bridges.usarsim.world import MapSpec, load_map
-from masc.cli.common import FORCE_HELP, check_range, console, err_console, fail, interruptible, metrics_table
+from masc.cli.common import (
+    FORCE_HELP,
+    check_range,
+    console,
+    err_console,
+    fail,
+    interruptible,
+    metrics_table,
+    setup_logging,
+)
 from masc.core.errors import MascError
 
 app = typer.Typer(help="USARSim bridge: simulator server and UAV control program.", no_args_is_help=True)
-
-_LEVELS = {"debug": logging.DEBUG, "info": logging.INFO, "warning": logging.WARNING, "error": logging.ERROR}
-
-
-def _setup_logging(level: str) -> None:
-    if level.lower() not in _LEVELS:
-        fail(f"--log-level: {level!r} is not one of {sorted(_LEVELS)}")
-    root = logging.getLogger("masc")
-    root.handlers.clear()
-    handler = RichHandler(console=err_console, show_path=False, rich_tracebacks=False, markup=False)
-    handler.setFormatter(logging.Formatter("%(message)s"))
-    root.addHandler(handler)
-    root.setLevel(_LEVELS[level.lower()])
-    root.propagate = False
 
 
 def _limits(speed: float, rotation: float) -> AirRobotLimits:
@@ -95,7 +89,7 @@ def serve(
     map_file: Path | None = typer.Option(None, "--map", help="Map YAML: terrain, player starts, sensors"),
 ) -> None:
     """Run the USARSim-compatible simulator (AirRobot kinematics) until interrupted."""
-    _setup_logging(log_level)
+    setup_logging(log_level)
     _check_port(port)
     _check_rates(time_scale, tick_hz)
     check_range("--speed-limit", speed_limit, 0.0, 100.0, lo_open=True)
@@ -182,7 +176,7 @@ def mission(
     force: bool = typer.Option(False, "--force", help=FORCE_HELP),
 ) -> None:
     """Fly the per-UAV schedules over the USARSim protocol and write a run folder (the seed's start.bat)."""
-    _setup_logging(log_level)
+    setup_logging(log_level)
     _check_port(port)
     _check_rates(time_scale, tick_hz)
     check_range("--tolerance", tolerance, 0.0, 1000.0, lo_open=True)

@@ -124,7 +124,6 @@ class SeparationGuard:
         n_track = int(np.ceil((params.stale_s + params.horizon_s) / params.step_s)) + 2
         self._track_times = params.step_s * np.arange(1, n_track + 1)
         self.tracks: dict[int, _Track] = {}
-        self.heard: dict[int, tuple[float, np.ndarray]] = {}
         self.last_choice: tuple[float, float, float] | None = None
         self.stats = GuardStats()
         self.a_lat = env.limits.v_max_m_s * env.r_max
@@ -270,7 +269,6 @@ class GuardedAgent:
 
     inner: AgentNode
     guard: SeparationGuard
-    beacons_sent: int = field(default=0)
 
     def act(self, t: float, own: Any, sensed: Any, inbox: list[Message]) -> tuple[Any, list[Message]]:
         rest: list[Message] = []
@@ -284,7 +282,6 @@ class GuardedAgent:
             return command, outbox
         flown, st = self.guard.filter(t, own, command)
         beacon = SafetyBeacon(self.guard.me, t, st.astype(np.float32), flown.astype(np.float32))
-        self.beacons_sent += 1
         return flown, [*outbox, Message(self.guard.me, beacon, t_sent=t, size_bytes=BEACON_BYTES)]
 
     def report(self) -> Any:
