@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
+from pathlib import Path
+
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -103,3 +108,43 @@ def test_a_bad_radius_is_refused() -> None:
         assert "turn radius" in str(err)
     else:
         raise AssertionError("radius 0 accepted")
+
+
+def test_the_compiled_table_agrees_with_the_numpy_reference() -> None:
+    """The compiled word table (used when numba is installed) gives the numpy formulas' lengths and
+    segments, including the words that do not exist or miss their goal, and the broadcast shapes."""
+    from masc.vehicles import dubins
+
+    compiled = dubins._compiled()
+    if compiled is None:
+        return  # numba absent: word_table is the numpy reference itself
+    rng = np.random.default_rng(17)
+    starts = np.column_stack([rng.uniform(-300, 300, (4000, 2)), rng.uniform(-7, 7, 4000)])
+    goals = np.column_stack([rng.uniform(-300, 300, (4000, 2)), rng.uniform(-7, 7, 4000)])
+    goals[:50, :2] = starts[:50, :2]  # coincident points, where p^2 cancels
+    for r in (1.0, 95.5, 300.0):
+        ref_len, ref_seg = dubins.word_table_numpy(starts, goals, r)
+        got_len, got_seg = compiled(starts, goals, r, 1e-6)
+        assert np.array_equal(np.isfinite(got_len), np.isfinite(ref_len))
+        fin = np.isfinite(ref_len)
+        assert np.allclose(got_len[fin], ref_len[fin], rtol=1e-12, atol=1e-9)
+        assert np.allclose(got_seg, ref_seg, rtol=1e-12, atol=1e-9)
+    one_to_many, _ = dubins.word_table(starts[0], goals.reshape(40, 100, 3), 95.5)
+    assert one_to_many.shape == (6, 40, 100)
+
+
+def test_a_script_named_coverage_does_not_break_the_compiled_table(tmp_path: Path) -> None:
+    """numba probes for coverage.py on import; a user's ``coverage.py`` on the path (or the coverage
+    benchmark run from its folder) must not break it, whether or not it was imported first."""
+    pytest.importorskip("numba")
+    (tmp_path / "coverage.py").write_text("SHADOW = True\n")
+    code = (
+        "import sys; sys.path.insert(0, sys.argv[1]); import coverage; assert coverage.SHADOW\n"
+        "import numpy as np\n"
+        "from masc.vehicles import dubins\n"
+        "assert dubins._compiled() is not None\n"
+        "print(dubins.word_table(np.zeros(3), np.array([300.0, 0.0, 0.0]), 100.0, compiled=True)[0][0])\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code, str(tmp_path)], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert float(out.stdout.split()[-1]) == 300.0

@@ -92,7 +92,7 @@ def test_shipped_agent_nodes_keep_the_contract(case: str, monkeypatch: pytest.Mo
     assert kinds
 
 
-# coverage's own suite runs the same check on its default (tests/coverage/test_runs.py::test_same_seed_same_metrics)
+# coverage's own suite runs the same check on its default (tests/airnet/test_runs.py::test_same_seed_same_metrics)
 @pytest.mark.parametrize("name", sorted(set(discover()) - {"coverage"}))
 def test_shipped_toolboxes_are_deterministic(name: str) -> None:
     tb = discover()[name]

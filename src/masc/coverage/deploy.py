@@ -163,7 +163,7 @@ def rendezvous_leg(
     crossings: list[tuple[float, int, float, int, int, float]] = []
     for scale in RADIUS_SCALES:
         radius = r_turn * scale
-        lengths = word_table(start, goals, radius)[0]  # (6, T)
+        lengths = word_table(start, goals, radius, compiled=True)[0]  # (6, T)
         for loops in LOOPS:
             extra = loops * 2 * np.pi * r_turn
             gap = lengths + extra - v * taus[None, :]
@@ -177,12 +177,12 @@ def rendezvous_leg(
             break
     on_time = best is not None
     if best is None:  # no on-time path within the horizon: the closest one (flagged)
-        sp = shortest(start, goals, r_turn)
+        sp = shortest(start, goals, r_turn, compiled=True)
         k = int(np.argmin(np.abs(sp.length - v * taus)))
         best = (float(taus[k]), r_turn, 0, int(sp.word[k]))
     tau, radius, loops, word = best
     goal = np.array([*clock.point(station, t_start + tau), float(yaw_to_theta(clock.yaw(t_start + tau)))])
-    lengths, segs = word_table(start, goal[None, :], radius)
+    lengths, segs = word_table(start, goal[None, :], radius, compiled=True)
     if not np.isfinite(lengths[word, 0]):  # the off-time fallback: its shortest word
         word = int(np.argmin(lengths[:, 0]))
     paths = DubinsPaths(lengths[word], np.array([word]), segs[word])
@@ -229,7 +229,7 @@ def _crossing(
 
     fine = np.linspace(lo, hi, 33)
     goals = np.column_stack([clock.point(station, t_start + fine), yaw_to_theta(clock.yaw(t_start + fine))])
-    gap = word_table(start, goals, radius)[0][word] + extra - v * fine
+    gap = word_table(start, goals, radius, compiled=True)[0][word] + extra - v * fine
     k = int(np.argmax(~(gap > 0)))  # the first sample at or below zero
     if k == 0 or not np.isfinite(gap[k]) or abs(gap[k]) > tol_m or abs(gap[k - 1]) > tol_m + 1.0:
         return None  # the gap jumps across zero: no on-time path of this word here
@@ -242,7 +242,7 @@ def root_clock(
     """The clock in which the root's shortest Dubins path to its loiter circle arrives in phase."""
     phases = np.linspace(0.0, 2 * np.pi, 144, endpoint=False)
     goals = np.column_stack([loiter_point(station, phases, radius), yaw_to_theta(phases)])
-    paths = shortest(np.array([xy[0], xy[1], float(yaw_to_theta(yaw))]), goals, r_turn)
+    paths = shortest(np.array([xy[0], xy[1], float(yaw_to_theta(yaw))]), goals, r_turn, compiled=True)
     k = int(np.argmin(paths.length))
     omega = v / radius
     t_arrive = t0 + float(paths.length[k]) / v
@@ -268,7 +268,9 @@ class DeployParams:
     grid: np.ndarray | None = None  # (G, 2) coverage grid points for the planned t95, m
     coverage_radius: float = 0.0
     t95_candidates: int = 12
-    objective: str = "t95"  # coverage term of the score: "t95" (first reach) or "settle" (stays reached)
+    # coverage term of the score: "t95" (first reach), "held" (the deployment: from when 95 % is held, connectivity
+    # first) or "settle" (a recovery: held, traded against seconds of a cut group)
+    objective: str = "t95"
     deadline: float | None = None  # settle: time (s) by which the planned coverage should have settled
     settle_share: float = 0.95  # settle: the covered share the planned coverage must reach and hold
 
@@ -393,8 +395,13 @@ def planned_coverage(xy: np.ndarray, times: np.ndarray, prm: DeployParams) -> tu
     assert prm.grid is not None
     stride = max(1, int(round(1.0 / prm.dt)))
     pts = xy[:, ::stride]  # (n, K', 2)
-    d2 = ((pts[:, :, None, :] - prm.grid[None, None, :, :]) ** 2).sum(axis=3).min(axis=0)  # (K', G)
-    return times[::stride], (d2 <= prm.coverage_radius**2).mean(axis=1)
+    r2 = prm.coverage_radius**2
+    gx, gy = prm.grid[None, :, 0], prm.grid[None, :, 1]
+    covered = np.zeros((pts.shape[1], len(prm.grid)), bool)  # (K', G): a grid point within some UAV's disk
+    for p in pts:
+        dx, dy = p[:, 0:1] - gx, p[:, 1:2] - gy
+        covered |= dx * dx + dy * dy <= r2
+    return times[::stride], covered.mean(axis=1)
 
 
 def planned_t95(xy: np.ndarray, times: np.ndarray, prm: DeployParams, share: float = 0.95) -> float:
@@ -439,7 +446,7 @@ def _quality(xy: np.ndarray, times: np.ndarray, prm: DeployParams, last: float) 
     which it settles after ``prm.deadline``."""
     if prm.grid is None:
         return 0.0
-    if prm.objective == "settle":
+    if prm.objective in ("settle", "held"):
         settle, shortfall = planned_settle(xy, times, prm, prm.settle_share, periodic_from=last)
         if settle is None:
             return NEVER_SETTLES_S + 1e3 * shortfall
@@ -462,7 +469,7 @@ def _rank(bad: int, ends_cut: bool, quality: float, last: float, prm: DeployPara
 def _score_times(t0: float, last: float, prm: DeployParams) -> np.ndarray:
     """Sample times of a plan's score: to the last arrival, plus one loiter period for ``settle`` (the
     synchronised loiter's coverage varies with the phase)."""
-    end = last + (2 * np.pi * prm.loiter_radius / prm.v if prm.objective == "settle" else 0.0)
+    end = last + (2 * np.pi * prm.loiter_radius / prm.v if prm.objective in ("settle", "held") else 0.0)
     return t0 + prm.dt * np.arange(int((end - t0) / prm.dt) + 2)
 
 
@@ -498,7 +505,7 @@ def _joint_direct(
         bad = np.where(np.isfinite(last), bad, len(times) + 1)
         # the fewest disconnected times; among those, the earliest planned t95, then the last arrival
         order = np.lexsort((last, bad))[: prm.t95_candidates]
-        if prm.objective == "t95":
+        if prm.objective in ("t95", "held"):
             order = order[bad[order] == bad[order[0]]]
         for k in order:
             end = float(last[k])

@@ -75,7 +75,7 @@ def plan_rendezvous(
     goals = np.column_stack([pts, yaw_to_theta(psi_g)])
     start = np.array([position[0], position[1], float(yaw_to_theta(psi))])
     rt = turn_margin * r if r_turn is None else r_turn
-    paths = shortest(start, goals, rt)
+    paths = shortest(start, goals, rt, compiled=True)
     ok = paths.length <= v * taus + tol_m
     if ok.any():
         k = int(np.argmax(ok))

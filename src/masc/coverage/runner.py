@@ -21,7 +21,15 @@ from masc.core.rng import streams
 from masc.core.units import DEG, G0_M_S2
 from masc.coverage.agent import CoverageParams, CoverageReport, FixedWingCoverageAgent
 from masc.coverage.integrator import IntegratorCoverageAgent, integrator_step
-from masc.coverage.metrics import downsample, first_time_at_least, lowest_after, mean_over, recovery_time
+from masc.coverage.metrics import (
+    downsample,
+    first_time_at_least,
+    held_from,
+    lowest_after,
+    mean_over,
+    phase_fractions,
+    recovery_time,
+)
 from masc.coverage.stations import mst_longest
 from masc.coverage.voronoi import coverage_grid, covered_fraction
 from masc.runtime import ArrayWorld, Hooks, run_loop
@@ -285,13 +293,17 @@ def compute_metrics(sc: CoverageScenario, res: CoverageResult, wall: float) -> d
         }
         for f in sc.failures
     ]
+    first_failure = times[0] if times else None
     return {
         "coverage_vs_time": downsample(t, cov, every),
         "final_coverage": float(cov[-1]),
         "t95_s": first_time_at_least(t, cov, 0.95),
+        "t95_held_s": held_from(t, cov, 0.95, until=first_failure),
         "t99_s": first_time_at_least(t, cov, 0.99),
+        "t99_held_s": held_from(t, cov, 0.99, until=first_failure),
         "mean_coverage_300_600": mean_over(t, cov, 300.0, 600.0),
         "connected_fraction": float(res.connected.mean()),
+        "connected_by_phase": phase_fractions(t, res.connected, times),
         "min_lambda2": float(res.lambda2.min()),
         "recovery_time_s": recovery,
         "limit_violations": _violations(sc, res),

@@ -30,7 +30,6 @@ from itertools import permutations
 
 import numpy as np
 from scipy.optimize import minimize
-from scipy.sparse.csgraph import minimum_spanning_tree
 from shapely.geometry.base import BaseGeometry
 
 from masc.coverage.voronoi import coverage_grid
@@ -39,11 +38,23 @@ from masc.coverage.voronoi import coverage_grid
 def mst_longest(stations: np.ndarray) -> float:
     """Longest edge (m) of the Euclidean minimum spanning tree of stations (n, 2)."""
     s = np.asarray(stations, float).reshape(-1, 2)
-    if len(s) < 2:
+    n = len(s)
+    if n < 2:
         return 0.0
     d = np.hypot(s[:, None, 0] - s[None, :, 0], s[:, None, 1] - s[None, :, 1])
-    d = np.where(d > 0, d, 1e-9) - np.eye(len(s)) * 1e-9
-    return float(minimum_spanning_tree(d).toarray().max())
+    # Prim's algorithm on the dense matrix: every minimum spanning tree has the same longest edge, and for
+    # the handful of stations here this is far cheaper than a sparse-graph routine's validation
+    reached = np.zeros(n, bool)
+    reached[0] = True
+    link = d[0].copy()  # shortest link from the tree to each station
+    longest = 0.0
+    for _ in range(n - 1):
+        link[reached] = np.inf
+        j = int(np.argmin(link))
+        longest = max(longest, float(link[j]))
+        reached[j] = True
+        link = np.minimum(link, d[j])
+    return longest
 
 
 def phase_coverage(
@@ -52,10 +63,11 @@ def phase_coverage(
     """Covered share of the grid points (m, 2) averaged over common offsets (K, 2); logistic if ``soft``."""
     s = np.asarray(stations, float).reshape(-1, 2)
     total = 0.0
+    gx, gy = grid[:, 0:1], grid[:, 1:2]
     for o in offsets:
         c = s + o
-        d2 = ((grid[:, None, :] - c[None, :, :]) ** 2).sum(axis=2).min(axis=1)
-        d = np.sqrt(d2)
+        dx, dy = gx - c[None, :, 0], gy - c[None, :, 1]
+        d = np.sqrt((dx * dx + dy * dy).min(axis=1))
         total += float((d <= radius).mean()) if soft is None else float((1 / (1 + np.exp((d - radius) / soft))).mean())
     return total / len(offsets)
 

@@ -48,10 +48,13 @@ TOOLBOX = Toolbox(
     default_scenario="coverage.yaml",
     summary_keys=(
         "t95_s",
+        "t95_held_s",
         "t99_s",
+        "t99_held_s",
         "mean_coverage_300_600",
         "final_coverage",
         "connected_fraction",
+        "connected_by_phase",
         "min_lambda2",
         "recovery_time_s",
         "limit_violations",

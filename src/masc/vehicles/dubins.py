@@ -43,6 +43,7 @@ prescribed initial and terminal positions and tangents", Amer. J. Math. 79, 1957
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -123,18 +124,30 @@ def end_pose(start: np.ndarray, word: str, seg: np.ndarray, r: float) -> np.ndar
     return np.stack([x, y, th], axis=-1)
 
 
-def word_table(start: np.ndarray, goals: np.ndarray, r: float, tol: float = 1e-6) -> tuple[np.ndarray, np.ndarray]:
+def word_table(
+    start: np.ndarray, goals: np.ndarray, r: float, tol: float = 1e-6, compiled: bool = False
+) -> tuple[np.ndarray, np.ndarray]:
     """Every word between math-frame poses: lengths ``(6, ...)`` m (``inf`` where a word does not exist or misses
     its goal) and normalised segments ``(6, ..., 3)`` (0 where it does not exist), in the order of :data:`WORDS`.
 
     ``start`` and ``goals`` are ``(..., 3)`` arrays ``(x, y, theta)`` that broadcast together (one start to many
-    goals, many starts to many goals).
+    goals, many starts to many goals). ``compiled``: use the compiled table (:mod:`masc.vehicles._dubins_jit`)
+    when numba is installed; it is about 4x faster but loading it costs a few seconds once per process, which
+    pays only for a caller that evaluates thousands of tables (the coverage planner's rendezvous search).
     """
     if not r > 0:
         raise ValueError(f"turn radius must be > 0 m, got {r}")
     s = np.asarray(start, float)
     g = np.asarray(goals, float)
     s, g = np.broadcast_arrays(s, g)
+    kernel = _compiled() if compiled else None
+    if kernel is not None:
+        return kernel(s, g, float(r), float(tol))  # type: ignore[no-any-return]
+    return word_table_numpy(s, g, r, tol)
+
+
+def word_table_numpy(s: np.ndarray, g: np.ndarray, r: float, tol: float = 1e-6) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`word_table` in numpy on poses already broadcast together (the reference of the compiled one)."""
     dx, dy = g[..., 0] - s[..., 0], g[..., 1] - s[..., 1]
     phi = np.arctan2(dy, dx)
     d = np.hypot(dx, dy) / r
@@ -155,6 +168,23 @@ def word_table(start: np.ndarray, goals: np.ndarray, r: float, tol: float = 1e-6
     return lengths, np.nan_to_num(cand)
 
 
+_COMPILED: list[Any] = []
+
+
+def _compiled() -> Any:
+    """The compiled word table (:mod:`masc.vehicles._dubins_jit`) when numba is installed, else None.
+
+    Imported on first use, so that commands that fly no Dubins path do not pay numba's import."""
+    if not _COMPILED:
+        try:
+            from masc.vehicles._dubins_jit import word_table_compiled
+        except ImportError:  # numba is not installed: the numpy table (same formulas) serves
+            _COMPILED.append(None)
+        else:
+            _COMPILED.append(word_table_compiled)
+    return _COMPILED[0]
+
+
 @dataclass(frozen=True)
 class DubinsPaths:
     """Shortest paths: ``length`` m, ``word`` index into :data:`WORDS`, normalised ``seg`` ``(..., 3)``."""
@@ -164,9 +194,9 @@ class DubinsPaths:
     seg: np.ndarray
 
 
-def shortest(start: np.ndarray, goals: np.ndarray, r: float, tol: float = 1e-6) -> DubinsPaths:
-    """Shortest Dubins paths between math-frame poses (broadcast as in :func:`word_table`)."""
-    lengths, cand = word_table(start, goals, r, tol)
+def shortest(start: np.ndarray, goals: np.ndarray, r: float, tol: float = 1e-6, compiled: bool = False) -> DubinsPaths:
+    """Shortest Dubins paths between math-frame poses (broadcast and ``compiled`` as in :func:`word_table`)."""
+    lengths, cand = word_table(start, goals, r, tol, compiled)
     best = np.argmin(lengths, axis=0)
     length = np.take_along_axis(lengths, best[None], axis=0)[0]
     seg = np.take_along_axis(cand, best[None, ..., None], axis=0)[0]
