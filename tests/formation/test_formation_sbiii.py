@@ -110,3 +110,39 @@ def test_turn_to_a_new_heading_at_the_yaw_rate_limit() -> None:
     assert rate.max() <= p.limits.yaw_rate_max_rad_s
     assert rate.max() > 0.9 * p.limits.yaw_rate_max_rad_s
     assert abs(psis[-1] - math.pi / 2) < 0.01
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), n=st.integers(1, sbiii.SMALL_TEAM), wind_kind=st.integers(0, 4))
+def test_row_by_row_step_is_the_array_step_bit_for_bit(seed: int, n: int, wind_kind: int) -> None:
+    """Small teams are stepped in floats, larger ones with numpy: the two give identical bits (signed zeros too),
+    for every wind shape, including commands far outside the envelope."""
+    rng = np.random.default_rng(seed)
+    p = sbiii.SBIIIParams()
+    s = sbiii.initial_state(
+        rng.uniform(-500, 500, n), rng.uniform(-500, 500, n), 300.0, rng.uniform(12.4, 16.4, n), 0.0, p
+    )
+    s[:, sbiii.PSI] = rng.uniform(-np.pi, np.pi, n)
+    s[:, sbiii.GAMMA] = rng.uniform(-0.2, 0.2, n)
+    s[:, sbiii.PHI] = rng.uniform(-0.2, 0.2, n)
+    s[:, sbiii.OMEGA] = rng.uniform(-0.5, 0.5, n)
+    winds = [None, rng.normal(size=2), rng.normal(size=4), rng.normal(size=(n, 2)), rng.normal(size=(n, 4))]
+    wind = winds[wind_kind]
+    for _ in range(30):
+        cmd = np.column_stack([rng.uniform(0, 40, n), rng.uniform(0, 800, n), rng.uniform(-10, 10, n)])
+        rows = sbiii.step(s, cmd, 1.0 / 3.0, p, wind=wind)
+        arrays = sbiii._step_arrays(s, cmd, 1.0 / 3.0, p, wind)
+        assert rows.shape == arrays.shape == (n, sbiii.N_STATES)
+        assert np.array_equal(rows.view(np.int64), arrays.view(np.int64))
+        s = arrays
+
+
+def test_large_teams_take_the_array_path_with_the_same_physics() -> None:
+    """Above SMALL_TEAM the array path runs; each row moves as it would alone in a small team."""
+    n = sbiii.SMALL_TEAM + 4
+    p = sbiii.SBIIIParams()
+    s = sbiii.initial_state(np.arange(n) * 50.0, np.zeros(n), 300.0, 14.4, 0.3, p)
+    cmd = np.tile([15.0, 320.0, 0.8], (n, 1))
+    big = sbiii.step(s, cmd, 0.25, p, wind=np.array([2.0, -1.0, 0.1, 0.0]))
+    one = sbiii.step(s[:1], cmd[:1], 0.25, p, wind=np.array([2.0, -1.0, 0.1, 0.0]))
+    assert np.array_equal(big[0], one[0])

@@ -74,7 +74,6 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 import numpy as np
-import scipy.linalg
 
 from masc.core.geometry import wrap_pi
 from masc.core.units import DEG, G0_M_S2
@@ -150,6 +149,8 @@ class SBIIIParams:
 @lru_cache(maxsize=64)
 def _roll_transition(dt: float, k_phi: float, tau_omega: float) -> tuple[float, ...]:
     """Exact ZOH discretisation of ``[phi, omega]' = A [phi, omega] + B phi_c``: (a11, a12, a21, a22, b1, b2)."""
+    import scipy.linalg  # here, not at the top: scipy costs start-up time, and this runs once per step size
+
     a = np.array([[0.0, 1.0, 0.0], [-k_phi / tau_omega, -1.0 / tau_omega, k_phi / tau_omega], [0.0, 0.0, 0.0]])
     e = scipy.linalg.expm(a * dt)
     return (float(e[0, 0]), float(e[0, 1]), float(e[1, 0]), float(e[1, 1]), float(e[0, 2]), float(e[1, 2]))
@@ -198,7 +199,22 @@ def step(
     params : airframe, actuators, autopilot, envelope
     rng : unused (the model is deterministic); accepted for the common signature
     wind : None, (2,) or (4,) ``[wx, wy, ax, ay]`` shared by all, or (n, 2) / (n, 4) per UAV
+
+    Teams of up to :data:`SMALL_TEAM` UAVs are stepped row by row in plain floats (:func:`_step_rows`), where
+    numpy's fixed cost per operation would dominate; both ways give the same numbers, bit for bit.
     """
+    s = np.asarray(state, dtype=float)
+    if s.ndim == 2 and s.shape[0] <= SMALL_TEAM and s.shape[1] == N_STATES:
+        rows = _step_rows(s, np.asarray(command, dtype=float), float(dt), params, wind)
+        if rows is not None:
+            return rows
+    return _step_arrays(s, command, dt, params, wind)
+
+
+def _step_arrays(
+    state: np.ndarray, command: np.ndarray, dt: float, params: SBIIIParams, wind: np.ndarray | None
+) -> np.ndarray:
+    """:func:`step` on whole columns (numpy)."""
     p = params
     lim = p.limits
     s = np.asarray(state, dtype=float)
@@ -310,6 +326,152 @@ def step(
     out[:, CL] = cl
     out[:, T] = thrust
     return out
+
+
+SMALL_TEAM = 16
+"""Up to this many UAVs, :func:`step` runs row by row in floats (about 10x faster than numpy for 3 UAVs)."""
+
+
+@lru_cache(maxsize=64)
+def _row_constants(p: SBIIIParams, dt: float) -> tuple[float, ...]:
+    """The parameter products :func:`_step_rows` needs, in the order of its unpacking (per params and dt)."""
+    lim = p.limits
+    a11, a12, a21, a22, b1, b2 = _roll_transition(float(dt), p.k_phi_1_s, p.tau_omega_s)
+    return (
+        0.5 * p.rho_kg_m3 * p.wing_area_m2,
+        lim.v_min_m_s + p.airspeed_margin_m_s,
+        lim.v_max_m_s - p.airspeed_margin_m_s,
+        p.margin * lim.a_max_m_s2,
+        math.sin(p.gamma_down_deg * DEG),
+        math.sin(p.margin * lim.climb_angle_max_rad),
+        p.margin * lim.yaw_rate_max_rad_s,
+        p.margin * lim.bank_max_rad,
+        math.exp(-dt / p.tau_thrust_s),
+        math.exp(-dt / p.tau_cl_s),
+        a11,
+        a12,
+        a21,
+        a22,
+        b1,
+        b2,
+        G0_M_S2,
+        p.mass_kg,
+        p.cd0,
+        p.k_induced,
+        lim.v_min_m_s,
+        lim.v_max_m_s,
+        p.speed_protect_m_s,
+        p.k_v_1_s,
+        p.k_h_1_s,
+        p.k_gamma_1_s,
+        p.k_psi_1_s,
+        p.thrust_min_n,
+        p.thrust_max_n,
+        p.turn_protect,
+        lim.yaw_rate_max_rad_s,
+        p.cl_min,
+        p.cl_max,
+    )
+
+
+def _wind_rows(wind: np.ndarray | None, n: int) -> list[tuple[float, float, float, float, bool]] | None:
+    """Per UAV ``(wx, wy, ax, ay, has_acc)`` as :func:`_step_arrays` reads ``wind``; None for a shape it does not
+    take (the array path then raises its own error)."""
+    if wind is None:
+        return [(0.0, 0.0, 0.0, 0.0, False)] * n
+    w = np.asarray(wind, dtype=float)
+    if w.ndim == 1 and w.shape[0] >= 2:
+        ax, ay = (float(w[2]), float(w[3])) if w.shape[0] >= 4 else (0.0, 0.0)
+        return [(float(w[0]), float(w[1]), ax, ay, ax != 0.0 or ay != 0.0)] * n
+    if w.ndim == 2 and w.shape[0] in (1, n) and w.shape[1] >= 2:
+        rows = np.broadcast_to(w, (n, w.shape[1])).tolist()
+        if w.shape[1] >= 4:
+            return [(r[0], r[1], r[2], r[3], True) for r in rows]
+        return [(r[0], r[1], 0.0, 0.0, False) for r in rows]
+    return None
+
+
+def _step_rows(s: np.ndarray, c: np.ndarray, dt: float, p: SBIIIParams, wind: np.ndarray | None) -> np.ndarray | None:
+    """:func:`step` one UAV at a time in floats: the same operations in the same order as
+    :func:`_step_arrays` (so the same roundings); None when the inputs need the array path's handling
+    (another wind shape, a value outside a function's domain)."""
+    n = s.shape[0]
+    winds = _wind_rows(wind, n)
+    if winds is None or c.shape != (n, 3):
+        return None
+    (qs_half, v_lo, v_hi, a_lim, sin_down, sin_up, r_lim, phi_lim, e_t, e_c, a11, a12, a21, a22, b1, b2) = (
+        _row_constants(p, dt)[:16]
+    )
+    (g, m, cd0, k_ind, v_min, v_max, protect, k_v, k_h, k_gamma, k_psi, t_min, t_max, turn_protect, r_max) = (
+        _row_constants(p, dt)[16:31]
+    )
+    cl_min, cl_max = _row_constants(p, dt)[31:]
+    two_pi = 2.0 * math.pi
+    sin, cos, asin, atan2 = math.sin, math.cos, math.asin, math.atan2
+    out = []
+    try:
+        for (x, y, h, v, gam, psi, phi0, om0, cl0, t0), (v_cmd, h_cmd, psi_cmd), (wx, wy, ax, ay, has_acc) in zip(
+            s.tolist(), c.tolist(), winds, strict=True
+        ):
+            sg, cg = sin(gam), cos(gam)
+            sp, cp = sin(psi), cos(psi)
+            q = qs_half * v * v
+            if has_acc:
+                a_horiz = ax * sp + ay * cp
+                a_u = cg * a_horiz
+                a_up = -sg * a_horiz
+                a_r = ax * cp - ay * sp
+            else:
+                a_u = a_up = a_r = 0.0
+            v_c = min(max(v_cmd, v_lo), v_hi)
+            a_v = min(max(k_v * (v_c - v), -a_lim), a_lim)
+            drag0 = q * (cd0 + k_ind * cl0 * cl0)
+            t_c = min(max(drag0 + m * (g * sg + a_v + a_u), t_min), t_max)
+            hdot_c = k_h * (h_cmd - h)
+            up = min(max((v - v_min) / protect, 0.0), 1.0)
+            down = min(max((v_max - v) / protect, 0.0), 1.0)
+            hdot_c = min(max(hdot_c, -v * sin_down * down), v * sin_up * up)
+            gam_c = asin(hdot_c / v)
+            n_z = g * cg + v * k_gamma * (gam_c - gam) + a_up
+            err = (psi_cmd - psi + math.pi) % two_pi - math.pi
+            r_c = min(max(k_psi * err, -r_lim), r_lim)
+            n_y = v * cg * r_c + a_r
+            phi_c = min(max(atan2(n_y, n_z), -phi_lim), phi_lim)
+            thrust = t_c + (t0 - t_c) * e_t
+            phi = a11 * phi0 + a12 * om0 + b1 * phi_c
+            omega = a21 * phi0 + a22 * om0 + b2 * phi_c
+            cphi = cos(phi)
+            sphi = sin(phi)
+            n_z_turn = (v * cg * turn_protect * r_max + abs(a_r)) / max(abs(sphi), 1e-9)
+            n_z_eff = min(n_z / cphi, n_z_turn)
+            cl_c = min(max(m * n_z_eff / q, cl_min), cl_max)
+            cl = cl_c + (cl0 - cl_c) * e_c
+            lift = q * cl
+            drag = q * (cd0 + k_ind * cl * cl)
+            vdot = (thrust - drag) / m - g * sg - a_u
+            gdot = (lift * cphi / m - g * cg - a_up) / v
+            pdot = (lift * sphi / m - a_r) / (v * cg)
+            v_new = v + vdot * dt
+            gam_new = gam + gdot * dt
+            psi_new = (psi + pdot * dt + math.pi) % two_pi - math.pi
+            horiz = v_new * cos(gam_new)
+            out.append(
+                (
+                    x + (horiz * sin(psi_new) + wx) * dt,
+                    y + (horiz * cos(psi_new) + wy) * dt,
+                    h + v_new * sin(gam_new) * dt,
+                    v_new,
+                    gam_new,
+                    psi_new,
+                    phi,
+                    omega,
+                    cl,
+                    thrust,
+                )
+            )
+    except (ValueError, ZeroDivisionError, OverflowError):  # nan/inf territory: the array path's semantics
+        return None
+    return np.array(out, dtype=float).reshape(n, N_STATES)
 
 
 def positions(state: np.ndarray) -> np.ndarray:
