@@ -2,17 +2,27 @@
 
 Global commands: ``--version``, ``demo``, ``validate FILE``, ``schema KIND``. Every discovered toolbox adds a
 command group (``masc formation run ...``).
+
+The toolbox groups, the bridges (``usarsim``, ``mavlink``), ``ui`` and ``sweep`` are built when first asked for
+(:class:`LazyRoot`): ``masc formation run`` imports the formation toolbox and nothing of the others (their
+imports, shapely, torch, cv2, scipy's optimisers, cost seconds at start-up). ``masc --help`` builds them all.
 """
 
 from __future__ import annotations
 
 import datetime as dt
 import importlib
+import importlib.util
 import json
+import pkgutil
 import signal
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import typer
+from typer._click import Command as TyperCommand
+from typer.core import TyperGroup
 
 from masc import __version__
 from masc.cli.common import (
@@ -26,9 +36,80 @@ from masc.cli.common import (
     raise_interrupted,
 )
 from masc.core.errors import MascError
-from masc.sim.registry import RunOptions, discover, execute, load_any_scenario
+from masc.sim.registry import RunOptions, Toolbox, discover, execute, load_any_scenario
+
+
+def _toolbox(name: str) -> Toolbox | None:
+    """The toolbox called ``name``, importing only its own package when it is ``masc.<name>`` (the usual case;
+    a toolbox named otherwise is found by :func:`masc.sim.registry.discover`, which imports them all)."""
+    import masc
+
+    packages = {info.name for info in pkgutil.iter_modules(masc.__path__) if info.ispkg}
+    if name in packages and importlib.util.find_spec(f"masc.{name}.toolbox") is not None:
+        tb = importlib.import_module(f"masc.{name}.toolbox").TOOLBOX
+        if isinstance(tb, Toolbox) and tb.name == name:
+            return tb
+    return discover().get(name)
+
+
+def _toolbox_group(name: str) -> TyperCommand | None:
+    """``masc <toolbox> ...``: the standard ``run`` and the toolbox's own commands."""
+    tb = _toolbox(name)
+    if tb is None:
+        return None
+    group = typer.Typer(help=f"{tb.title}.", no_args_is_help=True)
+    if tb.standard_run_command:
+        add_standard_run(group, tb)
+    if tb.cli_module:
+        importlib.import_module(tb.cli_module).register(group)
+    return typer.main.get_group(group)
+
+
+def _registered(module: str, name: str) -> Callable[[], TyperCommand]:
+    """The command ``name`` that a CLI module adds to the root with ``register(app)`` (``ui``, ``sweep``)."""
+
+    def build() -> TyperCommand:
+        holder = typer.Typer()
+        importlib.import_module(module).register(holder)
+        return typer.main.get_group(holder).commands[name]
+
+    return build
+
+
+def _bridge(module: str) -> Callable[[], TyperCommand]:
+    """A bridge's own command group (the ``app`` of its CLI module)."""
+    return lambda: typer.main.get_group(importlib.import_module(module).app)
+
+
+class LazyRoot(TyperGroup):
+    """The root group: the global commands are built eagerly, the others when first looked up."""
+
+    def list_commands(self, ctx: Any) -> list[str]:
+        names = list(self.commands)
+        return names + [n for n in [*discover(), *LAZY] if n not in names]
+
+    def get_command(self, ctx: Any, cmd_name: str) -> TyperCommand | None:
+        if cmd_name not in self.commands:
+            built = _build(cmd_name)
+            if built is not None:
+                built.name = cmd_name
+                self.commands[cmd_name] = built
+        return self.commands.get(cmd_name)
+
+    def resolve_command(self, ctx: Any, args: list[str]) -> tuple[str | None, TyperCommand | None, list[str]]:
+        if args and self.get_command(ctx, args[0]) is None:
+            for name in self.list_commands(ctx):  # an unknown name: build all, so the error suggests the nearest
+                self.get_command(ctx, name)
+        return super().resolve_command(ctx, args)
+
+
+def _build(name: str) -> TyperCommand | None:
+    """The command ``name``: a registered command, a bridge or a toolbox group; None if there is none."""
+    return LAZY[name]() if name in LAZY else _toolbox_group(name)
+
 
 app = typer.Typer(
+    cls=LazyRoot,
     name="masc",
     help="MASC: cooperative teams of UAVs (formation, vision, tasking, search, coverage).",
     no_args_is_help=True,
@@ -109,27 +190,13 @@ def schema(kind: str = typer.Argument(..., help="Toolbox name, e.g. formation"))
     console.print_json(json.dumps(toolboxes[kind].scenario_model.model_json_schema()))
 
 
-def _add_toolbox_groups() -> None:
-    for name, tb in discover().items():
-        group = typer.Typer(help=f"{tb.title}.", no_args_is_help=True)
-        if tb.standard_run_command:
-            add_standard_run(group, tb)
-        if tb.cli_module:
-            importlib.import_module(tb.cli_module).register(group)
-        app.add_typer(group, name=name)
-
-
-_add_toolbox_groups()
-importlib.import_module("masc.cli.ui").register(app)
-importlib.import_module("masc.cli.sweep").register(app)
-
-from masc.cli.usarsim import app as usarsim_app  # noqa: E402  (a bridge, not a scenario toolbox)
-
-app.add_typer(usarsim_app, name="usarsim")
-
-from masc.cli.mavlink import app as mavlink_app  # noqa: E402  (a bridge, not a scenario toolbox)
-
-app.add_typer(mavlink_app, name="mavlink")
+LAZY: dict[str, Callable[[], TyperCommand]] = {
+    "ui": _registered("masc.cli.ui", "ui"),
+    "sweep": _registered("masc.cli.sweep", "sweep"),
+    "usarsim": _bridge("masc.cli.usarsim"),  # a bridge, not a scenario toolbox
+    "mavlink": _bridge("masc.cli.mavlink"),
+}
+"""Commands other than the toolbox groups that are built only when asked for, by the name they are called."""
 
 
 def main() -> None:
