@@ -252,15 +252,9 @@ def simulate(s: FormationScenario, progress: StageProgressFn | None = None) -> F
             if isinstance(rep, FollowerReport):
                 flags[k, j] = rep.saturation
 
-    # the same safety figures as every toolbox; formation's own avoidance is the seed's potential term inside
-    # the control law (rho_a, eps_a), so it needs no separate guard, and it flies no geofence
-    monitor = SafetyMonitor(s.r_a_m)
-    monitor.record(0.0, state0[:, pos_cols])
-
     def record(k: int, t: float, commands: list[Any]) -> None:
         states[k + 1] = world.state
         cmds[k] = world.last_commands
-        monitor.record(t, world.state[:, pos_cols])
 
     on_step = None if progress is None else (lambda f: progress("simulate", f))
     run_loop(world, agents, network, dt, n_steps, Hooks(reports=reports, record=record, progress=on_step))
@@ -298,6 +292,12 @@ def simulate(s: FormationScenario, progress: StageProgressFn | None = None) -> F
         s.r_a_m,
         s.r_c_m,
     )
+    # The same safety figures as every toolbox, from the true positions of every step: the monitor reads the
+    # recorded track once, with the pair distances the metrics computed (one computation, not one per step and
+    # one for the metrics). Formation's own avoidance is the seed's potential term inside the control law
+    # (rho_a, eps_a), so it needs no separate guard, and it flies no geofence.
+    monitor = SafetyMonitor(s.r_a_m)
+    monitor.record_track(t, states[:, :, pos_cols], distances=series["pair_distance_m"])
     add_to_metrics(metrics, monitor)
     wall = time.perf_counter() - started
     metrics["wall_time_s"] = wall

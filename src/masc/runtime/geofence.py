@@ -14,7 +14,6 @@ from collections.abc import Sequence
 
 import numpy as np
 import shapely
-from scipy import ndimage
 from shapely.geometry import Polygon
 from shapely.geometry.base import BaseGeometry
 
@@ -46,6 +45,8 @@ class Geofence:
         xs, ys = x0 + cell * np.arange(nx), y0 + cell * np.arange(ny)
         gx, gy = np.meshgrid(xs, ys)
         inside = shapely.contains_xy(allowed, gx.ravel(), gy.ravel()).reshape(ny, nx)
+        from scipy import ndimage  # here: scipy.ndimage takes half a second to import, and runs without a fence skip it
+
         dist_in = ndimage.distance_transform_edt(inside)
         dist_out = ndimage.distance_transform_edt(~inside)
         self._field = (np.asarray(dist_in) - np.asarray(dist_out)) * cell

@@ -77,6 +77,48 @@ class SafetyMonitor:
             self.geofence_violations += out
             self.geofence_violation_s += out * dt
 
+    def record_track(
+        self,
+        t: np.ndarray,
+        positions: np.ndarray,
+        distances: np.ndarray | None = None,
+        alive: np.ndarray | None = None,
+    ) -> None:
+        """A whole recorded track at once: the same figures as :meth:`record` at every row, in order.
+
+        ``t`` (T,) times, ``positions`` (T, n, 2 or 3) the true positions; ``distances`` (T, P), when the
+        runner has them already, the pair distances in ``np.triu_indices(n, 1)`` order (as :meth:`record` takes
+        them); ``alive`` (T, n) masks as :meth:`record` (then the distances are computed here, per row)."""
+        t = np.asarray(t, dtype=float)
+        p = np.asarray(positions, dtype=float)
+        if alive is not None or len(t) == 0:
+            for k in range(len(t)):
+                self.record(float(t[k]), p[k], None if alive is None else alive[k])
+            return
+        n = p.shape[1]
+        if n > 1:
+            i, j = np.triu_indices(n, 1)
+            d = np.linalg.norm(p[:, i] - p[:, j], axis=2) if distances is None else np.asarray(distances, dtype=float)
+            if d.shape != (len(t), len(i)):
+                raise ValueError(f"distances must be (T, P) = ({len(t)}, {len(i)}), got {d.shape}")
+            self.min_separation_m = min(self.min_separation_m, float(d.min()))
+            close = d < self.radius_m
+            self.separation_violations += int(close.sum())
+            room = MAX_EVENTS - len(self.events)
+            if room > 0:
+                rows, cols = np.nonzero(close)  # row-major: step by step, pairs in order, as record() meets them
+                for k, c in zip(rows[:room].tolist(), cols[:room].tolist(), strict=True):
+                    mid = 0.5 * (p[k, i[c], :2] + p[k, j[c], :2])
+                    self.events.append((float(t[k]), float(mid[0]), float(mid[1])))
+        if self.fence is not None and n:
+            # step lengths as record() takes them: 0 for the first row of a fresh monitor
+            dts = np.diff(t, prepend=t[0] if self._last_t is None else self._last_t)
+            out = self.fence.outside(p[..., 0].ravel(), p[..., 1].ravel()).reshape(len(t), n).sum(axis=1)
+            for k in np.flatnonzero((out > 0) & (dts > 0)).tolist():
+                self.geofence_violations += int(out[k])
+                self.geofence_violation_s += int(out[k]) * float(dts[k])
+        self._last_t = float(t[-1])
+
     def metrics(self, agents: Sequence[Any] = ()) -> dict[str, Any]:
         guards = [a.guard.stats for a in agents if isinstance(a, GuardedAgent)]
         steps = sum(g.steps for g in guards)
