@@ -13,6 +13,7 @@ from masc.formation.control import (
     SAT_YAW_RATE,
     AvoidParams,
     LawParams,
+    apply_gain,
     avoidance_velocity,
     limit_track,
     slot_terms,
@@ -120,3 +121,15 @@ def test_connectivity_of_a_stack_of_graphs() -> None:
     split = chain.copy()
     split[1, 2] = False
     assert _connected(np.stack([chain, split, np.ones((4, 4), dtype=bool)])).tolist() == [True, False, True]
+
+
+def test_a_diagonal_gain_multiplies_like_the_matrix_and_others_use_the_matrix() -> None:
+    rng = np.random.default_rng(4)
+    diag = LawParams(kv=np.diag([-1.0, -0.5, -2.0]), kf=0.012 * np.eye(3))
+    full = LawParams(kv=np.array([[-1.0, 0.2, 0.0], [0.1, -0.5, 0.0], [0.0, 0.0, -2.0]]), kf=0.012 * np.eye(3))
+    assert diag.kv_diagonal == (-1.0, -0.5, -2.0) and diag.kf_diagonal == (0.012, 0.012, 0.012)
+    assert full.kv_diagonal is None
+    for _ in range(200):
+        x = rng.normal(0.0, 30.0, 3)
+        assert apply_gain(diag.kv, diag.kv_diagonal, x.tolist()) == tuple((diag.kv @ x).tolist())
+        assert apply_gain(full.kv, full.kv_diagonal, x.tolist()) == tuple((full.kv @ x).tolist())

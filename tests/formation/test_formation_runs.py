@@ -15,6 +15,7 @@ from masc.formation.toolbox import TOOLBOX, shorten
 from masc.runtime.monitor import SAFETY_METRIC_KEYS
 from masc.scenario.base import dump_yaml
 from masc.scenario.formation import FormationScenario
+from masc.sim.registry import is_timing_metric
 
 METRIC_KEYS = {
     "rms_error_m",
@@ -123,3 +124,23 @@ def test_bad_scenario_fields_exit_2_naming_the_field(
     assert r.returncode == 2
     assert "bad.yaml" in err and expected in err, err
     assert "Traceback" not in r.stderr
+
+
+DEFAULT_METRICS = Path(__file__).parent / "fixtures" / "default_run_metrics.json"
+
+
+def test_default_run_keeps_its_recorded_metrics() -> None:
+    """The shipped default's metrics, recorded before the run loop was made faster: the speed work changed no
+    result (bit for bit on the machine that recorded them; a few ulps of slack for other CPUs' libm)."""
+    want = json.loads(DEFAULT_METRICS.read_text(encoding="utf-8"))
+    got = {k: v for k, v in simulate(TOOLBOX.load_default()).metrics.items() if not is_timing_metric(k)}
+    assert set(got) == set(want)
+
+    def same(a: object, b: object) -> bool:
+        if isinstance(a, dict) and isinstance(b, dict):
+            return a.keys() == b.keys() and all(same(a[k], b[k]) for k in a)
+        if isinstance(a, float) and isinstance(b, float):
+            return a == pytest.approx(b, rel=1e-9, abs=1e-12)
+        return a == b
+
+    assert all(same(got[k], want[k]) for k in want), {k: (got[k], want[k]) for k in want if not same(got[k], want[k])}

@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 
@@ -36,9 +35,10 @@ from masc.comms.network import Message
 from masc.formation.control import (
     AvoidParams,
     LawParams,
+    apply_gain,
     avoidance_velocity,
-    desired_velocity,
-    inner_loop,
+    desired_velocity_of,
+    inner_loop_of,
     slot_terms,
     to_commands,
     track_rate,
@@ -59,23 +59,10 @@ class StateColumns:
     phi: int
 
 
-def _air_velocity(own: np.ndarray, c: StateColumns) -> np.ndarray:
+def _air_velocity(own: list[float], c: StateColumns) -> tuple[float, float, float]:
+    """Air velocity (East, North, up) of a state row given as floats."""
     v, g, psi = own[c.v], own[c.gamma], own[c.psi]
-    return np.array([v * math.cos(g) * math.sin(psi), v * math.cos(g) * math.cos(psi), v * math.sin(g)])
-
-
-class _WindEstimator:
-    """Wind = GPS ground velocity - air velocity; its acceleration by finite difference."""
-
-    def __init__(self, dt: float) -> None:
-        self.dt = dt
-        self.prev: np.ndarray | None = None
-
-    def update(self, ground: np.ndarray, air: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        w = ground[:2] - air[:2]
-        acc = np.zeros(2) if self.prev is None else (w - self.prev) / self.dt
-        self.prev = w
-        return w, acc
+    return (v * math.cos(g) * math.sin(psi), v * math.cos(g) * math.cos(psi), v * math.sin(g))
 
 
 def ground_speed_for(chi: float, speed: float, wind: np.ndarray, airspeed_range: tuple[float, float]) -> float:
@@ -157,38 +144,41 @@ class LeaderNode:
     slot_airspeed_range: tuple[float, float] = (12.4, 16.4)
     shapes: ShapeSchedule | None = None
     fixed_frame: bool = False
-    _prev_v: np.ndarray | None = None
-    _wind: _WindEstimator | None = None
+    _prev_v: tuple[float, float, float] | None = None
 
     def act(self, t: float, own: np.ndarray, sensed: np.ndarray, inbox: list[Message]) -> tuple[np.ndarray, list]:
         c = self.cols
-        ground = np.asarray(sensed, dtype=float)
+        o = np.asarray(own, dtype=float).tolist()
+        gx, gy, gz = np.asarray(sensed, dtype=float).tolist()
         chi = self.yaw.yaw(t)
         rate = self.yaw.rate(t)
-        if self._wind is None:
-            self._wind = _WindEstimator(self.dt)
-        air = _air_velocity(own, c)
-        w, _ = self._wind.update(ground, air)
+        air = _air_velocity(o, c)
+        w = (gx - air[0], gy - air[1])  # wind estimate: GPS ground velocity minus air velocity
         # Acceleration of the part of the velocity the leader controls: its ground velocity when
         # ground-referenced, its air velocity otherwise (gusts then reach followers through their own wind).
-        ref = ground if self.ground_referenced else air
-        acc = np.zeros(3) if self._prev_v is None else (ref - self._prev_v) / self.dt
+        ref = (gx, gy, gz) if self.ground_referenced else air
+        prev = self._prev_v
+        if prev is None:
+            acc = (0.0, 0.0, 0.0)
+        else:
+            acc = ((ref[0] - prev[0]) / self.dt, (ref[1] - prev[1]) / self.dt, (ref[2] - prev[2]) / self.dt)
         self._prev_v = ref
         if not self.ground_referenced:
             # The plan turns the air heading; the formation frame follows the ground track, which turns at
             # chi' = r V_a (V_a + w.u) / |V_g|^2 (u the unit air velocity).
             va = math.hypot(air[0], air[1])
-            vg2 = float(ground[0] ** 2 + ground[1] ** 2)
+            vg2 = float(gx**2 + gy**2)
             if va > 1e-6 and vg2 > 1e-6:
                 rate = rate * va * (va + (w[0] * air[0] + w[1] * air[1]) / va) / vg2
         if self.ground_referenced:
+            wind = np.array(w)
             if self.shapes is not None:
                 offs = self.shapes.offsets_at(t)
                 g = feasible_ground_speed(
                     chi,
                     rate,
                     self.airspeed_m_s,
-                    w,
+                    wind,
                     offs - offs[self.index],
                     self.index,
                     self.airspeed_range,
@@ -196,14 +186,13 @@ class LeaderNode:
                     self.fixed_frame,
                 )
             else:
-                g = ground_speed_for(chi, self.airspeed_m_s, w, self.airspeed_range)
-            want = np.array([g * math.sin(chi), g * math.cos(chi)]) - w
+                g = ground_speed_for(chi, self.airspeed_m_s, wind, self.airspeed_range)
+            want = (g * math.sin(chi) - w[0], g * math.cos(chi) - w[1])
             cmd = np.array([math.hypot(want[0], want[1]), self.altitude_m, math.atan2(want[0], want[1])])
         else:
             cmd = np.array([self.airspeed_m_s, self.altitude_m, chi])
-        p = own[[c.x, c.y, c.h]]
-        w_pass = np.zeros(2) if self.ground_referenced else w
-        payload = np.concatenate([[t], p, ground, acc, [rate], w_pass])
+        w_pass = (0.0, 0.0) if self.ground_referenced else w
+        payload = np.array([t, o[c.x], o[c.y], o[c.h], gx, gy, gz, *acc, rate, *w_pass])
         return cmd, [Message(sender=self.index, payload=payload, t_sent=t)]
 
 
@@ -231,9 +220,11 @@ class FollowerNode:
     leader_msg: np.ndarray | None = None
     neighbours: dict[int, np.ndarray] = field(default_factory=dict)
     last_flags: np.ndarray = field(default_factory=lambda: np.zeros(4, dtype=bool))
-    _wind: _WindEstimator | None = None
+    _rel_offsets: dict[int, np.ndarray] = field(default_factory=dict)
 
     def act(self, t: float, own: np.ndarray, sensed: np.ndarray, inbox: list[Message]) -> tuple[np.ndarray, list]:
+        # Plain floats throughout (numpy's cost per operation on 3-vectors was most of a step); numpy is left for
+        # the slot rotation's matrix products, so that every rounding is the one of the array formulation.
         c = self.cols
         law = self.law
         for m in inbox:
@@ -242,66 +233,74 @@ class FollowerNode:
             if lead is not None and (self.leader_msg is None or lead[0] > self.leader_msg[0]):
                 self.leader_msg = lead
             self.neighbours[m.sender] = pay
-        if self._wind is None:
-            self._wind = _WindEstimator(law.dt)
-        ground = np.asarray(sensed, dtype=float)
-        air = _air_velocity(own, c)
+        o = np.asarray(own, dtype=float).tolist()
+        ground = np.asarray(sensed, dtype=float).tolist()
+        gx, gy, gz = ground
+        air = _air_velocity(o, c)
         # The wind acceleration is not fed forward: its finite-difference estimate is one step old, and gust
         # increments are uncorrelated from step to step, so compensating it adds noise (benchmark: the RMS
         # error in 1 m/s OU gusts drops from 6.8 m to 5.8 m without it).
-        wind_now, _ = self._wind.update(ground, air)
-        wind_acc = np.zeros(2)
-        p_i = own[[c.x, c.y, c.h]]
+        wind_now = (gx - air[0], gy - air[1])
+        p_i = (o[c.x], o[c.y], o[c.h])
 
         ids, ps, vs = [], [], []
         for j, msg in self.neighbours.items():
-            age = t - msg[0]
+            t_m, x, y, h, vx, vy, vz = msg[:7].tolist()
+            age = t - t_m
             if age > self.stale_s:
                 continue
             ids.append(j)
-            ps.append(msg[1:4] + msg[4:7] * age)
-            vs.append(msg[4:7])
-        u_avoid = avoidance_velocity(
-            self.index,
-            p_i,
-            ground,
-            np.asarray(ids, dtype=int),
-            np.asarray(ps).reshape(-1, 3),
-            np.asarray(vs).reshape(-1, 3),
-            self.avoid,
-        )
-        avoiding = bool(np.any(u_avoid != 0.0))
+            ps.append((x + vx * age, y + vy * age, h + vz * age))
+            vs.append((vx, vy, vz))
+        ux, uy, uz = avoidance_velocity(self.index, p_i, ground, ids, ps, vs, self.avoid).tolist()
+        avoiding = ux != 0.0 or uy != 0.0 or uz != 0.0
 
+        a: tuple[float, float, float]
         if t < self.formation_start_s or self.leader_msg is None:
             if not avoiding:
                 self.last_flags = np.zeros(4, dtype=bool)
                 return self.initial_command.copy(), self._broadcast(t, p_i, ground)
-            v_d = ground + u_avoid
-            a = law.kv @ (ground - v_d)
+            v_d = (gx + ux, gy + uy, gz + uz)
+            a = apply_gain(law.kv, law.kv_diagonal, (gx - v_d[0], gy - v_d[1], gz - v_d[2]))
         else:
-            msg = self.leader_msg
+            msg = self.leader_msg.tolist()
             age = t - msg[0]
-            a_l = msg[7:10]
+            alx, aly, alz = msg[7:10]
             # Wind the leader does not reject (air-referenced leader): the air mass moved on since it sent,
             # and this follower measures the wind now (uniform wind field).
-            dw = np.array([wind_now[0] - msg[11], wind_now[1] - msg[12], 0.0]) if msg[11] or msg[12] else 0.0
-            v_l = msg[4:7] + a_l * age + dw
-            p_l = msg[1:4] + msg[4:7] * age + 0.5 * a_l * age * age + 0.5 * dw * age
+            dw = (wind_now[0] - msg[11], wind_now[1] - msg[12], 0.0) if msg[11] or msg[12] else (0.0, 0.0, 0.0)
+            v_l = (msg[4] + alx * age + dw[0], msg[5] + aly * age + dw[1], msg[6] + alz * age + dw[2])
+            p_l = (
+                msg[1] + msg[4] * age + 0.5 * alx * age * age + 0.5 * dw[0] * age,
+                msg[2] + msg[5] * age + 0.5 * aly * age * age + 0.5 * dw[1] * age,
+                msg[3] + msg[6] * age + 0.5 * alz * age * age + 0.5 * dw[2] * age,
+            )
             chi = math.atan2(v_l[0], v_l[1])
             # The leader's planned turn rate anticipates its turn by about its own autopilot lag, which
             # matches this follower's lag in realising the slot motion (see the module docstring).
-            chi_dot = msg[10] if self.planned_turn_rate else track_rate(v_l, a_l)
-            offs = self.shapes.offsets_at(t)
-            d, dd, ddd = slot_terms(chi, chi_dot, offs[self.index] - offs[self.leader], law.frame_fixed)
-            v_d = desired_velocity(p_i, p_l, v_l, d, dd, law) + u_avoid
-            a = inner_loop(ground, v_d, a_l + ddd, law)
-        cmd, flags = to_commands(a, own[c.v], own[c.psi], own[c.gamma], own[c.h], ground[2], wind_acc, law)
+            chi_dot = msg[10] if self.planned_turn_rate else track_rate(v_l, (alx, aly, alz))
+            d, dd, ddd = slot_terms(chi, chi_dot, self._rel_offset(t), law.frame_fixed)
+            v_f = desired_velocity_of(p_i, p_l, v_l, d.tolist(), dd.tolist(), law)
+            v_d = (v_f[0] + ux, v_f[1] + uy, v_f[2] + uz)
+            f_x, f_y, f_z = ddd.tolist()
+            a = inner_loop_of(ground, v_d, (alx + f_x, aly + f_y, alz + f_z), law)
+        cmd, flags = to_commands(a, o[c.v], o[c.psi], o[c.gamma], o[c.h], gz, (0.0, 0.0), law)
         self.last_flags = flags
         return cmd, self._broadcast(t, p_i, ground)
+
+    def _rel_offset(self, t: float) -> np.ndarray:
+        """``h_i - h_L`` (3,) of the shape active at ``t`` (one array per shape, made once)."""
+        k = self.shapes.index(t)
+        rel = self._rel_offsets.get(k)
+        if rel is None:
+            offs = self.shapes.offsets[k]
+            rel = self._rel_offsets[k] = offs[self.index] - offs[self.leader]
+        return rel
 
     def report(self) -> FollowerReport:
         return FollowerReport(saturation=self.last_flags.copy())
 
-    def _broadcast(self, t: float, p: np.ndarray, v: np.ndarray) -> list[Message]:
-        parts: list[Any] = [[t], p, v] if self.leader_msg is None else [[t], p, v, self.leader_msg]
-        return [Message(sender=self.index, payload=np.concatenate(parts), t_sent=t)]
+    def _broadcast(self, t: float, p: tuple[float, ...], v: list[float]) -> list[Message]:
+        head = [t, *p, *v]
+        payload = np.array(head) if self.leader_msg is None else np.concatenate([head, self.leader_msg])
+        return [Message(sender=self.index, payload=payload, t_sent=t)]

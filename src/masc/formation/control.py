@@ -52,7 +52,8 @@ b_z vertical_bias, u_max max_speed.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -93,6 +94,35 @@ class LawParams:
     tau_h: float = 4.0
     max_track_offset: float = math.pi / 3
     frame_fixed: bool = False
+    kv_diagonal: tuple[float, float, float] | None = field(init=False, default=None, repr=False, compare=False)
+    kf_diagonal: tuple[float, float, float] | None = field(init=False, default=None, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "kv_diagonal", _diagonal(self.kv))
+        object.__setattr__(self, "kf_diagonal", _diagonal(self.kf))
+
+
+Vec3 = tuple[float, float, float]
+Vector = Sequence[float] | np.ndarray
+"""A 3-vector as floats or as an array (the node works in floats, the tests and notebooks in arrays)."""
+
+
+def _diagonal(k: np.ndarray) -> Vec3 | None:
+    """The diagonal of a (3, 3) gain that has nothing off it, else None."""
+    k = np.asarray(k, dtype=float)
+    if k.shape != (3, 3) or np.any(k - np.diag(np.diagonal(k))):
+        return None
+    d = np.diagonal(k).tolist()
+    return (d[0], d[1], d[2])
+
+
+def apply_gain(k: np.ndarray, diagonal: Vec3 | None, x: Vector) -> Vec3:
+    """``K x`` for a (3, 3) gain. A diagonal gain (the seed's) multiplies component by component, which gives
+    the values of the matrix product (the off-diagonal terms add exact zeros); any other takes numpy's."""
+    if diagonal is not None:
+        return (diagonal[0] * x[0], diagonal[1] * x[1], diagonal[2] * x[2])
+    r = (np.asarray(k, dtype=float) @ np.array(x, dtype=float)).tolist()
+    return (r[0], r[1], r[2])
 
 
 def frame_rotation(chi: float, fixed: bool) -> np.ndarray:
@@ -113,7 +143,7 @@ def slot_terms(chi: float, chi_dot: float, rel_offset: np.ndarray, fixed: bool) 
     return d, dd, ddd
 
 
-def track_rate(v: np.ndarray, a: np.ndarray) -> float:
+def track_rate(v: Vector, a: Vector) -> float:
     """Rate (rad/s, clockwise > 0) of the ground track of velocity ``v`` under acceleration ``a`` (East, North)."""
     den = v[0] * v[0] + v[1] * v[1]
     return 0.0 if den < 1e-9 else float((a[0] * v[1] - a[1] * v[0]) / den)
@@ -121,6 +151,11 @@ def track_rate(v: np.ndarray, a: np.ndarray) -> float:
 
 def limit_track(v_d: np.ndarray, chi_ref: float, max_offset: float) -> np.ndarray:
     """Rotate the horizontal part of ``v_d`` to within ``max_offset`` (rad) of track ``chi_ref``; keeps its speed."""
+    return np.array(list(limit_track_of((float(v_d[0]), float(v_d[1]), float(v_d[2])), chi_ref, max_offset)))
+
+
+def limit_track_of(v_d: Vec3, chi_ref: float, max_offset: float) -> Vec3:
+    """:func:`limit_track` in floats (what the follower node runs every step)."""
     sp = math.hypot(v_d[0], v_d[1])
     if sp < 1e-9:
         return v_d
@@ -129,19 +164,20 @@ def limit_track(v_d: np.ndarray, chi_ref: float, max_offset: float) -> np.ndarra
     if abs(off) <= max_offset:
         return v_d
     chi2 = chi_ref + math.copysign(max_offset, off)
-    return np.array([sp * math.sin(chi2), sp * math.cos(chi2), v_d[2]])
+    return (sp * math.sin(chi2), sp * math.cos(chi2), v_d[2])
 
 
 def avoidance_velocity(
     own_id: int,
-    p_i: np.ndarray,
-    v_i: np.ndarray,
-    ids: np.ndarray,
-    p: np.ndarray,
-    v: np.ndarray,
+    p_i: Vector,
+    v_i: Vector,
+    ids: Sequence[int] | np.ndarray,
+    p: Sequence[Vector] | np.ndarray,
+    v: Sequence[Vector] | np.ndarray,
     prm: AvoidParams,
 ) -> np.ndarray:
-    """Avoidance velocity u_avoid (3,) of UAV ``own_id`` from neighbours ``ids`` at ``p``, ``v`` (m, 3)."""
+    """Avoidance velocity u_avoid (3,) of UAV ``own_id`` from neighbours ``ids`` at ``p``, ``v`` (m, 3): arrays,
+    or lists of rows (the follower node's, which keeps the common far-apart case free of numpy)."""
     if not prm.enabled or len(ids) == 0:
         return np.zeros(3)
     big = prm.activation * prm.activation
@@ -149,7 +185,9 @@ def avoidance_velocity(
     px, py, pz = float(p_i[0]), float(p_i[1]), float(p_i[2])
     vx, vy, vz = float(v_i[0]), float(v_i[1]), float(v_i[2])
     near = False
-    for (qx, qy, qz), (ux, uy, uz) in zip(p.tolist(), v.tolist(), strict=True):
+    rows_p = p.tolist() if isinstance(p, np.ndarray) else p
+    rows_v = v.tolist() if isinstance(v, np.ndarray) else v
+    for (qx, qy, qz), (ux, uy, uz) in zip(rows_p, rows_v, strict=True):
         rx, ry, rz = px - qx, py - qy, pz - qz
         wx, wy, wz = vx - ux, vy - uy, vz - uz
         ww = wx * wx + wy * wy + wz * wz
@@ -159,6 +197,9 @@ def avoidance_velocity(
             break
     if not near:
         return np.zeros(3)
+    p_i, v_i = np.asarray(p_i, dtype=float), np.asarray(v_i, dtype=float)
+    p, v = np.asarray(p, dtype=float).reshape(-1, 3), np.asarray(v, dtype=float).reshape(-1, 3)
+    ids = np.asarray(ids, dtype=int)
     r = p_i[None, :] - p
     w = v_i[None, :] - v
     ww = np.einsum("ij,ij->i", w, w)
@@ -203,25 +244,46 @@ def desired_velocity(
     law: LawParams,
 ) -> np.ndarray:
     """Outer loop without avoidance: ``v_L + dd/dt - Kf e``, its track limited around the leader's."""
-    e = p_i - p_l - d
-    v_d = v_l + dd - law.kf @ e
+    return np.array(list(desired_velocity_of(p_i, p_l, v_l, d, dd, law)))
+
+
+def desired_velocity_of(
+    p_i: Vector,
+    p_l: Vector,
+    v_l: Vector,
+    d: Vector,
+    dd: Vector,
+    law: LawParams,
+) -> Vec3:
+    """:func:`desired_velocity` in floats."""
+    e = (p_i[0] - p_l[0] - d[0], p_i[1] - p_l[1] - d[1], p_i[2] - p_l[2] - d[2])
+    ke = apply_gain(law.kf, law.kf_diagonal, e)
+    v_d = (v_l[0] + dd[0] - ke[0], v_l[1] + dd[1] - ke[1], v_l[2] + dd[2] - ke[2])
     chi_l = math.atan2(v_l[0], v_l[1])
-    return limit_track(v_d, chi_l, law.max_track_offset)
+    return limit_track_of(v_d, chi_l, law.max_track_offset)
 
 
 def inner_loop(v_i: np.ndarray, v_d: np.ndarray, a_ff: np.ndarray, law: LawParams) -> np.ndarray:
     """``a = a_ff + Kv (v_i - v_d)`` (3,), m/s^2."""
-    return (a_ff if law.feedforward else 0.0) + law.kv @ (v_i - v_d)
+    return np.array(list(inner_loop_of(v_i, v_d, a_ff, law)))
+
+
+def inner_loop_of(v_i: Vector, v_d: Vector, a_ff: Vector, law: LawParams) -> Vec3:
+    """:func:`inner_loop` in floats."""
+    kx = apply_gain(law.kv, law.kv_diagonal, (v_i[0] - v_d[0], v_i[1] - v_d[1], v_i[2] - v_d[2]))
+    if not law.feedforward:
+        return (0.0 + kx[0], 0.0 + kx[1], 0.0 + kx[2])
+    return (a_ff[0] + kx[0], a_ff[1] + kx[1], a_ff[2] + kx[2])
 
 
 def to_commands(
-    a: np.ndarray,
+    a: Vector,
     v_air: float,
     psi: float,
     gamma: float,
     h: float,
     v_z: float,
-    wind_acc: np.ndarray,
+    wind_acc: Vector,
     law: LawParams,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Airspeed (m/s), altitude (m), yaw (rad) command (3,) realising acceleration ``a``; saturation flags (4,)."""

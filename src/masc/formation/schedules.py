@@ -18,8 +18,9 @@ constant ``(w_{k+1} - w_k) / dt`` (finite, unlike the derivative of the continuo
 
 from __future__ import annotations
 
+import bisect
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -31,9 +32,14 @@ class ShapeSchedule:
     starts: np.ndarray
     offsets: np.ndarray
     names: tuple[str, ...] = ()
+    _starts: list[float] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_starts", np.asarray(self.starts, dtype=float).tolist())
 
     def index(self, t: float) -> int:
-        return max(0, int(np.searchsorted(self.starts, t, side="right")) - 1)
+        """The shape active at ``t`` (the first before it starts); a node asks every step, so no numpy."""
+        return max(0, bisect.bisect_right(self._starts, t) - 1)
 
     def offsets_at(self, t: float) -> np.ndarray:
         """(n, 3) offsets active at ``t``."""
@@ -47,22 +53,37 @@ class YawSchedule:
     starts: np.ndarray
     yaw0_rad: np.ndarray
     rate_rad_s: np.ndarray
+    _lists: tuple[list[float], list[float], list[float]] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        lists = tuple(np.asarray(a, dtype=float).tolist() for a in (self.starts, self.yaw0_rad, self.rate_rad_s))
+        object.__setattr__(self, "_lists", lists)
 
     def _k(self, t: float) -> int:
-        return max(0, int(np.searchsorted(self.starts, t, side="right")) - 1)
+        return max(0, bisect.bisect_right(self._lists[0], t) - 1)
 
     def yaw(self, t: float) -> float:
         """Yaw command (rad) at ``t``; before the first segment: its start value."""
-        if len(self.starts) == 0:
+        starts, yaw0, rate = self._lists
+        if not starts:
             return 0.0
         k = self._k(t)
-        return float(self.yaw0_rad[k] + self.rate_rad_s[k] * max(0.0, t - self.starts[k]))
+        return float(yaw0[k] + rate[k] * max(0.0, t - starts[k]))
 
     def rate(self, t: float) -> float:
         """Commanded yaw rate (rad/s) at ``t``."""
-        if len(self.starts) == 0 or t < self.starts[0]:
+        starts, _, rate = self._lists
+        if not starts or t < starts[0]:
             return 0.0
-        return float(self.rate_rad_s[self._k(t)])
+        return float(rate[self._k(t)])
+
+    def rates(self, t: np.ndarray) -> np.ndarray:
+        """:meth:`rate` at every time of ``t`` (T,), at once."""
+        t = np.asarray(t, dtype=float)
+        if len(self.starts) == 0:
+            return np.zeros(t.shape)
+        k = np.maximum(np.searchsorted(self.starts, t, side="right") - 1, 0)
+        return np.where(t < self.starts[0], 0.0, np.asarray(self.rate_rad_s, dtype=float)[k])
 
 
 @dataclass(frozen=True)

@@ -374,6 +374,10 @@ def _row_constants(p: SBIIIParams, dt: float) -> tuple[float, ...]:
     )
 
 
+_LAST_CONSTANTS: list[tuple[SBIIIParams | None, float, tuple[float, ...]]] = [(None, 0.0, ())]
+"""``[(params, dt, constants)]`` of the last :func:`_step_rows` call (a run steps with one of each)."""
+
+
 def _wind_rows(wind: np.ndarray | None, n: int) -> list[tuple[float, float, float, float, bool]] | None:
     """Per UAV ``(wx, wy, ax, ay, has_acc)`` as :func:`_step_arrays` reads ``wind``; None for a shape it does not
     take (the array path then raises its own error)."""
@@ -399,13 +403,14 @@ def _step_rows(s: np.ndarray, c: np.ndarray, dt: float, p: SBIIIParams, wind: np
     winds = _wind_rows(wind, n)
     if winds is None or c.shape != (n, 3):
         return None
-    (qs_half, v_lo, v_hi, a_lim, sin_down, sin_up, r_lim, phi_lim, e_t, e_c, a11, a12, a21, a22, b1, b2) = (
-        _row_constants(p, dt)[:16]
-    )
-    (g, m, cd0, k_ind, v_min, v_max, protect, k_v, k_h, k_gamma, k_psi, t_min, t_max, turn_protect, r_max) = (
-        _row_constants(p, dt)[16:31]
-    )
-    cl_min, cl_max = _row_constants(p, dt)[31:]
+    entry = _LAST_CONSTANTS[0]  # read once: another thread may replace it meanwhile
+    if entry[0] is not p or entry[1] != dt:  # hashing the parameters costs more than a row: keep the last ones
+        entry = (p, dt, _row_constants(p, dt))
+        _LAST_CONSTANTS[0] = entry
+    k = entry[2]
+    qs_half, v_lo, v_hi, a_lim, sin_down, sin_up, r_lim, phi_lim, e_t, e_c, a11, a12, a21, a22, b1, b2 = k[:16]
+    g, m, cd0, k_ind, v_min, v_max, protect, k_v, k_h, k_gamma, k_psi, t_min, t_max, turn_protect, r_max = k[16:31]
+    cl_min, cl_max = k[31:]
     two_pi = 2.0 * math.pi
     sin, cos, asin, atan2 = math.sin, math.cos, math.asin, math.atan2
     out = []
