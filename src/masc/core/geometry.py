@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
-import shapely
-from shapely.geometry import MultiPolygon, Point, Polygon
-from shapely.prepared import prep
-from shapely.validation import explain_validity
+
+if TYPE_CHECKING:
+    from shapely.geometry import MultiPolygon, Polygon
 
 ArrayF = np.ndarray
 
@@ -84,6 +84,11 @@ class Region:
         holes: Sequence[Sequence[Sequence[float]]] = (),
         exclusions: Sequence[Sequence[Sequence[float]]] = (),
     ) -> None:
+        # shapely is imported here, not at the top: the angle helpers above are on every run's start-up path
+        from shapely.geometry import Polygon
+        from shapely.prepared import prep
+        from shapely.validation import explain_validity
+
         poly: Polygon | MultiPolygon = Polygon(outer, holes=[list(h) for h in holes])
         if not poly.is_valid:
             raise ValueError(f"region polygon is not valid: {explain_validity(poly)}")
@@ -110,10 +115,14 @@ class Region:
 
     def contains(self, points: ArrayF) -> ArrayF:
         """Boolean mask (n,) of points (n, 2) inside the region (boundary counts as inside)."""
+        import shapely
+
         pts = np.asarray(points, dtype=float).reshape(-1, 2)
         return np.asarray(shapely.covers(self.shape, shapely.points(pts)), dtype=bool)
 
     def contains_point(self, x: float, y: float) -> bool:
+        from shapely.geometry import Point
+
         return bool(self._prepared.covers(Point(x, y)))
 
     def grid(self, cell_m: float) -> tuple[ArrayF, ArrayF, ArrayF]:

@@ -16,6 +16,32 @@ from masc.sim.plotting import colour, figure, save_figure, save_gif
 from masc.vehicles.limits import FixedWingLimits
 
 
+def _save(
+    fig: Any,
+    path: Path,
+    *,
+    left: float,
+    right: float,
+    bottom: float,
+    top: float,
+    wspace: float | None = None,
+    hspace: float | None = None,
+) -> Path:
+    """Lay the figure out with fixed margins (inches) and save it: no second layout pass for a tight bounding
+    box (a third of the plotting time), and zlib's fastest level (a tenth). Titles are placed with ``y=1.0``
+    for the same reason (matplotlib otherwise measures every tick label to place them)."""
+    w, h = fig.get_size_inches()
+    fig.subplots_adjust(
+        left=left / w,
+        right=1.0 - right / w,
+        bottom=bottom / h,
+        top=1.0 - top / h,
+        wspace=wspace,
+        hspace=hspace,
+    )
+    return save_figure(fig, path, tight=False, compress_level=1)
+
+
 def _label(i: int, leader: int) -> str:
     return f"UAV{i + 1} (leader)" if i == leader else f"UAV{i + 1}"
 
@@ -88,7 +114,7 @@ def trajectories(a: dict[str, np.ndarray], s: FormationScenario, path: Path) -> 
     ax.set_ylabel("North (m)")
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(alpha=0.3)
-    ax.set_title("Ground tracks (square: start, triangle: end)", fontsize=10)
+    ax.set_title("Ground tracks (square: start, triangle: end)", fontsize=10, y=1.0)
     ax.legend(loc="best", fontsize=8)
 
     vel = a["ground_velocity"]
@@ -120,9 +146,9 @@ def trajectories(a: dict[str, np.ndarray], s: FormationScenario, path: Path) -> 
     bx.set_ylabel("ahead of leader (m)")
     bx.set_aspect("equal", adjustable="datalim")
     bx.grid(alpha=0.3)
-    bx.set_title("Paths in the leader's frame after formation start (red circle: Ra)", fontsize=10)
+    bx.set_title("Paths in the leader's frame after formation start (red circle: Ra)", fontsize=10, y=1.0)
     bx.legend(loc="best", fontsize=8)
-    return save_figure(fig, path)
+    return _save(fig, path, left=0.9, right=0.2, bottom=0.6, top=0.4, wspace=0.14)
 
 
 def formation_error(a: dict[str, np.ndarray], s: FormationScenario, path: Path) -> Path:
@@ -140,8 +166,8 @@ def formation_error(a: dict[str, np.ndarray], s: FormationScenario, path: Path) 
     ax.set_ylim(1e-2, max(500.0, float(err.max()) * 1.5))
     ax.grid(alpha=0.3, which="both")
     ax.legend(loc="upper right", fontsize=8)
-    ax.set_title("Formation error per follower")
-    return save_figure(fig, path)
+    ax.set_title("Formation error per follower", y=1.0)
+    return _save(fig, path, left=0.8, right=0.2, bottom=0.6, top=0.45)
 
 
 def separation(a: dict[str, np.ndarray], s: FormationScenario, path: Path) -> Path:
@@ -165,8 +191,8 @@ def separation(a: dict[str, np.ndarray], s: FormationScenario, path: Path) -> Pa
     ax.set_ylabel("separation (m)")
     ax.grid(alpha=0.3)
     ax.legend(loc="lower right", fontsize=8, ncol=2, framealpha=0.9)
-    ax.set_title(f"Pairwise separation (min {float(a['min_separation_m'].min()):.1f} m)")
-    return save_figure(fig, path)
+    ax.set_title(f"Pairwise separation (min {float(a['min_separation_m'].min()):.1f} m)", y=1.0)
+    return _save(fig, path, left=0.8, right=0.2, bottom=0.6, top=0.45)
 
 
 def commands(a: dict[str, np.ndarray], s: FormationScenario, limits: FixedWingLimits, path: Path) -> Path:
@@ -199,8 +225,8 @@ def commands(a: dict[str, np.ndarray], s: FormationScenario, limits: FixedWingLi
     axes[3].set_ylabel("bank (deg)")
     axes[3].set_xlabel("time (s)")
     axes[0].legend(loc="upper right", fontsize=8, ncol=min(n, 4))
-    axes[0].set_title("Commands and response against the envelope (red: limits)")
-    return save_figure(fig, path)
+    axes[0].set_title("Commands and response against the envelope (red: limits)", y=1.0)
+    return _save(fig, path, left=1.0, right=0.2, bottom=0.6, top=0.45, hspace=0.25)
 
 
 def animation(

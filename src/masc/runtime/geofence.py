@@ -11,11 +11,12 @@ Counting violations in a recorded run uses the exact polygons.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
-import shapely
-from shapely.geometry import Polygon
-from shapely.geometry.base import BaseGeometry
+
+if TYPE_CHECKING:
+    from shapely.geometry.base import BaseGeometry
 
 MAX_CELLS = 4_000_000
 OUTSIDE_M = -1.0e4  # clearance beyond the raster: far outside
@@ -32,6 +33,8 @@ class Geofence:
     """
 
     def __init__(self, area: BaseGeometry, no_fly: Sequence[BaseGeometry] = (), cell_m: float = 5.0) -> None:
+        import shapely  # here: a run without a geofence (formation) does not pay shapely's import
+
         allowed = area.difference(shapely.union_all(list(no_fly))) if no_fly else area
         if allowed.is_empty:
             raise ValueError("the geofence leaves no room to fly (the no-fly zones cover the whole area)")
@@ -64,6 +67,8 @@ class Geofence:
         no_fly: Sequence[Sequence[tuple[float, float]]] = (),
     ) -> Geofence:
         """The area polygon grown by ``buffer_m`` (round corners), minus the no-fly polygons."""
+        from shapely.geometry import Polygon
+
         grown = Polygon(area).buffer(buffer_m) if buffer_m > 0 else Polygon(area)
         return cls(grown, [Polygon(z) for z in no_fly])
 
@@ -80,4 +85,6 @@ class Geofence:
 
     def outside(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         """Exact test: True where a point is outside the allowed set (out of the area or in a no-fly zone)."""
+        import shapely
+
         return ~shapely.contains_xy(self.allowed, np.asarray(x, float), np.asarray(y, float))

@@ -54,11 +54,14 @@ def figure(width_in: float = 8.0, height_in: float = 6.0, **kwargs: Any) -> tupl
     return fig, ax
 
 
-def save_figure(fig: Figure, path: str | Path, dpi: int = 110) -> Path:
-    """Save as PNG (via a temporary name, then rename) and close the figure."""
+def save_figure(fig: Figure, path: str | Path, dpi: int = 110, tight: bool = True, compress_level: int = 6) -> Path:
+    """Save as PNG (via a temporary name, then rename) and close the figure.
+
+    ``tight`` crops to the drawn content, which costs a second layout pass; a figure laid out beforehand
+    (``fig.subplots_adjust``) saves without it. ``compress_level`` is zlib's (1: fastest, 9: smallest)."""
     path = Path(path)
     tmp = path.with_name(f".{path.stem}.tmp{path.suffix}")
-    fig.savefig(tmp, dpi=dpi, bbox_inches="tight")
+    fig.savefig(tmp, dpi=dpi, bbox_inches="tight" if tight else None, pil_kwargs={"compress_level": compress_level})
     plt.close(fig)
     tmp.replace(path)
     return path
