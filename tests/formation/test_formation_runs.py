@@ -144,3 +144,23 @@ def test_default_run_keeps_its_recorded_metrics() -> None:
         return a == b
 
     assert all(same(got[k], want[k]) for k in want), {k: (got[k], want[k]) for k in want if not same(got[k], want[k])}
+
+
+def test_animation_shows_the_run_frame_by_frame(tmp_path: Path) -> None:
+    """The blitted GIF: every frame, the UAVs where the run had them (their dots move between frames), a white
+    background kept white by the shared palette, and the time in the title changing."""
+    from PIL import Image, ImageSequence
+
+    from masc.formation import plots
+
+    s = _short()
+    run = simulate(s)
+    path = plots.animation(run.arrays, s, tmp_path / "f.gif", frames=12)
+    with Image.open(path) as gif:
+        frames = [np.asarray(f.convert("RGB")) for f in ImageSequence.Iterator(gif)]
+        assert gif.info["loop"] == 0 and gif.info["duration"] == 100
+    assert len(frames) == 12 and frames[0].shape == (480, 480, 3)
+    assert tuple(frames[0][2, 2]) == (255, 255, 255) and tuple(frames[-1][2, 2]) == (255, 255, 255)
+    changed = [int(np.any(a != b, axis=2).sum()) for a, b in zip(frames, frames[1:], strict=False)]
+    assert all(c > 50 for c in changed), changed  # the title and the dots move every frame
+    assert not (tmp_path / ".f.tmp.gif").exists()

@@ -266,4 +266,4 @@ def animation(
             circles[i].center = (rel[k, i, 0], rel[k, i, 1])
         title.set_text(f"t = {t[k]:.0f} s")
 
-    return save_gif(fig, update, frames, path, fps=10, progress=progress)
+    return save_gif(fig, update, frames, path, fps=10, progress=progress, animated=[*trails, *dots, *circles, title])

@@ -6,16 +6,19 @@ Pillow, so no external encoder is needed.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.animation import FuncAnimation, PillowWriter  # noqa: E402
+from matplotlib.artist import Artist  # noqa: E402
+from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 UAV_COLOURS = (
@@ -39,8 +42,6 @@ def colour(i: int) -> str:
 def mark_separation_losses(ax: Any, losses: Any, radius_m: float | None = None) -> None:
     """Red rings where two UAVs came closer than the safety radius; ``losses`` rows are (t, x, y). The
     legend says how many pair-steps there were (or that there were none), so a clean run says so too."""
-    import numpy as np
-
     rows = np.asarray(losses, dtype=float).reshape(-1, 3)
     what = f"loss of separation (< {radius_m:g} m)" if radius_m is not None else "loss of separation"
     if len(rows):
@@ -75,14 +76,67 @@ def save_gif(
     fps: int = 10,
     dpi: int = 80,
     progress: Callable[[float], None] | None = None,
+    animated: Sequence[Artist] = (),
 ) -> Path:
     """Render ``update(frame)`` for each frame into a GIF and close the figure; ``progress(fraction)`` is
-    called after each frame is drawn."""
+    called after each frame is drawn.
+
+    With ``animated`` (the artists ``update`` changes; nothing else may change) the figure is drawn once and
+    each frame redraws only those artists over it (blitting), then maps the frame onto the first frame's
+    palette: ten or more times faster than a full draw and a palette search per frame."""
     path = Path(path)
     tmp = path.with_name(f".{path.stem}.tmp{path.suffix}")
+    if animated:
+        _save_gif_blitted(fig, update, n_frames, tmp, fps, dpi, progress, animated)
+        plt.close(fig)
+        tmp.replace(path)
+        return path
     anim = FuncAnimation(fig, update, frames=n_frames, blit=False)
     done = None if progress is None else (lambda i, n: progress((i + 1) / max(1, n)))
     anim.save(tmp, writer=PillowWriter(fps=fps), dpi=dpi, progress_callback=done)
     plt.close(fig)
     tmp.replace(path)
     return path
+
+
+def _save_gif_blitted(
+    fig: Figure,
+    update: Callable[[int], Any],
+    n_frames: int,
+    tmp: Path,
+    fps: int,
+    dpi: int,
+    progress: Callable[[float], None] | None,
+    animated: Sequence[Artist],
+) -> None:
+    from PIL import Image
+
+    fig.set_dpi(dpi)
+    canvas = FigureCanvasAgg(fig)
+    for artist in animated:
+        artist.set_animated(True)  # left out of the background draw
+    canvas.draw()
+    background = canvas.copy_from_bbox(fig.bbox)
+    frames: list[Any] = []
+    palette: Any = None
+    for f in range(max(1, n_frames)):
+        update(f)
+        canvas.restore_region(background)
+        for artist in animated:
+            fig.draw_artist(artist)
+        rgb = Image.fromarray(np.asarray(canvas.buffer_rgba())[..., :3])
+        if palette is None:
+            # the first frame's 255 most representative colours and pure white, one palette for every frame:
+            # a median cut averages the white background with anti-aliased near-whites, and Pillow maps onto
+            # a palette through 5-bit buckets, so near-whites sharing white's bucket become white
+            colours = (rgb.quantize(colors=255, dither=Image.Dither.NONE).getpalette() or [])[: 3 * 255]
+            colours += [255, 255, 255]
+            for i in range(0, len(colours), 3):
+                if min(colours[i : i + 3]) >= 248:
+                    colours[i : i + 3] = [255, 255, 255]
+            palette = Image.new("P", (1, 1))
+            palette.putpalette(colours + [0] * (768 - len(colours)))
+        frames.append(rgb.quantize(palette=palette, dither=Image.Dither.NONE))
+        if progress is not None:
+            progress((f + 1) / max(1, n_frames))
+    frames[0].save(tmp, format="GIF", save_all=True, append_images=frames[1:], duration=int(1000 / fps), loop=0)
