@@ -1,23 +1,33 @@
-"""Formation benchmark (issue 2): nominal seed scenario, 100 random starts, steady wind, OU gusts.
+"""Formation benchmark (issues 2 and 22): speed of the nominal run and of the CLI; accuracy on the nominal seed
+scenario, 100 random starts, steady wind, OU gusts.
 
 Run from a checkout::
 
-    PYTHONPATH=src python benchmarks/formation.py [--quick]
+    PYTHONPATH=src python benchmarks/formation.py [--quick] [--speed-only]
 
 Prints a table of figures against the targets and writes ``benchmarks/results/formation.json``.
-Targets: nominal 2800 s run of 3 UAVs <= 1.4 s wall (>= 2000x real time); straight-flight RMS <= 1.5 m; RMS in
-the 0.8 deg/s turn <= 3 m; min separation >= Ra in every nominal and random-start run; zero limit violations;
-convergence after each shape switch within 1.2 ln(e0 / 5 m) / Kf.
+Speed targets (issue 22): the nominal 2800 s run of 3 UAVs >= 3000x real time by the CPU time of the
+simulation (metrics and the safety monitor included; median of repeated runs in one process, after a short
+warm-up run: the first run's one-off costs are in the CLI figure); ``masc formation run`` on the default
+scenario, Python start-up, plots and run folder included, <= 3 s wall (median of repeated subprocess runs).
+Accuracy targets (issue 2): straight-flight RMS <= 1.5 m; RMS in the 0.8 deg/s turn <= 3 m; min separation >= Ra
+in every nominal and random-start run; zero limit violations; convergence after each shape switch within
+1.2 ln(e0 / 5 m) / Kf. The default run's metrics must equal those recorded before the speed work
+(``tests/formation/fixtures/default_run_metrics.json``).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import os
 import platform
+import resource
 import statistics
+import subprocess
 import sys
+import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -30,9 +40,13 @@ from masc.core.io import atomic_write_json
 from masc.formation.metrics import convergence_bounds
 from masc.formation.runner import simulate
 from masc.scenario.formation import FormationScenario
+from masc.sim.registry import discover, is_timing_metric
 
-RESULTS = Path(__file__).resolve().parent / "results" / "formation.json"
-WALL_TARGET_S = 1.4
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "benchmarks" / "results" / "formation.json"
+RECORDED_METRICS = ROOT / "tests" / "formation" / "fixtures" / "default_run_metrics.json"
+RTF_CPU_TARGET = 3000.0
+CLI_WALL_TARGET_S = 3.0
 RMS_STRAIGHT_TARGET_M = 1.5
 RMS_TURN_TARGET_M = 3.0
 
@@ -129,6 +143,96 @@ def summarise(s: FormationScenario) -> dict[str, Any]:
     }
 
 
+def nominal_speed(repeats: int) -> dict[str, Any]:
+    """CPU and wall time of the whole :func:`simulate` of the shipped default (2800 s, 3 UAVs), ``repeats`` runs
+    after a 50 s warm-up; and whether its metrics equal the recorded ones, bit for bit."""
+    default = discover()["formation"].load_default()
+    assert isinstance(default, FormationScenario)
+    simulate(default.model_copy(update={"duration_s": 50.0}))
+    cpus, walls, metrics = [], [], {}
+    for _ in range(repeats):
+        r = simulate(default)
+        cpus.append(r.cpu_s)
+        walls.append(r.metrics["wall_time_s"])
+        metrics = {k: v for k, v in r.metrics.items() if not is_timing_metric(k)}
+    recorded = json.loads(RECORDED_METRICS.read_text(encoding="utf-8"))
+    return {
+        "duration_s": default.duration_s,
+        "cpu_s": cpus,
+        "wall_s": walls,
+        "cpu_median_s": statistics.median(cpus),
+        "cpu_best_s": min(cpus),
+        "realtime_factor_cpu_median": default.duration_s / statistics.median(cpus),
+        "realtime_factor_cpu_best": default.duration_s / min(cpus),
+        "metrics_identical_to_recorded": metrics == recorded,
+    }
+
+
+SIM_SNIPPET = """
+import json, sys, time
+from masc.formation.runner import simulate
+from masc.sim.registry import discover
+default = discover()["formation"].load_default()
+simulate(default.model_copy(update={"duration_s": 50.0}))
+cpus = []
+for _ in range(int(sys.argv[1])):
+    c = time.process_time()
+    simulate(default)
+    cpus.append(time.process_time() - c)
+print(json.dumps(cpus))
+"""
+
+
+def side_by_side(reference: Path, repeats: int) -> dict[str, Any]:
+    """This tree against another source tree (``--reference``, e.g. the main branch before the speed work),
+    alternating run by run so both see the same machine load: the nominal simulation's CPU time (a fresh
+    interpreter for each, ``repeats`` runs after a warm-up) and the CLI's wall time."""
+    out: dict[str, Any] = {"reference": str(reference)}
+    for label in ("ours", "reference"):
+        out[label] = {"sim_cpu_s": [], "cli_wall_s": []}
+    for _ in range(repeats):
+        for label, src in (("ours", ROOT / "src"), ("reference", reference)):
+            env = {**os.environ, "PYTHONPATH": str(src)}
+            done = subprocess.run(
+                [sys.executable, "-c", SIM_SNIPPET, "1"], env=env, capture_output=True, text=True, check=True
+            )
+            out[label]["sim_cpu_s"] += json.loads(done.stdout)
+            out[label]["cli_wall_s"] += cli_speed(1, src=src)["wall_s"]
+    for label in ("ours", "reference"):
+        out[label]["sim_cpu_median_s"] = statistics.median(out[label]["sim_cpu_s"])
+        out[label]["cli_wall_median_s"] = statistics.median(out[label]["cli_wall_s"])
+    out["sim_speedup"] = out["reference"]["sim_cpu_median_s"] / out["ours"]["sim_cpu_median_s"]
+    out["cli_speedup"] = out["reference"]["cli_wall_median_s"] / out["ours"]["cli_wall_median_s"]
+    return out
+
+
+def cli_speed(repeats: int, animate: bool = False, src: Path = ROOT / "src") -> dict[str, Any]:
+    """Wall (and CPU) time of ``python -m masc formation run`` on the default, start-up included: a fresh
+    interpreter per run, each into a new folder; median of ``repeats``."""
+    env = {**os.environ, "PYTHONPATH": str(src)}
+    walls, cpus = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        for k in range(repeats):
+            cmd = [sys.executable, "-m", "masc", "formation", "run", "--out", str(Path(tmp) / f"run{k}")]
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
+            started = time.perf_counter()
+            done = subprocess.run(cmd + (["--animate"] if animate else []), env=env, capture_output=True, text=True)
+            walls.append(time.perf_counter() - started)
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpus.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
+            if done.returncode != 0:
+                raise RuntimeError(f"{' '.join(cmd)} failed ({done.returncode}): {done.stderr[-2000:]}")
+            written = sorted(p.name for p in (Path(tmp) / f"run{k}").iterdir())
+    return {
+        "command": "masc formation run" + (" --animate" if animate else ""),
+        "wall_s": walls,
+        "cpu_s": cpus,
+        "wall_median_s": statistics.median(walls),
+        "cpu_median_s": statistics.median(cpus),
+        "files": written,
+    }
+
+
 def _compact(r: dict[str, Any]) -> dict[str, Any]:
     """One random-start run in a line: the figures the targets look at."""
     keys = ("name", "rms_straight_m", "rms_turn_m", "min_separation_m", "limit_violations", "switches_within_bound")
@@ -157,18 +261,98 @@ def _fmt(x: Any) -> str:
     return str(x)
 
 
+def _host() -> dict[str, Any]:
+    return {
+        "node": platform.node(),
+        "cpus": os.cpu_count(),
+        "python": platform.python_version(),
+        "load_avg": os.getloadavg(),
+    }
+
+
+def _print_checks(checks: list[tuple[str, Any, str, bool]]) -> None:
+    print(f"\nFormation benchmark  ({platform.node()}, {os.cpu_count()} cpus, python {platform.python_version()})")
+    print(f"{'figure':<52} {'value':>10}  {'target':<12} met")
+    print("-" * 82)
+    for name, value, target, ok in checks:
+        print(f"{name:<52} {_fmt(value):>10}  {target:<12} {'yes' if ok else 'NO'}")
+    print("-" * 82)
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="10 random starts, fewer wind cases (smoke run)")
+    ap.add_argument("--speed-only", action="store_true", help="only the speed figures (nominal run and CLI)")
+    ap.add_argument("--repeats", type=int, default=5, help="runs of the nominal simulation and of the CLI")
+    ap.add_argument(
+        "--reference", type=Path, default=None, help="another source tree (its src/) to time side by side with this"
+    )
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", type=Path, default=RESULTS)
     args = ap.parse_args(argv)
     started = time.perf_counter()
 
-    # Nominal: timing from repeated runs in this process (best and median), before any pool starts.
-    simulate(FormationScenario(duration_s=50.0))  # warm caches and imports
-    nominal_runs = [summarise(nominal()) for _ in range(5)]
-    walls = [r["wall_time_s"] for r in nominal_runs]
+    # Speed first, before any pool starts: the nominal simulation in this process, then the CLI in subprocesses.
+    load_before = os.getloadavg()
+    speed = nominal_speed(args.repeats)
+    cli = cli_speed(args.repeats)
+    cli_animate = cli_speed(max(1, args.repeats // 2), animate=True)
+    speed_checks = [
+        (
+            "nominal real-time factor on CPU time (median)",
+            speed["realtime_factor_cpu_median"],
+            f">= {RTF_CPU_TARGET:.0f}",
+            speed["realtime_factor_cpu_median"] >= RTF_CPU_TARGET,
+        ),
+        (
+            f"masc formation run, wall (median of {args.repeats}), s",
+            cli["wall_median_s"],
+            f"<= {CLI_WALL_TARGET_S:g}",
+            cli["wall_median_s"] <= CLI_WALL_TARGET_S,
+        ),
+        (
+            "default-run metrics identical to recorded",
+            speed["metrics_identical_to_recorded"],
+            "yes",
+            speed["metrics_identical_to_recorded"],
+        ),
+    ]
+    speed_line = (
+        f"nominal simulation CPU time median {speed['cpu_median_s']:.3f} s (best {speed['cpu_best_s']:.3f} s), "
+        f"real-time factor {speed['realtime_factor_cpu_median']:.0f} (best {speed['realtime_factor_cpu_best']:.0f}); "
+        f"CLI wall median {cli['wall_median_s']:.2f} s (CPU {cli['cpu_median_s']:.2f} s), with --animate "
+        f"{cli_animate['wall_median_s']:.2f} s; load average {load_before[0]:.1f} -> {os.getloadavg()[0]:.1f} "
+        f"on {os.cpu_count()} cpus"
+    )
+    speed_result = {"nominal": speed, "cli": cli, "cli_animate": cli_animate, "load_avg_before": load_before}
+    if args.reference is not None:
+        if (args.reference / "masc").is_dir():
+            pair = side_by_side(args.reference, args.repeats)
+            speed_result["side_by_side"] = pair
+            speed_line += (
+                f"\nside by side with {args.reference} (alternating, median of {args.repeats}): simulation CPU "
+                f"{pair['ours']['sim_cpu_median_s']:.3f} s vs {pair['reference']['sim_cpu_median_s']:.3f} s "
+                f"({pair['sim_speedup']:.2f}x), CLI wall {pair['ours']['cli_wall_median_s']:.2f} s vs "
+                f"{pair['reference']['cli_wall_median_s']:.2f} s ({pair['cli_speedup']:.2f}x)"
+            )
+        else:
+            speed_line += f"\n--reference {args.reference}: no masc package there, side-by-side timing skipped"
+    if args.speed_only:
+        _print_checks(speed_checks)
+        print(speed_line)
+        result = {
+            "targets_met": all(ok for *_, ok in speed_checks),
+            "checks": [{"figure": n, "value": v, "target": t, "met": ok} for n, v, t, ok in speed_checks],
+            "speed": speed_result,
+            "host": _host(),
+            "benchmark_wall_s": time.perf_counter() - started,
+            "speed_only": True,
+        }
+        atomic_write_json(args.out, result)
+        print(f"wrote {args.out}")
+        return 0
+
+    nominal_runs = [summarise(nominal()) for _ in range(2)]
     nom = nominal_runs[0]
     guidance_walls = [
         simulate(nominal().model_copy(update={"model": "guidance"})).metrics["wall_time_s"] for _ in range(3)
@@ -189,8 +373,7 @@ def main(argv: list[str] | None = None) -> int:
     rand_viol = sum(r["limit_violations"] for r in rand)
     nom_switches = [c for c in nom["convergence"] if c["event"] != "start"]
     checks = [
-        ("nominal wall time (best of 5), s", min(walls), f"<= {WALL_TARGET_S}", min(walls) <= WALL_TARGET_S),
-        ("nominal real-time factor (best)", 2800.0 / min(walls), ">= 2000", 2800.0 / min(walls) >= 2000),
+        *speed_checks,
         (
             "nominal straight-flight RMS, m",
             nom["rms_straight_m"],
@@ -222,18 +405,8 @@ def main(argv: list[str] | None = None) -> int:
             )
         )
 
-    print(f"\nFormation benchmark  ({platform.node()}, {os.cpu_count()} cpus, python {platform.python_version()})")
-    print(f"{'figure':<52} {'value':>10}  {'target':<12} met")
-    print("-" * 82)
-    for name, value, target, ok in checks:
-        print(f"{name:<52} {_fmt(value):>10}  {target:<12} {'yes' if ok else 'NO'}")
-    print("-" * 82)
-    cpus = [r["cpu_time_s"] for r in nominal_runs]
-    print(
-        f"nominal wall time median of 5: {statistics.median(walls):.3f} s; CPU time best {min(cpus):.3f} s "
-        f"(real-time factor on CPU time {2800.0 / min(cpus):.0f}); guidance model best wall "
-        f"{min(guidance_walls):.3f} s; load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cpus"
-    )
+    _print_checks(checks)
+    print(speed_line + f"; guidance model best wall {min(guidance_walls):.3f} s")
     rs = _stats([r["rms_straight_m"] for r in rand])
     print(
         f"random starts: min sep {rand_min_sep:.1f} m, violations {rand_viol}, straight RMS median "
@@ -253,7 +426,8 @@ def main(argv: list[str] | None = None) -> int:
     result = {
         "targets_met": all(ok for *_, ok in checks),
         "checks": [{"figure": n, "value": v, "target": t, "met": ok} for n, v, t, ok in checks],
-        "nominal": {**nom, "wall_times_s": walls, "guidance_wall_times_s": guidance_walls},
+        "speed": speed_result,
+        "nominal": {**nom, "guidance_wall_times_s": guidance_walls},
         "random_starts": {
             "n": len(rand),
             "min_separation_m": rand_min_sep,
@@ -265,12 +439,7 @@ def main(argv: list[str] | None = None) -> int:
         },
         "steady_wind": wind_res,
         "gusts": gust_res,
-        "host": {
-            "node": platform.node(),
-            "cpus": os.cpu_count(),
-            "python": platform.python_version(),
-            "load_avg": os.getloadavg(),
-        },
+        "host": _host(),
         "benchmark_wall_s": total,
         "quick": args.quick,
     }
