@@ -146,3 +146,16 @@ def test_large_teams_take_the_array_path_with_the_same_physics() -> None:
     big = sbiii.step(s, cmd, 0.25, p, wind=np.array([2.0, -1.0, 0.1, 0.0]))
     one = sbiii.step(s[:1], cmd[:1], 0.25, p, wind=np.array([2.0, -1.0, 0.1, 0.0]))
     assert np.array_equal(big[0], one[0])
+
+
+def test_known_roll_transitions_are_scipys_bit_for_bit() -> None:
+    """The roll loop's transition for the shipped sub-step is kept as a constant (no scipy import at start-up);
+    it must be exactly what the matrix exponential gives."""
+    assert sbiii.KNOWN_ROLL_TRANSITIONS
+    for (dt, k_phi, tau), known in sbiii.KNOWN_ROLL_TRANSITIONS.items():
+        assert sbiii._roll_transition_expm(dt, k_phi, tau) == known
+    p = sbiii.SBIIIParams()
+    assert (1.0 / 3.0, p.k_phi_1_s, p.tau_omega_s) in sbiii.KNOWN_ROLL_TRANSITIONS
+    assert sbiii._roll_transition(0.25, p.k_phi_1_s, p.tau_omega_s) == sbiii._roll_transition_expm(
+        0.25, p.k_phi_1_s, p.tau_omega_s
+    )

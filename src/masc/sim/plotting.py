@@ -15,11 +15,28 @@ import numpy as np
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.animation import FuncAnimation, PillowWriter  # noqa: E402
 from matplotlib.artist import Artist  # noqa: E402
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
+
+
+def __getattr__(name: str) -> Any:
+    """``plt`` (pyplot) when a plots module asks for it: :func:`figure` makes figures without pyplot, whose
+    import (its backend machinery) is a few tenths of a second of every run's start-up."""
+    if name == "plt":
+        import matplotlib.pyplot as plt
+
+        return plt
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def _close(fig: Figure) -> None:
+    """Release a figure: pyplot's (``plt.subplots``) must be closed there; ours are simply dropped."""
+    if fig.canvas.manager is not None:
+        import matplotlib.pyplot as plt
+
+        plt.close(fig)
+
 
 UAV_COLOURS = (
     "tab:blue",
@@ -51,8 +68,10 @@ def mark_separation_losses(ax: Any, losses: Any, radius_m: float | None = None) 
 
 
 def figure(width_in: float = 8.0, height_in: float = 6.0, **kwargs: Any) -> tuple[Figure, Any]:
-    fig, ax = plt.subplots(figsize=(width_in, height_in), **kwargs)
-    return fig, ax
+    """A figure on an Agg canvas and its axes (``kwargs`` as :meth:`matplotlib.figure.Figure.subplots`)."""
+    fig = Figure(figsize=(width_in, height_in))
+    FigureCanvasAgg(fig)
+    return fig, fig.subplots(**kwargs)
 
 
 def save_figure(fig: Figure, path: str | Path, dpi: int = 110, tight: bool = True, compress_level: int = 6) -> Path:
@@ -63,7 +82,7 @@ def save_figure(fig: Figure, path: str | Path, dpi: int = 110, tight: bool = Tru
     path = Path(path)
     tmp = path.with_name(f".{path.stem}.tmp{path.suffix}")
     fig.savefig(tmp, dpi=dpi, bbox_inches="tight" if tight else None, pil_kwargs={"compress_level": compress_level})
-    plt.close(fig)
+    _close(fig)
     tmp.replace(path)
     return path
 
@@ -88,13 +107,15 @@ def save_gif(
     tmp = path.with_name(f".{path.stem}.tmp{path.suffix}")
     if animated:
         _save_gif_blitted(fig, update, n_frames, tmp, fps, dpi, progress, animated)
-        plt.close(fig)
+        _close(fig)
         tmp.replace(path)
         return path
+    from matplotlib.animation import FuncAnimation, PillowWriter
+
     anim = FuncAnimation(fig, update, frames=n_frames, blit=False)
     done = None if progress is None else (lambda i, n: progress((i + 1) / max(1, n)))
     anim.save(tmp, writer=PillowWriter(fps=fps), dpi=dpi, progress_callback=done)
-    plt.close(fig)
+    _close(fig)
     tmp.replace(path)
     return path
 

@@ -146,9 +146,35 @@ class SBIIIParams:
         return 0.5 * self.rho_kg_m3 * v_m_s**2 * self.wing_area_m2 * (self.cd0 + self.k_induced * cl**2)
 
 
+KNOWN_ROLL_TRANSITIONS: dict[tuple[float, float, float], tuple[float, ...]] = {
+    # (dt, k_phi, tau_omega): scipy.linalg.expm's result, bit for bit, for the shipped airframe at the formation
+    # toolbox's sub-step (1 s / 3); a run with these values skips importing scipy.linalg (a fifth to half a
+    # second of start-up). tests/formation/test_formation_sbiii.py checks every entry against scipy.
+    (1.0 / 3.0, 2.5, 0.08): tuple(
+        float.fromhex(x)
+        for x in (
+            "0x1.ecba3ff61eb9cp-2",
+            "0x1.8760cb662e9d8p-5",
+            "-0x1.7e3486a1c9858p+0",
+            "-0x1.db33f766286f0p-4",
+            "0x1.09a2e004f0a32p-1",
+            "0x1.7e3486a1c9858p+0",
+        )
+    ),
+}
+
+
 @lru_cache(maxsize=64)
 def _roll_transition(dt: float, k_phi: float, tau_omega: float) -> tuple[float, ...]:
     """Exact ZOH discretisation of ``[phi, omega]' = A [phi, omega] + B phi_c``: (a11, a12, a21, a22, b1, b2)."""
+    known = KNOWN_ROLL_TRANSITIONS.get((dt, k_phi, tau_omega))
+    if known is not None:
+        return known
+    return _roll_transition_expm(dt, k_phi, tau_omega)
+
+
+def _roll_transition_expm(dt: float, k_phi: float, tau_omega: float) -> tuple[float, ...]:
+    """:func:`_roll_transition` by the matrix exponential of the augmented system (scipy)."""
     import scipy.linalg  # here, not at the top: scipy costs start-up time, and this runs once per step size
 
     a = np.array([[0.0, 1.0, 0.0], [-k_phi / tau_omega, -1.0 / tau_omega, k_phi / tau_omega], [0.0, 0.0, 0.0]])
