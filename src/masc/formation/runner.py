@@ -213,11 +213,14 @@ def simulate(s: FormationScenario, progress: StageProgressFn | None = None) -> F
     ground_cache: dict[str, Any] = {"t": None, "v": None}
 
     def ground_velocity(state: np.ndarray, t: float) -> np.ndarray:
-        v, g, psi = state[:, cols.v], state[:, cols.gamma], state[:, cols.psi]
-        out = np.column_stack([v * np.cos(g) * np.sin(psi), v * np.cos(g) * np.cos(psi), v * np.sin(g)])
-        if not calm:
-            out[:, :2] += wind.at(t)[:2]
-        return out
+        # row by row in floats (a handful of UAVs: numpy's cost per operation would dominate)
+        wx, wy = (0.0, 0.0) if calm else wind.at(t)[:2].tolist()
+        rows = []
+        for r in state.tolist():
+            v, g, psi = r[cols.v], r[cols.gamma], r[cols.psi]
+            east, north = v * math.cos(g) * math.sin(psi), v * math.cos(g) * math.cos(psi)
+            rows.append((east if calm else east + wx, north if calm else north + wy, v * math.sin(g)))
+        return np.array(rows)
 
     def sense(t: float, state: np.ndarray, i: int) -> np.ndarray:
         if ground_cache["t"] != t:
@@ -266,7 +269,7 @@ def simulate(s: FormationScenario, progress: StageProgressFn | None = None) -> F
     vel = np.stack([horiz * np.sin(p_all), horiz * np.cos(p_all), v_all * np.sin(g_all)], axis=2)
     vel[:, :, :2] += winds[:, None, :2]
     yaw = yaw_schedule(s)
-    turning = np.array([yaw.rate(float(tk)) != 0.0 for tk in t])
+    turning = yaw.rates(t) != 0.0
     shapes = shape_schedule(s)
     phi = states[:, :, cols.phi]
     gamma = states[:, :, cols.gamma]

@@ -424,7 +424,8 @@ def _wind_rows(wind: np.ndarray | None, n: int) -> list[tuple[float, float, floa
 def _step_rows(s: np.ndarray, c: np.ndarray, dt: float, p: SBIIIParams, wind: np.ndarray | None) -> np.ndarray | None:
     """:func:`step` one UAV at a time in floats: the same operations in the same order as
     :func:`_step_arrays` (so the same roundings); None when the inputs need the array path's handling
-    (another wind shape, a value outside a function's domain)."""
+    (another wind shape, a value outside a function's domain). Clips are written as comparisons, which pick
+    what ``np.minimum(np.maximum(x, lo), hi)`` picks and cost less than two builtin calls."""
     n = s.shape[0]
     winds = _wind_rows(wind, n)
     if winds is None or c.shape != (n, 3):
@@ -454,28 +455,68 @@ def _step_rows(s: np.ndarray, c: np.ndarray, dt: float, p: SBIIIParams, wind: np
                 a_r = ax * cp - ay * sp
             else:
                 a_u = a_up = a_r = 0.0
-            v_c = min(max(v_cmd, v_lo), v_hi)
-            a_v = min(max(k_v * (v_c - v), -a_lim), a_lim)
+            v_c = v_cmd
+            if v_lo > v_c:
+                v_c = v_lo
+            if v_hi < v_c:
+                v_c = v_hi
+            a_v = k_v * (v_c - v)
+            if -a_lim > a_v:
+                a_v = -a_lim
+            if a_lim < a_v:
+                a_v = a_lim
             drag0 = q * (cd0 + k_ind * cl0 * cl0)
-            t_c = min(max(drag0 + m * (g * sg + a_v + a_u), t_min), t_max)
+            t_c = drag0 + m * (g * sg + a_v + a_u)
+            if t_min > t_c:
+                t_c = t_min
+            if t_max < t_c:
+                t_c = t_max
             hdot_c = k_h * (h_cmd - h)
-            up = min(max((v - v_min) / protect, 0.0), 1.0)
-            down = min(max((v_max - v) / protect, 0.0), 1.0)
-            hdot_c = min(max(hdot_c, -v * sin_down * down), v * sin_up * up)
+            up = (v - v_min) / protect
+            if 0.0 > up:
+                up = 0.0
+            if 1.0 < up:
+                up = 1.0
+            down = (v_max - v) / protect
+            if 0.0 > down:
+                down = 0.0
+            if 1.0 < down:
+                down = 1.0
+            lo = -v * sin_down * down
+            if lo > hdot_c:
+                hdot_c = lo
+            hi = v * sin_up * up
+            if hi < hdot_c:
+                hdot_c = hi
             gam_c = asin(hdot_c / v)
             n_z = g * cg + v * k_gamma * (gam_c - gam) + a_up
             err = (psi_cmd - psi + math.pi) % two_pi - math.pi
-            r_c = min(max(k_psi * err, -r_lim), r_lim)
+            r_c = k_psi * err
+            if -r_lim > r_c:
+                r_c = -r_lim
+            if r_lim < r_c:
+                r_c = r_lim
             n_y = v * cg * r_c + a_r
-            phi_c = min(max(atan2(n_y, n_z), -phi_lim), phi_lim)
+            phi_c = atan2(n_y, n_z)
+            if -phi_lim > phi_c:
+                phi_c = -phi_lim
+            if phi_lim < phi_c:
+                phi_c = phi_lim
             thrust = t_c + (t0 - t_c) * e_t
             phi = a11 * phi0 + a12 * om0 + b1 * phi_c
             omega = a21 * phi0 + a22 * om0 + b2 * phi_c
             cphi = cos(phi)
             sphi = sin(phi)
-            n_z_turn = (v * cg * turn_protect * r_max + abs(a_r)) / max(abs(sphi), 1e-9)
-            n_z_eff = min(n_z / cphi, n_z_turn)
-            cl_c = min(max(m * n_z_eff / q, cl_min), cl_max)
+            abs_sphi = abs(sphi)
+            n_z_turn = (v * cg * turn_protect * r_max + abs(a_r)) / (1e-9 if 1e-9 > abs_sphi else abs_sphi)
+            n_z_eff = n_z / cphi
+            if n_z_turn < n_z_eff:
+                n_z_eff = n_z_turn
+            cl_c = m * n_z_eff / q
+            if cl_min > cl_c:
+                cl_c = cl_min
+            if cl_max < cl_c:
+                cl_c = cl_max
             cl = cl_c + (cl0 - cl_c) * e_c
             lift = q * cl
             drag = q * (cd0 + k_ind * cl * cl)
