@@ -5,7 +5,7 @@ command group (``masc formation run ...``).
 
 The toolbox groups, the bridges (``usarsim``, ``mavlink``), ``ui`` and ``sweep`` are built when first asked for
 (:class:`LazyRoot`): ``masc formation run`` imports the formation toolbox and nothing of the others (their
-imports, shapely, torch, cv2, scipy's optimisers, cost seconds at start-up). ``masc --help`` builds them all.
+imports, shapely, cv2, scipy's optimisers, cost seconds at start-up). ``masc --help`` builds them all.
 """
 
 from __future__ import annotations
