@@ -213,11 +213,14 @@ def simulate(s: FormationScenario, progress: StageProgressFn | None = None) -> F
     ground_cache: dict[str, Any] = {"t": None, "v": None}
 
     def ground_velocity(state: np.ndarray, t: float) -> np.ndarray:
-        v, g, psi = state[:, cols.v], state[:, cols.gamma], state[:, cols.psi]
-        out = np.column_stack([v * np.cos(g) * np.sin(psi), v * np.cos(g) * np.cos(psi), v * np.sin(g)])
-        if not calm:
-            out[:, :2] += wind.at(t)[:2]
-        return out
+        # row by row in floats (a handful of UAVs: numpy's cost per operation would dominate)
+        wx, wy = (0.0, 0.0) if calm else wind.at(t)[:2].tolist()
+        rows = []
+        for r in state.tolist():
+            v, g, psi = r[cols.v], r[cols.gamma], r[cols.psi]
+            east, north = v * math.cos(g) * math.sin(psi), v * math.cos(g) * math.cos(psi)
+            rows.append((east if calm else east + wx, north if calm else north + wy, v * math.sin(g)))
+        return np.array(rows)
 
     def sense(t: float, state: np.ndarray, i: int) -> np.ndarray:
         if ground_cache["t"] != t:
@@ -252,15 +255,9 @@ def simulate(s: FormationScenario, progress: StageProgressFn | None = None) -> F
             if isinstance(rep, FollowerReport):
                 flags[k, j] = rep.saturation
 
-    # the same safety figures as every toolbox; formation's own avoidance is the seed's potential term inside
-    # the control law (rho_a, eps_a), so it needs no separate guard, and it flies no geofence
-    monitor = SafetyMonitor(s.r_a_m)
-    monitor.record(0.0, state0[:, pos_cols])
-
     def record(k: int, t: float, commands: list[Any]) -> None:
         states[k + 1] = world.state
         cmds[k] = world.last_commands
-        monitor.record(t, world.state[:, pos_cols])
 
     on_step = None if progress is None else (lambda f: progress("simulate", f))
     run_loop(world, agents, network, dt, n_steps, Hooks(reports=reports, record=record, progress=on_step))
@@ -272,7 +269,7 @@ def simulate(s: FormationScenario, progress: StageProgressFn | None = None) -> F
     vel = np.stack([horiz * np.sin(p_all), horiz * np.cos(p_all), v_all * np.sin(g_all)], axis=2)
     vel[:, :, :2] += winds[:, None, :2]
     yaw = yaw_schedule(s)
-    turning = np.array([yaw.rate(float(tk)) != 0.0 for tk in t])
+    turning = yaw.rates(t) != 0.0
     shapes = shape_schedule(s)
     phi = states[:, :, cols.phi]
     gamma = states[:, :, cols.gamma]
@@ -298,6 +295,12 @@ def simulate(s: FormationScenario, progress: StageProgressFn | None = None) -> F
         s.r_a_m,
         s.r_c_m,
     )
+    # The same safety figures as every toolbox, from the true positions of every step: the monitor reads the
+    # recorded track once, with the pair distances the metrics computed (one computation, not one per step and
+    # one for the metrics). Formation's own avoidance is the seed's potential term inside the control law
+    # (rho_a, eps_a), so it needs no separate guard, and it flies no geofence.
+    monitor = SafetyMonitor(s.r_a_m)
+    monitor.record_track(t, states[:, :, pos_cols], distances=series["pair_distance_m"])
     add_to_metrics(metrics, monitor)
     wall = time.perf_counter() - started
     metrics["wall_time_s"] = wall
