@@ -113,3 +113,8 @@ _LAZY = LazyKernel(_build)
 def available() -> bool:
     """True when numba imports (the kernel is compiled on first use and cached)."""
     return _LAZY.available()
+
+
+def warm() -> bool:
+    """True when the kernel already ran in this process."""
+    return _LAZY.warm()

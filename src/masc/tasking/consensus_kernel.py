@@ -38,6 +38,11 @@ class LazyKernel:
                 self.kernel = None
         return self.kernel is not None
 
+    def warm(self) -> bool:
+        """True when the kernel already ran in this process (machine code loaded: a further call costs no
+        import, compile or cache load)."""
+        return self.kernel is not None and bool(getattr(self.kernel, "signatures", None))
+
 
 def _import_numba() -> Any:
     """Import numba; a module that merely shadows coverage.py (a ``coverage`` folder or script on the path,
@@ -167,3 +172,8 @@ _LAZY = LazyKernel(_build)
 def available() -> bool:
     """True when numba imports (the kernel is compiled on first use)."""
     return _LAZY.available()
+
+
+def warm() -> bool:
+    """True when the kernel already ran in this process."""
+    return _LAZY.warm()

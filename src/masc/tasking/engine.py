@@ -35,13 +35,14 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import connected_components, shortest_path
 
+import masc.tasking.bundle_kernel as bundle_kernel
 import masc.tasking.consensus_kernel as consensus_kernel
 from masc.comms.network import Message, Network, NetworkParams
 from masc.tasking.bundle import EPS, AgentPlan, bundle_phase
 from masc.tasking.consensus import apply_message
 from masc.tasking.node import CbbaNode
 from masc.tasking.problem import Problem
-from masc.tasking.scoring import MitScore, ScoreFunction
+from masc.tasking.scoring import MitScore, PathFuelScore, ScoreFunction
 
 COMPILED_MIN_WORK = 2_000_000
 """N (N - 1) M from which the compiled consensus pays for importing numba (about 0.5 s once a process)."""
@@ -295,8 +296,13 @@ def run_cbba(
     compiled = opts.compiled
     compiled_bundle = opts.compiled
     if compiled is None:
-        compiled = n * (n - 1) * m >= COMPILED_MIN_WORK
-        compiled_bundle = n * m * min(prob.max_depth, m) >= COMPILED_BUNDLE_MIN_WORK
+        # the kernels are 5-10x faster than numpy at every size; what they cost is numba's import and the
+        # first cache load (about 0.6 s once a process), paid only for large work unless already paid
+        warm = bundle_kernel.warm() or consensus_kernel.warm()
+        compiled_bundle = warm or n * m * min(prob.max_depth, m) >= COMPILED_BUNDLE_MIN_WORK
+        # once the bundle kernel runs the consensus kernel costs only its own cache load (milliseconds)
+        bundle_uses_numba = compiled_bundle and type(score) in (MitScore, PathFuelScore)
+        compiled = warm or n * (n - 1) * m >= COMPILED_MIN_WORK or bundle_uses_numba
     compiled = bool(compiled) and engine == "fast" and consensus_kernel.available()
     compiled_bundle = bool(compiled_bundle) and engine == "fast"
 
