@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 from masc.comms.network import Network, NetworkParams
 from masc.tasking import (
     CbbaOptions,
+    CbbaResult,
     MitScore,
     PathFuelScore,
     bundle_kernel,
@@ -264,3 +265,45 @@ def test_compiled_bundle_add_continues_a_partial_bundle_as_the_vectorised_one() 
                 za[a.bundle[0]] = zb[b.bundle[0]] = (agent + 2) % 3
                 bundle_remove(a, agent, za, ya)
                 bundle_remove(b, agent, zb, yb)
+
+
+@bundle_numba
+@pytest.mark.parametrize(("family", "loss"), [("uav", 0.0), ("uav", 0.3), ("mit", 0.0)])
+def test_switching_to_the_kernels_mid_run_changes_nothing(
+    monkeypatch: pytest.MonkeyPatch, family: str, loss: float
+) -> None:
+    import masc.tasking.bundle as bundle
+    import masc.tasking.engine as engine
+
+    n, m = 6, 24
+    prob = uav_scale(n, m, 3, depth=m) if family == "uav" else mit_instance(n, m, 3, m, 1500.0)
+    adj = graph("rgg", n, 3)
+
+    def run(compiled: bool | None) -> CbbaResult:
+        fixed = adj.copy()
+        net = Network(n, NetworkParams(loss_prob=loss), np.random.default_rng(3), lambda _p: fixed)
+        return run_cbba(prob, MitScore(), adj, net, CbbaOptions(max_rounds=200, compiled=compiled))
+
+    numpy_run = run(False)
+    # a cold process (no kernel ran yet) whose run has used up its time budget after the first round
+    monkeypatch.setattr(engine.bundle_kernel, "warm", lambda: False)
+    monkeypatch.setattr(engine.consensus_kernel, "warm", lambda: False)
+    monkeypatch.setattr(engine, "COMPILED_SWITCH_S", -1.0)
+    consensus_calls: list[float] = []
+    bundle_calls: list[int] = []
+    consensus_round, bundle_add_kernel = engine.consensus_kernel.consensus_round, bundle.bundle_kernel.bundle_add
+
+    def counted_round(*a, **k):  # type: ignore[no-untyped-def]
+        consensus_calls.append(a[4])
+        return consensus_round(*a, **k)
+
+    def counted_add(*a, **k):  # type: ignore[no-untyped-def]
+        bundle_calls.append(a[2])
+        return bundle_add_kernel(*a, **k)
+
+    monkeypatch.setattr(engine.consensus_kernel, "consensus_round", counted_round)
+    monkeypatch.setattr(bundle.bundle_kernel, "bundle_add", counted_add)
+    switched = run(None)
+    assert switched.rounds > 2 and consensus_calls
+    assert len(bundle_calls) == n * (switched.rounds - 1)  # round 0 in numpy, every later one compiled
+    _same_result(numpy_run, switched)

@@ -42,12 +42,17 @@ from masc.tasking.bundle import EPS, AgentPlan, bundle_phase
 from masc.tasking.consensus import apply_message
 from masc.tasking.node import CbbaNode
 from masc.tasking.problem import Problem
-from masc.tasking.scoring import MitScore, PathFuelScore, ScoreFunction
+from masc.tasking.scoring import MitScore, ScoreFunction
 
 COMPILED_MIN_WORK = 2_000_000
-"""N (N - 1) M from which the compiled consensus pays for importing numba (about 0.5 s once a process)."""
-COMPILED_BUNDLE_MIN_WORK = 100_000
-"""N M min(L, M) (L the bundle depth) from which the compiled bundle phase pays for importing numba."""
+"""N (N - 1) M (consensus) or N M min(L, M) (bundle phases, L the bundle depth) from which the fast engine
+runs the compiled kernels from the first round: numpy would take longer than numba's import and first cache
+load (about 0.7 s CPU once a process)."""
+COMPILED_SWITCH_S = 0.3
+"""Below that work the fast engine starts in numpy and switches to the kernels once the run has taken this
+much CPU time (the same result either way; a run never costs more than about this plus numba's one-off
+0.7 s over the faster choice, and a short one pays nothing). The bundle depth alone does not predict the
+time: at 40 x 120, depth 120, the MIT family takes 0.08 s in numpy and the UAV family 1.0 s."""
 
 Mode = Literal["default", "mit"]
 Engine = Literal["nodes", "fast"]
@@ -64,9 +69,9 @@ class CbbaOptions:
     record_history: bool = False
     compiled: bool | None = None
     """Fast engine only: run consensus rounds and bundle phases with the numba kernels
-    (:mod:`masc.tasking.consensus_kernel`, :mod:`masc.tasking.bundle_kernel`). None: each when numba is
-    installed and its work is large (``COMPILED_MIN_WORK``, ``COMPILED_BUNDLE_MIN_WORK``); the result is the
-    same either way."""
+    (:mod:`masc.tasking.consensus_kernel`, :mod:`masc.tasking.bundle_kernel`). None: when numba is installed,
+    from the start if a kernel already ran in this process or the work is large (``COMPILED_MIN_WORK``), else
+    from the round after the run took ``COMPILED_SWITCH_S`` of CPU; the result is the same either way."""
 
 
 @dataclass
@@ -293,18 +298,15 @@ def run_cbba(
     plans = [AgentPlan() for _ in range(n)]
     size = _message_bytes(prob)
     links = _FixedLinks(adj, size) if own_links else None
-    compiled = opts.compiled
-    compiled_bundle = opts.compiled
-    if compiled is None:
+    adaptive = opts.compiled is None and engine == "fast" and n > 0
+    compiled = bool(opts.compiled) and engine == "fast"
+    if adaptive:
         # the kernels are 5-10x faster than numpy at every size; what they cost is numba's import and the
-        # first cache load (about 0.6 s once a process), paid only for large work unless already paid
+        # first cache load, once a process
         warm = bundle_kernel.warm() or consensus_kernel.warm()
-        compiled_bundle = warm or n * m * min(prob.max_depth, m) >= COMPILED_BUNDLE_MIN_WORK
-        # once the bundle kernel runs the consensus kernel costs only its own cache load (milliseconds)
-        bundle_uses_numba = compiled_bundle and type(score) in (MitScore, PathFuelScore)
-        compiled = warm or n * (n - 1) * m >= COMPILED_MIN_WORK or bundle_uses_numba
-    compiled = bool(compiled) and engine == "fast" and consensus_kernel.available()
-    compiled_bundle = bool(compiled_bundle) and engine == "fast"
+        compiled = warm or max(n * (n - 1) * m, n * m * min(prob.max_depth, m)) >= COMPILED_MIN_WORK
+    compiled = compiled and consensus_kernel.available()
+    cpu0 = time.process_time()
 
     last_event = -1
     settle = 0
@@ -342,7 +344,7 @@ def run_cbba(
                 receivers_of = {k: np.asarray(v, dtype=np.int64) for k, v in heard.items()}
             _consensus(Z, Y, S, receivers_of, float(T), compiled)
             for i in range(n):
-                _rel, new = bundle_phase(prob, score, i, plans[i], Z[i], Y[i], opts.bid_warping, None, compiled_bundle)
+                _rel, new = bundle_phase(prob, score, i, plans[i], Z[i], Y[i], opts.bid_warping, None, compiled)
                 any_new |= new
             row_changed = (Z != before_z).any(axis=1) | (Y != before_y).any(axis=1)
             row_changed |= np.array([tuple(p.bundle) != b for p, b in zip(plans, before_b, strict=True)], dtype=bool)
@@ -353,6 +355,8 @@ def run_cbba(
             else:
                 outboxes = [[Message(sender=i, payload=None, t_sent=float(T), size_bytes=size)] for i in range(n)]
                 network.send(T, outboxes, positions)
+        if adaptive and not compiled and time.process_time() - cpu0 > COMPILED_SWITCH_S:
+            compiled = consensus_kernel.available()  # both paths keep the same state: switching changes nothing
         changes.append(n_changed)
         if n_changed:
             settle = T + 1

@@ -232,7 +232,9 @@ def make_runner(s: Setup, stats: dict[str, Any]) -> Runner:
                 quiet = (max(diam, 1) + 1) * math.ceil(3.0 / (1.0 - loss))
             engine = sc.cbba.engine
             if engine == "auto":
-                engine = "nodes" if prob.n_agents * prob.n_tasks <= 20000 else "fast"
+                # the same result either way (tests/tasking, loss included); the vectorised engine is the faster
+                # at every size measured with loss 0.2 (3 x 5: 14 ms against 20 ms; 40 x 120: 0.25 s against 2.1 s)
+                engine = "fast"
             opts = CbbaOptions(max_rounds=sc.cbba.max_rounds, quiet_rounds=quiet)
             res = run_cbba(prob, score, adj, net, opts, engine=engine)
         stats["cbba_runs"] = stats.get("cbba_runs", 0) + 1
