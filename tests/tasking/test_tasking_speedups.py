@@ -136,6 +136,39 @@ def test_compiled_consensus_round_equals_the_vectorised_table(n: int, m: int, se
 
 
 @needs_numba
+@settings(max_examples=40, deadline=None)
+@given(
+    n=st.integers(2, 9),
+    m=st.integers(60, 300),
+    seed=st.integers(0, 10_000),
+    changes=st.integers(0, 12),
+    density=st.floats(0.3, 1.0),
+)
+def test_compiled_round_skips_only_equal_blocks(n: int, m: int, seed: int, changes: int, density: float) -> None:
+    """Rows that agree on most tasks (as CBBA's views do): blocks equal on both sides are skipped, the rest
+    runs the table, and receivers changed by an earlier sender are compared again; the same bits as numpy."""
+    rng = np.random.default_rng(seed)
+    base_z = rng.integers(-1, n, m).astype(np.int64)
+    base_y = np.where(base_z >= 0, rng.choice([1.0, 2.0, 2.0 + 5e-6, 3.0], m), 0.0)
+    Z = np.tile(base_z, (n, 1))
+    Y = np.tile(base_y, (n, 1))
+    for _ in range(changes * n):  # a few entries differ, clustered in some blocks
+        i, j = int(rng.integers(0, n)), int(rng.integers(0, m) if rng.random() < 0.5 else rng.integers(0, 70) % m)
+        Z[i, j] = rng.integers(-1, n)
+        Y[i, j] = 0.0 if Z[i, j] < 0 else rng.choice([1.0, 2.0, 2.0 + 5e-6, 3.0])
+    S = rng.integers(0, 4, (n, n)).astype(float)
+    adj = rng.random((n, n)) < density
+    np.fill_diagonal(adj, False)
+    receivers_of = {k: np.flatnonzero(adj[k]) for k in range(n) if adj[k].any()}
+    a = (Z.copy(), Y.copy(), S.copy())
+    b = (Z.copy(), Y.copy(), S.copy())
+    _consensus(*a, receivers_of, 5.0, compiled=False)
+    consensus_kernel.consensus_round(*b, receivers_of, 5.0, 1e-5)
+    for x, y in zip(a, b, strict=True):
+        assert np.array_equal(x, y)
+
+
+@needs_numba
 @settings(max_examples=15, deadline=None)
 @given(
     n=st.integers(2, 7),

@@ -7,6 +7,10 @@ the same (senders in increasing index, each against the receiver's current entri
 each sender), the comparisons are the same IEEE operations, so the result is identical bit for bit
 (``tests/tasking`` runs both on random rounds).
 
+Blocks of 64 tasks on which receiver and sender hold the same winners and bids are skipped without being
+read (equality classes of the rows as sent, see :mod:`masc.tasking._consensus_jit`): a round on a dense
+graph is memory-bound otherwise (200 x 2000: 1.3 GB read a round).
+
 numba is optional (the ``fast`` extra). :func:`available` says whether it imports; the first call compiles
 the kernel (about 2 s) and caches the machine code next to this module (``__pycache__``), so later
 processes load it in milliseconds.
@@ -70,74 +74,10 @@ def _import_numba() -> Any:
 
 
 def _build() -> Callable[..., None]:
-    numba = _import_numba()
+    _import_numba()
+    import masc.tasking._consensus_jit as _consensus_jit
 
-    @numba.njit(cache=True, nogil=True)  # type: ignore[misc]
-    def consensus_round(  # noqa: PLR0912, PLR0915 -- one branch per table row, as the paper's table
-        Z: Any, Y: Any, S: Any, Z0: Any, Y0: Any, S0: Any, senders: Any, ptr: Any, recv: Any, round_t: float, eps: float
-    ) -> None:
-        m = Z.shape[1]
-        n = S.shape[1]
-        for a in range(senders.shape[0]):
-            k = senders[a]
-            for b in range(ptr[a], ptr[a + 1]):
-                i = recv[b]
-                for j in range(m):
-                    zk = Z0[k, j]
-                    yk = Y0[k, j]
-                    zi = Z[i, j]
-                    yi = Y[i, j]
-                    if zi == zk and yi == yk:
-                        continue
-                    d = yk - yi
-                    beats = d > eps or (abs(d) <= eps and zi > zk)
-                    upd = False
-                    rst = False
-                    if zk == k:  # rules 1-4: the sender thinks it wins
-                        if zi == i:
-                            upd = beats
-                        elif zi == k or zi == -1:
-                            upd = True
-                        else:
-                            upd = S0[k, zi] > S[i, zi] or beats
-                    elif zk == i:  # rules 5-8: the sender thinks the receiver wins
-                        if zi == k:
-                            rst = True
-                        elif zi != i and zi != -1:
-                            rst = S0[k, zi] > S[i, zi]
-                    elif zk == -1:  # rules 14-17: the sender thinks nobody wins
-                        if zi == k:
-                            upd = True
-                        elif zi != i and zi != -1:
-                            upd = S0[k, zi] > S[i, zi]
-                    else:  # rules 9-13: the sender thinks a third agent m = zk wins
-                        newer_zk = S0[k, zk] > S[i, zk]
-                        if zi == i:
-                            upd = newer_zk and beats
-                        elif zi == k:
-                            upd = newer_zk
-                            rst = not newer_zk
-                        elif zi == zk or zi == -1:
-                            upd = newer_zk
-                        elif S0[k, zi] > S[i, zi]:  # rule 12, third agent n = zi
-                            if S0[k, zk] >= S[i, zk]:
-                                upd = True
-                            else:
-                                rst = True
-                        else:
-                            upd = newer_zk and beats
-                    if upd:
-                        Z[i, j] = zk
-                        Y[i, j] = yk
-                    elif rst:
-                        Z[i, j] = -1
-                        Y[i, j] = 0.0
-                for q in range(n):
-                    if q != i and S0[k, q] > S[i, q]:
-                        S[i, q] = S0[k, q]
-                S[i, k] = round_t
-
-    return consensus_round  # type: ignore[no-any-return]
+    return _consensus_jit.consensus_round  # type: ignore[no-any-return]
 
 
 def consensus_round(
