@@ -143,10 +143,15 @@ def test_compiled_consensus_round_equals_the_vectorised_table(n: int, m: int, se
     seed=st.integers(0, 10_000),
     changes=st.integers(0, 12),
     density=st.floats(0.3, 1.0),
+    same_times=st.booleans(),
 )
-def test_compiled_round_skips_only_equal_blocks(n: int, m: int, seed: int, changes: int, density: float) -> None:
+def test_compiled_round_skips_only_equal_blocks(
+    n: int, m: int, seed: int, changes: int, density: float, same_times: bool
+) -> None:
     """Rows that agree on most tasks (as CBBA's views do): blocks equal on both sides are skipped, the rest
-    runs the table, and receivers changed by an earlier sender are compared again; the same bits as numpy."""
+    runs the table, and receivers changed by an earlier sender are compared again; with equal timestamps
+    (a full graph after its first round) only the tasks claimed by the sender or held for it are looked at.
+    The same bits as numpy in every case."""
     rng = np.random.default_rng(seed)
     base_z = rng.integers(-1, n, m).astype(np.int64)
     base_y = np.where(base_z >= 0, rng.choice([1.0, 2.0, 2.0 + 5e-6, 3.0], m), 0.0)
@@ -156,7 +161,7 @@ def test_compiled_round_skips_only_equal_blocks(n: int, m: int, seed: int, chang
         i, j = int(rng.integers(0, n)), int(rng.integers(0, m) if rng.random() < 0.5 else rng.integers(0, 70) % m)
         Z[i, j] = rng.integers(-1, n)
         Y[i, j] = 0.0 if Z[i, j] < 0 else rng.choice([1.0, 2.0, 2.0 + 5e-6, 3.0])
-    S = rng.integers(0, 4, (n, n)).astype(float)
+    S = np.full((n, n), 4.0) if same_times else rng.integers(0, 4, (n, n)).astype(float)
     adj = rng.random((n, n)) < density
     np.fill_diagonal(adj, False)
     receivers_of = {k: np.flatnonzero(adj[k]) for k in range(n) if adj[k].any()}

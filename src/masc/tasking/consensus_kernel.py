@@ -7,9 +7,9 @@ the same (senders in increasing index, each against the receiver's current entri
 each sender), the comparisons are the same IEEE operations, so the result is identical bit for bit
 (``tests/tasking`` runs both on random rounds).
 
-Blocks of 64 tasks on which receiver and sender hold the same winners and bids are skipped without being
-read (equality classes of the rows as sent, see :mod:`masc.tasking._consensus_jit`): a round on a dense
-graph is memory-bound otherwise (200 x 2000: 1.3 GB read a round).
+Two exact shortcuts keep a dense round from reading every row pair (see :mod:`masc.tasking._consensus_jit`):
+a sender that knows nothing newer than the receiver about any third agent can change only the tasks it
+claims or the receiver holds for it, and blocks of 64 tasks equal on both sides are skipped unread.
 
 numba is optional (the ``fast`` extra). :func:`available` says whether it imports; the first call compiles
 the kernel (about 2 s) and caches the machine code next to this module (``__pycache__``), so later
