@@ -9,7 +9,9 @@ Run from the repository root::
 Side by side (issue 22; :mod:`cbba_anchor`): a pure-Python port of MIT's CBBA runs the same instances at
 bundle depth M (the number of tasks) and must give exactly our paths, start times, path scores and
 winners; the ratio is its CPU time over ours, one instance after the other in this process, on seeds
-100 and up (the engine was tuned on seeds 0-99). Families: ``mit`` (MainTestScript.m with its fuel
+100 and up (the engine was tuned on seeds 0-99). numba's import and kernel load are paid once before
+these timings (as in any process that runs CBBA more than once); the fresh-process table gives the
+40 x 120 runs with them counted. Families: ``mit`` (MainTestScript.m with its fuel
 penalty 1 /m), ``uav`` without fuel (the reference's own scoring) and ``uav+fuel``. Targets: 40 x 120 at
 least 30x in the MIT stop rule and 50x in the default one; 100 x 1000 uav + fuel at depth M <= 3 s and
 200 x 2000 at depth 3 <= 5 s (CPU, each in a fresh process, numba's import and cached kernel counted;
@@ -52,7 +54,13 @@ SIZES = [(5, 10), (10, 30), (20, 60), (40, 120), (100, 500), (100, 1000)]
 ANCHOR_SIZES = [(10, 30), (20, 60), (40, 120)]
 ANCHOR_FAMILIES = ("mit", "uav", "uav+fuel")
 REPORT_SEED0 = 100
-LARGE = [("uav+fuel", 100, 1000, "depth M"), ("uav+fuel", 200, 2000, 3), ("uav+fuel", 1000, 1000, 3)]
+LARGE = [
+    ("mit", 40, 120, "depth M"),
+    ("uav", 40, 120, "depth M"),
+    ("uav+fuel", 100, 1000, "depth M"),
+    ("uav+fuel", 200, 2000, 3),
+    ("uav+fuel", 1000, 1000, 3),
+]
 RATIO_TARGETS = {"mit": 30.0, "default": 50.0}
 LARGE_TARGETS = {(100, 1000): 3.0, (200, 2000): 5.0}
 QUICK_SIZES = [(5, 10), (10, 30), (20, 60), (40, 120)]
@@ -110,7 +118,7 @@ res = run_cbba(prob, MitScore(), options=CbbaOptions(mode={mode!r}))
 t2 = time.process_time()
 print(json.dumps({{"cpu_s": t2 - t1, "import_and_instance_cpu_s": t1 - t0, "rounds": res.rounds,
     "converged": res.converged, "total_score": res.total_score, "assigned": len(res.assignment()),
-    "compiled": consensus_kernel._KERNEL is not None or bundle_kernel._KERNEL is not None}}))
+    "compiled": consensus_kernel.warm() or bundle_kernel.warm()}}))
 """
 
 
@@ -234,7 +242,10 @@ def main(argv: list[str] | None = None) -> int:
         cold = bench_large("uav+fuel", 100, 1000, "depth M", "default", REPORT_SEED0, {**env, "NUMBA_CACHE_DIR": cache})
     cold["note"] = "first run with an empty numba cache (compile counted)"
     print()
-    print(f"{'large':<9} {'N x M':>10} {'depth':>5} {'mode':>8} {'cpu s':>7} {'rounds':>6} {'conv':>4} {'compiled':>8}")
+    print("each in a fresh process (numba's import and cache load counted when the engine chooses the kernels)")
+    print(
+        f"{'family':<9} {'N x M':>10} {'depth':>5} {'mode':>8} {'cpu s':>7} {'rounds':>6} {'conv':>4} {'compiled':>8}"
+    )
     large_list = [x for x in LARGE if not (args.quick and x[1] >= 1000)]
     for fam, n, m, depth in large_list:
         for mode in ("default", "mit") if n < 1000 else ("default",):
