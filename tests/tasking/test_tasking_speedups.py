@@ -145,11 +145,10 @@ def test_compiled_consensus_round_equals_the_vectorised_table(n: int, m: int, se
     density=st.floats(0.3, 1.0),
     same_times=st.booleans(),
 )
-def test_compiled_round_skips_only_equal_blocks(
+def test_compiled_round_on_rows_that_agree_on_most_tasks(
     n: int, m: int, seed: int, changes: int, density: float, same_times: bool
 ) -> None:
-    """Rows that agree on most tasks (as CBBA's views do): blocks equal on both sides are skipped, the rest
-    runs the table, and receivers changed by an earlier sender are compared again; with equal timestamps
+    """Rows that agree on most tasks (as CBBA's views do), several senders per receiver; with equal timestamps
     (a full graph after its first round) only the tasks claimed by the sender or held for it are looked at.
     The same bits as numpy in every case."""
     rng = np.random.default_rng(seed)

@@ -7,9 +7,9 @@ the same (senders in increasing index, each against the receiver's current entri
 each sender), the comparisons are the same IEEE operations, so the result is identical bit for bit
 (``tests/tasking`` runs both on random rounds).
 
-Two exact shortcuts keep a dense round from reading every row pair (see :mod:`masc.tasking._consensus_jit`):
+An exact shortcut keeps a dense round from reading every row pair (see :mod:`masc.tasking._consensus_jit`):
 a sender that knows nothing newer than the receiver about any third agent can change only the tasks it
-claims or the receiver holds for it, and blocks of 64 tasks equal on both sides are skipped unread.
+claims or the receiver holds for it.
 
 numba is optional (the ``fast`` extra). :func:`available` says whether it imports; the first call compiles
 the kernel (about 2 s) and caches the machine code next to this module (``__pycache__``), so later
@@ -94,16 +94,44 @@ def consensus_round(
     """
     kernel = _LAZY.kernel
     assert kernel is not None
+    n, m = Z.shape
     senders = np.array(sorted(receivers_of), dtype=np.int64)
     counts = np.array([len(receivers_of[int(k)]) for k in senders], dtype=np.int64)
-    ptr = np.zeros(senders.size + 1, dtype=np.int64)
-    np.cumsum(counts, out=ptr[1:])
     recv = (
         np.concatenate([np.asarray(receivers_of[int(k)], dtype=np.int64) for k in senders])
         if senders.size
         else np.zeros(0, dtype=np.int64)
     )
-    kernel(Z, Y, S, Z.copy(), Y.copy(), S.copy(), senders, ptr, recv, float(round_t), float(eps))
+    send = np.repeat(senders, counts)
+    order = np.lexsort((send, recv))  # by receiver, then sender
+    from_ptr = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum(np.bincount(recv, minlength=n), out=from_ptr[1:])
+    claim_rows, claims = np.nonzero(Z == np.arange(n)[:, None])
+    own_ptr = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum(np.bincount(claim_rows, minlength=n), out=own_ptr[1:])
+    others = ~np.eye(n, dtype=bool)
+    s_max = np.where(others, S, -np.inf).max(axis=1)
+    s_min = np.where(others, S, np.inf).min(axis=1)
+    kernel(
+        Z,
+        Y,
+        S,
+        Z.copy(),
+        Y.copy(),
+        S.copy(),
+        from_ptr,
+        send[order],
+        own_ptr,
+        claims.astype(np.int64),
+        s_max,
+        s_min,
+        np.full((n, n), -1, dtype=np.int64),
+        np.full((n, m), -1, dtype=np.int64),
+        np.full((n, m), -1, dtype=np.int64),
+        np.empty(2 * m + 1, dtype=np.int64),
+        float(round_t),
+        float(eps),
+    )
 
 
 _LAZY = LazyKernel(_build)
