@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 from masc.comms.network import Network, NetworkParams
 from masc.tasking import (
     CbbaOptions,
+    CbbaResult,
     MitScore,
     PathFuelScore,
     bundle_kernel,
@@ -131,6 +132,43 @@ def test_compiled_consensus_round_equals_the_vectorised_table(n: int, m: int, se
             zz, yy, ss = c[0][i : i + 1], c[1][i : i + 1], c[2][i : i + 1]
             apply_message(zz, yy, ss, np.array([i]), k, Z0[k], Y0[k], S0[k], 5.0)
     for x, y in zip(a, c, strict=True):
+        assert np.array_equal(x, y)
+
+
+@needs_numba
+@settings(max_examples=40, deadline=None)
+@given(
+    n=st.integers(2, 9),
+    m=st.integers(60, 300),
+    seed=st.integers(0, 10_000),
+    changes=st.integers(0, 12),
+    density=st.floats(0.3, 1.0),
+    same_times=st.booleans(),
+)
+def test_compiled_round_on_rows_that_agree_on_most_tasks(
+    n: int, m: int, seed: int, changes: int, density: float, same_times: bool
+) -> None:
+    """Rows that agree on most tasks (as CBBA's views do), several senders per receiver; with equal timestamps
+    (a full graph after its first round) only the tasks claimed by the sender or held for it are looked at.
+    The same bits as numpy in every case."""
+    rng = np.random.default_rng(seed)
+    base_z = rng.integers(-1, n, m).astype(np.int64)
+    base_y = np.where(base_z >= 0, rng.choice([1.0, 2.0, 2.0 + 5e-6, 3.0], m), 0.0)
+    Z = np.tile(base_z, (n, 1))
+    Y = np.tile(base_y, (n, 1))
+    for _ in range(changes * n):  # a few entries differ, clustered in some blocks
+        i, j = int(rng.integers(0, n)), int(rng.integers(0, m) if rng.random() < 0.5 else rng.integers(0, 70) % m)
+        Z[i, j] = rng.integers(-1, n)
+        Y[i, j] = 0.0 if Z[i, j] < 0 else rng.choice([1.0, 2.0, 2.0 + 5e-6, 3.0])
+    S = np.full((n, n), 4.0) if same_times else rng.integers(0, 4, (n, n)).astype(float)
+    adj = rng.random((n, n)) < density
+    np.fill_diagonal(adj, False)
+    receivers_of = {k: np.flatnonzero(adj[k]) for k in range(n) if adj[k].any()}
+    a = (Z.copy(), Y.copy(), S.copy())
+    b = (Z.copy(), Y.copy(), S.copy())
+    _consensus(*a, receivers_of, 5.0, compiled=False)
+    consensus_kernel.consensus_round(*b, receivers_of, 5.0, 1e-5)
+    for x, y in zip(a, b, strict=True):
         assert np.array_equal(x, y)
 
 
@@ -264,3 +302,45 @@ def test_compiled_bundle_add_continues_a_partial_bundle_as_the_vectorised_one() 
                 za[a.bundle[0]] = zb[b.bundle[0]] = (agent + 2) % 3
                 bundle_remove(a, agent, za, ya)
                 bundle_remove(b, agent, zb, yb)
+
+
+@bundle_numba
+@pytest.mark.parametrize(("family", "loss"), [("uav", 0.0), ("uav", 0.3), ("mit", 0.0)])
+def test_switching_to_the_kernels_mid_run_changes_nothing(
+    monkeypatch: pytest.MonkeyPatch, family: str, loss: float
+) -> None:
+    import masc.tasking.bundle as bundle
+    import masc.tasking.engine as engine
+
+    n, m = 6, 24
+    prob = uav_scale(n, m, 3, depth=m) if family == "uav" else mit_instance(n, m, 3, m, 1500.0)
+    adj = graph("rgg", n, 3)
+
+    def run(compiled: bool | None) -> CbbaResult:
+        fixed = adj.copy()
+        net = Network(n, NetworkParams(loss_prob=loss), np.random.default_rng(3), lambda _p: fixed)
+        return run_cbba(prob, MitScore(), adj, net, CbbaOptions(max_rounds=200, compiled=compiled))
+
+    numpy_run = run(False)
+    # a cold process (no kernel ran yet) whose run has used up its time budget after the first round
+    monkeypatch.setattr(engine.bundle_kernel, "warm", lambda: False)
+    monkeypatch.setattr(engine.consensus_kernel, "warm", lambda: False)
+    monkeypatch.setattr(engine, "COMPILED_SWITCH_S", -1.0)
+    consensus_calls: list[float] = []
+    bundle_calls: list[int] = []
+    consensus_round, bundle_add_kernel = engine.consensus_kernel.consensus_round, bundle.bundle_kernel.bundle_add
+
+    def counted_round(*a, **k):  # type: ignore[no-untyped-def]
+        consensus_calls.append(a[4])
+        return consensus_round(*a, **k)
+
+    def counted_add(*a, **k):  # type: ignore[no-untyped-def]
+        bundle_calls.append(a[2])
+        return bundle_add_kernel(*a, **k)
+
+    monkeypatch.setattr(engine.consensus_kernel, "consensus_round", counted_round)
+    monkeypatch.setattr(bundle.bundle_kernel, "bundle_add", counted_add)
+    switched = run(None)
+    assert switched.rounds > 2 and consensus_calls
+    assert len(bundle_calls) == n * (switched.rounds - 1)  # round 0 in numpy, every later one compiled
+    _same_result(numpy_run, switched)

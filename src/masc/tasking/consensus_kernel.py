@@ -7,6 +7,10 @@ the same (senders in increasing index, each against the receiver's current entri
 each sender), the comparisons are the same IEEE operations, so the result is identical bit for bit
 (``tests/tasking`` runs both on random rounds).
 
+An exact shortcut keeps a dense round from reading every row pair (see :mod:`masc.tasking._consensus_jit`):
+a sender that knows nothing newer than the receiver about any third agent can change only the tasks it
+claims or the receiver holds for it.
+
 numba is optional (the ``fast`` extra). :func:`available` says whether it imports; the first call compiles
 the kernel (about 2 s) and caches the machine code next to this module (``__pycache__``), so later
 processes load it in milliseconds.
@@ -38,6 +42,11 @@ class LazyKernel:
                 self.kernel = None
         return self.kernel is not None
 
+    def warm(self) -> bool:
+        """True when the kernel already ran in this process (machine code loaded: a further call costs no
+        import, compile or cache load)."""
+        return self.kernel is not None and bool(getattr(self.kernel, "signatures", None))
+
 
 def _import_numba() -> Any:
     """Import numba; a module that merely shadows coverage.py (a ``coverage`` folder or script on the path,
@@ -65,74 +74,10 @@ def _import_numba() -> Any:
 
 
 def _build() -> Callable[..., None]:
-    numba = _import_numba()
+    _import_numba()
+    import masc.tasking._consensus_jit as _consensus_jit
 
-    @numba.njit(cache=True, nogil=True)  # type: ignore[misc]
-    def consensus_round(  # noqa: PLR0912, PLR0915 -- one branch per table row, as the paper's table
-        Z: Any, Y: Any, S: Any, Z0: Any, Y0: Any, S0: Any, senders: Any, ptr: Any, recv: Any, round_t: float, eps: float
-    ) -> None:
-        m = Z.shape[1]
-        n = S.shape[1]
-        for a in range(senders.shape[0]):
-            k = senders[a]
-            for b in range(ptr[a], ptr[a + 1]):
-                i = recv[b]
-                for j in range(m):
-                    zk = Z0[k, j]
-                    yk = Y0[k, j]
-                    zi = Z[i, j]
-                    yi = Y[i, j]
-                    if zi == zk and yi == yk:
-                        continue
-                    d = yk - yi
-                    beats = d > eps or (abs(d) <= eps and zi > zk)
-                    upd = False
-                    rst = False
-                    if zk == k:  # rules 1-4: the sender thinks it wins
-                        if zi == i:
-                            upd = beats
-                        elif zi == k or zi == -1:
-                            upd = True
-                        else:
-                            upd = S0[k, zi] > S[i, zi] or beats
-                    elif zk == i:  # rules 5-8: the sender thinks the receiver wins
-                        if zi == k:
-                            rst = True
-                        elif zi != i and zi != -1:
-                            rst = S0[k, zi] > S[i, zi]
-                    elif zk == -1:  # rules 14-17: the sender thinks nobody wins
-                        if zi == k:
-                            upd = True
-                        elif zi != i and zi != -1:
-                            upd = S0[k, zi] > S[i, zi]
-                    else:  # rules 9-13: the sender thinks a third agent m = zk wins
-                        newer_zk = S0[k, zk] > S[i, zk]
-                        if zi == i:
-                            upd = newer_zk and beats
-                        elif zi == k:
-                            upd = newer_zk
-                            rst = not newer_zk
-                        elif zi == zk or zi == -1:
-                            upd = newer_zk
-                        elif S0[k, zi] > S[i, zi]:  # rule 12, third agent n = zi
-                            if S0[k, zk] >= S[i, zk]:
-                                upd = True
-                            else:
-                                rst = True
-                        else:
-                            upd = newer_zk and beats
-                    if upd:
-                        Z[i, j] = zk
-                        Y[i, j] = yk
-                    elif rst:
-                        Z[i, j] = -1
-                        Y[i, j] = 0.0
-                for q in range(n):
-                    if q != i and S0[k, q] > S[i, q]:
-                        S[i, q] = S0[k, q]
-                S[i, k] = round_t
-
-    return consensus_round  # type: ignore[no-any-return]
+    return _consensus_jit.consensus_round  # type: ignore[no-any-return]
 
 
 def consensus_round(
@@ -149,16 +94,44 @@ def consensus_round(
     """
     kernel = _LAZY.kernel
     assert kernel is not None
+    n, m = Z.shape
     senders = np.array(sorted(receivers_of), dtype=np.int64)
     counts = np.array([len(receivers_of[int(k)]) for k in senders], dtype=np.int64)
-    ptr = np.zeros(senders.size + 1, dtype=np.int64)
-    np.cumsum(counts, out=ptr[1:])
     recv = (
         np.concatenate([np.asarray(receivers_of[int(k)], dtype=np.int64) for k in senders])
         if senders.size
         else np.zeros(0, dtype=np.int64)
     )
-    kernel(Z, Y, S, Z.copy(), Y.copy(), S.copy(), senders, ptr, recv, float(round_t), float(eps))
+    send = np.repeat(senders, counts)
+    order = np.lexsort((send, recv))  # by receiver, then sender
+    from_ptr = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum(np.bincount(recv, minlength=n), out=from_ptr[1:])
+    claim_rows, claims = np.nonzero(Z == np.arange(n)[:, None])
+    own_ptr = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum(np.bincount(claim_rows, minlength=n), out=own_ptr[1:])
+    others = ~np.eye(n, dtype=bool)
+    s_max = np.where(others, S, -np.inf).max(axis=1)
+    s_min = np.where(others, S, np.inf).min(axis=1)
+    kernel(
+        Z,
+        Y,
+        S,
+        Z.copy(),
+        Y.copy(),
+        S.copy(),
+        from_ptr,
+        send[order],
+        own_ptr,
+        claims.astype(np.int64),
+        s_max,
+        s_min,
+        np.full((n, n), -1, dtype=np.int64),
+        np.full((n, m), -1, dtype=np.int64),
+        np.full((n, m), -1, dtype=np.int64),
+        np.empty(2 * m + 1, dtype=np.int64),
+        float(round_t),
+        float(eps),
+    )
 
 
 _LAZY = LazyKernel(_build)
@@ -167,3 +140,8 @@ _LAZY = LazyKernel(_build)
 def available() -> bool:
     """True when numba imports (the kernel is compiled on first use)."""
     return _LAZY.available()
+
+
+def warm() -> bool:
+    """True when the kernel already ran in this process."""
+    return _LAZY.warm()
