@@ -141,7 +141,7 @@ class CbbaSpec(StrictModel):
     engine: Literal["auto", "nodes", "fast"] = Field(
         "auto",
         description="nodes: one agent node per agent over the network model; fast: the vectorised "
-        "synchronous engine (same results); auto: nodes up to 20000 agent-task pairs",
+        "synchronous engine (same results); auto: the vectorised engine, the faster at every size measured",
     )
     max_rounds: int = Field(1000, ge=1, le=100_000, description="Give up (converged = false) after this many rounds")
     quiet_rounds: int | None = Field(None, ge=1, description="Override the quiet rounds of the stop rule")

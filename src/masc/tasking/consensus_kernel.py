@@ -49,28 +49,10 @@ class LazyKernel:
 
 
 def _import_numba() -> Any:
-    """Import numba; a module that merely shadows coverage.py (a ``coverage`` folder or script on the path,
-    which numba probes for on import) is hidden during the import instead of breaking it."""
-    import importlib.util
-    import sys
-    from pathlib import Path
+    """numba, imported past a module that shadows coverage.py (:func:`masc.core.compiled.import_numba`)."""
+    from masc.core.compiled import import_numba
 
-    hide = False
-    if "coverage" not in sys.modules:
-        spec = importlib.util.find_spec("coverage")
-        hide = spec is not None and not (
-            spec.origin is not None and (Path(spec.origin).parent / "control.py").is_file()
-        )
-    if not hide:
-        import numba
-
-        return numba
-    sys.modules["coverage"] = None  # type: ignore[assignment]  # import coverage -> ImportError, as when absent
-    try:
-        import numba
-    finally:
-        del sys.modules["coverage"]
-    return numba
+    return import_numba()
 
 
 def _build() -> Callable[..., None]:
