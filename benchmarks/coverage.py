@@ -6,7 +6,7 @@ centre and near a corner, seeds 0-19; failure runs (centre start) with UAV 0 fai
 benchmarks/results/coverage.json. A recovery is a settling time: from the failure until coverage is back at
 95 % and held until the next failure (``masc.coverage.metrics.recovery_time``).
 
-    PYTHONPATH=src python benchmarks/coverage.py [--seeds 20] [--deployment planned|direct]
+    PYTHONPATH=src python benchmarks/coverage.py [--seeds 20] [--first-seed 100] [--deployment planned|direct]
 """
 
 from __future__ import annotations
@@ -66,10 +66,15 @@ def _stats(xs: list[float | None]) -> dict[str, Any]:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", type=int, default=20)
+    ap.add_argument("--first-seed", type=int, default=100, help="seeds first .. first + seeds - 1")
     ap.add_argument("--deployment", choices=("planned", "direct"), default="planned", help="how the cluster flies out")
     args = ap.parse_args()
     out = OUT if args.deployment == "planned" else OUT.with_name("coverage-direct.json")
-    jobs = [(c, s, args.deployment) for c in ("centre", "corner", "failures", "matlab") for s in range(args.seeds)]
+    jobs = [
+        (c, s, args.deployment)
+        for c in ("centre", "corner", "failures", "matlab")
+        for s in range(args.first_seed, args.first_seed + args.seeds)
+    ]
     started = time.perf_counter()
     with ProcessPoolExecutor(max_workers=2) as pool:
         rows = list(pool.map(one, jobs))
@@ -89,6 +94,15 @@ def main() -> None:
         "t95_centre_s": _stats([r["t95_s"] for r in by["centre"]]),
         "t95_corner_s": _stats([r["t95_s"] for r in by["corner"]]),
         "t99_centre_s": _stats([r["t99_s"] for r in by["centre"]]),
+        "t95_held_centre_s": _stats([r["t95_held_s"] for r in by["centre"]]),
+        "t95_held_corner_s": _stats([r["t95_held_s"] for r in by["corner"]]),
+        "t99_held_centre_s": _stats([r["t99_held_s"] for r in by["centre"]]),
+        "held_within_1_5x_first_touch": sum(
+            r["t95_held_s"] is not None and r["t95_s"] is not None and r["t95_held_s"] <= 1.5 * r["t95_s"]
+            for r in nominal
+        ),
+        "connected_between_failures": _stats([r["connected_by_phase"]["between_failures"] for r in by["failures"]]),
+        "connected_after_failures": _stats([r["connected_by_phase"]["after_failures"] for r in by["failures"]]),
         "recovery_first_failure_s": _stats(first_fail),
         "recovery_within_60s_first_failure": sum(x is not None and x <= 60 for x in first_fail),
         "recovery_second_failure_s": _stats(second_fail),
@@ -119,19 +133,29 @@ def main() -> None:
         (
             "mean coverage 300-600 s, centre (mean/min)",
             f"{summary['mean_coverage_300_600_centre']['mean']:.4f}/{summary['mean_coverage_300_600_centre']['min']:.4f}",
-            ">= 0.992",
+            ">= 0.998",
         ),
         (
             "mean coverage 300-600 s, corner (mean/min)",
             f"{summary['mean_coverage_300_600_corner']['mean']:.4f}/{summary['mean_coverage_300_600_corner']['min']:.4f}",
             ">= 0.992",
         ),
-        ("t95 from the centre, s (mean/max)", _mm(summary["t95_centre_s"]), "<= 65"),
-        ("t95 from a corner, s (mean/max)", _mm(summary["t95_corner_s"]), "<= 170"),
+        ("t95 first touch from the centre, s (mean/max)", _mm(summary["t95_centre_s"]), ""),
+        ("t95 held from the centre, s (mean/max)", _mm(summary["t95_held_centre_s"]), "<= 30"),
+        ("t95 first touch from a corner, s (mean/max)", _mm(summary["t95_corner_s"]), ""),
+        ("t95 held from a corner, s (mean/max)", _mm(summary["t95_held_corner_s"]), "<= 80"),
+        ("t99 held from the centre, s (mean/max)", _mm(summary["t99_held_centre_s"]), ""),
+        (
+            "held within 1.5x the first touch (nominal runs)",
+            f"{summary['held_within_1_5x_first_touch']}/{2 * n}",
+            f"{2 * n}/{2 * n}",
+        ),
         ("back to 95 % within 60 s of one failure", f"{summary['recovery_within_60s_first_failure']}/{n}", f"{n}/{n}"),
         ("recovery after the first failure, s (mean/max)", _mm(summary["recovery_first_failure_s"]), "<= 60"),
         ("lowest coverage before the second failure (mean/min)", _frac(summary["lowest_coverage_first_failure"]), ""),
         ("connected fraction, failure runs (mean/min)", _frac(summary["connected_fraction_failures"]), ""),
+        ("connected between the failures (mean/min)", _frac(summary["connected_between_failures"]), ">= 0.99"),
+        ("connected after the second failure (mean/min)", _frac(summary["connected_after_failures"]), ""),
         ("failures declared of UAVs that had not failed", str(summary["false_failures_total"]), "0"),
         (
             "matlab mode final coverage (mean/min)",

@@ -61,3 +61,23 @@ def test_without_a_plan_silence_alone_counts() -> None:
     assert det.silent(4.0, (), None) == set()
     assert det.silent(4.5, (), None) == {3}
     assert det.silent(4.5, (3,), None) == set()  # already known failed
+
+
+def test_the_silence_threshold_grows_with_the_loss_and_keeps_false_alarms_rare() -> None:
+    from masc.coverage.liveness import silence_threshold
+
+    losses = [0.0, 0.1, 0.3, 0.5, 0.8]
+    t_f = [silence_threshold(p, DT, 600.0, 6) for p in losses]
+    assert t_f[0] == T_F and t_f == sorted(t_f)
+    assert t_f[3] == 10.0  # 20 missed beacons in a row at 50 % loss
+    for p, t in zip(losses[1:], t_f[1:], strict=True):
+        k = round(t / DT)
+        assert 6 * 1200 * p**k <= 0.01 or t == T_F  # expected false alarms over the run, all UAVs
+    # a live neighbour heard through a 50 % lossy link for 600 s is never declared failed
+    det = SilenceDetector(0, t_f[3], DT, REACH)
+    where = {0: np.zeros(2), 1: np.array([300.0, 0.0])}
+    rng = np.random.default_rng(100)
+    for k in range(1200):
+        t = k * DT
+        assert det.silent(t, (), where) == set()
+        det.hear(t, {1: beacon()} if rng.random() >= 0.5 else {})

@@ -143,7 +143,9 @@ class FixedWingCoverageAgent:
         poses[self.id] = (self._last_pos, self._last_psi)
         stations = deployment_plan(self.p, poses)
         if self.p.planned_deployment:
-            plan = flight_plan(self.p, poses, stations, t - self.p.dt)
+            # ranked by when the planned coverage is held, not first touched (a plan that touches 95 % early
+            # and dips while the UAVs turn into their loiters is no coverage a user can rely on)
+            plan = flight_plan(self.p, poses, stations, t - self.p.dt, objective="held")
             self.flight = plan
             self.track = plan.tracks[self.id]
             self.psi_ref0 = self.track.clock.psi0

@@ -439,31 +439,37 @@ ENDS_DISCONNECTED_S = 1e4
 """Score (s) added to a recovery whose planned group is still disconnected at the end (it never joins)."""
 
 
-def _quality(xy: np.ndarray, times: np.ndarray, prm: DeployParams, last: float) -> float:
-    """The coverage term of a plan's score: the planned t95 (deployment, s) or the settling time counted
-    from ``times[0]`` (recovery, s; :data:`NEVER_SETTLES_S` plus the shortfall when it never settles; the
-    UAVs loiter with a common rate after the ``last`` arrival), plus :data:`LATE_WEIGHT` times the seconds by
-    which it settles after ``prm.deadline``."""
+def _quality(xy: np.ndarray, times: np.ndarray, prm: DeployParams, last: float) -> tuple[float, bool]:
+    """The coverage term of a plan's score, and whether the plan settles by ``prm.deadline`` (True when there
+    is none): the planned t95 (``t95``, s) or the settling time counted from ``times[0]`` (``held`` and
+    ``settle``, s; :data:`NEVER_SETTLES_S` plus the shortfall when it never settles; the UAVs loiter with a
+    common rate after the ``last`` arrival), plus :data:`LATE_WEIGHT` times the seconds by which it settles
+    after ``prm.deadline``."""
     if prm.grid is None:
-        return 0.0
+        return 0.0, True
     if prm.objective in ("settle", "held"):
         settle, shortfall = planned_settle(xy, times, prm, prm.settle_share, periodic_from=last)
         if settle is None:
-            return NEVER_SETTLES_S + 1e3 * shortfall
+            return NEVER_SETTLES_S + 1e3 * shortfall, prm.deadline is None
         late = 0.0 if prm.deadline is None else max(0.0, settle - prm.deadline)
-        return settle - float(times[0]) + LATE_WEIGHT * late
-    return planned_t95(xy, times, prm)
+        return settle - float(times[0]) + LATE_WEIGHT * late, late == 0.0
+    return planned_t95(xy, times, prm), True
 
 
-def _rank(bad: int, ends_cut: bool, quality: float, last: float, prm: DeployParams) -> tuple[int, float, float]:
-    """A plan's score, smaller is better. ``t95``: (disconnected sample times, planned t95, last arrival) in
-    that order (the deployment must stay connected). ``settle``: (0, disconnected seconds + settling
-    seconds, last arrival): after a failure of a cut vertex no plan is connected at first, and a plan that
-    joins the group a few seconds later but keeps covering is the better recovery; a plan still cut at its
-    end never joins (:data:`ENDS_DISCONNECTED_S`)."""
+def _rank(
+    bad: int, ends_cut: bool, quality: tuple[float, bool], last: float, prm: DeployParams
+) -> tuple[int, float, float]:
+    """A plan's score, smaller is better. ``t95`` and ``held``: (disconnected sample times, coverage term,
+    last arrival) in that order (the deployment must stay connected). ``settle`` (a recovery): first the
+    plans that stay connected and settle by the deadline, ranked by settling time; only when there is none,
+    (1, disconnected seconds + settling seconds, last arrival): after a failure of a cut vertex no plan is
+    connected at first, and a plan that joins the group a few seconds later but keeps covering is the better
+    recovery; a plan still cut at its end never joins (:data:`ENDS_DISCONNECTED_S`)."""
+    value, on_deadline = quality
     if prm.objective == "settle":
-        return 0, bad * prm.dt + quality + (ENDS_DISCONNECTED_S if ends_cut else 0.0), last
-    return bad, quality, last
+        connected_in_time = bad == 0 and on_deadline
+        return int(not connected_in_time), bad * prm.dt + value + (ENDS_DISCONNECTED_S if ends_cut else 0.0), last
+    return bad, value, last
 
 
 def _score_times(t0: float, last: float, prm: DeployParams) -> np.ndarray:
@@ -544,7 +550,9 @@ def plan_deployment(
     t0 : plan start (the time of the poses), s
     """
     best_key, best = _joint_direct(poses, stations, t0, prm)
-    if best_key[0] == 0:
+    if best_key[0] == 0 or prm.objective == "settle":
+        # a recovery is ranked among many station sets by its caller; the sequential planner with holds
+        # serves the deployment, whose plan must stay connected
         return best
     for root in sorted(poses):
         plan = _plan_from_root(root, poses, stations, t0, prm)

@@ -16,6 +16,12 @@ itself when it was expected from the moment it went quiet) and ``T_f`` = ``fail_
 is therefore not declared failed the moment the plan brings the halves together again, only if it is
 still silent ``T_f`` later. Without a plan (``where`` None) the test is ``t - h_j > T_f``.
 
+Lossy links. With packet loss ``p`` a live UAV's beacons can miss a neighbour ``k`` control steps in a row
+with probability ``p^k``; over ``S`` steps and ``n`` UAVs a silence of ``k`` steps somewhere is expected about
+``n S p^k`` times. :func:`silence_threshold` picks the smallest ``k`` with ``n S p^k <= risk`` (1 %), never
+below the lossless ``T_f`` (4 s): 10 s at 50 % loss for the default run, against the 4 s that had set off
+a false failure (and a recovery) every few tens of seconds.
+
 Symbols -> names: ``h_j`` ``last_heard[j]``; ``e_j`` ``expected_since[j]``; ``max(h_j, e_j)``
 :meth:`SilenceDetector.silent_since`. Reference for gossip of heartbeats: R. van Renesse, Y. Minsky,
 M. Hayden, "A gossip-style failure detection service", Middleware 1998.
@@ -28,6 +34,18 @@ from collections.abc import Iterable, Mapping
 import numpy as np
 
 from masc.coverage.params import CoverageBeacon
+
+
+def silence_threshold(
+    loss_prob: float, dt: float, horizon_s: float, n_uavs: int, floor_s: float = 4.0, risk: float = 0.01
+) -> float:
+    """``T_f`` (s): the smallest silence of ``k`` steps with ``n S p^k <= risk`` (module docstring), at least
+    ``floor_s``; ``S = horizon_s / dt`` steps, ``p = loss_prob``."""
+    if loss_prob <= 0.0:
+        return floor_s
+    steps = max(1.0, horizon_s / dt)
+    k = np.ceil(np.log(risk / (max(1, n_uavs) * steps)) / np.log(loss_prob))
+    return float(max(floor_s, k * dt))
 
 
 class SilenceDetector:

@@ -21,6 +21,7 @@ from masc.core.rng import streams
 from masc.core.units import DEG, G0_M_S2
 from masc.coverage.agent import CoverageParams, CoverageReport, FixedWingCoverageAgent
 from masc.coverage.integrator import IntegratorCoverageAgent, integrator_step
+from masc.coverage.liveness import silence_threshold
 from masc.coverage.metrics import (
     downsample,
     first_time_at_least,
@@ -116,6 +117,7 @@ def simulate(sc: CoverageScenario, progress: StageProgressFn | None = None) -> C
     n = sc.n_uavs
     matlab = sc.mode == "matlab"
     omega = 0.0 if matlab else sc.turn_rate_max_deg_s * DEG
+    fail_after = silence_threshold(sc.loss_prob, sc.dt_s, sc.horizon_s, n, CoverageParams.fail_after_s)
     params = CoverageParams(
         area=area,
         coverage_radius=sc.coverage_radius_m,
@@ -129,6 +131,9 @@ def simulate(sc: CoverageScenario, progress: StageProgressFn | None = None) -> C
         travel_weight=sc.travel_weight,
         altitude=sc.altitude_m,
         planned_deployment=sc.deployment == "planned",
+        fail_after_s=fail_after,
+        # the recovery's deadline stays as far from the failure as with lossless links
+        recovery_deadline_s=max(20.0, CoverageParams.recovery_deadline_s - (fail_after - CoverageParams.fail_after_s)),
     )
     agents: list[Any]
     if matlab:
