@@ -118,10 +118,11 @@ def plot_coverage(sc: CoverageScenario, res: CoverageResult, path: Path) -> Path
         ax.text(f.t_s, 101, f"UAV {f.uav} fails", color="r", fontsize=8)
     # the first touch of 95 % and the time from which it is held (they differ when coverage dips again)
     touch, held = res.metrics.get("t95_s"), res.metrics.get("t95_held_s")
+    unit = "s" if sc.mode == "fixed_wing" else "steps"
     if touch is not None:
-        ax.plot([touch], [95], "v", color="tab:orange", ms=7, label=f"95 % first reached ({touch:.0f})")
+        ax.plot([touch], [95], "v", color="tab:orange", ms=7, label=f"95 % first reached ({touch:.0f} {unit})")
     if held is not None:
-        ax.plot([held], [95], "^", color="tab:green", ms=7, label=f"95 % held from ({held:.0f})")
+        ax.plot([held], [95], "^", color="tab:green", ms=7, label=f"95 % held from ({held:.0f} {unit})")
     ax.set_ylabel("area covered [%]")
     ax.set_ylim(min(50.0, float(100 * res.coverage.min()) - 5), 103)
     ax.legend(loc="lower right")
