@@ -72,20 +72,16 @@ def mean_over(t: np.ndarray, values: np.ndarray, start: float, stop: float) -> f
 def recovery_time(
     t: np.ndarray, coverage: np.ndarray, t_fail: float, level: float = 0.95, until: float | None = None
 ) -> float | None:
-    """Settling time (s) after a failure at ``t_fail``: coverage ``>= level`` on ``(t_r, until]`` (module doc)."""
+    """Settling time (s) after a failure at ``t_fail``: coverage ``>= level`` on ``(t_r, until]`` (module doc);
+    :func:`held_from` on the samples after the failure, 0 when it never fell below."""
     t = np.asarray(t, float)
-    cov = np.asarray(coverage, float)
-    stop = np.inf if until is None else until
-    window = (t > t_fail + 1e-9) & (t <= stop + 1e-9)
-    if not window.any():
+    after = t[t > t_fail + 1e-9]
+    if len(after) == 0:
         return None
-    tw, cw = t[window], cov[window]
-    below = np.flatnonzero(cw < level - 1e-12)
-    if len(below) == 0:
-        return 0.0
-    if below[-1] == len(tw) - 1:
+    held = held_from(t, coverage, level, start=float(after[0]), until=until)
+    if held is None:
         return None
-    return float(tw[below[-1] + 1] - t_fail)
+    return 0.0 if held == float(after[0]) else held - t_fail
 
 
 def lowest_after(t: np.ndarray, coverage: np.ndarray, t_fail: float, until: float | None = None) -> float | None:
