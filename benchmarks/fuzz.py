@@ -5,7 +5,9 @@ Every case is classified:
 * ``refused``   exit 2 with a message (a clean refusal)
 * ``valid``     exit 0 (for scenarios: ``masc validate`` accepted it; a bounded run follows)
 * ``traceback`` any other exception or exit code (a bug)
-* ``timeout``   still working after ``--timeout`` seconds (validation, import, run)
+* ``timeout``   still working after ``--timeout`` seconds (validation, import); a run, after the larger of
+  ``--timeout`` and twice the time its unmutated base scenario takes on the same machine (a valid scenario is
+  allowed the work its base does; a mutation that makes far more work than that should have been refused)
 
 A run of a valid scenario is also checked: ``wrong`` when it exits 0 but its metrics hold a non-finite value
 where the toolbox always reports a number, or when its resolved scenario.yaml differs from what validated (a
@@ -99,6 +101,10 @@ def time_limit(seconds: float) -> Iterator[None]:
 
 
 # ------------------------------------------------------------------------------------------- scenarios
+RUN_SLACK = 2.0  # a mutant's run may take this many times its unmutated base before it counts as a timeout
+BASE_TIMEOUT_S = 300.0  # bound on an unmutated base's own run
+
+
 def plain(obj: Any) -> Any:
     """Python dump of a model -> YAML-safe values (tuples to lists, keys to str where YAML needs it)."""
     if isinstance(obj, dict):
@@ -505,13 +511,17 @@ def fuzz(
     timeout: float = 30.0,
     run_toolboxes: tuple[str, ...] | None = None,
     log: Callable[[str], None] = print,
+    measure_bases: bool = True,
 ) -> dict[str, Any]:
+    """Fuzz every input; ``measure_bases`` False bounds each run by ``timeout`` alone (no base runs)."""
     rng = np.random.default_rng(seed)
     base_list = bases()
     results: dict[str, Any] = {"seed": seed, "timeout_s": timeout}
     with tempfile.TemporaryDirectory(prefix="masc-fuzz-") as tmp:
         work = Path(tmp)
-        scen, runs, lost = _scenario_phase(rng, base_list, work, n_scenarios, max_runs, timeout, run_toolboxes, log)
+        scen, runs, lost = _scenario_phase(
+            rng, base_list, work, n_scenarios, max_runs, timeout, run_toolboxes, log, measure_bases
+        )
         results["scenarios"], results["runs"] = scen, runs
         log(f"legacy .m: {n_legacy} mutants")
         results["legacy_m"] = [legacy_case(rng, work, k, timeout) for k in range(n_legacy)]
@@ -542,6 +552,7 @@ def _scenario_phase(
     timeout: float,
     run_toolboxes: tuple[str, ...] | None,
     log: Callable[[str], None],
+    measure_bases: bool = True,
 ) -> tuple[list[dict[str, Any]], list[dict[str, Any]], int]:
     import yaml
 
@@ -568,8 +579,14 @@ def _scenario_phase(
     runs: list[dict[str, Any]] = []
     lost = 0
     log(f"runs: {len(order)} of {len(runnable)} valid short mutants")
+    picked = {runnable[int(j)][1:] for j in order}
+    base_seconds = _base_run_seconds(base_list, picked, cases, work, timeout, log) if measure_bases else {}
     for j in order:
         k, name, path = runnable[int(j)]
+        base_s = base_seconds.get(cases[k]["base"], 0.0)
+        # a mutant may take as long as its unmutated base on this machine (a valid scenario is allowed its
+        # work); one that runs far past it is work that validation should have refused
+        limit = max(timeout, RUN_SLACK * base_s)
         case_dir = work / f"run{k}"
         case_dir.mkdir()
         (case_dir / "keep.txt").write_text(f"user file {k}")
@@ -578,7 +595,7 @@ def _scenario_phase(
         if into_user:
             out.mkdir()
             (out / "thesis.txt").write_text("mine")
-        cls, detail, secs = run_case(name, path, out, timeout)
+        cls, detail, secs = run_case(name, path, out, limit)
         if cls == "ran" and into_user:
             cls, detail = "wrong", "wrote into a user's folder"
         elif cls == "ran":
@@ -591,8 +608,33 @@ def _scenario_phase(
         if into_user:
             lost += int(not (out / "thesis.txt").is_file() or sorted(p.name for p in out.iterdir()) != ["thesis.txt"])
         runs.append({"case": k, "toolbox": name, "class": cls, "seconds": round(secs, 2), "detail": detail})
-        runs[-1]["mutations"] = cases[k]["mutations"]
+        runs[-1].update(limit_s=round(limit, 1), base_s=round(base_s, 2), mutations=cases[k]["mutations"])
     return cases, runs, lost
+
+
+def _base_run_seconds(
+    base_list: list[tuple[str, str, dict[str, Any], dict[str, Any] | None]],
+    wanted: set[tuple[str, Path]],
+    cases: list[dict[str, Any]],
+    work: Path,
+    timeout: float,
+    log: Callable[[str], None],
+) -> dict[str, float]:
+    """Wall time of each unmutated short base that a mutant run uses, run the same way as the mutants."""
+    import yaml
+
+    names = {path.name for _, path in wanted}
+    used = {c["base"] for k, c in enumerate(cases) if f"s{k}.yaml" in names}
+    out: dict[str, float] = {}
+    for name, fname, _, short in base_list:
+        if fname not in used or short is None:
+            continue
+        path = work / f"base-{fname}"
+        path.write_text(yaml.safe_dump(short, sort_keys=False))
+        cls, _, secs = run_case(name, path, work / f"base-run-{fname}", BASE_TIMEOUT_S)
+        out[fname] = secs if cls == "ran" else timeout
+        log(f"  base {fname}: {cls} in {secs:.1f} s")
+    return out
 
 
 def summarise(r: dict[str, Any]) -> dict[str, Any]:

@@ -37,6 +37,7 @@ def test_mutants_give_clean_refusals_or_clean_runs(fuzz: ModuleType) -> None:
         timeout=120.0,  # a hang bound on a shared machine, not a speed target (benchmarks/fuzz.py uses 30 s)
         run_toolboxes=("tasking", "search"),
         log=lambda _: None,
+        measure_bases=False,
     )
     s = res["summary"]
     bad = [
