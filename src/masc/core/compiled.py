@@ -7,8 +7,10 @@ import. It is hidden during the import instead, as if coverage.py were absent.
 
 from __future__ import annotations
 
+import importlib
 import importlib.util
 import sys
+from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -38,3 +40,14 @@ def import_numba() -> Any:
         else:
             del sys.modules["coverage"]
     return numba
+
+
+@cache
+def compiled_or_none(module: str, name: str) -> Any:
+    """``module.name``, a compiled kernel, when numba is installed; None when it is not (the numpy version serves).
+
+    Imported on first use, so that commands that never reach the kernel do not pay numba's import."""
+    try:
+        return getattr(importlib.import_module(module), name)
+    except ImportError:
+        return None

@@ -48,6 +48,7 @@ from itertools import permutations
 
 import numpy as np
 
+from masc.core.compiled import compiled_or_none
 from masc.core.geometry import wrap_pi
 from masc.coverage.rendezvous import loiter_point
 from masc.vehicles.dubins import WORDS, DubinsPaths, advance, poses_along, shortest, word_table, yaw_to_theta
@@ -369,8 +370,16 @@ def _plan_from_root(
 
 def disconnected_mask(xy: np.ndarray, reach: float) -> np.ndarray:
     """(P, K) bool: whether each of P candidate sets of n tracks, sampled at K times (``xy`` (P, n, K, 2)),
-    is disconnected at ``reach`` at each sample. Reachability from node 0 is grown ``n - 1`` times along
-    the links ``<= reach``."""
+    is disconnected at ``reach`` at each sample: a search from node 0 along the links ``<= reach``, compiled
+    when numba is installed (:mod:`masc.coverage._connectivity_jit`), else :func:`disconnected_mask_numpy`."""
+    kernel = compiled_or_none("masc.coverage._connectivity_jit", "disconnected_mask_compiled")
+    if kernel is None:
+        return disconnected_mask_numpy(xy, reach)
+    return np.asarray(kernel(np.ascontiguousarray(xy, dtype=float), float(reach)))
+
+
+def disconnected_mask_numpy(xy: np.ndarray, reach: float) -> np.ndarray:
+    """:func:`disconnected_mask` in numpy (the reference): reachability from node 0 grown ``n - 1`` times."""
     p, n, k, _ = xy.shape
     d = np.hypot(xy[:, :, None, :, 0] - xy[:, None, :, :, 0], xy[:, :, None, :, 1] - xy[:, None, :, :, 1])
     adj = d <= reach  # (P, n, n, K)

@@ -62,13 +62,21 @@ def phase_coverage(
 ) -> float:
     """Covered share of the grid points (m, 2) averaged over common offsets (K, 2); logistic if ``soft``."""
     s = np.asarray(stations, float).reshape(-1, 2)
+    c = s[None, :, :] + np.asarray(offsets, float).reshape(-1, 1, 2)  # (K, n, 2): the disks at each offset
+    gx, gy = grid[None, :, 0], grid[None, :, 1]
+    d2 = np.full((len(c), len(grid)), np.inf)  # (K, m): all offsets at once, nearest disk centre squared
+    for j in range(s.shape[0]):
+        dx, dy = gx - c[:, j, 0:1], gy - c[:, j, 1:2]
+        np.minimum(d2, dx * dx + dy * dy, out=d2)
+    d = np.sqrt(d2)
+    if soft is None:
+        shares = (d <= radius).mean(axis=1)
+    else:
+        with np.errstate(over="ignore"):  # far from every disk the logistic is 0: exp overflows to inf on purpose
+            shares = (1 / (1 + np.exp((d - radius) / soft))).mean(axis=1)
     total = 0.0
-    gx, gy = grid[:, 0:1], grid[:, 1:2]
-    for o in offsets:
-        c = s + o
-        dx, dy = gx - c[None, :, 0], gy - c[None, :, 1]
-        d = np.sqrt((dx * dx + dy * dy).min(axis=1))
-        total += float((d <= radius).mean()) if soft is None else float((1 / (1 + np.exp((d - radius) / soft))).mean())
+    for share in shares:  # summed in offset order, as one offset at a time
+        total += float(share)
     return total / len(offsets)
 
 

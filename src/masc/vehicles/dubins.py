@@ -47,6 +47,8 @@ from typing import Any
 
 import numpy as np
 
+from masc.core.compiled import compiled_or_none
+
 TWO_PI = 2.0 * np.pi
 WORDS = ("LSL", "RSR", "LSR", "RSL", "RLR", "LRL")
 
@@ -168,21 +170,9 @@ def word_table_numpy(s: np.ndarray, g: np.ndarray, r: float, tol: float = 1e-6) 
     return lengths, np.nan_to_num(cand)
 
 
-_COMPILED: list[Any] = []
-
-
 def _compiled() -> Any:
-    """The compiled word table (:mod:`masc.vehicles._dubins_jit`) when numba is installed, else None.
-
-    Imported on first use, so that commands that fly no Dubins path do not pay numba's import."""
-    if not _COMPILED:
-        try:
-            from masc.vehicles._dubins_jit import word_table_compiled
-        except ImportError:  # numba is not installed: the numpy table (same formulas) serves
-            _COMPILED.append(None)
-        else:
-            _COMPILED.append(word_table_compiled)
-    return _COMPILED[0]
+    """The compiled word table (:mod:`masc.vehicles._dubins_jit`) when numba is installed, else None."""
+    return compiled_or_none("masc.vehicles._dubins_jit", "word_table_compiled")
 
 
 @dataclass(frozen=True)
