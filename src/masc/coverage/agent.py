@@ -18,7 +18,9 @@ Every control step, agent ``i`` (seed Part V, steps 1-5 and connectivity mainten
 5. moves its station (next waypoint) by at most ``plan_speed * dt``, inside the link-preserving disks of
    its kept (RNG) links (:mod:`masc.coverage.connectivity`), and
 6. flies (fixed wing): at the start the whole cluster's stations and its connectivity-verified flight to
-   them are computed on board (:mod:`masc.coverage.plan`, :mod:`masc.coverage.deploy`); each UAV flies its
+   them are computed on board (:mod:`masc.coverage.plan`, :mod:`masc.coverage.deploy`), by every UAV from
+   the same start poses, relayed in the beacons, once the whole roster's are known (or after a bounded
+   wait; :meth:`FixedWingCoverageAgent._ready_to_deploy`), so that lossy links cannot split the plan; each UAV flies its
    planned track into the phase-synchronised loiter around its station and then holds it with a
    phase-steered vector field (:meth:`FixedWingCoverageAgent._fly`). When a UAV stays silent while the
    plan says it should be heard (a failure, :mod:`masc.coverage.liveness`), the failed ids and the time
@@ -93,7 +95,8 @@ class FixedWingCoverageAgent:
         self.liveness = SilenceDetector(uav_id, params.fail_after_s, params.dt, reach)
         self._pending = False
         self._last_neigh: dict[int, CoverageBeacon] = {}
-        self._last_pos, self._last_psi = np.asarray(start_station, float).copy(), 0.0
+        self.start_poses: dict[int, tuple[float, float, float]] = {}  # id -> (x m, y m, yaw rad) at the start
+        self._t_first = 0.0
 
     @property
     def station(self) -> np.ndarray:
@@ -113,14 +116,19 @@ class FixedWingCoverageAgent:
         self._pos = pos
         if self.mode == "init":
             yaw_c = psi
-            if neigh:
-                self._deploy(t, pos, psi, neigh)
+            if not self.start_poses:
+                self.start_poses[self.id] = (float(pos[0]), float(pos[1]), psi)
+                self._t_first = t
+            for m in neigh.values():
+                for j, x, y, yaw in m.start_poses:
+                    self.start_poses.setdefault(int(j), (x, y, yaw))
+            if self._ready_to_deploy(t, neigh):
+                self._deploy(t)
         else:
             self._refine(neigh, turn_centre, psi)
             yaw_c = self._fly(t, pos, psi)
             yaw_c = self._guard(pos, vel, neigh, yaw_c)
         self.known = frozenset(neigh)
-        self._last_pos, self._last_psi = pos.copy(), psi
         beacon = CoverageBeacon(
             station_m=self.planner.station.copy(),
             pos_m=pos.copy(),
@@ -131,27 +139,47 @@ class FixedWingCoverageAgent:
             failed=tuple(sorted(self.failed)),
             failed_at_s=tuple(sorted(self.failed_at.items())),
             last_heard_s=self.liveness.table(),
+            start_poses=self._start_poses_to_send(t),
         )
         return np.array([p.speed, p.altitude, yaw_c]), [beacon.message(self.id, t)]
 
-    def _deploy(self, t: float, pos: np.ndarray, psi: float, neigh: dict[int, CoverageBeacon]) -> None:
-        """Plan the deployment of the cluster heard now (the same plan on every member)."""
-        poses = {
-            j: (np.asarray(m.pos_m, float), float(np.arctan2(m.vel_m_s[0], m.vel_m_s[1]))) for j, m in neigh.items()
-        }
-        # own pose as the others heard it (the broadcast of the previous step)
-        poses[self.id] = (self._last_pos, self._last_psi)
+    def _ready_to_deploy(self, t: float, neigh: dict[int, CoverageBeacon]) -> bool:
+        """Plan once the whole roster's start poses are known, or at ``deploy_wait_s`` with those that are.
+
+        Every member plans the deployment on its own, so the plans agree only when they start from the same
+        poses of the same members. The start poses spread by relay (:attr:`CoverageBeacon.start_poses`), so
+        under packet loss a member that missed a neighbour's beacons still learns its pose from a third one;
+        the wait is bounded so that a UAV lost before the deployment does not hold the others back. With no
+        roster size given (``team_size`` 0) the first UAVs heard make the cluster, as in the seed.
+        """
+        p = self.p
+        if p.team_size <= 0:
+            return bool(neigh)
+        if len(self.start_poses) >= p.team_size:
+            return True
+        return len(self.start_poses) > 1 and t - self._t_first >= p.deploy_wait_s - 1e-9
+
+    def _start_poses_to_send(self, t: float) -> tuple[tuple[int, float, float, float], ...]:
+        """The known start poses, relayed while some member may still be gathering them."""
+        if t - self._t_first > self.p.deploy_wait_s + 1e-9:
+            return ()
+        return tuple((j, *pose) for j, pose in sorted(self.start_poses.items()))
+
+    def _deploy(self, t: float) -> None:
+        """Plan the deployment of the gathered cluster from its start poses (the same plan on every member)."""
+        poses = {j: (np.array([x, y]), yaw) for j, (x, y, yaw) in sorted(self.start_poses.items())}
         stations = deployment_plan(self.p, poses)
         if self.p.planned_deployment:
             # ranked by when the planned coverage is held, not first touched (a plan that touches 95 % early
-            # and dips while the UAVs turn into their loiters is no coverage a user can rely on)
-            plan = flight_plan(self.p, poses, stations, t - self.p.dt, objective="held")
+            # and dips while the UAVs turn into their loiters is no coverage a user can rely on); it starts
+            # at the time of the start poses, and a UAV that planned later joins its track where it is now
+            plan = flight_plan(self.p, poses, stations, self._t_first, objective="held")
             self.flight = plan
             self.track = plan.tracks[self.id]
             self.psi_ref0 = self.track.clock.psi0
             stations = {j: tr.station for j, tr in plan.tracks.items()}  # the plan may swap stations
         else:
-            self.psi_ref0 = choose_phase(self.p, poses, stations, t - self.p.dt)
+            self.psi_ref0 = choose_phase(self.p, poses, stations, self._t_first)
         self.committed = stations[self.id].copy()
         self.planner.station = self.committed.copy()
         self.plan_all = {j: np.asarray(st, float).copy() for j, st in stations.items()}

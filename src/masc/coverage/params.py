@@ -89,6 +89,8 @@ class CoverageParams:
     recovery_lead_s: float = 1.0
     recovery_deadline_s: float = 50.0  # a recovery plan's coverage should settle this long after its start
     recovery_share: float = 0.96  # ... at this share: 95 % plus a margin for tracking and the planning grid
+    team_size: int = 0  # UAVs in the team roster (0: unknown, plan the deployment on the first UAVs heard)
+    deploy_wait_s: float = 5.0  # longest wait for the whole roster's start poses before planning without them
     memo: PlanMemo = field(default_factory=PlanMemo, compare=False, repr=False)
 
     @property
@@ -114,7 +116,9 @@ class CoverageBeacon:
     station_m : (2,) its planned station, m; pos_m : (2,) its position, m; vel_m_s : (2,) its velocity (East,
     North), m/s; heard : the ids it heard this step; cell_radius_m : its Voronoi cell's covering radius, m;
     loitering : it holds its station; failed : the ids it has declared failed, with ``failed_at_s`` when each
-    went silent; last_heard_s : its table of when each UAV was last heard of (gossip, :mod:`~masc.coverage.liveness`).
+    went silent; last_heard_s : its table of when each UAV was last heard of (gossip, :mod:`~masc.coverage.liveness`);
+    start_poses : the start poses ``(id, x m, y m, yaw rad)`` it knows of, its own and relayed ones, sent while
+    the team gathers them for the deployment plan.
     """
 
     station_m: np.ndarray
@@ -126,12 +130,15 @@ class CoverageBeacon:
     failed: tuple[int, ...] = ()
     failed_at_s: tuple[tuple[int, float], ...] = ()
     last_heard_s: tuple[tuple[int, float], ...] = ()
+    start_poses: tuple[tuple[int, float, float, float], ...] = ()
 
     @property
     def wire_bytes(self) -> int:
-        """Size on a wire: three float64 2-vectors, the radius, a flag, 2-byte ids, (id, float64 time) pairs."""
+        """Size on a wire: three float64 2-vectors, the radius, a flag, 2-byte ids, (id, float64 time) pairs,
+        (id, three float64) start poses."""
         pairs = len(self.failed_at_s) + len(self.last_heard_s)
-        return 3 * 16 + 8 + 1 + 2 * (len(self.heard) + len(self.failed)) + 10 * pairs
+        ids = len(self.heard) + len(self.failed)
+        return 3 * 16 + 8 + 1 + 2 * ids + 10 * pairs + 26 * len(self.start_poses)
 
     def message(self, sender: int, t: float) -> Message:
         return Message(sender=sender, payload=self, t_sent=t, size_bytes=self.wire_bytes)

@@ -132,6 +132,7 @@ def simulate(sc: CoverageScenario, progress: StageProgressFn | None = None) -> C
         altitude=sc.altitude_m,
         planned_deployment=sc.deployment == "planned",
         fail_after_s=fail_after,
+        team_size=n,
         # the recovery's deadline stays as far from the failure as with lossless links
         recovery_deadline_s=max(20.0, CoverageParams.recovery_deadline_s - (fail_after - CoverageParams.fail_after_s)),
     )
