@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Protocol
 
 from masc.comms.network import Message, Network
 from masc.runtime.contract import AgentNode, report_methods
@@ -48,11 +48,41 @@ class Hooks:
 
 
 @dataclass(frozen=True)
+class AgentFault:
+    """An agent that stopped answering during a run (its process died, crashed or missed its deadline).
+
+    The loop fails the UAV from ``step`` on (``Network.fail``), as a scheduled failure event would: it no longer
+    acts, sends or receives. ``t_s`` is the time of that step, ``reason`` says what happened."""
+
+    agent: int
+    step: int
+    t_s: float
+    reason: str
+
+
+@dataclass(frozen=True)
 class LoopResult:
-    """How the loop ended: ``steps`` control steps were run; ``stopped`` is True when ``hooks.stop`` ended it."""
+    """How the loop ended: ``steps`` control steps were run; ``stopped`` is True when ``hooks.stop`` ended it;
+    ``faults`` lists the agents that stopped answering (always empty in process: an agent there cannot die
+    without ending the run)."""
 
     steps: int
     stopped: bool
+    faults: tuple[AgentFault, ...] = ()
+
+
+class LoopFn(Protocol):
+    """Anything that runs the loop with :func:`run_loop`'s signature and semantics (a transport's loop)."""
+
+    def __call__(
+        self,
+        world: World,
+        agents: Sequence[AgentNode],
+        network: Network,
+        dt: float,
+        n_steps: int,
+        hooks: Hooks | None = None,
+    ) -> LoopResult: ...
 
 
 def run_loop(
@@ -64,11 +94,7 @@ def run_loop(
     hooks: Hooks | None = None,
 ) -> LoopResult:
     """Run at most ``n_steps`` control steps of period ``dt`` (s); agent i drives vehicle i of ``world``."""
-    if n_steps < 0 or not dt > 0:
-        raise ValueError(f"need n_steps >= 0 and dt > 0, got n_steps={n_steps}, dt={dt}")
-    n = len(agents)
-    if world.n != n or network.n != n:
-        raise ValueError(f"agents ({n}), world vehicles ({world.n}) and network size ({network.n}) must agree")
+    check_loop_arguments(world, agents, network, dt, n_steps)
     hooks = hooks or Hooks()
     report_every = max(1, n_steps // 100)
     reporters = report_methods(agents) if hooks.reports is not None else []
@@ -99,3 +125,12 @@ def run_loop(
         if hooks.stop is not None and hooks.stop(k, t + dt):
             return LoopResult(steps=k + 1, stopped=True)
     return LoopResult(steps=n_steps, stopped=False)
+
+
+def check_loop_arguments(world: World, agents: Sequence[Any], network: Network, dt: float, n_steps: int) -> None:
+    """The checks every loop makes before its first step (a transport's loop makes the same)."""
+    if n_steps < 0 or not dt > 0:
+        raise ValueError(f"need n_steps >= 0 and dt > 0, got n_steps={n_steps}, dt={dt}")
+    n = len(agents)
+    if world.n != n or network.n != n:
+        raise ValueError(f"agents ({n}), world vehicles ({world.n}) and network size ({network.n}) must agree")
