@@ -20,6 +20,7 @@ from rich.logging import RichHandler
 from rich.progress import BarColumn, Progress, TaskID, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 from rich.table import Table
 
+import masc.transports  # noqa: F401  (registers the zenoh transport for --transport and runtime.transport)
 from masc.core.errors import MascError
 from masc.sim.registry import RunOptions, Toolbox, execute
 from masc.sim.runfolder import RunFolder
@@ -210,12 +211,25 @@ def metrics_table(title: str, metrics: dict[str, Any], keys: tuple[str, ...] | N
 
 
 def run_and_report(
-    toolbox: Toolbox, scenario_path: Path | None, out: Path, seed: int | None, animate: bool, force: bool = False
+    toolbox: Toolbox,
+    scenario_path: Path | None,
+    out: Path,
+    seed: int | None,
+    animate: bool,
+    force: bool = False,
+    transport: str | None = None,
 ) -> dict[str, Any]:
-    """Load, run with a progress bar, publish the run folder and print the summary."""
+    """Load, run with a progress bar, publish the run folder and print the summary.
+
+    ``transport`` (``--transport``) replaces the scenario's ``runtime.transport``."""
     check_seed(seed)
+    if transport is not None and transport not in TRANSPORTS:
+        fail(f"--transport: {transport!r} is not one of {list(TRANSPORTS)}")
     try:
         scenario = toolbox.load(scenario_path)
+        if transport is not None:
+            runtime = scenario.runtime.model_copy(update={"transport": transport})  # type: ignore[attr-defined]
+            scenario = scenario.model_copy(update={"runtime": runtime})
         with interruptible(out), progress_bar(f"{toolbox.name} run") as progress:
             options = RunOptions(seed=seed, animate=animate, progress=progress, force=force)
             folder, metrics = execute(toolbox, scenario, out, options)
@@ -244,6 +258,12 @@ def check_file_output(path: Path, force: bool, header: str) -> None:
         fail(f"{path}: exists and was not written by this command; choose another --out, or add --force to replace it")
 
 
+TRANSPORTS = ("inprocess", "zenoh")
+TRANSPORT_HELP = (
+    "Where the agents run: inprocess, or zenoh (each agent its own OS process, lockstep over eclipse-zenoh); "
+    "replaces the scenario's runtime.transport"
+)
+
 FORCE_HELP = (
     "If --out is not empty and not a run folder of ours, write the run to a new timestamped folder beside it "
     "(nothing there is replaced); without --force that is refused"
@@ -262,8 +282,20 @@ def add_standard_run(app: typer.Typer, toolbox: Toolbox) -> None:
     ) -> None:
         run_and_report(toolbox, scenario, out, seed, animate, force)
 
-    run.__doc__ = f"Run a {toolbox.title} scenario and write its run folder."
-    app.command("run")(run)
+    def run_hosted(
+        scenario: Path | None = typer.Argument(None, help="Scenario YAML (default: the embedded default)"),
+        out: Path = typer.Option(Path(f"runs/{toolbox.name}"), "--out", "-o", help="Run folder to write"),
+        seed: int | None = typer.Option(None, "--seed", help="Override the scenario's seed"),
+        animate: bool = typer.Option(False, "--animate", help="Also write an animation"),
+        force: bool = typer.Option(False, "--force", help=FORCE_HELP),
+        transport: str | None = typer.Option(None, "--transport", help=TRANSPORT_HELP),
+    ) -> None:
+        run_and_report(toolbox, scenario, out, seed, animate, force, transport)
+
+    # a toolbox whose scenarios have a runtime block can host its agents elsewhere (docs/transports.md)
+    chosen = run_hosted if "runtime" in toolbox.scenario_model.model_fields else run
+    chosen.__doc__ = f"Run a {toolbox.title} scenario and write its run folder."
+    app.command("run")(chosen)
 
 
 LOG_LEVELS = {"debug": logging.DEBUG, "info": logging.INFO, "warning": logging.WARNING, "error": logging.ERROR}

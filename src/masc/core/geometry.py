@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -98,6 +98,16 @@ class Region:
             raise ValueError("region is empty after removing holes and exclusions")
         self.shape = poly
         self._prepared = prep(poly)
+
+    def __getstate__(self) -> dict[str, Any]:
+        # a prepared geometry cannot be pickled (a region travels with an agent to its own process)
+        return {k: v for k, v in self.__dict__.items() if k != "_prepared"}
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        from shapely.prepared import prep
+
+        self.__dict__.update(state)
+        self._prepared = prep(self.shape)
 
     @classmethod
     def rectangle(cls, xmin: float, ymin: float, xmax: float, ymax: float) -> Region:

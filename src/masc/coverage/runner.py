@@ -9,6 +9,7 @@ and ``lambda_2`` are measured on the alive UAVs after every step; the stations c
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -33,11 +34,13 @@ from masc.coverage.metrics import (
 )
 from masc.coverage.stations import mst_longest
 from masc.coverage.voronoi import coverage_grid, covered_fraction
-from masc.runtime import ArrayWorld, Hooks, run_loop
+from masc.runtime import ArrayWorld, Hooks
 from masc.runtime.geofence import Geofence
+from masc.runtime.loop import AgentFault
 from masc.runtime.monitor import SafetyMonitor, add_to_metrics
 from masc.runtime.predict import Envelope
 from masc.runtime.safety import guard_agents
+from masc.runtime.transport import transport_loop
 from masc.scenario.coverage import CoverageScenario
 from masc.sim.registry import StageProgressFn
 from masc.vehicles import guidance
@@ -239,7 +242,8 @@ def simulate(sc: CoverageScenario, progress: StageProgressFn | None = None) -> C
         progress("planning" if planning[0] else "simulate", None if planning[0] else 0.0)
     measure(0.0, world.state)
     hooks = Hooks(reports=keep_reports, record=lambda k, t, c: measure(t, world.state), progress=loop_progress)
-    run_loop(world, flying, network, sc.dt_s, n_steps, hooks)
+    loop = transport_loop(sc.runtime.transport, sc.runtime.settings())
+    lost = loop(world, flying, network, sc.dt_s, n_steps, hooks).faults
     if progress is not None:
         progress("metrics", None)
     res = CoverageResult(
@@ -252,13 +256,13 @@ def simulate(sc: CoverageScenario, progress: StageProgressFn | None = None) -> C
         lambda2=np.asarray(L2),
         psi=np.asarray(PSIs),
     )
-    res.metrics = compute_metrics(sc, res, time.perf_counter() - started)
+    res.metrics = compute_metrics(sc, res, time.perf_counter() - started, lost)
     add_to_metrics(res.metrics, monitor, flying)
     res.separation_losses = np.asarray(monitor.events, dtype=float).reshape(-1, 3)
     # the shortest link range that would have kept the alive UAVs connected at every step
     res.metrics["max_bottleneck_link_m"] = bottleneck[0]
     # failures a surviving UAV declared of a UAV that had not failed (the detector's false alarms)
-    really = {f.uav for f in sc.failures}
+    really = {f.uav for f in sc.failures} | {x.agent for x in lost}
     res.metrics["false_failures"] = sum(
         len(set(rep.declared_failed) - really) for i, rep in enumerate(latest) if network.alive[i]
     )
@@ -279,10 +283,15 @@ def _violations(sc: CoverageScenario, res: CoverageResult) -> int:
     return total
 
 
-def compute_metrics(sc: CoverageScenario, res: CoverageResult, wall: float) -> dict[str, Any]:
+def compute_metrics(
+    sc: CoverageScenario, res: CoverageResult, wall: float, lost: Sequence[AgentFault] = ()
+) -> dict[str, Any]:
+    """The run's figures; ``lost`` are the agents whose process stopped answering (failures like the scheduled
+    ones: each gets its recovery figures in ``recovery_time_s`` and is listed in ``lost_agents``)."""
     t, cov = res.t, res.coverage
     every = max(sc.dt_s, 5.0 if sc.mode == "fixed_wing" else 5 * sc.dt_s)
-    times = sorted(f.t_s for f in sc.failures)
+    failures = [(f.t_s, f.uav) for f in sc.failures] + [(x.t_s, x.agent) for x in lost]
+    times = sorted(tf for tf, _ in failures)
 
     def next_failure(tf: float) -> float | None:
         later = [x for x in times if x > tf + 1e-9]
@@ -290,13 +299,13 @@ def compute_metrics(sc: CoverageScenario, res: CoverageResult, wall: float) -> d
 
     recovery = [
         {
-            "uav": f.uav,
-            "t_s": f.t_s,
-            "recovery_s": recovery_time(t, cov, f.t_s, 0.95, next_failure(f.t_s)),
-            "lowest_coverage": lowest_after(t, cov, f.t_s, next_failure(f.t_s)),
-            "coverage_after_s": {str(d): _at(t, cov, f.t_s + d) for d in (30, 60)},
+            "uav": uav,
+            "t_s": tf,
+            "recovery_s": recovery_time(t, cov, tf, 0.95, next_failure(tf)),
+            "lowest_coverage": lowest_after(t, cov, tf, next_failure(tf)),
+            "coverage_after_s": {str(d): _at(t, cov, tf + d) for d in (30, 60)},
         }
-        for f in sc.failures
+        for tf, uav in failures
     ]
     first_failure = times[0] if times else None
     return {
@@ -312,6 +321,7 @@ def compute_metrics(sc: CoverageScenario, res: CoverageResult, wall: float) -> d
         "min_lambda2": float(res.lambda2.min()),
         "recovery_time_s": recovery,
         "limit_violations": _violations(sc, res),
+        "lost_agents": [{"uav": x.agent, "t_s": x.t_s, "reason": x.reason.splitlines()[0]} for x in lost],
         "wall_time_s": wall,
     }
 

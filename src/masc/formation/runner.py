@@ -21,8 +21,9 @@ from masc.formation.agents import FollowerNode, FollowerReport, LeaderNode, Stat
 from masc.formation.control import AvoidParams, LawParams
 from masc.formation.metrics import compute_metrics
 from masc.formation.schedules import ShapeSchedule, WindField, WindSegmentSpec, YawSchedule
-from masc.runtime import ArrayWorld, Hooks, run_loop
+from masc.runtime import ArrayWorld, Hooks
 from masc.runtime.monitor import SafetyMonitor, add_to_metrics
+from masc.runtime.transport import transport_loop
 from masc.scenario.formation import FormationScenario
 from masc.sim.registry import StageProgressFn
 from masc.vehicles import guidance, sbiii
@@ -236,13 +237,23 @@ def simulate(s: FormationScenario, progress: StageProgressFn | None = None) -> F
         clock[0] = t
         return state
 
+    # a UAV whose agent is lost (its process died) holds its last (airspeed, altitude, yaw) command, as an
+    # autopilot does when its mission computer goes quiet; before its first command, what it is flying
+    held = np.column_stack([state0[:, cols.v], state0[:, cols.h], state0[:, cols.psi]]).astype(float)
+
+    def stack(commands: list[Any]) -> np.ndarray:
+        for i, c in enumerate(commands):
+            if c is not None:
+                held[i] = c
+        return held.copy()
+
     world = ArrayWorld(
         state0,
         vehicle_step,
         lambda st: st[:, pos_cols],
         rngs["vehicle"],
         sense=sense,
-        stack_commands=lambda c: np.asarray(c, dtype=float),
+        stack_commands=stack,
         events=before_step,
         substeps=s.loopnum,
     )
@@ -260,7 +271,8 @@ def simulate(s: FormationScenario, progress: StageProgressFn | None = None) -> F
         cmds[k] = world.last_commands
 
     on_step = None if progress is None else (lambda f: progress("simulate", f))
-    run_loop(world, agents, network, dt, n_steps, Hooks(reports=reports, record=record, progress=on_step))
+    loop = transport_loop(s.runtime.transport, s.runtime.settings())
+    lost = loop(world, agents, network, dt, n_steps, Hooks(reports=reports, record=record, progress=on_step)).faults
     cmds[-1] = cmds[-2] if n_steps else cmds[-1]
     t = np.arange(n_steps + 1) * dt
     winds = np.array([wind.at(float(tk)) for tk in t]) if not calm else np.zeros((n_steps + 1, 4))
@@ -302,6 +314,7 @@ def simulate(s: FormationScenario, progress: StageProgressFn | None = None) -> F
     monitor = SafetyMonitor(s.r_a_m)
     monitor.record_track(t, states[:, :, pos_cols], distances=series["pair_distance_m"])
     add_to_metrics(metrics, monitor)
+    metrics["lost_agents"] = [{"uav": x.agent, "t_s": x.t_s, "reason": x.reason.splitlines()[0]} for x in lost]
     wall = time.perf_counter() - started
     metrics["wall_time_s"] = wall
     metrics["realtime_factor"] = s.duration_s / wall if wall > 0 else math.inf

@@ -11,7 +11,7 @@ Counting violations in a recorded run uses the exact polygons.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -58,6 +58,21 @@ class Geofence:
         # a cell's distance to the nearest cell across the boundary exceeds its true distance by up to half a
         # diagonal, and the query point is up to half a diagonal from its cell: one diagonal in all
         self._slack = 1.42 * cell
+
+    def __getstate__(self) -> dict[str, Any]:
+        # a prepared geometry cannot be pickled (an agent's fence travels to its own process): send the
+        # geometry unprepared (WKB keeps every coordinate bit for bit) and prepare it again on arrival
+        import shapely
+
+        state = dict(self.__dict__)
+        state["allowed"] = shapely.from_wkb(shapely.to_wkb(self.allowed))
+        return state
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        import shapely
+
+        self.__dict__.update(state)
+        shapely.prepare(self.allowed)
 
     @classmethod
     def from_polygons(

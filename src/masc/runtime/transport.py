@@ -13,6 +13,7 @@ from collections.abc import Callable, Mapping
 from importlib.metadata import entry_points
 from typing import Any
 
+from masc.core.errors import MascError
 from masc.runtime.loop import LoopFn, run_loop
 
 TransportFactory = Callable[[Mapping[str, Any]], LoopFn]
@@ -23,7 +24,7 @@ ENTRY_POINT_GROUP = "masc.transports"
 _FACTORIES: dict[str, TransportFactory] = {"inprocess": lambda settings: run_loop}
 
 
-class TransportUnavailable(LookupError):
+class TransportUnavailable(MascError):
     """A scenario names a transport that is neither registered nor installed."""
 
 

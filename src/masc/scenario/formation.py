@@ -31,6 +31,7 @@ from pydantic import Field, model_validator
 
 from masc.scenario import limits
 from masc.scenario.base import ScenarioBase, StrictModel
+from masc.scenario.runtime import RuntimeBlock
 
 Vec3 = tuple[float, float, float]
 Mat3 = tuple[Vec3, Vec3, Vec3]
@@ -167,6 +168,9 @@ class FormationScenario(ScenarioBase):
     """Leader-follower formation of fixed-wing UAVs (seed Part I)."""
 
     kind: Literal["formation"] = "formation"
+    runtime: RuntimeBlock = Field(
+        default_factory=RuntimeBlock, description="How the agents are hosted: in process or each in its own process"
+    )
     num_uav: int = Field(3, ge=1, le=50, description="NumUAV: number of UAVs")
     duration_s: float = Field(2800.0, gt=0, description="T: simulated time, s")
     formation_start_s: float = Field(60.0, ge=0, description="Ts: time formation control starts, s")

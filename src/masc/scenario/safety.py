@@ -6,6 +6,7 @@ from pydantic import Field
 
 from masc.runtime.safety import SafetyParams
 from masc.scenario.base import ScenarioBase, StrictModel
+from masc.scenario.runtime import RuntimeBlock
 
 
 class Safety(StrictModel):
@@ -38,6 +39,9 @@ class Safety(StrictModel):
 
 
 class FlyingScenario(ScenarioBase):
-    """A scenario whose UAVs fly: it has the shared ``safety:`` block."""
+    """A scenario whose UAVs fly: it has the shared ``safety:`` and ``runtime:`` blocks."""
 
     safety: Safety = Field(default_factory=Safety, description="Separation assurance and geofences")
+    runtime: RuntimeBlock = Field(
+        default_factory=RuntimeBlock, description="How the agents are hosted: in process or each in its own process"
+    )

@@ -18,11 +18,12 @@ import numpy as np
 from masc.comms.network import Network, NetworkParams
 from masc.core.rng import streams
 from masc.core.units import G0_M_S2
-from masc.runtime import ArrayWorld, Hooks, ProgressFn, run_loop
+from masc.runtime import ArrayWorld, Hooks, ProgressFn
 from masc.runtime.geofence import Geofence
 from masc.runtime.monitor import SafetyMonitor, add_to_metrics
 from masc.runtime.predict import Envelope
 from masc.runtime.safety import guard_agents
+from masc.runtime.transport import transport_loop
 from masc.scenario.search import SearchScenario
 from masc.search import belief
 from masc.search.agent import AgentParams, SearchAgent, SearchReport
@@ -237,11 +238,30 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
     def vehicle_step(st: np.ndarray, cmd: np.ndarray, h: float, _rng: Any) -> np.ndarray:
         return guidance.step(st, cmd, h, gparams)  # deterministic: no generator
 
+    # a UAV whose agent is lost (its process died) flies on with its last command, as an autopilot holds
+    # airspeed, altitude and heading when its mission computer goes quiet
+    held = np.column_stack([state[:, guidance.V], state[:, guidance.H], state[:, guidance.PSI]])
+
+    def stack(cmds: list[Any]) -> np.ndarray:
+        for i, c in enumerate(cmds):
+            if c is not None:
+                held[i] = c
+        return held.copy()
+
     world = ArrayWorld(
-        state, vehicle_step, guidance.positions, None, sense=look, events=move, substeps=sc.vehicle_substeps
+        state,
+        vehicle_step,
+        guidance.positions,
+        None,
+        sense=look,
+        stack_commands=stack,
+        events=move,
+        substeps=sc.vehicle_substeps,
     )
     hooks = Hooks(reports=check_declarations, record=record, stop=every_target_found, progress=progress)
-    k_end = run_loop(world, flying, net, dt, n_steps, hooks).steps
+    loop = transport_loop(sc.runtime.transport, sc.runtime.settings())
+    outcome = loop(world, flying, net, dt, n_steps, hooks)
+    k_end = outcome.steps
     state = world.state
     # final snapshot
     result.snap_t.append(k_end * dt)
@@ -277,6 +297,7 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
         "prior_p": float(prior),
         "wall_time_s": wall,
         "speedup_vs_real_time": float(t_sim / wall) if wall > 0 else None,
+        "lost_agents": [{"uav": x.agent, "t_s": x.t_s, "reason": x.reason.splitlines()[0]} for x in outcome.faults],
     }
     add_to_metrics(metrics, monitor, flying)
     result.metrics = metrics
