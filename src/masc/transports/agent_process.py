@@ -20,7 +20,7 @@ import traceback
 from typing import Any
 
 from masc.transports import keys, wire
-from masc.transports.session import open_session
+from masc.transports.session import join_session
 
 PARENT_CHECK_S = 0.5
 """How often an idle agent process checks that its world process is still alive, s."""
@@ -33,7 +33,7 @@ def agent_main(agent_index: int, run: str, world_endpoint: str, agent_blob: byte
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     agent = wire.decode(agent_blob)
     report = getattr(agent, "report", None)
-    session = open_session(connect=[world_endpoint])
+    session = join_session(world_endpoint)
     inbox: queue.SimpleQueue[bytes] = queue.SimpleQueue()
     try:
         sub = session.declare_subscriber(keys.step(run, agent_index), lambda s: inbox.put(s.payload.to_bytes()))

@@ -1,9 +1,11 @@
 """Opening zenoh sessions for a run: peer mode, no multicast scouting, explicit loopback endpoints.
 
 The world process listens on one endpoint (``tcp/127.0.0.1:<port>`` by default, port 0 meaning a free port
-picked at start) and may connect to more (a zenoh router for several hosts). Each agent process connects to the
-world's endpoint and listens on nothing: no scouting, no gossip, so a run never reaches past the endpoints it
-was given.
+picked at start) and may connect to more (a zenoh router for several hosts). Each agent process, and an outside
+program such as ``examples/zenoh_telemetry.py``, connects to the world's endpoint and listens on an ephemeral
+port of the same host. Multicast scouting is off; gossip scouting is on, so the peers that reached the world
+learn each other's endpoints from it and connect directly (zenoh's peers do not forward for one another): an
+outside subscriber hears the agents' telemetry, and nothing is discovered beyond the endpoints given.
 """
 
 from __future__ import annotations
@@ -44,6 +46,18 @@ def resolve_listen(endpoint: str) -> str:
     return f"tcp/{m.group(2)}:{port}"
 
 
+def peer_listen(world_endpoint: str) -> str:
+    """An ephemeral listening endpoint on the host of ``world_endpoint`` (for a peer that joins the world)."""
+    protocol, rest = world_endpoint.split("/", 1)
+    host = rest.rsplit(":", 1)[0]
+    return f"{protocol}/{host}:0"
+
+
+def join_session(world_endpoint: str) -> Any:
+    """A session of a peer that joins the world listening at ``world_endpoint`` (an agent, an outside program)."""
+    return open_session(listen=[peer_listen(world_endpoint)], connect=[world_endpoint])
+
+
 def config_json(listen: Sequence[str] = (), connect: Sequence[str] = ()) -> str:
     """The zenoh configuration (JSON5) of a session of a run."""
     return json.dumps(
@@ -51,7 +65,7 @@ def config_json(listen: Sequence[str] = (), connect: Sequence[str] = ()) -> str:
             "mode": "peer",
             "listen": {"endpoints": list(listen)},
             "connect": {"endpoints": list(connect)},
-            "scouting": {"multicast": {"enabled": False}, "gossip": {"enabled": False}},
+            "scouting": {"multicast": {"enabled": False}, "gossip": {"enabled": True}},
         }
     )
 
