@@ -19,7 +19,8 @@ import signal
 import traceback
 from typing import Any
 
-from masc.transports import keys, wire
+import masc.transports.keys as keys
+import masc.transports.wire as wire
 from masc.transports.session import join_session
 
 PARENT_CHECK_S = 0.5

@@ -41,11 +41,12 @@ from dataclasses import dataclass, fields
 from multiprocessing.process import BaseProcess
 from typing import Any
 
+import masc.transports.keys as keys
+import masc.transports.wire as wire
 from masc.comms.network import Message, Network
 from masc.runtime.contract import AgentNode
 from masc.runtime.loop import AgentFault, Hooks, LoopFn, LoopResult, check_loop_arguments
 from masc.runtime.world import World
-from masc.transports import keys, wire
 from masc.transports.agent_process import agent_main
 from masc.transports.session import TransportError, open_session, resolve_listen
 
