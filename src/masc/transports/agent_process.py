@@ -16,6 +16,7 @@ from __future__ import annotations
 import os
 import queue
 import signal
+import time
 import traceback
 from typing import Any
 
@@ -52,6 +53,7 @@ def agent_main(agent_index: int, run: str, world_endpoint: str, agent_blob: byte
                 if msg.k <= last_k:
                     replies.put(last_reply)
                 else:
+                    began = time.perf_counter()
                     try:
                         command, outbox = agent.act(msg.t, msg.own, msg.sensed, msg.inbox)
                         rep = (
@@ -65,7 +67,14 @@ def agent_main(agent_index: int, run: str, world_endpoint: str, agent_blob: byte
                         break
                     last_k = msg.k
                     last_reply = wire.encode(
-                        wire.StepReply(agent_index, msg.k, command, list(outbox), rep if msg.want_report else None)
+                        wire.StepReply(
+                            agent_index,
+                            msg.k,
+                            command,
+                            list(outbox),
+                            rep if msg.want_report else None,
+                            act_s=time.perf_counter() - began,
+                        )
                     )
                     replies.put(last_reply)
                     if telemetry.matching_status.matching:

@@ -37,7 +37,7 @@ import queue
 import secrets
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, field, fields
 from multiprocessing.process import BaseProcess
 from typing import Any
 
@@ -92,8 +92,31 @@ class LockstepSettings:
         return cls(**values)
 
 
-def lockstep_loop(settings: LockstepSettings | None = None) -> LoopFn:
-    """A loop with :func:`~masc.runtime.loop.run_loop`'s signature that runs over zenoh with ``settings``."""
+@dataclass
+class LockstepStats:
+    """Where a lockstep run's time went (for the benchmark), s.
+
+    start_s : starting the agent processes until every one is connected
+    exchange_s : per step, from publishing the first request to the last answer
+    act_s : per step, the longest ``act`` (+ ``report``) of the agents (they act in parallel)
+    finish_s : collecting the final memories and ending the processes
+    """
+
+    start_s: float = 0.0
+    exchange_s: list[float] = field(default_factory=list)
+    act_s: list[float] = field(default_factory=list)
+    finish_s: float = 0.0
+
+    def overhead_per_step_s(self) -> float:
+        """The mean of (exchange - longest act): what the transport adds to a step beyond the agents' work."""
+        if not self.exchange_s:
+            return 0.0
+        return sum(e - a for e, a in zip(self.exchange_s, self.act_s, strict=True)) / len(self.exchange_s)
+
+
+def lockstep_loop(settings: LockstepSettings | None = None, stats: LockstepStats | None = None) -> LoopFn:
+    """A loop with :func:`~masc.runtime.loop.run_loop`'s signature that runs over zenoh with ``settings``
+    (``stats``, when given, collects where the time went)."""
     chosen = settings or LockstepSettings()
 
     def loop(
@@ -104,7 +127,7 @@ def lockstep_loop(settings: LockstepSettings | None = None) -> LoopFn:
         n_steps: int,
         hooks: Hooks | None = None,
     ) -> LoopResult:
-        return run_lockstep(world, agents, network, dt, n_steps, hooks, chosen)
+        return run_lockstep(world, agents, network, dt, n_steps, hooks, chosen, stats)
 
     return loop
 
@@ -117,6 +140,7 @@ def run_lockstep(
     n_steps: int,
     hooks: Hooks | None = None,
     settings: LockstepSettings | None = None,
+    stats: LockstepStats | None = None,
 ) -> LoopResult:
     """Run at most ``n_steps`` steps of period ``dt`` (s) with agent i in its own process driving vehicle i."""
     check_loop_arguments(world, agents, network, dt, n_steps)
@@ -131,19 +155,25 @@ def run_lockstep(
     team = AgentTeam(session, run, n, settings)
     faults: list[AgentFault] = []
     steps, stopped, finished = n_steps, False, False
+    stats = stats if stats is not None else LockstepStats()
     try:
+        began = time.perf_counter()
         team.start(agents, listen)
+        stats.start_s = time.perf_counter() - began
         for k in range(n_steps):
             t = k * dt
             world.begin_step(k, t)
             inboxes = network.deliver(k)
             asked: dict[int, bytes] = {}
+            began = time.perf_counter()
             for i in range(n):
                 if network.alive[i]:
                     request = wire.StepRequest(k, t, world.own(i), world.sense(t, i), inboxes[i], want_reports)
                     asked[i] = wire.encode(request)
                     team.request(i, asked[i])
             replies, lost = team.collect(k, asked)
+            stats.exchange_s.append(time.perf_counter() - began)
+            stats.act_s.append(max((r.act_s for r in replies.values()), default=0.0))
             for i in sorted(lost):
                 network.fail(i)
                 faults.append(AgentFault(agent=i, step=k, t_s=t, reason=lost[i]))
@@ -161,12 +191,14 @@ def run_lockstep(
                 steps, stopped = k + 1, True
                 break
         finished = True
+        began = time.perf_counter()
         team.finish(agents)
     finally:
         try:
             team.end(grace_s=2.0 if finished else 0.0)
         finally:
             session.close()
+    stats.finish_s = time.perf_counter() - began
     return LoopResult(steps=steps, stopped=stopped, faults=tuple(faults))
 
 

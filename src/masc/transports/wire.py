@@ -41,13 +41,15 @@ class StepRequest:
 
 @dataclass(frozen=True)
 class StepReply:
-    """Agent ``agent``'s answer to step ``k``: its command, its outbox and (when asked) its typed report."""
+    """Agent ``agent``'s answer to step ``k``: its command, its outbox, (when asked) its typed report, and how
+    long its ``act`` and ``report`` took (``act_s``, s: the transport's overhead is the rest of a step's wait)."""
 
     agent: int
     k: int
     command: Any
     outbox: list[Message]
     report: Any
+    act_s: float = 0.0
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,157 @@
+"""Agents as processes over zenoh (issue 18): lockstep against in process, 6-UAV coverage and 3-UAV search.
+
+Run from a checkout::
+
+    PYTHONPATH=src python benchmarks/zenoh.py [--seed 100]
+
+Each default scenario (coverage: 6 UAVs, 600 s; search: 3 UAVs, up to 1800 s) runs twice on the same seed:
+in process (``runtime.transport: inprocess``) and with every agent its own OS process in lockstep over zenoh on
+loopback (``transport: zenoh``). Figures:
+
+* identical: the time series and every metric that does not time the machine are equal (yes/no);
+* overhead per step: the mean over steps of (request-to-last-answer wait - the longest agent's act), i.e.
+  what the transport adds to a step beyond the agents' own work (serialisation, zenoh, waking 6 processes);
+* loop difference per step: (lockstep loop wall - in-process loop wall) / steps, everything included (the
+  agents act in parallel over zenoh but each agent process plans its deployment itself, where in process one
+  cached plan serves all);
+* start: starting the agent processes until all are connected (spawn, imports, unpickling the agents);
+* wall ratio: total run time over zenoh / in process.
+
+Targets: identical metrics; overhead <= 1 ms per step for 6 agents; wall ratio <= 2. The machine has 2 cores
+shared with other work (its load average is printed and stored): timings vary with that load. Reported on seed
+100 (the scenarios' default seeds are 0, the development seeds).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+import masc.transports  # noqa: F401  (registers zenoh; replaced below by an instrumented loop)
+from masc.core.io import atomic_write_json
+from masc.coverage.runner import simulate as simulate_coverage
+from masc.runtime.loop import LoopFn
+from masc.runtime.transport import register_transport
+from masc.scenario.coverage import CoverageScenario
+from masc.scenario.search import SearchScenario
+from masc.search.runner import simulate as simulate_search
+from masc.sim.registry import is_timing_metric, load_packaged_scenario
+from masc.transports.lockstep import LockstepSettings, LockstepStats, lockstep_loop
+
+RESULTS = Path(__file__).resolve().parent / "results" / "zenoh.json"
+OVERHEAD_TARGET_MS = 1.0
+WALL_RATIO_TARGET = 2.0
+
+
+class Timed:
+    """Wraps a loop to time it (the whole loop call, as the runner sees it)."""
+
+    def __init__(self, loop: LoopFn) -> None:
+        self.loop = loop
+        self.wall_s = 0.0
+        self.steps = 0
+
+    def __call__(self, *args: Any, **kwargs: Any) -> Any:
+        began = time.perf_counter()
+        result = self.loop(*args, **kwargs)
+        self.wall_s = time.perf_counter() - began
+        self.steps = result.steps
+        return result
+
+
+def hosted(scenario: Any, transport: str) -> Any:
+    return scenario.model_copy(update={"runtime": scenario.runtime.model_copy(update={"transport": transport})})
+
+
+def figures(metrics: dict[str, Any]) -> dict[str, Any]:
+    return {k: v for k, v in metrics.items() if not is_timing_metric(k)}
+
+
+def series_of(kind: str, result: Any) -> dict[str, np.ndarray]:
+    return result.arrays() if kind == "coverage" else result.series
+
+
+def measure(kind: str, scenario: Any) -> dict[str, Any]:
+    from masc.runtime.loop import run_loop
+
+    simulate = simulate_coverage if kind == "coverage" else simulate_search
+    runs: dict[str, Any] = {}
+    timers: dict[str, Timed] = {}
+    stats = LockstepStats()
+    for transport in ("inprocess", "zenoh"):
+        if transport == "inprocess":
+            timers[transport] = Timed(run_loop)
+        else:
+            timers[transport] = Timed(lockstep_loop(LockstepSettings(), stats))
+        timer = timers[transport]
+        register_transport(transport, lambda settings, timer=timer: timer)
+        began = time.perf_counter()
+        runs[transport] = (simulate(hosted(scenario, transport)), time.perf_counter() - began)
+    (ref, ref_wall), (got, got_wall) = runs["inprocess"], runs["zenoh"]
+    a, b = series_of(kind, ref), series_of(kind, got)
+    same_series = a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a)
+    same_metrics = figures(ref.metrics) == figures(got.metrics)
+    steps = timers["zenoh"].steps
+    return {
+        "n_agents": len(scenario_agents(kind, scenario)),
+        "steps": steps,
+        "identical": bool(same_series and same_metrics),
+        "identical_series": bool(same_series),
+        "identical_metrics": bool(same_metrics),
+        "overhead_ms_per_step": 1e3 * stats.overhead_per_step_s(),
+        "loop_difference_ms_per_step": 1e3 * (timers["zenoh"].wall_s - timers["inprocess"].wall_s) / max(1, steps),
+        "start_s": stats.start_s,
+        "finish_s": stats.finish_s,
+        "loop_wall_s": {"inprocess": timers["inprocess"].wall_s, "zenoh": timers["zenoh"].wall_s},
+        "wall_s": {"inprocess": ref_wall, "zenoh": got_wall},
+        "wall_ratio": got_wall / ref_wall,
+    }
+
+
+def scenario_agents(kind: str, scenario: Any) -> range:
+    return range(scenario.n_uavs if kind == "coverage" else scenario.uavs.count)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seed", type=int, default=100, help="seed of both scenarios (report on 100-199)")
+    args = parser.parse_args()
+    load_before = os.getloadavg()
+    cases = {
+        "coverage": load_packaged_scenario("coverage.yaml", CoverageScenario),
+        "search": load_packaged_scenario("search.yaml", SearchScenario),
+    }
+    out: dict[str, Any] = {}
+    for kind, scenario in cases.items():
+        out[kind] = measure(kind, scenario.model_copy(update={"seed": args.seed}))
+        r = out[kind]
+        yes = {k: "yes" if r[k] else "no" for k in ("identical", "identical_series", "identical_metrics")}
+        print(
+            f"{kind:8s} {r['n_agents']} agents, {r['steps']} steps: identical {yes['identical']}"
+            f" (series {yes['identical_series']}, metrics {yes['identical_metrics']});"
+            f" overhead {r['overhead_ms_per_step']:.3f} ms/step (target <= {OVERHEAD_TARGET_MS});"
+            f" loop difference {r['loop_difference_ms_per_step']:+.2f} ms/step; start {r['start_s']:.2f} s;"
+            f" wall {r['wall_s']['inprocess']:.1f} s in process, {r['wall_s']['zenoh']:.1f} s over zenoh,"
+            f" ratio {r['wall_ratio']:.2f} (target <= {WALL_RATIO_TARGET})",
+            flush=True,
+        )
+    out["targets"] = {"overhead_ms_per_step": OVERHEAD_TARGET_MS, "wall_ratio": WALL_RATIO_TARGET}
+    out["machine"] = {
+        "cpus": os.cpu_count(),
+        "load_average_before": load_before,
+        "load_average_after": os.getloadavg(),
+        "python": platform.python_version(),
+    }
+    out["seed"] = args.seed
+    atomic_write_json(RESULTS, out)
+    print(f"load average {load_before[0]:.2f} before, {os.getloadavg()[0]:.2f} after; wrote {RESULTS}")
+
+
+if __name__ == "__main__":
+    main()
