@@ -25,6 +25,7 @@ METRIC_KEYS = {
     "connected_fraction",
     "wall_time_s",
     "realtime_factor",
+    "lost_agents",  # agents whose process stopped answering (runtime.transport: zenoh); empty in process
 } | SAFETY_METRIC_KEYS
 WALL = {"wall_time_s", "realtime_factor"}
 

@@ -1,4 +1,4 @@
-"""Coverage and search with every agent in its own process: the in-process results; a killed agent is a failure."""
+"""Coverage, search, formation with every agent its own process: the in-process results; a killed agent fails."""
 
 from __future__ import annotations
 
@@ -14,6 +14,7 @@ import pytest
 pytest.importorskip("zenoh")
 
 from masc.coverage.runner import simulate as simulate_coverage  # noqa: E402
+from masc.formation.runner import simulate as simulate_formation  # noqa: E402
 from masc.scenario.coverage import CoverageScenario  # noqa: E402
 from masc.search.runner import simulate as simulate_search  # noqa: E402
 from masc.sim.registry import discover, is_timing_metric, load_packaged_scenario  # noqa: E402
@@ -55,6 +56,17 @@ def test_search_over_zenoh_gives_the_in_process_series_and_metrics() -> None:
     got = simulate_search(_hosted(sc, "zenoh"))
     for name, series in ref.series.items():
         np.testing.assert_array_equal(got.series[name], series, err_msg=name)
+    assert _run_figures(got.metrics) == _run_figures(ref.metrics)
+    assert mp.active_children() == []
+
+
+def test_formation_over_zenoh_gives_the_in_process_series_and_metrics() -> None:
+    tb = discover()["formation"]
+    sc = tb.shorten(tb.load_default()).model_copy(update={"duration_s": 150.0})
+    ref = simulate_formation(_hosted(sc, "inprocess"))
+    got = simulate_formation(_hosted(sc, "zenoh"))
+    for name, series in ref.arrays.items():
+        np.testing.assert_array_equal(got.arrays[name], series, err_msg=name)
     assert _run_figures(got.metrics) == _run_figures(ref.metrics)
     assert mp.active_children() == []
 
