@@ -15,11 +15,15 @@ loopback (``transport: zenoh``). Figures:
   agents act in parallel over zenoh but each agent process plans its deployment itself, where in process one
   cached plan serves all);
 * start: starting the agent processes until all are connected (spawn, imports, unpickling the agents);
-* wall ratio: total run time over zenoh / in process.
+* wall ratio: total run time over zenoh / in process;
+* kill (``--part kill``, also in the default ``all``): the 6-UAV coverage over zenoh while an outside session
+  follows agent 1's telemetry and kills its process (SIGKILL) once it reports t >= 300 s; the recovery (back to
+  95 % coverage and held) after that failure, against the in-process run with UAV 1 failing at 300 s.
 
-Targets: identical metrics; overhead <= 1 ms per step for 6 agents; wall ratio <= 2. The machine has 2 cores
-shared with other work (its load average is printed and stored): timings vary with that load. Reported on seed
-100 (the scenarios' default seeds are 0, the development seeds).
+Targets: identical metrics; overhead <= 1 ms per step for 6 agents; wall ratio <= 2; after the kill, coverage
+back at 95 % within 60 s, the bound of the in-process failure benchmark (benchmarks/coverage.py).
+The machine has 2 cores shared with other work (its load average is printed and stored): timings vary with
+that load. Reported on seed 100 (the scenarios' default seeds are 0, the development seeds).
 """
 
 from __future__ import annotations
@@ -47,6 +51,9 @@ from masc.transports.lockstep import LockstepSettings, LockstepStats, lockstep_l
 RESULTS = Path(__file__).resolve().parent / "results" / "zenoh.json"
 OVERHEAD_TARGET_MS = 1.0
 WALL_RATIO_TARGET = 2.0
+RECOVERY_TARGET_S = 60.0
+KILL_AT_S = 300.0
+VICTIM = 1
 
 
 class Timed:
@@ -105,12 +112,60 @@ def measure(kind: str, scenario: Any) -> dict[str, Any]:
         "identical_series": bool(same_series),
         "identical_metrics": bool(same_metrics),
         "overhead_ms_per_step": 1e3 * stats.overhead_per_step_s(),
+        "overhead_ms_per_step_median": 1e3 * float(np.median(np.subtract(stats.exchange_s, stats.act_s))),
         "loop_difference_ms_per_step": 1e3 * (timers["zenoh"].wall_s - timers["inprocess"].wall_s) / max(1, steps),
         "start_s": stats.start_s,
         "finish_s": stats.finish_s,
         "loop_wall_s": {"inprocess": timers["inprocess"].wall_s, "zenoh": timers["zenoh"].wall_s},
         "wall_s": {"inprocess": ref_wall, "zenoh": got_wall},
         "wall_ratio": got_wall / ref_wall,
+    }
+
+
+def kill_run(scenario: CoverageScenario) -> dict[str, Any]:
+    """Kill agent VICTIM's process once it reports t >= KILL_AT_S; recovery against a scheduled failure."""
+    import multiprocessing as mp
+    import signal
+
+    import masc.transports.keys as keys
+    import masc.transports.wire as wire
+    from masc.runtime.loop import run_loop
+    from masc.scenario.coverage import Failure
+    from masc.transports.session import join_session, resolve_listen
+
+    register_transport("inprocess", lambda settings: run_loop)
+    register_transport("zenoh", masc.transports.zenoh_transport)
+    scheduled = scenario.model_copy(update={"failures": [Failure(uav=VICTIM, t_s=KILL_AT_S)]})
+    ref = simulate_coverage(hosted(scheduled, "inprocess")).metrics["recovery_time_s"][0]
+    listen = resolve_listen("tcp/127.0.0.1:0")
+    zenoh_block = scenario.runtime.zenoh.model_copy(update={"listen": listen, "run_id": "kill"})
+    runtime = scenario.runtime.model_copy(update={"transport": "zenoh", "zenoh": zenoh_block})
+    killed: dict[str, float] = {}
+
+    def on_telemetry(sample: Any) -> None:
+        tel = wire.decode(sample.payload.to_bytes())
+        if tel.t >= KILL_AT_S and not killed:
+            for proc in mp.active_children():
+                if proc.name == f"masc-agent-{VICTIM}" and proc.pid is not None:
+                    os.kill(proc.pid, signal.SIGKILL)
+                    killed["t_s"] = tel.t
+
+    outside = join_session(listen)
+    try:
+        sub = outside.declare_subscriber(keys.telemetry("kill", VICTIM), on_telemetry)
+        metrics = simulate_coverage(scenario.model_copy(update={"runtime": runtime})).metrics
+        sub.undeclare()
+    finally:
+        outside.close()
+    lost = metrics["lost_agents"]
+    got = metrics["recovery_time_s"][0] if metrics["recovery_time_s"] else None
+    return {
+        "killed_at_t_s": killed.get("t_s"),
+        "lost_agents": lost,
+        "recovery_s": None if got is None else got["recovery_s"],
+        "lowest_coverage": None if got is None else got["lowest_coverage"],
+        "in_process_scheduled_failure": {"t_s": KILL_AT_S, "recovery_s": ref["recovery_s"]},
+        "final_coverage": metrics["final_coverage"],
     }
 
 
@@ -121,6 +176,7 @@ def scenario_agents(kind: str, scenario: Any) -> range:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seed", type=int, default=100, help="seed of both scenarios (report on 100-199)")
+    parser.add_argument("--part", choices=("all", "lockstep", "kill"), default="all")
     args = parser.parse_args()
     load_before = os.getloadavg()
     cases = {
@@ -128,20 +184,37 @@ def main() -> None:
         "search": load_packaged_scenario("search.yaml", SearchScenario),
     }
     out: dict[str, Any] = {}
-    for kind, scenario in cases.items():
+    for kind, scenario in cases.items() if args.part in ("all", "lockstep") else ():
         out[kind] = measure(kind, scenario.model_copy(update={"seed": args.seed}))
         r = out[kind]
         yes = {k: "yes" if r[k] else "no" for k in ("identical", "identical_series", "identical_metrics")}
         print(
             f"{kind:8s} {r['n_agents']} agents, {r['steps']} steps: identical {yes['identical']}"
             f" (series {yes['identical_series']}, metrics {yes['identical_metrics']});"
-            f" overhead {r['overhead_ms_per_step']:.3f} ms/step (target <= {OVERHEAD_TARGET_MS});"
+            f" overhead {r['overhead_ms_per_step']:.3f} ms/step mean, {r['overhead_ms_per_step_median']:.3f} median"
+            f" (target <= {OVERHEAD_TARGET_MS});"
             f" loop difference {r['loop_difference_ms_per_step']:+.2f} ms/step; start {r['start_s']:.2f} s;"
             f" wall {r['wall_s']['inprocess']:.1f} s in process, {r['wall_s']['zenoh']:.1f} s over zenoh,"
             f" ratio {r['wall_ratio']:.2f} (target <= {WALL_RATIO_TARGET})",
             flush=True,
         )
-    out["targets"] = {"overhead_ms_per_step": OVERHEAD_TARGET_MS, "wall_ratio": WALL_RATIO_TARGET}
+    if args.part in ("all", "kill"):
+        coverage = cases["coverage"]
+        assert isinstance(coverage, CoverageScenario)
+        k = out["kill"] = kill_run(coverage.model_copy(update={"seed": args.seed}))
+        rec = k["recovery_s"]
+        print(
+            f"kill     agent {VICTIM} of 6 killed at t = {k['killed_at_t_s']} s, lost at"
+            f" {[x['t_s'] for x in k['lost_agents']]} s: back to 95 % in"
+            f" {'never' if rec is None else f'{rec:.1f} s'} (target <= {RECOVERY_TARGET_S});"
+            f" in process, UAV {VICTIM} failing at {KILL_AT_S} s: {k['in_process_scheduled_failure']['recovery_s']} s",
+            flush=True,
+        )
+    out["targets"] = {
+        "overhead_ms_per_step": OVERHEAD_TARGET_MS,
+        "wall_ratio": WALL_RATIO_TARGET,
+        "recovery_after_kill_s": RECOVERY_TARGET_S,
+    }
     out["machine"] = {
         "cpus": os.cpu_count(),
         "load_average_before": load_before,

@@ -47,42 +47,40 @@ def agent_main(agent_index: int, run: str, world_endpoint: str, agent_blob: byte
         while raw is not None:
             msg = wire.decode(raw)
             if isinstance(msg, wire.Finish):
-                session.put(keys.final(run, agent_index), wire.encode(wire.FinalState(agent_index, wire.encode(agent))))
+                final = wire.FinalState(agent_index, wire.encode(agent))
+                session.put(keys.final(run, agent_index), wire.encode(final))
                 break
-            if isinstance(msg, wire.StepRequest):
-                if msg.k <= last_k:
-                    replies.put(last_reply)
-                else:
-                    began = time.perf_counter()
-                    try:
-                        command, outbox = agent.act(msg.t, msg.own, msg.sensed, msg.inbox)
-                        rep = (
-                            report()
-                            if report is not None and (msg.want_report or telemetry.matching_status.matching)
-                            else None
-                        )
-                    except Exception as err:  # the agent's own fault: the world fails this UAV and goes on
-                        reason = f"{type(err).__name__}: {err}\n{traceback.format_exc(limit=8)}"
-                        replies.put(wire.encode(wire.AgentError(agent_index, msg.k, reason)))
-                        break
-                    last_k = msg.k
-                    last_reply = wire.encode(
-                        wire.StepReply(
-                            agent_index,
-                            msg.k,
-                            command,
-                            list(outbox),
-                            rep if msg.want_report else None,
-                            act_s=time.perf_counter() - began,
-                        )
-                    )
-                    replies.put(last_reply)
-                    if telemetry.matching_status.matching:
-                        telemetry.put(wire.encode(wire.Telemetry(agent_index, msg.k, msg.t, msg.own, rep)))
+            if isinstance(msg, wire.StepRequest) and msg.k <= last_k:
+                replies.put(last_reply)  # a repeated request: the same answer, not a second act
+            elif isinstance(msg, wire.StepRequest):
+                heard = bool(telemetry.matching_status.matching)
+                answer, rep = _act(agent_index, agent, report, msg, heard)
+                encoded = wire.encode(answer)
+                replies.put(encoded)
+                if isinstance(answer, wire.AgentError):
+                    break
+                last_k, last_reply = msg.k, encoded
+                if heard:
+                    telemetry.put(wire.encode(wire.Telemetry(agent_index, msg.k, msg.t, msg.own, rep)))
             raw = _next(inbox, parent_pid)
         del sub
     finally:
         session.close()
+
+
+def _act(
+    agent_index: int, agent: Any, report: Any, msg: wire.StepRequest, heard: bool
+) -> tuple[wire.StepReply | wire.AgentError, Any]:
+    """The agent's answer to one step (and its report, also when only telemetry listens), or its error."""
+    began = time.perf_counter()
+    try:
+        command, outbox = agent.act(msg.t, msg.own, msg.sensed, msg.inbox)
+        rep = report() if report is not None and (msg.want_report or heard) else None
+    except Exception as err:  # the agent's own fault: the world fails this UAV and goes on
+        reason = f"{type(err).__name__}: {err}\n{traceback.format_exc(limit=8)}"
+        return wire.AgentError(agent_index, msg.k, reason), None
+    kept = rep if msg.want_report else None
+    return wire.StepReply(agent_index, msg.k, command, list(outbox), kept, act_s=time.perf_counter() - began), rep
 
 
 def _parent_alive(parent_pid: int) -> bool:

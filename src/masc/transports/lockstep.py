@@ -164,13 +164,12 @@ def run_lockstep(
             t = k * dt
             world.begin_step(k, t)
             inboxes = network.deliver(k)
+            observed = [(i, world.own(i), world.sense(t, i)) for i in range(n) if network.alive[i]]
             asked: dict[int, bytes] = {}
-            began = time.perf_counter()
-            for i in range(n):
-                if network.alive[i]:
-                    request = wire.StepRequest(k, t, world.own(i), world.sense(t, i), inboxes[i], want_reports)
-                    asked[i] = wire.encode(request)
-                    team.request(i, asked[i])
+            began = time.perf_counter()  # the exchange: encoding, zenoh both ways, the agents' work, decoding
+            for i, own, sensed in observed:
+                asked[i] = wire.encode(wire.StepRequest(k, t, own, sensed, inboxes[i], want_reports))
+                team.request(i, asked[i])
             replies, lost = team.collect(k, asked)
             stats.exchange_s.append(time.perf_counter() - began)
             stats.act_s.append(max((r.act_s for r in replies.values()), default=0.0))
