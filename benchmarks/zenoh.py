@@ -11,6 +11,9 @@ loopback (``transport: zenoh``). Figures:
 * identical: the time series and every metric that does not time the machine are equal (yes/no);
 * overhead per step: the mean over steps of (request-to-last-answer wait - the longest agent's act), i.e.
   what the transport adds to a step beyond the agents' own work (serialisation, zenoh, waking 6 processes);
+* overhead beyond the agents' work on the cores: the same with the longest act replaced by the least time
+  the agents' work needs on the machine's cores (with 6 agents on 2 cores, they wait for a core in turn);
+* agents' work: their ``act`` and ``report`` times added up, in process and over zenoh;
 * loop difference per step: (lockstep loop wall - in-process loop wall) / steps, everything included (the
   agents act in parallel over zenoh but each agent process plans its deployment itself, where in process one
   cached plan serves all);
@@ -31,22 +34,27 @@ from __future__ import annotations
 import argparse
 import os
 import platform
+import sys
 import time
 from pathlib import Path
 from typing import Any
 
-import numpy as np
+# this script's own folder comes first on the path and its name is the package's: drop it, so that
+# `import zenoh` finds eclipse-zenoh (here and in the agent processes, which inherit the path)
+sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
 
-import masc.transports  # noqa: F401  (registers zenoh; replaced below by an instrumented loop)
-from masc.core.io import atomic_write_json
-from masc.coverage.runner import simulate as simulate_coverage
-from masc.runtime.loop import LoopFn
-from masc.runtime.transport import register_transport
-from masc.scenario.coverage import CoverageScenario
-from masc.scenario.search import SearchScenario
-from masc.search.runner import simulate as simulate_search
-from masc.sim.registry import is_timing_metric, load_packaged_scenario
-from masc.transports.lockstep import LockstepSettings, LockstepStats, lockstep_loop
+import numpy as np  # noqa: E402
+
+import masc.transports  # noqa: E402, F401  (registers zenoh; replaced below by an instrumented loop)
+from masc.core.io import atomic_write_json  # noqa: E402
+from masc.coverage.runner import simulate as simulate_coverage  # noqa: E402
+from masc.runtime.loop import LoopFn  # noqa: E402
+from masc.runtime.transport import register_transport  # noqa: E402
+from masc.scenario.coverage import CoverageScenario  # noqa: E402
+from masc.scenario.search import SearchScenario  # noqa: E402
+from masc.search.runner import simulate as simulate_search  # noqa: E402
+from masc.sim.registry import is_timing_metric, load_packaged_scenario  # noqa: E402
+from masc.transports.lockstep import LockstepSettings, LockstepStats, lockstep_loop  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results" / "zenoh.json"
 OVERHEAD_TARGET_MS = 1.0
@@ -56,17 +64,42 @@ KILL_AT_S = 300.0
 VICTIM = 1
 
 
-class Timed:
-    """Wraps a loop to time it (the whole loop call, as the runner sees it)."""
+class TimedAgent:
+    """An in-process agent whose ``act`` and ``report`` are timed (as an agent process times its own)."""
 
-    def __init__(self, loop: LoopFn) -> None:
+    def __init__(self, inner: Any, clock: Timed) -> None:
+        self.inner = inner
+        self.clock = clock
+
+    def act(self, *args: Any) -> Any:
+        began = time.perf_counter()
+        out = self.inner.act(*args)
+        self.clock.act_total_s += time.perf_counter() - began
+        return out
+
+    def report(self) -> Any:
+        began = time.perf_counter()
+        rep = getattr(self.inner, "report", lambda: None)()
+        self.clock.act_total_s += time.perf_counter() - began
+        return rep
+
+
+class Timed:
+    """Wraps a loop to time it (the whole loop call, as the runner sees it); ``time_agents``: also the agents'
+    ``act`` and ``report`` (in process; an agent process reports its own)."""
+
+    def __init__(self, loop: LoopFn, time_agents: bool) -> None:
         self.loop = loop
+        self.time_agents = time_agents
         self.wall_s = 0.0
+        self.act_total_s = 0.0
         self.steps = 0
 
-    def __call__(self, *args: Any, **kwargs: Any) -> Any:
+    def __call__(self, world: Any, agents: Any, *args: Any) -> Any:
+        if self.time_agents:
+            agents = [TimedAgent(a, self) for a in agents]
         began = time.perf_counter()
-        result = self.loop(*args, **kwargs)
+        result = self.loop(world, agents, *args)
         self.wall_s = time.perf_counter() - began
         self.steps = result.steps
         return result
@@ -93,9 +126,9 @@ def measure(kind: str, scenario: Any) -> dict[str, Any]:
     stats = LockstepStats()
     for transport in ("inprocess", "zenoh"):
         if transport == "inprocess":
-            timers[transport] = Timed(run_loop)
+            timers[transport] = Timed(run_loop, time_agents=True)
         else:
-            timers[transport] = Timed(lockstep_loop(LockstepSettings(), stats))
+            timers[transport] = Timed(lockstep_loop(LockstepSettings(), stats), time_agents=False)
         timer = timers[transport]
         register_transport(transport, lambda settings, timer=timer: timer)
         began = time.perf_counter()
@@ -103,7 +136,9 @@ def measure(kind: str, scenario: Any) -> dict[str, Any]:
     (ref, ref_wall), (got, got_wall) = runs["inprocess"], runs["zenoh"]
     a, b = series_of(kind, ref), series_of(kind, got)
     same_series = a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a)
-    same_metrics = figures(ref.metrics) == figures(got.metrics)
+    fa, fb = figures(ref.metrics), figures(got.metrics)
+    same_metrics = fa == fb
+    differing = sorted(k for k in fa.keys() | fb.keys() if fa.get(k) != fb.get(k))
     steps = timers["zenoh"].steps
     return {
         "n_agents": len(scenario_agents(kind, scenario)),
@@ -111,8 +146,11 @@ def measure(kind: str, scenario: Any) -> dict[str, Any]:
         "identical": bool(same_series and same_metrics),
         "identical_series": bool(same_series),
         "identical_metrics": bool(same_metrics),
+        "differing_metrics": differing,
         "overhead_ms_per_step": 1e3 * stats.overhead_per_step_s(),
         "overhead_ms_per_step_median": 1e3 * float(np.median(np.subtract(stats.exchange_s, stats.act_s))),
+        "overhead_on_cores_ms_per_step": 1e3 * stats.overhead_on_cores_per_step_s(os.cpu_count() or 1),
+        "agents_work_s": {"inprocess": timers["inprocess"].act_total_s, "zenoh": float(np.sum(stats.act_sum_s))},
         "loop_difference_ms_per_step": 1e3 * (timers["zenoh"].wall_s - timers["inprocess"].wall_s) / max(1, steps),
         "start_s": stats.start_s,
         "finish_s": stats.finish_s,
@@ -190,9 +228,12 @@ def main() -> None:
         yes = {k: "yes" if r[k] else "no" for k in ("identical", "identical_series", "identical_metrics")}
         print(
             f"{kind:8s} {r['n_agents']} agents, {r['steps']} steps: identical {yes['identical']}"
-            f" (series {yes['identical_series']}, metrics {yes['identical_metrics']});"
+            f" (series {yes['identical_series']}, metrics {yes['identical_metrics']}"
+            f"{'' if r['identical_metrics'] else ', differing: ' + ', '.join(r['differing_metrics'])});"
             f" overhead {r['overhead_ms_per_step']:.3f} ms/step mean, {r['overhead_ms_per_step_median']:.3f} median"
-            f" (target <= {OVERHEAD_TARGET_MS});"
+            f", {r['overhead_on_cores_ms_per_step']:.3f} beyond the agents' work on {os.cpu_count()} cores"
+            f" (target <= {OVERHEAD_TARGET_MS}); agents' work {r['agents_work_s']['inprocess']:.1f} s in process,"
+            f" {r['agents_work_s']['zenoh']:.1f} s over zenoh;"
             f" loop difference {r['loop_difference_ms_per_step']:+.2f} ms/step; start {r['start_s']:.2f} s;"
             f" wall {r['wall_s']['inprocess']:.1f} s in process, {r['wall_s']['zenoh']:.1f} s over zenoh,"
             f" ratio {r['wall_ratio']:.2f} (target <= {WALL_RATIO_TARGET})",

@@ -36,7 +36,11 @@ class ZenohSettings(StrictModel):
         description="Key-expression segment of this run (masc/<run_id>/...); empty: a random one",
     )
     step_timeout_s: float = Field(
-        30.0, gt=0, le=3600, description="An agent process that has not answered a step within this is failed, s"
+        600.0,
+        gt=0,
+        le=3600,
+        description="An agent process that has not answered a step within this is failed, s (one that exits is "
+        "failed at once): room for on-board planning on a loaded machine",
     )
     start_timeout_s: float = Field(
         120.0, gt=0, le=3600, description="Time for every agent process to start and connect, s"

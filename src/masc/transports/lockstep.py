@@ -70,10 +70,10 @@ class LockstepSettings:
     listen: str = "tcp/127.0.0.1:0"
     connect: tuple[str, ...] = ()
     run_id: str = ""
-    step_timeout_s: float = 30.0
+    step_timeout_s: float = 600.0
     start_timeout_s: float = 120.0
     resend_after_s: float = 2.0
-    finish_timeout_s: float = 10.0
+    finish_timeout_s: float = 60.0
 
     def __post_init__(self) -> None:
         for name in ("step_timeout_s", "start_timeout_s", "resend_after_s", "finish_timeout_s"):
@@ -99,12 +99,14 @@ class LockstepStats:
     start_s : starting the agent processes until every one is connected
     exchange_s : per step, from publishing the first request to the last answer
     act_s : per step, the longest ``act`` (+ ``report``) of the agents (they act in parallel)
+    act_sum_s : per step, the agents' ``act`` (+ ``report``) times added up (their work)
     finish_s : collecting the final memories and ending the processes
     """
 
     start_s: float = 0.0
     exchange_s: list[float] = field(default_factory=list)
     act_s: list[float] = field(default_factory=list)
+    act_sum_s: list[float] = field(default_factory=list)
     finish_s: float = 0.0
 
     def overhead_per_step_s(self) -> float:
@@ -112,6 +114,14 @@ class LockstepStats:
         if not self.exchange_s:
             return 0.0
         return sum(e - a for e, a in zip(self.exchange_s, self.act_s, strict=True)) / len(self.exchange_s)
+
+    def overhead_on_cores_per_step_s(self, cores: int) -> float:
+        """The mean of (exchange - the least time the agents' work needs on ``cores`` cores): the longest act,
+        or the work spread over the cores when there are more agents than cores."""
+        if not self.exchange_s:
+            return 0.0
+        need = [max(a, w / cores) for a, w in zip(self.act_s, self.act_sum_s, strict=True)]
+        return sum(e - x for e, x in zip(self.exchange_s, need, strict=True)) / len(self.exchange_s)
 
 
 def lockstep_loop(settings: LockstepSettings | None = None, stats: LockstepStats | None = None) -> LoopFn:
@@ -173,6 +183,7 @@ def run_lockstep(
             replies, lost = team.collect(k, asked)
             stats.exchange_s.append(time.perf_counter() - began)
             stats.act_s.append(max((r.act_s for r in replies.values()), default=0.0))
+            stats.act_sum_s.append(sum(r.act_s for r in replies.values()))
             for i in sorted(lost):
                 network.fail(i)
                 faults.append(AgentFault(agent=i, step=k, t_s=t, reason=lost[i]))

@@ -30,6 +30,9 @@ def import_zenoh() -> Any:
         raise TransportError(
             "runtime.transport: zenoh needs the eclipse-zenoh package (pip install 'masc[zenoh]')"
         ) from None
+    if not hasattr(zenoh, "open"):  # a script or folder called zenoh first on the path
+        where = getattr(zenoh, "__file__", None) or "a namespace folder"
+        raise TransportError(f"runtime.transport: {where} shadows the eclipse-zenoh package (rename it)")
     return zenoh
 
 
