@@ -11,9 +11,10 @@ loopback (``transport: zenoh``). Figures:
 * identical: the time series and every metric that does not time the machine are equal (yes/no);
 * overhead per step: the mean over steps of (request-to-last-answer wait - the longest agent's act), i.e.
   what the transport adds to a step beyond the agents' own work (serialisation, zenoh, waking 6 processes);
-* overhead beyond the agents' work on the cores: the same with the longest act replaced by the least time
-  the agents' work needs on the machine's cores (with 6 agents on 2 cores, they wait for a core in turn);
-* agents' work: their ``act`` and ``report`` times added up, in process and over zenoh;
+* overhead beyond the agents' work on the cores: the mean of (the wait - the agents' CPU time of the step
+  spread over the machine's cores): with 6 agents on 2 cores they wait for a core in turn;
+* agents' CPU: their ``act`` and ``report`` CPU times added up, in process and over zenoh (each agent process
+  computes the plans that in process one cached computation serves to every agent);
 * loop difference per step: (lockstep loop wall - in-process loop wall) / steps, everything included (the
   agents act in parallel over zenoh but each agent process plans its deployment itself, where in process one
   cached plan serves all);
@@ -72,15 +73,15 @@ class TimedAgent:
         self.clock = clock
 
     def act(self, *args: Any) -> Any:
-        began = time.perf_counter()
+        began = time.process_time()
         out = self.inner.act(*args)
-        self.clock.act_total_s += time.perf_counter() - began
+        self.clock.act_cpu_s += time.process_time() - began
         return out
 
     def report(self) -> Any:
-        began = time.perf_counter()
+        began = time.process_time()
         rep = getattr(self.inner, "report", lambda: None)()
-        self.clock.act_total_s += time.perf_counter() - began
+        self.clock.act_cpu_s += time.process_time() - began
         return rep
 
 
@@ -92,7 +93,7 @@ class Timed:
         self.loop = loop
         self.time_agents = time_agents
         self.wall_s = 0.0
-        self.act_total_s = 0.0
+        self.act_cpu_s = 0.0
         self.steps = 0
 
     def __call__(self, world: Any, agents: Any, *args: Any) -> Any:
@@ -150,7 +151,7 @@ def measure(kind: str, scenario: Any) -> dict[str, Any]:
         "overhead_ms_per_step": 1e3 * stats.overhead_per_step_s(),
         "overhead_ms_per_step_median": 1e3 * float(np.median(np.subtract(stats.exchange_s, stats.act_s))),
         "overhead_on_cores_ms_per_step": 1e3 * stats.overhead_on_cores_per_step_s(os.cpu_count() or 1),
-        "agents_work_s": {"inprocess": timers["inprocess"].act_total_s, "zenoh": float(np.sum(stats.act_sum_s))},
+        "agents_cpu_s": {"inprocess": timers["inprocess"].act_cpu_s, "zenoh": float(np.sum(stats.act_cpu_s))},
         "loop_difference_ms_per_step": 1e3 * (timers["zenoh"].wall_s - timers["inprocess"].wall_s) / max(1, steps),
         "start_s": stats.start_s,
         "finish_s": stats.finish_s,
@@ -232,8 +233,8 @@ def main() -> None:
             f"{'' if r['identical_metrics'] else ', differing: ' + ', '.join(r['differing_metrics'])});"
             f" overhead {r['overhead_ms_per_step']:.3f} ms/step mean, {r['overhead_ms_per_step_median']:.3f} median"
             f", {r['overhead_on_cores_ms_per_step']:.3f} beyond the agents' work on {os.cpu_count()} cores"
-            f" (target <= {OVERHEAD_TARGET_MS}); agents' work {r['agents_work_s']['inprocess']:.1f} s in process,"
-            f" {r['agents_work_s']['zenoh']:.1f} s over zenoh;"
+            f" (target <= {OVERHEAD_TARGET_MS}); agents' CPU {r['agents_cpu_s']['inprocess']:.1f} s in process,"
+            f" {r['agents_cpu_s']['zenoh']:.1f} s over zenoh;"
             f" loop difference {r['loop_difference_ms_per_step']:+.2f} ms/step; start {r['start_s']:.2f} s;"
             f" wall {r['wall_s']['inprocess']:.1f} s in process, {r['wall_s']['zenoh']:.1f} s over zenoh,"
             f" ratio {r['wall_ratio']:.2f} (target <= {WALL_RATIO_TARGET})",

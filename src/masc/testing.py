@@ -6,7 +6,8 @@ Call these from your own tests on any vehicle model, agent node or toolbox you w
   mutated, same result for the same generator seed, finite values.
 * :func:`check_agent_node` -- ``act(t, own, sensed, inbox) -> (command, outbox)``: the outbox is a list of
   :class:`~masc.comms.Message` sent under the agent's own id, inputs not mutated, two fresh nodes fed the same
-  inputs decide the same.
+  inputs decide the same, and a node pickled half-way with its inputs and outputs pickled (as when it runs as its
+  own process, ``runtime.transport: zenoh``) decides the same again.
 * :func:`check_toolbox_determinism` -- two runs of a scenario with the same seed give the same metrics
   (timing keys excepted).
 
@@ -17,6 +18,7 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import pickle
 import tempfile
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -97,6 +99,33 @@ def check_agent_node(
     for k, (a, b) in enumerate(zip(*decisions, strict=True)):
         assert _equal(a[0], b[0]), f"input {k}: two fresh nodes gave different commands"
         assert _equal([m.payload for m in a[1]], [m.payload for m in b[1]]), f"input {k}: different messages"
+    _check_travels(make_node, inputs, decisions[0])
+
+
+def _check_travels(
+    make_node: Callable[[], Any],
+    inputs: Sequence[tuple[float, Any, Any, list[Message]]],
+    reference: list[tuple[Any, list[Message]]],
+) -> None:
+    """A node that is pickled half-way (as to its own OS process), fed pickled inputs and read through pickled
+    outputs (as over a transport) decides what a node that stays in process decides."""
+    node = make_node()
+    half = len(inputs) // 2
+    for k, item in enumerate(inputs):
+        if k == half:
+            try:
+                node = pickle.loads(pickle.dumps(node, protocol=pickle.HIGHEST_PROTOCOL))
+            except Exception as err:
+                raise AssertionError(
+                    f"the node cannot be pickled, so it cannot run as its own process: {err}"
+                ) from None
+        t, own, sensed, inbox = pickle.loads(pickle.dumps(item, protocol=pickle.HIGHEST_PROTOCOL))
+        command, outbox = pickle.loads(pickle.dumps(node.act(t, own, sensed, inbox), protocol=pickle.HIGHEST_PROTOCOL))
+        want_command, want_outbox = reference[k]
+        assert _equal(command, want_command), f"input {k}: a node that travelled by pickle gave another command"
+        assert _equal([m.payload for m in outbox], [m.payload for m in want_outbox]), (
+            f"input {k}: a node that travelled by pickle sent other messages"
+        )
 
 
 def strip_timing(metrics: dict[str, Any]) -> dict[str, Any]:

@@ -11,6 +11,7 @@ from typing import Any
 import pytest
 
 from masc.runtime import loop as runtime_loop
+from masc.runtime import transport as runtime_transport
 from masc.sim.registry import discover, load_packaged_scenario
 from masc.testing import check_agent_node, check_toolbox_determinism
 
@@ -45,7 +46,7 @@ def _pristine(agent: Any) -> Any:
     return copy.deepcopy(agent, shared)
 
 
-def _capture(monkeypatch: pytest.MonkeyPatch, runner: str) -> list[tuple[Any, list[tuple]]]:
+def _capture(monkeypatch: pytest.MonkeyPatch) -> list[tuple[Any, list[tuple]]]:
     """Patch the runner's loop: keep a pristine copy of every agent and record the inputs of its acts."""
     captured: list[tuple[Any, list[tuple]]] = []
     real = runtime_loop.run_loop
@@ -63,7 +64,8 @@ def _capture(monkeypatch: pytest.MonkeyPatch, runner: str) -> list[tuple[Any, li
             agent.act = recording
         return real(world, agents, network, dt, min(n_steps, STEPS), hooks)
 
-    monkeypatch.setattr(importlib.import_module(runner), "run_loop", loop)
+    # the runners take their loop from the scenario's runtime.transport (in process by default)
+    monkeypatch.setitem(runtime_transport._FACTORIES, "inprocess", lambda settings: loop)
     return captured
 
 
@@ -80,7 +82,7 @@ CASES = {
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_shipped_agent_nodes_keep_the_contract(case: str, monkeypatch: pytest.MonkeyPatch) -> None:
     runner, scenario_file, toolbox = CASES[case]
-    captured = _capture(monkeypatch, runner)
+    captured = _capture(monkeypatch)
     sc = load_packaged_scenario(scenario_file, discover()[toolbox].scenario_model)
     importlib.import_module(runner).simulate(sc)
     assert captured, "the runner did not run the loop"

@@ -72,7 +72,7 @@ def _act(
     agent_index: int, agent: Any, report: Any, msg: wire.StepRequest, heard: bool
 ) -> tuple[wire.StepReply | wire.AgentError, Any]:
     """The agent's answer to one step (and its report, also when only telemetry listens), or its error."""
-    began = time.perf_counter()
+    began, began_cpu = time.perf_counter(), time.process_time()
     try:
         command, outbox = agent.act(msg.t, msg.own, msg.sensed, msg.inbox)
         rep = report() if report is not None and (msg.want_report or heard) else None
@@ -80,7 +80,8 @@ def _act(
         reason = f"{type(err).__name__}: {err}\n{traceback.format_exc(limit=8)}"
         return wire.AgentError(agent_index, msg.k, reason), None
     kept = rep if msg.want_report else None
-    return wire.StepReply(agent_index, msg.k, command, list(outbox), kept, act_s=time.perf_counter() - began), rep
+    wall, cpu = time.perf_counter() - began, time.process_time() - began_cpu
+    return wire.StepReply(agent_index, msg.k, command, list(outbox), kept, act_s=wall, act_cpu_s=cpu), rep
 
 
 def _parent_alive(parent_pid: int) -> bool:

@@ -99,14 +99,16 @@ class LockstepStats:
     start_s : starting the agent processes until every one is connected
     exchange_s : per step, from publishing the first request to the last answer
     act_s : per step, the longest ``act`` (+ ``report``) of the agents (they act in parallel)
-    act_sum_s : per step, the agents' ``act`` (+ ``report``) times added up (their work)
+    act_cpu_s : per step, the agents' ``act`` (+ ``report``) CPU times added up (their work)
+    answers : per step, how many agents answered
     finish_s : collecting the final memories and ending the processes
     """
 
     start_s: float = 0.0
     exchange_s: list[float] = field(default_factory=list)
     act_s: list[float] = field(default_factory=list)
-    act_sum_s: list[float] = field(default_factory=list)
+    act_cpu_s: list[float] = field(default_factory=list)
+    answers: list[int] = field(default_factory=list)
     finish_s: float = 0.0
 
     def overhead_per_step_s(self) -> float:
@@ -116,11 +118,11 @@ class LockstepStats:
         return sum(e - a for e, a in zip(self.exchange_s, self.act_s, strict=True)) / len(self.exchange_s)
 
     def overhead_on_cores_per_step_s(self, cores: int) -> float:
-        """The mean of (exchange - the least time the agents' work needs on ``cores`` cores): the longest act,
-        or the work spread over the cores when there are more agents than cores."""
+        """The mean of (exchange - the least time the agents' work needs on ``cores`` cores): their CPU time
+        spread over the cores (with more agents than cores they wait for a core in turn)."""
         if not self.exchange_s:
             return 0.0
-        need = [max(a, w / cores) for a, w in zip(self.act_s, self.act_sum_s, strict=True)]
+        need = [w / min(cores, max(1, n)) for w, n in zip(self.act_cpu_s, self.answers, strict=True)]
         return sum(e - x for e, x in zip(self.exchange_s, need, strict=True)) / len(self.exchange_s)
 
 
@@ -183,7 +185,8 @@ def run_lockstep(
             replies, lost = team.collect(k, asked)
             stats.exchange_s.append(time.perf_counter() - began)
             stats.act_s.append(max((r.act_s for r in replies.values()), default=0.0))
-            stats.act_sum_s.append(sum(r.act_s for r in replies.values()))
+            stats.act_cpu_s.append(sum(r.act_cpu_s for r in replies.values()))
+            stats.answers.append(len(replies))
             for i in sorted(lost):
                 network.fail(i)
                 faults.append(AgentFault(agent=i, step=k, t_s=t, reason=lost[i]))

@@ -42,7 +42,8 @@ class StepRequest:
 @dataclass(frozen=True)
 class StepReply:
     """Agent ``agent``'s answer to step ``k``: its command, its outbox, (when asked) its typed report, and how
-    long its ``act`` and ``report`` took (``act_s``, s: the transport's overhead is the rest of a step's wait)."""
+    long its ``act`` and ``report`` took: ``act_s`` wall time, ``act_cpu_s`` the process's CPU time, s (the
+    transport's overhead is the rest of a step's wait)."""
 
     agent: int
     k: int
@@ -50,6 +51,7 @@ class StepReply:
     outbox: list[Message]
     report: Any
     act_s: float = 0.0
+    act_cpu_s: float = 0.0
 
 
 @dataclass(frozen=True)
