@@ -20,6 +20,8 @@ loopback (``transport: zenoh``). Figures:
   cached plan serves all);
 * start: starting the agent processes until all are connected (spawn, imports, unpickling the agents);
 * wall ratio: total run time over zenoh / in process;
+* null (``--part null``): 6 agents that do nothing for 2,000 steps, in process and over zenoh: the loop's own
+  cost per step, the transport's overhead without any agent work or machine-load-inflated acts;
 * kill (``--part kill``, also in the default ``all``): the 6-UAV coverage over zenoh while an outside session
   follows agent 1's telemetry and kills its process (SIGKILL) once it reports t >= 300 s; the recovery (back to
   95 % coverage and held) after that failure, against the in-process run with UAV 1 failing at 300 s.
@@ -161,6 +163,42 @@ def measure(kind: str, scenario: Any) -> dict[str, Any]:
     }
 
 
+class NullAgent:
+    """An agent with no work: it holds still and broadcasts its position (the transport's cost alone)."""
+
+    def __init__(self, me: int) -> None:
+        self.me = me
+
+    def act(self, t: float, own: Any, sensed: Any, inbox: list[Any]) -> tuple[Any, list[Any]]:
+        from masc.comms.network import Message
+
+        return np.zeros(2), [Message(self.me, np.asarray(own[:2], dtype=float), t_sent=t)]
+
+
+def null_run(n_agents: int = 6, steps: int = 2000) -> dict[str, Any]:
+    """The loop's own cost per step with ``n_agents`` agents that do nothing: in process and over zenoh."""
+    from masc.comms.network import Network
+    from masc.runtime import ArrayWorld
+    from masc.runtime.loop import run_loop
+
+    walls = {}
+    stats = LockstepStats()
+    for transport, loop in (("inprocess", run_loop), ("zenoh", lockstep_loop(LockstepSettings(), stats))):
+        world = ArrayWorld(np.zeros((n_agents, 2)), lambda s, c, h, rng: s + h * c, lambda s: s, None)
+        began = time.perf_counter()
+        loop(world, [NullAgent(i) for i in range(n_agents)], Network(n_agents), 0.1, steps)
+        walls[transport] = time.perf_counter() - began
+    loop_zenoh = walls["zenoh"] - stats.start_s - stats.finish_s
+    return {
+        "n_agents": n_agents,
+        "steps": steps,
+        "ms_per_step": {"inprocess": 1e3 * walls["inprocess"] / steps, "zenoh": 1e3 * loop_zenoh / steps},
+        "overhead_ms_per_step": 1e3 * (loop_zenoh - walls["inprocess"]) / steps,
+        "exchange_ms_median": 1e3 * float(np.median(stats.exchange_s)),
+        "start_s": stats.start_s,
+    }
+
+
 def kill_run(scenario: CoverageScenario) -> dict[str, Any]:
     """Kill agent VICTIM's process once it reports t >= KILL_AT_S; recovery against a scheduled failure."""
     import multiprocessing as mp
@@ -215,7 +253,7 @@ def scenario_agents(kind: str, scenario: Any) -> range:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seed", type=int, default=100, help="seed of both scenarios (report on 100-199)")
-    parser.add_argument("--part", choices=("all", "lockstep", "kill"), default="all")
+    parser.add_argument("--part", choices=("all", "lockstep", "null", "kill"), default="all")
     args = parser.parse_args()
     load_before = os.getloadavg()
     cases = {
@@ -238,6 +276,15 @@ def main() -> None:
             f" loop difference {r['loop_difference_ms_per_step']:+.2f} ms/step; start {r['start_s']:.2f} s;"
             f" wall {r['wall_s']['inprocess']:.1f} s in process, {r['wall_s']['zenoh']:.1f} s over zenoh,"
             f" ratio {r['wall_ratio']:.2f} (target <= {WALL_RATIO_TARGET})",
+            flush=True,
+        )
+    if args.part in ("all", "null"):
+        z = out["null"] = null_run()
+        print(
+            f"null     {z['n_agents']} agents that do nothing, {z['steps']} steps: {z['ms_per_step']['inprocess']:.3f}"
+            f" ms/step in process, {z['ms_per_step']['zenoh']:.3f} over zenoh (start excluded): overhead"
+            f" {z['overhead_ms_per_step']:.3f} ms/step (target <= {OVERHEAD_TARGET_MS}), median exchange"
+            f" {z['exchange_ms_median']:.3f} ms; start {z['start_s']:.2f} s",
             flush=True,
         )
     if args.part in ("all", "kill"):
@@ -264,6 +311,11 @@ def main() -> None:
         "python": platform.python_version(),
     }
     out["seed"] = args.seed
+    if args.part != "all" and RESULTS.exists():  # one part: keep the other parts' last figures
+        import json
+
+        kept = json.loads(RESULTS.read_text(encoding="utf-8"))
+        out = {**kept, **out, "machine": {**kept.get("machine", {}), args.part: out["machine"]}}
     atomic_write_json(RESULTS, out)
     print(f"load average {load_before[0]:.2f} before, {os.getloadavg()[0]:.2f} after; wrote {RESULTS}")
 

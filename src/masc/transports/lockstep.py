@@ -164,7 +164,11 @@ def run_lockstep(
     run = settings.run_id or secrets.token_hex(4)
     listen = resolve_listen(settings.listen)
     session = open_session(listen=[listen], connect=settings.connect)
-    team = AgentTeam(session, run, n, settings)
+    try:
+        team = AgentTeam(session, run, n, settings)
+    except BaseException:
+        session.close()
+        raise
     faults: list[AgentFault] = []
     steps, stopped, finished = n_steps, False, False
     stats = stats if stats is not None else LockstepStats()
