@@ -21,14 +21,16 @@ def test_fixed_wing_survivors_re_cover_within_a_minute_after_a_failure() -> None
     )
     res = simulate(sc)
     rec = res.metrics["recovery_time_s"][0]
-    assert rec["recovery_s"] is not None and rec["recovery_s"] <= 55.0  # 40.0 s
+    assert rec["recovery_s"] is not None and rec["recovery_s"] <= 55.0  # 50.5 s
     after = res.t >= 200.0
-    # 36.5 s cut since the deployment is ranked by when 95 % is held (14.5 s before, with other stations);
-    # no candidate recovery of this station set stays connected and meets the deadline
-    assert (~res.connected[after]).sum() * sc.dt_s <= 40.0
+    # 49 s cut: no candidate recovery of this station set stays connected and meets the deadline (36.5 s
+    # before seed 1's start was spread out to the safety radius: two UAVs had started 15.7 m apart)
+    assert (~res.connected[after]).sum() * sc.dt_s <= 50.0
     assert res.connected[res.t >= 260.0].all()
     k = int(np.searchsorted(res.t, 201.0))
-    assert res.coverage[-40:].mean() > res.coverage[k] + 0.015  # the survivors moved into the gap: 0.958 -> 0.980
+    moved = np.hypot(*(res.station[-1] - res.station[k]).T)[res.alive[-1]]
+    assert moved.max() > 50.0  # the survivors re-stationed (not a run that merely lost a redundant disk)
+    assert res.coverage[-40:].min() >= 0.95  # and hold 95 % (0.972-0.988 over the last 20 s)
     stations = res.station[-1][res.alive[-1]]
     assert len(stations) == 5
     assert np.hypot(*(res.station[-1][0] - res.station[k][0])) < 1e-9  # the failed UAV's plan is frozen

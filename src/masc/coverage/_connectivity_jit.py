@@ -46,3 +46,21 @@ def disconnected_mask_compiled(xy: Any, reach: float) -> Any:
                         count += 1
             out[p, k] = count < n
     return out
+
+
+@numba.njit(cache=True, nogil=True)  # type: ignore[misc]
+def conflict_mask_compiled(xy: Any, separation: float, slack: float) -> Any:
+    """(P, K) bool: some pair of set p is closer at sample k than ``min(separation, the farthest apart it has
+    been so far) - slack`` (``xy`` (P, n, K, 2)); :func:`masc.coverage.deploy.conflict_mask_numpy`."""
+    p_count, n, k_count, _ = xy.shape
+    out = np.zeros((p_count, k_count), np.bool_)
+    for p in range(p_count):
+        for i in range(n):
+            for j in range(i + 1, n):
+                widest = 0.0
+                for k in range(k_count):
+                    d = math.hypot(xy[p, i, k, 0] - xy[p, j, k, 0], xy[p, i, k, 1] - xy[p, j, k, 1])
+                    widest = max(widest, d)
+                    if d < min(separation, widest) - slack:
+                        out[p, k] = True
+    return out

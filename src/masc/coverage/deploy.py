@@ -18,9 +18,11 @@ period. A UAV's track is one direct leg to its station, or a leg to a hold point
 phase, i.e. stay put relative to the synchronised cluster), then, from ``t_d``, a leg to its station.
 
 Joint search (:func:`_joint_direct`, tried first). For each of ``clocks`` phases ``psi_0`` every UAV's
-direct leg to every station is planned; every assignment is ranked by the number of control steps at which
-the planned positions are disconnected at ``R'``, then by the planned time to 95 % coverage, then by the
-last arrival (:func:`plan_score` ranks a finished plan the same way).
+direct leg to every station is planned; every assignment is ranked by the number of unsafe control steps,
+at which the planned positions are disconnected at ``R'`` or two of them have lost separation
+(``d_ij < min(R_s, max_{t' <= t} d_ij(t'))``, ``R_s`` = safety radius + tracking margin, :func:`conflict_mask`:
+a plan that brings two UAVs within the safety radius is wrong whatever its coverage), then by the planned
+time to 95 % coverage, then by the last arrival (:func:`plan_score` ranks a finished plan the same way).
 
 Induction on connectivity (the fallback when no assignment stays connected). UAVs are added to the plan
 one at a time. If the planned UAVs are connected at
@@ -34,7 +36,7 @@ leaves room for the autopilot's tracking error. A UAV flies its track with a lag
 (:func:`track_yaw`) and joins the loiter controller when its last leg ends.
 
 Symbols -> names: ``s_i`` ``stations``; ``R_n`` ``LoiterClock.radius``; ``psi_0`` ``LoiterClock.psi0``;
-``g`` hold point; ``t_d`` ``t_depart``; ``R'`` ``check_range``.
+``g`` hold point; ``t_d`` ``t_depart``; ``R'`` ``check_range``; ``R_s`` ``separation_m``.
 Reference: L. E. Dubins, Amer. J. Math. 79, 1957; for the inductive connectivity argument, e.g.
 M. M. Zavlanos, M. B. Egerstedt, G. J. Pappas, "Graph-theoretic connectivity control of mobile robot
 networks", Proc. IEEE 99(9), 2011.
@@ -43,7 +45,7 @@ networks", Proc. IEEE 99(9), 2011.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from itertools import permutations
 
 import numpy as np
@@ -274,6 +276,7 @@ class DeployParams:
     objective: str = "t95"
     deadline: float | None = None  # settle: time (s) by which the planned coverage should have settled
     settle_share: float = 0.95  # settle: the covered share the planned coverage must reach and hold
+    separation_m: float = 0.0  # planned tracks closer than this count as bad samples, like a cut group (0: off)
 
 
 def _excess(xy: np.ndarray, planned: list[np.ndarray], reach: float) -> float:
@@ -390,6 +393,32 @@ def disconnected_mask_numpy(xy: np.ndarray, reach: float) -> np.ndarray:
     return np.asarray(~reach_set.all(axis=1))
 
 
+CONFLICT_SLACK_M = 0.5
+"""A pair that started closer than the separation may not close in by more than this (m) below its widest gap."""
+
+
+def conflict_mask(xy: np.ndarray, separation: float) -> np.ndarray:
+    """(P, K) bool: whether some pair of each of P candidate sets of n tracks (``xy`` (P, n, K, 2)) loses
+    separation at each sample: ``d_k < min(separation, max_{k' <= k} d_k') - slack``. A pair launched closer
+    than the separation cannot part at once, but it may not close in; once apart it must stay apart. All False
+    when ``separation`` is 0. Compiled when numba is installed, else :func:`conflict_mask_numpy`."""
+    if separation <= 0:
+        return np.zeros(xy.shape[:1] + xy.shape[2:3], bool)
+    kernel = compiled_or_none("masc.coverage._connectivity_jit", "conflict_mask_compiled")
+    if kernel is None:
+        return conflict_mask_numpy(xy, separation)
+    return np.asarray(kernel(np.ascontiguousarray(xy, dtype=float), float(separation), CONFLICT_SLACK_M))
+
+
+def conflict_mask_numpy(xy: np.ndarray, separation: float) -> np.ndarray:
+    """:func:`conflict_mask` in numpy (the reference)."""
+    d = np.hypot(xy[:, :, None, :, 0] - xy[:, None, :, :, 0], xy[:, :, None, :, 1] - xy[:, None, :, :, 1])
+    n = xy.shape[1]
+    upper = np.triu(np.ones((n, n), bool), 1)[None, :, :, None]
+    widest = np.maximum.accumulate(d, axis=-1)
+    return np.asarray((upper & (d < np.minimum(separation, widest) - CONFLICT_SLACK_M)).any(axis=(1, 2)))
+
+
 def disconnected_steps(xy: np.ndarray, reach: float) -> np.ndarray:
     """Number of sample times at which each candidate set is disconnected at ``reach`` (see
     :func:`disconnected_mask`; ``xy`` (P, n, K, 2))."""
@@ -468,7 +497,7 @@ def _quality(xy: np.ndarray, times: np.ndarray, prm: DeployParams, last: float) 
 def _rank(
     bad: int, ends_cut: bool, quality: tuple[float, bool], last: float, prm: DeployParams
 ) -> tuple[int, float, float]:
-    """A plan's score, smaller is better. ``t95`` and ``held``: (disconnected sample times, coverage term,
+    """A plan's score, smaller is better. ``t95`` and ``held``: (unsafe sample times, coverage term,
     last arrival) in that order (the deployment must stay connected). ``settle`` (a recovery): first the
     plans that stay connected and settle by the deadline, ranked by settling time; only when there is none,
     (1, disconnected seconds + settling seconds, last arrival): after a failure of a cut vertex no plan is
@@ -494,7 +523,8 @@ def _joint_direct(
     """Direct legs only, searched over the loiter clock and the station assignment.
 
     For each of ``prm.clocks`` clock phases every UAV's direct leg to every station is planned; every
-    assignment is then scored by the number of sample times its cluster is disconnected, then (for the
+    assignment is then scored by the number of sample times its cluster is disconnected or has lost
+    separation (unsafe samples), then (for the
     ``t95_candidates`` best) by the planned time to 95 % coverage of ``grid``, then by the last arrival.
     Returns the score and the best plan.
     """
@@ -515,10 +545,10 @@ def _joint_direct(
         xy = np.stack([np.stack([Track((leg,), clock).pose(times)[0] for leg in row]) for row in legs])
         cand = xy[np.arange(n)[None, :], perms]  # (P, n, K, 2)
         cut = disconnected_mask(cand, prm.check_range)
-        bad = cut.sum(axis=1)
+        bad = (cut | conflict_mask(cand, prm.separation_m)).sum(axis=1)
         last = arrive[np.arange(n)[None, :], perms].max(axis=1)
         bad = np.where(np.isfinite(last), bad, len(times) + 1)
-        # the fewest disconnected times; among those, the earliest planned t95, then the last arrival
+        # the fewest unsafe times; among those, the earliest planned t95, then the last arrival
         order = np.lexsort((last, bad))[: prm.t95_candidates]
         if prm.objective in ("t95", "held"):
             order = order[bad[order] == bad[order[0]]]
@@ -533,14 +563,16 @@ def _joint_direct(
 
 
 def plan_score(plan: DeploymentPlan, t0: float, prm: DeployParams) -> tuple[int, float, float]:
-    """(disconnected sample times at ``check_range``, coverage term (:func:`_quality`), last arrival)."""
+    """(unsafe sample times: disconnected at ``check_range`` or lost separation, coverage term
+    (:func:`_quality`), last arrival)."""
     ids = sorted(plan.tracks)
     last = max(tr.t_end for tr in plan.tracks.values())
     times = _score_times(t0, last, prm)
     xy = np.stack([plan.tracks[i].pose(times)[0] for i in ids])[None]
     late = sum(not tr.on_time for tr in plan.tracks.values()) * (len(times) + 1)
     cut = disconnected_mask(xy, prm.check_range)[0]
-    return _rank(int(cut.sum()) + late, bool(cut[-1]), _quality(xy[0], times, prm, float(last)), float(last), prm)
+    unsafe = cut | conflict_mask(xy, prm.separation_m)[0]
+    return _rank(int(unsafe.sum()) + late, bool(cut[-1]), _quality(xy[0], times, prm, float(last)), float(last), prm)
 
 
 def plan_deployment(
@@ -559,9 +591,11 @@ def plan_deployment(
     t0 : plan start (the time of the poses), s
     """
     best_key, best = _joint_direct(poses, stations, t0, prm)
-    if best_key[0] == 0 or prm.objective == "settle":
+    connected = best_key[0] == 0 or plan_score(best, t0, replace(prm, separation_m=0.0))[0] == 0
+    if connected or prm.objective == "settle":
         # a recovery is ranked among many station sets by its caller; the sequential planner with holds
-        # serves the deployment, whose plan must stay connected
+        # serves the deployment, whose plan must stay connected (it is tried for connectivity: among the
+        # direct legs the ranking already found the fewest losses of separation it can)
         return best
     for root in sorted(poses):
         plan = _plan_from_root(root, poses, stations, t0, prm)

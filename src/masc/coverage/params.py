@@ -89,6 +89,7 @@ class CoverageParams:
     recovery_lead_s: float = 1.0
     recovery_deadline_s: float = 50.0  # a recovery plan's coverage should settle this long after its start
     recovery_share: float = 0.96  # ... at this share: 95 % plus a margin for tracking and the planning grid
+    plan_separation_m: float = 0.0  # planned tracks closer than this are unsafe samples, like a cut group (0: off)
     team_size: int = 0  # UAVs in the team roster (0: unknown, plan the deployment on the first UAVs heard)
     deploy_wait_s: float = 5.0  # longest wait for the whole roster's start poses before planning without them
     memo: PlanMemo = field(default_factory=PlanMemo, compare=False, repr=False)

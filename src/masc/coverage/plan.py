@@ -210,6 +210,7 @@ def _deploy_params(
         clocks=uniform_clocks,
         deadline=deadline,
         settle_share=params.recovery_share,
+        separation_m=params.plan_separation_m,
     )
 
 

@@ -9,7 +9,7 @@ and ``lambda_2`` are measured on the alive UAVs after every step; the stations c
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -83,7 +83,10 @@ def start_positions(sc: CoverageScenario, rng: np.random.Generator) -> tuple[np.
         pos = np.asarray(sc.start.positions_m, float)
     else:
         c = np.asarray(sc.start.centre_m if sc.start.centre_m is not None else area.centroid.coords[0], float)
-        pos = c + rng.random((sc.n_uavs, 2)) * sc.start.width_m - sc.start.width_m / 2
+        w = sc.start.width_m
+        pos = c + rng.random((sc.n_uavs, 2)) * w - w / 2
+        if sc.mode == "fixed_wing":  # (the Matlab excerpt's single integrators are points in abstract units)
+            pos = _spread_apart(pos, lambda: c + rng.random(2) * w - w / 2, sc.safety.radius_m)
     if sc.start.heading == "random":
         psi = rng.uniform(-np.pi, np.pi, sc.n_uavs)
     elif sc.start.heading == "north":
@@ -93,6 +96,27 @@ def start_positions(sc: CoverageScenario, rng: np.random.Generator) -> tuple[np.
         away[np.hypot(away[:, 0], away[:, 1]) < 1e-9] = (0.0, 1.0)
         psi = np.asarray(yaw_of(away))
     return pos, psi
+
+
+START_DRAWS = 1000
+"""Draws of a start position before the box is declared too small for the team at the safety radius."""
+
+
+def _spread_apart(pos: np.ndarray, draw: Callable[[], np.ndarray], radius: float) -> np.ndarray:
+    """The start positions (n, 2) with every UAV at least ``radius`` from the ones before it.
+
+    A team is not launched inside each other's safety radius. A UAV closer than ``radius`` to an earlier one
+    is drawn again (dart throwing), so a draw that is already spread out is kept as it is. ValueError when a
+    UAV cannot be placed in :data:`START_DRAWS` draws (validation refuses such boxes first)."""
+    out = pos.copy()
+    for i in range(1, len(out)):
+        for _ in range(START_DRAWS):
+            if np.hypot(*(out[:i] - out[i]).T).min() >= radius:
+                break
+            out[i] = draw()
+        else:
+            raise ValueError(f"start.width_m: {len(out)} UAVs do not fit {radius:g} m apart in the start box")
+    return out
 
 
 def fixed_wing_limits(sc: CoverageScenario) -> FixedWingLimits:
@@ -136,6 +160,8 @@ def simulate(sc: CoverageScenario, progress: StageProgressFn | None = None) -> C
         planned_deployment=sc.deployment == "planned",
         fail_after_s=fail_after,
         team_size=n,
+        # the plan keeps the tracks apart by the safety radius plus what tracking a plan may cost
+        plan_separation_m=sc.safety.radius_m + CoverageParams.track_margin_m,
         # the recovery's deadline stays as far from the failure as with lossless links
         recovery_deadline_s=max(20.0, CoverageParams.recovery_deadline_s - (fail_after - CoverageParams.fail_after_s)),
     )

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from typing import Literal
 
+import numpy as np
 from pydantic import Field, field_validator, model_validator
 
 from masc.scenario import limits
@@ -51,7 +52,7 @@ class CoverageScenario(FlyingScenario):
     # The guard is off by default here: the deployment and recovery flight plans are verified for
     # connectivity as planned, and the failure detector expects each UAV where the plan puts it, so a
     # guard's detour reads as a failure and sets off a re-plan. The monitor counts separation either way;
-    # separation-aware deployment and recovery plans are what will let the guard fly by default.
+    # The deployment and recovery plans keep the tracks apart instead (masc.coverage.deploy.conflict_mask).
     safety: Safety = Field(
         default_factory=lambda: Safety(enabled=False), description="Separation assurance and geofences"
     )
@@ -120,6 +121,15 @@ class CoverageScenario(FlyingScenario):
         for f in self.failures:
             if f.uav >= self.n_uavs:
                 raise ValueError(f"failures: uav {f.uav} does not exist (n_uavs = {self.n_uavs})")
+        if self.mode == "fixed_wing" and self.start.positions_m is None:
+            # the random start keeps the UAVs a safety radius apart: leave room for it (a quarter of the box
+            # in disks of half the radius, where dart throwing places every UAV at once)
+            need = self.safety.radius_m * float(np.sqrt(self.n_uavs * np.pi))
+            if self.start.width_m < need:
+                raise ValueError(
+                    f"start.width_m: {self.start.width_m:g} m is too small for {self.n_uavs} UAVs "
+                    f"{self.safety.radius_m:g} m apart (safety.radius_m); it needs at least {need:.0f} m"
+                )
         if self.start.positions_m is not None and len(self.start.positions_m) != self.n_uavs:
             raise ValueError(f"start.positions_m has {len(self.start.positions_m)} entries, n_uavs = {self.n_uavs}")
         if self.loiter_radius_m is not None and self.mode == "fixed_wing":
