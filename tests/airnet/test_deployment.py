@@ -46,6 +46,21 @@ def test_nominal_run_is_connected_at_every_step(nominal: CoverageResult) -> None
     assert nominal.metrics["max_bottleneck_link_m"] <= 380.0
 
 
+def test_fixed_wing_loiter_respects_the_turn_rate(nominal: CoverageResult) -> None:
+    res = nominal
+    assert res.metrics["envelope_violations"] == 0
+    yaw_rate = np.abs(np.angle(np.exp(1j * np.diff(res.psi, axis=0)))) / np.diff(res.t)[:, None]
+    assert yaw_rate.max() <= np.radians(6.0) * 1.001
+    # loitering UAVs circle their stations at a radius no tighter than the turn radius v / omega = 95.5 m
+    d = np.hypot(*(res.pos[-60:] - res.station[-60:]).transpose(2, 0, 1))  # (60, n) over the last 30 s
+    settled = d.std(axis=0) < 5.0
+    assert settled.sum() >= 4
+    assert (d[:, settled] > 95.5 * 0.99).all()
+    # they fly at the seed's 10 m/s: 10 m per second of track
+    step = np.hypot(*np.diff(res.pos, axis=0).transpose(2, 0, 1)) / np.diff(res.t)[:, None]
+    assert np.allclose(step, 10.0, atol=0.05)
+
+
 @settings(max_examples=20, deadline=None)
 @given(st.permutations(list(range(6))), st.integers(0, 1000))
 def test_assignment_recovers_a_permutation(perm: list[int], seed: int) -> None:

@@ -45,22 +45,6 @@ def test_after_a_failure_the_others_re_cover() -> None:
     assert res.metrics["recovery_time_s"][0]["uav"] == 0
 
 
-def test_fixed_wing_loiter_respects_the_turn_rate() -> None:
-    sc = TOOLBOX.load_default().model_copy(update={"horizon_s": 300.0, "grid_cell_m": 25.0})
-    res = simulate(sc)
-    assert res.metrics["envelope_violations"] == 0
-    yaw_rate = np.abs(np.angle(np.exp(1j * np.diff(res.psi, axis=0)))) / np.diff(res.t)[:, None]
-    assert yaw_rate.max() <= np.radians(6.0) * 1.001
-    # loitering UAVs circle their stations at a radius no tighter than the turn radius v / omega = 95.5 m
-    d = np.hypot(*(res.pos[-60:] - res.station[-60:]).transpose(2, 0, 1))  # (60, n) over the last 30 s
-    settled = d.std(axis=0) < 5.0
-    assert settled.sum() >= 4
-    assert (d[:, settled] > 95.5 * 0.99).all()
-    # they fly at the seed's 10 m/s: 10 m per second of track
-    step = np.hypot(*np.diff(res.pos, axis=0).transpose(2, 0, 1)) / np.diff(res.t)[:, None]
-    assert np.allclose(step, 10.0, atol=0.05)
-
-
 def test_same_seed_same_metrics() -> None:
     sc = TOOLBOX.load_default().model_copy(update={"horizon_s": 40.0, "grid_cell_m": 25.0})
     a = simulate(sc).metrics
