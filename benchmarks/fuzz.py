@@ -1,4 +1,5 @@
-"""Fuzz the inputs: mutated scenarios of every toolbox, mutated legacy .m / .mat files, bad CLI options.
+"""Fuzz the inputs: mutated scenarios of every toolbox, mutated legacy .m / .mat files, mutated
+DetUAVConfig.text and cascade XML files (``fuzz_vision_files.py``), bad CLI options.
 
 Every case is classified:
 
@@ -19,6 +20,7 @@ timeout). Targets: 0 tracebacks, 0 runs past the timeout that should have been r
 0 user files lost. Develop on ``--seed 0``; the reported figures use ``--seed 100`` (the default).
 
     python benchmarks/fuzz.py [--seed 100] [--scenarios 1000] [--legacy 200] [--mat 100] [--max-runs 60]
+                              [--vision-files 200]
 """
 
 from __future__ import annotations
@@ -44,6 +46,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
+sys.path.insert(0, str(ROOT / "benchmarks"))  # the vision-file mutators beside this script
 
 import typer  # noqa: E402
 from click.testing import CliRunner  # noqa: E402
@@ -78,6 +81,7 @@ NUMBERS: list[Any] = [
     2**63,
     3.5,
 ]
+PHASES = ("scenarios", "runs", "legacy_m", "legacy_mat", "vision_files", "cli")
 app = typer.main.get_command(typer_app)  # built once: typer's own runner rebuilds it for every call
 TYPES: list[Any] = ["abc", "", [], {}, [1, 2], {"x": 1}, None, True, "1e3", [[1]], "nan"]
 
@@ -512,6 +516,7 @@ def fuzz(
     run_toolboxes: tuple[str, ...] | None = None,
     log: Callable[[str], None] = print,
     measure_bases: bool = True,
+    n_vision: int = 200,
 ) -> dict[str, Any]:
     """Fuzz every input; ``measure_bases`` False bounds each run by ``timeout`` alone (no base runs)."""
     rng = np.random.default_rng(seed)
@@ -530,6 +535,8 @@ def fuzz(
         execute(tb, tb.load_default(), base_run)
         log(f"legacy .mat: {n_mat} mutants")
         results["legacy_mat"] = [mat_case(rng, base_run / "schedules", work, k) for k in range(n_mat)]
+        log(f"DetUAVConfig.text and cascade XML: {n_vision} mutants")
+        results["vision_files"] = _vision_phase(rng, work, n_vision, timeout)
         (work / "userdir").mkdir()
         (work / "userdir" / "thesis.txt").write_text("mine")
         results["cli"] = []
@@ -637,11 +644,24 @@ def _base_run_seconds(
     return out
 
 
+def _vision_phase(rng: np.random.Generator, work: Path, n: int, timeout: float) -> list[dict[str, Any]]:
+    """Mutated DetUAVConfig.text and cascade XML files, each evaluated on a small synthetic test set."""
+    from fuzz_vision_files import vision_file_cases
+    from masc.scenario.detuav_config import DetUAVConfig, format_config
+
+    test_set = work / "vision-set"
+    cls, detail = invoke(["vision", "synth", "--out", str(test_set), "--images", "3", "--empty", "1"], timeout)
+    if cls != "valid":
+        raise RuntimeError(f"the synthetic test set could not be written: {cls} {detail}")
+    cascade = (ROOT / "src" / "masc" / "data" / "classifiers" / "masc_quadrotor_outdoor_1600_6000.xml").read_text()
+    return vision_file_cases(rng, work, n, invoke, timeout, format_config(DetUAVConfig()), cascade, test_set / "images")
+
+
 def summarise(r: dict[str, Any]) -> dict[str, Any]:
     s: dict[str, Any] = {}
-    for key in ("scenarios", "runs", "legacy_m", "legacy_mat", "cli"):
+    for key in PHASES:
         s[key] = dict(Counter(c["class"] for c in r[key]))
-    every = [c for key in ("scenarios", "runs", "legacy_m", "legacy_mat", "cli") for c in r[key]]
+    every = [c for key in PHASES for c in r[key]]
     s["tracebacks"] = sum(c["class"] == "traceback" for c in every)
     s["timeouts"] = sum(c["class"] == "timeout" for c in every)
     s["wrong_exit_0"] = sum(c["class"] == "wrong" for c in every)
@@ -657,20 +677,23 @@ def main() -> None:
     ap.add_argument("--legacy", type=int, default=200)
     ap.add_argument("--mat", type=int, default=100)
     ap.add_argument("--max-runs", type=int, default=60)
+    ap.add_argument("--vision-files", type=int, default=200, help="mutated DetUAVConfig.text and cascade XML files")
     ap.add_argument("--timeout", type=float, default=30.0)
     args = ap.parse_args()
     t0 = time.perf_counter()
-    res = fuzz(args.seed, args.scenarios, args.legacy, args.mat, args.max_runs, args.timeout)
+    res = fuzz(
+        args.seed, args.scenarios, args.legacy, args.mat, args.max_runs, args.timeout, n_vision=args.vision_files
+    )
     res["wall_time_s"] = round(time.perf_counter() - t0, 1)
     s = res["summary"]
-    for key in ("scenarios", "runs", "legacy_m", "legacy_mat", "cli"):
-        print(f"{key:<11} {len(res[key]):>5} cases: {s[key]}")
+    for key in PHASES:
+        print(f"{key:<12} {len(res[key]):>5} cases: {s[key]}")
     print(
         f"tracebacks {s['tracebacks']} (target 0), timeouts {s['timeouts']}, wrong exit-0 {s['wrong_exit_0']} "
         f"(target 0), CLI cases not refused {s['cli_not_refused']} (target 0), user files lost "
         f"{s['user_files_lost']} (target 0); {res['wall_time_s']} s"
     )
-    for key in ("scenarios", "runs", "legacy_m", "legacy_mat", "cli"):
+    for key in PHASES:
         for c in res[key]:
             if c["class"] in ("traceback", "wrong", "timeout"):
                 what = c.get("mutations") or c.get("mutation") or c.get("args")

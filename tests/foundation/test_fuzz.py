@@ -38,18 +38,19 @@ def test_mutants_give_clean_refusals_or_clean_runs(fuzz: ModuleType) -> None:
         run_toolboxes=("tasking", "search"),
         log=lambda _: None,
         measure_bases=False,
+        n_vision=6,
     )
     s = res["summary"]
     bad = [
         c
-        for key in ("scenarios", "runs", "legacy_m", "legacy_mat", "cli")
+        for key in fuzz.PHASES
         for c in res[key]
         if c["class"] in ("traceback", "wrong", "timeout")
     ]
     assert not bad, bad[:3]
     assert s["user_files_lost"] == 0 and s["cli_not_refused"] == 0
     assert s["scenarios"].get("refused", 0) > 40  # the mutations do reach the validators
-    assert len(res["legacy_m"]) == 20 and len(res["legacy_mat"]) == 10
+    assert len(res["legacy_m"]) == 20 and len(res["legacy_mat"]) == 10 and len(res["vision_files"]) == 6
 
 
 def test_the_mutator_is_seeded(fuzz: ModuleType) -> None:

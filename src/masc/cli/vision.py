@@ -13,6 +13,8 @@ from masc.core.errors import MascError
 from masc.core.io import atomic_write_json
 from masc.sim.registry import RunOptions, execute
 
+MAX_SYNTH_ITEMS = 100_000  # images, empty images or video frames of one synthetic test set
+
 
 def _scenario(
     scenario: Path | None, source: str | None, classifier: str | None, config: Path | None, max_frames: int | None
@@ -82,6 +84,11 @@ def register(app: typer.Typer) -> None:
         from masc.vision import imaging, synth
         from masc.vision.train import training_conditions
 
+        check_seed(seed)
+        # a test set needs at least one video frame (the video's drone track is drawn over its frames)
+        for name, value, lo in (("--images", images, 0), ("--empty", empty, 0), ("--video-frames", video_frames, 1)):
+            if not lo <= value <= MAX_SYNTH_ITEMS:
+                fail(f"{name}: must be an integer in [{lo}, {MAX_SYNTH_ITEMS}], got {value}")
         if background not in synth.BACKGROUNDS:
             fail(f"--background: must be one of {', '.join(synth.BACKGROUNDS)}, got {background!r}")
         if families is not None and families not in fam.FAMILY_CHOICES:
