@@ -41,12 +41,7 @@ def test_mutants_give_clean_refusals_or_clean_runs(fuzz: ModuleType) -> None:
         n_vision=6,
     )
     s = res["summary"]
-    bad = [
-        c
-        for key in fuzz.PHASES
-        for c in res[key]
-        if c["class"] in ("traceback", "wrong", "timeout")
-    ]
+    bad = [c for key in fuzz.PHASES for c in res[key] if c["class"] in ("traceback", "wrong", "timeout")]
     assert not bad, bad[:3]
     assert s["user_files_lost"] == 0 and s["cli_not_refused"] == 0
     assert s["scenarios"].get("refused", 0) > 40  # the mutations do reach the validators
