@@ -176,9 +176,10 @@ class Sensing(StrictModel):
 class Planning(StrictModel):
     """Waypoint planner and information fusion."""
 
-    planner: Literal["sweep", "centroid", "max_uncertainty"] = Field(
+    planner: Literal["sweep", "lawnmower", "centroid", "max_uncertainty"] = Field(
         "sweep",
-        description="'sweep': lanes auctioned over the team (default); 'centroid' (seed): centroid of "
+        description="'sweep': a team plan of lane passes, then an auction (default); 'lawnmower': the "
+        "boustrophedon baseline, one block of adjacent lanes per UAV; 'centroid' (seed): centroid of "
         "eta = exp(-k|Q|) in the geodesic Voronoi cell; 'max_uncertainty' (seed): its most uncertain cell",
     )
     fusion: Literal["increments", "full_map", "consensus"] = Field(

@@ -32,6 +32,7 @@ from masc.search.planner import (
     line_follow_yaw,
     pursue,
 )
+from masc.search.teamplan import lawnmower_plan, pass_table, schedule, team_plan
 from masc.search.voronoi import GeodesicGraph, centroid_goal, density, line_clear, max_uncertainty_goal
 from masc.search.world import Look
 from masc.vehicles.dubins import dubins_length, sample_path
@@ -41,6 +42,8 @@ NEIGHBOUR_TIMEOUT_S = 10.0
 PLAN_RADIUS_FACTOR = 1.08  # Dubins approaches are planned with a turn radius 8 % above the smallest
 LEAD_IN_M = 25.0  # straight flight before a pass starts, m
 PROTECT_S = 10.0  # a claim held this long can no longer be taken over by a lower-id UAV
+SETTLED_LOOKS = 3  # net missed looks after which a pass may count a cell as done (a target: 1 in 1000)
+PLAN_WAIT_S = 2.0  # the team plan waits this long for every teammate's first beacon
 
 
 @dataclass(frozen=True)
@@ -66,6 +69,7 @@ class AgentParams:
     decay: float = 0.0
     delay_steps: int = 0
     settle_s: float = 1.0
+    targets: int = 1  # the expected number of targets (prior x free cells), the team plan's k
 
 
 @dataclass
@@ -174,6 +178,9 @@ class SearchAgent:
         self.pos_l, self.neg_l = belief.look_increments(self.p.pd, self.p.pf)
         self.q_declare = float(belief.logit(self.p.p_declare))
         self.q_clear = float(belief.logit(self.p.p_clear))
+        self.plan: list[tuple[int, int]] | None = None  # own planned passes (segment, direction 0 N / 1 S)
+        self.plan_pos = 0
+        self.first_pose: dict[int, tuple[float, float, float]] = {}  # each UAV's pose in its first beacon
         cat = [s.cells for s in self.segments]
         self._seg_cells = np.concatenate(cat) if cat else np.zeros(0, dtype=np.int64)
         self._seg_starts = np.cumsum([0] + [c.size for c in cat[:-1]]).astype(np.int64)
@@ -191,6 +198,7 @@ class SearchAgent:
         for pl in beacons:
             j = pl.uav_id
             self.nbrs[j] = (t, np.asarray(pl.state, dtype=float))
+            self.first_pose.setdefault(j, tuple(float(v) for v in np.asarray(pl.state)[[0, 1, 4]]))
             for u, c in pl.claims.items():
                 if u == self.p.me:
                     continue
@@ -265,7 +273,7 @@ class SearchAgent:
                 self.q = belief.relax(self.q, self.p.q0, self.grid.free, self.p.spread, self.p.decay)
 
         x, y, psi = float(own[0]), float(own[1]), float(own[4])
-        if self.p.planner == "sweep":
+        if self.p.planner in ("sweep", "lawnmower"):
             yaw = self._sweep(t, x, y, psi)
         else:
             yaw = self._voronoi_goal(t, x, y, psi)
@@ -285,6 +293,7 @@ class SearchAgent:
         self.claims[me] = mine
         active = {u: c for u, c in self.claims.items() if t - c.asof <= CLAIM_TIMEOUT_S}
         state = own[[0, 1, 2, 3, 4]].astype(np.float32)
+        self.first_pose.setdefault(me, tuple(float(v) for v in state[[0, 1, 4]]))
         if self.p.fusion == "increments":
             recs = self.store.outgoing(self.step)
             beacon = SearchBeacon(me, state, self.degree, active, have=self.store.prefix.copy(), records=tuple(recs))
@@ -299,6 +308,12 @@ class SearchAgent:
         """(ny, nx) bool: free cells neither declared nor cleared in the own map."""
         declared, cleared = belief.resolved(self.q, self.p.q0, self.p.p_declare, self.p.p_clear, self.neg_l)
         return self.grid.free & ~declared & ~cleared
+
+    def settled(self) -> np.ndarray:
+        """(ny, nx) bool: cells declared, cleared by at least ``SETTLED_LOOKS`` net missed looks, or not free."""
+        declared = self.q >= self.q_declare
+        cleared = self.q - self.p.q0 <= SETTLED_LOOKS * self.neg_l * 0.999
+        return declared | cleared | ~self.grid.free
 
     def _seg_unresolved(self) -> np.ndarray:
         if not self.segments:
@@ -328,13 +343,27 @@ class SearchAgent:
         fresh = [
             seg for seg in self.segments if seg.index not in taken and unresolved[seg.index] >= 0.5 * seg.cells.size
         ]
+        if self.plan is not None:
+            # the team plan first: the next planned pass that is still fresh and no one else flies
+            fresh_ids = {seg.index for seg in fresh}
+            while self.plan_pos < len(self.plan):
+                k, h = self.plan[self.plan_pos]
+                self.plan_pos += 1
+                if k in fresh_ids:
+                    seg = self.segments[k]
+                    ex, ey, eyaw = seg.entry(1 if h == 0 else -1)
+                    self._take(t, Task(k, ex, ey, eyaw, seg.length_m, seg))
+                    return
+            if self.p.planner == "lawnmower":
+                fresh = []  # the baseline flies its own block only, then mops up
         if self.p.spread > 0:
             # moving targets: the map ages, so take the pass of most probability mass per second anywhere
             pflat = np.asarray(belief.prob(self.q)).ravel()
             mass = np.add.reduceat(pflat[self._seg_cells], self._seg_starts)
             cands = sorted(fresh, key=lambda sg: -mass[sg.index])[: 2 * self.p.n]
         else:
-            cands = fresh[: self.p.n]
+            # after the plan: any fresh pass, the soonest flown first (helping the teammates still busy)
+            cands = fresh if self.plan is not None else fresh[: self.p.n]
         entries = np.array([seg.entry(d) for seg in cands for d in (1, -1)]).reshape(-1, 3)
         t_go_all = dubins_length(x, y, psi, entries[:, 0], entries[:, 1], entries[:, 2], self.p.turn_radius_m) / v
         for j, seg in enumerate(cands):
@@ -348,11 +377,37 @@ class SearchAgent:
         if best is None:
             # the mop-up: single cells, the most probable (suspicious) first
             best, _ = self._choose_spot(t, x, y, psi, taken, suspicious_only=False)
-        self.task = best
+        self._take(t, best)
+
+    def _take(self, t: float, task: Task | None) -> None:
+        self.task = task
         self.entered = False
         self.path = None
-        if best is not None:
-            self.claims[self.p.me] = Claim(best.key, t, False, t)
+        if task is not None:
+            self.claims[self.p.me] = Claim(task.key, t, False, t)
+
+    def _make_plan(self, t: float) -> bool:
+        """The team plan (``teamplan``) from the poses heard, once every teammate was heard or PLAN_WAIT_S passed."""
+        if len(self.first_pose) < self.p.n and t < PLAN_WAIT_S:
+            return False
+        # every UAV plans from the poses of the first beacons (float32, as sent), its own included, so that
+        # teammates that heard each other plan from the same inputs and agree
+        ids = sorted(self.first_pose)
+        poses = tuple(self.first_pose[j] for j in ids)
+        if self.p.planner == "lawnmower":
+            seqs = lawnmower_plan(len(self.segments), self.p.n)
+            seq = seqs[self.p.me] if self.p.me < len(seqs) else ()
+        else:
+            table = pass_table(self.segments, self.p.turn_radius_m, self.p.airspeed_m_s)
+            segs = tuple(range(len(self.segments)))
+            weight = tuple(float(sg.cells.size) for sg in self.segments)
+            seqs = list(team_plan(table, poses, segs, weight, self.p.targets))
+            seq = seqs[ids.index(self.p.me)]
+        table = pass_table(self.segments, self.p.turn_radius_m, self.p.airspeed_m_s)
+        _, _, dirs = schedule(tuple(seq), table.start_s(poses[ids.index(self.p.me)]), table)
+        self.plan = list(zip(seq, dirs, strict=True))
+        self.plan_pos = 0
+        return True
 
     def _choose_spot(
         self, t: float, x: float, y: float, psi: float, taken: dict[int, tuple[int, Claim]], suspicious_only: bool
@@ -420,7 +475,10 @@ class SearchAgent:
         task = self.task
         assert task is not None
         if task.seg is not None:
-            return bool(self._seg_unresolved()[task.seg.index] == 0)
+            # a pass ends early only when every cell of it is settled: a target missed once (1 - pd) must not
+            # end a pass whose end cells the camera has seen a single time
+            flat = self.settled().ravel()
+            return bool(flat[task.seg.cells].all())
         r, c = divmod(task.key - len(self.segments), self.grid.nx)
         return not bool(self.needs()[r, c])
 
@@ -433,6 +491,9 @@ class SearchAgent:
                 self.next_check_t = t + 4.0
                 if self._task_done():
                     self.task = None
+        if self.plan is None and self.p.planner in ("sweep", "lawnmower") and self.p.spread <= 0 and self.segments:
+            if not self._make_plan(t):
+                return psi  # hold the heading until the teammates' first beacons arrive
         if self.task is None:
             self._choose(t, x, y, psi)
         if self.task is None:

@@ -76,12 +76,16 @@ def make_segments(grid: SearchGrid, footprint_m: float, overlap: float = 0.0) ->
     cols = np.flatnonzero(grid.free.any(axis=0))
     c_lo, c_hi = int(cols.min()), int(cols.max()) + 1
     n_lanes = int(np.ceil((c_hi - c_lo) / w))
-    edges = np.round(np.linspace(c_lo, c_hi, n_lanes + 1)).astype(int)
+    # every lane is w columns wide, the set centred on the region (the outer lanes may reach past its edge):
+    # a constant spacing keeps the half-circle turn to the next lane but one (2 w cell >= 2 R) open everywhere
+    pad = (n_lanes * w - (c_hi - c_lo)) // 2
+    edges = c_lo - pad + w * np.arange(n_lanes + 1)
     ext = max(0.0, footprint_m / 2 - grid.cell_m / 2 - 25.0)
     out: list[Segment] = []
     for lane in range(n_lanes):
-        a, b = int(edges[lane]), int(edges[lane + 1])
-        x = grid.x0 + (a + b) / 2 * grid.cell_m
+        a_lane, b = int(edges[lane]), int(edges[lane + 1])
+        x = grid.x0 + (a_lane + b) / 2 * grid.cell_m
+        a, b = max(a_lane, 0), min(b, grid.nx)
         band = grid.free[:, a:b]
         # the centre line keeps NOFLY_CLEARANCE_M from no-fly cells
         cx0 = int(np.floor((x - NOFLY_CLEARANCE_M - grid.x0) / grid.cell_m))

@@ -153,6 +153,7 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
             decay=decay,
             delay_steps=sc.comms.delay_steps,
             settle_s=2.0 * s.sensor_period_s,
+            targets=max(1, int(round(prior * grid.n_free))),
         )
         agents.append(SearchAgent(ap, grid, graph, seg_cache[0.0], fly_graph))
         cams.append(Camera(grid, feet[i], s.pd, s.pf, s.sensor_period_s, s.look_model, rng[f"camera{i}"]))
