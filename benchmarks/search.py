@@ -1,22 +1,30 @@
-"""Benchmark of the distributed target search (issue 6).
+"""Benchmark of the distributed target search (issues 6 and 22).
 
-2000 m x 2000 m, 5 static targets, launch from the south-west corner, seeds 0-19 (median and 90th percentile):
-3 and 6 UAVs in the square; an L-shaped region; two no-fly polygons with buildings; moving targets at 2 m/s;
-comm range 3000 m and 500 m; the full-map broadcast baseline; the seed's reference method (Voronoi centroid
-planner with Metropolis consensus) for comparison.
+The issue-22 figures (the default run): 2000 m x 2000 m, 5 static targets, launch from the south-west corner,
+3 and 6 UAVs (``search.yaml``, ``search-6uav.yaml``), each seed flown twice on identical targets: by our
+planner (``sweep``: the team plan, then the auction) and by the lawnmower baseline (``lawnmower``: one block
+of adjacent lanes per UAV, boustrophedon, the same UAVs, camera, belief, Dubins turns, mop-up and safety
+layer). Seeds 100-199 are for reporting only (the planner was developed on 0-99). Printed and written to
+``benchmarks/results/search.json``: per seed the time to find all targets, the false declarations and the
+smallest separation; per case median and worst; the ratio ours / lawnmower of the medians and the median of
+the per-seed ratios. Targets: median <= 10.0 min (3 UAVs) and <= 5.6 min (6 UAVs), 0 false declarations,
+ratio <= 0.95. Then the scale run: 100 UAVs over 10 km x 10 km (50 m cells, 25 targets) for ``--scale-s``
+simulated seconds; its real-time factor is simulated time over the process CPU time (one core), >= 10x.
 
-Targets: median t_all_found_s <= 11 min (3 UAVs) and <= 7 min (6 UAVs); zero false declarations; bytes per UAV
-per second at least 10x below the full-map broadcast with t_all_found_s within 5 % of it; simulation faster than
-20x real time for 6 UAVs. The reference cases (the seed's planners) run on the first ``--ref-seeds`` seeds.
+The issue-6 cases (L-shape, no-fly zones and buildings, moving targets, range 500 m, the full-map broadcast,
+the seed's reference methods) run with ``--cases`` on the development seeds 0-19.
 
-    PYTHONPATH=src python benchmarks/search.py [--seeds 20] [--workers 2] [--quick]
+    PYTHONPATH=src python benchmarks/search.py [--seed0 100] [--seeds 100] [--workers 2] [--deadline-s S]
+    PYTHONPATH=src python benchmarks/search.py --cases lshape_3uav nofly_buildings_3uav --seed0 0 --seeds 20
+
+Runs that do not finish before ``--deadline-s`` are left out; the output says how many seeds each case holds.
 """
 
 from __future__ import annotations
 
 import argparse
 import time
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from pathlib import Path
 from typing import Any
 
@@ -40,9 +48,16 @@ NO_FLY = {
     ],
 }
 
+ISSUE22 = ["square_3uav", "lawnmower_3uav", "square_6uav", "lawnmower_6uav"]
+PAIRS = {"square_3uav": "lawnmower_3uav", "square_6uav": "lawnmower_6uav"}
+TARGET_MEDIAN_MIN = {"square_3uav": 10.0, "square_6uav": 5.6}
+SCALE_SIDE_M = 10_000.0
+
 CASES: dict[str, dict[str, Any]] = {
     "square_3uav": {},
+    "lawnmower_3uav": {"planning": {"planner": "lawnmower"}},
     "square_6uav": {"uavs": {"count": 6}},
+    "lawnmower_6uav": {"uavs": {"count": 6}, "planning": {"planner": "lawnmower"}},
     "lshape_3uav": {"region": {"outer": L_SHAPE}},
     "nofly_buildings_3uav": {"region": NO_FLY},
     "moving_2ms_3uav": {"targets": {"motion": "moving", "speed_m_s": 2.0}},
@@ -58,26 +73,66 @@ CASES: dict[str, dict[str, Any]] = {
     },
     "maxunc_increments_3uav": {"planning": {"planner": "max_uncertainty"}},
 }
+KEYS = (
+    "t_all_found_s",
+    "found",
+    "targets",
+    "false_declarations",
+    "bytes_per_uav_per_s",
+    "min_separation_m",
+    "separation_violations",
+    "limit_violations",
+    "speedup_vs_real_time",
+    "wall_time_s",
+    "t_sim_s",
+    "nofly_time_s",
+)
 
 
 def _one(args: tuple[str, int]) -> dict[str, Any]:
     name, seed = args
     sc = SearchScenario.model_validate({"kind": "search", "seed": seed, **CASES[name]})
+    cpu0 = time.process_time()
     m = simulate(sc).metrics
-    keys = (
-        "t_all_found_s",
-        "found",
-        "targets",
-        "false_declarations",
-        "bytes_per_uav_per_s",
-        "min_separation_m",
-        "limit_violations",
-        "speedup_vs_real_time",
-        "wall_time_s",
-        "t_sim_s",
-        "nofly_time_s",
+    return {"case": name, "seed": seed, **{k: m.get(k) for k in KEYS}, "cpu_s": time.process_time() - cpu0}
+
+
+def scale_scenario(n: int, duration_s: float, seed: int) -> SearchScenario:
+    """100 UAVs over 10 km x 10 km: two rows of 50, 100 m apart, south of the region, heading north."""
+    starts = [(100.0 + 200.0 * (i % 50), -350.0 - 150.0 * (i // 50)) for i in range(n)]
+    side = SCALE_SIDE_M
+    return SearchScenario.model_validate(
+        {
+            "kind": "search",
+            "seed": seed,
+            "region": {"outer": [(0, 0), (side, 0), (side, side), (0, side)], "cell_m": 50.0},
+            "targets": {"count": 25},
+            "uavs": {"count": n, "starts": starts},
+            "duration_s": duration_s,
+        }
     )
-    return {"case": name, "seed": seed, **{k: m[k] for k in keys}}
+
+
+def _scale(args: tuple[int, float, int]) -> dict[str, Any]:
+    n, duration_s, seed = args
+    sc = scale_scenario(n, duration_s, seed)
+    cpu0 = time.process_time()
+    m = simulate(sc).metrics
+    cpu = time.process_time() - cpu0
+    return {
+        "uavs": n,
+        "region_m": [SCALE_SIDE_M, SCALE_SIDE_M],
+        "cell_m": 50.0,
+        "seed": seed,
+        "t_sim_s": m["t_sim_s"],
+        "cpu_s": cpu,
+        "real_time_factor_cpu": m["t_sim_s"] / cpu if cpu > 0 else None,
+        "found": m["found"],
+        "targets": m["targets"],
+        "false_declarations": m["false_declarations"],
+        "min_separation_m": m["min_separation_m"],
+        "separation_violations": m["separation_violations"],
+    }
 
 
 def _summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
@@ -85,16 +140,20 @@ def _summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
     done = np.isfinite(t)
     med = float(np.median(t))
     p90 = float(np.percentile(t, 90)) if done.mean() >= 0.9 else float("inf")
+    worst = float(t.max())
+    seps = [r["min_separation_m"] for r in rows if r["min_separation_m"] is not None]
     return {
         "runs": len(rows),
+        "seeds": sorted(r["seed"] for r in rows),
         "all_found_runs": int(done.sum()),
         "t_all_found_median_min": med / 60 if np.isfinite(med) else None,
         "t_all_found_p90_min": p90 / 60 if np.isfinite(p90) else None,
+        "t_all_found_worst_min": worst / 60 if np.isfinite(worst) else None,
         "found_fraction": float(sum(r["found"] for r in rows) / max(1, sum(r["targets"] for r in rows))),
         "false_declarations_total": int(sum(r["false_declarations"] for r in rows)),
-        "false_declarations_median": float(np.median([r["false_declarations"] for r in rows])),
         "bytes_per_uav_per_s_median": float(np.median([r["bytes_per_uav_per_s"] for r in rows])),
-        "min_separation_m": float(min(r["min_separation_m"] for r in rows)),
+        "min_separation_m": float(min(seps)) if seps else None,
+        "separation_violations_total": int(sum(r["separation_violations"] or 0 for r in rows)),
         "limit_violations_total": int(sum(r["limit_violations"] for r in rows)),
         "nofly_time_s_total": float(sum(r["nofly_time_s"] for r in rows)),
         "speedup_median": float(np.median([r["speedup_vs_real_time"] for r in rows])),
@@ -102,92 +161,138 @@ def _summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
     }
 
 
+def _pair(rows: list[dict[str, Any]], ours: str, base: str) -> dict[str, Any] | None:
+    """Ours against the lawnmower on the seeds both finished: ratio of medians, median of per-seed ratios."""
+    a = {r["seed"]: r["t_all_found_s"] for r in rows if r["case"] == ours}
+    b = {r["seed"]: r["t_all_found_s"] for r in rows if r["case"] == base}
+    seeds = sorted(set(a) & set(b))
+    if not seeds:
+        return None
+    ta = np.array([a[s] if a[s] is not None else np.inf for s in seeds])
+    tb = np.array([b[s] if b[s] is not None else np.inf for s in seeds])
+    per = ta / tb
+    per = per[np.isfinite(per)]
+    return {
+        "seeds": len(seeds),
+        "ours_median_min": float(np.median(ta)) / 60,
+        "lawnmower_median_min": float(np.median(tb)) / 60,
+        "ratio_of_medians": float(np.median(ta) / np.median(tb)),
+        "median_per_seed_ratio": float(np.median(per)) if per.size else None,
+        "seeds_ours_faster": int((ta < tb).sum()),
+    }
+
+
+def _report(rows: list[dict[str, Any]], cases: list[str], scale: dict[str, Any] | None, args: Any) -> dict[str, Any]:
+    summary = {c: _summary([r for r in rows if r["case"] == c]) for c in cases if any(r["case"] == c for r in rows)}
+    pairs = {o: p for o, b in PAIRS.items() if (p := _pair(rows, o, b)) is not None}
+    checks: dict[str, Any] = {}
+    for c, limit in TARGET_MEDIAN_MIN.items():
+        if c in summary:
+            med = summary[c]["t_all_found_median_min"]
+            checks[f"{c}_median_le_{limit}min"] = med is not None and med <= limit
+    for o, p in pairs.items():
+        checks[f"{o}_ratio_vs_lawnmower_le_0.95"] = p["ratio_of_medians"] <= 0.95
+    mine = [c for c in summary if not c.startswith(("seed_", "maxunc_"))]
+    checks["zero_false_declarations"] = all(summary[c]["false_declarations_total"] == 0 for c in mine)
+    if scale is not None:
+        checks["scale_100uav_ge_10x_real_time"] = (scale["real_time_factor_cpu"] or 0.0) >= 10.0
+    return {
+        "seed0": args.seed0,
+        "seeds_asked": args.seeds,
+        "workers": args.workers,
+        "summary": summary,
+        "ours_vs_lawnmower": pairs,
+        "scale": scale,
+        "checks": checks,
+        "runs": sorted(rows, key=lambda r: (r["case"], r["seed"])),
+    }
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--seeds", type=int, default=20)
+    ap.add_argument("--seed0", type=int, default=100, help="first seed (100-199: reporting; 0-99: development)")
+    ap.add_argument("--seeds", type=int, default=100)
     ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--ref-seeds", type=int, default=10, help="seeds of the reference (seed-method) cases")
-    ap.add_argument("--cases", nargs="*", default=list(CASES))
+    ap.add_argument("--cases", nargs="*", default=ISSUE22)
+    ap.add_argument("--scale-uavs", type=int, default=100)
+    ap.add_argument("--scale-s", type=float, default=300.0, help="simulated seconds of the scale run (0: skip)")
+    ap.add_argument("--deadline-s", type=float, default=None, help="stop waiting for runs after this wall time")
     ap.add_argument("--out", type=Path, default=Path(__file__).with_name("results") / "search.json")
-    ap.add_argument("--merge", action="store_true", help="keep the other cases' runs already in --out")
     args = ap.parse_args()
+    unknown = [c for c in args.cases if c not in CASES]
+    if unknown:
+        ap.error(f"--cases: unknown case {unknown[0]!r} (known: {', '.join(CASES)})")
 
-    def n_seeds(case: str) -> int:
-        return min(args.seeds, args.ref_seeds) if case.startswith(("seed_", "maxunc_")) else args.seeds
-
-    jobs = [(c, s) for c in args.cases for s in range(n_seeds(c))]
     started = time.perf_counter()
-    with ProcessPoolExecutor(max_workers=args.workers) as ex:
-        rows = list(ex.map(_one, jobs))
-    cases = list(args.cases)
-    if args.merge and args.out.exists():
-        import json
-
-        old = json.loads(args.out.read_text())
-        kept = [r for r in old["runs"] if r["case"] not in cases]
-        rows = kept + rows
-        cases = [c for c in CASES if any(r["case"] == c for r in rows)]
-    summary = {c: _summary([r for r in rows if r["case"] == c]) for c in cases}
-    sq3, sq6 = summary.get("square_3uav"), summary.get("square_6uav")
-    checks: dict[str, Any] = {}
-
-    def ratio(a: str, b: str) -> tuple[float | None, float | None]:
-        if a not in summary or b not in summary:
-            return None, None
-        sa, sb = summary[a], summary[b]
-        bytes_ratio = sb["bytes_per_uav_per_s_median"] / max(sa["bytes_per_uav_per_s_median"], 1e-9)
-        ta, tb = sa["t_all_found_median_min"], sb["t_all_found_median_min"]
-        rel = (ta - tb) / tb if ta is not None and tb else None
-        return bytes_ratio, rel
-
-    if sq3:
-        checks["median_3uav_le_11min"] = (
-            sq3["t_all_found_median_min"] is not None and sq3["t_all_found_median_min"] <= 11.0
-        )
-    if sq6:
-        checks["median_6uav_le_7min"] = (
-            sq6["t_all_found_median_min"] is not None and sq6["t_all_found_median_min"] <= 7.0
-        )
-        checks["speedup_6uav_gt_20x"] = sq6["speedup_min"] > 20.0
-    default_cases = [c for c in summary if not c.startswith(("seed_", "maxunc_"))]
-    checks["zero_false_declarations"] = all(summary[c]["false_declarations_total"] == 0 for c in default_cases)
-    for n in (3, 6):
-        br, rel = ratio(f"square_{n}uav", f"fullmap_{n}uav")
-        if br is not None:
-            checks[f"bytes_ratio_vs_full_map_{n}uav"] = br
-            checks[f"t_all_found_rel_diff_vs_full_map_{n}uav"] = rel
-            checks[f"bytes_10x_and_time_within_5pct_{n}uav"] = br >= 10 and rel is not None and abs(rel) <= 0.05
-    out = {
-        "seeds": args.seeds,
-        "workers": args.workers,
-        "wall_time_s": time.perf_counter() - started,
-        "summary": summary,
-        "checks": checks,
-        "runs": rows,
-    }
+    # seed-major order, so that a deadline leaves whole seeds of every case (ours and the lawnmower alike)
+    jobs = [(c, s) for s in range(args.seed0, args.seed0 + args.seeds) for c in args.cases]
+    rows: list[dict[str, Any]] = []
+    scale: dict[str, Any] | None = None
+    ex = ProcessPoolExecutor(max_workers=args.workers)
+    scale_future = ex.submit(_scale, (args.scale_uavs, args.scale_s, args.seed0)) if args.scale_s > 0 else None
+    futures = [ex.submit(_one, j) for j in jobs]
+    pending = set(futures) | ({scale_future} if scale_future is not None else set())
+    last_write = time.perf_counter()
+    try:
+        while pending:
+            left = None if args.deadline_s is None else args.deadline_s - (time.perf_counter() - started)
+            if left is not None and left <= 0:
+                break
+            done, pending = wait(
+                pending, timeout=min(60.0, left) if left is not None else 60.0, return_when=FIRST_COMPLETED
+            )
+            for f in done:
+                if f is scale_future:
+                    scale = f.result()
+                else:
+                    rows.append(f.result())
+            if time.perf_counter() - last_write > 60.0:  # partial results survive an interrupted run
+                atomic_write_json(args.out, _report(rows, list(args.cases), scale, args))
+                last_write = time.perf_counter()
+    finally:
+        for f in pending:
+            f.cancel()
+        ex.shutdown(wait=False, cancel_futures=True)
+    out = _report(rows, list(args.cases), scale, args)
+    out["wall_time_s"] = time.perf_counter() - started
+    out["complete"] = not pending
     atomic_write_json(args.out, out)
-
-    print(
-        f"{'case':32s} {'med min':>8s} {'p90 min':>8s} {'found':>6s} {'false':>6s} {'B/UAV/s':>9s} "
-        f"{'minsep m':>9s} {'viol':>5s} {'speed x':>8s}"
-    )
-    for c, s in summary.items():
-
-        def f(v: float | None) -> str:
-            return f"{v:8.2f}" if v is not None else "     n/a"
-
-        print(
-            f"{c:32s} {f(s['t_all_found_median_min'])} {f(s['t_all_found_p90_min'])} {s['found_fraction']:6.2f} "
-            f"{s['false_declarations_total']:6d} {s['bytes_per_uav_per_s_median']:9.0f} {s['min_separation_m']:9.1f} "
-            f"{s['limit_violations_total']:5d} {s['speedup_min']:8.0f}"
-        )
-    print(
-        "targets: median 3 UAVs <= 11 min, 6 UAVs <= 7 min; zero false; bytes >= 10x below full map with time "
-        "within 5 %; > 20x real time (6 UAVs)"
-    )
-    for k, v in checks.items():
-        print(f"  {k}: {v}")
+    _print(out)
     print(f"wrote {args.out}")
+
+
+def _print(out: dict[str, Any]) -> None:
+    def f(v: float | None) -> str:
+        return f"{v:8.2f}" if v is not None else "     n/a"
+
+    print(
+        f"{'case':28s} {'seeds':>5s} {'med min':>8s} {'worst':>8s} {'found':>6s} {'false':>6s} {'minsep m':>9s} "
+        f"{'sep<Ra':>6s} {'B/UAV/s':>8s}"
+    )
+    for c, s in out["summary"].items():
+        sep = s["min_separation_m"] if s["min_separation_m"] is not None else float("nan")
+        print(
+            f"{c:28s} {s['runs']:5d} {f(s['t_all_found_median_min'])} {f(s['t_all_found_worst_min'])} "
+            f"{s['found_fraction']:6.2f} {s['false_declarations_total']:6d} {sep:9.1f} "
+            f"{s['separation_violations_total']:6d} {s['bytes_per_uav_per_s_median']:8.0f}"
+        )
+    for o, p in out["ours_vs_lawnmower"].items():
+        print(
+            f"{o} vs lawnmower on {p['seeds']} identical seeds: {p['ours_median_min']:.2f} / "
+            f"{p['lawnmower_median_min']:.2f} min = {p['ratio_of_medians']:.3f} (median per-seed ratio "
+            f"{p['median_per_seed_ratio']:.3f}; ours faster on {p['seeds_ours_faster']})"
+        )
+    sc = out["scale"]
+    if sc is not None:
+        print(
+            f"scale: {sc['uavs']} UAVs over 10 km x 10 km, {sc['t_sim_s']:.0f} s simulated in {sc['cpu_s']:.1f} s CPU: "
+            f"{sc['real_time_factor_cpu']:.1f}x real time; min separation {sc['min_separation_m']:.1f} m, "
+            f"{sc['found']}/{sc['targets']} targets found, {sc['false_declarations']} false"
+        )
+    for k, v in out["checks"].items():
+        print(f"  {k}: {v}")
+    if not out.get("complete", True):
+        print("  (deadline reached: only the seeds listed above finished)")
 
 
 if __name__ == "__main__":

@@ -21,7 +21,7 @@ MAX_ABS = 1e9
 MAX_GRID_CELLS = 1_000_000
 """Cells of a probability (search) or coverage grid: the bounding box of the area over the cell size squared."""
 
-MAX_SEARCH_CELL_UAVS = 4_000_000
+MAX_SEARCH_CELL_UAVS = 5_000_000
 """Search: grid cells x UAVs (every UAV keeps its own belief maps)."""
 
 MAX_SEARCH_STEPS = 1_000_000

@@ -107,7 +107,7 @@ class Camera(StrictModel):
 class UAVs(StrictModel):
     """The team. ``starts`` default: a row 100 m apart, 350 m south of the south-west corner, heading north."""
 
-    count: int = Field(3, ge=1, le=30, description="Number of UAVs")
+    count: int = Field(3, ge=1, le=100, description="Number of UAVs")
     starts: list[Point2] | None = Field(None, description="Start positions (x, y), m; default: SW-corner row")
     start_yaw_deg: float = Field(0.0, description="Start yaw, deg clockwise from North")
     altitude_m: float = Field(120.0, gt=0, le=2000, description="Flight altitude above ground, m")

@@ -198,7 +198,9 @@ class SearchAgent:
         for pl in beacons:
             j = pl.uav_id
             self.nbrs[j] = (t, np.asarray(pl.state, dtype=float))
-            self.first_pose.setdefault(j, tuple(float(v) for v in np.asarray(pl.state)[[0, 1, 4]]))
+            if j not in self.first_pose:
+                st0 = np.asarray(pl.state, dtype=float)
+                self.first_pose[j] = (float(st0[0]), float(st0[1]), float(st0[4]))
             for u, c in pl.claims.items():
                 if u == self.p.me:
                     continue
@@ -293,7 +295,8 @@ class SearchAgent:
         self.claims[me] = mine
         active = {u: c for u, c in self.claims.items() if t - c.asof <= CLAIM_TIMEOUT_S}
         state = own[[0, 1, 2, 3, 4]].astype(np.float32)
-        self.first_pose.setdefault(me, tuple(float(v) for v in state[[0, 1, 4]]))
+        if me not in self.first_pose:
+            self.first_pose[me] = (float(state[0]), float(state[1]), float(state[4]))
         if self.p.fusion == "increments":
             recs = self.store.outgoing(self.step)
             beacon = SearchBeacon(me, state, self.degree, active, have=self.store.prefix.copy(), records=tuple(recs))

@@ -29,7 +29,8 @@ one slow UAV is worse than one that resolves most of the area early, even at the
 Search. A deterministic local search from the better of two starts (contiguous blocks of lanes in west-to-east
 order; a greedy list schedule where the UAV free soonest takes the pass it reaches soonest) with moves
 ``relocate`` (a pass to another place in any sequence) and ``swap`` (two passes), first improvement accepted,
-until no move improves J by more than ``1e-6`` s or ``max_rounds`` rounds pass. Turning to the adjacent lane
+until no move improves J by more than ``1e-6`` s or ``max_rounds`` rounds pass (only while segments x UAVs
+<= ``MAX_SEARCHED``: a larger team flies the better start). Turning to the adjacent lane
 costs a fixed-wing UAV a bulb turn (lane spacing w < 2R: about 53 s here) against a half circle to the lane
 after it (w >= R: about 34 s), so the search finds interleaved orders (0, 2, 4, ... with a teammate on
 1, 3, 5, ...) without being told.
@@ -51,6 +52,7 @@ from masc.vehicles.dubins import dubins_length
 LEAD_IN_M = 25.0  # straight flight before a pass starts, m
 PLAN_RADIUS_FACTOR = 1.08  # Dubins approaches are planned with a turn radius 8 % above the smallest
 TIME_STEP_S = 2.0
+MAX_SEARCHED = 200  # segments x UAVs up to which the local search runs (larger teams take the better start)
 BULB_FACTOR = 2.5  # realised / planned time of a U-turn onto a line nearer than 2 R  # resolution of the integral J, s
 
 
@@ -269,7 +271,11 @@ def _team_plan_cached(
     w[list(segs)] = weight
     ev = _Evaluator(table, [table.start_s(p) for p in poses], w, max(1, int(targets)))
     starts = [_blocks(list(segs), n), _greedy(ev, list(segs), n)]
-    plans = [improve(ev, p) for p in starts]
+    if len(segs) * n > MAX_SEARCHED:
+        # a large team: the local search would cost O((S n)^2) evaluations per round; the better start it is
+        plans = [(p, ev.cost(p)) for p in starts]
+    else:
+        plans = [improve(ev, p) for p in starts]
     best = min(plans, key=lambda pc: pc[1])[0]
     return tuple(best)
 
