@@ -44,6 +44,7 @@ LEAD_IN_M = 25.0  # straight flight before a pass starts, m
 PROTECT_S = 10.0  # a claim held this long can no longer be taken over by a lower-id UAV
 SETTLED_LOOKS = 3  # net missed looks after which a pass may count a cell as done (a target: 1 in 1000)
 PLAN_WAIT_S = 2.0  # the team plan waits this long for every teammate's first beacon
+RELAY_CLAIMS_EVERY = 4  # steps between two relays of the teammates' claims (a UAV's own claim goes every step)
 
 
 @dataclass(frozen=True)
@@ -195,18 +196,21 @@ class SearchAgent:
     def _read_inbox(self, t: float, inbox: list[Message]) -> None:
         maps: list[tuple[np.ndarray, int]] = []
         beacons = [m.payload for m in inbox if isinstance(m.payload, SearchBeacon)]
+        direct = {pl.uav_id for pl in beacons} | {self.p.me}
         for pl in beacons:
             j = pl.uav_id
             self.nbrs[j] = (t, np.asarray(pl.state, dtype=float))
             if j not in self.first_pose:
                 st0 = np.asarray(pl.state, dtype=float)
                 self.first_pose[j] = (float(st0[0]), float(st0[1]), float(st0[4]))
-            for u, c in pl.claims.items():
-                if u == self.p.me:
-                    continue
-                old = self.claims.get(u)
-                if old is None or c.asof > old.asof:
-                    self.claims[u] = c
+            # the sender's own claim is the freshest of it; a relayed claim can only matter for a UAV not heard
+            # directly in this step (set difference first: a beacon of a large team carries many claims)
+            own_claim = pl.claims.get(j)
+            if own_claim is not None:
+                self._merge_claim(j, own_claim)
+            if len(pl.claims) > 1:
+                for u in pl.claims.keys() - direct:
+                    self._merge_claim(u, pl.claims[u])
             if self.p.fusion == "increments":
                 assert pl.have is not None
                 self.store.heard(j, pl.have, self.step)
@@ -226,6 +230,13 @@ class SearchAgent:
             for (m, _), wij in zip(maps, w, strict=True):
                 fused = fused + wij * m
             self.q = fused
+
+    def _merge_claim(self, u: int, c: Claim) -> None:
+        if u == self.p.me:
+            return
+        old = self.claims.get(u)
+        if old is None or c.asof > old.asof:
+            self.claims[u] = c
 
     def _own_look(self, look: Look) -> Any:
         if self.p.fusion == "increments":
@@ -293,7 +304,10 @@ class SearchAgent:
         else:
             mine = Claim(mine.seg, mine.t, mine.entered, t)
         self.claims[me] = mine
-        active = {u: c for u, c in self.claims.items() if t - c.asof <= CLAIM_TIMEOUT_S}
+        if self.step % RELAY_CLAIMS_EVERY == 0:
+            active = {u: c for u, c in self.claims.items() if t - c.asof <= CLAIM_TIMEOUT_S}
+        else:
+            active = {me: mine}  # the others' claims are relayed every RELAY_CLAIMS_EVERY steps (2 s)
         state = own[[0, 1, 2, 3, 4]].astype(np.float32)
         if me not in self.first_pose:
             self.first_pose[me] = (float(state[0]), float(state[1]), float(state[4]))

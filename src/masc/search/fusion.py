@@ -115,26 +115,35 @@ class RecordStore:
         self.nbr_have[sender] = (np.asarray(have, dtype=np.int64), step)
 
     def outgoing(self, step: int, recent_steps: int = 4) -> list[Record]:
-        """Records to broadcast now: own new looks, and records a recent neighbour is known to lack."""
-        out: list[Record] = []
+        """Records to broadcast now: own new looks, and records a recent neighbour is known to lack.
+
+        The records some recent neighbour lacks are, per origin o, the sequence numbers from the smallest
+        prefix a neighbour reported, min_j have_j[o], to the top held here; they are taken origin by origin,
+        in sequence order, once ``wait_steps`` old and not sent for ``resend_steps``, up to
+        ``max_per_message`` relayed records.
+        """
         keys: list[tuple[int, int]] = list(self.unsent)
         self.unsent.clear()
-        for _j, (have, when) in sorted(self.nbr_have.items()):
-            if step - when > recent_steps:
-                continue
-            for o in np.flatnonzero(have < self.top):
-                for s in range(int(have[o]), int(self.top[o])):
-                    key = (int(o), s)
-                    if key not in self.records or key in keys:
-                        continue
-                    if step - self.arrived[key] < self.wait_steps:
+        recent = [have for have, when in self.nbr_have.values() if step - when <= recent_steps]
+        if recent:
+            lo = np.min(np.stack(recent), axis=0)
+            chosen = set(keys)
+            relayed = 0
+            for o in np.flatnonzero(lo < self.top).tolist():
+                for s in range(int(lo[o]), int(self.top[o])):
+                    key = (o, s)
+                    when = self.arrived.get(key)
+                    if when is None or key in chosen or step - when < self.wait_steps:
                         continue
                     if step - self.last_sent.get(key, -(10**9)) < self.resend_steps:
                         continue
                     keys.append(key)
-                    if len(keys) >= self.max_per_message:
+                    chosen.add(key)
+                    relayed += 1
+                    if relayed >= self.max_per_message:
                         break
+                if relayed >= self.max_per_message:
+                    break
         for key in keys:
             self.last_sent[key] = step
-            out.append(self.records[key])
-        return out
+        return [self.records[key] for key in keys]
