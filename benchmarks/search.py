@@ -155,7 +155,7 @@ def _summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
         "min_separation_m": float(min(seps)) if seps else None,
         "separation_violations_total": int(sum(r["separation_violations"] or 0 for r in rows)),
         "limit_violations_total": int(sum(r["limit_violations"] for r in rows)),
-        "nofly_time_s_total": float(sum(r["nofly_time_s"] for r in rows)),
+        "nofly_time_s_total": float(sum(r["nofly_time_s"] or 0.0 for r in rows)),
         "speedup_median": float(np.median([r["speedup_vs_real_time"] for r in rows])),
         "speedup_min": float(min(r["speedup_vs_real_time"] for r in rows)),
     }
@@ -276,6 +276,12 @@ def _print(out: dict[str, Any]) -> None:
             f"{s['found_fraction']:6.2f} {s['false_declarations_total']:6d} {sep:9.1f} "
             f"{s['separation_violations_total']:6d} {s['bytes_per_uav_per_s_median']:8.0f}"
         )
+    for c in out["summary"]:
+        per = [r for r in out["runs"] if r["case"] == c]
+        mins = " ".join(
+            f"{r['seed']}:{r['t_all_found_s'] / 60:.2f}" if r["t_all_found_s"] else f"{r['seed']}:-" for r in per
+        )
+        print(f"  {c} per seed (min): {mins}")
     for o, p in out["ours_vs_lawnmower"].items():
         print(
             f"{o} vs lawnmower on {p['seeds']} identical seeds: {p['ours_median_min']:.2f} / "

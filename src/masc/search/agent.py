@@ -5,8 +5,8 @@ Every control step, in the seed's order (Part IV, "Algorithm Procedure"):
 1. read the inbox: neighbours' states, claims, and their map information (records / maps);
 2. fuse it into the own map (``fusion``), age the map for moving targets (``belief.relax``);
 3. add the own camera look (``belief.observation_delta``) and latch new declarations (P >= p_declare);
-4. plan: the sweep lane auction, or the seed's Voronoi centroid / max-uncertainty goal (``planner``,
-   ``voronoi``);
+4. plan: the team plan of lane passes (``teamplan``) and the lane auction, the lawnmower baseline, or the
+   seed's Voronoi centroid / max-uncertainty goal (``planner``, ``voronoi``);
 5. command (airspeed, altitude, yaw) to the guidance model, which enforces turn-rate, bank and airspeed limits;
 6. broadcast state, claims and map information. Separation from the other UAVs and the geofence are the
    safety layer's (``masc.runtime.safety``), which has the last word on the command.
@@ -32,7 +32,7 @@ from masc.search.planner import (
     line_follow_yaw,
     pursue,
 )
-from masc.search.teamplan import lawnmower_plan, pass_table, schedule, team_plan
+from masc.search.teamplan import own_passes
 from masc.search.voronoi import GeodesicGraph, centroid_goal, density, line_clear, max_uncertainty_goal
 from masc.search.world import Look
 from masc.vehicles.dubins import dubins_length, sample_path
@@ -409,20 +409,16 @@ class SearchAgent:
             return False
         # every UAV plans from the poses of the first beacons (float32, as sent), its own included, so that
         # teammates that heard each other plan from the same inputs and agree
-        ids = sorted(self.first_pose)
-        poses = tuple(self.first_pose[j] for j in ids)
-        if self.p.planner == "lawnmower":
-            seqs = lawnmower_plan(len(self.segments), self.p.n)
-            seq = seqs[self.p.me] if self.p.me < len(seqs) else ()
-        else:
-            table = pass_table(self.segments, self.p.turn_radius_m, self.p.airspeed_m_s)
-            segs = tuple(range(len(self.segments)))
-            weight = tuple(float(sg.cells.size) for sg in self.segments)
-            seqs = list(team_plan(table, poses, segs, weight, self.p.targets))
-            seq = seqs[ids.index(self.p.me)]
-        table = pass_table(self.segments, self.p.turn_radius_m, self.p.airspeed_m_s)
-        _, _, dirs = schedule(tuple(seq), table.start_s(poses[ids.index(self.p.me)]), table)
-        self.plan = list(zip(seq, dirs, strict=True))
+        self.plan = own_passes(
+            self.segments,
+            self.first_pose,
+            self.p.me,
+            self.p.n,
+            self.p.planner == "lawnmower",
+            self.p.turn_radius_m,
+            self.p.airspeed_m_s,
+            self.p.targets,
+        )
         self.plan_pos = 0
         return True
 

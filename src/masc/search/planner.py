@@ -4,11 +4,17 @@ Sweep planner (the default; it replaces the seed's steps 4-5, see ``docs/search.
 
 * The free cells are cut into north-south *lanes* of ``w`` columns, ``w = floor((F - 2 m) / cell) + 1``, so
   that every cell centre of a lane is within ``F/2 - m`` of the lane's centre line (F footprint side,
-  m = 10 m of tracking margin); the lanes are spread evenly over the columns. A lane is split into *segments*
+  m = 10 m of tracking margin); every lane has w columns and the set is centred on the region (the outer lanes
+  may reach past its edge), so that the lane after the next one is always 2 w cell >= 2 R away and a half
+  circle joins them (a turn onto the adjacent lane is a slow bulb). A lane is split into *segments*
   at rows where it has no free cell or where its centre line would come within 40 m of a no-fly cell. A segment is flown
   straight in either direction, extended by ``F/2 - cell/2 - 25 m`` past its end cells (about 7 looks of an
   end cell at 16.4 m/s), but never into a no-fly zone.
-* Auction (in ``agent``): a UAV that needs a task considers the first n *fresh* segments in lane order (west
+* Team plan (``teamplan``): each UAV computes which teammate flies which segment in which order, minimising
+  the expected time to find every target; it follows its own sequence, skipping passes that are no longer
+  fresh or that a teammate claims, then falls back to the auction below over every fresh segment.
+* Auction (in ``agent``; the only rule for moving targets): a UAV that needs a task considers the first n
+  *fresh* segments in lane order (west
   to east, at least half of the cells unresolved in its own map, not claimed by another UAV) and takes the
   one of least time ``T_go + T_seg``: ``T_go`` the Dubins time from its pose to the entry pose (shortest path
   with bounded curvature, radius R = max(v / r_max, v^2 / (g tan phi_max))), ``T_seg`` the pass length over v.

@@ -283,3 +283,28 @@ def _team_plan_cached(
 def lawnmower_plan(n_segments: int, n: int) -> list[tuple[int, ...]]:
     """The boustrophedon baseline: UAV i flies the i-th contiguous block of segments in lane order."""
     return _blocks(list(range(n_segments)), n)
+
+
+def own_passes(
+    segments: list[Segment],
+    first_pose: dict[int, tuple[float, float, float]],
+    me: int,
+    n: int,
+    lawnmower: bool,
+    turn_radius_m: float,
+    speed_m_s: float,
+    targets: int,
+) -> list[tuple[int, int]]:
+    """UAV ``me``'s planned passes (segment, direction 0 north / 1 south), from the poses ``first_pose`` it
+    heard (uav id -> (x, y, yaw)); the team plan over every segment, or the lawnmower's block."""
+    ids = sorted(first_pose)
+    poses = tuple(first_pose[j] for j in ids)
+    table = pass_table(segments, turn_radius_m, speed_m_s)
+    if lawnmower:
+        blocks = lawnmower_plan(len(segments), n)
+        seq = blocks[me] if me < len(blocks) else ()
+    else:
+        weight = tuple(float(s.cells.size) for s in segments)
+        seq = team_plan(table, poses, tuple(range(len(segments))), weight, targets)[ids.index(me)]
+    _, _, dirs = schedule(tuple(seq), table.start_s(poses[ids.index(me)]), table)
+    return list(zip(seq, dirs, strict=True))
