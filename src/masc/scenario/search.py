@@ -107,7 +107,7 @@ class Camera(StrictModel):
 class UAVs(StrictModel):
     """The team. ``starts`` default: a row 100 m apart, 350 m south of the south-west corner, heading north."""
 
-    count: int = Field(3, ge=1, le=30, description="Number of UAVs")
+    count: int = Field(3, ge=1, le=100, description="Number of UAVs")
     starts: list[Point2] | None = Field(None, description="Start positions (x, y), m; default: SW-corner row")
     start_yaw_deg: float = Field(0.0, description="Start yaw, deg clockwise from North")
     altitude_m: float = Field(120.0, gt=0, le=2000, description="Flight altitude above ground, m")
@@ -176,9 +176,10 @@ class Sensing(StrictModel):
 class Planning(StrictModel):
     """Waypoint planner and information fusion."""
 
-    planner: Literal["sweep", "centroid", "max_uncertainty"] = Field(
+    planner: Literal["sweep", "lawnmower", "centroid", "max_uncertainty"] = Field(
         "sweep",
-        description="'sweep': lanes auctioned over the team (default); 'centroid' (seed): centroid of "
+        description="'sweep': a team plan of lane passes, then an auction (default); 'lawnmower': the "
+        "boustrophedon baseline, one block of adjacent lanes per UAV; 'centroid' (seed): centroid of "
         "eta = exp(-k|Q|) in the geodesic Voronoi cell; 'max_uncertainty' (seed): its most uncertain cell",
     )
     fusion: Literal["increments", "full_map", "consensus"] = Field(

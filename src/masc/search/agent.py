@@ -5,8 +5,8 @@ Every control step, in the seed's order (Part IV, "Algorithm Procedure"):
 1. read the inbox: neighbours' states, claims, and their map information (records / maps);
 2. fuse it into the own map (``fusion``), age the map for moving targets (``belief.relax``);
 3. add the own camera look (``belief.observation_delta``) and latch new declarations (P >= p_declare);
-4. plan: the sweep lane auction, or the seed's Voronoi centroid / max-uncertainty goal (``planner``,
-   ``voronoi``);
+4. plan: the team plan of lane passes (``teamplan``) and the lane auction, the lawnmower baseline, or the
+   seed's Voronoi centroid / max-uncertainty goal (``planner``, ``voronoi``);
 5. command (airspeed, altitude, yaw) to the guidance model, which enforces turn-rate, bank and airspeed limits;
 6. broadcast state, claims and map information. Separation from the other UAVs and the geofence are the
    safety layer's (``masc.runtime.safety``), which has the last word on the command.
@@ -32,6 +32,7 @@ from masc.search.planner import (
     line_follow_yaw,
     pursue,
 )
+from masc.search.teamplan import own_passes
 from masc.search.voronoi import GeodesicGraph, centroid_goal, density, line_clear, max_uncertainty_goal
 from masc.search.world import Look
 from masc.vehicles.dubins import dubins_length, sample_path
@@ -41,6 +42,9 @@ NEIGHBOUR_TIMEOUT_S = 10.0
 PLAN_RADIUS_FACTOR = 1.08  # Dubins approaches are planned with a turn radius 8 % above the smallest
 LEAD_IN_M = 25.0  # straight flight before a pass starts, m
 PROTECT_S = 10.0  # a claim held this long can no longer be taken over by a lower-id UAV
+SETTLED_LOOKS = 3  # net missed looks after which a pass may count a cell as done (a target: 1 in 1000)
+PLAN_WAIT_S = 2.0  # the team plan waits this long for every teammate's first beacon
+RELAY_CLAIMS_EVERY = 4  # steps between two relays of the teammates' claims (a UAV's own claim goes every step)
 
 
 @dataclass(frozen=True)
@@ -66,6 +70,7 @@ class AgentParams:
     decay: float = 0.0
     delay_steps: int = 0
     settle_s: float = 1.0
+    targets: int = 1  # the expected number of targets (prior x free cells), the team plan's k
 
 
 @dataclass
@@ -174,6 +179,9 @@ class SearchAgent:
         self.pos_l, self.neg_l = belief.look_increments(self.p.pd, self.p.pf)
         self.q_declare = float(belief.logit(self.p.p_declare))
         self.q_clear = float(belief.logit(self.p.p_clear))
+        self.plan: list[tuple[int, int]] | None = None  # own planned passes (segment, direction 0 N / 1 S)
+        self.plan_pos = 0
+        self.first_pose: dict[int, tuple[float, float, float]] = {}  # each UAV's pose in its first beacon
         cat = [s.cells for s in self.segments]
         self._seg_cells = np.concatenate(cat) if cat else np.zeros(0, dtype=np.int64)
         self._seg_starts = np.cumsum([0] + [c.size for c in cat[:-1]]).astype(np.int64)
@@ -188,15 +196,21 @@ class SearchAgent:
     def _read_inbox(self, t: float, inbox: list[Message]) -> None:
         maps: list[tuple[np.ndarray, int]] = []
         beacons = [m.payload for m in inbox if isinstance(m.payload, SearchBeacon)]
+        direct = {pl.uav_id for pl in beacons} | {self.p.me}
         for pl in beacons:
             j = pl.uav_id
             self.nbrs[j] = (t, np.asarray(pl.state, dtype=float))
-            for u, c in pl.claims.items():
-                if u == self.p.me:
-                    continue
-                old = self.claims.get(u)
-                if old is None or c.asof > old.asof:
-                    self.claims[u] = c
+            if j not in self.first_pose:
+                st0 = np.asarray(pl.state, dtype=float)
+                self.first_pose[j] = (float(st0[0]), float(st0[1]), float(st0[4]))
+            # the sender's own claim is the freshest of it; a relayed claim can only matter for a UAV not heard
+            # directly in this step (set difference first: a beacon of a large team carries many claims)
+            own_claim = pl.claims.get(j)
+            if own_claim is not None:
+                self._merge_claim(j, own_claim)
+            if len(pl.claims) > 1:
+                for u in pl.claims.keys() - direct:
+                    self._merge_claim(u, pl.claims[u])
             if self.p.fusion == "increments":
                 assert pl.have is not None
                 self.store.heard(j, pl.have, self.step)
@@ -216,6 +230,13 @@ class SearchAgent:
             for (m, _), wij in zip(maps, w, strict=True):
                 fused = fused + wij * m
             self.q = fused
+
+    def _merge_claim(self, u: int, c: Claim) -> None:
+        if u == self.p.me:
+            return
+        old = self.claims.get(u)
+        if old is None or c.asof > old.asof:
+            self.claims[u] = c
 
     def _own_look(self, look: Look) -> Any:
         if self.p.fusion == "increments":
@@ -265,7 +286,7 @@ class SearchAgent:
                 self.q = belief.relax(self.q, self.p.q0, self.grid.free, self.p.spread, self.p.decay)
 
         x, y, psi = float(own[0]), float(own[1]), float(own[4])
-        if self.p.planner == "sweep":
+        if self.p.planner in ("sweep", "lawnmower"):
             yaw = self._sweep(t, x, y, psi)
         else:
             yaw = self._voronoi_goal(t, x, y, psi)
@@ -283,8 +304,13 @@ class SearchAgent:
         else:
             mine = Claim(mine.seg, mine.t, mine.entered, t)
         self.claims[me] = mine
-        active = {u: c for u, c in self.claims.items() if t - c.asof <= CLAIM_TIMEOUT_S}
+        if self.step % RELAY_CLAIMS_EVERY == 0:
+            active = {u: c for u, c in self.claims.items() if t - c.asof <= CLAIM_TIMEOUT_S}
+        else:
+            active = {me: mine}  # the others' claims are relayed every RELAY_CLAIMS_EVERY steps (2 s)
         state = own[[0, 1, 2, 3, 4]].astype(np.float32)
+        if me not in self.first_pose:
+            self.first_pose[me] = (float(state[0]), float(state[1]), float(state[4]))
         if self.p.fusion == "increments":
             recs = self.store.outgoing(self.step)
             beacon = SearchBeacon(me, state, self.degree, active, have=self.store.prefix.copy(), records=tuple(recs))
@@ -299,6 +325,12 @@ class SearchAgent:
         """(ny, nx) bool: free cells neither declared nor cleared in the own map."""
         declared, cleared = belief.resolved(self.q, self.p.q0, self.p.p_declare, self.p.p_clear, self.neg_l)
         return self.grid.free & ~declared & ~cleared
+
+    def settled(self) -> np.ndarray:
+        """(ny, nx) bool: cells declared, cleared by at least ``SETTLED_LOOKS`` net missed looks, or not free."""
+        declared = self.q >= self.q_declare
+        cleared = self.q - self.p.q0 <= SETTLED_LOOKS * self.neg_l * 0.999
+        return declared | cleared | ~self.grid.free
 
     def _seg_unresolved(self) -> np.ndarray:
         if not self.segments:
@@ -328,13 +360,27 @@ class SearchAgent:
         fresh = [
             seg for seg in self.segments if seg.index not in taken and unresolved[seg.index] >= 0.5 * seg.cells.size
         ]
+        if self.plan is not None:
+            # the team plan first: the next planned pass that is still fresh and no one else flies
+            fresh_ids = {seg.index for seg in fresh}
+            while self.plan_pos < len(self.plan):
+                k, h = self.plan[self.plan_pos]
+                self.plan_pos += 1
+                if k in fresh_ids:
+                    seg = self.segments[k]
+                    ex, ey, eyaw = seg.entry(1 if h == 0 else -1)
+                    self._take(t, Task(k, ex, ey, eyaw, seg.length_m, seg))
+                    return
+            if self.p.planner == "lawnmower":
+                fresh = []  # the baseline flies its own block only, then mops up
         if self.p.spread > 0:
             # moving targets: the map ages, so take the pass of most probability mass per second anywhere
             pflat = np.asarray(belief.prob(self.q)).ravel()
             mass = np.add.reduceat(pflat[self._seg_cells], self._seg_starts)
             cands = sorted(fresh, key=lambda sg: -mass[sg.index])[: 2 * self.p.n]
         else:
-            cands = fresh[: self.p.n]
+            # after the plan: any fresh pass, the soonest flown first (helping the teammates still busy)
+            cands = fresh if self.plan is not None else fresh[: self.p.n]
         entries = np.array([seg.entry(d) for seg in cands for d in (1, -1)]).reshape(-1, 3)
         t_go_all = dubins_length(x, y, psi, entries[:, 0], entries[:, 1], entries[:, 2], self.p.turn_radius_m) / v
         for j, seg in enumerate(cands):
@@ -348,11 +394,33 @@ class SearchAgent:
         if best is None:
             # the mop-up: single cells, the most probable (suspicious) first
             best, _ = self._choose_spot(t, x, y, psi, taken, suspicious_only=False)
-        self.task = best
+        self._take(t, best)
+
+    def _take(self, t: float, task: Task | None) -> None:
+        self.task = task
         self.entered = False
         self.path = None
-        if best is not None:
-            self.claims[self.p.me] = Claim(best.key, t, False, t)
+        if task is not None:
+            self.claims[self.p.me] = Claim(task.key, t, False, t)
+
+    def _make_plan(self, t: float) -> bool:
+        """The team plan (``teamplan``) from the poses heard, once every teammate was heard or PLAN_WAIT_S passed."""
+        if len(self.first_pose) < self.p.n and t < PLAN_WAIT_S:
+            return False
+        # every UAV plans from the poses of the first beacons (float32, as sent), its own included, so that
+        # teammates that heard each other plan from the same inputs and agree
+        self.plan = own_passes(
+            self.segments,
+            self.first_pose,
+            self.p.me,
+            self.p.n,
+            self.p.planner == "lawnmower",
+            self.p.turn_radius_m,
+            self.p.airspeed_m_s,
+            self.p.targets,
+        )
+        self.plan_pos = 0
+        return True
 
     def _choose_spot(
         self, t: float, x: float, y: float, psi: float, taken: dict[int, tuple[int, Claim]], suspicious_only: bool
@@ -420,7 +488,10 @@ class SearchAgent:
         task = self.task
         assert task is not None
         if task.seg is not None:
-            return bool(self._seg_unresolved()[task.seg.index] == 0)
+            # a pass ends early only when every cell of it is settled: a target missed once (1 - pd) must not
+            # end a pass whose end cells the camera has seen a single time
+            flat = self.settled().ravel()
+            return bool(flat[task.seg.cells].all())
         r, c = divmod(task.key - len(self.segments), self.grid.nx)
         return not bool(self.needs()[r, c])
 
@@ -433,6 +504,9 @@ class SearchAgent:
                 self.next_check_t = t + 4.0
                 if self._task_done():
                     self.task = None
+        if self.plan is None and self.p.planner in ("sweep", "lawnmower") and self.p.spread <= 0 and self.segments:
+            if not self._make_plan(t):
+                return psi  # hold the heading until the teammates' first beacons arrive
         if self.task is None:
             self._choose(t, x, y, psi)
         if self.task is None:
