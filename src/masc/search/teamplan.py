@@ -41,6 +41,7 @@ J ``expected_time_all``.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -194,50 +195,38 @@ def _blocks(segs: list[int], n: int) -> list[tuple[int, ...]]:
     return [tuple(int(s) for s in b) for b in np.array_split(np.asarray(segs, dtype=np.int64), n)]
 
 
+def _moves(plan: list[tuple[int, ...]]) -> Iterator[list[tuple[int, ...]]]:
+    """Every neighbour plan, in a fixed order: all relocations (segment i of UAV u to place j of UAV w), then
+    all swaps between two UAVs."""
+    n = len(plan)
+    for u in range(n):
+        for i in range(len(plan[u])):
+            for w in range(n):
+                for j in range(len(plan[w]) + (0 if w == u else 1)):
+                    if w == u and j == i:
+                        continue
+                    cand = [list(p) for p in plan]
+                    cand[w].insert(j, cand[u].pop(i))
+                    yield [tuple(p) for p in cand]
+    for u in range(n):
+        for i in range(len(plan[u])):
+            for w in range(u + 1, n):
+                for j in range(len(plan[w])):
+                    cand = [list(p) for p in plan]
+                    cand[u][i], cand[w][j] = cand[w][j], cand[u][i]
+                    yield [tuple(p) for p in cand]
+
+
 def improve(ev: _Evaluator, plan: list[tuple[int, ...]], max_rounds: int = 60) -> tuple[list[tuple[int, ...]], float]:
     """First-improvement local search over relocate and swap moves (deterministic)."""
     best = ev.cost(plan)
-    n = len(plan)
     for _ in range(max_rounds):
-        improved = False
-        for u in range(n):
-            for i in range(len(plan[u])):
-                for w in range(n):
-                    for j in range(len(plan[w]) + (0 if w == u else 1)):
-                        if w == u and j == i:
-                            continue
-                        cand = [list(p) for p in plan]
-                        s = cand[u].pop(i)
-                        cand[w].insert(j, s)
-                        c = ev.cost([tuple(p) for p in cand])
-                        if c < best - 1e-6:
-                            plan, best, improved = [tuple(p) for p in cand], c, True
-                            break
-                    if improved:
-                        break
-                if improved:
-                    break
-            if improved:
+        for cand in _moves(plan):
+            c = ev.cost(cand)
+            if c < best - 1e-6:
+                plan, best = cand, c
                 break
-        if improved:
-            continue
-        for u in range(n):
-            for i in range(len(plan[u])):
-                for w in range(u + 1, n):
-                    for j in range(len(plan[w])):
-                        cand = [list(p) for p in plan]
-                        cand[u][i], cand[w][j] = cand[w][j], cand[u][i]
-                        c = ev.cost([tuple(p) for p in cand])
-                        if c < best - 1e-6:
-                            plan, best, improved = [tuple(p) for p in cand], c, True
-                            break
-                    if improved:
-                        break
-                if improved:
-                    break
-            if improved:
-                break
-        if not improved:
+        else:
             break
     return plan, best
 
