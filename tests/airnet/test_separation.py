@@ -62,3 +62,21 @@ def test_a_start_box_too_small_for_the_team_is_refused_by_name() -> None:
     data.update(n_uavs=40, start={"width_m": 100.0})
     with pytest.raises(ValidationError, match=r"start\.width_m: 100 m is too small for 40 UAVs 20 m apart"):
         type(TOOLBOX.load_default()).model_validate(data)
+
+
+def test_a_uav_that_cannot_be_placed_apart_is_an_error_naming_the_box() -> None:
+    from masc.coverage.runner import START_DRAWS, _spread_apart
+
+    calls = []
+
+    def same_spot() -> np.ndarray:
+        calls.append(1)
+        return np.zeros(2)
+
+    with pytest.raises(ValueError, match=r"start\.width_m: 2 UAVs do not fit 20 m apart"):
+        _spread_apart(np.zeros((2, 2)), same_spot, 20.0)
+    assert len(calls) == START_DRAWS
+    # a draw that lands apart on the last try is kept
+    tries = iter([np.zeros(2)] * (START_DRAWS - 1) + [np.array([30.0, 0.0])])
+    out = _spread_apart(np.zeros((2, 2)), lambda: next(tries), 20.0)
+    assert out[1].tolist() == [30.0, 0.0]

@@ -110,12 +110,12 @@ def _spread_apart(pos: np.ndarray, draw: Callable[[], np.ndarray], radius: float
     UAV cannot be placed in :data:`START_DRAWS` draws (validation refuses such boxes first)."""
     out = pos.copy()
     for i in range(1, len(out)):
-        for _ in range(START_DRAWS):
-            if np.hypot(*(out[:i] - out[i]).T).min() >= radius:
-                break
+        draws = 0
+        while np.hypot(*(out[:i] - out[i]).T).min() < radius:
+            if draws == START_DRAWS:
+                raise ValueError(f"start.width_m: {len(out)} UAVs do not fit {radius:g} m apart in the start box")
             out[i] = draw()
-        else:
-            raise ValueError(f"start.width_m: {len(out)} UAVs do not fit {radius:g} m apart in the start box")
+            draws += 1
     return out
 
 
