@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 from helpers import graph, mit_instance
@@ -12,8 +14,9 @@ from masc.comms.network import Network, NetworkParams
 from masc.tasking import CbbaOptions, MitScore, PathFuelScore, run_cbba
 from masc.tasking.exact import optimum, sequential_greedy
 from masc.tasking.instances import uav_scale
-from masc.tasking.node import CbbaNode
+from masc.tasking.node import BidMessage, CbbaNode
 from masc.tasking.scoring import real_score
+from masc.testing import check_agent_node
 
 
 def _net(adj: np.ndarray, loss: float, seed: int) -> Network:
@@ -65,9 +68,14 @@ def test_mit_mode_stops_n_rounds_after_the_last_bid() -> None:
 def test_node_messages_carry_only_winners_bids_timestamps() -> None:
     prob = mit_instance(3, 5, 0)
     node = CbbaNode(prob, 1, MitScore())
-    report, out = node.act(0.0, None, None, [])
+    command, out = node.act(0.0, None, None, [])
+    assert command is None  # a planner moves nothing; its decision is its report
     assert len(out) == 1 and out[0].sender == 1 and out[0].to is None
-    assert set(out[0].payload) == {"winners", "bids", "timestamps"}
+    bid = out[0].payload
+    assert isinstance(bid, BidMessage)
+    assert [f.name for f in dataclasses.fields(bid)] == ["winners", "bids", "timestamps"]
+    assert out[0].cost() == 8 * (2 * 5 + 3) + 24 == bid.size_bytes
+    report = node.report()
     assert report.agent == 1 and report.new_bid == bool(report.bundle)
 
 
@@ -181,20 +189,25 @@ def test_agent_node_contract_same_inputs_same_decisions_inputs_untouched() -> No
     prob = mit_instance(4, 9, 11, 3, 1500.0)
     first = [CbbaNode(prob, k, MitScore()).act(0.0, None, None, [])[1][0] for k in range(4)]
     inbox = [first[0], first[3], first[2]]
-    saved = [{k: v.copy() for k, v in m.payload.items()} for m in inbox]
+    saved = [BidMessage(m.payload.winners.copy(), m.payload.bids.copy(), m.payload.timestamps.copy()) for m in inbox]
     runs = []
     for _ in range(2):
         node = CbbaNode(prob, 1, MitScore())
-        r0, o0 = node.act(0.0, None, None, [])
-        r1, o1 = node.act(1.0, None, None, list(inbox))
+        _c0, o0 = node.act(0.0, None, None, [])
+        r0 = node.report()
+        _c1, o1 = node.act(1.0, None, None, list(inbox))
+        r1 = node.report()
         runs.append((r0, r1, o0[0].payload, o1[0].payload))
         assert all(m.sender == 1 for m in o0 + o1)
     assert runs[0][0] == runs[1][0] and runs[0][1] == runs[1][1]
     for key in ("winners", "bids", "timestamps"):
-        assert np.array_equal(runs[0][3][key], runs[1][3][key])
+        assert np.array_equal(getattr(runs[0][3], key), getattr(runs[1][3], key))
     for m, s in zip(inbox, saved, strict=True):
-        assert all(np.array_equal(m.payload[k], s[k]) for k in s), "the node mutated a received message"
-    assert runs[0][3]["timestamps"][[0, 2, 3]].tolist() == [1.0, 1.0, 1.0]  # s_ik <- T for each sender
+        for key in ("winners", "bids", "timestamps"):
+            assert np.array_equal(getattr(m.payload, key), getattr(s, key)), "the node mutated a received message"
+    assert runs[0][3].timestamps[[0, 2, 3]].tolist() == [1.0, 1.0, 1.0]  # s_ik <- T for each sender
+    # the project's own conformance check: pickled half-way (as to its own process), it decides the same
+    check_agent_node(lambda: CbbaNode(prob, 1, MitScore()), 1, [(0.0, None, None, []), (1.0, None, None, inbox)])
 
 
 def test_lossy_links_still_agree_with_enough_quiet_rounds() -> None:

@@ -7,8 +7,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from mission_helpers import check_plan, line_fleet, setup, small_instance, sync_runner
 
+from masc.comms.network import Message, Network, NetworkParams
 from masc.tasking.baseline import sequential_greedy
-from masc.tasking.coupled import MissionPlan, plan_coupled
+from masc.tasking.coupled import MissionPlan, flood_reports, plan_coupled
 from masc.tasking.requests import ExpansionParams, Request, visit_windows
 
 
@@ -134,3 +135,24 @@ def test_objective_requests_first_counts_before_value() -> None:
         plan = plan_coupled(fleet, exp, compat, travel, sync_runner(), max_depth=3)
         check_plan(fleet, exp, travel, plan, params)
         assert plan.serviced == expected, objective
+
+
+def test_report_flood_runs_through_the_loop_hop_by_hop_on_the_cbba_network() -> None:
+    # a line of 4 UAVs: the reports need the diameter (3) rounds to reach both ends; each round every UAV
+    # broadcasts once; a second component floods on its own; what CBBA left in flight is not delivered
+    n = 6
+    adj = np.zeros((n, n), bool)
+    for a, b in [(0, 1), (1, 2), (2, 3), (4, 5)]:
+        adj[a, b] = adj[b, a] = True
+    net = Network(n, NetworkParams(), link_filter=lambda _p: adj)
+    net.send(0, [[Message(sender=i, payload="stale CBBA bid")] for i in range(n)], np.zeros((n, 3)))
+    before = net.stats.messages_sent
+    rounds, messages = flood_reports(net, n, np.zeros((n, 3)))
+    assert (rounds, messages) == (3, 3 * n)
+    assert net.stats.messages_sent - before == messages
+    assert net.in_flight(1), "the stale messages stay where CBBA left them"
+    # with loss it takes longer, never fewer rounds
+    lossy = Network(n, NetworkParams(loss_prob=0.5), rng=np.random.default_rng(3), link_filter=lambda _p: adj)
+    assert flood_reports(lossy, n, np.zeros((n, 3)))[0] > 3
+    # isolated UAVs have nothing to flood
+    assert flood_reports(Network(3, link_filter=lambda _p: np.zeros((3, 3), bool)), 3, np.zeros((3, 3))) == (0, 0)

@@ -19,7 +19,7 @@ import pickle
 from collections import defaultdict
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -168,6 +168,62 @@ class Network:
     def pending(self) -> int:
         """Messages still in flight."""
         return sum(len(v) for v in self._queue.values())
+
+    def in_flight(self, step: int) -> list[tuple[int, Message]]:
+        """The ``(receiver, message)`` deliveries due at ``step`` (a copy): for a harness's stop rule, which may
+        judge an exchange complete once what is on the air has landed."""
+        return list(self._queue.get(step, []))
+
+
+class Links(Protocol):
+    """What a loop needs of a network: deliver the inboxes of a step, send its outboxes, fail an agent."""
+
+    @property
+    def n(self) -> int: ...
+
+    @property
+    def alive(self) -> np.ndarray: ...
+
+    def deliver(self, step: int) -> list[list[Message]]: ...
+
+    def send(self, step: int, outboxes: Sequence[Sequence[Message] | None], positions: np.ndarray) -> None: ...
+
+    def fail(self, agent: int) -> None: ...
+
+
+class StepShifted:
+    """``network`` seen from its step ``offset`` on: the loop's step k is the network's step ``offset + k``.
+
+    A second exchange on the same links (the same loss generator, counts, failures and partitions in time)
+    that starts with its own step 0, yet never receives what an earlier exchange left in flight."""
+
+    def __init__(self, network: Network, offset: int) -> None:
+        self.network = network
+        self.offset = int(offset)
+
+    @property
+    def n(self) -> int:
+        return self.network.n
+
+    @property
+    def alive(self) -> np.ndarray:
+        return self.network.alive
+
+    @property
+    def stats(self) -> NetworkStats:
+        return self.network.stats
+
+    def deliver(self, step: int) -> list[list[Message]]:
+        return self.network.deliver(self.offset + step)
+
+    def send(self, step: int, outboxes: Sequence[Sequence[Message] | None], positions: np.ndarray) -> None:
+        self.network.send(self.offset + step, outboxes, positions)
+
+    def fail(self, agent: int) -> None:
+        self.network.fail(agent)
+
+    def in_flight(self, step: int) -> list[tuple[int, Message]]:
+        return self.network.in_flight(self.offset + step)
 
 
 def is_connected(adjacency: np.ndarray) -> bool:

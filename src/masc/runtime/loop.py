@@ -23,7 +23,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any, Protocol
 
-from masc.comms.network import Message, Network
+from masc.comms.network import Links, Message
 from masc.runtime.contract import AgentNode, report_methods
 from masc.runtime.world import World
 
@@ -78,7 +78,7 @@ class LoopFn(Protocol):
         self,
         world: World,
         agents: Sequence[AgentNode],
-        network: Network,
+        network: Links,
         dt: float,
         n_steps: int,
         hooks: Hooks | None = None,
@@ -88,7 +88,7 @@ class LoopFn(Protocol):
 def run_loop(
     world: World,
     agents: Sequence[AgentNode],
-    network: Network,
+    network: Links,
     dt: float,
     n_steps: int,
     hooks: Hooks | None = None,
@@ -127,7 +127,7 @@ def run_loop(
     return LoopResult(steps=n_steps, stopped=False)
 
 
-def check_loop_arguments(world: World, agents: Sequence[Any], network: Network, dt: float, n_steps: int) -> None:
+def check_loop_arguments(world: World, agents: Sequence[Any], network: Links, dt: float, n_steps: int) -> None:
     """The checks every loop makes before its first step (a transport's loop makes the same)."""
     if n_steps < 0 or not dt > 0:
         raise ValueError(f"need n_steps >= 0 and dt > 0, got n_steps={n_steps}, dt={dt}")

@@ -102,3 +102,31 @@ class ArrayWorld:
         for _ in range(self.substeps):
             self.state = self._step(self.state, cmd, h, self._rng)
         self.last_commands = cmd
+
+
+class StaticWorld:
+    """A world whose vehicles stay where they are: the loop runs rounds of an exchange, not a flight.
+
+    Planning rounds (CBBA's consensus and bundle phases, a flood of reports) happen before anyone moves: step k
+    is round k, the network links come from the fixed ``positions`` (n, 2 or 3), each agent's own state is its
+    own position, and the agents' commands (``None`` for a planner) move nothing.
+    """
+
+    def __init__(self, positions: np.ndarray) -> None:
+        self._xyz = np.asarray(positions, dtype=float)
+        self.n = int(self._xyz.shape[0])
+
+    def begin_step(self, k: int, t: float) -> None:
+        return None
+
+    def own(self, i: int) -> np.ndarray:
+        return self._xyz[i].copy()
+
+    def sense(self, t: float, i: int) -> None:
+        return None
+
+    def positions(self) -> np.ndarray:
+        return self._xyz
+
+    def apply(self, commands: list[Any], dt: float) -> None:
+        return None

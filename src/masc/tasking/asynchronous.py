@@ -14,6 +14,9 @@ the timestamp written for the sender is the message's sending time ``t_sent`` (n
 and a message older than the latest one already applied from the same sender is discarded. Stale news then
 never overwrites fresher news, and the decision table of Choi et al. (2009) applies unchanged.
 
+The nodes run through the one loop (:func:`masc.runtime.loop.run_loop`, step k = round k) over a
+:class:`~masc.runtime.world.StaticWorld`; the stop rule is its stop hook, fed by the nodes' reports.
+
 Stop rule: after the last partition has healed, stop when no agent changed its winners, bids or bundle for
 ``quiet`` consecutive rounds (default ``(D + 1) (max_delay + 1) ceil(3 / (1 - loss))``, D the diameter of the
 healed graph), or at ``max_rounds``. ``converged`` is true when the stop rule fired, every component agrees
@@ -33,8 +36,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from masc.comms.network import Message, Network, NetworkParams
+from masc.runtime.loop import Hooks, run_loop
+from masc.runtime.world import StaticWorld
+from masc.tasking.consensus import apply_message
 from masc.tasking.engine import CbbaResult, graph_components
-from masc.tasking.node import CbbaNode
+from masc.tasking.node import BidMessage, CbbaNode, NodeReport
 from masc.tasking.problem import Problem
 from masc.tasking.scoring import MitScore, ScoreFunction
 
@@ -105,8 +111,6 @@ class AsyncCbbaNode(CbbaNode):
         self.last_heard = np.full(prob.n_agents, -np.inf)
 
     def consensus(self, inbox: list[Message]) -> int:
-        from masc.tasking.consensus import apply_message
-
         z = self.winners[None, :]
         y = self.winner_bids[None, :]
         s = self.timestamps[None, :]
@@ -116,8 +120,8 @@ class AsyncCbbaNode(CbbaNode):
             if msg.t_sent < self.last_heard[msg.sender]:
                 continue
             self.last_heard[msg.sender] = msg.t_sent
-            p = msg.payload
-            changed += apply_message(z, y, s, me, msg.sender, p["winners"], p["bids"], p["timestamps"], msg.t_sent)
+            bid: BidMessage = msg.payload
+            changed += apply_message(z, y, s, me, msg.sender, bid.winners, bid.bids, bid.timestamps, msg.t_sent)
         return changed
 
 
@@ -148,25 +152,17 @@ def run_async_cbba(
     last_change = -1
     changes: list[int] = []
     stopped = False
-    T = 0
-    while True:
-        inboxes = net.deliver(T)
-        outboxes: list[list[Message]] = []
-        n_changed = 0
-        for i, node in enumerate(nodes):
-            report, out = node.act(float(T), None, None, inboxes[i])
-            n_changed += int(report.changed)
-            outboxes.append(out)
-        net.send(T, outboxes, prob.agent_xyz)
+
+    def reports(k: int, _t: float, reps: list[NodeReport | None]) -> None:
+        nonlocal last_change, stopped
+        n_changed = sum(int(r.changed) for r in reps if r is not None)
         changes.append(n_changed)
         if n_changed:
-            last_change = T
-        if T >= healed and T - max(last_change, healed - 1) >= quiet_rounds:
-            stopped = True
-            break
-        if T + 1 >= max_rounds:
-            break
-        T += 1
+            last_change = k
+        stopped = k >= healed and k - max(last_change, healed - 1) >= quiet_rounds
+
+    hooks = Hooks(reports=reports, stop=lambda _k, _t: stopped)
+    rounds = run_loop(StaticWorld(prob.agent_xyz), nodes, net, 1.0, max(max_rounds, 1), hooks).steps
     Z = np.stack([nd.winners for nd in nodes]) if n else np.zeros((0, m), np.int64)
     Y = np.stack([nd.winner_bids for nd in nodes]) if n else np.zeros((0, m))
     plans = [nd.plan for nd in nodes]
@@ -176,7 +172,7 @@ def run_async_cbba(
         winners=Z,
         winner_bids=Y,
         plans=plans,
-        rounds=T + 1,
+        rounds=rounds,
         settle_round=last_change + 1,
         stopped=stopped,
         converged=False,

@@ -67,6 +67,13 @@ class AgentPlan:
             list(self.bundle), list(self.bundle_bids), list(self.path), list(self.times), list(self.scores)
         )
 
+    def __getstate__(self) -> dict[str, object]:
+        """Pickled without the bid cache, which holds the score's compiled slot kernel (a closure): it is derived
+        from the path and rebuilt on first use, so a plan that travels to another process decides the same."""
+        state = dict(self.__dict__)
+        state["_cache"] = None
+        return state
+
     def invalidate(self) -> None:
         """Forget every cached bid (call after editing the path by hand)."""
         self._bids = None

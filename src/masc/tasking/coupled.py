@@ -29,10 +29,13 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
-from masc.comms.network import Message, Network
+from masc.comms.network import Message, Network, StepShifted
+from masc.runtime.loop import Hooks, run_loop
+from masc.runtime.world import StaticWorld
 from masc.tasking.engine import CbbaResult
 from masc.tasking.problem import Problem
 from masc.tasking.requests import Expansion, Fleet, MissionScore, TravelModel, build_problem
@@ -81,12 +84,51 @@ class MissionPlan:
         return out
 
 
+REPORT_BYTES = 16
+"""One schedule report on the wire: a (sub-task, start time) pair per path entry, counted as 16 bytes a UAV."""
+
+FLOOD_FIRST_STEP = 10_000_000
+"""The flood runs on the CBBA run's own network from this step on, clear of what CBBA left in flight and of
+the partitions of its early rounds."""
+
+
+@dataclass(frozen=True, eq=False)
+class HeldReports:
+    """What a UAV rebroadcasts in a flood: which UAVs' schedule reports it holds, ``known`` (N,) bool."""
+
+    known: np.ndarray
+
+    @property
+    def size_bytes(self) -> int:
+        return REPORT_BYTES * int(self.known.sum())
+
+
+class FloodNode:
+    """One UAV of the report flood: it merges what its neighbours hold and broadcasts all it holds."""
+
+    def __init__(self, agent: int, n: int) -> None:
+        self.agent = int(agent)
+        self.known = np.zeros(n, dtype=bool)
+        self.known[self.agent] = True
+
+    def act(self, t: float, own: Any, sensed: Any, inbox: list[Message]) -> tuple[None, list[Message]]:
+        for msg in inbox:
+            self.known |= msg.payload.known
+        held = HeldReports(self.known.copy())
+        return None, [Message(sender=self.agent, payload=held, t_sent=t, size_bytes=held.size_bytes)]
+
+    def report(self) -> HeldReports:
+        return HeldReports(self.known.copy())
+
+
 def flood_reports(network: Network | None, n: int, positions: np.ndarray, max_rounds: int = 200) -> tuple[int, int]:
     """Flood one report per UAV over ``network`` until every UAV holds every report of its component.
 
     Returns ``(rounds, messages)``. Each round every UAV broadcasts the reports it holds; losses are the
     network's. The reports are the (sub-task, start time) pairs of each UAV's path; their content is not
-    needed here (the decision uses the same values), only the cost and the time to spread them.
+    needed here (the decision uses the same values), only the cost and the time to spread them. The flood runs
+    through the one loop; it ends after the round whose messages, once landed, leave every UAV holding its
+    whole component's reports.
     """
     if network is None or n == 0:
         return 0, 0
@@ -95,21 +137,32 @@ def flood_reports(network: Network | None, n: int, positions: np.ndarray, max_ro
     from scipy.sparse.csgraph import connected_components
 
     _nc, labels = connected_components(csr_matrix(adj.astype(np.int8)), directed=False)
-    known = np.eye(n, dtype=bool)
     target = labels[:, None] == labels[None, :]
+    if (np.eye(n, dtype=bool) >= target).all():
+        return 0, 0
+    links = StepShifted(network, FLOOD_FIRST_STEP)
     start_msgs = network.stats.messages_sent
-    t0 = 10_000_000
-    rounds = 0
-    while not (known >= target).all() and rounds < max_rounds:
-        outboxes = [[Message(sender=i, payload=None, size_bytes=16 * int(known[i].sum()))] for i in range(n)]
-        network.send(t0 + rounds, outboxes, positions)
-        inboxes = network.deliver(t0 + rounds + 1 + network.params.delay_steps)
-        snapshot = known.copy()
-        for i, box in enumerate(inboxes):
-            for msg in box:
-                known[i] |= snapshot[msg.sender]
-        rounds += 1
-    return rounds, network.stats.messages_sent - start_msgs
+    held = np.eye(n, dtype=bool)
+    complete = False
+
+    def reports(_k: int, _t: float, reps: list[HeldReports | None]) -> None:
+        for i, r in enumerate(reps):
+            if r is not None:
+                held[i] = r.known
+
+    def landed(k: int, _t: float) -> bool:
+        nonlocal complete
+        after = held.copy()
+        for receiver, msg in links.in_flight(k + 1):
+            if links.alive[receiver]:
+                after[receiver] |= msg.payload.known
+        complete = bool((after >= target).all())
+        return complete
+
+    nodes = [FloodNode(i, n) for i in range(n)]
+    hooks = Hooks(reports=reports, stop=landed)
+    result = run_loop(StaticWorld(positions), nodes, links, 1.0, max_rounds, hooks)
+    return result.steps, network.stats.messages_sent - start_msgs
 
 
 def check_coupling(

@@ -16,9 +16,10 @@ Stop rules (checked by the harness after each round, as CBBA_Main.m does):
   timestamp comparisons of the table are stationary, so a round without change repeats for ever; the extra
   round covers the start-up. With packet loss set ``quiet_rounds`` larger.
 
-The rounds follow the order of :func:`masc.runtime.loop.run_loop` (deliver -> act -> send) without its vehicle
-step: CBBA plans before anyone moves, so positions are static during consensus and the loop would only add a
-no-op vehicle model (and an upward import from an algorithm module into ``masc.sim``).
+The agent nodes run through the one loop, :func:`masc.runtime.loop.run_loop` (deliver -> act -> send, step k
+being round k), over a :class:`~masc.runtime.world.StaticWorld`: CBBA plans before anyone moves, so the links
+come from the fixed start positions. The stop rule is the loop's stop hook, fed by the nodes' typed reports. The
+fast engine is the same computation on arrays; tests check the two give identical results.
 
 ``max_rounds`` bounds both; ``converged`` is true when the stop rule fired and every connected component
 agrees on winners and bids.
@@ -38,9 +39,11 @@ from scipy.sparse.csgraph import connected_components, shortest_path
 import masc.tasking.bundle_kernel as bundle_kernel
 import masc.tasking.consensus_kernel as consensus_kernel
 from masc.comms.network import Message, Network, NetworkParams
+from masc.runtime.loop import Hooks, run_loop
+from masc.runtime.world import StaticWorld
 from masc.tasking.bundle import EPS, AgentPlan, bundle_phase
 from masc.tasking.consensus import apply_message
-from masc.tasking.node import CbbaNode
+from masc.tasking.node import HEADER_BYTES, CbbaNode, NodeReport
 from masc.tasking.problem import Problem
 from masc.tasking.scoring import MitScore, ScoreFunction
 
@@ -171,7 +174,8 @@ def graph_components(adj: np.ndarray) -> tuple[list[list[int]], int]:
 
 
 def _message_bytes(prob: Problem) -> int:
-    return 8 * (2 * prob.n_tasks + prob.n_agents) + 8 * 3
+    """The wire size of one :class:`~masc.tasking.node.BidMessage` of this problem."""
+    return 8 * (2 * prob.n_tasks + prob.n_agents) + HEADER_BYTES
 
 
 class _FixedLinks:
@@ -249,6 +253,123 @@ def _consensus(
         Z[recv], Y[recv], S[recv] = zz, yy, ss
 
 
+class StopRule:
+    """The harness's stop rule (module docstring), fed one round at a time; it also keeps the per-round record.
+
+    ``mode="mit"`` stops when no agent added a bid for more than ``quiet`` rounds, ``mode="default"`` when no
+    agent changed anything for ``quiet`` rounds; both stop at ``max_rounds`` without ``stopped``.
+    """
+
+    def __init__(self, mode: Mode, quiet: int, max_rounds: int, record_history: bool) -> None:
+        self.mode = mode
+        self.quiet = quiet
+        self.max_rounds = max_rounds
+        self.record_history = record_history
+        self.last_event = -1
+        self.settle_round = 0
+        self.stopped = False
+        self.changes: list[int] = []
+        self.history: list[list[tuple[int, ...]]] = []
+
+    def after_round(self, T: int, any_new: bool, n_changed: int, paths: list[tuple[int, ...]]) -> bool:
+        """Record round ``T``; True when the run ends after it (by the rule or at ``max_rounds``)."""
+        self.changes.append(n_changed)
+        if n_changed:
+            self.settle_round = T + 1
+        if self.record_history:
+            self.history.append(paths)
+        if any_new if self.mode == "mit" else n_changed > 0:
+            self.last_event = T
+        if T - self.last_event > (self.quiet if self.mode == "mit" else self.quiet - 1):
+            self.stopped = True
+            return True
+        return T + 1 >= self.max_rounds
+
+
+def run_nodes(nodes: list[CbbaNode], network: Network, positions: np.ndarray, rule: StopRule) -> int:
+    """Run CBBA agent nodes through the one loop until ``rule`` ends the run; returns the rounds run.
+
+    Step k of the loop is round k (``t = k``); the nodes' reports after each round feed the stop rule."""
+    ended = False
+
+    def reports(k: int, _t: float, reps: list[NodeReport | None]) -> None:
+        nonlocal ended
+        done = [r for r in reps if r is not None]
+        any_new = any(r.new_bid for r in done)
+        n_changed = sum(int(r.changed) for r in done)
+        ended = rule.after_round(k, any_new, n_changed, [r.path for r in done])
+
+    hooks = Hooks(reports=reports, stop=lambda _k, _t: ended)
+    result = run_loop(StaticWorld(positions), nodes, network, 1.0, max(rule.max_rounds, 1), hooks)
+    return result.steps
+
+
+def _run_fast(
+    prob: Problem,
+    score: ScoreFunction,
+    opts: CbbaOptions,
+    network: Network,
+    links: _FixedLinks | None,
+    comps: list[list[int]],
+    Z: np.ndarray,
+    Y: np.ndarray,
+    plans: list[AgentPlan],
+    rule: StopRule,
+) -> int:
+    """The vectorised engine: every agent's view as a row of (N, M) arrays, the same rounds as the nodes'."""
+    n, m = prob.n_agents, prob.n_tasks
+    S = np.zeros((n, n))
+    size = _message_bytes(prob)
+    positions = prob.agent_xyz
+    adaptive = opts.compiled is None and n > 0
+    compiled = bool(opts.compiled)
+    if adaptive:
+        # the kernels are 5-10x faster than numpy at every size; what they cost is numba's import and the
+        # first cache load, once a process
+        warm = bundle_kernel.warm() or consensus_kernel.warm()
+        compiled = warm or max(n * (n - 1) * m, n * m * min(prob.max_depth, m)) >= COMPILED_MIN_WORK
+    compiled = compiled and consensus_kernel.available()
+    cpu0 = time.process_time()
+    steady = False  # every component agrees after the bundle phase: each later round repeats (own links)
+    T = 0
+    while True:
+        any_new = False
+        n_changed = 0
+        if steady:
+            assert links is not None
+            links.round()
+        else:
+            before_z, before_y = Z.copy(), Y.copy()
+            before_b = [tuple(p.bundle) for p in plans]
+            receivers_of: dict[int, np.ndarray]
+            if links is not None:
+                receivers_of = dict(links.receivers_of) if T > 0 else {}
+            else:
+                heard: dict[int, list[int]] = {}
+                for i, box in enumerate(network.deliver(T)):
+                    for msg in box:
+                        heard.setdefault(msg.sender, []).append(i)
+                receivers_of = {k: np.asarray(v, dtype=np.int64) for k, v in heard.items()}
+            _consensus(Z, Y, S, receivers_of, float(T), compiled)
+            for i in range(n):
+                _rel, new = bundle_phase(prob, score, i, plans[i], Z[i], Y[i], opts.bid_warping, None, compiled)
+                any_new |= new
+            row_changed = (Z != before_z).any(axis=1) | (Y != before_y).any(axis=1)
+            row_changed |= np.array([tuple(p.bundle) != b for p, b in zip(plans, before_b, strict=True)], dtype=bool)
+            n_changed = int(row_changed.sum())
+            if links is not None:
+                links.round()
+                steady = _components_agree(Z, Y, comps)
+            else:
+                outboxes = [[Message(sender=i, payload=None, t_sent=float(T), size_bytes=size)] for i in range(n)]
+                network.send(T, outboxes, positions)
+        if adaptive and not compiled and time.process_time() - cpu0 > COMPILED_SWITCH_S:
+            compiled = consensus_kernel.available()  # both paths keep the same state: switching changes nothing
+        if rule.after_round(T, any_new, n_changed, [tuple(p.path) for p in plans] if rule.record_history else []):
+            return T + 1
+        T += 1
+
+
 def run_cbba(
     prob: Problem,
     score: ScoreFunction | None = None,
@@ -290,108 +411,37 @@ def run_cbba(
         quiet = n if opts.mode == "mit" else max(diam, 1) + 1
     positions = prob.agent_xyz
     started = time.perf_counter()
-
-    nodes = [CbbaNode(prob, i, score, opts.bid_warping) for i in range(n)] if engine == "nodes" else []
+    rule = StopRule(opts.mode, quiet, opts.max_rounds, opts.record_history)
     Z = np.full((n, m), -1, dtype=np.int64)
     Y = np.zeros((n, m))
-    S = np.zeros((n, n))
     plans = [AgentPlan() for _ in range(n)]
-    size = _message_bytes(prob)
-    links = _FixedLinks(adj, size) if own_links else None
-    adaptive = opts.compiled is None and engine == "fast" and n > 0
-    compiled = bool(opts.compiled) and engine == "fast"
-    if adaptive:
-        # the kernels are 5-10x faster than numpy at every size; what they cost is numba's import and the
-        # first cache load, once a process
-        warm = bundle_kernel.warm() or consensus_kernel.warm()
-        compiled = warm or max(n * (n - 1) * m, n * m * min(prob.max_depth, m)) >= COMPILED_MIN_WORK
-    compiled = compiled and consensus_kernel.available()
-    cpu0 = time.process_time()
-
-    last_event = -1
-    settle = 0
-    history: list[list[tuple[int, ...]]] = []
-    changes: list[int] = []
-    stopped = False
-    steady = False  # every component agrees after the bundle phase: each later round repeats (own links)
-    T = 0
-    while True:
-        any_new = False
-        n_changed = 0
-        if steady:
-            assert links is not None
-            links.round()
-        elif engine == "nodes":
-            inboxes = network.deliver(T)
-            outboxes: list[list[Message]] = []
-            for i, node in enumerate(nodes):
-                report, out = node.act(float(T), None, None, inboxes[i])
-                any_new |= report.new_bid
-                n_changed += int(report.changed)
-                outboxes.append(out)
-            network.send(T, outboxes, positions)
-        else:
-            before_z, before_y = Z.copy(), Y.copy()
-            before_b = [tuple(p.bundle) for p in plans]
-            receivers_of: dict[int, np.ndarray]
-            if links is not None:
-                receivers_of = dict(links.receivers_of) if T > 0 else {}
-            else:
-                heard: dict[int, list[int]] = {}
-                for i, box in enumerate(network.deliver(T)):
-                    for msg in box:
-                        heard.setdefault(msg.sender, []).append(i)
-                receivers_of = {k: np.asarray(v, dtype=np.int64) for k, v in heard.items()}
-            _consensus(Z, Y, S, receivers_of, float(T), compiled)
-            for i in range(n):
-                _rel, new = bundle_phase(prob, score, i, plans[i], Z[i], Y[i], opts.bid_warping, None, compiled)
-                any_new |= new
-            row_changed = (Z != before_z).any(axis=1) | (Y != before_y).any(axis=1)
-            row_changed |= np.array([tuple(p.bundle) != b for p, b in zip(plans, before_b, strict=True)], dtype=bool)
-            n_changed = int(row_changed.sum())
-            if links is not None:
-                links.round()
-                steady = _components_agree(Z, Y, comps)
-            else:
-                outboxes = [[Message(sender=i, payload=None, t_sent=float(T), size_bytes=size)] for i in range(n)]
-                network.send(T, outboxes, positions)
-        if adaptive and not compiled and time.process_time() - cpu0 > COMPILED_SWITCH_S:
-            compiled = consensus_kernel.available()  # both paths keep the same state: switching changes nothing
-        changes.append(n_changed)
-        if n_changed:
-            settle = T + 1
-        if opts.record_history:
-            src = [nd.plan for nd in nodes] if engine == "nodes" else plans
-            history.append([tuple(p.path) for p in src])
-        if any_new if opts.mode == "mit" else n_changed > 0:
-            last_event = T
-        if T - last_event > (quiet if opts.mode == "mit" else quiet - 1):
-            stopped = True
-            break
-        if T + 1 >= opts.max_rounds:
-            break
-        T += 1
-
     if engine == "nodes":
-        Z = np.stack([nd.winners for nd in nodes]) if n else Z
-        Y = np.stack([nd.winner_bids for nd in nodes]) if n else Y
+        nodes = [CbbaNode(prob, i, score, opts.bid_warping) for i in range(n)]
+        rounds = run_nodes(nodes, network, positions, rule)
+        if n:
+            Z = np.stack([nd.winners for nd in nodes])
+            Y = np.stack([nd.winner_bids for nd in nodes])
         plans = [nd.plan for nd in nodes]
+        links = None
+    else:
+        links = _FixedLinks(adj, _message_bytes(prob)) if own_links else None
+        rounds = _run_fast(prob, score, opts, network, links, comps, Z, Y, plans, rule)
     agree = all(bool((Z[c] == Z[c[0]]).all() and np.allclose(Y[c], Y[c[0]], rtol=0, atol=0)) for c in comps if c)
     st = network.stats if links is None else links
     return CbbaResult(
         winners=Z,
         winner_bids=Y,
         plans=plans,
-        rounds=T + 1,
-        settle_round=settle,
-        stopped=stopped,
-        converged=stopped and agree,
+        rounds=rounds,
+        settle_round=rule.settle_round,
+        stopped=rule.stopped,
+        converged=rule.stopped and agree,
         messages=st.messages_sent,
         deliveries=st.deliveries,
         bytes_sent=st.bytes_sent,
         wall_time_s=time.perf_counter() - started,
         components=comps,
         diameter=diam,
-        history=history,
-        changes_per_round=changes,
+        history=rule.history,
+        changes_per_round=rule.changes,
     )

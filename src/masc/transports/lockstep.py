@@ -43,7 +43,7 @@ from typing import Any
 
 import masc.transports.keys as keys
 import masc.transports.wire as wire
-from masc.comms.network import Message, Network
+from masc.comms.network import Links, Message
 from masc.runtime.contract import AgentNode
 from masc.runtime.loop import AgentFault, Hooks, LoopFn, LoopResult, check_loop_arguments
 from masc.runtime.world import World
@@ -134,7 +134,7 @@ def lockstep_loop(settings: LockstepSettings | None = None, stats: LockstepStats
     def loop(
         world: World,
         agents: Sequence[AgentNode],
-        network: Network,
+        network: Links,
         dt: float,
         n_steps: int,
         hooks: Hooks | None = None,
@@ -147,7 +147,7 @@ def lockstep_loop(settings: LockstepSettings | None = None, stats: LockstepStats
 def run_lockstep(
     world: World,
     agents: Sequence[AgentNode],
-    network: Network,
+    network: Links,
     dt: float,
     n_steps: int,
     hooks: Hooks | None = None,
