@@ -5,18 +5,18 @@ vehicle state row, ``sensed`` its own GPS ground velocity (3,), ``inbox`` the me
 
 Broadcasts (one per control step, to every UAV within Rc):
 
-* leader: ``[t, p (3), v (3), a (3), r_plan, w (2)]``: position, ground velocity, acceleration (finite
-  difference over the last control step of the velocity it controls: ground velocity when ground-referenced,
-  air velocity otherwise, so that gusts do not enter it; the mean over the step, which a bank-angle estimate
-  sampled at the step instant is not when commands are held between steps), the turn rate of its flight
-  plan (rad/s) and, when air-referenced, its wind estimate: the follower adds the change from that wind to
-  the wind it measures now (a uniform air mass) to the leader's velocity. Followers rotate the formation
-  frame at ``r_plan`` (for an air-referenced leader converted to its ground-track rate): it announces a turn
-  as it is commanded, about one autopilot lag before the leader's track bends, which is the lag with which a
-  follower realises the slot's new velocity; the turn-entry error peak drops from 4.4 m to 0.8 m;
-* follower: ``[t, p (3), v (3)]`` followed by the freshest leader broadcast it knows (13 values, with the
-  leader's time stamp): a relay, so that a follower beyond Rc from the leader still hears it through a
-  neighbour (multi-hop, one control step per hop).
+* leader: a :class:`LeaderBroadcast`: time, position, ground velocity, acceleration (finite difference over
+  the last control step of the velocity it controls: ground velocity when ground-referenced, air velocity
+  otherwise, so that gusts do not enter it; the mean over the step, which a bank-angle estimate sampled at the
+  step instant is not when commands are held between steps), the turn rate of its flight plan (rad/s) and,
+  when air-referenced, its wind estimate: the follower adds the change from that wind to the wind it measures
+  now (a uniform air mass) to the leader's velocity. Followers rotate the formation frame at the planned rate
+  (for an air-referenced leader converted to its ground-track rate): it announces a turn as it is commanded,
+  about one autopilot lag before the leader's track bends, which is the lag with which a follower realises the
+  slot's new velocity; the turn-entry error peak drops from 4.4 m to 0.8 m;
+* follower: a :class:`FollowerBroadcast`: time, position, ground velocity and the freshest leader broadcast
+  it knows (with the leader's time stamp): a relay, so that a follower beyond Rc from the leader still hears
+  it through a neighbour (multi-hop, one control step per hop).
 
 A follower extrapolates the last leader broadcast to its own time (``p + v dt + a dt^2/2``, ``v + a dt``),
 which also covers network delay and lost packets; neighbour broadcasts older than ``stale_s`` are ignored.
@@ -44,6 +44,44 @@ from masc.formation.control import (
     track_rate,
 )
 from masc.formation.schedules import ShapeSchedule, YawSchedule
+
+Vec3 = tuple[float, float, float]
+
+FLOAT_BYTES = 8
+"""Every field of a formation broadcast goes on the wire as one float64."""
+
+
+@dataclass(frozen=True)
+class LeaderBroadcast:
+    """The leader's broadcast of one control step (13 floats on the wire)."""
+
+    t_s: float
+    pos_m: Vec3
+    ground_vel_m_s: Vec3
+    acc_m_s2: Vec3
+    plan_turn_rate_rad_s: float
+    wind_m_s: tuple[float, float]
+    """The leader's wind estimate when it flies air-referenced; (0, 0) when it rejects the wind itself."""
+
+    size_bytes = 13 * FLOAT_BYTES
+
+
+@dataclass(frozen=True)
+class FollowerBroadcast:
+    """A follower's broadcast: its own time, position and ground velocity, and the freshest leader broadcast it
+    knows (relayed; ``None`` before it has heard one). 7 floats on the wire, 20 with the relay."""
+
+    t_s: float
+    pos_m: Vec3
+    ground_vel_m_s: Vec3
+    leader: LeaderBroadcast | None
+
+    @property
+    def size_bytes(self) -> int:
+        return 7 * FLOAT_BYTES + (LeaderBroadcast.size_bytes if self.leader is not None else 0)
+
+
+Broadcast = LeaderBroadcast | FollowerBroadcast
 
 
 @dataclass(frozen=True)
@@ -191,9 +229,16 @@ class LeaderNode:
             cmd = np.array([math.hypot(want[0], want[1]), self.altitude_m, math.atan2(want[0], want[1])])
         else:
             cmd = np.array([self.airspeed_m_s, self.altitude_m, chi])
-        w_pass = (0.0, 0.0) if self.ground_referenced else w
-        payload = np.array([t, o[c.x], o[c.y], o[c.h], gx, gy, gz, *acc, rate, *w_pass])
-        return cmd, [Message(sender=self.index, payload=payload, t_sent=t)]
+        w_pass = (0.0, 0.0) if self.ground_referenced else (float(w[0]), float(w[1]))
+        bc = LeaderBroadcast(
+            float(t),
+            (o[c.x], o[c.y], o[c.h]),
+            (gx, gy, gz),
+            acc,
+            float(rate),
+            w_pass,
+        )
+        return cmd, [Message(sender=self.index, payload=bc, t_sent=t, size_bytes=bc.size_bytes)]
 
 
 @dataclass(frozen=True)
@@ -217,8 +262,8 @@ class FollowerNode:
     formation_start_s: float
     stale_s: float = 5.0
     planned_turn_rate: bool = True
-    leader_msg: np.ndarray | None = None
-    neighbours: dict[int, np.ndarray] = field(default_factory=dict)
+    leader_msg: LeaderBroadcast | None = None
+    neighbours: dict[int, Broadcast] = field(default_factory=dict)
     last_flags: np.ndarray = field(default_factory=lambda: np.zeros(4, dtype=bool))
     _rel_offsets: dict[int, np.ndarray] = field(default_factory=dict)
 
@@ -228,11 +273,11 @@ class FollowerNode:
         c = self.cols
         law = self.law
         for m in inbox:
-            pay = m.payload
-            lead = pay if m.sender == self.leader else (pay[7:20] if len(pay) >= 20 else None)
-            if lead is not None and (self.leader_msg is None or lead[0] > self.leader_msg[0]):
+            bc: Broadcast = m.payload
+            lead = bc if isinstance(bc, LeaderBroadcast) else bc.leader
+            if lead is not None and (self.leader_msg is None or lead.t_s > self.leader_msg.t_s):
                 self.leader_msg = lead
-            self.neighbours[m.sender] = pay
+            self.neighbours[m.sender] = bc
         o = np.asarray(own, dtype=float).tolist()
         ground = np.asarray(sensed, dtype=float).tolist()
         gx, gy, gz = ground
@@ -244,9 +289,9 @@ class FollowerNode:
         p_i = (o[c.x], o[c.y], o[c.h])
 
         ids, ps, vs = [], [], []
-        for j, msg in self.neighbours.items():
-            t_m, x, y, h, vx, vy, vz = msg[:7].tolist()
-            age = t - t_m
+        for j, nb in self.neighbours.items():
+            (x, y, h), (vx, vy, vz) = nb.pos_m, nb.ground_vel_m_s
+            age = t - nb.t_s
             if age > self.stale_s:
                 continue
             ids.append(j)
@@ -263,22 +308,24 @@ class FollowerNode:
             v_d = (gx + ux, gy + uy, gz + uz)
             a = apply_gain(law.kv, law.kv_diagonal, (gx - v_d[0], gy - v_d[1], gz - v_d[2]))
         else:
-            msg = self.leader_msg.tolist()
-            age = t - msg[0]
-            alx, aly, alz = msg[7:10]
+            lb = self.leader_msg
+            age = t - lb.t_s
+            alx, aly, alz = lb.acc_m_s2
+            (lx, ly, lh), (lvx, lvy, lvz) = lb.pos_m, lb.ground_vel_m_s
+            wl = lb.wind_m_s
             # Wind the leader does not reject (air-referenced leader): the air mass moved on since it sent,
             # and this follower measures the wind now (uniform wind field).
-            dw = (wind_now[0] - msg[11], wind_now[1] - msg[12], 0.0) if msg[11] or msg[12] else (0.0, 0.0, 0.0)
-            v_l = (msg[4] + alx * age + dw[0], msg[5] + aly * age + dw[1], msg[6] + alz * age + dw[2])
+            dw = (wind_now[0] - wl[0], wind_now[1] - wl[1], 0.0) if wl[0] or wl[1] else (0.0, 0.0, 0.0)
+            v_l = (lvx + alx * age + dw[0], lvy + aly * age + dw[1], lvz + alz * age + dw[2])
             p_l = (
-                msg[1] + msg[4] * age + 0.5 * alx * age * age + 0.5 * dw[0] * age,
-                msg[2] + msg[5] * age + 0.5 * aly * age * age + 0.5 * dw[1] * age,
-                msg[3] + msg[6] * age + 0.5 * alz * age * age + 0.5 * dw[2] * age,
+                lx + lvx * age + 0.5 * alx * age * age + 0.5 * dw[0] * age,
+                ly + lvy * age + 0.5 * aly * age * age + 0.5 * dw[1] * age,
+                lh + lvz * age + 0.5 * alz * age * age + 0.5 * dw[2] * age,
             )
             chi = math.atan2(v_l[0], v_l[1])
             # The leader's planned turn rate anticipates its turn by about its own autopilot lag, which
             # matches this follower's lag in realising the slot motion (see the module docstring).
-            chi_dot = msg[10] if self.planned_turn_rate else track_rate(v_l, (alx, aly, alz))
+            chi_dot = lb.plan_turn_rate_rad_s if self.planned_turn_rate else track_rate(v_l, (alx, aly, alz))
             d, dd, ddd = slot_terms(chi, chi_dot, self._rel_offset(t), law.frame_fixed)
             v_f = desired_velocity_of(p_i, p_l, v_l, d.tolist(), dd.tolist(), law)
             v_d = (v_f[0] + ux, v_f[1] + uy, v_f[2] + uz)
@@ -300,7 +347,6 @@ class FollowerNode:
     def report(self) -> FollowerReport:
         return FollowerReport(saturation=self.last_flags.copy())
 
-    def _broadcast(self, t: float, p: tuple[float, ...], v: list[float]) -> list[Message]:
-        head = [t, *p, *v]
-        payload = np.array(head) if self.leader_msg is None else np.concatenate([head, self.leader_msg])
-        return [Message(sender=self.index, payload=payload, t_sent=t)]
+    def _broadcast(self, t: float, p: Vec3, v: list[float]) -> list[Message]:
+        bc = FollowerBroadcast(float(t), p, (v[0], v[1], v[2]), self.leader_msg)
+        return [Message(sender=self.index, payload=bc, t_sent=t, size_bytes=bc.size_bytes)]
