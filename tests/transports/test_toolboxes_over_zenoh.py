@@ -1,4 +1,5 @@
-"""Coverage, search, formation with every agent its own process: the in-process results; a killed agent fails."""
+"""Coverage, search, formation and CBBA tasking, every agent its own process: the in-process results; a killed
+agent fails."""
 
 from __future__ import annotations
 
@@ -18,6 +19,7 @@ from masc.formation.runner import simulate as simulate_formation  # noqa: E402
 from masc.scenario.coverage import CoverageScenario  # noqa: E402
 from masc.search.runner import simulate as simulate_search  # noqa: E402
 from masc.sim.registry import discover, is_timing_metric, load_packaged_scenario  # noqa: E402
+from masc.tasking.toolbox import solve as solve_tasking  # noqa: E402
 from masc.transports import keys, wire  # noqa: E402
 from masc.transports.session import join_session, resolve_listen  # noqa: E402
 
@@ -102,4 +104,19 @@ def test_a_killed_coverage_agent_process_is_a_uav_failure_and_the_run_completes(
     assert res.alive[0].all() and res.alive[-1].tolist() == [True, False, True, True]
     # the failure gets the recovery figures of a scheduled one
     assert [r["uav"] for r in res.metrics["recovery_time_s"]] == [1]
+    assert mp.active_children() == []
+
+
+def test_cbba_over_zenoh_gives_the_in_process_plan_rounds_and_messages() -> None:
+    # every CBBA agent node its own process, over lossy links: the paths, times, rounds and counts of the nodes
+    # in process, and those of the vectorised engine, which the in-process default picks
+    tb = discover()["tasking"]
+    sc = tb.load_default()
+    sc = sc.model_copy(update={"network": sc.network.model_copy(update={"loss_prob": 0.3})})
+    _prob, fast = solve_tasking(_hosted(sc, "inprocess"))
+    _prob, got = solve_tasking(_hosted(sc, "zenoh"))
+    assert got.paths == fast.paths and got.times == fast.times
+    assert (got.rounds, got.messages, got.deliveries) == (fast.rounds, fast.messages, fast.deliveries)
+    assert got.bytes_sent == fast.bytes_sent
+    assert got.converged and got.changes_per_round == fast.changes_per_round
     assert mp.active_children() == []

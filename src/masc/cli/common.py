@@ -22,6 +22,7 @@ from rich.table import Table
 
 import masc.transports  # noqa: F401  (registers the zenoh transport for --transport and runtime.transport)
 from masc.core.errors import MascError
+from masc.scenario.base import parse_scenario
 from masc.sim.registry import RunOptions, Toolbox, execute
 from masc.sim.runfolder import RunFolder
 
@@ -229,7 +230,11 @@ def run_and_report(
         scenario = toolbox.load(scenario_path)
         if transport is not None:
             runtime = scenario.runtime.model_copy(update={"transport": transport})  # type: ignore[attr-defined]
-            scenario = scenario.model_copy(update={"runtime": runtime})
+            # validated again: a scenario may allow a transport only with some of its settings
+            fields = {**dict(scenario), "runtime": runtime}
+            scenario = parse_scenario(
+                fields, type(scenario), f"{scenario_path or 'the default scenario'} with --transport"
+            )
         with interruptible(out), progress_bar(f"{toolbox.name} run") as progress:
             options = RunOptions(seed=seed, animate=animate, progress=progress, force=force)
             folder, metrics = execute(toolbox, scenario, out, options)

@@ -115,11 +115,18 @@ def validation_problems(err: ValidationError, source: str) -> list[Problem]:
     problems = []
     for e in err.errors():
         reason = e["msg"]
+        location = _location(tuple(e["loc"]))
         if e["type"] == "extra_forbidden":
             reason = "unknown field (check the spelling; see `masc schema` for the allowed fields)"
         elif e["type"] == "missing":
             reason = "required field is missing"
-        problems.append(Problem(source, _location(tuple(e["loc"])), reason))
+        elif e["type"] == "value_error":
+            # our own check's words, without pydantic's "Value error, " prefix; a check of the whole scenario
+            # names its fields itself, so "(top level)" would only stand in the way
+            reason = reason.removeprefix("Value error, ")
+            if not e["loc"]:
+                location = ""
+        problems.append(Problem(source, location, reason))
     return problems
 
 

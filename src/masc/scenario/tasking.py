@@ -27,6 +27,7 @@ from pydantic import Field, model_validator
 from masc.core.rng import make_rng
 from masc.scenario import limits
 from masc.scenario.base import ScenarioBase, StrictModel
+from masc.scenario.runtime import RuntimeBlock
 from masc.scenario.tasking_mission import (
     CsgSpec,
     LinkSpec,
@@ -141,7 +142,8 @@ class CbbaSpec(StrictModel):
     engine: Literal["auto", "nodes", "fast"] = Field(
         "auto",
         description="nodes: one agent node per agent over the network model; fast: the vectorised "
-        "synchronous engine (same results); auto: the vectorised engine, the faster at every size measured",
+        "synchronous engine (same results); auto: the vectorised engine (the faster at every size measured) in "
+        "process, the agent nodes over another runtime.transport",
     )
     max_rounds: int = Field(1000, ge=1, le=100_000, description="Give up (converged = false) after this many rounds")
     quiet_rounds: int | None = Field(None, ge=1, description="Override the quiet rounds of the stop rule")
@@ -187,10 +189,19 @@ class TaskingScenario(ScenarioBase):
     links: LinkSpec = Field(default_factory=LinkSpec, description="Air-to-air links of a mission")
     mission: MissionSpec = Field(default_factory=MissionSpec, description="Mission planner options")
     replan_events: list[ReplanEventSpec] = Field(default_factory=list, description="Changes during the mission")
+    runtime: RuntimeBlock = Field(
+        default_factory=RuntimeBlock,
+        description="How the CBBA agent nodes are hosted: in process or each in its own process",
+    )
 
     @model_validator(mode="after")
     def _check_names(self) -> TaskingScenario:
         problems: list[str] = []
+        if self.runtime.transport != "inprocess" and self.cbba.engine == "fast":
+            problems.append(
+                f"cbba.engine: fast runs no agent nodes, so it cannot run over runtime.transport "
+                f"{self.runtime.transport}; use nodes (or auto, which picks nodes there)"
+            )
         if bool(self.agents) != bool(self.tasks) and not self.requests:
             problems.append("agents/tasks: give both lists, or neither (then a random instance is drawn)")
         for a_name, t_names in self.compatibility.items():

@@ -36,7 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from masc.comms.network import Message, Network, NetworkParams
-from masc.runtime.loop import Hooks, run_loop
+from masc.runtime.loop import Hooks, LoopFn, run_loop
 from masc.runtime.world import StaticWorld
 from masc.tasking.consensus import apply_message
 from masc.tasking.engine import CbbaResult, graph_components
@@ -136,8 +136,9 @@ def run_async_cbba(
     max_rounds: int = 3000,
     quiet_rounds: int | None = None,
     bid_warping: bool = False,
+    loop: LoopFn = run_loop,
 ) -> tuple[CbbaResult, DelayNetwork]:
-    """Run asynchronous CBBA agent nodes over a :class:`DelayNetwork` (see the module docstring)."""
+    """Run asynchronous CBBA agent nodes over a :class:`DelayNetwork` (see the module docstring), in ``loop``."""
     score = score or MitScore()
     n, m = prob.n_agents, prob.n_tasks
     adj = np.ones((n, n), bool) if adjacency is None else np.asarray(adjacency, bool).copy()
@@ -162,7 +163,7 @@ def run_async_cbba(
         stopped = k >= healed and k - max(last_change, healed - 1) >= quiet_rounds
 
     hooks = Hooks(reports=reports, stop=lambda _k, _t: stopped)
-    rounds = run_loop(StaticWorld(prob.agent_xyz), nodes, net, 1.0, max(max_rounds, 1), hooks).steps
+    rounds = loop(StaticWorld(prob.agent_xyz), nodes, net, 1.0, max(max_rounds, 1), hooks).steps
     Z = np.stack([nd.winners for nd in nodes]) if n else np.zeros((0, m), np.int64)
     Y = np.stack([nd.winner_bids for nd in nodes]) if n else np.zeros((0, m))
     plans = [nd.plan for nd in nodes]

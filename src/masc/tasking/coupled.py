@@ -34,7 +34,7 @@ from typing import Any
 import numpy as np
 
 from masc.comms.network import Message, Network, StepShifted
-from masc.runtime.loop import Hooks, run_loop
+from masc.runtime.loop import Hooks, LoopFn, run_loop
 from masc.runtime.world import StaticWorld
 from masc.tasking.engine import CbbaResult
 from masc.tasking.problem import Problem
@@ -121,7 +121,9 @@ class FloodNode:
         return HeldReports(self.known.copy())
 
 
-def flood_reports(network: Network | None, n: int, positions: np.ndarray, max_rounds: int = 200) -> tuple[int, int]:
+def flood_reports(
+    network: Network | None, n: int, positions: np.ndarray, max_rounds: int = 200, loop: LoopFn = run_loop
+) -> tuple[int, int]:
     """Flood one report per UAV over ``network`` until every UAV holds every report of its component.
 
     Returns ``(rounds, messages)``. Each round every UAV broadcasts the reports it holds; losses are the
@@ -161,7 +163,7 @@ def flood_reports(network: Network | None, n: int, positions: np.ndarray, max_ro
 
     nodes = [FloodNode(i, n) for i in range(n)]
     hooks = Hooks(reports=reports, stop=landed)
-    result = run_loop(StaticWorld(positions), nodes, links, 1.0, max_rounds, hooks)
+    result = loop(StaticWorld(positions), nodes, links, 1.0, max_rounds, hooks)
     return result.steps, network.stats.messages_sent - start_msgs
 
 
@@ -218,6 +220,7 @@ def plan_coupled(
     release_fraction: float = 0.5,
     patience: int = 3,
     fixed: dict[int, tuple[int, float]] | None = None,
+    loop: LoopFn = run_loop,
 ) -> MissionPlan:
     """Run CBBA in the outer loop of the module docstring until the plan satisfies every coupled constraint.
 
@@ -238,6 +241,7 @@ def plan_coupled(
     hold_bonus : that extra bid
     release_fraction, patience : of the partly assigned requests, the least complete ``release_fraction`` are
         released per iteration (all of them after ``patience`` iterations)
+    loop : the loop that floods the schedule reports after each CBBA run (the runner's own, e.g. a transport's)
     fixed : sub-task -> (holder, start) already done or under way (replanning): not offered to CBBA, counted
         by the coupled checks
     tier_bonus : extra bid of the released requests offered again, in tiers (see the code)
@@ -276,7 +280,7 @@ def plan_coupled(
         converged &= res.converged
         conflicts = res.conflicts()
         paths, times = res.paths, res.times
-        fr, fm = flood_reports(net, fleet.n, fleet.xyz)
+        fr, fm = flood_reports(net, fleet.n, fleet.xyz, loop=loop)
         rounds += fr
         messages += fm
         plan = MissionPlan(paths, times, [], [], lo, hi, 0, 0, 0, True, 0, 0.0, fixed=fixed)

@@ -39,7 +39,7 @@ from scipy.sparse.csgraph import connected_components, shortest_path
 import masc.tasking.bundle_kernel as bundle_kernel
 import masc.tasking.consensus_kernel as consensus_kernel
 from masc.comms.network import Message, Network, NetworkParams
-from masc.runtime.loop import Hooks, run_loop
+from masc.runtime.loop import Hooks, LoopFn, run_loop
 from masc.runtime.world import StaticWorld
 from masc.tasking.bundle import EPS, AgentPlan, bundle_phase
 from masc.tasking.consensus import apply_message
@@ -253,6 +253,17 @@ def _consensus(
         Z[recv], Y[recv], S[recv] = zz, yy, ss
 
 
+def resolve_engine(engine: str, transport: str = "inprocess") -> Engine:
+    """``auto`` resolved: both engines give the same result (tests/tasking); the vectorised one is the faster at
+    every size measured (3 x 5: 7 ms against 10 ms; 40 x 120: 0.17 s against 1.6 s, and with loss 0.2 0.25 s
+    against 2.1 s), but only agent nodes can run in a transport's processes."""
+    if engine in ("nodes", "fast"):
+        return engine  # type: ignore[return-value]
+    if engine != "auto":
+        raise ValueError(f"engine must be 'auto', 'nodes' or 'fast', got {engine!r}")
+    return "fast" if transport == "inprocess" else "nodes"
+
+
 class StopRule:
     """The harness's stop rule (module docstring), fed one round at a time; it also keeps the per-round record.
 
@@ -286,7 +297,9 @@ class StopRule:
         return T + 1 >= self.max_rounds
 
 
-def run_nodes(nodes: list[CbbaNode], network: Network, positions: np.ndarray, rule: StopRule) -> int:
+def run_nodes(
+    nodes: list[CbbaNode], network: Network, positions: np.ndarray, rule: StopRule, loop: LoopFn = run_loop
+) -> int:
     """Run CBBA agent nodes through the one loop until ``rule`` ends the run; returns the rounds run.
 
     Step k of the loop is round k (``t = k``); the nodes' reports after each round feed the stop rule."""
@@ -300,7 +313,7 @@ def run_nodes(nodes: list[CbbaNode], network: Network, positions: np.ndarray, ru
         ended = rule.after_round(k, any_new, n_changed, [r.path for r in done])
 
     hooks = Hooks(reports=reports, stop=lambda _k, _t: ended)
-    result = run_loop(StaticWorld(positions), nodes, network, 1.0, max(rule.max_rounds, 1), hooks)
+    result = loop(StaticWorld(positions), nodes, network, 1.0, max(rule.max_rounds, 1), hooks)
     return result.steps
 
 
@@ -377,6 +390,7 @@ def run_cbba(
     network: Network | None = None,
     options: CbbaOptions | None = None,
     engine: Engine = "fast",
+    loop: LoopFn = run_loop,
 ) -> CbbaResult:
     """Run CBBA on ``prob`` until the stop rule (or ``max_rounds``).
 
@@ -389,6 +403,7 @@ def run_cbba(
     network : a network model to deliver the messages (default: lossless links of ``adjacency``)
     options : algorithm options
     engine : ``nodes`` (agent nodes) or ``fast`` (vectorised synchronous engine), identical results
+    loop : the loop the agent nodes run in (a transport's, e.g. every node its own process); ``nodes`` only
     """
     score = score or MitScore()
     opts = options or CbbaOptions()
@@ -417,7 +432,7 @@ def run_cbba(
     plans = [AgentPlan() for _ in range(n)]
     if engine == "nodes":
         nodes = [CbbaNode(prob, i, score, opts.bid_warping) for i in range(n)]
-        rounds = run_nodes(nodes, network, positions, rule)
+        rounds = run_nodes(nodes, network, positions, rule, loop)
         if n:
             Z = np.stack([nd.winners for nd in nodes])
             Y = np.stack([nd.winner_bids for nd in nodes])

@@ -26,12 +26,14 @@ from typing import Any
 
 import numpy as np
 
+from masc.runtime.loop import LoopFn, run_loop
+from masc.runtime.transport import transport_loop
 from masc.scenario.tasking import TaskingScenario
 from masc.scenario.tasking_mission import RequestSpec
 from masc.tasking.asynchronous import Partition, run_async_cbba
 from masc.tasking.baseline import sequential_greedy
 from masc.tasking.coupled import Runner, plan_coupled
-from masc.tasking.engine import CbbaOptions, graph_components, run_cbba
+from masc.tasking.engine import CbbaOptions, graph_components, resolve_engine, run_cbba
 from masc.tasking.links import CsgReport, LineOfSight, Obstacle, csg_windows
 from masc.tasking.mission_instances import fleet_from
 from masc.tasking.problem import Problem
@@ -88,6 +90,8 @@ class Setup:
     travel: str
     rng: np.random.Generator
     station: Fleet | None = None
+    loop: LoopFn = run_loop
+    """The loop the CBBA agent nodes and the report flood run in (the scenario's ``runtime.transport``)."""
 
     def relay(self, t0: float) -> Request | None:
         c = self.sc.csg
@@ -171,6 +175,7 @@ def setup(sc: TaskingScenario) -> Setup:
         travel=sc.mission.travel,
         rng=streams(sc.seed, ["network"])["network"],
         station=station,
+        loop=transport_loop(sc.runtime.transport, sc.runtime.settings()),
     )
 
 
@@ -222,7 +227,15 @@ def make_runner(s: Setup, stats: dict[str, Any]) -> Runner:
                 for p in sc.links.partitions
             ]
             res, net = run_async_cbba(
-                prob, score, adj, loss, sc.links.delay_max_rounds, parts, s.rng, quiet_rounds=sc.cbba.quiet_rounds
+                prob,
+                score,
+                adj,
+                loss,
+                sc.links.delay_max_rounds,
+                parts,
+                s.rng,
+                quiet_rounds=sc.cbba.quiet_rounds,
+                loop=s.loop,
             )
         else:
             fixed = adj.copy()
@@ -230,13 +243,10 @@ def make_runner(s: Setup, stats: dict[str, Any]) -> Runner:
             quiet = sc.cbba.quiet_rounds
             if quiet is None and loss > 0:
                 quiet = (max(diam, 1) + 1) * math.ceil(3.0 / (1.0 - loss))
-            engine = sc.cbba.engine
-            if engine == "auto":
-                # the same result either way (tests/tasking, loss included); the vectorised engine is the faster
-                # at every size measured with loss 0.2 (3 x 5: 14 ms against 20 ms; 40 x 120: 0.25 s against 2.1 s)
-                engine = "fast"
             opts = CbbaOptions(max_rounds=sc.cbba.max_rounds, quiet_rounds=quiet)
-            res = run_cbba(prob, score, adj, net, opts, engine=engine)
+            res = run_cbba(
+                prob, score, adj, net, opts, engine=resolve_engine(sc.cbba.engine, sc.runtime.transport), loop=s.loop
+            )
         stats["cbba_runs"] = stats.get("cbba_runs", 0) + 1
         stats["converged"] = stats.get("converged", True) and bool(res.converged)
         stats["components"] = max(stats.get("components", 0), len(res.components))
@@ -284,6 +294,7 @@ def plan_initial(s: Setup, runner: Runner) -> Mission:
         s.params.overlap_fraction,
         max_outer=s.sc.mission.max_outer,
         retries=s.sc.mission.retries,
+        loop=s.loop,
     )
     return Mission(fleet, reqs, exp, plan, travel)
 
@@ -371,7 +382,9 @@ def run(sc: TaskingScenario, progress: Any = None) -> Outcome:
     m = m0
     reps: list[ReplanReport] = []
     for spec in sc.replan_events:
-        m, rep = replan(m, _event(s, spec), runner, s.params, s.max_depth, s.travel, s.centre, sc.mission.replan_beta)
+        m, rep = replan(
+            m, _event(s, spec), runner, s.params, s.max_depth, s.travel, s.centre, sc.mission.replan_beta, loop=s.loop
+        )
         reps.append(rep)
     prog(0.7)
     # flown trajectories of every UAV that ever flew

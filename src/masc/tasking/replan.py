@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from masc.runtime.loop import LoopFn, run_loop
 from masc.tasking.coupled import MissionPlan, Runner, plan_coupled
 from masc.tasking.requests import Expansion, ExpansionParams, Fleet, Request, TravelModel, compatibility, expand
 
@@ -149,6 +150,7 @@ def replan(
     beta: float = 500.0,
     compare_from_scratch: bool = True,
     extra_beta: bool = True,
+    loop: LoopFn = run_loop,
 ) -> tuple[Mission, ReplanReport]:
     """Apply ``event`` to ``mission`` and re-plan from the current state (see the module docstring)."""
     t_r = float(event.t_s)
@@ -223,6 +225,7 @@ def replan(
             end=end,
             bonus=bonus,
             fixed=fixed,
+            loop=loop,
         )
 
     # candidate plans, each a decentralised CBBA outcome every UAV knows; the team keeps the best by the agreed

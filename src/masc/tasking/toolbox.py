@@ -9,10 +9,11 @@ import yaml
 
 from masc.comms.network import Network, NetworkParams
 from masc.core.rng import streams
+from masc.runtime.transport import transport_loop
 from masc.scenario.tasking import TaskingScenario
 from masc.sim.registry import RunOptions, Toolbox
 from masc.sim.runfolder import RunFolder
-from masc.tasking.engine import CbbaOptions, CbbaResult, adjacency_for, run_cbba
+from masc.tasking.engine import CbbaOptions, CbbaResult, adjacency_for, resolve_engine, run_cbba
 from masc.tasking.problem import Problem
 from masc.tasking.schedules import assignment_report, planned_positions, write_schedules
 from masc.tasking.scoring import get_score, real_score
@@ -61,11 +62,7 @@ def solve(sc: TaskingScenario, record_history: bool = True) -> tuple[Problem, Cb
     sc = sc.instance()
     prob = to_problem(sc)
     adj, network = build_network(sc, prob)
-    engine = sc.cbba.engine
-    if engine == "auto":
-        # both engines give the same result (tests/tasking); the vectorised one is the faster at every size
-        # measured (3 x 5: 7 ms against 10 ms; 40 x 120: 0.17 s against 1.6 s)
-        engine = "fast"
+    engine = resolve_engine(sc.cbba.engine, sc.runtime.transport)
     # a lossless fixed graph is what run_cbba builds itself when given no network, and then it needs no
     # message objects (same deliveries, same counts)
     use_network = network if sc.network.loss_prob > 0 or engine == "nodes" else None
@@ -76,7 +73,8 @@ def solve(sc: TaskingScenario, record_history: bool = True) -> tuple[Problem, Cb
         quiet_rounds=sc.cbba.quiet_rounds,
         record_history=record_history,
     )
-    return prob, run_cbba(prob, get_score(sc.cbba.score), adj, use_network, opts, engine=engine)
+    loop = transport_loop(sc.runtime.transport, sc.runtime.settings())
+    return prob, run_cbba(prob, get_score(sc.cbba.score), adj, use_network, opts, engine=engine, loop=loop)
 
 
 def run(scenario: TaskingScenario, folder: RunFolder, options: RunOptions) -> dict[str, Any]:
