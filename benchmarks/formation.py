@@ -69,7 +69,7 @@ def random_start(seed: int, min_start_sep_m: float = 50.0) -> FormationScenario:
     while True:
         xy = home + rng.uniform(-500.0, 500.0, (n, 2))
         d = np.linalg.norm(xy[:, None] - xy[None], axis=2) + np.eye(n) * 1e9
-        adj = (d <= base.r_c_m) & (d < 1e8)
+        adj = (d <= base.comms.range_m) & (d < 1e8)
         if d.min() >= min_start_sep_m and is_connected(adj):
             break
     psi = rng.uniform(-45.0, 45.0, n)

@@ -9,5 +9,5 @@ overrides:
   formation_start_s: 5.0
 grid:
   wind.gusts.sigma_m_s: [0.0, 1.0, 2.0, 3.0]
-  network.loss_prob: [0.0, 0.3, 0.6]
+  comms.loss_prob: [0.0, 0.3, 0.6]
 seeds: {start: 100, count: 8}

@@ -49,7 +49,7 @@ def test_short_default_converges_and_meets_the_envelope() -> None:
 def test_same_seed_same_metrics_with_gusts_and_packet_loss() -> None:
     s = _short(seed=7)
     s = FormationScenario.model_validate(
-        {**s.model_dump(), "wind": {"gusts": {"sigma_m_s": 1.0}}, "network": {"loss_prob": 0.2}}
+        {**s.model_dump(), "wind": {"gusts": {"sigma_m_s": 1.0}}, "comms": {"loss_prob": 0.2}}
     )
     a, b = simulate(s), simulate(s)
     ma = {k: v for k, v in a.metrics.items() if k not in WALL}

@@ -37,7 +37,7 @@ def test_a_sweep_from_the_command_line(masc_cli: MascCli, tmp_path: Path) -> Non
 
 def test_bad_input_is_one_clear_error_with_exit_code_2(masc_cli: MascCli, tmp_path: Path) -> None:
     spec = tmp_path / "s.yaml"
-    spec.write_text(SHORT + "grid: {network.los_prob: [0.1]}\nseedz: [1]\n", encoding="utf-8")
+    spec.write_text(SHORT + "grid: {comms.los_prob: [0.1]}\nseedz: [1]\n", encoding="utf-8")
     r = masc_cli("sweep", str(spec), "--out", str(tmp_path / "out"))
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert f"{spec}: seedz: unknown field" in r.stderr

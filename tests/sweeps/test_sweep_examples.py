@@ -37,6 +37,6 @@ def test_the_formation_example_runs_and_loss_costs_separation(tmp_path: Path) ->
     sep = {
         r["value"]: float(r["mean"])
         for r in rows
-        if r["parameter"] == "network.loss_prob" and r["metric"] == "min_separation_m"
+        if r["parameter"] == "comms.loss_prob" and r["metric"] == "min_separation_m"
     }
     assert sep["0.0"] > sep["0.6"], "losing more messages brings the UAVs closer"

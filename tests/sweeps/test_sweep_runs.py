@@ -87,7 +87,7 @@ def test_resume_runs_only_what_the_table_lacks(tmp_path: Path, pool: Any) -> Non
 
 
 def test_failed_runs_are_retried_only_when_asked(tmp_path: Path, pool: Any) -> None:
-    sweep = _sweep(tmp_path, "grid: {network.loss_prob: [0.0, 1.5]}\nseeds: [1]\n")
+    sweep = _sweep(tmp_path, "grid: {comms.loss_prob: [0.0, 1.5]}\nseeds: [1]\n")
     out = tmp_path / "out"
     assert run_sweep(sweep, out, pool, summary=False).failed == 1
     assert run_sweep(sweep, out, pool, summary=False).total == 0

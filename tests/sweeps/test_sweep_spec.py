@@ -26,7 +26,7 @@ def _problems(path: Path) -> list[str]:
 
 
 def test_unknown_fields_are_errors_naming_the_field(tmp_path: Path) -> None:
-    p = _spec(tmp_path, BASE + "gird: {network.loss_prob: [0.1]}\n")
+    p = _spec(tmp_path, BASE + "gird: {comms.loss_prob: [0.1]}\n")
     [problem] = _problems(p)
     assert problem.startswith(f"{p}: gird: unknown field")
     p = _spec(tmp_path, BASE + "random: {samples: 2, parameters: {avoidance.gain: {unifrom: [1, 2]}}}\n")
@@ -34,9 +34,9 @@ def test_unknown_fields_are_errors_naming_the_field(tmp_path: Path) -> None:
 
 
 def test_a_dotted_field_that_the_scenario_lacks_is_named(tmp_path: Path) -> None:
-    p = _spec(tmp_path, BASE + "grid: {network.loss_prb: [0.1]}\n")
+    p = _spec(tmp_path, BASE + "grid: {comms.loss_prb: [0.1]}\n")
     [problem] = _problems(p)
-    assert "grid.network.loss_prb: is not a field of the scenario: 'network' has no 'loss_prb'" in problem
+    assert "grid.comms.loss_prb: is not a field of the scenario: 'comms' has no 'loss_prb'" in problem
     p = _spec(tmp_path, BASE + "grid: {uavs.7.state.x_m: [1.0]}\n")
     assert "grid.uavs.7.state.x_m: is not a field of the scenario: 'uavs' is a list of 3" in _problems(p)[0]
     p = _spec(tmp_path, BASE + "overrides: {duration_ss: 10}\n")
@@ -77,9 +77,9 @@ def test_a_base_file_relative_to_the_spec_and_its_kind(tmp_path: Path) -> None:
 
 def test_expansion_order_counts_and_seeded_draws(tmp_path: Path) -> None:
     text = (
-        BASE + "grid: {network.loss_prob: [0.0, 0.2], avoidance.enabled: [true, false]}\n"
+        BASE + "grid: {comms.loss_prob: [0.0, 0.2], avoidance.enabled: [true, false]}\n"
         "random: {samples: 3, seed: 5, parameters: {avoidance.gain: {uniform: [1, 5]}, "
-        "network.delay_steps: {integers: [0, 2]}, model: {choice: [sbiii, guidance]}}}\n"
+        "comms.delay_steps: {integers: [0, 2]}, model: {choice: [sbiii, guidance]}}}\n"
         "seeds: {start: 100, count: 2}\n"
     )
     sweep = load_sweep(_spec(tmp_path, text))
@@ -87,8 +87,8 @@ def test_expansion_order_counts_and_seeded_draws(tmp_path: Path) -> None:
     assert len(tasks) == 2 * 2 * 3 * 2
     assert [t.index for t in tasks] == list(range(len(tasks)))
     assert [t.seed for t in tasks[:4]] == [100, 101, 100, 101]
-    assert tasks[0].parameters["network.loss_prob"] == 0.0 and tasks[0].parameters["avoidance.enabled"] is True
-    assert tasks[-1].parameters["network.loss_prob"] == 0.2 and tasks[-1].parameters["avoidance.enabled"] is False
+    assert tasks[0].parameters["comms.loss_prob"] == 0.0 and tasks[0].parameters["avoidance.enabled"] is True
+    assert tasks[-1].parameters["comms.loss_prob"] == 0.2 and tasks[-1].parameters["avoidance.enabled"] is False
     gains = [t.parameters["avoidance.gain"] for t in tasks]
     assert all(1 <= g <= 5 for g in gains) and len(set(gains)) == 3
     assert {t.parameters["model"] for t in tasks} <= {"sbiii", "guidance"}

@@ -24,7 +24,8 @@ n_uavs: 3
 start: {centre_m: [0, 0], width_m: 0.5, heading: north}
 speed_m_s: 0.1
 coverage_radius_m: 0.6
-link_range_m: 1.0
+comms:
+  range_m: 1.0
 link_margin_m: 0.0
 horizon_s: 2000
 dt_s: 1.0

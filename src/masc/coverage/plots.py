@@ -43,7 +43,7 @@ def _frame(ax: Any, sc: CoverageScenario, res: CoverageResult, k: int) -> None:
         ax.plot(*res.station[k][i], "x", color=colour(int(i)), ms=6)
     for a in idx:
         for b in idx:
-            if a < b and np.hypot(*(pos[a] - pos[b])) <= sc.link_range_m:
+            if a < b and np.hypot(*(pos[a] - pos[b])) <= sc.comms.range_m:
                 ax.plot([pos[a, 0], pos[b, 0]], [pos[a, 1], pos[b, 1]], ":", color="tab:green", lw=0.8)
     ax.plot(pos[idx, 0], pos[idx, 1], "ko", ms=4)
     dead = np.flatnonzero(~alive)

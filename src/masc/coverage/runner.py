@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 from shapely.geometry import Polygon
 
-from masc.comms.network import Network, NetworkParams, algebraic_connectivity, is_connected
+from masc.comms.network import Network, algebraic_connectivity, is_connected
 from masc.core.geometry import yaw_of
 from masc.core.rng import streams
 from masc.core.units import DEG, G0_M_S2
@@ -144,11 +144,11 @@ def simulate(sc: CoverageScenario, progress: StageProgressFn | None = None) -> C
     n = sc.n_uavs
     matlab = sc.mode == "matlab"
     omega = 0.0 if matlab else sc.turn_rate_max_deg_s * DEG
-    fail_after = silence_threshold(sc.loss_prob, sc.dt_s, sc.horizon_s, n, CoverageParams.fail_after_s)
+    fail_after = silence_threshold(sc.comms.loss_prob, sc.dt_s, sc.horizon_s, n, CoverageParams.fail_after_s)
     params = CoverageParams(
         area=area,
         coverage_radius=sc.coverage_radius_m,
-        link_range=sc.link_range_m,
+        link_range=sc.comms.range_m,
         link_margin=sc.link_margin_m,
         speed=sc.speed_m_s,
         omega=omega,
@@ -198,7 +198,7 @@ def simulate(sc: CoverageScenario, progress: StageProgressFn | None = None) -> C
     if not matlab:  # the seed's single integrators are not fixed-wing vehicles: the monitor counts, no guard
         env = Envelope(fixed_wing_limits(sc), tau_h_s=gp.tau_h_s)
         flying = guard_agents(agents, env, sc.safety.params(), sc.altitude_m, fence)
-    network = Network(n, NetworkParams(range_m=sc.link_range_m, loss_prob=sc.loss_prob), rng=rngs["network"])
+    network = sc.comms.silence(Network(n, sc.comms.network_params(), rng=rngs["network"]))
     n_steps = int(round(sc.horizon_s / sc.dt_s))
     fail_step = {f.uav: int(np.ceil(f.t_s / sc.dt_s - 1e-9)) for f in sc.failures}
 

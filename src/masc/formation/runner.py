@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from masc.comms.network import Network, NetworkParams
+from masc.comms.network import Network
 from masc.core.rng import streams
 from masc.core.units import DEG
 from masc.formation.agents import FollowerNode, FollowerReport, LeaderNode, StateColumns
@@ -197,11 +197,7 @@ def simulate(s: FormationScenario, progress: StageProgressFn | None = None) -> F
     n = s.num_uav
     dt = s.control_dt_s
     n_steps = int(round(s.duration_s / dt))
-    network = Network(
-        n,
-        NetworkParams(range_m=s.r_c_m, loss_prob=s.network.loss_prob, delay_steps=s.network.delay_steps),
-        rng=rngs["network"],
-    )
+    network = s.comms.silence(Network(n, s.comms.network_params(), rng=rngs["network"]))
     pos_cols = [cols.x, cols.y, cols.h]
     clock = [0.0]
     calm = wind.is_calm
@@ -305,7 +301,7 @@ def simulate(s: FormationScenario, progress: StageProgressFn | None = None) -> F
         s.duration_s,
         limits,
         s.r_a_m,
-        s.r_c_m,
+        s.comms.range_m,
     )
     # The same safety figures as every toolbox, from the true positions of every step: the monitor reads the
     # recorded track once, with the pair distances the metrics computed (one computation, not one per step and

@@ -17,6 +17,7 @@ from pydantic import Field, field_validator, model_validator
 
 from masc.scenario import limits
 from masc.scenario.base import StrictModel, bbox_cells, polygon_problem
+from masc.scenario.comms import Comms, comms_field
 from masc.scenario.safety import FlyingScenario, Safety
 
 SQUARE_1000 = [(0.0, 0.0), (1000.0, 0.0), (1000.0, 1000.0), (0.0, 1000.0)]
@@ -70,7 +71,6 @@ class CoverageScenario(FlyingScenario):
     speed_m_s: float = Field(10.0, gt=0, description="Airspeed (fixed wing) or VR / step (matlab), m/s")
     turn_rate_max_deg_s: float = Field(6.0, ge=0.1, le=360, description="Maximum turn rate, deg/s")
     coverage_radius_m: float = Field(380.0, gt=0, description="Radius Rc of a UAV's communication disk, m")
-    link_range_m: float = Field(380.0, gt=0, description="Range of the UAV-to-UAV links, m")
     loiter_radius_m: float | None = Field(
         None, description="Loiter circle radius at a station, m; default speed / turn rate (95.5 m)"
     )
@@ -86,7 +86,11 @@ class CoverageScenario(FlyingScenario):
     travel_weight: float = Field(
         0.25, ge=0, lt=1, description="Weight of the travel-time term against the coverage cost (s per s, < 1)"
     )
-    loss_prob: float = Field(0.0, ge=0, lt=1, description="Packet loss probability of the links")
+    comms: Comms = comms_field(380.0)
+    moved_fields = {
+        "link_range_m": "comms.range_m (the comms block every toolbox shares)",
+        "loss_prob": "comms.loss_prob (the comms block every toolbox shares)",
+    }
     deployment: Literal["planned", "direct"] = Field(
         "planned",
         description="planned: the cluster flies a connectivity-verified joint plan to its stations; "
@@ -121,6 +125,8 @@ class CoverageScenario(FlyingScenario):
         for f in self.failures:
             if f.uav >= self.n_uavs:
                 raise ValueError(f"failures: uav {f.uav} does not exist (n_uavs = {self.n_uavs})")
+        for problem in self.comms.uav_problems(self.n_uavs, "n_uavs"):
+            raise ValueError(problem)
         if self.mode == "fixed_wing" and self.start.positions_m is None:
             # the random start keeps the UAVs a safety radius apart: leave room for it (a quarter of the box
             # in disks of half the radius, where dart throwing places every UAV at once)

@@ -4,7 +4,7 @@ Every parameter of the seed's ``UAVinit.m`` / ``parametersetting.m`` / ``flightp
 is the seed's value. Mapping (seed name -> field): NumUAV -> num_uav, T -> duration_s, Ts -> formation_start_s,
 loopnum -> loopnum, LeaderID -> leader_id, amax -> a_max_m_s2, dpsimax -> yaw_rate_max_deg_s, vmax -> v_max_m_s,
 vmin -> v_min_m_s, spacing -> spacing_m, Kv -> kv, Kf -> kf, epsa -> eps_a_m2, rhoa -> rho_a_m, Ra -> r_a_m,
-Rc -> r_c_m, state(1,i) / cmd(1,i) -> uavs[i-1], the shape if/else of parametersetting.m -> shapes, the
+Rc -> comms.range_m, state(1,i) / cmd(1,i) -> uavs[i-1], the shape if/else of parametersetting.m -> shapes, the
 disturbance vector and its if/else -> wind, the leader yaw if/else of flightpath.m -> leader_yaw.
 
 Meanings the seed leaves open, chosen here:
@@ -31,6 +31,7 @@ from pydantic import Field, model_validator
 
 from masc.scenario import limits
 from masc.scenario.base import ScenarioBase, StrictModel
+from masc.scenario.comms import Comms, comms_field
 from masc.scenario.runtime import RuntimeBlock
 
 Vec3 = tuple[float, float, float]
@@ -124,11 +125,6 @@ class AvoidanceModel(StrictModel):
     vertical_bias: float = Field(0.5, ge=0, description="Weight of the vertical split (lower id climbs)")
 
 
-class NetworkModel(StrictModel):
-    loss_prob: float = Field(0.0, ge=0, lt=1, description="Packet-loss probability per message and receiver")
-    delay_steps: int = Field(0, ge=0, description="Extra delay, control steps")
-
-
 def _alongside() -> list[Vec3]:
     return [(1.0, 0.0, 0.0), (0.0, 0.0, 0.0), (-1.0, 0.0, 0.0)]
 
@@ -189,7 +185,6 @@ class FormationScenario(ScenarioBase):
     eps_a_m2: float = Field(0.1, gt=0, description="epsa: regulariser of the avoidance function, m^2")
     rho_a_m: float = Field(19.9, gt=0, description="rhoa: radius where the avoidance function is singular, m")
     r_a_m: float = Field(20.0, gt=0, description="Ra: collision (protected) radius, m")
-    r_c_m: float = Field(1000.0, gt=0, description="Rc: maximum communication distance, m")
     uavs: list[UAVInit] = Field(default_factory=default_uavs, description="Initial state and command per UAV")
     shapes: list[ShapeSegment] = Field(default_factory=default_shapes, description="Schedule of shapes")
     frame: Literal["leader", "fixed"] = Field("leader", description="Formation frame TT: leader track or fixed")
@@ -210,7 +205,12 @@ class FormationScenario(ScenarioBase):
         60.0, gt=0, le=180, description="Desired ground track within this angle of the leader's, deg"
     )
     avoidance: AvoidanceModel = Field(default_factory=AvoidanceModel)
-    network: NetworkModel = Field(default_factory=NetworkModel)
+    comms: Comms = comms_field(1000.0)
+    """Rc (the seed's maximum communication distance) is ``comms.range_m``."""
+    moved_fields = {
+        "r_c_m": "comms.range_m (Rc: the comms block every toolbox shares)",
+        "network": "comms (loss_prob and delay_steps: the comms block every toolbox shares)",
+    }
 
     @model_validator(mode="after")
     def _consistent(self) -> FormationScenario:
@@ -228,6 +228,7 @@ class FormationScenario(ScenarioBase):
             )
         if len(self.uavs) != self.num_uav:
             problems.append(f"uavs: has {len(self.uavs)} entries but num_uav is {self.num_uav}")
+        problems += self.comms.uav_problems(self.num_uav, "num_uav")
         if self.leader_id > self.num_uav:
             problems.append(f"leader_id: {self.leader_id} is not one of the {self.num_uav} UAVs")
         if self.v_min_m_s >= self.v_max_m_s:

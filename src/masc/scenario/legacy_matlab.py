@@ -49,7 +49,7 @@ GLOB_FIELDS = {
     "spacing": "spacing_m",
 }
 GLOB_AUX = {"H0", "r2d", "yawrate1", "hh"}
-TOP_FIELDS = {"Kv": "kv", "Kf": "kf", "epsa": "eps_a_m2", "rhoa": "rho_a_m", "Ra": "r_a_m", "Rc": "r_c_m"}
+TOP_FIELDS = {"Kv": "kv", "Kf": "kf", "epsa": "eps_a_m2", "rhoa": "rho_a_m", "Ra": "r_a_m", "Rc": "comms.range_m"}
 STATE_FIELDS = {
     "x": ("x_m", 1.0),
     "y": ("y_m", 1.0),
@@ -295,6 +295,14 @@ def import_matlab(uavinit: str | Path, parametersetting: str | Path, flightpath:
     return parse_scenario(data, FormationScenario, f"{uavinit}, {parametersetting}, {flightpath}")
 
 
+def _put(data: dict[str, Any], dotted: str, value: Any) -> None:
+    """``data[a][b] = value`` for ``dotted = "a.b"`` (the blocks made as needed)."""
+    *blocks, last = dotted.split(".")
+    for b in blocks:
+        data = data.setdefault(b, {})
+    data[last] = value
+
+
 def _scenario_fields(c: _Collected) -> dict[str, Any]:
     data: dict[str, Any] = {"kind": "formation"}
     for k, v in c.glob.items():
@@ -302,7 +310,7 @@ def _scenario_fields(c: _Collected) -> dict[str, Any]:
             data[GLOB_FIELDS[k]] = int(v) if GLOB_FIELDS[k] in ("num_uav", "loopnum", "leader_id") else v
     for k, v in c.top.items():
         arr = np.asarray(v, dtype=float)
-        data[TOP_FIELDS[k]] = arr.tolist() if arr.ndim == 2 and arr.shape != (1, 1) else float(arr.ravel()[0])
+        _put(data, TOP_FIELDS[k], arr.tolist() if arr.ndim == 2 and arr.shape != (1, 1) else float(arr.ravel()[0]))
     n = int(c.glob.get("NumUAV", 3))
     uavs = []
     for i in range(1, n + 1):

@@ -13,6 +13,7 @@ from pydantic import Field, field_validator, model_validator
 
 from masc.scenario import limits
 from masc.scenario.base import StrictModel, bbox_cells, polygon_problem
+from masc.scenario.comms import Comms, comms_field
 from masc.scenario.safety import FlyingScenario
 
 Point2 = tuple[float, float]
@@ -138,17 +139,6 @@ class UAVs(StrictModel):
         return self
 
 
-class Comms(StrictModel):
-    """Radio links between UAVs."""
-
-    range_m: float = Field(3000.0, gt=0, description="Largest link distance, m")
-    loss_prob: float = Field(0.0, ge=0, lt=1, description="Probability that one delivery is lost")
-    delay_steps: int = Field(0, ge=0, le=100, description="Extra delay of every message, control steps")
-    silent_uavs: list[int] = Field(
-        default_factory=list, max_length=30, description="UAVs whose radio is silent all run (they still fly)"
-    )
-
-
 class Sensing(StrictModel):
     """Sensor and belief model."""
 
@@ -199,7 +189,7 @@ class SearchScenario(FlyingScenario):
     region: SearchRegion = Field(default_factory=SearchRegion, description="Search region and obstacles")
     targets: Targets = Field(default_factory=Targets, description="Ground targets")
     uavs: UAVs = Field(default_factory=UAVs, description="UAV team")
-    comms: Comms = Field(default_factory=Comms, description="Communication model")
+    comms: Comms = comms_field(3000.0)
     sensing: Sensing = Field(default_factory=Sensing, description="Camera and belief model")
     planning: Planning = Field(default_factory=Planning, description="Planner and fusion")
     dt_s: float = Field(0.5, gt=0, le=2, description="Control step of every UAV, s")
@@ -210,9 +200,7 @@ class SearchScenario(FlyingScenario):
     @model_validator(mode="after")
     def _size(self) -> SearchScenario:
         problems = []
-        bad = [i for i in self.comms.silent_uavs if not 0 <= i < self.uavs.count]
-        if bad:
-            problems.append(f"comms.silent_uavs: no UAV {bad[0]} (uavs.count = {self.uavs.count})")
+        problems += self.comms.uav_problems(self.uavs.count, "uavs.count")
         cell_uavs = self.region.n_cells() * self.uavs.count
         if cell_uavs > limits.MAX_SEARCH_CELL_UAVS:
             problems.append(

@@ -10,6 +10,7 @@ start: {width_m: 250, heading: outward}
 speed_m_s: 10
 turn_rate_max_deg_s: 6
 coverage_radius_m: 380
-link_range_m: 380
+comms:
+  range_m: 380
 horizon_s: 600
 seed: 0

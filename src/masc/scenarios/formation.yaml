@@ -41,7 +41,6 @@ kf:
 eps_a_m2: 0.1
 rho_a_m: 19.9
 r_a_m: 20.0
-r_c_m: 1000.0
 uavs:
 - state:
     x_m: 100.0
@@ -158,6 +157,7 @@ avoidance:
   max_speed_m_s: 10.0
   right_bias: 0.5
   vertical_bias: 0.5
-network:
+comms:
+  range_m: 1000.0
   loss_prob: 0.0
   delay_steps: 0

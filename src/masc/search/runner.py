@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from masc.comms.network import Network, NetworkParams
+from masc.comms.network import Network
 from masc.core.rng import streams
 from masc.core.units import G0_M_S2
 from masc.runtime import ArrayWorld, Hooks, ProgressFn
@@ -162,13 +162,7 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
     flying = guard_agents(agents, Envelope(limits, tau_h_s=gparams.tau_h_s), sc.safety.params(), u.altitude_m, fence)
     monitor = SafetyMonitor(sc.safety.radius_m, fence)
     monitor.record(0.0, guidance.positions(state))
-    net = Network(
-        n,
-        NetworkParams(range_m=sc.comms.range_m, loss_prob=sc.comms.loss_prob, delay_steps=sc.comms.delay_steps),
-        rng=rng["network"],
-    )
-    for i in sc.comms.silent_uavs:
-        net.silence(i)
+    net = sc.comms.silence(Network(n, sc.comms.network_params(), rng=rng["network"]))
 
     dt = sc.dt_s
     n_steps = int(np.ceil(sc.duration_s / dt))

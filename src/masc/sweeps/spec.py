@@ -8,7 +8,7 @@ A spec file (YAML, strict: an unknown field is an error naming it)::
     overrides:                   # fixed changes to the base, for every run (dotted scenario fields)
       duration_s: 60.0
     grid:                        # every combination of these values ...
-      network.loss_prob: [0.0, 0.2, 0.4]
+      comms.loss_prob: [0.0, 0.2, 0.4]
     random:                      # ... times ``samples`` random draws of these (seeded) ...
       samples: 8
       seed: 1
@@ -152,7 +152,7 @@ def _split(path: str) -> list[str]:
 def check_path(data: Any, path: str) -> str | None:
     """Why ``path`` does not name a field of ``data`` (None when it does)."""
     if not path or any(not part for part in _split(path)):
-        return "is not a dotted field name (like network.loss_prob or uavs.0.state.x_m)"
+        return "is not a dotted field name (like comms.loss_prob or uavs.0.state.x_m)"
     cur, walked = data, ""
     for part in _split(path):
         where = f"'{walked}'" if walked else "the scenario"

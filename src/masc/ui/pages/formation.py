@@ -44,7 +44,7 @@ SEED_PARAMETERS: tuple[tuple[str, str, str, str], ...] = (
     ("epsa", "eps_a_m2", "m^2", "Small scalar used in collision avoidance"),
     ("rhoa", "rho_a_m", "m", "Parameter used in collision avoidance"),
     ("Ra", "r_a_m", "m", "Collision detection distance"),
-    ("Rc", "r_c_m", "m", "Maximum communication distance"),
+    ("Rc", "comms.range_m", "m", "Maximum communication distance"),
     ("formation shape", "shapes", "", "Shape schedule (parametersetting.m)"),
     ("disturbance", "wind", "m/s", "Wind disturbance (parametersetting.m)"),
     ("initial states", "uavs", "", "Initial state of each UAV (UAVinit.m)"),

@@ -37,11 +37,11 @@ COVERAGE_MAIN = (
     "mode",
     "n_uavs",
     "coverage_radius_m",
-    "link_range_m",
+    "comms.range_m",
     "speed_m_s",
     "turn_rate_max_deg_s",
     "horizon_s",
-    "loss_prob",
+    "comms.loss_prob",
     "failures",
     "seed",
 )
