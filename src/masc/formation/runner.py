@@ -43,14 +43,7 @@ class FormationRun:
 
 
 def limits_of(s: FormationScenario) -> FixedWingLimits:
-    return FixedWingLimits(
-        v_min_m_s=s.v_min_m_s,
-        v_max_m_s=s.v_max_m_s,
-        a_max_m_s2=s.a_max_m_s2,
-        yaw_rate_max_deg_s=s.yaw_rate_max_deg_s,
-        bank_max_deg=s.bank_max_deg,
-        climb_angle_max_deg=s.climb_angle_max_deg,
-    )
+    return s.envelope.limits()
 
 
 def shape_schedule(s: FormationScenario) -> ShapeSchedule:

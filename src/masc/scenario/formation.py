@@ -2,10 +2,11 @@
 
 Every parameter of the seed's ``UAVinit.m`` / ``parametersetting.m`` / ``flightpath.m`` is a field whose default
 is the seed's value. Mapping (seed name -> field): NumUAV -> num_uav, T -> duration_s, Ts -> formation_start_s,
-loopnum -> loopnum, LeaderID -> leader_id, amax -> a_max_m_s2, dpsimax -> yaw_rate_max_deg_s, vmax -> v_max_m_s,
-vmin -> v_min_m_s, spacing -> spacing_m, Kv -> kv, Kf -> kf, epsa -> eps_a_m2, rhoa -> rho_a_m, Ra -> r_a_m,
-Rc -> comms.range_m, state(1,i) / cmd(1,i) -> uavs[i-1], the shape if/else of parametersetting.m -> shapes, the
-disturbance vector and its if/else -> wind, the leader yaw if/else of flightpath.m -> leader_yaw.
+loopnum -> loopnum, LeaderID -> leader_id, amax -> envelope.a_max_m_s2, dpsimax -> envelope.turn_rate_max_deg_s,
+vmax -> envelope.v_max_m_s, vmin -> envelope.v_min_m_s, spacing -> spacing_m, Kv -> kv, Kf -> kf, epsa -> eps_a_m2,
+rhoa -> rho_a_m, Ra -> r_a_m, Rc -> comms.range_m, state(1,i) / cmd(1,i) -> uavs[i-1], the shape if/else of
+parametersetting.m -> shapes, the disturbance vector and its if/else -> wind, the leader yaw if/else of
+flightpath.m -> leader_yaw.
 
 Meanings the seed leaves open, chosen here:
 
@@ -32,6 +33,7 @@ from pydantic import Field, model_validator
 from masc.scenario import limits
 from masc.scenario.base import ScenarioBase, StrictModel
 from masc.scenario.comms import Comms, comms_field
+from masc.scenario.envelope import ENVELOPE_MOVED, Envelope
 from masc.scenario.runtime import RuntimeBlock
 
 Vec3 = tuple[float, float, float]
@@ -173,12 +175,9 @@ class FormationScenario(ScenarioBase):
     loopnum: int = Field(3, ge=1, le=100, description="loopnum: vehicle-model sub-steps per control step")
     control_dt_s: float = Field(1.0, gt=0, le=2.0, description="Control (and broadcast) period, s")
     leader_id: int = Field(2, ge=1, description="LeaderID: 1-based id of the leader")
-    a_max_m_s2: float = Field(3.0, gt=0, description="amax: maximum forward acceleration, m/s^2")
-    yaw_rate_max_deg_s: float = Field(7.1, ge=0.1, le=360, description="dpsimax: maximum yaw rate, deg/s")
-    v_max_m_s: float = Field(16.4, gt=0, description="vmax: maximum airspeed, m/s")
-    v_min_m_s: float = Field(12.4, gt=0, description="vmin: minimum airspeed, m/s")
-    bank_max_deg: float = Field(12.0, gt=0, description="Bank limit, deg (SB-III envelope)")
-    climb_angle_max_deg: float = Field(13.0, gt=0, description="Climb-angle limit, deg (SB-III envelope)")
+    envelope: Envelope = Field(
+        default_factory=Envelope, description="Flight envelope (amax, dpsimax, vmax, vmin; SB-III by default)"
+    )
     spacing_m: float = Field(100.0, gt=0, description="spacing: spacing between UAVs, m")
     kv: Mat3 = Field(_scaled(-1.0), description="Kv: inner-loop gain (3x3, negative definite), 1/s")
     kf: Mat3 = Field(_scaled(0.012), description="Kf: outer-loop gain (3x3, positive definite), 1/s")
@@ -208,6 +207,7 @@ class FormationScenario(ScenarioBase):
     comms: Comms = comms_field(1000.0)
     """Rc (the seed's maximum communication distance) is ``comms.range_m``."""
     moved_fields = {
+        **ENVELOPE_MOVED,
         "r_c_m": "comms.range_m (Rc: the comms block every toolbox shares)",
         "network": "comms (loss_prob and delay_steps: the comms block every toolbox shares)",
     }
@@ -231,11 +231,12 @@ class FormationScenario(ScenarioBase):
         problems += self.comms.uav_problems(self.num_uav, "num_uav")
         if self.leader_id > self.num_uav:
             problems.append(f"leader_id: {self.leader_id} is not one of the {self.num_uav} UAVs")
-        if self.v_min_m_s >= self.v_max_m_s:
-            problems.append(f"v_min_m_s: {self.v_min_m_s} must be below v_max_m_s ({self.v_max_m_s})")
+        env = self.envelope
+        if env.v_min_m_s >= env.v_max_m_s:
+            problems.append(f"envelope.v_min_m_s: {env.v_min_m_s} must be below envelope.v_max_m_s ({env.v_max_m_s})")
         if self.rho_a_m >= self.r_a_m:
             problems.append(f"rho_a_m: {self.rho_a_m} must be below r_a_m ({self.r_a_m})")
-        if 2 * self.leader_speed_margin_m_s >= self.v_max_m_s - self.v_min_m_s:
+        if 2 * self.leader_speed_margin_m_s >= env.v_max_m_s - env.v_min_m_s:
             problems.append("leader_speed_margin_m_s: leaves no airspeed range for the leader")
         if self.avoidance.activation_m <= self.r_a_m:
             problems.append(f"avoidance.activation_m: must exceed r_a_m ({self.r_a_m})")
@@ -257,8 +258,10 @@ class FormationScenario(ScenarioBase):
         if np.any(np.linalg.eigvals(kf + kf.T).real <= 0):
             problems.append("kf: must be positive definite (a converging outer loop)")
         for k, u in enumerate(self.uavs):
-            if not self.v_min_m_s <= u.state.v_m_s <= self.v_max_m_s:
-                problems.append(f"uavs[{k}].state.v_m_s: {u.state.v_m_s} is outside [v_min_m_s, v_max_m_s]")
+            if not env.v_min_m_s <= u.state.v_m_s <= env.v_max_m_s:
+                problems.append(
+                    f"uavs[{k}].state.v_m_s: {u.state.v_m_s} is outside [envelope.v_min_m_s, envelope.v_max_m_s]"
+                )
         if problems:
             raise ValueError("; ".join(problems))
         return self

@@ -42,10 +42,10 @@ GLOB_FIELDS = {
     "Ts": "formation_start_s",
     "loopnum": "loopnum",
     "LeaderID": "leader_id",
-    "amax": "a_max_m_s2",
-    "dpsimax": "yaw_rate_max_deg_s",
-    "vmax": "v_max_m_s",
-    "vmin": "v_min_m_s",
+    "amax": "envelope.a_max_m_s2",
+    "dpsimax": "envelope.turn_rate_max_deg_s",
+    "vmax": "envelope.v_max_m_s",
+    "vmin": "envelope.v_min_m_s",
     "spacing": "spacing_m",
 }
 GLOB_AUX = {"H0", "r2d", "yawrate1", "hh"}
@@ -307,7 +307,7 @@ def _scenario_fields(c: _Collected) -> dict[str, Any]:
     data: dict[str, Any] = {"kind": "formation"}
     for k, v in c.glob.items():
         if k in GLOB_FIELDS:
-            data[GLOB_FIELDS[k]] = int(v) if GLOB_FIELDS[k] in ("num_uav", "loopnum", "leader_id") else v
+            _put(data, GLOB_FIELDS[k], int(v) if GLOB_FIELDS[k] in ("num_uav", "loopnum", "leader_id") else v)
     for k, v in c.top.items():
         arr = np.asarray(v, dtype=float)
         _put(data, TOP_FIELDS[k], arr.tolist() if arr.ndim == 2 and arr.shape != (1, 1) else float(arr.ravel()[0]))

@@ -14,6 +14,7 @@ from pydantic import Field, field_validator, model_validator
 from masc.scenario import limits
 from masc.scenario.base import StrictModel, bbox_cells, polygon_problem
 from masc.scenario.comms import Comms, comms_field
+from masc.scenario.envelope import ENVELOPE_MOVED, Envelope
 from masc.scenario.safety import FlyingScenario
 
 Point2 = tuple[float, float]
@@ -115,12 +116,7 @@ class UAVs(StrictModel):
     airspeed_m_s: list[float] | float = Field(16.4, description="Cruise airspeed (one value, or one per UAV), m/s")
     camera: Camera = Field(default_factory=Camera, description="Camera shared by every UAV")
     cameras: list[Camera] | None = Field(None, description="Per-UAV cameras (heterogeneous teams)")
-    v_min_m_s: float = Field(12.4, gt=0, description="Smallest airspeed, m/s")
-    v_max_m_s: float = Field(16.4, gt=0, description="Largest airspeed, m/s")
-    turn_rate_max_deg_s: float = Field(7.1, ge=0.1, le=360, description="Largest turn rate, deg/s")
-    bank_max_deg: float = Field(12.0, gt=0, le=60, description="Largest bank angle, deg")
-    a_max_m_s2: float = Field(3.0, gt=0, description="Largest forward acceleration, m/s^2")
-    moved_fields = {"safety_radius_m": "safety.radius_m (the shared safety layer)"}
+    moved_fields = {**ENVELOPE_MOVED, "safety_radius_m": "safety.radius_m (the shared safety layer)"}
 
     @model_validator(mode="after")
     def _lists_match(self) -> UAVs:
@@ -130,12 +126,6 @@ class UAVs(StrictModel):
             raise ValueError(f"airspeed_m_s has {len(self.airspeed_m_s)} entries but count is {self.count}")
         if self.cameras is not None and len(self.cameras) != self.count:
             raise ValueError(f"cameras has {len(self.cameras)} entries but count is {self.count}")
-        if self.v_min_m_s > self.v_max_m_s:
-            raise ValueError("v_min_m_s must not exceed v_max_m_s")
-        speeds = self.airspeed_m_s if isinstance(self.airspeed_m_s, list) else [self.airspeed_m_s]
-        for v in speeds:
-            if not self.v_min_m_s <= v <= self.v_max_m_s:
-                raise ValueError(f"airspeed {v} m/s is outside [{self.v_min_m_s}, {self.v_max_m_s}]")
         return self
 
 
@@ -189,6 +179,7 @@ class SearchScenario(FlyingScenario):
     region: SearchRegion = Field(default_factory=SearchRegion, description="Search region and obstacles")
     targets: Targets = Field(default_factory=Targets, description="Ground targets")
     uavs: UAVs = Field(default_factory=UAVs, description="UAV team")
+    envelope: Envelope = Field(default_factory=Envelope, description="Flight envelope of every UAV (SB-III by default)")
     comms: Comms = comms_field(3000.0)
     sensing: Sensing = Field(default_factory=Sensing, description="Camera and belief model")
     planning: Planning = Field(default_factory=Planning, description="Planner and fusion")
@@ -201,6 +192,13 @@ class SearchScenario(FlyingScenario):
     def _size(self) -> SearchScenario:
         problems = []
         problems += self.comms.uav_problems(self.uavs.count, "uavs.count")
+        env = self.envelope
+        speeds = self.uavs.airspeed_m_s if isinstance(self.uavs.airspeed_m_s, list) else [self.uavs.airspeed_m_s]
+        for v in speeds:
+            if not env.v_min_m_s <= v <= env.v_max_m_s:
+                problems.append(
+                    f"uavs.airspeed_m_s: {v} m/s is outside the envelope [{env.v_min_m_s}, {env.v_max_m_s}] m/s"
+                )
         cell_uavs = self.region.n_cells() * self.uavs.count
         if cell_uavs > limits.MAX_SEARCH_CELL_UAVS:
             problems.append(

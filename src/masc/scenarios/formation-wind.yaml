@@ -8,12 +8,13 @@ formation_start_s: 60.0
 loopnum: 3
 control_dt_s: 1.0
 leader_id: 2
-a_max_m_s2: 3.0
-yaw_rate_max_deg_s: 7.1
-v_max_m_s: 16.4
-v_min_m_s: 12.4
-bank_max_deg: 12.0
-climb_angle_max_deg: 13.0
+envelope:
+  v_min_m_s: 12.4
+  v_max_m_s: 16.4
+  a_max_m_s2: 3.0
+  turn_rate_max_deg_s: 7.1
+  bank_max_deg: 12.0
+  climb_angle_max_deg: 13.0
 spacing_m: 100.0
 kv:
 - - -1.0

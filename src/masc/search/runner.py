@@ -33,7 +33,6 @@ from masc.search.voronoi import GeodesicGraph
 from masc.search.world import Camera, Targets, move_targets, place_targets
 from masc.vehicles import guidance
 from masc.vehicles.envelope import envelope_violations
-from masc.vehicles.limits import FixedWingLimits
 
 
 @dataclass
@@ -108,13 +107,7 @@ def simulate(sc: SearchScenario, progress: ProgressFn | None = None, keep_frames
     tg = Targets(tpos.copy(), sc.targets.speed_m_s if moving else 0.0)
     targets0 = tpos.copy()
 
-    limits = FixedWingLimits(
-        v_min_m_s=u.v_min_m_s,
-        v_max_m_s=u.v_max_m_s,
-        a_max_m_s2=u.a_max_m_s2,
-        yaw_rate_max_deg_s=u.turn_rate_max_deg_s,
-        bank_max_deg=u.bank_max_deg,
-    )
+    limits = sc.envelope.limits()
     gparams = guidance.GuidanceParams(limits=limits)
     speeds = u.airspeed_m_s if isinstance(u.airspeed_m_s, list) else [u.airspeed_m_s] * n
     starts = u.starts or [(50.0 + 100.0 * i, -350.0) for i in range(n)]

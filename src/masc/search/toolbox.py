@@ -43,7 +43,7 @@ def shorten(scenario: SearchScenario) -> SearchScenario:
         }
     )
     uavs = scenario.uavs.model_copy(
-        update={"count": 2, "starts": None, "cameras": None, "airspeed_m_s": scenario.uavs.v_max_m_s}
+        update={"count": 2, "starts": None, "cameras": None, "airspeed_m_s": scenario.envelope.v_max_m_s}
     )
     targets = scenario.targets.model_copy(update={"count": 2, "positions": None})
     return scenario.model_copy(update={"region": region, "uavs": uavs, "targets": targets, "duration_s": 240.0})

@@ -1,4 +1,5 @@
-"""One comms block in every toolbox's scenario: the same fields and meaning; old spellings name the new one."""
+"""One comms block and one envelope block in every toolbox's scenario: the same fields and meaning; old spellings
+name the new one."""
 
 from __future__ import annotations
 
@@ -13,9 +14,11 @@ from masc.formation.runner import simulate as simulate_formation
 from masc.scenario.base import parse_scenario
 from masc.scenario.comms import Comms
 from masc.scenario.coverage import CoverageScenario
+from masc.scenario.envelope import Envelope
 from masc.scenario.formation import FormationScenario
 from masc.scenario.search import SearchScenario
 from masc.sim.registry import discover
+from masc.vehicles.limits import FixedWingLimits
 
 
 @pytest.mark.parametrize(
@@ -60,3 +63,28 @@ def test_a_silent_radio_neither_sends_nor_hears_and_its_uav_still_flies() -> Non
     heard = simulate_formation(sc)
     deaf = simulate_formation(sc.model_copy(update={"comms": sc.comms.model_copy(update={"silent_uavs": [0]})}))
     assert deaf.arrays["error_m"][-1, 0] > 10 * heard.arrays["error_m"][-1, 0]
+
+
+@pytest.mark.parametrize(
+    ("model", "old", "new"),
+    [
+        (FormationScenario, {"yaw_rate_max_deg_s": 6.0}, "envelope.turn_rate_max_deg_s"),
+        (FormationScenario, {"v_min_m_s": 12.0}, "envelope.v_min_m_s"),
+        (SearchScenario, {"uavs": {"turn_rate_max_deg_s": 6.0}}, "envelope.turn_rate_max_deg_s"),
+        (SearchScenario, {"uavs": {"bank_max_deg": 20.0}}, "envelope.bank_max_deg"),
+    ],
+)
+def test_an_old_envelope_field_names_the_envelope_block(model: type, old: dict, new: str) -> None:
+    kind = model.model_fields["kind"].default
+    with pytest.raises(ScenarioError, match=f"set {new} "):
+        parse_scenario({"kind": kind, **old}, model, "old.yaml")
+
+
+def test_the_envelope_is_written_once_and_checked_against_the_cruise_speed() -> None:
+    assert Envelope().limits() == FixedWingLimits()  # the SB-III limits, from one place
+    for model in (FormationScenario, SearchScenario):
+        assert model().envelope.limits() == FixedWingLimits()
+    with pytest.raises(ScenarioError, match="uavs.airspeed_m_s: 17.0 m/s is outside the envelope"):
+        parse_scenario({"kind": "search", "uavs": {"airspeed_m_s": 17.0}}, SearchScenario)
+    with pytest.raises(ScenarioError, match="v_min_m_s: 15.0 must not exceed v_max_m_s"):
+        parse_scenario({"kind": "search", "envelope": {"v_min_m_s": 15.0, "v_max_m_s": 14.0}}, SearchScenario)
