@@ -15,8 +15,9 @@ same scaled down for windows under ``small_window_s1_px``), false positives per 
 (16-30, 31-70, 71-160 px: recall by the truth's size, precision by the detection's). Conditions: clear, motion
 blur 7-11 px with noise sd 6, defocus, JPEG, glare, camera roll, occlusion, dim light. Tracking: videos of
 held-out families per size bin, with an absence (loss of track, then acquisition by stage 1). Speed: the whole
-two-stage pipeline on 640x480 video (decode, grey conversion, stage 1 or 2) with OpenCV on both cores, wall
-clock on a machine shared with other jobs; the stage-1 pass per band of window sizes.
+two-stage pipeline on 640x480 video (decode, grey conversion, stage 1 or 2) on both cores (frames decoded ahead
+by a reader thread, stage 1 with OpenCV on two threads, stage 2 on one), wall clock on a machine shared with
+other jobs; the stage-1 pass per band of window sizes.
 
     PYTHONPATH=src python benchmarks/vision.py [--classifiers outdoor,outdoor-small,sky]
         [--baseline DIR] [--quick]
@@ -40,7 +41,7 @@ import numpy as np
 from masc.core.io import atomic_write_json
 from masc.core.rng import make_rng
 from masc.scenario.detuav_config import DetUAVConfig
-from masc.vision import families, fusion, imaging, pipeline, synth
+from masc.vision import families, fusion, imaging, pipeline, sources, synth
 from masc.vision.detector import CascadeDetector, DetectParams, Tracker
 from masc.vision.evaluate import detection_metrics, match_frame, tracking_metrics
 
@@ -176,15 +177,12 @@ def tracking_videos(
                 gt = synth.read_sidecar(path) if path.is_file() else None
                 truth = gt["frames"] if gt is not None else synth.write_video(path, spec, rng)
                 tracker = Tracker(det, pipeline.tracker_params(cfg))
-                cap = cv2.VideoCapture(str(path))
+                src = sources.open_source(path)
                 boxes, stages = [], []
                 t_loop, c_loop = time.perf_counter(), time.process_time()
-                while True:
-                    ok, img = cap.read()
-                    if not ok:
-                        break
+                for fr in sources.prefetch(src.frames):  # decoding on the other core, as the pipeline does
                     t0, c0 = time.perf_counter(), time.process_time()
-                    res = tracker.step(img)
+                    res = tracker.step(fr.image)
                     step_wall[res.stage].append(time.perf_counter() - t0)
                     step_cpu[res.stage].append(time.process_time() - c0)
                     boxes.append(res.box)
@@ -193,7 +191,6 @@ def tracking_videos(
                 loop_wall += time.perf_counter() - t_loop
                 loop_cpu += time.process_time() - c_loop
                 loop_frames += len(boxes)
-                cap.release()
                 tm = tracking_metrics(boxes, [[list(b) for b in fb] for fb in truth])
                 succ.append(tm["success_rate"])
                 all_err.extend(e for e in tm["centre_error_per_frame"] if np.isfinite(e))

@@ -71,3 +71,20 @@ def test_any_cascade_xml_can_be_loaded_and_bad_ones_are_clear_errors(tmp_path: P
     with pytest.raises(InputFileError, match="classifier not found"):
         pipeline.classifier_path(str(tmp_path / "none.xml"))
     assert np.isfinite(0.0)
+
+
+def test_stage2_on_colour_frames_converts_only_its_crops_and_matches_grey_frames(video: Path) -> None:
+    import cv2
+
+    from masc.vision.sources import open_source
+
+    det = CascadeDetector(str(pipeline.classifier_path("outdoor")))
+    colour, grey = (Tracker(det, pipeline.tracker_params(DetUAVConfig())) for _ in range(2))
+    stages = []
+    for fr in open_source(video, max_frames=12).frames:
+        a = colour.step(fr.image)
+        b = grey.step(cv2.cvtColor(fr.image, cv2.COLOR_BGR2GRAY))
+        stages.append(a.stage)
+        assert a.state == b.state
+        assert (a.box is None and b.box is None) or np.array_equal(a.box, b.box)
+    assert stages.count(2) >= 8

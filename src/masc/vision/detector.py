@@ -20,8 +20,16 @@ Kalman filter (per frame, :math:`\\Delta t = 1` frame), state :math:`x = (c_x, c
           z_k = H x_k + v,\\; H = [I\\;0],\\; R = \\sigma^2 I
 
 with :math:`\\sigma` = ``M_TrackSigma`` (pixels) and :math:`q` = ``accel_px_frame2``. The region of interest is
-the predicted box enlarged by ``roi_scale`` plus three standard deviations of the predicted position.
-The box reported in a frame is the detection when there is one, else the prediction (marked ``coasting``).
+the predicted box enlarged by ``roi_scale`` plus three standard deviations of the predicted position. It is
+searched in two steps: first the predicted box enlarged by ``roi_scale`` plus one standard deviation
+(``roi_sd_first``), where the target is in most frames, and only when that finds nothing the whole region.
+The cascade's work grows with the area searched, and a 20 px drone's full region (about 110 px square with
+the steady-state prediction sd of 12 px at ``M_TrackSigma`` 10) holds three times the windows of the first
+one. The box reported in a frame is the detection when there is one, else the prediction (marked
+``coasting``). Stage 2 converts only its region to grey, not the whole frame. With ``single_thread_s2`` it
+runs OpenCV on one thread (its regions are too small to gain from a second one, which measured 10 % slower
+on the shared 2-core machine) and leaves the other core to the frame reader
+(:func:`masc.vision.sources.prefetch`); stage 1 keeps the thread count OpenCV had when the tracker was made.
 """
 
 from __future__ import annotations
@@ -61,6 +69,10 @@ class TrackerParams:
     roi_scale: float = 2.0
     size_ratio: float = 1.3
     downscale: int = 1
+    roi_scale_first: float = 1.3
+    roi_sd_first: float = 1.0
+    roi_sd: float = 3.0
+    single_thread_s2: bool = False
 
 
 PART_RATIO = 2.0
@@ -169,11 +181,13 @@ class CascadeDetector:
         only then is the neighbour threshold applied (:func:`neighbour_threshold`, per detection size). Since
         every threshold comes last, one pass at ``min_neighbors 1`` thresholded afterwards gives the same
         detections as a pass at the higher threshold."""
-        x0, y0 = 0, 0
-        img = gray
-        if roi is not None:
-            x0, y0, x1, y1 = roi
-            img = gray[y0:y1, x0:x1]
+        if roi is None:
+            return self.detect_at(gray, p, 0, 0)
+        x0, y0, x1, y1 = roi
+        return self.detect_at(gray[y0:y1, x0:x1], p, x0, y0)
+
+    def detect_at(self, img: np.ndarray, p: DetectParams, x0: int, y0: int) -> tuple[BoxArray, np.ndarray]:
+        """:meth:`detect` on a crop ``img`` whose top-left corner is at ``(x0, y0)`` of the frame."""
         lo = max(p.min_size_px, self.window[0])
         hi = max(p.max_size_px, lo)
         if img.shape[0] < lo or img.shape[1] < lo:
@@ -194,6 +208,11 @@ class CascadeDetector:
         return boxes[passed], scores[passed]
 
 
+_F = np.array([[1.0, 0, 1, 0], [0, 1, 0, 1], [0, 0, 1, 0], [0, 0, 0, 1]])
+_G = np.array([[0.5, 0], [0, 0.5], [1, 0], [0, 1]])
+_GGT = _G @ _G.T
+
+
 @dataclass
 class KalmanTrack:
     """Constant-velocity Kalman filter on the box centre, and a smoothed box size."""
@@ -211,20 +230,15 @@ class KalmanTrack:
         return cls(c, P, float(box[2]), sigma_px, accel)
 
     def predict(self) -> None:
-        F = np.eye(4)
-        F[0, 2] = F[1, 3] = 1.0
-        G = np.array([[0.5, 0], [0, 0.5], [1, 0], [0, 1]])
-        self.x = F @ self.x
-        self.P = F @ self.P @ F.T + self.accel**2 * (G @ G.T)
+        self.x = _F @ self.x
+        self.P = _F @ self.P @ _F.T + self.accel**2 * _GGT
 
     def update(self, box: np.ndarray) -> None:
         z = np.array([box[0] + box[2] / 2, box[1] + box[3] / 2])
-        H = np.zeros((2, 4))
-        H[0, 0] = H[1, 1] = 1.0
-        S = H @ self.P @ H.T + self.sigma_px**2 * np.eye(2)
-        K = self.P @ H.T @ np.linalg.inv(S)
-        self.x = self.x + K @ (z - H @ self.x)
-        self.P = (np.eye(4) - K @ H) @ self.P
+        S = self.P[:2, :2] + self.sigma_px**2 * np.eye(2)  # H P H^T + R with H = [I 0]
+        K = self.P[:, :2] @ np.linalg.inv(S)  # P H^T S^-1
+        self.x = self.x + K @ (z - self.x[:2])
+        self.P = self.P - K @ self.P[:2, :]  # (I - K H) P
         self.size = 0.5 * self.size + 0.5 * float(box[2])
 
     def box(self) -> np.ndarray:
@@ -256,6 +270,7 @@ class Tracker:
         self.p = params or TrackerParams()
         self.track: KalmanTrack | None = None
         self.misses = 0
+        self.threads = cv2.getNumThreads()
 
     def reset(self) -> None:
         self.track = None
@@ -269,26 +284,37 @@ class Tracker:
             return FrameResult(1, boxes[0].copy(), True, False, "acquired", boxes, scores, self.track.box())
         return FrameResult(1, None, False, False, "searching", boxes, scores)
 
-    def _stage2(self, gray: np.ndarray) -> FrameResult:
+    def _stage2(self, frame: np.ndarray) -> FrameResult:
+        """Search around the prediction in ``frame`` (grey, or BGR: only the searched crops are converted)."""
         tr = self.track
         assert tr is not None
         tr.predict()
         pred = tr.box()
-        h, w = gray.shape
-        half = self.p.roi_scale * tr.size / 2 + 3 * tr.position_sd()
+        h, w = frame.shape[:2]
         cx, cy = tr.x[0], tr.x[1]
-        roi = (int(max(cx - half, 0)), int(max(cy - half, 0)), int(min(cx + half, w)), int(min(cy + half, h)))
+        sd = tr.position_sd()
         s2 = DetectParams(
             self.p.s2.scale_factor,
             self.p.s2.min_neighbors,
             max(self.p.s1.min_size_px, int(tr.size / self.p.size_ratio)),
             min(self.p.s1.max_size_px, int(np.ceil(tr.size * self.p.size_ratio))),
         )
-        boxes, scores = (
-            self.detector.detect(gray, s2, roi)
-            if roi[2] > roi[0] and roi[3] > roi[1]
-            else (np.zeros((0, 4)), np.zeros(0))
-        )
+        boxes, scores = np.zeros((0, 4)), np.zeros(0)
+        searched: tuple[int, int, int, int] | None = None
+        first = (min(self.p.roi_scale_first, self.p.roi_scale), min(self.p.roi_sd_first, self.p.roi_sd))
+        for scale, n_sd in (first, (self.p.roi_scale, self.p.roi_sd)):
+            half = scale * tr.size / 2 + n_sd * sd
+            roi = (int(max(cx - half, 0)), int(max(cy - half, 0)), int(min(cx + half, w)), int(min(cy + half, h)))
+            if roi == searched or roi[2] <= roi[0] or roi[3] <= roi[1]:
+                continue
+            searched = roi
+            x0, y0, x1, y1 = roi
+            crop = frame[y0:y1, x0:x1]
+            if crop.ndim == 3:
+                crop = cv2.cvtColor(crop, cv2.COLOR_BGR2GRAY)
+            boxes, scores = self.detector.detect_at(crop, s2, x0, y0)
+            if len(boxes):
+                break
         if len(boxes):
             centres = boxes[:, :2] + boxes[:, 2:] / 2
             d = np.hypot(centres[:, 0] - cx, centres[:, 1] - cy)
@@ -304,11 +330,23 @@ class Tracker:
 
     def step(self, frame: np.ndarray) -> FrameResult:
         """Process one frame (BGR or grey)."""
-        gray = frame if frame.ndim == 2 else cv2.cvtColor(frame, cv2.COLOR_BGR2GRAY)
         k = self.p.downscale
+        if k > 1 or self.track is None or frame.ndim == 2:
+            gray = frame if frame.ndim == 2 else cv2.cvtColor(frame, cv2.COLOR_BGR2GRAY)
+        else:
+            gray = frame  # stage 2 at full size converts only the crops it searches
         if k > 1:
             gray = cv2.resize(gray, (gray.shape[1] // k, gray.shape[0] // k), interpolation=cv2.INTER_AREA)
-        res = self._stage1(gray) if self.track is None else self._stage2(gray)
+        if self.track is None:
+            res = self._stage1(gray)
+        elif self.p.single_thread_s2:
+            cv2.setNumThreads(1)
+            try:
+                res = self._stage2(gray)
+            finally:
+                cv2.setNumThreads(self.threads)
+        else:
+            res = self._stage2(gray)
         if k > 1:
             res.detections = res.detections * k
             if res.box is not None:

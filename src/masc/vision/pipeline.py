@@ -30,7 +30,7 @@ from masc.vision.detector import (
     neighbour_threshold,
 )
 from masc.vision.evaluate import detection_metrics, tracking_metrics
-from masc.vision.sources import Frame, open_source
+from masc.vision.sources import Frame, open_source, prefetch
 from masc.vision.synth import iou
 
 SHIPPED = {
@@ -64,6 +64,7 @@ def tracker_params(cfg: DetUAVConfig) -> TrackerParams:
         s2=DetectParams(cfg.scale_factor_s2, cfg.min_neighbors_s2, cfg.min_size_px, cfg.max_size_px),
         sigma_px=cfg.track_sigma_px,
         downscale=k,
+        single_thread_s2=True,
     )
 
 
@@ -131,7 +132,7 @@ def run_source(
     independent = False
     frames: list[Frame] = []
     k_down = 2 if cfg.frame_320_240 else 1
-    for fr in src.frames:
+    for fr in prefetch(src.frames):
         if src.kind == "folder" and fr.index == 0:
             from masc.vision.synth import read_sidecar
 

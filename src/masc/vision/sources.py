@@ -6,6 +6,8 @@ Ground truth is read from a sidecar JSON of the same name (``a.png`` -> ``a.json
 
 from __future__ import annotations
 
+import queue
+import threading
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -142,3 +144,58 @@ def _limit(it: Iterator[Frame], n: int | None) -> Iterator[Frame]:
         if n is not None and f.index >= n:
             return
         yield f
+
+
+_END = object()
+
+
+def prefetch(frames: Iterator[Frame], depth: int = 2) -> Iterator[Frame]:
+    """The frames of ``frames`` in order, decoded ahead by a thread (at most ``depth`` waiting).
+
+    Decoding a 640x480 MJPG frame takes about 1.3 ms of CPU, a third of a tracking step; OpenCV releases
+    the interpreter while it decodes, so reading ahead puts the decoding on the second core while the
+    detector works on the current frame. An error of the source (a truncated video) is raised here, at the
+    frame where it happened; closing this iterator early stops the reader and closes the source.
+    """
+    if depth < 1:
+        raise ValueError(f"depth must be at least 1, got {depth}")
+    q: queue.Queue[object] = queue.Queue(maxsize=depth)
+    stop = threading.Event()
+
+    def put(item: object) -> bool:
+        while not stop.is_set():
+            try:
+                q.put(item, timeout=0.05)
+                return True
+            except queue.Full:
+                continue
+        return False
+
+    def read() -> None:
+        try:
+            for f in frames:
+                if not put(f):
+                    break
+        except BaseException as err:  # handed to the consumer, raised there
+            put(err)
+            return
+        finally:
+            close = getattr(frames, "close", None)
+            if close is not None:
+                close()
+        put(_END)
+
+    reader = threading.Thread(target=read, name="frame-reader", daemon=True)
+    reader.start()
+    try:
+        while True:
+            item = q.get()
+            if item is _END:
+                return
+            if isinstance(item, BaseException):
+                raise item
+            assert isinstance(item, Frame)
+            yield item
+    finally:
+        stop.set()
+        reader.join()
