@@ -181,10 +181,12 @@ def tracking_videos(
                 boxes, stages = [], []
                 t_loop, c_loop = time.perf_counter(), time.process_time()
                 for fr in sources.prefetch(src.frames):  # decoding on the other core, as the pipeline does
-                    t0, c0 = time.perf_counter(), time.process_time()
+                    t0, c0, tc0 = time.perf_counter(), time.process_time(), time.thread_time()
                     res = tracker.step(fr.image)
                     step_wall[res.stage].append(time.perf_counter() - t0)
-                    step_cpu[res.stage].append(time.process_time() - c0)
+                    # stage 1 runs on OpenCV's threads (the process's CPU, the reader's decoding included);
+                    # stage 2 on this thread alone (its CPU without the reader's)
+                    step_cpu[res.stage].append(time.process_time() - c0 if res.stage == 1 else time.thread_time() - tc0)
                     boxes.append(res.box)
                     stages.append(res.stage)
                     acquisitions += res.state == "acquired"

@@ -67,7 +67,7 @@ class TrackerParams:
     accel_px_frame2: float = 4.0
     max_misses: int = 5
     roi_scale: float = 2.0
-    size_ratio: float = 1.3
+    size_ratio: float = 1.2
     downscale: int = 1
     roi_scale_first: float = 1.3
     roi_sd_first: float = 1.0
