@@ -154,8 +154,9 @@ def prefetch(frames: Iterator[Frame], depth: int = 2) -> Iterator[Frame]:
 
     Decoding a 640x480 MJPG frame takes about 1.3 ms of CPU, a third of a tracking step; OpenCV releases
     the interpreter while it decodes, so reading ahead puts the decoding on the second core while the
-    detector works on the current frame. An error of the source (a truncated video) is raised here, at the
-    frame where it happened; closing this iterator early stops the reader and closes the source.
+    detector works on the current frame. From a camera, a frame is at most ``depth`` frames old when the
+    detector gets it. An error of the source (a truncated video) is raised here, at the frame where it
+    happened; closing this iterator early stops the reader and closes the source.
     """
     if depth < 1:
         raise ValueError(f"depth must be at least 1, got {depth}")
