@@ -72,8 +72,8 @@ def test_stage2_searches_near_the_prediction_first_and_widens_only_when_that_fin
     assert res.state == "tracking" and len(near.crops) == 1
     sd = KalmanTrack.start(np.zeros(4), 10.0, 4.0)
     sd.predict()
-    # first region: 1.3 box sides plus one predicted sd on each side, centred on the prediction
-    assert near.crops[0][2] == pytest.approx(1.3 * 40 + 2 * sd.position_sd(), abs=2)
+    # first region: 1.3 box sides plus half a predicted sd on each side, centred on the prediction
+    assert near.crops[0][2] == pytest.approx(1.3 * 40 + sd.position_sd(), abs=2)
     wide = _Scripted(min_side=near.crops[0][2] + 5)
     res = _tracker(wide).step(frame)
     assert res.state == "tracking" and len(wide.crops) == 2

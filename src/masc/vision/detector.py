@@ -21,15 +21,16 @@ Kalman filter (per frame, :math:`\\Delta t = 1` frame), state :math:`x = (c_x, c
 
 with :math:`\\sigma` = ``M_TrackSigma`` (pixels) and :math:`q` = ``accel_px_frame2``. The region of interest is
 the predicted box enlarged by ``roi_scale`` plus three standard deviations of the predicted position. It is
-searched in two steps: first the predicted box enlarged by ``roi_scale`` plus one standard deviation
-(``roi_sd_first``), where the target is in most frames, and only when that finds nothing the whole region.
-The cascade's work grows with the area searched, and a 20 px drone's full region (about 110 px square with
-the steady-state prediction sd of 12 px at ``M_TrackSigma`` 10) holds three times the windows of the first
-one. The box reported in a frame is the detection when there is one, else the prediction (marked
-``coasting``). Stage 2 converts only its region to grey, not the whole frame. With ``single_thread_s2`` it
-runs OpenCV on one thread (its regions are too small to gain from a second one, which measured 10 % slower
-on the shared 2-core machine) and leaves the other core to the frame reader
-(:func:`masc.vision.sources.prefetch`); stage 1 keeps the thread count OpenCV had when the tracker was made.
+searched in two steps: first the predicted box enlarged by ``roi_scale_first`` (1.3) plus half a standard
+deviation (``roi_sd_first``), where the target is in most frames, and only when that finds nothing the whole
+region. The cascade's work grows with the area searched: a 20 px drone's full region is about 110 px square
+(the steady-state prediction sd is 12 px at ``M_TrackSigma`` 10), the first one about 40 px. On development
+videos half a sd beat one sd and none (success per size bin and median centre error). The box reported in a
+frame is the detection when there is one, else the prediction (marked ``coasting``). Stage 2 converts only
+its region to grey, not the whole frame. With ``single_thread_s2`` it runs OpenCV on one thread (its regions
+are too small to gain from a second one, which measured 10 % slower on the shared 2-core machine) and leaves
+the other core to the frame reader (:func:`masc.vision.sources.prefetch`); stage 1 keeps the thread count
+OpenCV had when the tracker was made.
 """
 
 from __future__ import annotations
@@ -70,7 +71,7 @@ class TrackerParams:
     size_ratio: float = 1.2
     downscale: int = 1
     roi_scale_first: float = 1.3
-    roi_sd_first: float = 1.0
+    roi_sd_first: float = 0.5
     roi_sd: float = 3.0
     single_thread_s2: bool = False
 
