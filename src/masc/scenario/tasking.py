@@ -27,6 +27,7 @@ from pydantic import Field, model_validator
 from masc.core.rng import make_rng
 from masc.scenario import limits
 from masc.scenario.base import ScenarioBase, StrictModel
+from masc.scenario.safety import Safety
 from masc.scenario.tasking_mission import (
     CsgSpec,
     LinkSpec,
@@ -187,6 +188,10 @@ class TaskingScenario(ScenarioBase):
     links: LinkSpec = Field(default_factory=LinkSpec, description="Air-to-air links of a mission")
     mission: MissionSpec = Field(default_factory=MissionSpec, description="Mission planner options")
     replan_events: list[ReplanEventSpec] = Field(default_factory=list, description="Changes during the mission")
+    safety: Safety = Field(
+        default_factory=Safety,
+        description="Separation assurance and geofence of the flown mission (its flights through the safety layer)",
+    )
 
     @model_validator(mode="after")
     def _check_names(self) -> TaskingScenario:

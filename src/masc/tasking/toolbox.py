@@ -181,7 +181,8 @@ TOOLBOX = Toolbox(
     run=run,
     default_scenario="tasking.yaml",
     summary_keys=("total_score", "real_score", "assigned_tasks", "rounds", "converged", "conflicts", "messages")
-    + ("requests_serviced", "requests_total", "variations", "replan_changes", "csg_constraint_met"),  # missions
+    + ("requests_serviced", "requests_total", "variations", "replan_changes", "csg_constraint_met")  # missions
+    + ("tasks_reached", "tasks_total", "min_separation_m", "separation_violations", "geofence_violation_s"),
     shorten=shorten,
     cli_module="masc.cli.tasking",
 )

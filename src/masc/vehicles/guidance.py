@@ -17,10 +17,20 @@ ground; airspeed is relative to the air. Integration is explicit Euler with the 
 
 State columns: ``x, y, h, v, psi, phi, gamma`` (m, m, m, m/s, rad, rad, rad); command columns
 ``airspeed, altitude, yaw`` (m/s, m, rad). No randomness: ``rng`` is accepted for the common signature.
+
+Flying to a point (:func:`plane_command`, the guided law of the simulated autopilot and of the tasking
+flights): fly to the point and circle it clockwise at radius ``R`` (as ArduPlane loiters at a guided target).
+With ``d`` the horizontal distance to the point and ``beta`` the bearing from the point to the vehicle::
+
+    yaw_c = beta + 90 deg + 90 deg * clip((d - R) / (w R), -1, 1)
+
+the clockwise tangent on the circle, turning to point straight at the centre when ``d >= (1 + w) R`` and
+straight out when ``d <= (1 - w) R``; ``w = 0.5``. Altitude command: the point's height; airspeed: as asked.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -33,6 +43,7 @@ X, Y, H, V, PSI, PHI, GAMMA = range(7)
 STATE_FIELDS = ("x", "y", "h", "v", "psi", "phi", "gamma")
 AIRSPEED, ALTITUDE, YAW = range(3)
 COMMAND_FIELDS = ("airspeed", "altitude", "yaw")
+CIRCLE_BLEND = 0.5  # w of the circling law (module docstring)
 
 
 @dataclass(frozen=True)
@@ -122,3 +133,25 @@ def step(
 def positions(state: np.ndarray) -> np.ndarray:
     """(n, 3) positions East, North, up."""
     return np.asarray(state)[:, [X, Y, H]]
+
+
+def loiter_radius_m(params: GuidanceParams, speed_m_s: float | None = None) -> float:
+    """Default loiter radius: 1.25 times the tightest turn at the given airspeed (default ``v_max``)."""
+    v = params.limits.v_max_m_s if speed_m_s is None else speed_m_s
+    return 1.25 * v / params.limits.yaw_rate_max_rad_s
+
+
+def plane_command(
+    state: np.ndarray, target_xyz: np.ndarray, speed_m_s: float, radius_m: float
+) -> tuple[float, float, float]:
+    """(airspeed m/s, altitude m, yaw rad) toward and around ``target_xyz`` for one state row (module docstring)."""
+    dx = float(state[X]) - float(target_xyz[0])
+    dy = float(state[Y]) - float(target_xyz[1])
+    d = math.hypot(dx, dy)
+    if d < 1e-6:
+        yaw = float(state[PSI])
+    else:
+        beta = math.atan2(dx, dy)  # bearing from the target to the vehicle, clockwise from North
+        blend = min(max((d - radius_m) / (CIRCLE_BLEND * radius_m), -1.0), 1.0)
+        yaw = float(wrap_pi(beta + math.pi / 2.0 + blend * math.pi / 2.0))
+    return speed_m_s, float(target_xyz[2]), yaw

@@ -4,13 +4,8 @@ The simulated vehicles (and the in-process reference flight that the bridge is c
 point ``p_t`` (ENU, m) and a speed ``s`` into the commands of the project's vehicle models.
 
 *Fixed wing* (:mod:`masc.vehicles.guidance`, commands airspeed, altitude, yaw): fly to the point and circle it
-clockwise at radius ``R`` (as ArduPlane loiters at a guided target). With ``d`` the horizontal distance to the
-point and ``beta`` the bearing from the point to the vehicle::
-
-    yaw_c = beta + 90 deg + 90 deg * clip((d - R) / (w R), -1, 1)
-
-the clockwise tangent on the circle, turning to point straight at the centre when ``d >= (1 + w) R`` and straight
-out when ``d <= (1 - w) R``; ``w = 0.5``. Altitude command: the target's height; airspeed: ``s``.
+clockwise at radius ``R`` (as ArduPlane loiters at a guided target): :func:`masc.vehicles.guidance.plane_command`,
+whose docstring gives the law (the tasking flights fly the same law in process).
 
 *Multirotor* (:mod:`masc.vehicles.quad`, commands velocity and yaw): go straight at the point, slowing so as to
 stop on it::
@@ -26,36 +21,14 @@ import math
 
 import numpy as np
 
-from masc.core.geometry import wrap_pi
-from masc.vehicles import guidance, quad
-from masc.vehicles.guidance import GuidanceParams
+from masc.vehicles import quad
+from masc.vehicles.guidance import loiter_radius_m, plane_command
 from masc.vehicles.quad import QuadParams
 
-CIRCLE_BLEND = 0.5
+__all__ = ["loiter_radius_m", "plane_command", "quad_command"]
+
 QUAD_POSITION_GAIN_1_S = 0.8
 QUAD_ALTITUDE_GAIN_1_S = 1.0
-
-
-def loiter_radius_m(params: GuidanceParams, speed_m_s: float | None = None) -> float:
-    """Default loiter radius: 1.25 times the tightest turn at the given airspeed (default ``v_max``)."""
-    v = params.limits.v_max_m_s if speed_m_s is None else speed_m_s
-    return 1.25 * v / params.limits.yaw_rate_max_rad_s
-
-
-def plane_command(
-    state: np.ndarray, target_xyz: np.ndarray, speed_m_s: float, radius_m: float
-) -> tuple[float, float, float]:
-    """(airspeed m/s, altitude m, yaw rad) toward and around ``target_xyz`` for one guidance-model state row."""
-    dx = float(state[guidance.X]) - float(target_xyz[0])
-    dy = float(state[guidance.Y]) - float(target_xyz[1])
-    d = math.hypot(dx, dy)
-    if d < 1e-6:
-        yaw = float(state[guidance.PSI])
-    else:
-        beta = math.atan2(dx, dy)  # bearing from the target to the vehicle, clockwise from North
-        blend = min(max((d - radius_m) / (CIRCLE_BLEND * radius_m), -1.0), 1.0)
-        yaw = float(wrap_pi(beta + math.pi / 2.0 + blend * math.pi / 2.0))
-    return speed_m_s, float(target_xyz[2]), yaw
 
 
 def quad_command(

@@ -11,7 +11,8 @@ from matplotlib.patches import Circle, Patch
 from matplotlib.patches import Polygon as MplPolygon
 from matplotlib.ticker import MaxNLocator
 
-from masc.sim.plotting import colour, figure, save_figure, save_gif
+from masc.sim.plotting import colour, figure, mark_separation_losses, save_figure, save_gif
+from masc.tasking.flight import Flight
 from masc.tasking.mission import Outcome, adjacency
 
 _PALETTE = (
@@ -38,8 +39,9 @@ def _request_colour(label: str) -> str:
     return _PALETTE[int(digits or 0) % len(_PALETTE)]
 
 
-def plot_mission_map(path: Path, o: Outcome, title: str) -> Path:
-    """Obstacles (shaded, heights), the CSG and its range, links at the start, flown paths, requests by k."""
+def plot_mission_map(path: Path, o: Outcome, title: str, flight: Flight | None = None, radius_m: float = 20.0) -> Path:
+    """Obstacles (shaded, heights), the CSG and its range, links at the start, planned paths, requests by k;
+    with ``flight``, the tracks flown and a red ring at each loss of separation (pairs closer than ``radius_m``)."""
     s = o.setup
     sc = s.sc
     fig, ax = figure(9.5, 8.0)
@@ -93,6 +95,14 @@ def plot_mission_map(path: Path, o: Outcome, title: str) -> Path:
         if alive_idx.size and alive_idx[-1] < o.t_s.size - 1:
             last = o.pos[alive_idx[-1], k]
             ax.scatter([last[0]], [last[1]], marker="X", s=160, color=c_, edgecolors="k", zorder=6)
+    rings = None
+    if flight is not None:
+        for k in range(flight.xyz_m.shape[1]):
+            live = flight.alive[:, k]
+            xy = flight.xyz_m[live, k, :2]
+            ax.plot(xy[:, 0], xy[:, 1], "-", color=colour(k), lw=0.7, alpha=0.45, zorder=2)
+        mark_separation_losses(ax, flight.separation_losses, radius_m)
+        rings = ax.get_lines()[-1]
     m = o.final
     serviced = {m.requests[r].id for r in m.plan.serviced}
     sizes = {1: 60, 2: 110, 3: 170}
@@ -148,6 +158,8 @@ def plot_mission_map(path: Path, o: Outcome, title: str) -> Path:
         Line2D([], [], color="tab:red", ls=":", label="link to the CSG at start"),
         Patch(facecolor="0.55", alpha=0.45, label="obstacle (height)"),
     ]
+    if rings is not None:
+        handles[4:4] = [Line2D([], [], color="0.5", lw=0.7, alpha=0.6, label="flown track"), rings]
     ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     return save_figure(fig, path)
 

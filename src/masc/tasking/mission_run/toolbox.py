@@ -7,8 +7,18 @@ which runs :func:`masc.tasking.mission.run` and writes the run folder:
   reports; the baseline figure;
 * ``variations.json``: for each unserviced request the reason and the alternatives (the suggested one first);
 * ``mission_schedules.json``: each UAV's visits (request, position, heading, start, duration);
-* ``timeseries.npz``: ``t_s``, ``uavs_alive``, ``uavs_linked_to_csg``, ``uav_xyz_m`` (T, N, 3);
-* ``map.png``, ``gantt.png`` and, with a CSG window, ``csg_link.png``; ``animation.gif`` with ``--animate``.
+* ``flight_tasks.json``: the plan flown (:mod:`masc.tasking.flight`, through the safety layer unless
+  ``safety.enabled`` is off): per task its window, planned and actual service start, lateness, reached;
+* ``timeseries.npz``: ``t_s``, ``uavs_alive``, ``uavs_linked_to_csg``, ``uav_xyz_m`` (T, N, 3) as planned;
+  ``flight_t_s`` (F,), ``flight_xyz_m`` (F, n, 3), ``flight_alive`` (F, n) as flown, ``separation_losses``
+  (L, 3) rows (t, x, y);
+* ``map.png`` (planned paths, flown tracks, each loss of separation ringed), ``gantt.png`` and, with a CSG
+  window, ``csg_link.png``; ``animation.gif`` with ``--animate``.
+
+The metrics add the flight's: ``tasks_reached`` of ``tasks_total`` within their windows, lateness,
+``shared_services`` (services the plan puts at one place at one time) and the safety figures every run
+reports (``min_separation_m``, ``separation_violations``, ``geofence_violation_s``, ``safety_interventions``,
+``limit_violations``).
 """
 
 from __future__ import annotations
@@ -18,6 +28,7 @@ from typing import Any
 
 import numpy as np
 
+import masc.tasking.flight as flight_mod
 import masc.tasking.mission as mission_mod
 from masc.scenario.tasking import TaskingScenario
 from masc.sim.registry import RunOptions
@@ -30,8 +41,14 @@ def run_mission(scenario: TaskingScenario, folder: RunFolder, options: RunOption
 
     options.report("simulate", 0.0)
     o = mission_mod.run(scenario, options.stage("simulate"))
+    options.report("flight", 0.0)
+    plan = flight_mod.flight_plan(o)
+    fence = flight_mod.fence_of(scenario.world, scenario.safety.fence_buffer_m)
+    flown = flight_mod.fly(plan, scenario.safety.params(), fence, progress=options.stage("flight"))
     options.report("metrics", None)
     met = mission_mod.metrics(o)
+    met.update(flown.metrics)
+    folder.write_json("flight_tasks.json", flight_mod.task_rows(plan, flown.reports, 1.0))
     m = o.final
     holders: dict[int, list[int]] = {}
     starts: dict[int, list[float]] = {}
@@ -94,6 +111,10 @@ def run_mission(scenario: TaskingScenario, folder: RunFolder, options: RunOption
             "uavs_alive": o.alive.sum(axis=1).astype(np.int64),
             "uavs_linked_to_csg": linked,
             "uav_xyz_m": o.pos,
+            "flight_t_s": flown.t_s,
+            "flight_xyz_m": flown.xyz_m,
+            "flight_alive": flown.alive,
+            "separation_losses": flown.separation_losses,
         }
     )
     title = (
@@ -103,7 +124,7 @@ def run_mission(scenario: TaskingScenario, folder: RunFolder, options: RunOption
     if options.plots:
         done = options.steps("plots", 3)
         done(0)
-        plots.plot_mission_map(folder.path("map.png"), o, title)
+        plots.plot_mission_map(folder.path("map.png"), o, title, flown, scenario.safety.radius_m)
         done(1)
         plots.plot_mission_gantt(folder.path("gantt.png"), o, "Visits per UAV; revisit chains dashed")
         done(2)
