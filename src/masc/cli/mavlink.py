@@ -142,6 +142,9 @@ SUMMARY_KEYS = (
     "max_lateness_s",
     "path_length_m",
     "uavs_lost",
+    "min_separation_m",
+    "separation_violations",
+    "geofence_violation_s",
     "max_difference",
     "lateness_difference_s",
     "mission_duration_s",
@@ -194,10 +197,11 @@ def fly(
         raise
     if not sc.requests:
         fail(f"{scenario}: has no requests: a tasking mission scenario (with requests) is needed")
-    from masc.bridges.mavlink.fly import MavlinkFlightConfig, flight_plan, fly_in_process, fly_mavlink
+    from masc.bridges.mavlink.fly import FlightSafety, MavlinkFlightConfig, flight_plan, fly_in_process, fly_mavlink
     from masc.bridges.mavlink.report import write_run_folder
     from masc.bridges.mavlink.world import BridgeOptions
     from masc.tasking import mission
+    from masc.tasking.flight import fence_of
 
     err_console.print(f"planning {scenario} ...", highlight=False)
     plan = flight_plan(mission.run(sc))
@@ -214,8 +218,12 @@ def fly(
     err_console.print(
         f"{n} UAVs, {sum(len(u.tasks) for u in plan.uavs)} tasks, {plan.horizon_s:.0f} s, on {where}", highlight=False
     )
+    safety = FlightSafety(sc.safety.params(), fence_of(sc.world, sc.safety.fence_buffer_m))
     cfg = MavlinkFlightConfig(
-        dt_s=dt, speedup=speedup, options=BridgeOptions(telemetry_hz=telemetry_hz, link_timeout_s=link_timeout)
+        dt_s=dt,
+        speedup=speedup,
+        options=BridgeOptions(telemetry_hz=telemetry_hz, link_timeout_s=link_timeout),
+        safety=safety,
     )
     try:
         with interruptible(out):
@@ -228,9 +236,16 @@ def fly(
                 flown = fly_mavlink(plan, home_point, cfg, endpoints or None, ids, on_step)
             if reference:
                 err_console.print("flying the in-process reference ...", highlight=False)
-            ref = fly_in_process(plan, home_point, dt, flown.initial) if reference else None
+            ref = fly_in_process(plan, home_point, dt, flown.initial, safety) if reference else None
             folder, metrics = write_run_folder(
-                out_final, plan, flown, ref, dt, [str(e) for e in endpoints] or ["in-process"], str(scenario)
+                out_final,
+                plan,
+                flown,
+                ref,
+                dt,
+                [str(e) for e in endpoints] or ["in-process"],
+                str(scenario),
+                sc.safety.radius_m,
             )
     except MascError as err:
         fail(err)

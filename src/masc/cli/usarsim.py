@@ -169,6 +169,9 @@ def mission(
     ),
     rotation_limit: float = typer.Option(100.0, "--rotation-limit", help="Controller's own yaw-rate limit (deg/s)"),
     tolerance: float = typer.Option(1.0, "--tolerance", help="Arrival error under which a task is reached (m)"),
+    safety_radius: float = typer.Option(
+        20.0, "--safety-radius", help="Ra: UAVs closer than this are a loss of separation, counted (m)"
+    ),
     reconnects: int = typer.Option(3, "--reconnects", help="Reconnections a UAV may make after a lost connection"),
     animate: bool = typer.Option(False, "--animate", help="Also write mission.gif"),
     log_level: str = typer.Option("warning", "--log-level", help="debug, info, warning or error"),
@@ -180,6 +183,7 @@ def mission(
     _check_port(port)
     _check_rates(time_scale, tick_hz)
     check_range("--tolerance", tolerance, 0.0, 1000.0, lo_open=True)
+    check_range("--safety-radius", safety_radius, 0.0, 1000.0, lo_open=True)
     check_range("--reconnects", reconnects, 0, 100)
     check_range("--speed-limit", speed_limit, 0.0, 100.0, lo_open=True)
     check_range("--rotation-limit", rotation_limit, 0.0, 3600.0, lo_open=True)
@@ -211,6 +215,7 @@ def mission(
         tolerance_m=tolerance,
         reconnect_attempts=max(0, reconnects),
         map_spec=_map(map_file),
+        safety_radius_m=safety_radius,
     )
     end = max((feasible_end_s(s, limits.linear_m_s) for s in schedules), default=0.0)
     where = f"{host}:{cfg.port}" if host else "the in-process simulator"

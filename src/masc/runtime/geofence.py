@@ -59,6 +59,12 @@ class Geofence:
         # diagonal, and the query point is up to half a diagonal from its cell: one diagonal in all
         self._slack = 1.42 * cell
 
+    @property
+    def slack_m(self) -> float:
+        """How far :meth:`clearance` may understate the true room (a cell diagonal): between two points ``p``
+        and ``q`` the clearance changes by at most ``|p - q| + 2 slack_m``."""
+        return self._slack
+
     def __getstate__(self) -> dict[str, Any]:
         # a prepared geometry cannot be pickled (an agent's fence travels to its own process): send the
         # geometry unprepared (WKB keeps every coordinate bit for bit) and prepare it again on arrival

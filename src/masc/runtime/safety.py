@@ -34,7 +34,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -216,6 +216,9 @@ class SeparationGuard:
         if lost_near:
             nominal[1] = self.band_m
             self.stats.band_steps += 1
+        if nb.shape[0] == 0 and self._fence_out_of_reach(st):  # I = 0 for every command: no need to predict
+            self.last_choice = None
+            return nominal, st
         own = predict(st, nominal[None, :], self.times, self.env)
         if self._intrusion(own, nb, sig)[0] <= 0.0:
             self.last_choice = None
@@ -230,6 +233,16 @@ class SeparationGuard:
         self.last_choice = (float(chosen[0]), float(chosen[1]), float(chosen[2]))
         self.stats.interventions += 1
         return chosen, st
+
+    def _fence_out_of_reach(self, st: np.ndarray) -> bool:
+        """Whether no command can bring a fence term of ``I`` above 0: every predicted point lies within
+        ``D = max(v, v_max) H`` of here and every loiter centre within ``D + R_turn``, so a clearance here of
+        ``D + 2 R_turn + m`` (plus the raster's slack) leaves each of them its margin."""
+        if self.fence is None:
+            return True
+        reach = max(float(st[3]), self.env.limits.v_max_m_s) * self.p.horizon_s + 2.0 * self.env.turn_radius_m
+        need = reach + self.p.fence_margin_m + 2.0 * self.fence.slack_m
+        return float(self.fence.clearance(np.array([st[0]]), np.array([st[1]]))[0]) >= need
 
     def _candidates(self, st: np.ndarray, nominal: np.ndarray) -> np.ndarray:
         lim = self.env.limits
@@ -258,6 +271,29 @@ class SeparationGuard:
         return cost
 
 
+class GuardAdapter(Protocol):
+    """How a guard reads an agent whose vehicle is not the guidance model (a MAVLink autopilot flown by
+    guided targets, say): the own state as a guidance row, the planner's command as the (airspeed, altitude,
+    yaw) the vehicle will fly for it, and the guard's choice back as a command the vehicle takes."""
+
+    def clock(self, t: float, own: Any) -> float:
+        """The time (s) the own state is at: the loop's ``t``, or the vehicle's clock when the vehicle runs on
+        its own (its beacons carry that time, so their ages stay right when the loop lags the vehicles)."""
+        ...
+
+    def state_row(self, t: float, own: Any) -> np.ndarray:
+        """(7,) x, y, h (m), v (m/s), psi (rad), phi (rad), gamma (rad) of the own vehicle."""
+        ...
+
+    def nominal(self, row: np.ndarray, command: Any) -> np.ndarray:
+        """(3,) airspeed (m/s), altitude (m), yaw (rad) that ``command`` makes the vehicle fly now."""
+        ...
+
+    def command(self, row: np.ndarray, flown: np.ndarray, planned: Any, changed: bool) -> Any:
+        """The vehicle command for the guard's ``flown`` (3,); ``planned`` itself when not ``changed``."""
+        ...
+
+
 @dataclass
 class GuardedAgent:
     """An agent node with the safety layer between its planner and its vehicle.
@@ -265,10 +301,12 @@ class GuardedAgent:
     It takes the :class:`SafetyBeacon` messages out of the inbox (the planner never sees them), lets the
     planner act, filters its command through the :class:`SeparationGuard`, and broadcasts its own beacon
     with the command it will fly. Everything else the planner sends or reports passes through unchanged.
+    With an ``adapter`` the own state and the commands are translated for the guard (:class:`GuardAdapter`).
     """
 
     inner: AgentNode
     guard: SeparationGuard
+    adapter: GuardAdapter | None = None
 
     def act(self, t: float, own: Any, sensed: Any, inbox: list[Message]) -> tuple[Any, list[Message]]:
         rest: list[Message] = []
@@ -280,9 +318,17 @@ class GuardedAgent:
         command, outbox = self.inner.act(t, own, sensed, rest)
         if command is None:
             return command, outbox
-        flown, st = self.guard.filter(t, own, command)
+        if self.adapter is None:
+            flown, st = self.guard.filter(t, own, command)
+            out = flown
+        else:
+            t = self.adapter.clock(t, own)
+            row = self.adapter.state_row(t, own)
+            nominal = np.asarray(self.adapter.nominal(row, command), dtype=float)
+            flown, st = self.guard.filter(t, row, nominal)
+            out = self.adapter.command(row, flown, command, not np.array_equal(flown, nominal))
         beacon = SafetyBeacon(self.guard.me, t, st.astype(np.float32), flown.astype(np.float32))
-        return flown, [*outbox, Message(self.guard.me, beacon, t_sent=t, size_bytes=BEACON_BYTES)]
+        return out, [*outbox, Message(self.guard.me, beacon, t_sent=t, size_bytes=BEACON_BYTES)]
 
     def report(self) -> Any:
         rep = getattr(self.inner, "report", None)
@@ -295,10 +341,17 @@ def guard_agents(
     params: SafetyParams,
     altitude_m: float,
     fence: Geofence | None,
+    adapters: Sequence[GuardAdapter | None] | None = None,
 ) -> list[AgentNode]:
-    """Every agent wrapped in its own guard (or the agents unchanged when the layer is disabled)."""
+    """Every agent wrapped in its own guard (or the agents unchanged when the layer is disabled); agent i's
+    state and commands pass through ``adapters[i]`` when given."""
     if not params.enabled:
         return list(agents)
     n = len(agents)
     bands = altitude_bands(n, altitude_m, params)
-    return [GuardedAgent(a, SeparationGuard(i, n, env, params, float(bands[i]), fence)) for i, a in enumerate(agents)]
+    ad = list(adapters) if adapters is not None else [None] * n
+    if len(ad) != n:
+        raise ValueError(f"need one adapter per agent ({n}), got {len(ad)}")
+    return [
+        GuardedAgent(a, SeparationGuard(i, n, env, params, float(bands[i]), fence), ad[i]) for i, a in enumerate(agents)
+    ]

@@ -100,6 +100,7 @@ class ScheduleFollower:
     outcomes: list[TaskOutcome] = field(default_factory=list)
     phase: str = "transit"
     last_xyz: tuple[float, float, float] | None = None
+    first_xyz: tuple[float, float, float] | None = None
 
     def __post_init__(self) -> None:
         self.outcomes = [TaskOutcome(t) for t in self.tasks]
@@ -111,10 +112,14 @@ class ScheduleFollower:
     def target(self, t: float, p: tuple[float, float, float]) -> tuple[tuple[float, float, float], float]:
         """The point (ENU m) to fly to or circle at time ``t`` (s) from ``p``, and the airspeed (m/s)."""
         self.last_xyz = p
+        if self.first_xyz is None:
+            self.first_xyz = p
         while True:
             if self.index >= len(self.tasks):
+                # circle the last task, or where it started when it has none (a target at its own position
+                # would send it straight on, out of the area)
                 self.phase = "done"
-                return (self.tasks[-1].xyz_m if self.tasks else p), self.cruise_m_s
+                return (self.tasks[-1].xyz_m if self.tasks else self.first_xyz), self.cruise_m_s
             task = self.tasks[self.index]
             out = self.outcomes[self.index]
             dist = math.hypot(task.xyz_m[0] - p[0], task.xyz_m[1] - p[1])

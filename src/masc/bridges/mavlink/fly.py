@@ -2,7 +2,9 @@
 
 :func:`flight_plan` turns a tasking scenario's planned mission (:func:`masc.tasking.mission.run`) into one
 :class:`~masc.bridges.mavlink.schedule.Task` list per UAV, with each sub-task's window. Both flights run the
-same :class:`~masc.bridges.mavlink.schedule.ScheduleAgent` per UAV on :func:`masc.runtime.loop.run_loop`:
+same :class:`~masc.bridges.mavlink.schedule.ScheduleAgent` per UAV on :func:`masc.runtime.loop.run_loop`,
+each behind its safety guard (:class:`~masc.bridges.mavlink.schedule.GuidedGuard`) unless the flight's
+:class:`FlightSafety` turns it off, and counted by the :class:`~masc.runtime.monitor.SafetyMonitor` either way:
 
 * :func:`fly_in_process` on an :class:`AutopilotWorld`: each UAV's simulated flight controller stepped
   directly (no MAVLink), the reference;
@@ -26,85 +28,33 @@ import numpy as np
 
 from masc.bridges.mavlink.autopilot import Autopilot, AutopilotConfig, step_together
 from masc.bridges.mavlink.frames import Home
-from masc.bridges.mavlink.guided import loiter_radius_m
 from masc.bridges.mavlink.link import Endpoint, LossModel, VehicleLink
-from masc.bridges.mavlink.schedule import ScheduleAgent, ScheduleReport, Task
+from masc.bridges.mavlink.schedule import GuidedGuard, ScheduleAgent, ScheduleReport
 from masc.bridges.mavlink.server import BackgroundVehicles, ServerConfig, VehicleSpec
 from masc.bridges.mavlink.world import BridgeOptions, GuidedTarget, LinkReport, MavlinkWorld, VehicleState
 from masc.comms.network import Network, NetworkParams
 from masc.core.errors import DeviceError
+from masc.runtime.geofence import Geofence
 from masc.runtime.loop import Hooks, run_loop
-from masc.vehicles.guidance import GuidanceParams
-from masc.vehicles.limits import FixedWingLimits
+from masc.runtime.monitor import SafetyMonitor, add_to_metrics
+from masc.runtime.predict import Envelope
+from masc.runtime.safety import SafetyParams, guard_agents
+from masc.tasking.flight import FlightPlan, UavPlan, fleet_params, flight_plan, task_metrics
 
-ARRIVE_MARGIN_M = 20.0
+__all__ = [
+    "FlightPlan",
+    "FlightResult",
+    "FlightSafety",
+    "MavlinkFlightConfig",
+    "UavPlan",
+    "fleet_params",
+    "flight_plan",
+    "fly_in_process",
+    "fly_mavlink",
+]
+
 SIM_TICK_S = 0.2
 """Simulated seconds per tick of in-process simulated vehicles: a fifth of the default control period."""
-
-
-@dataclass(frozen=True)
-class UavPlan:
-    uav_id: int
-    start_xyz_m: tuple[float, float, float]
-    start_yaw_rad: float
-    cruise_m_s: float
-    params: GuidanceParams
-    tasks: tuple[Task, ...]
-
-    @property
-    def arrive_radius_m(self) -> float:
-        return loiter_radius_m(self.params, self.cruise_m_s) + ARRIVE_MARGIN_M
-
-
-@dataclass(frozen=True)
-class FlightPlan:
-    uavs: tuple[UavPlan, ...]
-    horizon_s: float
-
-
-def fleet_params(cruise_m_s: float, yaw_rate_deg_s: float) -> GuidanceParams:
-    """Envelope of a plan's fixed-wing type: airspeed 0.7-1.3 x cruise, its yaw-rate limit, 30 deg of bank."""
-    lim = FixedWingLimits(0.7 * cruise_m_s, 1.3 * cruise_m_s, 3.0, yaw_rate_deg_s, 30.0, 13.0)
-    return GuidanceParams(limits=lim)
-
-
-def flight_plan(outcome: Any, slack_s: float = 120.0) -> FlightPlan:
-    """Per-UAV tasks (with windows) of a planned tasking mission (a :class:`masc.tasking.mission.Outcome`)."""
-    from masc.tasking.replan import LOST_BASE
-
-    m = outcome.final
-    exp = m.exp
-    per: dict[int, list[tuple[int, float]]] = {}
-    for j, (h, t) in m.plan.fixed.items():
-        uid = h - LOST_BASE if h >= LOST_BASE else int(m.fleet.ids[h])
-        per.setdefault(uid, []).append((j, t))
-    for i, (path, times) in enumerate(zip(m.plan.paths, m.plan.times, strict=True)):
-        for j, t in zip(path, times, strict=True):
-            per.setdefault(int(m.fleet.ids[i]), []).append((j, t))
-    fleet = outcome.setup.fleet
-    uavs = []
-    for k, uid in enumerate(int(u) for u in fleet.ids):
-        z = float(fleet.xyz[k, 2])
-        tasks = sorted(
-            (
-                Task(
-                    (float(exp.xyz[j, 0]), float(exp.xyz[j, 1]), z),
-                    float(t),
-                    float(exp.duration[j]),
-                    float(exp.start[j]),
-                    float(exp.end[j]),
-                    f"R{exp.requests[int(exp.req[j])].id}",
-                )
-                for j, t in per.get(uid, [])
-            ),
-            key=lambda task: task.start_s,
-        )
-        v = float(fleet.vel[k])
-        yaw_rate = math.degrees(v / float(fleet.radius_m[k]))
-        start = (float(fleet.xyz[k, 0]), float(fleet.xyz[k, 1]), z)
-        uavs.append(UavPlan(uid, start, float(fleet.psi[k]), v, fleet_params(v, yaw_rate), tuple(tasks)))
-    ends = [t.start_s + t.duration_s for u in uavs for t in u.tasks]
-    return FlightPlan(tuple(uavs), (max(ends) if ends else 0.0) + slack_s)
 
 
 def agents_of(plan: FlightPlan) -> list[ScheduleAgent]:
@@ -114,6 +64,19 @@ def agents_of(plan: FlightPlan) -> list[ScheduleAgent]:
         )
         for u in plan.uavs
     ]
+
+
+def guarded(plan: FlightPlan, safety: SafetyParams, fence: Geofence | None) -> tuple[list[ScheduleAgent], list[Any]]:
+    """The schedule agents, and what the loop runs: each behind its guard (:class:`GuidedGuard`) when
+    ``safety.enabled``, else the agents themselves."""
+    inner = agents_of(plan)
+    if not plan.uavs:
+        return inner, list(inner)
+    widest = max((u.params for u in plan.uavs), key=lambda p: p.limits.v_max_m_s / p.limits.yaw_rate_max_rad_s)
+    env = Envelope(widest.limits, tau_h_s=widest.tau_h_s)
+    altitude = float(np.mean([u.start_xyz_m[2] for u in plan.uavs]))
+    adapters = [GuidedGuard(u.params) for u in plan.uavs]
+    return inner, guard_agents(inner, env, safety, altitude, fence, adapters)
 
 
 def autopilot_configs(
@@ -170,7 +133,9 @@ class AutopilotWorld:
 
 @dataclass
 class FlightResult:
-    """What a flight did: each UAV's schedule report at the end, its track, and (over MAVLink) the links."""
+    """What a flight did: each UAV's schedule report at the end, its track, and (over MAVLink) the links;
+    ``safety`` the monitor's figures (:func:`masc.runtime.monitor.add_to_metrics`), ``separation_losses``
+    (L, 3) rows (t, x, y)."""
 
     reports: list[ScheduleReport]
     t_s: np.ndarray
@@ -180,44 +145,52 @@ class FlightResult:
     faults: dict[str, dict[str, int]] = field(default_factory=dict)
     steps: int = 0
     initial: list[VehicleState] = field(default_factory=list)
+    safety: dict[str, Any] = field(default_factory=dict)
+    separation_losses: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
 
     def metrics(self, late_tolerance_s: float) -> dict[str, Any]:
-        outs = [o for r in self.reports for o in r.outcomes]
-        late = [o.lateness_s for o in outs if o.lateness_s is not None]
-        starts = [o.service_start_s for o in outs if o.service_start_s is not None]
         steps = (
             np.linalg.norm(np.diff(self.xyz_m[:, :, :2], axis=0), axis=2) if self.xyz_m.shape[0] > 1 else np.zeros(0)
         )
         return {
-            "tasks_total": len(outs),
-            "tasks_reached": sum(o.reached(late_tolerance_s) for o in outs),
-            "tasks_started": len(starts),
-            "max_lateness_s": max(late) if late else 0.0,
-            "mean_lateness_s": float(np.mean(late)) if late else 0.0,
-            "mean_service_start_s": float(np.mean(starts)) if starts else 0.0,
+            **task_metrics(self.reports, late_tolerance_s),
             "path_length_m": float(np.sum(steps)),
             "uavs_lost": sum(bool(rep.lost_at_s) for rep in self.links),
             "mission_duration_s": float(self.t_s[-1]) if self.t_s.size else 0.0,
             "wall_time_s": self.wall_time_s,
+            **self.safety,
         }
+
+
+@dataclass(frozen=True)
+class FlightSafety:
+    """The safety layer of a flight (on unless ``params.enabled`` is off) and the geofence it keeps to."""
+
+    params: SafetyParams = field(default_factory=SafetyParams)
+    fence: Geofence | None = None
 
 
 def _fly(
     world: Any,
-    agents: list[ScheduleAgent],
+    plan: FlightPlan,
     dt: float,
-    horizon_s: float,
+    safety: FlightSafety,
     on_step: Callable[[int, float, Any], None] | None = None,
 ) -> FlightResult:
+    inner, agents = guarded(plan, safety.params, safety.fence)
     n = len(agents)
     net = Network(n, NetworkParams(), rng=np.random.default_rng(0))
+    monitor = SafetyMonitor(safety.params.radius_m, safety.fence)
+    lost_at = np.array([math.inf if u.lost_at_s is None else u.lost_at_s for u in plan.uavs])
     t_rec: list[float] = []
     xyz: list[np.ndarray] = []
     lost_before = np.zeros(n, dtype=bool)
 
     def record(k: int, t: float, _commands: list[Any]) -> None:
         t_rec.append(t)
-        xyz.append(world.positions())
+        p = world.positions()
+        xyz.append(p)
+        monitor.record(t, p, t < lost_at)  # a UAV the mission lost leaves the count
         lost = getattr(world, "lost", None)
         if lost is not None:
             for i in np.flatnonzero(lost & ~lost_before):
@@ -228,40 +201,51 @@ def _fly(
         if on_step is not None:
             on_step(k, t, world)
 
-    def stop(_k: int, _t: float) -> bool:
-        return all(a.index >= len(a.tasks) for a in agents)
+    def stop(_k: int, t: float) -> bool:
+        return all(a.done or t >= lost_at[i] for i, a in enumerate(inner))
 
     t0 = time.perf_counter()
-    res = run_loop(world, agents, net, dt, int(math.ceil(horizon_s / dt)), Hooks(record=record, stop=stop))
+    res = run_loop(world, agents, net, dt, int(math.ceil(plan.horizon_s / dt)), Hooks(record=record, stop=stop))
+    metrics: dict[str, Any] = {}
+    add_to_metrics(metrics, monitor, agents)
     return FlightResult(
-        [a.report() for a in agents],
+        [a.report() for a in inner],
         np.asarray(t_rec),
         np.asarray(xyz).reshape(-1, n, 3),
         time.perf_counter() - t0,
         steps=res.steps,
+        safety=metrics,
+        separation_losses=np.asarray(monitor.events, dtype=float).reshape(-1, 3),
     )
 
 
 def fly_in_process(
-    plan: FlightPlan, home: Home, dt: float = 1.0, initial: Sequence[VehicleState | None] | None = None
+    plan: FlightPlan,
+    home: Home,
+    dt: float = 1.0,
+    initial: Sequence[VehicleState | None] | None = None,
+    safety: FlightSafety | None = None,
 ) -> FlightResult:
     """The reference flight; from ``initial`` (e.g. a MAVLink flight's :attr:`FlightResult.initial`) if given.
 
     Real vehicles are wherever they are when the bridge has them ready (circling their start while the links
     came up), so the flight that a MAVLink flight is compared with starts from the same states.
     """
-    return _fly(AutopilotWorld(autopilot_configs(plan, home, initial)), agents_of(plan), dt, plan.horizon_s)
+    world = AutopilotWorld(autopilot_configs(plan, home, initial))
+    return _fly(world, plan, dt, safety or FlightSafety())
 
 
 @dataclass(frozen=True)
 class MavlinkFlightConfig:
-    """How to fly over MAVLink: control period (vehicle time), the simulated vehicles' speed-up, link options."""
+    """How to fly over MAVLink: control period (vehicle time), the simulated vehicles' speed-up, link options,
+    the safety layer between each schedule agent and its vehicle."""
 
     dt_s: float = 1.0
     speedup: float = 50.0
     options: BridgeOptions = field(default_factory=lambda: BridgeOptions(telemetry_hz=2.0))
     loss_prob: float = 0.0
     seed: int = 0
+    safety: FlightSafety = field(default_factory=FlightSafety)
 
 
 def fly_mavlink(
@@ -298,7 +282,7 @@ def fly_mavlink(
             raise DeviceError(f"no vehicle is ready to fly on {', '.join(str(e) for e in endpoints)} ({why})")
         world.begin_step(0, 0.0)
         initial = [world.own(i) for i in range(world.n)]
-        result = _fly(world, agents_of(plan), cfg.dt_s, plan.horizon_s, on_step)
+        result = _fly(world, plan, cfg.dt_s, cfg.safety, on_step)
         result.initial = initial
         result.links = world.reports
         result.faults = world.faults()

@@ -6,7 +6,12 @@ Contents::
     metrics.json     the MAVLink flight's metrics (FlightResult.metrics), the in-process reference's under
                      "reference", their relative differences under "difference", link reports and faults
     tasks.json       one row per task: UAV, label, window, planned start, arrival, service start/end, reached
-    timeseries.npz   t_s (N,), xyz_m (N, n_uavs, 3) flown; uav_ids (n_uavs,)
+    timeseries.npz   t_s (N,), xyz_m (N, n_uavs, 3) flown; uav_ids (n_uavs,); separation_losses (L, 3)
+                     rows (t, x, y)
+    paths.png        the tracks flown, each task point, each loss of separation ringed
+
+The metrics carry the safety figures of every run (``min_separation_m``, ``separation_violations``,
+``geofence_violation_s``, ``safety_interventions``, ``limit_violations``), the reference's too.
 """
 
 from __future__ import annotations
@@ -19,27 +24,7 @@ import numpy as np
 
 from masc.bridges.mavlink.fly import FlightPlan, FlightResult, compare, lateness_difference_s
 from masc.sim.runfolder import RunFolder
-
-
-def task_rows(plan: FlightPlan, result: FlightResult, late_tolerance_s: float) -> list[dict[str, Any]]:
-    rows = []
-    for u, rep in zip(plan.uavs, result.reports, strict=True):
-        for o in rep.outcomes:
-            rows.append(
-                {
-                    "uav_id": u.uav_id,
-                    "label": o.task.label,
-                    "window_s": [o.task.earliest_s, o.task.latest_s],
-                    "planned_start_s": o.task.start_s,
-                    "duration_s": o.task.duration_s,
-                    "arrival_s": o.arrival_s,
-                    "service_start_s": o.service_start_s,
-                    "service_end_s": o.service_end_s,
-                    "lateness_s": o.lateness_s,
-                    "reached": o.reached(late_tolerance_s),
-                }
-            )
-    return rows
+from masc.tasking.flight import task_rows
 
 
 def write_run_folder(
@@ -50,6 +35,7 @@ def write_run_folder(
     late_tolerance_s: float,
     connections: list[str],
     scenario: str,
+    radius_m: float = 20.0,
 ) -> tuple[Path, dict[str, Any]]:
     """Write ``out_dir`` and return (folder, metrics)."""
     metrics = flown.metrics(late_tolerance_s)
@@ -63,9 +49,17 @@ def write_run_folder(
     metrics["faults"] = flown.faults
     with RunFolder(out_dir) as folder:
         folder.write_meta("mavlink", None, connections=connections, scenario=scenario)
-        folder.write_json("tasks.json", task_rows(plan, flown, late_tolerance_s))
+        folder.write_json("tasks.json", task_rows(plan, flown.reports, late_tolerance_s))
         folder.save_timeseries(
-            {"t_s": flown.t_s, "xyz_m": flown.xyz_m, "uav_ids": np.array([u.uav_id for u in plan.uavs], dtype=np.int64)}
+            {
+                "t_s": flown.t_s,
+                "xyz_m": flown.xyz_m,
+                "uav_ids": np.array([u.uav_id for u in plan.uavs], dtype=np.int64),
+                "separation_losses": flown.separation_losses,
+            }
         )
+        from masc.bridges.mavlink.plots import plot_paths
+
+        plot_paths(folder.path("paths.png"), plan, flown, radius_m, late_tolerance_s)
         folder.write_json("metrics.json", metrics)
         return folder.commit(), metrics

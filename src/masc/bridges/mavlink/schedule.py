@@ -1,113 +1,84 @@
 """A UAV's timed schedule, flown as guided targets: the agent that both the MAVLink and the in-process flight run.
 
-Each task ``k`` is a point ``p_k`` (ENU), a planned service start ``s_k`` inside its window
-``[e_k, l_k]`` and a duration ``d_k``. At mission time ``t``, with ``D`` the horizontal distance to ``p_k``
-and ``r`` the arrival radius (a plane circles its target at its loiter radius, so ``r`` is that radius plus a
-margin; a copter stops on it)::
+The schedule's timing (hurry when late, circle until the planned start, serve for the duration, a task
+*reached* when its service starts within its window) is :class:`masc.tasking.flight.ScheduleFollower`, the
+same as the tasking toolbox's own flight; here it is flown by guided targets: :class:`ScheduleAgent` acts only
+on its own telemetry (:class:`~masc.bridges.mavlink.world.VehicleState`) and sends the follower's point and
+speed as a :class:`~masc.bridges.mavlink.world.GuidedTarget`.
 
-    v = clip(max(v_cruise, (D - r) / (s_k - t)), v_min, v_max)       (v_max once s_k has passed)
-
-so the UAV flies at the planned speed and hurries when that would make it late. Arrived (``D <= r``) before
-``s_k`` it holds (circles) until ``s_k``; the service starts at ``max(arrival, s_k)``, lasts ``d_k`` at the
-point, and the next task follows. A task is *reached* when the service starts no later than ``l_k`` (plus
-``late_tolerance_s``, the control period: arrivals are resolved to it).
-
-The agent acts only on its own telemetry (:class:`~masc.bridges.mavlink.world.VehicleState`); what a runner
-needs comes through :meth:`ScheduleAgent.report`.
+The safety layer sits between this agent and the vehicle command (:class:`GuidedGuard`, an adapter of
+:class:`masc.runtime.safety.GuardedAgent`): the guard reads the own telemetry as a guidance-model row (bank
+from the yaw rate between two telemetry samples, ``phi = atan(r v / g)``), the guided target as the
+(airspeed, altitude, yaw) that the autopilot's guided law flies for it
+(:func:`masc.vehicles.guidance.plane_command`), and, when it changes the command, sends a guided target
+``L`` ahead along the yaw it chose, at its altitude and speed; ``L = 4 R`` is beyond the ``1.5 R`` from which
+the guided law points straight at the target, so the autopilot flies that yaw.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass
 from typing import Any
+
+import numpy as np
 
 from masc.bridges.mavlink.world import GuidedTarget, VehicleState
 from masc.comms.network import Message
+from masc.core.geometry import wrap_pi
+from masc.core.units import G0_M_S2
+from masc.tasking.flight import ScheduleFollower, ScheduleReport, Task, TaskOutcome
+from masc.vehicles.guidance import GuidanceParams, loiter_radius_m, plane_command
+
+__all__ = ["GuidedGuard", "ScheduleAgent", "ScheduleReport", "Task", "TaskOutcome"]
+
+AHEAD_RADII = 4.0  # L / R of the guard's guided target
 
 
-@dataclass(frozen=True)
-class Task:
-    """One service of a schedule (ENU m, s of mission time)."""
-
-    xyz_m: tuple[float, float, float]
-    start_s: float
-    duration_s: float
-    earliest_s: float
-    latest_s: float
-    label: str = ""
-
-
-@dataclass
-class TaskOutcome:
-    task: Task
-    arrival_s: float | None = None
-    service_start_s: float | None = None
-    service_end_s: float | None = None
-
-    @property
-    def lateness_s(self) -> float | None:
-        return None if self.service_start_s is None else max(0.0, self.service_start_s - self.task.start_s)
-
-    def reached(self, late_tolerance_s: float) -> bool:
-        return self.service_start_s is not None and self.service_start_s <= self.task.latest_s + late_tolerance_s
-
-
-@dataclass(frozen=True)
-class ScheduleReport:
-    """What a runner may see of a schedule agent: where it is in its schedule and what it did."""
-
-    index: int
-    n_tasks: int
-    phase: str
-    outcomes: tuple[TaskOutcome, ...]
-
-
-@dataclass
-class ScheduleAgent:
-    """Flies ``tasks`` in order (module docstring)."""
-
-    tasks: list[Task]
-    cruise_m_s: float
-    v_min_m_s: float
-    v_max_m_s: float
-    arrive_radius_m: float
-    index: int = 0
-    outcomes: list[TaskOutcome] = field(default_factory=list)
-    phase: str = "transit"
-    last_xyz: tuple[float, float, float] | None = None
-
-    def __post_init__(self) -> None:
-        self.outcomes = [TaskOutcome(t) for t in self.tasks]
+class ScheduleAgent(ScheduleFollower):
+    """Flies ``tasks`` in order by guided targets (module docstring)."""
 
     def act(self, t: float, own: Any, sensed: Any, inbox: list[Message]) -> tuple[Any, list[Message]]:
         state: VehicleState = own
-        t = state.t_s  # the vehicle's clock: a free-running autopilot is the time that matters
-        p = state.xyz_m
-        self.last_xyz = p
-        if self.index >= len(self.tasks):
-            self.phase = "done"
-            hold = self.tasks[-1].xyz_m if self.tasks else p
-            return GuidedTarget(hold, self.cruise_m_s), []
-        task = self.tasks[self.index]
-        out = self.outcomes[self.index]
-        dist = math.hypot(task.xyz_m[0] - p[0], task.xyz_m[1] - p[1])
-        if out.arrival_s is None and dist <= self.arrive_radius_m:
-            out.arrival_s = t
-        if out.arrival_s is not None:
-            if out.service_start_s is None and t >= task.start_s:
-                out.service_start_s = max(out.arrival_s, task.start_s)
-            if out.service_start_s is not None and t >= out.service_start_s + task.duration_s:
-                out.service_end_s = t
-                self.index += 1
-                return self.act(t, own, sensed, inbox)
-            self.phase = "servicing" if out.service_start_s is not None else "waiting"
-            return GuidedTarget(task.xyz_m, self.cruise_m_s), []
-        self.phase = "transit"
-        left = task.start_s - t
-        need = (dist - self.arrive_radius_m) / left if left > 0 else math.inf
-        speed = min(max(self.cruise_m_s, need, self.v_min_m_s), self.v_max_m_s)
-        return GuidedTarget(task.xyz_m, speed), []
+        # the vehicle's clock: a free-running autopilot is the time that matters
+        point, speed = self.target(state.t_s, state.xyz_m)
+        return GuidedTarget(point, speed), []
 
-    def report(self) -> ScheduleReport:
-        return ScheduleReport(self.index, len(self.tasks), self.phase, tuple(replace(o) for o in self.outcomes))
+
+@dataclass
+class GuidedGuard:
+    """The guard's view of a fixed-wing autopilot flown by guided targets (module docstring)."""
+
+    params: GuidanceParams
+    _last: tuple[float, float] | None = None  # (vehicle time, yaw) of the previous telemetry
+
+    def clock(self, t: float, own: Any) -> float:
+        s: VehicleState = own
+        return s.t_s  # mission time on the vehicle's clock, as the schedule agent's
+
+    def state_row(self, t: float, own: Any) -> np.ndarray:
+        s: VehicleState = own
+        rate = 0.0
+        if self._last is not None and s.t_s > self._last[0]:
+            rate = float(wrap_pi(s.yaw_rad - self._last[1])) / (s.t_s - self._last[0])
+        self._last = (s.t_s, s.yaw_rad)
+        v = max(float(s.airspeed_m_s), 1e-3)
+        phi = math.atan(rate * v / G0_M_S2)
+        x, y, z = s.xyz_m
+        return np.array([x, y, z, v, s.yaw_rad, phi, 0.0])
+
+    def nominal(self, row: np.ndarray, command: Any) -> np.ndarray:
+        cmd: GuidedTarget = command
+        radius = loiter_radius_m(self.params, cmd.speed_m_s)
+        return np.array(plane_command(row, np.asarray(cmd.xyz_m), cmd.speed_m_s, radius))
+
+    def command(self, row: np.ndarray, flown: np.ndarray, planned: Any, changed: bool) -> Any:
+        cmd: GuidedTarget = planned
+        if not changed:
+            return cmd
+        v, h, yaw = (float(c) for c in flown)
+        nominal = self.nominal(row, cmd)
+        if abs(v - nominal[0]) < 1e-9 and abs(float(wrap_pi(yaw - nominal[2]))) < 1e-9:
+            return GuidedTarget((cmd.xyz_m[0], cmd.xyz_m[1], h), cmd.speed_m_s)  # only the altitude band
+        ahead = AHEAD_RADII * loiter_radius_m(self.params, v)
+        return GuidedTarget((float(row[0]) + ahead * math.sin(yaw), float(row[1]) + ahead * math.cos(yaw), h), v)

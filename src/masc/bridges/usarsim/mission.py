@@ -32,6 +32,7 @@ from masc.bridges.usarsim.frames import usar_to_world, world_to_usar
 from masc.bridges.usarsim.kinematics import AirRobotLimits
 from masc.bridges.usarsim.protocol import Init
 from masc.bridges.usarsim.schedule import Schedule
+from masc.bridges.usarsim.separation import separation_metrics
 from masc.bridges.usarsim.server import ServerConfig, SimulatorServer
 from masc.bridges.usarsim.world import MapSpec
 from masc.core.errors import DeviceError
@@ -45,6 +46,8 @@ SUMMARY_KEYS = (
     "max_lateness_s",
     "max_arrival_error_m",
     "uavs_failed",
+    "min_separation_m",
+    "separation_violations",
     "disconnects",
     "mission_duration_s",
     "wall_time_s",
@@ -72,6 +75,7 @@ class MissionConfig:
     use_ground_truth : whether the controllers may use a GroundTruth sensor when the robot carries one
     filter_params : noise of the stock-sensor pose filter
     seed : seeds the in-process simulator's sensor noise
+    safety_radius_m : Ra: pairs of UAVs closer than this are a loss of separation (counted, not avoided)
     """
 
     host: str | None = None
@@ -91,6 +95,7 @@ class MissionConfig:
     use_ground_truth: bool = True
     filter_params: FilterParams = field(default_factory=FilterParams)
     seed: int = 0
+    safety_radius_m: float = 20.0
 
 
 @dataclass(frozen=True)
@@ -142,6 +147,15 @@ class MissionResult:
     time_scale: float
     mission_duration_s: float
     wall_time_s: float
+    safety_radius_m: float = 20.0
+
+    def tracks(self) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Each UAV's (t (N,), xyz (N, 3)) in the world frame: the simulator's truth where the run has it."""
+        return [(a.t_s, a.truth_xyz_w if a.truth_xyz_w.shape == a.xyz_w.shape else a.xyz_w) for a in self.agents]
+
+    def separation(self) -> tuple[dict[str, Any], np.ndarray]:
+        """The safety figures of the flown tracks and the losses of separation ((t, x, y) rows)."""
+        return separation_metrics(self.tracks(), self.safety_radius_m)
 
     def metrics(self) -> dict[str, Any]:
         outs = [o for a in self.agents for o in a.outcomes]
@@ -177,6 +191,7 @@ class MissionResult:
             "tolerance_m": self.tolerance_m,
             "pose_sources": sorted({a.pose_source for a in self.agents if a.pose_source}),
             **truth,
+            **self.separation()[0],
         }
 
 
@@ -447,7 +462,9 @@ async def run_mission_async(
             await server.stop()
     results = [a.result() for a in agents]
     duration = max((float(r.t_s[-1]) for r in results if r.t_s.size), default=0.0)
-    return MissionResult(results, cfg.tolerance_m, cfg.time_scale, duration, time.perf_counter() - started)
+    return MissionResult(
+        results, cfg.tolerance_m, cfg.time_scale, duration, time.perf_counter() - started, cfg.safety_radius_m
+    )
 
 
 def run_mission(schedules: list[Schedule], cfg: MissionConfig, on_snapshot: SnapshotFn | None = None) -> MissionResult:

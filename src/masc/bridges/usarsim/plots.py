@@ -8,11 +8,12 @@ from typing import Any
 import numpy as np
 
 from masc.bridges.usarsim.mission import MissionResult
-from masc.sim.plotting import colour, figure, save_figure, save_gif
+from masc.sim.plotting import colour, figure, mark_separation_losses, save_figure, save_gif
 
 
 def plot_paths(result: MissionResult, path: Path) -> Path:
-    """Top view (x East, y North): planned path dashed, flown path solid, tasks numbered by id."""
+    """Top view (x East, y North): planned path dashed, flown path solid, tasks numbered by id, each loss of
+    separation ringed."""
     fig, ax = figure(8.0, 7.0)
     for i, a in enumerate(result.agents):
         c = colour(i)
@@ -27,6 +28,7 @@ def plot_paths(result: MissionResult, path: Path) -> Path:
             ax.annotate(f"T{o.task_id}", (p[0], p[1]), textcoords="offset points", xytext=(6, 6), fontsize=9)
     ax.plot([], [], "k--", lw=1.0, label="planned")
     ax.plot([], [], "-", color="grey", lw=4.0, alpha=0.45, label="flown")
+    mark_separation_losses(ax, result.separation()[1], result.safety_radius_m)
     ax.set_xlabel("x East (m)")
     ax.set_ylabel("y North (m)")
     ax.set_title("Planned (dashed) vs flown (wide) paths\nsquare: start, o: task reached, X: task missed")

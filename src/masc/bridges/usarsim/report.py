@@ -8,7 +8,8 @@ Contents::
     schedules.json     the schedules flown (world frame)
     timeseries.npz     uav<id>_t_s (N,), uav<id>_xyz_m (N, 3) flown; uav<id>_planned_xyz_m (K+1, 3);
                        task_agent_id, task_id, task_planned_start_s, task_service_start_s, task_lateness_s,
-                       task_arrival_error_m (T,)
+                       task_arrival_error_m (T,); separation_losses (L, 3) rows (t, x, y) of pairs closer
+                       than the safety radius (the metrics count them: min_separation_m, separation_violations)
     paths.png, altitude.png, lateness.png (and mission.gif with animate)
 """
 
@@ -50,6 +51,7 @@ def write_run_folder(
         arrays["task_id"] = np.array([r["task_id"] for r in rows], dtype=np.int64)
         for key in ("planned_start_s", "service_start_s", "lateness_s", "arrival_error_m"):
             arrays[f"task_{key}"] = np.array([_nan(r[key]) for r in rows], dtype=float)
+        arrays["separation_losses"] = result.separation()[1]
         folder.save_timeseries(arrays)
         plots.plot_paths(result, folder.path("paths.png"))
         plots.plot_altitude(result, folder.path("altitude.png"))
