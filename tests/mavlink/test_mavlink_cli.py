@@ -15,6 +15,7 @@ from pathlib import Path
 import pytest
 
 from masc.bridges.mavlink import dialect as d
+from masc.runtime.monitor import SAFETY_METRIC_KEYS
 
 TINY = Path(__file__).with_name("tiny_mission.yaml")
 SRC = Path(__file__).resolve().parents[2] / "src"
@@ -67,7 +68,11 @@ def test_fly_writes_a_run_folder(masc_cli: MascCli, tmp_path: Path) -> None:
     assert m["max_difference"] < 0.01 and m["uavs_lost"] == 0 and not m["faults"]
     tasks = json.loads((out / "tasks.json").read_text())
     assert all(t["reached"] and t["service_start_s"] >= t["planned_start_s"] - 1e-6 for t in tasks)
-    assert {"meta.json", "timeseries.npz"} <= {p.name for p in out.iterdir()}
+    assert {"meta.json", "timeseries.npz", "paths.png"} <= {p.name for p in out.iterdir()}
+    # flown through the safety layer: the figures every run reports, for the reference flight too
+    for keys in (m, m["reference"]):
+        assert SAFETY_METRIC_KEYS <= set(keys)
+        assert keys["min_separation_m"] >= 20.0 and keys["geofence_violation_s"] == 0
 
 
 def test_vehicle_command_serves_and_stops_on_sigterm() -> None:

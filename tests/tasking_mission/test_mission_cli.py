@@ -9,6 +9,7 @@ import numpy as np
 import yaml
 
 from conftest import MascCli
+from masc.runtime.monitor import SAFETY_METRIC_KEYS
 from masc.scenario.base import load_scenario_file
 from masc.scenario.tasking import TaskingScenario
 from masc.scenario.tasking_mission import NewUavSpec, PartitionSpec, ReplanEventSpec
@@ -67,6 +68,12 @@ def test_cli_runs_the_shipped_mission(masc_cli: MascCli, tmp_path: Path) -> None
     }
     ts = np.load(out / "timeseries.npz")
     assert ts["uav_xyz_m"].shape[1:] == (8, 3) and ts["uavs_alive"][-1] == 7  # UAV 3 lost at 900 s
+    # the plan flown through the safety layer: every run's safety figures, kept apart and inside the fence
+    assert SAFETY_METRIC_KEYS <= set(m) and {"tasks_reached", "tasks_total", "shared_services"} <= set(m)
+    assert m["min_separation_m"] >= 20.0 and m["separation_violations"] == 0 and m["geofence_violation_s"] == 0
+    assert m["tasks_reached"] == m["tasks_total"] == len(json.loads((out / "flight_tasks.json").read_text()))
+    assert ts["flight_xyz_m"].shape[1:] == (8, 3) and not ts["flight_alive"][-1, 2]  # UAV 3 no longer counted
+    assert ts["separation_losses"].shape == (0, 3)
 
 
 def test_mission_is_deterministic_and_plain_cbba_is_unchanged(tmp_path: Path) -> None:
@@ -86,8 +93,15 @@ def test_mission_over_delayed_partitioned_links(tmp_path: Path) -> None:
     part = PartitionSpec(start_round=0, end_round=15, groups=[[1, 2, 3, 4], [5, 6, 7, 8]])
     links = sc.links.model_copy(update={"delay_max_rounds": 2, "partitions": [part]})
     mission = sc.mission.model_copy(update={"variations": False})
+    # the plan is under test here (the guarded flight is the shipped mission's test): the guard off is faster
     sc = TaskingScenario.model_validate(
-        {**sc.model_dump(), "links": links.model_dump(), "mission": mission.model_dump(), "replan_events": []}
+        {
+            **sc.model_dump(),
+            "links": links.model_dump(),
+            "mission": mission.model_dump(),
+            "replan_events": [],
+            "safety": {"enabled": False},
+        }
     )
     _, m = execute(TOOLBOX, sc, tmp_path / "run", RunOptions(animate=True))
     assert m["converged"] is True and m["conflicts"] == 0 and m["requests_serviced"] >= 8
@@ -105,7 +119,12 @@ def test_csg_restored_and_new_uav_events(tmp_path: Path) -> None:
     ]
     mission = sc.mission.model_copy(update={"variations": False})
     sc = TaskingScenario.model_validate(
-        {**sc.model_dump(), "mission": mission.model_dump(), "replan_events": [e.model_dump() for e in events]}
+        {
+            **sc.model_dump(),
+            "mission": mission.model_dump(),
+            "replan_events": [e.model_dump() for e in events],
+            "safety": {"enabled": False},  # the plan is under test here
+        }
     )
     _, m = execute(TOOLBOX, sc, tmp_path / "run", RunOptions())
     sched = json.loads((tmp_path / "run" / "mission_schedules.json").read_text())
