@@ -22,7 +22,7 @@ interventions, and the price: tasks reached within their windows and mean latene
 ``shared`` counts the services the plan itself puts at one place at one time. Targets with the guard: min
 separation >= 20 m and 0 geofence seconds in every run. Seeds from 100 (the flights were developed on 0-99):
 
-    PYTHONPATH=src python benchmarks/tasking_mission.py --part safety [--seeds 20] [--mavlink-seeds 1]
+    PYTHONPATH=src python benchmarks/tasking_mission.py --part safety [--seeds 20] [--big-seeds 5] [--mavlink-seeds 1]
 
 writes ``benchmarks/results/tasking_mission_safety.json``.
 """
@@ -158,7 +158,8 @@ def _print_row(r: dict[str, Any]) -> None:
 
 def safety_part(args: argparse.Namespace) -> None:
     seeds = range(args.first_seed, args.first_seed + args.seeds)
-    jobs = [(case, s) for case in ("shipped_mission", "mission_20uav") for s in seeds]
+    big = range(args.first_seed, args.first_seed + (args.seeds if args.big_seeds is None else args.big_seeds))
+    jobs = [("mission_20uav", s) for s in big] + [("shipped_mission", s) for s in seeds]
     print(
         f"{'case':>15} {'seed':>4} {'path':>10} {'guard':>5} {'min sep':>8} {'losses':>6} {'fence s':>7} "
         f"{'interv':>6} {'band':>5} {'reached':>9} {'late s':>7} {'max s':>7} {'shared':>6} {'wall s':>7}"
@@ -169,7 +170,7 @@ def safety_part(args: argparse.Namespace) -> None:
             for r in out:
                 rows.append(r)
                 _print_row(r)
-    for seed in list(seeds)[: args.mavlink_seeds]:
+    for seed in list(big)[: args.mavlink_seeds]:
         for r in fly_mavlink_case(seed, args.speedup):
             rows.append(r)
             _print_row(r)
@@ -212,7 +213,11 @@ def safety_part(args: argparse.Namespace) -> None:
             flush=True,
         )
     out = args.out or Path(__file__).parent / "results" / "tasking_mission_safety.json"
-    seeds_note = f"{args.first_seed}-{args.first_seed + args.seeds - 1}"
+    seeds_note = {
+        "shipped_mission": f"{seeds.start}-{seeds.stop - 1}",
+        "mission_20uav": f"{big.start}-{big.stop - 1}",
+        "mavlink": f"{big.start}-{big.start + min(args.mavlink_seeds, len(big)) - 1}" if args.mavlink_seeds else None,
+    }
     atomic_write_json(out, {"seeds": seeds_note, "rows": rows, "summary": summary})
     print(f"wrote {out}")
 
@@ -223,7 +228,8 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, default=5)
     ap.add_argument("--first-seed", type=int, default=100, help="first seed of --part safety")
     ap.add_argument("--workers", type=int, default=2, help="processes of --part safety")
-    ap.add_argument("--mavlink-seeds", type=int, default=0, help="seeds of --part safety also flown over MAVLink")
+    ap.add_argument("--big-seeds", type=int, default=None, help="seeds of the 20-UAV mission (default --seeds)")
+    ap.add_argument("--mavlink-seeds", type=int, default=0, help="20-UAV seeds also flown over MAVLink")
     ap.add_argument("--speedup", type=float, default=20.0, help="speed-up of the simulated MAVLink vehicles")
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()

@@ -114,26 +114,41 @@ class GuardStats:
 
 
 class SeparationGuard:
-    """The per-UAV resolver (see the module docstring). ``fence`` may be ``None`` (no geofence)."""
+    """The per-UAV resolver (see the module docstring). ``fence`` may be ``None`` (no geofence).
+
+    ``env`` is the own vehicle's envelope; ``team`` (one per UAV, the roster every UAV knows) the envelopes
+    its neighbours are predicted with, for a fleet of mixed types (default: all as ``env``)."""
 
     def __init__(
-        self, me: int, n: int, env: Envelope, params: SafetyParams, band_m: float, fence: Geofence | None
+        self,
+        me: int,
+        n: int,
+        env: Envelope,
+        params: SafetyParams,
+        band_m: float,
+        fence: Geofence | None,
+        team: Sequence[Envelope] | None = None,
     ) -> None:
         self.me, self.n, self.env, self.p, self.band_m, self.fence = me, n, env, params, band_m, fence
+        self.team = list(team) if team is not None else [env] * n
+        if len(self.team) != n:
+            raise ValueError(f"need one envelope per UAV ({n}), got {len(self.team)}")
+        # the fastest teammate bounds how quickly a gap can close and how far a lost one can have gone
+        self.v_team_max = max(e.limits.v_max_m_s for e in self.team)
         self.times = params.step_s * np.arange(1, int(round(params.horizon_s / params.step_s)) + 1)
         n_track = int(np.ceil((params.stale_s + params.horizon_s) / params.step_s)) + 2
         self._track_times = params.step_s * np.arange(1, n_track + 1)
         self.tracks: dict[int, _Track] = {}
         self.last_choice: tuple[float, float, float] | None = None
         self.stats = GuardStats()
-        self.a_lat = env.limits.v_max_m_s * env.r_max
+        self.a_lat = max(e.limits.v_max_m_s * e.r_max for e in self.team)
 
     # ----------------------------------------------------------------- what is known of the neighbours
     def hear(self, beacon: SafetyBeacon) -> None:
         old = self.tracks.get(beacon.uav_id)
         if beacon.uav_id == self.me or (old is not None and old.t >= beacon.t):
             return
-        self.tracks[beacon.uav_id] = _Track(beacon.t, beacon.track(self._track_times, self.env))
+        self.tracks[beacon.uav_id] = _Track(beacon.t, beacon.track(self._track_times, self.team[beacon.uav_id]))
 
     def _neighbours_at(self, t: float, here: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
         """Predicted positions (J, M, 3) over the horizon from ``t`` of the neighbours that could come within
@@ -141,7 +156,7 @@ class SeparationGuard:
         (which calls for the altitude-band fallback)."""
         p = self.p
         m = len(self.times)
-        reach = 2.0 * self.env.limits.v_max_m_s * p.horizon_s + p.radius_m + p.buffer_m
+        reach = (self.env.limits.v_max_m_s + self.v_team_max) * p.horizon_s + p.radius_m + p.buffer_m
         paths, sig = [], []
         lost_near = False
         for j in range(self.n):
@@ -154,7 +169,7 @@ class SeparationGuard:
             age = max(0.0, t - tr.t)
             if age > p.stale_s:  # where it is now is unknown beyond a disc that grows at top speed
                 gap = tr.path[0] - here
-                unknown = math.sqrt(gap @ gap) - self.env.limits.v_max_m_s * age
+                unknown = math.sqrt(gap @ gap) - self.v_team_max * age
                 lost_near |= unknown < reach
                 continue
             # positions at t + times: the track sampled from the beacon's time, shifted by the beacon's age
@@ -337,21 +352,26 @@ class GuardedAgent:
 
 def guard_agents(
     agents: Sequence[AgentNode],
-    env: Envelope,
+    env: Envelope | Sequence[Envelope],
     params: SafetyParams,
     altitude_m: float,
     fence: Geofence | None,
     adapters: Sequence[GuardAdapter | None] | None = None,
 ) -> list[AgentNode]:
     """Every agent wrapped in its own guard (or the agents unchanged when the layer is disabled); agent i's
-    state and commands pass through ``adapters[i]`` when given."""
+    state and commands pass through ``adapters[i]`` when given. ``env`` is every UAV's envelope, or one per
+    UAV for a fleet of mixed types (each guard then predicts each neighbour with that neighbour's)."""
     if not params.enabled:
         return list(agents)
     n = len(agents)
+    envs = [env] * n if isinstance(env, Envelope) else list(env)
+    if len(envs) != n:
+        raise ValueError(f"need one envelope per agent ({n}), got {len(envs)}")
     bands = altitude_bands(n, altitude_m, params)
     ad = list(adapters) if adapters is not None else [None] * n
     if len(ad) != n:
         raise ValueError(f"need one adapter per agent ({n}), got {len(ad)}")
     return [
-        GuardedAgent(a, SeparationGuard(i, n, env, params, float(bands[i]), fence), ad[i]) for i, a in enumerate(agents)
+        GuardedAgent(a, SeparationGuard(i, n, envs[i], params, float(bands[i]), fence, envs), ad[i])
+        for i, a in enumerate(agents)
     ]

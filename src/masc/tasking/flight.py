@@ -378,10 +378,7 @@ def fly(
         substeps=max(1, math.ceil(dt_s / SUBSTEP_S - 1e-9)),
     )
     inner = [PlaneScheduleAgent(u.follower(), u.params) for u in plan.uavs]
-    # one envelope for the guard: every UAV predicts itself and its neighbours the same way, so the widest
-    # envelope of the fleet (the fastest, the widest turn) keeps the prediction conservative
-    widest = max(params, key=lambda p: p.limits.v_max_m_s / p.limits.yaw_rate_max_rad_s)
-    env = Envelope(widest.limits, tau_h_s=widest.tau_h_s)
+    env = [Envelope(p.limits, tau_h_s=p.tau_h_s) for p in params]  # each UAV's own type
     altitude = float(np.mean([u.start_xyz_m[2] for u in plan.uavs])) if n else 0.0
     agents = guard_agents(inner, env, safety, altitude, fence)
     net = Network(n, NetworkParams(), rng=np.random.default_rng(0))

@@ -72,8 +72,7 @@ def guarded(plan: FlightPlan, safety: SafetyParams, fence: Geofence | None) -> t
     inner = agents_of(plan)
     if not plan.uavs:
         return inner, list(inner)
-    widest = max((u.params for u in plan.uavs), key=lambda p: p.limits.v_max_m_s / p.limits.yaw_rate_max_rad_s)
-    env = Envelope(widest.limits, tau_h_s=widest.tau_h_s)
+    env = [Envelope(u.params.limits, tau_h_s=u.params.tau_h_s) for u in plan.uavs]  # each UAV's own type
     altitude = float(np.mean([u.start_xyz_m[2] for u in plan.uavs]))
     adapters = [GuidedGuard(u.params) for u in plan.uavs]
     return inner, guard_agents(inner, env, safety, altitude, fence, adapters)
