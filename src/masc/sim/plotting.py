@@ -56,13 +56,16 @@ def colour(i: int) -> str:
     return UAV_COLOURS[i % len(UAV_COLOURS)]
 
 
-def mark_separation_losses(ax: Any, losses: Any, radius_m: float | None = None) -> None:
+def mark_separation_losses(ax: Any, losses: Any, radius_m: float | None = None, count: int | None = None) -> None:
     """Red rings where two UAVs came closer than the safety radius; ``losses`` rows are (t, x, y). The
-    legend says how many pair-steps there were (or that there were none), so a clean run says so too."""
+    legend says how many pair-steps there were (or that there were none), so a clean run says so too;
+    ``count`` is the run's total when the rows are only the first of them (the monitor keeps a few thousand)."""
     rows = np.asarray(losses, dtype=float).reshape(-1, 3)
     what = f"loss of separation (< {radius_m:g} m)" if radius_m is not None else "loss of separation"
     if len(rows):
-        ax.plot(rows[:, 1], rows[:, 2], "o", mfc="none", mec="red", ms=11, mew=1.8, label=f"{what}: {len(rows)}")
+        total = len(rows) if count is None else max(count, len(rows))
+        shown = "" if total == len(rows) else f" (first {len(rows)} ringed)"
+        ax.plot(rows[:, 1], rows[:, 2], "o", mfc="none", mec="red", ms=11, mew=1.8, label=f"{what}: {total}{shown}")
     else:
         ax.plot([], [], "o", mfc="none", mec="red", ms=11, mew=1.8, label=f"{what}: none")
 

@@ -20,7 +20,7 @@ def plot_paths(path: Path, plan: FlightPlan, flown: FlightResult, radius_m: floa
         for o in rep.outcomes:
             ok = o.reached(late_tolerance_s)
             ax.plot(o.task.xyz_m[0], o.task.xyz_m[1], "o" if ok else "x", color=c, ms=7, mec="k")
-    mark_separation_losses(ax, flown.separation_losses, radius_m)
+    mark_separation_losses(ax, flown.separation_losses, radius_m, flown.safety.get("separation_violations"))
     s = flown.safety
     sep = s.get("min_separation_m")
     ax.set_title(

@@ -101,7 +101,7 @@ def plot_mission_map(path: Path, o: Outcome, title: str, flight: Flight | None =
             live = flight.alive[:, k]
             xy = flight.xyz_m[live, k, :2]
             ax.plot(xy[:, 0], xy[:, 1], "-", color=colour(k), lw=0.7, alpha=0.45, zorder=2)
-        mark_separation_losses(ax, flight.separation_losses, radius_m)
+        mark_separation_losses(ax, flight.separation_losses, radius_m, flight.metrics["separation_violations"])
         rings = ax.get_lines()[-1]
     m = o.final
     serviced = {m.requests[r].id for r in m.plan.serviced}
