@@ -348,6 +348,10 @@ def fly(
 ) -> Flight:
     """Fly ``plan`` in process (module docstring); the guard flies when ``safety.enabled``."""
     n = len(plan.uavs)
+    if n == 0:
+        empty: dict[str, Any] = {**task_metrics([], dt_s), "shared_services": 0}
+        add_to_metrics(empty, SafetyMonitor(safety.radius_m, fence))
+        return Flight([], np.zeros(1), np.zeros((1, 0, 3)), np.zeros((1, 0), dtype=bool), empty, np.zeros((0, 3)))
     params = [u.params for u in plan.uavs]
     state = np.vstack(
         [
