@@ -6,7 +6,8 @@ Contents::
     metrics.json       tasks_reached, tasks_total, max_lateness_s, ... (see MissionResult.metrics)
     tasks.json         one row per task: planned/actual start, lateness, arrival error, reached
     schedules.json     the schedules flown (world frame)
-    timeseries.npz     uav<id>_t_s (N,), uav<id>_xyz_m (N, 3) flown; uav<id>_planned_xyz_m (K+1, 3);
+    timeseries.npz     uav<id>_t_s (N,), uav<id>_xyz_m (N, 3) flown, uav<id>_truth_xyz_m (N, 3) the simulator's
+                       truth at the same samples (in-process); uav<id>_planned_xyz_m (K+1, 3);
                        task_agent_id, task_id, task_planned_start_s, task_service_start_s, task_lateness_s,
                        task_arrival_error_m (T,); separation_losses (L, 3) rows (t, x, y) of pairs closer
                        than the safety radius (the metrics count them: min_separation_m, separation_violations)
@@ -47,6 +48,8 @@ def write_run_folder(
             arrays[f"uav{k}_t_s"] = a.t_s
             arrays[f"uav{k}_xyz_m"] = a.xyz_w
             arrays[f"uav{k}_planned_xyz_m"] = a.schedule.path_xyz_m
+            if a.truth_xyz_w.shape == a.xyz_w.shape:  # what the separation figures were counted on
+                arrays[f"uav{k}_truth_xyz_m"] = a.truth_xyz_w
         arrays["task_agent_id"] = np.array([r["agent_id"] for r in rows], dtype=np.int64)
         arrays["task_id"] = np.array([r["task_id"] for r in rows], dtype=np.int64)
         for key in ("planned_start_s", "service_start_s", "lateness_s", "arrival_error_m"):
