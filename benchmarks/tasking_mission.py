@@ -23,6 +23,7 @@ interventions, and the price: tasks reached within their windows and mean latene
 separation >= 20 m and 0 geofence seconds in every run. Seeds from 100 (the flights were developed on 0-99):
 
     PYTHONPATH=src python benchmarks/tasking_mission.py --part safety [--seeds 20] [--big-seeds 5] [--mavlink-seeds 1]
+                                                        [--no-in-process] [--out FILE]
 
 writes ``benchmarks/results/tasking_mission_safety.json``.
 """
@@ -166,7 +167,7 @@ def safety_part(args: argparse.Namespace) -> None:
     )
     rows: list[dict[str, Any]] = []
     with ProcessPoolExecutor(max_workers=args.workers) as pool:
-        for out in pool.map(fly_case, jobs):
+        for out in pool.map(fly_case, jobs if args.in_process else []):
             for r in out:
                 rows.append(r)
                 _print_row(r)
@@ -231,6 +232,9 @@ def main() -> None:
     ap.add_argument("--big-seeds", type=int, default=None, help="seeds of the 20-UAV mission (default --seeds)")
     ap.add_argument("--mavlink-seeds", type=int, default=0, help="20-UAV seeds also flown over MAVLink")
     ap.add_argument("--speedup", type=float, default=20.0, help="speed-up of the simulated MAVLink vehicles")
+    ap.add_argument(
+        "--no-in-process", dest="in_process", action="store_false", help="--part safety: the MAVLink flights only"
+    )
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
     if args.part == "safety":

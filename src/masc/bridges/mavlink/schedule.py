@@ -50,7 +50,8 @@ class GuidedGuard:
     """The guard's view of a fixed-wing autopilot flown by guided targets (module docstring)."""
 
     params: GuidanceParams
-    _last: tuple[float, float] | None = None  # (vehicle time, yaw) of the previous telemetry
+    _last: tuple[float, float] | None = None  # (vehicle time, yaw) of the previous telemetry sample
+    _rate: float = 0.0  # the turn rate between the last two samples, rad/s
 
     def clock(self, t: float, own: Any) -> float:
         s: VehicleState = own
@@ -58,10 +59,11 @@ class GuidedGuard:
 
     def state_row(self, t: float, own: Any) -> np.ndarray:
         s: VehicleState = own
-        rate = 0.0
-        if self._last is not None and s.t_s > self._last[0]:
-            rate = float(wrap_pi(s.yaw_rad - self._last[1])) / (s.t_s - self._last[0])
-        self._last = (s.t_s, s.yaw_rad)
+        if self._last is None or s.t_s > self._last[0]:  # a new sample (else the rate found last time holds)
+            if self._last is not None:
+                self._rate = float(wrap_pi(s.yaw_rad - self._last[1])) / (s.t_s - self._last[0])
+            self._last = (s.t_s, s.yaw_rad)
+        rate = self._rate
         v = max(float(s.airspeed_m_s), 1e-3)
         phi = math.atan(rate * v / G0_M_S2)
         x, y, z = s.xyz_m
