@@ -34,7 +34,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -114,26 +114,41 @@ class GuardStats:
 
 
 class SeparationGuard:
-    """The per-UAV resolver (see the module docstring). ``fence`` may be ``None`` (no geofence)."""
+    """The per-UAV resolver (see the module docstring). ``fence`` may be ``None`` (no geofence).
+
+    ``env`` is the own vehicle's envelope; ``team`` (one per UAV, the roster every UAV knows) the envelopes
+    its neighbours are predicted with, for a fleet of mixed types (default: all as ``env``)."""
 
     def __init__(
-        self, me: int, n: int, env: Envelope, params: SafetyParams, band_m: float, fence: Geofence | None
+        self,
+        me: int,
+        n: int,
+        env: Envelope,
+        params: SafetyParams,
+        band_m: float,
+        fence: Geofence | None,
+        team: Sequence[Envelope] | None = None,
     ) -> None:
         self.me, self.n, self.env, self.p, self.band_m, self.fence = me, n, env, params, band_m, fence
+        self.team = list(team) if team is not None else [env] * n
+        if len(self.team) != n:
+            raise ValueError(f"need one envelope per UAV ({n}), got {len(self.team)}")
+        # the fastest teammate bounds how quickly a gap can close and how far a lost one can have gone
+        self.v_team_max = max(e.limits.v_max_m_s for e in self.team)
         self.times = params.step_s * np.arange(1, int(round(params.horizon_s / params.step_s)) + 1)
         n_track = int(np.ceil((params.stale_s + params.horizon_s) / params.step_s)) + 2
         self._track_times = params.step_s * np.arange(1, n_track + 1)
         self.tracks: dict[int, _Track] = {}
         self.last_choice: tuple[float, float, float] | None = None
         self.stats = GuardStats()
-        self.a_lat = env.limits.v_max_m_s * env.r_max
+        self.a_lat = max(e.limits.v_max_m_s * e.r_max for e in self.team)
 
     # ----------------------------------------------------------------- what is known of the neighbours
     def hear(self, beacon: SafetyBeacon) -> None:
         old = self.tracks.get(beacon.uav_id)
         if beacon.uav_id == self.me or (old is not None and old.t >= beacon.t):
             return
-        self.tracks[beacon.uav_id] = _Track(beacon.t, beacon.track(self._track_times, self.env))
+        self.tracks[beacon.uav_id] = _Track(beacon.t, beacon.track(self._track_times, self.team[beacon.uav_id]))
 
     def _neighbours_at(self, t: float, here: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
         """Predicted positions (J, M, 3) over the horizon from ``t`` of the neighbours that could come within
@@ -141,7 +156,7 @@ class SeparationGuard:
         (which calls for the altitude-band fallback)."""
         p = self.p
         m = len(self.times)
-        reach = 2.0 * self.env.limits.v_max_m_s * p.horizon_s + p.radius_m + p.buffer_m
+        reach = (self.env.limits.v_max_m_s + self.v_team_max) * p.horizon_s + p.radius_m + p.buffer_m
         paths, sig = [], []
         lost_near = False
         for j in range(self.n):
@@ -154,7 +169,7 @@ class SeparationGuard:
             age = max(0.0, t - tr.t)
             if age > p.stale_s:  # where it is now is unknown beyond a disc that grows at top speed
                 gap = tr.path[0] - here
-                unknown = math.sqrt(gap @ gap) - self.env.limits.v_max_m_s * age
+                unknown = math.sqrt(gap @ gap) - self.v_team_max * age
                 lost_near |= unknown < reach
                 continue
             # positions at t + times: the track sampled from the beacon's time, shifted by the beacon's age
@@ -216,6 +231,9 @@ class SeparationGuard:
         if lost_near:
             nominal[1] = self.band_m
             self.stats.band_steps += 1
+        if nb.shape[0] == 0 and self._fence_out_of_reach(st):  # I = 0 for every command: no need to predict
+            self.last_choice = None
+            return nominal, st
         own = predict(st, nominal[None, :], self.times, self.env)
         if self._intrusion(own, nb, sig)[0] <= 0.0:
             self.last_choice = None
@@ -230,6 +248,16 @@ class SeparationGuard:
         self.last_choice = (float(chosen[0]), float(chosen[1]), float(chosen[2]))
         self.stats.interventions += 1
         return chosen, st
+
+    def _fence_out_of_reach(self, st: np.ndarray) -> bool:
+        """Whether no command can bring a fence term of ``I`` above 0: every predicted point lies within
+        ``D = max(v, v_max) H`` of here and every loiter centre within ``D + R_turn``, so a clearance here of
+        ``D + 2 R_turn + m`` (plus the raster's slack) leaves each of them its margin."""
+        if self.fence is None:
+            return True
+        reach = max(float(st[3]), self.env.limits.v_max_m_s) * self.p.horizon_s + 2.0 * self.env.turn_radius_m
+        need = reach + self.p.fence_margin_m + 2.0 * self.fence.slack_m
+        return float(self.fence.clearance(np.array([st[0]]), np.array([st[1]]))[0]) >= need
 
     def _candidates(self, st: np.ndarray, nominal: np.ndarray) -> np.ndarray:
         lim = self.env.limits
@@ -258,6 +286,29 @@ class SeparationGuard:
         return cost
 
 
+class GuardAdapter(Protocol):
+    """How a guard reads an agent whose vehicle is not the guidance model (a MAVLink autopilot flown by
+    guided targets, say): the own state as a guidance row, the planner's command as the (airspeed, altitude,
+    yaw) the vehicle will fly for it, and the guard's choice back as a command the vehicle takes."""
+
+    def clock(self, t: float, own: Any) -> float:
+        """The time (s) the own state is at: the loop's ``t``, or the vehicle's clock when the vehicle runs on
+        its own (its beacons carry that time, so their ages stay right when the loop lags the vehicles)."""
+        ...
+
+    def state_row(self, t: float, own: Any) -> np.ndarray:
+        """(7,) x, y, h (m), v (m/s), psi (rad), phi (rad), gamma (rad) of the own vehicle."""
+        ...
+
+    def nominal(self, row: np.ndarray, command: Any) -> np.ndarray:
+        """(3,) airspeed (m/s), altitude (m), yaw (rad) that ``command`` makes the vehicle fly now."""
+        ...
+
+    def command(self, row: np.ndarray, flown: np.ndarray, planned: Any, changed: bool) -> Any:
+        """The vehicle command for the guard's ``flown`` (3,); ``planned`` itself when not ``changed``."""
+        ...
+
+
 @dataclass
 class GuardedAgent:
     """An agent node with the safety layer between its planner and its vehicle.
@@ -265,10 +316,12 @@ class GuardedAgent:
     It takes the :class:`SafetyBeacon` messages out of the inbox (the planner never sees them), lets the
     planner act, filters its command through the :class:`SeparationGuard`, and broadcasts its own beacon
     with the command it will fly. Everything else the planner sends or reports passes through unchanged.
+    With an ``adapter`` the own state and the commands are translated for the guard (:class:`GuardAdapter`).
     """
 
     inner: AgentNode
     guard: SeparationGuard
+    adapter: GuardAdapter | None = None
 
     def act(self, t: float, own: Any, sensed: Any, inbox: list[Message]) -> tuple[Any, list[Message]]:
         rest: list[Message] = []
@@ -280,9 +333,17 @@ class GuardedAgent:
         command, outbox = self.inner.act(t, own, sensed, rest)
         if command is None:
             return command, outbox
-        flown, st = self.guard.filter(t, own, command)
+        if self.adapter is None:
+            flown, st = self.guard.filter(t, own, command)
+            out = flown
+        else:
+            t = self.adapter.clock(t, own)
+            row = self.adapter.state_row(t, own)
+            nominal = np.asarray(self.adapter.nominal(row, command), dtype=float)
+            flown, st = self.guard.filter(t, row, nominal)
+            out = self.adapter.command(row, flown, command, not np.array_equal(flown, nominal))
         beacon = SafetyBeacon(self.guard.me, t, st.astype(np.float32), flown.astype(np.float32))
-        return flown, [*outbox, Message(self.guard.me, beacon, t_sent=t, size_bytes=BEACON_BYTES)]
+        return out, [*outbox, Message(self.guard.me, beacon, t_sent=t, size_bytes=BEACON_BYTES)]
 
     def report(self) -> Any:
         rep = getattr(self.inner, "report", None)
@@ -291,14 +352,26 @@ class GuardedAgent:
 
 def guard_agents(
     agents: Sequence[AgentNode],
-    env: Envelope,
+    env: Envelope | Sequence[Envelope],
     params: SafetyParams,
     altitude_m: float,
     fence: Geofence | None,
+    adapters: Sequence[GuardAdapter | None] | None = None,
 ) -> list[AgentNode]:
-    """Every agent wrapped in its own guard (or the agents unchanged when the layer is disabled)."""
+    """Every agent wrapped in its own guard (or the agents unchanged when the layer is disabled); agent i's
+    state and commands pass through ``adapters[i]`` when given. ``env`` is every UAV's envelope, or one per
+    UAV for a fleet of mixed types (each guard then predicts each neighbour with that neighbour's)."""
     if not params.enabled:
         return list(agents)
     n = len(agents)
+    envs = [env] * n if isinstance(env, Envelope) else list(env)
+    if len(envs) != n:
+        raise ValueError(f"need one envelope per agent ({n}), got {len(envs)}")
     bands = altitude_bands(n, altitude_m, params)
-    return [GuardedAgent(a, SeparationGuard(i, n, env, params, float(bands[i]), fence)) for i, a in enumerate(agents)]
+    ad = list(adapters) if adapters is not None else [None] * n
+    if len(ad) != n:
+        raise ValueError(f"need one adapter per agent ({n}), got {len(ad)}")
+    return [
+        GuardedAgent(a, SeparationGuard(i, n, envs[i], params, float(bands[i]), fence, envs), ad[i])
+        for i, a in enumerate(agents)
+    ]

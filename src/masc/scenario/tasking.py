@@ -28,6 +28,7 @@ from masc.core.rng import make_rng
 from masc.scenario import limits
 from masc.scenario.base import ScenarioBase, StrictModel
 from masc.scenario.runtime import RuntimeBlock
+from masc.scenario.safety import Safety
 from masc.scenario.tasking_mission import (
     CsgSpec,
     LinkSpec,
@@ -192,6 +193,10 @@ class TaskingScenario(ScenarioBase):
     runtime: RuntimeBlock = Field(
         default_factory=RuntimeBlock,
         description="How the CBBA agent nodes are hosted: in process or each in its own process",
+    )
+    safety: Safety = Field(
+        default_factory=Safety,
+        description="Separation assurance and geofence of the flown mission (its flights through the safety layer)",
     )
 
     @model_validator(mode="after")
